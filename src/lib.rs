@@ -1,0 +1,13 @@
+//! ddgi: dynamic diffuse global illumination as compute kernels written once
+//! in WGSL (`kernels/`), translated by naga, and run through any [`Backend`].
+//!
+//! This crate holds no GPU API: the kernel toolchain, the backend seam, and
+//! the CPU twin of every kernel ([`reference`]).
+
+pub mod backend;
+pub mod kernels;
+pub mod reference;
+pub mod toolchain;
+
+pub use backend::{Backend, BackendError, BackendInfo, BufferKind, Pass};
+pub use toolchain::{compile, Binding, BindingKind, CompiledKernel, KernelError};

@@ -1,0 +1,8 @@
+//! The CPU twin of every kernel: the same math in plain Rust, operation for
+//! operation, so a GPU result can be checked against it. One file per
+//! kernels/lib module, under the same name.
+
+pub mod encode;
+pub mod float;
+pub mod octahedral;
+pub mod sfib;
