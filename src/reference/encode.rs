@@ -24,13 +24,14 @@ impl Encoding {
         }
     }
 
-    /// Largest finite value a channel can hold.
-    pub fn max_value(self) -> f32 {
+    /// Largest finite value of each channel.
+    pub fn max_values(self) -> [f32; 3] {
         match self {
-            Self::F32 => f32::MAX,
-            Self::F16 => F16_MAX,
-            Self::R11G11B10F => 64512.0, // the 10-bit blue channel; red and green reach 65024
-            Self::Rgb9e5 => 65408.0,
+            Self::F32 => [f32::MAX; 3],
+            Self::F16 => [F16_MAX; 3],
+            // 6-bit mantissas for red and green, 5 bits for blue.
+            Self::R11G11B10F => [65024.0, 65024.0, 64512.0],
+            Self::Rgb9e5 => [65408.0; 3],
         }
     }
 

@@ -63,6 +63,11 @@ pub struct Binding {
     pub kind: BindingKind,
     /// Bytes of the fixed part (one element for a runtime-sized array).
     pub min_size: u64,
+    /// The Vulkan binding number in the SPIR-V we write: the entry point's
+    /// bindings of each group numbered 0, 1, ... in binding order. wgpu's
+    /// Vulkan backend compacts descriptor bindings this way, so passthrough
+    /// SPIR-V must already use these numbers; ash uses them too.
+    pub slot: u32,
 }
 
 /// A kernel ready for every backend: one entry point, overrides resolved.
@@ -197,10 +202,15 @@ fn reflect_bindings(module: &naga::Module, uses: &naga::valid::FunctionInfo) -> 
                 binding: rb.binding,
                 kind,
                 min_size: u64::from(module.types[var.ty].inner.size(module.to_ctx())),
+                slot: 0,
             })
         })
         .collect();
     bindings.sort_by_key(|b| (b.group, b.binding));
+    for i in 0..bindings.len() {
+        let group = bindings[i].group;
+        bindings[i].slot = bindings[..i].iter().filter(|b| b.group == group).count() as u32;
+    }
     bindings
 }
 

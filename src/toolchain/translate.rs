@@ -35,7 +35,7 @@ pub(super) fn all(
             message: super::error_chain(e),
         }
     };
-    let spirv = write_spirv(id, module, info).map_err(|e| fail("SPIR-V")(&e))?;
+    let spirv = write_spirv(id, module, info, bindings).map_err(|e| fail("SPIR-V")(&e))?;
     let glsl = write_glsl(id, module, info, bindings, glsl::Version::Desktop(450))
         .map_err(|e| fail("GLSL 450")(&e))?;
     let glsl_es = write_glsl(
@@ -58,12 +58,46 @@ pub(super) fn all(
     })
 }
 
+/// Used bindings get their compact slot; bound globals this entry point does
+/// not use get numbers after those, so none collide.
+fn spirv_binding_map(module: &naga::Module, bindings: &[Binding]) -> spv::BindingMap {
+    let mut map = spv::BindingMap::new();
+    for b in bindings {
+        let rb = naga::ResourceBinding {
+            group: b.group,
+            binding: b.binding,
+        };
+        let target = spv::BindingInfo {
+            descriptor_set: b.group,
+            binding: b.slot,
+            binding_array_size: None,
+        };
+        map.insert(rb, target);
+    }
+    let mut next = bindings.len() as u32;
+    for (_, var) in module.global_variables.iter() {
+        if let Some(rb) = &var.binding {
+            map.entry(rb.clone()).or_insert_with(|| {
+                next += 1;
+                spv::BindingInfo {
+                    descriptor_set: rb.group,
+                    binding: next - 1,
+                    binding_array_size: None,
+                }
+            });
+        }
+    }
+    map
+}
+
 fn write_spirv(
     id: KernelId,
     module: &naga::Module,
     info: &naga::valid::ModuleInfo,
+    bindings: &[Binding],
 ) -> Result<Vec<u32>, spv::Error> {
     let options = spv::Options {
+        binding_map: spirv_binding_map(module, bindings),
         lang_version: (1, 3),
         // No debug info or coordinate flips: output independent of the build.
         flags: spv::WriterFlags::empty(),

@@ -1,1 +1,452 @@
+//! ddgi's [`Backend`] over wgpu.
+//!
+//! Two paths per adapter: [`KernelPath::Wgsl`] hands wgpu the composed WGSL
+//! (wgpu's own naga translates it), [`KernelPath::Passthrough`] hands the
+//! driver what ddgi's toolchain wrote: SPIR-V on Vulkan, GLSL 450 on GL.
 
+use ddgi::backend::{Backend, BackendError, BackendInfo, BufferKind, Pass};
+use ddgi::toolchain::{BindingKind, CompiledKernel};
+use std::borrow::Cow;
+
+/// The wgpu this backend is built on, so users name the same types.
+pub use wgpu;
+
+/// Which translation of a kernel reaches the driver.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum KernelPath {
+    Wgsl,
+    Passthrough,
+}
+
+pub struct WgpuBackend {
+    device: wgpu::Device,
+    queue: wgpu::Queue,
+    api: wgpu::Backend,
+    path: KernelPath,
+    info: BackendInfo,
+}
+
+pub struct WgpuBuffer {
+    buffer: wgpu::Buffer,
+    size: u64,
+}
+
+impl WgpuBuffer {
+    /// The wgpu buffer, for binding in a user's own pipelines.
+    pub fn raw(&self) -> &wgpu::Buffer {
+        &self.buffer
+    }
+}
+
+pub struct WgpuKernel {
+    pipeline: wgpu::ComputePipeline,
+    layout: wgpu::BindGroupLayout,
+    name: String,
+}
+
+/// Short name of an API, as used in backend names.
+pub fn api_name(api: wgpu::Backend) -> &'static str {
+    match api {
+        wgpu::Backend::Vulkan => "vulkan",
+        wgpu::Backend::Gl => "gl",
+        wgpu::Backend::Metal => "metal",
+        wgpu::Backend::Dx12 => "dx12",
+        _ => "other",
+    }
+}
+
+fn backend_name(api: wgpu::Backend, path: KernelPath) -> String {
+    let path = match (path, api) {
+        (KernelPath::Wgsl, _) => "wgsl",
+        (KernelPath::Passthrough, wgpu::Backend::Gl) => "glsl",
+        (KernelPath::Passthrough, wgpu::Backend::Metal) => "msl",
+        (KernelPath::Passthrough, _) => "spirv",
+    };
+    format!("wgpu-{}-{}", api_name(api), path)
+}
+
+fn instance(api: wgpu::Backend) -> wgpu::Instance {
+    wgpu::Instance::new(wgpu::InstanceDescriptor {
+        backends: api.into(),
+        flags: wgpu::InstanceFlags::empty(),
+        ..wgpu::InstanceDescriptor::new_without_display_handle()
+    })
+}
+
+/// The adapters this machine offers for `api`.
+pub fn adapters(api: wgpu::Backend) -> Vec<wgpu::AdapterInfo> {
+    pollster::block_on(instance(api).enumerate_adapters(api.into()))
+        .iter()
+        .map(|a| a.get_info())
+        .collect()
+}
+
+fn install_hint(api: wgpu::Backend) -> &'static str {
+    match api {
+        wgpu::Backend::Vulkan => "install a Vulkan driver (Debian: apt-get install mesa-vulkan-drivers libvulkan1)",
+        wgpu::Backend::Gl => "install an EGL/GL driver (Debian: apt-get install libegl-mesa0 libgl1-mesa-dri)",
+        _ => "install a driver for this API",
+    }
+}
+
+impl WgpuBackend {
+    /// Open the first adapter of `api` whose name contains `adapter_filter`
+    /// (any adapter when empty).
+    pub fn new(
+        api: wgpu::Backend,
+        path: KernelPath,
+        adapter_filter: &str,
+    ) -> Result<Self, BackendError> {
+        let adapter = pollster::block_on(instance(api).enumerate_adapters(api.into()))
+            .into_iter()
+            .find(|a| a.get_info().name.contains(adapter_filter))
+            .ok_or_else(|| {
+                BackendError::NoDevice(format!(
+                    "no wgpu {} adapter matching \"{adapter_filter}\": {}",
+                    api_name(api),
+                    install_hint(api)
+                ))
+            })?;
+        let mut features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
+        if path == KernelPath::Passthrough {
+            if !adapter.features().contains(wgpu::Features::PASSTHROUGH_SHADERS) {
+                return Err(BackendError::Unsupported(format!(
+                    "{} adapter has no shader passthrough",
+                    api_name(api)
+                )));
+            }
+            features |= wgpu::Features::PASSTHROUGH_SHADERS;
+        }
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("ddgi"),
+            required_features: features,
+            required_limits: adapter.limits(),
+            ..Default::default()
+        }))
+        .map_err(|e| BackendError::NoDevice(e.to_string()))?;
+        Ok(Self::from_device(device, queue, &adapter.get_info(), path))
+    }
+
+    /// Run ddgi on a device the caller already has (an engine's own).
+    pub fn from_device(
+        device: wgpu::Device,
+        queue: wgpu::Queue,
+        adapter: &wgpu::AdapterInfo,
+        path: KernelPath,
+    ) -> Self {
+        let info = BackendInfo {
+            backend: backend_name(adapter.backend, path),
+            device: adapter.name.clone(),
+            driver: format!("{} {}", adapter.driver, adapter.driver_info).trim().to_string(),
+            timestamps: device.features().contains(wgpu::Features::TIMESTAMP_QUERY),
+        };
+        Self {
+            device,
+            queue,
+            api: adapter.backend,
+            path,
+            info,
+        }
+    }
+
+    pub fn device(&self) -> &wgpu::Device {
+        &self.device
+    }
+
+    pub fn queue(&self) -> &wgpu::Queue {
+        &self.queue
+    }
+
+    /// Run `f` inside validation and out-of-memory error scopes.
+    fn scoped<T>(&self, f: impl FnOnce() -> T) -> Result<T, BackendError> {
+        let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
+        let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
+        let value = f();
+        let validation = pollster::block_on(validation.pop());
+        let oom = pollster::block_on(oom.pop());
+        match (validation, oom) {
+            (Some(e), _) => Err(BackendError::Validation(vec![e.to_string()])),
+            (None, Some(e)) => Err(BackendError::OutOfMemory {
+                label: e.to_string(),
+                bytes: 0,
+            }),
+            (None, None) => Ok(value),
+        }
+    }
+
+    fn wait(&self) -> Result<(), BackendError> {
+        self.device
+            .poll(wgpu::PollType::wait_indefinitely())
+            .map(|_| ())
+            .map_err(|e| BackendError::DeviceLost(e.to_string()))
+    }
+
+    fn read_raw(&self, source: &wgpu::Buffer, size: u64) -> Result<Vec<u8>, BackendError> {
+        let staging = self.scoped(|| {
+            let staging = self.device.create_buffer(&wgpu::BufferDescriptor {
+                label: Some("ddgi readback"),
+                size,
+                usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
+                mapped_at_creation: false,
+            });
+            let mut encoder = self.device.create_command_encoder(&Default::default());
+            encoder.copy_buffer_to_buffer(source, 0, &staging, 0, size);
+            self.queue.submit([encoder.finish()]);
+            staging
+        })?;
+        let (sender, receiver) = std::sync::mpsc::channel();
+        staging
+            .slice(..)
+            .map_async(wgpu::MapMode::Read, move |r| {
+                let _ = sender.send(r);
+            });
+        self.wait()?;
+        receiver
+            .recv()
+            .map_err(|e| BackendError::DeviceLost(e.to_string()))?
+            .map_err(|e| BackendError::Api(format!("map for readback: {e}")))?;
+        let bytes = staging
+            .slice(..)
+            .get_mapped_range()
+            .map_err(|e| BackendError::Api(format!("mapped range: {e}")))?
+            .to_vec();
+        staging.unmap();
+        Ok(bytes)
+    }
+
+    fn shader_module(&self, kernel: &CompiledKernel) -> wgpu::ShaderModule {
+        let label = Some(kernel.id.entry);
+        match self.path {
+            KernelPath::Wgsl => self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
+                label,
+                source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(&kernel.wgsl)),
+            }),
+            KernelPath::Passthrough => {
+                let [x, y, z] = kernel.workgroup_size;
+                let entry_points = [wgpu::PassthroughShaderEntryPoint {
+                    name: Cow::Borrowed(kernel.id.entry),
+                    workgroup_size: (x, y, z),
+                }];
+                let mut desc = wgpu::ShaderModuleDescriptorPassthrough {
+                    label,
+                    entry_points: Cow::Borrowed(&entry_points),
+                    ..Default::default()
+                };
+                match self.api {
+                    wgpu::Backend::Gl => desc.glsl = Some(Cow::Borrowed(&kernel.glsl)),
+                    wgpu::Backend::Metal => desc.msl = Some(Cow::Borrowed(&kernel.msl)),
+                    _ => desc.spirv = Some(Cow::Borrowed(&kernel.spirv)),
+                }
+                // SAFETY: the SPIR-V/GLSL comes from naga's writers over a
+                // module naga validated, with the layout reflected from it.
+                unsafe { self.device.create_shader_module_passthrough(desc) }
+            }
+        }
+    }
+}
+
+impl Backend for WgpuBackend {
+    type Buffer = WgpuBuffer;
+    type Kernel = WgpuKernel;
+
+    fn info(&self) -> &BackendInfo {
+        &self.info
+    }
+
+    fn create_buffer(
+        &self,
+        label: &str,
+        size: u64,
+        kind: BufferKind,
+    ) -> Result<WgpuBuffer, BackendError> {
+        let limits = self.device.limits();
+        let limit = match kind {
+            BufferKind::Storage => u64::from(limits.max_storage_buffer_binding_size),
+            BufferKind::Uniform => u64::from(limits.max_uniform_buffer_binding_size),
+        }
+        .min(limits.max_buffer_size);
+        if size == 0 || size % 4 != 0 || size > limit {
+            return Err(BackendError::Buffer {
+                label: label.to_string(),
+                message: format!("size {size} must be a nonzero multiple of 4, at most {limit}"),
+            });
+        }
+        let usage = wgpu::BufferUsages::COPY_DST
+            | wgpu::BufferUsages::COPY_SRC
+            | match kind {
+                BufferKind::Storage => wgpu::BufferUsages::STORAGE,
+                BufferKind::Uniform => wgpu::BufferUsages::UNIFORM,
+            };
+        let buffer = self
+            .scoped(|| {
+                self.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some(label),
+                    size,
+                    usage,
+                    mapped_at_creation: false,
+                })
+            })
+            .map_err(|e| match e {
+                BackendError::OutOfMemory { .. } => BackendError::OutOfMemory {
+                    label: label.to_string(),
+                    bytes: size,
+                },
+                other => other,
+            })?;
+        Ok(WgpuBuffer { buffer, size })
+    }
+
+    fn write_buffer(&self, buffer: &WgpuBuffer, data: &[u8]) -> Result<(), BackendError> {
+        if data.len() as u64 > buffer.size || data.len() % 4 != 0 {
+            return Err(BackendError::Buffer {
+                label: format!("{:?}", buffer.buffer),
+                message: format!("write of {} bytes into {} bytes", data.len(), buffer.size),
+            });
+        }
+        self.scoped(|| self.queue.write_buffer(&buffer.buffer, 0, data))
+    }
+
+    fn read_buffer(&self, buffer: &WgpuBuffer) -> Result<Vec<u8>, BackendError> {
+        self.read_raw(&buffer.buffer, buffer.size)
+    }
+
+    fn create_kernel(&self, kernel: &CompiledKernel) -> Result<WgpuKernel, BackendError> {
+        let entries: Vec<_> = kernel
+            .bindings
+            .iter()
+            .map(|b| wgpu::BindGroupLayoutEntry {
+                binding: b.binding,
+                visibility: wgpu::ShaderStages::COMPUTE,
+                ty: wgpu::BindingType::Buffer {
+                    ty: match b.kind {
+                        BindingKind::Uniform => wgpu::BufferBindingType::Uniform,
+                        BindingKind::StorageRead => {
+                            wgpu::BufferBindingType::Storage { read_only: true }
+                        }
+                        BindingKind::StorageReadWrite => {
+                            wgpu::BufferBindingType::Storage { read_only: false }
+                        }
+                    },
+                    has_dynamic_offset: false,
+                    min_binding_size: None,
+                },
+                count: None,
+            })
+            .collect();
+        let constants: Vec<(&str, f64)> =
+            kernel.constants.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        let name = kernel.id.to_string();
+        self.scoped(|| {
+            let layout = self
+                .device
+                .create_bind_group_layout(&wgpu::BindGroupLayoutDescriptor {
+                    label: Some(&name),
+                    entries: &entries,
+                });
+            let pipeline_layout = self
+                .device
+                .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                    label: Some(&name),
+                    bind_group_layouts: &[Some(&layout)],
+                    immediate_size: 0,
+                });
+            let module = self.shader_module(kernel);
+            let pipeline = self
+                .device
+                .create_compute_pipeline(&wgpu::ComputePipelineDescriptor {
+                    label: Some(&name),
+                    layout: Some(&pipeline_layout),
+                    module: &module,
+                    entry_point: Some(kernel.id.entry),
+                    compilation_options: wgpu::PipelineCompilationOptions {
+                        // The passthrough code has its overrides resolved already.
+                        constants: if self.path == KernelPath::Wgsl { &constants } else { &[] },
+                        zero_initialize_workgroup_memory: true,
+                    },
+                    cache: None,
+                });
+            WgpuKernel {
+                pipeline,
+                layout,
+                name: name.clone(),
+            }
+        })
+        .map_err(|e| BackendError::Kernel {
+            kernel: name.clone(),
+            message: e.to_string(),
+        })
+    }
+
+    fn run(&self, passes: &[Pass<'_, Self>]) -> Result<Vec<Option<f64>>, BackendError> {
+        let timed = self.info.timestamps && !passes.is_empty();
+        let query_count = 2 * passes.len() as u32;
+        let resolve_size = 8 * u64::from(query_count);
+        let resolve = self.scoped(|| {
+            let queries = timed.then(|| {
+                self.device.create_query_set(&wgpu::QuerySetDescriptor {
+                    label: Some("ddgi timestamps"),
+                    ty: wgpu::QueryType::Timestamp,
+                    count: query_count,
+                })
+            });
+            let mut encoder = self.device.create_command_encoder(&Default::default());
+            for (index, pass) in passes.iter().enumerate() {
+                let entries: Vec<_> = pass
+                    .bindings
+                    .iter()
+                    .map(|(binding, buffer)| wgpu::BindGroupEntry {
+                        binding: *binding,
+                        resource: buffer.buffer.as_entire_binding(),
+                    })
+                    .collect();
+                let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+                    label: Some(&pass.kernel.name),
+                    layout: &pass.kernel.layout,
+                    entries: &entries,
+                });
+                let timestamp_writes =
+                    queries
+                        .as_ref()
+                        .map(|query_set| wgpu::ComputePassTimestampWrites {
+                            query_set,
+                            beginning_of_pass_write_index: Some(2 * index as u32),
+                            end_of_pass_write_index: Some(2 * index as u32 + 1),
+                        });
+                let mut compute = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                    label: Some(&pass.kernel.name),
+                    timestamp_writes,
+                });
+                compute.set_pipeline(&pass.kernel.pipeline);
+                compute.set_bind_group(0, &bind_group, &[]);
+                let [x, y, z] = pass.workgroups;
+                compute.dispatch_workgroups(x, y, z);
+            }
+            let resolve = queries.as_ref().map(|query_set| {
+                let resolve = self.device.create_buffer(&wgpu::BufferDescriptor {
+                    label: Some("ddgi timestamp resolve"),
+                    size: resolve_size,
+                    usage: wgpu::BufferUsages::QUERY_RESOLVE | wgpu::BufferUsages::COPY_SRC,
+                    mapped_at_creation: false,
+                });
+                encoder.resolve_query_set(query_set, 0..query_count, &resolve, 0);
+                resolve
+            });
+            self.queue.submit([encoder.finish()]);
+            resolve
+        })?;
+        self.wait()?;
+        let Some(resolve) = resolve else {
+            return Ok(vec![None; passes.len()]);
+        };
+        let ticks: Vec<u64> = self
+            .read_raw(&resolve, resolve_size)?
+            .chunks_exact(8)
+            .map(|c| u64::from_le_bytes(c.try_into().unwrap_or_default()))
+            .collect();
+        let period = f64::from(self.queue.get_timestamp_period());
+        Ok(ticks
+            .chunks_exact(2)
+            .map(|t| Some(t[1].saturating_sub(t[0]) as f64 * period))
+            .collect())
+    }
+}

@@ -1,0 +1,344 @@
+//! Instance, validation messenger, device, queue and allocator: the state
+//! every buffer and kernel shares and outlives them through an `Arc`.
+
+use ash::vk;
+use ddgi::backend::BackendError;
+use gpu_allocator::vulkan::{Allocator, AllocatorCreateDesc};
+use std::ffi::{c_void, CStr};
+use std::sync::Mutex;
+
+const VALIDATION_LAYER: &CStr = c"VK_LAYER_KHRONOS_validation";
+
+pub(crate) struct Context {
+    /// Keeps the Vulkan loader library loaded.
+    _entry: ash::Entry,
+    pub instance: ash::Instance,
+    pub device: ash::Device,
+    pub queue: Mutex<vk::Queue>,
+    pub command_pool: Mutex<vk::CommandPool>,
+    pub allocator: Mutex<Option<Allocator>>,
+    pub properties: vk::PhysicalDeviceProperties,
+    pub timestamp_valid_bits: u32,
+    debug: Option<(ash::ext::debug_utils::Instance, vk::DebugUtilsMessengerEXT)>,
+    /// Validation messages since the last check; boxed so the messenger's
+    /// user-data pointer stays valid.
+    pub messages: Box<Mutex<Vec<String>>>,
+}
+
+// SAFETY: every Vulkan handle that is externally synchronised (queue,
+// command pool, allocator) sits behind a Mutex; the rest are thread-safe.
+unsafe impl Send for Context {}
+unsafe impl Sync for Context {}
+
+unsafe extern "system" fn on_message(
+    severity: vk::DebugUtilsMessageSeverityFlagsEXT,
+    _types: vk::DebugUtilsMessageTypeFlagsEXT,
+    data: *const vk::DebugUtilsMessengerCallbackDataEXT<'_>,
+    user: *mut c_void,
+) -> vk::Bool32 {
+    // SAFETY: the layer passes valid callback data; `user` is the boxed
+    // Mutex owned by the Context, which destroys the messenger first.
+    unsafe {
+        if !data.is_null() && !user.is_null() {
+            let text = (*data)
+                .message_as_c_str()
+                .map_or_else(|| "(no message)".into(), |m| m.to_string_lossy());
+            let messages = &*(user as *const Mutex<Vec<String>>);
+            if let Ok(mut m) = messages.lock() {
+                m.push(format!("{severity:?}: {text}"));
+            }
+        }
+    }
+    vk::FALSE
+}
+
+pub(crate) fn api(what: &str) -> impl Fn(vk::Result) -> BackendError + '_ {
+    move |r| match r {
+        vk::Result::ERROR_DEVICE_LOST => BackendError::DeviceLost(what.to_string()),
+        other => BackendError::Api(format!("{what}: {other}")),
+    }
+}
+
+impl Context {
+    pub fn new(validation: bool, device_filter: &str) -> Result<Self, BackendError> {
+        // SAFETY: loading the system Vulkan loader; its absence is an error.
+        let entry = unsafe { ash::Entry::load() }.map_err(|e| {
+            BackendError::NoDevice(format!(
+                "no Vulkan loader ({e}): apt-get install libvulkan1 mesa-vulkan-drivers"
+            ))
+        })?;
+        let messages = Box::new(Mutex::new(Vec::new()));
+        let mut layers = Vec::new();
+        let mut extensions = Vec::new();
+        if validation {
+            // SAFETY: plain enumeration through a loaded entry.
+            let available = unsafe { entry.enumerate_instance_layer_properties() }
+                .map_err(api("enumerate layers"))?;
+            if !available
+                .iter()
+                .any(|l| l.layer_name_as_c_str() == Ok(VALIDATION_LAYER))
+            {
+                return Err(BackendError::NoDevice(
+                    "the Khronos validation layer is missing: apt-get install vulkan-validationlayers"
+                        .into(),
+                ));
+            }
+            layers.push(VALIDATION_LAYER.as_ptr());
+            extensions.push(ash::ext::debug_utils::NAME.as_ptr());
+        }
+        let app = vk::ApplicationInfo::default()
+            .application_name(c"ddgi")
+            .api_version(vk::API_VERSION_1_1);
+        let mut messenger_info = vk::DebugUtilsMessengerCreateInfoEXT::default()
+            .message_severity(
+                vk::DebugUtilsMessageSeverityFlagsEXT::WARNING
+                    | vk::DebugUtilsMessageSeverityFlagsEXT::ERROR,
+            )
+            .message_type(
+                vk::DebugUtilsMessageTypeFlagsEXT::VALIDATION
+                    | vk::DebugUtilsMessageTypeFlagsEXT::GENERAL,
+            )
+            .pfn_user_callback(Some(on_message))
+            .user_data(&*messages as *const Mutex<Vec<String>> as *mut c_void);
+        let mut create = vk::InstanceCreateInfo::default()
+            .application_info(&app)
+            .enabled_layer_names(&layers)
+            .enabled_extension_names(&extensions);
+        if validation {
+            // Also catches messages from instance creation itself.
+            create = create.push_next(&mut messenger_info);
+        }
+        // SAFETY: the create info and everything it points to live here.
+        let instance = unsafe { entry.create_instance(&create, None) }.map_err(|e| {
+            BackendError::NoDevice(format!("vkCreateInstance: {e}: is a Vulkan driver installed?"))
+        })?;
+        let debug = if validation {
+            let utils = ash::ext::debug_utils::Instance::new(&entry, &instance);
+            // SAFETY: valid instance with the extension enabled.
+            let messenger = unsafe { utils.create_debug_utils_messenger(&messenger_info, None) }
+                .map_err(api("create messenger"))?;
+            Some((utils, messenger))
+        } else {
+            None
+        };
+        match Self::open_device(&instance, device_filter) {
+            Ok((physical, device, queue_family, properties, timestamp_valid_bits)) => {
+                Self::finish(
+                    entry,
+                    instance,
+                    debug,
+                    messages,
+                    (physical, device, queue_family, properties, timestamp_valid_bits),
+                )
+            }
+            Err(e) => {
+                // SAFETY: nothing else was created from this instance.
+                unsafe {
+                    if let Some((utils, messenger)) = &debug {
+                        utils.destroy_debug_utils_messenger(*messenger, None);
+                    }
+                    instance.destroy_instance(None);
+                }
+                Err(e)
+            }
+        }
+    }
+
+    #[allow(clippy::type_complexity)]
+    fn open_device(
+        instance: &ash::Instance,
+        device_filter: &str,
+    ) -> Result<(vk::PhysicalDevice, ash::Device, u32, vk::PhysicalDeviceProperties, u32), BackendError>
+    {
+        // SAFETY: queries on a valid instance.
+        let physicals =
+            unsafe { instance.enumerate_physical_devices() }.map_err(api("enumerate devices"))?;
+        for physical in physicals {
+            // SAFETY: `physical` came from this instance.
+            let properties = unsafe { instance.get_physical_device_properties(physical) };
+            let name = properties
+                .device_name_as_c_str()
+                .map_or_else(|_| String::new(), |n| n.to_string_lossy().into_owned());
+            if !name.contains(device_filter) || properties.api_version < vk::API_VERSION_1_1 {
+                continue;
+            }
+            // SAFETY: as above.
+            let families =
+                unsafe { instance.get_physical_device_queue_family_properties(physical) };
+            let Some((family, props)) = families
+                .iter()
+                .enumerate()
+                .find(|(_, f)| f.queue_flags.contains(vk::QueueFlags::COMPUTE))
+            else {
+                continue;
+            };
+            let family = family as u32;
+            let priorities = [1.0];
+            let queues = [vk::DeviceQueueCreateInfo::default()
+                .queue_family_index(family)
+                .queue_priorities(&priorities)];
+            let create = vk::DeviceCreateInfo::default().queue_create_infos(&queues);
+            // SAFETY: valid physical device and create info.
+            let device = unsafe { instance.create_device(physical, &create, None) }
+                .map_err(api("vkCreateDevice"))?;
+            return Ok((physical, device, family, properties, props.timestamp_valid_bits));
+        }
+        Err(BackendError::NoDevice(format!(
+            "no Vulkan 1.1 device with a compute queue matching \"{device_filter}\": apt-get install mesa-vulkan-drivers"
+        )))
+    }
+
+    #[allow(clippy::type_complexity)]
+    fn finish(
+        entry: ash::Entry,
+        instance: ash::Instance,
+        debug: Option<(ash::ext::debug_utils::Instance, vk::DebugUtilsMessengerEXT)>,
+        messages: Box<Mutex<Vec<String>>>,
+        (physical, device, queue_family, properties, timestamp_valid_bits): (
+            vk::PhysicalDevice,
+            ash::Device,
+            u32,
+            vk::PhysicalDeviceProperties,
+            u32,
+        ),
+    ) -> Result<Self, BackendError> {
+        // SAFETY: the family was requested with one queue.
+        let queue = unsafe { device.get_device_queue(queue_family, 0) };
+        let mut context = Self {
+            _entry: entry,
+            instance,
+            device,
+            queue: Mutex::new(queue),
+            command_pool: Mutex::new(vk::CommandPool::null()),
+            allocator: Mutex::new(None),
+            properties,
+            timestamp_valid_bits,
+            debug,
+            messages,
+        };
+        // From here on a failure drops `context`, which frees what exists.
+        let pool_info = vk::CommandPoolCreateInfo::default()
+            .queue_family_index(queue_family)
+            .flags(vk::CommandPoolCreateFlags::TRANSIENT);
+        // SAFETY: valid device.
+        let pool = unsafe { context.device.create_command_pool(&pool_info, None) }
+            .map_err(api("vkCreateCommandPool"))?;
+        *context.command_pool.get_mut().map_err(poisoned)? = pool;
+        let allocator = Allocator::new(&AllocatorCreateDesc {
+            instance: context.instance.clone(),
+            device: context.device.clone(),
+            physical_device: physical,
+            debug_settings: Default::default(),
+            buffer_device_address: false,
+            allocation_sizes: Default::default(),
+        })
+        .map_err(|e| BackendError::Api(format!("allocator: {e}")))?;
+        *context.allocator.get_mut().map_err(poisoned)? = Some(allocator);
+        Ok(context)
+    }
+
+    /// Drain validation messages: any at all is an error.
+    pub fn check_validation(&self) -> Result<(), BackendError> {
+        let mut messages = self.messages.lock().map_err(poisoned)?;
+        if messages.is_empty() {
+            Ok(())
+        } else {
+            Err(BackendError::Validation(std::mem::take(&mut *messages)))
+        }
+    }
+
+    /// Record with `record`, submit, wait. A global barrier first orders this
+    /// submission after every earlier write.
+    pub fn submit(&self, record: impl FnOnce(vk::CommandBuffer)) -> Result<(), BackendError> {
+        let device = &self.device;
+        let pool = self.command_pool.lock().map_err(poisoned)?;
+        let alloc = vk::CommandBufferAllocateInfo::default()
+            .command_pool(*pool)
+            .level(vk::CommandBufferLevel::PRIMARY)
+            .command_buffer_count(1);
+        // SAFETY: the pool is locked for the whole recording and submission.
+        unsafe {
+            let cmd = device
+                .allocate_command_buffers(&alloc)
+                .map_err(api("allocate command buffer"))?[0];
+            let result = (|| {
+                device
+                    .begin_command_buffer(
+                        cmd,
+                        &vk::CommandBufferBeginInfo::default()
+                            .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT),
+                    )
+                    .map_err(api("begin"))?;
+                global_barrier(device, cmd);
+                record(cmd);
+                device.end_command_buffer(cmd).map_err(api("end"))?;
+                let fence = device
+                    .create_fence(&vk::FenceCreateInfo::default(), None)
+                    .map_err(api("create fence"))?;
+                let cmds = [cmd];
+                let submit = [vk::SubmitInfo::default().command_buffers(&cmds)];
+                let queue = self.queue.lock().map_err(poisoned)?;
+                let waited = device
+                    .queue_submit(*queue, &submit, fence)
+                    .map_err(api("vkQueueSubmit"))
+                    .and_then(|_| {
+                        device
+                            .wait_for_fences(&[fence], true, u64::MAX)
+                            .map_err(api("wait for fence"))
+                    });
+                device.destroy_fence(fence, None);
+                waited
+            })();
+            device.free_command_buffers(*pool, &[cmd]);
+            result
+        }
+    }
+}
+
+/// Every earlier write visible to every later access.
+pub(crate) fn global_barrier(device: &ash::Device, cmd: vk::CommandBuffer) {
+    let barrier = [vk::MemoryBarrier::default()
+        .src_access_mask(vk::AccessFlags::MEMORY_WRITE)
+        .dst_access_mask(vk::AccessFlags::MEMORY_READ | vk::AccessFlags::MEMORY_WRITE)];
+    // SAFETY: `cmd` is recording.
+    unsafe {
+        device.cmd_pipeline_barrier(
+            cmd,
+            vk::PipelineStageFlags::ALL_COMMANDS,
+            vk::PipelineStageFlags::ALL_COMMANDS,
+            vk::DependencyFlags::empty(),
+            &barrier,
+            &[],
+            &[],
+        );
+    }
+}
+
+pub(crate) fn poisoned<T>(_: std::sync::PoisonError<T>) -> BackendError {
+    BackendError::Api("a thread panicked while holding the device lock".into())
+}
+
+
+
+impl Drop for Context {
+    fn drop(&mut self) {
+        // SAFETY: every buffer and kernel holds an Arc<Context>, so nothing
+        // created from this device is alive any more.
+        unsafe {
+            let _ = self.device.device_wait_idle();
+            if let Ok(mut a) = self.allocator.lock() {
+                a.take();
+            }
+            if let Ok(pool) = self.command_pool.lock() {
+                if *pool != vk::CommandPool::null() {
+                    self.device.destroy_command_pool(*pool, None);
+                }
+            }
+            self.device.destroy_device(None);
+            if let Some((utils, messenger)) = &self.debug {
+                utils.destroy_debug_utils_messenger(*messenger, None);
+            }
+            self.instance.destroy_instance(None);
+        }
+    }
+}

@@ -1,0 +1,230 @@
+//! One conformance case per kernel, in files named after the kernel's
+//! lib module (kernels/lib/X.wgsl, src/reference/X.rs, cases/X.rs).
+
+mod encode;
+mod octahedral;
+mod sfib;
+
+use crate::compare::Check;
+use ddgi::backend::{groups_1d, Backend, BackendInfo, BufferKind, Pass};
+use ddgi::kernels::{self, KernelId};
+use serde::Serialize;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum CaseId {
+    OctahedralEncode,
+    OctahedralDecode,
+    OctahedralTexelDirection,
+    SfibProbeRays,
+    EncodeF32,
+    EncodeF16,
+    EncodeR11G11B10F,
+    EncodeRgb9e5,
+}
+
+/// What one case found on one backend.
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseReport {
+    pub case: &'static str,
+    pub kernel: String,
+    pub backend: String,
+    pub device: String,
+    pub checks: Vec<Check>,
+    /// Every output word the GPU wrote, for bit-identity across backends.
+    #[serde(skip)]
+    pub output_bits: Vec<u32>,
+}
+
+impl CaseReport {
+    pub fn passed(&self) -> bool {
+        !self.checks.is_empty() && self.checks.iter().all(Check::passed)
+    }
+
+    /// One line per failed check.
+    pub fn failures(&self) -> String {
+        self.checks
+            .iter()
+            .filter(|c| !c.passed())
+            .map(|c| {
+                format!(
+                    "{}: {} of {} outside {} ulp / {:e} abs ({}); worst {}",
+                    c.what,
+                    c.failures,
+                    c.count,
+                    c.tolerance.ulp,
+                    c.tolerance.abs,
+                    c.tolerance.reason,
+                    c.worst.as_deref().unwrap_or("-")
+                )
+            })
+            .collect::<Vec<_>>()
+            .join("\n")
+    }
+}
+
+impl CaseId {
+    pub const ALL: [CaseId; 8] = [
+        Self::OctahedralEncode,
+        Self::OctahedralDecode,
+        Self::OctahedralTexelDirection,
+        Self::SfibProbeRays,
+        Self::EncodeF32,
+        Self::EncodeF16,
+        Self::EncodeR11G11B10F,
+        Self::EncodeRgb9e5,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::OctahedralEncode => "octahedral_encode",
+            Self::OctahedralDecode => "octahedral_decode",
+            Self::OctahedralTexelDirection => "octahedral_texel_direction",
+            Self::SfibProbeRays => "sfib_probe_rays",
+            Self::EncodeF32 => "encode_f32",
+            Self::EncodeF16 => "encode_f16",
+            Self::EncodeR11G11B10F => "encode_r11g11b10f",
+            Self::EncodeRgb9e5 => "encode_rgb9e5",
+        }
+    }
+
+    pub fn kernel(self) -> KernelId {
+        match self {
+            Self::OctahedralEncode => kernels::OCT_ENCODE,
+            Self::OctahedralDecode => kernels::OCT_DECODE,
+            Self::OctahedralTexelDirection => kernels::OCT_TEXEL_DIRECTION,
+            Self::SfibProbeRays => kernels::SFIB_PROBE_RAYS,
+            Self::EncodeF32 => kernels::ENCODE_F32,
+            Self::EncodeF16 => kernels::ENCODE_F16,
+            Self::EncodeR11G11B10F => kernels::ENCODE_R11G11B10F,
+            Self::EncodeRgb9e5 => kernels::ENCODE_RGB9E5,
+        }
+    }
+
+    pub fn run<B: Backend>(self, backend: &B) -> Result<CaseReport, String> {
+        let mut gpu = Gpu::new(backend, self.kernel())?;
+        let checks = match self {
+            Self::OctahedralEncode => octahedral::encode(&mut gpu)?,
+            Self::OctahedralDecode => octahedral::decode(&mut gpu)?,
+            Self::OctahedralTexelDirection => octahedral::texel_direction(&mut gpu)?,
+            Self::SfibProbeRays => sfib::probe_rays(&mut gpu)?,
+            Self::EncodeF32 => encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::F32)?,
+            Self::EncodeF16 => encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::F16)?,
+            Self::EncodeR11G11B10F => {
+                encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::R11G11B10F)?
+            }
+            Self::EncodeRgb9e5 => {
+                encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::Rgb9e5)?
+            }
+        };
+        let BackendInfo { backend, device, .. } = backend.info().clone();
+        Ok(CaseReport {
+            case: self.name(),
+            kernel: self.kernel().to_string(),
+            backend,
+            device,
+            checks,
+            output_bits: gpu.output_bits,
+        })
+    }
+}
+
+/// One kernel on one backend, run as often as a case needs.
+pub(crate) struct Gpu<'b, B: Backend> {
+    backend: &'b B,
+    compiled: ddgi::CompiledKernel,
+    kernel: B::Kernel,
+    output_bits: Vec<u32>,
+}
+
+/// A buffer of a run: `Input` is uploaded, `Output(bytes)` read back.
+pub(crate) enum Io {
+    Input(BufferKind, Vec<u8>),
+    Output(usize),
+}
+
+impl<'b, B: Backend> Gpu<'b, B> {
+    fn new(backend: &'b B, id: KernelId) -> Result<Self, String> {
+        let compiled = ddgi::compile(id, &[]).map_err(|e| e.to_string())?;
+        let kernel = backend.create_kernel(&compiled).map_err(|e| e.to_string())?;
+        Ok(Self {
+            backend,
+            compiled,
+            kernel,
+            output_bits: Vec::new(),
+        })
+    }
+
+    /// Bind `io[i]` at binding `io[i].0`, run `threads` threads, and return
+    /// the outputs' words in order.
+    pub fn run(&mut self, io: &[(u32, Io)], threads: u32) -> Result<Vec<Vec<u32>>, String> {
+        let e = |e: ddgi::BackendError| e.to_string();
+        let mut buffers = Vec::new();
+        for (binding, item) in io {
+            let (kind, size) = match item {
+                Io::Input(kind, data) => (*kind, data.len()),
+                Io::Output(bytes) => (BufferKind::Storage, *bytes),
+            };
+            let label = format!("{} binding {binding}", self.compiled.id);
+            let buffer = self.backend.create_buffer(&label, size as u64, kind).map_err(e)?;
+            if let Io::Input(_, data) = item {
+                self.backend.write_buffer(&buffer, data).map_err(e)?;
+            }
+            buffers.push((*binding, buffer));
+        }
+        let pass = Pass {
+            kernel: &self.kernel,
+            bindings: buffers.iter().map(|(b, buf)| (*b, buf)).collect(),
+            workgroups: groups_1d(threads, &self.compiled),
+        };
+        self.backend.run(&[pass]).map_err(e)?;
+        let mut outputs = Vec::new();
+        for ((_, item), (_, buffer)) in io.iter().zip(&buffers) {
+            if let Io::Output(_) = item {
+                let bytes = self.backend.read_buffer(buffer).map_err(e)?;
+                let words: Vec<u32> = bytemuck_words(&bytes);
+                self.output_bits.extend_from_slice(&words);
+                outputs.push(words);
+            }
+        }
+        Ok(outputs)
+    }
+}
+
+fn bytemuck_words(bytes: &[u8]) -> Vec<u32> {
+    bytes
+        .chunks_exact(4)
+        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect()
+}
+
+pub(crate) fn f32_bytes(values: &[f32]) -> Vec<u8> {
+    values.iter().flat_map(|v| v.to_le_bytes()).collect()
+}
+
+pub(crate) fn u32_bytes(values: &[u32]) -> Vec<u8> {
+    values.iter().flat_map(|v| v.to_le_bytes()).collect()
+}
+
+pub(crate) fn as_f32(words: &[u32]) -> Vec<f32> {
+    words.iter().map(|w| f32::from_bits(*w)).collect()
+}
+
+/// A small deterministic generator: cases must give the same inputs on
+/// every run and machine.
+pub(crate) struct Lcg(u64);
+
+impl Lcg {
+    pub fn new(seed: u64) -> Self {
+        Self(seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407))
+    }
+
+    pub fn next_u32(&mut self) -> u32 {
+        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        (self.0 >> 33) as u32
+    }
+
+    /// Uniform in [-1, 1).
+    pub fn next_signed(&mut self) -> f32 {
+        (self.next_u32() >> 7) as f32 * 2f32.powi(-23) - 1.0
+    }
+}
