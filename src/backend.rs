@@ -88,3 +88,27 @@ pub trait Backend {
 pub fn groups_1d(threads: u32, kernel: &CompiledKernel) -> [u32; 3] {
     [threads.div_ceil(kernel.workgroup_size[0].max(1)), 1, 1]
 }
+
+/// The size rule every backend enforces before the API sees a buffer:
+/// nonzero, a multiple of 4 (copy alignment), within the device's binding
+/// limit for its kind.
+pub fn check_buffer_size(label: &str, size: u64, limit: u64) -> Result<(), BackendError> {
+    if size == 0 || !size.is_multiple_of(4) || size > limit {
+        return Err(BackendError::Buffer {
+            label: label.into(),
+            message: format!("size {size} must be a nonzero multiple of 4, at most {limit}"),
+        });
+    }
+    Ok(())
+}
+
+/// A write must fit the buffer and keep 4-byte alignment.
+pub fn check_write(label: &str, bytes: usize, size: u64) -> Result<(), BackendError> {
+    if bytes == 0 || bytes as u64 > size || !bytes.is_multiple_of(4) {
+        return Err(BackendError::Buffer {
+            label: label.into(),
+            message: format!("write of {bytes} bytes into {size} bytes"),
+        });
+    }
+    Ok(())
+}

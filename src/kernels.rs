@@ -4,12 +4,27 @@
 /// Every WGSL file under `kernels/`, by its path relative to that folder.
 pub const SOURCES: &[(&str, &str)] = &[
     ("lib/float.wgsl", include_str!("../kernels/lib/float.wgsl")),
-    ("lib/octahedral.wgsl", include_str!("../kernels/lib/octahedral.wgsl")),
+    (
+        "lib/octahedral.wgsl",
+        include_str!("../kernels/lib/octahedral.wgsl"),
+    ),
     ("lib/sfib.wgsl", include_str!("../kernels/lib/sfib.wgsl")),
-    ("lib/encode.wgsl", include_str!("../kernels/lib/encode.wgsl")),
-    ("conform/octahedral.wgsl", include_str!("../kernels/conform/octahedral.wgsl")),
-    ("conform/sfib.wgsl", include_str!("../kernels/conform/sfib.wgsl")),
-    ("conform/encode.wgsl", include_str!("../kernels/conform/encode.wgsl")),
+    (
+        "lib/encode.wgsl",
+        include_str!("../kernels/lib/encode.wgsl"),
+    ),
+    (
+        "conform/octahedral.wgsl",
+        include_str!("../kernels/conform/octahedral.wgsl"),
+    ),
+    (
+        "conform/sfib.wgsl",
+        include_str!("../kernels/conform/sfib.wgsl"),
+    ),
+    (
+        "conform/encode.wgsl",
+        include_str!("../kernels/conform/encode.wgsl"),
+    ),
 ];
 
 /// One compute entry point of one file.
@@ -39,11 +54,13 @@ impl std::fmt::Display for KernelId {
 
 pub const OCT_ENCODE: KernelId = KernelId::new("conform/octahedral.wgsl", "encode");
 pub const OCT_DECODE: KernelId = KernelId::new("conform/octahedral.wgsl", "decode");
-pub const OCT_TEXEL_DIRECTION: KernelId = KernelId::new("conform/octahedral.wgsl", "texel_direction");
+pub const OCT_TEXEL_DIRECTION: KernelId =
+    KernelId::new("conform/octahedral.wgsl", "texel_direction");
 pub const SFIB_PROBE_RAYS: KernelId = KernelId::new("conform/sfib.wgsl", "probe_rays");
 pub const ENCODE_F32: KernelId = KernelId::new("conform/encode.wgsl", "f32_roundtrip");
 pub const ENCODE_F16: KernelId = KernelId::new("conform/encode.wgsl", "f16_roundtrip");
-pub const ENCODE_R11G11B10F: KernelId = KernelId::new("conform/encode.wgsl", "r11g11b10f_roundtrip");
+pub const ENCODE_R11G11B10F: KernelId =
+    KernelId::new("conform/encode.wgsl", "r11g11b10f_roundtrip");
 pub const ENCODE_RGB9E5: KernelId = KernelId::new("conform/encode.wgsl", "rgb9e5_roundtrip");
 
 /// Every kernel the toolchain translates and `kernels/out/` holds.
@@ -60,5 +77,8 @@ pub const ALL: &[KernelId] = &[
 
 /// The embedded text of `kernels/<path>`.
 pub fn source(path: &str) -> Option<&'static str> {
-    SOURCES.iter().find(|(p, _)| *p == path).map(|(_, text)| *text)
+    SOURCES
+        .iter()
+        .find(|(p, _)| *p == path)
+        .map(|(_, text)| *text)
 }

@@ -55,7 +55,12 @@ fn same_bits(a: Target, b: Target, case: CaseId) -> Result<(), Failed> {
     if ra.output_bits.is_empty() {
         return Err("no output".into());
     }
-    match ra.output_bits.iter().zip(&rb.output_bits).position(|(x, y)| x != y) {
+    match ra
+        .output_bits
+        .iter()
+        .zip(&rb.output_bits)
+        .position(|(x, y)| x != y)
+    {
         None if ra.output_bits.len() == rb.output_bits.len() => Ok(()),
         None => Err(format!("{} vs {} words", ra.output_bits.len(), rb.output_bits.len()).into()),
         Some(i) => Err(format!(
@@ -102,13 +107,22 @@ fn main() {
     for (a, b) in SAME_SPIRV {
         if present.contains(&a) && present.contains(&b) {
             for case in CaseId::ALL {
-                let name = format!("[{} == {}] {} bit-identical", a.name(), b.name(), case.name());
+                let name = format!(
+                    "[{} == {}] {} bit-identical",
+                    a.name(),
+                    b.name(),
+                    case.name()
+                );
                 trials.push(Trial::test(name, move || same_bits(a, b, case)));
             }
         }
     }
     for (target, case, why) in EXPECTED_FAILURES {
-        eprintln!("expected failure: [{}] {}: {why}", target.name(), case.name());
+        eprintln!(
+            "expected failure: [{}] {}: {why}",
+            target.name(),
+            case.name()
+        );
     }
     libtest_mimic::run(&args, trials).exit();
 }

@@ -86,7 +86,11 @@ pub fn encode_f16(c: [f32; 3]) -> [u32; 2] {
 }
 
 pub fn decode_f16(w: [u32; 2]) -> [f32; 3] {
-    [f16_to_f32(w[0] & 0xffff), f16_to_f32(w[0] >> 16), f16_to_f32(w[1] & 0xffff)]
+    [
+        f16_to_f32(w[0] & 0xffff),
+        f16_to_f32(w[0] >> 16),
+        f16_to_f32(w[1] & 0xffff),
+    ]
 }
 
 fn shift_round_even(full: u32, shift: u32) -> u32 {
@@ -208,19 +212,38 @@ mod tests {
     fn r11g11b10f_round_trips_every_code_and_saturates() {
         for m in [5, 6] {
             for code in 0..(31 << m) {
-                assert_eq!(ufloat_from_f32(ufloat_to_f32(code, m), m), code, "m={m} {code:#x}");
+                assert_eq!(
+                    ufloat_from_f32(ufloat_to_f32(code, m), m),
+                    code,
+                    "m={m} {code:#x}"
+                );
             }
         }
-        assert_eq!(decode_r11g11b10f(encode_r11g11b10f([1e30, f32::INFINITY, 1e5])), [65024.0, 65024.0, 64512.0]);
-        assert_eq!(decode_r11g11b10f(encode_r11g11b10f([-1.0, f32::NAN, 0.0])), [0.0; 3]);
+        assert_eq!(
+            decode_r11g11b10f(encode_r11g11b10f([1e30, f32::INFINITY, 1e5])),
+            [65024.0, 65024.0, 64512.0]
+        );
+        assert_eq!(
+            decode_r11g11b10f(encode_r11g11b10f([-1.0, f32::NAN, 0.0])),
+            [0.0; 3]
+        );
     }
 
     #[test]
     fn rgb9e5_matches_the_extension_examples() {
-        assert_eq!(decode_rgb9e5(encode_rgb9e5([1.0, 0.5, 0.25])), [1.0, 0.5, 0.25]);
-        assert_eq!(decode_rgb9e5(encode_rgb9e5([1e9, 0.0, 0.0])), [65408.0, 0.0, 0.0]);
+        assert_eq!(
+            decode_rgb9e5(encode_rgb9e5([1.0, 0.5, 0.25])),
+            [1.0, 0.5, 0.25]
+        );
+        assert_eq!(
+            decode_rgb9e5(encode_rgb9e5([1e9, 0.0, 0.0])),
+            [65408.0, 0.0, 0.0]
+        );
         // 511.9 rounds its mantissa up to 512: the shared exponent grows by one.
-        assert_eq!(decode_rgb9e5(encode_rgb9e5([511.9, 0.0, 0.0])), [512.0, 0.0, 0.0]);
+        assert_eq!(
+            decode_rgb9e5(encode_rgb9e5([511.9, 0.0, 0.0])),
+            [512.0, 0.0, 0.0]
+        );
         let c = [3.7, 0.01, 120.0];
         let back = decode_rgb9e5(encode_rgb9e5(c));
         for k in 0..3 {

@@ -94,11 +94,19 @@ mod tests {
 
     #[test]
     fn degenerate_input_maps_to_the_pole_never_nan() {
-        for d in [[0.0; 3], [1e-40, 0.0, 0.0], [f32::NAN, 0.0, 1.0], [f32::INFINITY, 0.0, 0.0]] {
+        for d in [
+            [0.0; 3],
+            [1e-40, 0.0, 0.0],
+            [f32::NAN, 0.0, 1.0],
+            [f32::INFINITY, 0.0, 0.0],
+        ] {
             assert_eq!(encode(d), [0.0, 0.0], "{d:?}");
         }
         assert_eq!(decode([f32::NAN, 0.5]), [0.0, 0.0, 1.0]);
         let huge = encode([3e38, 3e38, 3e38]);
-        assert!(close([huge[0], huge[1], 0.0], [1.0 / 3.0, 1.0 / 3.0, 0.0], 1e-7), "{huge:?}");
+        assert!(
+            close([huge[0], huge[1], 0.0], [1.0 / 3.0, 1.0 / 3.0, 0.0], 1e-7),
+            "{huge:?}"
+        );
     }
 }

@@ -12,7 +12,8 @@ pub fn cos_sin_turns(turns: u32) -> [f32; 2] {
     let x2 = x * x;
     let s = x
         * (1.0
-            + x2 * (-1.0 / 6.0 + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0)))));
+            + x2 * (-1.0 / 6.0
+                + x2 * (1.0 / 120.0 + x2 * (-1.0 / 5040.0 + x2 * (1.0 / 362880.0)))));
     let c = 1.0
         + x2 * (-0.5
             + x2 * (1.0 / 24.0
@@ -82,7 +83,10 @@ mod tests {
             }
             // A Fibonacci set has no net direction (up to its O(1/n) z bias).
             if n >= 256 {
-                assert!(sum.iter().all(|s| s.abs() / f64::from(n) < 0.01), "n={n}: {sum:?}");
+                assert!(
+                    sum.iter().all(|s| s.abs() / f64::from(n) < 0.01),
+                    "n={n}: {sum:?}"
+                );
             }
         }
     }

@@ -101,6 +101,9 @@ mod tests {
     #[test]
     fn missing_include_names_file_and_line() {
         let err = compose("bad.wgsl", &files).unwrap_err();
-        assert_eq!(err.to_string(), "bad.wgsl:2: cannot include \"missing.wgsl\": no such kernel file");
+        assert_eq!(
+            err.to_string(),
+            "bad.wgsl:2: cannot include \"missing.wgsl\": no such kernel file"
+        );
     }
 }

@@ -105,9 +105,9 @@ fn parse_and_validate(
     composed: &Composed,
 ) -> Result<(naga::Module, naga::valid::ModuleInfo), KernelError> {
     let module = naga::front::wgsl::parse_str(&composed.text).map_err(|e| {
-        let (line, column) = e
-            .location(&composed.text)
-            .map_or((0, 0), |l| (l.line_number as usize, l.line_position as usize));
+        let (line, column) = e.location(&composed.text).map_or((0, 0), |l| {
+            (l.line_number as usize, l.line_position as usize)
+        });
         let (file, line) = composed.origin(line);
         KernelError::Parse {
             file: file.to_string(),
@@ -122,10 +122,9 @@ fn parse_and_validate(
         .validate(&module)
         .map_err(|e| {
             // The last span is the innermost: the statement, not its function.
-            let line = e
-                .spans()
-                .last()
-                .map_or(0, |(span, _)| span.location(&composed.text).line_number as usize);
+            let line = e.spans().last().map_or(0, |(span, _)| {
+                span.location(&composed.text).line_number as usize
+            });
             let (file, line) = composed.origin(line);
             KernelError::Validation {
                 file: file.to_string(),
@@ -249,13 +248,23 @@ mod tests {
     #[test]
     fn reflection_lists_only_the_bindings_an_entry_point_uses() {
         let encode = compile(kernels::OCT_ENCODE, &[]).unwrap();
-        let kinds: Vec<_> = encode.bindings.iter().map(|b| (b.binding, b.kind)).collect();
+        let kinds: Vec<_> = encode
+            .bindings
+            .iter()
+            .map(|b| (b.binding, b.kind))
+            .collect();
         assert_eq!(
             kinds,
-            [(0, BindingKind::StorageRead), (1, BindingKind::StorageReadWrite)]
+            [
+                (0, BindingKind::StorageRead),
+                (1, BindingKind::StorageReadWrite)
+            ]
         );
         let texel = compile(kernels::OCT_TEXEL_DIRECTION, &[]).unwrap();
-        assert!(texel.bindings.iter().any(|b| b.kind == BindingKind::Uniform));
+        assert!(texel
+            .bindings
+            .iter()
+            .any(|b| b.kind == BindingKind::Uniform));
     }
 
     fn compile_text(text: &'static str) -> KernelError {

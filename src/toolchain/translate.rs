@@ -77,7 +77,7 @@ fn spirv_binding_map(module: &naga::Module, bindings: &[Binding]) -> spv::Bindin
     let mut next = bindings.len() as u32;
     for (_, var) in module.global_variables.iter() {
         if let Some(rb) = &var.binding {
-            map.entry(rb.clone()).or_insert_with(|| {
+            map.entry(*rb).or_insert_with(|| {
                 next += 1;
                 spv::BindingInfo {
                     descriptor_set: rb.group,
@@ -150,14 +150,8 @@ fn write_glsl(
         multiview: None,
     };
     let mut out = String::new();
-    let mut writer = glsl::Writer::new(
-        &mut out,
-        module,
-        info,
-        &options,
-        &pipeline,
-        bounds_checks(),
-    )?;
+    let mut writer =
+        glsl::Writer::new(&mut out, module, info, &options, &pipeline, bounds_checks())?;
     writer.write()?;
     Ok(out)
 }

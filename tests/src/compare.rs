@@ -95,7 +95,10 @@ pub fn compare_f32(
             check.failures += 1;
             if ulp >= worst_ulp {
                 worst_ulp = ulp;
-                check.worst = Some(format!("[{i}] {}: got {g:e}, expected {e:e} ({ulp} ulp)", label(i)));
+                check.worst = Some(format!(
+                    "[{i}] {}: got {g:e}, expected {e:e} ({ulp} ulp)",
+                    label(i)
+                ));
             }
         }
     }
@@ -132,11 +135,18 @@ pub fn compare_words(
             .map(|s| ((g >> s) & 0xffff).abs_diff((e >> s) & 0xffff))
             .max()
             .unwrap_or(0);
-        let step = if max_half_step == 0 && g != e { u32::MAX } else { step };
+        let step = if max_half_step == 0 && g != e {
+            u32::MAX
+        } else {
+            step
+        };
         check.max_ulp = check.max_ulp.max(u64::from(step));
         if step > max_half_step {
             check.failures += 1;
-            check.worst = Some(format!("[{i}] {}: got {g:#010x}, expected {e:#010x}", label(i)));
+            check.worst = Some(format!(
+                "[{i}] {}: got {g:#010x}, expected {e:#010x}",
+                label(i)
+            ));
         }
     }
     check
@@ -174,13 +184,21 @@ mod tests {
 
     #[test]
     fn a_wrong_value_fails_and_is_reported() {
-        let tol = Tolerance { ulp: 2, abs: 0.0, reason: "test" };
+        let tol = Tolerance {
+            ulp: 2,
+            abs: 0.0,
+            reason: "test",
+        };
         let c = compare_f32("x", &[1.0, 2.0], &[1.0, 2.001], tol, |i| i.to_string());
         assert_eq!(c.failures, 1);
         assert!(c.worst.unwrap().starts_with("[1]"));
-        let w = compare_words("w", &[0x3c01], &[0x3c00], 0, Tolerance::EXACT, |i| i.to_string());
+        let w = compare_words("w", &[0x3c01], &[0x3c00], 0, Tolerance::EXACT, |i| {
+            i.to_string()
+        });
         assert!(!w.passed());
-        let w = compare_words("w", &[0x3c01], &[0x3c00], 1, Tolerance::EXACT, |i| i.to_string());
+        let w = compare_words("w", &[0x3c01], &[0x3c00], 1, Tolerance::EXACT, |i| {
+            i.to_string()
+        });
         assert!(w.passed());
         assert!(!check_finite("f", &[1.0, f32::INFINITY]).passed());
     }

@@ -54,7 +54,10 @@ impl Target {
     /// Vulkan (lavapipe on a machine without a GPU) must be present: its
     /// absence fails the suite instead of skipping it.
     pub fn required(self) -> bool {
-        matches!(self, Self::WgpuVulkanWgsl | Self::WgpuVulkanSpirv | Self::AshVulkanSpirv)
+        matches!(
+            self,
+            Self::WgpuVulkanWgsl | Self::WgpuVulkanSpirv | Self::AshVulkanSpirv
+        )
     }
 
     /// Open this target's backend and run `job` on it.

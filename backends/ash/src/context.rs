@@ -110,7 +110,9 @@ impl Context {
         }
         // SAFETY: the create info and everything it points to live here.
         let instance = unsafe { entry.create_instance(&create, None) }.map_err(|e| {
-            BackendError::NoDevice(format!("vkCreateInstance: {e}: is a Vulkan driver installed?"))
+            BackendError::NoDevice(format!(
+                "vkCreateInstance: {e}: is a Vulkan driver installed?"
+            ))
         })?;
         let debug = if validation {
             let utils = ash::ext::debug_utils::Instance::new(&entry, &instance);
@@ -122,15 +124,19 @@ impl Context {
             None
         };
         match Self::open_device(&instance, device_filter) {
-            Ok((physical, device, queue_family, properties, timestamp_valid_bits)) => {
-                Self::finish(
-                    entry,
-                    instance,
-                    debug,
-                    messages,
-                    (physical, device, queue_family, properties, timestamp_valid_bits),
-                )
-            }
+            Ok((physical, device, queue_family, properties, timestamp_valid_bits)) => Self::finish(
+                entry,
+                instance,
+                debug,
+                messages,
+                (
+                    physical,
+                    device,
+                    queue_family,
+                    properties,
+                    timestamp_valid_bits,
+                ),
+            ),
             Err(e) => {
                 // SAFETY: nothing else was created from this instance.
                 unsafe {
@@ -148,8 +154,16 @@ impl Context {
     fn open_device(
         instance: &ash::Instance,
         device_filter: &str,
-    ) -> Result<(vk::PhysicalDevice, ash::Device, u32, vk::PhysicalDeviceProperties, u32), BackendError>
-    {
+    ) -> Result<
+        (
+            vk::PhysicalDevice,
+            ash::Device,
+            u32,
+            vk::PhysicalDeviceProperties,
+            u32,
+        ),
+        BackendError,
+    > {
         // SAFETY: queries on a valid instance.
         let physicals =
             unsafe { instance.enumerate_physical_devices() }.map_err(api("enumerate devices"))?;
@@ -181,7 +195,13 @@ impl Context {
             // SAFETY: valid physical device and create info.
             let device = unsafe { instance.create_device(physical, &create, None) }
                 .map_err(api("vkCreateDevice"))?;
-            return Ok((physical, device, family, properties, props.timestamp_valid_bits));
+            return Ok((
+                physical,
+                device,
+                family,
+                properties,
+                props.timestamp_valid_bits,
+            ));
         }
         Err(BackendError::NoDevice(format!(
             "no Vulkan 1.1 device with a compute queue matching \"{device_filter}\": apt-get install mesa-vulkan-drivers"
@@ -317,8 +337,6 @@ pub(crate) fn global_barrier(device: &ash::Device, cmd: vk::CommandBuffer) {
 pub(crate) fn poisoned<T>(_: std::sync::PoisonError<T>) -> BackendError {
     BackendError::Api("a thread panicked while holding the device lock".into())
 }
-
-
 
 impl Drop for Context {
     fn drop(&mut self) {

@@ -5,7 +5,9 @@ mod context;
 
 use ash::vk;
 use context::{api, global_barrier, poisoned, Context};
-use ddgi::backend::{Backend, BackendError, BackendInfo, BufferKind, Pass};
+use ddgi::backend::{
+    check_buffer_size, check_write, Backend, BackendError, BackendInfo, BufferKind, Pass,
+};
 use ddgi::toolchain::{BindingKind, CompiledKernel};
 use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme};
 use gpu_allocator::MemoryLocation;
@@ -141,7 +143,9 @@ impl AshBackend {
         };
         {
             let guard = out.allocation.lock().map_err(poisoned)?;
-            let a = guard.as_ref().ok_or_else(|| BackendError::Api("no allocation".into()))?;
+            let a = guard
+                .as_ref()
+                .ok_or_else(|| BackendError::Api("no allocation".into()))?;
             // SAFETY: memory and offset come from an allocation for this buffer.
             unsafe { device.bind_buffer_memory(buffer, a.memory(), a.offset()) }
                 .map_err(api("vkBindBufferMemory"))?;
@@ -220,14 +224,10 @@ impl Backend for AshBackend {
                 vk::BufferUsageFlags::UNIFORM_BUFFER,
             ),
         };
-        if size == 0 || size % 4 != 0 || size > u64::from(limit) {
-            return Err(BackendError::Buffer {
-                label: label.into(),
-                message: format!("size {size} must be a nonzero multiple of 4, at most {limit}"),
-            });
-        }
+        check_buffer_size(label, size, u64::from(limit))?;
         self.checked(|| {
-            let usage = usage | vk::BufferUsageFlags::TRANSFER_SRC | vk::BufferUsageFlags::TRANSFER_DST;
+            let usage =
+                usage | vk::BufferUsageFlags::TRANSFER_SRC | vk::BufferUsageFlags::TRANSFER_DST;
             let buffer = self.make_buffer(label, size, usage, MemoryLocation::GpuOnly)?;
             let device = &self.context.device;
             self.context.submit(|cmd| {
@@ -239,12 +239,7 @@ impl Backend for AshBackend {
     }
 
     fn write_buffer(&self, buffer: &AshBuffer, data: &[u8]) -> Result<(), BackendError> {
-        if data.len() as u64 > buffer.size || data.len() % 4 != 0 || data.is_empty() {
-            return Err(BackendError::Buffer {
-                label: buffer.label.clone(),
-                message: format!("write of {} bytes into {} bytes", data.len(), buffer.size),
-            });
-        }
+        check_write(&buffer.label, data.len(), buffer.size)?;
         self.checked(|| {
             let size = data.len() as u64;
             let staging = self.make_buffer(
@@ -309,10 +304,11 @@ impl Backend for AshBackend {
                         .stage_flags(vk::ShaderStageFlags::COMPUTE)
                 })
                 .collect();
-            let entry = std::ffi::CString::new(kernel.id.entry).map_err(|e| BackendError::Kernel {
-                kernel: name.clone(),
-                message: e.to_string(),
-            })?;
+            let entry =
+                std::ffi::CString::new(kernel.id.entry).map_err(|e| BackendError::Kernel {
+                    kernel: name.clone(),
+                    message: e.to_string(),
+                })?;
             // SAFETY: create infos are valid; on failure, what was made is destroyed.
             unsafe {
                 let set_layout = device
@@ -488,9 +484,18 @@ impl AshBackend {
                 for (index, (pass, set)) in passes.iter().zip(&sets).enumerate() {
                     let index = index as u32;
                     if let Some(q) = queries {
-                        device.cmd_write_timestamp(cmd, vk::PipelineStageFlags::TOP_OF_PIPE, q, 2 * index);
+                        device.cmd_write_timestamp(
+                            cmd,
+                            vk::PipelineStageFlags::TOP_OF_PIPE,
+                            q,
+                            2 * index,
+                        );
                     }
-                    device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::COMPUTE, pass.kernel.pipeline);
+                    device.cmd_bind_pipeline(
+                        cmd,
+                        vk::PipelineBindPoint::COMPUTE,
+                        pass.kernel.pipeline,
+                    );
                     device.cmd_bind_descriptor_sets(
                         cmd,
                         vk::PipelineBindPoint::COMPUTE,
@@ -502,7 +507,12 @@ impl AshBackend {
                     let [x, y, z] = pass.workgroups;
                     device.cmd_dispatch(cmd, x, y, z);
                     if let Some(q) = queries {
-                        device.cmd_write_timestamp(cmd, vk::PipelineStageFlags::BOTTOM_OF_PIPE, q, 2 * index + 1);
+                        device.cmd_write_timestamp(
+                            cmd,
+                            vk::PipelineStageFlags::BOTTOM_OF_PIPE,
+                            q,
+                            2 * index + 1,
+                        );
                     }
                     global_barrier(device, cmd);
                 }
@@ -510,7 +520,11 @@ impl AshBackend {
         })
     }
 
-    fn read_timestamps(&self, queries: vk::QueryPool, passes: usize) -> Result<Vec<Option<f64>>, BackendError> {
+    fn read_timestamps(
+        &self,
+        queries: vk::QueryPool,
+        passes: usize,
+    ) -> Result<Vec<Option<f64>>, BackendError> {
         let mut ticks = vec![0u64; 2 * passes];
         // SAFETY: the submission that wrote these queries has completed.
         unsafe {
@@ -523,7 +537,11 @@ impl AshBackend {
         }
         .map_err(api("timestamps"))?;
         let bits = self.context.timestamp_valid_bits;
-        let mask = if bits >= 64 { u64::MAX } else { (1u64 << bits) - 1 };
+        let mask = if bits >= 64 {
+            u64::MAX
+        } else {
+            (1u64 << bits) - 1
+        };
         let period = f64::from(self.context.properties.limits.timestamp_period);
         Ok(ticks
             .chunks_exact(2)

@@ -4,7 +4,9 @@
 //! (wgpu's own naga translates it), [`KernelPath::Passthrough`] hands the
 //! driver what ddgi's toolchain wrote: SPIR-V on Vulkan, GLSL 450 on GL.
 
-use ddgi::backend::{Backend, BackendError, BackendInfo, BufferKind, Pass};
+use ddgi::backend::{
+    check_buffer_size, check_write, Backend, BackendError, BackendInfo, BufferKind, Pass,
+};
 use ddgi::toolchain::{BindingKind, CompiledKernel};
 use std::borrow::Cow;
 
@@ -29,6 +31,7 @@ pub struct WgpuBackend {
 pub struct WgpuBuffer {
     buffer: wgpu::Buffer,
     size: u64,
+    label: String,
 }
 
 impl WgpuBuffer {
@@ -83,8 +86,12 @@ pub fn adapters(api: wgpu::Backend) -> Vec<wgpu::AdapterInfo> {
 
 fn install_hint(api: wgpu::Backend) -> &'static str {
     match api {
-        wgpu::Backend::Vulkan => "install a Vulkan driver (Debian: apt-get install mesa-vulkan-drivers libvulkan1)",
-        wgpu::Backend::Gl => "install an EGL/GL driver (Debian: apt-get install libegl-mesa0 libgl1-mesa-dri)",
+        wgpu::Backend::Vulkan => {
+            "install a Vulkan driver (Debian: apt-get install mesa-vulkan-drivers libvulkan1)"
+        }
+        wgpu::Backend::Gl => {
+            "install an EGL/GL driver (Debian: apt-get install libegl-mesa0 libgl1-mesa-dri)"
+        }
         _ => "install a driver for this API",
     }
 }
@@ -109,7 +116,10 @@ impl WgpuBackend {
             })?;
         let mut features = adapter.features() & wgpu::Features::TIMESTAMP_QUERY;
         if path == KernelPath::Passthrough {
-            if !adapter.features().contains(wgpu::Features::PASSTHROUGH_SHADERS) {
+            if !adapter
+                .features()
+                .contains(wgpu::Features::PASSTHROUGH_SHADERS)
+            {
                 return Err(BackendError::Unsupported(format!(
                     "{} adapter has no shader passthrough",
                     api_name(api)
@@ -137,7 +147,9 @@ impl WgpuBackend {
         let info = BackendInfo {
             backend: backend_name(adapter.backend, path),
             device: adapter.name.clone(),
-            driver: format!("{} {}", adapter.driver, adapter.driver_info).trim().to_string(),
+            driver: format!("{} {}", adapter.driver, adapter.driver_info)
+                .trim()
+                .to_string(),
             timestamps: device.features().contains(wgpu::Features::TIMESTAMP_QUERY),
         };
         Self {
@@ -195,11 +207,9 @@ impl WgpuBackend {
             staging
         })?;
         let (sender, receiver) = std::sync::mpsc::channel();
-        staging
-            .slice(..)
-            .map_async(wgpu::MapMode::Read, move |r| {
-                let _ = sender.send(r);
-            });
+        staging.slice(..).map_async(wgpu::MapMode::Read, move |r| {
+            let _ = sender.send(r);
+        });
         self.wait()?;
         receiver
             .recv()
@@ -217,10 +227,12 @@ impl WgpuBackend {
     fn shader_module(&self, kernel: &CompiledKernel) -> wgpu::ShaderModule {
         let label = Some(kernel.id.entry);
         match self.path {
-            KernelPath::Wgsl => self.device.create_shader_module(wgpu::ShaderModuleDescriptor {
-                label,
-                source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(&kernel.wgsl)),
-            }),
+            KernelPath::Wgsl => self
+                .device
+                .create_shader_module(wgpu::ShaderModuleDescriptor {
+                    label,
+                    source: wgpu::ShaderSource::Wgsl(Cow::Borrowed(&kernel.wgsl)),
+                }),
             KernelPath::Passthrough => {
                 let [x, y, z] = kernel.workgroup_size;
                 let entry_points = [wgpu::PassthroughShaderEntryPoint {
@@ -261,16 +273,11 @@ impl Backend for WgpuBackend {
     ) -> Result<WgpuBuffer, BackendError> {
         let limits = self.device.limits();
         let limit = match kind {
-            BufferKind::Storage => u64::from(limits.max_storage_buffer_binding_size),
-            BufferKind::Uniform => u64::from(limits.max_uniform_buffer_binding_size),
+            BufferKind::Storage => limits.max_storage_buffer_binding_size,
+            BufferKind::Uniform => limits.max_uniform_buffer_binding_size,
         }
         .min(limits.max_buffer_size);
-        if size == 0 || size % 4 != 0 || size > limit {
-            return Err(BackendError::Buffer {
-                label: label.to_string(),
-                message: format!("size {size} must be a nonzero multiple of 4, at most {limit}"),
-            });
-        }
+        check_buffer_size(label, size, limit)?;
         let usage = wgpu::BufferUsages::COPY_DST
             | wgpu::BufferUsages::COPY_SRC
             | match kind {
@@ -293,16 +300,15 @@ impl Backend for WgpuBackend {
                 },
                 other => other,
             })?;
-        Ok(WgpuBuffer { buffer, size })
+        Ok(WgpuBuffer {
+            buffer,
+            size,
+            label: label.to_string(),
+        })
     }
 
     fn write_buffer(&self, buffer: &WgpuBuffer, data: &[u8]) -> Result<(), BackendError> {
-        if data.len() as u64 > buffer.size || data.len() % 4 != 0 {
-            return Err(BackendError::Buffer {
-                label: format!("{:?}", buffer.buffer),
-                message: format!("write of {} bytes into {} bytes", data.len(), buffer.size),
-            });
-        }
+        check_write(&buffer.label, data.len(), buffer.size)?;
         self.scoped(|| self.queue.write_buffer(&buffer.buffer, 0, data))
     }
 
@@ -333,8 +339,11 @@ impl Backend for WgpuBackend {
                 count: None,
             })
             .collect();
-        let constants: Vec<(&str, f64)> =
-            kernel.constants.iter().map(|(n, v)| (n.as_str(), *v)).collect();
+        let constants: Vec<(&str, f64)> = kernel
+            .constants
+            .iter()
+            .map(|(n, v)| (n.as_str(), *v))
+            .collect();
         let name = kernel.id.to_string();
         self.scoped(|| {
             let layout = self
@@ -343,13 +352,13 @@ impl Backend for WgpuBackend {
                     label: Some(&name),
                     entries: &entries,
                 });
-            let pipeline_layout = self
-                .device
-                .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
-                    label: Some(&name),
-                    bind_group_layouts: &[Some(&layout)],
-                    immediate_size: 0,
-                });
+            let pipeline_layout =
+                self.device
+                    .create_pipeline_layout(&wgpu::PipelineLayoutDescriptor {
+                        label: Some(&name),
+                        bind_group_layouts: &[Some(&layout)],
+                        immediate_size: 0,
+                    });
             let module = self.shader_module(kernel);
             let pipeline = self
                 .device
@@ -360,7 +369,11 @@ impl Backend for WgpuBackend {
                     entry_point: Some(kernel.id.entry),
                     compilation_options: wgpu::PipelineCompilationOptions {
                         // The passthrough code has its overrides resolved already.
-                        constants: if self.path == KernelPath::Wgsl { &constants } else { &[] },
+                        constants: if self.path == KernelPath::Wgsl {
+                            &constants
+                        } else {
+                            &[]
+                        },
                         zero_initialize_workgroup_memory: true,
                     },
                     cache: None,

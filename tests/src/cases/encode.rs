@@ -49,7 +49,11 @@ fn hard_colours() -> Vec<[f32; 3]> {
         // Magnitudes spread over 2^-30 .. 2^20, some negative.
         c.push(std::array::from_fn(|_| {
             let exponent = (rng.next_u32() % 50) as i32 - 30;
-            let sign = if rng.next_u32() % 8 == 0 { -1.0 } else { 1.0 };
+            let sign = if rng.next_u32().is_multiple_of(8) {
+                -1.0
+            } else {
+                1.0
+            };
             sign * (1.0 + rng.next_signed().abs()) * 2f32.powi(exponent)
         }));
     }
@@ -62,7 +66,10 @@ pub(crate) fn roundtrip<B: Backend>(
 ) -> Result<Vec<Check>, String> {
     let colours = hard_colours();
     let n = colours.len();
-    let input: Vec<f32> = colours.iter().flat_map(|c| [c[0], c[1], c[2], 0.0]).collect();
+    let input: Vec<f32> = colours
+        .iter()
+        .flat_map(|c| [c[0], c[1], c[2], 0.0])
+        .collect();
     let out = gpu.run(
         &[
             (0, Io::Input(BufferKind::Storage, f32_bytes(&input))),
@@ -72,9 +79,15 @@ pub(crate) fn roundtrip<B: Backend>(
         n as u32,
     )?;
     let words_per = encoding.words();
-    let got_words: Vec<u32> = out[0].chunks(4).flat_map(|w| w[..words_per].to_vec()).collect();
+    let got_words: Vec<u32> = out[0]
+        .chunks(4)
+        .flat_map(|w| w[..words_per].to_vec())
+        .collect();
     let want_words: Vec<u32> = colours.iter().flat_map(|c| encoding.encode(*c)).collect();
-    let got_decoded: Vec<f32> = as_f32(&out[1]).chunks(4).flat_map(|v| [v[0], v[1], v[2]]).collect();
+    let got_decoded: Vec<f32> = as_f32(&out[1])
+        .chunks(4)
+        .flat_map(|v| [v[0], v[1], v[2]])
+        .collect();
     let want_decoded: Vec<f32> = got_words
         .chunks(words_per)
         .flat_map(|w| encoding.decode(w))

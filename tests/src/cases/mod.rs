@@ -116,7 +116,9 @@ impl CaseId {
                 encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::Rgb9e5)?
             }
         };
-        let BackendInfo { backend, device, .. } = backend.info().clone();
+        let BackendInfo {
+            backend, device, ..
+        } = backend.info().clone();
         Ok(CaseReport {
             case: self.name(),
             kernel: self.kernel().to_string(),
@@ -145,7 +147,9 @@ pub(crate) enum Io {
 impl<'b, B: Backend> Gpu<'b, B> {
     fn new(backend: &'b B, id: KernelId) -> Result<Self, String> {
         let compiled = ddgi::compile(id, &[]).map_err(|e| e.to_string())?;
-        let kernel = backend.create_kernel(&compiled).map_err(|e| e.to_string())?;
+        let kernel = backend
+            .create_kernel(&compiled)
+            .map_err(|e| e.to_string())?;
         Ok(Self {
             backend,
             compiled,
@@ -165,7 +169,10 @@ impl<'b, B: Backend> Gpu<'b, B> {
                 Io::Output(bytes) => (BufferKind::Storage, *bytes),
             };
             let label = format!("{} binding {binding}", self.compiled.id);
-            let buffer = self.backend.create_buffer(&label, size as u64, kind).map_err(e)?;
+            let buffer = self
+                .backend
+                .create_buffer(&label, size as u64, kind)
+                .map_err(e)?;
             if let Io::Input(_, data) = item {
                 self.backend.write_buffer(&buffer, data).map_err(e)?;
             }
@@ -215,11 +222,17 @@ pub(crate) struct Lcg(u64);
 
 impl Lcg {
     pub fn new(seed: u64) -> Self {
-        Self(seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407))
+        Self(
+            seed.wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407),
+        )
     }
 
     pub fn next_u32(&mut self) -> u32 {
-        self.0 = self.0.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (self.0 >> 33) as u32
     }
 

@@ -103,7 +103,10 @@ pub(crate) fn encode<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
         ],
         dirs.len() as u32,
     )?;
-    let got: Vec<f32> = as_f32(&out[0]).chunks(4).flat_map(|v| [v[0], v[1]]).collect();
+    let got: Vec<f32> = as_f32(&out[0])
+        .chunks(4)
+        .flat_map(|v| [v[0], v[1]])
+        .collect();
     let expected: Vec<f32> = dirs.iter().flat_map(|d| octahedral::encode(*d)).collect();
     Ok(vec![
         compare_f32("uv", &got, &expected, ENCODE, label3(&dirs)),
@@ -150,10 +153,15 @@ pub(crate) fn decode<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
         ],
         uvs.len() as u32,
     )?;
-    let got: Vec<f32> = as_f32(&out[0]).chunks(4).flat_map(|v| [v[0], v[1], v[2]]).collect();
+    let got: Vec<f32> = as_f32(&out[0])
+        .chunks(4)
+        .flat_map(|v| [v[0], v[1], v[2]])
+        .collect();
     let expected: Vec<f32> = uvs.iter().flat_map(|u| octahedral::decode(*u)).collect();
     Ok(vec![
-        compare_f32("direction", &got, &expected, DECODE, |i| format!("{:?}", uvs[i / 3])),
+        compare_f32("direction", &got, &expected, DECODE, |i| {
+            format!("{:?}", uvs[i / 3])
+        }),
         check_finite("direction finite", &got),
     ])
 }
@@ -181,7 +189,9 @@ pub(crate) fn texel_direction<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Ch
         }
     }
     Ok(vec![
-        compare_f32("texel direction", &got, &expected, TEXEL, |i| labels[i / 3].clone()),
+        compare_f32("texel direction", &got, &expected, TEXEL, |i| {
+            labels[i / 3].clone()
+        }),
         check_finite("texel direction finite", &got),
     ])
 }

@@ -20,17 +20,42 @@ const RAYS: Tolerance = Tolerance {
 
 /// (rays, fixed rays) sets: the single-ray and two-ray extremes, fewer rays
 /// than fixed rays, the defaults, and a large set.
-const SETS: [(u32, u32); 7] = [(1, 0), (2, 0), (1, 32), (7, 32), (256, 0), (256, 32), (4096, 32)];
+const SETS: [(u32, u32); 7] = [
+    (1, 0),
+    (2, 0),
+    (1, 32),
+    (7, 32),
+    (256, 0),
+    (256, 32),
+    (4096, 32),
+];
 
 fn random_rotation(rng: &mut Lcg) -> Mat3 {
     // A unit quaternion from four uniform numbers, then its matrix.
-    let q = [rng.next_signed(), rng.next_signed(), rng.next_signed(), rng.next_signed()];
+    let q = [
+        rng.next_signed(),
+        rng.next_signed(),
+        rng.next_signed(),
+        rng.next_signed(),
+    ];
     let n = q.iter().map(|c| c * c).sum::<f32>().sqrt();
     let [x, y, z, w] = q.map(|c| c / n);
     [
-        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)],
-        [2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)],
-        [2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)],
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y + w * z),
+            2.0 * (x * z - w * y),
+        ],
+        [
+            2.0 * (x * y - w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z + w * x),
+        ],
+        [
+            2.0 * (x * z + w * y),
+            2.0 * (y * z - w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
     ]
 }
 
@@ -56,7 +81,10 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
         for rotation in [identity, random_rotation(&mut rng)] {
             let out = gpu.run(
                 &[
-                    (0, Io::Input(BufferKind::Uniform, params_bytes(&rotation, rays, fixed))),
+                    (
+                        0,
+                        Io::Input(BufferKind::Uniform, params_bytes(&rotation, rays, fixed)),
+                    ),
                     (1, Io::Output(16 * rays as usize)),
                 ],
                 rays,
@@ -69,7 +97,9 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
         }
     }
     Ok(vec![
-        compare_f32("direction", &got, &expected, RAYS, |i| labels[i / 3].clone()),
+        compare_f32("direction", &got, &expected, RAYS, |i| {
+            labels[i / 3].clone()
+        }),
         check_finite("direction finite", &got),
     ])
 }

@@ -1,0 +1,49 @@
+//! wgpu's validation errors come back as errors, not panics, and a missing
+//! adapter names the fix.
+
+use ddgi::backend::{groups_1d, Backend, BackendError, BufferKind, Pass};
+use ddgi_wgpu::{wgpu, KernelPath, WgpuBackend};
+
+#[test]
+fn no_matching_adapter_names_the_fix() {
+    let err = WgpuBackend::new(wgpu::Backend::Vulkan, KernelPath::Wgsl, "no such adapter")
+        .err()
+        .expect("no adapter has this name");
+    assert!(
+        matches!(&err, BackendError::NoDevice(m) if m.contains("apt-get install")),
+        "{err}"
+    );
+}
+
+#[test]
+fn binding_a_uniform_buffer_as_storage_is_a_validation_error() {
+    let backend = WgpuBackend::new(wgpu::Backend::Vulkan, KernelPath::Wgsl, "").expect("lavapipe");
+    let compiled = ddgi::compile(ddgi::kernels::OCT_ENCODE, &[]).unwrap();
+    let kernel = backend.create_kernel(&compiled).unwrap();
+    let input = backend
+        .create_buffer("in", 64, BufferKind::Uniform)
+        .unwrap();
+    let output = backend
+        .create_buffer("out", 64, BufferKind::Storage)
+        .unwrap();
+    let pass = Pass {
+        kernel: &kernel,
+        bindings: vec![(0, &input), (1, &output)],
+        workgroups: groups_1d(4, &compiled),
+    };
+    let err = backend.run(&[pass]).expect_err("wrong buffer usage");
+    assert!(matches!(err, BackendError::Validation(_)), "{err}");
+    // The device is still usable afterwards.
+    let pass = Pass {
+        kernel: &kernel,
+        bindings: vec![(0, &output), (1, &output)],
+        workgroups: [0, 1, 1],
+    };
+    let again = backend.run(&[pass]);
+    assert!(
+        again.is_err(),
+        "aliasing read-only and read-write is refused too"
+    );
+    let fine = backend.create_buffer("fine", 16, BufferKind::Storage);
+    assert!(fine.is_ok());
+}

@@ -1,0 +1,162 @@
+//! `cargo xtask conform`: every conformance case on every backend, as a
+//! table of kernel x backend with the error against the CPU twin, the
+//! agreement between backends, and a verdict; saved to target/ddgi/conform.json.
+
+use ddgi::backend::Backend;
+use ddgi_conformance::{CaseId, CaseReport, OnBackend, Target};
+use serde::Serialize;
+
+struct AllCases;
+
+impl OnBackend for AllCases {
+    type Output = Vec<Result<CaseReport, String>>;
+    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+        CaseId::ALL.iter().map(|case| case.run(backend)).collect()
+    }
+}
+
+#[derive(Serialize)]
+struct Row {
+    case: &'static str,
+    kernel: String,
+    backend: &'static str,
+    device: String,
+    max_abs: f64,
+    max_ulp: u64,
+    /// Output words that differ from the first backend's run of the case.
+    words_differing_from_first: Option<usize>,
+    bit_identical_to_first: bool,
+    verdict: &'static str,
+    error: Option<String>,
+    report: Option<CaseReport>,
+}
+
+#[derive(Serialize)]
+struct Output {
+    backends: Vec<(String, String)>,
+    skipped: Vec<(String, String)>,
+    rows: Vec<Row>,
+}
+
+pub fn run() -> Result<(), String> {
+    let mut results: Vec<(Target, Vec<Result<CaseReport, String>>)> = Vec::new();
+    let mut backends = Vec::new();
+    let mut skipped = Vec::new();
+    for target in Target::ALL {
+        match target.probe() {
+            Ok(info) => {
+                backends.push((
+                    target.name().to_string(),
+                    format!("{} / {}", info.device, info.driver),
+                ));
+                results.push((target, target.open(AllCases).map_err(|e| e.to_string())?));
+            }
+            Err(e) if target.required() => {
+                return Err(format!(
+                    "required backend {} is missing: {e}",
+                    target.name()
+                ))
+            }
+            Err(e) => skipped.push((target.name().to_string(), e.to_string())),
+        }
+    }
+    let mut rows = Vec::new();
+    for (index, case) in CaseId::ALL.iter().enumerate() {
+        let first_bits = results
+            .iter()
+            .find_map(|(_, r)| r[index].as_ref().ok().map(|r| r.output_bits.clone()));
+        for (target, reports) in &results {
+            let row = match &reports[index] {
+                Ok(report) => {
+                    let differing = first_bits.as_ref().map(|first| {
+                        let mismatched = report
+                            .output_bits
+                            .iter()
+                            .zip(first)
+                            .filter(|(a, b)| a != b)
+                            .count();
+                        mismatched + report.output_bits.len().abs_diff(first.len())
+                    });
+                    Row {
+                        case: case.name(),
+                        kernel: report.kernel.clone(),
+                        backend: target.name(),
+                        device: report.device.clone(),
+                        max_abs: report.checks.iter().map(|c| c.max_abs).fold(0.0, f64::max),
+                        max_ulp: report.checks.iter().map(|c| c.max_ulp).max().unwrap_or(0),
+                        words_differing_from_first: differing,
+                        bit_identical_to_first: differing == Some(0),
+                        verdict: if report.passed() { "pass" } else { "FAIL" },
+                        error: (!report.passed()).then(|| report.failures()),
+                        report: Some(report.clone()),
+                    }
+                }
+                Err(e) => Row {
+                    case: case.name(),
+                    kernel: case.kernel().to_string(),
+                    backend: target.name(),
+                    device: String::new(),
+                    max_abs: f64::NAN,
+                    max_ulp: 0,
+                    words_differing_from_first: None,
+                    bit_identical_to_first: false,
+                    verdict: "FAIL",
+                    error: Some(e.clone()),
+                    report: None,
+                },
+            };
+            rows.push(row);
+        }
+    }
+    print_table(&rows, &backends, &skipped);
+    let out_dir = crate::root().join("target/ddgi");
+    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    let path = out_dir.join("conform.json");
+    let output = Output {
+        backends,
+        skipped,
+        rows,
+    };
+    let json = serde_json::to_string_pretty(&output).map_err(|e| e.to_string())?;
+    std::fs::write(&path, json).map_err(|e| format!("{}: {e}", path.display()))?;
+    println!("wrote {}", path.display());
+    let failed: Vec<_> = output.rows.iter().filter(|r| r.verdict != "pass").collect();
+    if failed.is_empty() {
+        Ok(())
+    } else {
+        for r in &failed {
+            eprintln!(
+                "[{}] {}: {}",
+                r.backend,
+                r.case,
+                r.error.as_deref().unwrap_or("")
+            );
+        }
+        Err(format!("{} rows failed", failed.len()))
+    }
+}
+
+fn print_table(rows: &[Row], backends: &[(String, String)], skipped: &[(String, String)]) {
+    for (name, device) in backends {
+        println!("backend {name:<18} {device}");
+    }
+    for (name, why) in skipped {
+        println!("skipped {name:<18} {why}");
+    }
+    println!();
+    println!(
+        "{:<28} {:<18} {:>11} {:>8} {:<26} verdict",
+        "kernel case", "backend", "max abs", "max ulp", "agreement (vs first row)"
+    );
+    for r in rows {
+        let agreement = match r.words_differing_from_first {
+            Some(0) => "bit-identical".to_string(),
+            Some(n) => format!("{n} words differ"),
+            None => "-".to_string(),
+        };
+        println!(
+            "{:<28} {:<18} {:>11.3e} {:>8} {:<26} {}",
+            r.case, r.backend, r.max_abs, r.max_ulp, agreement, r.verdict
+        );
+    }
+}

@@ -1,0 +1,152 @@
+//! What `cargo xtask test` (and demo) need on the machine, and the suite.
+
+use std::path::Path;
+use std::process::Command;
+
+/// Debian packages: lavapipe and the Vulkan loader, the validation layer,
+/// the SPIR-V and GLSL validators, and Mesa's EGL/GL for the GL backend.
+const PACKAGES: &[&str] = &[
+    "mesa-vulkan-drivers",
+    "libvulkan1",
+    "vulkan-validationlayers",
+    "spirv-tools",
+    "glslang-tools",
+    "libegl1",
+    "libegl-mesa0",
+    "libgl1-mesa-dri",
+];
+
+fn any_file(dir: &str, prefix: &str) -> bool {
+    std::fs::read_dir(dir)
+        .map(|d| {
+            d.flatten()
+                .any(|e| e.file_name().to_string_lossy().starts_with(prefix))
+        })
+        .unwrap_or(false)
+}
+
+fn on_path(program: &str) -> bool {
+    std::env::var_os("PATH")
+        .map(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
+        .unwrap_or(false)
+}
+
+fn library(name: &str) -> bool {
+    [
+        "/usr/lib/x86_64-linux-gnu",
+        "/usr/lib/aarch64-linux-gnu",
+        "/usr/lib",
+        "/usr/lib64",
+    ]
+    .iter()
+    .any(|d| Path::new(d).join(name).exists())
+}
+
+/// What is missing, by the package that provides it.
+fn missing() -> Vec<&'static str> {
+    let checks: [(&str, bool); 8] = [
+        (
+            "mesa-vulkan-drivers",
+            any_file("/usr/share/vulkan/icd.d", "lvp_icd"),
+        ),
+        ("libvulkan1", library("libvulkan.so.1")),
+        (
+            "vulkan-validationlayers",
+            Path::new("/usr/share/vulkan/explicit_layer.d/VkLayer_khronos_validation.json")
+                .exists(),
+        ),
+        ("spirv-tools", on_path("spirv-val")),
+        ("glslang-tools", on_path("glslangValidator")),
+        ("libegl1", library("libEGL.so.1")),
+        ("libegl-mesa0", library("libEGL_mesa.so.0")),
+        ("libgl1-mesa-dri", library("dri/swrast_dri.so")),
+    ];
+    checks
+        .iter()
+        .filter(|(_, ok)| !ok)
+        .map(|(p, _)| *p)
+        .collect()
+}
+
+fn is_root() -> bool {
+    Command::new("id")
+        .arg("-u")
+        .output()
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim() == "0")
+        .unwrap_or(false)
+}
+
+/// Install the packages when missing and we are root with apt-get;
+/// otherwise say the one command that would.
+pub fn ensure_packages() -> Result<(), String> {
+    let missing = missing();
+    if missing.is_empty() {
+        println!("tools: lavapipe, Vulkan loader, validation layer, spirv-val, glslangValidator, EGL present");
+        return Ok(());
+    }
+    let command = format!("apt-get install -y {}", PACKAGES.join(" "));
+    if !is_root() || !on_path("apt-get") {
+        return Err(format!(
+            "missing {}: run `sudo {command}`",
+            missing.join(", ")
+        ));
+    }
+    println!("tools: installing {} with apt-get", missing.join(", "));
+    let ok = |c: &mut Command| c.status().map(|s| s.success()).unwrap_or(false);
+    let env = [("DEBIAN_FRONTEND", "noninteractive")];
+    if !ok(Command::new("apt-get").args(["update", "-q"]).envs(env))
+        || !ok(Command::new("apt-get")
+            .args(["install", "-y", "-q"])
+            .args(PACKAGES)
+            .envs(env))
+    {
+        return Err(format!("apt-get failed: run `{command}` by hand"));
+    }
+    let still = self::missing();
+    if still.is_empty() {
+        Ok(())
+    } else {
+        Err(format!("still missing after apt-get: {}", still.join(", ")))
+    }
+}
+
+fn cargo(args: &[&str]) -> Result<(), String> {
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    println!("\n==> cargo {}", args.join(" "));
+    let status = Command::new(cargo)
+        .args(args)
+        .current_dir(crate::root())
+        .status()
+        .map_err(|e| e.to_string())?;
+    if status.success() {
+        Ok(())
+    } else {
+        Err(format!("cargo {} failed", args.join(" ")))
+    }
+}
+
+/// The whole suite: tools, snapshot freshness and validators, formatting,
+/// lints, then every test (unit, conformance on every backend).
+pub fn test() -> Result<(), String> {
+    ensure_packages()?;
+    // Mesa's EGL complains on stderr without it; give it a private one.
+    if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
+        let dir = std::env::temp_dir().join("ddgi-xdg-runtime");
+        let _ = std::fs::create_dir_all(&dir);
+        std::env::set_var("XDG_RUNTIME_DIR", &dir);
+    }
+    println!("\n==> kernels/out/ fresh and valid");
+    crate::translate::run(true)?;
+    cargo(&["fmt", "--all", "--", "--check"])?;
+    cargo(&[
+        "clippy",
+        "--workspace",
+        "--all-targets",
+        "--",
+        "-D",
+        "warnings",
+    ])?;
+    cargo(&["test", "--workspace"])?;
+    println!("\nxtask test: all passed");
+    Ok(())
+}
