@@ -12,6 +12,15 @@ use libtest_mimic::{Arguments, Failed, Trial};
 /// while the case still fails, and fails loudly once it starts passing.
 const EXPECTED_FAILURES: &[(Target, CaseId, &str)] = &[];
 
+struct Timestamps;
+
+impl OnBackend for Timestamps {
+    type Output = Result<String, String>;
+    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+        ddgi_conformance::timing::check_timestamps(backend)
+    }
+}
+
 struct RunCase(CaseId);
 
 impl OnBackend for RunCase {
@@ -88,6 +97,11 @@ fn main() {
                     let name = format!("[{}/{device}] {}", target.name(), case.name());
                     trials.push(Trial::test(name, move || trial(target, case)));
                 }
+                let name = format!("[{}/{device}] timestamps", target.name());
+                trials.push(Trial::test(name, move || {
+                    let outcome = target.open(Timestamps).map_err(|e| e.to_string())?;
+                    outcome.map(|_| ()).map_err(Failed::from)
+                }));
             }
             Err(e) if target.required() => {
                 let message = format!("required backend {} is missing: {e}", target.name());

@@ -6,6 +6,7 @@
 pub mod cases;
 pub mod compare;
 pub mod targets;
+pub mod timing;
 
 pub use cases::{CaseId, CaseReport};
 pub use compare::{Check, Tolerance};

@@ -45,10 +45,13 @@ pub fn run() -> Result<(), String> {
     for target in Target::ALL {
         match target.probe() {
             Ok(info) => {
-                backends.push((
-                    target.name().to_string(),
-                    format!("{} / {}", info.device, info.driver),
-                ));
+                let timestamps = if info.timestamps {
+                    "timestamps"
+                } else {
+                    "no timestamps"
+                };
+                let about = format!("{} / {} / {timestamps}", info.device, info.driver);
+                backends.push((target.name().to_string(), about));
                 results.push((target, target.open(AllCases).map_err(|e| e.to_string())?));
             }
             Err(e) if target.required() => {

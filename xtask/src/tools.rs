@@ -146,7 +146,58 @@ pub fn test() -> Result<(), String> {
         "-D",
         "warnings",
     ])?;
-    cargo(&["test", "--workspace"])?;
-    println!("\nxtask test: all passed");
+    let totals = cargo_test()?;
+    // The closing line CI reads, summed over every test binary.
+    println!(
+        "\nxtask test: {} passed, {} failed, {} skipped",
+        totals[0], totals[1], totals[2]
+    );
+    if totals[1] > 0 || totals[0] == 0 {
+        return Err("the suite failed".into());
+    }
     Ok(())
+}
+
+/// `cargo test --workspace`, echoed as it runs, with libtest's per-binary
+/// `test result:` lines summed into [passed, failed, ignored].
+fn cargo_test() -> Result<[u64; 3], String> {
+    use std::io::{BufRead, BufReader};
+    let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+    println!("\n==> cargo test --workspace");
+    let mut child = Command::new(cargo)
+        .args(["test", "--workspace", "--no-fail-fast"])
+        .current_dir(crate::root())
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .map_err(|e| e.to_string())?;
+    let mut totals = [0u64; 3];
+    if let Some(out) = child.stdout.take() {
+        for line in BufReader::new(out).lines().map_while(Result::ok) {
+            println!("{line}");
+            if let Some(rest) = line.strip_prefix("test result: ") {
+                for (i, word) in ["passed", "failed", "ignored"].iter().enumerate() {
+                    totals[i] += count_before(rest, word);
+                }
+            }
+        }
+    }
+    let status = child.wait().map_err(|e| e.to_string())?;
+    if !status.success() && totals[1] == 0 {
+        totals[1] = 1; // a build failure or crash counts as a failure
+    }
+    Ok(totals)
+}
+
+/// In "ok. 12 passed; 0 failed; ...", the number before `word`.
+fn count_before(text: &str, word: &str) -> u64 {
+    text.split(';')
+        .filter_map(|part| {
+            part.trim()
+                .trim_start_matches("ok.")
+                .trim_start_matches("FAILED.")
+                .trim()
+                .strip_suffix(word)
+        })
+        .filter_map(|n| n.trim().parse::<u64>().ok())
+        .sum()
 }
