@@ -7,6 +7,7 @@
 pub mod backend;
 pub mod kernels;
 pub mod reference;
+pub mod scene;
 pub mod toolchain;
 
 pub use backend::{Backend, BackendError, BackendInfo, BufferKind, Pass};
