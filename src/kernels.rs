@@ -1,30 +1,24 @@
 //! The WGSL sources under `kernels/`, embedded so that the library needs no
 //! file system at run time, and the list of kernels (file, entry point).
 
+/// Embeds `kernels/<path>` for each path given.
+macro_rules! embed {
+    ($($path:literal),* $(,)?) => {
+        &[$(($path, include_str!(concat!("../kernels/", $path)))),*]
+    };
+}
+
 /// Every WGSL file under `kernels/`, by its path relative to that folder.
-pub const SOURCES: &[(&str, &str)] = &[
-    ("lib/float.wgsl", include_str!("../kernels/lib/float.wgsl")),
-    (
-        "lib/octahedral.wgsl",
-        include_str!("../kernels/lib/octahedral.wgsl"),
-    ),
-    ("lib/sfib.wgsl", include_str!("../kernels/lib/sfib.wgsl")),
-    (
-        "lib/encode.wgsl",
-        include_str!("../kernels/lib/encode.wgsl"),
-    ),
-    (
-        "conform/octahedral.wgsl",
-        include_str!("../kernels/conform/octahedral.wgsl"),
-    ),
-    (
-        "conform/sfib.wgsl",
-        include_str!("../kernels/conform/sfib.wgsl"),
-    ),
-    (
-        "conform/encode.wgsl",
-        include_str!("../kernels/conform/encode.wgsl"),
-    ),
+pub const SOURCES: &[(&str, &str)] = embed![
+    "lib/float.wgsl",
+    "lib/octahedral.wgsl",
+    "lib/sfib.wgsl",
+    "lib/encode.wgsl",
+    "lib/bvh.wgsl",
+    "conform/octahedral.wgsl",
+    "conform/sfib.wgsl",
+    "conform/encode.wgsl",
+    "conform/bvh.wgsl",
 ];
 
 /// One compute entry point of one file.
@@ -62,6 +56,8 @@ pub const ENCODE_F16: KernelId = KernelId::new("conform/encode.wgsl", "f16_round
 pub const ENCODE_R11G11B10F: KernelId =
     KernelId::new("conform/encode.wgsl", "r11g11b10f_roundtrip");
 pub const ENCODE_RGB9E5: KernelId = KernelId::new("conform/encode.wgsl", "rgb9e5_roundtrip");
+pub const BVH_CLOSEST_HIT: KernelId = KernelId::new("conform/bvh.wgsl", "closest_hit");
+pub const BVH_ANY_HIT: KernelId = KernelId::new("conform/bvh.wgsl", "any_hit");
 
 /// Every kernel the toolchain translates and `kernels/out/` holds.
 pub const ALL: &[KernelId] = &[
@@ -73,6 +69,8 @@ pub const ALL: &[KernelId] = &[
     ENCODE_F16,
     ENCODE_R11G11B10F,
     ENCODE_RGB9E5,
+    BVH_CLOSEST_HIT,
+    BVH_ANY_HIT,
 ];
 
 /// The embedded text of `kernels/<path>`.

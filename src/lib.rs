@@ -5,6 +5,7 @@
 //! the CPU twin of every kernel ([`reference`]).
 
 pub mod backend;
+pub mod bvh;
 pub mod kernels;
 pub mod reference;
 pub mod scene;

@@ -2,6 +2,7 @@
 //! operation, so a GPU result can be checked against it. One file per
 //! kernels/lib module, under the same name.
 
+pub mod bvh;
 pub mod encode;
 pub mod float;
 pub mod octahedral;

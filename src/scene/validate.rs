@@ -240,7 +240,7 @@ impl Scene {
                     if !non_negative3(intensity) {
                         return bad("intensity", intensity);
                     }
-                    if !(range > 0.0) {
+                    if range.is_nan() || range <= 0.0 {
                         return bad("range", [range; 3]);
                     }
                     if let Light::Spot {

@@ -35,6 +35,24 @@ pub struct Check {
 }
 
 impl Check {
+    pub fn new(what: &str, tolerance: Tolerance, count: usize) -> Self {
+        Self {
+            what: what.into(),
+            tolerance,
+            count,
+            failures: 0,
+            max_abs: 0.0,
+            max_ulp: 0,
+            worst: None,
+        }
+    }
+
+    /// Count one failure; the first one described is kept.
+    pub fn fail(&mut self, description: String) {
+        self.failures += 1;
+        self.worst.get_or_insert(description);
+    }
+
     pub fn passed(&self) -> bool {
         self.failures == 0 && self.count > 0
     }
@@ -62,18 +80,9 @@ pub fn compare_f32(
     tolerance: Tolerance,
     label: impl Fn(usize) -> String,
 ) -> Check {
-    let mut check = Check {
-        what: what.into(),
-        tolerance,
-        count: expected.len(),
-        failures: 0,
-        max_abs: 0.0,
-        max_ulp: 0,
-        worst: None,
-    };
+    let mut check = Check::new(what, tolerance, expected.len());
     if got.len() != expected.len() {
-        check.failures = expected.len().max(1);
-        check.worst = Some(format!("{} values, expected {}", got.len(), expected.len()));
+        check.fail(format!("{} values, expected {}", got.len(), expected.len()));
         return check;
     }
     let mut worst_ulp = 0;
@@ -115,18 +124,9 @@ pub fn compare_words(
     tolerance: Tolerance,
     label: impl Fn(usize) -> String,
 ) -> Check {
-    let mut check = Check {
-        what: what.into(),
-        tolerance,
-        count: expected.len(),
-        failures: 0,
-        max_abs: 0.0,
-        max_ulp: 0,
-        worst: None,
-    };
+    let mut check = Check::new(what, tolerance, expected.len());
     if got.len() != expected.len() {
-        check.failures = expected.len().max(1);
-        check.worst = Some(format!("{} words, expected {}", got.len(), expected.len()));
+        check.fail(format!("{} words, expected {}", got.len(), expected.len()));
         return check;
     }
     for (i, (&g, &e)) in got.iter().zip(expected).enumerate() {
@@ -154,20 +154,16 @@ pub fn compare_words(
 
 /// Every value finite: the kernels promise never to write Inf or NaN.
 pub fn check_finite(what: &str, got: &[f32]) -> Check {
-    let bad = got.iter().position(|x| !x.is_finite());
-    Check {
-        what: what.into(),
-        tolerance: Tolerance {
-            ulp: 0,
-            abs: 0.0,
-            reason: "documented contract: no Inf or NaN out, whatever the input",
-        },
-        count: got.len(),
-        failures: got.iter().filter(|x| !x.is_finite()).count(),
-        max_abs: 0.0,
-        max_ulp: 0,
-        worst: bad.map(|i| format!("[{i}] = {}", got[i])),
+    let tolerance = Tolerance {
+        ulp: 0,
+        abs: 0.0,
+        reason: "documented contract: no Inf or NaN out, whatever the input",
+    };
+    let mut check = Check::new(what, tolerance, got.len());
+    for (i, x) in got.iter().enumerate().filter(|(_, x)| !x.is_finite()) {
+        check.fail(format!("[{i}] = {x}"));
     }
+    check
 }
 
 #[cfg(test)]

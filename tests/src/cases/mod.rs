@@ -1,6 +1,7 @@
 //! One conformance case per kernel, in files named after the kernel's
 //! lib module (kernels/lib/X.wgsl, src/reference/X.rs, cases/X.rs).
 
+mod bvh;
 mod encode;
 mod octahedral;
 mod sfib;
@@ -20,6 +21,8 @@ pub enum CaseId {
     EncodeF16,
     EncodeR11G11B10F,
     EncodeRgb9e5,
+    BvhClosestHit,
+    BvhAnyHit,
 }
 
 /// What one case found on one backend.
@@ -63,7 +66,7 @@ impl CaseReport {
 }
 
 impl CaseId {
-    pub const ALL: [CaseId; 8] = [
+    pub const ALL: [CaseId; 10] = [
         Self::OctahedralEncode,
         Self::OctahedralDecode,
         Self::OctahedralTexelDirection,
@@ -72,6 +75,8 @@ impl CaseId {
         Self::EncodeF16,
         Self::EncodeR11G11B10F,
         Self::EncodeRgb9e5,
+        Self::BvhClosestHit,
+        Self::BvhAnyHit,
     ];
 
     pub fn name(self) -> &'static str {
@@ -84,6 +89,8 @@ impl CaseId {
             Self::EncodeF16 => "encode_f16",
             Self::EncodeR11G11B10F => "encode_r11g11b10f",
             Self::EncodeRgb9e5 => "encode_rgb9e5",
+            Self::BvhClosestHit => "bvh_closest_hit",
+            Self::BvhAnyHit => "bvh_any_hit",
         }
     }
 
@@ -97,6 +104,8 @@ impl CaseId {
             Self::EncodeF16 => kernels::ENCODE_F16,
             Self::EncodeR11G11B10F => kernels::ENCODE_R11G11B10F,
             Self::EncodeRgb9e5 => kernels::ENCODE_RGB9E5,
+            Self::BvhClosestHit => kernels::BVH_CLOSEST_HIT,
+            Self::BvhAnyHit => kernels::BVH_ANY_HIT,
         }
     }
 
@@ -115,6 +124,8 @@ impl CaseId {
             Self::EncodeRgb9e5 => {
                 encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::Rgb9e5)?
             }
+            Self::BvhClosestHit => bvh::closest_hit(&mut gpu, false)?,
+            Self::BvhAnyHit => bvh::closest_hit(&mut gpu, true)?,
         };
         let BackendInfo {
             backend, device, ..
