@@ -15,6 +15,8 @@ pub const SOURCES: &[(&str, &str)] = embed![
     "lib/sfib.wgsl",
     "lib/encode.wgsl",
     "lib/bvh.wgsl",
+    "lib/shade.wgsl",
+    "trace.wgsl",
     "conform/octahedral.wgsl",
     "conform/sfib.wgsl",
     "conform/encode.wgsl",
@@ -58,6 +60,7 @@ pub const ENCODE_R11G11B10F: KernelId =
 pub const ENCODE_RGB9E5: KernelId = KernelId::new("conform/encode.wgsl", "rgb9e5_roundtrip");
 pub const BVH_CLOSEST_HIT: KernelId = KernelId::new("conform/bvh.wgsl", "closest_hit");
 pub const BVH_ANY_HIT: KernelId = KernelId::new("conform/bvh.wgsl", "any_hit");
+pub const TRACE: KernelId = KernelId::new("trace.wgsl", "main");
 
 /// Every kernel the toolchain translates and `kernels/out/` holds.
 pub const ALL: &[KernelId] = &[
@@ -71,6 +74,7 @@ pub const ALL: &[KernelId] = &[
     ENCODE_RGB9E5,
     BVH_CLOSEST_HIT,
     BVH_ANY_HIT,
+    TRACE,
 ];
 
 /// The embedded text of `kernels/<path>`.

@@ -9,7 +9,9 @@ pub mod bvh;
 pub mod kernels;
 pub mod reference;
 pub mod scene;
+pub mod shade;
 pub mod toolchain;
+pub mod trace;
 
 pub use backend::{Backend, BackendError, BackendInfo, BufferKind, Pass};
 pub use toolchain::{compile, Binding, BindingKind, CompiledKernel, KernelError};

@@ -13,10 +13,9 @@ struct Ray {
 @group(0) @binding(0) var<storage, read> rays: array<Ray>;
 // Two words-quads per ray: (t, u, v, front) and (triangle, instance, 0, 0).
 @group(0) @binding(1) var<storage, read_write> hits: array<vec4u>;
-@group(0) @binding(7) var<uniform> bvh: BvhParams;
 
 fn write_hit(i: u32, ray: Ray, any_hit: bool) {
-    let h = bvh_trace(bvh, ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit);
+    let h = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit);
     hits[2u * i] = vec4u(bitcast<u32>(h.t), bitcast<u32>(h.u), bitcast<u32>(h.v), select(0u, 1u, h.front));
     hits[2u * i + 1u] = vec4u(h.triangle, h.instance, 0u, 0u);
 }

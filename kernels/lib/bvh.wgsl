@@ -2,7 +2,7 @@
 // mesh, and a watertight ray-triangle test. Twin: src/reference/bvh.rs;
 // host build and layout: src/bvh.rs.
 //
-// The scene buffers are bound by this module at fixed bindings 8..10 of
+// The scene buffers are bound by this module at fixed bindings 7..10 of
 // group 0, so every kernel that includes it sees the same scene.
 
 struct BvhNode {
@@ -41,6 +41,7 @@ struct BvhParams {
     pad1: u32,
 }
 
+@group(0) @binding(7) var<uniform> bvh_params: BvhParams;
 @group(0) @binding(8) var<storage, read> bvh_nodes: array<BvhNode>;
 @group(0) @binding(9) var<storage, read> bvh_triangles: array<BvhTriangle>;
 @group(0) @binding(10) var<storage, read> bvh_instances: array<BvhInstance>;
@@ -169,15 +170,15 @@ fn bvh_transform(m: array<vec4f, 3>, p: vec3f, w: f32) -> vec3f {
 // Closest hit along origin + t * direction for 0 < t < t_max (direction
 // need not be unit length; t is in its units). With `any_hit`, returns the
 // first hit found instead (for shadow rays).
-fn bvh_trace(params: BvhParams, origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
+fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
     var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
-    if params.instance_count == 0u {
+    if bvh_params.instance_count == 0u {
         return hit;
     }
     let world_inv = 1.0 / bvh_safe_direction(direction);
     var top_stack: array<u32, BVH_STACK>;
     var top = 0u;
-    top_stack[0] = params.tlas_root;
+    top_stack[0] = bvh_params.tlas_root;
     top = 1u;
     while top > 0u {
         top = top - 1u;

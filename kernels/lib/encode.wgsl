@@ -141,3 +141,36 @@ fn decode_rgb9e5(w: u32) -> vec3f {
     let scale = bitcast<f32>(((w >> 27u) + 103u) << 23u);
     return vec3f(f32(w & 0x1ffu), f32((w >> 9u) & 0x1ffu), f32((w >> 18u) & 0x1ffu)) * scale;
 }
+
+// Encoding ids, as `Encoding` in src/reference/encode.rs.
+const ENCODING_F32: u32 = 0u;
+const ENCODING_F16: u32 = 1u;
+const ENCODING_R11G11B10F: u32 = 2u;
+const ENCODING_RGB9E5: u32 = 3u;
+
+fn encoding_words(encoding: u32) -> u32 {
+    switch encoding {
+        case 0u: { return 3u; }
+        case 1u: { return 2u; }
+        default: { return 1u; }
+    }
+}
+
+// The first encoding_words(encoding) words are meaningful.
+fn encode_words(encoding: u32, c: vec3f) -> vec3u {
+    switch encoding {
+        case 0u: { return encode_f32(c); }
+        case 1u: { return vec3u(encode_f16(c), 0u); }
+        case 2u: { return vec3u(encode_r11g11b10f(c), 0u, 0u); }
+        default: { return vec3u(encode_rgb9e5(c), 0u, 0u); }
+    }
+}
+
+fn decode_words(encoding: u32, w: vec3u) -> vec3f {
+    switch encoding {
+        case 0u: { return decode_f32(w); }
+        case 1u: { return decode_f16(w.xy); }
+        case 2u: { return decode_r11g11b10f(w.x); }
+        default: { return decode_rgb9e5(w.x); }
+    }
+}

@@ -7,3 +7,5 @@ pub mod encode;
 pub mod float;
 pub mod octahedral;
 pub mod sfib;
+pub mod shade;
+pub mod trace;

@@ -5,6 +5,7 @@ mod bvh;
 mod encode;
 mod octahedral;
 mod sfib;
+mod trace;
 
 use crate::compare::Check;
 use ddgi::backend::{groups_1d, Backend, BackendInfo, BufferKind, Pass};
@@ -23,6 +24,7 @@ pub enum CaseId {
     EncodeRgb9e5,
     BvhClosestHit,
     BvhAnyHit,
+    TraceProbeRays,
 }
 
 /// What one case found on one backend.
@@ -66,7 +68,7 @@ impl CaseReport {
 }
 
 impl CaseId {
-    pub const ALL: [CaseId; 10] = [
+    pub const ALL: [CaseId; 11] = [
         Self::OctahedralEncode,
         Self::OctahedralDecode,
         Self::OctahedralTexelDirection,
@@ -77,6 +79,7 @@ impl CaseId {
         Self::EncodeRgb9e5,
         Self::BvhClosestHit,
         Self::BvhAnyHit,
+        Self::TraceProbeRays,
     ];
 
     pub fn name(self) -> &'static str {
@@ -91,6 +94,7 @@ impl CaseId {
             Self::EncodeRgb9e5 => "encode_rgb9e5",
             Self::BvhClosestHit => "bvh_closest_hit",
             Self::BvhAnyHit => "bvh_any_hit",
+            Self::TraceProbeRays => "trace_probe_rays",
         }
     }
 
@@ -106,6 +110,7 @@ impl CaseId {
             Self::EncodeRgb9e5 => kernels::ENCODE_RGB9E5,
             Self::BvhClosestHit => kernels::BVH_CLOSEST_HIT,
             Self::BvhAnyHit => kernels::BVH_ANY_HIT,
+            Self::TraceProbeRays => kernels::TRACE,
         }
     }
 
@@ -126,6 +131,7 @@ impl CaseId {
             }
             Self::BvhClosestHit => bvh::closest_hit(&mut gpu, false)?,
             Self::BvhAnyHit => bvh::closest_hit(&mut gpu, true)?,
+            Self::TraceProbeRays => trace::probe_rays(&mut gpu)?,
         };
         let BackendInfo {
             backend, device, ..
@@ -167,6 +173,16 @@ impl<'b, B: Backend> Gpu<'b, B> {
             kernel,
             output_bits: Vec::new(),
         })
+    }
+
+    /// Rebuild the kernel with these override values.
+    pub fn recompile(&mut self, overrides: &[(&str, f64)]) -> Result<(), String> {
+        self.compiled = ddgi::compile(self.compiled.id, overrides).map_err(|e| e.to_string())?;
+        self.kernel = self
+            .backend
+            .create_kernel(&self.compiled)
+            .map_err(|e| e.to_string())?;
+        Ok(())
     }
 
     /// Bind `io[i]` at binding `io[i].0`, run `threads` threads, and return

@@ -17,6 +17,10 @@ constant uint F32_EXPONENT = 2139095040u;
 constant uint F32_MAX_BITS = 2139095039u;
 constant float F16_MAX = 65504.0;
 constant uint RGB9E5_MAX_BITS = 1199538176u;
+constant uint ENCODING_F32_ = 0u;
+constant uint ENCODING_F16_ = 1u;
+constant uint ENCODING_R11G11B10F = 2u;
+constant uint ENCODING_RGB9E5_ = 3u;
 constant uint WORKGROUP_SIZE = 64u;
 
 uint f32_sanitized_bits(

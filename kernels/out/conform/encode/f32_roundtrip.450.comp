@@ -8,6 +8,10 @@ const uint F32_EXPONENT = 2139095040u;
 const uint F32_MAX_BITS = 2139095039u;
 const float F16_MAX = 65504.0;
 const uint RGB9E5_MAX_BITS = 1199538176u;
+const uint ENCODING_F32_ = 0u;
+const uint ENCODING_F16_ = 1u;
+const uint ENCODING_R11G11B10F = 2u;
+const uint ENCODING_RGB9E5_ = 3u;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std430, binding = 0) readonly buffer type_6_block_0Compute { vec4 _group_0_binding_0_cs[]; };

@@ -1,0 +1,553 @@
+// language: metal2.1
+#include <metal_stdlib>
+#include <simd/simd.h>
+
+using metal::uint;
+
+struct _mslBufferSizes {
+    uint size1;
+    uint size2;
+    uint size3;
+    uint size4;
+    uint size5;
+};
+
+struct BvhNode {
+    metal::packed_float3 lo;
+    uint left_or_first;
+    metal::packed_float3 hi;
+    uint count;
+};
+struct BvhTriangle {
+    metal::packed_float3 v0_;
+    uint material;
+    metal::packed_float3 v1_;
+    uint source;
+    metal::packed_float3 v2_;
+    uint mesh;
+};
+struct type_3 {
+    metal::float4 inner[3];
+};
+struct BvhInstance {
+    type_3 world_to_object;
+    uint blas_root;
+    uint source;
+    uint pad0_;
+    uint pad1_;
+};
+struct BvhParams {
+    uint tlas_root;
+    uint instance_count;
+    uint pad0_;
+    uint pad1_;
+};
+typedef BvhNode type_4[1];
+typedef BvhTriangle type_5[1];
+typedef BvhInstance type_6[1];
+struct Hit {
+    float t;
+    uint triangle;
+    float u;
+    float v;
+    bool front;
+    char _pad5[3];
+    uint instance;
+};
+struct Shear {
+    uint kx;
+    uint ky;
+    uint kz;
+    char _pad3[4];
+    metal::float3 s;
+};
+struct type_11 {
+    uint inner[64];
+};
+struct Ray {
+    metal::float4 origin;
+    metal::float4 direction;
+};
+typedef Ray type_12[1];
+typedef metal::uint4 type_14[1];
+constant uint BVH_NO_HIT = 4294967295u;
+constant uint BVH_STACK = 64u;
+constant uint WORKGROUP_SIZE = 64u;
+
+metal::float3 bvh_safe_direction(
+    metal::float3 d
+) {
+    metal::float3 tiny = metal::select(metal::float3(-0.000000000000000000000000000001), metal::float3(0.000000000000000000000000000001), d >= metal::float3(0.0));
+    return metal::select(d, tiny, metal::abs(d) < metal::float3(0.000000000000000000000000000001));
+}
+
+float bvh_slab(
+    metal::float3 lo,
+    metal::float3 hi,
+    metal::float3 origin,
+    metal::float3 inv_dir,
+    float t_max
+) {
+    metal::float3 t0_ = (lo - origin) * inv_dir;
+    metal::float3 t1_ = (hi - origin) * inv_dir;
+    metal::float3 near = metal::min(t0_, t1_);
+    metal::float3 far = metal::max(t0_, t1_);
+    float enter = metal::max(metal::max(near.x, near.y), metal::max(near.z, 0.0));
+    float exit = metal::min(metal::min(far.x, far.y), metal::min(far.z, t_max));
+    return (enter <= exit) ? enter : -1.0;
+}
+
+uint naga_mod(uint lhs, uint rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+Shear bvh_shear(
+    metal::float3 d_1
+) {
+    uint kz = 2u;
+    bool local_1 = {};
+    uint kx = {};
+    uint ky = {};
+    metal::float3 a = metal::abs(d_1);
+    if (a.x > a.y) {
+        local_1 = a.x > a.z;
+    } else {
+        local_1 = false;
+    }
+    bool _e13 = local_1;
+    if (_e13) {
+        kz = 0u;
+    } else {
+        if (a.y > a.z) {
+            kz = 1u;
+        }
+    }
+    uint _e19 = kz;
+    kx = naga_mod(_e19 + 1u, 3u);
+    uint _e25 = kx;
+    ky = naga_mod(_e25 + 1u, 3u);
+    uint _e31 = kz;
+    if (d_1[metal::min(unsigned(_e31), 2u)] < 0.0) {
+        uint swap = kx;
+        uint _e36 = ky;
+        kx = _e36;
+        ky = swap;
+    }
+    uint _e37 = kx;
+    uint _e38 = ky;
+    uint _e39 = kz;
+    uint _e40 = kx;
+    uint _e42 = kz;
+    uint _e45 = ky;
+    uint _e47 = kz;
+    uint _e50 = kz;
+    return Shear {_e37, _e38, _e39, {}, metal::float3(d_1[metal::min(unsigned(_e40), 2u)] / d_1[metal::min(unsigned(_e42), 2u)], d_1[metal::min(unsigned(_e45), 2u)] / d_1[metal::min(unsigned(_e47), 2u)], 1.0 / d_1[metal::min(unsigned(_e50), 2u)])};
+}
+
+float bvh_edge(
+    metal::float2 p,
+    metal::float2 q
+) {
+    bool local_2 = {};
+    bool local_3 = {};
+    if (!((p.x < q.x))) {
+        if (p.x == q.x) {
+            local_3 = p.y < q.y;
+        } else {
+            local_3 = false;
+        }
+        bool _e17 = local_3;
+        local_2 = _e17;
+    } else {
+        local_2 = true;
+    }
+    bool _e19 = local_2;
+    if (_e19) {
+        return (p.x * q.y) - (p.y * q.x);
+    }
+    return -(((q.x * p.y) - (q.y * p.x)));
+}
+
+metal::float4 bvh_triangle(
+    metal::float3 v0_,
+    metal::float3 v1_,
+    metal::float3 v2_,
+    metal::float3 origin_1,
+    Shear sh,
+    float t_max_1
+) {
+    bool local_4 = {};
+    bool local_5 = {};
+    bool local_6 = {};
+    bool local_7 = {};
+    bool local_8 = {};
+    bool local_9 = {};
+    metal::float3 a_1 = v0_ - origin_1;
+    metal::float3 b = v1_ - origin_1;
+    metal::float3 c = v2_ - origin_1;
+    metal::float2 a2_ = metal::float2(a_1[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * a_1[metal::min(unsigned(sh.kz), 2u)]), a_1[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * a_1[metal::min(unsigned(sh.kz), 2u)]));
+    metal::float2 b2_ = metal::float2(b[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * b[metal::min(unsigned(sh.kz), 2u)]), b[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * b[metal::min(unsigned(sh.kz), 2u)]));
+    metal::float2 c2_ = metal::float2(c[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * c[metal::min(unsigned(sh.kz), 2u)]), c[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * c[metal::min(unsigned(sh.kz), 2u)]));
+    float _e60 = bvh_edge(c2_, b2_);
+    float _e61 = bvh_edge(a2_, c2_);
+    float _e62 = bvh_edge(b2_, a2_);
+    metal::float4 miss = metal::float4(-1.0, 0.0, 0.0, 0.0);
+    if (!((_e60 < 0.0))) {
+        local_4 = _e61 < 0.0;
+    } else {
+        local_4 = true;
+    }
+    bool _e76 = local_4;
+    if (!(_e76)) {
+        local_5 = _e62 < 0.0;
+    } else {
+        local_5 = true;
+    }
+    bool _e83 = local_5;
+    if (_e83) {
+        if (!((_e60 > 0.0))) {
+            local_7 = _e61 > 0.0;
+        } else {
+            local_7 = true;
+        }
+        bool _e94 = local_7;
+        if (!(_e94)) {
+            local_8 = _e62 > 0.0;
+        } else {
+            local_8 = true;
+        }
+        bool _e101 = local_8;
+        local_6 = _e101;
+    } else {
+        local_6 = false;
+    }
+    bool _e103 = local_6;
+    if (_e103) {
+        return miss;
+    }
+    float det = (_e60 + _e61) + _e62;
+    if (det == 0.0) {
+        return miss;
+    }
+    float t_scaled = ((_e60 * (sh.s.z * a_1[metal::min(unsigned(sh.kz), 2u)])) + (_e61 * (sh.s.z * b[metal::min(unsigned(sh.kz), 2u)]))) + (_e62 * (sh.s.z * c[metal::min(unsigned(sh.kz), 2u)]));
+    float t = t_scaled / det;
+    if (t > 0.0) {
+        local_9 = t < t_max_1;
+    } else {
+        local_9 = false;
+    }
+    bool _e135 = local_9;
+    if (!(_e135)) {
+        return miss;
+    }
+    return metal::float4(t, _e61 / det, _e62 / det, det);
+}
+
+metal::uint3 bvh_push_order(
+    uint left,
+    float t_left,
+    float t_right
+) {
+    bool local_10 = {};
+    bool hit_left = t_left >= 0.0;
+    bool hit_right = t_right >= 0.0;
+    if (hit_left) {
+        local_10 = hit_right;
+    } else {
+        local_10 = false;
+    }
+    bool _e10 = local_10;
+    if (_e10) {
+        if (t_left <= t_right) {
+            return metal::uint3(left + 1u, left, 2u);
+        }
+        return metal::uint3(left, left + 1u, 2u);
+    }
+    if (hit_left) {
+        return metal::uint3(left, 0u, 1u);
+    }
+    if (hit_right) {
+        return metal::uint3(left + 1u, 0u, 1u);
+    }
+    return metal::uint3(0u, 0u, 0u);
+}
+
+metal::float3 bvh_transform(
+    type_3 m,
+    metal::float3 p_1,
+    float w
+) {
+    metal::float4 h = metal::float4(p_1, w);
+    return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
+}
+
+Hit bvh_trace(
+    metal::float3 origin_2,
+    metal::float3 direction,
+    float t_max_in,
+    bool any_hit_1,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    Hit hit = {};
+    type_11 top_stack = {};
+    uint top = 0u;
+    uint s = {};
+    bool local_11 = {};
+    uint k = {};
+    type_11 stack = {};
+    uint size = {};
+    uint s_1 = {};
+    bool local_12 = {};
+    uint j = {};
+    hit = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    uint _e13 = bvh_params.instance_count;
+    if (_e13 == 0u) {
+        Hit _e16 = hit;
+        return _e16;
+    }
+    metal::float3 _e17 = bvh_safe_direction(direction);
+    metal::float3 world_inv = metal::float3(1.0) / _e17;
+    uint _e27 = bvh_params.tlas_root;
+    top_stack.inner[0] = _e27;
+    top = 1u;
+    uint2 loop_bound = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound == uint2(0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        uint _e29 = top;
+        if (_e29 > 0u) {
+        } else {
+            break;
+        }
+        {
+            uint _e32 = top;
+            top = _e32 - 1u;
+            uint _e36 = top;
+            uint _e38 = top_stack.inner[metal::min(unsigned(_e36), 63u)];
+            BvhNode node = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            float _e44 = hit.t;
+            float _e45 = bvh_slab(node.lo, node.hi, origin_2, world_inv, _e44);
+            if (_e45 < 0.0) {
+                continue;
+            }
+            if (node.count == 0u) {
+                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right = bvh_nodes[metal::min(unsigned(node.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e64 = hit.t;
+                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e64);
+                float _e69 = hit.t;
+                float _e70 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e69);
+                metal::uint3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                s = 0u;
+                uint2 loop_bound_1 = uint2(4294967295u);
+                bool loop_init = true;
+                while(true) {
+                    if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+                    loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+                    if (!loop_init) {
+                        uint _e92 = s;
+                        s = _e92 + 1u;
+                    }
+                    loop_init = false;
+                    uint _e75 = s;
+                    if (_e75 < _e72.z) {
+                        uint _e80 = top;
+                        local_11 = _e80 < BVH_STACK;
+                    } else {
+                        local_11 = false;
+                    }
+                    bool _e84 = local_11;
+                    if (_e84) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e85 = top;
+                        uint _e87 = s;
+                        top_stack.inner[metal::min(unsigned(_e85), 63u)] = _e72[metal::min(unsigned(_e87), 2u)];
+                        uint _e89 = top;
+                        top = _e89 + 1u;
+                    }
+                }
+                continue;
+            }
+            k = 0u;
+            uint2 loop_bound_2 = uint2(4294967295u);
+            bool loop_init_1 = true;
+            while(true) {
+                if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+                if (!loop_init_1) {
+                    uint _e228 = k;
+                    k = _e228 + 1u;
+                }
+                loop_init_1 = false;
+                uint _e97 = k;
+                if (_e97 < node.count) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e101 = k;
+                    uint instance_index = node.left_or_first + _e101;
+                    BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_2, 1.0);
+                    metal::float3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
+                    metal::float3 _e112 = bvh_safe_direction(_e111);
+                    metal::float3 inv = metal::float3(1.0) / _e112;
+                    metal::float3 _e116 = bvh_safe_direction(_e111);
+                    Shear _e117 = bvh_shear(_e116);
+                    stack = type_11 {};
+                    size = 1u;
+                    stack.inner[0] = instance.blas_root;
+                    uint2 loop_bound_3 = uint2(4294967295u);
+                    while(true) {
+                        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                        uint _e124 = size;
+                        if (_e124 > 0u) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e127 = size;
+                            size = _e127 - 1u;
+                            uint _e131 = size;
+                            uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
+                            BvhNode n = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e139 = hit.t;
+                            float _e140 = bvh_slab(n.lo, n.hi, _e108, inv, _e139);
+                            if (_e140 < 0.0) {
+                                continue;
+                            }
+                            if (n.count == 0u) {
+                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                float _e159 = hit.t;
+                                float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
+                                float _e164 = hit.t;
+                                float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
+                                metal::uint3 _e167 = bvh_push_order(n.left_or_first, _e160, _e165);
+                                s_1 = 0u;
+                                uint2 loop_bound_4 = uint2(4294967295u);
+                                bool loop_init_2 = true;
+                                while(true) {
+                                    if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                                    loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                                    if (!loop_init_2) {
+                                        uint _e187 = s_1;
+                                        s_1 = _e187 + 1u;
+                                    }
+                                    loop_init_2 = false;
+                                    uint _e170 = s_1;
+                                    if (_e170 < _e167.z) {
+                                        uint _e175 = size;
+                                        local_12 = _e175 < BVH_STACK;
+                                    } else {
+                                        local_12 = false;
+                                    }
+                                    bool _e179 = local_12;
+                                    if (_e179) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e180 = size;
+                                        uint _e182 = s_1;
+                                        stack.inner[metal::min(unsigned(_e180), 63u)] = _e167[metal::min(unsigned(_e182), 2u)];
+                                        uint _e184 = size;
+                                        size = _e184 + 1u;
+                                    }
+                                }
+                                continue;
+                            }
+                            j = 0u;
+                            uint2 loop_bound_5 = uint2(4294967295u);
+                            bool loop_init_3 = true;
+                            while(true) {
+                                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+                                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+                                if (!loop_init_3) {
+                                    uint _e225 = j;
+                                    j = _e225 + 1u;
+                                }
+                                loop_init_3 = false;
+                                uint _e192 = j;
+                                if (_e192 < n.count) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e196 = j;
+                                    uint index = n.left_or_first + _e196;
+                                    BvhTriangle tri = bvh_triangles[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                    float _e205 = hit.t;
+                                    metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
+                                    if (_e206.x > 0.0) {
+                                        metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
+                                        hit = Hit {_e206.x, index, _e206.y, _e206.z, metal::dot(normal, _e111) < 0.0, {}, instance_index};
+                                        if (any_hit_1) {
+                                            Hit _e224 = hit;
+                                            return _e224;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e231 = hit;
+    return _e231;
+}
+
+void write_hit(
+    uint i,
+    Ray ray,
+    bool any_hit_2,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    device type_14& hits,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    hits[metal::min(unsigned(2u * i), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::uint4(as_type<uint>(_e9.t), as_type<uint>(_e9.u), as_type<uint>(_e9.v), _e9.front ? 1u : 0u);
+    hits[metal::min(unsigned((2u * i) + 1u), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::uint4(_e9.triangle, _e9.instance, 0u, 0u);
+    return;
+}
+
+struct any_hitInput {
+};
+[[max_total_threads_per_threadgroup(64)]] kernel void any_hit(
+  metal::uint3 id [[thread_position_in_grid]]
+, constant BvhParams& bvh_params [[buffer(2)]]
+, device type_4 const& bvh_nodes [[buffer(3)]]
+, device type_5 const& bvh_triangles [[buffer(4)]]
+, device type_6 const& bvh_instances [[buffer(5)]]
+, device type_12 const& rays [[buffer(0)]]
+, device type_14& hits [[buffer(1)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(6)]]
+) {
+    bool local = {};
+    if (id.x < (1 + (_buffer_sizes.size4 - 0 - 32) / 32)) {
+        local = ((2u * id.x) + 1u) < (1 + (_buffer_sizes.size5 - 0 - 16) / 16);
+    } else {
+        local = false;
+    }
+    bool _e16 = local;
+    if (_e16) {
+        Ray _e21 = rays[metal::min(unsigned(id.x), (_buffer_sizes.size4 - 0 - 32) / 32)];
+        write_hit(id.x, _e21, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, hits, _buffer_sizes);
+        return;
+    } else {
+        return;
+    }
+}

@@ -1,0 +1,467 @@
+#version 310 es
+
+precision highp float;
+precision highp int;
+
+layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
+
+struct BvhNode {
+    vec3 lo;
+    uint left_or_first;
+    vec3 hi;
+    uint count;
+};
+struct BvhTriangle {
+    vec3 v0_;
+    uint material;
+    vec3 v1_;
+    uint source;
+    vec3 v2_;
+    uint mesh;
+};
+struct BvhInstance {
+    vec4 world_to_object[3];
+    uint blas_root;
+    uint source;
+    uint pad0_;
+    uint pad1_;
+};
+struct BvhParams {
+    uint tlas_root;
+    uint instance_count;
+    uint pad0_;
+    uint pad1_;
+};
+struct Hit {
+    float t;
+    uint triangle;
+    float u;
+    float v;
+    bool front;
+    uint instance;
+};
+struct Shear {
+    uint kx;
+    uint ky;
+    uint kz;
+    vec3 s;
+};
+struct Ray {
+    vec4 origin;
+    vec4 direction;
+};
+const uint BVH_NO_HIT = 4294967295u;
+const uint BVH_STACK = 64u;
+const uint WORKGROUP_SIZE = 64u;
+
+layout(std140, binding = 0) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
+
+layout(std430, binding = 2) readonly buffer type_4_block_1Compute { BvhNode _group_0_binding_8_cs[]; };
+
+layout(std430, binding = 3) readonly buffer type_5_block_2Compute { BvhTriangle _group_0_binding_9_cs[]; };
+
+layout(std430, binding = 4) readonly buffer type_6_block_3Compute { BvhInstance _group_0_binding_10_cs[]; };
+
+layout(std430, binding = 0) readonly buffer type_12_block_4Compute { Ray _group_0_binding_0_cs[]; };
+
+layout(std430, binding = 1) buffer type_14_block_5Compute { uvec4 _group_0_binding_1_cs[]; };
+
+
+vec3 bvh_safe_direction(vec3 d) {
+    vec3 tiny = mix(vec3(-1e-30), vec3(1e-30), greaterThanEqual(d, vec3(0.0)));
+    return mix(d, tiny, lessThan(abs(d), vec3(1e-30)));
+}
+
+float bvh_slab(vec3 lo, vec3 hi, vec3 origin, vec3 inv_dir, float t_max) {
+    vec3 t0_ = ((lo - origin) * inv_dir);
+    vec3 t1_ = ((hi - origin) * inv_dir);
+    vec3 near = min(t0_, t1_);
+    vec3 far = max(t0_, t1_);
+    float enter = max(max(near.x, near.y), max(near.z, 0.0));
+    float exit = min(min(far.x, far.y), min(far.z, t_max));
+    return ((enter <= exit) ? enter : -1.0);
+}
+
+Shear bvh_shear(vec3 d_1) {
+    uint kz = 2u;
+    bool local_1 = false;
+    uint kx = 0u;
+    uint ky = 0u;
+    vec3 a = abs(d_1);
+    if ((a.x > a.y)) {
+        local_1 = (a.x > a.z);
+    } else {
+        local_1 = false;
+    }
+    bool _e13 = local_1;
+    if (_e13) {
+        kz = 0u;
+    } else {
+        if ((a.y > a.z)) {
+            kz = 1u;
+        }
+    }
+    uint _e19 = kz;
+    kx = ((_e19 + 1u) % 3u);
+    uint _e25 = kx;
+    ky = ((_e25 + 1u) % 3u);
+    uint _e31 = kz;
+    if ((d_1[_e31] < 0.0)) {
+        uint swap = kx;
+        uint _e36 = ky;
+        kx = _e36;
+        ky = swap;
+    }
+    uint _e37 = kx;
+    uint _e38 = ky;
+    uint _e39 = kz;
+    uint _e40 = kx;
+    uint _e42 = kz;
+    uint _e45 = ky;
+    uint _e47 = kz;
+    uint _e50 = kz;
+    return Shear(_e37, _e38, _e39, vec3((d_1[_e40] / d_1[_e42]), (d_1[_e45] / d_1[_e47]), (1.0 / d_1[_e50])));
+}
+
+float bvh_edge(vec2 p, vec2 q) {
+    bool local_2 = false;
+    bool local_3 = false;
+    if (!((p.x < q.x))) {
+        if ((p.x == q.x)) {
+            local_3 = (p.y < q.y);
+        } else {
+            local_3 = false;
+        }
+        bool _e17 = local_3;
+        local_2 = _e17;
+    } else {
+        local_2 = true;
+    }
+    bool _e19 = local_2;
+    if (_e19) {
+        return ((p.x * q.y) - (p.y * q.x));
+    }
+    return -(((q.x * p.y) - (q.y * p.x)));
+}
+
+vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t_max_1) {
+    bool local_4 = false;
+    bool local_5 = false;
+    bool local_6 = false;
+    bool local_7 = false;
+    bool local_8 = false;
+    bool local_9 = false;
+    vec3 a_1 = (v0_ - origin_1);
+    vec3 b = (v1_ - origin_1);
+    vec3 c = (v2_ - origin_1);
+    vec2 a2_ = vec2((a_1[sh.kx] - (sh.s.x * a_1[sh.kz])), (a_1[sh.ky] - (sh.s.y * a_1[sh.kz])));
+    vec2 b2_ = vec2((b[sh.kx] - (sh.s.x * b[sh.kz])), (b[sh.ky] - (sh.s.y * b[sh.kz])));
+    vec2 c2_ = vec2((c[sh.kx] - (sh.s.x * c[sh.kz])), (c[sh.ky] - (sh.s.y * c[sh.kz])));
+    float _e60 = bvh_edge(c2_, b2_);
+    float _e61 = bvh_edge(a2_, c2_);
+    float _e62 = bvh_edge(b2_, a2_);
+    vec4 miss = vec4(-1.0, 0.0, 0.0, 0.0);
+    if (!((_e60 < 0.0))) {
+        local_4 = (_e61 < 0.0);
+    } else {
+        local_4 = true;
+    }
+    bool _e76 = local_4;
+    if (!(_e76)) {
+        local_5 = (_e62 < 0.0);
+    } else {
+        local_5 = true;
+    }
+    bool _e83 = local_5;
+    if (_e83) {
+        if (!((_e60 > 0.0))) {
+            local_7 = (_e61 > 0.0);
+        } else {
+            local_7 = true;
+        }
+        bool _e94 = local_7;
+        if (!(_e94)) {
+            local_8 = (_e62 > 0.0);
+        } else {
+            local_8 = true;
+        }
+        bool _e101 = local_8;
+        local_6 = _e101;
+    } else {
+        local_6 = false;
+    }
+    bool _e103 = local_6;
+    if (_e103) {
+        return miss;
+    }
+    float det = ((_e60 + _e61) + _e62);
+    if ((det == 0.0)) {
+        return miss;
+    }
+    float t_scaled = (((_e60 * (sh.s.z * a_1[sh.kz])) + (_e61 * (sh.s.z * b[sh.kz]))) + (_e62 * (sh.s.z * c[sh.kz])));
+    float t = (t_scaled / det);
+    if ((t > 0.0)) {
+        local_9 = (t < t_max_1);
+    } else {
+        local_9 = false;
+    }
+    bool _e135 = local_9;
+    if (!(_e135)) {
+        return miss;
+    }
+    return vec4(t, (_e61 / det), (_e62 / det), det);
+}
+
+uvec3 bvh_push_order(uint left, float t_left, float t_right) {
+    bool local_10 = false;
+    bool hit_left = (t_left >= 0.0);
+    bool hit_right = (t_right >= 0.0);
+    if (hit_left) {
+        local_10 = hit_right;
+    } else {
+        local_10 = false;
+    }
+    bool _e10 = local_10;
+    if (_e10) {
+        if ((t_left <= t_right)) {
+            return uvec3((left + 1u), left, 2u);
+        }
+        return uvec3(left, (left + 1u), 2u);
+    }
+    if (hit_left) {
+        return uvec3(left, 0u, 1u);
+    }
+    if (hit_right) {
+        return uvec3((left + 1u), 0u, 1u);
+    }
+    return uvec3(0u, 0u, 0u);
+}
+
+vec3 bvh_transform(vec4 m[3], vec3 p_1, float w) {
+    vec4 h = vec4(p_1, w);
+    return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
+}
+
+Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
+    Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint top = 0u;
+    uint s = 0u;
+    bool local_11 = false;
+    uint k = 0u;
+    uint stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size = 0u;
+    uint s_1 = 0u;
+    bool local_12 = false;
+    uint j = 0u;
+    hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    uint _e13 = _group_0_binding_7_cs.instance_count;
+    if ((_e13 == 0u)) {
+        Hit _e16 = hit;
+        return _e16;
+    }
+    vec3 _e17 = bvh_safe_direction(direction);
+    vec3 world_inv = (vec3(1.0) / _e17);
+    uint _e27 = _group_0_binding_7_cs.tlas_root;
+    top_stack[0] = _e27;
+    top = 1u;
+    while(true) {
+        uint _e29 = top;
+        if ((_e29 > 0u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e32 = top;
+            top = (_e32 - 1u);
+            uint _e36 = top;
+            uint _e38 = top_stack[_e36];
+            BvhNode node = _group_0_binding_8_cs[_e38];
+            float _e44 = hit.t;
+            float _e45 = bvh_slab(node.lo, node.hi, origin_2, world_inv, _e44);
+            if ((_e45 < 0.0)) {
+                continue;
+            }
+            if ((node.count == 0u)) {
+                BvhNode left_1 = _group_0_binding_8_cs[node.left_or_first];
+                BvhNode right = _group_0_binding_8_cs[(node.left_or_first + 1u)];
+                float _e64 = hit.t;
+                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e64);
+                float _e69 = hit.t;
+                float _e70 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e69);
+                uvec3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                s = 0u;
+                bool loop_init = true;
+                while(true) {
+                    if (!loop_init) {
+                        uint _e92 = s;
+                        s = (_e92 + 1u);
+                    }
+                    loop_init = false;
+                    uint _e75 = s;
+                    if ((_e75 < _e72.z)) {
+                        uint _e80 = top;
+                        local_11 = (_e80 < BVH_STACK);
+                    } else {
+                        local_11 = false;
+                    }
+                    bool _e84 = local_11;
+                    if (_e84) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e85 = top;
+                        uint _e87 = s;
+                        top_stack[_e85] = _e72[_e87];
+                        uint _e89 = top;
+                        top = (_e89 + 1u);
+                    }
+                }
+                continue;
+            }
+            k = 0u;
+            bool loop_init_1 = true;
+            while(true) {
+                if (!loop_init_1) {
+                    uint _e228 = k;
+                    k = (_e228 + 1u);
+                }
+                loop_init_1 = false;
+                uint _e97 = k;
+                if ((_e97 < node.count)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e101 = k;
+                    uint instance_index = (node.left_or_first + _e101);
+                    BvhInstance instance = _group_0_binding_10_cs[instance_index];
+                    vec3 _e108 = bvh_transform(instance.world_to_object, origin_2, 1.0);
+                    vec3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
+                    vec3 _e112 = bvh_safe_direction(_e111);
+                    vec3 inv = (vec3(1.0) / _e112);
+                    vec3 _e116 = bvh_safe_direction(_e111);
+                    Shear _e117 = bvh_shear(_e116);
+                    stack = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size = 1u;
+                    stack[0] = instance.blas_root;
+                    while(true) {
+                        uint _e124 = size;
+                        if ((_e124 > 0u)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e127 = size;
+                            size = (_e127 - 1u);
+                            uint _e131 = size;
+                            uint _e133 = stack[_e131];
+                            BvhNode n = _group_0_binding_8_cs[_e133];
+                            float _e139 = hit.t;
+                            float _e140 = bvh_slab(n.lo, n.hi, _e108, inv, _e139);
+                            if ((_e140 < 0.0)) {
+                                continue;
+                            }
+                            if ((n.count == 0u)) {
+                                BvhNode left_2 = _group_0_binding_8_cs[n.left_or_first];
+                                BvhNode right_1 = _group_0_binding_8_cs[(n.left_or_first + 1u)];
+                                float _e159 = hit.t;
+                                float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
+                                float _e164 = hit.t;
+                                float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
+                                uvec3 _e167 = bvh_push_order(n.left_or_first, _e160, _e165);
+                                s_1 = 0u;
+                                bool loop_init_2 = true;
+                                while(true) {
+                                    if (!loop_init_2) {
+                                        uint _e187 = s_1;
+                                        s_1 = (_e187 + 1u);
+                                    }
+                                    loop_init_2 = false;
+                                    uint _e170 = s_1;
+                                    if ((_e170 < _e167.z)) {
+                                        uint _e175 = size;
+                                        local_12 = (_e175 < BVH_STACK);
+                                    } else {
+                                        local_12 = false;
+                                    }
+                                    bool _e179 = local_12;
+                                    if (_e179) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e180 = size;
+                                        uint _e182 = s_1;
+                                        stack[_e180] = _e167[_e182];
+                                        uint _e184 = size;
+                                        size = (_e184 + 1u);
+                                    }
+                                }
+                                continue;
+                            }
+                            j = 0u;
+                            bool loop_init_3 = true;
+                            while(true) {
+                                if (!loop_init_3) {
+                                    uint _e225 = j;
+                                    j = (_e225 + 1u);
+                                }
+                                loop_init_3 = false;
+                                uint _e192 = j;
+                                if ((_e192 < n.count)) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e196 = j;
+                                    uint index = (n.left_or_first + _e196);
+                                    BvhTriangle tri = _group_0_binding_9_cs[index];
+                                    float _e205 = hit.t;
+                                    vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
+                                    if ((_e206.x > 0.0)) {
+                                        vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
+                                        hit = Hit(_e206.x, index, _e206.y, _e206.z, (dot(normal, _e111) < 0.0), instance_index);
+                                        if (any_hit) {
+                                            Hit _e224 = hit;
+                                            return _e224;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e231 = hit;
+    return _e231;
+}
+
+void write_hit(uint i, Ray ray, bool any_hit_1) {
+    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_1);
+    _group_0_binding_1_cs[(2u * i)] = uvec4(floatBitsToUint(_e9.t), floatBitsToUint(_e9.u), floatBitsToUint(_e9.v), (_e9.front ? 1u : 0u));
+    _group_0_binding_1_cs[((2u * i) + 1u)] = uvec4(_e9.triangle, _e9.instance, 0u, 0u);
+    return;
+}
+
+void main() {
+    uvec3 id = gl_GlobalInvocationID;
+    bool local = false;
+    if ((id.x < uint(_group_0_binding_0_cs.length()))) {
+        local = (((2u * id.x) + 1u) < uint(_group_0_binding_1_cs.length()));
+    } else {
+        local = false;
+    }
+    bool _e16 = local;
+    if (_e16) {
+        Ray _e21 = _group_0_binding_0_cs[id.x];
+        write_hit(id.x, _e21, false);
+        return;
+    } else {
+        return;
+    }
+}
+

@@ -1,0 +1,913 @@
+#version 450 core
+#extension GL_ARB_compute_shader : require
+#extension GL_ARB_shader_storage_buffer_object : require
+layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
+
+struct BvhNode {
+    vec3 lo;
+    uint left_or_first;
+    vec3 hi;
+    uint count;
+};
+struct BvhTriangle {
+    vec3 v0_;
+    uint material;
+    vec3 v1_;
+    uint source;
+    vec3 v2_;
+    uint mesh;
+};
+struct BvhInstance {
+    vec4 world_to_object[3];
+    uint blas_root;
+    uint source;
+    uint pad0_;
+    uint pad1_;
+};
+struct BvhParams {
+    uint tlas_root;
+    uint instance_count;
+    uint pad0_;
+    uint pad1_;
+};
+struct Hit {
+    float t;
+    uint triangle;
+    float u;
+    float v;
+    bool front;
+    uint instance;
+};
+struct Shear {
+    uint kx;
+    uint ky;
+    uint kz;
+    vec3 s;
+};
+struct ShadeMaterial {
+    vec3 albedo;
+    uint pad0_;
+    vec3 emission;
+    uint pad1_;
+};
+struct ShadeLight {
+    vec3 vector;
+    uint kind;
+    vec3 power;
+    float range;
+    vec3 spot_direction;
+    float cos_outer;
+    float cos_inner;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
+};
+struct ShadeParams {
+    vec3 sky_zenith;
+    uint light_count;
+    vec3 sky_horizon;
+    uint sky_gradient;
+};
+struct TraceParams {
+    mat3x3 rotation;
+    vec3 origin;
+    uint rays_per_probe;
+    vec3 spacing;
+    uint fixed_rays;
+    uvec3 counts;
+    float max_distance;
+    float backface_scale;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
+};
+const uint SFIB_GOLDEN_Q32_ = 2654435769u;
+const float SFIB_HALF_PI = 1.5707964;
+const float SFIB_SQRT_HALF = 0.70710677;
+const uint F32_SIGN = 2147483648u;
+const uint F32_EXPONENT = 2139095040u;
+const uint F32_MAX_BITS = 2139095039u;
+const float F16_MAX = 65504.0;
+const uint RGB9E5_MAX_BITS = 1199538176u;
+const uint ENCODING_F32_ = 0u;
+const uint ENCODING_F16_ = 1u;
+const uint ENCODING_R11G11B10F = 2u;
+const uint ENCODING_RGB9E5_ = 3u;
+const uint BVH_NO_HIT = 4294967295u;
+const uint BVH_STACK = 64u;
+const float PI = 3.1415927;
+const uint LIGHT_SUN = 0u;
+const uint LIGHT_POINT = 1u;
+const uint LIGHT_SPOT = 2u;
+const float SUN_DISTANCE = 1e30;
+const uint WORKGROUP_SIZE = 64u;
+const uint RAY_ENCODING = 0u;
+
+layout(std140, binding = 1) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
+
+layout(std430, binding = 1) readonly buffer type_11_block_1Compute { BvhNode _group_0_binding_8_cs[]; };
+
+layout(std430, binding = 2) readonly buffer type_12_block_2Compute { BvhTriangle _group_0_binding_9_cs[]; };
+
+layout(std430, binding = 3) readonly buffer type_13_block_3Compute { BvhInstance _group_0_binding_10_cs[]; };
+
+layout(std430, binding = 4) readonly buffer type_15_block_4Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+
+layout(std430, binding = 5) readonly buffer type_16_block_5Compute { ShadeLight _group_0_binding_12_cs[]; };
+
+layout(std140, binding = 2) uniform ShadeParams_block_6Compute { ShadeParams _group_0_binding_13_cs; };
+
+layout(std140, binding = 0) uniform TraceParams_block_7Compute { TraceParams _group_0_binding_0_cs; };
+
+layout(std430, binding = 0) buffer type_17_block_8Compute { uint _group_0_binding_1_cs[]; };
+
+
+vec2 sfib_cos_sin_turns(uint turns) {
+    uint quadrant = (turns >> 22u);
+    float f = (float((turns & 4194303u)) * 2.3841858e-7);
+    float x_3 = ((f - 0.5) * SFIB_HALF_PI);
+    float x2_ = (x_3 * x_3);
+    float s_2 = (x_3 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
+    float c_5 = (1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (2.4801588e-5 + (x2_ * -2.755732e-7))))))))));
+    float cos_a = ((c_5 - s_2) * SFIB_SQRT_HALF);
+    float sin_a = ((s_2 + c_5) * SFIB_SQRT_HALF);
+    switch(quadrant) {
+        case 0u: {
+            return vec2(cos_a, sin_a);
+        }
+        case 1u: {
+            return vec2(-(sin_a), cos_a);
+        }
+        case 2u: {
+            return vec2(-(cos_a), -(sin_a));
+        }
+        default: {
+            return vec2(sin_a, -(cos_a));
+        }
+    }
+}
+
+vec3 sfib_direction(uint i, uint n) {
+    uint turns_1 = ((i * SFIB_GOLDEN_Q32_) >> 8u);
+    vec2 _e6 = sfib_cos_sin_turns(turns_1);
+    float nf = float(n);
+    float cos_theta = (float(((int(n) - (2 * int(i))) - 1)) / nf);
+    float sin_theta = (sqrt((float(((2u * i) + 1u)) * float((((2u * n) - (2u * i)) - 1u)))) / nf);
+    return vec3((_e6.x * sin_theta), (_e6.y * sin_theta), cos_theta);
+}
+
+vec3 probe_ray_direction(uint i_1, uint n_1, uint fixed_, mat3x3 rotation) {
+    uint fixed_count = min(fixed_, n_1);
+    if ((i_1 < fixed_count)) {
+        vec3 _e6 = sfib_direction(i_1, fixed_count);
+        return _e6;
+    }
+    vec3 _e9 = sfib_direction((i_1 - fixed_count), (n_1 - fixed_count));
+    return (rotation * _e9);
+}
+
+uint f32_sanitized_bits(float x) {
+    uint bits_1 = floatBitsToUint(x);
+    uint magnitude = (bits_1 & 2147483647u);
+    if ((magnitude > F32_EXPONENT)) {
+        return 0u;
+    }
+    if ((magnitude == F32_EXPONENT)) {
+        return ((bits_1 & F32_SIGN) | F32_MAX_BITS);
+    }
+    if ((magnitude < 8388608u)) {
+        return (bits_1 & F32_SIGN);
+    }
+    return bits_1;
+}
+
+uvec3 encode_f32_(vec3 c) {
+    uint _e2 = f32_sanitized_bits(c.x);
+    uint _e4 = f32_sanitized_bits(c.y);
+    uint _e6 = f32_sanitized_bits(c.z);
+    return uvec3(_e2, _e4, _e6);
+}
+
+uvec2 encode_f16_(vec3 c_1) {
+    uvec3 _e1 = encode_f32_(c_1);
+    vec3 s_3 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
+    return uvec2(packHalf2x16(s_3.xy), packHalf2x16(vec2(s_3.z, 0.0)));
+}
+
+uint shift_round_even(uint full, uint shift) {
+    if ((shift == 0u)) {
+        return full;
+    }
+    if ((shift > 24u)) {
+        return 0u;
+    }
+    uint half_ = (1u << (shift - 1u));
+    return ((((full + half_) - 1u) + ((full >> shift) & 1u)) >> shift);
+}
+
+uint ufloat_from_f32_(float x_1, uint mantissa_bits) {
+    uint encoded = 0u;
+    uint max_finite = ((30u << mantissa_bits) | ((1u << mantissa_bits) - 1u));
+    uint _e9 = f32_sanitized_bits(x_1);
+    if (((_e9 & F32_SIGN) != 0u)) {
+        return 0u;
+    }
+    uint exponent = (_e9 >> 23u);
+    if ((exponent == 0u)) {
+        return 0u;
+    }
+    uint mantissa = (_e9 & 8388607u);
+    if ((exponent >= 113u)) {
+        uint rebiased = (((exponent - 112u) << 23u) | mantissa);
+        uint shift_1 = (23u - mantissa_bits);
+        uint half_1 = (1u << (shift_1 - 1u));
+        encoded = ((((rebiased + half_1) - 1u) + ((rebiased >> shift_1) & 1u)) >> shift_1);
+    } else {
+        uint _e49 = shift_round_even((mantissa | 8388608u), ((136u - mantissa_bits) - exponent));
+        encoded = _e49;
+    }
+    uint _e50 = encoded;
+    return min(_e50, max_finite);
+}
+
+uint encode_r11g11b10f(vec3 c_2) {
+    uint _e3 = ufloat_from_f32_(c_2.x, 6u);
+    uint _e6 = ufloat_from_f32_(c_2.y, 6u);
+    uint _e12 = ufloat_from_f32_(c_2.z, 5u);
+    return ((_e3 | (_e6 << 11u)) | (_e12 << 22u));
+}
+
+uint rgb9e5_channel_bits(float x_2) {
+    bool local_1 = false;
+    uint _e1 = f32_sanitized_bits(x_2);
+    if (!(((_e1 & F32_SIGN) != 0u))) {
+        local_1 = ((_e1 >> 23u) == 0u);
+    } else {
+        local_1 = true;
+    }
+    bool _e14 = local_1;
+    if (_e14) {
+        return 0u;
+    }
+    return min(_e1, RGB9E5_MAX_BITS);
+}
+
+uint rgb9e5_mantissa(uint bits, uint shared_exponent) {
+    if ((bits == 0u)) {
+        return 0u;
+    }
+    uint shift_2 = ((126u + shared_exponent) - (bits >> 23u));
+    if ((shift_2 > 24u)) {
+        return 0u;
+    }
+    return ((((bits & 8388607u) | 8388608u) + (1u << (shift_2 - 1u))) >> shift_2);
+}
+
+uint encode_rgb9e5_(vec3 c_3) {
+    int shared_exponent_1 = 0;
+    uint _e2 = rgb9e5_channel_bits(c_3.x);
+    uint _e4 = rgb9e5_channel_bits(c_3.y);
+    uint _e6 = rgb9e5_channel_bits(c_3.z);
+    uint largest = max(_e2, max(_e4, _e6));
+    if ((largest == 0u)) {
+        return 0u;
+    }
+    shared_exponent_1 = (max((int((largest >> 23u)) - 127), -16) + 16);
+    int _e22 = shared_exponent_1;
+    uint _e24 = rgb9e5_mantissa(largest, uint(_e22));
+    if ((_e24 == 512u)) {
+        int _e27 = shared_exponent_1;
+        shared_exponent_1 = (_e27 + 1);
+    }
+    int _e30 = shared_exponent_1;
+    uint e = uint(_e30);
+    uint _e32 = rgb9e5_mantissa(_e2, e);
+    uint _e33 = rgb9e5_mantissa(_e4, e);
+    uint _e37 = rgb9e5_mantissa(_e6, e);
+    return (((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u));
+}
+
+uint encoding_words(uint encoding) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+uvec3 encode_words(uint encoding_1, vec3 c_4) {
+    switch(encoding_1) {
+        case 0u: {
+            uvec3 _e2 = encode_f32_(c_4);
+            return _e2;
+        }
+        case 1u: {
+            uvec2 _e3 = encode_f16_(c_4);
+            return uvec3(_e3, 0u);
+        }
+        case 2u: {
+            uint _e6 = encode_r11g11b10f(c_4);
+            return uvec3(_e6, 0u, 0u);
+        }
+        default: {
+            uint _e10 = encode_rgb9e5_(c_4);
+            return uvec3(_e10, 0u, 0u);
+        }
+    }
+}
+
+vec3 bvh_safe_direction(vec3 d) {
+    vec3 tiny = mix(vec3(-1e-30), vec3(1e-30), greaterThanEqual(d, vec3(0.0)));
+    return mix(d, tiny, lessThan(abs(d), vec3(1e-30)));
+}
+
+float bvh_slab(vec3 lo, vec3 hi, vec3 origin, vec3 inv_dir, float t_max) {
+    vec3 t0_ = ((lo - origin) * inv_dir);
+    vec3 t1_ = ((hi - origin) * inv_dir);
+    vec3 near = min(t0_, t1_);
+    vec3 far = max(t0_, t1_);
+    float enter = max(max(near.x, near.y), max(near.z, 0.0));
+    float exit = min(min(far.x, far.y), min(far.z, t_max));
+    return ((enter <= exit) ? enter : -1.0);
+}
+
+Shear bvh_shear(vec3 d_1) {
+    uint kz = 2u;
+    bool local_2 = false;
+    uint kx = 0u;
+    uint ky = 0u;
+    vec3 a = abs(d_1);
+    if ((a.x > a.y)) {
+        local_2 = (a.x > a.z);
+    } else {
+        local_2 = false;
+    }
+    bool _e13 = local_2;
+    if (_e13) {
+        kz = 0u;
+    } else {
+        if ((a.y > a.z)) {
+            kz = 1u;
+        }
+    }
+    uint _e19 = kz;
+    kx = ((_e19 + 1u) % 3u);
+    uint _e25 = kx;
+    ky = ((_e25 + 1u) % 3u);
+    uint _e31 = kz;
+    if ((d_1[_e31] < 0.0)) {
+        uint swap = kx;
+        uint _e36 = ky;
+        kx = _e36;
+        ky = swap;
+    }
+    uint _e37 = kx;
+    uint _e38 = ky;
+    uint _e39 = kz;
+    uint _e40 = kx;
+    uint _e42 = kz;
+    uint _e45 = ky;
+    uint _e47 = kz;
+    uint _e50 = kz;
+    return Shear(_e37, _e38, _e39, vec3((d_1[_e40] / d_1[_e42]), (d_1[_e45] / d_1[_e47]), (1.0 / d_1[_e50])));
+}
+
+float bvh_edge(vec2 p, vec2 q) {
+    bool local_3 = false;
+    bool local_4 = false;
+    if (!((p.x < q.x))) {
+        if ((p.x == q.x)) {
+            local_4 = (p.y < q.y);
+        } else {
+            local_4 = false;
+        }
+        bool _e17 = local_4;
+        local_3 = _e17;
+    } else {
+        local_3 = true;
+    }
+    bool _e19 = local_3;
+    if (_e19) {
+        return ((p.x * q.y) - (p.y * q.x));
+    }
+    return -(((q.x * p.y) - (q.y * p.x)));
+}
+
+vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t_max_1) {
+    bool local_5 = false;
+    bool local_6 = false;
+    bool local_7 = false;
+    bool local_8 = false;
+    bool local_9 = false;
+    bool local_10 = false;
+    vec3 a_1 = (v0_ - origin_1);
+    vec3 b = (v1_ - origin_1);
+    vec3 c_6 = (v2_ - origin_1);
+    vec2 a2_ = vec2((a_1[sh.kx] - (sh.s.x * a_1[sh.kz])), (a_1[sh.ky] - (sh.s.y * a_1[sh.kz])));
+    vec2 b2_ = vec2((b[sh.kx] - (sh.s.x * b[sh.kz])), (b[sh.ky] - (sh.s.y * b[sh.kz])));
+    vec2 c2_ = vec2((c_6[sh.kx] - (sh.s.x * c_6[sh.kz])), (c_6[sh.ky] - (sh.s.y * c_6[sh.kz])));
+    float _e60 = bvh_edge(c2_, b2_);
+    float _e61 = bvh_edge(a2_, c2_);
+    float _e62 = bvh_edge(b2_, a2_);
+    vec4 miss = vec4(-1.0, 0.0, 0.0, 0.0);
+    if (!((_e60 < 0.0))) {
+        local_5 = (_e61 < 0.0);
+    } else {
+        local_5 = true;
+    }
+    bool _e76 = local_5;
+    if (!(_e76)) {
+        local_6 = (_e62 < 0.0);
+    } else {
+        local_6 = true;
+    }
+    bool _e83 = local_6;
+    if (_e83) {
+        if (!((_e60 > 0.0))) {
+            local_8 = (_e61 > 0.0);
+        } else {
+            local_8 = true;
+        }
+        bool _e94 = local_8;
+        if (!(_e94)) {
+            local_9 = (_e62 > 0.0);
+        } else {
+            local_9 = true;
+        }
+        bool _e101 = local_9;
+        local_7 = _e101;
+    } else {
+        local_7 = false;
+    }
+    bool _e103 = local_7;
+    if (_e103) {
+        return miss;
+    }
+    float det = ((_e60 + _e61) + _e62);
+    if ((det == 0.0)) {
+        return miss;
+    }
+    float t_scaled = (((_e60 * (sh.s.z * a_1[sh.kz])) + (_e61 * (sh.s.z * b[sh.kz]))) + (_e62 * (sh.s.z * c_6[sh.kz])));
+    float t = (t_scaled / det);
+    if ((t > 0.0)) {
+        local_10 = (t < t_max_1);
+    } else {
+        local_10 = false;
+    }
+    bool _e135 = local_10;
+    if (!(_e135)) {
+        return miss;
+    }
+    return vec4(t, (_e61 / det), (_e62 / det), det);
+}
+
+uvec3 bvh_push_order(uint left, float t_left, float t_right) {
+    bool local_11 = false;
+    bool hit_left = (t_left >= 0.0);
+    bool hit_right = (t_right >= 0.0);
+    if (hit_left) {
+        local_11 = hit_right;
+    } else {
+        local_11 = false;
+    }
+    bool _e10 = local_11;
+    if (_e10) {
+        if ((t_left <= t_right)) {
+            return uvec3((left + 1u), left, 2u);
+        }
+        return uvec3(left, (left + 1u), 2u);
+    }
+    if (hit_left) {
+        return uvec3(left, 0u, 1u);
+    }
+    if (hit_right) {
+        return uvec3((left + 1u), 0u, 1u);
+    }
+    return uvec3(0u, 0u, 0u);
+}
+
+vec3 bvh_transform(vec4 m[3], vec3 p_1, float w_1) {
+    vec4 h = vec4(p_1, w_1);
+    return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
+}
+
+Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
+    Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint top = 0u;
+    uint s = 0u;
+    bool local_12 = false;
+    uint k = 0u;
+    uint stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size = 0u;
+    uint s_1 = 0u;
+    bool local_13 = false;
+    uint j = 0u;
+    hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    uint _e13 = _group_0_binding_7_cs.instance_count;
+    if ((_e13 == 0u)) {
+        Hit _e16 = hit;
+        return _e16;
+    }
+    vec3 _e17 = bvh_safe_direction(direction);
+    vec3 world_inv = (vec3(1.0) / _e17);
+    uint _e27 = _group_0_binding_7_cs.tlas_root;
+    top_stack[0] = _e27;
+    top = 1u;
+    while(true) {
+        uint _e29 = top;
+        if ((_e29 > 0u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e32 = top;
+            top = (_e32 - 1u);
+            uint _e36 = top;
+            uint _e38 = top_stack[_e36];
+            BvhNode node = _group_0_binding_8_cs[_e38];
+            float _e44 = hit.t;
+            float _e45 = bvh_slab(node.lo, node.hi, origin_2, world_inv, _e44);
+            if ((_e45 < 0.0)) {
+                continue;
+            }
+            if ((node.count == 0u)) {
+                BvhNode left_1 = _group_0_binding_8_cs[node.left_or_first];
+                BvhNode right = _group_0_binding_8_cs[(node.left_or_first + 1u)];
+                float _e64 = hit.t;
+                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e64);
+                float _e69 = hit.t;
+                float _e70 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e69);
+                uvec3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                s = 0u;
+                bool loop_init = true;
+                while(true) {
+                    if (!loop_init) {
+                        uint _e92 = s;
+                        s = (_e92 + 1u);
+                    }
+                    loop_init = false;
+                    uint _e75 = s;
+                    if ((_e75 < _e72.z)) {
+                        uint _e80 = top;
+                        local_12 = (_e80 < BVH_STACK);
+                    } else {
+                        local_12 = false;
+                    }
+                    bool _e84 = local_12;
+                    if (_e84) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e85 = top;
+                        uint _e87 = s;
+                        top_stack[_e85] = _e72[_e87];
+                        uint _e89 = top;
+                        top = (_e89 + 1u);
+                    }
+                }
+                continue;
+            }
+            k = 0u;
+            bool loop_init_1 = true;
+            while(true) {
+                if (!loop_init_1) {
+                    uint _e228 = k;
+                    k = (_e228 + 1u);
+                }
+                loop_init_1 = false;
+                uint _e97 = k;
+                if ((_e97 < node.count)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e101 = k;
+                    uint instance_index = (node.left_or_first + _e101);
+                    BvhInstance instance = _group_0_binding_10_cs[instance_index];
+                    vec3 _e108 = bvh_transform(instance.world_to_object, origin_2, 1.0);
+                    vec3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
+                    vec3 _e112 = bvh_safe_direction(_e111);
+                    vec3 inv = (vec3(1.0) / _e112);
+                    vec3 _e116 = bvh_safe_direction(_e111);
+                    Shear _e117 = bvh_shear(_e116);
+                    stack = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size = 1u;
+                    stack[0] = instance.blas_root;
+                    while(true) {
+                        uint _e124 = size;
+                        if ((_e124 > 0u)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e127 = size;
+                            size = (_e127 - 1u);
+                            uint _e131 = size;
+                            uint _e133 = stack[_e131];
+                            BvhNode n_6 = _group_0_binding_8_cs[_e133];
+                            float _e139 = hit.t;
+                            float _e140 = bvh_slab(n_6.lo, n_6.hi, _e108, inv, _e139);
+                            if ((_e140 < 0.0)) {
+                                continue;
+                            }
+                            if ((n_6.count == 0u)) {
+                                BvhNode left_2 = _group_0_binding_8_cs[n_6.left_or_first];
+                                BvhNode right_1 = _group_0_binding_8_cs[(n_6.left_or_first + 1u)];
+                                float _e159 = hit.t;
+                                float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
+                                float _e164 = hit.t;
+                                float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
+                                uvec3 _e167 = bvh_push_order(n_6.left_or_first, _e160, _e165);
+                                s_1 = 0u;
+                                bool loop_init_2 = true;
+                                while(true) {
+                                    if (!loop_init_2) {
+                                        uint _e187 = s_1;
+                                        s_1 = (_e187 + 1u);
+                                    }
+                                    loop_init_2 = false;
+                                    uint _e170 = s_1;
+                                    if ((_e170 < _e167.z)) {
+                                        uint _e175 = size;
+                                        local_13 = (_e175 < BVH_STACK);
+                                    } else {
+                                        local_13 = false;
+                                    }
+                                    bool _e179 = local_13;
+                                    if (_e179) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e180 = size;
+                                        uint _e182 = s_1;
+                                        stack[_e180] = _e167[_e182];
+                                        uint _e184 = size;
+                                        size = (_e184 + 1u);
+                                    }
+                                }
+                                continue;
+                            }
+                            j = 0u;
+                            bool loop_init_3 = true;
+                            while(true) {
+                                if (!loop_init_3) {
+                                    uint _e225 = j;
+                                    j = (_e225 + 1u);
+                                }
+                                loop_init_3 = false;
+                                uint _e192 = j;
+                                if ((_e192 < n_6.count)) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e196 = j;
+                                    uint index = (n_6.left_or_first + _e196);
+                                    BvhTriangle tri = _group_0_binding_9_cs[index];
+                                    float _e205 = hit.t;
+                                    vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
+                                    if ((_e206.x > 0.0)) {
+                                        vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
+                                        hit = Hit(_e206.x, index, _e206.y, _e206.z, (dot(normal, _e111) < 0.0), instance_index);
+                                        if (any_hit) {
+                                            Hit _e224 = hit;
+                                            return _e224;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e231 = hit;
+    return _e231;
+}
+
+vec3 bvh_hit_normal(Hit hit_1) {
+    BvhTriangle tri_1 = _group_0_binding_9_cs[hit_1.triangle];
+    vec4 m_1[3] = _group_0_binding_10_cs[hit_1.instance].world_to_object;
+    vec3 n_7 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+    vec3 world = vec3((((m_1[0].x * n_7.x) + (m_1[1].x * n_7.y)) + (m_1[2].x * n_7.z)), (((m_1[0].y * n_7.x) + (m_1[1].y * n_7.y)) + (m_1[2].y * n_7.z)), (((m_1[0].z * n_7.x) + (m_1[1].z * n_7.y)) + (m_1[2].z * n_7.z)));
+    return normalize(world);
+}
+
+vec3 sky_radiance(vec3 direction_1) {
+    uint _e3 = _group_0_binding_13_cs.sky_gradient;
+    if ((_e3 == 0u)) {
+        vec3 _e8 = _group_0_binding_13_cs.sky_zenith;
+        return _e8;
+    }
+    float t_1 = clamp(direction_1.y, 0.0, 1.0);
+    vec3 _e15 = _group_0_binding_13_cs.sky_horizon;
+    vec3 _e18 = _group_0_binding_13_cs.sky_zenith;
+    vec3 _e21 = _group_0_binding_13_cs.sky_horizon;
+    return (_e15 + ((_e18 - _e21) * t_1));
+}
+
+vec3 offset_ray_origin(vec3 p_2, vec3 n_2) {
+    ivec3 steps = ivec3((256.0 * n_2));
+    vec3 moved = intBitsToFloat((floatBitsToInt(p_2) + mix(steps, -(steps), lessThan(p_2, vec3(0.0)))));
+    return mix(moved, (p_2 + (n_2 * 1.5258789e-5)), lessThan(abs(p_2), vec3(0.03125)));
+}
+
+float range_window(float distance_1, float range) {
+    float x_4 = (distance_1 / range);
+    float w_2 = clamp((1.0 - (((x_4 * x_4) * x_4) * x_4)), 0.0, 1.0);
+    return (w_2 * w_2);
+}
+
+float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
+    if ((cos_inner <= cos_outer)) {
+        return ((cos_angle >= cos_outer) ? 1.0 : 0.0);
+    }
+    float t_2 = clamp(((cos_angle - cos_outer) / (cos_inner - cos_outer)), 0.0, 1.0);
+    return ((t_2 * t_2) * (3.0 - (2.0 * t_2)));
+}
+
+vec3 direct_irradiance(vec3 p_3, vec3 n_3) {
+    vec3 total = vec3(0.0);
+    uint i_2 = 0u;
+    bool local_14 = false;
+    bool local_15 = false;
+    float cone = 0.0;
+    bool local_16 = false;
+    vec3 _e2 = offset_ray_origin(p_3, n_3);
+    bool loop_init_4 = true;
+    while(true) {
+        if (!loop_init_4) {
+            uint _e91 = i_2;
+            i_2 = (_e91 + 1u);
+        }
+        loop_init_4 = false;
+        uint _e8 = i_2;
+        uint _e11 = _group_0_binding_13_cs.light_count;
+        if ((_e8 < _e11)) {
+        } else {
+            break;
+        }
+        {
+            uint _e14 = i_2;
+            ShadeLight light = _group_0_binding_12_cs[_e14];
+            if ((light.kind == LIGHT_SUN)) {
+                vec3 l = -(light.vector);
+                float cos_n = dot(n_3, l);
+                if ((cos_n > 0.0)) {
+                    Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
+                    local_14 = (_e29.triangle == BVH_NO_HIT);
+                } else {
+                    local_14 = false;
+                }
+                bool _e34 = local_14;
+                if (_e34) {
+                    vec3 _e35 = total;
+                    total = (_e35 + (light.power * cos_n));
+                }
+                continue;
+            }
+            vec3 to_light = (light.vector - _e2);
+            float distance2_ = dot(to_light, to_light);
+            float distance_2 = sqrt(distance2_);
+            if (!((distance_2 == 0.0))) {
+                local_15 = (distance_2 >= light.range);
+            } else {
+                local_15 = true;
+            }
+            bool _e51 = local_15;
+            if (_e51) {
+                continue;
+            }
+            vec3 l_1 = (to_light / vec3(distance_2));
+            float cos_n_1 = dot(n_3, l_1);
+            if ((cos_n_1 <= 0.0)) {
+                continue;
+            }
+            cone = 1.0;
+            if ((light.kind == LIGHT_SPOT)) {
+                float _e67 = spot_cone(dot(-(l_1), light.spot_direction), light.cos_outer, light.cos_inner);
+                cone = _e67;
+            }
+            float _e68 = cone;
+            if ((_e68 > 0.0)) {
+                Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
+                local_16 = (_e75.triangle == BVH_NO_HIT);
+            } else {
+                local_16 = false;
+            }
+            bool _e80 = local_16;
+            if (_e80) {
+                vec3 _e81 = total;
+                float _e83 = cone;
+                float _e86 = range_window(distance_2, light.range);
+                total = (_e81 + (light.power * (((cos_n_1 * _e83) * _e86) / distance2_)));
+            }
+        }
+    }
+    vec3 _e94 = total;
+    return _e94;
+}
+
+vec3 previous_irradiance(vec3 p_4, vec3 n_4) {
+    return vec3(0.0);
+}
+
+vec3 shade_hit(uint material, vec3 p_5, vec3 n_5) {
+    ShadeMaterial m_2 = _group_0_binding_11_cs[material];
+    vec3 _e6 = direct_irradiance(p_5, n_5);
+    vec3 _e7 = previous_irradiance(p_5, n_5);
+    vec3 irradiance = (_e6 + _e7);
+    return (m_2.emission + ((m_2.albedo * 0.31830987) * irradiance));
+}
+
+vec3 probe_position(uint probe) {
+    uvec3 c_7 = _group_0_binding_0_cs.counts;
+    uvec3 index_1 = uvec3((probe % c_7.x), ((probe / c_7.x) % c_7.y), (probe / (c_7.x * c_7.y)));
+    vec3 _e17 = _group_0_binding_0_cs.origin;
+    vec3 _e20 = _group_0_binding_0_cs.spacing;
+    return (_e17 + (_e20 * vec3(index_1)));
+}
+
+void main() {
+    uvec3 id = gl_GlobalInvocationID;
+    bool local = false;
+    vec3 radiance = vec3(0.0);
+    float distance_ = 0.0;
+    uint w = 0u;
+    uint rays = _group_0_binding_0_cs.rays_per_probe;
+    uint probe_1 = (id.x / rays);
+    uint ray = (id.x % rays);
+    uint _e9 = encoding_words(RAY_ENCODING);
+    uint stride = (_e9 + 1u);
+    uint _e15 = _group_0_binding_0_cs.counts.x;
+    uint _e19 = _group_0_binding_0_cs.counts.y;
+    uint _e24 = _group_0_binding_0_cs.counts.z;
+    if (!((probe_1 >= ((_e15 * _e19) * _e24)))) {
+        local = (((id.x + 1u) * stride) > uint(_group_0_binding_1_cs.length()));
+    } else {
+        local = true;
+    }
+    bool _e38 = local;
+    if (_e38) {
+        return;
+    }
+    vec3 _e39 = probe_position(probe_1);
+    uint _e42 = _group_0_binding_0_cs.fixed_rays;
+    mat3x3 _e45 = _group_0_binding_0_cs.rotation;
+    vec3 _e46 = probe_ray_direction(ray, rays, _e42, _e45);
+    float _e49 = _group_0_binding_0_cs.max_distance;
+    Hit _e51 = bvh_trace(_e39, _e46, _e49, false);
+    float _e57 = _group_0_binding_0_cs.max_distance;
+    distance_ = _e57;
+    if ((_e51.triangle == BVH_NO_HIT)) {
+        vec3 _e62 = sky_radiance(_e46);
+        radiance = _e62;
+    } else {
+        if (!(_e51.front)) {
+            float _e67 = _group_0_binding_0_cs.backface_scale;
+            distance_ = (-(_e67) * _e51.t);
+        } else {
+            vec3 p_6 = (_e39 + (_e46 * _e51.t));
+            uint _e78 = _group_0_binding_9_cs[_e51.triangle].material;
+            vec3 _e79 = bvh_hit_normal(_e51);
+            vec3 _e80 = shade_hit(_e78, p_6, _e79);
+            radiance = _e80;
+            distance_ = _e51.t;
+        }
+    }
+    vec3 _e83 = radiance;
+    uvec3 _e84 = encode_words(RAY_ENCODING, _e83);
+    uint base = (id.x * stride);
+    bool loop_init_5 = true;
+    while(true) {
+        if (!loop_init_5) {
+            uint _e99 = w;
+            w = (_e99 + 1u);
+        }
+        loop_init_5 = false;
+        uint _e89 = w;
+        if (((_e89 + 1u) < stride)) {
+        } else {
+            break;
+        }
+        {
+            uint _e94 = w;
+            uint _e97 = w;
+            _group_0_binding_1_cs[(base + _e94)] = _e84[_e97];
+        }
+    }
+    float _e107 = distance_;
+    _group_0_binding_1_cs[((base + stride) - 1u)] = floatBitsToUint(_e107);
+    return;
+}
+

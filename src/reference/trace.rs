@@ -1,0 +1,79 @@
+//! Twin of kernels/trace.wgsl.
+
+use super::{bvh, sfib, shade};
+use crate::bvh::SceneBvh;
+use crate::reference::encode::Encoding;
+use crate::shade::ShadeBuffers;
+use crate::trace::TraceParams;
+
+/// One ray's result, with what a conformance check needs to spot ties.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TracedRay {
+    pub radiance: [f32; 3],
+    pub distance: f32,
+    pub triangle: u32,
+    /// Smallest barycentric weight of the hit: near 0 means near an edge,
+    /// where either neighbouring triangle is a correct answer.
+    pub edge_weight: f32,
+}
+
+pub fn probe_position(params: &TraceParams, probe: u32) -> [f32; 3] {
+    let c = params.counts;
+    let index = [probe % c[0], (probe / c[0]) % c[1], probe / (c[0] * c[1])];
+    std::array::from_fn(|k| params.origin[k] + params.spacing[k] * index[k] as f32)
+}
+
+pub fn trace_ray(
+    bvh: &SceneBvh,
+    shade: &ShadeBuffers,
+    params: &TraceParams,
+    probe: u32,
+    ray: u32,
+) -> TracedRay {
+    let origin = probe_position(params, probe);
+    let rotation = params.rotation();
+    let direction =
+        sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &rotation);
+    let hit = bvh::trace(bvh, origin, direction, params.max_distance, false);
+    let mut out = TracedRay {
+        radiance: [0.0; 3],
+        distance: params.max_distance,
+        triangle: hit.triangle,
+        edge_weight: 1.0,
+    };
+    if hit.triangle == bvh::NO_HIT {
+        out.radiance = shade::sky_radiance(shade, direction);
+    } else {
+        out.edge_weight = hit.u.min(hit.v).min(1.0 - hit.u - hit.v);
+        if !hit.front {
+            out.distance = -params.backface_scale * hit.t;
+        } else {
+            let p: [f32; 3] = std::array::from_fn(|k| origin[k] + direction[k] * hit.t);
+            let n = bvh::hit_normal(bvh, &hit);
+            let material = bvh.triangles[hit.triangle as usize].material;
+            out.radiance = shade::shade_hit(bvh, shade, material, p, n);
+            out.distance = hit.t;
+        }
+    }
+    out
+}
+
+/// Every ray of every probe, in the kernel's order (probe-major).
+pub fn trace_all(bvh: &SceneBvh, shade: &ShadeBuffers, params: &TraceParams) -> Vec<TracedRay> {
+    let probes: u32 = params.counts.iter().product();
+    let rays = params.rays_per_probe;
+    (0..probes * rays)
+        .map(|i| trace_ray(bvh, shade, params, i / rays, i % rays))
+        .collect()
+}
+
+/// The ray buffer the kernel writes for these rays.
+pub fn ray_buffer(rays: &[TracedRay], encoding: Encoding) -> Vec<u32> {
+    rays.iter()
+        .flat_map(|r| {
+            let mut words = encoding.encode(r.radiance);
+            words.push(r.distance.to_bits());
+            words
+        })
+        .collect()
+}

@@ -1,0 +1,249 @@
+//! Conformance of kernels/trace.wgsl against src/reference/trace.rs: whole
+//! probe grids traced on built-in scenes, at three scales.
+
+use super::{Gpu, Io};
+use crate::compare::{compare_f32, Check, Tolerance};
+use ddgi::backend::{Backend, BufferKind};
+use ddgi::bvh::SceneBvh;
+use ddgi::reference::encode::Encoding;
+use ddgi::reference::trace as twin;
+use ddgi::scene::{builtin, Light, Scene};
+use ddgi::shade::ShadeBuffers;
+use ddgi::trace::{encoding_id, ray_rotation, ray_stride, ProbeGrid, TraceParams, TraceSettings};
+
+/// Shading adds, per light, a sqrt, a division, a dot product and a few
+/// products (each 1 to 2.5 ULP, some fused into fma), then albedo / pi:
+/// 32 ULP relative. Channels near zero come from sums of terms of mixed
+/// size: an absolute floor of 2^-20 of the brightest ray covers those.
+fn radiance_tolerance(brightest: f32) -> Tolerance {
+    Tolerance {
+        ulp: 32,
+        abs: brightest * 9.536_743e-7,
+        reason:
+            "per-light sqrt, division and products, some fused; absolute floor 2^-20 of the peak",
+    }
+}
+
+/// The hit distance is the BVH's t (see cases/bvh.rs), times 0.2 for backfaces.
+fn distance_tolerance(scale: f32) -> Tolerance {
+    Tolerance {
+        ulp: 8,
+        abs: scale * 9.536_743e-7,
+        reason: "the traversal's t: fused sums and one division",
+    }
+}
+
+/// A barycentric weight below this marks a hit next to an edge, where the
+/// GPU may legitimately report the neighbouring triangle (a documented
+/// tie, see cases/bvh.rs): such rays are counted, not compared.
+const EDGE_TIE: f32 = 1e-4;
+
+fn scaled(mut scene: Scene, s: f32) -> Scene {
+    for mesh in &mut scene.meshes {
+        for p in &mut mesh.positions {
+            *p = p.map(|c| c * s);
+        }
+    }
+    for light in &mut scene.lights {
+        match light {
+            Light::Point {
+                position, range, ..
+            }
+            | Light::Spot {
+                position, range, ..
+            } => {
+                *position = position.map(|c| c * s);
+                *range *= s;
+            }
+            Light::Sun { .. } => {}
+        }
+    }
+    scene
+}
+
+/// The Cornell box with a point light and a spot light added, so that every
+/// kind of light and shadow ray runs.
+fn lit_cornell() -> Scene {
+    let mut scene = builtin::cornell();
+    scene.lights.push(Light::Point {
+        position: [0.278, 0.45, 0.28],
+        intensity: [0.3, 0.3, 0.25],
+        range: 2.0,
+    });
+    scene.lights.push(Light::Spot {
+        position: [0.1, 0.5, 0.1],
+        direction: [0.5, -1.0, 0.6],
+        intensity: [0.5, 0.4, 0.3],
+        range: f32::INFINITY,
+        inner_angle: 0.3,
+        outer_angle: 0.6,
+    });
+    scene
+}
+
+fn scenes() -> Vec<(&'static str, Scene, f32)> {
+    vec![
+        ("cornell with point and spot lights", lit_cornell(), 1.0),
+        ("cornell at 1e4 m", scaled(lit_cornell(), 1.8e4), 1e4),
+        ("cornell at 1e-3 m", scaled(lit_cornell(), 1.8e-3), 1e-3),
+        ("two_rooms", builtin::two_rooms(0.2), 10.0),
+        ("maze", builtin::maze(1000), 10.0),
+        ("sky_only", builtin::sky_only(), 1.0),
+    ]
+}
+
+/// A 3x3x3 grid inset in the scene's bounds (a unit cube without geometry).
+fn grid_for(scene: &Scene) -> ProbeGrid {
+    let (lo, hi) = scene.bounds().unwrap_or(([-1.0; 3], [1.0; 3]));
+    let spacing: [f32; 3] = std::array::from_fn(|k| (hi[k] - lo[k]) / 4.0);
+    ProbeGrid {
+        origin: std::array::from_fn(|k| lo[k] + spacing[k]),
+        spacing,
+        counts: [3, 3, 3],
+    }
+}
+
+fn io(bvh: &SceneBvh, shade: &ShadeBuffers, params: &TraceParams, words: usize) -> Vec<(u32, Io)> {
+    let storage = |b: &[u8]| {
+        Io::Input(
+            BufferKind::Storage,
+            if b.is_empty() {
+                vec![0; 64]
+            } else {
+                b.to_vec()
+            },
+        )
+    };
+    vec![
+        (
+            0,
+            Io::Input(BufferKind::Uniform, bytemuck::bytes_of(params).to_vec()),
+        ),
+        (1, Io::Output(4 * words)),
+        (
+            7,
+            Io::Input(
+                BufferKind::Uniform,
+                bytemuck::bytes_of(&bvh.params).to_vec(),
+            ),
+        ),
+        (8, storage(bytemuck::cast_slice(&bvh.nodes))),
+        (9, storage(bytemuck::cast_slice(&bvh.triangles))),
+        (10, storage(bytemuck::cast_slice(&bvh.instances))),
+        (11, storage(bytemuck::cast_slice(&shade.materials))),
+        (12, storage(bytemuck::cast_slice(&shade.lights))),
+        (
+            13,
+            Io::Input(
+                BufferKind::Uniform,
+                bytemuck::bytes_of(&shade.params).to_vec(),
+            ),
+        ),
+    ]
+}
+
+pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
+    let mut checks = Vec::new();
+    for (name, scene, scale) in scenes() {
+        let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
+        let encodings: &[Encoding] = if name.starts_with("cornell with") {
+            &Encoding::ALL
+        } else {
+            &[Encoding::F32]
+        };
+        let bvh = SceneBvh::build(&scene);
+        let shade = ShadeBuffers::from_scene(&scene);
+        let grid = grid_for(&scene);
+        for &encoding in encodings {
+            let settings = TraceSettings {
+                rays_per_probe: 128,
+                max_distance: 4.0 * scale,
+                encoding,
+                ..Default::default()
+            };
+            let params = TraceParams::new(&grid, &settings, &ray_rotation(11, 0));
+            let rays = twin::trace_all(&bvh, &shade, &params);
+            let stride = ray_stride(encoding);
+            gpu.recompile(&[("RAY_ENCODING", f64::from(encoding_id(encoding)))])?;
+            let out = gpu.run(
+                &io(&bvh, &shade, &params, rays.len() * stride),
+                rays.len() as u32,
+            )?;
+            let expected = twin::ray_buffer(&rays, encoding);
+            checks.extend(compare_rays(
+                &format!("{name} ({encoding:?})"),
+                &out[0],
+                &expected,
+                &rays,
+                encoding,
+                scale,
+            ));
+        }
+    }
+    Ok(checks)
+}
+
+fn compare_rays(
+    name: &str,
+    got: &[u32],
+    want: &[u32],
+    rays: &[twin::TracedRay],
+    encoding: Encoding,
+    scale: f32,
+) -> Vec<Check> {
+    let stride = ray_stride(encoding);
+    let decode = |words: &[u32], i: usize| {
+        let w = &words[i * stride..(i + 1) * stride];
+        (
+            encoding.decode(&w[..stride - 1]),
+            f32::from_bits(w[stride - 1]),
+        )
+    };
+    let brightest = rays.iter().flat_map(|r| r.radiance).fold(0.0f32, f32::max);
+    let (mut got_l, mut want_l, mut got_d, mut want_d) = (vec![], vec![], vec![], vec![]);
+    let mut ties = 0;
+    for (i, ray) in rays.iter().enumerate() {
+        if ray.edge_weight < EDGE_TIE {
+            ties += 1;
+            continue;
+        }
+        let ((gl, gd), (wl, wd)) = (decode(got, i), decode(want, i));
+        got_l.extend(gl);
+        want_l.extend(wl);
+        got_d.push(gd);
+        want_d.push(wd);
+    }
+    let mut radiance = radiance_tolerance(brightest);
+    if encoding != Encoding::F32 {
+        // A value within tolerance can round to the neighbouring code:
+        // one step of the format's mantissa (f16: 2^-11, 6-bit: 2^-7,
+        // 5-bit: 2^-6, RGB9E5: one step of the shared exponent).
+        radiance.ulp = u32::MAX;
+        radiance.abs = brightest
+            * match encoding {
+                Encoding::F16 => 4.9e-4,
+                Encoding::R11G11B10F => 1.6e-2,
+                _ => 2.0e-3,
+            };
+        radiance.reason = "one code step of the encoding, relative to the peak";
+    }
+    let label = |i: usize| format!("ray {}", i / 3);
+    let mut checks = vec![
+        compare_f32(
+            &format!("{name}: radiance"),
+            &got_l,
+            &want_l,
+            radiance,
+            label,
+        ),
+        compare_f32(
+            &format!("{name}: distance"),
+            &got_d,
+            &want_d,
+            distance_tolerance(scale),
+            |i| format!("ray {i}"),
+        ),
+    ];
+    checks[0].max_ulp = checks[0].max_ulp.max(ties);
+    checks
+}
