@@ -1,64 +1,43 @@
 // The probe trace kernel: one thread per (probe, ray). Each ray writes its
-// radiance (in the RAY_ENCODING encoding) and its signed hit distance.
+// radiance (in volume.ray_encoding) and its signed hit distance.
 // Twin: src/reference/trace.rs. Conformance: tests/src/cases/trace.rs.
 // #include "lib/sfib.wgsl"
 // #include "lib/encode.wgsl"
 // #include "lib/shade.wgsl"
 
 override WORKGROUP_SIZE: u32 = 64u;
-override RAY_ENCODING: u32 = 0u;
 
-struct TraceParams {
-    rotation: mat3x3f,
-    origin: vec3f,
-    rays_per_probe: u32,
-    spacing: vec3f,
-    fixed_rays: u32,
-    counts: vec3u,
-    max_distance: f32,
-    // Backface hits store -backface_scale * t.
-    backface_scale: f32,
-    pad0: u32,
-    pad1: u32,
-    pad2: u32,
-}
-
-@group(0) @binding(0) var<uniform> trace: TraceParams;
-// Per ray: encoding_words(RAY_ENCODING) words of radiance, then the signed
-// distance as f32 bits.
+// Per ray: encoding_words(volume.ray_encoding) words of radiance, then the
+// signed distance as f32 bits.
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 
-fn probe_position(probe: u32) -> vec3f {
-    let c = trace.counts;
-    let index = vec3u(probe % c.x, (probe / c.x) % c.y, probe / (c.x * c.y));
-    return trace.origin + trace.spacing * vec3f(index);
-}
-
 @compute @workgroup_size(WORKGROUP_SIZE)
-fn main(@builtin(global_invocation_id) id: vec3u) {
-    let rays = trace.rays_per_probe;
-    let probe = id.x / rays;
-    let ray = id.x % rays;
-    let stride = encoding_words(RAY_ENCODING) + 1u;
-    if probe >= trace.counts.x * trace.counts.y * trace.counts.z || (id.x + 1u) * stride > arrayLength(&ray_data) {
+fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) groups: vec3u) {
+    // Large volumes dispatch a 2-D grid (at most 65535 groups per axis).
+    let thread = gid.x + gid.y * groups.x * WORKGROUP_SIZE;
+    let rays = volume.rays_per_probe;
+    let probe = thread / rays;
+    let ray = thread % rays;
+    let stride = encoding_words(volume.ray_encoding) + 1u;
+    if probe >= volume_probe_count() || (thread + 1u) * stride > arrayLength(&ray_data) {
         return;
     }
-    let origin = probe_position(probe);
-    let direction = probe_ray_direction(ray, rays, trace.fixed_rays, trace.rotation);
-    let hit = bvh_trace(origin, direction, trace.max_distance, false);
+    let origin = volume_probe_position(probe);
+    let direction = probe_ray_direction(ray, rays, volume.fixed_rays, volume.rotation);
+    let hit = bvh_trace(origin, direction, volume.max_distance, false);
     var radiance = vec3f(0.0);
-    var distance = trace.max_distance;
+    var distance = volume.max_distance;
     if hit.triangle == BVH_NO_HIT {
         radiance = sky_radiance(direction);
     } else if !hit.front {
-        distance = -trace.backface_scale * hit.t;
+        distance = -volume.backface_scale * hit.t;
     } else {
         let p = origin + direction * hit.t;
-        radiance = shade_hit(bvh_triangles[hit.triangle].material, p, bvh_hit_normal(hit));
+        radiance = shade_hit(bvh_triangles[hit.triangle].material, p, bvh_hit_normal(hit), -direction);
         distance = hit.t;
     }
-    let words = encode_words(RAY_ENCODING, radiance);
-    let base = id.x * stride;
+    let words = encode_words(volume.ray_encoding, radiance);
+    let base = thread * stride;
     for (var w = 0u; w + 1u < stride; w = w + 1u) {
         ray_data[base + w] = words[w];
     }

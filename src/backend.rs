@@ -50,6 +50,9 @@ pub enum BackendError {
 }
 
 /// One dispatch: a kernel, its buffers by binding number, a grid size.
+/// Bindings the kernel does not use are ignored, so a caller can hand every
+/// kernel the same superset; a binding the kernel uses but the pass lacks is
+/// an error.
 pub struct Pass<'a, B: Backend + ?Sized> {
     pub kernel: &'a B::Kernel,
     pub bindings: Vec<(u32, &'a B::Buffer)>,
@@ -87,6 +90,20 @@ pub trait Backend {
 /// Workgroups for `threads` threads in groups of `workgroup_size.x`.
 pub fn groups_1d(threads: u32, kernel: &CompiledKernel) -> [u32; 3] {
     [threads.div_ceil(kernel.workgroup_size[0].max(1)), 1, 1]
+}
+
+/// The most workgroups a dispatch may have along one axis (WebGPU's and
+/// Vulkan's guaranteed minimum).
+pub const MAX_GROUPS_PER_AXIS: u32 = 65535;
+
+/// `groups` workgroups as a 2-D grid within [`MAX_GROUPS_PER_AXIS`]; the
+/// kernel recovers its linear index as `x + y * num_workgroups.x`.
+pub fn groups_2d(groups: u32) -> [u32; 3] {
+    if groups <= MAX_GROUPS_PER_AXIS {
+        [groups.max(1), 1, 1]
+    } else {
+        [MAX_GROUPS_PER_AXIS, groups.div_ceil(MAX_GROUPS_PER_AXIS), 1]
+    }
 }
 
 /// The size rule every backend enforces before the API sees a buffer:

@@ -16,7 +16,11 @@ pub const SOURCES: &[(&str, &str)] = embed![
     "lib/encode.wgsl",
     "lib/bvh.wgsl",
     "lib/shade.wgsl",
+    "lib/volume.wgsl",
+    "lib/irradiance.wgsl",
     "trace.wgsl",
+    "blend.wgsl",
+    "gather.wgsl",
     "conform/octahedral.wgsl",
     "conform/sfib.wgsl",
     "conform/encode.wgsl",
@@ -61,6 +65,9 @@ pub const ENCODE_RGB9E5: KernelId = KernelId::new("conform/encode.wgsl", "rgb9e5
 pub const BVH_CLOSEST_HIT: KernelId = KernelId::new("conform/bvh.wgsl", "closest_hit");
 pub const BVH_ANY_HIT: KernelId = KernelId::new("conform/bvh.wgsl", "any_hit");
 pub const TRACE: KernelId = KernelId::new("trace.wgsl", "main");
+pub const BLEND_IRRADIANCE: KernelId = KernelId::new("blend.wgsl", "blend_irradiance");
+pub const BLEND_DISTANCE: KernelId = KernelId::new("blend.wgsl", "blend_distance");
+pub const GATHER: KernelId = KernelId::new("gather.wgsl", "main");
 
 /// Every kernel the toolchain translates and `kernels/out/` holds.
 pub const ALL: &[KernelId] = &[
@@ -75,6 +82,9 @@ pub const ALL: &[KernelId] = &[
     BVH_CLOSEST_HIT,
     BVH_ANY_HIT,
     TRACE,
+    BLEND_IRRADIANCE,
+    BLEND_DISTANCE,
+    GATHER,
 ];
 
 /// The embedded text of `kernels/<path>`.

@@ -7,11 +7,12 @@
 pub mod backend;
 pub mod bvh;
 pub mod kernels;
+pub mod probe_volume;
 pub mod reference;
 pub mod scene;
 pub mod shade;
 pub mod toolchain;
-pub mod trace;
+pub mod volume;
 
 pub use backend::{Backend, BackendError, BackendInfo, BufferKind, Pass};
 pub use toolchain::{compile, Binding, BindingKind, CompiledKernel, KernelError};

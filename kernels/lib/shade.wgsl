@@ -1,10 +1,10 @@
 // #include "lib/bvh.wgsl"
+// #include "lib/irradiance.wgsl"
 
 // Shading of a probe ray's hit: the sky for misses, and for a front-face hit
 // emission + albedo / pi * (direct light with shadow rays + the irradiance
 // of the previous update). Twin: src/reference/shade.rs. Bindings 11..13.
 
-const PI: f32 = 3.14159265358979;
 const LIGHT_SUN: u32 = 0u;
 const LIGHT_POINT: u32 = 1u;
 const LIGHT_SPOT: u32 = 2u;
@@ -118,16 +118,19 @@ fn direct_irradiance(p: vec3f, n: vec3f) -> vec3f {
     return total;
 }
 
-// The irradiance of the previous update's probe maps at p.
-// PLACEHOLDER until the blending issue lands: returns 0, so for now each
-// update carries one bounce only.
-fn previous_irradiance(p: vec3f, n: vec3f) -> vec3f {
-    return vec3f(0.0);
+// The irradiance of the previous update's probe maps at p, seen from the
+// probe along the ray (v points back to it): one more bounce per update.
+fn previous_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
+    if volume.bounce == 0u {
+        return vec3f(0.0);
+    }
+    return ddgi_irradiance(p, n, v);
 }
 
-// Outgoing radiance of a front-face hit of material `material` at p, normal n.
-fn shade_hit(material: u32, p: vec3f, n: vec3f) -> vec3f {
+// Outgoing radiance of a front-face hit of material `material` at p,
+// normal n, reached along a ray whose reverse direction is v.
+fn shade_hit(material: u32, p: vec3f, n: vec3f, v: vec3f) -> vec3f {
     let m = shade_materials[material];
-    let irradiance = direct_irradiance(p, n) + previous_irradiance(p, n);
+    let irradiance = direct_irradiance(p, n) + previous_irradiance(p, n, v);
     return m.emission + m.albedo * (1.0 / PI) * irradiance;
 }

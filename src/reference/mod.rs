@@ -2,9 +2,11 @@
 //! operation, so a GPU result can be checked against it. One file per
 //! kernels/lib module, under the same name.
 
+pub mod blend;
 pub mod bvh;
 pub mod encode;
 pub mod float;
+pub mod irradiance;
 pub mod octahedral;
 pub mod sfib;
 pub mod shade;

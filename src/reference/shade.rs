@@ -1,6 +1,7 @@
 //! Twin of kernels/lib/shade.wgsl.
 
 use super::bvh::{self, NO_HIT};
+use super::irradiance::Maps;
 use crate::bvh::SceneBvh;
 use crate::shade::{ShadeBuffers, LIGHT_SPOT, LIGHT_SUN};
 use std::f32::consts::PI;
@@ -95,14 +96,18 @@ pub fn direct_irradiance(bvh: &SceneBvh, shade: &ShadeBuffers, p: V3, n: V3) -> 
     total
 }
 
-/// PLACEHOLDER until the blending issue lands, as in shade.wgsl: 0.
-pub fn previous_irradiance(_p: V3, _n: V3) -> V3 {
-    [0.0; 3]
+/// The previous update's maps at p (v: back toward the probe), when they
+/// hold an update.
+pub fn previous_irradiance(maps: &Maps, p: V3, n: V3, v: V3) -> V3 {
+    if maps.params.bounce == 0 {
+        return [0.0; 3];
+    }
+    super::irradiance::irradiance(maps, p, n, v)
 }
 
-pub fn shade_hit(bvh: &SceneBvh, shade: &ShadeBuffers, material: u32, p: V3, n: V3) -> V3 {
+pub fn shade_hit(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, material: u32, p: V3, n: V3, v: V3) -> V3 {
     let m = &shade.materials[material as usize];
     let direct = direct_irradiance(bvh, shade, p, n);
-    let previous = previous_irradiance(p, n);
+    let previous = previous_irradiance(maps, p, n, v);
     std::array::from_fn(|c| m.emission[c] + m.albedo[c] * (1.0 / PI) * (direct[c] + previous[c]))
 }

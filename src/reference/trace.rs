@@ -1,10 +1,11 @@
 //! Twin of kernels/trace.wgsl.
 
-use super::{bvh, sfib, shade};
+use super::irradiance::Maps;
+use super::{bvh, shade, sfib};
 use crate::bvh::SceneBvh;
 use crate::reference::encode::Encoding;
 use crate::shade::ShadeBuffers;
-use crate::trace::TraceParams;
+use crate::volume::VolumeParams;
 
 /// One ray's result, with what a conformance check needs to spot ties.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -17,30 +18,19 @@ pub struct TracedRay {
     pub edge_weight: f32,
 }
 
-pub fn probe_position(params: &TraceParams, probe: u32) -> [f32; 3] {
+pub fn probe_position(params: &VolumeParams, probe: u32) -> [f32; 3] {
     let c = params.counts;
     let index = [probe % c[0], (probe / c[0]) % c[1], probe / (c[0] * c[1])];
     std::array::from_fn(|k| params.origin[k] + params.spacing[k] * index[k] as f32)
 }
 
-pub fn trace_ray(
-    bvh: &SceneBvh,
-    shade: &ShadeBuffers,
-    params: &TraceParams,
-    probe: u32,
-    ray: u32,
-) -> TracedRay {
+pub fn trace_ray(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, probe: u32, ray: u32) -> TracedRay {
+    let params = maps.params;
     let origin = probe_position(params, probe);
     let rotation = params.rotation();
-    let direction =
-        sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &rotation);
+    let direction = sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &rotation);
     let hit = bvh::trace(bvh, origin, direction, params.max_distance, false);
-    let mut out = TracedRay {
-        radiance: [0.0; 3],
-        distance: params.max_distance,
-        triangle: hit.triangle,
-        edge_weight: 1.0,
-    };
+    let mut out = TracedRay { radiance: [0.0; 3], distance: params.max_distance, triangle: hit.triangle, edge_weight: 1.0 };
     if hit.triangle == bvh::NO_HIT {
         out.radiance = shade::sky_radiance(shade, direction);
     } else {
@@ -51,7 +41,8 @@ pub fn trace_ray(
             let p: [f32; 3] = std::array::from_fn(|k| origin[k] + direction[k] * hit.t);
             let n = bvh::hit_normal(bvh, &hit);
             let material = bvh.triangles[hit.triangle as usize].material;
-            out.radiance = shade::shade_hit(bvh, shade, material, p, n);
+            let v = direction.map(|c| -c);
+            out.radiance = shade::shade_hit(bvh, shade, maps, material, p, n, v);
             out.distance = hit.t;
         }
     }
@@ -59,12 +50,9 @@ pub fn trace_ray(
 }
 
 /// Every ray of every probe, in the kernel's order (probe-major).
-pub fn trace_all(bvh: &SceneBvh, shade: &ShadeBuffers, params: &TraceParams) -> Vec<TracedRay> {
-    let probes: u32 = params.counts.iter().product();
-    let rays = params.rays_per_probe;
-    (0..probes * rays)
-        .map(|i| trace_ray(bvh, shade, params, i / rays, i % rays))
-        .collect()
+pub fn trace_all(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps) -> Vec<TracedRay> {
+    let rays = maps.params.rays_per_probe;
+    (0..maps.params.probe_count() * rays).map(|i| trace_ray(bvh, shade, maps, i / rays, i % rays)).collect()
 }
 
 /// The ray buffer the kernel writes for these rays.

@@ -443,31 +443,23 @@ impl AshBackend {
                 )
             }
             .map_err(api("allocate descriptor set"))?[0];
-            let infos: Vec<_> = pass
-                .bindings
-                .iter()
-                .map(|(_, b)| {
-                    [vk::DescriptorBufferInfo::default()
-                        .buffer(b.buffer)
-                        .range(vk::WHOLE_SIZE)]
-                })
-                .collect();
             let mut writes = Vec::new();
-            for ((binding, _), info) in pass.bindings.iter().zip(&infos) {
-                let (slot, ty) = pass
-                    .kernel
+            let mut infos = Vec::new();
+            for (binding, slot, ty) in &pass.kernel.bindings {
+                let buffer = pass
                     .bindings
                     .iter()
-                    .find(|(b, _, _)| b == binding)
-                    .map(|(_, slot, ty)| (*slot, *ty))
-                    .ok_or_else(|| {
-                        BackendError::Api(format!("the kernel has no binding {binding}"))
-                    })?;
+                    .find(|(b, _)| b == binding)
+                    .map(|(_, buffer)| buffer.buffer)
+                    .ok_or_else(|| BackendError::Api(format!("the pass lacks binding {binding}")))?;
+                infos.push(([vk::DescriptorBufferInfo::default().buffer(buffer).range(vk::WHOLE_SIZE)], *slot, *ty));
+            }
+            for (info, slot, ty) in &infos {
                 writes.push(
                     vk::WriteDescriptorSet::default()
                         .dst_set(set)
-                        .dst_binding(slot)
-                        .descriptor_type(ty)
+                        .dst_binding(*slot)
+                        .descriptor_type(*ty)
                         .buffer_info(info),
                 );
             }

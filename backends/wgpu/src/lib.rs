@@ -45,6 +45,7 @@ pub struct WgpuKernel {
     pipeline: wgpu::ComputePipeline,
     layout: wgpu::BindGroupLayout,
     name: String,
+    bindings: Vec<u32>,
 }
 
 /// Short name of an API, as used in backend names.
@@ -382,6 +383,7 @@ impl Backend for WgpuBackend {
                 pipeline,
                 layout,
                 name: name.clone(),
+                bindings: kernel.bindings.iter().map(|b| b.binding).collect(),
             }
         })
         .map_err(|e| BackendError::Kernel {
@@ -407,6 +409,7 @@ impl Backend for WgpuBackend {
                 let entries: Vec<_> = pass
                     .bindings
                     .iter()
+                    .filter(|(binding, _)| pass.kernel.bindings.contains(binding))
                     .map(|(binding, buffer)| wgpu::BindGroupEntry {
                         binding: *binding,
                         resource: buffer.buffer.as_entire_binding(),

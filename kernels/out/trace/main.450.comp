@@ -44,6 +44,31 @@ struct Shear {
     uint kz;
     vec3 s;
 };
+struct VolumeParams {
+    mat3x3 rotation;
+    vec3 origin;
+    uint rays_per_probe;
+    vec3 spacing;
+    uint fixed_rays;
+    uvec3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+};
 struct ShadeMaterial {
     vec3 albedo;
     uint pad0_;
@@ -68,19 +93,6 @@ struct ShadeParams {
     vec3 sky_horizon;
     uint sky_gradient;
 };
-struct TraceParams {
-    mat3x3 rotation;
-    vec3 origin;
-    uint rays_per_probe;
-    vec3 spacing;
-    uint fixed_rays;
-    uvec3 counts;
-    float max_distance;
-    float backface_scale;
-    uint pad0_;
-    uint pad1_;
-    uint pad2_;
-};
 const uint SFIB_GOLDEN_Q32_ = 2654435769u;
 const float SFIB_HALF_PI = 1.5707964;
 const float SFIB_SQRT_HALF = 0.70710677;
@@ -101,9 +113,8 @@ const uint LIGHT_POINT = 1u;
 const uint LIGHT_SPOT = 2u;
 const float SUN_DISTANCE = 1e30;
 const uint WORKGROUP_SIZE = 64u;
-const uint RAY_ENCODING = 0u;
 
-layout(std140, binding = 1) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
+layout(std140, binding = 0) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
 
 layout(std430, binding = 1) readonly buffer type_11_block_1Compute { BvhNode _group_0_binding_8_cs[]; };
 
@@ -111,23 +122,27 @@ layout(std430, binding = 2) readonly buffer type_12_block_2Compute { BvhTriangle
 
 layout(std430, binding = 3) readonly buffer type_13_block_3Compute { BvhInstance _group_0_binding_10_cs[]; };
 
-layout(std430, binding = 4) readonly buffer type_15_block_4Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+layout(std140, binding = 2) uniform VolumeParams_block_4Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 5) readonly buffer type_16_block_5Compute { ShadeLight _group_0_binding_12_cs[]; };
+layout(std430, binding = 6) readonly buffer type_15_block_5Compute { uint _group_0_binding_15_cs[]; };
 
-layout(std140, binding = 2) uniform ShadeParams_block_6Compute { ShadeParams _group_0_binding_13_cs; };
+layout(std430, binding = 7) readonly buffer type_15_block_6Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std140, binding = 0) uniform TraceParams_block_7Compute { TraceParams _group_0_binding_0_cs; };
+layout(std430, binding = 4) readonly buffer type_16_block_7Compute { ShadeMaterial _group_0_binding_11_cs[]; };
 
-layout(std430, binding = 0) buffer type_17_block_8Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 5) readonly buffer type_17_block_8Compute { ShadeLight _group_0_binding_12_cs[]; };
+
+layout(std140, binding = 1) uniform ShadeParams_block_9Compute { ShadeParams _group_0_binding_13_cs; };
+
+layout(std430, binding = 0) buffer type_15_block_10Compute { uint _group_0_binding_1_cs[]; };
 
 
 vec2 sfib_cos_sin_turns(uint turns) {
     uint quadrant = (turns >> 22u);
     float f = (float((turns & 4194303u)) * 2.3841858e-7);
-    float x_3 = ((f - 0.5) * SFIB_HALF_PI);
-    float x2_ = (x_3 * x_3);
-    float s_2 = (x_3 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
+    float x_5 = ((f - 0.5) * SFIB_HALF_PI);
+    float x2_ = (x_5 * x_5);
+    float s_2 = (x_5 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
     float c_5 = (1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (2.4801588e-5 + (x2_ * -2.755732e-7))))))))));
     float cos_a = ((c_5 - s_2) * SFIB_SQRT_HALF);
     float sin_a = ((s_2 + c_5) * SFIB_SQRT_HALF);
@@ -166,19 +181,56 @@ vec3 probe_ray_direction(uint i_1, uint n_1, uint fixed_, mat3x3 rotation) {
     return (rotation * _e9);
 }
 
-uint f32_sanitized_bits(float x) {
-    uint bits_1 = floatBitsToUint(x);
-    uint magnitude = (bits_1 & 2147483647u);
+bool f32_is_finite(float x) {
+    return ((floatBitsToUint(x) & F32_EXPONENT) != F32_EXPONENT);
+}
+
+bool f32_all_finite3_(vec3 v) {
+    bool local_1 = false;
+    bool local_2 = false;
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_1 = _e6;
+    } else {
+        local_1 = false;
+    }
+    bool _e8 = local_1;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_2 = _e12;
+    } else {
+        local_2 = false;
+    }
+    bool _e14 = local_2;
+    return _e14;
+}
+
+float f32_flush_subnormal(float x_1) {
+    uint bits_1 = floatBitsToUint(x_1);
+    return (((bits_1 & F32_EXPONENT) == 0u) ? uintBitsToFloat((bits_1 & F32_SIGN)) : x_1);
+}
+
+vec3 f32_flush_subnormal3_(vec3 v_1) {
+    float _e2 = f32_flush_subnormal(v_1.x);
+    float _e4 = f32_flush_subnormal(v_1.y);
+    float _e6 = f32_flush_subnormal(v_1.z);
+    return vec3(_e2, _e4, _e6);
+}
+
+uint f32_sanitized_bits(float x_2) {
+    uint bits_2 = floatBitsToUint(x_2);
+    uint magnitude = (bits_2 & 2147483647u);
     if ((magnitude > F32_EXPONENT)) {
         return 0u;
     }
     if ((magnitude == F32_EXPONENT)) {
-        return ((bits_1 & F32_SIGN) | F32_MAX_BITS);
+        return ((bits_2 & F32_SIGN) | F32_MAX_BITS);
     }
     if ((magnitude < 8388608u)) {
-        return (bits_1 & F32_SIGN);
+        return (bits_2 & F32_SIGN);
     }
-    return bits_1;
+    return bits_2;
 }
 
 uvec3 encode_f32_(vec3 c) {
@@ -188,10 +240,18 @@ uvec3 encode_f32_(vec3 c) {
     return uvec3(_e2, _e4, _e6);
 }
 
+vec3 decode_f32_(uvec3 w_1) {
+    return uintBitsToFloat(w_1);
+}
+
 uvec2 encode_f16_(vec3 c_1) {
     uvec3 _e1 = encode_f32_(c_1);
     vec3 s_3 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
     return uvec2(packHalf2x16(s_3.xy), packHalf2x16(vec2(s_3.z, 0.0)));
+}
+
+vec3 decode_f16_(uvec2 w_2) {
+    return vec3(unpackHalf2x16(w_2.x), unpackHalf2x16(w_2.y).x);
 }
 
 uint shift_round_even(uint full, uint shift) {
@@ -205,10 +265,10 @@ uint shift_round_even(uint full, uint shift) {
     return ((((full + half_) - 1u) + ((full >> shift) & 1u)) >> shift);
 }
 
-uint ufloat_from_f32_(float x_1, uint mantissa_bits) {
+uint ufloat_from_f32_(float x_3, uint mantissa_bits) {
     uint encoded = 0u;
     uint max_finite = ((30u << mantissa_bits) | ((1u << mantissa_bits) - 1u));
-    uint _e9 = f32_sanitized_bits(x_1);
+    uint _e9 = f32_sanitized_bits(x_3);
     if (((_e9 & F32_SIGN) != 0u)) {
         return 0u;
     }
@@ -230,6 +290,18 @@ uint ufloat_from_f32_(float x_1, uint mantissa_bits) {
     return min(_e50, max_finite);
 }
 
+float ufloat_to_f32_(uint w_3, uint mantissa_bits_1) {
+    uint exponent_1 = (w_3 >> mantissa_bits_1);
+    uint mantissa_1 = (w_3 & ((1u << mantissa_bits_1) - 1u));
+    if ((exponent_1 == 0u)) {
+        return (float(mantissa_1) * uintBitsToFloat(((113u - mantissa_bits_1) << 23u)));
+    }
+    if ((exponent_1 == 31u)) {
+        return uintBitsToFloat((1191182336u | (((1u << mantissa_bits_1) - 1u) << (23u - mantissa_bits_1))));
+    }
+    return uintBitsToFloat((((exponent_1 + 112u) << 23u) | (mantissa_1 << (23u - mantissa_bits_1))));
+}
+
 uint encode_r11g11b10f(vec3 c_2) {
     uint _e3 = ufloat_from_f32_(c_2.x, 6u);
     uint _e6 = ufloat_from_f32_(c_2.y, 6u);
@@ -237,15 +309,22 @@ uint encode_r11g11b10f(vec3 c_2) {
     return ((_e3 | (_e6 << 11u)) | (_e12 << 22u));
 }
 
-uint rgb9e5_channel_bits(float x_2) {
-    bool local_1 = false;
-    uint _e1 = f32_sanitized_bits(x_2);
+vec3 decode_r11g11b10f(uint w_4) {
+    float _e4 = ufloat_to_f32_((w_4 & 2047u), 6u);
+    float _e10 = ufloat_to_f32_(((w_4 >> 11u) & 2047u), 6u);
+    float _e14 = ufloat_to_f32_((w_4 >> 22u), 5u);
+    return vec3(_e4, _e10, _e14);
+}
+
+uint rgb9e5_channel_bits(float x_4) {
+    bool local_3 = false;
+    uint _e1 = f32_sanitized_bits(x_4);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_1 = ((_e1 >> 23u) == 0u);
+        local_3 = ((_e1 >> 23u) == 0u);
     } else {
-        local_1 = true;
+        local_3 = true;
     }
-    bool _e14 = local_1;
+    bool _e14 = local_3;
     if (_e14) {
         return 0u;
     }
@@ -287,6 +366,11 @@ uint encode_rgb9e5_(vec3 c_3) {
     return (((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u));
 }
 
+vec3 decode_rgb9e5_(uint w_5) {
+    float scale = uintBitsToFloat((((w_5 >> 27u) + 103u) << 23u));
+    return (vec3(float((w_5 & 511u)), float(((w_5 >> 9u) & 511u)), float(((w_5 >> 18u) & 511u))) * scale);
+}
+
 uint encoding_words(uint encoding) {
     switch(encoding) {
         case 0u: {
@@ -322,6 +406,27 @@ uvec3 encode_words(uint encoding_1, vec3 c_4) {
     }
 }
 
+vec3 decode_words(uint encoding_2, uvec3 w_6) {
+    switch(encoding_2) {
+        case 0u: {
+            vec3 _e2 = decode_f32_(w_6);
+            return _e2;
+        }
+        case 1u: {
+            vec3 _e4 = decode_f16_(w_6.xy);
+            return _e4;
+        }
+        case 2u: {
+            vec3 _e6 = decode_r11g11b10f(w_6.x);
+            return _e6;
+        }
+        default: {
+            vec3 _e8 = decode_rgb9e5_(w_6.x);
+            return _e8;
+        }
+    }
+}
+
 vec3 bvh_safe_direction(vec3 d) {
     vec3 tiny = mix(vec3(-1e-30), vec3(1e-30), greaterThanEqual(d, vec3(0.0)));
     return mix(d, tiny, lessThan(abs(d), vec3(1e-30)));
@@ -339,16 +444,16 @@ float bvh_slab(vec3 lo, vec3 hi, vec3 origin, vec3 inv_dir, float t_max) {
 
 Shear bvh_shear(vec3 d_1) {
     uint kz = 2u;
-    bool local_2 = false;
+    bool local_4 = false;
     uint kx = 0u;
     uint ky = 0u;
     vec3 a = abs(d_1);
     if ((a.x > a.y)) {
-        local_2 = (a.x > a.z);
+        local_4 = (a.x > a.z);
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e13 = local_2;
+    bool _e13 = local_4;
     if (_e13) {
         kz = 0u;
     } else {
@@ -379,20 +484,20 @@ Shear bvh_shear(vec3 d_1) {
 }
 
 float bvh_edge(vec2 p, vec2 q) {
-    bool local_3 = false;
-    bool local_4 = false;
+    bool local_5 = false;
+    bool local_6 = false;
     if (!((p.x < q.x))) {
         if ((p.x == q.x)) {
-            local_4 = (p.y < q.y);
+            local_6 = (p.y < q.y);
         } else {
-            local_4 = false;
+            local_6 = false;
         }
-        bool _e17 = local_4;
-        local_3 = _e17;
+        bool _e17 = local_6;
+        local_5 = _e17;
     } else {
-        local_3 = true;
+        local_5 = true;
     }
-    bool _e19 = local_3;
+    bool _e19 = local_5;
     if (_e19) {
         return ((p.x * q.y) - (p.y * q.x));
     }
@@ -400,12 +505,12 @@ float bvh_edge(vec2 p, vec2 q) {
 }
 
 vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t_max_1) {
-    bool local_5 = false;
-    bool local_6 = false;
     bool local_7 = false;
     bool local_8 = false;
     bool local_9 = false;
     bool local_10 = false;
+    bool local_11 = false;
+    bool local_12 = false;
     vec3 a_1 = (v0_ - origin_1);
     vec3 b = (v1_ - origin_1);
     vec3 c_6 = (v2_ - origin_1);
@@ -417,35 +522,35 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t
     float _e62 = bvh_edge(b2_, a2_);
     vec4 miss = vec4(-1.0, 0.0, 0.0, 0.0);
     if (!((_e60 < 0.0))) {
-        local_5 = (_e61 < 0.0);
+        local_7 = (_e61 < 0.0);
     } else {
-        local_5 = true;
+        local_7 = true;
     }
-    bool _e76 = local_5;
+    bool _e76 = local_7;
     if (!(_e76)) {
-        local_6 = (_e62 < 0.0);
+        local_8 = (_e62 < 0.0);
     } else {
-        local_6 = true;
+        local_8 = true;
     }
-    bool _e83 = local_6;
+    bool _e83 = local_8;
     if (_e83) {
         if (!((_e60 > 0.0))) {
-            local_8 = (_e61 > 0.0);
+            local_10 = (_e61 > 0.0);
         } else {
-            local_8 = true;
+            local_10 = true;
         }
-        bool _e94 = local_8;
+        bool _e94 = local_10;
         if (!(_e94)) {
-            local_9 = (_e62 > 0.0);
+            local_11 = (_e62 > 0.0);
         } else {
-            local_9 = true;
+            local_11 = true;
         }
-        bool _e101 = local_9;
-        local_7 = _e101;
+        bool _e101 = local_11;
+        local_9 = _e101;
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e103 = local_7;
+    bool _e103 = local_9;
     if (_e103) {
         return miss;
     }
@@ -454,29 +559,29 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t
         return miss;
     }
     float t_scaled = (((_e60 * (sh.s.z * a_1[sh.kz])) + (_e61 * (sh.s.z * b[sh.kz]))) + (_e62 * (sh.s.z * c_6[sh.kz])));
-    float t = (t_scaled / det);
-    if ((t > 0.0)) {
-        local_10 = (t < t_max_1);
+    float t_3 = (t_scaled / det);
+    if ((t_3 > 0.0)) {
+        local_12 = (t_3 < t_max_1);
     } else {
-        local_10 = false;
+        local_12 = false;
     }
-    bool _e135 = local_10;
+    bool _e135 = local_12;
     if (!(_e135)) {
         return miss;
     }
-    return vec4(t, (_e61 / det), (_e62 / det), det);
+    return vec4(t_3, (_e61 / det), (_e62 / det), det);
 }
 
 uvec3 bvh_push_order(uint left, float t_left, float t_right) {
-    bool local_11 = false;
+    bool local_13 = false;
     bool hit_left = (t_left >= 0.0);
     bool hit_right = (t_right >= 0.0);
     if (hit_left) {
-        local_11 = hit_right;
+        local_13 = hit_right;
     } else {
-        local_11 = false;
+        local_13 = false;
     }
-    bool _e10 = local_11;
+    bool _e10 = local_13;
     if (_e10) {
         if ((t_left <= t_right)) {
             return uvec3((left + 1u), left, 2u);
@@ -492,8 +597,8 @@ uvec3 bvh_push_order(uint left, float t_left, float t_right) {
     return uvec3(0u, 0u, 0u);
 }
 
-vec3 bvh_transform(vec4 m[3], vec3 p_1, float w_1) {
-    vec4 h = vec4(p_1, w_1);
+vec3 bvh_transform(vec4 m[3], vec3 p_1, float w_7) {
+    vec4 h = vec4(p_1, w_7);
     return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
 }
 
@@ -502,12 +607,12 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
     uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top = 0u;
     uint s = 0u;
-    bool local_12 = false;
+    bool local_14 = false;
     uint k = 0u;
     uint stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size = 0u;
     uint s_1 = 0u;
-    bool local_13 = false;
+    bool local_15 = false;
     uint j = 0u;
     hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
@@ -556,11 +661,11 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                     uint _e75 = s;
                     if ((_e75 < _e72.z)) {
                         uint _e80 = top;
-                        local_12 = (_e80 < BVH_STACK);
+                        local_14 = (_e80 < BVH_STACK);
                     } else {
-                        local_12 = false;
+                        local_14 = false;
                     }
-                    bool _e84 = local_12;
+                    bool _e84 = local_14;
                     if (_e84) {
                     } else {
                         break;
@@ -612,20 +717,20 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                             size = (_e127 - 1u);
                             uint _e131 = size;
                             uint _e133 = stack[_e131];
-                            BvhNode n_6 = _group_0_binding_8_cs[_e133];
+                            BvhNode n_8 = _group_0_binding_8_cs[_e133];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_6.lo, n_6.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_8.lo, n_8.hi, _e108, inv, _e139);
                             if ((_e140 < 0.0)) {
                                 continue;
                             }
-                            if ((n_6.count == 0u)) {
-                                BvhNode left_2 = _group_0_binding_8_cs[n_6.left_or_first];
-                                BvhNode right_1 = _group_0_binding_8_cs[(n_6.left_or_first + 1u)];
+                            if ((n_8.count == 0u)) {
+                                BvhNode left_2 = _group_0_binding_8_cs[n_8.left_or_first];
+                                BvhNode right_1 = _group_0_binding_8_cs[(n_8.left_or_first + 1u)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                uvec3 _e167 = bvh_push_order(n_6.left_or_first, _e160, _e165);
+                                uvec3 _e167 = bvh_push_order(n_8.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 bool loop_init_2 = true;
                                 while(true) {
@@ -637,11 +742,11 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                                     uint _e170 = s_1;
                                     if ((_e170 < _e167.z)) {
                                         uint _e175 = size;
-                                        local_13 = (_e175 < BVH_STACK);
+                                        local_15 = (_e175 < BVH_STACK);
                                     } else {
-                                        local_13 = false;
+                                        local_15 = false;
                                     }
-                                    bool _e179 = local_13;
+                                    bool _e179 = local_15;
                                     if (_e179) {
                                     } else {
                                         break;
@@ -665,13 +770,13 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if ((_e192 < n_6.count)) {
+                                if ((_e192 < n_8.count)) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index = (n_6.left_or_first + _e196);
+                                    uint index = (n_8.left_or_first + _e196);
                                     BvhTriangle tri = _group_0_binding_9_cs[index];
                                     float _e205 = hit.t;
                                     vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -698,59 +803,321 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
 vec3 bvh_hit_normal(Hit hit_1) {
     BvhTriangle tri_1 = _group_0_binding_9_cs[hit_1.triangle];
     vec4 m_1[3] = _group_0_binding_10_cs[hit_1.instance].world_to_object;
-    vec3 n_7 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-    vec3 world = vec3((((m_1[0].x * n_7.x) + (m_1[1].x * n_7.y)) + (m_1[2].x * n_7.z)), (((m_1[0].y * n_7.x) + (m_1[1].y * n_7.y)) + (m_1[2].y * n_7.z)), (((m_1[0].z * n_7.x) + (m_1[1].z * n_7.y)) + (m_1[2].z * n_7.z)));
+    vec3 n_9 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+    vec3 world = vec3((((m_1[0].x * n_9.x) + (m_1[1].x * n_9.y)) + (m_1[2].x * n_9.z)), (((m_1[0].y * n_9.x) + (m_1[1].y * n_9.y)) + (m_1[2].y * n_9.z)), (((m_1[0].z * n_9.x) + (m_1[1].z * n_9.y)) + (m_1[2].z * n_9.z)));
     return normalize(world);
 }
 
-vec3 sky_radiance(vec3 direction_1) {
+vec2 oct_sign_not_zero(vec2 v_2) {
+    return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_2, vec2(0.0)));
+}
+
+vec2 oct_encode(vec3 direction_1) {
+    vec3 d_2 = vec3(0.0);
+    float l1_ = 0.0;
+    vec3 _e1 = f32_flush_subnormal3_(direction_1);
+    d_2 = _e1;
+    vec3 _e3 = d_2;
+    bool _e4 = f32_all_finite3_(_e3);
+    if (!(_e4)) {
+        return vec2(0.0);
+    }
+    float _e9 = d_2.x;
+    float _e12 = d_2.y;
+    float _e16 = d_2.z;
+    l1_ = ((abs(_e9) + abs(_e12)) + abs(_e16));
+    float _e20 = l1_;
+    if ((_e20 == 0.0)) {
+        return vec2(0.0);
+    }
+    float _e25 = l1_;
+    bool _e26 = f32_is_finite(_e25);
+    if (!(_e26)) {
+        vec3 _e28 = d_2;
+        d_2 = (_e28 * 5.421011e-20);
+        float _e32 = d_2.x;
+        float _e35 = d_2.y;
+        float _e39 = d_2.z;
+        l1_ = ((abs(_e32) + abs(_e35)) + abs(_e39));
+    }
+    vec3 _e42 = d_2;
+    float _e44 = l1_;
+    vec2 p_8 = (_e42.xy / vec2(_e44));
+    float _e48 = d_2.z;
+    if ((_e48 < 0.0)) {
+        vec2 _e56 = oct_sign_not_zero(p_8);
+        return ((vec2(1.0) - abs(p_8.yx)) * _e56);
+    }
+    return p_8;
+}
+
+uint volume_probe_count() {
+    uint _e3 = _group_0_binding_14_cs.counts.x;
+    uint _e7 = _group_0_binding_14_cs.counts.y;
+    uint _e12 = _group_0_binding_14_cs.counts.z;
+    return ((_e3 * _e7) * _e12);
+}
+
+uvec3 volume_probe_index3_(uint probe) {
+    uvec3 c_7 = _group_0_binding_14_cs.counts;
+    return uvec3((probe % c_7.x), ((probe / c_7.x) % c_7.y), (probe / (c_7.x * c_7.y)));
+}
+
+vec3 volume_probe_position(uint probe_1) {
+    vec3 _e3 = _group_0_binding_14_cs.origin;
+    vec3 _e6 = _group_0_binding_14_cs.spacing;
+    uvec3 _e7 = volume_probe_index3_(probe_1);
+    return (_e3 + (_e6 * vec3(_e7)));
+}
+
+uint atlas_texel(uint probe_2, uint res, uvec2 t) {
+    uint tile = (res + 2u);
+    uvec3 _e5 = volume_probe_index3_(probe_2);
+    uint _e10 = _group_0_binding_14_cs.counts.x;
+    uint column = (_e5.x + (_e10 * _e5.z));
+    uint _e17 = _group_0_binding_14_cs.counts.x;
+    uint _e22 = _group_0_binding_14_cs.counts.z;
+    uint width = ((tile * _e17) * _e22);
+    return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
+}
+
+uint distance_words(uint encoding_3) {
+    return ((encoding_3 == ENCODING_F32_) ? 2u : 1u);
+}
+
+vec3 read_irradiance_texel(uint probe_3, uvec2 t_1) {
+    uvec3 w_8 = uvec3(0u);
+    uint k_1 = 0u;
+    uint _e4 = _group_0_binding_14_cs.irradiance_encoding;
+    uint _e5 = encoding_words(_e4);
+    uint _e8 = _group_0_binding_14_cs.irradiance_res;
+    uint _e9 = atlas_texel(probe_3, _e8, t_1);
+    uint base = (_e9 * _e5);
+    bool loop_init_4 = true;
+    while(true) {
+        if (!loop_init_4) {
+            uint _e25 = k_1;
+            k_1 = (_e25 + 1u);
+        }
+        loop_init_4 = false;
+        uint _e16 = k_1;
+        if ((_e16 < _e5)) {
+        } else {
+            break;
+        }
+        {
+            uint _e18 = k_1;
+            uint _e21 = k_1;
+            uint _e24 = _group_0_binding_15_cs[(base + _e21)];
+            w_8[_e18] = _e24;
+        }
+    }
+    uint _e30 = _group_0_binding_14_cs.irradiance_encoding;
+    uvec3 _e31 = w_8;
+    vec3 _e32 = decode_words(_e30, _e31);
+    return _e32;
+}
+
+vec2 read_distance_texel(uint probe_4, uvec2 t_2) {
+    uint _e4 = _group_0_binding_14_cs.distance_encoding;
+    uint _e5 = distance_words(_e4);
+    uint _e8 = _group_0_binding_14_cs.distance_res;
+    uint _e9 = atlas_texel(probe_4, _e8, t_2);
+    uint base_1 = (_e9 * _e5);
+    if ((_e5 == 2u)) {
+        uint _e15 = _group_0_binding_16_cs[base_1];
+        uint _e21 = _group_0_binding_16_cs[(base_1 + 1u)];
+        return vec2(uintBitsToFloat(_e15), uintBitsToFloat(_e21));
+    }
+    uint _e26 = _group_0_binding_16_cs[base_1];
+    return unpackHalf2x16(_e26);
+}
+
+vec2 tile_position(vec3 d_3, uint res_1) {
+    vec2 _e2 = oct_encode(d_3);
+    return (clamp((((_e2 * 0.5) + vec2(0.5)) * float(res_1)), vec2(0.0), vec2(float(res_1))) + vec2(0.5));
+}
+
+vec3 bilinear_irradiance(uint probe_5, vec3 d_4) {
+    uint _e4 = _group_0_binding_14_cs.irradiance_res;
+    vec2 _e5 = tile_position(d_4, _e4);
+    uvec2 i_3 = uvec2(floor(_e5));
+    vec2 f_1 = (_e5 - floor(_e5));
+    vec3 _e10 = read_irradiance_texel(probe_5, i_3);
+    vec3 _e15 = read_irradiance_texel(probe_5, (i_3 + uvec2(1u, 0u)));
+    vec3 _e20 = read_irradiance_texel(probe_5, (i_3 + uvec2(0u, 1u)));
+    vec3 _e25 = read_irradiance_texel(probe_5, (i_3 + uvec2(1u, 1u)));
+    return mix(mix(_e10, _e15, f_1.x), mix(_e20, _e25, f_1.x), f_1.y);
+}
+
+vec2 bilinear_distance(uint probe_6, vec3 d_5) {
+    uint _e4 = _group_0_binding_14_cs.distance_res;
+    vec2 _e5 = tile_position(d_5, _e4);
+    uvec2 i_4 = uvec2(floor(_e5));
+    vec2 f_2 = (_e5 - floor(_e5));
+    vec2 _e10 = read_distance_texel(probe_6, i_4);
+    vec2 _e15 = read_distance_texel(probe_6, (i_4 + uvec2(1u, 0u)));
+    vec2 _e20 = read_distance_texel(probe_6, (i_4 + uvec2(0u, 1u)));
+    vec2 _e25 = read_distance_texel(probe_6, (i_4 + uvec2(1u, 1u)));
+    return mix(mix(_e10, _e15, f_2.x), mix(_e20, _e25, f_2.x), f_2.y);
+}
+
+vec3 ddgi_biased_position(vec3 p_2, vec3 n_2, vec3 v_3) {
+    uint _e5 = _group_0_binding_14_cs.bias_mode;
+    if ((_e5 == 0u)) {
+        vec3 s_4 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_4.x, min(s_4.y, s_4.z));
+        float _e25 = _group_0_binding_14_cs.self_shadow_bias;
+        return (p_2 + (((0.2 * n_2) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
+    }
+    float _e31 = _group_0_binding_14_cs.normal_bias;
+    float _e36 = _group_0_binding_14_cs.view_bias;
+    return ((p_2 + (n_2 * _e31)) + (v_3 * _e36));
+}
+
+vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
+    vec3 sum = vec3(0.0);
+    float weight_sum = 0.0;
+    vec3 plain_sum = vec3(0.0);
+    uint corner = 0u;
+    float weight = 0.0;
+    vec3 encoded_1 = vec3(0.0);
+    vec3 _e3 = ddgi_biased_position(p_3, n_3, v_4);
+    uvec3 _e6 = _group_0_binding_14_cs.counts;
+    vec3 last = vec3(max((ivec3(_e6) - ivec3(2)), ivec3(0)));
+    vec3 _e17 = _group_0_binding_14_cs.origin;
+    vec3 _e21 = _group_0_binding_14_cs.spacing;
+    vec3 grid = ((_e3 - _e17) / _e21);
+    vec3 base_2 = clamp(floor(grid), vec3(0.0), last);
+    vec3 alpha = clamp((grid - base_2), vec3(0.0), vec3(1.0));
+    bool loop_init_5 = true;
+    while(true) {
+        if (!loop_init_5) {
+            uint _e169 = corner;
+            corner = (_e169 + 1u);
+        }
+        loop_init_5 = false;
+        uint _e43 = corner;
+        if ((_e43 < 8u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e46 = corner;
+            uint _e49 = corner;
+            uint _e54 = corner;
+            uvec3 offset = uvec3((_e46 & 1u), ((_e49 >> 1u) & 1u), (_e54 >> 2u));
+            uvec3 _e62 = _group_0_binding_14_cs.counts;
+            uvec3 index_1 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
+            uint _e71 = _group_0_binding_14_cs.counts.x;
+            uint _e76 = _group_0_binding_14_cs.counts.y;
+            uint probe_7 = (index_1.x + (_e71 * (index_1.y + (_e76 * index_1.z))));
+            vec3 _e84 = _group_0_binding_14_cs.origin;
+            vec3 _e87 = _group_0_binding_14_cs.spacing;
+            vec3 probe_pos = (_e84 + (_e87 * vec3(index_1)));
+            vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
+            float trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
+            vec3 _e103 = bilinear_irradiance(probe_7, n_3);
+            vec3 _e104 = plain_sum;
+            plain_sum = (_e104 + (_e103 * trilinear));
+            vec3 to_probe = (probe_pos - p_3);
+            float to_probe_len = length(to_probe);
+            weight = 1.0;
+            if ((to_probe_len > 0.0)) {
+                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_3) + 1.0) * 0.5);
+                weight = ((wrap * wrap) + 0.2);
+            }
+            vec3 from_probe = (_e3 - probe_pos);
+            float r = length(from_probe);
+            if ((r > 0.0)) {
+                vec2 _e129 = bilinear_distance(probe_7, (from_probe / vec3(r)));
+                float mean = _e129.x;
+                if ((r > mean)) {
+                    float variance = abs((_e129.y - (mean * mean)));
+                    float excess = (r - mean);
+                    float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
+                    float _e142 = weight;
+                    weight = (_e142 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                }
+            }
+            float _e148 = weight;
+            if ((_e148 < 0.2)) {
+                float _e151 = weight;
+                float _e152 = weight;
+                float _e154 = weight;
+                weight = (((_e151 * _e152) * _e154) * 25.0);
+            }
+            float _e158 = weight;
+            weight = (max(_e158, 1e-6) * trilinear);
+            vec3 _e162 = sum;
+            float _e163 = weight;
+            sum = (_e162 + (_e103 * _e163));
+            float _e166 = weight_sum;
+            float _e167 = weight;
+            weight_sum = (_e166 + _e167);
+        }
+    }
+    vec3 _e172 = plain_sum;
+    encoded_1 = _e172;
+    float _e174 = weight_sum;
+    if ((_e174 > 1e-20)) {
+        vec3 _e177 = sum;
+        float _e178 = weight_sum;
+        encoded_1 = (_e177 / vec3(_e178));
+    }
+    vec3 _e181 = encoded_1;
+    float _e187 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e181, vec3(0.0)), vec3(_e187));
+}
+
+vec3 sky_radiance(vec3 direction_2) {
     uint _e3 = _group_0_binding_13_cs.sky_gradient;
     if ((_e3 == 0u)) {
         vec3 _e8 = _group_0_binding_13_cs.sky_zenith;
         return _e8;
     }
-    float t_1 = clamp(direction_1.y, 0.0, 1.0);
+    float t_4 = clamp(direction_2.y, 0.0, 1.0);
     vec3 _e15 = _group_0_binding_13_cs.sky_horizon;
     vec3 _e18 = _group_0_binding_13_cs.sky_zenith;
     vec3 _e21 = _group_0_binding_13_cs.sky_horizon;
-    return (_e15 + ((_e18 - _e21) * t_1));
+    return (_e15 + ((_e18 - _e21) * t_4));
 }
 
-vec3 offset_ray_origin(vec3 p_2, vec3 n_2) {
-    ivec3 steps = ivec3((256.0 * n_2));
-    vec3 moved = intBitsToFloat((floatBitsToInt(p_2) + mix(steps, -(steps), lessThan(p_2, vec3(0.0)))));
-    return mix(moved, (p_2 + (n_2 * 1.5258789e-5)), lessThan(abs(p_2), vec3(0.03125)));
+vec3 offset_ray_origin(vec3 p_4, vec3 n_4) {
+    ivec3 steps = ivec3((256.0 * n_4));
+    vec3 moved = intBitsToFloat((floatBitsToInt(p_4) + mix(steps, -(steps), lessThan(p_4, vec3(0.0)))));
+    return mix(moved, (p_4 + (n_4 * 1.5258789e-5)), lessThan(abs(p_4), vec3(0.03125)));
 }
 
 float range_window(float distance_1, float range) {
-    float x_4 = (distance_1 / range);
-    float w_2 = clamp((1.0 - (((x_4 * x_4) * x_4) * x_4)), 0.0, 1.0);
-    return (w_2 * w_2);
+    float x_6 = (distance_1 / range);
+    float w_9 = clamp((1.0 - (((x_6 * x_6) * x_6) * x_6)), 0.0, 1.0);
+    return (w_9 * w_9);
 }
 
 float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
     if ((cos_inner <= cos_outer)) {
         return ((cos_angle >= cos_outer) ? 1.0 : 0.0);
     }
-    float t_2 = clamp(((cos_angle - cos_outer) / (cos_inner - cos_outer)), 0.0, 1.0);
-    return ((t_2 * t_2) * (3.0 - (2.0 * t_2)));
+    float t_5 = clamp(((cos_angle - cos_outer) / (cos_inner - cos_outer)), 0.0, 1.0);
+    return ((t_5 * t_5) * (3.0 - (2.0 * t_5)));
 }
 
-vec3 direct_irradiance(vec3 p_3, vec3 n_3) {
+vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
     vec3 total = vec3(0.0);
     uint i_2 = 0u;
-    bool local_14 = false;
-    bool local_15 = false;
-    float cone = 0.0;
     bool local_16 = false;
-    vec3 _e2 = offset_ray_origin(p_3, n_3);
-    bool loop_init_4 = true;
+    bool local_17 = false;
+    float cone = 0.0;
+    bool local_18 = false;
+    vec3 _e2 = offset_ray_origin(p_5, n_5);
+    bool loop_init_6 = true;
     while(true) {
-        if (!loop_init_4) {
+        if (!loop_init_6) {
             uint _e91 = i_2;
             i_2 = (_e91 + 1u);
         }
-        loop_init_4 = false;
+        loop_init_6 = false;
         uint _e8 = i_2;
         uint _e11 = _group_0_binding_13_cs.light_count;
         if ((_e8 < _e11)) {
@@ -762,14 +1129,14 @@ vec3 direct_irradiance(vec3 p_3, vec3 n_3) {
             ShadeLight light = _group_0_binding_12_cs[_e14];
             if ((light.kind == LIGHT_SUN)) {
                 vec3 l = -(light.vector);
-                float cos_n = dot(n_3, l);
+                float cos_n = dot(n_5, l);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
-                    local_14 = (_e29.triangle == BVH_NO_HIT);
+                    local_16 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_14 = false;
+                    local_16 = false;
                 }
-                bool _e34 = local_14;
+                bool _e34 = local_16;
                 if (_e34) {
                     vec3 _e35 = total;
                     total = (_e35 + (light.power * cos_n));
@@ -780,16 +1147,16 @@ vec3 direct_irradiance(vec3 p_3, vec3 n_3) {
             float distance2_ = dot(to_light, to_light);
             float distance_2 = sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_15 = (distance_2 >= light.range);
+                local_17 = (distance_2 >= light.range);
             } else {
-                local_15 = true;
+                local_17 = true;
             }
-            bool _e51 = local_15;
+            bool _e51 = local_17;
             if (_e51) {
                 continue;
             }
             vec3 l_1 = (to_light / vec3(distance_2));
-            float cos_n_1 = dot(n_3, l_1);
+            float cos_n_1 = dot(n_5, l_1);
             if ((cos_n_1 <= 0.0)) {
                 continue;
             }
@@ -801,11 +1168,11 @@ vec3 direct_irradiance(vec3 p_3, vec3 n_3) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_16 = (_e75.triangle == BVH_NO_HIT);
+                local_18 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_16 = false;
+                local_18 = false;
             }
-            bool _e80 = local_16;
+            bool _e80 = local_18;
             if (_e80) {
                 vec3 _e81 = total;
                 float _e83 = cone;
@@ -818,96 +1185,95 @@ vec3 direct_irradiance(vec3 p_3, vec3 n_3) {
     return _e94;
 }
 
-vec3 previous_irradiance(vec3 p_4, vec3 n_4) {
-    return vec3(0.0);
+vec3 previous_irradiance(vec3 p_6, vec3 n_6, vec3 v_5) {
+    uint _e5 = _group_0_binding_14_cs.bounce;
+    if ((_e5 == 0u)) {
+        return vec3(0.0);
+    }
+    vec3 _e10 = ddgi_irradiance(p_6, n_6, v_5);
+    return _e10;
 }
 
-vec3 shade_hit(uint material, vec3 p_5, vec3 n_5) {
+vec3 shade_hit(uint material, vec3 p_7, vec3 n_7, vec3 v_6) {
     ShadeMaterial m_2 = _group_0_binding_11_cs[material];
-    vec3 _e6 = direct_irradiance(p_5, n_5);
-    vec3 _e7 = previous_irradiance(p_5, n_5);
-    vec3 irradiance = (_e6 + _e7);
+    vec3 _e7 = direct_irradiance(p_7, n_7);
+    vec3 _e8 = previous_irradiance(p_7, n_7, v_6);
+    vec3 irradiance = (_e7 + _e8);
     return (m_2.emission + ((m_2.albedo * 0.31830987) * irradiance));
 }
 
-vec3 probe_position(uint probe) {
-    uvec3 c_7 = _group_0_binding_0_cs.counts;
-    uvec3 index_1 = uvec3((probe % c_7.x), ((probe / c_7.x) % c_7.y), (probe / (c_7.x * c_7.y)));
-    vec3 _e17 = _group_0_binding_0_cs.origin;
-    vec3 _e20 = _group_0_binding_0_cs.spacing;
-    return (_e17 + (_e20 * vec3(index_1)));
-}
-
 void main() {
-    uvec3 id = gl_GlobalInvocationID;
+    uvec3 gid = gl_GlobalInvocationID;
+    uvec3 groups = gl_NumWorkGroups;
     bool local = false;
     vec3 radiance = vec3(0.0);
     float distance_ = 0.0;
     uint w = 0u;
-    uint rays = _group_0_binding_0_cs.rays_per_probe;
-    uint probe_1 = (id.x / rays);
-    uint ray = (id.x % rays);
-    uint _e9 = encoding_words(RAY_ENCODING);
-    uint stride = (_e9 + 1u);
-    uint _e15 = _group_0_binding_0_cs.counts.x;
-    uint _e19 = _group_0_binding_0_cs.counts.y;
-    uint _e24 = _group_0_binding_0_cs.counts.z;
-    if (!((probe_1 >= ((_e15 * _e19) * _e24)))) {
-        local = (((id.x + 1u) * stride) > uint(_group_0_binding_1_cs.length()));
+    uint thread = (gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE));
+    uint rays = _group_0_binding_14_cs.rays_per_probe;
+    uint probe_8 = (thread / rays);
+    uint ray = (thread % rays);
+    uint _e16 = _group_0_binding_14_cs.ray_encoding;
+    uint _e17 = encoding_words(_e16);
+    uint stride = (_e17 + 1u);
+    uint _e20 = volume_probe_count();
+    if (!((probe_8 >= _e20))) {
+        local = (((thread + 1u) * stride) > uint(_group_0_binding_1_cs.length()));
     } else {
         local = true;
     }
-    bool _e38 = local;
-    if (_e38) {
+    bool _e32 = local;
+    if (_e32) {
         return;
     }
-    vec3 _e39 = probe_position(probe_1);
-    uint _e42 = _group_0_binding_0_cs.fixed_rays;
-    mat3x3 _e45 = _group_0_binding_0_cs.rotation;
-    vec3 _e46 = probe_ray_direction(ray, rays, _e42, _e45);
-    float _e49 = _group_0_binding_0_cs.max_distance;
-    Hit _e51 = bvh_trace(_e39, _e46, _e49, false);
-    float _e57 = _group_0_binding_0_cs.max_distance;
-    distance_ = _e57;
-    if ((_e51.triangle == BVH_NO_HIT)) {
-        vec3 _e62 = sky_radiance(_e46);
-        radiance = _e62;
+    vec3 _e33 = volume_probe_position(probe_8);
+    uint _e36 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e39 = _group_0_binding_14_cs.rotation;
+    vec3 _e40 = probe_ray_direction(ray, rays, _e36, _e39);
+    float _e43 = _group_0_binding_14_cs.max_distance;
+    Hit _e45 = bvh_trace(_e33, _e40, _e43, false);
+    float _e51 = _group_0_binding_14_cs.max_distance;
+    distance_ = _e51;
+    if ((_e45.triangle == BVH_NO_HIT)) {
+        vec3 _e56 = sky_radiance(_e40);
+        radiance = _e56;
     } else {
-        if (!(_e51.front)) {
-            float _e67 = _group_0_binding_0_cs.backface_scale;
-            distance_ = (-(_e67) * _e51.t);
+        if (!(_e45.front)) {
+            float _e61 = _group_0_binding_14_cs.backface_scale;
+            distance_ = (-(_e61) * _e45.t);
         } else {
-            vec3 p_6 = (_e39 + (_e46 * _e51.t));
-            uint _e78 = _group_0_binding_9_cs[_e51.triangle].material;
-            vec3 _e79 = bvh_hit_normal(_e51);
-            vec3 _e80 = shade_hit(_e78, p_6, _e79);
-            radiance = _e80;
-            distance_ = _e51.t;
+            vec3 p_9 = (_e33 + (_e40 * _e45.t));
+            uint _e72 = _group_0_binding_9_cs[_e45.triangle].material;
+            vec3 _e73 = bvh_hit_normal(_e45);
+            vec3 _e75 = shade_hit(_e72, p_9, _e73, -(_e40));
+            radiance = _e75;
+            distance_ = _e45.t;
         }
     }
-    vec3 _e83 = radiance;
-    uvec3 _e84 = encode_words(RAY_ENCODING, _e83);
-    uint base = (id.x * stride);
-    bool loop_init_5 = true;
+    uint _e79 = _group_0_binding_14_cs.ray_encoding;
+    vec3 _e80 = radiance;
+    uvec3 _e81 = encode_words(_e79, _e80);
+    uint base_3 = (thread * stride);
+    bool loop_init_7 = true;
     while(true) {
-        if (!loop_init_5) {
-            uint _e99 = w;
-            w = (_e99 + 1u);
+        if (!loop_init_7) {
+            uint _e95 = w;
+            w = (_e95 + 1u);
         }
-        loop_init_5 = false;
-        uint _e89 = w;
-        if (((_e89 + 1u) < stride)) {
+        loop_init_7 = false;
+        uint _e85 = w;
+        if (((_e85 + 1u) < stride)) {
         } else {
             break;
         }
         {
-            uint _e94 = w;
-            uint _e97 = w;
-            _group_0_binding_1_cs[(base + _e94)] = _e84[_e97];
+            uint _e90 = w;
+            uint _e93 = w;
+            _group_0_binding_1_cs[(base_3 + _e90)] = _e81[_e93];
         }
     }
-    float _e107 = distance_;
-    _group_0_binding_1_cs[((base + stride) - 1u)] = floatBitsToUint(_e107);
+    float _e103 = distance_;
+    _group_0_binding_1_cs[((base_3 + stride) - 1u)] = floatBitsToUint(_e103);
     return;
 }
 

@@ -8,9 +8,11 @@ struct _mslBufferSizes {
     uint size1;
     uint size2;
     uint size3;
-    uint size4;
     uint size5;
+    uint size6;
+    uint size7;
     uint size8;
+    uint size10;
 };
 
 struct BvhNode {
@@ -65,6 +67,32 @@ struct Shear {
 struct type_14 {
     uint inner[64];
 };
+struct VolumeParams {
+    metal::float3x3 rotation;
+    metal::packed_float3 origin;
+    uint rays_per_probe;
+    metal::packed_float3 spacing;
+    uint fixed_rays;
+    metal::packed_uint3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+};
+typedef uint type_15[1];
 struct ShadeMaterial {
     metal::packed_float3 albedo;
     uint pad0_;
@@ -89,22 +117,8 @@ struct ShadeParams {
     metal::packed_float3 sky_horizon;
     uint sky_gradient;
 };
-typedef ShadeMaterial type_15[1];
-typedef ShadeLight type_16[1];
-struct TraceParams {
-    metal::float3x3 rotation;
-    metal::packed_float3 origin;
-    uint rays_per_probe;
-    metal::packed_float3 spacing;
-    uint fixed_rays;
-    metal::packed_uint3 counts;
-    float max_distance;
-    float backface_scale;
-    uint pad0_;
-    uint pad1_;
-    uint pad2_;
-};
-typedef uint type_17[1];
+typedef ShadeMaterial type_16[1];
+typedef ShadeLight type_17[1];
 constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
 constant float SFIB_HALF_PI = 1.5707964;
 constant float SFIB_SQRT_HALF = 0.70710677;
@@ -125,16 +139,15 @@ constant uint LIGHT_POINT = 1u;
 constant uint LIGHT_SPOT = 2u;
 constant float SUN_DISTANCE = 1000000000000000000000000000000.0;
 constant uint WORKGROUP_SIZE = 64u;
-constant uint RAY_ENCODING = 0u;
 
 metal::float2 sfib_cos_sin_turns(
     uint turns
 ) {
     uint quadrant = turns >> 22u;
     float f = static_cast<float>(turns & 4194303u) * 0.00000023841858;
-    float x_3 = (f - 0.5) * SFIB_HALF_PI;
-    float x2_ = x_3 * x_3;
-    float s_2 = x_3 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
+    float x_5 = (f - 0.5) * SFIB_HALF_PI;
+    float x2_ = x_5 * x_5;
+    float s_2 = x_5 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
     float c_5 = 1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (0.000024801588 + (x2_ * -0.0000002755732)))))))));
     float cos_a = (c_5 - s_2) * SFIB_SQRT_HALF;
     float sin_a = (s_2 + c_5) * SFIB_SQRT_HALF;
@@ -181,21 +194,66 @@ metal::float3 probe_ray_direction(
     return rotation * _e9;
 }
 
-uint f32_sanitized_bits(
+bool f32_is_finite(
     float x
 ) {
-    uint bits_1 = as_type<uint>(x);
-    uint magnitude = bits_1 & 2147483647u;
+    return (as_type<uint>(x) & F32_EXPONENT) != F32_EXPONENT;
+}
+
+bool f32_all_finite3_(
+    metal::float3 v
+) {
+    bool local_1 = {};
+    bool local_2 = {};
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_1 = _e6;
+    } else {
+        local_1 = false;
+    }
+    bool _e8 = local_1;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_2 = _e12;
+    } else {
+        local_2 = false;
+    }
+    bool _e14 = local_2;
+    return _e14;
+}
+
+float f32_flush_subnormal(
+    float x_1
+) {
+    uint bits_1 = as_type<uint>(x_1);
+    return ((bits_1 & F32_EXPONENT) == 0u) ? as_type<float>(bits_1 & F32_SIGN) : x_1;
+}
+
+metal::float3 f32_flush_subnormal3_(
+    metal::float3 v_1
+) {
+    float _e2 = f32_flush_subnormal(v_1.x);
+    float _e4 = f32_flush_subnormal(v_1.y);
+    float _e6 = f32_flush_subnormal(v_1.z);
+    return metal::float3(_e2, _e4, _e6);
+}
+
+uint f32_sanitized_bits(
+    float x_2
+) {
+    uint bits_2 = as_type<uint>(x_2);
+    uint magnitude = bits_2 & 2147483647u;
     if (magnitude > F32_EXPONENT) {
         return 0u;
     }
     if (magnitude == F32_EXPONENT) {
-        return (bits_1 & F32_SIGN) | F32_MAX_BITS;
+        return (bits_2 & F32_SIGN) | F32_MAX_BITS;
     }
     if (magnitude < 8388608u) {
-        return bits_1 & F32_SIGN;
+        return bits_2 & F32_SIGN;
     }
-    return bits_1;
+    return bits_2;
 }
 
 metal::uint3 encode_f32_(
@@ -207,12 +265,24 @@ metal::uint3 encode_f32_(
     return metal::uint3(_e2, _e4, _e6);
 }
 
+metal::float3 decode_f32_(
+    metal::uint3 w_1
+) {
+    return as_type<metal::float3>(w_1);
+}
+
 metal::uint2 encode_f16_(
     metal::float3 c_1
 ) {
     metal::uint3 _e1 = encode_f32_(c_1);
     metal::float3 s_3 = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
     return metal::uint2(as_type<uint>(half2(s_3.xy)), as_type<uint>(half2(metal::float2(s_3.z, 0.0))));
+}
+
+metal::float3 decode_f16_(
+    metal::uint2 w_2
+) {
+    return metal::float3(float2(as_type<half2>(w_2.x)), float2(as_type<half2>(w_2.y)).x);
 }
 
 uint shift_round_even(
@@ -230,12 +300,12 @@ uint shift_round_even(
 }
 
 uint ufloat_from_f32_(
-    float x_1,
+    float x_3,
     uint mantissa_bits
 ) {
     uint encoded = {};
     uint max_finite = (30u << mantissa_bits) | ((1u << mantissa_bits) - 1u);
-    uint _e9 = f32_sanitized_bits(x_1);
+    uint _e9 = f32_sanitized_bits(x_3);
     if ((_e9 & F32_SIGN) != 0u) {
         return 0u;
     }
@@ -257,6 +327,21 @@ uint ufloat_from_f32_(
     return metal::min(_e50, max_finite);
 }
 
+float ufloat_to_f32_(
+    uint w_3,
+    uint mantissa_bits_1
+) {
+    uint exponent_1 = w_3 >> mantissa_bits_1;
+    uint mantissa_1 = w_3 & ((1u << mantissa_bits_1) - 1u);
+    if (exponent_1 == 0u) {
+        return static_cast<float>(mantissa_1) * as_type<float>((113u - mantissa_bits_1) << 23u);
+    }
+    if (exponent_1 == 31u) {
+        return as_type<float>(1191182336u | (((1u << mantissa_bits_1) - 1u) << (23u - mantissa_bits_1)));
+    }
+    return as_type<float>(((exponent_1 + 112u) << 23u) | (mantissa_1 << (23u - mantissa_bits_1)));
+}
+
 uint encode_r11g11b10f(
     metal::float3 c_2
 ) {
@@ -266,17 +351,26 @@ uint encode_r11g11b10f(
     return (_e3 | (_e6 << 11u)) | (_e12 << 22u);
 }
 
-uint rgb9e5_channel_bits(
-    float x_2
+metal::float3 decode_r11g11b10f(
+    uint w_4
 ) {
-    bool local_1 = {};
-    uint _e1 = f32_sanitized_bits(x_2);
+    float _e4 = ufloat_to_f32_(w_4 & 2047u, 6u);
+    float _e10 = ufloat_to_f32_((w_4 >> 11u) & 2047u, 6u);
+    float _e14 = ufloat_to_f32_(w_4 >> 22u, 5u);
+    return metal::float3(_e4, _e10, _e14);
+}
+
+uint rgb9e5_channel_bits(
+    float x_4
+) {
+    bool local_3 = {};
+    uint _e1 = f32_sanitized_bits(x_4);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_1 = (_e1 >> 23u) == 0u;
+        local_3 = (_e1 >> 23u) == 0u;
     } else {
-        local_1 = true;
+        local_3 = true;
     }
-    bool _e14 = local_1;
+    bool _e14 = local_3;
     if (_e14) {
         return 0u;
     }
@@ -323,6 +417,13 @@ uint encode_rgb9e5_(
     return ((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u);
 }
 
+metal::float3 decode_rgb9e5_(
+    uint w_5
+) {
+    float scale = as_type<float>(((w_5 >> 27u) + 103u) << 23u);
+    return metal::float3(static_cast<float>(w_5 & 511u), static_cast<float>((w_5 >> 9u) & 511u), static_cast<float>((w_5 >> 18u) & 511u)) * scale;
+}
+
 uint encoding_words(
     uint encoding
 ) {
@@ -363,6 +464,30 @@ metal::uint3 encode_words(
     }
 }
 
+metal::float3 decode_words(
+    uint encoding_2,
+    metal::uint3 w_6
+) {
+    switch(encoding_2) {
+        case 0u: {
+            metal::float3 _e2 = decode_f32_(w_6);
+            return _e2;
+        }
+        case 1u: {
+            metal::float3 _e4 = decode_f16_(w_6.xy);
+            return _e4;
+        }
+        case 2u: {
+            metal::float3 _e6 = decode_r11g11b10f(w_6.x);
+            return _e6;
+        }
+        default: {
+            metal::float3 _e8 = decode_rgb9e5_(w_6.x);
+            return _e8;
+        }
+    }
+}
+
 metal::float3 bvh_safe_direction(
     metal::float3 d
 ) {
@@ -394,16 +519,16 @@ Shear bvh_shear(
     metal::float3 d_1
 ) {
     uint kz = 2u;
-    bool local_2 = {};
+    bool local_4 = {};
     uint kx = {};
     uint ky = {};
     metal::float3 a = metal::abs(d_1);
     if (a.x > a.y) {
-        local_2 = a.x > a.z;
+        local_4 = a.x > a.z;
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e13 = local_2;
+    bool _e13 = local_4;
     if (_e13) {
         kz = 0u;
     } else {
@@ -437,20 +562,20 @@ float bvh_edge(
     metal::float2 p,
     metal::float2 q
 ) {
-    bool local_3 = {};
-    bool local_4 = {};
+    bool local_5 = {};
+    bool local_6 = {};
     if (!((p.x < q.x))) {
         if (p.x == q.x) {
-            local_4 = p.y < q.y;
+            local_6 = p.y < q.y;
         } else {
-            local_4 = false;
+            local_6 = false;
         }
-        bool _e17 = local_4;
-        local_3 = _e17;
+        bool _e17 = local_6;
+        local_5 = _e17;
     } else {
-        local_3 = true;
+        local_5 = true;
     }
-    bool _e19 = local_3;
+    bool _e19 = local_5;
     if (_e19) {
         return (p.x * q.y) - (p.y * q.x);
     }
@@ -465,12 +590,12 @@ metal::float4 bvh_triangle(
     Shear sh,
     float t_max_1
 ) {
-    bool local_5 = {};
-    bool local_6 = {};
     bool local_7 = {};
     bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
+    bool local_11 = {};
+    bool local_12 = {};
     metal::float3 a_1 = v0_ - origin_1;
     metal::float3 b = v1_ - origin_1;
     metal::float3 c_6 = v2_ - origin_1;
@@ -482,35 +607,35 @@ metal::float4 bvh_triangle(
     float _e62 = bvh_edge(b2_, a2_);
     metal::float4 miss = metal::float4(-1.0, 0.0, 0.0, 0.0);
     if (!((_e60 < 0.0))) {
-        local_5 = _e61 < 0.0;
+        local_7 = _e61 < 0.0;
     } else {
-        local_5 = true;
+        local_7 = true;
     }
-    bool _e76 = local_5;
+    bool _e76 = local_7;
     if (!(_e76)) {
-        local_6 = _e62 < 0.0;
+        local_8 = _e62 < 0.0;
     } else {
-        local_6 = true;
+        local_8 = true;
     }
-    bool _e83 = local_6;
+    bool _e83 = local_8;
     if (_e83) {
         if (!((_e60 > 0.0))) {
-            local_8 = _e61 > 0.0;
+            local_10 = _e61 > 0.0;
         } else {
-            local_8 = true;
+            local_10 = true;
         }
-        bool _e94 = local_8;
+        bool _e94 = local_10;
         if (!(_e94)) {
-            local_9 = _e62 > 0.0;
+            local_11 = _e62 > 0.0;
         } else {
-            local_9 = true;
+            local_11 = true;
         }
-        bool _e101 = local_9;
-        local_7 = _e101;
+        bool _e101 = local_11;
+        local_9 = _e101;
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool _e103 = local_7;
+    bool _e103 = local_9;
     if (_e103) {
         return miss;
     }
@@ -519,17 +644,17 @@ metal::float4 bvh_triangle(
         return miss;
     }
     float t_scaled = ((_e60 * (sh.s.z * a_1[metal::min(unsigned(sh.kz), 2u)])) + (_e61 * (sh.s.z * b[metal::min(unsigned(sh.kz), 2u)]))) + (_e62 * (sh.s.z * c_6[metal::min(unsigned(sh.kz), 2u)]));
-    float t = t_scaled / det;
-    if (t > 0.0) {
-        local_10 = t < t_max_1;
+    float t_3 = t_scaled / det;
+    if (t_3 > 0.0) {
+        local_12 = t_3 < t_max_1;
     } else {
-        local_10 = false;
+        local_12 = false;
     }
-    bool _e135 = local_10;
+    bool _e135 = local_12;
     if (!(_e135)) {
         return miss;
     }
-    return metal::float4(t, _e61 / det, _e62 / det, det);
+    return metal::float4(t_3, _e61 / det, _e62 / det, det);
 }
 
 metal::uint3 bvh_push_order(
@@ -537,15 +662,15 @@ metal::uint3 bvh_push_order(
     float t_left,
     float t_right
 ) {
-    bool local_11 = {};
+    bool local_13 = {};
     bool hit_left = t_left >= 0.0;
     bool hit_right = t_right >= 0.0;
     if (hit_left) {
-        local_11 = hit_right;
+        local_13 = hit_right;
     } else {
-        local_11 = false;
+        local_13 = false;
     }
-    bool _e10 = local_11;
+    bool _e10 = local_13;
     if (_e10) {
         if (t_left <= t_right) {
             return metal::uint3(left + 1u, left, 2u);
@@ -564,9 +689,9 @@ metal::uint3 bvh_push_order(
 metal::float3 bvh_transform(
     type_10 m,
     metal::float3 p_1,
-    float w_1
+    float w_7
 ) {
-    metal::float4 h = metal::float4(p_1, w_1);
+    metal::float4 h = metal::float4(p_1, w_7);
     return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
 }
 
@@ -585,12 +710,12 @@ Hit bvh_trace(
     type_14 top_stack = {};
     uint top = 0u;
     uint s = {};
-    bool local_12 = {};
+    bool local_14 = {};
     uint k = {};
     type_14 stack = {};
     uint size = {};
     uint s_1 = {};
-    bool local_13 = {};
+    bool local_15 = {};
     uint j = {};
     hit = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
@@ -645,11 +770,11 @@ Hit bvh_trace(
                     uint _e75 = s;
                     if (_e75 < _e72.z) {
                         uint _e80 = top;
-                        local_12 = _e80 < BVH_STACK;
+                        local_14 = _e80 < BVH_STACK;
                     } else {
-                        local_12 = false;
+                        local_14 = false;
                     }
-                    bool _e84 = local_12;
+                    bool _e84 = local_14;
                     if (_e84) {
                     } else {
                         break;
@@ -707,20 +832,20 @@ Hit bvh_trace(
                             size = _e127 - 1u;
                             uint _e131 = size;
                             uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
-                            BvhNode n_6 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            BvhNode n_8 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_6.lo, n_6.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_8.lo, n_8.hi, _e108, inv, _e139);
                             if (_e140 < 0.0) {
                                 continue;
                             }
-                            if (n_6.count == 0u) {
-                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_6.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_6.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            if (n_8.count == 0u) {
+                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_8.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_8.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                metal::uint3 _e167 = bvh_push_order(n_6.left_or_first, _e160, _e165);
+                                metal::uint3 _e167 = bvh_push_order(n_8.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 uint2 loop_bound_4 = uint2(4294967295u);
                                 bool loop_init_2 = true;
@@ -735,11 +860,11 @@ Hit bvh_trace(
                                     uint _e170 = s_1;
                                     if (_e170 < _e167.z) {
                                         uint _e175 = size;
-                                        local_13 = _e175 < BVH_STACK;
+                                        local_15 = _e175 < BVH_STACK;
                                     } else {
-                                        local_13 = false;
+                                        local_15 = false;
                                     }
-                                    bool _e179 = local_13;
+                                    bool _e179 = local_15;
                                     if (_e179) {
                                     } else {
                                         break;
@@ -766,13 +891,13 @@ Hit bvh_trace(
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if (_e192 < n_6.count) {
+                                if (_e192 < n_8.count) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index = n_6.left_or_first + _e196;
+                                    uint index = n_8.left_or_first + _e196;
                                     BvhTriangle tri = bvh_triangles[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 48) / 48)];
                                     float _e205 = hit.t;
                                     metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -804,13 +929,352 @@ metal::float3 bvh_hit_normal(
 ) {
     BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_1.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
     type_10 m_1 = bvh_instances[metal::min(unsigned(hit_1.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_7 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-    metal::float3 world = metal::float3(((m_1.inner[0].x * n_7.x) + (m_1.inner[1].x * n_7.y)) + (m_1.inner[2].x * n_7.z), ((m_1.inner[0].y * n_7.x) + (m_1.inner[1].y * n_7.y)) + (m_1.inner[2].y * n_7.z), ((m_1.inner[0].z * n_7.x) + (m_1.inner[1].z * n_7.y)) + (m_1.inner[2].z * n_7.z));
+    metal::float3 n_9 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_9.x) + (m_1.inner[1].x * n_9.y)) + (m_1.inner[2].x * n_9.z), ((m_1.inner[0].y * n_9.x) + (m_1.inner[1].y * n_9.y)) + (m_1.inner[2].y * n_9.z), ((m_1.inner[0].z * n_9.x) + (m_1.inner[1].z * n_9.y)) + (m_1.inner[2].z * n_9.z));
     return metal::normalize(world);
 }
 
+metal::float2 oct_sign_not_zero(
+    metal::float2 v_2
+) {
+    return metal::select(metal::float2(-1.0), metal::float2(1.0), v_2 >= metal::float2(0.0));
+}
+
+metal::float2 oct_encode(
+    metal::float3 direction_1
+) {
+    metal::float3 d_2 = {};
+    float l1_ = {};
+    metal::float3 _e1 = f32_flush_subnormal3_(direction_1);
+    d_2 = _e1;
+    metal::float3 _e3 = d_2;
+    bool _e4 = f32_all_finite3_(_e3);
+    if (!(_e4)) {
+        return metal::float2(0.0);
+    }
+    float _e9 = d_2.x;
+    float _e12 = d_2.y;
+    float _e16 = d_2.z;
+    l1_ = (metal::abs(_e9) + metal::abs(_e12)) + metal::abs(_e16);
+    float _e20 = l1_;
+    if (_e20 == 0.0) {
+        return metal::float2(0.0);
+    }
+    float _e25 = l1_;
+    bool _e26 = f32_is_finite(_e25);
+    if (!(_e26)) {
+        metal::float3 _e28 = d_2;
+        d_2 = _e28 * 0.00000000000000000005421011;
+        float _e32 = d_2.x;
+        float _e35 = d_2.y;
+        float _e39 = d_2.z;
+        l1_ = (metal::abs(_e32) + metal::abs(_e35)) + metal::abs(_e39);
+    }
+    metal::float3 _e42 = d_2;
+    float _e44 = l1_;
+    metal::float2 p_8 = _e42.xy / metal::float2(_e44);
+    float _e48 = d_2.z;
+    if (_e48 < 0.0) {
+        metal::float2 _e56 = oct_sign_not_zero(p_8);
+        return (metal::float2(1.0) - metal::abs(p_8.yx)) * _e56;
+    }
+    return p_8;
+}
+
+uint volume_probe_count(
+    constant VolumeParams& volume
+) {
+    uint _e3 = volume.counts[0];
+    uint _e7 = volume.counts[1];
+    uint _e12 = volume.counts[2];
+    return (_e3 * _e7) * _e12;
+}
+
+uint naga_div(uint lhs, uint rhs) {
+    return lhs / metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_index3_(
+    uint probe,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_7 = volume.counts;
+    return metal::uint3(naga_mod(probe, c_7.x), naga_mod(naga_div(probe, c_7.x), c_7.y), naga_div(probe, c_7.x * c_7.y));
+}
+
+metal::float3 volume_probe_position(
+    uint probe_1,
+    constant VolumeParams& volume
+) {
+    metal::float3 _e3 = volume.origin;
+    metal::float3 _e6 = volume.spacing;
+    metal::uint3 _e7 = volume_probe_index3_(probe_1, volume);
+    return _e3 + (_e6 * static_cast<metal::float3>(_e7));
+}
+
+uint atlas_texel(
+    uint probe_2,
+    uint res,
+    metal::uint2 t,
+    constant VolumeParams& volume
+) {
+    uint tile = res + 2u;
+    metal::uint3 _e5 = volume_probe_index3_(probe_2, volume);
+    uint _e10 = volume.counts[0];
+    uint column = _e5.x + (_e10 * _e5.z);
+    uint _e17 = volume.counts[0];
+    uint _e22 = volume.counts[2];
+    uint width = (tile * _e17) * _e22;
+    return ((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x;
+}
+
+uint distance_words(
+    uint encoding_3
+) {
+    return (encoding_3 == ENCODING_F32_) ? 2u : 1u;
+}
+
+metal::float3 read_irradiance_texel(
+    uint probe_3,
+    metal::uint2 t_1,
+    constant VolumeParams& volume,
+    device type_15 const& irradiance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::uint3 w_8 = metal::uint3(0u);
+    uint k_1 = 0u;
+    uint _e4 = volume.irradiance_encoding;
+    uint _e5 = encoding_words(_e4);
+    uint _e8 = volume.irradiance_res;
+    uint _e9 = atlas_texel(probe_3, _e8, t_1, volume);
+    uint base = _e9 * _e5;
+    uint2 loop_bound_6 = uint2(4294967295u);
+    bool loop_init_4 = true;
+    while(true) {
+        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        if (!loop_init_4) {
+            uint _e25 = k_1;
+            k_1 = _e25 + 1u;
+        }
+        loop_init_4 = false;
+        uint _e16 = k_1;
+        if (_e16 < _e5) {
+        } else {
+            break;
+        }
+        {
+            uint _e18 = k_1;
+            uint _e21 = k_1;
+            uint _e24 = irradiance_atlas[metal::min(unsigned(base + _e21), (_buffer_sizes.size5 - 0 - 4) / 4)];
+            w_8[metal::min(unsigned(_e18), 2u)] = _e24;
+        }
+    }
+    uint _e30 = volume.irradiance_encoding;
+    metal::uint3 _e31 = w_8;
+    metal::float3 _e32 = decode_words(_e30, _e31);
+    return _e32;
+}
+
+metal::float2 read_distance_texel(
+    uint probe_4,
+    metal::uint2 t_2,
+    constant VolumeParams& volume,
+    device type_15 const& distance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e4 = volume.distance_encoding;
+    uint _e5 = distance_words(_e4);
+    uint _e8 = volume.distance_res;
+    uint _e9 = atlas_texel(probe_4, _e8, t_2, volume);
+    uint base_1 = _e9 * _e5;
+    if (_e5 == 2u) {
+        uint _e15 = distance_atlas[metal::min(unsigned(base_1), (_buffer_sizes.size6 - 0 - 4) / 4)];
+        uint _e21 = distance_atlas[metal::min(unsigned(base_1 + 1u), (_buffer_sizes.size6 - 0 - 4) / 4)];
+        return metal::float2(as_type<float>(_e15), as_type<float>(_e21));
+    }
+    uint _e26 = distance_atlas[metal::min(unsigned(base_1), (_buffer_sizes.size6 - 0 - 4) / 4)];
+    return float2(as_type<half2>(_e26));
+}
+
+metal::float2 tile_position(
+    metal::float3 d_3,
+    uint res_1
+) {
+    metal::float2 _e2 = oct_encode(d_3);
+    return metal::clamp(((_e2 * 0.5) + metal::float2(0.5)) * static_cast<float>(res_1), metal::float2(0.0), metal::float2(static_cast<float>(res_1))) + metal::float2(0.5);
+}
+
+metal::uint2 naga_f2u32(metal::float2 value) {
+    return static_cast<metal::uint2>(metal::clamp(value, 0.0, 4294967000.0));
+}
+
+metal::float3 bilinear_irradiance(
+    uint probe_5,
+    metal::float3 d_4,
+    constant VolumeParams& volume,
+    device type_15 const& irradiance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e4 = volume.irradiance_res;
+    metal::float2 _e5 = tile_position(d_4, _e4);
+    metal::uint2 i_3 = naga_f2u32(metal::floor(_e5));
+    metal::float2 f_1 = _e5 - metal::floor(_e5);
+    metal::float3 _e10 = read_irradiance_texel(probe_5, i_3, volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e15 = read_irradiance_texel(probe_5, i_3 + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e20 = read_irradiance_texel(probe_5, i_3 + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e25 = read_irradiance_texel(probe_5, i_3 + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    return metal::mix(metal::mix(_e10, _e15, f_1.x), metal::mix(_e20, _e25, f_1.x), f_1.y);
+}
+
+metal::float2 bilinear_distance(
+    uint probe_6,
+    metal::float3 d_5,
+    constant VolumeParams& volume,
+    device type_15 const& distance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e4 = volume.distance_res;
+    metal::float2 _e5 = tile_position(d_5, _e4);
+    metal::uint2 i_4 = naga_f2u32(metal::floor(_e5));
+    metal::float2 f_2 = _e5 - metal::floor(_e5);
+    metal::float2 _e10 = read_distance_texel(probe_6, i_4, volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e15 = read_distance_texel(probe_6, i_4 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e20 = read_distance_texel(probe_6, i_4 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e25 = read_distance_texel(probe_6, i_4 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
+    return metal::mix(metal::mix(_e10, _e15, f_2.x), metal::mix(_e20, _e25, f_2.x), f_2.y);
+}
+
+metal::float3 ddgi_biased_position(
+    metal::float3 p_2,
+    metal::float3 n_2,
+    metal::float3 v_3,
+    constant VolumeParams& volume
+) {
+    uint _e5 = volume.bias_mode;
+    if (_e5 == 0u) {
+        metal::float3 s_4 = volume.spacing;
+        float min_spacing = metal::min(s_4.x, metal::min(s_4.y, s_4.z));
+        float _e25 = volume.self_shadow_bias;
+        return p_2 + (((0.2 * n_2) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
+    }
+    float _e31 = volume.normal_bias;
+    float _e36 = volume.view_bias;
+    return (p_2 + (n_2 * _e31)) + (v_3 * _e36);
+}
+
+metal::uint3 naga_f2u32(metal::float3 value) {
+    return static_cast<metal::uint3>(metal::clamp(value, 0.0, 4294967000.0));
+}
+
+metal::float3 ddgi_irradiance(
+    metal::float3 p_3,
+    metal::float3 n_3,
+    metal::float3 v_4,
+    constant VolumeParams& volume,
+    device type_15 const& irradiance_atlas,
+    device type_15 const& distance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::float3 sum = metal::float3(0.0);
+    float weight_sum = 0.0;
+    metal::float3 plain_sum = metal::float3(0.0);
+    uint corner = 0u;
+    float weight = {};
+    metal::float3 encoded_1 = {};
+    metal::float3 _e3 = ddgi_biased_position(p_3, n_3, v_4, volume);
+    metal::uint3 _e6 = volume.counts;
+    metal::float3 last = static_cast<metal::float3>(metal::max(as_type<metal::int3>(as_type<metal::uint3>(static_cast<metal::int3>(_e6)) - as_type<metal::uint3>(metal::int3(2))), metal::int3(0)));
+    metal::float3 _e17 = volume.origin;
+    metal::float3 _e21 = volume.spacing;
+    metal::float3 grid = (_e3 - _e17) / _e21;
+    metal::float3 base_2 = metal::clamp(metal::floor(grid), metal::float3(0.0), last);
+    metal::float3 alpha = metal::clamp(grid - base_2, metal::float3(0.0), metal::float3(1.0));
+    uint2 loop_bound_7 = uint2(4294967295u);
+    bool loop_init_5 = true;
+    while(true) {
+        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+        if (!loop_init_5) {
+            uint _e169 = corner;
+            corner = _e169 + 1u;
+        }
+        loop_init_5 = false;
+        uint _e43 = corner;
+        if (_e43 < 8u) {
+        } else {
+            break;
+        }
+        {
+            uint _e46 = corner;
+            uint _e49 = corner;
+            uint _e54 = corner;
+            metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
+            metal::uint3 _e62 = volume.counts;
+            metal::uint3 index_1 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e71 = volume.counts[0];
+            uint _e76 = volume.counts[1];
+            uint probe_7 = index_1.x + (_e71 * (index_1.y + (_e76 * index_1.z)));
+            metal::float3 _e84 = volume.origin;
+            metal::float3 _e87 = volume.spacing;
+            metal::float3 probe_pos = _e84 + (_e87 * static_cast<metal::float3>(index_1));
+            metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
+            float trilinear = (tri3_.x * tri3_.y) * tri3_.z;
+            metal::float3 _e103 = bilinear_irradiance(probe_7, n_3, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e104 = plain_sum;
+            plain_sum = _e104 + (_e103 * trilinear);
+            metal::float3 to_probe = probe_pos - p_3;
+            float to_probe_len = metal::length(to_probe);
+            weight = 1.0;
+            if (to_probe_len > 0.0) {
+                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_3) + 1.0) * 0.5;
+                weight = (wrap * wrap) + 0.2;
+            }
+            metal::float3 from_probe = _e3 - probe_pos;
+            float r = metal::length(from_probe);
+            if (r > 0.0) {
+                metal::float2 _e129 = bilinear_distance(probe_7, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e129.x;
+                if (r > mean) {
+                    float variance = metal::abs(_e129.y - (mean * mean));
+                    float excess = r - mean;
+                    float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
+                    float _e142 = weight;
+                    weight = _e142 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                }
+            }
+            float _e148 = weight;
+            if (_e148 < 0.2) {
+                float _e151 = weight;
+                float _e152 = weight;
+                float _e154 = weight;
+                weight = ((_e151 * _e152) * _e154) * 25.0;
+            }
+            float _e158 = weight;
+            weight = metal::max(_e158, 0.000001) * trilinear;
+            metal::float3 _e162 = sum;
+            float _e163 = weight;
+            sum = _e162 + (_e103 * _e163);
+            float _e166 = weight_sum;
+            float _e167 = weight;
+            weight_sum = _e166 + _e167;
+        }
+    }
+    metal::float3 _e172 = plain_sum;
+    encoded_1 = _e172;
+    float _e174 = weight_sum;
+    if (_e174 > 0.00000000000000000001) {
+        metal::float3 _e177 = sum;
+        float _e178 = weight_sum;
+        encoded_1 = _e177 / metal::float3(_e178);
+    }
+    metal::float3 _e181 = encoded_1;
+    float _e187 = volume.gamma;
+    return metal::pow(metal::max(_e181, metal::float3(0.0)), metal::float3(_e187));
+}
+
 metal::float3 sky_radiance(
-    metal::float3 direction_1,
+    metal::float3 direction_2,
     constant ShadeParams& shade_params
 ) {
     uint _e3 = shade_params.sky_gradient;
@@ -818,11 +1282,11 @@ metal::float3 sky_radiance(
         metal::float3 _e8 = shade_params.sky_zenith;
         return _e8;
     }
-    float t_1 = metal::clamp(direction_1.y, 0.0, 1.0);
+    float t_4 = metal::clamp(direction_2.y, 0.0, 1.0);
     metal::float3 _e15 = shade_params.sky_horizon;
     metal::float3 _e18 = shade_params.sky_zenith;
     metal::float3 _e21 = shade_params.sky_horizon;
-    return _e15 + ((_e18 - _e21) * t_1);
+    return _e15 + ((_e18 - _e21) * t_4);
 }
 
 metal::int3 naga_f2i32(metal::float3 value) {
@@ -834,21 +1298,21 @@ metal::int3 naga_neg(metal::int3 val) {
 }
 
 metal::float3 offset_ray_origin(
-    metal::float3 p_2,
-    metal::float3 n_2
+    metal::float3 p_4,
+    metal::float3 n_4
 ) {
-    metal::int3 steps = naga_f2i32(256.0 * n_2);
-    metal::float3 moved = as_type<metal::float3>(as_type<metal::int3>(as_type<metal::uint3>(as_type<metal::int3>(p_2)) + as_type<metal::uint3>(metal::select(steps, naga_neg(steps), p_2 < metal::float3(0.0)))));
-    return metal::select(moved, p_2 + (n_2 * 0.000015258789), metal::abs(p_2) < metal::float3(0.03125));
+    metal::int3 steps = naga_f2i32(256.0 * n_4);
+    metal::float3 moved = as_type<metal::float3>(as_type<metal::int3>(as_type<metal::uint3>(as_type<metal::int3>(p_4)) + as_type<metal::uint3>(metal::select(steps, naga_neg(steps), p_4 < metal::float3(0.0)))));
+    return metal::select(moved, p_4 + (n_4 * 0.000015258789), metal::abs(p_4) < metal::float3(0.03125));
 }
 
 float range_window(
     float distance_1,
     float range
 ) {
-    float x_4 = distance_1 / range;
-    float w_2 = metal::clamp(1.0 - (((x_4 * x_4) * x_4) * x_4), 0.0, 1.0);
-    return w_2 * w_2;
+    float x_6 = distance_1 / range;
+    float w_9 = metal::clamp(1.0 - (((x_6 * x_6) * x_6) * x_6), 0.0, 1.0);
+    return w_9 * w_9;
 }
 
 float spot_cone(
@@ -859,38 +1323,38 @@ float spot_cone(
     if (cos_inner <= cos_outer) {
         return (cos_angle >= cos_outer) ? 1.0 : 0.0;
     }
-    float t_2 = metal::clamp((cos_angle - cos_outer) / (cos_inner - cos_outer), 0.0, 1.0);
-    return (t_2 * t_2) * (3.0 - (2.0 * t_2));
+    float t_5 = metal::clamp((cos_angle - cos_outer) / (cos_inner - cos_outer), 0.0, 1.0);
+    return (t_5 * t_5) * (3.0 - (2.0 * t_5));
 }
 
 metal::float3 direct_irradiance(
-    metal::float3 p_3,
-    metal::float3 n_3,
+    metal::float3 p_5,
+    metal::float3 n_5,
     constant BvhParams& bvh_params,
     device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
-    device type_16 const& shade_lights,
+    device type_17 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i_2 = 0u;
-    bool local_14 = {};
-    bool local_15 = {};
-    float cone = {};
     bool local_16 = {};
-    metal::float3 _e2 = offset_ray_origin(p_3, n_3);
-    uint2 loop_bound_6 = uint2(4294967295u);
-    bool loop_init_4 = true;
+    bool local_17 = {};
+    float cone = {};
+    bool local_18 = {};
+    metal::float3 _e2 = offset_ray_origin(p_5, n_5);
+    uint2 loop_bound_8 = uint2(4294967295u);
+    bool loop_init_6 = true;
     while(true) {
-        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
-        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
-        if (!loop_init_4) {
+        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+        if (!loop_init_6) {
             uint _e91 = i_2;
             i_2 = _e91 + 1u;
         }
-        loop_init_4 = false;
+        loop_init_6 = false;
         uint _e8 = i_2;
         uint _e11 = shade_params.light_count;
         if (_e8 < _e11) {
@@ -899,17 +1363,17 @@ metal::float3 direct_irradiance(
         }
         {
             uint _e14 = i_2;
-            ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size5 - 0 - 64) / 64)];
+            ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size8 - 0 - 64) / 64)];
             if (light.kind == LIGHT_SUN) {
                 metal::float3 l = -(light.vector);
-                float cos_n = metal::dot(n_3, l);
+                float cos_n = metal::dot(n_5, l);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_14 = _e29.triangle == BVH_NO_HIT;
+                    local_16 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_14 = false;
+                    local_16 = false;
                 }
-                bool _e34 = local_14;
+                bool _e34 = local_16;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -920,16 +1384,16 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_2 = metal::sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_15 = distance_2 >= light.range;
+                local_17 = distance_2 >= light.range;
             } else {
-                local_15 = true;
+                local_17 = true;
             }
-            bool _e51 = local_15;
+            bool _e51 = local_17;
             if (_e51) {
                 continue;
             }
             metal::float3 l_1 = to_light / metal::float3(distance_2);
-            float cos_n_1 = metal::dot(n_3, l_1);
+            float cos_n_1 = metal::dot(n_5, l_1);
             if (cos_n_1 <= 0.0) {
                 continue;
             }
@@ -941,11 +1405,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_16 = _e75.triangle == BVH_NO_HIT;
+                local_18 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_16 = false;
+                local_18 = false;
             }
-            bool _e80 = local_16;
+            bool _e80 = local_18;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;
@@ -959,132 +1423,135 @@ metal::float3 direct_irradiance(
 }
 
 metal::float3 previous_irradiance(
-    metal::float3 p_4,
-    metal::float3 n_4
+    metal::float3 p_6,
+    metal::float3 n_6,
+    metal::float3 v_5,
+    constant VolumeParams& volume,
+    device type_15 const& irradiance_atlas,
+    device type_15 const& distance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
 ) {
-    return metal::float3(0.0);
+    uint _e5 = volume.bounce;
+    if (_e5 == 0u) {
+        return metal::float3(0.0);
+    }
+    metal::float3 _e10 = ddgi_irradiance(p_6, n_6, v_5, volume, irradiance_atlas, distance_atlas, _buffer_sizes);
+    return _e10;
 }
 
 metal::float3 shade_hit(
     uint material,
-    metal::float3 p_5,
-    metal::float3 n_5,
+    metal::float3 p_7,
+    metal::float3 n_7,
+    metal::float3 v_6,
     constant BvhParams& bvh_params,
     device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
-    device type_15 const& shade_materials,
-    device type_16 const& shade_lights,
+    constant VolumeParams& volume,
+    device type_15 const& irradiance_atlas,
+    device type_15 const& distance_atlas,
+    device type_16 const& shade_materials,
+    device type_17 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    ShadeMaterial m_2 = shade_materials[metal::min(unsigned(material), (_buffer_sizes.size4 - 0 - 32) / 32)];
-    metal::float3 _e6 = direct_irradiance(p_5, n_5, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
-    metal::float3 _e7 = previous_irradiance(p_5, n_5);
-    metal::float3 irradiance = _e6 + _e7;
+    ShadeMaterial m_2 = shade_materials[metal::min(unsigned(material), (_buffer_sizes.size7 - 0 - 32) / 32)];
+    metal::float3 _e7 = direct_irradiance(p_7, n_7, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
+    metal::float3 _e8 = previous_irradiance(p_7, n_7, v_6, volume, irradiance_atlas, distance_atlas, _buffer_sizes);
+    metal::float3 irradiance = _e7 + _e8;
     return m_2.emission + ((m_2.albedo * 0.31830987) * irradiance);
-}
-
-uint naga_div(uint lhs, uint rhs) {
-    return lhs / metal::select(rhs, 1u, rhs == 0u);
-}
-
-metal::float3 probe_position(
-    uint probe,
-    constant TraceParams& trace
-) {
-    metal::uint3 c_7 = trace.counts;
-    metal::uint3 index_1 = metal::uint3(naga_mod(probe, c_7.x), naga_mod(naga_div(probe, c_7.x), c_7.y), naga_div(probe, c_7.x * c_7.y));
-    metal::float3 _e17 = trace.origin;
-    metal::float3 _e20 = trace.spacing;
-    return _e17 + (_e20 * static_cast<metal::float3>(index_1));
 }
 
 struct main_Input {
 };
 [[max_total_threads_per_threadgroup(64)]] kernel void main_(
-  metal::uint3 id [[thread_position_in_grid]]
-, constant BvhParams& bvh_params [[buffer(2)]]
-, device type_11 const& bvh_nodes [[buffer(3)]]
-, device type_12 const& bvh_triangles [[buffer(4)]]
-, device type_13 const& bvh_instances [[buffer(5)]]
-, device type_15 const& shade_materials [[buffer(6)]]
-, device type_16 const& shade_lights [[buffer(7)]]
-, constant ShadeParams& shade_params [[buffer(8)]]
-, constant TraceParams& trace [[buffer(0)]]
-, device type_17& ray_data_ [[buffer(1)]]
-, constant _mslBufferSizes& _buffer_sizes [[buffer(9)]]
+  metal::uint3 gid [[thread_position_in_grid]]
+, metal::uint3 groups [[threadgroups_per_grid]]
+, constant BvhParams& bvh_params [[buffer(1)]]
+, device type_11 const& bvh_nodes [[buffer(2)]]
+, device type_12 const& bvh_triangles [[buffer(3)]]
+, device type_13 const& bvh_instances [[buffer(4)]]
+, constant VolumeParams& volume [[buffer(8)]]
+, device type_15 const& irradiance_atlas [[buffer(9)]]
+, device type_15 const& distance_atlas [[buffer(10)]]
+, device type_16 const& shade_materials [[buffer(5)]]
+, device type_17 const& shade_lights [[buffer(6)]]
+, constant ShadeParams& shade_params [[buffer(7)]]
+, device type_15& ray_data_ [[buffer(0)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(11)]]
 ) {
     bool local = {};
     metal::float3 radiance = metal::float3(0.0);
     float distance = {};
     uint w = 0u;
-    uint rays = trace.rays_per_probe;
-    uint probe_1 = naga_div(id.x, rays);
-    uint ray = naga_mod(id.x, rays);
-    uint _e9 = encoding_words(RAY_ENCODING);
-    uint stride = _e9 + 1u;
-    uint _e15 = trace.counts[0];
-    uint _e19 = trace.counts[1];
-    uint _e24 = trace.counts[2];
-    if (!((probe_1 >= ((_e15 * _e19) * _e24)))) {
-        local = ((id.x + 1u) * stride) > (1 + (_buffer_sizes.size8 - 0 - 4) / 4);
+    uint thread_ = gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE);
+    uint rays = volume.rays_per_probe;
+    uint probe_8 = naga_div(thread_, rays);
+    uint ray = naga_mod(thread_, rays);
+    uint _e16 = volume.ray_encoding;
+    uint _e17 = encoding_words(_e16);
+    uint stride = _e17 + 1u;
+    uint _e20 = volume_probe_count(volume);
+    if (!((probe_8 >= _e20))) {
+        local = ((thread_ + 1u) * stride) > (1 + (_buffer_sizes.size10 - 0 - 4) / 4);
     } else {
         local = true;
     }
-    bool _e38 = local;
-    if (_e38) {
+    bool _e32 = local;
+    if (_e32) {
         return;
     }
-    metal::float3 _e39 = probe_position(probe_1, trace);
-    uint _e42 = trace.fixed_rays;
-    metal::float3x3 _e45 = trace.rotation;
-    metal::float3 _e46 = probe_ray_direction(ray, rays, _e42, _e45);
-    float _e49 = trace.max_distance;
-    Hit _e51 = bvh_trace(_e39, _e46, _e49, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-    float _e57 = trace.max_distance;
-    distance = _e57;
-    if (_e51.triangle == BVH_NO_HIT) {
-        metal::float3 _e62 = sky_radiance(_e46, shade_params);
-        radiance = _e62;
+    metal::float3 _e33 = volume_probe_position(probe_8, volume);
+    uint _e36 = volume.fixed_rays;
+    metal::float3x3 _e39 = volume.rotation;
+    metal::float3 _e40 = probe_ray_direction(ray, rays, _e36, _e39);
+    float _e43 = volume.max_distance;
+    Hit _e45 = bvh_trace(_e33, _e40, _e43, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    float _e51 = volume.max_distance;
+    distance = _e51;
+    if (_e45.triangle == BVH_NO_HIT) {
+        metal::float3 _e56 = sky_radiance(_e40, shade_params);
+        radiance = _e56;
     } else {
-        if (!(_e51.front)) {
-            float _e67 = trace.backface_scale;
-            distance = -(_e67) * _e51.t;
+        if (!(_e45.front)) {
+            float _e61 = volume.backface_scale;
+            distance = -(_e61) * _e45.t;
         } else {
-            metal::float3 p_6 = _e39 + (_e46 * _e51.t);
-            uint _e78 = bvh_triangles[metal::min(unsigned(_e51.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
-            metal::float3 _e79 = bvh_hit_normal(_e51, bvh_triangles, bvh_instances, _buffer_sizes);
-            metal::float3 _e80 = shade_hit(_e78, p_6, _e79, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_materials, shade_lights, shade_params, _buffer_sizes);
-            radiance = _e80;
-            distance = _e51.t;
+            metal::float3 p_9 = _e33 + (_e40 * _e45.t);
+            uint _e72 = bvh_triangles[metal::min(unsigned(_e45.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
+            metal::float3 _e73 = bvh_hit_normal(_e45, bvh_triangles, bvh_instances, _buffer_sizes);
+            metal::float3 _e75 = shade_hit(_e72, p_9, _e73, -(_e40), bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, shade_materials, shade_lights, shade_params, _buffer_sizes);
+            radiance = _e75;
+            distance = _e45.t;
         }
     }
-    metal::float3 _e83 = radiance;
-    metal::uint3 _e84 = encode_words(RAY_ENCODING, _e83);
-    uint base = id.x * stride;
-    uint2 loop_bound_7 = uint2(4294967295u);
-    bool loop_init_5 = true;
+    uint _e79 = volume.ray_encoding;
+    metal::float3 _e80 = radiance;
+    metal::uint3 _e81 = encode_words(_e79, _e80);
+    uint base_3 = thread_ * stride;
+    uint2 loop_bound_9 = uint2(4294967295u);
+    bool loop_init_7 = true;
     while(true) {
-        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
-        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-        if (!loop_init_5) {
-            uint _e99 = w;
-            w = _e99 + 1u;
+        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+        if (!loop_init_7) {
+            uint _e95 = w;
+            w = _e95 + 1u;
         }
-        loop_init_5 = false;
-        uint _e89 = w;
-        if ((_e89 + 1u) < stride) {
+        loop_init_7 = false;
+        uint _e85 = w;
+        if ((_e85 + 1u) < stride) {
         } else {
             break;
         }
         {
-            uint _e94 = w;
-            uint _e97 = w;
-            ray_data_[metal::min(unsigned(base + _e94), (_buffer_sizes.size8 - 0 - 4) / 4)] = _e84[metal::min(unsigned(_e97), 2u)];
+            uint _e90 = w;
+            uint _e93 = w;
+            ray_data_[metal::min(unsigned(base_3 + _e90), (_buffer_sizes.size10 - 0 - 4) / 4)] = _e81[metal::min(unsigned(_e93), 2u)];
         }
     }
-    float _e107 = distance;
-    ray_data_[metal::min(unsigned((base + stride) - 1u), (_buffer_sizes.size8 - 0 - 4) / 4)] = as_type<uint>(_e107);
+    float _e103 = distance;
+    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size10 - 0 - 4) / 4)] = as_type<uint>(_e103);
     return;
 }

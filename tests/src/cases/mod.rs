@@ -1,6 +1,7 @@
 //! One conformance case per kernel, in files named after the kernel's
 //! lib module (kernels/lib/X.wgsl, src/reference/X.rs, cases/X.rs).
 
+mod blend;
 mod bvh;
 mod encode;
 mod octahedral;
@@ -25,6 +26,8 @@ pub enum CaseId {
     BvhClosestHit,
     BvhAnyHit,
     TraceProbeRays,
+    BlendIrradiance,
+    BlendDistance,
 }
 
 /// What one case found on one backend.
@@ -68,7 +71,7 @@ impl CaseReport {
 }
 
 impl CaseId {
-    pub const ALL: [CaseId; 11] = [
+    pub const ALL: [CaseId; 13] = [
         Self::OctahedralEncode,
         Self::OctahedralDecode,
         Self::OctahedralTexelDirection,
@@ -80,6 +83,8 @@ impl CaseId {
         Self::BvhClosestHit,
         Self::BvhAnyHit,
         Self::TraceProbeRays,
+        Self::BlendIrradiance,
+        Self::BlendDistance,
     ];
 
     pub fn name(self) -> &'static str {
@@ -95,6 +100,8 @@ impl CaseId {
             Self::BvhClosestHit => "bvh_closest_hit",
             Self::BvhAnyHit => "bvh_any_hit",
             Self::TraceProbeRays => "trace_probe_rays",
+            Self::BlendIrradiance => "blend_irradiance",
+            Self::BlendDistance => "blend_distance",
         }
     }
 
@@ -111,6 +118,8 @@ impl CaseId {
             Self::BvhClosestHit => kernels::BVH_CLOSEST_HIT,
             Self::BvhAnyHit => kernels::BVH_ANY_HIT,
             Self::TraceProbeRays => kernels::TRACE,
+            Self::BlendIrradiance => kernels::BLEND_IRRADIANCE,
+            Self::BlendDistance => kernels::BLEND_DISTANCE,
         }
     }
 
@@ -132,6 +141,8 @@ impl CaseId {
             Self::BvhClosestHit => bvh::closest_hit(&mut gpu, false)?,
             Self::BvhAnyHit => bvh::closest_hit(&mut gpu, true)?,
             Self::TraceProbeRays => trace::probe_rays(&mut gpu)?,
+            Self::BlendIrradiance => blend::blend(&mut gpu, false)?,
+            Self::BlendDistance => blend::blend(&mut gpu, true)?,
         };
         let BackendInfo {
             backend, device, ..
@@ -155,10 +166,12 @@ pub(crate) struct Gpu<'b, B: Backend> {
     output_bits: Vec<u32>,
 }
 
-/// A buffer of a run: `Input` is uploaded, `Output(bytes)` read back.
+/// A buffer of a run: `Input` is uploaded, `Output(bytes)` read back,
+/// `InOut` both (a map a kernel updates in place).
 pub(crate) enum Io {
     Input(BufferKind, Vec<u8>),
     Output(usize),
+    InOut(Vec<u8>),
 }
 
 impl<'b, B: Backend> Gpu<'b, B> {
@@ -188,32 +201,42 @@ impl<'b, B: Backend> Gpu<'b, B> {
     /// Bind `io[i]` at binding `io[i].0`, run `threads` threads, and return
     /// the outputs' words in order.
     pub fn run(&mut self, io: &[(u32, Io)], threads: u32) -> Result<Vec<Vec<u32>>, String> {
+        let groups = groups_1d(threads, &self.compiled);
+        self.run_groups(io, groups, 1)
+    }
+
+    /// As `run`, with an explicit grid, dispatched `repeats` times in one
+    /// submission (each pass sees the previous one's writes).
+    pub fn run_groups(&mut self, io: &[(u32, Io)], groups: [u32; 3], repeats: usize) -> Result<Vec<Vec<u32>>, String> {
         let e = |e: ddgi::BackendError| e.to_string();
         let mut buffers = Vec::new();
         for (binding, item) in io {
             let (kind, size) = match item {
                 Io::Input(kind, data) => (*kind, data.len()),
                 Io::Output(bytes) => (BufferKind::Storage, *bytes),
+                Io::InOut(data) => (BufferKind::Storage, data.len()),
             };
             let label = format!("{} binding {binding}", self.compiled.id);
             let buffer = self
                 .backend
                 .create_buffer(&label, size as u64, kind)
                 .map_err(e)?;
-            if let Io::Input(_, data) = item {
+            if let Io::Input(_, data) | Io::InOut(data) = item {
                 self.backend.write_buffer(&buffer, data).map_err(e)?;
             }
             buffers.push((*binding, buffer));
         }
-        let pass = Pass {
-            kernel: &self.kernel,
-            bindings: buffers.iter().map(|(b, buf)| (*b, buf)).collect(),
-            workgroups: groups_1d(threads, &self.compiled),
-        };
-        self.backend.run(&[pass]).map_err(e)?;
+        let passes: Vec<_> = (0..repeats)
+            .map(|_| Pass {
+                kernel: &self.kernel,
+                bindings: buffers.iter().map(|(b, buf)| (*b, buf)).collect(),
+                workgroups: groups,
+            })
+            .collect();
+        self.backend.run(&passes).map_err(e)?;
         let mut outputs = Vec::new();
         for ((_, item), (_, buffer)) in io.iter().zip(&buffers) {
-            if let Io::Output(_) = item {
+            if let Io::Output(_) | Io::InOut(_) = item {
                 let bytes = self.backend.read_buffer(buffer).map_err(e)?;
                 let words: Vec<u32> = bytemuck_words(&bytes);
                 self.output_bits.extend_from_slice(&words);

@@ -9,7 +9,8 @@ use ddgi::reference::encode::Encoding;
 use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};
 use ddgi::shade::ShadeBuffers;
-use ddgi::trace::{encoding_id, ray_rotation, ray_stride, ProbeGrid, TraceParams, TraceSettings};
+use ddgi::reference::irradiance::Maps;
+use ddgi::volume::{distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings};
 
 /// Shading adds, per light, a sqrt, a division, a dot product and a few
 /// products (each 1 to 2.5 ULP, some fused into fma), then albedo / pi:
@@ -103,81 +104,72 @@ fn grid_for(scene: &Scene) -> ProbeGrid {
     }
 }
 
-fn io(bvh: &SceneBvh, shade: &ShadeBuffers, params: &TraceParams, words: usize) -> Vec<(u32, Io)> {
-    let storage = |b: &[u8]| {
-        Io::Input(
-            BufferKind::Storage,
-            if b.is_empty() {
-                vec![0; 64]
-            } else {
-                b.to_vec()
-            },
-        )
-    };
+/// The kernel's bindings: its ray buffer, the scene (7..13), the volume and
+/// its maps (14..16).
+fn io(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, words: usize) -> Vec<(u32, Io)> {
+    let storage = |b: &[u8]| Io::Input(BufferKind::Storage, if b.is_empty() { vec![0; 64] } else { b.to_vec() });
     vec![
-        (
-            0,
-            Io::Input(BufferKind::Uniform, bytemuck::bytes_of(params).to_vec()),
-        ),
         (1, Io::Output(4 * words)),
-        (
-            7,
-            Io::Input(
-                BufferKind::Uniform,
-                bytemuck::bytes_of(&bvh.params).to_vec(),
-            ),
-        ),
+        (7, Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&bvh.params).to_vec())),
         (8, storage(bytemuck::cast_slice(&bvh.nodes))),
         (9, storage(bytemuck::cast_slice(&bvh.triangles))),
         (10, storage(bytemuck::cast_slice(&bvh.instances))),
         (11, storage(bytemuck::cast_slice(&shade.materials))),
         (12, storage(bytemuck::cast_slice(&shade.lights))),
-        (
-            13,
-            Io::Input(
-                BufferKind::Uniform,
-                bytemuck::bytes_of(&shade.params).to_vec(),
-            ),
-        ),
+        (13, Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&shade.params).to_vec())),
+        (14, Io::Input(BufferKind::Uniform, bytemuck::bytes_of(maps.params).to_vec())),
+        (15, storage(bytemuck::cast_slice(maps.irradiance))),
+        (16, storage(bytemuck::cast_slice(maps.distance))),
     ]
+}
+
+/// Zeroed maps of the right size for `params`.
+pub(crate) fn empty_maps(params: &VolumeParams) -> (Vec<u32>, Vec<u32>) {
+    let (iw, ih) = params.atlas_size(params.irradiance_res);
+    let (dw, dh) = params.atlas_size(params.distance_res);
+    let irradiance = vec![0; (iw * ih) as usize * params.irradiance_encoding().words()];
+    let distance = vec![0; (dw * dh) as usize * distance_words(params.distance_encoding())];
+    (irradiance, distance)
 }
 
 pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     let mut checks = Vec::new();
     for (name, scene, scale) in scenes() {
         let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
-        let encodings: &[Encoding] = if name.starts_with("cornell with") {
-            &Encoding::ALL
-        } else {
-            &[Encoding::F32]
-        };
+        let lit = name.starts_with("cornell with");
+        let encodings: &[Encoding] = if lit { &Encoding::ALL } else { &[Encoding::F32] };
         let bvh = SceneBvh::build(&scene);
         let shade = ShadeBuffers::from_scene(&scene);
         let grid = grid_for(&scene);
         for &encoding in encodings {
-            let settings = TraceSettings {
+            let settings = VolumeSettings {
                 rays_per_probe: 128,
-                max_distance: 4.0 * scale,
-                encoding,
+                max_distance: Some(4.0 * scale),
+                ray_encoding: encoding,
                 ..Default::default()
             };
-            let params = TraceParams::new(&grid, &settings, &ray_rotation(11, 0));
-            let rays = twin::trace_all(&bvh, &shade, &params);
-            let stride = ray_stride(encoding);
-            gpu.recompile(&[("RAY_ENCODING", f64::from(encoding_id(encoding)))])?;
-            let out = gpu.run(
-                &io(&bvh, &shade, &params, rays.len() * stride),
-                rays.len() as u32,
-            )?;
-            let expected = twin::ray_buffer(&rays, encoding);
-            checks.extend(compare_rays(
-                &format!("{name} ({encoding:?})"),
-                &out[0],
-                &expected,
-                &rays,
-                encoding,
-                scale,
-            ));
+            let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(11, 0));
+            let (mut irradiance, mut distance) = empty_maps(&params);
+            // Then, on the lit box, a second update whose bounce term reads
+            // the maps the twin blended from the first.
+            for bounce in [false, true] {
+                if bounce && !(lit && encoding == Encoding::F32) {
+                    continue;
+                }
+                params.bounce = u32::from(bounce);
+                params.first_update = u32::from(!bounce);
+                let maps = Maps { params: &params, irradiance: &irradiance, distance: &distance };
+                let rays = twin::trace_all(&bvh, &shade, &maps);
+                let stride = ray_stride(encoding);
+                let out = gpu.run(&io(&bvh, &shade, &maps, rays.len() * stride), rays.len() as u32)?;
+                let expected = twin::ray_buffer(&rays, encoding);
+                let label = format!("{name} ({encoding:?}{})", if bounce { ", bounce" } else { "" });
+                checks.extend(compare_rays(&label, &out[0], &expected, &rays, encoding, scale));
+                let mut blended = params;
+                blended.first_update = 1;
+                ddgi::reference::blend::blend_irradiance(&blended, &expected, &mut irradiance);
+                ddgi::reference::blend::blend_distance(&blended, &expected, &mut distance);
+            }
         }
     }
     Ok(checks)

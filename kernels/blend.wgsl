@@ -1,0 +1,193 @@
+// Probe blending: one workgroup per probe, one thread per texel of its tile
+// (border included). The probe's rays are cached in workgroup memory a
+// chunk at a time, every interior texel folds them in, then border texels
+// copy their octahedral neighbours from workgroup memory, in the same pass.
+// Twin: src/reference/blend.rs. Conformance: tests/src/cases/blend.rs.
+// #include "lib/sfib.wgsl"
+// #include "lib/octahedral.wgsl"
+// #include "lib/encode.wgsl"
+// #include "lib/volume.wgsl"
+
+// Tile side, res + 2: 8 for irradiance (6x6 interior), 16 for distance.
+override TILE: u32 = 8u;
+// Tiles of up to 16 x 16 texels (interiors up to 14): the workgroup arrays.
+const MAX_THREADS: u32 = 256u;
+
+@group(0) @binding(1) var<storage, read> ray_data: array<u32>;
+@group(0) @binding(15) var<storage, read_write> irradiance_atlas: array<u32>;
+@group(0) @binding(16) var<storage, read_write> distance_atlas: array<u32>;
+
+var<workgroup> cached_direction: array<vec4f, MAX_THREADS>;
+var<workgroup> cached_radiance: array<vec4f, MAX_THREADS>;
+var<workgroup> tile_values: array<vec4f, MAX_THREADS>;
+
+// Ray `ray` of `probe` into the cache slot: direction and distance, and the
+// radiance with w = 1 when the ray may be used (finite values only).
+fn cache_ray(probe: u32, ray: u32, slot: u32) {
+    let encoding = volume.ray_encoding;
+    let stride = encoding_words(encoding) + 1u;
+    let base = (probe * volume.rays_per_probe + ray) * stride;
+    var w = vec3u(0u);
+    for (var k = 0u; k + 1u < stride; k = k + 1u) {
+        w[k] = ray_data[base + k];
+    }
+    let radiance = decode_words(encoding, w);
+    let distance = bitcast<f32>(ray_data[base + stride - 1u]);
+    let direction = probe_ray_direction(ray, volume.rays_per_probe, volume.fixed_rays, volume.rotation);
+    let valid = f32_all_finite3(radiance) && f32_is_finite(distance);
+    cached_direction[slot] = vec4f(direction, distance);
+    cached_radiance[slot] = vec4f(radiance, select(0.0, 1.0, valid));
+}
+
+// Source texel of border texel t in a tile of interior res (tile coords,
+// interior 1..res): edges mirror along themselves, corners take the
+// opposite corner. Interior texels return themselves.
+fn border_source(t: vec2u, res: u32) -> vec2u {
+    let last = res + 1u;
+    var s = t;
+    if (t.x == 0u || t.x == last) && (t.y == 0u || t.y == last) {
+        return vec2u(select(1u, res, t.x == 0u), select(1u, res, t.y == 0u));
+    }
+    if t.y == 0u || t.y == last {
+        s = vec2u(last - t.x, select(res, 1u, t.y == 0u));
+    } else if t.x == 0u || t.x == last {
+        s = vec2u(select(res, 1u, t.x == 0u), last - t.y);
+    }
+    return s;
+}
+
+fn hysteresis_for(change: f32) -> f32 {
+    if volume.first_update != 0u {
+        return 0.0;
+    }
+    // Adaptive: a large change (a light switched) converges in a few
+    // updates instead of ~1 / (1 - h).
+    return select(volume.hysteresis, 0.5 * volume.hysteresis, change > volume.adaptive_threshold);
+}
+
+// Accumulate every ray of `probe` into this thread's texel direction:
+// (sum of weighted values, weight sum). Called in uniform control flow.
+fn gather_rays(probe: u32, lin: u32, threads: u32, direction: vec3f, interior: bool, irradiance: bool) -> vec4f {
+    var acc = vec4f(0.0);
+    let rays = volume.rays_per_probe;
+    for (var start = 0u; start < rays; start = start + threads) {
+        if start + lin < rays {
+            cache_ray(probe, start + lin, lin);
+        }
+        workgroupBarrier();
+        let count = min(threads, rays - start);
+        for (var k = 0u; k < count && interior; k = k + 1u) {
+            let ray = cached_direction[k];
+            let radiance = cached_radiance[k];
+            let cosine = max(dot(direction, ray.xyz), 0.0);
+            if radiance.w == 0.0 || cosine == 0.0 {
+                continue;
+            }
+            if irradiance {
+                // Backface rays (negative distance) carry no light.
+                if ray.w >= 0.0 {
+                    acc = acc + vec4f(radiance.xyz * cosine, cosine);
+                }
+            } else {
+                let w = pow(cosine, volume.distance_exponent);
+                let t = min(abs(ray.w), volume.max_distance);
+                acc = acc + vec4f(w * t, w * t * t, 0.0, w);
+            }
+        }
+        workgroupBarrier();
+    }
+    return acc;
+}
+
+@compute @workgroup_size(TILE, TILE)
+fn blend_irradiance(
+    @builtin(workgroup_id) group: vec3u,
+    @builtin(num_workgroups) groups: vec3u,
+    @builtin(local_invocation_id) local: vec3u,
+) {
+    // One workgroup per probe, over a 2-D grid for more than 65535 probes.
+    let probe = group.x + group.y * groups.x;
+    if probe >= volume_probe_count() {
+        return;
+    }
+    let res = TILE - 2u;
+    let lin = local.y * TILE + local.x;
+    let interior = local.x >= 1u && local.x <= res && local.y >= 1u && local.y <= res;
+    let texel = min(max(local.xy, vec2u(1u)), vec2u(res)) - vec2u(1u);
+    let direction = oct_texel_direction(texel, res);
+    let acc = gather_rays(probe, lin, TILE * TILE, direction, interior, true);
+    let encoding = volume.irradiance_encoding;
+    let words = encoding_words(encoding);
+    let index = atlas_texel(probe, res, local.xy) * words;
+    if interior {
+        var old = vec3u(0u);
+        for (var k = 0u; k < words; k = k + 1u) {
+            old[k] = irradiance_atlas[index + k];
+        }
+        let previous = decode_words(encoding, old);
+        var value = previous;
+        if acc.w > 0.0 {
+            // pi * sum(cos L) / sum(cos): a uniform sky L gives exactly pi L,
+            // then the perceptual encoding E^(1/gamma).
+            let fresh = pow(PI * acc.xyz / acc.w, vec3f(1.0 / volume.gamma));
+            let change = max(abs(fresh - previous).x, max(abs(fresh - previous).y, abs(fresh - previous).z));
+            let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4));
+            value = mix(fresh, previous, h);
+        } else if volume.first_update != 0u {
+            value = vec3f(0.0);
+        }
+        tile_values[lin] = vec4f(value, 0.0);
+    }
+    workgroupBarrier();
+    let source = border_source(local.xy, res);
+    let out = encode_words(encoding, tile_values[source.y * TILE + source.x].xyz);
+    for (var k = 0u; k < words; k = k + 1u) {
+        irradiance_atlas[index + k] = out[k];
+    }
+}
+
+
+@compute @workgroup_size(TILE, TILE)
+fn blend_distance(
+    @builtin(workgroup_id) group: vec3u,
+    @builtin(num_workgroups) groups: vec3u,
+    @builtin(local_invocation_id) local: vec3u,
+) {
+    // One workgroup per probe, over a 2-D grid for more than 65535 probes.
+    let probe = group.x + group.y * groups.x;
+    if probe >= volume_probe_count() {
+        return;
+    }
+    let res = TILE - 2u;
+    let lin = local.y * TILE + local.x;
+    let interior = local.x >= 1u && local.x <= res && local.y >= 1u && local.y <= res;
+    let texel = min(max(local.xy, vec2u(1u)), vec2u(res)) - vec2u(1u);
+    let direction = oct_texel_direction(texel, res);
+    let acc = gather_rays(probe, lin, TILE * TILE, direction, interior, false);
+    let words = distance_words(volume.distance_encoding);
+    let index = atlas_texel(probe, res, local.xy) * words;
+    if interior {
+        var previous = vec2f(0.0);
+        if words == 2u {
+            previous = vec2f(bitcast<f32>(distance_atlas[index]), bitcast<f32>(distance_atlas[index + 1u]));
+        } else {
+            previous = unpack2x16float(distance_atlas[index]);
+        }
+        var value = previous;
+        if acc.w > 0.0 {
+            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0));
+        } else if volume.first_update != 0u {
+            value = vec2f(volume.max_distance, volume.max_distance * volume.max_distance);
+        }
+        tile_values[lin] = vec4f(value, 0.0, 0.0);
+    }
+    workgroupBarrier();
+    let source = border_source(local.xy, res);
+    let value = tile_values[source.y * TILE + source.x].xy;
+    if words == 2u {
+        distance_atlas[index] = bitcast<u32>(value.x);
+        distance_atlas[index + 1u] = bitcast<u32>(value.y);
+    } else {
+        distance_atlas[index] = pack2x16float(clamp(value, vec2f(0.0), vec2f(F16_MAX)));
+    }
+}

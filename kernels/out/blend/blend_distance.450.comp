@@ -1,0 +1,549 @@
+#version 450 core
+#extension GL_ARB_compute_shader : require
+#extension GL_ARB_shader_storage_buffer_object : require
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+
+struct VolumeParams {
+    mat3x3 rotation;
+    vec3 origin;
+    uint rays_per_probe;
+    vec3 spacing;
+    uint fixed_rays;
+    uvec3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+};
+const uint SFIB_GOLDEN_Q32_ = 2654435769u;
+const float SFIB_HALF_PI = 1.5707964;
+const float SFIB_SQRT_HALF = 0.70710677;
+const uint F32_SIGN = 2147483648u;
+const uint F32_EXPONENT = 2139095040u;
+const uint F32_MAX_BITS = 2139095039u;
+const float F16_MAX = 65504.0;
+const uint RGB9E5_MAX_BITS = 1199538176u;
+const uint ENCODING_F32_ = 0u;
+const uint ENCODING_F16_ = 1u;
+const uint ENCODING_R11G11B10F = 2u;
+const uint ENCODING_RGB9E5_ = 3u;
+const float PI = 3.1415927;
+const uint MAX_THREADS = 256u;
+const uint TILE = 8u;
+
+layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
+
+layout(std430, binding = 0) readonly buffer type_8_block_1Compute { uint _group_0_binding_1_cs[]; };
+
+layout(std430, binding = 1) buffer type_8_block_2Compute { uint _group_0_binding_16_cs[]; };
+
+shared vec4 cached_direction[256];
+
+shared vec4 cached_radiance[256];
+
+shared vec4 tile_values[256];
+
+
+vec2 sfib_cos_sin_turns(uint turns) {
+    uint quadrant = (turns >> 22u);
+    float f = (float((turns & 4194303u)) * 2.3841858e-7);
+    float x_1 = ((f - 0.5) * SFIB_HALF_PI);
+    float x2_ = (x_1 * x_1);
+    float s_1 = (x_1 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
+    float c = (1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (2.4801588e-5 + (x2_ * -2.755732e-7))))))))));
+    float cos_a = ((c - s_1) * SFIB_SQRT_HALF);
+    float sin_a = ((s_1 + c) * SFIB_SQRT_HALF);
+    switch(quadrant) {
+        case 0u: {
+            return vec2(cos_a, sin_a);
+        }
+        case 1u: {
+            return vec2(-(sin_a), cos_a);
+        }
+        case 2u: {
+            return vec2(-(cos_a), -(sin_a));
+        }
+        default: {
+            return vec2(sin_a, -(cos_a));
+        }
+    }
+}
+
+vec3 sfib_direction(uint i, uint n) {
+    uint turns_1 = ((i * SFIB_GOLDEN_Q32_) >> 8u);
+    vec2 _e6 = sfib_cos_sin_turns(turns_1);
+    float nf = float(n);
+    float cos_theta = (float(((int(n) - (2 * int(i))) - 1)) / nf);
+    float sin_theta = (sqrt((float(((2u * i) + 1u)) * float((((2u * n) - (2u * i)) - 1u)))) / nf);
+    return vec3((_e6.x * sin_theta), (_e6.y * sin_theta), cos_theta);
+}
+
+vec3 probe_ray_direction(uint i_1, uint n_1, uint fixed_, mat3x3 rotation) {
+    uint fixed_count = min(fixed_, n_1);
+    if ((i_1 < fixed_count)) {
+        vec3 _e6 = sfib_direction(i_1, fixed_count);
+        return _e6;
+    }
+    vec3 _e9 = sfib_direction((i_1 - fixed_count), (n_1 - fixed_count));
+    return (rotation * _e9);
+}
+
+bool f32_is_finite(float x) {
+    return ((floatBitsToUint(x) & F32_EXPONENT) != F32_EXPONENT);
+}
+
+bool f32_all_finite3_(vec3 v) {
+    bool local_4 = false;
+    bool local_5 = false;
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_4 = _e6;
+    } else {
+        local_4 = false;
+    }
+    bool _e8 = local_4;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_5 = _e12;
+    } else {
+        local_5 = false;
+    }
+    bool _e14 = local_5;
+    return _e14;
+}
+
+vec2 oct_sign_not_zero(vec2 v_1) {
+    return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_1, vec2(0.0)));
+}
+
+vec3 oct_decode(vec2 uv_in) {
+    bool local_6 = false;
+    vec3 d = vec3(0.0);
+    bool _e2 = f32_is_finite(uv_in.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(uv_in.y);
+        local_6 = _e6;
+    } else {
+        local_6 = false;
+    }
+    bool finite = local_6;
+    vec2 uv = (finite ? clamp(uv_in, vec2(-1.0), vec2(1.0)) : vec2(0.0));
+    d = vec3(uv, ((1.0 - abs(uv.x)) - abs(uv.y)));
+    float _e27 = d.z;
+    if ((_e27 < 0.0)) {
+        vec3 _e32 = d;
+        vec3 _e36 = d;
+        vec2 _e38 = oct_sign_not_zero(_e36.xy);
+        float _e41 = d.z;
+        d = vec3(((vec2(1.0) - abs(_e32.yx)) * _e38), _e41);
+    }
+    vec3 _e43 = d;
+    return normalize(_e43);
+}
+
+vec2 oct_texel_uv(uvec2 texel, uint resolution) {
+    return ((vec2(((2u * texel) + uvec2(1u))) / vec2(float(resolution))) - vec2(1.0));
+}
+
+vec3 oct_texel_direction(uvec2 texel_1, uint resolution_1) {
+    vec2 _e2 = oct_texel_uv(texel_1, resolution_1);
+    vec3 _e3 = oct_decode(_e2);
+    return _e3;
+}
+
+vec3 decode_f32_(uvec3 w) {
+    return uintBitsToFloat(w);
+}
+
+vec3 decode_f16_(uvec2 w_1) {
+    return vec3(unpackHalf2x16(w_1.x), unpackHalf2x16(w_1.y).x);
+}
+
+float ufloat_to_f32_(uint w_2, uint mantissa_bits) {
+    uint exponent = (w_2 >> mantissa_bits);
+    uint mantissa = (w_2 & ((1u << mantissa_bits) - 1u));
+    if ((exponent == 0u)) {
+        return (float(mantissa) * uintBitsToFloat(((113u - mantissa_bits) << 23u)));
+    }
+    if ((exponent == 31u)) {
+        return uintBitsToFloat((1191182336u | (((1u << mantissa_bits) - 1u) << (23u - mantissa_bits))));
+    }
+    return uintBitsToFloat((((exponent + 112u) << 23u) | (mantissa << (23u - mantissa_bits))));
+}
+
+vec3 decode_r11g11b10f(uint w_3) {
+    float _e4 = ufloat_to_f32_((w_3 & 2047u), 6u);
+    float _e10 = ufloat_to_f32_(((w_3 >> 11u) & 2047u), 6u);
+    float _e14 = ufloat_to_f32_((w_3 >> 22u), 5u);
+    return vec3(_e4, _e10, _e14);
+}
+
+vec3 decode_rgb9e5_(uint w_4) {
+    float scale = uintBitsToFloat((((w_4 >> 27u) + 103u) << 23u));
+    return (vec3(float((w_4 & 511u)), float(((w_4 >> 9u) & 511u)), float(((w_4 >> 18u) & 511u))) * scale);
+}
+
+uint encoding_words(uint encoding) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+vec3 decode_words(uint encoding_1, uvec3 w_5) {
+    switch(encoding_1) {
+        case 0u: {
+            vec3 _e2 = decode_f32_(w_5);
+            return _e2;
+        }
+        case 1u: {
+            vec3 _e4 = decode_f16_(w_5.xy);
+            return _e4;
+        }
+        case 2u: {
+            vec3 _e6 = decode_r11g11b10f(w_5.x);
+            return _e6;
+        }
+        default: {
+            vec3 _e8 = decode_rgb9e5_(w_5.x);
+            return _e8;
+        }
+    }
+}
+
+uint volume_probe_count() {
+    uint _e3 = _group_0_binding_14_cs.counts.x;
+    uint _e7 = _group_0_binding_14_cs.counts.y;
+    uint _e12 = _group_0_binding_14_cs.counts.z;
+    return ((_e3 * _e7) * _e12);
+}
+
+uvec3 volume_probe_index3_(uint probe) {
+    uvec3 c_1 = _group_0_binding_14_cs.counts;
+    return uvec3((probe % c_1.x), ((probe / c_1.x) % c_1.y), (probe / (c_1.x * c_1.y)));
+}
+
+uint atlas_texel(uint probe_1, uint res, uvec2 t) {
+    uint tile = (res + 2u);
+    uvec3 _e5 = volume_probe_index3_(probe_1);
+    uint _e10 = _group_0_binding_14_cs.counts.x;
+    uint column = (_e5.x + (_e10 * _e5.z));
+    uint _e17 = _group_0_binding_14_cs.counts.x;
+    uint _e22 = _group_0_binding_14_cs.counts.z;
+    uint width = ((tile * _e17) * _e22);
+    return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
+}
+
+uint distance_words(uint encoding_2) {
+    return ((encoding_2 == ENCODING_F32_) ? 2u : 1u);
+}
+
+void cache_ray(uint probe_2, uint ray, uint slot) {
+    uvec3 w_6 = uvec3(0u);
+    uint k = 0u;
+    bool local_7 = false;
+    uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
+    uint _e6 = encoding_words(encoding_3);
+    uint stride = (_e6 + 1u);
+    uint _e11 = _group_0_binding_14_cs.rays_per_probe;
+    uint base = (((probe_2 * _e11) + ray) * stride);
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e31 = k;
+            k = (_e31 + 1u);
+        }
+        loop_init = false;
+        uint _e20 = k;
+        if (((_e20 + 1u) < stride)) {
+        } else {
+            break;
+        }
+        {
+            uint _e24 = k;
+            uint _e27 = k;
+            uint _e30 = _group_0_binding_1_cs[(base + _e27)];
+            w_6[_e24] = _e30;
+        }
+    }
+    uvec3 _e34 = w_6;
+    vec3 _e35 = decode_words(encoding_3, _e34);
+    uint _e41 = _group_0_binding_1_cs[((base + stride) - 1u)];
+    float distance_ = uintBitsToFloat(_e41);
+    uint _e45 = _group_0_binding_14_cs.rays_per_probe;
+    uint _e48 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e51 = _group_0_binding_14_cs.rotation;
+    vec3 _e52 = probe_ray_direction(ray, _e45, _e48, _e51);
+    bool _e53 = f32_all_finite3_(_e35);
+    if (_e53) {
+        bool _e56 = f32_is_finite(distance_);
+        local_7 = _e56;
+    } else {
+        local_7 = false;
+    }
+    bool valid = local_7;
+    cached_direction[slot] = vec4(_e52, distance_);
+    cached_radiance[slot] = vec4(_e35, (valid ? 1.0 : 0.0));
+    return;
+}
+
+uvec2 border_source(uvec2 t_1, uint res_1) {
+    uvec2 s = uvec2(0u);
+    bool local_8 = false;
+    bool local_9 = false;
+    bool local_10 = false;
+    bool local_11 = false;
+    bool local_12 = false;
+    uint last = (res_1 + 1u);
+    s = t_1;
+    if (!((t_1.x == 0u))) {
+        local_8 = (t_1.x == last);
+    } else {
+        local_8 = true;
+    }
+    bool _e14 = local_8;
+    if (_e14) {
+        if (!((t_1.y == 0u))) {
+            local_10 = (t_1.y == last);
+        } else {
+            local_10 = true;
+        }
+        bool _e26 = local_10;
+        local_9 = _e26;
+    } else {
+        local_9 = false;
+    }
+    bool _e28 = local_9;
+    if (_e28) {
+        return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
+    }
+    if (!((t_1.y == 0u))) {
+        local_11 = (t_1.y == last);
+    } else {
+        local_11 = true;
+    }
+    bool _e49 = local_11;
+    if (_e49) {
+        s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
+    } else {
+        if (!((t_1.x == 0u))) {
+            local_12 = (t_1.x == last);
+        } else {
+            local_12 = true;
+        }
+        bool _e67 = local_12;
+        if (_e67) {
+            s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
+        }
+    }
+    uvec2 _e76 = s;
+    return _e76;
+}
+
+float hysteresis_for(float change) {
+    uint _e3 = _group_0_binding_14_cs.first_update;
+    if ((_e3 != 0u)) {
+        return 0.0;
+    }
+    float _e9 = _group_0_binding_14_cs.hysteresis;
+    float _e12 = _group_0_binding_14_cs.hysteresis;
+    float _e17 = _group_0_binding_14_cs.adaptive_threshold;
+    return ((change > _e17) ? (0.5 * _e12) : _e9);
+}
+
+vec4 gather_rays(uint probe_3, uint lin, uint threads, vec3 direction, bool interior, bool irradiance) {
+    vec4 acc = vec4(0.0);
+    uint start = 0u;
+    uint k_1 = 0u;
+    bool local_13 = false;
+    bool local_14 = false;
+    uint rays = _group_0_binding_14_cs.rays_per_probe;
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e82 = start;
+            start = (_e82 + threads);
+        }
+        loop_init_1 = false;
+        uint _e14 = start;
+        if ((_e14 < rays)) {
+        } else {
+            break;
+        }
+        {
+            uint _e16 = start;
+            if (((_e16 + lin) < rays)) {
+                uint _e19 = start;
+                cache_ray(probe_3, (_e19 + lin), lin);
+            }
+            memoryBarrierShared();
+            barrier();
+            uint _e21 = start;
+            uint count = min(threads, (rays - _e21));
+            k_1 = 0u;
+            bool loop_init_2 = true;
+            while(true) {
+                if (!loop_init_2) {
+                    uint _e79 = k_1;
+                    k_1 = (_e79 + 1u);
+                }
+                loop_init_2 = false;
+                uint _e26 = k_1;
+                if ((_e26 < count)) {
+                    local_13 = interior;
+                } else {
+                    local_13 = false;
+                }
+                bool _e31 = local_13;
+                if (_e31) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e33 = k_1;
+                    vec4 ray_1 = cached_direction[_e33];
+                    uint _e37 = k_1;
+                    vec4 radiance = cached_radiance[_e37];
+                    float cosine = max(dot(direction, ray_1.xyz), 0.0);
+                    if (!((radiance.w == 0.0))) {
+                        local_14 = (cosine == 0.0);
+                    } else {
+                        local_14 = true;
+                    }
+                    bool _e53 = local_14;
+                    if (_e53) {
+                        continue;
+                    }
+                    if (irradiance) {
+                        if ((ray_1.w >= 0.0)) {
+                            vec4 _e57 = acc;
+                            acc = (_e57 + vec4((radiance.xyz * cosine), cosine));
+                        }
+                    } else {
+                        float _e64 = _group_0_binding_14_cs.distance_exponent;
+                        float w_7 = pow(cosine, _e64);
+                        float _e70 = _group_0_binding_14_cs.max_distance;
+                        float t_2 = min(abs(ray_1.w), _e70);
+                        vec4 _e72 = acc;
+                        acc = (_e72 + vec4((w_7 * t_2), ((w_7 * t_2) * t_2), 0.0, w_7));
+                    }
+                }
+            }
+            memoryBarrierShared();
+            barrier();
+        }
+    }
+    vec4 _e84 = acc;
+    return _e84;
+}
+
+void main() {
+    if (gl_LocalInvocationID == uvec3(0u)) {
+        cached_direction = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+        cached_radiance = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+        tile_values = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+    }
+    memoryBarrierShared();
+    barrier();
+    uvec3 group = gl_WorkGroupID;
+    uvec3 groups = gl_NumWorkGroups;
+    uvec3 local = gl_LocalInvocationID;
+    bool local_1 = false;
+    bool local_2 = false;
+    bool local_3 = false;
+    vec2 previous = vec2(0.0);
+    vec2 value = vec2(0.0);
+    uint probe_4 = (group.x + (group.y * groups.x));
+    uint _e8 = volume_probe_count();
+    if ((probe_4 >= _e8)) {
+        return;
+    }
+    uint lin_1 = ((local.y * TILE) + local.x);
+    if ((local.x >= 1u)) {
+        local_1 = (local.x <= 6u);
+    } else {
+        local_1 = false;
+    }
+    bool _e27 = local_1;
+    if (_e27) {
+        local_2 = (local.y >= 1u);
+    } else {
+        local_2 = false;
+    }
+    bool _e34 = local_2;
+    if (_e34) {
+        local_3 = (local.y <= 6u);
+    } else {
+        local_3 = false;
+    }
+    bool interior_1 = local_3;
+    uvec2 texel_2 = (min(max(local.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    vec3 _e50 = oct_texel_direction(texel_2, 6u);
+    vec4 _e57 = gather_rays(probe_4, lin_1, 64u, _e50, interior_1, false);
+    uint _e60 = _group_0_binding_14_cs.distance_encoding;
+    uint _e61 = distance_words(_e60);
+    uint _e63 = atlas_texel(probe_4, 6u, local.xy);
+    uint index = (_e63 * _e61);
+    if (interior_1) {
+        if ((_e61 == 2u)) {
+            uint _e72 = _group_0_binding_16_cs[index];
+            uint _e78 = _group_0_binding_16_cs[(index + 1u)];
+            previous = vec2(uintBitsToFloat(_e72), uintBitsToFloat(_e78));
+        } else {
+            uint _e83 = _group_0_binding_16_cs[index];
+            previous = unpackHalf2x16(_e83);
+        }
+        vec2 _e85 = previous;
+        value = _e85;
+        if ((_e57.w > 0.0)) {
+            vec2 _e94 = previous;
+            float _e96 = hysteresis_for(0.0);
+            value = mix((_e57.xy / vec2(_e57.w)), _e94, _e96);
+        } else {
+            uint _e100 = _group_0_binding_14_cs.first_update;
+            if ((_e100 != 0u)) {
+                float _e105 = _group_0_binding_14_cs.max_distance;
+                float _e108 = _group_0_binding_14_cs.max_distance;
+                float _e111 = _group_0_binding_14_cs.max_distance;
+                value = vec2(_e105, (_e108 * _e111));
+            }
+        }
+        vec2 _e116 = value;
+        tile_values[lin_1] = vec4(_e116, 0.0, 0.0);
+    }
+    memoryBarrierShared();
+    barrier();
+    uvec2 _e121 = border_source(local.xy, 6u);
+    vec4 _e129 = tile_values[((_e121.y * TILE) + _e121.x)];
+    vec2 value_1 = _e129.xy;
+    if ((_e61 == 2u)) {
+        _group_0_binding_16_cs[index] = floatBitsToUint(value_1.x);
+        _group_0_binding_16_cs[(index + 1u)] = floatBitsToUint(value_1.y);
+        return;
+    } else {
+        _group_0_binding_16_cs[index] = packHalf2x16(clamp(value_1, vec2(0.0), vec2(65504.0)));
+        return;
+    }
+}
+

@@ -1,0 +1,711 @@
+#version 450 core
+#extension GL_ARB_compute_shader : require
+#extension GL_ARB_shader_storage_buffer_object : require
+layout(local_size_x = 8, local_size_y = 8, local_size_z = 1) in;
+
+struct VolumeParams {
+    mat3x3 rotation;
+    vec3 origin;
+    uint rays_per_probe;
+    vec3 spacing;
+    uint fixed_rays;
+    uvec3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+};
+const uint SFIB_GOLDEN_Q32_ = 2654435769u;
+const float SFIB_HALF_PI = 1.5707964;
+const float SFIB_SQRT_HALF = 0.70710677;
+const uint F32_SIGN = 2147483648u;
+const uint F32_EXPONENT = 2139095040u;
+const uint F32_MAX_BITS = 2139095039u;
+const float F16_MAX = 65504.0;
+const uint RGB9E5_MAX_BITS = 1199538176u;
+const uint ENCODING_F32_ = 0u;
+const uint ENCODING_F16_ = 1u;
+const uint ENCODING_R11G11B10F = 2u;
+const uint ENCODING_RGB9E5_ = 3u;
+const float PI = 3.1415927;
+const uint MAX_THREADS = 256u;
+const uint TILE = 8u;
+
+layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
+
+layout(std430, binding = 0) readonly buffer type_9_block_1Compute { uint _group_0_binding_1_cs[]; };
+
+layout(std430, binding = 1) buffer type_9_block_2Compute { uint _group_0_binding_15_cs[]; };
+
+shared vec4 cached_direction[256];
+
+shared vec4 cached_radiance[256];
+
+shared vec4 tile_values[256];
+
+
+vec2 sfib_cos_sin_turns(uint turns) {
+    uint quadrant = (turns >> 22u);
+    float f = (float((turns & 4194303u)) * 2.3841858e-7);
+    float x_4 = ((f - 0.5) * SFIB_HALF_PI);
+    float x2_ = (x_4 * x_4);
+    float s_1 = (x_4 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
+    float c_5 = (1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (2.4801588e-5 + (x2_ * -2.755732e-7))))))))));
+    float cos_a = ((c_5 - s_1) * SFIB_SQRT_HALF);
+    float sin_a = ((s_1 + c_5) * SFIB_SQRT_HALF);
+    switch(quadrant) {
+        case 0u: {
+            return vec2(cos_a, sin_a);
+        }
+        case 1u: {
+            return vec2(-(sin_a), cos_a);
+        }
+        case 2u: {
+            return vec2(-(cos_a), -(sin_a));
+        }
+        default: {
+            return vec2(sin_a, -(cos_a));
+        }
+    }
+}
+
+vec3 sfib_direction(uint i, uint n) {
+    uint turns_1 = ((i * SFIB_GOLDEN_Q32_) >> 8u);
+    vec2 _e6 = sfib_cos_sin_turns(turns_1);
+    float nf = float(n);
+    float cos_theta = (float(((int(n) - (2 * int(i))) - 1)) / nf);
+    float sin_theta = (sqrt((float(((2u * i) + 1u)) * float((((2u * n) - (2u * i)) - 1u)))) / nf);
+    return vec3((_e6.x * sin_theta), (_e6.y * sin_theta), cos_theta);
+}
+
+vec3 probe_ray_direction(uint i_1, uint n_1, uint fixed_, mat3x3 rotation) {
+    uint fixed_count = min(fixed_, n_1);
+    if ((i_1 < fixed_count)) {
+        vec3 _e6 = sfib_direction(i_1, fixed_count);
+        return _e6;
+    }
+    vec3 _e9 = sfib_direction((i_1 - fixed_count), (n_1 - fixed_count));
+    return (rotation * _e9);
+}
+
+bool f32_is_finite(float x) {
+    return ((floatBitsToUint(x) & F32_EXPONENT) != F32_EXPONENT);
+}
+
+bool f32_all_finite3_(vec3 v) {
+    bool local_4 = false;
+    bool local_5 = false;
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_4 = _e6;
+    } else {
+        local_4 = false;
+    }
+    bool _e8 = local_4;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_5 = _e12;
+    } else {
+        local_5 = false;
+    }
+    bool _e14 = local_5;
+    return _e14;
+}
+
+uint f32_sanitized_bits(float x_1) {
+    uint bits_1 = floatBitsToUint(x_1);
+    uint magnitude = (bits_1 & 2147483647u);
+    if ((magnitude > F32_EXPONENT)) {
+        return 0u;
+    }
+    if ((magnitude == F32_EXPONENT)) {
+        return ((bits_1 & F32_SIGN) | F32_MAX_BITS);
+    }
+    if ((magnitude < 8388608u)) {
+        return (bits_1 & F32_SIGN);
+    }
+    return bits_1;
+}
+
+vec2 oct_sign_not_zero(vec2 v_1) {
+    return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_1, vec2(0.0)));
+}
+
+vec3 oct_decode(vec2 uv_in) {
+    bool local_6 = false;
+    vec3 d = vec3(0.0);
+    bool _e2 = f32_is_finite(uv_in.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(uv_in.y);
+        local_6 = _e6;
+    } else {
+        local_6 = false;
+    }
+    bool finite = local_6;
+    vec2 uv = (finite ? clamp(uv_in, vec2(-1.0), vec2(1.0)) : vec2(0.0));
+    d = vec3(uv, ((1.0 - abs(uv.x)) - abs(uv.y)));
+    float _e27 = d.z;
+    if ((_e27 < 0.0)) {
+        vec3 _e32 = d;
+        vec3 _e36 = d;
+        vec2 _e38 = oct_sign_not_zero(_e36.xy);
+        float _e41 = d.z;
+        d = vec3(((vec2(1.0) - abs(_e32.yx)) * _e38), _e41);
+    }
+    vec3 _e43 = d;
+    return normalize(_e43);
+}
+
+vec2 oct_texel_uv(uvec2 texel, uint resolution) {
+    return ((vec2(((2u * texel) + uvec2(1u))) / vec2(float(resolution))) - vec2(1.0));
+}
+
+vec3 oct_texel_direction(uvec2 texel_1, uint resolution_1) {
+    vec2 _e2 = oct_texel_uv(texel_1, resolution_1);
+    vec3 _e3 = oct_decode(_e2);
+    return _e3;
+}
+
+uvec3 encode_f32_(vec3 c) {
+    uint _e2 = f32_sanitized_bits(c.x);
+    uint _e4 = f32_sanitized_bits(c.y);
+    uint _e6 = f32_sanitized_bits(c.z);
+    return uvec3(_e2, _e4, _e6);
+}
+
+vec3 decode_f32_(uvec3 w) {
+    return uintBitsToFloat(w);
+}
+
+uvec2 encode_f16_(vec3 c_1) {
+    uvec3 _e1 = encode_f32_(c_1);
+    vec3 s_2 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
+    return uvec2(packHalf2x16(s_2.xy), packHalf2x16(vec2(s_2.z, 0.0)));
+}
+
+vec3 decode_f16_(uvec2 w_1) {
+    return vec3(unpackHalf2x16(w_1.x), unpackHalf2x16(w_1.y).x);
+}
+
+uint shift_round_even(uint full, uint shift) {
+    if ((shift == 0u)) {
+        return full;
+    }
+    if ((shift > 24u)) {
+        return 0u;
+    }
+    uint half_ = (1u << (shift - 1u));
+    return ((((full + half_) - 1u) + ((full >> shift) & 1u)) >> shift);
+}
+
+uint ufloat_from_f32_(float x_2, uint mantissa_bits) {
+    uint encoded = 0u;
+    uint max_finite = ((30u << mantissa_bits) | ((1u << mantissa_bits) - 1u));
+    uint _e9 = f32_sanitized_bits(x_2);
+    if (((_e9 & F32_SIGN) != 0u)) {
+        return 0u;
+    }
+    uint exponent = (_e9 >> 23u);
+    if ((exponent == 0u)) {
+        return 0u;
+    }
+    uint mantissa = (_e9 & 8388607u);
+    if ((exponent >= 113u)) {
+        uint rebiased = (((exponent - 112u) << 23u) | mantissa);
+        uint shift_1 = (23u - mantissa_bits);
+        uint half_1 = (1u << (shift_1 - 1u));
+        encoded = ((((rebiased + half_1) - 1u) + ((rebiased >> shift_1) & 1u)) >> shift_1);
+    } else {
+        uint _e49 = shift_round_even((mantissa | 8388608u), ((136u - mantissa_bits) - exponent));
+        encoded = _e49;
+    }
+    uint _e50 = encoded;
+    return min(_e50, max_finite);
+}
+
+float ufloat_to_f32_(uint w_2, uint mantissa_bits_1) {
+    uint exponent_1 = (w_2 >> mantissa_bits_1);
+    uint mantissa_1 = (w_2 & ((1u << mantissa_bits_1) - 1u));
+    if ((exponent_1 == 0u)) {
+        return (float(mantissa_1) * uintBitsToFloat(((113u - mantissa_bits_1) << 23u)));
+    }
+    if ((exponent_1 == 31u)) {
+        return uintBitsToFloat((1191182336u | (((1u << mantissa_bits_1) - 1u) << (23u - mantissa_bits_1))));
+    }
+    return uintBitsToFloat((((exponent_1 + 112u) << 23u) | (mantissa_1 << (23u - mantissa_bits_1))));
+}
+
+uint encode_r11g11b10f(vec3 c_2) {
+    uint _e3 = ufloat_from_f32_(c_2.x, 6u);
+    uint _e6 = ufloat_from_f32_(c_2.y, 6u);
+    uint _e12 = ufloat_from_f32_(c_2.z, 5u);
+    return ((_e3 | (_e6 << 11u)) | (_e12 << 22u));
+}
+
+vec3 decode_r11g11b10f(uint w_3) {
+    float _e4 = ufloat_to_f32_((w_3 & 2047u), 6u);
+    float _e10 = ufloat_to_f32_(((w_3 >> 11u) & 2047u), 6u);
+    float _e14 = ufloat_to_f32_((w_3 >> 22u), 5u);
+    return vec3(_e4, _e10, _e14);
+}
+
+uint rgb9e5_channel_bits(float x_3) {
+    bool local_7 = false;
+    uint _e1 = f32_sanitized_bits(x_3);
+    if (!(((_e1 & F32_SIGN) != 0u))) {
+        local_7 = ((_e1 >> 23u) == 0u);
+    } else {
+        local_7 = true;
+    }
+    bool _e14 = local_7;
+    if (_e14) {
+        return 0u;
+    }
+    return min(_e1, RGB9E5_MAX_BITS);
+}
+
+uint rgb9e5_mantissa(uint bits, uint shared_exponent) {
+    if ((bits == 0u)) {
+        return 0u;
+    }
+    uint shift_2 = ((126u + shared_exponent) - (bits >> 23u));
+    if ((shift_2 > 24u)) {
+        return 0u;
+    }
+    return ((((bits & 8388607u) | 8388608u) + (1u << (shift_2 - 1u))) >> shift_2);
+}
+
+uint encode_rgb9e5_(vec3 c_3) {
+    int shared_exponent_1 = 0;
+    uint _e2 = rgb9e5_channel_bits(c_3.x);
+    uint _e4 = rgb9e5_channel_bits(c_3.y);
+    uint _e6 = rgb9e5_channel_bits(c_3.z);
+    uint largest = max(_e2, max(_e4, _e6));
+    if ((largest == 0u)) {
+        return 0u;
+    }
+    shared_exponent_1 = (max((int((largest >> 23u)) - 127), -16) + 16);
+    int _e22 = shared_exponent_1;
+    uint _e24 = rgb9e5_mantissa(largest, uint(_e22));
+    if ((_e24 == 512u)) {
+        int _e27 = shared_exponent_1;
+        shared_exponent_1 = (_e27 + 1);
+    }
+    int _e30 = shared_exponent_1;
+    uint e = uint(_e30);
+    uint _e32 = rgb9e5_mantissa(_e2, e);
+    uint _e33 = rgb9e5_mantissa(_e4, e);
+    uint _e37 = rgb9e5_mantissa(_e6, e);
+    return (((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u));
+}
+
+vec3 decode_rgb9e5_(uint w_4) {
+    float scale = uintBitsToFloat((((w_4 >> 27u) + 103u) << 23u));
+    return (vec3(float((w_4 & 511u)), float(((w_4 >> 9u) & 511u)), float(((w_4 >> 18u) & 511u))) * scale);
+}
+
+uint encoding_words(uint encoding) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+uvec3 encode_words(uint encoding_1, vec3 c_4) {
+    switch(encoding_1) {
+        case 0u: {
+            uvec3 _e2 = encode_f32_(c_4);
+            return _e2;
+        }
+        case 1u: {
+            uvec2 _e3 = encode_f16_(c_4);
+            return uvec3(_e3, 0u);
+        }
+        case 2u: {
+            uint _e6 = encode_r11g11b10f(c_4);
+            return uvec3(_e6, 0u, 0u);
+        }
+        default: {
+            uint _e10 = encode_rgb9e5_(c_4);
+            return uvec3(_e10, 0u, 0u);
+        }
+    }
+}
+
+vec3 decode_words(uint encoding_2, uvec3 w_5) {
+    switch(encoding_2) {
+        case 0u: {
+            vec3 _e2 = decode_f32_(w_5);
+            return _e2;
+        }
+        case 1u: {
+            vec3 _e4 = decode_f16_(w_5.xy);
+            return _e4;
+        }
+        case 2u: {
+            vec3 _e6 = decode_r11g11b10f(w_5.x);
+            return _e6;
+        }
+        default: {
+            vec3 _e8 = decode_rgb9e5_(w_5.x);
+            return _e8;
+        }
+    }
+}
+
+uint volume_probe_count() {
+    uint _e3 = _group_0_binding_14_cs.counts.x;
+    uint _e7 = _group_0_binding_14_cs.counts.y;
+    uint _e12 = _group_0_binding_14_cs.counts.z;
+    return ((_e3 * _e7) * _e12);
+}
+
+uvec3 volume_probe_index3_(uint probe) {
+    uvec3 c_6 = _group_0_binding_14_cs.counts;
+    return uvec3((probe % c_6.x), ((probe / c_6.x) % c_6.y), (probe / (c_6.x * c_6.y)));
+}
+
+uint atlas_texel(uint probe_1, uint res, uvec2 t) {
+    uint tile = (res + 2u);
+    uvec3 _e5 = volume_probe_index3_(probe_1);
+    uint _e10 = _group_0_binding_14_cs.counts.x;
+    uint column = (_e5.x + (_e10 * _e5.z));
+    uint _e17 = _group_0_binding_14_cs.counts.x;
+    uint _e22 = _group_0_binding_14_cs.counts.z;
+    uint width = ((tile * _e17) * _e22);
+    return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
+}
+
+void cache_ray(uint probe_2, uint ray, uint slot) {
+    uvec3 w_6 = uvec3(0u);
+    uint k_2 = 0u;
+    bool local_8 = false;
+    uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
+    uint _e6 = encoding_words(encoding_3);
+    uint stride = (_e6 + 1u);
+    uint _e11 = _group_0_binding_14_cs.rays_per_probe;
+    uint base = (((probe_2 * _e11) + ray) * stride);
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e31 = k_2;
+            k_2 = (_e31 + 1u);
+        }
+        loop_init = false;
+        uint _e20 = k_2;
+        if (((_e20 + 1u) < stride)) {
+        } else {
+            break;
+        }
+        {
+            uint _e24 = k_2;
+            uint _e27 = k_2;
+            uint _e30 = _group_0_binding_1_cs[(base + _e27)];
+            w_6[_e24] = _e30;
+        }
+    }
+    uvec3 _e34 = w_6;
+    vec3 _e35 = decode_words(encoding_3, _e34);
+    uint _e41 = _group_0_binding_1_cs[((base + stride) - 1u)];
+    float distance_ = uintBitsToFloat(_e41);
+    uint _e45 = _group_0_binding_14_cs.rays_per_probe;
+    uint _e48 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e51 = _group_0_binding_14_cs.rotation;
+    vec3 _e52 = probe_ray_direction(ray, _e45, _e48, _e51);
+    bool _e53 = f32_all_finite3_(_e35);
+    if (_e53) {
+        bool _e56 = f32_is_finite(distance_);
+        local_8 = _e56;
+    } else {
+        local_8 = false;
+    }
+    bool valid = local_8;
+    cached_direction[slot] = vec4(_e52, distance_);
+    cached_radiance[slot] = vec4(_e35, (valid ? 1.0 : 0.0));
+    return;
+}
+
+uvec2 border_source(uvec2 t_1, uint res_1) {
+    uvec2 s = uvec2(0u);
+    bool local_9 = false;
+    bool local_10 = false;
+    bool local_11 = false;
+    bool local_12 = false;
+    bool local_13 = false;
+    uint last = (res_1 + 1u);
+    s = t_1;
+    if (!((t_1.x == 0u))) {
+        local_9 = (t_1.x == last);
+    } else {
+        local_9 = true;
+    }
+    bool _e14 = local_9;
+    if (_e14) {
+        if (!((t_1.y == 0u))) {
+            local_11 = (t_1.y == last);
+        } else {
+            local_11 = true;
+        }
+        bool _e26 = local_11;
+        local_10 = _e26;
+    } else {
+        local_10 = false;
+    }
+    bool _e28 = local_10;
+    if (_e28) {
+        return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
+    }
+    if (!((t_1.y == 0u))) {
+        local_12 = (t_1.y == last);
+    } else {
+        local_12 = true;
+    }
+    bool _e49 = local_12;
+    if (_e49) {
+        s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
+    } else {
+        if (!((t_1.x == 0u))) {
+            local_13 = (t_1.x == last);
+        } else {
+            local_13 = true;
+        }
+        bool _e67 = local_13;
+        if (_e67) {
+            s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
+        }
+    }
+    uvec2 _e76 = s;
+    return _e76;
+}
+
+float hysteresis_for(float change) {
+    uint _e3 = _group_0_binding_14_cs.first_update;
+    if ((_e3 != 0u)) {
+        return 0.0;
+    }
+    float _e9 = _group_0_binding_14_cs.hysteresis;
+    float _e12 = _group_0_binding_14_cs.hysteresis;
+    float _e17 = _group_0_binding_14_cs.adaptive_threshold;
+    return ((change > _e17) ? (0.5 * _e12) : _e9);
+}
+
+vec4 gather_rays(uint probe_3, uint lin, uint threads, vec3 direction, bool interior, bool irradiance) {
+    vec4 acc = vec4(0.0);
+    uint start = 0u;
+    uint k_3 = 0u;
+    bool local_14 = false;
+    bool local_15 = false;
+    uint rays = _group_0_binding_14_cs.rays_per_probe;
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e82 = start;
+            start = (_e82 + threads);
+        }
+        loop_init_1 = false;
+        uint _e14 = start;
+        if ((_e14 < rays)) {
+        } else {
+            break;
+        }
+        {
+            uint _e16 = start;
+            if (((_e16 + lin) < rays)) {
+                uint _e19 = start;
+                cache_ray(probe_3, (_e19 + lin), lin);
+            }
+            memoryBarrierShared();
+            barrier();
+            uint _e21 = start;
+            uint count = min(threads, (rays - _e21));
+            k_3 = 0u;
+            bool loop_init_2 = true;
+            while(true) {
+                if (!loop_init_2) {
+                    uint _e79 = k_3;
+                    k_3 = (_e79 + 1u);
+                }
+                loop_init_2 = false;
+                uint _e26 = k_3;
+                if ((_e26 < count)) {
+                    local_14 = interior;
+                } else {
+                    local_14 = false;
+                }
+                bool _e31 = local_14;
+                if (_e31) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e33 = k_3;
+                    vec4 ray_1 = cached_direction[_e33];
+                    uint _e37 = k_3;
+                    vec4 radiance = cached_radiance[_e37];
+                    float cosine = max(dot(direction, ray_1.xyz), 0.0);
+                    if (!((radiance.w == 0.0))) {
+                        local_15 = (cosine == 0.0);
+                    } else {
+                        local_15 = true;
+                    }
+                    bool _e53 = local_15;
+                    if (_e53) {
+                        continue;
+                    }
+                    if (irradiance) {
+                        if ((ray_1.w >= 0.0)) {
+                            vec4 _e57 = acc;
+                            acc = (_e57 + vec4((radiance.xyz * cosine), cosine));
+                        }
+                    } else {
+                        float _e64 = _group_0_binding_14_cs.distance_exponent;
+                        float w_7 = pow(cosine, _e64);
+                        float _e70 = _group_0_binding_14_cs.max_distance;
+                        float t_2 = min(abs(ray_1.w), _e70);
+                        vec4 _e72 = acc;
+                        acc = (_e72 + vec4((w_7 * t_2), ((w_7 * t_2) * t_2), 0.0, w_7));
+                    }
+                }
+            }
+            memoryBarrierShared();
+            barrier();
+        }
+    }
+    vec4 _e84 = acc;
+    return _e84;
+}
+
+void main() {
+    if (gl_LocalInvocationID == uvec3(0u)) {
+        cached_direction = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+        cached_radiance = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+        tile_values = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
+    }
+    memoryBarrierShared();
+    barrier();
+    uvec3 group = gl_WorkGroupID;
+    uvec3 groups = gl_NumWorkGroups;
+    uvec3 local = gl_LocalInvocationID;
+    bool local_1 = false;
+    bool local_2 = false;
+    bool local_3 = false;
+    uvec3 old = uvec3(0u);
+    uint k = 0u;
+    vec3 value = vec3(0.0);
+    uint k_1 = 0u;
+    uint probe_4 = (group.x + (group.y * groups.x));
+    uint _e8 = volume_probe_count();
+    if ((probe_4 >= _e8)) {
+        return;
+    }
+    uint lin_1 = ((local.y * TILE) + local.x);
+    if ((local.x >= 1u)) {
+        local_1 = (local.x <= 6u);
+    } else {
+        local_1 = false;
+    }
+    bool _e27 = local_1;
+    if (_e27) {
+        local_2 = (local.y >= 1u);
+    } else {
+        local_2 = false;
+    }
+    bool _e34 = local_2;
+    if (_e34) {
+        local_3 = (local.y <= 6u);
+    } else {
+        local_3 = false;
+    }
+    bool interior_1 = local_3;
+    uvec2 texel_2 = (min(max(local.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    vec3 _e50 = oct_texel_direction(texel_2, 6u);
+    vec4 _e57 = gather_rays(probe_4, lin_1, 64u, _e50, interior_1, true);
+    uint encoding_4 = _group_0_binding_14_cs.irradiance_encoding;
+    uint _e61 = encoding_words(encoding_4);
+    uint _e63 = atlas_texel(probe_4, 6u, local.xy);
+    uint index = (_e63 * _e61);
+    if (interior_1) {
+        bool loop_init_3 = true;
+        while(true) {
+            if (!loop_init_3) {
+                uint _e79 = k;
+                k = (_e79 + 1u);
+            }
+            loop_init_3 = false;
+            uint _e70 = k;
+            if ((_e70 < _e61)) {
+            } else {
+                break;
+            }
+            {
+                uint _e72 = k;
+                uint _e75 = k;
+                uint _e78 = _group_0_binding_15_cs[(index + _e75)];
+                old[_e72] = _e78;
+            }
+        }
+        uvec3 _e82 = old;
+        vec3 _e83 = decode_words(encoding_4, _e82);
+        value = _e83;
+        if ((_e57.w > 0.0)) {
+            float _e96 = _group_0_binding_14_cs.gamma;
+            vec3 fresh = pow(((PI * _e57.xyz) / vec3(_e57.w)), vec3((1.0 / _e96)));
+            float change_1 = max(abs((fresh - _e83)).x, max(abs((fresh - _e83)).y, abs((fresh - _e83)).z));
+            float _e120 = hysteresis_for((change_1 / max(max(_e83.x, max(_e83.y, _e83.z)), 0.0001)));
+            value = mix(fresh, _e83, _e120);
+        } else {
+            uint _e124 = _group_0_binding_14_cs.first_update;
+            if ((_e124 != 0u)) {
+                value = vec3(0.0);
+            }
+        }
+        vec3 _e131 = value;
+        tile_values[lin_1] = vec4(_e131, 0.0);
+    }
+    memoryBarrierShared();
+    barrier();
+    uvec2 _e135 = border_source(local.xy, 6u);
+    vec4 _e143 = tile_values[((_e135.y * TILE) + _e135.x)];
+    uvec3 _e145 = encode_words(encoding_4, _e143.xyz);
+    bool loop_init_4 = true;
+    while(true) {
+        if (!loop_init_4) {
+            uint _e156 = k_1;
+            k_1 = (_e156 + 1u);
+        }
+        loop_init_4 = false;
+        uint _e148 = k_1;
+        if ((_e148 < _e61)) {
+        } else {
+            break;
+        }
+        {
+            uint _e151 = k_1;
+            uint _e154 = k_1;
+            _group_0_binding_15_cs[(index + _e151)] = _e145[_e154];
+        }
+    }
+    return;
+}
+

@@ -1,0 +1,838 @@
+// language: metal2.1
+#include <metal_stdlib>
+#include <simd/simd.h>
+
+using metal::uint;
+
+struct _mslBufferSizes {
+    uint size1;
+    uint size2;
+};
+
+struct VolumeParams {
+    metal::float3x3 rotation;
+    metal::packed_float3 origin;
+    uint rays_per_probe;
+    metal::packed_float3 spacing;
+    uint fixed_rays;
+    metal::packed_uint3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+};
+typedef uint type_9[1];
+struct type_11 {
+    metal::float4 inner[256];
+};
+constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
+constant float SFIB_HALF_PI = 1.5707964;
+constant float SFIB_SQRT_HALF = 0.70710677;
+constant uint F32_SIGN = 2147483648u;
+constant uint F32_EXPONENT = 2139095040u;
+constant uint F32_MAX_BITS = 2139095039u;
+constant float F16_MAX = 65504.0;
+constant uint RGB9E5_MAX_BITS = 1199538176u;
+constant uint ENCODING_F32_ = 0u;
+constant uint ENCODING_F16_ = 1u;
+constant uint ENCODING_R11G11B10F = 2u;
+constant uint ENCODING_RGB9E5_ = 3u;
+constant float PI = 3.1415927;
+constant uint MAX_THREADS = 256u;
+constant uint TILE = 8u;
+
+metal::float2 sfib_cos_sin_turns(
+    uint turns
+) {
+    uint quadrant = turns >> 22u;
+    float f = static_cast<float>(turns & 4194303u) * 0.00000023841858;
+    float x_4 = (f - 0.5) * SFIB_HALF_PI;
+    float x2_ = x_4 * x_4;
+    float s_1 = x_4 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
+    float c_5 = 1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (0.000024801588 + (x2_ * -0.0000002755732)))))))));
+    float cos_a = (c_5 - s_1) * SFIB_SQRT_HALF;
+    float sin_a = (s_1 + c_5) * SFIB_SQRT_HALF;
+    switch(quadrant) {
+        case 0u: {
+            return metal::float2(cos_a, sin_a);
+        }
+        case 1u: {
+            return metal::float2(-(sin_a), cos_a);
+        }
+        case 2u: {
+            return metal::float2(-(cos_a), -(sin_a));
+        }
+        default: {
+            return metal::float2(sin_a, -(cos_a));
+        }
+    }
+}
+
+metal::float3 sfib_direction(
+    uint i,
+    uint n
+) {
+    uint turns_1 = (i * SFIB_GOLDEN_Q32_) >> 8u;
+    metal::float2 _e6 = sfib_cos_sin_turns(turns_1);
+    float nf = static_cast<float>(n);
+    float cos_theta = static_cast<float>(as_type<int>(as_type<uint>(as_type<int>(as_type<uint>(static_cast<int>(n)) - as_type<uint>(as_type<int>(as_type<uint>(2) * as_type<uint>(static_cast<int>(i)))))) - as_type<uint>(1))) / nf;
+    float sin_theta = metal::sqrt(static_cast<float>((2u * i) + 1u) * static_cast<float>(((2u * n) - (2u * i)) - 1u)) / nf;
+    return metal::float3(_e6.x * sin_theta, _e6.y * sin_theta, cos_theta);
+}
+
+metal::float3 probe_ray_direction(
+    uint i_1,
+    uint n_1,
+    uint fixed,
+    metal::float3x3 rotation
+) {
+    uint fixed_count = metal::min(fixed, n_1);
+    if (i_1 < fixed_count) {
+        metal::float3 _e6 = sfib_direction(i_1, fixed_count);
+        return _e6;
+    }
+    metal::float3 _e9 = sfib_direction(i_1 - fixed_count, n_1 - fixed_count);
+    return rotation * _e9;
+}
+
+bool f32_is_finite(
+    float x
+) {
+    return (as_type<uint>(x) & F32_EXPONENT) != F32_EXPONENT;
+}
+
+bool f32_all_finite3_(
+    metal::float3 v
+) {
+    bool local_4 = {};
+    bool local_5 = {};
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_4 = _e6;
+    } else {
+        local_4 = false;
+    }
+    bool _e8 = local_4;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_5 = _e12;
+    } else {
+        local_5 = false;
+    }
+    bool _e14 = local_5;
+    return _e14;
+}
+
+uint f32_sanitized_bits(
+    float x_1
+) {
+    uint bits_1 = as_type<uint>(x_1);
+    uint magnitude = bits_1 & 2147483647u;
+    if (magnitude > F32_EXPONENT) {
+        return 0u;
+    }
+    if (magnitude == F32_EXPONENT) {
+        return (bits_1 & F32_SIGN) | F32_MAX_BITS;
+    }
+    if (magnitude < 8388608u) {
+        return bits_1 & F32_SIGN;
+    }
+    return bits_1;
+}
+
+metal::float2 oct_sign_not_zero(
+    metal::float2 v_1
+) {
+    return metal::select(metal::float2(-1.0), metal::float2(1.0), v_1 >= metal::float2(0.0));
+}
+
+metal::float3 oct_decode(
+    metal::float2 uv_in
+) {
+    bool local_6 = {};
+    metal::float3 d = {};
+    bool _e2 = f32_is_finite(uv_in.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(uv_in.y);
+        local_6 = _e6;
+    } else {
+        local_6 = false;
+    }
+    bool finite = local_6;
+    metal::float2 uv = finite ? metal::clamp(uv_in, metal::float2(-1.0), metal::float2(1.0)) : metal::float2(0.0);
+    d = metal::float3(uv, (1.0 - metal::abs(uv.x)) - metal::abs(uv.y));
+    float _e27 = d.z;
+    if (_e27 < 0.0) {
+        metal::float3 _e32 = d;
+        metal::float3 _e36 = d;
+        metal::float2 _e38 = oct_sign_not_zero(_e36.xy);
+        float _e41 = d.z;
+        d = metal::float3((metal::float2(1.0) - metal::abs(_e32.yx)) * _e38, _e41);
+    }
+    metal::float3 _e43 = d;
+    return metal::normalize(_e43);
+}
+
+metal::float2 oct_texel_uv(
+    metal::uint2 texel,
+    uint resolution
+) {
+    return (static_cast<metal::float2>((2u * texel) + metal::uint2(1u)) / metal::float2(static_cast<float>(resolution))) - metal::float2(1.0);
+}
+
+metal::float3 oct_texel_direction(
+    metal::uint2 texel_1,
+    uint resolution_1
+) {
+    metal::float2 _e2 = oct_texel_uv(texel_1, resolution_1);
+    metal::float3 _e3 = oct_decode(_e2);
+    return _e3;
+}
+
+metal::uint3 encode_f32_(
+    metal::float3 c
+) {
+    uint _e2 = f32_sanitized_bits(c.x);
+    uint _e4 = f32_sanitized_bits(c.y);
+    uint _e6 = f32_sanitized_bits(c.z);
+    return metal::uint3(_e2, _e4, _e6);
+}
+
+metal::float3 decode_f32_(
+    metal::uint3 w
+) {
+    return as_type<metal::float3>(w);
+}
+
+metal::uint2 encode_f16_(
+    metal::float3 c_1
+) {
+    metal::uint3 _e1 = encode_f32_(c_1);
+    metal::float3 s_2 = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
+    return metal::uint2(as_type<uint>(half2(s_2.xy)), as_type<uint>(half2(metal::float2(s_2.z, 0.0))));
+}
+
+metal::float3 decode_f16_(
+    metal::uint2 w_1
+) {
+    return metal::float3(float2(as_type<half2>(w_1.x)), float2(as_type<half2>(w_1.y)).x);
+}
+
+uint shift_round_even(
+    uint full,
+    uint shift
+) {
+    if (shift == 0u) {
+        return full;
+    }
+    if (shift > 24u) {
+        return 0u;
+    }
+    uint half_ = 1u << (shift - 1u);
+    return (((full + half_) - 1u) + ((full >> shift) & 1u)) >> shift;
+}
+
+uint ufloat_from_f32_(
+    float x_2,
+    uint mantissa_bits
+) {
+    uint encoded = {};
+    uint max_finite = (30u << mantissa_bits) | ((1u << mantissa_bits) - 1u);
+    uint _e9 = f32_sanitized_bits(x_2);
+    if ((_e9 & F32_SIGN) != 0u) {
+        return 0u;
+    }
+    uint exponent = _e9 >> 23u;
+    if (exponent == 0u) {
+        return 0u;
+    }
+    uint mantissa = _e9 & 8388607u;
+    if (exponent >= 113u) {
+        uint rebiased = ((exponent - 112u) << 23u) | mantissa;
+        uint shift_1 = 23u - mantissa_bits;
+        uint half_1 = 1u << (shift_1 - 1u);
+        encoded = (((rebiased + half_1) - 1u) + ((rebiased >> shift_1) & 1u)) >> shift_1;
+    } else {
+        uint _e49 = shift_round_even(mantissa | 8388608u, (136u - mantissa_bits) - exponent);
+        encoded = _e49;
+    }
+    uint _e50 = encoded;
+    return metal::min(_e50, max_finite);
+}
+
+float ufloat_to_f32_(
+    uint w_2,
+    uint mantissa_bits_1
+) {
+    uint exponent_1 = w_2 >> mantissa_bits_1;
+    uint mantissa_1 = w_2 & ((1u << mantissa_bits_1) - 1u);
+    if (exponent_1 == 0u) {
+        return static_cast<float>(mantissa_1) * as_type<float>((113u - mantissa_bits_1) << 23u);
+    }
+    if (exponent_1 == 31u) {
+        return as_type<float>(1191182336u | (((1u << mantissa_bits_1) - 1u) << (23u - mantissa_bits_1)));
+    }
+    return as_type<float>(((exponent_1 + 112u) << 23u) | (mantissa_1 << (23u - mantissa_bits_1)));
+}
+
+uint encode_r11g11b10f(
+    metal::float3 c_2
+) {
+    uint _e3 = ufloat_from_f32_(c_2.x, 6u);
+    uint _e6 = ufloat_from_f32_(c_2.y, 6u);
+    uint _e12 = ufloat_from_f32_(c_2.z, 5u);
+    return (_e3 | (_e6 << 11u)) | (_e12 << 22u);
+}
+
+metal::float3 decode_r11g11b10f(
+    uint w_3
+) {
+    float _e4 = ufloat_to_f32_(w_3 & 2047u, 6u);
+    float _e10 = ufloat_to_f32_((w_3 >> 11u) & 2047u, 6u);
+    float _e14 = ufloat_to_f32_(w_3 >> 22u, 5u);
+    return metal::float3(_e4, _e10, _e14);
+}
+
+uint rgb9e5_channel_bits(
+    float x_3
+) {
+    bool local_7 = {};
+    uint _e1 = f32_sanitized_bits(x_3);
+    if (!(((_e1 & F32_SIGN) != 0u))) {
+        local_7 = (_e1 >> 23u) == 0u;
+    } else {
+        local_7 = true;
+    }
+    bool _e14 = local_7;
+    if (_e14) {
+        return 0u;
+    }
+    return metal::min(_e1, RGB9E5_MAX_BITS);
+}
+
+uint rgb9e5_mantissa(
+    uint bits,
+    uint shared_exponent
+) {
+    if (bits == 0u) {
+        return 0u;
+    }
+    uint shift_2 = (126u + shared_exponent) - (bits >> 23u);
+    if (shift_2 > 24u) {
+        return 0u;
+    }
+    return (((bits & 8388607u) | 8388608u) + (1u << (shift_2 - 1u))) >> shift_2;
+}
+
+uint encode_rgb9e5_(
+    metal::float3 c_3
+) {
+    int shared_exponent_1 = {};
+    uint _e2 = rgb9e5_channel_bits(c_3.x);
+    uint _e4 = rgb9e5_channel_bits(c_3.y);
+    uint _e6 = rgb9e5_channel_bits(c_3.z);
+    uint largest = metal::max(_e2, metal::max(_e4, _e6));
+    if (largest == 0u) {
+        return 0u;
+    }
+    shared_exponent_1 = as_type<int>(as_type<uint>(metal::max(as_type<int>(as_type<uint>(static_cast<int>(largest >> 23u)) - as_type<uint>(127)), -16)) + as_type<uint>(16));
+    int _e22 = shared_exponent_1;
+    uint _e24 = rgb9e5_mantissa(largest, static_cast<uint>(_e22));
+    if (_e24 == 512u) {
+        int _e27 = shared_exponent_1;
+        shared_exponent_1 = as_type<int>(as_type<uint>(_e27) + as_type<uint>(1));
+    }
+    int _e30 = shared_exponent_1;
+    uint e = static_cast<uint>(_e30);
+    uint _e32 = rgb9e5_mantissa(_e2, e);
+    uint _e33 = rgb9e5_mantissa(_e4, e);
+    uint _e37 = rgb9e5_mantissa(_e6, e);
+    return ((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u);
+}
+
+metal::float3 decode_rgb9e5_(
+    uint w_4
+) {
+    float scale = as_type<float>(((w_4 >> 27u) + 103u) << 23u);
+    return metal::float3(static_cast<float>(w_4 & 511u), static_cast<float>((w_4 >> 9u) & 511u), static_cast<float>((w_4 >> 18u) & 511u)) * scale;
+}
+
+uint encoding_words(
+    uint encoding
+) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+metal::uint3 encode_words(
+    uint encoding_1,
+    metal::float3 c_4
+) {
+    switch(encoding_1) {
+        case 0u: {
+            metal::uint3 _e2 = encode_f32_(c_4);
+            return _e2;
+        }
+        case 1u: {
+            metal::uint2 _e3 = encode_f16_(c_4);
+            return metal::uint3(_e3, 0u);
+        }
+        case 2u: {
+            uint _e6 = encode_r11g11b10f(c_4);
+            return metal::uint3(_e6, 0u, 0u);
+        }
+        default: {
+            uint _e10 = encode_rgb9e5_(c_4);
+            return metal::uint3(_e10, 0u, 0u);
+        }
+    }
+}
+
+metal::float3 decode_words(
+    uint encoding_2,
+    metal::uint3 w_5
+) {
+    switch(encoding_2) {
+        case 0u: {
+            metal::float3 _e2 = decode_f32_(w_5);
+            return _e2;
+        }
+        case 1u: {
+            metal::float3 _e4 = decode_f16_(w_5.xy);
+            return _e4;
+        }
+        case 2u: {
+            metal::float3 _e6 = decode_r11g11b10f(w_5.x);
+            return _e6;
+        }
+        default: {
+            metal::float3 _e8 = decode_rgb9e5_(w_5.x);
+            return _e8;
+        }
+    }
+}
+
+uint volume_probe_count(
+    constant VolumeParams& volume
+) {
+    uint _e3 = volume.counts[0];
+    uint _e7 = volume.counts[1];
+    uint _e12 = volume.counts[2];
+    return (_e3 * _e7) * _e12;
+}
+
+uint naga_mod(uint lhs, uint rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+uint naga_div(uint lhs, uint rhs) {
+    return lhs / metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_index3_(
+    uint probe,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_6 = volume.counts;
+    return metal::uint3(naga_mod(probe, c_6.x), naga_mod(naga_div(probe, c_6.x), c_6.y), naga_div(probe, c_6.x * c_6.y));
+}
+
+uint atlas_texel(
+    uint probe_1,
+    uint res,
+    metal::uint2 t,
+    constant VolumeParams& volume
+) {
+    uint tile = res + 2u;
+    metal::uint3 _e5 = volume_probe_index3_(probe_1, volume);
+    uint _e10 = volume.counts[0];
+    uint column = _e5.x + (_e10 * _e5.z);
+    uint _e17 = volume.counts[0];
+    uint _e22 = volume.counts[2];
+    uint width = (tile * _e17) * _e22;
+    return ((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x;
+}
+
+void cache_ray(
+    uint probe_2,
+    uint ray,
+    uint slot,
+    constant VolumeParams& volume,
+    device type_9 const& ray_data_,
+    threadgroup type_11& cached_direction,
+    threadgroup type_11& cached_radiance,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::uint3 w_6 = metal::uint3(0u);
+    uint k_2 = 0u;
+    bool local_8 = {};
+    uint encoding_3 = volume.ray_encoding;
+    uint _e6 = encoding_words(encoding_3);
+    uint stride = _e6 + 1u;
+    uint _e11 = volume.rays_per_probe;
+    uint base = ((probe_2 * _e11) + ray) * stride;
+    uint2 loop_bound = uint2(4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (metal::all(loop_bound == uint2(0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            uint _e31 = k_2;
+            k_2 = _e31 + 1u;
+        }
+        loop_init = false;
+        uint _e20 = k_2;
+        if ((_e20 + 1u) < stride) {
+        } else {
+            break;
+        }
+        {
+            uint _e24 = k_2;
+            uint _e27 = k_2;
+            uint _e30 = ray_data_[metal::min(unsigned(base + _e27), (_buffer_sizes.size1 - 0 - 4) / 4)];
+            w_6[metal::min(unsigned(_e24), 2u)] = _e30;
+        }
+    }
+    metal::uint3 _e34 = w_6;
+    metal::float3 _e35 = decode_words(encoding_3, _e34);
+    uint _e41 = ray_data_[metal::min(unsigned((base + stride) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    float distance = as_type<float>(_e41);
+    uint _e45 = volume.rays_per_probe;
+    uint _e48 = volume.fixed_rays;
+    metal::float3x3 _e51 = volume.rotation;
+    metal::float3 _e52 = probe_ray_direction(ray, _e45, _e48, _e51);
+    bool _e53 = f32_all_finite3_(_e35);
+    if (_e53) {
+        bool _e56 = f32_is_finite(distance);
+        local_8 = _e56;
+    } else {
+        local_8 = false;
+    }
+    bool valid = local_8;
+    cached_direction.inner[metal::min(unsigned(slot), 255u)] = metal::float4(_e52, distance);
+    cached_radiance.inner[metal::min(unsigned(slot), 255u)] = metal::float4(_e35, valid ? 1.0 : 0.0);
+    return;
+}
+
+metal::uint2 border_source(
+    metal::uint2 t_1,
+    uint res_1
+) {
+    metal::uint2 s = {};
+    bool local_9 = {};
+    bool local_10 = {};
+    bool local_11 = {};
+    bool local_12 = {};
+    bool local_13 = {};
+    uint last = res_1 + 1u;
+    s = t_1;
+    if (!((t_1.x == 0u))) {
+        local_9 = t_1.x == last;
+    } else {
+        local_9 = true;
+    }
+    bool _e14 = local_9;
+    if (_e14) {
+        if (!((t_1.y == 0u))) {
+            local_11 = t_1.y == last;
+        } else {
+            local_11 = true;
+        }
+        bool _e26 = local_11;
+        local_10 = _e26;
+    } else {
+        local_10 = false;
+    }
+    bool _e28 = local_10;
+    if (_e28) {
+        return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
+    }
+    if (!((t_1.y == 0u))) {
+        local_12 = t_1.y == last;
+    } else {
+        local_12 = true;
+    }
+    bool _e49 = local_12;
+    if (_e49) {
+        s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
+    } else {
+        if (!((t_1.x == 0u))) {
+            local_13 = t_1.x == last;
+        } else {
+            local_13 = true;
+        }
+        bool _e67 = local_13;
+        if (_e67) {
+            s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
+        }
+    }
+    metal::uint2 _e76 = s;
+    return _e76;
+}
+
+float hysteresis_for(
+    float change,
+    constant VolumeParams& volume
+) {
+    uint _e3 = volume.first_update;
+    if (_e3 != 0u) {
+        return 0.0;
+    }
+    float _e9 = volume.hysteresis;
+    float _e12 = volume.hysteresis;
+    float _e17 = volume.adaptive_threshold;
+    return (change > _e17) ? (0.5 * _e12) : _e9;
+}
+
+metal::float4 gather_rays(
+    uint probe_3,
+    uint lin,
+    uint threads,
+    metal::float3 direction,
+    bool interior,
+    bool irradiance,
+    constant VolumeParams& volume,
+    device type_9 const& ray_data_,
+    threadgroup type_11& cached_direction,
+    threadgroup type_11& cached_radiance,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::float4 acc = metal::float4(0.0);
+    uint start = 0u;
+    uint k_3 = {};
+    bool local_14 = {};
+    bool local_15 = {};
+    uint rays = volume.rays_per_probe;
+    uint2 loop_bound_1 = uint2(4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            uint _e82 = start;
+            start = _e82 + threads;
+        }
+        loop_init_1 = false;
+        uint _e14 = start;
+        if (_e14 < rays) {
+        } else {
+            break;
+        }
+        {
+            uint _e16 = start;
+            if ((_e16 + lin) < rays) {
+                uint _e19 = start;
+                cache_ray(probe_3, _e19 + lin, lin, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+            }
+            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+            uint _e21 = start;
+            uint count = metal::min(threads, rays - _e21);
+            k_3 = 0u;
+            uint2 loop_bound_2 = uint2(4294967295u);
+            bool loop_init_2 = true;
+            while(true) {
+                if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+                if (!loop_init_2) {
+                    uint _e79 = k_3;
+                    k_3 = _e79 + 1u;
+                }
+                loop_init_2 = false;
+                uint _e26 = k_3;
+                if (_e26 < count) {
+                    local_14 = interior;
+                } else {
+                    local_14 = false;
+                }
+                bool _e31 = local_14;
+                if (_e31) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e33 = k_3;
+                    metal::float4 ray_1 = cached_direction.inner[metal::min(unsigned(_e33), 255u)];
+                    uint _e37 = k_3;
+                    metal::float4 radiance = cached_radiance.inner[metal::min(unsigned(_e37), 255u)];
+                    float cosine = metal::max(metal::dot(direction, ray_1.xyz), 0.0);
+                    if (!((radiance.w == 0.0))) {
+                        local_15 = cosine == 0.0;
+                    } else {
+                        local_15 = true;
+                    }
+                    bool _e53 = local_15;
+                    if (_e53) {
+                        continue;
+                    }
+                    if (irradiance) {
+                        if (ray_1.w >= 0.0) {
+                            metal::float4 _e57 = acc;
+                            acc = _e57 + metal::float4(radiance.xyz * cosine, cosine);
+                        }
+                    } else {
+                        float _e64 = volume.distance_exponent;
+                        float w_7 = metal::pow(cosine, _e64);
+                        float _e70 = volume.max_distance;
+                        float t_2 = metal::min(metal::abs(ray_1.w), _e70);
+                        metal::float4 _e72 = acc;
+                        acc = _e72 + metal::float4(w_7 * t_2, (w_7 * t_2) * t_2, 0.0, w_7);
+                    }
+                }
+            }
+            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+        }
+    }
+    metal::float4 _e84 = acc;
+    return _e84;
+}
+
+struct blend_irradianceInput {
+};
+[[max_total_threads_per_threadgroup(64)]] kernel void blend_irradiance(
+  metal::uint3 group [[threadgroup_position_in_grid]]
+, metal::uint3 groups [[threadgroups_per_grid]]
+, metal::uint3 local [[thread_position_in_threadgroup]]
+, uint __local_invocation_index [[thread_index_in_threadgroup]]
+, constant VolumeParams& volume [[buffer(1)]]
+, device type_9 const& ray_data_ [[buffer(0)]]
+, device type_9& irradiance_atlas [[buffer(2)]]
+, threadgroup type_11& cached_direction
+, threadgroup type_11& cached_radiance
+, threadgroup type_11& tile_values
+, constant _mslBufferSizes& _buffer_sizes [[buffer(3)]]
+) {
+    if (__local_invocation_index == 0u) {
+        cached_direction = {};
+        cached_radiance = {};
+        tile_values = {};
+    }
+    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+    bool local_1 = {};
+    bool local_2 = {};
+    bool local_3 = {};
+    metal::uint3 old = metal::uint3(0u);
+    uint k = 0u;
+    metal::float3 value = {};
+    uint k_1 = 0u;
+    uint probe_4 = group.x + (group.y * groups.x);
+    uint _e8 = volume_probe_count(volume);
+    if (probe_4 >= _e8) {
+        return;
+    }
+    uint lin_1 = (local.y * TILE) + local.x;
+    if (local.x >= 1u) {
+        local_1 = local.x <= 6u;
+    } else {
+        local_1 = false;
+    }
+    bool _e27 = local_1;
+    if (_e27) {
+        local_2 = local.y >= 1u;
+    } else {
+        local_2 = false;
+    }
+    bool _e34 = local_2;
+    if (_e34) {
+        local_3 = local.y <= 6u;
+    } else {
+        local_3 = false;
+    }
+    bool interior_1 = local_3;
+    metal::uint2 texel_2 = metal::min(metal::max(local.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    metal::float3 _e50 = oct_texel_direction(texel_2, 6u);
+    metal::float4 _e57 = gather_rays(probe_4, lin_1, 64u, _e50, interior_1, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    uint encoding_4 = volume.irradiance_encoding;
+    uint _e61 = encoding_words(encoding_4);
+    uint _e63 = atlas_texel(probe_4, 6u, local.xy, volume);
+    uint index = _e63 * _e61;
+    if (interior_1) {
+        uint2 loop_bound_3 = uint2(4294967295u);
+        bool loop_init_3 = true;
+        while(true) {
+            if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+            loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+            if (!loop_init_3) {
+                uint _e79 = k;
+                k = _e79 + 1u;
+            }
+            loop_init_3 = false;
+            uint _e70 = k;
+            if (_e70 < _e61) {
+            } else {
+                break;
+            }
+            {
+                uint _e72 = k;
+                uint _e75 = k;
+                uint _e78 = irradiance_atlas[metal::min(unsigned(index + _e75), (_buffer_sizes.size2 - 0 - 4) / 4)];
+                old[metal::min(unsigned(_e72), 2u)] = _e78;
+            }
+        }
+        metal::uint3 _e82 = old;
+        metal::float3 _e83 = decode_words(encoding_4, _e82);
+        value = _e83;
+        if (_e57.w > 0.0) {
+            float _e96 = volume.gamma;
+            metal::float3 fresh = metal::pow((PI * _e57.xyz) / metal::float3(_e57.w), metal::float3(1.0 / _e96));
+            float change_1 = metal::max(metal::abs(fresh - _e83).x, metal::max(metal::abs(fresh - _e83).y, metal::abs(fresh - _e83).z));
+            float _e120 = hysteresis_for(change_1 / metal::max(metal::max(_e83.x, metal::max(_e83.y, _e83.z)), 0.0001), volume);
+            value = metal::mix(fresh, _e83, _e120);
+        } else {
+            uint _e124 = volume.first_update;
+            if (_e124 != 0u) {
+                value = metal::float3(0.0);
+            }
+        }
+        metal::float3 _e131 = value;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e131, 0.0);
+    }
+    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+    metal::uint2 _e135 = border_source(local.xy, 6u);
+    metal::float4 _e143 = tile_values.inner[metal::min(unsigned((_e135.y * TILE) + _e135.x), 255u)];
+    metal::uint3 _e145 = encode_words(encoding_4, _e143.xyz);
+    uint2 loop_bound_4 = uint2(4294967295u);
+    bool loop_init_4 = true;
+    while(true) {
+        if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+        loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+        if (!loop_init_4) {
+            uint _e156 = k_1;
+            k_1 = _e156 + 1u;
+        }
+        loop_init_4 = false;
+        uint _e148 = k_1;
+        if (_e148 < _e61) {
+        } else {
+            break;
+        }
+        {
+            uint _e151 = k_1;
+            uint _e154 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e151), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e145[metal::min(unsigned(_e154), 2u)];
+        }
+    }
+    return;
+}

@@ -1,0 +1,431 @@
+#version 450 core
+#extension GL_ARB_compute_shader : require
+#extension GL_ARB_shader_storage_buffer_object : require
+layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
+
+struct VolumeParams {
+    mat3x3 rotation;
+    vec3 origin;
+    uint rays_per_probe;
+    vec3 spacing;
+    uint fixed_rays;
+    uvec3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+};
+const uint F32_SIGN = 2147483648u;
+const uint F32_EXPONENT = 2139095040u;
+const uint F32_MAX_BITS = 2139095039u;
+const float F16_MAX = 65504.0;
+const uint RGB9E5_MAX_BITS = 1199538176u;
+const uint ENCODING_F32_ = 0u;
+const uint ENCODING_F16_ = 1u;
+const uint ENCODING_R11G11B10F = 2u;
+const uint ENCODING_RGB9E5_ = 3u;
+const float PI = 3.1415927;
+const uint WORKGROUP_SIZE = 64u;
+
+layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
+
+layout(std430, binding = 2) readonly buffer type_8_block_1Compute { uint _group_0_binding_15_cs[]; };
+
+layout(std430, binding = 3) readonly buffer type_8_block_2Compute { uint _group_0_binding_16_cs[]; };
+
+layout(std430, binding = 0) readonly buffer type_10_block_3Compute { vec4 _group_0_binding_0_cs[]; };
+
+layout(std430, binding = 1) buffer type_10_block_4Compute { vec4 _group_0_binding_1_cs[]; };
+
+
+bool f32_is_finite(float x) {
+    return ((floatBitsToUint(x) & F32_EXPONENT) != F32_EXPONENT);
+}
+
+bool f32_all_finite3_(vec3 v) {
+    bool local_1 = false;
+    bool local_2 = false;
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_1 = _e6;
+    } else {
+        local_1 = false;
+    }
+    bool _e8 = local_1;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_2 = _e12;
+    } else {
+        local_2 = false;
+    }
+    bool _e14 = local_2;
+    return _e14;
+}
+
+float f32_flush_subnormal(float x_1) {
+    uint bits = floatBitsToUint(x_1);
+    return (((bits & F32_EXPONENT) == 0u) ? uintBitsToFloat((bits & F32_SIGN)) : x_1);
+}
+
+vec3 f32_flush_subnormal3_(vec3 v_1) {
+    float _e2 = f32_flush_subnormal(v_1.x);
+    float _e4 = f32_flush_subnormal(v_1.y);
+    float _e6 = f32_flush_subnormal(v_1.z);
+    return vec3(_e2, _e4, _e6);
+}
+
+vec2 oct_sign_not_zero(vec2 v_2) {
+    return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_2, vec2(0.0)));
+}
+
+vec2 oct_encode(vec3 direction) {
+    vec3 d = vec3(0.0);
+    float l1_ = 0.0;
+    vec3 _e1 = f32_flush_subnormal3_(direction);
+    d = _e1;
+    vec3 _e3 = d;
+    bool _e4 = f32_all_finite3_(_e3);
+    if (!(_e4)) {
+        return vec2(0.0);
+    }
+    float _e9 = d.x;
+    float _e12 = d.y;
+    float _e16 = d.z;
+    l1_ = ((abs(_e9) + abs(_e12)) + abs(_e16));
+    float _e20 = l1_;
+    if ((_e20 == 0.0)) {
+        return vec2(0.0);
+    }
+    float _e25 = l1_;
+    bool _e26 = f32_is_finite(_e25);
+    if (!(_e26)) {
+        vec3 _e28 = d;
+        d = (_e28 * 5.421011e-20);
+        float _e32 = d.x;
+        float _e35 = d.y;
+        float _e39 = d.z;
+        l1_ = ((abs(_e32) + abs(_e35)) + abs(_e39));
+    }
+    vec3 _e42 = d;
+    float _e44 = l1_;
+    vec2 p_2 = (_e42.xy / vec2(_e44));
+    float _e48 = d.z;
+    if ((_e48 < 0.0)) {
+        vec2 _e56 = oct_sign_not_zero(p_2);
+        return ((vec2(1.0) - abs(p_2.yx)) * _e56);
+    }
+    return p_2;
+}
+
+vec3 decode_f32_(uvec3 w) {
+    return uintBitsToFloat(w);
+}
+
+vec3 decode_f16_(uvec2 w_1) {
+    return vec3(unpackHalf2x16(w_1.x), unpackHalf2x16(w_1.y).x);
+}
+
+float ufloat_to_f32_(uint w_2, uint mantissa_bits) {
+    uint exponent = (w_2 >> mantissa_bits);
+    uint mantissa = (w_2 & ((1u << mantissa_bits) - 1u));
+    if ((exponent == 0u)) {
+        return (float(mantissa) * uintBitsToFloat(((113u - mantissa_bits) << 23u)));
+    }
+    if ((exponent == 31u)) {
+        return uintBitsToFloat((1191182336u | (((1u << mantissa_bits) - 1u) << (23u - mantissa_bits))));
+    }
+    return uintBitsToFloat((((exponent + 112u) << 23u) | (mantissa << (23u - mantissa_bits))));
+}
+
+vec3 decode_r11g11b10f(uint w_3) {
+    float _e4 = ufloat_to_f32_((w_3 & 2047u), 6u);
+    float _e10 = ufloat_to_f32_(((w_3 >> 11u) & 2047u), 6u);
+    float _e14 = ufloat_to_f32_((w_3 >> 22u), 5u);
+    return vec3(_e4, _e10, _e14);
+}
+
+vec3 decode_rgb9e5_(uint w_4) {
+    float scale = uintBitsToFloat((((w_4 >> 27u) + 103u) << 23u));
+    return (vec3(float((w_4 & 511u)), float(((w_4 >> 9u) & 511u)), float(((w_4 >> 18u) & 511u))) * scale);
+}
+
+uint encoding_words(uint encoding) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+vec3 decode_words(uint encoding_1, uvec3 w_5) {
+    switch(encoding_1) {
+        case 0u: {
+            vec3 _e2 = decode_f32_(w_5);
+            return _e2;
+        }
+        case 1u: {
+            vec3 _e4 = decode_f16_(w_5.xy);
+            return _e4;
+        }
+        case 2u: {
+            vec3 _e6 = decode_r11g11b10f(w_5.x);
+            return _e6;
+        }
+        default: {
+            vec3 _e8 = decode_rgb9e5_(w_5.x);
+            return _e8;
+        }
+    }
+}
+
+uvec3 volume_probe_index3_(uint probe) {
+    uvec3 c = _group_0_binding_14_cs.counts;
+    return uvec3((probe % c.x), ((probe / c.x) % c.y), (probe / (c.x * c.y)));
+}
+
+uint atlas_texel(uint probe_1, uint res, uvec2 t) {
+    uint tile = (res + 2u);
+    uvec3 _e5 = volume_probe_index3_(probe_1);
+    uint _e10 = _group_0_binding_14_cs.counts.x;
+    uint column = (_e5.x + (_e10 * _e5.z));
+    uint _e17 = _group_0_binding_14_cs.counts.x;
+    uint _e22 = _group_0_binding_14_cs.counts.z;
+    uint width = ((tile * _e17) * _e22);
+    return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
+}
+
+uint distance_words(uint encoding_2) {
+    return ((encoding_2 == ENCODING_F32_) ? 2u : 1u);
+}
+
+vec3 read_irradiance_texel(uint probe_2, uvec2 t_1) {
+    uvec3 w_6 = uvec3(0u);
+    uint k = 0u;
+    uint _e4 = _group_0_binding_14_cs.irradiance_encoding;
+    uint _e5 = encoding_words(_e4);
+    uint _e8 = _group_0_binding_14_cs.irradiance_res;
+    uint _e9 = atlas_texel(probe_2, _e8, t_1);
+    uint base = (_e9 * _e5);
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e25 = k;
+            k = (_e25 + 1u);
+        }
+        loop_init = false;
+        uint _e16 = k;
+        if ((_e16 < _e5)) {
+        } else {
+            break;
+        }
+        {
+            uint _e18 = k;
+            uint _e21 = k;
+            uint _e24 = _group_0_binding_15_cs[(base + _e21)];
+            w_6[_e18] = _e24;
+        }
+    }
+    uint _e30 = _group_0_binding_14_cs.irradiance_encoding;
+    uvec3 _e31 = w_6;
+    vec3 _e32 = decode_words(_e30, _e31);
+    return _e32;
+}
+
+vec2 read_distance_texel(uint probe_3, uvec2 t_2) {
+    uint _e4 = _group_0_binding_14_cs.distance_encoding;
+    uint _e5 = distance_words(_e4);
+    uint _e8 = _group_0_binding_14_cs.distance_res;
+    uint _e9 = atlas_texel(probe_3, _e8, t_2);
+    uint base_1 = (_e9 * _e5);
+    if ((_e5 == 2u)) {
+        uint _e15 = _group_0_binding_16_cs[base_1];
+        uint _e21 = _group_0_binding_16_cs[(base_1 + 1u)];
+        return vec2(uintBitsToFloat(_e15), uintBitsToFloat(_e21));
+    }
+    uint _e26 = _group_0_binding_16_cs[base_1];
+    return unpackHalf2x16(_e26);
+}
+
+vec2 tile_position(vec3 d_1, uint res_1) {
+    vec2 _e2 = oct_encode(d_1);
+    return (clamp((((_e2 * 0.5) + vec2(0.5)) * float(res_1)), vec2(0.0), vec2(float(res_1))) + vec2(0.5));
+}
+
+vec3 bilinear_irradiance(uint probe_4, vec3 d_2) {
+    uint _e4 = _group_0_binding_14_cs.irradiance_res;
+    vec2 _e5 = tile_position(d_2, _e4);
+    uvec2 i = uvec2(floor(_e5));
+    vec2 f = (_e5 - floor(_e5));
+    vec3 _e10 = read_irradiance_texel(probe_4, i);
+    vec3 _e15 = read_irradiance_texel(probe_4, (i + uvec2(1u, 0u)));
+    vec3 _e20 = read_irradiance_texel(probe_4, (i + uvec2(0u, 1u)));
+    vec3 _e25 = read_irradiance_texel(probe_4, (i + uvec2(1u, 1u)));
+    return mix(mix(_e10, _e15, f.x), mix(_e20, _e25, f.x), f.y);
+}
+
+vec2 bilinear_distance(uint probe_5, vec3 d_3) {
+    uint _e4 = _group_0_binding_14_cs.distance_res;
+    vec2 _e5 = tile_position(d_3, _e4);
+    uvec2 i_1 = uvec2(floor(_e5));
+    vec2 f_1 = (_e5 - floor(_e5));
+    vec2 _e10 = read_distance_texel(probe_5, i_1);
+    vec2 _e15 = read_distance_texel(probe_5, (i_1 + uvec2(1u, 0u)));
+    vec2 _e20 = read_distance_texel(probe_5, (i_1 + uvec2(0u, 1u)));
+    vec2 _e25 = read_distance_texel(probe_5, (i_1 + uvec2(1u, 1u)));
+    return mix(mix(_e10, _e15, f_1.x), mix(_e20, _e25, f_1.x), f_1.y);
+}
+
+vec3 ddgi_biased_position(vec3 p, vec3 n, vec3 v_3) {
+    uint _e5 = _group_0_binding_14_cs.bias_mode;
+    if ((_e5 == 0u)) {
+        vec3 s = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s.x, min(s.y, s.z));
+        float _e25 = _group_0_binding_14_cs.self_shadow_bias;
+        return (p + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
+    }
+    float _e31 = _group_0_binding_14_cs.normal_bias;
+    float _e36 = _group_0_binding_14_cs.view_bias;
+    return ((p + (n * _e31)) + (v_3 * _e36));
+}
+
+vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
+    vec3 sum = vec3(0.0);
+    float weight_sum = 0.0;
+    vec3 plain_sum = vec3(0.0);
+    uint corner = 0u;
+    float weight = 0.0;
+    vec3 encoded = vec3(0.0);
+    vec3 _e3 = ddgi_biased_position(p_1, n_1, v_4);
+    uvec3 _e6 = _group_0_binding_14_cs.counts;
+    vec3 last = vec3(max((ivec3(_e6) - ivec3(2)), ivec3(0)));
+    vec3 _e17 = _group_0_binding_14_cs.origin;
+    vec3 _e21 = _group_0_binding_14_cs.spacing;
+    vec3 grid = ((_e3 - _e17) / _e21);
+    vec3 base_2 = clamp(floor(grid), vec3(0.0), last);
+    vec3 alpha = clamp((grid - base_2), vec3(0.0), vec3(1.0));
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e169 = corner;
+            corner = (_e169 + 1u);
+        }
+        loop_init_1 = false;
+        uint _e43 = corner;
+        if ((_e43 < 8u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e46 = corner;
+            uint _e49 = corner;
+            uint _e54 = corner;
+            uvec3 offset = uvec3((_e46 & 1u), ((_e49 >> 1u) & 1u), (_e54 >> 2u));
+            uvec3 _e62 = _group_0_binding_14_cs.counts;
+            uvec3 index = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
+            uint _e71 = _group_0_binding_14_cs.counts.x;
+            uint _e76 = _group_0_binding_14_cs.counts.y;
+            uint probe_6 = (index.x + (_e71 * (index.y + (_e76 * index.z))));
+            vec3 _e84 = _group_0_binding_14_cs.origin;
+            vec3 _e87 = _group_0_binding_14_cs.spacing;
+            vec3 probe_pos = (_e84 + (_e87 * vec3(index)));
+            vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
+            float trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
+            vec3 _e103 = bilinear_irradiance(probe_6, n_1);
+            vec3 _e104 = plain_sum;
+            plain_sum = (_e104 + (_e103 * trilinear));
+            vec3 to_probe = (probe_pos - p_1);
+            float to_probe_len = length(to_probe);
+            weight = 1.0;
+            if ((to_probe_len > 0.0)) {
+                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_1) + 1.0) * 0.5);
+                weight = ((wrap * wrap) + 0.2);
+            }
+            vec3 from_probe = (_e3 - probe_pos);
+            float r = length(from_probe);
+            if ((r > 0.0)) {
+                vec2 _e129 = bilinear_distance(probe_6, (from_probe / vec3(r)));
+                float mean = _e129.x;
+                if ((r > mean)) {
+                    float variance = abs((_e129.y - (mean * mean)));
+                    float excess = (r - mean);
+                    float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
+                    float _e142 = weight;
+                    weight = (_e142 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                }
+            }
+            float _e148 = weight;
+            if ((_e148 < 0.2)) {
+                float _e151 = weight;
+                float _e152 = weight;
+                float _e154 = weight;
+                weight = (((_e151 * _e152) * _e154) * 25.0);
+            }
+            float _e158 = weight;
+            weight = (max(_e158, 1e-6) * trilinear);
+            vec3 _e162 = sum;
+            float _e163 = weight;
+            sum = (_e162 + (_e103 * _e163));
+            float _e166 = weight_sum;
+            float _e167 = weight;
+            weight_sum = (_e166 + _e167);
+        }
+    }
+    vec3 _e172 = plain_sum;
+    encoded = _e172;
+    float _e174 = weight_sum;
+    if ((_e174 > 1e-20)) {
+        vec3 _e177 = sum;
+        float _e178 = weight_sum;
+        encoded = (_e177 / vec3(_e178));
+    }
+    vec3 _e181 = encoded;
+    float _e187 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e181, vec3(0.0)), vec3(_e187));
+}
+
+void main() {
+    uvec3 gid = gl_GlobalInvocationID;
+    uvec3 groups = gl_NumWorkGroups;
+    bool local = false;
+    uint i_2 = (gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE));
+    if ((((3u * i_2) + 2u) < uint(_group_0_binding_0_cs.length()))) {
+        local = (i_2 < uint(_group_0_binding_1_cs.length()));
+    } else {
+        local = false;
+    }
+    bool _e22 = local;
+    if (_e22) {
+        vec4 _e27 = _group_0_binding_0_cs[(3u * i_2)];
+        vec3 p_3 = _e27.xyz;
+        vec4 _e35 = _group_0_binding_0_cs[((3u * i_2) + 1u)];
+        vec3 n_2 = _e35.xyz;
+        vec4 _e43 = _group_0_binding_0_cs[((3u * i_2) + 2u)];
+        vec3 v_5 = _e43.xyz;
+        vec3 _e47 = ddgi_irradiance(p_3, n_2, v_5);
+        _group_0_binding_1_cs[i_2] = vec4(_e47, 0.0);
+        return;
+    } else {
+        return;
+    }
+}
+

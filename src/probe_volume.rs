@@ -1,0 +1,293 @@
+//! `ProbeVolume`: a volume's GPU state and its per-frame update (trace, then
+//! blend irradiance and distance), written once over any [`Backend`].
+
+use crate::backend::{groups_2d, Backend, BackendError, BufferKind, Pass};
+use crate::bvh::SceneBvh;
+use crate::kernels;
+use crate::reference::encode::Encoding;
+use crate::scene::Scene;
+use crate::shade::ShadeBuffers;
+use crate::toolchain::{compile, CompiledKernel, KernelError};
+use crate::volume::{distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings};
+
+/// Largest tile interior: blend's workgroup arrays hold 16 x 16 texels.
+pub const MAX_RES: u32 = 14;
+/// Rays per probe at most: spherical Fibonacci stays exact to 2^22, and a
+/// probe's rays should fit a frame.
+pub const MAX_RAYS: u32 = 1 << 16;
+
+#[derive(Debug, thiserror::Error)]
+pub enum VolumeError {
+    #[error("probe counts {0:?}: each must be at least 1")]
+    Counts([u32; 3]),
+    #[error("probe spacing {0:?}: each must be finite and > 0")]
+    Spacing([f32; 3]),
+    #[error("grid origin {0:?} is not finite")]
+    Origin([f32; 3]),
+    #[error("rays per probe {0}: must be in 1..={MAX_RAYS}")]
+    Rays(u32),
+    #[error("{what} resolution {value}: must be in 1..={MAX_RES}")]
+    Resolution { what: &'static str, value: u32 },
+    #[error("distance encoding {0:?}: only F32 and F16 keep the moments' range")]
+    DistanceEncoding(Encoding),
+    #[error("{what} = {value}: {rule}")]
+    Setting { what: &'static str, value: f32, rule: &'static str },
+    #[error("{what} needs {bytes} bytes: {source}")]
+    TooLarge { what: &'static str, bytes: u64, source: BackendError },
+    #[error(transparent)]
+    Kernel(#[from] KernelError),
+    #[error(transparent)]
+    Backend(#[from] BackendError),
+}
+
+/// Timings of one update, in device nanoseconds where the backend has them.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct UpdateTimings {
+    pub trace_ns: Option<f64>,
+    pub blend_irradiance_ns: Option<f64>,
+    pub blend_distance_ns: Option<f64>,
+}
+
+struct Kernel<B: Backend> {
+    compiled: CompiledKernel,
+    pipeline: B::Kernel,
+}
+
+impl<B: Backend> Kernel<B> {
+    fn new(backend: &B, id: kernels::KernelId, overrides: &[(&str, f64)]) -> Result<Self, VolumeError> {
+        let compiled = compile(id, overrides)?;
+        let pipeline = backend.create_kernel(&compiled)?;
+        Ok(Self { compiled, pipeline })
+    }
+}
+
+/// The scene as kernels bind it (bindings 7..13).
+struct SceneBuffers<B: Backend> {
+    bvh_params: B::Buffer,
+    nodes: B::Buffer,
+    triangles: B::Buffer,
+    instances: B::Buffer,
+    materials: B::Buffer,
+    lights: B::Buffer,
+    shade_params: B::Buffer,
+}
+
+fn upload<B: Backend>(backend: &B, what: &'static str, bytes: &[u8], kind: BufferKind) -> Result<B::Buffer, VolumeError> {
+    // Empty arrays (no lights) still need a bindable buffer.
+    let padded;
+    let bytes = if bytes.is_empty() {
+        padded = [0u8; 64];
+        &padded[..]
+    } else {
+        bytes
+    };
+    let buffer = backend
+        .create_buffer(what, bytes.len() as u64, kind)
+        .map_err(|source| VolumeError::TooLarge { what, bytes: bytes.len() as u64, source })?;
+    backend.write_buffer(&buffer, bytes)?;
+    Ok(buffer)
+}
+
+fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
+    if grid.counts.contains(&0) {
+        return Err(VolumeError::Counts(grid.counts));
+    }
+    if !grid.spacing.iter().all(|v| v.is_finite() && *v > 0.0) {
+        return Err(VolumeError::Spacing(grid.spacing));
+    }
+    if !grid.origin.iter().all(|v| v.is_finite()) {
+        return Err(VolumeError::Origin(grid.origin));
+    }
+    if s.rays_per_probe == 0 || s.rays_per_probe > MAX_RAYS {
+        return Err(VolumeError::Rays(s.rays_per_probe));
+    }
+    for (what, value) in [("irradiance", s.irradiance_res), ("distance", s.distance_res)] {
+        if value == 0 || value > MAX_RES {
+            return Err(VolumeError::Resolution { what, value });
+        }
+    }
+    if !matches!(s.distance_encoding, Encoding::F32 | Encoding::F16) {
+        return Err(VolumeError::DistanceEncoding(s.distance_encoding));
+    }
+    let checks: [(&'static str, f32, bool, &'static str); 5] = [
+        ("hysteresis", s.hysteresis, (0.0..1.0).contains(&s.hysteresis), "must be in [0, 1)"),
+        ("gamma", s.gamma, s.gamma.is_finite() && s.gamma > 0.0, "must be finite and > 0"),
+        ("distance exponent", s.distance_exponent, s.distance_exponent.is_finite() && s.distance_exponent > 0.0, "must be finite and > 0"),
+        ("backface scale", s.backface_scale, s.backface_scale.is_finite() && s.backface_scale > 0.0, "must be finite and > 0"),
+        ("max distance", s.max_distance.unwrap_or(1.0), s.max_distance.is_none_or(|d| d.is_finite() && d > 0.0), "must be finite and > 0"),
+    ];
+    for (what, value, ok, rule) in checks {
+        if !ok {
+            return Err(VolumeError::Setting { what, value, rule });
+        }
+    }
+    Ok(())
+}
+
+/// A probe volume on one backend: its maps, its scene, its kernels.
+pub struct ProbeVolume<B: Backend> {
+    grid: ProbeGrid,
+    settings: VolumeSettings,
+    params: VolumeParams,
+    updates: u64,
+    trace: Kernel<B>,
+    blend_irradiance: Kernel<B>,
+    blend_distance: Kernel<B>,
+    gather: Kernel<B>,
+    params_buffer: B::Buffer,
+    rays: B::Buffer,
+    irradiance: B::Buffer,
+    distance: B::Buffer,
+    scene: SceneBuffers<B>,
+}
+
+impl<B: Backend> ProbeVolume<B> {
+    /// A volume over `scene` (validated with [`Scene::validate`]).
+    pub fn new(backend: &B, scene: &Scene, grid: ProbeGrid, settings: VolumeSettings) -> Result<Self, VolumeError> {
+        validate(&grid, &settings)?;
+        let params = VolumeParams::new(&grid, &settings, &ray_rotation(settings.seed, 0));
+        let probes = u64::from(grid.probe_count());
+        let ray_bytes = 4 * probes * u64::from(settings.rays_per_probe) * ray_stride(settings.ray_encoding) as u64;
+        let (iw, ih) = params.atlas_size(settings.irradiance_res);
+        let (dw, dh) = params.atlas_size(settings.distance_res);
+        let irradiance_bytes = 4 * u64::from(iw) * u64::from(ih) * settings.irradiance_encoding.words() as u64;
+        let distance_bytes = 4 * u64::from(dw) * u64::from(dh) * distance_words(settings.distance_encoding) as u64;
+        let storage = |what: &'static str, bytes: u64| {
+            backend
+                .create_buffer(what, bytes, BufferKind::Storage)
+                .map_err(|source| VolumeError::TooLarge { what, bytes, source })
+        };
+        let rays = storage("ray buffer", ray_bytes)?;
+        let irradiance = storage("irradiance atlas", irradiance_bytes)?;
+        let distance = storage("distance atlas", distance_bytes)?;
+        let bvh = SceneBvh::build(scene);
+        let shade = ShadeBuffers::from_scene(scene);
+        let scene_buffers = SceneBuffers {
+            bvh_params: upload(backend, "bvh params", bytemuck::bytes_of(&bvh.params), BufferKind::Uniform)?,
+            nodes: upload(backend, "bvh nodes", bytemuck::cast_slice(&bvh.nodes), BufferKind::Storage)?,
+            triangles: upload(backend, "triangles", bytemuck::cast_slice(&bvh.triangles), BufferKind::Storage)?,
+            instances: upload(backend, "instances", bytemuck::cast_slice(&bvh.instances), BufferKind::Storage)?,
+            materials: upload(backend, "materials", bytemuck::cast_slice(&shade.materials), BufferKind::Storage)?,
+            lights: upload(backend, "lights", bytemuck::cast_slice(&shade.lights), BufferKind::Storage)?,
+            shade_params: upload(backend, "shade params", bytemuck::bytes_of(&shade.params), BufferKind::Uniform)?,
+        };
+        let tile = |res: u32| [("TILE", f64::from(res + 2))];
+        Ok(Self {
+            grid,
+            settings,
+            params,
+            updates: 0,
+            trace: Kernel::new(backend, kernels::TRACE, &[])?,
+            blend_irradiance: Kernel::new(backend, kernels::BLEND_IRRADIANCE, &tile(settings.irradiance_res))?,
+            blend_distance: Kernel::new(backend, kernels::BLEND_DISTANCE, &tile(settings.distance_res))?,
+            gather: Kernel::new(backend, kernels::GATHER, &[])?,
+            params_buffer: upload(backend, "volume params", bytemuck::bytes_of(&params), BufferKind::Uniform)?,
+            rays,
+            irradiance,
+            distance,
+            scene: scene_buffers,
+        })
+    }
+
+    pub fn grid(&self) -> &ProbeGrid {
+        &self.grid
+    }
+
+    pub fn settings(&self) -> &VolumeSettings {
+        &self.settings
+    }
+
+    /// The parameters of the last update (or of the first, before any).
+    pub fn params(&self) -> &VolumeParams {
+        &self.params
+    }
+
+    pub fn updates(&self) -> u64 {
+        self.updates
+    }
+
+    /// The buffers a user's own pipeline binds to sample the volume with
+    /// lib/irradiance.wgsl: bindings 14 (params), 15 (irradiance), 16 (distance).
+    pub fn map_buffers(&self) -> (&B::Buffer, &B::Buffer, &B::Buffer) {
+        (&self.params_buffer, &self.irradiance, &self.distance)
+    }
+
+    fn scene_bindings(&self) -> Vec<(u32, &B::Buffer)> {
+        let s = &self.scene;
+        vec![
+            (7, &s.bvh_params),
+            (8, &s.nodes),
+            (9, &s.triangles),
+            (10, &s.instances),
+            (11, &s.materials),
+            (12, &s.lights),
+            (13, &s.shade_params),
+        ]
+    }
+
+    /// One update: trace every probe's rays (sampling the previous maps
+    /// for the next bounce), then blend both maps, in one submission.
+    pub fn update(&mut self, backend: &B) -> Result<UpdateTimings, VolumeError> {
+        let mut params = self.params;
+        params.rotation = ray_rotation(self.settings.seed, self.updates).map(|c| [c[0], c[1], c[2], 0.0]);
+        params.first_update = u32::from(self.updates == 0);
+        params.bounce = u32::from(self.updates > 0);
+        backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&params))?;
+        let threads = params.probe_count() * params.rays_per_probe;
+        let mut trace_bindings = self.scene_bindings();
+        trace_bindings.extend([(1, &self.rays), (14, &self.params_buffer), (15, &self.irradiance), (16, &self.distance)]);
+        let blend_bindings = vec![(1, &self.rays), (14, &self.params_buffer), (15, &self.irradiance), (16, &self.distance)];
+        let trace_groups = threads.div_ceil(self.trace.compiled.workgroup_size[0]);
+        let probe_groups = groups_2d(params.probe_count());
+        let passes = [
+            Pass { kernel: &self.trace.pipeline, bindings: trace_bindings, workgroups: groups_2d(trace_groups) },
+            Pass { kernel: &self.blend_irradiance.pipeline, bindings: blend_bindings.clone(), workgroups: probe_groups },
+            Pass { kernel: &self.blend_distance.pipeline, bindings: blend_bindings, workgroups: probe_groups },
+        ];
+        let times = backend.run(&passes)?;
+        self.params = params;
+        self.updates += 1;
+        Ok(UpdateTimings {
+            trace_ns: times.first().copied().flatten(),
+            blend_irradiance_ns: times.get(1).copied().flatten(),
+            blend_distance_ns: times.get(2).copied().flatten(),
+        })
+    }
+
+    /// Irradiance (W/m^2) at surface points (position, unit normal, unit
+    /// direction toward the viewer), read through the gather kernel.
+    pub fn gather(&self, backend: &B, points: &[([f32; 3], [f32; 3], [f32; 3])]) -> Result<Vec<[f32; 3]>, VolumeError> {
+        if points.is_empty() {
+            return Ok(Vec::new());
+        }
+        let mut bytes = Vec::with_capacity(48 * points.len());
+        for (p, n, v) in points {
+            for x in [p, n, v] {
+                for c in x.iter().chain(&[0.0]) {
+                    bytes.extend_from_slice(&c.to_le_bytes());
+                }
+            }
+        }
+        let input = upload(backend, "gather points", &bytes, BufferKind::Storage)?;
+        let output = backend
+            .create_buffer("gather irradiance", 16 * points.len() as u64, BufferKind::Storage)
+            .map_err(|source| VolumeError::TooLarge { what: "gather output", bytes: 16 * points.len() as u64, source })?;
+        let groups = (points.len() as u32).div_ceil(self.gather.compiled.workgroup_size[0]);
+        let pass = Pass {
+            kernel: &self.gather.pipeline,
+            bindings: vec![(0, &input), (1, &output), (14, &self.params_buffer), (15, &self.irradiance), (16, &self.distance)],
+            workgroups: groups_2d(groups),
+        };
+        backend.run(&[pass])?;
+        let words: Vec<f32> = backend.read_buffer(&output)?.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+        Ok(words.chunks_exact(4).map(|c| [c[0], c[1], c[2]]).collect())
+    }
+
+    /// The maps' words as the GPU holds them: (rays, irradiance, distance).
+    pub fn read_maps(&self, backend: &B) -> Result<(Vec<u32>, Vec<u32>, Vec<u32>), VolumeError> {
+        let words = |b: &B::Buffer| -> Result<Vec<u32>, VolumeError> {
+            Ok(backend.read_buffer(b)?.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect())
+        };
+        Ok((words(&self.rays)?, words(&self.irradiance)?, words(&self.distance)?))
+    }
+}

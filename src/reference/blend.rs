@@ -1,0 +1,234 @@
+//! Twin of kernels/blend.wgsl: the same per-texel sums in the same ray
+//! order, the same hysteresis and border copies.
+
+use super::encode::Encoding;
+use super::{octahedral, sfib};
+use crate::volume::{distance_words, VolumeParams};
+use std::f32::consts::PI;
+
+type V3 = [f32; 3];
+
+/// Ray `ray` of `probe`: direction, signed distance, radiance, usable.
+fn ray(params: &VolumeParams, rays: &[u32], probe: u32, ray: u32) -> (V3, f32, V3, bool) {
+    let encoding = params.ray_encoding();
+    let stride = encoding.words() + 1;
+    let base = (probe * params.rays_per_probe + ray) as usize * stride;
+    let radiance = encoding.decode(&rays[base..base + stride - 1]);
+    let distance = f32::from_bits(rays[base + stride - 1]);
+    let direction = sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &params.rotation());
+    let valid = radiance.iter().all(|c| c.is_finite()) && distance.is_finite();
+    (direction, distance, radiance, valid)
+}
+
+/// As `border_source` in blend.wgsl.
+pub fn border_source(t: [u32; 2], res: u32) -> [u32; 2] {
+    let last = res + 1;
+    let edge = |c: u32| c == 0 || c == last;
+    if edge(t[0]) && edge(t[1]) {
+        return [if t[0] == 0 { res } else { 1 }, if t[1] == 0 { res } else { 1 }];
+    }
+    if edge(t[1]) {
+        [last - t[0], if t[1] == 0 { 1 } else { res }]
+    } else if edge(t[0]) {
+        [if t[0] == 0 { 1 } else { res }, last - t[1]]
+    } else {
+        t
+    }
+}
+
+fn hysteresis_for(params: &VolumeParams, change: f32) -> f32 {
+    if params.first_update != 0 {
+        0.0
+    } else if change > params.adaptive_threshold {
+        0.5 * params.hysteresis
+    } else {
+        params.hysteresis
+    }
+}
+
+fn dot(a: V3, b: V3) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+/// One interior texel's sums over the probe's rays: (weighted values, weight).
+fn gather(params: &VolumeParams, rays: &[u32], probe: u32, direction: V3, irradiance: bool) -> [f32; 4] {
+    let mut acc = [0.0f32; 4];
+    for k in 0..params.rays_per_probe {
+        let (omega, distance, radiance, valid) = ray(params, rays, probe, k);
+        let cosine = dot(direction, omega).max(0.0);
+        if !valid || cosine == 0.0 {
+            continue;
+        }
+        if irradiance {
+            if distance >= 0.0 {
+                for c in 0..3 {
+                    acc[c] += radiance[c] * cosine;
+                }
+                acc[3] += cosine;
+            }
+        } else {
+            let w = cosine.powf(params.distance_exponent);
+            let t = distance.abs().min(params.max_distance);
+            acc[0] += w * t;
+            acc[1] += w * t * t;
+            acc[3] += w;
+        }
+    }
+    acc
+}
+
+fn mix(a: f32, b: f32, t: f32) -> f32 {
+    a * (1.0 - t) + b * t
+}
+
+/// Blend the irradiance atlas (in place) from the ray buffer.
+pub fn blend_irradiance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
+    let res = params.irradiance_res;
+    let encoding = params.irradiance_encoding();
+    let words = encoding.words();
+    for probe in 0..params.probe_count() {
+        let tile = res + 2;
+        let mut values = vec![[0.0f32; 3]; (tile * tile) as usize];
+        for y in 1..=res {
+            for x in 1..=res {
+                let direction = octahedral::texel_direction([x - 1, y - 1], res);
+                let acc = gather(params, rays, probe, direction, true);
+                let index = params.atlas_texel(probe, res, [x, y]) as usize * words;
+                let previous = encoding.decode(&atlas[index..index + words]);
+                let mut value = previous;
+                if acc[3] > 0.0 {
+                    let fresh: V3 = std::array::from_fn(|c| (PI * acc[c] / acc[3]).powf(1.0 / params.gamma));
+                    let change = (0..3).map(|c| (fresh[c] - previous[c]).abs()).fold(0.0, f32::max);
+                    let peak = previous[0].max(previous[1].max(previous[2])).max(1e-4);
+                    let h = hysteresis_for(params, change / peak);
+                    value = std::array::from_fn(|c| mix(fresh[c], previous[c], h));
+                } else if params.first_update != 0 {
+                    value = [0.0; 3];
+                }
+                values[(y * tile + x) as usize] = value;
+            }
+        }
+        for y in 0..tile {
+            for x in 0..tile {
+                let [sx, sy] = border_source([x, y], res);
+                let out = encoding.encode(values[(sy * tile + sx) as usize]);
+                let index = params.atlas_texel(probe, res, [x, y]) as usize * words;
+                atlas[index..index + words].copy_from_slice(&out[..words]);
+            }
+        }
+    }
+}
+
+/// Blend the distance atlas (in place) from the ray buffer.
+pub fn blend_distance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
+    let res = params.distance_res;
+    let encoding = params.distance_encoding();
+    let words = distance_words(encoding);
+    let read = |atlas: &[u32], index: usize| -> [f32; 2] {
+        if encoding == Encoding::F32 {
+            [f32::from_bits(atlas[index]), f32::from_bits(atlas[index + 1])]
+        } else {
+            [super::encode::f16_to_f32(atlas[index] & 0xffff), super::encode::f16_to_f32(atlas[index] >> 16)]
+        }
+    };
+    for probe in 0..params.probe_count() {
+        let tile = res + 2;
+        let mut values = vec![[0.0f32; 2]; (tile * tile) as usize];
+        for y in 1..=res {
+            for x in 1..=res {
+                let direction = octahedral::texel_direction([x - 1, y - 1], res);
+                let acc = gather(params, rays, probe, direction, false);
+                let index = params.atlas_texel(probe, res, [x, y]) as usize * words;
+                let previous = read(atlas, index);
+                let mut value = previous;
+                if acc[3] > 0.0 {
+                    let h = hysteresis_for(params, 0.0);
+                    value = [mix(acc[0] / acc[3], previous[0], h), mix(acc[1] / acc[3], previous[1], h)];
+                } else if params.first_update != 0 {
+                    value = [params.max_distance, params.max_distance * params.max_distance];
+                }
+                values[(y * tile + x) as usize] = value;
+            }
+        }
+        for y in 0..tile {
+            for x in 0..tile {
+                let [sx, sy] = border_source([x, y], res);
+                let v = values[(sy * tile + sx) as usize];
+                let index = params.atlas_texel(probe, res, [x, y]) as usize * words;
+                if encoding == Encoding::F32 {
+                    atlas[index] = v[0].to_bits();
+                    atlas[index + 1] = v[1].to_bits();
+                } else {
+                    let h = |x: f32| super::encode::f16_bits(x.clamp(0.0, super::encode::F16_MAX));
+                    atlas[index] = h(v[0]) | h(v[1]) << 16;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn one_probe(value: f32) -> (VolumeParams, Vec<u32>) {
+        use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};
+        let grid = ProbeGrid { origin: [0.0; 3], spacing: [1.0; 3], counts: [1, 1, 1] };
+        let settings = VolumeSettings { rays_per_probe: 64, ..Default::default() };
+        let params = VolumeParams::new(&grid, &settings, &ray_rotation(5, 0));
+        let rays = (0..64).flat_map(|_| [value.to_bits(), value.to_bits(), value.to_bits(), 1.0f32.to_bits()]).collect();
+        (params, rays)
+    }
+
+    #[test]
+    fn ten_thousand_updates_neither_drift_nor_stall_in_denormals() {
+        let (mut params, lit) = one_probe(2.0);
+        let (_, dark) = one_probe(0.0);
+        let mut atlas = vec![0u32; 8 * 8 * 3];
+        blend_irradiance(&params, &lit, &mut atlas);
+        let settled = f32::from_bits(atlas[3 * 9]);
+        params.first_update = 0;
+        let mut off = atlas.clone();
+        for _ in 0..10_000 {
+            blend_irradiance(&params, &lit, &mut atlas);
+            blend_irradiance(&params, &dark, &mut off);
+        }
+        let target = (PI * 2.0f32).powf(0.2);
+        for w in atlas.chunks(3) {
+            let v = f32::from_bits(w[0]);
+            assert!((v - target).abs() <= 64.0 * f32::EPSILON * target, "drifted to {v} from {settled}");
+        }
+        assert!(off.iter().all(|w| *w == 0), "a dark probe decays to exactly 0");
+    }
+
+    #[test]
+    fn border_copies_mirror_edges_and_swap_corners() {
+        let res = 6;
+        assert_eq!(border_source([0, 0], res), [6, 6]);
+        assert_eq!(border_source([7, 0], res), [1, 6]);
+        assert_eq!(border_source([0, 7], res), [6, 1]);
+        assert_eq!(border_source([7, 7], res), [1, 1]);
+        assert_eq!(border_source([2, 0], res), [5, 1]);
+        assert_eq!(border_source([2, 7], res), [5, 6]);
+        assert_eq!(border_source([0, 3], res), [1, 4]);
+        assert_eq!(border_source([7, 3], res), [6, 4]);
+        assert_eq!(border_source([3, 3], res), [3, 3]);
+    }
+
+    #[test]
+    fn a_border_texel_looks_where_its_source_looks() {
+        // Continuity of the octahedral map across the square's edge: the
+        // direction just outside the tile is close to its source's.
+        let res = 14;
+        for t in 0..res + 2 {
+            for b in [[t, 0], [t, res + 1], [0, t], [res + 1, t]] {
+                let [sx, sy] = border_source(b, res);
+                let uv_out = b.map(|c| (2 * c as i32 - 1) as f32 / res as f32 - 1.0);
+                let folded = uv_out.map(|c| c.clamp(-1.0, 1.0));
+                let d = octahedral::decode(folded);
+                let s = octahedral::texel_direction([sx - 1, sy - 1], res);
+                assert!(dot(d, s) > 0.97, "{b:?} -> {sx},{sy}");
+            }
+        }
+    }
+}

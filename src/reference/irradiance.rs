@@ -1,0 +1,140 @@
+//! Twin of kernels/lib/irradiance.wgsl: the sampling function over the
+//! same atlas words.
+
+use super::encode::Encoding;
+use super::octahedral;
+use crate::volume::{distance_words, VolumeParams};
+
+type V3 = [f32; 3];
+
+/// The maps a sampling call reads, as the GPU holds them.
+#[derive(Clone, Copy, Debug)]
+pub struct Maps<'a> {
+    pub params: &'a VolumeParams,
+    pub irradiance: &'a [u32],
+    pub distance: &'a [u32],
+}
+
+fn f16_pair(w: u32) -> [f32; 2] {
+    [super::encode::f16_to_f32(w & 0xffff), super::encode::f16_to_f32(w >> 16)]
+}
+
+impl Maps<'_> {
+    fn irradiance_texel(&self, probe: u32, t: [u32; 2]) -> V3 {
+        let e = self.params.irradiance_encoding();
+        let words = e.words();
+        let base = self.params.atlas_texel(probe, self.params.irradiance_res, t) as usize * words;
+        e.decode(&self.irradiance[base..base + words])
+    }
+
+    fn distance_texel(&self, probe: u32, t: [u32; 2]) -> [f32; 2] {
+        let e = self.params.distance_encoding();
+        let words = distance_words(e);
+        let base = self.params.atlas_texel(probe, self.params.distance_res, t) as usize * words;
+        if e == Encoding::F32 {
+            [f32::from_bits(self.distance[base]), f32::from_bits(self.distance[base + 1])]
+        } else {
+            f16_pair(self.distance[base])
+        }
+    }
+}
+
+fn mix(a: f32, b: f32, t: f32) -> f32 {
+    a * (1.0 - t) + b * t
+}
+
+/// WGSL's mix(a, b, t) = a * (1 - t) + b * t, per component.
+fn mix3(a: V3, b: V3, t: f32) -> V3 {
+    std::array::from_fn(|k| mix(a[k], b[k], t))
+}
+
+fn tile_position(d: V3, res: u32) -> [f32; 2] {
+    let uv = octahedral::encode(d);
+    uv.map(|c| ((c * 0.5 + 0.5) * res as f32).clamp(0.0, res as f32) + 0.5)
+}
+
+fn bilinear<T: Copy>(p: [f32; 2], fetch: impl Fn([u32; 2]) -> T, lerp: impl Fn(T, T, f32) -> T) -> T {
+    let i = p.map(|c| c.floor() as u32);
+    let f = [p[0] - p[0].floor(), p[1] - p[1].floor()];
+    let (a, b) = (fetch(i), fetch([i[0] + 1, i[1]]));
+    let (c, e) = (fetch([i[0], i[1] + 1]), fetch([i[0] + 1, i[1] + 1]));
+    lerp(lerp(a, b, f[0]), lerp(c, e, f[0]), f[1])
+}
+
+pub fn bilinear_irradiance(maps: &Maps, probe: u32, d: V3) -> V3 {
+    let p = tile_position(d, maps.params.irradiance_res);
+    bilinear(p, |t| maps.irradiance_texel(probe, t), mix3)
+}
+
+pub fn bilinear_distance(maps: &Maps, probe: u32, d: V3) -> [f32; 2] {
+    let p = tile_position(d, maps.params.distance_res);
+    bilinear(p, |t| maps.distance_texel(probe, t), |a, b, t| [mix(a[0], b[0], t), mix(a[1], b[1], t)])
+}
+
+pub fn biased_position(params: &VolumeParams, p: V3, n: V3, v: V3) -> V3 {
+    if params.bias_mode == 0 {
+        let s = params.spacing;
+        let min_spacing = s[0].min(s[1].min(s[2]));
+        let scale = 0.75 * min_spacing * params.self_shadow_bias;
+        std::array::from_fn(|k| p[k] + (0.2 * n[k] + 0.8 * v[k]) * scale)
+    } else {
+        std::array::from_fn(|k| p[k] + n[k] * params.normal_bias + v[k] * params.view_bias)
+    }
+}
+
+fn length(v: V3) -> f32 {
+    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
+}
+
+/// Irradiance at p (unit normal n, unit view direction v), as the kernel.
+pub fn irradiance(maps: &Maps, p: V3, n: V3, v: V3) -> V3 {
+    let params = maps.params;
+    let biased = biased_position(params, p, n, v);
+    let c = params.counts;
+    let last: V3 = std::array::from_fn(|k| (c[k] as i32 - 2).max(0) as f32);
+    let grid: V3 = std::array::from_fn(|k| (biased[k] - params.origin[k]) / params.spacing[k]);
+    let base: V3 = std::array::from_fn(|k| grid[k].floor().clamp(0.0, last[k]));
+    let alpha: V3 = std::array::from_fn(|k| (grid[k] - base[k]).clamp(0.0, 1.0));
+    let (mut sum, mut weight_sum, mut plain_sum) = ([0.0f32; 3], 0.0f32, [0.0f32; 3]);
+    for corner in 0..8u32 {
+        let offset = [corner & 1, (corner >> 1) & 1, corner >> 2];
+        let index: [u32; 3] = std::array::from_fn(|k| (base[k] as u32 + offset[k]).min(c[k] - 1));
+        let probe = index[0] + c[0] * (index[1] + c[1] * index[2]);
+        let probe_pos: V3 = std::array::from_fn(|k| params.origin[k] + params.spacing[k] * index[k] as f32);
+        let tri: V3 = std::array::from_fn(|k| if offset[k] == 1 { alpha[k] } else { 1.0 - alpha[k] });
+        let trilinear = tri[0] * tri[1] * tri[2];
+        let value = bilinear_irradiance(maps, probe, n);
+        for k in 0..3 {
+            plain_sum[k] += value[k] * trilinear;
+        }
+        let to_probe: V3 = std::array::from_fn(|k| probe_pos[k] - p[k]);
+        let to_probe_len = length(to_probe);
+        let mut weight = 1.0f32;
+        if to_probe_len > 0.0 {
+            let dir: V3 = to_probe.map(|x| x / to_probe_len);
+            let wrap = (dir[0] * n[0] + dir[1] * n[1] + dir[2] * n[2] + 1.0) * 0.5;
+            weight = wrap * wrap + 0.2;
+        }
+        let from_probe: V3 = std::array::from_fn(|k| biased[k] - probe_pos[k]);
+        let r = length(from_probe);
+        if r > 0.0 {
+            let [mean, mean2] = bilinear_distance(maps, probe, from_probe.map(|x| x / r));
+            if r > mean {
+                let variance = (mean2 - mean * mean).abs();
+                let excess = r - mean;
+                let chebyshev = variance / (variance + excess * excess).max(1e-30);
+                weight *= (chebyshev * chebyshev * chebyshev).max(0.05);
+            }
+        }
+        if weight < 0.2 {
+            weight = weight * weight * weight * 25.0;
+        }
+        let weight = weight.max(1e-6) * trilinear;
+        for k in 0..3 {
+            sum[k] += value[k] * weight;
+        }
+        weight_sum += weight;
+    }
+    let encoded = if weight_sum > 1e-20 { sum.map(|s| s / weight_sum) } else { plain_sum };
+    encoded.map(|e| e.max(0.0).powf(params.gamma))
+}

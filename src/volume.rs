@@ -1,0 +1,295 @@
+//! A probe volume's description: the grid, the settings a user picks, and
+//! `VolumeParams`, the one uniform that trace, blend, gather and the
+//! sampling function all read (kernels/lib/volume.wgsl).
+
+use crate::reference::encode::Encoding;
+use crate::reference::sfib::Mat3;
+use bytemuck::{Pod, Zeroable};
+
+/// A regular grid of probes: probe (x, y, z) sits at origin + spacing * (x, y, z).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProbeGrid {
+    pub origin: [f32; 3],
+    pub spacing: [f32; 3],
+    pub counts: [u32; 3],
+}
+
+impl ProbeGrid {
+    pub fn probe_count(&self) -> u32 {
+        self.counts.iter().product()
+    }
+
+    /// A grid of `counts` probes spanning the box lo..hi, corners included.
+    pub fn covering(lo: [f32; 3], hi: [f32; 3], counts: [u32; 3]) -> Self {
+        let spacing = std::array::from_fn(|k| {
+            let gaps = counts[k].saturating_sub(1).max(1) as f32;
+            ((hi[k] - lo[k]) / gaps).max(1e-6)
+        });
+        Self { origin: lo, spacing, counts }
+    }
+
+    pub fn cell_diagonal(&self) -> f32 {
+        self.spacing.iter().map(|s| s * s).sum::<f32>().sqrt()
+    }
+}
+
+/// How the sample point is moved off the surface before the probes are read.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Bias {
+    /// The 2021 self-shadow bias: (0.2 n + 0.8 v) * 0.75 * min spacing * k.
+    SelfShadow { k: f32 },
+    /// Separate biases along the normal and the view direction, in metres
+    /// (the reference SDK uses 0.1 * spacing for both).
+    NormalView { normal: f32, view: f32 },
+}
+
+/// What a user chooses for a volume (DESIGN.md section 1 defaults).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct VolumeSettings {
+    pub rays_per_probe: u32,
+    /// The first rays of each probe: an unrotated set that relocation and
+    /// classification read.
+    pub fixed_rays: u32,
+    /// Misses report this distance; None: 1.5 x the cell diagonal.
+    pub max_distance: Option<f32>,
+    pub ray_encoding: Encoding,
+    pub irradiance_res: u32,
+    pub distance_res: u32,
+    pub irradiance_encoding: Encoding,
+    /// F32 or F16 only: the moments need their sign and range.
+    pub distance_encoding: Encoding,
+    pub hysteresis: f32,
+    /// Irradiance is blended as E^(1 / gamma).
+    pub gamma: f32,
+    pub distance_exponent: f32,
+    /// Backface hits store -backface_scale * t (the reference SDK: 0.2).
+    pub backface_scale: f32,
+    pub bias: Bias,
+    /// Relative perceptual change above which hysteresis halves.
+    pub adaptive_threshold: f32,
+    /// Seeds the per-update ray rotation.
+    pub seed: u64,
+}
+
+impl Default for VolumeSettings {
+    fn default() -> Self {
+        Self {
+            rays_per_probe: 256,
+            fixed_rays: 32,
+            max_distance: None,
+            ray_encoding: Encoding::F32,
+            irradiance_res: 6,
+            distance_res: 14,
+            irradiance_encoding: Encoding::F32,
+            distance_encoding: Encoding::F32,
+            hysteresis: 0.97,
+            gamma: 5.0,
+            distance_exponent: 50.0,
+            backface_scale: 0.2,
+            bias: Bias::SelfShadow { k: 0.3 },
+            adaptive_threshold: 0.25,
+            seed: 0x00dd_91,
+        }
+    }
+}
+
+/// 160 bytes, as `VolumeParams` in lib/volume.wgsl (a uniform).
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
+pub struct VolumeParams {
+    /// Columns of this update's ray rotation, each padded to 16 bytes.
+    pub rotation: [[f32; 4]; 3],
+    pub origin: [f32; 3],
+    pub rays_per_probe: u32,
+    pub spacing: [f32; 3],
+    pub fixed_rays: u32,
+    pub counts: [u32; 3],
+    pub max_distance: f32,
+    pub irradiance_res: u32,
+    pub distance_res: u32,
+    pub irradiance_encoding: u32,
+    pub distance_encoding: u32,
+    pub hysteresis: f32,
+    pub gamma: f32,
+    pub distance_exponent: f32,
+    pub backface_scale: f32,
+    pub bias_mode: u32,
+    pub self_shadow_bias: f32,
+    pub normal_bias: f32,
+    pub view_bias: f32,
+    pub first_update: u32,
+    pub adaptive_threshold: f32,
+    pub bounce: u32,
+    pub ray_encoding: u32,
+}
+
+impl VolumeParams {
+    pub fn new(grid: &ProbeGrid, s: &VolumeSettings, rotation: &Mat3) -> Self {
+        let (bias_mode, self_shadow_bias, normal_bias, view_bias) = match s.bias {
+            Bias::SelfShadow { k } => (0, k, 0.0, 0.0),
+            Bias::NormalView { normal, view } => (1, 0.0, normal, view),
+        };
+        Self {
+            rotation: rotation.map(|c| [c[0], c[1], c[2], 0.0]),
+            origin: grid.origin,
+            rays_per_probe: s.rays_per_probe,
+            spacing: grid.spacing,
+            fixed_rays: s.fixed_rays,
+            counts: grid.counts,
+            max_distance: s.max_distance.unwrap_or(1.5 * grid.cell_diagonal()),
+            irradiance_res: s.irradiance_res,
+            distance_res: s.distance_res,
+            irradiance_encoding: encoding_id(s.irradiance_encoding),
+            distance_encoding: encoding_id(s.distance_encoding),
+            hysteresis: s.hysteresis,
+            gamma: s.gamma,
+            distance_exponent: s.distance_exponent,
+            backface_scale: s.backface_scale,
+            bias_mode,
+            self_shadow_bias,
+            normal_bias,
+            view_bias,
+            first_update: 1,
+            adaptive_threshold: s.adaptive_threshold,
+            bounce: 0,
+            ray_encoding: encoding_id(s.ray_encoding),
+        }
+    }
+
+    pub fn rotation(&self) -> Mat3 {
+        self.rotation.map(|c| [c[0], c[1], c[2]])
+    }
+
+    pub fn probe_count(&self) -> u32 {
+        self.counts.iter().product()
+    }
+
+    pub fn ray_encoding(&self) -> Encoding {
+        encoding_from_id(self.ray_encoding)
+    }
+
+    pub fn irradiance_encoding(&self) -> Encoding {
+        encoding_from_id(self.irradiance_encoding)
+    }
+
+    pub fn distance_encoding(&self) -> Encoding {
+        encoding_from_id(self.distance_encoding)
+    }
+
+    /// Atlas width and height in texels for a tile interior of `res`.
+    pub fn atlas_size(&self, res: u32) -> (u32, u32) {
+        let tile = res + 2;
+        (tile * self.counts[0] * self.counts[2], tile * self.counts[1])
+    }
+
+    /// As `atlas_texel` in volume.wgsl.
+    pub fn atlas_texel(&self, probe: u32, res: u32, t: [u32; 2]) -> u32 {
+        let c = self.counts;
+        let (x, y, z) = (probe % c[0], (probe / c[0]) % c[1], probe / (c[0] * c[1]));
+        let tile = res + 2;
+        let column = x + c[0] * z;
+        let width = tile * c[0] * c[2];
+        (y * tile + t[1]) * width + column * tile + t[0]
+    }
+}
+
+/// The encoding's id in lib/encode.wgsl.
+pub fn encoding_id(encoding: Encoding) -> u32 {
+    match encoding {
+        Encoding::F32 => 0,
+        Encoding::F16 => 1,
+        Encoding::R11G11B10F => 2,
+        Encoding::Rgb9e5 => 3,
+    }
+}
+
+pub fn encoding_from_id(id: u32) -> Encoding {
+    match id {
+        0 => Encoding::F32,
+        1 => Encoding::F16,
+        2 => Encoding::R11G11B10F,
+        _ => Encoding::Rgb9e5,
+    }
+}
+
+/// u32 words per ray in the ray buffer: the radiance, then the distance.
+pub fn ray_stride(encoding: Encoding) -> usize {
+    encoding.words() + 1
+}
+
+/// u32 words per distance texel: (mean, mean square) as f32, or an f16 pair.
+pub fn distance_words(encoding: Encoding) -> usize {
+    if encoding == Encoding::F32 {
+        2
+    } else {
+        1
+    }
+}
+
+/// SplitMix64: a tiny, well-mixed generator, so runs are reproducible
+/// from a seed without an RNG dependency.
+fn splitmix(state: &mut u64) -> u64 {
+    *state = state.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    let mut z = *state;
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// The rotation of update `update` for a run seeded with `seed`: uniform
+/// over rotations (Shoemake's quaternion from three uniforms).
+pub fn ray_rotation(seed: u64, update: u64) -> Mat3 {
+    let mut state = seed ^ update.wrapping_mul(0xd1b5_4a32_d192_ed03);
+    let mut uniform = || (splitmix(&mut state) >> 11) as f64 / (1u64 << 53) as f64;
+    let (u1, u2, u3) = (uniform(), uniform(), uniform());
+    let tau = std::f64::consts::TAU;
+    let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
+    let [x, y, z, w] = [a * (tau * u2).sin(), a * (tau * u2).cos(), b * (tau * u3).sin(), b * (tau * u3).cos()];
+    let m = [
+        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)],
+        [2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)],
+        [2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)],
+    ];
+    m.map(|c| c.map(|v| v as f32))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rotations_are_orthonormal_reproducible_and_vary() {
+        let r = ray_rotation(7, 3);
+        assert_eq!(r, ray_rotation(7, 3));
+        assert_ne!(r, ray_rotation(7, 4));
+        for i in 0..3 {
+            for j in 0..3 {
+                let d: f32 = (0..3).map(|k| r[i][k] * r[j][k]).sum();
+                assert!((d - if i == j { 1.0 } else { 0.0 }).abs() < 1e-6);
+            }
+        }
+    }
+
+    #[test]
+    fn params_match_the_wgsl_layout() {
+        assert_eq!(std::mem::size_of::<VolumeParams>(), 160);
+    }
+
+    #[test]
+    fn atlas_tiles_do_not_overlap() {
+        let grid = ProbeGrid { origin: [0.0; 3], spacing: [1.0; 3], counts: [3, 2, 4] };
+        let p = VolumeParams::new(&grid, &VolumeSettings::default(), &ray_rotation(0, 0));
+        let (w, h) = p.atlas_size(6);
+        let mut seen = vec![false; (w * h) as usize];
+        for probe in 0..p.probe_count() {
+            for y in 0..8 {
+                for x in 0..8 {
+                    let i = p.atlas_texel(probe, 6, [x, y]) as usize;
+                    assert!(!seen[i], "texel {i} twice");
+                    seen[i] = true;
+                }
+            }
+        }
+        assert!(seen.iter().all(|s| *s));
+    }
+}

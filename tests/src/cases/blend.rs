@@ -1,0 +1,191 @@
+//! Conformance of kernels/blend.wgsl (blend and borders) against
+//! src/reference/blend.rs, on synthetic ray buffers with hard rays in them.
+
+use super::trace::empty_maps;
+use super::{as_f32, u32_bytes, Gpu, Io, Lcg};
+use crate::compare::{check_finite, compare_f32, Check, Tolerance};
+use ddgi::backend::{groups_2d, Backend, BufferKind};
+use ddgi::reference::blend as twin;
+use ddgi::reference::encode::Encoding;
+use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
+
+/// Each texel sums ~100 weighted rays in the same order on both sides, but
+/// the GPU may fuse each product-add (1 ULP apiece, mostly cancelling),
+/// then pow (Vulkan: inherited from exp2/log2, a few ULP) and the
+/// hysteresis mix: 64 ULP, or 2^-20 of the map's peak for small values.
+fn map_tolerance(peak: f32) -> Tolerance {
+    Tolerance { ulp: 64, abs: peak * 9.536_743e-7, reason: "ray sums with possible fma, then pow and mix" }
+}
+
+/// One code step of a packed format, relative to the peak (see trace.rs).
+fn code_step(encoding: Encoding, peak: f32) -> Tolerance {
+    let step = match encoding {
+        Encoding::F32 => return map_tolerance(peak),
+        Encoding::F16 => 4.9e-4,
+        Encoding::R11G11B10F => 1.6e-2,
+        Encoding::Rgb9e5 => 2.0e-3,
+    };
+    Tolerance { ulp: u32::MAX, abs: peak * step, reason: "one code step of the encoding, relative to the peak" }
+}
+
+fn params(encoding: Encoding, distance_encoding: Encoding, ray_encoding: Encoding) -> VolumeParams {
+    let grid = ProbeGrid { origin: [0.0; 3], spacing: [1.0; 3], counts: [3, 2, 2] };
+    // 200 rays: not a multiple of either tile's thread count, so the last
+    // chunk of the workgroup cache is partial.
+    let settings = VolumeSettings {
+        rays_per_probe: 200,
+        irradiance_encoding: encoding,
+        distance_encoding,
+        ray_encoding,
+        hysteresis: 0.9,
+        max_distance: Some(6.0),
+        ..Default::default()
+    };
+    VolumeParams::new(&grid, &settings, &ray_rotation(3, 1))
+}
+
+/// Rays with radiance over a wide range, backfaces (negative distance),
+/// distances past the maximum, NaN and Inf radiance and distances.
+fn rays(params: &VolumeParams, rng: &mut Lcg, bright: f32) -> Vec<u32> {
+    let encoding = params.ray_encoding();
+    let mut out = Vec::new();
+    for i in 0..params.probe_count() * params.rays_per_probe {
+        let mut radiance = [0, 1, 2].map(|_| bright * rng.next_signed().abs());
+        let mut distance = 8.0 * rng.next_signed();
+        match i % 97 {
+            0 => radiance[1] = f32::NAN,
+            1 => radiance[0] = f32::INFINITY,
+            2 => distance = f32::NAN,
+            3 => distance = 1e30,
+            _ => {}
+        }
+        // NaN/Inf are encoded as the GPU's trace would (f32 keeps Inf).
+        let mut words = if encoding == Encoding::F32 {
+            radiance.map(f32::to_bits).to_vec()
+        } else {
+            encoding.encode(radiance)
+        };
+        words.push(distance.to_bits());
+        out.extend(words);
+    }
+    out
+}
+
+fn decode_irradiance(params: &VolumeParams, words: &[u32]) -> Vec<f32> {
+    let e = params.irradiance_encoding();
+    words.chunks(e.words()).flat_map(|w| e.decode(w)).collect()
+}
+
+fn decode_distance(params: &VolumeParams, words: &[u32]) -> Vec<f32> {
+    if params.distance_encoding() == Encoding::F32 {
+        as_f32(words)
+    } else {
+        words
+            .iter()
+            .flat_map(|w| [ddgi::reference::encode::f16_to_f32(w & 0xffff), ddgi::reference::encode::f16_to_f32(w >> 16)])
+            .collect()
+    }
+}
+
+fn io(params: &VolumeParams, rays: &[u32], irradiance: &[u32], distance: &[u32]) -> Vec<(u32, Io)> {
+    vec![
+        (1, Io::Input(BufferKind::Storage, u32_bytes(rays))),
+        (14, Io::Input(BufferKind::Uniform, bytemuck::bytes_of(params).to_vec())),
+        (15, Io::InOut(u32_bytes(irradiance))),
+        (16, Io::InOut(u32_bytes(distance))),
+    ]
+}
+
+pub(crate) fn blend<B: Backend>(gpu: &mut Gpu<'_, B>, distance_map: bool) -> Result<Vec<Check>, String> {
+    let mut checks = Vec::new();
+    let mut rng = Lcg::new(if distance_map { 8 } else { 7 });
+    let cases: Vec<(Encoding, Encoding, Encoding, f32)> = if distance_map {
+        vec![(Encoding::F32, Encoding::F32, Encoding::F32, 4.0), (Encoding::F32, Encoding::F16, Encoding::F32, 4.0)]
+    } else {
+        let mut c: Vec<_> = Encoding::ALL.iter().map(|e| (*e, Encoding::F32, Encoding::F32, 4.0)).collect();
+        // Radiance 1e5 through R11G11B10F rays and map: saturates, no Inf.
+        c.push((Encoding::R11G11B10F, Encoding::F32, Encoding::R11G11B10F, 1e5));
+        c
+    };
+    let res_of = |p: &VolumeParams| if distance_map { p.distance_res } else { p.irradiance_res };
+    for (encoding, distance_encoding, ray_encoding, bright) in cases {
+        let mut params = params(encoding, distance_encoding, ray_encoding);
+        gpu.recompile(&[("TILE", f64::from(res_of(&params) + 2))])?;
+        let (mut irradiance, mut distance) = empty_maps(&params);
+        // A first update (hysteresis 0), then one that blends with it.
+        for first in [true, false] {
+            params.first_update = u32::from(first);
+            let rays = rays(&params, &mut rng, bright);
+            let out = gpu.run_groups(&io(&params, &rays, &irradiance, &distance), groups_2d(params.probe_count()), 1)?;
+            if distance_map {
+                twin::blend_distance(&params, &rays, &mut distance);
+            } else {
+                twin::blend_irradiance(&params, &rays, &mut irradiance);
+            }
+            let label = format!("{encoding:?} map, {ray_encoding:?} rays, {}", if first { "first update" } else { "with hysteresis" });
+            let (got, want) = if distance_map {
+                (decode_distance(&params, &out[1]), decode_distance(&params, &distance))
+            } else {
+                (decode_irradiance(&params, &out[0]), decode_irradiance(&params, &irradiance))
+            };
+            let peak = want.iter().copied().fold(0.0f32, f32::max);
+            let tolerance = if distance_map { code_step(distance_encoding, peak) } else { code_step(encoding, peak) };
+            checks.push(compare_f32(&format!("{label}: texels"), &got, &want, tolerance, |i| format!("texel word {i}")));
+            checks.push(check_finite(&format!("{label}: finite despite NaN/Inf rays"), &got));
+            // Continue from the GPU's own map so later steps compare one step each.
+            if distance_map {
+                distance = out[1].clone();
+            } else {
+                irradiance = out[0].clone();
+            }
+        }
+    }
+    if !distance_map {
+        checks.extend(long_hysteresis(gpu)?);
+    }
+    Ok(checks)
+}
+
+/// Hundreds of updates of hysteresis on one probe (10^4 run on the twin,
+/// src/reference/blend.rs; lavapipe costs ~10 ms a dispatch): a constant
+/// input stays put (no drift beyond the rounding of the mix), and a light
+/// switched off decays to exactly 0 (f32 subnormals flush to 0 on store: no
+/// denormal stall; adaptive hysteresis gets there in ~120 updates).
+const GPU_UPDATES: usize = 300;
+fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
+    let grid = ProbeGrid { origin: [0.0; 3], spacing: [1.0; 3], counts: [1, 1, 1] };
+    let settings = VolumeSettings { rays_per_probe: 64, hysteresis: 0.97, ..Default::default() };
+    let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(5, 0));
+    gpu.recompile(&[("TILE", f64::from(params.irradiance_res + 2))])?;
+    let constant = |value: f32| -> Vec<u32> { (0..64).flat_map(|_| [value.to_bits(), value.to_bits(), value.to_bits(), 1.0f32.to_bits()]).collect() };
+    let mut checks = Vec::new();
+    for (label, start, after) in [("constant input, 300 updates", 2.0f32, 2.0f32), ("light off, 300 updates", 2.0, 0.0)] {
+        let (irradiance, distance) = empty_maps(&params);
+        params.first_update = 1;
+        let first = gpu.run_groups(&io(&params, &constant(start), &irradiance, &distance), [1, 1, 1], 1)?;
+        params.first_update = 0;
+        let out = gpu.run_groups(&io(&params, &constant(after), &first[0], &first[1]), [1, 1, 1], GPU_UPDATES)?;
+        let got = decode_irradiance(&params, &out[0]);
+        if after > 0.0 {
+            // A uniform radiance L gives pi L in every texel, stored as
+            // (pi L)^(1/gamma): the analytic fixed point.
+            let want = vec![(std::f32::consts::PI * after).powf(1.0 / params.gamma); got.len()];
+            let tolerance = Tolerance {
+                ulp: 64,
+                abs: 0.0,
+                reason: "a contracting mix settles within ~1 ULP / (1 - h) = 33 ULP of the fixed point",
+            };
+            checks.push(compare_f32(label, &got, &want, tolerance, |i| format!("texel word {i}")));
+        } else {
+            // The decay itself, step for step with the twin.
+            let mut want_words = first[0].clone();
+            for _ in 0..GPU_UPDATES {
+                twin::blend_irradiance(&params, &constant(after), &mut want_words);
+            }
+            let want = decode_irradiance(&params, &want_words);
+            checks.push(compare_f32(label, &got, &want, map_tolerance(start), |i| format!("texel word {i}")));
+            checks.push(check_finite(&format!("{label}: finite"), &got));
+        }
+    }
+    Ok(checks)
+}
