@@ -8,7 +8,9 @@ use crate::reference::encode::Encoding;
 use crate::scene::Scene;
 use crate::shade::ShadeBuffers;
 use crate::toolchain::{compile, CompiledKernel, KernelError};
-use crate::volume::{distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings};
+use crate::volume::{
+    distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
+};
 
 /// Largest tile interior: blend's workgroup arrays hold 16 x 16 texels.
 pub const MAX_RES: u32 = 14;
@@ -31,13 +33,29 @@ pub enum VolumeError {
     #[error("distance encoding {0:?}: only F32 and F16 keep the moments' range")]
     DistanceEncoding(Encoding),
     #[error("{what} = {value}: {rule}")]
-    Setting { what: &'static str, value: f32, rule: &'static str },
+    Setting {
+        what: &'static str,
+        value: f32,
+        rule: &'static str,
+    },
     #[error("{what} needs {bytes} bytes: {source}")]
-    TooLarge { what: &'static str, bytes: u64, source: BackendError },
+    TooLarge {
+        what: &'static str,
+        bytes: u64,
+        source: BackendError,
+    },
     #[error(transparent)]
     Kernel(#[from] KernelError),
     #[error(transparent)]
     Backend(#[from] BackendError),
+}
+
+/// A volume's buffers read back, word for word.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MapWords {
+    pub rays: Vec<u32>,
+    pub irradiance: Vec<u32>,
+    pub distance: Vec<u32>,
 }
 
 /// Timings of one update, in device nanoseconds where the backend has them.
@@ -54,7 +72,11 @@ struct Kernel<B: Backend> {
 }
 
 impl<B: Backend> Kernel<B> {
-    fn new(backend: &B, id: kernels::KernelId, overrides: &[(&str, f64)]) -> Result<Self, VolumeError> {
+    fn new(
+        backend: &B,
+        id: kernels::KernelId,
+        overrides: &[(&str, f64)],
+    ) -> Result<Self, VolumeError> {
         let compiled = compile(id, overrides)?;
         let pipeline = backend.create_kernel(&compiled)?;
         Ok(Self { compiled, pipeline })
@@ -72,7 +94,12 @@ struct SceneBuffers<B: Backend> {
     shade_params: B::Buffer,
 }
 
-fn upload<B: Backend>(backend: &B, what: &'static str, bytes: &[u8], kind: BufferKind) -> Result<B::Buffer, VolumeError> {
+fn upload<B: Backend>(
+    backend: &B,
+    what: &'static str,
+    bytes: &[u8],
+    kind: BufferKind,
+) -> Result<B::Buffer, VolumeError> {
     // Empty arrays (no lights) still need a bindable buffer.
     let padded;
     let bytes = if bytes.is_empty() {
@@ -83,7 +110,11 @@ fn upload<B: Backend>(backend: &B, what: &'static str, bytes: &[u8], kind: Buffe
     };
     let buffer = backend
         .create_buffer(what, bytes.len() as u64, kind)
-        .map_err(|source| VolumeError::TooLarge { what, bytes: bytes.len() as u64, source })?;
+        .map_err(|source| VolumeError::TooLarge {
+            what,
+            bytes: bytes.len() as u64,
+            source,
+        })?;
     backend.write_buffer(&buffer, bytes)?;
     Ok(buffer)
 }
@@ -101,7 +132,10 @@ fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
     if s.rays_per_probe == 0 || s.rays_per_probe > MAX_RAYS {
         return Err(VolumeError::Rays(s.rays_per_probe));
     }
-    for (what, value) in [("irradiance", s.irradiance_res), ("distance", s.distance_res)] {
+    for (what, value) in [
+        ("irradiance", s.irradiance_res),
+        ("distance", s.distance_res),
+    ] {
         if value == 0 || value > MAX_RES {
             return Err(VolumeError::Resolution { what, value });
         }
@@ -110,11 +144,36 @@ fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
         return Err(VolumeError::DistanceEncoding(s.distance_encoding));
     }
     let checks: [(&'static str, f32, bool, &'static str); 5] = [
-        ("hysteresis", s.hysteresis, (0.0..1.0).contains(&s.hysteresis), "must be in [0, 1)"),
-        ("gamma", s.gamma, s.gamma.is_finite() && s.gamma > 0.0, "must be finite and > 0"),
-        ("distance exponent", s.distance_exponent, s.distance_exponent.is_finite() && s.distance_exponent > 0.0, "must be finite and > 0"),
-        ("backface scale", s.backface_scale, s.backface_scale.is_finite() && s.backface_scale > 0.0, "must be finite and > 0"),
-        ("max distance", s.max_distance.unwrap_or(1.0), s.max_distance.is_none_or(|d| d.is_finite() && d > 0.0), "must be finite and > 0"),
+        (
+            "hysteresis",
+            s.hysteresis,
+            (0.0..1.0).contains(&s.hysteresis),
+            "must be in [0, 1)",
+        ),
+        (
+            "gamma",
+            s.gamma,
+            s.gamma.is_finite() && s.gamma > 0.0,
+            "must be finite and > 0",
+        ),
+        (
+            "distance exponent",
+            s.distance_exponent,
+            s.distance_exponent.is_finite() && s.distance_exponent > 0.0,
+            "must be finite and > 0",
+        ),
+        (
+            "backface scale",
+            s.backface_scale,
+            s.backface_scale.is_finite() && s.backface_scale > 0.0,
+            "must be finite and > 0",
+        ),
+        (
+            "max distance",
+            s.max_distance.unwrap_or(1.0),
+            s.max_distance.is_none_or(|d| d.is_finite() && d > 0.0),
+            "must be finite and > 0",
+        ),
     ];
     for (what, value, ok, rule) in checks {
         if !ok {
@@ -143,19 +202,33 @@ pub struct ProbeVolume<B: Backend> {
 
 impl<B: Backend> ProbeVolume<B> {
     /// A volume over `scene` (validated with [`Scene::validate`]).
-    pub fn new(backend: &B, scene: &Scene, grid: ProbeGrid, settings: VolumeSettings) -> Result<Self, VolumeError> {
+    pub fn new(
+        backend: &B,
+        scene: &Scene,
+        grid: ProbeGrid,
+        settings: VolumeSettings,
+    ) -> Result<Self, VolumeError> {
         validate(&grid, &settings)?;
         let params = VolumeParams::new(&grid, &settings, &ray_rotation(settings.seed, 0));
         let probes = u64::from(grid.probe_count());
-        let ray_bytes = 4 * probes * u64::from(settings.rays_per_probe) * ray_stride(settings.ray_encoding) as u64;
+        let ray_bytes = 4
+            * probes
+            * u64::from(settings.rays_per_probe)
+            * ray_stride(settings.ray_encoding) as u64;
         let (iw, ih) = params.atlas_size(settings.irradiance_res);
         let (dw, dh) = params.atlas_size(settings.distance_res);
-        let irradiance_bytes = 4 * u64::from(iw) * u64::from(ih) * settings.irradiance_encoding.words() as u64;
-        let distance_bytes = 4 * u64::from(dw) * u64::from(dh) * distance_words(settings.distance_encoding) as u64;
+        let irradiance_bytes =
+            4 * u64::from(iw) * u64::from(ih) * settings.irradiance_encoding.words() as u64;
+        let distance_bytes =
+            4 * u64::from(dw) * u64::from(dh) * distance_words(settings.distance_encoding) as u64;
         let storage = |what: &'static str, bytes: u64| {
             backend
                 .create_buffer(what, bytes, BufferKind::Storage)
-                .map_err(|source| VolumeError::TooLarge { what, bytes, source })
+                .map_err(|source| VolumeError::TooLarge {
+                    what,
+                    bytes,
+                    source,
+                })
         };
         let rays = storage("ray buffer", ray_bytes)?;
         let irradiance = storage("irradiance atlas", irradiance_bytes)?;
@@ -163,25 +236,74 @@ impl<B: Backend> ProbeVolume<B> {
         let bvh = SceneBvh::build(scene);
         let shade = ShadeBuffers::from_scene(scene);
         let scene_buffers = SceneBuffers {
-            bvh_params: upload(backend, "bvh params", bytemuck::bytes_of(&bvh.params), BufferKind::Uniform)?,
-            nodes: upload(backend, "bvh nodes", bytemuck::cast_slice(&bvh.nodes), BufferKind::Storage)?,
-            triangles: upload(backend, "triangles", bytemuck::cast_slice(&bvh.triangles), BufferKind::Storage)?,
-            instances: upload(backend, "instances", bytemuck::cast_slice(&bvh.instances), BufferKind::Storage)?,
-            materials: upload(backend, "materials", bytemuck::cast_slice(&shade.materials), BufferKind::Storage)?,
-            lights: upload(backend, "lights", bytemuck::cast_slice(&shade.lights), BufferKind::Storage)?,
-            shade_params: upload(backend, "shade params", bytemuck::bytes_of(&shade.params), BufferKind::Uniform)?,
+            bvh_params: upload(
+                backend,
+                "bvh params",
+                bytemuck::bytes_of(&bvh.params),
+                BufferKind::Uniform,
+            )?,
+            nodes: upload(
+                backend,
+                "bvh nodes",
+                bytemuck::cast_slice(&bvh.nodes),
+                BufferKind::Storage,
+            )?,
+            triangles: upload(
+                backend,
+                "triangles",
+                bytemuck::cast_slice(&bvh.triangles),
+                BufferKind::Storage,
+            )?,
+            instances: upload(
+                backend,
+                "instances",
+                bytemuck::cast_slice(&bvh.instances),
+                BufferKind::Storage,
+            )?,
+            materials: upload(
+                backend,
+                "materials",
+                bytemuck::cast_slice(&shade.materials),
+                BufferKind::Storage,
+            )?,
+            lights: upload(
+                backend,
+                "lights",
+                bytemuck::cast_slice(&shade.lights),
+                BufferKind::Storage,
+            )?,
+            shade_params: upload(
+                backend,
+                "shade params",
+                bytemuck::bytes_of(&shade.params),
+                BufferKind::Uniform,
+            )?,
         };
-        let tile = |res: u32| [("TILE", f64::from(res + 2))];
+        let cache = f64::from(u8::from(settings.cache_rays));
+        let tile = |res: u32| [("TILE", f64::from(res + 2)), ("CACHE_RAYS", cache)];
         Ok(Self {
             grid,
             settings,
             params,
             updates: 0,
             trace: Kernel::new(backend, kernels::TRACE, &[])?,
-            blend_irradiance: Kernel::new(backend, kernels::BLEND_IRRADIANCE, &tile(settings.irradiance_res))?,
-            blend_distance: Kernel::new(backend, kernels::BLEND_DISTANCE, &tile(settings.distance_res))?,
+            blend_irradiance: Kernel::new(
+                backend,
+                kernels::BLEND_IRRADIANCE,
+                &tile(settings.irradiance_res),
+            )?,
+            blend_distance: Kernel::new(
+                backend,
+                kernels::BLEND_DISTANCE,
+                &tile(settings.distance_res),
+            )?,
             gather: Kernel::new(backend, kernels::GATHER, &[])?,
-            params_buffer: upload(backend, "volume params", bytemuck::bytes_of(&params), BufferKind::Uniform)?,
+            params_buffer: upload(
+                backend,
+                "volume params",
+                bytemuck::bytes_of(&params),
+                BufferKind::Uniform,
+            )?,
             rays,
             irradiance,
             distance,
@@ -229,20 +351,43 @@ impl<B: Backend> ProbeVolume<B> {
     /// for the next bounce), then blend both maps, in one submission.
     pub fn update(&mut self, backend: &B) -> Result<UpdateTimings, VolumeError> {
         let mut params = self.params;
-        params.rotation = ray_rotation(self.settings.seed, self.updates).map(|c| [c[0], c[1], c[2], 0.0]);
+        params.rotation =
+            ray_rotation(self.settings.seed, self.updates).map(|c| [c[0], c[1], c[2], 0.0]);
         params.first_update = u32::from(self.updates == 0);
         params.bounce = u32::from(self.updates > 0);
         backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&params))?;
         let threads = params.probe_count() * params.rays_per_probe;
         let mut trace_bindings = self.scene_bindings();
-        trace_bindings.extend([(1, &self.rays), (14, &self.params_buffer), (15, &self.irradiance), (16, &self.distance)]);
-        let blend_bindings = vec![(1, &self.rays), (14, &self.params_buffer), (15, &self.irradiance), (16, &self.distance)];
+        trace_bindings.extend([
+            (1, &self.rays),
+            (14, &self.params_buffer),
+            (15, &self.irradiance),
+            (16, &self.distance),
+        ]);
+        let blend_bindings = vec![
+            (1, &self.rays),
+            (14, &self.params_buffer),
+            (15, &self.irradiance),
+            (16, &self.distance),
+        ];
         let trace_groups = threads.div_ceil(self.trace.compiled.workgroup_size[0]);
         let probe_groups = groups_2d(params.probe_count());
         let passes = [
-            Pass { kernel: &self.trace.pipeline, bindings: trace_bindings, workgroups: groups_2d(trace_groups) },
-            Pass { kernel: &self.blend_irradiance.pipeline, bindings: blend_bindings.clone(), workgroups: probe_groups },
-            Pass { kernel: &self.blend_distance.pipeline, bindings: blend_bindings, workgroups: probe_groups },
+            Pass {
+                kernel: &self.trace.pipeline,
+                bindings: trace_bindings,
+                workgroups: groups_2d(trace_groups),
+            },
+            Pass {
+                kernel: &self.blend_irradiance.pipeline,
+                bindings: blend_bindings.clone(),
+                workgroups: probe_groups,
+            },
+            Pass {
+                kernel: &self.blend_distance.pipeline,
+                bindings: blend_bindings,
+                workgroups: probe_groups,
+            },
         ];
         let times = backend.run(&passes)?;
         self.params = params;
@@ -256,7 +401,11 @@ impl<B: Backend> ProbeVolume<B> {
 
     /// Irradiance (W/m^2) at surface points (position, unit normal, unit
     /// direction toward the viewer), read through the gather kernel.
-    pub fn gather(&self, backend: &B, points: &[([f32; 3], [f32; 3], [f32; 3])]) -> Result<Vec<[f32; 3]>, VolumeError> {
+    pub fn gather(
+        &self,
+        backend: &B,
+        points: &[([f32; 3], [f32; 3], [f32; 3])],
+    ) -> Result<Vec<[f32; 3]>, VolumeError> {
         if points.is_empty() {
             return Ok(Vec::new());
         }
@@ -270,24 +419,50 @@ impl<B: Backend> ProbeVolume<B> {
         }
         let input = upload(backend, "gather points", &bytes, BufferKind::Storage)?;
         let output = backend
-            .create_buffer("gather irradiance", 16 * points.len() as u64, BufferKind::Storage)
-            .map_err(|source| VolumeError::TooLarge { what: "gather output", bytes: 16 * points.len() as u64, source })?;
+            .create_buffer(
+                "gather irradiance",
+                16 * points.len() as u64,
+                BufferKind::Storage,
+            )
+            .map_err(|source| VolumeError::TooLarge {
+                what: "gather output",
+                bytes: 16 * points.len() as u64,
+                source,
+            })?;
         let groups = (points.len() as u32).div_ceil(self.gather.compiled.workgroup_size[0]);
         let pass = Pass {
             kernel: &self.gather.pipeline,
-            bindings: vec![(0, &input), (1, &output), (14, &self.params_buffer), (15, &self.irradiance), (16, &self.distance)],
+            bindings: vec![
+                (0, &input),
+                (1, &output),
+                (14, &self.params_buffer),
+                (15, &self.irradiance),
+                (16, &self.distance),
+            ],
             workgroups: groups_2d(groups),
         };
         backend.run(&[pass])?;
-        let words: Vec<f32> = backend.read_buffer(&output)?.chunks_exact(4).map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect();
+        let words: Vec<f32> = backend
+            .read_buffer(&output)?
+            .chunks_exact(4)
+            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+            .collect();
         Ok(words.chunks_exact(4).map(|c| [c[0], c[1], c[2]]).collect())
     }
 
-    /// The maps' words as the GPU holds them: (rays, irradiance, distance).
-    pub fn read_maps(&self, backend: &B) -> Result<(Vec<u32>, Vec<u32>, Vec<u32>), VolumeError> {
+    /// The maps' words as the GPU holds them.
+    pub fn read_maps(&self, backend: &B) -> Result<MapWords, VolumeError> {
         let words = |b: &B::Buffer| -> Result<Vec<u32>, VolumeError> {
-            Ok(backend.read_buffer(b)?.chunks_exact(4).map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]])).collect())
+            Ok(backend
+                .read_buffer(b)?
+                .chunks_exact(4)
+                .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+                .collect())
         };
-        Ok((words(&self.rays)?, words(&self.irradiance)?, words(&self.distance)?))
+        Ok(MapWords {
+            rays: words(&self.rays)?,
+            irradiance: words(&self.irradiance)?,
+            distance: words(&self.distance)?,
+        })
     }
 }

@@ -25,7 +25,11 @@ impl ProbeGrid {
             let gaps = counts[k].saturating_sub(1).max(1) as f32;
             ((hi[k] - lo[k]) / gaps).max(1e-6)
         });
-        Self { origin: lo, spacing, counts }
+        Self {
+            origin: lo,
+            spacing,
+            counts,
+        }
     }
 
     pub fn cell_diagonal(&self) -> f32 {
@@ -69,6 +73,10 @@ pub struct VolumeSettings {
     pub adaptive_threshold: f32,
     /// Seeds the per-update ray rotation.
     pub seed: u64,
+    /// Blend from rays cached in workgroup memory (the CACHE_RAYS override)
+    /// rather than read by every thread from the ray buffer: it pays on
+    /// lavapipe (blend.wgsl has the numbers).
+    pub cache_rays: bool,
 }
 
 impl Default for VolumeSettings {
@@ -88,7 +96,8 @@ impl Default for VolumeSettings {
             backface_scale: 0.2,
             bias: Bias::SelfShadow { k: 0.3 },
             adaptive_threshold: 0.25,
-            seed: 0x00dd_91,
+            seed: 0xdd91,
+            cache_rays: true,
         }
     }
 }
@@ -179,7 +188,10 @@ impl VolumeParams {
     /// Atlas width and height in texels for a tile interior of `res`.
     pub fn atlas_size(&self, res: u32) -> (u32, u32) {
         let tile = res + 2;
-        (tile * self.counts[0] * self.counts[2], tile * self.counts[1])
+        (
+            tile * self.counts[0] * self.counts[2],
+            tile * self.counts[1],
+        )
     }
 
     /// As `atlas_texel` in volume.wgsl.
@@ -244,11 +256,28 @@ pub fn ray_rotation(seed: u64, update: u64) -> Mat3 {
     let (u1, u2, u3) = (uniform(), uniform(), uniform());
     let tau = std::f64::consts::TAU;
     let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-    let [x, y, z, w] = [a * (tau * u2).sin(), a * (tau * u2).cos(), b * (tau * u3).sin(), b * (tau * u3).cos()];
+    let [x, y, z, w] = [
+        a * (tau * u2).sin(),
+        a * (tau * u2).cos(),
+        b * (tau * u3).sin(),
+        b * (tau * u3).cos(),
+    ];
     let m = [
-        [1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z), 2.0 * (x * z - w * y)],
-        [2.0 * (x * y - w * z), 1.0 - 2.0 * (x * x + z * z), 2.0 * (y * z + w * x)],
-        [2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)],
+        [
+            1.0 - 2.0 * (y * y + z * z),
+            2.0 * (x * y + w * z),
+            2.0 * (x * z - w * y),
+        ],
+        [
+            2.0 * (x * y - w * z),
+            1.0 - 2.0 * (x * x + z * z),
+            2.0 * (y * z + w * x),
+        ],
+        [
+            2.0 * (x * z + w * y),
+            2.0 * (y * z - w * x),
+            1.0 - 2.0 * (x * x + y * y),
+        ],
     ];
     m.map(|c| c.map(|v| v as f32))
 }
@@ -277,7 +306,11 @@ mod tests {
 
     #[test]
     fn atlas_tiles_do_not_overlap() {
-        let grid = ProbeGrid { origin: [0.0; 3], spacing: [1.0; 3], counts: [3, 2, 4] };
+        let grid = ProbeGrid {
+            origin: [0.0; 3],
+            spacing: [1.0; 3],
+            counts: [3, 2, 4],
+        };
         let p = VolumeParams::new(&grid, &VolumeSettings::default(), &ray_rotation(0, 0));
         let (w, h) = p.atlas_size(6);
         let mut seen = vec![false; (w * h) as usize];

@@ -15,7 +15,12 @@ fn ray(params: &VolumeParams, rays: &[u32], probe: u32, ray: u32) -> (V3, f32, V
     let base = (probe * params.rays_per_probe + ray) as usize * stride;
     let radiance = encoding.decode(&rays[base..base + stride - 1]);
     let distance = f32::from_bits(rays[base + stride - 1]);
-    let direction = sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &params.rotation());
+    let direction = sfib::probe_ray_direction(
+        ray,
+        params.rays_per_probe,
+        params.fixed_rays,
+        &params.rotation(),
+    );
     let valid = radiance.iter().all(|c| c.is_finite()) && distance.is_finite();
     (direction, distance, radiance, valid)
 }
@@ -25,7 +30,10 @@ pub fn border_source(t: [u32; 2], res: u32) -> [u32; 2] {
     let last = res + 1;
     let edge = |c: u32| c == 0 || c == last;
     if edge(t[0]) && edge(t[1]) {
-        return [if t[0] == 0 { res } else { 1 }, if t[1] == 0 { res } else { 1 }];
+        return [
+            if t[0] == 0 { res } else { 1 },
+            if t[1] == 0 { res } else { 1 },
+        ];
     }
     if edge(t[1]) {
         [last - t[0], if t[1] == 0 { 1 } else { res }]
@@ -51,7 +59,13 @@ fn dot(a: V3, b: V3) -> f32 {
 }
 
 /// One interior texel's sums over the probe's rays: (weighted values, weight).
-fn gather(params: &VolumeParams, rays: &[u32], probe: u32, direction: V3, irradiance: bool) -> [f32; 4] {
+fn gather(
+    params: &VolumeParams,
+    rays: &[u32],
+    probe: u32,
+    direction: V3,
+    irradiance: bool,
+) -> [f32; 4] {
     let mut acc = [0.0f32; 4];
     for k in 0..params.rays_per_probe {
         let (omega, distance, radiance, valid) = ray(params, rays, probe, k);
@@ -97,8 +111,11 @@ pub fn blend_irradiance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) 
                 let previous = encoding.decode(&atlas[index..index + words]);
                 let mut value = previous;
                 if acc[3] > 0.0 {
-                    let fresh: V3 = std::array::from_fn(|c| (PI * acc[c] / acc[3]).powf(1.0 / params.gamma));
-                    let change = (0..3).map(|c| (fresh[c] - previous[c]).abs()).fold(0.0, f32::max);
+                    let fresh: V3 =
+                        std::array::from_fn(|c| (PI * acc[c] / acc[3]).powf(1.0 / params.gamma));
+                    let change = (0..3)
+                        .map(|c| (fresh[c] - previous[c]).abs())
+                        .fold(0.0, f32::max);
                     let peak = previous[0].max(previous[1].max(previous[2])).max(1e-4);
                     let h = hysteresis_for(params, change / peak);
                     value = std::array::from_fn(|c| mix(fresh[c], previous[c], h));
@@ -126,9 +143,15 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
     let words = distance_words(encoding);
     let read = |atlas: &[u32], index: usize| -> [f32; 2] {
         if encoding == Encoding::F32 {
-            [f32::from_bits(atlas[index]), f32::from_bits(atlas[index + 1])]
+            [
+                f32::from_bits(atlas[index]),
+                f32::from_bits(atlas[index + 1]),
+            ]
         } else {
-            [super::encode::f16_to_f32(atlas[index] & 0xffff), super::encode::f16_to_f32(atlas[index] >> 16)]
+            [
+                super::encode::f16_to_f32(atlas[index] & 0xffff),
+                super::encode::f16_to_f32(atlas[index] >> 16),
+            ]
         }
     };
     for probe in 0..params.probe_count() {
@@ -143,9 +166,15 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
                 let mut value = previous;
                 if acc[3] > 0.0 {
                     let h = hysteresis_for(params, 0.0);
-                    value = [mix(acc[0] / acc[3], previous[0], h), mix(acc[1] / acc[3], previous[1], h)];
+                    value = [
+                        mix(acc[0] / acc[3], previous[0], h),
+                        mix(acc[1] / acc[3], previous[1], h),
+                    ];
                 } else if params.first_update != 0 {
-                    value = [params.max_distance, params.max_distance * params.max_distance];
+                    value = [
+                        params.max_distance,
+                        params.max_distance * params.max_distance,
+                    ];
                 }
                 values[(y * tile + x) as usize] = value;
             }
@@ -173,10 +202,26 @@ mod tests {
 
     fn one_probe(value: f32) -> (VolumeParams, Vec<u32>) {
         use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};
-        let grid = ProbeGrid { origin: [0.0; 3], spacing: [1.0; 3], counts: [1, 1, 1] };
-        let settings = VolumeSettings { rays_per_probe: 64, ..Default::default() };
+        let grid = ProbeGrid {
+            origin: [0.0; 3],
+            spacing: [1.0; 3],
+            counts: [1, 1, 1],
+        };
+        let settings = VolumeSettings {
+            rays_per_probe: 64,
+            ..Default::default()
+        };
         let params = VolumeParams::new(&grid, &settings, &ray_rotation(5, 0));
-        let rays = (0..64).flat_map(|_| [value.to_bits(), value.to_bits(), value.to_bits(), 1.0f32.to_bits()]).collect();
+        let rays = (0..64)
+            .flat_map(|_| {
+                [
+                    value.to_bits(),
+                    value.to_bits(),
+                    value.to_bits(),
+                    1.0f32.to_bits(),
+                ]
+            })
+            .collect();
         (params, rays)
     }
 
@@ -196,9 +241,15 @@ mod tests {
         let target = (PI * 2.0f32).powf(0.2);
         for w in atlas.chunks(3) {
             let v = f32::from_bits(w[0]);
-            assert!((v - target).abs() <= 64.0 * f32::EPSILON * target, "drifted to {v} from {settled}");
+            assert!(
+                (v - target).abs() <= 64.0 * f32::EPSILON * target,
+                "drifted to {v} from {settled}"
+            );
         }
-        assert!(off.iter().all(|w| *w == 0), "a dark probe decays to exactly 0");
+        assert!(
+            off.iter().all(|w| *w == 0),
+            "a dark probe decays to exactly 0"
+        );
     }
 
     #[test]

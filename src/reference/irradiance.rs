@@ -16,14 +16,20 @@ pub struct Maps<'a> {
 }
 
 fn f16_pair(w: u32) -> [f32; 2] {
-    [super::encode::f16_to_f32(w & 0xffff), super::encode::f16_to_f32(w >> 16)]
+    [
+        super::encode::f16_to_f32(w & 0xffff),
+        super::encode::f16_to_f32(w >> 16),
+    ]
 }
 
 impl Maps<'_> {
     fn irradiance_texel(&self, probe: u32, t: [u32; 2]) -> V3 {
         let e = self.params.irradiance_encoding();
         let words = e.words();
-        let base = self.params.atlas_texel(probe, self.params.irradiance_res, t) as usize * words;
+        let base = self
+            .params
+            .atlas_texel(probe, self.params.irradiance_res, t) as usize
+            * words;
         e.decode(&self.irradiance[base..base + words])
     }
 
@@ -32,7 +38,10 @@ impl Maps<'_> {
         let words = distance_words(e);
         let base = self.params.atlas_texel(probe, self.params.distance_res, t) as usize * words;
         if e == Encoding::F32 {
-            [f32::from_bits(self.distance[base]), f32::from_bits(self.distance[base + 1])]
+            [
+                f32::from_bits(self.distance[base]),
+                f32::from_bits(self.distance[base + 1]),
+            ]
         } else {
             f16_pair(self.distance[base])
         }
@@ -53,7 +62,11 @@ fn tile_position(d: V3, res: u32) -> [f32; 2] {
     uv.map(|c| ((c * 0.5 + 0.5) * res as f32).clamp(0.0, res as f32) + 0.5)
 }
 
-fn bilinear<T: Copy>(p: [f32; 2], fetch: impl Fn([u32; 2]) -> T, lerp: impl Fn(T, T, f32) -> T) -> T {
+fn bilinear<T: Copy>(
+    p: [f32; 2],
+    fetch: impl Fn([u32; 2]) -> T,
+    lerp: impl Fn(T, T, f32) -> T,
+) -> T {
     let i = p.map(|c| c.floor() as u32);
     let f = [p[0] - p[0].floor(), p[1] - p[1].floor()];
     let (a, b) = (fetch(i), fetch([i[0] + 1, i[1]]));
@@ -68,7 +81,11 @@ pub fn bilinear_irradiance(maps: &Maps, probe: u32, d: V3) -> V3 {
 
 pub fn bilinear_distance(maps: &Maps, probe: u32, d: V3) -> [f32; 2] {
     let p = tile_position(d, maps.params.distance_res);
-    bilinear(p, |t| maps.distance_texel(probe, t), |a, b, t| [mix(a[0], b[0], t), mix(a[1], b[1], t)])
+    bilinear(
+        p,
+        |t| maps.distance_texel(probe, t),
+        |a, b, t| [mix(a[0], b[0], t), mix(a[1], b[1], t)],
+    )
 }
 
 pub fn biased_position(params: &VolumeParams, p: V3, n: V3, v: V3) -> V3 {
@@ -100,8 +117,15 @@ pub fn irradiance(maps: &Maps, p: V3, n: V3, v: V3) -> V3 {
         let offset = [corner & 1, (corner >> 1) & 1, corner >> 2];
         let index: [u32; 3] = std::array::from_fn(|k| (base[k] as u32 + offset[k]).min(c[k] - 1));
         let probe = index[0] + c[0] * (index[1] + c[1] * index[2]);
-        let probe_pos: V3 = std::array::from_fn(|k| params.origin[k] + params.spacing[k] * index[k] as f32);
-        let tri: V3 = std::array::from_fn(|k| if offset[k] == 1 { alpha[k] } else { 1.0 - alpha[k] });
+        let probe_pos: V3 =
+            std::array::from_fn(|k| params.origin[k] + params.spacing[k] * index[k] as f32);
+        let tri: V3 = std::array::from_fn(|k| {
+            if offset[k] == 1 {
+                alpha[k]
+            } else {
+                1.0 - alpha[k]
+            }
+        });
         let trilinear = tri[0] * tri[1] * tri[2];
         let value = bilinear_irradiance(maps, probe, n);
         for k in 0..3 {
@@ -135,6 +159,10 @@ pub fn irradiance(maps: &Maps, p: V3, n: V3, v: V3) -> V3 {
         }
         weight_sum += weight;
     }
-    let encoded = if weight_sum > 1e-20 { sum.map(|s| s / weight_sum) } else { plain_sum };
+    let encoded = if weight_sum > 1e-20 {
+        sum.map(|s| s / weight_sum)
+    } else {
+        plain_sum
+    };
     encoded.map(|e| e.max(0.0).powf(params.gamma))
 }

@@ -105,7 +105,15 @@ pub fn previous_irradiance(maps: &Maps, p: V3, n: V3, v: V3) -> V3 {
     super::irradiance::irradiance(maps, p, n, v)
 }
 
-pub fn shade_hit(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, material: u32, p: V3, n: V3, v: V3) -> V3 {
+pub fn shade_hit(
+    bvh: &SceneBvh,
+    shade: &ShadeBuffers,
+    maps: &Maps,
+    material: u32,
+    p: V3,
+    n: V3,
+    v: V3,
+) -> V3 {
     let m = &shade.materials[material as usize];
     let direct = direct_irradiance(bvh, shade, p, n);
     let previous = previous_irradiance(maps, p, n, v);

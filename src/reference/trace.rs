@@ -1,7 +1,7 @@
 //! Twin of kernels/trace.wgsl.
 
 use super::irradiance::Maps;
-use super::{bvh, shade, sfib};
+use super::{bvh, sfib, shade};
 use crate::bvh::SceneBvh;
 use crate::reference::encode::Encoding;
 use crate::shade::ShadeBuffers;
@@ -24,13 +24,25 @@ pub fn probe_position(params: &VolumeParams, probe: u32) -> [f32; 3] {
     std::array::from_fn(|k| params.origin[k] + params.spacing[k] * index[k] as f32)
 }
 
-pub fn trace_ray(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, probe: u32, ray: u32) -> TracedRay {
+pub fn trace_ray(
+    bvh: &SceneBvh,
+    shade: &ShadeBuffers,
+    maps: &Maps,
+    probe: u32,
+    ray: u32,
+) -> TracedRay {
     let params = maps.params;
     let origin = probe_position(params, probe);
     let rotation = params.rotation();
-    let direction = sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &rotation);
+    let direction =
+        sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &rotation);
     let hit = bvh::trace(bvh, origin, direction, params.max_distance, false);
-    let mut out = TracedRay { radiance: [0.0; 3], distance: params.max_distance, triangle: hit.triangle, edge_weight: 1.0 };
+    let mut out = TracedRay {
+        radiance: [0.0; 3],
+        distance: params.max_distance,
+        triangle: hit.triangle,
+        edge_weight: 1.0,
+    };
     if hit.triangle == bvh::NO_HIT {
         out.radiance = shade::sky_radiance(shade, direction);
     } else {
@@ -52,7 +64,9 @@ pub fn trace_ray(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, probe: u32, 
 /// Every ray of every probe, in the kernel's order (probe-major).
 pub fn trace_all(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps) -> Vec<TracedRay> {
     let rays = maps.params.rays_per_probe;
-    (0..maps.params.probe_count() * rays).map(|i| trace_ray(bvh, shade, maps, i / rays, i % rays)).collect()
+    (0..maps.params.probe_count() * rays)
+        .map(|i| trace_ray(bvh, shade, maps, i / rays, i % rays))
+        .collect()
 }
 
 /// The ray buffer the kernel writes for these rays.

@@ -233,7 +233,11 @@ mod tests {
     fn every_kernel_compiles_and_reflects() {
         for id in kernels::ALL {
             let k = compile(*id, &[]).unwrap_or_else(|e| panic!("{e}"));
-            let expected = if id.file == "blend.wgsl" { [8, 8, 1] } else { [64, 1, 1] };
+            let expected = if id.file == "blend.wgsl" {
+                [8, 8, 1]
+            } else {
+                [64, 1, 1]
+            };
             assert_eq!(k.workgroup_size, expected, "{id}");
             assert!(!k.bindings.is_empty(), "{id}");
             assert_eq!(k.spirv[0], 0x0723_0203, "{id}: SPIR-V magic");

@@ -12,6 +12,10 @@ pub(super) struct Targets {
     pub msl: String,
 }
 
+// Workgroup memory is never zero-initialised: every kernel writes it before
+// reading it, and naga's zero-init polyfill made lavapipe recompile the
+// blend kernels on every dispatch (~10 s each).
+
 /// Out-of-range buffer indices are clamped, not undefined: a kernel fed a
 /// bad index reads a wrong value instead of another allocation.
 fn bounds_checks() -> BoundsCheckPolicies {
@@ -102,6 +106,7 @@ fn write_spirv(
         // No debug info or coordinate flips: output independent of the build.
         flags: spv::WriterFlags::empty(),
         bounds_check_policies: bounds_checks(),
+        zero_initialize_workgroup_memory: spv::ZeroInitializeWorkgroupMemoryMode::None,
         ..spv::Options::default()
     };
     let pipeline = spv::PipelineOptions {
@@ -142,7 +147,7 @@ fn write_glsl(
         version,
         writer_flags: glsl::WriterFlags::empty(),
         binding_map: gl_binding_map(bindings),
-        zero_initialize_workgroup_memory: true,
+        zero_initialize_workgroup_memory: false,
     };
     let pipeline = glsl::PipelineOptions {
         shader_stage: naga::ShaderStage::Compute,
@@ -183,6 +188,7 @@ fn write_msl(
         lang_version: (2, 1),
         per_entry_point_map,
         bounds_check_policies: bounds_checks(),
+        zero_initialize_workgroup_memory: false,
         ..msl::Options::default()
     };
     let pipeline = msl::PipelineOptions {

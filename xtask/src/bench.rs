@@ -3,12 +3,13 @@
 //! time comes from GPU timestamps; absolute numbers on lavapipe are noise,
 //! ratios within one run are what to read. No assertions: a benchmark.
 
-use ddgi::backend::{groups_1d, Backend, BufferKind, Pass};
+use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
-use ddgi::reference::encode::Encoding;
+use ddgi::probe_volume::ProbeVolume;
+use ddgi::reference::irradiance::Maps;
 use ddgi::scene::{builtin, Scene};
 use ddgi::shade::ShadeBuffers;
-use ddgi::trace::{encoding_id, ray_rotation, ray_stride, ProbeGrid, TraceParams, TraceSettings};
+use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 use ddgi_conformance::{OnBackend, Target};
 use serde::Serialize;
 use std::time::Instant;
@@ -17,35 +18,36 @@ const SAMPLES: usize = 5;
 
 struct Workload {
     name: String,
-    triangles: usize,
-    bvh: SceneBvh,
-    shade: ShadeBuffers,
-    params: TraceParams,
+    scene: Scene,
+    grid: ProbeGrid,
+    settings: VolumeSettings,
 }
 
 impl Workload {
     fn new(name: &str, scene: Scene, probes_per_axis: u32, rays: u32) -> Result<Self, String> {
         let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
         let (lo, hi) = scene.bounds().ok_or("no geometry")?;
-        let spacing: [f32; 3] = std::array::from_fn(|k| (hi[k] - lo[k]) / (probes_per_axis + 1) as f32);
+        let spacing: [f32; 3] =
+            std::array::from_fn(|k| (hi[k] - lo[k]) / (probes_per_axis + 1) as f32);
         let grid = ProbeGrid {
             origin: std::array::from_fn(|k| lo[k] + spacing[k]),
             spacing,
             counts: [probes_per_axis; 3],
         };
-        let diagonal = spacing.iter().map(|s| s * s).sum::<f32>().sqrt();
-        let settings = TraceSettings { rays_per_probe: rays, max_distance: 1.5 * diagonal, ..Default::default() };
+        let settings = VolumeSettings {
+            rays_per_probe: rays,
+            ..Default::default()
+        };
         Ok(Self {
             name: name.into(),
-            triangles: scene.triangle_count(),
-            bvh: SceneBvh::build(&scene),
-            shade: ShadeBuffers::from_scene(&scene),
-            params: TraceParams::new(&grid, &settings, &ray_rotation(1, 0)),
+            scene,
+            grid,
+            settings,
         })
     }
 
     fn rays(&self) -> u32 {
-        self.params.counts.iter().product::<u32>() * self.params.rays_per_probe
+        self.grid.probe_count() * self.settings.rays_per_probe
     }
 }
 
@@ -56,7 +58,7 @@ struct Row {
     backend: String,
     device: String,
     rays: u32,
-    /// Median device time of one trace dispatch, from GPU timestamps.
+    /// Median device time of the trace pass of one update (GPU timestamps).
     device_ms: Option<f64>,
     rays_per_second: Option<f64>,
 }
@@ -66,52 +68,14 @@ struct Bench<'w>(&'w [Workload]);
 impl OnBackend for Bench<'_> {
     type Output = Result<Vec<(String, Option<f64>)>, String>;
     fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let e = |e: ddgi::BackendError| e.to_string();
-        let compiled = ddgi::compile(ddgi::kernels::TRACE, &[("RAY_ENCODING", f64::from(encoding_id(Encoding::F32)))])
-            .map_err(|e| e.to_string())?;
-        let kernel = backend.create_kernel(&compiled).map_err(e)?;
         let mut out = Vec::new();
         for w in self.0 {
-            let storage = |label: &str, bytes: &[u8]| -> Result<B::Buffer, String> {
-                let bytes = if bytes.is_empty() { &[0u8; 64][..] } else { bytes };
-                let b = backend.create_buffer(label, bytes.len() as u64, BufferKind::Storage).map_err(e)?;
-                backend.write_buffer(&b, bytes).map_err(e)?;
-                Ok(b)
-            };
-            let uniform = |label: &str, bytes: &[u8]| -> Result<B::Buffer, String> {
-                let b = backend.create_buffer(label, bytes.len() as u64, BufferKind::Uniform).map_err(e)?;
-                backend.write_buffer(&b, bytes).map_err(e)?;
-                Ok(b)
-            };
-            let params = uniform("trace", bytemuck::bytes_of(&w.params))?;
-            let out_size = 4 * (w.rays() as usize * ray_stride(Encoding::F32)) as u64;
-            let rays = backend.create_buffer("rays", out_size, BufferKind::Storage).map_err(e)?;
-            let bvh_params = uniform("bvh", bytemuck::bytes_of(&w.bvh.params))?;
-            let nodes = storage("nodes", bytemuck::cast_slice(&w.bvh.nodes))?;
-            let triangles = storage("triangles", bytemuck::cast_slice(&w.bvh.triangles))?;
-            let instances = storage("instances", bytemuck::cast_slice(&w.bvh.instances))?;
-            let materials = storage("materials", bytemuck::cast_slice(&w.shade.materials))?;
-            let lights = storage("lights", bytemuck::cast_slice(&w.shade.lights))?;
-            let shade = uniform("shade", bytemuck::bytes_of(&w.shade.params))?;
-            let pass = || Pass {
-                kernel: &kernel,
-                bindings: vec![
-                    (0, &params),
-                    (1, &rays),
-                    (7, &bvh_params),
-                    (8, &nodes),
-                    (9, &triangles),
-                    (10, &instances),
-                    (11, &materials),
-                    (12, &lights),
-                    (13, &shade),
-                ],
-                workgroups: groups_1d(w.rays(), &compiled),
-            };
-            backend.run(&[pass()]).map_err(e)?; // warm-up
+            let mut volume = ProbeVolume::new(backend, &w.scene, w.grid, w.settings)
+                .map_err(|e| e.to_string())?;
+            volume.update(backend).map_err(|e| e.to_string())?; // warm-up
             let mut times = Vec::new();
             for _ in 0..SAMPLES {
-                if let Some(ns) = backend.run(&[pass()]).map_err(e)?[0] {
+                if let Some(ns) = volume.update(backend).map_err(|e| e.to_string())?.trace_ns {
                     times.push(ns);
                 }
             }
@@ -135,7 +99,11 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             .current_dir(crate::root())
             .status()
             .map_err(|e| e.to_string())?;
-        return if status.success() { Ok(()) } else { Err("release bench failed".into()) };
+        return if status.success() {
+            Ok(())
+        } else {
+            Err("release bench failed".into())
+        };
     }
     let workloads = vec![
         Workload::new("cornell", builtin::cornell(), 8, 256)?,
@@ -152,11 +120,17 @@ pub fn run(args: &[&str]) -> Result<(), String> {
                 continue;
             }
         };
-        for (name, ns) in target.open(Bench(&workloads)).map_err(|e| e.to_string())?? {
-            let w = workloads.iter().find(|w| w.name == name).ok_or("workload")?;
+        for (name, ns) in target
+            .open(Bench(&workloads))
+            .map_err(|e| e.to_string())??
+        {
+            let w = workloads
+                .iter()
+                .find(|w| w.name == name)
+                .ok_or("workload")?;
             rows.push(Row {
                 scene: name,
-                triangles: w.triangles,
+                triangles: w.scene.triangle_count(),
                 backend: target.name().into(),
                 device: info.device.clone(),
                 rays: w.rays(),
@@ -167,20 +141,31 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
     for w in &workloads {
         // The twin, single-threaded, on every ray of 8 probes spread
-        // through the grid.
-        let total = w.params.counts.iter().product::<u32>();
+        // through the grid (first update: no bounce term, as timed above
+        // after the first).
+        let bvh = SceneBvh::build(&w.scene);
+        let shade = ShadeBuffers::from_scene(&w.scene);
+        let params = VolumeParams::new(&w.grid, &w.settings, &ray_rotation(1, 0));
+        let maps = Maps {
+            params: &params,
+            irradiance: &[],
+            distance: &[],
+        };
+        let total = params.probe_count();
         let start = Instant::now();
         let mut traced = 0u32;
         for probe in (0..total).step_by((total as usize / 8).max(1)) {
-            for ray in 0..w.params.rays_per_probe {
-                std::hint::black_box(ddgi::reference::trace::trace_ray(&w.bvh, &w.shade, &w.params, probe, ray));
+            for ray in 0..params.rays_per_probe {
+                std::hint::black_box(ddgi::reference::trace::trace_ray(
+                    &bvh, &shade, &maps, probe, ray,
+                ));
                 traced += 1;
             }
         }
         let seconds = start.elapsed().as_secs_f64();
         rows.push(Row {
             scene: w.name.clone(),
-            triangles: w.triangles,
+            triangles: w.scene.triangle_count(),
             backend: "cpu-twin (1 thread)".into(),
             device: "host".into(),
             rays: traced,
@@ -188,16 +173,28 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             rays_per_second: Some(f64::from(traced) / seconds),
         });
     }
-    println!("{:<10} {:>9} {:<22} {:>8} {:>11} {:>12}", "scene", "triangles", "backend", "rays", "device ms", "Mrays/s");
+    println!(
+        "{:<10} {:>9} {:<22} {:>8} {:>11} {:>12}",
+        "scene", "triangles", "backend", "rays", "device ms", "Mrays/s"
+    );
     for r in &rows {
         let ms = r.device_ms.map_or("-".into(), |v| format!("{v:.2}"));
-        let mrays = r.rays_per_second.map_or("-".into(), |v| format!("{:.3}", v / 1e6));
-        println!("{:<10} {:>9} {:<22} {:>8} {:>11} {:>12}", r.scene, r.triangles, r.backend, r.rays, ms, mrays);
+        let mrays = r
+            .rays_per_second
+            .map_or("-".into(), |v| format!("{:.3}", v / 1e6));
+        println!(
+            "{:<10} {:>9} {:<22} {:>8} {:>11} {:>12}",
+            r.scene, r.triangles, r.backend, r.rays, ms, mrays
+        );
     }
     let dir = crate::root().join("target/ddgi");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join("bench-trace.json");
-    std::fs::write(&path, serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?).map_err(|e| e.to_string())?;
+    std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?,
+    )
+    .map_err(|e| e.to_string())?;
     println!("wrote {}", path.display());
     Ok(())
 }

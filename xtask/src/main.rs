@@ -2,10 +2,14 @@
 //!
 //!   translate [--check]   write (or check) kernels/out/ and validate it
 //!   conform               every kernel x every backend vs the CPU twin
+//!   bench trace           probe-ray throughput per backend (release build)
 //!   test                  install/check tools, then the whole suite
 //!   demo                  the main job (arrives with the demo issue)
+//!   scene info <target>   a built-in scene's or a glTF file's contents
 
+mod bench;
 mod conform;
+mod scene;
 mod tools;
 mod translate;
 
@@ -17,10 +21,15 @@ fn main() -> ExitCode {
     let result = match args.first().map(String::as_str) {
         Some("translate") => translate::run(rest.contains(&"--check")),
         Some("conform") => conform::run(),
+        Some("bench") => bench::run(&rest),
         Some("test") => tools::test(),
         Some("demo") => demo(),
+        Some("scene") => scene::run(&rest),
         _ => {
-            eprintln!("usage: cargo xtask <translate [--check] | conform | test | demo>");
+            eprintln!(
+                "usage: cargo xtask <translate [--check] | conform | bench trace | test | demo | \
+                 scene info <builtin name | file.gltf | file.glb>>"
+            );
             return ExitCode::from(2);
         }
     };

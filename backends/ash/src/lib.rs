@@ -451,8 +451,16 @@ impl AshBackend {
                     .iter()
                     .find(|(b, _)| b == binding)
                     .map(|(_, buffer)| buffer.buffer)
-                    .ok_or_else(|| BackendError::Api(format!("the pass lacks binding {binding}")))?;
-                infos.push(([vk::DescriptorBufferInfo::default().buffer(buffer).range(vk::WHOLE_SIZE)], *slot, *ty));
+                    .ok_or_else(|| {
+                        BackendError::Api(format!("the pass lacks binding {binding}"))
+                    })?;
+                infos.push((
+                    [vk::DescriptorBufferInfo::default()
+                        .buffer(buffer)
+                        .range(vk::WHOLE_SIZE)],
+                    *slot,
+                    *ty,
+                ));
             }
             for (info, slot, ty) in &infos {
                 writes.push(

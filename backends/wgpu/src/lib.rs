@@ -375,7 +375,9 @@ impl Backend for WgpuBackend {
                         } else {
                             &[]
                         },
-                        zero_initialize_workgroup_memory: true,
+                        // As in our own translations: kernels write workgroup
+                        // memory before reading it (see ddgi's translate.rs).
+                        zero_initialize_workgroup_memory: false,
                     },
                     cache: None,
                 });

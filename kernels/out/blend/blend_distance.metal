@@ -38,6 +38,10 @@ typedef uint type_8[1];
 struct type_10 {
     metal::float4 inner[256];
 };
+struct CachedRay {
+    metal::float4 direction;
+    metal::float4 radiance;
+};
 constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
 constant float SFIB_HALF_PI = 1.5707964;
 constant float SFIB_SQRT_HALF = 0.70710677;
@@ -53,6 +57,7 @@ constant uint ENCODING_RGB9E5_ = 3u;
 constant float PI = 3.1415927;
 constant uint MAX_THREADS = 256u;
 constant uint TILE = 8u;
+constant bool CACHE_RAYS = true;
 
 metal::float2 sfib_cos_sin_turns(
     uint turns
@@ -316,65 +321,91 @@ uint distance_words(
     return (encoding_2 == ENCODING_F32_) ? 2u : 1u;
 }
 
-void cache_ray(
+CachedRay load_ray(
     uint probe_2,
     uint ray,
-    uint slot,
     constant VolumeParams& volume,
     device type_8 const& ray_data_,
-    threadgroup type_10& cached_direction,
-    threadgroup type_10& cached_radiance,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k = 0u;
     bool local_7 = {};
     uint encoding_3 = volume.ray_encoding;
-    uint _e6 = encoding_words(encoding_3);
-    uint stride = _e6 + 1u;
-    uint _e11 = volume.rays_per_probe;
-    uint base = ((probe_2 * _e11) + ray) * stride;
+    uint _e5 = encoding_words(encoding_3);
+    uint stride = _e5 + 1u;
+    uint _e10 = volume.rays_per_probe;
+    uint base = ((probe_2 * _e10) + ray) * stride;
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
     while(true) {
         if (metal::all(loop_bound == uint2(0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e31 = k;
-            k = _e31 + 1u;
+            uint _e30 = k;
+            k = _e30 + 1u;
         }
         loop_init = false;
-        uint _e20 = k;
-        if ((_e20 + 1u) < stride) {
+        uint _e19 = k;
+        if ((_e19 + 1u) < stride) {
         } else {
             break;
         }
         {
-            uint _e24 = k;
-            uint _e27 = k;
-            uint _e30 = ray_data_[metal::min(unsigned(base + _e27), (_buffer_sizes.size1 - 0 - 4) / 4)];
-            w_6[metal::min(unsigned(_e24), 2u)] = _e30;
+            uint _e23 = k;
+            uint _e26 = k;
+            uint _e29 = ray_data_[metal::min(unsigned(base + _e26), (_buffer_sizes.size1 - 0 - 4) / 4)];
+            w_6[metal::min(unsigned(_e23), 2u)] = _e29;
         }
     }
-    metal::uint3 _e34 = w_6;
-    metal::float3 _e35 = decode_words(encoding_3, _e34);
-    uint _e41 = ray_data_[metal::min(unsigned((base + stride) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
-    float distance = as_type<float>(_e41);
-    uint _e45 = volume.rays_per_probe;
-    uint _e48 = volume.fixed_rays;
-    metal::float3x3 _e51 = volume.rotation;
-    metal::float3 _e52 = probe_ray_direction(ray, _e45, _e48, _e51);
-    bool _e53 = f32_all_finite3_(_e35);
-    if (_e53) {
-        bool _e56 = f32_is_finite(distance);
-        local_7 = _e56;
+    metal::uint3 _e33 = w_6;
+    metal::float3 _e34 = decode_words(encoding_3, _e33);
+    uint _e40 = ray_data_[metal::min(unsigned((base + stride) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    float distance = as_type<float>(_e40);
+    uint _e44 = volume.rays_per_probe;
+    uint _e47 = volume.fixed_rays;
+    metal::float3x3 _e50 = volume.rotation;
+    metal::float3 _e51 = probe_ray_direction(ray, _e44, _e47, _e50);
+    bool _e52 = f32_all_finite3_(_e34);
+    if (_e52) {
+        bool _e55 = f32_is_finite(distance);
+        local_7 = _e55;
     } else {
         local_7 = false;
     }
     bool valid = local_7;
-    cached_direction.inner[metal::min(unsigned(slot), 255u)] = metal::float4(_e52, distance);
-    cached_radiance.inner[metal::min(unsigned(slot), 255u)] = metal::float4(_e35, valid ? 1.0 : 0.0);
-    return;
+    return CachedRay {metal::float4(_e51, distance), metal::float4(_e34, valid ? 1.0 : 0.0)};
+}
+
+metal::float4 accumulate(
+    metal::float4 acc,
+    metal::float3 direction,
+    CachedRay r,
+    bool irradiance,
+    constant VolumeParams& volume
+) {
+    bool local_8 = {};
+    float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
+    if (!((r.radiance.w == 0.0))) {
+        local_8 = cosine == 0.0;
+    } else {
+        local_8 = true;
+    }
+    bool _e19 = local_8;
+    if (_e19) {
+        return acc;
+    }
+    if (irradiance) {
+        if (r.direction.w >= 0.0) {
+            return acc + metal::float4(r.radiance.xyz * cosine, cosine);
+        }
+        return acc;
+    }
+    float _e31 = volume.distance_exponent;
+    float w_7 = metal::pow(cosine, _e31);
+    float _e38 = volume.max_distance;
+    float t_2 = metal::min(metal::abs(r.direction.w), _e38);
+    return acc + metal::float4(w_7 * t_2, (w_7 * t_2) * t_2, 0.0, w_7);
 }
 
 metal::uint2 border_source(
@@ -382,49 +413,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
-    bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
     bool local_12 = {};
+    bool local_13 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_8 = t_1.x == last;
+        local_9 = t_1.x == last;
     } else {
-        local_8 = true;
+        local_9 = true;
     }
-    bool _e14 = local_8;
+    bool _e14 = local_9;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_10 = t_1.y == last;
+            local_11 = t_1.y == last;
         } else {
-            local_10 = true;
+            local_11 = true;
         }
-        bool _e26 = local_10;
-        local_9 = _e26;
+        bool _e26 = local_11;
+        local_10 = _e26;
     } else {
-        local_9 = false;
+        local_10 = false;
     }
-    bool _e28 = local_9;
+    bool _e28 = local_10;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_11 = t_1.y == last;
+        local_12 = t_1.y == last;
     } else {
-        local_11 = true;
+        local_12 = true;
     }
-    bool _e49 = local_11;
+    bool _e49 = local_12;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_12 = t_1.x == last;
+            local_13 = t_1.x == last;
         } else {
-            local_12 = true;
+            local_13 = true;
         }
-        bool _e67 = local_12;
+        bool _e67 = local_13;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -451,102 +482,118 @@ metal::float4 gather_rays(
     uint probe_3,
     uint lin,
     uint threads,
-    metal::float3 direction,
+    metal::float3 direction_1,
     bool interior,
-    bool irradiance,
+    bool irradiance_1,
     constant VolumeParams& volume,
     device type_8 const& ray_data_,
     threadgroup type_10& cached_direction,
     threadgroup type_10& cached_radiance,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    metal::float4 acc = metal::float4(0.0);
-    uint start = 0u;
-    uint k_1 = {};
-    bool local_13 = {};
+    metal::float4 acc_1 = metal::float4(0.0);
+    uint k_1 = 0u;
     bool local_14 = {};
+    uint start = 0u;
+    uint k_2 = {};
+    bool local_15 = {};
     uint rays = volume.rays_per_probe;
-    uint2 loop_bound_1 = uint2(4294967295u);
-    bool loop_init_1 = true;
-    while(true) {
-        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-        if (!loop_init_1) {
-            uint _e82 = start;
-            start = _e82 + threads;
+    if (false) {
+        uint2 loop_bound_1 = uint2(4294967295u);
+        bool loop_init_1 = true;
+        while(true) {
+            if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+            loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+            if (!loop_init_1) {
+                uint _e27 = k_1;
+                k_1 = _e27 + 1u;
+            }
+            loop_init_1 = false;
+            uint _e17 = k_1;
+            if (_e17 < rays) {
+                local_14 = interior;
+            } else {
+                local_14 = false;
+            }
+            bool _e22 = local_14;
+            if (_e22) {
+            } else {
+                break;
+            }
+            {
+                metal::float4 _e23 = acc_1;
+                uint _e24 = k_1;
+                CachedRay _e25 = load_ray(probe_3, _e24, volume, ray_data_, _buffer_sizes);
+                metal::float4 _e26 = accumulate(_e23, direction_1, _e25, irradiance_1, volume);
+                acc_1 = _e26;
+            }
         }
-        loop_init_1 = false;
-        uint _e14 = start;
-        if (_e14 < rays) {
+        metal::float4 _e30 = acc_1;
+        return _e30;
+    }
+    uint2 loop_bound_2 = uint2(4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            uint _e72 = start;
+            start = _e72 + threads;
+        }
+        loop_init_2 = false;
+        uint _e33 = start;
+        if (_e33 < rays) {
         } else {
             break;
         }
         {
-            uint _e16 = start;
-            if ((_e16 + lin) < rays) {
-                uint _e19 = start;
-                cache_ray(probe_3, _e19 + lin, lin, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+            uint _e35 = start;
+            if ((_e35 + lin) < rays) {
+                uint _e38 = start;
+                CachedRay _e40 = load_ray(probe_3, _e38 + lin, volume, ray_data_, _buffer_sizes);
+                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e40.direction;
+                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e40.radiance;
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-            uint _e21 = start;
-            uint count = metal::min(threads, rays - _e21);
-            k_1 = 0u;
-            uint2 loop_bound_2 = uint2(4294967295u);
-            bool loop_init_2 = true;
+            uint _e47 = start;
+            uint count = metal::min(threads, rays - _e47);
+            k_2 = 0u;
+            uint2 loop_bound_3 = uint2(4294967295u);
+            bool loop_init_3 = true;
             while(true) {
-                if (metal::all(loop_bound_2 == uint2(0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_2) {
-                    uint _e79 = k_1;
-                    k_1 = _e79 + 1u;
+                if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                if (!loop_init_3) {
+                    uint _e69 = k_2;
+                    k_2 = _e69 + 1u;
                 }
-                loop_init_2 = false;
-                uint _e26 = k_1;
-                if (_e26 < count) {
-                    local_13 = interior;
+                loop_init_3 = false;
+                uint _e52 = k_2;
+                if (_e52 < count) {
+                    local_15 = interior;
                 } else {
-                    local_13 = false;
+                    local_15 = false;
                 }
-                bool _e31 = local_13;
-                if (_e31) {
+                bool _e57 = local_15;
+                if (_e57) {
                 } else {
                     break;
                 }
                 {
-                    uint _e33 = k_1;
-                    metal::float4 ray_1 = cached_direction.inner[metal::min(unsigned(_e33), 255u)];
-                    uint _e37 = k_1;
-                    metal::float4 radiance = cached_radiance.inner[metal::min(unsigned(_e37), 255u)];
-                    float cosine = metal::max(metal::dot(direction, ray_1.xyz), 0.0);
-                    if (!((radiance.w == 0.0))) {
-                        local_14 = cosine == 0.0;
-                    } else {
-                        local_14 = true;
-                    }
-                    bool _e53 = local_14;
-                    if (_e53) {
-                        continue;
-                    }
-                    if (irradiance) {
-                        if (ray_1.w >= 0.0) {
-                            metal::float4 _e57 = acc;
-                            acc = _e57 + metal::float4(radiance.xyz * cosine, cosine);
-                        }
-                    } else {
-                        float _e64 = volume.distance_exponent;
-                        float w_7 = metal::pow(cosine, _e64);
-                        float _e70 = volume.max_distance;
-                        float t_2 = metal::min(metal::abs(ray_1.w), _e70);
-                        metal::float4 _e72 = acc;
-                        acc = _e72 + metal::float4(w_7 * t_2, (w_7 * t_2) * t_2, 0.0, w_7);
-                    }
+                    metal::float4 _e58 = acc_1;
+                    uint _e60 = k_2;
+                    metal::float4 _e62 = cached_direction.inner[metal::min(unsigned(_e60), 255u)];
+                    uint _e64 = k_2;
+                    metal::float4 _e66 = cached_radiance.inner[metal::min(unsigned(_e64), 255u)];
+                    metal::float4 _e68 = accumulate(_e58, direction_1, CachedRay {_e62, _e66}, irradiance_1, volume);
+                    acc_1 = _e68;
                 }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    metal::float4 _e84 = acc;
-    return _e84;
+    metal::float4 _e74 = acc_1;
+    return _e74;
 }
 
 struct blend_distanceInput {
@@ -555,7 +602,6 @@ struct blend_distanceInput {
   metal::uint3 group [[threadgroup_position_in_grid]]
 , metal::uint3 groups [[threadgroups_per_grid]]
 , metal::uint3 local [[thread_position_in_threadgroup]]
-, uint __local_invocation_index [[thread_index_in_threadgroup]]
 , constant VolumeParams& volume [[buffer(1)]]
 , device type_8 const& ray_data_ [[buffer(0)]]
 , device type_8& distance_atlas [[buffer(2)]]
@@ -564,12 +610,6 @@ struct blend_distanceInput {
 , threadgroup type_10& tile_values
 , constant _mslBufferSizes& _buffer_sizes [[buffer(3)]]
 ) {
-    if (__local_invocation_index == 0u) {
-        cached_direction = {};
-        cached_radiance = {};
-        tile_values = {};
-    }
-    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
     bool local_1 = {};
     bool local_2 = {};
     bool local_3 = {};

@@ -30,6 +30,10 @@ struct VolumeParams {
     uint bounce;
     uint ray_encoding;
 };
+struct CachedRay {
+    vec4 direction;
+    vec4 radiance;
+};
 const uint SFIB_GOLDEN_Q32_ = 2654435769u;
 const float SFIB_HALF_PI = 1.5707964;
 const float SFIB_SQRT_HALF = 0.70710677;
@@ -45,6 +49,7 @@ const uint ENCODING_RGB9E5_ = 3u;
 const float PI = 3.1415927;
 const uint MAX_THREADS = 256u;
 const uint TILE = 8u;
+const bool CACHE_RAYS = true;
 
 layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
 
@@ -399,100 +404,123 @@ uint atlas_texel(uint probe_1, uint res, uvec2 t) {
     return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
 }
 
-void cache_ray(uint probe_2, uint ray, uint slot) {
+CachedRay load_ray(uint probe_2, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k_2 = 0u;
     bool local_8 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
-    uint _e6 = encoding_words(encoding_3);
-    uint stride = (_e6 + 1u);
-    uint _e11 = _group_0_binding_14_cs.rays_per_probe;
-    uint base = (((probe_2 * _e11) + ray) * stride);
+    uint _e5 = encoding_words(encoding_3);
+    uint stride = (_e5 + 1u);
+    uint _e10 = _group_0_binding_14_cs.rays_per_probe;
+    uint base = (((probe_2 * _e10) + ray) * stride);
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e31 = k_2;
-            k_2 = (_e31 + 1u);
+            uint _e30 = k_2;
+            k_2 = (_e30 + 1u);
         }
         loop_init = false;
-        uint _e20 = k_2;
-        if (((_e20 + 1u) < stride)) {
+        uint _e19 = k_2;
+        if (((_e19 + 1u) < stride)) {
         } else {
             break;
         }
         {
-            uint _e24 = k_2;
-            uint _e27 = k_2;
-            uint _e30 = _group_0_binding_1_cs[(base + _e27)];
-            w_6[_e24] = _e30;
+            uint _e23 = k_2;
+            uint _e26 = k_2;
+            uint _e29 = _group_0_binding_1_cs[(base + _e26)];
+            w_6[_e23] = _e29;
         }
     }
-    uvec3 _e34 = w_6;
-    vec3 _e35 = decode_words(encoding_3, _e34);
-    uint _e41 = _group_0_binding_1_cs[((base + stride) - 1u)];
-    float distance_ = uintBitsToFloat(_e41);
-    uint _e45 = _group_0_binding_14_cs.rays_per_probe;
-    uint _e48 = _group_0_binding_14_cs.fixed_rays;
-    mat3x3 _e51 = _group_0_binding_14_cs.rotation;
-    vec3 _e52 = probe_ray_direction(ray, _e45, _e48, _e51);
-    bool _e53 = f32_all_finite3_(_e35);
-    if (_e53) {
-        bool _e56 = f32_is_finite(distance_);
-        local_8 = _e56;
+    uvec3 _e33 = w_6;
+    vec3 _e34 = decode_words(encoding_3, _e33);
+    uint _e40 = _group_0_binding_1_cs[((base + stride) - 1u)];
+    float distance_ = uintBitsToFloat(_e40);
+    uint _e44 = _group_0_binding_14_cs.rays_per_probe;
+    uint _e47 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e50 = _group_0_binding_14_cs.rotation;
+    vec3 _e51 = probe_ray_direction(ray, _e44, _e47, _e50);
+    bool _e52 = f32_all_finite3_(_e34);
+    if (_e52) {
+        bool _e55 = f32_is_finite(distance_);
+        local_8 = _e55;
     } else {
         local_8 = false;
     }
     bool valid = local_8;
-    cached_direction[slot] = vec4(_e52, distance_);
-    cached_radiance[slot] = vec4(_e35, (valid ? 1.0 : 0.0));
-    return;
+    return CachedRay(vec4(_e51, distance_), vec4(_e34, (valid ? 1.0 : 0.0)));
+}
+
+vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
+    bool local_9 = false;
+    float cosine = max(dot(direction, r.direction.xyz), 0.0);
+    if (!((r.radiance.w == 0.0))) {
+        local_9 = (cosine == 0.0);
+    } else {
+        local_9 = true;
+    }
+    bool _e19 = local_9;
+    if (_e19) {
+        return acc;
+    }
+    if (irradiance) {
+        if ((r.direction.w >= 0.0)) {
+            return (acc + vec4((r.radiance.xyz * cosine), cosine));
+        }
+        return acc;
+    }
+    float _e31 = _group_0_binding_14_cs.distance_exponent;
+    float w_7 = pow(cosine, _e31);
+    float _e38 = _group_0_binding_14_cs.max_distance;
+    float t_2 = min(abs(r.direction.w), _e38);
+    return (acc + vec4((w_7 * t_2), ((w_7 * t_2) * t_2), 0.0, w_7));
 }
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
-    bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
     bool local_12 = false;
     bool local_13 = false;
+    bool local_14 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_9 = (t_1.x == last);
+        local_10 = (t_1.x == last);
     } else {
-        local_9 = true;
+        local_10 = true;
     }
-    bool _e14 = local_9;
+    bool _e14 = local_10;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_11 = (t_1.y == last);
+            local_12 = (t_1.y == last);
         } else {
-            local_11 = true;
+            local_12 = true;
         }
-        bool _e26 = local_11;
-        local_10 = _e26;
+        bool _e26 = local_12;
+        local_11 = _e26;
     } else {
-        local_10 = false;
+        local_11 = false;
     }
-    bool _e28 = local_10;
+    bool _e28 = local_11;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_12 = (t_1.y == last);
+        local_13 = (t_1.y == last);
     } else {
-        local_12 = true;
+        local_13 = true;
     }
-    bool _e49 = local_12;
+    bool _e49 = local_13;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_13 = (t_1.x == last);
+            local_14 = (t_1.x == last);
         } else {
-            local_13 = true;
+            local_14 = true;
         }
-        bool _e67 = local_13;
+        bool _e67 = local_14;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -512,100 +540,106 @@ float hysteresis_for(float change) {
     return ((change > _e17) ? (0.5 * _e12) : _e9);
 }
 
-vec4 gather_rays(uint probe_3, uint lin, uint threads, vec3 direction, bool interior, bool irradiance) {
-    vec4 acc = vec4(0.0);
-    uint start = 0u;
+vec4 gather_rays(uint probe_3, uint lin, uint threads, vec3 direction_1, bool interior, bool irradiance_1) {
+    vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_14 = false;
     bool local_15 = false;
+    uint start = 0u;
+    uint k_4 = 0u;
+    bool local_16 = false;
     uint rays = _group_0_binding_14_cs.rays_per_probe;
-    bool loop_init_1 = true;
-    while(true) {
-        if (!loop_init_1) {
-            uint _e82 = start;
-            start = (_e82 + threads);
+    if (false) {
+        bool loop_init_1 = true;
+        while(true) {
+            if (!loop_init_1) {
+                uint _e27 = k_3;
+                k_3 = (_e27 + 1u);
+            }
+            loop_init_1 = false;
+            uint _e17 = k_3;
+            if ((_e17 < rays)) {
+                local_15 = interior;
+            } else {
+                local_15 = false;
+            }
+            bool _e22 = local_15;
+            if (_e22) {
+            } else {
+                break;
+            }
+            {
+                vec4 _e23 = acc_1;
+                uint _e24 = k_3;
+                CachedRay _e25 = load_ray(probe_3, _e24);
+                vec4 _e26 = accumulate(_e23, direction_1, _e25, irradiance_1);
+                acc_1 = _e26;
+            }
         }
-        loop_init_1 = false;
-        uint _e14 = start;
-        if ((_e14 < rays)) {
+        vec4 _e30 = acc_1;
+        return _e30;
+    }
+    bool loop_init_2 = true;
+    while(true) {
+        if (!loop_init_2) {
+            uint _e72 = start;
+            start = (_e72 + threads);
+        }
+        loop_init_2 = false;
+        uint _e33 = start;
+        if ((_e33 < rays)) {
         } else {
             break;
         }
         {
-            uint _e16 = start;
-            if (((_e16 + lin) < rays)) {
-                uint _e19 = start;
-                cache_ray(probe_3, (_e19 + lin), lin);
+            uint _e35 = start;
+            if (((_e35 + lin) < rays)) {
+                uint _e38 = start;
+                CachedRay _e40 = load_ray(probe_3, (_e38 + lin));
+                cached_direction[lin] = _e40.direction;
+                cached_radiance[lin] = _e40.radiance;
             }
             memoryBarrierShared();
             barrier();
-            uint _e21 = start;
-            uint count = min(threads, (rays - _e21));
-            k_3 = 0u;
-            bool loop_init_2 = true;
+            uint _e47 = start;
+            uint count = min(threads, (rays - _e47));
+            k_4 = 0u;
+            bool loop_init_3 = true;
             while(true) {
-                if (!loop_init_2) {
-                    uint _e79 = k_3;
-                    k_3 = (_e79 + 1u);
+                if (!loop_init_3) {
+                    uint _e69 = k_4;
+                    k_4 = (_e69 + 1u);
                 }
-                loop_init_2 = false;
-                uint _e26 = k_3;
-                if ((_e26 < count)) {
-                    local_14 = interior;
+                loop_init_3 = false;
+                uint _e52 = k_4;
+                if ((_e52 < count)) {
+                    local_16 = interior;
                 } else {
-                    local_14 = false;
+                    local_16 = false;
                 }
-                bool _e31 = local_14;
-                if (_e31) {
+                bool _e57 = local_16;
+                if (_e57) {
                 } else {
                     break;
                 }
                 {
-                    uint _e33 = k_3;
-                    vec4 ray_1 = cached_direction[_e33];
-                    uint _e37 = k_3;
-                    vec4 radiance = cached_radiance[_e37];
-                    float cosine = max(dot(direction, ray_1.xyz), 0.0);
-                    if (!((radiance.w == 0.0))) {
-                        local_15 = (cosine == 0.0);
-                    } else {
-                        local_15 = true;
-                    }
-                    bool _e53 = local_15;
-                    if (_e53) {
-                        continue;
-                    }
-                    if (irradiance) {
-                        if ((ray_1.w >= 0.0)) {
-                            vec4 _e57 = acc;
-                            acc = (_e57 + vec4((radiance.xyz * cosine), cosine));
-                        }
-                    } else {
-                        float _e64 = _group_0_binding_14_cs.distance_exponent;
-                        float w_7 = pow(cosine, _e64);
-                        float _e70 = _group_0_binding_14_cs.max_distance;
-                        float t_2 = min(abs(ray_1.w), _e70);
-                        vec4 _e72 = acc;
-                        acc = (_e72 + vec4((w_7 * t_2), ((w_7 * t_2) * t_2), 0.0, w_7));
-                    }
+                    vec4 _e58 = acc_1;
+                    uint _e60 = k_4;
+                    vec4 _e62 = cached_direction[_e60];
+                    uint _e64 = k_4;
+                    vec4 _e66 = cached_radiance[_e64];
+                    vec4 _e68 = accumulate(_e58, direction_1, CachedRay(_e62, _e66), irradiance_1);
+                    acc_1 = _e68;
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e84 = acc;
-    return _e84;
+    vec4 _e74 = acc_1;
+    return _e74;
 }
 
 void main() {
-    if (gl_LocalInvocationID == uvec3(0u)) {
-        cached_direction = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-        cached_radiance = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-        tile_values = vec4[256](vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0), vec4(0.0));
-    }
-    memoryBarrierShared();
-    barrier();
     uvec3 group = gl_WorkGroupID;
     uvec3 groups = gl_NumWorkGroups;
     uvec3 local = gl_LocalInvocationID;
@@ -648,13 +682,13 @@ void main() {
     uint _e63 = atlas_texel(probe_4, 6u, local.xy);
     uint index = (_e63 * _e61);
     if (interior_1) {
-        bool loop_init_3 = true;
+        bool loop_init_4 = true;
         while(true) {
-            if (!loop_init_3) {
+            if (!loop_init_4) {
                 uint _e79 = k;
                 k = (_e79 + 1u);
             }
-            loop_init_3 = false;
+            loop_init_4 = false;
             uint _e70 = k;
             if ((_e70 < _e61)) {
             } else {
@@ -690,13 +724,13 @@ void main() {
     uvec2 _e135 = border_source(local.xy, 6u);
     vec4 _e143 = tile_values[((_e135.y * TILE) + _e135.x)];
     uvec3 _e145 = encode_words(encoding_4, _e143.xyz);
-    bool loop_init_4 = true;
+    bool loop_init_5 = true;
     while(true) {
-        if (!loop_init_4) {
+        if (!loop_init_5) {
             uint _e156 = k_1;
             k_1 = (_e156 + 1u);
         }
-        loop_init_4 = false;
+        loop_init_5 = false;
         uint _e148 = k_1;
         if ((_e148 < _e61)) {
         } else {

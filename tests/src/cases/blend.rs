@@ -14,7 +14,22 @@ use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 /// then pow (Vulkan: inherited from exp2/log2, a few ULP) and the
 /// hysteresis mix: 64 ULP, or 2^-20 of the map's peak for small values.
 fn map_tolerance(peak: f32) -> Tolerance {
-    Tolerance { ulp: 64, abs: peak * 9.536_743e-7, reason: "ray sums with possible fma, then pow and mix" }
+    Tolerance {
+        ulp: 64,
+        abs: peak * 9.536_743e-7,
+        reason: "ray sums with possible fma, then pow and mix",
+    }
+}
+
+/// Distance weights are cos^50: pow is exp2(50 log2 cos), and the 3 ULP
+/// that Vulkan and GL allow log2 grow 50-fold, so weights carry up to ~150
+/// ULP of relative error (GL shows ~70); their weighted means inherit it.
+fn distance_tolerance(peak: f32) -> Tolerance {
+    Tolerance {
+        ulp: 256,
+        abs: peak * 9.536_743e-7,
+        reason: "cos^50 weights: pow's log2 error times the exponent",
+    }
 }
 
 /// One code step of a packed format, relative to the peak (see trace.rs).
@@ -25,11 +40,19 @@ fn code_step(encoding: Encoding, peak: f32) -> Tolerance {
         Encoding::R11G11B10F => 1.6e-2,
         Encoding::Rgb9e5 => 2.0e-3,
     };
-    Tolerance { ulp: u32::MAX, abs: peak * step, reason: "one code step of the encoding, relative to the peak" }
+    Tolerance {
+        ulp: u32::MAX,
+        abs: peak * step,
+        reason: "one code step of the encoding, relative to the peak",
+    }
 }
 
 fn params(encoding: Encoding, distance_encoding: Encoding, ray_encoding: Encoding) -> VolumeParams {
-    let grid = ProbeGrid { origin: [0.0; 3], spacing: [1.0; 3], counts: [3, 2, 2] };
+    let grid = ProbeGrid {
+        origin: [0.0; 3],
+        spacing: [1.0; 3],
+        counts: [3, 2, 2],
+    };
     // 200 rays: not a multiple of either tile's thread count, so the last
     // chunk of the workgroup cache is partial.
     let settings = VolumeSettings {
@@ -82,7 +105,12 @@ fn decode_distance(params: &VolumeParams, words: &[u32]) -> Vec<f32> {
     } else {
         words
             .iter()
-            .flat_map(|w| [ddgi::reference::encode::f16_to_f32(w & 0xffff), ddgi::reference::encode::f16_to_f32(w >> 16)])
+            .flat_map(|w| {
+                [
+                    ddgi::reference::encode::f16_to_f32(w & 0xffff),
+                    ddgi::reference::encode::f16_to_f32(w >> 16),
+                ]
+            })
             .collect()
     }
 }
@@ -90,48 +118,104 @@ fn decode_distance(params: &VolumeParams, words: &[u32]) -> Vec<f32> {
 fn io(params: &VolumeParams, rays: &[u32], irradiance: &[u32], distance: &[u32]) -> Vec<(u32, Io)> {
     vec![
         (1, Io::Input(BufferKind::Storage, u32_bytes(rays))),
-        (14, Io::Input(BufferKind::Uniform, bytemuck::bytes_of(params).to_vec())),
+        (
+            14,
+            Io::Input(BufferKind::Uniform, bytemuck::bytes_of(params).to_vec()),
+        ),
         (15, Io::InOut(u32_bytes(irradiance))),
         (16, Io::InOut(u32_bytes(distance))),
     ]
 }
 
-pub(crate) fn blend<B: Backend>(gpu: &mut Gpu<'_, B>, distance_map: bool) -> Result<Vec<Check>, String> {
+pub(crate) fn blend<B: Backend>(
+    gpu: &mut Gpu<'_, B>,
+    distance_map: bool,
+) -> Result<Vec<Check>, String> {
     let mut checks = Vec::new();
     let mut rng = Lcg::new(if distance_map { 8 } else { 7 });
     let cases: Vec<(Encoding, Encoding, Encoding, f32)> = if distance_map {
-        vec![(Encoding::F32, Encoding::F32, Encoding::F32, 4.0), (Encoding::F32, Encoding::F16, Encoding::F32, 4.0)]
+        vec![
+            (Encoding::F32, Encoding::F32, Encoding::F32, 4.0),
+            (Encoding::F32, Encoding::F16, Encoding::F32, 4.0),
+        ]
     } else {
-        let mut c: Vec<_> = Encoding::ALL.iter().map(|e| (*e, Encoding::F32, Encoding::F32, 4.0)).collect();
+        let mut c: Vec<_> = Encoding::ALL
+            .iter()
+            .map(|e| (*e, Encoding::F32, Encoding::F32, 4.0))
+            .collect();
         // Radiance 1e5 through R11G11B10F rays and map: saturates, no Inf.
-        c.push((Encoding::R11G11B10F, Encoding::F32, Encoding::R11G11B10F, 1e5));
+        c.push((
+            Encoding::R11G11B10F,
+            Encoding::F32,
+            Encoding::R11G11B10F,
+            1e5,
+        ));
         c
     };
-    let res_of = |p: &VolumeParams| if distance_map { p.distance_res } else { p.irradiance_res };
-    for (encoding, distance_encoding, ray_encoding, bright) in cases {
+    let res_of = |p: &VolumeParams| {
+        if distance_map {
+            p.distance_res
+        } else {
+            p.irradiance_res
+        }
+    };
+    // Both blend variants: rays cached in workgroup memory, and read directly.
+    let variants = cases.iter().flat_map(|c| [(*c, true), (*c, false)]);
+    for ((encoding, distance_encoding, ray_encoding, bright), cache) in variants {
         let mut params = params(encoding, distance_encoding, ray_encoding);
-        gpu.recompile(&[("TILE", f64::from(res_of(&params) + 2))])?;
+        gpu.recompile(&[
+            ("TILE", f64::from(res_of(&params) + 2)),
+            ("CACHE_RAYS", f64::from(u8::from(cache))),
+        ])?;
         let (mut irradiance, mut distance) = empty_maps(&params);
         // A first update (hysteresis 0), then one that blends with it.
         for first in [true, false] {
             params.first_update = u32::from(first);
             let rays = rays(&params, &mut rng, bright);
-            let out = gpu.run_groups(&io(&params, &rays, &irradiance, &distance), groups_2d(params.probe_count()), 1)?;
+            let out = gpu.run_groups(
+                &io(&params, &rays, &irradiance, &distance),
+                groups_2d(params.probe_count()),
+                1,
+            )?;
             if distance_map {
                 twin::blend_distance(&params, &rays, &mut distance);
             } else {
                 twin::blend_irradiance(&params, &rays, &mut irradiance);
             }
-            let label = format!("{encoding:?} map, {ray_encoding:?} rays, {}", if first { "first update" } else { "with hysteresis" });
-            let (got, want) = if distance_map {
-                (decode_distance(&params, &out[1]), decode_distance(&params, &distance))
+            let step = if first {
+                "first update"
             } else {
-                (decode_irradiance(&params, &out[0]), decode_irradiance(&params, &irradiance))
+                "with hysteresis"
+            };
+            let label = format!("{encoding:?} map, {ray_encoding:?} rays, cache {cache}, {step}");
+            let (got, want) = if distance_map {
+                (
+                    decode_distance(&params, &out[1]),
+                    decode_distance(&params, &distance),
+                )
+            } else {
+                (
+                    decode_irradiance(&params, &out[0]),
+                    decode_irradiance(&params, &irradiance),
+                )
             };
             let peak = want.iter().copied().fold(0.0f32, f32::max);
-            let tolerance = if distance_map { code_step(distance_encoding, peak) } else { code_step(encoding, peak) };
-            checks.push(compare_f32(&format!("{label}: texels"), &got, &want, tolerance, |i| format!("texel word {i}")));
-            checks.push(check_finite(&format!("{label}: finite despite NaN/Inf rays"), &got));
+            let tolerance = match (distance_map, distance_encoding) {
+                (true, Encoding::F32) => distance_tolerance(peak),
+                (true, e) => code_step(e, peak),
+                (false, _) => code_step(encoding, peak),
+            };
+            checks.push(compare_f32(
+                &format!("{label}: texels"),
+                &got,
+                &want,
+                tolerance,
+                |i| format!("texel word {i}"),
+            ));
+            checks.push(check_finite(
+                &format!("{label}: finite despite NaN/Inf rays"),
+                &got,
+            ));
             // Continue from the GPU's own map so later steps compare one step each.
             if distance_map {
                 distance = out[1].clone();
@@ -153,18 +237,48 @@ pub(crate) fn blend<B: Backend>(gpu: &mut Gpu<'_, B>, distance_map: bool) -> Res
 /// denormal stall; adaptive hysteresis gets there in ~120 updates).
 const GPU_UPDATES: usize = 300;
 fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
-    let grid = ProbeGrid { origin: [0.0; 3], spacing: [1.0; 3], counts: [1, 1, 1] };
-    let settings = VolumeSettings { rays_per_probe: 64, hysteresis: 0.97, ..Default::default() };
+    let grid = ProbeGrid {
+        origin: [0.0; 3],
+        spacing: [1.0; 3],
+        counts: [1, 1, 1],
+    };
+    let settings = VolumeSettings {
+        rays_per_probe: 64,
+        hysteresis: 0.97,
+        ..Default::default()
+    };
     let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(5, 0));
     gpu.recompile(&[("TILE", f64::from(params.irradiance_res + 2))])?;
-    let constant = |value: f32| -> Vec<u32> { (0..64).flat_map(|_| [value.to_bits(), value.to_bits(), value.to_bits(), 1.0f32.to_bits()]).collect() };
+    let constant = |value: f32| -> Vec<u32> {
+        (0..64)
+            .flat_map(|_| {
+                [
+                    value.to_bits(),
+                    value.to_bits(),
+                    value.to_bits(),
+                    1.0f32.to_bits(),
+                ]
+            })
+            .collect()
+    };
     let mut checks = Vec::new();
-    for (label, start, after) in [("constant input, 300 updates", 2.0f32, 2.0f32), ("light off, 300 updates", 2.0, 0.0)] {
+    for (label, start, after) in [
+        ("constant input, 300 updates", 2.0f32, 2.0f32),
+        ("light off, 300 updates", 2.0, 0.0),
+    ] {
         let (irradiance, distance) = empty_maps(&params);
         params.first_update = 1;
-        let first = gpu.run_groups(&io(&params, &constant(start), &irradiance, &distance), [1, 1, 1], 1)?;
+        let first = gpu.run_groups(
+            &io(&params, &constant(start), &irradiance, &distance),
+            [1, 1, 1],
+            1,
+        )?;
         params.first_update = 0;
-        let out = gpu.run_groups(&io(&params, &constant(after), &first[0], &first[1]), [1, 1, 1], GPU_UPDATES)?;
+        let out = gpu.run_groups(
+            &io(&params, &constant(after), &first[0], &first[1]),
+            [1, 1, 1],
+            GPU_UPDATES,
+        )?;
         let got = decode_irradiance(&params, &out[0]);
         if after > 0.0 {
             // A uniform radiance L gives pi L in every texel, stored as
@@ -173,9 +287,12 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
             let tolerance = Tolerance {
                 ulp: 64,
                 abs: 0.0,
-                reason: "a contracting mix settles within ~1 ULP / (1 - h) = 33 ULP of the fixed point",
+                reason:
+                    "a contracting mix settles within ~1 ULP / (1 - h) = 33 ULP of the fixed point",
             };
-            checks.push(compare_f32(label, &got, &want, tolerance, |i| format!("texel word {i}")));
+            checks.push(compare_f32(label, &got, &want, tolerance, |i| {
+                format!("texel word {i}")
+            }));
         } else {
             // The decay itself, step for step with the twin.
             let mut want_words = first[0].clone();
@@ -183,7 +300,9 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
                 twin::blend_irradiance(&params, &constant(after), &mut want_words);
             }
             let want = decode_irradiance(&params, &want_words);
-            checks.push(compare_f32(label, &got, &want, map_tolerance(start), |i| format!("texel word {i}")));
+            checks.push(compare_f32(label, &got, &want, map_tolerance(start), |i| {
+                format!("texel word {i}")
+            }));
             checks.push(check_finite(&format!("{label}: finite"), &got));
         }
     }

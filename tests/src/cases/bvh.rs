@@ -185,10 +185,12 @@ fn scenarios() -> Vec<(&'static str, SceneBvh, Rays, f32, bool)> {
         );
     }
     // Degenerate triangles, built without validation (which would drop them).
-    let mut mesh = Mesh::default();
-    mesh.positions = vec![[0.0; 3], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.5, 0.5, 0.5]];
-    mesh.triangles = vec![[0, 1, 2], [3, 3, 3], [0, 1, 3]];
-    mesh.materials = vec![0, 0, 0];
+    let mesh = Mesh {
+        positions: vec![[0.0; 3], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0], [0.5, 0.5, 0.5]],
+        triangles: vec![[0, 1, 2], [3, 3, 3], [0, 1, 3]],
+        materials: vec![0, 0, 0],
+        ..Mesh::default()
+    };
     scene.meshes.push(mesh);
     scene.instances.push(Instance {
         mesh: scene.meshes.len() as u32 - 1,

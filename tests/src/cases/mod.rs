@@ -5,6 +5,7 @@ mod blend;
 mod bvh;
 mod encode;
 mod octahedral;
+mod physics;
 mod sfib;
 mod trace;
 
@@ -28,6 +29,9 @@ pub enum CaseId {
     TraceProbeRays,
     BlendIrradiance,
     BlendDistance,
+    PhysicsSkyOnly,
+    PhysicsFurnace,
+    PhysicsClosedBox,
 }
 
 /// What one case found on one backend.
@@ -71,7 +75,7 @@ impl CaseReport {
 }
 
 impl CaseId {
-    pub const ALL: [CaseId; 13] = [
+    pub const ALL: [CaseId; 16] = [
         Self::OctahedralEncode,
         Self::OctahedralDecode,
         Self::OctahedralTexelDirection,
@@ -85,6 +89,9 @@ impl CaseId {
         Self::TraceProbeRays,
         Self::BlendIrradiance,
         Self::BlendDistance,
+        Self::PhysicsSkyOnly,
+        Self::PhysicsFurnace,
+        Self::PhysicsClosedBox,
     ];
 
     pub fn name(self) -> &'static str {
@@ -102,6 +109,9 @@ impl CaseId {
             Self::TraceProbeRays => "trace_probe_rays",
             Self::BlendIrradiance => "blend_irradiance",
             Self::BlendDistance => "blend_distance",
+            Self::PhysicsSkyOnly => "physics_sky_only",
+            Self::PhysicsFurnace => "physics_furnace",
+            Self::PhysicsClosedBox => "physics_closed_box",
         }
     }
 
@@ -120,10 +130,21 @@ impl CaseId {
             Self::TraceProbeRays => kernels::TRACE,
             Self::BlendIrradiance => kernels::BLEND_IRRADIANCE,
             Self::BlendDistance => kernels::BLEND_DISTANCE,
+            // The physics cases run the whole update; named by its first kernel.
+            Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => kernels::TRACE,
         }
     }
 
     pub fn run<B: Backend>(self, backend: &B) -> Result<CaseReport, String> {
+        let physics = match self {
+            Self::PhysicsSkyOnly => Some(physics::sky_only(backend)?),
+            Self::PhysicsFurnace => Some(physics::furnace(backend)?),
+            Self::PhysicsClosedBox => Some(physics::closed_box(backend)?),
+            _ => None,
+        };
+        if let Some((checks, output_bits)) = physics {
+            return Ok(self.report(backend, checks, output_bits));
+        }
         let mut gpu = Gpu::new(backend, self.kernel())?;
         let checks = match self {
             Self::OctahedralEncode => octahedral::encode(&mut gpu)?,
@@ -143,18 +164,29 @@ impl CaseId {
             Self::TraceProbeRays => trace::probe_rays(&mut gpu)?,
             Self::BlendIrradiance => blend::blend(&mut gpu, false)?,
             Self::BlendDistance => blend::blend(&mut gpu, true)?,
+            Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => Vec::new(),
         };
+        let output_bits = std::mem::take(&mut gpu.output_bits);
+        Ok(self.report(backend, checks, output_bits))
+    }
+
+    fn report<B: Backend>(
+        self,
+        backend: &B,
+        checks: Vec<Check>,
+        output_bits: Vec<u32>,
+    ) -> CaseReport {
         let BackendInfo {
             backend, device, ..
         } = backend.info().clone();
-        Ok(CaseReport {
+        CaseReport {
             case: self.name(),
             kernel: self.kernel().to_string(),
             backend,
             device,
             checks,
-            output_bits: gpu.output_bits,
-        })
+            output_bits,
+        }
     }
 }
 
@@ -207,7 +239,12 @@ impl<'b, B: Backend> Gpu<'b, B> {
 
     /// As `run`, with an explicit grid, dispatched `repeats` times in one
     /// submission (each pass sees the previous one's writes).
-    pub fn run_groups(&mut self, io: &[(u32, Io)], groups: [u32; 3], repeats: usize) -> Result<Vec<Vec<u32>>, String> {
+    pub fn run_groups(
+        &mut self,
+        io: &[(u32, Io)],
+        groups: [u32; 3],
+        repeats: usize,
+    ) -> Result<Vec<Vec<u32>>, String> {
         let e = |e: ddgi::BackendError| e.to_string();
         let mut buffers = Vec::new();
         for (binding, item) in io {

@@ -6,11 +6,13 @@ use crate::compare::{compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
 use ddgi::reference::encode::Encoding;
+use ddgi::reference::irradiance::Maps;
 use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};
 use ddgi::shade::ShadeBuffers;
-use ddgi::reference::irradiance::Maps;
-use ddgi::volume::{distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings};
+use ddgi::volume::{
+    distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
+};
 
 /// Shading adds, per light, a sqrt, a division, a dot product and a few
 /// products (each 1 to 2.5 ULP, some fused into fma), then albedo / pi:
@@ -107,17 +109,44 @@ fn grid_for(scene: &Scene) -> ProbeGrid {
 /// The kernel's bindings: its ray buffer, the scene (7..13), the volume and
 /// its maps (14..16).
 fn io(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, words: usize) -> Vec<(u32, Io)> {
-    let storage = |b: &[u8]| Io::Input(BufferKind::Storage, if b.is_empty() { vec![0; 64] } else { b.to_vec() });
+    let storage = |b: &[u8]| {
+        Io::Input(
+            BufferKind::Storage,
+            if b.is_empty() {
+                vec![0; 64]
+            } else {
+                b.to_vec()
+            },
+        )
+    };
     vec![
         (1, Io::Output(4 * words)),
-        (7, Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&bvh.params).to_vec())),
+        (
+            7,
+            Io::Input(
+                BufferKind::Uniform,
+                bytemuck::bytes_of(&bvh.params).to_vec(),
+            ),
+        ),
         (8, storage(bytemuck::cast_slice(&bvh.nodes))),
         (9, storage(bytemuck::cast_slice(&bvh.triangles))),
         (10, storage(bytemuck::cast_slice(&bvh.instances))),
         (11, storage(bytemuck::cast_slice(&shade.materials))),
         (12, storage(bytemuck::cast_slice(&shade.lights))),
-        (13, Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&shade.params).to_vec())),
-        (14, Io::Input(BufferKind::Uniform, bytemuck::bytes_of(maps.params).to_vec())),
+        (
+            13,
+            Io::Input(
+                BufferKind::Uniform,
+                bytemuck::bytes_of(&shade.params).to_vec(),
+            ),
+        ),
+        (
+            14,
+            Io::Input(
+                BufferKind::Uniform,
+                bytemuck::bytes_of(maps.params).to_vec(),
+            ),
+        ),
         (15, storage(bytemuck::cast_slice(maps.irradiance))),
         (16, storage(bytemuck::cast_slice(maps.distance))),
     ]
@@ -137,7 +166,11 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
     for (name, scene, scale) in scenes() {
         let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
         let lit = name.starts_with("cornell with");
-        let encodings: &[Encoding] = if lit { &Encoding::ALL } else { &[Encoding::F32] };
+        let encodings: &[Encoding] = if lit {
+            &Encoding::ALL
+        } else {
+            &[Encoding::F32]
+        };
         let bvh = SceneBvh::build(&scene);
         let shade = ShadeBuffers::from_scene(&scene);
         let grid = grid_for(&scene);
@@ -158,13 +191,25 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 }
                 params.bounce = u32::from(bounce);
                 params.first_update = u32::from(!bounce);
-                let maps = Maps { params: &params, irradiance: &irradiance, distance: &distance };
+                let maps = Maps {
+                    params: &params,
+                    irradiance: &irradiance,
+                    distance: &distance,
+                };
                 let rays = twin::trace_all(&bvh, &shade, &maps);
                 let stride = ray_stride(encoding);
-                let out = gpu.run(&io(&bvh, &shade, &maps, rays.len() * stride), rays.len() as u32)?;
+                let out = gpu.run(
+                    &io(&bvh, &shade, &maps, rays.len() * stride),
+                    rays.len() as u32,
+                )?;
                 let expected = twin::ray_buffer(&rays, encoding);
-                let label = format!("{name} ({encoding:?}{})", if bounce { ", bounce" } else { "" });
-                checks.extend(compare_rays(&label, &out[0], &expected, &rays, encoding, scale));
+                let label = format!(
+                    "{name} ({encoding:?}{})",
+                    if bounce { ", bounce" } else { "" }
+                );
+                checks.extend(compare_rays(
+                    &label, &out[0], &expected, &rays, encoding, scale,
+                ));
                 let mut blended = params;
                 blended.first_update = 1;
                 ddgi::reference::blend::blend_irradiance(&blended, &expected, &mut irradiance);
