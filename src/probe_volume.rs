@@ -44,6 +44,13 @@ pub enum VolumeError {
         bytes: u64,
         source: BackendError,
     },
+    #[error("point {index}: {what} {value:?} must be finite{unit}")]
+    BadPoint {
+        index: usize,
+        what: &'static str,
+        value: [f32; 3],
+        unit: &'static str,
+    },
     #[error(transparent)]
     Kernel(#[from] KernelError),
     #[error(transparent)]
@@ -408,6 +415,26 @@ impl<B: Backend> ProbeVolume<B> {
     ) -> Result<Vec<[f32; 3]>, VolumeError> {
         if points.is_empty() {
             return Ok(Vec::new());
+        }
+        // The shader stays finite for a zero normal; the host refuses one.
+        for (index, (p, n, v)) in points.iter().enumerate() {
+            let length = |x: &[f32; 3]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+            for (what, value, unit) in [
+                ("position", p, false),
+                ("normal", n, true),
+                ("view direction", v, true),
+            ] {
+                let finite = value.iter().all(|c| c.is_finite());
+                if !finite || (unit && (length(value) - 1.0).abs() > 1e-3) {
+                    let unit = if unit { " and of unit length" } else { "" };
+                    return Err(VolumeError::BadPoint {
+                        index,
+                        what,
+                        value: *value,
+                        unit,
+                    });
+                }
+            }
         }
         let mut bytes = Vec::with_capacity(48 * points.len());
         for (p, n, v) in points {

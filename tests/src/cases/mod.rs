@@ -4,6 +4,7 @@
 mod blend;
 mod bvh;
 mod encode;
+mod gather;
 mod octahedral;
 mod physics;
 mod sfib;
@@ -29,6 +30,7 @@ pub enum CaseId {
     TraceProbeRays,
     BlendIrradiance,
     BlendDistance,
+    Gather,
     PhysicsSkyOnly,
     PhysicsFurnace,
     PhysicsClosedBox,
@@ -75,7 +77,7 @@ impl CaseReport {
 }
 
 impl CaseId {
-    pub const ALL: [CaseId; 16] = [
+    pub const ALL: [CaseId; 17] = [
         Self::OctahedralEncode,
         Self::OctahedralDecode,
         Self::OctahedralTexelDirection,
@@ -89,6 +91,7 @@ impl CaseId {
         Self::TraceProbeRays,
         Self::BlendIrradiance,
         Self::BlendDistance,
+        Self::Gather,
         Self::PhysicsSkyOnly,
         Self::PhysicsFurnace,
         Self::PhysicsClosedBox,
@@ -109,6 +112,7 @@ impl CaseId {
             Self::TraceProbeRays => "trace_probe_rays",
             Self::BlendIrradiance => "blend_irradiance",
             Self::BlendDistance => "blend_distance",
+            Self::Gather => "gather",
             Self::PhysicsSkyOnly => "physics_sky_only",
             Self::PhysicsFurnace => "physics_furnace",
             Self::PhysicsClosedBox => "physics_closed_box",
@@ -130,6 +134,7 @@ impl CaseId {
             Self::TraceProbeRays => kernels::TRACE,
             Self::BlendIrradiance => kernels::BLEND_IRRADIANCE,
             Self::BlendDistance => kernels::BLEND_DISTANCE,
+            Self::Gather => kernels::GATHER,
             // The physics cases run the whole update; named by its first kernel.
             Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => kernels::TRACE,
         }
@@ -164,6 +169,7 @@ impl CaseId {
             Self::TraceProbeRays => trace::probe_rays(&mut gpu)?,
             Self::BlendIrradiance => blend::blend(&mut gpu, false)?,
             Self::BlendDistance => blend::blend(&mut gpu, true)?,
+            Self::Gather => gather::gather(&mut gpu)?,
             Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => Vec::new(),
         };
         let output_bits = std::mem::take(&mut gpu.output_bits);

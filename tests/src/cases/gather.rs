@@ -1,0 +1,200 @@
+//! Conformance of kernels/gather.wgsl and lib/irradiance.wgsl against
+//! src/reference/irradiance.rs, on synthetic maps built to reach every
+//! branch of the weights.
+
+use super::trace::empty_maps;
+use super::{as_f32, f32_bytes, u32_bytes, Gpu, Io, Lcg};
+use crate::compare::{check_finite, compare_f32, Check, Tolerance};
+use ddgi::backend::{Backend, BufferKind};
+use ddgi::reference::encode::Encoding;
+use ddgi::reference::irradiance::{self as twin, Maps};
+use ddgi::volume::{distance_words, ray_rotation, Bias, ProbeGrid, VolumeParams, VolumeSettings};
+
+/// The result is (sum w e / sum w)^gamma: e carries ~30 roundings
+/// (bilinear taps, wrap, Chebyshev's ratio and cube, the crush, two 8-term
+/// sums, a division), some fused on the GPU, and the power 5 multiplies
+/// relative error by 5: 256 ULP, or 2^-20 of the largest result.
+fn tolerance(peak: f32) -> Tolerance {
+    Tolerance {
+        ulp: 256,
+        abs: peak * 9.536_743e-7,
+        reason: "~30 roundings, then x^5 multiplies relative error by 5",
+    }
+}
+
+fn params(encoding: Encoding, bias: Bias) -> VolumeParams {
+    let grid = ProbeGrid {
+        origin: [0.0; 3],
+        spacing: [2.0; 3],
+        counts: [3, 3, 3],
+    };
+    let settings = VolumeSettings {
+        irradiance_encoding: encoding,
+        bias,
+        ..Default::default()
+    };
+    VolumeParams::new(&grid, &settings, &ray_rotation(2, 0))
+}
+
+/// Random maps; probe 0 has a constant distance map with mean = 1 and
+/// mean square = 1 (variance exactly 0). `short`: every mean 0.01, so
+/// every probe looks occluded and all 8 weights are crushed toward 0.
+fn maps(
+    params: &VolumeParams,
+    rng: &mut Lcg,
+    short: bool,
+    brightness: f32,
+) -> (Vec<u32>, Vec<u32>) {
+    let (mut irradiance, mut distance) = empty_maps(params);
+    let e = params.irradiance_encoding();
+    for texel in irradiance.chunks_mut(e.words()) {
+        let value = [0, 1, 2].map(|_| brightness * (0.5 + rng.next_signed().abs()));
+        texel.copy_from_slice(&e.encode(value)[..e.words()]);
+    }
+    let words = distance_words(params.distance_encoding());
+    let (dw, dh) = params.atlas_size(params.distance_res);
+    for i in 0..(dw * dh) as usize {
+        let mean = if short {
+            0.01
+        } else {
+            0.3 + 2.0 * rng.next_signed().abs()
+        };
+        let square = mean * mean
+            + if short {
+                1e-6
+            } else {
+                0.2 * rng.next_signed().abs()
+            };
+        distance[i * words] = mean.to_bits();
+        distance[i * words + 1] = square.to_bits();
+    }
+    let res = params.distance_res;
+    for y in 0..res + 2 {
+        for x in 0..res + 2 {
+            let i = params.atlas_texel(0, res, [x, y]) as usize * words;
+            distance[i] = 1.0f32.to_bits();
+            distance[i + 1] = 1.0f32.to_bits();
+        }
+    }
+    (irradiance, distance)
+}
+
+fn unit(v: [f32; 3]) -> [f32; 3] {
+    let l = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    v.map(|c| c / l)
+}
+
+/// (position, normal, view): the hard points first, then random ones.
+fn points(rng: &mut Lcg) -> Vec<([f32; 3], [f32; 3], [f32; 3])> {
+    let up = [0.0, 1.0, 0.0];
+    let mut p = vec![
+        ([2.0, 2.0, 2.0], up, [0.0, 0.0, 1.0]), // exactly on probe 13
+        ([1.0, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]), // r == mean of probe 0
+        ([1.001, 0.0, 0.0], [-1.0, 0.0, 0.0], [0.0, 1.0, 0.0]), // just beyond it
+        ([-5.0, 7.0, 30.0], up, up),            // outside: clamped
+        ([1.0, 1.0, 1.0], [0.0; 3], up),        // normal of length 0
+        ([3.0, 1.0, 2.5], up, [0.0; 3]),        // view of length 0
+    ];
+    for _ in 0..512 {
+        let pos = [0, 1, 2].map(|_| 2.0 + 2.2 * rng.next_signed());
+        let n = unit([rng.next_signed(), rng.next_signed(), rng.next_signed()]);
+        let v = unit([rng.next_signed(), rng.next_signed(), rng.next_signed()]);
+        p.push((pos, n, v));
+    }
+    p
+}
+
+pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
+    let mut rng = Lcg::new(9);
+    let points = points(&mut rng);
+    let mut input = Vec::new();
+    for (p, n, v) in &points {
+        for x in [p, n, v] {
+            input.extend_from_slice(x);
+            input.push(0.0);
+        }
+    }
+    let runs = [
+        (
+            "no bias",
+            Encoding::F32,
+            Bias::NormalView {
+                normal: 0.0,
+                view: 0.0,
+            },
+            false,
+            1.0,
+        ),
+        (
+            "self-shadow bias",
+            Encoding::F32,
+            Bias::SelfShadow { k: 0.3 },
+            false,
+            1.0,
+        ),
+        (
+            "normal and view bias",
+            Encoding::F16,
+            Bias::NormalView {
+                normal: 0.2,
+                view: 0.2,
+            },
+            false,
+            1.0,
+        ),
+        (
+            "all weights crushed",
+            Encoding::F32,
+            Bias::SelfShadow { k: 0.3 },
+            true,
+            1.0,
+        ),
+        // Stored E^(1/5) near 10: E near 1e5 through R11G11B10F.
+        (
+            "1e5 in R11G11B10F",
+            Encoding::R11G11B10F,
+            Bias::SelfShadow { k: 0.3 },
+            false,
+            10.0,
+        ),
+    ];
+    let mut checks = Vec::new();
+    for (name, encoding, bias, short, brightness) in runs {
+        let params = params(encoding, bias);
+        let (irradiance, distance) = maps(&params, &mut rng, short, brightness);
+        let io = vec![
+            (0, Io::Input(BufferKind::Storage, f32_bytes(&input))),
+            (1, Io::Output(16 * points.len())),
+            (
+                14,
+                Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&params).to_vec()),
+            ),
+            (15, Io::Input(BufferKind::Storage, u32_bytes(&irradiance))),
+            (16, Io::Input(BufferKind::Storage, u32_bytes(&distance))),
+        ];
+        let out = gpu.run(&io, points.len() as u32)?;
+        let got: Vec<f32> = as_f32(&out[0])
+            .chunks(4)
+            .flat_map(|c| [c[0], c[1], c[2]])
+            .collect();
+        let maps = Maps {
+            params: &params,
+            irradiance: &irradiance,
+            distance: &distance,
+        };
+        let want: Vec<f32> = points
+            .iter()
+            .flat_map(|(p, n, v)| twin::irradiance(&maps, *p, *n, *v))
+            .collect();
+        let peak = want.iter().copied().fold(0.0f32, f32::max);
+        checks.push(compare_f32(
+            &format!("{name}: irradiance"),
+            &got,
+            &want,
+            tolerance(peak),
+            |i| format!("point {}", i / 3),
+        ));
+        checks.push(check_finite(&format!("{name}: finite"), &got));
+    }
+    Ok(checks)
+}
