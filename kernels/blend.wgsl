@@ -60,7 +60,7 @@ fn accumulate(acc: vec4f, direction: vec3f, r: CachedRay, irradiance: bool) -> v
         return acc;
     }
     let w = pow(cosine, volume.distance_exponent);
-    let t = min(abs(r.direction.w), volume.max_distance);
+    let t = min(abs(r.direction.w), volume.distance_clamp);
     return acc + vec4f(w * t, w * t * t, 0.0, w);
 }
 
@@ -195,7 +195,7 @@ fn blend_distance(
         if acc.w > 0.0 {
             value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0));
         } else if volume.first_update != 0u {
-            value = vec2f(volume.max_distance, volume.max_distance * volume.max_distance);
+            value = vec2f(volume.distance_clamp, volume.distance_clamp * volume.distance_clamp);
         }
         tile_values[lin] = vec4f(value, 0.0, 0.0);
     }

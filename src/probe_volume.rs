@@ -150,7 +150,8 @@ fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
     if !matches!(s.distance_encoding, Encoding::F32 | Encoding::F16) {
         return Err(VolumeError::DistanceEncoding(s.distance_encoding));
     }
-    let checks: [(&'static str, f32, bool, &'static str); 5] = [
+    let positive = |d: Option<f32>| d.is_none_or(|d| d.is_finite() && d > 0.0);
+    let checks: [(&'static str, f32, bool, &'static str); 6] = [
         (
             "hysteresis",
             s.hysteresis,
@@ -178,7 +179,13 @@ fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
         (
             "max distance",
             s.max_distance.unwrap_or(1.0),
-            s.max_distance.is_none_or(|d| d.is_finite() && d > 0.0),
+            positive(s.max_distance),
+            "must be finite and > 0",
+        ),
+        (
+            "distance clamp",
+            s.distance_clamp.unwrap_or(1.0),
+            positive(s.distance_clamp),
             "must be finite and > 0",
         ),
     ];

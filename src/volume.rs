@@ -54,8 +54,12 @@ pub struct VolumeSettings {
     /// The first rays of each probe: an unrotated set that relocation and
     /// classification read.
     pub fixed_rays: u32,
-    /// Misses report this distance; None: 1.5 x the cell diagonal.
+    /// How far probe rays trace (misses report this distance); None:
+    /// unbounded (1e30 m), so every probe that can see the sky does.
     pub max_distance: Option<f32>,
+    /// Hit distances are clamped to this in the distance maps, so far
+    /// surfaces do not swamp the variance; None: 1.5 x the cell diagonal.
+    pub distance_clamp: Option<f32>,
     pub ray_encoding: Encoding,
     pub irradiance_res: u32,
     pub distance_res: u32,
@@ -85,6 +89,7 @@ impl Default for VolumeSettings {
             rays_per_probe: 256,
             fixed_rays: 32,
             max_distance: None,
+            distance_clamp: None,
             ray_encoding: Encoding::F32,
             irradiance_res: 6,
             distance_res: 14,
@@ -102,7 +107,7 @@ impl Default for VolumeSettings {
     }
 }
 
-/// 160 bytes, as `VolumeParams` in lib/volume.wgsl (a uniform).
+/// 176 bytes, as `VolumeParams` in lib/volume.wgsl (a uniform).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct VolumeParams {
@@ -130,6 +135,8 @@ pub struct VolumeParams {
     pub adaptive_threshold: f32,
     pub bounce: u32,
     pub ray_encoding: u32,
+    pub distance_clamp: f32,
+    pub pad: [u32; 3],
 }
 
 impl VolumeParams {
@@ -145,7 +152,7 @@ impl VolumeParams {
             spacing: grid.spacing,
             fixed_rays: s.fixed_rays,
             counts: grid.counts,
-            max_distance: s.max_distance.unwrap_or(1.5 * grid.cell_diagonal()),
+            max_distance: s.max_distance.unwrap_or(1e30),
             irradiance_res: s.irradiance_res,
             distance_res: s.distance_res,
             irradiance_encoding: encoding_id(s.irradiance_encoding),
@@ -162,6 +169,8 @@ impl VolumeParams {
             adaptive_threshold: s.adaptive_threshold,
             bounce: 0,
             ray_encoding: encoding_id(s.ray_encoding),
+            distance_clamp: s.distance_clamp.unwrap_or(1.5 * grid.cell_diagonal()),
+            pad: [0; 3],
         }
     }
 
@@ -301,7 +310,7 @@ mod tests {
 
     #[test]
     fn params_match_the_wgsl_layout() {
-        assert_eq!(std::mem::size_of::<VolumeParams>(), 160);
+        assert_eq!(std::mem::size_of::<VolumeParams>(), 176);
     }
 
     #[test]

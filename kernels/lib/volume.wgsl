@@ -40,6 +40,11 @@ struct VolumeParams {
     bounce: u32,
     // Encoding of the radiance in the ray buffer.
     ray_encoding: u32,
+    // Hit distances are clamped to this in the distance maps.
+    distance_clamp: f32,
+    pad0: u32,
+    pad1: u32,
+    pad2: u32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;

@@ -82,7 +82,7 @@ fn gather(
             }
         } else {
             let w = cosine.powf(params.distance_exponent);
-            let t = distance.abs().min(params.max_distance);
+            let t = distance.abs().min(params.distance_clamp);
             acc[0] += w * t;
             acc[1] += w * t * t;
             acc[3] += w;
@@ -172,8 +172,8 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
                     ];
                 } else if params.first_update != 0 {
                     value = [
-                        params.max_distance,
-                        params.max_distance * params.max_distance,
+                        params.distance_clamp,
+                        params.distance_clamp * params.distance_clamp,
                     ];
                 }
                 values[(y * tile + x) as usize] = value;

@@ -3,12 +3,14 @@
 //!   translate [--check]   write (or check) kernels/out/ and validate it
 //!   conform               every kernel x every backend vs the CPU twin
 //!   bench trace           probe-ray throughput per backend (release build)
+//!   eval --scene S --points P.json   converged irradiance at points, as JSON
 //!   test                  install/check tools, then the whole suite
 //!   demo                  the main job (arrives with the demo issue)
 //!   scene info <target>   a built-in scene's or a glTF file's contents
 
 mod bench;
 mod conform;
+mod eval;
 mod scene;
 mod tools;
 mod translate;
@@ -22,12 +24,13 @@ fn main() -> ExitCode {
         Some("translate") => translate::run(rest.contains(&"--check")),
         Some("conform") => conform::run(),
         Some("bench") => bench::run(&rest),
+        Some("eval") => eval::run(&rest),
         Some("test") => tools::test(),
         Some("demo") => demo(),
         Some("scene") => scene::run(&rest),
         _ => {
             eprintln!(
-                "usage: cargo xtask <translate [--check] | conform | bench trace | test | demo | \
+                "usage: cargo xtask <translate [--check] | conform | bench trace | eval --scene S --points P | test | demo | \
                  scene info <builtin name | file.gltf | file.glb>>"
             );
             return ExitCode::from(2);

@@ -14,16 +14,11 @@ pub fn run(args: &[&str]) -> Result<(), String> {
 }
 
 /// A built-in scene by name, else a glTF file by path.
-fn resolve(target: &str) -> Result<(Scene, Vec<String>), String> {
+pub fn resolve(target: &str) -> Result<(Scene, Vec<String>), String> {
     if let Some(scene) = builtin::by_name(target) {
         return Ok((scene, Vec::new()));
     }
     let path = Path::new(target);
-    if builtin::NAMES.contains(&target) && !path.exists() {
-        return Err(format!(
-            "built-in scene `{target}` is listed but not built yet"
-        ));
-    }
     let is_gltf = matches!(
         path.extension()
             .and_then(|e| e.to_str())

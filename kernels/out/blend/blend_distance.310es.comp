@@ -29,6 +29,10 @@ struct VolumeParams {
     float adaptive_threshold;
     uint bounce;
     uint ray_encoding;
+    float distance_clamp;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
 };
 struct CachedRay {
     vec4 direction;
@@ -333,7 +337,7 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
     }
     float _e31 = _group_0_binding_14_cs.distance_exponent;
     float w_7 = pow(cosine, _e31);
-    float _e38 = _group_0_binding_14_cs.max_distance;
+    float _e38 = _group_0_binding_14_cs.distance_clamp;
     float t_2 = min(abs(r.direction.w), _e38);
     return (acc + vec4((w_7 * t_2), ((w_7 * t_2) * t_2), 0.0, w_7));
 }
@@ -559,9 +563,9 @@ void main() {
         } else {
             uint _e100 = _group_0_binding_14_cs.first_update;
             if ((_e100 != 0u)) {
-                float _e105 = _group_0_binding_14_cs.max_distance;
-                float _e108 = _group_0_binding_14_cs.max_distance;
-                float _e111 = _group_0_binding_14_cs.max_distance;
+                float _e105 = _group_0_binding_14_cs.distance_clamp;
+                float _e108 = _group_0_binding_14_cs.distance_clamp;
+                float _e111 = _group_0_binding_14_cs.distance_clamp;
                 value = vec2(_e105, (_e108 * _e111));
             }
         }

@@ -33,6 +33,10 @@ struct VolumeParams {
     float adaptive_threshold;
     uint bounce;
     uint ray_encoding;
+    float distance_clamp;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
 };
 typedef uint type_8[1];
 struct type_10 {
@@ -403,7 +407,7 @@ metal::float4 accumulate(
     }
     float _e31 = volume.distance_exponent;
     float w_7 = metal::pow(cosine, _e31);
-    float _e38 = volume.max_distance;
+    float _e38 = volume.distance_clamp;
     float t_2 = metal::min(metal::abs(r.direction.w), _e38);
     return acc + metal::float4(w_7 * t_2, (w_7 * t_2) * t_2, 0.0, w_7);
 }
@@ -664,9 +668,9 @@ struct blend_distanceInput {
         } else {
             uint _e100 = volume.first_update;
             if (_e100 != 0u) {
-                float _e105 = volume.max_distance;
-                float _e108 = volume.max_distance;
-                float _e111 = volume.max_distance;
+                float _e105 = volume.distance_clamp;
+                float _e108 = volume.distance_clamp;
+                float _e111 = volume.distance_clamp;
                 value = metal::float2(_e105, _e108 * _e111);
             }
         }

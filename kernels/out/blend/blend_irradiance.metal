@@ -33,6 +33,10 @@ struct VolumeParams {
     float adaptive_threshold;
     uint bounce;
     uint ray_encoding;
+    float distance_clamp;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
 };
 typedef uint type_9[1];
 struct type_11 {
@@ -563,7 +567,7 @@ metal::float4 accumulate(
     }
     float _e31 = volume.distance_exponent;
     float w_7 = metal::pow(cosine, _e31);
-    float _e38 = volume.max_distance;
+    float _e38 = volume.distance_clamp;
     float t_2 = metal::min(metal::abs(r.direction.w), _e38);
     return acc + metal::float4(w_7 * t_2, (w_7 * t_2) * t_2, 0.0, w_7);
 }

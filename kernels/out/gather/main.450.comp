@@ -27,6 +27,10 @@ struct VolumeParams {
     float adaptive_threshold;
     uint bounce;
     uint ray_encoding;
+    float distance_clamp;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
 };
 const uint F32_SIGN = 2147483648u;
 const uint F32_EXPONENT = 2139095040u;

@@ -35,6 +35,10 @@ struct VolumeParams {
     float adaptive_threshold;
     uint bounce;
     uint ray_encoding;
+    float distance_clamp;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
 };
 typedef uint type_8[1];
 typedef metal::float4 type_10[1];

@@ -91,6 +91,10 @@ struct VolumeParams {
     float adaptive_threshold;
     uint bounce;
     uint ray_encoding;
+    float distance_clamp;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
 };
 typedef uint type_15[1];
 struct ShadeMaterial {

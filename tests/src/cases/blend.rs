@@ -61,7 +61,7 @@ fn params(encoding: Encoding, distance_encoding: Encoding, ray_encoding: Encodin
         distance_encoding,
         ray_encoding,
         hysteresis: 0.9,
-        max_distance: Some(6.0),
+        distance_clamp: Some(6.0),
         ..Default::default()
     };
     VolumeParams::new(&grid, &settings, &ray_rotation(3, 1))

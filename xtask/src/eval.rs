@@ -1,0 +1,190 @@
+//! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
+//! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
+//! [--hysteresis h] [--sky r,g,b]`: converge a volume over the scene and
+//! print, as JSON, the irradiance (W/m^2, pi convention) at each point.
+//!
+//! points.json is a list of {"p": [x, y, z], "n": [x, y, z]}; the output is
+//! the same list with "E": [r, g, b] added. The viewer is taken along the
+//! normal (v = n). By default the volume's cells span the scene bounds
+//! (probes at cell centres), the sky is black for files and the built-in
+//! scene's own for built-ins. glTF units: a directional light gives
+//! irradiance = color x intensity, a point light intensity = color x
+//! intensity (W/sr), emission is emissiveFactor x strength (radiance).
+
+use ddgi::backend::Backend;
+use ddgi::probe_volume::ProbeVolume;
+use ddgi::scene::{builtin, Scene, Sky};
+use ddgi::volume::{ProbeGrid, VolumeSettings};
+use ddgi_conformance::{OnBackend, Target};
+use serde_json::{json, Value};
+
+struct Options {
+    scene: String,
+    points: String,
+    updates: u32,
+    backend: Target,
+    probes: [u32; 3],
+    rays: u32,
+    hysteresis: f32,
+    sky: Option<[f32; 3]>,
+}
+
+const USAGE: &str = "usage: cargo xtask eval --scene <builtin | file.gltf> --points points.json \
+    [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R] [--hysteresis h] [--sky r,g,b]";
+
+fn triple<T: std::str::FromStr>(s: &str) -> Result<[T; 3], String> {
+    let parts: Vec<T> = s
+        .split(',')
+        .map(|p| p.trim().parse().map_err(|_| format!("bad number in `{s}`")))
+        .collect::<Result<_, _>>()?;
+    <[T; 3]>::try_from(parts).map_err(|_| format!("`{s}`: expected three comma-separated numbers"))
+}
+
+fn parse(args: &[&str]) -> Result<Options, String> {
+    let mut o = Options {
+        scene: String::new(),
+        points: String::new(),
+        updates: 48,
+        backend: Target::WgpuVulkanWgsl,
+        probes: [6, 6, 6],
+        rays: 128,
+        hysteresis: 0.85,
+        sky: None,
+    };
+    let mut it = args.iter();
+    while let Some(flag) = it.next() {
+        let mut value = || {
+            it.next()
+                .copied()
+                .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))
+        };
+        match *flag {
+            "--scene" => o.scene = value()?.into(),
+            "--points" => o.points = value()?.into(),
+            "--updates" => o.updates = value()?.parse().map_err(|_| "bad --updates")?,
+            "--rays" => o.rays = value()?.parse().map_err(|_| "bad --rays")?,
+            "--hysteresis" => o.hysteresis = value()?.parse().map_err(|_| "bad --hysteresis")?,
+            "--probes" => o.probes = triple(value()?)?,
+            "--sky" => o.sky = Some(triple(value()?)?),
+            "--backend" => {
+                let name = value()?;
+                o.backend = *Target::ALL
+                    .iter()
+                    .find(|t| t.name() == name)
+                    .ok_or_else(|| {
+                        let names: Vec<_> = Target::ALL.iter().map(|t| t.name()).collect();
+                        format!("unknown backend `{name}`: one of {}", names.join(", "))
+                    })?;
+            }
+            other => return Err(format!("unknown option `{other}`\n{USAGE}")),
+        }
+    }
+    if o.scene.is_empty() || o.points.is_empty() {
+        return Err(USAGE.into());
+    }
+    Ok(o)
+}
+
+type Point = ([f32; 3], [f32; 3], [f32; 3]);
+
+fn read_points(path: &str) -> Result<(Vec<Value>, Vec<Point>), String> {
+    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
+    let list: Vec<Value> = serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?;
+    let mut points = Vec::new();
+    for (i, item) in list.iter().enumerate() {
+        let get = |key: &str| -> Result<[f32; 3], String> {
+            let v: Vec<f32> = item
+                .get(key)
+                .and_then(Value::as_array)
+                .map(|a| {
+                    a.iter()
+                        .filter_map(Value::as_f64)
+                        .map(|x| x as f32)
+                        .collect()
+                })
+                .unwrap_or_default();
+            <[f32; 3]>::try_from(v)
+                .map_err(|_| format!("{path}: point {i}: \"{key}\" must be three numbers"))
+        };
+        let (p, n) = (get("p")?, get("n")?);
+        let length = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
+        if length.is_nan() || length <= 0.0 {
+            return Err(format!("{path}: point {i}: normal {n:?} has no direction"));
+        }
+        let n = n.map(|c| c / length);
+        points.push((p, n, n));
+    }
+    Ok((list, points))
+}
+
+struct Eval<'a> {
+    scene: &'a Scene,
+    grid: ProbeGrid,
+    settings: VolumeSettings,
+    updates: u32,
+    points: &'a [Point],
+}
+
+impl OnBackend for Eval<'_> {
+    type Output = Result<Vec<[f32; 3]>, String>;
+    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+        let mut volume = ProbeVolume::new(backend, self.scene, self.grid, self.settings)
+            .map_err(|e| e.to_string())?;
+        for _ in 0..self.updates {
+            volume.update(backend).map_err(|e| e.to_string())?;
+        }
+        volume
+            .gather(backend, self.points)
+            .map_err(|e| e.to_string())
+    }
+}
+
+pub fn run(args: &[&str]) -> Result<(), String> {
+    let o = parse(args)?;
+    let (mut scene, warnings) = crate::scene::resolve(&o.scene)?;
+    for w in &warnings {
+        eprintln!("warning: {w}");
+    }
+    if let Some(l) = o.sky {
+        scene.sky = Sky::Uniform(l);
+    } else if builtin::by_name(&o.scene).is_none() {
+        scene.sky = Sky::BLACK;
+    }
+    let (scene, _) = scene.validate().map_err(|e| format!("{}: {e}", o.scene))?;
+    let (lo, hi) = scene.bounds().unwrap_or(([-1.0; 3], [1.0; 3]));
+    // Cells span the bounds; probes sit at cell centres, off the walls.
+    let spacing: [f32; 3] =
+        std::array::from_fn(|k| ((hi[k] - lo[k]) / o.probes[k] as f32).max(1e-3));
+    let grid = ProbeGrid {
+        origin: std::array::from_fn(|k| lo[k] + 0.5 * spacing[k]),
+        spacing,
+        counts: o.probes,
+    };
+    let settings = VolumeSettings {
+        rays_per_probe: o.rays,
+        hysteresis: o.hysteresis,
+        ..Default::default()
+    };
+    let (list, points) = read_points(&o.points)?;
+    let job = Eval {
+        scene: &scene,
+        grid,
+        settings,
+        updates: o.updates,
+        points: &points,
+    };
+    let irradiance = o.backend.open(job).map_err(|e| e.to_string())??;
+    let out: Vec<Value> = list
+        .into_iter()
+        .zip(irradiance)
+        .map(|(mut item, e)| {
+            item["E"] = json!(e);
+            item
+        })
+        .collect();
+    println!(
+        "{}",
+        serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
+    );
+    Ok(())
+}
