@@ -90,9 +90,29 @@ fn hysteresis_for(change: f32) -> f32 {
     return select(volume.hysteresis, 0.5 * volume.hysteresis, change > volume.adaptive_threshold);
 }
 
+// One thread's texel of the tile: interior texels (1..res) own an
+// octahedral direction; border texels only copy at the end.
+struct TileThread {
+    res: u32,
+    lin: u32,
+    interior: bool,
+    direction: vec3f,
+}
+
+fn tile_thread(local: vec3u) -> TileThread {
+    let res = TILE - 2u;
+    let interior = local.x >= 1u && local.x <= res && local.y >= 1u && local.y <= res;
+    let texel = min(max(local.xy, vec2u(1u)), vec2u(res)) - vec2u(1u);
+    return TileThread(res, local.y * TILE + local.x, interior, oct_texel_direction(texel, res));
+}
+
 // Accumulate every ray of `probe` into this thread's texel direction:
 // (sum of weighted values, weight sum). Called in uniform control flow.
-fn gather_rays(probe: u32, lin: u32, threads: u32, direction: vec3f, interior: bool, irradiance: bool) -> vec4f {
+fn gather_rays(probe: u32, t: TileThread, irradiance: bool) -> vec4f {
+    let lin = t.lin;
+    let threads = TILE * TILE;
+    let direction = t.direction;
+    let interior = t.interior;
     var acc = vec4f(0.0);
     let rays = volume.rays_per_probe;
     if !CACHE_RAYS {
@@ -128,12 +148,11 @@ fn blend_irradiance(
     if probe >= volume_probe_count() {
         return;
     }
-    let res = TILE - 2u;
-    let lin = local.y * TILE + local.x;
-    let interior = local.x >= 1u && local.x <= res && local.y >= 1u && local.y <= res;
-    let texel = min(max(local.xy, vec2u(1u)), vec2u(res)) - vec2u(1u);
-    let direction = oct_texel_direction(texel, res);
-    let acc = gather_rays(probe, lin, TILE * TILE, direction, interior, true);
+    let thread = tile_thread(local);
+    let res = thread.res;
+    let lin = thread.lin;
+    let interior = thread.interior;
+    let acc = gather_rays(probe, thread, true);
     let encoding = volume.irradiance_encoding;
     let words = encoding_words(encoding);
     let index = atlas_texel(probe, res, local.xy) * words;
@@ -176,12 +195,11 @@ fn blend_distance(
     if probe >= volume_probe_count() {
         return;
     }
-    let res = TILE - 2u;
-    let lin = local.y * TILE + local.x;
-    let interior = local.x >= 1u && local.x <= res && local.y >= 1u && local.y <= res;
-    let texel = min(max(local.xy, vec2u(1u)), vec2u(res)) - vec2u(1u);
-    let direction = oct_texel_direction(texel, res);
-    let acc = gather_rays(probe, lin, TILE * TILE, direction, interior, false);
+    let thread = tile_thread(local);
+    let res = thread.res;
+    let lin = thread.lin;
+    let interior = thread.interior;
+    let acc = gather_rays(probe, thread, false);
     let words = distance_words(volume.distance_encoding);
     let index = atlas_texel(probe, res, local.xy) * words;
     if interior {

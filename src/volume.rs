@@ -265,13 +265,18 @@ pub fn ray_rotation(seed: u64, update: u64) -> Mat3 {
     let (u1, u2, u3) = (uniform(), uniform(), uniform());
     let tau = std::f64::consts::TAU;
     let (a, b) = ((1.0 - u1).sqrt(), u1.sqrt());
-    let [x, y, z, w] = [
+    let q = [
         a * (tau * u2).sin(),
         a * (tau * u2).cos(),
         b * (tau * u3).sin(),
         b * (tau * u3).cos(),
     ];
-    let m = [
+    rotation_from_quaternion(q.map(|c| c as f32))
+}
+
+/// The rotation matrix (column-major) of a unit quaternion (x, y, z, w).
+pub fn rotation_from_quaternion([x, y, z, w]: [f32; 4]) -> Mat3 {
+    [
         [
             1.0 - 2.0 * (y * y + z * z),
             2.0 * (x * y + w * z),
@@ -287,8 +292,7 @@ pub fn ray_rotation(seed: u64, update: u64) -> Mat3 {
             2.0 * (y * z - w * x),
             1.0 - 2.0 * (x * x + y * y),
         ],
-    ];
-    m.map(|c| c.map(|v| v as f32))
+    ]
 }
 
 #[cfg(test)]

@@ -38,6 +38,12 @@ struct CachedRay {
     vec4 direction;
     vec4 radiance;
 };
+struct TileThread {
+    uint res;
+    uint lin;
+    bool interior;
+    vec3 direction;
+};
 const uint SFIB_GOLDEN_Q32_ = 2654435769u;
 const float SFIB_HALF_PI = 1.5707964;
 const float SFIB_SQRT_HALF = 0.70710677;
@@ -117,23 +123,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_4 = false;
-    bool local_5 = false;
+    bool local_1 = false;
+    bool local_2 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_4 = _e6;
+        local_1 = _e6;
     } else {
-        local_4 = false;
+        local_1 = false;
     }
-    bool _e8 = local_4;
+    bool _e8 = local_1;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_5 = _e12;
+        local_2 = _e12;
     } else {
-        local_5 = false;
+        local_2 = false;
     }
-    bool _e14 = local_5;
+    bool _e14 = local_2;
     return _e14;
 }
 
@@ -142,16 +148,16 @@ vec2 oct_sign_not_zero(vec2 v_1) {
 }
 
 vec3 oct_decode(vec2 uv_in) {
-    bool local_6 = false;
+    bool local_3 = false;
     vec3 d = vec3(0.0);
     bool _e2 = f32_is_finite(uv_in.x);
     if (_e2) {
         bool _e6 = f32_is_finite(uv_in.y);
-        local_6 = _e6;
+        local_3 = _e6;
     } else {
-        local_6 = false;
+        local_3 = false;
     }
-    bool finite = local_6;
+    bool finite = local_3;
     vec2 uv = (finite ? clamp(uv_in, vec2(-1.0), vec2(1.0)) : vec2(0.0));
     d = vec3(uv, ((1.0 - abs(uv.x)) - abs(uv.y)));
     float _e27 = d.z;
@@ -273,7 +279,7 @@ uint distance_words(uint encoding_2) {
 CachedRay load_ray(uint probe_2, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k = 0u;
-    bool local_7 = false;
+    bool local_4 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride = (_e5 + 1u);
@@ -309,23 +315,23 @@ CachedRay load_ray(uint probe_2, uint ray) {
     bool _e52 = f32_all_finite3_(_e34);
     if (_e52) {
         bool _e55 = f32_is_finite(distance_);
-        local_7 = _e55;
+        local_4 = _e55;
     } else {
-        local_7 = false;
+        local_4 = false;
     }
-    bool valid = local_7;
+    bool valid = local_4;
     return CachedRay(vec4(_e51, distance_), vec4(_e34, (valid ? 1.0 : 0.0)));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_8 = false;
+    bool local_5 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_8 = (cosine == 0.0);
+        local_5 = (cosine == 0.0);
     } else {
-        local_8 = true;
+        local_5 = true;
     }
-    bool _e19 = local_8;
+    bool _e19 = local_5;
     if (_e19) {
         return acc;
     }
@@ -338,55 +344,55 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
     float _e31 = _group_0_binding_14_cs.distance_exponent;
     float w_7 = pow(cosine, _e31);
     float _e38 = _group_0_binding_14_cs.distance_clamp;
-    float t_2 = min(abs(r.direction.w), _e38);
-    return (acc + vec4((w_7 * t_2), ((w_7 * t_2) * t_2), 0.0, w_7));
+    float t_3 = min(abs(r.direction.w), _e38);
+    return (acc + vec4((w_7 * t_3), ((w_7 * t_3) * t_3), 0.0, w_7));
 }
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
+    bool local_6 = false;
+    bool local_7 = false;
+    bool local_8 = false;
     bool local_9 = false;
     bool local_10 = false;
-    bool local_11 = false;
-    bool local_12 = false;
-    bool local_13 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_9 = (t_1.x == last);
+        local_6 = (t_1.x == last);
     } else {
-        local_9 = true;
+        local_6 = true;
     }
-    bool _e14 = local_9;
+    bool _e14 = local_6;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_11 = (t_1.y == last);
+            local_8 = (t_1.y == last);
         } else {
-            local_11 = true;
+            local_8 = true;
         }
-        bool _e26 = local_11;
-        local_10 = _e26;
+        bool _e26 = local_8;
+        local_7 = _e26;
     } else {
-        local_10 = false;
+        local_7 = false;
     }
-    bool _e28 = local_10;
+    bool _e28 = local_7;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_12 = (t_1.y == last);
+        local_9 = (t_1.y == last);
     } else {
-        local_12 = true;
+        local_9 = true;
     }
-    bool _e49 = local_12;
+    bool _e49 = local_9;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_13 = (t_1.x == last);
+            local_10 = (t_1.x == last);
         } else {
-            local_13 = true;
+            local_10 = true;
         }
-        bool _e67 = local_13;
+        bool _e67 = local_10;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -406,112 +412,139 @@ float hysteresis_for(float change) {
     return ((change > _e17) ? (0.5 * _e12) : _e9);
 }
 
-vec4 gather_rays(uint probe_3, uint lin, uint threads, vec3 direction_1, bool interior, bool irradiance_1) {
+TileThread tile_thread(uvec3 local_11) {
+    bool local_12 = false;
+    bool local_13 = false;
+    bool local_14 = false;
+    if ((local_11.x >= 1u)) {
+        local_12 = (local_11.x <= 6u);
+    } else {
+        local_12 = false;
+    }
+    bool _e13 = local_12;
+    if (_e13) {
+        local_13 = (local_11.y >= 1u);
+    } else {
+        local_13 = false;
+    }
+    bool _e20 = local_13;
+    if (_e20) {
+        local_14 = (local_11.y <= 6u);
+    } else {
+        local_14 = false;
+    }
+    bool interior = local_14;
+    uvec2 texel_2 = (min(max(local_11.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    vec3 _e41 = oct_texel_direction(texel_2, 6u);
+    return TileThread(6u, ((local_11.y * TILE) + local_11.x), interior, _e41);
+}
+
+vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_1 = 0u;
-    bool local_14 = false;
+    bool local_15 = false;
     uint start = 0u;
     uint k_2 = 0u;
-    bool local_15 = false;
+    bool local_16 = false;
+    uint lin = t_2.lin;
+    vec3 direction_1 = t_2.direction;
+    bool interior_1 = t_2.interior;
     uint rays = _group_0_binding_14_cs.rays_per_probe;
     if (false) {
         bool loop_init_1 = true;
         while(true) {
             if (!loop_init_1) {
-                uint _e27 = k_1;
-                k_1 = (_e27 + 1u);
+                uint _e32 = k_1;
+                k_1 = (_e32 + 1u);
             }
             loop_init_1 = false;
-            uint _e17 = k_1;
-            if ((_e17 < rays)) {
-                local_14 = interior;
+            uint _e22 = k_1;
+            if ((_e22 < rays)) {
+                local_15 = interior_1;
             } else {
-                local_14 = false;
+                local_15 = false;
             }
-            bool _e22 = local_14;
-            if (_e22) {
+            bool _e27 = local_15;
+            if (_e27) {
             } else {
                 break;
             }
             {
-                vec4 _e23 = acc_1;
-                uint _e24 = k_1;
-                CachedRay _e25 = load_ray(probe_3, _e24);
-                vec4 _e26 = accumulate(_e23, direction_1, _e25, irradiance_1);
-                acc_1 = _e26;
+                vec4 _e28 = acc_1;
+                uint _e29 = k_1;
+                CachedRay _e30 = load_ray(probe_3, _e29);
+                vec4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1);
+                acc_1 = _e31;
             }
         }
-        vec4 _e30 = acc_1;
-        return _e30;
+        vec4 _e35 = acc_1;
+        return _e35;
     }
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e72 = start;
-            start = (_e72 + threads);
+            uint _e77 = start;
+            start = (_e77 + 64u);
         }
         loop_init_2 = false;
-        uint _e33 = start;
-        if ((_e33 < rays)) {
+        uint _e38 = start;
+        if ((_e38 < rays)) {
         } else {
             break;
         }
         {
-            uint _e35 = start;
-            if (((_e35 + lin) < rays)) {
-                uint _e38 = start;
-                CachedRay _e40 = load_ray(probe_3, (_e38 + lin));
-                cached_direction[lin] = _e40.direction;
-                cached_radiance[lin] = _e40.radiance;
+            uint _e40 = start;
+            if (((_e40 + lin) < rays)) {
+                uint _e43 = start;
+                CachedRay _e45 = load_ray(probe_3, (_e43 + lin));
+                cached_direction[lin] = _e45.direction;
+                cached_radiance[lin] = _e45.radiance;
             }
             memoryBarrierShared();
             barrier();
-            uint _e47 = start;
-            uint count = min(threads, (rays - _e47));
+            uint _e52 = start;
+            uint count = min(64u, (rays - _e52));
             k_2 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e69 = k_2;
-                    k_2 = (_e69 + 1u);
+                    uint _e74 = k_2;
+                    k_2 = (_e74 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e52 = k_2;
-                if ((_e52 < count)) {
-                    local_15 = interior;
+                uint _e57 = k_2;
+                if ((_e57 < count)) {
+                    local_16 = interior_1;
                 } else {
-                    local_15 = false;
+                    local_16 = false;
                 }
-                bool _e57 = local_15;
-                if (_e57) {
+                bool _e62 = local_16;
+                if (_e62) {
                 } else {
                     break;
                 }
                 {
-                    vec4 _e58 = acc_1;
-                    uint _e60 = k_2;
-                    vec4 _e62 = cached_direction[_e60];
-                    uint _e64 = k_2;
-                    vec4 _e66 = cached_radiance[_e64];
-                    vec4 _e68 = accumulate(_e58, direction_1, CachedRay(_e62, _e66), irradiance_1);
-                    acc_1 = _e68;
+                    vec4 _e63 = acc_1;
+                    uint _e65 = k_2;
+                    vec4 _e67 = cached_direction[_e65];
+                    uint _e69 = k_2;
+                    vec4 _e71 = cached_radiance[_e69];
+                    vec4 _e73 = accumulate(_e63, direction_1, CachedRay(_e67, _e71), irradiance_1);
+                    acc_1 = _e73;
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e74 = acc_1;
-    return _e74;
+    vec4 _e79 = acc_1;
+    return _e79;
 }
 
 void main() {
     uvec3 group = gl_WorkGroupID;
     uvec3 groups = gl_NumWorkGroups;
     uvec3 local = gl_LocalInvocationID;
-    bool local_1 = false;
-    bool local_2 = false;
-    bool local_3 = false;
     vec2 previous = vec2(0.0);
     vec2 value = vec2(0.0);
     uint probe_4 = (group.x + (group.y * groups.x));
@@ -519,65 +552,48 @@ void main() {
     if ((probe_4 >= _e8)) {
         return;
     }
-    uint lin_1 = ((local.y * TILE) + local.x);
-    if ((local.x >= 1u)) {
-        local_1 = (local.x <= 6u);
-    } else {
-        local_1 = false;
-    }
-    bool _e27 = local_1;
-    if (_e27) {
-        local_2 = (local.y >= 1u);
-    } else {
-        local_2 = false;
-    }
-    bool _e34 = local_2;
-    if (_e34) {
-        local_3 = (local.y <= 6u);
-    } else {
-        local_3 = false;
-    }
-    bool interior_1 = local_3;
-    uvec2 texel_2 = (min(max(local.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
-    vec3 _e50 = oct_texel_direction(texel_2, 6u);
-    vec4 _e57 = gather_rays(probe_4, lin_1, 64u, _e50, interior_1, false);
-    uint _e60 = _group_0_binding_14_cs.distance_encoding;
-    uint _e61 = distance_words(_e60);
-    uint _e63 = atlas_texel(probe_4, 6u, local.xy);
-    uint index = (_e63 * _e61);
-    if (interior_1) {
-        if ((_e61 == 2u)) {
-            uint _e72 = _group_0_binding_16_cs[index];
-            uint _e78 = _group_0_binding_16_cs[(index + 1u)];
-            previous = vec2(uintBitsToFloat(_e72), uintBitsToFloat(_e78));
+    TileThread _e10 = tile_thread(local);
+    uint res_2 = _e10.res;
+    uint lin_1 = _e10.lin;
+    bool interior_2 = _e10.interior;
+    vec4 _e15 = gather_rays(probe_4, _e10, false);
+    uint _e18 = _group_0_binding_14_cs.distance_encoding;
+    uint _e19 = distance_words(_e18);
+    uint _e21 = atlas_texel(probe_4, res_2, local.xy);
+    uint index = (_e21 * _e19);
+    if (interior_2) {
+        if ((_e19 == 2u)) {
+            uint _e30 = _group_0_binding_16_cs[index];
+            uint _e36 = _group_0_binding_16_cs[(index + 1u)];
+            previous = vec2(uintBitsToFloat(_e30), uintBitsToFloat(_e36));
         } else {
-            uint _e83 = _group_0_binding_16_cs[index];
-            previous = unpackHalf2x16(_e83);
+            uint _e41 = _group_0_binding_16_cs[index];
+            previous = unpackHalf2x16(_e41);
         }
-        vec2 _e85 = previous;
-        value = _e85;
-        if ((_e57.w > 0.0)) {
-            vec2 _e94 = previous;
-            float _e96 = hysteresis_for(0.0);
-            value = mix((_e57.xy / vec2(_e57.w)), _e94, _e96);
+        vec2 _e43 = previous;
+        value = _e43;
+        if ((_e15.w > 0.0)) {
+            vec2 _e52 = previous;
+            float _e54 = hysteresis_for(0.0);
+            value = mix((_e15.xy / vec2(_e15.w)), _e52, _e54);
         } else {
-            uint _e100 = _group_0_binding_14_cs.first_update;
-            if ((_e100 != 0u)) {
-                float _e105 = _group_0_binding_14_cs.distance_clamp;
-                float _e108 = _group_0_binding_14_cs.distance_clamp;
-                float _e111 = _group_0_binding_14_cs.distance_clamp;
-                value = vec2(_e105, (_e108 * _e111));
+            uint _e58 = _group_0_binding_14_cs.first_update;
+            if ((_e58 != 0u)) {
+                float _e63 = _group_0_binding_14_cs.distance_clamp;
+                float _e66 = _group_0_binding_14_cs.distance_clamp;
+                float _e69 = _group_0_binding_14_cs.distance_clamp;
+                value = vec2(_e63, (_e66 * _e69));
             }
         }
-        vec2 _e116 = value;
-        tile_values[lin_1] = vec4(_e116, 0.0, 0.0);
+        vec2 _e74 = value;
+        tile_values[lin_1] = vec4(_e74, 0.0, 0.0);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e121 = border_source(local.xy, 6u);
-    vec4 _e129 = tile_values[((_e121.y * TILE) + _e121.x)];
-    vec2 value_1 = _e129.xy;
-    if ((_e61 == 2u)) {
+    uvec2 _e79 = border_source(local.xy, res_2);
+    vec4 _e87 = tile_values[((_e79.y * TILE) + _e79.x)];
+    vec2 value_1 = _e87.xy;
+    if ((_e19 == 2u)) {
         _group_0_binding_16_cs[index] = floatBitsToUint(value_1.x);
         _group_0_binding_16_cs[(index + 1u)] = floatBitsToUint(value_1.y);
         return;

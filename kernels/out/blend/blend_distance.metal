@@ -46,6 +46,13 @@ struct CachedRay {
     metal::float4 direction;
     metal::float4 radiance;
 };
+struct TileThread {
+    uint res;
+    uint lin;
+    bool interior;
+    char _pad3[7];
+    metal::float3 direction;
+};
 constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
 constant float SFIB_HALF_PI = 1.5707964;
 constant float SFIB_SQRT_HALF = 0.70710677;
@@ -126,23 +133,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
-    bool local_4 = {};
-    bool local_5 = {};
+    bool local_1 = {};
+    bool local_2 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_4 = _e6;
+        local_1 = _e6;
     } else {
-        local_4 = false;
+        local_1 = false;
     }
-    bool _e8 = local_4;
+    bool _e8 = local_1;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_5 = _e12;
+        local_2 = _e12;
     } else {
-        local_5 = false;
+        local_2 = false;
     }
-    bool _e14 = local_5;
+    bool _e14 = local_2;
     return _e14;
 }
 
@@ -155,16 +162,16 @@ metal::float2 oct_sign_not_zero(
 metal::float3 oct_decode(
     metal::float2 uv_in
 ) {
-    bool local_6 = {};
+    bool local_3 = {};
     metal::float3 d = {};
     bool _e2 = f32_is_finite(uv_in.x);
     if (_e2) {
         bool _e6 = f32_is_finite(uv_in.y);
-        local_6 = _e6;
+        local_3 = _e6;
     } else {
-        local_6 = false;
+        local_3 = false;
     }
-    bool finite = local_6;
+    bool finite = local_3;
     metal::float2 uv = finite ? metal::clamp(uv_in, metal::float2(-1.0), metal::float2(1.0)) : metal::float2(0.0);
     d = metal::float3(uv, (1.0 - metal::abs(uv.x)) - metal::abs(uv.y));
     float _e27 = d.z;
@@ -334,7 +341,7 @@ CachedRay load_ray(
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k = 0u;
-    bool local_7 = {};
+    bool local_4 = {};
     uint encoding_3 = volume.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride = _e5 + 1u;
@@ -373,11 +380,11 @@ CachedRay load_ray(
     bool _e52 = f32_all_finite3_(_e34);
     if (_e52) {
         bool _e55 = f32_is_finite(distance);
-        local_7 = _e55;
+        local_4 = _e55;
     } else {
-        local_7 = false;
+        local_4 = false;
     }
-    bool valid = local_7;
+    bool valid = local_4;
     return CachedRay {metal::float4(_e51, distance), metal::float4(_e34, valid ? 1.0 : 0.0)};
 }
 
@@ -388,14 +395,14 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_8 = {};
+    bool local_5 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_8 = cosine == 0.0;
+        local_5 = cosine == 0.0;
     } else {
-        local_8 = true;
+        local_5 = true;
     }
-    bool _e19 = local_8;
+    bool _e19 = local_5;
     if (_e19) {
         return acc;
     }
@@ -408,8 +415,8 @@ metal::float4 accumulate(
     float _e31 = volume.distance_exponent;
     float w_7 = metal::pow(cosine, _e31);
     float _e38 = volume.distance_clamp;
-    float t_2 = metal::min(metal::abs(r.direction.w), _e38);
-    return acc + metal::float4(w_7 * t_2, (w_7 * t_2) * t_2, 0.0, w_7);
+    float t_3 = metal::min(metal::abs(r.direction.w), _e38);
+    return acc + metal::float4(w_7 * t_3, (w_7 * t_3) * t_3, 0.0, w_7);
 }
 
 metal::uint2 border_source(
@@ -417,49 +424,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
+    bool local_6 = {};
+    bool local_7 = {};
+    bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
-    bool local_11 = {};
-    bool local_12 = {};
-    bool local_13 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_9 = t_1.x == last;
+        local_6 = t_1.x == last;
     } else {
-        local_9 = true;
+        local_6 = true;
     }
-    bool _e14 = local_9;
+    bool _e14 = local_6;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_11 = t_1.y == last;
+            local_8 = t_1.y == last;
         } else {
-            local_11 = true;
+            local_8 = true;
         }
-        bool _e26 = local_11;
-        local_10 = _e26;
+        bool _e26 = local_8;
+        local_7 = _e26;
     } else {
-        local_10 = false;
+        local_7 = false;
     }
-    bool _e28 = local_10;
+    bool _e28 = local_7;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_12 = t_1.y == last;
+        local_9 = t_1.y == last;
     } else {
-        local_12 = true;
+        local_9 = true;
     }
-    bool _e49 = local_12;
+    bool _e49 = local_9;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_13 = t_1.x == last;
+            local_10 = t_1.x == last;
         } else {
-            local_13 = true;
+            local_10 = true;
         }
-        bool _e67 = local_13;
+        bool _e67 = local_10;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -482,12 +489,38 @@ float hysteresis_for(
     return (change > _e17) ? (0.5 * _e12) : _e9;
 }
 
+TileThread tile_thread(
+    metal::uint3 local_11
+) {
+    bool local_12 = {};
+    bool local_13 = {};
+    bool local_14 = {};
+    if (local_11.x >= 1u) {
+        local_12 = local_11.x <= 6u;
+    } else {
+        local_12 = false;
+    }
+    bool _e13 = local_12;
+    if (_e13) {
+        local_13 = local_11.y >= 1u;
+    } else {
+        local_13 = false;
+    }
+    bool _e20 = local_13;
+    if (_e20) {
+        local_14 = local_11.y <= 6u;
+    } else {
+        local_14 = false;
+    }
+    bool interior = local_14;
+    metal::uint2 texel_2 = metal::min(metal::max(local_11.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
+    return TileThread {6u, (local_11.y * TILE) + local_11.x, interior, {}, _e41};
+}
+
 metal::float4 gather_rays(
     uint probe_3,
-    uint lin,
-    uint threads,
-    metal::float3 direction_1,
-    bool interior,
+    TileThread t_2,
     bool irradiance_1,
     constant VolumeParams& volume,
     device type_8 const& ray_data_,
@@ -497,10 +530,13 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_1 = 0u;
-    bool local_14 = {};
+    bool local_15 = {};
     uint start = 0u;
     uint k_2 = {};
-    bool local_15 = {};
+    bool local_16 = {};
+    uint lin = t_2.lin;
+    metal::float3 direction_1 = t_2.direction;
+    bool interior_1 = t_2.interior;
     uint rays = volume.rays_per_probe;
     if (false) {
         uint2 loop_bound_1 = uint2(4294967295u);
@@ -509,31 +545,31 @@ metal::float4 gather_rays(
             if (metal::all(loop_bound_1 == uint2(0u))) { break; }
             loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
             if (!loop_init_1) {
-                uint _e27 = k_1;
-                k_1 = _e27 + 1u;
+                uint _e32 = k_1;
+                k_1 = _e32 + 1u;
             }
             loop_init_1 = false;
-            uint _e17 = k_1;
-            if (_e17 < rays) {
-                local_14 = interior;
+            uint _e22 = k_1;
+            if (_e22 < rays) {
+                local_15 = interior_1;
             } else {
-                local_14 = false;
+                local_15 = false;
             }
-            bool _e22 = local_14;
-            if (_e22) {
+            bool _e27 = local_15;
+            if (_e27) {
             } else {
                 break;
             }
             {
-                metal::float4 _e23 = acc_1;
-                uint _e24 = k_1;
-                CachedRay _e25 = load_ray(probe_3, _e24, volume, ray_data_, _buffer_sizes);
-                metal::float4 _e26 = accumulate(_e23, direction_1, _e25, irradiance_1, volume);
-                acc_1 = _e26;
+                metal::float4 _e28 = acc_1;
+                uint _e29 = k_1;
+                CachedRay _e30 = load_ray(probe_3, _e29, volume, ray_data_, _buffer_sizes);
+                metal::float4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1, volume);
+                acc_1 = _e31;
             }
         }
-        metal::float4 _e30 = acc_1;
-        return _e30;
+        metal::float4 _e35 = acc_1;
+        return _e35;
     }
     uint2 loop_bound_2 = uint2(4294967295u);
     bool loop_init_2 = true;
@@ -541,26 +577,26 @@ metal::float4 gather_rays(
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e72 = start;
-            start = _e72 + threads;
+            uint _e77 = start;
+            start = _e77 + 64u;
         }
         loop_init_2 = false;
-        uint _e33 = start;
-        if (_e33 < rays) {
+        uint _e38 = start;
+        if (_e38 < rays) {
         } else {
             break;
         }
         {
-            uint _e35 = start;
-            if ((_e35 + lin) < rays) {
-                uint _e38 = start;
-                CachedRay _e40 = load_ray(probe_3, _e38 + lin, volume, ray_data_, _buffer_sizes);
-                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e40.direction;
-                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e40.radiance;
+            uint _e40 = start;
+            if ((_e40 + lin) < rays) {
+                uint _e43 = start;
+                CachedRay _e45 = load_ray(probe_3, _e43 + lin, volume, ray_data_, _buffer_sizes);
+                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e45.direction;
+                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e45.radiance;
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-            uint _e47 = start;
-            uint count = metal::min(threads, rays - _e47);
+            uint _e52 = start;
+            uint count = metal::min(64u, rays - _e52);
             k_2 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -568,36 +604,36 @@ metal::float4 gather_rays(
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e69 = k_2;
-                    k_2 = _e69 + 1u;
+                    uint _e74 = k_2;
+                    k_2 = _e74 + 1u;
                 }
                 loop_init_3 = false;
-                uint _e52 = k_2;
-                if (_e52 < count) {
-                    local_15 = interior;
+                uint _e57 = k_2;
+                if (_e57 < count) {
+                    local_16 = interior_1;
                 } else {
-                    local_15 = false;
+                    local_16 = false;
                 }
-                bool _e57 = local_15;
-                if (_e57) {
+                bool _e62 = local_16;
+                if (_e62) {
                 } else {
                     break;
                 }
                 {
-                    metal::float4 _e58 = acc_1;
-                    uint _e60 = k_2;
-                    metal::float4 _e62 = cached_direction.inner[metal::min(unsigned(_e60), 255u)];
-                    uint _e64 = k_2;
-                    metal::float4 _e66 = cached_radiance.inner[metal::min(unsigned(_e64), 255u)];
-                    metal::float4 _e68 = accumulate(_e58, direction_1, CachedRay {_e62, _e66}, irradiance_1, volume);
-                    acc_1 = _e68;
+                    metal::float4 _e63 = acc_1;
+                    uint _e65 = k_2;
+                    metal::float4 _e67 = cached_direction.inner[metal::min(unsigned(_e65), 255u)];
+                    uint _e69 = k_2;
+                    metal::float4 _e71 = cached_radiance.inner[metal::min(unsigned(_e69), 255u)];
+                    metal::float4 _e73 = accumulate(_e63, direction_1, CachedRay {_e67, _e71}, irradiance_1, volume);
+                    acc_1 = _e73;
                 }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    metal::float4 _e74 = acc_1;
-    return _e74;
+    metal::float4 _e79 = acc_1;
+    return _e79;
 }
 
 struct blend_distanceInput {
@@ -614,9 +650,6 @@ struct blend_distanceInput {
 , threadgroup type_10& tile_values
 , constant _mslBufferSizes& _buffer_sizes [[buffer(3)]]
 ) {
-    bool local_1 = {};
-    bool local_2 = {};
-    bool local_3 = {};
     metal::float2 previous = metal::float2(0.0);
     metal::float2 value = {};
     uint probe_4 = group.x + (group.y * groups.x);
@@ -624,64 +657,47 @@ struct blend_distanceInput {
     if (probe_4 >= _e8) {
         return;
     }
-    uint lin_1 = (local.y * TILE) + local.x;
-    if (local.x >= 1u) {
-        local_1 = local.x <= 6u;
-    } else {
-        local_1 = false;
-    }
-    bool _e27 = local_1;
-    if (_e27) {
-        local_2 = local.y >= 1u;
-    } else {
-        local_2 = false;
-    }
-    bool _e34 = local_2;
-    if (_e34) {
-        local_3 = local.y <= 6u;
-    } else {
-        local_3 = false;
-    }
-    bool interior_1 = local_3;
-    metal::uint2 texel_2 = metal::min(metal::max(local.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
-    metal::float3 _e50 = oct_texel_direction(texel_2, 6u);
-    metal::float4 _e57 = gather_rays(probe_4, lin_1, 64u, _e50, interior_1, false, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
-    uint _e60 = volume.distance_encoding;
-    uint _e61 = distance_words(_e60);
-    uint _e63 = atlas_texel(probe_4, 6u, local.xy, volume);
-    uint index = _e63 * _e61;
-    if (interior_1) {
-        if (_e61 == 2u) {
-            uint _e72 = distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)];
-            uint _e78 = distance_atlas[metal::min(unsigned(index + 1u), (_buffer_sizes.size2 - 0 - 4) / 4)];
-            previous = metal::float2(as_type<float>(_e72), as_type<float>(_e78));
+    TileThread _e10 = tile_thread(local);
+    uint res_2 = _e10.res;
+    uint lin_1 = _e10.lin;
+    bool interior_2 = _e10.interior;
+    metal::float4 _e15 = gather_rays(probe_4, _e10, false, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    uint _e18 = volume.distance_encoding;
+    uint _e19 = distance_words(_e18);
+    uint _e21 = atlas_texel(probe_4, res_2, local.xy, volume);
+    uint index = _e21 * _e19;
+    if (interior_2) {
+        if (_e19 == 2u) {
+            uint _e30 = distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)];
+            uint _e36 = distance_atlas[metal::min(unsigned(index + 1u), (_buffer_sizes.size2 - 0 - 4) / 4)];
+            previous = metal::float2(as_type<float>(_e30), as_type<float>(_e36));
         } else {
-            uint _e83 = distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)];
-            previous = float2(as_type<half2>(_e83));
+            uint _e41 = distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)];
+            previous = float2(as_type<half2>(_e41));
         }
-        metal::float2 _e85 = previous;
-        value = _e85;
-        if (_e57.w > 0.0) {
-            metal::float2 _e94 = previous;
-            float _e96 = hysteresis_for(0.0, volume);
-            value = metal::mix(_e57.xy / metal::float2(_e57.w), _e94, _e96);
+        metal::float2 _e43 = previous;
+        value = _e43;
+        if (_e15.w > 0.0) {
+            metal::float2 _e52 = previous;
+            float _e54 = hysteresis_for(0.0, volume);
+            value = metal::mix(_e15.xy / metal::float2(_e15.w), _e52, _e54);
         } else {
-            uint _e100 = volume.first_update;
-            if (_e100 != 0u) {
-                float _e105 = volume.distance_clamp;
-                float _e108 = volume.distance_clamp;
-                float _e111 = volume.distance_clamp;
-                value = metal::float2(_e105, _e108 * _e111);
+            uint _e58 = volume.first_update;
+            if (_e58 != 0u) {
+                float _e63 = volume.distance_clamp;
+                float _e66 = volume.distance_clamp;
+                float _e69 = volume.distance_clamp;
+                value = metal::float2(_e63, _e66 * _e69);
             }
         }
-        metal::float2 _e116 = value;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e116, 0.0, 0.0);
+        metal::float2 _e74 = value;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e74, 0.0, 0.0);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    metal::uint2 _e121 = border_source(local.xy, 6u);
-    metal::float4 _e129 = tile_values.inner[metal::min(unsigned((_e121.y * TILE) + _e121.x), 255u)];
-    metal::float2 value_1 = _e129.xy;
-    if (_e61 == 2u) {
+    metal::uint2 _e79 = border_source(local.xy, res_2);
+    metal::float4 _e87 = tile_values.inner[metal::min(unsigned((_e79.y * TILE) + _e79.x), 255u)];
+    metal::float2 value_1 = _e87.xy;
+    if (_e19 == 2u) {
         distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)] = as_type<uint>(value_1.x);
         distance_atlas[metal::min(unsigned(index + 1u), (_buffer_sizes.size2 - 0 - 4) / 4)] = as_type<uint>(value_1.y);
         return;

@@ -38,6 +38,12 @@ struct CachedRay {
     vec4 direction;
     vec4 radiance;
 };
+struct TileThread {
+    uint res;
+    uint lin;
+    bool interior;
+    vec3 direction;
+};
 const uint SFIB_GOLDEN_Q32_ = 2654435769u;
 const float SFIB_HALF_PI = 1.5707964;
 const float SFIB_SQRT_HALF = 0.70710677;
@@ -117,23 +123,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_4 = false;
-    bool local_5 = false;
+    bool local_1 = false;
+    bool local_2 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_4 = _e6;
+        local_1 = _e6;
     } else {
-        local_4 = false;
+        local_1 = false;
     }
-    bool _e8 = local_4;
+    bool _e8 = local_1;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_5 = _e12;
+        local_2 = _e12;
     } else {
-        local_5 = false;
+        local_2 = false;
     }
-    bool _e14 = local_5;
+    bool _e14 = local_2;
     return _e14;
 }
 
@@ -157,16 +163,16 @@ vec2 oct_sign_not_zero(vec2 v_1) {
 }
 
 vec3 oct_decode(vec2 uv_in) {
-    bool local_6 = false;
+    bool local_3 = false;
     vec3 d = vec3(0.0);
     bool _e2 = f32_is_finite(uv_in.x);
     if (_e2) {
         bool _e6 = f32_is_finite(uv_in.y);
-        local_6 = _e6;
+        local_3 = _e6;
     } else {
-        local_6 = false;
+        local_3 = false;
     }
-    bool finite = local_6;
+    bool finite = local_3;
     vec2 uv = (finite ? clamp(uv_in, vec2(-1.0), vec2(1.0)) : vec2(0.0));
     d = vec3(uv, ((1.0 - abs(uv.x)) - abs(uv.y)));
     float _e27 = d.z;
@@ -275,14 +281,14 @@ vec3 decode_r11g11b10f(uint w_3) {
 }
 
 uint rgb9e5_channel_bits(float x_3) {
-    bool local_7 = false;
+    bool local_4 = false;
     uint _e1 = f32_sanitized_bits(x_3);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_7 = ((_e1 >> 23u) == 0u);
+        local_4 = ((_e1 >> 23u) == 0u);
     } else {
-        local_7 = true;
+        local_4 = true;
     }
-    bool _e14 = local_7;
+    bool _e14 = local_4;
     if (_e14) {
         return 0u;
     }
@@ -411,7 +417,7 @@ uint atlas_texel(uint probe_1, uint res, uvec2 t) {
 CachedRay load_ray(uint probe_2, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k_2 = 0u;
-    bool local_8 = false;
+    bool local_5 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride = (_e5 + 1u);
@@ -447,23 +453,23 @@ CachedRay load_ray(uint probe_2, uint ray) {
     bool _e52 = f32_all_finite3_(_e34);
     if (_e52) {
         bool _e55 = f32_is_finite(distance_);
-        local_8 = _e55;
+        local_5 = _e55;
     } else {
-        local_8 = false;
+        local_5 = false;
     }
-    bool valid = local_8;
+    bool valid = local_5;
     return CachedRay(vec4(_e51, distance_), vec4(_e34, (valid ? 1.0 : 0.0)));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_9 = false;
+    bool local_6 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_9 = (cosine == 0.0);
+        local_6 = (cosine == 0.0);
     } else {
-        local_9 = true;
+        local_6 = true;
     }
-    bool _e19 = local_9;
+    bool _e19 = local_6;
     if (_e19) {
         return acc;
     }
@@ -476,55 +482,55 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
     float _e31 = _group_0_binding_14_cs.distance_exponent;
     float w_7 = pow(cosine, _e31);
     float _e38 = _group_0_binding_14_cs.distance_clamp;
-    float t_2 = min(abs(r.direction.w), _e38);
-    return (acc + vec4((w_7 * t_2), ((w_7 * t_2) * t_2), 0.0, w_7));
+    float t_3 = min(abs(r.direction.w), _e38);
+    return (acc + vec4((w_7 * t_3), ((w_7 * t_3) * t_3), 0.0, w_7));
 }
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
+    bool local_7 = false;
+    bool local_8 = false;
+    bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
-    bool local_12 = false;
-    bool local_13 = false;
-    bool local_14 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_10 = (t_1.x == last);
+        local_7 = (t_1.x == last);
     } else {
-        local_10 = true;
+        local_7 = true;
     }
-    bool _e14 = local_10;
+    bool _e14 = local_7;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_12 = (t_1.y == last);
+            local_9 = (t_1.y == last);
         } else {
-            local_12 = true;
+            local_9 = true;
         }
-        bool _e26 = local_12;
-        local_11 = _e26;
+        bool _e26 = local_9;
+        local_8 = _e26;
     } else {
-        local_11 = false;
+        local_8 = false;
     }
-    bool _e28 = local_11;
+    bool _e28 = local_8;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_13 = (t_1.y == last);
+        local_10 = (t_1.y == last);
     } else {
-        local_13 = true;
+        local_10 = true;
     }
-    bool _e49 = local_13;
+    bool _e49 = local_10;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_14 = (t_1.x == last);
+            local_11 = (t_1.x == last);
         } else {
-            local_14 = true;
+            local_11 = true;
         }
-        bool _e67 = local_14;
+        bool _e67 = local_11;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -544,112 +550,139 @@ float hysteresis_for(float change) {
     return ((change > _e17) ? (0.5 * _e12) : _e9);
 }
 
-vec4 gather_rays(uint probe_3, uint lin, uint threads, vec3 direction_1, bool interior, bool irradiance_1) {
+TileThread tile_thread(uvec3 local_12) {
+    bool local_13 = false;
+    bool local_14 = false;
+    bool local_15 = false;
+    if ((local_12.x >= 1u)) {
+        local_13 = (local_12.x <= 6u);
+    } else {
+        local_13 = false;
+    }
+    bool _e13 = local_13;
+    if (_e13) {
+        local_14 = (local_12.y >= 1u);
+    } else {
+        local_14 = false;
+    }
+    bool _e20 = local_14;
+    if (_e20) {
+        local_15 = (local_12.y <= 6u);
+    } else {
+        local_15 = false;
+    }
+    bool interior = local_15;
+    uvec2 texel_2 = (min(max(local_12.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    vec3 _e41 = oct_texel_direction(texel_2, 6u);
+    return TileThread(6u, ((local_12.y * TILE) + local_12.x), interior, _e41);
+}
+
+vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_15 = false;
+    bool local_16 = false;
     uint start = 0u;
     uint k_4 = 0u;
-    bool local_16 = false;
+    bool local_17 = false;
+    uint lin = t_2.lin;
+    vec3 direction_1 = t_2.direction;
+    bool interior_1 = t_2.interior;
     uint rays = _group_0_binding_14_cs.rays_per_probe;
     if (false) {
         bool loop_init_1 = true;
         while(true) {
             if (!loop_init_1) {
-                uint _e27 = k_3;
-                k_3 = (_e27 + 1u);
+                uint _e32 = k_3;
+                k_3 = (_e32 + 1u);
             }
             loop_init_1 = false;
-            uint _e17 = k_3;
-            if ((_e17 < rays)) {
-                local_15 = interior;
+            uint _e22 = k_3;
+            if ((_e22 < rays)) {
+                local_16 = interior_1;
             } else {
-                local_15 = false;
+                local_16 = false;
             }
-            bool _e22 = local_15;
-            if (_e22) {
+            bool _e27 = local_16;
+            if (_e27) {
             } else {
                 break;
             }
             {
-                vec4 _e23 = acc_1;
-                uint _e24 = k_3;
-                CachedRay _e25 = load_ray(probe_3, _e24);
-                vec4 _e26 = accumulate(_e23, direction_1, _e25, irradiance_1);
-                acc_1 = _e26;
+                vec4 _e28 = acc_1;
+                uint _e29 = k_3;
+                CachedRay _e30 = load_ray(probe_3, _e29);
+                vec4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1);
+                acc_1 = _e31;
             }
         }
-        vec4 _e30 = acc_1;
-        return _e30;
+        vec4 _e35 = acc_1;
+        return _e35;
     }
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e72 = start;
-            start = (_e72 + threads);
+            uint _e77 = start;
+            start = (_e77 + 64u);
         }
         loop_init_2 = false;
-        uint _e33 = start;
-        if ((_e33 < rays)) {
+        uint _e38 = start;
+        if ((_e38 < rays)) {
         } else {
             break;
         }
         {
-            uint _e35 = start;
-            if (((_e35 + lin) < rays)) {
-                uint _e38 = start;
-                CachedRay _e40 = load_ray(probe_3, (_e38 + lin));
-                cached_direction[lin] = _e40.direction;
-                cached_radiance[lin] = _e40.radiance;
+            uint _e40 = start;
+            if (((_e40 + lin) < rays)) {
+                uint _e43 = start;
+                CachedRay _e45 = load_ray(probe_3, (_e43 + lin));
+                cached_direction[lin] = _e45.direction;
+                cached_radiance[lin] = _e45.radiance;
             }
             memoryBarrierShared();
             barrier();
-            uint _e47 = start;
-            uint count = min(threads, (rays - _e47));
+            uint _e52 = start;
+            uint count = min(64u, (rays - _e52));
             k_4 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e69 = k_4;
-                    k_4 = (_e69 + 1u);
+                    uint _e74 = k_4;
+                    k_4 = (_e74 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e52 = k_4;
-                if ((_e52 < count)) {
-                    local_16 = interior;
+                uint _e57 = k_4;
+                if ((_e57 < count)) {
+                    local_17 = interior_1;
                 } else {
-                    local_16 = false;
+                    local_17 = false;
                 }
-                bool _e57 = local_16;
-                if (_e57) {
+                bool _e62 = local_17;
+                if (_e62) {
                 } else {
                     break;
                 }
                 {
-                    vec4 _e58 = acc_1;
-                    uint _e60 = k_4;
-                    vec4 _e62 = cached_direction[_e60];
-                    uint _e64 = k_4;
-                    vec4 _e66 = cached_radiance[_e64];
-                    vec4 _e68 = accumulate(_e58, direction_1, CachedRay(_e62, _e66), irradiance_1);
-                    acc_1 = _e68;
+                    vec4 _e63 = acc_1;
+                    uint _e65 = k_4;
+                    vec4 _e67 = cached_direction[_e65];
+                    uint _e69 = k_4;
+                    vec4 _e71 = cached_radiance[_e69];
+                    vec4 _e73 = accumulate(_e63, direction_1, CachedRay(_e67, _e71), irradiance_1);
+                    acc_1 = _e73;
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e74 = acc_1;
-    return _e74;
+    vec4 _e79 = acc_1;
+    return _e79;
 }
 
 void main() {
     uvec3 group = gl_WorkGroupID;
     uvec3 groups = gl_NumWorkGroups;
     uvec3 local = gl_LocalInvocationID;
-    bool local_1 = false;
-    bool local_2 = false;
-    bool local_3 = false;
     uvec3 old = uvec3(0u);
     uint k = 0u;
     vec3 value = vec3(0.0);
@@ -659,91 +692,74 @@ void main() {
     if ((probe_4 >= _e8)) {
         return;
     }
-    uint lin_1 = ((local.y * TILE) + local.x);
-    if ((local.x >= 1u)) {
-        local_1 = (local.x <= 6u);
-    } else {
-        local_1 = false;
-    }
-    bool _e27 = local_1;
-    if (_e27) {
-        local_2 = (local.y >= 1u);
-    } else {
-        local_2 = false;
-    }
-    bool _e34 = local_2;
-    if (_e34) {
-        local_3 = (local.y <= 6u);
-    } else {
-        local_3 = false;
-    }
-    bool interior_1 = local_3;
-    uvec2 texel_2 = (min(max(local.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
-    vec3 _e50 = oct_texel_direction(texel_2, 6u);
-    vec4 _e57 = gather_rays(probe_4, lin_1, 64u, _e50, interior_1, true);
+    TileThread _e10 = tile_thread(local);
+    uint res_2 = _e10.res;
+    uint lin_1 = _e10.lin;
+    bool interior_2 = _e10.interior;
+    vec4 _e15 = gather_rays(probe_4, _e10, true);
     uint encoding_4 = _group_0_binding_14_cs.irradiance_encoding;
-    uint _e61 = encoding_words(encoding_4);
-    uint _e63 = atlas_texel(probe_4, 6u, local.xy);
-    uint index = (_e63 * _e61);
-    if (interior_1) {
+    uint _e19 = encoding_words(encoding_4);
+    uint _e21 = atlas_texel(probe_4, res_2, local.xy);
+    uint index = (_e21 * _e19);
+    if (interior_2) {
         bool loop_init_4 = true;
         while(true) {
             if (!loop_init_4) {
-                uint _e79 = k;
-                k = (_e79 + 1u);
+                uint _e37 = k;
+                k = (_e37 + 1u);
             }
             loop_init_4 = false;
-            uint _e70 = k;
-            if ((_e70 < _e61)) {
+            uint _e28 = k;
+            if ((_e28 < _e19)) {
             } else {
                 break;
             }
             {
-                uint _e72 = k;
-                uint _e75 = k;
-                uint _e78 = _group_0_binding_15_cs[(index + _e75)];
-                old[_e72] = _e78;
+                uint _e30 = k;
+                uint _e33 = k;
+                uint _e36 = _group_0_binding_15_cs[(index + _e33)];
+                old[_e30] = _e36;
             }
         }
-        uvec3 _e82 = old;
-        vec3 _e83 = decode_words(encoding_4, _e82);
-        value = _e83;
-        if ((_e57.w > 0.0)) {
-            float _e96 = _group_0_binding_14_cs.gamma;
-            vec3 fresh = pow(((PI * _e57.xyz) / vec3(_e57.w)), vec3((1.0 / _e96)));
-            float change_1 = max(abs((fresh - _e83)).x, max(abs((fresh - _e83)).y, abs((fresh - _e83)).z));
-            float _e120 = hysteresis_for((change_1 / max(max(_e83.x, max(_e83.y, _e83.z)), 0.0001)));
-            value = mix(fresh, _e83, _e120);
+        uvec3 _e40 = old;
+        vec3 _e41 = decode_words(encoding_4, _e40);
+        value = _e41;
+        if ((_e15.w > 0.0)) {
+            float _e54 = _group_0_binding_14_cs.gamma;
+            vec3 fresh = pow(((PI * _e15.xyz) / vec3(_e15.w)), vec3((1.0 / _e54)));
+            float change_1 = max(abs((fresh - _e41)).x, max(abs((fresh - _e41)).y, abs((fresh - _e41)).z));
+            float _e78 = hysteresis_for((change_1 / max(max(_e41.x, max(_e41.y, _e41.z)), 0.0001)));
+            value = mix(fresh, _e41, _e78);
         } else {
-            uint _e124 = _group_0_binding_14_cs.first_update;
-            if ((_e124 != 0u)) {
+            uint _e82 = _group_0_binding_14_cs.first_update;
+            if ((_e82 != 0u)) {
                 value = vec3(0.0);
             }
         }
-        vec3 _e131 = value;
-        tile_values[lin_1] = vec4(_e131, 0.0);
+        vec3 _e89 = value;
+        tile_values[lin_1] = vec4(_e89, 0.0);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e135 = border_source(local.xy, 6u);
-    vec4 _e143 = tile_values[((_e135.y * TILE) + _e135.x)];
-    uvec3 _e145 = encode_words(encoding_4, _e143.xyz);
+    uvec2 _e93 = border_source(local.xy, res_2);
+    vec4 _e101 = tile_values[((_e93.y * TILE) + _e93.x)];
+    uvec3 _e103 = encode_words(encoding_4, _e101.xyz);
     bool loop_init_5 = true;
     while(true) {
         if (!loop_init_5) {
-            uint _e156 = k_1;
-            k_1 = (_e156 + 1u);
+            uint _e114 = k_1;
+            k_1 = (_e114 + 1u);
         }
         loop_init_5 = false;
-        uint _e148 = k_1;
-        if ((_e148 < _e61)) {
+        uint _e106 = k_1;
+        if ((_e106 < _e19)) {
         } else {
             break;
         }
         {
-            uint _e151 = k_1;
-            uint _e154 = k_1;
-            _group_0_binding_15_cs[(index + _e151)] = _e145[_e154];
+            uint _e109 = k_1;
+            uint _e112 = k_1;
+            _group_0_binding_15_cs[(index + _e109)] = _e103[_e112];
         }
     }
     return;

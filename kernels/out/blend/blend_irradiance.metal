@@ -46,6 +46,13 @@ struct CachedRay {
     metal::float4 direction;
     metal::float4 radiance;
 };
+struct TileThread {
+    uint res;
+    uint lin;
+    bool interior;
+    char _pad3[7];
+    metal::float3 direction;
+};
 constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
 constant float SFIB_HALF_PI = 1.5707964;
 constant float SFIB_SQRT_HALF = 0.70710677;
@@ -126,23 +133,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
-    bool local_4 = {};
-    bool local_5 = {};
+    bool local_1 = {};
+    bool local_2 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_4 = _e6;
+        local_1 = _e6;
     } else {
-        local_4 = false;
+        local_1 = false;
     }
-    bool _e8 = local_4;
+    bool _e8 = local_1;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_5 = _e12;
+        local_2 = _e12;
     } else {
-        local_5 = false;
+        local_2 = false;
     }
-    bool _e14 = local_5;
+    bool _e14 = local_2;
     return _e14;
 }
 
@@ -172,16 +179,16 @@ metal::float2 oct_sign_not_zero(
 metal::float3 oct_decode(
     metal::float2 uv_in
 ) {
-    bool local_6 = {};
+    bool local_3 = {};
     metal::float3 d = {};
     bool _e2 = f32_is_finite(uv_in.x);
     if (_e2) {
         bool _e6 = f32_is_finite(uv_in.y);
-        local_6 = _e6;
+        local_3 = _e6;
     } else {
-        local_6 = false;
+        local_3 = false;
     }
-    bool finite = local_6;
+    bool finite = local_3;
     metal::float2 uv = finite ? metal::clamp(uv_in, metal::float2(-1.0), metal::float2(1.0)) : metal::float2(0.0);
     d = metal::float3(uv, (1.0 - metal::abs(uv.x)) - metal::abs(uv.y));
     float _e27 = d.z;
@@ -319,14 +326,14 @@ metal::float3 decode_r11g11b10f(
 uint rgb9e5_channel_bits(
     float x_3
 ) {
-    bool local_7 = {};
+    bool local_4 = {};
     uint _e1 = f32_sanitized_bits(x_3);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_7 = (_e1 >> 23u) == 0u;
+        local_4 = (_e1 >> 23u) == 0u;
     } else {
-        local_7 = true;
+        local_4 = true;
     }
-    bool _e14 = local_7;
+    bool _e14 = local_4;
     if (_e14) {
         return 0u;
     }
@@ -494,7 +501,7 @@ CachedRay load_ray(
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k_2 = 0u;
-    bool local_8 = {};
+    bool local_5 = {};
     uint encoding_3 = volume.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride = _e5 + 1u;
@@ -533,11 +540,11 @@ CachedRay load_ray(
     bool _e52 = f32_all_finite3_(_e34);
     if (_e52) {
         bool _e55 = f32_is_finite(distance);
-        local_8 = _e55;
+        local_5 = _e55;
     } else {
-        local_8 = false;
+        local_5 = false;
     }
-    bool valid = local_8;
+    bool valid = local_5;
     return CachedRay {metal::float4(_e51, distance), metal::float4(_e34, valid ? 1.0 : 0.0)};
 }
 
@@ -548,14 +555,14 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_9 = {};
+    bool local_6 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_9 = cosine == 0.0;
+        local_6 = cosine == 0.0;
     } else {
-        local_9 = true;
+        local_6 = true;
     }
-    bool _e19 = local_9;
+    bool _e19 = local_6;
     if (_e19) {
         return acc;
     }
@@ -568,8 +575,8 @@ metal::float4 accumulate(
     float _e31 = volume.distance_exponent;
     float w_7 = metal::pow(cosine, _e31);
     float _e38 = volume.distance_clamp;
-    float t_2 = metal::min(metal::abs(r.direction.w), _e38);
-    return acc + metal::float4(w_7 * t_2, (w_7 * t_2) * t_2, 0.0, w_7);
+    float t_3 = metal::min(metal::abs(r.direction.w), _e38);
+    return acc + metal::float4(w_7 * t_3, (w_7 * t_3) * t_3, 0.0, w_7);
 }
 
 metal::uint2 border_source(
@@ -577,49 +584,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
+    bool local_7 = {};
+    bool local_8 = {};
+    bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
-    bool local_12 = {};
-    bool local_13 = {};
-    bool local_14 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_10 = t_1.x == last;
+        local_7 = t_1.x == last;
     } else {
-        local_10 = true;
+        local_7 = true;
     }
-    bool _e14 = local_10;
+    bool _e14 = local_7;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_12 = t_1.y == last;
+            local_9 = t_1.y == last;
         } else {
-            local_12 = true;
+            local_9 = true;
         }
-        bool _e26 = local_12;
-        local_11 = _e26;
+        bool _e26 = local_9;
+        local_8 = _e26;
     } else {
-        local_11 = false;
+        local_8 = false;
     }
-    bool _e28 = local_11;
+    bool _e28 = local_8;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_13 = t_1.y == last;
+        local_10 = t_1.y == last;
     } else {
-        local_13 = true;
+        local_10 = true;
     }
-    bool _e49 = local_13;
+    bool _e49 = local_10;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_14 = t_1.x == last;
+            local_11 = t_1.x == last;
         } else {
-            local_14 = true;
+            local_11 = true;
         }
-        bool _e67 = local_14;
+        bool _e67 = local_11;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -642,12 +649,38 @@ float hysteresis_for(
     return (change > _e17) ? (0.5 * _e12) : _e9;
 }
 
+TileThread tile_thread(
+    metal::uint3 local_12
+) {
+    bool local_13 = {};
+    bool local_14 = {};
+    bool local_15 = {};
+    if (local_12.x >= 1u) {
+        local_13 = local_12.x <= 6u;
+    } else {
+        local_13 = false;
+    }
+    bool _e13 = local_13;
+    if (_e13) {
+        local_14 = local_12.y >= 1u;
+    } else {
+        local_14 = false;
+    }
+    bool _e20 = local_14;
+    if (_e20) {
+        local_15 = local_12.y <= 6u;
+    } else {
+        local_15 = false;
+    }
+    bool interior = local_15;
+    metal::uint2 texel_2 = metal::min(metal::max(local_12.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
+    return TileThread {6u, (local_12.y * TILE) + local_12.x, interior, {}, _e41};
+}
+
 metal::float4 gather_rays(
     uint probe_3,
-    uint lin,
-    uint threads,
-    metal::float3 direction_1,
-    bool interior,
+    TileThread t_2,
     bool irradiance_1,
     constant VolumeParams& volume,
     device type_9 const& ray_data_,
@@ -657,10 +690,13 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_3 = 0u;
-    bool local_15 = {};
+    bool local_16 = {};
     uint start = 0u;
     uint k_4 = {};
-    bool local_16 = {};
+    bool local_17 = {};
+    uint lin = t_2.lin;
+    metal::float3 direction_1 = t_2.direction;
+    bool interior_1 = t_2.interior;
     uint rays = volume.rays_per_probe;
     if (false) {
         uint2 loop_bound_1 = uint2(4294967295u);
@@ -669,31 +705,31 @@ metal::float4 gather_rays(
             if (metal::all(loop_bound_1 == uint2(0u))) { break; }
             loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
             if (!loop_init_1) {
-                uint _e27 = k_3;
-                k_3 = _e27 + 1u;
+                uint _e32 = k_3;
+                k_3 = _e32 + 1u;
             }
             loop_init_1 = false;
-            uint _e17 = k_3;
-            if (_e17 < rays) {
-                local_15 = interior;
+            uint _e22 = k_3;
+            if (_e22 < rays) {
+                local_16 = interior_1;
             } else {
-                local_15 = false;
+                local_16 = false;
             }
-            bool _e22 = local_15;
-            if (_e22) {
+            bool _e27 = local_16;
+            if (_e27) {
             } else {
                 break;
             }
             {
-                metal::float4 _e23 = acc_1;
-                uint _e24 = k_3;
-                CachedRay _e25 = load_ray(probe_3, _e24, volume, ray_data_, _buffer_sizes);
-                metal::float4 _e26 = accumulate(_e23, direction_1, _e25, irradiance_1, volume);
-                acc_1 = _e26;
+                metal::float4 _e28 = acc_1;
+                uint _e29 = k_3;
+                CachedRay _e30 = load_ray(probe_3, _e29, volume, ray_data_, _buffer_sizes);
+                metal::float4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1, volume);
+                acc_1 = _e31;
             }
         }
-        metal::float4 _e30 = acc_1;
-        return _e30;
+        metal::float4 _e35 = acc_1;
+        return _e35;
     }
     uint2 loop_bound_2 = uint2(4294967295u);
     bool loop_init_2 = true;
@@ -701,26 +737,26 @@ metal::float4 gather_rays(
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e72 = start;
-            start = _e72 + threads;
+            uint _e77 = start;
+            start = _e77 + 64u;
         }
         loop_init_2 = false;
-        uint _e33 = start;
-        if (_e33 < rays) {
+        uint _e38 = start;
+        if (_e38 < rays) {
         } else {
             break;
         }
         {
-            uint _e35 = start;
-            if ((_e35 + lin) < rays) {
-                uint _e38 = start;
-                CachedRay _e40 = load_ray(probe_3, _e38 + lin, volume, ray_data_, _buffer_sizes);
-                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e40.direction;
-                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e40.radiance;
+            uint _e40 = start;
+            if ((_e40 + lin) < rays) {
+                uint _e43 = start;
+                CachedRay _e45 = load_ray(probe_3, _e43 + lin, volume, ray_data_, _buffer_sizes);
+                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e45.direction;
+                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e45.radiance;
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-            uint _e47 = start;
-            uint count = metal::min(threads, rays - _e47);
+            uint _e52 = start;
+            uint count = metal::min(64u, rays - _e52);
             k_4 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -728,36 +764,36 @@ metal::float4 gather_rays(
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e69 = k_4;
-                    k_4 = _e69 + 1u;
+                    uint _e74 = k_4;
+                    k_4 = _e74 + 1u;
                 }
                 loop_init_3 = false;
-                uint _e52 = k_4;
-                if (_e52 < count) {
-                    local_16 = interior;
+                uint _e57 = k_4;
+                if (_e57 < count) {
+                    local_17 = interior_1;
                 } else {
-                    local_16 = false;
+                    local_17 = false;
                 }
-                bool _e57 = local_16;
-                if (_e57) {
+                bool _e62 = local_17;
+                if (_e62) {
                 } else {
                     break;
                 }
                 {
-                    metal::float4 _e58 = acc_1;
-                    uint _e60 = k_4;
-                    metal::float4 _e62 = cached_direction.inner[metal::min(unsigned(_e60), 255u)];
-                    uint _e64 = k_4;
-                    metal::float4 _e66 = cached_radiance.inner[metal::min(unsigned(_e64), 255u)];
-                    metal::float4 _e68 = accumulate(_e58, direction_1, CachedRay {_e62, _e66}, irradiance_1, volume);
-                    acc_1 = _e68;
+                    metal::float4 _e63 = acc_1;
+                    uint _e65 = k_4;
+                    metal::float4 _e67 = cached_direction.inner[metal::min(unsigned(_e65), 255u)];
+                    uint _e69 = k_4;
+                    metal::float4 _e71 = cached_radiance.inner[metal::min(unsigned(_e69), 255u)];
+                    metal::float4 _e73 = accumulate(_e63, direction_1, CachedRay {_e67, _e71}, irradiance_1, volume);
+                    acc_1 = _e73;
                 }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    metal::float4 _e74 = acc_1;
-    return _e74;
+    metal::float4 _e79 = acc_1;
+    return _e79;
 }
 
 struct blend_irradianceInput {
@@ -774,9 +810,6 @@ struct blend_irradianceInput {
 , threadgroup type_11& tile_values
 , constant _mslBufferSizes& _buffer_sizes [[buffer(3)]]
 ) {
-    bool local_1 = {};
-    bool local_2 = {};
-    bool local_3 = {};
     metal::uint3 old = metal::uint3(0u);
     uint k = 0u;
     metal::float3 value = {};
@@ -786,96 +819,79 @@ struct blend_irradianceInput {
     if (probe_4 >= _e8) {
         return;
     }
-    uint lin_1 = (local.y * TILE) + local.x;
-    if (local.x >= 1u) {
-        local_1 = local.x <= 6u;
-    } else {
-        local_1 = false;
-    }
-    bool _e27 = local_1;
-    if (_e27) {
-        local_2 = local.y >= 1u;
-    } else {
-        local_2 = false;
-    }
-    bool _e34 = local_2;
-    if (_e34) {
-        local_3 = local.y <= 6u;
-    } else {
-        local_3 = false;
-    }
-    bool interior_1 = local_3;
-    metal::uint2 texel_2 = metal::min(metal::max(local.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
-    metal::float3 _e50 = oct_texel_direction(texel_2, 6u);
-    metal::float4 _e57 = gather_rays(probe_4, lin_1, 64u, _e50, interior_1, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    TileThread _e10 = tile_thread(local);
+    uint res_2 = _e10.res;
+    uint lin_1 = _e10.lin;
+    bool interior_2 = _e10.interior;
+    metal::float4 _e15 = gather_rays(probe_4, _e10, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
     uint encoding_4 = volume.irradiance_encoding;
-    uint _e61 = encoding_words(encoding_4);
-    uint _e63 = atlas_texel(probe_4, 6u, local.xy, volume);
-    uint index = _e63 * _e61;
-    if (interior_1) {
+    uint _e19 = encoding_words(encoding_4);
+    uint _e21 = atlas_texel(probe_4, res_2, local.xy, volume);
+    uint index = _e21 * _e19;
+    if (interior_2) {
         uint2 loop_bound_4 = uint2(4294967295u);
         bool loop_init_4 = true;
         while(true) {
             if (metal::all(loop_bound_4 == uint2(0u))) { break; }
             loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
             if (!loop_init_4) {
-                uint _e79 = k;
-                k = _e79 + 1u;
+                uint _e37 = k;
+                k = _e37 + 1u;
             }
             loop_init_4 = false;
-            uint _e70 = k;
-            if (_e70 < _e61) {
+            uint _e28 = k;
+            if (_e28 < _e19) {
             } else {
                 break;
             }
             {
-                uint _e72 = k;
-                uint _e75 = k;
-                uint _e78 = irradiance_atlas[metal::min(unsigned(index + _e75), (_buffer_sizes.size2 - 0 - 4) / 4)];
-                old[metal::min(unsigned(_e72), 2u)] = _e78;
+                uint _e30 = k;
+                uint _e33 = k;
+                uint _e36 = irradiance_atlas[metal::min(unsigned(index + _e33), (_buffer_sizes.size2 - 0 - 4) / 4)];
+                old[metal::min(unsigned(_e30), 2u)] = _e36;
             }
         }
-        metal::uint3 _e82 = old;
-        metal::float3 _e83 = decode_words(encoding_4, _e82);
-        value = _e83;
-        if (_e57.w > 0.0) {
-            float _e96 = volume.gamma;
-            metal::float3 fresh = metal::pow((PI * _e57.xyz) / metal::float3(_e57.w), metal::float3(1.0 / _e96));
-            float change_1 = metal::max(metal::abs(fresh - _e83).x, metal::max(metal::abs(fresh - _e83).y, metal::abs(fresh - _e83).z));
-            float _e120 = hysteresis_for(change_1 / metal::max(metal::max(_e83.x, metal::max(_e83.y, _e83.z)), 0.0001), volume);
-            value = metal::mix(fresh, _e83, _e120);
+        metal::uint3 _e40 = old;
+        metal::float3 _e41 = decode_words(encoding_4, _e40);
+        value = _e41;
+        if (_e15.w > 0.0) {
+            float _e54 = volume.gamma;
+            metal::float3 fresh = metal::pow((PI * _e15.xyz) / metal::float3(_e15.w), metal::float3(1.0 / _e54));
+            float change_1 = metal::max(metal::abs(fresh - _e41).x, metal::max(metal::abs(fresh - _e41).y, metal::abs(fresh - _e41).z));
+            float _e78 = hysteresis_for(change_1 / metal::max(metal::max(_e41.x, metal::max(_e41.y, _e41.z)), 0.0001), volume);
+            value = metal::mix(fresh, _e41, _e78);
         } else {
-            uint _e124 = volume.first_update;
-            if (_e124 != 0u) {
+            uint _e82 = volume.first_update;
+            if (_e82 != 0u) {
                 value = metal::float3(0.0);
             }
         }
-        metal::float3 _e131 = value;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e131, 0.0);
+        metal::float3 _e89 = value;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e89, 0.0);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    metal::uint2 _e135 = border_source(local.xy, 6u);
-    metal::float4 _e143 = tile_values.inner[metal::min(unsigned((_e135.y * TILE) + _e135.x), 255u)];
-    metal::uint3 _e145 = encode_words(encoding_4, _e143.xyz);
+    metal::uint2 _e93 = border_source(local.xy, res_2);
+    metal::float4 _e101 = tile_values.inner[metal::min(unsigned((_e93.y * TILE) + _e93.x), 255u)];
+    metal::uint3 _e103 = encode_words(encoding_4, _e101.xyz);
     uint2 loop_bound_5 = uint2(4294967295u);
     bool loop_init_5 = true;
     while(true) {
         if (metal::all(loop_bound_5 == uint2(0u))) { break; }
         loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
         if (!loop_init_5) {
-            uint _e156 = k_1;
-            k_1 = _e156 + 1u;
+            uint _e114 = k_1;
+            k_1 = _e114 + 1u;
         }
         loop_init_5 = false;
-        uint _e148 = k_1;
-        if (_e148 < _e61) {
+        uint _e106 = k_1;
+        if (_e106 < _e19) {
         } else {
             break;
         }
         {
-            uint _e151 = k_1;
-            uint _e154 = k_1;
-            irradiance_atlas[metal::min(unsigned(index + _e151), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e145[metal::min(unsigned(_e154), 2u)];
+            uint _e109 = k_1;
+            uint _e112 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e109), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e103[metal::min(unsigned(_e112), 2u)];
         }
     }
     return;

@@ -4,6 +4,7 @@ use super::{as_f32, Gpu, Io, Lcg};
 use crate::compare::{check_finite, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::reference::sfib::{self, Mat3};
+use ddgi::volume::rotation_from_quaternion;
 
 /// phi comes from integer arithmetic (exact everywhere) and sin/cos from a
 /// polynomial of adds and multiplies (each correctly rounded, but the
@@ -39,24 +40,7 @@ fn random_rotation(rng: &mut Lcg) -> Mat3 {
         rng.next_signed(),
     ];
     let n = q.iter().map(|c| c * c).sum::<f32>().sqrt();
-    let [x, y, z, w] = q.map(|c| c / n);
-    [
-        [
-            1.0 - 2.0 * (y * y + z * z),
-            2.0 * (x * y + w * z),
-            2.0 * (x * z - w * y),
-        ],
-        [
-            2.0 * (x * y - w * z),
-            1.0 - 2.0 * (x * x + z * z),
-            2.0 * (y * z + w * x),
-        ],
-        [
-            2.0 * (x * z + w * y),
-            2.0 * (y * z - w * x),
-            1.0 - 2.0 * (x * x + y * y),
-        ],
-    ]
+    rotation_from_quaternion(q.map(|c| c / n))
 }
 
 /// SfibParams: mat3x3f (three 16-byte columns), ray_count, fixed_count.
