@@ -23,9 +23,10 @@ struct Row {
     device: String,
     max_abs: f64,
     max_ulp: u64,
-    /// Output words that differ from the first backend's run of the case.
-    words_differing_from_first: Option<usize>,
-    bit_identical_to_first: bool,
+    /// Output words that differ from ash's run of the case (the reference:
+    /// our SPIR-V through raw Vulkan).
+    words_differing_from_ash: Option<usize>,
+    bit_identical_to_ash: bool,
     verdict: &'static str,
     error: Option<String>,
     report: Option<CaseReport>,
@@ -67,6 +68,7 @@ pub fn run() -> Result<(), String> {
     for (index, case) in CaseId::ALL.iter().enumerate() {
         let first_bits = results
             .iter()
+            .filter(|(t, _)| *t == Target::AshVulkanSpirv)
             .find_map(|(_, r)| r[index].as_ref().ok().map(|r| r.output_bits.clone()));
         for (target, reports) in &results {
             let row = match &reports[index] {
@@ -87,8 +89,8 @@ pub fn run() -> Result<(), String> {
                         device: report.device.clone(),
                         max_abs: report.checks.iter().map(|c| c.max_abs).fold(0.0, f64::max),
                         max_ulp: report.checks.iter().map(|c| c.max_ulp).max().unwrap_or(0),
-                        words_differing_from_first: differing,
-                        bit_identical_to_first: differing == Some(0),
+                        words_differing_from_ash: differing,
+                        bit_identical_to_ash: differing == Some(0),
                         verdict: if report.passed() { "pass" } else { "FAIL" },
                         error: (!report.passed()).then(|| report.failures()),
                         report: Some(report.clone()),
@@ -101,8 +103,8 @@ pub fn run() -> Result<(), String> {
                     device: String::new(),
                     max_abs: f64::NAN,
                     max_ulp: 0,
-                    words_differing_from_first: None,
-                    bit_identical_to_first: false,
+                    words_differing_from_ash: None,
+                    bit_identical_to_ash: false,
                     verdict: "FAIL",
                     error: Some(e.clone()),
                     report: None,
@@ -149,10 +151,10 @@ fn print_table(rows: &[Row], backends: &[(String, String)], skipped: &[(String, 
     println!();
     println!(
         "{:<28} {:<18} {:>11} {:>8} {:<26} verdict",
-        "kernel case", "backend", "max abs", "max ulp", "agreement (vs first row)"
+        "kernel case", "backend", "max abs", "max ulp", "agreement (vs ash)"
     );
     for r in rows {
-        let agreement = match r.words_differing_from_first {
+        let agreement = match r.words_differing_from_ash {
             Some(0) => "bit-identical".to_string(),
             Some(n) => format!("{n} words differ"),
             None => "-".to_string(),
