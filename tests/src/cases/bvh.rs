@@ -308,7 +308,7 @@ pub(crate) fn closest_hit<B: Backend>(
                 ));
             }
         }
-        ids.max_ulp = ties;
+        ids.what = format!("{} ({ties} documented ties)", ids.what);
         checks.push(ids);
         if !got_t.is_empty() {
             checks.push(compare_f32(

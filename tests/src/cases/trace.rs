@@ -281,6 +281,9 @@ fn compare_rays(
             |i| format!("ray {i}"),
         ),
     ];
-    checks[0].max_ulp = checks[0].max_ulp.max(ties);
+    checks[0].what = format!(
+        "{} ({ties} rays next to an edge not compared)",
+        checks[0].what
+    );
     checks
 }
