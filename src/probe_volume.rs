@@ -211,6 +211,8 @@ pub struct ProbeVolume<B: Backend> {
     rays: B::Buffer,
     irradiance: B::Buffer,
     distance: B::Buffer,
+    /// Per probe 0 (active) or 1 (inactive); all active until classification.
+    states: B::Buffer,
     scene: SceneBuffers<B>,
 }
 
@@ -247,6 +249,7 @@ impl<B: Backend> ProbeVolume<B> {
         let rays = storage("ray buffer", ray_bytes)?;
         let irradiance = storage("irradiance atlas", irradiance_bytes)?;
         let distance = storage("distance atlas", distance_bytes)?;
+        let states = storage("probe states", 4 * probes)?;
         let bvh = SceneBvh::build(scene);
         let shade = ShadeBuffers::from_scene(scene);
         let scene_buffers = SceneBuffers {
@@ -321,6 +324,7 @@ impl<B: Backend> ProbeVolume<B> {
             rays,
             irradiance,
             distance,
+            states,
             scene: scene_buffers,
         })
     }
@@ -343,9 +347,15 @@ impl<B: Backend> ProbeVolume<B> {
     }
 
     /// The buffers a user's own pipeline binds to sample the volume with
-    /// lib/irradiance.wgsl: bindings 14 (params), 15 (irradiance), 16 (distance).
-    pub fn map_buffers(&self) -> (&B::Buffer, &B::Buffer, &B::Buffer) {
-        (&self.params_buffer, &self.irradiance, &self.distance)
+    /// lib/irradiance.wgsl, in binding order 14 (params), 15 (irradiance),
+    /// 16 (distance), 17 (probe states).
+    pub fn map_buffers(&self) -> [&B::Buffer; 4] {
+        [
+            &self.params_buffer,
+            &self.irradiance,
+            &self.distance,
+            &self.states,
+        ]
     }
 
     fn scene_bindings(&self) -> Vec<(u32, &B::Buffer)> {
@@ -377,12 +387,14 @@ impl<B: Backend> ProbeVolume<B> {
             (14, &self.params_buffer),
             (15, &self.irradiance),
             (16, &self.distance),
+            (17, &self.states),
         ]);
         let blend_bindings = vec![
             (1, &self.rays),
             (14, &self.params_buffer),
             (15, &self.irradiance),
             (16, &self.distance),
+            (17, &self.states),
         ];
         let trace_groups = threads.div_ceil(self.trace.compiled.workgroup_size[0]);
         let probe_groups = groups_2d(params.probe_count());
@@ -472,6 +484,8 @@ impl<B: Backend> ProbeVolume<B> {
                 (14, &self.params_buffer),
                 (15, &self.irradiance),
                 (16, &self.distance),
+                (17, &self.states),
+                (17, &self.states),
             ],
             workgroups: groups_2d(groups),
         };

@@ -4,11 +4,17 @@
 
 // The sampling function: irradiance at a surface point from the 8 probes of
 // the cell around it, with visibility. A user's shader imports this file
-// (see kernels/README.md) and binds the volume at bindings 14..16.
+// (see kernels/README.md) and binds the volume at bindings 14..17.
 // Twin: src/reference/irradiance.rs.
 
 @group(0) @binding(15) var<storage, read> irradiance_atlas: array<u32>;
 @group(0) @binding(16) var<storage, read> distance_atlas: array<u32>;
+// Per probe: PROBE_ACTIVE, or PROBE_INACTIVE (classified as inside
+// geometry or seeing nothing): inactive probes are skipped.
+@group(0) @binding(17) var<storage, read> probe_states: array<u32>;
+
+const PROBE_ACTIVE: u32 = 0u;
+const PROBE_INACTIVE: u32 = 1u;
 
 fn read_irradiance_texel(probe: u32, t: vec2u) -> vec3f {
     let words = encoding_words(volume.irradiance_encoding);
@@ -71,8 +77,9 @@ fn ddgi_biased_position(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
 
 // Irradiance (W/m^2, a uniform sky of radiance L gives pi L) at point p
 // with unit normal n, seen along unit v (toward the viewer). Points outside
-// the volume use the nearest cell, clamped. When every weight vanishes the
-// probes are blended by trilinear weight alone: never NaN.
+// the volume use the nearest cell, clamped. Inactive probes get no weight.
+// When every weight vanishes the active probes are blended by trilinear
+// weight alone, and with no active probe at all the result is 0: never NaN.
 fn ddgi_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
     let biased = ddgi_biased_position(p, n, v);
     let last = vec3f(max(vec3i(volume.counts) - vec3i(2), vec3i(0)));
@@ -88,7 +95,10 @@ fn ddgi_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
         let probe = index.x + volume.counts.x * (index.y + volume.counts.y * index.z);
         let probe_pos = volume.origin + volume.spacing * vec3f(index);
         let tri3 = select(vec3f(1.0) - alpha, alpha, offset == vec3u(1u));
-        let trilinear = tri3.x * tri3.y * tri3.z;
+        var trilinear = tri3.x * tri3.y * tri3.z;
+        if probe_states[probe] != PROBE_ACTIVE {
+            trilinear = 0.0;
+        }
         let value = bilinear_irradiance(probe, n);
         plain_sum = plain_sum + value * trilinear;
 

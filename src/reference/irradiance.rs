@@ -13,6 +13,8 @@ pub struct Maps<'a> {
     pub params: &'a VolumeParams,
     pub irradiance: &'a [u32],
     pub distance: &'a [u32],
+    /// Per probe: 0 active, else inactive (skipped). Empty: all active.
+    pub states: &'a [u32],
 }
 
 fn f16_pair(w: u32) -> [f32; 2] {
@@ -126,7 +128,12 @@ pub fn irradiance(maps: &Maps, p: V3, n: V3, v: V3) -> V3 {
                 1.0 - alpha[k]
             }
         });
-        let trilinear = tri[0] * tri[1] * tri[2];
+        let active = maps.states.get(probe as usize).is_none_or(|s| *s == 0);
+        let trilinear = if active {
+            tri[0] * tri[1] * tri[2]
+        } else {
+            0.0
+        };
         let value = bilinear_irradiance(maps, probe, n);
         for k in 0..3 {
             plain_sum[k] += value[k] * trilinear;

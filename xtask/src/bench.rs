@@ -150,6 +150,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             params: &params,
             irradiance: &[],
             distance: &[],
+            states: &[],
         };
         let total = params.probe_count();
         let start = Instant::now();

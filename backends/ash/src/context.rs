@@ -23,6 +23,22 @@ pub(crate) struct Context {
     /// Validation messages since the last check; boxed so the messenger's
     /// user-data pointer stays valid.
     pub messages: Box<Mutex<Vec<String>>>,
+    /// False for a device the caller lent us: then only what we created
+    /// (command pool, allocator) is destroyed with the Context.
+    owns_device: bool,
+}
+
+/// A Vulkan device that an engine already has, lent to ddgi.
+pub struct ExistingDevice {
+    /// A clone of the engine's Entry: ddgi's copy keeps the loader loaded
+    /// only as long as ddgi needs it, so the engine keeps its own.
+    pub entry: ash::Entry,
+    pub instance: ash::Instance,
+    pub physical: vk::PhysicalDevice,
+    pub device: ash::Device,
+    /// A family with COMPUTE; ddgi uses its queue 0 (the caller must not
+    /// use that queue from another thread while ddgi runs).
+    pub queue_family: u32,
 }
 
 // SAFETY: every Vulkan handle that is externally synchronised (queue,
@@ -235,6 +251,7 @@ impl Context {
             timestamp_valid_bits,
             debug,
             messages,
+            owns_device: true,
         };
         // From here on a failure drops `context`, which frees what exists.
         let pool_info = vk::CommandPoolCreateInfo::default()
@@ -254,6 +271,41 @@ impl Context {
         })
         .map_err(|e| BackendError::Api(format!("allocator: {e}")))?;
         *context.allocator.get_mut().map_err(poisoned)? = Some(allocator);
+        Ok(context)
+    }
+
+    /// Wrap a caller's device: no validation messenger, and the device and
+    /// instance stay the caller's to destroy (after every ddgi object).
+    pub fn existing(lent: ExistingDevice) -> Result<Self, BackendError> {
+        let ExistingDevice {
+            entry,
+            instance,
+            physical,
+            device,
+            queue_family,
+        } = lent;
+        // SAFETY: queries on the caller's valid handles.
+        let (properties, families) = unsafe {
+            (
+                instance.get_physical_device_properties(physical),
+                instance.get_physical_device_queue_family_properties(physical),
+            )
+        };
+        let family = families
+            .get(queue_family as usize)
+            .filter(|f| f.queue_flags.contains(vk::QueueFlags::COMPUTE))
+            .ok_or_else(|| {
+                BackendError::NoDevice(format!("queue family {queue_family} has no compute queue"))
+            })?;
+        let bits = family.timestamp_valid_bits;
+        let mut context = Self::finish(
+            entry,
+            instance,
+            None,
+            Box::new(Mutex::new(Vec::new())),
+            (physical, device, queue_family, properties, bits),
+        )?;
+        context.owns_device = false;
         Ok(context)
     }
 
@@ -351,6 +403,9 @@ impl Drop for Context {
                 if *pool != vk::CommandPool::null() {
                     self.device.destroy_command_pool(*pool, None);
                 }
+            }
+            if !self.owns_device {
+                return;
             }
             self.device.destroy_device(None);
             if let Some((utils, messenger)) = &self.debug {

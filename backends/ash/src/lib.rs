@@ -3,6 +3,8 @@
 
 mod context;
 
+pub use context::ExistingDevice;
+
 use ash::vk;
 use context::{api, global_barrier, poisoned, Context};
 use ddgi::backend::{
@@ -46,7 +48,16 @@ pub struct AshKernel {
 
 impl AshBackend {
     pub fn new(options: &AshOptions) -> Result<Self, BackendError> {
-        let context = Context::new(options.validation, &options.device_filter)?;
+        Self::with_context(Context::new(options.validation, &options.device_filter)?)
+    }
+
+    /// Run ddgi on an engine's own Vulkan device. The caller destroys the
+    /// device (and instance) only after every ddgi object built on it.
+    pub fn from_existing(device: ExistingDevice) -> Result<Self, BackendError> {
+        Self::with_context(Context::existing(device)?)
+    }
+
+    fn with_context(context: Context) -> Result<Self, BackendError> {
         let p = &context.properties;
         let version = format!(
             "driver {:#x}, Vulkan {}.{}.{}",

@@ -42,6 +42,8 @@ const uint ENCODING_F16_ = 1u;
 const uint ENCODING_R11G11B10F = 2u;
 const uint ENCODING_RGB9E5_ = 3u;
 const float PI = 3.1415927;
+const uint PROBE_ACTIVE = 0u;
+const uint PROBE_INACTIVE = 1u;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
@@ -50,9 +52,11 @@ layout(std430, binding = 2) readonly buffer type_8_block_1Compute { uint _group_
 
 layout(std430, binding = 3) readonly buffer type_8_block_2Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 0) readonly buffer type_10_block_3Compute { vec4 _group_0_binding_0_cs[]; };
+layout(std430, binding = 4) readonly buffer type_8_block_3Compute { uint _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 1) buffer type_10_block_4Compute { vec4 _group_0_binding_1_cs[]; };
+layout(std430, binding = 0) readonly buffer type_10_block_4Compute { vec4 _group_0_binding_0_cs[]; };
+
+layout(std430, binding = 1) buffer type_10_block_5Compute { vec4 _group_0_binding_1_cs[]; };
 
 
 bool f32_is_finite(float x) {
@@ -317,6 +321,7 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
     float weight_sum = 0.0;
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
+    float trilinear = 0.0;
     float weight = 0.0;
     vec3 encoded = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_1, n_1, v_4);
@@ -330,8 +335,8 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            uint _e169 = corner;
-            corner = (_e169 + 1u);
+            uint _e178 = corner;
+            corner = (_e178 + 1u);
         }
         loop_init_1 = false;
         uint _e43 = corner;
@@ -353,10 +358,15 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
             vec3 _e87 = _group_0_binding_14_cs.spacing;
             vec3 probe_pos = (_e84 + (_e87 * vec3(index)));
             vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
-            float trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
-            vec3 _e103 = bilinear_irradiance(probe_6, n_1);
-            vec3 _e104 = plain_sum;
-            plain_sum = (_e104 + (_e103 * trilinear));
+            trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
+            uint _e106 = _group_0_binding_17_cs[probe_6];
+            if ((_e106 != PROBE_ACTIVE)) {
+                trilinear = 0.0;
+            }
+            vec3 _e110 = bilinear_irradiance(probe_6, n_1);
+            vec3 _e111 = plain_sum;
+            float _e112 = trilinear;
+            plain_sum = (_e111 + (_e110 * _e112));
             vec3 to_probe = (probe_pos - p_1);
             float to_probe_len = length(to_probe);
             weight = 1.0;
@@ -367,44 +377,45 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
             vec3 from_probe = (_e3 - probe_pos);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                vec2 _e129 = bilinear_distance(probe_6, (from_probe / vec3(r)));
-                float mean = _e129.x;
+                vec2 _e137 = bilinear_distance(probe_6, (from_probe / vec3(r)));
+                float mean = _e137.x;
                 if ((r > mean)) {
-                    float variance = abs((_e129.y - (mean * mean)));
+                    float variance = abs((_e137.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e142 = weight;
-                    weight = (_e142 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e150 = weight;
+                    weight = (_e150 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e148 = weight;
-            if ((_e148 < 0.2)) {
-                float _e151 = weight;
-                float _e152 = weight;
-                float _e154 = weight;
-                weight = (((_e151 * _e152) * _e154) * 25.0);
+            float _e156 = weight;
+            if ((_e156 < 0.2)) {
+                float _e159 = weight;
+                float _e160 = weight;
+                float _e162 = weight;
+                weight = (((_e159 * _e160) * _e162) * 25.0);
             }
-            float _e158 = weight;
-            weight = (max(_e158, 1e-6) * trilinear);
-            vec3 _e162 = sum;
-            float _e163 = weight;
-            sum = (_e162 + (_e103 * _e163));
-            float _e166 = weight_sum;
-            float _e167 = weight;
-            weight_sum = (_e166 + _e167);
+            float _e166 = weight;
+            float _e169 = trilinear;
+            weight = (max(_e166, 1e-6) * _e169);
+            vec3 _e171 = sum;
+            float _e172 = weight;
+            sum = (_e171 + (_e110 * _e172));
+            float _e175 = weight_sum;
+            float _e176 = weight;
+            weight_sum = (_e175 + _e176);
         }
     }
-    vec3 _e172 = plain_sum;
-    encoded = _e172;
-    float _e174 = weight_sum;
-    if ((_e174 > 1e-20)) {
-        vec3 _e177 = sum;
-        float _e178 = weight_sum;
-        encoded = (_e177 / vec3(_e178));
+    vec3 _e181 = plain_sum;
+    encoded = _e181;
+    float _e183 = weight_sum;
+    if ((_e183 > 1e-20)) {
+        vec3 _e186 = sum;
+        float _e187 = weight_sum;
+        encoded = (_e186 / vec3(_e187));
     }
-    vec3 _e181 = encoded;
-    float _e187 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e181, vec3(0.0)), vec3(_e187));
+    vec3 _e190 = encoded;
+    float _e196 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e190, vec3(0.0)), vec3(_e196));
 }
 
 void main() {

@@ -9,6 +9,7 @@ struct _mslBufferSizes {
     uint size2;
     uint size3;
     uint size4;
+    uint size5;
 };
 
 struct VolumeParams {
@@ -52,6 +53,8 @@ constant uint ENCODING_F16_ = 1u;
 constant uint ENCODING_R11G11B10F = 2u;
 constant uint ENCODING_RGB9E5_ = 3u;
 constant float PI = 3.1415927;
+constant uint PROBE_ACTIVE = 0u;
+constant uint PROBE_INACTIVE = 1u;
 constant uint WORKGROUP_SIZE = 64u;
 
 bool f32_is_finite(
@@ -407,12 +410,14 @@ metal::float3 ddgi_irradiance(
     constant VolumeParams& volume,
     device type_8 const& irradiance_atlas,
     device type_8 const& distance_atlas,
+    device type_8 const& probe_states,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
     float weight_sum = 0.0;
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
+    float trilinear = {};
     float weight = {};
     metal::float3 encoded = {};
     metal::float3 _e3 = ddgi_biased_position(p_1, n_1, v_4, volume);
@@ -429,8 +434,8 @@ metal::float3 ddgi_irradiance(
         if (metal::all(loop_bound_1 == uint2(0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            uint _e169 = corner;
-            corner = _e169 + 1u;
+            uint _e178 = corner;
+            corner = _e178 + 1u;
         }
         loop_init_1 = false;
         uint _e43 = corner;
@@ -452,10 +457,15 @@ metal::float3 ddgi_irradiance(
             metal::float3 _e87 = volume.spacing;
             metal::float3 probe_pos = _e84 + (_e87 * static_cast<metal::float3>(index));
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
-            float trilinear = (tri3_.x * tri3_.y) * tri3_.z;
-            metal::float3 _e103 = bilinear_irradiance(probe_6, n_1, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e104 = plain_sum;
-            plain_sum = _e104 + (_e103 * trilinear);
+            trilinear = (tri3_.x * tri3_.y) * tri3_.z;
+            uint _e106 = probe_states[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 4) / 4)];
+            if (_e106 != PROBE_ACTIVE) {
+                trilinear = 0.0;
+            }
+            metal::float3 _e110 = bilinear_irradiance(probe_6, n_1, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e111 = plain_sum;
+            float _e112 = trilinear;
+            plain_sum = _e111 + (_e110 * _e112);
             metal::float3 to_probe = probe_pos - p_1;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
@@ -466,44 +476,45 @@ metal::float3 ddgi_irradiance(
             metal::float3 from_probe = _e3 - probe_pos;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                metal::float2 _e129 = bilinear_distance(probe_6, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e129.x;
+                metal::float2 _e137 = bilinear_distance(probe_6, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e137.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e129.y - (mean * mean));
+                    float variance = metal::abs(_e137.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e142 = weight;
-                    weight = _e142 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e150 = weight;
+                    weight = _e150 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e148 = weight;
-            if (_e148 < 0.2) {
-                float _e151 = weight;
-                float _e152 = weight;
-                float _e154 = weight;
-                weight = ((_e151 * _e152) * _e154) * 25.0;
+            float _e156 = weight;
+            if (_e156 < 0.2) {
+                float _e159 = weight;
+                float _e160 = weight;
+                float _e162 = weight;
+                weight = ((_e159 * _e160) * _e162) * 25.0;
             }
-            float _e158 = weight;
-            weight = metal::max(_e158, 0.000001) * trilinear;
-            metal::float3 _e162 = sum;
-            float _e163 = weight;
-            sum = _e162 + (_e103 * _e163);
-            float _e166 = weight_sum;
-            float _e167 = weight;
-            weight_sum = _e166 + _e167;
+            float _e166 = weight;
+            float _e169 = trilinear;
+            weight = metal::max(_e166, 0.000001) * _e169;
+            metal::float3 _e171 = sum;
+            float _e172 = weight;
+            sum = _e171 + (_e110 * _e172);
+            float _e175 = weight_sum;
+            float _e176 = weight;
+            weight_sum = _e175 + _e176;
         }
     }
-    metal::float3 _e172 = plain_sum;
-    encoded = _e172;
-    float _e174 = weight_sum;
-    if (_e174 > 0.00000000000000000001) {
-        metal::float3 _e177 = sum;
-        float _e178 = weight_sum;
-        encoded = _e177 / metal::float3(_e178);
+    metal::float3 _e181 = plain_sum;
+    encoded = _e181;
+    float _e183 = weight_sum;
+    if (_e183 > 0.00000000000000000001) {
+        metal::float3 _e186 = sum;
+        float _e187 = weight_sum;
+        encoded = _e186 / metal::float3(_e187);
     }
-    metal::float3 _e181 = encoded;
-    float _e187 = volume.gamma;
-    return metal::pow(metal::max(_e181, metal::float3(0.0)), metal::float3(_e187));
+    metal::float3 _e190 = encoded;
+    float _e196 = volume.gamma;
+    return metal::pow(metal::max(_e190, metal::float3(0.0)), metal::float3(_e196));
 }
 
 struct main_Input {
@@ -514,27 +525,28 @@ struct main_Input {
 , constant VolumeParams& volume [[buffer(2)]]
 , device type_8 const& irradiance_atlas [[buffer(3)]]
 , device type_8 const& distance_atlas [[buffer(4)]]
+, device type_8 const& probe_states [[buffer(5)]]
 , device type_10 const& points [[buffer(0)]]
 , device type_10& irradiance_out [[buffer(1)]]
-, constant _mslBufferSizes& _buffer_sizes [[buffer(5)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(6)]]
 ) {
     bool local = {};
     uint i_2 = gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE);
-    if (((3u * i_2) + 2u) < (1 + (_buffer_sizes.size3 - 0 - 16) / 16)) {
-        local = i_2 < (1 + (_buffer_sizes.size4 - 0 - 16) / 16);
+    if (((3u * i_2) + 2u) < (1 + (_buffer_sizes.size4 - 0 - 16) / 16)) {
+        local = i_2 < (1 + (_buffer_sizes.size5 - 0 - 16) / 16);
     } else {
         local = false;
     }
     bool _e22 = local;
     if (_e22) {
-        metal::float4 _e27 = points[metal::min(unsigned(3u * i_2), (_buffer_sizes.size3 - 0 - 16) / 16)];
+        metal::float4 _e27 = points[metal::min(unsigned(3u * i_2), (_buffer_sizes.size4 - 0 - 16) / 16)];
         metal::float3 p_3 = _e27.xyz;
-        metal::float4 _e35 = points[metal::min(unsigned((3u * i_2) + 1u), (_buffer_sizes.size3 - 0 - 16) / 16)];
+        metal::float4 _e35 = points[metal::min(unsigned((3u * i_2) + 1u), (_buffer_sizes.size4 - 0 - 16) / 16)];
         metal::float3 n_2 = _e35.xyz;
-        metal::float4 _e43 = points[metal::min(unsigned((3u * i_2) + 2u), (_buffer_sizes.size3 - 0 - 16) / 16)];
+        metal::float4 _e43 = points[metal::min(unsigned((3u * i_2) + 2u), (_buffer_sizes.size4 - 0 - 16) / 16)];
         metal::float3 v_5 = _e43.xyz;
-        metal::float3 _e47 = ddgi_irradiance(p_3, n_2, v_5, volume, irradiance_atlas, distance_atlas, _buffer_sizes);
-        irradiance_out[metal::min(unsigned(i_2), (_buffer_sizes.size4 - 0 - 16) / 16)] = metal::float4(_e47, 0.0);
+        metal::float3 _e47 = ddgi_irradiance(p_3, n_2, v_5, volume, irradiance_atlas, distance_atlas, probe_states, _buffer_sizes);
+        irradiance_out[metal::min(unsigned(i_2), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::float4(_e47, 0.0);
         return;
     } else {
         return;

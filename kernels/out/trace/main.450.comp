@@ -112,6 +112,8 @@ const uint ENCODING_RGB9E5_ = 3u;
 const uint BVH_NO_HIT = 4294967295u;
 const uint BVH_STACK = 64u;
 const float PI = 3.1415927;
+const uint PROBE_ACTIVE = 0u;
+const uint PROBE_INACTIVE = 1u;
 const uint LIGHT_SUN = 0u;
 const uint LIGHT_POINT = 1u;
 const uint LIGHT_SPOT = 2u;
@@ -132,13 +134,15 @@ layout(std430, binding = 6) readonly buffer type_15_block_5Compute { uint _group
 
 layout(std430, binding = 7) readonly buffer type_15_block_6Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 4) readonly buffer type_16_block_7Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+layout(std430, binding = 8) readonly buffer type_15_block_7Compute { uint _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 5) readonly buffer type_17_block_8Compute { ShadeLight _group_0_binding_12_cs[]; };
+layout(std430, binding = 4) readonly buffer type_16_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
 
-layout(std140, binding = 1) uniform ShadeParams_block_9Compute { ShadeParams _group_0_binding_13_cs; };
+layout(std430, binding = 5) readonly buffer type_17_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
 
-layout(std430, binding = 0) buffer type_15_block_10Compute { uint _group_0_binding_1_cs[]; };
+layout(std140, binding = 1) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
+
+layout(std430, binding = 0) buffer type_15_block_11Compute { uint _group_0_binding_1_cs[]; };
 
 
 vec2 sfib_cos_sin_turns(uint turns) {
@@ -984,6 +988,7 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
     float weight_sum = 0.0;
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
+    float trilinear = 0.0;
     float weight = 0.0;
     vec3 encoded_1 = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_3, n_3, v_4);
@@ -997,8 +1002,8 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
     bool loop_init_5 = true;
     while(true) {
         if (!loop_init_5) {
-            uint _e169 = corner;
-            corner = (_e169 + 1u);
+            uint _e178 = corner;
+            corner = (_e178 + 1u);
         }
         loop_init_5 = false;
         uint _e43 = corner;
@@ -1020,10 +1025,15 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
             vec3 _e87 = _group_0_binding_14_cs.spacing;
             vec3 probe_pos = (_e84 + (_e87 * vec3(index_1)));
             vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
-            float trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
-            vec3 _e103 = bilinear_irradiance(probe_7, n_3);
-            vec3 _e104 = plain_sum;
-            plain_sum = (_e104 + (_e103 * trilinear));
+            trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
+            uint _e106 = _group_0_binding_17_cs[probe_7];
+            if ((_e106 != PROBE_ACTIVE)) {
+                trilinear = 0.0;
+            }
+            vec3 _e110 = bilinear_irradiance(probe_7, n_3);
+            vec3 _e111 = plain_sum;
+            float _e112 = trilinear;
+            plain_sum = (_e111 + (_e110 * _e112));
             vec3 to_probe = (probe_pos - p_3);
             float to_probe_len = length(to_probe);
             weight = 1.0;
@@ -1034,44 +1044,45 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
             vec3 from_probe = (_e3 - probe_pos);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                vec2 _e129 = bilinear_distance(probe_7, (from_probe / vec3(r)));
-                float mean = _e129.x;
+                vec2 _e137 = bilinear_distance(probe_7, (from_probe / vec3(r)));
+                float mean = _e137.x;
                 if ((r > mean)) {
-                    float variance = abs((_e129.y - (mean * mean)));
+                    float variance = abs((_e137.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e142 = weight;
-                    weight = (_e142 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e150 = weight;
+                    weight = (_e150 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e148 = weight;
-            if ((_e148 < 0.2)) {
-                float _e151 = weight;
-                float _e152 = weight;
-                float _e154 = weight;
-                weight = (((_e151 * _e152) * _e154) * 25.0);
+            float _e156 = weight;
+            if ((_e156 < 0.2)) {
+                float _e159 = weight;
+                float _e160 = weight;
+                float _e162 = weight;
+                weight = (((_e159 * _e160) * _e162) * 25.0);
             }
-            float _e158 = weight;
-            weight = (max(_e158, 1e-6) * trilinear);
-            vec3 _e162 = sum;
-            float _e163 = weight;
-            sum = (_e162 + (_e103 * _e163));
-            float _e166 = weight_sum;
-            float _e167 = weight;
-            weight_sum = (_e166 + _e167);
+            float _e166 = weight;
+            float _e169 = trilinear;
+            weight = (max(_e166, 1e-6) * _e169);
+            vec3 _e171 = sum;
+            float _e172 = weight;
+            sum = (_e171 + (_e110 * _e172));
+            float _e175 = weight_sum;
+            float _e176 = weight;
+            weight_sum = (_e175 + _e176);
         }
     }
-    vec3 _e172 = plain_sum;
-    encoded_1 = _e172;
-    float _e174 = weight_sum;
-    if ((_e174 > 1e-20)) {
-        vec3 _e177 = sum;
-        float _e178 = weight_sum;
-        encoded_1 = (_e177 / vec3(_e178));
+    vec3 _e181 = plain_sum;
+    encoded_1 = _e181;
+    float _e183 = weight_sum;
+    if ((_e183 > 1e-20)) {
+        vec3 _e186 = sum;
+        float _e187 = weight_sum;
+        encoded_1 = (_e186 / vec3(_e187));
     }
-    vec3 _e181 = encoded_1;
-    float _e187 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e181, vec3(0.0)), vec3(_e187));
+    vec3 _e190 = encoded_1;
+    float _e196 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e190, vec3(0.0)), vec3(_e196));
 }
 
 vec3 sky_radiance(vec3 direction_2) {

@@ -12,7 +12,8 @@ struct _mslBufferSizes {
     uint size6;
     uint size7;
     uint size8;
-    uint size10;
+    uint size9;
+    uint size11;
 };
 
 struct BvhNode {
@@ -138,6 +139,8 @@ constant uint ENCODING_RGB9E5_ = 3u;
 constant uint BVH_NO_HIT = 4294967295u;
 constant uint BVH_STACK = 64u;
 constant float PI = 3.1415927;
+constant uint PROBE_ACTIVE = 0u;
+constant uint PROBE_INACTIVE = 1u;
 constant uint LIGHT_SUN = 0u;
 constant uint LIGHT_POINT = 1u;
 constant uint LIGHT_SPOT = 2u;
@@ -1178,12 +1181,14 @@ metal::float3 ddgi_irradiance(
     constant VolumeParams& volume,
     device type_15 const& irradiance_atlas,
     device type_15 const& distance_atlas,
+    device type_15 const& probe_states,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
     float weight_sum = 0.0;
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
+    float trilinear = {};
     float weight = {};
     metal::float3 encoded_1 = {};
     metal::float3 _e3 = ddgi_biased_position(p_3, n_3, v_4, volume);
@@ -1200,8 +1205,8 @@ metal::float3 ddgi_irradiance(
         if (metal::all(loop_bound_7 == uint2(0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         if (!loop_init_5) {
-            uint _e169 = corner;
-            corner = _e169 + 1u;
+            uint _e178 = corner;
+            corner = _e178 + 1u;
         }
         loop_init_5 = false;
         uint _e43 = corner;
@@ -1223,10 +1228,15 @@ metal::float3 ddgi_irradiance(
             metal::float3 _e87 = volume.spacing;
             metal::float3 probe_pos = _e84 + (_e87 * static_cast<metal::float3>(index_1));
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
-            float trilinear = (tri3_.x * tri3_.y) * tri3_.z;
-            metal::float3 _e103 = bilinear_irradiance(probe_7, n_3, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e104 = plain_sum;
-            plain_sum = _e104 + (_e103 * trilinear);
+            trilinear = (tri3_.x * tri3_.y) * tri3_.z;
+            uint _e106 = probe_states[metal::min(unsigned(probe_7), (_buffer_sizes.size7 - 0 - 4) / 4)];
+            if (_e106 != PROBE_ACTIVE) {
+                trilinear = 0.0;
+            }
+            metal::float3 _e110 = bilinear_irradiance(probe_7, n_3, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e111 = plain_sum;
+            float _e112 = trilinear;
+            plain_sum = _e111 + (_e110 * _e112);
             metal::float3 to_probe = probe_pos - p_3;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
@@ -1237,44 +1247,45 @@ metal::float3 ddgi_irradiance(
             metal::float3 from_probe = _e3 - probe_pos;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                metal::float2 _e129 = bilinear_distance(probe_7, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e129.x;
+                metal::float2 _e137 = bilinear_distance(probe_7, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e137.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e129.y - (mean * mean));
+                    float variance = metal::abs(_e137.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e142 = weight;
-                    weight = _e142 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e150 = weight;
+                    weight = _e150 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e148 = weight;
-            if (_e148 < 0.2) {
-                float _e151 = weight;
-                float _e152 = weight;
-                float _e154 = weight;
-                weight = ((_e151 * _e152) * _e154) * 25.0;
+            float _e156 = weight;
+            if (_e156 < 0.2) {
+                float _e159 = weight;
+                float _e160 = weight;
+                float _e162 = weight;
+                weight = ((_e159 * _e160) * _e162) * 25.0;
             }
-            float _e158 = weight;
-            weight = metal::max(_e158, 0.000001) * trilinear;
-            metal::float3 _e162 = sum;
-            float _e163 = weight;
-            sum = _e162 + (_e103 * _e163);
-            float _e166 = weight_sum;
-            float _e167 = weight;
-            weight_sum = _e166 + _e167;
+            float _e166 = weight;
+            float _e169 = trilinear;
+            weight = metal::max(_e166, 0.000001) * _e169;
+            metal::float3 _e171 = sum;
+            float _e172 = weight;
+            sum = _e171 + (_e110 * _e172);
+            float _e175 = weight_sum;
+            float _e176 = weight;
+            weight_sum = _e175 + _e176;
         }
     }
-    metal::float3 _e172 = plain_sum;
-    encoded_1 = _e172;
-    float _e174 = weight_sum;
-    if (_e174 > 0.00000000000000000001) {
-        metal::float3 _e177 = sum;
-        float _e178 = weight_sum;
-        encoded_1 = _e177 / metal::float3(_e178);
+    metal::float3 _e181 = plain_sum;
+    encoded_1 = _e181;
+    float _e183 = weight_sum;
+    if (_e183 > 0.00000000000000000001) {
+        metal::float3 _e186 = sum;
+        float _e187 = weight_sum;
+        encoded_1 = _e186 / metal::float3(_e187);
     }
-    metal::float3 _e181 = encoded_1;
-    float _e187 = volume.gamma;
-    return metal::pow(metal::max(_e181, metal::float3(0.0)), metal::float3(_e187));
+    metal::float3 _e190 = encoded_1;
+    float _e196 = volume.gamma;
+    return metal::pow(metal::max(_e190, metal::float3(0.0)), metal::float3(_e196));
 }
 
 metal::float3 sky_radiance(
@@ -1367,7 +1378,7 @@ metal::float3 direct_irradiance(
         }
         {
             uint _e14 = i_2;
-            ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size8 - 0 - 64) / 64)];
+            ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size9 - 0 - 64) / 64)];
             if (light.kind == LIGHT_SUN) {
                 metal::float3 l = -(light.vector);
                 float cos_n = metal::dot(n_5, l);
@@ -1433,13 +1444,14 @@ metal::float3 previous_irradiance(
     constant VolumeParams& volume,
     device type_15 const& irradiance_atlas,
     device type_15 const& distance_atlas,
+    device type_15 const& probe_states,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e5 = volume.bounce;
     if (_e5 == 0u) {
         return metal::float3(0.0);
     }
-    metal::float3 _e10 = ddgi_irradiance(p_6, n_6, v_5, volume, irradiance_atlas, distance_atlas, _buffer_sizes);
+    metal::float3 _e10 = ddgi_irradiance(p_6, n_6, v_5, volume, irradiance_atlas, distance_atlas, probe_states, _buffer_sizes);
     return _e10;
 }
 
@@ -1455,14 +1467,15 @@ metal::float3 shade_hit(
     constant VolumeParams& volume,
     device type_15 const& irradiance_atlas,
     device type_15 const& distance_atlas,
+    device type_15 const& probe_states,
     device type_16 const& shade_materials,
     device type_17 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    ShadeMaterial m_2 = shade_materials[metal::min(unsigned(material), (_buffer_sizes.size7 - 0 - 32) / 32)];
+    ShadeMaterial m_2 = shade_materials[metal::min(unsigned(material), (_buffer_sizes.size8 - 0 - 32) / 32)];
     metal::float3 _e7 = direct_irradiance(p_7, n_7, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
-    metal::float3 _e8 = previous_irradiance(p_7, n_7, v_6, volume, irradiance_atlas, distance_atlas, _buffer_sizes);
+    metal::float3 _e8 = previous_irradiance(p_7, n_7, v_6, volume, irradiance_atlas, distance_atlas, probe_states, _buffer_sizes);
     metal::float3 irradiance = _e7 + _e8;
     return m_2.emission + ((m_2.albedo * 0.31830987) * irradiance);
 }
@@ -1479,11 +1492,12 @@ struct main_Input {
 , constant VolumeParams& volume [[buffer(8)]]
 , device type_15 const& irradiance_atlas [[buffer(9)]]
 , device type_15 const& distance_atlas [[buffer(10)]]
+, device type_15 const& probe_states [[buffer(11)]]
 , device type_16 const& shade_materials [[buffer(5)]]
 , device type_17 const& shade_lights [[buffer(6)]]
 , constant ShadeParams& shade_params [[buffer(7)]]
 , device type_15& ray_data_ [[buffer(0)]]
-, constant _mslBufferSizes& _buffer_sizes [[buffer(11)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(12)]]
 ) {
     bool local = {};
     metal::float3 radiance = metal::float3(0.0);
@@ -1498,7 +1512,7 @@ struct main_Input {
     uint stride = _e17 + 1u;
     uint _e20 = volume_probe_count(volume);
     if (!((probe_8 >= _e20))) {
-        local = ((thread_ + 1u) * stride) > (1 + (_buffer_sizes.size10 - 0 - 4) / 4);
+        local = ((thread_ + 1u) * stride) > (1 + (_buffer_sizes.size11 - 0 - 4) / 4);
     } else {
         local = true;
     }
@@ -1525,7 +1539,7 @@ struct main_Input {
             metal::float3 p_9 = _e33 + (_e40 * _e45.t);
             uint _e72 = bvh_triangles[metal::min(unsigned(_e45.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
             metal::float3 _e73 = bvh_hit_normal(_e45, bvh_triangles, bvh_instances, _buffer_sizes);
-            metal::float3 _e75 = shade_hit(_e72, p_9, _e73, -(_e40), bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, shade_materials, shade_lights, shade_params, _buffer_sizes);
+            metal::float3 _e75 = shade_hit(_e72, p_9, _e73, -(_e40), bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_states, shade_materials, shade_lights, shade_params, _buffer_sizes);
             radiance = _e75;
             distance = _e45.t;
         }
@@ -1552,10 +1566,10 @@ struct main_Input {
         {
             uint _e90 = w;
             uint _e93 = w;
-            ray_data_[metal::min(unsigned(base_3 + _e90), (_buffer_sizes.size10 - 0 - 4) / 4)] = _e81[metal::min(unsigned(_e93), 2u)];
+            ray_data_[metal::min(unsigned(base_3 + _e90), (_buffer_sizes.size11 - 0 - 4) / 4)] = _e81[metal::min(unsigned(_e93), 2u)];
         }
     }
     float _e103 = distance;
-    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size10 - 0 - 4) / 4)] = as_type<uint>(_e103);
+    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size11 - 0 - 4) / 4)] = as_type<uint>(_e103);
     return;
 }

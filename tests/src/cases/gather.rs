@@ -162,6 +162,11 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
     for (name, encoding, bias, short, brightness) in runs {
         let params = params(encoding, bias);
         let (irradiance, distance) = maps(&params, &mut rng, short, brightness);
+        // Every third probe of the bottom layer inactive, and both upper
+        // layers: cells in the upper half have no active probe at all (0).
+        let states: Vec<u32> = (0..params.probe_count())
+            .map(|p| u32::from(name.starts_with("inactive") && (p % 3 == 0 || p >= 9)))
+            .collect();
         let io = vec![
             (0, Io::Input(BufferKind::Storage, f32_bytes(&input))),
             (1, Io::Output(16 * points.len())),
@@ -171,6 +176,7 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             ),
             (15, Io::Input(BufferKind::Storage, u32_bytes(&irradiance))),
             (16, Io::Input(BufferKind::Storage, u32_bytes(&distance))),
+            (17, Io::Input(BufferKind::Storage, u32_bytes(&states))),
         ];
         let out = gpu.run(&io, points.len() as u32)?;
         let got: Vec<f32> = as_f32(&out[0])
@@ -181,6 +187,7 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             params: &params,
             irradiance: &irradiance,
             distance: &distance,
+            states: &states,
         };
         let want: Vec<f32> = points
             .iter()

@@ -149,6 +149,10 @@ fn io(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, words: usize) -> Vec<(u
         ),
         (15, storage(bytemuck::cast_slice(maps.irradiance))),
         (16, storage(bytemuck::cast_slice(maps.distance))),
+        (
+            17,
+            storage(&vec![0u8; 4 * maps.params.probe_count() as usize]),
+        ),
     ]
 }
 
@@ -195,6 +199,7 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                     params: &params,
                     irradiance: &irradiance,
                     distance: &distance,
+                    states: &[],
                 };
                 let rays = twin::trace_all(&bvh, &shade, &maps);
                 let stride = ray_stride(encoding);
