@@ -4,6 +4,7 @@
 use super::encode::Encoding;
 use super::{octahedral, sfib};
 use crate::volume::{distance_words, VolumeParams};
+use num_traits::Float;
 use std::f32::consts::PI;
 
 type V3 = [f32; 3];
@@ -54,10 +55,6 @@ fn hysteresis_for(params: &VolumeParams, change: f32) -> f32 {
     }
 }
 
-fn dot(a: V3, b: V3) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
 /// One interior texel's sums over the probe's rays: (weighted values, weight).
 fn gather(
     params: &VolumeParams,
@@ -66,29 +63,77 @@ fn gather(
     direction: V3,
     irradiance: bool,
 ) -> [f32; 4] {
-    let mut acc = [0.0f32; 4];
-    for k in 0..params.rays_per_probe {
-        let (omega, distance, radiance, valid) = ray(params, rays, probe, k);
-        let cosine = dot(direction, omega).max(0.0);
-        if !valid || cosine == 0.0 {
+    gather_in::<f32>(params, rays, probe, direction, irradiance)
+}
+
+/// The same sums in any float type: in f64 they measure the f32 rounding.
+fn gather_in<F: Float>(
+    params: &VolumeParams,
+    rays: &[u32],
+    probe: u32,
+    direction: V3,
+    irradiance: bool,
+) -> [F; 4] {
+    let k = |x: f32| F::from(x).unwrap_or_else(F::nan);
+    let mut acc = [F::zero(); 4];
+    for i in 0..params.rays_per_probe {
+        let (omega, distance, radiance, valid) = ray(params, rays, probe, i);
+        let cosine = (k(direction[0]) * k(omega[0])
+            + k(direction[1]) * k(omega[1])
+            + k(direction[2]) * k(omega[2]))
+        .max(F::zero());
+        if !valid || cosine == F::zero() {
             continue;
         }
         if irradiance {
             if distance >= 0.0 {
                 for c in 0..3 {
-                    acc[c] += radiance[c] * cosine;
+                    acc[c] = acc[c] + k(radiance[c]) * cosine;
                 }
-                acc[3] += cosine;
+                acc[3] = acc[3] + cosine;
             }
         } else {
-            let w = cosine.powf(params.distance_exponent);
-            let t = distance.abs().min(params.distance_clamp);
-            acc[0] += w * t;
-            acc[1] += w * t * t;
-            acc[3] += w;
+            let w = cosine.powf(k(params.distance_exponent));
+            let t = k(distance.abs().min(params.distance_clamp));
+            acc[0] = acc[0] + w * t;
+            acc[1] = acc[1] + w * t * t;
+            acc[3] = acc[3] + w;
         }
     }
     acc
+}
+
+/// The fresh value of interior texel `texel` (before the perceptual
+/// encoding and hysteresis): irradiance (pi sum(cos L) / sum(cos)) or the
+/// distance moments (mean, mean square), in f32 and in f64, for measuring
+/// the f32 twin's error. None when no ray reaches the texel.
+pub fn fresh_texel(
+    params: &VolumeParams,
+    rays: &[u32],
+    probe: u32,
+    texel: [u32; 2],
+    irradiance: bool,
+) -> Option<([f32; 3], [f64; 3])> {
+    let res = if irradiance {
+        params.irradiance_res
+    } else {
+        params.distance_res
+    };
+    let direction = octahedral::texel_direction(texel, res);
+    let a32 = gather_in::<f32>(params, rays, probe, direction, irradiance);
+    let a64 = gather_in::<f64>(params, rays, probe, direction, irradiance);
+    if a32[3] <= 0.0 || a64[3] <= 0.0 {
+        return None;
+    }
+    let scale = if irradiance {
+        (PI, std::f64::consts::PI)
+    } else {
+        (1.0, 1.0)
+    };
+    Some((
+        std::array::from_fn(|c| scale.0 * a32[c] / a32[3]),
+        std::array::from_fn(|c| scale.1 * a64[c] / a64[3]),
+    ))
 }
 
 fn mix(a: f32, b: f32, t: f32) -> f32 {
@@ -199,6 +244,10 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn dot(a: V3, b: V3) -> f32 {
+        a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+    }
 
     fn one_probe(value: f32) -> (VolumeParams, Vec<u32>) {
         use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};

@@ -4,6 +4,7 @@
 use super::encode::Encoding;
 use super::octahedral;
 use crate::volume::{distance_words, VolumeParams};
+use num_traits::Float;
 
 type V3 = [f32; 3];
 
@@ -101,75 +102,99 @@ pub fn biased_position(params: &VolumeParams, p: V3, n: V3, v: V3) -> V3 {
     }
 }
 
-fn length(v: V3) -> f32 {
-    (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt()
-}
-
 /// Irradiance at p (unit normal n, unit view direction v), as the kernel.
 pub fn irradiance(maps: &Maps, p: V3, n: V3, v: V3) -> V3 {
+    irradiance_in::<f32>(maps, p, n, v)
+}
+
+/// The same in f64 (weights, sums, division and power; texel addressing
+/// stays the f32 lookup): it measures the f32 twin's own rounding error.
+pub fn irradiance_f64(maps: &Maps, p: V3, n: V3, v: V3) -> [f64; 3] {
+    irradiance_in::<f64>(maps, p, n, v)
+}
+
+/// `x` (a literal or an f32 value) in the arithmetic type F.
+fn k<F: Float, X: num_traits::ToPrimitive>(x: X) -> F {
+    F::from(x).unwrap_or_else(F::nan)
+}
+
+fn irradiance_in<F: Float>(maps: &Maps, p: V3, n: V3, v: V3) -> [F; 3] {
     let params = maps.params;
-    let biased = biased_position(params, p, n, v);
+    let f3 = |a: V3| a.map(k::<F, f32>);
+    let (pf, nf, vf) = (f3(p), f3(n), f3(v));
+    let (origin, spacing) = (f3(params.origin), f3(params.spacing));
+    let biased: [F; 3] = if params.bias_mode == 0 {
+        let min_spacing = spacing[0].min(spacing[1].min(spacing[2]));
+        let scale = k::<F, _>(0.75) * min_spacing * k(params.self_shadow_bias);
+        std::array::from_fn(|i| pf[i] + (k::<F, _>(0.2) * nf[i] + k::<F, _>(0.8) * vf[i]) * scale)
+    } else {
+        std::array::from_fn(|i| pf[i] + nf[i] * k(params.normal_bias) + vf[i] * k(params.view_bias))
+    };
     let c = params.counts;
-    let last: V3 = std::array::from_fn(|k| (c[k] as i32 - 2).max(0) as f32);
-    let grid: V3 = std::array::from_fn(|k| (biased[k] - params.origin[k]) / params.spacing[k]);
-    let base: V3 = std::array::from_fn(|k| grid[k].floor().clamp(0.0, last[k]));
-    let alpha: V3 = std::array::from_fn(|k| (grid[k] - base[k]).clamp(0.0, 1.0));
-    let (mut sum, mut weight_sum, mut plain_sum) = ([0.0f32; 3], 0.0f32, [0.0f32; 3]);
+    let (zero, one) = (F::zero(), F::one());
+    let last: [F; 3] = std::array::from_fn(|i| k((c[i] as i32 - 2).max(0)));
+    let grid: [F; 3] = std::array::from_fn(|i| (biased[i] - origin[i]) / spacing[i]);
+    let base: [F; 3] = std::array::from_fn(|i| grid[i].floor().max(zero).min(last[i]));
+    let alpha: [F; 3] = std::array::from_fn(|i| (grid[i] - base[i]).max(zero).min(one));
+    let length = |a: [F; 3]| (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+    let (mut sum, mut weight_sum, mut plain_sum) = ([zero; 3], zero, [zero; 3]);
     for corner in 0..8u32 {
         let offset = [corner & 1, (corner >> 1) & 1, corner >> 2];
-        let index: [u32; 3] = std::array::from_fn(|k| (base[k] as u32 + offset[k]).min(c[k] - 1));
+        let index: [u32; 3] =
+            std::array::from_fn(|i| (base[i].to_u32().unwrap_or(0) + offset[i]).min(c[i] - 1));
         let probe = index[0] + c[0] * (index[1] + c[1] * index[2]);
-        let probe_pos: V3 =
-            std::array::from_fn(|k| params.origin[k] + params.spacing[k] * index[k] as f32);
-        let tri: V3 = std::array::from_fn(|k| {
-            if offset[k] == 1 {
-                alpha[k]
+        let probe_pos: [F; 3] = std::array::from_fn(|i| origin[i] + spacing[i] * k(index[i]));
+        let tri: [F; 3] = std::array::from_fn(|i| {
+            if offset[i] == 1 {
+                alpha[i]
             } else {
-                1.0 - alpha[k]
+                one - alpha[i]
             }
         });
         let active = maps.states.get(probe as usize).is_none_or(|s| *s == 0);
         let trilinear = if active {
             tri[0] * tri[1] * tri[2]
         } else {
-            0.0
+            zero
         };
-        let value = bilinear_irradiance(maps, probe, n);
-        for k in 0..3 {
-            plain_sum[k] += value[k] * trilinear;
+        let value = f3(bilinear_irradiance(maps, probe, n));
+        for i in 0..3 {
+            plain_sum[i] = plain_sum[i] + value[i] * trilinear;
         }
-        let to_probe: V3 = std::array::from_fn(|k| probe_pos[k] - p[k]);
+        let to_probe: [F; 3] = std::array::from_fn(|i| probe_pos[i] - pf[i]);
         let to_probe_len = length(to_probe);
-        let mut weight = 1.0f32;
-        if to_probe_len > 0.0 {
-            let dir: V3 = to_probe.map(|x| x / to_probe_len);
-            let wrap = (dir[0] * n[0] + dir[1] * n[1] + dir[2] * n[2] + 1.0) * 0.5;
-            weight = wrap * wrap + 0.2;
+        let mut weight = one;
+        if to_probe_len > zero {
+            let dir = to_probe.map(|x| x / to_probe_len);
+            let wrap = (dir[0] * nf[0] + dir[1] * nf[1] + dir[2] * nf[2] + one) * k(0.5);
+            weight = wrap * wrap + k(0.2);
         }
-        let from_probe: V3 = std::array::from_fn(|k| biased[k] - probe_pos[k]);
+        let from_probe: [F; 3] = std::array::from_fn(|i| biased[i] - probe_pos[i]);
         let r = length(from_probe);
-        if r > 0.0 {
-            let [mean, mean2] = bilinear_distance(maps, probe, from_probe.map(|x| x / r));
+        if r > zero {
+            // The map lookup direction, in f32 like the kernel's.
+            let d = from_probe.map(|x| (x / r).to_f32().unwrap_or(0.0));
+            let [mean, mean2] = bilinear_distance(maps, probe, d).map(k::<F, f32>);
             if r > mean {
                 let variance = (mean2 - mean * mean).abs();
                 let excess = r - mean;
-                let chebyshev = variance / (variance + excess * excess).max(1e-30);
-                weight *= (chebyshev * chebyshev * chebyshev).max(0.05);
+                let chebyshev = variance / (variance + excess * excess).max(k(1e-30));
+                weight = weight * (chebyshev * chebyshev * chebyshev).max(k(0.05));
             }
         }
-        if weight < 0.2 {
-            weight = weight * weight * weight * 25.0;
+        if weight < k(0.2) {
+            weight = weight * weight * weight * k(25.0);
         }
-        let weight = weight.max(1e-6) * trilinear;
-        for k in 0..3 {
-            sum[k] += value[k] * weight;
+        let weight = weight.max(k(1e-6)) * trilinear;
+        for i in 0..3 {
+            sum[i] = sum[i] + value[i] * weight;
         }
-        weight_sum += weight;
+        weight_sum = weight_sum + weight;
     }
-    let encoded = if weight_sum > 1e-20 {
+    let encoded = if weight_sum > k(1e-20) {
         sum.map(|s| s / weight_sum)
     } else {
         plain_sum
     };
-    encoded.map(|e| e.max(0.0).powf(params.gamma))
+    encoded.map(|e| e.max(zero).powf(k(params.gamma)))
 }

@@ -32,6 +32,42 @@ fn distance_tolerance(peak: f32) -> Tolerance {
     }
 }
 
+/// Each texel's ray sums have ~200 terms: in f32 each partial sum rounds
+/// (relative error up to R epsilon in the worst case for each of the two
+/// sums), so the ratio may be off by 2 R = 400 ULP against f64.
+fn f32_vs_f64(params: &VolumeParams, rays: &[u32], distance_map: bool) -> Check {
+    let res = if distance_map {
+        params.distance_res
+    } else {
+        params.irradiance_res
+    };
+    let (mut single, mut double) = (Vec::new(), Vec::new());
+    for probe in 0..params.probe_count() {
+        for y in 0..res {
+            for x in 0..res {
+                if let Some((a, b)) = twin::fresh_texel(params, rays, probe, [x, y], !distance_map)
+                {
+                    single.extend(a);
+                    double.extend(b.map(|v| v as f32));
+                }
+            }
+        }
+    }
+    let peak = double.iter().copied().fold(0.0f32, f32::max);
+    let tolerance = Tolerance {
+        ulp: 400,
+        abs: peak * 5.96e-8,
+        reason: "2 R epsilon for R = 200-term f32 sums",
+    };
+    compare_f32(
+        "f32 twin vs f64 twin, fresh texels",
+        &single,
+        &double,
+        tolerance,
+        |i| format!("value {i}"),
+    )
+}
+
 /// One code step of a packed format, relative to the peak (see trace.rs).
 fn code_step(encoding: Encoding, peak: f32) -> Tolerance {
     let step = match encoding {
@@ -216,6 +252,9 @@ pub(crate) fn blend<B: Backend>(
                 &format!("{label}: finite despite NaN/Inf rays"),
                 &got,
             ));
+            if first && cache && encoding == Encoding::F32 && distance_encoding == Encoding::F32 {
+                checks.push(f32_vs_f64(&params, &rays, distance_map));
+            }
             // Continue from the GPU's own map so later steps compare one step each.
             if distance_map {
                 distance = out[1].clone();

@@ -22,6 +22,16 @@ fn tolerance(peak: f32) -> Tolerance {
     }
 }
 
+/// The f32 twin's own rounding, against the same math in f64: the ~30
+/// roundings of the GPU tolerance, without fma, times 5 for the power.
+fn f64_tolerance(peak: f32) -> Tolerance {
+    Tolerance {
+        ulp: 256,
+        abs: peak * 9.536_743e-7,
+        reason: "f32 rounding of ~30 operations, x5 by the power",
+    }
+}
+
 fn params(encoding: Encoding, bias: Bias) -> VolumeParams {
     let grid = ProbeGrid {
         origin: [0.0; 3],
@@ -202,6 +212,17 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             |i| format!("point {}", i / 3),
         ));
         checks.push(check_finite(&format!("{name}: finite"), &got));
+        let exact: Vec<f32> = points
+            .iter()
+            .flat_map(|(p, n, v)| twin::irradiance_f64(&maps, *p, *n, *v).map(|x| x as f32))
+            .collect();
+        checks.push(compare_f32(
+            &format!("{name}: f32 twin vs f64 twin"),
+            &want,
+            &exact,
+            f64_tolerance(peak),
+            |i| format!("point {}", i / 3),
+        ));
     }
     Ok(checks)
 }
