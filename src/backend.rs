@@ -83,7 +83,8 @@ pub trait Backend {
 
     /// Run `passes` in order in one submission and wait for them. Each pass
     /// sees the writes of the passes before it. Returns each pass's device
-    /// time in nanoseconds where the backend has timestamps.
+    /// time in nanoseconds where the backend has timestamps (None where it
+    /// has none, or the run has more passes than one query set holds).
     fn run(&self, passes: &[Pass<'_, Self>]) -> Result<Vec<Option<f64>>, BackendError>;
 }
 

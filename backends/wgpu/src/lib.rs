@@ -395,7 +395,11 @@ impl Backend for WgpuBackend {
     }
 
     fn run(&self, passes: &[Pass<'_, Self>]) -> Result<Vec<Option<f64>>, BackendError> {
-        let timed = self.info.timestamps && !passes.is_empty();
+        // A query set holds at most QUERY_SET_MAX_QUERIES timestamps: longer
+        // runs go untimed rather than failing.
+        let timed = self.info.timestamps
+            && !passes.is_empty()
+            && 2 * passes.len() as u64 <= u64::from(wgpu::QUERY_SET_MAX_QUERIES);
         let query_count = 2 * passes.len() as u32;
         let resolve_size = 8 * u64::from(query_count);
         let resolve = self.scoped(|| {

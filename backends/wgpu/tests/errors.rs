@@ -47,3 +47,25 @@ fn binding_a_uniform_buffer_as_storage_is_a_validation_error() {
     let fine = backend.create_buffer("fine", 16, BufferKind::Storage);
     assert!(fine.is_ok());
 }
+
+#[test]
+fn a_run_longer_than_a_query_set_goes_untimed_instead_of_failing() {
+    let backend = WgpuBackend::new(wgpu::Backend::Vulkan, KernelPath::Wgsl, "").expect("lavapipe");
+    let compiled = ddgi::compile(ddgi::kernels::OCT_DECODE, &[]).unwrap();
+    let kernel = backend.create_kernel(&compiled).unwrap();
+    let a = backend.create_buffer("a", 64, BufferKind::Storage).unwrap();
+    let b = backend.create_buffer("b", 64, BufferKind::Storage).unwrap();
+    // Empty dispatches: the count is what matters, 2 timestamps each.
+    let passes: Vec<_> = (0..2049)
+        .map(|_| Pass {
+            kernel: &kernel,
+            bindings: vec![(0, &a), (1, &b)],
+            workgroups: [0, 1, 1],
+        })
+        .collect();
+    let times = backend
+        .run(&passes)
+        .expect("4098 timestamps exceed one query set");
+    assert_eq!(times.len(), 2049);
+    assert!(times.iter().all(Option::is_none));
+}
