@@ -15,6 +15,9 @@ use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, AllocationScheme};
 use gpu_allocator::MemoryLocation;
 use std::sync::{Arc, Mutex};
 
+/// Runs of more passes than this are not timed, as on wgpu.
+pub const MAX_TIMED_PASSES: usize = 2048;
+
 #[derive(Clone, Debug, Default)]
 pub struct AshOptions {
     /// Enable VK_LAYER_KHRONOS_validation; then any message it sends turns
@@ -370,7 +373,8 @@ impl Backend for AshBackend {
 
     fn run(&self, passes: &[Pass<'_, Self>]) -> Result<Vec<Option<f64>>, BackendError> {
         let device = &self.context.device;
-        let timed = self.info.timestamps && !passes.is_empty();
+        // As on wgpu (one query set holds 4096): longer runs go untimed.
+        let timed = self.info.timestamps && !passes.is_empty() && passes.len() <= MAX_TIMED_PASSES;
         let query_count = 2 * passes.len() as u32;
         self.checked(|| {
             let (mut uniforms, mut storages) = (0u32, 0u32);

@@ -269,12 +269,14 @@ pub(crate) fn blend<B: Backend>(
     Ok(checks)
 }
 
-/// Hundreds of updates of hysteresis on one probe (10^4 run on the twin,
-/// src/reference/blend.rs; lavapipe costs ~10 ms a dispatch): a constant
-/// input stays put (no drift beyond the rounding of the mix), and a light
-/// switched off decays to exactly 0 (f32 subnormals flush to 0 on store: no
-/// denormal stall; adaptive hysteresis gets there in ~120 updates).
+/// 300 updates of hysteresis on one probe (10^4 run on the twin,
+/// src/reference/blend.rs: lavapipe spends ~8 ms a dispatch, so 2 x 10^4
+/// cost ~170 s a backend): a constant input stays put (no drift beyond the
+/// rounding of the mix), and a light switched off decays step for step
+/// with the twin, which reaches exactly 0 (f32 subnormals flush to 0 on
+/// store: no denormal stall).
 const GPU_UPDATES: usize = 300;
+
 fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     let grid = ProbeGrid {
         origin: [0.0; 3],
@@ -300,11 +302,11 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
             })
             .collect()
     };
+    let updates = GPU_UPDATES;
     let mut checks = Vec::new();
-    for (label, start, after) in [
-        ("constant input, 300 updates", 2.0f32, 2.0f32),
-        ("light off, 300 updates", 2.0, 0.0),
-    ] {
+    for (label, start, after) in [("constant input", 2.0f32, 2.0f32), ("light off", 2.0, 0.0)] {
+        let label = format!("{label}, {updates} updates");
+        let label = label.as_str();
         let (irradiance, distance) = empty_maps(&params);
         params.first_update = 1;
         let first = gpu.run_groups(
@@ -316,7 +318,7 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
         let out = gpu.run_groups(
             &io(&params, &constant(after), &first[0], &first[1]),
             [1, 1, 1],
-            GPU_UPDATES,
+            updates,
         )?;
         let got = decode_irradiance(&params, &out[0]);
         if after > 0.0 {
@@ -335,7 +337,7 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
         } else {
             // The decay itself, step for step with the twin.
             let mut want_words = first[0].clone();
-            for _ in 0..GPU_UPDATES {
+            for _ in 0..updates {
                 twin::blend_irradiance(&params, &constant(after), &mut want_words);
             }
             let want = decode_irradiance(&params, &want_words);
