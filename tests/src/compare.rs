@@ -21,6 +21,29 @@ impl Tolerance {
     };
 }
 
+/// For a packed encoding, a value within `exact` of the twin's can still
+/// round to the neighbouring code: one step of the format's mantissa (f16:
+/// 2^-11, 6-bit: 2^-7, 5-bit: 2^-6, RGB9E5: one shared-exponent step),
+/// relative to the peak. F32 keeps `exact`.
+pub fn code_step(
+    encoding: ddgi::reference::encode::Encoding,
+    peak: f32,
+    exact: Tolerance,
+) -> Tolerance {
+    use ddgi::reference::encode::Encoding;
+    let step = match encoding {
+        Encoding::F32 => return exact,
+        Encoding::F16 => 4.9e-4,
+        Encoding::R11G11B10F => 1.6e-2,
+        Encoding::Rgb9e5 => 2.0e-3,
+    };
+    Tolerance {
+        ulp: u32::MAX,
+        abs: peak * step,
+        reason: "one code step of the encoding, relative to the peak",
+    }
+}
+
 /// The result of comparing one output array with its expectation.
 #[derive(Clone, Debug, Serialize)]
 pub struct Check {

@@ -3,7 +3,7 @@
 
 use super::trace::empty_maps;
 use super::{as_f32, u32_bytes, Gpu, Io, Lcg};
-use crate::compare::{check_finite, compare_f32, Check, Tolerance};
+use crate::compare::{check_finite, code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{groups_2d, Backend, BufferKind};
 use ddgi::reference::blend as twin;
 use ddgi::reference::encode::Encoding;
@@ -66,21 +66,6 @@ fn f32_vs_f64(params: &VolumeParams, rays: &[u32], distance_map: bool) -> Check 
         tolerance,
         |i| format!("value {i}"),
     )
-}
-
-/// One code step of a packed format, relative to the peak (see trace.rs).
-fn code_step(encoding: Encoding, peak: f32) -> Tolerance {
-    let step = match encoding {
-        Encoding::F32 => return map_tolerance(peak),
-        Encoding::F16 => 4.9e-4,
-        Encoding::R11G11B10F => 1.6e-2,
-        Encoding::Rgb9e5 => 2.0e-3,
-    };
-    Tolerance {
-        ulp: u32::MAX,
-        abs: peak * step,
-        reason: "one code step of the encoding, relative to the peak",
-    }
 }
 
 fn params(encoding: Encoding, distance_encoding: Encoding, ray_encoding: Encoding) -> VolumeParams {
@@ -238,8 +223,8 @@ pub(crate) fn blend<B: Backend>(
             let peak = want.iter().copied().fold(0.0f32, f32::max);
             let tolerance = match (distance_map, distance_encoding) {
                 (true, Encoding::F32) => distance_tolerance(peak),
-                (true, e) => code_step(e, peak),
-                (false, _) => code_step(encoding, peak),
+                (true, e) => code_step(e, peak, map_tolerance(peak)),
+                (false, _) => code_step(encoding, peak, map_tolerance(peak)),
             };
             checks.push(compare_f32(
                 &format!("{label}: texels"),

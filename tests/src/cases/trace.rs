@@ -2,7 +2,7 @@
 //! probe grids traced on built-in scenes, at three scales.
 
 use super::{Gpu, Io};
-use crate::compare::{compare_f32, Check, Tolerance};
+use crate::compare::{code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
 use ddgi::reference::encode::Encoding;
@@ -255,20 +255,7 @@ fn compare_rays(
         got_d.push(gd);
         want_d.push(wd);
     }
-    let mut radiance = radiance_tolerance(brightest);
-    if encoding != Encoding::F32 {
-        // A value within tolerance can round to the neighbouring code:
-        // one step of the format's mantissa (f16: 2^-11, 6-bit: 2^-7,
-        // 5-bit: 2^-6, RGB9E5: one step of the shared exponent).
-        radiance.ulp = u32::MAX;
-        radiance.abs = brightest
-            * match encoding {
-                Encoding::F16 => 4.9e-4,
-                Encoding::R11G11B10F => 1.6e-2,
-                _ => 2.0e-3,
-            };
-        radiance.reason = "one code step of the encoding, relative to the peak";
-    }
+    let radiance = code_step(encoding, brightest, radiance_tolerance(brightest));
     let label = |i: usize| format!("ray {}", i / 3);
     let mut checks = vec![
         compare_f32(
