@@ -446,8 +446,22 @@ impl AshBackend {
         passes: &[Pass<'_, Self>],
     ) -> Result<(), BackendError> {
         let device = &self.context.device;
-        let mut sets = Vec::with_capacity(passes.len());
+        let mut sets: Vec<vk::DescriptorSet> = Vec::with_capacity(passes.len());
+        // A pass that repeats an earlier one (same kernel, same buffers)
+        // reuses its set: a long run of one kernel allocates one set.
+        let mut made = std::collections::HashMap::new();
         for pass in passes {
+            let key = (
+                pass.kernel.pipeline,
+                pass.bindings
+                    .iter()
+                    .map(|(binding, buffer)| (*binding, buffer.buffer))
+                    .collect::<Vec<_>>(),
+            );
+            if let Some(set) = made.get(&key) {
+                sets.push(*set);
+                continue;
+            }
             let layouts = [pass.kernel.set_layout];
             // SAFETY: per the contract above.
             let set = unsafe {
@@ -488,6 +502,7 @@ impl AshBackend {
             }
             // SAFETY: the set and buffers are live.
             unsafe { device.update_descriptor_sets(&writes, &[]) };
+            made.insert(key, set);
             sets.push(set);
         }
         self.context.submit(|cmd| {
@@ -496,6 +511,7 @@ impl AshBackend {
                 if let Some(q) = queries {
                     device.cmd_reset_query_pool(cmd, q, 0, 2 * passes.len() as u32);
                 }
+                let mut bound = None;
                 for (index, (pass, set)) in passes.iter().zip(&sets).enumerate() {
                     let index = index as u32;
                     if let Some(q) = queries {
@@ -506,19 +522,24 @@ impl AshBackend {
                             2 * index,
                         );
                     }
-                    device.cmd_bind_pipeline(
-                        cmd,
-                        vk::PipelineBindPoint::COMPUTE,
-                        pass.kernel.pipeline,
-                    );
-                    device.cmd_bind_descriptor_sets(
-                        cmd,
-                        vk::PipelineBindPoint::COMPUTE,
-                        pass.kernel.pipeline_layout,
-                        0,
-                        &[*set],
-                        &[],
-                    );
+                    // Rebind only on change: a repeated pass records just
+                    // its dispatch and barrier.
+                    if bound != Some((pass.kernel.pipeline, *set)) {
+                        device.cmd_bind_pipeline(
+                            cmd,
+                            vk::PipelineBindPoint::COMPUTE,
+                            pass.kernel.pipeline,
+                        );
+                        device.cmd_bind_descriptor_sets(
+                            cmd,
+                            vk::PipelineBindPoint::COMPUTE,
+                            pass.kernel.pipeline_layout,
+                            0,
+                            &[*set],
+                            &[],
+                        );
+                        bound = Some((pass.kernel.pipeline, *set));
+                    }
                     let [x, y, z] = pass.workgroups;
                     device.cmd_dispatch(cmd, x, y, z);
                     if let Some(q) = queries {

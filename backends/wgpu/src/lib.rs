@@ -171,6 +171,25 @@ impl WgpuBackend {
     }
 
     /// Run `f` inside validation and out-of-memory error scopes.
+    /// The bind group of `pass`: the kernel's own bindings out of the
+    /// pass's superset.
+    fn bind_group(&self, pass: &Pass<'_, Self>) -> wgpu::BindGroup {
+        let entries: Vec<_> = pass
+            .bindings
+            .iter()
+            .filter(|(binding, _)| pass.kernel.bindings.contains(binding))
+            .map(|(binding, buffer)| wgpu::BindGroupEntry {
+                binding: *binding,
+                resource: buffer.buffer.as_entire_binding(),
+            })
+            .collect();
+        self.device.create_bind_group(&wgpu::BindGroupDescriptor {
+            label: Some(&pass.kernel.name),
+            layout: &pass.kernel.layout,
+            entries: &entries,
+        })
+    }
+
     fn scoped<T>(&self, f: impl FnOnce() -> T) -> Result<T, BackendError> {
         let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
@@ -411,37 +430,62 @@ impl Backend for WgpuBackend {
                 })
             });
             let mut encoder = self.device.create_command_encoder(&Default::default());
-            for (index, pass) in passes.iter().enumerate() {
-                let entries: Vec<_> = pass
-                    .bindings
-                    .iter()
-                    .filter(|(binding, _)| pass.kernel.bindings.contains(binding))
-                    .map(|(binding, buffer)| wgpu::BindGroupEntry {
-                        binding: *binding,
-                        resource: buffer.buffer.as_entire_binding(),
-                    })
-                    .collect();
-                let bind_group = self.device.create_bind_group(&wgpu::BindGroupDescriptor {
-                    label: Some(&pass.kernel.name),
-                    layout: &pass.kernel.layout,
-                    entries: &entries,
-                });
-                let timestamp_writes =
-                    queries
-                        .as_ref()
-                        .map(|query_set| wgpu::ComputePassTimestampWrites {
-                            query_set,
-                            beginning_of_pass_write_index: Some(2 * index as u32),
-                            end_of_pass_write_index: Some(2 * index as u32 + 1),
-                        });
-                let mut compute = encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
-                    label: Some(&pass.kernel.name),
-                    timestamp_writes,
-                });
-                compute.set_pipeline(&pass.kernel.pipeline);
-                compute.set_bind_group(0, &bind_group, &[]);
-                let [x, y, z] = pass.workgroups;
-                compute.dispatch_workgroups(x, y, z);
+            // A pass that repeats an earlier one (same kernel, same buffers)
+            // reuses its bind group.
+            let mut made = std::collections::HashMap::new();
+            let mut unique = Vec::new();
+            let mut group_of_pass = Vec::with_capacity(passes.len());
+            for pass in passes {
+                let key = (
+                    std::ptr::from_ref(pass.kernel) as usize,
+                    pass.bindings
+                        .iter()
+                        .map(|(binding, buffer)| (*binding, std::ptr::from_ref(*buffer) as usize))
+                        .collect::<Vec<_>>(),
+                );
+                group_of_pass.push(*made.entry(key).or_insert_with(|| {
+                    unique.push(self.bind_group(pass));
+                    unique.len() - 1
+                }));
+            }
+            let bind_groups: Vec<&wgpu::BindGroup> =
+                group_of_pass.iter().map(|&i| &unique[i]).collect();
+            match &queries {
+                // Timestamps bracket whole compute passes: one pass each.
+                Some(query_set) => {
+                    for (index, (pass, &group)) in passes.iter().zip(&bind_groups).enumerate() {
+                        let mut compute =
+                            encoder.begin_compute_pass(&wgpu::ComputePassDescriptor {
+                                label: Some(&pass.kernel.name),
+                                timestamp_writes: Some(wgpu::ComputePassTimestampWrites {
+                                    query_set,
+                                    beginning_of_pass_write_index: Some(2 * index as u32),
+                                    end_of_pass_write_index: Some(2 * index as u32 + 1),
+                                }),
+                            });
+                        compute.set_pipeline(&pass.kernel.pipeline);
+                        compute.set_bind_group(0, group, &[]);
+                        let [x, y, z] = pass.workgroups;
+                        compute.dispatch_workgroups(x, y, z);
+                    }
+                }
+                // Untimed: one compute pass (wgpu still orders the dispatches),
+                // rebinding only on change. lavapipe pays ~5 ms and ~600 KB
+                // for every rebind, so a long run of one kernel binds once.
+                None => {
+                    let mut compute = encoder.begin_compute_pass(&Default::default());
+                    let mut bound = None;
+                    for (pass, &group) in passes.iter().zip(&bind_groups) {
+                        let key = (std::ptr::from_ref(pass.kernel), std::ptr::from_ref(group));
+                        if bound != Some(key) {
+                            compute.set_pipeline(&pass.kernel.pipeline);
+                            compute.set_bind_group(0, group, &[]);
+                            bound = Some(key);
+                        }
+                        let [x, y, z] = pass.workgroups;
+                        compute.dispatch_workgroups(x, y, z);
+                    }
+                }
             }
             let resolve = queries.as_ref().map(|query_set| {
                 let resolve = self.device.create_buffer(&wgpu::BufferDescriptor {

@@ -254,13 +254,13 @@ pub(crate) fn blend<B: Backend>(
     Ok(checks)
 }
 
-/// 300 updates of hysteresis on one probe (10^4 run on the twin,
-/// src/reference/blend.rs: lavapipe spends ~8 ms a dispatch, so 2 x 10^4
-/// cost ~170 s a backend): a constant input stays put (no drift beyond the
-/// rounding of the mix), and a light switched off decays step for step
-/// with the twin, which reaches exactly 0 (f32 subnormals flush to 0 on
-/// store: no denormal stall).
-const GPU_UPDATES: usize = 300;
+/// 10^4 updates of hysteresis on one probe, in one run: a constant input
+/// stays put (no drift beyond the rounding of the mix), and a light
+/// switched off decays step for step with the twin, which reaches exactly
+/// 0 (f32 subnormals flush to 0 on store: no denormal stall). One run of
+/// one repeated pass binds once; lavapipe pays ~5 ms a rebind, which used
+/// to cap this at 300 updates.
+const GPU_UPDATES: usize = 10_000;
 
 fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     let grid = ProbeGrid {
