@@ -81,6 +81,10 @@ pub struct VolumeSettings {
     /// rather than read by every thread from the ray buffer: it pays on
     /// lavapipe (blend.wgsl has the numbers).
     pub cache_rays: bool,
+    /// Weight probes by Chebyshev visibility from the distance maps; off:
+    /// classic irradiance probes (trilinear and wrap weights only), the
+    /// baseline that leaks through walls.
+    pub visibility: bool,
 }
 
 impl Default for VolumeSettings {
@@ -103,6 +107,7 @@ impl Default for VolumeSettings {
             adaptive_threshold: 0.25,
             seed: 0xdd91,
             cache_rays: true,
+            visibility: true,
         }
     }
 }
@@ -136,7 +141,8 @@ pub struct VolumeParams {
     pub bounce: u32,
     pub ray_encoding: u32,
     pub distance_clamp: f32,
-    pub pad: [u32; 3],
+    pub visibility: u32,
+    pub pad: [u32; 2],
 }
 
 impl VolumeParams {
@@ -170,7 +176,8 @@ impl VolumeParams {
             bounce: 0,
             ray_encoding: encoding_id(s.ray_encoding),
             distance_clamp: s.distance_clamp.unwrap_or(1.5 * grid.cell_diagonal()),
-            pad: [0; 3],
+            visibility: u32::from(s.visibility),
+            pad: [0; 2],
         }
     }
 

@@ -111,7 +111,7 @@ fn ddgi_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
         }
         let from_probe = biased - probe_pos;
         let r = length(from_probe);
-        if r > 0.0 {
+        if r > 0.0 && volume.visibility != 0u {
             let moments = bilinear_distance(probe, from_probe / r);
             let mean = moments.x;
             if r > mean {

@@ -42,7 +42,8 @@ struct VolumeParams {
     ray_encoding: u32,
     // Hit distances are clamped to this in the distance maps.
     distance_clamp: f32,
-    pad0: u32,
+    // 1: Chebyshev visibility weights the probes; 0: classic probes.
+    visibility: u32,
     pad1: u32,
     pad2: u32,
 }

@@ -171,7 +171,7 @@ fn irradiance_in<F: Float>(maps: &Maps, p: V3, n: V3, v: V3) -> [F; 3] {
         }
         let from_probe: [F; 3] = std::array::from_fn(|i| biased[i] - probe_pos[i]);
         let r = length(from_probe);
-        if r > zero {
+        if r > zero && params.visibility != 0 {
             // The map lookup direction, in f32 like the kernel's.
             let d = from_probe.map(|x| (x / r).to_f32().unwrap_or(0.0));
             let [mean, mean2] = bilinear_distance(maps, probe, d).map(k::<F, f32>);

@@ -34,7 +34,7 @@ struct VolumeParams {
     uint bounce;
     uint ray_encoding;
     float distance_clamp;
-    uint pad0_;
+    uint visibility;
     uint pad1_;
     uint pad2_;
 };

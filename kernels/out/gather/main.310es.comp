@@ -30,7 +30,7 @@ struct VolumeParams {
     uint bounce;
     uint ray_encoding;
     float distance_clamp;
-    uint pad0_;
+    uint visibility;
     uint pad1_;
     uint pad2_;
 };
@@ -325,6 +325,7 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
     uint corner = 0u;
     float trilinear = 0.0;
     float weight = 0.0;
+    bool local_3 = false;
     vec3 encoded = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_1, n_1, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
@@ -337,8 +338,8 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            uint _e178 = corner;
-            corner = (_e178 + 1u);
+            uint _e187 = corner;
+            corner = (_e187 + 1u);
         }
         loop_init_1 = false;
         uint _e43 = corner;
@@ -379,45 +380,52 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
             vec3 from_probe = (_e3 - probe_pos);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                vec2 _e137 = bilinear_distance(probe_6, (from_probe / vec3(r)));
-                float mean = _e137.x;
+                uint _e139 = _group_0_binding_14_cs.visibility;
+                local_3 = (_e139 != 0u);
+            } else {
+                local_3 = false;
+            }
+            bool _e143 = local_3;
+            if (_e143) {
+                vec2 _e146 = bilinear_distance(probe_6, (from_probe / vec3(r)));
+                float mean = _e146.x;
                 if ((r > mean)) {
-                    float variance = abs((_e137.y - (mean * mean)));
+                    float variance = abs((_e146.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e150 = weight;
-                    weight = (_e150 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e159 = weight;
+                    weight = (_e159 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e156 = weight;
-            if ((_e156 < 0.2)) {
-                float _e159 = weight;
-                float _e160 = weight;
-                float _e162 = weight;
-                weight = (((_e159 * _e160) * _e162) * 25.0);
+            float _e165 = weight;
+            if ((_e165 < 0.2)) {
+                float _e168 = weight;
+                float _e169 = weight;
+                float _e171 = weight;
+                weight = (((_e168 * _e169) * _e171) * 25.0);
             }
-            float _e166 = weight;
-            float _e169 = trilinear;
-            weight = (max(_e166, 1e-6) * _e169);
-            vec3 _e171 = sum;
-            float _e172 = weight;
-            sum = (_e171 + (_e110 * _e172));
-            float _e175 = weight_sum;
-            float _e176 = weight;
-            weight_sum = (_e175 + _e176);
+            float _e175 = weight;
+            float _e178 = trilinear;
+            weight = (max(_e175, 1e-6) * _e178);
+            vec3 _e180 = sum;
+            float _e181 = weight;
+            sum = (_e180 + (_e110 * _e181));
+            float _e184 = weight_sum;
+            float _e185 = weight;
+            weight_sum = (_e184 + _e185);
         }
     }
-    vec3 _e181 = plain_sum;
-    encoded = _e181;
-    float _e183 = weight_sum;
-    if ((_e183 > 1e-20)) {
-        vec3 _e186 = sum;
-        float _e187 = weight_sum;
-        encoded = (_e186 / vec3(_e187));
+    vec3 _e190 = plain_sum;
+    encoded = _e190;
+    float _e192 = weight_sum;
+    if ((_e192 > 1e-20)) {
+        vec3 _e195 = sum;
+        float _e196 = weight_sum;
+        encoded = (_e195 / vec3(_e196));
     }
-    vec3 _e190 = encoded;
-    float _e196 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e190, vec3(0.0)), vec3(_e196));
+    vec3 _e199 = encoded;
+    float _e205 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e199, vec3(0.0)), vec3(_e205));
 }
 
 void main() {

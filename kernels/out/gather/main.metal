@@ -37,7 +37,7 @@ struct VolumeParams {
     uint bounce;
     uint ray_encoding;
     float distance_clamp;
-    uint pad0_;
+    uint visibility;
     uint pad1_;
     uint pad2_;
 };
@@ -419,6 +419,7 @@ metal::float3 ddgi_irradiance(
     uint corner = 0u;
     float trilinear = {};
     float weight = {};
+    bool local_3 = {};
     metal::float3 encoded = {};
     metal::float3 _e3 = ddgi_biased_position(p_1, n_1, v_4, volume);
     metal::uint3 _e6 = volume.counts;
@@ -434,8 +435,8 @@ metal::float3 ddgi_irradiance(
         if (metal::all(loop_bound_1 == uint2(0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            uint _e178 = corner;
-            corner = _e178 + 1u;
+            uint _e187 = corner;
+            corner = _e187 + 1u;
         }
         loop_init_1 = false;
         uint _e43 = corner;
@@ -476,45 +477,52 @@ metal::float3 ddgi_irradiance(
             metal::float3 from_probe = _e3 - probe_pos;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                metal::float2 _e137 = bilinear_distance(probe_6, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e137.x;
+                uint _e139 = volume.visibility;
+                local_3 = _e139 != 0u;
+            } else {
+                local_3 = false;
+            }
+            bool _e143 = local_3;
+            if (_e143) {
+                metal::float2 _e146 = bilinear_distance(probe_6, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e146.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e137.y - (mean * mean));
+                    float variance = metal::abs(_e146.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e150 = weight;
-                    weight = _e150 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e159 = weight;
+                    weight = _e159 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e156 = weight;
-            if (_e156 < 0.2) {
-                float _e159 = weight;
-                float _e160 = weight;
-                float _e162 = weight;
-                weight = ((_e159 * _e160) * _e162) * 25.0;
+            float _e165 = weight;
+            if (_e165 < 0.2) {
+                float _e168 = weight;
+                float _e169 = weight;
+                float _e171 = weight;
+                weight = ((_e168 * _e169) * _e171) * 25.0;
             }
-            float _e166 = weight;
-            float _e169 = trilinear;
-            weight = metal::max(_e166, 0.000001) * _e169;
-            metal::float3 _e171 = sum;
-            float _e172 = weight;
-            sum = _e171 + (_e110 * _e172);
-            float _e175 = weight_sum;
-            float _e176 = weight;
-            weight_sum = _e175 + _e176;
+            float _e175 = weight;
+            float _e178 = trilinear;
+            weight = metal::max(_e175, 0.000001) * _e178;
+            metal::float3 _e180 = sum;
+            float _e181 = weight;
+            sum = _e180 + (_e110 * _e181);
+            float _e184 = weight_sum;
+            float _e185 = weight;
+            weight_sum = _e184 + _e185;
         }
     }
-    metal::float3 _e181 = plain_sum;
-    encoded = _e181;
-    float _e183 = weight_sum;
-    if (_e183 > 0.00000000000000000001) {
-        metal::float3 _e186 = sum;
-        float _e187 = weight_sum;
-        encoded = _e186 / metal::float3(_e187);
+    metal::float3 _e190 = plain_sum;
+    encoded = _e190;
+    float _e192 = weight_sum;
+    if (_e192 > 0.00000000000000000001) {
+        metal::float3 _e195 = sum;
+        float _e196 = weight_sum;
+        encoded = _e195 / metal::float3(_e196);
     }
-    metal::float3 _e190 = encoded;
-    float _e196 = volume.gamma;
-    return metal::pow(metal::max(_e190, metal::float3(0.0)), metal::float3(_e196));
+    metal::float3 _e199 = encoded;
+    float _e205 = volume.gamma;
+    return metal::pow(metal::max(_e199, metal::float3(0.0)), metal::float3(_e205));
 }
 
 struct main_Input {

@@ -71,7 +71,7 @@ struct VolumeParams {
     uint bounce;
     uint ray_encoding;
     float distance_clamp;
-    uint pad0_;
+    uint visibility;
     uint pad1_;
     uint pad2_;
 };
@@ -992,6 +992,7 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
     uint corner = 0u;
     float trilinear = 0.0;
     float weight = 0.0;
+    bool local_16 = false;
     vec3 encoded_1 = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_3, n_3, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
@@ -1004,8 +1005,8 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
     bool loop_init_5 = true;
     while(true) {
         if (!loop_init_5) {
-            uint _e178 = corner;
-            corner = (_e178 + 1u);
+            uint _e187 = corner;
+            corner = (_e187 + 1u);
         }
         loop_init_5 = false;
         uint _e43 = corner;
@@ -1046,45 +1047,52 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
             vec3 from_probe = (_e3 - probe_pos);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                vec2 _e137 = bilinear_distance(probe_7, (from_probe / vec3(r)));
-                float mean = _e137.x;
+                uint _e139 = _group_0_binding_14_cs.visibility;
+                local_16 = (_e139 != 0u);
+            } else {
+                local_16 = false;
+            }
+            bool _e143 = local_16;
+            if (_e143) {
+                vec2 _e146 = bilinear_distance(probe_7, (from_probe / vec3(r)));
+                float mean = _e146.x;
                 if ((r > mean)) {
-                    float variance = abs((_e137.y - (mean * mean)));
+                    float variance = abs((_e146.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e150 = weight;
-                    weight = (_e150 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e159 = weight;
+                    weight = (_e159 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e156 = weight;
-            if ((_e156 < 0.2)) {
-                float _e159 = weight;
-                float _e160 = weight;
-                float _e162 = weight;
-                weight = (((_e159 * _e160) * _e162) * 25.0);
+            float _e165 = weight;
+            if ((_e165 < 0.2)) {
+                float _e168 = weight;
+                float _e169 = weight;
+                float _e171 = weight;
+                weight = (((_e168 * _e169) * _e171) * 25.0);
             }
-            float _e166 = weight;
-            float _e169 = trilinear;
-            weight = (max(_e166, 1e-6) * _e169);
-            vec3 _e171 = sum;
-            float _e172 = weight;
-            sum = (_e171 + (_e110 * _e172));
-            float _e175 = weight_sum;
-            float _e176 = weight;
-            weight_sum = (_e175 + _e176);
+            float _e175 = weight;
+            float _e178 = trilinear;
+            weight = (max(_e175, 1e-6) * _e178);
+            vec3 _e180 = sum;
+            float _e181 = weight;
+            sum = (_e180 + (_e110 * _e181));
+            float _e184 = weight_sum;
+            float _e185 = weight;
+            weight_sum = (_e184 + _e185);
         }
     }
-    vec3 _e181 = plain_sum;
-    encoded_1 = _e181;
-    float _e183 = weight_sum;
-    if ((_e183 > 1e-20)) {
-        vec3 _e186 = sum;
-        float _e187 = weight_sum;
-        encoded_1 = (_e186 / vec3(_e187));
+    vec3 _e190 = plain_sum;
+    encoded_1 = _e190;
+    float _e192 = weight_sum;
+    if ((_e192 > 1e-20)) {
+        vec3 _e195 = sum;
+        float _e196 = weight_sum;
+        encoded_1 = (_e195 / vec3(_e196));
     }
-    vec3 _e190 = encoded_1;
-    float _e196 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e190, vec3(0.0)), vec3(_e196));
+    vec3 _e199 = encoded_1;
+    float _e205 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e199, vec3(0.0)), vec3(_e205));
 }
 
 vec3 sky_radiance(vec3 direction_2) {
@@ -1123,10 +1131,10 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
 vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
     vec3 total = vec3(0.0);
     uint i_2 = 0u;
-    bool local_16 = false;
     bool local_17 = false;
-    float cone = 0.0;
     bool local_18 = false;
+    float cone = 0.0;
+    bool local_19 = false;
     vec3 _e2 = offset_ray_origin(p_5, n_5);
     bool loop_init_6 = true;
     while(true) {
@@ -1149,11 +1157,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
                 float cos_n = dot(n_5, l);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
-                    local_16 = (_e29.triangle == BVH_NO_HIT);
+                    local_17 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_16 = false;
+                    local_17 = false;
                 }
-                bool _e34 = local_16;
+                bool _e34 = local_17;
                 if (_e34) {
                     vec3 _e35 = total;
                     total = (_e35 + (light.power * cos_n));
@@ -1164,11 +1172,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
             float distance2_ = dot(to_light, to_light);
             float distance_2 = sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_17 = (distance_2 >= light.range);
+                local_18 = (distance_2 >= light.range);
             } else {
-                local_17 = true;
+                local_18 = true;
             }
-            bool _e51 = local_17;
+            bool _e51 = local_18;
             if (_e51) {
                 continue;
             }
@@ -1185,11 +1193,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_18 = (_e75.triangle == BVH_NO_HIT);
+                local_19 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_18 = false;
+                local_19 = false;
             }
-            bool _e80 = local_18;
+            bool _e80 = local_19;
             if (_e80) {
                 vec3 _e81 = total;
                 float _e83 = cone;

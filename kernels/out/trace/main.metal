@@ -93,7 +93,7 @@ struct VolumeParams {
     uint bounce;
     uint ray_encoding;
     float distance_clamp;
-    uint pad0_;
+    uint visibility;
     uint pad1_;
     uint pad2_;
 };
@@ -1190,6 +1190,7 @@ metal::float3 ddgi_irradiance(
     uint corner = 0u;
     float trilinear = {};
     float weight = {};
+    bool local_16 = {};
     metal::float3 encoded_1 = {};
     metal::float3 _e3 = ddgi_biased_position(p_3, n_3, v_4, volume);
     metal::uint3 _e6 = volume.counts;
@@ -1205,8 +1206,8 @@ metal::float3 ddgi_irradiance(
         if (metal::all(loop_bound_7 == uint2(0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         if (!loop_init_5) {
-            uint _e178 = corner;
-            corner = _e178 + 1u;
+            uint _e187 = corner;
+            corner = _e187 + 1u;
         }
         loop_init_5 = false;
         uint _e43 = corner;
@@ -1247,45 +1248,52 @@ metal::float3 ddgi_irradiance(
             metal::float3 from_probe = _e3 - probe_pos;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                metal::float2 _e137 = bilinear_distance(probe_7, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e137.x;
+                uint _e139 = volume.visibility;
+                local_16 = _e139 != 0u;
+            } else {
+                local_16 = false;
+            }
+            bool _e143 = local_16;
+            if (_e143) {
+                metal::float2 _e146 = bilinear_distance(probe_7, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e146.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e137.y - (mean * mean));
+                    float variance = metal::abs(_e146.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e150 = weight;
-                    weight = _e150 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e159 = weight;
+                    weight = _e159 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e156 = weight;
-            if (_e156 < 0.2) {
-                float _e159 = weight;
-                float _e160 = weight;
-                float _e162 = weight;
-                weight = ((_e159 * _e160) * _e162) * 25.0;
+            float _e165 = weight;
+            if (_e165 < 0.2) {
+                float _e168 = weight;
+                float _e169 = weight;
+                float _e171 = weight;
+                weight = ((_e168 * _e169) * _e171) * 25.0;
             }
-            float _e166 = weight;
-            float _e169 = trilinear;
-            weight = metal::max(_e166, 0.000001) * _e169;
-            metal::float3 _e171 = sum;
-            float _e172 = weight;
-            sum = _e171 + (_e110 * _e172);
-            float _e175 = weight_sum;
-            float _e176 = weight;
-            weight_sum = _e175 + _e176;
+            float _e175 = weight;
+            float _e178 = trilinear;
+            weight = metal::max(_e175, 0.000001) * _e178;
+            metal::float3 _e180 = sum;
+            float _e181 = weight;
+            sum = _e180 + (_e110 * _e181);
+            float _e184 = weight_sum;
+            float _e185 = weight;
+            weight_sum = _e184 + _e185;
         }
     }
-    metal::float3 _e181 = plain_sum;
-    encoded_1 = _e181;
-    float _e183 = weight_sum;
-    if (_e183 > 0.00000000000000000001) {
-        metal::float3 _e186 = sum;
-        float _e187 = weight_sum;
-        encoded_1 = _e186 / metal::float3(_e187);
+    metal::float3 _e190 = plain_sum;
+    encoded_1 = _e190;
+    float _e192 = weight_sum;
+    if (_e192 > 0.00000000000000000001) {
+        metal::float3 _e195 = sum;
+        float _e196 = weight_sum;
+        encoded_1 = _e195 / metal::float3(_e196);
     }
-    metal::float3 _e190 = encoded_1;
-    float _e196 = volume.gamma;
-    return metal::pow(metal::max(_e190, metal::float3(0.0)), metal::float3(_e196));
+    metal::float3 _e199 = encoded_1;
+    float _e205 = volume.gamma;
+    return metal::pow(metal::max(_e199, metal::float3(0.0)), metal::float3(_e205));
 }
 
 metal::float3 sky_radiance(
@@ -1355,10 +1363,10 @@ metal::float3 direct_irradiance(
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i_2 = 0u;
-    bool local_16 = {};
     bool local_17 = {};
-    float cone = {};
     bool local_18 = {};
+    float cone = {};
+    bool local_19 = {};
     metal::float3 _e2 = offset_ray_origin(p_5, n_5);
     uint2 loop_bound_8 = uint2(4294967295u);
     bool loop_init_6 = true;
@@ -1384,11 +1392,11 @@ metal::float3 direct_irradiance(
                 float cos_n = metal::dot(n_5, l);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_16 = _e29.triangle == BVH_NO_HIT;
+                    local_17 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_16 = false;
+                    local_17 = false;
                 }
-                bool _e34 = local_16;
+                bool _e34 = local_17;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -1399,11 +1407,11 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_2 = metal::sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_17 = distance_2 >= light.range;
+                local_18 = distance_2 >= light.range;
             } else {
-                local_17 = true;
+                local_18 = true;
             }
-            bool _e51 = local_17;
+            bool _e51 = local_18;
             if (_e51) {
                 continue;
             }
@@ -1420,11 +1428,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_18 = _e75.triangle == BVH_NO_HIT;
+                local_19 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_18 = false;
+                local_19 = false;
             }
-            bool _e80 = local_18;
+            bool _e80 = local_19;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;

@@ -114,6 +114,16 @@ fn points(rng: &mut Lcg) -> Vec<([f32; 3], [f32; 3], [f32; 3])> {
     p
 }
 
+struct Run {
+    name: &'static str,
+    encoding: Encoding,
+    bias: Bias,
+    /// Every mean distance 0.01: all 8 weights crushed.
+    short: bool,
+    brightness: f32,
+    visibility: bool,
+}
+
 pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     let mut rng = Lcg::new(9);
     let points = points(&mut rng);
@@ -124,53 +134,60 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             input.push(0.0);
         }
     }
+    let self_shadow = Bias::SelfShadow { k: 0.3 };
+    let run = |name, encoding, bias| Run {
+        name,
+        encoding,
+        bias,
+        short: false,
+        brightness: 1.0,
+        visibility: true,
+    };
     let runs = [
-        (
+        run(
             "no bias",
             Encoding::F32,
             Bias::NormalView {
                 normal: 0.0,
                 view: 0.0,
             },
-            false,
-            1.0,
         ),
-        (
-            "self-shadow bias",
-            Encoding::F32,
-            Bias::SelfShadow { k: 0.3 },
-            false,
-            1.0,
-        ),
-        (
+        run("self-shadow bias", Encoding::F32, self_shadow),
+        run(
             "normal and view bias",
             Encoding::F16,
             Bias::NormalView {
                 normal: 0.2,
                 view: 0.2,
             },
-            false,
-            1.0,
         ),
-        (
-            "all weights crushed",
-            Encoding::F32,
-            Bias::SelfShadow { k: 0.3 },
-            true,
-            1.0,
-        ),
+        Run {
+            short: true,
+            ..run("all weights crushed", Encoding::F32, self_shadow)
+        },
         // Stored E^(1/5) near 10: E near 1e5 through R11G11B10F.
-        (
-            "1e5 in R11G11B10F",
-            Encoding::R11G11B10F,
-            Bias::SelfShadow { k: 0.3 },
-            false,
-            10.0,
-        ),
+        Run {
+            brightness: 10.0,
+            ..run("1e5 in R11G11B10F", Encoding::R11G11B10F, self_shadow)
+        },
+        run("inactive probes", Encoding::F32, self_shadow),
+        Run {
+            visibility: false,
+            ..run("classic probes (no visibility)", Encoding::F32, self_shadow)
+        },
     ];
     let mut checks = Vec::new();
-    for (name, encoding, bias, short, brightness) in runs {
-        let params = params(encoding, bias);
+    for Run {
+        name,
+        encoding,
+        bias,
+        short,
+        brightness,
+        visibility,
+    } in runs
+    {
+        let mut params = params(encoding, bias);
+        params.visibility = u32::from(visibility);
         let (irradiance, distance) = maps(&params, &mut rng, short, brightness);
         // Every third probe of the bottom layer inactive, and both upper
         // layers: cells in the upper half have no active probe at all (0).
