@@ -8,6 +8,7 @@ pub mod encode;
 pub mod float;
 pub mod irradiance;
 pub mod octahedral;
+pub mod pathtrace;
 pub mod sfib;
 pub mod shade;
 pub mod trace;

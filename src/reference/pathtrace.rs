@@ -1,0 +1,341 @@
+//! Ground truth: irradiance by Monte Carlo path tracing on the scene model,
+//! with no probes. Not a twin of any kernel; the probes are measured
+//! against it.
+//!
+//! - Cosine-weighted hemisphere sampling (each sample of E is pi L_in).
+//! - Next-event estimation for sun, point and spot lights at the point and
+//!   at every bounce; emissive triangles count when a path hits their front.
+//! - Russian roulette from the fourth bounce on.
+//! - f64 accumulation, a standard error per point and channel, and rayon
+//!   over points. Each point's random stream depends only on the seed and
+//!   the point's index, so results are bit-identical for any thread count.
+//!
+//! Surfaces reflect on both sides (the normal is turned toward the arriving
+//! path); they emit only from their front. Rays are traced with the f32 BVH
+//! of [`crate::bvh`] through [`super::bvh::trace`], which its own tests
+//! check against brute force.
+
+use super::bvh::{self as rbvh, NO_HIT};
+use super::shade::{offset_ray_origin, spot_cone};
+use crate::bvh::SceneBvh;
+use crate::scene::{Light, Scene, Sky};
+use rayon::prelude::*;
+use std::f64::consts::PI;
+
+type V3 = [f32; 3];
+
+/// How much work the ground truth does per point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TruthSettings {
+    /// Paths per point (the standard error falls as 1/sqrt(paths)).
+    pub paths: u32,
+    pub seed: u64,
+    /// A hard cap on bounces; Russian roulette ends almost every path
+    /// long before it (it only guards albedo-1 enclosures).
+    pub max_bounces: u32,
+}
+
+impl Default for TruthSettings {
+    fn default() -> Self {
+        Self {
+            paths: 4096,
+            seed: 0x7275_7468,
+            max_bounces: 1000,
+        }
+    }
+}
+
+/// Irradiance (W/m^2) at one point, with the standard error of the mean.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Estimate {
+    pub mean: [f64; 3],
+    pub std_error: [f64; 3],
+}
+
+/// A scene ready for path tracing.
+pub struct PathTracer<'a> {
+    scene: &'a Scene,
+    bvh: SceneBvh,
+}
+
+/// SplitMix64: small, seedable, and good enough for Monte Carlo.
+struct Rng(u64);
+
+impl Rng {
+    fn new(seed: u64, stream: u64) -> Self {
+        let mut r = Rng(seed ^ stream.wrapping_mul(0x9e37_79b9_7f4a_7c15));
+        r.next_u64();
+        r
+    }
+    fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+        z ^ (z >> 31)
+    }
+    /// Uniform in [0, 1).
+    fn next_f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+    }
+}
+
+fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+
+fn to64(v: V3) -> [f64; 3] {
+    v.map(f64::from)
+}
+
+fn to32(v: [f64; 3]) -> V3 {
+    v.map(|c| c as f32)
+}
+
+fn unit(v: [f64; 3]) -> [f64; 3] {
+    let len = dot(v, v).sqrt();
+    v.map(|c| c / len)
+}
+
+/// A direction about unit `n` with density cos(theta) / pi, built on an
+/// orthonormal basis that has no singularity (Duff et al. 2017).
+fn cosine_direction(n: [f64; 3], rng: &mut Rng) -> [f64; 3] {
+    let (u1, u2) = (rng.next_f64(), rng.next_f64());
+    let r = u1.sqrt();
+    let phi = 2.0 * PI * u2;
+    let (x, y, z) = (r * phi.cos(), r * phi.sin(), (1.0 - u1).max(0.0).sqrt());
+    let sign = 1.0f64.copysign(n[2]);
+    let a = -1.0 / (sign + n[2]);
+    let b = n[0] * n[1] * a;
+    let t = [1.0 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]];
+    let s = [b, sign + n[1] * n[1] * a, -n[1]];
+    std::array::from_fn(|k| x * t[k] + y * s[k] + z * n[k])
+}
+
+/// glTF's recommended range falloff: smooth, 0 at the range.
+fn range_window(distance: f64, range: f64) -> f64 {
+    if !range.is_finite() {
+        return 1.0;
+    }
+    let x = distance / range;
+    (1.0 - x.powi(4)).clamp(0.0, 1.0).powi(2)
+}
+
+impl<'a> PathTracer<'a> {
+    /// `scene` should be validated ([`Scene::validate`]).
+    pub fn new(scene: &'a Scene) -> Self {
+        Self {
+            scene,
+            bvh: SceneBvh::build(scene),
+        }
+    }
+
+    fn sky(&self, d: [f64; 3]) -> [f64; 3] {
+        match self.scene.sky {
+            Sky::Uniform(l) if l == [0.0; 3] => [0.0; 3],
+            sky => to64(sky.radiance(to32(d))),
+        }
+    }
+
+    fn occluded(&self, origin: V3, direction: V3, t_max: f32) -> bool {
+        rbvh::trace(&self.bvh, origin, direction, t_max, true).triangle != NO_HIT
+    }
+
+    /// Irradiance from the punctual lights at `p` on unit normal `n`;
+    /// shadow rays leave from `origin`, `p` moved off the surface.
+    fn lights(&self, p: V3, origin: V3, n: [f64; 3]) -> [f64; 3] {
+        let mut total = [0.0; 3];
+        for light in &self.scene.lights {
+            let (power, scale) = match *light {
+                Light::Sun {
+                    direction,
+                    irradiance,
+                } => {
+                    let l = unit(to64(direction)).map(|c| -c);
+                    let cos = dot(n, l);
+                    if cos <= 0.0 || self.occluded(origin, to32(l), 1e30) {
+                        continue;
+                    }
+                    (irradiance, cos)
+                }
+                Light::Point {
+                    position,
+                    intensity,
+                    range,
+                } => match self.punctual(p, origin, n, position, range, None) {
+                    Some(scale) => (intensity, scale),
+                    None => continue,
+                },
+                Light::Spot {
+                    position,
+                    direction,
+                    intensity,
+                    range,
+                    inner_angle,
+                    outer_angle,
+                } => {
+                    let cone = (direction, inner_angle, outer_angle);
+                    match self.punctual(p, origin, n, position, range, Some(cone)) {
+                        Some(scale) => (intensity, scale),
+                        None => continue,
+                    }
+                }
+            };
+            for c in 0..3 {
+                total[c] += f64::from(power[c]) * scale;
+            }
+        }
+        total
+    }
+
+    /// cos / d^2 x falloff x cone for a point or spot light, if unshadowed.
+    fn punctual(
+        &self,
+        p: V3,
+        origin: V3,
+        n: [f64; 3],
+        position: V3,
+        range: f32,
+        cone: Option<(V3, f32, f32)>,
+    ) -> Option<f64> {
+        let to_light: [f64; 3] = std::array::from_fn(|k| f64::from(position[k]) - f64::from(p[k]));
+        let d2 = dot(to_light, to_light);
+        let d = d2.sqrt();
+        if d == 0.0 || d >= f64::from(range) {
+            return None;
+        }
+        let l = to_light.map(|c| c / d);
+        let cos = dot(n, l);
+        if cos <= 0.0 {
+            return None;
+        }
+        let cone = match cone {
+            Some((axis, inner, outer)) => {
+                let axis = unit(to64(axis));
+                let cos_axis = -dot(l, axis);
+                f64::from(spot_cone(cos_axis as f32, outer.cos(), inner.cos()))
+            }
+            None => 1.0,
+        };
+        let shadow: V3 = std::array::from_fn(|k| position[k] - origin[k]);
+        if cone <= 0.0 || self.occluded(origin, shadow, 1.0 - 1e-4) {
+            return None;
+        }
+        Some(cos * cone * range_window(d, f64::from(range)) / d2)
+    }
+
+    /// One path's estimate of the irradiance arriving indirectly (sky,
+    /// emitters and bounces) at `origin` around unit normal `n`.
+    fn path(&self, origin: V3, n: [f64; 3], settings: &TruthSettings, rng: &mut Rng) -> [f64; 3] {
+        let mut radiance = [0.0; 3];
+        let mut throughput = [1.0f64; 3];
+        let (mut origin, mut n) = (origin, n);
+        for bounce in 0..settings.max_bounces {
+            let d = cosine_direction(n, rng);
+            let hit = rbvh::trace(&self.bvh, origin, to32(d), 1e30, false);
+            if hit.triangle == NO_HIT {
+                let sky = self.sky(d);
+                for c in 0..3 {
+                    radiance[c] += throughput[c] * sky[c];
+                }
+                break;
+            }
+            let triangle = &self.bvh.triangles[hit.triangle as usize];
+            let material = &self.scene.materials[triangle.material as usize];
+            let front_normal = to64(rbvh::hit_normal(&self.bvh, &hit));
+            if hit.front {
+                for c in 0..3 {
+                    radiance[c] += throughput[c] * f64::from(material.emission[c]);
+                }
+            }
+            let albedo = to64(material.albedo);
+            if albedo == [0.0; 3] {
+                break;
+            }
+            // Diffuse: f = albedo / pi; with cosine sampling the cosine and
+            // the pdf cancel, leaving the albedo.
+            for c in 0..3 {
+                throughput[c] *= albedo[c];
+            }
+            n = if hit.front {
+                front_normal
+            } else {
+                front_normal.map(|c| -c)
+            };
+            let x: V3 = std::array::from_fn(|k| origin[k] + to32(d)[k] * hit.t);
+            origin = offset_ray_origin(x, to32(n));
+            let direct = self.lights(x, origin, n);
+            for c in 0..3 {
+                radiance[c] += throughput[c] * direct[c] / PI;
+            }
+            if bounce >= 3 {
+                let survive = throughput.iter().copied().fold(0.0, f64::max).min(0.95);
+                if rng.next_f64() >= survive {
+                    break;
+                }
+                throughput = throughput.map(|t| t / survive);
+            }
+        }
+        radiance.map(|l| PI * l)
+    }
+
+    /// Irradiance at `p` on unit normal `n`; `stream` picks the random
+    /// stream (the point's index).
+    pub fn irradiance(&self, p: V3, n: V3, settings: &TruthSettings, stream: u64) -> Estimate {
+        let n64 = unit(to64(n));
+        let origin = offset_ray_origin(p, to32(n64));
+        let direct = self.lights(p, origin, n64);
+        let mut rng = Rng::new(settings.seed, stream);
+        // Welford's running mean and squared deviation: stable, and exactly
+        // zero variance when every path scores the same.
+        let (mut mean, mut m2) = ([0.0f64; 3], [0.0f64; 3]);
+        let paths = settings.paths.max(2);
+        for i in 1..=paths {
+            let e = self.path(origin, n64, settings, &mut rng);
+            for c in 0..3 {
+                let delta = e[c] - mean[c];
+                mean[c] += delta / f64::from(i);
+                m2[c] += delta * (e[c] - mean[c]);
+            }
+        }
+        let count = f64::from(paths);
+        Estimate {
+            mean: std::array::from_fn(|c| direct[c] + mean[c]),
+            std_error: std::array::from_fn(|c| (m2[c] / (count - 1.0) / count).sqrt()),
+        }
+    }
+
+    /// Irradiance at every (position, normal), in parallel over points.
+    pub fn irradiance_at(&self, points: &[(V3, V3)], settings: &TruthSettings) -> Vec<Estimate> {
+        points
+            .par_iter()
+            .enumerate()
+            .map(|(i, (p, n))| self.irradiance(*p, *n, settings, i as u64))
+            .collect()
+    }
+}
+
+/// Lambert's formula: the irradiance at `p` on unit normal `n` from a
+/// planar polygon of uniform radiance `radiance` wholly above the tangent
+/// plane (either winding).
+pub fn polygon_irradiance(p: [f64; 3], n: [f64; 3], polygon: &[[f64; 3]], radiance: f64) -> f64 {
+    let r: Vec<[f64; 3]> = polygon
+        .iter()
+        .map(|v| unit(std::array::from_fn(|k| v[k] - p[k])))
+        .collect();
+    let mut sum = 0.0;
+    for i in 0..r.len() {
+        let (a, b) = (r[i], r[(i + 1) % r.len()]);
+        let angle = dot(a, b).clamp(-1.0, 1.0).acos();
+        let normal = unit([
+            a[1] * b[2] - a[2] * b[1],
+            a[2] * b[0] - a[0] * b[2],
+            a[0] * b[1] - a[1] * b[0],
+        ]);
+        sum += angle * dot(normal, n);
+    }
+    0.5 * radiance * sum.abs()
+}
+
+#[cfg(test)]
+mod tests;
