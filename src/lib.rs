@@ -7,6 +7,7 @@
 pub mod backend;
 pub mod bvh;
 pub mod kernels;
+pub mod metrics;
 pub mod probe_volume;
 pub mod reference;
 pub mod scene;

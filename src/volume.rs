@@ -32,6 +32,18 @@ impl ProbeGrid {
         }
     }
 
+    /// The box lo..hi cut into `counts` cells with a probe at each cell's
+    /// centre: probes stay half a cell off the bounding walls.
+    pub fn cell_centres(lo: [f32; 3], hi: [f32; 3], counts: [u32; 3]) -> Self {
+        let spacing: [f32; 3] =
+            std::array::from_fn(|k| ((hi[k] - lo[k]) / counts[k].max(1) as f32).max(1e-3));
+        Self {
+            origin: std::array::from_fn(|k| lo[k] + 0.5 * spacing[k]),
+            spacing,
+            counts,
+        }
+    }
+
     pub fn cell_diagonal(&self) -> f32 {
         self.spacing.iter().map(|s| s * s).sum::<f32>().sqrt()
     }

@@ -1,9 +1,18 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
-//! [--hysteresis h] [--sky r,g,b]`: converge a volume over the scene and
-//! print, as JSON, the irradiance (W/m^2, pi convention) at each point.
+//! [--hysteresis h] [--sky r,g,b] [--truth [--paths N]]`: converge a volume
+//! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
+//! at each point.
 //!
-//! points.json is a list of {"p": [x, y, z], "n": [x, y, z]}; the output is
+//! `--truth` also path-traces each point on the CPU (src/reference/
+//! pathtrace.rs, N paths, default 4096) and adds "truth": {"E", "se"} (the
+//! mean and its standard error) and "rel_diff" ((E - truth) / truth per
+//! channel, null where the truth is 0); the relative RMSE over all points,
+//! with its 95% interval, goes to stderr.
+//!
+//! points.json is a list of {"p": [x, y, z], "n": [x, y, z]}, or
+//! `surface:N` (N points uniform by area on the scene's surfaces) or
+//! `air:N` (N points in the air inside the bounds); the output is
 //! the same list with "E": [r, g, b] added. The viewer is taken along the
 //! normal (v = n). By default the volume's cells span the scene bounds
 //! (probes at cell centres), the sky is black for files and the built-in
@@ -12,7 +21,9 @@
 //! intensity (W/sr), emission is emissiveFactor x strength (radiance).
 
 use ddgi::backend::Backend;
+use ddgi::metrics::{free_points, relative_rmse, surface_points};
 use ddgi::probe_volume::ProbeVolume;
+use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
 use ddgi::scene::{builtin, Scene, Sky};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use ddgi_conformance::{OnBackend, Target};
@@ -27,12 +38,13 @@ struct Options {
     rays: u32,
     hysteresis: f32,
     sky: Option<[f32; 3]>,
+    truth: Option<u32>,
 }
 
 const USAGE: &str = "usage: cargo xtask eval --scene <builtin | file.gltf> --points points.json \
-    [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R] [--hysteresis h] [--sky r,g,b]";
+    [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R] [--hysteresis h] [--sky r,g,b] [--truth [--paths N]]";
 
-fn triple<T: std::str::FromStr>(s: &str) -> Result<[T; 3], String> {
+pub fn triple<T: std::str::FromStr>(s: &str) -> Result<[T; 3], String> {
     let parts: Vec<T> = s
         .split(',')
         .map(|p| p.trim().parse().map_err(|_| format!("bad number in `{s}`")))
@@ -50,7 +62,9 @@ fn parse(args: &[&str]) -> Result<Options, String> {
         rays: 128,
         hysteresis: 0.85,
         sky: None,
+        truth: None,
     };
+    let mut paths = TruthSettings::default().paths;
     let mut it = args.iter();
     while let Some(flag) = it.next() {
         let mut value = || {
@@ -66,6 +80,8 @@ fn parse(args: &[&str]) -> Result<Options, String> {
             "--hysteresis" => o.hysteresis = value()?.parse().map_err(|_| "bad --hysteresis")?,
             "--probes" => o.probes = triple(value()?)?,
             "--sky" => o.sky = Some(triple(value()?)?),
+            "--truth" => o.truth = Some(paths),
+            "--paths" => paths = value()?.parse().map_err(|_| "bad --paths")?,
             "--backend" => {
                 let name = value()?;
                 o.backend = *Target::ALL
@@ -79,6 +95,7 @@ fn parse(args: &[&str]) -> Result<Options, String> {
             other => return Err(format!("unknown option `{other}`\n{USAGE}")),
         }
     }
+    o.truth = o.truth.map(|_| paths);
     if o.scene.is_empty() || o.points.is_empty() {
         return Err(USAGE.into());
     }
@@ -152,20 +169,30 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
     let (scene, _) = scene.validate().map_err(|e| format!("{}: {e}", o.scene))?;
     let (lo, hi) = scene.bounds().unwrap_or(([-1.0; 3], [1.0; 3]));
-    // Cells span the bounds; probes sit at cell centres, off the walls.
-    let spacing: [f32; 3] =
-        std::array::from_fn(|k| ((hi[k] - lo[k]) / o.probes[k] as f32).max(1e-3));
-    let grid = ProbeGrid {
-        origin: std::array::from_fn(|k| lo[k] + 0.5 * spacing[k]),
-        spacing,
-        counts: o.probes,
-    };
+    let grid = ProbeGrid::cell_centres(lo, hi, o.probes);
     let settings = VolumeSettings {
         rays_per_probe: o.rays,
         hysteresis: o.hysteresis,
         ..Default::default()
     };
-    let (list, points) = read_points(&o.points)?;
+    let (list, points) = match o.points.split_once(':') {
+        Some(("surface", n)) | Some(("air", n)) => {
+            let n: usize = n
+                .parse()
+                .map_err(|_| format!("bad point count in `{}`", o.points))?;
+            let sampled = if o.points.starts_with("surface") {
+                surface_points(&scene, n, 1)
+            } else {
+                free_points(&scene, lo, hi, n, 1)
+            };
+            let list = sampled
+                .iter()
+                .map(|(p, n)| json!({ "p": p, "n": n }))
+                .collect();
+            (list, sampled.iter().map(|&(p, n)| (p, n, n)).collect())
+        }
+        _ => read_points(&o.points)?,
+    };
     let job = Eval {
         scene: &scene,
         grid,
@@ -174,11 +201,44 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         points: &points,
     };
     let irradiance = o.backend.open(job).map_err(|e| e.to_string())??;
+    let truth = o.truth.map(|paths| {
+        let settings = TruthSettings {
+            paths,
+            ..Default::default()
+        };
+        let at: Vec<_> = points.iter().map(|(p, n, _)| (*p, *n)).collect();
+        PathTracer::new(&scene).irradiance_at(&at, &settings)
+    });
+    if let Some(truth) = &truth {
+        let r = relative_rmse(&irradiance, truth);
+        eprintln!(
+            "relative RMSE vs the path-traced truth over {} points: {:.4} (95%: {:.4}..{:.4})",
+            points.len(),
+            r.value,
+            r.lo,
+            r.hi
+        );
+    }
     let out: Vec<Value> = list
         .into_iter()
         .zip(irradiance)
-        .map(|(mut item, e)| {
+        .enumerate()
+        .map(|(i, (mut item, e))| {
             item["E"] = json!(e);
+            if let Some(t) = truth.as_ref().map(|t| t[i]) {
+                item["truth"] = json!({ "E": t.mean, "se": t.std_error });
+                let rel: Vec<Value> = (0..3)
+                    .map(|c| {
+                        let diff = (f64::from(e[c]) - t.mean[c]) / t.mean[c];
+                        if diff.is_finite() {
+                            json!(diff)
+                        } else {
+                            Value::Null
+                        }
+                    })
+                    .collect();
+                item["rel_diff"] = Value::Array(rel);
+            }
             item
         })
         .collect();

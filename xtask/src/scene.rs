@@ -1,14 +1,25 @@
 //! `cargo xtask scene info <builtin name | file.gltf | file.glb>`: what a
 //! scene holds after validation, and every warning from its import.
+//!
+//! `cargo xtask scene export <target> <out.json> [--sky r,g,b]`: the
+//! validated scene as JSON for another renderer: per material its albedo,
+//! emission and world-space triangles (9 floats each, front face
+//! counter-clockwise), plus the lights and the sky. xtask/mitsuba/ reads it.
 
-use ddgi::scene::{builtin, gltf, Light, Scene};
+use ddgi::scene::{builtin, gltf, transform_point, Light, Scene, Sky};
+use serde_json::json;
 use std::path::Path;
 
-const USAGE: &str = "usage: cargo xtask scene info <builtin name | file.gltf | file.glb>";
+const USAGE: &str = "usage: cargo xtask scene <info <builtin name | file.gltf | file.glb> | \
+    export <target> <out.json> [--sky r,g,b]>";
 
 pub fn run(args: &[&str]) -> Result<(), String> {
     match args {
         ["info", target] => info(target),
+        ["export", target, out] => export(target, out, None),
+        ["export", target, out, "--sky", sky] => {
+            export(target, out, Some(crate::eval::triple(sky)?))
+        }
         _ => Err(USAGE.into()),
     }
 }
@@ -78,5 +89,71 @@ fn info(target: &str) -> Result<(), String> {
         report.degenerate_triangles_dropped
     );
     println!("  warnings    {}", warnings.len());
+    Ok(())
+}
+
+fn export(target: &str, out: &str, sky: Option<[f32; 3]>) -> Result<(), String> {
+    let (mut scene, _) = resolve(target)?;
+    if let Some(l) = sky {
+        scene.sky = Sky::Uniform(l);
+    }
+    let (scene, _) = scene
+        .validate()
+        .map_err(|e| format!("{target}: invalid scene: {e}"))?;
+    let mut triangles: Vec<Vec<f32>> = vec![Vec::new(); scene.materials.len()];
+    for instance in &scene.instances {
+        let mesh = &scene.meshes[instance.mesh as usize];
+        for (t, &m) in mesh.triangles.iter().zip(&mesh.materials) {
+            for &i in t {
+                let p = transform_point(&instance.transform, mesh.positions[i as usize]);
+                triangles[m as usize].extend_from_slice(&p);
+            }
+        }
+    }
+    let materials: Vec<_> = scene
+        .materials
+        .iter()
+        .zip(&triangles)
+        .map(|(m, t)| json!({ "albedo": m.albedo, "emission": m.emission, "triangles": t }))
+        .collect();
+    let lights: Vec<_> = scene
+        .lights
+        .iter()
+        .map(|l| match *l {
+            Light::Sun {
+                direction,
+                irradiance,
+            } => {
+                json!({ "type": "sun", "direction": direction, "irradiance": irradiance })
+            }
+            Light::Point {
+                position,
+                intensity,
+                range,
+            } => json!({
+                "type": "point", "position": position, "intensity": intensity,
+                "range": if range.is_finite() { json!(range) } else { json!(null) },
+            }),
+            Light::Spot {
+                position,
+                direction,
+                intensity,
+                range,
+                inner_angle,
+                outer_angle,
+            } => json!({
+                "type": "spot", "position": position, "direction": direction,
+                "intensity": intensity, "inner_angle": inner_angle, "outer_angle": outer_angle,
+                "range": if range.is_finite() { json!(range) } else { json!(null) },
+            }),
+        })
+        .collect();
+    let sky = match scene.sky {
+        Sky::Uniform(l) => json!({ "uniform": l }),
+        Sky::Gradient { zenith, horizon } => json!({ "zenith": zenith, "horizon": horizon }),
+    };
+    let doc = json!({ "materials": materials, "lights": lights, "sky": sky });
+    std::fs::write(out, doc.to_string()).map_err(|e| format!("{out}: {e}"))?;
+    eprintln!("wrote {out}: {} triangles", scene.triangle_count());
     Ok(())
 }

@@ -1,0 +1,332 @@
+//! Accuracy metrics against the ground truth ([`crate::reference::pathtrace`]):
+//! point sets to measure on, and each metric with a 95% confidence
+//! interval that carries the ground truth's own Monte Carlo error.
+
+use crate::bvh::SceneBvh;
+use crate::reference::bvh::{self as rbvh, NO_HIT};
+use crate::reference::pathtrace::Estimate;
+use crate::scene::{transform_point, Scene};
+
+type V3 = [f32; 3];
+
+/// Two standard errors either side: 95% for a normal error.
+const Z95: f64 = 1.96;
+
+/// A value with its 95% confidence interval.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Interval {
+    pub value: f64,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// Knuth's MMIX LCG, for reproducible point sets.
+struct Lcg(u64);
+
+impl Lcg {
+    fn next_f32(&mut self) -> f32 {
+        self.0 = self
+            .0
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        (self.0 >> 40) as f32 / (1u64 << 24) as f32
+    }
+}
+
+fn sub(a: V3, b: V3) -> V3 {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+
+fn cross(a: V3, b: V3) -> V3 {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+
+fn length(a: V3) -> f32 {
+    (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt()
+}
+
+/// True when rays along all six axes from `p` either escape or first meet
+/// a front face: a back face first means `p` is inside something solid.
+fn in_air(bvh: &SceneBvh, p: V3) -> bool {
+    (0..6).all(|axis| {
+        let mut d = [0.0f32; 3];
+        d[axis / 2] = if axis % 2 == 0 { 1.0 } else { -1.0 };
+        let hit = rbvh::trace(bvh, p, d, 1e30, false);
+        hit.triangle == NO_HIT || hit.front
+    })
+}
+
+/// Up to `count` points uniform by area over every instanced triangle,
+/// each with its front-face normal (the side that looks into the air).
+/// Points covered by other geometry (a floor under a box standing on it)
+/// are dropped: 1 mm above them is not air.
+pub fn surface_points(scene: &Scene, count: usize, seed: u64) -> Vec<(V3, V3)> {
+    let bvh = SceneBvh::build(scene);
+    let mut triangles = Vec::new();
+    for instance in &scene.instances {
+        let mesh = &scene.meshes[instance.mesh as usize];
+        for t in &mesh.triangles {
+            let v = t.map(|i| transform_point(&instance.transform, mesh.positions[i as usize]));
+            let n = cross(sub(v[1], v[0]), sub(v[2], v[0]));
+            let area = 0.5 * length(n);
+            if area > 0.0 && area.is_finite() {
+                triangles.push((v, n.map(|c| c / (2.0 * area)), area));
+            }
+        }
+    }
+    let total: f64 = triangles.iter().map(|t| f64::from(t.2)).sum();
+    if triangles.is_empty() || total <= 0.0 {
+        return Vec::new();
+    }
+    let mut cumulative = Vec::with_capacity(triangles.len());
+    let mut running = 0.0f64;
+    for t in &triangles {
+        running += f64::from(t.2);
+        cumulative.push(running / total);
+    }
+    let mut rng = Lcg(seed);
+    (0..count * 4)
+        .map(|_| {
+            let pick = f64::from(rng.next_f32());
+            let i = cumulative
+                .partition_point(|&c| c < pick)
+                .min(triangles.len() - 1);
+            let (v, n, _) = triangles[i];
+            // Uniform on the triangle: reflect (u, v) into it.
+            let (mut a, mut b) = (rng.next_f32(), rng.next_f32());
+            if a + b > 1.0 {
+                (a, b) = (1.0 - a, 1.0 - b);
+            }
+            let p: V3 = std::array::from_fn(|k| {
+                v[0][k] + a * (v[1][k] - v[0][k]) + b * (v[2][k] - v[0][k])
+            });
+            (p, n)
+        })
+        .filter(|(p, n)| in_air(&bvh, std::array::from_fn(|k| p[k] + 1e-3 * n[k])))
+        .take(count)
+        .collect()
+}
+
+/// Up to `count` points in the air inside `lo..hi` (see `in_air`), each
+/// with a random unit normal.
+pub fn free_points(scene: &Scene, lo: V3, hi: V3, count: usize, seed: u64) -> Vec<(V3, V3)> {
+    let bvh = SceneBvh::build(scene);
+    let mut rng = Lcg(seed ^ 0xf7ee);
+    let mut out = Vec::new();
+    for _ in 0..count * 4 {
+        if out.len() == count {
+            break;
+        }
+        let p: V3 = std::array::from_fn(|k| lo[k] + (hi[k] - lo[k]) * rng.next_f32());
+        // A normal uniform on the sphere.
+        let z = 2.0 * rng.next_f32() - 1.0;
+        let phi = std::f32::consts::TAU * rng.next_f32();
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        if in_air(&bvh, p) {
+            out.push((p, [r * phi.cos(), r * phi.sin(), z]));
+        }
+    }
+    out
+}
+
+/// Relative RMSE over a point set, summed over the three channels:
+/// sqrt(sum |E - T|^2 / sum |T|^2), so dark points do not dominate.
+///
+/// The truth T' = T + e carries noise of standard error s, which inflates
+/// the measured squared error D = sum (E - T')^2 by sum s^2 on average; the
+/// value subtracts that, and the interval is D - sum s^2 +- 1.96 sd(D) with
+/// var(D) ~ sum (4 (E - T')^2 s^2 + 2 s^4), clamped at 0.
+pub fn relative_rmse(estimates: &[[f32; 3]], truth: &[Estimate]) -> Interval {
+    let (mut d, mut noise, mut var_d, mut energy) = (0.0f64, 0.0, 0.0, 0.0);
+    for (e, t) in estimates.iter().zip(truth) {
+        for ((&e, &mean), &se) in e.iter().zip(&t.mean).zip(&t.std_error) {
+            let diff = f64::from(e) - mean;
+            let s2 = se * se;
+            d += diff * diff;
+            noise += s2;
+            var_d += 4.0 * diff * diff * s2 + 2.0 * s2 * s2;
+            energy += mean * mean;
+        }
+    }
+    if energy <= 0.0 {
+        return Interval {
+            value: f64::NAN,
+            lo: f64::NAN,
+            hi: f64::NAN,
+        };
+    }
+    let spread = Z95 * var_d.sqrt();
+    let rel = |x: f64| (x.max(0.0) / energy).sqrt();
+    Interval {
+        value: rel(d - noise),
+        lo: rel(d - noise - spread),
+        hi: rel(d - noise + spread),
+    }
+}
+
+/// Mean irradiance of a point set, averaged over the three channels.
+fn mean_irradiance(values: &[[f64; 3]]) -> f64 {
+    let n = values.len().max(1) as f64;
+    values
+        .iter()
+        .map(|v| (v[0] + v[1] + v[2]) / 3.0)
+        .sum::<f64>()
+        / n
+}
+
+/// Light leak: mean irradiance over the points in the closed room divided
+/// by the mean over the points in the lit room (channel means). For the
+/// estimates the interval is the value itself; use
+/// [`leak_ratio_of_truth`] for the ground truth's own ratio.
+pub fn leak_ratio(closed: &[[f32; 3]], lit: &[[f32; 3]]) -> f64 {
+    let widen = |v: &[[f32; 3]]| -> Vec<[f64; 3]> { v.iter().map(|e| e.map(f64::from)).collect() };
+    mean_irradiance(&widen(closed)) / mean_irradiance(&widen(lit))
+}
+
+/// The ground truth's leak ratio, with an interval by the delta method
+/// from the standard errors of both means.
+pub fn leak_ratio_of_truth(closed: &[Estimate], lit: &[Estimate]) -> Interval {
+    let stats = |set: &[Estimate]| {
+        let n = set.len().max(1) as f64;
+        let mean = mean_irradiance(&set.iter().map(|e| e.mean).collect::<Vec<_>>());
+        // Channel mean of independent points: var = sum(se_c^2) / 9 / n^2.
+        let var: f64 = set
+            .iter()
+            .map(|e| e.std_error.iter().map(|s| s * s).sum::<f64>() / 9.0)
+            .sum::<f64>()
+            / (n * n);
+        (mean, var)
+    };
+    let ((a, va), (b, vb)) = (stats(closed), stats(lit));
+    let ratio = a / b;
+    let sd = (va / (b * b) + vb * a * a / (b * b * b * b)).sqrt();
+    Interval {
+        value: ratio,
+        lo: (ratio - Z95 * sd).max(0.0),
+        hi: ratio + Z95 * sd,
+    }
+}
+
+/// Temporal coefficient of variation: for each point the standard
+/// deviation over updates of its channel-mean irradiance divided by its
+/// mean, averaged over points. `series[update][point]`.
+pub fn flicker(series: &[Vec<[f32; 3]>]) -> f64 {
+    let Some(first) = series.first() else {
+        return 0.0;
+    };
+    let frames = series.len() as f64;
+    let mut total = 0.0;
+    let mut counted = 0usize;
+    for point in 0..first.len() {
+        let values: Vec<f64> = series
+            .iter()
+            .map(|frame| frame[point].iter().map(|&c| f64::from(c)).sum::<f64>() / 3.0)
+            .collect();
+        let mean = values.iter().sum::<f64>() / frames;
+        if mean <= 0.0 {
+            continue;
+        }
+        let var = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / frames;
+        total += var.sqrt() / mean;
+        counted += 1;
+    }
+    if counted == 0 {
+        0.0
+    } else {
+        total / counted as f64
+    }
+}
+
+/// The first update (1-based) from which the value stays within
+/// `tolerance` (relative) of `steady`; None if it never settles.
+pub fn updates_to_converge(values: &[f64], steady: f64, tolerance: f64) -> Option<usize> {
+    let within = |v: &f64| (v - steady).abs() <= tolerance * steady.abs();
+    let last_outside = values.iter().rposition(|v| !within(v));
+    match last_outside {
+        None => Some(1).filter(|_| !values.is_empty()),
+        Some(i) if i + 1 < values.len() => Some(i + 2),
+        Some(_) => None,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Material, Mesh};
+
+    fn estimate(mean: f64, se: f64) -> Estimate {
+        Estimate {
+            mean: [mean; 3],
+            std_error: [se; 3],
+        }
+    }
+
+    #[test]
+    fn relative_rmse_of_a_known_error_and_its_noise_correction() {
+        let truth: Vec<_> = (0..100).map(|_| estimate(1.0, 0.0)).collect();
+        let exact = relative_rmse(&vec![[1.1; 3]; 100], &truth);
+        assert!((exact.value - 0.1).abs() < 1e-6, "{exact:?}");
+        assert_eq!((exact.lo, exact.hi), (exact.value, exact.value));
+        // A truth with real noise of sd 0.05 (Box-Muller): noise alone must
+        // not read as a 5% error, and the interval must hold the true 10%.
+        let mut rng = Lcg(5);
+        let noisy: Vec<_> = (0..400)
+            .map(|_| {
+                let (u, v) = (rng.next_f32().max(1e-7) as f64, rng.next_f32() as f64);
+                let g = (-2.0 * u.ln()).sqrt() * (std::f64::consts::TAU * v).cos();
+                estimate(1.0 + 0.05 * g, 0.05)
+            })
+            .collect();
+        let r = relative_rmse(&vec![[1.0; 3]; 400], &noisy);
+        assert!(r.value < 0.02 && r.lo == 0.0, "{r:?}");
+        let r = relative_rmse(&vec![[1.1; 3]; 400], &noisy);
+        assert!(r.lo < 0.1 && 0.1 < r.hi, "{r:?}");
+    }
+
+    #[test]
+    fn leak_flicker_and_convergence() {
+        assert!((leak_ratio(&[[0.01; 3]], &[[1.0; 3], [3.0; 3]]) - 0.005).abs() < 1e-9);
+        let t = leak_ratio_of_truth(&[estimate(0.0, 0.001)], &[estimate(2.0, 0.01)]);
+        assert_eq!(t.value, 0.0);
+        assert!(t.hi > 0.0 && t.hi < 0.01, "{t:?}");
+        let steady = vec![vec![[2.0f32; 3]; 4]; 10];
+        assert_eq!(flicker(&steady), 0.0);
+        let blinking: Vec<_> = (0..10).map(|i| vec![[1.0 + (i % 2) as f32; 3]]).collect();
+        assert!((flicker(&blinking) - 1.0 / 3.0).abs() < 1e-6);
+        let ramp = [0.5, 0.8, 0.9, 0.96, 1.01, 0.99];
+        assert_eq!(updates_to_converge(&ramp, 1.0, 0.05), Some(4));
+        assert_eq!(updates_to_converge(&[0.5, 0.6], 1.0, 0.05), None);
+    }
+
+    #[test]
+    fn point_sets_land_on_surfaces_and_in_air() {
+        let mut scene = Scene::default();
+        let white = scene.add_material(Material::diffuse([0.5; 3]));
+        let mut mesh = Mesh::default();
+        mesh.add_box([0.0; 3], [1.0; 3], white); // a solid cube, facing out
+        scene.add_mesh(mesh);
+        let surface = surface_points(&scene, 600, 1);
+        assert_eq!(surface.len(), 600);
+        for (p, n) in &surface {
+            let on_face =
+                (0..3).any(|k| (p[k] == 0.0 && n[k] == -1.0) || (p[k] == 1.0 && n[k] == 1.0));
+            assert!(on_face, "{p:?} {n:?}");
+        }
+        // Equal areas: each face gets about 100 (binomial sd ~9).
+        let up = surface.iter().filter(|(_, n)| n[1] == 1.0).count();
+        assert!((64..=136).contains(&up), "{up}");
+        let air = free_points(&scene, [-1.0; 3], [2.0; 3], 200, 2);
+        assert!(air.len() > 150);
+        for (p, n) in &air {
+            assert!(
+                !p.iter().all(|c| (0.0..=1.0).contains(c)),
+                "{p:?} is inside the cube"
+            );
+            assert!((length(*n) - 1.0).abs() < 1e-5);
+        }
+    }
+}
