@@ -262,6 +262,7 @@ mod tests {
         Estimate {
             mean: [mean; 3],
             std_error: [se; 3],
+            direct: [0.0; 3],
         }
     }
 

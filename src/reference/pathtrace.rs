@@ -50,6 +50,10 @@ impl Default for TruthSettings {
 pub struct Estimate {
     pub mean: [f64; 3],
     pub std_error: [f64; 3],
+    /// The part of `mean` straight from the punctual lights (exact, no
+    /// variance): what a renderer adds to the probes' irradiance, which
+    /// holds everything else.
+    pub direct: [f64; 3],
 }
 
 /// A scene ready for path tracing.
@@ -302,6 +306,7 @@ impl<'a> PathTracer<'a> {
         Estimate {
             mean: std::array::from_fn(|c| direct[c] + mean[c]),
             std_error: std::array::from_fn(|c| (m2[c] / (count - 1.0) / count).sqrt()),
+            direct,
         }
     }
 

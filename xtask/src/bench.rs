@@ -87,8 +87,10 @@ impl OnBackend for Bench<'_> {
 }
 
 pub fn run(args: &[&str]) -> Result<(), String> {
-    if args.first() != Some(&"trace") {
-        return Err("usage: cargo xtask bench trace".into());
+    if !matches!(args.first(), Some(&"trace" | &"sweep")) {
+        return Err(
+            "usage: cargo xtask bench <trace | sweep [--quick] [--time-on all|none|B,..]>".into(),
+        );
     }
     if cfg!(debug_assertions) {
         // The CPU twin's numbers mean nothing unoptimised: rerun in release.
@@ -104,6 +106,9 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         } else {
             Err("release bench failed".into())
         };
+    }
+    if args.first() == Some(&"sweep") {
+        return crate::sweep::run(&args[1..]);
     }
     let workloads = vec![
         Workload::new("cornell", builtin::cornell(), 8, 256)?,

@@ -5,15 +5,19 @@
 //! at each point.
 //!
 //! `--truth` also path-traces each point on the CPU (src/reference/
-//! pathtrace.rs, N paths, default 4096) and adds "truth": {"E", "se"} (the
-//! mean and its standard error) and "rel_diff" ((E - truth) / truth per
+//! pathtrace.rs, N paths, default 4096) and adds "truth": {"E", "se",
+//! "direct"} (the mean, its standard error, and the punctual lights' exact
+//! part of the mean) and "rel_diff" ((E - truth) / truth per
 //! channel, null where the truth is 0); the relative RMSE over all points,
 //! with its 95% interval, goes to stderr.
 //!
 //! points.json is a list of {"p": [x, y, z], "n": [x, y, z]}, or
 //! `surface:N` (N points uniform by area on the scene's surfaces) or
 //! `air:N` (N points in the air inside the bounds); the output is
-//! the same list with "E": [r, g, b] added. The viewer is taken along the
+//! the same list with "E": [r, g, b] added: the punctual lights' direct
+//! irradiance ("E_direct", shadow rays on the CPU, as a renderer adds it)
+//! plus the probes' (the gather kernel: sky, emitters and every bounce).
+//! The viewer is taken along the
 //! normal (v = n). By default the volume's cells span the scene bounds
 //! (probes at cell centres), the sky is black for files and the built-in
 //! scene's own for built-ins. glTF units: a directional light gives
@@ -21,10 +25,13 @@
 //! intensity (W/sr), emission is emissiveFactor x strength (radiance).
 
 use ddgi::backend::Backend;
+use ddgi::bvh::SceneBvh;
 use ddgi::metrics::{free_points, relative_rmse, surface_points};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
+use ddgi::reference::shade::direct_irradiance;
 use ddgi::scene::{builtin, Scene, Sky};
+use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use ddgi_conformance::{OnBackend, Target};
 use serde_json::{json, Value};
@@ -102,7 +109,7 @@ fn parse(args: &[&str]) -> Result<Options, String> {
     Ok(o)
 }
 
-type Point = ([f32; 3], [f32; 3], [f32; 3]);
+pub type Point = ([f32; 3], [f32; 3], [f32; 3]);
 
 fn read_points(path: &str) -> Result<(Vec<Value>, Vec<Point>), String> {
     let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
@@ -140,6 +147,21 @@ struct Eval<'a> {
     settings: VolumeSettings,
     updates: u32,
     points: &'a [Point],
+}
+
+/// Direct irradiance from the punctual lights at each point, with shadow
+/// rays (lib/shade.wgsl's CPU twin). Probes hold everything else (sky,
+/// emitters, bounces); a renderer adds this term itself, as DDGI does.
+pub fn direct_at(scene: &Scene, points: &[Point]) -> Vec<[f32; 3]> {
+    if scene.lights.is_empty() {
+        return vec![[0.0; 3]; points.len()];
+    }
+    let bvh = SceneBvh::build(scene);
+    let shade = ShadeBuffers::from_scene(scene);
+    points
+        .iter()
+        .map(|(p, n, _)| direct_irradiance(&bvh, &shade, *p, *n))
+        .collect()
 }
 
 impl OnBackend for Eval<'_> {
@@ -200,7 +222,13 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         updates: o.updates,
         points: &points,
     };
-    let irradiance = o.backend.open(job).map_err(|e| e.to_string())??;
+    let probes = o.backend.open(job).map_err(|e| e.to_string())??;
+    let direct = direct_at(&scene, &points);
+    let irradiance: Vec<[f32; 3]> = probes
+        .iter()
+        .zip(&direct)
+        .map(|(a, b)| std::array::from_fn(|c| a[c] + b[c]))
+        .collect();
     let truth = o.truth.map(|paths| {
         let settings = TruthSettings {
             paths,
@@ -225,8 +253,9 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         .enumerate()
         .map(|(i, (mut item, e))| {
             item["E"] = json!(e);
+            item["E_direct"] = json!(direct[i]);
             if let Some(t) = truth.as_ref().map(|t| t[i]) {
-                item["truth"] = json!({ "E": t.mean, "se": t.std_error });
+                item["truth"] = json!({ "E": t.mean, "se": t.std_error, "direct": t.direct });
                 let rel: Vec<Value> = (0..3)
                     .map(|c| {
                         let diff = (f64::from(e[c]) - t.mean[c]) / t.mean[c];

@@ -3,6 +3,7 @@
 //!   translate [--check]   write (or check) kernels/out/ and validate it
 //!   conform               every kernel x every backend vs the CPU twin
 //!   bench trace           probe-ray throughput per backend (release build)
+//!   bench sweep           speed against error vs the ground truth (release build)
 //!   eval --scene S --points P.json   converged irradiance at points, as JSON
 //!   test                  install/check tools, then the whole suite
 //!   demo                  the main job (arrives with the demo issue)
@@ -12,6 +13,8 @@ mod bench;
 mod conform;
 mod eval;
 mod scene;
+mod sweep;
+mod sweep_plot;
 mod tools;
 mod translate;
 
