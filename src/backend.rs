@@ -86,6 +86,12 @@ pub trait Backend {
     /// time in nanoseconds where the backend has timestamps (None where it
     /// has none, or the run has more passes than one query set holds).
     fn run(&self, passes: &[Pass<'_, Self>]) -> Result<Vec<Option<f64>>, BackendError>;
+
+    /// Host nanoseconds the last [`Backend::run`] spent recording and
+    /// submitting, before it waited for the device (None if not measured).
+    fn last_host_ns(&self) -> Option<f64> {
+        None
+    }
 }
 
 /// Workgroups for `threads` threads in groups of `workgroup_size.x`.

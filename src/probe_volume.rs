@@ -53,6 +53,8 @@ pub enum VolumeError {
     },
     #[error(transparent)]
     Kernel(#[from] KernelError),
+    #[error("kernel {kernel}: the caller's preparation failed: {message}")]
+    Prepare { kernel: String, message: String },
     #[error(transparent)]
     Backend(#[from] BackendError),
 }
@@ -78,13 +80,22 @@ struct Kernel<B: Backend> {
     pipeline: B::Kernel,
 }
 
+/// A caller's last word on each kernel before the backend builds it (e.g.
+/// running spirv-opt over its SPIR-V); see [`ProbeVolume::new_with`].
+pub type PrepareKernel = dyn Fn(&mut CompiledKernel) -> Result<(), String>;
+
 impl<B: Backend> Kernel<B> {
     fn new(
         backend: &B,
         id: kernels::KernelId,
         overrides: &[(&str, f64)],
+        prepare: &PrepareKernel,
     ) -> Result<Self, VolumeError> {
-        let compiled = compile(id, overrides)?;
+        let mut compiled = compile(id, overrides)?;
+        prepare(&mut compiled).map_err(|message| VolumeError::Prepare {
+            kernel: id.to_string(),
+            message,
+        })?;
         let pipeline = backend.create_kernel(&compiled)?;
         Ok(Self { compiled, pipeline })
     }
@@ -224,6 +235,18 @@ impl<B: Backend> ProbeVolume<B> {
         grid: ProbeGrid,
         settings: VolumeSettings,
     ) -> Result<Self, VolumeError> {
+        Self::new_with(backend, scene, grid, settings, &|_| Ok(()))
+    }
+
+    /// As [`ProbeVolume::new`], with `prepare` applied to every kernel
+    /// after ddgi compiles it and before the backend builds it.
+    pub fn new_with(
+        backend: &B,
+        scene: &Scene,
+        grid: ProbeGrid,
+        settings: VolumeSettings,
+        prepare: &PrepareKernel,
+    ) -> Result<Self, VolumeError> {
         validate(&grid, &settings)?;
         let params = VolumeParams::new(&grid, &settings, &ray_rotation(settings.seed, 0));
         let probes = u64::from(grid.probe_count());
@@ -303,18 +326,20 @@ impl<B: Backend> ProbeVolume<B> {
             settings,
             params,
             updates: 0,
-            trace: Kernel::new(backend, kernels::TRACE, &[])?,
+            trace: Kernel::new(backend, kernels::TRACE, &[], prepare)?,
             blend_irradiance: Kernel::new(
                 backend,
                 kernels::BLEND_IRRADIANCE,
                 &tile(settings.irradiance_res),
+                prepare,
             )?,
             blend_distance: Kernel::new(
                 backend,
                 kernels::BLEND_DISTANCE,
                 &tile(settings.distance_res),
+                prepare,
             )?,
-            gather: Kernel::new(backend, kernels::GATHER, &[])?,
+            gather: Kernel::new(backend, kernels::GATHER, &[], prepare)?,
             params_buffer: upload(
                 backend,
                 "volume params",
@@ -432,8 +457,18 @@ impl<B: Backend> ProbeVolume<B> {
         backend: &B,
         points: &[([f32; 3], [f32; 3], [f32; 3])],
     ) -> Result<Vec<[f32; 3]>, VolumeError> {
+        Ok(self.gather_timed(backend, points)?.0)
+    }
+
+    /// As [`ProbeVolume::gather`], with the kernel's device nanoseconds
+    /// where the backend has timestamps.
+    pub fn gather_timed(
+        &self,
+        backend: &B,
+        points: &[([f32; 3], [f32; 3], [f32; 3])],
+    ) -> Result<(Vec<[f32; 3]>, Option<f64>), VolumeError> {
         if points.is_empty() {
-            return Ok(Vec::new());
+            return Ok((Vec::new(), None));
         }
         // The shader stays finite for a zero normal; the host refuses one.
         for (index, (p, n, v)) in points.iter().enumerate() {
@@ -485,17 +520,17 @@ impl<B: Backend> ProbeVolume<B> {
                 (15, &self.irradiance),
                 (16, &self.distance),
                 (17, &self.states),
-                (17, &self.states),
             ],
             workgroups: groups_2d(groups),
         };
-        backend.run(&[pass])?;
+        let device_ns = backend.run(&[pass])?.first().copied().flatten();
         let words: Vec<f32> = backend
             .read_buffer(&output)?
             .chunks_exact(4)
             .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
             .collect();
-        Ok(words.chunks_exact(4).map(|c| [c[0], c[1], c[2]]).collect())
+        let values = words.chunks_exact(4).map(|c| [c[0], c[1], c[2]]).collect();
+        Ok((values, device_ns))
     }
 
     /// The maps' words as the GPU holds them.

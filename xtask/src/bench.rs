@@ -107,8 +107,10 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             Err("release bench failed".into())
         };
     }
-    if args.first() == Some(&"sweep") {
-        return crate::sweep::run(&args[1..]);
+    match args.first() {
+        Some(&"sweep") => return crate::sweep::run(&args[1..]),
+        Some(&"trace") => {}
+        _ => return crate::bench_kernels::run(args),
     }
     let workloads = vec![
         Workload::new("cornell", builtin::cornell(), 8, 256)?,

@@ -2,6 +2,7 @@
 //!
 //!   translate [--check]   write (or check) kernels/out/ and validate it
 //!   conform               every kernel x every backend vs the CPU twin
+//!   bench [--out DIR]     kernels x backends with ratios, scaling, spirv-opt (release)
 //!   bench trace           probe-ray throughput per backend (release build)
 //!   bench sweep           speed against error vs the ground truth (release build)
 //!   eval --scene S --points P.json   converged irradiance at points, as JSON
@@ -10,6 +11,8 @@
 //!   scene info <target>   a built-in scene's or a glTF file's contents
 
 mod bench;
+mod bench_kernels;
+mod bench_scaling;
 mod conform;
 mod eval;
 mod scene;

@@ -19,6 +19,8 @@ pub(crate) struct Context {
     pub allocator: Mutex<Option<Allocator>>,
     pub properties: vk::PhysicalDeviceProperties,
     pub timestamp_valid_bits: u32,
+    /// When the last submission left the host (for host-time measurement).
+    pub submitted_at: Mutex<Option<std::time::Instant>>,
     debug: Option<(ash::ext::debug_utils::Instance, vk::DebugUtilsMessengerEXT)>,
     /// Validation messages since the last check; boxed so the messenger's
     /// user-data pointer stays valid.
@@ -249,6 +251,7 @@ impl Context {
             allocator: Mutex::new(None),
             properties,
             timestamp_valid_bits,
+            submitted_at: Mutex::new(None),
             debug,
             messages,
             owns_device: true,
@@ -354,6 +357,9 @@ impl Context {
                     .queue_submit(*queue, &submit, fence)
                     .map_err(api("vkQueueSubmit"))
                     .and_then(|_| {
+                        if let Ok(mut at) = self.submitted_at.lock() {
+                            *at = Some(std::time::Instant::now());
+                        }
                         device
                             .wait_for_fences(&[fence], true, u64::MAX)
                             .map_err(api("wait for fence"))

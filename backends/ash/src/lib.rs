@@ -30,6 +30,8 @@ pub struct AshOptions {
 pub struct AshBackend {
     context: Arc<Context>,
     info: BackendInfo,
+    /// Host nanoseconds of the last run up to its submission.
+    last_host_ns: Mutex<Option<f64>>,
 }
 
 pub struct AshBuffer {
@@ -81,6 +83,7 @@ impl AshBackend {
         Ok(Self {
             context: Arc::new(context),
             info,
+            last_host_ns: Mutex::new(None),
         })
     }
 
@@ -371,7 +374,26 @@ impl Backend for AshBackend {
         })
     }
 
+    fn last_host_ns(&self) -> Option<f64> {
+        let ns = *self.last_host_ns.lock().ok()?;
+        ns
+    }
+
     fn run(&self, passes: &[Pass<'_, Self>]) -> Result<Vec<Option<f64>>, BackendError> {
+        let started = std::time::Instant::now();
+        let result = self.run_inner(passes);
+        let submitted = self.context.submitted_at.lock().ok().and_then(|at| *at);
+        if let (Ok(mut host), Some(at)) = (self.last_host_ns.lock(), submitted) {
+            *host = at
+                .checked_duration_since(started)
+                .map(|d| d.as_secs_f64() * 1e9);
+        }
+        result
+    }
+}
+
+impl AshBackend {
+    fn run_inner(&self, passes: &[Pass<'_, Self>]) -> Result<Vec<Option<f64>>, BackendError> {
         let device = &self.context.device;
         // As on wgpu (one query set holds 4096): longer runs go untimed.
         let timed = self.info.timestamps && !passes.is_empty() && passes.len() <= MAX_TIMED_PASSES;

@@ -26,6 +26,8 @@ pub struct WgpuBackend {
     api: wgpu::Backend,
     path: KernelPath,
     info: BackendInfo,
+    /// Host nanoseconds of the last run up to its submission (f64 bits).
+    last_host_ns: std::sync::atomic::AtomicU64,
 }
 
 pub struct WgpuBuffer {
@@ -159,6 +161,7 @@ impl WgpuBackend {
             api: adapter.backend,
             path,
             info,
+            last_host_ns: Default::default(),
         }
     }
 
@@ -413,7 +416,13 @@ impl Backend for WgpuBackend {
         })
     }
 
+    fn last_host_ns(&self) -> Option<f64> {
+        let bits = self.last_host_ns.load(std::sync::atomic::Ordering::Relaxed);
+        (bits != 0).then(|| f64::from_bits(bits))
+    }
+
     fn run(&self, passes: &[Pass<'_, Self>]) -> Result<Vec<Option<f64>>, BackendError> {
+        let started = std::time::Instant::now();
         // A query set holds at most QUERY_SET_MAX_QUERIES timestamps: longer
         // runs go untimed rather than failing.
         let timed = self.info.timestamps
@@ -498,6 +507,9 @@ impl Backend for WgpuBackend {
                 resolve
             });
             self.queue.submit([encoder.finish()]);
+            let host_ns = started.elapsed().as_secs_f64() * 1e9;
+            self.last_host_ns
+                .store(host_ns.to_bits(), std::sync::atomic::Ordering::Relaxed);
             resolve
         })?;
         self.wait()?;

@@ -1,0 +1,417 @@
+//! `cargo xtask bench [--out DIR]`: every kernel of the update, the whole
+//! update and the gather kernel on every backend present, timed by GPU
+//! timestamps (warm-up, then SAMPLES samples: median and the 10th..90th
+//! percentile spread), with the host time to record and submit a frame.
+//! Ratio columns compare backends within this run only. Also: update time
+//! against probes x rays (a linear fit and its R^2) and against triangles,
+//! and every kernel from `spirv-opt -O`, checked bit-identical. Writes
+//! bench.json (with each adapter's name and driver) to DIR, by default
+//! target/ddgi. A benchmark: the targets are reported, never asserted.
+
+use ddgi::backend::{Backend, BackendInfo};
+use ddgi::metrics::surface_points;
+use ddgi::probe_volume::{PrepareKernel, ProbeVolume};
+use ddgi::scene::{builtin, Scene};
+use ddgi::volume::{ProbeGrid, VolumeSettings};
+use ddgi_conformance::{OnBackend, Target};
+use serde::Serialize;
+use std::path::PathBuf;
+use std::time::Instant;
+
+pub const SAMPLES: usize = 20;
+const WARM_UP: usize = 3;
+const KERNELS: [&str; 5] = [
+    "trace",
+    "blend_irradiance",
+    "blend_distance",
+    "update",
+    "gather",
+];
+
+/// Median and the 10th and 90th percentiles of a sample, in ms.
+#[derive(Serialize, Clone, Copy, Debug)]
+pub struct Spread {
+    pub median: f64,
+    pub p10: f64,
+    pub p90: f64,
+    pub samples: usize,
+}
+
+pub fn spread(mut ms: Vec<f64>) -> Option<Spread> {
+    if ms.is_empty() {
+        return None;
+    }
+    ms.sort_by(f64::total_cmp);
+    let at = |q: f64| ms[((ms.len() - 1) as f64 * q).round() as usize];
+    Some(Spread {
+        median: at(0.5),
+        p10: at(0.1),
+        p90: at(0.9),
+        samples: ms.len(),
+    })
+}
+
+/// One volume on cornell, at the defaults but for its size.
+pub struct Workload {
+    pub scene: Scene,
+    pub grid: ProbeGrid,
+    pub settings: VolumeSettings,
+    pub points: Vec<([f32; 3], [f32; 3], [f32; 3])>,
+}
+
+impl Workload {
+    pub fn new(scene: Scene, probes: u32, rays: u32) -> Result<Self, String> {
+        let (scene, _) = scene.validate().map_err(|e| e.to_string())?;
+        let (lo, hi) = scene.bounds().ok_or("no geometry")?;
+        let points = surface_points(&scene, 4096, 3)
+            .into_iter()
+            .map(|(p, n)| (p, n, n))
+            .collect();
+        Ok(Self {
+            grid: ProbeGrid::cell_centres(lo, hi, [probes; 3]),
+            settings: VolumeSettings {
+                rays_per_probe: rays,
+                ..Default::default()
+            },
+            scene,
+            points,
+        })
+    }
+}
+
+/// Device ms per kernel, host ms to record and submit, wall ms per update.
+#[derive(Default)]
+pub struct Samples {
+    pub device: [Vec<f64>; 5],
+    pub host_ms: Vec<f64>,
+    pub wall_ms: Vec<f64>,
+    /// The maps after the run's first 4 updates, and a gather: compared
+    /// word for word between the plain and the spirv-opt kernels.
+    pub fingerprint: Vec<u32>,
+}
+
+pub struct Measure<'a> {
+    pub workload: &'a Workload,
+    pub samples: usize,
+    pub prepare: &'a PrepareKernel,
+    pub gather: bool,
+}
+
+impl OnBackend for Measure<'_> {
+    type Output = Result<Samples, String>;
+    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+        let w = self.workload;
+        let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
+        let mut volume = ProbeVolume::new_with(backend, &w.scene, w.grid, w.settings, self.prepare)
+            .map_err(err)?;
+        let mut out = Samples::default();
+        for i in 0..WARM_UP + self.samples {
+            let start = Instant::now();
+            let t = volume.update(backend).map_err(err)?;
+            let wall = start.elapsed().as_secs_f64() * 1e3;
+            if i == 3 {
+                let maps = volume.read_maps(backend).map_err(err)?;
+                out.fingerprint = [maps.irradiance, maps.distance].concat();
+            }
+            if i < WARM_UP {
+                continue;
+            }
+            out.wall_ms.push(wall);
+            if let Some(ns) = backend.last_host_ns() {
+                out.host_ms.push(ns / 1e6);
+            }
+            let parts = [t.trace_ns, t.blend_irradiance_ns, t.blend_distance_ns];
+            for (k, ns) in parts.iter().enumerate() {
+                if let Some(ns) = ns {
+                    out.device[k].push(ns / 1e6);
+                }
+            }
+            if parts.iter().all(Option::is_some) {
+                out.device[3].push(parts.iter().flatten().sum::<f64>() / 1e6);
+            }
+        }
+        if self.gather {
+            for i in 0..WARM_UP + self.samples {
+                let (values, ns) = volume.gather_timed(backend, &w.points).map_err(err)?;
+                if i == 0 {
+                    out.fingerprint
+                        .extend(values.iter().flatten().map(|v| v.to_bits()));
+                }
+                if let (true, Some(ns)) = (i >= WARM_UP, ns) {
+                    out.device[4].push(ns / 1e6);
+                }
+            }
+        }
+        Ok(out)
+    }
+}
+
+/// Replace a kernel's SPIR-V with `spirv-opt -O`'s output.
+fn spirv_opt(kernel: &mut ddgi::CompiledKernel) -> Result<(), String> {
+    let dir = std::env::temp_dir().join(format!("ddgi-spirv-opt-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let (input, output) = (dir.join("in.spv"), dir.join("out.spv"));
+    std::fs::write(&input, bytemuck::cast_slice::<u32, u8>(&kernel.spirv))
+        .map_err(|e| e.to_string())?;
+    let status = std::process::Command::new("spirv-opt")
+        .args(["-O", "--target-env=vulkan1.1"])
+        .arg(&input)
+        .arg("-o")
+        .arg(&output)
+        .status()
+        .map_err(|e| format!("spirv-opt: {e} (apt-get install spirv-tools)"))?;
+    if !status.success() {
+        return Err(format!("spirv-opt failed on {}", kernel.id));
+    }
+    let bytes = std::fs::read(&output).map_err(|e| e.to_string())?;
+    kernel.spirv = bytes
+        .chunks_exact(4)
+        .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
+    Ok(())
+}
+
+#[derive(Serialize)]
+struct KernelRow {
+    kernel: &'static str,
+    backend: String,
+    device_ms: Option<Spread>,
+}
+
+#[derive(Serialize)]
+struct HostRow {
+    backend: String,
+    record_submit_ms: Option<Spread>,
+    wall_ms_per_update: Option<Spread>,
+}
+
+#[derive(Serialize)]
+struct OptRow {
+    kernel: &'static str,
+    backend: String,
+    plain_ms: Option<f64>,
+    optimised_ms: Option<f64>,
+    speedup: Option<f64>,
+    identical: bool,
+}
+
+#[derive(Serialize)]
+struct Adapter {
+    backend: String,
+    device: String,
+    driver: String,
+    timestamps: bool,
+}
+
+impl From<&BackendInfo> for Adapter {
+    fn from(i: &BackendInfo) -> Self {
+        Self {
+            backend: i.backend.clone(),
+            device: i.device.clone(),
+            driver: i.driver.clone(),
+            timestamps: i.timestamps,
+        }
+    }
+}
+
+#[derive(Serialize)]
+struct Report {
+    workload: String,
+    adapters: Vec<Adapter>,
+    kernels: Vec<KernelRow>,
+    host: Vec<HostRow>,
+    spirv_opt: Vec<OptRow>,
+    scaling: crate::bench_scaling::Scaling,
+}
+
+fn median_of(s: &Samples, k: usize) -> Option<f64> {
+    spread(s.device[k].clone()).map(|s| s.median)
+}
+
+pub fn run(args: &[&str]) -> Result<(), String> {
+    let out_dir = match args {
+        [] => crate::root().join("target/ddgi"),
+        ["--out", dir] => PathBuf::from(dir),
+        _ => return Err("usage: cargo xtask bench [--out DIR]".into()),
+    };
+    let workload = Workload::new(builtin::cornell(), 6, 256)?;
+    let label = "cornell, 6x6x6 probes, 256 rays, defaults otherwise; gather of 4096 points";
+    println!("bench: {label}; {SAMPLES} samples after {WARM_UP} warm-up");
+    let mut adapters = Vec::new();
+    let mut results: Vec<(Target, Samples)> = Vec::new();
+    for target in Target::ALL {
+        match target.probe() {
+            Ok(info) => adapters.push(info),
+            Err(e) => {
+                println!("skipped {}: {e}", target.name());
+                continue;
+            }
+        }
+        let samples = target
+            .open(Measure {
+                workload: &workload,
+                samples: SAMPLES,
+                prepare: &|_| Ok(()),
+                gather: true,
+            })
+            .map_err(|e| e.to_string())??;
+        results.push((target, samples));
+    }
+    let find = |t: Target| results.iter().find(|(x, _)| *x == t).map(|(_, s)| s);
+    let mut kernels = Vec::new();
+    for (k, name) in KERNELS.iter().enumerate() {
+        for (t, s) in &results {
+            kernels.push(KernelRow {
+                kernel: name,
+                backend: t.name().into(),
+                device_ms: spread(s.device[k].clone()),
+            });
+        }
+    }
+    print_table(&results, &adapters);
+    let host: Vec<HostRow> = results
+        .iter()
+        .map(|(t, s)| HostRow {
+            backend: t.name().into(),
+            record_submit_ms: spread(s.host_ms.clone()),
+            wall_ms_per_update: spread(s.wall_ms.clone()),
+        })
+        .collect();
+    println!("\nhost ms to record and submit one update (median), and wall ms per update:");
+    for h in &host {
+        println!(
+            "  {:<20} {:>9} {:>11}",
+            h.backend,
+            h.record_submit_ms
+                .map_or("-".into(), |s| format!("{:.3}", s.median)),
+            h.wall_ms_per_update
+                .map_or("-".into(), |s| format!("{:.1}", s.median)),
+        );
+    }
+    // spirv-opt -O, on the SPIR-V rows.
+    let mut spirv_opt_rows = Vec::new();
+    println!("\nspirv-opt -O (median device ms, plain -> optimised):");
+    for target in [Target::AshVulkanSpirv, Target::WgpuVulkanSpirv] {
+        let Some(plain) = find(target) else { continue };
+        let opt = target
+            .open(Measure {
+                workload: &workload,
+                samples: SAMPLES,
+                prepare: &spirv_opt,
+                gather: true,
+            })
+            .map_err(|e| e.to_string())??;
+        let identical = opt.fingerprint == plain.fingerprint;
+        for (k, name) in KERNELS.iter().enumerate() {
+            let (a, b) = (median_of(plain, k), median_of(&opt, k));
+            let speedup = a.zip(b).map(|(a, b)| a / b);
+            println!(
+                "  {:<18} {:<17} {:>9} -> {:>9}  x{}  {}",
+                target.name(),
+                name,
+                a.map_or("-".into(), |v| format!("{v:.3}")),
+                b.map_or("-".into(), |v| format!("{v:.3}")),
+                speedup.map_or("-".into(), |v| format!("{v:.3}")),
+                if identical {
+                    "identical maps and gather"
+                } else {
+                    "RESULTS DIFFER"
+                },
+            );
+            spirv_opt_rows.push(OptRow {
+                kernel: name,
+                backend: target.name().into(),
+                plain_ms: a,
+                optimised_ms: b,
+                speedup,
+                identical,
+            });
+        }
+    }
+    let scaling = crate::bench_scaling::run()?;
+    report_targets(&results, &host);
+    let report = Report {
+        workload: label.into(),
+        adapters: adapters.iter().map(Adapter::from).collect(),
+        kernels,
+        host,
+        spirv_opt: spirv_opt_rows,
+        scaling,
+    };
+    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    let path = out_dir.join("bench.json");
+    let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
+    std::fs::write(&path, json).map_err(|e| e.to_string())?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
+
+fn ratio(a: Option<f64>, b: Option<f64>) -> String {
+    a.zip(b)
+        .map_or("-".into(), |(a, b)| format!("{:.3}", a / b))
+}
+
+fn print_table(results: &[(Target, Samples)], adapters: &[BackendInfo]) {
+    for a in adapters {
+        println!("  {}: {} ({})", a.backend, a.device, a.driver);
+    }
+    let med = |t: Target, k: usize| -> Option<f64> {
+        results
+            .iter()
+            .find(|(x, _)| *x == t)
+            .and_then(|(_, s)| median_of(s, k))
+    };
+    print!("\n{:<17}", "kernel (ms)");
+    for (t, _) in results {
+        print!(" {:>22}", t.name());
+    }
+    println!(" {:>10} {:>10} {:>10}", "ash/pass", "wgsl/pass", "GL/Vk");
+    for (k, name) in KERNELS.iter().enumerate() {
+        print!("{name:<17}");
+        for (_, s) in results {
+            let cell = spread(s.device[k].clone()).map_or("-".into(), |s| {
+                format!("{:.2} [{:.2}-{:.2}]", s.median, s.p10, s.p90)
+            });
+            print!(" {cell:>22}");
+        }
+        let pass = med(Target::WgpuVulkanSpirv, k);
+        println!(
+            " {:>10} {:>10} {:>10}",
+            ratio(med(Target::AshVulkanSpirv, k), pass),
+            ratio(med(Target::WgpuVulkanWgsl, k), pass),
+            ratio(med(Target::WgpuGlGlsl, k), pass),
+        );
+    }
+    println!("(median [p10-p90] of GPU timestamps; ratios of medians; GL/Vk: wgpu-gl-glsl / wgpu-vulkan-spirv)");
+}
+
+fn report_targets(results: &[(Target, Samples)], host: &[HostRow]) {
+    let med = |t: Target, k: usize| {
+        results
+            .iter()
+            .find(|(x, _)| *x == t)
+            .and_then(|(_, s)| median_of(s, k))
+    };
+    println!("\ntargets (benchmarks, not tests):");
+    for (k, name) in KERNELS.iter().enumerate() {
+        if let Some((a, p)) = med(Target::AshVulkanSpirv, k).zip(med(Target::WgpuVulkanSpirv, k)) {
+            let r = a / p;
+            let met = if (0.95..=1.05).contains(&r) {
+                "met"
+            } else {
+                "missed"
+            };
+            println!("  ash within 5% of wgpu-passthrough, {name}: x{r:.3} ({met})");
+        }
+    }
+    let host_of = |name: &str| {
+        host.iter()
+            .find(|h| h.backend == name)
+            .and_then(|h| h.record_submit_ms)
+            .map(|s| s.median)
+    };
+    if let Some((a, w)) = host_of("ash-vulkan-spirv").zip(host_of("wgpu-vulkan-spirv")) {
+        let met = if a <= w { "met" } else { "missed" };
+        println!("  ash host time <= wgpu's: {a:.3} ms vs {w:.3} ms ({met})");
+    }
+}
