@@ -16,11 +16,11 @@ use std::time::Instant;
 
 const SAMPLES: usize = 5;
 
-struct Workload {
-    name: String,
-    scene: Scene,
-    grid: ProbeGrid,
-    settings: VolumeSettings,
+pub struct Workload {
+    pub name: String,
+    pub scene: Scene,
+    pub grid: ProbeGrid,
+    pub settings: VolumeSettings,
 }
 
 impl Workload {
@@ -195,12 +195,19 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             r.scene, r.triangles, r.backend, r.rays, ms, mrays
         );
     }
+    let ash_trace = |scene: &str| {
+        rows.iter()
+            .find(|r| r.scene == scene && r.backend == Target::AshVulkanSpirv.name())
+            .and_then(|r| r.rays_per_second)
+    };
+    let anchor = crate::bench_anchor::run(&workloads, &ash_trace)?;
     let dir = crate::root().join("target/ddgi");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join("bench-trace.json");
+    let json = serde_json::json!({ "trace": rows, "embree_anchor": anchor });
     std::fs::write(
         &path,
-        serde_json::to_string_pretty(&rows).map_err(|e| e.to_string())?,
+        serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,
     )
     .map_err(|e| e.to_string())?;
     println!("wrote {}", path.display());

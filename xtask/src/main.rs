@@ -11,9 +11,11 @@
 //!   scene info <target>   a built-in scene's or a glTF file's contents
 
 mod bench;
+mod bench_anchor;
 mod bench_kernels;
 mod bench_scaling;
 mod conform;
+mod embree;
 mod eval;
 mod scene;
 mod sweep;

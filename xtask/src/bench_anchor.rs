@@ -1,0 +1,232 @@
+//! The CPU anchor of `cargo xtask bench trace`: Embree traces the very
+//! probe rays of one update on the same scene, on every core of this
+//! machine, against the same rays through our BVH on ash (the closest-hit
+//! test kernel: traversal only) and the trace kernel (traversal, shading,
+//! shadow rays and the bounce term). Hit distances are compared so that
+//! both sides are seen to do the same work.
+
+use crate::bench::Workload;
+use crate::embree::{Embree, RayHit};
+use ddgi::backend::{groups_1d, Backend, BufferKind, Pass};
+use ddgi::bvh::SceneBvh;
+use ddgi::reference::{sfib, trace::probe_position};
+use ddgi::scene::transform_point;
+use ddgi::volume::{ray_rotation, VolumeParams};
+use ddgi_conformance::{OnBackend, Target};
+use serde::Serialize;
+use std::time::Instant;
+
+const RUNS: usize = 5;
+
+#[derive(Serialize)]
+pub struct AnchorRow {
+    pub scene: String,
+    pub rays: usize,
+    pub threads: usize,
+    pub embree_rays_per_second: f64,
+    pub closest_hit_rays_per_second: Option<f64>,
+    pub trace_rays_per_second: Option<f64>,
+    /// Rays where both miss, or both hit within 1e-4 relative.
+    pub agreement: f64,
+}
+
+type Ray = ([f32; 3], [f32; 3]);
+
+fn probe_rays(w: &Workload) -> Vec<Ray> {
+    let params = VolumeParams::new(&w.grid, &w.settings, &ray_rotation(w.settings.seed, 1));
+    let rotation = params.rotation();
+    let mut rays = Vec::new();
+    for probe in 0..params.probe_count() {
+        let origin = probe_position(&params, probe);
+        for i in 0..params.rays_per_probe {
+            let d =
+                sfib::probe_ray_direction(i, params.rays_per_probe, params.fixed_rays, &rotation);
+            rays.push((origin, d));
+        }
+    }
+    rays
+}
+
+fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// Closest hits through our BVH: (median device seconds, hit t per ray).
+struct ClosestHit<'a> {
+    bvh: &'a SceneBvh,
+    rays: &'a [Ray],
+}
+
+impl OnBackend for ClosestHit<'_> {
+    type Output = Result<(Option<f64>, Vec<Option<f32>>), String>;
+    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+        let e = |e: ddgi::BackendError| e.to_string();
+        let compiled =
+            ddgi::compile(ddgi::kernels::BVH_CLOSEST_HIT, &[]).map_err(|e| e.to_string())?;
+        let kernel = backend.create_kernel(&compiled).map_err(e)?;
+        let mut words: Vec<f32> = Vec::with_capacity(8 * self.rays.len());
+        for (o, d) in self.rays {
+            words.extend_from_slice(&[o[0], o[1], o[2], 1e30, d[0], d[1], d[2], 0.0]);
+        }
+        let upload = |label: &str, bytes: &[u8], kind| -> Result<B::Buffer, String> {
+            let b = backend
+                .create_buffer(label, bytes.len().max(16) as u64, kind)
+                .map_err(e)?;
+            backend.write_buffer(&b, bytes).map_err(e)?;
+            Ok(b)
+        };
+        let rays = upload("rays", bytemuck::cast_slice(&words), BufferKind::Storage)?;
+        let hits = backend
+            .create_buffer("hits", 32 * self.rays.len() as u64, BufferKind::Storage)
+            .map_err(e)?;
+        let params = upload(
+            "bvh params",
+            bytemuck::bytes_of(&self.bvh.params),
+            BufferKind::Uniform,
+        )?;
+        let nodes = upload(
+            "nodes",
+            bytemuck::cast_slice(&self.bvh.nodes),
+            BufferKind::Storage,
+        )?;
+        let tris = upload(
+            "triangles",
+            bytemuck::cast_slice(&self.bvh.triangles),
+            BufferKind::Storage,
+        )?;
+        let inst = upload(
+            "instances",
+            bytemuck::cast_slice(&self.bvh.instances),
+            BufferKind::Storage,
+        )?;
+        let pass = || Pass {
+            kernel: &kernel,
+            bindings: vec![
+                (0, &rays),
+                (1, &hits),
+                (7, &params),
+                (8, &nodes),
+                (9, &tris),
+                (10, &inst),
+            ],
+            workgroups: groups_1d(self.rays.len() as u32, &compiled),
+        };
+        backend.run(&[pass()]).map_err(e)?; // warm-up
+        let mut times = Vec::new();
+        for _ in 0..RUNS {
+            if let Some(ns) = backend
+                .run(&[pass()])
+                .map_err(e)?
+                .first()
+                .copied()
+                .flatten()
+            {
+                times.push(ns / 1e9);
+            }
+        }
+        let out = backend.read_buffer(&hits).map_err(e)?;
+        let t: Vec<Option<f32>> = out
+            .chunks_exact(32)
+            .map(|h| {
+                let t = f32::from_le_bytes([h[0], h[1], h[2], h[3]]);
+                let triangle = u32::from_le_bytes([h[16], h[17], h[18], h[19]]);
+                (triangle != u32::MAX).then_some(t)
+            })
+            .collect();
+        Ok(((!times.is_empty()).then(|| median(times)), t))
+    }
+}
+
+pub fn run(
+    workloads: &[Workload],
+    trace_rays_per_second: &dyn Fn(&str) -> Option<f64>,
+) -> Result<Vec<AnchorRow>, String> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut rows = Vec::new();
+    println!(
+        "\nCPU anchor: Embree 3 on {threads} threads vs ash-vulkan-spirv, the same probe rays:"
+    );
+    for w in workloads {
+        let mut vertices = Vec::new();
+        let mut indices = Vec::new();
+        for instance in &w.scene.instances {
+            let mesh = &w.scene.meshes[instance.mesh as usize];
+            let base = vertices.len() as u32;
+            vertices.extend(
+                mesh.positions
+                    .iter()
+                    .map(|p| transform_point(&instance.transform, *p)),
+            );
+            indices.extend(mesh.triangles.iter().map(|t| t.map(|i| base + i)));
+        }
+        let embree = Embree::new(&vertices, &indices)?;
+        let rays = probe_rays(w);
+        let fresh = || -> Vec<RayHit> {
+            rays.iter()
+                .map(|(o, d)| RayHit::new(*o, *d, 1e30))
+                .collect()
+        };
+        let mut hits = fresh();
+        embree.intersect(&mut hits, threads)?; // warm-up
+        let mut times = Vec::new();
+        for _ in 0..RUNS {
+            let mut batch = fresh();
+            let start = Instant::now();
+            embree.intersect(&mut batch, threads)?;
+            times.push(start.elapsed().as_secs_f64());
+            hits = batch;
+        }
+        let embree_rate = rays.len() as f64 / median(times);
+        let bvh = SceneBvh::build(&w.scene);
+        let (gpu_seconds, gpu_t) = Target::AshVulkanSpirv
+            .open(ClosestHit {
+                bvh: &bvh,
+                rays: &rays,
+            })
+            .map_err(|e| e.to_string())??;
+        let agree = hits
+            .iter()
+            .zip(&gpu_t)
+            .filter(|(e, g)| match (e.hit_t(), **g) {
+                (None, None) => true,
+                (Some(a), Some(b)) => (a - b).abs() <= 1e-4 * a.abs().max(1.0),
+                _ => false,
+            })
+            .count() as f64
+            / rays.len() as f64;
+        let closest = gpu_seconds.map(|s| rays.len() as f64 / s);
+        let trace = trace_rays_per_second(&w.name);
+        let pct =
+            |x: Option<f64>| x.map_or("-".into(), |x| format!("{:.1}%", 100.0 * x / embree_rate));
+        println!(
+            "  {:<9} {:>7} rays: Embree {:>7.2} Mrays/s; ours closest-hit {} ({}), trace kernel {} ({}); hits agree {:.4}",
+            w.name,
+            rays.len(),
+            embree_rate / 1e6,
+            closest.map_or("-".into(), |r| format!("{:.3}", r / 1e6)),
+            pct(closest),
+            trace.map_or("-".into(), |r| format!("{:.3}", r / 1e6)),
+            pct(trace),
+            agree
+        );
+        rows.push(AnchorRow {
+            scene: w.name.clone(),
+            rays: rays.len(),
+            threads,
+            embree_rays_per_second: embree_rate,
+            closest_hit_rays_per_second: closest,
+            trace_rays_per_second: trace,
+            agreement: agree,
+        });
+    }
+    let met = rows
+        .iter()
+        .filter_map(|r| Some(r.trace_rays_per_second? / r.embree_rays_per_second))
+        .all(|f| f >= 0.25);
+    println!(
+        "  target: trace on lavapipe >= 25% of Embree's rays/s: {}",
+        if met { "met" } else { "missed" }
+    );
+    Ok(rows)
+}
