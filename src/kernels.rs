@@ -21,6 +21,7 @@ pub const SOURCES: &[(&str, &str)] = embed![
     "trace.wgsl",
     "blend.wgsl",
     "gather.wgsl",
+    "camera.wgsl",
     "conform/octahedral.wgsl",
     "conform/sfib.wgsl",
     "conform/encode.wgsl",
@@ -68,6 +69,7 @@ pub const TRACE: KernelId = KernelId::new("trace.wgsl", "main");
 pub const BLEND_IRRADIANCE: KernelId = KernelId::new("blend.wgsl", "blend_irradiance");
 pub const BLEND_DISTANCE: KernelId = KernelId::new("blend.wgsl", "blend_distance");
 pub const GATHER: KernelId = KernelId::new("gather.wgsl", "main");
+pub const CAMERA: KernelId = KernelId::new("camera.wgsl", "main");
 
 /// Every kernel the toolchain translates and `kernels/out/` holds.
 pub const ALL: &[KernelId] = &[
@@ -85,6 +87,7 @@ pub const ALL: &[KernelId] = &[
     BLEND_IRRADIANCE,
     BLEND_DISTANCE,
     GATHER,
+    CAMERA,
 ];
 
 /// The embedded text of `kernels/<path>`.

@@ -6,6 +6,7 @@
 
 pub mod backend;
 pub mod bvh;
+pub mod camera;
 pub mod kernels;
 pub mod metrics;
 pub mod probe_volume;

@@ -4,6 +4,7 @@
 
 pub mod blend;
 pub mod bvh;
+pub mod camera;
 pub mod encode;
 pub mod float;
 pub mod irradiance;

@@ -3,6 +3,7 @@
 
 mod blend;
 mod bvh;
+mod camera;
 mod encode;
 mod gather;
 mod octahedral;
@@ -31,6 +32,7 @@ pub enum CaseId {
     BlendIrradiance,
     BlendDistance,
     Gather,
+    Camera,
     PhysicsSkyOnly,
     PhysicsFurnace,
     PhysicsClosedBox,
@@ -77,7 +79,7 @@ impl CaseReport {
 }
 
 impl CaseId {
-    pub const ALL: [CaseId; 17] = [
+    pub const ALL: [CaseId; 18] = [
         Self::OctahedralEncode,
         Self::OctahedralDecode,
         Self::OctahedralTexelDirection,
@@ -92,6 +94,7 @@ impl CaseId {
         Self::BlendIrradiance,
         Self::BlendDistance,
         Self::Gather,
+        Self::Camera,
         Self::PhysicsSkyOnly,
         Self::PhysicsFurnace,
         Self::PhysicsClosedBox,
@@ -113,6 +116,7 @@ impl CaseId {
             Self::BlendIrradiance => "blend_irradiance",
             Self::BlendDistance => "blend_distance",
             Self::Gather => "gather",
+            Self::Camera => "camera",
             Self::PhysicsSkyOnly => "physics_sky_only",
             Self::PhysicsFurnace => "physics_furnace",
             Self::PhysicsClosedBox => "physics_closed_box",
@@ -135,6 +139,7 @@ impl CaseId {
             Self::BlendIrradiance => kernels::BLEND_IRRADIANCE,
             Self::BlendDistance => kernels::BLEND_DISTANCE,
             Self::Gather => kernels::GATHER,
+            Self::Camera => kernels::CAMERA,
             // The physics cases run the whole update; named by its first kernel.
             Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => kernels::TRACE,
         }
@@ -170,6 +175,7 @@ impl CaseId {
             Self::BlendIrradiance => blend::blend(&mut gpu, false)?,
             Self::BlendDistance => blend::blend(&mut gpu, true)?,
             Self::Gather => gather::gather(&mut gpu)?,
+            Self::Camera => camera::camera(&mut gpu)?,
             Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => Vec::new(),
         };
         let output_bits = std::mem::take(&mut gpu.output_bits);

@@ -66,7 +66,7 @@ fn scaled(mut scene: Scene, s: f32) -> Scene {
 
 /// The Cornell box with a point light and a spot light added, so that every
 /// kind of light and shadow ray runs.
-fn lit_cornell() -> Scene {
+pub(crate) fn lit_cornell() -> Scene {
     let mut scene = builtin::cornell();
     scene.lights.push(Light::Point {
         position: [0.278, 0.45, 0.28],
@@ -96,7 +96,7 @@ fn scenes() -> Vec<(&'static str, Scene, f32)> {
 }
 
 /// A 3x3x3 grid inset in the scene's bounds (a unit cube without geometry).
-fn grid_for(scene: &Scene) -> ProbeGrid {
+pub(crate) fn grid_for(scene: &Scene) -> ProbeGrid {
     let (lo, hi) = scene.bounds().unwrap_or(([-1.0; 3], [1.0; 3]));
     let spacing: [f32; 3] = std::array::from_fn(|k| (hi[k] - lo[k]) / 4.0);
     ProbeGrid {
@@ -108,7 +108,12 @@ fn grid_for(scene: &Scene) -> ProbeGrid {
 
 /// The kernel's bindings: its ray buffer, the scene (7..13), the volume and
 /// its maps (14..16).
-fn io(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps, words: usize) -> Vec<(u32, Io)> {
+pub(crate) fn io(
+    bvh: &SceneBvh,
+    shade: &ShadeBuffers,
+    maps: &Maps,
+    words: usize,
+) -> Vec<(u32, Io)> {
     let storage = |b: &[u8]| {
         Io::Input(
             BufferKind::Storage,

@@ -1,0 +1,1214 @@
+#version 450 core
+#extension GL_ARB_compute_shader : require
+#extension GL_ARB_shader_storage_buffer_object : require
+layout(local_size_x = 64, local_size_y = 1, local_size_z = 1) in;
+
+struct BvhNode {
+    vec3 lo;
+    uint left_or_first;
+    vec3 hi;
+    uint count;
+};
+struct BvhTriangle {
+    vec3 v0_;
+    uint material;
+    vec3 v1_;
+    uint source;
+    vec3 v2_;
+    uint mesh;
+};
+struct BvhInstance {
+    vec4 world_to_object[3];
+    uint blas_root;
+    uint source;
+    uint pad0_;
+    uint pad1_;
+};
+struct BvhParams {
+    uint tlas_root;
+    uint instance_count;
+    uint pad0_;
+    uint pad1_;
+};
+struct Hit {
+    float t;
+    uint triangle;
+    float u;
+    float v;
+    bool front;
+    uint instance;
+};
+struct Shear {
+    uint kx;
+    uint ky;
+    uint kz;
+    vec3 s;
+};
+struct VolumeParams {
+    mat3x3 rotation;
+    vec3 origin;
+    uint rays_per_probe;
+    vec3 spacing;
+    uint fixed_rays;
+    uvec3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+    float distance_clamp;
+    uint visibility;
+    uint pad1_;
+    uint pad2_;
+};
+struct ShadeMaterial {
+    vec3 albedo;
+    uint pad0_;
+    vec3 emission;
+    uint pad1_;
+};
+struct ShadeLight {
+    vec3 vector;
+    uint kind;
+    vec3 power;
+    float range;
+    vec3 spot_direction;
+    float cos_outer;
+    float cos_inner;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
+};
+struct ShadeParams {
+    vec3 sky_zenith;
+    uint light_count;
+    vec3 sky_horizon;
+    uint sky_gradient;
+};
+struct Camera {
+    vec3 origin;
+    uint width;
+    vec3 right;
+    uint height;
+    vec3 up;
+    uint mode;
+    vec3 forward;
+    float exposure;
+    vec3 ambient;
+    float probe_radius;
+    vec3 clip_normal;
+    float clip_offset;
+};
+const uint BVH_NO_HIT = 4294967295u;
+const uint BVH_STACK = 64u;
+const uint F32_SIGN = 2147483648u;
+const uint F32_EXPONENT = 2139095040u;
+const uint F32_MAX_BITS = 2139095039u;
+const float F16_MAX = 65504.0;
+const uint RGB9E5_MAX_BITS = 1199538176u;
+const uint ENCODING_F32_ = 0u;
+const uint ENCODING_F16_ = 1u;
+const uint ENCODING_R11G11B10F = 2u;
+const uint ENCODING_RGB9E5_ = 3u;
+const float PI = 3.1415927;
+const uint PROBE_ACTIVE = 0u;
+const uint PROBE_INACTIVE = 1u;
+const uint LIGHT_SUN = 0u;
+const uint LIGHT_POINT = 1u;
+const uint LIGHT_SPOT = 2u;
+const float SUN_DISTANCE = 1e30;
+const uint MODE_DIRECT = 0u;
+const uint MODE_FLAT = 1u;
+const uint MODE_PROBES = 2u;
+const uint PROBE_SPHERE = 4294967294u;
+const uint WORKGROUP_SIZE = 64u;
+
+layout(std140, binding = 1) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
+
+layout(std430, binding = 2) readonly buffer type_4_block_1Compute { BvhNode _group_0_binding_8_cs[]; };
+
+layout(std430, binding = 3) readonly buffer type_5_block_2Compute { BvhTriangle _group_0_binding_9_cs[]; };
+
+layout(std430, binding = 4) readonly buffer type_6_block_3Compute { BvhInstance _group_0_binding_10_cs[]; };
+
+layout(std140, binding = 3) uniform VolumeParams_block_4Compute { VolumeParams _group_0_binding_14_cs; };
+
+layout(std430, binding = 7) readonly buffer type_14_block_5Compute { uint _group_0_binding_15_cs[]; };
+
+layout(std430, binding = 8) readonly buffer type_14_block_6Compute { uint _group_0_binding_16_cs[]; };
+
+layout(std430, binding = 9) readonly buffer type_14_block_7Compute { uint _group_0_binding_17_cs[]; };
+
+layout(std430, binding = 5) readonly buffer type_15_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+
+layout(std430, binding = 6) readonly buffer type_16_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
+
+layout(std140, binding = 2) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
+
+layout(std430, binding = 0) buffer type_17_block_11Compute { vec4 _group_0_binding_0_cs[]; };
+
+layout(std430, binding = 1) buffer type_14_block_12Compute { uint _group_0_binding_1_cs[]; };
+
+layout(std140, binding = 0) uniform Camera_block_13Compute { Camera _group_0_binding_2_cs; };
+
+
+vec3 bvh_safe_direction(vec3 d) {
+    vec3 tiny = mix(vec3(-1e-30), vec3(1e-30), greaterThanEqual(d, vec3(0.0)));
+    return mix(d, tiny, lessThan(abs(d), vec3(1e-30)));
+}
+
+float bvh_slab(vec3 lo, vec3 hi, vec3 origin_1, vec3 inv_dir, float t_max) {
+    vec3 t0_ = ((lo - origin_1) * inv_dir);
+    vec3 t1_ = ((hi - origin_1) * inv_dir);
+    vec3 near = min(t0_, t1_);
+    vec3 far = max(t0_, t1_);
+    float enter = max(max(near.x, near.y), max(near.z, 0.0));
+    float exit = min(min(far.x, far.y), min(far.z, t_max));
+    return ((enter <= exit) ? enter : -1.0);
+}
+
+Shear bvh_shear(vec3 d_1) {
+    uint kz = 2u;
+    bool local_4 = false;
+    uint kx = 0u;
+    uint ky = 0u;
+    vec3 a = abs(d_1);
+    if ((a.x > a.y)) {
+        local_4 = (a.x > a.z);
+    } else {
+        local_4 = false;
+    }
+    bool _e13 = local_4;
+    if (_e13) {
+        kz = 0u;
+    } else {
+        if ((a.y > a.z)) {
+            kz = 1u;
+        }
+    }
+    uint _e19 = kz;
+    kx = ((_e19 + 1u) % 3u);
+    uint _e25 = kx;
+    ky = ((_e25 + 1u) % 3u);
+    uint _e31 = kz;
+    if ((d_1[_e31] < 0.0)) {
+        uint swap = kx;
+        uint _e36 = ky;
+        kx = _e36;
+        ky = swap;
+    }
+    uint _e37 = kx;
+    uint _e38 = ky;
+    uint _e39 = kz;
+    uint _e40 = kx;
+    uint _e42 = kz;
+    uint _e45 = ky;
+    uint _e47 = kz;
+    uint _e50 = kz;
+    return Shear(_e37, _e38, _e39, vec3((d_1[_e40] / d_1[_e42]), (d_1[_e45] / d_1[_e47]), (1.0 / d_1[_e50])));
+}
+
+float bvh_edge(vec2 p, vec2 q) {
+    bool local_5 = false;
+    bool local_6 = false;
+    if (!((p.x < q.x))) {
+        if ((p.x == q.x)) {
+            local_6 = (p.y < q.y);
+        } else {
+            local_6 = false;
+        }
+        bool _e17 = local_6;
+        local_5 = _e17;
+    } else {
+        local_5 = true;
+    }
+    bool _e19 = local_5;
+    if (_e19) {
+        return ((p.x * q.y) - (p.y * q.x));
+    }
+    return -(((q.x * p.y) - (q.y * p.x)));
+}
+
+vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t_max_1) {
+    bool local_7 = false;
+    bool local_8 = false;
+    bool local_9 = false;
+    bool local_10 = false;
+    bool local_11 = false;
+    bool local_12 = false;
+    vec3 a_1 = (v0_ - origin_2);
+    vec3 b = (v1_ - origin_2);
+    vec3 c = (v2_ - origin_2);
+    vec2 a2_ = vec2((a_1[sh.kx] - (sh.s.x * a_1[sh.kz])), (a_1[sh.ky] - (sh.s.y * a_1[sh.kz])));
+    vec2 b2_ = vec2((b[sh.kx] - (sh.s.x * b[sh.kz])), (b[sh.ky] - (sh.s.y * b[sh.kz])));
+    vec2 c2_ = vec2((c[sh.kx] - (sh.s.x * c[sh.kz])), (c[sh.ky] - (sh.s.y * c[sh.kz])));
+    float _e60 = bvh_edge(c2_, b2_);
+    float _e61 = bvh_edge(a2_, c2_);
+    float _e62 = bvh_edge(b2_, a2_);
+    vec4 miss = vec4(-1.0, 0.0, 0.0, 0.0);
+    if (!((_e60 < 0.0))) {
+        local_7 = (_e61 < 0.0);
+    } else {
+        local_7 = true;
+    }
+    bool _e76 = local_7;
+    if (!(_e76)) {
+        local_8 = (_e62 < 0.0);
+    } else {
+        local_8 = true;
+    }
+    bool _e83 = local_8;
+    if (_e83) {
+        if (!((_e60 > 0.0))) {
+            local_10 = (_e61 > 0.0);
+        } else {
+            local_10 = true;
+        }
+        bool _e94 = local_10;
+        if (!(_e94)) {
+            local_11 = (_e62 > 0.0);
+        } else {
+            local_11 = true;
+        }
+        bool _e101 = local_11;
+        local_9 = _e101;
+    } else {
+        local_9 = false;
+    }
+    bool _e103 = local_9;
+    if (_e103) {
+        return miss;
+    }
+    float det = ((_e60 + _e61) + _e62);
+    if ((det == 0.0)) {
+        return miss;
+    }
+    float t_scaled = (((_e60 * (sh.s.z * a_1[sh.kz])) + (_e61 * (sh.s.z * b[sh.kz]))) + (_e62 * (sh.s.z * c[sh.kz])));
+    float t_3 = (t_scaled / det);
+    if ((t_3 > 0.0)) {
+        local_12 = (t_3 < t_max_1);
+    } else {
+        local_12 = false;
+    }
+    bool _e135 = local_12;
+    if (!(_e135)) {
+        return miss;
+    }
+    return vec4(t_3, (_e61 / det), (_e62 / det), det);
+}
+
+uvec3 bvh_push_order(uint left, float t_left, float t_right) {
+    bool local_13 = false;
+    bool hit_left = (t_left >= 0.0);
+    bool hit_right = (t_right >= 0.0);
+    if (hit_left) {
+        local_13 = hit_right;
+    } else {
+        local_13 = false;
+    }
+    bool _e10 = local_13;
+    if (_e10) {
+        if ((t_left <= t_right)) {
+            return uvec3((left + 1u), left, 2u);
+        }
+        return uvec3(left, (left + 1u), 2u);
+    }
+    if (hit_left) {
+        return uvec3(left, 0u, 1u);
+    }
+    if (hit_right) {
+        return uvec3((left + 1u), 0u, 1u);
+    }
+    return uvec3(0u, 0u, 0u);
+}
+
+vec3 bvh_transform(vec4 m[3], vec3 p_1, float w) {
+    vec4 h = vec4(p_1, w);
+    return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
+}
+
+Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
+    Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint top = 0u;
+    uint s = 0u;
+    bool local_14 = false;
+    uint k = 0u;
+    uint stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size = 0u;
+    uint s_1 = 0u;
+    bool local_15 = false;
+    uint j = 0u;
+    hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    uint _e13 = _group_0_binding_7_cs.instance_count;
+    if ((_e13 == 0u)) {
+        Hit _e16 = hit;
+        return _e16;
+    }
+    vec3 _e17 = bvh_safe_direction(direction);
+    vec3 world_inv = (vec3(1.0) / _e17);
+    uint _e27 = _group_0_binding_7_cs.tlas_root;
+    top_stack[0] = _e27;
+    top = 1u;
+    while(true) {
+        uint _e29 = top;
+        if ((_e29 > 0u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e32 = top;
+            top = (_e32 - 1u);
+            uint _e36 = top;
+            uint _e38 = top_stack[_e36];
+            BvhNode node = _group_0_binding_8_cs[_e38];
+            float _e44 = hit.t;
+            float _e45 = bvh_slab(node.lo, node.hi, origin_3, world_inv, _e44);
+            if ((_e45 < 0.0)) {
+                continue;
+            }
+            if ((node.count == 0u)) {
+                BvhNode left_1 = _group_0_binding_8_cs[node.left_or_first];
+                BvhNode right = _group_0_binding_8_cs[(node.left_or_first + 1u)];
+                float _e64 = hit.t;
+                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
+                float _e69 = hit.t;
+                float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
+                uvec3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                s = 0u;
+                bool loop_init = true;
+                while(true) {
+                    if (!loop_init) {
+                        uint _e92 = s;
+                        s = (_e92 + 1u);
+                    }
+                    loop_init = false;
+                    uint _e75 = s;
+                    if ((_e75 < _e72.z)) {
+                        uint _e80 = top;
+                        local_14 = (_e80 < BVH_STACK);
+                    } else {
+                        local_14 = false;
+                    }
+                    bool _e84 = local_14;
+                    if (_e84) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e85 = top;
+                        uint _e87 = s;
+                        top_stack[_e85] = _e72[_e87];
+                        uint _e89 = top;
+                        top = (_e89 + 1u);
+                    }
+                }
+                continue;
+            }
+            k = 0u;
+            bool loop_init_1 = true;
+            while(true) {
+                if (!loop_init_1) {
+                    uint _e228 = k;
+                    k = (_e228 + 1u);
+                }
+                loop_init_1 = false;
+                uint _e97 = k;
+                if ((_e97 < node.count)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e101 = k;
+                    uint instance_index = (node.left_or_first + _e101);
+                    BvhInstance instance = _group_0_binding_10_cs[instance_index];
+                    vec3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
+                    vec3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
+                    vec3 _e112 = bvh_safe_direction(_e111);
+                    vec3 inv = (vec3(1.0) / _e112);
+                    vec3 _e116 = bvh_safe_direction(_e111);
+                    Shear _e117 = bvh_shear(_e116);
+                    stack = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size = 1u;
+                    stack[0] = instance.blas_root;
+                    while(true) {
+                        uint _e124 = size;
+                        if ((_e124 > 0u)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e127 = size;
+                            size = (_e127 - 1u);
+                            uint _e131 = size;
+                            uint _e133 = stack[_e131];
+                            BvhNode n_4 = _group_0_binding_8_cs[_e133];
+                            float _e139 = hit.t;
+                            float _e140 = bvh_slab(n_4.lo, n_4.hi, _e108, inv, _e139);
+                            if ((_e140 < 0.0)) {
+                                continue;
+                            }
+                            if ((n_4.count == 0u)) {
+                                BvhNode left_2 = _group_0_binding_8_cs[n_4.left_or_first];
+                                BvhNode right_1 = _group_0_binding_8_cs[(n_4.left_or_first + 1u)];
+                                float _e159 = hit.t;
+                                float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
+                                float _e164 = hit.t;
+                                float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
+                                uvec3 _e167 = bvh_push_order(n_4.left_or_first, _e160, _e165);
+                                s_1 = 0u;
+                                bool loop_init_2 = true;
+                                while(true) {
+                                    if (!loop_init_2) {
+                                        uint _e187 = s_1;
+                                        s_1 = (_e187 + 1u);
+                                    }
+                                    loop_init_2 = false;
+                                    uint _e170 = s_1;
+                                    if ((_e170 < _e167.z)) {
+                                        uint _e175 = size;
+                                        local_15 = (_e175 < BVH_STACK);
+                                    } else {
+                                        local_15 = false;
+                                    }
+                                    bool _e179 = local_15;
+                                    if (_e179) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e180 = size;
+                                        uint _e182 = s_1;
+                                        stack[_e180] = _e167[_e182];
+                                        uint _e184 = size;
+                                        size = (_e184 + 1u);
+                                    }
+                                }
+                                continue;
+                            }
+                            j = 0u;
+                            bool loop_init_3 = true;
+                            while(true) {
+                                if (!loop_init_3) {
+                                    uint _e225 = j;
+                                    j = (_e225 + 1u);
+                                }
+                                loop_init_3 = false;
+                                uint _e192 = j;
+                                if ((_e192 < n_4.count)) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e196 = j;
+                                    uint index = (n_4.left_or_first + _e196);
+                                    BvhTriangle tri = _group_0_binding_9_cs[index];
+                                    float _e205 = hit.t;
+                                    vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
+                                    if ((_e206.x > 0.0)) {
+                                        vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
+                                        hit = Hit(_e206.x, index, _e206.y, _e206.z, (dot(normal, _e111) < 0.0), instance_index);
+                                        if (any_hit) {
+                                            Hit _e224 = hit;
+                                            return _e224;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e231 = hit;
+    return _e231;
+}
+
+vec3 bvh_hit_normal(Hit hit_1) {
+    BvhTriangle tri_1 = _group_0_binding_9_cs[hit_1.triangle];
+    vec4 m_1[3] = _group_0_binding_10_cs[hit_1.instance].world_to_object;
+    vec3 n_5 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+    vec3 world = vec3((((m_1[0].x * n_5.x) + (m_1[1].x * n_5.y)) + (m_1[2].x * n_5.z)), (((m_1[0].y * n_5.x) + (m_1[1].y * n_5.y)) + (m_1[2].y * n_5.z)), (((m_1[0].z * n_5.x) + (m_1[1].z * n_5.y)) + (m_1[2].z * n_5.z)));
+    return normalize(world);
+}
+
+bool f32_is_finite(float x) {
+    return ((floatBitsToUint(x) & F32_EXPONENT) != F32_EXPONENT);
+}
+
+bool f32_all_finite3_(vec3 v) {
+    bool local_16 = false;
+    bool local_17 = false;
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_16 = _e6;
+    } else {
+        local_16 = false;
+    }
+    bool _e8 = local_16;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_17 = _e12;
+    } else {
+        local_17 = false;
+    }
+    bool _e14 = local_17;
+    return _e14;
+}
+
+float f32_flush_subnormal(float x_1) {
+    uint bits = floatBitsToUint(x_1);
+    return (((bits & F32_EXPONENT) == 0u) ? uintBitsToFloat((bits & F32_SIGN)) : x_1);
+}
+
+vec3 f32_flush_subnormal3_(vec3 v_1) {
+    float _e2 = f32_flush_subnormal(v_1.x);
+    float _e4 = f32_flush_subnormal(v_1.y);
+    float _e6 = f32_flush_subnormal(v_1.z);
+    return vec3(_e2, _e4, _e6);
+}
+
+vec2 oct_sign_not_zero(vec2 v_2) {
+    return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_2, vec2(0.0)));
+}
+
+vec2 oct_encode(vec3 direction_1) {
+    vec3 d_2 = vec3(0.0);
+    float l1_ = 0.0;
+    vec3 _e1 = f32_flush_subnormal3_(direction_1);
+    d_2 = _e1;
+    vec3 _e3 = d_2;
+    bool _e4 = f32_all_finite3_(_e3);
+    if (!(_e4)) {
+        return vec2(0.0);
+    }
+    float _e9 = d_2.x;
+    float _e12 = d_2.y;
+    float _e16 = d_2.z;
+    l1_ = ((abs(_e9) + abs(_e12)) + abs(_e16));
+    float _e20 = l1_;
+    if ((_e20 == 0.0)) {
+        return vec2(0.0);
+    }
+    float _e25 = l1_;
+    bool _e26 = f32_is_finite(_e25);
+    if (!(_e26)) {
+        vec3 _e28 = d_2;
+        d_2 = (_e28 * 5.421011e-20);
+        float _e32 = d_2.x;
+        float _e35 = d_2.y;
+        float _e39 = d_2.z;
+        l1_ = ((abs(_e32) + abs(_e35)) + abs(_e39));
+    }
+    vec3 _e42 = d_2;
+    float _e44 = l1_;
+    vec2 p_6 = (_e42.xy / vec2(_e44));
+    float _e48 = d_2.z;
+    if ((_e48 < 0.0)) {
+        vec2 _e56 = oct_sign_not_zero(p_6);
+        return ((vec2(1.0) - abs(p_6.yx)) * _e56);
+    }
+    return p_6;
+}
+
+vec3 decode_f32_(uvec3 w_1) {
+    return uintBitsToFloat(w_1);
+}
+
+vec3 decode_f16_(uvec2 w_2) {
+    return vec3(unpackHalf2x16(w_2.x), unpackHalf2x16(w_2.y).x);
+}
+
+float ufloat_to_f32_(uint w_3, uint mantissa_bits) {
+    uint exponent = (w_3 >> mantissa_bits);
+    uint mantissa = (w_3 & ((1u << mantissa_bits) - 1u));
+    if ((exponent == 0u)) {
+        return (float(mantissa) * uintBitsToFloat(((113u - mantissa_bits) << 23u)));
+    }
+    if ((exponent == 31u)) {
+        return uintBitsToFloat((1191182336u | (((1u << mantissa_bits) - 1u) << (23u - mantissa_bits))));
+    }
+    return uintBitsToFloat((((exponent + 112u) << 23u) | (mantissa << (23u - mantissa_bits))));
+}
+
+vec3 decode_r11g11b10f(uint w_4) {
+    float _e4 = ufloat_to_f32_((w_4 & 2047u), 6u);
+    float _e10 = ufloat_to_f32_(((w_4 >> 11u) & 2047u), 6u);
+    float _e14 = ufloat_to_f32_((w_4 >> 22u), 5u);
+    return vec3(_e4, _e10, _e14);
+}
+
+vec3 decode_rgb9e5_(uint w_5) {
+    float scale = uintBitsToFloat((((w_5 >> 27u) + 103u) << 23u));
+    return (vec3(float((w_5 & 511u)), float(((w_5 >> 9u) & 511u)), float(((w_5 >> 18u) & 511u))) * scale);
+}
+
+uint encoding_words(uint encoding) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+vec3 decode_words(uint encoding_1, uvec3 w_6) {
+    switch(encoding_1) {
+        case 0u: {
+            vec3 _e2 = decode_f32_(w_6);
+            return _e2;
+        }
+        case 1u: {
+            vec3 _e4 = decode_f16_(w_6.xy);
+            return _e4;
+        }
+        case 2u: {
+            vec3 _e6 = decode_r11g11b10f(w_6.x);
+            return _e6;
+        }
+        default: {
+            vec3 _e8 = decode_rgb9e5_(w_6.x);
+            return _e8;
+        }
+    }
+}
+
+uint volume_probe_count() {
+    uint _e3 = _group_0_binding_14_cs.counts.x;
+    uint _e7 = _group_0_binding_14_cs.counts.y;
+    uint _e12 = _group_0_binding_14_cs.counts.z;
+    return ((_e3 * _e7) * _e12);
+}
+
+uvec3 volume_probe_index3_(uint probe_1) {
+    uvec3 c_1 = _group_0_binding_14_cs.counts;
+    return uvec3((probe_1 % c_1.x), ((probe_1 / c_1.x) % c_1.y), (probe_1 / (c_1.x * c_1.y)));
+}
+
+vec3 volume_probe_position(uint probe_2) {
+    vec3 _e3 = _group_0_binding_14_cs.origin;
+    vec3 _e6 = _group_0_binding_14_cs.spacing;
+    uvec3 _e7 = volume_probe_index3_(probe_2);
+    return (_e3 + (_e6 * vec3(_e7)));
+}
+
+uint atlas_texel(uint probe_3, uint res, uvec2 t) {
+    uint tile = (res + 2u);
+    uvec3 _e5 = volume_probe_index3_(probe_3);
+    uint _e10 = _group_0_binding_14_cs.counts.x;
+    uint column = (_e5.x + (_e10 * _e5.z));
+    uint _e17 = _group_0_binding_14_cs.counts.x;
+    uint _e22 = _group_0_binding_14_cs.counts.z;
+    uint width = ((tile * _e17) * _e22);
+    return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
+}
+
+uint distance_words(uint encoding_2) {
+    return ((encoding_2 == ENCODING_F32_) ? 2u : 1u);
+}
+
+vec3 read_irradiance_texel(uint probe_4, uvec2 t_1) {
+    uvec3 w_7 = uvec3(0u);
+    uint k_1 = 0u;
+    uint _e4 = _group_0_binding_14_cs.irradiance_encoding;
+    uint _e5 = encoding_words(_e4);
+    uint _e8 = _group_0_binding_14_cs.irradiance_res;
+    uint _e9 = atlas_texel(probe_4, _e8, t_1);
+    uint base = (_e9 * _e5);
+    bool loop_init_4 = true;
+    while(true) {
+        if (!loop_init_4) {
+            uint _e25 = k_1;
+            k_1 = (_e25 + 1u);
+        }
+        loop_init_4 = false;
+        uint _e16 = k_1;
+        if ((_e16 < _e5)) {
+        } else {
+            break;
+        }
+        {
+            uint _e18 = k_1;
+            uint _e21 = k_1;
+            uint _e24 = _group_0_binding_15_cs[(base + _e21)];
+            w_7[_e18] = _e24;
+        }
+    }
+    uint _e30 = _group_0_binding_14_cs.irradiance_encoding;
+    uvec3 _e31 = w_7;
+    vec3 _e32 = decode_words(_e30, _e31);
+    return _e32;
+}
+
+vec2 read_distance_texel(uint probe_5, uvec2 t_2) {
+    uint _e4 = _group_0_binding_14_cs.distance_encoding;
+    uint _e5 = distance_words(_e4);
+    uint _e8 = _group_0_binding_14_cs.distance_res;
+    uint _e9 = atlas_texel(probe_5, _e8, t_2);
+    uint base_1 = (_e9 * _e5);
+    if ((_e5 == 2u)) {
+        uint _e15 = _group_0_binding_16_cs[base_1];
+        uint _e21 = _group_0_binding_16_cs[(base_1 + 1u)];
+        return vec2(uintBitsToFloat(_e15), uintBitsToFloat(_e21));
+    }
+    uint _e26 = _group_0_binding_16_cs[base_1];
+    return unpackHalf2x16(_e26);
+}
+
+vec2 tile_position(vec3 d_3, uint res_1) {
+    vec2 _e2 = oct_encode(d_3);
+    return (clamp((((_e2 * 0.5) + vec2(0.5)) * float(res_1)), vec2(0.0), vec2(float(res_1))) + vec2(0.5));
+}
+
+vec3 bilinear_irradiance(uint probe_6, vec3 d_4) {
+    uint _e4 = _group_0_binding_14_cs.irradiance_res;
+    vec2 _e5 = tile_position(d_4, _e4);
+    uvec2 i_1 = uvec2(floor(_e5));
+    vec2 f = (_e5 - floor(_e5));
+    vec3 _e10 = read_irradiance_texel(probe_6, i_1);
+    vec3 _e15 = read_irradiance_texel(probe_6, (i_1 + uvec2(1u, 0u)));
+    vec3 _e20 = read_irradiance_texel(probe_6, (i_1 + uvec2(0u, 1u)));
+    vec3 _e25 = read_irradiance_texel(probe_6, (i_1 + uvec2(1u, 1u)));
+    return mix(mix(_e10, _e15, f.x), mix(_e20, _e25, f.x), f.y);
+}
+
+vec2 bilinear_distance(uint probe_7, vec3 d_5) {
+    uint _e4 = _group_0_binding_14_cs.distance_res;
+    vec2 _e5 = tile_position(d_5, _e4);
+    uvec2 i_2 = uvec2(floor(_e5));
+    vec2 f_1 = (_e5 - floor(_e5));
+    vec2 _e10 = read_distance_texel(probe_7, i_2);
+    vec2 _e15 = read_distance_texel(probe_7, (i_2 + uvec2(1u, 0u)));
+    vec2 _e20 = read_distance_texel(probe_7, (i_2 + uvec2(0u, 1u)));
+    vec2 _e25 = read_distance_texel(probe_7, (i_2 + uvec2(1u, 1u)));
+    return mix(mix(_e10, _e15, f_1.x), mix(_e20, _e25, f_1.x), f_1.y);
+}
+
+vec3 ddgi_biased_position(vec3 p_2, vec3 n, vec3 v_3) {
+    uint _e5 = _group_0_binding_14_cs.bias_mode;
+    if ((_e5 == 0u)) {
+        vec3 s_2 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_2.x, min(s_2.y, s_2.z));
+        float _e25 = _group_0_binding_14_cs.self_shadow_bias;
+        return (p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
+    }
+    float _e31 = _group_0_binding_14_cs.normal_bias;
+    float _e36 = _group_0_binding_14_cs.view_bias;
+    return ((p_2 + (n * _e31)) + (v_3 * _e36));
+}
+
+vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
+    vec3 sum = vec3(0.0);
+    float weight_sum = 0.0;
+    vec3 plain_sum = vec3(0.0);
+    uint corner = 0u;
+    float trilinear = 0.0;
+    float weight = 0.0;
+    bool local_18 = false;
+    vec3 encoded = vec3(0.0);
+    vec3 _e3 = ddgi_biased_position(p_3, n_1, v_4);
+    uvec3 _e6 = _group_0_binding_14_cs.counts;
+    vec3 last = vec3(max((ivec3(_e6) - ivec3(2)), ivec3(0)));
+    vec3 _e17 = _group_0_binding_14_cs.origin;
+    vec3 _e21 = _group_0_binding_14_cs.spacing;
+    vec3 grid = ((_e3 - _e17) / _e21);
+    vec3 base_2 = clamp(floor(grid), vec3(0.0), last);
+    vec3 alpha = clamp((grid - base_2), vec3(0.0), vec3(1.0));
+    bool loop_init_5 = true;
+    while(true) {
+        if (!loop_init_5) {
+            uint _e187 = corner;
+            corner = (_e187 + 1u);
+        }
+        loop_init_5 = false;
+        uint _e43 = corner;
+        if ((_e43 < 8u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e46 = corner;
+            uint _e49 = corner;
+            uint _e54 = corner;
+            uvec3 offset = uvec3((_e46 & 1u), ((_e49 >> 1u) & 1u), (_e54 >> 2u));
+            uvec3 _e62 = _group_0_binding_14_cs.counts;
+            uvec3 index_1 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
+            uint _e71 = _group_0_binding_14_cs.counts.x;
+            uint _e76 = _group_0_binding_14_cs.counts.y;
+            uint probe_8 = (index_1.x + (_e71 * (index_1.y + (_e76 * index_1.z))));
+            vec3 _e84 = _group_0_binding_14_cs.origin;
+            vec3 _e87 = _group_0_binding_14_cs.spacing;
+            vec3 probe_pos = (_e84 + (_e87 * vec3(index_1)));
+            vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
+            trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
+            uint _e106 = _group_0_binding_17_cs[probe_8];
+            if ((_e106 != PROBE_ACTIVE)) {
+                trilinear = 0.0;
+            }
+            vec3 _e110 = bilinear_irradiance(probe_8, n_1);
+            vec3 _e111 = plain_sum;
+            float _e112 = trilinear;
+            plain_sum = (_e111 + (_e110 * _e112));
+            vec3 to_probe = (probe_pos - p_3);
+            float to_probe_len = length(to_probe);
+            weight = 1.0;
+            if ((to_probe_len > 0.0)) {
+                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_1) + 1.0) * 0.5);
+                weight = ((wrap * wrap) + 0.2);
+            }
+            vec3 from_probe = (_e3 - probe_pos);
+            float r = length(from_probe);
+            if ((r > 0.0)) {
+                uint _e139 = _group_0_binding_14_cs.visibility;
+                local_18 = (_e139 != 0u);
+            } else {
+                local_18 = false;
+            }
+            bool _e143 = local_18;
+            if (_e143) {
+                vec2 _e146 = bilinear_distance(probe_8, (from_probe / vec3(r)));
+                float mean = _e146.x;
+                if ((r > mean)) {
+                    float variance = abs((_e146.y - (mean * mean)));
+                    float excess = (r - mean);
+                    float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
+                    float _e159 = weight;
+                    weight = (_e159 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                }
+            }
+            float _e165 = weight;
+            if ((_e165 < 0.2)) {
+                float _e168 = weight;
+                float _e169 = weight;
+                float _e171 = weight;
+                weight = (((_e168 * _e169) * _e171) * 25.0);
+            }
+            float _e175 = weight;
+            float _e178 = trilinear;
+            weight = (max(_e175, 1e-6) * _e178);
+            vec3 _e180 = sum;
+            float _e181 = weight;
+            sum = (_e180 + (_e110 * _e181));
+            float _e184 = weight_sum;
+            float _e185 = weight;
+            weight_sum = (_e184 + _e185);
+        }
+    }
+    vec3 _e190 = plain_sum;
+    encoded = _e190;
+    float _e192 = weight_sum;
+    if ((_e192 > 1e-20)) {
+        vec3 _e195 = sum;
+        float _e196 = weight_sum;
+        encoded = (_e195 / vec3(_e196));
+    }
+    vec3 _e199 = encoded;
+    float _e205 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e199, vec3(0.0)), vec3(_e205));
+}
+
+vec3 sky_radiance(vec3 direction_2) {
+    uint _e3 = _group_0_binding_13_cs.sky_gradient;
+    if ((_e3 == 0u)) {
+        vec3 _e8 = _group_0_binding_13_cs.sky_zenith;
+        return _e8;
+    }
+    float t_4 = clamp(direction_2.y, 0.0, 1.0);
+    vec3 _e15 = _group_0_binding_13_cs.sky_horizon;
+    vec3 _e18 = _group_0_binding_13_cs.sky_zenith;
+    vec3 _e21 = _group_0_binding_13_cs.sky_horizon;
+    return (_e15 + ((_e18 - _e21) * t_4));
+}
+
+vec3 offset_ray_origin(vec3 p_4, vec3 n_2) {
+    ivec3 steps = ivec3((256.0 * n_2));
+    vec3 moved = intBitsToFloat((floatBitsToInt(p_4) + mix(steps, -(steps), lessThan(p_4, vec3(0.0)))));
+    return mix(moved, (p_4 + (n_2 * 1.5258789e-5)), lessThan(abs(p_4), vec3(0.03125)));
+}
+
+float range_window(float distance_, float range) {
+    float x_2 = (distance_ / range);
+    float w_8 = clamp((1.0 - (((x_2 * x_2) * x_2) * x_2)), 0.0, 1.0);
+    return (w_8 * w_8);
+}
+
+float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
+    if ((cos_inner <= cos_outer)) {
+        return ((cos_angle >= cos_outer) ? 1.0 : 0.0);
+    }
+    float t_5 = clamp(((cos_angle - cos_outer) / (cos_inner - cos_outer)), 0.0, 1.0);
+    return ((t_5 * t_5) * (3.0 - (2.0 * t_5)));
+}
+
+vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
+    vec3 total = vec3(0.0);
+    uint i = 0u;
+    bool local_19 = false;
+    bool local_20 = false;
+    float cone = 0.0;
+    bool local_21 = false;
+    vec3 _e2 = offset_ray_origin(p_5, n_3);
+    bool loop_init_6 = true;
+    while(true) {
+        if (!loop_init_6) {
+            uint _e91 = i;
+            i = (_e91 + 1u);
+        }
+        loop_init_6 = false;
+        uint _e8 = i;
+        uint _e11 = _group_0_binding_13_cs.light_count;
+        if ((_e8 < _e11)) {
+        } else {
+            break;
+        }
+        {
+            uint _e14 = i;
+            ShadeLight light = _group_0_binding_12_cs[_e14];
+            if ((light.kind == LIGHT_SUN)) {
+                vec3 l = -(light.vector);
+                float cos_n = dot(n_3, l);
+                if ((cos_n > 0.0)) {
+                    Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
+                    local_19 = (_e29.triangle == BVH_NO_HIT);
+                } else {
+                    local_19 = false;
+                }
+                bool _e34 = local_19;
+                if (_e34) {
+                    vec3 _e35 = total;
+                    total = (_e35 + (light.power * cos_n));
+                }
+                continue;
+            }
+            vec3 to_light = (light.vector - _e2);
+            float distance2_ = dot(to_light, to_light);
+            float distance_1 = sqrt(distance2_);
+            if (!((distance_1 == 0.0))) {
+                local_20 = (distance_1 >= light.range);
+            } else {
+                local_20 = true;
+            }
+            bool _e51 = local_20;
+            if (_e51) {
+                continue;
+            }
+            vec3 l_1 = (to_light / vec3(distance_1));
+            float cos_n_1 = dot(n_3, l_1);
+            if ((cos_n_1 <= 0.0)) {
+                continue;
+            }
+            cone = 1.0;
+            if ((light.kind == LIGHT_SPOT)) {
+                float _e67 = spot_cone(dot(-(l_1), light.spot_direction), light.cos_outer, light.cos_inner);
+                cone = _e67;
+            }
+            float _e68 = cone;
+            if ((_e68 > 0.0)) {
+                Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
+                local_21 = (_e75.triangle == BVH_NO_HIT);
+            } else {
+                local_21 = false;
+            }
+            bool _e80 = local_21;
+            if (_e80) {
+                vec3 _e81 = total;
+                float _e83 = cone;
+                float _e86 = range_window(distance_1, light.range);
+                total = (_e81 + (light.power * (((cos_n_1 * _e83) * _e86) / distance2_)));
+            }
+        }
+    }
+    vec3 _e94 = total;
+    return _e94;
+}
+
+float sphere_hit(vec3 origin_4, vec3 d_6, vec3 centre, float radius) {
+    vec3 oc = (origin_4 - centre);
+    float b_1 = dot(oc, d_6);
+    vec3 h_1 = (oc - (b_1 * d_6));
+    float disc = ((radius * radius) - dot(h_1, h_1));
+    if ((disc < 0.0)) {
+        return -1.0;
+    }
+    float t_6 = (-(b_1) - sqrt(disc));
+    return ((t_6 > 0.0) ? t_6 : -1.0);
+}
+
+uint tone_map(vec3 radiance_1) {
+    float _e3 = _group_0_binding_2_cs.exposure;
+    vec3 x_3 = max((radiance_1 * _e3), vec3(0.0));
+    vec3 y = (x_3 / (vec3(1.0) + x_3));
+    vec3 srgb = mix(((1.055 * pow(y, vec3(0.41666666))) - vec3(0.055)), (12.92 * y), lessThanEqual(y, vec3(0.0031308)));
+    uvec3 q_1 = uvec3(((clamp(srgb, vec3(0.0), vec3(1.0)) * 255.0) + vec3(0.5)));
+    return (((q_1.x | (q_1.y << 8u)) | (q_1.z << 16u)) | 4278190080u);
+}
+
+void main() {
+    uvec3 gid = gl_GlobalInvocationID;
+    uvec3 groups = gl_NumWorkGroups;
+    bool local = false;
+    bool local_1 = false;
+    vec3 origin = vec3(0.0);
+    bool local_2 = false;
+    vec3 radiance = vec3(0.0);
+    uint id = 0u;
+    vec3 e = vec3(0.0);
+    float nearest = 0.0;
+    uint probe = 0u;
+    bool local_3 = false;
+    uint i_3 = (gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE));
+    uint _e11 = _group_0_binding_2_cs.width;
+    uint _e14 = _group_0_binding_2_cs.height;
+    if (!((i_3 >= (_e11 * _e14)))) {
+        local = (i_3 >= uint(_group_0_binding_0_cs.length()));
+    } else {
+        local = true;
+    }
+    bool _e24 = local;
+    if (!(_e24)) {
+        local_1 = (i_3 >= uint(_group_0_binding_1_cs.length()));
+    } else {
+        local_1 = true;
+    }
+    bool _e32 = local_1;
+    if (_e32) {
+        return;
+    }
+    uint _e35 = _group_0_binding_2_cs.width;
+    float px = (float((i_3 % _e35)) + 0.5);
+    uint _e42 = _group_0_binding_2_cs.width;
+    float py = (float((i_3 / _e42)) + 0.5);
+    uint _e51 = _group_0_binding_2_cs.width;
+    float u = (((2.0 * px) / float(_e51)) - 1.0);
+    uint _e60 = _group_0_binding_2_cs.height;
+    float v_5 = (1.0 - ((2.0 * py) / float(_e60)));
+    vec3 _e67 = _group_0_binding_2_cs.forward;
+    vec3 _e70 = _group_0_binding_2_cs.right;
+    vec3 _e75 = _group_0_binding_2_cs.up;
+    vec3 d_7 = normalize(((_e67 + (u * _e70)) + (v_5 * _e75)));
+    vec3 _e81 = _group_0_binding_2_cs.origin;
+    origin = _e81;
+    vec3 _e85 = _group_0_binding_2_cs.clip_normal;
+    vec3 _e86 = origin;
+    float _e90 = _group_0_binding_2_cs.clip_offset;
+    float above = (dot(_e85, _e86) - _e90);
+    vec3 _e94 = _group_0_binding_2_cs.clip_normal;
+    float toward = dot(_e94, d_7);
+    if ((above > 0.0)) {
+        local_2 = (toward < 0.0);
+    } else {
+        local_2 = false;
+    }
+    bool _e103 = local_2;
+    if (_e103) {
+        vec3 _e104 = origin;
+        origin = (_e104 + (d_7 * (above / -(toward))));
+    }
+    vec3 _e109 = origin;
+    Hit _e112 = bvh_trace(_e109, d_7, 1e30, false);
+    id = _e112.triangle;
+    if ((_e112.triangle == BVH_NO_HIT)) {
+        vec3 _e121 = sky_radiance(d_7);
+        radiance = _e121;
+    } else {
+        if (_e112.front) {
+            vec3 _e123 = origin;
+            vec3 p_7 = (_e123 + (d_7 * _e112.t));
+            vec3 _e127 = bvh_hit_normal(_e112);
+            uint _e133 = _group_0_binding_9_cs[_e112.triangle].material;
+            ShadeMaterial m_2 = _group_0_binding_11_cs[_e133];
+            vec3 _e136 = direct_irradiance(p_7, _e127);
+            e = _e136;
+            uint _e140 = _group_0_binding_2_cs.mode;
+            if ((_e140 == MODE_FLAT)) {
+                vec3 _e143 = e;
+                vec3 _e146 = _group_0_binding_2_cs.ambient;
+                e = (_e143 + _e146);
+            } else {
+                uint _e150 = _group_0_binding_2_cs.mode;
+                if ((_e150 == MODE_PROBES)) {
+                    vec3 _e153 = e;
+                    vec3 _e155 = ddgi_irradiance(p_7, _e127, -(d_7));
+                    e = (_e153 + _e155);
+                }
+            }
+            vec3 _e161 = e;
+            radiance = (m_2.emission + ((m_2.albedo * 0.31830987) * _e161));
+        }
+    }
+    float _e166 = _group_0_binding_2_cs.probe_radius;
+    if ((_e166 > 0.0)) {
+        nearest = ((_e112.triangle != BVH_NO_HIT) ? _e112.t : 1e30);
+        bool loop_init_7 = true;
+        while(true) {
+            if (!loop_init_7) {
+                uint _e220 = probe;
+                probe = (_e220 + 1u);
+            }
+            loop_init_7 = false;
+            uint _e178 = probe;
+            uint _e179 = volume_probe_count();
+            if ((_e178 < _e179)) {
+            } else {
+                break;
+            }
+            {
+                uint _e182 = probe;
+                uint _e184 = _group_0_binding_17_cs[_e182];
+                if ((_e184 != PROBE_ACTIVE)) {
+                    continue;
+                }
+                uint _e187 = probe;
+                vec3 _e188 = volume_probe_position(_e187);
+                vec3 _e189 = origin;
+                float _e192 = _group_0_binding_2_cs.probe_radius;
+                float _e193 = sphere_hit(_e189, d_7, _e188, _e192);
+                if ((_e193 > 0.0)) {
+                    float _e198 = nearest;
+                    local_3 = (_e193 < _e198);
+                } else {
+                    local_3 = false;
+                }
+                bool _e201 = local_3;
+                if (_e201) {
+                    nearest = _e193;
+                    vec3 _e202 = origin;
+                    vec3 n_6 = normalize(((_e202 + (d_7 * _e193)) - _e188));
+                    uint _e207 = probe;
+                    vec3 _e208 = bilinear_irradiance(_e207, n_6);
+                    float _e214 = _group_0_binding_14_cs.gamma;
+                    vec3 e_1 = pow(max(_e208, vec3(0.0)), vec3(_e214));
+                    radiance = (e_1 * 0.31830987);
+                    id = PROBE_SPHERE;
+                }
+            }
+        }
+    }
+    vec3 _e225 = radiance;
+    uint _e226 = id;
+    _group_0_binding_0_cs[i_3] = vec4(_e225, uintBitsToFloat(_e226));
+    vec3 _e231 = radiance;
+    uint _e232 = tone_map(_e231);
+    _group_0_binding_1_cs[i_3] = _e232;
+    return;
+}
+

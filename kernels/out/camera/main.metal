@@ -1,0 +1,1443 @@
+// language: metal2.1
+#include <metal_stdlib>
+#include <simd/simd.h>
+
+using metal::uint;
+
+struct _mslBufferSizes {
+    uint size1;
+    uint size2;
+    uint size3;
+    uint size5;
+    uint size6;
+    uint size7;
+    uint size8;
+    uint size9;
+    uint size11;
+    uint size12;
+};
+
+struct BvhNode {
+    metal::packed_float3 lo;
+    uint left_or_first;
+    metal::packed_float3 hi;
+    uint count;
+};
+struct BvhTriangle {
+    metal::packed_float3 v0_;
+    uint material;
+    metal::packed_float3 v1_;
+    uint source;
+    metal::packed_float3 v2_;
+    uint mesh;
+};
+struct type_3 {
+    metal::float4 inner[3];
+};
+struct BvhInstance {
+    type_3 world_to_object;
+    uint blas_root;
+    uint source;
+    uint pad0_;
+    uint pad1_;
+};
+struct BvhParams {
+    uint tlas_root;
+    uint instance_count;
+    uint pad0_;
+    uint pad1_;
+};
+typedef BvhNode type_4[1];
+typedef BvhTriangle type_5[1];
+typedef BvhInstance type_6[1];
+struct Hit {
+    float t;
+    uint triangle;
+    float u;
+    float v;
+    bool front;
+    char _pad5[3];
+    uint instance;
+};
+struct Shear {
+    uint kx;
+    uint ky;
+    uint kz;
+    char _pad3[4];
+    metal::float3 s;
+};
+struct type_11 {
+    uint inner[64];
+};
+struct VolumeParams {
+    metal::float3x3 rotation;
+    metal::packed_float3 origin;
+    uint rays_per_probe;
+    metal::packed_float3 spacing;
+    uint fixed_rays;
+    metal::packed_uint3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+    float distance_clamp;
+    uint visibility;
+    uint pad1_;
+    uint pad2_;
+};
+typedef uint type_14[1];
+struct ShadeMaterial {
+    metal::packed_float3 albedo;
+    uint pad0_;
+    metal::packed_float3 emission;
+    uint pad1_;
+};
+struct ShadeLight {
+    metal::packed_float3 vector;
+    uint kind;
+    metal::packed_float3 power;
+    float range;
+    metal::packed_float3 spot_direction;
+    float cos_outer;
+    float cos_inner;
+    uint pad0_;
+    uint pad1_;
+    uint pad2_;
+};
+struct ShadeParams {
+    metal::packed_float3 sky_zenith;
+    uint light_count;
+    metal::packed_float3 sky_horizon;
+    uint sky_gradient;
+};
+typedef ShadeMaterial type_15[1];
+typedef ShadeLight type_16[1];
+struct Camera {
+    metal::packed_float3 origin;
+    uint width;
+    metal::packed_float3 right;
+    uint height;
+    metal::packed_float3 up;
+    uint mode;
+    metal::packed_float3 forward;
+    float exposure;
+    metal::packed_float3 ambient;
+    float probe_radius;
+    metal::packed_float3 clip_normal;
+    float clip_offset;
+};
+typedef metal::float4 type_17[1];
+constant uint BVH_NO_HIT = 4294967295u;
+constant uint BVH_STACK = 64u;
+constant uint F32_SIGN = 2147483648u;
+constant uint F32_EXPONENT = 2139095040u;
+constant uint F32_MAX_BITS = 2139095039u;
+constant float F16_MAX = 65504.0;
+constant uint RGB9E5_MAX_BITS = 1199538176u;
+constant uint ENCODING_F32_ = 0u;
+constant uint ENCODING_F16_ = 1u;
+constant uint ENCODING_R11G11B10F = 2u;
+constant uint ENCODING_RGB9E5_ = 3u;
+constant float PI = 3.1415927;
+constant uint PROBE_ACTIVE = 0u;
+constant uint PROBE_INACTIVE = 1u;
+constant uint LIGHT_SUN = 0u;
+constant uint LIGHT_POINT = 1u;
+constant uint LIGHT_SPOT = 2u;
+constant float SUN_DISTANCE = 1000000000000000000000000000000.0;
+constant uint MODE_DIRECT = 0u;
+constant uint MODE_FLAT = 1u;
+constant uint MODE_PROBES = 2u;
+constant uint PROBE_SPHERE = 4294967294u;
+constant uint WORKGROUP_SIZE = 64u;
+
+metal::float3 bvh_safe_direction(
+    metal::float3 d
+) {
+    metal::float3 tiny = metal::select(metal::float3(-0.000000000000000000000000000001), metal::float3(0.000000000000000000000000000001), d >= metal::float3(0.0));
+    return metal::select(d, tiny, metal::abs(d) < metal::float3(0.000000000000000000000000000001));
+}
+
+float bvh_slab(
+    metal::float3 lo,
+    metal::float3 hi,
+    metal::float3 origin_1,
+    metal::float3 inv_dir,
+    float t_max
+) {
+    metal::float3 t0_ = (lo - origin_1) * inv_dir;
+    metal::float3 t1_ = (hi - origin_1) * inv_dir;
+    metal::float3 near = metal::min(t0_, t1_);
+    metal::float3 far = metal::max(t0_, t1_);
+    float enter = metal::max(metal::max(near.x, near.y), metal::max(near.z, 0.0));
+    float exit = metal::min(metal::min(far.x, far.y), metal::min(far.z, t_max));
+    return (enter <= exit) ? enter : -1.0;
+}
+
+uint naga_mod(uint lhs, uint rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+Shear bvh_shear(
+    metal::float3 d_1
+) {
+    uint kz = 2u;
+    bool local_4 = {};
+    uint kx = {};
+    uint ky = {};
+    metal::float3 a = metal::abs(d_1);
+    if (a.x > a.y) {
+        local_4 = a.x > a.z;
+    } else {
+        local_4 = false;
+    }
+    bool _e13 = local_4;
+    if (_e13) {
+        kz = 0u;
+    } else {
+        if (a.y > a.z) {
+            kz = 1u;
+        }
+    }
+    uint _e19 = kz;
+    kx = naga_mod(_e19 + 1u, 3u);
+    uint _e25 = kx;
+    ky = naga_mod(_e25 + 1u, 3u);
+    uint _e31 = kz;
+    if (d_1[metal::min(unsigned(_e31), 2u)] < 0.0) {
+        uint swap = kx;
+        uint _e36 = ky;
+        kx = _e36;
+        ky = swap;
+    }
+    uint _e37 = kx;
+    uint _e38 = ky;
+    uint _e39 = kz;
+    uint _e40 = kx;
+    uint _e42 = kz;
+    uint _e45 = ky;
+    uint _e47 = kz;
+    uint _e50 = kz;
+    return Shear {_e37, _e38, _e39, {}, metal::float3(d_1[metal::min(unsigned(_e40), 2u)] / d_1[metal::min(unsigned(_e42), 2u)], d_1[metal::min(unsigned(_e45), 2u)] / d_1[metal::min(unsigned(_e47), 2u)], 1.0 / d_1[metal::min(unsigned(_e50), 2u)])};
+}
+
+float bvh_edge(
+    metal::float2 p,
+    metal::float2 q
+) {
+    bool local_5 = {};
+    bool local_6 = {};
+    if (!((p.x < q.x))) {
+        if (p.x == q.x) {
+            local_6 = p.y < q.y;
+        } else {
+            local_6 = false;
+        }
+        bool _e17 = local_6;
+        local_5 = _e17;
+    } else {
+        local_5 = true;
+    }
+    bool _e19 = local_5;
+    if (_e19) {
+        return (p.x * q.y) - (p.y * q.x);
+    }
+    return -(((q.x * p.y) - (q.y * p.x)));
+}
+
+metal::float4 bvh_triangle(
+    metal::float3 v0_,
+    metal::float3 v1_,
+    metal::float3 v2_,
+    metal::float3 origin_2,
+    Shear sh,
+    float t_max_1
+) {
+    bool local_7 = {};
+    bool local_8 = {};
+    bool local_9 = {};
+    bool local_10 = {};
+    bool local_11 = {};
+    bool local_12 = {};
+    metal::float3 a_1 = v0_ - origin_2;
+    metal::float3 b = v1_ - origin_2;
+    metal::float3 c = v2_ - origin_2;
+    metal::float2 a2_ = metal::float2(a_1[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * a_1[metal::min(unsigned(sh.kz), 2u)]), a_1[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * a_1[metal::min(unsigned(sh.kz), 2u)]));
+    metal::float2 b2_ = metal::float2(b[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * b[metal::min(unsigned(sh.kz), 2u)]), b[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * b[metal::min(unsigned(sh.kz), 2u)]));
+    metal::float2 c2_ = metal::float2(c[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * c[metal::min(unsigned(sh.kz), 2u)]), c[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * c[metal::min(unsigned(sh.kz), 2u)]));
+    float _e60 = bvh_edge(c2_, b2_);
+    float _e61 = bvh_edge(a2_, c2_);
+    float _e62 = bvh_edge(b2_, a2_);
+    metal::float4 miss = metal::float4(-1.0, 0.0, 0.0, 0.0);
+    if (!((_e60 < 0.0))) {
+        local_7 = _e61 < 0.0;
+    } else {
+        local_7 = true;
+    }
+    bool _e76 = local_7;
+    if (!(_e76)) {
+        local_8 = _e62 < 0.0;
+    } else {
+        local_8 = true;
+    }
+    bool _e83 = local_8;
+    if (_e83) {
+        if (!((_e60 > 0.0))) {
+            local_10 = _e61 > 0.0;
+        } else {
+            local_10 = true;
+        }
+        bool _e94 = local_10;
+        if (!(_e94)) {
+            local_11 = _e62 > 0.0;
+        } else {
+            local_11 = true;
+        }
+        bool _e101 = local_11;
+        local_9 = _e101;
+    } else {
+        local_9 = false;
+    }
+    bool _e103 = local_9;
+    if (_e103) {
+        return miss;
+    }
+    float det = (_e60 + _e61) + _e62;
+    if (det == 0.0) {
+        return miss;
+    }
+    float t_scaled = ((_e60 * (sh.s.z * a_1[metal::min(unsigned(sh.kz), 2u)])) + (_e61 * (sh.s.z * b[metal::min(unsigned(sh.kz), 2u)]))) + (_e62 * (sh.s.z * c[metal::min(unsigned(sh.kz), 2u)]));
+    float t_3 = t_scaled / det;
+    if (t_3 > 0.0) {
+        local_12 = t_3 < t_max_1;
+    } else {
+        local_12 = false;
+    }
+    bool _e135 = local_12;
+    if (!(_e135)) {
+        return miss;
+    }
+    return metal::float4(t_3, _e61 / det, _e62 / det, det);
+}
+
+metal::uint3 bvh_push_order(
+    uint left,
+    float t_left,
+    float t_right
+) {
+    bool local_13 = {};
+    bool hit_left = t_left >= 0.0;
+    bool hit_right = t_right >= 0.0;
+    if (hit_left) {
+        local_13 = hit_right;
+    } else {
+        local_13 = false;
+    }
+    bool _e10 = local_13;
+    if (_e10) {
+        if (t_left <= t_right) {
+            return metal::uint3(left + 1u, left, 2u);
+        }
+        return metal::uint3(left, left + 1u, 2u);
+    }
+    if (hit_left) {
+        return metal::uint3(left, 0u, 1u);
+    }
+    if (hit_right) {
+        return metal::uint3(left + 1u, 0u, 1u);
+    }
+    return metal::uint3(0u, 0u, 0u);
+}
+
+metal::float3 bvh_transform(
+    type_3 m,
+    metal::float3 p_1,
+    float w
+) {
+    metal::float4 h = metal::float4(p_1, w);
+    return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
+}
+
+Hit bvh_trace(
+    metal::float3 origin_3,
+    metal::float3 direction,
+    float t_max_in,
+    bool any_hit,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    Hit hit = {};
+    type_11 top_stack = {};
+    uint top = 0u;
+    uint s = {};
+    bool local_14 = {};
+    uint k = {};
+    type_11 stack = {};
+    uint size = {};
+    uint s_1 = {};
+    bool local_15 = {};
+    uint j = {};
+    hit = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    uint _e13 = bvh_params.instance_count;
+    if (_e13 == 0u) {
+        Hit _e16 = hit;
+        return _e16;
+    }
+    metal::float3 _e17 = bvh_safe_direction(direction);
+    metal::float3 world_inv = metal::float3(1.0) / _e17;
+    uint _e27 = bvh_params.tlas_root;
+    top_stack.inner[0] = _e27;
+    top = 1u;
+    uint2 loop_bound = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound == uint2(0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        uint _e29 = top;
+        if (_e29 > 0u) {
+        } else {
+            break;
+        }
+        {
+            uint _e32 = top;
+            top = _e32 - 1u;
+            uint _e36 = top;
+            uint _e38 = top_stack.inner[metal::min(unsigned(_e36), 63u)];
+            BvhNode node = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            float _e44 = hit.t;
+            float _e45 = bvh_slab(node.lo, node.hi, origin_3, world_inv, _e44);
+            if (_e45 < 0.0) {
+                continue;
+            }
+            if (node.count == 0u) {
+                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right = bvh_nodes[metal::min(unsigned(node.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e64 = hit.t;
+                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
+                float _e69 = hit.t;
+                float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
+                metal::uint3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                s = 0u;
+                uint2 loop_bound_1 = uint2(4294967295u);
+                bool loop_init = true;
+                while(true) {
+                    if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+                    loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+                    if (!loop_init) {
+                        uint _e92 = s;
+                        s = _e92 + 1u;
+                    }
+                    loop_init = false;
+                    uint _e75 = s;
+                    if (_e75 < _e72.z) {
+                        uint _e80 = top;
+                        local_14 = _e80 < BVH_STACK;
+                    } else {
+                        local_14 = false;
+                    }
+                    bool _e84 = local_14;
+                    if (_e84) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e85 = top;
+                        uint _e87 = s;
+                        top_stack.inner[metal::min(unsigned(_e85), 63u)] = _e72[metal::min(unsigned(_e87), 2u)];
+                        uint _e89 = top;
+                        top = _e89 + 1u;
+                    }
+                }
+                continue;
+            }
+            k = 0u;
+            uint2 loop_bound_2 = uint2(4294967295u);
+            bool loop_init_1 = true;
+            while(true) {
+                if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+                if (!loop_init_1) {
+                    uint _e228 = k;
+                    k = _e228 + 1u;
+                }
+                loop_init_1 = false;
+                uint _e97 = k;
+                if (_e97 < node.count) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e101 = k;
+                    uint instance_index = node.left_or_first + _e101;
+                    BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
+                    metal::float3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
+                    metal::float3 _e112 = bvh_safe_direction(_e111);
+                    metal::float3 inv = metal::float3(1.0) / _e112;
+                    metal::float3 _e116 = bvh_safe_direction(_e111);
+                    Shear _e117 = bvh_shear(_e116);
+                    stack = type_11 {};
+                    size = 1u;
+                    stack.inner[0] = instance.blas_root;
+                    uint2 loop_bound_3 = uint2(4294967295u);
+                    while(true) {
+                        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                        uint _e124 = size;
+                        if (_e124 > 0u) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e127 = size;
+                            size = _e127 - 1u;
+                            uint _e131 = size;
+                            uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
+                            BvhNode n_4 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e139 = hit.t;
+                            float _e140 = bvh_slab(n_4.lo, n_4.hi, _e108, inv, _e139);
+                            if (_e140 < 0.0) {
+                                continue;
+                            }
+                            if (n_4.count == 0u) {
+                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_4.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_4.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                float _e159 = hit.t;
+                                float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
+                                float _e164 = hit.t;
+                                float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
+                                metal::uint3 _e167 = bvh_push_order(n_4.left_or_first, _e160, _e165);
+                                s_1 = 0u;
+                                uint2 loop_bound_4 = uint2(4294967295u);
+                                bool loop_init_2 = true;
+                                while(true) {
+                                    if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                                    loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                                    if (!loop_init_2) {
+                                        uint _e187 = s_1;
+                                        s_1 = _e187 + 1u;
+                                    }
+                                    loop_init_2 = false;
+                                    uint _e170 = s_1;
+                                    if (_e170 < _e167.z) {
+                                        uint _e175 = size;
+                                        local_15 = _e175 < BVH_STACK;
+                                    } else {
+                                        local_15 = false;
+                                    }
+                                    bool _e179 = local_15;
+                                    if (_e179) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e180 = size;
+                                        uint _e182 = s_1;
+                                        stack.inner[metal::min(unsigned(_e180), 63u)] = _e167[metal::min(unsigned(_e182), 2u)];
+                                        uint _e184 = size;
+                                        size = _e184 + 1u;
+                                    }
+                                }
+                                continue;
+                            }
+                            j = 0u;
+                            uint2 loop_bound_5 = uint2(4294967295u);
+                            bool loop_init_3 = true;
+                            while(true) {
+                                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+                                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+                                if (!loop_init_3) {
+                                    uint _e225 = j;
+                                    j = _e225 + 1u;
+                                }
+                                loop_init_3 = false;
+                                uint _e192 = j;
+                                if (_e192 < n_4.count) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e196 = j;
+                                    uint index = n_4.left_or_first + _e196;
+                                    BvhTriangle tri = bvh_triangles[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                    float _e205 = hit.t;
+                                    metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
+                                    if (_e206.x > 0.0) {
+                                        metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
+                                        hit = Hit {_e206.x, index, _e206.y, _e206.z, metal::dot(normal, _e111) < 0.0, {}, instance_index};
+                                        if (any_hit) {
+                                            Hit _e224 = hit;
+                                            return _e224;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e231 = hit;
+    return _e231;
+}
+
+metal::float3 bvh_hit_normal(
+    Hit hit_1,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_1.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
+    type_3 m_1 = bvh_instances[metal::min(unsigned(hit_1.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
+    metal::float3 n_5 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_5.x) + (m_1.inner[1].x * n_5.y)) + (m_1.inner[2].x * n_5.z), ((m_1.inner[0].y * n_5.x) + (m_1.inner[1].y * n_5.y)) + (m_1.inner[2].y * n_5.z), ((m_1.inner[0].z * n_5.x) + (m_1.inner[1].z * n_5.y)) + (m_1.inner[2].z * n_5.z));
+    return metal::normalize(world);
+}
+
+bool f32_is_finite(
+    float x
+) {
+    return (as_type<uint>(x) & F32_EXPONENT) != F32_EXPONENT;
+}
+
+bool f32_all_finite3_(
+    metal::float3 v
+) {
+    bool local_16 = {};
+    bool local_17 = {};
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_16 = _e6;
+    } else {
+        local_16 = false;
+    }
+    bool _e8 = local_16;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_17 = _e12;
+    } else {
+        local_17 = false;
+    }
+    bool _e14 = local_17;
+    return _e14;
+}
+
+float f32_flush_subnormal(
+    float x_1
+) {
+    uint bits = as_type<uint>(x_1);
+    return ((bits & F32_EXPONENT) == 0u) ? as_type<float>(bits & F32_SIGN) : x_1;
+}
+
+metal::float3 f32_flush_subnormal3_(
+    metal::float3 v_1
+) {
+    float _e2 = f32_flush_subnormal(v_1.x);
+    float _e4 = f32_flush_subnormal(v_1.y);
+    float _e6 = f32_flush_subnormal(v_1.z);
+    return metal::float3(_e2, _e4, _e6);
+}
+
+metal::float2 oct_sign_not_zero(
+    metal::float2 v_2
+) {
+    return metal::select(metal::float2(-1.0), metal::float2(1.0), v_2 >= metal::float2(0.0));
+}
+
+metal::float2 oct_encode(
+    metal::float3 direction_1
+) {
+    metal::float3 d_2 = {};
+    float l1_ = {};
+    metal::float3 _e1 = f32_flush_subnormal3_(direction_1);
+    d_2 = _e1;
+    metal::float3 _e3 = d_2;
+    bool _e4 = f32_all_finite3_(_e3);
+    if (!(_e4)) {
+        return metal::float2(0.0);
+    }
+    float _e9 = d_2.x;
+    float _e12 = d_2.y;
+    float _e16 = d_2.z;
+    l1_ = (metal::abs(_e9) + metal::abs(_e12)) + metal::abs(_e16);
+    float _e20 = l1_;
+    if (_e20 == 0.0) {
+        return metal::float2(0.0);
+    }
+    float _e25 = l1_;
+    bool _e26 = f32_is_finite(_e25);
+    if (!(_e26)) {
+        metal::float3 _e28 = d_2;
+        d_2 = _e28 * 0.00000000000000000005421011;
+        float _e32 = d_2.x;
+        float _e35 = d_2.y;
+        float _e39 = d_2.z;
+        l1_ = (metal::abs(_e32) + metal::abs(_e35)) + metal::abs(_e39);
+    }
+    metal::float3 _e42 = d_2;
+    float _e44 = l1_;
+    metal::float2 p_6 = _e42.xy / metal::float2(_e44);
+    float _e48 = d_2.z;
+    if (_e48 < 0.0) {
+        metal::float2 _e56 = oct_sign_not_zero(p_6);
+        return (metal::float2(1.0) - metal::abs(p_6.yx)) * _e56;
+    }
+    return p_6;
+}
+
+metal::float3 decode_f32_(
+    metal::uint3 w_1
+) {
+    return as_type<metal::float3>(w_1);
+}
+
+metal::float3 decode_f16_(
+    metal::uint2 w_2
+) {
+    return metal::float3(float2(as_type<half2>(w_2.x)), float2(as_type<half2>(w_2.y)).x);
+}
+
+float ufloat_to_f32_(
+    uint w_3,
+    uint mantissa_bits
+) {
+    uint exponent = w_3 >> mantissa_bits;
+    uint mantissa = w_3 & ((1u << mantissa_bits) - 1u);
+    if (exponent == 0u) {
+        return static_cast<float>(mantissa) * as_type<float>((113u - mantissa_bits) << 23u);
+    }
+    if (exponent == 31u) {
+        return as_type<float>(1191182336u | (((1u << mantissa_bits) - 1u) << (23u - mantissa_bits)));
+    }
+    return as_type<float>(((exponent + 112u) << 23u) | (mantissa << (23u - mantissa_bits)));
+}
+
+metal::float3 decode_r11g11b10f(
+    uint w_4
+) {
+    float _e4 = ufloat_to_f32_(w_4 & 2047u, 6u);
+    float _e10 = ufloat_to_f32_((w_4 >> 11u) & 2047u, 6u);
+    float _e14 = ufloat_to_f32_(w_4 >> 22u, 5u);
+    return metal::float3(_e4, _e10, _e14);
+}
+
+metal::float3 decode_rgb9e5_(
+    uint w_5
+) {
+    float scale = as_type<float>(((w_5 >> 27u) + 103u) << 23u);
+    return metal::float3(static_cast<float>(w_5 & 511u), static_cast<float>((w_5 >> 9u) & 511u), static_cast<float>((w_5 >> 18u) & 511u)) * scale;
+}
+
+uint encoding_words(
+    uint encoding
+) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+metal::float3 decode_words(
+    uint encoding_1,
+    metal::uint3 w_6
+) {
+    switch(encoding_1) {
+        case 0u: {
+            metal::float3 _e2 = decode_f32_(w_6);
+            return _e2;
+        }
+        case 1u: {
+            metal::float3 _e4 = decode_f16_(w_6.xy);
+            return _e4;
+        }
+        case 2u: {
+            metal::float3 _e6 = decode_r11g11b10f(w_6.x);
+            return _e6;
+        }
+        default: {
+            metal::float3 _e8 = decode_rgb9e5_(w_6.x);
+            return _e8;
+        }
+    }
+}
+
+uint volume_probe_count(
+    constant VolumeParams& volume
+) {
+    uint _e3 = volume.counts[0];
+    uint _e7 = volume.counts[1];
+    uint _e12 = volume.counts[2];
+    return (_e3 * _e7) * _e12;
+}
+
+uint naga_div(uint lhs, uint rhs) {
+    return lhs / metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_index3_(
+    uint probe_1,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_1 = volume.counts;
+    return metal::uint3(naga_mod(probe_1, c_1.x), naga_mod(naga_div(probe_1, c_1.x), c_1.y), naga_div(probe_1, c_1.x * c_1.y));
+}
+
+metal::float3 volume_probe_position(
+    uint probe_2,
+    constant VolumeParams& volume
+) {
+    metal::float3 _e3 = volume.origin;
+    metal::float3 _e6 = volume.spacing;
+    metal::uint3 _e7 = volume_probe_index3_(probe_2, volume);
+    return _e3 + (_e6 * static_cast<metal::float3>(_e7));
+}
+
+uint atlas_texel(
+    uint probe_3,
+    uint res,
+    metal::uint2 t,
+    constant VolumeParams& volume
+) {
+    uint tile = res + 2u;
+    metal::uint3 _e5 = volume_probe_index3_(probe_3, volume);
+    uint _e10 = volume.counts[0];
+    uint column = _e5.x + (_e10 * _e5.z);
+    uint _e17 = volume.counts[0];
+    uint _e22 = volume.counts[2];
+    uint width = (tile * _e17) * _e22;
+    return ((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x;
+}
+
+uint distance_words(
+    uint encoding_2
+) {
+    return (encoding_2 == ENCODING_F32_) ? 2u : 1u;
+}
+
+metal::float3 read_irradiance_texel(
+    uint probe_4,
+    metal::uint2 t_1,
+    constant VolumeParams& volume,
+    device type_14 const& irradiance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::uint3 w_7 = metal::uint3(0u);
+    uint k_1 = 0u;
+    uint _e4 = volume.irradiance_encoding;
+    uint _e5 = encoding_words(_e4);
+    uint _e8 = volume.irradiance_res;
+    uint _e9 = atlas_texel(probe_4, _e8, t_1, volume);
+    uint base = _e9 * _e5;
+    uint2 loop_bound_6 = uint2(4294967295u);
+    bool loop_init_4 = true;
+    while(true) {
+        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        if (!loop_init_4) {
+            uint _e25 = k_1;
+            k_1 = _e25 + 1u;
+        }
+        loop_init_4 = false;
+        uint _e16 = k_1;
+        if (_e16 < _e5) {
+        } else {
+            break;
+        }
+        {
+            uint _e18 = k_1;
+            uint _e21 = k_1;
+            uint _e24 = irradiance_atlas[metal::min(unsigned(base + _e21), (_buffer_sizes.size5 - 0 - 4) / 4)];
+            w_7[metal::min(unsigned(_e18), 2u)] = _e24;
+        }
+    }
+    uint _e30 = volume.irradiance_encoding;
+    metal::uint3 _e31 = w_7;
+    metal::float3 _e32 = decode_words(_e30, _e31);
+    return _e32;
+}
+
+metal::float2 read_distance_texel(
+    uint probe_5,
+    metal::uint2 t_2,
+    constant VolumeParams& volume,
+    device type_14 const& distance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e4 = volume.distance_encoding;
+    uint _e5 = distance_words(_e4);
+    uint _e8 = volume.distance_res;
+    uint _e9 = atlas_texel(probe_5, _e8, t_2, volume);
+    uint base_1 = _e9 * _e5;
+    if (_e5 == 2u) {
+        uint _e15 = distance_atlas[metal::min(unsigned(base_1), (_buffer_sizes.size6 - 0 - 4) / 4)];
+        uint _e21 = distance_atlas[metal::min(unsigned(base_1 + 1u), (_buffer_sizes.size6 - 0 - 4) / 4)];
+        return metal::float2(as_type<float>(_e15), as_type<float>(_e21));
+    }
+    uint _e26 = distance_atlas[metal::min(unsigned(base_1), (_buffer_sizes.size6 - 0 - 4) / 4)];
+    return float2(as_type<half2>(_e26));
+}
+
+metal::float2 tile_position(
+    metal::float3 d_3,
+    uint res_1
+) {
+    metal::float2 _e2 = oct_encode(d_3);
+    return metal::clamp(((_e2 * 0.5) + metal::float2(0.5)) * static_cast<float>(res_1), metal::float2(0.0), metal::float2(static_cast<float>(res_1))) + metal::float2(0.5);
+}
+
+metal::uint2 naga_f2u32(metal::float2 value) {
+    return static_cast<metal::uint2>(metal::clamp(value, 0.0, 4294967000.0));
+}
+
+metal::float3 bilinear_irradiance(
+    uint probe_6,
+    metal::float3 d_4,
+    constant VolumeParams& volume,
+    device type_14 const& irradiance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e4 = volume.irradiance_res;
+    metal::float2 _e5 = tile_position(d_4, _e4);
+    metal::uint2 i_1 = naga_f2u32(metal::floor(_e5));
+    metal::float2 f = _e5 - metal::floor(_e5);
+    metal::float3 _e10 = read_irradiance_texel(probe_6, i_1, volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e15 = read_irradiance_texel(probe_6, i_1 + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e20 = read_irradiance_texel(probe_6, i_1 + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e25 = read_irradiance_texel(probe_6, i_1 + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    return metal::mix(metal::mix(_e10, _e15, f.x), metal::mix(_e20, _e25, f.x), f.y);
+}
+
+metal::float2 bilinear_distance(
+    uint probe_7,
+    metal::float3 d_5,
+    constant VolumeParams& volume,
+    device type_14 const& distance_atlas,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e4 = volume.distance_res;
+    metal::float2 _e5 = tile_position(d_5, _e4);
+    metal::uint2 i_2 = naga_f2u32(metal::floor(_e5));
+    metal::float2 f_1 = _e5 - metal::floor(_e5);
+    metal::float2 _e10 = read_distance_texel(probe_7, i_2, volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e15 = read_distance_texel(probe_7, i_2 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e20 = read_distance_texel(probe_7, i_2 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e25 = read_distance_texel(probe_7, i_2 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
+    return metal::mix(metal::mix(_e10, _e15, f_1.x), metal::mix(_e20, _e25, f_1.x), f_1.y);
+}
+
+metal::float3 ddgi_biased_position(
+    metal::float3 p_2,
+    metal::float3 n,
+    metal::float3 v_3,
+    constant VolumeParams& volume
+) {
+    uint _e5 = volume.bias_mode;
+    if (_e5 == 0u) {
+        metal::float3 s_2 = volume.spacing;
+        float min_spacing = metal::min(s_2.x, metal::min(s_2.y, s_2.z));
+        float _e25 = volume.self_shadow_bias;
+        return p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
+    }
+    float _e31 = volume.normal_bias;
+    float _e36 = volume.view_bias;
+    return (p_2 + (n * _e31)) + (v_3 * _e36);
+}
+
+metal::uint3 naga_f2u32(metal::float3 value) {
+    return static_cast<metal::uint3>(metal::clamp(value, 0.0, 4294967000.0));
+}
+
+metal::float3 ddgi_irradiance(
+    metal::float3 p_3,
+    metal::float3 n_1,
+    metal::float3 v_4,
+    constant VolumeParams& volume,
+    device type_14 const& irradiance_atlas,
+    device type_14 const& distance_atlas,
+    device type_14 const& probe_states,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::float3 sum = metal::float3(0.0);
+    float weight_sum = 0.0;
+    metal::float3 plain_sum = metal::float3(0.0);
+    uint corner = 0u;
+    float trilinear = {};
+    float weight = {};
+    bool local_18 = {};
+    metal::float3 encoded = {};
+    metal::float3 _e3 = ddgi_biased_position(p_3, n_1, v_4, volume);
+    metal::uint3 _e6 = volume.counts;
+    metal::float3 last = static_cast<metal::float3>(metal::max(as_type<metal::int3>(as_type<metal::uint3>(static_cast<metal::int3>(_e6)) - as_type<metal::uint3>(metal::int3(2))), metal::int3(0)));
+    metal::float3 _e17 = volume.origin;
+    metal::float3 _e21 = volume.spacing;
+    metal::float3 grid = (_e3 - _e17) / _e21;
+    metal::float3 base_2 = metal::clamp(metal::floor(grid), metal::float3(0.0), last);
+    metal::float3 alpha = metal::clamp(grid - base_2, metal::float3(0.0), metal::float3(1.0));
+    uint2 loop_bound_7 = uint2(4294967295u);
+    bool loop_init_5 = true;
+    while(true) {
+        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+        if (!loop_init_5) {
+            uint _e187 = corner;
+            corner = _e187 + 1u;
+        }
+        loop_init_5 = false;
+        uint _e43 = corner;
+        if (_e43 < 8u) {
+        } else {
+            break;
+        }
+        {
+            uint _e46 = corner;
+            uint _e49 = corner;
+            uint _e54 = corner;
+            metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
+            metal::uint3 _e62 = volume.counts;
+            metal::uint3 index_1 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e71 = volume.counts[0];
+            uint _e76 = volume.counts[1];
+            uint probe_8 = index_1.x + (_e71 * (index_1.y + (_e76 * index_1.z)));
+            metal::float3 _e84 = volume.origin;
+            metal::float3 _e87 = volume.spacing;
+            metal::float3 probe_pos = _e84 + (_e87 * static_cast<metal::float3>(index_1));
+            metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
+            trilinear = (tri3_.x * tri3_.y) * tri3_.z;
+            uint _e106 = probe_states[metal::min(unsigned(probe_8), (_buffer_sizes.size7 - 0 - 4) / 4)];
+            if (_e106 != PROBE_ACTIVE) {
+                trilinear = 0.0;
+            }
+            metal::float3 _e110 = bilinear_irradiance(probe_8, n_1, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e111 = plain_sum;
+            float _e112 = trilinear;
+            plain_sum = _e111 + (_e110 * _e112);
+            metal::float3 to_probe = probe_pos - p_3;
+            float to_probe_len = metal::length(to_probe);
+            weight = 1.0;
+            if (to_probe_len > 0.0) {
+                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_1) + 1.0) * 0.5;
+                weight = (wrap * wrap) + 0.2;
+            }
+            metal::float3 from_probe = _e3 - probe_pos;
+            float r = metal::length(from_probe);
+            if (r > 0.0) {
+                uint _e139 = volume.visibility;
+                local_18 = _e139 != 0u;
+            } else {
+                local_18 = false;
+            }
+            bool _e143 = local_18;
+            if (_e143) {
+                metal::float2 _e146 = bilinear_distance(probe_8, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e146.x;
+                if (r > mean) {
+                    float variance = metal::abs(_e146.y - (mean * mean));
+                    float excess = r - mean;
+                    float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
+                    float _e159 = weight;
+                    weight = _e159 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                }
+            }
+            float _e165 = weight;
+            if (_e165 < 0.2) {
+                float _e168 = weight;
+                float _e169 = weight;
+                float _e171 = weight;
+                weight = ((_e168 * _e169) * _e171) * 25.0;
+            }
+            float _e175 = weight;
+            float _e178 = trilinear;
+            weight = metal::max(_e175, 0.000001) * _e178;
+            metal::float3 _e180 = sum;
+            float _e181 = weight;
+            sum = _e180 + (_e110 * _e181);
+            float _e184 = weight_sum;
+            float _e185 = weight;
+            weight_sum = _e184 + _e185;
+        }
+    }
+    metal::float3 _e190 = plain_sum;
+    encoded = _e190;
+    float _e192 = weight_sum;
+    if (_e192 > 0.00000000000000000001) {
+        metal::float3 _e195 = sum;
+        float _e196 = weight_sum;
+        encoded = _e195 / metal::float3(_e196);
+    }
+    metal::float3 _e199 = encoded;
+    float _e205 = volume.gamma;
+    return metal::pow(metal::max(_e199, metal::float3(0.0)), metal::float3(_e205));
+}
+
+metal::float3 sky_radiance(
+    metal::float3 direction_2,
+    constant ShadeParams& shade_params
+) {
+    uint _e3 = shade_params.sky_gradient;
+    if (_e3 == 0u) {
+        metal::float3 _e8 = shade_params.sky_zenith;
+        return _e8;
+    }
+    float t_4 = metal::clamp(direction_2.y, 0.0, 1.0);
+    metal::float3 _e15 = shade_params.sky_horizon;
+    metal::float3 _e18 = shade_params.sky_zenith;
+    metal::float3 _e21 = shade_params.sky_horizon;
+    return _e15 + ((_e18 - _e21) * t_4);
+}
+
+metal::int3 naga_f2i32(metal::float3 value) {
+    return static_cast<metal::int3>(metal::clamp(value, -2147483600.0, 2147483500.0));
+}
+
+metal::int3 naga_neg(metal::int3 val) {
+    return as_type<metal::int3>(-as_type<metal::uint3>(val));
+}
+
+metal::float3 offset_ray_origin(
+    metal::float3 p_4,
+    metal::float3 n_2
+) {
+    metal::int3 steps = naga_f2i32(256.0 * n_2);
+    metal::float3 moved = as_type<metal::float3>(as_type<metal::int3>(as_type<metal::uint3>(as_type<metal::int3>(p_4)) + as_type<metal::uint3>(metal::select(steps, naga_neg(steps), p_4 < metal::float3(0.0)))));
+    return metal::select(moved, p_4 + (n_2 * 0.000015258789), metal::abs(p_4) < metal::float3(0.03125));
+}
+
+float range_window(
+    float distance,
+    float range
+) {
+    float x_2 = distance / range;
+    float w_8 = metal::clamp(1.0 - (((x_2 * x_2) * x_2) * x_2), 0.0, 1.0);
+    return w_8 * w_8;
+}
+
+float spot_cone(
+    float cos_angle,
+    float cos_outer,
+    float cos_inner
+) {
+    if (cos_inner <= cos_outer) {
+        return (cos_angle >= cos_outer) ? 1.0 : 0.0;
+    }
+    float t_5 = metal::clamp((cos_angle - cos_outer) / (cos_inner - cos_outer), 0.0, 1.0);
+    return (t_5 * t_5) * (3.0 - (2.0 * t_5));
+}
+
+metal::float3 direct_irradiance(
+    metal::float3 p_5,
+    metal::float3 n_3,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    device type_16 const& shade_lights,
+    constant ShadeParams& shade_params,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::float3 total = metal::float3(0.0);
+    uint i = 0u;
+    bool local_19 = {};
+    bool local_20 = {};
+    float cone = {};
+    bool local_21 = {};
+    metal::float3 _e2 = offset_ray_origin(p_5, n_3);
+    uint2 loop_bound_8 = uint2(4294967295u);
+    bool loop_init_6 = true;
+    while(true) {
+        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+        if (!loop_init_6) {
+            uint _e91 = i;
+            i = _e91 + 1u;
+        }
+        loop_init_6 = false;
+        uint _e8 = i;
+        uint _e11 = shade_params.light_count;
+        if (_e8 < _e11) {
+        } else {
+            break;
+        }
+        {
+            uint _e14 = i;
+            ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size9 - 0 - 64) / 64)];
+            if (light.kind == LIGHT_SUN) {
+                metal::float3 l = -(light.vector);
+                float cos_n = metal::dot(n_3, l);
+                if (cos_n > 0.0) {
+                    Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+                    local_19 = _e29.triangle == BVH_NO_HIT;
+                } else {
+                    local_19 = false;
+                }
+                bool _e34 = local_19;
+                if (_e34) {
+                    metal::float3 _e35 = total;
+                    total = _e35 + (light.power * cos_n);
+                }
+                continue;
+            }
+            metal::float3 to_light = light.vector - _e2;
+            float distance2_ = metal::dot(to_light, to_light);
+            float distance_1 = metal::sqrt(distance2_);
+            if (!((distance_1 == 0.0))) {
+                local_20 = distance_1 >= light.range;
+            } else {
+                local_20 = true;
+            }
+            bool _e51 = local_20;
+            if (_e51) {
+                continue;
+            }
+            metal::float3 l_1 = to_light / metal::float3(distance_1);
+            float cos_n_1 = metal::dot(n_3, l_1);
+            if (cos_n_1 <= 0.0) {
+                continue;
+            }
+            cone = 1.0;
+            if (light.kind == LIGHT_SPOT) {
+                float _e67 = spot_cone(metal::dot(-(l_1), light.spot_direction), light.cos_outer, light.cos_inner);
+                cone = _e67;
+            }
+            float _e68 = cone;
+            if (_e68 > 0.0) {
+                Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+                local_21 = _e75.triangle == BVH_NO_HIT;
+            } else {
+                local_21 = false;
+            }
+            bool _e80 = local_21;
+            if (_e80) {
+                metal::float3 _e81 = total;
+                float _e83 = cone;
+                float _e86 = range_window(distance_1, light.range);
+                total = _e81 + (light.power * (((cos_n_1 * _e83) * _e86) / distance2_));
+            }
+        }
+    }
+    metal::float3 _e94 = total;
+    return _e94;
+}
+
+float sphere_hit(
+    metal::float3 origin_4,
+    metal::float3 d_6,
+    metal::float3 centre,
+    float radius
+) {
+    metal::float3 oc = origin_4 - centre;
+    float b_1 = metal::dot(oc, d_6);
+    metal::float3 h_1 = oc - (b_1 * d_6);
+    float disc = (radius * radius) - metal::dot(h_1, h_1);
+    if (disc < 0.0) {
+        return -1.0;
+    }
+    float t_6 = -(b_1) - metal::sqrt(disc);
+    return (t_6 > 0.0) ? t_6 : -1.0;
+}
+
+uint tone_map(
+    metal::float3 radiance_1,
+    constant Camera& camera
+) {
+    float _e3 = camera.exposure;
+    metal::float3 x_3 = metal::max(radiance_1 * _e3, metal::float3(0.0));
+    metal::float3 y = x_3 / (metal::float3(1.0) + x_3);
+    metal::float3 srgb = metal::select((1.055 * metal::pow(y, metal::float3(0.41666666))) - metal::float3(0.055), 12.92 * y, y <= metal::float3(0.0031308));
+    metal::uint3 q_1 = naga_f2u32((metal::clamp(srgb, metal::float3(0.0), metal::float3(1.0)) * 255.0) + metal::float3(0.5));
+    return ((q_1.x | (q_1.y << 8u)) | (q_1.z << 16u)) | 4278190080u;
+}
+
+struct main_Input {
+};
+[[max_total_threads_per_threadgroup(64)]] kernel void main_(
+  metal::uint3 gid [[thread_position_in_grid]]
+, metal::uint3 groups [[threadgroups_per_grid]]
+, constant BvhParams& bvh_params [[buffer(3)]]
+, device type_4 const& bvh_nodes [[buffer(4)]]
+, device type_5 const& bvh_triangles [[buffer(5)]]
+, device type_6 const& bvh_instances [[buffer(6)]]
+, constant VolumeParams& volume [[buffer(10)]]
+, device type_14 const& irradiance_atlas [[buffer(11)]]
+, device type_14 const& distance_atlas [[buffer(12)]]
+, device type_14 const& probe_states [[buffer(13)]]
+, device type_15 const& shade_materials [[buffer(7)]]
+, device type_16 const& shade_lights [[buffer(8)]]
+, constant ShadeParams& shade_params [[buffer(9)]]
+, device type_17& hdr_out [[buffer(0)]]
+, device type_14& ldr_out [[buffer(1)]]
+, constant Camera& camera [[buffer(2)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(14)]]
+) {
+    bool local = {};
+    bool local_1 = {};
+    metal::float3 origin = {};
+    bool local_2 = {};
+    metal::float3 radiance = metal::float3(0.0);
+    uint id = {};
+    metal::float3 e = {};
+    float nearest = {};
+    uint probe = 0u;
+    bool local_3 = {};
+    uint i_3 = gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE);
+    uint _e11 = camera.width;
+    uint _e14 = camera.height;
+    if (!((i_3 >= (_e11 * _e14)))) {
+        local = i_3 >= (1 + (_buffer_sizes.size11 - 0 - 16) / 16);
+    } else {
+        local = true;
+    }
+    bool _e24 = local;
+    if (!(_e24)) {
+        local_1 = i_3 >= (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
+    } else {
+        local_1 = true;
+    }
+    bool _e32 = local_1;
+    if (_e32) {
+        return;
+    }
+    uint _e35 = camera.width;
+    float px = static_cast<float>(naga_mod(i_3, _e35)) + 0.5;
+    uint _e42 = camera.width;
+    float py = static_cast<float>(naga_div(i_3, _e42)) + 0.5;
+    uint _e51 = camera.width;
+    float u = ((2.0 * px) / static_cast<float>(_e51)) - 1.0;
+    uint _e60 = camera.height;
+    float v_5 = 1.0 - ((2.0 * py) / static_cast<float>(_e60));
+    metal::float3 _e67 = camera.forward;
+    metal::float3 _e70 = camera.right;
+    metal::float3 _e75 = camera.up;
+    metal::float3 d_7 = metal::normalize((_e67 + (u * _e70)) + (v_5 * _e75));
+    metal::float3 _e81 = camera.origin;
+    origin = _e81;
+    metal::float3 _e85 = camera.clip_normal;
+    metal::float3 _e86 = origin;
+    float _e90 = camera.clip_offset;
+    float above = metal::dot(_e85, _e86) - _e90;
+    metal::float3 _e94 = camera.clip_normal;
+    float toward = metal::dot(_e94, d_7);
+    if (above > 0.0) {
+        local_2 = toward < 0.0;
+    } else {
+        local_2 = false;
+    }
+    bool _e103 = local_2;
+    if (_e103) {
+        metal::float3 _e104 = origin;
+        origin = _e104 + (d_7 * (above / -(toward)));
+    }
+    metal::float3 _e109 = origin;
+    Hit _e112 = bvh_trace(_e109, d_7, 1000000000000000000000000000000.0, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    id = _e112.triangle;
+    if (_e112.triangle == BVH_NO_HIT) {
+        metal::float3 _e121 = sky_radiance(d_7, shade_params);
+        radiance = _e121;
+    } else {
+        if (_e112.front) {
+            metal::float3 _e123 = origin;
+            metal::float3 p_7 = _e123 + (d_7 * _e112.t);
+            metal::float3 _e127 = bvh_hit_normal(_e112, bvh_triangles, bvh_instances, _buffer_sizes);
+            uint _e133 = bvh_triangles[metal::min(unsigned(_e112.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
+            ShadeMaterial m_2 = shade_materials[metal::min(unsigned(_e133), (_buffer_sizes.size8 - 0 - 32) / 32)];
+            metal::float3 _e136 = direct_irradiance(p_7, _e127, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
+            e = _e136;
+            uint _e140 = camera.mode;
+            if (_e140 == MODE_FLAT) {
+                metal::float3 _e143 = e;
+                metal::float3 _e146 = camera.ambient;
+                e = _e143 + _e146;
+            } else {
+                uint _e150 = camera.mode;
+                if (_e150 == MODE_PROBES) {
+                    metal::float3 _e153 = e;
+                    metal::float3 _e155 = ddgi_irradiance(p_7, _e127, -(d_7), volume, irradiance_atlas, distance_atlas, probe_states, _buffer_sizes);
+                    e = _e153 + _e155;
+                }
+            }
+            metal::float3 _e161 = e;
+            radiance = m_2.emission + ((m_2.albedo * 0.31830987) * _e161);
+        }
+    }
+    float _e166 = camera.probe_radius;
+    if (_e166 > 0.0) {
+        nearest = (_e112.triangle != BVH_NO_HIT) ? _e112.t : 1000000000000000000000000000000.0;
+        uint2 loop_bound_9 = uint2(4294967295u);
+        bool loop_init_7 = true;
+        while(true) {
+            if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+            loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+            if (!loop_init_7) {
+                uint _e220 = probe;
+                probe = _e220 + 1u;
+            }
+            loop_init_7 = false;
+            uint _e178 = probe;
+            uint _e179 = volume_probe_count(volume);
+            if (_e178 < _e179) {
+            } else {
+                break;
+            }
+            {
+                uint _e182 = probe;
+                uint _e184 = probe_states[metal::min(unsigned(_e182), (_buffer_sizes.size7 - 0 - 4) / 4)];
+                if (_e184 != PROBE_ACTIVE) {
+                    continue;
+                }
+                uint _e187 = probe;
+                metal::float3 _e188 = volume_probe_position(_e187, volume);
+                metal::float3 _e189 = origin;
+                float _e192 = camera.probe_radius;
+                float _e193 = sphere_hit(_e189, d_7, _e188, _e192);
+                if (_e193 > 0.0) {
+                    float _e198 = nearest;
+                    local_3 = _e193 < _e198;
+                } else {
+                    local_3 = false;
+                }
+                bool _e201 = local_3;
+                if (_e201) {
+                    nearest = _e193;
+                    metal::float3 _e202 = origin;
+                    metal::float3 n_6 = metal::normalize((_e202 + (d_7 * _e193)) - _e188);
+                    uint _e207 = probe;
+                    metal::float3 _e208 = bilinear_irradiance(_e207, n_6, volume, irradiance_atlas, _buffer_sizes);
+                    float _e214 = volume.gamma;
+                    metal::float3 e_1 = metal::pow(metal::max(_e208, metal::float3(0.0)), metal::float3(_e214));
+                    radiance = e_1 * 0.31830987;
+                    id = PROBE_SPHERE;
+                }
+            }
+        }
+    }
+    metal::float3 _e225 = radiance;
+    uint _e226 = id;
+    hdr_out[metal::min(unsigned(i_3), (_buffer_sizes.size11 - 0 - 16) / 16)] = metal::float4(_e225, as_type<float>(_e226));
+    metal::float3 _e231 = radiance;
+    uint _e232 = tone_map(_e231, camera);
+    ldr_out[metal::min(unsigned(i_3), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e232;
+    return;
+}
