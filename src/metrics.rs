@@ -112,8 +112,19 @@ pub fn surface_points(scene: &Scene, count: usize, seed: u64) -> Vec<(V3, V3)> {
 }
 
 /// Up to `count` points in the air inside `lo..hi` (see `in_air`), each
-/// with a random unit normal.
-pub fn free_points(scene: &Scene, lo: V3, hi: V3, count: usize, seed: u64) -> Vec<(V3, V3)> {
+/// with a random unit normal along which nothing lies closer than
+/// `clearance`. A point stands for a small surface facing its normal: one
+/// that faced a wall from nearer than the sampling bias (about a quarter
+/// of the probe spacing) would be sampled from behind that wall, which no
+/// real surface is, so such points are dropped.
+pub fn free_points(
+    scene: &Scene,
+    lo: V3,
+    hi: V3,
+    count: usize,
+    seed: u64,
+    clearance: f32,
+) -> Vec<(V3, V3)> {
     let bvh = SceneBvh::build(scene);
     let mut rng = Lcg(seed ^ 0xf7ee);
     let mut out = Vec::new();
@@ -126,8 +137,10 @@ pub fn free_points(scene: &Scene, lo: V3, hi: V3, count: usize, seed: u64) -> Ve
         let z = 2.0 * rng.next_f32() - 1.0;
         let phi = std::f32::consts::TAU * rng.next_f32();
         let r = (1.0 - z * z).max(0.0).sqrt();
-        if in_air(&bvh, p) {
-            out.push((p, [r * phi.cos(), r * phi.sin(), z]));
+        let n = [r * phi.cos(), r * phi.sin(), z];
+        let clear = clearance <= 0.0 || rbvh::trace(&bvh, p, n, clearance, true).triangle == NO_HIT;
+        if clear && in_air(&bvh, p) {
+            out.push((p, n));
         }
     }
     out
@@ -320,7 +333,7 @@ mod tests {
         // Equal areas: each face gets about 100 (binomial sd ~9).
         let up = surface.iter().filter(|(_, n)| n[1] == 1.0).count();
         assert!((64..=136).contains(&up), "{up}");
-        let air = free_points(&scene, [-1.0; 3], [2.0; 3], 200, 2);
+        let air = free_points(&scene, [-1.0; 3], [2.0; 3], 200, 2, 0.0);
         assert!(air.len() > 150);
         for (p, n) in &air {
             assert!(
@@ -328,6 +341,17 @@ mod tests {
                 "{p:?} is inside the cube"
             );
             assert!((length(*n) - 1.0).abs() < 1e-5);
+        }
+        // With clearance, no point faces the cube from nearer than 0.5.
+        let bvh = SceneBvh::build(&scene);
+        let clear = free_points(&scene, [-1.0; 3], [2.0; 3], 200, 2, 0.5);
+        assert!(clear.len() > 100, "{}", clear.len());
+        for (p, n) in &clear {
+            assert_eq!(
+                rbvh::trace(&bvh, *p, *n, 0.5, true).triangle,
+                NO_HIT,
+                "{p:?} {n:?}"
+            );
         }
     }
 }

@@ -12,6 +12,9 @@ use crate::volume::{
     distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
 };
 
+mod render;
+pub use render::Image;
+
 /// Largest tile interior: blend's workgroup arrays hold 16 x 16 texels.
 pub const MAX_RES: u32 = 14;
 /// Rays per probe at most: spherical Fibonacci stays exact to 2^22, and a
@@ -218,6 +221,8 @@ pub struct ProbeVolume<B: Backend> {
     blend_irradiance: Kernel<B>,
     blend_distance: Kernel<B>,
     gather: Kernel<B>,
+    /// Built on the first [`ProbeVolume::render`].
+    camera: Option<Kernel<B>>,
     params_buffer: B::Buffer,
     rays: B::Buffer,
     irradiance: B::Buffer,
@@ -340,6 +345,7 @@ impl<B: Backend> ProbeVolume<B> {
                 prepare,
             )?,
             gather: Kernel::new(backend, kernels::GATHER, &[], prepare)?,
+            camera: None,
             params_buffer: upload(
                 backend,
                 "volume params",

@@ -205,7 +205,9 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             let sampled = if o.points.starts_with("surface") {
                 surface_points(&scene, n, 1)
             } else {
-                free_points(&scene, lo, hi, n, 1)
+                // Facing nothing nearer than half a cell: see free_points.
+                let clearance = 0.5 * grid.spacing.iter().copied().fold(f32::MAX, f32::min);
+                free_points(&scene, lo, hi, n, 1, clearance)
             };
             let list = sampled
                 .iter()

@@ -7,7 +7,7 @@
 //!   bench sweep           speed against error vs the ground truth (release build)
 //!   eval --scene S --points P.json   converged irradiance at points, as JSON
 //!   test                  install/check tools, then the whole suite
-//!   demo                  the main job (arrives with the demo issue)
+//!   demo                  the main job: converged pictures and a report
 //!   scene info <target>   a built-in scene's or a glTF file's contents
 
 mod bench;
@@ -15,6 +15,9 @@ mod bench_anchor;
 mod bench_kernels;
 mod bench_scaling;
 mod conform;
+mod demo;
+mod demo_images;
+mod demo_report;
 mod embree;
 mod eval;
 mod scene;
@@ -34,7 +37,7 @@ fn main() -> ExitCode {
         Some("bench") => bench::run(&rest),
         Some("eval") => eval::run(&rest),
         Some("test") => tools::test(),
-        Some("demo") => demo(),
+        Some("demo") => demo::run(),
         Some("scene") => scene::run(&rest),
         _ => {
             eprintln!(
@@ -51,16 +54,6 @@ fn main() -> ExitCode {
             ExitCode::FAILURE
         }
     }
-}
-
-fn demo() -> Result<(), String> {
-    tools::ensure_packages()?;
-    println!(
-        "ddgi demo: the rendered comparison (direct, flat ambient, classic probes, DDGI, \
-         path-traced truth) arrives with the demo issue. What runs today: \
-         `cargo xtask conform` (every kernel on every backend) and `cargo xtask translate`."
-    );
-    conform::run()
 }
 
 /// The workspace root (xtask lives one level below it).

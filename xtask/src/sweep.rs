@@ -1,4 +1,4 @@
-//! `cargo xtask bench sweep [--quick] [--time-on all|none|B,B..]`: speed
+//! `cargo xtask bench sweep [--quick] [--scene S] [--time-on all|none|B,..]`: speed
 //! against error. On cornell, two_rooms and a small maze it varies rays per
 //! probe, probe spacing, encodings, hysteresis and visibility one at a time
 //! from a base setting, converges each volume, and measures against the
@@ -9,8 +9,10 @@
 //! timestamps on every backend named by --time-on (default all present).
 //!
 //! Writes target/ddgi/sweep.json, sweep.md (a table), sweep.png and
-//! sweep.svg (time against error, Pareto front per scene), and prints the
-//! Pareto fronts. A benchmark: nothing here asserts.
+//! sweep.svg (time against error, Pareto front per scene), the base
+//! setting's per-point values (sweep-<scene>-base-points.json), and prints
+//! the Pareto fronts. `--scene NAME` (repeatable) limits the scenes. A
+//! benchmark: nothing here asserts.
 
 use crate::sweep_plot;
 use ddgi::backend::Backend;
@@ -61,6 +63,9 @@ impl Case {
         let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
         let (lo, hi) = scene.bounds().ok_or("no geometry")?;
         let mut points = surface_points(&scene, 96, 11);
+        // Air points face nothing nearer than half the base spacing (twice
+        // the sampling bias): see metrics::free_points.
+        let clearance = 0.5 * spacings[0];
         let mut rooms = None;
         if name == "two_rooms" {
             // Only points inside the rooms: the building's outside is lit by
@@ -70,8 +75,8 @@ impl Case {
             let closed = ([h, 0.0, 0.0], [4.0 + h, 3.0, 4.0]);
             let room = |p: [f32; 3]| inside(p, lit.0, lit.1) || inside(p, closed.0, closed.1);
             points.retain(|(p, _)| room(*p));
-            points.extend(free_points(&scene, lit.0, lit.1, 32, 12));
-            points.extend(free_points(&scene, closed.0, closed.1, 32, 13));
+            points.extend(free_points(&scene, lit.0, lit.1, 32, 12, clearance));
+            points.extend(free_points(&scene, closed.0, closed.1, 32, 13, clearance));
             let pick = |b: ([f32; 3], [f32; 3])| -> Vec<usize> {
                 (0..points.len())
                     .filter(|&i| inside(points[i].0, b.0, b.1))
@@ -79,7 +84,7 @@ impl Case {
             };
             rooms = Some((pick(closed), pick(lit)));
         } else {
-            points.extend(free_points(&scene, lo, hi, 32, 12));
+            points.extend(free_points(&scene, lo, hi, 32, 12, clearance));
         }
         let settings = TruthSettings {
             paths,
@@ -200,12 +205,17 @@ fn configs(case: &Case, quick: bool) -> Vec<Config> {
     out
 }
 
-/// Updates to converge from a dark volume: 1% of the start left at
-/// hysteresis h, within 32..160.
+/// Updates to converge from a dark volume: 0.1% of the start left at
+/// hysteresis h, within 48..200. Each update also adds a bounce, so closed
+/// rooms need the long end (two_rooms at 32 updates still read 17% low).
 fn updates_for(h: f32) -> u32 {
-    let n = (0.01f64.ln() / f64::from(h).ln()).ceil();
-    (n as u32).clamp(32, 160)
+    let n = (0.001f64.ln() / f64::from(h).ln()).ceil();
+    (n as u32).clamp(48, 200)
 }
+
+/// The convergence curve runs this many times longer, and its steady
+/// state is the mean of its last FLICKER_FRAMES updates.
+const CURVE_LENGTH: u32 = 3;
 
 /// The frames over which flicker is measured, after convergence.
 const FLICKER_FRAMES: usize = 8;
@@ -244,13 +254,21 @@ impl OnBackend for Converge<'_> {
         let at: Vec<_> = case.points.iter().map(|&(p, n)| (p, n, n)).collect();
         let updates = updates_for(config.settings.hysteresis);
         let mut curve = Vec::new();
-        for _ in 0..updates {
+        let mut irradiance = Vec::new();
+        let length = if self.curve {
+            CURVE_LENGTH * updates
+        } else {
+            updates
+        };
+        for update in 1..=length {
             volume.update(backend).map_err(err)?;
             if self.curve {
                 curve.push(mean_of(&volume.gather(backend, &at).map_err(err)?));
             }
+            if update == updates {
+                irradiance = volume.gather(backend, &at).map_err(err)?;
+            }
         }
-        let irradiance = volume.gather(backend, &at).map_err(err)?;
         let mut flicker_series = Vec::new();
         for _ in 0..FLICKER_FRAMES {
             volume.update(backend).map_err(err)?;
@@ -355,17 +373,22 @@ struct Report {
 struct Options {
     quick: bool,
     time_on: Vec<Target>,
+    scenes: Vec<String>,
 }
 
 fn parse(args: &[&str]) -> Result<Options, String> {
     let mut o = Options {
         quick: false,
         time_on: Target::ALL.to_vec(),
+        scenes: Vec::new(),
     };
     let mut it = args.iter();
     while let Some(flag) = it.next() {
         match *flag {
             "--quick" => o.quick = true,
+            "--scene" => o
+                .scenes
+                .push(it.next().ok_or("--scene needs a name")?.to_string()),
             "--time-on" => {
                 let list = it.next().ok_or("--time-on needs a value")?;
                 o.time_on = match *list {
@@ -418,16 +441,21 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         .collect();
     let paths = if o.quick { 512 } else { 2048 };
     eprintln!("ground truth: {paths} paths per point ...");
-    let cases = vec![
-        Case::new("cornell", builtin::cornell(), [0.09, 0.14, 0.046], paths)?,
-        Case::new(
+    let all: [(&'static str, fn() -> Scene, [f32; 3]); 3] = [
+        ("cornell", builtin::cornell, [0.09, 0.14, 0.046]),
+        (
             "two_rooms",
-            builtin::two_rooms(builtin::TWO_ROOMS_WALL),
+            || builtin::two_rooms(builtin::TWO_ROOMS_WALL),
             [0.7, 1.0, 0.5],
-            paths,
-        )?,
-        Case::new("maze", builtin::maze(2_000), [2.0, 3.0, 1.5], paths)?,
+        ),
+        ("maze", || builtin::maze(2_000), [2.0, 3.0, 1.5]),
     ];
+    let mut cases = Vec::new();
+    for (name, scene, spacings) in all {
+        if o.scenes.is_empty() || o.scenes.iter().any(|s| s == name) {
+            cases.push(Case::new(name, scene(), spacings, paths)?);
+        }
+    }
     let mut rows = Vec::new();
     let mut convergence = Vec::new();
     let mut truth_leak = None;
@@ -477,7 +505,9 @@ pub fn run(args: &[&str]) -> Result<(), String> {
                 })
                 .map_err(|e| e.to_string())??;
             if is_base {
-                let steady = mean_of(&done.irradiance);
+                dump_points(case, &done.irradiance)?;
+                let tail = &done.curve[done.curve.len().saturating_sub(FLICKER_FRAMES)..];
+                let steady = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
                 convergence.push((
                     case.name.to_string(),
                     updates_to_converge(&done.curve, steady, 0.05),
@@ -564,6 +594,30 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
     println!("wrote {}/sweep.{{json,md,png,svg}}", dir.display());
     Ok(())
+}
+
+/// The base setting's values at every point, for a closer look.
+fn dump_points(case: &Case, probes: &[[f32; 3]]) -> Result<(), String> {
+    let points: Vec<_> = case
+        .points
+        .iter()
+        .enumerate()
+        .map(|(i, (p, n))| {
+            serde_json::json!({
+                "p": p, "n": n, "probes": probes[i], "direct": case.direct[i],
+                "truth": case.truth[i].mean, "truth_direct": case.truth[i].direct,
+                "se": case.truth[i].std_error,
+            })
+        })
+        .collect();
+    let dir = crate::root().join("target/ddgi");
+    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    let json = serde_json::to_string(&points).map_err(|e| e.to_string())?;
+    std::fs::write(
+        dir.join(format!("sweep-{}-base-points.json", case.name)),
+        json,
+    )
+    .map_err(|e| e.to_string())
 }
 
 fn markdown(report: &Report) -> String {

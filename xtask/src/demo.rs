@@ -1,0 +1,352 @@
+//! `cargo xtask demo`: the main job. Converges cornell and two_rooms on the
+//! default backend and writes, per scene, the original talk's comparison
+//! image by image: direct light only, flat ambient, classic probes (no
+//! visibility), DDGI, and the path-traced ground truth; next to them a
+//! probe visualisation, difference images against the truth, and an
+//! index.html with the timings and errors. Output: target/ddgi/demo/.
+
+use crate::demo_images::{difference, write_png, Picture};
+use crate::demo_report::{write_index, SceneReport, Shot};
+use ddgi::backend::Backend;
+use ddgi::bvh::SceneBvh;
+use ddgi::camera::{CameraParams, Indirect};
+use ddgi::metrics::surface_points;
+use ddgi::probe_volume::ProbeVolume;
+use ddgi::reference::bvh::{self as rbvh, NO_HIT};
+use ddgi::reference::camera::{primary_ray, tone_map};
+use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
+use ddgi::scene::{builtin, Scene};
+use ddgi::volume::{ProbeGrid, VolumeSettings};
+use ddgi_conformance::{OnBackend, Target};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::Path;
+use std::time::Instant;
+
+/// The backend a newcomer's machine most likely has.
+pub const DEFAULT_BACKEND: Target = Target::WgpuVulkanWgsl;
+const UPDATES: u32 = 64;
+
+/// One scene of the demo: what to converge and where to look from.
+struct Setup {
+    name: &'static str,
+    scene: Scene,
+    probes: [u32; 3],
+    camera: CameraParams,
+    truth_paths: u32,
+    /// two_rooms: the x that splits the lit room (x < split) from the closed one.
+    split_x: Option<f32>,
+}
+
+fn setups(width: u32) -> Result<Vec<Setup>, String> {
+    let valid = |s: Scene| s.validate().map(|(s, _)| s).map_err(|e| e.to_string());
+    let cornell = CameraParams::look_at(
+        [0.278, 0.273, -0.8],
+        [0.278, 0.273, 0.28],
+        [0.0, 1.0, 0.0],
+        40.0,
+        width,
+        width * 3 / 4,
+    )
+    .ok_or("cornell camera")?;
+    // From above, with the roof cut away at y = 2.9: both rooms at once.
+    let rooms = CameraParams::look_at(
+        [0.0, 10.0, 2.0],
+        [0.0, 0.0, 2.0],
+        [0.0, 0.0, 1.0],
+        50.0,
+        width,
+        width / 2,
+    )
+    .ok_or("two_rooms camera")?
+    .with_clip([0.0, 1.0, 0.0], 2.9);
+    Ok(vec![
+        Setup {
+            name: "cornell",
+            scene: valid(builtin::cornell())?,
+            probes: [6, 6, 6],
+            camera: CameraParams {
+                exposure: 1.5,
+                ..cornell
+            },
+            truth_paths: 48,
+            split_x: None,
+        },
+        Setup {
+            name: "two_rooms",
+            scene: valid(builtin::two_rooms(builtin::TWO_ROOMS_WALL))?,
+            // About 1.1 m apart: game-like spacing, wider than the wall.
+            probes: [8, 4, 4],
+            camera: CameraParams {
+                exposure: 3.0,
+                ..rooms
+            },
+            truth_paths: 24,
+            split_x: Some(0.0),
+        },
+    ])
+}
+
+struct Converged {
+    pictures: Vec<(&'static str, Picture)>,
+    update_ms: Option<f64>,
+    camera_ms: Option<f64>,
+}
+
+struct Run<'a> {
+    setup: &'a Setup,
+    bar: &'a ProgressBar,
+}
+
+fn settings(visibility: bool) -> VolumeSettings {
+    VolumeSettings {
+        rays_per_probe: 256,
+        hysteresis: 0.9,
+        visibility,
+        ..Default::default()
+    }
+}
+
+impl OnBackend for Run<'_> {
+    type Output = Result<Converged, String>;
+    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+        let s = self.setup;
+        let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
+        let (lo, hi) = s.scene.bounds().ok_or("no geometry")?;
+        let grid = ProbeGrid::cell_centres(lo, hi, s.probes);
+        let mut ddgi = ProbeVolume::new(backend, &s.scene, grid, settings(true)).map_err(err)?;
+        let mut classic =
+            ProbeVolume::new(backend, &s.scene, grid, settings(false)).map_err(err)?;
+        let mut update_ns = Vec::new();
+        for _ in 0..UPDATES {
+            let t = ddgi.update(backend).map_err(err)?;
+            if let (Some(a), Some(b), Some(c)) =
+                (t.trace_ns, t.blend_irradiance_ns, t.blend_distance_ns)
+            {
+                update_ns.push(a + b + c);
+            }
+            classic.update(backend).map_err(err)?;
+            self.bar.inc(1);
+        }
+        // Flat ambient: the mean of what the probes see on the surfaces,
+        // what a hand-tuned constant would aim for.
+        let at: Vec<_> = surface_points(&s.scene, 2048, 5)
+            .into_iter()
+            .map(|(p, n)| (p, n, n))
+            .collect();
+        let gathered = ddgi.gather(backend, &at).map_err(err)?;
+        let n = gathered.len().max(1) as f32;
+        let ambient: [f32; 3] =
+            std::array::from_fn(|c| gathered.iter().map(|e| e[c]).sum::<f32>() / n);
+        let cam = s.camera;
+        let spacing = grid.spacing.iter().copied().fold(f32::MAX, f32::min);
+        let shots = [
+            ("direct", false, cam.with_indirect(Indirect::None)),
+            ("flat", false, cam.with_indirect(Indirect::Flat(ambient))),
+            ("classic", true, cam.with_indirect(Indirect::Probes)),
+            ("ddgi", false, cam.with_indirect(Indirect::Probes)),
+            (
+                "probes",
+                false,
+                CameraParams {
+                    probe_radius: 0.12 * spacing,
+                    ..cam.with_indirect(Indirect::Probes)
+                },
+            ),
+        ];
+        let mut pictures = Vec::new();
+        let mut camera_ns = None;
+        for (name, use_classic, camera) in shots {
+            let volume = if use_classic { &mut classic } else { &mut ddgi };
+            let image = volume.render(backend, &camera).map_err(err)?;
+            camera_ns = camera_ns.or(image.device_ns);
+            pictures.push((name, Picture::from_image(&image)));
+            self.bar.inc(1);
+        }
+        update_ns.sort_by(f64::total_cmp);
+        Ok(Converged {
+            pictures,
+            update_ms: update_ns.get(update_ns.len() / 2).map(|t| t / 1e6),
+            camera_ms: camera_ns.map(|t| t / 1e6),
+        })
+    }
+}
+
+/// The ground truth, pixel by pixel: emission + albedo / pi x the path
+/// traced irradiance at the visible point (the sky where nothing is hit).
+fn truth_picture(setup: &Setup) -> Picture {
+    let cam = &setup.camera;
+    let bvh = SceneBvh::build(&setup.scene);
+    let tracer = PathTracer::new(&setup.scene);
+    let mut radiance = vec![[0.0f32; 3]; cam.pixel_count()];
+    let mut ids = vec![NO_HIT; cam.pixel_count()];
+    let mut hit_x = vec![f32::NAN; cam.pixel_count()];
+    let mut visible = Vec::new();
+    let mut owners = Vec::new();
+    for (i, out) in radiance.iter_mut().enumerate() {
+        let (origin, d) = primary_ray(cam, i as u32);
+        let hit = rbvh::trace(&bvh, origin, d, 1e30, false);
+        ids[i] = hit.triangle;
+        if hit.triangle == NO_HIT {
+            *out = setup.scene.sky.radiance(d);
+        } else if hit.front {
+            let p = std::array::from_fn(|k| origin[k] + d[k] * hit.t);
+            hit_x[i] = p[0];
+            visible.push((p, rbvh::hit_normal(&bvh, &hit)));
+            owners.push((i, hit.triangle));
+        }
+    }
+    let settings = TruthSettings {
+        paths: setup.truth_paths,
+        ..Default::default()
+    };
+    let estimates = tracer.irradiance_at(&visible, &settings);
+    for ((i, triangle), e) in owners.iter().zip(&estimates) {
+        let m = &setup.scene.materials[bvh.triangles[*triangle as usize].material as usize];
+        radiance[*i] = std::array::from_fn(|c| {
+            m.emission[c] + m.albedo[c] / std::f32::consts::PI * e.mean[c] as f32
+        });
+    }
+    let rgba8 = radiance
+        .iter()
+        .map(|l| tone_map(*l, cam.exposure))
+        .collect();
+    Picture {
+        width: cam.width,
+        height: cam.height,
+        radiance,
+        ids,
+        rgba8,
+        hit_x,
+    }
+}
+
+pub fn run() -> Result<(), String> {
+    crate::tools::ensure_packages()?;
+    let started = Instant::now();
+    let out = crate::root().join("target/ddgi/demo");
+    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    let info = DEFAULT_BACKEND.probe().map_err(|e| e.to_string())?;
+    println!(
+        "ddgi demo on {} ({}): writing {}",
+        info.backend,
+        info.device,
+        out.display()
+    );
+    let setups = setups(320)?;
+    let bar = ProgressBar::new(setups.len() as u64 * (u64::from(UPDATES) + 5));
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{msg:>24} [{bar:40}] {pos}/{len} updates and images, {elapsed}",
+        )
+        .map_err(|e| e.to_string())?
+        .progress_chars("=> "),
+    );
+    let mut reports = Vec::new();
+    for setup in &setups {
+        bar.set_message(format!("{}: converging", setup.name));
+        let converged = DEFAULT_BACKEND
+            .open(Run { setup, bar: &bar })
+            .map_err(|e| e.to_string())??;
+        bar.set_message(format!("{}: path tracing", setup.name));
+        let truth_start = Instant::now();
+        let truth = truth_picture(setup);
+        let truth_seconds = truth_start.elapsed().as_secs_f64();
+        let mut shots = Vec::new();
+        let mut save = |file: String,
+                        picture: &Picture,
+                        caption: &str,
+                        error: Option<f64>,
+                        leak: Option<f64>| {
+            write_png(&out.join(&file), picture)?;
+            shots.push(Shot {
+                file,
+                caption: caption.into(),
+                relative_rmse: error,
+                leak_ratio: leak,
+            });
+            Ok::<(), String>(())
+        };
+        let leak = |p: &Picture| setup.split_x.map(|x| p.leak_ratio_with(&truth, x));
+        let captions = [
+            ("direct", "direct light only"),
+            ("flat", "direct + flat ambient (the probes' mean)"),
+            ("classic", "classic probes (no visibility)"),
+            ("ddgi", "DDGI"),
+        ];
+        for (key, caption) in captions {
+            let picture = converged
+                .pictures
+                .iter()
+                .find(|(k, _)| *k == key)
+                .map(|(_, p)| p)
+                .ok_or("missing picture")?;
+            let error = picture.relative_rmse(&truth);
+            save(
+                format!("{}-{key}.png", setup.name),
+                picture,
+                caption,
+                Some(error),
+                leak(picture),
+            )?;
+        }
+        save(
+            format!("{}-truth.png", setup.name),
+            &truth,
+            &format!(
+                "path-traced ground truth ({} paths per pixel)",
+                setup.truth_paths
+            ),
+            None,
+            leak(&truth),
+        )?;
+        if let Some((_, probes)) = converged.pictures.iter().find(|(k, _)| *k == "probes") {
+            save(
+                format!("{}-probes.png", setup.name),
+                probes,
+                "DDGI with its probes as spheres",
+                None,
+                None,
+            )?;
+        }
+        for key in ["classic", "ddgi"] {
+            if let Some((_, p)) = converged.pictures.iter().find(|(k, _)| *k == key) {
+                let diff = difference(p, &truth);
+                save(
+                    format!("{}-{key}-diff.png", setup.name),
+                    &diff,
+                    &format!("|{key} - truth| (black 0, white = the truth's brightest)"),
+                    None,
+                    None,
+                )?;
+            }
+        }
+        reports.push(SceneReport {
+            name: setup.name.into(),
+            probes: setup.probes,
+            updates: UPDATES,
+            update_ms: converged.update_ms,
+            camera_ms: converged.camera_ms,
+            truth_seconds,
+            shots,
+        });
+    }
+    bar.finish_with_message("done");
+    let seconds = started.elapsed().as_secs_f64();
+    write_index(&out.join("index.html"), &info, &reports, seconds)?;
+    for r in &reports {
+        for s in &r.shots {
+            let error = s.relative_rmse.map_or(String::new(), |e| {
+                format!("  relative RMSE vs truth {e:.3}")
+            });
+            let leak = s
+                .leak_ratio
+                .map_or(String::new(), |l| format!("  leak ratio {l:.4}"));
+            println!("  {:<28}{error}{leak}", s.file);
+        }
+    }
+    println!(
+        "wrote {} in {seconds:.0} s",
+        Path::new(&out).join("index.html").display()
+    );
+    Ok(())
+}

@@ -1,0 +1,110 @@
+//! The demo's pictures: radiance with what each pixel shows, their PNGs,
+//! difference images, and the numbers read off them.
+
+use ddgi::probe_volume::Image;
+use ddgi::reference::camera::PROBE_SPHERE;
+use std::path::Path;
+
+pub struct Picture {
+    pub width: u32,
+    pub height: u32,
+    pub radiance: Vec<[f32; 3]>,
+    /// The triangle each pixel shows (u32::MAX: sky; PROBE_SPHERE).
+    pub ids: Vec<u32>,
+    pub rgba8: Vec<u32>,
+    /// World x of each pixel's visible point (NaN where none); only the
+    /// CPU-traced truth fills it, and the others share its rays.
+    pub hit_x: Vec<f32>,
+}
+
+impl Picture {
+    pub fn from_image(image: &Image) -> Self {
+        Self {
+            width: image.width,
+            height: image.height,
+            radiance: image.hdr.iter().map(|p| [p[0], p[1], p[2]]).collect(),
+            ids: image.hdr.iter().map(|p| p[3].to_bits()).collect(),
+            rgba8: image.rgba8.clone(),
+            hit_x: Vec::new(),
+        }
+    }
+
+    /// sqrt(sum |L - T|^2 / sum |T|^2) over the pixels where both show the
+    /// same surface (edge ties and probe spheres left out).
+    pub fn relative_rmse(&self, truth: &Picture) -> f64 {
+        let (mut num, mut den) = (0.0f64, 0.0f64);
+        for i in 0..self.radiance.len().min(truth.radiance.len()) {
+            if self.ids[i] != truth.ids[i] || self.ids[i] == PROBE_SPHERE {
+                continue;
+            }
+            for c in 0..3 {
+                let (l, t) = (
+                    f64::from(self.radiance[i][c]),
+                    f64::from(truth.radiance[i][c]),
+                );
+                num += (l - t) * (l - t);
+                den += t * t;
+            }
+        }
+        (num / den.max(f64::MIN_POSITIVE)).sqrt()
+    }
+
+    /// Mean radiance of the pixels showing x > split over those showing
+    /// x < split (positions from `reference`, which traced the same rays).
+    pub fn leak_ratio_with(&self, reference: &Picture, split: f32) -> f64 {
+        let (mut closed, mut lit) = ((0.0f64, 0usize), (0.0f64, 0usize));
+        for (i, x) in reference.hit_x.iter().enumerate() {
+            if x.is_nan() || self.ids.get(i) != reference.ids.get(i) {
+                continue;
+            }
+            let l = self.radiance[i].iter().map(|&c| f64::from(c)).sum::<f64>() / 3.0;
+            let side = if *x > split { &mut closed } else { &mut lit };
+            side.0 += l;
+            side.1 += 1;
+        }
+        (closed.0 / closed.1.max(1) as f64) / (lit.0 / lit.1.max(1) as f64)
+    }
+}
+
+/// |picture - truth| per pixel (channel mean), white at the truth's 99th
+/// percentile of brightness.
+pub fn difference(picture: &Picture, truth: &Picture) -> Picture {
+    let mean = |l: &[f32; 3]| (l[0] + l[1] + l[2]) / 3.0;
+    let mut levels: Vec<f32> = truth.radiance.iter().map(mean).collect();
+    levels.sort_by(f32::total_cmp);
+    let white = levels
+        .get(levels.len() * 99 / 100)
+        .copied()
+        .unwrap_or(1.0)
+        .max(1e-6);
+    let radiance: Vec<[f32; 3]> = picture
+        .radiance
+        .iter()
+        .zip(&truth.radiance)
+        .map(|(a, b)| [(mean(a) - mean(b)).abs(); 3])
+        .collect();
+    let rgba8 = radiance
+        .iter()
+        .map(|d| {
+            let v = ((d[0] / white).clamp(0.0, 1.0) * 255.0 + 0.5) as u32;
+            v | (v << 8) | (v << 16) | (255 << 24)
+        })
+        .collect();
+    Picture {
+        width: picture.width,
+        height: picture.height,
+        radiance,
+        ids: picture.ids.clone(),
+        rgba8,
+        hit_x: Vec::new(),
+    }
+}
+
+pub fn write_png(path: &Path, picture: &Picture) -> Result<(), String> {
+    let bytes: Vec<u8> = picture.rgba8.iter().flat_map(|p| p.to_le_bytes()).collect();
+    let image = image::RgbaImage::from_raw(picture.width, picture.height, bytes)
+        .ok_or("picture size does not match its pixels")?;
+    image
+        .save(path)
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
