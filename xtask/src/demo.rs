@@ -50,10 +50,10 @@ fn setups(width: u32) -> Result<Vec<Setup>, String> {
     .ok_or("cornell camera")?;
     // From above, with the roof cut away at y = 2.9: both rooms at once.
     let rooms = CameraParams::look_at(
-        [0.0, 10.0, 2.0],
-        [0.0, 0.0, 2.0],
+        [0.0, 8.0, 2.2],
+        [0.0, 0.0, 2.2],
         [0.0, 0.0, 1.0],
-        50.0,
+        34.0,
         width,
         width / 2,
     )
@@ -68,14 +68,15 @@ fn setups(width: u32) -> Result<Vec<Setup>, String> {
                 exposure: 1.5,
                 ..cornell
             },
-            truth_paths: 48,
+            truth_paths: 192,
             split_x: None,
         },
         Setup {
             name: "two_rooms",
             scene: valid(builtin::two_rooms(builtin::TWO_ROOMS_WALL))?,
-            // About 1.1 m apart: game-like spacing, wider than the wall.
-            probes: [8, 4, 4],
+            // About 2.15 m apart, as games space them (DESIGN.md: 2-3 m):
+            // cells straddle the 0.2 m wall, so classic probes leak.
+            probes: [4, 2, 2],
             camera: CameraParams {
                 exposure: 3.0,
                 ..rooms
