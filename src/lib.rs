@@ -4,6 +4,9 @@
 //! This crate holds no GPU API: the kernel toolchain, the backend seam, and
 //! the CPU twin of every kernel ([`reference`]).
 
+// Library code returns errors instead of panicking; tests may unwrap.
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
+
 pub mod backend;
 pub mod bvh;
 pub mod kernels;

@@ -97,6 +97,10 @@ fn main() {
                     let name = format!("[{}/{device}] {}", target.name(), case.name());
                     trials.push(Trial::test(name, move || trial(target, case)));
                 }
+                let name = format!("[{}/{device}] determinism", target.name());
+                trials.push(Trial::test(name, move || {
+                    ddgi_conformance::determinism::check(target).map_err(Failed::from)
+                }));
                 let name = format!("[{}/{device}] timestamps", target.name());
                 trials.push(Trial::test(name, move || {
                     let outcome = target.open(Timestamps).map_err(|e| e.to_string())?;
@@ -111,8 +115,9 @@ fn main() {
             }
             Err(e) => {
                 eprintln!("skipped: every {} test: {e}", target.name());
-                for case in CaseId::ALL {
-                    let name = format!("[{}/missing] {}", target.name(), case.name());
+                let names = CaseId::ALL.iter().map(|c| c.name()).chain(["determinism"]);
+                for case in names {
+                    let name = format!("[{}/missing] {case}", target.name());
                     trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
                 }
             }

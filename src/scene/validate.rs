@@ -26,6 +26,18 @@ pub enum SceneError {
         vertex: usize,
         value: [f32; 3],
     },
+    /// A vertex within the limit in object space that an instance's
+    /// transform carries beyond it (world position in f64, which cannot
+    /// overflow).
+    #[error(
+        "instance {instance}: vertex {vertex} of mesh {mesh} lands at {value:?}, beyond {MAX_COORDINATE} m"
+    )]
+    HugeWorldCoordinate {
+        instance: usize,
+        mesh: u32,
+        vertex: usize,
+        value: [f64; 3],
+    },
     #[error("mesh {mesh}: triangle {triangle} uses vertex {index}, but there are {vertex_count}")]
     IndexOutOfRange {
         mesh: usize,
@@ -105,6 +117,14 @@ fn determinant(m: &[[f32; 4]; 3]) -> f64 {
     e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
         - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
         + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
+}
+
+/// An affine transform applied in f64: finite for any finite f32 input.
+fn world_f64(m: &[[f32; 4]; 3], p: [f32; 3]) -> [f64; 3] {
+    std::array::from_fn(|r| {
+        let e = |c: usize| f64::from(m[r][c]);
+        e(0) * f64::from(p[0]) + e(1) * f64::from(p[1]) + e(2) * f64::from(p[2]) + e(3)
+    })
 }
 
 impl Scene {
@@ -202,6 +222,21 @@ impl Scene {
                     value: t,
                 });
             }
+            let positions = self
+                .meshes
+                .get(instance.mesh as usize)
+                .map_or(&[][..], |m| &m.positions[..]);
+            for (vertex, p) in positions.iter().enumerate() {
+                let w = world_f64(&t, *p);
+                if w.iter().any(|c| c.abs() > f64::from(MAX_COORDINATE)) {
+                    return Err(SceneError::HugeWorldCoordinate {
+                        instance: i,
+                        mesh: instance.mesh,
+                        vertex,
+                        value: w,
+                    });
+                }
+            }
         }
         for (i, light) in self.lights.iter().enumerate() {
             let bad = |what, value| {
@@ -234,7 +269,8 @@ impl Scene {
                     range,
                     ..
                 } => {
-                    if !finite3(position) {
+                    let huge = position.iter().any(|c| c.abs() > MAX_COORDINATE);
+                    if !finite3(position) || huge {
                         return bad("position", position);
                     }
                     if !non_negative3(intensity) {
@@ -337,6 +373,158 @@ mod tests {
         s.instances[0].transform[1][1] = 0.0;
         s.instances[0].transform[0][0] = 0.0;
         assert!(matches!(s.validate(), Err(SceneError::BadTransform { .. })));
+    }
+
+    /// What the first test leaves open, each error compared whole, so the
+    /// carried value and location must be right too.
+    #[test]
+    fn each_error_carries_the_offending_value() {
+        let check = |s: Scene, want: SceneError| assert_eq!(s.validate().unwrap_err(), want);
+        let mut s = one_triangle();
+        s.meshes[0].positions[0] = [0.0, f32::INFINITY, 0.0];
+        check(
+            s,
+            SceneError::NonFiniteVertex {
+                mesh: 0,
+                vertex: 0,
+                value: [0.0, f32::INFINITY, 0.0],
+            },
+        );
+        let mut s = one_triangle();
+        s.meshes[0].positions[1] = [-1.5e7, 0.0, 0.0];
+        check(
+            s,
+            SceneError::HugeCoordinate {
+                mesh: 0,
+                vertex: 1,
+                value: [-1.5e7, 0.0, 0.0],
+            },
+        );
+        // Object space is fine; a 1e7 translation puts vertex 1 (x = 1) past the limit.
+        let mut s = one_triangle();
+        s.instances[0].transform[0][3] = 1.0e7;
+        check(
+            s,
+            SceneError::HugeWorldCoordinate {
+                instance: 0,
+                mesh: 0,
+                vertex: 1,
+                value: [1.0e7 + 1.0, 0.0, 0.0],
+            },
+        );
+        // A huge scale in f32 would overflow to Inf; in f64 it is reported as is.
+        let mut s = one_triangle();
+        s.instances[0].transform[0][0] = 3e38;
+        s.instances[0].transform[1][1] = 3e38;
+        s.instances[0].transform[2][2] = 3e38;
+        check(
+            s,
+            SceneError::HugeWorldCoordinate {
+                instance: 0,
+                mesh: 0,
+                vertex: 1,
+                value: [f64::from(3e38f32), 0.0, 0.0],
+            },
+        );
+        let mut s = one_triangle();
+        s.meshes[0].triangles.clear();
+        s.meshes[0].materials.clear();
+        s.meshes[0].name = "floor".into();
+        check(
+            s,
+            SceneError::EmptyMesh {
+                mesh: 0,
+                name: "floor".into(),
+            },
+        );
+        let mut s = one_triangle();
+        s.meshes[0].materials.push(0);
+        check(
+            s,
+            SceneError::MaterialCount {
+                mesh: 0,
+                materials: 2,
+                triangles: 1,
+            },
+        );
+        let mut s = one_triangle();
+        s.meshes[0].materials[0] = 7;
+        check(
+            s,
+            SceneError::MaterialOutOfRange {
+                mesh: 0,
+                triangle: 0,
+                material: 7,
+                material_count: 1,
+            },
+        );
+        // u32::MAX as an index: no overflow on the way to the range check.
+        let mut s = one_triangle();
+        s.meshes[0].triangles[0][1] = u32::MAX;
+        check(
+            s,
+            SceneError::IndexOutOfRange {
+                mesh: 0,
+                triangle: 0,
+                index: u32::MAX,
+                vertex_count: 3,
+            },
+        );
+        let mut s = one_triangle();
+        s.instances[0].mesh = 4;
+        check(
+            s,
+            SceneError::InstanceMeshOutOfRange {
+                instance: 0,
+                mesh: 4,
+                mesh_count: 1,
+            },
+        );
+        let lit = |light: Light| {
+            let mut s = one_triangle();
+            s.lights.push(light);
+            s
+        };
+        let point = |position: [f32; 3], range: f32| Light::Point {
+            position,
+            intensity: [1.0; 3],
+            range,
+        };
+        let bad = |what, value| SceneError::BadLight {
+            light: 0,
+            what,
+            value,
+        };
+        let far = [0.0, 2e7, 0.0];
+        check(lit(point(far, 1.0)), bad("position", far));
+        let inf = [f32::NEG_INFINITY, 0.0, 0.0];
+        check(lit(point(inf, 1.0)), bad("position", inf));
+        check(lit(point([0.0; 3], 0.0)), bad("range", [0.0; 3]));
+        let sun = Light::Sun {
+            direction: [0.0; 3],
+            irradiance: [1.0; 3],
+        };
+        check(lit(sun), bad("direction", [0.0; 3]));
+        let spot = Light::Spot {
+            position: [0.0; 3],
+            direction: [0.0, -1.0, 0.0],
+            intensity: [1.0; 3],
+            range: 1.0,
+            inner_angle: 1.0,
+            outer_angle: 0.5,
+        };
+        check(lit(spot), bad("cone angles", [1.0, 0.5, 0.0]));
+        let mut s = one_triangle();
+        s.sky = Sky::Gradient {
+            zenith: [1.0; 3],
+            horizon: [0.0, f32::INFINITY, 0.0],
+        };
+        check(
+            s,
+            SceneError::BadSky {
+                value: [0.0, f32::INFINITY, 0.0],
+            },
+        );
     }
 
     #[test]

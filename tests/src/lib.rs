@@ -5,6 +5,7 @@
 
 pub mod cases;
 pub mod compare;
+pub mod determinism;
 pub mod targets;
 pub mod timing;
 

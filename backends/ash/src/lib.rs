@@ -1,6 +1,9 @@
 //! ddgi's [`Backend`] over raw Vulkan: ash for the API, gpu-allocator for
 //! memory, running the SPIR-V that ddgi's toolchain wrote.
 
+// Library code returns errors instead of panicking; tests may unwrap.
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
+
 mod context;
 
 pub use context::ExistingDevice;

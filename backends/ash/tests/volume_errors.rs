@@ -49,7 +49,25 @@ fn bad_volumes_are_refused_with_the_offending_value() {
                 ..ok
             }
         ),
-        Some(VolumeError::Rays(_))
+        Some(VolumeError::Rays(0x10_0000))
+    ));
+    // 2^16 x 2^16 probes x 1 ray: one thread more than u32 indices hold.
+    let tight = ProbeGrid {
+        spacing: [1e-4; 3],
+        ..grid([1 << 16, 1 << 16, 1])
+    };
+    assert!(matches!(
+        new(
+            tight,
+            VolumeSettings {
+                rays_per_probe: 1,
+                ..ok
+            }
+        ),
+        Some(VolumeError::Threads {
+            counts: [0x1_0000, 0x1_0000, 1],
+            rays: 1
+        })
     ));
     assert!(matches!(
         new(

@@ -4,6 +4,9 @@
 //! (wgpu's own naga translates it), [`KernelPath::Passthrough`] hands the
 //! driver what ddgi's toolchain wrote: SPIR-V on Vulkan, GLSL 450 on GL.
 
+// Library code returns errors instead of panicking; tests may unwrap.
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
+
 use ddgi::backend::{
     check_buffer_size, check_write, Backend, BackendError, BackendInfo, BufferKind, Pass,
 };
