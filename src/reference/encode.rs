@@ -251,4 +251,135 @@ mod tests {
             assert!((back[k] - c[k]).abs() <= 0.125, "{k}: {back:?}");
         }
     }
+
+    mod properties {
+        use super::super::*;
+        use proptest::prelude::*;
+
+        /// Any f32 bit pattern, or one of proptest's special-value-heavy floats
+        /// (NaN, +-Inf, subnormals, zeros), so the edges are hit often.
+        fn any_f32() -> impl Strategy<Value = f32> {
+            prop_oneof![any::<u32>().prop_map(f32::from_bits), proptest::num::f32::ANY]
+        }
+
+        /// Finite values across the formats' whole ranges: uniform in
+        /// log2 |x| from 2^-30 (below every format's smallest step) to 2^20
+        /// (past every format's largest value), either sign, and zero.
+        fn finite_f32() -> impl Strategy<Value = f32> {
+            prop_oneof![
+                (-30.0f64..20.0, any::<bool>()).prop_map(|(e, negative)| {
+                    let x = 2f64.powf(e) as f32;
+                    if negative { -x } else { x }
+                }),
+                Just(0.0f32),
+            ]
+        }
+
+        /// The binade exponent floor(log2 |x|) of a normal f32, read off its bits.
+        fn exponent(x: f32) -> i32 {
+            ((x.to_bits() >> 23) & 0xff) as i32 - 127
+        }
+
+        /// Half the spacing of a float format with `mantissa_bits` stored
+        /// bits and smallest normal exponent `min_exponent` (its subnormals
+        /// keep that spacing) at x: the most round-to-nearest can be off.
+        fn half_step(x: f32, mantissa_bits: i32, min_exponent: i32) -> f64 {
+            2f64.powi(exponent(x).max(min_exponent) - mantissa_bits - 1)
+        }
+
+        /// What the rules make of an input before quantising (kernels/
+        /// README.md): NaN -> 0, f32 subnormals -> 0, then into [lo, hi].
+        fn sanitised(x: f32, lo: f32, hi: f32) -> f32 {
+            if x.is_nan() || x.abs() < f32::MIN_POSITIVE {
+                0.0
+            } else {
+                x.clamp(lo, hi)
+            }
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(2000))]
+
+            /// Nothing ever decodes to NaN or Inf, whatever goes in.
+            #[test]
+            fn no_nan_or_inf_comes_out_of_any_encoding(c in [any_f32(), any_f32(), any_f32()]) {
+                for e in Encoding::ALL {
+                    let back = e.decode(&e.encode(c));
+                    prop_assert!(back.iter().all(|v| v.is_finite()), "{:?}: {:?} -> {:?}", e, c, back);
+                    let max = e.max_values();
+                    prop_assert!((0..3).all(|k| back[k].abs() <= max[k]), "{:?}: {:?} -> {:?}", e, c, back);
+                }
+            }
+
+            /// f32 keeps every normal finite value bit for bit; the rest
+            /// follow the documented rules.
+            #[test]
+            fn f32_is_exact(c in [any_f32(), any_f32(), any_f32()]) {
+                let back = decode_f32(encode_f32(c));
+                for k in 0..3 {
+                    let (x, y) = (c[k], back[k]);
+                    let want = if x.is_nan() {
+                        0.0
+                    } else if x.is_infinite() {
+                        f32::MAX.copysign(x)
+                    } else if x.abs() < f32::MIN_POSITIVE {
+                        0.0f32.copysign(x)
+                    } else {
+                        x
+                    };
+                    prop_assert_eq!(y.to_bits(), want.to_bits(), "{} -> {}", x, y);
+                }
+            }
+
+            /// f16: sign kept, magnitude within half a step of binary16 (10
+            /// mantissa bits, smallest normal exponent -14) after saturation
+            /// to +-65504.
+            #[test]
+            fn f16_is_within_half_a_step(c in [finite_f32(), finite_f32(), finite_f32()]) {
+                let back = decode_f16(encode_f16(c));
+                for k in 0..3 {
+                    let want = sanitised(c[k], -F16_MAX, F16_MAX);
+                    let error = (f64::from(back[k]) - f64::from(want)).abs();
+                    prop_assert!(error <= half_step(want, 10, -14), "{} -> {}", c[k], back[k]);
+                    prop_assert!(back[k] == 0.0 || back[k].signum() == want.signum(), "{} -> {}", c[k], back[k]);
+                }
+            }
+
+            /// R11G11B10F: negatives to 0, then within half a step of an
+            /// unsigned float with 6 (red, green) or 5 (blue) mantissa bits
+            /// and smallest normal exponent -14, after saturation to its max.
+            #[test]
+            fn r11g11b10f_is_within_half_a_step(c in [finite_f32(), finite_f32(), finite_f32()]) {
+                let back = decode_r11g11b10f(encode_r11g11b10f(c));
+                let max = Encoding::R11G11B10F.max_values();
+                for (k, bits) in [6, 6, 5].into_iter().enumerate() {
+                    let want = sanitised(c[k], 0.0, max[k]);
+                    let error = (f64::from(back[k]) - f64::from(want)).abs();
+                    prop_assert!(error <= half_step(want, bits, -14), "{} -> {}", c[k], back[k]);
+                }
+            }
+
+            /// RGB9E5: negatives to 0 and saturation to 65408, then every
+            /// channel within half a step of the shared exponent. The largest
+            /// channel m in [2^e, 2^(e+1)) gets a 9-bit mantissa of step
+            /// 2^(e-8), doubled when m's mantissa rounds up to 512; e is
+            /// clamped at -16 (the format's smallest exponent). So the error
+            /// is at most 2^(max(e, -16) - 8) in every channel.
+            #[test]
+            fn rgb9e5_is_within_half_a_shared_step(c in [finite_f32(), finite_f32(), finite_f32()]) {
+                let back = decode_rgb9e5(encode_rgb9e5(c));
+                let want = c.map(|x| sanitised(x, 0.0, 65408.0));
+                let largest = want[0].max(want[1]).max(want[2]);
+                let bound = if largest == 0.0 {
+                    0.0
+                } else {
+                    2f64.powi(exponent(largest).max(-16) - 8)
+                };
+                for k in 0..3 {
+                    let error = (f64::from(back[k]) - f64::from(want[k])).abs();
+                    prop_assert!(error <= bound, "{:?} -> {:?} (channel {})", c, back, k);
+                }
+            }
+        }
+    }
 }

@@ -109,4 +109,63 @@ mod tests {
             "{huge:?}"
         );
     }
+
+    mod properties {
+        use super::super::*;
+        use proptest::prelude::*;
+
+        /// Any f32 bit pattern, or one of proptest's special-value-heavy floats
+        /// (NaN, +-Inf, subnormals, zeros), so the edges are hit often.
+        fn any_f32() -> impl Strategy<Value = f32> {
+            prop_oneof![any::<u32>().prop_map(f32::from_bits), proptest::num::f32::ANY]
+        }
+
+        /// A unit direction: a point in the cube normalised in f64, so `d` is
+        /// unit to within an f32 rounding per component.
+        fn unit() -> impl Strategy<Value = [f32; 3]> {
+            [-1.0f64..1.0, -1.0f64..1.0, -1.0f64..1.0]
+                .prop_filter("away from the origin", |v| {
+                    v.iter().map(|c| c * c).sum::<f64>() > 1e-6
+                })
+                .prop_map(|v| {
+                    let n = v.iter().map(|c| c * c).sum::<f64>().sqrt();
+                    v.map(|c| (c / n) as f32)
+                })
+        }
+
+        proptest! {
+            #![proptest_config(ProptestConfig::with_cases(2000))]
+
+            /// Tolerance 4e-6 per component. Encode and decode take about 20
+            /// f32 operations on values of magnitude <= 1, each off by at most
+            /// half an ulp of 1 (6e-8): about 1.2e-6 in the L1-normalised
+            /// point. That point has L2 norm >= 1/sqrt(3), so `normalize`
+            /// scales its error by at most sqrt(3): about 2e-6, doubled for
+            /// margin. The unit-sphere sweep above meets the same bound.
+            #[test]
+            fn decode_inverts_encode_for_unit_directions(d in unit()) {
+                let back = decode(encode(d));
+                for k in 0..3 {
+                    prop_assert!((back[k] - d[k]).abs() <= 4e-6, "{:?} -> {:?}", d, back);
+                }
+            }
+
+            /// Any input at all: uv inside the square and finite, and the
+            /// decoded direction finite and of unit length (to 1e-6: a few
+            /// roundings in `normalize`).
+            #[test]
+            fn any_input_stays_in_the_square_and_decodes_to_a_unit_vector(
+                d in [any_f32(), any_f32(), any_f32()],
+                uv in [any_f32(), any_f32()],
+            ) {
+                let e = encode(d);
+                prop_assert!(e.iter().all(|c| c.is_finite() && c.abs() <= 1.0), "{:?} -> {:?}", d, e);
+                for back in [decode(e), decode(uv)] {
+                    prop_assert!(back.iter().all(|c| c.is_finite()), "{:?}", back);
+                    let length = back.iter().map(|c| c * c).sum::<f32>().sqrt();
+                    prop_assert!((length - 1.0).abs() <= 1e-6, "{:?}", back);
+                }
+            }
+        }
+    }
 }

@@ -274,3 +274,23 @@ fn bad_files_are_errors_not_panics() {
     let missing = Path::new("/nonexistent/scene.gltf");
     fails!(load(missing), GltfError::Io { path, .. } if path.as_path() == missing);
 }
+
+/// The fuzzer's seeds (fuzz/seeds/gltf) must import and validate, or the
+/// fuzzer would start from inputs that stop at the first error.
+#[test]
+fn fuzz_seeds_import_and_validate() {
+    for (name, bytes) in [
+        ("quad.gltf", &include_bytes!("../../../fuzz/seeds/gltf/quad.gltf")[..]),
+        ("quad.glb", &include_bytes!("../../../fuzz/seeds/gltf/quad.glb")[..]),
+    ] {
+        let Imported { scene, warnings } =
+            from_slice(bytes, None).unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert!(warnings.is_empty(), "{name}: {warnings:?}");
+        // Two nodes use the quad mesh; two lights; one material.
+        assert_eq!(scene.instances.len(), 2, "{name}");
+        assert_eq!(scene.lights.len(), 2, "{name}");
+        assert_eq!(scene.materials.len(), 1, "{name}");
+        let (scene, _) = scene.validate().unwrap_or_else(|e| panic!("{name}: {e}"));
+        assert_eq!(scene.triangle_count(), 4, "{name}");
+    }
+}
