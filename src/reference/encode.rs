@@ -259,7 +259,10 @@ mod tests {
         /// Any f32 bit pattern, or one of proptest's special-value-heavy floats
         /// (NaN, +-Inf, subnormals, zeros), so the edges are hit often.
         fn any_f32() -> impl Strategy<Value = f32> {
-            prop_oneof![any::<u32>().prop_map(f32::from_bits), proptest::num::f32::ANY]
+            prop_oneof![
+                any::<u32>().prop_map(f32::from_bits),
+                proptest::num::f32::ANY
+            ]
         }
 
         /// Finite values across the formats' whole ranges: uniform in
@@ -269,7 +272,11 @@ mod tests {
             prop_oneof![
                 (-30.0f64..20.0, any::<bool>()).prop_map(|(e, negative)| {
                     let x = 2f64.powf(e) as f32;
-                    if negative { -x } else { x }
+                    if negative {
+                        -x
+                    } else {
+                        x
+                    }
                 }),
                 Just(0.0f32),
             ]

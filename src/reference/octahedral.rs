@@ -117,7 +117,10 @@ mod tests {
         /// Any f32 bit pattern, or one of proptest's special-value-heavy floats
         /// (NaN, +-Inf, subnormals, zeros), so the edges are hit often.
         fn any_f32() -> impl Strategy<Value = f32> {
-            prop_oneof![any::<u32>().prop_map(f32::from_bits), proptest::num::f32::ANY]
+            prop_oneof![
+                any::<u32>().prop_map(f32::from_bits),
+                proptest::num::f32::ANY
+            ]
         }
 
         /// A unit direction: a point in the cube normalised in f64, so `d` is

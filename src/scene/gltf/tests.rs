@@ -280,8 +280,14 @@ fn bad_files_are_errors_not_panics() {
 #[test]
 fn fuzz_seeds_import_and_validate() {
     for (name, bytes) in [
-        ("quad.gltf", &include_bytes!("../../../fuzz/seeds/gltf/quad.gltf")[..]),
-        ("quad.glb", &include_bytes!("../../../fuzz/seeds/gltf/quad.glb")[..]),
+        (
+            "quad.gltf",
+            &include_bytes!("../../../fuzz/seeds/gltf/quad.gltf")[..],
+        ),
+        (
+            "quad.glb",
+            &include_bytes!("../../../fuzz/seeds/gltf/quad.glb")[..],
+        ),
     ] {
         let Imported { scene, warnings } =
             from_slice(bytes, None).unwrap_or_else(|e| panic!("{name}: {e}"));
