@@ -122,6 +122,9 @@ impl Case {
     }
 }
 
+/// A scene of the sweep: its name, how to build it, its three spacings.
+type SceneChoice = (&'static str, fn() -> Scene, [f32; 3]);
+
 /// One point of the sweep: a name and what differs from the base.
 #[derive(Clone)]
 struct Config {
@@ -441,7 +444,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         .collect();
     let paths = if o.quick { 512 } else { 2048 };
     eprintln!("ground truth: {paths} paths per point ...");
-    let all: [(&'static str, fn() -> Scene, [f32; 3]); 3] = [
+    let all: [SceneChoice; 3] = [
         ("cornell", builtin::cornell, [0.09, 0.14, 0.046]),
         (
             "two_rooms",
