@@ -60,8 +60,19 @@ impl Target {
         )
     }
 
-    /// Open this target's backend and run `job` on it.
+    /// Open this target's backend and run `job` on it; ash runs under the
+    /// Khronos validation layer, and any message fails the call.
     pub fn open<J: OnBackend>(self, job: J) -> Result<J::Output, BackendError> {
+        self.open_with(job, true)
+    }
+
+    /// As [`Target::open`] but without the validation layer: benchmarks
+    /// time the driver, not the layer's checks.
+    pub fn open_for_timing<J: OnBackend>(self, job: J) -> Result<J::Output, BackendError> {
+        self.open_with(job, false)
+    }
+
+    fn open_with<J: OnBackend>(self, job: J, validation: bool) -> Result<J::Output, BackendError> {
         let filter = adapter_filter();
         let wgpu = |api, path| WgpuBackend::new(api, path, &filter);
         Ok(match self {
@@ -72,7 +83,7 @@ impl Target {
             Self::WgpuGlWgsl => job.run(&wgpu(wgpu::Backend::Gl, KernelPath::Wgsl)?),
             Self::WgpuGlGlsl => job.run(&wgpu(wgpu::Backend::Gl, KernelPath::Passthrough)?),
             Self::AshVulkanSpirv => job.run(&AshBackend::new(&AshOptions {
-                validation: true,
+                validation,
                 device_filter: filter,
             })?),
         })

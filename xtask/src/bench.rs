@@ -87,10 +87,10 @@ impl OnBackend for Bench<'_> {
 }
 
 pub fn run(args: &[&str]) -> Result<(), String> {
-    if !matches!(args.first(), Some(&"trace" | &"sweep")) {
-        return Err(
-            "usage: cargo xtask bench <trace | sweep [--quick] [--time-on all|none|B,..]>".into(),
-        );
+    if !matches!(args.first(), None | Some(&"trace" | &"sweep" | &"--out")) {
+        return Err("usage: cargo xtask bench [--out DIR] | bench trace | \
+             bench sweep [--quick] [--scene S] [--time-on all|none|B,..]"
+            .into());
     }
     if cfg!(debug_assertions) {
         // The CPU twin's numbers mean nothing unoptimised: rerun in release.
@@ -128,7 +128,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             }
         };
         for (name, ns) in target
-            .open(Bench(&workloads))
+            .open_for_timing(Bench(&workloads))
             .map_err(|e| e.to_string())??
         {
             let w = workloads

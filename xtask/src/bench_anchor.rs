@@ -180,7 +180,7 @@ pub fn run(
         let embree_rate = rays.len() as f64 / median(times);
         let bvh = SceneBvh::build(&w.scene);
         let (gpu_seconds, gpu_t) = Target::AshVulkanSpirv
-            .open(ClosestHit {
+            .open_for_timing(ClosestHit {
                 bvh: &bvh,
                 rays: &rays,
             })

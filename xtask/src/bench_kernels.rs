@@ -193,6 +193,25 @@ struct OptRow {
     optimised_ms: Option<f64>,
     speedup: Option<f64>,
     identical: bool,
+    /// Over every map word and gathered value, read as f32: LLVM fuses
+    /// multiply-adds by the code's shape, so reshaped SPIR-V may round
+    /// differently without either being wrong.
+    max_relative_difference: f64,
+}
+
+fn max_relative_difference(a: &[u32], b: &[u32]) -> f64 {
+    if a.len() != b.len() {
+        return f64::INFINITY;
+    }
+    a.iter()
+        .zip(b)
+        .filter(|(x, y)| x != y)
+        .map(|(x, y)| {
+            let (x, y) = (f64::from(f32::from_bits(*x)), f64::from(f32::from_bits(*y)));
+            (x - y).abs() / x.abs().max(y.abs()).max(1e-30)
+        })
+        .filter(|d| !d.is_nan())
+        .fold(0.0, f64::max)
 }
 
 #[derive(Serialize)]
@@ -248,7 +267,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             }
         }
         let samples = target
-            .open(Measure {
+            .open_for_timing(Measure {
                 workload: &workload,
                 samples: SAMPLES,
                 prepare: &|_| Ok(()),
@@ -294,7 +313,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     for target in [Target::AshVulkanSpirv, Target::WgpuVulkanSpirv] {
         let Some(plain) = find(target) else { continue };
         let opt = target
-            .open(Measure {
+            .open_for_timing(Measure {
                 workload: &workload,
                 samples: SAMPLES,
                 prepare: &spirv_opt,
@@ -302,6 +321,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             })
             .map_err(|e| e.to_string())??;
         let identical = opt.fingerprint == plain.fingerprint;
+        let max_diff = max_relative_difference(&plain.fingerprint, &opt.fingerprint);
         for (k, name) in KERNELS.iter().enumerate() {
             let (a, b) = (median_of(plain, k), median_of(&opt, k));
             let speedup = a.zip(b).map(|(a, b)| a / b);
@@ -313,9 +333,9 @@ pub fn run(args: &[&str]) -> Result<(), String> {
                 b.map_or("-".into(), |v| format!("{v:.3}")),
                 speedup.map_or("-".into(), |v| format!("{v:.3}")),
                 if identical {
-                    "identical maps and gather"
+                    "identical maps and gather".to_string()
                 } else {
-                    "RESULTS DIFFER"
+                    format!("maps and gather differ, at most {max_diff:.1e} relative")
                 },
             );
             spirv_opt_rows.push(OptRow {
@@ -325,6 +345,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
                 optimised_ms: b,
                 speedup,
                 identical,
+                max_relative_difference: max_diff,
             });
         }
     }

@@ -67,7 +67,7 @@ pub fn fit(points: &[(f64, f64)]) -> Option<Fit> {
 
 fn update_ms(target: Target, w: &Workload) -> Result<f64, String> {
     let s = target
-        .open(Measure {
+        .open_for_timing(Measure {
             workload: w,
             samples: SAMPLES,
             prepare: &|_| Ok(()),

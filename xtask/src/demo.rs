@@ -53,7 +53,7 @@ fn setups(width: u32) -> Result<Vec<Setup>, String> {
         [0.0, 8.0, 2.2],
         [0.0, 0.0, 2.2],
         [0.0, 0.0, 1.0],
-        34.0,
+        40.0,
         width,
         width / 2,
     )

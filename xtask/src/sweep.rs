@@ -519,7 +519,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             let mut timings = Vec::new();
             for target in &timing {
                 let (device_ms, host_ms) = target
-                    .open(Time {
+                    .open_for_timing(Time {
                         case,
                         config: &config,
                     })
