@@ -71,7 +71,9 @@ impl RayHit {
 }
 
 pub struct Embree {
-    lib: Library,
+    /// Never unloaded: Embree's TBB worker threads outlive rtcReleaseDevice,
+    /// and unloading the library would pull code from under them.
+    lib: std::mem::ManuallyDrop<Library>,
     device: Handle,
     scene: Handle,
 }
@@ -137,7 +139,11 @@ impl Embree {
             attach(scene, geometry);
             release_geometry(geometry);
             commit_scene(scene);
-            Ok(Self { lib, device, scene })
+            Ok(Self {
+                lib: std::mem::ManuallyDrop::new(lib),
+                device,
+                scene,
+            })
         }
     }
 
