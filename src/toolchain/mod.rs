@@ -95,6 +95,42 @@ pub fn compile(id: KernelId, overrides: &[(&str, f64)]) -> Result<CompiledKernel
     compile_composed(id, &composed, overrides)
 }
 
+/// A user's own WGSL with each `// #include "lib/..."` line replaced by
+/// ddgi's embedded library, e.g. lib/irradiance.wgsl for the sampling
+/// function (which then expects the volume at bindings 14..17).
+pub fn compose_user_wgsl(source: &str) -> Result<String, KernelError> {
+    let lookup = |path: &str| {
+        if path == USER_FILE {
+            Some(source)
+        } else {
+            kernels::source(path)
+        }
+    };
+    Ok(compose(USER_FILE, &lookup)?.text)
+}
+
+/// A user's own WGSL compute entry point, composed as
+/// [`compose_user_wgsl`] does and compiled like ddgi's kernels (SPIR-V,
+/// GLSL, MSL and its binding reflection), for any [`crate::Backend`].
+pub fn compile_user_wgsl(
+    source: &str,
+    entry: &'static str,
+    overrides: &[(&str, f64)],
+) -> Result<CompiledKernel, KernelError> {
+    let lookup = |path: &str| {
+        if path == USER_FILE {
+            Some(source)
+        } else {
+            kernels::source(path)
+        }
+    };
+    let composed = compose(USER_FILE, &lookup)?;
+    compile_composed(KernelId::new(USER_FILE, entry), &composed, overrides)
+}
+
+/// The name a user's source goes by in include errors.
+const USER_FILE: &str = "<user shader>";
+
 /// Parse and validate one composed file (all of its entry points).
 pub fn check_file(path: &str) -> Result<(), KernelError> {
     let composed = compose(path, &kernels::source)?;

@@ -5,7 +5,7 @@
 //! probe visualisation, difference images against the truth, and an
 //! index.html with the timings and errors. Output: target/ddgi/demo/.
 
-use crate::demo_images::{difference, write_png, Picture};
+use crate::demo_images::{difference, side_by_side, write_png, Picture};
 use crate::demo_report::{write_index, SceneReport, Shot};
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
@@ -320,6 +320,18 @@ pub fn run() -> Result<(), String> {
                     None,
                 )?;
             }
+        }
+        // classic | DDGI | truth in one strip: the comparison at a glance.
+        let pick = |key: &str| {
+            converged
+                .pictures
+                .iter()
+                .find(|(k, _)| *k == key)
+                .map(|(_, p)| p)
+        };
+        if let (Some(classic), Some(ddgi)) = (pick("classic"), pick("ddgi")) {
+            let strip = side_by_side(&[classic, ddgi, &truth]);
+            write_png(&out.join(format!("{}-strip.png", setup.name)), &strip)?;
         }
         reports.push(SceneReport {
             name: setup.name.into(),

@@ -100,6 +100,30 @@ pub fn difference(picture: &Picture, truth: &Picture) -> Picture {
     }
 }
 
+/// Pictures of one height placed left to right (for the README's picture).
+pub fn side_by_side(pictures: &[&Picture]) -> Picture {
+    let height = pictures.iter().map(|p| p.height).max().unwrap_or(0);
+    let width: u32 = pictures.iter().map(|p| p.width).sum();
+    let mut rgba8 = vec![255u32 << 24; (width * height) as usize];
+    let mut left = 0;
+    for p in pictures {
+        for y in 0..p.height {
+            for x in 0..p.width {
+                rgba8[(y * width + left + x) as usize] = p.rgba8[(y * p.width + x) as usize];
+            }
+        }
+        left += p.width;
+    }
+    Picture {
+        width,
+        height,
+        radiance: Vec::new(),
+        ids: Vec::new(),
+        rgba8,
+        hit_x: Vec::new(),
+    }
+}
+
 pub fn write_png(path: &Path, picture: &Picture) -> Result<(), String> {
     let bytes: Vec<u8> = picture.rgba8.iter().flat_map(|p| p.to_le_bytes()).collect();
     let image = image::RgbaImage::from_raw(picture.width, picture.height, bytes)

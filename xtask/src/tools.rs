@@ -146,7 +146,19 @@ pub fn test() -> Result<(), String> {
         "-D",
         "warnings",
     ])?;
-    let totals = cargo_test()?;
+    let mut totals = cargo_test()?;
+    // The engine examples check their own answers and exit nonzero when
+    // wrong: each counts as one test.
+    for backend in ["ddgi-wgpu", "ddgi-ash"] {
+        println!("\n==> cargo run -p {backend} --example engine");
+        match cargo(&["run", "-q", "-p", backend, "--example", "engine"]) {
+            Ok(()) => totals[0] += 1,
+            Err(e) => {
+                println!("example engine of {backend} failed: {e}");
+                totals[1] += 1;
+            }
+        }
+    }
     // The closing line CI reads, summed over every test binary.
     println!(
         "\nxtask test: {} passed, {} failed, {} skipped",

@@ -45,6 +45,13 @@ pub struct AshBuffer {
     label: String,
 }
 
+impl AshBuffer {
+    /// The Vulkan buffer, for binding in a user's own descriptor sets.
+    pub fn raw(&self) -> vk::Buffer {
+        self.buffer
+    }
+}
+
 pub struct AshKernel {
     context: Arc<Context>,
     pipeline: vk::Pipeline,
