@@ -133,6 +133,21 @@ struct SceneBuffers<B: Backend> {
     shade_params: B::Buffer,
 }
 
+/// A storage buffer, or the error that names what needed how much.
+fn storage_buffer<B: Backend>(
+    backend: &B,
+    what: &'static str,
+    bytes: u64,
+) -> Result<B::Buffer, VolumeError> {
+    backend
+        .create_buffer(what, bytes, BufferKind::Storage)
+        .map_err(|source| VolumeError::TooLarge {
+            what,
+            bytes,
+            source,
+        })
+}
+
 fn upload<B: Backend>(
     backend: &B,
     what: &'static str,
@@ -328,15 +343,7 @@ impl<B: Backend> ProbeVolume<B> {
             4 * u64::from(iw) * u64::from(ih) * settings.irradiance_encoding.words() as u64;
         let distance_bytes =
             4 * u64::from(dw) * u64::from(dh) * distance_words(settings.distance_encoding) as u64;
-        let storage = |what: &'static str, bytes: u64| {
-            backend
-                .create_buffer(what, bytes, BufferKind::Storage)
-                .map_err(|source| VolumeError::TooLarge {
-                    what,
-                    bytes,
-                    source,
-                })
-        };
+        let storage = |what, bytes| storage_buffer(backend, what, bytes);
         let rays = storage("ray buffer", ray_bytes)?;
         let irradiance = storage("irradiance atlas", irradiance_bytes)?;
         let distance = storage("distance atlas", distance_bytes)?;
@@ -568,17 +575,7 @@ impl<B: Backend> ProbeVolume<B> {
             }
         }
         let input = upload(backend, "gather points", &bytes, BufferKind::Storage)?;
-        let output = backend
-            .create_buffer(
-                "gather irradiance",
-                16 * points.len() as u64,
-                BufferKind::Storage,
-            )
-            .map_err(|source| VolumeError::TooLarge {
-                what: "gather output",
-                bytes: 16 * points.len() as u64,
-                source,
-            })?;
+        let output = storage_buffer(backend, "gather output", 16 * points.len() as u64)?;
         let groups = (points.len() as u32).div_ceil(self.gather.compiled.workgroup_size[0]);
         let pass = Pass {
             kernel: &self.gather.pipeline,

@@ -41,15 +41,7 @@ impl<B: Backend> ProbeVolume<B> {
             value: 0.0,
             rule: "was just built",
         })?;
-        let output = |what: &'static str, bytes: u64| {
-            backend
-                .create_buffer(what, bytes, BufferKind::Storage)
-                .map_err(|source| VolumeError::TooLarge {
-                    what,
-                    bytes,
-                    source,
-                })
-        };
+        let output = |what, bytes| super::storage_buffer(backend, what, bytes);
         let hdr = output("camera radiance", 16 * pixels)?;
         let ldr = output("camera pixels", 4 * pixels)?;
         let uniform = backend.create_buffer("camera", 96, BufferKind::Uniform)?;
