@@ -23,6 +23,7 @@ mod eval;
 mod scene;
 mod sweep;
 mod sweep_plot;
+mod sweep_report;
 mod tools;
 mod translate;
 

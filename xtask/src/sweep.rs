@@ -34,17 +34,17 @@ type Point = ([f32; 3], [f32; 3]);
 /// One scene with its measuring points and their ground truth.
 pub struct Case {
     pub name: &'static str,
-    scene: Scene,
+    pub scene: Scene,
     lo: [f32; 3],
     hi: [f32; 3],
     /// Probe spacing of the base setting, and the coarse and fine ones.
     spacings: [f32; 3],
-    points: Vec<Point>,
-    truth: Vec<Estimate>,
+    pub points: Vec<Point>,
+    pub truth: Vec<Estimate>,
     /// The truth less its direct part: what the probes alone must match.
     truth_indirect: Vec<Estimate>,
     /// Direct light at each point, added to the probes' irradiance.
-    direct: Vec<[f32; 3]>,
+    pub direct: Vec<[f32; 3]>,
     /// two_rooms: indices of the points in the closed and in the lit room.
     rooms: Option<(Vec<usize>, Vec<usize>)>,
 }
@@ -365,12 +365,12 @@ pub struct Row {
 }
 
 #[derive(Serialize)]
-struct Report {
-    error_backend: String,
-    truth_paths: u32,
-    truth_leak_ratio: Option<Ci>,
-    convergence: Vec<(String, Option<usize>)>,
-    rows: Vec<Row>,
+pub struct Report {
+    pub error_backend: String,
+    pub truth_paths: u32,
+    pub truth_leak_ratio: Option<Ci>,
+    pub convergence: Vec<(String, Option<usize>)>,
+    pub rows: Vec<Row>,
 }
 
 struct Options {
@@ -508,7 +508,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
                 })
                 .map_err(|e| e.to_string())??;
             if is_base {
-                dump_points(case, &done.irradiance)?;
+                crate::sweep_report::dump_points(case, &done.irradiance)?;
                 let tail = &done.curve[done.curve.len().saturating_sub(FLICKER_FRAMES)..];
                 let steady = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
                 convergence.push((
@@ -580,7 +580,8 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     };
     let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
     std::fs::write(dir.join("sweep.json"), json).map_err(|e| e.to_string())?;
-    std::fs::write(dir.join("sweep.md"), markdown(&report)).map_err(|e| e.to_string())?;
+    std::fs::write(dir.join("sweep.md"), crate::sweep_report::markdown(&report))
+        .map_err(|e| e.to_string())?;
     sweep_plot::plot(&report.rows, &dir.join("sweep.png"), &dir.join("sweep.svg"))?;
     println!(
         "Pareto front (device ms per update on {} vs relative RMSE):",
@@ -597,92 +598,4 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
     println!("wrote {}/sweep.{{json,md,png,svg}}", dir.display());
     Ok(())
-}
-
-/// The base setting's values at every point, for a closer look.
-fn dump_points(case: &Case, probes: &[[f32; 3]]) -> Result<(), String> {
-    let points: Vec<_> = case
-        .points
-        .iter()
-        .enumerate()
-        .map(|(i, (p, n))| {
-            serde_json::json!({
-                "p": p, "n": n, "probes": probes[i], "direct": case.direct[i],
-                "truth": case.truth[i].mean, "truth_direct": case.truth[i].direct,
-                "se": case.truth[i].std_error,
-            })
-        })
-        .collect();
-    let dir = crate::root().join("target/ddgi");
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let json = serde_json::to_string(&points).map_err(|e| e.to_string())?;
-    std::fs::write(
-        dir.join(format!("sweep-{}-base-points.json", case.name)),
-        json,
-    )
-    .map_err(|e| e.to_string())
-}
-
-fn markdown(report: &Report) -> String {
-    let mut backends: Vec<String> = Vec::new();
-    for r in &report.rows {
-        for t in &r.timings {
-            if !backends.contains(&t.backend) {
-                backends.push(t.backend.clone());
-            }
-        }
-    }
-    let mut s = format!(
-        "# Sweep: speed against error\n\nError vs a {}-path ground truth, measured on {}. \
-         Device ms per update from GPU timestamps (- where the backend has none; host ms \
-         in sweep.json). * marks the Pareto front.\n\n",
-        report.truth_paths, report.error_backend
-    );
-    if let Some(t) = report.truth_leak_ratio {
-        s += &format!(
-            "Ground-truth leak ratio on two_rooms: {:.5} (95%: {:.5}..{:.5}).\n\n",
-            t.value, t.lo, t.hi
-        );
-    }
-    for (scene, n) in &report.convergence {
-        s += &format!(
-            "{scene}: base setting within 5% of steady state from a dark volume after {} updates.\n\n",
-            n.map_or("more than the run's".into(), |n| n.to_string())
-        );
-    }
-    s += "| scene | config | probes | rays | rel. RMSE (95%) | indirect only | leak | flicker |";
-    for b in &backends {
-        s += &format!(" {b} ms |");
-    }
-    s += "\n|---|---|---|---|---|---|---|---|";
-    s += &"---|".repeat(backends.len());
-    s += "\n";
-    for r in &report.rows {
-        let rmse = r.relative_rmse.map_or("-".into(), |e| {
-            format!("{:.4} ({:.4}..{:.4})", e.value, e.lo, e.hi)
-        });
-        s += &format!(
-            "| {} | {}{} | {} | {} | {} | {} | {} | {} |",
-            r.scene,
-            r.config,
-            if r.pareto { " *" } else { "" },
-            r.probes,
-            r.rays_per_probe,
-            rmse,
-            r.relative_rmse_indirect
-                .map_or("-".into(), |e| format!("{:.4}", e.value)),
-            r.leak_ratio.map_or("-".into(), |l| format!("{l:.4}")),
-            r.flicker.map_or("-".into(), |f| format!("{f:.4}")),
-        );
-        for b in &backends {
-            let t = r.timings.iter().find(|t| &t.backend == b);
-            s += &format!(
-                " {} |",
-                t.and_then(|t| t.device_ms)
-                    .map_or("-".into(), |v| format!("{v:.2}"))
-            );
-        }
-        s += "\n";
-    }
-    s
 }
