@@ -2,7 +2,7 @@
 //! in WGSL (`kernels/`), translated by naga, and run through any [`Backend`].
 //!
 //! This crate holds no GPU API: the kernel toolchain, the backend seam, and
-//! the CPU twin of every kernel ([`reference`]).
+//! the CPU twin of every kernel ([`mod@reference`]).
 
 // Library code returns errors instead of panicking; tests may unwrap.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]

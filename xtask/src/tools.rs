@@ -146,6 +146,19 @@ pub fn test() -> Result<(), String> {
         "-D",
         "warnings",
     ])?;
+    // The library's rustdoc, with broken links as errors.
+    std::env::set_var("RUSTDOCFLAGS", "-D warnings");
+    cargo(&[
+        "doc",
+        "--no-deps",
+        "-p",
+        "ddgi",
+        "-p",
+        "ddgi-wgpu",
+        "-p",
+        "ddgi-ash",
+    ])?;
+    std::env::remove_var("RUSTDOCFLAGS");
     let mut totals = cargo_test()?;
     // The engine examples check their own answers and exit nonzero when
     // wrong: each counts as one test.
