@@ -163,7 +163,6 @@ pub fn test() -> Result<(), String> {
     // The engine examples check their own answers and exit nonzero when
     // wrong: each counts as one test.
     for backend in ["ddgi-wgpu", "ddgi-ash"] {
-        println!("\n==> cargo run -p {backend} --example engine");
         match cargo(&["run", "-q", "-p", backend, "--example", "engine"]) {
             Ok(()) => totals[0] += 1,
             Err(e) => {
