@@ -98,6 +98,13 @@ pub struct UpdateTimings {
     pub blend_distance_ns: Option<f64>,
 }
 
+impl UpdateTimings {
+    /// The whole update's device time, when every pass has one.
+    pub fn total_ns(&self) -> Option<f64> {
+        Some(self.trace_ns? + self.blend_irradiance_ns? + self.blend_distance_ns?)
+    }
+}
+
 struct Kernel<B: Backend> {
     compiled: CompiledKernel,
     pipeline: B::Kernel,

@@ -18,7 +18,7 @@
 use super::bvh::{self as rbvh, NO_HIT};
 use super::shade::{offset_ray_origin, spot_cone};
 use crate::bvh::SceneBvh;
-use crate::scene::{Light, Scene, Sky};
+use crate::scene::{Light, Scene};
 use rayon::prelude::*;
 use std::f64::consts::PI;
 
@@ -134,11 +134,10 @@ impl<'a> PathTracer<'a> {
         }
     }
 
-    fn sky(&self, d: [f64; 3]) -> [f64; 3] {
-        match self.scene.sky {
-            Sky::Uniform(l) if l == [0.0; 3] => [0.0; 3],
-            sky => to64(sky.radiance(to32(d))),
-        }
+    /// The BVH paths are traced through, for callers that trace their own
+    /// primary rays (a camera) before asking for irradiance.
+    pub fn bvh(&self) -> &SceneBvh {
+        &self.bvh
     }
 
     fn occluded(&self, origin: V3, direction: V3, t_max: f32) -> bool {
@@ -238,7 +237,7 @@ impl<'a> PathTracer<'a> {
             let d = cosine_direction(n, rng);
             let hit = rbvh::trace(&self.bvh, origin, to32(d), 1e30, false);
             if hit.triangle == NO_HIT {
-                let sky = self.sky(d);
+                let sky = to64(self.scene.sky.radiance(to32(d)));
                 for c in 0..3 {
                     radiance[c] += throughput[c] * sky[c];
                 }

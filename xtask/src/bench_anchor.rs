@@ -6,6 +6,7 @@
 //! both sides are seen to do the same work.
 
 use crate::bench::Workload;
+use crate::bench_kernels::spread;
 use crate::embree::{Embree, RayHit};
 use ddgi::backend::{groups_1d, Backend, BufferKind, Pass};
 use ddgi::bvh::SceneBvh;
@@ -45,11 +46,6 @@ fn probe_rays(w: &Workload) -> Vec<Ray> {
         }
     }
     rays
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 /// Closest hits through our BVH: (median device seconds, hit t per ray).
@@ -134,7 +130,7 @@ impl OnBackend for ClosestHit<'_> {
                 (triangle != u32::MAX).then_some(t)
             })
             .collect();
-        Ok(((!times.is_empty()).then(|| median(times)), t))
+        Ok((spread(times).map(|s| s.median), t))
     }
 }
 
@@ -177,7 +173,7 @@ pub fn run(
             times.push(start.elapsed().as_secs_f64());
             hits = batch;
         }
-        let embree_rate = rays.len() as f64 / median(times);
+        let embree_rate = rays.len() as f64 / spread(times).map_or(f64::NAN, |s| s.median);
         let bvh = SceneBvh::build(&w.scene);
         let (gpu_seconds, gpu_t) = Target::AshVulkanSpirv
             .open_for_timing(ClosestHit {

@@ -60,13 +60,10 @@ pub struct Workload {
 }
 
 impl Workload {
+    /// No gather points: see [`Workload::with_gather`].
     pub fn new(scene: Scene, probes: u32, rays: u32) -> Result<Self, String> {
         let (scene, _) = scene.validate().map_err(|e| e.to_string())?;
         let (lo, hi) = scene.bounds().ok_or("no geometry")?;
-        let points = surface_points(&scene, 4096, 3)
-            .into_iter()
-            .map(|(p, n)| (p, n, n))
-            .collect();
         Ok(Self {
             grid: ProbeGrid::cell_centres(lo, hi, [probes; 3]),
             settings: VolumeSettings {
@@ -74,8 +71,17 @@ impl Workload {
                 ..Default::default()
             },
             scene,
-            points,
+            points: Vec::new(),
         })
+    }
+
+    /// Also gather at `count` surface points.
+    pub fn with_gather(mut self, count: usize) -> Self {
+        self.points = surface_points(&self.scene, count, 3)
+            .into_iter()
+            .map(|(p, n)| (p, n, n))
+            .collect();
+        self
     }
 }
 
@@ -90,20 +96,39 @@ pub struct Samples {
     pub fingerprint: Vec<u32>,
 }
 
+/// One volume timed: WARM_UP updates, then `samples` of each kernel and of
+/// the whole update, then (with points) as many gathers.
 pub struct Measure<'a> {
-    pub workload: &'a Workload,
+    pub scene: &'a Scene,
+    pub grid: ProbeGrid,
+    pub settings: VolumeSettings,
+    /// Gather these too; none: no gather.
+    pub points: &'a [([f32; 3], [f32; 3], [f32; 3])],
     pub samples: usize,
     pub prepare: &'a PrepareKernel,
-    pub gather: bool,
+}
+
+impl<'a> Measure<'a> {
+    /// The update (and the gather, if `w` has points), plain kernels.
+    pub fn of(w: &'a Workload, samples: usize) -> Self {
+        Self {
+            scene: &w.scene,
+            grid: w.grid,
+            settings: w.settings,
+            points: &w.points,
+            samples,
+            prepare: &|_| Ok(()),
+        }
+    }
 }
 
 impl OnBackend for Measure<'_> {
     type Output = Result<Samples, String>;
     fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let w = self.workload;
         let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
-        let mut volume = ProbeVolume::new_with(backend, &w.scene, w.grid, w.settings, self.prepare)
-            .map_err(err)?;
+        let mut volume =
+            ProbeVolume::new_with(backend, self.scene, self.grid, self.settings, self.prepare)
+                .map_err(err)?;
         let mut out = Samples::default();
         for i in 0..WARM_UP + self.samples {
             let start = Instant::now();
@@ -126,13 +151,13 @@ impl OnBackend for Measure<'_> {
                     out.device[k].push(ns / 1e6);
                 }
             }
-            if parts.iter().all(Option::is_some) {
-                out.device[3].push(parts.iter().flatten().sum::<f64>() / 1e6);
+            if let Some(ns) = t.total_ns() {
+                out.device[3].push(ns / 1e6);
             }
         }
-        if self.gather {
+        if !self.points.is_empty() {
             for i in 0..WARM_UP + self.samples {
-                let (values, ns) = volume.gather_timed(backend, &w.points).map_err(err)?;
+                let (values, ns) = volume.gather_timed(backend, self.points).map_err(err)?;
                 if i == 0 {
                     out.fingerprint
                         .extend(values.iter().flatten().map(|v| v.to_bits()));
@@ -253,7 +278,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         ["--out", dir] => PathBuf::from(dir),
         _ => return Err("usage: cargo xtask bench [--out DIR]".into()),
     };
-    let workload = Workload::new(builtin::cornell(), 6, 256)?;
+    let workload = Workload::new(builtin::cornell(), 6, 256)?.with_gather(4096);
     let label = "cornell, 6x6x6 probes, 256 rays, defaults otherwise; gather of 4096 points";
     println!("bench: {label}; {SAMPLES} samples after {WARM_UP} warm-up");
     let mut adapters = Vec::new();
@@ -267,12 +292,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             }
         }
         let samples = target
-            .open_for_timing(Measure {
-                workload: &workload,
-                samples: SAMPLES,
-                prepare: &|_| Ok(()),
-                gather: true,
-            })
+            .open_for_timing(Measure::of(&workload, SAMPLES))
             .map_err(|e| e.to_string())??;
         results.push((target, samples));
     }
@@ -314,10 +334,8 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         let Some(plain) = find(target) else { continue };
         let opt = target
             .open_for_timing(Measure {
-                workload: &workload,
-                samples: SAMPLES,
                 prepare: &spirv_opt,
-                gather: true,
+                ..Measure::of(&workload, SAMPLES)
             })
             .map_err(|e| e.to_string())??;
         let identical = opt.fingerprint == plain.fingerprint;

@@ -67,12 +67,7 @@ pub fn fit(points: &[(f64, f64)]) -> Option<Fit> {
 
 fn update_ms(target: Target, w: &Workload) -> Result<f64, String> {
     let s = target
-        .open_for_timing(Measure {
-            workload: w,
-            samples: SAMPLES,
-            prepare: &|_| Ok(()),
-            gather: false,
-        })
+        .open_for_timing(Measure::of(w, SAMPLES))
         .map_err(|e| e.to_string())??;
     spread(s.device[3].clone())
         .map(|s| s.median)

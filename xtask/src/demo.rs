@@ -5,10 +5,10 @@
 //! probe visualisation, difference images against the truth, and an
 //! index.html with the timings and errors. Output: target/ddgi/demo/.
 
+use crate::bench_kernels::spread;
 use crate::demo_images::{difference, side_by_side, write_png, Picture};
 use crate::demo_report::{write_index, SceneReport, Shot};
 use ddgi::backend::Backend;
-use ddgi::bvh::SceneBvh;
 use ddgi::camera::{CameraParams, Indirect};
 use ddgi::metrics::surface_points;
 use ddgi::probe_volume::ProbeVolume;
@@ -120,11 +120,7 @@ impl OnBackend for Run<'_> {
         let mut update_ns = Vec::new();
         for _ in 0..UPDATES {
             let t = ddgi.update(backend).map_err(err)?;
-            if let (Some(a), Some(b), Some(c)) =
-                (t.trace_ns, t.blend_irradiance_ns, t.blend_distance_ns)
-            {
-                update_ns.push(a + b + c);
-            }
+            update_ns.extend(t.total_ns());
             classic.update(backend).map_err(err)?;
             self.bar.inc(1);
         }
@@ -163,10 +159,9 @@ impl OnBackend for Run<'_> {
             pictures.push((name, Picture::from_image(&image)));
             self.bar.inc(1);
         }
-        update_ns.sort_by(f64::total_cmp);
         Ok(Converged {
             pictures,
-            update_ms: update_ns.get(update_ns.len() / 2).map(|t| t / 1e6),
+            update_ms: spread(update_ns).map(|s| s.median / 1e6),
             camera_ms: camera_ns.map(|t| t / 1e6),
         })
     }
@@ -176,8 +171,8 @@ impl OnBackend for Run<'_> {
 /// traced irradiance at the visible point (the sky where nothing is hit).
 fn truth_picture(setup: &Setup) -> Picture {
     let cam = &setup.camera;
-    let bvh = SceneBvh::build(&setup.scene);
     let tracer = PathTracer::new(&setup.scene);
+    let bvh = tracer.bvh();
     let mut radiance = vec![[0.0f32; 3]; cam.pixel_count()];
     let mut ids = vec![NO_HIT; cam.pixel_count()];
     let mut hit_x = vec![f32::NAN; cam.pixel_count()];
@@ -185,14 +180,14 @@ fn truth_picture(setup: &Setup) -> Picture {
     let mut owners = Vec::new();
     for (i, out) in radiance.iter_mut().enumerate() {
         let (origin, d) = primary_ray(cam, i as u32);
-        let hit = rbvh::trace(&bvh, origin, d, 1e30, false);
+        let hit = rbvh::trace(bvh, origin, d, 1e30, false);
         ids[i] = hit.triangle;
         if hit.triangle == NO_HIT {
             *out = setup.scene.sky.radiance(d);
         } else if hit.front {
             let p = std::array::from_fn(|k| origin[k] + d[k] * hit.t);
             hit_x[i] = p[0];
-            visible.push((p, rbvh::hit_normal(&bvh, &hit)));
+            visible.push((p, rbvh::hit_normal(bvh, &hit)));
             owners.push((i, hit.triangle));
         }
     }

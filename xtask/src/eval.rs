@@ -45,7 +45,8 @@ struct Options {
     rays: u32,
     hysteresis: f32,
     sky: Option<[f32; 3]>,
-    truth: Option<u32>,
+    truth: bool,
+    paths: u32,
 }
 
 const USAGE: &str = "usage: cargo xtask eval --scene <builtin | file.gltf> --points points.json \
@@ -69,9 +70,9 @@ fn parse(args: &[&str]) -> Result<Options, String> {
         rays: 128,
         hysteresis: 0.85,
         sky: None,
-        truth: None,
+        truth: false,
+        paths: TruthSettings::default().paths,
     };
-    let mut paths = TruthSettings::default().paths;
     let mut it = args.iter();
     while let Some(flag) = it.next() {
         let mut value = || {
@@ -87,8 +88,8 @@ fn parse(args: &[&str]) -> Result<Options, String> {
             "--hysteresis" => o.hysteresis = value()?.parse().map_err(|_| "bad --hysteresis")?,
             "--probes" => o.probes = triple(value()?)?,
             "--sky" => o.sky = Some(triple(value()?)?),
-            "--truth" => o.truth = Some(paths),
-            "--paths" => paths = value()?.parse().map_err(|_| "bad --paths")?,
+            "--truth" => o.truth = true,
+            "--paths" => o.paths = value()?.parse().map_err(|_| "bad --paths")?,
             "--backend" => {
                 let name = value()?;
                 o.backend = *Target::ALL
@@ -102,7 +103,6 @@ fn parse(args: &[&str]) -> Result<Options, String> {
             other => return Err(format!("unknown option `{other}`\n{USAGE}")),
         }
     }
-    o.truth = o.truth.map(|_| paths);
     if o.scene.is_empty() || o.points.is_empty() {
         return Err(USAGE.into());
     }
@@ -161,6 +161,15 @@ pub fn direct_at(scene: &Scene, points: &[Point]) -> Vec<[f32; 3]> {
     points
         .iter()
         .map(|(p, n, _)| direct_irradiance(&bvh, &shade, *p, *n))
+        .collect()
+}
+
+/// What a renderer shades with: the probes' irradiance plus direct light.
+pub fn shaded(probes: &[[f32; 3]], direct: &[[f32; 3]]) -> Vec<[f32; 3]> {
+    probes
+        .iter()
+        .zip(direct)
+        .map(|(a, b)| std::array::from_fn(|c| a[c] + b[c]))
         .collect()
 }
 
@@ -226,14 +235,10 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     };
     let probes = o.backend.open(job).map_err(|e| e.to_string())??;
     let direct = direct_at(&scene, &points);
-    let irradiance: Vec<[f32; 3]> = probes
-        .iter()
-        .zip(&direct)
-        .map(|(a, b)| std::array::from_fn(|c| a[c] + b[c]))
-        .collect();
-    let truth = o.truth.map(|paths| {
+    let irradiance = shaded(&probes, &direct);
+    let truth = o.truth.then(|| {
         let settings = TruthSettings {
-            paths,
+            paths: o.paths,
             ..Default::default()
         };
         let at: Vec<_> = points.iter().map(|(p, n, _)| (*p, *n)).collect();

@@ -14,6 +14,7 @@
 //! the Pareto fronts. `--scene NAME` (repeatable) limits the scenes. A
 //! benchmark: nothing here asserts.
 
+use crate::bench_kernels::{spread, Measure};
 use crate::sweep_plot;
 use ddgi::backend::Backend;
 use ddgi::metrics::{
@@ -285,40 +286,8 @@ impl OnBackend for Converge<'_> {
     }
 }
 
-/// Median device and host time per update: one warm-up, then `SAMPLES`.
-struct Time<'a> {
-    case: &'a Case,
-    config: &'a Config,
-}
-
+/// Timed updates per backend and configuration (after bench's warm-up).
 const SAMPLES: usize = 5;
-
-fn median(mut v: Vec<f64>) -> Option<f64> {
-    v.sort_by(f64::total_cmp);
-    v.get(v.len() / 2).copied()
-}
-
-impl OnBackend for Time<'_> {
-    type Output = Result<(Option<f64>, f64), String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
-        let grid = self.case.grid(self.config.spacing);
-        let mut volume =
-            ProbeVolume::new(backend, &self.case.scene, grid, self.config.settings).map_err(err)?;
-        volume.update(backend).map_err(err)?;
-        let (mut device, mut host) = (Vec::new(), Vec::new());
-        for _ in 0..SAMPLES {
-            let start = Instant::now();
-            let t = volume.update(backend).map_err(err)?;
-            host.push(start.elapsed().as_secs_f64() * 1e3);
-            let parts = [t.trace_ns, t.blend_irradiance_ns, t.blend_distance_ns];
-            if parts.iter().all(Option::is_some) {
-                device.push(parts.iter().flatten().sum::<f64>() / 1e6);
-            }
-        }
-        Ok((median(device), median(host).unwrap_or(f64::NAN)))
-    }
-}
 
 /// A metric with its 95% interval, as written to sweep.json.
 #[derive(Serialize, Clone, Copy)]
@@ -341,8 +310,12 @@ impl From<Interval> for Ci {
 #[derive(Serialize, Clone)]
 pub struct Timing {
     pub backend: String,
+    /// The whole update, from GPU timestamps.
     pub device_ms: Option<f64>,
-    pub host_ms: f64,
+    /// Recording and submitting it on the host.
+    pub host_ms: Option<f64>,
+    /// The update call, waiting included.
+    pub wall_ms: Option<f64>,
 }
 
 #[derive(Serialize, Clone)]
@@ -518,25 +491,26 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             }
             let mut timings = Vec::new();
             for target in &timing {
-                let (device_ms, host_ms) = target
-                    .open_for_timing(Time {
-                        case,
-                        config: &config,
+                let samples = target
+                    .open_for_timing(Measure {
+                        scene: &case.scene,
+                        grid: case.grid(config.spacing),
+                        settings: config.settings,
+                        points: &[],
+                        samples: SAMPLES,
+                        prepare: &|_| Ok(()),
                     })
                     .map_err(|e| e.to_string())??;
+                let median = |v: &[f64]| spread(v.to_vec()).map(|s| s.median);
                 timings.push(Timing {
                     backend: target.name().into(),
-                    device_ms,
-                    host_ms,
+                    device_ms: median(&samples.device[3]),
+                    host_ms: median(&samples.host_ms),
+                    wall_ms: median(&samples.wall_ms),
                 });
             }
             let grid = case.grid(config.spacing);
-            let shaded: Vec<[f32; 3]> = done
-                .irradiance
-                .iter()
-                .zip(&case.direct)
-                .map(|(a, b)| std::array::from_fn(|c| a[c] + b[c]))
-                .collect();
+            let shaded = crate::eval::shaded(&done.irradiance, &case.direct);
             let row = Row {
                 scene: case.name.into(),
                 config: config.label.clone(),

@@ -176,7 +176,6 @@ impl WgpuBackend {
         &self.queue
     }
 
-    /// Run `f` inside validation and out-of-memory error scopes.
     /// The bind group of `pass`: the kernel's own bindings out of the
     /// pass's superset.
     fn bind_group(&self, pass: &Pass<'_, Self>) -> wgpu::BindGroup {
@@ -196,6 +195,7 @@ impl WgpuBackend {
         })
     }
 
+    /// Run `f` inside validation and out-of-memory error scopes.
     fn scoped<T>(&self, f: impl FnOnce() -> T) -> Result<T, BackendError> {
         let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
