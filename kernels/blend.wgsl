@@ -20,6 +20,11 @@ const MAX_THREADS: u32 = 256u;
 @group(0) @binding(1) var<storage, read> ray_data: array<u32>;
 @group(0) @binding(15) var<storage, read_write> irradiance_atlas: array<u32>;
 @group(0) @binding(16) var<storage, read_write> distance_atlas: array<u32>;
+// Per probe: relocation offset (xyz) and state (w), as in lib/irradiance.wgsl.
+@group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
+
+const PROBE_INACTIVE: f32 = 1.0;
+const PROBE_REACTIVATED: f32 = 2.0;
 
 var<workgroup> cached_direction: array<vec4f, MAX_THREADS>;
 var<workgroup> cached_radiance: array<vec4f, MAX_THREADS>;
@@ -81,8 +86,21 @@ fn border_source(t: vec2u, res: u32) -> vec2u {
     return s;
 }
 
-fn hysteresis_for(change: f32) -> f32 {
-    if volume.first_update != 0u {
+// Whether this probe's maps start afresh: the first update, a probe that
+// wrapped around in a scroll, or one classification just woke.
+fn probe_restarts(probe: u32) -> bool {
+    return volume.first_update != 0u || volume_probe_restarted(probe)
+        || probe_data[probe].w == PROBE_REACTIVATED;
+}
+
+// Inactive probes keep their maps: a whole workgroup skips them.
+// (Classification ran before blending, so the state is this update's.)
+fn probe_skipped(probe: u32) -> bool {
+    return probe >= volume_probe_count() || probe_data[probe].w == PROBE_INACTIVE;
+}
+
+fn hysteresis_for(change: f32, restart: bool) -> f32 {
+    if restart {
         return 0.0;
     }
     // Adaptive: a large change (a light switched) converges in a few
@@ -145,9 +163,10 @@ fn blend_irradiance(
 ) {
     // One workgroup per probe, over a 2-D grid for more than 65535 probes.
     let probe = group.x + group.y * groups.x;
-    if probe >= volume_probe_count() {
+    if probe_skipped(probe) {
         return;
     }
+    let restart = probe_restarts(probe);
     let thread = tile_thread(local);
     let res = thread.res;
     let lin = thread.lin;
@@ -168,9 +187,9 @@ fn blend_irradiance(
             // then the perceptual encoding E^(1/gamma).
             let fresh = pow(PI * acc.xyz / acc.w, vec3f(1.0 / volume.gamma));
             let change = max(abs(fresh - previous).x, max(abs(fresh - previous).y, abs(fresh - previous).z));
-            let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4));
+            let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart);
             value = mix(fresh, previous, h);
-        } else if volume.first_update != 0u {
+        } else if restart {
             value = vec3f(0.0);
         }
         tile_values[lin] = vec4f(value, 0.0);
@@ -192,9 +211,10 @@ fn blend_distance(
 ) {
     // One workgroup per probe, over a 2-D grid for more than 65535 probes.
     let probe = group.x + group.y * groups.x;
-    if probe >= volume_probe_count() {
+    if probe_skipped(probe) {
         return;
     }
+    let restart = probe_restarts(probe);
     let thread = tile_thread(local);
     let res = thread.res;
     let lin = thread.lin;
@@ -211,8 +231,8 @@ fn blend_distance(
         }
         var value = previous;
         if acc.w > 0.0 {
-            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0));
-        } else if volume.first_update != 0u {
+            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0, restart));
+        } else if restart {
             value = vec2f(volume.distance_clamp, volume.distance_clamp * volume.distance_clamp);
         }
         tile_values[lin] = vec4f(value, 0.0, 0.0);

@@ -104,10 +104,10 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
     if camera.probe_radius > 0.0 {
         var nearest = select(1e30, hit.t, hit.triangle != BVH_NO_HIT);
         for (var probe = 0u; probe < volume_probe_count(); probe = probe + 1u) {
-            if probe_states[probe] != PROBE_ACTIVE {
+            if !ddgi_probe_active(probe) {
                 continue;
             }
-            let centre = volume_probe_position(probe);
+            let centre = ddgi_probe_position(probe);
             let t = sphere_hit(origin, d, centre, camera.probe_radius);
             if t > 0.0 && t < nearest {
                 nearest = t;

@@ -22,7 +22,16 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
     if probe >= volume_probe_count() || (thread + 1u) * stride > arrayLength(&ray_data) {
         return;
     }
-    let origin = volume_probe_position(probe);
+    // Inactive probes trace only the fixed rays, which classification reads
+    // to wake them. Probes that just wrapped around start afresh.
+    let restarted = volume_probe_restarted(probe);
+    if !restarted && !ddgi_probe_active(probe) && ray >= volume.fixed_rays {
+        return;
+    }
+    var origin = volume_probe_position(probe);
+    if !restarted {
+        origin = ddgi_probe_position(probe);
+    }
     let direction = probe_ray_direction(ray, rays, volume.fixed_rays, volume.rotation);
     let hit = bvh_trace(origin, direction, volume.max_distance, false);
     var radiance = vec3f(0.0);

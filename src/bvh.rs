@@ -322,6 +322,11 @@ impl SceneBvh {
         bvh
     }
 
+    /// Nodes of the top level (after every bottom level in `nodes`).
+    pub fn tlas_node_count(&self) -> usize {
+        self.nodes.len() - self.blas_node_count
+    }
+
     /// Rebuild only the top level, for instances that moved. Meshes must be
     /// those the bottom levels were built from.
     pub fn rebuild_tlas(&mut self, instances: &[Instance]) {

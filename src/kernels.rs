@@ -22,6 +22,7 @@ pub const SOURCES: &[(&str, &str)] = embed![
     "blend.wgsl",
     "gather.wgsl",
     "camera.wgsl",
+    "probes.wgsl",
     "conform/octahedral.wgsl",
     "conform/sfib.wgsl",
     "conform/encode.wgsl",
@@ -70,6 +71,8 @@ pub const BLEND_IRRADIANCE: KernelId = KernelId::new("blend.wgsl", "blend_irradi
 pub const BLEND_DISTANCE: KernelId = KernelId::new("blend.wgsl", "blend_distance");
 pub const GATHER: KernelId = KernelId::new("gather.wgsl", "main");
 pub const CAMERA: KernelId = KernelId::new("camera.wgsl", "main");
+pub const RELOCATE: KernelId = KernelId::new("probes.wgsl", "relocate");
+pub const CLASSIFY: KernelId = KernelId::new("probes.wgsl", "classify");
 
 /// Every kernel the toolchain translates and `kernels/out/` holds.
 pub const ALL: &[KernelId] = &[
@@ -88,6 +91,8 @@ pub const ALL: &[KernelId] = &[
     BLEND_DISTANCE,
     GATHER,
     CAMERA,
+    RELOCATE,
+    CLASSIFY,
 ];
 
 /// The embedded text of `kernels/<path>`.

@@ -5,13 +5,14 @@ use crate::backend::{groups_2d, Backend, BackendError, BufferKind, Pass};
 use crate::bvh::SceneBvh;
 use crate::kernels;
 use crate::reference::encode::Encoding;
-use crate::scene::{Scene, MAX_COORDINATE};
+use crate::scene::{Scene, SceneError, MAX_COORDINATE};
 use crate::shade::ShadeBuffers;
 use crate::toolchain::{compile, CompiledKernel, KernelError};
 use crate::volume::{
     distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
 };
 
+mod dynamic;
 mod render;
 mod validate;
 pub use render::Image;
@@ -75,6 +76,15 @@ pub enum VolumeError {
         unit: &'static str,
     },
     #[error(transparent)]
+    Scene(#[from] SceneError),
+    /// Buffers are sized at creation: a dynamic scene keeps its counts.
+    #[error("{what}: the volume was built for {built}, got {given}")]
+    SceneShape {
+        what: &'static str,
+        built: usize,
+        given: usize,
+    },
+    #[error(transparent)]
     Kernel(#[from] KernelError),
     #[error("kernel {kernel}: the caller's preparation failed: {message}")]
     Prepare { kernel: String, message: String },
@@ -94,6 +104,8 @@ pub struct MapWords {
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct UpdateTimings {
     pub trace_ns: Option<f64>,
+    /// Relocation and classification together (zero when both are off).
+    pub probes_ns: Option<f64>,
     pub blend_irradiance_ns: Option<f64>,
     pub blend_distance_ns: Option<f64>,
 }
@@ -101,7 +113,12 @@ pub struct UpdateTimings {
 impl UpdateTimings {
     /// The whole update's device time, when every pass has one.
     pub fn total_ns(&self) -> Option<f64> {
-        Some(self.trace_ns? + self.blend_irradiance_ns? + self.blend_distance_ns?)
+        Some(
+            self.trace_ns?
+                + self.probes_ns?
+                + self.blend_irradiance_ns?
+                + self.blend_distance_ns?,
+        )
     }
 }
 
@@ -191,6 +208,8 @@ pub struct ProbeVolume<B: Backend> {
     trace: Kernel<B>,
     blend_irradiance: Kernel<B>,
     blend_distance: Kernel<B>,
+    relocate: Option<Kernel<B>>,
+    classify: Option<Kernel<B>>,
     gather: Kernel<B>,
     /// Built on the first [`ProbeVolume::render`].
     camera: Option<Kernel<B>>,
@@ -198,9 +217,16 @@ pub struct ProbeVolume<B: Backend> {
     rays: B::Buffer,
     irradiance: B::Buffer,
     distance: B::Buffer,
-    /// Per probe 0 (active) or 1 (inactive); all active until classification.
-    states: B::Buffer,
+    /// Per probe a vec4: relocation offset (xyz) and state (w, 0 active);
+    /// zeros until relocation and classification write them.
+    probes: B::Buffer,
     scene: SceneBuffers<B>,
+    /// The scene as last set, and its BVH (the top level is rebuilt when
+    /// instances move).
+    model: Scene,
+    bvh: SceneBvh,
+    /// Whole cells to move at the next update (see `scroll_to`).
+    pending_scroll: [i32; 3],
 }
 
 impl<B: Backend> ProbeVolume<B> {
@@ -240,8 +266,12 @@ impl<B: Backend> ProbeVolume<B> {
         let rays = storage("ray buffer", ray_bytes)?;
         let irradiance = storage("irradiance atlas", irradiance_bytes)?;
         let distance = storage("distance atlas", distance_bytes)?;
-        let states = storage("probe states", 4 * probes)?;
+        let probe_data = storage("probe data", 16 * probes)?;
         let bvh = SceneBvh::build(scene);
+        // Room for any top level over the same instances: at most 2n - 1 nodes.
+        let node_capacity = bvh.nodes.len() - bvh.tlas_node_count() + 2 * scene.instances.len();
+        let nodes = storage_buffer(backend, "bvh nodes", 32 * node_capacity.max(1) as u64)?;
+        backend.write_buffer(&nodes, bytemuck::cast_slice(&bvh.nodes))?;
         let shade = ShadeBuffers::from_scene(scene);
         let scene_buffers = SceneBuffers {
             bvh_params: upload(
@@ -250,12 +280,7 @@ impl<B: Backend> ProbeVolume<B> {
                 bytemuck::bytes_of(&bvh.params),
                 BufferKind::Uniform,
             )?,
-            nodes: upload(
-                backend,
-                "bvh nodes",
-                bytemuck::cast_slice(&bvh.nodes),
-                BufferKind::Storage,
-            )?,
+            nodes,
             triangles: upload(
                 backend,
                 "triangles",
@@ -289,6 +314,10 @@ impl<B: Backend> ProbeVolume<B> {
         };
         let cache = f64::from(u8::from(settings.cache_rays));
         let tile = |res: u32| [("TILE", f64::from(res + 2)), ("CACHE_RAYS", cache)];
+        let optional = |on: bool, id| -> Result<Option<Kernel<B>>, VolumeError> {
+            on.then(|| Kernel::new(backend, id, &[], prepare))
+                .transpose()
+        };
         Ok(Self {
             grid,
             settings,
@@ -307,6 +336,8 @@ impl<B: Backend> ProbeVolume<B> {
                 &tile(settings.distance_res),
                 prepare,
             )?,
+            relocate: optional(settings.relocation, kernels::RELOCATE)?,
+            classify: optional(settings.classification, kernels::CLASSIFY)?,
             gather: Kernel::new(backend, kernels::GATHER, &[], prepare)?,
             camera: None,
             params_buffer: upload(
@@ -318,8 +349,11 @@ impl<B: Backend> ProbeVolume<B> {
             rays,
             irradiance,
             distance,
-            states,
+            probes: probe_data,
             scene: scene_buffers,
+            model: scene.clone(),
+            bvh,
+            pending_scroll: [0; 3],
         })
     }
 
@@ -342,13 +376,13 @@ impl<B: Backend> ProbeVolume<B> {
 
     /// The buffers a user's own pipeline binds to sample the volume with
     /// lib/irradiance.wgsl, in binding order 14 (params), 15 (irradiance),
-    /// 16 (distance), 17 (probe states).
+    /// 16 (distance), 17 (probe offsets and states).
     pub fn map_buffers(&self) -> [&B::Buffer; 4] {
         [
             &self.params_buffer,
             &self.irradiance,
             &self.distance,
-            &self.states,
+            &self.probes,
         ]
     }
 
@@ -366,9 +400,11 @@ impl<B: Backend> ProbeVolume<B> {
     }
 
     /// One update: trace every probe's rays (sampling the previous maps
-    /// for the next bounce), then blend both maps, in one submission.
+    /// for the next bounce), relocate and classify probes where the
+    /// settings ask, then blend both maps, in one submission.
     pub fn update(&mut self, backend: &B) -> Result<UpdateTimings, VolumeError> {
         let mut params = self.params;
+        self.apply_scroll(&mut params);
         params.rotation =
             ray_rotation(self.settings.seed, self.updates).map(|c| [c[0], c[1], c[2], 0.0]);
         params.first_update = u32::from(self.updates == 0);
@@ -381,23 +417,34 @@ impl<B: Backend> ProbeVolume<B> {
             (14, &self.params_buffer),
             (15, &self.irradiance),
             (16, &self.distance),
-            (17, &self.states),
+            (17, &self.probes),
         ]);
         let blend_bindings = vec![
             (1, &self.rays),
             (14, &self.params_buffer),
             (15, &self.irradiance),
             (16, &self.distance),
-            (17, &self.states),
+            (17, &self.probes),
         ];
         let trace_groups = threads.div_ceil(self.trace.compiled.workgroup_size[0]);
         let probe_groups = groups_2d(params.probe_count());
-        let passes = [
-            Pass {
-                kernel: &self.trace.pipeline,
-                bindings: trace_bindings,
-                workgroups: groups_2d(trace_groups),
-            },
+        let mut passes = vec![Pass {
+            kernel: &self.trace.pipeline,
+            bindings: trace_bindings,
+            workgroups: groups_2d(trace_groups),
+        }];
+        for kernel in [&self.relocate, &self.classify].into_iter().flatten() {
+            let groups = params
+                .probe_count()
+                .div_ceil(kernel.compiled.workgroup_size[0]);
+            passes.push(Pass {
+                kernel: &kernel.pipeline,
+                bindings: blend_bindings.clone(),
+                workgroups: groups_2d(groups),
+            });
+        }
+        let probe_passes = passes.len() - 1;
+        passes.extend([
             Pass {
                 kernel: &self.blend_irradiance.pipeline,
                 bindings: blend_bindings.clone(),
@@ -408,14 +455,17 @@ impl<B: Backend> ProbeVolume<B> {
                 bindings: blend_bindings,
                 workgroups: probe_groups,
             },
-        ];
+        ]);
         let times = backend.run(&passes)?;
         self.params = params;
         self.updates += 1;
+        let time = |i: usize| times.get(i).copied().flatten();
+        let probes_ns = (1..=probe_passes).try_fold(0.0, |sum, i| Some(sum + time(i)?));
         Ok(UpdateTimings {
-            trace_ns: times.first().copied().flatten(),
-            blend_irradiance_ns: times.get(1).copied().flatten(),
-            blend_distance_ns: times.get(2).copied().flatten(),
+            trace_ns: time(0),
+            probes_ns,
+            blend_irradiance_ns: time(probe_passes + 1),
+            blend_distance_ns: time(probe_passes + 2),
         })
     }
 
@@ -439,57 +489,36 @@ impl<B: Backend> ProbeVolume<B> {
         if points.is_empty() {
             return Ok((Vec::new(), None));
         }
-        // The shader stays finite for a zero normal; the host refuses one.
-        for (index, (p, n, v)) in points.iter().enumerate() {
-            let length = |x: &[f32; 3]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
-            for (what, value, unit) in [
-                ("position", p, false),
-                ("normal", n, true),
-                ("view direction", v, true),
-            ] {
-                let finite = value.iter().all(|c| c.is_finite());
-                if !finite || (unit && (length(value) - 1.0).abs() > 1e-3) {
-                    let unit = if unit { " and of unit length" } else { "" };
-                    return Err(VolumeError::BadPoint {
-                        index,
-                        what,
-                        value: *value,
-                        unit,
-                    });
-                }
-            }
-        }
-        let mut bytes = Vec::with_capacity(48 * points.len());
-        for (p, n, v) in points {
-            for x in [p, n, v] {
-                for c in x.iter().chain(&[0.0]) {
-                    bytes.extend_from_slice(&c.to_le_bytes());
-                }
-            }
-        }
-        let input = upload(backend, "gather points", &bytes, BufferKind::Storage)?;
-        let output = storage_buffer(backend, "gather output", 16 * points.len() as u64)?;
-        let groups = (points.len() as u32).div_ceil(self.gather.compiled.workgroup_size[0]);
-        let pass = Pass {
+        let (input, output) = gather_buffers(backend, points)?;
+        let device_ns = backend
+            .run(&[self.gather_pass(&input, &output, points.len())])?
+            .first()
+            .copied()
+            .flatten();
+        Ok((read_gathered(backend, &output)?, device_ns))
+    }
+
+    /// One gather dispatch over `points` points: adds this volume's share
+    /// (ddgi_cascade_weight) of what `output` has left unassigned.
+    pub(crate) fn gather_pass<'a>(
+        &'a self,
+        input: &'a B::Buffer,
+        output: &'a B::Buffer,
+        points: usize,
+    ) -> Pass<'a, B> {
+        let groups = (points as u32).div_ceil(self.gather.compiled.workgroup_size[0]);
+        Pass {
             kernel: &self.gather.pipeline,
             bindings: vec![
-                (0, &input),
-                (1, &output),
+                (0, input),
+                (1, output),
                 (14, &self.params_buffer),
                 (15, &self.irradiance),
                 (16, &self.distance),
-                (17, &self.states),
+                (17, &self.probes),
             ],
             workgroups: groups_2d(groups),
-        };
-        let device_ns = backend.run(&[pass])?.first().copied().flatten();
-        let words: Vec<f32> = backend
-            .read_buffer(&output)?
-            .chunks_exact(4)
-            .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
-            .collect();
-        let values = words.chunks_exact(4).map(|c| [c[0], c[1], c[2]]).collect();
-        Ok((values, device_ns))
+        }
     }
 
     /// The maps' words as the GPU holds them.
@@ -507,6 +536,64 @@ impl<B: Backend> ProbeVolume<B> {
             distance: words(&self.distance)?,
         })
     }
+}
+
+/// The gather kernel's input (validated points) and its output, every
+/// point starting with nothing gathered and its whole weight unassigned.
+pub(crate) fn gather_buffers<B: Backend>(
+    backend: &B,
+    points: &[([f32; 3], [f32; 3], [f32; 3])],
+) -> Result<(B::Buffer, B::Buffer), VolumeError> {
+    // The shader stays finite for a zero normal; the host refuses one.
+    for (index, (p, n, v)) in points.iter().enumerate() {
+        let length = |x: &[f32; 3]| (x[0] * x[0] + x[1] * x[1] + x[2] * x[2]).sqrt();
+        for (what, value, unit) in [
+            ("position", p, false),
+            ("normal", n, true),
+            ("view direction", v, true),
+        ] {
+            let finite = value.iter().all(|c| c.is_finite());
+            if !finite || (unit && (length(value) - 1.0).abs() > 1e-3) {
+                let unit = if unit { " and of unit length" } else { "" };
+                return Err(VolumeError::BadPoint {
+                    index,
+                    what,
+                    value: *value,
+                    unit,
+                });
+            }
+        }
+    }
+    let mut bytes = Vec::with_capacity(48 * points.len());
+    for (p, n, v) in points {
+        for x in [p, n, v] {
+            for c in x.iter().chain(&[0.0]) {
+                bytes.extend_from_slice(&c.to_le_bytes());
+            }
+        }
+    }
+    let input = upload(backend, "gather points", &bytes, BufferKind::Storage)?;
+    let start: Vec<f32> = points.iter().flat_map(|_| [0.0, 0.0, 0.0, 1.0]).collect();
+    let output = upload(
+        backend,
+        "gather output",
+        bytemuck::cast_slice(&start),
+        BufferKind::Storage,
+    )?;
+    Ok((input, output))
+}
+
+/// The irradiance the gather passes wrote, per point.
+pub(crate) fn read_gathered<B: Backend>(
+    backend: &B,
+    output: &B::Buffer,
+) -> Result<Vec<[f32; 3]>, VolumeError> {
+    let words: Vec<f32> = backend
+        .read_buffer(output)?
+        .chunks_exact(4)
+        .map(|c| f32::from_le_bytes([c[0], c[1], c[2], c[3]]))
+        .collect();
+    Ok(words.chunks_exact(4).map(|c| [c[0], c[1], c[2]]).collect())
 }
 
 #[cfg(test)]

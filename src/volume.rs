@@ -97,6 +97,19 @@ pub struct VolumeSettings {
     /// classic irradiance probes (trilinear and wrap weights only), the
     /// baseline that leaks through walls.
     pub visibility: bool,
+    /// Move probes out of geometry and away from surfaces every update
+    /// (kernels/probes.wgsl `relocate`), from the fixed rays.
+    pub relocation: bool,
+    /// Mark probes inside geometry, or with no surface in the cells they
+    /// shade, inactive every update (kernels/probes.wgsl `classify`):
+    /// they trace only the fixed rays and are neither blended nor sampled.
+    pub classification: bool,
+    /// A probe whose fixed rays hit more backfaces than this fraction is
+    /// inside geometry (relocation and classification).
+    pub backface_threshold: f32,
+    /// Relocation keeps probes this far from front faces; None: 0.2 x the
+    /// smallest spacing.
+    pub min_frontface_distance: Option<f32>,
 }
 
 impl Default for VolumeSettings {
@@ -120,11 +133,15 @@ impl Default for VolumeSettings {
             seed: 0xdd91,
             cache_rays: true,
             visibility: true,
+            relocation: false,
+            classification: false,
+            backface_threshold: 0.25,
+            min_frontface_distance: None,
         }
     }
 }
 
-/// 176 bytes, as `VolumeParams` in lib/volume.wgsl (a uniform).
+/// 208 bytes, as `VolumeParams` in lib/volume.wgsl (a uniform).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct VolumeParams {
@@ -154,7 +171,16 @@ pub struct VolumeParams {
     pub ray_encoding: u32,
     pub distance_clamp: f32,
     pub visibility: u32,
-    pub pad: [u32; 2],
+    /// Cascades: cells over which this volume's weight rises from its edge;
+    /// 0: weight 1 everywhere.
+    pub cascade_band: f32,
+    pub backface_threshold: f32,
+    /// Scrolling: slot c holds the probe at logical index (c - scroll) mod counts.
+    pub scroll: [u32; 3],
+    pub min_frontface_distance: f32,
+    /// Cells moved at the last scroll (nonzero only in the update after it).
+    pub scroll_delta: [i32; 3],
+    pub pad: u32,
 }
 
 impl VolumeParams {
@@ -189,7 +215,14 @@ impl VolumeParams {
             ray_encoding: encoding_id(s.ray_encoding),
             distance_clamp: s.distance_clamp.unwrap_or(1.5 * grid.cell_diagonal()),
             visibility: u32::from(s.visibility),
-            pad: [0; 2],
+            cascade_band: 0.0,
+            backface_threshold: s.backface_threshold,
+            scroll: [0; 3],
+            min_frontface_distance: s
+                .min_frontface_distance
+                .unwrap_or(0.2 * grid.spacing.iter().fold(f32::INFINITY, |a, b| a.min(*b))),
+            scroll_delta: [0; 3],
+            pad: 0,
         }
     }
 
@@ -220,6 +253,37 @@ impl VolumeParams {
             tile * self.counts[0] * self.counts[2],
             tile * self.counts[1],
         )
+    }
+
+    /// As `volume_probe_logical` in volume.wgsl: the logical grid index of
+    /// the probe in storage slot `probe`.
+    pub fn probe_logical(&self, probe: u32) -> [u32; 3] {
+        let c = self.counts;
+        let slot = [probe % c[0], (probe / c[0]) % c[1], probe / (c[0] * c[1])];
+        std::array::from_fn(|k| (slot[k] + c[k] - self.scroll[k]) % c[k])
+    }
+
+    /// As `volume_probe_slot`: the storage slot of logical index `index`.
+    pub fn probe_slot(&self, index: [u32; 3]) -> u32 {
+        let c = self.counts;
+        let s: [u32; 3] = std::array::from_fn(|k| (index[k] + self.scroll[k]) % c[k]);
+        s[0] + c[0] * (s[1] + c[1] * s[2])
+    }
+
+    /// As `volume_probe_position`: the grid place of slot `probe`.
+    pub fn probe_grid_position(&self, probe: u32) -> [f32; 3] {
+        let l = self.probe_logical(probe);
+        std::array::from_fn(|k| self.origin[k] + self.spacing[k] * l[k] as f32)
+    }
+
+    /// As `volume_probe_restarted`: whether slot `probe` wrapped around in
+    /// the scroll just before this update.
+    pub fn probe_restarted(&self, probe: u32) -> bool {
+        let l = self.probe_logical(probe);
+        (0..3).any(|k| {
+            let (l, c, d) = (l[k] as i64, self.counts[k] as i64, self.scroll_delta[k] as i64);
+            (d > 0 && l >= c - d) || (d < 0 && l < -d)
+        })
     }
 
     /// As `atlas_texel` in volume.wgsl.
@@ -333,7 +397,7 @@ mod tests {
 
     #[test]
     fn params_match_the_wgsl_layout() {
-        assert_eq!(std::mem::size_of::<VolumeParams>(), 176);
+        assert_eq!(std::mem::size_of::<VolumeParams>(), 208);
     }
 
     #[test]

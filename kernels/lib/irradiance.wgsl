@@ -9,12 +9,25 @@
 
 @group(0) @binding(15) var<storage, read> irradiance_atlas: array<u32>;
 @group(0) @binding(16) var<storage, read> distance_atlas: array<u32>;
-// Per probe: PROBE_ACTIVE, or PROBE_INACTIVE (classified as inside
-// geometry or seeing nothing): inactive probes are skipped.
-@group(0) @binding(17) var<storage, read> probe_states: array<u32>;
+// Per probe (by storage slot): xyz the relocation offset from its grid
+// place (metres), w its state: PROBE_ACTIVE, PROBE_INACTIVE (classified as
+// inside geometry or seeing nothing: skipped) or PROBE_REACTIVATED (active
+// again this update: its maps restart).
+@group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
 
-const PROBE_ACTIVE: u32 = 0u;
-const PROBE_INACTIVE: u32 = 1u;
+const PROBE_ACTIVE: f32 = 0.0;
+const PROBE_INACTIVE: f32 = 1.0;
+const PROBE_REACTIVATED: f32 = 2.0;
+
+fn ddgi_probe_active(probe: u32) -> bool {
+    return probe_data[probe].w != PROBE_INACTIVE;
+}
+
+// Where the probe in storage slot `probe` stands: its grid place plus its
+// relocation offset.
+fn ddgi_probe_position(probe: u32) -> vec3f {
+    return volume_probe_position(probe) + probe_data[probe].xyz;
+}
 
 fn read_irradiance_texel(probe: u32, t: vec2u) -> vec3f {
     let words = encoding_words(volume.irradiance_encoding);
@@ -92,11 +105,11 @@ fn ddgi_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
     for (var corner = 0u; corner < 8u; corner = corner + 1u) {
         let offset = vec3u(corner & 1u, (corner >> 1u) & 1u, corner >> 2u);
         let index = min(vec3u(base) + offset, volume.counts - vec3u(1u));
-        let probe = index.x + volume.counts.x * (index.y + volume.counts.y * index.z);
-        let probe_pos = volume.origin + volume.spacing * vec3f(index);
+        let probe = volume_probe_slot(index);
+        let probe_pos = ddgi_probe_position(probe);
         let tri3 = select(vec3f(1.0) - alpha, alpha, offset == vec3u(1u));
         var trilinear = tri3.x * tri3.y * tri3.z;
-        if probe_states[probe] != PROBE_ACTIVE {
+        if !ddgi_probe_active(probe) {
             trilinear = 0.0;
         }
         let value = bilinear_irradiance(probe, n);
@@ -133,4 +146,16 @@ fn ddgi_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
         encoded = sum / weight_sum;
     }
     return pow(max(encoded, vec3f(0.0)), vec3f(volume.gamma));
+}
+
+// The weight of this volume at p among nested cascades: 0 at the volume's
+// outer probes, rising to 1 volume.cascade_band cells inside; 1 everywhere
+// when the band is 0 (a single volume, or the coarsest cascade).
+fn ddgi_cascade_weight(p: vec3f) -> f32 {
+    if volume.cascade_band <= 0.0 {
+        return 1.0;
+    }
+    let grid = (p - volume.origin) / volume.spacing;
+    let inside = min(grid, vec3f(volume.counts - vec3u(1u)) - grid);
+    return clamp(min(inside.x, min(inside.y, inside.z)) / volume.cascade_band, 0.0, 1.0);
 }

@@ -44,8 +44,22 @@ struct VolumeParams {
     distance_clamp: f32,
     // 1: Chebyshev visibility weights the probes; 0: classic probes.
     visibility: u32,
-    pad1: u32,
-    pad2: u32,
+    // Cascades: a point's weight in this volume rises from 0 at the volume's
+    // edge to 1 this many cells inside; 0: weight 1 everywhere.
+    cascade_band: f32,
+    // Relocation and classification: a probe whose fixed rays hit more than
+    // this fraction of backfaces is inside geometry.
+    backface_threshold: f32,
+    // Scrolling: the probe stored at grid slot c stands at logical index
+    // (c - scroll) mod counts, so probes keep their slot (and maps) when
+    // the volume moves by whole cells.
+    scroll: vec3u,
+    // Relocation keeps probes at least this far from front faces (metres).
+    min_frontface_distance: f32,
+    // Cells the volume moved at its last scroll: in the update right after
+    // it, the probes that wrapped around restart.
+    scroll_delta: vec3i,
+    pad: u32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;
@@ -59,8 +73,32 @@ fn volume_probe_index3(probe: u32) -> vec3u {
     return vec3u(probe % c.x, (probe / c.x) % c.y, probe / (c.x * c.y));
 }
 
+// The logical grid index of the probe stored in slot `probe`.
+fn volume_probe_logical(probe: u32) -> vec3u {
+    let c = volume.counts;
+    return (volume_probe_index3(probe) + c - volume.scroll) % c;
+}
+
+// The storage slot of the probe at logical grid index `index`.
+fn volume_probe_slot(index: vec3u) -> u32 {
+    let c = volume.counts;
+    let s = (index + volume.scroll) % c;
+    return s.x + c.x * (s.y + c.y * s.z);
+}
+
+// The probe's place on the grid, before any relocation offset.
 fn volume_probe_position(probe: u32) -> vec3f {
-    return volume.origin + volume.spacing * vec3f(volume_probe_index3(probe));
+    return volume.origin + volume.spacing * vec3f(volume_probe_logical(probe));
+}
+
+// True in the update after a scroll for probes that wrapped around: their
+// maps, offset and state belong to the place they left.
+fn volume_probe_restarted(probe: u32) -> bool {
+    let l = vec3i(volume_probe_logical(probe));
+    let c = vec3i(volume.counts);
+    let d = volume.scroll_delta;
+    let entered = (d > vec3i(0) && l >= c - d) || (d < vec3i(0) && l < -d);
+    return any(entered);
 }
 
 // Index of texel (tx, ty) of `probe`'s tile, tiles of res + 2 texels.

@@ -54,7 +54,7 @@ impl<B: Backend> ProbeVolume<B> {
             (14, &self.params_buffer),
             (15, &self.irradiance),
             (16, &self.distance),
-            (17, &self.states),
+            (17, &self.probes),
         ]);
         let groups = (pixels as u32).div_ceil(kernel.compiled.workgroup_size[0]);
         let pass = Pass {

@@ -77,7 +77,8 @@ pub(super) fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), Volum
         return Err(VolumeError::DistanceEncoding(s.distance_encoding));
     }
     let positive = |d: Option<f32>| d.is_none_or(|d| d.is_finite() && d > 0.0);
-    let checks: [(&'static str, f32, bool, &'static str); 6] = [
+    let probe_kernels = s.relocation || s.classification;
+    let checks: [(&'static str, f32, bool, &'static str); 9] = [
         (
             "hysteresis",
             s.hysteresis,
@@ -113,6 +114,25 @@ pub(super) fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), Volum
             s.distance_clamp.unwrap_or(1.0),
             positive(s.distance_clamp),
             "must be finite and > 0",
+        ),
+        (
+            "backface threshold",
+            s.backface_threshold,
+            (0.0..=1.0).contains(&s.backface_threshold),
+            "must be in [0, 1]",
+        ),
+        (
+            "min frontface distance",
+            s.min_frontface_distance.unwrap_or(1.0),
+            s.min_frontface_distance
+                .is_none_or(|d| d.is_finite() && d >= 0.0),
+            "must be finite and >= 0",
+        ),
+        (
+            "fixed rays",
+            s.fixed_rays as f32,
+            !probe_kernels || s.fixed_rays >= 1,
+            "relocation and classification read the fixed rays: at least 1",
         ),
     ];
     for (what, value, ok, rule) in checks {

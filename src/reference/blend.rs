@@ -3,6 +3,7 @@
 
 use super::encode::Encoding;
 use super::{octahedral, sfib};
+use super::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use crate::volume::{distance_words, VolumeParams};
 use num_traits::Float;
 use std::f32::consts::PI;
@@ -45,8 +46,20 @@ pub fn border_source(t: [u32; 2], res: u32) -> [u32; 2] {
     }
 }
 
-fn hysteresis_for(params: &VolumeParams, change: f32) -> f32 {
-    if params.first_update != 0 {
+/// As `probe_restarts` in blend.wgsl.
+fn restarts(params: &VolumeParams, probes: &[[f32; 4]], probe: u32) -> bool {
+    params.first_update != 0
+        || params.probe_restarted(probe)
+        || probes.get(probe as usize).is_some_and(|d| d[3] == PROBE_REACTIVATED)
+}
+
+/// As `probe_skipped`: inactive probes keep their maps.
+fn skipped(probes: &[[f32; 4]], probe: u32) -> bool {
+    probes.get(probe as usize).is_some_and(|d| d[3] == PROBE_INACTIVE)
+}
+
+fn hysteresis_for(params: &VolumeParams, change: f32, restart: bool) -> f32 {
+    if restart {
         0.0
     } else if change > params.adaptive_threshold {
         0.5 * params.hysteresis
@@ -141,11 +154,21 @@ fn mix(a: f32, b: f32, t: f32) -> f32 {
 }
 
 /// Blend the irradiance atlas (in place) from the ray buffer.
-pub fn blend_irradiance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
+/// `probes`: each probe's offset and state (empty: all active).
+pub fn blend_irradiance(
+    params: &VolumeParams,
+    rays: &[u32],
+    probes: &[[f32; 4]],
+    atlas: &mut [u32],
+) {
     let res = params.irradiance_res;
     let encoding = params.irradiance_encoding();
     let words = encoding.words();
     for probe in 0..params.probe_count() {
+        if skipped(probes, probe) {
+            continue;
+        }
+        let restart = restarts(params, probes, probe);
         let tile = res + 2;
         let mut values = vec![[0.0f32; 3]; (tile * tile) as usize];
         for y in 1..=res {
@@ -162,9 +185,9 @@ pub fn blend_irradiance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) 
                         .map(|c| (fresh[c] - previous[c]).abs())
                         .fold(0.0, f32::max);
                     let peak = previous[0].max(previous[1].max(previous[2])).max(1e-4);
-                    let h = hysteresis_for(params, change / peak);
+                    let h = hysteresis_for(params, change / peak, restart);
                     value = std::array::from_fn(|c| mix(fresh[c], previous[c], h));
-                } else if params.first_update != 0 {
+                } else if restart {
                     value = [0.0; 3];
                 }
                 values[(y * tile + x) as usize] = value;
@@ -182,7 +205,13 @@ pub fn blend_irradiance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) 
 }
 
 /// Blend the distance atlas (in place) from the ray buffer.
-pub fn blend_distance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
+/// `probes`: each probe's offset and state (empty: all active).
+pub fn blend_distance(
+    params: &VolumeParams,
+    rays: &[u32],
+    probes: &[[f32; 4]],
+    atlas: &mut [u32],
+) {
     let res = params.distance_res;
     let encoding = params.distance_encoding();
     let words = distance_words(encoding);
@@ -200,6 +229,10 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
         }
     };
     for probe in 0..params.probe_count() {
+        if skipped(probes, probe) {
+            continue;
+        }
+        let restart = restarts(params, probes, probe);
         let tile = res + 2;
         let mut values = vec![[0.0f32; 2]; (tile * tile) as usize];
         for y in 1..=res {
@@ -210,12 +243,12 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], atlas: &mut [u32]) {
                 let previous = read(atlas, index);
                 let mut value = previous;
                 if acc[3] > 0.0 {
-                    let h = hysteresis_for(params, 0.0);
+                    let h = hysteresis_for(params, 0.0, restart);
                     value = [
                         mix(acc[0] / acc[3], previous[0], h),
                         mix(acc[1] / acc[3], previous[1], h),
                     ];
-                } else if params.first_update != 0 {
+                } else if restart {
                     value = [
                         params.distance_clamp,
                         params.distance_clamp * params.distance_clamp,
@@ -279,13 +312,13 @@ mod tests {
         let (mut params, lit) = one_probe(2.0);
         let (_, dark) = one_probe(0.0);
         let mut atlas = vec![0u32; 8 * 8 * 3];
-        blend_irradiance(&params, &lit, &mut atlas);
+        blend_irradiance(&params, &lit, &[], &mut atlas);
         let settled = f32::from_bits(atlas[3 * 9]);
         params.first_update = 0;
         let mut off = atlas.clone();
         for _ in 0..10_000 {
-            blend_irradiance(&params, &lit, &mut atlas);
-            blend_irradiance(&params, &dark, &mut off);
+            blend_irradiance(&params, &lit, &[], &mut atlas);
+            blend_irradiance(&params, &dark, &[], &mut off);
         }
         let target = (PI * 2.0f32).powf(0.2);
         for w in atlas.chunks(3) {

@@ -3,7 +3,6 @@
 use super::bvh::{self, NO_HIT};
 use super::irradiance::{bilinear_irradiance, irradiance, Maps};
 use super::shade::{direct_irradiance, sky_radiance};
-use super::trace::probe_position;
 use crate::bvh::SceneBvh;
 use crate::camera::CameraParams;
 use crate::shade::ShadeBuffers;
@@ -104,10 +103,10 @@ pub fn pixel(
     if cam.probe_radius > 0.0 {
         let mut nearest = if hit.triangle != NO_HIT { hit.t } else { 1e30 };
         for probe in 0..maps.params.probe_count() {
-            if maps.states.get(probe as usize).is_some_and(|s| *s != 0) {
+            if !maps.probe_active(probe) {
                 continue;
             }
-            let centre = probe_position(maps.params, probe);
+            let centre = maps.probe_position(probe);
             let t = sphere_hit(origin, d, centre, cam.probe_radius);
             if t > 0.0 && t < nearest {
                 nearest = t;

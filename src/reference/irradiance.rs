@@ -14,8 +14,9 @@ pub struct Maps<'a> {
     pub params: &'a VolumeParams,
     pub irradiance: &'a [u32],
     pub distance: &'a [u32],
-    /// Per probe: 0 active, else inactive (skipped). Empty: all active.
-    pub states: &'a [u32],
+    /// Per probe (storage slot): relocation offset (xyz) and state (w, as
+    /// in reference::probes). Empty: every probe active at its grid place.
+    pub probes: &'a [[f32; 4]],
 }
 
 fn f16_pair(w: u32) -> [f32; 2] {
@@ -26,6 +27,23 @@ fn f16_pair(w: u32) -> [f32; 2] {
 }
 
 impl Maps<'_> {
+    /// The probe's offset and state ([0; 4] when the maps carry none).
+    pub fn probe_data(&self, probe: u32) -> [f32; 4] {
+        self.probes.get(probe as usize).copied().unwrap_or([0.0; 4])
+    }
+
+    /// As `ddgi_probe_active`.
+    pub fn probe_active(&self, probe: u32) -> bool {
+        self.probe_data(probe)[3] != super::probes::PROBE_INACTIVE
+    }
+
+    /// As `ddgi_probe_position`: grid place plus relocation offset.
+    pub fn probe_position(&self, probe: u32) -> [f32; 3] {
+        let grid = self.params.probe_grid_position(probe);
+        let data = self.probe_data(probe);
+        std::array::from_fn(|k| grid[k] + data[k])
+    }
+
     fn irradiance_texel(&self, probe: u32, t: [u32; 2]) -> V3 {
         let e = self.params.irradiance_encoding();
         let words = e.words();
@@ -142,8 +160,10 @@ fn irradiance_in<F: Float>(maps: &Maps, p: V3, n: V3, v: V3) -> [F; 3] {
         let offset = [corner & 1, (corner >> 1) & 1, corner >> 2];
         let index: [u32; 3] =
             std::array::from_fn(|i| (base[i].to_u32().unwrap_or(0) + offset[i]).min(c[i] - 1));
-        let probe = index[0] + c[0] * (index[1] + c[1] * index[2]);
-        let probe_pos: [F; 3] = std::array::from_fn(|i| origin[i] + spacing[i] * k(index[i]));
+        let probe = params.probe_slot(index);
+        let relocated = maps.probe_data(probe);
+        let probe_pos: [F; 3] =
+            std::array::from_fn(|i| origin[i] + spacing[i] * k(index[i]) + k(relocated[i]));
         let tri: [F; 3] = std::array::from_fn(|i| {
             if offset[i] == 1 {
                 alpha[i]
@@ -151,8 +171,7 @@ fn irradiance_in<F: Float>(maps: &Maps, p: V3, n: V3, v: V3) -> [F; 3] {
                 one - alpha[i]
             }
         });
-        let active = maps.states.get(probe as usize).is_none_or(|s| *s == 0);
-        let trilinear = if active {
+        let trilinear = if maps.probe_active(probe) {
             tri[0] * tri[1] * tri[2]
         } else {
             zero
@@ -197,4 +216,18 @@ fn irradiance_in<F: Float>(maps: &Maps, p: V3, n: V3, v: V3) -> [F; 3] {
         plain_sum
     };
     encoded.map(|e| e.max(zero).powf(k(params.gamma)))
+}
+
+/// As `ddgi_cascade_weight`: this volume's share at p among cascades.
+pub fn cascade_weight(params: &VolumeParams, p: V3) -> f32 {
+    if params.cascade_band <= 0.0 {
+        return 1.0;
+    }
+    let inside = (0..3)
+        .map(|k| {
+            let g = (p[k] - params.origin[k]) / params.spacing[k];
+            g.min((params.counts[k] - 1) as f32 - g)
+        })
+        .fold(f32::INFINITY, f32::min);
+    (inside / params.cascade_band).clamp(0.0, 1.0)
 }

@@ -10,6 +10,7 @@ pub mod float;
 pub mod irradiance;
 pub mod octahedral;
 pub mod pathtrace;
+pub mod probes;
 pub mod sfib;
 pub mod shade;
 pub mod trace;

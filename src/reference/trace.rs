@@ -5,7 +5,6 @@ use super::{bvh, sfib, shade};
 use crate::bvh::SceneBvh;
 use crate::reference::encode::Encoding;
 use crate::shade::ShadeBuffers;
-use crate::volume::VolumeParams;
 
 /// One ray's result, with what a conformance check needs to spot ties.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,10 +17,22 @@ pub struct TracedRay {
     pub edge_weight: f32,
 }
 
-pub fn probe_position(params: &VolumeParams, probe: u32) -> [f32; 3] {
-    let c = params.counts;
-    let index = [probe % c[0], (probe / c[0]) % c[1], probe / (c[0] * c[1])];
-    std::array::from_fn(|k| params.origin[k] + params.spacing[k] * index[k] as f32)
+/// Where the kernel traces `probe`'s rays from: its grid place, plus its
+/// relocation offset unless it just wrapped around in a scroll.
+pub fn probe_origin(maps: &Maps, probe: u32) -> [f32; 3] {
+    if maps.params.probe_restarted(probe) {
+        maps.params.probe_grid_position(probe)
+    } else {
+        maps.probe_position(probe)
+    }
+}
+
+/// Whether the kernel traces this ray at all: inactive probes trace only
+/// their fixed rays (the others keep what the buffer held).
+pub fn ray_traced(maps: &Maps, probe: u32, ray: u32) -> bool {
+    ray < maps.params.fixed_rays
+        || maps.probe_active(probe)
+        || maps.params.probe_restarted(probe)
 }
 
 pub fn trace_ray(
@@ -32,7 +43,7 @@ pub fn trace_ray(
     ray: u32,
 ) -> TracedRay {
     let params = maps.params;
-    let origin = probe_position(params, probe);
+    let origin = probe_origin(maps, probe);
     let rotation = params.rotation();
     let direction =
         sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &rotation);

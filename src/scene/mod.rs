@@ -7,7 +7,10 @@ pub mod builtin;
 pub mod gltf;
 mod validate;
 
-pub use validate::{SceneError, ValidationReport, MAX_COORDINATE};
+pub use validate::{
+    validate_instances, validate_lights, validate_materials, SceneError, ValidationReport,
+    MAX_COORDINATE,
+};
 
 /// A Lambertian surface: albedo in [0, 1] per channel, emitted radiance >= 0.
 #[derive(Clone, Copy, Debug, PartialEq)]

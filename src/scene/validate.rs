@@ -2,7 +2,7 @@
 //! where it is. Degenerate triangles are dropped and counted, not rejected:
 //! real meshes have them, and a ray can never hit one.
 
-use super::{Light, Scene, Sky};
+use super::{Instance, Light, Material, Mesh, Scene, Sky};
 
 /// Coordinates beyond this (metres) are rejected: f32 spacing there
 /// exceeds a metre, far past what a probe volume can resolve.
@@ -127,25 +127,134 @@ fn world_f64(m: &[[f32; 4]; 3], p: [f32; 3]) -> [f64; 3] {
     })
 }
 
+/// Albedo in [0, 1] and emission finite and >= 0, per material.
+pub fn validate_materials(materials: &[Material]) -> Result<(), SceneError> {
+    for (m, material) in materials.iter().enumerate() {
+        let a = material.albedo;
+        if !a.iter().all(|c| (0.0..=1.0).contains(c)) {
+            return Err(SceneError::AlbedoOutOfRange {
+                material: m,
+                value: a,
+            });
+        }
+        if !non_negative3(material.emission) {
+            return Err(SceneError::BadEmission {
+                material: m,
+                value: material.emission,
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Each instance names a mesh, has an invertible finite transform and
+/// keeps its vertices within MAX_COORDINATE.
+pub fn validate_instances(instances: &[Instance], meshes: &[Mesh]) -> Result<(), SceneError> {
+    for (i, instance) in instances.iter().enumerate() {
+        if instance.mesh as usize >= meshes.len() {
+            return Err(SceneError::InstanceMeshOutOfRange {
+                instance: i,
+                mesh: instance.mesh,
+                mesh_count: meshes.len(),
+            });
+        }
+        let t = instance.transform;
+        let finite = t.iter().flatten().all(|c| c.is_finite());
+        if !finite || determinant(&t).abs() < 1e-30 {
+            return Err(SceneError::BadTransform {
+                instance: i,
+                value: t,
+            });
+        }
+        let positions = meshes
+            .get(instance.mesh as usize)
+            .map_or(&[][..], |m| &m.positions[..]);
+        for (vertex, p) in positions.iter().enumerate() {
+            let w = world_f64(&t, *p);
+            if w.iter().any(|c| c.abs() > f64::from(MAX_COORDINATE)) {
+                return Err(SceneError::HugeWorldCoordinate {
+                    instance: i,
+                    mesh: instance.mesh,
+                    vertex,
+                    value: w,
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Finite directions and positions, non-negative powers, sane cones.
+pub fn validate_lights(lights: &[Light]) -> Result<(), SceneError> {
+    for (i, light) in lights.iter().enumerate() {
+        let bad = |what, value| {
+            Err(SceneError::BadLight {
+                light: i,
+                what,
+                value,
+            })
+        };
+        match *light {
+            Light::Sun {
+                direction,
+                irradiance,
+            } => {
+                if !finite3(direction) || direction == [0.0; 3] {
+                    return bad("direction", direction);
+                }
+                if !non_negative3(irradiance) {
+                    return bad("irradiance", irradiance);
+                }
+            }
+            Light::Point {
+                position,
+                intensity,
+                range,
+            }
+            | Light::Spot {
+                position,
+                intensity,
+                range,
+                ..
+            } => {
+                let huge = position.iter().any(|c| c.abs() > MAX_COORDINATE);
+                if !finite3(position) || huge {
+                    return bad("position", position);
+                }
+                if !non_negative3(intensity) {
+                    return bad("intensity", intensity);
+                }
+                if range.is_nan() || range <= 0.0 {
+                    return bad("range", [range; 3]);
+                }
+                if let Light::Spot {
+                    direction,
+                    inner_angle,
+                    outer_angle,
+                    ..
+                } = *light
+                {
+                    if !finite3(direction) || direction == [0.0; 3] {
+                        return bad("direction", direction);
+                    }
+                    if !(0.0 <= inner_angle
+                        && inner_angle <= outer_angle
+                        && outer_angle <= std::f32::consts::PI)
+                    {
+                        return bad("cone angles", [inner_angle, outer_angle, 0.0]);
+                    }
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
 impl Scene {
     /// Check everything a kernel will rely on; drop degenerate triangles.
     pub fn validate(mut self) -> Result<(Scene, ValidationReport), SceneError> {
         let mut report = ValidationReport::default();
-        for (m, material) in self.materials.iter().enumerate() {
-            let a = material.albedo;
-            if !a.iter().all(|c| (0.0..=1.0).contains(c)) {
-                return Err(SceneError::AlbedoOutOfRange {
-                    material: m,
-                    value: a,
-                });
-            }
-            if !non_negative3(material.emission) {
-                return Err(SceneError::BadEmission {
-                    material: m,
-                    value: material.emission,
-                });
-            }
-        }
+        validate_materials(&self.materials)?;
         let material_count = self.materials.len();
         for (index, mesh) in self.meshes.iter_mut().enumerate() {
             for (vertex, p) in mesh.positions.iter().enumerate() {
@@ -206,99 +315,8 @@ impl Scene {
                 });
             }
         }
-        for (i, instance) in self.instances.iter().enumerate() {
-            if instance.mesh as usize >= self.meshes.len() {
-                return Err(SceneError::InstanceMeshOutOfRange {
-                    instance: i,
-                    mesh: instance.mesh,
-                    mesh_count: self.meshes.len(),
-                });
-            }
-            let t = instance.transform;
-            let finite = t.iter().flatten().all(|c| c.is_finite());
-            if !finite || determinant(&t).abs() < 1e-30 {
-                return Err(SceneError::BadTransform {
-                    instance: i,
-                    value: t,
-                });
-            }
-            let positions = self
-                .meshes
-                .get(instance.mesh as usize)
-                .map_or(&[][..], |m| &m.positions[..]);
-            for (vertex, p) in positions.iter().enumerate() {
-                let w = world_f64(&t, *p);
-                if w.iter().any(|c| c.abs() > f64::from(MAX_COORDINATE)) {
-                    return Err(SceneError::HugeWorldCoordinate {
-                        instance: i,
-                        mesh: instance.mesh,
-                        vertex,
-                        value: w,
-                    });
-                }
-            }
-        }
-        for (i, light) in self.lights.iter().enumerate() {
-            let bad = |what, value| {
-                Err(SceneError::BadLight {
-                    light: i,
-                    what,
-                    value,
-                })
-            };
-            match *light {
-                Light::Sun {
-                    direction,
-                    irradiance,
-                } => {
-                    if !finite3(direction) || direction == [0.0; 3] {
-                        return bad("direction", direction);
-                    }
-                    if !non_negative3(irradiance) {
-                        return bad("irradiance", irradiance);
-                    }
-                }
-                Light::Point {
-                    position,
-                    intensity,
-                    range,
-                }
-                | Light::Spot {
-                    position,
-                    intensity,
-                    range,
-                    ..
-                } => {
-                    let huge = position.iter().any(|c| c.abs() > MAX_COORDINATE);
-                    if !finite3(position) || huge {
-                        return bad("position", position);
-                    }
-                    if !non_negative3(intensity) {
-                        return bad("intensity", intensity);
-                    }
-                    if range.is_nan() || range <= 0.0 {
-                        return bad("range", [range; 3]);
-                    }
-                    if let Light::Spot {
-                        direction,
-                        inner_angle,
-                        outer_angle,
-                        ..
-                    } = *light
-                    {
-                        if !finite3(direction) || direction == [0.0; 3] {
-                            return bad("direction", direction);
-                        }
-                        if !(0.0 <= inner_angle
-                            && inner_angle <= outer_angle
-                            && outer_angle <= std::f32::consts::PI)
-                        {
-                            return bad("cone angles", [inner_angle, outer_angle, 0.0]);
-                        }
-                    }
-                }
-            }
-        }
+        validate_instances(&self.instances, &self.meshes)?;
+        validate_lights(&self.lights)?;
         let sky = match self.sky {
             Sky::Uniform(l) => vec![l],
             Sky::Gradient { zenith, horizon } => vec![zenith, horizon],

@@ -157,7 +157,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             params: &params,
             irradiance: &[],
             distance: &[],
-            states: &[],
+            probes: &[],
         };
         let total = params.probe_count();
         let start = Instant::now();

@@ -10,7 +10,7 @@ use crate::bench_kernels::spread;
 use crate::embree::{Embree, RayHit};
 use ddgi::backend::{groups_1d, Backend, BufferKind, Pass};
 use ddgi::bvh::SceneBvh;
-use ddgi::reference::{sfib, trace::probe_position};
+use ddgi::reference::sfib;
 use ddgi::scene::transform_point;
 use ddgi::volume::{ray_rotation, VolumeParams};
 use ddgi_conformance::{OnBackend, Target};
@@ -38,7 +38,7 @@ fn probe_rays(w: &Workload) -> Vec<Ray> {
     let rotation = params.rotation();
     let mut rays = Vec::new();
     for probe in 0..params.probe_count() {
-        let origin = probe_position(&params, probe);
+        let origin = params.probe_grid_position(probe);
         for i in 0..params.rays_per_probe {
             let d =
                 sfib::probe_ray_direction(i, params.rays_per_probe, params.fixed_rays, &rotation);

@@ -6,6 +6,7 @@ use super::{as_f32, u32_bytes, Gpu, Io, Lcg};
 use crate::compare::{check_finite, code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{groups_2d, Backend, BufferKind};
 use ddgi::reference::blend as twin;
+use ddgi::reference::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use ddgi::reference::encode::Encoding;
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 
@@ -136,7 +137,13 @@ fn decode_distance(params: &VolumeParams, words: &[u32]) -> Vec<f32> {
     }
 }
 
-fn io(params: &VolumeParams, rays: &[u32], irradiance: &[u32], distance: &[u32]) -> Vec<(u32, Io)> {
+fn io(
+    params: &VolumeParams,
+    rays: &[u32],
+    probes: &[[f32; 4]],
+    irradiance: &[u32],
+    distance: &[u32],
+) -> Vec<(u32, Io)> {
     vec![
         (1, Io::Input(BufferKind::Storage, u32_bytes(rays))),
         (
@@ -145,7 +152,26 @@ fn io(params: &VolumeParams, rays: &[u32], irradiance: &[u32], distance: &[u32])
         ),
         (15, Io::InOut(u32_bytes(irradiance))),
         (16, Io::InOut(u32_bytes(distance))),
+        (
+            17,
+            Io::Input(BufferKind::Storage, bytemuck::cast_slice(probes).to_vec()),
+        ),
     ]
+}
+
+/// Every fourth probe inactive (its maps must stay as they were) and the
+/// next one just woken (hysteresis 0); the volume scrolled one cell along
+/// x, so the probes that wrapped to the last column restart too.
+fn probe_states(params: &mut VolumeParams) -> Vec<[f32; 4]> {
+    params.scroll = [1, 0, 0];
+    params.scroll_delta = [1, 0, 0];
+    (0..params.probe_count())
+        .map(|p| match p % 4 {
+            1 => [0.0, 0.0, 0.0, PROBE_INACTIVE],
+            2 => [0.0, 0.0, 0.0, PROBE_REACTIVATED],
+            _ => [0.0; 4],
+        })
+        .collect()
 }
 
 pub(crate) fn blend<B: Backend>(
@@ -189,25 +215,27 @@ pub(crate) fn blend<B: Backend>(
             ("CACHE_RAYS", f64::from(u8::from(cache))),
         ])?;
         let (mut irradiance, mut distance) = empty_maps(&params);
-        // A first update (hysteresis 0), then one that blends with it.
-        for first in [true, false] {
+        // A first update (hysteresis 0), then one that blends with it,
+        // then one over probes in every state.
+        for step in ["first update", "with hysteresis", "probe states"] {
+            let first = step == "first update";
             params.first_update = u32::from(first);
+            let probes = if step == "probe states" {
+                probe_states(&mut params)
+            } else {
+                vec![[0.0; 4]; params.probe_count() as usize]
+            };
             let rays = rays(&params, &mut rng, bright);
             let out = gpu.run_groups(
-                &io(&params, &rays, &irradiance, &distance),
+                &io(&params, &rays, &probes, &irradiance, &distance),
                 groups_2d(params.probe_count()),
                 1,
             )?;
             if distance_map {
-                twin::blend_distance(&params, &rays, &mut distance);
+                twin::blend_distance(&params, &rays, &probes, &mut distance);
             } else {
-                twin::blend_irradiance(&params, &rays, &mut irradiance);
+                twin::blend_irradiance(&params, &rays, &probes, &mut irradiance);
             }
-            let step = if first {
-                "first update"
-            } else {
-                "with hysteresis"
-            };
             let label = format!("{encoding:?} map, {ray_encoding:?} rays, cache {cache}, {step}");
             let (got, want) = if distance_map {
                 (
@@ -295,13 +323,13 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
         let (irradiance, distance) = empty_maps(&params);
         params.first_update = 1;
         let first = gpu.run_groups(
-            &io(&params, &constant(start), &irradiance, &distance),
+            &io(&params, &constant(start), &[[0.0; 4]], &irradiance, &distance),
             [1, 1, 1],
             1,
         )?;
         params.first_update = 0;
         let out = gpu.run_groups(
-            &io(&params, &constant(after), &first[0], &first[1]),
+            &io(&params, &constant(after), &[[0.0; 4]], &first[0], &first[1]),
             [1, 1, 1],
             updates,
         )?;
@@ -323,7 +351,7 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
             // The decay itself, step for step with the twin.
             let mut want_words = first[0].clone();
             for _ in 0..updates {
-                twin::blend_irradiance(&params, &constant(after), &mut want_words);
+                twin::blend_irradiance(&params, &constant(after), &[], &mut want_words);
             }
             let want = decode_irradiance(&params, &want_words);
             checks.push(compare_f32(label, &got, &want, map_tolerance(start), |i| {

@@ -53,19 +53,19 @@ pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             params: &params,
             irradiance: &irradiance,
             distance: &distance,
-            states: &[],
+            probes: &[],
         };
         let rays = ddgi::reference::trace::trace_all(&bvh, &shade, &maps);
         let words = ddgi::reference::trace::ray_buffer(&rays, params.ray_encoding());
-        ddgi::reference::blend::blend_irradiance(&params, &words, &mut irradiance);
-        ddgi::reference::blend::blend_distance(&params, &words, &mut distance);
+        ddgi::reference::blend::blend_irradiance(&params, &words, &[], &mut irradiance);
+        ddgi::reference::blend::blend_distance(&params, &words, &[], &mut distance);
     }
     params.first_update = 0;
     let maps = Maps {
         params: &params,
         irradiance: &irradiance,
         distance: &distance,
-        states: &[],
+        probes: &[],
     };
     let base = CameraParams::look_at(
         [0.278, 0.273, -0.8],

@@ -8,6 +8,7 @@ use crate::compare::{check_finite, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::reference::encode::Encoding;
 use ddgi::reference::irradiance::{self as twin, Maps};
+use ddgi::reference::probes::PROBE_INACTIVE;
 use ddgi::volume::{distance_words, ray_rotation, Bias, ProbeGrid, VolumeParams, VolumeSettings};
 
 /// The result is (sum w e / sum w)^gamma: e carries ~30 roundings
@@ -171,6 +172,7 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             ..run("1e5 in R11G11B10F", Encoding::R11G11B10F, self_shadow)
         },
         run("inactive probes", Encoding::F32, self_shadow),
+        run("relocated probes, scrolled grid", Encoding::F32, self_shadow),
         Run {
             visibility: false,
             ..run("classic probes (no visibility)", Encoding::F32, self_shadow)
@@ -191,19 +193,35 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
         let (irradiance, distance) = maps(&params, &mut rng, short, brightness);
         // Every third probe of the bottom layer inactive, and both upper
         // layers: cells in the upper half have no active probe at all (0).
-        let states: Vec<u32> = (0..params.probe_count())
-            .map(|p| u32::from(name.starts_with("inactive") && (p % 3 == 0 || p >= 9)))
+        let inactive = |p: u32| name.starts_with("inactive") && (p % 3 == 0 || p >= 9);
+        let probes: Vec<[f32; 4]> = (0..params.probe_count())
+            .map(|p| {
+                let mut d = [0.0; 4];
+                if inactive(p) {
+                    d[3] = PROBE_INACTIVE;
+                }
+                if name.starts_with("relocated") {
+                    // Offsets within the 0.45-cell limit, and a scrolled grid.
+                    d = [0.4 * rng.next_signed(), 0.4 * rng.next_signed(), 0.4 * rng.next_signed(), 0.0];
+                    params.scroll = [1, 2, 0];
+                }
+                d
+            })
             .collect();
+        let start: Vec<f32> = points.iter().flat_map(|_| [0.0, 0.0, 0.0, 1.0]).collect();
         let io = vec![
             (0, Io::Input(BufferKind::Storage, f32_bytes(&input))),
-            (1, Io::Output(16 * points.len())),
+            (1, Io::InOut(f32_bytes(&start))),
             (
                 14,
                 Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&params).to_vec()),
             ),
             (15, Io::Input(BufferKind::Storage, u32_bytes(&irradiance))),
             (16, Io::Input(BufferKind::Storage, u32_bytes(&distance))),
-            (17, Io::Input(BufferKind::Storage, u32_bytes(&states))),
+            (
+                17,
+                Io::Input(BufferKind::Storage, bytemuck::cast_slice(&probes).to_vec()),
+            ),
         ];
         let out = gpu.run(&io, points.len() as u32)?;
         let got: Vec<f32> = as_f32(&out[0])
@@ -214,7 +232,7 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             params: &params,
             irradiance: &irradiance,
             distance: &distance,
-            states: &states,
+            probes: &probes,
         };
         let want: Vec<f32> = points
             .iter()

@@ -7,6 +7,7 @@ use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
 use ddgi::reference::encode::Encoding;
 use ddgi::reference::irradiance::Maps;
+use ddgi::reference::probes::PROBE_INACTIVE;
 use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};
 use ddgi::shade::ShadeBuffers;
@@ -156,9 +157,29 @@ pub(crate) fn io(
         (16, storage(bytemuck::cast_slice(maps.distance))),
         (
             17,
-            storage(&vec![0u8; 4 * maps.params.probe_count() as usize]),
+            if maps.probes.is_empty() {
+                storage(&vec![0u8; 16 * maps.params.probe_count() as usize])
+            } else {
+                storage(bytemuck::cast_slice(maps.probes))
+            },
         ),
     ]
+}
+
+/// Probes relocated by up to 0.3 of a cell, every third one inactive (it
+/// traces only its fixed rays), and the grid scrolled one cell along z so
+/// the last layer wrapped (it traces from its grid place, all rays).
+fn probe_states(params: &mut VolumeParams) -> Vec<[f32; 4]> {
+    params.scroll = [0, 0, 2];
+    params.scroll_delta = [0, 0, 1];
+    let mut rng = super::Lcg::new(31);
+    (0..params.probe_count())
+        .map(|p| {
+            let o: [f32; 3] = std::array::from_fn(|k| 0.3 * params.spacing[k] * rng.next_signed());
+            let state = if p % 3 == 0 { PROBE_INACTIVE } else { 0.0 };
+            [o[0], o[1], o[2], state]
+        })
+        .collect()
 }
 
 /// Zeroed maps of the right size for `params`.
@@ -193,20 +214,39 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
             let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(11, 0));
             let (mut irradiance, mut distance) = empty_maps(&params);
             // Then, on the lit box, a second update whose bounce term reads
-            // the maps the twin blended from the first.
-            for bounce in [false, true] {
+            // the maps the twin blended from the first, and a third over
+            // relocated, inactive and wrapped probes.
+            for step in 0..3 {
+                let bounce = step > 0;
                 if bounce && !(lit && encoding == Encoding::F32) {
                     continue;
                 }
                 params.bounce = u32::from(bounce);
                 params.first_update = u32::from(!bounce);
+                let probes = if step == 2 {
+                    probe_states(&mut params)
+                } else {
+                    Vec::new()
+                };
                 let maps = Maps {
                     params: &params,
                     irradiance: &irradiance,
                     distance: &distance,
-                    states: &[],
+                    probes: &probes,
                 };
-                let rays = twin::trace_all(&bvh, &shade, &maps);
+                let mut rays = twin::trace_all(&bvh, &shade, &maps);
+                let per_probe = params.rays_per_probe as usize;
+                for (i, ray) in rays.iter_mut().enumerate() {
+                    // Rays the kernel skips keep the output buffer's zeros.
+                    if !twin::ray_traced(&maps, (i / per_probe) as u32, (i % per_probe) as u32) {
+                        *ray = twin::TracedRay {
+                            radiance: [0.0; 3],
+                            distance: 0.0,
+                            triangle: 0,
+                            edge_weight: 1.0,
+                        };
+                    }
+                }
                 let stride = ray_stride(encoding);
                 let out = gpu.run(
                     &io(&bvh, &shade, &maps, rays.len() * stride),
@@ -215,15 +255,15 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 let expected = twin::ray_buffer(&rays, encoding);
                 let label = format!(
                     "{name} ({encoding:?}{})",
-                    if bounce { ", bounce" } else { "" }
+                    [", first update", ", bounce", ", relocated/inactive/wrapped probes"][step]
                 );
                 checks.extend(compare_rays(
                     &label, &out[0], &expected, &rays, encoding, scale,
                 ));
                 let mut blended = params;
                 blended.first_update = 1;
-                ddgi::reference::blend::blend_irradiance(&blended, &expected, &mut irradiance);
-                ddgi::reference::blend::blend_distance(&blended, &expected, &mut distance);
+                ddgi::reference::blend::blend_irradiance(&blended, &expected, &[], &mut irradiance);
+                ddgi::reference::blend::blend_distance(&blended, &expected, &[], &mut distance);
             }
         }
     }

@@ -1,0 +1,112 @@
+//! What changes between updates: instances that move (only the top level
+//! of the BVH is rebuilt), lights and emitters that move or switch, and a
+//! volume that scrolls after a point in whole cells.
+
+use super::{ProbeVolume, VolumeError};
+use crate::backend::Backend;
+use crate::scene::{
+    validate_instances, validate_lights, validate_materials, Instance, Light, Material, Scene,
+};
+use crate::shade::ShadeBuffers;
+
+fn same_count(what: &'static str, built: usize, given: usize) -> Result<(), VolumeError> {
+    if built == given {
+        Ok(())
+    } else {
+        Err(VolumeError::SceneShape { what, built, given })
+    }
+}
+
+impl<B: Backend> ProbeVolume<B> {
+    /// The scene as last set.
+    pub fn scene(&self) -> &Scene {
+        &self.model
+    }
+
+    /// Move the instances (same count, same meshes as at creation may be
+    /// swapped freely): the top level is rebuilt and uploaded; the next
+    /// update traces the new placement.
+    pub fn set_instances(&mut self, backend: &B, instances: &[Instance]) -> Result<(), VolumeError> {
+        same_count("instances", self.model.instances.len(), instances.len())?;
+        validate_instances(instances, &self.model.meshes)?;
+        self.bvh.rebuild_tlas(instances);
+        self.model.instances = instances.to_vec();
+        let s = &self.scene;
+        backend.write_buffer(&s.nodes, bytemuck::cast_slice(&self.bvh.nodes))?;
+        backend.write_buffer(&s.instances, bytemuck::cast_slice(&self.bvh.instances))?;
+        backend.write_buffer(&s.bvh_params, bytemuck::bytes_of(&self.bvh.params))?;
+        Ok(())
+    }
+
+    /// Move or switch lights (same count: a light switches off with zero
+    /// power).
+    pub fn set_lights(&mut self, backend: &B, lights: &[Light]) -> Result<(), VolumeError> {
+        same_count("lights", self.model.lights.len(), lights.len())?;
+        validate_lights(lights)?;
+        self.model.lights = lights.to_vec();
+        self.upload_shading(backend)
+    }
+
+    /// Change materials (same count), e.g. an emitter switching off.
+    pub fn set_materials(
+        &mut self,
+        backend: &B,
+        materials: &[Material],
+    ) -> Result<(), VolumeError> {
+        same_count("materials", self.model.materials.len(), materials.len())?;
+        validate_materials(materials)?;
+        self.model.materials = materials.to_vec();
+        self.upload_shading(backend)
+    }
+
+    fn upload_shading(&self, backend: &B) -> Result<(), VolumeError> {
+        let shade = ShadeBuffers::from_scene(&self.model);
+        let s = &self.scene;
+        backend.write_buffer(&s.materials, bytemuck::cast_slice(&shade.materials))?;
+        if !shade.lights.is_empty() {
+            backend.write_buffer(&s.lights, bytemuck::cast_slice(&shade.lights))?;
+        }
+        backend.write_buffer(&s.shade_params, bytemuck::bytes_of(&shade.params))?;
+        Ok(())
+    }
+
+    /// Keep `point` near the volume's centre: from the next update the
+    /// volume stands the nearest whole number of cells toward it. Probes
+    /// that stay keep their maps; those that wrap around to the far side
+    /// restart there. Returns the cells the next update will move.
+    pub fn scroll_to(&mut self, point: [f32; 3]) -> [i32; 3] {
+        let p = &self.params;
+        for k in 0..3 {
+            let centre = p.origin[k]
+                + p.spacing[k] * (0.5 * (p.counts[k] - 1) as f32 + self.pending_scroll[k] as f32);
+            let cells = ((point[k] - centre) / p.spacing[k]).round();
+            // Points beyond any sane world are refused by validation elsewhere;
+            // here a huge step simply restarts every probe.
+            let cells = cells.clamp(-(i32::MAX / 4) as f32, (i32::MAX / 4) as f32) as i32;
+            self.pending_scroll[k] = self.pending_scroll[k].saturating_add(cells);
+        }
+        self.pending_scroll
+    }
+
+    /// Fold the pending scroll into this update's parameters.
+    pub(super) fn apply_scroll(&mut self, params: &mut super::VolumeParams) {
+        let d = std::mem::take(&mut self.pending_scroll);
+        params.scroll_delta = d;
+        for k in 0..3 {
+            let c = params.counts[k] as i64;
+            params.origin[k] += params.spacing[k] * d[k] as f32;
+            params.scroll[k] = (i64::from(params.scroll[k]) + i64::from(d[k])).rem_euclid(c) as u32;
+        }
+        self.grid.origin = params.origin;
+    }
+
+    /// Every probe's relocation offset (xyz, metres) and state (w: 0
+    /// active, 1 inactive, 2 woken this update), by storage slot.
+    pub fn read_probes(&self, backend: &B) -> Result<Vec<[f32; 4]>, VolumeError> {
+        let bytes = backend.read_buffer(&self.probes)?;
+        Ok(bytes
+            .chunks_exact(16)
+            .map(|c| std::array::from_fn(|k| f32::from_le_bytes([c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]])))
+            .collect())
+    }
+}
