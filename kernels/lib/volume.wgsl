@@ -97,7 +97,7 @@ fn volume_probe_restarted(probe: u32) -> bool {
     let l = vec3i(volume_probe_logical(probe));
     let c = vec3i(volume.counts);
     let d = volume.scroll_delta;
-    let entered = (d > vec3i(0) && l >= c - d) || (d < vec3i(0) && l < -d);
+    let entered = ((d > vec3i(0)) & (l >= c - d)) | ((d < vec3i(0)) & (l < -d));
     return any(entered);
 }
 

@@ -29,8 +29,12 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    uvec3 scroll;
+    float min_frontface_distance;
+    ivec3 scroll_delta;
+    uint pad;
 };
 struct CachedRay {
     vec4 direction;
@@ -56,14 +60,18 @@ const uint ENCODING_R11G11B10F = 2u;
 const uint ENCODING_RGB9E5_ = 3u;
 const float PI = 3.1415927;
 const uint MAX_THREADS = 256u;
+const float PROBE_INACTIVE = 1.0;
+const float PROBE_REACTIVATED = 2.0;
 const uint TILE = 8u;
 const bool CACHE_RAYS = true;
 
 layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 0) readonly buffer type_8_block_1Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 0) readonly buffer type_9_block_1Compute { uint _group_0_binding_1_cs[]; };
 
-layout(std430, binding = 1) buffer type_8_block_2Compute { uint _group_0_binding_16_cs[]; };
+layout(std430, binding = 1) buffer type_9_block_2Compute { uint _group_0_binding_16_cs[]; };
+
+layout(std430, binding = 2) readonly buffer type_11_block_3Compute { vec4 _group_0_binding_17_cs[]; };
 
 shared vec4 cached_direction[256];
 
@@ -259,9 +267,26 @@ uvec3 volume_probe_index3_(uint probe) {
     return uvec3((probe % c_1.x), ((probe / c_1.x) % c_1.y), (probe / (c_1.x * c_1.y)));
 }
 
-uint atlas_texel(uint probe_1, uint res, uvec2 t) {
+uvec3 volume_probe_logical(uint probe_1) {
+    uvec3 c_2 = _group_0_binding_14_cs.counts;
+    uvec3 _e4 = volume_probe_index3_(probe_1);
+    uvec3 _e8 = _group_0_binding_14_cs.scroll;
+    return (((_e4 + c_2) - _e8) % c_2);
+}
+
+bool volume_probe_restarted(uint probe_2) {
+    uvec3 _e1 = volume_probe_logical(probe_2);
+    ivec3 l = ivec3(_e1);
+    uvec3 _e5 = _group_0_binding_14_cs.counts;
+    ivec3 c_3 = ivec3(_e5);
+    ivec3 d_1 = _group_0_binding_14_cs.scroll_delta;
+    bvec3 entered = bvec3(bvec3(greaterThan(d_1, ivec3(0)).x && greaterThanEqual(l, (c_3 - d_1)).x, greaterThan(d_1, ivec3(0)).y && greaterThanEqual(l, (c_3 - d_1)).y, greaterThan(d_1, ivec3(0)).z && greaterThanEqual(l, (c_3 - d_1)).z).x || bvec3(lessThan(d_1, ivec3(0)).x && lessThan(l, -(d_1)).x, lessThan(d_1, ivec3(0)).y && lessThan(l, -(d_1)).y, lessThan(d_1, ivec3(0)).z && lessThan(l, -(d_1)).z).x, bvec3(greaterThan(d_1, ivec3(0)).x && greaterThanEqual(l, (c_3 - d_1)).x, greaterThan(d_1, ivec3(0)).y && greaterThanEqual(l, (c_3 - d_1)).y, greaterThan(d_1, ivec3(0)).z && greaterThanEqual(l, (c_3 - d_1)).z).y || bvec3(lessThan(d_1, ivec3(0)).x && lessThan(l, -(d_1)).x, lessThan(d_1, ivec3(0)).y && lessThan(l, -(d_1)).y, lessThan(d_1, ivec3(0)).z && lessThan(l, -(d_1)).z).y, bvec3(greaterThan(d_1, ivec3(0)).x && greaterThanEqual(l, (c_3 - d_1)).x, greaterThan(d_1, ivec3(0)).y && greaterThanEqual(l, (c_3 - d_1)).y, greaterThan(d_1, ivec3(0)).z && greaterThanEqual(l, (c_3 - d_1)).z).z || bvec3(lessThan(d_1, ivec3(0)).x && lessThan(l, -(d_1)).x, lessThan(d_1, ivec3(0)).y && lessThan(l, -(d_1)).y, lessThan(d_1, ivec3(0)).z && lessThan(l, -(d_1)).z).z);
+    return any(entered);
+}
+
+uint atlas_texel(uint probe_3, uint res, uvec2 t) {
     uint tile = (res + 2u);
-    uvec3 _e5 = volume_probe_index3_(probe_1);
+    uvec3 _e5 = volume_probe_index3_(probe_3);
     uint _e10 = _group_0_binding_14_cs.counts.x;
     uint column = (_e5.x + (_e10 * _e5.z));
     uint _e17 = _group_0_binding_14_cs.counts.x;
@@ -274,7 +299,7 @@ uint distance_words(uint encoding_2) {
     return ((encoding_2 == ENCODING_F32_) ? 2u : 1u);
 }
 
-CachedRay load_ray(uint probe_2, uint ray) {
+CachedRay load_ray(uint probe_4, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k = 0u;
     bool local_4 = false;
@@ -282,7 +307,7 @@ CachedRay load_ray(uint probe_2, uint ray) {
     uint _e5 = encoding_words(encoding_3);
     uint stride = (_e5 + 1u);
     uint _e10 = _group_0_binding_14_cs.rays_per_probe;
-    uint base = (((probe_2 * _e10) + ray) * stride);
+    uint base = (((probe_4 * _e10) + ray) * stride);
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
@@ -399,51 +424,84 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
     return _e76;
 }
 
-float hysteresis_for(float change) {
+bool probe_restarts(uint probe_5) {
+    bool local_11 = false;
+    bool local_12 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
-    if ((_e3 != 0u)) {
+    if (!((_e3 != 0u))) {
+        bool _e9 = volume_probe_restarted(probe_5);
+        local_11 = _e9;
+    } else {
+        local_11 = true;
+    }
+    bool _e11 = local_11;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_12 = (_e18 == PROBE_REACTIVATED);
+    } else {
+        local_12 = true;
+    }
+    bool _e22 = local_12;
+    return _e22;
+}
+
+bool probe_skipped(uint probe_6) {
+    bool local_13 = false;
+    uint _e1 = volume_probe_count();
+    if (!((probe_6 >= _e1))) {
+        float _e9 = _group_0_binding_17_cs[probe_6].w;
+        local_13 = (_e9 == PROBE_INACTIVE);
+    } else {
+        local_13 = true;
+    }
+    bool _e13 = local_13;
+    return _e13;
+}
+
+float hysteresis_for(float change, bool restart) {
+    if (restart) {
         return 0.0;
     }
-    float _e9 = _group_0_binding_14_cs.hysteresis;
-    float _e12 = _group_0_binding_14_cs.hysteresis;
-    float _e17 = _group_0_binding_14_cs.adaptive_threshold;
-    return ((change > _e17) ? (0.5 * _e12) : _e9);
+    float _e5 = _group_0_binding_14_cs.hysteresis;
+    float _e8 = _group_0_binding_14_cs.hysteresis;
+    float _e13 = _group_0_binding_14_cs.adaptive_threshold;
+    return ((change > _e13) ? (0.5 * _e8) : _e5);
 }
 
-TileThread tile_thread(uvec3 local_11) {
-    bool local_12 = false;
-    bool local_13 = false;
-    bool local_14 = false;
-    if ((local_11.x >= 1u)) {
-        local_12 = (local_11.x <= 6u);
+TileThread tile_thread(uvec3 local_14) {
+    bool local_15 = false;
+    bool local_16 = false;
+    bool local_17 = false;
+    if ((local_14.x >= 1u)) {
+        local_15 = (local_14.x <= 6u);
     } else {
-        local_12 = false;
+        local_15 = false;
     }
-    bool _e13 = local_12;
+    bool _e13 = local_15;
     if (_e13) {
-        local_13 = (local_11.y >= 1u);
+        local_16 = (local_14.y >= 1u);
     } else {
-        local_13 = false;
+        local_16 = false;
     }
-    bool _e20 = local_13;
+    bool _e20 = local_16;
     if (_e20) {
-        local_14 = (local_11.y <= 6u);
+        local_17 = (local_14.y <= 6u);
     } else {
-        local_14 = false;
+        local_17 = false;
     }
-    bool interior = local_14;
-    uvec2 texel_2 = (min(max(local_11.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool interior = local_17;
+    uvec2 texel_2 = (min(max(local_14.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_11.y * TILE) + local_11.x), interior, _e41);
+    return TileThread(6u, ((local_14.y * TILE) + local_14.x), interior, _e41);
 }
 
-vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
+vec4 gather_rays(uint probe_7, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_1 = 0u;
-    bool local_15 = false;
+    bool local_18 = false;
     uint start = 0u;
     uint k_2 = 0u;
-    bool local_16 = false;
+    bool local_19 = false;
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -458,11 +516,11 @@ vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_1;
             if ((_e22 < rays)) {
-                local_15 = interior_1;
+                local_18 = interior_1;
             } else {
-                local_15 = false;
+                local_18 = false;
             }
-            bool _e27 = local_15;
+            bool _e27 = local_18;
             if (_e27) {
             } else {
                 break;
@@ -470,7 +528,7 @@ vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
             {
                 vec4 _e28 = acc_1;
                 uint _e29 = k_1;
-                CachedRay _e30 = load_ray(probe_3, _e29);
+                CachedRay _e30 = load_ray(probe_7, _e29);
                 vec4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1);
                 acc_1 = _e31;
             }
@@ -494,7 +552,7 @@ vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
             uint _e40 = start;
             if (((_e40 + lin) < rays)) {
                 uint _e43 = start;
-                CachedRay _e45 = load_ray(probe_3, (_e43 + lin));
+                CachedRay _e45 = load_ray(probe_7, (_e43 + lin));
                 cached_direction[lin] = _e45.direction;
                 cached_radiance[lin] = _e45.radiance;
             }
@@ -512,11 +570,11 @@ vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
                 loop_init_3 = false;
                 uint _e57 = k_2;
                 if ((_e57 < count)) {
-                    local_16 = interior_1;
+                    local_19 = interior_1;
                 } else {
-                    local_16 = false;
+                    local_19 = false;
                 }
-                bool _e62 = local_16;
+                bool _e62 = local_19;
                 if (_e62) {
                 } else {
                     break;
@@ -545,19 +603,20 @@ void main() {
     uvec3 local = gl_LocalInvocationID;
     vec2 previous = vec2(0.0);
     vec2 value = vec2(0.0);
-    uint probe_4 = (group.x + (group.y * groups.x));
-    uint _e8 = volume_probe_count();
-    if ((probe_4 >= _e8)) {
+    uint probe_8 = (group.x + (group.y * groups.x));
+    bool _e8 = probe_skipped(probe_8);
+    if (_e8) {
         return;
     }
+    bool _e9 = probe_restarts(probe_8);
     TileThread _e10 = tile_thread(local);
     uint res_2 = _e10.res;
     uint lin_1 = _e10.lin;
     bool interior_2 = _e10.interior;
-    vec4 _e15 = gather_rays(probe_4, _e10, false);
+    vec4 _e15 = gather_rays(probe_8, _e10, false);
     uint _e18 = _group_0_binding_14_cs.distance_encoding;
     uint _e19 = distance_words(_e18);
-    uint _e21 = atlas_texel(probe_4, res_2, local.xy);
+    uint _e21 = atlas_texel(probe_8, res_2, local.xy);
     uint index = (_e21 * _e19);
     if (interior_2) {
         if ((_e19 == 2u)) {
@@ -572,25 +631,24 @@ void main() {
         value = _e43;
         if ((_e15.w > 0.0)) {
             vec2 _e52 = previous;
-            float _e54 = hysteresis_for(0.0);
+            float _e54 = hysteresis_for(0.0, _e9);
             value = mix((_e15.xy / vec2(_e15.w)), _e52, _e54);
         } else {
-            uint _e58 = _group_0_binding_14_cs.first_update;
-            if ((_e58 != 0u)) {
-                float _e63 = _group_0_binding_14_cs.distance_clamp;
-                float _e66 = _group_0_binding_14_cs.distance_clamp;
-                float _e69 = _group_0_binding_14_cs.distance_clamp;
-                value = vec2(_e63, (_e66 * _e69));
+            if (_e9) {
+                float _e58 = _group_0_binding_14_cs.distance_clamp;
+                float _e61 = _group_0_binding_14_cs.distance_clamp;
+                float _e64 = _group_0_binding_14_cs.distance_clamp;
+                value = vec2(_e58, (_e61 * _e64));
             }
         }
-        vec2 _e74 = value;
-        tile_values[lin_1] = vec4(_e74, 0.0, 0.0);
+        vec2 _e69 = value;
+        tile_values[lin_1] = vec4(_e69, 0.0, 0.0);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e79 = border_source(local.xy, res_2);
-    vec4 _e87 = tile_values[((_e79.y * TILE) + _e79.x)];
-    vec2 value_1 = _e87.xy;
+    uvec2 _e74 = border_source(local.xy, res_2);
+    vec4 _e82 = tile_values[((_e74.y * TILE) + _e74.x)];
+    vec2 value_1 = _e82.xy;
     if ((_e19 == 2u)) {
         _group_0_binding_16_cs[index] = floatBitsToUint(value_1.x);
         _group_0_binding_16_cs[(index + 1u)] = floatBitsToUint(value_1.y);

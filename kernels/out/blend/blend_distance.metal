@@ -7,6 +7,7 @@ using metal::uint;
 struct _mslBufferSizes {
     uint size1;
     uint size2;
+    uint size3;
 };
 
 struct VolumeParams {
@@ -35,11 +36,16 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    metal::packed_uint3 scroll;
+    float min_frontface_distance;
+    metal::packed_int3 scroll_delta;
+    uint pad;
 };
-typedef uint type_8[1];
-struct type_10 {
+typedef uint type_9[1];
+typedef metal::float4 type_11[1];
+struct type_12 {
     metal::float4 inner[256];
 };
 struct CachedRay {
@@ -67,6 +73,8 @@ constant uint ENCODING_R11G11B10F = 2u;
 constant uint ENCODING_RGB9E5_ = 3u;
 constant float PI = 3.1415927;
 constant uint MAX_THREADS = 256u;
+constant float PROBE_INACTIVE = 1.0;
+constant float PROBE_REACTIVATED = 2.0;
 constant uint TILE = 8u;
 constant bool CACHE_RAYS = true;
 
@@ -310,14 +318,45 @@ metal::uint3 volume_probe_index3_(
     return metal::uint3(naga_mod(probe, c_1.x), naga_mod(naga_div(probe, c_1.x), c_1.y), naga_div(probe, c_1.x * c_1.y));
 }
 
-uint atlas_texel(
+metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_logical(
     uint probe_1,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_2 = volume.counts;
+    metal::uint3 _e4 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e8 = volume.scroll;
+    return naga_mod((_e4 + c_2) - _e8, c_2);
+}
+
+metal::int3 naga_neg(metal::int3 val) {
+    return as_type<metal::int3>(-as_type<metal::uint3>(val));
+}
+
+bool volume_probe_restarted(
+    uint probe_2,
+    constant VolumeParams& volume
+) {
+    metal::uint3 _e1 = volume_probe_logical(probe_2, volume);
+    metal::int3 l = static_cast<metal::int3>(_e1);
+    metal::uint3 _e5 = volume.counts;
+    metal::int3 c_3 = static_cast<metal::int3>(_e5);
+    metal::int3 d_1 = volume.scroll_delta;
+    metal::bool3 entered = ((d_1 > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_3) - as_type<metal::uint3>(d_1)))) | ((d_1 < metal::int3(0)) & (l < naga_neg(d_1)));
+    return metal::any(entered);
+}
+
+uint atlas_texel(
+    uint probe_3,
     uint res,
     metal::uint2 t,
     constant VolumeParams& volume
 ) {
     uint tile = res + 2u;
-    metal::uint3 _e5 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e5 = volume_probe_index3_(probe_3, volume);
     uint _e10 = volume.counts[0];
     uint column = _e5.x + (_e10 * _e5.z);
     uint _e17 = volume.counts[0];
@@ -333,10 +372,10 @@ uint distance_words(
 }
 
 CachedRay load_ray(
-    uint probe_2,
+    uint probe_4,
     uint ray,
     constant VolumeParams& volume,
-    device type_8 const& ray_data_,
+    device type_9 const& ray_data_,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
@@ -346,7 +385,7 @@ CachedRay load_ray(
     uint _e5 = encoding_words(encoding_3);
     uint stride = _e5 + 1u;
     uint _e10 = volume.rays_per_probe;
-    uint base = ((probe_2 * _e10) + ray) * stride;
+    uint base = ((probe_4 * _e10) + ray) * stride;
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
     while(true) {
@@ -475,65 +514,109 @@ metal::uint2 border_source(
     return _e76;
 }
 
+bool probe_restarts(
+    uint probe_5,
+    constant VolumeParams& volume,
+    device type_11 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    bool local_11 = {};
+    bool local_12 = {};
+    uint _e3 = volume.first_update;
+    if (!((_e3 != 0u))) {
+        bool _e9 = volume_probe_restarted(probe_5, volume);
+        local_11 = _e9;
+    } else {
+        local_11 = true;
+    }
+    bool _e11 = local_11;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_12 = _e18 == PROBE_REACTIVATED;
+    } else {
+        local_12 = true;
+    }
+    bool _e22 = local_12;
+    return _e22;
+}
+
+bool probe_skipped(
+    uint probe_6,
+    constant VolumeParams& volume,
+    device type_11 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    bool local_13 = {};
+    uint _e1 = volume_probe_count(volume);
+    if (!((probe_6 >= _e1))) {
+        float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_13 = _e9 == PROBE_INACTIVE;
+    } else {
+        local_13 = true;
+    }
+    bool _e13 = local_13;
+    return _e13;
+}
+
 float hysteresis_for(
     float change,
+    bool restart,
     constant VolumeParams& volume
 ) {
-    uint _e3 = volume.first_update;
-    if (_e3 != 0u) {
+    if (restart) {
         return 0.0;
     }
-    float _e9 = volume.hysteresis;
-    float _e12 = volume.hysteresis;
-    float _e17 = volume.adaptive_threshold;
-    return (change > _e17) ? (0.5 * _e12) : _e9;
+    float _e5 = volume.hysteresis;
+    float _e8 = volume.hysteresis;
+    float _e13 = volume.adaptive_threshold;
+    return (change > _e13) ? (0.5 * _e8) : _e5;
 }
 
 TileThread tile_thread(
-    metal::uint3 local_11
+    metal::uint3 local_14
 ) {
-    bool local_12 = {};
-    bool local_13 = {};
-    bool local_14 = {};
-    if (local_11.x >= 1u) {
-        local_12 = local_11.x <= 6u;
+    bool local_15 = {};
+    bool local_16 = {};
+    bool local_17 = {};
+    if (local_14.x >= 1u) {
+        local_15 = local_14.x <= 6u;
     } else {
-        local_12 = false;
+        local_15 = false;
     }
-    bool _e13 = local_12;
+    bool _e13 = local_15;
     if (_e13) {
-        local_13 = local_11.y >= 1u;
+        local_16 = local_14.y >= 1u;
     } else {
-        local_13 = false;
+        local_16 = false;
     }
-    bool _e20 = local_13;
+    bool _e20 = local_16;
     if (_e20) {
-        local_14 = local_11.y <= 6u;
+        local_17 = local_14.y <= 6u;
     } else {
-        local_14 = false;
+        local_17 = false;
     }
-    bool interior = local_14;
-    metal::uint2 texel_2 = metal::min(metal::max(local_11.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool interior = local_17;
+    metal::uint2 texel_2 = metal::min(metal::max(local_14.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_11.y * TILE) + local_11.x, interior, {}, _e41};
+    return TileThread {6u, (local_14.y * TILE) + local_14.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
-    uint probe_3,
+    uint probe_7,
     TileThread t_2,
     bool irradiance_1,
     constant VolumeParams& volume,
-    device type_8 const& ray_data_,
-    threadgroup type_10& cached_direction,
-    threadgroup type_10& cached_radiance,
+    device type_9 const& ray_data_,
+    threadgroup type_12& cached_direction,
+    threadgroup type_12& cached_radiance,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_1 = 0u;
-    bool local_15 = {};
+    bool local_18 = {};
     uint start = 0u;
     uint k_2 = {};
-    bool local_16 = {};
+    bool local_19 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -551,11 +634,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_1;
             if (_e22 < rays) {
-                local_15 = interior_1;
+                local_18 = interior_1;
             } else {
-                local_15 = false;
+                local_18 = false;
             }
-            bool _e27 = local_15;
+            bool _e27 = local_18;
             if (_e27) {
             } else {
                 break;
@@ -563,7 +646,7 @@ metal::float4 gather_rays(
             {
                 metal::float4 _e28 = acc_1;
                 uint _e29 = k_1;
-                CachedRay _e30 = load_ray(probe_3, _e29, volume, ray_data_, _buffer_sizes);
+                CachedRay _e30 = load_ray(probe_7, _e29, volume, ray_data_, _buffer_sizes);
                 metal::float4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1, volume);
                 acc_1 = _e31;
             }
@@ -590,7 +673,7 @@ metal::float4 gather_rays(
             uint _e40 = start;
             if ((_e40 + lin) < rays) {
                 uint _e43 = start;
-                CachedRay _e45 = load_ray(probe_3, _e43 + lin, volume, ray_data_, _buffer_sizes);
+                CachedRay _e45 = load_ray(probe_7, _e43 + lin, volume, ray_data_, _buffer_sizes);
                 cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e45.direction;
                 cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e45.radiance;
             }
@@ -610,11 +693,11 @@ metal::float4 gather_rays(
                 loop_init_3 = false;
                 uint _e57 = k_2;
                 if (_e57 < count) {
-                    local_16 = interior_1;
+                    local_19 = interior_1;
                 } else {
-                    local_16 = false;
+                    local_19 = false;
                 }
-                bool _e62 = local_16;
+                bool _e62 = local_19;
                 if (_e62) {
                 } else {
                     break;
@@ -643,28 +726,30 @@ struct blend_distanceInput {
 , metal::uint3 groups [[threadgroups_per_grid]]
 , metal::uint3 local [[thread_position_in_threadgroup]]
 , constant VolumeParams& volume [[buffer(1)]]
-, device type_8 const& ray_data_ [[buffer(0)]]
-, device type_8& distance_atlas [[buffer(2)]]
-, threadgroup type_10& cached_direction
-, threadgroup type_10& cached_radiance
-, threadgroup type_10& tile_values
-, constant _mslBufferSizes& _buffer_sizes [[buffer(3)]]
+, device type_9 const& ray_data_ [[buffer(0)]]
+, device type_9& distance_atlas [[buffer(2)]]
+, device type_11 const& probe_data [[buffer(3)]]
+, threadgroup type_12& cached_direction
+, threadgroup type_12& cached_radiance
+, threadgroup type_12& tile_values
+, constant _mslBufferSizes& _buffer_sizes [[buffer(4)]]
 ) {
     metal::float2 previous = metal::float2(0.0);
     metal::float2 value = {};
-    uint probe_4 = group.x + (group.y * groups.x);
-    uint _e8 = volume_probe_count(volume);
-    if (probe_4 >= _e8) {
+    uint probe_8 = group.x + (group.y * groups.x);
+    bool _e8 = probe_skipped(probe_8, volume, probe_data, _buffer_sizes);
+    if (_e8) {
         return;
     }
+    bool _e9 = probe_restarts(probe_8, volume, probe_data, _buffer_sizes);
     TileThread _e10 = tile_thread(local);
     uint res_2 = _e10.res;
     uint lin_1 = _e10.lin;
     bool interior_2 = _e10.interior;
-    metal::float4 _e15 = gather_rays(probe_4, _e10, false, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    metal::float4 _e15 = gather_rays(probe_8, _e10, false, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
     uint _e18 = volume.distance_encoding;
     uint _e19 = distance_words(_e18);
-    uint _e21 = atlas_texel(probe_4, res_2, local.xy, volume);
+    uint _e21 = atlas_texel(probe_8, res_2, local.xy, volume);
     uint index = _e21 * _e19;
     if (interior_2) {
         if (_e19 == 2u) {
@@ -679,24 +764,23 @@ struct blend_distanceInput {
         value = _e43;
         if (_e15.w > 0.0) {
             metal::float2 _e52 = previous;
-            float _e54 = hysteresis_for(0.0, volume);
+            float _e54 = hysteresis_for(0.0, _e9, volume);
             value = metal::mix(_e15.xy / metal::float2(_e15.w), _e52, _e54);
         } else {
-            uint _e58 = volume.first_update;
-            if (_e58 != 0u) {
-                float _e63 = volume.distance_clamp;
-                float _e66 = volume.distance_clamp;
-                float _e69 = volume.distance_clamp;
-                value = metal::float2(_e63, _e66 * _e69);
+            if (_e9) {
+                float _e58 = volume.distance_clamp;
+                float _e61 = volume.distance_clamp;
+                float _e64 = volume.distance_clamp;
+                value = metal::float2(_e58, _e61 * _e64);
             }
         }
-        metal::float2 _e74 = value;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e74, 0.0, 0.0);
+        metal::float2 _e69 = value;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e69, 0.0, 0.0);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    metal::uint2 _e79 = border_source(local.xy, res_2);
-    metal::float4 _e87 = tile_values.inner[metal::min(unsigned((_e79.y * TILE) + _e79.x), 255u)];
-    metal::float2 value_1 = _e87.xy;
+    metal::uint2 _e74 = border_source(local.xy, res_2);
+    metal::float4 _e82 = tile_values.inner[metal::min(unsigned((_e74.y * TILE) + _e74.x), 255u)];
+    metal::float2 value_1 = _e82.xy;
     if (_e19 == 2u) {
         distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)] = as_type<uint>(value_1.x);
         distance_atlas[metal::min(unsigned(index + 1u), (_buffer_sizes.size2 - 0 - 4) / 4)] = as_type<uint>(value_1.y);

@@ -29,8 +29,12 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    uvec3 scroll;
+    float min_frontface_distance;
+    ivec3 scroll_delta;
+    uint pad;
 };
 struct CachedRay {
     vec4 direction;
@@ -56,14 +60,18 @@ const uint ENCODING_R11G11B10F = 2u;
 const uint ENCODING_RGB9E5_ = 3u;
 const float PI = 3.1415927;
 const uint MAX_THREADS = 256u;
+const float PROBE_INACTIVE = 1.0;
+const float PROBE_REACTIVATED = 2.0;
 const uint TILE = 8u;
 const bool CACHE_RAYS = true;
 
 layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 0) readonly buffer type_9_block_1Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 0) readonly buffer type_10_block_1Compute { uint _group_0_binding_1_cs[]; };
 
-layout(std430, binding = 1) buffer type_9_block_2Compute { uint _group_0_binding_15_cs[]; };
+layout(std430, binding = 1) buffer type_10_block_2Compute { uint _group_0_binding_15_cs[]; };
+
+layout(std430, binding = 2) readonly buffer type_12_block_3Compute { vec4 _group_0_binding_17_cs[]; };
 
 shared vec4 cached_direction[256];
 
@@ -401,9 +409,26 @@ uvec3 volume_probe_index3_(uint probe) {
     return uvec3((probe % c_6.x), ((probe / c_6.x) % c_6.y), (probe / (c_6.x * c_6.y)));
 }
 
-uint atlas_texel(uint probe_1, uint res, uvec2 t) {
+uvec3 volume_probe_logical(uint probe_1) {
+    uvec3 c_7 = _group_0_binding_14_cs.counts;
+    uvec3 _e4 = volume_probe_index3_(probe_1);
+    uvec3 _e8 = _group_0_binding_14_cs.scroll;
+    return (((_e4 + c_7) - _e8) % c_7);
+}
+
+bool volume_probe_restarted(uint probe_2) {
+    uvec3 _e1 = volume_probe_logical(probe_2);
+    ivec3 l = ivec3(_e1);
+    uvec3 _e5 = _group_0_binding_14_cs.counts;
+    ivec3 c_8 = ivec3(_e5);
+    ivec3 d_1 = _group_0_binding_14_cs.scroll_delta;
+    bvec3 entered = bvec3(bvec3(greaterThan(d_1, ivec3(0)).x && greaterThanEqual(l, (c_8 - d_1)).x, greaterThan(d_1, ivec3(0)).y && greaterThanEqual(l, (c_8 - d_1)).y, greaterThan(d_1, ivec3(0)).z && greaterThanEqual(l, (c_8 - d_1)).z).x || bvec3(lessThan(d_1, ivec3(0)).x && lessThan(l, -(d_1)).x, lessThan(d_1, ivec3(0)).y && lessThan(l, -(d_1)).y, lessThan(d_1, ivec3(0)).z && lessThan(l, -(d_1)).z).x, bvec3(greaterThan(d_1, ivec3(0)).x && greaterThanEqual(l, (c_8 - d_1)).x, greaterThan(d_1, ivec3(0)).y && greaterThanEqual(l, (c_8 - d_1)).y, greaterThan(d_1, ivec3(0)).z && greaterThanEqual(l, (c_8 - d_1)).z).y || bvec3(lessThan(d_1, ivec3(0)).x && lessThan(l, -(d_1)).x, lessThan(d_1, ivec3(0)).y && lessThan(l, -(d_1)).y, lessThan(d_1, ivec3(0)).z && lessThan(l, -(d_1)).z).y, bvec3(greaterThan(d_1, ivec3(0)).x && greaterThanEqual(l, (c_8 - d_1)).x, greaterThan(d_1, ivec3(0)).y && greaterThanEqual(l, (c_8 - d_1)).y, greaterThan(d_1, ivec3(0)).z && greaterThanEqual(l, (c_8 - d_1)).z).z || bvec3(lessThan(d_1, ivec3(0)).x && lessThan(l, -(d_1)).x, lessThan(d_1, ivec3(0)).y && lessThan(l, -(d_1)).y, lessThan(d_1, ivec3(0)).z && lessThan(l, -(d_1)).z).z);
+    return any(entered);
+}
+
+uint atlas_texel(uint probe_3, uint res, uvec2 t) {
     uint tile = (res + 2u);
-    uvec3 _e5 = volume_probe_index3_(probe_1);
+    uvec3 _e5 = volume_probe_index3_(probe_3);
     uint _e10 = _group_0_binding_14_cs.counts.x;
     uint column = (_e5.x + (_e10 * _e5.z));
     uint _e17 = _group_0_binding_14_cs.counts.x;
@@ -412,7 +437,7 @@ uint atlas_texel(uint probe_1, uint res, uvec2 t) {
     return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
 }
 
-CachedRay load_ray(uint probe_2, uint ray) {
+CachedRay load_ray(uint probe_4, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k_2 = 0u;
     bool local_5 = false;
@@ -420,7 +445,7 @@ CachedRay load_ray(uint probe_2, uint ray) {
     uint _e5 = encoding_words(encoding_3);
     uint stride = (_e5 + 1u);
     uint _e10 = _group_0_binding_14_cs.rays_per_probe;
-    uint base = (((probe_2 * _e10) + ray) * stride);
+    uint base = (((probe_4 * _e10) + ray) * stride);
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
@@ -537,51 +562,84 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
     return _e76;
 }
 
-float hysteresis_for(float change) {
+bool probe_restarts(uint probe_5) {
+    bool local_12 = false;
+    bool local_13 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
-    if ((_e3 != 0u)) {
+    if (!((_e3 != 0u))) {
+        bool _e9 = volume_probe_restarted(probe_5);
+        local_12 = _e9;
+    } else {
+        local_12 = true;
+    }
+    bool _e11 = local_12;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_13 = (_e18 == PROBE_REACTIVATED);
+    } else {
+        local_13 = true;
+    }
+    bool _e22 = local_13;
+    return _e22;
+}
+
+bool probe_skipped(uint probe_6) {
+    bool local_14 = false;
+    uint _e1 = volume_probe_count();
+    if (!((probe_6 >= _e1))) {
+        float _e9 = _group_0_binding_17_cs[probe_6].w;
+        local_14 = (_e9 == PROBE_INACTIVE);
+    } else {
+        local_14 = true;
+    }
+    bool _e13 = local_14;
+    return _e13;
+}
+
+float hysteresis_for(float change, bool restart) {
+    if (restart) {
         return 0.0;
     }
-    float _e9 = _group_0_binding_14_cs.hysteresis;
-    float _e12 = _group_0_binding_14_cs.hysteresis;
-    float _e17 = _group_0_binding_14_cs.adaptive_threshold;
-    return ((change > _e17) ? (0.5 * _e12) : _e9);
+    float _e5 = _group_0_binding_14_cs.hysteresis;
+    float _e8 = _group_0_binding_14_cs.hysteresis;
+    float _e13 = _group_0_binding_14_cs.adaptive_threshold;
+    return ((change > _e13) ? (0.5 * _e8) : _e5);
 }
 
-TileThread tile_thread(uvec3 local_12) {
-    bool local_13 = false;
-    bool local_14 = false;
-    bool local_15 = false;
-    if ((local_12.x >= 1u)) {
-        local_13 = (local_12.x <= 6u);
+TileThread tile_thread(uvec3 local_15) {
+    bool local_16 = false;
+    bool local_17 = false;
+    bool local_18 = false;
+    if ((local_15.x >= 1u)) {
+        local_16 = (local_15.x <= 6u);
     } else {
-        local_13 = false;
+        local_16 = false;
     }
-    bool _e13 = local_13;
+    bool _e13 = local_16;
     if (_e13) {
-        local_14 = (local_12.y >= 1u);
+        local_17 = (local_15.y >= 1u);
     } else {
-        local_14 = false;
+        local_17 = false;
     }
-    bool _e20 = local_14;
+    bool _e20 = local_17;
     if (_e20) {
-        local_15 = (local_12.y <= 6u);
+        local_18 = (local_15.y <= 6u);
     } else {
-        local_15 = false;
+        local_18 = false;
     }
-    bool interior = local_15;
-    uvec2 texel_2 = (min(max(local_12.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool interior = local_18;
+    uvec2 texel_2 = (min(max(local_15.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_12.y * TILE) + local_12.x), interior, _e41);
+    return TileThread(6u, ((local_15.y * TILE) + local_15.x), interior, _e41);
 }
 
-vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
+vec4 gather_rays(uint probe_7, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_16 = false;
+    bool local_19 = false;
     uint start = 0u;
     uint k_4 = 0u;
-    bool local_17 = false;
+    bool local_20 = false;
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -596,11 +654,11 @@ vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_3;
             if ((_e22 < rays)) {
-                local_16 = interior_1;
+                local_19 = interior_1;
             } else {
-                local_16 = false;
+                local_19 = false;
             }
-            bool _e27 = local_16;
+            bool _e27 = local_19;
             if (_e27) {
             } else {
                 break;
@@ -608,7 +666,7 @@ vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
             {
                 vec4 _e28 = acc_1;
                 uint _e29 = k_3;
-                CachedRay _e30 = load_ray(probe_3, _e29);
+                CachedRay _e30 = load_ray(probe_7, _e29);
                 vec4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1);
                 acc_1 = _e31;
             }
@@ -632,7 +690,7 @@ vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
             uint _e40 = start;
             if (((_e40 + lin) < rays)) {
                 uint _e43 = start;
-                CachedRay _e45 = load_ray(probe_3, (_e43 + lin));
+                CachedRay _e45 = load_ray(probe_7, (_e43 + lin));
                 cached_direction[lin] = _e45.direction;
                 cached_radiance[lin] = _e45.radiance;
             }
@@ -650,11 +708,11 @@ vec4 gather_rays(uint probe_3, TileThread t_2, bool irradiance_1) {
                 loop_init_3 = false;
                 uint _e57 = k_4;
                 if ((_e57 < count)) {
-                    local_17 = interior_1;
+                    local_20 = interior_1;
                 } else {
-                    local_17 = false;
+                    local_20 = false;
                 }
-                bool _e62 = local_17;
+                bool _e62 = local_20;
                 if (_e62) {
                 } else {
                     break;
@@ -685,19 +743,20 @@ void main() {
     uint k = 0u;
     vec3 value = vec3(0.0);
     uint k_1 = 0u;
-    uint probe_4 = (group.x + (group.y * groups.x));
-    uint _e8 = volume_probe_count();
-    if ((probe_4 >= _e8)) {
+    uint probe_8 = (group.x + (group.y * groups.x));
+    bool _e8 = probe_skipped(probe_8);
+    if (_e8) {
         return;
     }
+    bool _e9 = probe_restarts(probe_8);
     TileThread _e10 = tile_thread(local);
     uint res_2 = _e10.res;
     uint lin_1 = _e10.lin;
     bool interior_2 = _e10.interior;
-    vec4 _e15 = gather_rays(probe_4, _e10, true);
+    vec4 _e15 = gather_rays(probe_8, _e10, true);
     uint encoding_4 = _group_0_binding_14_cs.irradiance_encoding;
     uint _e19 = encoding_words(encoding_4);
-    uint _e21 = atlas_texel(probe_4, res_2, local.xy);
+    uint _e21 = atlas_texel(probe_8, res_2, local.xy);
     uint index = (_e21 * _e19);
     if (interior_2) {
         bool loop_init_4 = true;
@@ -726,38 +785,37 @@ void main() {
             float _e54 = _group_0_binding_14_cs.gamma;
             vec3 fresh = pow(((PI * _e15.xyz) / vec3(_e15.w)), vec3((1.0 / _e54)));
             float change_1 = max(abs((fresh - _e41)).x, max(abs((fresh - _e41)).y, abs((fresh - _e41)).z));
-            float _e78 = hysteresis_for((change_1 / max(max(_e41.x, max(_e41.y, _e41.z)), 0.0001)));
+            float _e78 = hysteresis_for((change_1 / max(max(_e41.x, max(_e41.y, _e41.z)), 0.0001)), _e9);
             value = mix(fresh, _e41, _e78);
         } else {
-            uint _e82 = _group_0_binding_14_cs.first_update;
-            if ((_e82 != 0u)) {
+            if (_e9) {
                 value = vec3(0.0);
             }
         }
-        vec3 _e89 = value;
-        tile_values[lin_1] = vec4(_e89, 0.0);
+        vec3 _e84 = value;
+        tile_values[lin_1] = vec4(_e84, 0.0);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e93 = border_source(local.xy, res_2);
-    vec4 _e101 = tile_values[((_e93.y * TILE) + _e93.x)];
-    uvec3 _e103 = encode_words(encoding_4, _e101.xyz);
+    uvec2 _e88 = border_source(local.xy, res_2);
+    vec4 _e96 = tile_values[((_e88.y * TILE) + _e88.x)];
+    uvec3 _e98 = encode_words(encoding_4, _e96.xyz);
     bool loop_init_5 = true;
     while(true) {
         if (!loop_init_5) {
-            uint _e114 = k_1;
-            k_1 = (_e114 + 1u);
+            uint _e109 = k_1;
+            k_1 = (_e109 + 1u);
         }
         loop_init_5 = false;
-        uint _e106 = k_1;
-        if ((_e106 < _e19)) {
+        uint _e101 = k_1;
+        if ((_e101 < _e19)) {
         } else {
             break;
         }
         {
-            uint _e109 = k_1;
-            uint _e112 = k_1;
-            _group_0_binding_15_cs[(index + _e109)] = _e103[_e112];
+            uint _e104 = k_1;
+            uint _e107 = k_1;
+            _group_0_binding_15_cs[(index + _e104)] = _e98[_e107];
         }
     }
     return;

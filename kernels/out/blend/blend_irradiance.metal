@@ -7,6 +7,7 @@ using metal::uint;
 struct _mslBufferSizes {
     uint size1;
     uint size2;
+    uint size3;
 };
 
 struct VolumeParams {
@@ -35,11 +36,16 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    metal::packed_uint3 scroll;
+    float min_frontface_distance;
+    metal::packed_int3 scroll_delta;
+    uint pad;
 };
-typedef uint type_9[1];
-struct type_11 {
+typedef uint type_10[1];
+typedef metal::float4 type_12[1];
+struct type_13 {
     metal::float4 inner[256];
 };
 struct CachedRay {
@@ -67,6 +73,8 @@ constant uint ENCODING_R11G11B10F = 2u;
 constant uint ENCODING_RGB9E5_ = 3u;
 constant float PI = 3.1415927;
 constant uint MAX_THREADS = 256u;
+constant float PROBE_INACTIVE = 1.0;
+constant float PROBE_REACTIVATED = 2.0;
 constant uint TILE = 8u;
 constant bool CACHE_RAYS = true;
 
@@ -476,14 +484,45 @@ metal::uint3 volume_probe_index3_(
     return metal::uint3(naga_mod(probe, c_6.x), naga_mod(naga_div(probe, c_6.x), c_6.y), naga_div(probe, c_6.x * c_6.y));
 }
 
-uint atlas_texel(
+metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_logical(
     uint probe_1,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_7 = volume.counts;
+    metal::uint3 _e4 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e8 = volume.scroll;
+    return naga_mod((_e4 + c_7) - _e8, c_7);
+}
+
+metal::int3 naga_neg(metal::int3 val) {
+    return as_type<metal::int3>(-as_type<metal::uint3>(val));
+}
+
+bool volume_probe_restarted(
+    uint probe_2,
+    constant VolumeParams& volume
+) {
+    metal::uint3 _e1 = volume_probe_logical(probe_2, volume);
+    metal::int3 l = static_cast<metal::int3>(_e1);
+    metal::uint3 _e5 = volume.counts;
+    metal::int3 c_8 = static_cast<metal::int3>(_e5);
+    metal::int3 d_1 = volume.scroll_delta;
+    metal::bool3 entered = ((d_1 > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_8) - as_type<metal::uint3>(d_1)))) | ((d_1 < metal::int3(0)) & (l < naga_neg(d_1)));
+    return metal::any(entered);
+}
+
+uint atlas_texel(
+    uint probe_3,
     uint res,
     metal::uint2 t,
     constant VolumeParams& volume
 ) {
     uint tile = res + 2u;
-    metal::uint3 _e5 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e5 = volume_probe_index3_(probe_3, volume);
     uint _e10 = volume.counts[0];
     uint column = _e5.x + (_e10 * _e5.z);
     uint _e17 = volume.counts[0];
@@ -493,10 +532,10 @@ uint atlas_texel(
 }
 
 CachedRay load_ray(
-    uint probe_2,
+    uint probe_4,
     uint ray,
     constant VolumeParams& volume,
-    device type_9 const& ray_data_,
+    device type_10 const& ray_data_,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
@@ -506,7 +545,7 @@ CachedRay load_ray(
     uint _e5 = encoding_words(encoding_3);
     uint stride = _e5 + 1u;
     uint _e10 = volume.rays_per_probe;
-    uint base = ((probe_2 * _e10) + ray) * stride;
+    uint base = ((probe_4 * _e10) + ray) * stride;
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
     while(true) {
@@ -635,65 +674,109 @@ metal::uint2 border_source(
     return _e76;
 }
 
+bool probe_restarts(
+    uint probe_5,
+    constant VolumeParams& volume,
+    device type_12 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    bool local_12 = {};
+    bool local_13 = {};
+    uint _e3 = volume.first_update;
+    if (!((_e3 != 0u))) {
+        bool _e9 = volume_probe_restarted(probe_5, volume);
+        local_12 = _e9;
+    } else {
+        local_12 = true;
+    }
+    bool _e11 = local_12;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_13 = _e18 == PROBE_REACTIVATED;
+    } else {
+        local_13 = true;
+    }
+    bool _e22 = local_13;
+    return _e22;
+}
+
+bool probe_skipped(
+    uint probe_6,
+    constant VolumeParams& volume,
+    device type_12 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    bool local_14 = {};
+    uint _e1 = volume_probe_count(volume);
+    if (!((probe_6 >= _e1))) {
+        float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_14 = _e9 == PROBE_INACTIVE;
+    } else {
+        local_14 = true;
+    }
+    bool _e13 = local_14;
+    return _e13;
+}
+
 float hysteresis_for(
     float change,
+    bool restart,
     constant VolumeParams& volume
 ) {
-    uint _e3 = volume.first_update;
-    if (_e3 != 0u) {
+    if (restart) {
         return 0.0;
     }
-    float _e9 = volume.hysteresis;
-    float _e12 = volume.hysteresis;
-    float _e17 = volume.adaptive_threshold;
-    return (change > _e17) ? (0.5 * _e12) : _e9;
+    float _e5 = volume.hysteresis;
+    float _e8 = volume.hysteresis;
+    float _e13 = volume.adaptive_threshold;
+    return (change > _e13) ? (0.5 * _e8) : _e5;
 }
 
 TileThread tile_thread(
-    metal::uint3 local_12
+    metal::uint3 local_15
 ) {
-    bool local_13 = {};
-    bool local_14 = {};
-    bool local_15 = {};
-    if (local_12.x >= 1u) {
-        local_13 = local_12.x <= 6u;
+    bool local_16 = {};
+    bool local_17 = {};
+    bool local_18 = {};
+    if (local_15.x >= 1u) {
+        local_16 = local_15.x <= 6u;
     } else {
-        local_13 = false;
+        local_16 = false;
     }
-    bool _e13 = local_13;
+    bool _e13 = local_16;
     if (_e13) {
-        local_14 = local_12.y >= 1u;
+        local_17 = local_15.y >= 1u;
     } else {
-        local_14 = false;
+        local_17 = false;
     }
-    bool _e20 = local_14;
+    bool _e20 = local_17;
     if (_e20) {
-        local_15 = local_12.y <= 6u;
+        local_18 = local_15.y <= 6u;
     } else {
-        local_15 = false;
+        local_18 = false;
     }
-    bool interior = local_15;
-    metal::uint2 texel_2 = metal::min(metal::max(local_12.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool interior = local_18;
+    metal::uint2 texel_2 = metal::min(metal::max(local_15.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_12.y * TILE) + local_12.x, interior, {}, _e41};
+    return TileThread {6u, (local_15.y * TILE) + local_15.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
-    uint probe_3,
+    uint probe_7,
     TileThread t_2,
     bool irradiance_1,
     constant VolumeParams& volume,
-    device type_9 const& ray_data_,
-    threadgroup type_11& cached_direction,
-    threadgroup type_11& cached_radiance,
+    device type_10 const& ray_data_,
+    threadgroup type_13& cached_direction,
+    threadgroup type_13& cached_radiance,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_3 = 0u;
-    bool local_16 = {};
+    bool local_19 = {};
     uint start = 0u;
     uint k_4 = {};
-    bool local_17 = {};
+    bool local_20 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -711,11 +794,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_3;
             if (_e22 < rays) {
-                local_16 = interior_1;
+                local_19 = interior_1;
             } else {
-                local_16 = false;
+                local_19 = false;
             }
-            bool _e27 = local_16;
+            bool _e27 = local_19;
             if (_e27) {
             } else {
                 break;
@@ -723,7 +806,7 @@ metal::float4 gather_rays(
             {
                 metal::float4 _e28 = acc_1;
                 uint _e29 = k_3;
-                CachedRay _e30 = load_ray(probe_3, _e29, volume, ray_data_, _buffer_sizes);
+                CachedRay _e30 = load_ray(probe_7, _e29, volume, ray_data_, _buffer_sizes);
                 metal::float4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1, volume);
                 acc_1 = _e31;
             }
@@ -750,7 +833,7 @@ metal::float4 gather_rays(
             uint _e40 = start;
             if ((_e40 + lin) < rays) {
                 uint _e43 = start;
-                CachedRay _e45 = load_ray(probe_3, _e43 + lin, volume, ray_data_, _buffer_sizes);
+                CachedRay _e45 = load_ray(probe_7, _e43 + lin, volume, ray_data_, _buffer_sizes);
                 cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e45.direction;
                 cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e45.radiance;
             }
@@ -770,11 +853,11 @@ metal::float4 gather_rays(
                 loop_init_3 = false;
                 uint _e57 = k_4;
                 if (_e57 < count) {
-                    local_17 = interior_1;
+                    local_20 = interior_1;
                 } else {
-                    local_17 = false;
+                    local_20 = false;
                 }
-                bool _e62 = local_17;
+                bool _e62 = local_20;
                 if (_e62) {
                 } else {
                     break;
@@ -803,30 +886,32 @@ struct blend_irradianceInput {
 , metal::uint3 groups [[threadgroups_per_grid]]
 , metal::uint3 local [[thread_position_in_threadgroup]]
 , constant VolumeParams& volume [[buffer(1)]]
-, device type_9 const& ray_data_ [[buffer(0)]]
-, device type_9& irradiance_atlas [[buffer(2)]]
-, threadgroup type_11& cached_direction
-, threadgroup type_11& cached_radiance
-, threadgroup type_11& tile_values
-, constant _mslBufferSizes& _buffer_sizes [[buffer(3)]]
+, device type_10 const& ray_data_ [[buffer(0)]]
+, device type_10& irradiance_atlas [[buffer(2)]]
+, device type_12 const& probe_data [[buffer(3)]]
+, threadgroup type_13& cached_direction
+, threadgroup type_13& cached_radiance
+, threadgroup type_13& tile_values
+, constant _mslBufferSizes& _buffer_sizes [[buffer(4)]]
 ) {
     metal::uint3 old = metal::uint3(0u);
     uint k = 0u;
     metal::float3 value = {};
     uint k_1 = 0u;
-    uint probe_4 = group.x + (group.y * groups.x);
-    uint _e8 = volume_probe_count(volume);
-    if (probe_4 >= _e8) {
+    uint probe_8 = group.x + (group.y * groups.x);
+    bool _e8 = probe_skipped(probe_8, volume, probe_data, _buffer_sizes);
+    if (_e8) {
         return;
     }
+    bool _e9 = probe_restarts(probe_8, volume, probe_data, _buffer_sizes);
     TileThread _e10 = tile_thread(local);
     uint res_2 = _e10.res;
     uint lin_1 = _e10.lin;
     bool interior_2 = _e10.interior;
-    metal::float4 _e15 = gather_rays(probe_4, _e10, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    metal::float4 _e15 = gather_rays(probe_8, _e10, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
     uint encoding_4 = volume.irradiance_encoding;
     uint _e19 = encoding_words(encoding_4);
-    uint _e21 = atlas_texel(probe_4, res_2, local.xy, volume);
+    uint _e21 = atlas_texel(probe_8, res_2, local.xy, volume);
     uint index = _e21 * _e19;
     if (interior_2) {
         uint2 loop_bound_4 = uint2(4294967295u);
@@ -858,40 +943,39 @@ struct blend_irradianceInput {
             float _e54 = volume.gamma;
             metal::float3 fresh = metal::pow((PI * _e15.xyz) / metal::float3(_e15.w), metal::float3(1.0 / _e54));
             float change_1 = metal::max(metal::abs(fresh - _e41).x, metal::max(metal::abs(fresh - _e41).y, metal::abs(fresh - _e41).z));
-            float _e78 = hysteresis_for(change_1 / metal::max(metal::max(_e41.x, metal::max(_e41.y, _e41.z)), 0.0001), volume);
+            float _e78 = hysteresis_for(change_1 / metal::max(metal::max(_e41.x, metal::max(_e41.y, _e41.z)), 0.0001), _e9, volume);
             value = metal::mix(fresh, _e41, _e78);
         } else {
-            uint _e82 = volume.first_update;
-            if (_e82 != 0u) {
+            if (_e9) {
                 value = metal::float3(0.0);
             }
         }
-        metal::float3 _e89 = value;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e89, 0.0);
+        metal::float3 _e84 = value;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e84, 0.0);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    metal::uint2 _e93 = border_source(local.xy, res_2);
-    metal::float4 _e101 = tile_values.inner[metal::min(unsigned((_e93.y * TILE) + _e93.x), 255u)];
-    metal::uint3 _e103 = encode_words(encoding_4, _e101.xyz);
+    metal::uint2 _e88 = border_source(local.xy, res_2);
+    metal::float4 _e96 = tile_values.inner[metal::min(unsigned((_e88.y * TILE) + _e88.x), 255u)];
+    metal::uint3 _e98 = encode_words(encoding_4, _e96.xyz);
     uint2 loop_bound_5 = uint2(4294967295u);
     bool loop_init_5 = true;
     while(true) {
         if (metal::all(loop_bound_5 == uint2(0u))) { break; }
         loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
         if (!loop_init_5) {
-            uint _e114 = k_1;
-            k_1 = _e114 + 1u;
+            uint _e109 = k_1;
+            k_1 = _e109 + 1u;
         }
         loop_init_5 = false;
-        uint _e106 = k_1;
-        if (_e106 < _e19) {
+        uint _e101 = k_1;
+        if (_e101 < _e19) {
         } else {
             break;
         }
         {
-            uint _e109 = k_1;
-            uint _e112 = k_1;
-            irradiance_atlas[metal::min(unsigned(index + _e109), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e103[metal::min(unsigned(_e112), 2u)];
+            uint _e104 = k_1;
+            uint _e107 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e104), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e98[metal::min(unsigned(_e107), 2u)];
         }
     }
     return;

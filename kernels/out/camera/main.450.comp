@@ -70,8 +70,12 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    uvec3 scroll;
+    float min_frontface_distance;
+    ivec3 scroll_delta;
+    uint pad;
 };
 struct ShadeMaterial {
     vec3 albedo;
@@ -123,8 +127,9 @@ const uint ENCODING_F16_ = 1u;
 const uint ENCODING_R11G11B10F = 2u;
 const uint ENCODING_RGB9E5_ = 3u;
 const float PI = 3.1415927;
-const uint PROBE_ACTIVE = 0u;
-const uint PROBE_INACTIVE = 1u;
+const float PROBE_ACTIVE = 0.0;
+const float PROBE_INACTIVE = 1.0;
+const float PROBE_REACTIVATED = 2.0;
 const uint LIGHT_SUN = 0u;
 const uint LIGHT_POINT = 1u;
 const uint LIGHT_SPOT = 2u;
@@ -145,21 +150,21 @@ layout(std430, binding = 4) readonly buffer type_6_block_3Compute { BvhInstance 
 
 layout(std140, binding = 3) uniform VolumeParams_block_4Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 7) readonly buffer type_14_block_5Compute { uint _group_0_binding_15_cs[]; };
+layout(std430, binding = 7) readonly buffer type_15_block_5Compute { uint _group_0_binding_15_cs[]; };
 
-layout(std430, binding = 8) readonly buffer type_14_block_6Compute { uint _group_0_binding_16_cs[]; };
+layout(std430, binding = 8) readonly buffer type_15_block_6Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 9) readonly buffer type_14_block_7Compute { uint _group_0_binding_17_cs[]; };
+layout(std430, binding = 9) readonly buffer type_16_block_7Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 5) readonly buffer type_15_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+layout(std430, binding = 5) readonly buffer type_17_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
 
-layout(std430, binding = 6) readonly buffer type_16_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
+layout(std430, binding = 6) readonly buffer type_18_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
 
 layout(std140, binding = 2) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
 
-layout(std430, binding = 0) buffer type_17_block_11Compute { vec4 _group_0_binding_0_cs[]; };
+layout(std430, binding = 0) buffer type_16_block_11Compute { vec4 _group_0_binding_0_cs[]; };
 
-layout(std430, binding = 1) buffer type_14_block_12Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 1) buffer type_15_block_12Compute { uint _group_0_binding_1_cs[]; };
 
 layout(std140, binding = 0) uniform Camera_block_13Compute { Camera _group_0_binding_2_cs; };
 
@@ -513,13 +518,13 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index = (n_4.left_or_first + _e196);
-                                    BvhTriangle tri = _group_0_binding_9_cs[index];
+                                    uint index_1 = (n_4.left_or_first + _e196);
+                                    BvhTriangle tri = _group_0_binding_9_cs[index_1];
                                     float _e205 = hit.t;
                                     vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
                                     if ((_e206.x > 0.0)) {
                                         vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
-                                        hit = Hit(_e206.x, index, _e206.y, _e206.z, (dot(normal, _e111) < 0.0), instance_index);
+                                        hit = Hit(_e206.x, index_1, _e206.y, _e206.z, (dot(normal, _e111) < 0.0), instance_index);
                                         if (any_hit) {
                                             Hit _e224 = hit;
                                             return _e224;
@@ -704,16 +709,30 @@ uvec3 volume_probe_index3_(uint probe_1) {
     return uvec3((probe_1 % c_1.x), ((probe_1 / c_1.x) % c_1.y), (probe_1 / (c_1.x * c_1.y)));
 }
 
-vec3 volume_probe_position(uint probe_2) {
+uvec3 volume_probe_logical(uint probe_2) {
+    uvec3 c_2 = _group_0_binding_14_cs.counts;
+    uvec3 _e4 = volume_probe_index3_(probe_2);
+    uvec3 _e8 = _group_0_binding_14_cs.scroll;
+    return (((_e4 + c_2) - _e8) % c_2);
+}
+
+uint volume_probe_slot(uvec3 index) {
+    uvec3 c_3 = _group_0_binding_14_cs.counts;
+    uvec3 _e6 = _group_0_binding_14_cs.scroll;
+    uvec3 s_2 = ((index + _e6) % c_3);
+    return (s_2.x + (c_3.x * (s_2.y + (c_3.y * s_2.z))));
+}
+
+vec3 volume_probe_position(uint probe_3) {
     vec3 _e3 = _group_0_binding_14_cs.origin;
     vec3 _e6 = _group_0_binding_14_cs.spacing;
-    uvec3 _e7 = volume_probe_index3_(probe_2);
+    uvec3 _e7 = volume_probe_logical(probe_3);
     return (_e3 + (_e6 * vec3(_e7)));
 }
 
-uint atlas_texel(uint probe_3, uint res, uvec2 t) {
+uint atlas_texel(uint probe_4, uint res, uvec2 t) {
     uint tile = (res + 2u);
-    uvec3 _e5 = volume_probe_index3_(probe_3);
+    uvec3 _e5 = volume_probe_index3_(probe_4);
     uint _e10 = _group_0_binding_14_cs.counts.x;
     uint column = (_e5.x + (_e10 * _e5.z));
     uint _e17 = _group_0_binding_14_cs.counts.x;
@@ -726,13 +745,24 @@ uint distance_words(uint encoding_2) {
     return ((encoding_2 == ENCODING_F32_) ? 2u : 1u);
 }
 
-vec3 read_irradiance_texel(uint probe_4, uvec2 t_1) {
+bool ddgi_probe_active(uint probe_5) {
+    float _e4 = _group_0_binding_17_cs[probe_5].w;
+    return (_e4 != PROBE_INACTIVE);
+}
+
+vec3 ddgi_probe_position(uint probe_6) {
+    vec3 _e1 = volume_probe_position(probe_6);
+    vec4 _e4 = _group_0_binding_17_cs[probe_6];
+    return (_e1 + _e4.xyz);
+}
+
+vec3 read_irradiance_texel(uint probe_7, uvec2 t_1) {
     uvec3 w_7 = uvec3(0u);
     uint k_1 = 0u;
     uint _e4 = _group_0_binding_14_cs.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = _group_0_binding_14_cs.irradiance_res;
-    uint _e9 = atlas_texel(probe_4, _e8, t_1);
+    uint _e9 = atlas_texel(probe_7, _e8, t_1);
     uint base = (_e9 * _e5);
     bool loop_init_4 = true;
     while(true) {
@@ -759,11 +789,11 @@ vec3 read_irradiance_texel(uint probe_4, uvec2 t_1) {
     return _e32;
 }
 
-vec2 read_distance_texel(uint probe_5, uvec2 t_2) {
+vec2 read_distance_texel(uint probe_8, uvec2 t_2) {
     uint _e4 = _group_0_binding_14_cs.distance_encoding;
     uint _e5 = distance_words(_e4);
     uint _e8 = _group_0_binding_14_cs.distance_res;
-    uint _e9 = atlas_texel(probe_5, _e8, t_2);
+    uint _e9 = atlas_texel(probe_8, _e8, t_2);
     uint base_1 = (_e9 * _e5);
     if ((_e5 == 2u)) {
         uint _e15 = _group_0_binding_16_cs[base_1];
@@ -779,35 +809,35 @@ vec2 tile_position(vec3 d_3, uint res_1) {
     return (clamp((((_e2 * 0.5) + vec2(0.5)) * float(res_1)), vec2(0.0), vec2(float(res_1))) + vec2(0.5));
 }
 
-vec3 bilinear_irradiance(uint probe_6, vec3 d_4) {
+vec3 bilinear_irradiance(uint probe_9, vec3 d_4) {
     uint _e4 = _group_0_binding_14_cs.irradiance_res;
     vec2 _e5 = tile_position(d_4, _e4);
     uvec2 i_1 = uvec2(floor(_e5));
     vec2 f = (_e5 - floor(_e5));
-    vec3 _e10 = read_irradiance_texel(probe_6, i_1);
-    vec3 _e15 = read_irradiance_texel(probe_6, (i_1 + uvec2(1u, 0u)));
-    vec3 _e20 = read_irradiance_texel(probe_6, (i_1 + uvec2(0u, 1u)));
-    vec3 _e25 = read_irradiance_texel(probe_6, (i_1 + uvec2(1u, 1u)));
+    vec3 _e10 = read_irradiance_texel(probe_9, i_1);
+    vec3 _e15 = read_irradiance_texel(probe_9, (i_1 + uvec2(1u, 0u)));
+    vec3 _e20 = read_irradiance_texel(probe_9, (i_1 + uvec2(0u, 1u)));
+    vec3 _e25 = read_irradiance_texel(probe_9, (i_1 + uvec2(1u, 1u)));
     return mix(mix(_e10, _e15, f.x), mix(_e20, _e25, f.x), f.y);
 }
 
-vec2 bilinear_distance(uint probe_7, vec3 d_5) {
+vec2 bilinear_distance(uint probe_10, vec3 d_5) {
     uint _e4 = _group_0_binding_14_cs.distance_res;
     vec2 _e5 = tile_position(d_5, _e4);
     uvec2 i_2 = uvec2(floor(_e5));
     vec2 f_1 = (_e5 - floor(_e5));
-    vec2 _e10 = read_distance_texel(probe_7, i_2);
-    vec2 _e15 = read_distance_texel(probe_7, (i_2 + uvec2(1u, 0u)));
-    vec2 _e20 = read_distance_texel(probe_7, (i_2 + uvec2(0u, 1u)));
-    vec2 _e25 = read_distance_texel(probe_7, (i_2 + uvec2(1u, 1u)));
+    vec2 _e10 = read_distance_texel(probe_10, i_2);
+    vec2 _e15 = read_distance_texel(probe_10, (i_2 + uvec2(1u, 0u)));
+    vec2 _e20 = read_distance_texel(probe_10, (i_2 + uvec2(0u, 1u)));
+    vec2 _e25 = read_distance_texel(probe_10, (i_2 + uvec2(1u, 1u)));
     return mix(mix(_e10, _e15, f_1.x), mix(_e20, _e25, f_1.x), f_1.y);
 }
 
 vec3 ddgi_biased_position(vec3 p_2, vec3 n, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
-        vec3 s_2 = _group_0_binding_14_cs.spacing;
-        float min_spacing = min(s_2.x, min(s_2.y, s_2.z));
+        vec3 s_3 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_3.x, min(s_3.y, s_3.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
         return (p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
@@ -836,8 +866,8 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
     bool loop_init_5 = true;
     while(true) {
         if (!loop_init_5) {
-            uint _e187 = corner;
-            corner = (_e187 + 1u);
+            uint _e162 = corner;
+            corner = (_e162 + 1u);
         }
         loop_init_5 = false;
         uint _e43 = corner;
@@ -851,79 +881,75 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
             uint _e54 = corner;
             uvec3 offset = uvec3((_e46 & 1u), ((_e49 >> 1u) & 1u), (_e54 >> 2u));
             uvec3 _e62 = _group_0_binding_14_cs.counts;
-            uvec3 index_1 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
-            uint _e71 = _group_0_binding_14_cs.counts.x;
-            uint _e76 = _group_0_binding_14_cs.counts.y;
-            uint probe_8 = (index_1.x + (_e71 * (index_1.y + (_e76 * index_1.z))));
-            vec3 _e84 = _group_0_binding_14_cs.origin;
-            vec3 _e87 = _group_0_binding_14_cs.spacing;
-            vec3 probe_pos = (_e84 + (_e87 * vec3(index_1)));
+            uvec3 index_2 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
+            uint _e67 = volume_probe_slot(index_2);
+            vec3 _e68 = ddgi_probe_position(_e67);
             vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
             trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
-            uint _e106 = _group_0_binding_17_cs[probe_8];
-            if ((_e106 != PROBE_ACTIVE)) {
+            bool _e82 = ddgi_probe_active(_e67);
+            if (!(_e82)) {
                 trilinear = 0.0;
             }
-            vec3 _e110 = bilinear_irradiance(probe_8, n_1);
-            vec3 _e111 = plain_sum;
-            float _e112 = trilinear;
-            plain_sum = (_e111 + (_e110 * _e112));
-            vec3 to_probe = (probe_pos - p_3);
+            vec3 _e85 = bilinear_irradiance(_e67, n_1);
+            vec3 _e86 = plain_sum;
+            float _e87 = trilinear;
+            plain_sum = (_e86 + (_e85 * _e87));
+            vec3 to_probe = (_e68 - p_3);
             float to_probe_len = length(to_probe);
             weight = 1.0;
             if ((to_probe_len > 0.0)) {
                 float wrap = ((dot((to_probe / vec3(to_probe_len)), n_1) + 1.0) * 0.5);
                 weight = ((wrap * wrap) + 0.2);
             }
-            vec3 from_probe = (_e3 - probe_pos);
+            vec3 from_probe = (_e3 - _e68);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                uint _e139 = _group_0_binding_14_cs.visibility;
-                local_18 = (_e139 != 0u);
+                uint _e114 = _group_0_binding_14_cs.visibility;
+                local_18 = (_e114 != 0u);
             } else {
                 local_18 = false;
             }
-            bool _e143 = local_18;
-            if (_e143) {
-                vec2 _e146 = bilinear_distance(probe_8, (from_probe / vec3(r)));
-                float mean = _e146.x;
+            bool _e118 = local_18;
+            if (_e118) {
+                vec2 _e121 = bilinear_distance(_e67, (from_probe / vec3(r)));
+                float mean = _e121.x;
                 if ((r > mean)) {
-                    float variance = abs((_e146.y - (mean * mean)));
+                    float variance = abs((_e121.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e159 = weight;
-                    weight = (_e159 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e134 = weight;
+                    weight = (_e134 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e165 = weight;
-            if ((_e165 < 0.2)) {
-                float _e168 = weight;
-                float _e169 = weight;
-                float _e171 = weight;
-                weight = (((_e168 * _e169) * _e171) * 25.0);
+            float _e140 = weight;
+            if ((_e140 < 0.2)) {
+                float _e143 = weight;
+                float _e144 = weight;
+                float _e146 = weight;
+                weight = (((_e143 * _e144) * _e146) * 25.0);
             }
-            float _e175 = weight;
-            float _e178 = trilinear;
-            weight = (max(_e175, 1e-6) * _e178);
-            vec3 _e180 = sum;
-            float _e181 = weight;
-            sum = (_e180 + (_e110 * _e181));
-            float _e184 = weight_sum;
-            float _e185 = weight;
-            weight_sum = (_e184 + _e185);
+            float _e150 = weight;
+            float _e153 = trilinear;
+            weight = (max(_e150, 1e-6) * _e153);
+            vec3 _e155 = sum;
+            float _e156 = weight;
+            sum = (_e155 + (_e85 * _e156));
+            float _e159 = weight_sum;
+            float _e160 = weight;
+            weight_sum = (_e159 + _e160);
         }
     }
-    vec3 _e190 = plain_sum;
-    encoded = _e190;
-    float _e192 = weight_sum;
-    if ((_e192 > 1e-20)) {
-        vec3 _e195 = sum;
-        float _e196 = weight_sum;
-        encoded = (_e195 / vec3(_e196));
+    vec3 _e165 = plain_sum;
+    encoded = _e165;
+    float _e167 = weight_sum;
+    if ((_e167 > 1e-20)) {
+        vec3 _e170 = sum;
+        float _e171 = weight_sum;
+        encoded = (_e170 / vec3(_e171));
     }
-    vec3 _e199 = encoded;
-    float _e205 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e199, vec3(0.0)), vec3(_e205));
+    vec3 _e174 = encoded;
+    float _e180 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e174, vec3(0.0)), vec3(_e180));
 }
 
 vec3 sky_radiance(vec3 direction_2) {
@@ -1161,8 +1187,8 @@ void main() {
         bool loop_init_7 = true;
         while(true) {
             if (!loop_init_7) {
-                uint _e220 = probe;
-                probe = (_e220 + 1u);
+                uint _e217 = probe;
+                probe = (_e217 + 1u);
             }
             loop_init_7 = false;
             uint _e178 = probe;
@@ -1172,43 +1198,43 @@ void main() {
                 break;
             }
             {
-                uint _e182 = probe;
-                uint _e184 = _group_0_binding_17_cs[_e182];
-                if ((_e184 != PROBE_ACTIVE)) {
+                uint _e181 = probe;
+                bool _e182 = ddgi_probe_active(_e181);
+                if (!(_e182)) {
                     continue;
                 }
-                uint _e187 = probe;
-                vec3 _e188 = volume_probe_position(_e187);
-                vec3 _e189 = origin;
-                float _e192 = _group_0_binding_2_cs.probe_radius;
-                float _e193 = sphere_hit(_e189, d_7, _e188, _e192);
-                if ((_e193 > 0.0)) {
-                    float _e198 = nearest;
-                    local_3 = (_e193 < _e198);
+                uint _e184 = probe;
+                vec3 _e185 = ddgi_probe_position(_e184);
+                vec3 _e186 = origin;
+                float _e189 = _group_0_binding_2_cs.probe_radius;
+                float _e190 = sphere_hit(_e186, d_7, _e185, _e189);
+                if ((_e190 > 0.0)) {
+                    float _e195 = nearest;
+                    local_3 = (_e190 < _e195);
                 } else {
                     local_3 = false;
                 }
-                bool _e201 = local_3;
-                if (_e201) {
-                    nearest = _e193;
-                    vec3 _e202 = origin;
-                    vec3 n_6 = normalize(((_e202 + (d_7 * _e193)) - _e188));
-                    uint _e207 = probe;
-                    vec3 _e208 = bilinear_irradiance(_e207, n_6);
-                    float _e214 = _group_0_binding_14_cs.gamma;
-                    vec3 e_1 = pow(max(_e208, vec3(0.0)), vec3(_e214));
+                bool _e198 = local_3;
+                if (_e198) {
+                    nearest = _e190;
+                    vec3 _e199 = origin;
+                    vec3 n_6 = normalize(((_e199 + (d_7 * _e190)) - _e185));
+                    uint _e204 = probe;
+                    vec3 _e205 = bilinear_irradiance(_e204, n_6);
+                    float _e211 = _group_0_binding_14_cs.gamma;
+                    vec3 e_1 = pow(max(_e205, vec3(0.0)), vec3(_e211));
                     radiance = (e_1 * 0.31830987);
                     id = PROBE_SPHERE;
                 }
             }
         }
     }
-    vec3 _e225 = radiance;
-    uint _e226 = id;
-    _group_0_binding_0_cs[i_3] = vec4(_e225, uintBitsToFloat(_e226));
-    vec3 _e231 = radiance;
-    uint _e232 = tone_map(_e231);
-    _group_0_binding_1_cs[i_3] = _e232;
+    vec3 _e222 = radiance;
+    uint _e223 = id;
+    _group_0_binding_0_cs[i_3] = vec4(_e222, uintBitsToFloat(_e223));
+    vec3 _e228 = radiance;
+    uint _e229 = tone_map(_e228);
+    _group_0_binding_1_cs[i_3] = _e229;
     return;
 }
 

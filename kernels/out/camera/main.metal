@@ -95,10 +95,15 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    metal::packed_uint3 scroll;
+    float min_frontface_distance;
+    metal::packed_int3 scroll_delta;
+    uint pad;
 };
-typedef uint type_14[1];
+typedef uint type_15[1];
+typedef metal::float4 type_16[1];
 struct ShadeMaterial {
     metal::packed_float3 albedo;
     uint pad0_;
@@ -123,8 +128,8 @@ struct ShadeParams {
     metal::packed_float3 sky_horizon;
     uint sky_gradient;
 };
-typedef ShadeMaterial type_15[1];
-typedef ShadeLight type_16[1];
+typedef ShadeMaterial type_17[1];
+typedef ShadeLight type_18[1];
 struct Camera {
     metal::packed_float3 origin;
     uint width;
@@ -139,7 +144,6 @@ struct Camera {
     metal::packed_float3 clip_normal;
     float clip_offset;
 };
-typedef metal::float4 type_17[1];
 constant uint BVH_NO_HIT = 4294967295u;
 constant uint BVH_STACK = 64u;
 constant uint F32_SIGN = 2147483648u;
@@ -152,8 +156,9 @@ constant uint ENCODING_F16_ = 1u;
 constant uint ENCODING_R11G11B10F = 2u;
 constant uint ENCODING_RGB9E5_ = 3u;
 constant float PI = 3.1415927;
-constant uint PROBE_ACTIVE = 0u;
-constant uint PROBE_INACTIVE = 1u;
+constant float PROBE_ACTIVE = 0.0;
+constant float PROBE_INACTIVE = 1.0;
+constant float PROBE_REACTIVATED = 2.0;
 constant uint LIGHT_SUN = 0u;
 constant uint LIGHT_POINT = 1u;
 constant uint LIGHT_SPOT = 2u;
@@ -573,13 +578,13 @@ Hit bvh_trace(
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index = n_4.left_or_first + _e196;
-                                    BvhTriangle tri = bvh_triangles[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                    uint index_1 = n_4.left_or_first + _e196;
+                                    BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
                                     float _e205 = hit.t;
                                     metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
                                     if (_e206.x > 0.0) {
                                         metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
-                                        hit = Hit {_e206.x, index, _e206.y, _e206.z, metal::dot(normal, _e111) < 0.0, {}, instance_index};
+                                        hit = Hit {_e206.x, index_1, _e206.y, _e206.z, metal::dot(normal, _e111) < 0.0, {}, instance_index};
                                         if (any_hit) {
                                             Hit _e224 = hit;
                                             return _e224;
@@ -806,24 +811,48 @@ metal::uint3 volume_probe_index3_(
     return metal::uint3(naga_mod(probe_1, c_1.x), naga_mod(naga_div(probe_1, c_1.x), c_1.y), naga_div(probe_1, c_1.x * c_1.y));
 }
 
-metal::float3 volume_probe_position(
+metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_logical(
     uint probe_2,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_2 = volume.counts;
+    metal::uint3 _e4 = volume_probe_index3_(probe_2, volume);
+    metal::uint3 _e8 = volume.scroll;
+    return naga_mod((_e4 + c_2) - _e8, c_2);
+}
+
+uint volume_probe_slot(
+    metal::uint3 index,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_3 = volume.counts;
+    metal::uint3 _e6 = volume.scroll;
+    metal::uint3 s_2 = naga_mod(index + _e6, c_3);
+    return s_2.x + (c_3.x * (s_2.y + (c_3.y * s_2.z)));
+}
+
+metal::float3 volume_probe_position(
+    uint probe_3,
     constant VolumeParams& volume
 ) {
     metal::float3 _e3 = volume.origin;
     metal::float3 _e6 = volume.spacing;
-    metal::uint3 _e7 = volume_probe_index3_(probe_2, volume);
+    metal::uint3 _e7 = volume_probe_logical(probe_3, volume);
     return _e3 + (_e6 * static_cast<metal::float3>(_e7));
 }
 
 uint atlas_texel(
-    uint probe_3,
+    uint probe_4,
     uint res,
     metal::uint2 t,
     constant VolumeParams& volume
 ) {
     uint tile = res + 2u;
-    metal::uint3 _e5 = volume_probe_index3_(probe_3, volume);
+    metal::uint3 _e5 = volume_probe_index3_(probe_4, volume);
     uint _e10 = volume.counts[0];
     uint column = _e5.x + (_e10 * _e5.z);
     uint _e17 = volume.counts[0];
@@ -838,11 +867,31 @@ uint distance_words(
     return (encoding_2 == ENCODING_F32_) ? 2u : 1u;
 }
 
+bool ddgi_probe_active(
+    uint probe_5,
+    device type_16 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    float _e4 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size7 - 0 - 16) / 16)].w;
+    return _e4 != PROBE_INACTIVE;
+}
+
+metal::float3 ddgi_probe_position(
+    uint probe_6,
+    constant VolumeParams& volume,
+    device type_16 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::float3 _e1 = volume_probe_position(probe_6, volume);
+    metal::float4 _e4 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size7 - 0 - 16) / 16)];
+    return _e1 + _e4.xyz;
+}
+
 metal::float3 read_irradiance_texel(
-    uint probe_4,
+    uint probe_7,
     metal::uint2 t_1,
     constant VolumeParams& volume,
-    device type_14 const& irradiance_atlas,
+    device type_15 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_7 = metal::uint3(0u);
@@ -850,7 +899,7 @@ metal::float3 read_irradiance_texel(
     uint _e4 = volume.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = volume.irradiance_res;
-    uint _e9 = atlas_texel(probe_4, _e8, t_1, volume);
+    uint _e9 = atlas_texel(probe_7, _e8, t_1, volume);
     uint base = _e9 * _e5;
     uint2 loop_bound_6 = uint2(4294967295u);
     bool loop_init_4 = true;
@@ -881,16 +930,16 @@ metal::float3 read_irradiance_texel(
 }
 
 metal::float2 read_distance_texel(
-    uint probe_5,
+    uint probe_8,
     metal::uint2 t_2,
     constant VolumeParams& volume,
-    device type_14 const& distance_atlas,
+    device type_15 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_encoding;
     uint _e5 = distance_words(_e4);
     uint _e8 = volume.distance_res;
-    uint _e9 = atlas_texel(probe_5, _e8, t_2, volume);
+    uint _e9 = atlas_texel(probe_8, _e8, t_2, volume);
     uint base_1 = _e9 * _e5;
     if (_e5 == 2u) {
         uint _e15 = distance_atlas[metal::min(unsigned(base_1), (_buffer_sizes.size6 - 0 - 4) / 4)];
@@ -914,38 +963,38 @@ metal::uint2 naga_f2u32(metal::float2 value) {
 }
 
 metal::float3 bilinear_irradiance(
-    uint probe_6,
+    uint probe_9,
     metal::float3 d_4,
     constant VolumeParams& volume,
-    device type_14 const& irradiance_atlas,
+    device type_15 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.irradiance_res;
     metal::float2 _e5 = tile_position(d_4, _e4);
     metal::uint2 i_1 = naga_f2u32(metal::floor(_e5));
     metal::float2 f = _e5 - metal::floor(_e5);
-    metal::float3 _e10 = read_irradiance_texel(probe_6, i_1, volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e15 = read_irradiance_texel(probe_6, i_1 + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e20 = read_irradiance_texel(probe_6, i_1 + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e25 = read_irradiance_texel(probe_6, i_1 + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e10 = read_irradiance_texel(probe_9, i_1, volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e15 = read_irradiance_texel(probe_9, i_1 + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e20 = read_irradiance_texel(probe_9, i_1 + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e25 = read_irradiance_texel(probe_9, i_1 + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
     return metal::mix(metal::mix(_e10, _e15, f.x), metal::mix(_e20, _e25, f.x), f.y);
 }
 
 metal::float2 bilinear_distance(
-    uint probe_7,
+    uint probe_10,
     metal::float3 d_5,
     constant VolumeParams& volume,
-    device type_14 const& distance_atlas,
+    device type_15 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_res;
     metal::float2 _e5 = tile_position(d_5, _e4);
     metal::uint2 i_2 = naga_f2u32(metal::floor(_e5));
     metal::float2 f_1 = _e5 - metal::floor(_e5);
-    metal::float2 _e10 = read_distance_texel(probe_7, i_2, volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e15 = read_distance_texel(probe_7, i_2 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e20 = read_distance_texel(probe_7, i_2 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e25 = read_distance_texel(probe_7, i_2 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e10 = read_distance_texel(probe_10, i_2, volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e15 = read_distance_texel(probe_10, i_2 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e20 = read_distance_texel(probe_10, i_2 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e25 = read_distance_texel(probe_10, i_2 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
     return metal::mix(metal::mix(_e10, _e15, f_1.x), metal::mix(_e20, _e25, f_1.x), f_1.y);
 }
 
@@ -957,8 +1006,8 @@ metal::float3 ddgi_biased_position(
 ) {
     uint _e5 = volume.bias_mode;
     if (_e5 == 0u) {
-        metal::float3 s_2 = volume.spacing;
-        float min_spacing = metal::min(s_2.x, metal::min(s_2.y, s_2.z));
+        metal::float3 s_3 = volume.spacing;
+        float min_spacing = metal::min(s_3.x, metal::min(s_3.y, s_3.z));
         float _e25 = volume.self_shadow_bias;
         return p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
@@ -976,9 +1025,9 @@ metal::float3 ddgi_irradiance(
     metal::float3 n_1,
     metal::float3 v_4,
     constant VolumeParams& volume,
-    device type_14 const& irradiance_atlas,
-    device type_14 const& distance_atlas,
-    device type_14 const& probe_states,
+    device type_15 const& irradiance_atlas,
+    device type_15 const& distance_atlas,
+    device type_16 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
@@ -1003,8 +1052,8 @@ metal::float3 ddgi_irradiance(
         if (metal::all(loop_bound_7 == uint2(0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         if (!loop_init_5) {
-            uint _e187 = corner;
-            corner = _e187 + 1u;
+            uint _e162 = corner;
+            corner = _e162 + 1u;
         }
         loop_init_5 = false;
         uint _e43 = corner;
@@ -1018,79 +1067,75 @@ metal::float3 ddgi_irradiance(
             uint _e54 = corner;
             metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
             metal::uint3 _e62 = volume.counts;
-            metal::uint3 index_1 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
-            uint _e71 = volume.counts[0];
-            uint _e76 = volume.counts[1];
-            uint probe_8 = index_1.x + (_e71 * (index_1.y + (_e76 * index_1.z)));
-            metal::float3 _e84 = volume.origin;
-            metal::float3 _e87 = volume.spacing;
-            metal::float3 probe_pos = _e84 + (_e87 * static_cast<metal::float3>(index_1));
+            metal::uint3 index_2 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e67 = volume_probe_slot(index_2, volume);
+            metal::float3 _e68 = ddgi_probe_position(_e67, volume, probe_data, _buffer_sizes);
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
             trilinear = (tri3_.x * tri3_.y) * tri3_.z;
-            uint _e106 = probe_states[metal::min(unsigned(probe_8), (_buffer_sizes.size7 - 0 - 4) / 4)];
-            if (_e106 != PROBE_ACTIVE) {
+            bool _e82 = ddgi_probe_active(_e67, probe_data, _buffer_sizes);
+            if (!(_e82)) {
                 trilinear = 0.0;
             }
-            metal::float3 _e110 = bilinear_irradiance(probe_8, n_1, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e111 = plain_sum;
-            float _e112 = trilinear;
-            plain_sum = _e111 + (_e110 * _e112);
-            metal::float3 to_probe = probe_pos - p_3;
+            metal::float3 _e85 = bilinear_irradiance(_e67, n_1, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e86 = plain_sum;
+            float _e87 = trilinear;
+            plain_sum = _e86 + (_e85 * _e87);
+            metal::float3 to_probe = _e68 - p_3;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
             if (to_probe_len > 0.0) {
                 float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_1) + 1.0) * 0.5;
                 weight = (wrap * wrap) + 0.2;
             }
-            metal::float3 from_probe = _e3 - probe_pos;
+            metal::float3 from_probe = _e3 - _e68;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                uint _e139 = volume.visibility;
-                local_18 = _e139 != 0u;
+                uint _e114 = volume.visibility;
+                local_18 = _e114 != 0u;
             } else {
                 local_18 = false;
             }
-            bool _e143 = local_18;
-            if (_e143) {
-                metal::float2 _e146 = bilinear_distance(probe_8, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e146.x;
+            bool _e118 = local_18;
+            if (_e118) {
+                metal::float2 _e121 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e121.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e146.y - (mean * mean));
+                    float variance = metal::abs(_e121.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e159 = weight;
-                    weight = _e159 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e134 = weight;
+                    weight = _e134 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e165 = weight;
-            if (_e165 < 0.2) {
-                float _e168 = weight;
-                float _e169 = weight;
-                float _e171 = weight;
-                weight = ((_e168 * _e169) * _e171) * 25.0;
+            float _e140 = weight;
+            if (_e140 < 0.2) {
+                float _e143 = weight;
+                float _e144 = weight;
+                float _e146 = weight;
+                weight = ((_e143 * _e144) * _e146) * 25.0;
             }
-            float _e175 = weight;
-            float _e178 = trilinear;
-            weight = metal::max(_e175, 0.000001) * _e178;
-            metal::float3 _e180 = sum;
-            float _e181 = weight;
-            sum = _e180 + (_e110 * _e181);
-            float _e184 = weight_sum;
-            float _e185 = weight;
-            weight_sum = _e184 + _e185;
+            float _e150 = weight;
+            float _e153 = trilinear;
+            weight = metal::max(_e150, 0.000001) * _e153;
+            metal::float3 _e155 = sum;
+            float _e156 = weight;
+            sum = _e155 + (_e85 * _e156);
+            float _e159 = weight_sum;
+            float _e160 = weight;
+            weight_sum = _e159 + _e160;
         }
     }
-    metal::float3 _e190 = plain_sum;
-    encoded = _e190;
-    float _e192 = weight_sum;
-    if (_e192 > 0.00000000000000000001) {
-        metal::float3 _e195 = sum;
-        float _e196 = weight_sum;
-        encoded = _e195 / metal::float3(_e196);
+    metal::float3 _e165 = plain_sum;
+    encoded = _e165;
+    float _e167 = weight_sum;
+    if (_e167 > 0.00000000000000000001) {
+        metal::float3 _e170 = sum;
+        float _e171 = weight_sum;
+        encoded = _e170 / metal::float3(_e171);
     }
-    metal::float3 _e199 = encoded;
-    float _e205 = volume.gamma;
-    return metal::pow(metal::max(_e199, metal::float3(0.0)), metal::float3(_e205));
+    metal::float3 _e174 = encoded;
+    float _e180 = volume.gamma;
+    return metal::pow(metal::max(_e174, metal::float3(0.0)), metal::float3(_e180));
 }
 
 metal::float3 sky_radiance(
@@ -1154,7 +1199,7 @@ metal::float3 direct_irradiance(
     device type_4 const& bvh_nodes,
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
-    device type_16 const& shade_lights,
+    device type_18 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
@@ -1281,14 +1326,14 @@ struct main_Input {
 , device type_5 const& bvh_triangles [[buffer(5)]]
 , device type_6 const& bvh_instances [[buffer(6)]]
 , constant VolumeParams& volume [[buffer(10)]]
-, device type_14 const& irradiance_atlas [[buffer(11)]]
-, device type_14 const& distance_atlas [[buffer(12)]]
-, device type_14 const& probe_states [[buffer(13)]]
-, device type_15 const& shade_materials [[buffer(7)]]
-, device type_16 const& shade_lights [[buffer(8)]]
+, device type_15 const& irradiance_atlas [[buffer(11)]]
+, device type_15 const& distance_atlas [[buffer(12)]]
+, device type_16 const& probe_data [[buffer(13)]]
+, device type_17 const& shade_materials [[buffer(7)]]
+, device type_18 const& shade_lights [[buffer(8)]]
 , constant ShadeParams& shade_params [[buffer(9)]]
-, device type_17& hdr_out [[buffer(0)]]
-, device type_14& ldr_out [[buffer(1)]]
+, device type_16& hdr_out [[buffer(0)]]
+, device type_15& ldr_out [[buffer(1)]]
 , constant Camera& camera [[buffer(2)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(14)]]
 ) {
@@ -1374,7 +1419,7 @@ struct main_Input {
                 uint _e150 = camera.mode;
                 if (_e150 == MODE_PROBES) {
                     metal::float3 _e153 = e;
-                    metal::float3 _e155 = ddgi_irradiance(p_7, _e127, -(d_7), volume, irradiance_atlas, distance_atlas, probe_states, _buffer_sizes);
+                    metal::float3 _e155 = ddgi_irradiance(p_7, _e127, -(d_7), volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
                     e = _e153 + _e155;
                 }
             }
@@ -1391,8 +1436,8 @@ struct main_Input {
             if (metal::all(loop_bound_9 == uint2(0u))) { break; }
             loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
             if (!loop_init_7) {
-                uint _e220 = probe;
-                probe = _e220 + 1u;
+                uint _e217 = probe;
+                probe = _e217 + 1u;
             }
             loop_init_7 = false;
             uint _e178 = probe;
@@ -1402,42 +1447,42 @@ struct main_Input {
                 break;
             }
             {
-                uint _e182 = probe;
-                uint _e184 = probe_states[metal::min(unsigned(_e182), (_buffer_sizes.size7 - 0 - 4) / 4)];
-                if (_e184 != PROBE_ACTIVE) {
+                uint _e181 = probe;
+                bool _e182 = ddgi_probe_active(_e181, probe_data, _buffer_sizes);
+                if (!(_e182)) {
                     continue;
                 }
-                uint _e187 = probe;
-                metal::float3 _e188 = volume_probe_position(_e187, volume);
-                metal::float3 _e189 = origin;
-                float _e192 = camera.probe_radius;
-                float _e193 = sphere_hit(_e189, d_7, _e188, _e192);
-                if (_e193 > 0.0) {
-                    float _e198 = nearest;
-                    local_3 = _e193 < _e198;
+                uint _e184 = probe;
+                metal::float3 _e185 = ddgi_probe_position(_e184, volume, probe_data, _buffer_sizes);
+                metal::float3 _e186 = origin;
+                float _e189 = camera.probe_radius;
+                float _e190 = sphere_hit(_e186, d_7, _e185, _e189);
+                if (_e190 > 0.0) {
+                    float _e195 = nearest;
+                    local_3 = _e190 < _e195;
                 } else {
                     local_3 = false;
                 }
-                bool _e201 = local_3;
-                if (_e201) {
-                    nearest = _e193;
-                    metal::float3 _e202 = origin;
-                    metal::float3 n_6 = metal::normalize((_e202 + (d_7 * _e193)) - _e188);
-                    uint _e207 = probe;
-                    metal::float3 _e208 = bilinear_irradiance(_e207, n_6, volume, irradiance_atlas, _buffer_sizes);
-                    float _e214 = volume.gamma;
-                    metal::float3 e_1 = metal::pow(metal::max(_e208, metal::float3(0.0)), metal::float3(_e214));
+                bool _e198 = local_3;
+                if (_e198) {
+                    nearest = _e190;
+                    metal::float3 _e199 = origin;
+                    metal::float3 n_6 = metal::normalize((_e199 + (d_7 * _e190)) - _e185);
+                    uint _e204 = probe;
+                    metal::float3 _e205 = bilinear_irradiance(_e204, n_6, volume, irradiance_atlas, _buffer_sizes);
+                    float _e211 = volume.gamma;
+                    metal::float3 e_1 = metal::pow(metal::max(_e205, metal::float3(0.0)), metal::float3(_e211));
                     radiance = e_1 * 0.31830987;
                     id = PROBE_SPHERE;
                 }
             }
         }
     }
-    metal::float3 _e225 = radiance;
-    uint _e226 = id;
-    hdr_out[metal::min(unsigned(i_3), (_buffer_sizes.size11 - 0 - 16) / 16)] = metal::float4(_e225, as_type<float>(_e226));
-    metal::float3 _e231 = radiance;
-    uint _e232 = tone_map(_e231, camera);
-    ldr_out[metal::min(unsigned(i_3), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e232;
+    metal::float3 _e222 = radiance;
+    uint _e223 = id;
+    hdr_out[metal::min(unsigned(i_3), (_buffer_sizes.size11 - 0 - 16) / 16)] = metal::float4(_e222, as_type<float>(_e223));
+    metal::float3 _e228 = radiance;
+    uint _e229 = tone_map(_e228, camera);
+    ldr_out[metal::min(unsigned(i_3), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e229;
     return;
 }

@@ -29,8 +29,12 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    uvec3 scroll;
+    float min_frontface_distance;
+    ivec3 scroll_delta;
+    uint pad;
 };
 const uint F32_SIGN = 2147483648u;
 const uint F32_EXPONENT = 2139095040u;
@@ -42,21 +46,22 @@ const uint ENCODING_F16_ = 1u;
 const uint ENCODING_R11G11B10F = 2u;
 const uint ENCODING_RGB9E5_ = 3u;
 const float PI = 3.1415927;
-const uint PROBE_ACTIVE = 0u;
-const uint PROBE_INACTIVE = 1u;
+const float PROBE_ACTIVE = 0.0;
+const float PROBE_INACTIVE = 1.0;
+const float PROBE_REACTIVATED = 2.0;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 2) readonly buffer type_8_block_1Compute { uint _group_0_binding_15_cs[]; };
+layout(std430, binding = 2) readonly buffer type_9_block_1Compute { uint _group_0_binding_15_cs[]; };
 
-layout(std430, binding = 3) readonly buffer type_8_block_2Compute { uint _group_0_binding_16_cs[]; };
+layout(std430, binding = 3) readonly buffer type_9_block_2Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 4) readonly buffer type_8_block_3Compute { uint _group_0_binding_17_cs[]; };
+layout(std430, binding = 4) readonly buffer type_11_block_3Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 0) readonly buffer type_10_block_4Compute { vec4 _group_0_binding_0_cs[]; };
+layout(std430, binding = 0) readonly buffer type_11_block_4Compute { vec4 _group_0_binding_0_cs[]; };
 
-layout(std430, binding = 1) buffer type_10_block_5Compute { vec4 _group_0_binding_1_cs[]; };
+layout(std430, binding = 1) buffer type_11_block_5Compute { vec4 _group_0_binding_1_cs[]; };
 
 
 bool f32_is_finite(float x) {
@@ -130,13 +135,13 @@ vec2 oct_encode(vec3 direction) {
     }
     vec3 _e42 = d;
     float _e44 = l1_;
-    vec2 p_2 = (_e42.xy / vec2(_e44));
+    vec2 p_3 = (_e42.xy / vec2(_e44));
     float _e48 = d.z;
     if ((_e48 < 0.0)) {
-        vec2 _e56 = oct_sign_not_zero(p_2);
-        return ((vec2(1.0) - abs(p_2.yx)) * _e56);
+        vec2 _e56 = oct_sign_not_zero(p_3);
+        return ((vec2(1.0) - abs(p_3.yx)) * _e56);
     }
-    return p_2;
+    return p_3;
 }
 
 vec3 decode_f32_(uvec3 w) {
@@ -211,9 +216,30 @@ uvec3 volume_probe_index3_(uint probe) {
     return uvec3((probe % c.x), ((probe / c.x) % c.y), (probe / (c.x * c.y)));
 }
 
-uint atlas_texel(uint probe_1, uint res, uvec2 t) {
+uvec3 volume_probe_logical(uint probe_1) {
+    uvec3 c_1 = _group_0_binding_14_cs.counts;
+    uvec3 _e4 = volume_probe_index3_(probe_1);
+    uvec3 _e8 = _group_0_binding_14_cs.scroll;
+    return (((_e4 + c_1) - _e8) % c_1);
+}
+
+uint volume_probe_slot(uvec3 index) {
+    uvec3 c_2 = _group_0_binding_14_cs.counts;
+    uvec3 _e6 = _group_0_binding_14_cs.scroll;
+    uvec3 s = ((index + _e6) % c_2);
+    return (s.x + (c_2.x * (s.y + (c_2.y * s.z))));
+}
+
+vec3 volume_probe_position(uint probe_2) {
+    vec3 _e3 = _group_0_binding_14_cs.origin;
+    vec3 _e6 = _group_0_binding_14_cs.spacing;
+    uvec3 _e7 = volume_probe_logical(probe_2);
+    return (_e3 + (_e6 * vec3(_e7)));
+}
+
+uint atlas_texel(uint probe_3, uint res, uvec2 t) {
     uint tile = (res + 2u);
-    uvec3 _e5 = volume_probe_index3_(probe_1);
+    uvec3 _e5 = volume_probe_index3_(probe_3);
     uint _e10 = _group_0_binding_14_cs.counts.x;
     uint column = (_e5.x + (_e10 * _e5.z));
     uint _e17 = _group_0_binding_14_cs.counts.x;
@@ -226,13 +252,24 @@ uint distance_words(uint encoding_2) {
     return ((encoding_2 == ENCODING_F32_) ? 2u : 1u);
 }
 
-vec3 read_irradiance_texel(uint probe_2, uvec2 t_1) {
+bool ddgi_probe_active(uint probe_4) {
+    float _e4 = _group_0_binding_17_cs[probe_4].w;
+    return (_e4 != PROBE_INACTIVE);
+}
+
+vec3 ddgi_probe_position(uint probe_5) {
+    vec3 _e1 = volume_probe_position(probe_5);
+    vec4 _e4 = _group_0_binding_17_cs[probe_5];
+    return (_e1 + _e4.xyz);
+}
+
+vec3 read_irradiance_texel(uint probe_6, uvec2 t_1) {
     uvec3 w_6 = uvec3(0u);
     uint k = 0u;
     uint _e4 = _group_0_binding_14_cs.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = _group_0_binding_14_cs.irradiance_res;
-    uint _e9 = atlas_texel(probe_2, _e8, t_1);
+    uint _e9 = atlas_texel(probe_6, _e8, t_1);
     uint base = (_e9 * _e5);
     bool loop_init = true;
     while(true) {
@@ -259,11 +296,11 @@ vec3 read_irradiance_texel(uint probe_2, uvec2 t_1) {
     return _e32;
 }
 
-vec2 read_distance_texel(uint probe_3, uvec2 t_2) {
+vec2 read_distance_texel(uint probe_7, uvec2 t_2) {
     uint _e4 = _group_0_binding_14_cs.distance_encoding;
     uint _e5 = distance_words(_e4);
     uint _e8 = _group_0_binding_14_cs.distance_res;
-    uint _e9 = atlas_texel(probe_3, _e8, t_2);
+    uint _e9 = atlas_texel(probe_7, _e8, t_2);
     uint base_1 = (_e9 * _e5);
     if ((_e5 == 2u)) {
         uint _e15 = _group_0_binding_16_cs[base_1];
@@ -279,35 +316,35 @@ vec2 tile_position(vec3 d_1, uint res_1) {
     return (clamp((((_e2 * 0.5) + vec2(0.5)) * float(res_1)), vec2(0.0), vec2(float(res_1))) + vec2(0.5));
 }
 
-vec3 bilinear_irradiance(uint probe_4, vec3 d_2) {
+vec3 bilinear_irradiance(uint probe_8, vec3 d_2) {
     uint _e4 = _group_0_binding_14_cs.irradiance_res;
     vec2 _e5 = tile_position(d_2, _e4);
     uvec2 i = uvec2(floor(_e5));
     vec2 f = (_e5 - floor(_e5));
-    vec3 _e10 = read_irradiance_texel(probe_4, i);
-    vec3 _e15 = read_irradiance_texel(probe_4, (i + uvec2(1u, 0u)));
-    vec3 _e20 = read_irradiance_texel(probe_4, (i + uvec2(0u, 1u)));
-    vec3 _e25 = read_irradiance_texel(probe_4, (i + uvec2(1u, 1u)));
+    vec3 _e10 = read_irradiance_texel(probe_8, i);
+    vec3 _e15 = read_irradiance_texel(probe_8, (i + uvec2(1u, 0u)));
+    vec3 _e20 = read_irradiance_texel(probe_8, (i + uvec2(0u, 1u)));
+    vec3 _e25 = read_irradiance_texel(probe_8, (i + uvec2(1u, 1u)));
     return mix(mix(_e10, _e15, f.x), mix(_e20, _e25, f.x), f.y);
 }
 
-vec2 bilinear_distance(uint probe_5, vec3 d_3) {
+vec2 bilinear_distance(uint probe_9, vec3 d_3) {
     uint _e4 = _group_0_binding_14_cs.distance_res;
     vec2 _e5 = tile_position(d_3, _e4);
     uvec2 i_1 = uvec2(floor(_e5));
     vec2 f_1 = (_e5 - floor(_e5));
-    vec2 _e10 = read_distance_texel(probe_5, i_1);
-    vec2 _e15 = read_distance_texel(probe_5, (i_1 + uvec2(1u, 0u)));
-    vec2 _e20 = read_distance_texel(probe_5, (i_1 + uvec2(0u, 1u)));
-    vec2 _e25 = read_distance_texel(probe_5, (i_1 + uvec2(1u, 1u)));
+    vec2 _e10 = read_distance_texel(probe_9, i_1);
+    vec2 _e15 = read_distance_texel(probe_9, (i_1 + uvec2(1u, 0u)));
+    vec2 _e20 = read_distance_texel(probe_9, (i_1 + uvec2(0u, 1u)));
+    vec2 _e25 = read_distance_texel(probe_9, (i_1 + uvec2(1u, 1u)));
     return mix(mix(_e10, _e15, f_1.x), mix(_e20, _e25, f_1.x), f_1.y);
 }
 
 vec3 ddgi_biased_position(vec3 p, vec3 n, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
-        vec3 s = _group_0_binding_14_cs.spacing;
-        float min_spacing = min(s.x, min(s.y, s.z));
+        vec3 s_1 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_1.x, min(s_1.y, s_1.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
         return (p + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
@@ -336,8 +373,8 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            uint _e187 = corner;
-            corner = (_e187 + 1u);
+            uint _e162 = corner;
+            corner = (_e162 + 1u);
         }
         loop_init_1 = false;
         uint _e43 = corner;
@@ -351,79 +388,89 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
             uint _e54 = corner;
             uvec3 offset = uvec3((_e46 & 1u), ((_e49 >> 1u) & 1u), (_e54 >> 2u));
             uvec3 _e62 = _group_0_binding_14_cs.counts;
-            uvec3 index = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
-            uint _e71 = _group_0_binding_14_cs.counts.x;
-            uint _e76 = _group_0_binding_14_cs.counts.y;
-            uint probe_6 = (index.x + (_e71 * (index.y + (_e76 * index.z))));
-            vec3 _e84 = _group_0_binding_14_cs.origin;
-            vec3 _e87 = _group_0_binding_14_cs.spacing;
-            vec3 probe_pos = (_e84 + (_e87 * vec3(index)));
+            uvec3 index_1 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
+            uint _e67 = volume_probe_slot(index_1);
+            vec3 _e68 = ddgi_probe_position(_e67);
             vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
             trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
-            uint _e106 = _group_0_binding_17_cs[probe_6];
-            if ((_e106 != PROBE_ACTIVE)) {
+            bool _e82 = ddgi_probe_active(_e67);
+            if (!(_e82)) {
                 trilinear = 0.0;
             }
-            vec3 _e110 = bilinear_irradiance(probe_6, n_1);
-            vec3 _e111 = plain_sum;
-            float _e112 = trilinear;
-            plain_sum = (_e111 + (_e110 * _e112));
-            vec3 to_probe = (probe_pos - p_1);
+            vec3 _e85 = bilinear_irradiance(_e67, n_1);
+            vec3 _e86 = plain_sum;
+            float _e87 = trilinear;
+            plain_sum = (_e86 + (_e85 * _e87));
+            vec3 to_probe = (_e68 - p_1);
             float to_probe_len = length(to_probe);
             weight = 1.0;
             if ((to_probe_len > 0.0)) {
                 float wrap = ((dot((to_probe / vec3(to_probe_len)), n_1) + 1.0) * 0.5);
                 weight = ((wrap * wrap) + 0.2);
             }
-            vec3 from_probe = (_e3 - probe_pos);
+            vec3 from_probe = (_e3 - _e68);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                uint _e139 = _group_0_binding_14_cs.visibility;
-                local_3 = (_e139 != 0u);
+                uint _e114 = _group_0_binding_14_cs.visibility;
+                local_3 = (_e114 != 0u);
             } else {
                 local_3 = false;
             }
-            bool _e143 = local_3;
-            if (_e143) {
-                vec2 _e146 = bilinear_distance(probe_6, (from_probe / vec3(r)));
-                float mean = _e146.x;
+            bool _e118 = local_3;
+            if (_e118) {
+                vec2 _e121 = bilinear_distance(_e67, (from_probe / vec3(r)));
+                float mean = _e121.x;
                 if ((r > mean)) {
-                    float variance = abs((_e146.y - (mean * mean)));
+                    float variance = abs((_e121.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e159 = weight;
-                    weight = (_e159 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e134 = weight;
+                    weight = (_e134 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e165 = weight;
-            if ((_e165 < 0.2)) {
-                float _e168 = weight;
-                float _e169 = weight;
-                float _e171 = weight;
-                weight = (((_e168 * _e169) * _e171) * 25.0);
+            float _e140 = weight;
+            if ((_e140 < 0.2)) {
+                float _e143 = weight;
+                float _e144 = weight;
+                float _e146 = weight;
+                weight = (((_e143 * _e144) * _e146) * 25.0);
             }
-            float _e175 = weight;
-            float _e178 = trilinear;
-            weight = (max(_e175, 1e-6) * _e178);
-            vec3 _e180 = sum;
-            float _e181 = weight;
-            sum = (_e180 + (_e110 * _e181));
-            float _e184 = weight_sum;
-            float _e185 = weight;
-            weight_sum = (_e184 + _e185);
+            float _e150 = weight;
+            float _e153 = trilinear;
+            weight = (max(_e150, 1e-6) * _e153);
+            vec3 _e155 = sum;
+            float _e156 = weight;
+            sum = (_e155 + (_e85 * _e156));
+            float _e159 = weight_sum;
+            float _e160 = weight;
+            weight_sum = (_e159 + _e160);
         }
     }
-    vec3 _e190 = plain_sum;
-    encoded = _e190;
-    float _e192 = weight_sum;
-    if ((_e192 > 1e-20)) {
-        vec3 _e195 = sum;
-        float _e196 = weight_sum;
-        encoded = (_e195 / vec3(_e196));
+    vec3 _e165 = plain_sum;
+    encoded = _e165;
+    float _e167 = weight_sum;
+    if ((_e167 > 1e-20)) {
+        vec3 _e170 = sum;
+        float _e171 = weight_sum;
+        encoded = (_e170 / vec3(_e171));
     }
-    vec3 _e199 = encoded;
-    float _e205 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e199, vec3(0.0)), vec3(_e205));
+    vec3 _e174 = encoded;
+    float _e180 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e174, vec3(0.0)), vec3(_e180));
+}
+
+float ddgi_cascade_weight(vec3 p_2) {
+    float _e3 = _group_0_binding_14_cs.cascade_band;
+    if ((_e3 <= 0.0)) {
+        return 1.0;
+    }
+    vec3 _e9 = _group_0_binding_14_cs.origin;
+    vec3 _e13 = _group_0_binding_14_cs.spacing;
+    vec3 grid_1 = ((p_2 - _e9) / _e13);
+    uvec3 _e17 = _group_0_binding_14_cs.counts;
+    vec3 inside = min(grid_1, (vec3((_e17 - uvec3(1u))) - grid_1));
+    float _e31 = _group_0_binding_14_cs.cascade_band;
+    return clamp((min(inside.x, min(inside.y, inside.z)) / _e31), 0.0, 1.0);
 }
 
 void main() {
@@ -439,14 +486,21 @@ void main() {
     bool _e22 = local;
     if (_e22) {
         vec4 _e27 = _group_0_binding_0_cs[(3u * i_2)];
-        vec3 p_3 = _e27.xyz;
+        vec3 p_4 = _e27.xyz;
         vec4 _e35 = _group_0_binding_0_cs[((3u * i_2) + 1u)];
         vec3 n_2 = _e35.xyz;
         vec4 _e43 = _group_0_binding_0_cs[((3u * i_2) + 2u)];
         vec3 v_5 = _e43.xyz;
-        vec3 _e47 = ddgi_irradiance(p_3, n_2, v_5);
-        _group_0_binding_1_cs[i_2] = vec4(_e47, 0.0);
-        return;
+        vec4 so_far = _group_0_binding_1_cs[i_2];
+        float _e49 = ddgi_cascade_weight(p_4);
+        float share = (so_far.w * _e49);
+        if ((share > 0.0)) {
+            vec3 _e56 = ddgi_irradiance(p_4, n_2, v_5);
+            _group_0_binding_1_cs[i_2] = vec4((so_far.xyz + (share * _e56)), (so_far.w - share));
+            return;
+        } else {
+            return;
+        }
     } else {
         return;
     }

@@ -38,11 +38,15 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    metal::packed_uint3 scroll;
+    float min_frontface_distance;
+    metal::packed_int3 scroll_delta;
+    uint pad;
 };
-typedef uint type_8[1];
-typedef metal::float4 type_10[1];
+typedef uint type_9[1];
+typedef metal::float4 type_11[1];
 constant uint F32_SIGN = 2147483648u;
 constant uint F32_EXPONENT = 2139095040u;
 constant uint F32_MAX_BITS = 2139095039u;
@@ -53,8 +57,9 @@ constant uint ENCODING_F16_ = 1u;
 constant uint ENCODING_R11G11B10F = 2u;
 constant uint ENCODING_RGB9E5_ = 3u;
 constant float PI = 3.1415927;
-constant uint PROBE_ACTIVE = 0u;
-constant uint PROBE_INACTIVE = 1u;
+constant float PROBE_ACTIVE = 0.0;
+constant float PROBE_INACTIVE = 1.0;
+constant float PROBE_REACTIVATED = 2.0;
 constant uint WORKGROUP_SIZE = 64u;
 
 bool f32_is_finite(
@@ -140,13 +145,13 @@ metal::float2 oct_encode(
     }
     metal::float3 _e42 = d;
     float _e44 = l1_;
-    metal::float2 p_2 = _e42.xy / metal::float2(_e44);
+    metal::float2 p_3 = _e42.xy / metal::float2(_e44);
     float _e48 = d.z;
     if (_e48 < 0.0) {
-        metal::float2 _e56 = oct_sign_not_zero(p_2);
-        return (metal::float2(1.0) - metal::abs(p_2.yx)) * _e56;
+        metal::float2 _e56 = oct_sign_not_zero(p_3);
+        return (metal::float2(1.0) - metal::abs(p_3.yx)) * _e56;
     }
-    return p_2;
+    return p_3;
 }
 
 metal::float3 decode_f32_(
@@ -248,14 +253,48 @@ metal::uint3 volume_probe_index3_(
     return metal::uint3(naga_mod(probe, c.x), naga_mod(naga_div(probe, c.x), c.y), naga_div(probe, c.x * c.y));
 }
 
-uint atlas_texel(
+metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_logical(
     uint probe_1,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_1 = volume.counts;
+    metal::uint3 _e4 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e8 = volume.scroll;
+    return naga_mod((_e4 + c_1) - _e8, c_1);
+}
+
+uint volume_probe_slot(
+    metal::uint3 index,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_2 = volume.counts;
+    metal::uint3 _e6 = volume.scroll;
+    metal::uint3 s = naga_mod(index + _e6, c_2);
+    return s.x + (c_2.x * (s.y + (c_2.y * s.z)));
+}
+
+metal::float3 volume_probe_position(
+    uint probe_2,
+    constant VolumeParams& volume
+) {
+    metal::float3 _e3 = volume.origin;
+    metal::float3 _e6 = volume.spacing;
+    metal::uint3 _e7 = volume_probe_logical(probe_2, volume);
+    return _e3 + (_e6 * static_cast<metal::float3>(_e7));
+}
+
+uint atlas_texel(
+    uint probe_3,
     uint res,
     metal::uint2 t,
     constant VolumeParams& volume
 ) {
     uint tile = res + 2u;
-    metal::uint3 _e5 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e5 = volume_probe_index3_(probe_3, volume);
     uint _e10 = volume.counts[0];
     uint column = _e5.x + (_e10 * _e5.z);
     uint _e17 = volume.counts[0];
@@ -270,11 +309,31 @@ uint distance_words(
     return (encoding_2 == ENCODING_F32_) ? 2u : 1u;
 }
 
+bool ddgi_probe_active(
+    uint probe_4,
+    device type_11 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    float _e4 = probe_data[metal::min(unsigned(probe_4), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+    return _e4 != PROBE_INACTIVE;
+}
+
+metal::float3 ddgi_probe_position(
+    uint probe_5,
+    constant VolumeParams& volume,
+    device type_11 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::float3 _e1 = volume_probe_position(probe_5, volume);
+    metal::float4 _e4 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)];
+    return _e1 + _e4.xyz;
+}
+
 metal::float3 read_irradiance_texel(
-    uint probe_2,
+    uint probe_6,
     metal::uint2 t_1,
     constant VolumeParams& volume,
-    device type_8 const& irradiance_atlas,
+    device type_9 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
@@ -282,7 +341,7 @@ metal::float3 read_irradiance_texel(
     uint _e4 = volume.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = volume.irradiance_res;
-    uint _e9 = atlas_texel(probe_2, _e8, t_1, volume);
+    uint _e9 = atlas_texel(probe_6, _e8, t_1, volume);
     uint base = _e9 * _e5;
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
@@ -313,16 +372,16 @@ metal::float3 read_irradiance_texel(
 }
 
 metal::float2 read_distance_texel(
-    uint probe_3,
+    uint probe_7,
     metal::uint2 t_2,
     constant VolumeParams& volume,
-    device type_8 const& distance_atlas,
+    device type_9 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_encoding;
     uint _e5 = distance_words(_e4);
     uint _e8 = volume.distance_res;
-    uint _e9 = atlas_texel(probe_3, _e8, t_2, volume);
+    uint _e9 = atlas_texel(probe_7, _e8, t_2, volume);
     uint base_1 = _e9 * _e5;
     if (_e5 == 2u) {
         uint _e15 = distance_atlas[metal::min(unsigned(base_1), (_buffer_sizes.size2 - 0 - 4) / 4)];
@@ -346,38 +405,38 @@ metal::uint2 naga_f2u32(metal::float2 value) {
 }
 
 metal::float3 bilinear_irradiance(
-    uint probe_4,
+    uint probe_8,
     metal::float3 d_2,
     constant VolumeParams& volume,
-    device type_8 const& irradiance_atlas,
+    device type_9 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.irradiance_res;
     metal::float2 _e5 = tile_position(d_2, _e4);
     metal::uint2 i = naga_f2u32(metal::floor(_e5));
     metal::float2 f = _e5 - metal::floor(_e5);
-    metal::float3 _e10 = read_irradiance_texel(probe_4, i, volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e15 = read_irradiance_texel(probe_4, i + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e20 = read_irradiance_texel(probe_4, i + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e25 = read_irradiance_texel(probe_4, i + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e10 = read_irradiance_texel(probe_8, i, volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e15 = read_irradiance_texel(probe_8, i + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e20 = read_irradiance_texel(probe_8, i + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e25 = read_irradiance_texel(probe_8, i + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
     return metal::mix(metal::mix(_e10, _e15, f.x), metal::mix(_e20, _e25, f.x), f.y);
 }
 
 metal::float2 bilinear_distance(
-    uint probe_5,
+    uint probe_9,
     metal::float3 d_3,
     constant VolumeParams& volume,
-    device type_8 const& distance_atlas,
+    device type_9 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_res;
     metal::float2 _e5 = tile_position(d_3, _e4);
     metal::uint2 i_1 = naga_f2u32(metal::floor(_e5));
     metal::float2 f_1 = _e5 - metal::floor(_e5);
-    metal::float2 _e10 = read_distance_texel(probe_5, i_1, volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e15 = read_distance_texel(probe_5, i_1 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e20 = read_distance_texel(probe_5, i_1 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e25 = read_distance_texel(probe_5, i_1 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e10 = read_distance_texel(probe_9, i_1, volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e15 = read_distance_texel(probe_9, i_1 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e20 = read_distance_texel(probe_9, i_1 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e25 = read_distance_texel(probe_9, i_1 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
     return metal::mix(metal::mix(_e10, _e15, f_1.x), metal::mix(_e20, _e25, f_1.x), f_1.y);
 }
 
@@ -389,8 +448,8 @@ metal::float3 ddgi_biased_position(
 ) {
     uint _e5 = volume.bias_mode;
     if (_e5 == 0u) {
-        metal::float3 s = volume.spacing;
-        float min_spacing = metal::min(s.x, metal::min(s.y, s.z));
+        metal::float3 s_1 = volume.spacing;
+        float min_spacing = metal::min(s_1.x, metal::min(s_1.y, s_1.z));
         float _e25 = volume.self_shadow_bias;
         return p + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
@@ -408,9 +467,9 @@ metal::float3 ddgi_irradiance(
     metal::float3 n_1,
     metal::float3 v_4,
     constant VolumeParams& volume,
-    device type_8 const& irradiance_atlas,
-    device type_8 const& distance_atlas,
-    device type_8 const& probe_states,
+    device type_9 const& irradiance_atlas,
+    device type_9 const& distance_atlas,
+    device type_11 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
@@ -435,8 +494,8 @@ metal::float3 ddgi_irradiance(
         if (metal::all(loop_bound_1 == uint2(0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            uint _e187 = corner;
-            corner = _e187 + 1u;
+            uint _e162 = corner;
+            corner = _e162 + 1u;
         }
         loop_init_1 = false;
         uint _e43 = corner;
@@ -450,79 +509,92 @@ metal::float3 ddgi_irradiance(
             uint _e54 = corner;
             metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
             metal::uint3 _e62 = volume.counts;
-            metal::uint3 index = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
-            uint _e71 = volume.counts[0];
-            uint _e76 = volume.counts[1];
-            uint probe_6 = index.x + (_e71 * (index.y + (_e76 * index.z)));
-            metal::float3 _e84 = volume.origin;
-            metal::float3 _e87 = volume.spacing;
-            metal::float3 probe_pos = _e84 + (_e87 * static_cast<metal::float3>(index));
+            metal::uint3 index_1 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e67 = volume_probe_slot(index_1, volume);
+            metal::float3 _e68 = ddgi_probe_position(_e67, volume, probe_data, _buffer_sizes);
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
             trilinear = (tri3_.x * tri3_.y) * tri3_.z;
-            uint _e106 = probe_states[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 4) / 4)];
-            if (_e106 != PROBE_ACTIVE) {
+            bool _e82 = ddgi_probe_active(_e67, probe_data, _buffer_sizes);
+            if (!(_e82)) {
                 trilinear = 0.0;
             }
-            metal::float3 _e110 = bilinear_irradiance(probe_6, n_1, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e111 = plain_sum;
-            float _e112 = trilinear;
-            plain_sum = _e111 + (_e110 * _e112);
-            metal::float3 to_probe = probe_pos - p_1;
+            metal::float3 _e85 = bilinear_irradiance(_e67, n_1, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e86 = plain_sum;
+            float _e87 = trilinear;
+            plain_sum = _e86 + (_e85 * _e87);
+            metal::float3 to_probe = _e68 - p_1;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
             if (to_probe_len > 0.0) {
                 float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_1) + 1.0) * 0.5;
                 weight = (wrap * wrap) + 0.2;
             }
-            metal::float3 from_probe = _e3 - probe_pos;
+            metal::float3 from_probe = _e3 - _e68;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                uint _e139 = volume.visibility;
-                local_3 = _e139 != 0u;
+                uint _e114 = volume.visibility;
+                local_3 = _e114 != 0u;
             } else {
                 local_3 = false;
             }
-            bool _e143 = local_3;
-            if (_e143) {
-                metal::float2 _e146 = bilinear_distance(probe_6, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e146.x;
+            bool _e118 = local_3;
+            if (_e118) {
+                metal::float2 _e121 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e121.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e146.y - (mean * mean));
+                    float variance = metal::abs(_e121.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e159 = weight;
-                    weight = _e159 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e134 = weight;
+                    weight = _e134 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e165 = weight;
-            if (_e165 < 0.2) {
-                float _e168 = weight;
-                float _e169 = weight;
-                float _e171 = weight;
-                weight = ((_e168 * _e169) * _e171) * 25.0;
+            float _e140 = weight;
+            if (_e140 < 0.2) {
+                float _e143 = weight;
+                float _e144 = weight;
+                float _e146 = weight;
+                weight = ((_e143 * _e144) * _e146) * 25.0;
             }
-            float _e175 = weight;
-            float _e178 = trilinear;
-            weight = metal::max(_e175, 0.000001) * _e178;
-            metal::float3 _e180 = sum;
-            float _e181 = weight;
-            sum = _e180 + (_e110 * _e181);
-            float _e184 = weight_sum;
-            float _e185 = weight;
-            weight_sum = _e184 + _e185;
+            float _e150 = weight;
+            float _e153 = trilinear;
+            weight = metal::max(_e150, 0.000001) * _e153;
+            metal::float3 _e155 = sum;
+            float _e156 = weight;
+            sum = _e155 + (_e85 * _e156);
+            float _e159 = weight_sum;
+            float _e160 = weight;
+            weight_sum = _e159 + _e160;
         }
     }
-    metal::float3 _e190 = plain_sum;
-    encoded = _e190;
-    float _e192 = weight_sum;
-    if (_e192 > 0.00000000000000000001) {
-        metal::float3 _e195 = sum;
-        float _e196 = weight_sum;
-        encoded = _e195 / metal::float3(_e196);
+    metal::float3 _e165 = plain_sum;
+    encoded = _e165;
+    float _e167 = weight_sum;
+    if (_e167 > 0.00000000000000000001) {
+        metal::float3 _e170 = sum;
+        float _e171 = weight_sum;
+        encoded = _e170 / metal::float3(_e171);
     }
-    metal::float3 _e199 = encoded;
-    float _e205 = volume.gamma;
-    return metal::pow(metal::max(_e199, metal::float3(0.0)), metal::float3(_e205));
+    metal::float3 _e174 = encoded;
+    float _e180 = volume.gamma;
+    return metal::pow(metal::max(_e174, metal::float3(0.0)), metal::float3(_e180));
+}
+
+float ddgi_cascade_weight(
+    metal::float3 p_2,
+    constant VolumeParams& volume
+) {
+    float _e3 = volume.cascade_band;
+    if (_e3 <= 0.0) {
+        return 1.0;
+    }
+    metal::float3 _e9 = volume.origin;
+    metal::float3 _e13 = volume.spacing;
+    metal::float3 grid_1 = (p_2 - _e9) / _e13;
+    metal::uint3 _e17 = volume.counts;
+    metal::float3 inside = metal::min(grid_1, static_cast<metal::float3>(_e17 - metal::uint3(1u)) - grid_1);
+    float _e31 = volume.cascade_band;
+    return metal::clamp(metal::min(inside.x, metal::min(inside.y, inside.z)) / _e31, 0.0, 1.0);
 }
 
 struct main_Input {
@@ -531,11 +603,11 @@ struct main_Input {
   metal::uint3 gid [[thread_position_in_grid]]
 , metal::uint3 groups [[threadgroups_per_grid]]
 , constant VolumeParams& volume [[buffer(2)]]
-, device type_8 const& irradiance_atlas [[buffer(3)]]
-, device type_8 const& distance_atlas [[buffer(4)]]
-, device type_8 const& probe_states [[buffer(5)]]
-, device type_10 const& points [[buffer(0)]]
-, device type_10& irradiance_out [[buffer(1)]]
+, device type_9 const& irradiance_atlas [[buffer(3)]]
+, device type_9 const& distance_atlas [[buffer(4)]]
+, device type_11 const& probe_data [[buffer(5)]]
+, device type_11 const& points [[buffer(0)]]
+, device type_11& irradiance_out [[buffer(1)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(6)]]
 ) {
     bool local = {};
@@ -548,14 +620,21 @@ struct main_Input {
     bool _e22 = local;
     if (_e22) {
         metal::float4 _e27 = points[metal::min(unsigned(3u * i_2), (_buffer_sizes.size4 - 0 - 16) / 16)];
-        metal::float3 p_3 = _e27.xyz;
+        metal::float3 p_4 = _e27.xyz;
         metal::float4 _e35 = points[metal::min(unsigned((3u * i_2) + 1u), (_buffer_sizes.size4 - 0 - 16) / 16)];
         metal::float3 n_2 = _e35.xyz;
         metal::float4 _e43 = points[metal::min(unsigned((3u * i_2) + 2u), (_buffer_sizes.size4 - 0 - 16) / 16)];
         metal::float3 v_5 = _e43.xyz;
-        metal::float3 _e47 = ddgi_irradiance(p_3, n_2, v_5, volume, irradiance_atlas, distance_atlas, probe_states, _buffer_sizes);
-        irradiance_out[metal::min(unsigned(i_2), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::float4(_e47, 0.0);
-        return;
+        metal::float4 so_far = irradiance_out[metal::min(unsigned(i_2), (_buffer_sizes.size5 - 0 - 16) / 16)];
+        float _e49 = ddgi_cascade_weight(p_4, volume);
+        float share = so_far.w * _e49;
+        if (share > 0.0) {
+            metal::float3 _e56 = ddgi_irradiance(p_4, n_2, v_5, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+            irradiance_out[metal::min(unsigned(i_2), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::float4(so_far.xyz + (share * _e56), so_far.w - share);
+            return;
+        } else {
+            return;
+        }
     } else {
         return;
     }

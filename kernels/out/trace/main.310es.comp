@@ -72,8 +72,12 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    uvec3 scroll;
+    float min_frontface_distance;
+    ivec3 scroll_delta;
+    uint pad;
 };
 struct ShadeMaterial {
     vec3 albedo;
@@ -114,8 +118,9 @@ const uint ENCODING_RGB9E5_ = 3u;
 const uint BVH_NO_HIT = 4294967295u;
 const uint BVH_STACK = 64u;
 const float PI = 3.1415927;
-const uint PROBE_ACTIVE = 0u;
-const uint PROBE_INACTIVE = 1u;
+const float PROBE_ACTIVE = 0.0;
+const float PROBE_INACTIVE = 1.0;
+const float PROBE_REACTIVATED = 2.0;
 const uint LIGHT_SUN = 0u;
 const uint LIGHT_POINT = 1u;
 const uint LIGHT_SPOT = 2u;
@@ -132,19 +137,19 @@ layout(std430, binding = 3) readonly buffer type_13_block_3Compute { BvhInstance
 
 layout(std140, binding = 2) uniform VolumeParams_block_4Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 6) readonly buffer type_15_block_5Compute { uint _group_0_binding_15_cs[]; };
+layout(std430, binding = 6) readonly buffer type_16_block_5Compute { uint _group_0_binding_15_cs[]; };
 
-layout(std430, binding = 7) readonly buffer type_15_block_6Compute { uint _group_0_binding_16_cs[]; };
+layout(std430, binding = 7) readonly buffer type_16_block_6Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 8) readonly buffer type_15_block_7Compute { uint _group_0_binding_17_cs[]; };
+layout(std430, binding = 8) readonly buffer type_17_block_7Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 4) readonly buffer type_16_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+layout(std430, binding = 4) readonly buffer type_18_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
 
-layout(std430, binding = 5) readonly buffer type_17_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
+layout(std430, binding = 5) readonly buffer type_19_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
 
 layout(std140, binding = 1) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
 
-layout(std430, binding = 0) buffer type_15_block_11Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 0) buffer type_16_block_11Compute { uint _group_0_binding_1_cs[]; };
 
 
 vec2 sfib_cos_sin_turns(uint turns) {
@@ -196,23 +201,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_1 = false;
-    bool local_2 = false;
+    bool local_3 = false;
+    bool local_4 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_1 = _e6;
+        local_3 = _e6;
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e8 = local_1;
+    bool _e8 = local_3;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_2 = _e12;
+        local_4 = _e12;
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e14 = local_2;
+    bool _e14 = local_4;
     return _e14;
 }
 
@@ -327,14 +332,14 @@ vec3 decode_r11g11b10f(uint w_4) {
 }
 
 uint rgb9e5_channel_bits(float x_4) {
-    bool local_3 = false;
+    bool local_5 = false;
     uint _e1 = f32_sanitized_bits(x_4);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_3 = ((_e1 >> 23u) == 0u);
+        local_5 = ((_e1 >> 23u) == 0u);
     } else {
-        local_3 = true;
+        local_5 = true;
     }
-    bool _e14 = local_3;
+    bool _e14 = local_5;
     if (_e14) {
         return 0u;
     }
@@ -442,9 +447,9 @@ vec3 bvh_safe_direction(vec3 d) {
     return mix(d, tiny, lessThan(abs(d), vec3(1e-30)));
 }
 
-float bvh_slab(vec3 lo, vec3 hi, vec3 origin, vec3 inv_dir, float t_max) {
-    vec3 t0_ = ((lo - origin) * inv_dir);
-    vec3 t1_ = ((hi - origin) * inv_dir);
+float bvh_slab(vec3 lo, vec3 hi, vec3 origin_1, vec3 inv_dir, float t_max) {
+    vec3 t0_ = ((lo - origin_1) * inv_dir);
+    vec3 t1_ = ((hi - origin_1) * inv_dir);
     vec3 near = min(t0_, t1_);
     vec3 far = max(t0_, t1_);
     float enter = max(max(near.x, near.y), max(near.z, 0.0));
@@ -454,16 +459,16 @@ float bvh_slab(vec3 lo, vec3 hi, vec3 origin, vec3 inv_dir, float t_max) {
 
 Shear bvh_shear(vec3 d_1) {
     uint kz = 2u;
-    bool local_4 = false;
+    bool local_6 = false;
     uint kx = 0u;
     uint ky = 0u;
     vec3 a = abs(d_1);
     if ((a.x > a.y)) {
-        local_4 = (a.x > a.z);
+        local_6 = (a.x > a.z);
     } else {
-        local_4 = false;
+        local_6 = false;
     }
-    bool _e13 = local_4;
+    bool _e13 = local_6;
     if (_e13) {
         kz = 0u;
     } else {
@@ -494,36 +499,36 @@ Shear bvh_shear(vec3 d_1) {
 }
 
 float bvh_edge(vec2 p, vec2 q) {
-    bool local_5 = false;
-    bool local_6 = false;
+    bool local_7 = false;
+    bool local_8 = false;
     if (!((p.x < q.x))) {
         if ((p.x == q.x)) {
-            local_6 = (p.y < q.y);
+            local_8 = (p.y < q.y);
         } else {
-            local_6 = false;
+            local_8 = false;
         }
-        bool _e17 = local_6;
-        local_5 = _e17;
+        bool _e17 = local_8;
+        local_7 = _e17;
     } else {
-        local_5 = true;
+        local_7 = true;
     }
-    bool _e19 = local_5;
+    bool _e19 = local_7;
     if (_e19) {
         return ((p.x * q.y) - (p.y * q.x));
     }
     return -(((q.x * p.y) - (q.y * p.x)));
 }
 
-vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t_max_1) {
-    bool local_7 = false;
-    bool local_8 = false;
+vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t_max_1) {
     bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
     bool local_12 = false;
-    vec3 a_1 = (v0_ - origin_1);
-    vec3 b = (v1_ - origin_1);
-    vec3 c_6 = (v2_ - origin_1);
+    bool local_13 = false;
+    bool local_14 = false;
+    vec3 a_1 = (v0_ - origin_2);
+    vec3 b = (v1_ - origin_2);
+    vec3 c_6 = (v2_ - origin_2);
     vec2 a2_ = vec2((a_1[sh.kx] - (sh.s.x * a_1[sh.kz])), (a_1[sh.ky] - (sh.s.y * a_1[sh.kz])));
     vec2 b2_ = vec2((b[sh.kx] - (sh.s.x * b[sh.kz])), (b[sh.ky] - (sh.s.y * b[sh.kz])));
     vec2 c2_ = vec2((c_6[sh.kx] - (sh.s.x * c_6[sh.kz])), (c_6[sh.ky] - (sh.s.y * c_6[sh.kz])));
@@ -532,35 +537,35 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t
     float _e62 = bvh_edge(b2_, a2_);
     vec4 miss = vec4(-1.0, 0.0, 0.0, 0.0);
     if (!((_e60 < 0.0))) {
-        local_7 = (_e61 < 0.0);
+        local_9 = (_e61 < 0.0);
     } else {
-        local_7 = true;
+        local_9 = true;
     }
-    bool _e76 = local_7;
+    bool _e76 = local_9;
     if (!(_e76)) {
-        local_8 = (_e62 < 0.0);
+        local_10 = (_e62 < 0.0);
     } else {
-        local_8 = true;
+        local_10 = true;
     }
-    bool _e83 = local_8;
+    bool _e83 = local_10;
     if (_e83) {
         if (!((_e60 > 0.0))) {
-            local_10 = (_e61 > 0.0);
+            local_12 = (_e61 > 0.0);
         } else {
-            local_10 = true;
+            local_12 = true;
         }
-        bool _e94 = local_10;
+        bool _e94 = local_12;
         if (!(_e94)) {
-            local_11 = (_e62 > 0.0);
+            local_13 = (_e62 > 0.0);
         } else {
-            local_11 = true;
+            local_13 = true;
         }
-        bool _e101 = local_11;
-        local_9 = _e101;
+        bool _e101 = local_13;
+        local_11 = _e101;
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e103 = local_9;
+    bool _e103 = local_11;
     if (_e103) {
         return miss;
     }
@@ -571,11 +576,11 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t
     float t_scaled = (((_e60 * (sh.s.z * a_1[sh.kz])) + (_e61 * (sh.s.z * b[sh.kz]))) + (_e62 * (sh.s.z * c_6[sh.kz])));
     float t_3 = (t_scaled / det);
     if ((t_3 > 0.0)) {
-        local_12 = (t_3 < t_max_1);
+        local_14 = (t_3 < t_max_1);
     } else {
-        local_12 = false;
+        local_14 = false;
     }
-    bool _e135 = local_12;
+    bool _e135 = local_14;
     if (!(_e135)) {
         return miss;
     }
@@ -583,15 +588,15 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_1, Shear sh, float t
 }
 
 uvec3 bvh_push_order(uint left, float t_left, float t_right) {
-    bool local_13 = false;
+    bool local_15 = false;
     bool hit_left = (t_left >= 0.0);
     bool hit_right = (t_right >= 0.0);
     if (hit_left) {
-        local_13 = hit_right;
+        local_15 = hit_right;
     } else {
-        local_13 = false;
+        local_15 = false;
     }
-    bool _e10 = local_13;
+    bool _e10 = local_15;
     if (_e10) {
         if ((t_left <= t_right)) {
             return uvec3((left + 1u), left, 2u);
@@ -612,17 +617,17 @@ vec3 bvh_transform(vec4 m[3], vec3 p_1, float w_7) {
     return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
 }
 
-Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
+Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
     Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top = 0u;
     uint s = 0u;
-    bool local_14 = false;
+    bool local_16 = false;
     uint k = 0u;
     uint stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size = 0u;
     uint s_1 = 0u;
-    bool local_15 = false;
+    bool local_17 = false;
     uint j = 0u;
     hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
@@ -648,7 +653,7 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
             uint _e38 = top_stack[_e36];
             BvhNode node = _group_0_binding_8_cs[_e38];
             float _e44 = hit.t;
-            float _e45 = bvh_slab(node.lo, node.hi, origin_2, world_inv, _e44);
+            float _e45 = bvh_slab(node.lo, node.hi, origin_3, world_inv, _e44);
             if ((_e45 < 0.0)) {
                 continue;
             }
@@ -656,9 +661,9 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                 BvhNode left_1 = _group_0_binding_8_cs[node.left_or_first];
                 BvhNode right = _group_0_binding_8_cs[(node.left_or_first + 1u)];
                 float _e64 = hit.t;
-                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e64);
+                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
                 float _e69 = hit.t;
-                float _e70 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e69);
+                float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
                 uvec3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
                 s = 0u;
                 bool loop_init = true;
@@ -671,11 +676,11 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                     uint _e75 = s;
                     if ((_e75 < _e72.z)) {
                         uint _e80 = top;
-                        local_14 = (_e80 < BVH_STACK);
+                        local_16 = (_e80 < BVH_STACK);
                     } else {
-                        local_14 = false;
+                        local_16 = false;
                     }
-                    bool _e84 = local_14;
+                    bool _e84 = local_16;
                     if (_e84) {
                     } else {
                         break;
@@ -707,7 +712,7 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                     uint _e101 = k;
                     uint instance_index = (node.left_or_first + _e101);
                     BvhInstance instance = _group_0_binding_10_cs[instance_index];
-                    vec3 _e108 = bvh_transform(instance.world_to_object, origin_2, 1.0);
+                    vec3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
                     vec3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
                     vec3 _e112 = bvh_safe_direction(_e111);
                     vec3 inv = (vec3(1.0) / _e112);
@@ -752,11 +757,11 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                                     uint _e170 = s_1;
                                     if ((_e170 < _e167.z)) {
                                         uint _e175 = size;
-                                        local_15 = (_e175 < BVH_STACK);
+                                        local_17 = (_e175 < BVH_STACK);
                                     } else {
-                                        local_15 = false;
+                                        local_17 = false;
                                     }
-                                    bool _e179 = local_15;
+                                    bool _e179 = local_17;
                                     if (_e179) {
                                     } else {
                                         break;
@@ -786,13 +791,13 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index = (n_8.left_or_first + _e196);
-                                    BvhTriangle tri = _group_0_binding_9_cs[index];
+                                    uint index_1 = (n_8.left_or_first + _e196);
+                                    BvhTriangle tri = _group_0_binding_9_cs[index_1];
                                     float _e205 = hit.t;
                                     vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
                                     if ((_e206.x > 0.0)) {
                                         vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
-                                        hit = Hit(_e206.x, index, _e206.y, _e206.z, (dot(normal, _e111) < 0.0), instance_index);
+                                        hit = Hit(_e206.x, index_1, _e206.y, _e206.z, (dot(normal, _e111) < 0.0), instance_index);
                                         if (any_hit) {
                                             Hit _e224 = hit;
                                             return _e224;
@@ -873,16 +878,40 @@ uvec3 volume_probe_index3_(uint probe) {
     return uvec3((probe % c_7.x), ((probe / c_7.x) % c_7.y), (probe / (c_7.x * c_7.y)));
 }
 
-vec3 volume_probe_position(uint probe_1) {
+uvec3 volume_probe_logical(uint probe_1) {
+    uvec3 c_8 = _group_0_binding_14_cs.counts;
+    uvec3 _e4 = volume_probe_index3_(probe_1);
+    uvec3 _e8 = _group_0_binding_14_cs.scroll;
+    return (((_e4 + c_8) - _e8) % c_8);
+}
+
+uint volume_probe_slot(uvec3 index) {
+    uvec3 c_9 = _group_0_binding_14_cs.counts;
+    uvec3 _e6 = _group_0_binding_14_cs.scroll;
+    uvec3 s_4 = ((index + _e6) % c_9);
+    return (s_4.x + (c_9.x * (s_4.y + (c_9.y * s_4.z))));
+}
+
+vec3 volume_probe_position(uint probe_2) {
     vec3 _e3 = _group_0_binding_14_cs.origin;
     vec3 _e6 = _group_0_binding_14_cs.spacing;
-    uvec3 _e7 = volume_probe_index3_(probe_1);
+    uvec3 _e7 = volume_probe_logical(probe_2);
     return (_e3 + (_e6 * vec3(_e7)));
 }
 
-uint atlas_texel(uint probe_2, uint res, uvec2 t) {
+bool volume_probe_restarted(uint probe_3) {
+    uvec3 _e1 = volume_probe_logical(probe_3);
+    ivec3 l = ivec3(_e1);
+    uvec3 _e5 = _group_0_binding_14_cs.counts;
+    ivec3 c_10 = ivec3(_e5);
+    ivec3 d_6 = _group_0_binding_14_cs.scroll_delta;
+    bvec3 entered = bvec3(bvec3(greaterThan(d_6, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_6)).x, greaterThan(d_6, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_6)).y, greaterThan(d_6, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_6)).z).x || bvec3(lessThan(d_6, ivec3(0)).x && lessThan(l, -(d_6)).x, lessThan(d_6, ivec3(0)).y && lessThan(l, -(d_6)).y, lessThan(d_6, ivec3(0)).z && lessThan(l, -(d_6)).z).x, bvec3(greaterThan(d_6, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_6)).x, greaterThan(d_6, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_6)).y, greaterThan(d_6, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_6)).z).y || bvec3(lessThan(d_6, ivec3(0)).x && lessThan(l, -(d_6)).x, lessThan(d_6, ivec3(0)).y && lessThan(l, -(d_6)).y, lessThan(d_6, ivec3(0)).z && lessThan(l, -(d_6)).z).y, bvec3(greaterThan(d_6, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_6)).x, greaterThan(d_6, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_6)).y, greaterThan(d_6, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_6)).z).z || bvec3(lessThan(d_6, ivec3(0)).x && lessThan(l, -(d_6)).x, lessThan(d_6, ivec3(0)).y && lessThan(l, -(d_6)).y, lessThan(d_6, ivec3(0)).z && lessThan(l, -(d_6)).z).z);
+    return any(entered);
+}
+
+uint atlas_texel(uint probe_4, uint res, uvec2 t) {
     uint tile = (res + 2u);
-    uvec3 _e5 = volume_probe_index3_(probe_2);
+    uvec3 _e5 = volume_probe_index3_(probe_4);
     uint _e10 = _group_0_binding_14_cs.counts.x;
     uint column = (_e5.x + (_e10 * _e5.z));
     uint _e17 = _group_0_binding_14_cs.counts.x;
@@ -895,13 +924,24 @@ uint distance_words(uint encoding_3) {
     return ((encoding_3 == ENCODING_F32_) ? 2u : 1u);
 }
 
-vec3 read_irradiance_texel(uint probe_3, uvec2 t_1) {
+bool ddgi_probe_active(uint probe_5) {
+    float _e4 = _group_0_binding_17_cs[probe_5].w;
+    return (_e4 != PROBE_INACTIVE);
+}
+
+vec3 ddgi_probe_position(uint probe_6) {
+    vec3 _e1 = volume_probe_position(probe_6);
+    vec4 _e4 = _group_0_binding_17_cs[probe_6];
+    return (_e1 + _e4.xyz);
+}
+
+vec3 read_irradiance_texel(uint probe_7, uvec2 t_1) {
     uvec3 w_8 = uvec3(0u);
     uint k_1 = 0u;
     uint _e4 = _group_0_binding_14_cs.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = _group_0_binding_14_cs.irradiance_res;
-    uint _e9 = atlas_texel(probe_3, _e8, t_1);
+    uint _e9 = atlas_texel(probe_7, _e8, t_1);
     uint base = (_e9 * _e5);
     bool loop_init_4 = true;
     while(true) {
@@ -928,11 +968,11 @@ vec3 read_irradiance_texel(uint probe_3, uvec2 t_1) {
     return _e32;
 }
 
-vec2 read_distance_texel(uint probe_4, uvec2 t_2) {
+vec2 read_distance_texel(uint probe_8, uvec2 t_2) {
     uint _e4 = _group_0_binding_14_cs.distance_encoding;
     uint _e5 = distance_words(_e4);
     uint _e8 = _group_0_binding_14_cs.distance_res;
-    uint _e9 = atlas_texel(probe_4, _e8, t_2);
+    uint _e9 = atlas_texel(probe_8, _e8, t_2);
     uint base_1 = (_e9 * _e5);
     if ((_e5 == 2u)) {
         uint _e15 = _group_0_binding_16_cs[base_1];
@@ -948,35 +988,35 @@ vec2 tile_position(vec3 d_3, uint res_1) {
     return (clamp((((_e2 * 0.5) + vec2(0.5)) * float(res_1)), vec2(0.0), vec2(float(res_1))) + vec2(0.5));
 }
 
-vec3 bilinear_irradiance(uint probe_5, vec3 d_4) {
+vec3 bilinear_irradiance(uint probe_9, vec3 d_4) {
     uint _e4 = _group_0_binding_14_cs.irradiance_res;
     vec2 _e5 = tile_position(d_4, _e4);
     uvec2 i_3 = uvec2(floor(_e5));
     vec2 f_1 = (_e5 - floor(_e5));
-    vec3 _e10 = read_irradiance_texel(probe_5, i_3);
-    vec3 _e15 = read_irradiance_texel(probe_5, (i_3 + uvec2(1u, 0u)));
-    vec3 _e20 = read_irradiance_texel(probe_5, (i_3 + uvec2(0u, 1u)));
-    vec3 _e25 = read_irradiance_texel(probe_5, (i_3 + uvec2(1u, 1u)));
+    vec3 _e10 = read_irradiance_texel(probe_9, i_3);
+    vec3 _e15 = read_irradiance_texel(probe_9, (i_3 + uvec2(1u, 0u)));
+    vec3 _e20 = read_irradiance_texel(probe_9, (i_3 + uvec2(0u, 1u)));
+    vec3 _e25 = read_irradiance_texel(probe_9, (i_3 + uvec2(1u, 1u)));
     return mix(mix(_e10, _e15, f_1.x), mix(_e20, _e25, f_1.x), f_1.y);
 }
 
-vec2 bilinear_distance(uint probe_6, vec3 d_5) {
+vec2 bilinear_distance(uint probe_10, vec3 d_5) {
     uint _e4 = _group_0_binding_14_cs.distance_res;
     vec2 _e5 = tile_position(d_5, _e4);
     uvec2 i_4 = uvec2(floor(_e5));
     vec2 f_2 = (_e5 - floor(_e5));
-    vec2 _e10 = read_distance_texel(probe_6, i_4);
-    vec2 _e15 = read_distance_texel(probe_6, (i_4 + uvec2(1u, 0u)));
-    vec2 _e20 = read_distance_texel(probe_6, (i_4 + uvec2(0u, 1u)));
-    vec2 _e25 = read_distance_texel(probe_6, (i_4 + uvec2(1u, 1u)));
+    vec2 _e10 = read_distance_texel(probe_10, i_4);
+    vec2 _e15 = read_distance_texel(probe_10, (i_4 + uvec2(1u, 0u)));
+    vec2 _e20 = read_distance_texel(probe_10, (i_4 + uvec2(0u, 1u)));
+    vec2 _e25 = read_distance_texel(probe_10, (i_4 + uvec2(1u, 1u)));
     return mix(mix(_e10, _e15, f_2.x), mix(_e20, _e25, f_2.x), f_2.y);
 }
 
 vec3 ddgi_biased_position(vec3 p_2, vec3 n_2, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
-        vec3 s_4 = _group_0_binding_14_cs.spacing;
-        float min_spacing = min(s_4.x, min(s_4.y, s_4.z));
+        vec3 s_5 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_5.x, min(s_5.y, s_5.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
         return (p_2 + (((0.2 * n_2) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
@@ -992,7 +1032,7 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
     uint corner = 0u;
     float trilinear = 0.0;
     float weight = 0.0;
-    bool local_16 = false;
+    bool local_18 = false;
     vec3 encoded_1 = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_3, n_3, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
@@ -1005,8 +1045,8 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
     bool loop_init_5 = true;
     while(true) {
         if (!loop_init_5) {
-            uint _e187 = corner;
-            corner = (_e187 + 1u);
+            uint _e162 = corner;
+            corner = (_e162 + 1u);
         }
         loop_init_5 = false;
         uint _e43 = corner;
@@ -1020,79 +1060,75 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
             uint _e54 = corner;
             uvec3 offset = uvec3((_e46 & 1u), ((_e49 >> 1u) & 1u), (_e54 >> 2u));
             uvec3 _e62 = _group_0_binding_14_cs.counts;
-            uvec3 index_1 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
-            uint _e71 = _group_0_binding_14_cs.counts.x;
-            uint _e76 = _group_0_binding_14_cs.counts.y;
-            uint probe_7 = (index_1.x + (_e71 * (index_1.y + (_e76 * index_1.z))));
-            vec3 _e84 = _group_0_binding_14_cs.origin;
-            vec3 _e87 = _group_0_binding_14_cs.spacing;
-            vec3 probe_pos = (_e84 + (_e87 * vec3(index_1)));
+            uvec3 index_2 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
+            uint _e67 = volume_probe_slot(index_2);
+            vec3 _e68 = ddgi_probe_position(_e67);
             vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
             trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
-            uint _e106 = _group_0_binding_17_cs[probe_7];
-            if ((_e106 != PROBE_ACTIVE)) {
+            bool _e82 = ddgi_probe_active(_e67);
+            if (!(_e82)) {
                 trilinear = 0.0;
             }
-            vec3 _e110 = bilinear_irradiance(probe_7, n_3);
-            vec3 _e111 = plain_sum;
-            float _e112 = trilinear;
-            plain_sum = (_e111 + (_e110 * _e112));
-            vec3 to_probe = (probe_pos - p_3);
+            vec3 _e85 = bilinear_irradiance(_e67, n_3);
+            vec3 _e86 = plain_sum;
+            float _e87 = trilinear;
+            plain_sum = (_e86 + (_e85 * _e87));
+            vec3 to_probe = (_e68 - p_3);
             float to_probe_len = length(to_probe);
             weight = 1.0;
             if ((to_probe_len > 0.0)) {
                 float wrap = ((dot((to_probe / vec3(to_probe_len)), n_3) + 1.0) * 0.5);
                 weight = ((wrap * wrap) + 0.2);
             }
-            vec3 from_probe = (_e3 - probe_pos);
+            vec3 from_probe = (_e3 - _e68);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                uint _e139 = _group_0_binding_14_cs.visibility;
-                local_16 = (_e139 != 0u);
+                uint _e114 = _group_0_binding_14_cs.visibility;
+                local_18 = (_e114 != 0u);
             } else {
-                local_16 = false;
+                local_18 = false;
             }
-            bool _e143 = local_16;
-            if (_e143) {
-                vec2 _e146 = bilinear_distance(probe_7, (from_probe / vec3(r)));
-                float mean = _e146.x;
+            bool _e118 = local_18;
+            if (_e118) {
+                vec2 _e121 = bilinear_distance(_e67, (from_probe / vec3(r)));
+                float mean = _e121.x;
                 if ((r > mean)) {
-                    float variance = abs((_e146.y - (mean * mean)));
+                    float variance = abs((_e121.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e159 = weight;
-                    weight = (_e159 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e134 = weight;
+                    weight = (_e134 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e165 = weight;
-            if ((_e165 < 0.2)) {
-                float _e168 = weight;
-                float _e169 = weight;
-                float _e171 = weight;
-                weight = (((_e168 * _e169) * _e171) * 25.0);
+            float _e140 = weight;
+            if ((_e140 < 0.2)) {
+                float _e143 = weight;
+                float _e144 = weight;
+                float _e146 = weight;
+                weight = (((_e143 * _e144) * _e146) * 25.0);
             }
-            float _e175 = weight;
-            float _e178 = trilinear;
-            weight = (max(_e175, 1e-6) * _e178);
-            vec3 _e180 = sum;
-            float _e181 = weight;
-            sum = (_e180 + (_e110 * _e181));
-            float _e184 = weight_sum;
-            float _e185 = weight;
-            weight_sum = (_e184 + _e185);
+            float _e150 = weight;
+            float _e153 = trilinear;
+            weight = (max(_e150, 1e-6) * _e153);
+            vec3 _e155 = sum;
+            float _e156 = weight;
+            sum = (_e155 + (_e85 * _e156));
+            float _e159 = weight_sum;
+            float _e160 = weight;
+            weight_sum = (_e159 + _e160);
         }
     }
-    vec3 _e190 = plain_sum;
-    encoded_1 = _e190;
-    float _e192 = weight_sum;
-    if ((_e192 > 1e-20)) {
-        vec3 _e195 = sum;
-        float _e196 = weight_sum;
-        encoded_1 = (_e195 / vec3(_e196));
+    vec3 _e165 = plain_sum;
+    encoded_1 = _e165;
+    float _e167 = weight_sum;
+    if ((_e167 > 1e-20)) {
+        vec3 _e170 = sum;
+        float _e171 = weight_sum;
+        encoded_1 = (_e170 / vec3(_e171));
     }
-    vec3 _e199 = encoded_1;
-    float _e205 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e199, vec3(0.0)), vec3(_e205));
+    vec3 _e174 = encoded_1;
+    float _e180 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e174, vec3(0.0)), vec3(_e180));
 }
 
 vec3 sky_radiance(vec3 direction_2) {
@@ -1131,10 +1167,10 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
 vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
     vec3 total = vec3(0.0);
     uint i_2 = 0u;
-    bool local_17 = false;
-    bool local_18 = false;
-    float cone = 0.0;
     bool local_19 = false;
+    bool local_20 = false;
+    float cone = 0.0;
+    bool local_21 = false;
     vec3 _e2 = offset_ray_origin(p_5, n_5);
     bool loop_init_6 = true;
     while(true) {
@@ -1153,15 +1189,15 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
             uint _e14 = i_2;
             ShadeLight light = _group_0_binding_12_cs[_e14];
             if ((light.kind == LIGHT_SUN)) {
-                vec3 l = -(light.vector);
-                float cos_n = dot(n_5, l);
+                vec3 l_1 = -(light.vector);
+                float cos_n = dot(n_5, l_1);
                 if ((cos_n > 0.0)) {
-                    Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
-                    local_17 = (_e29.triangle == BVH_NO_HIT);
+                    Hit _e29 = bvh_trace(_e2, l_1, SUN_DISTANCE, true);
+                    local_19 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_17 = false;
+                    local_19 = false;
                 }
-                bool _e34 = local_17;
+                bool _e34 = local_19;
                 if (_e34) {
                     vec3 _e35 = total;
                     total = (_e35 + (light.power * cos_n));
@@ -1172,32 +1208,32 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
             float distance2_ = dot(to_light, to_light);
             float distance_2 = sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_18 = (distance_2 >= light.range);
+                local_20 = (distance_2 >= light.range);
             } else {
-                local_18 = true;
+                local_20 = true;
             }
-            bool _e51 = local_18;
+            bool _e51 = local_20;
             if (_e51) {
                 continue;
             }
-            vec3 l_1 = (to_light / vec3(distance_2));
-            float cos_n_1 = dot(n_5, l_1);
+            vec3 l_2 = (to_light / vec3(distance_2));
+            float cos_n_1 = dot(n_5, l_2);
             if ((cos_n_1 <= 0.0)) {
                 continue;
             }
             cone = 1.0;
             if ((light.kind == LIGHT_SPOT)) {
-                float _e67 = spot_cone(dot(-(l_1), light.spot_direction), light.cos_outer, light.cos_inner);
+                float _e67 = spot_cone(dot(-(l_2), light.spot_direction), light.cos_outer, light.cos_inner);
                 cone = _e67;
             }
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_19 = (_e75.triangle == BVH_NO_HIT);
+                local_21 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_19 = false;
+                local_21 = false;
             }
-            bool _e80 = local_19;
+            bool _e80 = local_21;
             if (_e80) {
                 vec3 _e81 = total;
                 float _e83 = cone;
@@ -1231,18 +1267,21 @@ void main() {
     uvec3 gid = gl_GlobalInvocationID;
     uvec3 groups = gl_NumWorkGroups;
     bool local = false;
+    bool local_1 = false;
+    bool local_2 = false;
+    vec3 origin = vec3(0.0);
     vec3 radiance = vec3(0.0);
     float distance_ = 0.0;
     uint w = 0u;
     uint thread = (gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE));
     uint rays = _group_0_binding_14_cs.rays_per_probe;
-    uint probe_8 = (thread / rays);
+    uint probe_11 = (thread / rays);
     uint ray = (thread % rays);
     uint _e16 = _group_0_binding_14_cs.ray_encoding;
     uint _e17 = encoding_words(_e16);
     uint stride = (_e17 + 1u);
     uint _e20 = volume_probe_count();
-    if (!((probe_8 >= _e20))) {
+    if (!((probe_11 >= _e20))) {
         local = (((thread + 1u) * stride) > uint(_group_0_binding_1_cs.length()));
     } else {
         local = true;
@@ -1251,54 +1290,79 @@ void main() {
     if (_e32) {
         return;
     }
-    vec3 _e33 = volume_probe_position(probe_8);
-    uint _e36 = _group_0_binding_14_cs.fixed_rays;
-    mat3x3 _e39 = _group_0_binding_14_cs.rotation;
-    vec3 _e40 = probe_ray_direction(ray, rays, _e36, _e39);
-    float _e43 = _group_0_binding_14_cs.max_distance;
-    Hit _e45 = bvh_trace(_e33, _e40, _e43, false);
-    float _e51 = _group_0_binding_14_cs.max_distance;
-    distance_ = _e51;
-    if ((_e45.triangle == BVH_NO_HIT)) {
-        vec3 _e56 = sky_radiance(_e40);
-        radiance = _e56;
+    bool _e33 = volume_probe_restarted(probe_11);
+    if (!(_e33)) {
+        bool _e37 = ddgi_probe_active(probe_11);
+        local_1 = !(_e37);
     } else {
-        if (!(_e45.front)) {
-            float _e61 = _group_0_binding_14_cs.backface_scale;
-            distance_ = (-(_e61) * _e45.t);
+        local_1 = false;
+    }
+    bool _e40 = local_1;
+    if (_e40) {
+        uint _e45 = _group_0_binding_14_cs.fixed_rays;
+        local_2 = (ray >= _e45);
+    } else {
+        local_2 = false;
+    }
+    bool _e48 = local_2;
+    if (_e48) {
+        return;
+    }
+    vec3 _e49 = volume_probe_position(probe_11);
+    origin = _e49;
+    if (!(_e33)) {
+        vec3 _e52 = ddgi_probe_position(probe_11);
+        origin = _e52;
+    }
+    uint _e55 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e58 = _group_0_binding_14_cs.rotation;
+    vec3 _e59 = probe_ray_direction(ray, rays, _e55, _e58);
+    vec3 _e60 = origin;
+    float _e63 = _group_0_binding_14_cs.max_distance;
+    Hit _e65 = bvh_trace(_e60, _e59, _e63, false);
+    float _e71 = _group_0_binding_14_cs.max_distance;
+    distance_ = _e71;
+    if ((_e65.triangle == BVH_NO_HIT)) {
+        vec3 _e76 = sky_radiance(_e59);
+        radiance = _e76;
+    } else {
+        if (!(_e65.front)) {
+            float _e81 = _group_0_binding_14_cs.backface_scale;
+            distance_ = (-(_e81) * _e65.t);
         } else {
-            vec3 p_9 = (_e33 + (_e40 * _e45.t));
-            uint _e72 = _group_0_binding_9_cs[_e45.triangle].material;
-            vec3 _e73 = bvh_hit_normal(_e45);
-            vec3 _e75 = shade_hit(_e72, p_9, _e73, -(_e40));
-            radiance = _e75;
-            distance_ = _e45.t;
+            vec3 _e85 = origin;
+            vec3 p_9 = (_e85 + (_e59 * _e65.t));
+            uint _e93 = _group_0_binding_9_cs[_e65.triangle].material;
+            vec3 _e94 = bvh_hit_normal(_e65);
+            vec3 _e96 = shade_hit(_e93, p_9, _e94, -(_e59));
+            radiance = _e96;
+            distance_ = _e65.t;
         }
     }
-    uint _e79 = _group_0_binding_14_cs.ray_encoding;
-    vec3 _e80 = radiance;
-    uvec3 _e81 = encode_words(_e79, _e80);
+    uint _e100 = _group_0_binding_14_cs.ray_encoding;
+    vec3 _e101 = radiance;
+    uvec3 _e102 = encode_words(_e100, _e101);
     uint base_3 = (thread * stride);
     bool loop_init_7 = true;
     while(true) {
         if (!loop_init_7) {
-            uint _e95 = w;
-            w = (_e95 + 1u);
+            uint _e116 = w;
+            w = (_e116 + 1u);
         }
         loop_init_7 = false;
-        uint _e85 = w;
-        if (((_e85 + 1u) < stride)) {
+        uint _e106 = w;
+        if (((_e106 + 1u) < stride)) {
         } else {
             break;
         }
         {
-            uint _e90 = w;
-            uint _e93 = w;
-            _group_0_binding_1_cs[(base_3 + _e90)] = _e81[_e93];
+            uint _e111 = w;
+            uint _e114 = w;
+            _group_0_binding_1_cs[(base_3 + _e111)] = _e102[_e114];
         }
     }
-    float _e103 = distance_;
-    _group_0_binding_1_cs[((base_3 + stride) - 1u)] = floatBitsToUint(_e103);
+    float _e124 = distance_;
+    _group_0_binding_1_cs[((base_3 + stride) - 1u)] = floatBitsToUint(_e124);
     return;
 }
 

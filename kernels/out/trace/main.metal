@@ -94,10 +94,15 @@ struct VolumeParams {
     uint ray_encoding;
     float distance_clamp;
     uint visibility;
-    uint pad1_;
-    uint pad2_;
+    float cascade_band;
+    float backface_threshold;
+    metal::packed_uint3 scroll;
+    float min_frontface_distance;
+    metal::packed_int3 scroll_delta;
+    uint pad;
 };
-typedef uint type_15[1];
+typedef uint type_16[1];
+typedef metal::float4 type_17[1];
 struct ShadeMaterial {
     metal::packed_float3 albedo;
     uint pad0_;
@@ -122,8 +127,8 @@ struct ShadeParams {
     metal::packed_float3 sky_horizon;
     uint sky_gradient;
 };
-typedef ShadeMaterial type_16[1];
-typedef ShadeLight type_17[1];
+typedef ShadeMaterial type_18[1];
+typedef ShadeLight type_19[1];
 constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
 constant float SFIB_HALF_PI = 1.5707964;
 constant float SFIB_SQRT_HALF = 0.70710677;
@@ -139,8 +144,9 @@ constant uint ENCODING_RGB9E5_ = 3u;
 constant uint BVH_NO_HIT = 4294967295u;
 constant uint BVH_STACK = 64u;
 constant float PI = 3.1415927;
-constant uint PROBE_ACTIVE = 0u;
-constant uint PROBE_INACTIVE = 1u;
+constant float PROBE_ACTIVE = 0.0;
+constant float PROBE_INACTIVE = 1.0;
+constant float PROBE_REACTIVATED = 2.0;
 constant uint LIGHT_SUN = 0u;
 constant uint LIGHT_POINT = 1u;
 constant uint LIGHT_SPOT = 2u;
@@ -210,23 +216,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
-    bool local_1 = {};
-    bool local_2 = {};
+    bool local_3 = {};
+    bool local_4 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_1 = _e6;
+        local_3 = _e6;
     } else {
-        local_1 = false;
+        local_3 = false;
     }
-    bool _e8 = local_1;
+    bool _e8 = local_3;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_2 = _e12;
+        local_4 = _e12;
     } else {
-        local_2 = false;
+        local_4 = false;
     }
-    bool _e14 = local_2;
+    bool _e14 = local_4;
     return _e14;
 }
 
@@ -370,14 +376,14 @@ metal::float3 decode_r11g11b10f(
 uint rgb9e5_channel_bits(
     float x_4
 ) {
-    bool local_3 = {};
+    bool local_5 = {};
     uint _e1 = f32_sanitized_bits(x_4);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_3 = (_e1 >> 23u) == 0u;
+        local_5 = (_e1 >> 23u) == 0u;
     } else {
-        local_3 = true;
+        local_5 = true;
     }
-    bool _e14 = local_3;
+    bool _e14 = local_5;
     if (_e14) {
         return 0u;
     }
@@ -505,12 +511,12 @@ metal::float3 bvh_safe_direction(
 float bvh_slab(
     metal::float3 lo,
     metal::float3 hi,
-    metal::float3 origin,
+    metal::float3 origin_1,
     metal::float3 inv_dir,
     float t_max
 ) {
-    metal::float3 t0_ = (lo - origin) * inv_dir;
-    metal::float3 t1_ = (hi - origin) * inv_dir;
+    metal::float3 t0_ = (lo - origin_1) * inv_dir;
+    metal::float3 t1_ = (hi - origin_1) * inv_dir;
     metal::float3 near = metal::min(t0_, t1_);
     metal::float3 far = metal::max(t0_, t1_);
     float enter = metal::max(metal::max(near.x, near.y), metal::max(near.z, 0.0));
@@ -526,16 +532,16 @@ Shear bvh_shear(
     metal::float3 d_1
 ) {
     uint kz = 2u;
-    bool local_4 = {};
+    bool local_6 = {};
     uint kx = {};
     uint ky = {};
     metal::float3 a = metal::abs(d_1);
     if (a.x > a.y) {
-        local_4 = a.x > a.z;
+        local_6 = a.x > a.z;
     } else {
-        local_4 = false;
+        local_6 = false;
     }
-    bool _e13 = local_4;
+    bool _e13 = local_6;
     if (_e13) {
         kz = 0u;
     } else {
@@ -569,20 +575,20 @@ float bvh_edge(
     metal::float2 p,
     metal::float2 q
 ) {
-    bool local_5 = {};
-    bool local_6 = {};
+    bool local_7 = {};
+    bool local_8 = {};
     if (!((p.x < q.x))) {
         if (p.x == q.x) {
-            local_6 = p.y < q.y;
+            local_8 = p.y < q.y;
         } else {
-            local_6 = false;
+            local_8 = false;
         }
-        bool _e17 = local_6;
-        local_5 = _e17;
+        bool _e17 = local_8;
+        local_7 = _e17;
     } else {
-        local_5 = true;
+        local_7 = true;
     }
-    bool _e19 = local_5;
+    bool _e19 = local_7;
     if (_e19) {
         return (p.x * q.y) - (p.y * q.x);
     }
@@ -593,19 +599,19 @@ metal::float4 bvh_triangle(
     metal::float3 v0_,
     metal::float3 v1_,
     metal::float3 v2_,
-    metal::float3 origin_1,
+    metal::float3 origin_2,
     Shear sh,
     float t_max_1
 ) {
-    bool local_7 = {};
-    bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
     bool local_12 = {};
-    metal::float3 a_1 = v0_ - origin_1;
-    metal::float3 b = v1_ - origin_1;
-    metal::float3 c_6 = v2_ - origin_1;
+    bool local_13 = {};
+    bool local_14 = {};
+    metal::float3 a_1 = v0_ - origin_2;
+    metal::float3 b = v1_ - origin_2;
+    metal::float3 c_6 = v2_ - origin_2;
     metal::float2 a2_ = metal::float2(a_1[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * a_1[metal::min(unsigned(sh.kz), 2u)]), a_1[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * a_1[metal::min(unsigned(sh.kz), 2u)]));
     metal::float2 b2_ = metal::float2(b[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * b[metal::min(unsigned(sh.kz), 2u)]), b[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * b[metal::min(unsigned(sh.kz), 2u)]));
     metal::float2 c2_ = metal::float2(c_6[metal::min(unsigned(sh.kx), 2u)] - (sh.s.x * c_6[metal::min(unsigned(sh.kz), 2u)]), c_6[metal::min(unsigned(sh.ky), 2u)] - (sh.s.y * c_6[metal::min(unsigned(sh.kz), 2u)]));
@@ -614,35 +620,35 @@ metal::float4 bvh_triangle(
     float _e62 = bvh_edge(b2_, a2_);
     metal::float4 miss = metal::float4(-1.0, 0.0, 0.0, 0.0);
     if (!((_e60 < 0.0))) {
-        local_7 = _e61 < 0.0;
+        local_9 = _e61 < 0.0;
     } else {
-        local_7 = true;
+        local_9 = true;
     }
-    bool _e76 = local_7;
+    bool _e76 = local_9;
     if (!(_e76)) {
-        local_8 = _e62 < 0.0;
+        local_10 = _e62 < 0.0;
     } else {
-        local_8 = true;
+        local_10 = true;
     }
-    bool _e83 = local_8;
+    bool _e83 = local_10;
     if (_e83) {
         if (!((_e60 > 0.0))) {
-            local_10 = _e61 > 0.0;
+            local_12 = _e61 > 0.0;
         } else {
-            local_10 = true;
+            local_12 = true;
         }
-        bool _e94 = local_10;
+        bool _e94 = local_12;
         if (!(_e94)) {
-            local_11 = _e62 > 0.0;
+            local_13 = _e62 > 0.0;
         } else {
-            local_11 = true;
+            local_13 = true;
         }
-        bool _e101 = local_11;
-        local_9 = _e101;
+        bool _e101 = local_13;
+        local_11 = _e101;
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool _e103 = local_9;
+    bool _e103 = local_11;
     if (_e103) {
         return miss;
     }
@@ -653,11 +659,11 @@ metal::float4 bvh_triangle(
     float t_scaled = ((_e60 * (sh.s.z * a_1[metal::min(unsigned(sh.kz), 2u)])) + (_e61 * (sh.s.z * b[metal::min(unsigned(sh.kz), 2u)]))) + (_e62 * (sh.s.z * c_6[metal::min(unsigned(sh.kz), 2u)]));
     float t_3 = t_scaled / det;
     if (t_3 > 0.0) {
-        local_12 = t_3 < t_max_1;
+        local_14 = t_3 < t_max_1;
     } else {
-        local_12 = false;
+        local_14 = false;
     }
-    bool _e135 = local_12;
+    bool _e135 = local_14;
     if (!(_e135)) {
         return miss;
     }
@@ -669,15 +675,15 @@ metal::uint3 bvh_push_order(
     float t_left,
     float t_right
 ) {
-    bool local_13 = {};
+    bool local_15 = {};
     bool hit_left = t_left >= 0.0;
     bool hit_right = t_right >= 0.0;
     if (hit_left) {
-        local_13 = hit_right;
+        local_15 = hit_right;
     } else {
-        local_13 = false;
+        local_15 = false;
     }
-    bool _e10 = local_13;
+    bool _e10 = local_15;
     if (_e10) {
         if (t_left <= t_right) {
             return metal::uint3(left + 1u, left, 2u);
@@ -703,7 +709,7 @@ metal::float3 bvh_transform(
 }
 
 Hit bvh_trace(
-    metal::float3 origin_2,
+    metal::float3 origin_3,
     metal::float3 direction,
     float t_max_in,
     bool any_hit,
@@ -717,12 +723,12 @@ Hit bvh_trace(
     type_14 top_stack = {};
     uint top = 0u;
     uint s = {};
-    bool local_14 = {};
+    bool local_16 = {};
     uint k = {};
     type_14 stack = {};
     uint size = {};
     uint s_1 = {};
-    bool local_15 = {};
+    bool local_17 = {};
     uint j = {};
     hit = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
@@ -751,7 +757,7 @@ Hit bvh_trace(
             uint _e38 = top_stack.inner[metal::min(unsigned(_e36), 63u)];
             BvhNode node = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
             float _e44 = hit.t;
-            float _e45 = bvh_slab(node.lo, node.hi, origin_2, world_inv, _e44);
+            float _e45 = bvh_slab(node.lo, node.hi, origin_3, world_inv, _e44);
             if (_e45 < 0.0) {
                 continue;
             }
@@ -759,9 +765,9 @@ Hit bvh_trace(
                 BvhNode left_1 = bvh_nodes[metal::min(unsigned(node.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 BvhNode right = bvh_nodes[metal::min(unsigned(node.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 float _e64 = hit.t;
-                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e64);
+                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
                 float _e69 = hit.t;
-                float _e70 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e69);
+                float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
                 metal::uint3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
                 s = 0u;
                 uint2 loop_bound_1 = uint2(4294967295u);
@@ -777,11 +783,11 @@ Hit bvh_trace(
                     uint _e75 = s;
                     if (_e75 < _e72.z) {
                         uint _e80 = top;
-                        local_14 = _e80 < BVH_STACK;
+                        local_16 = _e80 < BVH_STACK;
                     } else {
-                        local_14 = false;
+                        local_16 = false;
                     }
-                    bool _e84 = local_14;
+                    bool _e84 = local_16;
                     if (_e84) {
                     } else {
                         break;
@@ -816,7 +822,7 @@ Hit bvh_trace(
                     uint _e101 = k;
                     uint instance_index = node.left_or_first + _e101;
                     BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_2, 1.0);
+                    metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
                     metal::float3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
                     metal::float3 _e112 = bvh_safe_direction(_e111);
                     metal::float3 inv = metal::float3(1.0) / _e112;
@@ -867,11 +873,11 @@ Hit bvh_trace(
                                     uint _e170 = s_1;
                                     if (_e170 < _e167.z) {
                                         uint _e175 = size;
-                                        local_15 = _e175 < BVH_STACK;
+                                        local_17 = _e175 < BVH_STACK;
                                     } else {
-                                        local_15 = false;
+                                        local_17 = false;
                                     }
-                                    bool _e179 = local_15;
+                                    bool _e179 = local_17;
                                     if (_e179) {
                                     } else {
                                         break;
@@ -904,13 +910,13 @@ Hit bvh_trace(
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index = n_8.left_or_first + _e196;
-                                    BvhTriangle tri = bvh_triangles[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                    uint index_1 = n_8.left_or_first + _e196;
+                                    BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
                                     float _e205 = hit.t;
                                     metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
                                     if (_e206.x > 0.0) {
                                         metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
-                                        hit = Hit {_e206.x, index, _e206.y, _e206.z, metal::dot(normal, _e111) < 0.0, {}, instance_index};
+                                        hit = Hit {_e206.x, index_1, _e206.y, _e206.z, metal::dot(normal, _e111) < 0.0, {}, instance_index};
                                         if (any_hit) {
                                             Hit _e224 = hit;
                                             return _e224;
@@ -1009,24 +1015,65 @@ metal::uint3 volume_probe_index3_(
     return metal::uint3(naga_mod(probe, c_7.x), naga_mod(naga_div(probe, c_7.x), c_7.y), naga_div(probe, c_7.x * c_7.y));
 }
 
-metal::float3 volume_probe_position(
+metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_logical(
     uint probe_1,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_8 = volume.counts;
+    metal::uint3 _e4 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e8 = volume.scroll;
+    return naga_mod((_e4 + c_8) - _e8, c_8);
+}
+
+uint volume_probe_slot(
+    metal::uint3 index,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_9 = volume.counts;
+    metal::uint3 _e6 = volume.scroll;
+    metal::uint3 s_4 = naga_mod(index + _e6, c_9);
+    return s_4.x + (c_9.x * (s_4.y + (c_9.y * s_4.z)));
+}
+
+metal::float3 volume_probe_position(
+    uint probe_2,
     constant VolumeParams& volume
 ) {
     metal::float3 _e3 = volume.origin;
     metal::float3 _e6 = volume.spacing;
-    metal::uint3 _e7 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e7 = volume_probe_logical(probe_2, volume);
     return _e3 + (_e6 * static_cast<metal::float3>(_e7));
 }
 
+metal::int3 naga_neg(metal::int3 val) {
+    return as_type<metal::int3>(-as_type<metal::uint3>(val));
+}
+
+bool volume_probe_restarted(
+    uint probe_3,
+    constant VolumeParams& volume
+) {
+    metal::uint3 _e1 = volume_probe_logical(probe_3, volume);
+    metal::int3 l = static_cast<metal::int3>(_e1);
+    metal::uint3 _e5 = volume.counts;
+    metal::int3 c_10 = static_cast<metal::int3>(_e5);
+    metal::int3 d_6 = volume.scroll_delta;
+    metal::bool3 entered = ((d_6 > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_10) - as_type<metal::uint3>(d_6)))) | ((d_6 < metal::int3(0)) & (l < naga_neg(d_6)));
+    return metal::any(entered);
+}
+
 uint atlas_texel(
-    uint probe_2,
+    uint probe_4,
     uint res,
     metal::uint2 t,
     constant VolumeParams& volume
 ) {
     uint tile = res + 2u;
-    metal::uint3 _e5 = volume_probe_index3_(probe_2, volume);
+    metal::uint3 _e5 = volume_probe_index3_(probe_4, volume);
     uint _e10 = volume.counts[0];
     uint column = _e5.x + (_e10 * _e5.z);
     uint _e17 = volume.counts[0];
@@ -1041,11 +1088,31 @@ uint distance_words(
     return (encoding_3 == ENCODING_F32_) ? 2u : 1u;
 }
 
+bool ddgi_probe_active(
+    uint probe_5,
+    device type_17 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    float _e4 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size7 - 0 - 16) / 16)].w;
+    return _e4 != PROBE_INACTIVE;
+}
+
+metal::float3 ddgi_probe_position(
+    uint probe_6,
+    constant VolumeParams& volume,
+    device type_17 const& probe_data,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    metal::float3 _e1 = volume_probe_position(probe_6, volume);
+    metal::float4 _e4 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size7 - 0 - 16) / 16)];
+    return _e1 + _e4.xyz;
+}
+
 metal::float3 read_irradiance_texel(
-    uint probe_3,
+    uint probe_7,
     metal::uint2 t_1,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
+    device type_16 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_8 = metal::uint3(0u);
@@ -1053,7 +1120,7 @@ metal::float3 read_irradiance_texel(
     uint _e4 = volume.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = volume.irradiance_res;
-    uint _e9 = atlas_texel(probe_3, _e8, t_1, volume);
+    uint _e9 = atlas_texel(probe_7, _e8, t_1, volume);
     uint base = _e9 * _e5;
     uint2 loop_bound_6 = uint2(4294967295u);
     bool loop_init_4 = true;
@@ -1084,16 +1151,16 @@ metal::float3 read_irradiance_texel(
 }
 
 metal::float2 read_distance_texel(
-    uint probe_4,
+    uint probe_8,
     metal::uint2 t_2,
     constant VolumeParams& volume,
-    device type_15 const& distance_atlas,
+    device type_16 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_encoding;
     uint _e5 = distance_words(_e4);
     uint _e8 = volume.distance_res;
-    uint _e9 = atlas_texel(probe_4, _e8, t_2, volume);
+    uint _e9 = atlas_texel(probe_8, _e8, t_2, volume);
     uint base_1 = _e9 * _e5;
     if (_e5 == 2u) {
         uint _e15 = distance_atlas[metal::min(unsigned(base_1), (_buffer_sizes.size6 - 0 - 4) / 4)];
@@ -1117,38 +1184,38 @@ metal::uint2 naga_f2u32(metal::float2 value) {
 }
 
 metal::float3 bilinear_irradiance(
-    uint probe_5,
+    uint probe_9,
     metal::float3 d_4,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
+    device type_16 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.irradiance_res;
     metal::float2 _e5 = tile_position(d_4, _e4);
     metal::uint2 i_3 = naga_f2u32(metal::floor(_e5));
     metal::float2 f_1 = _e5 - metal::floor(_e5);
-    metal::float3 _e10 = read_irradiance_texel(probe_5, i_3, volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e15 = read_irradiance_texel(probe_5, i_3 + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e20 = read_irradiance_texel(probe_5, i_3 + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e25 = read_irradiance_texel(probe_5, i_3 + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e10 = read_irradiance_texel(probe_9, i_3, volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e15 = read_irradiance_texel(probe_9, i_3 + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e20 = read_irradiance_texel(probe_9, i_3 + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e25 = read_irradiance_texel(probe_9, i_3 + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
     return metal::mix(metal::mix(_e10, _e15, f_1.x), metal::mix(_e20, _e25, f_1.x), f_1.y);
 }
 
 metal::float2 bilinear_distance(
-    uint probe_6,
+    uint probe_10,
     metal::float3 d_5,
     constant VolumeParams& volume,
-    device type_15 const& distance_atlas,
+    device type_16 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_res;
     metal::float2 _e5 = tile_position(d_5, _e4);
     metal::uint2 i_4 = naga_f2u32(metal::floor(_e5));
     metal::float2 f_2 = _e5 - metal::floor(_e5);
-    metal::float2 _e10 = read_distance_texel(probe_6, i_4, volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e15 = read_distance_texel(probe_6, i_4 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e20 = read_distance_texel(probe_6, i_4 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e25 = read_distance_texel(probe_6, i_4 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e10 = read_distance_texel(probe_10, i_4, volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e15 = read_distance_texel(probe_10, i_4 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e20 = read_distance_texel(probe_10, i_4 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e25 = read_distance_texel(probe_10, i_4 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
     return metal::mix(metal::mix(_e10, _e15, f_2.x), metal::mix(_e20, _e25, f_2.x), f_2.y);
 }
 
@@ -1160,8 +1227,8 @@ metal::float3 ddgi_biased_position(
 ) {
     uint _e5 = volume.bias_mode;
     if (_e5 == 0u) {
-        metal::float3 s_4 = volume.spacing;
-        float min_spacing = metal::min(s_4.x, metal::min(s_4.y, s_4.z));
+        metal::float3 s_5 = volume.spacing;
+        float min_spacing = metal::min(s_5.x, metal::min(s_5.y, s_5.z));
         float _e25 = volume.self_shadow_bias;
         return p_2 + (((0.2 * n_2) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
@@ -1179,9 +1246,9 @@ metal::float3 ddgi_irradiance(
     metal::float3 n_3,
     metal::float3 v_4,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
-    device type_15 const& distance_atlas,
-    device type_15 const& probe_states,
+    device type_16 const& irradiance_atlas,
+    device type_16 const& distance_atlas,
+    device type_17 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
@@ -1190,7 +1257,7 @@ metal::float3 ddgi_irradiance(
     uint corner = 0u;
     float trilinear = {};
     float weight = {};
-    bool local_16 = {};
+    bool local_18 = {};
     metal::float3 encoded_1 = {};
     metal::float3 _e3 = ddgi_biased_position(p_3, n_3, v_4, volume);
     metal::uint3 _e6 = volume.counts;
@@ -1206,8 +1273,8 @@ metal::float3 ddgi_irradiance(
         if (metal::all(loop_bound_7 == uint2(0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         if (!loop_init_5) {
-            uint _e187 = corner;
-            corner = _e187 + 1u;
+            uint _e162 = corner;
+            corner = _e162 + 1u;
         }
         loop_init_5 = false;
         uint _e43 = corner;
@@ -1221,79 +1288,75 @@ metal::float3 ddgi_irradiance(
             uint _e54 = corner;
             metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
             metal::uint3 _e62 = volume.counts;
-            metal::uint3 index_1 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
-            uint _e71 = volume.counts[0];
-            uint _e76 = volume.counts[1];
-            uint probe_7 = index_1.x + (_e71 * (index_1.y + (_e76 * index_1.z)));
-            metal::float3 _e84 = volume.origin;
-            metal::float3 _e87 = volume.spacing;
-            metal::float3 probe_pos = _e84 + (_e87 * static_cast<metal::float3>(index_1));
+            metal::uint3 index_2 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e67 = volume_probe_slot(index_2, volume);
+            metal::float3 _e68 = ddgi_probe_position(_e67, volume, probe_data, _buffer_sizes);
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
             trilinear = (tri3_.x * tri3_.y) * tri3_.z;
-            uint _e106 = probe_states[metal::min(unsigned(probe_7), (_buffer_sizes.size7 - 0 - 4) / 4)];
-            if (_e106 != PROBE_ACTIVE) {
+            bool _e82 = ddgi_probe_active(_e67, probe_data, _buffer_sizes);
+            if (!(_e82)) {
                 trilinear = 0.0;
             }
-            metal::float3 _e110 = bilinear_irradiance(probe_7, n_3, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e111 = plain_sum;
-            float _e112 = trilinear;
-            plain_sum = _e111 + (_e110 * _e112);
-            metal::float3 to_probe = probe_pos - p_3;
+            metal::float3 _e85 = bilinear_irradiance(_e67, n_3, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e86 = plain_sum;
+            float _e87 = trilinear;
+            plain_sum = _e86 + (_e85 * _e87);
+            metal::float3 to_probe = _e68 - p_3;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
             if (to_probe_len > 0.0) {
                 float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_3) + 1.0) * 0.5;
                 weight = (wrap * wrap) + 0.2;
             }
-            metal::float3 from_probe = _e3 - probe_pos;
+            metal::float3 from_probe = _e3 - _e68;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                uint _e139 = volume.visibility;
-                local_16 = _e139 != 0u;
+                uint _e114 = volume.visibility;
+                local_18 = _e114 != 0u;
             } else {
-                local_16 = false;
+                local_18 = false;
             }
-            bool _e143 = local_16;
-            if (_e143) {
-                metal::float2 _e146 = bilinear_distance(probe_7, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e146.x;
+            bool _e118 = local_18;
+            if (_e118) {
+                metal::float2 _e121 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e121.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e146.y - (mean * mean));
+                    float variance = metal::abs(_e121.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e159 = weight;
-                    weight = _e159 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e134 = weight;
+                    weight = _e134 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e165 = weight;
-            if (_e165 < 0.2) {
-                float _e168 = weight;
-                float _e169 = weight;
-                float _e171 = weight;
-                weight = ((_e168 * _e169) * _e171) * 25.0;
+            float _e140 = weight;
+            if (_e140 < 0.2) {
+                float _e143 = weight;
+                float _e144 = weight;
+                float _e146 = weight;
+                weight = ((_e143 * _e144) * _e146) * 25.0;
             }
-            float _e175 = weight;
-            float _e178 = trilinear;
-            weight = metal::max(_e175, 0.000001) * _e178;
-            metal::float3 _e180 = sum;
-            float _e181 = weight;
-            sum = _e180 + (_e110 * _e181);
-            float _e184 = weight_sum;
-            float _e185 = weight;
-            weight_sum = _e184 + _e185;
+            float _e150 = weight;
+            float _e153 = trilinear;
+            weight = metal::max(_e150, 0.000001) * _e153;
+            metal::float3 _e155 = sum;
+            float _e156 = weight;
+            sum = _e155 + (_e85 * _e156);
+            float _e159 = weight_sum;
+            float _e160 = weight;
+            weight_sum = _e159 + _e160;
         }
     }
-    metal::float3 _e190 = plain_sum;
-    encoded_1 = _e190;
-    float _e192 = weight_sum;
-    if (_e192 > 0.00000000000000000001) {
-        metal::float3 _e195 = sum;
-        float _e196 = weight_sum;
-        encoded_1 = _e195 / metal::float3(_e196);
+    metal::float3 _e165 = plain_sum;
+    encoded_1 = _e165;
+    float _e167 = weight_sum;
+    if (_e167 > 0.00000000000000000001) {
+        metal::float3 _e170 = sum;
+        float _e171 = weight_sum;
+        encoded_1 = _e170 / metal::float3(_e171);
     }
-    metal::float3 _e199 = encoded_1;
-    float _e205 = volume.gamma;
-    return metal::pow(metal::max(_e199, metal::float3(0.0)), metal::float3(_e205));
+    metal::float3 _e174 = encoded_1;
+    float _e180 = volume.gamma;
+    return metal::pow(metal::max(_e174, metal::float3(0.0)), metal::float3(_e180));
 }
 
 metal::float3 sky_radiance(
@@ -1314,10 +1377,6 @@ metal::float3 sky_radiance(
 
 metal::int3 naga_f2i32(metal::float3 value) {
     return static_cast<metal::int3>(metal::clamp(value, -2147483600.0, 2147483500.0));
-}
-
-metal::int3 naga_neg(metal::int3 val) {
-    return as_type<metal::int3>(-as_type<metal::uint3>(val));
 }
 
 metal::float3 offset_ray_origin(
@@ -1357,16 +1416,16 @@ metal::float3 direct_irradiance(
     device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
-    device type_17 const& shade_lights,
+    device type_19 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i_2 = 0u;
-    bool local_17 = {};
-    bool local_18 = {};
-    float cone = {};
     bool local_19 = {};
+    bool local_20 = {};
+    float cone = {};
+    bool local_21 = {};
     metal::float3 _e2 = offset_ray_origin(p_5, n_5);
     uint2 loop_bound_8 = uint2(4294967295u);
     bool loop_init_6 = true;
@@ -1388,15 +1447,15 @@ metal::float3 direct_irradiance(
             uint _e14 = i_2;
             ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size9 - 0 - 64) / 64)];
             if (light.kind == LIGHT_SUN) {
-                metal::float3 l = -(light.vector);
-                float cos_n = metal::dot(n_5, l);
+                metal::float3 l_1 = -(light.vector);
+                float cos_n = metal::dot(n_5, l_1);
                 if (cos_n > 0.0) {
-                    Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_17 = _e29.triangle == BVH_NO_HIT;
+                    Hit _e29 = bvh_trace(_e2, l_1, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+                    local_19 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_17 = false;
+                    local_19 = false;
                 }
-                bool _e34 = local_17;
+                bool _e34 = local_19;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -1407,32 +1466,32 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_2 = metal::sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_18 = distance_2 >= light.range;
+                local_20 = distance_2 >= light.range;
             } else {
-                local_18 = true;
+                local_20 = true;
             }
-            bool _e51 = local_18;
+            bool _e51 = local_20;
             if (_e51) {
                 continue;
             }
-            metal::float3 l_1 = to_light / metal::float3(distance_2);
-            float cos_n_1 = metal::dot(n_5, l_1);
+            metal::float3 l_2 = to_light / metal::float3(distance_2);
+            float cos_n_1 = metal::dot(n_5, l_2);
             if (cos_n_1 <= 0.0) {
                 continue;
             }
             cone = 1.0;
             if (light.kind == LIGHT_SPOT) {
-                float _e67 = spot_cone(metal::dot(-(l_1), light.spot_direction), light.cos_outer, light.cos_inner);
+                float _e67 = spot_cone(metal::dot(-(l_2), light.spot_direction), light.cos_outer, light.cos_inner);
                 cone = _e67;
             }
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_19 = _e75.triangle == BVH_NO_HIT;
+                local_21 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_19 = false;
+                local_21 = false;
             }
-            bool _e80 = local_19;
+            bool _e80 = local_21;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;
@@ -1450,16 +1509,16 @@ metal::float3 previous_irradiance(
     metal::float3 n_6,
     metal::float3 v_5,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
-    device type_15 const& distance_atlas,
-    device type_15 const& probe_states,
+    device type_16 const& irradiance_atlas,
+    device type_16 const& distance_atlas,
+    device type_17 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e5 = volume.bounce;
     if (_e5 == 0u) {
         return metal::float3(0.0);
     }
-    metal::float3 _e10 = ddgi_irradiance(p_6, n_6, v_5, volume, irradiance_atlas, distance_atlas, probe_states, _buffer_sizes);
+    metal::float3 _e10 = ddgi_irradiance(p_6, n_6, v_5, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
     return _e10;
 }
 
@@ -1473,17 +1532,17 @@ metal::float3 shade_hit(
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
-    device type_15 const& distance_atlas,
-    device type_15 const& probe_states,
-    device type_16 const& shade_materials,
-    device type_17 const& shade_lights,
+    device type_16 const& irradiance_atlas,
+    device type_16 const& distance_atlas,
+    device type_17 const& probe_data,
+    device type_18 const& shade_materials,
+    device type_19 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     ShadeMaterial m_2 = shade_materials[metal::min(unsigned(material), (_buffer_sizes.size8 - 0 - 32) / 32)];
     metal::float3 _e7 = direct_irradiance(p_7, n_7, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
-    metal::float3 _e8 = previous_irradiance(p_7, n_7, v_6, volume, irradiance_atlas, distance_atlas, probe_states, _buffer_sizes);
+    metal::float3 _e8 = previous_irradiance(p_7, n_7, v_6, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
     metal::float3 irradiance = _e7 + _e8;
     return m_2.emission + ((m_2.albedo * 0.31830987) * irradiance);
 }
@@ -1498,28 +1557,31 @@ struct main_Input {
 , device type_12 const& bvh_triangles [[buffer(3)]]
 , device type_13 const& bvh_instances [[buffer(4)]]
 , constant VolumeParams& volume [[buffer(8)]]
-, device type_15 const& irradiance_atlas [[buffer(9)]]
-, device type_15 const& distance_atlas [[buffer(10)]]
-, device type_15 const& probe_states [[buffer(11)]]
-, device type_16 const& shade_materials [[buffer(5)]]
-, device type_17 const& shade_lights [[buffer(6)]]
+, device type_16 const& irradiance_atlas [[buffer(9)]]
+, device type_16 const& distance_atlas [[buffer(10)]]
+, device type_17 const& probe_data [[buffer(11)]]
+, device type_18 const& shade_materials [[buffer(5)]]
+, device type_19 const& shade_lights [[buffer(6)]]
 , constant ShadeParams& shade_params [[buffer(7)]]
-, device type_15& ray_data_ [[buffer(0)]]
+, device type_16& ray_data_ [[buffer(0)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(12)]]
 ) {
     bool local = {};
+    bool local_1 = {};
+    bool local_2 = {};
+    metal::float3 origin = {};
     metal::float3 radiance = metal::float3(0.0);
     float distance = {};
     uint w = 0u;
     uint thread_ = gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE);
     uint rays = volume.rays_per_probe;
-    uint probe_8 = naga_div(thread_, rays);
+    uint probe_11 = naga_div(thread_, rays);
     uint ray = naga_mod(thread_, rays);
     uint _e16 = volume.ray_encoding;
     uint _e17 = encoding_words(_e16);
     uint stride = _e17 + 1u;
     uint _e20 = volume_probe_count(volume);
-    if (!((probe_8 >= _e20))) {
+    if (!((probe_11 >= _e20))) {
         local = ((thread_ + 1u) * stride) > (1 + (_buffer_sizes.size11 - 0 - 4) / 4);
     } else {
         local = true;
@@ -1528,33 +1590,58 @@ struct main_Input {
     if (_e32) {
         return;
     }
-    metal::float3 _e33 = volume_probe_position(probe_8, volume);
-    uint _e36 = volume.fixed_rays;
-    metal::float3x3 _e39 = volume.rotation;
-    metal::float3 _e40 = probe_ray_direction(ray, rays, _e36, _e39);
-    float _e43 = volume.max_distance;
-    Hit _e45 = bvh_trace(_e33, _e40, _e43, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-    float _e51 = volume.max_distance;
-    distance = _e51;
-    if (_e45.triangle == BVH_NO_HIT) {
-        metal::float3 _e56 = sky_radiance(_e40, shade_params);
-        radiance = _e56;
+    bool _e33 = volume_probe_restarted(probe_11, volume);
+    if (!(_e33)) {
+        bool _e37 = ddgi_probe_active(probe_11, probe_data, _buffer_sizes);
+        local_1 = !(_e37);
     } else {
-        if (!(_e45.front)) {
-            float _e61 = volume.backface_scale;
-            distance = -(_e61) * _e45.t;
+        local_1 = false;
+    }
+    bool _e40 = local_1;
+    if (_e40) {
+        uint _e45 = volume.fixed_rays;
+        local_2 = ray >= _e45;
+    } else {
+        local_2 = false;
+    }
+    bool _e48 = local_2;
+    if (_e48) {
+        return;
+    }
+    metal::float3 _e49 = volume_probe_position(probe_11, volume);
+    origin = _e49;
+    if (!(_e33)) {
+        metal::float3 _e52 = ddgi_probe_position(probe_11, volume, probe_data, _buffer_sizes);
+        origin = _e52;
+    }
+    uint _e55 = volume.fixed_rays;
+    metal::float3x3 _e58 = volume.rotation;
+    metal::float3 _e59 = probe_ray_direction(ray, rays, _e55, _e58);
+    metal::float3 _e60 = origin;
+    float _e63 = volume.max_distance;
+    Hit _e65 = bvh_trace(_e60, _e59, _e63, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    float _e71 = volume.max_distance;
+    distance = _e71;
+    if (_e65.triangle == BVH_NO_HIT) {
+        metal::float3 _e76 = sky_radiance(_e59, shade_params);
+        radiance = _e76;
+    } else {
+        if (!(_e65.front)) {
+            float _e81 = volume.backface_scale;
+            distance = -(_e81) * _e65.t;
         } else {
-            metal::float3 p_9 = _e33 + (_e40 * _e45.t);
-            uint _e72 = bvh_triangles[metal::min(unsigned(_e45.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
-            metal::float3 _e73 = bvh_hit_normal(_e45, bvh_triangles, bvh_instances, _buffer_sizes);
-            metal::float3 _e75 = shade_hit(_e72, p_9, _e73, -(_e40), bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_states, shade_materials, shade_lights, shade_params, _buffer_sizes);
-            radiance = _e75;
-            distance = _e45.t;
+            metal::float3 _e85 = origin;
+            metal::float3 p_9 = _e85 + (_e59 * _e65.t);
+            uint _e93 = bvh_triangles[metal::min(unsigned(_e65.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
+            metal::float3 _e94 = bvh_hit_normal(_e65, bvh_triangles, bvh_instances, _buffer_sizes);
+            metal::float3 _e96 = shade_hit(_e93, p_9, _e94, -(_e59), bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, _buffer_sizes);
+            radiance = _e96;
+            distance = _e65.t;
         }
     }
-    uint _e79 = volume.ray_encoding;
-    metal::float3 _e80 = radiance;
-    metal::uint3 _e81 = encode_words(_e79, _e80);
+    uint _e100 = volume.ray_encoding;
+    metal::float3 _e101 = radiance;
+    metal::uint3 _e102 = encode_words(_e100, _e101);
     uint base_3 = thread_ * stride;
     uint2 loop_bound_9 = uint2(4294967295u);
     bool loop_init_7 = true;
@@ -1562,22 +1649,22 @@ struct main_Input {
         if (metal::all(loop_bound_9 == uint2(0u))) { break; }
         loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
         if (!loop_init_7) {
-            uint _e95 = w;
-            w = _e95 + 1u;
+            uint _e116 = w;
+            w = _e116 + 1u;
         }
         loop_init_7 = false;
-        uint _e85 = w;
-        if ((_e85 + 1u) < stride) {
+        uint _e106 = w;
+        if ((_e106 + 1u) < stride) {
         } else {
             break;
         }
         {
-            uint _e90 = w;
-            uint _e93 = w;
-            ray_data_[metal::min(unsigned(base_3 + _e90), (_buffer_sizes.size11 - 0 - 4) / 4)] = _e81[metal::min(unsigned(_e93), 2u)];
+            uint _e111 = w;
+            uint _e114 = w;
+            ray_data_[metal::min(unsigned(base_3 + _e111), (_buffer_sizes.size11 - 0 - 4) / 4)] = _e102[metal::min(unsigned(_e114), 2u)];
         }
     }
-    float _e103 = distance;
-    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size11 - 0 - 4) / 4)] = as_type<uint>(_e103);
+    float _e124 = distance;
+    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size11 - 0 - 4) / 4)] = as_type<uint>(_e124);
     return;
 }

@@ -221,7 +221,10 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 if bounce && !(lit && encoding == Encoding::F32) {
                     continue;
                 }
-                params.bounce = u32::from(bounce);
+                // The relocated step shades direct light only: its bounce
+                // term, the sampling function over relocated probes, is the
+                // gather case's (where Chebyshev's p^3 has its own bound).
+                params.bounce = u32::from(step == 1);
                 params.first_update = u32::from(!bounce);
                 let probes = if step == 2 {
                     probe_states(&mut params)
