@@ -10,6 +10,7 @@
 pub mod backend;
 pub mod bvh;
 pub mod camera;
+pub mod cascades;
 pub mod kernels;
 pub mod metrics;
 pub mod probe_volume;

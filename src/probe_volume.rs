@@ -113,12 +113,7 @@ pub struct UpdateTimings {
 impl UpdateTimings {
     /// The whole update's device time, when every pass has one.
     pub fn total_ns(&self) -> Option<f64> {
-        Some(
-            self.trace_ns?
-                + self.probes_ns?
-                + self.blend_irradiance_ns?
-                + self.blend_distance_ns?,
-        )
+        Some(self.trace_ns? + self.probes_ns? + self.blend_irradiance_ns? + self.blend_distance_ns?)
     }
 }
 

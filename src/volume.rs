@@ -281,7 +281,11 @@ impl VolumeParams {
     pub fn probe_restarted(&self, probe: u32) -> bool {
         let l = self.probe_logical(probe);
         (0..3).any(|k| {
-            let (l, c, d) = (l[k] as i64, self.counts[k] as i64, self.scroll_delta[k] as i64);
+            let (l, c, d) = (
+                l[k] as i64,
+                self.counts[k] as i64,
+                self.scroll_delta[k] as i64,
+            );
             (d > 0 && l >= c - d) || (d < 0 && l < -d)
         })
     }

@@ -26,7 +26,11 @@ impl<B: Backend> ProbeVolume<B> {
     /// Move the instances (same count, same meshes as at creation may be
     /// swapped freely): the top level is rebuilt and uploaded; the next
     /// update traces the new placement.
-    pub fn set_instances(&mut self, backend: &B, instances: &[Instance]) -> Result<(), VolumeError> {
+    pub fn set_instances(
+        &mut self,
+        backend: &B,
+        instances: &[Instance],
+    ) -> Result<(), VolumeError> {
         same_count("instances", self.model.instances.len(), instances.len())?;
         validate_instances(instances, &self.model.meshes)?;
         self.bvh.rebuild_tlas(instances);
@@ -100,13 +104,25 @@ impl<B: Backend> ProbeVolume<B> {
         self.grid.origin = params.origin;
     }
 
+    /// This volume's share among cascades fades to 0 over `band` cells at
+    /// its edge (0: weight 1 everywhere); see crate::cascades.
+    pub fn set_cascade_band(&mut self, backend: &B, band: f32) -> Result<(), VolumeError> {
+        self.params.cascade_band = band;
+        backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&self.params))?;
+        Ok(())
+    }
+
     /// Every probe's relocation offset (xyz, metres) and state (w: 0
     /// active, 1 inactive, 2 woken this update), by storage slot.
     pub fn read_probes(&self, backend: &B) -> Result<Vec<[f32; 4]>, VolumeError> {
         let bytes = backend.read_buffer(&self.probes)?;
         Ok(bytes
             .chunks_exact(16)
-            .map(|c| std::array::from_fn(|k| f32::from_le_bytes([c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]])))
+            .map(|c| {
+                std::array::from_fn(|k| {
+                    f32::from_le_bytes([c[4 * k], c[4 * k + 1], c[4 * k + 2], c[4 * k + 3]])
+                })
+            })
             .collect())
     }
 }

@@ -2,8 +2,8 @@
 //! order, the same hysteresis and border copies.
 
 use super::encode::Encoding;
-use super::{octahedral, sfib};
 use super::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
+use super::{octahedral, sfib};
 use crate::volume::{distance_words, VolumeParams};
 use num_traits::Float;
 use std::f32::consts::PI;
@@ -50,12 +50,16 @@ pub fn border_source(t: [u32; 2], res: u32) -> [u32; 2] {
 fn restarts(params: &VolumeParams, probes: &[[f32; 4]], probe: u32) -> bool {
     params.first_update != 0
         || params.probe_restarted(probe)
-        || probes.get(probe as usize).is_some_and(|d| d[3] == PROBE_REACTIVATED)
+        || probes
+            .get(probe as usize)
+            .is_some_and(|d| d[3] == PROBE_REACTIVATED)
 }
 
 /// As `probe_skipped`: inactive probes keep their maps.
 fn skipped(probes: &[[f32; 4]], probe: u32) -> bool {
-    probes.get(probe as usize).is_some_and(|d| d[3] == PROBE_INACTIVE)
+    probes
+        .get(probe as usize)
+        .is_some_and(|d| d[3] == PROBE_INACTIVE)
 }
 
 fn hysteresis_for(params: &VolumeParams, change: f32, restart: bool) -> f32 {
@@ -206,12 +210,7 @@ pub fn blend_irradiance(
 
 /// Blend the distance atlas (in place) from the ray buffer.
 /// `probes`: each probe's offset and state (empty: all active).
-pub fn blend_distance(
-    params: &VolumeParams,
-    rays: &[u32],
-    probes: &[[f32; 4]],
-    atlas: &mut [u32],
-) {
+pub fn blend_distance(params: &VolumeParams, rays: &[u32], probes: &[[f32; 4]], atlas: &mut [u32]) {
     let res = params.distance_res;
     let encoding = params.distance_encoding();
     let words = distance_words(encoding);

@@ -30,9 +30,7 @@ pub fn probe_origin(maps: &Maps, probe: u32) -> [f32; 3] {
 /// Whether the kernel traces this ray at all: inactive probes trace only
 /// their fixed rays (the others keep what the buffer held).
 pub fn ray_traced(maps: &Maps, probe: u32, ray: u32) -> bool {
-    ray < maps.params.fixed_rays
-        || maps.probe_active(probe)
-        || maps.params.probe_restarted(probe)
+    ray < maps.params.fixed_rays || maps.probe_active(probe) || maps.params.probe_restarted(probe)
 }
 
 pub fn trace_ray(

@@ -2,12 +2,19 @@
 //! front face looks into the air it bounds: walls of a room face into the
 //! room, solid objects face outward.
 
-use super::{Light, Material, Mesh, Scene, Sky};
+use super::{Instance, Light, Material, Mesh, Scene, Sky, IDENTITY};
 
 type P = [f32; 3];
 
 /// Every built-in scene name `by_name` knows.
-pub const NAMES: &[&str] = &["cornell", "furnace", "two_rooms", "sky_only", "maze"];
+pub const NAMES: &[&str] = &[
+    "cornell",
+    "furnace",
+    "two_rooms",
+    "sky_only",
+    "maze",
+    "dynamic",
+];
 
 /// Default wall thickness of [`two_rooms`], metres.
 pub const TWO_ROOMS_WALL: f32 = 0.2;
@@ -22,6 +29,7 @@ pub fn by_name(name: &str) -> Option<Scene> {
         "two_rooms" => Some(two_rooms(TWO_ROOMS_WALL)),
         "sky_only" => Some(sky_only()),
         "maze" => Some(maze(MAZE_TRIANGLES)),
+        "dynamic" => Some(dynamic()),
         _ => None,
     }
 }
@@ -132,6 +140,51 @@ pub fn cornell() -> Scene {
         scene.add_mesh(block);
     }
     scene
+}
+
+/// Frames in one cycle of [`dynamic`]: the cube crosses the box and back.
+pub const DYNAMIC_PERIOD: u64 = 120;
+/// The ceiling light of [`dynamic`] is off for frames in this part of each
+/// cycle.
+pub const DYNAMIC_DARK: std::ops::Range<u64> = 60..90;
+const DYNAMIC_CUBE: f32 = 0.12;
+
+/// The Cornell box with a 12 cm white cube (the last instance) that
+/// travels across it in front of the blocks, and a ceiling light that
+/// switches off and back on; [`dynamic_frame`] says where things are.
+pub fn dynamic() -> Scene {
+    let mut scene = cornell();
+    let white = 0;
+    let mut cube = mesh("moving_cube");
+    let h = 0.5 * DYNAMIC_CUBE;
+    cube.add_box([-h; 3], [h; 3], white);
+    scene.add_mesh(cube);
+    let (instances, materials) = dynamic_frame(&scene, 0);
+    scene.instances = instances;
+    scene.materials = materials;
+    scene
+}
+
+/// The instances and materials of [`dynamic`] (passed as `scene`) at
+/// `frame`: the cube's x goes 0.1 -> 0.45 -> 0.1 m over a cycle, and the
+/// light's emission is zero during [`DYNAMIC_DARK`].
+pub fn dynamic_frame(scene: &Scene, frame: u64) -> (Vec<Instance>, Vec<Material>) {
+    let phase = (frame % DYNAMIC_PERIOD) as f32 / DYNAMIC_PERIOD as f32;
+    let along = 1.0 - (2.0 * phase - 1.0).abs();
+    let mut instances = scene.instances.clone();
+    if let Some(cube) = instances.last_mut() {
+        let mut t = IDENTITY;
+        t[0][3] = 0.1 + 0.35 * along;
+        t[1][3] = 0.3;
+        t[2][3] = 0.12;
+        cube.transform = t;
+    }
+    let mut materials = scene.materials.clone();
+    let dark = DYNAMIC_DARK.contains(&(frame % DYNAMIC_PERIOD));
+    if let Some(lamp) = materials.get_mut(3) {
+        *lamp = Material::emitter(if dark { [0.0; 3] } else { [17.0, 12.0, 4.0] });
+    }
+    (instances, materials)
 }
 
 /// A 2 x 0.2 x 2 m slab centred at the origin, albedo exactly 1, under a

@@ -6,8 +6,8 @@ use super::{as_f32, u32_bytes, Gpu, Io, Lcg};
 use crate::compare::{check_finite, code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{groups_2d, Backend, BufferKind};
 use ddgi::reference::blend as twin;
-use ddgi::reference::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use ddgi::reference::encode::Encoding;
+use ddgi::reference::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 
 /// Each texel sums ~100 weighted rays in the same order on both sides, but
@@ -323,7 +323,13 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
         let (irradiance, distance) = empty_maps(&params);
         params.first_update = 1;
         let first = gpu.run_groups(
-            &io(&params, &constant(start), &[[0.0; 4]], &irradiance, &distance),
+            &io(
+                &params,
+                &constant(start),
+                &[[0.0; 4]],
+                &irradiance,
+                &distance,
+            ),
             [1, 1, 1],
             1,
         )?;

@@ -172,7 +172,11 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             ..run("1e5 in R11G11B10F", Encoding::R11G11B10F, self_shadow)
         },
         run("inactive probes", Encoding::F32, self_shadow),
-        run("relocated probes, scrolled grid", Encoding::F32, self_shadow),
+        run(
+            "relocated probes, scrolled grid",
+            Encoding::F32,
+            self_shadow,
+        ),
         Run {
             visibility: false,
             ..run("classic probes (no visibility)", Encoding::F32, self_shadow)
@@ -202,7 +206,12 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
                 }
                 if name.starts_with("relocated") {
                     // Offsets within the 0.45-cell limit, and a scrolled grid.
-                    d = [0.4 * rng.next_signed(), 0.4 * rng.next_signed(), 0.4 * rng.next_signed(), 0.0];
+                    d = [
+                        0.4 * rng.next_signed(),
+                        0.4 * rng.next_signed(),
+                        0.4 * rng.next_signed(),
+                        0.0,
+                    ];
                     params.scroll = [1, 2, 0];
                 }
                 d

@@ -4,10 +4,13 @@
 mod blend;
 mod bvh;
 mod camera;
+mod cascades;
+pub mod dynamic;
 mod encode;
 mod gather;
 mod octahedral;
 mod physics;
+mod probes;
 mod sfib;
 mod trace;
 
@@ -36,6 +39,14 @@ pub enum CaseId {
     PhysicsSkyOnly,
     PhysicsFurnace,
     PhysicsClosedBox,
+    ProbesRelocate,
+    ProbesClassify,
+    ProbesLeaveWall,
+    ProbesInactiveInWall,
+    DynamicMovingInstance,
+    DynamicLightOff,
+    CascadesScroll,
+    CascadesSeam,
 }
 
 /// What one case found on one backend.
@@ -79,7 +90,7 @@ impl CaseReport {
 }
 
 impl CaseId {
-    pub const ALL: [CaseId; 18] = [
+    pub const ALL: [CaseId; 26] = [
         Self::OctahedralEncode,
         Self::OctahedralDecode,
         Self::OctahedralTexelDirection,
@@ -98,6 +109,14 @@ impl CaseId {
         Self::PhysicsSkyOnly,
         Self::PhysicsFurnace,
         Self::PhysicsClosedBox,
+        Self::ProbesRelocate,
+        Self::ProbesClassify,
+        Self::ProbesLeaveWall,
+        Self::ProbesInactiveInWall,
+        Self::DynamicMovingInstance,
+        Self::DynamicLightOff,
+        Self::CascadesScroll,
+        Self::CascadesSeam,
     ];
 
     pub fn name(self) -> &'static str {
@@ -120,6 +139,14 @@ impl CaseId {
             Self::PhysicsSkyOnly => "physics_sky_only",
             Self::PhysicsFurnace => "physics_furnace",
             Self::PhysicsClosedBox => "physics_closed_box",
+            Self::ProbesRelocate => "probes_relocate",
+            Self::ProbesClassify => "probes_classify",
+            Self::ProbesLeaveWall => "probes_leave_wall",
+            Self::ProbesInactiveInWall => "probes_inactive_in_wall",
+            Self::DynamicMovingInstance => "dynamic_moving_instance",
+            Self::DynamicLightOff => "dynamic_light_off",
+            Self::CascadesScroll => "cascades_scroll",
+            Self::CascadesSeam => "cascades_seam",
         }
     }
 
@@ -142,6 +169,10 @@ impl CaseId {
             Self::Camera => kernels::CAMERA,
             // The physics cases run the whole update; named by its first kernel.
             Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => kernels::TRACE,
+            Self::ProbesRelocate | Self::ProbesLeaveWall => kernels::RELOCATE,
+            Self::ProbesClassify | Self::ProbesInactiveInWall => kernels::CLASSIFY,
+            Self::DynamicMovingInstance | Self::DynamicLightOff => kernels::TRACE,
+            Self::CascadesScroll | Self::CascadesSeam => kernels::GATHER,
         }
     }
 
@@ -150,6 +181,12 @@ impl CaseId {
             Self::PhysicsSkyOnly => Some(physics::sky_only(backend)?),
             Self::PhysicsFurnace => Some(physics::furnace(backend)?),
             Self::PhysicsClosedBox => Some(physics::closed_box(backend)?),
+            Self::ProbesLeaveWall => Some(probes::leaves_wall(backend)?),
+            Self::ProbesInactiveInWall => Some(probes::inactive_in_wall(backend)?),
+            Self::DynamicMovingInstance => Some(dynamic::moving_instance(backend)?),
+            Self::DynamicLightOff => Some(dynamic::light_off(backend)?),
+            Self::CascadesScroll => Some(cascades::scroll(backend)?),
+            Self::CascadesSeam => Some(cascades::seam(backend)?),
             _ => None,
         };
         if let Some((checks, output_bits)) = physics {
@@ -176,7 +213,9 @@ impl CaseId {
             Self::BlendDistance => blend::blend(&mut gpu, true)?,
             Self::Gather => gather::gather(&mut gpu)?,
             Self::Camera => camera::camera(&mut gpu)?,
-            Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => Vec::new(),
+            Self::ProbesRelocate => probes::kernel(&mut gpu, false)?,
+            Self::ProbesClassify => probes::kernel(&mut gpu, true)?,
+            _ => Vec::new(),
         };
         let output_bits = std::mem::take(&mut gpu.output_bits);
         Ok(self.report(backend, checks, output_bits))

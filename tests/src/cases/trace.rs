@@ -258,7 +258,11 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 let expected = twin::ray_buffer(&rays, encoding);
                 let label = format!(
                     "{name} ({encoding:?}{})",
-                    [", first update", ", bounce", ", relocated/inactive/wrapped probes"][step]
+                    [
+                        ", first update",
+                        ", bounce",
+                        ", relocated/inactive/wrapped probes"
+                    ][step]
                 );
                 checks.extend(compare_rays(
                     &label, &out[0], &expected, &rays, encoding, scale,
@@ -273,7 +277,7 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
     Ok(checks)
 }
 
-fn compare_rays(
+pub(crate) fn compare_rays(
     name: &str,
     got: &[u32],
     want: &[u32],

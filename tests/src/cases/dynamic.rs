@@ -1,0 +1,141 @@
+//! Dynamic scenes on the full update: an instance that moves (only the top
+//! level is rebuilt) traces as the twin traces the moved scene, and after
+//! the light switches off the irradiance falls below 1% within a stated
+//! number of updates (ground truth: the box is black without its light).
+
+use super::trace::compare_rays;
+use crate::compare::{Check, Tolerance};
+use ddgi::backend::Backend;
+use ddgi::bvh::SceneBvh;
+use ddgi::metrics::surface_points;
+use ddgi::probe_volume::ProbeVolume;
+use ddgi::reference::encode::Encoding;
+use ddgi::reference::irradiance::Maps;
+use ddgi::reference::trace as twin;
+use ddgi::scene::builtin::{self, DYNAMIC_DARK};
+use ddgi::scene::Scene;
+use ddgi::shade::ShadeBuffers;
+use ddgi::volume::{ProbeGrid, VolumeSettings};
+
+/// Updates after the switch within which every point must read below 1%
+/// of its lit irradiance, at hysteresis LIGHT_OFF_HYSTERESIS. Each dark
+/// update re-lights the box from the previous maps (one bounce per
+/// update), so irradiance falls only by about (h + (1 - h) rho^(1/gamma))^gamma
+/// per update, far slower than the light itself. Measured on lavapipe
+/// (ash): 25 updates at h = 0.5, 41 at 0.7, 83 at 0.85, over 150 at the
+/// default 0.97. The bound is the measured 25 plus 20% for sampling noise.
+pub const LIGHT_OFF_UPDATES: usize = 30;
+pub const LIGHT_OFF_HYSTERESIS: f32 = 0.5;
+
+fn dynamic_volume<B: Backend>(
+    backend: &B,
+    rays: u32,
+    hysteresis: f32,
+) -> Result<(Scene, ProbeVolume<B>), String> {
+    let (scene, _) = builtin::dynamic().validate().map_err(|e| e.to_string())?;
+    let grid = ProbeGrid::cell_centres([0.0; 3], [0.556, 0.5488, 0.5592], [4, 4, 4]);
+    let settings = VolumeSettings {
+        rays_per_probe: rays,
+        hysteresis,
+        ..Default::default()
+    };
+    let volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())?;
+    Ok((scene, volume))
+}
+
+/// Frame 0, then the cube moved to frame 30's place: the second update's
+/// rays match the twin's trace of the moved scene, and differ from a
+/// trace of the unmoved one (so the move was seen).
+pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
+    let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+    let (scene, mut volume) = dynamic_volume(backend, 64, 0.97)?;
+    volume.update(backend).map_err(e)?;
+    let maps = volume.read_maps(backend).map_err(e)?;
+    let (instances, _) = builtin::dynamic_frame(&scene, 30);
+    volume.set_instances(backend, &instances).map_err(e)?;
+    volume.update(backend).map_err(e)?;
+    let got = volume.read_maps(backend).map_err(e)?.rays;
+    let moved = Scene {
+        instances,
+        ..scene.clone()
+    };
+    let params = *volume.params();
+    let twin_maps = Maps {
+        params: &params,
+        irradiance: &maps.irradiance,
+        distance: &maps.distance,
+        probes: &[],
+    };
+    let shade = ShadeBuffers::from_scene(&scene);
+    let trace = |s: &Scene| twin::trace_all(&SceneBvh::build(s), &shade, &twin_maps);
+    let rays = trace(&moved);
+    let want = twin::ray_buffer(&rays, Encoding::F32);
+    let mut checks = compare_rays("cube moved", &got, &want, &rays, Encoding::F32, 0.5);
+    let unmoved = twin::ray_buffer(&trace(&scene), Encoding::F32);
+    let changed = want.iter().zip(&unmoved).filter(|(a, b)| a != b).count();
+    let mut seen = Check::new(
+        "the move changes some rays",
+        Tolerance {
+            ulp: 0,
+            abs: 0.0,
+            reason: "the cube crosses probe rays",
+        },
+        1,
+    );
+    if changed == 0 {
+        seen.fail("no ray word differs between the two placements".into());
+    }
+    checks.push(seen);
+    Ok((checks, got))
+}
+
+/// Lit for 40 updates at `hysteresis`, then the light off: the number of updates (at most `limit`) until
+/// every sampled point reads below 1% of its lit irradiance.
+pub fn updates_to_dark<B: Backend>(
+    backend: &B,
+    hysteresis: f32,
+    limit: usize,
+) -> Result<(usize, Vec<u32>), String> {
+    let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+    let (scene, mut volume) = dynamic_volume(backend, 128, hysteresis)?;
+    let points: Vec<_> = surface_points(&scene, 64, 5)
+        .into_iter()
+        .map(|(p, n)| (p, n, n))
+        .collect();
+    for _ in 0..40 {
+        volume.update(backend).map_err(e)?;
+    }
+    let lit = volume.gather(backend, &points).map_err(e)?;
+    let (_, dark) = builtin::dynamic_frame(&scene, DYNAMIC_DARK.start);
+    volume.set_materials(backend, &dark).map_err(e)?;
+    for n in 1..=limit {
+        volume.update(backend).map_err(e)?;
+        let now = volume.gather(backend, &points).map_err(e)?;
+        let below = now
+            .iter()
+            .zip(&lit)
+            .all(|(a, l)| (0..3).all(|c| a[c] <= 0.01 * l[c] || l[c] <= 0.0));
+        if below {
+            let bits = now.iter().flatten().map(|v| v.to_bits()).collect();
+            return Ok((n, bits));
+        }
+    }
+    Err(format!("still above 1% after {limit} dark updates"))
+}
+
+pub(crate) fn light_off<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
+    let (n, bits) = updates_to_dark(backend, LIGHT_OFF_HYSTERESIS, 4 * LIGHT_OFF_UPDATES)?;
+    let mut c = Check::new(
+        &format!("below 1% of lit within {LIGHT_OFF_UPDATES} updates (took {n})"),
+        Tolerance {
+            ulp: 0,
+            abs: 0.0,
+            reason: "truth: 0 without the light; bound: LIGHT_OFF_UPDATES (measured, see there)",
+        },
+        1,
+    );
+    if n > LIGHT_OFF_UPDATES {
+        c.fail(format!("took {n} updates"));
+    }
+    Ok((vec![c], bits))
+}
