@@ -87,10 +87,15 @@ impl OnBackend for Bench<'_> {
 }
 
 pub fn run(args: &[&str]) -> Result<(), String> {
-    if !matches!(args.first(), None | Some(&"trace" | &"sweep" | &"--out")) {
-        return Err("usage: cargo xtask bench [--out DIR] | bench trace | \
+    if !matches!(
+        args.first(),
+        None | Some(&"trace" | &"sweep" | &"probes" | &"--out")
+    ) {
+        return Err(
+            "usage: cargo xtask bench [--out DIR] | bench trace | bench probes | \
              bench sweep [--quick] [--scene S] [--time-on all|none|B,..]"
-            .into());
+                .into(),
+        );
     }
     if cfg!(debug_assertions) {
         // The CPU twin's numbers mean nothing unoptimised: rerun in release.
@@ -109,6 +114,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
     match args.first() {
         Some(&"sweep") => return crate::sweep::run(&args[1..]),
+        Some(&"probes") => return crate::bench_probes::run(&args[1..]),
         Some(&"trace") => {}
         _ => return crate::bench_kernels::run(args),
     }

@@ -1,8 +1,19 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
-//! [--hysteresis h] [--sky r,g,b] [--truth [--paths N]]`: converge a volume
+//! [--hysteresis h] [--sky r,g,b] [--truth [--paths N]] [--relocate]
+//! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
+//!
+//! `--relocate` / `--classify` turn on probe relocation / classification;
+//! stderr then reports the active fraction and the trace's device time.
+//! `--cascades N` converges N nested cascades (the coarsest spans the
+//! scene like the single volume would, each finer one halves the spacing)
+//! centred on the scene, or on `--scroll-to`'s point; `--scroll-to` on a
+//! single volume converges it, scrolls it toward the point and converges
+//! it again. A scene `two_rooms:T` is two_rooms with walls T metres thick;
+//! for two_rooms stderr also reports the leak ratio (points in the closed
+//! room over points in the lit one).
 //!
 //! `--truth` also path-traces each point on the CPU (src/reference/
 //! pathtrace.rs, N paths, default 4096) and adds "truth": {"E", "se",
@@ -26,9 +37,11 @@
 
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
-use ddgi::metrics::{free_points, relative_rmse, surface_points};
+use ddgi::cascades::{CascadeSettings, Cascades};
+use ddgi::metrics::{free_points, leak_ratio, relative_rmse, surface_points};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
+use ddgi::reference::probes::PROBE_INACTIVE;
 use ddgi::reference::shade::direct_irradiance;
 use ddgi::scene::{builtin, Scene, Sky};
 use ddgi::shade::ShadeBuffers;
@@ -47,10 +60,15 @@ struct Options {
     sky: Option<[f32; 3]>,
     truth: bool,
     paths: u32,
+    relocate: bool,
+    classify: bool,
+    cascades: usize,
+    scroll_to: Option<[f32; 3]>,
 }
 
 const USAGE: &str = "usage: cargo xtask eval --scene <builtin | file.gltf> --points points.json \
-    [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R] [--hysteresis h] [--sky r,g,b] [--truth [--paths N]]";
+    [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R] [--hysteresis h] [--sky r,g,b] [--truth [--paths N]] \
+    [--relocate] [--classify] [--cascades N] [--scroll-to x,y,z]";
 
 pub fn triple<T: std::str::FromStr>(s: &str) -> Result<[T; 3], String> {
     let parts: Vec<T> = s
@@ -72,6 +90,10 @@ fn parse(args: &[&str]) -> Result<Options, String> {
         sky: None,
         truth: false,
         paths: TruthSettings::default().paths,
+        relocate: false,
+        classify: false,
+        cascades: 1,
+        scroll_to: None,
     };
     let mut it = args.iter();
     while let Some(flag) = it.next() {
@@ -90,6 +112,10 @@ fn parse(args: &[&str]) -> Result<Options, String> {
             "--sky" => o.sky = Some(triple(value()?)?),
             "--truth" => o.truth = true,
             "--paths" => o.paths = value()?.parse().map_err(|_| "bad --paths")?,
+            "--relocate" => o.relocate = true,
+            "--classify" => o.classify = true,
+            "--cascades" => o.cascades = value()?.parse().map_err(|_| "bad --cascades")?,
+            "--scroll-to" => o.scroll_to = Some(triple(value()?)?),
             "--backend" => {
                 let name = value()?;
                 o.backend = *Target::ALL
@@ -147,6 +173,8 @@ struct Eval<'a> {
     settings: VolumeSettings,
     updates: u32,
     points: &'a [Point],
+    cascades: usize,
+    scroll_to: Option<[f32; 3]>,
 }
 
 /// Direct irradiance from the punctual lights at each point, with shadow
@@ -176,14 +204,75 @@ pub fn shaded(probes: &[[f32; 3]], direct: &[[f32; 3]]) -> Vec<[f32; 3]> {
 impl OnBackend for Eval<'_> {
     type Output = Result<Vec<[f32; 3]>, String>;
     fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let mut volume = ProbeVolume::new(backend, self.scene, self.grid, self.settings)
-            .map_err(|e| e.to_string())?;
-        for _ in 0..self.updates {
-            volume.update(backend).map_err(|e| e.to_string())?;
+        let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+        if self.cascades > 1 {
+            let g = &self.grid;
+            let centre = self.scroll_to.unwrap_or(std::array::from_fn(|k| {
+                g.origin[k] + 0.5 * g.spacing[k] * (g.counts[k] - 1) as f32
+            }));
+            let finest = g.spacing.map(|s| s / 2f32.powi(self.cascades as i32 - 1));
+            let settings = CascadeSettings {
+                levels: self.cascades,
+                ..Default::default()
+            };
+            let mut c = Cascades::new(
+                backend,
+                self.scene,
+                centre,
+                g.counts,
+                finest,
+                self.settings,
+                settings,
+            )
+            .map_err(e)?;
+            for _ in 0..self.updates {
+                c.update(backend).map_err(e)?;
+            }
+            eprintln!(
+                "{} cascades around {centre:?}, finest spacing {finest:?}",
+                self.cascades
+            );
+            return c.gather(backend, self.points).map_err(e);
         }
-        volume
-            .gather(backend, self.points)
-            .map_err(|e| e.to_string())
+        let mut volume =
+            ProbeVolume::new(backend, self.scene, self.grid, self.settings).map_err(e)?;
+        let mut last = Default::default();
+        for _ in 0..self.updates {
+            last = volume.update(backend).map_err(e)?;
+        }
+        if let Some(point) = self.scroll_to {
+            let cells = volume.scroll_to(point);
+            for _ in 0..self.updates {
+                last = volume.update(backend).map_err(e)?;
+            }
+            eprintln!(
+                "scrolled {cells:?} cells: origin now {:?}",
+                volume.grid().origin
+            );
+        }
+        if self.settings.relocation || self.settings.classification {
+            let probes = volume.read_probes(backend).map_err(e)?;
+            let active = probes.iter().filter(|d| d[3] != PROBE_INACTIVE).count();
+            let moved = probes.iter().filter(|d| d[..3] != [0.0; 3]).count();
+            eprintln!(
+                "probes: {active} of {} active ({:.1}%), {moved} relocated",
+                probes.len(),
+                100.0 * active as f64 / probes.len() as f64
+            );
+        }
+        if let Some(ns) = last.trace_ns {
+            eprintln!("last update: trace {:.3} ms on the device", ns * 1e-6);
+        }
+        volume.gather(backend, self.points).map_err(e)
+    }
+}
+
+/// The wall thickness of a `two_rooms` or `two_rooms:T` scene name.
+fn two_rooms_wall(scene: &str) -> Option<f32> {
+    match scene.split_once(':') {
+        None if scene == "two_rooms" => Some(builtin::TWO_ROOMS_WALL),
+        Some(("two_rooms", t)) => t.parse().ok(),
+        _ => None,
     }
 }
 
@@ -195,7 +284,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
     if let Some(l) = o.sky {
         scene.sky = Sky::Uniform(l);
-    } else if builtin::by_name(&o.scene).is_none() {
+    } else if builtin::by_name(o.scene.split(':').next().unwrap_or_default()).is_none() {
         scene.sky = Sky::BLACK;
     }
     let (scene, _) = scene.validate().map_err(|e| format!("{}: {e}", o.scene))?;
@@ -204,6 +293,8 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     let settings = VolumeSettings {
         rays_per_probe: o.rays,
         hysteresis: o.hysteresis,
+        relocation: o.relocate,
+        classification: o.classify,
         ..Default::default()
     };
     let (list, points) = match o.points.split_once(':') {
@@ -232,10 +323,31 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         settings,
         updates: o.updates,
         points: &points,
+        cascades: o.cascades.max(1),
+        scroll_to: o.scroll_to,
     };
     let probes = o.backend.open(job).map_err(|e| e.to_string())??;
     let direct = direct_at(&scene, &points);
     let irradiance = shaded(&probes, &direct);
+    if let Some(wall) = two_rooms_wall(&o.scene) {
+        let h = 0.5 * wall;
+        let inside =
+            |p: &[f32; 3], lo: [f32; 3], hi: [f32; 3]| (0..3).all(|k| lo[k] < p[k] && p[k] < hi[k]);
+        let (mut closed, mut lit) = (Vec::new(), Vec::new());
+        for ((p, _, _), e) in points.iter().zip(&irradiance) {
+            if inside(p, [h, 0.0, 0.0], [4.0 + h, 3.0, 4.0]) {
+                closed.push(*e);
+            } else if inside(p, [-4.0 - h, 0.0, 0.0], [-h, 3.0, 4.0]) {
+                lit.push(*e);
+            }
+        }
+        eprintln!(
+            "leak ratio (closed / lit room, {} / {} points): {:.5}",
+            closed.len(),
+            lit.len(),
+            leak_ratio(&closed, &lit)
+        );
+    }
     let truth = o.truth.then(|| {
         let settings = TruthSettings {
             paths: o.paths,

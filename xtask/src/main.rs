@@ -13,6 +13,7 @@
 mod bench;
 mod bench_anchor;
 mod bench_kernels;
+mod bench_probes;
 mod bench_scaling;
 mod conform;
 mod demo;

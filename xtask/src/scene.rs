@@ -29,6 +29,12 @@ pub fn resolve(target: &str) -> Result<(Scene, Vec<String>), String> {
     if let Some(scene) = builtin::by_name(target) {
         return Ok((scene, Vec::new()));
     }
+    if let Some(t) = target.strip_prefix("two_rooms:") {
+        let wall: f32 = t
+            .parse()
+            .map_err(|_| format!("`{target}`: bad wall thickness"))?;
+        return Ok((builtin::two_rooms(wall), Vec::new()));
+    }
     let path = Path::new(target);
     let is_gltf = matches!(
         path.extension()

@@ -1,0 +1,129 @@
+//! `cargo xtask bench probes [--out DIR]`: trace cost against the active
+//! fraction of probes. On the maze (walls 2 m high), grids that reach ever
+//! higher above the walls hold more probes that see nothing within their
+//! cells; with classification those go inactive and trace only their fixed
+//! rays. Per grid: the active fraction, and the trace's device time per
+//! update (median of 10) with classification off and on. A benchmark, not
+//! a test: nothing here asserts a speed.
+
+use crate::bench_kernels::spread;
+use ddgi::backend::Backend;
+use ddgi::probe_volume::ProbeVolume;
+use ddgi::reference::probes::PROBE_INACTIVE;
+use ddgi::scene::{builtin, Scene};
+use ddgi::volume::{ProbeGrid, VolumeSettings};
+use ddgi_conformance::{OnBackend, Target};
+use serde_json::json;
+
+struct Row {
+    height: f32,
+    probes: u32,
+    active: f64,
+    off_ms: f64,
+    on_ms: f64,
+}
+
+struct Run<'a> {
+    scene: &'a Scene,
+    heights: &'a [f32],
+}
+
+fn trace_ms<B: Backend>(
+    backend: &B,
+    scene: &Scene,
+    grid: ProbeGrid,
+    classification: bool,
+) -> Result<(f64, f64), String> {
+    let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+    let settings = VolumeSettings {
+        rays_per_probe: 256,
+        classification,
+        ..Default::default()
+    };
+    let mut v = ProbeVolume::new(backend, scene, grid, settings).map_err(e)?;
+    // Two updates to classify, one more to warm up.
+    for _ in 0..3 {
+        v.update(backend).map_err(e)?;
+    }
+    let mut samples = Vec::with_capacity(10);
+    for _ in 0..10 {
+        let t = v.update(backend).map_err(e)?;
+        samples.push(t.trace_ns.ok_or("no timestamps")? * 1e-6);
+    }
+    let probes = v.read_probes(backend).map_err(e)?;
+    let active = probes.iter().filter(|d| d[3] != PROBE_INACTIVE).count();
+    let median = spread(samples).map_or(f64::NAN, |s| s.median);
+    Ok((median, active as f64 / probes.len() as f64))
+}
+
+impl OnBackend for Run<'_> {
+    type Output = Result<Vec<Row>, String>;
+    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+        let (lo, hi) = self.scene.bounds().ok_or("empty scene")?;
+        let mut rows = Vec::new();
+        for &height in self.heights {
+            let top = [hi[0], lo[1] + height, hi[2]];
+            let grid = ProbeGrid::cell_centres(lo, top, [12, (height / 0.5) as u32, 12]);
+            let (off_ms, _) = trace_ms(backend, self.scene, grid, false)?;
+            let (on_ms, active) = trace_ms(backend, self.scene, grid, true)?;
+            rows.push(Row {
+                height,
+                probes: grid.probe_count(),
+                active,
+                off_ms,
+                on_ms,
+            });
+        }
+        Ok(rows)
+    }
+}
+
+pub fn run(args: &[&str]) -> Result<(), String> {
+    let out = match args {
+        ["--out", dir] => std::path::PathBuf::from(dir),
+        [] => crate::root().join("target/ddgi/bench"),
+        _ => return Err("usage: cargo xtask bench probes [--out DIR]".into()),
+    };
+    let scene = builtin::maze(2000).validate().map_err(|e| e.to_string())?.0;
+    let heights = [2.0, 4.0, 8.0];
+    let target = Target::AshVulkanSpirv;
+    let rows = target
+        .open_for_timing(Run {
+            scene: &scene,
+            heights: &heights,
+        })
+        .map_err(|e| e.to_string())??;
+    println!(
+        "maze (2000 triangles), 12 x n x 12 probes, 256 rays, {}:",
+        target.name()
+    );
+    println!(
+        "{:>8} {:>7} {:>8} {:>12} {:>12} {:>7}",
+        "height", "probes", "active", "trace off", "trace on", "on/off"
+    );
+    let mut json_rows = Vec::new();
+    for r in &rows {
+        println!(
+            "{:>6} m {:>7} {:>7.1}% {:>9.2} ms {:>9.2} ms {:>7.3}",
+            r.height,
+            r.probes,
+            100.0 * r.active,
+            r.off_ms,
+            r.on_ms,
+            r.on_ms / r.off_ms
+        );
+        json_rows.push(json!({
+            "height_m": r.height, "probes": r.probes, "active_fraction": r.active,
+            "trace_ms_classification_off": r.off_ms, "trace_ms_classification_on": r.on_ms,
+        }));
+    }
+    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    let path = out.join("bench_probes.json");
+    std::fs::write(
+        &path,
+        serde_json::to_string_pretty(&json_rows).map_err(|e| e.to_string())?,
+    )
+    .map_err(|e| e.to_string())?;
+    println!("wrote {}", path.display());
+    Ok(())
+}
