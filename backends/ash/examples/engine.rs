@@ -111,7 +111,7 @@ fn run(lent: ExistingDevice) -> Result<(), Box<dyn std::error::Error>> {
         16 * points.len() as u64,
         BufferKind::Storage,
     )?;
-    let [params, irradiance, distance, states] = volume.map_buffers();
+    let [params, irradiance, distance, probes] = volume.map_buffers();
     // The raw handles are what an engine would write into its own sets.
     println!(
         "volume maps as vk::Buffer: {:?}",
@@ -125,7 +125,7 @@ fn run(lent: ExistingDevice) -> Result<(), Box<dyn std::error::Error>> {
             (14, params),
             (15, irradiance),
             (16, distance),
-            (17, states),
+            (17, probes),
         ],
         workgroups: groups_1d(points.len() as u32, &compiled),
     }])?;

@@ -104,7 +104,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         usage: wgpu::BufferUsages::MAP_READ | wgpu::BufferUsages::COPY_DST,
         mapped_at_creation: false,
     });
-    let [params, irradiance, distance, states] = volume.map_buffers();
+    let [params, irradiance, distance, probes] = volume.map_buffers();
     let mut entries = vec![
         wgpu::BindGroupEntry {
             binding: 0,
@@ -115,7 +115,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             resource: output.as_entire_binding(),
         },
     ];
-    for (binding, buffer) in [(14, params), (15, irradiance), (16, distance), (17, states)] {
+    for (binding, buffer) in [(14, params), (15, irradiance), (16, distance), (17, probes)] {
         entries.push(wgpu::BindGroupEntry {
             binding,
             resource: buffer.raw().as_entire_binding(),
