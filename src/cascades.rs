@@ -129,10 +129,11 @@ impl<B: Backend> Cascades<B> {
     }
 
     /// Every cascade follows `point` (see [`ProbeVolume::scroll_to`]).
-    pub fn scroll_to(&mut self, point: [f32; 3]) {
+    pub fn scroll_to(&mut self, point: [f32; 3]) -> Result<(), VolumeError> {
         for v in &mut self.volumes {
-            v.scroll_to(point);
+            v.scroll_to(point)?;
         }
+        Ok(())
     }
 
     pub fn set_instances(

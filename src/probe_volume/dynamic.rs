@@ -6,6 +6,7 @@ use super::{ProbeVolume, VolumeError};
 use crate::backend::Backend;
 use crate::scene::{
     validate_instances, validate_lights, validate_materials, Instance, Light, Material, Scene,
+    MAX_COORDINATE,
 };
 use crate::shade::ShadeBuffers;
 
@@ -77,29 +78,51 @@ impl<B: Backend> ProbeVolume<B> {
     /// Keep `point` near the volume's centre: from the next update the
     /// volume stands the nearest whole number of cells toward it. Probes
     /// that stay keep their maps; those that wrap around to the far side
-    /// restart there. Returns the cells the next update will move.
-    pub fn scroll_to(&mut self, point: [f32; 3]) -> [i32; 3] {
-        let p = &self.params;
-        for k in 0..3 {
-            let centre = p.origin[k]
-                + p.spacing[k] * (0.5 * (p.counts[k] - 1) as f32 + self.pending_scroll[k] as f32);
-            let cells = ((point[k] - centre) / p.spacing[k]).round();
-            // Points beyond any sane world are refused by validation elsewhere;
-            // here a huge step simply restarts every probe.
-            let cells = cells.clamp(-(i32::MAX / 4) as f32, (i32::MAX / 4) as f32) as i32;
-            self.pending_scroll[k] = self.pending_scroll[k].saturating_add(cells);
+    /// restart there. Returns the cells the next update will move; a point
+    /// that is not finite, or that would take the grid past
+    /// MAX_COORDINATE, is refused and moves nothing.
+    pub fn scroll_to(&mut self, point: [f32; 3]) -> Result<[i32; 3], VolumeError> {
+        if !point.iter().all(|c| c.is_finite()) {
+            return Err(VolumeError::BadPoint {
+                index: 0,
+                what: "scroll target",
+                value: point,
+                unit: "",
+            });
         }
-        self.pending_scroll
+        let before = self.pending_scroll;
+        let p = &self.params;
+        for (k, pending) in self.pending_scroll.iter_mut().enumerate() {
+            let centre =
+                p.origin[k] + p.spacing[k] * (0.5 * (p.counts[k] - 1) as f32 + *pending as f32);
+            let cells = ((point[k] - centre) / p.spacing[k]).round();
+            let cells = cells.clamp(-(i32::MAX / 4) as f32, (i32::MAX / 4) as f32) as i32;
+            *pending = pending.saturating_add(cells);
+        }
+        let far = (0..3).find_map(|k| {
+            let o = f64::from(p.origin[k])
+                + f64::from(p.spacing[k]) * f64::from(self.pending_scroll[k]);
+            let end = o + f64::from(p.spacing[k]) * f64::from(p.counts[k]);
+            (o.abs().max(end.abs()) > f64::from(MAX_COORDINATE)).then_some(o)
+        });
+        if let Some(corner) = far {
+            self.pending_scroll = before;
+            return Err(VolumeError::Extent {
+                corner: [corner; 3],
+            });
+        }
+        Ok(self.pending_scroll)
     }
 
     /// Fold the pending scroll into this update's parameters.
     pub(super) fn apply_scroll(&mut self, params: &mut super::VolumeParams) {
         let d = std::mem::take(&mut self.pending_scroll);
         params.scroll_delta = d;
-        for k in 0..3 {
-            let c = params.counts[k] as i64;
-            params.origin[k] += params.spacing[k] * d[k] as f32;
-            params.scroll[k] = (i64::from(params.scroll[k]) + i64::from(d[k])).rem_euclid(c) as u32;
+        for (k, cells) in d.iter().enumerate() {
+            let c = i64::from(params.counts[k]);
+            params.origin[k] += params.spacing[k] * *cells as f32;
+            params.scroll[k] =
+                (i64::from(params.scroll[k]) + i64::from(*cells)).rem_euclid(c) as u32;
         }
         self.grid.origin = params.origin;
     }

@@ -241,7 +241,7 @@ impl OnBackend for Eval<'_> {
             last = volume.update(backend).map_err(e)?;
         }
         if let Some(point) = self.scroll_to {
-            let cells = volume.scroll_to(point);
+            let cells = volume.scroll_to(point).map_err(e)?;
             for _ in 0..self.updates {
                 last = volume.update(backend).map_err(e)?;
             }

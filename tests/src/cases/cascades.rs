@@ -83,7 +83,7 @@ pub(crate) fn scroll<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), 
     let scene = cornell()?;
     let mut scrolled = converged(backend, &scene, [0.1; 3], 1)?;
     let c = scrolled.grid().origin.map(|o| o + 0.15);
-    let moved = scrolled.scroll_to([c[0] + 0.1, c[1], c[2]]);
+    let moved = scrolled.scroll_to([c[0] + 0.1, c[1], c[2]]).map_err(err)?;
     for _ in 0..UPDATES {
         scrolled.update(backend).map_err(err)?;
     }

@@ -197,7 +197,7 @@ pub(crate) fn gather<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
         let (irradiance, distance) = maps(&params, &mut rng, short, brightness);
         // Every third probe of the bottom layer inactive, and both upper
         // layers: cells in the upper half have no active probe at all (0).
-        let inactive = |p: u32| name.starts_with("inactive") && (p % 3 == 0 || p >= 9);
+        let inactive = |p: u32| name.starts_with("inactive") && (p.is_multiple_of(3) || p >= 9);
         let probes: Vec<[f32; 4]> = (0..params.probe_count())
             .map(|p| {
                 let mut d = [0.0; 4];
