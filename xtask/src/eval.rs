@@ -331,8 +331,10 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     let irradiance = shaded(&probes, &direct);
     if let Some(wall) = two_rooms_wall(&o.scene) {
         let h = 0.5 * wall;
-        let inside =
-            |p: &[f32; 3], lo: [f32; 3], hi: [f32; 3]| (0..3).all(|k| lo[k] < p[k] && p[k] < hi[k]);
+        // A room's own surfaces count: 1 mm of slack around each room.
+        let inside = |p: &[f32; 3], lo: [f32; 3], hi: [f32; 3]| {
+            (0..3).all(|k| lo[k] - 1e-3 < p[k] && p[k] < hi[k] + 1e-3)
+        };
         let (mut closed, mut lit) = (Vec::new(), Vec::new());
         for ((p, _, _), e) in points.iter().zip(&irradiance) {
             if inside(p, [h, 0.0, 0.0], [4.0 + h, 3.0, 4.0]) {

@@ -145,8 +145,32 @@ pub(crate) fn seam<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), St
         CascadeSettings::default(),
     )
     .map_err(err)?;
-    for _ in 0..40 {
+    let frames = 40;
+    for _ in 0..frames {
         cascades.update(backend).map_err(err)?;
+    }
+    // The finest every frame; coarser ones on their first frame and then
+    // every coarse_every-th, staggered.
+    let every = cascades.settings().coarse_every as u64;
+    let updates: Vec<u64> = cascades.volumes().iter().map(|v| v.updates()).collect();
+    let expected: Vec<u64> = (0..updates.len() as u64)
+        .map(|l| {
+            if l == 0 {
+                frames
+            } else {
+                (0..frames)
+                    .filter(|f| *f == 0 || (f + l) % every == 0)
+                    .count() as u64
+            }
+        })
+        .collect();
+    let mut schedule = Check::new(
+        &format!("updates per cascade {updates:?}"),
+        Tolerance::EXACT,
+        updates.len(),
+    );
+    if updates != expected || updates[1] >= updates[0] {
+        schedule.fail(format!("expected {expected:?}"));
     }
     let samples = 160;
     let points: Vec<Point> = (0..samples)
@@ -185,13 +209,14 @@ pub(crate) fn seam<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), St
         abs: 1e-5 * peak,
         reason: "the gather case's bound, summed over three passes",
     };
-    let mut checks = vec![compare_f32(
+    let mut checks = vec![schedule];
+    checks.push(compare_f32(
         "blended = twin",
         &flat(&got),
         &flat(&want),
         tolerance,
         |i| format!("sample {}", i / 3),
-    )];
+    ));
     // Each cascade alone (weights aside), and the blend's bound per step.
     let alone: Vec<Vec<[f32; 3]>> = maps
         .iter()
