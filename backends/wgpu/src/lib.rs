@@ -12,6 +12,7 @@ use ddgi::backend::{
 };
 use ddgi::toolchain::{BindingKind, CompiledKernel};
 use std::borrow::Cow;
+use std::sync::{Arc, Mutex};
 
 /// The wgpu this backend is built on, so users name the same types.
 pub use wgpu;
@@ -31,6 +32,18 @@ pub struct WgpuBackend {
     info: BackendInfo,
     /// Host nanoseconds of the last run up to its submission (f64 bits).
     last_host_ns: std::sync::atomic::AtomicU64,
+    faults: Arc<Faults>,
+}
+
+/// What wgpu reports outside the calls themselves. On a lost device wgpu
+/// drops every error and only calls the device-lost callback; an error
+/// outside any error scope goes to the uncaptured-error handler, whose
+/// default panics. [`WgpuBackend::new`] routes both here, and every call
+/// checks them: a loss is [`BackendError::DeviceLost`] from then on.
+#[derive(Default)]
+struct Faults {
+    lost: Mutex<Option<String>>,
+    uncaptured: Mutex<Vec<String>>,
 }
 
 pub struct WgpuBuffer {
@@ -140,10 +153,28 @@ impl WgpuBackend {
             ..Default::default()
         }))
         .map_err(|e| BackendError::NoDevice(e.to_string()))?;
-        Ok(Self::from_device(device, queue, &adapter.get_info(), path))
+        let backend = Self::from_device(device, queue, &adapter.get_info(), path);
+        let faults = backend.faults.clone();
+        backend
+            .device
+            .set_device_lost_callback(move |reason, message| {
+                if let Ok(mut lost) = faults.lost.lock() {
+                    *lost = Some(format!("{reason:?}: {message}"));
+                }
+            });
+        let faults = backend.faults.clone();
+        backend.device.on_uncaptured_error(Arc::new(move |e| {
+            if let Ok(mut errors) = faults.uncaptured.lock() {
+                errors.push(e.to_string());
+            }
+        }));
+        Ok(backend)
     }
 
-    /// Run ddgi on a device the caller already has (an engine's own).
+    /// Run ddgi on a device the caller already has (an engine's own). The
+    /// engine's device-lost callback and uncaptured-error handler stay its
+    /// own: ddgi's calls catch their errors in error scopes, but a loss of
+    /// the engine's device reaches the engine's callback, not ddgi's calls.
     pub fn from_device(
         device: wgpu::Device,
         queue: wgpu::Queue,
@@ -165,6 +196,26 @@ impl WgpuBackend {
             path,
             info,
             last_host_ns: Default::default(),
+            faults: Default::default(),
+        }
+    }
+
+    /// A lost device, or errors that reached the uncaptured handler.
+    fn health(&self) -> Result<(), BackendError> {
+        let lost = self.faults.lost.lock().ok().and_then(|l| l.clone());
+        if let Some(why) = lost {
+            return Err(BackendError::DeviceLost(why));
+        }
+        let errors = self
+            .faults
+            .uncaptured
+            .lock()
+            .map(|mut e| std::mem::take(&mut *e))
+            .unwrap_or_default();
+        if errors.is_empty() {
+            Ok(())
+        } else {
+            Err(BackendError::Validation(errors))
         }
     }
 
@@ -195,28 +246,36 @@ impl WgpuBackend {
         })
     }
 
-    /// Run `f` inside validation and out-of-memory error scopes.
+    /// Run `f` inside internal, validation and out-of-memory error scopes
+    /// (on a device known to be lost, not at all).
     fn scoped<T>(&self, f: impl FnOnce() -> T) -> Result<T, BackendError> {
+        self.health()?;
+        let internal = self.device.push_error_scope(wgpu::ErrorFilter::Internal);
         let oom = self.device.push_error_scope(wgpu::ErrorFilter::OutOfMemory);
         let validation = self.device.push_error_scope(wgpu::ErrorFilter::Validation);
         let value = f();
         let validation = pollster::block_on(validation.pop());
         let oom = pollster::block_on(oom.pop());
-        match (validation, oom) {
-            (Some(e), _) => Err(BackendError::Validation(vec![e.to_string()])),
-            (None, Some(e)) => Err(BackendError::OutOfMemory {
+        let internal = pollster::block_on(internal.pop());
+        match (validation, oom, internal) {
+            (Some(e), _, _) => Err(BackendError::Validation(vec![e.to_string()])),
+            (None, Some(e), _) => Err(BackendError::OutOfMemory {
                 label: e.to_string(),
                 bytes: 0,
             }),
-            (None, None) => Ok(value),
+            (None, None, Some(e)) => Err(BackendError::Api(e.to_string())),
+            (None, None, None) => self.health().map(|()| value),
         }
     }
 
+    /// Wait for all submitted work. The wait is also where wgpu notices a
+    /// destroyed device and calls the lost callback, so check after it.
     fn wait(&self) -> Result<(), BackendError> {
         self.device
             .poll(wgpu::PollType::wait_indefinitely())
             .map(|_| ())
-            .map_err(|e| BackendError::DeviceLost(e.to_string()))
+            .map_err(|e| BackendError::DeviceLost(e.to_string()))?;
+        self.health()
     }
 
     fn read_raw(&self, source: &wgpu::Buffer, size: u64) -> Result<Vec<u8>, BackendError> {
@@ -237,9 +296,11 @@ impl WgpuBackend {
             let _ = sender.send(r);
         });
         self.wait()?;
+        // The callback has run (or was dropped, on a lost device) by now:
+        // never block on it.
         receiver
-            .recv()
-            .map_err(|e| BackendError::DeviceLost(e.to_string()))?
+            .try_recv()
+            .map_err(|e| BackendError::DeviceLost(format!("readback never mapped: {e}")))?
             .map_err(|e| BackendError::Api(format!("map for readback: {e}")))?;
         let bytes = staging
             .slice(..)
