@@ -9,6 +9,16 @@ use std::sync::Mutex;
 
 const VALIDATION_LAYER: &CStr = c"VK_LAYER_KHRONOS_validation";
 
+/// Set to 1 (with validation on) to add the layer's GPU-assisted checks
+/// (VK_EXT_validation_features, GPU_ASSISTED): shaders are instrumented to
+/// report out-of-bounds descriptor accesses, which the CPU-side layer
+/// cannot see. Slow; `cargo xtask test` runs a subset of cases with it.
+pub const GPU_ASSISTED_ENV: &str = "DDGI_GPU_ASSISTED";
+
+fn gpu_assisted() -> bool {
+    std::env::var(GPU_ASSISTED_ENV).is_ok_and(|v| v == "1")
+}
+
 pub(crate) struct Context {
     /// Keeps the Vulkan loader library loaded.
     _entry: ash::Entry,
@@ -28,6 +38,12 @@ pub(crate) struct Context {
     /// False for a device the caller lent us: then only what we created
     /// (command pool, allocator) is destroyed with the Context.
     owns_device: bool,
+    /// Set once a call returned VK_ERROR_DEVICE_LOST: the device is gone
+    /// for good, so every later call fails at once with the same reason.
+    pub lost: Mutex<Option<String>>,
+    /// Fault injection (tests only): the next submission reports a loss.
+    #[cfg(feature = "fault-injection")]
+    pub inject_loss: std::sync::atomic::AtomicBool,
 }
 
 /// A Vulkan device that an engine already has, lent to ddgi.
@@ -103,7 +119,19 @@ impl Context {
             }
             layers.push(VALIDATION_LAYER.as_ptr());
             extensions.push(ash::ext::debug_utils::NAME.as_ptr());
+            if gpu_assisted() {
+                // The layer itself provides this instance extension.
+                extensions.push(ash::ext::validation_features::NAME.as_ptr());
+            }
         }
+        // GPU-assisted checks, plus the descriptor-set slot they bind their
+        // output buffer to reserved so that they never displace ours.
+        let enables = [
+            vk::ValidationFeatureEnableEXT::GPU_ASSISTED,
+            vk::ValidationFeatureEnableEXT::GPU_ASSISTED_RESERVE_BINDING_SLOT,
+        ];
+        let mut features =
+            vk::ValidationFeaturesEXT::default().enabled_validation_features(&enables);
         let app = vk::ApplicationInfo::default()
             .application_name(c"ddgi")
             .api_version(vk::API_VERSION_1_1);
@@ -125,6 +153,9 @@ impl Context {
         if validation {
             // Also catches messages from instance creation itself.
             create = create.push_next(&mut messenger_info);
+            if gpu_assisted() {
+                create = create.push_next(&mut features);
+            }
         }
         // SAFETY: the create info and everything it points to live here.
         let instance = unsafe { entry.create_instance(&create, None) }.map_err(|e| {
@@ -255,6 +286,9 @@ impl Context {
             debug,
             messages,
             owns_device: true,
+            lost: Mutex::new(None),
+            #[cfg(feature = "fault-injection")]
+            inject_loss: Default::default(),
         };
         // From here on a failure drops `context`, which frees what exists.
         let pool_info = vk::CommandPoolCreateInfo::default()
@@ -364,12 +398,64 @@ impl Context {
                             .wait_for_fences(&[fence], true, u64::MAX)
                             .map_err(api("wait for fence"))
                     });
+                #[cfg(feature = "fault-injection")]
+                let waited = waited.and_then(|()| self.injected_loss());
                 device.destroy_fence(fence, None);
                 waited
             })();
             device.free_command_buffers(*pool, &[cmd]);
             result
         }
+    }
+}
+
+impl Context {
+    /// What the driver would have said had it lost the device while the
+    /// submission ran (it did run: the injection only replaces the result).
+    #[cfg(feature = "fault-injection")]
+    fn injected_loss(&self) -> Result<(), BackendError> {
+        if self
+            .inject_loss
+            .swap(false, std::sync::atomic::Ordering::Relaxed)
+        {
+            Err(api("wait for fence (injected fault)")(
+                vk::Result::ERROR_DEVICE_LOST,
+            ))
+        } else {
+            Ok(())
+        }
+    }
+}
+
+impl Context {
+    /// Each pass's device nanoseconds from its two timestamps in `queries`.
+    pub fn read_timestamps(
+        &self,
+        queries: vk::QueryPool,
+        passes: usize,
+    ) -> Result<Vec<Option<f64>>, BackendError> {
+        let mut ticks = vec![0u64; 2 * passes];
+        // SAFETY: the submission that wrote these queries has completed.
+        unsafe {
+            self.device.get_query_pool_results(
+                queries,
+                0,
+                &mut ticks,
+                vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
+            )
+        }
+        .map_err(api("timestamps"))?;
+        let bits = self.timestamp_valid_bits;
+        let mask = if bits >= 64 {
+            u64::MAX
+        } else {
+            (1u64 << bits) - 1
+        };
+        let period = f64::from(self.properties.limits.timestamp_period);
+        Ok(ticks
+            .chunks_exact(2)
+            .map(|t| Some(((t[1] & mask).wrapping_sub(t[0] & mask) & mask) as f64 * period))
+            .collect())
     }
 }
 

@@ -6,7 +6,7 @@
 
 mod context;
 
-pub use context::ExistingDevice;
+pub use context::{ExistingDevice, GPU_ASSISTED_ENV};
 
 use ash::vk;
 use context::{api, global_barrier, poisoned, Context};
@@ -102,11 +102,29 @@ impl AshBackend {
         &self.context.device
     }
 
-    /// Run `f`, then fail if the validation layer spoke meanwhile.
+    /// Run `f`, then fail if the validation layer spoke meanwhile. A lost
+    /// device fails every call from the loss on, without touching Vulkan.
     fn checked<T>(&self, f: impl FnOnce() -> Result<T, BackendError>) -> Result<T, BackendError> {
+        if let Some(why) = self.context.lost.lock().map_err(poisoned)?.clone() {
+            return Err(BackendError::DeviceLost(why));
+        }
         let value = f();
+        if let Err(BackendError::DeviceLost(why)) = &value {
+            *self.context.lost.lock().map_err(poisoned)? = Some(why.clone());
+        }
         self.context.check_validation()?;
         value
+    }
+
+    /// Fault injection, for testing the device-lost path: the next
+    /// submission completes, then reports `VK_ERROR_DEVICE_LOST` as a
+    /// driver that lost the device would. Not a real loss: Vulkan has no
+    /// call that loses a device, and lavapipe has no GPU to hang.
+    #[cfg(feature = "fault-injection")]
+    pub fn inject_device_loss(&self) {
+        self.context
+            .inject_loss
+            .store(true, std::sync::atomic::Ordering::Relaxed);
     }
 
     fn make_buffer(
@@ -453,7 +471,7 @@ impl AshBackend {
                 let result = queries.and_then(|queries| {
                     let sets = self.record_and_submit(pool, queries, passes);
                     let times = sets.and_then(|_| match queries {
-                        Some(q) => self.read_timestamps(q, passes.len()),
+                        Some(q) => self.context.read_timestamps(q, passes.len()),
                         None => Ok(vec![None; passes.len()]),
                     });
                     if let Some(q) = queries {
@@ -586,34 +604,5 @@ impl AshBackend {
                 }
             }
         })
-    }
-
-    fn read_timestamps(
-        &self,
-        queries: vk::QueryPool,
-        passes: usize,
-    ) -> Result<Vec<Option<f64>>, BackendError> {
-        let mut ticks = vec![0u64; 2 * passes];
-        // SAFETY: the submission that wrote these queries has completed.
-        unsafe {
-            self.context.device.get_query_pool_results(
-                queries,
-                0,
-                &mut ticks,
-                vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
-            )
-        }
-        .map_err(api("timestamps"))?;
-        let bits = self.context.timestamp_valid_bits;
-        let mask = if bits >= 64 {
-            u64::MAX
-        } else {
-            (1u64 << bits) - 1
-        };
-        let period = f64::from(self.context.properties.limits.timestamp_period);
-        Ok(ticks
-            .chunks_exact(2)
-            .map(|t| Some(((t[1] & mask).wrapping_sub(t[0] & mask) & mask) as f64 * period))
-            .collect())
     }
 }
