@@ -11,8 +11,10 @@ const VALIDATION_LAYER: &CStr = c"VK_LAYER_KHRONOS_validation";
 
 /// Set to 1 (with validation on) to add the layer's GPU-assisted checks
 /// (VK_EXT_validation_features, GPU_ASSISTED): shaders are instrumented to
-/// report out-of-bounds descriptor accesses, which the CPU-side layer
-/// cannot see. Slow; `cargo xtask test` runs a subset of cases with it.
+/// report out-of-bounds buffer accesses, which the CPU-side layer cannot
+/// see. The layer checks buffer bounds only where the device has
+/// VK_EXT_descriptor_indexing, which lavapipe 22.3 lacks: there it is on
+/// but finds nothing (backends/ash/tests/gpu_assisted.rs shows which).
 pub const GPU_ASSISTED_ENV: &str = "DDGI_GPU_ASSISTED";
 
 fn gpu_assisted() -> bool {
@@ -84,6 +86,13 @@ unsafe extern "system" fn on_message(
         }
     }
     vk::FALSE
+}
+
+fn has_extension(instance: &ash::Instance, physical: vk::PhysicalDevice, name: &CStr) -> bool {
+    // SAFETY: a query on a valid physical device.
+    unsafe { instance.enumerate_device_extension_properties(physical) }
+        .map(|all| all.iter().any(|e| e.extension_name_as_c_str() == Ok(name)))
+        .unwrap_or(false)
 }
 
 pub(crate) fn api(what: &str) -> impl Fn(vk::Result) -> BackendError + '_ {
@@ -240,7 +249,17 @@ impl Context {
             let queues = [vk::DeviceQueueCreateInfo::default()
                 .queue_family_index(family)
                 .queue_priorities(&priorities)];
-            let create = vk::DeviceCreateInfo::default().queue_create_infos(&queues);
+            // GPU-assisted validation checks buffer bounds only on a device
+            // with descriptor indexing enabled (the layer's
+            // docs/gpu_validation.md). lavapipe 22.3 lacks the extension,
+            // so there the layer instruments shaders but checks no bounds.
+            let indexing = [ash::ext::descriptor_indexing::NAME.as_ptr()];
+            let mut create = vk::DeviceCreateInfo::default().queue_create_infos(&queues);
+            if gpu_assisted()
+                && has_extension(instance, physical, ash::ext::descriptor_indexing::NAME)
+            {
+                create = create.enabled_extension_names(&indexing);
+            }
             // SAFETY: valid physical device and create info.
             let device = unsafe { instance.create_device(physical, &create, None) }
                 .map_err(api("vkCreateDevice"))?;
