@@ -7,6 +7,7 @@
 //!   bench sweep           speed against error vs the ground truth (release build)
 //!   eval --scene S --points P.json   converged irradiance at points, as JSON
 //!   test                  install/check tools, then the whole suite
+//!   fuzz                  every fuzz target, bounded (DDGI_FUZZ, DDGI_FUZZ_SECONDS)
 //!   demo                  the main job: converged pictures and a report
 //!   scene info <target>   a built-in scene's or a glTF file's contents
 
@@ -20,6 +21,7 @@ mod demo_images;
 mod demo_report;
 mod embree;
 mod eval;
+mod fuzz;
 mod scene;
 mod sweep;
 mod sweep_plot;
@@ -38,11 +40,18 @@ fn main() -> ExitCode {
         Some("bench") => bench::run(&rest),
         Some("eval") => eval::run(&rest),
         Some("test") => tools::test(),
+        Some("fuzz") => fuzz::run().and_then(|r| {
+            if r.crashed {
+                Err("a fuzz target crashed".into())
+            } else {
+                Ok(())
+            }
+        }),
         Some("demo") => demo::run(),
         Some("scene") => scene::run(&rest),
         _ => {
             eprintln!(
-                "usage: cargo xtask <translate [--check] | conform | bench trace | eval --scene S --points P | test | demo | \
+                "usage: cargo xtask <translate [--check] | conform | bench trace | fuzz | eval --scene S --points P | test | demo | \
                  scene info <builtin name | file.gltf | file.glb>>"
             );
             return ExitCode::from(2);

@@ -159,7 +159,7 @@ pub fn test() -> Result<(), String> {
         "ddgi-ash",
     ])?;
     std::env::remove_var("RUSTDOCFLAGS");
-    let mut totals = cargo_test()?;
+    let mut totals = cargo_test(&["--workspace"], &[])?;
     // The engine examples check their own answers and exit nonzero when
     // wrong: each counts as one test.
     for backend in ["ddgi-wgpu", "ddgi-ash"] {
@@ -171,10 +171,18 @@ pub fn test() -> Result<(), String> {
             }
         }
     }
+    // Bounded fuzzing of every target; the run counts as one test.
+    let fuzz = crate::fuzz::run()?;
+    totals[usize::from(fuzz.crashed)] += 1;
     // The closing line CI reads, summed over every test binary.
     println!(
-        "\nxtask test: {} passed, {} failed, {} skipped",
-        totals[0], totals[1], totals[2]
+        "\nxtask test: {} passed, {} failed, {} skipped; fuzz ({} driver): {} executions{}",
+        totals[0],
+        totals[1],
+        totals[2],
+        fuzz.mode,
+        fuzz.executions,
+        if fuzz.crashed { ", FAILED" } else { "" }
     );
     if totals[1] > 0 || totals[0] == 0 {
         return Err("the suite failed".into());
@@ -182,14 +190,18 @@ pub fn test() -> Result<(), String> {
     Ok(())
 }
 
-/// `cargo test --workspace`, echoed as it runs, with libtest's per-binary
-/// `test result:` lines summed into [passed, failed, ignored].
-fn cargo_test() -> Result<[u64; 3], String> {
+/// `cargo test <args>` with `env` set, echoed as it runs, with libtest's
+/// per-binary `test result:` lines summed into [passed, failed, ignored].
+fn cargo_test(args: &[&str], env: &[(&str, &str)]) -> Result<[u64; 3], String> {
     use std::io::{BufRead, BufReader};
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-    println!("\n==> cargo test --workspace");
+    let shown: Vec<String> = env.iter().map(|(k, v)| format!("{k}={v} ")).collect();
+    println!("\n==> {}cargo test {}", shown.concat(), args.join(" "));
     let mut child = Command::new(cargo)
-        .args(["test", "--workspace", "--no-fail-fast"])
+        .arg("test")
+        .args(args)
+        .arg("--no-fail-fast")
+        .envs(env.iter().copied())
         .current_dir(crate::root())
         .stdout(std::process::Stdio::piped())
         .spawn()
