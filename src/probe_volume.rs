@@ -154,6 +154,19 @@ struct SceneBuffers<B: Backend> {
     shade_params: B::Buffer,
 }
 
+/// A size or memory refusal names what needed how much; anything else (a
+/// lost device) passes through as it is.
+fn creation_error(what: &'static str, bytes: u64, source: BackendError) -> VolumeError {
+    match source {
+        BackendError::Buffer { .. } | BackendError::OutOfMemory { .. } => VolumeError::TooLarge {
+            what,
+            bytes,
+            source,
+        },
+        other => VolumeError::Backend(other),
+    }
+}
+
 /// A storage buffer, or the error that names what needed how much.
 fn storage_buffer<B: Backend>(
     backend: &B,
@@ -162,11 +175,7 @@ fn storage_buffer<B: Backend>(
 ) -> Result<B::Buffer, VolumeError> {
     backend
         .create_buffer(what, bytes, BufferKind::Storage)
-        .map_err(|source| VolumeError::TooLarge {
-            what,
-            bytes,
-            source,
-        })
+        .map_err(|source| creation_error(what, bytes, source))
 }
 
 fn upload<B: Backend>(
@@ -185,11 +194,7 @@ fn upload<B: Backend>(
     };
     let buffer = backend
         .create_buffer(what, bytes.len() as u64, kind)
-        .map_err(|source| VolumeError::TooLarge {
-            what,
-            bytes: bytes.len() as u64,
-            source,
-        })?;
+        .map_err(|source| creation_error(what, bytes.len() as u64, source))?;
     backend.write_buffer(&buffer, bytes)?;
     Ok(buffer)
 }

@@ -25,17 +25,10 @@ fn validated() -> AshBackend {
 
 const POINT: [([f32; 3], [f32; 3], [f32; 3]); 1] = [([1.5; 3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0])];
 
-/// The loss, directly or as the reason a buffer could not be made (the
-/// volume reports a failed buffer creation as `TooLarge` with its source).
+/// The loss, as itself: a buffer creation that fails on a lost device is
+/// not reported as `TooLarge`.
 fn lost<T>(r: &Result<T, VolumeError>) -> bool {
-    matches!(
-        r,
-        Err(VolumeError::Backend(BackendError::DeviceLost(_))
-            | VolumeError::TooLarge {
-                source: BackendError::DeviceLost(_),
-                ..
-            })
-    )
+    matches!(r, Err(VolumeError::Backend(BackendError::DeviceLost(_))))
 }
 
 #[test]
