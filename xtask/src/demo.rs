@@ -3,7 +3,8 @@
 //! image by image: direct light only, flat ambient, classic probes (no
 //! visibility), DDGI, and the path-traced ground truth; next to them a
 //! probe visualisation, difference images against the truth, and an
-//! index.html with the timings and errors. Output: target/ddgi/demo/.
+//! index.html with the timings and errors; then the moving `dynamic`
+//! scene (demo_dynamic.rs). Output: target/ddgi/demo/.
 
 use crate::bench_kernels::spread;
 use crate::demo_images::{difference, side_by_side, write_png, Picture};
@@ -334,10 +335,28 @@ pub fn run() -> Result<(), String> {
             updates: UPDATES,
             update_ms: converged.update_ms,
             camera_ms: converged.camera_ms,
-            truth_seconds,
+            truth_seconds: Some(truth_seconds),
             shots,
         });
     }
+    bar.set_message("dynamic: 120 frames");
+    let camera = setups
+        .first()
+        .map(|s| s.camera)
+        .ok_or("no cornell camera")?;
+    let dynamic = DEFAULT_BACKEND
+        .open(crate::demo_dynamic::Dynamic { out: &out, camera })
+        .map_err(|e| e.to_string())??;
+    let lit = dynamic.mean_irradiance[59];
+    let dark_after = |n: usize| dynamic.mean_irradiance[59 + n] / lit.max(1e-30);
+    println!(
+        "dynamic: mean surface irradiance lit {lit:.3} W/m^2; after the light goes off \
+         {:.1}% (1 frame), {:.1}% (5), {:.1}% (30)",
+        100.0 * dark_after(1),
+        100.0 * dark_after(5),
+        100.0 * dark_after(30)
+    );
+    reports.push(dynamic.report);
     bar.finish_with_message("done");
     let seconds = started.elapsed().as_secs_f64();
     write_index(&out.join("index.html"), &info, &reports, seconds)?;

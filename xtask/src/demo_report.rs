@@ -19,7 +19,8 @@ pub struct SceneReport {
     pub updates: u32,
     pub update_ms: Option<f64>,
     pub camera_ms: Option<f64>,
-    pub truth_seconds: f64,
+    /// None where the scene has no truth image (the moving one).
+    pub truth_seconds: Option<f64>,
     pub shots: Vec<Shot>,
 }
 
@@ -65,12 +66,13 @@ pub fn write_index(
             &mut h,
             format!(
                 "<p>{x}x{y}x{z} probes, {} updates. Update (trace + blends) {} per frame; camera kernel {}; \
-                 truth image {:.1} s on the CPU.</p>\n<table><tr><th>image</th><th>rel. RMSE vs truth</th>\
+                 truth image {}.</p>\n<table><tr><th>image</th><th>rel. RMSE vs truth</th>\
                  <th>leak ratio</th></tr>\n",
                 s.updates,
                 ms(s.update_ms),
                 ms(s.camera_ms),
                 s.truth_seconds
+                    .map_or("- (none)".into(), |t| format!("{t:.1} s on the CPU"))
             ),
         );
         for shot in &s.shots {

@@ -8,9 +8,10 @@
 //!   built in the dev profile the tests already built.
 //!
 //! `DDGI_FUZZ` picks: `stable`, `nightly`, or `auto` (the default): nightly
-//! when `cargo +nightly fuzz` works, else stable. The nightly build is not
-//! free: about 4 min cold on two cores (fuzz/README.md), which CI's budget
-//! allows; `DDGI_FUZZ=stable` skips it. `DDGI_FUZZ_SECONDS` sets the time
+//! when `cargo +nightly fuzz` works and its build is already on disk, else
+//! stable. The nightly build is not free: about 4 min cold on two cores
+//! (fuzz/README.md), which would take a fresh CI run near its 25-minute
+//! budget; `DDGI_FUZZ=nightly` builds it (once) and uses it. `DDGI_FUZZ_SECONDS` sets the time
 //! per target (default 30).
 
 use std::io::{BufRead, BufReader};
@@ -58,13 +59,15 @@ fn choose() -> Result<(&'static str, String), String> {
         "nightly" => Err("DDGI_FUZZ=nightly, but there is no nightly toolchain: rustup toolchain install nightly".into()),
         "auto" if !nightly => Ok(("stable", "no nightly toolchain (`cargo +nightly --version` failed)".into())),
         "auto" if !cargo_fuzz => Ok(("stable", "nightly is here but cargo-fuzz is not (`cargo +nightly fuzz --version` failed)".into())),
-        "auto" => Ok((
+        "auto" if nightly_build_cached() => Ok((
             "nightly",
-            if nightly_build_cached() {
-                "cargo +nightly fuzz works (its build is cached)".into()
-            } else {
-                "cargo +nightly fuzz works (first build: about 4 min)".into()
-            },
+            "cargo +nightly fuzz works and its build is cached".into(),
+        )),
+        "auto" => Ok((
+            "stable",
+            "cargo +nightly fuzz works but is not built yet (about 4 min cold); \
+             DDGI_FUZZ=nightly builds and uses it"
+                .into(),
         )),
         other => Err(format!("DDGI_FUZZ={other}: use auto, stable or nightly")),
     }

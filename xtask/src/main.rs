@@ -18,6 +18,7 @@ mod bench_probes;
 mod bench_scaling;
 mod conform;
 mod demo;
+mod demo_dynamic;
 mod demo_images;
 mod demo_report;
 mod embree;
