@@ -54,7 +54,7 @@ fn rays(params: &VolumeParams, rng: &mut Lcg) -> Vec<f32> {
 }
 
 /// Offsets within 0.3 of a cell, every third probe inactive before.
-fn probe_data(params: &VolumeParams, rng: &mut Lcg) -> Vec<[f32; 4]> {
+pub(crate) fn probe_data(params: &VolumeParams, rng: &mut Lcg) -> Vec<[f32; 4]> {
     (0..params.probe_count())
         .map(|p| {
             let o: [f32; 3] = std::array::from_fn(|k| 0.3 * params.spacing[k] * rng.next_signed());

@@ -7,7 +7,6 @@ use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
 use ddgi::reference::encode::Encoding;
 use ddgi::reference::irradiance::Maps;
-use ddgi::reference::probes::PROBE_INACTIVE;
 use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};
 use ddgi::shade::ShadeBuffers;
@@ -172,14 +171,7 @@ pub(crate) fn io(
 fn probe_states(params: &mut VolumeParams) -> Vec<[f32; 4]> {
     params.scroll = [0, 0, 2];
     params.scroll_delta = [0, 0, 1];
-    let mut rng = super::Lcg::new(31);
-    (0..params.probe_count())
-        .map(|p| {
-            let o: [f32; 3] = std::array::from_fn(|k| 0.3 * params.spacing[k] * rng.next_signed());
-            let state = if p % 3 == 0 { PROBE_INACTIVE } else { 0.0 };
-            [o[0], o[1], o[2], state]
-        })
-        .collect()
+    super::probes::probe_data(params, &mut super::Lcg::new(31))
 }
 
 /// Zeroed maps of the right size for `params`.

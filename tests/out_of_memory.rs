@@ -6,11 +6,12 @@
 //! buffer size exhausts it. Instead the test lowers the process's
 //! address-space limit (RLIMIT_AS) to a little above what it already uses:
 //! the driver's allocations then really fail, and the machine's memory is
-//! not touched. Alone in its file (its own process): the limit would
-//! starve any test running beside it.
+//! not touched. Alone in its file (its own process), one test running both
+//! backends in turn: the limit would starve any test running beside it.
 
 use ddgi::backend::{Backend, BackendError, BufferKind};
 use ddgi_ash::{AshBackend, AshOptions};
+use ddgi_wgpu::{wgpu, KernelPath, WgpuBackend};
 
 /// The process's virtual size, from /proc/self/status.
 fn vm_size() -> u64 {
@@ -32,9 +33,7 @@ fn set_address_space_limit(bytes: libc::rlim_t) {
     assert_eq!(unsafe { libc::setrlimit(libc::RLIMIT_AS, &limit) }, 0);
 }
 
-#[test]
-fn buffers_past_the_allocator_are_out_of_memory_and_the_device_survives() {
-    let backend = AshBackend::new(&AshOptions::default()).expect("lavapipe");
+fn out_of_memory_then_recovers<B: Backend>(backend: &B) {
     let size = 128 << 20; // the storage binding limit on lavapipe
     set_address_space_limit(vm_size() + (768 << 20));
     let mut buffers = Vec::new();
@@ -65,4 +64,11 @@ fn buffers_past_the_allocator_are_out_of_memory_and_the_device_survives() {
     backend.write_buffer(&again, &data).unwrap();
     let back = backend.read_buffer(&again).unwrap();
     assert_eq!(&back[..data.len()], &data[..]);
+}
+
+#[test]
+fn buffers_past_the_allocator_are_out_of_memory_and_the_device_survives() {
+    out_of_memory_then_recovers(&AshBackend::new(&AshOptions::default()).expect("lavapipe"));
+    let wgpu = WgpuBackend::new(wgpu::Backend::Vulkan, KernelPath::Wgsl, "").expect("lavapipe");
+    out_of_memory_then_recovers(&wgpu);
 }
