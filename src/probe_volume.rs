@@ -227,6 +227,8 @@ pub struct ProbeVolume<B: Backend> {
     bvh: SceneBvh,
     /// Whole cells to move at the next update (see `scroll_to`).
     pending_scroll: [i32; 3],
+    /// The next update starts over (see `restart`).
+    restart: bool,
 }
 
 impl<B: Backend> ProbeVolume<B> {
@@ -354,6 +356,7 @@ impl<B: Backend> ProbeVolume<B> {
             model: scene.clone(),
             bvh,
             pending_scroll: [0; 3],
+            restart: false,
         })
     }
 
@@ -407,8 +410,9 @@ impl<B: Backend> ProbeVolume<B> {
         self.apply_scroll(&mut params);
         params.rotation =
             ray_rotation(self.settings.seed, self.updates).map(|c| [c[0], c[1], c[2], 0.0]);
-        params.first_update = u32::from(self.updates == 0);
-        params.bounce = u32::from(self.updates > 0);
+        let fresh = self.updates == 0 || std::mem::take(&mut self.restart);
+        params.first_update = u32::from(fresh);
+        params.bounce = u32::from(!fresh);
         backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&params))?;
         let threads = params.probe_count() * params.rays_per_probe;
         let mut trace_bindings = self.scene_bindings();

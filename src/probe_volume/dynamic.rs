@@ -64,6 +64,19 @@ impl<B: Backend> ProbeVolume<B> {
         self.upload_shading(backend)
     }
 
+    /// Make the next update start over as the first did: hysteresis 0 and
+    /// no bounce read from the old maps. Light that lingers in the maps
+    /// fades only by about (h + (1 - h) rho^(1/gamma))^gamma per update,
+    /// since each update re-lights the scene from the last maps (one
+    /// bounce), so a light switched off takes tens of updates to fade
+    /// (tests/src/cases/dynamic.rs measures it); after a restart the
+    /// direct light is right at once and the bounces rebuild, one per
+    /// update, as for a new volume. Worth it for a large switch; for a
+    /// small one the dip in bounce light is the larger error.
+    pub fn restart(&mut self) {
+        self.restart = true;
+    }
+
     fn upload_shading(&self, backend: &B) -> Result<(), VolumeError> {
         let shade = ShadeBuffers::from_scene(&self.model);
         let s = &self.scene;

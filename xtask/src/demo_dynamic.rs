@@ -2,7 +2,8 @@
 //! the Cornell box, its light off for frames 60..90) with relocation and
 //! classification on, one update per frame. Pictures at four moments, and
 //! per frame the mean irradiance on the box's surfaces, which shows how
-//! fast the probes follow the light going off and on.
+//! fast the probes follow the light going off (the volume restarts then)
+//! and on.
 
 use crate::demo_images::{side_by_side, write_png, Picture};
 use crate::demo_report::{SceneReport, Shot};
@@ -55,6 +56,11 @@ impl OnBackend for Dynamic<'_> {
             let (instances, materials) = builtin::dynamic_frame(&scene, frame);
             volume.set_instances(backend, &instances).map_err(err)?;
             volume.set_materials(backend, &materials).map_err(err)?;
+            if frame == DYNAMIC_DARK.start {
+                // The light goes off: without this the old maps keep
+                // re-lighting the box for tens of frames (ProbeVolume::restart).
+                volume.restart();
+            }
             let t = volume.update(backend).map_err(err)?;
             update_ns.extend(t.total_ns());
             let e = volume.gather(backend, &points).map_err(err)?;

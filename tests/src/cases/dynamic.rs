@@ -89,12 +89,14 @@ pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Ve
     Ok((checks, got))
 }
 
-/// Lit for 40 updates at `hysteresis`, then the light off: the number of updates (at most `limit`) until
+/// Lit for 40 updates at `hysteresis`, then the light off (and the volume
+/// restarted, if `restart`): the number of updates (at most `limit`) until
 /// every sampled point reads below 1% of its lit irradiance.
 pub fn updates_to_dark<B: Backend>(
     backend: &B,
     hysteresis: f32,
     limit: usize,
+    restart: bool,
 ) -> Result<(usize, Vec<u32>), String> {
     let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
     let (scene, mut volume) = dynamic_volume(backend, 128, hysteresis)?;
@@ -108,6 +110,9 @@ pub fn updates_to_dark<B: Backend>(
     let lit = volume.gather(backend, &points).map_err(e)?;
     let (_, dark) = builtin::dynamic_frame(&scene, DYNAMIC_DARK.start);
     volume.set_materials(backend, &dark).map_err(e)?;
+    if restart {
+        volume.restart();
+    }
     for n in 1..=limit {
         volume.update(backend).map_err(e)?;
         let now = volume.gather(backend, &points).map_err(e)?;
@@ -124,7 +129,23 @@ pub fn updates_to_dark<B: Backend>(
 }
 
 pub(crate) fn light_off<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
-    let (n, bits) = updates_to_dark(backend, LIGHT_OFF_HYSTERESIS, 4 * LIGHT_OFF_UPDATES)?;
+    let (n, mut bits) =
+        updates_to_dark(backend, LIGHT_OFF_HYSTERESIS, 4 * LIGHT_OFF_UPDATES, false)?;
+    // With a restart the box is black at once: no light is left to bounce.
+    let (restarted, more) = updates_to_dark(backend, 0.97, 4, true)?;
+    bits.extend(more);
+    let mut at_once = Check::new(
+        &format!("after restart(), below 1% in 1 update at h = 0.97 (took {restarted})"),
+        Tolerance {
+            ulp: 0,
+            abs: 0.0,
+            reason: "a restarted update reads no old maps; the lights are all off",
+        },
+        1,
+    );
+    if restarted != 1 {
+        at_once.fail(format!("took {restarted} updates"));
+    }
     let mut c = Check::new(
         &format!("below 1% of lit within {LIGHT_OFF_UPDATES} updates (took {n})"),
         Tolerance {
@@ -137,5 +158,5 @@ pub(crate) fn light_off<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>
     if n > LIGHT_OFF_UPDATES {
         c.fail(format!("took {n} updates"));
     }
-    Ok((vec![c], bits))
+    Ok((vec![c, at_once], bits))
 }
