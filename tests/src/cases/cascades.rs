@@ -124,9 +124,11 @@ pub(crate) fn scroll<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), 
 /// Three cascades over the Cornell box (spacing 0.06, 0.12, 0.24 m, one
 /// cell of blending), sampled along a line from the centre through both
 /// inner boundaries. The GPU's blend matches the twin's, and no step
-/// between neighbouring samples exceeds the bound of the blend's algebra:
-/// with R_c = w_c E_c + (1 - w_c) R_{c+1},
-/// |dR_c| <= |dw_c| |E_c - R_{c+1}| + max(|dE_c|, |dR_{c+1}|).
+/// between neighbouring samples exceeds what a seamless blend allows: with
+/// R_c = w_c E_c + (1 - w_c) R_{c+1} and w_c rising over `band` cells,
+/// |dR_c| <= dx / (band s_c) |E_c - R_{c+1}| + max(|dE_c|, |dR_{c+1}|)
+/// (dx the sample step, s_c the cascade's spacing). A hard switch between
+/// cascades jumps by the whole |E_c - R_{c+1}| and fails.
 pub(crate) fn seam<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let scene = cornell()?;
     let centre = [0.278, 0.274, 0.28];
@@ -236,6 +238,8 @@ pub(crate) fn seam<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), St
                 .collect()
         })
         .collect();
+    let dx = 0.25 / (samples - 1) as f32;
+    let band = cascades.settings().band;
     let (mut worst_step, mut worst_jump) = (0.0f32, 0.0f32);
     let mut seam = Check::new("no step beyond the blend's bound", tolerance, samples - 1);
     for i in 0..samples - 1 {
@@ -247,7 +251,8 @@ pub(crate) fn seam<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), St
             for l in (0..last).rev() {
                 let (w0, w1) = (weights[l][i], weights[l][i + 1]);
                 let e = (alone[l][i][c], alone[l][i + 1][c]);
-                bound = (w1 - w0).abs() * (e.1 - r.1).abs() + (e.1 - e.0).abs().max(bound);
+                let slope = dx / (band * maps[l].params.spacing[0]);
+                bound = slope * (e.1 - r.1).abs() + (e.1 - e.0).abs().max(bound);
                 worst_jump = worst_jump.max((e.1 - r.1).abs() * f32::from(u8::from(w0 != w1)));
                 r = (w0 * e.0 + (1.0 - w0) * r.0, w1 * e.1 + (1.0 - w1) * r.1);
             }
