@@ -13,7 +13,7 @@ use ddgi::reference::encode::Encoding;
 use ddgi::reference::irradiance::Maps;
 use ddgi::reference::trace as twin;
 use ddgi::scene::builtin::{self, DYNAMIC_DARK};
-use ddgi::scene::Scene;
+use ddgi::scene::{Light, Scene};
 use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 
@@ -29,10 +29,11 @@ pub const LIGHT_OFF_HYSTERESIS: f32 = 0.5;
 
 fn dynamic_volume<B: Backend>(
     backend: &B,
+    scene: Scene,
     rays: u32,
     hysteresis: f32,
 ) -> Result<(Scene, ProbeVolume<B>), String> {
-    let (scene, _) = builtin::dynamic().validate().map_err(|e| e.to_string())?;
+    let (scene, _) = scene.validate().map_err(|e| e.to_string())?;
     let grid = ProbeGrid::cell_centres([0.0; 3], [0.556, 0.5488, 0.5592], [4, 4, 4]);
     let settings = VolumeSettings {
         rays_per_probe: rays,
@@ -43,20 +44,34 @@ fn dynamic_volume<B: Backend>(
     Ok((scene, volume))
 }
 
-/// Frame 0, then the cube moved to frame 30's place: the second update's
-/// rays match the twin's trace of the moved scene, and differ from a
-/// trace of the unmoved one (so the move was seen).
+fn point_light(position: [f32; 3]) -> Light {
+    Light::Point {
+        position,
+        intensity: [0.05, 0.04, 0.03],
+        range: 2.0,
+    }
+}
+
+/// The dynamic scene with a point light added, at frame 0; then the cube
+/// moved to frame 30's place and the light moved across the box: the
+/// second update's rays match the twin's trace of the moved scene, and
+/// differ from a trace of the unmoved one (so the move was seen).
 pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
-    let (scene, mut volume) = dynamic_volume(backend, 64, 0.97)?;
+    let mut start = builtin::dynamic();
+    start.lights.push(point_light([0.15, 0.4, 0.2]));
+    let (scene, mut volume) = dynamic_volume(backend, start, 64, 0.97)?;
     volume.update(backend).map_err(e)?;
     let maps = volume.read_maps(backend).map_err(e)?;
     let (instances, _) = builtin::dynamic_frame(&scene, 30);
+    let lights = vec![point_light([0.4, 0.35, 0.3])];
     volume.set_instances(backend, &instances).map_err(e)?;
+    volume.set_lights(backend, &lights).map_err(e)?;
     volume.update(backend).map_err(e)?;
     let got = volume.read_maps(backend).map_err(e)?.rays;
     let moved = Scene {
         instances,
+        lights,
         ..scene.clone()
     };
     let params = *volume.params();
@@ -66,11 +81,20 @@ pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Ve
         distance: &maps.distance,
         probes: &[],
     };
-    let shade = ShadeBuffers::from_scene(&scene);
-    let trace = |s: &Scene| twin::trace_all(&SceneBvh::build(s), &shade, &twin_maps);
+    let trace = |s: &Scene| {
+        let shade = ShadeBuffers::from_scene(s);
+        twin::trace_all(&SceneBvh::build(s), &shade, &twin_maps)
+    };
     let rays = trace(&moved);
     let want = twin::ray_buffer(&rays, Encoding::F32);
-    let mut checks = compare_rays("cube moved", &got, &want, &rays, Encoding::F32, 0.5);
+    let mut checks = compare_rays(
+        "cube and point light moved",
+        &got,
+        &want,
+        &rays,
+        Encoding::F32,
+        0.5,
+    );
     let unmoved = twin::ray_buffer(&trace(&scene), Encoding::F32);
     let changed = want.iter().zip(&unmoved).filter(|(a, b)| a != b).count();
     let mut seen = Check::new(
@@ -78,7 +102,7 @@ pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Ve
         Tolerance {
             ulp: 0,
             abs: 0.0,
-            reason: "the cube crosses probe rays",
+            reason: "the cube crosses probe rays; the light moves",
         },
         1,
     );
@@ -99,7 +123,7 @@ pub fn updates_to_dark<B: Backend>(
     restart: bool,
 ) -> Result<(usize, Vec<u32>), String> {
     let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
-    let (scene, mut volume) = dynamic_volume(backend, 128, hysteresis)?;
+    let (scene, mut volume) = dynamic_volume(backend, builtin::dynamic(), 128, hysteresis)?;
     let points: Vec<_> = surface_points(&scene, 64, 5)
         .into_iter()
         .map(|(p, n)| (p, n, n))
