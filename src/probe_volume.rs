@@ -410,7 +410,7 @@ impl<B: Backend> ProbeVolume<B> {
         self.apply_scroll(&mut params);
         params.rotation =
             ray_rotation(self.settings.seed, self.updates).map(|c| [c[0], c[1], c[2], 0.0]);
-        let fresh = self.updates == 0 || std::mem::take(&mut self.restart);
+        let fresh = self.updates == 0 || self.restart;
         params.first_update = u32::from(fresh);
         params.bounce = u32::from(!fresh);
         backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&params))?;
@@ -461,7 +461,11 @@ impl<B: Backend> ProbeVolume<B> {
             },
         ]);
         let times = backend.run(&passes)?;
+        // Only a run that happened moves the volume and uses up a restart.
         self.params = params;
+        self.grid.origin = params.origin;
+        self.pending_scroll = [0; 3];
+        self.restart = false;
         self.updates += 1;
         let time = |i: usize| times.get(i).copied().flatten();
         let probes_ns = (1..=probe_passes).try_fold(0.0, |sum, i| Some(sum + time(i)?));
@@ -474,7 +478,9 @@ impl<B: Backend> ProbeVolume<B> {
     }
 
     /// Irradiance (W/m^2) at surface points (position, unit normal, unit
-    /// direction toward the viewer), read through the gather kernel.
+    /// direction toward the viewer), read through the gather kernel. A
+    /// volume inside cascades (all but the coarsest) returns only its
+    /// weighted share; sample cascades with `Cascades::gather`.
     pub fn gather(
         &self,
         backend: &B,

@@ -127,9 +127,10 @@ impl<B: Backend> ProbeVolume<B> {
         Ok(self.pending_scroll)
     }
 
-    /// Fold the pending scroll into this update's parameters.
-    pub(super) fn apply_scroll(&mut self, params: &mut super::VolumeParams) {
-        let d = std::mem::take(&mut self.pending_scroll);
+    /// Fold the pending scroll into this update's parameters (the volume
+    /// itself changes only once the update has run).
+    pub(super) fn apply_scroll(&self, params: &mut super::VolumeParams) {
+        let d = self.pending_scroll;
         params.scroll_delta = d;
         for (k, cells) in d.iter().enumerate() {
             let c = i64::from(params.counts[k]);
@@ -137,7 +138,6 @@ impl<B: Backend> ProbeVolume<B> {
             params.scroll[k] =
                 (i64::from(params.scroll[k]) + i64::from(*cells)).rem_euclid(c) as u32;
         }
-        self.grid.origin = params.origin;
     }
 
     /// This volume's share among cascades fades to 0 over `band` cells at
