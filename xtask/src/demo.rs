@@ -351,7 +351,7 @@ pub fn run() -> Result<(), String> {
     let dark_after = |n: usize| dynamic.mean_irradiance[59 + n] / lit.max(1e-30);
     println!(
         "dynamic: mean surface irradiance lit {lit:.3} W/m^2; after the light goes off \
-         {:.1}% (1 frame), {:.1}% (5), {:.1}% (30)",
+         (and the volume restarts) {:.1}% (1 frame), {:.1}% (5), {:.1}% (30)",
         100.0 * dark_after(1),
         100.0 * dark_after(5),
         100.0 * dark_after(30)
