@@ -122,7 +122,13 @@ pub fn gltf(data: &[u8]) -> Outcome {
         Ok(i) => i,
         Err(e) => return outcome(0, Some(&e)),
     };
-    match imported.scene.validate() {
+    validated(imported.scene)
+}
+
+/// Validate, and run what trusts a validated scene (bounds, BVH build,
+/// shading buffers) on whatever passes.
+fn validated(scene: ddgi::scene::Scene) -> Outcome {
+    match scene.validate() {
         Ok((scene, _)) => {
             let _ = scene.bounds();
             let _ = SceneBvh::build(&scene);
@@ -144,13 +150,5 @@ pub fn scene_validate(data: &[u8]) -> Outcome {
     // Accessors on unvalidated scenes must not panic either.
     let _ = scene.triangle_count();
     let _ = scene.bounds();
-    match scene.validate() {
-        Ok((scene, _)) => {
-            let _ = scene.bounds();
-            let _ = SceneBvh::build(&scene);
-            let _ = ShadeBuffers::from_scene(&scene);
-            outcome(2, None)
-        }
-        Err(e) => outcome(1, Some(&e)),
-    }
+    validated(scene)
 }
