@@ -87,10 +87,13 @@ fn backend_name(api: wgpu::Backend, path: KernelPath) -> String {
     format!("wgpu-{}-{}", api_name(api), path)
 }
 
+/// No API validation by default (it costs lavapipe milliseconds per call);
+/// `WGPU_VALIDATION=1` turns on the Vulkan validation layer
+/// (tests/validation_layer.rs runs the update under it).
 fn instance(api: wgpu::Backend) -> wgpu::Instance {
     wgpu::Instance::new(wgpu::InstanceDescriptor {
         backends: api.into(),
-        flags: wgpu::InstanceFlags::empty(),
+        flags: wgpu::InstanceFlags::empty().with_env(),
         ..wgpu::InstanceDescriptor::new_without_display_handle()
     })
 }
