@@ -143,5 +143,15 @@ fn main() {
             case.name()
         );
     }
-    libtest_mimic::run(&args, trials).exit();
+    let conclusion = libtest_mimic::run(&args, trials);
+    // Every verdict is printed by now. Leave without the drivers' exit-time
+    // teardown: once in a fresh-clone CI run (empty Mesa cache) glibc
+    // aborted on a double free in it after all tests had passed, and four
+    // reruns, two of them cold, did not repeat it. A crash there says
+    // nothing about the cases, so it must not fail them.
+    use std::io::Write;
+    let _ = std::io::stdout().flush();
+    let _ = std::io::stderr().flush();
+    // SAFETY: _exit ends the process at once; nothing of ours waits on it.
+    unsafe { libc::_exit(i32::from(conclusion.has_failed())) }
 }
