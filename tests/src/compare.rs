@@ -85,6 +85,24 @@ fn flush(x: f32) -> f32 {
     ddgi::reference::float::flush_subnormal(x)
 }
 
+/// A rule with no numeric tolerance, checked over `count` elements: each
+/// item of `failures` describes one element that broke it (none: passed).
+pub fn rule(
+    what: &str,
+    reason: &'static str,
+    count: usize,
+    failures: impl IntoIterator<Item = String>,
+) -> Check {
+    let exact = Tolerance {
+        ulp: 0,
+        abs: 0.0,
+        reason,
+    };
+    let mut check = Check::new(what, exact, count);
+    failures.into_iter().for_each(|f| check.fail(f));
+    check
+}
+
 /// Distance in representable f32 values (0 for +0 vs -0).
 pub fn ulp_distance(a: f32, b: f32) -> u64 {
     fn ordered(x: f32) -> i64 {
@@ -192,6 +210,13 @@ pub fn check_finite(what: &str, got: &[f32]) -> Check {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_rule_fails_on_any_failure_and_on_nothing_checked() {
+        assert!(rule("r", "why", 3, None).passed());
+        assert!(!rule("r", "why", 3, Some("element 1".to_string())).passed());
+        assert!(!rule("r", "why", 0, None).passed());
+    }
 
     #[test]
     fn ulp_distance_crosses_zero_and_counts_steps() {

@@ -3,7 +3,7 @@
 //! converged from scratch at the new place, and cascades blend without a
 //! seam beyond the bound their weights imply.
 
-use crate::compare::{compare_f32, Check, Tolerance};
+use crate::compare::{compare_f32, rule, Check, Tolerance};
 use ddgi::backend::Backend;
 use ddgi::cascades::{CascadeSettings, Cascades};
 use ddgi::probe_volume::{ProbeVolume, VolumeError};
@@ -104,18 +104,12 @@ pub(crate) fn scroll<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), 
         },
         |k| format!("axis {k}"),
     )];
-    let mut close = Check::new(
+    let close = rule(
         &format!("scrolled vs fresh {diff:.4} <= 1.5 x seed noise {noise:.4} + 0.01"),
-        Tolerance {
-            ulp: 0,
-            abs: 0.0,
-            reason: "the noise between two fresh volumes bounds what converging can settle",
-        },
+        "the noise between two fresh volumes bounds what converging can settle",
         points.len(),
+        (diff > 1.5 * noise + 0.01).then(|| format!("relative difference {diff}")),
     );
-    if diff > 1.5 * noise + 0.01 {
-        close.fail(format!("relative difference {diff}"));
-    }
     checks.push(close);
     let bits = s.iter().flatten().map(|v| v.to_bits()).collect();
     Ok((checks, bits))

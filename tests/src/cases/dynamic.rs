@@ -4,7 +4,7 @@
 //! number of updates (ground truth: the box is black without its light).
 
 use super::trace::compare_rays;
-use crate::compare::{Check, Tolerance};
+use crate::compare::{rule, Check};
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::metrics::surface_points;
@@ -97,18 +97,12 @@ pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Ve
     );
     let unmoved = twin::ray_buffer(&trace(&scene), Encoding::F32);
     let changed = want.iter().zip(&unmoved).filter(|(a, b)| a != b).count();
-    let mut seen = Check::new(
+    let seen = rule(
         "the move changes some rays",
-        Tolerance {
-            ulp: 0,
-            abs: 0.0,
-            reason: "the cube crosses probe rays; the light moves",
-        },
+        "the cube crosses probe rays; the light moves",
         1,
+        (changed == 0).then(|| "no ray word differs between the two placements".to_string()),
     );
-    if changed == 0 {
-        seen.fail("no ray word differs between the two placements".into());
-    }
     checks.push(seen);
     Ok((checks, got))
 }
@@ -158,29 +152,17 @@ pub(crate) fn light_off<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>
     // With a restart the box is black at once: no light is left to bounce.
     let (restarted, more) = updates_to_dark(backend, 0.97, 4, true)?;
     bits.extend(more);
-    let mut at_once = Check::new(
+    let at_once = rule(
         &format!("after restart(), below 1% in 1 update at h = 0.97 (took {restarted})"),
-        Tolerance {
-            ulp: 0,
-            abs: 0.0,
-            reason: "a restarted update reads no old maps; the lights are all off",
-        },
+        "a restarted update reads no old maps; the lights are all off",
         1,
+        (restarted != 1).then(|| format!("took {restarted} updates")),
     );
-    if restarted != 1 {
-        at_once.fail(format!("took {restarted} updates"));
-    }
-    let mut c = Check::new(
+    let c = rule(
         &format!("below 1% of lit within {LIGHT_OFF_UPDATES} updates (took {n})"),
-        Tolerance {
-            ulp: 0,
-            abs: 0.0,
-            reason: "truth: 0 without the light; bound: LIGHT_OFF_UPDATES (measured, see there)",
-        },
+        "truth: 0 without the light; bound: LIGHT_OFF_UPDATES (measured, see there)",
         1,
+        (n > LIGHT_OFF_UPDATES).then(|| format!("took {n} updates")),
     );
-    if n > LIGHT_OFF_UPDATES {
-        c.fail(format!("took {n} updates"));
-    }
     Ok((vec![c, at_once], bits))
 }

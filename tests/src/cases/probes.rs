@@ -3,7 +3,7 @@
 //! wall: probes inside it move out, or go inactive.
 
 use super::{f32_bytes, Gpu, Io, Lcg};
-use crate::compare::{compare_f32, Check, Tolerance};
+use crate::compare::{compare_f32, rule, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::probes::{self as twin, PROBE_INACTIVE};
@@ -145,20 +145,6 @@ fn wall_volume<B: Backend>(
     ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())
 }
 
-fn check(what: &str, reason: &'static str, failures: Vec<String>, count: usize) -> Check {
-    let mut c = Check::new(
-        what,
-        Tolerance {
-            ulp: 0,
-            abs: 0.0,
-            reason,
-        },
-        count,
-    );
-    failures.into_iter().for_each(|f| c.fail(f));
-    c
-}
-
 /// After 3 updates with relocation, every probe that stood inside the wall
 /// (|x| < 0.1) stands outside it, and every offset is within 0.45 cell.
 pub(crate) fn leaves_wall<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
@@ -188,17 +174,17 @@ pub(crate) fn leaves_wall<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u3
     let bits = probes.iter().flatten().map(|v| v.to_bits()).collect();
     Ok((
         vec![
-            check(
+            rule(
                 &format!("{in_wall} probes inside the wall end outside it"),
                 "geometry: the wall spans |x| <= 0.1 m",
-                outside,
                 in_wall,
+                outside,
             ),
-            check(
+            rule(
                 "offsets within 0.45 cell",
                 "DESIGN.md section 1",
-                limit,
                 probes.len(),
+                limit,
             ),
         ],
         bits,
@@ -249,23 +235,23 @@ pub(crate) fn inactive_in_wall<B: Backend>(backend: &B) -> Result<(Vec<Check>, V
     }
     Ok((
         vec![
-            check(
+            rule(
                 &format!("{walls} probes inside the wall inactive"),
                 "every fixed ray hits a backface there",
-                wall,
                 walls,
+                wall,
             ),
-            check(
+            rule(
                 &format!("{floors} probes within a cell of the floor active"),
                 "the floor lies inside the cells they shade",
-                floor,
                 floors,
+                floor,
             ),
-            check(
+            rule(
                 &format!("{inactive} inactive probes trace only the fixed rays"),
                 "trace.wgsl returns early for their other rays",
-                kept,
                 inactive,
+                kept,
             ),
         ],
         after,
