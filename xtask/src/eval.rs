@@ -43,7 +43,7 @@ use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
 use ddgi::reference::probes::PROBE_INACTIVE;
 use ddgi::reference::shade::direct_irradiance;
-use ddgi::scene::{builtin, Scene, Sky};
+use ddgi::scene::{Scene, Sky};
 use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use ddgi_conformance::{OnBackend, Target};
@@ -267,15 +267,6 @@ impl OnBackend for Eval<'_> {
     }
 }
 
-/// The wall thickness of a `two_rooms` or `two_rooms:T` scene name.
-fn two_rooms_wall(scene: &str) -> Option<f32> {
-    match scene.split_once(':') {
-        None if scene == "two_rooms" => Some(builtin::TWO_ROOMS_WALL),
-        Some(("two_rooms", t)) => t.parse().ok(),
-        _ => None,
-    }
-}
-
 pub fn run(args: &[&str]) -> Result<(), String> {
     let o = parse(args)?;
     let (mut scene, warnings) = crate::scene::resolve(&o.scene)?;
@@ -284,7 +275,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
     if let Some(l) = o.sky {
         scene.sky = Sky::Uniform(l);
-    } else if builtin::by_name(o.scene.split(':').next().unwrap_or_default()).is_none() {
+    } else if !crate::scene::is_builtin(&o.scene) {
         scene.sky = Sky::BLACK;
     }
     let (scene, _) = scene.validate().map_err(|e| format!("{}: {e}", o.scene))?;
@@ -329,7 +320,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     let probes = o.backend.open(job).map_err(|e| e.to_string())??;
     let direct = direct_at(&scene, &points);
     let irradiance = shaded(&probes, &direct);
-    if let Some(wall) = two_rooms_wall(&o.scene) {
+    if let Some(Ok(wall)) = crate::scene::two_rooms_wall(&o.scene) {
         let h = 0.5 * wall;
         // A room's own surfaces count: 1 mm of slack around each room.
         let inside = |p: &[f32; 3], lo: [f32; 3], hi: [f32; 3]| {

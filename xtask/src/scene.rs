@@ -24,16 +24,31 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
 }
 
+/// The wall thickness a `two_rooms` or `two_rooms:T` name asks for; None
+/// for any other name.
+pub fn two_rooms_wall(target: &str) -> Option<Result<f32, String>> {
+    match target.split_once(':') {
+        None if target == "two_rooms" => Some(Ok(builtin::TWO_ROOMS_WALL)),
+        Some(("two_rooms", t)) => Some(
+            t.parse()
+                .map_err(|_| format!("`{target}`: bad wall thickness")),
+        ),
+        _ => None,
+    }
+}
+
+/// Whether `target` names a built-in scene (`two_rooms:T` included).
+pub fn is_builtin(target: &str) -> bool {
+    builtin::by_name(target).is_some() || two_rooms_wall(target).is_some()
+}
+
 /// A built-in scene by name, else a glTF file by path.
 pub fn resolve(target: &str) -> Result<(Scene, Vec<String>), String> {
+    if let Some(wall) = two_rooms_wall(target) {
+        return Ok((builtin::two_rooms(wall?), Vec::new()));
+    }
     if let Some(scene) = builtin::by_name(target) {
         return Ok((scene, Vec::new()));
-    }
-    if let Some(t) = target.strip_prefix("two_rooms:") {
-        let wall: f32 = t
-            .parse()
-            .map_err(|_| format!("`{target}`: bad wall thickness"))?;
-        return Ok((builtin::two_rooms(wall), Vec::new()));
     }
     let path = Path::new(target);
     let is_gltf = matches!(
