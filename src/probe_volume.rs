@@ -16,6 +16,7 @@ mod dynamic;
 mod gather;
 mod render;
 mod validate;
+pub use dynamic::ProbeCensus;
 pub(crate) use gather::{gather_buffers, read_gathered};
 pub use render::Image;
 use validate::validate;

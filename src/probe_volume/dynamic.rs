@@ -4,11 +4,36 @@
 
 use super::{ProbeVolume, VolumeError};
 use crate::backend::Backend;
+use crate::reference::probes::PROBE_INACTIVE;
 use crate::scene::{
     validate_instances, validate_lights, validate_materials, Instance, Light, Material, Scene,
     MAX_COORDINATE,
 };
 use crate::shade::ShadeBuffers;
+
+/// What the probes are doing: how many there are, how many are active
+/// (not classified inactive), how many relocation has moved.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ProbeCensus {
+    pub probes: usize,
+    pub active: usize,
+    pub relocated: usize,
+}
+
+impl ProbeCensus {
+    /// Over probe data as [`ProbeVolume::read_probes`] returns it.
+    pub fn of(probes: &[[f32; 4]]) -> Self {
+        Self {
+            probes: probes.len(),
+            active: probes.iter().filter(|d| d[3] != PROBE_INACTIVE).count(),
+            relocated: probes.iter().filter(|d| d[..3] != [0.0; 3]).count(),
+        }
+    }
+
+    pub fn active_fraction(&self) -> f64 {
+        self.active as f64 / self.probes.max(1) as f64
+    }
+}
 
 fn same_count(what: &'static str, built: usize, given: usize) -> Result<(), VolumeError> {
     if built == given {
@@ -146,6 +171,11 @@ impl<B: Backend> ProbeVolume<B> {
         self.params.cascade_band = band;
         backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&self.params))?;
         Ok(())
+    }
+
+    /// Counts over [`ProbeVolume::read_probes`].
+    pub fn probe_census(&self, backend: &B) -> Result<ProbeCensus, VolumeError> {
+        Ok(ProbeCensus::of(&self.read_probes(backend)?))
     }
 
     /// Every probe's relocation offset (xyz, metres) and state (w: 0

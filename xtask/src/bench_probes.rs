@@ -9,7 +9,6 @@
 use crate::bench_kernels::spread;
 use ddgi::backend::Backend;
 use ddgi::probe_volume::ProbeVolume;
-use ddgi::reference::probes::PROBE_INACTIVE;
 use ddgi::scene::{builtin, Scene};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use ddgi_conformance::{OnBackend, Target};
@@ -50,10 +49,9 @@ fn trace_ms<B: Backend>(
         let t = v.update(backend).map_err(e)?;
         samples.push(t.trace_ns.ok_or("no timestamps")? * 1e-6);
     }
-    let probes = v.read_probes(backend).map_err(e)?;
-    let active = probes.iter().filter(|d| d[3] != PROBE_INACTIVE).count();
+    let census = v.probe_census(backend).map_err(e)?;
     let median = spread(samples).map_or(f64::NAN, |s| s.median);
-    Ok((median, active as f64 / probes.len() as f64))
+    Ok((median, census.active_fraction()))
 }
 
 impl OnBackend for Run<'_> {

@@ -55,7 +55,9 @@ impl OnBackend for Dynamic<'_> {
         for frame in 0..DYNAMIC_PERIOD {
             let (instances, materials) = builtin::dynamic_frame(&scene, frame);
             volume.set_instances(backend, &instances).map_err(err)?;
-            volume.set_materials(backend, &materials).map_err(err)?;
+            if materials != volume.scene().materials {
+                volume.set_materials(backend, &materials).map_err(err)?;
+            }
             if frame == DYNAMIC_DARK.start {
                 // The light goes off: without this the old maps keep
                 // re-lighting the box for tens of frames (ProbeVolume::restart).
@@ -86,14 +88,12 @@ impl OnBackend for Dynamic<'_> {
         }
         let strip: Vec<&Picture> = pictures.iter().collect();
         write_png(&self.out.join("dynamic-strip.png"), &side_by_side(&strip))?;
-        let probes_now = volume.read_probes(backend).map_err(err)?;
-        let active = probes_now.iter().filter(|d| d[3] != 1.0).count();
-        let moved = probes_now.iter().filter(|d| d[..3] != [0.0; 3]).count();
+        let c = volume.probe_census(backend).map_err(err)?;
         shots.push(Shot {
             file: "dynamic-strip.png".into(),
             caption: format!(
-                "frames {SHOTS:?} side by side; {active} of {} probes active, {moved} relocated",
-                probes_now.len()
+                "frames {SHOTS:?} side by side; {} of {} probes active, {} relocated",
+                c.active, c.probes, c.relocated
             ),
             relative_rmse: None,
             leak_ratio: None,

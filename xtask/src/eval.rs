@@ -41,7 +41,6 @@ use ddgi::cascades::{CascadeSettings, Cascades};
 use ddgi::metrics::{free_points, leak_ratio, relative_rmse, surface_points};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
-use ddgi::reference::probes::PROBE_INACTIVE;
 use ddgi::reference::shade::direct_irradiance;
 use ddgi::scene::{Scene, Sky};
 use ddgi::shade::ShadeBuffers;
@@ -251,13 +250,13 @@ impl OnBackend for Eval<'_> {
             );
         }
         if self.settings.relocation || self.settings.classification {
-            let probes = volume.read_probes(backend).map_err(e)?;
-            let active = probes.iter().filter(|d| d[3] != PROBE_INACTIVE).count();
-            let moved = probes.iter().filter(|d| d[..3] != [0.0; 3]).count();
+            let c = volume.probe_census(backend).map_err(e)?;
             eprintln!(
-                "probes: {active} of {} active ({:.1}%), {moved} relocated",
-                probes.len(),
-                100.0 * active as f64 / probes.len() as f64
+                "probes: {} of {} active ({:.1}%), {} relocated",
+                c.active,
+                c.probes,
+                100.0 * c.active_fraction(),
+                c.relocated
             );
         }
         if let Some(ns) = last.trace_ns {
