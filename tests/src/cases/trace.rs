@@ -209,15 +209,16 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
             // the maps the twin blended from the first, and a third over
             // relocated, inactive and wrapped probes.
             for step in 0..3 {
-                let bounce = step > 0;
-                if bounce && !(lit && encoding == Encoding::F32) {
+                // Steps past the first run on the lit box in F32 only.
+                let first = step == 0;
+                if !(first || (lit && encoding == Encoding::F32)) {
                     continue;
                 }
                 // The relocated step shades direct light only: its bounce
                 // term, the sampling function over relocated probes, is the
                 // gather case's (where Chebyshev's p^3 has its own bound).
                 params.bounce = u32::from(step == 1);
-                params.first_update = u32::from(!bounce);
+                params.first_update = u32::from(first);
                 let probes = if step == 2 {
                     probe_states(&mut params)
                 } else {
