@@ -23,6 +23,10 @@ use validate::validate;
 
 /// Largest tile interior: blend's workgroup arrays hold 16 x 16 texels.
 pub const MAX_RES: u32 = 14;
+/// Smallest tile interior: at 1 and 2 every texel centre lies on the
+/// octahedral map's equator (or is the one +z texel), so normals up and
+/// down read the same value.
+pub const MIN_RES: u32 = 3;
 /// Rays per probe at most: spherical Fibonacci stays exact to 2^22, and a
 /// probe's rays should fit a frame.
 pub const MAX_RAYS: u32 = 1 << 16;
@@ -55,7 +59,7 @@ pub enum VolumeError {
         height: u64,
         words: u64,
     },
-    #[error("{what} resolution {value}: must be in 1..={MAX_RES}")]
+    #[error("{what} resolution {value}: must be in {MIN_RES}..={MAX_RES}")]
     Resolution { what: &'static str, value: u32 },
     #[error("distance encoding {0:?}: only F32 and F16 keep the moments' range")]
     DistanceEncoding(Encoding),
@@ -64,6 +68,16 @@ pub enum VolumeError {
         what: &'static str,
         value: f32,
         rule: &'static str,
+    },
+    /// A setting whose bound comes from the grid or from another setting.
+    #[error("{what} = {value}: must be {relation} {bound} = {limit} ({why})")]
+    SettingBound {
+        what: &'static str,
+        value: f32,
+        relation: &'static str,
+        bound: &'static str,
+        limit: f32,
+        why: &'static str,
     },
     #[error("{what} needs {bytes} bytes: {source}")]
     TooLarge {

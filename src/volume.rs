@@ -59,33 +59,63 @@ pub enum Bias {
     NormalView { normal: f32, view: f32 },
 }
 
+/// Largest accepted hysteresis: at 1 - h near f32's epsilon an update
+/// rounds away (at 1 - 2^-23 a texel stops up to half short of its value);
+/// at 0.9999 the rounding stalls it by under 0.1%.
+pub const MAX_HYSTERESIS: f32 = 0.9999;
+
 /// What a user chooses for a volume (DESIGN.md section 1 defaults).
+///
+/// `ProbeVolume::new` refuses, with the setting, its value and the rule,
+/// any value or combination below that would not converge to the right
+/// answer: each field says its rule. "The cell diagonal" is the grid's
+/// [`ProbeGrid::cell_diagonal`], the farthest a shaded point lies from the
+/// probes of its cell.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct VolumeSettings {
+    /// 1..=MAX_RAYS (probe_volume), and more than `fixed_rays`.
     pub rays_per_probe: u32,
     /// The first rays of each probe: an unrotated set that relocation and
-    /// classification read.
+    /// classification read. Fewer than `rays_per_probe`: the fixed rays
+    /// see the same directions every update (they are blended too), so
+    /// with no rotated ray the probes never average over the sphere. At
+    /// least 1 with relocation or classification.
     pub fixed_rays: u32,
     /// How far probe rays trace (misses report this distance); None:
     /// unbounded (1e30 m), so every probe that can see the sky does.
+    /// Finite, and at least the cell diagonal: a miss reads as sky, so a
+    /// shorter ray lets the sky into the cells a probe shades.
     pub max_distance: Option<f32>,
     /// Hit distances are clamped to this in the distance maps, so far
     /// surfaces do not swamp the variance; None: 1.5 x the cell diagonal.
+    /// With visibility: at least the cell diagonal (a visible point beyond
+    /// the clamp reads as occluded) and, with F16 distance maps, at most
+    /// sqrt(F16_MAX) ~ 256 m (the maps store its square).
     pub distance_clamp: Option<f32>,
     pub ray_encoding: Encoding,
+    /// MIN_RES..=MAX_RES (probe_volume): below 3 every texel centre lies on
+    /// the octahedral equator, so up and down normals read the same.
     pub irradiance_res: u32,
+    /// As `irradiance_res`.
     pub distance_res: u32,
     pub irradiance_encoding: Encoding,
     /// F32 or F16 only: the moments need their sign and range.
     pub distance_encoding: Encoding,
+    /// In [0, MAX_HYSTERESIS].
     pub hysteresis: f32,
-    /// Irradiance is blended as E^(1 / gamma).
+    /// Irradiance is blended as E^(1 / gamma). Finite and > 0.
     pub gamma: f32,
+    /// Finite and > 0.
     pub distance_exponent: f32,
     /// Backface hits store -backface_scale * t (the reference SDK: 0.2).
+    /// Finite and > 0.
     pub backface_scale: f32,
+    /// Self-shadow k in [0, 4/3]; normal and view biases finite, >= 0 and
+    /// together at most the smallest spacing: either way the point moves
+    /// at most one cell, past which it reads another cell's probes.
     pub bias: Bias,
-    /// Relative perceptual change above which hysteresis halves.
+    /// Relative perceptual change above which hysteresis halves. >= 0 (not
+    /// NaN); +inf turns the halving off.
     pub adaptive_threshold: f32,
     /// Seeds the per-update ray rotation.
     pub seed: u64,
@@ -105,10 +135,12 @@ pub struct VolumeSettings {
     /// they trace only the fixed rays and are neither blended nor sampled.
     pub classification: bool,
     /// A probe whose fixed rays hit more backfaces than this fraction is
-    /// inside geometry (relocation and classification).
+    /// inside geometry (relocation and classification). In [0, 1].
     pub backface_threshold: f32,
     /// Relocation keeps probes this far from front faces; None: 0.2 x the
-    /// smallest spacing.
+    /// smallest spacing. Finite, >= 0 and, with relocation, at most 0.45 x
+    /// the smallest spacing: relocation moves a probe at most that far per
+    /// axis, so a larger distance is never reached.
     pub min_frontface_distance: Option<f32>,
 }
 

@@ -3,6 +3,7 @@
 //! volume_errors test goes through `new` itself.
 use super::validate::validate;
 use super::*;
+use crate::volume::Bias;
 
 fn grid(counts: [u32; 3]) -> ProbeGrid {
     ProbeGrid {
@@ -195,4 +196,280 @@ fn non_finite_settings_carry_the_value() {
         validate(&grid([2; 3]), &s),
         Err(VolumeError::Setting { what: "hysteresis", value, .. }) if value.is_nan()
     ));
+}
+
+/// The setting a bound refused, its relation and its limit; None if the
+/// settings passed (anything else fails the test).
+fn bound_refused(grid: ProbeGrid, s: VolumeSettings) -> Option<(&'static str, &'static str, f32)> {
+    match validate(&grid, &s) {
+        Ok(()) => None,
+        Err(VolumeError::SettingBound {
+            what,
+            relation,
+            limit,
+            ..
+        }) => Some((what, relation, limit)),
+        Err(other) => panic!("expected SettingBound, got {other:?}"),
+    }
+}
+
+#[test]
+fn every_ray_fixed_is_refused_one_rotated_ray_is_not() {
+    let ok = VolumeSettings::default();
+    for (rays, fixed) in [(32, 32), (16, 32), (1, 1)] {
+        let s = VolumeSettings {
+            rays_per_probe: rays,
+            fixed_rays: fixed,
+            ..ok
+        };
+        assert_eq!(
+            bound_refused(grid([2; 3]), s),
+            Some(("fixed rays", "<", rays as f32)),
+            "{rays} rays, {fixed} fixed"
+        );
+    }
+    let e = validate(
+        &grid([2; 3]),
+        &VolumeSettings {
+            rays_per_probe: 32,
+            ..ok
+        },
+    )
+    .unwrap_err();
+    assert!(
+        e.to_string()
+            .starts_with("fixed rays = 32: must be < rays per probe = 32 (with no rotated ray"),
+        "{e}"
+    );
+    for (rays, fixed) in [(33, 32), (1, 0)] {
+        let s = VolumeSettings {
+            rays_per_probe: rays,
+            fixed_rays: fixed,
+            ..ok
+        };
+        assert_eq!(bound_refused(grid([2; 3]), s), None);
+    }
+}
+
+#[test]
+fn distances_shorter_than_a_cell_are_refused() {
+    // Spacing 0.1 on every axis: the cell diagonal is 0.1 sqrt 3.
+    let g = grid([2; 3]);
+    let diagonal = g.cell_diagonal();
+    let ok = VolumeSettings::default();
+    let short = VolumeSettings {
+        max_distance: Some(0.1),
+        ..ok
+    };
+    assert_eq!(
+        bound_refused(g, short),
+        Some(("max distance", ">=", diagonal))
+    );
+    let clamp = VolumeSettings {
+        distance_clamp: Some(0.1),
+        ..ok
+    };
+    assert_eq!(
+        bound_refused(g, clamp),
+        Some(("distance clamp", ">=", diagonal))
+    );
+    // Without visibility the distance maps are not read: the clamp is free.
+    let classic = VolumeSettings {
+        visibility: false,
+        ..clamp
+    };
+    assert_eq!(bound_refused(g, classic), None);
+    let reach = VolumeSettings {
+        max_distance: Some(diagonal),
+        distance_clamp: Some(diagonal),
+        ..ok
+    };
+    assert_eq!(bound_refused(g, reach), None);
+}
+
+#[test]
+fn f16_distance_maps_refuse_a_clamp_whose_square_overflows() {
+    let ok = VolumeSettings::default();
+    let f16 = VolumeSettings {
+        distance_encoding: Encoding::F16,
+        distance_clamp: Some(300.0),
+        ..ok
+    };
+    let limit = 65504f32.sqrt();
+    assert_eq!(
+        bound_refused(grid([2; 3]), f16),
+        Some(("distance clamp", "<=", limit))
+    );
+    let f32_maps = VolumeSettings {
+        distance_encoding: Encoding::F32,
+        ..f16
+    };
+    assert_eq!(bound_refused(grid([2; 3]), f32_maps), None);
+    // The default clamp, 1.5 cell diagonals, counts too: 200 m cells.
+    let wide = ProbeGrid {
+        spacing: [200.0; 3],
+        ..grid([2; 3])
+    };
+    let default_clamp = VolumeSettings {
+        distance_clamp: None,
+        ..f16
+    };
+    assert_eq!(
+        bound_refused(wide, default_clamp),
+        Some(("distance clamp", "<=", limit))
+    );
+}
+
+#[test]
+fn a_frontface_distance_relocation_cannot_reach_is_refused() {
+    let ok = VolumeSettings {
+        relocation: true,
+        ..Default::default()
+    };
+    let far = VolumeSettings {
+        min_frontface_distance: Some(0.05),
+        ..ok
+    };
+    // Relocation moves a probe at most 0.45 x 0.1 m per axis.
+    assert_eq!(
+        bound_refused(grid([2; 3]), far),
+        Some(("min frontface distance", "<=", 0.45 * 0.1))
+    );
+    let near = VolumeSettings {
+        min_frontface_distance: Some(0.04),
+        ..ok
+    };
+    assert_eq!(bound_refused(grid([2; 3]), near), None);
+    let off = VolumeSettings {
+        relocation: false,
+        ..far
+    };
+    assert_eq!(bound_refused(grid([2; 3]), off), None);
+}
+
+#[test]
+fn biases_that_leave_the_cell_or_are_not_numbers_are_refused() {
+    let ok = VolumeSettings::default();
+    let with = |bias| VolumeSettings { bias, ..ok };
+    let wide = with(Bias::NormalView {
+        normal: 0.06,
+        view: 0.05,
+    });
+    assert_eq!(
+        bound_refused(grid([2; 3]), wide),
+        Some(("normal + view bias", "<=", 0.1))
+    );
+    let one_cell = with(Bias::NormalView {
+        normal: 0.05,
+        view: 0.05,
+    });
+    assert!(validate(&grid([2; 3]), &one_cell).is_ok());
+    let plain = |s: VolumeSettings| match validate(&grid([2; 3]), &s) {
+        Err(VolumeError::Setting { what, .. }) => Some(what),
+        Ok(()) => None,
+        Err(other) => panic!("expected Setting, got {other:?}"),
+    };
+    for (bias, what) in [
+        (
+            Bias::NormalView {
+                normal: -0.01,
+                view: 0.0,
+            },
+            "normal bias",
+        ),
+        (
+            Bias::NormalView {
+                normal: 0.0,
+                view: f32::NAN,
+            },
+            "view bias",
+        ),
+        (Bias::SelfShadow { k: -0.1 }, "self-shadow bias k"),
+        (Bias::SelfShadow { k: 1.5 }, "self-shadow bias k"),
+        (Bias::SelfShadow { k: f32::NAN }, "self-shadow bias k"),
+    ] {
+        assert_eq!(plain(with(bias)), Some(what), "{bias:?}");
+    }
+    assert_eq!(plain(with(Bias::SelfShadow { k: 4.0 / 3.0 })), None);
+    assert_eq!(plain(with(Bias::SelfShadow { k: 0.0 })), None);
+}
+
+#[test]
+fn hysteresis_near_one_and_a_nan_adaptive_threshold_are_refused() {
+    let ok = VolumeSettings::default();
+    let what = |s: VolumeSettings| match validate(&grid([2; 3]), &s) {
+        Err(VolumeError::Setting { what, rule, .. }) => Some((what, rule)),
+        Ok(()) => None,
+        Err(other) => panic!("expected Setting, got {other:?}"),
+    };
+    for h in [0.99995, 1.0 - f32::EPSILON, 1.0] {
+        let s = VolumeSettings {
+            hysteresis: h,
+            ..ok
+        };
+        let (name, rule) = what(s).unwrap_or_else(|| panic!("{h} accepted"));
+        assert_eq!(name, "hysteresis");
+        assert!(rule.starts_with("must be in [0, 0.9999]"), "{rule}");
+    }
+    for h in [0.0, 0.9999] {
+        assert_eq!(
+            what(VolumeSettings {
+                hysteresis: h,
+                ..ok
+            }),
+            None,
+            "{h}"
+        );
+    }
+    for t in [f32::NAN, -0.5] {
+        let s = VolumeSettings {
+            adaptive_threshold: t,
+            ..ok
+        };
+        assert_eq!(what(s).map(|w| w.0), Some("adaptive threshold"), "{t}");
+    }
+    let off = VolumeSettings {
+        adaptive_threshold: f32::INFINITY,
+        ..ok
+    };
+    assert_eq!(what(off), None);
+}
+
+#[test]
+fn resolutions_below_three_are_refused() {
+    let ok = VolumeSettings::default();
+    for res in [1, 2] {
+        for (what, s) in [
+            (
+                "irradiance",
+                VolumeSettings {
+                    irradiance_res: res,
+                    ..ok
+                },
+            ),
+            (
+                "distance",
+                VolumeSettings {
+                    distance_res: res,
+                    ..ok
+                },
+            ),
+        ] {
+            let e = validate(&grid([2; 3]), &s).unwrap_err();
+            assert!(
+                matches!(e, VolumeError::Resolution { what: w, value } if w == what && value == res),
+                "{e:?}"
+            );
+            assert_eq!(
+                e.to_string(),
+                format!("{what} resolution {res}: must be in 3..=14")
+            );
+        }
+    }
+    let three = VolumeSettings {
+        irradiance_res: 3,
+        distance_res: 3,
+        ..ok
+    };
+    assert!(validate(&grid([2; 3]), &three).is_ok());
 }

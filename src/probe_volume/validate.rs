@@ -1,11 +1,12 @@
 //! What `ProbeVolume::new` refuses before it touches the backend: counts,
-//! spacing, rays, resolutions, encodings, settings, and sizes that would
-//! overflow an index.
+//! spacing, rays, resolutions, encodings, settings, sizes that would
+//! overflow an index, and combinations that would converge, without an
+//! error, to a wrong answer (the rules are on `VolumeSettings`' fields).
 
-use super::{VolumeError, MAX_RAYS, MAX_RES};
-use crate::reference::encode::Encoding;
+use super::{VolumeError, MAX_RAYS, MAX_RES, MIN_RES};
+use crate::reference::encode::{Encoding, F16_MAX};
 use crate::scene::MAX_COORDINATE;
-use crate::volume::{distance_words, ProbeGrid, VolumeSettings};
+use crate::volume::{distance_words, Bias, ProbeGrid, VolumeSettings, MAX_HYSTERESIS};
 
 pub(super) fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
     if grid.counts.contains(&0) {
@@ -44,7 +45,7 @@ pub(super) fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), Volum
         ("irradiance", s.irradiance_res),
         ("distance", s.distance_res),
     ] {
-        if value == 0 || value > MAX_RES {
+        if !(MIN_RES..=MAX_RES).contains(&value) {
             return Err(VolumeError::Resolution { what, value });
         }
     }
@@ -76,31 +77,42 @@ pub(super) fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), Volum
     if !matches!(s.distance_encoding, Encoding::F32 | Encoding::F16) {
         return Err(VolumeError::DistanceEncoding(s.distance_encoding));
     }
+    for (what, value, ok, rule) in plain_checks(s) {
+        if !ok {
+            return Err(VolumeError::Setting { what, value, rule });
+        }
+    }
+    bounds(grid, s)
+}
+
+/// Each setting on its own: (name, value, accepted, rule).
+fn plain_checks(s: &VolumeSettings) -> Vec<(&'static str, f32, bool, &'static str)> {
     let positive = |d: Option<f32>| d.is_none_or(|d| d.is_finite() && d > 0.0);
+    let finite_positive = |v: f32| v.is_finite() && v > 0.0;
     let probe_kernels = s.relocation || s.classification;
-    let checks: [(&'static str, f32, bool, &'static str); 9] = [
+    let mut checks = vec![
         (
             "hysteresis",
             s.hysteresis,
-            (0.0..1.0).contains(&s.hysteresis),
-            "must be in [0, 1)",
+            (0.0..=MAX_HYSTERESIS).contains(&s.hysteresis),
+            "must be in [0, 0.9999]: closer to 1, f32 rounding freezes texels short of their value",
         ),
         (
             "gamma",
             s.gamma,
-            s.gamma.is_finite() && s.gamma > 0.0,
+            finite_positive(s.gamma),
             "must be finite and > 0",
         ),
         (
             "distance exponent",
             s.distance_exponent,
-            s.distance_exponent.is_finite() && s.distance_exponent > 0.0,
+            finite_positive(s.distance_exponent),
             "must be finite and > 0",
         ),
         (
             "backface scale",
             s.backface_scale,
-            s.backface_scale.is_finite() && s.backface_scale > 0.0,
+            finite_positive(s.backface_scale),
             "must be finite and > 0",
         ),
         (
@@ -134,10 +146,132 @@ pub(super) fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), Volum
             !probe_kernels || s.fixed_rays >= 1,
             "relocation and classification read the fixed rays: at least 1",
         ),
+        (
+            "adaptive threshold",
+            s.adaptive_threshold,
+            s.adaptive_threshold >= 0.0,
+            "must be >= 0 (+inf turns the adaptive step off; NaN is no threshold)",
+        ),
     ];
-    for (what, value, ok, rule) in checks {
+    match s.bias {
+        Bias::SelfShadow { k } => checks.push((
+            "self-shadow bias k",
+            k,
+            (0.0..=MAX_SELF_SHADOW_K).contains(&k),
+            "must be in [0, 4/3]: the offset, up to 0.75 k x the smallest spacing, \
+             stays within one cell",
+        )),
+        Bias::NormalView { normal, view } => {
+            for (what, v) in [("normal bias", normal), ("view bias", view)] {
+                checks.push((
+                    what,
+                    v,
+                    v.is_finite() && v >= 0.0,
+                    "must be finite and >= 0",
+                ));
+            }
+        }
+    }
+    checks
+}
+
+/// Relocation moves a probe at most this fraction of a cell per axis
+/// (kernels/probes.wgsl `relocate`).
+const RELOCATION_REACH: f32 = 0.45;
+
+/// The self-shadow bias moves a point by at most 0.75 k x the smallest
+/// spacing: 4/3 is one cell.
+const MAX_SELF_SHADOW_K: f32 = 4.0 / 3.0;
+
+/// Settings bounded by the grid or by another setting.
+fn bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
+    let diagonal = grid.cell_diagonal();
+    let min_spacing = grid.spacing.iter().copied().fold(f32::INFINITY, f32::min);
+    // The clamp the kernels use (VolumeParams::new's default included).
+    let clamp = s.distance_clamp.unwrap_or(1.5 * diagonal);
+    let f16_clamp = F16_MAX.sqrt();
+    let bias_offset = match s.bias {
+        Bias::SelfShadow { .. } => 0.0,
+        Bias::NormalView { normal, view } => normal + view,
+    };
+    let rules: [(
+        bool,
+        &'static str,
+        f32,
+        &'static str,
+        &'static str,
+        f32,
+        &'static str,
+    ); 6] = [
+        (
+            s.fixed_rays < s.rays_per_probe,
+            "fixed rays",
+            s.fixed_rays as f32,
+            "<",
+            "rays per probe",
+            s.rays_per_probe as f32,
+            "with no rotated ray every update traces the same directions, \
+             so the probes never average over the sphere",
+        ),
+        (
+            s.max_distance.is_none_or(|d| d >= diagonal),
+            "max distance",
+            s.max_distance.unwrap_or(0.0),
+            ">=",
+            "the cell diagonal",
+            diagonal,
+            "points a probe shades lie up to a cell diagonal away, \
+             and rays that stop short read as sky",
+        ),
+        (
+            !s.visibility || clamp >= diagonal,
+            "distance clamp",
+            clamp,
+            ">=",
+            "the cell diagonal",
+            diagonal,
+            "visible points farther than the clamp read as occluded",
+        ),
+        (
+            !s.visibility || s.distance_encoding != Encoding::F16 || clamp <= f16_clamp,
+            "distance clamp",
+            clamp,
+            "<=",
+            "sqrt(f16 max)",
+            f16_clamp,
+            "F16 distance maps store the clamped distance squared, which overflows past it",
+        ),
+        (
+            !s.relocation
+                || s.min_frontface_distance
+                    .is_none_or(|d| d <= RELOCATION_REACH * min_spacing),
+            "min frontface distance",
+            s.min_frontface_distance.unwrap_or(0.0),
+            "<=",
+            "0.45 x the smallest spacing",
+            RELOCATION_REACH * min_spacing,
+            "relocation moves a probe at most that far, so a larger distance is never reached",
+        ),
+        (
+            bias_offset <= min_spacing,
+            "normal + view bias",
+            bias_offset,
+            "<=",
+            "the smallest spacing",
+            min_spacing,
+            "a larger offset moves the point past the probes of its own cell",
+        ),
+    ];
+    for (ok, what, value, relation, bound, limit, why) in rules {
         if !ok {
-            return Err(VolumeError::Setting { what, value, rule });
+            return Err(VolumeError::SettingBound {
+                what,
+                value,
+                relation,
+                bound,
+                limit,
+                why,
+            });
         }
     }
     Ok(())

@@ -10,8 +10,10 @@ use ddgi_ash::{AshBackend, AshOptions};
 fn bad_scene_changes_and_scroll_targets_are_refused() {
     let backend = AshBackend::new(&AshOptions::default()).expect("lavapipe");
     let (scene, _) = builtin::dynamic().validate().unwrap();
+    // 32 rays, 16 of them fixed: a volume needs rotated rays.
     let settings = VolumeSettings {
         rays_per_probe: 32,
+        fixed_rays: 16,
         relocation: true,
         classification: true,
         ..Default::default()
