@@ -100,7 +100,7 @@ fn non_negative3(v: [f32; 3]) -> bool {
     finite3(v) && v.iter().all(|c| *c >= 0.0)
 }
 
-fn zero_area(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> bool {
+pub(crate) fn zero_area(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> bool {
     // In f64, so that only truly collinear (or repeated) vertices count.
     let d = |p: [f32; 3], q: [f32; 3]| [0, 1, 2].map(|k| f64::from(p[k]) - f64::from(q[k]));
     let (u, v) = (d(b, a), d(c, a));

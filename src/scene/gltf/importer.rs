@@ -1,8 +1,9 @@
 //! Walks a validated glTF document into the scene model.
 
 use super::super::{Affine, Instance, Light, Material, Mesh};
-use super::texture::linear_mean;
+use super::resources::{BudgetKind, Resources, UriRule};
 use super::*;
+use crate::scene::validate::zero_area;
 use glam::{Mat3, Mat4, Vec3};
 use gltf::accessor::{DataType, Dimensions};
 use gltf::mesh::{Mode, Semantic};
@@ -10,14 +11,18 @@ use std::collections::{HashMap, HashSet};
 
 pub(super) struct Importer<'a> {
     pub(super) doc: &'a gltf::Document,
-    pub(super) buffers: Vec<gltf::buffer::Data>,
-    pub(super) base: Option<&'a Path>,
+    pub(super) buffers: Vec<Rc<Vec<u8>>>,
+    pub(super) resources: Resources,
     pub(super) scene: Scene,
     pub(super) warnings: Vec<String>,
     /// glTF mesh -> scene mesh; None for a mesh with no triangles.
     pub(super) meshes: HashMap<usize, Option<u32>>,
-    /// glTF image -> linear mean colour (white when it cannot be decoded).
-    pub(super) image_means: HashMap<usize, [f32; 3]>,
+    /// Decoded accessors, each decoded once however many primitives use it.
+    pub(super) positions: HashMap<usize, Rc<Vec<[f32; 3]>>>,
+    pub(super) indices: HashMap<usize, Rc<Vec<u32>>>,
+    /// An image's source (its uri, or `view N`) -> linear mean colour,
+    /// white when it cannot be decoded: each source decoded once.
+    pub(super) image_means: HashMap<String, [f32; 3]>,
     pub(super) default_material: Option<u32>,
     /// Materials with metallicFactor > 0 (glTF's default is 1).
     pub(super) metallic: usize,
@@ -25,20 +30,21 @@ pub(super) struct Importer<'a> {
 
 impl Importer<'_> {
     /// glTF material i becomes scene material i.
-    pub(super) fn materials(&mut self) {
+    pub(super) fn materials(&mut self) -> Result<(), GltfError> {
         for m in self.doc.materials() {
-            let material = self.material(&m);
+            let material = self.material(&m)?;
             self.scene.materials.push(material);
         }
+        Ok(())
     }
 
-    pub(super) fn material(&mut self, m: &gltf::Material) -> Material {
+    pub(super) fn material(&mut self, m: &gltf::Material) -> Result<Material, GltfError> {
         let label = label("material", m.index().unwrap_or(0), m.name());
         let pbr = m.pbr_metallic_roughness();
         let [r, g, b, _] = pbr.base_color_factor();
         let mut albedo = [r, g, b];
         if let Some(info) = pbr.base_color_texture() {
-            let mean = self.image_mean(&info.texture().source(), &label, "baseColorTexture");
+            let mean = self.image_mean(&info.texture().source(), &label, "baseColorTexture")?;
             albedo = std::array::from_fn(|c| albedo[c] * mean[c]);
         }
         let strength = m.emissive_strength().unwrap_or(1.0);
@@ -46,7 +52,7 @@ impl Importer<'_> {
         // Exporters write emissiveFactor 1 beside an emissive texture: the
         // factor alone would make the whole surface glow at full strength.
         if let Some(info) = m.emissive_texture() {
-            let mean = self.image_mean(&info.texture().source(), &label, "emissiveTexture");
+            let mean = self.image_mean(&info.texture().source(), &label, "emissiveTexture")?;
             emission = std::array::from_fn(|c| emission[c] * mean[c]);
         }
         let mut warn = |what: String| self.warnings.push(format!("{label}: {what}"));
@@ -72,11 +78,11 @@ impl Importer<'_> {
         if m.double_sided() {
             warn("doubleSided ignored: surfaces are traced one-sided".into());
         }
-        Material {
-            // NaN passes through clamp; validation reports it.
-            albedo: albedo.map(|c| c.clamp(0.0, 1.0)),
+        Ok(Material {
+            // Factors are in [0, 1] (spec.rs) and texture means too.
+            albedo,
             emission,
-        }
+        })
     }
 
     /// glTF's default material: white, not emissive.
@@ -87,23 +93,37 @@ impl Importer<'_> {
     }
 
     /// An image's linear mean, or white (the factor alone) when it cannot
-    /// be decoded.
-    pub(super) fn image_mean(&mut self, image: &gltf::Image, user: &str, role: &str) -> [f32; 3] {
-        if let Some(&mean) = self.image_means.get(&image.index()) {
-            return mean;
+    /// be decoded or its file is missing. A refused uri or a budget is an
+    /// error, not a warning.
+    pub(super) fn image_mean(
+        &mut self,
+        image: &gltf::Image,
+        user: &str,
+        role: &str,
+    ) -> Result<[f32; 3], GltfError> {
+        let key = match image.source() {
+            gltf::image::Source::Uri { uri, .. } => format!("uri {uri}"),
+            gltf::image::Source::View { view, .. } => format!("view {}", view.index()),
+        };
+        if let Some(&mean) = self.image_means.get(&key) {
+            return Ok(mean);
         }
-        let mean = self.decode_image(image).unwrap_or_else(|e| {
-            let what = label("image", image.index(), image.name());
-            self.warnings.push(format!(
-                "{what} ({role} of {user}) cannot be used, so the factor stands alone: {e}"
-            ));
-            [1.0; 3]
-        });
-        self.image_means.insert(image.index(), mean);
-        mean
+        let mean = match self.decode_image(image)? {
+            Ok(mean) => mean,
+            Err(e) => {
+                let what = label("image", image.index(), image.name());
+                self.warnings.push(format!(
+                    "{what} ({role} of {user}) cannot be used, so the factor stands alone: {e}"
+                ));
+                [1.0; 3]
+            }
+        };
+        self.image_means.insert(key, mean);
+        Ok(mean)
     }
 
-    pub(super) fn decode_image(&self, image: &gltf::Image) -> Result<[f32; 3], String> {
+    /// Ok(Err(why)) for an image that cannot be used (a warning).
+    fn decode_image(&mut self, image: &gltf::Image) -> Result<Result<[f32; 3], String>, GltfError> {
         // gltf's `source()` unwraps these.
         let json = self.doc.as_json().images.get(image.index());
         match json.map(|i| {
@@ -113,37 +133,40 @@ impl Importer<'_> {
                 i.uri.is_some(),
             )
         }) {
-            Some((true, false, _)) => return Err("a bufferView image needs a mimeType".into()),
-            Some((false, _, false)) | None => return Err("no uri and no bufferView".into()),
+            Some((true, false, _)) => return Ok(Err("a bufferView image needs a mimeType".into())),
+            Some((false, _, false)) | None => return Ok(Err("no uri and no bufferView".into())),
             _ => {}
         }
-        let source = image.source();
-        let base = match source {
-            gltf::image::Source::Uri { uri, .. } => {
-                check_uri(uri).map_err(|e| e.to_string())?;
-                // gltf refuses even data URIs without a base; they never
-                // touch the file system, so any base will do.
-                match (self.base, uri.starts_with("data:")) {
-                    (None, true) => Some(Path::new(".")),
-                    (base, _) => base,
+        let (bytes, mime) = match image.source() {
+            gltf::image::Source::Uri { uri, mime_type } => {
+                let mime = mime_type.map(str::to_owned).or_else(|| {
+                    let (head, _) = uri.strip_prefix("data:")?.split_once(';')?;
+                    Some(head.to_owned())
+                });
+                match self.resources.fetch(uri, None) {
+                    Ok(bytes) => (bytes, mime),
+                    // A missing texture is common in downloaded scenes.
+                    Err(GltfError::Refused {
+                        rule: UriRule::NotFound,
+                        ..
+                    }) => return Ok(Err(format!("`{}` is not there", resources::shown(uri)))),
+                    Err(GltfError::Io { source, .. }) => return Ok(Err(source.to_string())),
+                    Err(e) => return Err(e),
                 }
             }
-            gltf::image::Source::View { ref view, .. } => {
-                // gltf slices the view unchecked.
-                self.view_bytes(view).map_err(|e| e.to_string())?;
-                self.base
+            gltf::image::Source::View { view, mime_type } => {
+                let bytes = Rc::new(self.view_bytes(&view)?.to_vec());
+                (bytes, Some(mime_type.to_owned()))
             }
         };
-        let data = gltf::image::Data::from_source(source, base, &self.buffers)
-            .map_err(|e| e.to_string())?;
-        linear_mean(&data).ok_or_else(|| "it has no texels".into())
+        texture::decode_mean(&bytes, mime.as_deref(), &mut self.resources.spent)
     }
 
     pub(super) fn view_bytes(&self, view: &gltf::buffer::View) -> Result<&[u8], GltfError> {
         let buffer = self
             .buffers
             .get(view.buffer().index())
-            .map_or(&[][..], |b| &b.0[..]);
+            .map_or(&[][..], |b| &b[..]);
         let end = view.offset() as u128 + view.length() as u128;
         buffer
             .get(view.offset()..view.offset().saturating_add(view.length()))
@@ -155,7 +178,7 @@ impl Importer<'_> {
     }
 
     /// Every element of a non-sparse accessor, bounds checked first.
-    pub(super) fn read<T>(
+    fn read<T>(
         &self,
         acc: &gltf::Accessor,
         decode: &dyn Fn(&[u8]) -> T,
@@ -184,6 +207,42 @@ impl Importer<'_> {
         Ok((0..count).map(|i| decode(element(i))).collect())
     }
 
+    /// A POSITION accessor's vertices, decoded once.
+    fn positions(&mut self, acc: &gltf::Accessor) -> Result<Rc<Vec<[f32; 3]>>, GltfError> {
+        if let Some(done) = self.positions.get(&acc.index()) {
+            return Ok(done.clone());
+        }
+        let vec3 = (acc.data_type(), acc.dimensions()) == (DataType::F32, Dimensions::Vec3);
+        Self::check_type(acc, vec3, "POSITION must be VEC3 FLOAT")?;
+        // Held by a mesh once decoded: no decoding past the budget.
+        self.resources
+            .spent
+            .check(BudgetKind::Vertices, acc.count() as u64)?;
+        let f32_at = |b: &[u8], k: usize| f32::from_le_bytes([b[k], b[k + 1], b[k + 2], b[k + 3]]);
+        let positions = Rc::new(self.read(acc, &|b| [0, 4, 8].map(|k| f32_at(b, k)))?);
+        self.positions.insert(acc.index(), positions.clone());
+        Ok(positions)
+    }
+
+    /// An index accessor's elements, decoded once.
+    fn indices(&mut self, acc: &gltf::Accessor) -> Result<Rc<Vec<u32>>, GltfError> {
+        if let Some(done) = self.indices.get(&acc.index()) {
+            return Ok(done.clone());
+        }
+        let unsigned = matches!(
+            acc.data_type(),
+            DataType::U8 | DataType::U16 | DataType::U32
+        );
+        let ok = unsigned && acc.dimensions() == Dimensions::Scalar;
+        Self::check_type(acc, ok, "indices must be unsigned SCALAR")?;
+        self.resources
+            .spent
+            .charge(BudgetKind::Indices, acc.count() as u64)?;
+        let indices = Rc::new(self.read(acc, &le_uint)?);
+        self.indices.insert(acc.index(), indices.clone());
+        Ok(indices)
+    }
+
     /// An accessor's type must be what its use requires.
     pub(super) fn check_type(acc: &gltf::Accessor, ok: bool, want: &str) -> Result<(), GltfError> {
         let (d, t) = (acc.dimensions(), acc.data_type());
@@ -200,6 +259,8 @@ impl Importer<'_> {
             return Ok(done);
         }
         let label = label("mesh", mesh.index(), mesh.name());
+        // POSITION accessor -> where its copy starts in `out`.
+        let mut shared: HashMap<usize, usize> = HashMap::new();
         let mut out = Mesh {
             name: mesh
                 .name()
@@ -231,22 +292,10 @@ impl Importer<'_> {
             let Some(acc) = prim.get(&Semantic::Positions) else {
                 continue; // validation requires POSITION
             };
-            let vec3 = (acc.data_type(), acc.dimensions()) == (DataType::F32, Dimensions::Vec3);
-            Self::check_type(&acc, vec3, "POSITION must be VEC3 FLOAT")?;
-            let f32_at =
-                |b: &[u8], k: usize| f32::from_le_bytes([b[k], b[k + 1], b[k + 2], b[k + 3]]);
-            let positions: Vec<[f32; 3]> = self.read(&acc, &|b| [0, 4, 8].map(|k| f32_at(b, k)))?;
-            let indices: Vec<u32> = match prim.indices() {
-                Some(acc) => {
-                    let unsigned = matches!(
-                        acc.data_type(),
-                        DataType::U8 | DataType::U16 | DataType::U32
-                    );
-                    let ok = unsigned && acc.dimensions() == Dimensions::Scalar;
-                    Self::check_type(&acc, ok, "indices must be unsigned SCALAR")?;
-                    self.read(&acc, &le_uint)?
-                }
-                None => (0..positions.len() as u32).collect(),
+            let positions = self.positions(&acc)?;
+            let indices = match prim.indices() {
+                Some(acc) => self.indices(&acc)?,
+                None => Rc::new((0..positions.len() as u32).collect()),
             };
             if let Some(&index) = indices.iter().find(|&&i| i as usize >= positions.len()) {
                 return Err(GltfError::IndexOutOfRange {
@@ -256,18 +305,37 @@ impl Importer<'_> {
                     vertex_count: positions.len(),
                 });
             }
-            let base = out.positions.len();
-            let vertices = base + positions.len();
-            if vertices > u32::MAX as usize {
-                return Err(GltfError::TooManyVertices {
-                    mesh: mesh.index(),
-                    vertices,
-                });
-            }
+            // Primitives that share a POSITION accessor share its copy.
+            let base = match shared.get(&acc.index()) {
+                Some(&base) => base,
+                None => {
+                    let base = out.positions.len();
+                    let vertices = base + positions.len();
+                    if vertices > u32::MAX as usize {
+                        return Err(GltfError::TooManyVertices {
+                            mesh: mesh.index(),
+                            vertices,
+                        });
+                    }
+                    self.resources
+                        .spent
+                        .charge(BudgetKind::Vertices, positions.len() as u64)?;
+                    out.positions.extend_from_slice(&positions);
+                    shared.insert(acc.index(), base);
+                    base
+                }
+            };
             let material = match prim.material().index() {
                 Some(i) => i as u32,
                 None => self.default_material(),
             };
+            let count = match prim.mode() {
+                Mode::Triangles => indices.len() / 3,
+                _ => indices.len().saturating_sub(2),
+            };
+            self.resources
+                .spent
+                .charge(BudgetKind::Triangles, count as u64)?;
             let triangles = assemble(prim.mode(), &indices);
             let trailing = indices.len() % 3; // is_multiple_of is newer than our MSRV
             if prim.mode() == Mode::Triangles && trailing > 0 {
@@ -275,15 +343,24 @@ impl Importer<'_> {
                     "{label} primitive {p}: {trailing} trailing indices ignored (not a multiple of 3)"
                 ));
             }
-            out.positions.extend(positions);
             out.materials
                 .extend(std::iter::repeat_n(material, triangles.len()));
             out.triangles
                 .extend(triangles.into_iter().map(|t| t.map(|i| i + base as u32)));
         }
+        let degenerate = |t: &[u32; 3]| {
+            let [a, b, c] = t.map(|i| out.positions[i as usize]);
+            zero_area(a, b, c)
+        };
         let index = if out.triangles.is_empty() {
             self.warnings.push(format!(
                 "{label} has no triangles; its instances are skipped"
+            ));
+            None
+        } else if out.triangles.iter().all(degenerate) {
+            self.warnings.push(format!(
+                "{label} has only degenerate (zero-area) triangles; it is dropped and its \
+                 instances are skipped"
             ));
             None
         } else {
@@ -323,7 +400,7 @@ impl Importer<'_> {
                 Some(s) if !*s => *s = true,
                 _ => return Err(GltfError::NodeGraph { node: node.index() }),
             }
-            let world = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
+            let world = parent * super::spec::local_matrix(&node);
             if let Some(mesh) = node.mesh() {
                 if let Some(mesh) = self.mesh(&mesh)? {
                     self.instance(&node, mesh, &world);

@@ -12,14 +12,19 @@
 //! mip level, all a diffuse probe ray sees): base colour multiplies the
 //! albedo and emissive colour the emission.
 //!
-//! The file's JSON is trusted only after gltf's validation, and every
-//! buffer range is checked here before it is read: gltf's own accessor
-//! readers assume well-formed files.
+//! The file is hostile until checked (README "Hostile input"): GLB
+//! framing and the glTF rules gltf leaves open are checked here
+//! (`glb.rs`, `spec.rs`), every buffer range before it is read (gltf's
+//! own accessor readers assume well-formed files), and external files
+//! only through the resource policy and budgets of `resources.rs`.
 
 use super::Scene;
 use gltf::mesh::Semantic;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
+use std::rc::Rc;
+
+pub use resources::{BudgetKind, ImportBudget, ImportOptions, UriRule};
 
 /// Extensions whose content this importer uses.
 pub const HANDLED_EXTENSIONS: &[&str] = &["KHR_lights_punctual", "KHR_materials_emissive_strength"];
@@ -31,6 +36,9 @@ pub struct Imported {
     pub warnings: Vec<String>,
 }
 
+/// Why an import failed. No message quotes bytes of a file the importer
+/// refused to read: uris are shown (shortened, escaped) because they are
+/// the scene file's own text.
 #[derive(Debug, thiserror::Error)]
 pub enum GltfError {
     #[error("cannot read {path}: {source}")]
@@ -38,19 +46,32 @@ pub enum GltfError {
         path: PathBuf,
         source: std::io::Error,
     },
-    #[error("GLB header declares a length of {length} bytes, less than the header itself")]
-    BadGlbHeader { length: u32 },
+    #[error("{path} is a {kind}, not a regular file")]
+    NotAFile { path: PathBuf, kind: &'static str },
+    #[error("GLB framing at byte {at}: {problem}")]
+    Glb { at: usize, problem: String },
+    #[error("{field} `{version}`: this importer reads glTF 2.x only")]
+    Version {
+        field: &'static str,
+        version: String,
+    },
     #[error("not a valid glTF 2.0 document: {0}")]
     Parse(#[source] gltf::Error),
     #[error("the file requires extension `{name}`, which this importer does not handle")]
     RequiredExtension { name: String },
     #[error("uri `{uri}` does not percent-decode to UTF-8")]
     BadUri { uri: String },
-    #[error("buffer {buffer} (`{uri}`) cannot be loaded: {source}")]
-    Buffer {
-        buffer: usize,
-        uri: String,
-        source: gltf::Error,
+    #[error("uri `{uri}` refused: {rule}")]
+    Refused { uri: String, rule: UriRule },
+    #[error("`{uri}` is shorter than the {declared} bytes the glTF declares for it")]
+    ShortFile { uri: String, declared: u64 },
+    #[error(
+        "import budget ImportBudget::{budget} exceeded: {needed} needed, the limit is {limit}"
+    )]
+    Budget {
+        budget: BudgetKind,
+        needed: u64,
+        limit: u64,
     },
     #[error("{what} needs {needed} bytes, but only {available} are there")]
     OutOfBounds {
@@ -60,6 +81,8 @@ pub enum GltfError {
     },
     #[error("accessor {accessor}: {reason}")]
     BadAccessor { accessor: usize, reason: String },
+    #[error("{what}: {rule}")]
+    Spec { what: String, rule: &'static str },
     #[error("mesh {mesh} primitive {primitive}: index {index} >= vertex count {vertex_count}")]
     IndexOutOfRange {
         mesh: usize,
@@ -69,50 +92,105 @@ pub enum GltfError {
     },
     #[error("mesh {mesh} has {vertices} vertices, more than u32 indices address")]
     TooManyVertices { mesh: usize, vertices: usize },
-    #[error("node {node} is reached twice from the scene (a cycle or a shared child)")]
+    #[error("node {node} is its own ancestor: the node hierarchy has a cycle")]
+    NodeCycle { node: usize },
+    #[error(
+        "node {node} is reached twice from the scene (listed twice, or a child of two parents)"
+    )]
     NodeGraph { node: usize },
 }
 
-/// Import a .gltf or .glb file; external buffers and images resolve
-/// relative to its folder.
-pub fn load(path: &Path) -> Result<Imported, GltfError> {
-    let bytes = std::fs::read(path).map_err(|source| GltfError::Io {
-        path: path.to_path_buf(),
-        source,
-    })?;
-    let base = path.parent().unwrap_or_else(|| Path::new("."));
-    from_slice(&bytes, Some(base))
+impl GltfError {
+    fn refused(uri: &str, rule: UriRule) -> Self {
+        GltfError::Refused {
+            uri: resources::shown(uri),
+            rule,
+        }
+    }
 }
 
-/// Import glTF JSON or GLB bytes. Without `base_dir` only embedded
-/// (data-URI or GLB) buffers and images can be read.
+/// Import a .gltf or .glb file under the default [`ImportOptions`]:
+/// external buffers and images only from its own folder, default budgets.
+pub fn load(path: &Path) -> Result<Imported, GltfError> {
+    load_with(path, &ImportOptions::default())
+}
+
+/// Import a .gltf or .glb file: external buffers and images resolve
+/// relative to its folder, under `options`' roots and budgets.
+pub fn load_with(path: &Path, options: &ImportOptions) -> Result<Imported, GltfError> {
+    let bytes = resources::read_scene_file(path, &options.budget)?;
+    let base = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    import(&bytes, Some(base), options)
+}
+
+/// Import glTF JSON or GLB bytes under the default options. Without
+/// `base_dir` only embedded (data-URI or GLB) buffers and images can be
+/// read.
 pub fn from_slice(bytes: &[u8], base_dir: Option<&Path>) -> Result<Imported, GltfError> {
-    check_glb_header(bytes)?;
+    from_slice_with(bytes, base_dir, &ImportOptions::default())
+}
+
+/// [`from_slice`] under `options`.
+pub fn from_slice_with(
+    bytes: &[u8],
+    base_dir: Option<&Path>,
+    options: &ImportOptions,
+) -> Result<Imported, GltfError> {
+    let budget = options.budget.bytes_read;
+    if bytes.len() as u64 > budget {
+        return Err(GltfError::Budget {
+            budget: BudgetKind::BytesRead,
+            needed: bytes.len() as u64,
+            limit: budget,
+        });
+    }
+    import(bytes, base_dir, options)
+}
+
+fn import(
+    bytes: &[u8],
+    base_dir: Option<&Path>,
+    options: &ImportOptions,
+) -> Result<Imported, GltfError> {
+    glb::check(bytes)?;
+    let mut resources = resources::Resources::new(base_dir, options)?;
+    resources
+        .spent
+        .charge(BudgetKind::BytesRead, bytes.len() as u64)?;
     let gltf::Gltf { document, blob } =
         gltf::Gltf::from_slice_without_validation(bytes).map_err(GltfError::Parse)?;
-    // Before gltf's validation, so that the error names the extension.
-    if let Some(name) = document
-        .extensions_required()
-        .find(|e| !HANDLED_EXTENSIONS.contains(e))
-    {
-        return Err(GltfError::RequiredExtension { name: name.into() });
-    }
     let json = document.into_json();
+    spec::check_version(&json.asset)?;
+    // Before gltf's validation, so that the error names the extension.
+    if let Some(name) = json
+        .extensions_required
+        .iter()
+        .find(|e| !HANDLED_EXTENSIONS.contains(&e.as_str()))
+    {
+        return Err(GltfError::RequiredExtension { name: name.clone() });
+    }
     check_positions(&json)?;
     let doc = gltf::Document::from_json(json).map_err(GltfError::Parse)?;
-    let buffers = load_buffers(&doc, base_dir, blob)?;
+    let mut warnings = document_warnings(&doc);
+    spec::check_document(&doc, &mut warnings)?;
+    let buffers = load_buffers(&doc, &mut resources, blob)?;
     let mut importer = Importer {
         doc: &doc,
         buffers,
-        base: base_dir,
+        resources,
         scene: Scene::default(),
-        warnings: document_warnings(&doc),
+        warnings,
         meshes: HashMap::new(),
+        positions: HashMap::new(),
+        indices: HashMap::new(),
         image_means: HashMap::new(),
         default_material: None,
         metallic: 0,
     };
-    importer.materials();
+    importer.materials()?;
     if importer.metallic > 0 {
         importer.warnings.push(format!(
             "{} material(s) with metallicFactor > 0: metalness ignored, the base colour \
@@ -125,21 +203,6 @@ pub fn from_slice(bytes: &[u8], base_dir: Option<&Path>) -> Result<Imported, Glt
         scene: importer.scene,
         warnings: importer.warnings,
     })
-}
-
-/// gltf subtracts the header size from the declared length unchecked.
-fn check_glb_header(bytes: &[u8]) -> Result<(), GltfError> {
-    if !bytes.starts_with(b"glTF") {
-        return Ok(());
-    }
-    let length = bytes
-        .get(8..12)
-        .and_then(|b| <[u8; 4]>::try_from(b).ok())
-        .map_or(0, u32::from_le_bytes);
-    if length < 12 {
-        return Err(GltfError::BadGlbHeader { length });
-    }
-    Ok(())
 }
 
 /// gltf's validation indexes POSITION accessors unchecked.
@@ -162,61 +225,35 @@ fn check_positions(json: &gltf::json::Root) -> Result<(), GltfError> {
     Ok(())
 }
 
-/// gltf unwraps the percent-decoding of relative URIs; refuse bad ones here.
-fn check_uri(uri: &str) -> Result<(), GltfError> {
-    if uri.contains(':') {
-        return Ok(());
-    }
-    let hex = |b: Option<&u8>| b.and_then(|&b| (b as char).to_digit(16));
-    let (raw, mut decoded, mut i) = (uri.as_bytes(), Vec::new(), 0);
-    while let Some(&b) = raw.get(i) {
-        match (b, hex(raw.get(i + 1)), hex(raw.get(i + 2))) {
-            (b'%', Some(h), Some(l)) => (decoded.push((h * 16 + l) as u8), i += 3),
-            _ => (decoded.push(b), i += 1),
-        };
-    }
-    match std::str::from_utf8(&decoded) {
-        Ok(_) => Ok(()),
-        Err(_) => Err(GltfError::BadUri { uri: uri.into() }),
-    }
-}
-
+/// Every buffer's bytes, each file read once and only up to its
+/// byteLength.
 fn load_buffers(
     doc: &gltf::Document,
-    base: Option<&Path>,
-    mut blob: Option<Vec<u8>>,
-) -> Result<Vec<gltf::buffer::Data>, GltfError> {
+    resources: &mut resources::Resources,
+    blob: Option<Vec<u8>>,
+) -> Result<Vec<Rc<Vec<u8>>>, GltfError> {
+    let blob = blob.map(Rc::new);
     let mut buffers = Vec::new();
     for buffer in doc.buffers() {
-        let uri = match buffer.source() {
-            gltf::buffer::Source::Uri(uri) => uri,
-            gltf::buffer::Source::Bin => "<GLB binary chunk>",
+        let declared = buffer.length() as u64;
+        let data = match buffer.source() {
+            gltf::buffer::Source::Uri(uri) => resources.fetch(uri, Some(declared))?,
+            gltf::buffer::Source::Bin => blob.clone().ok_or_else(|| GltfError::OutOfBounds {
+                what: format!("buffer {} (the GLB binary chunk, absent)", buffer.index()),
+                needed: declared.into(),
+                available: 0,
+            })?,
         };
-        check_uri(uri)?;
-        let data = gltf::buffer::Data::from_source_and_blob(buffer.source(), base, &mut blob)
-            .map_err(|source| GltfError::Buffer {
-                buffer: buffer.index(),
-                uri: shorten(uri),
-                source,
-            })?;
-        if data.len() < buffer.length() {
+        if (data.len() as u64) < declared {
             return Err(GltfError::OutOfBounds {
                 what: format!("buffer {} (byteLength)", buffer.index()),
-                needed: buffer.length() as u128,
+                needed: declared.into(),
                 available: data.len(),
             });
         }
         buffers.push(data);
     }
     Ok(buffers)
-}
-
-/// Data URIs can be megabytes long: keep messages readable.
-fn shorten(uri: &str) -> String {
-    match uri.char_indices().nth(60) {
-        Some((cut, _)) => format!("{}...", &uri[..cut]),
-        None => uri.to_owned(),
-    }
 }
 
 fn label(kind: &str, index: usize, name: Option<&str>) -> String {
@@ -274,7 +311,12 @@ fn document_warnings(doc: &gltf::Document) -> Vec<String> {
     warnings
 }
 
+mod glb;
+#[cfg(test)]
+mod hostile_tests;
 mod importer;
+mod resources;
+mod spec;
 #[cfg(test)]
 mod tests;
 mod texture;

@@ -4,7 +4,7 @@ use super::*;
 use crate::scene::{Instance, Light, Material};
 use image::ImageEncoder;
 
-fn base64(bytes: &[u8]) -> String {
+pub(super) fn base64(bytes: &[u8]) -> String {
     const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut s = String::new();
     for c in bytes.chunks(3) {
@@ -41,7 +41,7 @@ fn buffer_uri(indices: &[u16]) -> String {
 /// A document on `buffer_uri(indices)`: accessor 0 the corners,
 /// accessor 1 the first `index_count` indices; `rest` adds the
 /// meshes, nodes, materials and whatever else a test needs.
-fn document(indices: &[u16], index_count: usize, rest: &str) -> String {
+pub(super) fn document(indices: &[u16], index_count: usize, rest: &str) -> String {
     format!(
         r#"{{"asset": {{"version": "2.0"}},
         "buffers": [{{"byteLength": {len}, "uri": "{uri}"}}],
@@ -163,12 +163,14 @@ fn primitives_merge_nodes_instance_and_unsupported_features_warn() {
     assert_eq!(scene.materials[1], Material::diffuse([0.5; 3]));
     assert_eq!(warnings.len(), 4, "{warnings:?}");
     // One mesh, two primitives: a list and a strip, the strip on the
-    // default (white) material appended after the file's.
+    // default (white) material appended after the file's. Both read
+    // POSITION 0, which the mesh holds once.
     assert_eq!(scene.meshes.len(), 1);
     let mesh = &scene.meshes[0];
+    assert_eq!(mesh.positions.len(), 4);
     assert_eq!(
         mesh.triangles,
-        vec![[0, 1, 2], [2, 1, 3], [4, 5, 6], [5, 7, 6]]
+        vec![[0, 1, 2], [2, 1, 3], [0, 1, 2], [1, 3, 2]]
     );
     assert_eq!(mesh.materials, vec![0, 0, 2, 2]);
     assert_eq!(scene.materials[2], Material::diffuse([1.0; 3]));
@@ -257,11 +259,17 @@ fn bad_files_are_errors_not_panics() {
     let cycle = format!(r#"{mesh}, "children": [1]}}, {{"children": [0]}}]"#);
     fails!(
         with(&[0, 1, 2], 3, &cycle),
-        GltfError::NodeGraph { node: 0 }
+        GltfError::NodeCycle { node: 0 }
+    );
+    let shared = format!(r#"{mesh}, "children": [2]}}, {{"children": [2]}}, {{}}]"#)
+        .replace(r#""nodes": [0]"#, r#""nodes": [0, 1]"#);
+    fails!(
+        with(&[0, 1, 2], 3, &shared),
+        GltfError::NodeGraph { node: 2 }
     );
     fails!(
         from_slice(b"glTF\x02\0\0\0\x04\0\0\0", None),
-        GltfError::BadGlbHeader { length: 4 }
+        GltfError::Glb { at: 8, .. }
     );
     fails!(import("{"), GltfError::Parse(_));
     let position = format!("{mesh}}}]").replace(r#""POSITION": 0"#, r#""POSITION": 7"#);
