@@ -34,20 +34,32 @@
 //! scene's own for built-ins. glTF units: a directional light gives
 //! irradiance = color x intensity, a point light intensity = color x
 //! intensity (W/sr), emission is emissiveFactor x strength (radiance).
+//!
+//! Every value is bounded (crate::args reads them; a refusal names the
+//! flag, the value and the rule): --updates 1..=MAX_UPDATES, --rays from
+//! one past the fixed rays to MAX_RAYS, --paths 1..=MAX_PATHS, --probes
+//! 1..=MAX_PROBES_PER_AXIS each, --cascades 1..=MAX_CASCADES, N in
+//! surface:N / air:N and the points in a file 1..=MAX_POINTS,
+//! --hysteresis in [0, ddgi::volume::MAX_HYSTERESIS], --sky finite and
+//! at least 0, --scroll-to finite. A result that is not finite (an
+//! irradiance, a leak ratio, an RMSE) fails the run rather than print NaN.
 
+use crate::args::{self, Real, FINITE, NON_NEGATIVE};
+use crate::eval_points::Point;
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::cascades::{CascadeSettings, Cascades};
-use ddgi::metrics::{free_points, leak_ratio, relative_rmse, surface_points};
-use ddgi::probe_volume::ProbeVolume;
+use ddgi::metrics::{leak_ratio, relative_rmse};
+use ddgi::probe_volume::{ProbeVolume, MAX_RAYS};
 use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
 use ddgi::reference::shade::direct_irradiance;
 use ddgi::scene::{Scene, Sky};
 use ddgi::shade::ShadeBuffers;
-use ddgi::volume::{ProbeGrid, VolumeSettings};
+use ddgi::volume::{ProbeGrid, VolumeSettings, MAX_HYSTERESIS};
 use ddgi_conformance::{OnBackend, Target};
 use serde_json::{json, Value};
 
+#[derive(Debug)]
 struct Options {
     scene: String,
     points: String,
@@ -69,13 +81,19 @@ const USAGE: &str = "usage: cargo xtask eval --scene <builtin | file.gltf> --poi
     [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R] [--hysteresis h] [--sky r,g,b] [--truth [--paths N]] \
     [--relocate] [--classify] [--cascades N] [--scroll-to x,y,z]";
 
-pub fn triple<T: std::str::FromStr>(s: &str) -> Result<[T; 3], String> {
-    let parts: Vec<T> = s
-        .split(',')
-        .map(|p| p.trim().parse().map_err(|_| format!("bad number in `{s}`")))
-        .collect::<Result<_, _>>()?;
-    <[T; 3]>::try_from(parts).map_err(|_| format!("`{s}`: expected three comma-separated numbers"))
-}
+/// Each update traces every probe: 10 000 is minutes even on a GPU.
+pub const MAX_UPDATES: u64 = 10_000;
+/// Truth paths per point (the CPU path tracer's cost is points x paths).
+pub const MAX_PATHS: u64 = 1 << 20;
+/// Probes per axis: 128^3 is already two million probes.
+pub const MAX_PROBES_PER_AXIS: u64 = 128;
+/// Each cascade halves the spacing: 8 is 1/128 of the coarsest.
+pub const MAX_CASCADES: u64 = 8;
+
+const HYSTERESIS: Real = Real {
+    ok: |h| (0.0..=MAX_HYSTERESIS).contains(&h),
+    rule: "a number in [0, 0.9999] (ddgi::volume::MAX_HYSTERESIS)",
+};
 
 fn parse(args: &[&str]) -> Result<Options, String> {
     let mut o = Options {
@@ -94,27 +112,34 @@ fn parse(args: &[&str]) -> Result<Options, String> {
         cascades: 1,
         scroll_to: None,
     };
+    // eval keeps the default fixed rays: --rays must leave one to rotate.
+    let fixed = u64::from(VolumeSettings::default().fixed_rays);
     let mut it = args.iter();
-    while let Some(flag) = it.next() {
+    while let Some(&flag) = it.next() {
         let mut value = || {
             it.next()
                 .copied()
                 .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))
         };
-        match *flag {
+        match flag {
             "--scene" => o.scene = value()?.into(),
             "--points" => o.points = value()?.into(),
-            "--updates" => o.updates = value()?.parse().map_err(|_| "bad --updates")?,
-            "--rays" => o.rays = value()?.parse().map_err(|_| "bad --rays")?,
-            "--hysteresis" => o.hysteresis = value()?.parse().map_err(|_| "bad --hysteresis")?,
-            "--probes" => o.probes = triple(value()?)?,
-            "--sky" => o.sky = Some(triple(value()?)?),
+            "--updates" => o.updates = args::count(flag, value()?, 1, MAX_UPDATES)?,
+            "--rays" => {
+                o.rays =
+                    args::count(flag, value()?, fixed + 1, u64::from(MAX_RAYS)).map_err(|e| {
+                        format!("{e} (the first {fixed} rays are fixed: one more must turn)")
+                    })?
+            }
+            "--hysteresis" => o.hysteresis = args::number(flag, value()?, HYSTERESIS)?,
+            "--probes" => o.probes = args::counts3(flag, value()?, 1, MAX_PROBES_PER_AXIS)?,
+            "--sky" => o.sky = Some(args::numbers3(flag, value()?, NON_NEGATIVE)?),
             "--truth" => o.truth = true,
-            "--paths" => o.paths = value()?.parse().map_err(|_| "bad --paths")?,
+            "--paths" => o.paths = args::count(flag, value()?, 1, MAX_PATHS)?,
             "--relocate" => o.relocate = true,
             "--classify" => o.classify = true,
-            "--cascades" => o.cascades = value()?.parse().map_err(|_| "bad --cascades")?,
-            "--scroll-to" => o.scroll_to = Some(triple(value()?)?),
+            "--cascades" => o.cascades = args::count(flag, value()?, 1, MAX_CASCADES)?,
+            "--scroll-to" => o.scroll_to = Some(args::numbers3(flag, value()?, FINITE)?),
             "--backend" => {
                 let name = value()?;
                 o.backend = *Target::ALL
@@ -122,48 +147,16 @@ fn parse(args: &[&str]) -> Result<Options, String> {
                     .find(|t| t.name() == name)
                     .ok_or_else(|| {
                         let names: Vec<_> = Target::ALL.iter().map(|t| t.name()).collect();
-                        format!("unknown backend `{name}`: one of {}", names.join(", "))
+                        format!("unknown backend {name:?}: one of {}", names.join(", "))
                     })?;
             }
-            other => return Err(format!("unknown option `{other}`\n{USAGE}")),
+            other => return Err(format!("unknown option {other:?}\n{USAGE}")),
         }
     }
     if o.scene.is_empty() || o.points.is_empty() {
         return Err(USAGE.into());
     }
     Ok(o)
-}
-
-pub type Point = ([f32; 3], [f32; 3], [f32; 3]);
-
-fn read_points(path: &str) -> Result<(Vec<Value>, Vec<Point>), String> {
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{path}: {e}"))?;
-    let list: Vec<Value> = serde_json::from_str(&text).map_err(|e| format!("{path}: {e}"))?;
-    let mut points = Vec::new();
-    for (i, item) in list.iter().enumerate() {
-        let get = |key: &str| -> Result<[f32; 3], String> {
-            let v: Vec<f32> = item
-                .get(key)
-                .and_then(Value::as_array)
-                .map(|a| {
-                    a.iter()
-                        .filter_map(Value::as_f64)
-                        .map(|x| x as f32)
-                        .collect()
-                })
-                .unwrap_or_default();
-            <[f32; 3]>::try_from(v)
-                .map_err(|_| format!("{path}: point {i}: \"{key}\" must be three numbers"))
-        };
-        let (p, n) = (get("p")?, get("n")?);
-        let length = (n[0] * n[0] + n[1] * n[1] + n[2] * n[2]).sqrt();
-        if length.is_nan() || length <= 0.0 {
-            return Err(format!("{path}: point {i}: normal {n:?} has no direction"));
-        }
-        let n = n.map(|c| c / length);
-        points.push((p, n, n));
-    }
-    Ok((list, points))
 }
 
 struct Eval<'a> {
@@ -209,6 +202,7 @@ impl OnBackend for Eval<'_> {
             let centre = self.scroll_to.unwrap_or(std::array::from_fn(|k| {
                 g.origin[k] + 0.5 * g.spacing[k] * (g.counts[k] - 1) as f32
             }));
+            // cascades <= MAX_CASCADES (parse): the power cannot overflow.
             let finest = g.spacing.map(|s| s / 2f32.powi(self.cascades as i32 - 1));
             let settings = CascadeSettings {
                 levels: self.cascades,
@@ -287,58 +281,31 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         classification: o.classify,
         ..Default::default()
     };
-    let (list, points) = match o.points.split_once(':') {
-        Some(("surface", n)) | Some(("air", n)) => {
-            let n: usize = n
-                .parse()
-                .map_err(|_| format!("bad point count in `{}`", o.points))?;
-            let sampled = if o.points.starts_with("surface") {
-                surface_points(&scene, n, 1)
-            } else {
-                // Facing nothing nearer than half a cell: see free_points.
-                let clearance = 0.5 * grid.spacing.iter().copied().fold(f32::MAX, f32::min);
-                free_points(&scene, lo, hi, n, 1, clearance)
-            };
-            let list = sampled
-                .iter()
-                .map(|(p, n)| json!({ "p": p, "n": n }))
-                .collect();
-            (list, sampled.iter().map(|&(p, n)| (p, n, n)).collect())
-        }
-        _ => read_points(&o.points)?,
-    };
+    // Air points face nothing nearer than half a cell: see free_points.
+    let clearance = 0.5 * grid.spacing.iter().copied().fold(f32::MAX, f32::min);
+    let (list, points) = crate::eval_points::points(&o.points, &scene, (lo, hi), clearance)?;
     let job = Eval {
         scene: &scene,
         grid,
         settings,
         updates: o.updates,
         points: &points,
-        cascades: o.cascades.max(1),
+        cascades: o.cascades,
         scroll_to: o.scroll_to,
     };
     let probes = o.backend.open(job).map_err(|e| e.to_string())??;
     let direct = direct_at(&scene, &points);
     let irradiance = shaded(&probes, &direct);
-    if let Some(Ok(wall)) = crate::scene::two_rooms_wall(&o.scene) {
-        let h = 0.5 * wall;
-        // A room's own surfaces count: 1 mm of slack around each room.
-        let inside = |p: &[f32; 3], lo: [f32; 3], hi: [f32; 3]| {
-            (0..3).all(|k| lo[k] - 1e-3 < p[k] && p[k] < hi[k] + 1e-3)
-        };
-        let (mut closed, mut lit) = (Vec::new(), Vec::new());
-        for ((p, _, _), e) in points.iter().zip(&irradiance) {
-            if inside(p, [h, 0.0, 0.0], [4.0 + h, 3.0, 4.0]) {
-                closed.push(*e);
-            } else if inside(p, [-4.0 - h, 0.0, 0.0], [-h, 3.0, 4.0]) {
-                lit.push(*e);
-            }
+    for (i, (e, d)) in irradiance.iter().zip(&direct).enumerate() {
+        if !e.iter().chain(d).all(|c| c.is_finite()) {
+            return Err(format!(
+                "point {i}: irradiance {e:?} (direct {d:?}) is not finite"
+            ));
         }
-        eprintln!(
-            "leak ratio (closed / lit room, {} / {} points): {:.5}",
-            closed.len(),
-            lit.len(),
-            leak_ratio(&closed, &lit)
-        );
+    }
+    if let Some(Ok(wall)) = crate::scene::two_rooms_wall(&o.scene) {
+        let (ratio, closed, lit) = room_leak(&points, &irradiance, wall)?;
+        eprintln!("leak ratio (closed / lit room, {closed} / {lit} points): {ratio:.5}");
     }
     let truth = o.truth.then(|| {
         let settings = TruthSettings {
@@ -349,7 +316,19 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         PathTracer::new(&scene).irradiance_at(&at, &settings)
     });
     if let Some(truth) = &truth {
+        if let Some(i) = truth
+            .iter()
+            .position(|t| !t.mean.iter().chain(&t.std_error).all(|c| c.is_finite()))
+        {
+            return Err(format!("point {i}: the path-traced truth is not finite"));
+        }
         let r = relative_rmse(&irradiance, truth);
+        if ![r.value, r.lo, r.hi].iter().all(|v| v.is_finite()) {
+            return Err(format!(
+                "relative RMSE vs the truth is not finite over {} points: the truth is 0 at every point",
+                points.len()
+            ));
+        }
         eprintln!(
             "relative RMSE vs the path-traced truth over {} points: {:.4} (95%: {:.4}..{:.4})",
             points.len(),
@@ -387,4 +366,174 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
     );
     Ok(())
+}
+
+/// two_rooms' leak ratio (closed over lit room) and the points in each;
+/// refused when a room has no point or the ratio is not finite (a dark
+/// lit room), rather than printed as NaN.
+fn room_leak(
+    points: &[Point],
+    irradiance: &[[f32; 3]],
+    wall: f32,
+) -> Result<(f64, usize, usize), String> {
+    let h = 0.5 * wall;
+    // A room's own surfaces count: 1 mm of slack around each room.
+    let inside = |p: &[f32; 3], lo: [f32; 3], hi: [f32; 3]| {
+        (0..3).all(|k| lo[k] - 1e-3 < p[k] && p[k] < hi[k] + 1e-3)
+    };
+    let (mut closed, mut lit) = (Vec::new(), Vec::new());
+    for ((p, _, _), e) in points.iter().zip(irradiance) {
+        if inside(p, [h, 0.0, 0.0], [4.0 + h, 3.0, 4.0]) {
+            closed.push(*e);
+        } else if inside(p, [-4.0 - h, 0.0, 0.0], [-h, 3.0, 4.0]) {
+            lit.push(*e);
+        }
+    }
+    let counts = format!("{} / {} points", closed.len(), lit.len());
+    if closed.is_empty() || lit.is_empty() {
+        return Err(format!(
+            "leak ratio needs points in both rooms (closed / lit: {counts})"
+        ));
+    }
+    let ratio = leak_ratio(&closed, &lit);
+    if !ratio.is_finite() {
+        return Err(format!(
+            "leak ratio (closed / lit: {counts}) is {ratio}: the lit room reads no light"
+        ));
+    }
+    Ok((ratio, closed.len(), lit.len()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn refused(extra: &[&str]) -> String {
+        let mut args = vec!["--scene", "cornell", "--points", "surface:8"];
+        args.extend_from_slice(extra);
+        parse(&args).unwrap_err()
+    }
+
+    #[test]
+    fn every_count_and_number_is_bounded_and_the_refusal_names_it() {
+        let whole = |flag: &str, v: &str, range: &str| {
+            format!("{flag} {v:?}: must be a whole number in {range}")
+        };
+        let cases = [
+            ("--updates", "0", whole("--updates", "0", "1..=10000")),
+            ("--updates", "10001", whole("--updates", "10001", "1..=10000")),
+            ("--paths", "0", whole("--paths", "0", "1..=1048576")),
+            ("--cascades", "0", whole("--cascades", "0", "1..=8")),
+            ("--cascades", "100", whole("--cascades", "100", "1..=8")),
+            (
+                "--cascades",
+                "2147483648",
+                whole("--cascades", "2147483648", "1..=8"),
+            ),
+            (
+                "--rays",
+                "32",
+                whole("--rays", "32", "33..=65536")
+                    + " (the first 32 rays are fixed: one more must turn)",
+            ),
+            (
+                "--rays",
+                "4294967296",
+                whole("--rays", "4294967296", "33..=65536")
+                    + " (the first 32 rays are fixed: one more must turn)",
+            ),
+            (
+                "--probes",
+                "6,0,6",
+                "--probes \"6,0,6\": must be three comma-separated values, each a whole number in 1..=128".into(),
+            ),
+            (
+                "--probes",
+                "6,6",
+                "--probes \"6,6\": must be three comma-separated values, each a whole number in 1..=128".into(),
+            ),
+            (
+                "--hysteresis",
+                "1",
+                "--hysteresis \"1\": must be a number in [0, 0.9999] (ddgi::volume::MAX_HYSTERESIS)".into(),
+            ),
+            (
+                "--hysteresis",
+                "NaN",
+                "--hysteresis \"NaN\": must be a number in [0, 0.9999] (ddgi::volume::MAX_HYSTERESIS)".into(),
+            ),
+            (
+                "--sky",
+                "1,-1,1",
+                "--sky \"1,-1,1\": must be three comma-separated values, each a finite number >= 0".into(),
+            ),
+            (
+                "--sky",
+                "inf,0,0",
+                "--sky \"inf,0,0\": must be three comma-separated values, each a finite number >= 0".into(),
+            ),
+            (
+                "--scroll-to",
+                "0,NaN,0",
+                "--scroll-to \"0,NaN,0\": must be three comma-separated values, each a finite number".into(),
+            ),
+        ];
+        for (flag, value, want) in cases {
+            assert_eq!(refused(&[flag, value]), want, "{flag} {value}");
+        }
+        assert!(refused(&["--updates"]).starts_with("--updates needs a value"));
+        assert!(refused(&["--frobnicate"]).starts_with("unknown option \"--frobnicate\""));
+        assert!(refused(&["--backend", "nope"]).starts_with("unknown backend \"nope\""));
+    }
+
+    #[test]
+    fn the_bounds_themselves_are_accepted() {
+        let o = parse(&[
+            "--scene",
+            "cornell",
+            "--points",
+            "p.json",
+            "--updates",
+            "1",
+            "--rays",
+            "33",
+            "--cascades",
+            "8",
+            "--hysteresis",
+            "0.9999",
+            "--probes",
+            "1,128,1",
+            "--sky",
+            "0,0,0",
+            "--scroll-to",
+            "-1e6,0,1e6",
+            "--paths",
+            "1048576",
+        ])
+        .unwrap();
+        assert_eq!((o.updates, o.rays, o.cascades), (1, 33, 8));
+        assert_eq!(o.probes, [1, 128, 1]);
+        assert_eq!(o.paths, 1 << 20);
+    }
+
+    fn at(x: f32) -> Point {
+        ([x, 1.0, 2.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0])
+    }
+
+    #[test]
+    fn a_leak_ratio_that_is_not_a_number_is_an_error() {
+        let points = [at(2.0), at(-2.0)];
+        let (ratio, closed, lit) = room_leak(&points, &[[1.0; 3], [4.0; 3]], 0.2).unwrap();
+        assert_eq!((ratio, closed, lit), (0.25, 1, 1));
+        let e = room_leak(&points, &[[0.0; 3], [0.0; 3]], 0.2).unwrap_err();
+        assert_eq!(
+            e,
+            "leak ratio (closed / lit: 1 / 1 points) is NaN: the lit room reads no light"
+        );
+        let e = room_leak(&points[..1], &[[1.0; 3]], 0.2).unwrap_err();
+        assert_eq!(
+            e,
+            "leak ratio needs points in both rooms (closed / lit: 1 / 0 points)"
+        );
+    }
 }

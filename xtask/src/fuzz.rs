@@ -12,7 +12,7 @@
 //! stable. The nightly build is not free: about 4 min cold on two cores
 //! (fuzz/README.md), which would take a fresh CI run near its 25-minute
 //! budget; `DDGI_FUZZ=nightly` builds it (once) and uses it. `DDGI_FUZZ_SECONDS` sets the time
-//! per target (default 30).
+//! per target (default 30, 1..=86400).
 
 use std::io::{BufRead, BufReader};
 use std::process::{Command, Stdio};
@@ -49,7 +49,7 @@ fn nightly_build_cached() -> bool {
 
 /// The driver to use, and the reason, in words.
 fn choose() -> Result<(&'static str, String), String> {
-    let asked = std::env::var("DDGI_FUZZ").unwrap_or_else(|_| "auto".into());
+    let asked = crate::args::env("DDGI_FUZZ", "auto")?;
     let nightly = succeeds(Command::new("cargo").args(["+nightly", "--version"]));
     let cargo_fuzz =
         nightly && succeeds(Command::new("cargo").args(["+nightly", "fuzz", "--version"]));
@@ -82,7 +82,7 @@ fn run_counting(mut command: Command) -> Result<(bool, u64), String> {
         .stderr(Stdio::inherit())
         .spawn()
         .map_err(|e| e.to_string())?;
-    let mut executions = 0;
+    let mut executions = 0u64;
     if let Some(out) = child.stdout.take() {
         for line in BufReader::new(out).lines().map_while(Result::ok) {
             println!("{line}");
@@ -91,7 +91,7 @@ fn run_counting(mut command: Command) -> Result<(bool, u64), String> {
                 if let (Some(_target), Some(n), Some("executions")) =
                     (words.next(), words.next(), words.next())
                 {
-                    executions += n.parse::<u64>().unwrap_or(0);
+                    executions = executions.saturating_add(n.parse::<u64>().unwrap_or(0));
                 }
             }
         }
@@ -103,10 +103,10 @@ fn run_counting(mut command: Command) -> Result<(bool, u64), String> {
 /// Fuzz every target; a crash, a hang or a driver that fails to build is
 /// `crashed` (so the suite fails), a bad `DDGI_FUZZ` an error.
 pub fn run() -> Result<FuzzReport, String> {
-    let seconds = std::env::var("DDGI_FUZZ_SECONDS").unwrap_or_else(|_| "30".into());
-    seconds
-        .parse::<u64>()
-        .map_err(|_| format!("DDGI_FUZZ_SECONDS={seconds}: not a number of seconds"))?;
+    let seconds = crate::args::env("DDGI_FUZZ_SECONDS", "30")?;
+    // At least a second per target, at most a day.
+    let seconds: u64 = crate::args::count("DDGI_FUZZ_SECONDS", &seconds, 1, 86_400)?;
+    let seconds = seconds.to_string();
     let (mode, why) = choose()?;
     println!(
         "\n==> fuzz: {mode} driver, {seconds} s per target ({})\n    because {why}",

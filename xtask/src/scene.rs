@@ -17,22 +17,35 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     match args {
         ["info", target] => info(target),
         ["export", target, out] => export(target, out, None),
-        ["export", target, out, "--sky", sky] => {
-            export(target, out, Some(crate::eval::triple(sky)?))
-        }
+        ["export", target, out, "--sky", sky] => export(
+            target,
+            out,
+            Some(crate::args::numbers3(
+                "--sky",
+                sky,
+                crate::args::NON_NEGATIVE,
+            )?),
+        ),
         _ => Err(USAGE.into()),
     }
 }
+
+/// Wall thicknesses (metres) `two_rooms:T` takes: builtin::two_rooms
+/// clamps thinner walls to 1 mm, and the sun (45 degrees down) crosses
+/// the 1.4 m tall window only through a wall thinner than 1.4 m: past
+/// that the lit room gets no direct sun and the leak ratio means nothing.
+const WALL_RANGE: crate::args::Real = crate::args::Real {
+    ok: |t| (1e-3..1.4).contains(&t),
+    rule: "a wall thickness in [0.001, 1.4) m (thinner is clamped; through 1.4 m or more \
+           the sun no longer enters the lit room's window)",
+};
 
 /// The wall thickness a `two_rooms` or `two_rooms:T` name asks for; None
 /// for any other name.
 pub fn two_rooms_wall(target: &str) -> Option<Result<f32, String>> {
     match target.split_once(':') {
         None if target == "two_rooms" => Some(Ok(builtin::TWO_ROOMS_WALL)),
-        Some(("two_rooms", t)) => Some(
-            t.parse()
-                .map_err(|_| format!("`{target}`: bad wall thickness")),
-        ),
+        Some(("two_rooms", t)) => Some(crate::args::number("two_rooms:T", t, WALL_RANGE)),
         _ => None,
     }
 }
@@ -177,4 +190,46 @@ fn export(target: &str, out: &str, sky: Option<[f32; 3]>) -> Result<(), String> 
     std::fs::write(out, doc.to_string()).map_err(|e| format!("{out}: {e}"))?;
     eprintln!("wrote {out}: {} triangles", scene.triangle_count());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn two_rooms_walls_outside_the_scene_s_range_are_refused() {
+        let rule = "must be a wall thickness in [0.001, 1.4) m (thinner is clamped; \
+                    through 1.4 m or more the sun no longer enters the lit room's window)";
+        for t in ["NaN", "inf", "-0.2", "0", "0.0009", "1.4", "10", "x", ""] {
+            let e = two_rooms_wall(&format!("two_rooms:{t}"))
+                .unwrap()
+                .unwrap_err();
+            assert_eq!(e, format!("two_rooms:T {t:?}: {rule}"));
+            assert!(resolve(&format!("two_rooms:{t}")).is_err());
+        }
+        assert_eq!(two_rooms_wall("two_rooms:0.001"), Some(Ok(0.001)));
+        assert_eq!(two_rooms_wall("two_rooms:1.39"), Some(Ok(1.39)));
+        assert_eq!(
+            two_rooms_wall("two_rooms"),
+            Some(Ok(builtin::TWO_ROOMS_WALL))
+        );
+        assert_eq!(two_rooms_wall("cornell"), None);
+    }
+
+    #[test]
+    fn bad_arguments_are_refused_before_any_file_is_touched() {
+        assert!(run(&["info"]).unwrap_err().starts_with("usage:"));
+        let e = run(&[
+            "export",
+            "cornell",
+            "/nonexistent/x.json",
+            "--sky",
+            "1,NaN,1",
+        ])
+        .unwrap_err();
+        assert_eq!(
+            e,
+            "--sky \"1,NaN,1\": must be three comma-separated values, each a finite number >= 0"
+        );
+    }
 }

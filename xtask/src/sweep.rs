@@ -15,6 +15,7 @@
 //! benchmark: nothing here asserts.
 
 use crate::bench_kernels::{spread, Measure};
+use crate::sweep_args::parse;
 use crate::sweep_plot;
 use ddgi::backend::Backend;
 use ddgi::metrics::{
@@ -142,9 +143,9 @@ fn base_settings() -> VolumeSettings {
     }
 }
 
-fn configs(case: &Case, quick: bool) -> Vec<Config> {
+fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
     let base = base_settings();
-    let [spacing, coarse, fine] = case.spacings;
+    let [spacing, coarse, fine] = spacings;
     let with = |label: String, settings: VolumeSettings| Config {
         label,
         spacing,
@@ -157,10 +158,18 @@ fn configs(case: &Case, quick: bool) -> Vec<Config> {
         &[32, 64, 256, 512, 1024]
     };
     for &r in rays {
+        // A volume needs a rotated ray (volume.rs, fixed_rays): at or below
+        // the base's fixed rays, a quarter of the rays are fixed instead.
+        let (label, fixed_rays) = if r > base.fixed_rays {
+            (format!("rays {r}"), base.fixed_rays)
+        } else {
+            (format!("rays {r} ({} fixed)", r / 4), r / 4)
+        };
         out.push(with(
-            format!("rays {r}"),
+            label,
             VolumeSettings {
                 rays_per_probe: r,
+                fixed_rays,
                 ..base
             },
         ));
@@ -346,48 +355,6 @@ pub struct Report {
     pub rows: Vec<Row>,
 }
 
-struct Options {
-    quick: bool,
-    time_on: Vec<Target>,
-    scenes: Vec<String>,
-}
-
-fn parse(args: &[&str]) -> Result<Options, String> {
-    let mut o = Options {
-        quick: false,
-        time_on: Target::ALL.to_vec(),
-        scenes: Vec::new(),
-    };
-    let mut it = args.iter();
-    while let Some(flag) = it.next() {
-        match *flag {
-            "--quick" => o.quick = true,
-            "--scene" => o
-                .scenes
-                .push(it.next().ok_or("--scene needs a name")?.to_string()),
-            "--time-on" => {
-                let list = it.next().ok_or("--time-on needs a value")?;
-                o.time_on = match *list {
-                    "all" => Target::ALL.to_vec(),
-                    "none" => Vec::new(),
-                    names => names
-                        .split(',')
-                        .map(|n| {
-                            Target::ALL
-                                .iter()
-                                .copied()
-                                .find(|t| t.name() == n)
-                                .ok_or(format!("unknown backend `{n}`"))
-                        })
-                        .collect::<Result<_, _>>()?,
-                };
-            }
-            other => return Err(format!("unknown option `{other}`")),
-        }
-    }
-    Ok(o)
-}
-
 /// Mark the rows of each scene that no other row of it beats on both
 /// device time and error.
 fn mark_pareto(rows: &mut [Row]) {
@@ -470,7 +437,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             timings: Vec::new(),
             pareto: false,
         });
-        for config in configs(case, o.quick) {
+        for config in configs(case.spacings, o.quick) {
             let started = Instant::now();
             let is_base = config.label == "base";
             let done = error_backend
@@ -572,4 +539,17 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     }
     println!("wrote {}/sweep.{{json,md,png,svg}}", dir.display());
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_sweep_point_keeps_a_rotated_ray() {
+        for c in [true, false].into_iter().flat_map(|q| configs([1.0; 3], q)) {
+            let s = c.settings;
+            assert!(s.fixed_rays < s.rays_per_probe, "{}", c.label);
+        }
+    }
 }
