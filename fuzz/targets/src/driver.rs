@@ -369,7 +369,7 @@ mod tests {
     #[test]
     fn the_real_targets_run_their_seeds_without_a_crash() {
         let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../seeds/gltf");
-        let seeds: Vec<Vec<u8>> = ["quad.gltf", "quad.glb"]
+        let seeds: Vec<Vec<u8>> = ["quad.gltf", "quad.glb", "external.gltf"]
             .iter()
             .map(|f| std::fs::read(root.join(f)).unwrap())
             .collect();
@@ -382,7 +382,34 @@ mod tests {
         assert_eq!(report.executions, 2000);
         assert!(report.crash.is_none(), "{:?}", report.crash);
         // The seeds are valid scenes; their mutations fail in many ways.
-        assert!(report.depths[2] >= 2, "{report:?}");
+        assert!(report.depths[2] >= 3, "{report:?}");
         assert!(report.outcomes > 1, "{report:?}");
+    }
+
+    /// The external seed loads from the fuzz folder; pointed at the
+    /// secret, the FIFO or a directory it is refused, not crashed or hung.
+    #[test]
+    fn the_gltf_target_reads_its_folder_and_nothing_outside() {
+        use ddgi::scene::gltf;
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../seeds/gltf");
+        let seed = std::fs::read_to_string(root.join("external.gltf")).unwrap();
+        assert_eq!((crate::TARGETS[0].run)(seed.as_bytes()).depth, 2);
+        for uri in [
+            "link.bin",
+            "up/secret.bin",
+            "../secret.bin",
+            "fifo.bin",
+            "sub",
+        ] {
+            let bytes = seed.replace("\"quad.bin\"", &format!("\"{uri}\""));
+            assert_eq!((crate::TARGETS[0].run)(bytes.as_bytes()).depth, 0, "{uri}");
+            let base = crate::folder::scene_folder();
+            let result =
+                gltf::from_slice_with(bytes.as_bytes(), Some(base), &crate::fuzz_options());
+            assert!(
+                matches!(result, Err(gltf::GltfError::Refused { .. })),
+                "{uri}: {result:?}"
+            );
+        }
     }
 }

@@ -9,6 +9,7 @@
 //! stand-in for coverage.
 
 pub mod driver;
+pub mod folder;
 mod scene;
 
 use ddgi::bvh::SceneBvh;
@@ -89,6 +90,19 @@ const GLTF_TOKENS: &[&[u8]] = &[
     b"\"baseColorFactor\"",
     b"\"uri\"",
     b"\"data:application/octet-stream;base64,",
+    b"quad.bin",
+    b"tile.png",
+    b"link.bin",
+    b"fifo.bin",
+    b"up/secret.bin",
+    b"../secret.bin",
+    b"%2e%2e/",
+    b"sub",
+    b"file:",
+    b"/dev/zero",
+    b"\"images\"",
+    b"\"textures\"",
+    b"\"baseColorTexture\"",
     b"glTF",
     b"JSON",
     b"BIN\0",
@@ -113,15 +127,43 @@ fn outcome(depth: u8, error: Option<&dyn std::fmt::Display>) -> Outcome {
     }
 }
 
-/// glTF import from arbitrary bytes (JSON or GLB, embedded buffers only:
-/// no base folder, so nothing is read from disk). Import must return Ok or
-/// Err, never panic; a scene it returns that passes validation must also
-/// survive what a volume does with it (BVH and shading buffers).
+/// Budgets small enough that the fuzzer reaches every one of them.
+fn fuzz_options() -> gltf::ImportOptions {
+    gltf::ImportOptions {
+        extra_roots: Vec::new(),
+        budget: gltf::ImportBudget {
+            bytes_read: 1 << 20,
+            vertices: 1 << 16,
+            indices: 1 << 16,
+            triangles: 1 << 16,
+            image_pixels: 1 << 16,
+        },
+    }
+}
+
+/// glTF import from arbitrary bytes (JSON or GLB), in the folder of
+/// [`folder`], under small budgets. Import must return Ok or Err, never
+/// panic or hang, and never read outside the folder (a vertex from
+/// `secret.bin` is a crash); a scene it returns that passes validation
+/// must also survive what a volume does with it (BVH and shading buffers).
 pub fn gltf(data: &[u8]) -> Outcome {
-    let imported = match gltf::from_slice(data, None) {
+    let base = folder::scene_folder();
+    let imported = match gltf::from_slice_with(data, Some(base), &fuzz_options()) {
         Ok(i) => i,
         Err(e) => return outcome(0, Some(&e)),
     };
+    let leaked = imported
+        .scene
+        .meshes
+        .iter()
+        .flat_map(|m| &m.positions)
+        .flatten();
+    if leaked
+        .into_iter()
+        .any(|c| c.to_bits() == folder::SECRET_BITS)
+    {
+        panic!("the import read secret.bin, outside its folder");
+    }
     validated(imported.scene)
 }
 
