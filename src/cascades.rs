@@ -22,6 +22,34 @@ pub struct CascadeSettings {
     pub coarse_every: u32,
 }
 
+/// More levels than this are refused: at scale 2 the coarsest spacing is
+/// 2^15 times the finest, past any scene MAX_COORDINATE admits.
+pub const MAX_CASCADE_LEVELS: usize = 16;
+
+impl CascadeSettings {
+    /// What `Cascades::new` refuses before it touches the backend.
+    pub fn validate(&self) -> Result<(), VolumeError> {
+        if !(1..=MAX_CASCADE_LEVELS).contains(&self.levels) {
+            let levels = self.levels as f32;
+            return Err(setting(
+                "cascade levels",
+                levels,
+                "in 1..=MAX_CASCADE_LEVELS (16)",
+            ));
+        }
+        if !(self.scale.is_finite() && self.scale > 1.0) {
+            return Err(setting("cascade scale", self.scale, "finite and > 1"));
+        }
+        if !(self.band.is_finite() && self.band >= 0.0) {
+            return Err(setting("cascade band", self.band, "finite and >= 0"));
+        }
+        if self.coarse_every == 0 {
+            return Err(setting("coarse_every", 0.0, "at least 1"));
+        }
+        Ok(())
+    }
+}
+
 impl Default for CascadeSettings {
     fn default() -> Self {
         Self {
@@ -55,18 +83,7 @@ impl<B: Backend> Cascades<B> {
         volume: VolumeSettings,
         settings: CascadeSettings,
     ) -> Result<Self, VolumeError> {
-        if settings.levels == 0 {
-            return Err(setting("cascade levels", 0.0, "at least 1"));
-        }
-        if !(settings.scale.is_finite() && settings.scale > 1.0) {
-            return Err(setting("cascade scale", settings.scale, "finite and > 1"));
-        }
-        if !(settings.band.is_finite() && settings.band >= 0.0) {
-            return Err(setting("cascade band", settings.band, "finite and >= 0"));
-        }
-        if settings.coarse_every == 0 {
-            return Err(setting("coarse_every", 0.0, "at least 1"));
-        }
+        settings.validate()?;
         let mut volumes = Vec::with_capacity(settings.levels);
         for level in 0..settings.levels {
             let factor = settings.scale.powi(level as i32);
@@ -180,5 +197,46 @@ impl<B: Backend> Cascades<B> {
             .collect();
         backend.run(&passes)?;
         read_gathered(backend, &output)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn settings_out_of_range_are_refused_by_name() {
+        assert!(CascadeSettings::default().validate().is_ok());
+        let refused = |s: CascadeSettings, want: &str| match s.validate() {
+            Err(VolumeError::Setting { what, .. }) => assert_eq!(what, want),
+            other => panic!("{want}: {other:?}"),
+        };
+        let d = CascadeSettings::default();
+        refused(CascadeSettings { levels: 0, ..d }, "cascade levels");
+        refused(CascadeSettings { levels: 17, ..d }, "cascade levels");
+        refused(
+            CascadeSettings {
+                levels: usize::MAX,
+                ..d
+            },
+            "cascade levels",
+        );
+        assert!(CascadeSettings { levels: 16, ..d }.validate().is_ok());
+        refused(CascadeSettings { scale: 1.0, ..d }, "cascade scale");
+        refused(
+            CascadeSettings {
+                scale: f32::NAN,
+                ..d
+            },
+            "cascade scale",
+        );
+        refused(CascadeSettings { band: -1.0, ..d }, "cascade band");
+        refused(
+            CascadeSettings {
+                coarse_every: 0,
+                ..d
+            },
+            "coarse_every",
+        );
     }
 }
