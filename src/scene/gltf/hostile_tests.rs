@@ -646,3 +646,20 @@ fn a_degenerate_mesh_is_dropped_beside_a_good_one() {
     let imported = from_slice(alone.as_bytes(), None).unwrap();
     assert!(imported.scene.meshes.is_empty());
 }
+
+/// gltf's `Image::source` unwraps both: found by the fuzzer.
+#[test]
+fn images_without_a_source_are_warnings_not_panics() {
+    for image in [r#"{}"#, r#"{"bufferView": 0}"#] {
+        let json = textured("x.png").replace(r#"{"uri": "x.png"}"#, image);
+        let imported = from_slice(json.as_bytes(), None).unwrap();
+        assert!(
+            imported
+                .warnings
+                .iter()
+                .any(|w| w.contains("cannot be used")),
+            "{image}: {:?}",
+            imported.warnings
+        );
+    }
+}

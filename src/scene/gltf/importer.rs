@@ -101,30 +101,37 @@ impl Importer<'_> {
         user: &str,
         role: &str,
     ) -> Result<[f32; 3], GltfError> {
-        let key = match image.source() {
+        let source = match self.image_source(image) {
+            Ok(source) => source,
+            Err(why) => return Ok(self.unusable(image, user, role, why)),
+        };
+        let key = match &source {
             gltf::image::Source::Uri { uri, .. } => format!("uri {uri}"),
             gltf::image::Source::View { view, .. } => format!("view {}", view.index()),
         };
         if let Some(&mean) = self.image_means.get(&key) {
             return Ok(mean);
         }
-        let mean = match self.decode_image(image)? {
+        let mean = match self.decode_image(source)? {
             Ok(mean) => mean,
-            Err(e) => {
-                let what = label("image", image.index(), image.name());
-                self.warnings.push(format!(
-                    "{what} ({role} of {user}) cannot be used, so the factor stands alone: {e}"
-                ));
-                [1.0; 3]
-            }
+            Err(why) => self.unusable(image, user, role, why),
         };
         self.image_means.insert(key, mean);
         Ok(mean)
     }
 
-    /// Ok(Err(why)) for an image that cannot be used (a warning).
-    fn decode_image(&mut self, image: &gltf::Image) -> Result<Result<[f32; 3], String>, GltfError> {
-        // gltf's `source()` unwraps these.
+    /// White, with a warning that says why the image cannot be used.
+    fn unusable(&mut self, image: &gltf::Image, user: &str, role: &str, why: String) -> [f32; 3] {
+        let what = label("image", image.index(), image.name());
+        self.warnings.push(format!(
+            "{what} ({role} of {user}) cannot be used, so the factor stands alone: {why}"
+        ));
+        [1.0; 3]
+    }
+
+    /// The image's source, checked first: gltf's `source()` unwraps a
+    /// missing uri and a bufferView image's missing mimeType.
+    fn image_source<'d>(&self, image: &gltf::Image<'d>) -> Result<gltf::image::Source<'d>, String> {
         let json = self.doc.as_json().images.get(image.index());
         match json.map(|i| {
             (
@@ -133,11 +140,18 @@ impl Importer<'_> {
                 i.uri.is_some(),
             )
         }) {
-            Some((true, false, _)) => return Ok(Err("a bufferView image needs a mimeType".into())),
-            Some((false, _, false)) | None => return Ok(Err("no uri and no bufferView".into())),
-            _ => {}
+            Some((true, false, _)) => Err("a bufferView image needs a mimeType".into()),
+            Some((false, _, false)) | None => Err("no uri and no bufferView".into()),
+            _ => Ok(image.source()),
         }
-        let (bytes, mime) = match image.source() {
+    }
+
+    /// Ok(Err(why)) for an image that cannot be used (a warning).
+    fn decode_image(
+        &mut self,
+        source: gltf::image::Source,
+    ) -> Result<Result<[f32; 3], String>, GltfError> {
+        let (bytes, mime) = match source {
             gltf::image::Source::Uri { uri, mime_type } => {
                 let mime = mime_type.map(str::to_owned).or_else(|| {
                     let (head, _) = uri.strip_prefix("data:")?.split_once(';')?;

@@ -236,9 +236,9 @@ fn open_regular(path: &Path) -> std::io::Result<(std::fs::File, u64, Option<&'st
     Ok((file, meta.len(), irregular_kind(meta.file_type())))
 }
 
-/// Read `n` bytes of an open file into a buffer of exactly that size.
-fn read_prefix(file: std::fs::File, n: u64) -> std::io::Result<Vec<u8>> {
-    let mut bytes = Vec::with_capacity(n as usize);
+/// Read up to `n` bytes of an open file, reserving room for `expected`.
+fn read_prefix(file: std::fs::File, n: u64, expected: u64) -> std::io::Result<Vec<u8>> {
+    let mut bytes = Vec::with_capacity(n.min(expected) as usize);
     file.take(n).read_to_end(&mut bytes)?;
     Ok(bytes)
 }
@@ -422,7 +422,7 @@ impl Resources {
         if len < n {
             return Err(short());
         }
-        let bytes = read_prefix(file, n).map_err(io)?;
+        let bytes = read_prefix(file, n, n).map_err(io)?;
         if (bytes.len() as u64) < n {
             return Err(short());
         }
@@ -461,7 +461,7 @@ pub(super) fn read_scene_file(path: &Path, budget: &ImportBudget) -> Result<Vec<
         return Err(not_regular(kind));
     }
     // One byte past the budget tells a file that grew since the check.
-    let bytes = read_prefix(file, budget.bytes_read + 1).map_err(io)?;
+    let bytes = read_prefix(file, budget.bytes_read + 1, meta.len()).map_err(io)?;
     if bytes.len() as u64 > budget.bytes_read {
         return Err(over(bytes.len() as u64));
     }
