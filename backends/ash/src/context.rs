@@ -1,25 +1,13 @@
 //! Instance, validation messenger, device, queue and allocator: the state
 //! every buffer and kernel shares and outlives them through an `Arc`.
 
+use crate::conversions::{api, poisoned};
+use crate::validation::{gpu_assisted, on_message, VALIDATION_LAYER};
 use ash::vk;
 use ddgi::backend::BackendError;
 use gpu_allocator::vulkan::{Allocator, AllocatorCreateDesc};
 use std::ffi::{c_void, CStr};
 use std::sync::Mutex;
-
-const VALIDATION_LAYER: &CStr = c"VK_LAYER_KHRONOS_validation";
-
-/// Set to 1 (with validation on) to add the layer's GPU-assisted checks
-/// (VK_EXT_validation_features, GPU_ASSISTED): shaders are instrumented to
-/// report out-of-bounds buffer accesses, which the CPU-side layer cannot
-/// see. The layer checks buffer bounds only where the device has
-/// VK_EXT_descriptor_indexing, which lavapipe 22.3 lacks: there it is on
-/// but finds nothing (backends/ash/tests/gpu_assisted.rs shows which).
-pub const GPU_ASSISTED_ENV: &str = "DDGI_GPU_ASSISTED";
-
-fn gpu_assisted() -> bool {
-    std::env::var(GPU_ASSISTED_ENV).is_ok_and(|v| v == "1")
-}
 
 pub(crate) struct Context {
     /// Keeps the Vulkan loader library loaded.
@@ -66,40 +54,11 @@ pub struct ExistingDevice {
 unsafe impl Send for Context {}
 unsafe impl Sync for Context {}
 
-unsafe extern "system" fn on_message(
-    severity: vk::DebugUtilsMessageSeverityFlagsEXT,
-    _types: vk::DebugUtilsMessageTypeFlagsEXT,
-    data: *const vk::DebugUtilsMessengerCallbackDataEXT<'_>,
-    user: *mut c_void,
-) -> vk::Bool32 {
-    // SAFETY: the layer passes valid callback data; `user` is the boxed
-    // Mutex owned by the Context, which destroys the messenger first.
-    unsafe {
-        if !data.is_null() && !user.is_null() {
-            let text = (*data)
-                .message_as_c_str()
-                .map_or_else(|| "(no message)".into(), |m| m.to_string_lossy());
-            let messages = &*(user as *const Mutex<Vec<String>>);
-            if let Ok(mut m) = messages.lock() {
-                m.push(format!("{severity:?}: {text}"));
-            }
-        }
-    }
-    vk::FALSE
-}
-
 fn has_extension(instance: &ash::Instance, physical: vk::PhysicalDevice, name: &CStr) -> bool {
     // SAFETY: a query on a valid physical device.
     unsafe { instance.enumerate_device_extension_properties(physical) }
         .map(|all| all.iter().any(|e| e.extension_name_as_c_str() == Ok(name)))
         .unwrap_or(false)
-}
-
-pub(crate) fn api(what: &str) -> impl Fn(vk::Result) -> BackendError + '_ {
-    move |r| match r {
-        vk::Result::ERROR_DEVICE_LOST => BackendError::DeviceLost(what.to_string()),
-        other => BackendError::Api(format!("{what}: {other}")),
-    }
 }
 
 impl Context {
@@ -364,141 +323,6 @@ impl Context {
         context.owns_device = false;
         Ok(context)
     }
-
-    /// Drain validation messages: any at all is an error.
-    pub fn check_validation(&self) -> Result<(), BackendError> {
-        let mut messages = self.messages.lock().map_err(poisoned)?;
-        if messages.is_empty() {
-            Ok(())
-        } else {
-            Err(BackendError::Validation(std::mem::take(&mut *messages)))
-        }
-    }
-
-    /// Record with `record`, submit, wait. A global barrier first orders this
-    /// submission after every earlier write.
-    pub fn submit(&self, record: impl FnOnce(vk::CommandBuffer)) -> Result<(), BackendError> {
-        let device = &self.device;
-        let pool = self.command_pool.lock().map_err(poisoned)?;
-        let alloc = vk::CommandBufferAllocateInfo::default()
-            .command_pool(*pool)
-            .level(vk::CommandBufferLevel::PRIMARY)
-            .command_buffer_count(1);
-        // SAFETY: the pool is locked for the whole recording and submission.
-        unsafe {
-            let cmd = device
-                .allocate_command_buffers(&alloc)
-                .map_err(api("allocate command buffer"))?[0];
-            let result = (|| {
-                device
-                    .begin_command_buffer(
-                        cmd,
-                        &vk::CommandBufferBeginInfo::default()
-                            .flags(vk::CommandBufferUsageFlags::ONE_TIME_SUBMIT),
-                    )
-                    .map_err(api("begin"))?;
-                global_barrier(device, cmd);
-                record(cmd);
-                device.end_command_buffer(cmd).map_err(api("end"))?;
-                let fence = device
-                    .create_fence(&vk::FenceCreateInfo::default(), None)
-                    .map_err(api("create fence"))?;
-                let cmds = [cmd];
-                let submit = [vk::SubmitInfo::default().command_buffers(&cmds)];
-                let queue = self.queue.lock().map_err(poisoned)?;
-                let waited = device
-                    .queue_submit(*queue, &submit, fence)
-                    .map_err(api("vkQueueSubmit"))
-                    .and_then(|_| {
-                        if let Ok(mut at) = self.submitted_at.lock() {
-                            *at = Some(std::time::Instant::now());
-                        }
-                        device
-                            .wait_for_fences(&[fence], true, u64::MAX)
-                            .map_err(api("wait for fence"))
-                    });
-                #[cfg(feature = "fault-injection")]
-                let waited = waited.and_then(|()| self.injected_loss());
-                device.destroy_fence(fence, None);
-                waited
-            })();
-            device.free_command_buffers(*pool, &[cmd]);
-            result
-        }
-    }
-}
-
-impl Context {
-    /// What the driver would have said had it lost the device while the
-    /// submission ran (it did run: the injection only replaces the result).
-    #[cfg(feature = "fault-injection")]
-    fn injected_loss(&self) -> Result<(), BackendError> {
-        if self
-            .inject_loss
-            .swap(false, std::sync::atomic::Ordering::Relaxed)
-        {
-            Err(api("wait for fence (injected fault)")(
-                vk::Result::ERROR_DEVICE_LOST,
-            ))
-        } else {
-            Ok(())
-        }
-    }
-}
-
-impl Context {
-    /// Each pass's device nanoseconds from its two timestamps in `queries`.
-    pub fn read_timestamps(
-        &self,
-        queries: vk::QueryPool,
-        passes: usize,
-    ) -> Result<Vec<Option<f64>>, BackendError> {
-        let mut ticks = vec![0u64; 2 * passes];
-        // SAFETY: the submission that wrote these queries has completed.
-        unsafe {
-            self.device.get_query_pool_results(
-                queries,
-                0,
-                &mut ticks,
-                vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
-            )
-        }
-        .map_err(api("timestamps"))?;
-        let bits = self.timestamp_valid_bits;
-        let mask = if bits >= 64 {
-            u64::MAX
-        } else {
-            (1u64 << bits) - 1
-        };
-        let period = f64::from(self.properties.limits.timestamp_period);
-        Ok(ticks
-            .chunks_exact(2)
-            .map(|t| Some(((t[1] & mask).wrapping_sub(t[0] & mask) & mask) as f64 * period))
-            .collect())
-    }
-}
-
-/// Every earlier write visible to every later access.
-pub(crate) fn global_barrier(device: &ash::Device, cmd: vk::CommandBuffer) {
-    let barrier = [vk::MemoryBarrier::default()
-        .src_access_mask(vk::AccessFlags::MEMORY_WRITE)
-        .dst_access_mask(vk::AccessFlags::MEMORY_READ | vk::AccessFlags::MEMORY_WRITE)];
-    // SAFETY: `cmd` is recording.
-    unsafe {
-        device.cmd_pipeline_barrier(
-            cmd,
-            vk::PipelineStageFlags::ALL_COMMANDS,
-            vk::PipelineStageFlags::ALL_COMMANDS,
-            vk::DependencyFlags::empty(),
-            &barrier,
-            &[],
-            &[],
-        );
-    }
-}
-
-pub(crate) fn poisoned<T>(_: std::sync::PoisonError<T>) -> BackendError {
-    BackendError::Api("a thread panicked while holding the device lock".into())
 }
 
 impl Drop for Context {
