@@ -3,6 +3,8 @@
 //! reflect the bindings and workgroup size that a backend needs.
 
 mod compose;
+pub mod snapshot;
+pub mod spvasm;
 mod translate;
 
 pub use compose::{compose, Composed};

@@ -1,46 +1,15 @@
-//! `cargo xtask translate`: every kernel's SPIR-V, GLSL and MSL under
-//! kernels/out/, checked in like naga's snapshots, then validated by the
-//! external validators. `--check` compares instead of writing.
+//! `cargo xtask translate`: every kernel's SPIR-V (binary and disassembly),
+//! GLSL and MSL under kernels/out/, checked in like naga's snapshots, then
+//! validated by the external validators. `--check` compares instead of
+//! writing; the files and the comparison are ddgi::toolchain::snapshot's,
+//! which a unit test also runs under plain `cargo test`.
 
-use ddgi::kernels;
-use std::collections::BTreeSet;
-use std::path::{Path, PathBuf};
+use ddgi::toolchain::snapshot::{self, Stale};
+use std::path::PathBuf;
 use std::process::Command;
 
-/// The files one kernel translates to, relative to kernels/out/.
-fn outputs(kernel: &ddgi::CompiledKernel) -> Vec<(String, Vec<u8>)> {
-    let stem = kernel.id.stem();
-    vec![
-        (format!("{stem}.spv"), bytemuck_bytes(&kernel.spirv)),
-        (format!("{stem}.450.comp"), kernel.glsl.clone().into_bytes()),
-        (
-            format!("{stem}.310es.comp"),
-            kernel.glsl_es.clone().into_bytes(),
-        ),
-        (format!("{stem}.metal"), kernel.msl.clone().into_bytes()),
-    ]
-}
-
-fn bytemuck_bytes(words: &[u32]) -> Vec<u8> {
-    words.iter().flat_map(|w| w.to_le_bytes()).collect()
-}
-
 fn out_dir() -> PathBuf {
-    crate::root().join("kernels/out")
-}
-
-fn existing_files(dir: &Path, base: &Path, found: &mut BTreeSet<String>) {
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        return;
-    };
-    for entry in entries.flatten() {
-        let path = entry.path();
-        if path.is_dir() {
-            existing_files(&path, base, found);
-        } else if let Ok(rel) = path.strip_prefix(base) {
-            found.insert(rel.to_string_lossy().into_owned());
-        }
-    }
+    crate::root().join(snapshot::SNAPSHOT_DIR)
 }
 
 enum Status {
@@ -76,30 +45,38 @@ fn tool(program: &str, args: &[&str]) -> Status {
 
 pub fn run(check: bool) -> Result<(), String> {
     let dir = out_dir();
-    let mut expected = BTreeSet::new();
-    let mut stale = Vec::new();
-    let mut rows = Vec::new();
-    let mut failures = Vec::new();
-    for id in kernels::ALL {
-        let kernel = ddgi::compile(*id, &[]).map_err(|e| e.to_string())?;
-        for (rel, bytes) in outputs(&kernel) {
-            let path = dir.join(&rel);
-            expected.insert(rel.clone());
-            let current = std::fs::read(&path).ok();
-            if current.as_deref() != Some(bytes.as_slice()) {
-                if check {
-                    stale.push(rel);
-                } else {
+    let all = snapshot::all_snapshot_files().map_err(|e| e.to_string())?;
+    let expected: Vec<_> = all.iter().flat_map(|(_, files)| files.clone()).collect();
+    // One comparison for `--check`, the write and the unit test
+    // (ddgi::toolchain::snapshot's kernels_out_is_fresh).
+    let stale = snapshot::compare(&dir, &expected);
+    if !check {
+        let bytes = |rel: &str| expected.iter().find(|(p, _)| p == rel).map(|(_, b)| b);
+        for entry in &stale {
+            let rel = entry.path();
+            let path = dir.join(rel);
+            match entry {
+                Stale::Missing(_) | Stale::Differs(_) => {
                     if let Some(parent) = path.parent() {
                         std::fs::create_dir_all(parent).map_err(|e| e.to_string())?;
                     }
-                    std::fs::write(&path, &bytes).map_err(|e| format!("{rel}: {e}"))?;
+                    let contents = bytes(rel).ok_or_else(|| format!("{rel}: not expected"))?;
+                    std::fs::write(&path, contents).map_err(|e| format!("{rel}: {e}"))?;
+                }
+                Stale::Stray(_) => {
+                    let _ = std::fs::remove_file(&path);
                 }
             }
         }
+    }
+    let mut rows = Vec::new();
+    let mut failures = Vec::new();
+    for (kernel, _) in &all {
+        let id = kernel.id;
         let stem = dir.join(id.stem());
         let file = |ext: &str| format!("{}.{ext}", stem.display());
-        let spv = if check && !Path::new(&file("spv")).exists() {
+        let missing = |ext: &str| check && !std::path::Path::new(&file(ext)).exists();
+        let spv = if missing("spv") {
             Status::Failed("missing".into())
         } else {
             tool("spirv-val", &["--target-env", "vulkan1.1", &file("spv")])
@@ -113,15 +90,6 @@ pub fn run(check: bool) -> Result<(), String> {
         }
         rows.push((id.to_string(), spv, glsl, glsl_es, Status::Written));
     }
-    let mut on_disk = BTreeSet::new();
-    existing_files(&dir, &dir, &mut on_disk);
-    for orphan in on_disk.difference(&expected) {
-        if check {
-            stale.push(format!("{orphan} (no kernel writes it)"));
-        } else {
-            let _ = std::fs::remove_file(dir.join(orphan));
-        }
-    }
     println!(
         "{:<42} {:<6} {:<10} {:<10} {:<10} {:<8}",
         "kernel", "naga", "SPIR-V 1.3", "GLSL 450", "GLSL ES", "MSL 2.1"
@@ -132,12 +100,9 @@ pub fn run(check: bool) -> Result<(), String> {
             "ok"
         );
     }
-    println!("(SPIR-V: spirv-val --target-env vulkan1.1; GLSL: glslangValidator; MSL: written, no validator on this machine)");
-    if !stale.is_empty() {
-        failures.push(format!(
-            "kernels/out/ is stale, run `cargo xtask translate`:\n  {}",
-            stale.join("\n  ")
-        ));
+    println!("(SPIR-V: spirv-val --target-env vulkan1.1 on .spv, disassembly in .spvasm; GLSL: glslangValidator; MSL: written, no validator on this machine)");
+    if check && !stale.is_empty() {
+        failures.push(snapshot::stale_report(&stale));
     }
     if failures.is_empty() {
         Ok(())
