@@ -4,7 +4,10 @@
 //!
 //! - Cosine-weighted hemisphere sampling (each sample of E is pi L_in).
 //! - Next-event estimation for sun, point and spot lights at the point and
-//!   at every bounce; emissive triangles count when a path hits their front.
+//!   at every bounce. Emissive triangles are found both ways: a shadow ray
+//!   to a point picked by power ([`crate::scene::emitters`]) and the
+//!   cosine-sampled path hitting their front, the two weighted by multiple
+//!   importance sampling (power heuristic), so no light is counted twice.
 //! - Russian roulette from the fourth bounce on.
 //! - f64 accumulation, a standard error per point and channel, and rayon
 //!   over points. Each point's random stream depends only on the seed and
@@ -18,6 +21,7 @@
 use super::bvh::{self as rbvh, NO_HIT};
 use super::shade::{offset_ray_origin, spot_cone};
 use crate::bvh::SceneBvh;
+use crate::scene::emitters::Emitters;
 use crate::scene::{Light, Scene};
 use rayon::prelude::*;
 use std::f64::consts::PI;
@@ -33,6 +37,10 @@ pub struct TruthSettings {
     /// A hard cap on bounces; Russian roulette ends almost every path
     /// long before it (it only guards albedo-1 enclosures).
     pub max_bounces: u32,
+    /// Shadow rays to emissive triangles, combined with the paths' hits by
+    /// MIS; off: emitters count only when a path hits them (the truth
+    /// before next-event estimation, kept to measure what it gains).
+    pub emitter_sampling: bool,
 }
 
 impl Default for TruthSettings {
@@ -41,6 +49,7 @@ impl Default for TruthSettings {
             paths: 4096,
             seed: 0x7275_7468,
             max_bounces: 1000,
+            emitter_sampling: true,
         }
     }
 }
@@ -60,6 +69,7 @@ pub struct Estimate {
 pub struct PathTracer<'a> {
     scene: &'a Scene,
     bvh: SceneBvh,
+    emitters: Emitters,
 }
 
 /// SplitMix64: small, seedable, and good enough for Monte Carlo.
@@ -131,6 +141,7 @@ impl<'a> PathTracer<'a> {
         Self {
             scene,
             bvh: SceneBvh::build(scene),
+            emitters: Emitters::from_scene(scene),
         }
     }
 
@@ -227,12 +238,57 @@ impl<'a> PathTracer<'a> {
         Some(cos * cone * range_window(d, f64::from(range)) / d2)
     }
 
+    /// One shadow ray to an emitter picked by power, as radiance reflected
+    /// toward a cosine-weighted estimate: L cos / (pi p_light) x the MIS
+    /// weight against cosine sampling (p_bsdf = cos / pi). Times the
+    /// throughput and pi, it is the same unit as a path's hit.
+    fn emitter_sample(&self, x: V3, origin: V3, n: [f64; 3], rng: &mut Rng) -> [f64; 3] {
+        let (u0, u1, u2) = (rng.next_f64(), rng.next_f64(), rng.next_f64());
+        if self.emitters.is_empty() {
+            return [0.0; 3];
+        }
+        let light = self.emitters.pick(u0);
+        let y = light.point(u1, u2);
+        let to_light: [f64; 3] = std::array::from_fn(|k| y[k] - f64::from(x[k]));
+        let d2 = dot(to_light, to_light);
+        let d = d2.sqrt();
+        if d.is_nan() || d <= 0.0 {
+            return [0.0; 3];
+        }
+        let l = to_light.map(|c| c / d);
+        let (cos, cos_light) = (dot(n, l), -dot(light.normal, l));
+        if cos <= 0.0 || cos_light <= 0.0 {
+            return [0.0; 3];
+        }
+        let shadow: V3 = std::array::from_fn(|k| (y[k] - f64::from(origin[k])) as f32);
+        if self.occluded(origin, shadow, 1.0 - 1e-4) {
+            return [0.0; 3];
+        }
+        let p_light = self.emitters.solid_angle_pdf(light.radiance, d, cos_light);
+        let p_bsdf = cos / PI;
+        let w = p_light * p_light / (p_light * p_light + p_bsdf * p_bsdf);
+        to64(light.radiance).map(|l| l * cos / (PI * p_light) * w)
+    }
+
+    /// The MIS weight of a path that hit an emitter's front at distance
+    /// `t`, arriving at `cos_light`, after cosine sampling at `cos`.
+    fn hit_weight(&self, radiance: V3, t: f64, cos: f64, cos_light: f64) -> f64 {
+        let p_bsdf = cos / PI;
+        let p_light = self.emitters.solid_angle_pdf(radiance, t, cos_light);
+        p_bsdf * p_bsdf / (p_bsdf * p_bsdf + p_light * p_light)
+    }
+
     /// One path's estimate of the irradiance arriving indirectly (sky,
     /// emitters and bounces) at `origin` around unit normal `n`.
     fn path(&self, origin: V3, n: [f64; 3], settings: &TruthSettings, rng: &mut Rng) -> [f64; 3] {
         let mut radiance = [0.0; 3];
         let mut throughput = [1.0f64; 3];
         let (mut origin, mut n) = (origin, n);
+        let sampled = settings.emitter_sampling && !self.emitters.is_empty();
+        if sampled {
+            let e = self.emitter_sample(origin, origin, n, rng);
+            (0..3).for_each(|c| radiance[c] += e[c]);
+        }
         for bounce in 0..settings.max_bounces {
             let d = cosine_direction(n, rng);
             let hit = rbvh::trace(&self.bvh, origin, to32(d), 1e30, false);
@@ -247,8 +303,14 @@ impl<'a> PathTracer<'a> {
             let material = &self.scene.materials[triangle.material as usize];
             let front_normal = to64(rbvh::hit_normal(&self.bvh, &hit));
             if hit.front {
+                let w = if sampled {
+                    let cos_light = -dot(front_normal, d);
+                    self.hit_weight(material.emission, f64::from(hit.t), dot(n, d), cos_light)
+                } else {
+                    1.0
+                };
                 for c in 0..3 {
-                    radiance[c] += throughput[c] * f64::from(material.emission[c]);
+                    radiance[c] += throughput[c] * f64::from(material.emission[c]) * w;
                 }
             }
             let albedo = to64(material.albedo);
@@ -270,6 +332,10 @@ impl<'a> PathTracer<'a> {
             let direct = self.lights(x, origin, n);
             for c in 0..3 {
                 radiance[c] += throughput[c] * direct[c] / PI;
+            }
+            if sampled {
+                let e = self.emitter_sample(x, origin, n, rng);
+                (0..3).for_each(|c| radiance[c] += throughput[c] * e[c]);
             }
             if bounce >= 3 {
                 let survive = throughput.iter().copied().fold(0.0, f64::max).min(0.95);

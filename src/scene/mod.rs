@@ -4,6 +4,7 @@
 //! y is up (as in glTF and the Cornell data).
 
 pub mod builtin;
+pub mod emitters;
 pub mod gltf;
 mod validate;
 

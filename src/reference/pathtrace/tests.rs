@@ -237,3 +237,75 @@ fn deterministic_for_a_seed_and_any_thread_count() {
     let other = tracer.irradiance_at(&points, &TruthSettings { seed: 1, ..s });
     assert_ne!(one, other, "the seed must matter");
 }
+
+/// Next-event estimation against the same paths without it: unbiased
+/// both ways (each within its own 4 sigma of Lambert's value), and on the
+/// analytic emitter cases at least 10x lower standard error.
+#[test]
+fn emitter_sampling_cuts_the_standard_error_tenfold() {
+    let without = |paths| TruthSettings {
+        emitter_sampling: false,
+        ..settings(paths)
+    };
+    let (r, h, l) = (0.5, 1.0, 2.0);
+    let polygon = disk(256, r, h);
+    let lambert = polygon_irradiance([0.0; 3], [0.0, 1.0, 0.0], &polygon, l);
+    let scene = emitter_scene(&polygon, l as f32);
+    let tracer = PathTracer::new(&scene);
+    let at = ([0.0; 3], [0.0, 1.0, 0.0]);
+    let on = tracer.irradiance(at.0, at.1, &settings(4096), 5);
+    let off = tracer.irradiance(at.0, at.1, &without(4096), 5);
+    assert_within("disk, sampled", &on, lambert, 0.0);
+    assert_within("disk, hit only", &off, lambert, 0.0);
+    let ratio = off.std_error[0] / on.std_error[0];
+    eprintln!(
+        "disk: se {:.2e} sampled, {:.2e} hit only ({ratio:.0}x)",
+        on.std_error[0], off.std_error[0]
+    );
+    assert!(ratio >= 10.0, "disk: standard error only {ratio:.1}x lower");
+
+    let quad = [
+        [0.5, 1.0, -0.2],
+        [0.9, 1.3, -0.2],
+        [0.9, 1.3, 0.6],
+        [0.5, 1.0, 0.6],
+    ];
+    let (p, n) = ([0.1, 0.0, 0.05], unit([0.3, 1.0, 0.1]));
+    let mut scene = emitter_scene(&quad, 3.0);
+    // Face the receiver (the windings of polygon_light_matches_...).
+    if PathTracer::new(&scene)
+        .irradiance(to32(p), to32(n), &settings(64), 0)
+        .mean[0]
+        == 0.0
+    {
+        scene.meshes[0]
+            .triangles
+            .iter_mut()
+            .for_each(|t| t.swap(1, 2));
+    }
+    let lambert = polygon_irradiance(p, n, &quad, 3.0);
+    let tracer = PathTracer::new(&scene);
+    let on = tracer.irradiance(to32(p), to32(n), &settings(4096), 6);
+    let off = tracer.irradiance(to32(p), to32(n), &without(4096), 6);
+    assert_within("quad, sampled", &on, lambert, 0.0);
+    assert_within("quad, hit only", &off, lambert, 0.0);
+    let ratio = off.std_error[0] / on.std_error[0];
+    eprintln!(
+        "quad: se {:.2e} sampled, {:.2e} hit only ({ratio:.0}x)",
+        on.std_error[0], off.std_error[0]
+    );
+    assert!(ratio >= 10.0, "quad: standard error only {ratio:.1}x lower");
+
+    // The closed emitting box: every direction hits an emitter, so the
+    // hits alone have no variance to find; sampling must stay unbiased.
+    let scene = closed_box(0.5, 1.0);
+    let tracer = PathTracer::new(&scene);
+    let on = tracer.irradiance([0.0, -1.0, 0.0], [0.0, 1.0, 0.0], &settings(4096), 7);
+    assert_within("closed box, sampled", &on, PI / 0.5, 0.0);
+    let off = tracer.irradiance([0.0, -1.0, 0.0], [0.0, 1.0, 0.0], &without(4096), 7);
+    assert_within("closed box, hit only", &off, PI / 0.5, 0.0);
+    eprintln!(
+        "closed box rho 0.5: se {:.2e} sampled, {:.2e} hit only",
+        on.std_error[0], off.std_error[0]
+    );
+}
