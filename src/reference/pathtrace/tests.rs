@@ -247,21 +247,25 @@ fn emitter_sampling_cuts_the_standard_error_tenfold() {
         emitter_sampling: false,
         ..settings(paths)
     };
+    // Both ways within 4 sigma of `want`; the standard error ratio.
+    let compare = |label: &str, scene: &Scene, p: [f64; 3], n: [f64; 3], want: f64, stream| {
+        let tracer = PathTracer::new(scene);
+        let on = tracer.irradiance(to32(p), to32(n), &settings(4096), stream);
+        let off = tracer.irradiance(to32(p), to32(n), &without(4096), stream);
+        assert_within(&format!("{label}, sampled"), &on, want, 0.0);
+        assert_within(&format!("{label}, hit only"), &off, want, 0.0);
+        let ratio = off.std_error[0] / on.std_error[0];
+        eprintln!(
+            "{label}: se {:.2e} sampled, {:.2e} hit only ({ratio:.0}x)",
+            on.std_error[0], off.std_error[0]
+        );
+        ratio
+    };
     let (r, h, l) = (0.5, 1.0, 2.0);
     let polygon = disk(256, r, h);
-    let lambert = polygon_irradiance([0.0; 3], [0.0, 1.0, 0.0], &polygon, l);
-    let scene = emitter_scene(&polygon, l as f32);
-    let tracer = PathTracer::new(&scene);
-    let at = ([0.0; 3], [0.0, 1.0, 0.0]);
-    let on = tracer.irradiance(at.0, at.1, &settings(4096), 5);
-    let off = tracer.irradiance(at.0, at.1, &without(4096), 5);
-    assert_within("disk, sampled", &on, lambert, 0.0);
-    assert_within("disk, hit only", &off, lambert, 0.0);
-    let ratio = off.std_error[0] / on.std_error[0];
-    eprintln!(
-        "disk: se {:.2e} sampled, {:.2e} hit only ({ratio:.0}x)",
-        on.std_error[0], off.std_error[0]
-    );
+    let (p, n) = ([0.0; 3], [0.0, 1.0, 0.0]);
+    let lambert = polygon_irradiance(p, n, &polygon, l);
+    let ratio = compare("disk", &emitter_scene(&polygon, l as f32), p, n, lambert, 5);
     assert!(ratio >= 10.0, "disk: standard error only {ratio:.1}x lower");
 
     let quad = [
@@ -284,16 +288,7 @@ fn emitter_sampling_cuts_the_standard_error_tenfold() {
             .for_each(|t| t.swap(1, 2));
     }
     let lambert = polygon_irradiance(p, n, &quad, 3.0);
-    let tracer = PathTracer::new(&scene);
-    let on = tracer.irradiance(to32(p), to32(n), &settings(4096), 6);
-    let off = tracer.irradiance(to32(p), to32(n), &without(4096), 6);
-    assert_within("quad, sampled", &on, lambert, 0.0);
-    assert_within("quad, hit only", &off, lambert, 0.0);
-    let ratio = off.std_error[0] / on.std_error[0];
-    eprintln!(
-        "quad: se {:.2e} sampled, {:.2e} hit only ({ratio:.0}x)",
-        on.std_error[0], off.std_error[0]
-    );
+    let ratio = compare("quad", &scene, p, n, lambert, 6);
     assert!(ratio >= 10.0, "quad: standard error only {ratio:.1}x lower");
 
     // The closed emitting box: every direction hits an emitter, so the
