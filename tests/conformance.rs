@@ -3,38 +3,17 @@
 //! is missing is reported with its reason and its tests are ignored, except
 //! Vulkan (lavapipe here), whose absence fails the suite.
 
-use ddgi::backend::Backend;
 use ddgi_conformance::targets::SAME_SPIRV;
-use ddgi_conformance::{CaseId, CaseReport, OnBackend, Target};
+use ddgi_conformance::{CaseId, CaseReport, Target};
 use libtest_mimic::{Arguments, Failed, Trial};
 
 /// Known failures, declared so they are visible: the trial passes only
 /// while the case still fails, and fails loudly once it starts passing.
 const EXPECTED_FAILURES: &[(Target, CaseId, &str)] = &[];
 
-struct Timestamps;
-
-impl OnBackend for Timestamps {
-    type Output = Result<String, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        ddgi_conformance::timing::check_timestamps(backend)
-    }
-}
-
-struct RunCase(CaseId);
-
-impl OnBackend for RunCase {
-    type Output = Result<CaseReport, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        self.0.run(backend)
-    }
-}
-
 fn run_case(target: Target, case: CaseId) -> Result<CaseReport, Failed> {
-    target
-        .open(RunCase(case))
-        .map_err(|e| Failed::from(e.to_string()))?
-        .map_err(Failed::from)
+    let backend = target.open().map_err(|e| Failed::from(e.to_string()))?;
+    case.run(&backend).map_err(Failed::from)
 }
 
 fn trial(target: Target, case: CaseId) -> Result<(), Failed> {
@@ -103,7 +82,8 @@ fn main() {
                 }));
                 let name = format!("[{}/{device}] timestamps", target.name());
                 trials.push(Trial::test(name, move || {
-                    let outcome = target.open(Timestamps).map_err(|e| e.to_string())?;
+                    let backend = target.open().map_err(|e| e.to_string())?;
+                    let outcome = ddgi_conformance::timing::check_timestamps(&backend);
                     outcome.map(|_| ()).map_err(Failed::from)
                 }));
             }

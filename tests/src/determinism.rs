@@ -3,7 +3,7 @@
 //! `ProbeVolume` on cornell from scratch and runs a few updates; the two
 //! runs' ray buffers and atlases must agree word for word.
 
-use crate::targets::{OnBackend, Target};
+use crate::targets::Target;
 use ddgi::backend::Backend;
 use ddgi::probe_volume::{MapWords, ProbeVolume};
 use ddgi::scene::builtin;
@@ -14,26 +14,22 @@ use ddgi::volume::{ProbeGrid, VolumeSettings};
 /// every stage of the loop feeds into what is compared.
 pub const UPDATES: usize = 3;
 
-struct Run;
-
-impl OnBackend for Run {
-    type Output = Result<MapWords, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let (scene, _) = builtin::cornell().validate().map_err(|e| e.to_string())?;
-        let (lo, hi) = scene.bounds().ok_or("cornell has no geometry")?;
-        let grid = ProbeGrid::cell_centres(lo, hi, [3, 3, 3]);
-        let settings = VolumeSettings {
-            rays_per_probe: 64,
-            seed: 0x5eed,
-            ..Default::default()
-        };
-        let mut volume =
-            ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())?;
-        for _ in 0..UPDATES {
-            volume.update(backend).map_err(|e| e.to_string())?;
-        }
-        volume.read_maps(backend).map_err(|e| e.to_string())
+/// One run from scratch on `backend`: the maps after [`UPDATES`] updates.
+fn run<B: Backend>(backend: &B) -> Result<MapWords, String> {
+    let (scene, _) = builtin::cornell().validate().map_err(|e| e.to_string())?;
+    let (lo, hi) = scene.bounds().ok_or("cornell has no geometry")?;
+    let grid = ProbeGrid::cell_centres(lo, hi, [3, 3, 3]);
+    let settings = VolumeSettings {
+        rays_per_probe: 64,
+        seed: 0x5eed,
+        ..Default::default()
+    };
+    let mut volume =
+        ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())?;
+    for _ in 0..UPDATES {
+        volume.update(backend).map_err(|e| e.to_string())?;
     }
+    volume.read_maps(backend).map_err(|e| e.to_string())
 }
 
 /// The first word that differs between two runs' buffer, if any.
@@ -52,7 +48,7 @@ fn first_difference(what: &str, a: &[u32], b: &[u32]) -> Result<(), String> {
 
 /// Two runs from scratch on `target`; Ok when every word agrees.
 pub fn check(target: Target) -> Result<(), String> {
-    let open = || target.open(Run).map_err(|e| e.to_string())?;
+    let open = || run(&target.open().map_err(|e| e.to_string())?);
     let (first, second) = (open()?, open()?);
     // All-zero maps would agree trivially: the lit box must have lit texels.
     if first.irradiance.iter().all(|w| *w == 0) {

@@ -11,4 +11,4 @@ pub mod timing;
 
 pub use cases::{CaseId, CaseReport};
 pub use compare::{Check, Tolerance};
-pub use targets::{OnBackend, Target};
+pub use targets::{AnyBackend, Target};

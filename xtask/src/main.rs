@@ -1,89 +1,124 @@
-//! `cargo xtask <command>`: the project's tasks.
+//! `cargo xtask <command>`: the project's tasks. `cargo xtask --help`
+//! lists them, `cargo xtask <command> --help` their flags and defaults.
 //!
-//!   translate [--check]   write (or check) kernels/out/ and validate it
-//!   conform               every kernel x every backend vs the CPU twin
-//!   bench [--out DIR]     kernels x backends with ratios, scaling, spirv-opt (release)
-//!   bench trace           probe-ray throughput per backend (release build)
-//!   bench sweep           speed against error vs the ground truth (release build)
-//!   eval --scene S --points P.json   converged irradiance at points, as JSON
-//!   test                  install/check tools, then the whole suite
-//!   fuzz                  every fuzz target, bounded (DDGI_FUZZ, DDGI_FUZZ_SECONDS)
-//!   demo                  the main job: converged pictures and a report
-//!   scene info <target>   a built-in scene's or a glTF file's contents
+//! One folder per command (bench/, conform/, demo/, eval/, fuzz/, scene/,
+//! sweep/ for `bench sweep`, test/, translate/); util.rs holds what several
+//! share, args.rs the bounded readers every flag's value goes through.
 //!
-//! Arguments are read as UTF-8: one that is not exits 2 naming its
-//! position; so does an unknown command or an argument a command does not
-//! take. Values are bounded where they are read (args.rs).
+//! Arguments are read as UTF-8 first: one that is not exits 2 naming its
+//! position, without its bytes. clap then parses them: an unknown command
+//! or flag exits 2 with the usage; a value a flag refuses (args.rs: each
+//! refusal names the flag, the value and the rule) exits 1, as a failed
+//! command does.
 
 mod args;
 mod bench;
-mod bench_anchor;
-mod bench_kernels;
-mod bench_probes;
-mod bench_scaling;
 mod conform;
 mod demo;
-mod demo_dynamic;
-mod demo_images;
-mod demo_report;
-mod embree;
 mod eval;
-mod eval_points;
 mod fuzz;
 mod scene;
 mod sweep;
-mod sweep_args;
-mod sweep_plot;
-mod sweep_report;
-mod tools;
+mod test;
 mod translate;
+mod util;
 
+// translate/ is moved unchanged and still names `crate::root`.
+use util::root;
+
+use clap::error::ErrorKind;
+use clap::{Parser, Subcommand};
+use std::error::Error as _;
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: cargo xtask <translate [--check] | conform | bench trace | fuzz | \
-    eval --scene S --points P | test | demo | scene info <builtin name | file.gltf | file.glb>>";
+#[derive(Parser, Debug)]
+#[command(
+    name = "xtask",
+    bin_name = "cargo xtask",
+    about = "The project's tasks: kernel snapshots, conformance, benchmarks, evaluation, demo",
+    disable_help_subcommand = true
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Write kernels/out/ (every kernel's WGSL, SPIR-V, GLSL, MSL) and validate it
+    Translate {
+        /// Check that kernels/out/ is fresh instead of writing it
+        #[arg(long)]
+        check: bool,
+    },
+    /// Every kernel x every backend against its CPU twin, as a table (target/ddgi/conform.json)
+    Conform,
+    /// Kernels x backends with ratios, scaling and spirv-opt; trace, probes and sweep below (release build)
+    Bench(bench::BenchArgs),
+    /// Converged irradiance at points, as JSON on stdout
+    Eval(eval::EvalArgs),
+    /// Install/check tools, then the whole suite (fmt, clippy, every test, fuzz)
+    Test,
+    /// Every fuzz target, bounded (DDGI_FUZZ=stable|nightly, DDGI_FUZZ_SECONDS per target, default 30)
+    Fuzz,
+    /// The main job: converged pictures against the truth and a report (target/ddgi/demo/)
+    Demo,
+    /// A built-in scene's or a glTF file's contents; or the scene as JSON
+    Scene(scene::SceneArgs),
+}
 
 fn main() -> ExitCode {
     let args = match args::utf8(std::env::args_os().skip(1)) {
         Ok(args) => args,
         Err(e) => {
-            eprintln!("xtask: {e}\n{USAGE}");
+            eprintln!("xtask: {e}\nusage: cargo xtask <command> (cargo xtask --help lists them)");
             return ExitCode::from(2);
         }
     };
-    let rest: Vec<&str> = args.iter().skip(1).map(String::as_str).collect();
-    let result = match (args.first().map(String::as_str), rest.as_slice()) {
-        (Some("translate"), []) => translate::run(false),
-        (Some("translate"), ["--check"]) => translate::run(true),
-        (Some("conform"), []) => conform::run(),
-        (Some("bench"), _) => bench::run(&rest),
-        (Some("eval"), _) => eval::run(&rest),
-        (Some("test"), []) => tools::test(),
-        (Some("fuzz"), []) => fuzz::run().and_then(|r| {
-            if r.crashed {
-                Err("a fuzz target crashed".into())
-            } else {
-                Ok(())
-            }
-        }),
-        (Some("demo"), []) => demo::run(),
-        (Some("scene"), _) => scene::run(&rest),
-        _ => {
-            eprintln!("{USAGE}");
-            return ExitCode::from(2);
+    let cli = match Cli::try_parse_from(
+        std::iter::once("xtask").chain(args.iter().map(String::as_str)),
+    ) {
+        Ok(cli) => cli,
+        // A value our readers refused: their message, as before clap.
+        Err(e) if e.kind() == ErrorKind::ValueValidation && e.source().is_some() => {
+            let why = e.source().map(|s| s.to_string()).unwrap_or_default();
+            eprintln!("xtask: {why}");
+            return ExitCode::FAILURE;
         }
+        // --help (exit 0), or a usage error (exit 2, with the usage).
+        Err(e) => e.exit(),
+    };
+    // Before any thread of ours starts: see ddgi_targets::quiet_display_probe.
+    ddgi_targets::quiet_display_probe();
+    let result = match cli.command {
+        Command::Translate { check } => translate::run(check).map_err(anyhow::Error::msg),
+        Command::Conform => conform::run().map_err(anyhow::Error::msg),
+        Command::Bench(a) => bench::run(a, &args[1..]),
+        Command::Eval(a) => eval::run(a),
+        Command::Test => test::run().map_err(anyhow::Error::msg),
+        Command::Fuzz => fuzz::run().map_err(anyhow::Error::msg).and_then(|r| {
+            anyhow::ensure!(!r.crashed, "a fuzz target crashed");
+            Ok(())
+        }),
+        Command::Demo => demo::run().map_err(anyhow::Error::msg),
+        Command::Scene(a) => scene::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
         Err(e) => {
-            eprintln!("xtask: {e}");
+            eprintln!("xtask: {e:#}");
             ExitCode::FAILURE
         }
     }
 }
 
-/// The workspace root (xtask lives one level below it).
-pub fn root() -> std::path::PathBuf {
-    let here = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
-    here.parent().unwrap_or(here).to_path_buf()
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[test]
+    fn the_command_line_is_well_formed() {
+        Cli::command().debug_assert();
+    }
 }

@@ -42,7 +42,8 @@ fn unknown_commands_and_extra_arguments_exit_2() {
         &["conform", "--now"],
         &["translate", "--chek"],
     ] {
-        assert_refused(&xtask(&words(args)), 2, "usage: cargo xtask");
+        // clap's usage line, as the hand-written one was: "Usage: cargo xtask ...".
+        assert_refused(&xtask(&words(args)), 2, "Usage: cargo xtask");
     }
 }
 

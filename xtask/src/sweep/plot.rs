@@ -2,7 +2,7 @@
 //! colour per scene, the Pareto front joined by a line. Text needs a font:
 //! DejaVu Sans from Debian's fonts-dejavu-core, loaded at run time.
 
-use crate::sweep::Row;
+use super::rows::Row;
 use plotters::prelude::*;
 use std::path::Path;
 

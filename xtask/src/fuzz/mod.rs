@@ -36,7 +36,7 @@ fn succeeds(command: &mut Command) -> bool {
 
 /// Whether cargo-fuzz's release build of every target is on disk.
 fn nightly_build_cached() -> bool {
-    let dir = crate::root().join("fuzz/target");
+    let dir = crate::util::root().join("fuzz/target");
     let Ok(triples) = std::fs::read_dir(&dir) else {
         return false;
     };
@@ -77,7 +77,7 @@ fn choose() -> Result<(&'static str, String), String> {
 /// `fuzz: <target>: <n> executions` lines that both drivers print.
 fn run_counting(mut command: Command) -> Result<(bool, u64), String> {
     let mut child = command
-        .current_dir(crate::root())
+        .current_dir(crate::util::root())
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit())
         .spawn()

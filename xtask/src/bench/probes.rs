@@ -6,12 +6,12 @@
 //! update (median of 10) with classification off and on. A benchmark, not
 //! a test: nothing here asserts a speed.
 
-use crate::bench_kernels::spread;
+use crate::util::spread;
 use ddgi::backend::Backend;
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
-use ddgi_conformance::{OnBackend, Target};
+use ddgi_targets::Target;
 use serde_json::json;
 
 struct Row {
@@ -20,11 +20,6 @@ struct Row {
     active: f64,
     off_ms: f64,
     on_ms: f64,
-}
-
-struct Run<'a> {
-    scene: &'a Scene,
-    heights: &'a [f32],
 }
 
 fn trace_ms<B: Backend>(
@@ -54,43 +49,34 @@ fn trace_ms<B: Backend>(
     Ok((median, census.active_fraction()))
 }
 
-impl OnBackend for Run<'_> {
-    type Output = Result<Vec<Row>, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let (lo, hi) = self.scene.bounds().ok_or("empty scene")?;
-        let mut rows = Vec::new();
-        for &height in self.heights {
-            let top = [hi[0], lo[1] + height, hi[2]];
-            let grid = ProbeGrid::cell_centres(lo, top, [12, (height / 0.5) as u32, 12]);
-            let (off_ms, _) = trace_ms(backend, self.scene, grid, false)?;
-            let (on_ms, active) = trace_ms(backend, self.scene, grid, true)?;
-            rows.push(Row {
-                height,
-                probes: grid.probe_count(),
-                active,
-                off_ms,
-                on_ms,
-            });
-        }
-        Ok(rows)
+/// Trace time without and with classification, per height of the grid.
+fn rows<B: Backend>(backend: &B, scene: &Scene, heights: &[f32]) -> Result<Vec<Row>, String> {
+    let (lo, hi) = scene.bounds().ok_or("empty scene")?;
+    let mut rows = Vec::new();
+    for &height in heights {
+        let top = [hi[0], lo[1] + height, hi[2]];
+        let grid = ProbeGrid::cell_centres(lo, top, [12, (height / 0.5) as u32, 12]);
+        let (off_ms, _) = trace_ms(backend, scene, grid, false)?;
+        let (on_ms, active) = trace_ms(backend, scene, grid, true)?;
+        rows.push(Row {
+            height,
+            probes: grid.probe_count(),
+            active,
+            off_ms,
+            on_ms,
+        });
     }
+    Ok(rows)
 }
 
-pub fn run(args: &[&str]) -> Result<(), String> {
-    let out = match args {
-        ["--out", dir] => std::path::PathBuf::from(dir),
-        [] => crate::root().join("target/ddgi/bench"),
-        _ => return Err("usage: cargo xtask bench probes [--out DIR]".into()),
-    };
+pub fn run(out: std::path::PathBuf) -> Result<(), String> {
     let scene = builtin::maze(2000).validate().map_err(|e| e.to_string())?.0;
     let heights = [2.0, 4.0, 8.0];
     let target = Target::AshVulkanSpirv;
     let rows = target
-        .open_for_timing(Run {
-            scene: &scene,
-            heights: &heights,
-        })
-        .map_err(|e| e.to_string())??;
+        .open_for_timing()
+        .map_err(|e| e.to_string())
+        .and_then(|backend| rows(&backend, &scene, &heights))?;
     println!(
         "maze (2000 triangles), 12 x n x 12 probes, 256 rays, {}:",
         target.name()

@@ -8,18 +8,14 @@
 //! bench.json (with each adapter's name and driver) to DIR, by default
 //! target/ddgi. A benchmark: the targets are reported, never asserted.
 
-use ddgi::backend::{Backend, BackendInfo};
-use ddgi::metrics::surface_points;
-use ddgi::probe_volume::{PrepareKernel, ProbeVolume};
-use ddgi::scene::{builtin, Scene};
-use ddgi::volume::{ProbeGrid, VolumeSettings};
-use ddgi_conformance::{OnBackend, Target};
+use super::measure::{Measure, Samples, Workload, SAMPLES, WARM_UP};
+use crate::util::{spread, Spread};
+use ddgi::backend::BackendInfo;
+use ddgi::scene::builtin;
+use ddgi_targets::Target;
 use serde::Serialize;
 use std::path::PathBuf;
-use std::time::Instant;
 
-pub const SAMPLES: usize = 20;
-const WARM_UP: usize = 3;
 const KERNELS: [&str; 5] = [
     "trace",
     "blend_irradiance",
@@ -27,149 +23,6 @@ const KERNELS: [&str; 5] = [
     "update",
     "gather",
 ];
-
-/// Median and the 10th and 90th percentiles of a sample, in ms.
-#[derive(Serialize, Clone, Copy, Debug)]
-pub struct Spread {
-    pub median: f64,
-    pub p10: f64,
-    pub p90: f64,
-    pub samples: usize,
-}
-
-pub fn spread(mut ms: Vec<f64>) -> Option<Spread> {
-    if ms.is_empty() {
-        return None;
-    }
-    ms.sort_by(f64::total_cmp);
-    let at = |q: f64| ms[((ms.len() - 1) as f64 * q).round() as usize];
-    Some(Spread {
-        median: at(0.5),
-        p10: at(0.1),
-        p90: at(0.9),
-        samples: ms.len(),
-    })
-}
-
-/// One volume on cornell, at the defaults but for its size.
-pub struct Workload {
-    pub scene: Scene,
-    pub grid: ProbeGrid,
-    pub settings: VolumeSettings,
-    pub points: Vec<([f32; 3], [f32; 3], [f32; 3])>,
-}
-
-impl Workload {
-    /// No gather points: see [`Workload::with_gather`].
-    pub fn new(scene: Scene, probes: u32, rays: u32) -> Result<Self, String> {
-        let (scene, _) = scene.validate().map_err(|e| e.to_string())?;
-        let (lo, hi) = scene.bounds().ok_or("no geometry")?;
-        Ok(Self {
-            grid: ProbeGrid::cell_centres(lo, hi, [probes; 3]),
-            settings: VolumeSettings {
-                rays_per_probe: rays,
-                ..Default::default()
-            },
-            scene,
-            points: Vec::new(),
-        })
-    }
-
-    /// Also gather at `count` surface points.
-    pub fn with_gather(mut self, count: usize) -> Self {
-        self.points = surface_points(&self.scene, count, 3)
-            .into_iter()
-            .map(|(p, n)| (p, n, n))
-            .collect();
-        self
-    }
-}
-
-/// Device ms per kernel, host ms to record and submit, wall ms per update.
-#[derive(Default)]
-pub struct Samples {
-    pub device: [Vec<f64>; 5],
-    pub host_ms: Vec<f64>,
-    pub wall_ms: Vec<f64>,
-    /// The maps after the run's first 4 updates, and a gather: compared
-    /// word for word between the plain and the spirv-opt kernels.
-    pub fingerprint: Vec<u32>,
-}
-
-/// One volume timed: WARM_UP updates, then `samples` of each kernel and of
-/// the whole update, then (with points) as many gathers.
-pub struct Measure<'a> {
-    pub scene: &'a Scene,
-    pub grid: ProbeGrid,
-    pub settings: VolumeSettings,
-    /// Gather these too; none: no gather.
-    pub points: &'a [([f32; 3], [f32; 3], [f32; 3])],
-    pub samples: usize,
-    pub prepare: &'a PrepareKernel,
-}
-
-impl<'a> Measure<'a> {
-    /// The update (and the gather, if `w` has points), plain kernels.
-    pub fn of(w: &'a Workload, samples: usize) -> Self {
-        Self {
-            scene: &w.scene,
-            grid: w.grid,
-            settings: w.settings,
-            points: &w.points,
-            samples,
-            prepare: &|_| Ok(()),
-        }
-    }
-}
-
-impl OnBackend for Measure<'_> {
-    type Output = Result<Samples, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
-        let mut volume =
-            ProbeVolume::new_with(backend, self.scene, self.grid, self.settings, self.prepare)
-                .map_err(err)?;
-        let mut out = Samples::default();
-        for i in 0..WARM_UP + self.samples {
-            let start = Instant::now();
-            let t = volume.update(backend).map_err(err)?;
-            let wall = start.elapsed().as_secs_f64() * 1e3;
-            if i == 3 {
-                let maps = volume.read_maps(backend).map_err(err)?;
-                out.fingerprint = [maps.irradiance, maps.distance].concat();
-            }
-            if i < WARM_UP {
-                continue;
-            }
-            out.wall_ms.push(wall);
-            if let Some(ns) = backend.last_host_ns() {
-                out.host_ms.push(ns / 1e6);
-            }
-            let parts = [t.trace_ns, t.blend_irradiance_ns, t.blend_distance_ns];
-            for (k, ns) in parts.iter().enumerate() {
-                if let Some(ns) = ns {
-                    out.device[k].push(ns / 1e6);
-                }
-            }
-            if let Some(ns) = t.total_ns() {
-                out.device[3].push(ns / 1e6);
-            }
-        }
-        if !self.points.is_empty() {
-            for i in 0..WARM_UP + self.samples {
-                let (values, ns) = volume.gather_timed(backend, self.points).map_err(err)?;
-                if i == 0 {
-                    out.fingerprint
-                        .extend(values.iter().flatten().map(|v| v.to_bits()));
-                }
-                if let (true, Some(ns)) = (i >= WARM_UP, ns) {
-                    out.device[4].push(ns / 1e6);
-                }
-            }
-        }
-        Ok(out)
-    }
-}
 
 /// Replace a kernel's SPIR-V with `spirv-opt -O`'s output.
 fn spirv_opt(kernel: &mut ddgi::CompiledKernel) -> Result<(), String> {
@@ -265,19 +118,14 @@ struct Report {
     kernels: Vec<KernelRow>,
     host: Vec<HostRow>,
     spirv_opt: Vec<OptRow>,
-    scaling: crate::bench_scaling::Scaling,
+    scaling: super::scaling::Scaling,
 }
 
 fn median_of(s: &Samples, k: usize) -> Option<f64> {
     spread(s.device[k].clone()).map(|s| s.median)
 }
 
-pub fn run(args: &[&str]) -> Result<(), String> {
-    let out_dir = match args {
-        [] => crate::root().join("target/ddgi"),
-        ["--out", dir] => PathBuf::from(dir),
-        _ => return Err("usage: cargo xtask bench [--out DIR]".into()),
-    };
+pub fn run(out_dir: PathBuf) -> Result<(), String> {
     let workload = Workload::new(builtin::cornell(), 6, 256)?.with_gather(4096);
     let label = "cornell, 6x6x6 probes, 256 rays, defaults otherwise; gather of 4096 points";
     println!("bench: {label}; {SAMPLES} samples after {WARM_UP} warm-up");
@@ -291,9 +139,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
                 continue;
             }
         }
-        let samples = target
-            .open_for_timing(Measure::of(&workload, SAMPLES))
-            .map_err(|e| e.to_string())??;
+        let samples = Measure::of(&workload, SAMPLES).time_on(target)?;
         results.push((target, samples));
     }
     let find = |t: Target| results.iter().find(|(x, _)| *x == t).map(|(_, s)| s);
@@ -332,12 +178,11 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     println!("\nspirv-opt -O (median device ms, plain -> optimised):");
     for target in [Target::AshVulkanSpirv, Target::WgpuVulkanSpirv] {
         let Some(plain) = find(target) else { continue };
-        let opt = target
-            .open_for_timing(Measure {
-                prepare: &spirv_opt,
-                ..Measure::of(&workload, SAMPLES)
-            })
-            .map_err(|e| e.to_string())??;
+        let opt = Measure {
+            prepare: &spirv_opt,
+            ..Measure::of(&workload, SAMPLES)
+        }
+        .time_on(target)?;
         let identical = opt.fingerprint == plain.fingerprint;
         let max_diff = max_relative_difference(&plain.fingerprint, &opt.fingerprint);
         for (k, name) in KERNELS.iter().enumerate() {
@@ -367,7 +212,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             });
         }
     }
-    let scaling = crate::bench_scaling::run()?;
+    let scaling = super::scaling::run()?;
     report_targets(&results, &host);
     let report = Report {
         workload: label.into(),

@@ -6,9 +6,11 @@
 //! index.html with the timings and errors; then the moving `dynamic`
 //! scene (demo_dynamic.rs). Output: target/ddgi/demo/.
 
-use crate::bench_kernels::spread;
-use crate::demo_images::{difference, side_by_side, write_png, Picture};
-use crate::demo_report::{write_index, SceneReport, Shot};
+mod dynamic;
+mod images;
+mod report;
+
+use crate::util::spread;
 use ddgi::backend::Backend;
 use ddgi::camera::{CameraParams, Indirect};
 use ddgi::metrics::surface_points;
@@ -18,8 +20,10 @@ use ddgi::reference::camera::{primary_ray, tone_map};
 use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
 use ddgi::scene::{builtin, Scene};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
-use ddgi_conformance::{OnBackend, Target};
+use ddgi_targets::Target;
+use images::{difference, side_by_side, write_png, Picture};
 use indicatif::{ProgressBar, ProgressStyle};
+use report::{write_index, SceneReport, Shot};
 use std::path::Path;
 use std::time::Instant;
 
@@ -94,11 +98,6 @@ struct Converged {
     camera_ms: Option<f64>,
 }
 
-struct Run<'a> {
-    setup: &'a Setup,
-    bar: &'a ProgressBar,
-}
-
 fn settings(visibility: bool) -> VolumeSettings {
     VolumeSettings {
         rays_per_probe: 256,
@@ -108,64 +107,59 @@ fn settings(visibility: bool) -> VolumeSettings {
     }
 }
 
-impl OnBackend for Run<'_> {
-    type Output = Result<Converged, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let s = self.setup;
-        let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
-        let (lo, hi) = s.scene.bounds().ok_or("no geometry")?;
-        let grid = ProbeGrid::cell_centres(lo, hi, s.probes);
-        let mut ddgi = ProbeVolume::new(backend, &s.scene, grid, settings(true)).map_err(err)?;
-        let mut classic =
-            ProbeVolume::new(backend, &s.scene, grid, settings(false)).map_err(err)?;
-        let mut update_ns = Vec::new();
-        for _ in 0..UPDATES {
-            let t = ddgi.update(backend).map_err(err)?;
-            update_ns.extend(t.total_ns());
-            classic.update(backend).map_err(err)?;
-            self.bar.inc(1);
-        }
-        // Flat ambient: the mean of what the probes see on the surfaces,
-        // what a hand-tuned constant would aim for.
-        let at: Vec<_> = surface_points(&s.scene, 2048, 5)
-            .into_iter()
-            .map(|(p, n)| (p, n, n))
-            .collect();
-        let gathered = ddgi.gather(backend, &at).map_err(err)?;
-        let n = gathered.len().max(1) as f32;
-        let ambient: [f32; 3] =
-            std::array::from_fn(|c| gathered.iter().map(|e| e[c]).sum::<f32>() / n);
-        let cam = s.camera;
-        let spacing = grid.spacing.iter().copied().fold(f32::MAX, f32::min);
-        let shots = [
-            ("direct", false, cam.with_indirect(Indirect::None)),
-            ("flat", false, cam.with_indirect(Indirect::Flat(ambient))),
-            ("classic", true, cam.with_indirect(Indirect::Probes)),
-            ("ddgi", false, cam.with_indirect(Indirect::Probes)),
-            (
-                "probes",
-                false,
-                CameraParams {
-                    probe_radius: 0.12 * spacing,
-                    ..cam.with_indirect(Indirect::Probes)
-                },
-            ),
-        ];
-        let mut pictures = Vec::new();
-        let mut camera_ns = None;
-        for (name, use_classic, camera) in shots {
-            let volume = if use_classic { &mut classic } else { &mut ddgi };
-            let image = volume.render(backend, &camera).map_err(err)?;
-            camera_ns = camera_ns.or(image.device_ns);
-            pictures.push((name, Picture::from_image(&image)));
-            self.bar.inc(1);
-        }
-        Ok(Converged {
-            pictures,
-            update_ms: spread(update_ns).map(|s| s.median / 1e6),
-            camera_ms: camera_ns.map(|t| t / 1e6),
-        })
+/// Converge DDGI and classic probes on `s`'s scene, then take its shots.
+fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> Result<Converged, String> {
+    let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
+    let (lo, hi) = s.scene.bounds().ok_or("no geometry")?;
+    let grid = ProbeGrid::cell_centres(lo, hi, s.probes);
+    let mut ddgi = ProbeVolume::new(backend, &s.scene, grid, settings(true)).map_err(err)?;
+    let mut classic = ProbeVolume::new(backend, &s.scene, grid, settings(false)).map_err(err)?;
+    let mut update_ns = Vec::new();
+    for _ in 0..UPDATES {
+        let t = ddgi.update(backend).map_err(err)?;
+        update_ns.extend(t.total_ns());
+        classic.update(backend).map_err(err)?;
+        bar.inc(1);
     }
+    // Flat ambient: the mean of what the probes see on the surfaces,
+    // what a hand-tuned constant would aim for.
+    let at: Vec<_> = surface_points(&s.scene, 2048, 5)
+        .into_iter()
+        .map(|(p, n)| (p, n, n))
+        .collect();
+    let gathered = ddgi.gather(backend, &at).map_err(err)?;
+    let n = gathered.len().max(1) as f32;
+    let ambient: [f32; 3] = std::array::from_fn(|c| gathered.iter().map(|e| e[c]).sum::<f32>() / n);
+    let cam = s.camera;
+    let spacing = grid.spacing.iter().copied().fold(f32::MAX, f32::min);
+    let shots = [
+        ("direct", false, cam.with_indirect(Indirect::None)),
+        ("flat", false, cam.with_indirect(Indirect::Flat(ambient))),
+        ("classic", true, cam.with_indirect(Indirect::Probes)),
+        ("ddgi", false, cam.with_indirect(Indirect::Probes)),
+        (
+            "probes",
+            false,
+            CameraParams {
+                probe_radius: 0.12 * spacing,
+                ..cam.with_indirect(Indirect::Probes)
+            },
+        ),
+    ];
+    let mut pictures = Vec::new();
+    let mut camera_ns = None;
+    for (name, use_classic, camera) in shots {
+        let volume = if use_classic { &mut classic } else { &mut ddgi };
+        let image = volume.render(backend, &camera).map_err(err)?;
+        camera_ns = camera_ns.or(image.device_ns);
+        pictures.push((name, Picture::from_image(&image)));
+        bar.inc(1);
+    }
+    Ok(Converged {
+        pictures,
+        update_ms: spread(update_ns).map(|s| s.median / 1e6),
+        camera_ms: camera_ns.map(|t| t / 1e6),
+    })
 }
 
 /// The ground truth, pixel by pixel: emission + albedo / pi x the path
@@ -218,9 +212,9 @@ fn truth_picture(setup: &Setup) -> Picture {
 }
 
 pub fn run() -> Result<(), String> {
-    crate::tools::ensure_packages()?;
+    crate::test::ensure_packages()?;
     let started = Instant::now();
-    let out = crate::root().join("target/ddgi/demo");
+    let out = crate::util::root().join("target/ddgi/demo");
     std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
     let info = DEFAULT_BACKEND.probe().map_err(|e| e.to_string())?;
     println!(
@@ -242,8 +236,9 @@ pub fn run() -> Result<(), String> {
     for setup in &setups {
         bar.set_message(format!("{}: converging", setup.name));
         let converged = DEFAULT_BACKEND
-            .open(Run { setup, bar: &bar })
-            .map_err(|e| e.to_string())??;
+            .open()
+            .map_err(|e| e.to_string())
+            .and_then(|backend| converge(&backend, setup, &bar))?;
         bar.set_message(format!("{}: path tracing", setup.name));
         let truth_start = Instant::now();
         let truth = truth_picture(setup);
@@ -345,8 +340,9 @@ pub fn run() -> Result<(), String> {
         .map(|s| s.camera)
         .ok_or("no cornell camera")?;
     let dynamic = DEFAULT_BACKEND
-        .open(crate::demo_dynamic::Dynamic { out: &out, camera })
-        .map_err(|e| e.to_string())??;
+        .open()
+        .map_err(|e| e.to_string())
+        .and_then(|backend| dynamic::run(&backend, &out, camera))?;
     let lit = dynamic.mean_irradiance[59];
     let dark_after = |n: usize| dynamic.mean_irradiance[59 + n] / lit.max(1e-30);
     println!(

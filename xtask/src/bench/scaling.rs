@@ -2,9 +2,10 @@
 //! line and its R^2), and against scene triangles on the maze, on
 //! ash-vulkan-spirv (GPU timestamps, median of 10 after warm-up).
 
-use crate::bench_kernels::{spread, Measure, Workload};
+use super::measure::{Measure, Workload};
+use crate::util::spread;
 use ddgi::scene::builtin;
-use ddgi_conformance::Target;
+use ddgi_targets::Target;
 use serde::Serialize;
 
 const SIZES: [(u32, u32); 6] = [(3, 64), (4, 128), (6, 128), (6, 256), (8, 256), (8, 512)];
@@ -66,9 +67,7 @@ pub fn fit(points: &[(f64, f64)]) -> Option<Fit> {
 }
 
 fn update_ms(target: Target, w: &Workload) -> Result<f64, String> {
-    let s = target
-        .open_for_timing(Measure::of(w, SAMPLES))
-        .map_err(|e| e.to_string())??;
+    let s = Measure::of(w, SAMPLES).time_on(target)?;
     spread(s.device[3].clone())
         .map(|s| s.median)
         .ok_or_else(|| format!("{} has no timestamps", target.name()))

@@ -115,7 +115,7 @@ fn cargo(args: &[&str]) -> Result<(), String> {
     println!("\n==> cargo {}", args.join(" "));
     let status = Command::new(cargo)
         .args(args)
-        .current_dir(crate::root())
+        .current_dir(crate::util::root())
         .status()
         .map_err(|e| e.to_string())?;
     if status.success() {
@@ -127,7 +127,7 @@ fn cargo(args: &[&str]) -> Result<(), String> {
 
 /// The whole suite: tools, snapshot freshness and validators, formatting,
 /// lints, then every test (unit, conformance on every backend).
-pub fn test() -> Result<(), String> {
+pub fn run() -> Result<(), String> {
     ensure_packages()?;
     // Mesa's EGL complains on stderr without it; give it a private one.
     if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
@@ -202,7 +202,7 @@ fn cargo_test(args: &[&str], env: &[(&str, &str)]) -> Result<[u64; 3], String> {
         .args(args)
         .arg("--no-fail-fast")
         .envs(env.iter().copied())
-        .current_dir(crate::root())
+        .current_dir(crate::util::root())
         .stdout(std::process::Stdio::piped())
         .spawn()
         .map_err(|e| e.to_string())?;

@@ -6,28 +6,46 @@
 //! emission and world-space triangles (9 floats each, front face
 //! counter-clockwise), plus the lights and the sky. xtask/mitsuba/ reads it.
 
+use clap::{Args, Subcommand};
 use ddgi::scene::{builtin, gltf, transform_point, Light, Scene, Sky};
 use serde_json::json;
 use std::path::Path;
 
-const USAGE: &str = "usage: cargo xtask scene <info <builtin name | file.gltf | file.glb> | \
-    export <target> <out.json> [--sky r,g,b]>";
+#[derive(Args, Debug)]
+pub struct SceneArgs {
+    #[command(subcommand)]
+    command: SceneCommand,
+}
 
-pub fn run(args: &[&str]) -> Result<(), String> {
-    match args {
-        ["info", target] => info(target),
-        ["export", target, out] => export(target, out, None),
-        ["export", target, out, "--sky", sky] => export(
-            target,
-            out,
-            Some(crate::args::numbers3(
-                "--sky",
-                sky,
-                crate::args::NON_NEGATIVE,
-            )?),
-        ),
-        _ => Err(USAGE.into()),
+#[derive(Subcommand, Debug)]
+enum SceneCommand {
+    /// What a scene holds after validation, and every warning from its import
+    Info {
+        /// A built-in scene's name (two_rooms:T included) or a .gltf/.glb file
+        target: String,
+    },
+    /// The validated scene as JSON for another renderer (xtask/mitsuba/ reads it)
+    Export {
+        /// A built-in scene's name (two_rooms:T included) or a .gltf/.glb file
+        target: String,
+        /// Where the JSON goes
+        out: String,
+        /// A uniform sky radiance, each >= 0 [default: the scene's own]
+        #[arg(long, value_name = "r,g,b", allow_hyphen_values = true, value_parser = sky)]
+        sky: Option<[f32; 3]>,
+    },
+}
+
+fn sky(v: &str) -> Result<[f32; 3], String> {
+    crate::args::numbers3("--sky", v, crate::args::NON_NEGATIVE)
+}
+
+pub fn run(args: SceneArgs) -> anyhow::Result<()> {
+    match args.command {
+        SceneCommand::Info { target } => info(&target),
+        SceneCommand::Export { target, out, sky } => export(&target, &out, sky),
     }
+    .map_err(anyhow::Error::msg)
 }
 
 /// Wall thicknesses (metres) `two_rooms:T` takes: builtin::two_rooms
@@ -218,15 +236,29 @@ mod tests {
 
     #[test]
     fn bad_arguments_are_refused_before_any_file_is_touched() {
-        assert!(run(&["info"]).unwrap_err().starts_with("usage:"));
-        let e = run(&[
+        use clap::Parser;
+        use std::error::Error as _;
+        #[derive(Parser)]
+        struct Cli {
+            #[command(flatten)]
+            scene: SceneArgs,
+        }
+        let parse = |args: &[&str]| {
+            Cli::try_parse_from(std::iter::once("scene").chain(args.iter().copied()))
+                .map(|c| c.scene)
+                .map_err(|e| e.source().map_or_else(|| e.to_string(), |s| s.to_string()))
+        };
+        let e = parse(&["info"]).err().unwrap_or_default();
+        assert!(e.contains("<TARGET>") && e.contains("Usage:"), "{e}");
+        let e = parse(&[
             "export",
             "cornell",
             "/nonexistent/x.json",
             "--sky",
             "1,NaN,1",
         ])
-        .unwrap_err();
+        .err()
+        .unwrap_or_default();
         assert_eq!(
             e,
             "--sky \"1,NaN,1\": must be three comma-separated values, each a finite number >= 0"

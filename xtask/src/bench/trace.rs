@@ -3,53 +3,19 @@
 //! time comes from GPU timestamps; absolute numbers on lavapipe are noise,
 //! ratios within one run are what to read. No assertions: a benchmark.
 
+use super::trace_workload::Workload;
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::irradiance::Maps;
-use ddgi::scene::{builtin, Scene};
+use ddgi::scene::builtin;
 use ddgi::shade::ShadeBuffers;
-use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
-use ddgi_conformance::{OnBackend, Target};
+use ddgi::volume::{ray_rotation, VolumeParams};
+use ddgi_targets::Target;
 use serde::Serialize;
 use std::time::Instant;
 
 const SAMPLES: usize = 5;
-
-pub struct Workload {
-    pub name: String,
-    pub scene: Scene,
-    pub grid: ProbeGrid,
-    pub settings: VolumeSettings,
-}
-
-impl Workload {
-    fn new(name: &str, scene: Scene, probes_per_axis: u32, rays: u32) -> Result<Self, String> {
-        let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
-        let (lo, hi) = scene.bounds().ok_or("no geometry")?;
-        let spacing: [f32; 3] =
-            std::array::from_fn(|k| (hi[k] - lo[k]) / (probes_per_axis + 1) as f32);
-        let grid = ProbeGrid {
-            origin: std::array::from_fn(|k| lo[k] + spacing[k]),
-            spacing,
-            counts: [probes_per_axis; 3],
-        };
-        let settings = VolumeSettings {
-            rays_per_probe: rays,
-            ..Default::default()
-        };
-        Ok(Self {
-            name: name.into(),
-            scene,
-            grid,
-            settings,
-        })
-    }
-
-    fn rays(&self) -> u32 {
-        self.grid.probe_count() * self.settings.rays_per_probe
-    }
-}
 
 #[derive(Serialize)]
 struct Row {
@@ -63,61 +29,29 @@ struct Row {
     rays_per_second: Option<f64>,
 }
 
-struct Bench<'w>(&'w [Workload]);
-
-impl OnBackend for Bench<'_> {
-    type Output = Result<Vec<(String, Option<f64>)>, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let mut out = Vec::new();
-        for w in self.0 {
-            let mut volume = ProbeVolume::new(backend, &w.scene, w.grid, w.settings)
-                .map_err(|e| e.to_string())?;
-            volume.update(backend).map_err(|e| e.to_string())?; // warm-up
-            let mut times = Vec::new();
-            for _ in 0..SAMPLES {
-                if let Some(ns) = volume.update(backend).map_err(|e| e.to_string())?.trace_ns {
-                    times.push(ns);
-                }
+/// Each workload's median trace time on `backend`.
+fn bench<B: Backend>(
+    backend: &B,
+    workloads: &[Workload],
+) -> Result<Vec<(String, Option<f64>)>, String> {
+    let mut out = Vec::new();
+    for w in workloads {
+        let mut volume =
+            ProbeVolume::new(backend, &w.scene, w.grid, w.settings).map_err(|e| e.to_string())?;
+        volume.update(backend).map_err(|e| e.to_string())?; // warm-up
+        let mut times = Vec::new();
+        for _ in 0..SAMPLES {
+            if let Some(ns) = volume.update(backend).map_err(|e| e.to_string())?.trace_ns {
+                times.push(ns);
             }
-            times.sort_by(f64::total_cmp);
-            out.push((w.name.clone(), times.get(times.len() / 2).copied()));
         }
-        Ok(out)
+        times.sort_by(f64::total_cmp);
+        out.push((w.name.clone(), times.get(times.len() / 2).copied()));
     }
+    Ok(out)
 }
 
-pub fn run(args: &[&str]) -> Result<(), String> {
-    if !matches!(
-        args.first(),
-        None | Some(&"trace" | &"sweep" | &"probes" | &"--out")
-    ) {
-        return Err(
-            "usage: cargo xtask bench [--out DIR] | bench trace | bench probes | \
-             bench sweep [--quick] [--scene S] [--time-on all|none|B,..]"
-                .into(),
-        );
-    }
-    if cfg!(debug_assertions) {
-        // The CPU twin's numbers mean nothing unoptimised: rerun in release.
-        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
-        let status = std::process::Command::new(cargo)
-            .args(["run", "--release", "--quiet", "-p", "xtask", "--", "bench"])
-            .args(args)
-            .current_dir(crate::root())
-            .status()
-            .map_err(|e| e.to_string())?;
-        return if status.success() {
-            Ok(())
-        } else {
-            Err("release bench failed".into())
-        };
-    }
-    match args.first() {
-        Some(&"sweep") => return crate::sweep::run(&args[1..]),
-        Some(&"probes") => return crate::bench_probes::run(&args[1..]),
-        Some(&"trace") => {}
-        _ => return crate::bench_kernels::run(args),
-    }
+pub fn run() -> Result<(), String> {
     let workloads = vec![
         Workload::new("cornell", builtin::cornell(), 8, 256)?,
         Workload::new("maze 1e4", builtin::maze(10_000), 8, 256)?,
@@ -133,10 +67,8 @@ pub fn run(args: &[&str]) -> Result<(), String> {
                 continue;
             }
         };
-        for (name, ns) in target
-            .open_for_timing(Bench(&workloads))
-            .map_err(|e| e.to_string())??
-        {
+        let backend = target.open_for_timing().map_err(|e| e.to_string())?;
+        for (name, ns) in bench(&backend, &workloads)? {
             let w = workloads
                 .iter()
                 .find(|w| w.name == name)
@@ -206,8 +138,8 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             .find(|r| r.scene == scene && r.backend == Target::AshVulkanSpirv.name())
             .and_then(|r| r.rays_per_second)
     };
-    let anchor = crate::bench_anchor::run(&workloads, &ash_trace)?;
-    let dir = crate::root().join("target/ddgi");
+    let anchor = super::anchor::run(&workloads, &ash_trace)?;
+    let dir = crate::util::root().join("target/ddgi");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let path = dir.join("bench-trace.json");
     let json = serde_json::json!({ "trace": rows, "embree_anchor": anchor });

@@ -1,7 +1,8 @@
 //! The sweep's written results beyond the JSON: the markdown table and the
 //! base setting's per-point values.
 
-use crate::sweep::{Case, Report};
+use super::case::Case;
+use super::rows::Report;
 
 /// The base setting's values at every point, for a closer look.
 pub fn dump_points(case: &Case, probes: &[[f32; 3]]) -> Result<(), String> {
@@ -17,7 +18,7 @@ pub fn dump_points(case: &Case, probes: &[[f32; 3]]) -> Result<(), String> {
             })
         })
         .collect();
-    let dir = crate::root().join("target/ddgi");
+    let dir = crate::util::root().join("target/ddgi");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let json = serde_json::to_string(&points).map_err(|e| e.to_string())?;
     std::fs::write(

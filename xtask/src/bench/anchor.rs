@@ -5,15 +5,15 @@
 //! shadow rays and the bounce term). Hit distances are compared so that
 //! both sides are seen to do the same work.
 
-use crate::bench::Workload;
-use crate::bench_kernels::spread;
-use crate::embree::{Embree, RayHit};
+use super::embree::{Embree, RayHit};
+use super::trace_workload::Workload;
+use crate::util::spread;
 use ddgi::backend::{groups_1d, Backend, BufferKind, Pass};
 use ddgi::bvh::SceneBvh;
 use ddgi::reference::sfib;
 use ddgi::scene::transform_point;
 use ddgi::volume::{ray_rotation, VolumeParams};
-use ddgi_conformance::{OnBackend, Target};
+use ddgi_targets::Target;
 use serde::Serialize;
 use std::time::Instant;
 
@@ -48,90 +48,88 @@ fn probe_rays(w: &Workload) -> Vec<Ray> {
     rays
 }
 
-/// Closest hits through our BVH: (median device seconds, hit t per ray).
-struct ClosestHit<'a> {
-    bvh: &'a SceneBvh,
-    rays: &'a [Ray],
-}
+/// Median device seconds, hit t per ray.
+type ClosestHits = (Option<f64>, Vec<Option<f32>>);
 
-impl OnBackend for ClosestHit<'_> {
-    type Output = Result<(Option<f64>, Vec<Option<f32>>), String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let e = |e: ddgi::BackendError| e.to_string();
-        let compiled =
-            ddgi::compile(ddgi::kernels::BVH_CLOSEST_HIT, &[]).map_err(|e| e.to_string())?;
-        let kernel = backend.create_kernel(&compiled).map_err(e)?;
-        let mut words: Vec<f32> = Vec::with_capacity(8 * self.rays.len());
-        for (o, d) in self.rays {
-            words.extend_from_slice(&[o[0], o[1], o[2], 1e30, d[0], d[1], d[2], 0.0]);
-        }
-        let upload = |label: &str, bytes: &[u8], kind| -> Result<B::Buffer, String> {
-            let b = backend
-                .create_buffer(label, bytes.len().max(16) as u64, kind)
-                .map_err(e)?;
-            backend.write_buffer(&b, bytes).map_err(e)?;
-            Ok(b)
-        };
-        let rays = upload("rays", bytemuck::cast_slice(&words), BufferKind::Storage)?;
-        let hits = backend
-            .create_buffer("hits", 32 * self.rays.len() as u64, BufferKind::Storage)
-            .map_err(e)?;
-        let params = upload(
-            "bvh params",
-            bytemuck::bytes_of(&self.bvh.params),
-            BufferKind::Uniform,
-        )?;
-        let nodes = upload(
-            "nodes",
-            bytemuck::cast_slice(&self.bvh.nodes),
-            BufferKind::Storage,
-        )?;
-        let tris = upload(
-            "triangles",
-            bytemuck::cast_slice(&self.bvh.triangles),
-            BufferKind::Storage,
-        )?;
-        let inst = upload(
-            "instances",
-            bytemuck::cast_slice(&self.bvh.instances),
-            BufferKind::Storage,
-        )?;
-        let pass = || Pass {
-            kernel: &kernel,
-            bindings: vec![
-                (0, &rays),
-                (1, &hits),
-                (7, &params),
-                (8, &nodes),
-                (9, &tris),
-                (10, &inst),
-            ],
-            workgroups: groups_1d(self.rays.len() as u32, &compiled),
-        };
-        backend.run(&[pass()]).map_err(e)?; // warm-up
-        let mut times = Vec::new();
-        for _ in 0..RUNS {
-            if let Some(ns) = backend
-                .run(&[pass()])
-                .map_err(e)?
-                .first()
-                .copied()
-                .flatten()
-            {
-                times.push(ns / 1e9);
-            }
-        }
-        let out = backend.read_buffer(&hits).map_err(e)?;
-        let t: Vec<Option<f32>> = out
-            .chunks_exact(32)
-            .map(|h| {
-                let t = f32::from_le_bytes([h[0], h[1], h[2], h[3]]);
-                let triangle = u32::from_le_bytes([h[16], h[17], h[18], h[19]]);
-                (triangle != u32::MAX).then_some(t)
-            })
-            .collect();
-        Ok((spread(times).map(|s| s.median), t))
+/// Closest hits through our BVH.
+fn closest_hit<B: Backend>(
+    backend: &B,
+    bvh: &SceneBvh,
+    rays: &[Ray],
+) -> Result<ClosestHits, String> {
+    let e = |e: ddgi::BackendError| e.to_string();
+    let compiled = ddgi::compile(ddgi::kernels::BVH_CLOSEST_HIT, &[]).map_err(|e| e.to_string())?;
+    let kernel = backend.create_kernel(&compiled).map_err(e)?;
+    let mut words: Vec<f32> = Vec::with_capacity(8 * rays.len());
+    for (o, d) in rays {
+        words.extend_from_slice(&[o[0], o[1], o[2], 1e30, d[0], d[1], d[2], 0.0]);
     }
+    let upload = |label: &str, bytes: &[u8], kind| -> Result<B::Buffer, String> {
+        let b = backend
+            .create_buffer(label, bytes.len().max(16) as u64, kind)
+            .map_err(e)?;
+        backend.write_buffer(&b, bytes).map_err(e)?;
+        Ok(b)
+    };
+    let ray_buffer = upload("rays", bytemuck::cast_slice(&words), BufferKind::Storage)?;
+    let hits = backend
+        .create_buffer("hits", 32 * rays.len() as u64, BufferKind::Storage)
+        .map_err(e)?;
+    let params = upload(
+        "bvh params",
+        bytemuck::bytes_of(&bvh.params),
+        BufferKind::Uniform,
+    )?;
+    let nodes = upload(
+        "nodes",
+        bytemuck::cast_slice(&bvh.nodes),
+        BufferKind::Storage,
+    )?;
+    let tris = upload(
+        "triangles",
+        bytemuck::cast_slice(&bvh.triangles),
+        BufferKind::Storage,
+    )?;
+    let inst = upload(
+        "instances",
+        bytemuck::cast_slice(&bvh.instances),
+        BufferKind::Storage,
+    )?;
+    let pass = || Pass {
+        kernel: &kernel,
+        bindings: vec![
+            (0, &ray_buffer),
+            (1, &hits),
+            (7, &params),
+            (8, &nodes),
+            (9, &tris),
+            (10, &inst),
+        ],
+        workgroups: groups_1d(rays.len() as u32, &compiled),
+    };
+    backend.run(&[pass()]).map_err(e)?; // warm-up
+    let mut times = Vec::new();
+    for _ in 0..RUNS {
+        if let Some(ns) = backend
+            .run(&[pass()])
+            .map_err(e)?
+            .first()
+            .copied()
+            .flatten()
+        {
+            times.push(ns / 1e9);
+        }
+    }
+    let out = backend.read_buffer(&hits).map_err(e)?;
+    let t: Vec<Option<f32>> = out
+        .chunks_exact(32)
+        .map(|h| {
+            let t = f32::from_le_bytes([h[0], h[1], h[2], h[3]]);
+            let triangle = u32::from_le_bytes([h[16], h[17], h[18], h[19]]);
+            (triangle != u32::MAX).then_some(t)
+        })
+        .collect();
+    Ok((spread(times).map(|s| s.median), t))
 }
 
 pub fn run(
@@ -176,11 +174,9 @@ pub fn run(
         let embree_rate = rays.len() as f64 / spread(times).map_or(f64::NAN, |s| s.median);
         let bvh = SceneBvh::build(&w.scene);
         let (gpu_seconds, gpu_t) = Target::AshVulkanSpirv
-            .open_for_timing(ClosestHit {
-                bvh: &bvh,
-                rays: &rays,
-            })
-            .map_err(|e| e.to_string())??;
+            .open_for_timing()
+            .map_err(|e| e.to_string())
+            .and_then(|backend| closest_hit(&backend, &bvh, &rays))?;
         let agree = hits
             .iter()
             .zip(&gpu_t)

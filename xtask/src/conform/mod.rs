@@ -3,16 +3,13 @@
 //! agreement between backends, and a verdict; saved to target/ddgi/conform.json.
 
 use ddgi::backend::Backend;
-use ddgi_conformance::{CaseId, CaseReport, OnBackend, Target};
+use ddgi_conformance::{CaseId, CaseReport};
+use ddgi_targets::Target;
 use serde::Serialize;
 
-struct AllCases;
-
-impl OnBackend for AllCases {
-    type Output = Vec<Result<CaseReport, String>>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        CaseId::ALL.iter().map(|case| case.run(backend)).collect()
-    }
+/// Every case on `backend`, in [`CaseId::ALL`]'s order.
+fn all_cases<B: Backend>(backend: &B) -> Vec<Result<CaseReport, String>> {
+    CaseId::ALL.iter().map(|case| case.run(backend)).collect()
 }
 
 #[derive(Serialize)]
@@ -53,7 +50,8 @@ pub fn run() -> Result<(), String> {
                 };
                 let about = format!("{} / {} / {timestamps}", info.device, info.driver);
                 backends.push((target.name().to_string(), about));
-                results.push((target, target.open(AllCases).map_err(|e| e.to_string())?));
+                let backend = target.open().map_err(|e| e.to_string())?;
+                results.push((target, all_cases(&backend)));
             }
             Err(e) if target.required() => {
                 return Err(format!(
@@ -114,7 +112,7 @@ pub fn run() -> Result<(), String> {
         }
     }
     print_table(&rows, &backends, &skipped);
-    let out_dir = crate::root().join("target/ddgi");
+    let out_dir = crate::util::root().join("target/ddgi");
     std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
     let path = out_dir.join("conform.json");
     let output = Output {

@@ -45,7 +45,9 @@
 //! irradiance, a leak ratio, an RMSE) fails the run rather than print NaN.
 
 use crate::args::{self, Real, FINITE, NON_NEGATIVE};
-use crate::eval_points::Point;
+mod points;
+
+use clap::Args;
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::cascades::{CascadeSettings, Cascades};
@@ -56,30 +58,9 @@ use ddgi::reference::shade::direct_irradiance;
 use ddgi::scene::{Scene, Sky};
 use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ProbeGrid, VolumeSettings, MAX_HYSTERESIS};
-use ddgi_conformance::{OnBackend, Target};
+use ddgi_targets::Target;
+use points::Point;
 use serde_json::{json, Value};
-
-#[derive(Debug)]
-struct Options {
-    scene: String,
-    points: String,
-    updates: u32,
-    backend: Target,
-    probes: [u32; 3],
-    rays: u32,
-    hysteresis: f32,
-    sky: Option<[f32; 3]>,
-    truth: bool,
-    paths: u32,
-    relocate: bool,
-    classify: bool,
-    cascades: usize,
-    scroll_to: Option<[f32; 3]>,
-}
-
-const USAGE: &str = "usage: cargo xtask eval --scene <builtin | file.gltf> --points points.json \
-    [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R] [--hysteresis h] [--sky r,g,b] [--truth [--paths N]] \
-    [--relocate] [--classify] [--cascades N] [--scroll-to x,y,z]";
 
 /// Each update traces every probe: 10 000 is minutes even on a GPU.
 pub const MAX_UPDATES: u64 = 10_000;
@@ -95,70 +76,96 @@ const HYSTERESIS: Real = Real {
     rule: "a number in [0, 0.9999] (ddgi::volume::MAX_HYSTERESIS)",
 };
 
-fn parse(args: &[&str]) -> Result<Options, String> {
-    let mut o = Options {
-        scene: String::new(),
-        points: String::new(),
-        updates: 48,
-        backend: Target::WgpuVulkanWgsl,
-        probes: [6, 6, 6],
-        rays: 128,
-        hysteresis: 0.85,
-        sky: None,
-        truth: false,
-        paths: TruthSettings::default().paths,
-        relocate: false,
-        classify: false,
-        cascades: 1,
-        scroll_to: None,
-    };
-    // eval keeps the default fixed rays: --rays must leave one to rotate.
-    let fixed = u64::from(VolumeSettings::default().fixed_rays);
-    let mut it = args.iter();
-    while let Some(&flag) = it.next() {
-        let mut value = || {
-            it.next()
-                .copied()
-                .ok_or_else(|| format!("{flag} needs a value\n{USAGE}"))
-        };
-        match flag {
-            "--scene" => o.scene = value()?.into(),
-            "--points" => o.points = value()?.into(),
-            "--updates" => o.updates = args::count(flag, value()?, 1, MAX_UPDATES)?,
-            "--rays" => {
-                o.rays =
-                    args::count(flag, value()?, fixed + 1, u64::from(MAX_RAYS)).map_err(|e| {
-                        format!("{e} (the first {fixed} rays are fixed: one more must turn)")
-                    })?
-            }
-            "--hysteresis" => o.hysteresis = args::number(flag, value()?, HYSTERESIS)?,
-            "--probes" => o.probes = args::counts3(flag, value()?, 1, MAX_PROBES_PER_AXIS)?,
-            "--sky" => o.sky = Some(args::numbers3(flag, value()?, NON_NEGATIVE)?),
-            "--truth" => o.truth = true,
-            "--paths" => o.paths = args::count(flag, value()?, 1, MAX_PATHS)?,
-            "--relocate" => o.relocate = true,
-            "--classify" => o.classify = true,
-            "--cascades" => o.cascades = args::count(flag, value()?, 1, MAX_CASCADES)?,
-            "--scroll-to" => o.scroll_to = Some(args::numbers3(flag, value()?, FINITE)?),
-            "--backend" => {
-                let name = value()?;
-                o.backend = *Target::ALL
-                    .iter()
-                    .find(|t| t.name() == name)
-                    .ok_or_else(|| {
-                        let names: Vec<_> = Target::ALL.iter().map(|t| t.name()).collect();
-                        format!("unknown backend {name:?}: one of {}", names.join(", "))
-                    })?;
-            }
-            other => return Err(format!("unknown option {other:?}\n{USAGE}")),
-        }
-    }
-    if o.scene.is_empty() || o.points.is_empty() {
-        return Err(USAGE.into());
-    }
-    Ok(o)
+/// The first rays of every probe are fixed (not rotated): eval keeps the
+/// default count, and `--rays` must leave one more to turn.
+fn fixed_rays() -> u64 {
+    u64::from(VolumeSettings::default().fixed_rays)
 }
 
+#[derive(Args, Debug)]
+#[command(args_override_self = true)]
+pub struct EvalArgs {
+    /// A built-in scene (cornell, two_rooms, two_rooms:T with walls T m thick, ...) or a .gltf/.glb file
+    #[arg(long, value_name = "SCENE")]
+    scene: String,
+    /// A JSON list of {"p": [x,y,z], "n": [x,y,z]}, or surface:N (on the surfaces) or air:N (in the air)
+    #[arg(long, value_name = "POINTS")]
+    points: String,
+    /// Updates to converge (1..=10000)
+    #[arg(long, value_name = "N", default_value = "48", allow_hyphen_values = true, value_parser = updates)]
+    updates: u32,
+    /// The backend: wgpu-vulkan-wgsl, wgpu-vulkan-spirv, wgpu-gl-wgsl, wgpu-gl-glsl or ash-vulkan-spirv
+    #[arg(long, value_name = "B", default_value = "wgpu-vulkan-wgsl", value_parser = backend)]
+    backend: Target,
+    /// Probes per axis (each 1..=128), the cells spanning the scene's bounds
+    #[arg(long, value_name = "nx,ny,nz", default_value = "6,6,6", allow_hyphen_values = true, value_parser = probes)]
+    probes: [u32; 3],
+    /// Rays per probe, past the 32 fixed ones, at most 65536
+    #[arg(long, value_name = "R", default_value = "128", allow_hyphen_values = true, value_parser = rays)]
+    rays: u32,
+    /// Hysteresis of the blend, in [0, 0.9999]
+    #[arg(long, value_name = "h", default_value = "0.85", allow_hyphen_values = true, value_parser = hysteresis)]
+    hysteresis: f32,
+    /// A uniform sky radiance, each >= 0 [default: black for files, a built-in scene's own]
+    #[arg(long, value_name = "r,g,b", allow_hyphen_values = true, value_parser = sky)]
+    sky: Option<[f32; 3]>,
+    /// Also path-trace each point on the CPU, add "truth" and report the error
+    #[arg(long)]
+    truth: bool,
+    /// Truth paths per point (1..=1048576)
+    #[arg(long, value_name = "N", default_value_t = TruthSettings::default().paths, allow_hyphen_values = true, value_parser = paths)]
+    paths: u32,
+    /// Turn on probe relocation
+    #[arg(long)]
+    relocate: bool,
+    /// Turn on probe classification
+    #[arg(long)]
+    classify: bool,
+    /// Nested cascades (1..=8), each finer one halving the spacing
+    #[arg(long, value_name = "N", default_value = "1", allow_hyphen_values = true, value_parser = cascades)]
+    cascades: usize,
+    /// Centre the cascades here; on a single volume, converge, scroll it here and converge again
+    #[arg(long, value_name = "x,y,z", allow_hyphen_values = true, value_parser = scroll_to)]
+    scroll_to: Option<[f32; 3]>,
+}
+
+// The readers of each flag's value: args.rs's, so each refusal names the
+// flag, the value and the rule.
+fn updates(v: &str) -> Result<u32, String> {
+    args::count("--updates", v, 1, MAX_UPDATES)
+}
+fn backend(v: &str) -> Result<Target, String> {
+    Target::from_name(v).ok_or_else(|| {
+        let names: Vec<_> = Target::ALL.iter().map(|t| t.name()).collect();
+        format!("unknown backend {v:?}: one of {}", names.join(", "))
+    })
+}
+fn probes(v: &str) -> Result<[u32; 3], String> {
+    args::counts3("--probes", v, 1, MAX_PROBES_PER_AXIS)
+}
+fn rays(v: &str) -> Result<u32, String> {
+    let fixed = fixed_rays();
+    args::count("--rays", v, fixed + 1, u64::from(MAX_RAYS))
+        .map_err(|e| format!("{e} (the first {fixed} rays are fixed: one more must turn)"))
+}
+fn hysteresis(v: &str) -> Result<f32, String> {
+    args::number("--hysteresis", v, HYSTERESIS)
+}
+fn sky(v: &str) -> Result<[f32; 3], String> {
+    args::numbers3("--sky", v, NON_NEGATIVE)
+}
+fn paths(v: &str) -> Result<u32, String> {
+    args::count("--paths", v, 1, MAX_PATHS)
+}
+fn cascades(v: &str) -> Result<usize, String> {
+    args::count("--cascades", v, 1, MAX_CASCADES)
+}
+fn scroll_to(v: &str) -> Result<[f32; 3], String> {
+    args::numbers3("--scroll-to", v, FINITE)
+}
+
+/// One evaluation's inputs: a volume (or cascades) to converge and the
+/// points to gather at.
 struct Eval<'a> {
     scene: &'a Scene,
     grid: ProbeGrid,
@@ -193,9 +200,9 @@ pub fn shaded(probes: &[[f32; 3]], direct: &[[f32; 3]]) -> Vec<[f32; 3]> {
         .collect()
 }
 
-impl OnBackend for Eval<'_> {
-    type Output = Result<Vec<[f32; 3]>, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+impl Eval<'_> {
+    /// The probes' irradiance at each point, converged on `backend`.
+    fn run<B: Backend>(self, backend: &B) -> Result<Vec<[f32; 3]>, String> {
         let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
         if self.cascades > 1 {
             let g = &self.grid;
@@ -260,8 +267,11 @@ impl OnBackend for Eval<'_> {
     }
 }
 
-pub fn run(args: &[&str]) -> Result<(), String> {
-    let o = parse(args)?;
+pub fn run(o: EvalArgs) -> anyhow::Result<()> {
+    evaluate(o).map_err(anyhow::Error::msg)
+}
+
+fn evaluate(o: EvalArgs) -> Result<(), String> {
     let (mut scene, warnings) = crate::scene::resolve(&o.scene)?;
     for w in &warnings {
         eprintln!("warning: {w}");
@@ -283,7 +293,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     };
     // Air points face nothing nearer than half a cell: see free_points.
     let clearance = 0.5 * grid.spacing.iter().copied().fold(f32::MAX, f32::min);
-    let (list, points) = crate::eval_points::points(&o.points, &scene, (lo, hi), clearance)?;
+    let (list, points) = points::points(&o.points, &scene, (lo, hi), clearance)?;
     let job = Eval {
         scene: &scene,
         grid,
@@ -293,7 +303,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         cascades: o.cascades,
         scroll_to: o.scroll_to,
     };
-    let probes = o.backend.open(job).map_err(|e| e.to_string())??;
+    let probes = job.run(&o.backend.open().map_err(|e| e.to_string())?)?;
     let direct = direct_at(&scene, &points);
     let irradiance = shaded(&probes, &direct);
     for (i, (e, d)) in irradiance.iter().zip(&direct).enumerate() {
@@ -407,6 +417,21 @@ fn room_leak(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use clap::Parser;
+    use std::error::Error as _;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        eval: EvalArgs,
+    }
+
+    /// The options, or the refusal our reader (else clap) gave.
+    fn parse(args: &[&str]) -> Result<EvalArgs, String> {
+        Cli::try_parse_from(std::iter::once("eval").chain(args.iter().copied()))
+            .map(|c| c.eval)
+            .map_err(|e| e.source().map_or_else(|| e.to_string(), |s| s.to_string()))
+    }
 
     fn refused(extra: &[&str]) -> String {
         let mut args = vec!["--scene", "cornell", "--points", "surface:8"];
@@ -481,8 +506,10 @@ mod tests {
         for (flag, value, want) in cases {
             assert_eq!(refused(&[flag, value]), want, "{flag} {value}");
         }
-        assert!(refused(&["--updates"]).starts_with("--updates needs a value"));
-        assert!(refused(&["--frobnicate"]).starts_with("unknown option \"--frobnicate\""));
+        let e = refused(&["--updates"]);
+        assert!(e.contains("a value is required for '--updates <N>'"), "{e}");
+        let e = refused(&["--frobnicate"]);
+        assert!(e.contains("unexpected argument '--frobnicate'"), "{e}");
         assert!(refused(&["--backend", "nope"]).starts_with("unknown backend \"nope\""));
     }
 
@@ -514,6 +541,20 @@ mod tests {
         assert_eq!((o.updates, o.rays, o.cascades), (1, 33, 8));
         assert_eq!(o.probes, [1, 128, 1]);
         assert_eq!(o.paths, 1 << 20);
+    }
+
+    #[test]
+    fn the_defaults_are_the_ones_before_clap() {
+        let o = parse(&["--scene", "cornell", "--points", "surface:8"]).unwrap();
+        assert_eq!((o.updates, o.rays, o.cascades), (48, 128, 1));
+        assert_eq!((o.probes, o.hysteresis), ([6, 6, 6], 0.85));
+        assert_eq!(o.backend, Target::WgpuVulkanWgsl);
+        assert_eq!(o.paths, TruthSettings::default().paths);
+        assert!(o.sky.is_none() && o.scroll_to.is_none());
+        assert!(!(o.truth || o.relocate || o.classify));
+        // A value that starts with a hyphen is the flag's, to be refused by its rule.
+        let e = refused(&["--sky", "-1,0,0"]);
+        assert!(e.starts_with("--sky \"-1,0,0\": must be three"), "{e}");
     }
 
     fn at(x: f32) -> Point {

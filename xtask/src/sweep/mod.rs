@@ -14,115 +14,27 @@
 //! the Pareto fronts. `--scene NAME` (repeatable) limits the scenes. A
 //! benchmark: nothing here asserts.
 
-use crate::bench_kernels::{spread, Measure};
-use crate::sweep_args::parse;
-use crate::sweep_plot;
+mod args;
+mod case;
+mod plot;
+mod report;
+mod rows;
+
+pub use args::SweepArgs;
+
+use case::Case;
+use rows::{mark_pareto, Report, Row, Timing};
+
+use crate::bench::measure::Measure;
+use crate::util::spread;
 use ddgi::backend::Backend;
-use ddgi::metrics::{
-    flicker, free_points, leak_ratio, leak_ratio_of_truth, relative_rmse, surface_points,
-    updates_to_converge, Interval,
-};
+use ddgi::metrics::{flicker, leak_ratio, leak_ratio_of_truth, relative_rmse, updates_to_converge};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::encode::Encoding;
-use ddgi::reference::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::scene::{builtin, Scene};
-use ddgi::volume::{ProbeGrid, VolumeSettings};
-use ddgi_conformance::{OnBackend, Target};
-use serde::Serialize;
+use ddgi::volume::VolumeSettings;
+use ddgi_targets::Target;
 use std::time::Instant;
-
-type Point = ([f32; 3], [f32; 3]);
-
-/// One scene with its measuring points and their ground truth.
-pub struct Case {
-    pub name: &'static str,
-    pub scene: Scene,
-    lo: [f32; 3],
-    hi: [f32; 3],
-    /// Probe spacing of the base setting, and the coarse and fine ones.
-    spacings: [f32; 3],
-    pub points: Vec<Point>,
-    pub truth: Vec<Estimate>,
-    /// The truth less its direct part: what the probes alone must match.
-    truth_indirect: Vec<Estimate>,
-    /// Direct light at each point, added to the probes' irradiance.
-    pub direct: Vec<[f32; 3]>,
-    /// two_rooms: indices of the points in the closed and in the lit room.
-    rooms: Option<(Vec<usize>, Vec<usize>)>,
-}
-
-fn inside(p: [f32; 3], lo: [f32; 3], hi: [f32; 3]) -> bool {
-    (0..3).all(|k| lo[k] - 1e-3 <= p[k] && p[k] <= hi[k] + 1e-3)
-}
-
-impl Case {
-    fn new(
-        name: &'static str,
-        scene: Scene,
-        spacings: [f32; 3],
-        paths: u32,
-    ) -> Result<Self, String> {
-        let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
-        let (lo, hi) = scene.bounds().ok_or("no geometry")?;
-        let mut points = surface_points(&scene, 96, 11);
-        // Air points face nothing nearer than half the base spacing (twice
-        // the sampling bias): see metrics::free_points.
-        let clearance = 0.5 * spacings[0];
-        let mut rooms = None;
-        if name == "two_rooms" {
-            // Only points inside the rooms: the building's outside is lit by
-            // the sun and says nothing about leaks.
-            let h = 0.5 * builtin::TWO_ROOMS_WALL;
-            let lit = ([-4.0 - h, 0.0, 0.0], [-h, 3.0, 4.0]);
-            let closed = ([h, 0.0, 0.0], [4.0 + h, 3.0, 4.0]);
-            let room = |p: [f32; 3]| inside(p, lit.0, lit.1) || inside(p, closed.0, closed.1);
-            points.retain(|(p, _)| room(*p));
-            points.extend(free_points(&scene, lit.0, lit.1, 32, 12, clearance));
-            points.extend(free_points(&scene, closed.0, closed.1, 32, 13, clearance));
-            let pick = |b: ([f32; 3], [f32; 3])| -> Vec<usize> {
-                (0..points.len())
-                    .filter(|&i| inside(points[i].0, b.0, b.1))
-                    .collect()
-            };
-            rooms = Some((pick(closed), pick(lit)));
-        } else {
-            points.extend(free_points(&scene, lo, hi, 32, 12, clearance));
-        }
-        let settings = TruthSettings {
-            paths,
-            ..Default::default()
-        };
-        let truth = PathTracer::new(&scene).irradiance_at(&points, &settings);
-        let truth_indirect = truth
-            .iter()
-            .map(|t| Estimate {
-                mean: std::array::from_fn(|c| t.mean[c] - t.direct[c]),
-                direct: [0.0; 3],
-                ..*t
-            })
-            .collect();
-        let at: Vec<_> = points.iter().map(|&(p, n)| (p, n, n)).collect();
-        let direct = crate::eval::direct_at(&scene, &at);
-        Ok(Self {
-            name,
-            scene,
-            lo,
-            hi,
-            spacings,
-            points,
-            truth,
-            truth_indirect,
-            direct,
-            rooms,
-        })
-    }
-
-    fn grid(&self, spacing: f32) -> ProbeGrid {
-        let counts =
-            std::array::from_fn(|k| (((self.hi[k] - self.lo[k]) / spacing).round() as u32).max(2));
-        ProbeGrid::cell_centres(self.lo, self.hi, counts)
-    }
-}
 
 /// A scene of the sweep: its name, how to build it, its three spacings.
 type SceneChoice = (&'static str, fn() -> Scene, [f32; 3]);
@@ -233,6 +145,7 @@ const CURVE_LENGTH: u32 = 3;
 /// The frames over which flicker is measured, after convergence.
 const FLICKER_FRAMES: usize = 8;
 
+/// One configuration converged on one case (on the error backend).
 struct Converge<'a> {
     case: &'a Case,
     config: &'a Config,
@@ -256,9 +169,8 @@ fn mean_of(values: &[[f32; 3]]) -> f64 {
         / n
 }
 
-impl OnBackend for Converge<'_> {
-    type Output = Result<Converged, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
+impl Converge<'_> {
+    fn run<B: Backend>(self, backend: &B) -> Result<Converged, String> {
         let (case, config) = (self.case, self.config);
         let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
         let grid = case.grid(config.spacing);
@@ -298,86 +210,18 @@ impl OnBackend for Converge<'_> {
 /// Timed updates per backend and configuration (after bench's warm-up).
 const SAMPLES: usize = 5;
 
-/// A metric with its 95% interval, as written to sweep.json.
-#[derive(Serialize, Clone, Copy)]
-pub struct Ci {
-    pub value: f64,
-    pub lo: f64,
-    pub hi: f64,
+pub fn run(o: SweepArgs) -> anyhow::Result<()> {
+    run_sweep(o).map_err(anyhow::Error::msg)
 }
 
-impl From<Interval> for Ci {
-    fn from(i: Interval) -> Self {
-        Self {
-            value: i.value,
-            lo: i.lo,
-            hi: i.hi,
-        }
-    }
-}
-
-#[derive(Serialize, Clone)]
-pub struct Timing {
-    pub backend: String,
-    /// The whole update, from GPU timestamps.
-    pub device_ms: Option<f64>,
-    /// Recording and submitting it on the host.
-    pub host_ms: Option<f64>,
-    /// The update call, waiting included.
-    pub wall_ms: Option<f64>,
-}
-
-#[derive(Serialize, Clone)]
-pub struct Row {
-    pub scene: String,
-    pub config: String,
-    pub probes: u32,
-    pub rays_per_probe: u32,
-    pub updates: u32,
-    /// Of the irradiance a renderer shades with: direct light + probes.
-    pub relative_rmse: Option<Ci>,
-    /// Of the probes' part alone, against the truth less its direct part.
-    pub relative_rmse_indirect: Option<Ci>,
-    pub leak_ratio: Option<f64>,
-    pub flicker: Option<f64>,
-    /// Device time per update on the error backend (the plot's x axis).
-    pub device_ms: Option<f64>,
-    pub timings: Vec<Timing>,
-    pub pareto: bool,
-}
-
-#[derive(Serialize)]
-pub struct Report {
-    pub error_backend: String,
-    pub truth_paths: u32,
-    pub truth_leak_ratio: Option<Ci>,
-    pub convergence: Vec<(String, Option<usize>)>,
-    pub rows: Vec<Row>,
-}
-
-/// Mark the rows of each scene that no other row of it beats on both
-/// device time and error.
-fn mark_pareto(rows: &mut [Row]) {
-    let key = |r: &Row| Some((r.device_ms?, r.relative_rmse?.value));
-    let all: Vec<_> = rows.iter().map(|r| (r.scene.clone(), key(r))).collect();
-    for (i, row) in rows.iter_mut().enumerate() {
-        let Some((t, e)) = all[i].1 else { continue };
-        row.pareto = !all.iter().enumerate().any(|(j, (scene, other))| {
-            j != i
-                && *scene == row.scene
-                && other.is_some_and(|(t2, e2)| t2 <= t && e2 <= e && (t2 < t || e2 < e))
-        });
-    }
-}
-
-pub fn run(args: &[&str]) -> Result<(), String> {
-    let o = parse(args)?;
+fn run_sweep(o: SweepArgs) -> Result<(), String> {
     let error_backend = Target::AshVulkanSpirv;
     error_backend
         .probe()
         .map_err(|e| format!("the sweep measures error on {}: {e}", error_backend.name()))?;
     let timing: Vec<Target> = o
         .time_on
+        .0
         .iter()
         .copied()
         .filter(|t| t.probe().is_ok())
@@ -440,15 +284,14 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         for config in configs(case.spacings, o.quick) {
             let started = Instant::now();
             let is_base = config.label == "base";
-            let done = error_backend
-                .open(Converge {
-                    case,
-                    config: &config,
-                    curve: is_base,
-                })
-                .map_err(|e| e.to_string())??;
+            let done = Converge {
+                case,
+                config: &config,
+                curve: is_base,
+            }
+            .run(&error_backend.open().map_err(|e| e.to_string())?)?;
             if is_base {
-                crate::sweep_report::dump_points(case, &done.irradiance)?;
+                report::dump_points(case, &done.irradiance)?;
                 let tail = &done.curve[done.curve.len().saturating_sub(FLICKER_FRAMES)..];
                 let steady = tail.iter().sum::<f64>() / tail.len().max(1) as f64;
                 convergence.push((
@@ -458,16 +301,15 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             }
             let mut timings = Vec::new();
             for target in &timing {
-                let samples = target
-                    .open_for_timing(Measure {
-                        scene: &case.scene,
-                        grid: case.grid(config.spacing),
-                        settings: config.settings,
-                        points: &[],
-                        samples: SAMPLES,
-                        prepare: &|_| Ok(()),
-                    })
-                    .map_err(|e| e.to_string())??;
+                let samples = Measure {
+                    scene: &case.scene,
+                    grid: case.grid(config.spacing),
+                    settings: config.settings,
+                    points: &[],
+                    samples: SAMPLES,
+                    prepare: &|_| Ok(()),
+                }
+                .time_on(*target)?;
                 let median = |v: &[f64]| spread(v.to_vec()).map(|s| s.median);
                 timings.push(Timing {
                     backend: target.name().into(),
@@ -510,7 +352,7 @@ pub fn run(args: &[&str]) -> Result<(), String> {
         }
     }
     mark_pareto(&mut rows);
-    let dir = crate::root().join("target/ddgi");
+    let dir = crate::util::root().join("target/ddgi");
     std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
     let report = Report {
         error_backend: error_backend.name().into(),
@@ -521,9 +363,8 @@ pub fn run(args: &[&str]) -> Result<(), String> {
     };
     let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
     std::fs::write(dir.join("sweep.json"), json).map_err(|e| e.to_string())?;
-    std::fs::write(dir.join("sweep.md"), crate::sweep_report::markdown(&report))
-        .map_err(|e| e.to_string())?;
-    sweep_plot::plot(&report.rows, &dir.join("sweep.png"), &dir.join("sweep.svg"))?;
+    std::fs::write(dir.join("sweep.md"), report::markdown(&report)).map_err(|e| e.to_string())?;
+    plot::plot(&report.rows, &dir.join("sweep.png"), &dir.join("sweep.svg"))?;
     println!(
         "Pareto front (device ms per update on {} vs relative RMSE):",
         report.error_backend

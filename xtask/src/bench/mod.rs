@@ -1,0 +1,66 @@
+//! `cargo xtask bench [--out DIR]`, `bench trace`, `bench probes [--out
+//! DIR]`, `bench sweep ...`: the benchmarks. In a debug build each reruns
+//! itself in release first (the CPU twin's numbers mean nothing
+//! unoptimised). A benchmark reports; it never asserts.
+
+mod anchor;
+mod embree;
+mod kernels;
+pub mod measure;
+mod probes;
+mod scaling;
+mod trace;
+mod trace_workload;
+
+use clap::{Args, Subcommand};
+use std::path::PathBuf;
+
+#[derive(Args, Debug)]
+#[command(args_conflicts_with_subcommands = true, args_override_self = true)]
+pub struct BenchArgs {
+    #[command(subcommand)]
+    command: Option<BenchCommand>,
+    /// Where bench.json goes [default: <workspace>/target/ddgi]
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+}
+
+#[derive(Subcommand, Debug)]
+enum BenchCommand {
+    /// Probe-ray throughput per backend on cornell and the maze at three sizes, with Embree as the CPU anchor
+    Trace,
+    /// Trace time without and with probe classification on a maze, per grid height
+    Probes {
+        /// Where probes.json goes [default: <workspace>/target/ddgi/bench]
+        #[arg(long, value_name = "DIR")]
+        out: Option<PathBuf>,
+    },
+    /// Speed against error vs the path-traced ground truth (target/ddgi/sweep.*)
+    Sweep(crate::sweep::SweepArgs),
+}
+
+/// Run the benchmark `args` name; `raw` is the command line after `bench`,
+/// handed as it is to the release build.
+pub fn run(args: BenchArgs, raw: &[String]) -> anyhow::Result<()> {
+    if cfg!(debug_assertions) {
+        let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
+        let status = std::process::Command::new(cargo)
+            .args(["run", "--release", "--quiet", "-p", "xtask", "--", "bench"])
+            .args(raw)
+            .current_dir(crate::util::root())
+            .status()
+            .map_err(|e| anyhow::anyhow!("cargo run --release: {e}"))?;
+        anyhow::ensure!(status.success(), "release bench failed");
+        return Ok(());
+    }
+    let root = crate::util::root();
+    match args.command {
+        None => kernels::run(args.out.unwrap_or_else(|| root.join("target/ddgi"))),
+        Some(BenchCommand::Trace) => trace::run(),
+        Some(BenchCommand::Probes { out }) => {
+            probes::run(out.unwrap_or_else(|| root.join("target/ddgi/bench")))
+        }
+        Some(BenchCommand::Sweep(a)) => return crate::sweep::run(a),
+    }
+    .map_err(anyhow::Error::msg)
+}
