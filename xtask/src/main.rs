@@ -92,15 +92,15 @@ fn main() -> ExitCode {
     ddgi_targets::quiet_display_probe();
     let result = match cli.command {
         Command::Translate { check } => translate::run(check).map_err(anyhow::Error::msg),
-        Command::Conform => conform::run().map_err(anyhow::Error::msg),
+        Command::Conform => conform::run(),
         Command::Bench(a) => bench::run(a, &args[1..]),
         Command::Eval(a) => eval::run(a),
-        Command::Test => test::run().map_err(anyhow::Error::msg),
-        Command::Fuzz => fuzz::run().map_err(anyhow::Error::msg).and_then(|r| {
+        Command::Test => test::run(),
+        Command::Fuzz => fuzz::run().and_then(|r| {
             anyhow::ensure!(!r.crashed, "a fuzz target crashed");
             Ok(())
         }),
-        Command::Demo => demo::run().map_err(anyhow::Error::msg),
+        Command::Demo => demo::run(),
         Command::Scene(a) => scene::run(a),
     };
     match result {

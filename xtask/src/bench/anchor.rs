@@ -56,25 +56,20 @@ fn closest_hit<B: Backend>(
     backend: &B,
     bvh: &SceneBvh,
     rays: &[Ray],
-) -> Result<ClosestHits, String> {
-    let e = |e: ddgi::BackendError| e.to_string();
-    let compiled = ddgi::compile(ddgi::kernels::BVH_CLOSEST_HIT, &[]).map_err(|e| e.to_string())?;
-    let kernel = backend.create_kernel(&compiled).map_err(e)?;
+) -> anyhow::Result<ClosestHits> {
+    let compiled = ddgi::compile(ddgi::kernels::BVH_CLOSEST_HIT, &[])?;
+    let kernel = backend.create_kernel(&compiled)?;
     let mut words: Vec<f32> = Vec::with_capacity(8 * rays.len());
     for (o, d) in rays {
         words.extend_from_slice(&[o[0], o[1], o[2], 1e30, d[0], d[1], d[2], 0.0]);
     }
-    let upload = |label: &str, bytes: &[u8], kind| -> Result<B::Buffer, String> {
-        let b = backend
-            .create_buffer(label, bytes.len().max(16) as u64, kind)
-            .map_err(e)?;
-        backend.write_buffer(&b, bytes).map_err(e)?;
+    let upload = |label: &str, bytes: &[u8], kind| -> anyhow::Result<B::Buffer> {
+        let b = backend.create_buffer(label, bytes.len().max(16) as u64, kind)?;
+        backend.write_buffer(&b, bytes)?;
         Ok(b)
     };
     let ray_buffer = upload("rays", bytemuck::cast_slice(&words), BufferKind::Storage)?;
-    let hits = backend
-        .create_buffer("hits", 32 * rays.len() as u64, BufferKind::Storage)
-        .map_err(e)?;
+    let hits = backend.create_buffer("hits", 32 * rays.len() as u64, BufferKind::Storage)?;
     let params = upload(
         "bvh params",
         bytemuck::bytes_of(&bvh.params),
@@ -107,20 +102,14 @@ fn closest_hit<B: Backend>(
         ],
         workgroups: groups_1d(rays.len() as u32, &compiled),
     };
-    backend.run(&[pass()]).map_err(e)?; // warm-up
+    backend.run(&[pass()])?; // warm-up
     let mut times = Vec::new();
     for _ in 0..RUNS {
-        if let Some(ns) = backend
-            .run(&[pass()])
-            .map_err(e)?
-            .first()
-            .copied()
-            .flatten()
-        {
+        if let Some(ns) = backend.run(&[pass()])?.first().copied().flatten() {
             times.push(ns / 1e9);
         }
     }
-    let out = backend.read_buffer(&hits).map_err(e)?;
+    let out = backend.read_buffer(&hits)?;
     let t: Vec<Option<f32>> = out
         .chunks_exact(32)
         .map(|h| {
@@ -135,7 +124,7 @@ fn closest_hit<B: Backend>(
 pub fn run(
     workloads: &[Workload],
     trace_rays_per_second: &dyn Fn(&str) -> Option<f64>,
-) -> Result<Vec<AnchorRow>, String> {
+) -> anyhow::Result<Vec<AnchorRow>> {
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut rows = Vec::new();
     println!(
@@ -175,7 +164,7 @@ pub fn run(
         let bvh = SceneBvh::build(&w.scene);
         let (gpu_seconds, gpu_t) = Target::AshVulkanSpirv
             .open_for_timing()
-            .map_err(|e| e.to_string())
+            .map_err(anyhow::Error::from)
             .and_then(|backend| closest_hit(&backend, &bvh, &rays))?;
         let agree = hits
             .iter()

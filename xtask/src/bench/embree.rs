@@ -86,35 +86,32 @@ type Intersect1 = unsafe extern "C" fn(Handle, *mut IntersectContext, *mut RayHi
 
 impl Embree {
     /// A committed scene of world-space triangles (`vertices`, `indices`).
-    pub fn new(vertices: &[[f32; 3]], indices: &[[u32; 3]]) -> Result<Self, String> {
+    pub fn new(vertices: &[[f32; 3]], indices: &[[u32; 3]]) -> anyhow::Result<Self> {
         // SAFETY: loading Debian's libembree3 runs only its initialisers.
         let lib = unsafe { Library::new("libembree3.so.3") }
-            .map_err(|e| format!("{e}: apt-get install libembree-dev"))?;
+            .map_err(|e| anyhow::anyhow!("{e}: apt-get install libembree-dev"))?;
         // SAFETY: each symbol is declared with its signature in rtcore_*.h;
         // the buffers Embree copies from outlive the calls.
         unsafe {
             let new_device: Symbol<unsafe extern "C" fn(*const c_char) -> Handle> =
-                lib.get(b"rtcNewDevice").map_err(|e| e.to_string())?;
+                lib.get(b"rtcNewDevice")?;
             let new_scene: Symbol<unsafe extern "C" fn(Handle) -> Handle> =
-                lib.get(b"rtcNewScene").map_err(|e| e.to_string())?;
+                lib.get(b"rtcNewScene")?;
             let new_geometry: Symbol<unsafe extern "C" fn(Handle, c_uint) -> Handle> =
-                lib.get(b"rtcNewGeometry").map_err(|e| e.to_string())?;
+                lib.get(b"rtcNewGeometry")?;
             let set_new_buffer: Symbol<
                 unsafe extern "C" fn(Handle, c_uint, c_uint, c_uint, usize, usize) -> *mut c_void,
-            > = lib
-                .get(b"rtcSetNewGeometryBuffer")
-                .map_err(|e| e.to_string())?;
+            > = lib.get(b"rtcSetNewGeometryBuffer")?;
             let commit_geometry: Symbol<unsafe extern "C" fn(Handle)> =
-                lib.get(b"rtcCommitGeometry").map_err(|e| e.to_string())?;
+                lib.get(b"rtcCommitGeometry")?;
             let attach: Symbol<unsafe extern "C" fn(Handle, Handle) -> c_uint> =
-                lib.get(b"rtcAttachGeometry").map_err(|e| e.to_string())?;
+                lib.get(b"rtcAttachGeometry")?;
             let release_geometry: Symbol<unsafe extern "C" fn(Handle)> =
-                lib.get(b"rtcReleaseGeometry").map_err(|e| e.to_string())?;
-            let commit_scene: Symbol<unsafe extern "C" fn(Handle)> =
-                lib.get(b"rtcCommitScene").map_err(|e| e.to_string())?;
+                lib.get(b"rtcReleaseGeometry")?;
+            let commit_scene: Symbol<unsafe extern "C" fn(Handle)> = lib.get(b"rtcCommitScene")?;
             let device = new_device(std::ptr::null());
             if device.is_null() {
-                return Err("rtcNewDevice failed".into());
+                return Err(anyhow::anyhow!("rtcNewDevice failed"));
             }
             let scene = new_scene(device);
             let geometry = new_geometry(device, GEOMETRY_TRIANGLE);
@@ -131,7 +128,7 @@ impl Embree {
             let i = set_new_buffer(geometry, BUFFER_INDEX, 0, FORMAT_UINT3, 12, indices.len())
                 .cast::<u32>();
             if v.is_null() || i.is_null() {
-                return Err("rtcSetNewGeometryBuffer failed".into());
+                return Err(anyhow::anyhow!("rtcSetNewGeometryBuffer failed"));
             }
             std::ptr::copy_nonoverlapping(vertices.as_ptr().cast::<f32>(), v, 3 * vertices.len());
             std::ptr::copy_nonoverlapping(indices.as_ptr().cast::<u32>(), i, 3 * indices.len());
@@ -148,10 +145,9 @@ impl Embree {
     }
 
     /// Closest hits for `rays`, split over `threads` threads.
-    pub fn intersect(&self, rays: &mut [RayHit], threads: usize) -> Result<(), String> {
+    pub fn intersect(&self, rays: &mut [RayHit], threads: usize) -> anyhow::Result<()> {
         // SAFETY: declared as in rtcore_scene.h.
-        let intersect: Symbol<Intersect1> =
-            unsafe { self.lib.get(b"rtcIntersect1") }.map_err(|e| e.to_string())?;
+        let intersect: Symbol<Intersect1> = unsafe { self.lib.get(b"rtcIntersect1") }?;
         let intersect: Intersect1 = *intersect;
         let chunk = rays.len().div_ceil(threads.max(1)).max(1);
         std::thread::scope(|s| {

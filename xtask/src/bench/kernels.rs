@@ -10,6 +10,7 @@
 
 use super::measure::{Measure, Samples, Workload, SAMPLES, WARM_UP};
 use crate::util::{spread, Spread};
+use anyhow::Context as _;
 use ddgi::backend::BackendInfo;
 use ddgi::scene::builtin;
 use ddgi_targets::Target;
@@ -26,22 +27,26 @@ const KERNELS: [&str; 5] = [
 
 /// Replace a kernel's SPIR-V with `spirv-opt -O`'s output.
 fn spirv_opt(kernel: &mut ddgi::CompiledKernel) -> Result<(), String> {
+    spirv_opt_with_context(kernel).map_err(|e| format!("{e:#}"))
+}
+
+fn spirv_opt_with_context(kernel: &mut ddgi::CompiledKernel) -> anyhow::Result<()> {
     let dir = std::env::temp_dir().join(format!("ddgi-spirv-opt-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
     let (input, output) = (dir.join("in.spv"), dir.join("out.spv"));
     std::fs::write(&input, bytemuck::cast_slice::<u32, u8>(&kernel.spirv))
-        .map_err(|e| e.to_string())?;
+        .with_context(|| format!("writing {}", input.display()))?;
     let status = std::process::Command::new("spirv-opt")
         .args(["-O", "--target-env=vulkan1.1"])
         .arg(&input)
         .arg("-o")
         .arg(&output)
         .status()
-        .map_err(|e| format!("spirv-opt: {e} (apt-get install spirv-tools)"))?;
+        .map_err(|e| anyhow::anyhow!("spirv-opt: {e} (apt-get install spirv-tools)"))?;
     if !status.success() {
-        return Err(format!("spirv-opt failed on {}", kernel.id));
+        return Err(anyhow::anyhow!("spirv-opt failed on {}", kernel.id));
     }
-    let bytes = std::fs::read(&output).map_err(|e| e.to_string())?;
+    let bytes = std::fs::read(&output).with_context(|| format!("reading {}", output.display()))?;
     kernel.spirv = bytes
         .chunks_exact(4)
         .map(|c| u32::from_le_bytes([c[0], c[1], c[2], c[3]]))
@@ -125,7 +130,7 @@ fn median_of(s: &Samples, k: usize) -> Option<f64> {
     spread(s.device[k].clone()).map(|s| s.median)
 }
 
-pub fn run(out_dir: PathBuf) -> Result<(), String> {
+pub fn run(out_dir: PathBuf) -> anyhow::Result<()> {
     let workload = Workload::new(builtin::cornell(), 6, 256)?.with_gather(4096);
     let label = "cornell, 6x6x6 probes, 256 rays, defaults otherwise; gather of 4096 points";
     println!("bench: {label}; {SAMPLES} samples after {WARM_UP} warm-up");
@@ -222,10 +227,10 @@ pub fn run(out_dir: PathBuf) -> Result<(), String> {
         spirv_opt: spirv_opt_rows,
         scaling,
     };
-    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     let path = out_dir.join("bench.json");
-    let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
-    std::fs::write(&path, json).map_err(|e| e.to_string())?;
+    let json = serde_json::to_string_pretty(&report)?;
+    std::fs::write(&path, json).with_context(|| format!("writing {}", path.display()))?;
     println!("wrote {}", path.display());
     Ok(())
 }

@@ -1,6 +1,7 @@
 //! One volume timed kernel by kernel on one backend: what `bench`,
 //! `bench`'s scaling fits and `bench sweep` all measure.
 
+use anyhow::Context as _;
 use ddgi::backend::Backend;
 use ddgi::metrics::surface_points;
 use ddgi::probe_volume::{PrepareKernel, ProbeVolume};
@@ -24,9 +25,9 @@ pub struct Workload {
 
 impl Workload {
     /// No gather points: see [`Workload::with_gather`].
-    pub fn new(scene: Scene, probes: u32, rays: u32) -> Result<Self, String> {
-        let (scene, _) = scene.validate().map_err(|e| e.to_string())?;
-        let (lo, hi) = scene.bounds().ok_or("no geometry")?;
+    pub fn new(scene: Scene, probes: u32, rays: u32) -> anyhow::Result<Self> {
+        let (scene, _) = scene.validate()?;
+        let (lo, hi) = scene.bounds().context("no geometry")?;
         Ok(Self {
             grid: ProbeGrid::cell_centres(lo, hi, [probes; 3]),
             settings: VolumeSettings {
@@ -87,22 +88,20 @@ impl<'a> Measure<'a> {
 
 impl Measure<'_> {
     /// Open `target` for timing (no validation layer) and measure on it.
-    pub fn time_on(self, target: Target) -> Result<Samples, String> {
-        self.run(&target.open_for_timing().map_err(|e| e.to_string())?)
+    pub fn time_on(self, target: Target) -> anyhow::Result<Samples> {
+        self.run(&target.open_for_timing()?)
     }
 
-    pub fn run<B: Backend>(self, backend: &B) -> Result<Samples, String> {
-        let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
+    pub fn run<B: Backend>(self, backend: &B) -> anyhow::Result<Samples> {
         let mut volume =
-            ProbeVolume::new_with(backend, self.scene, self.grid, self.settings, self.prepare)
-                .map_err(err)?;
+            ProbeVolume::new_with(backend, self.scene, self.grid, self.settings, self.prepare)?;
         let mut out = Samples::default();
         for i in 0..WARM_UP + self.samples {
             let start = Instant::now();
-            let t = volume.update(backend).map_err(err)?;
+            let t = volume.update(backend)?;
             let wall = start.elapsed().as_secs_f64() * 1e3;
             if i == 3 {
-                let maps = volume.read_maps(backend).map_err(err)?;
+                let maps = volume.read_maps(backend)?;
                 out.fingerprint = [maps.irradiance, maps.distance].concat();
             }
             if i < WARM_UP {
@@ -124,7 +123,7 @@ impl Measure<'_> {
         }
         if !self.points.is_empty() {
             for i in 0..WARM_UP + self.samples {
-                let (values, ns) = volume.gather_timed(backend, self.points).map_err(err)?;
+                let (values, ns) = volume.gather_timed(backend, self.points)?;
                 if i == 0 {
                     out.fingerprint
                         .extend(values.iter().flatten().map(|v| v.to_bits()));

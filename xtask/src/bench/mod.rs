@@ -60,7 +60,6 @@ pub fn run(args: BenchArgs, raw: &[String]) -> anyhow::Result<()> {
         Some(BenchCommand::Probes { out }) => {
             probes::run(out.unwrap_or_else(|| root.join("target/ddgi/bench")))
         }
-        Some(BenchCommand::Sweep(a)) => return crate::sweep::run(a),
+        Some(BenchCommand::Sweep(a)) => crate::sweep::run(a),
     }
-    .map_err(anyhow::Error::msg)
 }

@@ -7,6 +7,7 @@
 //! a test: nothing here asserts a speed.
 
 use crate::util::spread;
+use anyhow::Context as _;
 use ddgi::backend::Backend;
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
@@ -27,31 +28,30 @@ fn trace_ms<B: Backend>(
     scene: &Scene,
     grid: ProbeGrid,
     classification: bool,
-) -> Result<(f64, f64), String> {
-    let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+) -> anyhow::Result<(f64, f64)> {
     let settings = VolumeSettings {
         rays_per_probe: 256,
         classification,
         ..Default::default()
     };
-    let mut v = ProbeVolume::new(backend, scene, grid, settings).map_err(e)?;
+    let mut v = ProbeVolume::new(backend, scene, grid, settings)?;
     // Two updates to classify, one more to warm up.
     for _ in 0..3 {
-        v.update(backend).map_err(e)?;
+        v.update(backend)?;
     }
     let mut samples = Vec::with_capacity(10);
     for _ in 0..10 {
-        let t = v.update(backend).map_err(e)?;
-        samples.push(t.trace_ns.ok_or("no timestamps")? * 1e-6);
+        let t = v.update(backend)?;
+        samples.push(t.trace_ns.context("no timestamps")? * 1e-6);
     }
-    let census = v.probe_census(backend).map_err(e)?;
+    let census = v.probe_census(backend)?;
     let median = spread(samples).map_or(f64::NAN, |s| s.median);
     Ok((median, census.active_fraction()))
 }
 
 /// Trace time without and with classification, per height of the grid.
-fn rows<B: Backend>(backend: &B, scene: &Scene, heights: &[f32]) -> Result<Vec<Row>, String> {
-    let (lo, hi) = scene.bounds().ok_or("empty scene")?;
+fn rows<B: Backend>(backend: &B, scene: &Scene, heights: &[f32]) -> anyhow::Result<Vec<Row>> {
+    let (lo, hi) = scene.bounds().context("empty scene")?;
     let mut rows = Vec::new();
     for &height in heights {
         let top = [hi[0], lo[1] + height, hi[2]];
@@ -69,13 +69,13 @@ fn rows<B: Backend>(backend: &B, scene: &Scene, heights: &[f32]) -> Result<Vec<R
     Ok(rows)
 }
 
-pub fn run(out: std::path::PathBuf) -> Result<(), String> {
-    let scene = builtin::maze(2000).validate().map_err(|e| e.to_string())?.0;
+pub fn run(out: std::path::PathBuf) -> anyhow::Result<()> {
+    let scene = builtin::maze(2000).validate()?.0;
     let heights = [2.0, 4.0, 8.0];
     let target = Target::AshVulkanSpirv;
     let rows = target
         .open_for_timing()
-        .map_err(|e| e.to_string())
+        .map_err(anyhow::Error::from)
         .and_then(|backend| rows(&backend, &scene, &heights))?;
     println!(
         "maze (2000 triangles), 12 x n x 12 probes, 256 rays, {}:",
@@ -101,13 +101,10 @@ pub fn run(out: std::path::PathBuf) -> Result<(), String> {
             "trace_ms_classification_off": r.off_ms, "trace_ms_classification_on": r.on_ms,
         }));
     }
-    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let path = out.join("bench_probes.json");
-    std::fs::write(
-        &path,
-        serde_json::to_string_pretty(&json_rows).map_err(|e| e.to_string())?,
-    )
-    .map_err(|e| e.to_string())?;
+    std::fs::write(&path, serde_json::to_string_pretty(&json_rows)?)
+        .with_context(|| format!("writing {}", path.display()))?;
     println!("wrote {}", path.display());
     Ok(())
 }

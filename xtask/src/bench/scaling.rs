@@ -4,6 +4,7 @@
 
 use super::measure::{Measure, Workload};
 use crate::util::spread;
+use anyhow::Context as _;
 use ddgi::scene::builtin;
 use ddgi_targets::Target;
 use serde::Serialize;
@@ -66,14 +67,14 @@ pub fn fit(points: &[(f64, f64)]) -> Option<Fit> {
     })
 }
 
-fn update_ms(target: Target, w: &Workload) -> Result<f64, String> {
+fn update_ms(target: Target, w: &Workload) -> anyhow::Result<f64> {
     let s = Measure::of(w, SAMPLES).time_on(target)?;
     spread(s.device[3].clone())
         .map(|s| s.median)
-        .ok_or_else(|| format!("{} has no timestamps", target.name()))
+        .with_context(|| format!("{} has no timestamps", target.name()))
 }
 
-pub fn run() -> Result<Scaling, String> {
+pub fn run() -> anyhow::Result<Scaling> {
     let target = Target::AshVulkanSpirv;
     println!(
         "\nscaling on {} (update device ms, median of {SAMPLES}):",

@@ -4,6 +4,7 @@
 //! ratios within one run are what to read. No assertions: a benchmark.
 
 use super::trace_workload::Workload;
+use anyhow::Context as _;
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::probe_volume::ProbeVolume;
@@ -33,15 +34,14 @@ struct Row {
 fn bench<B: Backend>(
     backend: &B,
     workloads: &[Workload],
-) -> Result<Vec<(String, Option<f64>)>, String> {
+) -> anyhow::Result<Vec<(String, Option<f64>)>> {
     let mut out = Vec::new();
     for w in workloads {
-        let mut volume =
-            ProbeVolume::new(backend, &w.scene, w.grid, w.settings).map_err(|e| e.to_string())?;
-        volume.update(backend).map_err(|e| e.to_string())?; // warm-up
+        let mut volume = ProbeVolume::new(backend, &w.scene, w.grid, w.settings)?;
+        volume.update(backend)?; // warm-up
         let mut times = Vec::new();
         for _ in 0..SAMPLES {
-            if let Some(ns) = volume.update(backend).map_err(|e| e.to_string())?.trace_ns {
+            if let Some(ns) = volume.update(backend)?.trace_ns {
                 times.push(ns);
             }
         }
@@ -51,7 +51,7 @@ fn bench<B: Backend>(
     Ok(out)
 }
 
-pub fn run() -> Result<(), String> {
+pub fn run() -> anyhow::Result<()> {
     let workloads = vec![
         Workload::new("cornell", builtin::cornell(), 8, 256)?,
         Workload::new("maze 1e4", builtin::maze(10_000), 8, 256)?,
@@ -67,12 +67,12 @@ pub fn run() -> Result<(), String> {
                 continue;
             }
         };
-        let backend = target.open_for_timing().map_err(|e| e.to_string())?;
+        let backend = target.open_for_timing()?;
         for (name, ns) in bench(&backend, &workloads)? {
             let w = workloads
                 .iter()
                 .find(|w| w.name == name)
-                .ok_or("workload")?;
+                .context("workload")?;
             rows.push(Row {
                 scene: name,
                 triangles: w.scene.triangle_count(),
@@ -140,14 +140,11 @@ pub fn run() -> Result<(), String> {
     };
     let anchor = super::anchor::run(&workloads, &ash_trace)?;
     let dir = crate::util::root().join("target/ddgi");
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
     let path = dir.join("bench-trace.json");
     let json = serde_json::json!({ "trace": rows, "embree_anchor": anchor });
-    std::fs::write(
-        &path,
-        serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,
-    )
-    .map_err(|e| e.to_string())?;
+    std::fs::write(&path, serde_json::to_string_pretty(&json)?)
+        .with_context(|| format!("writing {}", path.display()))?;
     println!("wrote {}", path.display());
     Ok(())
 }

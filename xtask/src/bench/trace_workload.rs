@@ -1,6 +1,7 @@
 //! The probe-ray workloads of `bench trace`, which its CPU anchor
 //! (anchor.rs) traces too.
 
+use anyhow::Context as _;
 use ddgi::scene::Scene;
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 
@@ -13,9 +14,11 @@ pub struct Workload {
 }
 
 impl Workload {
-    pub fn new(name: &str, scene: Scene, probes_per_axis: u32, rays: u32) -> Result<Self, String> {
-        let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
-        let (lo, hi) = scene.bounds().ok_or("no geometry")?;
+    pub fn new(name: &str, scene: Scene, probes_per_axis: u32, rays: u32) -> anyhow::Result<Self> {
+        let (scene, _) = scene
+            .validate()
+            .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+        let (lo, hi) = scene.bounds().context("no geometry")?;
         let spacing: [f32; 3] =
             std::array::from_fn(|k| (hi[k] - lo[k]) / (probes_per_axis + 1) as f32);
         let grid = ProbeGrid {

@@ -2,6 +2,7 @@
 //! table of kernel x backend with the error against the CPU twin, the
 //! agreement between backends, and a verdict; saved to target/ddgi/conform.json.
 
+use anyhow::Context as _;
 use ddgi::backend::Backend;
 use ddgi_conformance::{CaseId, CaseReport};
 use ddgi_targets::Target;
@@ -36,7 +37,7 @@ struct Output {
     rows: Vec<Row>,
 }
 
-pub fn run() -> Result<(), String> {
+pub fn run() -> anyhow::Result<()> {
     let mut results: Vec<(Target, Vec<Result<CaseReport, String>>)> = Vec::new();
     let mut backends = Vec::new();
     let mut skipped = Vec::new();
@@ -50,11 +51,11 @@ pub fn run() -> Result<(), String> {
                 };
                 let about = format!("{} / {} / {timestamps}", info.device, info.driver);
                 backends.push((target.name().to_string(), about));
-                let backend = target.open().map_err(|e| e.to_string())?;
+                let backend = target.open()?;
                 results.push((target, all_cases(&backend)));
             }
             Err(e) if target.required() => {
-                return Err(format!(
+                return Err(anyhow::anyhow!(
                     "required backend {} is missing: {e}",
                     target.name()
                 ))
@@ -113,15 +114,17 @@ pub fn run() -> Result<(), String> {
     }
     print_table(&rows, &backends, &skipped);
     let out_dir = crate::util::root().join("target/ddgi");
-    std::fs::create_dir_all(&out_dir).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     let path = out_dir.join("conform.json");
     let output = Output {
         backends,
         skipped,
         rows,
     };
-    let json = serde_json::to_string_pretty(&output).map_err(|e| e.to_string())?;
-    std::fs::write(&path, json).map_err(|e| format!("{}: {e}", path.display()))?;
+    let json = serde_json::to_string_pretty(&output)?;
+    std::fs::write(&path, json)
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
+        .with_context(|| format!("writing {}", path.display()))?;
     println!("wrote {}", path.display());
     let failed: Vec<_> = output.rows.iter().filter(|r| r.verdict != "pass").collect();
     if failed.is_empty() {
@@ -135,7 +138,7 @@ pub fn run() -> Result<(), String> {
                 r.error.as_deref().unwrap_or("")
             );
         }
-        Err(format!("{} rows failed", failed.len()))
+        Err(anyhow::anyhow!("{} rows failed", failed.len()))
     }
 }
 

@@ -7,6 +7,7 @@
 
 use super::images::{side_by_side, write_png, Picture};
 use super::report::{SceneReport, Shot};
+use anyhow::Context as _;
 use ddgi::backend::Backend;
 use ddgi::camera::{CameraParams, Indirect};
 use ddgi::metrics::surface_points;
@@ -25,10 +26,9 @@ pub struct Outcome {
 }
 
 /// The moving world on `backend`, seen by `camera`; pictures go to `out`.
-pub fn run<B: Backend>(backend: &B, out: &Path, camera: CameraParams) -> Result<Outcome, String> {
-    let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
-    let (scene, _) = builtin::dynamic().validate().map_err(|e| e.to_string())?;
-    let (lo, hi) = scene.bounds().ok_or("no geometry")?;
+pub fn run<B: Backend>(backend: &B, out: &Path, camera: CameraParams) -> anyhow::Result<Outcome> {
+    let (scene, _) = builtin::dynamic().validate()?;
+    let (lo, hi) = scene.bounds().context("no geometry")?;
     let probes = [6, 6, 6];
     let settings = VolumeSettings {
         rays_per_probe: 256,
@@ -38,7 +38,7 @@ pub fn run<B: Backend>(backend: &B, out: &Path, camera: CameraParams) -> Result<
         ..Default::default()
     };
     let grid = ProbeGrid::cell_centres(lo, hi, probes);
-    let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(err)?;
+    let mut volume = ProbeVolume::new(backend, &scene, grid, settings)?;
     let points: Vec<_> = surface_points(&scene, 256, 9)
         .into_iter()
         .map(|(p, n)| (p, n, n))
@@ -47,22 +47,22 @@ pub fn run<B: Backend>(backend: &B, out: &Path, camera: CameraParams) -> Result<
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     for frame in 0..DYNAMIC_PERIOD {
         let (instances, materials) = builtin::dynamic_frame(&scene, frame);
-        volume.set_instances(backend, &instances).map_err(err)?;
+        volume.set_instances(backend, &instances)?;
         if materials != volume.scene().materials {
-            volume.set_materials(backend, &materials).map_err(err)?;
+            volume.set_materials(backend, &materials)?;
         }
         if frame == DYNAMIC_DARK.start {
             // The light goes off: without this the old maps keep
             // re-lighting the box for tens of frames (ProbeVolume::restart).
             volume.restart();
         }
-        let t = volume.update(backend).map_err(err)?;
+        let t = volume.update(backend)?;
         update_ns.extend(t.total_ns());
-        let e = volume.gather(backend, &points).map_err(err)?;
+        let e = volume.gather(backend, &points)?;
         mean.push(e.iter().flatten().sum::<f32>() / (3 * e.len().max(1)) as f32);
         if SHOTS.contains(&frame) {
             let cam = camera.with_indirect(Indirect::Probes);
-            let picture = Picture::from_image(&volume.render(backend, &cam).map_err(err)?);
+            let picture = Picture::from_image(&volume.render(backend, &cam)?);
             let file = format!("dynamic-{frame:03}.png");
             write_png(&out.join(&file), &picture)?;
             let dark = DYNAMIC_DARK.contains(&frame);
@@ -81,7 +81,7 @@ pub fn run<B: Backend>(backend: &B, out: &Path, camera: CameraParams) -> Result<
     }
     let strip: Vec<&Picture> = pictures.iter().collect();
     write_png(&out.join("dynamic-strip.png"), &side_by_side(&strip))?;
-    let c = volume.probe_census(backend).map_err(err)?;
+    let c = volume.probe_census(backend)?;
     shots.push(Shot {
         file: "dynamic-strip.png".into(),
         caption: format!(

@@ -1,6 +1,7 @@
 //! The demo's pictures: radiance with what each pixel shows, their PNGs,
 //! difference images, and the numbers read off them.
 
+use anyhow::Context as _;
 use ddgi::probe_volume::Image;
 use ddgi::reference::camera::PROBE_SPHERE;
 use std::path::Path;
@@ -124,11 +125,11 @@ pub fn side_by_side(pictures: &[&Picture]) -> Picture {
     }
 }
 
-pub fn write_png(path: &Path, picture: &Picture) -> Result<(), String> {
+pub fn write_png(path: &Path, picture: &Picture) -> anyhow::Result<()> {
     let bytes: Vec<u8> = picture.rgba8.iter().flat_map(|p| p.to_le_bytes()).collect();
     let image = image::RgbaImage::from_raw(picture.width, picture.height, bytes)
-        .ok_or("picture size does not match its pixels")?;
+        .context("picture size does not match its pixels")?;
     image
         .save(path)
-        .map_err(|e| format!("{}: {e}", path.display()))
+        .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
 }

@@ -11,6 +11,7 @@ mod images;
 mod report;
 
 use crate::util::spread;
+use anyhow::Context as _;
 use ddgi::backend::Backend;
 use ddgi::camera::{CameraParams, Indirect};
 use ddgi::metrics::surface_points;
@@ -42,8 +43,8 @@ struct Setup {
     split_x: Option<f32>,
 }
 
-fn setups(width: u32) -> Result<Vec<Setup>, String> {
-    let valid = |s: Scene| s.validate().map(|(s, _)| s).map_err(|e| e.to_string());
+fn setups(width: u32) -> anyhow::Result<Vec<Setup>> {
+    let valid = |s: Scene| s.validate().map(|(s, _)| s).map_err(anyhow::Error::from);
     let cornell = CameraParams::look_at(
         [0.278, 0.273, -0.8],
         [0.278, 0.273, 0.28],
@@ -52,7 +53,7 @@ fn setups(width: u32) -> Result<Vec<Setup>, String> {
         width,
         width * 3 / 4,
     )
-    .ok_or("cornell camera")?;
+    .context("cornell camera")?;
     // From above, with the roof cut away at y = 2.9: both rooms at once.
     let rooms = CameraParams::look_at(
         [0.0, 8.0, 2.2],
@@ -62,7 +63,7 @@ fn setups(width: u32) -> Result<Vec<Setup>, String> {
         width,
         width / 2,
     )
-    .ok_or("two_rooms camera")?
+    .context("two_rooms camera")?
     .with_clip([0.0, 1.0, 0.0], 2.9);
     Ok(vec![
         Setup {
@@ -108,17 +109,16 @@ fn settings(visibility: bool) -> VolumeSettings {
 }
 
 /// Converge DDGI and classic probes on `s`'s scene, then take its shots.
-fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> Result<Converged, String> {
-    let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
-    let (lo, hi) = s.scene.bounds().ok_or("no geometry")?;
+fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> anyhow::Result<Converged> {
+    let (lo, hi) = s.scene.bounds().context("no geometry")?;
     let grid = ProbeGrid::cell_centres(lo, hi, s.probes);
-    let mut ddgi = ProbeVolume::new(backend, &s.scene, grid, settings(true)).map_err(err)?;
-    let mut classic = ProbeVolume::new(backend, &s.scene, grid, settings(false)).map_err(err)?;
+    let mut ddgi = ProbeVolume::new(backend, &s.scene, grid, settings(true))?;
+    let mut classic = ProbeVolume::new(backend, &s.scene, grid, settings(false))?;
     let mut update_ns = Vec::new();
     for _ in 0..UPDATES {
-        let t = ddgi.update(backend).map_err(err)?;
+        let t = ddgi.update(backend)?;
         update_ns.extend(t.total_ns());
-        classic.update(backend).map_err(err)?;
+        classic.update(backend)?;
         bar.inc(1);
     }
     // Flat ambient: the mean of what the probes see on the surfaces,
@@ -127,7 +127,7 @@ fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> Result<Con
         .into_iter()
         .map(|(p, n)| (p, n, n))
         .collect();
-    let gathered = ddgi.gather(backend, &at).map_err(err)?;
+    let gathered = ddgi.gather(backend, &at)?;
     let n = gathered.len().max(1) as f32;
     let ambient: [f32; 3] = std::array::from_fn(|c| gathered.iter().map(|e| e[c]).sum::<f32>() / n);
     let cam = s.camera;
@@ -150,7 +150,7 @@ fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> Result<Con
     let mut camera_ns = None;
     for (name, use_classic, camera) in shots {
         let volume = if use_classic { &mut classic } else { &mut ddgi };
-        let image = volume.render(backend, &camera).map_err(err)?;
+        let image = volume.render(backend, &camera)?;
         camera_ns = camera_ns.or(image.device_ns);
         pictures.push((name, Picture::from_image(&image)));
         bar.inc(1);
@@ -211,12 +211,12 @@ fn truth_picture(setup: &Setup) -> Picture {
     }
 }
 
-pub fn run() -> Result<(), String> {
+pub fn run() -> anyhow::Result<()> {
     crate::test::ensure_packages()?;
     let started = Instant::now();
     let out = crate::util::root().join("target/ddgi/demo");
-    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
-    let info = DEFAULT_BACKEND.probe().map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let info = DEFAULT_BACKEND.probe()?;
     println!(
         "ddgi demo on {} ({}): writing {}",
         info.backend,
@@ -228,8 +228,7 @@ pub fn run() -> Result<(), String> {
     bar.set_style(
         ProgressStyle::with_template(
             "{msg:>24} [{bar:40}] {pos}/{len} updates and images, {elapsed}",
-        )
-        .map_err(|e| e.to_string())?
+        )?
         .progress_chars("=> "),
     );
     let mut reports = Vec::new();
@@ -237,7 +236,7 @@ pub fn run() -> Result<(), String> {
         bar.set_message(format!("{}: converging", setup.name));
         let converged = DEFAULT_BACKEND
             .open()
-            .map_err(|e| e.to_string())
+            .map_err(anyhow::Error::from)
             .and_then(|backend| converge(&backend, setup, &bar))?;
         bar.set_message(format!("{}: path tracing", setup.name));
         let truth_start = Instant::now();
@@ -248,7 +247,8 @@ pub fn run() -> Result<(), String> {
                         picture: &Picture,
                         caption: &str,
                         error: Option<f64>,
-                        leak: Option<f64>| {
+                        leak: Option<f64>|
+         -> anyhow::Result<()> {
             write_png(&out.join(&file), picture)?;
             shots.push(Shot {
                 file,
@@ -256,7 +256,7 @@ pub fn run() -> Result<(), String> {
                 relative_rmse: error,
                 leak_ratio: leak,
             });
-            Ok::<(), String>(())
+            Ok(())
         };
         let leak = |p: &Picture| setup.split_x.map(|x| p.leak_ratio_with(&truth, x));
         let captions = [
@@ -271,7 +271,7 @@ pub fn run() -> Result<(), String> {
                 .iter()
                 .find(|(k, _)| *k == key)
                 .map(|(_, p)| p)
-                .ok_or("missing picture")?;
+                .context("missing picture")?;
             let error = picture.relative_rmse(&truth);
             save(
                 format!("{}-{key}.png", setup.name),
@@ -338,10 +338,10 @@ pub fn run() -> Result<(), String> {
     let camera = setups
         .first()
         .map(|s| s.camera)
-        .ok_or("no cornell camera")?;
+        .context("no cornell camera")?;
     let dynamic = DEFAULT_BACKEND
         .open()
-        .map_err(|e| e.to_string())
+        .map_err(anyhow::Error::from)
         .and_then(|backend| dynamic::run(&backend, &out, camera))?;
     let lit = dynamic.mean_irradiance[59];
     let dark_after = |n: usize| dynamic.mean_irradiance[59 + n] / lit.max(1e-30);

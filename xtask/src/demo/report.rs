@@ -33,7 +33,7 @@ pub fn write_index(
     info: &BackendInfo,
     scenes: &[SceneReport],
     seconds: f64,
-) -> Result<(), String> {
+) -> anyhow::Result<()> {
     let mut h = String::new();
     let w = |h: &mut String, s: String| h.push_str(&s);
     w(
@@ -93,5 +93,5 @@ pub fn write_index(
             );
         }
     }
-    std::fs::write(path, h).map_err(|e| format!("{}: {e}", path.display()))
+    std::fs::write(path, h).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
 }

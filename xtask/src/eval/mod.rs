@@ -202,8 +202,7 @@ pub fn shaded(probes: &[[f32; 3]], direct: &[[f32; 3]]) -> Vec<[f32; 3]> {
 
 impl Eval<'_> {
     /// The probes' irradiance at each point, converged on `backend`.
-    fn run<B: Backend>(self, backend: &B) -> Result<Vec<[f32; 3]>, String> {
-        let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+    fn run<B: Backend>(self, backend: &B) -> anyhow::Result<Vec<[f32; 3]>> {
         if self.cascades > 1 {
             let g = &self.grid;
             let centre = self.scroll_to.unwrap_or(std::array::from_fn(|k| {
@@ -223,27 +222,25 @@ impl Eval<'_> {
                 finest,
                 self.settings,
                 settings,
-            )
-            .map_err(e)?;
+            )?;
             for _ in 0..self.updates {
-                c.update(backend).map_err(e)?;
+                c.update(backend)?;
             }
             eprintln!(
                 "{} cascades around {centre:?}, finest spacing {finest:?}",
                 self.cascades
             );
-            return c.gather(backend, self.points).map_err(e);
+            return c.gather(backend, self.points).map_err(anyhow::Error::from);
         }
-        let mut volume =
-            ProbeVolume::new(backend, self.scene, self.grid, self.settings).map_err(e)?;
+        let mut volume = ProbeVolume::new(backend, self.scene, self.grid, self.settings)?;
         let mut last = Default::default();
         for _ in 0..self.updates {
-            last = volume.update(backend).map_err(e)?;
+            last = volume.update(backend)?;
         }
         if let Some(point) = self.scroll_to {
-            let cells = volume.scroll_to(point).map_err(e)?;
+            let cells = volume.scroll_to(point)?;
             for _ in 0..self.updates {
-                last = volume.update(backend).map_err(e)?;
+                last = volume.update(backend)?;
             }
             eprintln!(
                 "scrolled {cells:?} cells: origin now {:?}",
@@ -251,7 +248,7 @@ impl Eval<'_> {
             );
         }
         if self.settings.relocation || self.settings.classification {
-            let c = volume.probe_census(backend).map_err(e)?;
+            let c = volume.probe_census(backend)?;
             eprintln!(
                 "probes: {} of {} active ({:.1}%), {} relocated",
                 c.active,
@@ -263,15 +260,13 @@ impl Eval<'_> {
         if let Some(ns) = last.trace_ns {
             eprintln!("last update: trace {:.3} ms on the device", ns * 1e-6);
         }
-        volume.gather(backend, self.points).map_err(e)
+        volume
+            .gather(backend, self.points)
+            .map_err(anyhow::Error::from)
     }
 }
 
 pub fn run(o: EvalArgs) -> anyhow::Result<()> {
-    evaluate(o).map_err(anyhow::Error::msg)
-}
-
-fn evaluate(o: EvalArgs) -> Result<(), String> {
     let (mut scene, warnings) = crate::scene::resolve(&o.scene)?;
     for w in &warnings {
         eprintln!("warning: {w}");
@@ -281,7 +276,9 @@ fn evaluate(o: EvalArgs) -> Result<(), String> {
     } else if !crate::scene::is_builtin(&o.scene) {
         scene.sky = Sky::BLACK;
     }
-    let (scene, _) = scene.validate().map_err(|e| format!("{}: {e}", o.scene))?;
+    let (scene, _) = scene
+        .validate()
+        .map_err(|e| anyhow::anyhow!("{}: {e}", o.scene))?;
     let (lo, hi) = scene.bounds().unwrap_or(([-1.0; 3], [1.0; 3]));
     let grid = ProbeGrid::cell_centres(lo, hi, o.probes);
     let settings = VolumeSettings {
@@ -303,12 +300,12 @@ fn evaluate(o: EvalArgs) -> Result<(), String> {
         cascades: o.cascades,
         scroll_to: o.scroll_to,
     };
-    let probes = job.run(&o.backend.open().map_err(|e| e.to_string())?)?;
+    let probes = job.run(&o.backend.open()?)?;
     let direct = direct_at(&scene, &points);
     let irradiance = shaded(&probes, &direct);
     for (i, (e, d)) in irradiance.iter().zip(&direct).enumerate() {
         if !e.iter().chain(d).all(|c| c.is_finite()) {
-            return Err(format!(
+            return Err(anyhow::anyhow!(
                 "point {i}: irradiance {e:?} (direct {d:?}) is not finite"
             ));
         }
@@ -330,11 +327,13 @@ fn evaluate(o: EvalArgs) -> Result<(), String> {
             .iter()
             .position(|t| !t.mean.iter().chain(&t.std_error).all(|c| c.is_finite()))
         {
-            return Err(format!("point {i}: the path-traced truth is not finite"));
+            return Err(anyhow::anyhow!(
+                "point {i}: the path-traced truth is not finite"
+            ));
         }
         let r = relative_rmse(&irradiance, truth);
         if ![r.value, r.lo, r.hi].iter().all(|v| v.is_finite()) {
-            return Err(format!(
+            return Err(anyhow::anyhow!(
                 "relative RMSE vs the truth is not finite over {} points: the truth is 0 at every point",
                 points.len()
             ));
@@ -371,10 +370,7 @@ fn evaluate(o: EvalArgs) -> Result<(), String> {
             item
         })
         .collect();
-    println!(
-        "{}",
-        serde_json::to_string_pretty(&out).map_err(|e| e.to_string())?
-    );
+    println!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())
 }
 
@@ -385,7 +381,7 @@ fn room_leak(
     points: &[Point],
     irradiance: &[[f32; 3]],
     wall: f32,
-) -> Result<(f64, usize, usize), String> {
+) -> anyhow::Result<(f64, usize, usize)> {
     let h = 0.5 * wall;
     // A room's own surfaces count: 1 mm of slack around each room.
     let inside = |p: &[f32; 3], lo: [f32; 3], hi: [f32; 3]| {
@@ -401,13 +397,13 @@ fn room_leak(
     }
     let counts = format!("{} / {} points", closed.len(), lit.len());
     if closed.is_empty() || lit.is_empty() {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "leak ratio needs points in both rooms (closed / lit: {counts})"
         ));
     }
     let ratio = leak_ratio(&closed, &lit);
     if !ratio.is_finite() {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "leak ratio (closed / lit: {counts}) is {ratio}: the lit room reads no light"
         ));
     }
@@ -436,7 +432,7 @@ mod tests {
     fn refused(extra: &[&str]) -> String {
         let mut args = vec!["--scene", "cornell", "--points", "surface:8"];
         args.extend_from_slice(extra);
-        parse(&args).unwrap_err()
+        parse(&args).unwrap_err().to_string()
     }
 
     #[test]
@@ -566,12 +562,16 @@ mod tests {
         let points = [at(2.0), at(-2.0)];
         let (ratio, closed, lit) = room_leak(&points, &[[1.0; 3], [4.0; 3]], 0.2).unwrap();
         assert_eq!((ratio, closed, lit), (0.25, 1, 1));
-        let e = room_leak(&points, &[[0.0; 3], [0.0; 3]], 0.2).unwrap_err();
+        let e = room_leak(&points, &[[0.0; 3], [0.0; 3]], 0.2)
+            .unwrap_err()
+            .to_string();
         assert_eq!(
             e,
             "leak ratio (closed / lit: 1 / 1 points) is NaN: the lit room reads no light"
         );
-        let e = room_leak(&points[..1], &[[1.0; 3]], 0.2).unwrap_err();
+        let e = room_leak(&points[..1], &[[1.0; 3]], 0.2)
+            .unwrap_err()
+            .to_string();
         assert_eq!(
             e,
             "leak ratio needs points in both rooms (closed / lit: 1 / 0 points)"

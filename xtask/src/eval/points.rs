@@ -25,14 +25,16 @@ pub fn points(
     scene: &Scene,
     (lo, hi): ([f32; 3], [f32; 3]),
     clearance: f32,
-) -> Result<(Vec<Value>, Vec<Point>), String> {
+) -> anyhow::Result<(Vec<Value>, Vec<Point>)> {
     let sampled = match spec.split_once(':') {
         Some(("surface", n)) => {
-            let n = crate::args::count("--points surface:N", n, 1, MAX_POINTS)?;
+            let n = crate::args::count("--points surface:N", n, 1, MAX_POINTS)
+                .map_err(anyhow::Error::msg)?;
             (n, surface_points(scene, n, 1))
         }
         Some(("air", n)) => {
-            let n = crate::args::count("--points air:N", n, 1, MAX_POINTS)?;
+            let n = crate::args::count("--points air:N", n, 1, MAX_POINTS)
+                .map_err(anyhow::Error::msg)?;
             // Facing nothing nearer than half a cell: see free_points.
             (n, free_points(scene, lo, hi, n, 1, clearance))
         }
@@ -40,7 +42,7 @@ pub fn points(
     };
     let (asked, found) = sampled;
     if found.is_empty() {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "--points {spec}: no point found (no surface to sample, or no free air inside the bounds)"
         ));
     }
@@ -72,22 +74,24 @@ fn vector(item: &Value, key: &str) -> Option<[f32; 3]> {
 }
 
 /// One file item as a point, or the rule it breaks.
-fn point(item: &Value) -> Result<Point, String> {
+fn point(item: &Value) -> anyhow::Result<Point> {
     if !item.is_object() {
-        return Err("must be an object {\"p\": [x, y, z], \"n\": [x, y, z]}".into());
+        return Err(anyhow::anyhow!(
+            "must be an object {{\"p\": [x, y, z], \"n\": [x, y, z]}}"
+        ));
     }
     let three = |key| format!("\"{key}\" must be exactly three finite numbers");
-    let p = vector(item, "p").ok_or_else(|| three("p"))?;
+    let p = vector(item, "p").ok_or_else(|| anyhow::Error::msg(three("p")))?;
     if p.iter().any(|c| c.abs() > MAX_COORDINATE) {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "\"p\" must lie within {MAX_COORDINATE} m of the origin, as scene vertices do"
         ));
     }
-    let n = vector(item, "n").ok_or_else(|| three("n"))?;
+    let n = vector(item, "n").ok_or_else(|| anyhow::Error::msg(three("n")))?;
     // In f64: finite f32 components can neither overflow nor underflow there.
     let length = n.iter().map(|&c| f64::from(c).powi(2)).sum::<f64>().sqrt();
     if length == 0.0 {
-        return Err("\"n\" must have a non-zero length".into());
+        return Err(anyhow::anyhow!("\"n\" must have a non-zero length"));
     }
     let n = n.map(|c| (f64::from(c) / length) as f32);
     Ok((p, n, n))
@@ -95,29 +99,31 @@ fn point(item: &Value) -> Result<Point, String> {
 
 /// A points file: a non-empty JSON list of at most MAX_POINTS items, each
 /// an object with "p" and "n" (other keys are kept in the output).
-pub fn read(path: &str) -> Result<(Vec<Value>, Vec<Point>), String> {
-    let meta = std::fs::metadata(path).map_err(|e| format!("{path}: {e}"))?;
+pub fn read(path: &str) -> anyhow::Result<(Vec<Value>, Vec<Point>)> {
+    let meta = std::fs::metadata(path).map_err(|e| anyhow::anyhow!("{path}: {e}"))?;
     // A device or a pipe could block or never end.
     if !meta.is_file() {
-        return Err(format!("{path}: not a regular file"));
+        return Err(anyhow::anyhow!("{path}: not a regular file"));
     }
     let mut text = String::new();
     std::fs::File::open(path)
         .and_then(|f| f.take(MAX_FILE_BYTES + 1).read_to_string(&mut text))
-        .map_err(|e| format!("{path}: {e}"))?;
+        .map_err(|e| anyhow::anyhow!("{path}: {e}"))?;
     if text.len() as u64 > MAX_FILE_BYTES {
-        return Err(format!("{path}: larger than {MAX_FILE_BYTES} bytes"));
+        return Err(anyhow::anyhow!(
+            "{path}: larger than {MAX_FILE_BYTES} bytes"
+        ));
     }
     parse(path, &text)
 }
 
-fn parse(path: &str, text: &str) -> Result<(Vec<Value>, Vec<Point>), String> {
-    let value: Value = serde_json::from_str(text).map_err(|e| format!("{path}: {e}"))?;
+fn parse(path: &str, text: &str) -> anyhow::Result<(Vec<Value>, Vec<Point>)> {
+    let value: Value = serde_json::from_str(text).map_err(|e| anyhow::anyhow!("{path}: {e}"))?;
     let Value::Array(list) = value else {
-        return Err(format!("{path}: must be a JSON list of points"));
+        return Err(anyhow::anyhow!("{path}: must be a JSON list of points"));
     };
     if list.is_empty() || list.len() as u64 > MAX_POINTS {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "{path}: {} points: must be 1..={MAX_POINTS}",
             list.len()
         ));
@@ -125,7 +131,7 @@ fn parse(path: &str, text: &str) -> Result<(Vec<Value>, Vec<Point>), String> {
     let points = list
         .iter()
         .enumerate()
-        .map(|(i, item)| point(item).map_err(|rule| format!("{path}: point {i}: {rule}")))
+        .map(|(i, item)| point(item).map_err(|rule| anyhow::anyhow!("{path}: point {i}: {rule}")))
         .collect::<Result<_, _>>()?;
     Ok((list, points))
 }
@@ -135,7 +141,7 @@ mod tests {
     use super::*;
 
     fn refused(text: &str) -> String {
-        parse("p.json", text).unwrap_err()
+        parse("p.json", text).unwrap_err().to_string()
     }
 
     #[test]
@@ -221,13 +227,14 @@ mod tests {
         ] {
             let (kind, n) = spec.split_once(':').unwrap();
             assert_eq!(
-                points(spec, &scene, bounds, 0.1).unwrap_err(),
+                points(spec, &scene, bounds, 0.1).unwrap_err().to_string(),
                 format!("--points {kind}:N {n:?}: must be a whole number in 1..=1000000")
             );
         }
         // No geometry: nothing to sample on a surface.
         assert!(points("surface:4", &scene, bounds, 0.1)
             .unwrap_err()
+            .to_string()
             .contains("no point found"));
     }
 
@@ -235,10 +242,11 @@ mod tests {
     fn devices_and_missing_files_are_refused_without_reading() {
         assert!(read("/nonexistent/points.json")
             .unwrap_err()
+            .to_string()
             .starts_with("/nonexistent/points.json: "));
         if std::path::Path::new("/dev/zero").exists() {
             assert_eq!(
-                read("/dev/zero").unwrap_err(),
+                read("/dev/zero").unwrap_err().to_string(),
                 "/dev/zero: not a regular file"
             );
         }

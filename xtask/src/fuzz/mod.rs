@@ -48,15 +48,15 @@ fn nightly_build_cached() -> bool {
 }
 
 /// The driver to use, and the reason, in words.
-fn choose() -> Result<(&'static str, String), String> {
-    let asked = crate::args::env("DDGI_FUZZ", "auto")?;
+fn choose() -> anyhow::Result<(&'static str, String)> {
+    let asked = crate::args::env("DDGI_FUZZ", "auto").map_err(anyhow::Error::msg)?;
     let nightly = succeeds(Command::new("cargo").args(["+nightly", "--version"]));
     let cargo_fuzz =
         nightly && succeeds(Command::new("cargo").args(["+nightly", "fuzz", "--version"]));
     match asked.as_str() {
         "stable" => Ok(("stable", "DDGI_FUZZ=stable".into())),
         "nightly" if nightly => Ok(("nightly", "DDGI_FUZZ=nightly".into())),
-        "nightly" => Err("DDGI_FUZZ=nightly, but there is no nightly toolchain: rustup toolchain install nightly".into()),
+        "nightly" => Err(anyhow::anyhow!("DDGI_FUZZ=nightly, but there is no nightly toolchain: rustup toolchain install nightly")),
         "auto" if !nightly => Ok(("stable", "no nightly toolchain (`cargo +nightly --version` failed)".into())),
         "auto" if !cargo_fuzz => Ok(("stable", "nightly is here but cargo-fuzz is not (`cargo +nightly fuzz --version` failed)".into())),
         "auto" if nightly_build_cached() => Ok((
@@ -69,19 +69,18 @@ fn choose() -> Result<(&'static str, String), String> {
              DDGI_FUZZ=nightly builds and uses it"
                 .into(),
         )),
-        other => Err(format!("DDGI_FUZZ={other}: use auto, stable or nightly")),
+        other => Err(anyhow::anyhow!("DDGI_FUZZ={other}: use auto, stable or nightly")),
     }
 }
 
 /// Run `command`, echo its stdout and stderr, and sum the executions in the
 /// `fuzz: <target>: <n> executions` lines that both drivers print.
-fn run_counting(mut command: Command) -> Result<(bool, u64), String> {
+fn run_counting(mut command: Command) -> anyhow::Result<(bool, u64)> {
     let mut child = command
         .current_dir(crate::util::root())
         .stdout(Stdio::piped())
         .stderr(Stdio::inherit())
-        .spawn()
-        .map_err(|e| e.to_string())?;
+        .spawn()?;
     let mut executions = 0u64;
     if let Some(out) = child.stdout.take() {
         for line in BufReader::new(out).lines().map_while(Result::ok) {
@@ -96,16 +95,17 @@ fn run_counting(mut command: Command) -> Result<(bool, u64), String> {
             }
         }
     }
-    let status = child.wait().map_err(|e| e.to_string())?;
+    let status = child.wait()?;
     Ok((status.success(), executions))
 }
 
 /// Fuzz every target; a crash, a hang or a driver that fails to build is
 /// `crashed` (so the suite fails), a bad `DDGI_FUZZ` an error.
-pub fn run() -> Result<FuzzReport, String> {
-    let seconds = crate::args::env("DDGI_FUZZ_SECONDS", "30")?;
+pub fn run() -> anyhow::Result<FuzzReport> {
+    let seconds = crate::args::env("DDGI_FUZZ_SECONDS", "30").map_err(anyhow::Error::msg)?;
     // At least a second per target, at most a day.
-    let seconds: u64 = crate::args::count("DDGI_FUZZ_SECONDS", &seconds, 1, 86_400)?;
+    let seconds: u64 =
+        crate::args::count("DDGI_FUZZ_SECONDS", &seconds, 1, 86_400).map_err(anyhow::Error::msg)?;
     let seconds = seconds.to_string();
     let (mode, why) = choose()?;
     println!(

@@ -45,7 +45,6 @@ pub fn run(args: SceneArgs) -> anyhow::Result<()> {
         SceneCommand::Info { target } => info(&target),
         SceneCommand::Export { target, out, sky } => export(&target, &out, sky),
     }
-    .map_err(anyhow::Error::msg)
 }
 
 /// Wall thicknesses (metres) `two_rooms:T` takes: builtin::two_rooms
@@ -74,9 +73,12 @@ pub fn is_builtin(target: &str) -> bool {
 }
 
 /// A built-in scene by name, else a glTF file by path.
-pub fn resolve(target: &str) -> Result<(Scene, Vec<String>), String> {
+pub fn resolve(target: &str) -> anyhow::Result<(Scene, Vec<String>)> {
     if let Some(wall) = two_rooms_wall(target) {
-        return Ok((builtin::two_rooms(wall?), Vec::new()));
+        return Ok((
+            builtin::two_rooms(wall.map_err(anyhow::Error::msg)?),
+            Vec::new(),
+        ));
     }
     if let Some(scene) = builtin::by_name(target) {
         return Ok((scene, Vec::new()));
@@ -90,16 +92,16 @@ pub fn resolve(target: &str) -> Result<(Scene, Vec<String>), String> {
         Some("gltf" | "glb")
     );
     if !is_gltf && !path.exists() {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "`{target}` is neither a built-in scene ({}) nor a .gltf/.glb file",
             builtin::NAMES.join(", ")
         ));
     }
-    let imported = gltf::load(path).map_err(|e| format!("{target}: {e}"))?;
+    let imported = gltf::load(path).map_err(|e| anyhow::anyhow!("{target}: {e}"))?;
     Ok((imported.scene, imported.warnings))
 }
 
-fn info(target: &str) -> Result<(), String> {
+fn info(target: &str) -> anyhow::Result<()> {
     let (scene, warnings) = resolve(target)?;
     // Warnings first: they explain a validation error as often as not.
     for w in &warnings {
@@ -107,7 +109,7 @@ fn info(target: &str) -> Result<(), String> {
     }
     let (scene, report) = scene
         .validate()
-        .map_err(|e| format!("{target}: invalid scene: {e}"))?;
+        .map_err(|e| anyhow::anyhow!("{target}: invalid scene: {e}"))?;
     let emissive = scene
         .materials
         .iter()
@@ -144,14 +146,14 @@ fn info(target: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn export(target: &str, out: &str, sky: Option<[f32; 3]>) -> Result<(), String> {
+fn export(target: &str, out: &str, sky: Option<[f32; 3]>) -> anyhow::Result<()> {
     let (mut scene, _) = resolve(target)?;
     if let Some(l) = sky {
         scene.sky = Sky::Uniform(l);
     }
     let (scene, _) = scene
         .validate()
-        .map_err(|e| format!("{target}: invalid scene: {e}"))?;
+        .map_err(|e| anyhow::anyhow!("{target}: invalid scene: {e}"))?;
     let mut triangles: Vec<Vec<f32>> = vec![Vec::new(); scene.materials.len()];
     for instance in &scene.instances {
         let mesh = &scene.meshes[instance.mesh as usize];
@@ -205,7 +207,7 @@ fn export(target: &str, out: &str, sky: Option<[f32; 3]>) -> Result<(), String> 
         Sky::Gradient { zenith, horizon } => json!({ "zenith": zenith, "horizon": horizon }),
     };
     let doc = json!({ "materials": materials, "lights": lights, "sky": sky });
-    std::fs::write(out, doc.to_string()).map_err(|e| format!("{out}: {e}"))?;
+    std::fs::write(out, doc.to_string()).map_err(|e| anyhow::anyhow!("{out}: {e}"))?;
     eprintln!("wrote {out}: {} triangles", scene.triangle_count());
     Ok(())
 }
@@ -221,7 +223,8 @@ mod tests {
         for t in ["NaN", "inf", "-0.2", "0", "0.0009", "1.4", "10", "x", ""] {
             let e = two_rooms_wall(&format!("two_rooms:{t}"))
                 .unwrap()
-                .unwrap_err();
+                .unwrap_err()
+                .to_string();
             assert_eq!(e, format!("two_rooms:T {t:?}: {rule}"));
             assert!(resolve(&format!("two_rooms:{t}")).is_err());
         }

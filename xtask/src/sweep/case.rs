@@ -1,6 +1,7 @@
 //! One scene of the sweep: its measuring points (on the surfaces and in
 //! the air), their path-traced ground truth and the direct light at each.
 
+use anyhow::Context as _;
 use ddgi::metrics::{free_points, surface_points};
 use ddgi::reference::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::scene::{builtin, Scene};
@@ -36,9 +37,11 @@ impl Case {
         scene: Scene,
         spacings: [f32; 3],
         paths: u32,
-    ) -> Result<Self, String> {
-        let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
-        let (lo, hi) = scene.bounds().ok_or("no geometry")?;
+    ) -> anyhow::Result<Self> {
+        let (scene, _) = scene
+            .validate()
+            .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+        let (lo, hi) = scene.bounds().context("no geometry")?;
         let mut points = surface_points(&scene, 96, 11);
         // Air points face nothing nearer than half the base spacing (twice
         // the sampling bias): see metrics::free_points.

@@ -22,6 +22,7 @@ mod rows;
 
 pub use args::SweepArgs;
 
+use anyhow::Context as _;
 use case::Case;
 use rows::{mark_pareto, Report, Row, Timing};
 
@@ -170,12 +171,10 @@ fn mean_of(values: &[[f32; 3]]) -> f64 {
 }
 
 impl Converge<'_> {
-    fn run<B: Backend>(self, backend: &B) -> Result<Converged, String> {
+    fn run<B: Backend>(self, backend: &B) -> anyhow::Result<Converged> {
         let (case, config) = (self.case, self.config);
-        let err = |e: ddgi::probe_volume::VolumeError| e.to_string();
         let grid = case.grid(config.spacing);
-        let mut volume =
-            ProbeVolume::new(backend, &case.scene, grid, config.settings).map_err(err)?;
+        let mut volume = ProbeVolume::new(backend, &case.scene, grid, config.settings)?;
         let at: Vec<_> = case.points.iter().map(|&(p, n)| (p, n, n)).collect();
         let updates = updates_for(config.settings.hysteresis);
         let mut curve = Vec::new();
@@ -186,18 +185,18 @@ impl Converge<'_> {
             updates
         };
         for update in 1..=length {
-            volume.update(backend).map_err(err)?;
+            volume.update(backend)?;
             if self.curve {
-                curve.push(mean_of(&volume.gather(backend, &at).map_err(err)?));
+                curve.push(mean_of(&volume.gather(backend, &at)?));
             }
             if update == updates {
-                irradiance = volume.gather(backend, &at).map_err(err)?;
+                irradiance = volume.gather(backend, &at)?;
             }
         }
         let mut flicker_series = Vec::new();
         for _ in 0..FLICKER_FRAMES {
-            volume.update(backend).map_err(err)?;
-            flicker_series.push(volume.gather(backend, &at).map_err(err)?);
+            volume.update(backend)?;
+            flicker_series.push(volume.gather(backend, &at)?);
         }
         Ok(Converged {
             irradiance,
@@ -211,14 +210,10 @@ impl Converge<'_> {
 const SAMPLES: usize = 5;
 
 pub fn run(o: SweepArgs) -> anyhow::Result<()> {
-    run_sweep(o).map_err(anyhow::Error::msg)
-}
-
-fn run_sweep(o: SweepArgs) -> Result<(), String> {
     let error_backend = Target::AshVulkanSpirv;
-    error_backend
-        .probe()
-        .map_err(|e| format!("the sweep measures error on {}: {e}", error_backend.name()))?;
+    error_backend.probe().map_err(|e| {
+        anyhow::anyhow!("the sweep measures error on {}: {e}", error_backend.name())
+    })?;
     let timing: Vec<Target> = o
         .time_on
         .0
@@ -289,7 +284,7 @@ fn run_sweep(o: SweepArgs) -> Result<(), String> {
                 config: &config,
                 curve: is_base,
             }
-            .run(&error_backend.open().map_err(|e| e.to_string())?)?;
+            .run(&error_backend.open()?)?;
             if is_base {
                 report::dump_points(case, &done.irradiance)?;
                 let tail = &done.curve[done.curve.len().saturating_sub(FLICKER_FRAMES)..];
@@ -353,7 +348,7 @@ fn run_sweep(o: SweepArgs) -> Result<(), String> {
     }
     mark_pareto(&mut rows);
     let dir = crate::util::root().join("target/ddgi");
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
     let report = Report {
         error_backend: error_backend.name().into(),
         truth_paths: paths,
@@ -361,9 +356,11 @@ fn run_sweep(o: SweepArgs) -> Result<(), String> {
         convergence,
         rows,
     };
-    let json = serde_json::to_string_pretty(&report).map_err(|e| e.to_string())?;
-    std::fs::write(dir.join("sweep.json"), json).map_err(|e| e.to_string())?;
-    std::fs::write(dir.join("sweep.md"), report::markdown(&report)).map_err(|e| e.to_string())?;
+    let json = serde_json::to_string_pretty(&report)?;
+    std::fs::write(dir.join("sweep.json"), json)
+        .with_context(|| format!("writing {}", dir.join("sweep.json").display()))?;
+    std::fs::write(dir.join("sweep.md"), report::markdown(&report))
+        .with_context(|| format!("writing {}", dir.join("sweep.md").display()))?;
     plot::plot(&report.rows, &dir.join("sweep.png"), &dir.join("sweep.svg"))?;
     println!(
         "Pareto front (device ms per update on {} vs relative RMSE):",

@@ -3,6 +3,7 @@
 //! DejaVu Sans from Debian's fonts-dejavu-core, loaded at run time.
 
 use super::rows::Row;
+use anyhow::Context as _;
 use plotters::prelude::*;
 use std::path::Path;
 
@@ -11,15 +12,15 @@ const FONT_PATHS: &[&str] = &[
     "/usr/share/fonts/dejavu/DejaVuSans.ttf",
 ];
 
-fn register_font() -> Result<(), String> {
+fn register_font() -> anyhow::Result<()> {
     let bytes = FONT_PATHS
         .iter()
         .find_map(|p| std::fs::read(p).ok())
-        .ok_or("no DejaVu Sans font for the plot's text: apt-get install fonts-dejavu-core")?;
+        .context("no DejaVu Sans font for the plot's text: apt-get install fonts-dejavu-core")?;
     // plotters keeps the font for the life of the program.
     let bytes: &'static [u8] = Box::leak(bytes.into_boxed_slice());
     plotters::style::register_font("sans-serif", FontStyle::Normal, bytes)
-        .map_err(|_| "the DejaVu Sans font did not load".to_string())
+        .map_err(|_| anyhow::anyhow!("the DejaVu Sans font did not load"))
 }
 
 const COLOURS: [RGBColor; 3] = [
@@ -31,11 +32,11 @@ const COLOURS: [RGBColor; 3] = [
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     rows: &[Row],
-) -> Result<(), String>
+) -> anyhow::Result<()>
 where
     DB::ErrorType: 'static,
 {
-    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| err.to_string();
+    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("{err}");
     root.fill(&WHITE).map_err(e)?;
     let points: Vec<(f64, f64)> = rows
         .iter()
@@ -96,7 +97,7 @@ where
     Ok(())
 }
 
-pub fn plot(rows: &[Row], png: &Path, svg: &Path) -> Result<(), String> {
+pub fn plot(rows: &[Row], png: &Path, svg: &Path) -> anyhow::Result<()> {
     register_font()?;
     draw(
         BitMapBackend::new(png, (960, 640)).into_drawing_area(),

@@ -3,9 +3,10 @@
 
 use super::case::Case;
 use super::rows::Report;
+use anyhow::Context as _;
 
 /// The base setting's values at every point, for a closer look.
-pub fn dump_points(case: &Case, probes: &[[f32; 3]]) -> Result<(), String> {
+pub fn dump_points(case: &Case, probes: &[[f32; 3]]) -> anyhow::Result<()> {
     let points: Vec<_> = case
         .points
         .iter()
@@ -19,13 +20,13 @@ pub fn dump_points(case: &Case, probes: &[[f32; 3]]) -> Result<(), String> {
         })
         .collect();
     let dir = crate::util::root().join("target/ddgi");
-    std::fs::create_dir_all(&dir).map_err(|e| e.to_string())?;
-    let json = serde_json::to_string(&points).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    let json = serde_json::to_string(&points)?;
     std::fs::write(
         dir.join(format!("sweep-{}-base-points.json", case.name)),
         json,
     )
-    .map_err(|e| e.to_string())
+    .map_err(anyhow::Error::from)
 }
 
 pub fn markdown(report: &Report) -> String {

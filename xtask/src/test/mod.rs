@@ -78,7 +78,7 @@ fn is_root() -> bool {
 
 /// Install the packages when missing and we are root with apt-get;
 /// otherwise say the one command that would.
-pub fn ensure_packages() -> Result<(), String> {
+pub fn ensure_packages() -> anyhow::Result<()> {
     let missing = missing();
     if missing.is_empty() {
         println!("tools: lavapipe, Vulkan loader, validation layer, spirv-val, glslangValidator, EGL present");
@@ -86,7 +86,7 @@ pub fn ensure_packages() -> Result<(), String> {
     }
     let command = format!("apt-get install -y {}", PACKAGES.join(" "));
     if !is_root() || !on_path("apt-get") {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "missing {}: run `sudo {command}`",
             missing.join(", ")
         ));
@@ -100,34 +100,36 @@ pub fn ensure_packages() -> Result<(), String> {
             .args(PACKAGES)
             .envs(env))
     {
-        return Err(format!("apt-get failed: run `{command}` by hand"));
+        return Err(anyhow::anyhow!("apt-get failed: run `{command}` by hand"));
     }
     let still = self::missing();
     if still.is_empty() {
         Ok(())
     } else {
-        Err(format!("still missing after apt-get: {}", still.join(", ")))
+        Err(anyhow::anyhow!(
+            "still missing after apt-get: {}",
+            still.join(", ")
+        ))
     }
 }
 
-fn cargo(args: &[&str]) -> Result<(), String> {
+fn cargo(args: &[&str]) -> anyhow::Result<()> {
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     println!("\n==> cargo {}", args.join(" "));
     let status = Command::new(cargo)
         .args(args)
         .current_dir(crate::util::root())
-        .status()
-        .map_err(|e| e.to_string())?;
+        .status()?;
     if status.success() {
         Ok(())
     } else {
-        Err(format!("cargo {} failed", args.join(" ")))
+        Err(anyhow::anyhow!("cargo {} failed", args.join(" ")))
     }
 }
 
 /// The whole suite: tools, snapshot freshness and validators, formatting,
 /// lints, then every test (unit, conformance on every backend).
-pub fn run() -> Result<(), String> {
+pub fn run() -> anyhow::Result<()> {
     ensure_packages()?;
     // Mesa's EGL complains on stderr without it; give it a private one.
     if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
@@ -136,7 +138,7 @@ pub fn run() -> Result<(), String> {
         std::env::set_var("XDG_RUNTIME_DIR", &dir);
     }
     println!("\n==> kernels/out/ fresh and valid");
-    crate::translate::run(true)?;
+    crate::translate::run(true).map_err(anyhow::Error::msg)?;
     cargo(&["fmt", "--all", "--", "--check"])?;
     cargo(&[
         "clippy",
@@ -185,14 +187,14 @@ pub fn run() -> Result<(), String> {
         if fuzz.crashed { ", FAILED" } else { "" }
     );
     if totals[1] > 0 || totals[0] == 0 {
-        return Err("the suite failed".into());
+        return Err(anyhow::anyhow!("the suite failed"));
     }
     Ok(())
 }
 
 /// `cargo test <args>` with `env` set, echoed as it runs, with libtest's
 /// per-binary `test result:` lines summed into [passed, failed, ignored].
-fn cargo_test(args: &[&str], env: &[(&str, &str)]) -> Result<[u64; 3], String> {
+fn cargo_test(args: &[&str], env: &[(&str, &str)]) -> anyhow::Result<[u64; 3]> {
     use std::io::{BufRead, BufReader};
     let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
     let shown: Vec<String> = env.iter().map(|(k, v)| format!("{k}={v} ")).collect();
@@ -204,8 +206,7 @@ fn cargo_test(args: &[&str], env: &[(&str, &str)]) -> Result<[u64; 3], String> {
         .envs(env.iter().copied())
         .current_dir(crate::util::root())
         .stdout(std::process::Stdio::piped())
-        .spawn()
-        .map_err(|e| e.to_string())?;
+        .spawn()?;
     let mut totals = [0u64; 3];
     if let Some(out) = child.stdout.take() {
         for line in BufReader::new(out).lines().map_while(Result::ok) {
@@ -217,7 +218,7 @@ fn cargo_test(args: &[&str], env: &[(&str, &str)]) -> Result<[u64; 3], String> {
             }
         }
     }
-    let status = child.wait().map_err(|e| e.to_string())?;
+    let status = child.wait()?;
     if !status.success() && totals[1] == 0 {
         totals[1] = 1; // a build failure or crash counts as a failure
     }
