@@ -65,7 +65,12 @@ fn in_air(bvh: &SceneBvh, p: V3) -> bool {
 /// Points covered by other geometry (a floor under a box standing on it)
 /// are dropped: 1 mm above them is not air.
 pub fn surface_points(scene: &Scene, count: usize, seed: u64) -> Vec<(V3, V3)> {
-    let bvh = SceneBvh::build(scene);
+    surface_points_in(scene, &SceneBvh::build(scene), count, seed)
+}
+
+/// [`surface_points`] with the scene's BVH already built (`bvh` must be
+/// `scene`'s): a caller that also traces the scene builds it once.
+pub fn surface_points_in(scene: &Scene, bvh: &SceneBvh, count: usize, seed: u64) -> Vec<(V3, V3)> {
     let mut triangles = Vec::new();
     for instance in &scene.instances {
         let mesh = &scene.meshes[instance.mesh as usize];
@@ -106,7 +111,7 @@ pub fn surface_points(scene: &Scene, count: usize, seed: u64) -> Vec<(V3, V3)> {
             });
             (p, n)
         })
-        .filter(|(p, n)| in_air(&bvh, std::array::from_fn(|k| p[k] + 1e-3 * n[k])))
+        .filter(|(p, n)| in_air(bvh, std::array::from_fn(|k| p[k] + 1e-3 * n[k])))
         .take(count)
         .collect()
 }
@@ -125,7 +130,18 @@ pub fn free_points(
     seed: u64,
     clearance: f32,
 ) -> Vec<(V3, V3)> {
-    let bvh = SceneBvh::build(scene);
+    free_points_in(&SceneBvh::build(scene), lo, hi, count, seed, clearance)
+}
+
+/// [`free_points`] with the scene's BVH already built.
+pub fn free_points_in(
+    bvh: &SceneBvh,
+    lo: V3,
+    hi: V3,
+    count: usize,
+    seed: u64,
+    clearance: f32,
+) -> Vec<(V3, V3)> {
     let mut rng = Lcg(seed ^ 0xf7ee);
     let mut out = Vec::new();
     for _ in 0..count * 4 {
@@ -138,8 +154,8 @@ pub fn free_points(
         let phi = std::f32::consts::TAU * rng.next_f32();
         let r = (1.0 - z * z).max(0.0).sqrt();
         let n = [r * phi.cos(), r * phi.sin(), z];
-        let clear = clearance <= 0.0 || rbvh::trace(&bvh, p, n, clearance, true).triangle == NO_HIT;
-        if clear && in_air(&bvh, p) {
+        let clear = clearance <= 0.0 || rbvh::trace(bvh, p, n, clearance, true).triangle == NO_HIT;
+        if clear && in_air(bvh, p) {
             out.push((p, n));
         }
     }

@@ -47,6 +47,7 @@
 use crate::args::{self, Real, FINITE, NON_NEGATIVE};
 mod points;
 
+use crate::scene::Resolved;
 use clap::Args;
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
@@ -55,7 +56,7 @@ use ddgi::metrics::{leak_ratio, relative_rmse};
 use ddgi::probe_volume::{ProbeVolume, MAX_RAYS};
 use ddgi::reference::pathtrace::{PathTracer, TruthSettings};
 use ddgi::reference::shade::direct_irradiance;
-use ddgi::scene::{Scene, Sky};
+use ddgi::scene::Scene;
 use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ProbeGrid, VolumeSettings, MAX_HYSTERESIS};
 use ddgi_targets::Target;
@@ -183,11 +184,25 @@ pub fn direct_at(scene: &Scene, points: &[Point]) -> Vec<[f32; 3]> {
     if scene.lights.is_empty() {
         return vec![[0.0; 3]; points.len()];
     }
-    let bvh = SceneBvh::build(scene);
-    let shade = ShadeBuffers::from_scene(scene);
+    direct_with(
+        &SceneBvh::build(scene),
+        &ShadeBuffers::from_scene(scene),
+        points,
+    )
+}
+
+/// [`direct_at`] on a resolved scene: its BVH and buffers are built.
+fn direct_on(scene: &Resolved, points: &[Point]) -> Vec<[f32; 3]> {
+    if scene.scene.lights.is_empty() {
+        return vec![[0.0; 3]; points.len()];
+    }
+    direct_with(&scene.bvh, &scene.shade, points)
+}
+
+fn direct_with(bvh: &SceneBvh, shade: &ShadeBuffers, points: &[Point]) -> Vec<[f32; 3]> {
     points
         .iter()
-        .map(|(p, n, _)| direct_irradiance(&bvh, &shade, *p, *n))
+        .map(|(p, n, _)| direct_irradiance(bvh, shade, *p, *n))
         .collect()
 }
 
@@ -267,18 +282,8 @@ impl Eval<'_> {
 }
 
 pub fn run(o: EvalArgs) -> anyhow::Result<()> {
-    let (mut scene, warnings) = crate::scene::resolve(&o.scene)?;
-    for w in &warnings {
-        eprintln!("warning: {w}");
-    }
-    if let Some(l) = o.sky {
-        scene.sky = Sky::Uniform(l);
-    } else if !crate::scene::is_builtin(&o.scene) {
-        scene.sky = Sky::BLACK;
-    }
-    let (scene, _) = scene
-        .validate()
-        .map_err(|e| anyhow::anyhow!("{}: {e}", o.scene))?;
+    let resolved = Resolved::new(&o.scene, o.sky)?;
+    let scene = &resolved.scene;
     let (lo, hi) = scene.bounds().unwrap_or(([-1.0; 3], [1.0; 3]));
     let grid = ProbeGrid::cell_centres(lo, hi, o.probes);
     let settings = VolumeSettings {
@@ -290,9 +295,9 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
     };
     // Air points face nothing nearer than half a cell: see free_points.
     let clearance = 0.5 * grid.spacing.iter().copied().fold(f32::MAX, f32::min);
-    let (list, points) = points::points(&o.points, &scene, (lo, hi), clearance)?;
+    let (list, points) = points::points(&o.points, &resolved, (lo, hi), clearance)?;
     let job = Eval {
-        scene: &scene,
+        scene,
         grid,
         settings,
         updates: o.updates,
@@ -301,7 +306,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         scroll_to: o.scroll_to,
     };
     let probes = job.run(&o.backend.open()?)?;
-    let direct = direct_at(&scene, &points);
+    let direct = direct_on(&resolved, &points);
     let irradiance = shaded(&probes, &direct);
     for (i, (e, d)) in irradiance.iter().zip(&direct).enumerate() {
         if !e.iter().chain(d).all(|c| c.is_finite()) {
@@ -310,7 +315,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
             ));
         }
     }
-    if let Some(Ok(wall)) = crate::scene::two_rooms_wall(&o.scene) {
+    if let Some(wall) = resolved.two_rooms_wall {
         let (ratio, closed, lit) = room_leak(&points, &irradiance, wall)?;
         eprintln!("leak ratio (closed / lit room, {closed} / {lit} points): {ratio:.5}");
     }
@@ -320,7 +325,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
             ..Default::default()
         };
         let at: Vec<_> = points.iter().map(|(p, n, _)| (*p, *n)).collect();
-        PathTracer::new(&scene).irradiance_at(&at, &settings)
+        PathTracer::new(scene).irradiance_at(&at, &settings)
     });
     if let Some(truth) = &truth {
         if let Some(i) = truth

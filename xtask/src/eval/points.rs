@@ -3,8 +3,9 @@
 //! with a finite place within the scene's coordinate limit and a normal
 //! that can be normalised, so that nothing downstream sees NaN.
 
-use ddgi::metrics::{free_points, surface_points};
-use ddgi::scene::{Scene, MAX_COORDINATE};
+use crate::scene::Resolved;
+use ddgi::metrics::{free_points_in, surface_points_in};
+use ddgi::scene::MAX_COORDINATE;
 use serde_json::{json, Value};
 use std::io::Read;
 
@@ -22,7 +23,7 @@ pub const MAX_FILE_BYTES: u64 = 256 << 20;
 /// added) and as gather points. `lo..hi` and `clearance` bound air points.
 pub fn points(
     spec: &str,
-    scene: &Scene,
+    scene: &Resolved,
     (lo, hi): ([f32; 3], [f32; 3]),
     clearance: f32,
 ) -> anyhow::Result<(Vec<Value>, Vec<Point>)> {
@@ -30,13 +31,13 @@ pub fn points(
         Some(("surface", n)) => {
             let n = crate::args::count("--points surface:N", n, 1, MAX_POINTS)
                 .map_err(anyhow::Error::msg)?;
-            (n, surface_points(scene, n, 1))
+            (n, surface_points_in(&scene.scene, &scene.bvh, n, 1))
         }
         Some(("air", n)) => {
             let n = crate::args::count("--points air:N", n, 1, MAX_POINTS)
                 .map_err(anyhow::Error::msg)?;
             // Facing nothing nearer than half a cell: see free_points.
-            (n, free_points(scene, lo, hi, n, 1, clearance))
+            (n, free_points_in(&scene.bvh, lo, hi, n, 1, clearance))
         }
         _ => return read(spec),
     };
@@ -216,7 +217,7 @@ mod tests {
 
     #[test]
     fn sample_counts_are_bounded_and_an_empty_sample_is_an_error() {
-        let scene = Scene::default();
+        let scene = Resolved::of(ddgi::scene::Scene::default(), None);
         let bounds = ([-1.0; 3], [1.0; 3]);
         for spec in [
             "surface:0",

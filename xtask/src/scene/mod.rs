@@ -7,7 +7,9 @@
 //! counter-clockwise), plus the lights and the sky. xtask/mitsuba/ reads it.
 
 use clap::{Args, Subcommand};
+use ddgi::bvh::SceneBvh;
 use ddgi::scene::{builtin, gltf, transform_point, Light, Scene, Sky};
+use ddgi::shade::ShadeBuffers;
 use serde_json::json;
 use std::path::Path;
 
@@ -67,9 +69,47 @@ pub fn two_rooms_wall(target: &str) -> Option<Result<f32, String>> {
     }
 }
 
-/// Whether `target` names a built-in scene (`two_rooms:T` included).
-pub fn is_builtin(target: &str) -> bool {
-    builtin::by_name(target).is_some() || two_rooms_wall(target).is_some()
+/// A scene a command runs on, resolved once: the validated scene, its BVH
+/// and its shading buffers (what the CPU's shadow rays need), and what its
+/// name says (built-in or file, two_rooms' wall).
+pub struct Resolved {
+    pub scene: Scene,
+    pub bvh: SceneBvh,
+    pub shade: ShadeBuffers,
+    /// Its wall thickness, for `two_rooms` and `two_rooms:T`.
+    pub two_rooms_wall: Option<f32>,
+}
+
+impl Resolved {
+    /// Resolve `target` (see [`resolve`]), print its import warnings, set
+    /// the sky (`sky` if given; else a built-in keeps its own and a file's
+    /// is black), validate it, and build its BVH and shading buffers.
+    pub fn new(target: &str, sky: Option<[f32; 3]>) -> anyhow::Result<Self> {
+        let (mut scene, warnings) = resolve(target)?;
+        for w in &warnings {
+            eprintln!("warning: {w}");
+        }
+        let wall = two_rooms_wall(target).and_then(Result::ok);
+        if let Some(l) = sky {
+            scene.sky = Sky::Uniform(l);
+        } else if !(builtin::by_name(target).is_some() || wall.is_some()) {
+            scene.sky = Sky::BLACK;
+        }
+        let (scene, _) = scene
+            .validate()
+            .map_err(|e| anyhow::anyhow!("{target}: {e}"))?;
+        Ok(Self::of(scene, wall))
+    }
+
+    /// A validated scene with its BVH and shading buffers built.
+    pub fn of(scene: Scene, two_rooms_wall: Option<f32>) -> Self {
+        Self {
+            bvh: SceneBvh::build(&scene),
+            shade: ShadeBuffers::from_scene(&scene),
+            scene,
+            two_rooms_wall,
+        }
+    }
 }
 
 /// A built-in scene by name, else a glTF file by path.
