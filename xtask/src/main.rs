@@ -3,7 +3,8 @@
 //!
 //! One folder per command (bench/, conform/, demo/, eval/, fuzz/, scene/,
 //! sweep/ for `bench sweep`, test/, translate/); util.rs holds what several
-//! share, args.rs the bounded readers every flag's value goes through.
+//! share, measure.rs the timing harness of bench/ and sweep/, args.rs the
+//! bounded readers every flag's value goes through.
 //!
 //! Arguments are read as UTF-8 first: one that is not exits 2 naming its
 //! position, without its bytes. clap then parses them: an unknown command
@@ -17,6 +18,7 @@ mod conform;
 mod demo;
 mod eval;
 mod fuzz;
+mod measure;
 mod scene;
 mod sweep;
 mod test;

@@ -8,7 +8,7 @@
 //! bench.json (with each adapter's name and driver) to DIR, by default
 //! target/ddgi. A benchmark: the targets are reported, never asserted.
 
-use super::measure::{Measure, Samples, Workload, SAMPLES, WARM_UP};
+use crate::measure::{Measure, Samples, Workload, SAMPLES, WARM_UP};
 use crate::util::{spread, Spread};
 use anyhow::Context as _;
 use ddgi::backend::BackendInfo;

@@ -6,7 +6,6 @@
 mod anchor;
 mod embree;
 mod kernels;
-pub mod measure;
 mod probes;
 mod scaling;
 mod trace;

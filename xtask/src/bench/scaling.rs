@@ -2,7 +2,7 @@
 //! line and its R^2), and against scene triangles on the maze, on
 //! ash-vulkan-spirv (GPU timestamps, median of 10 after warm-up).
 
-use super::measure::{Measure, Workload};
+use crate::measure::{Measure, Workload};
 use crate::util::spread;
 use anyhow::Context as _;
 use ddgi::scene::builtin;

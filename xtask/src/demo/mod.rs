@@ -4,7 +4,7 @@
 //! visibility), DDGI, and the path-traced ground truth; next to them a
 //! probe visualisation, difference images against the truth, and an
 //! index.html with the timings and errors; then the moving `dynamic`
-//! scene (demo_dynamic.rs). Output: target/ddgi/demo/.
+//! scene (dynamic.rs). Output: target/ddgi/demo/.
 
 mod dynamic;
 mod images;

@@ -26,7 +26,7 @@ use anyhow::Context as _;
 use case::Case;
 use rows::{mark_pareto, Report, Row, Timing};
 
-use crate::bench::measure::Measure;
+use crate::measure::Measure;
 use crate::util::spread;
 use ddgi::backend::Backend;
 use ddgi::metrics::{flicker, leak_ratio, leak_ratio_of_truth, relative_rmse, updates_to_converge};

@@ -1,5 +1,6 @@
 //! One volume timed kernel by kernel on one backend: what `bench`,
-//! `bench`'s scaling fits and `bench sweep` all measure.
+//! `bench`'s scaling fits and `bench sweep` all measure (shared by bench/
+//! and sweep/, so neither folder imports the other's internals).
 
 use anyhow::Context as _;
 use ddgi::backend::Backend;
