@@ -30,7 +30,7 @@ enum BenchCommand {
     Trace,
     /// Trace time without and with probe classification on a maze, per grid height
     Probes {
-        /// Where probes.json goes [default: <workspace>/target/ddgi/bench]
+        /// Where bench_probes.json goes [default: <workspace>/target/ddgi/bench]
         #[arg(long, value_name = "DIR")]
         out: Option<PathBuf>,
     },

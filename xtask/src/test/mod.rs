@@ -131,7 +131,10 @@ fn cargo(args: &[&str]) -> anyhow::Result<()> {
 /// lints, then every test (unit, conformance on every backend).
 pub fn run() -> anyhow::Result<()> {
     ensure_packages()?;
-    // Mesa's EGL complains on stderr without it; give it a private one.
+    // libwayland (asked by Mesa's Vulkan device-select layer for the
+    // compositor's GPU) complains on stderr without it; give the tests a
+    // private one. ddgi_targets quiets this for what it opens, but the
+    // backends' own tests open wgpu directly.
     if std::env::var_os("XDG_RUNTIME_DIR").is_none() {
         let dir = std::env::temp_dir().join("ddgi-xdg-runtime");
         let _ = std::fs::create_dir_all(&dir);
