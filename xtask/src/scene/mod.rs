@@ -85,14 +85,17 @@ impl Resolved {
     /// the sky (`sky` if given; else a built-in keeps its own and a file's
     /// is black), validate it, and build its BVH and shading buffers.
     pub fn new(target: &str, sky: Option<[f32; 3]>) -> anyhow::Result<Self> {
-        let (mut scene, warnings) = resolve(target)?;
+        let (mut scene, warnings, origin) = load(target)?;
         for w in &warnings {
             eprintln!("warning: {w}");
         }
-        let wall = two_rooms_wall(target).and_then(Result::ok);
+        let wall = match origin {
+            Origin::Builtin { wall } => wall,
+            Origin::File => None,
+        };
         if let Some(l) = sky {
             scene.sky = Sky::Uniform(l);
-        } else if !(builtin::by_name(target).is_some() || wall.is_some()) {
+        } else if matches!(origin, Origin::File) {
             scene.sky = Sky::BLACK;
         }
         let (scene, _) = scene
@@ -114,14 +117,28 @@ impl Resolved {
 
 /// A built-in scene by name, else a glTF file by path.
 pub fn resolve(target: &str) -> anyhow::Result<(Scene, Vec<String>)> {
+    load(target).map(|(scene, warnings, _)| (scene, warnings))
+}
+
+/// Where a scene came from.
+enum Origin {
+    /// A built-in; `wall` for two_rooms and two_rooms:T.
+    Builtin {
+        wall: Option<f32>,
+    },
+    File,
+}
+
+/// [`resolve`], also saying where the scene came from: the name is read
+/// here, once.
+fn load(target: &str) -> anyhow::Result<(Scene, Vec<String>, Origin)> {
     if let Some(wall) = two_rooms_wall(target) {
-        return Ok((
-            builtin::two_rooms(wall.map_err(anyhow::Error::msg)?),
-            Vec::new(),
-        ));
+        let wall = wall.map_err(anyhow::Error::msg)?;
+        let origin = Origin::Builtin { wall: Some(wall) };
+        return Ok((builtin::two_rooms(wall), Vec::new(), origin));
     }
     if let Some(scene) = builtin::by_name(target) {
-        return Ok((scene, Vec::new()));
+        return Ok((scene, Vec::new(), Origin::Builtin { wall: None }));
     }
     let path = Path::new(target);
     let is_gltf = matches!(
@@ -138,7 +155,7 @@ pub fn resolve(target: &str) -> anyhow::Result<(Scene, Vec<String>)> {
         ));
     }
     let imported = gltf::load(path).map_err(|e| anyhow::anyhow!("{target}: {e}"))?;
-    Ok((imported.scene, imported.warnings))
+    Ok((imported.scene, imported.warnings, Origin::File))
 }
 
 fn info(target: &str) -> anyhow::Result<()> {
