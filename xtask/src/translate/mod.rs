@@ -9,7 +9,7 @@ use std::path::PathBuf;
 use std::process::Command;
 
 fn out_dir() -> PathBuf {
-    crate::root().join(snapshot::SNAPSHOT_DIR)
+    crate::util::root().join(snapshot::SNAPSHOT_DIR)
 }
 
 enum Status {

@@ -2,9 +2,11 @@
 //! line and its R^2), and against scene triangles on the maze, on
 //! ash-vulkan-spirv (GPU timestamps, median of 10 after warm-up).
 
-use crate::bench_kernels::{spread, Measure, Workload};
+use crate::measure::{Measure, Workload};
+use crate::util::spread;
+use anyhow::Context as _;
 use ddgi::scene::builtin;
-use ddgi_conformance::Target;
+use ddgi_targets::Target;
 use serde::Serialize;
 
 const SIZES: [(u32, u32); 6] = [(3, 64), (4, 128), (6, 128), (6, 256), (8, 256), (8, 512)];
@@ -65,16 +67,14 @@ pub fn fit(points: &[(f64, f64)]) -> Option<Fit> {
     })
 }
 
-fn update_ms(target: Target, w: &Workload) -> Result<f64, String> {
-    let s = target
-        .open_for_timing(Measure::of(w, SAMPLES))
-        .map_err(|e| e.to_string())??;
+fn update_ms(target: Target, w: &Workload) -> anyhow::Result<f64> {
+    let s = Measure::of(w, SAMPLES).time_on(target)?;
     spread(s.device[3].clone())
         .map(|s| s.median)
-        .ok_or_else(|| format!("{} has no timestamps", target.name()))
+        .with_context(|| format!("{} has no timestamps", target.name()))
 }
 
-pub fn run() -> Result<Scaling, String> {
+pub fn run() -> anyhow::Result<Scaling> {
     let target = Target::AshVulkanSpirv;
     println!(
         "\nscaling on {} (update device ms, median of {SAMPLES}):",

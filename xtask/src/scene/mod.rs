@@ -6,27 +6,46 @@
 //! emission and world-space triangles (9 floats each, front face
 //! counter-clockwise), plus the lights and the sky. xtask/mitsuba/ reads it.
 
+use clap::{Args, Subcommand};
+use ddgi::bvh::SceneBvh;
 use ddgi::scene::{builtin, gltf, transform_point, Light, Scene, Sky};
+use ddgi::shade::ShadeBuffers;
 use serde_json::json;
 use std::path::Path;
 
-const USAGE: &str = "usage: cargo xtask scene <info <builtin name | file.gltf | file.glb> | \
-    export <target> <out.json> [--sky r,g,b]>";
+#[derive(Args, Debug)]
+pub struct SceneArgs {
+    #[command(subcommand)]
+    command: SceneCommand,
+}
 
-pub fn run(args: &[&str]) -> Result<(), String> {
-    match args {
-        ["info", target] => info(target),
-        ["export", target, out] => export(target, out, None),
-        ["export", target, out, "--sky", sky] => export(
-            target,
-            out,
-            Some(crate::args::numbers3(
-                "--sky",
-                sky,
-                crate::args::NON_NEGATIVE,
-            )?),
-        ),
-        _ => Err(USAGE.into()),
+#[derive(Subcommand, Debug)]
+enum SceneCommand {
+    /// What a scene holds after validation, and every warning from its import
+    Info {
+        /// A built-in scene's name (two_rooms:T included) or a .gltf/.glb file
+        target: String,
+    },
+    /// The validated scene as JSON for another renderer (xtask/mitsuba/ reads it)
+    Export {
+        /// A built-in scene's name (two_rooms:T included) or a .gltf/.glb file
+        target: String,
+        /// Where the JSON goes
+        out: String,
+        /// A uniform sky radiance, each >= 0 [default: the scene's own]
+        #[arg(long, value_name = "r,g,b", allow_hyphen_values = true, value_parser = sky)]
+        sky: Option<[f32; 3]>,
+    },
+}
+
+fn sky(v: &str) -> Result<[f32; 3], String> {
+    crate::args::numbers3("--sky", v, crate::args::NON_NEGATIVE)
+}
+
+pub fn run(args: SceneArgs) -> anyhow::Result<()> {
+    match args.command {
+        SceneCommand::Info { target } => info(&target),
+        SceneCommand::Export { target, out, sky } => export(&target, &out, sky),
     }
 }
 
@@ -50,18 +69,76 @@ pub fn two_rooms_wall(target: &str) -> Option<Result<f32, String>> {
     }
 }
 
-/// Whether `target` names a built-in scene (`two_rooms:T` included).
-pub fn is_builtin(target: &str) -> bool {
-    builtin::by_name(target).is_some() || two_rooms_wall(target).is_some()
+/// A scene a command runs on, resolved once: the validated scene, its BVH
+/// and its shading buffers (what the CPU's shadow rays need), and what its
+/// name says (built-in or file, two_rooms' wall).
+pub struct Resolved {
+    pub scene: Scene,
+    pub bvh: SceneBvh,
+    pub shade: ShadeBuffers,
+    /// Its wall thickness, for `two_rooms` and `two_rooms:T`.
+    pub two_rooms_wall: Option<f32>,
+}
+
+impl Resolved {
+    /// Resolve `target` (see [`resolve`]), print its import warnings, set
+    /// the sky (`sky` if given; else a built-in keeps its own and a file's
+    /// is black), validate it, and build its BVH and shading buffers.
+    pub fn new(target: &str, sky: Option<[f32; 3]>) -> anyhow::Result<Self> {
+        let (mut scene, warnings, origin) = load(target)?;
+        for w in &warnings {
+            eprintln!("warning: {w}");
+        }
+        let wall = match origin {
+            Origin::Builtin { wall } => wall,
+            Origin::File => None,
+        };
+        if let Some(l) = sky {
+            scene.sky = Sky::Uniform(l);
+        } else if matches!(origin, Origin::File) {
+            scene.sky = Sky::BLACK;
+        }
+        let (scene, _) = scene
+            .validate()
+            .map_err(|e| anyhow::anyhow!("{target}: {e}"))?;
+        Ok(Self::of(scene, wall))
+    }
+
+    /// A validated scene with its BVH and shading buffers built.
+    pub fn of(scene: Scene, two_rooms_wall: Option<f32>) -> Self {
+        Self {
+            bvh: SceneBvh::build(&scene),
+            shade: ShadeBuffers::from_scene(&scene),
+            scene,
+            two_rooms_wall,
+        }
+    }
 }
 
 /// A built-in scene by name, else a glTF file by path.
-pub fn resolve(target: &str) -> Result<(Scene, Vec<String>), String> {
+pub fn resolve(target: &str) -> anyhow::Result<(Scene, Vec<String>)> {
+    load(target).map(|(scene, warnings, _)| (scene, warnings))
+}
+
+/// Where a scene came from.
+enum Origin {
+    /// A built-in; `wall` for two_rooms and two_rooms:T.
+    Builtin {
+        wall: Option<f32>,
+    },
+    File,
+}
+
+/// [`resolve`], also saying where the scene came from: the name is read
+/// here, once.
+fn load(target: &str) -> anyhow::Result<(Scene, Vec<String>, Origin)> {
     if let Some(wall) = two_rooms_wall(target) {
-        return Ok((builtin::two_rooms(wall?), Vec::new()));
+        let wall = wall.map_err(anyhow::Error::msg)?;
+        let origin = Origin::Builtin { wall: Some(wall) };
+        return Ok((builtin::two_rooms(wall), Vec::new(), origin));
     }
     if let Some(scene) = builtin::by_name(target) {
-        return Ok((scene, Vec::new()));
+        return Ok((scene, Vec::new(), Origin::Builtin { wall: None }));
     }
     let path = Path::new(target);
     let is_gltf = matches!(
@@ -72,16 +149,16 @@ pub fn resolve(target: &str) -> Result<(Scene, Vec<String>), String> {
         Some("gltf" | "glb")
     );
     if !is_gltf && !path.exists() {
-        return Err(format!(
+        return Err(anyhow::anyhow!(
             "`{target}` is neither a built-in scene ({}) nor a .gltf/.glb file",
             builtin::NAMES.join(", ")
         ));
     }
-    let imported = gltf::load(path).map_err(|e| format!("{target}: {e}"))?;
-    Ok((imported.scene, imported.warnings))
+    let imported = gltf::load(path).map_err(|e| anyhow::anyhow!("{target}: {e}"))?;
+    Ok((imported.scene, imported.warnings, Origin::File))
 }
 
-fn info(target: &str) -> Result<(), String> {
+fn info(target: &str) -> anyhow::Result<()> {
     let (scene, warnings) = resolve(target)?;
     // Warnings first: they explain a validation error as often as not.
     for w in &warnings {
@@ -89,7 +166,7 @@ fn info(target: &str) -> Result<(), String> {
     }
     let (scene, report) = scene
         .validate()
-        .map_err(|e| format!("{target}: invalid scene: {e}"))?;
+        .map_err(|e| anyhow::anyhow!("{target}: invalid scene: {e}"))?;
     let emissive = scene
         .materials
         .iter()
@@ -126,14 +203,14 @@ fn info(target: &str) -> Result<(), String> {
     Ok(())
 }
 
-fn export(target: &str, out: &str, sky: Option<[f32; 3]>) -> Result<(), String> {
+fn export(target: &str, out: &str, sky: Option<[f32; 3]>) -> anyhow::Result<()> {
     let (mut scene, _) = resolve(target)?;
     if let Some(l) = sky {
         scene.sky = Sky::Uniform(l);
     }
     let (scene, _) = scene
         .validate()
-        .map_err(|e| format!("{target}: invalid scene: {e}"))?;
+        .map_err(|e| anyhow::anyhow!("{target}: invalid scene: {e}"))?;
     let mut triangles: Vec<Vec<f32>> = vec![Vec::new(); scene.materials.len()];
     for instance in &scene.instances {
         let mesh = &scene.meshes[instance.mesh as usize];
@@ -187,7 +264,7 @@ fn export(target: &str, out: &str, sky: Option<[f32; 3]>) -> Result<(), String> 
         Sky::Gradient { zenith, horizon } => json!({ "zenith": zenith, "horizon": horizon }),
     };
     let doc = json!({ "materials": materials, "lights": lights, "sky": sky });
-    std::fs::write(out, doc.to_string()).map_err(|e| format!("{out}: {e}"))?;
+    std::fs::write(out, doc.to_string()).map_err(|e| anyhow::anyhow!("{out}: {e}"))?;
     eprintln!("wrote {out}: {} triangles", scene.triangle_count());
     Ok(())
 }
@@ -203,7 +280,8 @@ mod tests {
         for t in ["NaN", "inf", "-0.2", "0", "0.0009", "1.4", "10", "x", ""] {
             let e = two_rooms_wall(&format!("two_rooms:{t}"))
                 .unwrap()
-                .unwrap_err();
+                .unwrap_err()
+                .to_string();
             assert_eq!(e, format!("two_rooms:T {t:?}: {rule}"));
             assert!(resolve(&format!("two_rooms:{t}")).is_err());
         }
@@ -218,15 +296,29 @@ mod tests {
 
     #[test]
     fn bad_arguments_are_refused_before_any_file_is_touched() {
-        assert!(run(&["info"]).unwrap_err().starts_with("usage:"));
-        let e = run(&[
+        use clap::Parser;
+        use std::error::Error as _;
+        #[derive(Parser)]
+        struct Cli {
+            #[command(flatten)]
+            scene: SceneArgs,
+        }
+        let parse = |args: &[&str]| {
+            Cli::try_parse_from(std::iter::once("scene").chain(args.iter().copied()))
+                .map(|c| c.scene)
+                .map_err(|e| e.source().map_or_else(|| e.to_string(), |s| s.to_string()))
+        };
+        let e = parse(&["info"]).err().unwrap_or_default();
+        assert!(e.contains("<TARGET>") && e.contains("Usage:"), "{e}");
+        let e = parse(&[
             "export",
             "cornell",
             "/nonexistent/x.json",
             "--sky",
             "1,NaN,1",
         ])
-        .unwrap_err();
+        .err()
+        .unwrap_or_default();
         assert_eq!(
             e,
             "--sky \"1,NaN,1\": must be three comma-separated values, each a finite number >= 0"

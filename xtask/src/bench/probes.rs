@@ -6,12 +6,13 @@
 //! update (median of 10) with classification off and on. A benchmark, not
 //! a test: nothing here asserts a speed.
 
-use crate::bench_kernels::spread;
+use crate::util::spread;
+use anyhow::Context as _;
 use ddgi::backend::Backend;
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
-use ddgi_conformance::{OnBackend, Target};
+use ddgi_targets::Target;
 use serde_json::json;
 
 struct Row {
@@ -22,75 +23,60 @@ struct Row {
     on_ms: f64,
 }
 
-struct Run<'a> {
-    scene: &'a Scene,
-    heights: &'a [f32],
-}
-
 fn trace_ms<B: Backend>(
     backend: &B,
     scene: &Scene,
     grid: ProbeGrid,
     classification: bool,
-) -> Result<(f64, f64), String> {
-    let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+) -> anyhow::Result<(f64, f64)> {
     let settings = VolumeSettings {
         rays_per_probe: 256,
         classification,
         ..Default::default()
     };
-    let mut v = ProbeVolume::new(backend, scene, grid, settings).map_err(e)?;
+    let mut v = ProbeVolume::new(backend, scene, grid, settings)?;
     // Two updates to classify, one more to warm up.
     for _ in 0..3 {
-        v.update(backend).map_err(e)?;
+        v.update(backend)?;
     }
     let mut samples = Vec::with_capacity(10);
     for _ in 0..10 {
-        let t = v.update(backend).map_err(e)?;
-        samples.push(t.trace_ns.ok_or("no timestamps")? * 1e-6);
+        let t = v.update(backend)?;
+        samples.push(t.trace_ns.context("no timestamps")? * 1e-6);
     }
-    let census = v.probe_census(backend).map_err(e)?;
+    let census = v.probe_census(backend)?;
     let median = spread(samples).map_or(f64::NAN, |s| s.median);
     Ok((median, census.active_fraction()))
 }
 
-impl OnBackend for Run<'_> {
-    type Output = Result<Vec<Row>, String>;
-    fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        let (lo, hi) = self.scene.bounds().ok_or("empty scene")?;
-        let mut rows = Vec::new();
-        for &height in self.heights {
-            let top = [hi[0], lo[1] + height, hi[2]];
-            let grid = ProbeGrid::cell_centres(lo, top, [12, (height / 0.5) as u32, 12]);
-            let (off_ms, _) = trace_ms(backend, self.scene, grid, false)?;
-            let (on_ms, active) = trace_ms(backend, self.scene, grid, true)?;
-            rows.push(Row {
-                height,
-                probes: grid.probe_count(),
-                active,
-                off_ms,
-                on_ms,
-            });
-        }
-        Ok(rows)
+/// Trace time without and with classification, per height of the grid.
+fn rows<B: Backend>(backend: &B, scene: &Scene, heights: &[f32]) -> anyhow::Result<Vec<Row>> {
+    let (lo, hi) = scene.bounds().context("empty scene")?;
+    let mut rows = Vec::new();
+    for &height in heights {
+        let top = [hi[0], lo[1] + height, hi[2]];
+        let grid = ProbeGrid::cell_centres(lo, top, [12, (height / 0.5) as u32, 12]);
+        let (off_ms, _) = trace_ms(backend, scene, grid, false)?;
+        let (on_ms, active) = trace_ms(backend, scene, grid, true)?;
+        rows.push(Row {
+            height,
+            probes: grid.probe_count(),
+            active,
+            off_ms,
+            on_ms,
+        });
     }
+    Ok(rows)
 }
 
-pub fn run(args: &[&str]) -> Result<(), String> {
-    let out = match args {
-        ["--out", dir] => std::path::PathBuf::from(dir),
-        [] => crate::root().join("target/ddgi/bench"),
-        _ => return Err("usage: cargo xtask bench probes [--out DIR]".into()),
-    };
-    let scene = builtin::maze(2000).validate().map_err(|e| e.to_string())?.0;
+pub fn run(out: std::path::PathBuf) -> anyhow::Result<()> {
+    let scene = builtin::maze(2000).validate()?.0;
     let heights = [2.0, 4.0, 8.0];
     let target = Target::AshVulkanSpirv;
     let rows = target
-        .open_for_timing(Run {
-            scene: &scene,
-            heights: &heights,
-        })
-        .map_err(|e| e.to_string())??;
+        .open_for_timing()
+        .map_err(anyhow::Error::from)
+        .and_then(|backend| rows(&backend, &scene, &heights))?;
     println!(
         "maze (2000 triangles), 12 x n x 12 probes, 256 rays, {}:",
         target.name()
@@ -115,13 +101,10 @@ pub fn run(args: &[&str]) -> Result<(), String> {
             "trace_ms_classification_off": r.off_ms, "trace_ms_classification_on": r.on_ms,
         }));
     }
-    std::fs::create_dir_all(&out).map_err(|e| e.to_string())?;
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
     let path = out.join("bench_probes.json");
-    std::fs::write(
-        &path,
-        serde_json::to_string_pretty(&json_rows).map_err(|e| e.to_string())?,
-    )
-    .map_err(|e| e.to_string())?;
+    std::fs::write(&path, serde_json::to_string_pretty(&json_rows)?)
+        .with_context(|| format!("writing {}", path.display()))?;
     println!("wrote {}", path.display());
     Ok(())
 }
