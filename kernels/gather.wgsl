@@ -1,5 +1,5 @@
 // The gather kernel: irradiance at a list of surface points. Tests, metrics
-// and the demo read the volume through it. Twin: src/reference/irradiance.rs.
+// and the demo read the volume through it. Twin: src/reference/gather.rs.
 // Over nested cascades it runs once per cascade, finest first, each pass
 // adding its share of what the finer ones left (see ddgi_cascade_weight).
 // #include "lib/irradiance.wgsl"

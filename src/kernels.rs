@@ -1,44 +1,36 @@
-//! The WGSL sources under `kernels/`, embedded so that the library needs no
-//! file system at run time, and the list of kernels (file, entry point).
-
-/// Embeds `kernels/<path>` for each path given.
-macro_rules! embed {
-    ($($path:literal),* $(,)?) => {
-        &[$(($path, include_str!(concat!("../kernels/", $path)))),*]
-    };
-}
-
-/// Every WGSL file under `kernels/`, by its path relative to that folder.
-pub const SOURCES: &[(&str, &str)] = embed![
-    "lib/float.wgsl",
-    "lib/octahedral.wgsl",
-    "lib/sfib.wgsl",
-    "lib/encode.wgsl",
-    "lib/bvh.wgsl",
-    "lib/shade.wgsl",
-    "lib/volume.wgsl",
-    "lib/irradiance.wgsl",
-    "trace.wgsl",
-    "blend.wgsl",
-    "gather.wgsl",
-    "camera.wgsl",
-    "probes.wgsl",
-    "conform/octahedral.wgsl",
-    "conform/sfib.wgsl",
-    "conform/encode.wgsl",
-    "conform/bvh.wgsl",
-];
+//! THE kernel table: one row per WGSL file, from which everything else is
+//! derived (the embedded sources, the `KernelId` of every entry point, `ALL`,
+//! and the paths of each row's twin, case and snapshots). The library's rows
+//! are its production kernels; the conformance crate adds the test-only ones
+//! (`kernels/conform/`) with the same macro. The naming rule the paths
+//! follow is worded once, in kernels/README.md.
 
 /// One compute entry point of one file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub struct KernelId {
     pub file: &'static str,
     pub entry: &'static str,
+    /// The file's text when a table outside this crate embedded it (the
+    /// conformance kernels); `None`: looked up in [`SOURCES`].
+    pub text: Option<&'static str>,
 }
 
 impl KernelId {
     pub const fn new(file: &'static str, entry: &'static str) -> Self {
-        Self { file, entry }
+        Self {
+            file,
+            entry,
+            text: None,
+        }
+    }
+
+    /// A kernel whose file's text comes with it (see [`kernel_table!`]).
+    pub const fn embedded(file: &'static str, entry: &'static str, text: &'static str) -> Self {
+        Self {
+            file,
+            entry,
+            text: Some(text),
+        }
     }
 
     /// `conform/octahedral.wgsl` + `encode` -> `conform/octahedral/encode`,
@@ -54,51 +46,126 @@ impl std::fmt::Display for KernelId {
     }
 }
 
-pub const OCT_ENCODE: KernelId = KernelId::new("conform/octahedral.wgsl", "encode");
-pub const OCT_DECODE: KernelId = KernelId::new("conform/octahedral.wgsl", "decode");
-pub const OCT_TEXEL_DIRECTION: KernelId =
-    KernelId::new("conform/octahedral.wgsl", "texel_direction");
-pub const SFIB_PROBE_RAYS: KernelId = KernelId::new("conform/sfib.wgsl", "probe_rays");
-pub const ENCODE_F32: KernelId = KernelId::new("conform/encode.wgsl", "f32_roundtrip");
-pub const ENCODE_F16: KernelId = KernelId::new("conform/encode.wgsl", "f16_roundtrip");
-pub const ENCODE_R11G11B10F: KernelId =
-    KernelId::new("conform/encode.wgsl", "r11g11b10f_roundtrip");
-pub const ENCODE_RGB9E5: KernelId = KernelId::new("conform/encode.wgsl", "rgb9e5_roundtrip");
-pub const BVH_CLOSEST_HIT: KernelId = KernelId::new("conform/bvh.wgsl", "closest_hit");
-pub const BVH_ANY_HIT: KernelId = KernelId::new("conform/bvh.wgsl", "any_hit");
-pub const TRACE: KernelId = KernelId::new("trace.wgsl", "main");
-pub const BLEND_IRRADIANCE: KernelId = KernelId::new("blend.wgsl", "blend_irradiance");
-pub const BLEND_DISTANCE: KernelId = KernelId::new("blend.wgsl", "blend_distance");
-pub const GATHER: KernelId = KernelId::new("gather.wgsl", "main");
-pub const CAMERA: KernelId = KernelId::new("camera.wgsl", "main");
-pub const RELOCATE: KernelId = KernelId::new("probes.wgsl", "relocate");
-pub const CLASSIFY: KernelId = KernelId::new("probes.wgsl", "classify");
+/// One row of a kernel table: a WGSL file and what its stem names.
+#[derive(Clone, Copy, Debug)]
+pub struct Row {
+    /// `octahedral` for `kernels/conform/octahedral.wgsl`.
+    pub stem: &'static str,
+    /// Relative to `kernels/`: `conform/octahedral.wgsl`.
+    pub file: &'static str,
+    pub text: &'static str,
+    /// Compute entry points; empty for a lib module.
+    pub entries: &'static [&'static str],
+    /// The CPU twin, relative to the workspace root.
+    pub twin: &'static str,
+}
 
-/// Every kernel the toolchain translates and `kernels/out/` holds.
-pub const ALL: &[KernelId] = &[
-    OCT_ENCODE,
-    OCT_DECODE,
-    OCT_TEXEL_DIRECTION,
-    SFIB_PROBE_RAYS,
-    ENCODE_F32,
-    ENCODE_F16,
-    ENCODE_R11G11B10F,
-    ENCODE_RGB9E5,
-    BVH_CLOSEST_HIT,
-    BVH_ANY_HIT,
-    TRACE,
-    BLEND_IRRADIANCE,
-    BLEND_DISTANCE,
-    GATHER,
-    CAMERA,
-    RELOCATE,
-    CLASSIFY,
-];
+impl Row {
+    /// The conformance case, relative to the workspace root (kernels only).
+    pub fn case(&self) -> String {
+        format!("tests/src/cases/{}.rs", self.stem)
+    }
 
-/// The embedded text of `kernels/<path>`.
+    /// Translated outputs of one entry point: `kernels/out/<this>.{spv,...}`.
+    pub fn snapshot(&self, entry: &str) -> String {
+        format!("{}/{entry}", self.file.trim_end_matches(".wgsl"))
+    }
+}
+
+/// The last of `paths`: the default twin unless a row names another.
+#[doc(hidden)]
+pub const fn last(paths: &[&'static str]) -> &'static str {
+    paths[paths.len() - 1]
+}
+
+/// Declares a kernel table in the invoking module. `root` is `kernels/`
+/// relative to the invoking file, `dir` the rows' folder inside it; `lib`
+/// rows are modules without entry points (twin `src/reference/<stem>.rs`
+/// unless `=> "path"` names another). Each kernel row `stem [entry, ...]`
+/// yields `stem::entry: KernelId`, and the module gets `ROWS`, `SOURCES`
+/// and `ALL` (every entry point, in row order).
+#[macro_export]
+macro_rules! kernel_table {
+    (
+        root $root:literal; dir $dir:literal;
+        lib [$($lib:ident $(=> $lib_twin:literal)?),* $(,)?];
+        kernels [$($stem:ident [$($entry:ident),* $(,)?]),* $(,)?] $(;)?
+    ) => {
+        $(
+            #[allow(non_upper_case_globals)]
+            pub mod $stem {
+                use $crate::kernels::KernelId;
+                pub const FILE: &str = concat!($dir, stringify!($stem), ".wgsl");
+                pub const TEXT: &str =
+                    include_str!(concat!($root, $dir, stringify!($stem), ".wgsl"));
+                $(pub const $entry: KernelId = KernelId::embedded(FILE, stringify!($entry), TEXT);)*
+            }
+        )*
+
+        /// Every row: lib modules first, then kernels.
+        pub const ROWS: &[$crate::kernels::Row] = &[
+            $($crate::kernels::Row {
+                stem: stringify!($lib),
+                file: concat!("lib/", stringify!($lib), ".wgsl"),
+                text: include_str!(concat!($root, "lib/", stringify!($lib), ".wgsl")),
+                entries: &[],
+                twin: $crate::kernels::last(&[
+                    concat!("src/reference/", stringify!($lib), ".rs") $(, $lib_twin)?
+                ]),
+            },)*
+            $($crate::kernels::Row {
+                stem: stringify!($stem),
+                file: $stem::FILE,
+                text: $stem::TEXT,
+                entries: &[$(stringify!($entry)),*],
+                twin: concat!("src/reference/", stringify!($stem), ".rs"),
+            },)*
+        ];
+
+        /// Every entry point of the kernel rows.
+        pub const ALL: &[$crate::kernels::KernelId] = &[$($($stem::$entry,)*)*];
+    };
+}
+
+kernel_table! {
+    root "../kernels/"; dir "";
+    lib [float, octahedral, sfib, encode, bvh, shade, volume => "src/volume.rs", irradiance];
+    kernels [
+        trace [main],
+        blend [blend_irradiance, blend_distance],
+        gather [main],
+        camera [main],
+        probes [relocate, classify],
+    ];
+}
+
+/// The embedded text of `kernels/<path>`, for this crate's rows.
 pub fn source(path: &str) -> Option<&'static str> {
-    SOURCES
-        .iter()
-        .find(|(p, _)| *p == path)
-        .map(|(_, text)| *text)
+    ROWS.iter().find(|r| r.file == path).map(|r| r.text)
+}
+
+/// The files `rows` name that are missing under the workspace `root`: each
+/// row's WGSL file and twin, and a kernel row's case.
+pub fn missing_files(rows: &[Row], root: &std::path::Path) -> Vec<String> {
+    let mut missing = Vec::new();
+    for row in rows {
+        let mut paths = vec![format!("kernels/{}", row.file), row.twin.to_string()];
+        if !row.entries.is_empty() {
+            paths.push(row.case());
+        }
+        missing.extend(paths.into_iter().filter(|p| !root.join(p).is_file()));
+    }
+    missing
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    fn every_row_has_its_files() {
+        let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR"));
+        assert_eq!(
+            super::missing_files(super::ROWS, root),
+            Vec::<String>::new()
+        );
+    }
 }

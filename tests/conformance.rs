@@ -5,12 +5,8 @@
 
 use ddgi::backend::Backend;
 use ddgi_conformance::targets::SAME_SPIRV;
-use ddgi_conformance::{CaseId, CaseReport, OnBackend, Target};
+use ddgi_conformance::{cases, Case, CaseReport, OnBackend, Target};
 use libtest_mimic::{Arguments, Failed, Trial};
-
-/// Known failures, declared so they are visible: the trial passes only
-/// while the case still fails, and fails loudly once it starts passing.
-const EXPECTED_FAILURES: &[(Target, CaseId, &str)] = &[];
 
 struct Timestamps;
 
@@ -21,7 +17,7 @@ impl OnBackend for Timestamps {
     }
 }
 
-struct RunCase(CaseId);
+struct RunCase(&'static Case);
 
 impl OnBackend for RunCase {
     type Output = Result<CaseReport, String>;
@@ -30,17 +26,21 @@ impl OnBackend for RunCase {
     }
 }
 
-fn run_case(target: Target, case: CaseId) -> Result<CaseReport, Failed> {
+fn run_case(target: Target, case: &'static Case) -> Result<CaseReport, Failed> {
     target
         .open(RunCase(case))
         .map_err(|e| Failed::from(e.to_string()))?
         .map_err(Failed::from)
 }
 
-fn trial(target: Target, case: CaseId) -> Result<(), Failed> {
-    let expected = EXPECTED_FAILURES
+/// A case's trial: a failure its declared expectations explain passes, and
+/// a pass where one applies fails loudly (the declaration is stale).
+fn trial(target: Target, device: &str, case: &'static Case) -> Result<(), Failed> {
+    let mut applying = case
+        .expected_failures
         .iter()
-        .find(|(t, c, _)| *t == target && *c == case);
+        .filter(|x| x.applies(target, device))
+        .peekable();
     let outcome = run_case(target, case).and_then(|report| {
         if report.passed() {
             Ok(())
@@ -48,18 +48,28 @@ fn trial(target: Target, case: CaseId) -> Result<(), Failed> {
             Err(report.failures().into())
         }
     });
-    match (outcome, expected) {
-        (Ok(()), None) => Ok(()),
-        (Err(e), None) => Err(e),
-        (Err(_), Some(_)) => Ok(()),
-        (Ok(()), Some((_, _, why))) => Err(format!(
-            "unexpected pass (declared failing: {why}): remove it from EXPECTED_FAILURES"
-        )
-        .into()),
+    match outcome {
+        Ok(()) => match applying.next() {
+            None => Ok(()),
+            Some(x) => Err(format!(
+                "unexpected pass (declared failing: {}): remove the expectation from the case",
+                x.reason
+            )
+            .into()),
+        },
+        Err(e) if applying.peek().is_none() => Err(e),
+        Err(e) => {
+            let text = e.message().unwrap_or_default();
+            if applying.any(|x| x.explains(text)) {
+                Ok(())
+            } else {
+                Err(e)
+            }
+        }
     }
 }
 
-fn same_bits(a: Target, b: Target, case: CaseId) -> Result<(), Failed> {
+fn same_bits(a: Target, b: Target, case: &'static Case) -> Result<(), Failed> {
     let (ra, rb) = (run_case(a, case)?, run_case(b, case)?);
     if ra.output_bits.is_empty() {
         return Err("no output".into());
@@ -93,9 +103,21 @@ fn main() {
             Ok(info) => {
                 present.push(target);
                 let device = short_device(&info.device).to_string();
-                for case in CaseId::ALL {
-                    let name = format!("[{}/{device}] {}", target.name(), case.name());
-                    trials.push(Trial::test(name, move || trial(target, case)));
+                let driver = format!("{} {}", info.device, info.driver);
+                for case in cases::all() {
+                    let name = format!("[{}/{device}] {}", target.name(), case.name);
+                    for x in case.expected_failures {
+                        if x.applies(target, &driver) {
+                            eprintln!(
+                                "expected failure: [{}] {}: {}",
+                                target.name(),
+                                case.name,
+                                x.reason
+                            );
+                        }
+                    }
+                    let driver = driver.clone();
+                    trials.push(Trial::test(name, move || trial(target, &driver, case)));
                 }
                 let name = format!("[{}/{device}] determinism", target.name());
                 trials.push(Trial::test(name, move || {
@@ -115,7 +137,10 @@ fn main() {
             }
             Err(e) => {
                 eprintln!("skipped: every {} test: {e}", target.name());
-                let names = CaseId::ALL.iter().map(|c| c.name()).chain(["determinism"]);
+                let names = cases::all()
+                    .into_iter()
+                    .map(|c| c.name)
+                    .chain(["determinism"]);
                 for case in names {
                     let name = format!("[{}/missing] {case}", target.name());
                     trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
@@ -125,23 +150,11 @@ fn main() {
     }
     for (a, b) in SAME_SPIRV {
         if present.contains(&a) && present.contains(&b) {
-            for case in CaseId::ALL {
-                let name = format!(
-                    "[{} == {}] {} bit-identical",
-                    a.name(),
-                    b.name(),
-                    case.name()
-                );
+            for case in cases::all() {
+                let name = format!("[{} == {}] {} bit-identical", a.name(), b.name(), case.name);
                 trials.push(Trial::test(name, move || same_bits(a, b, case)));
             }
         }
-    }
-    for (target, case, why) in EXPECTED_FAILURES {
-        eprintln!(
-            "expected failure: [{}] {}: {why}",
-            target.name(),
-            case.name()
-        );
     }
     let conclusion = libtest_mimic::run(&args, trials);
     // Every verdict is printed by now. Leave without the drivers' exit-time

@@ -34,7 +34,9 @@ impl<B: Backend> ProbeVolume<B> {
             });
         }
         if self.camera.is_none() {
-            self.camera = Some(Kernel::new(backend, kernels::CAMERA, &[], &|_| Ok(()))?);
+            self.camera = Some(Kernel::new(backend, kernels::camera::main, &[], &|_| {
+                Ok(())
+            })?);
         }
         let kernel = self.camera.as_ref().ok_or(VolumeError::Setting {
             what: "camera kernel",

@@ -7,6 +7,7 @@ pub mod bvh;
 pub mod camera;
 pub mod encode;
 pub mod float;
+pub mod gather;
 pub mod irradiance;
 pub mod octahedral;
 pub mod pathtrace;

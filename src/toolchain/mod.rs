@@ -91,7 +91,11 @@ pub struct CompiledKernel {
 
 /// Compile an embedded kernel with the given override values.
 pub fn compile(id: KernelId, overrides: &[(&str, f64)]) -> Result<CompiledKernel, KernelError> {
-    let composed = compose(id.file, &kernels::source)?;
+    let lookup = |path: &str| match id.text {
+        Some(text) if path == id.file => Some(text),
+        _ => kernels::source(path),
+    };
+    let composed = compose(id.file, &lookup)?;
     compile_composed(id, &composed, overrides)
 }
 
@@ -265,6 +269,12 @@ fn error_chain(e: &dyn std::error::Error) -> String {
 mod tests {
     use super::*;
 
+    /// A conformance kernel (their table lives in ddgi-conformance).
+    fn octahedral(entry: &'static str) -> KernelId {
+        let text = include_str!("../../kernels/conform/octahedral.wgsl");
+        KernelId::embedded("conform/octahedral.wgsl", entry, text)
+    }
+
     #[test]
     fn every_kernel_compiles_and_reflects() {
         for id in kernels::ALL {
@@ -282,13 +292,13 @@ mod tests {
 
     #[test]
     fn override_sets_the_reflected_workgroup_size() {
-        let k = compile(kernels::OCT_ENCODE, &[("WORKGROUP_SIZE", 128.0)]).unwrap();
+        let k = compile(octahedral("encode"), &[("WORKGROUP_SIZE", 128.0)]).unwrap();
         assert_eq!(k.workgroup_size, [128, 1, 1]);
     }
 
     #[test]
     fn reflection_lists_only_the_bindings_an_entry_point_uses() {
-        let encode = compile(kernels::OCT_ENCODE, &[]).unwrap();
+        let encode = compile(octahedral("encode"), &[]).unwrap();
         let kinds: Vec<_> = encode
             .bindings
             .iter()
@@ -301,7 +311,7 @@ mod tests {
                 (1, BindingKind::StorageReadWrite)
             ]
         );
-        let texel = compile(kernels::OCT_TEXEL_DIRECTION, &[]).unwrap();
+        let texel = compile(octahedral("texel_direction"), &[]).unwrap();
         assert!(texel
             .bindings
             .iter()

@@ -6,9 +6,10 @@
 pub mod cases;
 pub mod compare;
 pub mod determinism;
+pub mod kernels;
 pub mod targets;
 pub mod timing;
 
-pub use cases::{CaseId, CaseReport};
+pub use cases::{Case, CaseReport, ExpectedFailure, Subject};
 pub use compare::{Check, Tolerance};
 pub use targets::{OnBackend, Target};

@@ -7,7 +7,8 @@ use ddgi::backend::{groups_1d, Backend, BufferKind, Pass};
 /// every entry is None.
 pub fn check_timestamps<B: Backend>(backend: &B) -> Result<String, String> {
     let e = |e: ddgi::BackendError| e.to_string();
-    let compiled = ddgi::compile(ddgi::kernels::OCT_DECODE, &[]).map_err(|e| e.to_string())?;
+    let compiled =
+        ddgi::compile(crate::kernels::octahedral::decode, &[]).map_err(|e| e.to_string())?;
     let kernel = backend.create_kernel(&compiled).map_err(e)?;
     let threads = 1 << 16;
     let bytes = 16 * threads as u64;

@@ -58,8 +58,8 @@ impl OnBackend for ClosestHit<'_> {
     type Output = Result<(Option<f64>, Vec<Option<f32>>), String>;
     fn run<B: Backend>(self, backend: &B) -> Self::Output {
         let e = |e: ddgi::BackendError| e.to_string();
-        let compiled =
-            ddgi::compile(ddgi::kernels::BVH_CLOSEST_HIT, &[]).map_err(|e| e.to_string())?;
+        let compiled = ddgi::compile(ddgi_conformance::kernels::bvh::closest_hit, &[])
+            .map_err(|e| e.to_string())?;
         let kernel = backend.create_kernel(&compiled).map_err(e)?;
         let mut words: Vec<f32> = Vec::with_capacity(8 * self.rays.len());
         for (o, d) in self.rays {

@@ -3,7 +3,7 @@
 //! agreement between backends, and a verdict; saved to target/ddgi/conform.json.
 
 use ddgi::backend::Backend;
-use ddgi_conformance::{CaseId, CaseReport, OnBackend, Target};
+use ddgi_conformance::{cases, CaseReport, OnBackend, Target};
 use serde::Serialize;
 
 struct AllCases;
@@ -11,7 +11,7 @@ struct AllCases;
 impl OnBackend for AllCases {
     type Output = Vec<Result<CaseReport, String>>;
     fn run<B: Backend>(self, backend: &B) -> Self::Output {
-        CaseId::ALL.iter().map(|case| case.run(backend)).collect()
+        cases::all().iter().map(|case| case.run(backend)).collect()
     }
 }
 
@@ -65,7 +65,7 @@ pub fn run() -> Result<(), String> {
         }
     }
     let mut rows = Vec::new();
-    for (index, case) in CaseId::ALL.iter().enumerate() {
+    for (index, case) in cases::all().iter().enumerate() {
         let first_bits = results
             .iter()
             .filter(|(t, _)| *t == Target::AshVulkanSpirv)
@@ -83,7 +83,7 @@ pub fn run() -> Result<(), String> {
                         mismatched + report.output_bits.len().abs_diff(first.len())
                     });
                     Row {
-                        case: case.name(),
+                        case: case.name,
                         kernel: report.kernel.clone(),
                         backend: target.name(),
                         device: report.device.clone(),
@@ -97,8 +97,8 @@ pub fn run() -> Result<(), String> {
                     }
                 }
                 Err(e) => Row {
-                    case: case.name(),
-                    kernel: case.kernel().to_string(),
+                    case: case.name,
+                    kernel: case.subject.to_string(),
                     backend: target.name(),
                     device: String::new(),
                     max_abs: f64::NAN,

@@ -2,7 +2,7 @@
 //! kernels/out/, checked in like naga's snapshots, then validated by the
 //! external validators. `--check` compares instead of writing.
 
-use ddgi::kernels;
+use ddgi_conformance::kernels;
 use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use std::process::Command;

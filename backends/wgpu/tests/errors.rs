@@ -4,6 +4,12 @@
 use ddgi::backend::{groups_1d, Backend, BackendError, BufferKind, Pass};
 use ddgi_wgpu::{wgpu, KernelPath, WgpuBackend};
 
+/// A conformance kernel (their table lives in ddgi-conformance).
+fn octahedral(entry: &'static str) -> ddgi::kernels::KernelId {
+    let text = include_str!("../../../kernels/conform/octahedral.wgsl");
+    ddgi::kernels::KernelId::embedded("conform/octahedral.wgsl", entry, text)
+}
+
 #[test]
 fn no_matching_adapter_names_the_fix() {
     let err = WgpuBackend::new(wgpu::Backend::Vulkan, KernelPath::Wgsl, "no such adapter")
@@ -18,7 +24,7 @@ fn no_matching_adapter_names_the_fix() {
 #[test]
 fn binding_a_uniform_buffer_as_storage_is_a_validation_error() {
     let backend = WgpuBackend::new(wgpu::Backend::Vulkan, KernelPath::Wgsl, "").expect("lavapipe");
-    let compiled = ddgi::compile(ddgi::kernels::OCT_ENCODE, &[]).unwrap();
+    let compiled = ddgi::compile(octahedral("encode"), &[]).unwrap();
     let kernel = backend.create_kernel(&compiled).unwrap();
     let input = backend
         .create_buffer("in", 64, BufferKind::Uniform)
@@ -51,7 +57,7 @@ fn binding_a_uniform_buffer_as_storage_is_a_validation_error() {
 #[test]
 fn a_run_longer_than_a_query_set_goes_untimed_instead_of_failing() {
     let backend = WgpuBackend::new(wgpu::Backend::Vulkan, KernelPath::Wgsl, "").expect("lavapipe");
-    let compiled = ddgi::compile(ddgi::kernels::OCT_DECODE, &[]).unwrap();
+    let compiled = ddgi::compile(octahedral("decode"), &[]).unwrap();
     let kernel = backend.create_kernel(&compiled).unwrap();
     let a = backend.create_buffer("a", 64, BufferKind::Storage).unwrap();
     let b = backend.create_buffer("b", 64, BufferKind::Storage).unwrap();

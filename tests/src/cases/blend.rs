@@ -10,6 +10,11 @@ use ddgi::reference::encode::Encoding;
 use ddgi::reference::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 
+cases! {
+    blend_irradiance: kernel(ddgi::kernels::blend::blend_irradiance) => |gpu| blend(gpu, false);
+    blend_distance: kernel(ddgi::kernels::blend::blend_distance) => |gpu| blend(gpu, true);
+}
+
 /// Each texel sums ~100 weighted rays in the same order on both sides, but
 /// the GPU may fuse each product-add (1 ULP apiece, mostly cancelling),
 /// then pow (Vulkan: inherited from exp2/log2, a few ULP) and the

@@ -9,6 +9,11 @@ use ddgi::reference::bvh::{self as twin, NO_HIT};
 use ddgi::reference::sfib;
 use ddgi::scene::{Instance, Material, Mesh, Scene};
 
+cases! {
+    bvh_closest_hit: kernel(crate::kernels::bvh::closest_hit) => |gpu| closest_hit(gpu, false);
+    bvh_any_hit: kernel(crate::kernels::bvh::any_hit) => |gpu| closest_hit(gpu, true);
+}
+
 /// t = T / det: T and det are sums of three products (each may be fused
 /// into an fma on the GPU, ~1 ULP apiece) and the division adds 2.5 ULP.
 /// When det is tiny (grazing rays) the relative error grows, so an absolute

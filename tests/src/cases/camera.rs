@@ -14,6 +14,10 @@ use ddgi::reference::irradiance::Maps;
 use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ray_rotation, VolumeParams, VolumeSettings};
 
+cases! {
+    camera: kernel(ddgi::kernels::camera::main) => |gpu| camera(gpu);
+}
+
 const WIDTH: u32 = 48;
 const HEIGHT: u32 = 36;
 

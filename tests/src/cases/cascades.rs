@@ -11,6 +11,12 @@ use ddgi::reference::irradiance::{self as twin, Maps};
 use ddgi::scene::{builtin, Scene};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 
+cases! {
+    cascades_scroll: volume("ProbeVolume::scroll_to + update + gather")
+        => |backend| scroll(backend);
+    cascades_seam: volume("Cascades::update + gather") => |backend| seam(backend);
+}
+
 type Point = ([f32; 3], [f32; 3], [f32; 3]);
 
 fn err(e: VolumeError) -> String {
@@ -196,7 +202,7 @@ pub(crate) fn seam<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), St
         .collect();
     let want: Vec<[f32; 3]> = points
         .iter()
-        .map(|(p, n, v)| twin::cascade_irradiance(&maps, *p, *n, *v))
+        .map(|(p, n, v)| ddgi::reference::gather::cascade_irradiance(&maps, *p, *n, *v))
         .collect();
     let peak = want.iter().flatten().copied().fold(0.0f32, f32::max);
     let flat = |v: &[[f32; 3]]| v.iter().flatten().copied().collect::<Vec<f32>>();

@@ -17,6 +17,11 @@ use ddgi::scene::{Light, Scene};
 use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 
+cases! {
+    dynamic_moving_instance: volume("ProbeVolume::update") => |backend| moving_instance(backend);
+    dynamic_light_off: volume("ProbeVolume::update + gather") => |backend| light_off(backend);
+}
+
 /// Updates after the switch within which every point must read below 1%
 /// of its lit irradiance, at hysteresis LIGHT_OFF_HYSTERESIS. Each dark
 /// update re-lights the box from the previous maps (one bounce per

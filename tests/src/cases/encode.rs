@@ -5,6 +5,15 @@ use crate::compare::{check_finite, compare_f32, compare_words, Check, Tolerance}
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::reference::encode::Encoding;
 
+cases! {
+    encode_f32: kernel(crate::kernels::encode::f32_roundtrip) => |gpu| roundtrip(gpu, Encoding::F32);
+    encode_f16: kernel(crate::kernels::encode::f16_roundtrip) => |gpu| roundtrip(gpu, Encoding::F16);
+    encode_r11g11b10f: kernel(crate::kernels::encode::r11g11b10f_roundtrip)
+        => |gpu| roundtrip(gpu, Encoding::R11G11B10F);
+    encode_rgb9e5: kernel(crate::kernels::encode::rgb9e5_roundtrip)
+        => |gpu| roundtrip(gpu, Encoding::Rgb9e5);
+}
+
 /// f16 goes through pack2x16float, whose rounding GLSL.std.450 leaves to
 /// the implementation (nearest or toward zero): one step of the 16-bit
 /// code. Decoding half to f32 is exact, so decoded values are compared

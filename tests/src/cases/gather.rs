@@ -11,6 +11,10 @@ use ddgi::reference::irradiance::{self as twin, Maps};
 use ddgi::reference::probes::PROBE_INACTIVE;
 use ddgi::volume::{distance_words, ray_rotation, Bias, ProbeGrid, VolumeParams, VolumeSettings};
 
+cases! {
+    gather: kernel(ddgi::kernels::gather::main) => |gpu| gather(gpu);
+}
+
 /// The result is (sum w e / sum w)^gamma: e carries ~30 roundings
 /// (bilinear taps, wrap, Chebyshev's ratio and cube, the crush, two 8-term
 /// sums, a division), some fused on the GPU, and the power 5 multiplies

@@ -1,52 +1,177 @@
-//! One conformance case per kernel, in files named after the kernel's
-//! lib module (kernels/lib/X.wgsl, src/reference/X.rs, cases/X.rs).
-
-mod blend;
-mod bvh;
-mod camera;
-mod cascades;
-pub mod dynamic;
-mod encode;
-mod gather;
-mod octahedral;
-mod physics;
-mod probes;
-mod sfib;
-mod trace;
+//! The conformance cases. Each file registers its own with `cases!` (name,
+//! what it runs, expected failures, body); `files!` below lists the files
+//! once. File names follow the one-name rule (kernels/README.md); physics,
+//! dynamic and cascades test the whole volume rather than one kernel.
 
 use crate::compare::Check;
+use crate::targets::Target;
 use ddgi::backend::{groups_1d, Backend, BackendInfo, BufferKind, Pass};
-use ddgi::kernels::{self, KernelId};
+use ddgi::kernels::KernelId;
 use serde::Serialize;
 
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum CaseId {
-    OctahedralEncode,
-    OctahedralDecode,
-    OctahedralTexelDirection,
-    SfibProbeRays,
-    EncodeF32,
-    EncodeF16,
-    EncodeR11G11B10F,
-    EncodeRgb9e5,
-    BvhClosestHit,
-    BvhAnyHit,
-    TraceProbeRays,
-    BlendIrradiance,
-    BlendDistance,
-    Gather,
-    Camera,
-    PhysicsSkyOnly,
-    PhysicsFurnace,
-    PhysicsClosedBox,
-    ProbesRelocate,
-    ProbesClassify,
-    ProbesLeaveWall,
-    ProbesInactiveInWall,
-    DynamicMovingInstance,
-    DynamicLightOff,
-    CascadesScroll,
-    CascadesSeam,
+/// What a case runs: one kernel through [`Gpu`], or a whole `ProbeVolume`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Subject {
+    Kernel(KernelId),
+    /// The volume's methods the case drives, e.g. `ProbeVolume::update`.
+    Volume(&'static str),
+}
+
+impl std::fmt::Display for Subject {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Subject::Kernel(id) => id.fmt(f),
+            Subject::Volume(what) => f.write_str(what),
+        }
+    }
+}
+
+/// A failure a case is known to have somewhere, declared at the case: its
+/// trial passes while the case fails there as described, and fails once it
+/// passes. An unset matcher matches anything.
+#[derive(Clone, Copy, Debug)]
+pub struct ExpectedFailure {
+    pub target: Option<Target>,
+    /// A substring of the device or driver name (`llvmpipe`, `Mesa 22`).
+    pub driver: Option<&'static str>,
+    /// A substring of the failure text.
+    pub message: Option<&'static str>,
+    pub reason: &'static str,
+}
+
+impl ExpectedFailure {
+    pub const fn because(reason: &'static str) -> Self {
+        Self {
+            target: None,
+            driver: None,
+            message: None,
+            reason,
+        }
+    }
+    pub const fn on(self, target: Target) -> Self {
+        Self {
+            target: Some(target),
+            ..self
+        }
+    }
+    pub const fn driver(self, driver: &'static str) -> Self {
+        Self {
+            driver: Some(driver),
+            ..self
+        }
+    }
+    pub const fn message(self, message: &'static str) -> Self {
+        Self {
+            message: Some(message),
+            ..self
+        }
+    }
+
+    /// Whether it covers runs on this target and device (`device` holds the
+    /// device and driver names).
+    pub fn applies(&self, target: Target, device: &str) -> bool {
+        self.target.is_none_or(|t| t == target) && self.driver.is_none_or(|d| device.contains(d))
+    }
+
+    /// Whether a failure's text is the one declared.
+    pub fn explains(&self, failure: &str) -> bool {
+        self.message.is_none_or(|m| failure.contains(m))
+    }
+}
+
+/// One conformance case, as its file registers it.
+#[derive(Debug)]
+pub struct Case {
+    pub name: &'static str,
+    pub subject: Subject,
+    pub expected_failures: &'static [ExpectedFailure],
+}
+
+type Outcome = Result<(Vec<Check>, Vec<u32>), String>;
+
+/// Registers a file's cases: `name: kernel(id) => |gpu| body;` (body gets
+/// `&mut Gpu` on that kernel and returns its checks) or `name: volume("what")
+/// => |backend| body;` (body returns checks and output words), each optionally
+/// with `expect [ExpectedFailure::because(..).on(..), ..]` before `=>`.
+/// Yields the file's `CASES` and its `run`.
+macro_rules! cases {
+    ($(
+        $name:ident: $kind:ident($subject:expr)
+        $(expect [$($expected:expr),* $(,)?])?
+        => |$arg:ident| $body:expr;
+    )*) => {
+        pub const CASES: &[$crate::cases::Case] = &[$($crate::cases::Case {
+            name: stringify!($name),
+            subject: cases!(@subject $kind $subject),
+            expected_failures: &[$($($expected),*)?],
+        }),*];
+
+        /// Runs the case of this file named `name`, if there is one.
+        pub(crate) fn run<B: ddgi::backend::Backend>(
+            name: &str,
+            backend: &B,
+        ) -> Option<$crate::cases::Outcome> {
+            match name {
+                $(stringify!($name) => Some(cases!(@run $kind backend $subject, |$arg| $body)),)*
+                _ => None,
+            }
+        }
+    };
+    (@subject kernel $id:expr) => { $crate::cases::Subject::Kernel($id) };
+    (@subject volume $what:expr) => { $crate::cases::Subject::Volume($what) };
+    (@run kernel $backend:ident $id:expr, |$arg:ident| $body:expr) => {
+        (|| {
+            let mut gpu = $crate::cases::Gpu::new($backend, $id)?;
+            let $arg = &mut gpu;
+            let checks = $body?;
+            Ok((checks, std::mem::take(&mut gpu.output_bits)))
+        })()
+    };
+    (@run volume $backend:ident $what:expr, |$arg:ident| $body:expr) => {{
+        let $arg = $backend;
+        $body
+    }};
+}
+
+/// Every case file, once: the order is the order of the suite.
+macro_rules! files {
+    ($($file:ident),* $(,)?) => {
+        $(mod $file;)*
+
+        /// Every case, file by file.
+        pub fn all() -> Vec<&'static Case> {
+            [$($file::CASES),*].into_iter().flatten().collect()
+        }
+
+        fn run_named<B: Backend>(name: &str, backend: &B) -> Outcome {
+            $(if let Some(outcome) = $file::run(name, backend) {
+                return outcome;
+            })*
+            Err(format!("{name}: no such case"))
+        }
+    };
+}
+
+files![
+    octahedral, sfib, encode, bvh, trace, blend, gather, camera, physics, probes, dynamic,
+    cascades,
+];
+
+impl Case {
+    pub fn run<B: Backend>(&self, backend: &B) -> Result<CaseReport, String> {
+        let (checks, output_bits) = run_named(self.name, backend)?;
+        let BackendInfo {
+            backend, device, ..
+        } = backend.info().clone();
+        Ok(CaseReport {
+            case: self.name,
+            kernel: self.subject.to_string(),
+            backend,
+            device,
+            checks,
+            output_bits,
+        })
+    }
 }
 
 /// What one case found on one backend.
@@ -86,158 +211,6 @@ impl CaseReport {
             })
             .collect::<Vec<_>>()
             .join("\n")
-    }
-}
-
-impl CaseId {
-    pub const ALL: [CaseId; 26] = [
-        Self::OctahedralEncode,
-        Self::OctahedralDecode,
-        Self::OctahedralTexelDirection,
-        Self::SfibProbeRays,
-        Self::EncodeF32,
-        Self::EncodeF16,
-        Self::EncodeR11G11B10F,
-        Self::EncodeRgb9e5,
-        Self::BvhClosestHit,
-        Self::BvhAnyHit,
-        Self::TraceProbeRays,
-        Self::BlendIrradiance,
-        Self::BlendDistance,
-        Self::Gather,
-        Self::Camera,
-        Self::PhysicsSkyOnly,
-        Self::PhysicsFurnace,
-        Self::PhysicsClosedBox,
-        Self::ProbesRelocate,
-        Self::ProbesClassify,
-        Self::ProbesLeaveWall,
-        Self::ProbesInactiveInWall,
-        Self::DynamicMovingInstance,
-        Self::DynamicLightOff,
-        Self::CascadesScroll,
-        Self::CascadesSeam,
-    ];
-
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::OctahedralEncode => "octahedral_encode",
-            Self::OctahedralDecode => "octahedral_decode",
-            Self::OctahedralTexelDirection => "octahedral_texel_direction",
-            Self::SfibProbeRays => "sfib_probe_rays",
-            Self::EncodeF32 => "encode_f32",
-            Self::EncodeF16 => "encode_f16",
-            Self::EncodeR11G11B10F => "encode_r11g11b10f",
-            Self::EncodeRgb9e5 => "encode_rgb9e5",
-            Self::BvhClosestHit => "bvh_closest_hit",
-            Self::BvhAnyHit => "bvh_any_hit",
-            Self::TraceProbeRays => "trace_probe_rays",
-            Self::BlendIrradiance => "blend_irradiance",
-            Self::BlendDistance => "blend_distance",
-            Self::Gather => "gather",
-            Self::Camera => "camera",
-            Self::PhysicsSkyOnly => "physics_sky_only",
-            Self::PhysicsFurnace => "physics_furnace",
-            Self::PhysicsClosedBox => "physics_closed_box",
-            Self::ProbesRelocate => "probes_relocate",
-            Self::ProbesClassify => "probes_classify",
-            Self::ProbesLeaveWall => "probes_leave_wall",
-            Self::ProbesInactiveInWall => "probes_inactive_in_wall",
-            Self::DynamicMovingInstance => "dynamic_moving_instance",
-            Self::DynamicLightOff => "dynamic_light_off",
-            Self::CascadesScroll => "cascades_scroll",
-            Self::CascadesSeam => "cascades_seam",
-        }
-    }
-
-    pub fn kernel(self) -> KernelId {
-        match self {
-            Self::OctahedralEncode => kernels::OCT_ENCODE,
-            Self::OctahedralDecode => kernels::OCT_DECODE,
-            Self::OctahedralTexelDirection => kernels::OCT_TEXEL_DIRECTION,
-            Self::SfibProbeRays => kernels::SFIB_PROBE_RAYS,
-            Self::EncodeF32 => kernels::ENCODE_F32,
-            Self::EncodeF16 => kernels::ENCODE_F16,
-            Self::EncodeR11G11B10F => kernels::ENCODE_R11G11B10F,
-            Self::EncodeRgb9e5 => kernels::ENCODE_RGB9E5,
-            Self::BvhClosestHit => kernels::BVH_CLOSEST_HIT,
-            Self::BvhAnyHit => kernels::BVH_ANY_HIT,
-            Self::TraceProbeRays => kernels::TRACE,
-            Self::BlendIrradiance => kernels::BLEND_IRRADIANCE,
-            Self::BlendDistance => kernels::BLEND_DISTANCE,
-            Self::Gather => kernels::GATHER,
-            Self::Camera => kernels::CAMERA,
-            // The physics cases run the whole update; named by its first kernel.
-            Self::PhysicsSkyOnly | Self::PhysicsFurnace | Self::PhysicsClosedBox => kernels::TRACE,
-            Self::ProbesRelocate | Self::ProbesLeaveWall => kernels::RELOCATE,
-            Self::ProbesClassify | Self::ProbesInactiveInWall => kernels::CLASSIFY,
-            Self::DynamicMovingInstance | Self::DynamicLightOff => kernels::TRACE,
-            Self::CascadesScroll | Self::CascadesSeam => kernels::GATHER,
-        }
-    }
-
-    pub fn run<B: Backend>(self, backend: &B) -> Result<CaseReport, String> {
-        let physics = match self {
-            Self::PhysicsSkyOnly => Some(physics::sky_only(backend)?),
-            Self::PhysicsFurnace => Some(physics::furnace(backend)?),
-            Self::PhysicsClosedBox => Some(physics::closed_box(backend)?),
-            Self::ProbesLeaveWall => Some(probes::leaves_wall(backend)?),
-            Self::ProbesInactiveInWall => Some(probes::inactive_in_wall(backend)?),
-            Self::DynamicMovingInstance => Some(dynamic::moving_instance(backend)?),
-            Self::DynamicLightOff => Some(dynamic::light_off(backend)?),
-            Self::CascadesScroll => Some(cascades::scroll(backend)?),
-            Self::CascadesSeam => Some(cascades::seam(backend)?),
-            _ => None,
-        };
-        if let Some((checks, output_bits)) = physics {
-            return Ok(self.report(backend, checks, output_bits));
-        }
-        let mut gpu = Gpu::new(backend, self.kernel())?;
-        let checks = match self {
-            Self::OctahedralEncode => octahedral::encode(&mut gpu)?,
-            Self::OctahedralDecode => octahedral::decode(&mut gpu)?,
-            Self::OctahedralTexelDirection => octahedral::texel_direction(&mut gpu)?,
-            Self::SfibProbeRays => sfib::probe_rays(&mut gpu)?,
-            Self::EncodeF32 => encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::F32)?,
-            Self::EncodeF16 => encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::F16)?,
-            Self::EncodeR11G11B10F => {
-                encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::R11G11B10F)?
-            }
-            Self::EncodeRgb9e5 => {
-                encode::roundtrip(&mut gpu, ddgi::reference::encode::Encoding::Rgb9e5)?
-            }
-            Self::BvhClosestHit => bvh::closest_hit(&mut gpu, false)?,
-            Self::BvhAnyHit => bvh::closest_hit(&mut gpu, true)?,
-            Self::TraceProbeRays => trace::probe_rays(&mut gpu)?,
-            Self::BlendIrradiance => blend::blend(&mut gpu, false)?,
-            Self::BlendDistance => blend::blend(&mut gpu, true)?,
-            Self::Gather => gather::gather(&mut gpu)?,
-            Self::Camera => camera::camera(&mut gpu)?,
-            Self::ProbesRelocate => probes::kernel(&mut gpu, false)?,
-            Self::ProbesClassify => probes::kernel(&mut gpu, true)?,
-            _ => Vec::new(),
-        };
-        let output_bits = std::mem::take(&mut gpu.output_bits);
-        Ok(self.report(backend, checks, output_bits))
-    }
-
-    fn report<B: Backend>(
-        self,
-        backend: &B,
-        checks: Vec<Check>,
-        output_bits: Vec<u32>,
-    ) -> CaseReport {
-        let BackendInfo {
-            backend, device, ..
-        } = backend.info().clone();
-        CaseReport {
-            case: self.name(),
-            kernel: self.kernel().to_string(),
-            backend,
-            device,
-            checks,
-            output_bits,
-        }
     }
 }
 

@@ -5,6 +5,13 @@ use crate::compare::{check_finite, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::reference::{octahedral, sfib};
 
+cases! {
+    octahedral_encode: kernel(crate::kernels::octahedral::encode) => |gpu| encode(gpu);
+    octahedral_decode: kernel(crate::kernels::octahedral::decode) => |gpu| decode(gpu);
+    octahedral_texel_direction: kernel(crate::kernels::octahedral::texel_direction)
+        => |gpu| texel_direction(gpu);
+}
+
 /// uv = d.xy / |d|_1 costs one division (Vulkan and GL allow 2.5 ULP) and
 /// the lower-half fold 1 - |p| turns that into an absolute error of up to
 /// 2.5 * 2^-24 on a value near 0; contraction of the L1 sum into fma may

@@ -8,6 +8,12 @@ use ddgi::scene::{builtin, Material, Mesh, Scene};
 use ddgi::volume::{ProbeGrid, VolumeParams, VolumeSettings};
 use std::f32::consts::PI;
 
+cases! {
+    physics_sky_only: volume("ProbeVolume::update") => |backend| sky_only(backend);
+    physics_furnace: volume("ProbeVolume::update") => |backend| furnace(backend);
+    physics_closed_box: volume("ProbeVolume::update") => |backend| closed_box(backend);
+}
+
 /// Every decoded texel of every probe in `probes` (None: all), as irradiance.
 fn texels(params: &VolumeParams, atlas: &[u32], probes: Option<&[u32]>) -> Vec<f32> {
     let encoding = params.irradiance_encoding();

@@ -10,6 +10,13 @@ use ddgi::reference::probes::{self as twin, PROBE_INACTIVE};
 use ddgi::scene::builtin;
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 
+cases! {
+    probes_relocate: kernel(ddgi::kernels::probes::relocate) => |gpu| kernel(gpu, false);
+    probes_classify: kernel(ddgi::kernels::probes::classify) => |gpu| kernel(gpu, true);
+    probes_leave_wall: volume("ProbeVolume::update") => |backend| leaves_wall(backend);
+    probes_inactive_in_wall: volume("ProbeVolume::update") => |backend| inactive_in_wall(backend);
+}
+
 const FIXED: u32 = 16;
 const RAYS: u32 = 40;
 

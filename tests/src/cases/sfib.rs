@@ -6,6 +6,10 @@ use ddgi::backend::{Backend, BufferKind};
 use ddgi::reference::sfib::{self, Mat3};
 use ddgi::volume::rotation_from_quaternion;
 
+cases! {
+    sfib_probe_rays: kernel(crate::kernels::sfib::probe_rays) => |gpu| probe_rays(gpu);
+}
+
 /// phi comes from integer arithmetic (exact everywhere) and sin/cos from a
 /// polynomial of adds and multiplies (each correctly rounded, but the
 /// driver may contract pairs into fma: about 1 ULP each over ~12 steps).

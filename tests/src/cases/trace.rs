@@ -14,6 +14,10 @@ use ddgi::volume::{
     distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
 };
 
+cases! {
+    trace_probe_rays: kernel(ddgi::kernels::trace::main) => |gpu| probe_rays(gpu);
+}
+
 /// Shading adds, per light, a sqrt, a division, a dot product and a few
 /// products (each 1 to 2.5 ULP, some fused into fma), then albedo / pi:
 /// 32 ULP relative. Channels near zero come from sums of terms of mixed
