@@ -1,6 +1,7 @@
 //! Host side of kernels/camera.wgsl: a pinhole camera and what to shade
 //! with, in the uniform layout the kernel reads (binding 2).
 
+use crate::math::cross;
 use bytemuck::{Pod, Zeroable};
 
 /// What a visible surface's indirect light is.
@@ -35,14 +36,6 @@ pub struct CameraParams {
 fn normalize(v: [f32; 3]) -> [f32; 3] {
     let len = (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     v.map(|c| c / len)
-}
-
-fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 impl CameraParams {

@@ -1,13 +1,12 @@
-//! Accuracy metrics against the ground truth ([`crate::reference::pathtrace`]):
+//! Accuracy metrics against the ground truth ([`crate::truth::pathtrace`]):
 //! point sets to measure on, and each metric with a 95% confidence
 //! interval that carries the ground truth's own Monte Carlo error.
 
 use crate::bvh::SceneBvh;
+use crate::math::{cross, V3};
 use crate::reference::bvh::{self as rbvh, NO_HIT};
-use crate::reference::pathtrace::Estimate;
 use crate::scene::{transform_point, Scene};
-
-type V3 = [f32; 3];
+use crate::truth::pathtrace::Estimate;
 
 /// Two standard errors either side: 95% for a normal error.
 const Z95: f64 = 1.96;
@@ -35,14 +34,6 @@ impl Lcg {
 
 fn sub(a: V3, b: V3) -> V3 {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 fn length(a: V3) -> f32 {

@@ -3,8 +3,8 @@
 
 use crate::backend::{groups_2d, Backend, BackendError, BufferKind, Pass};
 use crate::bvh::SceneBvh;
+use crate::encoding::Encoding;
 use crate::kernels;
-use crate::reference::encode::Encoding;
 use crate::scene::{Scene, SceneError, MAX_COORDINATE};
 use crate::shade::ShadeBuffers;
 use crate::toolchain::{compile, CompiledKernel, KernelError};

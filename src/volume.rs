@@ -2,9 +2,15 @@
 //! `VolumeParams`, the one uniform that trace, blend, gather and the
 //! sampling function all read (kernels/lib/volume.wgsl).
 
-use crate::reference::encode::Encoding;
-use crate::reference::sfib::Mat3;
+use crate::encoding::Encoding;
+use crate::math::Mat3;
 use bytemuck::{Pod, Zeroable};
+
+// A probe's state (w of its probe data), as kernels/lib/volume.wgsl names them.
+pub const PROBE_ACTIVE: f32 = 0.0;
+pub const PROBE_INACTIVE: f32 = 1.0;
+/// Active again this update: its maps restart.
+pub const PROBE_REACTIVATED: f32 = 2.0;
 
 /// A regular grid of probes: probe (x, y, z) sits at origin + spacing * (x, y, z).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -4,12 +4,12 @@
 
 use super::{ProbeVolume, VolumeError};
 use crate::backend::Backend;
-use crate::reference::probes::PROBE_INACTIVE;
 use crate::scene::{
     validate_instances, validate_lights, validate_materials, Instance, Light, Material, Scene,
     MAX_COORDINATE,
 };
 use crate::shade::ShadeBuffers;
+use crate::volume::PROBE_INACTIVE;
 
 /// What the probes are doing: how many there are, how many are active
 /// (not classified inactive), how many relocation has moved.

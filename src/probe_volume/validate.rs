@@ -4,7 +4,7 @@
 //! error, to a wrong answer (the rules are on `VolumeSettings`' fields).
 
 use super::{VolumeError, MAX_RAYS, MAX_RES, MIN_RES};
-use crate::reference::encode::{Encoding, F16_MAX};
+use crate::encoding::{Encoding, F16_MAX};
 use crate::scene::MAX_COORDINATE;
 use crate::volume::{distance_words, Bias, ProbeGrid, VolumeSettings, MAX_HYSTERESIS};
 

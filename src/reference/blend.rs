@@ -1,14 +1,13 @@
 //! Twin of kernels/blend.wgsl: the same per-texel sums in the same ray
 //! order, the same hysteresis and border copies.
 
-use super::encode::Encoding;
-use super::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
+use super::math::{mix, V3};
 use super::{octahedral, sfib};
+use crate::encoding::Encoding;
 use crate::volume::{distance_words, VolumeParams};
+use crate::volume::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use num_traits::Float;
 use std::f32::consts::PI;
-
-type V3 = [f32; 3];
 
 /// Ray `ray` of `probe`: direction, signed distance, radiance, usable.
 fn ray(params: &VolumeParams, rays: &[u32], probe: u32, ray: u32) -> (V3, f32, V3, bool) {
@@ -151,10 +150,6 @@ pub fn fresh_texel(
         std::array::from_fn(|c| scale.0 * a32[c] / a32[3]),
         std::array::from_fn(|c| scale.1 * a64[c] / a64[3]),
     ))
-}
-
-fn mix(a: f32, b: f32, t: f32) -> f32 {
-    a * (1.0 - t) + b * t
 }
 
 /// Blend the irradiance atlas (in place) from the ray buffer.

@@ -1,6 +1,7 @@
 //! Twin of kernels/lib/bvh.wgsl: the same traversal order, slab test and
 //! watertight triangle test over the same buffers.
 
+use super::math::{cross, dot, sub, V3};
 use crate::bvh::{BvhInstance, SceneBvh};
 
 pub const NO_HIT: u32 = u32::MAX;
@@ -14,24 +15,6 @@ pub struct Hit {
     pub v: f32,
     pub front: bool,
     pub instance: u32,
-}
-
-type V3 = [f32; 3];
-
-fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
-fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-
-fn dot(a: V3, b: V3) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 fn safe_direction(d: V3) -> V3 {

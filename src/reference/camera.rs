@@ -2,25 +2,15 @@
 
 use super::bvh::{self, NO_HIT};
 use super::irradiance::{bilinear_irradiance, irradiance, Maps};
+use super::math::{dot, normalize, V3};
 use super::shade::{direct_irradiance, sky_radiance};
 use crate::bvh::SceneBvh;
 use crate::camera::CameraParams;
 use crate::shade::ShadeBuffers;
 use std::f32::consts::PI;
 
-type V3 = [f32; 3];
-
 /// The `w` id of a pixel that shows a probe sphere.
 pub const PROBE_SPHERE: u32 = 0xffff_fffe;
-
-fn dot(a: V3, b: V3) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-fn normalize(v: V3) -> V3 {
-    let len = dot(v, v).sqrt();
-    v.map(|c| c / len)
-}
 
 fn sphere_hit(origin: V3, d: V3, centre: V3, radius: f32) -> f32 {
     let oc: V3 = std::array::from_fn(|k| origin[k] - centre[k]);

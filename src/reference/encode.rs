@@ -2,39 +2,11 @@
 //! or NaN out) are documented there.
 
 use super::float::{sanitized_bits, F32_SIGN};
+use crate::encoding::Encoding;
+pub use crate::encoding::F16_MAX;
 
-/// A texel encoding of an RGB triple.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Encoding {
-    F32,
-    F16,
-    R11G11B10F,
-    Rgb9e5,
-}
-
+// Encoding (crate::encoding) is shared by the host; its twin methods live here.
 impl Encoding {
-    pub const ALL: [Encoding; 4] = [Self::F32, Self::F16, Self::R11G11B10F, Self::Rgb9e5];
-
-    /// u32 words per texel.
-    pub fn words(self) -> usize {
-        match self {
-            Self::F32 => 3,
-            Self::F16 => 2,
-            Self::R11G11B10F | Self::Rgb9e5 => 1,
-        }
-    }
-
-    /// Largest finite value of each channel.
-    pub fn max_values(self) -> [f32; 3] {
-        match self {
-            Self::F32 => [f32::MAX; 3],
-            Self::F16 => [F16_MAX; 3],
-            // 6-bit mantissas for red and green, 5 bits for blue.
-            Self::R11G11B10F => [65024.0, 65024.0, 64512.0],
-            Self::Rgb9e5 => [65408.0; 3],
-        }
-    }
-
     pub fn encode(self, c: [f32; 3]) -> Vec<u32> {
         match self {
             Self::F32 => encode_f32(c).to_vec(),
@@ -53,8 +25,6 @@ impl Encoding {
         }
     }
 }
-
-pub const F16_MAX: f32 = 65504.0;
 
 pub fn encode_f32(c: [f32; 3]) -> [u32; 3] {
     c.map(sanitized_bits)

@@ -2,8 +2,7 @@
 //! at each point, over nested cascades.
 
 use super::irradiance::{cascade_weight, irradiance, Maps};
-
-type V3 = [f32; 3];
+use super::math::V3;
 
 /// Twin of the gather kernel's passes over nested cascades, finest first:
 /// each adds its weight's share of what the finer ones left.

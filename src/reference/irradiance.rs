@@ -1,12 +1,11 @@
 //! Twin of kernels/lib/irradiance.wgsl: the sampling function over the
 //! same atlas words.
 
-use super::encode::Encoding;
+use super::math::{mix, V3};
 use super::octahedral;
+use crate::encoding::Encoding;
 use crate::volume::{distance_words, VolumeParams};
 use num_traits::Float;
-
-type V3 = [f32; 3];
 
 /// The maps a sampling call reads, as the GPU holds them.
 #[derive(Clone, Copy, Debug)]
@@ -15,7 +14,7 @@ pub struct Maps<'a> {
     pub irradiance: &'a [u32],
     pub distance: &'a [u32],
     /// Per probe (storage slot): relocation offset (xyz) and state (w, as
-    /// in reference::probes). Empty: every probe active at its grid place.
+    /// in crate::volume). Empty: every probe active at its grid place.
     pub probes: &'a [[f32; 4]],
 }
 
@@ -34,7 +33,7 @@ impl Maps<'_> {
 
     /// As `ddgi_probe_active`.
     pub fn probe_active(&self, probe: u32) -> bool {
-        self.probe_data(probe)[3] != super::probes::PROBE_INACTIVE
+        self.probe_data(probe)[3] != crate::volume::PROBE_INACTIVE
     }
 
     /// As `ddgi_probe_position`: grid place plus relocation offset.
@@ -67,10 +66,6 @@ impl Maps<'_> {
             f16_pair(self.distance[base])
         }
     }
-}
-
-fn mix(a: f32, b: f32, t: f32) -> f32 {
-    a * (1.0 - t) + b * t
 }
 
 /// WGSL's mix(a, b, t) = a * (1 - t) + b * t, per component.

@@ -1,6 +1,7 @@
-//! The CPU twin of every kernel: the same math in plain Rust, operation for
-//! operation, so a GPU result can be checked against it. One file per
-//! kernels/lib module, under the same name.
+//! The CPU twin of every kernel and lib module: the same math in plain Rust,
+//! operation for operation, so a GPU result can be checked against it. Twins
+//! only, named by the one-name rule (kernels/README.md); `math` is the
+//! vector algebra they share.
 
 pub mod blend;
 pub mod bvh;
@@ -9,8 +10,8 @@ pub mod encode;
 pub mod float;
 pub mod gather;
 pub mod irradiance;
+pub mod math;
 pub mod octahedral;
-pub mod pathtrace;
 pub mod probes;
 pub mod sfib;
 pub mod shade;

@@ -2,11 +2,7 @@
 //! fixed rays, in the kernel's f32 arithmetic and order.
 
 use super::sfib;
-use crate::volume::{ray_stride, VolumeParams};
-
-pub const PROBE_ACTIVE: f32 = 0.0;
-pub const PROBE_INACTIVE: f32 = 1.0;
-pub const PROBE_REACTIVATED: f32 = 2.0;
+use crate::volume::{ray_stride, VolumeParams, PROBE_ACTIVE, PROBE_INACTIVE, PROBE_REACTIVATED};
 
 /// What a probe's fixed rays saw (as `FixedRays`).
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -39,7 +39,7 @@ pub fn direction(i: u32, n: u32) -> [f32; 3] {
 }
 
 /// Column-major 3x3 rotation, as WGSL's mat3x3f.
-pub type Mat3 = [[f32; 3]; 3];
+use super::math::Mat3;
 
 pub fn rotate(m: &Mat3, d: [f32; 3]) -> [f32; 3] {
     std::array::from_fn(|r| m[0][r] * d[0] + m[1][r] * d[1] + m[2][r] * d[2])

@@ -2,11 +2,11 @@
 
 use super::bvh::{self, NO_HIT};
 use super::irradiance::Maps;
+use super::math::{dot, V3};
 use crate::bvh::SceneBvh;
 use crate::shade::{ShadeBuffers, LIGHT_SPOT, LIGHT_SUN};
 use std::f32::consts::PI;
 
-type V3 = [f32; 3];
 const SUN_DISTANCE: f32 = 1.0e30;
 
 pub fn sky_radiance(shade: &ShadeBuffers, direction: V3) -> V3 {
@@ -43,10 +43,6 @@ pub fn spot_cone(cos_angle: f32, cos_outer: f32, cos_inner: f32) -> f32 {
     }
     let t = ((cos_angle - cos_outer) / (cos_inner - cos_outer)).clamp(0.0, 1.0);
     t * t * (3.0 - 2.0 * t)
-}
-
-fn dot(a: V3, b: V3) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
 
 pub fn direct_irradiance(bvh: &SceneBvh, shade: &ShadeBuffers, p: V3, n: V3) -> V3 {

@@ -3,7 +3,7 @@
 use super::irradiance::Maps;
 use super::{bvh, sfib, shade};
 use crate::bvh::SceneBvh;
-use crate::reference::encode::Encoding;
+use crate::encoding::Encoding;
 use crate::shade::ShadeBuffers;
 
 /// One ray's result, with what a conformance check needs to spot ties.

@@ -25,12 +25,8 @@ impl Tolerance {
 /// round to the neighbouring code: one step of the format's mantissa (f16:
 /// 2^-11, 6-bit: 2^-7, 5-bit: 2^-6, RGB9E5: one shared-exponent step),
 /// relative to the peak. F32 keeps `exact`.
-pub fn code_step(
-    encoding: ddgi::reference::encode::Encoding,
-    peak: f32,
-    exact: Tolerance,
-) -> Tolerance {
-    use ddgi::reference::encode::Encoding;
+pub fn code_step(encoding: ddgi::encoding::Encoding, peak: f32, exact: Tolerance) -> Tolerance {
+    use ddgi::encoding::Encoding;
     let step = match encoding {
         Encoding::F32 => return exact,
         Encoding::F16 => 4.9e-4,

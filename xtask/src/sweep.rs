@@ -18,14 +18,14 @@ use crate::bench_kernels::{spread, Measure};
 use crate::sweep_args::parse;
 use crate::sweep_plot;
 use ddgi::backend::Backend;
+use ddgi::encoding::Encoding;
 use ddgi::metrics::{
     flicker, free_points, leak_ratio, leak_ratio_of_truth, relative_rmse, surface_points,
     updates_to_converge, Interval,
 };
 use ddgi::probe_volume::ProbeVolume;
-use ddgi::reference::encode::Encoding;
-use ddgi::reference::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::scene::{builtin, Scene};
+use ddgi::truth::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use ddgi_conformance::{OnBackend, Target};
 use serde::Serialize;

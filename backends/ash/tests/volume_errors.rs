@@ -2,8 +2,8 @@
 //! value, and a volume too large for the device with one that names the
 //! buffer and the device's limit.
 
+use ddgi::encoding::Encoding;
 use ddgi::probe_volume::{ProbeVolume, VolumeError};
-use ddgi::reference::encode::Encoding;
 use ddgi::scene::builtin;
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use ddgi_ash::{AshBackend, AshOptions};

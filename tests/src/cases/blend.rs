@@ -6,8 +6,8 @@ use super::{as_f32, u32_bytes, Gpu, Io, Lcg};
 use crate::compare::{check_finite, code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{groups_2d, Backend, BufferKind};
 use ddgi::reference::blend as twin;
-use ddgi::reference::encode::Encoding;
-use ddgi::reference::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
+use ddgi::encoding::Encoding;
+use ddgi::volume::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 
 cases! {

@@ -9,7 +9,7 @@ use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::metrics::surface_points;
 use ddgi::probe_volume::ProbeVolume;
-use ddgi::reference::encode::Encoding;
+use ddgi::encoding::Encoding;
 use ddgi::reference::irradiance::Maps;
 use ddgi::reference::trace as twin;
 use ddgi::scene::builtin::{self, DYNAMIC_DARK};

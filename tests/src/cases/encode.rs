@@ -3,7 +3,7 @@
 use super::{as_f32, f32_bytes, Gpu, Io, Lcg};
 use crate::compare::{check_finite, compare_f32, compare_words, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
-use ddgi::reference::encode::Encoding;
+use ddgi::encoding::Encoding;
 
 cases! {
     encode_f32: kernel(crate::kernels::encode::f32_roundtrip) => |gpu| roundtrip(gpu, Encoding::F32);

@@ -1,14 +1,14 @@
-//! Conformance of kernels/gather.wgsl and lib/irradiance.wgsl against
-//! src/reference/irradiance.rs, on synthetic maps built to reach every
-//! branch of the weights.
+//! Conformance of kernels/gather.wgsl and lib/irradiance.wgsl against their
+//! twins (src/reference/gather.rs, irradiance.rs), on synthetic maps built
+//! to reach every branch of the weights.
 
 use super::trace::empty_maps;
 use super::{as_f32, f32_bytes, u32_bytes, Gpu, Io, Lcg};
 use crate::compare::{check_finite, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
-use ddgi::reference::encode::Encoding;
+use ddgi::encoding::Encoding;
 use ddgi::reference::irradiance::{self as twin, Maps};
-use ddgi::reference::probes::PROBE_INACTIVE;
+use ddgi::volume::PROBE_INACTIVE;
 use ddgi::volume::{distance_words, ray_rotation, Bias, ProbeGrid, VolumeParams, VolumeSettings};
 
 cases! {

@@ -6,7 +6,8 @@ use super::{f32_bytes, Gpu, Io, Lcg};
 use crate::compare::{compare_f32, rule, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::probe_volume::ProbeVolume;
-use ddgi::reference::probes::{self as twin, PROBE_INACTIVE};
+use ddgi::reference::probes as twin;
+use ddgi::volume::PROBE_INACTIVE;
 use ddgi::scene::builtin;
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 

@@ -3,7 +3,8 @@
 use super::{as_f32, Gpu, Io, Lcg};
 use crate::compare::{check_finite, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
-use ddgi::reference::sfib::{self, Mat3};
+use ddgi::math::Mat3;
+use ddgi::reference::sfib;
 use ddgi::volume::rotation_from_quaternion;
 
 cases! {

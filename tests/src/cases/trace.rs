@@ -5,7 +5,7 @@ use super::{Gpu, Io};
 use crate::compare::{code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
-use ddgi::reference::encode::Encoding;
+use ddgi::encoding::Encoding;
 use ddgi::reference::irradiance::Maps;
 use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};

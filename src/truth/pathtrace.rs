@@ -15,14 +15,13 @@
 //! of [`crate::bvh`] through [`super::bvh::trace`], which its own tests
 //! check against brute force.
 
-use super::bvh::{self as rbvh, NO_HIT};
-use super::shade::{offset_ray_origin, spot_cone};
 use crate::bvh::SceneBvh;
+use crate::math::V3;
+use crate::reference::bvh::{self as rbvh, NO_HIT};
+use crate::reference::shade::{offset_ray_origin, spot_cone};
 use crate::scene::{Light, Scene};
 use rayon::prelude::*;
 use std::f64::consts::PI;
-
-type V3 = [f32; 3];
 
 /// How much work the ground truth does per point.
 #[derive(Clone, Copy, Debug, PartialEq)]
