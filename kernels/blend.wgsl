@@ -23,8 +23,7 @@ const MAX_THREADS: u32 = 256u;
 // Per probe: relocation offset (xyz) and state (w), as in lib/irradiance.wgsl.
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
 
-const PROBE_INACTIVE: f32 = 1.0;
-const PROBE_REACTIVATED: f32 = 2.0;
+// #include "lib/probe_state.wgsl"
 
 var<workgroup> cached_direction: array<vec4f, MAX_THREADS>;
 var<workgroup> cached_radiance: array<vec4f, MAX_THREADS>;

@@ -14,8 +14,7 @@ override WORKGROUP_SIZE: u32 = 64u;
 @group(0) @binding(17) var<storage, read_write> probe_data: array<vec4f>;
 
 const PROBE_ACTIVE: f32 = 0.0;
-const PROBE_INACTIVE: f32 = 1.0;
-const PROBE_REACTIVATED: f32 = 2.0;
+// #include "lib/probe_state.wgsl"
 
 // What a probe's fixed rays saw.
 struct FixedRays {

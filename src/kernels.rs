@@ -129,7 +129,7 @@ macro_rules! kernel_table {
 
 kernel_table! {
     root "../kernels/"; dir "";
-    lib [float, octahedral, sfib, encode, bvh, shade, volume => "src/volume.rs", irradiance];
+    lib [float, octahedral, sfib, encode, bvh, shade, volume => "src/volume.rs", probe_state => "src/volume.rs", irradiance];
     kernels [
         trace [main],
         blend [blend_irradiance, blend_distance],

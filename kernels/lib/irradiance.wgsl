@@ -16,8 +16,7 @@
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
 
 const PROBE_ACTIVE: f32 = 0.0;
-const PROBE_INACTIVE: f32 = 1.0;
-const PROBE_REACTIVATED: f32 = 2.0;
+// #include "lib/probe_state.wgsl"
 
 fn ddgi_probe_active(probe: u32) -> bool {
     return probe_data[probe].w != PROBE_INACTIVE;

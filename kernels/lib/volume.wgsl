@@ -1,6 +1,6 @@
 // The probe volume: its parameters (one uniform shared by trace, blend,
-// gather and the sampling function) and the atlas layout. Host side:
-// src/volume.rs; twin: src/reference/volume.rs.
+// gather and the sampling function) and the atlas layout. Host side and twin in one: src/volume.rs (VolumeParams's methods
+// mirror these functions; the host needs them to lay out the atlases).
 //
 // Atlas layout, as the texture atlases of the literature: each probe owns a
 // tile of (res + 2)^2 texels, its res^2 octahedral interior framed by a
