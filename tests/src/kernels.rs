@@ -17,7 +17,8 @@ mod conform {
     }
 }
 
-pub use conform::{bvh, encode, octahedral, sfib, ROWS};
+// Each row's module and ROWS; the `ALL` below shadows the rows' own.
+pub use conform::*;
 
 /// Every kernel `kernels/out/` holds: this crate's rows, then the library's.
 pub const ALL: &[KernelId] = &chain::<{ conform::ALL.len() + ddgi::kernels::ALL.len() }>();
