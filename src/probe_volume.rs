@@ -3,8 +3,8 @@
 
 use crate::backend::{groups_2d, Backend, BackendError, BufferKind, Pass};
 use crate::bvh::SceneBvh;
+use crate::encoding::Encoding;
 use crate::kernels;
-use crate::reference::encode::Encoding;
 use crate::scene::{Scene, SceneError, MAX_COORDINATE};
 use crate::shade::ShadeBuffers;
 use crate::toolchain::{compile, CompiledKernel, KernelError};
@@ -342,22 +342,22 @@ impl<B: Backend> ProbeVolume<B> {
             settings,
             params,
             updates: 0,
-            trace: Kernel::new(backend, kernels::TRACE, &[], prepare)?,
+            trace: Kernel::new(backend, kernels::trace::main, &[], prepare)?,
             blend_irradiance: Kernel::new(
                 backend,
-                kernels::BLEND_IRRADIANCE,
+                kernels::blend::blend_irradiance,
                 &tile(settings.irradiance_res),
                 prepare,
             )?,
             blend_distance: Kernel::new(
                 backend,
-                kernels::BLEND_DISTANCE,
+                kernels::blend::blend_distance,
                 &tile(settings.distance_res),
                 prepare,
             )?,
-            relocate: optional(settings.relocation, kernels::RELOCATE)?,
-            classify: optional(settings.classification, kernels::CLASSIFY)?,
-            gather: Kernel::new(backend, kernels::GATHER, &[], prepare)?,
+            relocate: optional(settings.relocation, kernels::probes::relocate)?,
+            classify: optional(settings.classification, kernels::probes::classify)?,
+            gather: Kernel::new(backend, kernels::gather::main, &[], prepare)?,
             camera: None,
             params_buffer: upload(
                 backend,

@@ -1,10 +1,11 @@
 //! The checked-in translations under kernels/out/, like naga's snapshot
 //! tests: which files a kernel translates to, and how a folder differs from
 //! them. `cargo xtask translate` writes them (and `--check` compares);
-//! a unit test below checks the folder under plain `cargo test`.
+//! the conformance crate's `kernels_out_is_fresh` checks the folder under
+//! plain `cargo test` (it alone sees every kernel, the test-only ones too).
 
 use super::{compile, spvasm, CompiledKernel, KernelError};
-use crate::kernels;
+use crate::kernels::KernelId;
 use std::collections::BTreeMap;
 use std::path::Path;
 
@@ -40,11 +41,13 @@ pub fn snapshot_files(kernel: &CompiledKernel) -> Vec<SnapshotFile> {
     ]
 }
 
-/// Every kernel of [`kernels::ALL`] compiled with no overrides, and the
-/// snapshot files of all of them.
-pub fn all_snapshot_files() -> Result<Vec<(CompiledKernel, Vec<SnapshotFile>)>, KernelError> {
-    kernels::ALL
-        .iter()
+/// Every kernel of `ids` compiled with no overrides, and the snapshot
+/// files of all of them (the whole folder: `ddgi_conformance::kernels::ALL`,
+/// the library's [`crate::kernels::ALL`] and the test-only kernels).
+pub fn all_snapshot_files(
+    ids: &[KernelId],
+) -> Result<Vec<(CompiledKernel, Vec<SnapshotFile>)>, KernelError> {
+    ids.iter()
         .map(|id| {
             let kernel = compile(*id, &[])?;
             let files = snapshot_files(&kernel);
@@ -144,20 +147,11 @@ fn files_under(dir: &Path, prefix: &str, found: &mut Vec<String>) {
 mod tests {
     use super::*;
 
-    /// kernels/out/ holds exactly what the toolchain writes today.
-    #[test]
-    fn kernels_out_is_fresh() {
-        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join(SNAPSHOT_DIR);
-        let all = all_snapshot_files().unwrap_or_else(|e| panic!("{e}"));
-        let expected: Vec<_> = all.into_iter().flat_map(|(_, files)| files).collect();
-        let stale = compare(&dir, &expected);
-        assert!(stale.is_empty(), "{}", stale_report(&stale));
-    }
-
     /// Every instruction naga writes for our kernels is decoded in full.
     #[test]
     fn every_kernel_disassembles_without_raw_words() {
-        for (kernel, _) in all_snapshot_files().unwrap_or_else(|e| panic!("{e}")) {
+        for (kernel, _) in all_snapshot_files(crate::kernels::ALL).unwrap_or_else(|e| panic!("{e}"))
+        {
             let text = spvasm::disassemble(&kernel.spirv);
             let raw: Vec<&str> = text
                 .lines()

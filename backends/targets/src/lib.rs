@@ -3,7 +3,7 @@
 //!
 //! [`Target`] names one way of running kernels (an API, a translation
 //! path); [`Target::open`] opens it and returns an [`AnyBackend`], which
-//! implements [`Backend`] by delegating to the backend inside, so callers
+//! implements [`ddgi::backend::Backend`] by delegating to the backend inside, so callers
 //! write
 //!
 //! ```no_run

@@ -6,9 +6,14 @@ use super::{as_f32, u32_bytes, Gpu, Io, Lcg};
 use crate::compare::{check_finite, code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{groups_2d, Backend, BufferKind};
 use ddgi::reference::blend as twin;
-use ddgi::reference::encode::Encoding;
-use ddgi::reference::probes::{PROBE_INACTIVE, PROBE_REACTIVATED};
+use ddgi::encoding::Encoding;
+use ddgi::volume::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
+
+cases! {
+    blend_irradiance: kernel(ddgi::kernels::blend::blend_irradiance) => |gpu| blend(gpu, false);
+    blend_distance: kernel(ddgi::kernels::blend::blend_distance) => |gpu| blend(gpu, true);
+}
 
 /// Each texel sums ~100 weighted rays in the same order on both sides, but
 /// the GPU may fuse each product-add (1 ULP apiece, mostly cancelling),

@@ -9,13 +9,18 @@ use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::metrics::surface_points;
 use ddgi::probe_volume::ProbeVolume;
-use ddgi::reference::encode::Encoding;
+use ddgi::encoding::Encoding;
 use ddgi::reference::irradiance::Maps;
 use ddgi::reference::trace as twin;
 use ddgi::scene::builtin::{self, DYNAMIC_DARK};
 use ddgi::scene::{Light, Scene};
 use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ProbeGrid, VolumeSettings};
+
+cases! {
+    dynamic_moving_instance: volume("ProbeVolume::update") => |backend| moving_instance(backend);
+    dynamic_light_off: volume("ProbeVolume::update + gather") => |backend| light_off(backend);
+}
 
 /// Updates after the switch within which every point must read below 1%
 /// of its lit irradiance, at hysteresis LIGHT_OFF_HYSTERESIS. Each dark

@@ -6,9 +6,17 @@ use super::{f32_bytes, Gpu, Io, Lcg};
 use crate::compare::{compare_f32, rule, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::probe_volume::ProbeVolume;
-use ddgi::reference::probes::{self as twin, PROBE_INACTIVE};
+use ddgi::reference::probes as twin;
+use ddgi::volume::PROBE_INACTIVE;
 use ddgi::scene::builtin;
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
+
+cases! {
+    probes_relocate: kernel(ddgi::kernels::probes::relocate) => |gpu| kernel(gpu, false);
+    probes_classify: kernel(ddgi::kernels::probes::classify) => |gpu| kernel(gpu, true);
+    probes_leave_wall: volume("ProbeVolume::update") => |backend| leaves_wall(backend);
+    probes_inactive_in_wall: volume("ProbeVolume::update") => |backend| inactive_in_wall(backend);
+}
 
 const FIXED: u32 = 16;
 const RAYS: u32 = 40;

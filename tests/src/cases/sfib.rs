@@ -3,8 +3,13 @@
 use super::{as_f32, Gpu, Io, Lcg};
 use crate::compare::{check_finite, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
-use ddgi::reference::sfib::{self, Mat3};
+use ddgi::math::Mat3;
+use ddgi::reference::sfib;
 use ddgi::volume::rotation_from_quaternion;
+
+cases! {
+    sfib_probe_rays: kernel(crate::kernels::sfib::probe_rays) => |gpu| probe_rays(gpu);
+}
 
 /// phi comes from integer arithmetic (exact everywhere) and sin/cos from a
 /// polynomial of adds and multiplies (each correctly rounded, but the

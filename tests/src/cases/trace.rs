@@ -5,7 +5,7 @@ use super::{Gpu, Io};
 use crate::compare::{code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
-use ddgi::reference::encode::Encoding;
+use ddgi::encoding::Encoding;
 use ddgi::reference::irradiance::Maps;
 use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};
@@ -13,6 +13,10 @@ use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{
     distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
 };
+
+cases! {
+    trace_probe_rays: kernel(ddgi::kernels::trace::main) => |gpu| probe_rays(gpu);
+}
 
 /// Shading adds, per light, a sqrt, a division, a dot product and a few
 /// products (each 1 to 2.5 ULP, some fused into fma), then albedo / pi:

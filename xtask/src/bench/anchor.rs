@@ -57,7 +57,7 @@ fn closest_hit<B: Backend>(
     bvh: &SceneBvh,
     rays: &[Ray],
 ) -> anyhow::Result<ClosestHits> {
-    let compiled = ddgi::compile(ddgi::kernels::BVH_CLOSEST_HIT, &[])?;
+    let compiled = ddgi::compile(ddgi_conformance::kernels::bvh::closest_hit, &[])?;
     let kernel = backend.create_kernel(&compiled)?;
     let mut words: Vec<f32> = Vec::with_capacity(8 * rays.len());
     for (o, d) in rays {

@@ -4,13 +4,13 @@
 
 use anyhow::Context as _;
 use ddgi::backend::Backend;
-use ddgi_conformance::{CaseId, CaseReport};
+use ddgi_conformance::{cases, CaseReport};
 use ddgi_targets::Target;
 use serde::Serialize;
 
-/// Every case on `backend`, in [`CaseId::ALL`]'s order.
+/// Every case on `backend`, in [`cases::all`]'s order.
 fn all_cases<B: Backend>(backend: &B) -> Vec<Result<CaseReport, String>> {
-    CaseId::ALL.iter().map(|case| case.run(backend)).collect()
+    cases::all().iter().map(|case| case.run(backend)).collect()
 }
 
 #[derive(Serialize)]
@@ -64,7 +64,7 @@ pub fn run() -> anyhow::Result<()> {
         }
     }
     let mut rows = Vec::new();
-    for (index, case) in CaseId::ALL.iter().enumerate() {
+    for (index, case) in cases::all().iter().enumerate() {
         let first_bits = results
             .iter()
             .filter(|(t, _)| *t == Target::AshVulkanSpirv)
@@ -82,7 +82,7 @@ pub fn run() -> anyhow::Result<()> {
                         mismatched + report.output_bits.len().abs_diff(first.len())
                     });
                     Row {
-                        case: case.name(),
+                        case: case.name,
                         kernel: report.kernel.clone(),
                         backend: target.name(),
                         device: report.device.clone(),
@@ -96,8 +96,8 @@ pub fn run() -> anyhow::Result<()> {
                     }
                 }
                 Err(e) => Row {
-                    case: case.name(),
-                    kernel: case.kernel().to_string(),
+                    case: case.name,
+                    kernel: case.subject.to_string(),
                     backend: target.name(),
                     device: String::new(),
                     max_abs: f64::NAN,

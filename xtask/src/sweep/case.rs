@@ -3,8 +3,8 @@
 
 use anyhow::Context as _;
 use ddgi::metrics::{free_points, surface_points};
-use ddgi::reference::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::scene::{builtin, Scene};
+use ddgi::truth::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::volume::ProbeGrid;
 
 pub type Point = ([f32; 3], [f32; 3]);

@@ -162,6 +162,8 @@ pub fn run() -> anyhow::Result<()> {
         "ddgi-wgpu",
         "-p",
         "ddgi-ash",
+        "-p",
+        "ddgi-targets",
     ])?;
     std::env::remove_var("RUSTDOCFLAGS");
     let mut totals = cargo_test(&["--workspace"], &[])?;

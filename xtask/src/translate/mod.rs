@@ -45,7 +45,8 @@ fn tool(program: &str, args: &[&str]) -> Status {
 
 pub fn run(check: bool) -> Result<(), String> {
     let dir = out_dir();
-    let all = snapshot::all_snapshot_files().map_err(|e| e.to_string())?;
+    let all =
+        snapshot::all_snapshot_files(ddgi_conformance::kernels::ALL).map_err(|e| e.to_string())?;
     let expected: Vec<_> = all.iter().flat_map(|(_, files)| files.clone()).collect();
     // One comparison for `--check`, the write and the unit test
     // (ddgi::toolchain::snapshot's kernels_out_is_fresh).

@@ -15,18 +15,17 @@
 //!
 //! Surfaces reflect on both sides (the normal is turned toward the arriving
 //! path); they emit only from their front. Rays are traced with the f32 BVH
-//! of [`crate::bvh`] through [`super::bvh::trace`], which its own tests
+//! of [`crate::bvh`] through [`crate::reference::bvh::trace`], which its own tests
 //! check against brute force.
 
-use super::bvh::{self as rbvh, NO_HIT};
-use super::shade::{offset_ray_origin, spot_cone};
 use crate::bvh::SceneBvh;
+use crate::math::V3;
+use crate::reference::bvh::{self as rbvh, NO_HIT};
+use crate::reference::shade::{offset_ray_origin, spot_cone};
 use crate::scene::emitters::Emitters;
 use crate::scene::{Light, Scene};
 use rayon::prelude::*;
 use std::f64::consts::PI;
-
-type V3 = [f32; 3];
 
 /// How much work the ground truth does per point.
 #[derive(Clone, Copy, Debug, PartialEq)]
