@@ -2,7 +2,7 @@
 //! every buffer and kernel shares and outlives them through an `Arc`.
 
 use crate::conversions::{api, poisoned};
-use crate::validation::{gpu_assisted, on_message, VALIDATION_LAYER};
+use crate::validation::{self, gpu_assisted, on_message, VALIDATION_LAYER};
 use ash::vk;
 use ddgi::backend::BackendError;
 use gpu_allocator::vulkan::{Allocator, AllocatorCreateDesc};
@@ -62,6 +62,11 @@ fn has_extension(instance: &ash::Instance, physical: vk::PhysicalDevice, name: &
 }
 
 impl Context {
+    /// Drain validation messages: any at all is an error.
+    pub fn check_validation(&self) -> Result<(), BackendError> {
+        validation::drain(&self.messages)
+    }
+
     pub fn new(validation: bool, device_filter: &str) -> Result<Self, BackendError> {
         // SAFETY: loading the system Vulkan loader; its absence is an error.
         let entry = unsafe { ash::Entry::load() }.map_err(|e| {

@@ -2,7 +2,6 @@
 //! messenger callback that collects what it says, and the check that turns
 //! any message into [`BackendError::Validation`].
 
-use crate::context::Context;
 use crate::conversions::poisoned;
 use ash::vk;
 use ddgi::backend::BackendError;
@@ -45,14 +44,12 @@ pub(crate) unsafe extern "system" fn on_message(
     vk::FALSE
 }
 
-impl Context {
-    /// Drain validation messages: any at all is an error.
-    pub fn check_validation(&self) -> Result<(), BackendError> {
-        let mut messages = self.messages.lock().map_err(poisoned)?;
-        if messages.is_empty() {
-            Ok(())
-        } else {
-            Err(BackendError::Validation(std::mem::take(&mut *messages)))
-        }
+/// Drain the validation messages: any at all is an error.
+pub(crate) fn drain(messages: &Mutex<Vec<String>>) -> Result<(), BackendError> {
+    let mut messages = messages.lock().map_err(poisoned)?;
+    if messages.is_empty() {
+        Ok(())
+    } else {
+        Err(BackendError::Validation(std::mem::take(&mut *messages)))
     }
 }
