@@ -205,3 +205,128 @@ pub(super) fn check_document(
     check_lights(doc)?;
     check_materials(doc)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::super::tests::document;
+    use super::super::*;
+
+    /// The spec checks gltf leaves open: each a named error, or a warning
+    /// where the importer is lenient.
+    #[test]
+    fn spec_violations_are_named_errors() {
+        let mesh = r#""meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}]"#;
+        let with_nodes = |nodes: &str| {
+            document(
+                &[0, 1, 2],
+                3,
+                &format!(r#"{mesh}, "nodes": [{nodes}], "scenes": [{{"nodes": [0]}}]"#),
+            )
+        };
+        let import = |json: &str| from_slice(json.as_bytes(), None);
+        let version =
+            with_nodes(r#"{"mesh": 0}"#).replace(r#""version": "2.0""#, r#""version": "3.0""#);
+        assert!(matches!(
+            import(&version),
+            Err(GltfError::Version {
+                field: "asset.version",
+                ..
+            })
+        ));
+        let min = with_nodes(r#"{"mesh": 0}"#).replace(
+            r#""version": "2.0""#,
+            r#""version": "2.0", "minVersion": "3.0""#,
+        );
+        assert!(matches!(
+            import(&min),
+            Err(GltfError::Version {
+                field: "asset.minVersion",
+                ..
+            })
+        ));
+        let spec_rule = |json: &str, words: &str| match import(json) {
+            Err(e @ GltfError::Spec { .. }) => {
+                assert!(e.to_string().contains(words), "{e}");
+            }
+            other => panic!("{words}: {other:?}"),
+        };
+        spec_rule(
+            &with_nodes(r#"{"mesh": 0, "matrix": [1,0,0,1, 0,1,0,0, 0,0,1,0, 0,0,0,1]}"#),
+            "not affine",
+        );
+        spec_rule(
+            &with_nodes(r#"{"mesh": 0, "rotation": [0, 0, 0, 0]}"#),
+            "unit quaternion",
+        );
+        // Off unit length: normalised, with a warning.
+        let long = import(&with_nodes(r#"{"mesh": 0, "rotation": [0, 0, 0, 2]}"#)).unwrap();
+        assert!(
+            long.warnings.iter().any(|w| w.contains("normalised")),
+            "{:?}",
+            long.warnings
+        );
+        assert_eq!(long.scene.instances[0].transform, crate::scene::IDENTITY);
+        let spot = |inner: f32, outer: f32| {
+            with_nodes(r#"{"mesh": 0, "extensions": {"KHR_lights_punctual": {"light": 0}}}"#).replacen(
+                r#""asset""#,
+                &format!(
+                    r#""extensionsUsed": ["KHR_lights_punctual"],
+                    "extensions": {{"KHR_lights_punctual": {{"lights": [{{"type": "spot", "intensity": 1,
+                        "spot": {{"innerConeAngle": {inner}, "outerConeAngle": {outer}}}}}]}}}},
+                    "asset""#
+                ),
+                1,
+            )
+        };
+        assert!(import(&spot(0.1, 1.5)).is_ok());
+        spec_rule(&spot(0.1, 2.0), "0 <= inner < outer <= pi/2");
+        spec_rule(&spot(0.5, 0.5), "0 <= inner < outer <= pi/2");
+        let material = |factors: &str| {
+            document(
+                &[0, 1, 2],
+                3,
+                &format!(
+                    r#""materials": [{factors}], "meshes": [{{"primitives": [{{"attributes":
+                    {{"POSITION": 0}}, "indices": 1, "material": 0}}]}}],
+                    "nodes": [{{"mesh": 0}}], "scenes": [{{"nodes": [0]}}]"#
+                ),
+            )
+        };
+        spec_rule(
+            &material(r#"{"pbrMetallicRoughness": {"baseColorFactor": [1.5, 0.5, 0.5, 1]}}"#),
+            "baseColorFactor",
+        );
+        spec_rule(
+            &material(r#"{"emissiveFactor": [2, 0, 0]}"#),
+            "emissiveFactor",
+        );
+        // An F32 accessor starting 2 bytes into its view.
+        let misaligned = with_nodes(r#"{"mesh": 0}"#).replacen(
+            r#""componentType": 5126, "count": 4"#,
+            r#""byteOffset": 2, "componentType": 5126, "count": 3"#,
+            1,
+        );
+        match import(&misaligned) {
+            Err(GltfError::BadAccessor {
+                accessor: 0,
+                reason,
+            }) => {
+                assert!(
+                    reason.contains("multiples of its 4-byte component"),
+                    "{reason}"
+                )
+            }
+            other => panic!("misaligned: {other:?}"),
+        }
+        // No scene, and every node a child: a cycle with no root says so.
+        let rootless = document(
+            &[0, 1, 2],
+            3,
+            &format!(r#"{mesh}, "nodes": [{{"mesh": 0, "children": [1]}}, {{"children": [0]}}]"#),
+        );
+        assert!(matches!(
+            import(&rootless),
+            Err(GltfError::NodeCycle { .. })
+        ));
+    }
+}
