@@ -1,5 +1,10 @@
 //! Twin of kernels/lib/bvh.wgsl: the same traversal order, slab test and
 //! watertight triangle test over the same buffers.
+//!
+//! [`trace_counted`] walks the same code with a [`Counter`] that tallies
+//! the work of one ray (node visits, triangle tests, stack depth, bytes
+//! fetched in the GPU layout of [`crate::bvh`]); [`trace`] passes the no-op
+//! [`NoCount`], which the compiler removes.
 
 use super::math::{cross, dot, sub, V3};
 use crate::bvh::{BvhInstance, SceneBvh};
@@ -125,8 +130,105 @@ fn push_order(left: u32, t_left: f32, t_right: f32) -> ([u32; 2], usize) {
     }
 }
 
+/// What the traversal tells a counter. Every method defaults to nothing.
+pub trait Counter {
+    /// A node popped from a stack and slab-tested (one 32-byte load).
+    fn visit(&mut self) {}
+    /// The two children of an interior node loaded (2 x 32 bytes).
+    fn children(&mut self) {}
+    /// An instance entered from a top-level leaf (one 64-byte load).
+    fn instance(&mut self) {}
+    /// A ray-triangle test (one 48-byte load).
+    fn triangle(&mut self) {}
+    /// Entries live on the top- and bottom-level stacks together.
+    fn depth(&mut self, _entries: usize) {}
+}
+
+/// The counter of the plain [`trace`]: counts nothing.
+pub struct NoCount;
+
+impl Counter for NoCount {}
+
+/// The work of one ray, as [`trace_counted`] counts it.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RayCounts {
+    /// Nodes popped and slab-tested, both levels.
+    pub node_visits: u32,
+    /// Interior nodes whose two children were loaded and slab-tested.
+    pub interior: u32,
+    pub instances: u32,
+    pub triangle_tests: u32,
+    /// Most entries live on the two stacks at once.
+    pub max_stack: u32,
+}
+
+/// `BvhNode`, `BvhTriangle`, `BvhInstance` in bvh.wgsl's layout.
+pub const NODE_BYTES: u64 = std::mem::size_of::<crate::bvh::BvhNode>() as u64;
+pub const TRIANGLE_BYTES: u64 = std::mem::size_of::<crate::bvh::BvhTriangle>() as u64;
+pub const INSTANCE_BYTES: u64 = std::mem::size_of::<BvhInstance>() as u64;
+
+impl RayCounts {
+    /// Nodes fetched: each visit, and both children of each interior node.
+    pub fn node_loads(&self) -> u32 {
+        self.node_visits + 2 * self.interior
+    }
+
+    /// Bytes the GPU kernel loads from the BVH buffers for this ray (the
+    /// hit's normal re-reads a triangle and an instance: not counted).
+    pub fn bytes(&self) -> u64 {
+        NODE_BYTES * u64::from(self.node_loads())
+            + TRIANGLE_BYTES * u64::from(self.triangle_tests)
+            + INSTANCE_BYTES * u64::from(self.instances)
+    }
+}
+
+impl Counter for RayCounts {
+    fn visit(&mut self) {
+        self.node_visits += 1;
+    }
+    fn children(&mut self) {
+        self.interior += 1;
+    }
+    fn instance(&mut self) {
+        self.instances += 1;
+    }
+    fn triangle(&mut self) {
+        self.triangle_tests += 1;
+    }
+    fn depth(&mut self, entries: usize) {
+        self.max_stack = self.max_stack.max(entries as u32);
+    }
+}
+
 /// Closest hit (or, with `any_hit`, the first found) for 0 < t < t_max.
+#[inline]
 pub fn trace(bvh: &SceneBvh, origin: V3, direction: V3, t_max: f32, any_hit: bool) -> Hit {
+    trace_with(bvh, origin, direction, t_max, any_hit, &mut NoCount)
+}
+
+/// [`trace`], and the work it did.
+pub fn trace_counted(
+    bvh: &SceneBvh,
+    origin: V3,
+    direction: V3,
+    t_max: f32,
+    any_hit: bool,
+) -> (Hit, RayCounts) {
+    let mut counts = RayCounts::default();
+    let hit = trace_with(bvh, origin, direction, t_max, any_hit, &mut counts);
+    (hit, counts)
+}
+
+/// The traversal, telling `counter` what it does.
+#[inline]
+pub fn trace_with<C: Counter>(
+    bvh: &SceneBvh,
+    origin: V3,
+    direction: V3,
+    t_max: f32,
+    any_hit: bool,
+    counter: &mut C,
+) -> Hit {
     let mut hit = Hit {
         t: t_max,
         triangle: NO_HIT,
@@ -143,13 +245,16 @@ pub fn trace(bvh: &SceneBvh, origin: V3, direction: V3, t_max: f32, any_hit: boo
     let mut top_stack = [0u32; STACK];
     top_stack[0] = bvh.params.tlas_root;
     let mut top = 1;
+    counter.depth(top);
     while top > 0 {
         top -= 1;
         let node = nodes[top_stack[top] as usize];
+        counter.visit();
         if slab(node.lo, node.hi, origin, world_inv, hit.t) < 0.0 {
             continue;
         }
         if node.count == 0 {
+            counter.children();
             let (l, r) = (
                 nodes[node.left_or_first as usize],
                 nodes[node.left_or_first as usize + 1],
@@ -163,11 +268,13 @@ pub fn trace(bvh: &SceneBvh, origin: V3, direction: V3, t_max: f32, any_hit: boo
                     top += 1;
                 }
             }
+            counter.depth(top);
             continue;
         }
         for k in 0..node.count {
             let instance_index = node.left_or_first + k;
             let instance: &BvhInstance = &bvh.instances[instance_index as usize];
+            counter.instance();
             let o = transform(&instance.world_to_object, origin, 1.0);
             let d = transform(&instance.world_to_object, direction, 0.0);
             let inv = safe_direction(d).map(|c| 1.0 / c);
@@ -175,13 +282,16 @@ pub fn trace(bvh: &SceneBvh, origin: V3, direction: V3, t_max: f32, any_hit: boo
             let mut stack = [0u32; STACK];
             stack[0] = instance.blas_root;
             let mut size = 1;
+            counter.depth(top + size);
             while size > 0 {
                 size -= 1;
                 let n = nodes[stack[size] as usize];
+                counter.visit();
                 if slab(n.lo, n.hi, o, inv, hit.t) < 0.0 {
                     continue;
                 }
                 if n.count == 0 {
+                    counter.children();
                     let (l, r) = (
                         nodes[n.left_or_first as usize],
                         nodes[n.left_or_first as usize + 1],
@@ -195,11 +305,13 @@ pub fn trace(bvh: &SceneBvh, origin: V3, direction: V3, t_max: f32, any_hit: boo
                             size += 1;
                         }
                     }
+                    counter.depth(top + size);
                     continue;
                 }
                 for j in 0..n.count {
                     let index = n.left_or_first + j;
                     let tri = &bvh.triangles[index as usize];
+                    counter.triangle();
                     let r = triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
                     if r[0] > 0.0 {
                         let normal = cross(sub(tri.v1, tri.v0), sub(tri.v2, tri.v0));
@@ -309,6 +421,88 @@ mod tests {
             }
         }
         assert_eq!(misses, 0);
+    }
+
+    /// One triangle in the plane x = 0 (facing -x), instanced at each x.
+    fn triangle_scene(xs: &[f32]) -> Scene {
+        let mut scene = cube_scene(0.5, &[]);
+        scene.meshes[0] = Mesh::default();
+        scene.meshes[0].add_polygon(&[[0.0, -1.0, -1.0], [0.0, -1.0, 2.0], [0.0, 2.0, -1.0]], 0);
+        let at: Vec<[f32; 3]> = xs.iter().map(|&x| [x, 0.0, 0.0]).collect();
+        scene.instances = cube_scene(0.5, &at).instances;
+        scene
+    }
+
+    #[test]
+    fn counts_on_one_triangle_are_the_hand_derived_ones() {
+        let bvh = SceneBvh::build(&triangle_scene(&[3.0]));
+        // Top-level leaf (visit, 32 B; popped, so the stack is empty), its
+        // instance (64 B), bottom-level leaf (one entry: visit, 32 B), one
+        // triangle test (48 B).
+        let (hit, c) = trace_counted(&bvh, [0.0; 3], [1.0, 0.0, 0.0], 100.0, false);
+        assert!((hit.t - 3.0).abs() < 1e-6, "{hit:?}");
+        let want = RayCounts {
+            node_visits: 2,
+            interior: 0,
+            instances: 1,
+            triangle_tests: 1,
+            max_stack: 1,
+        };
+        assert_eq!(c, want);
+        assert_eq!(c.bytes(), 32 + 64 + 32 + 48);
+        // Pointing away: the top-level leaf's slab test fails, nothing else.
+        let (miss, c) = trace_counted(&bvh, [0.0; 3], [-1.0, 0.0, 0.0], 100.0, false);
+        assert_eq!(miss.triangle, NO_HIT);
+        let want = RayCounts {
+            node_visits: 1,
+            max_stack: 1,
+            ..RayCounts::default()
+        };
+        assert_eq!((c, c.bytes()), (want, 32));
+    }
+
+    #[test]
+    fn counts_on_two_triangles_cull_the_far_one_after_the_hit() {
+        let bvh = SceneBvh::build(&triangle_scene(&[3.0, 6.0]));
+        // SAH keeps two instances in one top-level leaf, near one first.
+        let root = bvh.nodes[bvh.params.tlas_root as usize];
+        assert_eq!(root.count, 2);
+        assert_eq!(bvh.instances[root.left_or_first as usize].source, 0);
+        // The leaf (visit), the near instance (its bottom-level leaf: visit;
+        // triangle hit at t = 3), the far instance (its leaf: visit, culled
+        // by t = 3). One stack entry at a time.
+        let (hit, c) = trace_counted(&bvh, [0.0; 3], [1.0, 0.0, 0.0], 100.0, false);
+        assert!((hit.t - 3.0).abs() < 1e-6, "{hit:?}");
+        let want = RayCounts {
+            node_visits: 3,
+            interior: 0,
+            instances: 2,
+            triangle_tests: 1,
+            max_stack: 1,
+        };
+        assert_eq!(c, want);
+        assert_eq!(c.bytes(), 3 * 32 + 2 * 64 + 48);
+    }
+
+    #[test]
+    fn counted_trace_returns_the_plain_traces_hits() {
+        let scene = cube_scene(0.5, &[[3.0, 0.0, 0.0], [0.0, 2.0, 1.0], [-2.0, -1.0, 3.0]]);
+        let bvh = SceneBvh::build(&scene);
+        let mut state = 12345u32;
+        let mut next = || {
+            state = state.wrapping_mul(1664525).wrapping_add(1013904223);
+            (state >> 8) as f32 / (1u32 << 24) as f32 * 2.0 - 1.0
+        };
+        for _ in 0..2000 {
+            let o = [next() * 4.0, next() * 4.0, next() * 4.0];
+            let d = [next(), next(), next()];
+            for any in [false, true] {
+                let plain = trace(&bvh, o, d, 50.0, any);
+                let (counted, c) = trace_counted(&bvh, o, d, 50.0, any);
+                assert_eq!(plain, counted);
+                assert!(c.node_visits >= 1 && c.max_stack >= 1);
+            }
+        }
     }
 
     #[test]
