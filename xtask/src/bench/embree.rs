@@ -1,5 +1,5 @@
 //! Embree 3 as a CPU anchor for trace throughput, loaded at run time from
-//! Debian's libembree3 (apt-get install libembree-dev): nothing to build,
+//! Debian's libembree3-3 (apt-get install libembree3-3): nothing to build,
 //! and nothing in the library's dependencies. Only what the anchor needs:
 //! one flattened triangle mesh and rtcIntersect1.
 
@@ -14,6 +14,41 @@ const BUFFER_VERTEX: c_uint = 1;
 const FORMAT_UINT3: c_uint = 0x5003;
 const FORMAT_FLOAT3: c_uint = 0x9003;
 const INVALID_ID: u32 = u32::MAX;
+
+/// The library Embree is loaded from, and the Debian package with it.
+const LIBRARY: &str = "libembree3.so.3";
+const PACKAGE: &str = "libembree3-3";
+
+/// Install Embree with apt-get when it is missing and we are root, as
+/// `cargo xtask test` installs Mesa; otherwise (or when that fails) the
+/// one line that would, as the error.
+pub fn ensure_installed() -> Result<(), String> {
+    use crate::test::{is_root, library, on_path};
+    if library(LIBRARY) {
+        return Ok(());
+    }
+    let line = format!("{LIBRARY} missing: run `sudo apt-get install -y {PACKAGE}`");
+    if !is_root() || !on_path("apt-get") {
+        return Err(line);
+    }
+    println!("tools: installing {PACKAGE} with apt-get");
+    let ok = |c: &mut std::process::Command| c.status().map(|s| s.success()).unwrap_or(false);
+    let env = [("DEBIAN_FRONTEND", "noninteractive")];
+    let installed = ok(std::process::Command::new("apt-get")
+        .args(["install", "-y", "-q", PACKAGE])
+        .envs(env))
+        || (ok(std::process::Command::new("apt-get")
+            .args(["update", "-q"])
+            .envs(env))
+            && ok(std::process::Command::new("apt-get")
+                .args(["install", "-y", "-q", PACKAGE])
+                .envs(env)));
+    if installed && library(LIBRARY) {
+        Ok(())
+    } else {
+        Err(format!("apt-get could not install it; {line}"))
+    }
+}
 
 /// rtcore_common.h's RTCIntersectContext with RTC_MAX_INSTANCE_LEVEL_COUNT
 /// 1 and RTC_MIN_WIDTH 0, as Debian's 3.13.5 is configured.
@@ -88,8 +123,8 @@ impl Embree {
     /// A committed scene of world-space triangles (`vertices`, `indices`).
     pub fn new(vertices: &[[f32; 3]], indices: &[[u32; 3]]) -> anyhow::Result<Self> {
         // SAFETY: loading Debian's libembree3 runs only its initialisers.
-        let lib = unsafe { Library::new("libembree3.so.3") }
-            .map_err(|e| anyhow::anyhow!("{e}: apt-get install libembree-dev"))?;
+        let lib = unsafe { Library::new(LIBRARY) }
+            .map_err(|e| anyhow::anyhow!("{e}: apt-get install {PACKAGE}"))?;
         // SAFETY: each symbol is declared with its signature in rtcore_*.h;
         // the buffers Embree copies from outlive the calls.
         unsafe {

@@ -2,6 +2,13 @@
 //! and on the maze at three sizes, with the CPU twin's for scale. Device
 //! time comes from GPU timestamps; absolute numbers on lavapipe are noise,
 //! ratios within one run are what to read. No assertions: a benchmark.
+//!
+//! Then per scene the CPU twin's traversal counters over the same probe
+//! rays (mean and p99) and a cost model's rays/s (model.rs: a model, not a
+//! measurement), whose one prediction checkable here, the ratio of rays/s
+//! between scenes, is printed beside lavapipe's measured ratio.
+
+pub(super) mod model;
 
 use super::trace_workload::Workload;
 use anyhow::Context as _;
@@ -138,13 +145,118 @@ pub fn run() -> anyhow::Result<()> {
             .find(|r| r.scene == scene && r.backend == Target::AshVulkanSpirv.name())
             .and_then(|r| r.rays_per_second)
     };
+    let counters: Vec<model::Counters> = workloads
+        .iter()
+        .map(|w| model::count(&w.name, &SceneBvh::build(&w.scene), &model::probe_rays(w)))
+        .collect();
     let anchor = super::anchor::run(&workloads, &ash_trace)?;
+    let closest = |scene: &str| {
+        anchor
+            .iter()
+            .find(|a| a.scene == scene)
+            .and_then(|a| a.closest_hit_rays_per_second)
+    };
+    let models = print_counters(&counters, &closest, &ash_trace);
     let dir = crate::util::root().join("target/ddgi");
     std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
     let path = dir.join("bench-trace.json");
-    let json = serde_json::json!({ "trace": rows, "embree_anchor": anchor });
+    let json = serde_json::json!({
+        "trace": rows,
+        "embree_anchor": anchor,
+        "counters": counters,
+        "model": models,
+    });
     std::fs::write(&path, serde_json::to_string_pretty(&json)?)
         .with_context(|| format!("writing {}", path.display()))?;
     println!("wrote {}", path.display());
     Ok(())
+}
+
+/// The counters table, the model's rays/s on an H100 and on this CPU, and
+/// the model's ratio between scenes against lavapipe's; the model's part
+/// of bench-trace.json.
+fn print_counters(
+    counters: &[model::Counters],
+    closest: &dyn Fn(&str) -> Option<f64>,
+    trace: &dyn Fn(&str) -> Option<f64>,
+) -> serde_json::Value {
+    let h100 = model::Machine::h100_sxm();
+    let cpu = model::Machine::this_cpu();
+    println!(
+        "\nPer probe ray (CPU twin's counters, closest hit; mean/p99), measured closest-hit on lavapipe (ash), and the MODEL (model.rs; not a measurement):"
+    );
+    println!(
+        "{:<10} {:>9} {:>13} {:>13} {:>11} {:>15} {:>11} {:>20} {:>20}",
+        "scene",
+        "BVH MB",
+        "node visits",
+        "tri tests",
+        "stack",
+        "bytes loaded",
+        "meas Mr/s",
+        "model H100 Mr/s",
+        "model CPU Mr/s"
+    );
+    let pair = |s: &model::Stat| format!("{:.1}/{:.0}", s.mean, s.p99);
+    let mut scenes = Vec::new();
+    for c in counters {
+        let (h, hb) = model::predict(c, &h100);
+        let (p, pb) = model::predict(c, &cpu);
+        println!(
+            "{:<10} {:>9.2} {:>13} {:>13} {:>11} {:>15} {:>11} {:>20} {:>20}",
+            c.scene,
+            c.footprint_bytes as f64 / 1e6,
+            pair(&c.node_visits),
+            pair(&c.triangle_tests),
+            pair(&c.max_stack),
+            pair(&c.bytes),
+            closest(&c.scene).map_or("-".into(), |r| format!("{:.3}", r / 1e6)),
+            format!("{:.0} ({hb})", h / 1e6),
+            format!("{:.1} ({pb})", p / 1e6),
+        );
+        scenes.push(serde_json::json!({
+            "scene": c.scene,
+            "h100_rays_per_second": h,
+            "h100_bound": hb,
+            "cpu_rays_per_second": p,
+            "cpu_bound": pb,
+        }));
+    }
+    println!(
+        "  model machines: {} ({}); {}",
+        h100.name, h100.source, cpu.source
+    );
+    println!("Scene ratio, rays/s of cornell over each maze: model (this CPU) vs measured on lavapipe (ash):");
+    let mut ratios = Vec::new();
+    if let Some(base) = counters.first() {
+        let (base_model, _) = model::predict(base, &cpu);
+        for c in &counters[1..] {
+            let predicted = base_model / model::predict(c, &cpu).0;
+            let over = |f: &dyn Fn(&str) -> Option<f64>| Some(f(&base.scene)? / f(&c.scene)?);
+            let (measured, measured_trace) = (over(closest), over(trace));
+            let show = |x: Option<f64>| x.map_or("-".into(), |x| format!("{x:.2}"));
+            println!(
+                "  {} / {:<9} model {:>6.2}   measured closest-hit {:>6}   (trace kernel {})",
+                base.scene,
+                c.scene,
+                predicted,
+                show(measured),
+                show(measured_trace)
+            );
+            ratios.push(serde_json::json!({
+                "scenes": [base.scene, c.scene],
+                "model": predicted,
+                "measured_closest_hit": measured,
+                "measured_trace_kernel": measured_trace,
+            }));
+        }
+    }
+    serde_json::json!({
+        "note": "a cost model, not a measurement: see xtask/src/bench/trace/model.rs",
+        "ops_per_node": model::OPS_PER_NODE,
+        "ops_per_triangle": model::OPS_PER_TRIANGLE,
+        "machines": [h100, cpu],
+        "scenes": scenes,
+        "scene_ratios": ratios,
+    })
 }

@@ -25,13 +25,13 @@ fn any_file(dir: &str, prefix: &str) -> bool {
         .unwrap_or(false)
 }
 
-fn on_path(program: &str) -> bool {
+pub(crate) fn on_path(program: &str) -> bool {
     std::env::var_os("PATH")
         .map(|p| std::env::split_paths(&p).any(|d| d.join(program).is_file()))
         .unwrap_or(false)
 }
 
-fn library(name: &str) -> bool {
+pub(crate) fn library(name: &str) -> bool {
     [
         "/usr/lib/x86_64-linux-gnu",
         "/usr/lib/aarch64-linux-gnu",
@@ -68,7 +68,7 @@ fn missing() -> Vec<&'static str> {
         .collect()
 }
 
-fn is_root() -> bool {
+pub(crate) fn is_root() -> bool {
     Command::new("id")
         .arg("-u")
         .output()
