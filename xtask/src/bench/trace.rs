@@ -59,12 +59,18 @@ fn bench<B: Backend>(
 }
 
 pub fn run() -> anyhow::Result<()> {
-    let workloads = vec![
+    let mut workloads = vec![
         Workload::new("cornell", builtin::cornell(), 8, 256)?,
         Workload::new("maze 1e4", builtin::maze(10_000), 8, 256)?,
         Workload::new("maze 1e5", builtin::maze(100_000), 8, 256)?,
-        Workload::new("maze 1e6", builtin::maze(1_000_000), 8, 256)?,
     ];
+    // DDGI_BENCH_QUICK=1 leaves out the million-triangle maze (minutes on
+    // lavapipe); the model's checked ratios need only the first three.
+    if std::env::var_os("DDGI_BENCH_QUICK").is_none_or(|v| v != "1") {
+        workloads.push(Workload::new("maze 1e6", builtin::maze(1_000_000), 8, 256)?);
+    } else {
+        println!("DDGI_BENCH_QUICK=1: maze 1e6 left out");
+    }
     let mut rows = Vec::new();
     for target in Target::ALL {
         let info = match target.probe() {
