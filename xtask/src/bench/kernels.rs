@@ -1,19 +1,27 @@
-//! `cargo xtask bench [--out DIR]`: every kernel of the update, the whole
-//! update and the gather kernel on every backend present, timed by GPU
-//! timestamps (warm-up, then SAMPLES samples: median and the 10th..90th
-//! percentile spread), with the host time to record and submit a frame.
-//! Ratio columns compare backends within this run only. Also: update time
-//! against probes x rays (a linear fit and its R^2) and against triangles,
-//! and every kernel from `spirv-opt -O`, checked bit-identical. Writes
-//! bench.json (with each adapter's name and driver) to DIR, by default
-//! target/ddgi. A benchmark: the targets are reported, never asserted.
+//! `cargo xtask bench [--out DIR] [--block-order]`: every kernel of the
+//! update, the whole update and the gather kernel on every backend
+//! present, timed by GPU timestamps (warm-up, then SAMPLES samples: median
+//! and the 10th..90th percentile spread), with the host time to record and
+//! submit a frame. Every backend and its volume is opened first, then the
+//! samples are interleaved (round i takes one sample of each backend, the
+//! order reversed every other round), so a drift in machine load lands on
+//! all alike; `--block-order` takes them backend after backend instead, as
+//! before, to compare. Each ratio column is the median of the per-round
+//! ratios with their p10-p90, flagged `?` when that spread holds 1.0 (wider
+//! than the effect it claims). Also: update time against probes x rays (a
+//! linear fit and its R^2) and against triangles, and every kernel from
+//! `spirv-opt -O`, interleaved with the plain kernels on the same backend
+//! and checked bit-identical. Writes bench.json (with each adapter's name
+//! and driver) to DIR, by default target/ddgi. A benchmark: the targets
+//! are reported, never asserted.
 
-use crate::measure::{Measure, Samples, Workload, SAMPLES, WARM_UP};
+use crate::measure::{samples, Measure, Order, Ratio, Samples, Workload, WARM_UP};
 use crate::util::{spread, Spread};
 use anyhow::Context as _;
 use ddgi::backend::BackendInfo;
+use ddgi::probe_volume::PrepareKernel;
 use ddgi::scene::builtin;
-use ddgi_targets::Target;
+use ddgi_targets::{AnyBackend, Target};
 use serde::Serialize;
 use std::path::PathBuf;
 
@@ -24,6 +32,16 @@ const KERNELS: [&str; 5] = [
     "update",
     "gather",
 ];
+
+/// The ratio columns: a name, the numerator, the denominator.
+const RATIOS: [(&str, Target, Target); 3] = [
+    ("ash/pass", Target::AshVulkanSpirv, Target::WgpuVulkanSpirv),
+    ("wgsl/pass", Target::WgpuVulkanWgsl, Target::WgpuVulkanSpirv),
+    ("GL/Vk", Target::WgpuGlGlsl, Target::WgpuVulkanSpirv),
+];
+
+const FLAG_LEGEND: &str =
+    "?: spread wider than the effect (p10-p90 of the per-round ratios holds 1.0)";
 
 /// Replace a kernel's SPIR-V with `spirv-opt -O`'s output.
 fn spirv_opt(kernel: &mut ddgi::CompiledKernel) -> Result<(), String> {
@@ -62,6 +80,17 @@ struct KernelRow {
 }
 
 #[derive(Serialize)]
+struct RatioRow {
+    kernel: &'static str,
+    column: &'static str,
+    numerator: String,
+    denominator: String,
+    /// Of the per-round ratios; none when either backend lacks the kernel's
+    /// timestamps.
+    ratio: Option<Ratio>,
+}
+
+#[derive(Serialize)]
 struct HostRow {
     backend: String,
     record_submit_ms: Option<Spread>,
@@ -74,7 +103,8 @@ struct OptRow {
     backend: String,
     plain_ms: Option<f64>,
     optimised_ms: Option<f64>,
-    speedup: Option<f64>,
+    /// Plain over optimised, per round (the two interleaved on one backend).
+    speedup: Option<Ratio>,
     identical: bool,
     /// Over every map word and gathered value, read as f32: LLVM fuses
     /// multiply-adds by the code's shape, so reshaped SPIR-V may round
@@ -119,8 +149,12 @@ impl From<&BackendInfo> for Adapter {
 #[derive(Serialize)]
 struct Report {
     workload: String,
+    /// "interleaved" or "block": the order the backends' samples were taken in.
+    order: String,
+    samples: usize,
     adapters: Vec<Adapter>,
     kernels: Vec<KernelRow>,
+    ratios: Vec<RatioRow>,
     host: Vec<HostRow>,
     spirv_opt: Vec<OptRow>,
     scaling: super::scaling::Scaling,
@@ -130,12 +164,27 @@ fn median_of(s: &Samples, k: usize) -> Option<f64> {
     spread(s.device[k].clone()).map(|s| s.median)
 }
 
-pub fn run(out_dir: PathBuf) -> anyhow::Result<()> {
+fn samples_of(results: &[(Target, Samples)], t: Target) -> Option<&Samples> {
+    results.iter().find(|(x, _)| *x == t).map(|(_, s)| s)
+}
+
+/// Column `(_, a, b)` of [`RATIOS`] for kernel `k`, from paired samples.
+fn ratio_of(results: &[(Target, Samples)], k: usize, a: Target, b: Target) -> Option<Ratio> {
+    let (a, b) = (samples_of(results, a)?, samples_of(results, b)?);
+    Ratio::paired(&a.device[k], &b.device[k])
+}
+
+pub fn run(out_dir: PathBuf, order: Order) -> anyhow::Result<()> {
+    let samples = samples();
     let workload = Workload::new(builtin::cornell(), 6, 256)?.with_gather(4096);
     let label = "cornell, 6x6x6 probes, 256 rays, defaults otherwise; gather of 4096 points";
-    println!("bench: {label}; {SAMPLES} samples after {WARM_UP} warm-up");
+    let order_name = match order {
+        Order::Interleaved => "interleaved",
+        Order::Block => "block",
+    };
+    println!("bench: {label}; {samples} samples after {WARM_UP} warm-up, {order_name} order");
     let mut adapters = Vec::new();
-    let mut results: Vec<(Target, Samples)> = Vec::new();
+    let mut opened: Vec<(Target, AnyBackend)> = Vec::new();
     for target in Target::ALL {
         match target.probe() {
             Ok(info) => adapters.push(info),
@@ -144,17 +193,29 @@ pub fn run(out_dir: PathBuf) -> anyhow::Result<()> {
                 continue;
             }
         }
-        let samples = Measure::of(&workload, SAMPLES).time_on(target)?;
-        results.push((target, samples));
+        opened.push((target, target.open_for_timing()?));
     }
-    let find = |t: Target| results.iter().find(|(x, _)| *x == t).map(|(_, s)| s);
+    let plain: &PrepareKernel = &|_| Ok(());
+    let subjects: Vec<_> = opened.iter().map(|(_, b)| (b, plain)).collect();
+    let measured = Measure::of(&workload, samples).run_all(&subjects, order)?;
+    let results: Vec<(Target, Samples)> = opened.iter().map(|(t, _)| *t).zip(measured).collect();
     let mut kernels = Vec::new();
+    let mut ratios = Vec::new();
     for (k, name) in KERNELS.iter().enumerate() {
         for (t, s) in &results {
             kernels.push(KernelRow {
                 kernel: name,
                 backend: t.name().into(),
                 device_ms: spread(s.device[k].clone()),
+            });
+        }
+        for (column, a, b) in RATIOS {
+            ratios.push(RatioRow {
+                kernel: name,
+                column,
+                numerator: a.name().into(),
+                denominator: b.name().into(),
+                ratio: ratio_of(&results, k, a, b),
             });
         }
     }
@@ -178,28 +239,30 @@ pub fn run(out_dir: PathBuf) -> anyhow::Result<()> {
                 .map_or("-".into(), |s| format!("{:.1}", s.median)),
         );
     }
-    // spirv-opt -O, on the SPIR-V rows.
+    // spirv-opt -O, on the SPIR-V rows: plain and optimised interleaved on
+    // one backend.
     let mut spirv_opt_rows = Vec::new();
-    println!("\nspirv-opt -O (median device ms, plain -> optimised):");
+    println!("\nspirv-opt -O (median device ms, plain -> optimised; speedup per round [p10-p90]):");
     for target in [Target::AshVulkanSpirv, Target::WgpuVulkanSpirv] {
-        let Some(plain) = find(target) else { continue };
-        let opt = Measure {
-            prepare: &spirv_opt,
-            ..Measure::of(&workload, SAMPLES)
-        }
-        .time_on(target)?;
-        let identical = opt.fingerprint == plain.fingerprint;
-        let max_diff = max_relative_difference(&plain.fingerprint, &opt.fingerprint);
+        let Some((_, backend)) = opened.iter().find(|(t, _)| *t == target) else {
+            continue;
+        };
+        let pair = [(backend, plain), (backend, &spirv_opt as &PrepareKernel)];
+        let [plain_s, opt] =
+            <[Samples; 2]>::try_from(Measure::of(&workload, samples).run_all(&pair, order)?)
+                .map_err(|_| anyhow::anyhow!("two subjects, two results"))?;
+        let identical = opt.fingerprint == plain_s.fingerprint;
+        let max_diff = max_relative_difference(&plain_s.fingerprint, &opt.fingerprint);
         for (k, name) in KERNELS.iter().enumerate() {
-            let (a, b) = (median_of(plain, k), median_of(&opt, k));
-            let speedup = a.zip(b).map(|(a, b)| a / b);
+            let (a, b) = (median_of(&plain_s, k), median_of(&opt, k));
+            let speedup = Ratio::paired(&plain_s.device[k], &opt.device[k]);
             println!(
-                "  {:<18} {:<17} {:>9} -> {:>9}  x{}  {}",
+                "  {:<18} {:<17} {:>9} -> {:>9}  x{:<21}  {}",
                 target.name(),
                 name,
                 a.map_or("-".into(), |v| format!("{v:.3}")),
                 b.map_or("-".into(), |v| format!("{v:.3}")),
-                speedup.map_or("-".into(), |v| format!("{v:.3}")),
+                speedup.map_or("-".into(), |r| r.to_string()),
                 if identical {
                     "identical maps and gather".to_string()
                 } else {
@@ -217,12 +280,16 @@ pub fn run(out_dir: PathBuf) -> anyhow::Result<()> {
             });
         }
     }
+    println!("  ({FLAG_LEGEND})");
     let scaling = super::scaling::run()?;
     report_targets(&results, &host);
     let report = Report {
         workload: label.into(),
+        order: order_name.into(),
+        samples,
         adapters: adapters.iter().map(Adapter::from).collect(),
         kernels,
+        ratios,
         host,
         spirv_opt: spirv_opt_rows,
         scaling,
@@ -235,26 +302,15 @@ pub fn run(out_dir: PathBuf) -> anyhow::Result<()> {
     Ok(())
 }
 
-fn ratio(a: Option<f64>, b: Option<f64>) -> String {
-    a.zip(b)
-        .map_or("-".into(), |(a, b)| format!("{:.3}", a / b))
-}
-
 fn print_table(results: &[(Target, Samples)], adapters: &[BackendInfo]) {
     for a in adapters {
         println!("  {}: {} ({})", a.backend, a.device, a.driver);
     }
-    let med = |t: Target, k: usize| -> Option<f64> {
-        results
-            .iter()
-            .find(|(x, _)| *x == t)
-            .and_then(|(_, s)| median_of(s, k))
-    };
     print!("\n{:<17}", "kernel (ms)");
     for (t, _) in results {
         print!(" {:>22}", t.name());
     }
-    println!(" {:>10} {:>10} {:>10}", "ash/pass", "wgsl/pass", "GL/Vk");
+    println!();
     for (k, name) in KERNELS.iter().enumerate() {
         print!("{name:<17}");
         for (_, s) in results {
@@ -263,34 +319,48 @@ fn print_table(results: &[(Target, Samples)], adapters: &[BackendInfo]) {
             });
             print!(" {cell:>22}");
         }
-        let pass = med(Target::WgpuVulkanSpirv, k);
-        println!(
-            " {:>10} {:>10} {:>10}",
-            ratio(med(Target::AshVulkanSpirv, k), pass),
-            ratio(med(Target::WgpuVulkanWgsl, k), pass),
-            ratio(med(Target::WgpuGlGlsl, k), pass),
-        );
+        println!();
     }
-    println!("(median [p10-p90] of GPU timestamps; ratios of medians; GL/Vk: wgpu-gl-glsl / wgpu-vulkan-spirv)");
+    println!("(median [p10-p90] of GPU timestamps)");
+    print!("\n{:<17}", "ratio");
+    for (column, _, _) in RATIOS {
+        print!(" {column:>22}");
+    }
+    println!();
+    for (k, name) in KERNELS.iter().enumerate() {
+        print!("{name:<17}");
+        for (_, a, b) in RATIOS {
+            let cell = ratio_of(results, k, a, b).map_or("-".into(), |r| r.to_string());
+            print!(" {cell:>22}");
+        }
+        println!();
+    }
+    println!(
+        "(median [p10-p90] of the per-round ratios, sample i over sample i; \
+         ash/pass: ash-vulkan-spirv / wgpu-vulkan-spirv, wgsl/pass: wgpu-vulkan-wgsl / \
+         wgpu-vulkan-spirv, GL/Vk: wgpu-gl-glsl / wgpu-vulkan-spirv)\n({FLAG_LEGEND})"
+    );
 }
 
 fn report_targets(results: &[(Target, Samples)], host: &[HostRow]) {
-    let med = |t: Target, k: usize| {
-        results
-            .iter()
-            .find(|(x, _)| *x == t)
-            .and_then(|(_, s)| median_of(s, k))
-    };
     println!("\ntargets (benchmarks, not tests):");
     for (k, name) in KERNELS.iter().enumerate() {
-        if let Some((a, p)) = med(Target::AshVulkanSpirv, k).zip(med(Target::WgpuVulkanSpirv, k)) {
-            let r = a / p;
-            let met = if (0.95..=1.05).contains(&r) {
+        let (ash, pass) = (Target::AshVulkanSpirv, Target::WgpuVulkanSpirv);
+        if let Some(r) = ratio_of(results, k, ash, pass) {
+            let met = if (0.95..=1.05).contains(&r.median) {
                 "met"
             } else {
                 "missed"
             };
-            println!("  ash within 5% of wgpu-passthrough, {name}: x{r:.3} ({met})");
+            let note = if r.flagged {
+                ", spread wider than the effect"
+            } else {
+                ""
+            };
+            println!(
+                "  ash within 5% of wgpu-passthrough, {name}: x{:.3} [{:.3}-{:.3}] ({met}{note})",
+                r.median, r.lo, r.hi
+            );
         }
     }
     let host_of = |name: &str| {

@@ -1,4 +1,4 @@
-//! `cargo xtask bench [--out DIR]`, `bench trace`, `bench probes [--out
+//! `cargo xtask bench [--out DIR] [--block-order]`, `bench trace`, `bench probes [--out
 //! DIR]`, `bench sweep ...`: the benchmarks. In a debug build each reruns
 //! itself in release first (the CPU twin's numbers mean nothing
 //! unoptimised). A benchmark reports; it never asserts.
@@ -22,6 +22,10 @@ pub struct BenchArgs {
     /// Where bench.json goes [default: <workspace>/target/ddgi]
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
+    /// Time the backends one block after another instead of interleaved
+    /// (to compare: a drift in load then reads as a backend difference)
+    #[arg(long)]
+    block_order: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -54,7 +58,14 @@ pub fn run(args: BenchArgs, raw: &[String]) -> anyhow::Result<()> {
     }
     let root = crate::util::root();
     match args.command {
-        None => kernels::run(args.out.unwrap_or_else(|| root.join("target/ddgi"))),
+        None => {
+            let order = if args.block_order {
+                crate::measure::Order::Block
+            } else {
+                crate::measure::Order::Interleaved
+            };
+            kernels::run(args.out.unwrap_or_else(|| root.join("target/ddgi")), order)
+        }
         Some(BenchCommand::Trace) => trace::run(),
         Some(BenchCommand::Probes { out }) => {
             probes::run(out.unwrap_or_else(|| root.join("target/ddgi/bench")))
