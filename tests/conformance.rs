@@ -74,6 +74,8 @@ fn short_device(name: &str) -> &str {
 }
 
 fn main() {
+    // Before the trials' threads start: it may set an environment variable.
+    ddgi_targets::quiet_display_probe();
     let args = Arguments::from_args();
     let mut trials = Vec::new();
     let mut present = Vec::new();
