@@ -308,3 +308,50 @@ fn fuzz_seeds_import_and_validate() {
         assert_eq!(scene.triangle_count(), 4, "{name}");
     }
 }
+
+/// xtask/assets/cornell_box/ (written by its make.py from the measured
+/// data, with an external .bin and a millimetre-to-metre root node) holds
+/// the built-in cornell's surfaces: the same world triangles, winding and
+/// materials, within 1 um (f32 rounding of mm x 0.001 done two ways).
+#[test]
+fn the_cornell_box_file_matches_the_built_in_scene() {
+    use crate::scene::{builtin, transform_point};
+    let path =
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("xtask/assets/cornell_box/cornell_box.gltf");
+    let Imported { scene, warnings } = load(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert!(warnings.is_empty(), "{warnings:?}");
+    let (file, _) = scene.validate().unwrap();
+    let (built_in, _) = builtin::cornell().validate().unwrap();
+    // Every triangle in world space, from its smallest corner on (the
+    // winding kept), with its material; sorted.
+    let triangles = |s: &Scene| {
+        let mut out = Vec::new();
+        for instance in &s.instances {
+            let mesh = &s.meshes[instance.mesh as usize];
+            for (t, &m) in mesh.triangles.iter().zip(&mesh.materials) {
+                let c = t.map(|i| transform_point(&instance.transform, mesh.positions[i as usize]));
+                let first = (0..3)
+                    .min_by(|&a, &b| c[a].partial_cmp(&c[b]).unwrap())
+                    .unwrap();
+                let c: [[f32; 3]; 3] = std::array::from_fn(|k| c[(first + k) % 3]);
+                out.push((c, s.materials[m as usize]));
+            }
+        }
+        out.sort_by(|a, b| a.0.partial_cmp(&b.0).unwrap());
+        out
+    };
+    let (a, b) = (triangles(&file), triangles(&built_in));
+    assert_eq!(a.len(), b.len());
+    for ((ta, ma), (tb, mb)) in a.iter().zip(&b) {
+        let far = (0..3)
+            .flat_map(|v| (0..3).map(move |k| (v, k)))
+            .map(|(v, k)| (ta[v][k] - tb[v][k]).abs())
+            .fold(0.0, f32::max);
+        assert!(far < 1e-6, "{ta:?} vs {tb:?}");
+        let close = |x: [f32; 3], y: [f32; 3]| (0..3).all(|k| (x[k] - y[k]).abs() < 1e-5);
+        assert!(
+            close(ma.albedo, mb.albedo) && close(ma.emission, mb.emission),
+            "{ma:?} vs {mb:?}"
+        );
+    }
+}
