@@ -20,6 +20,8 @@ pub const FIX_COMMAND: &str = "cargo xtask translate";
 pub type SnapshotFile = (String, Vec<u8>);
 
 /// The files one kernel translates to, relative to [`SNAPSHOT_DIR`]:
+/// `<stem>.wgsl` (the composed source, includes spliced: what a WebGPU
+/// implementation must be given, overrides as pipeline constants),
 /// `<stem>.spv` (the binary, for spirv-val and other tools),
 /// `<stem>.spvasm` (its disassembly, for review), `<stem>.450.comp`,
 /// `<stem>.310es.comp` and `<stem>.metal`.
@@ -27,6 +29,7 @@ pub fn snapshot_files(kernel: &CompiledKernel) -> Vec<SnapshotFile> {
     let stem = kernel.id.stem();
     let spv: Vec<u8> = kernel.spirv.iter().flat_map(|w| w.to_le_bytes()).collect();
     vec![
+        (format!("{stem}.wgsl"), kernel.wgsl.clone().into_bytes()),
         (format!("{stem}.spv"), spv),
         (
             format!("{stem}.spvasm"),
