@@ -3,7 +3,7 @@
 //! interval that carries the ground truth's own Monte Carlo error.
 
 use crate::bvh::SceneBvh;
-use crate::math::{cross, V3};
+use crate::math::{cross, sub, V3};
 use crate::reference::bvh::{self as rbvh, NO_HIT};
 use crate::scene::{transform_point, Scene};
 use crate::truth::pathtrace::Estimate;
@@ -30,10 +30,6 @@ impl Lcg {
             .wrapping_add(1442695040888963407);
         (self.0 >> 40) as f32 / (1u64 << 24) as f32
     }
-}
-
-fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 fn length(a: V3) -> f32 {

@@ -3,6 +3,7 @@
 //! uniformly over its area. A path tracer then finds the emitters with
 //! shadow rays instead of by chance.
 
+use super::validate::determinant;
 use super::{transform_point, Scene};
 
 /// One emitting triangle, in world space. It emits from its front only.
@@ -43,13 +44,6 @@ fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     ]
 }
 
-fn det3(m: &super::Affine) -> f64 {
-    let e = |r: usize, c: usize| f64::from(m[r][c]);
-    e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
-        - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))
-        + e(0, 2) * (e(1, 0) * e(2, 1) - e(1, 1) * e(2, 0))
-}
-
 impl Emitters {
     /// The emitters of a validated scene.
     pub fn from_scene(scene: &Scene) -> Self {
@@ -59,7 +53,7 @@ impl Emitters {
             let mesh = &scene.meshes[instance.mesh as usize];
             // A mirroring transform swaps which side the corners' winding
             // calls front: cross(M u, M v) = det(M) M^-T (u x v).
-            let flip = det3(&instance.transform).signum();
+            let flip = determinant(&instance.transform).signum();
             for (t, &m) in mesh.triangles.iter().zip(&mesh.materials) {
                 let radiance = scene.materials[m as usize].emission;
                 if weight(radiance) <= 0.0 {

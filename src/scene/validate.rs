@@ -112,7 +112,8 @@ pub(crate) fn zero_area(a: [f32; 3], b: [f32; 3], c: [f32; 3]) -> bool {
     cross == [0.0; 3]
 }
 
-fn determinant(m: &[[f32; 4]; 3]) -> f64 {
+/// The 3x3 part's determinant, in f64 (exact sign for any f32 input).
+pub(crate) fn determinant(m: &[[f32; 4]; 3]) -> f64 {
     let e = |r: usize, c: usize| f64::from(m[r][c]);
     e(0, 0) * (e(1, 1) * e(2, 2) - e(1, 2) * e(2, 1))
         - e(0, 1) * (e(1, 0) * e(2, 2) - e(1, 2) * e(2, 0))

@@ -125,6 +125,11 @@ fn cosine_direction(n: [f64; 3], rng: &mut Rng) -> [f64; 3] {
     std::array::from_fn(|k| x * t[k] + y * s[k] + z * n[k])
 }
 
+/// MIS weight of the technique with density `a` against one with `b`.
+fn power_heuristic(a: f64, b: f64) -> f64 {
+    a * a / (a * a + b * b)
+}
+
 /// glTF's recommended range falloff: smooth, 0 at the range.
 fn range_window(distance: f64, range: f64) -> f64 {
     if !range.is_finite() {
@@ -264,17 +269,15 @@ impl<'a> PathTracer<'a> {
             return [0.0; 3];
         }
         let p_light = self.emitters.solid_angle_pdf(light.radiance, d, cos_light);
-        let p_bsdf = cos / PI;
-        let w = p_light * p_light / (p_light * p_light + p_bsdf * p_bsdf);
+        let w = power_heuristic(p_light, cos / PI);
         to64(light.radiance).map(|l| l * cos / (PI * p_light) * w)
     }
 
     /// The MIS weight of a path that hit an emitter's front at distance
     /// `t`, arriving at `cos_light`, after cosine sampling at `cos`.
     fn hit_weight(&self, radiance: V3, t: f64, cos: f64, cos_light: f64) -> f64 {
-        let p_bsdf = cos / PI;
         let p_light = self.emitters.solid_angle_pdf(radiance, t, cos_light);
-        p_bsdf * p_bsdf / (p_bsdf * p_bsdf + p_light * p_light)
+        power_heuristic(cos / PI, p_light)
     }
 
     /// One path's estimate of the irradiance arriving indirectly (sky,
