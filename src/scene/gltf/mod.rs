@@ -139,14 +139,6 @@ pub fn from_slice_with(
     base_dir: Option<&Path>,
     options: &ImportOptions,
 ) -> Result<Imported, GltfError> {
-    let budget = options.budget.bytes_read;
-    if bytes.len() as u64 > budget {
-        return Err(GltfError::Budget {
-            budget: BudgetKind::BytesRead,
-            needed: bytes.len() as u64,
-            limit: budget,
-        });
-    }
     import(bytes, base_dir, options)
 }
 
@@ -155,11 +147,13 @@ fn import(
     base_dir: Option<&Path>,
     options: &ImportOptions,
 ) -> Result<Imported, GltfError> {
-    glb::check(bytes)?;
     let mut resources = resources::Resources::new(base_dir, options)?;
+    // The file's own bytes count first: a scene over the budget is
+    // refused before anything parses it.
     resources
         .spent
         .charge(BudgetKind::BytesRead, bytes.len() as u64)?;
+    glb::check(bytes)?;
     let gltf::Gltf { document, blob } =
         gltf::Gltf::from_slice_without_validation(bytes).map_err(GltfError::Parse)?;
     let json = document.into_json();
