@@ -103,6 +103,21 @@ pub fn numbers3(flag: &str, value: &str, r: Real) -> Result<[f32; 3], String> {
     three(flag, value, r.rule, |p| real(p, r))
 }
 
+/// A command's flags parsed alone, or the refusal our reader (else clap)
+/// gave: for the commands' tests.
+#[cfg(test)]
+pub fn parse_flags<A: clap::Args + clap::FromArgMatches>(
+    command: &'static str,
+    args: &[&str],
+) -> Result<A, String> {
+    use std::error::Error as _;
+    let message = |e: clap::Error| e.source().map_or_else(|| e.to_string(), |s| s.to_string());
+    let matches = A::augment_args(clap::Command::new(command))
+        .try_get_matches_from(std::iter::once(command).chain(args.iter().copied()))
+        .map_err(message)?;
+    A::from_arg_matches(&matches).map_err(message)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

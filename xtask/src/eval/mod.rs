@@ -418,20 +418,9 @@ fn room_leak(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::Parser;
-    use std::error::Error as _;
 
-    #[derive(Parser)]
-    struct Cli {
-        #[command(flatten)]
-        eval: EvalArgs,
-    }
-
-    /// The options, or the refusal our reader (else clap) gave.
     fn parse(args: &[&str]) -> Result<EvalArgs, String> {
-        Cli::try_parse_from(std::iter::once("eval").chain(args.iter().copied()))
-            .map(|c| c.eval)
-            .map_err(|e| e.source().map_or_else(|| e.to_string(), |s| s.to_string()))
+        crate::args::parse_flags("eval", args)
     }
 
     fn refused(extra: &[&str]) -> String {

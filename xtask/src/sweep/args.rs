@@ -59,20 +59,9 @@ fn time_on(list: &str) -> Result<Backends, String> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use clap::Parser;
-    use std::error::Error as _;
 
-    #[derive(Parser)]
-    struct Cli {
-        #[command(flatten)]
-        sweep: SweepArgs,
-    }
-
-    /// The sweep's options, or the refusal our reader (else clap) gave.
     fn parse(args: &[&str]) -> Result<SweepArgs, String> {
-        Cli::try_parse_from(std::iter::once("sweep").chain(args.iter().copied()))
-            .map(|c| c.sweep)
-            .map_err(|e| e.source().map_or_else(|| e.to_string(), |s| s.to_string()))
+        crate::args::parse_flags("sweep", args)
     }
 
     #[test]
