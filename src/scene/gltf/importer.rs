@@ -151,14 +151,14 @@ impl Importer<'_> {
         &mut self,
         source: gltf::image::Source,
     ) -> Result<Result<[f32; 3], String>, GltfError> {
-        let (bytes, mime) = match source {
+        match source {
             gltf::image::Source::Uri { uri, mime_type } => {
                 let mime = mime_type.map(str::to_owned).or_else(|| {
                     let (head, _) = uri.strip_prefix("data:")?.split_once(';')?;
                     Some(head.to_owned())
                 });
-                match self.resources.fetch(uri, None) {
-                    Ok(bytes) => (bytes, mime),
+                let bytes = match self.resources.fetch(uri, None) {
+                    Ok(bytes) => bytes,
                     // A missing texture is common in downloaded scenes.
                     Err(GltfError::Refused {
                         rule: UriRule::NotFound,
@@ -166,29 +166,15 @@ impl Importer<'_> {
                     }) => return Ok(Err(format!("`{}` is not there", resources::shown(uri)))),
                     Err(GltfError::Io { source, .. }) => return Ok(Err(source.to_string())),
                     Err(e) => return Err(e),
-                }
+                };
+                texture::decode_mean(&bytes, mime.as_deref(), &mut self.resources.spent)
             }
             gltf::image::Source::View { view, mime_type } => {
-                let bytes = Rc::new(self.view_bytes(&view)?.to_vec());
-                (bytes, Some(mime_type.to_owned()))
+                // The buffer's bytes in place: no copy of the image.
+                let bytes = view_bytes(&self.buffers, &view)?;
+                texture::decode_mean(bytes, Some(mime_type), &mut self.resources.spent)
             }
-        };
-        texture::decode_mean(&bytes, mime.as_deref(), &mut self.resources.spent)
-    }
-
-    pub(super) fn view_bytes(&self, view: &gltf::buffer::View) -> Result<&[u8], GltfError> {
-        let buffer = self
-            .buffers
-            .get(view.buffer().index())
-            .map_or(&[][..], |b| &b[..]);
-        let end = view.offset() as u128 + view.length() as u128;
-        buffer
-            .get(view.offset()..view.offset().saturating_add(view.length()))
-            .ok_or_else(|| GltfError::OutOfBounds {
-                what: format!("buffer view {}", view.index()),
-                needed: end,
-                available: buffer.len(),
-            })
+        }
     }
 
     /// Every element of a non-sparse accessor, bounds checked first.
@@ -204,7 +190,7 @@ impl Importer<'_> {
                 reason,
             });
         };
-        let bytes = self.view_bytes(&view)?;
+        let bytes = view_bytes(&self.buffers, &view)?;
         let (offset, count, size) = (acc.offset(), acc.count(), acc.size());
         let stride = view.stride().unwrap_or(size).max(size);
         let needed =
@@ -444,6 +430,24 @@ impl Importer<'_> {
         let transform: Affine = std::array::from_fn(|r| [c[0][r], c[1][r], c[2][r], c[3][r]]);
         self.scene.instances.push(Instance { mesh, transform });
     }
+}
+
+/// A buffer view's bytes, bounds checked (gltf slices views unchecked).
+fn view_bytes<'b>(
+    buffers: &'b [Rc<Vec<u8>>],
+    view: &gltf::buffer::View,
+) -> Result<&'b [u8], GltfError> {
+    let buffer = buffers
+        .get(view.buffer().index())
+        .map_or(&[][..], |b| &b[..]);
+    let end = view.offset() as u128 + view.length() as u128;
+    buffer
+        .get(view.offset()..view.offset().saturating_add(view.length()))
+        .ok_or_else(|| GltfError::OutOfBounds {
+            what: format!("buffer view {}", view.index()),
+            needed: end,
+            available: buffer.len(),
+        })
 }
 
 /// Little-endian unsigned integer of 1, 2 or 4 bytes.
