@@ -64,7 +64,7 @@ fn quad_bin() -> Vec<u8> {
 /// One triangle read from buffer `uri` (byteLength `length`), with `rest`
 /// appended to the top level.
 fn external(uri: &str, length: u64, rest: &str) -> String {
-    let uri = serde_json_escape(uri);
+    let uri = json_string(uri);
     format!(
         r#"{{"asset": {{"version": "2.0"}},
         "buffers": [{{"byteLength": {length}, "uri": "{uri}"}}],
@@ -78,13 +78,14 @@ fn external(uri: &str, length: u64, rest: &str) -> String {
     )
 }
 
-fn serde_json_escape(s: &str) -> String {
+/// `s` as the inside of a JSON string.
+fn json_string(s: &str) -> String {
     s.replace('\\', "\\\\").replace('"', "\\\"")
 }
 
 /// A document whose one material's base colour is image `uri`.
 fn textured(uri: &str) -> String {
-    let uri = serde_json_escape(uri);
+    let uri = json_string(uri);
     document(
         &[0, 1, 2],
         3,
