@@ -1,6 +1,6 @@
 // The camera kernel: one primary ray per pixel through the scene's BVH. A
 // visible front face is shaded as emission + albedo / pi * (direct light
-// with shadow rays + indirect irradiance), where the indirect term is the
+// with shadow rays, sampled emitters included + indirect irradiance), where the indirect term is the
 // probes' (DDGI, or classic probes when the volume's visibility is off), a
 // flat ambient constant, or nothing; then tone mapped to sRGB8.
 // Twin: src/reference/camera.rs. Conformance: tests/src/cases/camera.rs.
@@ -41,6 +41,10 @@ struct Camera {
 @group(0) @binding(2) var<uniform> camera: Camera;
 
 const PROBE_SPHERE: u32 = 0xfffffffeu;
+// Sampled emitters: 6 x 6 = 36 shadow rays per pixel on a jittered grid,
+// which keeps a soft shadow's penumbra within about 3% (one sRGB8 step at
+// mid grey) where a plain 36 would give 8%.
+const CAMERA_EMITTER_STRATA: u32 = 6u;
 
 // Nearest front intersection of the ray with a sphere, or -1. The
 // discriminant comes from the centre's distance to the ray's line, not
@@ -93,7 +97,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
         let p = origin + d * hit.t;
         let n = bvh_hit_normal(hit);
         let m = shade_materials[bvh_triangles[hit.triangle].material];
-        var e = direct_irradiance(p, n);
+        var e = direct_irradiance(p, n) + sampled_emitters(p, n, pcg_hash(i), CAMERA_EMITTER_STRATA);
         if camera.mode == MODE_FLAT {
             e = e + camera.ambient;
         } else if camera.mode == MODE_PROBES {

@@ -42,7 +42,9 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
         distance = -volume.backface_scale * hit.t;
     } else {
         let p = origin + direction * hit.t;
-        radiance = shade_hit(bvh_triangles[hit.triangle].material, p, bvh_hit_normal(hit), -direction);
+        // A stream per ray and update.
+        let seed = pcg_hash(thread ^ pcg_hash(volume.frame));
+        radiance = shade_hit(bvh_triangles[hit.triangle].material, p, bvh_hit_normal(hit), -direction, seed);
         distance = hit.t;
     }
     let words = encode_words(volume.ray_encoding, radiance);

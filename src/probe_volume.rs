@@ -160,7 +160,7 @@ impl<B: Backend> Kernel<B> {
     }
 }
 
-/// The scene as kernels bind it (bindings 7..13).
+/// The scene as kernels bind it (bindings 7..13 and 18).
 struct SceneBuffers<B: Backend> {
     bvh_params: B::Buffer,
     nodes: B::Buffer,
@@ -169,6 +169,10 @@ struct SceneBuffers<B: Backend> {
     materials: B::Buffer,
     lights: B::Buffer,
     shade_params: B::Buffer,
+    emitters: B::Buffer,
+    /// Emitters the buffer has room for (materials that start to emit
+    /// grow the list: see `upload_shading`).
+    emitter_capacity: usize,
 }
 
 /// A size or memory refusal names what needed how much; anything else (a
@@ -291,7 +295,7 @@ impl<B: Backend> ProbeVolume<B> {
         let node_capacity = bvh.nodes.len() - bvh.tlas_node_count() + 2 * scene.instances.len();
         let nodes = storage_buffer(backend, "bvh nodes", 32 * node_capacity.max(1) as u64)?;
         backend.write_buffer(&nodes, bytemuck::cast_slice(&bvh.nodes))?;
-        let shade = ShadeBuffers::from_scene(scene);
+        let shade = ShadeBuffers::from_scene(scene, settings.emitters);
         let scene_buffers = SceneBuffers {
             bvh_params: upload(
                 backend,
@@ -330,6 +334,13 @@ impl<B: Backend> ProbeVolume<B> {
                 bytemuck::bytes_of(&shade.params),
                 BufferKind::Uniform,
             )?,
+            emitters: upload(
+                backend,
+                "emitters",
+                bytemuck::cast_slice(&shade.emitters),
+                BufferKind::Storage,
+            )?,
+            emitter_capacity: shade.emitters.len(),
         };
         let cache = f64::from(u8::from(settings.cache_rays));
         let tile = |res: u32| [("TILE", f64::from(res + 2)), ("CACHE_RAYS", cache)];
@@ -416,6 +427,7 @@ impl<B: Backend> ProbeVolume<B> {
             (11, &s.materials),
             (12, &s.lights),
             (13, &s.shade_params),
+            (18, &s.emitters),
         ]
     }
 
@@ -430,6 +442,7 @@ impl<B: Backend> ProbeVolume<B> {
         let fresh = self.updates == 0 || self.restart;
         params.first_update = u32::from(fresh);
         params.bounce = u32::from(!fresh);
+        params.frame = self.updates as u32;
         backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&params))?;
         let threads = params.probe_count() * params.rays_per_probe;
         let mut trace_bindings = self.scene_bindings();

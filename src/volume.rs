@@ -4,6 +4,7 @@
 
 use crate::encoding::Encoding;
 use crate::math::Mat3;
+pub use crate::shade::EmitterMode;
 use bytemuck::{Pod, Zeroable};
 
 // A probe's state (w of its probe data), as kernels/lib/volume.wgsl names them.
@@ -140,6 +141,10 @@ pub struct VolumeSettings {
     /// shade, inactive every update (kernels/probes.wgsl `classify`):
     /// they trace only the fixed rays and are neither blended nor sampled.
     pub classification: bool,
+    /// How emissive surfaces light the scene: sampled as lights (the
+    /// probes then hold indirect light only, and a renderer adds the
+    /// emitters' direct light, see `EmitterMode`) or seen by rays.
+    pub emitters: EmitterMode,
     /// A probe whose fixed rays hit more backfaces than this fraction is
     /// inside geometry (relocation and classification). In [0, 1].
     pub backface_threshold: f32,
@@ -173,6 +178,7 @@ impl Default for VolumeSettings {
             visibility: true,
             relocation: false,
             classification: false,
+            emitters: EmitterMode::Sampled,
             backface_threshold: 0.25,
             min_frontface_distance: None,
         }
@@ -218,7 +224,8 @@ pub struct VolumeParams {
     pub min_frontface_distance: f32,
     /// Cells moved at the last scroll (nonzero only in the update after it).
     pub scroll_delta: [i32; 3],
-    pub pad: u32,
+    /// The update's index (mod 2^32): seeds the per-ray random streams.
+    pub frame: u32,
 }
 
 impl VolumeParams {
@@ -260,7 +267,7 @@ impl VolumeParams {
                 .min_frontface_distance
                 .unwrap_or(0.2 * grid.spacing.iter().fold(f32::INFINITY, |a, b| a.min(*b))),
             scroll_delta: [0; 3],
-            pad: 0,
+            frame: 0,
         }
     }
 

@@ -3,7 +3,10 @@
 
 // Shading of a probe ray's hit: the sky for misses, and for a front-face hit
 // emission + albedo / pi * (direct light with shadow rays + the irradiance
-// of the previous update). Twin: src/reference/shade.rs. Bindings 11..13.
+// of the previous update). With emitters sampled (shade_params.
+// emitters_sampled), emissive triangles are lights too, reached by shadow
+// rays to points picked by power, and a hit adds no emission of its own.
+// Twin: src/reference/shade.rs. Bindings 11..13 and 18.
 
 const LIGHT_SUN: u32 = 0u;
 const LIGHT_POINT: u32 = 1u;
@@ -33,17 +36,38 @@ struct ShadeLight {
     pad2: u32,
 }
 
+// One emitting triangle in world space.
+struct ShadeEmitter {
+    corner: vec3f,
+    // The summed pick probability of emitters 0..=this one; the last is 1.
+    cdf: f32,
+    edge1: vec3f,
+    // The probability this one is picked (its power over the total).
+    probability: f32,
+    // cross(edge1, edge2) points out of the emitting side.
+    edge2: vec3f,
+    pad0: u32,
+    radiance: vec3f,
+    pad1: u32,
+}
+
 struct ShadeParams {
     sky_zenith: vec3f,
     light_count: u32,
     sky_horizon: vec3f,
     // 0: uniform sky_zenith; 1: gradient by the y component.
     sky_gradient: u32,
+    emitter_count: u32,
+    // 1: emitters are sampled lights; 0: only rays that hit them see them.
+    emitters_sampled: u32,
+    pad0: u32,
+    pad1: u32,
 }
 
 @group(0) @binding(11) var<storage, read> shade_materials: array<ShadeMaterial>;
 @group(0) @binding(12) var<storage, read> shade_lights: array<ShadeLight>;
 @group(0) @binding(13) var<uniform> shade_params: ShadeParams;
+@group(0) @binding(18) var<storage, read> shade_emitters: array<ShadeEmitter>;
 
 fn sky_radiance(direction: vec3f) -> vec3f {
     if shade_params.sky_gradient == 0u {
@@ -53,14 +77,17 @@ fn sky_radiance(direction: vec3f) -> vec3f {
     return shade_params.sky_horizon + (shade_params.sky_zenith - shade_params.sky_horizon) * t;
 }
 
-// Moves a hit point off its surface along n by a few float steps (scaled
-// to the coordinate, so it works at 1e-3 m and at 1e4 m alike), following
-// Waechter and Binder, "A Fast and Robust Method for Avoiding
-// Self-Intersection" (Ray Tracing Gems, 2019).
+// Moves a hit point off its surface along n. A hit point o + t d carries
+// rounding error relative to its largest coordinate, not to each one (a
+// floor point at x = 5000 m has y off by ~5e-4 m where y should be 0, so
+// per-coordinate steps as in Waechter and Binder's method, which assumes a
+// point interpolated from the triangle's corners, leave it under the
+// floor), so the step is 2^-16 of the largest coordinate (512 of its
+// float steps), at least 2^-21 m.
 fn offset_ray_origin(p: vec3f, n: vec3f) -> vec3f {
-    let steps = vec3i(256.0 * n);
-    let moved = bitcast<vec3f>(bitcast<vec3i>(p) + select(steps, -steps, p < vec3f(0.0)));
-    return select(moved, p + n * (1.0 / 65536.0), abs(p) < vec3f(1.0 / 32.0));
+    let a = abs(p);
+    let scale = max(max(a.x, a.y), max(a.z, 1.0 / 32.0));
+    return p + n * (scale * (1.0 / 65536.0));
 }
 
 // Smooth range falloff, 1 at the light and 0 at `range`.
@@ -118,6 +145,76 @@ fn direct_irradiance(p: vec3f, n: vec3f) -> vec3f {
     return total;
 }
 
+// PCG's output permutation of an LCG step (Jarzynski and Olano, "Hash
+// Functions for GPU Rendering", JCGT 2020): integer-only, so every device
+// and the twin draw the same numbers.
+fn pcg_hash(x: u32) -> u32 {
+    let state = x * 747796405u + 2891336453u;
+    let word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+
+// The next uniform number in [0, 1) of a stream, 24 bits exact.
+fn next_uniform(state: ptr<function, u32>) -> f32 {
+    *state = pcg_hash(*state);
+    return f32(*state >> 8u) * (1.0 / 16777216.0);
+}
+
+// The first emitter whose cdf exceeds u.
+fn pick_emitter(u: f32) -> u32 {
+    var lo = 0u;
+    var hi = shade_params.emitter_count - 1u;
+    while lo < hi {
+        let mid = (lo + hi) / 2u;
+        if shade_emitters[mid].cdf > u {
+            hi = mid;
+        } else {
+            lo = mid + 1u;
+        }
+    }
+    return lo;
+}
+
+// Irradiance at p (normal n) from the emissive triangles, estimated with
+// strata^2 shadow rays to points picked by power and spread over each
+// triangle's area on a strata x strata jittered grid (any point of a
+// triangle is equally likely, so the estimate is unbiased; the grid keeps
+// a penumbra smooth). The stream starts from `seed`. Zero unless emitters
+// are sampled lights.
+fn sampled_emitters(p: vec3f, n: vec3f, seed: u32, strata: u32) -> vec3f {
+    if shade_params.emitters_sampled == 0u || shade_params.emitter_count == 0u || strata == 0u {
+        return vec3f(0.0);
+    }
+    let origin = offset_ray_origin(p, n);
+    let samples = strata * strata;
+    let cell = 1.0 / f32(strata);
+    var state = seed;
+    var total = vec3f(0.0);
+    for (var s = 0u; s < samples; s = s + 1u) {
+        let e = shade_emitters[pick_emitter(next_uniform(&state))];
+        let u1 = (f32(s % strata) + next_uniform(&state)) * cell;
+        let u2 = (f32(s / strata) + next_uniform(&state)) * cell;
+        let r = sqrt(u1);
+        let q = e.corner + e.edge1 * (r * (1.0 - u2)) + e.edge2 * (r * u2);
+        let to_light = q - origin;
+        let distance2 = dot(to_light, to_light);
+        // cos at the emitter times its area: -l . (edge1 x edge2) / 2.
+        let cos_area = -dot(to_light, cross(e.edge1, e.edge2)) * 0.5;
+        let cos_n = dot(n, to_light);
+        if distance2 == 0.0 || cos_area <= 0.0 || cos_n <= 0.0 {
+            continue;
+        }
+        // Stop just short of the emitter (t in units of to_light).
+        if bvh_trace(origin, to_light, 1.0 - 1e-4, true).triangle == BVH_NO_HIT {
+            // cos_n and cos_area each carry one distance: d^4 in all,
+            // divided in two steps so a near emitter cannot underflow it.
+            let g = (cos_n / distance2) * (cos_area / distance2);
+            total = total + e.radiance * (g / e.probability);
+        }
+    }
+    return total * (1.0 / f32(samples));
+}
+
 // The irradiance of the previous update's probe maps at p, seen from the
 // probe along the ray (v points back to it): one more bounce per update.
 fn previous_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
@@ -128,9 +225,12 @@ fn previous_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
 }
 
 // Outgoing radiance of a front-face hit of material `material` at p,
-// normal n, reached along a ray whose reverse direction is v.
-fn shade_hit(material: u32, p: vec3f, n: vec3f, v: vec3f) -> vec3f {
+// normal n, reached along a ray whose reverse direction is v; `seed`
+// starts the stream of its one emitter sample.
+fn shade_hit(material: u32, p: vec3f, n: vec3f, v: vec3f, seed: u32) -> vec3f {
     let m = shade_materials[material];
-    let irradiance = direct_irradiance(p, n) + previous_irradiance(p, n, v);
-    return m.emission + m.albedo * (1.0 / PI) * irradiance;
+    let irradiance = direct_irradiance(p, n) + sampled_emitters(p, n, seed, 1u)
+        + previous_irradiance(p, n, v);
+    let emission = select(m.emission, vec3f(0.0), shade_params.emitters_sampled != 0u);
+    return emission + m.albedo * (1.0 / PI) * irradiance;
 }

@@ -2,13 +2,13 @@
 //! of the BVH is rebuilt), lights and emitters that move or switch, and a
 //! volume that scrolls after a point in whole cells.
 
-use super::{ProbeVolume, VolumeError};
+use super::{storage_buffer, ProbeVolume, VolumeError};
 use crate::backend::Backend;
 use crate::scene::{
     validate_instances, validate_lights, validate_materials, Instance, Light, Material, Scene,
     MAX_COORDINATE,
 };
-use crate::shade::ShadeBuffers;
+use crate::shade::{ShadeBuffers, ShadeEmitter};
 use crate::volume::PROBE_INACTIVE;
 
 /// What the probes are doing: how many there are, how many are active
@@ -65,7 +65,7 @@ impl<B: Backend> ProbeVolume<B> {
         backend.write_buffer(&s.nodes, bytemuck::cast_slice(&self.bvh.nodes))?;
         backend.write_buffer(&s.instances, bytemuck::cast_slice(&self.bvh.instances))?;
         backend.write_buffer(&s.bvh_params, bytemuck::bytes_of(&self.bvh.params))?;
-        Ok(())
+        self.upload_shading(backend)
     }
 
     /// Move or switch lights (same count: a light switches off with zero
@@ -102,12 +102,23 @@ impl<B: Backend> ProbeVolume<B> {
         self.restart = true;
     }
 
-    fn upload_shading(&self, backend: &B) -> Result<(), VolumeError> {
-        let shade = ShadeBuffers::from_scene(&self.model);
+    /// Materials, lights and emitters as the model now stands. Emitters
+    /// are in world space, so moved instances move them too; a list that
+    /// outgrows its buffer gets a new one.
+    fn upload_shading(&mut self, backend: &B) -> Result<(), VolumeError> {
+        let shade = ShadeBuffers::from_scene(&self.model, self.settings.emitters);
+        if shade.emitters.len() > self.scene.emitter_capacity {
+            let bytes = (shade.emitters.len() * std::mem::size_of::<ShadeEmitter>()) as u64;
+            self.scene.emitters = storage_buffer(backend, "emitters", bytes)?;
+            self.scene.emitter_capacity = shade.emitters.len();
+        }
         let s = &self.scene;
         backend.write_buffer(&s.materials, bytemuck::cast_slice(&shade.materials))?;
         if !shade.lights.is_empty() {
             backend.write_buffer(&s.lights, bytemuck::cast_slice(&shade.lights))?;
+        }
+        if !shade.emitters.is_empty() {
+            backend.write_buffer(&s.emitters, bytemuck::cast_slice(&shade.emitters))?;
         }
         backend.write_buffer(&s.shade_params, bytemuck::bytes_of(&shade.params))?;
         Ok(())

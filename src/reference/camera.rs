@@ -3,7 +3,7 @@
 use super::bvh::{self, NO_HIT};
 use super::irradiance::{bilinear_irradiance, irradiance, Maps};
 use super::math::{dot, normalize, V3};
-use super::shade::{direct_irradiance, sky_radiance};
+use super::shade::{direct_irradiance, pcg_hash, sampled_emitters, sky_radiance};
 use crate::bvh::SceneBvh;
 use crate::camera::CameraParams;
 use crate::shade::ShadeBuffers;
@@ -11,6 +11,8 @@ use std::f32::consts::PI;
 
 /// The `w` id of a pixel that shows a probe sphere.
 pub const PROBE_SPHERE: u32 = 0xffff_fffe;
+/// camera.wgsl's: strata^2 shadow rays per pixel toward sampled emitters.
+pub const CAMERA_EMITTER_STRATA: u32 = 6;
 
 fn sphere_hit(origin: V3, d: V3, centre: V3, radius: f32) -> f32 {
     let oc: V3 = std::array::from_fn(|k| origin[k] - centre[k]);
@@ -79,7 +81,11 @@ pub fn pixel(
         let p: V3 = std::array::from_fn(|k| origin[k] + d[k] * hit.t);
         let n = bvh::hit_normal(bvh, &hit);
         let m = &shade.materials[bvh.triangles[hit.triangle as usize].material as usize];
+        let emitted = sampled_emitters(bvh, shade, p, n, pcg_hash(i), CAMERA_EMITTER_STRATA);
         let mut e = direct_irradiance(bvh, shade, p, n);
+        for c in 0..3 {
+            e[c] += emitted[c];
+        }
         let indirect = match cam.mode {
             1 => cam.ambient,
             2 => irradiance(maps, p, n, d.map(|c| -c)),

@@ -63,7 +63,9 @@ pub fn trace_ray(
             let n = bvh::hit_normal(bvh, &hit);
             let material = bvh.triangles[hit.triangle as usize].material;
             let v = direction.map(|c| -c);
-            out.radiance = shade::shade_hit(bvh, shade, maps, material, p, n, v);
+            let thread = probe * params.rays_per_probe + ray;
+            let seed = shade::pcg_hash(thread ^ shade::pcg_hash(params.frame));
+            out.radiance = shade::shade_hit(bvh, shade, maps, material, p, n, v, seed);
             out.distance = hit.t;
         }
     }

@@ -9,6 +9,8 @@ use super::{transform_point, Scene};
 /// One emitting triangle, in world space. It emits from its front only.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct EmissiveTriangle {
+    /// Wound counter-clockwise seen from the emitting side:
+    /// (b - a) x (c - a) points along `normal`.
     pub corners: [[f64; 3]; 3],
     /// Unit, on the emitting (front) side.
     pub normal: [f64; 3],
@@ -32,7 +34,7 @@ pub fn weight(radiance: [f32; 3]) -> f64 {
     std::f64::consts::PI * radiance.iter().map(|&c| f64::from(c)).sum::<f64>() / 3.0
 }
 
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
+pub(crate) fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
     std::array::from_fn(|k| a[k] - b[k])
 }
 
@@ -59,9 +61,12 @@ impl Emitters {
                 if weight(radiance) <= 0.0 {
                     continue;
                 }
-                let corners = t.map(|i| {
+                let mut corners = t.map(|i| {
                     transform_point(&instance.transform, mesh.positions[i as usize]).map(f64::from)
                 });
+                if flip < 0.0 {
+                    corners.swap(1, 2);
+                }
                 let c = cross(sub(corners[1], corners[0]), sub(corners[2], corners[0]));
                 let length = (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt();
                 if length.is_nan() || length <= 0.0 {
@@ -72,7 +77,7 @@ impl Emitters {
                 out.cdf.push(total);
                 out.triangles.push(EmissiveTriangle {
                     corners,
-                    normal: c.map(|v| flip * v / length),
+                    normal: c.map(|v| v / length),
                     area,
                     radiance,
                 });

@@ -174,7 +174,9 @@ fn validated(scene: ddgi::scene::Scene) -> Outcome {
         Ok((scene, _)) => {
             let _ = scene.bounds();
             let _ = SceneBvh::build(&scene);
-            let _ = ShadeBuffers::from_scene(&scene);
+            for mode in ddgi::shade::EmitterMode::ALL {
+                let _ = ShadeBuffers::from_scene(&scene, mode);
+            }
             outcome(2, None)
         }
         Err(e) => outcome(1, Some(&e)),

@@ -75,7 +75,7 @@ struct VolumeParams {
     uvec3 scroll;
     float min_frontface_distance;
     ivec3 scroll_delta;
-    uint pad;
+    uint frame;
 };
 struct ShadeMaterial {
     vec3 albedo;
@@ -95,11 +95,25 @@ struct ShadeLight {
     uint pad1_;
     uint pad2_;
 };
+struct ShadeEmitter {
+    vec3 corner;
+    float cdf;
+    vec3 edge1_;
+    float probability;
+    vec3 edge2_;
+    uint pad0_;
+    vec3 radiance;
+    uint pad1_;
+};
 struct ShadeParams {
     vec3 sky_zenith;
     uint light_count;
     vec3 sky_horizon;
     uint sky_gradient;
+    uint emitter_count;
+    uint emitters_sampled;
+    uint pad0_;
+    uint pad1_;
 };
 struct Camera {
     vec3 origin;
@@ -138,6 +152,7 @@ const uint MODE_DIRECT = 0u;
 const uint MODE_FLAT = 1u;
 const uint MODE_PROBES = 2u;
 const uint PROBE_SPHERE = 4294967294u;
+const uint CAMERA_EMITTER_STRATA = 6u;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 1) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
@@ -162,11 +177,13 @@ layout(std430, binding = 6) readonly buffer type_18_block_9Compute { ShadeLight 
 
 layout(std140, binding = 2) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
 
-layout(std430, binding = 0) buffer type_16_block_11Compute { vec4 _group_0_binding_0_cs[]; };
+layout(std430, binding = 10) readonly buffer type_19_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
 
-layout(std430, binding = 1) buffer type_15_block_12Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 0) buffer type_16_block_12Compute { vec4 _group_0_binding_0_cs[]; };
 
-layout(std140, binding = 0) uniform Camera_block_13Compute { Camera _group_0_binding_2_cs; };
+layout(std430, binding = 1) buffer type_15_block_13Compute { uint _group_0_binding_1_cs[]; };
+
+layout(std140, binding = 0) uniform Camera_block_14Compute { Camera _group_0_binding_2_cs; };
 
 
 vec3 bvh_safe_direction(vec3 d) {
@@ -459,20 +476,20 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                             size = (_e127 - 1u);
                             uint _e131 = size;
                             uint _e133 = stack[_e131];
-                            BvhNode n_4 = _group_0_binding_8_cs[_e133];
+                            BvhNode n_5 = _group_0_binding_8_cs[_e133];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_4.lo, n_4.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_5.lo, n_5.hi, _e108, inv, _e139);
                             if ((_e140 < 0.0)) {
                                 continue;
                             }
-                            if ((n_4.count == 0u)) {
-                                BvhNode left_2 = _group_0_binding_8_cs[n_4.left_or_first];
-                                BvhNode right_1 = _group_0_binding_8_cs[(n_4.left_or_first + 1u)];
+                            if ((n_5.count == 0u)) {
+                                BvhNode left_2 = _group_0_binding_8_cs[n_5.left_or_first];
+                                BvhNode right_1 = _group_0_binding_8_cs[(n_5.left_or_first + 1u)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                uvec3 _e167 = bvh_push_order(n_4.left_or_first, _e160, _e165);
+                                uvec3 _e167 = bvh_push_order(n_5.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 bool loop_init_2 = true;
                                 while(true) {
@@ -512,13 +529,13 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if ((_e192 < n_4.count)) {
+                                if ((_e192 < n_5.count)) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index_1 = (n_4.left_or_first + _e196);
+                                    uint index_1 = (n_5.left_or_first + _e196);
                                     BvhTriangle tri = _group_0_binding_9_cs[index_1];
                                     float _e205 = hit.t;
                                     vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -545,8 +562,8 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
 vec3 bvh_hit_normal(Hit hit_1) {
     BvhTriangle tri_1 = _group_0_binding_9_cs[hit_1.triangle];
     vec4 m_1[3] = _group_0_binding_10_cs[hit_1.instance].world_to_object;
-    vec3 n_5 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-    vec3 world = vec3((((m_1[0].x * n_5.x) + (m_1[1].x * n_5.y)) + (m_1[2].x * n_5.z)), (((m_1[0].y * n_5.x) + (m_1[1].y * n_5.y)) + (m_1[2].y * n_5.z)), (((m_1[0].z * n_5.x) + (m_1[1].z * n_5.y)) + (m_1[2].z * n_5.z)));
+    vec3 n_6 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+    vec3 world = vec3((((m_1[0].x * n_6.x) + (m_1[1].x * n_6.y)) + (m_1[2].x * n_6.z)), (((m_1[0].y * n_6.x) + (m_1[1].y * n_6.y)) + (m_1[2].y * n_6.z)), (((m_1[0].z * n_6.x) + (m_1[1].z * n_6.y)) + (m_1[2].z * n_6.z)));
     return normalize(world);
 }
 
@@ -621,13 +638,13 @@ vec2 oct_encode(vec3 direction_1) {
     }
     vec3 _e42 = d_2;
     float _e44 = l1_;
-    vec2 p_6 = (_e42.xy / vec2(_e44));
+    vec2 p_7 = (_e42.xy / vec2(_e44));
     float _e48 = d_2.z;
     if ((_e48 < 0.0)) {
-        vec2 _e56 = oct_sign_not_zero(p_6);
-        return ((vec2(1.0) - abs(p_6.yx)) * _e56);
+        vec2 _e56 = oct_sign_not_zero(p_7);
+        return ((vec2(1.0) - abs(p_7.yx)) * _e56);
     }
-    return p_6;
+    return p_7;
 }
 
 vec3 decode_f32_(uvec3 w_1) {
@@ -719,8 +736,8 @@ uvec3 volume_probe_logical(uint probe_2) {
 uint volume_probe_slot(uvec3 index) {
     uvec3 c_3 = _group_0_binding_14_cs.counts;
     uvec3 _e6 = _group_0_binding_14_cs.scroll;
-    uvec3 s_2 = ((index + _e6) % c_3);
-    return (s_2.x + (c_3.x * (s_2.y + (c_3.y * s_2.z))));
+    uvec3 s_3 = ((index + _e6) % c_3);
+    return (s_3.x + (c_3.x * (s_3.y + (c_3.y * s_3.z))));
 }
 
 vec3 volume_probe_position(uint probe_3) {
@@ -836,8 +853,8 @@ vec2 bilinear_distance(uint probe_10, vec3 d_5) {
 vec3 ddgi_biased_position(vec3 p_2, vec3 n, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
-        vec3 s_3 = _group_0_binding_14_cs.spacing;
-        float min_spacing = min(s_3.x, min(s_3.y, s_3.z));
+        vec3 s_4 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_4.x, min(s_4.y, s_4.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
         return (p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
@@ -972,8 +989,8 @@ vec3 offset_ray_origin(vec3 p_4, vec3 n_2) {
 }
 
 float range_window(float distance_, float range) {
-    float x_2 = (distance_ / range);
-    float w_8 = clamp((1.0 - (((x_2 * x_2) * x_2) * x_2)), 0.0, 1.0);
+    float x_3 = (distance_ / range);
+    float w_8 = clamp((1.0 - (((x_3 * x_3) * x_3) * x_3)), 0.0, 1.0);
     return (w_8 * w_8);
 }
 
@@ -1067,6 +1084,132 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
     return _e94;
 }
 
+uint pcg_hash(uint x_2) {
+    uint state_2 = ((x_2 * 747796405u) + 2891336453u);
+    uint word = (((state_2 >> ((state_2 >> 28u) + 4u)) ^ state_2) * 277803737u);
+    return ((word >> 22u) ^ word);
+}
+
+float next_uniform(inout uint state) {
+    uint _e1 = state;
+    uint _e2 = pcg_hash(_e1);
+    state = _e2;
+    uint _e3 = state;
+    return (float((_e3 >> 8u)) * 5.9604645e-8);
+}
+
+uint pick_emitter(float u) {
+    uint lo_1 = 0u;
+    uint hi_1 = 0u;
+    uint _e5 = _group_0_binding_13_cs.emitter_count;
+    hi_1 = (_e5 - 1u);
+    while(true) {
+        uint _e9 = lo_1;
+        uint _e10 = hi_1;
+        if ((_e9 < _e10)) {
+        } else {
+            break;
+        }
+        {
+            uint _e12 = lo_1;
+            uint _e13 = hi_1;
+            uint mid = ((_e12 + _e13) / 2u);
+            float _e20 = _group_0_binding_18_cs[mid].cdf;
+            if ((_e20 > u)) {
+                hi_1 = mid;
+            } else {
+                lo_1 = (mid + 1u);
+            }
+        }
+    }
+    uint _e24 = lo_1;
+    return _e24;
+}
+
+vec3 sampled_emitters(vec3 p_6, vec3 n_4, uint seed, uint strata) {
+    bool local_22 = false;
+    bool local_23 = false;
+    uint state_1 = 0u;
+    vec3 total_1 = vec3(0.0);
+    uint s_2 = 0u;
+    bool local_24 = false;
+    bool local_25 = false;
+    uint _e6 = _group_0_binding_13_cs.emitters_sampled;
+    if (!((_e6 == 0u))) {
+        uint _e14 = _group_0_binding_13_cs.emitter_count;
+        local_22 = (_e14 == 0u);
+    } else {
+        local_22 = true;
+    }
+    bool _e18 = local_22;
+    if (!(_e18)) {
+        local_23 = (strata == 0u);
+    } else {
+        local_23 = true;
+    }
+    bool _e25 = local_23;
+    if (_e25) {
+        return vec3(0.0);
+    }
+    vec3 _e28 = offset_ray_origin(p_6, n_4);
+    uint samples = (strata * strata);
+    float cell = (1.0 / float(strata));
+    state_1 = seed;
+    bool loop_init_7 = true;
+    while(true) {
+        if (!loop_init_7) {
+            uint _e111 = s_2;
+            s_2 = (_e111 + 1u);
+        }
+        loop_init_7 = false;
+        uint _e39 = s_2;
+        if ((_e39 < samples)) {
+        } else {
+            break;
+        }
+        {
+            float _e42 = next_uniform(state_1);
+            uint _e43 = pick_emitter(_e42);
+            ShadeEmitter e_1 = _group_0_binding_18_cs[_e43];
+            uint _e46 = s_2;
+            float _e49 = next_uniform(state_1);
+            float u1_ = ((float((_e46 % strata)) + _e49) * cell);
+            uint _e52 = s_2;
+            float _e55 = next_uniform(state_1);
+            float u2_ = ((float((_e52 / strata)) + _e55) * cell);
+            float r_1 = sqrt(u1_);
+            vec3 q_1 = ((e_1.corner + (e_1.edge1_ * (r_1 * (1.0 - u2_)))) + (e_1.edge2_ * (r_1 * u2_)));
+            vec3 to_light_1 = (q_1 - _e28);
+            float distance2_1 = dot(to_light_1, to_light_1);
+            float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
+            float cos_n_2 = dot(n_4, to_light_1);
+            if (!((distance2_1 == 0.0))) {
+                local_24 = (cos_area <= 0.0);
+            } else {
+                local_24 = true;
+            }
+            bool _e88 = local_24;
+            if (!(_e88)) {
+                local_25 = (cos_n_2 <= 0.0);
+            } else {
+                local_25 = true;
+            }
+            bool _e95 = local_25;
+            if (_e95) {
+                continue;
+            }
+            Hit _e98 = bvh_trace(_e28, to_light_1, 0.9999, true);
+            if ((_e98.triangle == BVH_NO_HIT)) {
+                float g = ((cos_n_2 / distance2_1) * (cos_area / distance2_1));
+                vec3 _e105 = total_1;
+                total_1 = (_e105 + (e_1.radiance * (g / e_1.probability)));
+            }
+        }
+    }
+    vec3 _e114 = total_1;
+    return (_e114 * (1.0 / float(samples)));
+}
+
 float sphere_hit(vec3 origin_4, vec3 d_6, vec3 centre, float radius) {
     vec3 oc = (origin_4 - centre);
     float b_1 = dot(oc, d_6);
@@ -1081,11 +1224,11 @@ float sphere_hit(vec3 origin_4, vec3 d_6, vec3 centre, float radius) {
 
 uint tone_map(vec3 radiance_1) {
     float _e3 = _group_0_binding_2_cs.exposure;
-    vec3 x_3 = max((radiance_1 * _e3), vec3(0.0));
-    vec3 y = (x_3 / (vec3(1.0) + x_3));
+    vec3 x_4 = max((radiance_1 * _e3), vec3(0.0));
+    vec3 y = (x_4 / (vec3(1.0) + x_4));
     vec3 srgb = mix(((1.055 * pow(y, vec3(0.41666666))) - vec3(0.055)), (12.92 * y), lessThanEqual(y, vec3(0.0031308)));
-    uvec3 q_1 = uvec3(((clamp(srgb, vec3(0.0), vec3(1.0)) * 255.0) + vec3(0.5)));
-    return (((q_1.x | (q_1.y << 8u)) | (q_1.z << 16u)) | 4278190080u);
+    uvec3 q_2 = uvec3(((clamp(srgb, vec3(0.0), vec3(1.0)) * 255.0) + vec3(0.5)));
+    return (((q_2.x | (q_2.y << 8u)) | (q_2.z << 16u)) | 4278190080u);
 }
 
 void main() {
@@ -1124,13 +1267,13 @@ void main() {
     uint _e42 = _group_0_binding_2_cs.width;
     float py = (float((i_3 / _e42)) + 0.5);
     uint _e51 = _group_0_binding_2_cs.width;
-    float u = (((2.0 * px) / float(_e51)) - 1.0);
+    float u_1 = (((2.0 * px) / float(_e51)) - 1.0);
     uint _e60 = _group_0_binding_2_cs.height;
     float v_5 = (1.0 - ((2.0 * py) / float(_e60)));
     vec3 _e67 = _group_0_binding_2_cs.forward;
     vec3 _e70 = _group_0_binding_2_cs.right;
     vec3 _e75 = _group_0_binding_2_cs.up;
-    vec3 d_7 = normalize(((_e67 + (u * _e70)) + (v_5 * _e75)));
+    vec3 d_7 = normalize(((_e67 + (u_1 * _e70)) + (v_5 * _e75)));
     vec3 _e81 = _group_0_binding_2_cs.origin;
     origin = _e81;
     vec3 _e85 = _group_0_binding_2_cs.clip_normal;
@@ -1158,83 +1301,85 @@ void main() {
     } else {
         if (_e112.front) {
             vec3 _e123 = origin;
-            vec3 p_7 = (_e123 + (d_7 * _e112.t));
+            vec3 p_8 = (_e123 + (d_7 * _e112.t));
             vec3 _e127 = bvh_hit_normal(_e112);
             uint _e133 = _group_0_binding_9_cs[_e112.triangle].material;
             ShadeMaterial m_2 = _group_0_binding_11_cs[_e133];
-            vec3 _e136 = direct_irradiance(p_7, _e127);
-            e = _e136;
-            uint _e140 = _group_0_binding_2_cs.mode;
-            if ((_e140 == MODE_FLAT)) {
-                vec3 _e143 = e;
-                vec3 _e146 = _group_0_binding_2_cs.ambient;
-                e = (_e143 + _e146);
+            vec3 _e136 = direct_irradiance(p_8, _e127);
+            uint _e137 = pcg_hash(i_3);
+            vec3 _e139 = sampled_emitters(p_8, _e127, _e137, CAMERA_EMITTER_STRATA);
+            e = (_e136 + _e139);
+            uint _e144 = _group_0_binding_2_cs.mode;
+            if ((_e144 == MODE_FLAT)) {
+                vec3 _e147 = e;
+                vec3 _e150 = _group_0_binding_2_cs.ambient;
+                e = (_e147 + _e150);
             } else {
-                uint _e150 = _group_0_binding_2_cs.mode;
-                if ((_e150 == MODE_PROBES)) {
-                    vec3 _e153 = e;
-                    vec3 _e155 = ddgi_irradiance(p_7, _e127, -(d_7));
-                    e = (_e153 + _e155);
+                uint _e154 = _group_0_binding_2_cs.mode;
+                if ((_e154 == MODE_PROBES)) {
+                    vec3 _e157 = e;
+                    vec3 _e159 = ddgi_irradiance(p_8, _e127, -(d_7));
+                    e = (_e157 + _e159);
                 }
             }
-            vec3 _e161 = e;
-            radiance = (m_2.emission + ((m_2.albedo * 0.31830987) * _e161));
+            vec3 _e165 = e;
+            radiance = (m_2.emission + ((m_2.albedo * 0.31830987) * _e165));
         }
     }
-    float _e166 = _group_0_binding_2_cs.probe_radius;
-    if ((_e166 > 0.0)) {
+    float _e170 = _group_0_binding_2_cs.probe_radius;
+    if ((_e170 > 0.0)) {
         nearest = ((_e112.triangle != BVH_NO_HIT) ? _e112.t : 1e30);
-        bool loop_init_7 = true;
+        bool loop_init_8 = true;
         while(true) {
-            if (!loop_init_7) {
-                uint _e217 = probe;
-                probe = (_e217 + 1u);
+            if (!loop_init_8) {
+                uint _e221 = probe;
+                probe = (_e221 + 1u);
             }
-            loop_init_7 = false;
-            uint _e178 = probe;
-            uint _e179 = volume_probe_count();
-            if ((_e178 < _e179)) {
+            loop_init_8 = false;
+            uint _e182 = probe;
+            uint _e183 = volume_probe_count();
+            if ((_e182 < _e183)) {
             } else {
                 break;
             }
             {
-                uint _e181 = probe;
-                bool _e182 = ddgi_probe_active(_e181);
-                if (!(_e182)) {
+                uint _e185 = probe;
+                bool _e186 = ddgi_probe_active(_e185);
+                if (!(_e186)) {
                     continue;
                 }
-                uint _e184 = probe;
-                vec3 _e185 = ddgi_probe_position(_e184);
-                vec3 _e186 = origin;
-                float _e189 = _group_0_binding_2_cs.probe_radius;
-                float _e190 = sphere_hit(_e186, d_7, _e185, _e189);
-                if ((_e190 > 0.0)) {
-                    float _e195 = nearest;
-                    local_3 = (_e190 < _e195);
+                uint _e188 = probe;
+                vec3 _e189 = ddgi_probe_position(_e188);
+                vec3 _e190 = origin;
+                float _e193 = _group_0_binding_2_cs.probe_radius;
+                float _e194 = sphere_hit(_e190, d_7, _e189, _e193);
+                if ((_e194 > 0.0)) {
+                    float _e199 = nearest;
+                    local_3 = (_e194 < _e199);
                 } else {
                     local_3 = false;
                 }
-                bool _e198 = local_3;
-                if (_e198) {
-                    nearest = _e190;
-                    vec3 _e199 = origin;
-                    vec3 n_6 = normalize(((_e199 + (d_7 * _e190)) - _e185));
-                    uint _e204 = probe;
-                    vec3 _e205 = bilinear_irradiance(_e204, n_6);
-                    float _e211 = _group_0_binding_14_cs.gamma;
-                    vec3 e_1 = pow(max(_e205, vec3(0.0)), vec3(_e211));
-                    radiance = (e_1 * 0.31830987);
+                bool _e202 = local_3;
+                if (_e202) {
+                    nearest = _e194;
+                    vec3 _e203 = origin;
+                    vec3 n_7 = normalize(((_e203 + (d_7 * _e194)) - _e189));
+                    uint _e208 = probe;
+                    vec3 _e209 = bilinear_irradiance(_e208, n_7);
+                    float _e215 = _group_0_binding_14_cs.gamma;
+                    vec3 e_2 = pow(max(_e209, vec3(0.0)), vec3(_e215));
+                    radiance = (e_2 * 0.31830987);
                     id = PROBE_SPHERE;
                 }
             }
         }
     }
-    vec3 _e222 = radiance;
-    uint _e223 = id;
-    _group_0_binding_0_cs[i_3] = vec4(_e222, uintBitsToFloat(_e223));
-    vec3 _e228 = radiance;
-    uint _e229 = tone_map(_e228);
-    _group_0_binding_1_cs[i_3] = _e229;
+    vec3 _e226 = radiance;
+    uint _e227 = id;
+    _group_0_binding_0_cs[i_3] = vec4(_e226, uintBitsToFloat(_e227));
+    vec3 _e232 = radiance;
+    uint _e233 = tone_map(_e232);
+    _group_0_binding_1_cs[i_3] = _e233;
     return;
 }
 

@@ -15,6 +15,7 @@ struct _mslBufferSizes {
     uint size9;
     uint size11;
     uint size12;
+    uint size13;
 };
 
 struct BvhNode {
@@ -100,7 +101,7 @@ struct VolumeParams {
     metal::packed_uint3 scroll;
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
-    uint pad;
+    uint frame;
 };
 typedef uint type_15[1];
 typedef metal::float4 type_16[1];
@@ -122,14 +123,29 @@ struct ShadeLight {
     uint pad1_;
     uint pad2_;
 };
+struct ShadeEmitter {
+    metal::packed_float3 corner;
+    float cdf;
+    metal::packed_float3 edge1_;
+    float probability;
+    metal::packed_float3 edge2_;
+    uint pad0_;
+    metal::packed_float3 radiance;
+    uint pad1_;
+};
 struct ShadeParams {
     metal::packed_float3 sky_zenith;
     uint light_count;
     metal::packed_float3 sky_horizon;
     uint sky_gradient;
+    uint emitter_count;
+    uint emitters_sampled;
+    uint pad0_;
+    uint pad1_;
 };
 typedef ShadeMaterial type_17[1];
 typedef ShadeLight type_18[1];
+typedef ShadeEmitter type_19[1];
 struct Camera {
     metal::packed_float3 origin;
     uint width;
@@ -167,6 +183,7 @@ constant uint MODE_DIRECT = 0u;
 constant uint MODE_FLAT = 1u;
 constant uint MODE_PROBES = 2u;
 constant uint PROBE_SPHERE = 4294967294u;
+constant uint CAMERA_EMITTER_STRATA = 6u;
 constant uint WORKGROUP_SIZE = 64u;
 
 metal::float3 bvh_safe_direction(
@@ -513,20 +530,20 @@ Hit bvh_trace(
                             size = _e127 - 1u;
                             uint _e131 = size;
                             uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
-                            BvhNode n_4 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            BvhNode n_5 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_4.lo, n_4.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_5.lo, n_5.hi, _e108, inv, _e139);
                             if (_e140 < 0.0) {
                                 continue;
                             }
-                            if (n_4.count == 0u) {
-                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_4.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_4.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            if (n_5.count == 0u) {
+                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_5.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_5.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                metal::uint3 _e167 = bvh_push_order(n_4.left_or_first, _e160, _e165);
+                                metal::uint3 _e167 = bvh_push_order(n_5.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 uint2 loop_bound_4 = uint2(4294967295u);
                                 bool loop_init_2 = true;
@@ -572,13 +589,13 @@ Hit bvh_trace(
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if (_e192 < n_4.count) {
+                                if (_e192 < n_5.count) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index_1 = n_4.left_or_first + _e196;
+                                    uint index_1 = n_5.left_or_first + _e196;
                                     BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
                                     float _e205 = hit.t;
                                     metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -610,8 +627,8 @@ metal::float3 bvh_hit_normal(
 ) {
     BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_1.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
     type_3 m_1 = bvh_instances[metal::min(unsigned(hit_1.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_5 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-    metal::float3 world = metal::float3(((m_1.inner[0].x * n_5.x) + (m_1.inner[1].x * n_5.y)) + (m_1.inner[2].x * n_5.z), ((m_1.inner[0].y * n_5.x) + (m_1.inner[1].y * n_5.y)) + (m_1.inner[2].y * n_5.z), ((m_1.inner[0].z * n_5.x) + (m_1.inner[1].z * n_5.y)) + (m_1.inner[2].z * n_5.z));
+    metal::float3 n_6 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_6.x) + (m_1.inner[1].x * n_6.y)) + (m_1.inner[2].x * n_6.z), ((m_1.inner[0].y * n_6.x) + (m_1.inner[1].y * n_6.y)) + (m_1.inner[2].y * n_6.z), ((m_1.inner[0].z * n_6.x) + (m_1.inner[1].z * n_6.y)) + (m_1.inner[2].z * n_6.z));
     return metal::normalize(world);
 }
 
@@ -698,13 +715,13 @@ metal::float2 oct_encode(
     }
     metal::float3 _e42 = d_2;
     float _e44 = l1_;
-    metal::float2 p_6 = _e42.xy / metal::float2(_e44);
+    metal::float2 p_7 = _e42.xy / metal::float2(_e44);
     float _e48 = d_2.z;
     if (_e48 < 0.0) {
-        metal::float2 _e56 = oct_sign_not_zero(p_6);
-        return (metal::float2(1.0) - metal::abs(p_6.yx)) * _e56;
+        metal::float2 _e56 = oct_sign_not_zero(p_7);
+        return (metal::float2(1.0) - metal::abs(p_7.yx)) * _e56;
     }
-    return p_6;
+    return p_7;
 }
 
 metal::float3 decode_f32_(
@@ -831,8 +848,8 @@ uint volume_probe_slot(
 ) {
     metal::uint3 c_3 = volume.counts;
     metal::uint3 _e6 = volume.scroll;
-    metal::uint3 s_2 = naga_mod(index + _e6, c_3);
-    return s_2.x + (c_3.x * (s_2.y + (c_3.y * s_2.z)));
+    metal::uint3 s_3 = naga_mod(index + _e6, c_3);
+    return s_3.x + (c_3.x * (s_3.y + (c_3.y * s_3.z)));
 }
 
 metal::float3 volume_probe_position(
@@ -1006,8 +1023,8 @@ metal::float3 ddgi_biased_position(
 ) {
     uint _e5 = volume.bias_mode;
     if (_e5 == 0u) {
-        metal::float3 s_3 = volume.spacing;
-        float min_spacing = metal::min(s_3.x, metal::min(s_3.y, s_3.z));
+        metal::float3 s_4 = volume.spacing;
+        float min_spacing = metal::min(s_4.x, metal::min(s_4.y, s_4.z));
         float _e25 = volume.self_shadow_bias;
         return p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
@@ -1175,8 +1192,8 @@ float range_window(
     float distance,
     float range
 ) {
-    float x_2 = distance / range;
-    float w_8 = metal::clamp(1.0 - (((x_2 * x_2) * x_2) * x_2), 0.0, 1.0);
+    float x_3 = distance / range;
+    float w_8 = metal::clamp(1.0 - (((x_3 * x_3) * x_3) * x_3), 0.0, 1.0);
     return w_8 * w_8;
 }
 
@@ -1287,6 +1304,159 @@ metal::float3 direct_irradiance(
     return _e94;
 }
 
+uint pcg_hash(
+    uint x_2
+) {
+    uint state_2 = (x_2 * 747796405u) + 2891336453u;
+    uint word = ((state_2 >> ((state_2 >> 28u) + 4u)) ^ state_2) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+
+float next_uniform(
+    thread uint& state
+) {
+    uint _e1 = state;
+    uint _e2 = pcg_hash(_e1);
+    state = _e2;
+    uint _e3 = state;
+    return static_cast<float>(_e3 >> 8u) * 0.000000059604645;
+}
+
+uint pick_emitter(
+    float u,
+    constant ShadeParams& shade_params,
+    device type_19 const& shade_emitters,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint lo_1 = 0u;
+    uint hi_1 = {};
+    uint _e5 = shade_params.emitter_count;
+    hi_1 = _e5 - 1u;
+    uint2 loop_bound_9 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+        uint _e9 = lo_1;
+        uint _e10 = hi_1;
+        if (_e9 < _e10) {
+        } else {
+            break;
+        }
+        {
+            uint _e12 = lo_1;
+            uint _e13 = hi_1;
+            uint mid = naga_div(_e12 + _e13, 2u);
+            float _e20 = shade_emitters[metal::min(unsigned(mid), (_buffer_sizes.size11 - 0 - 64) / 64)].cdf;
+            if (_e20 > u) {
+                hi_1 = mid;
+            } else {
+                lo_1 = mid + 1u;
+            }
+        }
+    }
+    uint _e24 = lo_1;
+    return _e24;
+}
+
+metal::float3 sampled_emitters(
+    metal::float3 p_6,
+    metal::float3 n_4,
+    uint seed,
+    uint strata,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    constant ShadeParams& shade_params,
+    device type_19 const& shade_emitters,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    bool local_22 = {};
+    bool local_23 = {};
+    uint state_1 = {};
+    metal::float3 total_1 = metal::float3(0.0);
+    uint s_2 = 0u;
+    bool local_24 = {};
+    bool local_25 = {};
+    uint _e6 = shade_params.emitters_sampled;
+    if (!((_e6 == 0u))) {
+        uint _e14 = shade_params.emitter_count;
+        local_22 = _e14 == 0u;
+    } else {
+        local_22 = true;
+    }
+    bool _e18 = local_22;
+    if (!(_e18)) {
+        local_23 = strata == 0u;
+    } else {
+        local_23 = true;
+    }
+    bool _e25 = local_23;
+    if (_e25) {
+        return metal::float3(0.0);
+    }
+    metal::float3 _e28 = offset_ray_origin(p_6, n_4);
+    uint samples = strata * strata;
+    float cell = 1.0 / static_cast<float>(strata);
+    state_1 = seed;
+    uint2 loop_bound_10 = uint2(4294967295u);
+    bool loop_init_7 = true;
+    while(true) {
+        if (metal::all(loop_bound_10 == uint2(0u))) { break; }
+        loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+        if (!loop_init_7) {
+            uint _e111 = s_2;
+            s_2 = _e111 + 1u;
+        }
+        loop_init_7 = false;
+        uint _e39 = s_2;
+        if (_e39 < samples) {
+        } else {
+            break;
+        }
+        {
+            float _e42 = next_uniform(state_1);
+            uint _e43 = pick_emitter(_e42, shade_params, shade_emitters, _buffer_sizes);
+            ShadeEmitter e_1 = shade_emitters[metal::min(unsigned(_e43), (_buffer_sizes.size11 - 0 - 64) / 64)];
+            uint _e46 = s_2;
+            float _e49 = next_uniform(state_1);
+            float u1_ = (static_cast<float>(naga_mod(_e46, strata)) + _e49) * cell;
+            uint _e52 = s_2;
+            float _e55 = next_uniform(state_1);
+            float u2_ = (static_cast<float>(naga_div(_e52, strata)) + _e55) * cell;
+            float r_1 = metal::sqrt(u1_);
+            metal::float3 q_1 = (e_1.corner + (e_1.edge1_ * (r_1 * (1.0 - u2_)))) + (e_1.edge2_ * (r_1 * u2_));
+            metal::float3 to_light_1 = q_1 - _e28;
+            float distance2_1 = metal::dot(to_light_1, to_light_1);
+            float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
+            float cos_n_2 = metal::dot(n_4, to_light_1);
+            if (!((distance2_1 == 0.0))) {
+                local_24 = cos_area <= 0.0;
+            } else {
+                local_24 = true;
+            }
+            bool _e88 = local_24;
+            if (!(_e88)) {
+                local_25 = cos_n_2 <= 0.0;
+            } else {
+                local_25 = true;
+            }
+            bool _e95 = local_25;
+            if (_e95) {
+                continue;
+            }
+            Hit _e98 = bvh_trace(_e28, to_light_1, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+            if (_e98.triangle == BVH_NO_HIT) {
+                float g = (cos_n_2 / distance2_1) * (cos_area / distance2_1);
+                metal::float3 _e105 = total_1;
+                total_1 = _e105 + (e_1.radiance * (g / e_1.probability));
+            }
+        }
+    }
+    metal::float3 _e114 = total_1;
+    return _e114 * (1.0 / static_cast<float>(samples));
+}
+
 float sphere_hit(
     metal::float3 origin_4,
     metal::float3 d_6,
@@ -1309,11 +1479,11 @@ uint tone_map(
     constant Camera& camera
 ) {
     float _e3 = camera.exposure;
-    metal::float3 x_3 = metal::max(radiance_1 * _e3, metal::float3(0.0));
-    metal::float3 y = x_3 / (metal::float3(1.0) + x_3);
+    metal::float3 x_4 = metal::max(radiance_1 * _e3, metal::float3(0.0));
+    metal::float3 y = x_4 / (metal::float3(1.0) + x_4);
     metal::float3 srgb = metal::select((1.055 * metal::pow(y, metal::float3(0.41666666))) - metal::float3(0.055), 12.92 * y, y <= metal::float3(0.0031308));
-    metal::uint3 q_1 = naga_f2u32((metal::clamp(srgb, metal::float3(0.0), metal::float3(1.0)) * 255.0) + metal::float3(0.5));
-    return ((q_1.x | (q_1.y << 8u)) | (q_1.z << 16u)) | 4278190080u;
+    metal::uint3 q_2 = naga_f2u32((metal::clamp(srgb, metal::float3(0.0), metal::float3(1.0)) * 255.0) + metal::float3(0.5));
+    return ((q_2.x | (q_2.y << 8u)) | (q_2.z << 16u)) | 4278190080u;
 }
 
 struct main_Input {
@@ -1332,10 +1502,11 @@ struct main_Input {
 , device type_17 const& shade_materials [[buffer(7)]]
 , device type_18 const& shade_lights [[buffer(8)]]
 , constant ShadeParams& shade_params [[buffer(9)]]
+, device type_19 const& shade_emitters [[buffer(14)]]
 , device type_16& hdr_out [[buffer(0)]]
 , device type_15& ldr_out [[buffer(1)]]
 , constant Camera& camera [[buffer(2)]]
-, constant _mslBufferSizes& _buffer_sizes [[buffer(14)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(15)]]
 ) {
     bool local = {};
     bool local_1 = {};
@@ -1351,13 +1522,13 @@ struct main_Input {
     uint _e11 = camera.width;
     uint _e14 = camera.height;
     if (!((i_3 >= (_e11 * _e14)))) {
-        local = i_3 >= (1 + (_buffer_sizes.size11 - 0 - 16) / 16);
+        local = i_3 >= (1 + (_buffer_sizes.size12 - 0 - 16) / 16);
     } else {
         local = true;
     }
     bool _e24 = local;
     if (!(_e24)) {
-        local_1 = i_3 >= (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
+        local_1 = i_3 >= (1 + (_buffer_sizes.size13 - 0 - 4) / 4);
     } else {
         local_1 = true;
     }
@@ -1370,13 +1541,13 @@ struct main_Input {
     uint _e42 = camera.width;
     float py = static_cast<float>(naga_div(i_3, _e42)) + 0.5;
     uint _e51 = camera.width;
-    float u = ((2.0 * px) / static_cast<float>(_e51)) - 1.0;
+    float u_1 = ((2.0 * px) / static_cast<float>(_e51)) - 1.0;
     uint _e60 = camera.height;
     float v_5 = 1.0 - ((2.0 * py) / static_cast<float>(_e60));
     metal::float3 _e67 = camera.forward;
     metal::float3 _e70 = camera.right;
     metal::float3 _e75 = camera.up;
-    metal::float3 d_7 = metal::normalize((_e67 + (u * _e70)) + (v_5 * _e75));
+    metal::float3 d_7 = metal::normalize((_e67 + (u_1 * _e70)) + (v_5 * _e75));
     metal::float3 _e81 = camera.origin;
     origin = _e81;
     metal::float3 _e85 = camera.clip_normal;
@@ -1404,85 +1575,87 @@ struct main_Input {
     } else {
         if (_e112.front) {
             metal::float3 _e123 = origin;
-            metal::float3 p_7 = _e123 + (d_7 * _e112.t);
+            metal::float3 p_8 = _e123 + (d_7 * _e112.t);
             metal::float3 _e127 = bvh_hit_normal(_e112, bvh_triangles, bvh_instances, _buffer_sizes);
             uint _e133 = bvh_triangles[metal::min(unsigned(_e112.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
             ShadeMaterial m_2 = shade_materials[metal::min(unsigned(_e133), (_buffer_sizes.size8 - 0 - 32) / 32)];
-            metal::float3 _e136 = direct_irradiance(p_7, _e127, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
-            e = _e136;
-            uint _e140 = camera.mode;
-            if (_e140 == MODE_FLAT) {
-                metal::float3 _e143 = e;
-                metal::float3 _e146 = camera.ambient;
-                e = _e143 + _e146;
+            metal::float3 _e136 = direct_irradiance(p_8, _e127, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
+            uint _e137 = pcg_hash(i_3);
+            metal::float3 _e139 = sampled_emitters(p_8, _e127, _e137, CAMERA_EMITTER_STRATA, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_params, shade_emitters, _buffer_sizes);
+            e = _e136 + _e139;
+            uint _e144 = camera.mode;
+            if (_e144 == MODE_FLAT) {
+                metal::float3 _e147 = e;
+                metal::float3 _e150 = camera.ambient;
+                e = _e147 + _e150;
             } else {
-                uint _e150 = camera.mode;
-                if (_e150 == MODE_PROBES) {
-                    metal::float3 _e153 = e;
-                    metal::float3 _e155 = ddgi_irradiance(p_7, _e127, -(d_7), volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
-                    e = _e153 + _e155;
+                uint _e154 = camera.mode;
+                if (_e154 == MODE_PROBES) {
+                    metal::float3 _e157 = e;
+                    metal::float3 _e159 = ddgi_irradiance(p_8, _e127, -(d_7), volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+                    e = _e157 + _e159;
                 }
             }
-            metal::float3 _e161 = e;
-            radiance = m_2.emission + ((m_2.albedo * 0.31830987) * _e161);
+            metal::float3 _e165 = e;
+            radiance = m_2.emission + ((m_2.albedo * 0.31830987) * _e165);
         }
     }
-    float _e166 = camera.probe_radius;
-    if (_e166 > 0.0) {
+    float _e170 = camera.probe_radius;
+    if (_e170 > 0.0) {
         nearest = (_e112.triangle != BVH_NO_HIT) ? _e112.t : 1000000000000000000000000000000.0;
-        uint2 loop_bound_9 = uint2(4294967295u);
-        bool loop_init_7 = true;
+        uint2 loop_bound_11 = uint2(4294967295u);
+        bool loop_init_8 = true;
         while(true) {
-            if (metal::all(loop_bound_9 == uint2(0u))) { break; }
-            loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
-            if (!loop_init_7) {
-                uint _e217 = probe;
-                probe = _e217 + 1u;
+            if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+            loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+            if (!loop_init_8) {
+                uint _e221 = probe;
+                probe = _e221 + 1u;
             }
-            loop_init_7 = false;
-            uint _e178 = probe;
-            uint _e179 = volume_probe_count(volume);
-            if (_e178 < _e179) {
+            loop_init_8 = false;
+            uint _e182 = probe;
+            uint _e183 = volume_probe_count(volume);
+            if (_e182 < _e183) {
             } else {
                 break;
             }
             {
-                uint _e181 = probe;
-                bool _e182 = ddgi_probe_active(_e181, probe_data, _buffer_sizes);
-                if (!(_e182)) {
+                uint _e185 = probe;
+                bool _e186 = ddgi_probe_active(_e185, probe_data, _buffer_sizes);
+                if (!(_e186)) {
                     continue;
                 }
-                uint _e184 = probe;
-                metal::float3 _e185 = ddgi_probe_position(_e184, volume, probe_data, _buffer_sizes);
-                metal::float3 _e186 = origin;
-                float _e189 = camera.probe_radius;
-                float _e190 = sphere_hit(_e186, d_7, _e185, _e189);
-                if (_e190 > 0.0) {
-                    float _e195 = nearest;
-                    local_3 = _e190 < _e195;
+                uint _e188 = probe;
+                metal::float3 _e189 = ddgi_probe_position(_e188, volume, probe_data, _buffer_sizes);
+                metal::float3 _e190 = origin;
+                float _e193 = camera.probe_radius;
+                float _e194 = sphere_hit(_e190, d_7, _e189, _e193);
+                if (_e194 > 0.0) {
+                    float _e199 = nearest;
+                    local_3 = _e194 < _e199;
                 } else {
                     local_3 = false;
                 }
-                bool _e198 = local_3;
-                if (_e198) {
-                    nearest = _e190;
-                    metal::float3 _e199 = origin;
-                    metal::float3 n_6 = metal::normalize((_e199 + (d_7 * _e190)) - _e185);
-                    uint _e204 = probe;
-                    metal::float3 _e205 = bilinear_irradiance(_e204, n_6, volume, irradiance_atlas, _buffer_sizes);
-                    float _e211 = volume.gamma;
-                    metal::float3 e_1 = metal::pow(metal::max(_e205, metal::float3(0.0)), metal::float3(_e211));
-                    radiance = e_1 * 0.31830987;
+                bool _e202 = local_3;
+                if (_e202) {
+                    nearest = _e194;
+                    metal::float3 _e203 = origin;
+                    metal::float3 n_7 = metal::normalize((_e203 + (d_7 * _e194)) - _e189);
+                    uint _e208 = probe;
+                    metal::float3 _e209 = bilinear_irradiance(_e208, n_7, volume, irradiance_atlas, _buffer_sizes);
+                    float _e215 = volume.gamma;
+                    metal::float3 e_2 = metal::pow(metal::max(_e209, metal::float3(0.0)), metal::float3(_e215));
+                    radiance = e_2 * 0.31830987;
                     id = PROBE_SPHERE;
                 }
             }
         }
     }
-    metal::float3 _e222 = radiance;
-    uint _e223 = id;
-    hdr_out[metal::min(unsigned(i_3), (_buffer_sizes.size11 - 0 - 16) / 16)] = metal::float4(_e222, as_type<float>(_e223));
-    metal::float3 _e228 = radiance;
-    uint _e229 = tone_map(_e228, camera);
-    ldr_out[metal::min(unsigned(i_3), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e229;
+    metal::float3 _e226 = radiance;
+    uint _e227 = id;
+    hdr_out[metal::min(unsigned(i_3), (_buffer_sizes.size12 - 0 - 16) / 16)] = metal::float4(_e226, as_type<float>(_e227));
+    metal::float3 _e232 = radiance;
+    uint _e233 = tone_map(_e232, camera);
+    ldr_out[metal::min(unsigned(i_3), (_buffer_sizes.size13 - 0 - 4) / 4)] = _e233;
     return;
 }

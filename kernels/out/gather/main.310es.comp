@@ -36,7 +36,7 @@ struct VolumeParams {
     uvec3 scroll;
     float min_frontface_distance;
     ivec3 scroll_delta;
-    uint pad;
+    uint frame;
 };
 const uint F32_SIGN = 2147483648u;
 const uint F32_EXPONENT = 2139095040u;

@@ -43,7 +43,7 @@ struct VolumeParams {
     metal::packed_uint3 scroll;
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
-    uint pad;
+    uint frame;
 };
 typedef uint type_9[1];
 typedef metal::float4 type_11[1];

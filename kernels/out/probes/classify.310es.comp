@@ -36,7 +36,7 @@ struct VolumeParams {
     uvec3 scroll;
     float min_frontface_distance;
     ivec3 scroll_delta;
-    uint pad;
+    uint frame;
 };
 struct FixedRays {
     uint count;

@@ -336,7 +336,8 @@ struct VolumeParams {
     // Cells the volume moved at its last scroll: in the update right after
     // it, the probes that wrapped around restart.
     scroll_delta: vec3i,
-    pad: u32,
+    // The update's index (mod 2^32): seeds the per-ray random streams.
+    frame: u32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;

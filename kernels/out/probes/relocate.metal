@@ -40,7 +40,7 @@ struct VolumeParams {
     metal::packed_uint3 scroll;
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
-    uint pad;
+    uint frame;
 };
 typedef uint type_8[1];
 typedef metal::float4 type_10[1];

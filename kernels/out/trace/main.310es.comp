@@ -77,7 +77,7 @@ struct VolumeParams {
     uvec3 scroll;
     float min_frontface_distance;
     ivec3 scroll_delta;
-    uint pad;
+    uint frame;
 };
 struct ShadeMaterial {
     vec3 albedo;
@@ -97,11 +97,25 @@ struct ShadeLight {
     uint pad1_;
     uint pad2_;
 };
+struct ShadeEmitter {
+    vec3 corner;
+    float cdf;
+    vec3 edge1_;
+    float probability;
+    vec3 edge2_;
+    uint pad0_;
+    vec3 radiance;
+    uint pad1_;
+};
 struct ShadeParams {
     vec3 sky_zenith;
     uint light_count;
     vec3 sky_horizon;
     uint sky_gradient;
+    uint emitter_count;
+    uint emitters_sampled;
+    uint pad0_;
+    uint pad1_;
 };
 const uint SFIB_GOLDEN_Q32_ = 2654435769u;
 const float SFIB_HALF_PI = 1.5707964;
@@ -149,18 +163,20 @@ layout(std430, binding = 5) readonly buffer type_19_block_9Compute { ShadeLight 
 
 layout(std140, binding = 1) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
 
-layout(std430, binding = 0) buffer type_16_block_11Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 9) readonly buffer type_20_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
+
+layout(std430, binding = 0) buffer type_16_block_12Compute { uint _group_0_binding_1_cs[]; };
 
 
 vec2 sfib_cos_sin_turns(uint turns) {
     uint quadrant = (turns >> 22u);
     float f = (float((turns & 4194303u)) * 2.3841858e-7);
-    float x_5 = ((f - 0.5) * SFIB_HALF_PI);
-    float x2_ = (x_5 * x_5);
-    float s_2 = (x_5 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
+    float x_6 = ((f - 0.5) * SFIB_HALF_PI);
+    float x2_ = (x_6 * x_6);
+    float s_3 = (x_6 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
     float c_5 = (1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (2.4801588e-5 + (x2_ * -2.755732e-7))))))))));
-    float cos_a = ((c_5 - s_2) * SFIB_SQRT_HALF);
-    float sin_a = ((s_2 + c_5) * SFIB_SQRT_HALF);
+    float cos_a = ((c_5 - s_3) * SFIB_SQRT_HALF);
+    float sin_a = ((s_3 + c_5) * SFIB_SQRT_HALF);
     switch(quadrant) {
         case 0u: {
             return vec2(cos_a, sin_a);
@@ -261,8 +277,8 @@ vec3 decode_f32_(uvec3 w_1) {
 
 uvec2 encode_f16_(vec3 c_1) {
     uvec3 _e1 = encode_f32_(c_1);
-    vec3 s_3 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
-    return uvec2(packHalf2x16(s_3.xy), packHalf2x16(vec2(s_3.z, 0.0)));
+    vec3 s_4 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
+    return uvec2(packHalf2x16(s_4.xy), packHalf2x16(vec2(s_4.z, 0.0)));
 }
 
 vec3 decode_f16_(uvec2 w_2) {
@@ -732,20 +748,20 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                             size = (_e127 - 1u);
                             uint _e131 = size;
                             uint _e133 = stack[_e131];
-                            BvhNode n_8 = _group_0_binding_8_cs[_e133];
+                            BvhNode n_9 = _group_0_binding_8_cs[_e133];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_8.lo, n_8.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_9.lo, n_9.hi, _e108, inv, _e139);
                             if ((_e140 < 0.0)) {
                                 continue;
                             }
-                            if ((n_8.count == 0u)) {
-                                BvhNode left_2 = _group_0_binding_8_cs[n_8.left_or_first];
-                                BvhNode right_1 = _group_0_binding_8_cs[(n_8.left_or_first + 1u)];
+                            if ((n_9.count == 0u)) {
+                                BvhNode left_2 = _group_0_binding_8_cs[n_9.left_or_first];
+                                BvhNode right_1 = _group_0_binding_8_cs[(n_9.left_or_first + 1u)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                uvec3 _e167 = bvh_push_order(n_8.left_or_first, _e160, _e165);
+                                uvec3 _e167 = bvh_push_order(n_9.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 bool loop_init_2 = true;
                                 while(true) {
@@ -785,13 +801,13 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if ((_e192 < n_8.count)) {
+                                if ((_e192 < n_9.count)) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index_1 = (n_8.left_or_first + _e196);
+                                    uint index_1 = (n_9.left_or_first + _e196);
                                     BvhTriangle tri = _group_0_binding_9_cs[index_1];
                                     float _e205 = hit.t;
                                     vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -818,8 +834,8 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
 vec3 bvh_hit_normal(Hit hit_1) {
     BvhTriangle tri_1 = _group_0_binding_9_cs[hit_1.triangle];
     vec4 m_1[3] = _group_0_binding_10_cs[hit_1.instance].world_to_object;
-    vec3 n_9 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-    vec3 world = vec3((((m_1[0].x * n_9.x) + (m_1[1].x * n_9.y)) + (m_1[2].x * n_9.z)), (((m_1[0].y * n_9.x) + (m_1[1].y * n_9.y)) + (m_1[2].y * n_9.z)), (((m_1[0].z * n_9.x) + (m_1[1].z * n_9.y)) + (m_1[2].z * n_9.z)));
+    vec3 n_10 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+    vec3 world = vec3((((m_1[0].x * n_10.x) + (m_1[1].x * n_10.y)) + (m_1[2].x * n_10.z)), (((m_1[0].y * n_10.x) + (m_1[1].y * n_10.y)) + (m_1[2].y * n_10.z)), (((m_1[0].z * n_10.x) + (m_1[1].z * n_10.y)) + (m_1[2].z * n_10.z)));
     return normalize(world);
 }
 
@@ -857,13 +873,13 @@ vec2 oct_encode(vec3 direction_1) {
     }
     vec3 _e42 = d_2;
     float _e44 = l1_;
-    vec2 p_8 = (_e42.xy / vec2(_e44));
+    vec2 p_9 = (_e42.xy / vec2(_e44));
     float _e48 = d_2.z;
     if ((_e48 < 0.0)) {
-        vec2 _e56 = oct_sign_not_zero(p_8);
-        return ((vec2(1.0) - abs(p_8.yx)) * _e56);
+        vec2 _e56 = oct_sign_not_zero(p_9);
+        return ((vec2(1.0) - abs(p_9.yx)) * _e56);
     }
-    return p_8;
+    return p_9;
 }
 
 uint volume_probe_count() {
@@ -888,8 +904,8 @@ uvec3 volume_probe_logical(uint probe_1) {
 uint volume_probe_slot(uvec3 index) {
     uvec3 c_9 = _group_0_binding_14_cs.counts;
     uvec3 _e6 = _group_0_binding_14_cs.scroll;
-    uvec3 s_4 = ((index + _e6) % c_9);
-    return (s_4.x + (c_9.x * (s_4.y + (c_9.y * s_4.z))));
+    uvec3 s_5 = ((index + _e6) % c_9);
+    return (s_5.x + (c_9.x * (s_5.y + (c_9.y * s_5.z))));
 }
 
 vec3 volume_probe_position(uint probe_2) {
@@ -1015,8 +1031,8 @@ vec2 bilinear_distance(uint probe_10, vec3 d_5) {
 vec3 ddgi_biased_position(vec3 p_2, vec3 n_2, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
-        vec3 s_5 = _group_0_binding_14_cs.spacing;
-        float min_spacing = min(s_5.x, min(s_5.y, s_5.z));
+        vec3 s_6 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_6.x, min(s_6.y, s_6.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
         return (p_2 + (((0.2 * n_2) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
@@ -1151,8 +1167,8 @@ vec3 offset_ray_origin(vec3 p_4, vec3 n_4) {
 }
 
 float range_window(float distance_1, float range) {
-    float x_6 = (distance_1 / range);
-    float w_9 = clamp((1.0 - (((x_6 * x_6) * x_6) * x_6)), 0.0, 1.0);
+    float x_7 = (distance_1 / range);
+    float w_9 = clamp((1.0 - (((x_7 * x_7) * x_7) * x_7)), 0.0, 1.0);
     return (w_9 * w_9);
 }
 
@@ -1246,21 +1262,150 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
     return _e94;
 }
 
-vec3 previous_irradiance(vec3 p_6, vec3 n_6, vec3 v_5) {
+uint pcg_hash(uint x_5) {
+    uint state_2 = ((x_5 * 747796405u) + 2891336453u);
+    uint word = (((state_2 >> ((state_2 >> 28u) + 4u)) ^ state_2) * 277803737u);
+    return ((word >> 22u) ^ word);
+}
+
+float next_uniform(inout uint state) {
+    uint _e1 = state;
+    uint _e2 = pcg_hash(_e1);
+    state = _e2;
+    uint _e3 = state;
+    return (float((_e3 >> 8u)) * 5.9604645e-8);
+}
+
+uint pick_emitter(float u) {
+    uint lo_1 = 0u;
+    uint hi_1 = 0u;
+    uint _e5 = _group_0_binding_13_cs.emitter_count;
+    hi_1 = (_e5 - 1u);
+    while(true) {
+        uint _e9 = lo_1;
+        uint _e10 = hi_1;
+        if ((_e9 < _e10)) {
+        } else {
+            break;
+        }
+        {
+            uint _e12 = lo_1;
+            uint _e13 = hi_1;
+            uint mid = ((_e12 + _e13) / 2u);
+            float _e20 = _group_0_binding_18_cs[mid].cdf;
+            if ((_e20 > u)) {
+                hi_1 = mid;
+            } else {
+                lo_1 = (mid + 1u);
+            }
+        }
+    }
+    uint _e24 = lo_1;
+    return _e24;
+}
+
+vec3 sampled_emitters(vec3 p_6, vec3 n_6, uint seed, uint strata) {
+    bool local_22 = false;
+    bool local_23 = false;
+    uint state_1 = 0u;
+    vec3 total_1 = vec3(0.0);
+    uint s_2 = 0u;
+    bool local_24 = false;
+    bool local_25 = false;
+    uint _e6 = _group_0_binding_13_cs.emitters_sampled;
+    if (!((_e6 == 0u))) {
+        uint _e14 = _group_0_binding_13_cs.emitter_count;
+        local_22 = (_e14 == 0u);
+    } else {
+        local_22 = true;
+    }
+    bool _e18 = local_22;
+    if (!(_e18)) {
+        local_23 = (strata == 0u);
+    } else {
+        local_23 = true;
+    }
+    bool _e25 = local_23;
+    if (_e25) {
+        return vec3(0.0);
+    }
+    vec3 _e28 = offset_ray_origin(p_6, n_6);
+    uint samples = (strata * strata);
+    float cell = (1.0 / float(strata));
+    state_1 = seed;
+    bool loop_init_7 = true;
+    while(true) {
+        if (!loop_init_7) {
+            uint _e111 = s_2;
+            s_2 = (_e111 + 1u);
+        }
+        loop_init_7 = false;
+        uint _e39 = s_2;
+        if ((_e39 < samples)) {
+        } else {
+            break;
+        }
+        {
+            float _e42 = next_uniform(state_1);
+            uint _e43 = pick_emitter(_e42);
+            ShadeEmitter e_1 = _group_0_binding_18_cs[_e43];
+            uint _e46 = s_2;
+            float _e49 = next_uniform(state_1);
+            float u1_ = ((float((_e46 % strata)) + _e49) * cell);
+            uint _e52 = s_2;
+            float _e55 = next_uniform(state_1);
+            float u2_ = ((float((_e52 / strata)) + _e55) * cell);
+            float r_1 = sqrt(u1_);
+            vec3 q_1 = ((e_1.corner + (e_1.edge1_ * (r_1 * (1.0 - u2_)))) + (e_1.edge2_ * (r_1 * u2_)));
+            vec3 to_light_1 = (q_1 - _e28);
+            float distance2_1 = dot(to_light_1, to_light_1);
+            float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
+            float cos_n_2 = dot(n_6, to_light_1);
+            if (!((distance2_1 == 0.0))) {
+                local_24 = (cos_area <= 0.0);
+            } else {
+                local_24 = true;
+            }
+            bool _e88 = local_24;
+            if (!(_e88)) {
+                local_25 = (cos_n_2 <= 0.0);
+            } else {
+                local_25 = true;
+            }
+            bool _e95 = local_25;
+            if (_e95) {
+                continue;
+            }
+            Hit _e98 = bvh_trace(_e28, to_light_1, 0.9999, true);
+            if ((_e98.triangle == BVH_NO_HIT)) {
+                float g = ((cos_n_2 / distance2_1) * (cos_area / distance2_1));
+                vec3 _e105 = total_1;
+                total_1 = (_e105 + (e_1.radiance * (g / e_1.probability)));
+            }
+        }
+    }
+    vec3 _e114 = total_1;
+    return (_e114 * (1.0 / float(samples)));
+}
+
+vec3 previous_irradiance(vec3 p_7, vec3 n_7, vec3 v_5) {
     uint _e5 = _group_0_binding_14_cs.bounce;
     if ((_e5 == 0u)) {
         return vec3(0.0);
     }
-    vec3 _e10 = ddgi_irradiance(p_6, n_6, v_5);
+    vec3 _e10 = ddgi_irradiance(p_7, n_7, v_5);
     return _e10;
 }
 
-vec3 shade_hit(uint material, vec3 p_7, vec3 n_7, vec3 v_6) {
+vec3 shade_hit(uint material, vec3 p_8, vec3 n_8, vec3 v_6, uint seed_1) {
     ShadeMaterial m_2 = _group_0_binding_11_cs[material];
-    vec3 _e7 = direct_irradiance(p_7, n_7);
-    vec3 _e8 = previous_irradiance(p_7, n_7, v_6);
-    vec3 irradiance = (_e7 + _e8);
-    return (m_2.emission + ((m_2.albedo * 0.31830987) * irradiance));
+    vec3 _e8 = direct_irradiance(p_8, n_8);
+    vec3 _e10 = sampled_emitters(p_8, n_8, seed_1, 1u);
+    vec3 _e12 = previous_irradiance(p_8, n_8, v_6);
+    vec3 irradiance = ((_e8 + _e10) + _e12);
+    uint _e19 = _group_0_binding_13_cs.emitters_sampled;
+    vec3 emission = ((_e19 != 0u) ? vec3(0.0) : m_2.emission);
+    return (emission + ((m_2.albedo * 0.31830987) * irradiance));
 }
 
 void main() {
@@ -1331,38 +1476,41 @@ void main() {
             distance_ = (-(_e81) * _e65.t);
         } else {
             vec3 _e85 = origin;
-            vec3 p_9 = (_e85 + (_e59 * _e65.t));
-            uint _e93 = _group_0_binding_9_cs[_e65.triangle].material;
-            vec3 _e94 = bvh_hit_normal(_e65);
-            vec3 _e96 = shade_hit(_e93, p_9, _e94, -(_e59));
-            radiance = _e96;
+            vec3 p_10 = (_e85 + (_e59 * _e65.t));
+            uint _e91 = _group_0_binding_14_cs.frame;
+            uint _e92 = pcg_hash(_e91);
+            uint _e94 = pcg_hash((thread ^ _e92));
+            uint _e99 = _group_0_binding_9_cs[_e65.triangle].material;
+            vec3 _e100 = bvh_hit_normal(_e65);
+            vec3 _e102 = shade_hit(_e99, p_10, _e100, -(_e59), _e94);
+            radiance = _e102;
             distance_ = _e65.t;
         }
     }
-    uint _e100 = _group_0_binding_14_cs.ray_encoding;
-    vec3 _e101 = radiance;
-    uvec3 _e102 = encode_words(_e100, _e101);
+    uint _e106 = _group_0_binding_14_cs.ray_encoding;
+    vec3 _e107 = radiance;
+    uvec3 _e108 = encode_words(_e106, _e107);
     uint base_3 = (thread * stride);
-    bool loop_init_7 = true;
+    bool loop_init_8 = true;
     while(true) {
-        if (!loop_init_7) {
-            uint _e116 = w;
-            w = (_e116 + 1u);
+        if (!loop_init_8) {
+            uint _e122 = w;
+            w = (_e122 + 1u);
         }
-        loop_init_7 = false;
-        uint _e106 = w;
-        if (((_e106 + 1u) < stride)) {
+        loop_init_8 = false;
+        uint _e112 = w;
+        if (((_e112 + 1u) < stride)) {
         } else {
             break;
         }
         {
-            uint _e111 = w;
-            uint _e114 = w;
-            _group_0_binding_1_cs[(base_3 + _e111)] = _e102[_e114];
+            uint _e117 = w;
+            uint _e120 = w;
+            _group_0_binding_1_cs[(base_3 + _e117)] = _e108[_e120];
         }
     }
-    float _e124 = distance_;
-    _group_0_binding_1_cs[((base_3 + stride) - 1u)] = floatBitsToUint(_e124);
+    float _e130 = distance_;
+    _group_0_binding_1_cs[((base_3 + stride) - 1u)] = floatBitsToUint(_e130);
     return;
 }
 

@@ -14,6 +14,7 @@ struct _mslBufferSizes {
     uint size8;
     uint size9;
     uint size11;
+    uint size12;
 };
 
 struct BvhNode {
@@ -99,7 +100,7 @@ struct VolumeParams {
     metal::packed_uint3 scroll;
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
-    uint pad;
+    uint frame;
 };
 typedef uint type_16[1];
 typedef metal::float4 type_17[1];
@@ -121,14 +122,29 @@ struct ShadeLight {
     uint pad1_;
     uint pad2_;
 };
+struct ShadeEmitter {
+    metal::packed_float3 corner;
+    float cdf;
+    metal::packed_float3 edge1_;
+    float probability;
+    metal::packed_float3 edge2_;
+    uint pad0_;
+    metal::packed_float3 radiance;
+    uint pad1_;
+};
 struct ShadeParams {
     metal::packed_float3 sky_zenith;
     uint light_count;
     metal::packed_float3 sky_horizon;
     uint sky_gradient;
+    uint emitter_count;
+    uint emitters_sampled;
+    uint pad0_;
+    uint pad1_;
 };
 typedef ShadeMaterial type_18[1];
 typedef ShadeLight type_19[1];
+typedef ShadeEmitter type_20[1];
 constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
 constant float SFIB_HALF_PI = 1.5707964;
 constant float SFIB_SQRT_HALF = 0.70710677;
@@ -158,12 +174,12 @@ metal::float2 sfib_cos_sin_turns(
 ) {
     uint quadrant = turns >> 22u;
     float f = static_cast<float>(turns & 4194303u) * 0.00000023841858;
-    float x_5 = (f - 0.5) * SFIB_HALF_PI;
-    float x2_ = x_5 * x_5;
-    float s_2 = x_5 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
+    float x_6 = (f - 0.5) * SFIB_HALF_PI;
+    float x2_ = x_6 * x_6;
+    float s_3 = x_6 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
     float c_5 = 1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (0.000024801588 + (x2_ * -0.0000002755732)))))))));
-    float cos_a = (c_5 - s_2) * SFIB_SQRT_HALF;
-    float sin_a = (s_2 + c_5) * SFIB_SQRT_HALF;
+    float cos_a = (c_5 - s_3) * SFIB_SQRT_HALF;
+    float sin_a = (s_3 + c_5) * SFIB_SQRT_HALF;
     switch(quadrant) {
         case 0u: {
             return metal::float2(cos_a, sin_a);
@@ -288,8 +304,8 @@ metal::uint2 encode_f16_(
     metal::float3 c_1
 ) {
     metal::uint3 _e1 = encode_f32_(c_1);
-    metal::float3 s_3 = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
-    return metal::uint2(as_type<uint>(half2(s_3.xy)), as_type<uint>(half2(metal::float2(s_3.z, 0.0))));
+    metal::float3 s_4 = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
+    return metal::uint2(as_type<uint>(half2(s_4.xy)), as_type<uint>(half2(metal::float2(s_4.z, 0.0))));
 }
 
 metal::float3 decode_f16_(
@@ -845,20 +861,20 @@ Hit bvh_trace(
                             size = _e127 - 1u;
                             uint _e131 = size;
                             uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
-                            BvhNode n_8 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            BvhNode n_9 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_8.lo, n_8.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_9.lo, n_9.hi, _e108, inv, _e139);
                             if (_e140 < 0.0) {
                                 continue;
                             }
-                            if (n_8.count == 0u) {
-                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_8.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_8.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            if (n_9.count == 0u) {
+                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_9.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_9.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                metal::uint3 _e167 = bvh_push_order(n_8.left_or_first, _e160, _e165);
+                                metal::uint3 _e167 = bvh_push_order(n_9.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 uint2 loop_bound_4 = uint2(4294967295u);
                                 bool loop_init_2 = true;
@@ -904,13 +920,13 @@ Hit bvh_trace(
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if (_e192 < n_8.count) {
+                                if (_e192 < n_9.count) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index_1 = n_8.left_or_first + _e196;
+                                    uint index_1 = n_9.left_or_first + _e196;
                                     BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
                                     float _e205 = hit.t;
                                     metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -942,8 +958,8 @@ metal::float3 bvh_hit_normal(
 ) {
     BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_1.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
     type_10 m_1 = bvh_instances[metal::min(unsigned(hit_1.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_9 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-    metal::float3 world = metal::float3(((m_1.inner[0].x * n_9.x) + (m_1.inner[1].x * n_9.y)) + (m_1.inner[2].x * n_9.z), ((m_1.inner[0].y * n_9.x) + (m_1.inner[1].y * n_9.y)) + (m_1.inner[2].y * n_9.z), ((m_1.inner[0].z * n_9.x) + (m_1.inner[1].z * n_9.y)) + (m_1.inner[2].z * n_9.z));
+    metal::float3 n_10 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_10.x) + (m_1.inner[1].x * n_10.y)) + (m_1.inner[2].x * n_10.z), ((m_1.inner[0].y * n_10.x) + (m_1.inner[1].y * n_10.y)) + (m_1.inner[2].y * n_10.z), ((m_1.inner[0].z * n_10.x) + (m_1.inner[1].z * n_10.y)) + (m_1.inner[2].z * n_10.z));
     return metal::normalize(world);
 }
 
@@ -985,13 +1001,13 @@ metal::float2 oct_encode(
     }
     metal::float3 _e42 = d_2;
     float _e44 = l1_;
-    metal::float2 p_8 = _e42.xy / metal::float2(_e44);
+    metal::float2 p_9 = _e42.xy / metal::float2(_e44);
     float _e48 = d_2.z;
     if (_e48 < 0.0) {
-        metal::float2 _e56 = oct_sign_not_zero(p_8);
-        return (metal::float2(1.0) - metal::abs(p_8.yx)) * _e56;
+        metal::float2 _e56 = oct_sign_not_zero(p_9);
+        return (metal::float2(1.0) - metal::abs(p_9.yx)) * _e56;
     }
-    return p_8;
+    return p_9;
 }
 
 uint volume_probe_count(
@@ -1035,8 +1051,8 @@ uint volume_probe_slot(
 ) {
     metal::uint3 c_9 = volume.counts;
     metal::uint3 _e6 = volume.scroll;
-    metal::uint3 s_4 = naga_mod(index + _e6, c_9);
-    return s_4.x + (c_9.x * (s_4.y + (c_9.y * s_4.z)));
+    metal::uint3 s_5 = naga_mod(index + _e6, c_9);
+    return s_5.x + (c_9.x * (s_5.y + (c_9.y * s_5.z)));
 }
 
 metal::float3 volume_probe_position(
@@ -1227,8 +1243,8 @@ metal::float3 ddgi_biased_position(
 ) {
     uint _e5 = volume.bias_mode;
     if (_e5 == 0u) {
-        metal::float3 s_5 = volume.spacing;
-        float min_spacing = metal::min(s_5.x, metal::min(s_5.y, s_5.z));
+        metal::float3 s_6 = volume.spacing;
+        float min_spacing = metal::min(s_6.x, metal::min(s_6.y, s_6.z));
         float _e25 = volume.self_shadow_bias;
         return p_2 + (((0.2 * n_2) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
@@ -1392,8 +1408,8 @@ float range_window(
     float distance_1,
     float range
 ) {
-    float x_6 = distance_1 / range;
-    float w_9 = metal::clamp(1.0 - (((x_6 * x_6) * x_6) * x_6), 0.0, 1.0);
+    float x_7 = distance_1 / range;
+    float w_9 = metal::clamp(1.0 - (((x_7 * x_7) * x_7) * x_7), 0.0, 1.0);
     return w_9 * w_9;
 }
 
@@ -1504,9 +1520,162 @@ metal::float3 direct_irradiance(
     return _e94;
 }
 
-metal::float3 previous_irradiance(
+uint pcg_hash(
+    uint x_5
+) {
+    uint state_2 = (x_5 * 747796405u) + 2891336453u;
+    uint word = ((state_2 >> ((state_2 >> 28u) + 4u)) ^ state_2) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+
+float next_uniform(
+    thread uint& state
+) {
+    uint _e1 = state;
+    uint _e2 = pcg_hash(_e1);
+    state = _e2;
+    uint _e3 = state;
+    return static_cast<float>(_e3 >> 8u) * 0.000000059604645;
+}
+
+uint pick_emitter(
+    float u,
+    constant ShadeParams& shade_params,
+    device type_20 const& shade_emitters,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint lo_1 = 0u;
+    uint hi_1 = {};
+    uint _e5 = shade_params.emitter_count;
+    hi_1 = _e5 - 1u;
+    uint2 loop_bound_9 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+        uint _e9 = lo_1;
+        uint _e10 = hi_1;
+        if (_e9 < _e10) {
+        } else {
+            break;
+        }
+        {
+            uint _e12 = lo_1;
+            uint _e13 = hi_1;
+            uint mid = naga_div(_e12 + _e13, 2u);
+            float _e20 = shade_emitters[metal::min(unsigned(mid), (_buffer_sizes.size11 - 0 - 64) / 64)].cdf;
+            if (_e20 > u) {
+                hi_1 = mid;
+            } else {
+                lo_1 = mid + 1u;
+            }
+        }
+    }
+    uint _e24 = lo_1;
+    return _e24;
+}
+
+metal::float3 sampled_emitters(
     metal::float3 p_6,
     metal::float3 n_6,
+    uint seed,
+    uint strata,
+    constant BvhParams& bvh_params,
+    device type_11 const& bvh_nodes,
+    device type_12 const& bvh_triangles,
+    device type_13 const& bvh_instances,
+    constant ShadeParams& shade_params,
+    device type_20 const& shade_emitters,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    bool local_22 = {};
+    bool local_23 = {};
+    uint state_1 = {};
+    metal::float3 total_1 = metal::float3(0.0);
+    uint s_2 = 0u;
+    bool local_24 = {};
+    bool local_25 = {};
+    uint _e6 = shade_params.emitters_sampled;
+    if (!((_e6 == 0u))) {
+        uint _e14 = shade_params.emitter_count;
+        local_22 = _e14 == 0u;
+    } else {
+        local_22 = true;
+    }
+    bool _e18 = local_22;
+    if (!(_e18)) {
+        local_23 = strata == 0u;
+    } else {
+        local_23 = true;
+    }
+    bool _e25 = local_23;
+    if (_e25) {
+        return metal::float3(0.0);
+    }
+    metal::float3 _e28 = offset_ray_origin(p_6, n_6);
+    uint samples = strata * strata;
+    float cell = 1.0 / static_cast<float>(strata);
+    state_1 = seed;
+    uint2 loop_bound_10 = uint2(4294967295u);
+    bool loop_init_7 = true;
+    while(true) {
+        if (metal::all(loop_bound_10 == uint2(0u))) { break; }
+        loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+        if (!loop_init_7) {
+            uint _e111 = s_2;
+            s_2 = _e111 + 1u;
+        }
+        loop_init_7 = false;
+        uint _e39 = s_2;
+        if (_e39 < samples) {
+        } else {
+            break;
+        }
+        {
+            float _e42 = next_uniform(state_1);
+            uint _e43 = pick_emitter(_e42, shade_params, shade_emitters, _buffer_sizes);
+            ShadeEmitter e_1 = shade_emitters[metal::min(unsigned(_e43), (_buffer_sizes.size11 - 0 - 64) / 64)];
+            uint _e46 = s_2;
+            float _e49 = next_uniform(state_1);
+            float u1_ = (static_cast<float>(naga_mod(_e46, strata)) + _e49) * cell;
+            uint _e52 = s_2;
+            float _e55 = next_uniform(state_1);
+            float u2_ = (static_cast<float>(naga_div(_e52, strata)) + _e55) * cell;
+            float r_1 = metal::sqrt(u1_);
+            metal::float3 q_1 = (e_1.corner + (e_1.edge1_ * (r_1 * (1.0 - u2_)))) + (e_1.edge2_ * (r_1 * u2_));
+            metal::float3 to_light_1 = q_1 - _e28;
+            float distance2_1 = metal::dot(to_light_1, to_light_1);
+            float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
+            float cos_n_2 = metal::dot(n_6, to_light_1);
+            if (!((distance2_1 == 0.0))) {
+                local_24 = cos_area <= 0.0;
+            } else {
+                local_24 = true;
+            }
+            bool _e88 = local_24;
+            if (!(_e88)) {
+                local_25 = cos_n_2 <= 0.0;
+            } else {
+                local_25 = true;
+            }
+            bool _e95 = local_25;
+            if (_e95) {
+                continue;
+            }
+            Hit _e98 = bvh_trace(_e28, to_light_1, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+            if (_e98.triangle == BVH_NO_HIT) {
+                float g = (cos_n_2 / distance2_1) * (cos_area / distance2_1);
+                metal::float3 _e105 = total_1;
+                total_1 = _e105 + (e_1.radiance * (g / e_1.probability));
+            }
+        }
+    }
+    metal::float3 _e114 = total_1;
+    return _e114 * (1.0 / static_cast<float>(samples));
+}
+
+metal::float3 previous_irradiance(
+    metal::float3 p_7,
+    metal::float3 n_7,
     metal::float3 v_5,
     constant VolumeParams& volume,
     device type_16 const& irradiance_atlas,
@@ -1518,15 +1687,16 @@ metal::float3 previous_irradiance(
     if (_e5 == 0u) {
         return metal::float3(0.0);
     }
-    metal::float3 _e10 = ddgi_irradiance(p_6, n_6, v_5, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+    metal::float3 _e10 = ddgi_irradiance(p_7, n_7, v_5, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
     return _e10;
 }
 
 metal::float3 shade_hit(
     uint material,
-    metal::float3 p_7,
-    metal::float3 n_7,
+    metal::float3 p_8,
+    metal::float3 n_8,
     metal::float3 v_6,
+    uint seed_1,
     constant BvhParams& bvh_params,
     device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
@@ -1538,13 +1708,17 @@ metal::float3 shade_hit(
     device type_18 const& shade_materials,
     device type_19 const& shade_lights,
     constant ShadeParams& shade_params,
+    device type_20 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     ShadeMaterial m_2 = shade_materials[metal::min(unsigned(material), (_buffer_sizes.size8 - 0 - 32) / 32)];
-    metal::float3 _e7 = direct_irradiance(p_7, n_7, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
-    metal::float3 _e8 = previous_irradiance(p_7, n_7, v_6, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
-    metal::float3 irradiance = _e7 + _e8;
-    return m_2.emission + ((m_2.albedo * 0.31830987) * irradiance);
+    metal::float3 _e8 = direct_irradiance(p_8, n_8, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
+    metal::float3 _e10 = sampled_emitters(p_8, n_8, seed_1, 1u, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_params, shade_emitters, _buffer_sizes);
+    metal::float3 _e12 = previous_irradiance(p_8, n_8, v_6, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+    metal::float3 irradiance = (_e8 + _e10) + _e12;
+    uint _e19 = shade_params.emitters_sampled;
+    metal::float3 emission = (_e19 != 0u) ? metal::float3(0.0) : m_2.emission;
+    return emission + ((m_2.albedo * 0.31830987) * irradiance);
 }
 
 struct main_Input {
@@ -1563,8 +1737,9 @@ struct main_Input {
 , device type_18 const& shade_materials [[buffer(5)]]
 , device type_19 const& shade_lights [[buffer(6)]]
 , constant ShadeParams& shade_params [[buffer(7)]]
+, device type_20 const& shade_emitters [[buffer(12)]]
 , device type_16& ray_data_ [[buffer(0)]]
-, constant _mslBufferSizes& _buffer_sizes [[buffer(12)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(13)]]
 ) {
     bool local = {};
     bool local_1 = {};
@@ -1582,7 +1757,7 @@ struct main_Input {
     uint stride = _e17 + 1u;
     uint _e20 = volume_probe_count(volume);
     if (!((probe_11 >= _e20))) {
-        local = ((thread_ + 1u) * stride) > (1 + (_buffer_sizes.size11 - 0 - 4) / 4);
+        local = ((thread_ + 1u) * stride) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
     } else {
         local = true;
     }
@@ -1631,40 +1806,43 @@ struct main_Input {
             distance = -(_e81) * _e65.t;
         } else {
             metal::float3 _e85 = origin;
-            metal::float3 p_9 = _e85 + (_e59 * _e65.t);
-            uint _e93 = bvh_triangles[metal::min(unsigned(_e65.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
-            metal::float3 _e94 = bvh_hit_normal(_e65, bvh_triangles, bvh_instances, _buffer_sizes);
-            metal::float3 _e96 = shade_hit(_e93, p_9, _e94, -(_e59), bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, _buffer_sizes);
-            radiance = _e96;
+            metal::float3 p_10 = _e85 + (_e59 * _e65.t);
+            uint _e91 = volume.frame;
+            uint _e92 = pcg_hash(_e91);
+            uint _e94 = pcg_hash(thread_ ^ _e92);
+            uint _e99 = bvh_triangles[metal::min(unsigned(_e65.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
+            metal::float3 _e100 = bvh_hit_normal(_e65, bvh_triangles, bvh_instances, _buffer_sizes);
+            metal::float3 _e102 = shade_hit(_e99, p_10, _e100, -(_e59), _e94, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, shade_emitters, _buffer_sizes);
+            radiance = _e102;
             distance = _e65.t;
         }
     }
-    uint _e100 = volume.ray_encoding;
-    metal::float3 _e101 = radiance;
-    metal::uint3 _e102 = encode_words(_e100, _e101);
+    uint _e106 = volume.ray_encoding;
+    metal::float3 _e107 = radiance;
+    metal::uint3 _e108 = encode_words(_e106, _e107);
     uint base_3 = thread_ * stride;
-    uint2 loop_bound_9 = uint2(4294967295u);
-    bool loop_init_7 = true;
+    uint2 loop_bound_11 = uint2(4294967295u);
+    bool loop_init_8 = true;
     while(true) {
-        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
-        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
-        if (!loop_init_7) {
-            uint _e116 = w;
-            w = _e116 + 1u;
+        if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+        loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+        if (!loop_init_8) {
+            uint _e122 = w;
+            w = _e122 + 1u;
         }
-        loop_init_7 = false;
-        uint _e106 = w;
-        if ((_e106 + 1u) < stride) {
+        loop_init_8 = false;
+        uint _e112 = w;
+        if ((_e112 + 1u) < stride) {
         } else {
             break;
         }
         {
-            uint _e111 = w;
-            uint _e114 = w;
-            ray_data_[metal::min(unsigned(base_3 + _e111), (_buffer_sizes.size11 - 0 - 4) / 4)] = _e102[metal::min(unsigned(_e114), 2u)];
+            uint _e117 = w;
+            uint _e120 = w;
+            ray_data_[metal::min(unsigned(base_3 + _e117), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e108[metal::min(unsigned(_e120), 2u)];
         }
     }
-    float _e124 = distance;
-    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size11 - 0 - 4) / 4)] = as_type<uint>(_e124);
+    float _e130 = distance;
+    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e130);
     return;
 }

@@ -649,7 +649,8 @@ struct VolumeParams {
     // Cells the volume moved at its last scroll: in the update right after
     // it, the probes that wrapped around restart.
     scroll_delta: vec3i,
-    pad: u32,
+    // The update's index (mod 2^32): seeds the per-ray random streams.
+    frame: u32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;
@@ -873,7 +874,10 @@ fn ddgi_cascade_weight(p: vec3f) -> f32 {
 
 // Shading of a probe ray's hit: the sky for misses, and for a front-face hit
 // emission + albedo / pi * (direct light with shadow rays + the irradiance
-// of the previous update). Twin: src/reference/shade.rs. Bindings 11..13.
+// of the previous update). With emitters sampled (shade_params.
+// emitters_sampled), emissive triangles are lights too, reached by shadow
+// rays to points picked by power, and a hit adds no emission of its own.
+// Twin: src/reference/shade.rs. Bindings 11..13 and 18.
 
 const LIGHT_SUN: u32 = 0u;
 const LIGHT_POINT: u32 = 1u;
@@ -903,17 +907,38 @@ struct ShadeLight {
     pad2: u32,
 }
 
+// One emitting triangle in world space.
+struct ShadeEmitter {
+    corner: vec3f,
+    // The summed pick probability of emitters 0..=this one; the last is 1.
+    cdf: f32,
+    edge1: vec3f,
+    // The probability this one is picked (its power over the total).
+    probability: f32,
+    // cross(edge1, edge2) points out of the emitting side.
+    edge2: vec3f,
+    pad0: u32,
+    radiance: vec3f,
+    pad1: u32,
+}
+
 struct ShadeParams {
     sky_zenith: vec3f,
     light_count: u32,
     sky_horizon: vec3f,
     // 0: uniform sky_zenith; 1: gradient by the y component.
     sky_gradient: u32,
+    emitter_count: u32,
+    // 1: emitters are sampled lights; 0: only rays that hit them see them.
+    emitters_sampled: u32,
+    pad0: u32,
+    pad1: u32,
 }
 
 @group(0) @binding(11) var<storage, read> shade_materials: array<ShadeMaterial>;
 @group(0) @binding(12) var<storage, read> shade_lights: array<ShadeLight>;
 @group(0) @binding(13) var<uniform> shade_params: ShadeParams;
+@group(0) @binding(18) var<storage, read> shade_emitters: array<ShadeEmitter>;
 
 fn sky_radiance(direction: vec3f) -> vec3f {
     if shade_params.sky_gradient == 0u {
@@ -988,6 +1013,76 @@ fn direct_irradiance(p: vec3f, n: vec3f) -> vec3f {
     return total;
 }
 
+// PCG's output permutation of an LCG step (Jarzynski and Olano, "Hash
+// Functions for GPU Rendering", JCGT 2020): integer-only, so every device
+// and the twin draw the same numbers.
+fn pcg_hash(x: u32) -> u32 {
+    let state = x * 747796405u + 2891336453u;
+    let word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+    return (word >> 22u) ^ word;
+}
+
+// The next uniform number in [0, 1) of a stream, 24 bits exact.
+fn next_uniform(state: ptr<function, u32>) -> f32 {
+    *state = pcg_hash(*state);
+    return f32(*state >> 8u) * (1.0 / 16777216.0);
+}
+
+// The first emitter whose cdf exceeds u.
+fn pick_emitter(u: f32) -> u32 {
+    var lo = 0u;
+    var hi = shade_params.emitter_count - 1u;
+    while lo < hi {
+        let mid = (lo + hi) / 2u;
+        if shade_emitters[mid].cdf > u {
+            hi = mid;
+        } else {
+            lo = mid + 1u;
+        }
+    }
+    return lo;
+}
+
+// Irradiance at p (normal n) from the emissive triangles, estimated with
+// strata^2 shadow rays to points picked by power and spread over each
+// triangle's area on a strata x strata jittered grid (any point of a
+// triangle is equally likely, so the estimate is unbiased; the grid keeps
+// a penumbra smooth). The stream starts from `seed`. Zero unless emitters
+// are sampled lights.
+fn sampled_emitters(p: vec3f, n: vec3f, seed: u32, strata: u32) -> vec3f {
+    if shade_params.emitters_sampled == 0u || shade_params.emitter_count == 0u || strata == 0u {
+        return vec3f(0.0);
+    }
+    let origin = offset_ray_origin(p, n);
+    let samples = strata * strata;
+    let cell = 1.0 / f32(strata);
+    var state = seed;
+    var total = vec3f(0.0);
+    for (var s = 0u; s < samples; s = s + 1u) {
+        let e = shade_emitters[pick_emitter(next_uniform(&state))];
+        let u1 = (f32(s % strata) + next_uniform(&state)) * cell;
+        let u2 = (f32(s / strata) + next_uniform(&state)) * cell;
+        let r = sqrt(u1);
+        let q = e.corner + e.edge1 * (r * (1.0 - u2)) + e.edge2 * (r * u2);
+        let to_light = q - origin;
+        let distance2 = dot(to_light, to_light);
+        // cos at the emitter times its area: -l . (edge1 x edge2) / 2.
+        let cos_area = -dot(to_light, cross(e.edge1, e.edge2)) * 0.5;
+        let cos_n = dot(n, to_light);
+        if distance2 == 0.0 || cos_area <= 0.0 || cos_n <= 0.0 {
+            continue;
+        }
+        // Stop just short of the emitter (t in units of to_light).
+        if bvh_trace(origin, to_light, 1.0 - 1e-4, true).triangle == BVH_NO_HIT {
+            // cos_n and cos_area each carry one distance: d^4 in all,
+            // divided in two steps so a near emitter cannot underflow it.
+            let g = (cos_n / distance2) * (cos_area / distance2);
+            total = total + e.radiance * (g / e.probability);
+        }
+    }
+    return total * (1.0 / f32(samples));
+}
+
 // The irradiance of the previous update's probe maps at p, seen from the
 // probe along the ray (v points back to it): one more bounce per update.
 fn previous_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
@@ -998,11 +1093,14 @@ fn previous_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
 }
 
 // Outgoing radiance of a front-face hit of material `material` at p,
-// normal n, reached along a ray whose reverse direction is v.
-fn shade_hit(material: u32, p: vec3f, n: vec3f, v: vec3f) -> vec3f {
+// normal n, reached along a ray whose reverse direction is v; `seed`
+// starts the stream of its one emitter sample.
+fn shade_hit(material: u32, p: vec3f, n: vec3f, v: vec3f, seed: u32) -> vec3f {
     let m = shade_materials[material];
-    let irradiance = direct_irradiance(p, n) + previous_irradiance(p, n, v);
-    return m.emission + m.albedo * (1.0 / PI) * irradiance;
+    let irradiance = direct_irradiance(p, n) + sampled_emitters(p, n, seed, 1u)
+        + previous_irradiance(p, n, v);
+    let emission = select(m.emission, vec3f(0.0), shade_params.emitters_sampled != 0u);
+    return emission + m.albedo * (1.0 / PI) * irradiance;
 }
 // #include "lib/shade.wgsl"
 
@@ -1043,7 +1141,9 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
         distance = -volume.backface_scale * hit.t;
     } else {
         let p = origin + direction * hit.t;
-        radiance = shade_hit(bvh_triangles[hit.triangle].material, p, bvh_hit_normal(hit), -direction);
+        // A stream per ray and update.
+        let seed = pcg_hash(thread ^ pcg_hash(volume.frame));
+        radiance = shade_hit(bvh_triangles[hit.triangle].material, p, bvh_hit_normal(hit), -direction, seed);
         distance = hit.t;
     }
     let words = encode_words(volume.ray_encoding, radiance);

@@ -48,7 +48,7 @@ fn tone_tolerance() -> Tolerance {
 pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     let (scene, _) = lit_cornell().validate().map_err(|e| e.to_string())?;
     let bvh = SceneBvh::build(&scene);
-    let shade = ShadeBuffers::from_scene(&scene);
+    let shade = ShadeBuffers::from_scene(&scene, VolumeSettings::default().emitters);
     let grid = grid_for(&scene);
     let mut params = VolumeParams::new(&grid, &VolumeSettings::default(), &ray_rotation(3, 0));
     let (mut irradiance, mut distance) = empty_maps(&params);

@@ -87,7 +87,7 @@ pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Ve
         probes: &[],
     };
     let trace = |s: &Scene| {
-        let shade = ShadeBuffers::from_scene(s);
+        let shade = ShadeBuffers::from_scene(s, volume.settings().emitters);
         twin::trace_all(&SceneBvh::build(s), &shade, &twin_maps)
     };
     let rays = trace(&moved);

@@ -9,7 +9,7 @@ use ddgi::encoding::Encoding;
 use ddgi::reference::irradiance::Maps;
 use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};
-use ddgi::shade::ShadeBuffers;
+use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::volume::{
     distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
 };
@@ -110,8 +110,8 @@ pub(crate) fn grid_for(scene: &Scene) -> ProbeGrid {
     }
 }
 
-/// The kernel's bindings: its ray buffer, the scene (7..13), the volume and
-/// its maps (14..16).
+/// The kernel's bindings: its ray buffer, the scene (7..13, 18), the volume
+/// and its maps (14..17).
 pub(crate) fn io(
     bvh: &SceneBvh,
     shade: &ShadeBuffers,
@@ -142,6 +142,7 @@ pub(crate) fn io(
         (10, storage(bytemuck::cast_slice(&bvh.instances))),
         (11, storage(bytemuck::cast_slice(&shade.materials))),
         (12, storage(bytemuck::cast_slice(&shade.lights))),
+        (18, storage(bytemuck::cast_slice(&shade.emitters))),
         (
             13,
             Io::Input(
@@ -192,19 +193,26 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
     for (name, scene, scale) in scenes() {
         let (scene, _) = scene.validate().map_err(|e| format!("{name}: {e}"))?;
         let lit = name.starts_with("cornell with");
-        let encodings: &[Encoding] = if lit {
-            &Encoding::ALL
+        // The lit box runs every encoding, and with emitters both sampled
+        // (one shadow ray per hit to the ceiling light) and seen by rays.
+        let runs: Vec<(Encoding, EmitterMode)> = if lit {
+            Encoding::ALL
+                .iter()
+                .map(|&e| (e, EmitterMode::Sampled))
+                .chain([(Encoding::F32, EmitterMode::SeenByRays)])
+                .collect()
         } else {
-            &[Encoding::F32]
+            vec![(Encoding::F32, EmitterMode::Sampled)]
         };
         let bvh = SceneBvh::build(&scene);
-        let shade = ShadeBuffers::from_scene(&scene);
         let grid = grid_for(&scene);
-        for &encoding in encodings {
+        for (encoding, emitters) in runs {
+            let shade = ShadeBuffers::from_scene(&scene, emitters);
             let settings = VolumeSettings {
                 rays_per_probe: 128,
                 max_distance: Some(4.0 * scale),
                 ray_encoding: encoding,
+                emitters,
                 ..Default::default()
             };
             let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(11, 0));
@@ -223,6 +231,8 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 // gather case's (where Chebyshev's p^3 has its own bound).
                 params.bounce = u32::from(step == 1);
                 params.first_update = u32::from(first);
+                // Each update draws its own emitter samples.
+                params.frame = 5 * step as u32;
                 let probes = if step == 2 {
                     probe_states(&mut params)
                 } else {
@@ -254,7 +264,8 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 )?;
                 let expected = twin::ray_buffer(&rays, encoding);
                 let label = format!(
-                    "{name} ({encoding:?}{})",
+                    "{name} ({encoding:?}, emitters {}{})",
+                    emitters.name(),
                     [
                         ", first update",
                         ", bounce",

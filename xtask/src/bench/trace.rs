@@ -102,7 +102,7 @@ pub fn run() -> anyhow::Result<()> {
         // through the grid (first update: no bounce term, as timed above
         // after the first).
         let bvh = SceneBvh::build(&w.scene);
-        let shade = ShadeBuffers::from_scene(&w.scene);
+        let shade = ShadeBuffers::from_scene(&w.scene, w.settings.emitters);
         let params = VolumeParams::new(&w.grid, &w.settings, &ray_rotation(1, 0));
         let maps = Maps {
             params: &params,

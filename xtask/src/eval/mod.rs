@@ -54,9 +54,9 @@ use ddgi::bvh::SceneBvh;
 use ddgi::cascades::{CascadeSettings, Cascades};
 use ddgi::metrics::{leak_ratio, relative_rmse};
 use ddgi::probe_volume::{ProbeVolume, MAX_RAYS};
-use ddgi::reference::shade::direct_irradiance;
+use ddgi::reference::shade::{direct_irradiance, pcg_hash, sampled_emitters};
 use ddgi::scene::Scene;
-use ddgi::shade::ShadeBuffers;
+use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::truth::pathtrace::{PathTracer, TruthSettings};
 use ddgi::volume::{ProbeGrid, VolumeSettings, MAX_HYSTERESIS};
 use ddgi_targets::Target;
@@ -116,6 +116,9 @@ pub struct EvalArgs {
     /// Truth paths per point (1..=1048576)
     #[arg(long, value_name = "N", default_value_t = TruthSettings::default().paths, allow_hyphen_values = true, value_parser = paths)]
     paths: u32,
+    /// How emitters light the scene: sampled (shadow rays; E_direct adds their direct light) or seen-by-rays (the probes hold it)
+    #[arg(long, value_name = "MODE", default_value = "sampled", value_parser = emitter_mode)]
+    emitters: EmitterMode,
     /// Turn on probe relocation
     #[arg(long)]
     relocate: bool,
@@ -149,6 +152,10 @@ fn rays(v: &str) -> Result<u32, String> {
     args::count("--rays", v, fixed + 1, u64::from(MAX_RAYS))
         .map_err(|e| format!("{e} (the first {fixed} rays are fixed: one more must turn)"))
 }
+fn emitter_mode(v: &str) -> Result<EmitterMode, String> {
+    EmitterMode::from_name(v)
+        .ok_or_else(|| format!("--emitters {v:?}: must be one of sampled, seen-by-rays"))
+}
 fn hysteresis(v: &str) -> Result<f32, String> {
     args::number("--hysteresis", v, HYSTERESIS)
 }
@@ -177,32 +184,35 @@ struct Eval<'a> {
     scroll_to: Option<[f32; 3]>,
 }
 
-/// Direct irradiance from the punctual lights at each point, with shadow
-/// rays (lib/shade.wgsl's CPU twin). Probes hold everything else (sky,
-/// emitters, bounces); a renderer adds this term itself, as DDGI does.
-pub fn direct_at(scene: &Scene, points: &[Point]) -> Vec<[f32; 3]> {
-    if scene.lights.is_empty() {
-        return vec![[0.0; 3]; points.len()];
-    }
-    direct_with(
-        &SceneBvh::build(scene),
-        &ShadeBuffers::from_scene(scene),
-        points,
-    )
+/// Shadow rays per point toward sampled emitters in eval's direct term:
+/// 64 x 64 on a jittered grid, far below the truth's noise, as a renderer
+/// that takes a few per pixel and denoises converges to.
+pub const EVAL_EMITTER_STRATA: u32 = 64;
+
+/// Direct irradiance at each point from the punctual lights and, with
+/// `mode` Sampled, the emitters, with shadow rays (lib/shade.wgsl's CPU
+/// twin). Probes hold everything else (sky, bounces, and emitters seen by
+/// rays); a renderer adds this term itself, as DDGI does.
+pub fn direct_at(scene: &Scene, points: &[Point], mode: EmitterMode) -> Vec<[f32; 3]> {
+    direct_with(&SceneBvh::build(scene), scene, points, mode)
 }
 
-/// [`direct_at`] on a resolved scene: its BVH and buffers are built.
-fn direct_on(scene: &Resolved, points: &[Point]) -> Vec<[f32; 3]> {
-    if scene.scene.lights.is_empty() {
-        return vec![[0.0; 3]; points.len()];
-    }
-    direct_with(&scene.bvh, &scene.shade, points)
-}
-
-fn direct_with(bvh: &SceneBvh, shade: &ShadeBuffers, points: &[Point]) -> Vec<[f32; 3]> {
+fn direct_with(
+    bvh: &SceneBvh,
+    scene: &Scene,
+    points: &[Point],
+    mode: EmitterMode,
+) -> Vec<[f32; 3]> {
+    let shade = ShadeBuffers::from_scene(scene, mode);
     points
         .iter()
-        .map(|(p, n, _)| direct_irradiance(bvh, shade, *p, *n))
+        .enumerate()
+        .map(|(i, (p, n, _))| {
+            let lights = direct_irradiance(bvh, &shade, *p, *n);
+            let seed = pcg_hash(i as u32);
+            let emitters = sampled_emitters(bvh, &shade, *p, *n, seed, EVAL_EMITTER_STRATA);
+            std::array::from_fn(|c| lights[c] + emitters[c])
+        })
         .collect()
 }
 
@@ -291,6 +301,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         hysteresis: o.hysteresis,
         relocation: o.relocate,
         classification: o.classify,
+        emitters: o.emitters,
         ..Default::default()
     };
     // Air points face nothing nearer than half a cell: see free_points.
@@ -306,7 +317,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         scroll_to: o.scroll_to,
     };
     let probes = job.run(&o.backend.open()?)?;
-    let direct = direct_on(&resolved, &points);
+    let direct = direct_with(&resolved.bvh, scene, &points, o.emitters);
     let irradiance = shaded(&probes, &direct);
     for (i, (e, d)) in irradiance.iter().zip(&direct).enumerate() {
         if !e.iter().chain(d).all(|c| c.is_finite()) {

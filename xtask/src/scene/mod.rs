@@ -9,7 +9,6 @@
 use clap::{Args, Subcommand};
 use ddgi::bvh::SceneBvh;
 use ddgi::scene::{builtin, gltf, transform_point, Light, Scene, Sky};
-use ddgi::shade::ShadeBuffers;
 use serde_json::json;
 use std::path::Path;
 
@@ -70,12 +69,11 @@ pub fn two_rooms_wall(target: &str) -> Option<Result<f32, String>> {
 }
 
 /// A scene a command runs on, resolved once: the validated scene, its BVH
-/// and its shading buffers (what the CPU's shadow rays need), and what its
-/// name says (built-in or file, two_rooms' wall).
+/// (what the CPU's shadow rays need), and what its name says (built-in or
+/// file, two_rooms' wall).
 pub struct Resolved {
     pub scene: Scene,
     pub bvh: SceneBvh,
-    pub shade: ShadeBuffers,
     /// Its wall thickness, for `two_rooms` and `two_rooms:T`.
     pub two_rooms_wall: Option<f32>,
 }
@@ -104,11 +102,10 @@ impl Resolved {
         Ok(Self::of(scene, wall))
     }
 
-    /// A validated scene with its BVH and shading buffers built.
+    /// A validated scene with its BVH built.
     pub fn of(scene: Scene, two_rooms_wall: Option<f32>) -> Self {
         Self {
             bvh: SceneBvh::build(&scene),
-            shade: ShadeBuffers::from_scene(&scene),
             scene,
             two_rooms_wall,
         }

@@ -80,7 +80,7 @@ impl Case {
             })
             .collect();
         let at: Vec<_> = points.iter().map(|&(p, n)| (p, n, n)).collect();
-        let direct = crate::eval::direct_at(&scene, &at);
+        let direct = crate::eval::direct_at(&scene, &at, ddgi::shade::EmitterMode::default());
         Ok(Self {
             name,
             scene,
