@@ -47,10 +47,18 @@ fn in_air(bvh: &SceneBvh, p: V3) -> bool {
     })
 }
 
+/// Whether a surface within 1 mm faces the point along its normal (the
+/// ray starts 1e-5 m off its own surface).
+fn covered(bvh: &SceneBvh, p: V3, n: V3) -> bool {
+    let origin = std::array::from_fn(|k| p[k] + 1e-5 * n[k]);
+    rbvh::trace(bvh, origin, n, 1e-3, true).triangle != NO_HIT
+}
+
 /// Up to `count` points uniform by area over every instanced triangle,
 /// each with its front-face normal (the side that looks into the air).
-/// Points covered by other geometry (a floor under a box standing on it)
-/// are dropped: 1 mm above them is not air.
+/// Points covered by other geometry (a floor under a box standing on it,
+/// the ceiling behind a lamp hung 0.5 mm below it) are dropped: 1 mm
+/// above them is not air, or something lies within 1 mm along the normal.
 pub fn surface_points(scene: &Scene, count: usize, seed: u64) -> Vec<(V3, V3)> {
     surface_points_in(scene, &SceneBvh::build(scene), count, seed)
 }
@@ -98,7 +106,9 @@ pub fn surface_points_in(scene: &Scene, bvh: &SceneBvh, count: usize, seed: u64)
             });
             (p, n)
         })
-        .filter(|(p, n)| in_air(bvh, std::array::from_fn(|k| p[k] + 1e-3 * n[k])))
+        .filter(|(p, n)| {
+            in_air(bvh, std::array::from_fn(|k| p[k] + 1e-3 * n[k])) && !covered(bvh, *p, *n)
+        })
         .take(count)
         .collect()
 }
@@ -227,6 +237,57 @@ pub fn leak_ratio_of_truth(closed: &[Estimate], lit: &[Estimate]) -> Interval {
     }
 }
 
+/// The error of a run split in two: `bias`, the relative RMSE of the mean
+/// over frames (what more frames of the same method never remove), and
+/// `noise`, the frame-to-frame spread relative to the truth's energy, on
+/// the same scale (a single frame's squared RMSE is about bias^2 + noise^2).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BiasNoise {
+    pub bias: Interval,
+    pub noise: f64,
+}
+
+/// Bias and noise over `frames[frame][point]` against `truth`. Blending
+/// makes frames an exponential moving average of independent updates with
+/// coefficient `hysteresis`, so they are correlated: the mean's own noise
+/// is var x (1 + h) / (1 - h) / frames, and it is subtracted as the
+/// truth's is (see [`relative_rmse`]), so a noisy method does not read as
+/// biased. Meaningful when frames are well past (1 + h) / (1 - h).
+pub fn bias_and_noise(frames: &[Vec<[f32; 3]>], truth: &[Estimate], hysteresis: f32) -> BiasNoise {
+    let count = frames.len().max(1) as f64;
+    let h = f64::from(hysteresis).clamp(0.0, 0.9999);
+    let correlation = (1.0 + h) / (1.0 - h);
+    let (mut spread, mut energy) = (0.0, 0.0);
+    let mut means = Vec::with_capacity(truth.len());
+    let mut widened = Vec::with_capacity(truth.len());
+    for (point, t) in truth.iter().enumerate() {
+        let mut mean = [0.0f64; 3];
+        let mut var = [0.0f64; 3];
+        for c in 0..3 {
+            let values = frames.iter().map(|f| f64::from(f[point][c]));
+            mean[c] = values.clone().sum::<f64>() / count;
+            var[c] = values.map(|v| (v - mean[c]) * (v - mean[c])).sum::<f64>() / count;
+            spread += var[c];
+            energy += t.mean[c] * t.mean[c];
+        }
+        means.push(mean.map(|m| m as f32));
+        widened.push(Estimate {
+            std_error: std::array::from_fn(|c| {
+                (t.std_error[c] * t.std_error[c] + var[c] * correlation / count).sqrt()
+            }),
+            ..*t
+        });
+    }
+    BiasNoise {
+        bias: relative_rmse(&means, &widened),
+        noise: if energy > 0.0 {
+            (spread / energy).sqrt()
+        } else {
+            f64::NAN
+        },
+    }
+}
+
 /// Temporal coefficient of variation: for each point the standard
 /// deviation over updates of its channel-mean irradiance divided by its
 /// mean, averaged over points. `series[update][point]`.
@@ -280,6 +341,29 @@ mod tests {
             std_error: [se; 3],
             direct: [0.0; 3],
         }
+    }
+
+    #[test]
+    fn bias_and_noise_are_told_apart() {
+        let truth: Vec<_> = (0..200).map(|_| estimate(1.0, 0.0)).collect();
+        // Frames that alternate 1.1 +- 0.2 around a mean 10% high: bias
+        // 0.1, noise 0.2 (uncorrelated, h = 0, so little is subtracted).
+        let frames: Vec<Vec<[f32; 3]>> = (0..400)
+            .map(|f| vec![[if f % 2 == 0 { 1.3 } else { 0.9 }; 3]; 200])
+            .collect();
+        let split = bias_and_noise(&frames, &truth, 0.0);
+        assert!((split.noise - 0.2).abs() < 1e-6, "{split:?}");
+        assert!((split.bias.value - 0.1).abs() < 0.005, "{split:?}");
+        assert!(
+            split.bias.lo <= 0.1 && 0.1 <= split.bias.hi + 1e-9,
+            "{split:?}"
+        );
+        // An unbiased method with the same noise reads no bias.
+        let centred: Vec<Vec<[f32; 3]>> = (0..400)
+            .map(|f| vec![[if f % 2 == 0 { 1.2 } else { 0.8 }; 3]; 200])
+            .collect();
+        let split = bias_and_noise(&centred, &truth, 0.0);
+        assert!(split.bias.value < 1e-3, "{split:?}");
     }
 
     #[test]

@@ -52,7 +52,7 @@ use clap::Args;
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::cascades::{CascadeSettings, Cascades};
-use ddgi::metrics::{leak_ratio, relative_rmse};
+use ddgi::metrics::{bias_and_noise, leak_ratio, relative_rmse};
 use ddgi::probe_volume::{ProbeVolume, MAX_RAYS};
 use ddgi::reference::shade::{direct_irradiance, pcg_hash, sampled_emitters};
 use ddgi::scene::Scene;
@@ -92,6 +92,9 @@ pub struct EvalArgs {
     /// A JSON list of {"p": [x,y,z], "n": [x,y,z]}, or surface:N (on the surfaces) or air:N (in the air)
     #[arg(long, value_name = "POINTS")]
     points: String,
+    /// Updates after --updates, each gathered: their mean splits bias from noise, the last is "E" (1..=10000)
+    #[arg(long, value_name = "N", default_value = "32", allow_hyphen_values = true, value_parser = frames)]
+    frames: u32,
     /// Updates to converge (1..=10000)
     #[arg(long, value_name = "N", default_value = "48", allow_hyphen_values = true, value_parser = updates)]
     updates: u32,
@@ -138,6 +141,9 @@ pub struct EvalArgs {
 fn updates(v: &str) -> Result<u32, String> {
     args::count("--updates", v, 1, MAX_UPDATES)
 }
+fn frames(v: &str) -> Result<u32, String> {
+    args::count("--frames", v, 1, MAX_UPDATES)
+}
 fn backend(v: &str) -> Result<Target, String> {
     Target::from_name(v).ok_or_else(|| {
         let names: Vec<_> = Target::ALL.iter().map(|t| t.name()).collect();
@@ -179,6 +185,9 @@ struct Eval<'a> {
     grid: ProbeGrid,
     settings: VolumeSettings,
     updates: u32,
+    /// After `updates`, this many more, each gathered (the last is what a
+    /// renderer shades with; their mean splits bias from noise).
+    frames: u32,
     points: &'a [Point],
     cascades: usize,
     scroll_to: Option<[f32; 3]>,
@@ -226,8 +235,12 @@ pub fn shaded(probes: &[[f32; 3]], direct: &[[f32; 3]]) -> Vec<[f32; 3]> {
 }
 
 impl Eval<'_> {
-    /// The probes' irradiance at each point, converged on `backend`.
-    fn run<B: Backend>(self, backend: &B) -> anyhow::Result<Vec<[f32; 3]>> {
+    /// The probes' irradiance at each point after each of the last
+    /// `frames` updates, converged on `backend`.
+    fn run<B: Backend>(self, backend: &B) -> anyhow::Result<Vec<Vec<[f32; 3]>>> {
+        let first_frame = self.updates;
+        let total = self.updates + self.frames;
+        let mut frames = Vec::new();
         if self.cascades > 1 {
             let g = &self.grid;
             let centre = self.scroll_to.unwrap_or(std::array::from_fn(|k| {
@@ -248,24 +261,35 @@ impl Eval<'_> {
                 self.settings,
                 settings,
             )?;
-            for _ in 0..self.updates {
+            for update in 0..total {
                 c.update(backend)?;
+                if update >= first_frame {
+                    frames.push(c.gather(backend, self.points)?);
+                }
             }
             eprintln!(
                 "{} cascades around {centre:?}, finest spacing {finest:?}",
                 self.cascades
             );
-            return c.gather(backend, self.points).map_err(anyhow::Error::from);
+            return Ok(frames);
         }
         let mut volume = ProbeVolume::new(backend, self.scene, self.grid, self.settings)?;
         let mut last = Default::default();
-        for _ in 0..self.updates {
+        let gathers = self.scroll_to.is_none();
+        let before_scroll = if gathers { total } else { self.updates };
+        for update in 0..before_scroll {
             last = volume.update(backend)?;
+            if gathers && update >= first_frame {
+                frames.push(volume.gather(backend, self.points)?);
+            }
         }
         if let Some(point) = self.scroll_to {
             let cells = volume.scroll_to(point)?;
-            for _ in 0..self.updates {
+            for update in 0..total {
                 last = volume.update(backend)?;
+                if update >= first_frame {
+                    frames.push(volume.gather(backend, self.points)?);
+                }
             }
             eprintln!(
                 "scrolled {cells:?} cells: origin now {:?}",
@@ -285,9 +309,7 @@ impl Eval<'_> {
         if let Some(ns) = last.trace_ns {
             eprintln!("last update: trace {:.3} ms on the device", ns * 1e-6);
         }
-        volume
-            .gather(backend, self.points)
-            .map_err(anyhow::Error::from)
+        Ok(frames)
     }
 }
 
@@ -312,13 +334,15 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         grid,
         settings,
         updates: o.updates,
+        frames: o.frames,
         points: &points,
         cascades: o.cascades,
         scroll_to: o.scroll_to,
     };
-    let probes = job.run(&o.backend.open()?)?;
+    let frames = job.run(&o.backend.open()?)?;
     let direct = direct_with(&resolved.bvh, scene, &points, o.emitters);
-    let irradiance = shaded(&probes, &direct);
+    let shaded_frames: Vec<_> = frames.iter().map(|f| shaded(f, &direct)).collect();
+    let irradiance = shaded_frames.last().cloned().unwrap_or_default();
     for (i, (e, d)) in irradiance.iter().zip(&direct).enumerate() {
         if !e.iter().chain(d).all(|c| c.is_finite()) {
             return Err(anyhow::anyhow!(
@@ -360,6 +384,15 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
             r.value,
             r.lo,
             r.hi
+        );
+        let split = bias_and_noise(&shaded_frames, truth, o.hysteresis);
+        eprintln!(
+            "over {} more updates: bias (the mean's relative RMSE) {:.4} (95%: {:.4}..{:.4}), noise (frame-to-frame relative RMS) {:.4}",
+            shaded_frames.len(),
+            split.bias.value,
+            split.bias.lo,
+            split.bias.hi,
+            split.noise
         );
     }
     let out: Vec<Value> = list
