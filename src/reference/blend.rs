@@ -178,14 +178,18 @@ pub fn blend_irradiance(
                 let previous = encoding.decode(&atlas[index..index + words]);
                 let mut value = previous;
                 if acc[3] > 0.0 {
-                    let fresh: V3 =
-                        std::array::from_fn(|c| (PI * acc[c] / acc[3]).powf(1.0 / params.gamma));
+                    let fresh_linear: V3 = std::array::from_fn(|c| PI * acc[c] / acc[3]);
+                    let fresh = fresh_linear.map(|e| e.powf(1.0 / params.gamma));
                     let change = (0..3)
                         .map(|c| (fresh[c] - previous[c]).abs())
                         .fold(0.0, f32::max);
                     let peak = previous[0].max(previous[1].max(previous[2])).max(1e-4);
                     let h = hysteresis_for(params, change / peak, restart);
-                    value = std::array::from_fn(|c| mix(fresh[c], previous[c], h));
+                    // Linear mix (blend.wgsl says why).
+                    value = std::array::from_fn(|c| {
+                        let previous_linear = previous[c].max(0.0).powf(params.gamma);
+                        mix(fresh_linear[c], previous_linear, h).powf(1.0 / params.gamma)
+                    });
                 } else if restart {
                     value = [0.0; 3];
                 }

@@ -629,12 +629,19 @@ fn blend_irradiance(
         let previous = decode_words(encoding, old);
         var value = previous;
         if acc.w > 0.0 {
-            // pi * sum(cos L) / sum(cos): a uniform sky L gives exactly pi L,
-            // then the perceptual encoding E^(1/gamma).
-            let fresh = pow(PI * acc.xyz / acc.w, vec3f(1.0 / volume.gamma));
+            // pi * sum(cos L) / sum(cos): a uniform sky L gives exactly pi L.
+            let fresh_linear = PI * acc.xyz / acc.w;
+            // The change that halves hysteresis is judged perceptually, on
+            // the stored encoding E^(1/gamma).
+            let fresh = pow(fresh_linear, vec3f(1.0 / volume.gamma));
             let change = max(abs(fresh - previous).x, max(abs(fresh - previous).y, abs(fresh - previous).z));
             let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart);
-            value = mix(fresh, previous, h);
+            // The mix itself is linear: a running mean of E^(1/gamma),
+            // raised back to gamma, reads low by about (gamma - 1) / 2
+            // times the update's relative variance (Jensen's inequality),
+            // 3% on a closed box's noisy emitter samples.
+            let previous_linear = pow(max(previous, vec3f(0.0)), vec3f(volume.gamma));
+            value = pow(mix(fresh_linear, previous_linear, h), vec3f(1.0 / volume.gamma));
         } else if restart {
             value = vec3f(0.0);
         }

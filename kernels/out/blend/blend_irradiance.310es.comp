@@ -784,40 +784,44 @@ void main() {
         vec3 _e41 = decode_words(encoding_4, _e40);
         value = _e41;
         if ((_e15.w > 0.0)) {
+            vec3 fresh_linear = ((PI * _e15.xyz) / vec3(_e15.w));
             float _e54 = _group_0_binding_14_cs.gamma;
-            vec3 fresh = pow(((PI * _e15.xyz) / vec3(_e15.w)), vec3((1.0 / _e54)));
+            vec3 fresh = pow(fresh_linear, vec3((1.0 / _e54)));
             float change_1 = max(abs((fresh - _e41)).x, max(abs((fresh - _e41)).y, abs((fresh - _e41)).z));
             float _e78 = hysteresis_for((change_1 / max(max(_e41.x, max(_e41.y, _e41.z)), 0.0001)), _e9);
-            value = mix(fresh, _e41, _e78);
+            float _e84 = _group_0_binding_14_cs.gamma;
+            vec3 previous_linear = pow(max(_e41, vec3(0.0)), vec3(_e84));
+            float _e90 = _group_0_binding_14_cs.gamma;
+            value = pow(mix(fresh_linear, previous_linear, _e78), vec3((1.0 / _e90)));
         } else {
             if (_e9) {
                 value = vec3(0.0);
             }
         }
-        vec3 _e84 = value;
-        tile_values[lin_1] = vec4(_e84, 0.0);
+        vec3 _e99 = value;
+        tile_values[lin_1] = vec4(_e99, 0.0);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e88 = border_source(local.xy, res_2);
-    vec4 _e96 = tile_values[((_e88.y * TILE) + _e88.x)];
-    uvec3 _e98 = encode_words(encoding_4, _e96.xyz);
+    uvec2 _e103 = border_source(local.xy, res_2);
+    vec4 _e111 = tile_values[((_e103.y * TILE) + _e103.x)];
+    uvec3 _e113 = encode_words(encoding_4, _e111.xyz);
     bool loop_init_5 = true;
     while(true) {
         if (!loop_init_5) {
-            uint _e109 = k_1;
-            k_1 = (_e109 + 1u);
+            uint _e124 = k_1;
+            k_1 = (_e124 + 1u);
         }
         loop_init_5 = false;
-        uint _e101 = k_1;
-        if ((_e101 < _e19)) {
+        uint _e116 = k_1;
+        if ((_e116 < _e19)) {
         } else {
             break;
         }
         {
-            uint _e104 = k_1;
-            uint _e107 = k_1;
-            _group_0_binding_15_cs[(index + _e104)] = _e98[_e107];
+            uint _e119 = k_1;
+            uint _e122 = k_1;
+            _group_0_binding_15_cs[(index + _e119)] = _e113[_e122];
         }
     }
     return;

@@ -940,42 +940,46 @@ struct blend_irradianceInput {
         metal::float3 _e41 = decode_words(encoding_4, _e40);
         value = _e41;
         if (_e15.w > 0.0) {
+            metal::float3 fresh_linear = (PI * _e15.xyz) / metal::float3(_e15.w);
             float _e54 = volume.gamma;
-            metal::float3 fresh = metal::pow((PI * _e15.xyz) / metal::float3(_e15.w), metal::float3(1.0 / _e54));
+            metal::float3 fresh = metal::pow(fresh_linear, metal::float3(1.0 / _e54));
             float change_1 = metal::max(metal::abs(fresh - _e41).x, metal::max(metal::abs(fresh - _e41).y, metal::abs(fresh - _e41).z));
             float _e78 = hysteresis_for(change_1 / metal::max(metal::max(_e41.x, metal::max(_e41.y, _e41.z)), 0.0001), _e9, volume);
-            value = metal::mix(fresh, _e41, _e78);
+            float _e84 = volume.gamma;
+            metal::float3 previous_linear = metal::pow(metal::max(_e41, metal::float3(0.0)), metal::float3(_e84));
+            float _e90 = volume.gamma;
+            value = metal::pow(metal::mix(fresh_linear, previous_linear, _e78), metal::float3(1.0 / _e90));
         } else {
             if (_e9) {
                 value = metal::float3(0.0);
             }
         }
-        metal::float3 _e84 = value;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e84, 0.0);
+        metal::float3 _e99 = value;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e99, 0.0);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    metal::uint2 _e88 = border_source(local.xy, res_2);
-    metal::float4 _e96 = tile_values.inner[metal::min(unsigned((_e88.y * TILE) + _e88.x), 255u)];
-    metal::uint3 _e98 = encode_words(encoding_4, _e96.xyz);
+    metal::uint2 _e103 = border_source(local.xy, res_2);
+    metal::float4 _e111 = tile_values.inner[metal::min(unsigned((_e103.y * TILE) + _e103.x), 255u)];
+    metal::uint3 _e113 = encode_words(encoding_4, _e111.xyz);
     uint2 loop_bound_5 = uint2(4294967295u);
     bool loop_init_5 = true;
     while(true) {
         if (metal::all(loop_bound_5 == uint2(0u))) { break; }
         loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
         if (!loop_init_5) {
-            uint _e109 = k_1;
-            k_1 = _e109 + 1u;
+            uint _e124 = k_1;
+            k_1 = _e124 + 1u;
         }
         loop_init_5 = false;
-        uint _e101 = k_1;
-        if (_e101 < _e19) {
+        uint _e116 = k_1;
+        if (_e116 < _e19) {
         } else {
             break;
         }
         {
-            uint _e104 = k_1;
-            uint _e107 = k_1;
-            irradiance_atlas[metal::min(unsigned(index + _e104), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e98[metal::min(unsigned(_e107), 2u)];
+            uint _e119 = k_1;
+            uint _e122 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e119), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e113[metal::min(unsigned(_e122), 2u)];
         }
     }
     return;

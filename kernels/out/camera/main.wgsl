@@ -897,14 +897,17 @@ fn sky_radiance(direction: vec3f) -> vec3f {
     return shade_params.sky_horizon + (shade_params.sky_zenith - shade_params.sky_horizon) * t;
 }
 
-// Moves a hit point off its surface along n by a few float steps (scaled
-// to the coordinate, so it works at 1e-3 m and at 1e4 m alike), following
-// Waechter and Binder, "A Fast and Robust Method for Avoiding
-// Self-Intersection" (Ray Tracing Gems, 2019).
+// Moves a hit point off its surface along n. A hit point o + t d carries
+// rounding error relative to its largest coordinate, not to each one (a
+// floor point at x = 5000 m has y off by ~5e-4 m where y should be 0, so
+// per-coordinate steps as in Waechter and Binder's method, which assumes a
+// point interpolated from the triangle's corners, leave it under the
+// floor), so the step is 2^-16 of the largest coordinate (512 of its
+// float steps), at least 2^-21 m.
 fn offset_ray_origin(p: vec3f, n: vec3f) -> vec3f {
-    let steps = vec3i(256.0 * n);
-    let moved = bitcast<vec3f>(bitcast<vec3i>(p) + select(steps, -steps, p < vec3f(0.0)));
-    return select(moved, p + n * (1.0 / 65536.0), abs(p) < vec3f(1.0 / 32.0));
+    let a = abs(p);
+    let scale = max(max(a.x, a.y), max(a.z, 1.0 / 32.0));
+    return p + n * (scale * (1.0 / 65536.0));
 }
 
 // Smooth range falloff, 1 at the light and 0 at `range`.

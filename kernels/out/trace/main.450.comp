@@ -1159,9 +1159,9 @@ vec3 sky_radiance(vec3 direction_2) {
 }
 
 vec3 offset_ray_origin(vec3 p_4, vec3 n_4) {
-    ivec3 steps = ivec3((256.0 * n_4));
-    vec3 moved = intBitsToFloat((floatBitsToInt(p_4) + mix(steps, -(steps), lessThan(p_4, vec3(0.0)))));
-    return mix(moved, (p_4 + (n_4 * 1.5258789e-5)), lessThan(abs(p_4), vec3(0.03125)));
+    vec3 a_2 = abs(p_4);
+    float scale_1 = max(max(a_2.x, a_2.y), max(a_2.z, 0.03125));
+    return (p_4 + (n_4 * (scale_1 * 1.5258789e-5)));
 }
 
 float range_window(float distance_1, float range) {

@@ -1391,17 +1391,13 @@ metal::float3 sky_radiance(
     return _e15 + ((_e18 - _e21) * t_4);
 }
 
-metal::int3 naga_f2i32(metal::float3 value) {
-    return static_cast<metal::int3>(metal::clamp(value, -2147483600.0, 2147483500.0));
-}
-
 metal::float3 offset_ray_origin(
     metal::float3 p_4,
     metal::float3 n_4
 ) {
-    metal::int3 steps = naga_f2i32(256.0 * n_4);
-    metal::float3 moved = as_type<metal::float3>(as_type<metal::int3>(as_type<metal::uint3>(as_type<metal::int3>(p_4)) + as_type<metal::uint3>(metal::select(steps, naga_neg(steps), p_4 < metal::float3(0.0)))));
-    return metal::select(moved, p_4 + (n_4 * 0.000015258789), metal::abs(p_4) < metal::float3(0.03125));
+    metal::float3 a_2 = metal::abs(p_4);
+    float scale_1 = metal::max(metal::max(a_2.x, a_2.y), metal::max(a_2.z, 0.03125));
+    return p_4 + (n_4 * (scale_1 * 0.000015258789));
 }
 
 float range_window(

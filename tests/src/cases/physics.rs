@@ -5,6 +5,7 @@ use crate::compare::{compare_f32, Check, Tolerance};
 use ddgi::backend::Backend;
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Material, Mesh, Scene};
+use ddgi::shade::EmitterMode;
 use ddgi::volume::{ProbeGrid, VolumeParams, VolumeSettings};
 use std::f32::consts::PI;
 
@@ -122,7 +123,10 @@ pub(crate) fn furnace<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>),
 }
 
 /// A closed box of albedo rho whose walls emit Le everywhere: the radiance
-/// is Le / (1 - rho) everywhere inside, so E = pi Le / (1 - rho). 2%.
+/// is Le / (1 - rho) everywhere inside, so E = pi Le / (1 - rho), which the
+/// probes hold with emitters seen by rays. With emitters sampled they hold
+/// the rest, pi Le / (1 - rho) - pi Le = pi Le rho / (1 - rho), and the
+/// emitters' direct light, pi Le at a wall, is what a renderer adds.
 pub(crate) fn closed_box<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let (rho, le) = (0.5f32, 1.0f32);
     let mut scene = Scene::default();
@@ -145,28 +149,65 @@ pub(crate) fn closed_box<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32
         spacing: [1.0; 3],
         counts: [2, 2, 2],
     };
-    let settings = VolumeSettings {
-        rays_per_probe: 128,
-        hysteresis: 0.5,
-        ..Default::default()
-    };
-    let (params, atlas) = converge(backend, &scene, grid, settings, 40)?;
-    let got = texels(&params, &atlas, None);
-    let expected = PI * le / (1.0 - rho);
-    let want = vec![expected; got.len()];
-    let tolerance = Tolerance {
-        ulp: 0,
-        abs: expected * 0.02,
-        reason: "analytic pi Le / (1 - rho), 2%",
-    };
-    Ok((
-        vec![compare_f32(
-            "every texel -> pi Le / (1 - rho)",
-            &got,
-            &want,
-            tolerance,
-            |i| format!("texel {}", i / 3),
-        )],
-        atlas,
-    ))
+    let mut checks = Vec::new();
+    let mut bits = Vec::new();
+    for (mode, expected) in [
+        (EmitterMode::SeenByRays, PI * le / (1.0 - rho)),
+        (EmitterMode::Sampled, PI * le * rho / (1.0 - rho)),
+    ] {
+        let sampled = mode == EmitterMode::Sampled;
+        // One shadow ray per probe ray, toward walls that meet at edges
+        // where cos cos / d^2 peaks: 4x the rays and a longer mean (h 0.8)
+        // keep most texels within ~15%. Each update adds a bounce, so what
+        // is left to converge falls by h + (1 - h) rho = 0.9 per update:
+        // 1e-5 after 120.
+        let settings = VolumeSettings {
+            rays_per_probe: if sampled { 512 } else { 128 },
+            hysteresis: if sampled { 0.8 } else { 0.5 },
+            // Sampling reads the maps in E^(1/gamma): over texels this
+            // noisy, gamma 5 reads 2.5% low (Jensen again, across texels
+            // and probes; kernels/README.md): gamma 1 to test the rest.
+            gamma: if sampled { 1.0 } else { 5.0 },
+            emitters: mode,
+            ..Default::default()
+        };
+        let updates = if sampled { 120 } else { 40 };
+        let (params, atlas) = converge(backend, &scene, grid, settings, updates)?;
+        let got = texels(&params, &atlas, None);
+        let label = format!(
+            "emitters {}: every texel -> pi Le / (1 - rho){}",
+            mode.name(),
+            if sampled { " - pi Le" } else { "" }
+        );
+        let (share, reason) = if sampled {
+            (0.3, "analytic less the sampled pi Le; 30% for the worst of 1536 texels, one shadow ray per probe ray")
+        } else {
+            (0.02, "analytic pi Le / (1 - rho), 2%")
+        };
+        let tolerance = Tolerance {
+            ulp: 0,
+            abs: expected * share,
+            reason,
+        };
+        checks.push(compare_f32(&label, &got, &vec![expected; got.len()], tolerance, |i| {
+            format!("texel {}", i / 3)
+        }));
+        // The mean over texels has little noise to hide a bias behind:
+        // 1% (the blend's old mix in E^(1/gamma) read 2.7% low here).
+        let mean = got.iter().map(|&e| f64::from(e)).sum::<f64>() / got.len() as f64;
+        let mean_tolerance = Tolerance {
+            ulp: 0,
+            abs: expected * 0.01,
+            reason: "the mean over texels: unbiased to 1%",
+        };
+        checks.push(compare_f32(
+            &format!("{label}, mean over texels"),
+            &[mean as f32],
+            &[expected],
+            mean_tolerance,
+            |_| "mean".into(),
+        ));
+        bits.extend(atlas);
+    }
+    Ok((checks, bits))
 }

@@ -4,6 +4,7 @@
 use anyhow::Context as _;
 use ddgi::metrics::{free_points, surface_points};
 use ddgi::scene::{builtin, Scene};
+use ddgi::shade::EmitterMode;
 use ddgi::truth::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::volume::ProbeGrid;
 
@@ -19,10 +20,10 @@ pub struct Case {
     pub spacings: [f32; 3],
     pub points: Vec<Point>,
     pub truth: Vec<Estimate>,
-    /// The truth less its direct part: what the probes alone must match.
-    pub truth_indirect: Vec<Estimate>,
-    /// Direct light at each point, added to the probes' irradiance.
-    pub direct: Vec<[f32; 3]>,
+    /// Direct light at each point, added to the probes' irradiance, per
+    /// emitter mode (in `EmitterMode::ALL`'s order): with emitters
+    /// sampled it holds their direct light too.
+    direct: Vec<Vec<[f32; 3]>>,
     /// two_rooms: indices of the points in the closed and in the lit room.
     pub rooms: Option<(Vec<usize>, Vec<usize>)>,
 }
@@ -71,16 +72,11 @@ impl Case {
             ..Default::default()
         };
         let truth = PathTracer::new(&scene).irradiance_at(&points, &settings);
-        let truth_indirect = truth
-            .iter()
-            .map(|t| Estimate {
-                mean: std::array::from_fn(|c| t.mean[c] - t.direct[c]),
-                direct: [0.0; 3],
-                ..*t
-            })
-            .collect();
         let at: Vec<_> = points.iter().map(|&(p, n)| (p, n, n)).collect();
-        let direct = crate::eval::direct_at(&scene, &at, ddgi::shade::EmitterMode::default());
+        let direct = EmitterMode::ALL
+            .iter()
+            .map(|&mode| crate::eval::direct_at(&scene, &at, mode))
+            .collect();
         Ok(Self {
             name,
             scene,
@@ -89,10 +85,33 @@ impl Case {
             spacings,
             points,
             truth,
-            truth_indirect,
             direct,
             rooms,
         })
+    }
+
+    /// The direct light a renderer adds at each point in `mode`.
+    pub fn direct(&self, mode: EmitterMode) -> &[[f32; 3]] {
+        let i = EmitterMode::ALL
+            .iter()
+            .position(|&m| m == mode)
+            .unwrap_or(0);
+        &self.direct[i]
+    }
+
+    /// The truth less the direct light of `mode`: what the probes alone
+    /// must match (its noise is the truth's; the direct term's, from 4096
+    /// shadow rays per point, is far below it).
+    pub fn truth_indirect(&self, mode: EmitterMode) -> Vec<Estimate> {
+        self.truth
+            .iter()
+            .zip(self.direct(mode))
+            .map(|(t, d)| Estimate {
+                mean: std::array::from_fn(|c| t.mean[c] - f64::from(d[c])),
+                direct: [0.0; 3],
+                ..*t
+            })
+            .collect()
     }
 
     pub fn grid(&self, spacing: f32) -> ProbeGrid {

@@ -33,6 +33,7 @@ use ddgi::encoding::Encoding;
 use ddgi::metrics::{flicker, leak_ratio, leak_ratio_of_truth, relative_rmse, updates_to_converge};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
+use ddgi::shade::EmitterMode;
 use ddgi::volume::VolumeSettings;
 use ddgi_targets::Target;
 use std::time::Instant;
@@ -121,6 +122,13 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
             ));
         }
     }
+    out.push(with(
+        "emitters seen by rays".into(),
+        VolumeSettings {
+            emitters: EmitterMode::SeenByRays,
+            ..base
+        },
+    ));
     out.push(with(
         "classic probes (no visibility)".into(),
         VolumeSettings {
@@ -253,29 +261,33 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
             })
         };
         // Flat ambient: direct light plus the least-squares best constant
-        // per channel for everything else.
-        let flat: [f64; 3] = std::array::from_fn(|c| {
-            case.truth_indirect.iter().map(|t| t.mean[c]).sum::<f64>() / case.truth.len() as f64
-        });
-        let flat_values: Vec<[f32; 3]> = case
-            .direct
-            .iter()
-            .map(|d| std::array::from_fn(|c| d[c] + flat[c] as f32))
-            .collect();
-        rows.push(Row {
-            scene: case.name.into(),
-            config: "flat ambient (best constant)".into(),
-            probes: 0,
-            rays_per_probe: 0,
-            updates: 0,
-            relative_rmse: Some(relative_rmse(&flat_values, &case.truth).into()),
-            relative_rmse_indirect: None,
-            leak_ratio: leak(&flat_values),
-            flicker: None,
-            device_ms: None,
-            timings: Vec::new(),
-            pareto: false,
-        });
+        // per channel for everything else, in each emitter mode (sampled:
+        // the emitters' direct light is exact and only the rest is flat).
+        for mode in EmitterMode::ALL {
+            let indirect = case.truth_indirect(mode);
+            let flat: [f64; 3] = std::array::from_fn(|c| {
+                indirect.iter().map(|t| t.mean[c]).sum::<f64>() / case.truth.len() as f64
+            });
+            let flat_values: Vec<[f32; 3]> = case
+                .direct(mode)
+                .iter()
+                .map(|d| std::array::from_fn(|c| d[c] + flat[c] as f32))
+                .collect();
+            rows.push(Row {
+                scene: case.name.into(),
+                config: format!("flat ambient (best constant), emitters {}", mode.name()),
+                probes: 0,
+                rays_per_probe: 0,
+                updates: 0,
+                relative_rmse: Some(relative_rmse(&flat_values, &case.truth).into()),
+                relative_rmse_indirect: None,
+                leak_ratio: leak(&flat_values),
+                flicker: None,
+                device_ms: None,
+                timings: Vec::new(),
+                pareto: false,
+            });
+        }
         for config in configs(case.spacings, o.quick) {
             let started = Instant::now();
             let is_base = config.label == "base";
@@ -314,7 +326,8 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 });
             }
             let grid = case.grid(config.spacing);
-            let shaded = crate::eval::shaded(&done.irradiance, &case.direct);
+            let mode = config.settings.emitters;
+            let shaded = crate::eval::shaded(&done.irradiance, case.direct(mode));
             let row = Row {
                 scene: case.name.into(),
                 config: config.label.clone(),
@@ -323,7 +336,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 updates: updates_for(config.settings.hysteresis),
                 relative_rmse: Some(relative_rmse(&shaded, &case.truth).into()),
                 relative_rmse_indirect: Some(
-                    relative_rmse(&done.irradiance, &case.truth_indirect).into(),
+                    relative_rmse(&done.irradiance, &case.truth_indirect(mode)).into(),
                 ),
                 leak_ratio: leak(&shaded),
                 flicker: Some(flicker(&done.flicker_series)),

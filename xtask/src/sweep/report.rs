@@ -13,7 +13,7 @@ pub fn dump_points(case: &Case, probes: &[[f32; 3]]) -> anyhow::Result<()> {
         .enumerate()
         .map(|(i, (p, n))| {
             serde_json::json!({
-                "p": p, "n": n, "probes": probes[i], "direct": case.direct[i],
+                "p": p, "n": n, "probes": probes[i], "direct": case.direct(super::base_settings().emitters)[i],
                 "truth": case.truth[i].mean, "truth_direct": case.truth[i].direct,
                 "se": case.truth[i].std_error,
             })

@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""The convergence study of issue 16: eval's error of the mean over frames
+(bias) and its frame-to-frame spread (noise) against probe density and
+rays per probe, on cornell, two_rooms and the maze, for both emitter modes.
+
+    python3 xtask/study/convergence.py [--quick] [--scene S ...]
+
+Runs the release xtask binary (builds it first) and writes
+target/ddgi/convergence.{json,md}. A measurement, not a test: nothing here
+asserts. Each row is one `cargo xtask eval --truth` run on the same points
+and the same truth."""
+
+import argparse
+import json
+import pathlib
+import re
+import subprocess
+import sys
+import time
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+XTASK = ROOT / "target" / "release" / "xtask"
+
+LINE = {
+    "rmse": re.compile(r"relative RMSE .*?: ([0-9.]+) \(95%: ([0-9.]+)\.\.([0-9.]+)\)"),
+    "bias": re.compile(r"bias .*? ([0-9.]+) \(95%: ([0-9.]+)\.\.([0-9.]+)\), noise .*? ([0-9.]+)"),
+    "trace": re.compile(r"trace ([0-9.]+) ms"),
+}
+
+
+def run_eval(scene, probes, rays, mode, points, updates, frames):
+    args = [
+        str(XTASK), "eval", "--scene", scene, "--points", points, "--truth",
+        "--probes", ",".join([str(probes)] * 3), "--rays", str(rays),
+        "--emitters", mode, "--updates", str(updates), "--frames", str(frames),
+    ]
+    started = time.time()
+    out = subprocess.run(args, capture_output=True, text=True, check=True)
+    err = out.stderr
+    rmse = LINE["rmse"].search(err)
+    bias = LINE["bias"].search(err)
+    trace = LINE["trace"].search(err)
+    return {
+        "scene": scene, "probes": probes, "rays": rays, "emitters": mode,
+        "rmse": float(rmse.group(1)),
+        "bias": float(bias.group(1)), "bias_lo": float(bias.group(2)),
+        "bias_hi": float(bias.group(3)), "noise": float(bias.group(4)),
+        "trace_ms": float(trace.group(1)) if trace else None,
+        "seconds": round(time.time() - started, 1),
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--scene", action="append")
+    ap.add_argument("--modes", default="sampled,seen-by-rays")
+    ap.add_argument("--densities", help="probes per axis, comma-separated")
+    ap.add_argument("--rays", help="rays per probe at 8^3, comma-separated")
+    ap.add_argument("--out", default="convergence", help="file stem under target/ddgi")
+    o = ap.parse_args()
+    subprocess.run(["cargo", "build", "--release", "-q", "-p", "xtask"], cwd=ROOT, check=True)
+    scenes = o.scene or ["cornell", "two_rooms", "maze"]
+    densities = [4, 8] if o.quick else [4, 8, 16]
+    rays = [64, 256] if o.quick else [64, 128, 256, 512, 1024]
+    if o.densities:
+        densities = [int(d) for d in o.densities.split(",")]
+    if o.rays:
+        rays = [int(r) for r in o.rays.split(",")]
+    rows = []
+    for scene in scenes:
+        # Without emissive surfaces the two modes trace the same rays.
+        modes = o.modes.split(",") if scene == "cornell" else ["sampled"]
+        for mode in modes:
+            runs = [(d, 128) for d in densities] + [(8, r) for r in rays if r != 128]
+            for d, r in runs:
+                row = run_eval(scene, d, r, mode, "surface:64", 32, 32)
+                print(json.dumps(row), flush=True)
+                rows.append(row)
+    out = ROOT / "target" / "ddgi"
+    out.mkdir(parents=True, exist_ok=True)
+    (out / f"{o.out}.json").write_text(json.dumps(rows, indent=1))
+    md = ["| scene | emitters | probes | rays | bias (95%) | noise | RMSE | trace ms |",
+          "|---|---|---|---|---|---|---|---|"]
+    for r in rows:
+        md.append(
+            f"| {r['scene']} | {r['emitters']} | {r['probes']}^3 | {r['rays']} | "
+            f"{r['bias']:.4f} ({r['bias_lo']:.4f}..{r['bias_hi']:.4f}) | {r['noise']:.4f} | "
+            f"{r['rmse']:.4f} | {r['trace_ms'] if r['trace_ms'] is not None else '-'} |")
+    (out / f"{o.out}.md").write_text("\n".join(md) + "\n")
+    print("\n".join(md))
+
+
+if __name__ == "__main__":
+    sys.exit(main())
