@@ -487,7 +487,14 @@ fn ddgi_biased_position(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
 }
 
 // Irradiance (W/m^2, a uniform sky of radiance L gives pi L) at point p
-// with unit normal n, seen along unit v (toward the viewer). Points outside
+// with unit normal n, seen along unit v (toward the viewer). What the
+// probes hold, and so what a renderer adds to it: the punctual lights'
+// direct light always (lib/shade.wgsl direct_irradiance); with the
+// volume's emitters sampled (EmitterMode::Sampled, shade_params.
+// emitters_sampled = 1, the default) also the emissive triangles' direct
+// light (sampled_emitters, or the engine's own area lights), since probe
+// rays that hit an emitter then return only what it reflects; with
+// emitters seen by rays, nothing for emitters. Points outside
 // the volume use the nearest cell, clamped. Inactive probes get no weight.
 // When every weight vanishes the active probes are blended by trilinear
 // weight alone, and with no active probe at all the result is 0: never NaN.

@@ -1,6 +1,7 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
-//! [--hysteresis h] [--sky r,g,b] [--truth [--paths N]] [--relocate]
+//! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
+//! [--frames N] [--truth [--paths N]] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
@@ -20,14 +21,18 @@
 //! "direct"} (the mean, its standard error, and the punctual lights' exact
 //! part of the mean) and "rel_diff" ((E - truth) / truth per
 //! channel, null where the truth is 0); the relative RMSE over all points,
-//! with its 95% interval, goes to stderr.
+//! with its 95% interval, goes to stderr, and its split over the
+//! `--frames` updates after `--updates` (each gathered; "E" is the last):
+//! bias, the relative RMSE of their mean, and noise, their spread.
 //!
 //! points.json is a list of {"p": [x, y, z], "n": [x, y, z]}, or
 //! `surface:N` (N points uniform by area on the scene's surfaces) or
 //! `air:N` (N points in the air inside the bounds); the output is
-//! the same list with "E": [r, g, b] added: the punctual lights' direct
-//! irradiance ("E_direct", shadow rays on the CPU, as a renderer adds it)
-//! plus the probes' (the gather kernel: sky, emitters and every bounce).
+//! the same list with "E": [r, g, b] added: the direct irradiance
+//! ("E_direct", shadow rays on the CPU, as a renderer adds it: the
+//! punctual lights and, with `--emitters sampled`, the default, the
+//! emissive triangles) plus the probes' (the gather kernel: sky, every
+//! bounce, and emitters when seen by rays).
 //! The viewer is taken along the
 //! normal (v = n). By default the volume's cells span the scene bounds
 //! (probes at cell centres), the sky is black for files and the built-in
@@ -482,6 +487,12 @@ mod tests {
             ("--updates", "0", whole("--updates", "0", "1..=10000")),
             ("--updates", "10001", whole("--updates", "10001", "1..=10000")),
             ("--paths", "0", whole("--paths", "0", "1..=1048576")),
+            ("--frames", "0", whole("--frames", "0", "1..=10000")),
+            (
+                "--emitters",
+                "both",
+                "--emitters \"both\": must be one of sampled, seen-by-rays".into(),
+            ),
             ("--cascades", "0", whole("--cascades", "0", "1..=8")),
             ("--cascades", "100", whole("--cascades", "100", "1..=8")),
             (
@@ -583,6 +594,7 @@ mod tests {
         assert_eq!((o.updates, o.rays, o.cascades), (48, 128, 1));
         assert_eq!((o.probes, o.hysteresis), ([6, 6, 6], 0.85));
         assert_eq!(o.backend, Target::WgpuVulkanWgsl);
+        assert_eq!((o.emitters, o.frames), (EmitterMode::Sampled, 32));
         assert_eq!(o.paths, TruthSettings::default().paths);
         assert!(o.sky.is_none() && o.scroll_to.is_none());
         assert!(!(o.truth || o.relocate || o.classify));
