@@ -304,3 +304,30 @@ fn emitter_sampling_cuts_the_standard_error_tenfold() {
         on.std_error[0], off.std_error[0]
     );
 }
+
+/// Per-point relative standard error and time on eval's Cornell points:
+/// a report to run by hand (`--ignored --nocapture`), not a check.
+#[test]
+#[ignore]
+fn report_cornell_eval_points() {
+    let (scene, _) = crate::scene::builtin::cornell().validate().expect("valid");
+    let bvh = crate::bvh::SceneBvh::build(&scene);
+    let n: usize = std::env::var("DDGI_REPORT_POINTS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(10);
+    let points = crate::metrics::surface_points_in(&scene, &bvh, n, 1);
+    let tracer = PathTracer::new(&scene);
+    let start = std::time::Instant::now();
+    let e = tracer.irradiance_at(&points, &TruthSettings::default());
+    let time = start.elapsed();
+    let mut worst: f64 = 0.0;
+    for (i, (e, (p, n))) in e.iter().zip(&points).enumerate() {
+        let rel = (0..3)
+            .map(|c| e.std_error[c] / e.mean[c])
+            .fold(0.0, f64::max);
+        worst = worst.max(rel);
+        eprintln!("{i}: p {p:?} n {n:?} E {:?} rel se {:.4}%", e.mean, 100.0 * rel);
+    }
+    eprintln!("worst {:.4}%, time {:.3} s", 100.0 * worst, time.as_secs_f64());
+}
