@@ -103,6 +103,23 @@ impl Emitters {
         &self.triangles[i.min(self.triangles.len() - 1)]
     }
 
+    /// [`Self::pick`], and `u` rescaled to [0, 1) within the picked
+    /// triangle's share of the CDF: uniform again, and independent of the
+    /// pick, so one stratified number picks and places the sample.
+    pub fn pick_reused(&self, u: f64) -> (&EmissiveTriangle, f64) {
+        let target = u * self.total();
+        let i = self
+            .cdf
+            .partition_point(|&c| c <= target)
+            .min(self.triangles.len() - 1);
+        let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
+        let rescaled = (target - lo) / (self.cdf[i] - lo);
+        (
+            &self.triangles[i],
+            rescaled.clamp(0.0, 1.0 - f64::EPSILON / 2.0),
+        )
+    }
+
     /// The density, per unit solid angle at the receiver, of a direction
     /// that reaches an emitter of `radiance` at `distance`, arriving at
     /// `cos_light` to its normal: pick (w A / W) x area (1 / A) x the
@@ -158,6 +175,11 @@ mod tests {
             .filter(|i| e.pick((*i as f64 + 0.5) / n as f64).radiance[0] == 3.0)
             .count();
         assert_eq!(bright, 7500);
+        // The reused number: 0.25 starts the bright triangle's share.
+        let (t, u) = e.pick_reused(0.625);
+        assert_eq!((t.radiance[0], u), (3.0, 0.5));
+        assert_eq!(e.pick_reused(0.125).1, 0.5);
+        assert_eq!(e.pick_reused(0.25).1, 0.0);
         // The solid-angle density integrates to 1 over the emitters: at
         // d = 1, cos = 1, a triangle of weight w has w / W per steradian.
         let w = weight([3.0; 3]);

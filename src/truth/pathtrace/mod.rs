@@ -9,6 +9,10 @@
 //!   cosine-sampled path hitting their front, the two weighted by multiple
 //!   importance sampling (power heuristic), so no light is counted twice.
 //! - Russian roulette from the fourth bounce on.
+//! - The first vertex stratified: path i of N takes its first direction
+//!   and its first emitter sample from cell i of a jittered grid of N
+//!   cells (`sampling.rs`), and the standard error is by collapsed
+//!   strata, which credits the grid without understating the error.
 //! - f64 accumulation, a standard error per point and channel, and rayon
 //!   over points. Each point's random stream depends only on the seed and
 //!   the point's index, so results are bit-identical for any thread count.
@@ -25,7 +29,10 @@ use crate::reference::shade::{offset_ray_origin, spot_cone};
 use crate::scene::emitters::Emitters;
 use crate::scene::{Light, Scene};
 use rayon::prelude::*;
+use sampling::{cosine_direction, Rng, Strata, StratifiedMean};
 use std::f64::consts::PI;
+
+mod sampling;
 
 /// How much work the ground truth does per point.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -71,28 +78,6 @@ pub struct PathTracer<'a> {
     emitters: Emitters,
 }
 
-/// SplitMix64: small, seedable, and good enough for Monte Carlo.
-struct Rng(u64);
-
-impl Rng {
-    fn new(seed: u64, stream: u64) -> Self {
-        let mut r = Rng(seed ^ stream.wrapping_mul(0x9e37_79b9_7f4a_7c15));
-        r.next_u64();
-        r
-    }
-    fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    /// Uniform in [0, 1).
-    fn next_f64(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
-    }
-}
-
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
 }
@@ -108,21 +93,6 @@ fn to32(v: [f64; 3]) -> V3 {
 fn unit(v: [f64; 3]) -> [f64; 3] {
     let len = dot(v, v).sqrt();
     v.map(|c| c / len)
-}
-
-/// A direction about unit `n` with density cos(theta) / pi, built on an
-/// orthonormal basis that has no singularity (Duff et al. 2017).
-fn cosine_direction(n: [f64; 3], rng: &mut Rng) -> [f64; 3] {
-    let (u1, u2) = (rng.next_f64(), rng.next_f64());
-    let r = u1.sqrt();
-    let phi = 2.0 * PI * u2;
-    let (x, y, z) = (r * phi.cos(), r * phi.sin(), (1.0 - u1).max(0.0).sqrt());
-    let sign = 1.0f64.copysign(n[2]);
-    let a = -1.0 / (sign + n[2]);
-    let b = n[0] * n[1] * a;
-    let t = [1.0 + sign * n[0] * n[0] * a, sign * b, -sign * n[0]];
-    let s = [b, sign + n[1] * n[1] * a, -n[1]];
-    std::array::from_fn(|k| x * t[k] + y * s[k] + z * n[k])
 }
 
 /// MIS weight of the technique with density `a` against one with `b`.
@@ -246,13 +216,13 @@ impl<'a> PathTracer<'a> {
     /// toward a cosine-weighted estimate: L cos / (pi p_light) x the MIS
     /// weight against cosine sampling (p_bsdf = cos / pi). Times the
     /// throughput and pi, it is the same unit as a path's hit.
-    fn emitter_sample(&self, x: V3, origin: V3, n: [f64; 3], rng: &mut Rng) -> [f64; 3] {
-        let (u0, u1, u2) = (rng.next_f64(), rng.next_f64(), rng.next_f64());
+    /// `u` (uniform in [0, 1)^2) picks the triangle and the point on it.
+    fn emitter_sample(&self, x: V3, origin: V3, n: [f64; 3], u: [f64; 2]) -> [f64; 3] {
         if self.emitters.is_empty() {
             return [0.0; 3];
         }
-        let light = self.emitters.pick(u0);
-        let y = light.point(u1, u2);
+        let (light, u0) = self.emitters.pick_reused(u[0]);
+        let y = light.point(u0, u[1]);
         let to_light: [f64; 3] = std::array::from_fn(|k| y[k] - f64::from(x[k]));
         let d2 = dot(to_light, to_light);
         let d = d2.sqrt();
@@ -281,18 +251,28 @@ impl<'a> PathTracer<'a> {
     }
 
     /// One path's estimate of the irradiance arriving indirectly (sky,
-    /// emitters and bounces) at `origin` around unit normal `n`.
-    fn path(&self, origin: V3, n: [f64; 3], settings: &TruthSettings, rng: &mut Rng) -> [f64; 3] {
+    /// emitters and bounces) at `origin` around unit normal `n`. `first`
+    /// (the path's stratum) takes both the first direction and the first
+    /// shadow ray to an emitter: they score separate terms, so sharing it
+    /// biases nothing.
+    fn path(
+        &self,
+        origin: V3,
+        n: [f64; 3],
+        settings: &TruthSettings,
+        first: [f64; 2],
+        rng: &mut Rng,
+    ) -> [f64; 3] {
         let mut radiance = [0.0; 3];
         let mut throughput = [1.0f64; 3];
         let (mut origin, mut n) = (origin, n);
         let sampled = settings.emitter_sampling && !self.emitters.is_empty();
         if sampled {
-            let e = self.emitter_sample(origin, origin, n, rng);
+            let e = self.emitter_sample(origin, origin, n, first);
             (0..3).for_each(|c| radiance[c] += e[c]);
         }
         for bounce in 0..settings.max_bounces {
-            let d = cosine_direction(n, rng);
+            let d = cosine_direction(n, if bounce == 0 { first } else { rng.pair() });
             let hit = rbvh::trace(&self.bvh, origin, to32(d), 1e30, false);
             if hit.triangle == NO_HIT {
                 let sky = to64(self.scene.sky.radiance(to32(d)));
@@ -336,7 +316,7 @@ impl<'a> PathTracer<'a> {
                 radiance[c] += throughput[c] * direct[c] / PI;
             }
             if sampled {
-                let e = self.emitter_sample(x, origin, n, rng);
+                let e = self.emitter_sample(x, origin, n, rng.pair());
                 (0..3).for_each(|c| radiance[c] += throughput[c] * e[c]);
             }
             if bounce >= 3 {
@@ -357,22 +337,17 @@ impl<'a> PathTracer<'a> {
         let origin = offset_ray_origin(p, to32(n64));
         let direct = self.lights(p, origin, n64);
         let mut rng = Rng::new(settings.seed, stream);
-        // Welford's running mean and squared deviation: stable, and exactly
-        // zero variance when every path scores the same.
-        let (mut mean, mut m2) = ([0.0f64; 3], [0.0f64; 3]);
         let paths = settings.paths.max(2);
-        for i in 1..=paths {
-            let e = self.path(origin, n64, settings, &mut rng);
-            for c in 0..3 {
-                let delta = e[c] - mean[c];
-                mean[c] += delta / f64::from(i);
-                m2[c] += delta * (e[c] - mean[c]);
-            }
+        let strata = Strata::new(paths);
+        let mut scores = StratifiedMean::default();
+        for i in 0..paths {
+            let first = strata.sample(i, &mut rng);
+            scores.push(self.path(origin, n64, settings, first, &mut rng), paths);
         }
-        let count = f64::from(paths);
+        let (mean, std_error) = scores.finish();
         Estimate {
             mean: std::array::from_fn(|c| direct[c] + mean[c]),
-            std_error: std::array::from_fn(|c| (m2[c] / (count - 1.0) / count).sqrt()),
+            std_error,
             direct,
         }
     }
@@ -411,3 +386,6 @@ pub fn polygon_irradiance(p: [f64; 3], n: [f64; 3], polygon: &[[f64; 3]], radian
 
 #[cfg(test)]
 mod tests;
+
+#[cfg(test)]
+mod convergence;

@@ -240,9 +240,11 @@ fn deterministic_for_a_seed_and_any_thread_count() {
 
 /// Next-event estimation against the same paths without it: unbiased
 /// both ways (each within its own 4 sigma of Lambert's value), and on the
-/// analytic emitter cases at least 10x lower standard error.
+/// analytic emitter cases at least 3x lower standard error. (It was 10x
+/// before the first direction was stratified: stratifying covers the
+/// light's solid angle evenly, which cut the hits' error 4.5x on the disk.)
 #[test]
-fn emitter_sampling_cuts_the_standard_error_tenfold() {
+fn emitter_sampling_cuts_the_standard_error_threefold() {
     let without = |paths| TruthSettings {
         emitter_sampling: false,
         ..settings(paths)
@@ -266,7 +268,7 @@ fn emitter_sampling_cuts_the_standard_error_tenfold() {
     let (p, n) = ([0.0; 3], [0.0, 1.0, 0.0]);
     let lambert = polygon_irradiance(p, n, &polygon, l);
     let ratio = compare("disk", &emitter_scene(&polygon, l as f32), p, n, lambert, 5);
-    assert!(ratio >= 10.0, "disk: standard error only {ratio:.1}x lower");
+    assert!(ratio >= 3.0, "disk: standard error only {ratio:.1}x lower");
 
     let quad = [
         [0.5, 1.0, -0.2],
@@ -289,7 +291,7 @@ fn emitter_sampling_cuts_the_standard_error_tenfold() {
     }
     let lambert = polygon_irradiance(p, n, &quad, 3.0);
     let ratio = compare("quad", &scene, p, n, lambert, 6);
-    assert!(ratio >= 10.0, "quad: standard error only {ratio:.1}x lower");
+    assert!(ratio >= 3.0, "quad: standard error only {ratio:.1}x lower");
 
     // The closed emitting box: every direction hits an emitter, so the
     // hits alone have no variance to find; sampling must stay unbiased.
@@ -303,31 +305,4 @@ fn emitter_sampling_cuts_the_standard_error_tenfold() {
         "closed box rho 0.5: se {:.2e} sampled, {:.2e} hit only",
         on.std_error[0], off.std_error[0]
     );
-}
-
-/// Per-point relative standard error and time on eval's Cornell points:
-/// a report to run by hand (`--ignored --nocapture`), not a check.
-#[test]
-#[ignore]
-fn report_cornell_eval_points() {
-    let (scene, _) = crate::scene::builtin::cornell().validate().expect("valid");
-    let bvh = crate::bvh::SceneBvh::build(&scene);
-    let n: usize = std::env::var("DDGI_REPORT_POINTS")
-        .ok()
-        .and_then(|v| v.parse().ok())
-        .unwrap_or(10);
-    let points = crate::metrics::surface_points_in(&scene, &bvh, n, 1);
-    let tracer = PathTracer::new(&scene);
-    let start = std::time::Instant::now();
-    let e = tracer.irradiance_at(&points, &TruthSettings::default());
-    let time = start.elapsed();
-    let mut worst: f64 = 0.0;
-    for (i, (e, (p, n))) in e.iter().zip(&points).enumerate() {
-        let rel = (0..3)
-            .map(|c| e.std_error[c] / e.mean[c])
-            .fold(0.0, f64::max);
-        worst = worst.max(rel);
-        eprintln!("{i}: p {p:?} n {n:?} E {:?} rel se {:.4}%", e.mean, 100.0 * rel);
-    }
-    eprintln!("worst {:.4}%, time {:.3} s", 100.0 * worst, time.as_secs_f64());
 }
