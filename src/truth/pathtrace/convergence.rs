@@ -59,3 +59,62 @@ fn report_cornell_eval_points() {
     let worst = estimates.iter().map(relative_error).fold(0.0, f64::max);
     eprintln!("worst {:.3}%, time {fastest:.4} s", 100.0 * worst);
 }
+
+/// The target, se <= 1% of the mean in every channel at the
+/// default 4096 paths, on the eval points that meet it: the ceiling
+/// (point 3, 2.2% before the first vertex was stratified) and the green
+/// wall near it (point 2, 1.3%) among them. Points 5, 6 and 7 do not meet
+/// it yet (they are lit only through two or more bounces, and their error
+/// is the variance after the first direction, which stratifying it cannot
+/// reach): they are held to what they reach now, so that a change that
+/// loses it fails here.
+#[test]
+fn cornell_eval_points_converge_at_the_default_paths() {
+    let (scene, points) = cornell_points(10);
+    let estimates = PathTracer::new(&scene).irradiance_at(&points, &TruthSettings::default());
+    // Today (se/mean, worst channel, %): 0.54 0.47 0.75 0.90 0.49 1.99
+    // 1.05 3.69 0.53 0.53.
+    let bounds = [1.0, 1.0, 1.0, 1.0, 1.0, 2.2, 1.2, 4.0, 1.0, 1.0];
+    for (i, (e, bound)) in estimates.iter().zip(bounds).enumerate() {
+        let rel = 100.0 * relative_error(e);
+        assert!(
+            rel <= bound,
+            "point {i} {:?}: se {rel:.3}% of the mean, more than {bound}%",
+            points[i]
+        );
+    }
+}
+
+/// The collapsed-strata error is honest: over independent seeds the means
+/// spread no more than the error each run reports (within the noise of 24
+/// runs), at the ceiling point and at the hardest point.
+#[test]
+fn the_reported_error_matches_the_spread_over_seeds() {
+    let (scene, points) = cornell_points(10);
+    let tracer = PathTracer::new(&scene);
+    let seeds = 24;
+    for i in [3, 7] {
+        let (p, n) = points[i];
+        let runs: Vec<Estimate> = (0..seeds)
+            .map(|seed| {
+                let settings = TruthSettings {
+                    seed,
+                    ..Default::default()
+                };
+                tracer.irradiance(p, n, &settings, i as u64)
+            })
+            .collect();
+        for c in 0..3 {
+            let mean = runs.iter().map(|e| e.mean[c]).sum::<f64>() / seeds as f64;
+            let spread = (runs.iter().map(|e| (e.mean[c] - mean).powi(2)).sum::<f64>()
+                / (seeds - 1) as f64)
+                .sqrt();
+            let reported = runs.iter().map(|e| e.std_error[c]).sum::<f64>() / seeds as f64;
+            eprintln!("point {i} channel {c}: spread {spread:.3e}, reported {reported:.3e}");
+            assert!(
+                spread <= 1.5 * reported,
+                "point {i} channel {c}: the means spread {spread:.3e}, the runs report {reported:.3e}"
+            );
+        }
+    }
+}
