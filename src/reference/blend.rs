@@ -188,7 +188,9 @@ pub fn blend_irradiance(
                     // Linear mix (blend.wgsl says why).
                     value = std::array::from_fn(|c| {
                         let previous_linear = previous[c].max(0.0).powf(params.gamma);
-                        mix(fresh_linear[c], previous_linear, h).powf(1.0 / params.gamma)
+                        let mixed = mix(fresh_linear[c], previous_linear, h);
+                        let mixed = if mixed < 7.888_609e-31 { 0.0 } else { mixed };
+                        mixed.powf(1.0 / params.gamma)
                     });
                 } else if restart {
                     value = [0.0; 3];

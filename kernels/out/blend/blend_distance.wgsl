@@ -641,7 +641,11 @@ fn blend_irradiance(
             // times the update's relative variance (Jensen's inequality),
             // 3% on a closed box's noisy emitter samples.
             let previous_linear = pow(max(previous, vec3f(0.0)), vec3f(volume.gamma));
-            value = pow(mix(fresh_linear, previous_linear, h), vec3f(1.0 / volume.gamma));
+            // A probe gone dark decays by h per update into subnormals,
+            // where the mix stalls one step above 0 (and devices may flush
+            // them): below 2^-100 W/m^2 it is 0 everywhere.
+            let mixed = mix(fresh_linear, previous_linear, h);
+            value = pow(select(mixed, vec3f(0.0), mixed < vec3f(7.888609e-31)), vec3f(1.0 / volume.gamma));
         } else if restart {
             value = vec3f(0.0);
         }

@@ -789,37 +789,38 @@ void main() {
             float _e78 = hysteresis_for((change_1 / max(max(_e41.x, max(_e41.y, _e41.z)), 0.0001)), _e9);
             float _e84 = _group_0_binding_14_cs.gamma;
             vec3 previous_linear = pow(max(_e41, vec3(0.0)), vec3(_e84));
-            float _e90 = _group_0_binding_14_cs.gamma;
-            value = pow(mix(fresh_linear, previous_linear, _e78), vec3((1.0 / _e90)));
+            vec3 mixed = mix(fresh_linear, previous_linear, _e78);
+            float _e96 = _group_0_binding_14_cs.gamma;
+            value = pow(mix(mixed, vec3(0.0), lessThan(mixed, vec3(7.888609e-31))), vec3((1.0 / _e96)));
         } else {
             if (_e9) {
                 value = vec3(0.0);
             }
         }
-        vec3 _e99 = value;
-        tile_values[lin_1] = vec4(_e99, 0.0);
+        vec3 _e105 = value;
+        tile_values[lin_1] = vec4(_e105, 0.0);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e103 = border_source(local.xy, res_2);
-    vec4 _e111 = tile_values[((_e103.y * TILE) + _e103.x)];
-    uvec3 _e113 = encode_words(encoding_4, _e111.xyz);
+    uvec2 _e109 = border_source(local.xy, res_2);
+    vec4 _e117 = tile_values[((_e109.y * TILE) + _e109.x)];
+    uvec3 _e119 = encode_words(encoding_4, _e117.xyz);
     bool loop_init_5 = true;
     while(true) {
         if (!loop_init_5) {
-            uint _e124 = k_1;
-            k_1 = (_e124 + 1u);
+            uint _e130 = k_1;
+            k_1 = (_e130 + 1u);
         }
         loop_init_5 = false;
-        uint _e116 = k_1;
-        if ((_e116 < _e19)) {
+        uint _e122 = k_1;
+        if ((_e122 < _e19)) {
         } else {
             break;
         }
         {
-            uint _e119 = k_1;
-            uint _e122 = k_1;
-            _group_0_binding_15_cs[(index + _e119)] = _e113[_e122];
+            uint _e125 = k_1;
+            uint _e128 = k_1;
+            _group_0_binding_15_cs[(index + _e125)] = _e119[_e128];
         }
     }
     return;

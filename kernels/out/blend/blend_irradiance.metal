@@ -947,39 +947,40 @@ struct blend_irradianceInput {
             float _e78 = hysteresis_for(change_1 / metal::max(metal::max(_e41.x, metal::max(_e41.y, _e41.z)), 0.0001), _e9, volume);
             float _e84 = volume.gamma;
             metal::float3 previous_linear = metal::pow(metal::max(_e41, metal::float3(0.0)), metal::float3(_e84));
-            float _e90 = volume.gamma;
-            value = metal::pow(metal::mix(fresh_linear, previous_linear, _e78), metal::float3(1.0 / _e90));
+            metal::float3 mixed = metal::mix(fresh_linear, previous_linear, _e78);
+            float _e96 = volume.gamma;
+            value = metal::pow(metal::select(mixed, metal::float3(0.0), mixed < metal::float3(0.0000000000000000000000000000007888609)), metal::float3(1.0 / _e96));
         } else {
             if (_e9) {
                 value = metal::float3(0.0);
             }
         }
-        metal::float3 _e99 = value;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e99, 0.0);
+        metal::float3 _e105 = value;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e105, 0.0);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    metal::uint2 _e103 = border_source(local.xy, res_2);
-    metal::float4 _e111 = tile_values.inner[metal::min(unsigned((_e103.y * TILE) + _e103.x), 255u)];
-    metal::uint3 _e113 = encode_words(encoding_4, _e111.xyz);
+    metal::uint2 _e109 = border_source(local.xy, res_2);
+    metal::float4 _e117 = tile_values.inner[metal::min(unsigned((_e109.y * TILE) + _e109.x), 255u)];
+    metal::uint3 _e119 = encode_words(encoding_4, _e117.xyz);
     uint2 loop_bound_5 = uint2(4294967295u);
     bool loop_init_5 = true;
     while(true) {
         if (metal::all(loop_bound_5 == uint2(0u))) { break; }
         loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
         if (!loop_init_5) {
-            uint _e124 = k_1;
-            k_1 = _e124 + 1u;
+            uint _e130 = k_1;
+            k_1 = _e130 + 1u;
         }
         loop_init_5 = false;
-        uint _e116 = k_1;
-        if (_e116 < _e19) {
+        uint _e122 = k_1;
+        if (_e122 < _e19) {
         } else {
             break;
         }
         {
-            uint _e119 = k_1;
-            uint _e122 = k_1;
-            irradiance_atlas[metal::min(unsigned(index + _e119), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e113[metal::min(unsigned(_e122), 2u)];
+            uint _e125 = k_1;
+            uint _e128 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e125), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e119[metal::min(unsigned(_e128), 2u)];
         }
     }
     return;
