@@ -54,11 +54,23 @@ fn covered(bvh: &SceneBvh, p: V3, n: V3) -> bool {
     rbvh::trace(bvh, origin, n, 1e-3, true).triangle != NO_HIT
 }
 
+/// Whether p lies on a face of the scene's bounds and faces out through it
+/// (the underside of a ground slab): no probe of a volume over the bounds
+/// stands in front of such a surface, so it measures extrapolation, not
+/// the method.
+fn faces_out((lo, hi): (V3, V3), p: V3, n: V3) -> bool {
+    (0..3).any(|k| {
+        let slack = 1e-3 * (hi[k] - lo[k]).max(1e-3);
+        (p[k] - lo[k] < slack && n[k] < -0.5) || (hi[k] - p[k] < slack && n[k] > 0.5)
+    })
+}
+
 /// Up to `count` points uniform by area over every instanced triangle,
 /// each with its front-face normal (the side that looks into the air).
 /// Points covered by other geometry (a floor under a box standing on it,
 /// the ceiling behind a lamp hung 0.5 mm below it) are dropped: 1 mm
-/// above them is not air, or something lies within 1 mm along the normal.
+/// above them is not air, or something lies within 1 mm along the normal;
+/// so are points that face out of the scene's bounds (`faces_out`).
 pub fn surface_points(scene: &Scene, count: usize, seed: u64) -> Vec<(V3, V3)> {
     surface_points_in(scene, &SceneBvh::build(scene), count, seed)
 }
@@ -88,6 +100,7 @@ pub fn surface_points_in(scene: &Scene, bvh: &SceneBvh, count: usize, seed: u64)
         running += f64::from(t.2);
         cumulative.push(running / total);
     }
+    let bounds = scene.bounds();
     let mut rng = Lcg(seed);
     (0..count * 4)
         .map(|_| {
@@ -107,7 +120,9 @@ pub fn surface_points_in(scene: &Scene, bvh: &SceneBvh, count: usize, seed: u64)
             (p, n)
         })
         .filter(|(p, n)| {
-            in_air(bvh, std::array::from_fn(|k| p[k] + 1e-3 * n[k])) && !covered(bvh, *p, *n)
+            in_air(bvh, std::array::from_fn(|k| p[k] + 1e-3 * n[k]))
+                && !covered(bvh, *p, *n)
+                && !bounds.is_some_and(|b| faces_out(b, *p, *n))
         })
         .take(count)
         .collect()
