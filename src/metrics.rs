@@ -69,8 +69,7 @@ fn faces_out((lo, hi): (V3, V3), p: V3, n: V3) -> bool {
 /// each with its front-face normal (the side that looks into the air).
 /// Points covered by other geometry (a floor under a box standing on it,
 /// the ceiling behind a lamp hung 0.5 mm below it) are dropped: 1 mm
-/// above them is not air, or something lies within 1 mm along the normal;
-/// so are points that face out of the scene's bounds (`faces_out`).
+/// above them is not air, or something lies within 1 mm along the normal.
 pub fn surface_points(scene: &Scene, count: usize, seed: u64) -> Vec<(V3, V3)> {
     surface_points_in(scene, &SceneBvh::build(scene), count, seed)
 }
@@ -78,6 +77,28 @@ pub fn surface_points(scene: &Scene, count: usize, seed: u64) -> Vec<(V3, V3)> {
 /// [`surface_points`] with the scene's BVH already built (`bvh` must be
 /// `scene`'s): a caller that also traces the scene builds it once.
 pub fn surface_points_in(scene: &Scene, bvh: &SceneBvh, count: usize, seed: u64) -> Vec<(V3, V3)> {
+    sample_surfaces(scene, bvh, count, seed, false)
+}
+
+/// [`surface_points_in`] less the points that face out of the scene's
+/// bounds (`faces_out`): what a volume spanning the bounds can light
+/// (eval's and the sweep's points).
+pub fn surface_points_in_bounds(
+    scene: &Scene,
+    bvh: &SceneBvh,
+    count: usize,
+    seed: u64,
+) -> Vec<(V3, V3)> {
+    sample_surfaces(scene, bvh, count, seed, true)
+}
+
+fn sample_surfaces(
+    scene: &Scene,
+    bvh: &SceneBvh,
+    count: usize,
+    seed: u64,
+    in_bounds: bool,
+) -> Vec<(V3, V3)> {
     let mut triangles = Vec::new();
     for instance in &scene.instances {
         let mesh = &scene.meshes[instance.mesh as usize];
@@ -100,7 +121,7 @@ pub fn surface_points_in(scene: &Scene, bvh: &SceneBvh, count: usize, seed: u64)
         running += f64::from(t.2);
         cumulative.push(running / total);
     }
-    let bounds = scene.bounds();
+    let bounds = scene.bounds().filter(|_| in_bounds);
     let mut rng = Lcg(seed);
     (0..count * 4)
         .map(|_| {
@@ -427,6 +448,9 @@ mod tests {
         scene.add_mesh(mesh);
         let surface = surface_points(&scene, 600, 1);
         assert_eq!(surface.len(), 600);
+        // Every face of a lone cube faces out of its bounds.
+        let bvh = SceneBvh::build(&scene);
+        assert!(surface_points_in_bounds(&scene, &bvh, 600, 1).is_empty());
         for (p, n) in &surface {
             let on_face =
                 (0..3).any(|k| (p[k] == 0.0 && n[k] == -1.0) || (p[k] == 1.0 && n[k] == 1.0));

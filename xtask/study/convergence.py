@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The convergence study of issue 16: eval's error of the mean over frames
-(bias) and its frame-to-frame spread (noise) against probe density and
-rays per probe, on cornell, two_rooms and the maze, for both emitter modes.
+(bias) and its frame-to-frame spread (noise) against probe spacing (cube
+cells, `eval --spacing`) and rays per probe, on cornell, two_rooms and the
+maze, with both emitter modes on cornell (the others have no emitters).
 
     python3 xtask/study/convergence.py [--quick] [--scene S ...]
 
@@ -28,10 +29,20 @@ LINE = {
 }
 
 
-def run_eval(scene, probes, rays, mode, points, updates, frames):
+# Cube-cell spacings (metres) per scene, coarse to fine, each half the
+# last: the middle one is near the sweep's base. The maze's finest (1 m)
+# is 4x the 4 m coarsest per axis.
+SPACINGS = {
+    "cornell": [0.14, 0.07, 0.035],
+    "two_rooms": [1.0, 0.5, 0.25],
+    "maze": [4.0, 2.0, 1.0],
+}
+
+
+def run_eval(scene, spacing, rays, mode, points, updates, frames):
     args = [
         str(XTASK), "eval", "--scene", scene, "--points", points, "--truth",
-        "--probes", ",".join([str(probes)] * 3), "--rays", str(rays),
+        "--spacing", str(spacing), "--rays", str(rays),
         "--emitters", mode, "--updates", str(updates), "--frames", str(frames),
     ]
     started = time.time()
@@ -40,8 +51,10 @@ def run_eval(scene, probes, rays, mode, points, updates, frames):
     rmse = LINE["rmse"].search(err)
     bias = LINE["bias"].search(err)
     trace = LINE["trace"].search(err)
+    probes = re.search(r"probes \[(\d+), (\d+), (\d+)\]", err).groups()
     return {
-        "scene": scene, "probes": probes, "rays": rays, "emitters": mode,
+        "scene": scene, "spacing": spacing, "probes": "x".join(probes),
+        "rays": rays, "emitters": mode,
         "rmse": float(rmse.group(1)),
         "bias": float(bias.group(1)), "bias_lo": float(bias.group(2)),
         "bias_hi": float(bias.group(3)), "noise": float(bias.group(4)),
@@ -55,16 +68,12 @@ def main():
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--scene", action="append")
     ap.add_argument("--modes", default="sampled,seen-by-rays")
-    ap.add_argument("--densities", help="probes per axis, comma-separated")
-    ap.add_argument("--rays", help="rays per probe at 8^3, comma-separated")
+    ap.add_argument("--rays", help="rays per probe at the middle spacing, comma-separated")
     ap.add_argument("--out", default="convergence", help="file stem under target/ddgi")
     o = ap.parse_args()
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "xtask"], cwd=ROOT, check=True)
     scenes = o.scene or ["cornell", "two_rooms", "maze"]
-    densities = [4, 8] if o.quick else [4, 8, 16]
     rays = [64, 256] if o.quick else [64, 128, 256, 512, 1024]
-    if o.densities:
-        densities = [int(d) for d in o.densities.split(",")]
     if o.rays:
         rays = [int(r) for r in o.rays.split(",")]
     rows = []
@@ -72,19 +81,21 @@ def main():
         # Without emissive surfaces the two modes trace the same rays.
         modes = o.modes.split(",") if scene == "cornell" else ["sampled"]
         for mode in modes:
-            runs = [(d, 128) for d in densities] + [(8, r) for r in rays if r != 128]
-            for d, r in runs:
-                row = run_eval(scene, d, r, mode, "surface:64", 32, 32)
+            spacings = SPACINGS[scene][:2] if o.quick else SPACINGS[scene]
+            middle = SPACINGS[scene][1]
+            runs = [(s, 128) for s in spacings] + [(middle, r) for r in rays if r != 128]
+            for s, r in runs:
+                row = run_eval(scene, s, r, mode, "surface:64", 32, 32)
                 print(json.dumps(row), flush=True)
                 rows.append(row)
     out = ROOT / "target" / "ddgi"
     out.mkdir(parents=True, exist_ok=True)
     (out / f"{o.out}.json").write_text(json.dumps(rows, indent=1))
-    md = ["| scene | emitters | probes | rays | bias (95%) | noise | RMSE | trace ms |",
-          "|---|---|---|---|---|---|---|---|"]
+    md = ["| scene | emitters | spacing m | probes | rays | bias (95%) | noise | RMSE | trace ms |",
+          "|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(
-            f"| {r['scene']} | {r['emitters']} | {r['probes']}^3 | {r['rays']} | "
+            f"| {r['scene']} | {r['emitters']} | {r['spacing']} | {r['probes']} | {r['rays']} | "
             f"{r['bias']:.4f} ({r['bias_lo']:.4f}..{r['bias_hi']:.4f}) | {r['noise']:.4f} | "
             f"{r['rmse']:.4f} | {r['trace_ms'] if r['trace_ms'] is not None else '-'} |")
     (out / f"{o.out}.md").write_text("\n".join(md) + "\n")

@@ -109,6 +109,9 @@ pub struct EvalArgs {
     /// Probes per axis (each 1..=128), the cells spanning the scene's bounds
     #[arg(long, value_name = "nx,ny,nz", default_value = "6,6,6", allow_hyphen_values = true, value_parser = probes)]
     probes: [u32; 3],
+    /// Cube cells of this size (metres) over the scene's bounds, each axis at least 2 and at most 128 cells, instead of --probes
+    #[arg(long, value_name = "s", allow_hyphen_values = true, value_parser = spacing, conflicts_with = "probes")]
+    spacing: Option<f32>,
     /// Rays per probe, past the 32 fixed ones, at most 65536
     #[arg(long, value_name = "R", default_value = "128", allow_hyphen_values = true, value_parser = rays)]
     rays: u32,
@@ -166,6 +169,13 @@ fn rays(v: &str) -> Result<u32, String> {
 fn emitter_mode(v: &str) -> Result<EmitterMode, String> {
     EmitterMode::from_name(v)
         .ok_or_else(|| format!("--emitters {v:?}: must be one of sampled, seen-by-rays"))
+}
+const SPACING: Real = Real {
+    ok: |s| s > 0.0,
+    rule: "a finite number > 0",
+};
+fn spacing(v: &str) -> Result<f32, String> {
+    args::number("--spacing", v, SPACING)
 }
 fn hysteresis(v: &str) -> Result<f32, String> {
     args::number("--hysteresis", v, HYSTERESIS)
@@ -322,7 +332,18 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
     let resolved = Resolved::new(&o.scene, o.sky)?;
     let scene = &resolved.scene;
     let (lo, hi) = scene.bounds().unwrap_or(([-1.0; 3], [1.0; 3]));
-    let grid = ProbeGrid::cell_centres(lo, hi, o.probes);
+    let counts = match o.spacing {
+        // Cube cells: the same spacing on every axis, a flat scene's short
+        // axis still gets the 2 layers trilinear weights need.
+        Some(s) => std::array::from_fn(|k| {
+            ((hi[k] - lo[k]) / s)
+                .round()
+                .clamp(2.0, MAX_PROBES_PER_AXIS as f32) as u32
+        }),
+        None => o.probes,
+    };
+    let grid = ProbeGrid::cell_centres(lo, hi, counts);
+    eprintln!("probes {counts:?}, spacing {:?} m", grid.spacing);
     let settings = VolumeSettings {
         rays_per_probe: o.rays,
         hysteresis: o.hysteresis,
@@ -488,6 +509,11 @@ mod tests {
             ("--updates", "10001", whole("--updates", "10001", "1..=10000")),
             ("--paths", "0", whole("--paths", "0", "1..=1048576")),
             ("--frames", "0", whole("--frames", "0", "1..=10000")),
+            (
+                "--spacing",
+                "0",
+                "--spacing \"0\": must be a finite number > 0".into(),
+            ),
             (
                 "--emitters",
                 "both",

@@ -4,7 +4,7 @@
 //! that can be normalised, so that nothing downstream sees NaN.
 
 use crate::scene::Resolved;
-use ddgi::metrics::{free_points_in, surface_points_in};
+use ddgi::metrics::{free_points_in, surface_points_in, surface_points_in_bounds};
 use ddgi::scene::MAX_COORDINATE;
 use serde_json::{json, Value};
 use std::io::Read;
@@ -31,7 +31,13 @@ pub fn points(
         Some(("surface", n)) => {
             let n = crate::args::count("--points surface:N", n, 1, MAX_POINTS)
                 .map_err(anyhow::Error::msg)?;
-            (n, surface_points_in(&scene.scene, &scene.bvh, n, 1))
+            let inside = surface_points_in_bounds(&scene.scene, &scene.bvh, n, 1);
+            if inside.is_empty() {
+                // A lone object: every surface faces out of the bounds.
+                (n, surface_points_in(&scene.scene, &scene.bvh, n, 1))
+            } else {
+                (n, inside)
+            }
         }
         Some(("air", n)) => {
             let n = crate::args::count("--points air:N", n, 1, MAX_POINTS)

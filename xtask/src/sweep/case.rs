@@ -2,7 +2,8 @@
 //! the air), their path-traced ground truth and the direct light at each.
 
 use anyhow::Context as _;
-use ddgi::metrics::{free_points, surface_points};
+use ddgi::bvh::SceneBvh;
+use ddgi::metrics::{free_points, surface_points_in_bounds};
 use ddgi::scene::{builtin, Scene};
 use ddgi::shade::EmitterMode;
 use ddgi::truth::pathtrace::{Estimate, PathTracer, TruthSettings};
@@ -43,7 +44,7 @@ impl Case {
             .validate()
             .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
         let (lo, hi) = scene.bounds().context("no geometry")?;
-        let mut points = surface_points(&scene, 96, 11);
+        let mut points = surface_points_in_bounds(&scene, &SceneBvh::build(&scene), 96, 11);
         // Air points face nothing nearer than half the base spacing (twice
         // the sampling bias): see metrics::free_points.
         let clearance = 0.5 * spacings[0];
