@@ -1,7 +1,7 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
 //! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
-//! [--frames N] [--truth [--paths N]] [--relocate]
+//! [--frames N] [--spacing s] [--truth [--paths N]] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
@@ -35,7 +35,9 @@
 //! bounce, and emitters when seen by rays).
 //! The viewer is taken along the
 //! normal (v = n). By default the volume's cells span the scene bounds
-//! (probes at cell centres), the sky is black for files and the built-in
+//! (probes at cell centres; `--spacing s` makes them cubes of side s, at
+//! least 2 and at most 128 per axis), surface points that face out of the
+//! bounds are left out unless no other is found, the sky is black for files and the built-in
 //! scene's own for built-ins. glTF units: a directional light gives
 //! irradiance = color x intensity, a point light intensity = color x
 //! intensity (W/sr), emission is emissiveFactor x strength (radiance).
