@@ -1,7 +1,7 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
 //! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
-//! [--frames N] [--spacing s] [--truth [--paths N]] [--relocate]
+//! [--frames N] [--spacing s] [--gamma g] [--truth [--paths N]] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
@@ -120,6 +120,9 @@ pub struct EvalArgs {
     /// Hysteresis of the blend, in [0, 0.9999]
     #[arg(long, value_name = "h", default_value = "0.85", allow_hyphen_values = true, value_parser = hysteresis)]
     hysteresis: f32,
+    /// The maps' encoding exponent: irradiance is stored, and interpolated, as E^(1/gamma) (finite, > 0)
+    #[arg(long, value_name = "g", default_value_t = VolumeSettings::default().gamma, allow_hyphen_values = true, value_parser = gamma)]
+    gamma: f32,
     /// A uniform sky radiance, each >= 0 [default: black for files, a built-in scene's own]
     #[arg(long, value_name = "r,g,b", allow_hyphen_values = true, value_parser = sky)]
     sky: Option<[f32; 3]>,
@@ -172,12 +175,15 @@ fn emitter_mode(v: &str) -> Result<EmitterMode, String> {
     EmitterMode::from_name(v)
         .ok_or_else(|| format!("--emitters {v:?}: must be one of sampled, seen-by-rays"))
 }
-const SPACING: Real = Real {
+const POSITIVE: Real = Real {
     ok: |s| s > 0.0,
     rule: "a finite number > 0",
 };
+fn gamma(v: &str) -> Result<f32, String> {
+    args::number("--gamma", v, POSITIVE)
+}
 fn spacing(v: &str) -> Result<f32, String> {
-    args::number("--spacing", v, SPACING)
+    args::number("--spacing", v, POSITIVE)
 }
 fn hysteresis(v: &str) -> Result<f32, String> {
     args::number("--hysteresis", v, HYSTERESIS)
@@ -352,6 +358,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         relocation: o.relocate,
         classification: o.classify,
         emitters: o.emitters,
+        gamma: o.gamma,
         ..Default::default()
     };
     // Air points face nothing nearer than half a cell: see free_points.
@@ -515,6 +522,11 @@ mod tests {
                 "--spacing",
                 "0",
                 "--spacing \"0\": must be a finite number > 0".into(),
+            ),
+            (
+                "--gamma",
+                "-1",
+                "--gamma \"-1\": must be a finite number > 0".into(),
             ),
             (
                 "--emitters",
