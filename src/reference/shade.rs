@@ -133,9 +133,18 @@ pub fn sampled_emitters(
     let mut state = seed;
     let mut total = [0.0f32; 3];
     for s in 0..samples {
-        let e = &shade.emitters[pick_emitter(shade, next_uniform(&mut state))];
-        let u1 = ((s % strata) as f32 + next_uniform(&mut state)) * cell;
+        // The cell's first coordinate picks the emitter and, stretched over
+        // its share of the CDF, is its first area coordinate (shade.wgsl).
+        let a = ((s % strata) as f32 + next_uniform(&mut state)) * cell;
         let u2 = ((s / strata) as f32 + next_uniform(&mut state)) * cell;
+        let index = pick_emitter(shade, a);
+        let e = &shade.emitters[index];
+        let low = if index > 0 {
+            shade.emitters[index - 1].cdf
+        } else {
+            0.0
+        };
+        let u1 = ((a - low) / (e.cdf - low).max(1e-30)).clamp(0.0, 1.0);
         let r = u1.sqrt();
         let (wb, wc) = (r * (1.0 - u2), r * u2);
         let q: V3 = std::array::from_fn(|k| e.corner[k] + e.edge1[k] * wb + e.edge2[k] * wc);

@@ -1310,6 +1310,7 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_6, uint seed, uint strata) {
     uint state_1 = 0u;
     vec3 total_1 = vec3(0.0);
     uint s_2 = 0u;
+    float low = 0.0;
     bool local_24 = false;
     bool local_25 = false;
     uint _e6 = _group_0_binding_13_cs.emitters_sampled;
@@ -1336,8 +1337,8 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_6, uint seed, uint strata) {
     bool loop_init_7 = true;
     while(true) {
         if (!loop_init_7) {
-            uint _e111 = s_2;
-            s_2 = (_e111 + 1u);
+            uint _e131 = s_2;
+            s_2 = (_e131 + 1u);
         }
         loop_init_7 = false;
         uint _e39 = s_2;
@@ -1346,15 +1347,22 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_6, uint seed, uint strata) {
             break;
         }
         {
-            float _e42 = next_uniform(state_1);
-            uint _e43 = pick_emitter(_e42);
-            ShadeEmitter e_1 = _group_0_binding_18_cs[_e43];
-            uint _e46 = s_2;
-            float _e49 = next_uniform(state_1);
-            float u1_ = ((float((_e46 % strata)) + _e49) * cell);
-            uint _e52 = s_2;
-            float _e55 = next_uniform(state_1);
-            float u2_ = ((float((_e52 / strata)) + _e55) * cell);
+            uint _e41 = s_2;
+            float _e44 = next_uniform(state_1);
+            float a_3 = ((float((_e41 % strata)) + _e44) * cell);
+            uint _e47 = s_2;
+            float _e50 = next_uniform(state_1);
+            float u2_ = ((float((_e47 / strata)) + _e50) * cell);
+            uint _e53 = pick_emitter(a_3);
+            ShadeEmitter e_1 = _group_0_binding_18_cs[_e53];
+            low = 0.0;
+            if ((_e53 > 0u)) {
+                float _e66 = _group_0_binding_18_cs[(_e53 - 1u)].cdf;
+                low = _e66;
+            }
+            float _e67 = low;
+            float _e70 = low;
+            float u1_ = clamp(((a_3 - _e67) / max((e_1.cdf - _e70), 1e-30)), 0.0, 1.0);
             float r_1 = sqrt(u1_);
             vec3 q_1 = ((e_1.corner + (e_1.edge1_ * (r_1 * (1.0 - u2_)))) + (e_1.edge2_ * (r_1 * u2_)));
             vec3 to_light_1 = (q_1 - _e28);
@@ -1366,26 +1374,26 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_6, uint seed, uint strata) {
             } else {
                 local_24 = true;
             }
-            bool _e88 = local_24;
-            if (!(_e88)) {
+            bool _e108 = local_24;
+            if (!(_e108)) {
                 local_25 = (cos_n_2 <= 0.0);
             } else {
                 local_25 = true;
             }
-            bool _e95 = local_25;
-            if (_e95) {
+            bool _e115 = local_25;
+            if (_e115) {
                 continue;
             }
-            Hit _e98 = bvh_trace(_e28, to_light_1, 0.9999, true);
-            if ((_e98.triangle == BVH_NO_HIT)) {
+            Hit _e118 = bvh_trace(_e28, to_light_1, 0.9999, true);
+            if ((_e118.triangle == BVH_NO_HIT)) {
                 float g = ((cos_n_2 / distance2_1) * (cos_area / distance2_1));
-                vec3 _e105 = total_1;
-                total_1 = (_e105 + (e_1.radiance * (g / e_1.probability)));
+                vec3 _e125 = total_1;
+                total_1 = (_e125 + (e_1.radiance * (g / e_1.probability)));
             }
         }
     }
-    vec3 _e114 = total_1;
-    return (_e114 * (1.0 / float(samples)));
+    vec3 _e134 = total_1;
+    return (_e134 * (1.0 / float(samples)));
 }
 
 vec3 previous_irradiance(vec3 p_7, vec3 n_7, vec3 v_5) {

@@ -1588,6 +1588,7 @@ metal::float3 sampled_emitters(
     uint state_1 = {};
     metal::float3 total_1 = metal::float3(0.0);
     uint s_2 = 0u;
+    float low = {};
     bool local_24 = {};
     bool local_25 = {};
     uint _e6 = shade_params.emitters_sampled;
@@ -1617,8 +1618,8 @@ metal::float3 sampled_emitters(
         if (metal::all(loop_bound_10 == uint2(0u))) { break; }
         loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
         if (!loop_init_7) {
-            uint _e111 = s_2;
-            s_2 = _e111 + 1u;
+            uint _e131 = s_2;
+            s_2 = _e131 + 1u;
         }
         loop_init_7 = false;
         uint _e39 = s_2;
@@ -1627,15 +1628,22 @@ metal::float3 sampled_emitters(
             break;
         }
         {
-            float _e42 = next_uniform(state_1);
-            uint _e43 = pick_emitter(_e42, shade_params, shade_emitters, _buffer_sizes);
-            ShadeEmitter e_1 = shade_emitters[metal::min(unsigned(_e43), (_buffer_sizes.size11 - 0 - 64) / 64)];
-            uint _e46 = s_2;
-            float _e49 = next_uniform(state_1);
-            float u1_ = (static_cast<float>(naga_mod(_e46, strata)) + _e49) * cell;
-            uint _e52 = s_2;
-            float _e55 = next_uniform(state_1);
-            float u2_ = (static_cast<float>(naga_div(_e52, strata)) + _e55) * cell;
+            uint _e41 = s_2;
+            float _e44 = next_uniform(state_1);
+            float a_3 = (static_cast<float>(naga_mod(_e41, strata)) + _e44) * cell;
+            uint _e47 = s_2;
+            float _e50 = next_uniform(state_1);
+            float u2_ = (static_cast<float>(naga_div(_e47, strata)) + _e50) * cell;
+            uint _e53 = pick_emitter(a_3, shade_params, shade_emitters, _buffer_sizes);
+            ShadeEmitter e_1 = shade_emitters[metal::min(unsigned(_e53), (_buffer_sizes.size11 - 0 - 64) / 64)];
+            low = 0.0;
+            if (_e53 > 0u) {
+                float _e66 = shade_emitters[metal::min(unsigned(_e53 - 1u), (_buffer_sizes.size11 - 0 - 64) / 64)].cdf;
+                low = _e66;
+            }
+            float _e67 = low;
+            float _e70 = low;
+            float u1_ = metal::clamp((a_3 - _e67) / metal::max(e_1.cdf - _e70, 0.000000000000000000000000000001), 0.0, 1.0);
             float r_1 = metal::sqrt(u1_);
             metal::float3 q_1 = (e_1.corner + (e_1.edge1_ * (r_1 * (1.0 - u2_)))) + (e_1.edge2_ * (r_1 * u2_));
             metal::float3 to_light_1 = q_1 - _e28;
@@ -1647,26 +1655,26 @@ metal::float3 sampled_emitters(
             } else {
                 local_24 = true;
             }
-            bool _e88 = local_24;
-            if (!(_e88)) {
+            bool _e108 = local_24;
+            if (!(_e108)) {
                 local_25 = cos_n_2 <= 0.0;
             } else {
                 local_25 = true;
             }
-            bool _e95 = local_25;
-            if (_e95) {
+            bool _e115 = local_25;
+            if (_e115) {
                 continue;
             }
-            Hit _e98 = bvh_trace(_e28, to_light_1, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-            if (_e98.triangle == BVH_NO_HIT) {
+            Hit _e118 = bvh_trace(_e28, to_light_1, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+            if (_e118.triangle == BVH_NO_HIT) {
                 float g = (cos_n_2 / distance2_1) * (cos_area / distance2_1);
-                metal::float3 _e105 = total_1;
-                total_1 = _e105 + (e_1.radiance * (g / e_1.probability));
+                metal::float3 _e125 = total_1;
+                total_1 = _e125 + (e_1.radiance * (g / e_1.probability));
             }
         }
     }
-    metal::float3 _e114 = total_1;
-    return _e114 * (1.0 / static_cast<float>(samples));
+    metal::float3 _e134 = total_1;
+    return _e134 * (1.0 / static_cast<float>(samples));
 }
 
 metal::float3 previous_irradiance(

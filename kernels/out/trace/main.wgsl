@@ -1057,7 +1057,7 @@ fn pick_emitter(u: f32) -> u32 {
 // strata^2 shadow rays to points picked by power and spread over each
 // triangle's area on a strata x strata jittered grid (any point of a
 // triangle is equally likely, so the estimate is unbiased; the grid keeps
-// a penumbra smooth). The stream starts from `seed`. Zero unless emitters
+// a penumbra smooth: a pick drawn apart from the grid left speckle). The stream starts from `seed`. Zero unless emitters
 // are sampled lights.
 fn sampled_emitters(p: vec3f, n: vec3f, seed: u32, strata: u32) -> vec3f {
     if shade_params.emitters_sampled == 0u || shade_params.emitter_count == 0u || strata == 0u {
@@ -1069,9 +1069,19 @@ fn sampled_emitters(p: vec3f, n: vec3f, seed: u32, strata: u32) -> vec3f {
     var state = seed;
     var total = vec3f(0.0);
     for (var s = 0u; s < samples; s = s + 1u) {
-        let e = shade_emitters[pick_emitter(next_uniform(&state))];
-        let u1 = (f32(s % strata) + next_uniform(&state)) * cell;
+        // One jittered cell (a, b) per sample: a picks the emitter through
+        // the CDF and, stretched back to [0, 1) over that emitter's share,
+        // is also its first area coordinate. So each emitter gets a whole
+        // block of the grid, stratified, and no sample is spent on the pick.
+        let a = (f32(s % strata) + next_uniform(&state)) * cell;
         let u2 = (f32(s / strata) + next_uniform(&state)) * cell;
+        let index = pick_emitter(a);
+        let e = shade_emitters[index];
+        var low = 0.0;
+        if index > 0u {
+            low = shade_emitters[index - 1u].cdf;
+        }
+        let u1 = clamp((a - low) / max(e.cdf - low, 1e-30), 0.0, 1.0);
         let r = sqrt(u1);
         let q = e.corner + e.edge1 * (r * (1.0 - u2)) + e.edge2 * (r * u2);
         let to_light = q - origin;
