@@ -1,0 +1,173 @@
+//! eval's flag parsing and its leak-ratio refusals.
+
+use super::*;
+
+fn parse(args: &[&str]) -> Result<EvalArgs, String> {
+    crate::args::parse_flags("eval", args)
+}
+
+fn refused(extra: &[&str]) -> String {
+    let mut args = vec!["--scene", "cornell", "--points", "surface:8"];
+    args.extend_from_slice(extra);
+    parse(&args).unwrap_err().to_string()
+}
+
+#[test]
+fn every_count_and_number_is_bounded_and_the_refusal_names_it() {
+    let whole = |flag: &str, v: &str, range: &str| {
+        format!("{flag} {v:?}: must be a whole number in {range}")
+    };
+    let cases = [
+        ("--updates", "0", whole("--updates", "0", "1..=10000")),
+        ("--updates", "10001", whole("--updates", "10001", "1..=10000")),
+        ("--paths", "0", whole("--paths", "0", "1..=1048576")),
+        ("--frames", "0", whole("--frames", "0", "1..=10000")),
+        (
+            "--spacing",
+            "0",
+            "--spacing \"0\": must be a finite number > 0".into(),
+        ),
+        (
+            "--gamma",
+            "-1",
+            "--gamma \"-1\": must be a finite number > 0".into(),
+        ),
+        (
+            "--emitters",
+            "both",
+            "--emitters \"both\": must be one of sampled, seen-by-rays".into(),
+        ),
+        ("--cascades", "0", whole("--cascades", "0", "1..=8")),
+        ("--cascades", "100", whole("--cascades", "100", "1..=8")),
+        (
+            "--cascades",
+            "2147483648",
+            whole("--cascades", "2147483648", "1..=8"),
+        ),
+        (
+            "--rays",
+            "32",
+            whole("--rays", "32", "33..=65536")
+                + " (the first 32 rays are fixed: one more must turn)",
+        ),
+        (
+            "--rays",
+            "4294967296",
+            whole("--rays", "4294967296", "33..=65536")
+                + " (the first 32 rays are fixed: one more must turn)",
+        ),
+        (
+            "--probes",
+            "6,0,6",
+            "--probes \"6,0,6\": must be three comma-separated values, each a whole number in 1..=128".into(),
+        ),
+        (
+            "--probes",
+            "6,6",
+            "--probes \"6,6\": must be three comma-separated values, each a whole number in 1..=128".into(),
+        ),
+        (
+            "--hysteresis",
+            "1",
+            "--hysteresis \"1\": must be a number in [0, 0.9999] (ddgi::volume::MAX_HYSTERESIS)".into(),
+        ),
+        (
+            "--hysteresis",
+            "NaN",
+            "--hysteresis \"NaN\": must be a number in [0, 0.9999] (ddgi::volume::MAX_HYSTERESIS)".into(),
+        ),
+        (
+            "--sky",
+            "1,-1,1",
+            "--sky \"1,-1,1\": must be three comma-separated values, each a finite number >= 0".into(),
+        ),
+        (
+            "--sky",
+            "inf,0,0",
+            "--sky \"inf,0,0\": must be three comma-separated values, each a finite number >= 0".into(),
+        ),
+        (
+            "--scroll-to",
+            "0,NaN,0",
+            "--scroll-to \"0,NaN,0\": must be three comma-separated values, each a finite number".into(),
+        ),
+    ];
+    for (flag, value, want) in cases {
+        assert_eq!(refused(&[flag, value]), want, "{flag} {value}");
+    }
+    let e = refused(&["--updates"]);
+    assert!(e.contains("a value is required for '--updates <N>'"), "{e}");
+    let e = refused(&["--frobnicate"]);
+    assert!(e.contains("unexpected argument '--frobnicate'"), "{e}");
+    assert!(refused(&["--backend", "nope"]).starts_with("unknown backend \"nope\""));
+}
+
+#[test]
+fn the_bounds_themselves_are_accepted() {
+    let o = parse(&[
+        "--scene",
+        "cornell",
+        "--points",
+        "p.json",
+        "--updates",
+        "1",
+        "--rays",
+        "33",
+        "--cascades",
+        "8",
+        "--hysteresis",
+        "0.9999",
+        "--probes",
+        "1,128,1",
+        "--sky",
+        "0,0,0",
+        "--scroll-to",
+        "-1e6,0,1e6",
+        "--paths",
+        "1048576",
+    ])
+    .unwrap();
+    assert_eq!((o.updates, o.rays, o.cascades), (1, 33, 8));
+    assert_eq!(o.probes, [1, 128, 1]);
+    assert_eq!(o.paths, 1 << 20);
+}
+
+#[test]
+fn the_defaults_are_the_ones_before_clap() {
+    let o = parse(&["--scene", "cornell", "--points", "surface:8"]).unwrap();
+    assert_eq!((o.updates, o.rays, o.cascades), (48, 128, 1));
+    assert_eq!((o.probes, o.hysteresis), ([6, 6, 6], 0.85));
+    assert_eq!(o.backend, Target::WgpuVulkanWgsl);
+    assert_eq!((o.emitters, o.frames), (EmitterMode::Sampled, 32));
+    assert_eq!(o.paths, TruthSettings::default().paths);
+    assert!(o.sky.is_none() && o.scroll_to.is_none());
+    assert!(!(o.truth || o.relocate || o.classify));
+    // A value that starts with a hyphen is the flag's, to be refused by its rule.
+    let e = refused(&["--sky", "-1,0,0"]);
+    assert!(e.starts_with("--sky \"-1,0,0\": must be three"), "{e}");
+}
+
+fn at(x: f32) -> Point {
+    ([x, 1.0, 2.0], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0])
+}
+
+#[test]
+fn a_leak_ratio_that_is_not_a_number_is_an_error() {
+    let points = [at(2.0), at(-2.0)];
+    let (ratio, closed, lit) = room_leak(&points, &[[1.0; 3], [4.0; 3]], 0.2).unwrap();
+    assert_eq!((ratio, closed, lit), (0.25, 1, 1));
+    let e = room_leak(&points, &[[0.0; 3], [0.0; 3]], 0.2)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "leak ratio (closed / lit: 1 / 1 points) is NaN: the lit room reads no light"
+    );
+    let e = room_leak(&points[..1], &[[1.0; 3]], 0.2)
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "leak ratio needs points in both rooms (closed / lit: 1 / 0 points)"
+    );
+}
