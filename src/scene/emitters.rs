@@ -50,6 +50,11 @@ impl Emitters {
     /// The emitters of a validated scene.
     pub fn from_scene(scene: &Scene) -> Self {
         let mut out = Self::default();
+        // Moving instances rebuild the list every update: a scene with no
+        // emitting material skips the walk over every triangle.
+        if scene.materials.iter().all(|m| weight(m.emission) <= 0.0) {
+            return out;
+        }
         let mut total = 0.0;
         for instance in &scene.instances {
             let mesh = &scene.meshes[instance.mesh as usize];

@@ -46,6 +46,11 @@ pub const NON_NEGATIVE: Real = Real {
     rule: "a finite number >= 0",
 };
 
+pub const POSITIVE: Real = Real {
+    ok: |x| x > 0.0,
+    rule: "a finite number > 0",
+};
+
 fn whole(value: &str, lo: u64, hi: u64) -> Option<u64> {
     value.parse().ok().filter(|n| (lo..=hi).contains(n))
 }

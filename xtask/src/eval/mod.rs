@@ -51,7 +51,7 @@
 //! at least 0, --scroll-to finite. A result that is not finite (an
 //! irradiance, a leak ratio, an RMSE) fails the run rather than print NaN.
 
-use crate::args::{self, Real, FINITE, NON_NEGATIVE};
+use crate::args::{self, Real, FINITE, NON_NEGATIVE, POSITIVE};
 mod points;
 
 use crate::scene::Resolved;
@@ -172,13 +172,11 @@ fn rays(v: &str) -> Result<u32, String> {
         .map_err(|e| format!("{e} (the first {fixed} rays are fixed: one more must turn)"))
 }
 fn emitter_mode(v: &str) -> Result<EmitterMode, String> {
-    EmitterMode::from_name(v)
-        .ok_or_else(|| format!("--emitters {v:?}: must be one of sampled, seen-by-rays"))
+    EmitterMode::from_name(v).ok_or_else(|| {
+        let names: Vec<_> = EmitterMode::ALL.iter().map(|m| m.name()).collect();
+        format!("--emitters {v:?}: must be one of {}", names.join(", "))
+    })
 }
-const POSITIVE: Real = Real {
-    ok: |s| s > 0.0,
-    rule: "a finite number > 0",
-};
 fn gamma(v: &str) -> Result<f32, String> {
     args::number("--gamma", v, POSITIVE)
 }
@@ -214,6 +212,19 @@ struct Eval<'a> {
     points: &'a [Point],
     cascades: usize,
     scroll_to: Option<[f32; 3]>,
+}
+
+/// Cells of side about `spacing` spanning `lo..hi`, probes at their
+/// centres: the same spacing on every axis, each axis 2 (the layers
+/// trilinear weights need, even on a flat scene's short axis) to
+/// MAX_PROBES_PER_AXIS cells. eval's `--spacing` and the sweep's grids.
+pub fn cube_cells(lo: [f32; 3], hi: [f32; 3], spacing: f32) -> ProbeGrid {
+    let counts = std::array::from_fn(|k| {
+        ((hi[k] - lo[k]) / spacing)
+            .round()
+            .clamp(2.0, MAX_PROBES_PER_AXIS as f32) as u32
+    });
+    ProbeGrid::cell_centres(lo, hi, counts)
 }
 
 /// Shadow rays per point toward sampled emitters in eval's direct term:
@@ -298,22 +309,24 @@ impl Eval<'_> {
         }
         let mut volume = ProbeVolume::new(backend, self.scene, self.grid, self.settings)?;
         let mut last = Default::default();
-        let gathers = self.scroll_to.is_none();
-        let before_scroll = if gathers { total } else { self.updates };
-        for update in 0..before_scroll {
+        // With a scroll target: converge, scroll, then the gathered run
+        // converges the moved volume again.
+        let scrolled = match self.scroll_to {
+            Some(point) => {
+                for _ in 0..self.updates {
+                    volume.update(backend)?;
+                }
+                Some(volume.scroll_to(point)?)
+            }
+            None => None,
+        };
+        for update in 0..total {
             last = volume.update(backend)?;
-            if gathers && update >= first_frame {
+            if update >= first_frame {
                 frames.push(volume.gather(backend, self.points)?);
             }
         }
-        if let Some(point) = self.scroll_to {
-            let cells = volume.scroll_to(point)?;
-            for update in 0..total {
-                last = volume.update(backend)?;
-                if update >= first_frame {
-                    frames.push(volume.gather(backend, self.points)?);
-                }
-            }
+        if let Some(cells) = scrolled {
             eprintln!(
                 "scrolled {cells:?} cells: origin now {:?}",
                 volume.grid().origin
@@ -340,18 +353,11 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
     let resolved = Resolved::new(&o.scene, o.sky)?;
     let scene = &resolved.scene;
     let (lo, hi) = scene.bounds().unwrap_or(([-1.0; 3], [1.0; 3]));
-    let counts = match o.spacing {
-        // Cube cells: the same spacing on every axis, a flat scene's short
-        // axis still gets the 2 layers trilinear weights need.
-        Some(s) => std::array::from_fn(|k| {
-            ((hi[k] - lo[k]) / s)
-                .round()
-                .clamp(2.0, MAX_PROBES_PER_AXIS as f32) as u32
-        }),
-        None => o.probes,
+    let grid = match o.spacing {
+        Some(s) => cube_cells(lo, hi, s),
+        None => ProbeGrid::cell_centres(lo, hi, o.probes),
     };
-    let grid = ProbeGrid::cell_centres(lo, hi, counts);
-    eprintln!("probes {counts:?}, spacing {:?} m", grid.spacing);
+    eprintln!("probes {:?}, spacing {:?} m", grid.counts, grid.spacing);
     let settings = VolumeSettings {
         rays_per_probe: o.rays,
         hysteresis: o.hysteresis,

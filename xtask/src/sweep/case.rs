@@ -116,8 +116,6 @@ impl Case {
     }
 
     pub fn grid(&self, spacing: f32) -> ProbeGrid {
-        let counts =
-            std::array::from_fn(|k| (((self.hi[k] - self.lo[k]) / spacing).round() as u32).max(2));
-        ProbeGrid::cell_centres(self.lo, self.hi, counts)
+        crate::eval::cube_cells(self.lo, self.hi, spacing)
     }
 }
