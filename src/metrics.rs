@@ -376,6 +376,7 @@ mod tests {
             mean: [mean; 3],
             std_error: [se; 3],
             direct: [0.0; 3],
+            paths: 0,
         }
     }
 

@@ -30,18 +30,22 @@ fn sphere_hit(origin: V3, d: V3, centre: V3, radius: f32) -> f32 {
     }
 }
 
-/// x / (1 + x), the sRGB curve, RGBA8 packed.
+/// One channel's display value in [0, 1], before 8-bit rounding:
+/// x / (1 + x) of the exposed radiance, then the sRGB curve.
+pub fn tone_curve(radiance: f32, exposure: f32) -> f32 {
+    let x = (radiance * exposure).max(0.0);
+    let y = x / (1.0 + x);
+    let s = if y <= 0.0031308 {
+        12.92 * y
+    } else {
+        1.055 * y.powf(1.0 / 2.4) - 0.055
+    };
+    s.clamp(0.0, 1.0)
+}
+
+/// [`tone_curve`] per channel, RGBA8 packed.
 pub fn tone_map(radiance: V3, exposure: f32) -> u32 {
-    let q = radiance.map(|c| {
-        let x = (c * exposure).max(0.0);
-        let y = x / (1.0 + x);
-        let s = if y <= 0.0031308 {
-            12.92 * y
-        } else {
-            1.055 * y.powf(1.0 / 2.4) - 0.055
-        };
-        (s.clamp(0.0, 1.0) * 255.0 + 0.5) as u32
-    });
+    let q = radiance.map(|c| (tone_curve(c, exposure) * 255.0 + 0.5) as u32);
     q[0] | (q[1] << 8) | (q[2] << 16) | (255 << 24)
 }
 

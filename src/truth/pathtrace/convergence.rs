@@ -118,3 +118,86 @@ fn the_reported_error_matches_the_spread_over_seeds() {
         }
     }
 }
+
+/// Time and worst error of three truths on the eval points: the one
+/// before next-event estimation (what the issue timed), today's fixed
+/// 4096 paths, and refined to 1% (a report to run by hand, as above).
+#[test]
+#[ignore]
+fn report_refined_against_the_truth_without_emitter_sampling() {
+    let points = std::env::var("DDGI_REPORT_POINTS")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(64);
+    let (scene, points) = cornell_points(points);
+    let tracer = PathTracer::new(&scene);
+    let old = TruthSettings {
+        emitter_sampling: false,
+        ..Default::default()
+    };
+    let refined = TruthSettings {
+        refine: Some(Refine {
+            relative_error: 0.01,
+            max_batches: 32,
+        }),
+        ..Default::default()
+    };
+    for (name, settings) in [
+        ("old", old),
+        ("fixed", TruthSettings::default()),
+        ("refined", refined),
+    ] {
+        let start = std::time::Instant::now();
+        let estimates = tracer.irradiance_at(&points, &settings);
+        let seconds = start.elapsed().as_secs_f64();
+        let mut errors: Vec<f64> = estimates.iter().map(relative_error).collect();
+        errors.sort_by(f64::total_cmp);
+        let over = errors.iter().filter(|e| **e > 0.01).count();
+        eprintln!(
+            "{name}: {seconds:.2} s, median {:.2}%, worst {:.2}%, {over} of {} over 1%",
+            100.0 * errors[errors.len() / 2],
+            100.0 * errors[errors.len() - 1],
+            errors.len()
+        );
+    }
+}
+
+/// Refining adds whole batches only where the target is not met: a point
+/// that meets it at once is the unrefined estimate, bit for bit; the
+/// hardest eval point (3.7% at 4096 paths) reaches 1% with more batches,
+/// and its spread over seeds stays within the error it reports.
+#[test]
+fn refining_adds_batches_until_the_error_meets_the_target() {
+    let (scene, points) = cornell_points(10);
+    let tracer = PathTracer::new(&scene);
+    let refine = Refine {
+        relative_error: 0.01,
+        max_batches: 32,
+    };
+    let refined = TruthSettings {
+        refine: Some(refine),
+        ..Default::default()
+    };
+    let (p, n) = points[0];
+    let once = tracer.irradiance(p, n, &TruthSettings::default(), 0);
+    assert!(refine.met_by(&once), "point 0 meets 1% at 4096 paths");
+    assert_eq!(tracer.refined_irradiance(p, n, &refined, 0), once);
+    let (p, n) = points[7];
+    let once = tracer.irradiance(p, n, &TruthSettings::default(), 7);
+    assert!(!refine.met_by(&once), "point 7 misses 1% at 4096 paths");
+    let more = tracer.refined_irradiance(p, n, &refined, 7);
+    assert!(refine.met_by(&more), "refined: {more:?}");
+    assert!(
+        more.paths > 4096 && more.paths.is_multiple_of(4096),
+        "{} paths",
+        more.paths
+    );
+    for c in 0..3 {
+        let gap = (more.mean[c] - once.mean[c]).abs();
+        let joint = (more.std_error[c].powi(2) + once.std_error[c].powi(2)).sqrt();
+        assert!(
+            gap <= 4.0 * joint,
+            "channel {c}: {gap:.3e} apart, joint se {joint:.3e}"
+        );
+    }
+}

@@ -47,6 +47,30 @@ pub struct TruthSettings {
     /// MIS; off: emitters count only when a path hits them (the truth
     /// before next-event estimation, kept to measure what it gains).
     pub emitter_sampling: bool,
+    /// Adaptive: more batches of `paths` where the error is still high.
+    /// None: exactly `paths` per point.
+    pub refine: Option<Refine>,
+}
+
+/// Batches of paths added to a point until its standard error is at most
+/// `relative_error` of its mean in every channel, or it has taken
+/// `max_batches` batches in all (the first one included). Each batch is a
+/// whole stratified set of `paths` with its own random stream, so batches
+/// are independent: the mean is theirs, the error sqrt(sum se^2) / batches.
+/// Stopping on the estimated error biases the mean by far less than the
+/// error itself when a batch holds thousands of paths.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Refine {
+    pub relative_error: f64,
+    pub max_batches: u32,
+}
+
+impl Refine {
+    /// Whether `e` meets the target: a channel with no light and no error
+    /// (a dark point) meets it too.
+    pub fn met_by(&self, e: &Estimate) -> bool {
+        (0..3).all(|c| e.std_error[c] <= self.relative_error * e.mean[c].abs())
+    }
 }
 
 impl Default for TruthSettings {
@@ -56,6 +80,7 @@ impl Default for TruthSettings {
             seed: 0x7275_7468,
             max_bounces: 1000,
             emitter_sampling: true,
+            refine: None,
         }
     }
 }
@@ -69,6 +94,8 @@ pub struct Estimate {
     /// variance): what a renderer adds to the probes' irradiance, which
     /// holds everything else.
     pub direct: [f64; 3],
+    /// Paths traced for it (more than `TruthSettings::paths` when refined).
+    pub paths: u32,
 }
 
 /// A scene ready for path tracing.
@@ -349,7 +376,44 @@ impl<'a> PathTracer<'a> {
             mean: std::array::from_fn(|c| direct[c] + mean[c]),
             std_error,
             direct,
+            paths,
         }
+    }
+
+    /// Irradiance at `p`, refined in batches as `settings.refine` asks.
+    /// Batch b takes stream `stream + b * 2^32`, so no two points' batches
+    /// share a stream while there are fewer than 2^32 points.
+    pub fn refined_irradiance(
+        &self,
+        p: V3,
+        n: V3,
+        settings: &TruthSettings,
+        stream: u64,
+    ) -> Estimate {
+        let first = self.irradiance(p, n, settings, stream);
+        let Some(refine) = settings.refine else {
+            return first;
+        };
+        let (mut sum, mut variance) = (first.mean, first.std_error.map(|s| s * s));
+        let mut estimate = first;
+        for batch in 1..refine.max_batches.max(1) {
+            if refine.met_by(&estimate) {
+                break;
+            }
+            let more = self.irradiance(p, n, settings, stream + (u64::from(batch) << 32));
+            let count = f64::from(batch + 1);
+            for c in 0..3 {
+                sum[c] += more.mean[c];
+                variance[c] += more.std_error[c] * more.std_error[c];
+            }
+            estimate = Estimate {
+                mean: sum.map(|s| s / count),
+                std_error: variance.map(|v| v.sqrt() / count),
+                paths: first.paths * (batch + 1),
+                ..first
+            };
+        }
+        estimate
     }
 
     /// Irradiance at every (position, normal), in parallel over points.
@@ -357,7 +421,7 @@ impl<'a> PathTracer<'a> {
         points
             .par_iter()
             .enumerate()
-            .map(|(i, (p, n))| self.irradiance(*p, *n, settings, i as u64))
+            .map(|(i, (p, n))| self.refined_irradiance(*p, *n, settings, i as u64))
             .collect()
     }
 }

@@ -14,12 +14,13 @@ use crate::util::spread;
 use anyhow::Context as _;
 use ddgi::backend::Backend;
 use ddgi::camera::{CameraParams, Indirect};
+use ddgi::math::V3;
 use ddgi::metrics::surface_points;
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::bvh::{self as rbvh, NO_HIT};
-use ddgi::reference::camera::{primary_ray, tone_map};
+use ddgi::reference::camera::{primary_ray, tone_curve, tone_map};
 use ddgi::scene::{builtin, Scene};
-use ddgi::truth::pathtrace::{PathTracer, TruthSettings};
+use ddgi::truth::pathtrace::{Estimate, PathTracer, Refine, TruthSettings};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use ddgi_targets::Target;
 use images::{difference, side_by_side, write_png, Picture};
@@ -31,6 +32,8 @@ use std::time::Instant;
 /// The backend a newcomer's machine most likely has.
 pub const DEFAULT_BACKEND: Target = Target::WgpuVulkanWgsl;
 const UPDATES: u32 = 64;
+/// Every panel's width in pixels.
+const PANEL_WIDTH: u32 = 512;
 
 /// One scene of the demo: what to converge and where to look from.
 struct Setup {
@@ -38,6 +41,7 @@ struct Setup {
     scene: Scene,
     probes: [u32; 3],
     camera: CameraParams,
+    /// Truth paths per pixel in each batch (TRUTH_MAX_BATCHES at most).
     truth_paths: u32,
     /// two_rooms: the x that splits the lit room (x < split) from the closed one.
     split_x: Option<f32>,
@@ -74,7 +78,7 @@ fn setups(width: u32) -> anyhow::Result<Vec<Setup>> {
                 exposure: 1.5,
                 ..cornell
             },
-            truth_paths: 192,
+            truth_paths: 64,
             split_x: None,
         },
         Setup {
@@ -87,7 +91,7 @@ fn setups(width: u32) -> anyhow::Result<Vec<Setup>> {
                 exposure: 3.0,
                 ..rooms
             },
-            truth_paths: 24,
+            truth_paths: 32,
             split_x: Some(0.0),
         },
     ])
@@ -162,9 +166,61 @@ fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> anyhow::Re
     })
 }
 
+/// The truth's pixels are refined until their standard error is at most
+/// this share of their irradiance: through x / (1 + x) and the sRGB curve
+/// that is at most 0.44 x 255 x 1.5% = 1.7 of 256 display levels, and far
+/// less in most of the picture (`TruthNoise` measures it), where noise of
+/// one level is not visible.
+const TRUTH_RELATIVE_ERROR: f64 = 0.015;
+/// A pixel that has not met it after this many batches stops anyway.
+const TRUTH_MAX_BATCHES: u32 = 4;
+
+/// How converged a truth picture is: its paths per pixel and its noise in
+/// display levels (one pixel's standard error through the tone curve, in
+/// 1/255ths), over the pixels where a surface was path traced.
+#[derive(Clone, Copy, Debug)]
+pub struct TruthNoise {
+    pub mean_paths: f64,
+    pub max_paths: u32,
+    pub levels_median: f64,
+    pub levels_p99: f64,
+}
+
+impl TruthNoise {
+    fn measure(pixels: &[(f32, V3, V3, &Estimate)]) -> Self {
+        // (exposure, radiance, albedo / pi, estimate) per traced pixel.
+        let mut levels: Vec<f64> = pixels
+            .iter()
+            .map(|(exposure, l, reflect, e)| {
+                (0..3)
+                    .map(|c| {
+                        let sigma = reflect[c] * e.std_error[c] as f32;
+                        let up = tone_curve(l[c] + sigma, *exposure);
+                        f64::from(255.0 * (up - tone_curve(l[c], *exposure)))
+                    })
+                    .fold(0.0, f64::max)
+            })
+            .collect();
+        levels.sort_by(f64::total_cmp);
+        let at = |q: f64| {
+            levels
+                .get(((levels.len() as f64 - 1.0) * q) as usize)
+                .copied()
+        };
+        let n = pixels.len().max(1) as f64;
+        Self {
+            mean_paths: pixels.iter().map(|p| f64::from(p.3.paths)).sum::<f64>() / n,
+            max_paths: pixels.iter().map(|p| p.3.paths).max().unwrap_or(0),
+            levels_median: at(0.5).unwrap_or(0.0),
+            levels_p99: at(0.99).unwrap_or(0.0),
+        }
+    }
+}
+
 /// The ground truth, pixel by pixel: emission + albedo / pi x the path
-/// traced irradiance at the visible point (the sky where nothing is hit).
-fn truth_picture(setup: &Setup) -> Picture {
+/// traced irradiance at the visible point (the sky where nothing is hit),
+/// each pixel refined until it is converged (`TRUTH_RELATIVE_ERROR`).
+fn truth_picture(setup: &Setup) -> (Picture, TruthNoise) {
     let cam = &setup.camera;
     let tracer = PathTracer::new(&setup.scene);
     let bvh = tracer.bvh();
@@ -188,27 +244,34 @@ fn truth_picture(setup: &Setup) -> Picture {
     }
     let settings = TruthSettings {
         paths: setup.truth_paths,
+        refine: Some(Refine {
+            relative_error: TRUTH_RELATIVE_ERROR,
+            max_batches: TRUTH_MAX_BATCHES,
+        }),
         ..Default::default()
     };
     let estimates = tracer.irradiance_at(&visible, &settings);
+    let mut traced = Vec::with_capacity(estimates.len());
     for ((i, triangle), e) in owners.iter().zip(&estimates) {
         let m = &setup.scene.materials[bvh.triangles[*triangle as usize].material as usize];
-        radiance[*i] = std::array::from_fn(|c| {
-            m.emission[c] + m.albedo[c] / std::f32::consts::PI * e.mean[c] as f32
-        });
+        let reflect = m.albedo.map(|a| a / std::f32::consts::PI);
+        radiance[*i] = std::array::from_fn(|c| m.emission[c] + reflect[c] * e.mean[c] as f32);
+        traced.push((cam.exposure, radiance[*i], reflect, e));
     }
+    let noise = TruthNoise::measure(&traced);
     let rgba8 = radiance
         .iter()
         .map(|l| tone_map(*l, cam.exposure))
         .collect();
-    Picture {
+    let picture = Picture {
         width: cam.width,
         height: cam.height,
         radiance,
         ids,
         rgba8,
         hit_x,
-    }
+    };
+    (picture, noise)
 }
 
 pub fn run() -> anyhow::Result<()> {
@@ -223,7 +286,7 @@ pub fn run() -> anyhow::Result<()> {
         info.device,
         out.display()
     );
-    let setups = setups(320)?;
+    let setups = setups(PANEL_WIDTH)?;
     let bar = ProgressBar::new(setups.len() as u64 * (u64::from(UPDATES) + 5));
     bar.set_style(
         ProgressStyle::with_template(
@@ -240,7 +303,7 @@ pub fn run() -> anyhow::Result<()> {
             .and_then(|backend| converge(&backend, setup, &bar))?;
         bar.set_message(format!("{}: path tracing", setup.name));
         let truth_start = Instant::now();
-        let truth = truth_picture(setup);
+        let (truth, truth_noise) = truth_picture(setup);
         let truth_seconds = truth_start.elapsed().as_secs_f64();
         let mut shots = Vec::new();
         let mut save = |file: String,
@@ -285,8 +348,12 @@ pub fn run() -> anyhow::Result<()> {
             format!("{}-truth.png", setup.name),
             &truth,
             &format!(
-                "path-traced ground truth ({} paths per pixel)",
-                setup.truth_paths
+                "path-traced ground truth ({:.0} paths per pixel on average, up to {}: \
+                 noise {:.2} display levels of 255 at the median pixel, {:.2} at the 99th percentile)",
+                truth_noise.mean_paths,
+                truth_noise.max_paths,
+                truth_noise.levels_median,
+                truth_noise.levels_p99
             ),
             None,
             leak(&truth),
@@ -372,4 +439,56 @@ pub fn run() -> anyhow::Result<()> {
         Path::new(&out).join("index.html").display()
     );
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// What a converged truth picture costs: every 61st traced pixel of
+    /// each setup refined as the demo does, its paths and time per pixel
+    /// (a report to run by hand with `--ignored --nocapture`, not a check).
+    #[test]
+    #[ignore]
+    fn report_truth_cost_per_pixel() {
+        for setup in setups(PANEL_WIDTH).unwrap() {
+            let cam = &setup.camera;
+            let tracer = PathTracer::new(&setup.scene);
+            let mut visible = Vec::new();
+            for i in (0..cam.pixel_count() as u32).step_by(61) {
+                let (origin, d) = primary_ray(cam, i);
+                let hit = rbvh::trace(tracer.bvh(), origin, d, 1e30, false);
+                if hit.triangle != NO_HIT && hit.front {
+                    let p = std::array::from_fn(|k| origin[k] + d[k] * hit.t);
+                    visible.push((p, rbvh::hit_normal(tracer.bvh(), &hit)));
+                }
+            }
+            let settings = TruthSettings {
+                paths: setup.truth_paths,
+                refine: Some(Refine {
+                    relative_error: TRUTH_RELATIVE_ERROR,
+                    max_batches: TRUTH_MAX_BATCHES,
+                }),
+                ..Default::default()
+            };
+            let start = Instant::now();
+            let estimates = tracer.irradiance_at(&visible, &settings);
+            let seconds = start.elapsed().as_secs_f64();
+            let paths: Vec<u32> = estimates.iter().map(|e| e.paths).collect();
+            let capped = estimates
+                .iter()
+                .filter(|e| !settings.refine.unwrap().met_by(e))
+                .count();
+            eprintln!(
+                "{}: {} pixels sampled of {}, {:.0} paths per pixel on average (max {}), {capped} capped, {:.2} ms per pixel: {:.0} s for the picture",
+                setup.name,
+                visible.len(),
+                cam.pixel_count(),
+                paths.iter().map(|&p| f64::from(p)).sum::<f64>() / paths.len() as f64,
+                paths.iter().max().unwrap(),
+                1e3 * seconds / visible.len() as f64,
+                seconds * 61.0
+            );
+        }
+    }
 }

@@ -88,7 +88,7 @@ pub fn write_index(
         for shot in &s.shots {
             let _ = writeln!(
                 h,
-                "<figure><img src=\"{0}\" width=\"320\"><figcaption>{1}</figcaption></figure>",
+                "<figure><img src=\"{0}\"><figcaption>{1}</figcaption></figure>",
                 shot.file, shot.caption
             );
         }

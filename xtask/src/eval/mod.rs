@@ -1,7 +1,7 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
 //! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
-//! [--frames N] [--spacing s] [--gamma g] [--truth [--paths N]] [--relocate]
+//! [--frames N] [--spacing s] [--gamma g] [--truth [--paths N] [--truth-error r]] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
@@ -16,10 +16,12 @@
 //! for two_rooms stderr also reports the leak ratio (points in the closed
 //! room over points in the lit one).
 //!
-//! `--truth` also path-traces each point on the CPU (src/reference/
-//! pathtrace.rs, N paths, default 4096) and adds "truth": {"E", "se",
-//! "direct"} (the mean, its standard error, and the punctual lights' exact
-//! part of the mean) and "rel_diff" ((E - truth) / truth per
+//! `--truth` also path-traces each point on the CPU (src/truth/
+//! pathtrace/, N paths, default 4096, in more batches of N where the
+//! standard error is still above `--truth-error r` of the mean, default
+//! 1%, up to TRUTH_MAX_BATCHES) and adds "truth": {"E", "se", "direct",
+//! "paths"} (the mean, its standard error, the punctual lights' exact
+//! part of the mean, the paths traced) and "rel_diff" ((E - truth) / truth per
 //! channel, null where the truth is 0); the relative RMSE over all points,
 //! with its 95% interval, goes to stderr, and its split over the
 //! `--frames` updates after `--updates` (each gathered; "E" is the last):
@@ -44,7 +46,8 @@
 //!
 //! Every value is bounded (crate::args reads them; a refusal names the
 //! flag, the value and the rule): --updates 1..=MAX_UPDATES, --rays from
-//! one past the fixed rays to MAX_RAYS, --paths 1..=MAX_PATHS, --probes
+//! one past the fixed rays to MAX_RAYS, --paths 1..=MAX_PATHS,
+//! --truth-error in [0, 1], --probes
 //! 1..=MAX_PROBES_PER_AXIS each, --cascades 1..=MAX_CASCADES, N in
 //! surface:N / air:N and the points in a file 1..=MAX_POINTS,
 //! --hysteresis in [0, ddgi::volume::MAX_HYSTERESIS], --sky finite and
@@ -64,7 +67,7 @@ use ddgi::probe_volume::{ProbeVolume, MAX_RAYS};
 use ddgi::reference::shade::{direct_irradiance, pcg_hash, sampled_emitters};
 use ddgi::scene::Scene;
 use ddgi::shade::{EmitterMode, ShadeBuffers};
-use ddgi::truth::pathtrace::{PathTracer, TruthSettings};
+use ddgi::truth::pathtrace::{PathTracer, Refine, TruthSettings};
 use ddgi::volume::{ProbeGrid, VolumeSettings, MAX_HYSTERESIS};
 use ddgi_targets::Target;
 use points::Point;
@@ -74,6 +77,12 @@ use serde_json::{json, Value};
 pub const MAX_UPDATES: u64 = 10_000;
 /// Truth paths per point (the CPU path tracer's cost is points x paths).
 pub const MAX_PATHS: u64 = 1 << 20;
+/// Batches of --paths a refined truth point takes at most (its cost cap).
+pub const TRUTH_MAX_BATCHES: u32 = 16;
+const SHARE: Real = Real {
+    ok: |x| (0.0..=1.0).contains(&x),
+    rule: "a number in [0, 1]",
+};
 /// Probes per axis: 128^3 is already two million probes.
 pub const MAX_PROBES_PER_AXIS: u64 = 128;
 /// Each cascade halves the spacing: 8 is 1/128 of the coarsest.
@@ -129,9 +138,12 @@ pub struct EvalArgs {
     /// Also path-trace each point on the CPU, add "truth" and report the error
     #[arg(long)]
     truth: bool,
-    /// Truth paths per point (1..=1048576)
+    /// Truth paths per point (1..=1048576), in each batch when refined
     #[arg(long, value_name = "N", default_value_t = TruthSettings::default().paths, allow_hyphen_values = true, value_parser = paths)]
     paths: u32,
+    /// Refine each truth point, in batches of --paths (TRUTH_MAX_BATCHES at most), until its standard error is at most r of its mean; 0: exactly --paths (in [0, 1])
+    #[arg(long, value_name = "r", default_value = "0.01", allow_hyphen_values = true, value_parser = truth_error)]
+    truth_error: f32,
     /// How emitters light the scene: sampled (shadow rays; E_direct adds their direct light) or seen-by-rays (the probes hold it)
     #[arg(long, value_name = "MODE", default_value = "sampled", value_parser = emitter_mode)]
     emitters: EmitterMode,
@@ -191,6 +203,9 @@ fn sky(v: &str) -> Result<[f32; 3], String> {
 }
 fn paths(v: &str) -> Result<u32, String> {
     args::count("--paths", v, 1, MAX_PATHS)
+}
+fn truth_error(v: &str) -> Result<f32, String> {
+    args::number("--truth-error", v, SHARE)
 }
 fn cascades(v: &str) -> Result<usize, String> {
     args::count("--cascades", v, 1, MAX_CASCADES)
@@ -398,6 +413,10 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
     let truth = o.truth.then(|| {
         let settings = TruthSettings {
             paths: o.paths,
+            refine: (o.truth_error > 0.0).then_some(Refine {
+                relative_error: f64::from(o.truth_error),
+                max_batches: TRUTH_MAX_BATCHES,
+            }),
             ..Default::default()
         };
         let at: Vec<_> = points.iter().map(|(p, n, _)| (*p, *n)).collect();
@@ -419,6 +438,16 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
                 points.len()
             ));
         }
+        let worst = truth
+            .iter()
+            .flat_map(|t| (0..3).map(|c| t.std_error[c] / t.mean[c].abs().max(f64::MIN_POSITIVE)))
+            .fold(0.0, f64::max);
+        let paths: u64 = truth.iter().map(|t| u64::from(t.paths)).sum();
+        eprintln!(
+            "truth: {:.0} paths per point on average, worst standard error {:.2}% of the mean",
+            paths as f64 / truth.len().max(1) as f64,
+            100.0 * worst
+        );
         eprintln!(
             "relative RMSE vs the path-traced truth over {} points: {:.4} (95%: {:.4}..{:.4})",
             points.len(),
@@ -444,7 +473,8 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
             item["E"] = json!(e);
             item["E_direct"] = json!(direct[i]);
             if let Some(t) = truth.as_ref().map(|t| t[i]) {
-                item["truth"] = json!({ "E": t.mean, "se": t.std_error, "direct": t.direct });
+                item["truth"] =
+                    json!({ "E": t.mean, "se": t.std_error, "direct": t.direct, "paths": t.paths });
                 let rel: Vec<Value> = (0..3)
                     .map(|c| {
                         let diff = (f64::from(e[c]) - t.mean[c]) / t.mean[c];

@@ -2,14 +2,17 @@
 //! against error. On cornell, two_rooms and a small maze it varies rays per
 //! probe, probe spacing, encodings, hysteresis and visibility one at a time
 //! from a base setting, converges each volume, and measures against the
-//! path-traced ground truth: relative RMSE (with its 95% interval), the
+//! path-traced ground truth: relative RMSE (with its 95% interval), its
+//! split over 32 more frames into bias (the mean's error) and noise, the
 //! leak ratio on two_rooms, and flicker. Baselines: classic probes (no
 //! visibility) and flat ambient (the best constant irradiance, an optimistic
 //! stand-in for any flat term). Device time per update comes from GPU
 //! timestamps on every backend named by --time-on (default all present).
 //!
 //! Writes target/ddgi/sweep.json, sweep.md (a table), sweep.png and
-//! sweep.svg (time against error, Pareto front per scene), the base
+//! sweep.svg (time against error, Pareto front per scene),
+//! sweep-study.{png,svg} (the convergence study: bias against rays and
+//! against probes, beside each scene's flat ambient), the base
 //! setting's per-point values (sweep-<scene>-base-points.json), and prints
 //! the Pareto fronts. `--scene NAME` (repeatable) limits the scenes. A
 //! benchmark: nothing here asserts.
@@ -19,6 +22,7 @@ mod case;
 mod plot;
 mod report;
 mod rows;
+mod study_plot;
 
 pub use args::SweepArgs;
 
@@ -30,7 +34,9 @@ use crate::measure::Measure;
 use crate::util::spread;
 use ddgi::backend::Backend;
 use ddgi::encoding::Encoding;
-use ddgi::metrics::{flicker, leak_ratio, leak_ratio_of_truth, relative_rmse, updates_to_converge};
+use ddgi::metrics::{
+    bias_and_noise, flicker, leak_ratio, leak_ratio_of_truth, relative_rmse, updates_to_converge,
+};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
 use ddgi::shade::EmitterMode;
@@ -151,8 +157,10 @@ fn updates_for(h: f32) -> u32 {
 /// state is the mean of its last FLICKER_FRAMES updates.
 const CURVE_LENGTH: u32 = 3;
 
-/// The frames over which flicker is measured, after convergence.
-const FLICKER_FRAMES: usize = 8;
+/// The frames over which flicker, bias and noise are measured, after
+/// convergence: as many as eval's --frames, well past (1 + h) / (1 - h)
+/// = 12 at the base hysteresis (`bias_and_noise`).
+const FLICKER_FRAMES: usize = 32;
 
 /// One configuration converged on one case (on the error backend).
 struct Converge<'a> {
@@ -238,7 +246,10 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
             || builtin::two_rooms(builtin::TWO_ROOMS_WALL),
             [0.7, 1.0, 0.5],
         ),
-        ("maze", || builtin::maze(2_000), [2.0, 3.0, 1.5]),
+        // 1 m, half a corridor: at 2 m (one probe per corridor cell) the
+        // probes average the sunlit and the shadowed half of each corridor,
+        // which was the maze's bias floor (0.062, flat in rays).
+        ("maze", || builtin::maze(2_000), [1.0, 2.0, 0.7]),
     ];
     let mut cases = Vec::new();
     for (name, scene, spacings) in all {
@@ -282,6 +293,8 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 relative_rmse: Some(relative_rmse(&flat_values, &case.truth).into()),
                 relative_rmse_indirect: None,
                 leak_ratio: leak(&flat_values),
+                bias: None,
+                noise: None,
                 flicker: None,
                 device_ms: None,
                 timings: Vec::new(),
@@ -328,6 +341,12 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
             let grid = case.grid(config.spacing);
             let mode = config.settings.emitters;
             let shaded = crate::eval::shaded(&done.irradiance, case.direct(mode));
+            let frames: Vec<_> = done
+                .flicker_series
+                .iter()
+                .map(|f| crate::eval::shaded(f, case.direct(mode)))
+                .collect();
+            let split = bias_and_noise(&frames, &case.truth, config.settings.hysteresis);
             let row = Row {
                 scene: case.name.into(),
                 config: config.label.clone(),
@@ -339,6 +358,8 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                     relative_rmse(&done.irradiance, &case.truth_indirect(mode)).into(),
                 ),
                 leak_ratio: leak(&shaded),
+                bias: Some(split.bias.into()),
+                noise: Some(split.noise),
                 flicker: Some(flicker(&done.flicker_series)),
                 device_ms: timings
                     .iter()
@@ -375,6 +396,11 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
     std::fs::write(dir.join("sweep.md"), report::markdown(&report))
         .with_context(|| format!("writing {}", dir.join("sweep.md").display()))?;
     plot::plot(&report.rows, &dir.join("sweep.png"), &dir.join("sweep.svg"))?;
+    study_plot::plot(
+        &report.rows,
+        &dir.join("sweep-study.png"),
+        &dir.join("sweep-study.svg"),
+    )?;
     println!(
         "Pareto front (device ms per update on {} vs relative RMSE):",
         report.error_backend
@@ -388,7 +414,10 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
             r.relative_rmse.map_or(f64::NAN, |e| e.value)
         );
     }
-    println!("wrote {}/sweep.{{json,md,png,svg}}", dir.display());
+    println!(
+        "wrote {}/sweep.{{json,md,png,svg}} and sweep-study.{{png,svg}}",
+        dir.display()
+    );
     Ok(())
 }
 

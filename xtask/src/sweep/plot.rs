@@ -12,7 +12,7 @@ const FONT_PATHS: &[&str] = &[
     "/usr/share/fonts/dejavu/DejaVuSans.ttf",
 ];
 
-fn register_font() -> anyhow::Result<()> {
+pub(super) fn register_font() -> anyhow::Result<()> {
     let bytes = FONT_PATHS
         .iter()
         .find_map(|p| std::fs::read(p).ok())
@@ -23,7 +23,7 @@ fn register_font() -> anyhow::Result<()> {
         .map_err(|_| anyhow::anyhow!("the DejaVu Sans font did not load"))
 }
 
-const COLOURS: [RGBColor; 3] = [
+pub(super) const COLOURS: [RGBColor; 3] = [
     RGBColor(200, 60, 40),
     RGBColor(40, 110, 200),
     RGBColor(40, 150, 70),

@@ -56,25 +56,30 @@ pub fn markdown(report: &Report) -> String {
             n.map_or("more than the run's".into(), |n| n.to_string())
         );
     }
-    s += "| scene | config | probes | rays | rel. RMSE (95%) | indirect only | leak | flicker |";
+    s += "| scene | config | probes | rays | rel. RMSE (95%) | bias (95%) | noise | indirect only | leak | flicker |";
     for b in &backends {
         s += &format!(" {b} ms |");
     }
-    s += "\n|---|---|---|---|---|---|---|---|";
+    s += "\n|---|---|---|---|---|---|---|---|---|---|";
     s += &"---|".repeat(backends.len());
     s += "\n";
     for r in &report.rows {
         let rmse = r.relative_rmse.map_or("-".into(), |e| {
             format!("{:.4} ({:.4}..{:.4})", e.value, e.lo, e.hi)
         });
+        let bias = r.bias.map_or("-".into(), |e| {
+            format!("{:.4} ({:.4}..{:.4})", e.value, e.lo, e.hi)
+        });
         s += &format!(
-            "| {} | {}{} | {} | {} | {} | {} | {} | {} |",
+            "| {} | {}{} | {} | {} | {} | {} | {} | {} | {} | {} |",
             r.scene,
             r.config,
             if r.pareto { " *" } else { "" },
             r.probes,
             r.rays_per_probe,
             rmse,
+            bias,
+            r.noise.map_or("-".into(), |n| format!("{n:.4}")),
             r.relative_rmse_indirect
                 .map_or("-".into(), |e| format!("{:.4}", e.value)),
             r.leak_ratio.map_or("-".into(), |l| format!("{l:.4}")),

@@ -45,6 +45,10 @@ pub struct Row {
     /// Of the probes' part alone, against the truth less its direct part.
     pub relative_rmse_indirect: Option<Ci>,
     pub leak_ratio: Option<f64>,
+    /// The relative RMSE of the mean over the frames after convergence,
+    /// and their frame-to-frame spread (`ddgi::metrics::bias_and_noise`).
+    pub bias: Option<Ci>,
+    pub noise: Option<f64>,
     pub flicker: Option<f64>,
     /// Device time per update on the error backend (the plot's x axis).
     pub device_ms: Option<f64>,
