@@ -4,7 +4,9 @@
 //! Vulkan (lavapipe here), whose absence fails the suite.
 
 use ddgi_conformance::targets::SAME_SPIRV;
-use ddgi_conformance::{cases, Case, CaseReport, Target};
+use ddgi_conformance::webgpu::{self, BrowserRun};
+use ddgi_conformance::{cases, Case, CaseReport, ExpectedFailure, Target};
+use std::sync::OnceLock;
 use libtest_mimic::{Arguments, Failed, Trial};
 
 fn run_case(target: Target, case: &'static Case) -> Result<CaseReport, Failed> {
@@ -15,34 +17,69 @@ fn run_case(target: Target, case: &'static Case) -> Result<CaseReport, Failed> {
 /// A case's trial: a failure its declared expectations explain passes, and
 /// a pass where one applies fails loudly (the declaration is stale).
 fn trial(target: Target, device: &str, case: &'static Case) -> Result<(), Failed> {
-    let mut applying = case
-        .expected_failures
-        .iter()
-        .filter(|x| x.applies(target, device))
-        .peekable();
-    let outcome = run_case(target, case).and_then(|report| {
-        if report.passed() {
-            Ok(())
-        } else {
-            Err(report.failures().into())
+    let outcome = run_case(target, case).and_then(|report| verdict(&report));
+    let outcome = outcome.map_err(|e| e.message().unwrap_or_default().to_string());
+    ExpectedFailure::judge(case, target.name(), device, outcome)
+        .map(|_| ())
+        .map_err(Failed::from)
+}
+
+fn verdict(report: &CaseReport) -> Result<(), Failed> {
+    if report.passed() {
+        Ok(())
+    } else {
+        Err(report.failures().into())
+    }
+}
+
+/// One browser run for every webgpu-chromium trial: the first to ask
+/// records the bundle and runs it, the others wait for it.
+fn browser() -> &'static Result<BrowserRun, String> {
+    static RUN: OnceLock<Result<BrowserRun, String>> = OnceLock::new();
+    RUN.get_or_init(|| {
+        let run = webgpu::run_all(&cases::all());
+        if let Ok(run) = &run {
+            eprintln!("{}: the browser ran every case in {:.0} s", webgpu::ROW, run.seconds);
         }
+        run
+    })
+}
+
+fn browser_trial(case: &'static Case) -> Result<(), Failed> {
+    let run = browser().as_ref().map_err(|e| Failed::from(e.as_str()))?;
+    let device = format!("{} {}", run.info.device, run.info.driver);
+    let outcome = run.judge(case).and_then(|report| {
+        verdict(&report).map_err(|e| e.message().unwrap_or_default().to_string())
     });
-    match outcome {
-        Ok(()) => match applying.next() {
-            None => Ok(()),
-            Some(x) => Err(format!(
-                "unexpected pass (declared failing: {}): remove the expectation from the case",
-                x.reason
-            )
-            .into()),
-        },
-        Err(e) if applying.peek().is_none() => Err(e),
+    ExpectedFailure::judge(case, webgpu::ROW, &device, outcome)
+        .map(|_| ())
+        .map_err(Failed::from)
+}
+
+/// The browser row: a trial per case where Chromium and the harness are
+/// here; skipped with the reason where not, unless required (CI).
+fn browser_trials(trials: &mut Vec<Trial>) {
+    let row = webgpu::ROW;
+    match webgpu::find_tools() {
+        Ok(_) => {
+            for case in cases::all() {
+                for x in case.expected_failures.iter().filter(|x| x.backend == Some(row)) {
+                    eprintln!("expected failure: [{row}] {}: {}", case.name, x.reason);
+                }
+                let name = format!("[{row}/chromium] {}", case.name);
+                trials.push(Trial::test(name, move || browser_trial(case)));
+            }
+        }
+        Err(e) if webgpu::required() => {
+            eprintln!("error: {row} is required ({}) but {e}", webgpu::REQUIRED_ENV);
+            let name = format!("[{row}] browser present");
+            trials.push(Trial::test(name, move || Err(e.clone().into())));
+        }
         Err(e) => {
-            let text = e.message().unwrap_or_default();
-            if applying.any(|x| x.explains(text)) {
-                Ok(())
-            } else {
-                Err(e)
+            eprintln!("skipped: every {row} test: {e}");
+            for case in cases::all() {
+                let name = format!("[{row}/missing] {}", case.name);
+                trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
             }
         }
     }
@@ -88,7 +125,7 @@ fn main() {
                 for case in cases::all() {
                     let name = format!("[{}/{device}] {}", target.name(), case.name);
                     for x in case.expected_failures {
-                        if x.applies(target, &driver) {
+                        if x.applies(target.name(), &driver) {
                             eprintln!(
                                 "expected failure: [{}] {}: {}",
                                 target.name(),
@@ -130,6 +167,7 @@ fn main() {
             }
         }
     }
+    browser_trials(&mut trials);
     for (a, b) in SAME_SPIRV {
         if present.contains(&a) && present.contains(&b) {
             for case in cases::all() {

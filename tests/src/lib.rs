@@ -9,6 +9,7 @@ pub mod determinism;
 pub mod kernels;
 pub mod targets;
 pub mod timing;
+pub mod webgpu;
 
 pub use cases::{Case, CaseReport, ExpectedFailure, Subject};
 pub use compare::{Check, Tolerance};

@@ -57,7 +57,7 @@ impl Target {
         Self::AshVulkanSpirv,
     ];
 
-    pub fn name(self) -> &'static str {
+    pub const fn name(self) -> &'static str {
         match self {
             Self::WgpuVulkanWgsl => "wgpu-vulkan-wgsl",
             Self::WgpuVulkanSpirv => "wgpu-vulkan-spirv",

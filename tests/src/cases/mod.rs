@@ -31,7 +31,8 @@ impl std::fmt::Display for Subject {
 /// passes. An unset matcher matches anything.
 #[derive(Clone, Copy, Debug)]
 pub struct ExpectedFailure {
-    pub target: Option<Target>,
+    /// A row's name: a [`Target::name`] or [`crate::webgpu::ROW`].
+    pub backend: Option<&'static str>,
     /// A substring of the device or driver name (`llvmpipe`, `Mesa 22`).
     pub driver: Option<&'static str>,
     /// A substring of the failure text.
@@ -42,15 +43,19 @@ pub struct ExpectedFailure {
 impl ExpectedFailure {
     pub const fn because(reason: &'static str) -> Self {
         Self {
-            target: None,
+            backend: None,
             driver: None,
             message: None,
             reason,
         }
     }
     pub const fn on(self, target: Target) -> Self {
+        self.on_row(target.name())
+    }
+    /// A row by name, for the browser's ([`crate::webgpu::ROW`]).
+    pub const fn on_row(self, backend: &'static str) -> Self {
         Self {
-            target: Some(target),
+            backend: Some(backend),
             ..self
         }
     }
@@ -67,10 +72,41 @@ impl ExpectedFailure {
         }
     }
 
-    /// Whether it covers runs on this target and device (`device` holds the
-    /// device and driver names).
-    pub fn applies(&self, target: Target, device: &str) -> bool {
-        self.target.is_none_or(|t| t == target) && self.driver.is_none_or(|d| device.contains(d))
+    /// Whether it covers runs on this row (a [`Target::name`] or
+    /// [`crate::webgpu::ROW`]) and device (`device` holds the device and
+    /// driver names).
+    pub fn applies(&self, backend: &str, device: &str) -> bool {
+        self.backend.is_none_or(|b| b == backend) && self.driver.is_none_or(|d| device.contains(d))
+    }
+
+    /// The declaration that covers this outcome of `case` on a row, if
+    /// one does: `Ok(None)` passed as expected, `Ok(Some(reason))` failed
+    /// as declared, `Err` a failure nobody declared or a stale declaration.
+    pub fn judge(
+        case: &Case,
+        backend: &str,
+        device: &str,
+        outcome: Result<(), String>,
+    ) -> Result<Option<&'static str>, String> {
+        let mut applying = case
+            .expected_failures
+            .iter()
+            .filter(|x| x.applies(backend, device))
+            .peekable();
+        match outcome {
+            Ok(()) => match applying.next() {
+                None => Ok(None),
+                Some(x) => Err(format!(
+                    "unexpected pass (declared failing: {}): remove the expectation from the case",
+                    x.reason
+                )),
+            },
+            Err(e) if applying.peek().is_none() => Err(e),
+            Err(e) => match applying.find(|x| x.explains(&e)) {
+                Some(x) => Ok(Some(x.reason)),
+                None => Err(e),
+            },
+        }
     }
 
     /// Whether a failure's text is the one declared.

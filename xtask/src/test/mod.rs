@@ -1,5 +1,7 @@
 //! What `cargo xtask test` (and demo) need on the machine, and the suite.
 
+mod browser;
+
 use std::path::Path;
 use std::process::Command;
 
@@ -131,6 +133,11 @@ fn cargo(args: &[&str]) -> anyhow::Result<()> {
 /// lints, then every test (unit, conformance on every backend).
 pub fn run() -> anyhow::Result<()> {
     ensure_packages()?;
+    // Installed, the browser row must run (a missing browser then fails
+    // the suite); not installable here, it is skipped with the reason.
+    if browser::ensure() {
+        std::env::set_var(ddgi_conformance::webgpu::REQUIRED_ENV, "1");
+    }
     // libwayland (asked by Mesa's Vulkan device-select layer for the
     // compositor's GPU) complains on stderr without it; give the tests a
     // private one. ddgi_targets quiets this for what it opens, but the

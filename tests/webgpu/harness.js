@@ -1,0 +1,231 @@
+// Replays the conformance bundle (tests/src/webgpu/bundle.rs writes it)
+// through WebGPU, case by case, and posts what each read returned. It
+// judges nothing: Rust replays each case against these reads and compares
+// them with the CPU twin by the same code as every other row.
+
+const post = (name, body) => fetch(`/result/${name}`, { method: 'POST', body });
+const log = (line) => console.log(line);
+
+const BUFFER_USAGE = {
+  storage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC,
+  uniform: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC,
+};
+const BINDING_TYPE = { uniform: 'uniform', read: 'read-only-storage', read_write: 'storage' };
+
+async function adapterAndLimits() {
+  const adapter = await navigator.gpu?.requestAdapter();
+  if (!adapter) throw new Error(navigator.gpu ? 'requestAdapter() gave none' : 'no navigator.gpu');
+  // Every limit at the adapter's maximum: the kernels bind up to 10 storage
+  // buffers, above WebGPU's default of 8.
+  const requiredLimits = {};
+  for (const key in adapter.limits) requiredLimits[key] = adapter.limits[key];
+  const info = adapter.info;
+  const about = {
+    vendor: info.vendor,
+    architecture: info.architecture,
+    device: info.device,
+    description: info.description,
+    features: [...adapter.features].sort(),
+    limits: requiredLimits,
+    user_agent: navigator.userAgent,
+  };
+  return { adapter, requiredLimits, about };
+}
+
+// A kernel's WGSL: the checked-in composed file, or the bundle's own copy
+// where the case compiled other text.
+const sources = new Map();
+async function wgslOf(kernel, blob) {
+  if (kernel.source_blob !== null) return new TextDecoder().decode(blob(kernel.source_blob));
+  if (!sources.has(kernel.path)) {
+    const response = await fetch(`/kernels/${kernel.path}`);
+    if (!response.ok) throw new Error(`kernels/out/${kernel.path}: HTTP ${response.status}`);
+    sources.set(kernel.path, await response.text());
+  }
+  return sources.get(kernel.path);
+}
+
+async function createKernel(device, kernel, blob, notes) {
+  const code = await wgslOf(kernel, blob);
+  device.pushErrorScope('validation');
+  const module = device.createShaderModule({ label: kernel.name, code });
+  const info = await module.getCompilationInfo();
+  for (const m of info.messages) {
+    const text = `${kernel.name}:${m.lineNum}:${m.linePos}: ${m.type}: ${m.message}`;
+    if (m.type === 'error') throw new Error(`Tint rejected ${text}`);
+    notes.add(text);
+  }
+  const layout = device.createBindGroupLayout({
+    label: kernel.name,
+    entries: kernel.bindings.map(([binding, kind]) => ({
+      binding,
+      visibility: GPUShaderStage.COMPUTE,
+      buffer: { type: BINDING_TYPE[kind] },
+    })),
+  });
+  const constants = Object.fromEntries(kernel.constants);
+  const pipeline = device.createComputePipeline({
+    label: kernel.name,
+    layout: device.createPipelineLayout({ bindGroupLayouts: [layout] }),
+    compute: { module, entryPoint: kernel.entry, constants },
+  });
+  const error = await device.popErrorScope();
+  if (error) throw new Error(`pipeline ${kernel.name}: ${error.message}`);
+  return { pipeline, layout, used: new Set(kernel.bindings.map(([b]) => b)), groups: new Map() };
+}
+
+// One bind group per (kernel, buffers), made once: a pass names only
+// bindings, and those the kernel does not use are dropped as on every backend.
+function bindGroup(device, kernel, bindings, buffers) {
+  const used = bindings.filter(([b]) => kernel.used.has(b));
+  const key = used.map(([b, id]) => `${b}:${id}`).join(',');
+  if (!kernel.groups.has(key)) {
+    const entries = used.map(([binding, id]) => ({ binding, resource: { buffer: buffers[id] } }));
+    kernel.groups.set(key, device.createBindGroup({ layout: kernel.layout, entries }));
+  }
+  return kernel.groups.get(key);
+}
+
+async function readBack(device, buffer) {
+  const staging = device.createBuffer({
+    size: buffer.size,
+    usage: GPUBufferUsage.MAP_READ | GPUBufferUsage.COPY_DST,
+  });
+  const encoder = device.createCommandEncoder();
+  encoder.copyBufferToBuffer(buffer, 0, staging, 0, buffer.size);
+  device.queue.submit([encoder.finish()]);
+  await staging.mapAsync(GPUMapMode.READ);
+  const bytes = new Uint8Array(staging.getMappedRange().slice(0));
+  staging.destroy();
+  return bytes;
+}
+
+function sameBytes(a, b) {
+  if (a.length !== b.length) return false;
+  for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+  return true;
+}
+
+// One device for every case, so a pipeline is compiled once per kernel and
+// constants (SwiftShader takes seconds for the trace kernel); a new one
+// after a loss.
+let shared = null;
+async function deviceFor(gpu) {
+  if (shared && shared.lost === null) return shared;
+  const device = await gpu.adapter.requestDevice({ requiredLimits: gpu.requiredLimits });
+  shared = { device, lost: null, pipelines: new Map() };
+  const mine = shared;
+  device.lost.then((l) => { mine.lost = l.message; });
+  return shared;
+}
+
+// Runs one case's ops; stops at its first error (the op index says where,
+// so Rust fails the case at that call).
+async function runCase(gpu, c, blob) {
+  const state = await deviceFor(gpu);
+  const device = state.device;
+  const buffers = [], kernels = [], reads = [], notes = new Set();
+  const result = { name: c.name, error: null, reads: [], naga_differs: [], notes: [] };
+  let opIndex = 0;
+  const scopes = ['validation', 'out-of-memory', 'internal'];
+  const openScopes = () => scopes.forEach((s) => device.pushErrorScope(s));
+  const closeScopes = async () => {
+    const errors = [];
+    for (const _ of scopes) {
+      const e = await device.popErrorScope();
+      if (e) errors.push(e.message);
+    }
+    if (state.lost !== null) errors.push(`device lost: ${state.lost}`);
+    if (errors.length) throw new Error(errors.join(' | '));
+  };
+  openScopes();
+  try {
+    for (; opIndex < c.ops.length; opIndex++) {
+      const op = c.ops[opIndex];
+      switch (op.op) {
+        case 'buffer':
+          buffers[op.id] = device.createBuffer({ size: op.size, usage: BUFFER_USAGE[op.uniform ? 'uniform' : 'storage'] });
+          break;
+        case 'write':
+          device.queue.writeBuffer(buffers[op.buffer], 0, blob(op.blob));
+          break;
+        case 'write_read':
+          device.queue.writeBuffer(buffers[op.buffer], 0, reads[op.read]);
+          break;
+        case 'kernel': {
+          const key = JSON.stringify(op.kernel);
+          if (!state.pipelines.has(key)) {
+            state.pipelines.set(key, await createKernel(device, op.kernel, blob, notes));
+          }
+          // Bind groups name this case's buffers: a fresh map per case.
+          kernels[op.id] = { ...state.pipelines.get(key), groups: new Map() };
+          break;
+        }
+        case 'run':
+          for (let t = 0; t < op.times; t++) {
+            const encoder = device.createCommandEncoder();
+            const pass = encoder.beginComputePass();
+            for (const p of op.passes) {
+              const kernel = kernels[p.kernel];
+              pass.setPipeline(kernel.pipeline);
+              pass.setBindGroup(0, bindGroup(device, kernel, p.bindings, buffers));
+              for (let r = 0; r < p.repeat; r++) pass.dispatchWorkgroups(...p.groups);
+            }
+            pass.end();
+            device.queue.submit([encoder.finish()]);
+          }
+          break;
+        case 'read': {
+          const bytes = await readBack(device, buffers[op.buffer]);
+          await closeScopes();
+          openScopes();
+          reads.push(bytes);
+          result.naga_differs.push(!sameBytes(bytes, blob(op.expected)));
+          break;
+        }
+        default:
+          throw new Error(`unknown op ${op.op}`);
+      }
+    }
+    await closeScopes();
+  } catch (e) {
+    result.error = { op: opIndex, message: String(e.message ?? e) };
+    // Its error scopes are left unbalanced: the next case starts afresh.
+    shared = null;
+  }
+  result.reads = reads.map((r) => r.length);
+  result.notes = [...notes];
+  for (const b of buffers) b?.destroy();
+  return { result, reads };
+}
+
+async function main() {
+  const manifest = await (await fetch('/bundle/bundle.json')).json();
+  const bin = new Uint8Array(await (await fetch('/bundle/bundle.bin')).arrayBuffer());
+  const blob = (i) => {
+    const [offset, length] = manifest.blobs[i];
+    return bin.subarray(offset, offset + length);
+  };
+  const gpu = await adapterAndLimits();
+  await post('adapter.json', JSON.stringify(gpu.about));
+  const only = new URLSearchParams(location.search).get('case');
+  for (const c of manifest.cases) {
+    if (only && c.name !== only) continue;
+    const t0 = performance.now();
+    const { result, reads } = await runCase(gpu, c, blob);
+    result.ms = performance.now() - t0;
+    const total = reads.reduce((n, r) => n + r.length, 0);
+    const all = new Uint8Array(total);
+    let at = 0;
+    for (const r of reads) { all.set(r, at); at += r.length; }
+    await post(`${c.name}.bin`, all);
+    await post(`${c.name}.json`, JSON.stringify(result));
+    const differs = result.naga_differs.filter(Boolean).length;
+    log(`case ${c.name}: ${result.ms.toFixed(0)} ms, ${reads.length} reads (${differs} differ from naga's bits)${result.error ? `, error at op ${result.error.op}: ${result.error.message}` : ''}`);
+  }
+}
+
+main().then(
+  () => post('done.json', JSON.stringify({ ok: true })),
+  (e) => post('done.json', JSON.stringify({ ok: false, error: String(e.stack ?? e) })),
+);
