@@ -6,8 +6,8 @@
 use ddgi_conformance::targets::SAME_SPIRV;
 use ddgi_conformance::webgpu::{self, BrowserRun};
 use ddgi_conformance::{cases, Case, CaseReport, ExpectedFailure, Target};
-use std::sync::OnceLock;
 use libtest_mimic::{Arguments, Failed, Trial};
+use std::sync::OnceLock;
 
 fn run_case(target: Target, case: &'static Case) -> Result<CaseReport, Failed> {
     let backend = target.open().map_err(|e| Failed::from(e.to_string()))?;
@@ -39,7 +39,11 @@ fn browser() -> &'static Result<BrowserRun, String> {
     RUN.get_or_init(|| {
         let run = webgpu::run_all(&cases::all());
         if let Ok(run) = &run {
-            eprintln!("{}: the browser ran every case in {:.0} s", webgpu::ROW, run.seconds);
+            eprintln!(
+                "{}: the browser ran every case in {:.0} s",
+                webgpu::ROW,
+                run.seconds
+            );
         }
         run
     })
@@ -63,7 +67,11 @@ fn browser_trials(trials: &mut Vec<Trial>) {
     match webgpu::find_tools() {
         Ok(_) => {
             for case in cases::all() {
-                for x in case.expected_failures.iter().filter(|x| x.backend == Some(row)) {
+                for x in case
+                    .expected_failures
+                    .iter()
+                    .filter(|x| x.backend == Some(row))
+                {
                     eprintln!("expected failure: [{row}] {}: {}", case.name, x.reason);
                 }
                 let name = format!("[{row}/chromium] {}", case.name);
@@ -71,7 +79,10 @@ fn browser_trials(trials: &mut Vec<Trial>) {
             }
         }
         Err(e) if webgpu::required() => {
-            eprintln!("error: {row} is required ({}) but {e}", webgpu::REQUIRED_ENV);
+            eprintln!(
+                "error: {row} is required ({}) but {e}",
+                webgpu::REQUIRED_ENV
+            );
             let name = format!("[{row}] browser present");
             trials.push(Trial::test(name, move || Err(e.clone().into())));
         }

@@ -112,7 +112,9 @@ function sameBytes(a, b) {
 let shared = null;
 async function deviceFor(gpu) {
   if (shared && shared.lost === null) return shared;
-  const device = await gpu.adapter.requestDevice({ requiredLimits: gpu.requiredLimits });
+  // An adapter makes one device: a fresh one for each.
+  const adapter = shared ? await navigator.gpu.requestAdapter() : gpu.adapter;
+  const device = await adapter.requestDevice({ requiredLimits: gpu.requiredLimits });
   shared = { device, lost: null, pipelines: new Map() };
   const mine = shared;
   device.lost.then((l) => { mine.lost = l.message; });
@@ -191,7 +193,8 @@ async function runCase(gpu, c, blob) {
   } catch (e) {
     result.error = { op: opIndex, message: String(e.message ?? e) };
     // Its error scopes are left unbalanced: the next case starts afresh.
-    shared = null;
+    state.device.destroy();
+    state.lost = 'destroyed after an error';
   }
   result.reads = reads.map((r) => r.length);
   result.notes = [...notes];

@@ -6,9 +6,8 @@
 // page says it is done; case failures are for Rust to judge.
 
 import { createServer } from 'node:http';
-import { mkdirSync, mkdtempSync, readFileSync, rmSync, writeFileSync } from 'node:fs';
+import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
 import { join, normalize, resolve, sep } from 'node:path';
-import { tmpdir } from 'node:os';
 import { chromium } from 'playwright-core';
 
 const args = Object.fromEntries(
@@ -70,9 +69,8 @@ const server = createServer((req, res) => {
 await new Promise((r) => server.listen(0, '127.0.0.1', r));
 const port = server.address().port;
 
-// A fresh profile each run; the networking flags keep Chromium from
-// calling out (a closed network refuses it, and it waits on that).
-const profile = mkdtempSync(join(tmpdir(), 'ddgi-chromium-'));
+// playwright gives each launch a fresh profile; the networking flags keep
+// Chromium from calling out (a closed network refuses it, and it waits).
 const browser = await chromium.launch({
   executablePath: args.chromium,
   headless: true,
@@ -84,7 +82,6 @@ const browser = await chromium.launch({
     '--disable-background-networking',
     '--disable-component-update',
     '--disable-sync',
-    `--user-data-dir=${profile}`,
   ],
 });
 const timeout = Number(args.timeout ?? 600) * 1000;
@@ -103,6 +100,5 @@ try {
 } finally {
   await browser.close();
   server.close();
-  rmSync(profile, { recursive: true, force: true });
 }
 process.exit(status);

@@ -1,7 +1,7 @@
 //! Conformance of kernels/lib/bvh.wgsl against src/reference/bvh.rs, on
 //! scenes built to break a ray tracer.
 
-use super::{Gpu, Io, Lcg};
+use super::{ExpectedFailure, Gpu, Io, Lcg};
 use crate::compare::{compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
@@ -10,12 +10,31 @@ use ddgi::reference::sfib;
 use ddgi::scene::{Instance, Material, Mesh, Scene};
 
 cases! {
-    bvh_closest_hit: kernel(crate::kernels::bvh::closest_hit) => |gpu| closest_hit(gpu, false);
-    bvh_any_hit: kernel(crate::kernels::bvh::any_hit) => |gpu| closest_hit(gpu, true);
+    bvh_closest_hit: kernel(crate::kernels::bvh::closest_hit) expect [IN_PLANE_CLOSEST]
+        => |gpu| closest_hit(gpu, false);
+    bvh_any_hit: kernel(crate::kernels::bvh::any_hit) expect [IN_PLANE_ANY]
+        => |gpu| closest_hit(gpu, true);
 }
 
 /// t = T / det: T and det are sums of three products (each may be fused
 /// into an fma on the GPU, ~1 ULP apiece) and the division adds 2.5 ULP.
+/// Rays lying in the plane of the cube's +y face (origin on it, direction
+/// (1, 0, 0) or (1, 0, 1)). bvh_safe_direction turns the zero components
+/// into 1e-30, so the edge functions and det of that face are products
+/// near 1e-30 and the twin (and naga on lavapipe, bit for bit) finds the
+/// face at t ~ 1e-9; Tint's SPIR-V on SwiftShader rounds those products
+/// otherwise and misses it. A ray in a triangle's plane has no defined hit
+/// and WGSL lets an implementation fuse a*b - c, so both answers are legal;
+/// the closed-cube scenarios (watertightness) pass there. Declared where
+/// the row shows it, with the count, so any other miss still fails.
+const IN_PLANE: &str = "in-plane rays of the +y face: the twin's hit at t ~ 1e-9 rests on \
+    products near 1e-30 (zero direction components stand in as 1e-30); SwiftShader rounds \
+    them otherwise and misses, as WGSL allows";
+const IN_PLANE_CLOSEST: ExpectedFailure = ExpectedFailure::because(IN_PLANE)
+    .on_row(crate::webgpu::ROW)
+    .message("faces: in-plane, on-surface, grazing: triangle ids (0 documented ties): 6 of 1280 outside");
+const IN_PLANE_ANY: ExpectedFailure = IN_PLANE_CLOSEST;
+
 /// When det is tiny (grazing rays) the relative error grows, so an absolute
 /// floor of 2^-20 of the scene's size covers those.
 fn t_tolerance(scale: f32) -> Tolerance {

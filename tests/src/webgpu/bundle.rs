@@ -23,15 +23,30 @@ pub enum Op {
         uniform: bool,
     },
     /// Bytes of the bundle.
-    Write { buffer: u32, blob: u32 },
+    Write {
+        buffer: u32,
+        blob: u32,
+    },
     /// The bytes an earlier read of this case returned (a case that reads a
     /// map back and uploads it again): the harness writes its own read.
-    WriteRead { buffer: u32, read: u32 },
-    Kernel { id: u32, kernel: KernelOp },
+    WriteRead {
+        buffer: u32,
+        read: u32,
+    },
+    Kernel {
+        id: u32,
+        kernel: KernelOp,
+    },
     /// `times` identical runs in a row, each one submission.
-    Run { passes: Vec<PassOp>, times: u32 },
+    Run {
+        passes: Vec<PassOp>,
+        times: u32,
+    },
     /// `expected`: the blob the recording backend read.
-    Read { buffer: u32, expected: u32 },
+    Read {
+        buffer: u32,
+        expected: u32,
+    },
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -108,7 +123,8 @@ impl Blobs {
             }
         }
         let i = self.spans.len() as u32;
-        self.spans.push((self.bytes.len() as u64, data.len() as u64));
+        self.spans
+            .push((self.bytes.len() as u64, data.len() as u64));
         self.bytes.extend_from_slice(data);
         // Keep every blob 4-byte aligned (WebGPU writes whole words).
         self.bytes.resize(self.bytes.len().next_multiple_of(4), 0);
@@ -148,7 +164,9 @@ pub(crate) fn kernel_op(kernel: &CompiledKernel, blobs: &mut Blobs) -> KernelOp 
 }
 
 /// Dispatches of one run, identical neighbours merged.
-pub(crate) fn pass_ops(passes: impl Iterator<Item = (u32, Vec<(u32, u32)>, [u32; 3])>) -> Vec<PassOp> {
+pub(crate) fn pass_ops(
+    passes: impl Iterator<Item = (u32, Vec<(u32, u32)>, [u32; 3])>,
+) -> Vec<PassOp> {
     let mut out: Vec<PassOp> = Vec::new();
     for (kernel, bindings, groups) in passes {
         match out.last_mut() {
@@ -168,8 +186,13 @@ pub(crate) fn pass_ops(passes: impl Iterator<Item = (u32, Vec<(u32, u32)>, [u32;
 
 /// Appends `op`, merging a run identical to the previous one.
 pub(crate) fn push_op(ops: &mut Vec<Op>, op: Op) {
-    if let (Op::Run { passes, times }, Some(Op::Run { passes: last, times: n })) =
-        (&op, ops.last_mut())
+    if let (
+        Op::Run { passes, times },
+        Some(Op::Run {
+            passes: last,
+            times: n,
+        }),
+    ) = (&op, ops.last_mut())
     {
         if passes == last {
             *n += times;

@@ -23,6 +23,10 @@ pub const ROW: &str = "webgpu-chromium";
 /// browser fails the row instead of skipping it.
 pub const REQUIRED_ENV: &str = "DDGI_WEBGPU_REQUIRED";
 
+/// Set: judge the last run's bundle and results again (target/ddgi/webgpu/)
+/// instead of recording and running; for work on the judging side.
+pub const REUSE_ENV: &str = "DDGI_WEBGPU_REUSE";
+
 /// Overrides the browser binary (default: Debian's /usr/bin/chromium).
 pub const CHROMIUM_ENV: &str = "DDGI_CHROMIUM";
 
@@ -113,7 +117,13 @@ pub fn record<B: Backend>(
     }
     let Blobs { bytes, spans, .. } = recorder.into_blobs();
     manifest.blobs = spans;
-    (reports, Bundle { manifest, bin: bytes })
+    (
+        reports,
+        Bundle {
+            manifest,
+            bin: bytes,
+        },
+    )
 }
 
 #[derive(Debug, Deserialize)]
@@ -191,8 +201,30 @@ pub fn run_browser(bundle: Bundle, dir: &Path, tools: &Tools) -> Result<BrowserR
     let status = child.wait().map_err(|e| io("node", e))?;
     let seconds = start.elapsed().as_secs_f64();
     if !status.success() {
-        return Err(format!("the browser harness failed ({status}); see the lines above"));
+        return Err(format!(
+            "the browser harness failed ({status}); see the lines above"
+        ));
     }
+    load_results(bundle, &results, seconds)
+}
+
+/// The last run's bundle and results under `dir`, judged again without
+/// recording or a browser ([`REUSE_ENV`]).
+pub fn load_last(dir: &Path) -> Result<BrowserRun, String> {
+    let read = |name: &str| {
+        std::fs::read(dir.join("bundle").join(name)).map_err(|e| format!("{name}: {e}"))
+    };
+    let manifest =
+        serde_json::from_slice(&read("bundle.json")?).map_err(|e| format!("bundle.json: {e}"))?;
+    let bundle = Bundle {
+        manifest,
+        bin: read("bundle.bin")?,
+    };
+    load_results(bundle, &dir.join("results"), 0.0)
+}
+
+fn load_results(bundle: Bundle, results: &Path, seconds: f64) -> Result<BrowserRun, String> {
+    let io = |what: &str, e: std::io::Error| format!("{what}: {e}");
     let read = |name: &str| std::fs::read(results.join(name)).map_err(|e| io(name, e));
     let adapter: Adapter =
         serde_json::from_slice(&read("adapter.json")?).map_err(|e| format!("adapter.json: {e}"))?;
@@ -205,7 +237,9 @@ pub fn run_browser(bundle: Bundle, dir: &Path, tools: &Tools) -> Result<BrowserR
         let bin = read(&format!("{}.bin", c.name))?;
         let mut at = 0;
         for &len in &case.read_lengths {
-            let bytes = bin.get(at..at + len).ok_or(format!("{}.bin is short", c.name))?;
+            let bytes = bin
+                .get(at..at + len)
+                .ok_or(format!("{}.bin is short", c.name))?;
             case.reads.push(bytes.to_vec());
             at += len;
         }
@@ -243,7 +277,10 @@ impl BrowserRun {
     /// judge them.
     pub fn judge(&self, case: &Case) -> Result<CaseReport, String> {
         let ops = self.ops(case.name).ok_or("not in the bundle")?;
-        let result = self.cases.get(case.name).ok_or("the browser posted no result")?;
+        let result = self
+            .cases
+            .get(case.name)
+            .ok_or("the browser posted no result")?;
         let blob = |i: u32| -> &[u8] {
             let (at, len) = self.bundle.manifest.blobs[i as usize];
             &self.bundle.bin[at as usize..(at + len) as usize]
@@ -258,13 +295,23 @@ impl BrowserRun {
     /// (naga's path), and how many reads it had.
     pub fn differing_reads(&self, name: &str) -> Option<(usize, usize)> {
         let c = self.cases.get(name)?;
-        Some((c.naga_differs.iter().filter(|d| **d).count(), c.naga_differs.len()))
+        Some((
+            c.naga_differs.iter().filter(|d| **d).count(),
+            c.naga_differs.len(),
+        ))
     }
 }
 
 /// Records every case on [`RECORDED_ON`] and runs the bundle in Chromium;
 /// `Err` says why the row cannot run here.
 pub fn run_all(cases: &[&'static Case]) -> Result<BrowserRun, String> {
+    if std::env::var_os(REUSE_ENV).is_some() {
+        eprintln!(
+            "{ROW}: judging the last run in {} ({REUSE_ENV})",
+            output_dir().display()
+        );
+        return load_last(&output_dir());
+    }
     let tools = find_tools()?;
     let backend = RECORDED_ON.open().map_err(|e| e.to_string())?;
     let (_, bundle) = record(&backend, cases);

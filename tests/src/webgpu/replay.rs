@@ -74,9 +74,11 @@ impl<'a> Replay<'a> {
                 BackendError::Validation(vec![format!("browser: {}", e.message)])
             });
         }
-        let op = self.ops.ops.get(index).ok_or_else(|| {
-            diverged(index, call, "nothing (the recording ended)")
-        })?;
+        let op = self
+            .ops
+            .ops
+            .get(index)
+            .ok_or_else(|| diverged(index, call, "nothing (the recording ended)"))?;
         Ok((index, op))
     }
 
@@ -110,9 +112,11 @@ impl Backend for Replay<'_> {
         let call = format!("create_buffer({label}, {size})");
         let (index, op) = self.expect(&call)?;
         match op {
-            Op::Buffer { id, size: s, uniform }
-                if *s == size && *uniform == (kind == BufferKind::Uniform) =>
-            {
+            Op::Buffer {
+                id,
+                size: s,
+                uniform,
+            } if *s == size && *uniform == (kind == BufferKind::Uniform) => {
                 self.advance();
                 Ok(*id)
             }

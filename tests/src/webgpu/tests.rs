@@ -6,7 +6,10 @@ use super::bundle::{pass_ops, push_op, Blobs, Op};
 use super::*;
 
 fn case(name: &str) -> &'static Case {
-    crate::cases::all().into_iter().find(|c| c.name == name).unwrap()
+    crate::cases::all()
+        .into_iter()
+        .find(|c| c.name == name)
+        .unwrap()
 }
 
 /// The case recorded, and a browser run whose reads are the recording's.
@@ -73,14 +76,24 @@ fn a_browser_error_fails_the_case_at_its_op() {
 #[test]
 fn identical_dispatches_and_runs_merge_and_blobs_are_kept_once() {
     let passes = pass_ops(
-        [(1, vec![(0, 2)], [4, 1, 1]), (1, vec![(0, 2)], [4, 1, 1]), (3, vec![], [1, 1, 1])]
-            .into_iter(),
+        [
+            (1, vec![(0, 2)], [4, 1, 1]),
+            (1, vec![(0, 2)], [4, 1, 1]),
+            (3, vec![], [1, 1, 1]),
+        ]
+        .into_iter(),
     );
     assert_eq!(passes.len(), 2);
     assert_eq!(passes[0].repeat, 2);
     let mut ops = Vec::new();
     for _ in 0..3 {
-        push_op(&mut ops, Op::Run { passes: passes.clone(), times: 1 });
+        push_op(
+            &mut ops,
+            Op::Run {
+                passes: passes.clone(),
+                times: 1,
+            },
+        );
     }
     assert!(matches!(&ops[..], [Op::Run { times: 3, .. }]));
     let mut blobs = Blobs::default();

@@ -84,7 +84,10 @@ pub fn run() -> anyhow::Result<()> {
         }
     }
     match (bundle, webgpu::find_tools()) {
-        (None, _) => skipped.push((webgpu::ROW.into(), "its recording backend is missing".into())),
+        (None, _) => skipped.push((
+            webgpu::ROW.into(),
+            "its recording backend is missing".into(),
+        )),
         (Some(bundle), Ok(tools)) => {
             match webgpu::run_browser(bundle, &webgpu::output_dir(), &tools) {
                 Ok(run) => {
@@ -151,7 +154,9 @@ pub fn run() -> anyhow::Result<()> {
                         bit_identical_to_ash: differing == Some(0),
                         verdict,
                         declared,
-                        error: judged.err().or((!report.passed()).then(|| report.failures())),
+                        error: judged
+                            .err()
+                            .or((!report.passed()).then(|| report.failures())),
                         report: Some(report.clone()),
                     }
                 }

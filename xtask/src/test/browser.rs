@@ -33,7 +33,12 @@ fn apt_install(packages: &[&str]) -> Result<(), String> {
 fn node_major() -> Option<u32> {
     let out = Command::new("node").arg("--version").output().ok()?;
     let text = String::from_utf8_lossy(&out.stdout);
-    text.trim().trim_start_matches('v').split('.').next()?.parse().ok()
+    text.trim()
+        .trim_start_matches('v')
+        .split('.')
+        .next()?
+        .parse()
+        .ok()
 }
 
 fn ensure_all() -> Result<(), String> {
@@ -46,13 +51,21 @@ fn ensure_all() -> Result<(), String> {
     }
     match node_major() {
         Some(v) if v >= 20 => {}
-        v => return Err(format!("node {v:?} is older than 20, which playwright-core 1.66 needs")),
+        v => {
+            return Err(format!(
+                "node {v:?} is older than 20, which playwright-core 1.66 needs"
+            ))
+        }
     }
     let dir = webgpu::harness_dir();
-    if !dir.join("node_modules/playwright-core/package.json").is_file() {
+    if !dir
+        .join("node_modules/playwright-core/package.json")
+        .is_file()
+    {
         println!("tools: npm ci in {} (playwright-core)", dir.display());
         let mut npm = Command::new("npm");
-        npm.args(["ci", "--no-audit", "--no-fund"]).current_dir(&dir);
+        npm.args(["ci", "--no-audit", "--no-fund"])
+            .current_dir(&dir);
         if !ok(&mut npm) {
             return Err(format!("npm ci failed in {}", dir.display()));
         }
@@ -65,7 +78,10 @@ fn ensure_all() -> Result<(), String> {
 pub fn ensure() -> bool {
     match ensure_all() {
         Ok(()) => {
-            println!("tools: chromium, node and playwright-core present ({} runs)", webgpu::ROW);
+            println!(
+                "tools: chromium, node and playwright-core present ({} runs)",
+                webgpu::ROW
+            );
             true
         }
         Err(e) => {
