@@ -1,7 +1,11 @@
 //! Every conformance case on every backend found, as one test each, named
 //! `[backend/device] case` the way wgpu's harness names them. A backend that
 //! is missing is reported with its reason and its tests are ignored, except
-//! Vulkan (lavapipe here), whose absence fails the suite.
+//! Vulkan (lavapipe here), whose absence fails the suite. The
+//! `webgpu-chromium` trials judge one browser run of every case
+//! (ddgi_conformance::webgpu); without a browser they are skipped, unless
+//! `DDGI_WEBGPU_REQUIRED` is set (`cargo xtask test` sets it once it has
+//! installed one).
 
 use ddgi_conformance::targets::SAME_SPIRV;
 use ddgi_conformance::webgpu::{self, BrowserRun};

@@ -50,7 +50,7 @@ enum Command {
         #[arg(long)]
         check: bool,
     },
-    /// Every kernel x every backend against its CPU twin, as a table (target/ddgi/conform.json)
+    /// Every kernel x every backend (and WebGPU in headless Chromium) against its CPU twin, as a table (target/ddgi/conform.json)
     Conform,
     /// Kernels x backends with ratios, scaling and spirv-opt; trace, probes and sweep below (release build)
     Bench(bench::BenchArgs),
