@@ -33,11 +33,14 @@ struct Camera {
     clip_offset: f32,
 }
 
-// Per pixel: linear radiance, and in w the bits of the hit triangle
-// (BVH_NO_HIT for the sky, BVH_NO_HIT - 1 for a probe sphere).
-@group(0) @binding(0) var<storage, read_write> hdr_out: array<vec4f>;
-// Per pixel: tone-mapped sRGB, RGBA8 packed little-endian.
-@group(0) @binding(1) var<storage, read_write> ldr_out: array<u32>;
+// Per pixel, PIXEL_WORDS words: linear radiance (three f32 bit patterns),
+// the hit triangle (BVH_NO_HIT for the sky, BVH_NO_HIT - 1 for a probe
+// sphere), then tone-mapped sRGB, RGBA8 packed little-endian. One buffer,
+// not two: with the scene's six and the volume's three storage buffers the
+// kernel binds 10, which fits the adapters WebGPU browsers offer (Dawn on
+// SwiftShader grants 10 per stage and refused the 11 of two outputs).
+@group(0) @binding(0) var<storage, read_write> pixels_out: array<u32>;
+const PIXEL_WORDS: u32 = 5u;
 @group(0) @binding(2) var<uniform> camera: Camera;
 
 const PROBE_SPHERE: u32 = 0xfffffffeu;
@@ -74,7 +77,7 @@ fn tone_map(radiance: vec3f) -> u32 {
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) groups: vec3u) {
     let i = gid.x + gid.y * groups.x * WORKGROUP_SIZE;
-    if i >= camera.width * camera.height || i >= arrayLength(&hdr_out) || i >= arrayLength(&ldr_out) {
+    if i >= camera.width * camera.height || i >= arrayLength(&pixels_out) / PIXEL_WORDS {
         return;
     }
     let px = f32(i % camera.width) + 0.5;
@@ -123,6 +126,10 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
             }
         }
     }
-    hdr_out[i] = vec4f(radiance, bitcast<f32>(id));
-    ldr_out[i] = tone_map(radiance);
+    let at = i * PIXEL_WORDS;
+    pixels_out[at] = bitcast<u32>(radiance.x);
+    pixels_out[at + 1u] = bitcast<u32>(radiance.y);
+    pixels_out[at + 2u] = bitcast<u32>(radiance.z);
+    pixels_out[at + 3u] = id;
+    pixels_out[at + 4u] = tone_map(radiance);
 }

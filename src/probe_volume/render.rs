@@ -44,14 +44,13 @@ impl<B: Backend> ProbeVolume<B> {
             rule: "was just built",
         })?;
         let output = |what, bytes| super::storage_buffer(backend, what, bytes);
-        let hdr = output("camera radiance", 16 * pixels)?;
-        let ldr = output("camera pixels", 4 * pixels)?;
+        // Five words a pixel: radiance, hit id, RGBA8 (kernels/camera.wgsl).
+        let out = output("camera pixels", 20 * pixels)?;
         let uniform = backend.create_buffer("camera", 96, BufferKind::Uniform)?;
         backend.write_buffer(&uniform, bytemuck::bytes_of(camera))?;
         let mut bindings = self.scene_bindings();
         bindings.extend([
-            (0, &hdr),
-            (1, &ldr),
+            (0, &out),
             (2, &uniform),
             (14, &self.params_buffer),
             (15, &self.irradiance),
@@ -65,15 +64,16 @@ impl<B: Backend> ProbeVolume<B> {
             workgroups: groups_2d(groups),
         };
         let device_ns = backend.run(&[pass])?.first().copied().flatten();
-        let floats: Vec<f32> = bytemuck::pod_collect_to_vec(&backend.read_buffer(&hdr)?);
+        let words: Vec<u32> = bytemuck::pod_collect_to_vec(&backend.read_buffer(&out)?);
+        let pixel = words.chunks_exact(5);
         Ok(Image {
             width: camera.width,
             height: camera.height,
-            hdr: floats
-                .chunks_exact(4)
-                .map(|c| [c[0], c[1], c[2], c[3]])
+            hdr: pixel
+                .clone()
+                .map(|c| [0, 1, 2, 3].map(|k| f32::from_bits(c[k])))
                 .collect(),
-            rgba8: bytemuck::pod_collect_to_vec(&backend.read_buffer(&ldr)?),
+            rgba8: pixel.map(|c| c[4]).collect(),
             device_ns,
         })
     }

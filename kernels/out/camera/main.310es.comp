@@ -153,39 +153,38 @@ const float SUN_DISTANCE = 1e30;
 const uint MODE_DIRECT = 0u;
 const uint MODE_FLAT = 1u;
 const uint MODE_PROBES = 2u;
+const uint PIXEL_WORDS = 5u;
 const uint PROBE_SPHERE = 4294967294u;
 const uint CAMERA_EMITTER_STRATA = 6u;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 1) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
 
-layout(std430, binding = 2) readonly buffer type_4_block_1Compute { BvhNode _group_0_binding_8_cs[]; };
+layout(std430, binding = 1) readonly buffer type_4_block_1Compute { BvhNode _group_0_binding_8_cs[]; };
 
-layout(std430, binding = 3) readonly buffer type_5_block_2Compute { BvhTriangle _group_0_binding_9_cs[]; };
+layout(std430, binding = 2) readonly buffer type_5_block_2Compute { BvhTriangle _group_0_binding_9_cs[]; };
 
-layout(std430, binding = 4) readonly buffer type_6_block_3Compute { BvhInstance _group_0_binding_10_cs[]; };
+layout(std430, binding = 3) readonly buffer type_6_block_3Compute { BvhInstance _group_0_binding_10_cs[]; };
 
 layout(std140, binding = 3) uniform VolumeParams_block_4Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 7) readonly buffer type_15_block_5Compute { uint _group_0_binding_15_cs[]; };
+layout(std430, binding = 6) readonly buffer type_15_block_5Compute { uint _group_0_binding_15_cs[]; };
 
-layout(std430, binding = 8) readonly buffer type_15_block_6Compute { uint _group_0_binding_16_cs[]; };
+layout(std430, binding = 7) readonly buffer type_15_block_6Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 9) readonly buffer type_16_block_7Compute { vec4 _group_0_binding_17_cs[]; };
+layout(std430, binding = 8) readonly buffer type_16_block_7Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 5) readonly buffer type_17_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+layout(std430, binding = 4) readonly buffer type_17_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
 
-layout(std430, binding = 6) readonly buffer type_18_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
+layout(std430, binding = 5) readonly buffer type_18_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
 
 layout(std140, binding = 2) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
 
-layout(std430, binding = 10) readonly buffer type_19_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
+layout(std430, binding = 9) readonly buffer type_19_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
 
-layout(std430, binding = 0) buffer type_16_block_12Compute { vec4 _group_0_binding_0_cs[]; };
+layout(std430, binding = 0) buffer type_15_block_12Compute { uint _group_0_binding_0_cs[]; };
 
-layout(std430, binding = 1) buffer type_15_block_13Compute { uint _group_0_binding_1_cs[]; };
-
-layout(std140, binding = 0) uniform Camera_block_14Compute { Camera _group_0_binding_2_cs; };
+layout(std140, binding = 0) uniform Camera_block_13Compute { Camera _group_0_binding_2_cs; };
 
 
 vec3 bvh_safe_direction(vec3 d) {
@@ -205,16 +204,16 @@ float bvh_slab(vec3 lo, vec3 hi, vec3 origin_1, vec3 inv_dir, float t_max) {
 
 Shear bvh_shear(vec3 d_1) {
     uint kz = 2u;
-    bool local_4 = false;
+    bool local_3 = false;
     uint kx = 0u;
     uint ky = 0u;
     vec3 a = abs(d_1);
     if ((a.x > a.y)) {
-        local_4 = (a.x > a.z);
+        local_3 = (a.x > a.z);
     } else {
-        local_4 = false;
+        local_3 = false;
     }
-    bool _e13 = local_4;
+    bool _e13 = local_3;
     if (_e13) {
         kz = 0u;
     } else {
@@ -245,20 +244,20 @@ Shear bvh_shear(vec3 d_1) {
 }
 
 float bvh_edge(vec2 p, vec2 q) {
+    bool local_4 = false;
     bool local_5 = false;
-    bool local_6 = false;
     if (!((p.x < q.x))) {
         if ((p.x == q.x)) {
-            local_6 = (p.y < q.y);
+            local_5 = (p.y < q.y);
         } else {
-            local_6 = false;
+            local_5 = false;
         }
-        bool _e17 = local_6;
-        local_5 = _e17;
+        bool _e17 = local_5;
+        local_4 = _e17;
     } else {
-        local_5 = true;
+        local_4 = true;
     }
-    bool _e19 = local_5;
+    bool _e19 = local_4;
     if (_e19) {
         return ((p.x * q.y) - (p.y * q.x));
     }
@@ -266,12 +265,12 @@ float bvh_edge(vec2 p, vec2 q) {
 }
 
 vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t_max_1) {
+    bool local_6 = false;
     bool local_7 = false;
     bool local_8 = false;
     bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
-    bool local_12 = false;
     vec3 a_1 = (v0_ - origin_2);
     vec3 b = (v1_ - origin_2);
     vec3 c = (v2_ - origin_2);
@@ -283,35 +282,35 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t
     float _e62 = bvh_edge(b2_, a2_);
     vec4 miss = vec4(-1.0, 0.0, 0.0, 0.0);
     if (!((_e60 < 0.0))) {
-        local_7 = (_e61 < 0.0);
+        local_6 = (_e61 < 0.0);
+    } else {
+        local_6 = true;
+    }
+    bool _e76 = local_6;
+    if (!(_e76)) {
+        local_7 = (_e62 < 0.0);
     } else {
         local_7 = true;
     }
-    bool _e76 = local_7;
-    if (!(_e76)) {
-        local_8 = (_e62 < 0.0);
-    } else {
-        local_8 = true;
-    }
-    bool _e83 = local_8;
+    bool _e83 = local_7;
     if (_e83) {
         if (!((_e60 > 0.0))) {
-            local_10 = (_e61 > 0.0);
+            local_9 = (_e61 > 0.0);
+        } else {
+            local_9 = true;
+        }
+        bool _e94 = local_9;
+        if (!(_e94)) {
+            local_10 = (_e62 > 0.0);
         } else {
             local_10 = true;
         }
-        bool _e94 = local_10;
-        if (!(_e94)) {
-            local_11 = (_e62 > 0.0);
-        } else {
-            local_11 = true;
-        }
-        bool _e101 = local_11;
-        local_9 = _e101;
+        bool _e101 = local_10;
+        local_8 = _e101;
     } else {
-        local_9 = false;
+        local_8 = false;
     }
-    bool _e103 = local_9;
+    bool _e103 = local_8;
     if (_e103) {
         return miss;
     }
@@ -322,11 +321,11 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t
     float t_scaled = (((_e60 * (sh.s.z * a_1[sh.kz])) + (_e61 * (sh.s.z * b[sh.kz]))) + (_e62 * (sh.s.z * c[sh.kz])));
     float t_3 = (t_scaled / det);
     if ((t_3 > 0.0)) {
-        local_12 = (t_3 < t_max_1);
+        local_11 = (t_3 < t_max_1);
     } else {
-        local_12 = false;
+        local_11 = false;
     }
-    bool _e135 = local_12;
+    bool _e135 = local_11;
     if (!(_e135)) {
         return miss;
     }
@@ -334,15 +333,15 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t
 }
 
 uvec3 bvh_push_order(uint left, float t_left, float t_right) {
-    bool local_13 = false;
+    bool local_12 = false;
     bool hit_left = (t_left >= 0.0);
     bool hit_right = (t_right >= 0.0);
     if (hit_left) {
-        local_13 = hit_right;
+        local_12 = hit_right;
     } else {
-        local_13 = false;
+        local_12 = false;
     }
-    bool _e10 = local_13;
+    bool _e10 = local_12;
     if (_e10) {
         if ((t_left <= t_right)) {
             return uvec3((left + 1u), left, 2u);
@@ -368,12 +367,12 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
     uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top = 0u;
     uint s = 0u;
-    bool local_14 = false;
+    bool local_13 = false;
     uint k = 0u;
     uint stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size = 0u;
     uint s_1 = 0u;
-    bool local_15 = false;
+    bool local_14 = false;
     uint j = 0u;
     hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
@@ -422,11 +421,11 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                     uint _e75 = s;
                     if ((_e75 < _e72.z)) {
                         uint _e80 = top;
-                        local_14 = (_e80 < BVH_STACK);
+                        local_13 = (_e80 < BVH_STACK);
                     } else {
-                        local_14 = false;
+                        local_13 = false;
                     }
-                    bool _e84 = local_14;
+                    bool _e84 = local_13;
                     if (_e84) {
                     } else {
                         break;
@@ -503,11 +502,11 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                                     uint _e170 = s_1;
                                     if ((_e170 < _e167.z)) {
                                         uint _e175 = size;
-                                        local_15 = (_e175 < BVH_STACK);
+                                        local_14 = (_e175 < BVH_STACK);
                                     } else {
-                                        local_15 = false;
+                                        local_14 = false;
                                     }
-                                    bool _e179 = local_15;
+                                    bool _e179 = local_14;
                                     if (_e179) {
                                     } else {
                                         break;
@@ -574,23 +573,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
+    bool local_15 = false;
     bool local_16 = false;
-    bool local_17 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_16 = _e6;
+        local_15 = _e6;
+    } else {
+        local_15 = false;
+    }
+    bool _e8 = local_15;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_16 = _e12;
     } else {
         local_16 = false;
     }
-    bool _e8 = local_16;
-    if (_e8) {
-        bool _e12 = f32_is_finite(v.z);
-        local_17 = _e12;
-    } else {
-        local_17 = false;
-    }
-    bool _e14 = local_17;
+    bool _e14 = local_16;
     return _e14;
 }
 
@@ -872,7 +871,7 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
     uint corner = 0u;
     float trilinear = 0.0;
     float weight = 0.0;
-    bool local_18 = false;
+    bool local_17 = false;
     vec3 encoded = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_3, n_1, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
@@ -924,11 +923,11 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
             float r = length(from_probe);
             if ((r > 0.0)) {
                 uint _e114 = _group_0_binding_14_cs.visibility;
-                local_18 = (_e114 != 0u);
+                local_17 = (_e114 != 0u);
             } else {
-                local_18 = false;
+                local_17 = false;
             }
-            bool _e118 = local_18;
+            bool _e118 = local_17;
             if (_e118) {
                 vec2 _e121 = bilinear_distance(_e67, (from_probe / vec3(r)));
                 float mean = _e121.x;
@@ -1007,10 +1006,10 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
 vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
     vec3 total = vec3(0.0);
     uint i = 0u;
+    bool local_18 = false;
     bool local_19 = false;
-    bool local_20 = false;
     float cone = 0.0;
-    bool local_21 = false;
+    bool local_20 = false;
     vec3 _e2 = offset_ray_origin(p_5, n_3);
     bool loop_init_6 = true;
     while(true) {
@@ -1033,11 +1032,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
                 float cos_n = dot(n_3, l);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
-                    local_19 = (_e29.triangle == BVH_NO_HIT);
+                    local_18 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_19 = false;
+                    local_18 = false;
                 }
-                bool _e34 = local_19;
+                bool _e34 = local_18;
                 if (_e34) {
                     vec3 _e35 = total;
                     total = (_e35 + (light.power * cos_n));
@@ -1048,11 +1047,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
             float distance2_ = dot(to_light, to_light);
             float distance_1 = sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_20 = (distance_1 >= light.range);
+                local_19 = (distance_1 >= light.range);
             } else {
-                local_20 = true;
+                local_19 = true;
             }
-            bool _e51 = local_20;
+            bool _e51 = local_19;
             if (_e51) {
                 continue;
             }
@@ -1069,11 +1068,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_21 = (_e75.triangle == BVH_NO_HIT);
+                local_20 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_21 = false;
+                local_20 = false;
             }
-            bool _e80 = local_21;
+            bool _e80 = local_20;
             if (_e80) {
                 vec3 _e81 = total;
                 float _e83 = cone;
@@ -1129,28 +1128,28 @@ uint pick_emitter(float u) {
 }
 
 vec3 sampled_emitters(vec3 p_6, vec3 n_4, uint seed, uint strata) {
+    bool local_21 = false;
     bool local_22 = false;
-    bool local_23 = false;
     uint state_1 = 0u;
     vec3 total_1 = vec3(0.0);
     uint s_2 = 0u;
     float low = 0.0;
+    bool local_23 = false;
     bool local_24 = false;
-    bool local_25 = false;
     uint _e6 = _group_0_binding_13_cs.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = _group_0_binding_13_cs.emitter_count;
-        local_22 = (_e14 == 0u);
+        local_21 = (_e14 == 0u);
+    } else {
+        local_21 = true;
+    }
+    bool _e18 = local_21;
+    if (!(_e18)) {
+        local_22 = (strata == 0u);
     } else {
         local_22 = true;
     }
-    bool _e18 = local_22;
-    if (!(_e18)) {
-        local_23 = (strata == 0u);
-    } else {
-        local_23 = true;
-    }
-    bool _e25 = local_23;
+    bool _e25 = local_22;
     if (_e25) {
         return vec3(0.0);
     }
@@ -1194,17 +1193,17 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_4, uint seed, uint strata) {
             float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
             float cos_n_2 = dot(n_4, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_24 = (cos_area <= 0.0);
+                local_23 = (cos_area <= 0.0);
+            } else {
+                local_23 = true;
+            }
+            bool _e108 = local_23;
+            if (!(_e108)) {
+                local_24 = (cos_n_2 <= 0.0);
             } else {
                 local_24 = true;
             }
-            bool _e108 = local_24;
-            if (!(_e108)) {
-                local_25 = (cos_n_2 <= 0.0);
-            } else {
-                local_25 = true;
-            }
-            bool _e115 = local_25;
+            bool _e115 = local_24;
             if (_e115) {
                 continue;
             }
@@ -1245,151 +1244,150 @@ void main() {
     uvec3 gid = gl_GlobalInvocationID;
     uvec3 groups = gl_NumWorkGroups;
     bool local = false;
-    bool local_1 = false;
     vec3 origin = vec3(0.0);
-    bool local_2 = false;
+    bool local_1 = false;
     vec3 radiance = vec3(0.0);
     uint id = 0u;
     vec3 e = vec3(0.0);
     float nearest = 0.0;
     uint probe = 0u;
-    bool local_3 = false;
+    bool local_2 = false;
     uint i_3 = (gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE));
     uint _e11 = _group_0_binding_2_cs.width;
     uint _e14 = _group_0_binding_2_cs.height;
     if (!((i_3 >= (_e11 * _e14)))) {
-        local = (i_3 >= uint(_group_0_binding_0_cs.length()));
+        local = (i_3 >= (uint(_group_0_binding_0_cs.length()) / PIXEL_WORDS));
     } else {
         local = true;
     }
-    bool _e24 = local;
-    if (!(_e24)) {
-        local_1 = (i_3 >= uint(_group_0_binding_1_cs.length()));
-    } else {
-        local_1 = true;
-    }
-    bool _e32 = local_1;
-    if (_e32) {
+    bool _e26 = local;
+    if (_e26) {
         return;
     }
-    uint _e35 = _group_0_binding_2_cs.width;
-    float px = (float((i_3 % _e35)) + 0.5);
-    uint _e42 = _group_0_binding_2_cs.width;
-    float py = (float((i_3 / _e42)) + 0.5);
-    uint _e51 = _group_0_binding_2_cs.width;
-    float u_1 = (((2.0 * px) / float(_e51)) - 1.0);
-    uint _e60 = _group_0_binding_2_cs.height;
-    float v_5 = (1.0 - ((2.0 * py) / float(_e60)));
-    vec3 _e67 = _group_0_binding_2_cs.forward;
-    vec3 _e70 = _group_0_binding_2_cs.right;
-    vec3 _e75 = _group_0_binding_2_cs.up;
-    vec3 d_7 = normalize(((_e67 + (u_1 * _e70)) + (v_5 * _e75)));
-    vec3 _e81 = _group_0_binding_2_cs.origin;
-    origin = _e81;
-    vec3 _e85 = _group_0_binding_2_cs.clip_normal;
-    vec3 _e86 = origin;
-    float _e90 = _group_0_binding_2_cs.clip_offset;
-    float above = (dot(_e85, _e86) - _e90);
-    vec3 _e94 = _group_0_binding_2_cs.clip_normal;
-    float toward = dot(_e94, d_7);
+    uint _e29 = _group_0_binding_2_cs.width;
+    float px = (float((i_3 % _e29)) + 0.5);
+    uint _e36 = _group_0_binding_2_cs.width;
+    float py = (float((i_3 / _e36)) + 0.5);
+    uint _e45 = _group_0_binding_2_cs.width;
+    float u_1 = (((2.0 * px) / float(_e45)) - 1.0);
+    uint _e54 = _group_0_binding_2_cs.height;
+    float v_5 = (1.0 - ((2.0 * py) / float(_e54)));
+    vec3 _e61 = _group_0_binding_2_cs.forward;
+    vec3 _e64 = _group_0_binding_2_cs.right;
+    vec3 _e69 = _group_0_binding_2_cs.up;
+    vec3 d_7 = normalize(((_e61 + (u_1 * _e64)) + (v_5 * _e69)));
+    vec3 _e75 = _group_0_binding_2_cs.origin;
+    origin = _e75;
+    vec3 _e79 = _group_0_binding_2_cs.clip_normal;
+    vec3 _e80 = origin;
+    float _e84 = _group_0_binding_2_cs.clip_offset;
+    float above = (dot(_e79, _e80) - _e84);
+    vec3 _e88 = _group_0_binding_2_cs.clip_normal;
+    float toward = dot(_e88, d_7);
     if ((above > 0.0)) {
-        local_2 = (toward < 0.0);
+        local_1 = (toward < 0.0);
     } else {
-        local_2 = false;
+        local_1 = false;
     }
-    bool _e103 = local_2;
-    if (_e103) {
-        vec3 _e104 = origin;
-        origin = (_e104 + (d_7 * (above / -(toward))));
+    bool _e97 = local_1;
+    if (_e97) {
+        vec3 _e98 = origin;
+        origin = (_e98 + (d_7 * (above / -(toward))));
     }
-    vec3 _e109 = origin;
-    Hit _e112 = bvh_trace(_e109, d_7, 1e30, false);
-    id = _e112.triangle;
-    if ((_e112.triangle == BVH_NO_HIT)) {
-        vec3 _e121 = sky_radiance(d_7);
-        radiance = _e121;
+    vec3 _e103 = origin;
+    Hit _e106 = bvh_trace(_e103, d_7, 1e30, false);
+    id = _e106.triangle;
+    if ((_e106.triangle == BVH_NO_HIT)) {
+        vec3 _e115 = sky_radiance(d_7);
+        radiance = _e115;
     } else {
-        if (_e112.front) {
-            vec3 _e123 = origin;
-            vec3 p_8 = (_e123 + (d_7 * _e112.t));
-            vec3 _e127 = bvh_hit_normal(_e112);
-            uint _e133 = _group_0_binding_9_cs[_e112.triangle].material;
-            ShadeMaterial m_2 = _group_0_binding_11_cs[_e133];
-            vec3 _e136 = direct_irradiance(p_8, _e127);
-            uint _e137 = pcg_hash(i_3);
-            vec3 _e139 = sampled_emitters(p_8, _e127, _e137, CAMERA_EMITTER_STRATA);
-            e = (_e136 + _e139);
-            uint _e144 = _group_0_binding_2_cs.mode;
-            if ((_e144 == MODE_FLAT)) {
-                vec3 _e147 = e;
-                vec3 _e150 = _group_0_binding_2_cs.ambient;
-                e = (_e147 + _e150);
+        if (_e106.front) {
+            vec3 _e117 = origin;
+            vec3 p_8 = (_e117 + (d_7 * _e106.t));
+            vec3 _e121 = bvh_hit_normal(_e106);
+            uint _e127 = _group_0_binding_9_cs[_e106.triangle].material;
+            ShadeMaterial m_2 = _group_0_binding_11_cs[_e127];
+            vec3 _e130 = direct_irradiance(p_8, _e121);
+            uint _e131 = pcg_hash(i_3);
+            vec3 _e133 = sampled_emitters(p_8, _e121, _e131, CAMERA_EMITTER_STRATA);
+            e = (_e130 + _e133);
+            uint _e138 = _group_0_binding_2_cs.mode;
+            if ((_e138 == MODE_FLAT)) {
+                vec3 _e141 = e;
+                vec3 _e144 = _group_0_binding_2_cs.ambient;
+                e = (_e141 + _e144);
             } else {
-                uint _e154 = _group_0_binding_2_cs.mode;
-                if ((_e154 == MODE_PROBES)) {
-                    vec3 _e157 = e;
-                    vec3 _e159 = ddgi_irradiance(p_8, _e127, -(d_7));
-                    e = (_e157 + _e159);
+                uint _e148 = _group_0_binding_2_cs.mode;
+                if ((_e148 == MODE_PROBES)) {
+                    vec3 _e151 = e;
+                    vec3 _e153 = ddgi_irradiance(p_8, _e121, -(d_7));
+                    e = (_e151 + _e153);
                 }
             }
-            vec3 _e165 = e;
-            radiance = (m_2.emission + ((m_2.albedo * 0.31830987) * _e165));
+            vec3 _e159 = e;
+            radiance = (m_2.emission + ((m_2.albedo * 0.31830987) * _e159));
         }
     }
-    float _e170 = _group_0_binding_2_cs.probe_radius;
-    if ((_e170 > 0.0)) {
-        nearest = ((_e112.triangle != BVH_NO_HIT) ? _e112.t : 1e30);
+    float _e164 = _group_0_binding_2_cs.probe_radius;
+    if ((_e164 > 0.0)) {
+        nearest = ((_e106.triangle != BVH_NO_HIT) ? _e106.t : 1e30);
         bool loop_init_8 = true;
         while(true) {
             if (!loop_init_8) {
-                uint _e221 = probe;
-                probe = (_e221 + 1u);
+                uint _e215 = probe;
+                probe = (_e215 + 1u);
             }
             loop_init_8 = false;
-            uint _e182 = probe;
-            uint _e183 = volume_probe_count();
-            if ((_e182 < _e183)) {
+            uint _e176 = probe;
+            uint _e177 = volume_probe_count();
+            if ((_e176 < _e177)) {
             } else {
                 break;
             }
             {
-                uint _e185 = probe;
-                bool _e186 = ddgi_probe_active(_e185);
-                if (!(_e186)) {
+                uint _e179 = probe;
+                bool _e180 = ddgi_probe_active(_e179);
+                if (!(_e180)) {
                     continue;
                 }
-                uint _e188 = probe;
-                vec3 _e189 = ddgi_probe_position(_e188);
-                vec3 _e190 = origin;
-                float _e193 = _group_0_binding_2_cs.probe_radius;
-                float _e194 = sphere_hit(_e190, d_7, _e189, _e193);
-                if ((_e194 > 0.0)) {
-                    float _e199 = nearest;
-                    local_3 = (_e194 < _e199);
+                uint _e182 = probe;
+                vec3 _e183 = ddgi_probe_position(_e182);
+                vec3 _e184 = origin;
+                float _e187 = _group_0_binding_2_cs.probe_radius;
+                float _e188 = sphere_hit(_e184, d_7, _e183, _e187);
+                if ((_e188 > 0.0)) {
+                    float _e193 = nearest;
+                    local_2 = (_e188 < _e193);
                 } else {
-                    local_3 = false;
+                    local_2 = false;
                 }
-                bool _e202 = local_3;
-                if (_e202) {
-                    nearest = _e194;
-                    vec3 _e203 = origin;
-                    vec3 n_7 = normalize(((_e203 + (d_7 * _e194)) - _e189));
-                    uint _e208 = probe;
-                    vec3 _e209 = bilinear_irradiance(_e208, n_7);
-                    float _e215 = _group_0_binding_14_cs.gamma;
-                    vec3 e_2 = pow(max(_e209, vec3(0.0)), vec3(_e215));
+                bool _e196 = local_2;
+                if (_e196) {
+                    nearest = _e188;
+                    vec3 _e197 = origin;
+                    vec3 n_7 = normalize(((_e197 + (d_7 * _e188)) - _e183));
+                    uint _e202 = probe;
+                    vec3 _e203 = bilinear_irradiance(_e202, n_7);
+                    float _e209 = _group_0_binding_14_cs.gamma;
+                    vec3 e_2 = pow(max(_e203, vec3(0.0)), vec3(_e209));
                     radiance = (e_2 * 0.31830987);
                     id = PROBE_SPHERE;
                 }
             }
         }
     }
-    vec3 _e226 = radiance;
-    uint _e227 = id;
-    _group_0_binding_0_cs[i_3] = vec4(_e226, uintBitsToFloat(_e227));
-    vec3 _e232 = radiance;
-    uint _e233 = tone_map(_e232);
-    _group_0_binding_1_cs[i_3] = _e233;
+    uint at = (i_3 * PIXEL_WORDS);
+    float _e223 = radiance.x;
+    _group_0_binding_0_cs[at] = floatBitsToUint(_e223);
+    float _e230 = radiance.y;
+    _group_0_binding_0_cs[(at + 1u)] = floatBitsToUint(_e230);
+    float _e237 = radiance.z;
+    _group_0_binding_0_cs[(at + 2u)] = floatBitsToUint(_e237);
+    uint _e243 = id;
+    _group_0_binding_0_cs[(at + 3u)] = _e243;
+    vec3 _e248 = radiance;
+    uint _e249 = tone_map(_e248);
+    _group_0_binding_0_cs[(at + 4u)] = _e249;
     return;
 }
 

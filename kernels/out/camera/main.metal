@@ -15,7 +15,6 @@ struct _mslBufferSizes {
     uint size9;
     uint size11;
     uint size12;
-    uint size13;
 };
 
 struct BvhNode {
@@ -182,6 +181,7 @@ constant float SUN_DISTANCE = 1000000000000000000000000000000.0;
 constant uint MODE_DIRECT = 0u;
 constant uint MODE_FLAT = 1u;
 constant uint MODE_PROBES = 2u;
+constant uint PIXEL_WORDS = 5u;
 constant uint PROBE_SPHERE = 4294967294u;
 constant uint CAMERA_EMITTER_STRATA = 6u;
 constant uint WORKGROUP_SIZE = 64u;
@@ -217,16 +217,16 @@ Shear bvh_shear(
     metal::float3 d_1
 ) {
     uint kz = 2u;
-    bool local_4 = {};
+    bool local_3 = {};
     uint kx = {};
     uint ky = {};
     metal::float3 a = metal::abs(d_1);
     if (a.x > a.y) {
-        local_4 = a.x > a.z;
+        local_3 = a.x > a.z;
     } else {
-        local_4 = false;
+        local_3 = false;
     }
-    bool _e13 = local_4;
+    bool _e13 = local_3;
     if (_e13) {
         kz = 0u;
     } else {
@@ -260,20 +260,20 @@ float bvh_edge(
     metal::float2 p,
     metal::float2 q
 ) {
+    bool local_4 = {};
     bool local_5 = {};
-    bool local_6 = {};
     if (!((p.x < q.x))) {
         if (p.x == q.x) {
-            local_6 = p.y < q.y;
+            local_5 = p.y < q.y;
         } else {
-            local_6 = false;
+            local_5 = false;
         }
-        bool _e17 = local_6;
-        local_5 = _e17;
+        bool _e17 = local_5;
+        local_4 = _e17;
     } else {
-        local_5 = true;
+        local_4 = true;
     }
-    bool _e19 = local_5;
+    bool _e19 = local_4;
     if (_e19) {
         return (p.x * q.y) - (p.y * q.x);
     }
@@ -288,12 +288,12 @@ metal::float4 bvh_triangle(
     Shear sh,
     float t_max_1
 ) {
+    bool local_6 = {};
     bool local_7 = {};
     bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
-    bool local_12 = {};
     metal::float3 a_1 = v0_ - origin_2;
     metal::float3 b = v1_ - origin_2;
     metal::float3 c = v2_ - origin_2;
@@ -305,35 +305,35 @@ metal::float4 bvh_triangle(
     float _e62 = bvh_edge(b2_, a2_);
     metal::float4 miss = metal::float4(-1.0, 0.0, 0.0, 0.0);
     if (!((_e60 < 0.0))) {
-        local_7 = _e61 < 0.0;
+        local_6 = _e61 < 0.0;
+    } else {
+        local_6 = true;
+    }
+    bool _e76 = local_6;
+    if (!(_e76)) {
+        local_7 = _e62 < 0.0;
     } else {
         local_7 = true;
     }
-    bool _e76 = local_7;
-    if (!(_e76)) {
-        local_8 = _e62 < 0.0;
-    } else {
-        local_8 = true;
-    }
-    bool _e83 = local_8;
+    bool _e83 = local_7;
     if (_e83) {
         if (!((_e60 > 0.0))) {
-            local_10 = _e61 > 0.0;
+            local_9 = _e61 > 0.0;
+        } else {
+            local_9 = true;
+        }
+        bool _e94 = local_9;
+        if (!(_e94)) {
+            local_10 = _e62 > 0.0;
         } else {
             local_10 = true;
         }
-        bool _e94 = local_10;
-        if (!(_e94)) {
-            local_11 = _e62 > 0.0;
-        } else {
-            local_11 = true;
-        }
-        bool _e101 = local_11;
-        local_9 = _e101;
+        bool _e101 = local_10;
+        local_8 = _e101;
     } else {
-        local_9 = false;
+        local_8 = false;
     }
-    bool _e103 = local_9;
+    bool _e103 = local_8;
     if (_e103) {
         return miss;
     }
@@ -344,11 +344,11 @@ metal::float4 bvh_triangle(
     float t_scaled = ((_e60 * (sh.s.z * a_1[metal::min(unsigned(sh.kz), 2u)])) + (_e61 * (sh.s.z * b[metal::min(unsigned(sh.kz), 2u)]))) + (_e62 * (sh.s.z * c[metal::min(unsigned(sh.kz), 2u)]));
     float t_3 = t_scaled / det;
     if (t_3 > 0.0) {
-        local_12 = t_3 < t_max_1;
+        local_11 = t_3 < t_max_1;
     } else {
-        local_12 = false;
+        local_11 = false;
     }
-    bool _e135 = local_12;
+    bool _e135 = local_11;
     if (!(_e135)) {
         return miss;
     }
@@ -360,15 +360,15 @@ metal::uint3 bvh_push_order(
     float t_left,
     float t_right
 ) {
-    bool local_13 = {};
+    bool local_12 = {};
     bool hit_left = t_left >= 0.0;
     bool hit_right = t_right >= 0.0;
     if (hit_left) {
-        local_13 = hit_right;
+        local_12 = hit_right;
     } else {
-        local_13 = false;
+        local_12 = false;
     }
-    bool _e10 = local_13;
+    bool _e10 = local_12;
     if (_e10) {
         if (t_left <= t_right) {
             return metal::uint3(left + 1u, left, 2u);
@@ -408,12 +408,12 @@ Hit bvh_trace(
     type_11 top_stack = {};
     uint top = 0u;
     uint s = {};
-    bool local_14 = {};
+    bool local_13 = {};
     uint k = {};
     type_11 stack = {};
     uint size = {};
     uint s_1 = {};
-    bool local_15 = {};
+    bool local_14 = {};
     uint j = {};
     hit = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
@@ -468,11 +468,11 @@ Hit bvh_trace(
                     uint _e75 = s;
                     if (_e75 < _e72.z) {
                         uint _e80 = top;
-                        local_14 = _e80 < BVH_STACK;
+                        local_13 = _e80 < BVH_STACK;
                     } else {
-                        local_14 = false;
+                        local_13 = false;
                     }
-                    bool _e84 = local_14;
+                    bool _e84 = local_13;
                     if (_e84) {
                     } else {
                         break;
@@ -558,11 +558,11 @@ Hit bvh_trace(
                                     uint _e170 = s_1;
                                     if (_e170 < _e167.z) {
                                         uint _e175 = size;
-                                        local_15 = _e175 < BVH_STACK;
+                                        local_14 = _e175 < BVH_STACK;
                                     } else {
-                                        local_15 = false;
+                                        local_14 = false;
                                     }
-                                    bool _e179 = local_15;
+                                    bool _e179 = local_14;
                                     if (_e179) {
                                     } else {
                                         break;
@@ -641,23 +641,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
+    bool local_15 = {};
     bool local_16 = {};
-    bool local_17 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_16 = _e6;
+        local_15 = _e6;
+    } else {
+        local_15 = false;
+    }
+    bool _e8 = local_15;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_16 = _e12;
     } else {
         local_16 = false;
     }
-    bool _e8 = local_16;
-    if (_e8) {
-        bool _e12 = f32_is_finite(v.z);
-        local_17 = _e12;
-    } else {
-        local_17 = false;
-    }
-    bool _e14 = local_17;
+    bool _e14 = local_16;
     return _e14;
 }
 
@@ -1053,7 +1053,7 @@ metal::float3 ddgi_irradiance(
     uint corner = 0u;
     float trilinear = {};
     float weight = {};
-    bool local_18 = {};
+    bool local_17 = {};
     metal::float3 encoded = {};
     metal::float3 _e3 = ddgi_biased_position(p_3, n_1, v_4, volume);
     metal::uint3 _e6 = volume.counts;
@@ -1108,11 +1108,11 @@ metal::float3 ddgi_irradiance(
             float r = metal::length(from_probe);
             if (r > 0.0) {
                 uint _e114 = volume.visibility;
-                local_18 = _e114 != 0u;
+                local_17 = _e114 != 0u;
             } else {
-                local_18 = false;
+                local_17 = false;
             }
-            bool _e118 = local_18;
+            bool _e118 = local_17;
             if (_e118) {
                 metal::float2 _e121 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
                 float mean = _e121.x;
@@ -1214,10 +1214,10 @@ metal::float3 direct_irradiance(
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i = 0u;
+    bool local_18 = {};
     bool local_19 = {};
-    bool local_20 = {};
     float cone = {};
-    bool local_21 = {};
+    bool local_20 = {};
     metal::float3 _e2 = offset_ray_origin(p_5, n_3);
     uint2 loop_bound_8 = uint2(4294967295u);
     bool loop_init_6 = true;
@@ -1243,11 +1243,11 @@ metal::float3 direct_irradiance(
                 float cos_n = metal::dot(n_3, l);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_19 = _e29.triangle == BVH_NO_HIT;
+                    local_18 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_19 = false;
+                    local_18 = false;
                 }
-                bool _e34 = local_19;
+                bool _e34 = local_18;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -1258,11 +1258,11 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_1 = metal::sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_20 = distance_1 >= light.range;
+                local_19 = distance_1 >= light.range;
             } else {
-                local_20 = true;
+                local_19 = true;
             }
-            bool _e51 = local_20;
+            bool _e51 = local_19;
             if (_e51) {
                 continue;
             }
@@ -1279,11 +1279,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_21 = _e75.triangle == BVH_NO_HIT;
+                local_20 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_21 = false;
+                local_20 = false;
             }
-            bool _e80 = local_21;
+            bool _e80 = local_20;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;
@@ -1363,28 +1363,28 @@ metal::float3 sampled_emitters(
     device type_19 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
+    bool local_21 = {};
     bool local_22 = {};
-    bool local_23 = {};
     uint state_1 = {};
     metal::float3 total_1 = metal::float3(0.0);
     uint s_2 = 0u;
     float low = {};
+    bool local_23 = {};
     bool local_24 = {};
-    bool local_25 = {};
     uint _e6 = shade_params.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = shade_params.emitter_count;
-        local_22 = _e14 == 0u;
+        local_21 = _e14 == 0u;
+    } else {
+        local_21 = true;
+    }
+    bool _e18 = local_21;
+    if (!(_e18)) {
+        local_22 = strata == 0u;
     } else {
         local_22 = true;
     }
-    bool _e18 = local_22;
-    if (!(_e18)) {
-        local_23 = strata == 0u;
-    } else {
-        local_23 = true;
-    }
-    bool _e25 = local_23;
+    bool _e25 = local_22;
     if (_e25) {
         return metal::float3(0.0);
     }
@@ -1431,17 +1431,17 @@ metal::float3 sampled_emitters(
             float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
             float cos_n_2 = metal::dot(n_4, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_24 = cos_area <= 0.0;
+                local_23 = cos_area <= 0.0;
+            } else {
+                local_23 = true;
+            }
+            bool _e108 = local_23;
+            if (!(_e108)) {
+                local_24 = cos_n_2 <= 0.0;
             } else {
                 local_24 = true;
             }
-            bool _e108 = local_24;
-            if (!(_e108)) {
-                local_25 = cos_n_2 <= 0.0;
-            } else {
-                local_25 = true;
-            }
-            bool _e115 = local_25;
+            bool _e115 = local_24;
             if (_e115) {
                 continue;
             }
@@ -1491,171 +1491,169 @@ struct main_Input {
 [[max_total_threads_per_threadgroup(64)]] kernel void main_(
   metal::uint3 gid [[thread_position_in_grid]]
 , metal::uint3 groups [[threadgroups_per_grid]]
-, constant BvhParams& bvh_params [[buffer(3)]]
-, device type_4 const& bvh_nodes [[buffer(4)]]
-, device type_5 const& bvh_triangles [[buffer(5)]]
-, device type_6 const& bvh_instances [[buffer(6)]]
-, constant VolumeParams& volume [[buffer(10)]]
-, device type_15 const& irradiance_atlas [[buffer(11)]]
-, device type_15 const& distance_atlas [[buffer(12)]]
-, device type_16 const& probe_data [[buffer(13)]]
-, device type_17 const& shade_materials [[buffer(7)]]
-, device type_18 const& shade_lights [[buffer(8)]]
-, constant ShadeParams& shade_params [[buffer(9)]]
-, device type_19 const& shade_emitters [[buffer(14)]]
-, device type_16& hdr_out [[buffer(0)]]
-, device type_15& ldr_out [[buffer(1)]]
-, constant Camera& camera [[buffer(2)]]
-, constant _mslBufferSizes& _buffer_sizes [[buffer(15)]]
+, constant BvhParams& bvh_params [[buffer(2)]]
+, device type_4 const& bvh_nodes [[buffer(3)]]
+, device type_5 const& bvh_triangles [[buffer(4)]]
+, device type_6 const& bvh_instances [[buffer(5)]]
+, constant VolumeParams& volume [[buffer(9)]]
+, device type_15 const& irradiance_atlas [[buffer(10)]]
+, device type_15 const& distance_atlas [[buffer(11)]]
+, device type_16 const& probe_data [[buffer(12)]]
+, device type_17 const& shade_materials [[buffer(6)]]
+, device type_18 const& shade_lights [[buffer(7)]]
+, constant ShadeParams& shade_params [[buffer(8)]]
+, device type_19 const& shade_emitters [[buffer(13)]]
+, device type_15& pixels_out [[buffer(0)]]
+, constant Camera& camera [[buffer(1)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(14)]]
 ) {
     bool local = {};
-    bool local_1 = {};
     metal::float3 origin = {};
-    bool local_2 = {};
+    bool local_1 = {};
     metal::float3 radiance = metal::float3(0.0);
     uint id = {};
     metal::float3 e = {};
     float nearest = {};
     uint probe = 0u;
-    bool local_3 = {};
+    bool local_2 = {};
     uint i_3 = gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE);
     uint _e11 = camera.width;
     uint _e14 = camera.height;
     if (!((i_3 >= (_e11 * _e14)))) {
-        local = i_3 >= (1 + (_buffer_sizes.size12 - 0 - 16) / 16);
+        local = i_3 >= naga_div(1 + (_buffer_sizes.size12 - 0 - 4) / 4, PIXEL_WORDS);
     } else {
         local = true;
     }
-    bool _e24 = local;
-    if (!(_e24)) {
-        local_1 = i_3 >= (1 + (_buffer_sizes.size13 - 0 - 4) / 4);
-    } else {
-        local_1 = true;
-    }
-    bool _e32 = local_1;
-    if (_e32) {
+    bool _e26 = local;
+    if (_e26) {
         return;
     }
-    uint _e35 = camera.width;
-    float px = static_cast<float>(naga_mod(i_3, _e35)) + 0.5;
-    uint _e42 = camera.width;
-    float py = static_cast<float>(naga_div(i_3, _e42)) + 0.5;
-    uint _e51 = camera.width;
-    float u_1 = ((2.0 * px) / static_cast<float>(_e51)) - 1.0;
-    uint _e60 = camera.height;
-    float v_5 = 1.0 - ((2.0 * py) / static_cast<float>(_e60));
-    metal::float3 _e67 = camera.forward;
-    metal::float3 _e70 = camera.right;
-    metal::float3 _e75 = camera.up;
-    metal::float3 d_7 = metal::normalize((_e67 + (u_1 * _e70)) + (v_5 * _e75));
-    metal::float3 _e81 = camera.origin;
-    origin = _e81;
-    metal::float3 _e85 = camera.clip_normal;
-    metal::float3 _e86 = origin;
-    float _e90 = camera.clip_offset;
-    float above = metal::dot(_e85, _e86) - _e90;
-    metal::float3 _e94 = camera.clip_normal;
-    float toward = metal::dot(_e94, d_7);
+    uint _e29 = camera.width;
+    float px = static_cast<float>(naga_mod(i_3, _e29)) + 0.5;
+    uint _e36 = camera.width;
+    float py = static_cast<float>(naga_div(i_3, _e36)) + 0.5;
+    uint _e45 = camera.width;
+    float u_1 = ((2.0 * px) / static_cast<float>(_e45)) - 1.0;
+    uint _e54 = camera.height;
+    float v_5 = 1.0 - ((2.0 * py) / static_cast<float>(_e54));
+    metal::float3 _e61 = camera.forward;
+    metal::float3 _e64 = camera.right;
+    metal::float3 _e69 = camera.up;
+    metal::float3 d_7 = metal::normalize((_e61 + (u_1 * _e64)) + (v_5 * _e69));
+    metal::float3 _e75 = camera.origin;
+    origin = _e75;
+    metal::float3 _e79 = camera.clip_normal;
+    metal::float3 _e80 = origin;
+    float _e84 = camera.clip_offset;
+    float above = metal::dot(_e79, _e80) - _e84;
+    metal::float3 _e88 = camera.clip_normal;
+    float toward = metal::dot(_e88, d_7);
     if (above > 0.0) {
-        local_2 = toward < 0.0;
+        local_1 = toward < 0.0;
     } else {
-        local_2 = false;
+        local_1 = false;
     }
-    bool _e103 = local_2;
-    if (_e103) {
-        metal::float3 _e104 = origin;
-        origin = _e104 + (d_7 * (above / -(toward)));
+    bool _e97 = local_1;
+    if (_e97) {
+        metal::float3 _e98 = origin;
+        origin = _e98 + (d_7 * (above / -(toward)));
     }
-    metal::float3 _e109 = origin;
-    Hit _e112 = bvh_trace(_e109, d_7, 1000000000000000000000000000000.0, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-    id = _e112.triangle;
-    if (_e112.triangle == BVH_NO_HIT) {
-        metal::float3 _e121 = sky_radiance(d_7, shade_params);
-        radiance = _e121;
+    metal::float3 _e103 = origin;
+    Hit _e106 = bvh_trace(_e103, d_7, 1000000000000000000000000000000.0, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    id = _e106.triangle;
+    if (_e106.triangle == BVH_NO_HIT) {
+        metal::float3 _e115 = sky_radiance(d_7, shade_params);
+        radiance = _e115;
     } else {
-        if (_e112.front) {
-            metal::float3 _e123 = origin;
-            metal::float3 p_8 = _e123 + (d_7 * _e112.t);
-            metal::float3 _e127 = bvh_hit_normal(_e112, bvh_triangles, bvh_instances, _buffer_sizes);
-            uint _e133 = bvh_triangles[metal::min(unsigned(_e112.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
-            ShadeMaterial m_2 = shade_materials[metal::min(unsigned(_e133), (_buffer_sizes.size8 - 0 - 32) / 32)];
-            metal::float3 _e136 = direct_irradiance(p_8, _e127, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
-            uint _e137 = pcg_hash(i_3);
-            metal::float3 _e139 = sampled_emitters(p_8, _e127, _e137, CAMERA_EMITTER_STRATA, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_params, shade_emitters, _buffer_sizes);
-            e = _e136 + _e139;
-            uint _e144 = camera.mode;
-            if (_e144 == MODE_FLAT) {
-                metal::float3 _e147 = e;
-                metal::float3 _e150 = camera.ambient;
-                e = _e147 + _e150;
+        if (_e106.front) {
+            metal::float3 _e117 = origin;
+            metal::float3 p_8 = _e117 + (d_7 * _e106.t);
+            metal::float3 _e121 = bvh_hit_normal(_e106, bvh_triangles, bvh_instances, _buffer_sizes);
+            uint _e127 = bvh_triangles[metal::min(unsigned(_e106.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
+            ShadeMaterial m_2 = shade_materials[metal::min(unsigned(_e127), (_buffer_sizes.size8 - 0 - 32) / 32)];
+            metal::float3 _e130 = direct_irradiance(p_8, _e121, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
+            uint _e131 = pcg_hash(i_3);
+            metal::float3 _e133 = sampled_emitters(p_8, _e121, _e131, CAMERA_EMITTER_STRATA, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_params, shade_emitters, _buffer_sizes);
+            e = _e130 + _e133;
+            uint _e138 = camera.mode;
+            if (_e138 == MODE_FLAT) {
+                metal::float3 _e141 = e;
+                metal::float3 _e144 = camera.ambient;
+                e = _e141 + _e144;
             } else {
-                uint _e154 = camera.mode;
-                if (_e154 == MODE_PROBES) {
-                    metal::float3 _e157 = e;
-                    metal::float3 _e159 = ddgi_irradiance(p_8, _e127, -(d_7), volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
-                    e = _e157 + _e159;
+                uint _e148 = camera.mode;
+                if (_e148 == MODE_PROBES) {
+                    metal::float3 _e151 = e;
+                    metal::float3 _e153 = ddgi_irradiance(p_8, _e121, -(d_7), volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+                    e = _e151 + _e153;
                 }
             }
-            metal::float3 _e165 = e;
-            radiance = m_2.emission + ((m_2.albedo * 0.31830987) * _e165);
+            metal::float3 _e159 = e;
+            radiance = m_2.emission + ((m_2.albedo * 0.31830987) * _e159);
         }
     }
-    float _e170 = camera.probe_radius;
-    if (_e170 > 0.0) {
-        nearest = (_e112.triangle != BVH_NO_HIT) ? _e112.t : 1000000000000000000000000000000.0;
+    float _e164 = camera.probe_radius;
+    if (_e164 > 0.0) {
+        nearest = (_e106.triangle != BVH_NO_HIT) ? _e106.t : 1000000000000000000000000000000.0;
         uint2 loop_bound_11 = uint2(4294967295u);
         bool loop_init_8 = true;
         while(true) {
             if (metal::all(loop_bound_11 == uint2(0u))) { break; }
             loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
             if (!loop_init_8) {
-                uint _e221 = probe;
-                probe = _e221 + 1u;
+                uint _e215 = probe;
+                probe = _e215 + 1u;
             }
             loop_init_8 = false;
-            uint _e182 = probe;
-            uint _e183 = volume_probe_count(volume);
-            if (_e182 < _e183) {
+            uint _e176 = probe;
+            uint _e177 = volume_probe_count(volume);
+            if (_e176 < _e177) {
             } else {
                 break;
             }
             {
-                uint _e185 = probe;
-                bool _e186 = ddgi_probe_active(_e185, probe_data, _buffer_sizes);
-                if (!(_e186)) {
+                uint _e179 = probe;
+                bool _e180 = ddgi_probe_active(_e179, probe_data, _buffer_sizes);
+                if (!(_e180)) {
                     continue;
                 }
-                uint _e188 = probe;
-                metal::float3 _e189 = ddgi_probe_position(_e188, volume, probe_data, _buffer_sizes);
-                metal::float3 _e190 = origin;
-                float _e193 = camera.probe_radius;
-                float _e194 = sphere_hit(_e190, d_7, _e189, _e193);
-                if (_e194 > 0.0) {
-                    float _e199 = nearest;
-                    local_3 = _e194 < _e199;
+                uint _e182 = probe;
+                metal::float3 _e183 = ddgi_probe_position(_e182, volume, probe_data, _buffer_sizes);
+                metal::float3 _e184 = origin;
+                float _e187 = camera.probe_radius;
+                float _e188 = sphere_hit(_e184, d_7, _e183, _e187);
+                if (_e188 > 0.0) {
+                    float _e193 = nearest;
+                    local_2 = _e188 < _e193;
                 } else {
-                    local_3 = false;
+                    local_2 = false;
                 }
-                bool _e202 = local_3;
-                if (_e202) {
-                    nearest = _e194;
-                    metal::float3 _e203 = origin;
-                    metal::float3 n_7 = metal::normalize((_e203 + (d_7 * _e194)) - _e189);
-                    uint _e208 = probe;
-                    metal::float3 _e209 = bilinear_irradiance(_e208, n_7, volume, irradiance_atlas, _buffer_sizes);
-                    float _e215 = volume.gamma;
-                    metal::float3 e_2 = metal::pow(metal::max(_e209, metal::float3(0.0)), metal::float3(_e215));
+                bool _e196 = local_2;
+                if (_e196) {
+                    nearest = _e188;
+                    metal::float3 _e197 = origin;
+                    metal::float3 n_7 = metal::normalize((_e197 + (d_7 * _e188)) - _e183);
+                    uint _e202 = probe;
+                    metal::float3 _e203 = bilinear_irradiance(_e202, n_7, volume, irradiance_atlas, _buffer_sizes);
+                    float _e209 = volume.gamma;
+                    metal::float3 e_2 = metal::pow(metal::max(_e203, metal::float3(0.0)), metal::float3(_e209));
                     radiance = e_2 * 0.31830987;
                     id = PROBE_SPHERE;
                 }
             }
         }
     }
-    metal::float3 _e226 = radiance;
-    uint _e227 = id;
-    hdr_out[metal::min(unsigned(i_3), (_buffer_sizes.size12 - 0 - 16) / 16)] = metal::float4(_e226, as_type<float>(_e227));
-    metal::float3 _e232 = radiance;
-    uint _e233 = tone_map(_e232, camera);
-    ldr_out[metal::min(unsigned(i_3), (_buffer_sizes.size13 - 0 - 4) / 4)] = _e233;
+    uint at = i_3 * PIXEL_WORDS;
+    float _e223 = radiance.x;
+    pixels_out[metal::min(unsigned(at), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e223);
+    float _e230 = radiance.y;
+    pixels_out[metal::min(unsigned(at + 1u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e230);
+    float _e237 = radiance.z;
+    pixels_out[metal::min(unsigned(at + 2u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e237);
+    uint _e243 = id;
+    pixels_out[metal::min(unsigned(at + 3u), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e243;
+    metal::float3 _e248 = radiance;
+    uint _e249 = tone_map(_e248, camera);
+    pixels_out[metal::min(unsigned(at + 4u), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e249;
     return;
 }

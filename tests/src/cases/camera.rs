@@ -4,7 +4,7 @@
 //! update.
 
 use super::trace::{empty_maps, grid_for, io as scene_io, lit_cornell};
-use super::{ExpectedFailure, Gpu, Io};
+use super::{Gpu, Io};
 use crate::compare::{check_finite, compare_f32, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
@@ -14,19 +14,8 @@ use ddgi::reference::irradiance::Maps;
 use ddgi::shade::ShadeBuffers;
 use ddgi::volume::{ray_rotation, VolumeParams, VolumeSettings};
 
-/// camera.wgsl binds 11 storage buffers (its two outputs, the scene's six,
-/// the volume's three); SwiftShader's adapter in Chromium grants 10 per
-/// stage and WebGPU's default is 8, so Dawn refuses the layout before Tint
-/// sees the code. naga and wgpu on lavapipe allow more. The kernel, not a
-/// compiler, is wrong for WebGPU: merging its two outputs would fit 10.
-const STORAGE_LIMIT: ExpectedFailure = ExpectedFailure::because(
-    "camera.wgsl binds 11 storage buffers; this adapter allows 10 per stage (WebGPU's default: 8)",
-)
-.on_row(crate::webgpu::ROW)
-.message("The number of storage buffers (11) in the Compute stage exceeds the maximum per-stage limit (10)");
-
 cases! {
-    camera: kernel(ddgi::kernels::camera::main) expect [STORAGE_LIMIT] => |gpu| camera(gpu);
+    camera: kernel(ddgi::kernels::camera::main) => |gpu| camera(gpu);
 }
 
 const WIDTH: u32 = 48;
@@ -118,8 +107,7 @@ pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             .into_iter()
             .filter(|(b, _)| *b != 1)
             .collect();
-        io.push((0, Io::Output(16 * pixels)));
-        io.push((1, Io::Output(4 * pixels)));
+        io.push((0, Io::Output(20 * pixels)));
         io.push((
             2,
             Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&cam).to_vec()),
@@ -129,7 +117,8 @@ pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
         let (mut got, mut want, mut got_ldr, mut want_ldr_kept) = (vec![], vec![], vec![], vec![]);
         let mut ties = 0usize;
         for (i, (l, id)) in want_hdr.iter().enumerate() {
-            let g = &out[0][4 * i..4 * i + 4];
+            // Five words a pixel: radiance, hit id, RGBA8.
+            let g = &out[0][5 * i..5 * i + 5];
             if g[3] != *id {
                 ties += 1;
                 continue;
@@ -137,7 +126,7 @@ pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             got.extend(g[..3].iter().map(|w| f32::from_bits(*w)));
             want.extend_from_slice(l);
             let channels = |p: u32| [p & 255, (p >> 8) & 255, (p >> 16) & 255].map(|c| c as f32);
-            got_ldr.extend(channels(out[1][i]));
+            got_ldr.extend(channels(g[4]));
             want_ldr_kept.extend(channels(want_ldr[i]));
         }
         let mut tie_check = Check::new(
