@@ -62,15 +62,20 @@ fn on_path(program: &str) -> Option<PathBuf> {
 /// The browser, node and the harness's npm package, or what is missing and
 /// the command that installs it.
 pub fn find_tools() -> Result<Tools, String> {
-    let chromium = std::env::var_os(CHROMIUM_ENV)
-        .map(PathBuf::from)
-        .or_else(|| Some(PathBuf::from("/usr/bin/chromium")).filter(|p| p.is_file()))
-        .or_else(|| on_path("chromium"));
+    let chromium = match std::env::var_os(CHROMIUM_ENV) {
+        Some(path) => Some(PathBuf::from(path)).filter(|p| p.is_file()),
+        None => Some(PathBuf::from("/usr/bin/chromium"))
+            .filter(|p| p.is_file())
+            .or_else(|| on_path("chromium")),
+    };
     let node = on_path("node");
     let playwright = harness_dir().join("node_modules/playwright-core/package.json");
     let mut missing = Vec::new();
     if chromium.is_none() {
-        missing.push("chromium (apt-get install chromium)".to_string());
+        missing.push(match std::env::var(CHROMIUM_ENV) {
+            Ok(path) => format!("chromium at {path} ({CHROMIUM_ENV})"),
+            Err(_) => "chromium (apt-get install chromium)".to_string(),
+        });
     }
     if node.is_none() {
         missing.push("node (apt-get install nodejs npm)".to_string());
