@@ -107,8 +107,7 @@ pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             .into_iter()
             .filter(|(b, _)| *b != 1)
             .collect();
-        io.push((0, Io::Output(16 * pixels)));
-        io.push((1, Io::Output(4 * pixels)));
+        io.push((0, Io::Output(20 * pixels)));
         io.push((
             2,
             Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&cam).to_vec()),
@@ -118,7 +117,8 @@ pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
         let (mut got, mut want, mut got_ldr, mut want_ldr_kept) = (vec![], vec![], vec![], vec![]);
         let mut ties = 0usize;
         for (i, (l, id)) in want_hdr.iter().enumerate() {
-            let g = &out[0][4 * i..4 * i + 4];
+            // Five words a pixel: radiance, hit id, RGBA8.
+            let g = &out[0][5 * i..5 * i + 5];
             if g[3] != *id {
                 ties += 1;
                 continue;
@@ -126,7 +126,7 @@ pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
             got.extend(g[..3].iter().map(|w| f32::from_bits(*w)));
             want.extend_from_slice(l);
             let channels = |p: u32| [p & 255, (p >> 8) & 255, (p >> 16) & 255].map(|c| c as f32);
-            got_ldr.extend(channels(out[1][i]));
+            got_ldr.extend(channels(g[4]));
             want_ldr_kept.extend(channels(want_ldr[i]));
         }
         let mut tie_check = Check::new(
