@@ -1,11 +1,22 @@
 // The probe trace kernel: one thread per (probe, ray). Each ray writes its
 // radiance (in volume.ray_encoding) and its signed hit distance.
+//
+// Thread order (COHERENT_RAYS): every probe shares the update's rotation,
+// so ray i points the same way from every probe. With COHERENT_RAYS = 1
+// (the default) consecutive threads take ray i of consecutive probes (x
+// fastest), so a SIMD group walks one direction from a row of neighbours
+// and its lanes visit almost the same nodes; 0 is the old probe-major
+// order (thread = probe * rays + ray), kept for the benchmark. Either way
+// the ray buffer stays probe-major (blend and probes.wgsl read a probe's
+// rays contiguously) and a ray's seed is its probe-major index, so both
+// orders write the same words.
 // Twin: src/reference/trace.rs. Conformance: tests/src/cases/trace.rs.
 // #include "lib/sfib.wgsl"
 // #include "lib/encode.wgsl"
 // #include "lib/shade.wgsl"
 
 override WORKGROUP_SIZE: u32 = 64u;
+override COHERENT_RAYS: u32 = 1u;
 
 // Per ray: encoding_words(volume.ray_encoding) words of radiance, then the
 // signed distance as f32 bits.
@@ -16,10 +27,17 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
     // Large volumes dispatch a 2-D grid (at most 65535 groups per axis).
     let thread = gid.x + gid.y * groups.x * WORKGROUP_SIZE;
     let rays = volume.rays_per_probe;
-    let probe = thread / rays;
-    let ray = thread % rays;
+    let probes = volume_probe_count();
+    var probe = thread / rays;
+    var ray = thread % rays;
+    if COHERENT_RAYS != 0u {
+        probe = thread % probes;
+        ray = thread / probes;
+    }
+    // The ray's slot in the probe-major buffer (and its seed).
+    let index = probe * rays + ray;
     let stride = encoding_words(volume.ray_encoding) + 1u;
-    if probe >= volume_probe_count() || (thread + 1u) * stride > arrayLength(&ray_data) {
+    if thread >= probes * rays || (index + 1u) * stride > arrayLength(&ray_data) {
         return;
     }
     // Inactive probes trace only the fixed rays, which classification reads
@@ -43,12 +61,12 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
     } else {
         let p = origin + direction * hit.t;
         // A stream per ray and update.
-        let seed = pcg_hash(thread ^ pcg_hash(volume.frame));
+        let seed = pcg_hash(index ^ pcg_hash(volume.frame));
         radiance = shade_hit(bvh_triangles[hit.triangle].material, p, bvh_hit_normal(hit), -direction, seed);
         distance = hit.t;
     }
     let words = encode_words(volume.ray_encoding, radiance);
-    let base = thread * stride;
+    let base = index * stride;
     for (var w = 0u; w + 1u < stride; w = w + 1u) {
         ray_data[base + w] = words[w];
     }

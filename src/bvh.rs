@@ -256,6 +256,8 @@ pub struct SceneBvh {
     blas_roots: Vec<u32>,
     blas_bounds: Vec<Aabb>,
     blas_node_count: usize,
+    /// Built by [`SceneBvh::build_flat`]: one bottom level in world space.
+    flat: bool,
 }
 
 impl SceneBvh {
@@ -317,9 +319,59 @@ impl SceneBvh {
             blas_roots,
             blas_bounds,
             blas_node_count,
+            flat: false,
         };
         bvh.rebuild_tlas(&scene.instances);
         bvh
+    }
+
+    /// Every instance's triangles in world space in one bottom level under
+    /// one identity instance: a static scene pays no walk over instances
+    /// and no per-instance ray transform. The triangles keep their
+    /// materials; `mesh` and `source` then number the merged mesh. Moving
+    /// an instance needs the two levels of [`SceneBvh::build`] (the volume
+    /// switches to them at its first `set_instances`).
+    pub fn build_flat(scene: &Scene) -> Self {
+        if scene.instances.is_empty() {
+            return Self::build(scene);
+        }
+        let mut merged = crate::scene::Mesh {
+            name: "static instances".into(),
+            ..Default::default()
+        };
+        for instance in &scene.instances {
+            let mesh = &scene.meshes[instance.mesh as usize];
+            let base = merged.positions.len() as u32;
+            merged.positions.extend(
+                mesh.positions
+                    .iter()
+                    .map(|p| crate::scene::transform_point(&instance.transform, *p)),
+            );
+            merged
+                .triangles
+                .extend(mesh.triangles.iter().map(|t| t.map(|i| base + i)));
+            merged.materials.extend_from_slice(&mesh.materials);
+        }
+        let flat_scene = Scene {
+            meshes: vec![merged],
+            instances: vec![Instance {
+                mesh: 0,
+                transform: [
+                    [1.0, 0.0, 0.0, 0.0],
+                    [0.0, 1.0, 0.0, 0.0],
+                    [0.0, 0.0, 1.0, 0.0],
+                ],
+            }],
+            ..Scene::default()
+        };
+        let mut bvh = Self::build(&flat_scene);
+        bvh.flat = true;
+        bvh
+    }
+
+    /// Whether this is [`SceneBvh::build_flat`]'s one-level BVH.
+    pub fn is_flat(&self) -> bool {
+        self.flat
     }
 
     /// Nodes of the top level (after every bottom level in `nodes`).
@@ -328,8 +380,9 @@ impl SceneBvh {
     }
 
     /// Rebuild only the top level, for instances that moved. Meshes must be
-    /// those the bottom levels were built from.
+    /// those the bottom levels were built from; not for a flat BVH.
     pub fn rebuild_tlas(&mut self, instances: &[Instance]) {
+        debug_assert!(!self.flat || self.params.instance_count == 0, "flat BVH");
         self.nodes.truncate(self.blas_node_count);
         let boxes: Vec<Aabb> = instances
             .iter()

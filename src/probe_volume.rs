@@ -290,7 +290,11 @@ impl<B: Backend> ProbeVolume<B> {
         let irradiance = storage("irradiance atlas", irradiance_bytes)?;
         let distance = storage("distance atlas", distance_bytes)?;
         let probe_data = storage("probe data", 16 * probes)?;
-        let bvh = SceneBvh::build(scene);
+        let bvh = if settings.trace.flatten_static {
+            SceneBvh::build_flat(scene)
+        } else {
+            SceneBvh::build(scene)
+        };
         // Room for any top level over the same instances: at most 2n - 1 nodes.
         let node_capacity = bvh.nodes.len() - bvh.tlas_node_count() + 2 * scene.instances.len();
         let nodes = storage_buffer(backend, "bvh nodes", 32 * node_capacity.max(1) as u64)?;
@@ -353,7 +357,12 @@ impl<B: Backend> ProbeVolume<B> {
             settings,
             params,
             updates: 0,
-            trace: Kernel::new(backend, kernels::trace::main, &[], prepare)?,
+            trace: Kernel::new(
+                backend,
+                kernels::trace::main,
+                &settings.trace.overrides(),
+                prepare,
+            )?,
             blend_irradiance: Kernel::new(
                 backend,
                 kernels::blend::blend_irradiance,

@@ -130,6 +130,10 @@ pub struct VolumeSettings {
     /// rather than read by every thread from the ray buffer: it pays on
     /// lavapipe (blend.wgsl has the numbers).
     pub cache_rays: bool,
+    /// How the trace kernel does its work; every choice returns the same
+    /// rays, so this is for benchmarks (`bench trace` times each against
+    /// the previous kernel in one run).
+    pub trace: TraceOptions,
     /// Weight probes by Chebyshev visibility from the distance maps; off:
     /// classic irradiance probes (trilinear and wrap weights only), the
     /// baseline that leaks through walls.
@@ -155,6 +159,60 @@ pub struct VolumeSettings {
     pub min_frontface_distance: Option<f32>,
 }
 
+/// The trace kernel's speed-ups, each an override that can be turned off
+/// to time it against the kernel before it; all on by default. None changes
+/// a result beyond the rounding `flatten_static` states (kernels/README.md,
+/// "Trace order").
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct TraceOptions {
+    /// Ray i of neighbouring probes on neighbouring threads (trace.wgsl
+    /// COHERENT_RAYS); off: a probe's rays on neighbouring threads.
+    pub coherent_rays: bool,
+    /// Entry distances on the traversal stacks, each child slab-tested
+    /// once (bvh.wgsl BVH_TRAVERSAL); off: every popped node tested again.
+    pub entry_distances: bool,
+    /// The bounce lookup skips probes of zero trilinear weight
+    /// (irradiance.wgsl DDGI_SKIP_ZERO_WEIGHT); off: reads all 8.
+    pub skip_zero_weights: bool,
+    /// Build the BVH with every instance's triangles in world space in one
+    /// bottom level (`SceneBvh::build_flat`) until an instance moves;
+    /// off: two levels from the start. Hits agree up to the rounding of
+    /// the instance transform (none for identity transforms), and the
+    /// triangle found at a shared edge may be the other one.
+    pub flatten_static: bool,
+}
+
+impl TraceOptions {
+    /// The kernel before any of these (for benchmarks).
+    pub const PREVIOUS: TraceOptions = TraceOptions {
+        coherent_rays: false,
+        entry_distances: false,
+        skip_zero_weights: false,
+        flatten_static: false,
+    };
+
+    /// The pipeline overrides of the trace kernel.
+    pub fn overrides(&self) -> [(&'static str, f64); 3] {
+        let on = |b: bool| f64::from(u8::from(b));
+        [
+            ("COHERENT_RAYS", on(self.coherent_rays)),
+            ("BVH_TRAVERSAL", on(self.entry_distances)),
+            ("DDGI_SKIP_ZERO_WEIGHT", on(self.skip_zero_weights)),
+        ]
+    }
+}
+
+impl Default for TraceOptions {
+    fn default() -> Self {
+        Self {
+            coherent_rays: true,
+            entry_distances: true,
+            skip_zero_weights: true,
+            flatten_static: true,
+        }
+    }
+}
+
 impl Default for VolumeSettings {
     fn default() -> Self {
         Self {
@@ -175,6 +233,7 @@ impl Default for VolumeSettings {
             adaptive_threshold: 0.25,
             seed: 0xdd91,
             cache_rays: true,
+            trace: TraceOptions::default(),
             visibility: true,
             relocation: false,
             classification: false,

@@ -48,6 +48,9 @@ struct BvhParams {
 
 const BVH_NO_HIT: u32 = 0xffffffffu;
 const BVH_STACK: u32 = 64u;
+// 1: bvh_trace keeps entry distances on its stacks; 0: the previous
+// traversal (bvh_trace_retest), for the benchmark's before/after.
+override BVH_TRAVERSAL: u32 = 1u;
 
 struct Hit {
     t: f32,
@@ -170,7 +173,137 @@ fn bvh_transform(m: array<vec4f, 3>, p: vec3f, w: f32) -> vec3f {
 // Closest hit along origin + t * direction for 0 < t < t_max (direction
 // need not be unit length; t is in its units). With `any_hit`, returns the
 // first hit found instead (for shadow rays).
+//
+// At an interior node both children are slab-tested; the walk goes on into
+// the nearer (the left one on a tie) and pushes the farther with its entry
+// distance. A popped node is skipped when that distance exceeds the hit
+// found since, the same test bvh_trace_retest makes by slab-testing it
+// again (its entry stayed below its exit), so both visit the same nodes in
+// the same order and return the same hit: this one loads and tests each
+// child once. Stack entries: (node, entry distance bits).
 fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
+    if BVH_TRAVERSAL == 0u {
+        return bvh_trace_retest(origin, direction, t_max_in, any_hit);
+    }
+    var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    if bvh_params.instance_count == 0u {
+        return hit;
+    }
+    let world_inv = 1.0 / bvh_safe_direction(direction);
+    var top_stack: array<vec2u, BVH_STACK>;
+    var top = 0u;
+    var node = bvh_nodes[bvh_params.tlas_root];
+    var live = bvh_slab(node.lo, node.hi, origin, world_inv, hit.t) >= 0.0;
+    while live {
+        if node.count == 0u {
+            let first = node.left_or_first;
+            let left = bvh_nodes[first];
+            let right = bvh_nodes[first + 1u];
+            let tl = bvh_slab(left.lo, left.hi, origin, world_inv, hit.t);
+            let tr = bvh_slab(right.lo, right.hi, origin, world_inv, hit.t);
+            if tl >= 0.0 && tr >= 0.0 {
+                var far = vec2u(first + 1u, bitcast<u32>(tr));
+                node = left;
+                if tl > tr {
+                    far = vec2u(first, bitcast<u32>(tl));
+                    node = right;
+                }
+                if top < BVH_STACK {
+                    top_stack[top] = far;
+                    top = top + 1u;
+                }
+                continue;
+            }
+            if tl >= 0.0 {
+                node = left;
+                continue;
+            }
+            if tr >= 0.0 {
+                node = right;
+                continue;
+            }
+        } else {
+            for (var k = 0u; k < node.count; k = k + 1u) {
+                let instance_index = node.left_or_first + k;
+                let instance = bvh_instances[instance_index];
+                let o = bvh_transform(instance.world_to_object, origin, 1.0);
+                let d = bvh_transform(instance.world_to_object, direction, 0.0);
+                let inv = 1.0 / bvh_safe_direction(d);
+                let sh = bvh_shear(bvh_safe_direction(d));
+                var stack: array<vec2u, BVH_STACK>;
+                var size = 0u;
+                var n = bvh_nodes[instance.blas_root];
+                var inside = bvh_slab(n.lo, n.hi, o, inv, hit.t) >= 0.0;
+                while inside {
+                    if n.count == 0u {
+                        let first = n.left_or_first;
+                        let left = bvh_nodes[first];
+                        let right = bvh_nodes[first + 1u];
+                        let tl = bvh_slab(left.lo, left.hi, o, inv, hit.t);
+                        let tr = bvh_slab(right.lo, right.hi, o, inv, hit.t);
+                        if tl >= 0.0 && tr >= 0.0 {
+                            var far = vec2u(first + 1u, bitcast<u32>(tr));
+                            n = left;
+                            if tl > tr {
+                                far = vec2u(first, bitcast<u32>(tl));
+                                n = right;
+                            }
+                            if size < BVH_STACK {
+                                stack[size] = far;
+                                size = size + 1u;
+                            }
+                            continue;
+                        }
+                        if tl >= 0.0 {
+                            n = left;
+                            continue;
+                        }
+                        if tr >= 0.0 {
+                            n = right;
+                            continue;
+                        }
+                    } else {
+                        for (var j = 0u; j < n.count; j = j + 1u) {
+                            let index = n.left_or_first + j;
+                            let tri = bvh_triangles[index];
+                            let r = bvh_triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
+                            if r.x > 0.0 {
+                                let normal = cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
+                                hit = Hit(r.x, index, r.y, r.z, dot(normal, d) < 0.0, instance_index);
+                                if any_hit {
+                                    return hit;
+                                }
+                            }
+                        }
+                    }
+                    inside = false;
+                    while size > 0u {
+                        size = size - 1u;
+                        if bitcast<f32>(stack[size].y) <= hit.t {
+                            n = bvh_nodes[stack[size].x];
+                            inside = true;
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        live = false;
+        while top > 0u {
+            top = top - 1u;
+            if bitcast<f32>(top_stack[top].y) <= hit.t {
+                node = bvh_nodes[top_stack[top].x];
+                live = true;
+                break;
+            }
+        }
+    }
+    return hit;
+}
+
+// The previous traversal (BVH_TRAVERSAL = 0), kept for the benchmark: it
+// pushes both children and slab-tests every popped node again.
+fn bvh_trace_retest(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
     var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     if bvh_params.instance_count == 0u {
         return hit;

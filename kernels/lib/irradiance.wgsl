@@ -16,6 +16,9 @@
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
 
 const PROBE_ACTIVE: f32 = 0.0;
+// 0 reads every corner probe even at zero weight (the sampling before the
+// skip, for the benchmark); the result is the same.
+override DDGI_SKIP_ZERO_WEIGHT: u32 = 1u;
 // #include "lib/probe_state.wgsl"
 
 fn ddgi_probe_active(probe: u32) -> bool {
@@ -117,6 +120,12 @@ fn ddgi_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
         var trilinear = tri3.x * tri3.y * tri3.z;
         if !ddgi_probe_active(probe) {
             trilinear = 0.0;
+        }
+        // It would add exactly 0 (maps hold no Inf or NaN): skip its 8 or
+        // 12 texel reads. Points outside the grid (most wall hits of an
+        // inset volume) clamp alpha to 0 or 1, so half the corners go.
+        if trilinear == 0.0 && DDGI_SKIP_ZERO_WEIGHT != 0u {
+            continue;
         }
         let value = bilinear_irradiance(probe, n);
         plain_sum = plain_sum + value * trilinear;

@@ -2,8 +2,10 @@
 //! of the BVH is rebuilt), lights and emitters that move or switch, and a
 //! volume that scrolls after a point in whole cells.
 
-use super::{storage_buffer, ProbeVolume, VolumeError};
+use super::{storage_buffer, upload, ProbeVolume, VolumeError};
 use crate::backend::Backend;
+use crate::backend::BufferKind;
+use crate::bvh::SceneBvh;
 use crate::scene::{
     validate_instances, validate_lights, validate_materials, Instance, Light, Material, Scene,
     MAX_COORDINATE,
@@ -51,7 +53,9 @@ impl<B: Backend> ProbeVolume<B> {
 
     /// Move the instances (same count, same meshes as at creation may be
     /// swapped freely): the top level is rebuilt and uploaded; the next
-    /// update traces the new placement.
+    /// update traces the new placement. A volume built with static
+    /// instances flattened (`TraceOptions::flatten_static`) rebuilds both
+    /// levels at the first move and keeps two levels from then on.
     pub fn set_instances(
         &mut self,
         backend: &B,
@@ -59,8 +63,29 @@ impl<B: Backend> ProbeVolume<B> {
     ) -> Result<(), VolumeError> {
         same_count("instances", self.model.instances.len(), instances.len())?;
         validate_instances(instances, &self.model.meshes)?;
-        self.bvh.rebuild_tlas(instances);
         self.model.instances = instances.to_vec();
+        if self.bvh.is_flat() {
+            // Instances move: from now on two levels, so that a move
+            // rebuilds only the top level. New buffers: the sizes differ.
+            self.bvh = SceneBvh::build(&self.model);
+            let nodes = self.bvh.nodes.len() - self.bvh.tlas_node_count() + 2 * instances.len();
+            let s = &mut self.scene;
+            s.nodes = storage_buffer(backend, "bvh nodes", 32 * nodes.max(1) as u64)?;
+            s.triangles = upload(
+                backend,
+                "triangles",
+                bytemuck::cast_slice(&self.bvh.triangles),
+                BufferKind::Storage,
+            )?;
+            s.instances = upload(
+                backend,
+                "instances",
+                bytemuck::cast_slice(&self.bvh.instances),
+                BufferKind::Storage,
+            )?;
+        } else {
+            self.bvh.rebuild_tlas(instances);
+        }
         let s = &self.scene;
         backend.write_buffer(&s.nodes, bytemuck::cast_slice(&self.bvh.nodes))?;
         backend.write_buffer(&s.instances, bytemuck::cast_slice(&self.bvh.instances))?;

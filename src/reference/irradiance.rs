@@ -171,6 +171,11 @@ fn irradiance_in<F: Float>(maps: &Maps, p: V3, n: V3, v: V3) -> [F; 3] {
         } else {
             zero
         };
+        // As the kernel: a probe of zero weight adds exactly 0 (its maps
+        // hold finite values), so its lookups are skipped.
+        if trilinear == zero {
+            continue;
+        }
         let value = f3(bilinear_irradiance(maps, probe, n));
         for i in 0..3 {
             plain_sum[i] = plain_sum[i] + value[i] * trilinear;

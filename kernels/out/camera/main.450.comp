@@ -153,6 +153,8 @@ const uint MODE_FLAT = 1u;
 const uint MODE_PROBES = 2u;
 const uint PROBE_SPHERE = 4294967294u;
 const uint CAMERA_EMITTER_STRATA = 6u;
+const uint BVH_TRAVERSAL = 1u;
+const uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 1) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
@@ -165,23 +167,23 @@ layout(std430, binding = 4) readonly buffer type_6_block_3Compute { BvhInstance 
 
 layout(std140, binding = 3) uniform VolumeParams_block_4Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 7) readonly buffer type_15_block_5Compute { uint _group_0_binding_15_cs[]; };
+layout(std430, binding = 7) readonly buffer type_16_block_5Compute { uint _group_0_binding_15_cs[]; };
 
-layout(std430, binding = 8) readonly buffer type_15_block_6Compute { uint _group_0_binding_16_cs[]; };
+layout(std430, binding = 8) readonly buffer type_16_block_6Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 9) readonly buffer type_16_block_7Compute { vec4 _group_0_binding_17_cs[]; };
+layout(std430, binding = 9) readonly buffer type_17_block_7Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 5) readonly buffer type_17_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+layout(std430, binding = 5) readonly buffer type_18_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
 
-layout(std430, binding = 6) readonly buffer type_18_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
+layout(std430, binding = 6) readonly buffer type_19_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
 
 layout(std140, binding = 2) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
 
-layout(std430, binding = 10) readonly buffer type_19_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
+layout(std430, binding = 10) readonly buffer type_20_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
 
-layout(std430, binding = 0) buffer type_16_block_12Compute { vec4 _group_0_binding_0_cs[]; };
+layout(std430, binding = 0) buffer type_17_block_12Compute { vec4 _group_0_binding_0_cs[]; };
 
-layout(std430, binding = 1) buffer type_15_block_13Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 1) buffer type_16_block_13Compute { uint _group_0_binding_1_cs[]; };
 
 layout(std140, binding = 0) uniform Camera_block_14Compute { Camera _group_0_binding_2_cs; };
 
@@ -195,9 +197,9 @@ float bvh_slab(vec3 lo, vec3 hi, vec3 origin_1, vec3 inv_dir, float t_max) {
     vec3 t0_ = ((lo - origin_1) * inv_dir);
     vec3 t1_ = ((hi - origin_1) * inv_dir);
     vec3 near = min(t0_, t1_);
-    vec3 far = max(t0_, t1_);
+    vec3 far_2 = max(t0_, t1_);
     float enter = max(max(near.x, near.y), max(near.z, 0.0));
-    float exit = min(min(far.x, far.y), min(far.z, t_max));
+    float exit = min(min(far_2.x, far_2.y), min(far_2.z, t_max));
     return ((enter <= exit) ? enter : -1.0);
 }
 
@@ -361,7 +363,7 @@ vec3 bvh_transform(vec4 m[3], vec3 p_1, float w) {
     return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
 }
 
-Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
+Hit bvh_trace_retest(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
     Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top = 0u;
@@ -395,20 +397,20 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
             top = (_e32 - 1u);
             uint _e36 = top;
             uint _e38 = top_stack[_e36];
-            BvhNode node = _group_0_binding_8_cs[_e38];
+            BvhNode node_1 = _group_0_binding_8_cs[_e38];
             float _e44 = hit.t;
-            float _e45 = bvh_slab(node.lo, node.hi, origin_3, world_inv, _e44);
+            float _e45 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv, _e44);
             if ((_e45 < 0.0)) {
                 continue;
             }
-            if ((node.count == 0u)) {
-                BvhNode left_1 = _group_0_binding_8_cs[node.left_or_first];
-                BvhNode right = _group_0_binding_8_cs[(node.left_or_first + 1u)];
+            if ((node_1.count == 0u)) {
+                BvhNode left_1 = _group_0_binding_8_cs[node_1.left_or_first];
+                BvhNode right = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
                 float _e64 = hit.t;
                 float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
                 float _e69 = hit.t;
                 float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
-                uvec3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                uvec3 _e72 = bvh_push_order(node_1.left_or_first, _e65, _e70);
                 s = 0u;
                 bool loop_init = true;
                 while(true) {
@@ -448,13 +450,13 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                 }
                 loop_init_1 = false;
                 uint _e97 = k;
-                if ((_e97 < node.count)) {
+                if ((_e97 < node_1.count)) {
                 } else {
                     break;
                 }
                 {
                     uint _e101 = k;
-                    uint instance_index = (node.left_or_first + _e101);
+                    uint instance_index = (node_1.left_or_first + _e101);
                     BvhInstance instance = _group_0_binding_10_cs[instance_index];
                     vec3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
                     vec3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
@@ -476,20 +478,20 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                             size = (_e127 - 1u);
                             uint _e131 = size;
                             uint _e133 = stack[_e131];
-                            BvhNode n_5 = _group_0_binding_8_cs[_e133];
+                            BvhNode n_6 = _group_0_binding_8_cs[_e133];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_5.lo, n_5.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_6.lo, n_6.hi, _e108, inv, _e139);
                             if ((_e140 < 0.0)) {
                                 continue;
                             }
-                            if ((n_5.count == 0u)) {
-                                BvhNode left_2 = _group_0_binding_8_cs[n_5.left_or_first];
-                                BvhNode right_1 = _group_0_binding_8_cs[(n_5.left_or_first + 1u)];
+                            if ((n_6.count == 0u)) {
+                                BvhNode left_2 = _group_0_binding_8_cs[n_6.left_or_first];
+                                BvhNode right_1 = _group_0_binding_8_cs[(n_6.left_or_first + 1u)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                uvec3 _e167 = bvh_push_order(n_5.left_or_first, _e160, _e165);
+                                uvec3 _e167 = bvh_push_order(n_6.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 bool loop_init_2 = true;
                                 while(true) {
@@ -529,13 +531,13 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if ((_e192 < n_5.count)) {
+                                if ((_e192 < n_6.count)) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index_1 = (n_5.left_or_first + _e196);
+                                    uint index_1 = (n_6.left_or_first + _e196);
                                     BvhTriangle tri = _group_0_binding_9_cs[index_1];
                                     float _e205 = hit.t;
                                     vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -559,11 +561,266 @@ Hit bvh_trace(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
     return _e231;
 }
 
-vec3 bvh_hit_normal(Hit hit_1) {
-    BvhTriangle tri_1 = _group_0_binding_9_cs[hit_1.triangle];
-    vec4 m_1[3] = _group_0_binding_10_cs[hit_1.instance].world_to_object;
-    vec3 n_6 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-    vec3 world = vec3((((m_1[0].x * n_6.x) + (m_1[1].x * n_6.y)) + (m_1[2].x * n_6.z)), (((m_1[0].y * n_6.x) + (m_1[1].y * n_6.y)) + (m_1[2].y * n_6.z)), (((m_1[0].z * n_6.x) + (m_1[1].z * n_6.y)) + (m_1[2].z * n_6.z)));
+Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1) {
+    Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uvec2 top_stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+    uint top_1 = 0u;
+    BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool live = false;
+    bool local_16 = false;
+    uvec2 far = uvec2(0u);
+    uint k_1 = 0u;
+    uvec2 stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+    uint size_1 = 0u;
+    BvhNode n = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool inside = false;
+    bool local_17 = false;
+    uvec2 far_1 = uvec2(0u);
+    uint j_1 = 0u;
+    if (false) {
+        Hit _e8 = bvh_trace_retest(origin_4, direction_1, t_max_in_1, any_hit_1);
+        return _e8;
+    }
+    hit_1 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    uint _e18 = _group_0_binding_7_cs.instance_count;
+    if ((_e18 == 0u)) {
+        Hit _e21 = hit_1;
+        return _e21;
+    }
+    vec3 _e22 = bvh_safe_direction(direction_1);
+    vec3 world_inv_1 = (vec3(1.0) / _e22);
+    uint _e32 = _group_0_binding_7_cs.tlas_root;
+    BvhNode _e34 = _group_0_binding_8_cs[_e32];
+    node = _e34;
+    vec3 _e37 = node.lo;
+    vec3 _e39 = node.hi;
+    float _e41 = hit_1.t;
+    float _e42 = bvh_slab(_e37, _e39, origin_4, world_inv_1, _e41);
+    live = (_e42 >= 0.0);
+    while(true) {
+        bool _e46 = live;
+        if (_e46) {
+        } else {
+            break;
+        }
+        {
+            uint _e48 = node.count;
+            if ((_e48 == 0u)) {
+                uint first = node.left_or_first;
+                BvhNode left_3 = _group_0_binding_8_cs[first];
+                BvhNode right_2 = _group_0_binding_8_cs[(first + 1u)];
+                float _e64 = hit_1.t;
+                float _e65 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e64);
+                float _e69 = hit_1.t;
+                float _e70 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e69);
+                if ((_e65 >= 0.0)) {
+                    local_16 = (_e70 >= 0.0);
+                } else {
+                    local_16 = false;
+                }
+                bool _e78 = local_16;
+                if (_e78) {
+                    far = uvec2((first + 1u), floatBitsToUint(_e70));
+                    node = left_3;
+                    if ((_e65 > _e70)) {
+                        far = uvec2(first, floatBitsToUint(_e65));
+                        node = right_2;
+                    }
+                    uint _e87 = top_1;
+                    if ((_e87 < BVH_STACK)) {
+                        uint _e90 = top_1;
+                        uvec2 _e92 = far;
+                        top_stack_1[_e90] = _e92;
+                        uint _e93 = top_1;
+                        top_1 = (_e93 + 1u);
+                    }
+                    continue;
+                }
+                if ((_e65 >= 0.0)) {
+                    node = left_3;
+                    continue;
+                }
+                if ((_e70 >= 0.0)) {
+                    node = right_2;
+                    continue;
+                }
+            } else {
+                k_1 = 0u;
+                bool loop_init_4 = true;
+                while(true) {
+                    if (!loop_init_4) {
+                        uint _e261 = k_1;
+                        k_1 = (_e261 + 1u);
+                    }
+                    loop_init_4 = false;
+                    uint _e102 = k_1;
+                    uint _e104 = node.count;
+                    if ((_e102 < _e104)) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e107 = node.left_or_first;
+                        uint _e108 = k_1;
+                        uint instance_index_1 = (_e107 + _e108);
+                        BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
+                        vec3 _e115 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
+                        vec3 _e118 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                        vec3 _e119 = bvh_safe_direction(_e118);
+                        vec3 inv_1 = (vec3(1.0) / _e119);
+                        vec3 _e123 = bvh_safe_direction(_e118);
+                        Shear _e124 = bvh_shear(_e123);
+                        stack_1 = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+                        size_1 = 0u;
+                        BvhNode _e132 = _group_0_binding_8_cs[instance_1.blas_root];
+                        n = _e132;
+                        vec3 _e135 = n.lo;
+                        vec3 _e137 = n.hi;
+                        float _e139 = hit_1.t;
+                        float _e140 = bvh_slab(_e135, _e137, _e115, inv_1, _e139);
+                        inside = (_e140 >= 0.0);
+                        while(true) {
+                            bool _e144 = inside;
+                            if (_e144) {
+                            } else {
+                                break;
+                            }
+                            {
+                                uint _e146 = n.count;
+                                if ((_e146 == 0u)) {
+                                    uint first_1 = n.left_or_first;
+                                    BvhNode left_4 = _group_0_binding_8_cs[first_1];
+                                    BvhNode right_3 = _group_0_binding_8_cs[(first_1 + 1u)];
+                                    float _e162 = hit_1.t;
+                                    float _e163 = bvh_slab(left_4.lo, left_4.hi, _e115, inv_1, _e162);
+                                    float _e167 = hit_1.t;
+                                    float _e168 = bvh_slab(right_3.lo, right_3.hi, _e115, inv_1, _e167);
+                                    if ((_e163 >= 0.0)) {
+                                        local_17 = (_e168 >= 0.0);
+                                    } else {
+                                        local_17 = false;
+                                    }
+                                    bool _e176 = local_17;
+                                    if (_e176) {
+                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e168));
+                                        n = left_4;
+                                        if ((_e163 > _e168)) {
+                                            far_1 = uvec2(first_1, floatBitsToUint(_e163));
+                                            n = right_3;
+                                        }
+                                        uint _e185 = size_1;
+                                        if ((_e185 < BVH_STACK)) {
+                                            uint _e188 = size_1;
+                                            uvec2 _e190 = far_1;
+                                            stack_1[_e188] = _e190;
+                                            uint _e191 = size_1;
+                                            size_1 = (_e191 + 1u);
+                                        }
+                                        continue;
+                                    }
+                                    if ((_e163 >= 0.0)) {
+                                        n = left_4;
+                                        continue;
+                                    }
+                                    if ((_e168 >= 0.0)) {
+                                        n = right_3;
+                                        continue;
+                                    }
+                                } else {
+                                    j_1 = 0u;
+                                    bool loop_init_5 = true;
+                                    while(true) {
+                                        if (!loop_init_5) {
+                                            uint _e235 = j_1;
+                                            j_1 = (_e235 + 1u);
+                                        }
+                                        loop_init_5 = false;
+                                        uint _e200 = j_1;
+                                        uint _e202 = n.count;
+                                        if ((_e200 < _e202)) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e205 = n.left_or_first;
+                                            uint _e206 = j_1;
+                                            uint index_2 = (_e205 + _e206);
+                                            BvhTriangle tri_1 = _group_0_binding_9_cs[index_2];
+                                            float _e215 = hit_1.t;
+                                            vec4 _e216 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e115, _e124, _e215);
+                                            if ((_e216.x > 0.0)) {
+                                                vec3 normal_1 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+                                                hit_1 = Hit(_e216.x, index_2, _e216.y, _e216.z, (dot(normal_1, _e118) < 0.0), instance_index_1);
+                                                if (any_hit_1) {
+                                                    Hit _e234 = hit_1;
+                                                    return _e234;
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                                inside = false;
+                                while(true) {
+                                    uint _e239 = size_1;
+                                    if ((_e239 > 0u)) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e242 = size_1;
+                                        size_1 = (_e242 - 1u);
+                                        uint _e245 = size_1;
+                                        uint _e248 = stack_1[_e245].y;
+                                        float _e251 = hit_1.t;
+                                        if ((uintBitsToFloat(_e248) <= _e251)) {
+                                            uint _e254 = size_1;
+                                            uint _e257 = stack_1[_e254].x;
+                                            BvhNode _e259 = _group_0_binding_8_cs[_e257];
+                                            n = _e259;
+                                            inside = true;
+                                            break;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            live = false;
+            while(true) {
+                uint _e265 = top_1;
+                if ((_e265 > 0u)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e268 = top_1;
+                    top_1 = (_e268 - 1u);
+                    uint _e271 = top_1;
+                    uint _e274 = top_stack_1[_e271].y;
+                    float _e277 = hit_1.t;
+                    if ((uintBitsToFloat(_e274) <= _e277)) {
+                        uint _e280 = top_1;
+                        uint _e283 = top_stack_1[_e280].x;
+                        BvhNode _e285 = _group_0_binding_8_cs[_e283];
+                        node = _e285;
+                        live = true;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    Hit _e287 = hit_1;
+    return _e287;
+}
+
+vec3 bvh_hit_normal(Hit hit_2) {
+    BvhTriangle tri_2 = _group_0_binding_9_cs[hit_2.triangle];
+    vec4 m_1[3] = _group_0_binding_10_cs[hit_2.instance].world_to_object;
+    vec3 n_7 = cross((tri_2.v1_ - tri_2.v0_), (tri_2.v2_ - tri_2.v0_));
+    vec3 world = vec3((((m_1[0].x * n_7.x) + (m_1[1].x * n_7.y)) + (m_1[2].x * n_7.z)), (((m_1[0].y * n_7.x) + (m_1[1].y * n_7.y)) + (m_1[2].y * n_7.z)), (((m_1[0].z * n_7.x) + (m_1[1].z * n_7.y)) + (m_1[2].z * n_7.z)));
     return normalize(world);
 }
 
@@ -572,23 +829,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_16 = false;
-    bool local_17 = false;
+    bool local_18 = false;
+    bool local_19 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_16 = _e6;
+        local_18 = _e6;
     } else {
-        local_16 = false;
+        local_18 = false;
     }
-    bool _e8 = local_16;
+    bool _e8 = local_18;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_17 = _e12;
+        local_19 = _e12;
     } else {
-        local_17 = false;
+        local_19 = false;
     }
-    bool _e14 = local_17;
+    bool _e14 = local_19;
     return _e14;
 }
 
@@ -608,10 +865,10 @@ vec2 oct_sign_not_zero(vec2 v_2) {
     return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_2, vec2(0.0)));
 }
 
-vec2 oct_encode(vec3 direction_1) {
+vec2 oct_encode(vec3 direction_2) {
     vec3 d_2 = vec3(0.0);
     float l1_ = 0.0;
-    vec3 _e1 = f32_flush_subnormal3_(direction_1);
+    vec3 _e1 = f32_flush_subnormal3_(direction_2);
     d_2 = _e1;
     vec3 _e3 = d_2;
     bool _e4 = f32_all_finite3_(_e3);
@@ -775,27 +1032,27 @@ vec3 ddgi_probe_position(uint probe_6) {
 
 vec3 read_irradiance_texel(uint probe_7, uvec2 t_1) {
     uvec3 w_7 = uvec3(0u);
-    uint k_1 = 0u;
+    uint k_2 = 0u;
     uint _e4 = _group_0_binding_14_cs.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = _group_0_binding_14_cs.irradiance_res;
     uint _e9 = atlas_texel(probe_7, _e8, t_1);
     uint base = (_e9 * _e5);
-    bool loop_init_4 = true;
+    bool loop_init_6 = true;
     while(true) {
-        if (!loop_init_4) {
-            uint _e25 = k_1;
-            k_1 = (_e25 + 1u);
+        if (!loop_init_6) {
+            uint _e25 = k_2;
+            k_2 = (_e25 + 1u);
         }
-        loop_init_4 = false;
-        uint _e16 = k_1;
+        loop_init_6 = false;
+        uint _e16 = k_2;
         if ((_e16 < _e5)) {
         } else {
             break;
         }
         {
-            uint _e18 = k_1;
-            uint _e21 = k_1;
+            uint _e18 = k_2;
+            uint _e21 = k_2;
             uint _e24 = _group_0_binding_15_cs[(base + _e21)];
             w_7[_e18] = _e24;
         }
@@ -850,29 +1107,30 @@ vec2 bilinear_distance(uint probe_10, vec3 d_5) {
     return mix(mix(_e10, _e15, f_1.x), mix(_e20, _e25, f_1.x), f_1.y);
 }
 
-vec3 ddgi_biased_position(vec3 p_2, vec3 n, vec3 v_3) {
+vec3 ddgi_biased_position(vec3 p_2, vec3 n_1, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
         vec3 s_4 = _group_0_binding_14_cs.spacing;
         float min_spacing = min(s_4.x, min(s_4.y, s_4.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
-        return (p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
+        return (p_2 + (((0.2 * n_1) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
     float _e31 = _group_0_binding_14_cs.normal_bias;
     float _e36 = _group_0_binding_14_cs.view_bias;
-    return ((p_2 + (n * _e31)) + (v_3 * _e36));
+    return ((p_2 + (n_1 * _e31)) + (v_3 * _e36));
 }
 
-vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
+vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
     vec3 sum = vec3(0.0);
     float weight_sum = 0.0;
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
     float trilinear = 0.0;
+    bool local_20 = false;
     float weight = 0.0;
-    bool local_18 = false;
+    bool local_21 = false;
     vec3 encoded = vec3(0.0);
-    vec3 _e3 = ddgi_biased_position(p_3, n_1, v_4);
+    vec3 _e3 = ddgi_biased_position(p_3, n_2, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
     vec3 last = vec3(max((ivec3(_e6) - ivec3(2)), ivec3(0)));
     vec3 _e17 = _group_0_binding_14_cs.origin;
@@ -880,13 +1138,13 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
     vec3 grid = ((_e3 - _e17) / _e21);
     vec3 base_2 = clamp(floor(grid), vec3(0.0), last);
     vec3 alpha = clamp((grid - base_2), vec3(0.0), vec3(1.0));
-    bool loop_init_5 = true;
+    bool loop_init_7 = true;
     while(true) {
-        if (!loop_init_5) {
-            uint _e162 = corner;
-            corner = (_e162 + 1u);
+        if (!loop_init_7) {
+            uint _e173 = corner;
+            corner = (_e173 + 1u);
         }
-        loop_init_5 = false;
+        loop_init_7 = false;
         uint _e43 = corner;
         if ((_e43 < 8u)) {
         } else {
@@ -898,8 +1156,8 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
             uint _e54 = corner;
             uvec3 offset = uvec3((_e46 & 1u), ((_e49 >> 1u) & 1u), (_e54 >> 2u));
             uvec3 _e62 = _group_0_binding_14_cs.counts;
-            uvec3 index_2 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
-            uint _e67 = volume_probe_slot(index_2);
+            uvec3 index_3 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
+            uint _e67 = volume_probe_slot(index_3);
             vec3 _e68 = ddgi_probe_position(_e67);
             vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
             trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
@@ -907,85 +1165,95 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_1, vec3 v_4) {
             if (!(_e82)) {
                 trilinear = 0.0;
             }
-            vec3 _e85 = bilinear_irradiance(_e67, n_1);
-            vec3 _e86 = plain_sum;
-            float _e87 = trilinear;
-            plain_sum = (_e86 + (_e85 * _e87));
+            float _e85 = trilinear;
+            if ((_e85 == 0.0)) {
+                local_20 = true;
+            } else {
+                local_20 = false;
+            }
+            bool _e95 = local_20;
+            if (_e95) {
+                continue;
+            }
+            vec3 _e96 = bilinear_irradiance(_e67, n_2);
+            vec3 _e97 = plain_sum;
+            float _e98 = trilinear;
+            plain_sum = (_e97 + (_e96 * _e98));
             vec3 to_probe = (_e68 - p_3);
             float to_probe_len = length(to_probe);
             weight = 1.0;
             if ((to_probe_len > 0.0)) {
-                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_1) + 1.0) * 0.5);
+                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_2) + 1.0) * 0.5);
                 weight = ((wrap * wrap) + 0.2);
             }
             vec3 from_probe = (_e3 - _e68);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                uint _e114 = _group_0_binding_14_cs.visibility;
-                local_18 = (_e114 != 0u);
+                uint _e125 = _group_0_binding_14_cs.visibility;
+                local_21 = (_e125 != 0u);
             } else {
-                local_18 = false;
+                local_21 = false;
             }
-            bool _e118 = local_18;
-            if (_e118) {
-                vec2 _e121 = bilinear_distance(_e67, (from_probe / vec3(r)));
-                float mean = _e121.x;
+            bool _e129 = local_21;
+            if (_e129) {
+                vec2 _e132 = bilinear_distance(_e67, (from_probe / vec3(r)));
+                float mean = _e132.x;
                 if ((r > mean)) {
-                    float variance = abs((_e121.y - (mean * mean)));
+                    float variance = abs((_e132.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e134 = weight;
-                    weight = (_e134 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e145 = weight;
+                    weight = (_e145 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e140 = weight;
-            if ((_e140 < 0.2)) {
-                float _e143 = weight;
-                float _e144 = weight;
-                float _e146 = weight;
-                weight = (((_e143 * _e144) * _e146) * 25.0);
+            float _e151 = weight;
+            if ((_e151 < 0.2)) {
+                float _e154 = weight;
+                float _e155 = weight;
+                float _e157 = weight;
+                weight = (((_e154 * _e155) * _e157) * 25.0);
             }
-            float _e150 = weight;
-            float _e153 = trilinear;
-            weight = (max(_e150, 1e-6) * _e153);
-            vec3 _e155 = sum;
-            float _e156 = weight;
-            sum = (_e155 + (_e85 * _e156));
-            float _e159 = weight_sum;
-            float _e160 = weight;
-            weight_sum = (_e159 + _e160);
+            float _e161 = weight;
+            float _e164 = trilinear;
+            weight = (max(_e161, 1e-6) * _e164);
+            vec3 _e166 = sum;
+            float _e167 = weight;
+            sum = (_e166 + (_e96 * _e167));
+            float _e170 = weight_sum;
+            float _e171 = weight;
+            weight_sum = (_e170 + _e171);
         }
     }
-    vec3 _e165 = plain_sum;
-    encoded = _e165;
-    float _e167 = weight_sum;
-    if ((_e167 > 1e-20)) {
-        vec3 _e170 = sum;
-        float _e171 = weight_sum;
-        encoded = (_e170 / vec3(_e171));
+    vec3 _e176 = plain_sum;
+    encoded = _e176;
+    float _e178 = weight_sum;
+    if ((_e178 > 1e-20)) {
+        vec3 _e181 = sum;
+        float _e182 = weight_sum;
+        encoded = (_e181 / vec3(_e182));
     }
-    vec3 _e174 = encoded;
-    float _e180 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e174, vec3(0.0)), vec3(_e180));
+    vec3 _e185 = encoded;
+    float _e191 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e185, vec3(0.0)), vec3(_e191));
 }
 
-vec3 sky_radiance(vec3 direction_2) {
+vec3 sky_radiance(vec3 direction_3) {
     uint _e3 = _group_0_binding_13_cs.sky_gradient;
     if ((_e3 == 0u)) {
         vec3 _e8 = _group_0_binding_13_cs.sky_zenith;
         return _e8;
     }
-    float t_4 = clamp(direction_2.y, 0.0, 1.0);
+    float t_4 = clamp(direction_3.y, 0.0, 1.0);
     vec3 _e15 = _group_0_binding_13_cs.sky_horizon;
     vec3 _e18 = _group_0_binding_13_cs.sky_zenith;
     vec3 _e21 = _group_0_binding_13_cs.sky_horizon;
     return (_e15 + ((_e18 - _e21) * t_4));
 }
 
-vec3 offset_ray_origin(vec3 p_4, vec3 n_2) {
+vec3 offset_ray_origin(vec3 p_4, vec3 n_3) {
     vec3 a_2 = abs(p_4);
     float scale_1 = max(max(a_2.x, a_2.y), max(a_2.z, 0.03125));
-    return (p_4 + (n_2 * (scale_1 * 1.5258789e-5)));
+    return (p_4 + (n_3 * (scale_1 * 1.5258789e-5)));
 }
 
 float range_window(float distance_, float range) {
@@ -1002,21 +1270,21 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
     return ((t_5 * t_5) * (3.0 - (2.0 * t_5)));
 }
 
-vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
+vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
     vec3 total = vec3(0.0);
     uint i = 0u;
-    bool local_19 = false;
-    bool local_20 = false;
+    bool local_22 = false;
+    bool local_23 = false;
     float cone = 0.0;
-    bool local_21 = false;
-    vec3 _e2 = offset_ray_origin(p_5, n_3);
-    bool loop_init_6 = true;
+    bool local_24 = false;
+    vec3 _e2 = offset_ray_origin(p_5, n_4);
+    bool loop_init_8 = true;
     while(true) {
-        if (!loop_init_6) {
+        if (!loop_init_8) {
             uint _e91 = i;
             i = (_e91 + 1u);
         }
-        loop_init_6 = false;
+        loop_init_8 = false;
         uint _e8 = i;
         uint _e11 = _group_0_binding_13_cs.light_count;
         if ((_e8 < _e11)) {
@@ -1028,14 +1296,14 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
             ShadeLight light = _group_0_binding_12_cs[_e14];
             if ((light.kind == LIGHT_SUN)) {
                 vec3 l = -(light.vector);
-                float cos_n = dot(n_3, l);
+                float cos_n = dot(n_4, l);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
-                    local_19 = (_e29.triangle == BVH_NO_HIT);
+                    local_22 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_19 = false;
+                    local_22 = false;
                 }
-                bool _e34 = local_19;
+                bool _e34 = local_22;
                 if (_e34) {
                     vec3 _e35 = total;
                     total = (_e35 + (light.power * cos_n));
@@ -1046,16 +1314,16 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
             float distance2_ = dot(to_light, to_light);
             float distance_1 = sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_20 = (distance_1 >= light.range);
+                local_23 = (distance_1 >= light.range);
             } else {
-                local_20 = true;
+                local_23 = true;
             }
-            bool _e51 = local_20;
+            bool _e51 = local_23;
             if (_e51) {
                 continue;
             }
             vec3 l_1 = (to_light / vec3(distance_1));
-            float cos_n_1 = dot(n_3, l_1);
+            float cos_n_1 = dot(n_4, l_1);
             if ((cos_n_1 <= 0.0)) {
                 continue;
             }
@@ -1067,11 +1335,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_3) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_21 = (_e75.triangle == BVH_NO_HIT);
+                local_24 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_21 = false;
+                local_24 = false;
             }
-            bool _e80 = local_21;
+            bool _e80 = local_24;
             if (_e80) {
                 vec3 _e81 = total;
                 float _e83 = cone;
@@ -1126,43 +1394,43 @@ uint pick_emitter(float u) {
     return _e24;
 }
 
-vec3 sampled_emitters(vec3 p_6, vec3 n_4, uint seed, uint strata) {
-    bool local_22 = false;
-    bool local_23 = false;
+vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
+    bool local_25 = false;
+    bool local_26 = false;
     uint state_1 = 0u;
     vec3 total_1 = vec3(0.0);
     uint s_2 = 0u;
     float low = 0.0;
-    bool local_24 = false;
-    bool local_25 = false;
+    bool local_27 = false;
+    bool local_28 = false;
     uint _e6 = _group_0_binding_13_cs.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = _group_0_binding_13_cs.emitter_count;
-        local_22 = (_e14 == 0u);
+        local_25 = (_e14 == 0u);
     } else {
-        local_22 = true;
+        local_25 = true;
     }
-    bool _e18 = local_22;
+    bool _e18 = local_25;
     if (!(_e18)) {
-        local_23 = (strata == 0u);
+        local_26 = (strata == 0u);
     } else {
-        local_23 = true;
+        local_26 = true;
     }
-    bool _e25 = local_23;
+    bool _e25 = local_26;
     if (_e25) {
         return vec3(0.0);
     }
-    vec3 _e28 = offset_ray_origin(p_6, n_4);
+    vec3 _e28 = offset_ray_origin(p_6, n_5);
     uint samples = (strata * strata);
     float cell = (1.0 / float(strata));
     state_1 = seed;
-    bool loop_init_7 = true;
+    bool loop_init_9 = true;
     while(true) {
-        if (!loop_init_7) {
+        if (!loop_init_9) {
             uint _e131 = s_2;
             s_2 = (_e131 + 1u);
         }
-        loop_init_7 = false;
+        loop_init_9 = false;
         uint _e39 = s_2;
         if ((_e39 < samples)) {
         } else {
@@ -1190,19 +1458,19 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_4, uint seed, uint strata) {
             vec3 to_light_1 = (q_1 - _e28);
             float distance2_1 = dot(to_light_1, to_light_1);
             float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
-            float cos_n_2 = dot(n_4, to_light_1);
+            float cos_n_2 = dot(n_5, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_24 = (cos_area <= 0.0);
+                local_27 = (cos_area <= 0.0);
             } else {
-                local_24 = true;
+                local_27 = true;
             }
-            bool _e108 = local_24;
+            bool _e108 = local_27;
             if (!(_e108)) {
-                local_25 = (cos_n_2 <= 0.0);
+                local_28 = (cos_n_2 <= 0.0);
             } else {
-                local_25 = true;
+                local_28 = true;
             }
-            bool _e115 = local_25;
+            bool _e115 = local_28;
             if (_e115) {
                 continue;
             }
@@ -1218,8 +1486,8 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_4, uint seed, uint strata) {
     return (_e134 * (1.0 / float(samples)));
 }
 
-float sphere_hit(vec3 origin_4, vec3 d_6, vec3 centre, float radius) {
-    vec3 oc = (origin_4 - centre);
+float sphere_hit(vec3 origin_5, vec3 d_6, vec3 centre, float radius) {
+    vec3 oc = (origin_5 - centre);
     float b_1 = dot(oc, d_6);
     vec3 h_1 = (oc - (b_1 * d_6));
     float disc = ((radius * radius) - dot(h_1, h_1));
@@ -1337,13 +1605,13 @@ void main() {
     float _e170 = _group_0_binding_2_cs.probe_radius;
     if ((_e170 > 0.0)) {
         nearest = ((_e112.triangle != BVH_NO_HIT) ? _e112.t : 1e30);
-        bool loop_init_8 = true;
+        bool loop_init_10 = true;
         while(true) {
-            if (!loop_init_8) {
+            if (!loop_init_10) {
                 uint _e221 = probe;
                 probe = (_e221 + 1u);
             }
-            loop_init_8 = false;
+            loop_init_10 = false;
             uint _e182 = probe;
             uint _e183 = volume_probe_count();
             if ((_e182 < _e183)) {
@@ -1371,9 +1639,9 @@ void main() {
                 if (_e202) {
                     nearest = _e194;
                     vec3 _e203 = origin;
-                    vec3 n_7 = normalize(((_e203 + (d_7 * _e194)) - _e189));
+                    vec3 n_8 = normalize(((_e203 + (d_7 * _e194)) - _e189));
                     uint _e208 = probe;
-                    vec3 _e209 = bilinear_irradiance(_e208, n_7);
+                    vec3 _e209 = bilinear_irradiance(_e208, n_8);
                     float _e215 = _group_0_binding_14_cs.gamma;
                     vec3 e_2 = pow(max(_e209, vec3(0.0)), vec3(_e215));
                     radiance = (e_2 * 0.31830987);

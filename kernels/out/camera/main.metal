@@ -70,6 +70,9 @@ struct Shear {
 struct type_11 {
     uint inner[64];
 };
+struct type_13 {
+    metal::uint2 inner[64];
+};
 struct VolumeParams {
     metal::float3x3 rotation;
     metal::packed_float3 origin;
@@ -103,8 +106,8 @@ struct VolumeParams {
     metal::packed_int3 scroll_delta;
     uint frame;
 };
-typedef uint type_15[1];
-typedef metal::float4 type_16[1];
+typedef uint type_16[1];
+typedef metal::float4 type_17[1];
 struct ShadeMaterial {
     metal::packed_float3 albedo;
     uint pad0_;
@@ -143,9 +146,9 @@ struct ShadeParams {
     uint pad0_;
     uint pad1_;
 };
-typedef ShadeMaterial type_17[1];
-typedef ShadeLight type_18[1];
-typedef ShadeEmitter type_19[1];
+typedef ShadeMaterial type_18[1];
+typedef ShadeLight type_19[1];
+typedef ShadeEmitter type_20[1];
 struct Camera {
     metal::packed_float3 origin;
     uint width;
@@ -184,6 +187,8 @@ constant uint MODE_FLAT = 1u;
 constant uint MODE_PROBES = 2u;
 constant uint PROBE_SPHERE = 4294967294u;
 constant uint CAMERA_EMITTER_STRATA = 6u;
+constant uint BVH_TRAVERSAL = 1u;
+constant uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 constant uint WORKGROUP_SIZE = 64u;
 
 metal::float3 bvh_safe_direction(
@@ -203,9 +208,9 @@ float bvh_slab(
     metal::float3 t0_ = (lo - origin_1) * inv_dir;
     metal::float3 t1_ = (hi - origin_1) * inv_dir;
     metal::float3 near = metal::min(t0_, t1_);
-    metal::float3 far = metal::max(t0_, t1_);
+    metal::float3 far_2 = metal::max(t0_, t1_);
     float enter = metal::max(metal::max(near.x, near.y), metal::max(near.z, 0.0));
-    float exit = metal::min(metal::min(far.x, far.y), metal::min(far.z, t_max));
+    float exit = metal::min(metal::min(far_2.x, far_2.y), metal::min(far_2.z, t_max));
     return (enter <= exit) ? enter : -1.0;
 }
 
@@ -393,7 +398,7 @@ metal::float3 bvh_transform(
     return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
 }
 
-Hit bvh_trace(
+Hit bvh_trace_retest(
     metal::float3 origin_3,
     metal::float3 direction,
     float t_max_in,
@@ -440,20 +445,20 @@ Hit bvh_trace(
             top = _e32 - 1u;
             uint _e36 = top;
             uint _e38 = top_stack.inner[metal::min(unsigned(_e36), 63u)];
-            BvhNode node = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
             float _e44 = hit.t;
-            float _e45 = bvh_slab(node.lo, node.hi, origin_3, world_inv, _e44);
+            float _e45 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv, _e44);
             if (_e45 < 0.0) {
                 continue;
             }
-            if (node.count == 0u) {
-                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right = bvh_nodes[metal::min(unsigned(node.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            if (node_1.count == 0u) {
+                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 float _e64 = hit.t;
                 float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
                 float _e69 = hit.t;
                 float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
-                metal::uint3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                metal::uint3 _e72 = bvh_push_order(node_1.left_or_first, _e65, _e70);
                 s = 0u;
                 uint2 loop_bound_1 = uint2(4294967295u);
                 bool loop_init = true;
@@ -499,13 +504,13 @@ Hit bvh_trace(
                 }
                 loop_init_1 = false;
                 uint _e97 = k;
-                if (_e97 < node.count) {
+                if (_e97 < node_1.count) {
                 } else {
                     break;
                 }
                 {
                     uint _e101 = k;
-                    uint instance_index = node.left_or_first + _e101;
+                    uint instance_index = node_1.left_or_first + _e101;
                     BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
                     metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
                     metal::float3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
@@ -530,20 +535,20 @@ Hit bvh_trace(
                             size = _e127 - 1u;
                             uint _e131 = size;
                             uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
-                            BvhNode n_5 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            BvhNode n_6 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_5.lo, n_5.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_6.lo, n_6.hi, _e108, inv, _e139);
                             if (_e140 < 0.0) {
                                 continue;
                             }
-                            if (n_5.count == 0u) {
-                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_5.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_5.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            if (n_6.count == 0u) {
+                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_6.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_6.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                metal::uint3 _e167 = bvh_push_order(n_5.left_or_first, _e160, _e165);
+                                metal::uint3 _e167 = bvh_push_order(n_6.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 uint2 loop_bound_4 = uint2(4294967295u);
                                 bool loop_init_2 = true;
@@ -589,13 +594,13 @@ Hit bvh_trace(
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if (_e192 < n_5.count) {
+                                if (_e192 < n_6.count) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index_1 = n_5.left_or_first + _e196;
+                                    uint index_1 = n_6.left_or_first + _e196;
                                     BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
                                     float _e205 = hit.t;
                                     metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -619,16 +624,299 @@ Hit bvh_trace(
     return _e231;
 }
 
-metal::float3 bvh_hit_normal(
-    Hit hit_1,
+Hit bvh_trace(
+    metal::float3 origin_4,
+    metal::float3 direction_1,
+    float t_max_in_1,
+    bool any_hit_1,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_1.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
-    type_3 m_1 = bvh_instances[metal::min(unsigned(hit_1.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_6 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-    metal::float3 world = metal::float3(((m_1.inner[0].x * n_6.x) + (m_1.inner[1].x * n_6.y)) + (m_1.inner[2].x * n_6.z), ((m_1.inner[0].y * n_6.x) + (m_1.inner[1].y * n_6.y)) + (m_1.inner[2].y * n_6.z), ((m_1.inner[0].z * n_6.x) + (m_1.inner[1].z * n_6.y)) + (m_1.inner[2].z * n_6.z));
+    Hit hit_1 = {};
+    type_13 top_stack_1 = {};
+    uint top_1 = 0u;
+    BvhNode node = {};
+    bool live = {};
+    bool local_16 = {};
+    metal::uint2 far = {};
+    uint k_1 = {};
+    type_13 stack_1 = {};
+    uint size_1 = {};
+    BvhNode n = {};
+    bool inside = {};
+    bool local_17 = {};
+    metal::uint2 far_1 = {};
+    uint j_1 = {};
+    if (false) {
+        Hit _e8 = bvh_trace_retest(origin_4, direction_1, t_max_in_1, any_hit_1, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        return _e8;
+    }
+    hit_1 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    uint _e18 = bvh_params.instance_count;
+    if (_e18 == 0u) {
+        Hit _e21 = hit_1;
+        return _e21;
+    }
+    metal::float3 _e22 = bvh_safe_direction(direction_1);
+    metal::float3 world_inv_1 = metal::float3(1.0) / _e22;
+    uint _e32 = bvh_params.tlas_root;
+    BvhNode _e34 = bvh_nodes[metal::min(unsigned(_e32), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    node = _e34;
+    metal::float3 _e37 = node.lo;
+    metal::float3 _e39 = node.hi;
+    float _e41 = hit_1.t;
+    float _e42 = bvh_slab(_e37, _e39, origin_4, world_inv_1, _e41);
+    live = _e42 >= 0.0;
+    uint2 loop_bound_6 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        bool _e46 = live;
+        if (_e46) {
+        } else {
+            break;
+        }
+        {
+            uint _e48 = node.count;
+            if (_e48 == 0u) {
+                uint first = node.left_or_first;
+                BvhNode left_3 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_2 = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e64 = hit_1.t;
+                float _e65 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e64);
+                float _e69 = hit_1.t;
+                float _e70 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e69);
+                if (_e65 >= 0.0) {
+                    local_16 = _e70 >= 0.0;
+                } else {
+                    local_16 = false;
+                }
+                bool _e78 = local_16;
+                if (_e78) {
+                    far = metal::uint2(first + 1u, as_type<uint>(_e70));
+                    node = left_3;
+                    if (_e65 > _e70) {
+                        far = metal::uint2(first, as_type<uint>(_e65));
+                        node = right_2;
+                    }
+                    uint _e87 = top_1;
+                    if (_e87 < BVH_STACK) {
+                        uint _e90 = top_1;
+                        metal::uint2 _e92 = far;
+                        top_stack_1.inner[metal::min(unsigned(_e90), 63u)] = _e92;
+                        uint _e93 = top_1;
+                        top_1 = _e93 + 1u;
+                    }
+                    continue;
+                }
+                if (_e65 >= 0.0) {
+                    node = left_3;
+                    continue;
+                }
+                if (_e70 >= 0.0) {
+                    node = right_2;
+                    continue;
+                }
+            } else {
+                k_1 = 0u;
+                uint2 loop_bound_7 = uint2(4294967295u);
+                bool loop_init_4 = true;
+                while(true) {
+                    if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+                    loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+                    if (!loop_init_4) {
+                        uint _e261 = k_1;
+                        k_1 = _e261 + 1u;
+                    }
+                    loop_init_4 = false;
+                    uint _e102 = k_1;
+                    uint _e104 = node.count;
+                    if (_e102 < _e104) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e107 = node.left_or_first;
+                        uint _e108 = k_1;
+                        uint instance_index_1 = _e107 + _e108;
+                        BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                        metal::float3 _e115 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
+                        metal::float3 _e118 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                        metal::float3 _e119 = bvh_safe_direction(_e118);
+                        metal::float3 inv_1 = metal::float3(1.0) / _e119;
+                        metal::float3 _e123 = bvh_safe_direction(_e118);
+                        Shear _e124 = bvh_shear(_e123);
+                        stack_1 = type_13 {};
+                        size_1 = 0u;
+                        BvhNode _e132 = bvh_nodes[metal::min(unsigned(instance_1.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        n = _e132;
+                        metal::float3 _e135 = n.lo;
+                        metal::float3 _e137 = n.hi;
+                        float _e139 = hit_1.t;
+                        float _e140 = bvh_slab(_e135, _e137, _e115, inv_1, _e139);
+                        inside = _e140 >= 0.0;
+                        uint2 loop_bound_8 = uint2(4294967295u);
+                        while(true) {
+                            if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                            loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+                            bool _e144 = inside;
+                            if (_e144) {
+                            } else {
+                                break;
+                            }
+                            {
+                                uint _e146 = n.count;
+                                if (_e146 == 0u) {
+                                    uint first_1 = n.left_or_first;
+                                    BvhNode left_4 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_3 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e162 = hit_1.t;
+                                    float _e163 = bvh_slab(left_4.lo, left_4.hi, _e115, inv_1, _e162);
+                                    float _e167 = hit_1.t;
+                                    float _e168 = bvh_slab(right_3.lo, right_3.hi, _e115, inv_1, _e167);
+                                    if (_e163 >= 0.0) {
+                                        local_17 = _e168 >= 0.0;
+                                    } else {
+                                        local_17 = false;
+                                    }
+                                    bool _e176 = local_17;
+                                    if (_e176) {
+                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e168));
+                                        n = left_4;
+                                        if (_e163 > _e168) {
+                                            far_1 = metal::uint2(first_1, as_type<uint>(_e163));
+                                            n = right_3;
+                                        }
+                                        uint _e185 = size_1;
+                                        if (_e185 < BVH_STACK) {
+                                            uint _e188 = size_1;
+                                            metal::uint2 _e190 = far_1;
+                                            stack_1.inner[metal::min(unsigned(_e188), 63u)] = _e190;
+                                            uint _e191 = size_1;
+                                            size_1 = _e191 + 1u;
+                                        }
+                                        continue;
+                                    }
+                                    if (_e163 >= 0.0) {
+                                        n = left_4;
+                                        continue;
+                                    }
+                                    if (_e168 >= 0.0) {
+                                        n = right_3;
+                                        continue;
+                                    }
+                                } else {
+                                    j_1 = 0u;
+                                    uint2 loop_bound_9 = uint2(4294967295u);
+                                    bool loop_init_5 = true;
+                                    while(true) {
+                                        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+                                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+                                        if (!loop_init_5) {
+                                            uint _e235 = j_1;
+                                            j_1 = _e235 + 1u;
+                                        }
+                                        loop_init_5 = false;
+                                        uint _e200 = j_1;
+                                        uint _e202 = n.count;
+                                        if (_e200 < _e202) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e205 = n.left_or_first;
+                                            uint _e206 = j_1;
+                                            uint index_2 = _e205 + _e206;
+                                            BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(index_2), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                            float _e215 = hit_1.t;
+                                            metal::float4 _e216 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e115, _e124, _e215);
+                                            if (_e216.x > 0.0) {
+                                                metal::float3 normal_1 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+                                                hit_1 = Hit {_e216.x, index_2, _e216.y, _e216.z, metal::dot(normal_1, _e118) < 0.0, {}, instance_index_1};
+                                                if (any_hit_1) {
+                                                    Hit _e234 = hit_1;
+                                                    return _e234;
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                                inside = false;
+                                uint2 loop_bound_10 = uint2(4294967295u);
+                                while(true) {
+                                    if (metal::all(loop_bound_10 == uint2(0u))) { break; }
+                                    loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+                                    uint _e239 = size_1;
+                                    if (_e239 > 0u) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e242 = size_1;
+                                        size_1 = _e242 - 1u;
+                                        uint _e245 = size_1;
+                                        uint _e248 = stack_1.inner[metal::min(unsigned(_e245), 63u)].y;
+                                        float _e251 = hit_1.t;
+                                        if (as_type<float>(_e248) <= _e251) {
+                                            uint _e254 = size_1;
+                                            uint _e257 = stack_1.inner[metal::min(unsigned(_e254), 63u)].x;
+                                            BvhNode _e259 = bvh_nodes[metal::min(unsigned(_e257), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                            n = _e259;
+                                            inside = true;
+                                            break;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            live = false;
+            uint2 loop_bound_11 = uint2(4294967295u);
+            while(true) {
+                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+                uint _e265 = top_1;
+                if (_e265 > 0u) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e268 = top_1;
+                    top_1 = _e268 - 1u;
+                    uint _e271 = top_1;
+                    uint _e274 = top_stack_1.inner[metal::min(unsigned(_e271), 63u)].y;
+                    float _e277 = hit_1.t;
+                    if (as_type<float>(_e274) <= _e277) {
+                        uint _e280 = top_1;
+                        uint _e283 = top_stack_1.inner[metal::min(unsigned(_e280), 63u)].x;
+                        BvhNode _e285 = bvh_nodes[metal::min(unsigned(_e283), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        node = _e285;
+                        live = true;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    Hit _e287 = hit_1;
+    return _e287;
+}
+
+metal::float3 bvh_hit_normal(
+    Hit hit_2,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    BvhTriangle tri_2 = bvh_triangles[metal::min(unsigned(hit_2.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
+    type_3 m_1 = bvh_instances[metal::min(unsigned(hit_2.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
+    metal::float3 n_7 = metal::cross(tri_2.v1_ - tri_2.v0_, tri_2.v2_ - tri_2.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_7.x) + (m_1.inner[1].x * n_7.y)) + (m_1.inner[2].x * n_7.z), ((m_1.inner[0].y * n_7.x) + (m_1.inner[1].y * n_7.y)) + (m_1.inner[2].y * n_7.z), ((m_1.inner[0].z * n_7.x) + (m_1.inner[1].z * n_7.y)) + (m_1.inner[2].z * n_7.z));
     return metal::normalize(world);
 }
 
@@ -641,23 +929,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
-    bool local_16 = {};
-    bool local_17 = {};
+    bool local_18 = {};
+    bool local_19 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_16 = _e6;
+        local_18 = _e6;
     } else {
-        local_16 = false;
+        local_18 = false;
     }
-    bool _e8 = local_16;
+    bool _e8 = local_18;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_17 = _e12;
+        local_19 = _e12;
     } else {
-        local_17 = false;
+        local_19 = false;
     }
-    bool _e14 = local_17;
+    bool _e14 = local_19;
     return _e14;
 }
 
@@ -684,11 +972,11 @@ metal::float2 oct_sign_not_zero(
 }
 
 metal::float2 oct_encode(
-    metal::float3 direction_1
+    metal::float3 direction_2
 ) {
     metal::float3 d_2 = {};
     float l1_ = {};
-    metal::float3 _e1 = f32_flush_subnormal3_(direction_1);
+    metal::float3 _e1 = f32_flush_subnormal3_(direction_2);
     d_2 = _e1;
     metal::float3 _e3 = d_2;
     bool _e4 = f32_all_finite3_(_e3);
@@ -886,7 +1174,7 @@ uint distance_words(
 
 bool ddgi_probe_active(
     uint probe_5,
-    device type_16 const& probe_data,
+    device type_17 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     float _e4 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size7 - 0 - 16) / 16)].w;
@@ -896,7 +1184,7 @@ bool ddgi_probe_active(
 metal::float3 ddgi_probe_position(
     uint probe_6,
     constant VolumeParams& volume,
-    device type_16 const& probe_data,
+    device type_17 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 _e1 = volume_probe_position(probe_6, volume);
@@ -908,34 +1196,34 @@ metal::float3 read_irradiance_texel(
     uint probe_7,
     metal::uint2 t_1,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
+    device type_16 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_7 = metal::uint3(0u);
-    uint k_1 = 0u;
+    uint k_2 = 0u;
     uint _e4 = volume.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = volume.irradiance_res;
     uint _e9 = atlas_texel(probe_7, _e8, t_1, volume);
     uint base = _e9 * _e5;
-    uint2 loop_bound_6 = uint2(4294967295u);
-    bool loop_init_4 = true;
+    uint2 loop_bound_12 = uint2(4294967295u);
+    bool loop_init_6 = true;
     while(true) {
-        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
-        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
-        if (!loop_init_4) {
-            uint _e25 = k_1;
-            k_1 = _e25 + 1u;
+        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
+        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
+        if (!loop_init_6) {
+            uint _e25 = k_2;
+            k_2 = _e25 + 1u;
         }
-        loop_init_4 = false;
-        uint _e16 = k_1;
+        loop_init_6 = false;
+        uint _e16 = k_2;
         if (_e16 < _e5) {
         } else {
             break;
         }
         {
-            uint _e18 = k_1;
-            uint _e21 = k_1;
+            uint _e18 = k_2;
+            uint _e21 = k_2;
             uint _e24 = irradiance_atlas[metal::min(unsigned(base + _e21), (_buffer_sizes.size5 - 0 - 4) / 4)];
             w_7[metal::min(unsigned(_e18), 2u)] = _e24;
         }
@@ -950,7 +1238,7 @@ metal::float2 read_distance_texel(
     uint probe_8,
     metal::uint2 t_2,
     constant VolumeParams& volume,
-    device type_15 const& distance_atlas,
+    device type_16 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_encoding;
@@ -983,7 +1271,7 @@ metal::float3 bilinear_irradiance(
     uint probe_9,
     metal::float3 d_4,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
+    device type_16 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.irradiance_res;
@@ -1001,7 +1289,7 @@ metal::float2 bilinear_distance(
     uint probe_10,
     metal::float3 d_5,
     constant VolumeParams& volume,
-    device type_15 const& distance_atlas,
+    device type_16 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_res;
@@ -1017,7 +1305,7 @@ metal::float2 bilinear_distance(
 
 metal::float3 ddgi_biased_position(
     metal::float3 p_2,
-    metal::float3 n,
+    metal::float3 n_1,
     metal::float3 v_3,
     constant VolumeParams& volume
 ) {
@@ -1026,11 +1314,11 @@ metal::float3 ddgi_biased_position(
         metal::float3 s_4 = volume.spacing;
         float min_spacing = metal::min(s_4.x, metal::min(s_4.y, s_4.z));
         float _e25 = volume.self_shadow_bias;
-        return p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
+        return p_2 + (((0.2 * n_1) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
     float _e31 = volume.normal_bias;
     float _e36 = volume.view_bias;
-    return (p_2 + (n * _e31)) + (v_3 * _e36);
+    return (p_2 + (n_1 * _e31)) + (v_3 * _e36);
 }
 
 metal::uint3 naga_f2u32(metal::float3 value) {
@@ -1039,12 +1327,12 @@ metal::uint3 naga_f2u32(metal::float3 value) {
 
 metal::float3 ddgi_irradiance(
     metal::float3 p_3,
-    metal::float3 n_1,
+    metal::float3 n_2,
     metal::float3 v_4,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
-    device type_15 const& distance_atlas,
-    device type_16 const& probe_data,
+    device type_16 const& irradiance_atlas,
+    device type_16 const& distance_atlas,
+    device type_17 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
@@ -1052,10 +1340,11 @@ metal::float3 ddgi_irradiance(
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
     float trilinear = {};
+    bool local_20 = {};
     float weight = {};
-    bool local_18 = {};
+    bool local_21 = {};
     metal::float3 encoded = {};
-    metal::float3 _e3 = ddgi_biased_position(p_3, n_1, v_4, volume);
+    metal::float3 _e3 = ddgi_biased_position(p_3, n_2, v_4, volume);
     metal::uint3 _e6 = volume.counts;
     metal::float3 last = static_cast<metal::float3>(metal::max(as_type<metal::int3>(as_type<metal::uint3>(static_cast<metal::int3>(_e6)) - as_type<metal::uint3>(metal::int3(2))), metal::int3(0)));
     metal::float3 _e17 = volume.origin;
@@ -1063,16 +1352,16 @@ metal::float3 ddgi_irradiance(
     metal::float3 grid = (_e3 - _e17) / _e21;
     metal::float3 base_2 = metal::clamp(metal::floor(grid), metal::float3(0.0), last);
     metal::float3 alpha = metal::clamp(grid - base_2, metal::float3(0.0), metal::float3(1.0));
-    uint2 loop_bound_7 = uint2(4294967295u);
-    bool loop_init_5 = true;
+    uint2 loop_bound_13 = uint2(4294967295u);
+    bool loop_init_7 = true;
     while(true) {
-        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
-        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-        if (!loop_init_5) {
-            uint _e162 = corner;
-            corner = _e162 + 1u;
+        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
+        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        if (!loop_init_7) {
+            uint _e173 = corner;
+            corner = _e173 + 1u;
         }
-        loop_init_5 = false;
+        loop_init_7 = false;
         uint _e43 = corner;
         if (_e43 < 8u) {
         } else {
@@ -1084,8 +1373,8 @@ metal::float3 ddgi_irradiance(
             uint _e54 = corner;
             metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
             metal::uint3 _e62 = volume.counts;
-            metal::uint3 index_2 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
-            uint _e67 = volume_probe_slot(index_2, volume);
+            metal::uint3 index_3 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e67 = volume_probe_slot(index_3, volume);
             metal::float3 _e68 = ddgi_probe_position(_e67, volume, probe_data, _buffer_sizes);
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
             trilinear = (tri3_.x * tri3_.y) * tri3_.z;
@@ -1093,70 +1382,80 @@ metal::float3 ddgi_irradiance(
             if (!(_e82)) {
                 trilinear = 0.0;
             }
-            metal::float3 _e85 = bilinear_irradiance(_e67, n_1, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e86 = plain_sum;
-            float _e87 = trilinear;
-            plain_sum = _e86 + (_e85 * _e87);
+            float _e85 = trilinear;
+            if (_e85 == 0.0) {
+                local_20 = true;
+            } else {
+                local_20 = false;
+            }
+            bool _e95 = local_20;
+            if (_e95) {
+                continue;
+            }
+            metal::float3 _e96 = bilinear_irradiance(_e67, n_2, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e97 = plain_sum;
+            float _e98 = trilinear;
+            plain_sum = _e97 + (_e96 * _e98);
             metal::float3 to_probe = _e68 - p_3;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
             if (to_probe_len > 0.0) {
-                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_1) + 1.0) * 0.5;
+                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_2) + 1.0) * 0.5;
                 weight = (wrap * wrap) + 0.2;
             }
             metal::float3 from_probe = _e3 - _e68;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                uint _e114 = volume.visibility;
-                local_18 = _e114 != 0u;
+                uint _e125 = volume.visibility;
+                local_21 = _e125 != 0u;
             } else {
-                local_18 = false;
+                local_21 = false;
             }
-            bool _e118 = local_18;
-            if (_e118) {
-                metal::float2 _e121 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e121.x;
+            bool _e129 = local_21;
+            if (_e129) {
+                metal::float2 _e132 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e132.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e121.y - (mean * mean));
+                    float variance = metal::abs(_e132.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e134 = weight;
-                    weight = _e134 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e145 = weight;
+                    weight = _e145 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e140 = weight;
-            if (_e140 < 0.2) {
-                float _e143 = weight;
-                float _e144 = weight;
-                float _e146 = weight;
-                weight = ((_e143 * _e144) * _e146) * 25.0;
+            float _e151 = weight;
+            if (_e151 < 0.2) {
+                float _e154 = weight;
+                float _e155 = weight;
+                float _e157 = weight;
+                weight = ((_e154 * _e155) * _e157) * 25.0;
             }
-            float _e150 = weight;
-            float _e153 = trilinear;
-            weight = metal::max(_e150, 0.000001) * _e153;
-            metal::float3 _e155 = sum;
-            float _e156 = weight;
-            sum = _e155 + (_e85 * _e156);
-            float _e159 = weight_sum;
-            float _e160 = weight;
-            weight_sum = _e159 + _e160;
+            float _e161 = weight;
+            float _e164 = trilinear;
+            weight = metal::max(_e161, 0.000001) * _e164;
+            metal::float3 _e166 = sum;
+            float _e167 = weight;
+            sum = _e166 + (_e96 * _e167);
+            float _e170 = weight_sum;
+            float _e171 = weight;
+            weight_sum = _e170 + _e171;
         }
     }
-    metal::float3 _e165 = plain_sum;
-    encoded = _e165;
-    float _e167 = weight_sum;
-    if (_e167 > 0.00000000000000000001) {
-        metal::float3 _e170 = sum;
-        float _e171 = weight_sum;
-        encoded = _e170 / metal::float3(_e171);
+    metal::float3 _e176 = plain_sum;
+    encoded = _e176;
+    float _e178 = weight_sum;
+    if (_e178 > 0.00000000000000000001) {
+        metal::float3 _e181 = sum;
+        float _e182 = weight_sum;
+        encoded = _e181 / metal::float3(_e182);
     }
-    metal::float3 _e174 = encoded;
-    float _e180 = volume.gamma;
-    return metal::pow(metal::max(_e174, metal::float3(0.0)), metal::float3(_e180));
+    metal::float3 _e185 = encoded;
+    float _e191 = volume.gamma;
+    return metal::pow(metal::max(_e185, metal::float3(0.0)), metal::float3(_e191));
 }
 
 metal::float3 sky_radiance(
-    metal::float3 direction_2,
+    metal::float3 direction_3,
     constant ShadeParams& shade_params
 ) {
     uint _e3 = shade_params.sky_gradient;
@@ -1164,7 +1463,7 @@ metal::float3 sky_radiance(
         metal::float3 _e8 = shade_params.sky_zenith;
         return _e8;
     }
-    float t_4 = metal::clamp(direction_2.y, 0.0, 1.0);
+    float t_4 = metal::clamp(direction_3.y, 0.0, 1.0);
     metal::float3 _e15 = shade_params.sky_horizon;
     metal::float3 _e18 = shade_params.sky_zenith;
     metal::float3 _e21 = shade_params.sky_horizon;
@@ -1173,11 +1472,11 @@ metal::float3 sky_radiance(
 
 metal::float3 offset_ray_origin(
     metal::float3 p_4,
-    metal::float3 n_2
+    metal::float3 n_3
 ) {
     metal::float3 a_2 = metal::abs(p_4);
     float scale_1 = metal::max(metal::max(a_2.x, a_2.y), metal::max(a_2.z, 0.03125));
-    return p_4 + (n_2 * (scale_1 * 0.000015258789));
+    return p_4 + (n_3 * (scale_1 * 0.000015258789));
 }
 
 float range_window(
@@ -1203,32 +1502,32 @@ float spot_cone(
 
 metal::float3 direct_irradiance(
     metal::float3 p_5,
-    metal::float3 n_3,
+    metal::float3 n_4,
     constant BvhParams& bvh_params,
     device type_4 const& bvh_nodes,
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
-    device type_18 const& shade_lights,
+    device type_19 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i = 0u;
-    bool local_19 = {};
-    bool local_20 = {};
+    bool local_22 = {};
+    bool local_23 = {};
     float cone = {};
-    bool local_21 = {};
-    metal::float3 _e2 = offset_ray_origin(p_5, n_3);
-    uint2 loop_bound_8 = uint2(4294967295u);
-    bool loop_init_6 = true;
+    bool local_24 = {};
+    metal::float3 _e2 = offset_ray_origin(p_5, n_4);
+    uint2 loop_bound_14 = uint2(4294967295u);
+    bool loop_init_8 = true;
     while(true) {
-        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
-        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-        if (!loop_init_6) {
+        if (metal::all(loop_bound_14 == uint2(0u))) { break; }
+        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+        if (!loop_init_8) {
             uint _e91 = i;
             i = _e91 + 1u;
         }
-        loop_init_6 = false;
+        loop_init_8 = false;
         uint _e8 = i;
         uint _e11 = shade_params.light_count;
         if (_e8 < _e11) {
@@ -1240,14 +1539,14 @@ metal::float3 direct_irradiance(
             ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size9 - 0 - 64) / 64)];
             if (light.kind == LIGHT_SUN) {
                 metal::float3 l = -(light.vector);
-                float cos_n = metal::dot(n_3, l);
+                float cos_n = metal::dot(n_4, l);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_19 = _e29.triangle == BVH_NO_HIT;
+                    local_22 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_19 = false;
+                    local_22 = false;
                 }
-                bool _e34 = local_19;
+                bool _e34 = local_22;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -1258,16 +1557,16 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_1 = metal::sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_20 = distance_1 >= light.range;
+                local_23 = distance_1 >= light.range;
             } else {
-                local_20 = true;
+                local_23 = true;
             }
-            bool _e51 = local_20;
+            bool _e51 = local_23;
             if (_e51) {
                 continue;
             }
             metal::float3 l_1 = to_light / metal::float3(distance_1);
-            float cos_n_1 = metal::dot(n_3, l_1);
+            float cos_n_1 = metal::dot(n_4, l_1);
             if (cos_n_1 <= 0.0) {
                 continue;
             }
@@ -1279,11 +1578,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_21 = _e75.triangle == BVH_NO_HIT;
+                local_24 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_21 = false;
+                local_24 = false;
             }
-            bool _e80 = local_21;
+            bool _e80 = local_24;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;
@@ -1317,17 +1616,17 @@ float next_uniform(
 uint pick_emitter(
     float u,
     constant ShadeParams& shade_params,
-    device type_19 const& shade_emitters,
+    device type_20 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint lo_1 = 0u;
     uint hi_1 = {};
     uint _e5 = shade_params.emitter_count;
     hi_1 = _e5 - 1u;
-    uint2 loop_bound_9 = uint2(4294967295u);
+    uint2 loop_bound_15 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
-        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+        if (metal::all(loop_bound_15 == uint2(0u))) { break; }
+        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
         uint _e9 = lo_1;
         uint _e10 = hi_1;
         if (_e9 < _e10) {
@@ -1352,7 +1651,7 @@ uint pick_emitter(
 
 metal::float3 sampled_emitters(
     metal::float3 p_6,
-    metal::float3 n_4,
+    metal::float3 n_5,
     uint seed,
     uint strata,
     constant BvhParams& bvh_params,
@@ -1360,48 +1659,48 @@ metal::float3 sampled_emitters(
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
     constant ShadeParams& shade_params,
-    device type_19 const& shade_emitters,
+    device type_20 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_22 = {};
-    bool local_23 = {};
+    bool local_25 = {};
+    bool local_26 = {};
     uint state_1 = {};
     metal::float3 total_1 = metal::float3(0.0);
     uint s_2 = 0u;
     float low = {};
-    bool local_24 = {};
-    bool local_25 = {};
+    bool local_27 = {};
+    bool local_28 = {};
     uint _e6 = shade_params.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = shade_params.emitter_count;
-        local_22 = _e14 == 0u;
+        local_25 = _e14 == 0u;
     } else {
-        local_22 = true;
+        local_25 = true;
     }
-    bool _e18 = local_22;
+    bool _e18 = local_25;
     if (!(_e18)) {
-        local_23 = strata == 0u;
+        local_26 = strata == 0u;
     } else {
-        local_23 = true;
+        local_26 = true;
     }
-    bool _e25 = local_23;
+    bool _e25 = local_26;
     if (_e25) {
         return metal::float3(0.0);
     }
-    metal::float3 _e28 = offset_ray_origin(p_6, n_4);
+    metal::float3 _e28 = offset_ray_origin(p_6, n_5);
     uint samples = strata * strata;
     float cell = 1.0 / static_cast<float>(strata);
     state_1 = seed;
-    uint2 loop_bound_10 = uint2(4294967295u);
-    bool loop_init_7 = true;
+    uint2 loop_bound_16 = uint2(4294967295u);
+    bool loop_init_9 = true;
     while(true) {
-        if (metal::all(loop_bound_10 == uint2(0u))) { break; }
-        loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-        if (!loop_init_7) {
+        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
+        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        if (!loop_init_9) {
             uint _e131 = s_2;
             s_2 = _e131 + 1u;
         }
-        loop_init_7 = false;
+        loop_init_9 = false;
         uint _e39 = s_2;
         if (_e39 < samples) {
         } else {
@@ -1429,19 +1728,19 @@ metal::float3 sampled_emitters(
             metal::float3 to_light_1 = q_1 - _e28;
             float distance2_1 = metal::dot(to_light_1, to_light_1);
             float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
-            float cos_n_2 = metal::dot(n_4, to_light_1);
+            float cos_n_2 = metal::dot(n_5, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_24 = cos_area <= 0.0;
+                local_27 = cos_area <= 0.0;
             } else {
-                local_24 = true;
+                local_27 = true;
             }
-            bool _e108 = local_24;
+            bool _e108 = local_27;
             if (!(_e108)) {
-                local_25 = cos_n_2 <= 0.0;
+                local_28 = cos_n_2 <= 0.0;
             } else {
-                local_25 = true;
+                local_28 = true;
             }
-            bool _e115 = local_25;
+            bool _e115 = local_28;
             if (_e115) {
                 continue;
             }
@@ -1458,12 +1757,12 @@ metal::float3 sampled_emitters(
 }
 
 float sphere_hit(
-    metal::float3 origin_4,
+    metal::float3 origin_5,
     metal::float3 d_6,
     metal::float3 centre,
     float radius
 ) {
-    metal::float3 oc = origin_4 - centre;
+    metal::float3 oc = origin_5 - centre;
     float b_1 = metal::dot(oc, d_6);
     metal::float3 h_1 = oc - (b_1 * d_6);
     float disc = (radius * radius) - metal::dot(h_1, h_1);
@@ -1496,15 +1795,15 @@ struct main_Input {
 , device type_5 const& bvh_triangles [[buffer(5)]]
 , device type_6 const& bvh_instances [[buffer(6)]]
 , constant VolumeParams& volume [[buffer(10)]]
-, device type_15 const& irradiance_atlas [[buffer(11)]]
-, device type_15 const& distance_atlas [[buffer(12)]]
-, device type_16 const& probe_data [[buffer(13)]]
-, device type_17 const& shade_materials [[buffer(7)]]
-, device type_18 const& shade_lights [[buffer(8)]]
+, device type_16 const& irradiance_atlas [[buffer(11)]]
+, device type_16 const& distance_atlas [[buffer(12)]]
+, device type_17 const& probe_data [[buffer(13)]]
+, device type_18 const& shade_materials [[buffer(7)]]
+, device type_19 const& shade_lights [[buffer(8)]]
 , constant ShadeParams& shade_params [[buffer(9)]]
-, device type_19 const& shade_emitters [[buffer(14)]]
-, device type_16& hdr_out [[buffer(0)]]
-, device type_15& ldr_out [[buffer(1)]]
+, device type_20 const& shade_emitters [[buffer(14)]]
+, device type_17& hdr_out [[buffer(0)]]
+, device type_16& ldr_out [[buffer(1)]]
 , constant Camera& camera [[buffer(2)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(15)]]
 ) {
@@ -1603,16 +1902,16 @@ struct main_Input {
     float _e170 = camera.probe_radius;
     if (_e170 > 0.0) {
         nearest = (_e112.triangle != BVH_NO_HIT) ? _e112.t : 1000000000000000000000000000000.0;
-        uint2 loop_bound_11 = uint2(4294967295u);
-        bool loop_init_8 = true;
+        uint2 loop_bound_17 = uint2(4294967295u);
+        bool loop_init_10 = true;
         while(true) {
-            if (metal::all(loop_bound_11 == uint2(0u))) { break; }
-            loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-            if (!loop_init_8) {
+            if (metal::all(loop_bound_17 == uint2(0u))) { break; }
+            loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
+            if (!loop_init_10) {
                 uint _e221 = probe;
                 probe = _e221 + 1u;
             }
-            loop_init_8 = false;
+            loop_init_10 = false;
             uint _e182 = probe;
             uint _e183 = volume_probe_count(volume);
             if (_e182 < _e183) {
@@ -1640,9 +1939,9 @@ struct main_Input {
                 if (_e202) {
                     nearest = _e194;
                     metal::float3 _e203 = origin;
-                    metal::float3 n_7 = metal::normalize((_e203 + (d_7 * _e194)) - _e189);
+                    metal::float3 n_8 = metal::normalize((_e203 + (d_7 * _e194)) - _e189);
                     uint _e208 = probe;
-                    metal::float3 _e209 = bilinear_irradiance(_e208, n_7, volume, irradiance_atlas, _buffer_sizes);
+                    metal::float3 _e209 = bilinear_irradiance(_e208, n_8, volume, irradiance_atlas, _buffer_sizes);
                     float _e215 = volume.gamma;
                     metal::float3 e_2 = metal::pow(metal::max(_e209, metal::float3(0.0)), metal::float3(_e215));
                     radiance = e_2 * 0.31830987;

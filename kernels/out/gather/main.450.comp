@@ -49,6 +49,7 @@ const float PI = 3.1415927;
 const float PROBE_ACTIVE = 0.0;
 const float PROBE_INACTIVE = 1.0;
 const float PROBE_REACTIVATED = 2.0;
+const uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
@@ -359,8 +360,9 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
     float trilinear = 0.0;
-    float weight = 0.0;
     bool local_3 = false;
+    float weight = 0.0;
+    bool local_4 = false;
     vec3 encoded = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_1, n_1, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
@@ -373,8 +375,8 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            uint _e162 = corner;
-            corner = (_e162 + 1u);
+            uint _e173 = corner;
+            corner = (_e173 + 1u);
         }
         loop_init_1 = false;
         uint _e43 = corner;
@@ -397,10 +399,20 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
             if (!(_e82)) {
                 trilinear = 0.0;
             }
-            vec3 _e85 = bilinear_irradiance(_e67, n_1);
-            vec3 _e86 = plain_sum;
-            float _e87 = trilinear;
-            plain_sum = (_e86 + (_e85 * _e87));
+            float _e85 = trilinear;
+            if ((_e85 == 0.0)) {
+                local_3 = true;
+            } else {
+                local_3 = false;
+            }
+            bool _e95 = local_3;
+            if (_e95) {
+                continue;
+            }
+            vec3 _e96 = bilinear_irradiance(_e67, n_1);
+            vec3 _e97 = plain_sum;
+            float _e98 = trilinear;
+            plain_sum = (_e97 + (_e96 * _e98));
             vec3 to_probe = (_e68 - p_1);
             float to_probe_len = length(to_probe);
             weight = 1.0;
@@ -411,52 +423,52 @@ vec3 ddgi_irradiance(vec3 p_1, vec3 n_1, vec3 v_4) {
             vec3 from_probe = (_e3 - _e68);
             float r = length(from_probe);
             if ((r > 0.0)) {
-                uint _e114 = _group_0_binding_14_cs.visibility;
-                local_3 = (_e114 != 0u);
+                uint _e125 = _group_0_binding_14_cs.visibility;
+                local_4 = (_e125 != 0u);
             } else {
-                local_3 = false;
+                local_4 = false;
             }
-            bool _e118 = local_3;
-            if (_e118) {
-                vec2 _e121 = bilinear_distance(_e67, (from_probe / vec3(r)));
-                float mean = _e121.x;
+            bool _e129 = local_4;
+            if (_e129) {
+                vec2 _e132 = bilinear_distance(_e67, (from_probe / vec3(r)));
+                float mean = _e132.x;
                 if ((r > mean)) {
-                    float variance = abs((_e121.y - (mean * mean)));
+                    float variance = abs((_e132.y - (mean * mean)));
                     float excess = (r - mean);
                     float chebyshev = (variance / max((variance + (excess * excess)), 1e-30));
-                    float _e134 = weight;
-                    weight = (_e134 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
+                    float _e145 = weight;
+                    weight = (_e145 * max(((chebyshev * chebyshev) * chebyshev), 0.05));
                 }
             }
-            float _e140 = weight;
-            if ((_e140 < 0.2)) {
-                float _e143 = weight;
-                float _e144 = weight;
-                float _e146 = weight;
-                weight = (((_e143 * _e144) * _e146) * 25.0);
+            float _e151 = weight;
+            if ((_e151 < 0.2)) {
+                float _e154 = weight;
+                float _e155 = weight;
+                float _e157 = weight;
+                weight = (((_e154 * _e155) * _e157) * 25.0);
             }
-            float _e150 = weight;
-            float _e153 = trilinear;
-            weight = (max(_e150, 1e-6) * _e153);
-            vec3 _e155 = sum;
-            float _e156 = weight;
-            sum = (_e155 + (_e85 * _e156));
-            float _e159 = weight_sum;
-            float _e160 = weight;
-            weight_sum = (_e159 + _e160);
+            float _e161 = weight;
+            float _e164 = trilinear;
+            weight = (max(_e161, 1e-6) * _e164);
+            vec3 _e166 = sum;
+            float _e167 = weight;
+            sum = (_e166 + (_e96 * _e167));
+            float _e170 = weight_sum;
+            float _e171 = weight;
+            weight_sum = (_e170 + _e171);
         }
     }
-    vec3 _e165 = plain_sum;
-    encoded = _e165;
-    float _e167 = weight_sum;
-    if ((_e167 > 1e-20)) {
-        vec3 _e170 = sum;
-        float _e171 = weight_sum;
-        encoded = (_e170 / vec3(_e171));
+    vec3 _e176 = plain_sum;
+    encoded = _e176;
+    float _e178 = weight_sum;
+    if ((_e178 > 1e-20)) {
+        vec3 _e181 = sum;
+        float _e182 = weight_sum;
+        encoded = (_e181 / vec3(_e182));
     }
-    vec3 _e174 = encoded;
-    float _e180 = _group_0_binding_14_cs.gamma;
-    return pow(max(_e174, vec3(0.0)), vec3(_e180));
+    vec3 _e185 = encoded;
+    float _e191 = _group_0_binding_14_cs.gamma;
+    return pow(max(_e185, vec3(0.0)), vec3(_e191));
 }
 
 float ddgi_cascade_weight(vec3 p_2) {

@@ -60,6 +60,7 @@ constant float PI = 3.1415927;
 constant float PROBE_ACTIVE = 0.0;
 constant float PROBE_INACTIVE = 1.0;
 constant float PROBE_REACTIVATED = 2.0;
+constant uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 constant uint WORKGROUP_SIZE = 64u;
 
 bool f32_is_finite(
@@ -477,8 +478,9 @@ metal::float3 ddgi_irradiance(
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
     float trilinear = {};
-    float weight = {};
     bool local_3 = {};
+    float weight = {};
+    bool local_4 = {};
     metal::float3 encoded = {};
     metal::float3 _e3 = ddgi_biased_position(p_1, n_1, v_4, volume);
     metal::uint3 _e6 = volume.counts;
@@ -494,8 +496,8 @@ metal::float3 ddgi_irradiance(
         if (metal::all(loop_bound_1 == uint2(0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            uint _e162 = corner;
-            corner = _e162 + 1u;
+            uint _e173 = corner;
+            corner = _e173 + 1u;
         }
         loop_init_1 = false;
         uint _e43 = corner;
@@ -518,10 +520,20 @@ metal::float3 ddgi_irradiance(
             if (!(_e82)) {
                 trilinear = 0.0;
             }
-            metal::float3 _e85 = bilinear_irradiance(_e67, n_1, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e86 = plain_sum;
-            float _e87 = trilinear;
-            plain_sum = _e86 + (_e85 * _e87);
+            float _e85 = trilinear;
+            if (_e85 == 0.0) {
+                local_3 = true;
+            } else {
+                local_3 = false;
+            }
+            bool _e95 = local_3;
+            if (_e95) {
+                continue;
+            }
+            metal::float3 _e96 = bilinear_irradiance(_e67, n_1, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e97 = plain_sum;
+            float _e98 = trilinear;
+            plain_sum = _e97 + (_e96 * _e98);
             metal::float3 to_probe = _e68 - p_1;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
@@ -532,52 +544,52 @@ metal::float3 ddgi_irradiance(
             metal::float3 from_probe = _e3 - _e68;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                uint _e114 = volume.visibility;
-                local_3 = _e114 != 0u;
+                uint _e125 = volume.visibility;
+                local_4 = _e125 != 0u;
             } else {
-                local_3 = false;
+                local_4 = false;
             }
-            bool _e118 = local_3;
-            if (_e118) {
-                metal::float2 _e121 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e121.x;
+            bool _e129 = local_4;
+            if (_e129) {
+                metal::float2 _e132 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e132.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e121.y - (mean * mean));
+                    float variance = metal::abs(_e132.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e134 = weight;
-                    weight = _e134 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e145 = weight;
+                    weight = _e145 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e140 = weight;
-            if (_e140 < 0.2) {
-                float _e143 = weight;
-                float _e144 = weight;
-                float _e146 = weight;
-                weight = ((_e143 * _e144) * _e146) * 25.0;
+            float _e151 = weight;
+            if (_e151 < 0.2) {
+                float _e154 = weight;
+                float _e155 = weight;
+                float _e157 = weight;
+                weight = ((_e154 * _e155) * _e157) * 25.0;
             }
-            float _e150 = weight;
-            float _e153 = trilinear;
-            weight = metal::max(_e150, 0.000001) * _e153;
-            metal::float3 _e155 = sum;
-            float _e156 = weight;
-            sum = _e155 + (_e85 * _e156);
-            float _e159 = weight_sum;
-            float _e160 = weight;
-            weight_sum = _e159 + _e160;
+            float _e161 = weight;
+            float _e164 = trilinear;
+            weight = metal::max(_e161, 0.000001) * _e164;
+            metal::float3 _e166 = sum;
+            float _e167 = weight;
+            sum = _e166 + (_e96 * _e167);
+            float _e170 = weight_sum;
+            float _e171 = weight;
+            weight_sum = _e170 + _e171;
         }
     }
-    metal::float3 _e165 = plain_sum;
-    encoded = _e165;
-    float _e167 = weight_sum;
-    if (_e167 > 0.00000000000000000001) {
-        metal::float3 _e170 = sum;
-        float _e171 = weight_sum;
-        encoded = _e170 / metal::float3(_e171);
+    metal::float3 _e176 = plain_sum;
+    encoded = _e176;
+    float _e178 = weight_sum;
+    if (_e178 > 0.00000000000000000001) {
+        metal::float3 _e181 = sum;
+        float _e182 = weight_sum;
+        encoded = _e181 / metal::float3(_e182);
     }
-    metal::float3 _e174 = encoded;
-    float _e180 = volume.gamma;
-    return metal::pow(metal::max(_e174, metal::float3(0.0)), metal::float3(_e180));
+    metal::float3 _e185 = encoded;
+    float _e191 = volume.gamma;
+    return metal::pow(metal::max(_e185, metal::float3(0.0)), metal::float3(_e191));
 }
 
 float ddgi_cascade_weight(

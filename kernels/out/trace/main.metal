@@ -69,6 +69,9 @@ struct Shear {
 struct type_14 {
     uint inner[64];
 };
+struct type_15 {
+    metal::uint2 inner[64];
+};
 struct VolumeParams {
     metal::float3x3 rotation;
     metal::packed_float3 origin;
@@ -102,8 +105,8 @@ struct VolumeParams {
     metal::packed_int3 scroll_delta;
     uint frame;
 };
-typedef uint type_16[1];
-typedef metal::float4 type_17[1];
+typedef uint type_17[1];
+typedef metal::float4 type_18[1];
 struct ShadeMaterial {
     metal::packed_float3 albedo;
     uint pad0_;
@@ -142,9 +145,9 @@ struct ShadeParams {
     uint pad0_;
     uint pad1_;
 };
-typedef ShadeMaterial type_18[1];
-typedef ShadeLight type_19[1];
-typedef ShadeEmitter type_20[1];
+typedef ShadeMaterial type_19[1];
+typedef ShadeLight type_20[1];
+typedef ShadeEmitter type_21[1];
 constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
 constant float SFIB_HALF_PI = 1.5707964;
 constant float SFIB_SQRT_HALF = 0.70710677;
@@ -167,7 +170,10 @@ constant uint LIGHT_SUN = 0u;
 constant uint LIGHT_POINT = 1u;
 constant uint LIGHT_SPOT = 2u;
 constant float SUN_DISTANCE = 1000000000000000000000000000000.0;
+constant uint BVH_TRAVERSAL = 1u;
+constant uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 constant uint WORKGROUP_SIZE = 64u;
+constant uint COHERENT_RAYS = 1u;
 
 metal::float2 sfib_cos_sin_turns(
     uint turns
@@ -534,9 +540,9 @@ float bvh_slab(
     metal::float3 t0_ = (lo - origin_1) * inv_dir;
     metal::float3 t1_ = (hi - origin_1) * inv_dir;
     metal::float3 near = metal::min(t0_, t1_);
-    metal::float3 far = metal::max(t0_, t1_);
+    metal::float3 far_2 = metal::max(t0_, t1_);
     float enter = metal::max(metal::max(near.x, near.y), metal::max(near.z, 0.0));
-    float exit = metal::min(metal::min(far.x, far.y), metal::min(far.z, t_max));
+    float exit = metal::min(metal::min(far_2.x, far_2.y), metal::min(far_2.z, t_max));
     return (enter <= exit) ? enter : -1.0;
 }
 
@@ -724,7 +730,7 @@ metal::float3 bvh_transform(
     return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
 }
 
-Hit bvh_trace(
+Hit bvh_trace_retest(
     metal::float3 origin_3,
     metal::float3 direction,
     float t_max_in,
@@ -771,20 +777,20 @@ Hit bvh_trace(
             top = _e32 - 1u;
             uint _e36 = top;
             uint _e38 = top_stack.inner[metal::min(unsigned(_e36), 63u)];
-            BvhNode node = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
             float _e44 = hit.t;
-            float _e45 = bvh_slab(node.lo, node.hi, origin_3, world_inv, _e44);
+            float _e45 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv, _e44);
             if (_e45 < 0.0) {
                 continue;
             }
-            if (node.count == 0u) {
-                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right = bvh_nodes[metal::min(unsigned(node.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            if (node_1.count == 0u) {
+                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 float _e64 = hit.t;
                 float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
                 float _e69 = hit.t;
                 float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
-                metal::uint3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                metal::uint3 _e72 = bvh_push_order(node_1.left_or_first, _e65, _e70);
                 s = 0u;
                 uint2 loop_bound_1 = uint2(4294967295u);
                 bool loop_init = true;
@@ -830,13 +836,13 @@ Hit bvh_trace(
                 }
                 loop_init_1 = false;
                 uint _e97 = k;
-                if (_e97 < node.count) {
+                if (_e97 < node_1.count) {
                 } else {
                     break;
                 }
                 {
                     uint _e101 = k;
-                    uint instance_index = node.left_or_first + _e101;
+                    uint instance_index = node_1.left_or_first + _e101;
                     BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
                     metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
                     metal::float3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
@@ -861,20 +867,20 @@ Hit bvh_trace(
                             size = _e127 - 1u;
                             uint _e131 = size;
                             uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
-                            BvhNode n_9 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            BvhNode n_10 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_9.lo, n_9.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_10.lo, n_10.hi, _e108, inv, _e139);
                             if (_e140 < 0.0) {
                                 continue;
                             }
-                            if (n_9.count == 0u) {
-                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_9.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_9.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            if (n_10.count == 0u) {
+                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_10.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_10.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                metal::uint3 _e167 = bvh_push_order(n_9.left_or_first, _e160, _e165);
+                                metal::uint3 _e167 = bvh_push_order(n_10.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 uint2 loop_bound_4 = uint2(4294967295u);
                                 bool loop_init_2 = true;
@@ -920,13 +926,13 @@ Hit bvh_trace(
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if (_e192 < n_9.count) {
+                                if (_e192 < n_10.count) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index_1 = n_9.left_or_first + _e196;
+                                    uint index_1 = n_10.left_or_first + _e196;
                                     BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
                                     float _e205 = hit.t;
                                     metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -950,16 +956,299 @@ Hit bvh_trace(
     return _e231;
 }
 
-metal::float3 bvh_hit_normal(
-    Hit hit_1,
+Hit bvh_trace(
+    metal::float3 origin_4,
+    metal::float3 direction_1,
+    float t_max_in_1,
+    bool any_hit_1,
+    constant BvhParams& bvh_params,
+    device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_1.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
-    type_10 m_1 = bvh_instances[metal::min(unsigned(hit_1.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_10 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-    metal::float3 world = metal::float3(((m_1.inner[0].x * n_10.x) + (m_1.inner[1].x * n_10.y)) + (m_1.inner[2].x * n_10.z), ((m_1.inner[0].y * n_10.x) + (m_1.inner[1].y * n_10.y)) + (m_1.inner[2].y * n_10.z), ((m_1.inner[0].z * n_10.x) + (m_1.inner[1].z * n_10.y)) + (m_1.inner[2].z * n_10.z));
+    Hit hit_1 = {};
+    type_15 top_stack_1 = {};
+    uint top_1 = 0u;
+    BvhNode node = {};
+    bool live = {};
+    bool local_18 = {};
+    metal::uint2 far = {};
+    uint k_1 = {};
+    type_15 stack_1 = {};
+    uint size_1 = {};
+    BvhNode n_2 = {};
+    bool inside = {};
+    bool local_19 = {};
+    metal::uint2 far_1 = {};
+    uint j_1 = {};
+    if (false) {
+        Hit _e8 = bvh_trace_retest(origin_4, direction_1, t_max_in_1, any_hit_1, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        return _e8;
+    }
+    hit_1 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    uint _e18 = bvh_params.instance_count;
+    if (_e18 == 0u) {
+        Hit _e21 = hit_1;
+        return _e21;
+    }
+    metal::float3 _e22 = bvh_safe_direction(direction_1);
+    metal::float3 world_inv_1 = metal::float3(1.0) / _e22;
+    uint _e32 = bvh_params.tlas_root;
+    BvhNode _e34 = bvh_nodes[metal::min(unsigned(_e32), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    node = _e34;
+    metal::float3 _e37 = node.lo;
+    metal::float3 _e39 = node.hi;
+    float _e41 = hit_1.t;
+    float _e42 = bvh_slab(_e37, _e39, origin_4, world_inv_1, _e41);
+    live = _e42 >= 0.0;
+    uint2 loop_bound_6 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        bool _e46 = live;
+        if (_e46) {
+        } else {
+            break;
+        }
+        {
+            uint _e48 = node.count;
+            if (_e48 == 0u) {
+                uint first = node.left_or_first;
+                BvhNode left_3 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_2 = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e64 = hit_1.t;
+                float _e65 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e64);
+                float _e69 = hit_1.t;
+                float _e70 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e69);
+                if (_e65 >= 0.0) {
+                    local_18 = _e70 >= 0.0;
+                } else {
+                    local_18 = false;
+                }
+                bool _e78 = local_18;
+                if (_e78) {
+                    far = metal::uint2(first + 1u, as_type<uint>(_e70));
+                    node = left_3;
+                    if (_e65 > _e70) {
+                        far = metal::uint2(first, as_type<uint>(_e65));
+                        node = right_2;
+                    }
+                    uint _e87 = top_1;
+                    if (_e87 < BVH_STACK) {
+                        uint _e90 = top_1;
+                        metal::uint2 _e92 = far;
+                        top_stack_1.inner[metal::min(unsigned(_e90), 63u)] = _e92;
+                        uint _e93 = top_1;
+                        top_1 = _e93 + 1u;
+                    }
+                    continue;
+                }
+                if (_e65 >= 0.0) {
+                    node = left_3;
+                    continue;
+                }
+                if (_e70 >= 0.0) {
+                    node = right_2;
+                    continue;
+                }
+            } else {
+                k_1 = 0u;
+                uint2 loop_bound_7 = uint2(4294967295u);
+                bool loop_init_4 = true;
+                while(true) {
+                    if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+                    loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+                    if (!loop_init_4) {
+                        uint _e261 = k_1;
+                        k_1 = _e261 + 1u;
+                    }
+                    loop_init_4 = false;
+                    uint _e102 = k_1;
+                    uint _e104 = node.count;
+                    if (_e102 < _e104) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e107 = node.left_or_first;
+                        uint _e108 = k_1;
+                        uint instance_index_1 = _e107 + _e108;
+                        BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                        metal::float3 _e115 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
+                        metal::float3 _e118 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                        metal::float3 _e119 = bvh_safe_direction(_e118);
+                        metal::float3 inv_1 = metal::float3(1.0) / _e119;
+                        metal::float3 _e123 = bvh_safe_direction(_e118);
+                        Shear _e124 = bvh_shear(_e123);
+                        stack_1 = type_15 {};
+                        size_1 = 0u;
+                        BvhNode _e132 = bvh_nodes[metal::min(unsigned(instance_1.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        n_2 = _e132;
+                        metal::float3 _e135 = n_2.lo;
+                        metal::float3 _e137 = n_2.hi;
+                        float _e139 = hit_1.t;
+                        float _e140 = bvh_slab(_e135, _e137, _e115, inv_1, _e139);
+                        inside = _e140 >= 0.0;
+                        uint2 loop_bound_8 = uint2(4294967295u);
+                        while(true) {
+                            if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                            loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+                            bool _e144 = inside;
+                            if (_e144) {
+                            } else {
+                                break;
+                            }
+                            {
+                                uint _e146 = n_2.count;
+                                if (_e146 == 0u) {
+                                    uint first_1 = n_2.left_or_first;
+                                    BvhNode left_4 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_3 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e162 = hit_1.t;
+                                    float _e163 = bvh_slab(left_4.lo, left_4.hi, _e115, inv_1, _e162);
+                                    float _e167 = hit_1.t;
+                                    float _e168 = bvh_slab(right_3.lo, right_3.hi, _e115, inv_1, _e167);
+                                    if (_e163 >= 0.0) {
+                                        local_19 = _e168 >= 0.0;
+                                    } else {
+                                        local_19 = false;
+                                    }
+                                    bool _e176 = local_19;
+                                    if (_e176) {
+                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e168));
+                                        n_2 = left_4;
+                                        if (_e163 > _e168) {
+                                            far_1 = metal::uint2(first_1, as_type<uint>(_e163));
+                                            n_2 = right_3;
+                                        }
+                                        uint _e185 = size_1;
+                                        if (_e185 < BVH_STACK) {
+                                            uint _e188 = size_1;
+                                            metal::uint2 _e190 = far_1;
+                                            stack_1.inner[metal::min(unsigned(_e188), 63u)] = _e190;
+                                            uint _e191 = size_1;
+                                            size_1 = _e191 + 1u;
+                                        }
+                                        continue;
+                                    }
+                                    if (_e163 >= 0.0) {
+                                        n_2 = left_4;
+                                        continue;
+                                    }
+                                    if (_e168 >= 0.0) {
+                                        n_2 = right_3;
+                                        continue;
+                                    }
+                                } else {
+                                    j_1 = 0u;
+                                    uint2 loop_bound_9 = uint2(4294967295u);
+                                    bool loop_init_5 = true;
+                                    while(true) {
+                                        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+                                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+                                        if (!loop_init_5) {
+                                            uint _e235 = j_1;
+                                            j_1 = _e235 + 1u;
+                                        }
+                                        loop_init_5 = false;
+                                        uint _e200 = j_1;
+                                        uint _e202 = n_2.count;
+                                        if (_e200 < _e202) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e205 = n_2.left_or_first;
+                                            uint _e206 = j_1;
+                                            uint index_2 = _e205 + _e206;
+                                            BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(index_2), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                            float _e215 = hit_1.t;
+                                            metal::float4 _e216 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e115, _e124, _e215);
+                                            if (_e216.x > 0.0) {
+                                                metal::float3 normal_1 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+                                                hit_1 = Hit {_e216.x, index_2, _e216.y, _e216.z, metal::dot(normal_1, _e118) < 0.0, {}, instance_index_1};
+                                                if (any_hit_1) {
+                                                    Hit _e234 = hit_1;
+                                                    return _e234;
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                                inside = false;
+                                uint2 loop_bound_10 = uint2(4294967295u);
+                                while(true) {
+                                    if (metal::all(loop_bound_10 == uint2(0u))) { break; }
+                                    loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+                                    uint _e239 = size_1;
+                                    if (_e239 > 0u) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e242 = size_1;
+                                        size_1 = _e242 - 1u;
+                                        uint _e245 = size_1;
+                                        uint _e248 = stack_1.inner[metal::min(unsigned(_e245), 63u)].y;
+                                        float _e251 = hit_1.t;
+                                        if (as_type<float>(_e248) <= _e251) {
+                                            uint _e254 = size_1;
+                                            uint _e257 = stack_1.inner[metal::min(unsigned(_e254), 63u)].x;
+                                            BvhNode _e259 = bvh_nodes[metal::min(unsigned(_e257), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                            n_2 = _e259;
+                                            inside = true;
+                                            break;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            live = false;
+            uint2 loop_bound_11 = uint2(4294967295u);
+            while(true) {
+                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+                uint _e265 = top_1;
+                if (_e265 > 0u) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e268 = top_1;
+                    top_1 = _e268 - 1u;
+                    uint _e271 = top_1;
+                    uint _e274 = top_stack_1.inner[metal::min(unsigned(_e271), 63u)].y;
+                    float _e277 = hit_1.t;
+                    if (as_type<float>(_e274) <= _e277) {
+                        uint _e280 = top_1;
+                        uint _e283 = top_stack_1.inner[metal::min(unsigned(_e280), 63u)].x;
+                        BvhNode _e285 = bvh_nodes[metal::min(unsigned(_e283), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        node = _e285;
+                        live = true;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    Hit _e287 = hit_1;
+    return _e287;
+}
+
+metal::float3 bvh_hit_normal(
+    Hit hit_2,
+    device type_12 const& bvh_triangles,
+    device type_13 const& bvh_instances,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    BvhTriangle tri_2 = bvh_triangles[metal::min(unsigned(hit_2.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
+    type_10 m_1 = bvh_instances[metal::min(unsigned(hit_2.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
+    metal::float3 n_11 = metal::cross(tri_2.v1_ - tri_2.v0_, tri_2.v2_ - tri_2.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_11.x) + (m_1.inner[1].x * n_11.y)) + (m_1.inner[2].x * n_11.z), ((m_1.inner[0].y * n_11.x) + (m_1.inner[1].y * n_11.y)) + (m_1.inner[2].y * n_11.z), ((m_1.inner[0].z * n_11.x) + (m_1.inner[1].z * n_11.y)) + (m_1.inner[2].z * n_11.z));
     return metal::normalize(world);
 }
 
@@ -970,11 +1259,11 @@ metal::float2 oct_sign_not_zero(
 }
 
 metal::float2 oct_encode(
-    metal::float3 direction_1
+    metal::float3 direction_2
 ) {
     metal::float3 d_2 = {};
     float l1_ = {};
-    metal::float3 _e1 = f32_flush_subnormal3_(direction_1);
+    metal::float3 _e1 = f32_flush_subnormal3_(direction_2);
     d_2 = _e1;
     metal::float3 _e3 = d_2;
     bool _e4 = f32_all_finite3_(_e3);
@@ -1024,11 +1313,11 @@ uint naga_div(uint lhs, uint rhs) {
 }
 
 metal::uint3 volume_probe_index3_(
-    uint probe,
+    uint probe_1,
     constant VolumeParams& volume
 ) {
     metal::uint3 c_7 = volume.counts;
-    return metal::uint3(naga_mod(probe, c_7.x), naga_mod(naga_div(probe, c_7.x), c_7.y), naga_div(probe, c_7.x * c_7.y));
+    return metal::uint3(naga_mod(probe_1, c_7.x), naga_mod(naga_div(probe_1, c_7.x), c_7.y), naga_div(probe_1, c_7.x * c_7.y));
 }
 
 metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
@@ -1036,11 +1325,11 @@ metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
 }
 
 metal::uint3 volume_probe_logical(
-    uint probe_1,
+    uint probe_2,
     constant VolumeParams& volume
 ) {
     metal::uint3 c_8 = volume.counts;
-    metal::uint3 _e4 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e4 = volume_probe_index3_(probe_2, volume);
     metal::uint3 _e8 = volume.scroll;
     return naga_mod((_e4 + c_8) - _e8, c_8);
 }
@@ -1056,12 +1345,12 @@ uint volume_probe_slot(
 }
 
 metal::float3 volume_probe_position(
-    uint probe_2,
+    uint probe_3,
     constant VolumeParams& volume
 ) {
     metal::float3 _e3 = volume.origin;
     metal::float3 _e6 = volume.spacing;
-    metal::uint3 _e7 = volume_probe_logical(probe_2, volume);
+    metal::uint3 _e7 = volume_probe_logical(probe_3, volume);
     return _e3 + (_e6 * static_cast<metal::float3>(_e7));
 }
 
@@ -1070,10 +1359,10 @@ metal::int3 naga_neg(metal::int3 val) {
 }
 
 bool volume_probe_restarted(
-    uint probe_3,
+    uint probe_4,
     constant VolumeParams& volume
 ) {
-    metal::uint3 _e1 = volume_probe_logical(probe_3, volume);
+    metal::uint3 _e1 = volume_probe_logical(probe_4, volume);
     metal::int3 l = static_cast<metal::int3>(_e1);
     metal::uint3 _e5 = volume.counts;
     metal::int3 c_10 = static_cast<metal::int3>(_e5);
@@ -1083,13 +1372,13 @@ bool volume_probe_restarted(
 }
 
 uint atlas_texel(
-    uint probe_4,
+    uint probe_5,
     uint res,
     metal::uint2 t,
     constant VolumeParams& volume
 ) {
     uint tile = res + 2u;
-    metal::uint3 _e5 = volume_probe_index3_(probe_4, volume);
+    metal::uint3 _e5 = volume_probe_index3_(probe_5, volume);
     uint _e10 = volume.counts[0];
     uint column = _e5.x + (_e10 * _e5.z);
     uint _e17 = volume.counts[0];
@@ -1105,57 +1394,57 @@ uint distance_words(
 }
 
 bool ddgi_probe_active(
-    uint probe_5,
-    device type_17 const& probe_data,
+    uint probe_6,
+    device type_18 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    float _e4 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size7 - 0 - 16) / 16)].w;
+    float _e4 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size7 - 0 - 16) / 16)].w;
     return _e4 != PROBE_INACTIVE;
 }
 
 metal::float3 ddgi_probe_position(
-    uint probe_6,
+    uint probe_7,
     constant VolumeParams& volume,
-    device type_17 const& probe_data,
+    device type_18 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    metal::float3 _e1 = volume_probe_position(probe_6, volume);
-    metal::float4 _e4 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size7 - 0 - 16) / 16)];
+    metal::float3 _e1 = volume_probe_position(probe_7, volume);
+    metal::float4 _e4 = probe_data[metal::min(unsigned(probe_7), (_buffer_sizes.size7 - 0 - 16) / 16)];
     return _e1 + _e4.xyz;
 }
 
 metal::float3 read_irradiance_texel(
-    uint probe_7,
+    uint probe_8,
     metal::uint2 t_1,
     constant VolumeParams& volume,
-    device type_16 const& irradiance_atlas,
+    device type_17 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_8 = metal::uint3(0u);
-    uint k_1 = 0u;
+    uint k_2 = 0u;
     uint _e4 = volume.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = volume.irradiance_res;
-    uint _e9 = atlas_texel(probe_7, _e8, t_1, volume);
+    uint _e9 = atlas_texel(probe_8, _e8, t_1, volume);
     uint base = _e9 * _e5;
-    uint2 loop_bound_6 = uint2(4294967295u);
-    bool loop_init_4 = true;
+    uint2 loop_bound_12 = uint2(4294967295u);
+    bool loop_init_6 = true;
     while(true) {
-        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
-        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
-        if (!loop_init_4) {
-            uint _e25 = k_1;
-            k_1 = _e25 + 1u;
+        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
+        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
+        if (!loop_init_6) {
+            uint _e25 = k_2;
+            k_2 = _e25 + 1u;
         }
-        loop_init_4 = false;
-        uint _e16 = k_1;
+        loop_init_6 = false;
+        uint _e16 = k_2;
         if (_e16 < _e5) {
         } else {
             break;
         }
         {
-            uint _e18 = k_1;
-            uint _e21 = k_1;
+            uint _e18 = k_2;
+            uint _e21 = k_2;
             uint _e24 = irradiance_atlas[metal::min(unsigned(base + _e21), (_buffer_sizes.size5 - 0 - 4) / 4)];
             w_8[metal::min(unsigned(_e18), 2u)] = _e24;
         }
@@ -1167,16 +1456,16 @@ metal::float3 read_irradiance_texel(
 }
 
 metal::float2 read_distance_texel(
-    uint probe_8,
+    uint probe_9,
     metal::uint2 t_2,
     constant VolumeParams& volume,
-    device type_16 const& distance_atlas,
+    device type_17 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_encoding;
     uint _e5 = distance_words(_e4);
     uint _e8 = volume.distance_res;
-    uint _e9 = atlas_texel(probe_8, _e8, t_2, volume);
+    uint _e9 = atlas_texel(probe_9, _e8, t_2, volume);
     uint base_1 = _e9 * _e5;
     if (_e5 == 2u) {
         uint _e15 = distance_atlas[metal::min(unsigned(base_1), (_buffer_sizes.size6 - 0 - 4) / 4)];
@@ -1200,44 +1489,44 @@ metal::uint2 naga_f2u32(metal::float2 value) {
 }
 
 metal::float3 bilinear_irradiance(
-    uint probe_9,
+    uint probe_10,
     metal::float3 d_4,
     constant VolumeParams& volume,
-    device type_16 const& irradiance_atlas,
+    device type_17 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.irradiance_res;
     metal::float2 _e5 = tile_position(d_4, _e4);
     metal::uint2 i_3 = naga_f2u32(metal::floor(_e5));
     metal::float2 f_1 = _e5 - metal::floor(_e5);
-    metal::float3 _e10 = read_irradiance_texel(probe_9, i_3, volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e15 = read_irradiance_texel(probe_9, i_3 + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e20 = read_irradiance_texel(probe_9, i_3 + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
-    metal::float3 _e25 = read_irradiance_texel(probe_9, i_3 + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e10 = read_irradiance_texel(probe_10, i_3, volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e15 = read_irradiance_texel(probe_10, i_3 + metal::uint2(1u, 0u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e20 = read_irradiance_texel(probe_10, i_3 + metal::uint2(0u, 1u), volume, irradiance_atlas, _buffer_sizes);
+    metal::float3 _e25 = read_irradiance_texel(probe_10, i_3 + metal::uint2(1u, 1u), volume, irradiance_atlas, _buffer_sizes);
     return metal::mix(metal::mix(_e10, _e15, f_1.x), metal::mix(_e20, _e25, f_1.x), f_1.y);
 }
 
 metal::float2 bilinear_distance(
-    uint probe_10,
+    uint probe_11,
     metal::float3 d_5,
     constant VolumeParams& volume,
-    device type_16 const& distance_atlas,
+    device type_17 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_res;
     metal::float2 _e5 = tile_position(d_5, _e4);
     metal::uint2 i_4 = naga_f2u32(metal::floor(_e5));
     metal::float2 f_2 = _e5 - metal::floor(_e5);
-    metal::float2 _e10 = read_distance_texel(probe_10, i_4, volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e15 = read_distance_texel(probe_10, i_4 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e20 = read_distance_texel(probe_10, i_4 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
-    metal::float2 _e25 = read_distance_texel(probe_10, i_4 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e10 = read_distance_texel(probe_11, i_4, volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e15 = read_distance_texel(probe_11, i_4 + metal::uint2(1u, 0u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e20 = read_distance_texel(probe_11, i_4 + metal::uint2(0u, 1u), volume, distance_atlas, _buffer_sizes);
+    metal::float2 _e25 = read_distance_texel(probe_11, i_4 + metal::uint2(1u, 1u), volume, distance_atlas, _buffer_sizes);
     return metal::mix(metal::mix(_e10, _e15, f_2.x), metal::mix(_e20, _e25, f_2.x), f_2.y);
 }
 
 metal::float3 ddgi_biased_position(
     metal::float3 p_2,
-    metal::float3 n_2,
+    metal::float3 n_3,
     metal::float3 v_3,
     constant VolumeParams& volume
 ) {
@@ -1246,11 +1535,11 @@ metal::float3 ddgi_biased_position(
         metal::float3 s_6 = volume.spacing;
         float min_spacing = metal::min(s_6.x, metal::min(s_6.y, s_6.z));
         float _e25 = volume.self_shadow_bias;
-        return p_2 + (((0.2 * n_2) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
+        return p_2 + (((0.2 * n_3) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
     float _e31 = volume.normal_bias;
     float _e36 = volume.view_bias;
-    return (p_2 + (n_2 * _e31)) + (v_3 * _e36);
+    return (p_2 + (n_3 * _e31)) + (v_3 * _e36);
 }
 
 metal::uint3 naga_f2u32(metal::float3 value) {
@@ -1259,12 +1548,12 @@ metal::uint3 naga_f2u32(metal::float3 value) {
 
 metal::float3 ddgi_irradiance(
     metal::float3 p_3,
-    metal::float3 n_3,
+    metal::float3 n_4,
     metal::float3 v_4,
     constant VolumeParams& volume,
-    device type_16 const& irradiance_atlas,
-    device type_16 const& distance_atlas,
-    device type_17 const& probe_data,
+    device type_17 const& irradiance_atlas,
+    device type_17 const& distance_atlas,
+    device type_18 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
@@ -1272,10 +1561,11 @@ metal::float3 ddgi_irradiance(
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
     float trilinear = {};
+    bool local_20 = {};
     float weight = {};
-    bool local_18 = {};
+    bool local_21 = {};
     metal::float3 encoded_1 = {};
-    metal::float3 _e3 = ddgi_biased_position(p_3, n_3, v_4, volume);
+    metal::float3 _e3 = ddgi_biased_position(p_3, n_4, v_4, volume);
     metal::uint3 _e6 = volume.counts;
     metal::float3 last = static_cast<metal::float3>(metal::max(as_type<metal::int3>(as_type<metal::uint3>(static_cast<metal::int3>(_e6)) - as_type<metal::uint3>(metal::int3(2))), metal::int3(0)));
     metal::float3 _e17 = volume.origin;
@@ -1283,16 +1573,16 @@ metal::float3 ddgi_irradiance(
     metal::float3 grid = (_e3 - _e17) / _e21;
     metal::float3 base_2 = metal::clamp(metal::floor(grid), metal::float3(0.0), last);
     metal::float3 alpha = metal::clamp(grid - base_2, metal::float3(0.0), metal::float3(1.0));
-    uint2 loop_bound_7 = uint2(4294967295u);
-    bool loop_init_5 = true;
+    uint2 loop_bound_13 = uint2(4294967295u);
+    bool loop_init_7 = true;
     while(true) {
-        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
-        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-        if (!loop_init_5) {
-            uint _e162 = corner;
-            corner = _e162 + 1u;
+        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
+        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        if (!loop_init_7) {
+            uint _e173 = corner;
+            corner = _e173 + 1u;
         }
-        loop_init_5 = false;
+        loop_init_7 = false;
         uint _e43 = corner;
         if (_e43 < 8u) {
         } else {
@@ -1304,8 +1594,8 @@ metal::float3 ddgi_irradiance(
             uint _e54 = corner;
             metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
             metal::uint3 _e62 = volume.counts;
-            metal::uint3 index_2 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
-            uint _e67 = volume_probe_slot(index_2, volume);
+            metal::uint3 index_3 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e67 = volume_probe_slot(index_3, volume);
             metal::float3 _e68 = ddgi_probe_position(_e67, volume, probe_data, _buffer_sizes);
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
             trilinear = (tri3_.x * tri3_.y) * tri3_.z;
@@ -1313,70 +1603,80 @@ metal::float3 ddgi_irradiance(
             if (!(_e82)) {
                 trilinear = 0.0;
             }
-            metal::float3 _e85 = bilinear_irradiance(_e67, n_3, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e86 = plain_sum;
-            float _e87 = trilinear;
-            plain_sum = _e86 + (_e85 * _e87);
+            float _e85 = trilinear;
+            if (_e85 == 0.0) {
+                local_20 = true;
+            } else {
+                local_20 = false;
+            }
+            bool _e95 = local_20;
+            if (_e95) {
+                continue;
+            }
+            metal::float3 _e96 = bilinear_irradiance(_e67, n_4, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e97 = plain_sum;
+            float _e98 = trilinear;
+            plain_sum = _e97 + (_e96 * _e98);
             metal::float3 to_probe = _e68 - p_3;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
             if (to_probe_len > 0.0) {
-                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_3) + 1.0) * 0.5;
+                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_4) + 1.0) * 0.5;
                 weight = (wrap * wrap) + 0.2;
             }
             metal::float3 from_probe = _e3 - _e68;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                uint _e114 = volume.visibility;
-                local_18 = _e114 != 0u;
+                uint _e125 = volume.visibility;
+                local_21 = _e125 != 0u;
             } else {
-                local_18 = false;
+                local_21 = false;
             }
-            bool _e118 = local_18;
-            if (_e118) {
-                metal::float2 _e121 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e121.x;
+            bool _e129 = local_21;
+            if (_e129) {
+                metal::float2 _e132 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e132.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e121.y - (mean * mean));
+                    float variance = metal::abs(_e132.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e134 = weight;
-                    weight = _e134 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e145 = weight;
+                    weight = _e145 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e140 = weight;
-            if (_e140 < 0.2) {
-                float _e143 = weight;
-                float _e144 = weight;
-                float _e146 = weight;
-                weight = ((_e143 * _e144) * _e146) * 25.0;
+            float _e151 = weight;
+            if (_e151 < 0.2) {
+                float _e154 = weight;
+                float _e155 = weight;
+                float _e157 = weight;
+                weight = ((_e154 * _e155) * _e157) * 25.0;
             }
-            float _e150 = weight;
-            float _e153 = trilinear;
-            weight = metal::max(_e150, 0.000001) * _e153;
-            metal::float3 _e155 = sum;
-            float _e156 = weight;
-            sum = _e155 + (_e85 * _e156);
-            float _e159 = weight_sum;
-            float _e160 = weight;
-            weight_sum = _e159 + _e160;
+            float _e161 = weight;
+            float _e164 = trilinear;
+            weight = metal::max(_e161, 0.000001) * _e164;
+            metal::float3 _e166 = sum;
+            float _e167 = weight;
+            sum = _e166 + (_e96 * _e167);
+            float _e170 = weight_sum;
+            float _e171 = weight;
+            weight_sum = _e170 + _e171;
         }
     }
-    metal::float3 _e165 = plain_sum;
-    encoded_1 = _e165;
-    float _e167 = weight_sum;
-    if (_e167 > 0.00000000000000000001) {
-        metal::float3 _e170 = sum;
-        float _e171 = weight_sum;
-        encoded_1 = _e170 / metal::float3(_e171);
+    metal::float3 _e176 = plain_sum;
+    encoded_1 = _e176;
+    float _e178 = weight_sum;
+    if (_e178 > 0.00000000000000000001) {
+        metal::float3 _e181 = sum;
+        float _e182 = weight_sum;
+        encoded_1 = _e181 / metal::float3(_e182);
     }
-    metal::float3 _e174 = encoded_1;
-    float _e180 = volume.gamma;
-    return metal::pow(metal::max(_e174, metal::float3(0.0)), metal::float3(_e180));
+    metal::float3 _e185 = encoded_1;
+    float _e191 = volume.gamma;
+    return metal::pow(metal::max(_e185, metal::float3(0.0)), metal::float3(_e191));
 }
 
 metal::float3 sky_radiance(
-    metal::float3 direction_2,
+    metal::float3 direction_3,
     constant ShadeParams& shade_params
 ) {
     uint _e3 = shade_params.sky_gradient;
@@ -1384,7 +1684,7 @@ metal::float3 sky_radiance(
         metal::float3 _e8 = shade_params.sky_zenith;
         return _e8;
     }
-    float t_4 = metal::clamp(direction_2.y, 0.0, 1.0);
+    float t_4 = metal::clamp(direction_3.y, 0.0, 1.0);
     metal::float3 _e15 = shade_params.sky_horizon;
     metal::float3 _e18 = shade_params.sky_zenith;
     metal::float3 _e21 = shade_params.sky_horizon;
@@ -1393,11 +1693,11 @@ metal::float3 sky_radiance(
 
 metal::float3 offset_ray_origin(
     metal::float3 p_4,
-    metal::float3 n_4
+    metal::float3 n_5
 ) {
     metal::float3 a_2 = metal::abs(p_4);
     float scale_1 = metal::max(metal::max(a_2.x, a_2.y), metal::max(a_2.z, 0.03125));
-    return p_4 + (n_4 * (scale_1 * 0.000015258789));
+    return p_4 + (n_5 * (scale_1 * 0.000015258789));
 }
 
 float range_window(
@@ -1423,32 +1723,32 @@ float spot_cone(
 
 metal::float3 direct_irradiance(
     metal::float3 p_5,
-    metal::float3 n_5,
+    metal::float3 n_6,
     constant BvhParams& bvh_params,
     device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
-    device type_19 const& shade_lights,
+    device type_20 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i_2 = 0u;
-    bool local_19 = {};
-    bool local_20 = {};
+    bool local_22 = {};
+    bool local_23 = {};
     float cone = {};
-    bool local_21 = {};
-    metal::float3 _e2 = offset_ray_origin(p_5, n_5);
-    uint2 loop_bound_8 = uint2(4294967295u);
-    bool loop_init_6 = true;
+    bool local_24 = {};
+    metal::float3 _e2 = offset_ray_origin(p_5, n_6);
+    uint2 loop_bound_14 = uint2(4294967295u);
+    bool loop_init_8 = true;
     while(true) {
-        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
-        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-        if (!loop_init_6) {
+        if (metal::all(loop_bound_14 == uint2(0u))) { break; }
+        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+        if (!loop_init_8) {
             uint _e91 = i_2;
             i_2 = _e91 + 1u;
         }
-        loop_init_6 = false;
+        loop_init_8 = false;
         uint _e8 = i_2;
         uint _e11 = shade_params.light_count;
         if (_e8 < _e11) {
@@ -1460,14 +1760,14 @@ metal::float3 direct_irradiance(
             ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size9 - 0 - 64) / 64)];
             if (light.kind == LIGHT_SUN) {
                 metal::float3 l_1 = -(light.vector);
-                float cos_n = metal::dot(n_5, l_1);
+                float cos_n = metal::dot(n_6, l_1);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l_1, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_19 = _e29.triangle == BVH_NO_HIT;
+                    local_22 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_19 = false;
+                    local_22 = false;
                 }
-                bool _e34 = local_19;
+                bool _e34 = local_22;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -1478,16 +1778,16 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_2 = metal::sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_20 = distance_2 >= light.range;
+                local_23 = distance_2 >= light.range;
             } else {
-                local_20 = true;
+                local_23 = true;
             }
-            bool _e51 = local_20;
+            bool _e51 = local_23;
             if (_e51) {
                 continue;
             }
             metal::float3 l_2 = to_light / metal::float3(distance_2);
-            float cos_n_1 = metal::dot(n_5, l_2);
+            float cos_n_1 = metal::dot(n_6, l_2);
             if (cos_n_1 <= 0.0) {
                 continue;
             }
@@ -1499,11 +1799,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_21 = _e75.triangle == BVH_NO_HIT;
+                local_24 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_21 = false;
+                local_24 = false;
             }
-            bool _e80 = local_21;
+            bool _e80 = local_24;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;
@@ -1537,17 +1837,17 @@ float next_uniform(
 uint pick_emitter(
     float u,
     constant ShadeParams& shade_params,
-    device type_20 const& shade_emitters,
+    device type_21 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint lo_1 = 0u;
     uint hi_1 = {};
     uint _e5 = shade_params.emitter_count;
     hi_1 = _e5 - 1u;
-    uint2 loop_bound_9 = uint2(4294967295u);
+    uint2 loop_bound_15 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
-        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+        if (metal::all(loop_bound_15 == uint2(0u))) { break; }
+        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
         uint _e9 = lo_1;
         uint _e10 = hi_1;
         if (_e9 < _e10) {
@@ -1572,7 +1872,7 @@ uint pick_emitter(
 
 metal::float3 sampled_emitters(
     metal::float3 p_6,
-    metal::float3 n_6,
+    metal::float3 n_7,
     uint seed,
     uint strata,
     constant BvhParams& bvh_params,
@@ -1580,48 +1880,48 @@ metal::float3 sampled_emitters(
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant ShadeParams& shade_params,
-    device type_20 const& shade_emitters,
+    device type_21 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_22 = {};
-    bool local_23 = {};
+    bool local_25 = {};
+    bool local_26 = {};
     uint state_1 = {};
     metal::float3 total_1 = metal::float3(0.0);
     uint s_2 = 0u;
     float low = {};
-    bool local_24 = {};
-    bool local_25 = {};
+    bool local_27 = {};
+    bool local_28 = {};
     uint _e6 = shade_params.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = shade_params.emitter_count;
-        local_22 = _e14 == 0u;
+        local_25 = _e14 == 0u;
     } else {
-        local_22 = true;
+        local_25 = true;
     }
-    bool _e18 = local_22;
+    bool _e18 = local_25;
     if (!(_e18)) {
-        local_23 = strata == 0u;
+        local_26 = strata == 0u;
     } else {
-        local_23 = true;
+        local_26 = true;
     }
-    bool _e25 = local_23;
+    bool _e25 = local_26;
     if (_e25) {
         return metal::float3(0.0);
     }
-    metal::float3 _e28 = offset_ray_origin(p_6, n_6);
+    metal::float3 _e28 = offset_ray_origin(p_6, n_7);
     uint samples = strata * strata;
     float cell = 1.0 / static_cast<float>(strata);
     state_1 = seed;
-    uint2 loop_bound_10 = uint2(4294967295u);
-    bool loop_init_7 = true;
+    uint2 loop_bound_16 = uint2(4294967295u);
+    bool loop_init_9 = true;
     while(true) {
-        if (metal::all(loop_bound_10 == uint2(0u))) { break; }
-        loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-        if (!loop_init_7) {
+        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
+        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        if (!loop_init_9) {
             uint _e131 = s_2;
             s_2 = _e131 + 1u;
         }
-        loop_init_7 = false;
+        loop_init_9 = false;
         uint _e39 = s_2;
         if (_e39 < samples) {
         } else {
@@ -1649,19 +1949,19 @@ metal::float3 sampled_emitters(
             metal::float3 to_light_1 = q_1 - _e28;
             float distance2_1 = metal::dot(to_light_1, to_light_1);
             float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
-            float cos_n_2 = metal::dot(n_6, to_light_1);
+            float cos_n_2 = metal::dot(n_7, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_24 = cos_area <= 0.0;
+                local_27 = cos_area <= 0.0;
             } else {
-                local_24 = true;
+                local_27 = true;
             }
-            bool _e108 = local_24;
+            bool _e108 = local_27;
             if (!(_e108)) {
-                local_25 = cos_n_2 <= 0.0;
+                local_28 = cos_n_2 <= 0.0;
             } else {
-                local_25 = true;
+                local_28 = true;
             }
-            bool _e115 = local_25;
+            bool _e115 = local_28;
             if (_e115) {
                 continue;
             }
@@ -1679,26 +1979,26 @@ metal::float3 sampled_emitters(
 
 metal::float3 previous_irradiance(
     metal::float3 p_7,
-    metal::float3 n_7,
+    metal::float3 n_8,
     metal::float3 v_5,
     constant VolumeParams& volume,
-    device type_16 const& irradiance_atlas,
-    device type_16 const& distance_atlas,
-    device type_17 const& probe_data,
+    device type_17 const& irradiance_atlas,
+    device type_17 const& distance_atlas,
+    device type_18 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e5 = volume.bounce;
     if (_e5 == 0u) {
         return metal::float3(0.0);
     }
-    metal::float3 _e10 = ddgi_irradiance(p_7, n_7, v_5, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+    metal::float3 _e10 = ddgi_irradiance(p_7, n_8, v_5, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
     return _e10;
 }
 
 metal::float3 shade_hit(
     uint material,
     metal::float3 p_8,
-    metal::float3 n_8,
+    metal::float3 n_9,
     metal::float3 v_6,
     uint seed_1,
     constant BvhParams& bvh_params,
@@ -1706,19 +2006,19 @@ metal::float3 shade_hit(
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant VolumeParams& volume,
-    device type_16 const& irradiance_atlas,
-    device type_16 const& distance_atlas,
-    device type_17 const& probe_data,
-    device type_18 const& shade_materials,
-    device type_19 const& shade_lights,
+    device type_17 const& irradiance_atlas,
+    device type_17 const& distance_atlas,
+    device type_18 const& probe_data,
+    device type_19 const& shade_materials,
+    device type_20 const& shade_lights,
     constant ShadeParams& shade_params,
-    device type_20 const& shade_emitters,
+    device type_21 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     ShadeMaterial m_2 = shade_materials[metal::min(unsigned(material), (_buffer_sizes.size8 - 0 - 32) / 32)];
-    metal::float3 _e8 = direct_irradiance(p_8, n_8, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
-    metal::float3 _e10 = sampled_emitters(p_8, n_8, seed_1, 1u, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_params, shade_emitters, _buffer_sizes);
-    metal::float3 _e12 = previous_irradiance(p_8, n_8, v_6, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+    metal::float3 _e8 = direct_irradiance(p_8, n_9, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
+    metal::float3 _e10 = sampled_emitters(p_8, n_9, seed_1, 1u, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_params, shade_emitters, _buffer_sizes);
+    metal::float3 _e12 = previous_irradiance(p_8, n_9, v_6, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
     metal::float3 irradiance = (_e8 + _e10) + _e12;
     uint _e19 = shade_params.emitters_sampled;
     metal::float3 emission = (_e19 != 0u) ? metal::float3(0.0) : m_2.emission;
@@ -1735,16 +2035,18 @@ struct main_Input {
 , device type_12 const& bvh_triangles [[buffer(3)]]
 , device type_13 const& bvh_instances [[buffer(4)]]
 , constant VolumeParams& volume [[buffer(8)]]
-, device type_16 const& irradiance_atlas [[buffer(9)]]
-, device type_16 const& distance_atlas [[buffer(10)]]
-, device type_17 const& probe_data [[buffer(11)]]
-, device type_18 const& shade_materials [[buffer(5)]]
-, device type_19 const& shade_lights [[buffer(6)]]
+, device type_17 const& irradiance_atlas [[buffer(9)]]
+, device type_17 const& distance_atlas [[buffer(10)]]
+, device type_18 const& probe_data [[buffer(11)]]
+, device type_19 const& shade_materials [[buffer(5)]]
+, device type_20 const& shade_lights [[buffer(6)]]
 , constant ShadeParams& shade_params [[buffer(7)]]
-, device type_20 const& shade_emitters [[buffer(12)]]
-, device type_16& ray_data_ [[buffer(0)]]
+, device type_21 const& shade_emitters [[buffer(12)]]
+, device type_17& ray_data_ [[buffer(0)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(13)]]
 ) {
+    uint probe = {};
+    uint ray = {};
     bool local = {};
     bool local_1 = {};
     bool local_2 = {};
@@ -1754,99 +2056,112 @@ struct main_Input {
     uint w = 0u;
     uint thread_ = gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE);
     uint rays = volume.rays_per_probe;
-    uint probe_11 = naga_div(thread_, rays);
-    uint ray = naga_mod(thread_, rays);
-    uint _e16 = volume.ray_encoding;
-    uint _e17 = encoding_words(_e16);
-    uint stride = _e17 + 1u;
-    uint _e20 = volume_probe_count(volume);
-    if (!((probe_11 >= _e20))) {
-        local = ((thread_ + 1u) * stride) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
+    uint _e12 = volume_probe_count(volume);
+    probe = naga_div(thread_, rays);
+    ray = naga_mod(thread_, rays);
+    if (true) {
+        probe = naga_mod(thread_, _e12);
+        ray = naga_div(thread_, _e12);
+    }
+    uint _e23 = probe;
+    uint _e25 = ray;
+    uint index_4 = (_e23 * rays) + _e25;
+    uint _e29 = volume.ray_encoding;
+    uint _e30 = encoding_words(_e29);
+    uint stride = _e30 + 1u;
+    if (!((thread_ >= (_e12 * rays)))) {
+        local = ((index_4 + 1u) * stride) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
     } else {
         local = true;
     }
-    bool _e32 = local;
-    if (_e32) {
+    bool _e45 = local;
+    if (_e45) {
         return;
     }
-    bool _e33 = volume_probe_restarted(probe_11, volume);
-    if (!(_e33)) {
-        bool _e37 = ddgi_probe_active(probe_11, probe_data, _buffer_sizes);
-        local_1 = !(_e37);
+    uint _e46 = probe;
+    bool _e47 = volume_probe_restarted(_e46, volume);
+    if (!(_e47)) {
+        uint _e51 = probe;
+        bool _e52 = ddgi_probe_active(_e51, probe_data, _buffer_sizes);
+        local_1 = !(_e52);
     } else {
         local_1 = false;
     }
-    bool _e40 = local_1;
-    if (_e40) {
-        uint _e45 = volume.fixed_rays;
-        local_2 = ray >= _e45;
+    bool _e55 = local_1;
+    if (_e55) {
+        uint _e58 = ray;
+        uint _e61 = volume.fixed_rays;
+        local_2 = _e58 >= _e61;
     } else {
         local_2 = false;
     }
-    bool _e48 = local_2;
-    if (_e48) {
+    bool _e64 = local_2;
+    if (_e64) {
         return;
     }
-    metal::float3 _e49 = volume_probe_position(probe_11, volume);
-    origin = _e49;
-    if (!(_e33)) {
-        metal::float3 _e52 = ddgi_probe_position(probe_11, volume, probe_data, _buffer_sizes);
-        origin = _e52;
+    uint _e65 = probe;
+    metal::float3 _e66 = volume_probe_position(_e65, volume);
+    origin = _e66;
+    if (!(_e47)) {
+        uint _e69 = probe;
+        metal::float3 _e70 = ddgi_probe_position(_e69, volume, probe_data, _buffer_sizes);
+        origin = _e70;
     }
-    uint _e55 = volume.fixed_rays;
-    metal::float3x3 _e58 = volume.rotation;
-    metal::float3 _e59 = probe_ray_direction(ray, rays, _e55, _e58);
-    metal::float3 _e60 = origin;
-    float _e63 = volume.max_distance;
-    Hit _e65 = bvh_trace(_e60, _e59, _e63, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-    float _e71 = volume.max_distance;
-    distance = _e71;
-    if (_e65.triangle == BVH_NO_HIT) {
-        metal::float3 _e76 = sky_radiance(_e59, shade_params);
-        radiance = _e76;
+    uint _e71 = ray;
+    uint _e74 = volume.fixed_rays;
+    metal::float3x3 _e77 = volume.rotation;
+    metal::float3 _e78 = probe_ray_direction(_e71, rays, _e74, _e77);
+    metal::float3 _e79 = origin;
+    float _e82 = volume.max_distance;
+    Hit _e84 = bvh_trace(_e79, _e78, _e82, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    float _e90 = volume.max_distance;
+    distance = _e90;
+    if (_e84.triangle == BVH_NO_HIT) {
+        metal::float3 _e95 = sky_radiance(_e78, shade_params);
+        radiance = _e95;
     } else {
-        if (!(_e65.front)) {
-            float _e81 = volume.backface_scale;
-            distance = -(_e81) * _e65.t;
+        if (!(_e84.front)) {
+            float _e100 = volume.backface_scale;
+            distance = -(_e100) * _e84.t;
         } else {
-            metal::float3 _e85 = origin;
-            metal::float3 p_10 = _e85 + (_e59 * _e65.t);
-            uint _e91 = volume.frame;
-            uint _e92 = pcg_hash(_e91);
-            uint _e94 = pcg_hash(thread_ ^ _e92);
-            uint _e99 = bvh_triangles[metal::min(unsigned(_e65.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
-            metal::float3 _e100 = bvh_hit_normal(_e65, bvh_triangles, bvh_instances, _buffer_sizes);
-            metal::float3 _e102 = shade_hit(_e99, p_10, _e100, -(_e59), _e94, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, shade_emitters, _buffer_sizes);
-            radiance = _e102;
-            distance = _e65.t;
+            metal::float3 _e104 = origin;
+            metal::float3 p_10 = _e104 + (_e78 * _e84.t);
+            uint _e110 = volume.frame;
+            uint _e111 = pcg_hash(_e110);
+            uint _e113 = pcg_hash(index_4 ^ _e111);
+            uint _e118 = bvh_triangles[metal::min(unsigned(_e84.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
+            metal::float3 _e119 = bvh_hit_normal(_e84, bvh_triangles, bvh_instances, _buffer_sizes);
+            metal::float3 _e121 = shade_hit(_e118, p_10, _e119, -(_e78), _e113, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, shade_emitters, _buffer_sizes);
+            radiance = _e121;
+            distance = _e84.t;
         }
     }
-    uint _e106 = volume.ray_encoding;
-    metal::float3 _e107 = radiance;
-    metal::uint3 _e108 = encode_words(_e106, _e107);
-    uint base_3 = thread_ * stride;
-    uint2 loop_bound_11 = uint2(4294967295u);
-    bool loop_init_8 = true;
+    uint _e125 = volume.ray_encoding;
+    metal::float3 _e126 = radiance;
+    metal::uint3 _e127 = encode_words(_e125, _e126);
+    uint base_3 = index_4 * stride;
+    uint2 loop_bound_17 = uint2(4294967295u);
+    bool loop_init_10 = true;
     while(true) {
-        if (metal::all(loop_bound_11 == uint2(0u))) { break; }
-        loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-        if (!loop_init_8) {
-            uint _e122 = w;
-            w = _e122 + 1u;
+        if (metal::all(loop_bound_17 == uint2(0u))) { break; }
+        loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
+        if (!loop_init_10) {
+            uint _e141 = w;
+            w = _e141 + 1u;
         }
-        loop_init_8 = false;
-        uint _e112 = w;
-        if ((_e112 + 1u) < stride) {
+        loop_init_10 = false;
+        uint _e131 = w;
+        if ((_e131 + 1u) < stride) {
         } else {
             break;
         }
         {
-            uint _e117 = w;
-            uint _e120 = w;
-            ray_data_[metal::min(unsigned(base_3 + _e117), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e108[metal::min(unsigned(_e120), 2u)];
+            uint _e136 = w;
+            uint _e139 = w;
+            ray_data_[metal::min(unsigned(base_3 + _e136), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e127[metal::min(unsigned(_e139), 2u)];
         }
     }
-    float _e130 = distance;
-    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e130);
+    float _e149 = distance;
+    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e149);
     return;
 }

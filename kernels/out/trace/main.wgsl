@@ -1,5 +1,15 @@
 // The probe trace kernel: one thread per (probe, ray). Each ray writes its
 // radiance (in volume.ray_encoding) and its signed hit distance.
+//
+// Thread order (COHERENT_RAYS): every probe shares the update's rotation,
+// so ray i points the same way from every probe. With COHERENT_RAYS = 1
+// (the default) consecutive threads take ray i of consecutive probes (x
+// fastest), so a SIMD group walks one direction from a row of neighbours
+// and its lanes visit almost the same nodes; 0 is the old probe-major
+// order (thread = probe * rays + ray), kept for the benchmark. Either way
+// the ray buffer stays probe-major (blend and probes.wgsl read a probe's
+// rays contiguously) and a ray's seed is its probe-major index, so both
+// orders write the same words.
 // Twin: src/reference/trace.rs. Conformance: tests/src/cases/trace.rs.
 // Spherical Fibonacci ray directions. Twin: src/reference/sfib.rs.
 //
@@ -324,6 +334,9 @@ struct BvhParams {
 
 const BVH_NO_HIT: u32 = 0xffffffffu;
 const BVH_STACK: u32 = 64u;
+// 1: bvh_trace keeps entry distances on its stacks; 0: the previous
+// traversal (bvh_trace_retest), for the benchmark's before/after.
+override BVH_TRAVERSAL: u32 = 1u;
 
 struct Hit {
     t: f32,
@@ -446,7 +459,137 @@ fn bvh_transform(m: array<vec4f, 3>, p: vec3f, w: f32) -> vec3f {
 // Closest hit along origin + t * direction for 0 < t < t_max (direction
 // need not be unit length; t is in its units). With `any_hit`, returns the
 // first hit found instead (for shadow rays).
+//
+// At an interior node both children are slab-tested; the walk goes on into
+// the nearer (the left one on a tie) and pushes the farther with its entry
+// distance. A popped node is skipped when that distance exceeds the hit
+// found since, the same test bvh_trace_retest makes by slab-testing it
+// again (its entry stayed below its exit), so both visit the same nodes in
+// the same order and return the same hit: this one loads and tests each
+// child once. Stack entries: (node, entry distance bits).
 fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
+    if BVH_TRAVERSAL == 0u {
+        return bvh_trace_retest(origin, direction, t_max_in, any_hit);
+    }
+    var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    if bvh_params.instance_count == 0u {
+        return hit;
+    }
+    let world_inv = 1.0 / bvh_safe_direction(direction);
+    var top_stack: array<vec2u, BVH_STACK>;
+    var top = 0u;
+    var node = bvh_nodes[bvh_params.tlas_root];
+    var live = bvh_slab(node.lo, node.hi, origin, world_inv, hit.t) >= 0.0;
+    while live {
+        if node.count == 0u {
+            let first = node.left_or_first;
+            let left = bvh_nodes[first];
+            let right = bvh_nodes[first + 1u];
+            let tl = bvh_slab(left.lo, left.hi, origin, world_inv, hit.t);
+            let tr = bvh_slab(right.lo, right.hi, origin, world_inv, hit.t);
+            if tl >= 0.0 && tr >= 0.0 {
+                var far = vec2u(first + 1u, bitcast<u32>(tr));
+                node = left;
+                if tl > tr {
+                    far = vec2u(first, bitcast<u32>(tl));
+                    node = right;
+                }
+                if top < BVH_STACK {
+                    top_stack[top] = far;
+                    top = top + 1u;
+                }
+                continue;
+            }
+            if tl >= 0.0 {
+                node = left;
+                continue;
+            }
+            if tr >= 0.0 {
+                node = right;
+                continue;
+            }
+        } else {
+            for (var k = 0u; k < node.count; k = k + 1u) {
+                let instance_index = node.left_or_first + k;
+                let instance = bvh_instances[instance_index];
+                let o = bvh_transform(instance.world_to_object, origin, 1.0);
+                let d = bvh_transform(instance.world_to_object, direction, 0.0);
+                let inv = 1.0 / bvh_safe_direction(d);
+                let sh = bvh_shear(bvh_safe_direction(d));
+                var stack: array<vec2u, BVH_STACK>;
+                var size = 0u;
+                var n = bvh_nodes[instance.blas_root];
+                var inside = bvh_slab(n.lo, n.hi, o, inv, hit.t) >= 0.0;
+                while inside {
+                    if n.count == 0u {
+                        let first = n.left_or_first;
+                        let left = bvh_nodes[first];
+                        let right = bvh_nodes[first + 1u];
+                        let tl = bvh_slab(left.lo, left.hi, o, inv, hit.t);
+                        let tr = bvh_slab(right.lo, right.hi, o, inv, hit.t);
+                        if tl >= 0.0 && tr >= 0.0 {
+                            var far = vec2u(first + 1u, bitcast<u32>(tr));
+                            n = left;
+                            if tl > tr {
+                                far = vec2u(first, bitcast<u32>(tl));
+                                n = right;
+                            }
+                            if size < BVH_STACK {
+                                stack[size] = far;
+                                size = size + 1u;
+                            }
+                            continue;
+                        }
+                        if tl >= 0.0 {
+                            n = left;
+                            continue;
+                        }
+                        if tr >= 0.0 {
+                            n = right;
+                            continue;
+                        }
+                    } else {
+                        for (var j = 0u; j < n.count; j = j + 1u) {
+                            let index = n.left_or_first + j;
+                            let tri = bvh_triangles[index];
+                            let r = bvh_triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
+                            if r.x > 0.0 {
+                                let normal = cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
+                                hit = Hit(r.x, index, r.y, r.z, dot(normal, d) < 0.0, instance_index);
+                                if any_hit {
+                                    return hit;
+                                }
+                            }
+                        }
+                    }
+                    inside = false;
+                    while size > 0u {
+                        size = size - 1u;
+                        if bitcast<f32>(stack[size].y) <= hit.t {
+                            n = bvh_nodes[stack[size].x];
+                            inside = true;
+                            break;
+                        }
+                    }
+                }
+            }
+        }
+        live = false;
+        while top > 0u {
+            top = top - 1u;
+            if bitcast<f32>(top_stack[top].y) <= hit.t {
+                node = bvh_nodes[top_stack[top].x];
+                live = true;
+                break;
+            }
+        }
+    }
+    return hit;
+}
+
+// The previous traversal (BVH_TRAVERSAL = 0), kept for the benchmark: it
+// pushes both children and slab-tests every popped node again.
+fn bvh_trace_retest(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
     var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     if bvh_params.instance_count == 0u {
         return hit;
@@ -721,6 +864,9 @@ fn distance_words(encoding: u32) -> u32 {
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
 
 const PROBE_ACTIVE: f32 = 0.0;
+// 0 reads every corner probe even at zero weight (the sampling before the
+// skip, for the benchmark); the result is the same.
+override DDGI_SKIP_ZERO_WEIGHT: u32 = 1u;
 // The probe states that sleeping and waking test for: w of a probe's data
 // (binding 17). Host side and twin: src/volume.rs. PROBE_ACTIVE (0.0) is
 // declared by the two files that name it, next to this include: declared
@@ -829,6 +975,12 @@ fn ddgi_irradiance(p: vec3f, n: vec3f, v: vec3f) -> vec3f {
         var trilinear = tri3.x * tri3.y * tri3.z;
         if !ddgi_probe_active(probe) {
             trilinear = 0.0;
+        }
+        // It would add exactly 0 (maps hold no Inf or NaN): skip its 8 or
+        // 12 texel reads. Points outside the grid (most wall hits of an
+        // inset volume) clamp alpha to 0 or 1, so half the corners go.
+        if trilinear == 0.0 && DDGI_SKIP_ZERO_WEIGHT != 0u {
+            continue;
         }
         let value = bilinear_irradiance(probe, n);
         plain_sum = plain_sum + value * trilinear;
@@ -1125,6 +1277,7 @@ fn shade_hit(material: u32, p: vec3f, n: vec3f, v: vec3f, seed: u32) -> vec3f {
 // #include "lib/shade.wgsl"
 
 override WORKGROUP_SIZE: u32 = 64u;
+override COHERENT_RAYS: u32 = 1u;
 
 // Per ray: encoding_words(volume.ray_encoding) words of radiance, then the
 // signed distance as f32 bits.
@@ -1135,10 +1288,17 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
     // Large volumes dispatch a 2-D grid (at most 65535 groups per axis).
     let thread = gid.x + gid.y * groups.x * WORKGROUP_SIZE;
     let rays = volume.rays_per_probe;
-    let probe = thread / rays;
-    let ray = thread % rays;
+    let probes = volume_probe_count();
+    var probe = thread / rays;
+    var ray = thread % rays;
+    if COHERENT_RAYS != 0u {
+        probe = thread % probes;
+        ray = thread / probes;
+    }
+    // The ray's slot in the probe-major buffer (and its seed).
+    let index = probe * rays + ray;
     let stride = encoding_words(volume.ray_encoding) + 1u;
-    if probe >= volume_probe_count() || (thread + 1u) * stride > arrayLength(&ray_data) {
+    if thread >= probes * rays || (index + 1u) * stride > arrayLength(&ray_data) {
         return;
     }
     // Inactive probes trace only the fixed rays, which classification reads
@@ -1162,12 +1322,12 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
     } else {
         let p = origin + direction * hit.t;
         // A stream per ray and update.
-        let seed = pcg_hash(thread ^ pcg_hash(volume.frame));
+        let seed = pcg_hash(index ^ pcg_hash(volume.frame));
         radiance = shade_hit(bvh_triangles[hit.triangle].material, p, bvh_hit_normal(hit), -direction, seed);
         distance = hit.t;
     }
     let words = encode_words(volume.ray_encoding, radiance);
-    let base = thread * stride;
+    let base = index * stride;
     for (var w = 0u; w + 1u < stride; w = w + 1u) {
         ray_data[base + w] = words[w];
     }

@@ -11,7 +11,7 @@ use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};
 use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::volume::{
-    distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
+    distance_words, ray_rotation, ray_stride, ProbeGrid, TraceOptions, VolumeParams, VolumeSettings,
 };
 
 cases! {
@@ -215,6 +215,19 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 emitters,
                 ..Default::default()
             };
+            // The lit box in F32 also runs the kernel before the trace
+            // speed-ups (probe-major threads, re-tested pops, every corner
+            // probe read): the same rays, so the same twin.
+            let options = if lit && encoding == Encoding::F32 && emitters == EmitterMode::Sampled {
+                vec![TraceOptions::default(), TraceOptions::PREVIOUS]
+            } else {
+                vec![TraceOptions::default()]
+            };
+            for option in options {
+            let previous = option == TraceOptions::PREVIOUS;
+            if previous {
+                gpu.recompile(&option.overrides())?;
+            }
             let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(11, 0));
             let (mut irradiance, mut distance) = empty_maps(&params);
             // Then, on the lit box, a second update whose bounce term reads
@@ -264,8 +277,9 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 )?;
                 let expected = twin::ray_buffer(&rays, encoding);
                 let label = format!(
-                    "{name} ({encoding:?}, emitters {}{})",
+                    "{name} ({encoding:?}, emitters {}{}{})",
                     emitters.name(),
+                    if previous { ", previous kernel" } else { "" },
                     [
                         ", first update",
                         ", bounce",
@@ -279,6 +293,10 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 blended.first_update = 1;
                 ddgi::reference::blend::blend_irradiance(&blended, &expected, &[], &mut irradiance);
                 ddgi::reference::blend::blend_distance(&blended, &expected, &[], &mut distance);
+            }
+            if previous {
+                gpu.recompile(&[])?;
+            }
             }
         }
     }

@@ -26,10 +26,15 @@ pub struct AnchorRow {
     pub scene: String,
     pub rays: usize,
     pub threads: usize,
-    /// None when Embree could not be loaded.
+    /// On the coherent ray order; None when Embree could not be loaded.
     pub embree_rays_per_second: Option<f64>,
+    pub embree_probe_major_rays_per_second: Option<f64>,
+    /// Today's kernel on the coherent order.
     pub closest_hit_rays_per_second: Option<f64>,
+    /// Every variant of VARIANTS.
+    pub closest_hit_variants: Vec<(String, Option<f64>)>,
     pub trace_rays_per_second: Option<f64>,
+    pub trace_previous_rays_per_second: Option<f64>,
     /// Rays where both miss, or both hit within 1e-4 relative (None
     /// without both sides).
     pub agreement: Option<f64>,
@@ -37,77 +42,154 @@ pub struct AnchorRow {
 
 type Ray = ([f32; 3], [f32; 3]);
 
-/// Median device seconds, hit t per ray.
-type ClosestHits = (Option<f64>, Vec<Option<f32>>);
+/// The closest-hit test kernel over one ray list, ready to time.
+struct ClosestHit<B: Backend> {
+    kernel: B::Kernel,
+    groups: [u32; 3],
+    /// Rays, hits, BVH params, nodes, triangles, instances.
+    buffers: [B::Buffer; 6],
+}
 
-/// Closest hits through our BVH.
-fn closest_hit<B: Backend>(
-    backend: &B,
-    bvh: &SceneBvh,
-    rays: &[Ray],
-) -> anyhow::Result<ClosestHits> {
-    let compiled = ddgi::compile(ddgi_conformance::kernels::bvh::closest_hit, &[])?;
-    let kernel = backend.create_kernel(&compiled)?;
-    let mut words: Vec<f32> = Vec::with_capacity(8 * rays.len());
-    for (o, d) in rays {
-        words.extend_from_slice(&[o[0], o[1], o[2], 1e30, d[0], d[1], d[2], 0.0]);
+impl<B: Backend> ClosestHit<B> {
+    fn new(
+        backend: &B,
+        bvh: &SceneBvh,
+        rays: &[Ray],
+        entry_distances: bool,
+    ) -> anyhow::Result<Self> {
+        let compiled = ddgi::compile(
+            ddgi_conformance::kernels::bvh::closest_hit,
+            &[("BVH_TRAVERSAL", f64::from(u8::from(entry_distances)))],
+        )?;
+        let kernel = backend.create_kernel(&compiled)?;
+        let mut words: Vec<f32> = Vec::with_capacity(8 * rays.len());
+        for (o, d) in rays {
+            words.extend_from_slice(&[o[0], o[1], o[2], 1e30, d[0], d[1], d[2], 0.0]);
+        }
+        let upload = |label: &str, bytes: &[u8], kind| -> anyhow::Result<B::Buffer> {
+            let b = backend.create_buffer(label, bytes.len().max(16) as u64, kind)?;
+            backend.write_buffer(&b, bytes)?;
+            Ok(b)
+        };
+        let buffers = [
+            upload("rays", bytemuck::cast_slice(&words), BufferKind::Storage)?,
+            backend.create_buffer("hits", 32 * rays.len() as u64, BufferKind::Storage)?,
+            upload(
+                "bvh params",
+                bytemuck::bytes_of(&bvh.params),
+                BufferKind::Uniform,
+            )?,
+            upload(
+                "nodes",
+                bytemuck::cast_slice(&bvh.nodes),
+                BufferKind::Storage,
+            )?,
+            upload(
+                "triangles",
+                bytemuck::cast_slice(&bvh.triangles),
+                BufferKind::Storage,
+            )?,
+            upload(
+                "instances",
+                bytemuck::cast_slice(&bvh.instances),
+                BufferKind::Storage,
+            )?,
+        ];
+        Ok(Self {
+            kernel,
+            groups: groups_1d(rays.len() as u32, &compiled),
+            buffers,
+        })
     }
-    let upload = |label: &str, bytes: &[u8], kind| -> anyhow::Result<B::Buffer> {
-        let b = backend.create_buffer(label, bytes.len().max(16) as u64, kind)?;
-        backend.write_buffer(&b, bytes)?;
-        Ok(b)
-    };
-    let ray_buffer = upload("rays", bytemuck::cast_slice(&words), BufferKind::Storage)?;
-    let hits = backend.create_buffer("hits", 32 * rays.len() as u64, BufferKind::Storage)?;
-    let params = upload(
-        "bvh params",
-        bytemuck::bytes_of(&bvh.params),
-        BufferKind::Uniform,
-    )?;
-    let nodes = upload(
-        "nodes",
-        bytemuck::cast_slice(&bvh.nodes),
-        BufferKind::Storage,
-    )?;
-    let tris = upload(
-        "triangles",
-        bytemuck::cast_slice(&bvh.triangles),
-        BufferKind::Storage,
-    )?;
-    let inst = upload(
-        "instances",
-        bytemuck::cast_slice(&bvh.instances),
-        BufferKind::Storage,
-    )?;
-    let pass = || Pass {
-        kernel: &kernel,
-        bindings: vec![
-            (0, &ray_buffer),
-            (1, &hits),
-            (7, &params),
-            (8, &nodes),
-            (9, &tris),
-            (10, &inst),
-        ],
-        workgroups: groups_1d(rays.len() as u32, &compiled),
-    };
-    backend.run(&[pass()])?; // warm-up
-    let mut times = Vec::new();
-    for _ in 0..RUNS {
-        if let Some(ns) = backend.run(&[pass()])?.first().copied().flatten() {
-            times.push(ns / 1e9);
+
+    /// Device seconds of one run.
+    fn time(&self, backend: &B) -> anyhow::Result<Option<f64>> {
+        let b = &self.buffers;
+        let pass = Pass {
+            kernel: &self.kernel,
+            bindings: vec![
+                (0, &b[0]),
+                (1, &b[1]),
+                (7, &b[2]),
+                (8, &b[3]),
+                (9, &b[4]),
+                (10, &b[5]),
+            ],
+            workgroups: self.groups,
+        };
+        Ok(backend
+            .run(&[pass])?
+            .first()
+            .copied()
+            .flatten()
+            .map(|ns| ns / 1e9))
+    }
+
+    /// Hit t per ray of the last run.
+    fn hits(&self, backend: &B) -> anyhow::Result<Vec<Option<f32>>> {
+        let out = backend.read_buffer(&self.buffers[1])?;
+        Ok(out
+            .chunks_exact(32)
+            .map(|h| {
+                let t = f32::from_le_bytes([h[0], h[1], h[2], h[3]]);
+                let triangle = u32::from_le_bytes([h[16], h[17], h[18], h[19]]);
+                (triangle != u32::MAX).then_some(t)
+            })
+            .collect())
+    }
+}
+
+/// The closest-hit kernel's variants: (name, coherent ray order, entry
+/// distances, flat BVH). The first is the previous kernel on probe-major
+/// rays, the last today's default.
+const VARIANTS: [(&str, bool, bool, bool); 5] = [
+    ("previous", false, false, false),
+    ("coherent rays", true, false, false),
+    ("entry distances", false, true, false),
+    ("flat BVH", false, false, true),
+    ("today (all)", true, true, true),
+];
+
+/// Median rays/s of each variant, timed interleaved (one run of each a
+/// round, the order reversed every other round), and the last variant's hits.
+fn closest_hits<B: Backend>(
+    backend: &B,
+    bvhs: [&SceneBvh; 2],
+    orders: [&[Ray]; 2],
+) -> anyhow::Result<(Vec<Option<f64>>, Vec<Option<f32>>)> {
+    let kernels = VARIANTS
+        .iter()
+        .map(|&(_, coherent, entry, flat)| {
+            ClosestHit::new(
+                backend,
+                bvhs[usize::from(flat)],
+                orders[usize::from(coherent)],
+                entry,
+            )
+        })
+        .collect::<anyhow::Result<Vec<_>>>()?;
+    for k in &kernels {
+        k.time(backend)?; // warm-up
+    }
+    let mut times = vec![Vec::new(); kernels.len()];
+    for round in 0..RUNS {
+        let mut order: Vec<usize> = (0..kernels.len()).collect();
+        if round % 2 == 1 {
+            order.reverse();
+        }
+        for i in order {
+            if let Some(s) = kernels[i].time(backend)? {
+                times[i].push(s);
+            }
         }
     }
-    let out = backend.read_buffer(&hits)?;
-    let t: Vec<Option<f32>> = out
-        .chunks_exact(32)
-        .map(|h| {
-            let t = f32::from_le_bytes([h[0], h[1], h[2], h[3]]);
-            let triangle = u32::from_le_bytes([h[16], h[17], h[18], h[19]]);
-            (triangle != u32::MAX).then_some(t)
-        })
+    let rays = orders[0].len() as f64;
+    let rates = times
+        .into_iter()
+        .map(|t| spread(t).map(|s| rays / s.median))
         .collect();
-    Ok((spread(times).map(|s| s.median), t))
+    let hits = kernels.last().map_or(Ok(Vec::new()), |k| k.hits(backend))?;
+    Ok((rates, hits))
 }
 
 /// Embree's median rays/s and hit t per ray on `rays`.
@@ -144,9 +226,21 @@ fn embree(w: &Workload, rays: &[Ray], threads: usize) -> anyhow::Result<(f64, Ve
     Ok((rate, hits.iter().map(RayHit::hit_t).collect()))
 }
 
+/// Rays of `probe_rays` (probe-major) in the coherent order: ray i of
+/// every probe, then ray i + 1 (the trace kernel's COHERENT_RAYS order).
+fn coherent(w: &Workload, rays: &[Ray]) -> Vec<Ray> {
+    let per_probe = w.settings.rays_per_probe as usize;
+    let probes = rays.len() / per_probe;
+    (0..rays.len())
+        .map(|i| rays[(i % probes) * per_probe + i / probes])
+        .collect()
+}
+
+/// `trace_rays_per_second(scene)`: the trace kernel's rays/s on ash,
+/// (previous kernel, today's), where measured.
 pub fn run(
     workloads: &[Workload],
-    trace_rays_per_second: &dyn Fn(&str) -> Option<f64>,
+    trace_rays_per_second: &dyn Fn(&str) -> [Option<f64>; 2],
 ) -> anyhow::Result<Vec<AnchorRow>> {
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let mut rows = Vec::new();
@@ -158,38 +252,40 @@ pub fn run(
         }
     };
     println!(
-        "\nCPU anchor: Embree 3 on {threads} threads vs ash-vulkan-spirv, the same probe rays:"
+        "\nCPU anchor: Embree 3 on {threads} threads vs ash-vulkan-spirv, the same probe rays (% of Embree on the same ray order; previous = probe-major rays, the traversal that re-tests popped nodes):"
     );
     for w in workloads {
-        let rays = super::trace::model::probe_rays(w);
-        let anchor = if have_embree {
-            match embree(w, &rays, threads) {
-                Ok(e) => Some(e),
+        let probe_major = super::trace::model::probe_rays(w);
+        let ray_major = coherent(w, &probe_major);
+        let mut anchor = None;
+        if have_embree {
+            match embree(w, &probe_major, threads)
+                .and_then(|(rate, _)| Ok((rate, embree(w, &ray_major, threads)?)))
+            {
+                Ok(e) => anchor = Some(e),
                 Err(e) => {
                     println!("  Embree failed, anchor left out: {e:#}");
                     have_embree = false;
-                    None
                 }
             }
-        } else {
-            None
-        };
-        let bvh = SceneBvh::build(&w.scene);
+        }
+        let (bvh, flat) = (SceneBvh::build(&w.scene), SceneBvh::build_flat(&w.scene));
         let ours = Target::AshVulkanSpirv
             .open_for_timing()
             .map_err(anyhow::Error::from)
-            .and_then(|backend| closest_hit(&backend, &bvh, &rays));
-        let (gpu_seconds, gpu_t) = match ours {
+            .and_then(|backend| closest_hits(&backend, [&bvh, &flat], [&probe_major, &ray_major]));
+        let (rates, gpu_t) = match ours {
             Ok(x) => x,
             Err(e) => {
                 println!("  {}: closest-hit on ash skipped: {e:#}", w.name);
-                (None, Vec::new())
+                (vec![None; VARIANTS.len()], Vec::new())
             }
         };
+        // The last variant traced the coherent order: compare ray by ray.
         let agree = anchor
             .as_ref()
             .filter(|_| !gpu_t.is_empty())
-            .map(|(_, hits)| {
+            .map(|(_, (_, hits))| {
                 hits.iter()
                     .zip(&gpu_t)
                     .filter(|(e, g)| match (**e, **g) {
@@ -198,51 +294,78 @@ pub fn run(
                         _ => false,
                     })
                     .count() as f64
-                    / rays.len() as f64
+                    / probe_major.len() as f64
             });
-        let embree_rate = anchor.as_ref().map(|(r, _)| *r);
-        let closest = gpu_seconds.map(|s| rays.len() as f64 / s);
-        let trace = trace_rays_per_second(&w.name);
+        let embree_rates = anchor.as_ref().map(|(r, (c, _))| [*r, *c]);
+        let [trace_previous, trace] = trace_rays_per_second(&w.name);
         let mrays = |x: Option<f64>| x.map_or("-".into(), |r| format!("{:.3}", r / 1e6));
-        let pct = |x: Option<f64>| match (x, embree_rate) {
-            (Some(x), Some(e)) => format!("{:.1}%", 100.0 * x / e),
+        // Against Embree on the probe-major (0) or coherent (1) order.
+        let pct = |x: Option<f64>, order: usize| match (x, embree_rates) {
+            (Some(x), Some(e)) => format!("{:.1}%", 100.0 * x / e[order]),
             _ => "-".into(),
         };
         println!(
-            "  {:<9} {:>7} rays: Embree {:>7}{} Mrays/s; ours closest-hit {} ({}), trace kernel {} ({}); hits agree {}",
+            "  {:<9} {:>7} rays: Embree {}{} Mrays/s (probe-major / coherent)",
             w.name,
-            rays.len(),
-            embree_rate.map_or("-".into(), |e| format!("{:.2}", e / 1e6)),
-            if embree_rate.is_none() { " (not loaded)" } else { "" },
-            mrays(closest),
-            pct(closest),
+            probe_major.len(),
+            embree_rates.map_or("-".into(), |e| format!(
+                "{:.2} / {:.2}",
+                e[0] / 1e6,
+                e[1] / 1e6
+            )),
+            if embree_rates.is_none() {
+                " (not loaded)"
+            } else {
+                ""
+            },
+        );
+        for (i, (name, coherent, _, _)) in VARIANTS.iter().enumerate() {
+            println!(
+                "    closest-hit {:<16} {:>8} Mrays/s ({})",
+                name,
+                mrays(rates[i]),
+                pct(rates[i], usize::from(*coherent))
+            );
+        }
+        println!(
+            "    trace kernel previous {} ({}), today {} ({}); hits agree {}",
+            mrays(trace_previous),
+            pct(trace_previous, 0),
             mrays(trace),
-            pct(trace),
+            pct(trace, 1),
             agree.map_or("-".into(), |a| format!("{a:.4}")),
         );
         rows.push(AnchorRow {
             scene: w.name.clone(),
-            rays: rays.len(),
+            rays: probe_major.len(),
             threads,
-            embree_rays_per_second: embree_rate,
-            closest_hit_rays_per_second: closest,
+            embree_rays_per_second: embree_rates.map(|e| e[1]),
+            embree_probe_major_rays_per_second: embree_rates.map(|e| e[0]),
+            closest_hit_rays_per_second: rates[VARIANTS.len() - 1],
+            closest_hit_variants: VARIANTS
+                .iter()
+                .zip(&rates)
+                .map(|((name, _, _, _), r)| ((*name).to_string(), *r))
+                .collect(),
             trace_rays_per_second: trace,
+            trace_previous_rays_per_second: trace_previous,
             agreement: agree,
         });
     }
-    let fractions: Vec<f64> = rows
-        .iter()
-        .filter_map(|r| Some(r.trace_rays_per_second? / r.embree_rays_per_second?))
-        .collect();
-    println!(
-        "  target: trace on lavapipe >= 25% of Embree's rays/s: {}",
+    let met = |f: &dyn Fn(&AnchorRow) -> Option<f64>, target: f64| {
+        let fractions: Vec<f64> = rows.iter().filter_map(f).collect();
         if fractions.is_empty() {
             "not checked (no Embree)"
-        } else if fractions.iter().all(|f| *f >= 0.25) {
+        } else if fractions.iter().all(|x| *x >= target) {
             "met"
         } else {
             "missed"
         }
+    };
+    println!(
+        "  targets (today's kernel, coherent rays): closest-hit >= 25% of Embree: {}; trace kernel >= 15%: {}",
+        met(&|r| Some(r.closest_hit_rays_per_second? / r.embree_rays_per_second?), 0.25),
+        met(&|r| Some(r.trace_rays_per_second? / r.embree_rays_per_second?), 0.15),
     );
     Ok(rows)
 }

@@ -9,6 +9,7 @@
 //! between scenes, is printed beside lavapipe's measured ratio.
 
 pub(super) mod model;
+mod variants;
 
 use super::trace_workload::Workload;
 use anyhow::Context as _;
@@ -72,7 +73,16 @@ pub fn run() -> anyhow::Result<()> {
         println!("DDGI_BENCH_QUICK=1: maze 1e6 left out");
     }
     let mut rows = Vec::new();
+    // DDGI_BENCH_BACKENDS=a,b times only those backends' rows (the
+    // variants and the anchor run on ash regardless).
+    let only = std::env::var("DDGI_BENCH_BACKENDS").ok();
     for target in Target::ALL {
+        if only
+            .as_deref()
+            .is_some_and(|list| !list.split(',').any(|n| n == target.name()))
+        {
+            continue;
+        }
         let info = match target.probe() {
             Ok(info) => info,
             Err(e) => {
@@ -101,7 +111,7 @@ pub fn run() -> anyhow::Result<()> {
         // The twin, single-threaded, on every ray of 8 probes spread
         // through the grid (first update: no bounce term, as timed above
         // after the first).
-        let bvh = SceneBvh::build(&w.scene);
+        let bvh = SceneBvh::build_flat(&w.scene);
         let shade = ShadeBuffers::from_scene(&w.scene, w.settings.emitters);
         let params = VolumeParams::new(&w.grid, &w.settings, &ray_rotation(1, 0));
         let maps = Maps {
@@ -151,11 +161,38 @@ pub fn run() -> anyhow::Result<()> {
             .find(|r| r.scene == scene && r.backend == Target::AshVulkanSpirv.name())
             .and_then(|r| r.rays_per_second)
     };
+    // Each change alone against the previous kernel, up to 10^5 triangles
+    // (the million-triangle maze takes minutes per variant on lavapipe).
+    let small: Vec<&Workload> = workloads
+        .iter()
+        .filter(|w| w.scene.triangle_count() <= 200_000)
+        .collect();
+    let variant_rows = match Target::AshVulkanSpirv.open_for_timing() {
+        Ok(backend) => variants::run(&backend, &small)?,
+        Err(e) => {
+            println!("variants skipped: {e}");
+            Vec::new()
+        }
+    };
+    let trace_pair = |scene: &str| {
+        let previous = variant_rows
+            .iter()
+            .find(|r| r.scene == scene && r.variant == "previous")
+            .zip(workloads.iter().find(|w| w.name == scene))
+            .map(|(r, w)| f64::from(w.rays()) / (r.trace_ms / 1e3));
+        [previous, ash_trace(scene)]
+    };
     let counters: Vec<model::Counters> = workloads
         .iter()
-        .map(|w| model::count(&w.name, &SceneBvh::build(&w.scene), &model::probe_rays(w)))
+        .map(|w| {
+            model::count(
+                &w.name,
+                &SceneBvh::build_flat(&w.scene),
+                &model::probe_rays(w),
+            )
+        })
         .collect();
-    let anchor = super::anchor::run(&workloads, &ash_trace)?;
+    let anchor = super::anchor::run(&workloads, &trace_pair)?;
     let closest = |scene: &str| {
         anchor
             .iter()
@@ -170,6 +207,7 @@ pub fn run() -> anyhow::Result<()> {
         "trace": rows,
         "embree_anchor": anchor,
         "counters": counters,
+        "variants": variant_rows,
         "model": models,
     });
     std::fs::write(&path, serde_json::to_string_pretty(&json)?)

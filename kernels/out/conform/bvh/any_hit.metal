@@ -64,14 +64,18 @@ struct Shear {
 struct type_11 {
     uint inner[64];
 };
+struct type_13 {
+    metal::uint2 inner[64];
+};
 struct Ray {
     metal::float4 origin;
     metal::float4 direction;
 };
-typedef Ray type_12[1];
-typedef metal::uint4 type_14[1];
+typedef Ray type_14[1];
+typedef metal::uint4 type_16[1];
 constant uint BVH_NO_HIT = 4294967295u;
 constant uint BVH_STACK = 64u;
+constant uint BVH_TRAVERSAL = 1u;
 constant uint WORKGROUP_SIZE = 64u;
 
 metal::float3 bvh_safe_direction(
@@ -91,9 +95,9 @@ float bvh_slab(
     metal::float3 t0_ = (lo - origin) * inv_dir;
     metal::float3 t1_ = (hi - origin) * inv_dir;
     metal::float3 near = metal::min(t0_, t1_);
-    metal::float3 far = metal::max(t0_, t1_);
+    metal::float3 far_2 = metal::max(t0_, t1_);
     float enter = metal::max(metal::max(near.x, near.y), metal::max(near.z, 0.0));
-    float exit = metal::min(metal::min(far.x, far.y), metal::min(far.z, t_max));
+    float exit = metal::min(metal::min(far_2.x, far_2.y), metal::min(far_2.z, t_max));
     return (enter <= exit) ? enter : -1.0;
 }
 
@@ -281,7 +285,7 @@ metal::float3 bvh_transform(
     return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
 }
 
-Hit bvh_trace(
+Hit bvh_trace_retest(
     metal::float3 origin_2,
     metal::float3 direction,
     float t_max_in,
@@ -328,20 +332,20 @@ Hit bvh_trace(
             top = _e32 - 1u;
             uint _e36 = top;
             uint _e38 = top_stack.inner[metal::min(unsigned(_e36), 63u)];
-            BvhNode node = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
             float _e44 = hit.t;
-            float _e45 = bvh_slab(node.lo, node.hi, origin_2, world_inv, _e44);
+            float _e45 = bvh_slab(node_1.lo, node_1.hi, origin_2, world_inv, _e44);
             if (_e45 < 0.0) {
                 continue;
             }
-            if (node.count == 0u) {
-                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right = bvh_nodes[metal::min(unsigned(node.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            if (node_1.count == 0u) {
+                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 float _e64 = hit.t;
                 float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e64);
                 float _e69 = hit.t;
                 float _e70 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e69);
-                metal::uint3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                metal::uint3 _e72 = bvh_push_order(node_1.left_or_first, _e65, _e70);
                 s = 0u;
                 uint2 loop_bound_1 = uint2(4294967295u);
                 bool loop_init = true;
@@ -387,13 +391,13 @@ Hit bvh_trace(
                 }
                 loop_init_1 = false;
                 uint _e97 = k;
-                if (_e97 < node.count) {
+                if (_e97 < node_1.count) {
                 } else {
                     break;
                 }
                 {
                     uint _e101 = k;
-                    uint instance_index = node.left_or_first + _e101;
+                    uint instance_index = node_1.left_or_first + _e101;
                     BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
                     metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_2, 1.0);
                     metal::float3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
@@ -418,20 +422,20 @@ Hit bvh_trace(
                             size = _e127 - 1u;
                             uint _e131 = size;
                             uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
-                            BvhNode n = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            BvhNode n_1 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n.lo, n.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_1.lo, n_1.hi, _e108, inv, _e139);
                             if (_e140 < 0.0) {
                                 continue;
                             }
-                            if (n.count == 0u) {
-                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            if (n_1.count == 0u) {
+                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                metal::uint3 _e167 = bvh_push_order(n.left_or_first, _e160, _e165);
+                                metal::uint3 _e167 = bvh_push_order(n_1.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 uint2 loop_bound_4 = uint2(4294967295u);
                                 bool loop_init_2 = true;
@@ -477,13 +481,13 @@ Hit bvh_trace(
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if (_e192 < n.count) {
+                                if (_e192 < n_1.count) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index = n.left_or_first + _e196;
+                                    uint index = n_1.left_or_first + _e196;
                                     BvhTriangle tri = bvh_triangles[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 48) / 48)];
                                     float _e205 = hit.t;
                                     metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -507,18 +511,301 @@ Hit bvh_trace(
     return _e231;
 }
 
-void write_hit(
-    uint i,
-    Ray ray,
+Hit bvh_trace(
+    metal::float3 origin_3,
+    metal::float3 direction_1,
+    float t_max_in_1,
     bool any_hit_2,
     constant BvhParams& bvh_params,
     device type_4 const& bvh_nodes,
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
-    device type_14& hits,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    Hit hit_1 = {};
+    type_13 top_stack_1 = {};
+    uint top_1 = 0u;
+    BvhNode node = {};
+    bool live = {};
+    bool local_13 = {};
+    metal::uint2 far = {};
+    uint k_1 = {};
+    type_13 stack_1 = {};
+    uint size_1 = {};
+    BvhNode n = {};
+    bool inside = {};
+    bool local_14 = {};
+    metal::uint2 far_1 = {};
+    uint j_1 = {};
+    if (false) {
+        Hit _e8 = bvh_trace_retest(origin_3, direction_1, t_max_in_1, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        return _e8;
+    }
+    hit_1 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    uint _e18 = bvh_params.instance_count;
+    if (_e18 == 0u) {
+        Hit _e21 = hit_1;
+        return _e21;
+    }
+    metal::float3 _e22 = bvh_safe_direction(direction_1);
+    metal::float3 world_inv_1 = metal::float3(1.0) / _e22;
+    uint _e32 = bvh_params.tlas_root;
+    BvhNode _e34 = bvh_nodes[metal::min(unsigned(_e32), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    node = _e34;
+    metal::float3 _e37 = node.lo;
+    metal::float3 _e39 = node.hi;
+    float _e41 = hit_1.t;
+    float _e42 = bvh_slab(_e37, _e39, origin_3, world_inv_1, _e41);
+    live = _e42 >= 0.0;
+    uint2 loop_bound_6 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        bool _e46 = live;
+        if (_e46) {
+        } else {
+            break;
+        }
+        {
+            uint _e48 = node.count;
+            if (_e48 == 0u) {
+                uint first = node.left_or_first;
+                BvhNode left_3 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_2 = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e64 = hit_1.t;
+                float _e65 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e64);
+                float _e69 = hit_1.t;
+                float _e70 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e69);
+                if (_e65 >= 0.0) {
+                    local_13 = _e70 >= 0.0;
+                } else {
+                    local_13 = false;
+                }
+                bool _e78 = local_13;
+                if (_e78) {
+                    far = metal::uint2(first + 1u, as_type<uint>(_e70));
+                    node = left_3;
+                    if (_e65 > _e70) {
+                        far = metal::uint2(first, as_type<uint>(_e65));
+                        node = right_2;
+                    }
+                    uint _e87 = top_1;
+                    if (_e87 < BVH_STACK) {
+                        uint _e90 = top_1;
+                        metal::uint2 _e92 = far;
+                        top_stack_1.inner[metal::min(unsigned(_e90), 63u)] = _e92;
+                        uint _e93 = top_1;
+                        top_1 = _e93 + 1u;
+                    }
+                    continue;
+                }
+                if (_e65 >= 0.0) {
+                    node = left_3;
+                    continue;
+                }
+                if (_e70 >= 0.0) {
+                    node = right_2;
+                    continue;
+                }
+            } else {
+                k_1 = 0u;
+                uint2 loop_bound_7 = uint2(4294967295u);
+                bool loop_init_4 = true;
+                while(true) {
+                    if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+                    loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+                    if (!loop_init_4) {
+                        uint _e261 = k_1;
+                        k_1 = _e261 + 1u;
+                    }
+                    loop_init_4 = false;
+                    uint _e102 = k_1;
+                    uint _e104 = node.count;
+                    if (_e102 < _e104) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e107 = node.left_or_first;
+                        uint _e108 = k_1;
+                        uint instance_index_1 = _e107 + _e108;
+                        BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                        metal::float3 _e115 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
+                        metal::float3 _e118 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                        metal::float3 _e119 = bvh_safe_direction(_e118);
+                        metal::float3 inv_1 = metal::float3(1.0) / _e119;
+                        metal::float3 _e123 = bvh_safe_direction(_e118);
+                        Shear _e124 = bvh_shear(_e123);
+                        stack_1 = type_13 {};
+                        size_1 = 0u;
+                        BvhNode _e132 = bvh_nodes[metal::min(unsigned(instance_1.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        n = _e132;
+                        metal::float3 _e135 = n.lo;
+                        metal::float3 _e137 = n.hi;
+                        float _e139 = hit_1.t;
+                        float _e140 = bvh_slab(_e135, _e137, _e115, inv_1, _e139);
+                        inside = _e140 >= 0.0;
+                        uint2 loop_bound_8 = uint2(4294967295u);
+                        while(true) {
+                            if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                            loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+                            bool _e144 = inside;
+                            if (_e144) {
+                            } else {
+                                break;
+                            }
+                            {
+                                uint _e146 = n.count;
+                                if (_e146 == 0u) {
+                                    uint first_1 = n.left_or_first;
+                                    BvhNode left_4 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_3 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e162 = hit_1.t;
+                                    float _e163 = bvh_slab(left_4.lo, left_4.hi, _e115, inv_1, _e162);
+                                    float _e167 = hit_1.t;
+                                    float _e168 = bvh_slab(right_3.lo, right_3.hi, _e115, inv_1, _e167);
+                                    if (_e163 >= 0.0) {
+                                        local_14 = _e168 >= 0.0;
+                                    } else {
+                                        local_14 = false;
+                                    }
+                                    bool _e176 = local_14;
+                                    if (_e176) {
+                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e168));
+                                        n = left_4;
+                                        if (_e163 > _e168) {
+                                            far_1 = metal::uint2(first_1, as_type<uint>(_e163));
+                                            n = right_3;
+                                        }
+                                        uint _e185 = size_1;
+                                        if (_e185 < BVH_STACK) {
+                                            uint _e188 = size_1;
+                                            metal::uint2 _e190 = far_1;
+                                            stack_1.inner[metal::min(unsigned(_e188), 63u)] = _e190;
+                                            uint _e191 = size_1;
+                                            size_1 = _e191 + 1u;
+                                        }
+                                        continue;
+                                    }
+                                    if (_e163 >= 0.0) {
+                                        n = left_4;
+                                        continue;
+                                    }
+                                    if (_e168 >= 0.0) {
+                                        n = right_3;
+                                        continue;
+                                    }
+                                } else {
+                                    j_1 = 0u;
+                                    uint2 loop_bound_9 = uint2(4294967295u);
+                                    bool loop_init_5 = true;
+                                    while(true) {
+                                        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+                                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+                                        if (!loop_init_5) {
+                                            uint _e235 = j_1;
+                                            j_1 = _e235 + 1u;
+                                        }
+                                        loop_init_5 = false;
+                                        uint _e200 = j_1;
+                                        uint _e202 = n.count;
+                                        if (_e200 < _e202) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e205 = n.left_or_first;
+                                            uint _e206 = j_1;
+                                            uint index_1 = _e205 + _e206;
+                                            BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                            float _e215 = hit_1.t;
+                                            metal::float4 _e216 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e115, _e124, _e215);
+                                            if (_e216.x > 0.0) {
+                                                metal::float3 normal_1 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+                                                hit_1 = Hit {_e216.x, index_1, _e216.y, _e216.z, metal::dot(normal_1, _e118) < 0.0, {}, instance_index_1};
+                                                if (any_hit_2) {
+                                                    Hit _e234 = hit_1;
+                                                    return _e234;
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                                inside = false;
+                                uint2 loop_bound_10 = uint2(4294967295u);
+                                while(true) {
+                                    if (metal::all(loop_bound_10 == uint2(0u))) { break; }
+                                    loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+                                    uint _e239 = size_1;
+                                    if (_e239 > 0u) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e242 = size_1;
+                                        size_1 = _e242 - 1u;
+                                        uint _e245 = size_1;
+                                        uint _e248 = stack_1.inner[metal::min(unsigned(_e245), 63u)].y;
+                                        float _e251 = hit_1.t;
+                                        if (as_type<float>(_e248) <= _e251) {
+                                            uint _e254 = size_1;
+                                            uint _e257 = stack_1.inner[metal::min(unsigned(_e254), 63u)].x;
+                                            BvhNode _e259 = bvh_nodes[metal::min(unsigned(_e257), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                            n = _e259;
+                                            inside = true;
+                                            break;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            live = false;
+            uint2 loop_bound_11 = uint2(4294967295u);
+            while(true) {
+                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+                uint _e265 = top_1;
+                if (_e265 > 0u) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e268 = top_1;
+                    top_1 = _e268 - 1u;
+                    uint _e271 = top_1;
+                    uint _e274 = top_stack_1.inner[metal::min(unsigned(_e271), 63u)].y;
+                    float _e277 = hit_1.t;
+                    if (as_type<float>(_e274) <= _e277) {
+                        uint _e280 = top_1;
+                        uint _e283 = top_stack_1.inner[metal::min(unsigned(_e280), 63u)].x;
+                        BvhNode _e285 = bvh_nodes[metal::min(unsigned(_e283), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        node = _e285;
+                        live = true;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    Hit _e287 = hit_1;
+    return _e287;
+}
+
+void write_hit(
+    uint i,
+    Ray ray,
+    bool any_hit_3,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    device type_16& hits,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
     hits[metal::min(unsigned(2u * i), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::uint4(as_type<uint>(_e9.t), as_type<uint>(_e9.u), as_type<uint>(_e9.v), _e9.front ? 1u : 0u);
     hits[metal::min(unsigned((2u * i) + 1u), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::uint4(_e9.triangle, _e9.instance, 0u, 0u);
     return;
@@ -532,8 +819,8 @@ struct any_hitInput {
 , device type_4 const& bvh_nodes [[buffer(3)]]
 , device type_5 const& bvh_triangles [[buffer(4)]]
 , device type_6 const& bvh_instances [[buffer(5)]]
-, device type_12 const& rays [[buffer(0)]]
-, device type_14& hits [[buffer(1)]]
+, device type_14 const& rays [[buffer(0)]]
+, device type_16& hits [[buffer(1)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(6)]]
 ) {
     bool local = {};

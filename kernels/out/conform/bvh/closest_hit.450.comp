@@ -50,6 +50,7 @@ struct Ray {
 };
 const uint BVH_NO_HIT = 4294967295u;
 const uint BVH_STACK = 64u;
+const uint BVH_TRAVERSAL = 1u;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 0) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
@@ -60,9 +61,9 @@ layout(std430, binding = 3) readonly buffer type_5_block_2Compute { BvhTriangle 
 
 layout(std430, binding = 4) readonly buffer type_6_block_3Compute { BvhInstance _group_0_binding_10_cs[]; };
 
-layout(std430, binding = 0) readonly buffer type_12_block_4Compute { Ray _group_0_binding_0_cs[]; };
+layout(std430, binding = 0) readonly buffer type_14_block_4Compute { Ray _group_0_binding_0_cs[]; };
 
-layout(std430, binding = 1) buffer type_14_block_5Compute { uvec4 _group_0_binding_1_cs[]; };
+layout(std430, binding = 1) buffer type_16_block_5Compute { uvec4 _group_0_binding_1_cs[]; };
 
 
 vec3 bvh_safe_direction(vec3 d) {
@@ -74,9 +75,9 @@ float bvh_slab(vec3 lo, vec3 hi, vec3 origin, vec3 inv_dir, float t_max) {
     vec3 t0_ = ((lo - origin) * inv_dir);
     vec3 t1_ = ((hi - origin) * inv_dir);
     vec3 near = min(t0_, t1_);
-    vec3 far = max(t0_, t1_);
+    vec3 far_2 = max(t0_, t1_);
     float enter = max(max(near.x, near.y), max(near.z, 0.0));
-    float exit = min(min(far.x, far.y), min(far.z, t_max));
+    float exit = min(min(far_2.x, far_2.y), min(far_2.z, t_max));
     return ((enter <= exit) ? enter : -1.0);
 }
 
@@ -240,7 +241,7 @@ vec3 bvh_transform(vec4 m[3], vec3 p_1, float w) {
     return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
 }
 
-Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
+Hit bvh_trace_retest(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
     Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top = 0u;
@@ -274,20 +275,20 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
             top = (_e32 - 1u);
             uint _e36 = top;
             uint _e38 = top_stack[_e36];
-            BvhNode node = _group_0_binding_8_cs[_e38];
+            BvhNode node_1 = _group_0_binding_8_cs[_e38];
             float _e44 = hit.t;
-            float _e45 = bvh_slab(node.lo, node.hi, origin_2, world_inv, _e44);
+            float _e45 = bvh_slab(node_1.lo, node_1.hi, origin_2, world_inv, _e44);
             if ((_e45 < 0.0)) {
                 continue;
             }
-            if ((node.count == 0u)) {
-                BvhNode left_1 = _group_0_binding_8_cs[node.left_or_first];
-                BvhNode right = _group_0_binding_8_cs[(node.left_or_first + 1u)];
+            if ((node_1.count == 0u)) {
+                BvhNode left_1 = _group_0_binding_8_cs[node_1.left_or_first];
+                BvhNode right = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
                 float _e64 = hit.t;
                 float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e64);
                 float _e69 = hit.t;
                 float _e70 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e69);
-                uvec3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
+                uvec3 _e72 = bvh_push_order(node_1.left_or_first, _e65, _e70);
                 s = 0u;
                 bool loop_init = true;
                 while(true) {
@@ -327,13 +328,13 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                 }
                 loop_init_1 = false;
                 uint _e97 = k;
-                if ((_e97 < node.count)) {
+                if ((_e97 < node_1.count)) {
                 } else {
                     break;
                 }
                 {
                     uint _e101 = k;
-                    uint instance_index = (node.left_or_first + _e101);
+                    uint instance_index = (node_1.left_or_first + _e101);
                     BvhInstance instance = _group_0_binding_10_cs[instance_index];
                     vec3 _e108 = bvh_transform(instance.world_to_object, origin_2, 1.0);
                     vec3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
@@ -355,20 +356,20 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                             size = (_e127 - 1u);
                             uint _e131 = size;
                             uint _e133 = stack[_e131];
-                            BvhNode n = _group_0_binding_8_cs[_e133];
+                            BvhNode n_1 = _group_0_binding_8_cs[_e133];
                             float _e139 = hit.t;
-                            float _e140 = bvh_slab(n.lo, n.hi, _e108, inv, _e139);
+                            float _e140 = bvh_slab(n_1.lo, n_1.hi, _e108, inv, _e139);
                             if ((_e140 < 0.0)) {
                                 continue;
                             }
-                            if ((n.count == 0u)) {
-                                BvhNode left_2 = _group_0_binding_8_cs[n.left_or_first];
-                                BvhNode right_1 = _group_0_binding_8_cs[(n.left_or_first + 1u)];
+                            if ((n_1.count == 0u)) {
+                                BvhNode left_2 = _group_0_binding_8_cs[n_1.left_or_first];
+                                BvhNode right_1 = _group_0_binding_8_cs[(n_1.left_or_first + 1u)];
                                 float _e159 = hit.t;
                                 float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
                                 float _e164 = hit.t;
                                 float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                uvec3 _e167 = bvh_push_order(n.left_or_first, _e160, _e165);
+                                uvec3 _e167 = bvh_push_order(n_1.left_or_first, _e160, _e165);
                                 s_1 = 0u;
                                 bool loop_init_2 = true;
                                 while(true) {
@@ -408,13 +409,13 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
                                 }
                                 loop_init_3 = false;
                                 uint _e192 = j;
-                                if ((_e192 < n.count)) {
+                                if ((_e192 < n_1.count)) {
                                 } else {
                                     break;
                                 }
                                 {
                                     uint _e196 = j;
-                                    uint index = (n.left_or_first + _e196);
+                                    uint index = (n_1.left_or_first + _e196);
                                     BvhTriangle tri = _group_0_binding_9_cs[index];
                                     float _e205 = hit.t;
                                     vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
@@ -438,8 +439,263 @@ Hit bvh_trace(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
     return _e231;
 }
 
-void write_hit(uint i, Ray ray, bool any_hit_1) {
-    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_1);
+Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1) {
+    Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uvec2 top_stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+    uint top_1 = 0u;
+    BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool live = false;
+    bool local_13 = false;
+    uvec2 far = uvec2(0u);
+    uint k_1 = 0u;
+    uvec2 stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+    uint size_1 = 0u;
+    BvhNode n = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool inside = false;
+    bool local_14 = false;
+    uvec2 far_1 = uvec2(0u);
+    uint j_1 = 0u;
+    if (false) {
+        Hit _e8 = bvh_trace_retest(origin_3, direction_1, t_max_in_1, any_hit_1);
+        return _e8;
+    }
+    hit_1 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    uint _e18 = _group_0_binding_7_cs.instance_count;
+    if ((_e18 == 0u)) {
+        Hit _e21 = hit_1;
+        return _e21;
+    }
+    vec3 _e22 = bvh_safe_direction(direction_1);
+    vec3 world_inv_1 = (vec3(1.0) / _e22);
+    uint _e32 = _group_0_binding_7_cs.tlas_root;
+    BvhNode _e34 = _group_0_binding_8_cs[_e32];
+    node = _e34;
+    vec3 _e37 = node.lo;
+    vec3 _e39 = node.hi;
+    float _e41 = hit_1.t;
+    float _e42 = bvh_slab(_e37, _e39, origin_3, world_inv_1, _e41);
+    live = (_e42 >= 0.0);
+    while(true) {
+        bool _e46 = live;
+        if (_e46) {
+        } else {
+            break;
+        }
+        {
+            uint _e48 = node.count;
+            if ((_e48 == 0u)) {
+                uint first = node.left_or_first;
+                BvhNode left_3 = _group_0_binding_8_cs[first];
+                BvhNode right_2 = _group_0_binding_8_cs[(first + 1u)];
+                float _e64 = hit_1.t;
+                float _e65 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e64);
+                float _e69 = hit_1.t;
+                float _e70 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e69);
+                if ((_e65 >= 0.0)) {
+                    local_13 = (_e70 >= 0.0);
+                } else {
+                    local_13 = false;
+                }
+                bool _e78 = local_13;
+                if (_e78) {
+                    far = uvec2((first + 1u), floatBitsToUint(_e70));
+                    node = left_3;
+                    if ((_e65 > _e70)) {
+                        far = uvec2(first, floatBitsToUint(_e65));
+                        node = right_2;
+                    }
+                    uint _e87 = top_1;
+                    if ((_e87 < BVH_STACK)) {
+                        uint _e90 = top_1;
+                        uvec2 _e92 = far;
+                        top_stack_1[_e90] = _e92;
+                        uint _e93 = top_1;
+                        top_1 = (_e93 + 1u);
+                    }
+                    continue;
+                }
+                if ((_e65 >= 0.0)) {
+                    node = left_3;
+                    continue;
+                }
+                if ((_e70 >= 0.0)) {
+                    node = right_2;
+                    continue;
+                }
+            } else {
+                k_1 = 0u;
+                bool loop_init_4 = true;
+                while(true) {
+                    if (!loop_init_4) {
+                        uint _e261 = k_1;
+                        k_1 = (_e261 + 1u);
+                    }
+                    loop_init_4 = false;
+                    uint _e102 = k_1;
+                    uint _e104 = node.count;
+                    if ((_e102 < _e104)) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e107 = node.left_or_first;
+                        uint _e108 = k_1;
+                        uint instance_index_1 = (_e107 + _e108);
+                        BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
+                        vec3 _e115 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
+                        vec3 _e118 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                        vec3 _e119 = bvh_safe_direction(_e118);
+                        vec3 inv_1 = (vec3(1.0) / _e119);
+                        vec3 _e123 = bvh_safe_direction(_e118);
+                        Shear _e124 = bvh_shear(_e123);
+                        stack_1 = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+                        size_1 = 0u;
+                        BvhNode _e132 = _group_0_binding_8_cs[instance_1.blas_root];
+                        n = _e132;
+                        vec3 _e135 = n.lo;
+                        vec3 _e137 = n.hi;
+                        float _e139 = hit_1.t;
+                        float _e140 = bvh_slab(_e135, _e137, _e115, inv_1, _e139);
+                        inside = (_e140 >= 0.0);
+                        while(true) {
+                            bool _e144 = inside;
+                            if (_e144) {
+                            } else {
+                                break;
+                            }
+                            {
+                                uint _e146 = n.count;
+                                if ((_e146 == 0u)) {
+                                    uint first_1 = n.left_or_first;
+                                    BvhNode left_4 = _group_0_binding_8_cs[first_1];
+                                    BvhNode right_3 = _group_0_binding_8_cs[(first_1 + 1u)];
+                                    float _e162 = hit_1.t;
+                                    float _e163 = bvh_slab(left_4.lo, left_4.hi, _e115, inv_1, _e162);
+                                    float _e167 = hit_1.t;
+                                    float _e168 = bvh_slab(right_3.lo, right_3.hi, _e115, inv_1, _e167);
+                                    if ((_e163 >= 0.0)) {
+                                        local_14 = (_e168 >= 0.0);
+                                    } else {
+                                        local_14 = false;
+                                    }
+                                    bool _e176 = local_14;
+                                    if (_e176) {
+                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e168));
+                                        n = left_4;
+                                        if ((_e163 > _e168)) {
+                                            far_1 = uvec2(first_1, floatBitsToUint(_e163));
+                                            n = right_3;
+                                        }
+                                        uint _e185 = size_1;
+                                        if ((_e185 < BVH_STACK)) {
+                                            uint _e188 = size_1;
+                                            uvec2 _e190 = far_1;
+                                            stack_1[_e188] = _e190;
+                                            uint _e191 = size_1;
+                                            size_1 = (_e191 + 1u);
+                                        }
+                                        continue;
+                                    }
+                                    if ((_e163 >= 0.0)) {
+                                        n = left_4;
+                                        continue;
+                                    }
+                                    if ((_e168 >= 0.0)) {
+                                        n = right_3;
+                                        continue;
+                                    }
+                                } else {
+                                    j_1 = 0u;
+                                    bool loop_init_5 = true;
+                                    while(true) {
+                                        if (!loop_init_5) {
+                                            uint _e235 = j_1;
+                                            j_1 = (_e235 + 1u);
+                                        }
+                                        loop_init_5 = false;
+                                        uint _e200 = j_1;
+                                        uint _e202 = n.count;
+                                        if ((_e200 < _e202)) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e205 = n.left_or_first;
+                                            uint _e206 = j_1;
+                                            uint index_1 = (_e205 + _e206);
+                                            BvhTriangle tri_1 = _group_0_binding_9_cs[index_1];
+                                            float _e215 = hit_1.t;
+                                            vec4 _e216 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e115, _e124, _e215);
+                                            if ((_e216.x > 0.0)) {
+                                                vec3 normal_1 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+                                                hit_1 = Hit(_e216.x, index_1, _e216.y, _e216.z, (dot(normal_1, _e118) < 0.0), instance_index_1);
+                                                if (any_hit_1) {
+                                                    Hit _e234 = hit_1;
+                                                    return _e234;
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                                inside = false;
+                                while(true) {
+                                    uint _e239 = size_1;
+                                    if ((_e239 > 0u)) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e242 = size_1;
+                                        size_1 = (_e242 - 1u);
+                                        uint _e245 = size_1;
+                                        uint _e248 = stack_1[_e245].y;
+                                        float _e251 = hit_1.t;
+                                        if ((uintBitsToFloat(_e248) <= _e251)) {
+                                            uint _e254 = size_1;
+                                            uint _e257 = stack_1[_e254].x;
+                                            BvhNode _e259 = _group_0_binding_8_cs[_e257];
+                                            n = _e259;
+                                            inside = true;
+                                            break;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            live = false;
+            while(true) {
+                uint _e265 = top_1;
+                if ((_e265 > 0u)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e268 = top_1;
+                    top_1 = (_e268 - 1u);
+                    uint _e271 = top_1;
+                    uint _e274 = top_stack_1[_e271].y;
+                    float _e277 = hit_1.t;
+                    if ((uintBitsToFloat(_e274) <= _e277)) {
+                        uint _e280 = top_1;
+                        uint _e283 = top_stack_1[_e280].x;
+                        BvhNode _e285 = _group_0_binding_8_cs[_e283];
+                        node = _e285;
+                        live = true;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    Hit _e287 = hit_1;
+    return _e287;
+}
+
+void write_hit(uint i, Ray ray, bool any_hit_2) {
+    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_2);
     _group_0_binding_1_cs[(2u * i)] = uvec4(floatBitsToUint(_e9.t), floatBitsToUint(_e9.u), floatBitsToUint(_e9.v), (_e9.front ? 1u : 0u));
     _group_0_binding_1_cs[((2u * i) + 1u)] = uvec4(_e9.triangle, _e9.instance, 0u, 0u);
     return;

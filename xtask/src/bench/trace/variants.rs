@@ -1,0 +1,151 @@
+//! Each speed-up of the trace kernel alone against the kernel before it
+//! (`TraceOptions::PREVIOUS`), and all together, on one backend: one volume
+//! per variant over the same scene, their updates interleaved (one sample
+//! per variant a round, the order reversed every other round), so a change
+//! in machine load lands on all of them alike. Every variant traces the
+//! same rays (the rotation follows the update count, which they share).
+
+use super::super::trace_workload::Workload;
+use crate::util::spread;
+use ddgi::backend::Backend;
+use ddgi::probe_volume::ProbeVolume;
+use ddgi::volume::TraceOptions;
+use serde::Serialize;
+
+const ROUNDS: usize = 5;
+
+/// The variants: the previous kernel, each change alone, all of them.
+pub fn variants() -> [(&'static str, TraceOptions); 6] {
+    let p = TraceOptions::PREVIOUS;
+    [
+        ("previous", p),
+        (
+            "coherent rays",
+            TraceOptions {
+                coherent_rays: true,
+                ..p
+            },
+        ),
+        (
+            "entry distances",
+            TraceOptions {
+                entry_distances: true,
+                ..p
+            },
+        ),
+        (
+            "skip zero weights",
+            TraceOptions {
+                skip_zero_weights: true,
+                ..p
+            },
+        ),
+        (
+            "flat BVH",
+            TraceOptions {
+                flatten_static: true,
+                ..p
+            },
+        ),
+        ("today (all)", TraceOptions::default()),
+    ]
+}
+
+#[derive(Serialize)]
+pub struct VariantRow {
+    pub scene: String,
+    pub variant: String,
+    /// Median device time of the trace pass (GPU timestamps).
+    pub trace_ms: f64,
+    /// Median device time of the whole update (trace, blends).
+    pub update_ms: f64,
+    /// Median over rounds of previous / this variant's trace time, p10, p90.
+    pub trace_speedup: [f64; 3],
+    pub update_speedup: [f64; 3],
+}
+
+pub fn run<B: Backend>(backend: &B, workloads: &[&Workload]) -> anyhow::Result<Vec<VariantRow>> {
+    let mut rows = Vec::new();
+    for w in workloads {
+        let mut volumes = Vec::new();
+        for (_, options) in variants() {
+            let mut settings = w.settings;
+            settings.trace = options;
+            volumes.push(ProbeVolume::new(backend, &w.scene, w.grid, settings)?);
+        }
+        eprintln!("  {}: {} volumes built", w.name, volumes.len());
+        // Two warm-ups: the first update has no bounce term, the rest do.
+        for v in &mut volumes {
+            v.update(backend)?;
+            v.update(backend)?;
+        }
+        let n = volumes.len();
+        let mut trace = vec![Vec::new(); n];
+        let mut total = vec![Vec::new(); n];
+        for round in 0..ROUNDS {
+            let order: Vec<usize> = if round % 2 == 0 {
+                (0..n).collect()
+            } else {
+                (0..n).rev().collect()
+            };
+            let mut t = vec![None; n];
+            for i in order {
+                let timing = volumes[i].update(backend)?;
+                t[i] = timing.trace_ns.zip(timing.total_ns());
+            }
+            eprintln!(
+                "  {} round {round}: trace ms {:?}",
+                w.name,
+                t.iter()
+                    .map(|x| x.map_or(f64::NAN, |(tr, _)| (tr / 1e4).round() / 1e2))
+                    .collect::<Vec<_>>()
+            );
+            if t.iter().all(Option::is_some) {
+                for i in 0..n {
+                    let (tr, to) = t[i].unwrap_or_default();
+                    trace[i].push(tr);
+                    total[i].push(to);
+                }
+            }
+        }
+        let ratio = |series: &[Vec<f64>], i: usize| -> [f64; 3] {
+            let r: Vec<f64> = series[0]
+                .iter()
+                .zip(&series[i])
+                .map(|(a, b)| a / b)
+                .collect();
+            spread(r).map_or([f64::NAN; 3], |s| [s.median, s.p10, s.p90])
+        };
+        let median = |v: &[f64]| spread(v.to_vec()).map_or(f64::NAN, |s| s.median / 1e6);
+        for (i, (name, _)) in variants().iter().enumerate() {
+            rows.push(VariantRow {
+                scene: w.name.clone(),
+                variant: (*name).into(),
+                trace_ms: median(&trace[i]),
+                update_ms: median(&total[i]),
+                trace_speedup: ratio(&trace, i),
+                update_speedup: ratio(&total, i),
+            });
+        }
+    }
+    println!(
+        "\nEach change alone vs the previous kernel (ash-vulkan-spirv, {ROUNDS} interleaved rounds; speed-up = median of per-round previous/variant, [p10-p90]):"
+    );
+    println!(
+        "{:<10} {:<18} {:>9} {:>22} {:>10} {:>22}",
+        "scene", "variant", "trace ms", "trace speed-up", "update ms", "update speed-up"
+    );
+    let show = |r: &[f64; 3]| format!("{:.2} [{:.2}-{:.2}]", r[0], r[1], r[2]);
+    for r in &rows {
+        println!(
+            "{:<10} {:<18} {:>9.2} {:>22} {:>10.2} {:>22}",
+            r.scene,
+            r.variant,
+            r.trace_ms,
+            show(&r.trace_speedup),
+            r.update_ms,
+            show(&r.update_speedup)
+        );
+    }
+    Ok(rows)
+}
