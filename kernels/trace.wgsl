@@ -3,10 +3,10 @@
 //
 // Thread order (COHERENT_RAYS): every probe shares the update's rotation,
 // so ray i points the same way from every probe. With COHERENT_RAYS = 1
-// (the default) consecutive threads take ray i of consecutive probes (x
-// fastest), so a SIMD group walks one direction from a row of neighbours
-// and its lanes visit almost the same nodes; 0 is the old probe-major
-// order (thread = probe * rays + ray), kept for the benchmark. Either way
+// consecutive threads take ray i of consecutive probes (x fastest), so a
+// SIMD group walks one direction from a row of neighbours; 0, the
+// default, is probe-major (thread = probe * rays + ray): on lavapipe the
+// coherent order measured 0.94-1.03x, no gain (kernels/README.md). Either way
 // the ray buffer stays probe-major (blend and probes.wgsl read a probe's
 // rays contiguously) and a ray's seed is its probe-major index, so both
 // orders write the same words.
@@ -16,7 +16,7 @@
 // #include "lib/shade.wgsl"
 
 override WORKGROUP_SIZE: u32 = 64u;
-override COHERENT_RAYS: u32 = 1u;
+override COHERENT_RAYS: u32 = 0u;
 
 // Per ray: encoding_words(volume.ray_encoding) words of radiance, then the
 // signed distance as f32 bits.

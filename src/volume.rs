@@ -159,10 +159,11 @@ pub struct VolumeSettings {
     pub min_frontface_distance: Option<f32>,
 }
 
-/// The trace kernel's speed-ups, each an override that can be turned off
-/// to time it against the kernel before it; all on by default. None changes
-/// a result beyond the rounding `flatten_static` states (kernels/README.md,
-/// "Trace order").
+/// The trace kernel's candidate speed-ups, each selectable so `bench trace`
+/// can time it alone against the kernel before it (`PREVIOUS`) in one run.
+/// The default holds what paid on lavapipe: only `skip_zero_weights`
+/// (kernels/README.md, "Trace order", has the numbers). None changes a
+/// result beyond the rounding `flatten_static` states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TraceOptions {
     /// Ray i of neighbouring probes on neighbouring threads (trace.wgsl
@@ -191,6 +192,14 @@ impl TraceOptions {
         flatten_static: false,
     };
 
+    /// Every candidate on (for benchmarks and the conformance case).
+    pub const ALL: TraceOptions = TraceOptions {
+        coherent_rays: true,
+        entry_distances: true,
+        skip_zero_weights: true,
+        flatten_static: true,
+    };
+
     /// The pipeline overrides of the trace kernel.
     pub fn overrides(&self) -> [(&'static str, f64); 3] {
         let on = |b: bool| f64::from(u8::from(b));
@@ -202,13 +211,12 @@ impl TraceOptions {
     }
 }
 
+/// The kernels' override defaults: what measured faster on lavapipe.
 impl Default for TraceOptions {
     fn default() -> Self {
         Self {
-            coherent_rays: true,
-            entry_distances: true,
             skip_zero_weights: true,
-            flatten_static: true,
+            ..Self::PREVIOUS
         }
     }
 }

@@ -10,7 +10,7 @@ use super::math::{cross, dot, sub, V3};
 use crate::bvh::{BvhInstance, SceneBvh};
 
 #[cfg(test)]
-mod retest;
+mod entry;
 
 pub const NO_HIT: u32 = u32::MAX;
 const STACK: usize = 64;
@@ -123,11 +123,19 @@ fn transform(m: &[[f32; 4]; 3], p: V3, w: f32) -> V3 {
     std::array::from_fn(|r| m[r][0] * p[0] + m[r][1] * p[1] + m[r][2] * p[2] + m[r][3] * w)
 }
 
+fn push_order(left: u32, t_left: f32, t_right: f32) -> ([u32; 2], usize) {
+    match (t_left >= 0.0, t_right >= 0.0) {
+        (true, true) if t_left <= t_right => ([left + 1, left], 2),
+        (true, true) => ([left, left + 1], 2),
+        (true, false) => ([left, 0], 1),
+        (false, true) => ([left + 1, 0], 1),
+        (false, false) => ([0, 0], 0),
+    }
+}
+
 /// What the traversal tells a counter. Every method defaults to nothing.
 pub trait Counter {
-    /// A node loaded on its own (one 32-byte load): a level's root, or a
-    /// node popped from a stack and not skipped. A child walked into was
-    /// loaded with its sibling (`children`).
+    /// A node popped from a stack and slab-tested (one 32-byte load).
     fn visit(&mut self) {}
     /// The two children of an interior node loaded (2 x 32 bytes).
     fn children(&mut self) {}
@@ -147,7 +155,7 @@ impl Counter for NoCount {}
 /// The work of one ray, as [`trace_counted`] counts it.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RayCounts {
-    /// Nodes loaded on their own (roots and nodes popped), both levels.
+    /// Nodes popped and slab-tested, both levels.
     pub node_visits: u32,
     /// Interior nodes whose two children were loaded and slab-tested.
     pub interior: u32,
@@ -214,70 +222,7 @@ pub fn trace_counted(
     (hit, counts)
 }
 
-/// Stack entry: a node and the entry distance its slab test gave.
-type Entry = (u32, f32);
-
-/// At an interior node: both children slab-tested, the nearer (left on a
-/// tie) returned to walk into and the farther pushed with its entry
-/// distance; None when the ray misses both.
-#[inline]
-fn descend<C: Counter>(
-    bvh: &SceneBvh,
-    first: u32,
-    origin: V3,
-    inv: V3,
-    t_max: f32,
-    stack: &mut [Entry; STACK],
-    size: &mut usize,
-    counter: &mut C,
-) -> Option<crate::bvh::BvhNode> {
-    counter.children();
-    let (l, r) = (bvh.nodes[first as usize], bvh.nodes[first as usize + 1]);
-    let tl = slab(l.lo, l.hi, origin, inv, t_max);
-    let tr = slab(r.lo, r.hi, origin, inv, t_max);
-    match (tl >= 0.0, tr >= 0.0) {
-        (true, true) => {
-            let (near, far) = if tl > tr {
-                (r, (first, tl))
-            } else {
-                (l, (first + 1, tr))
-            };
-            if *size < STACK {
-                stack[*size] = far;
-                *size += 1;
-            }
-            Some(near)
-        }
-        (true, false) => Some(l),
-        (false, true) => Some(r),
-        (false, false) => None,
-    }
-}
-
-/// The next pushed node still no farther than `t` (popping the others).
-#[inline]
-fn pop<C: Counter>(
-    bvh: &SceneBvh,
-    stack: &[Entry; STACK],
-    size: &mut usize,
-    t: f32,
-    counter: &mut C,
-) -> Option<crate::bvh::BvhNode> {
-    while *size > 0 {
-        *size -= 1;
-        let (node, enter) = stack[*size];
-        if enter <= t {
-            counter.visit();
-            return Some(bvh.nodes[node as usize]);
-        }
-    }
-    None
-}
-
-/// The traversal, telling `counter` what it does: bvh.wgsl's `bvh_trace`
-/// (entry distances on the stacks; a popped node is skipped when its entry
-/// lies beyond the hit found since, which is what slab-testing it again
-/// would decide, since its entry stayed below its exit).
+/// The traversal, telling `counter` what it does.
 #[inline]
 pub fn trace_with<C: Counter>(
     bvh: &SceneBvh,
@@ -298,85 +243,96 @@ pub fn trace_with<C: Counter>(
     if bvh.params.instance_count == 0 {
         return hit;
     }
+    let nodes = &bvh.nodes;
     let world_inv = safe_direction(direction).map(|c| 1.0 / c);
-    let mut top_stack = [(0u32, 0.0f32); STACK];
-    let mut top = 0;
-    let root = bvh.nodes[bvh.params.tlas_root as usize];
-    counter.visit();
-    let mut next = (slab(root.lo, root.hi, origin, world_inv, hit.t) >= 0.0).then_some(root);
-    while let Some(node) = next {
+    let mut top_stack = [0u32; STACK];
+    top_stack[0] = bvh.params.tlas_root;
+    let mut top = 1;
+    counter.depth(top);
+    while top > 0 {
+        top -= 1;
+        let node = nodes[top_stack[top] as usize];
+        counter.visit();
+        if slab(node.lo, node.hi, origin, world_inv, hit.t) < 0.0 {
+            continue;
+        }
         if node.count == 0 {
-            next = descend(
-                bvh,
-                node.left_or_first,
-                origin,
-                world_inv,
-                hit.t,
-                &mut top_stack,
-                &mut top,
-                counter,
+            counter.children();
+            let (l, r) = (
+                nodes[node.left_or_first as usize],
+                nodes[node.left_or_first as usize + 1],
             );
-            counter.depth(top);
-            if next.is_some() {
-                continue;
+            let tl = slab(l.lo, l.hi, origin, world_inv, hit.t);
+            let tr = slab(r.lo, r.hi, origin, world_inv, hit.t);
+            let (order, n) = push_order(node.left_or_first, tl, tr);
+            for &child in order.iter().take(n) {
+                if top < STACK {
+                    top_stack[top] = child;
+                    top += 1;
+                }
             }
-        } else {
-            for k in 0..node.count {
-                let instance_index = node.left_or_first + k;
-                let instance: &BvhInstance = &bvh.instances[instance_index as usize];
-                counter.instance();
-                let o = transform(&instance.world_to_object, origin, 1.0);
-                let d = transform(&instance.world_to_object, direction, 0.0);
-                let inv = safe_direction(d).map(|c| 1.0 / c);
-                let sh = shear(safe_direction(d));
-                let mut stack = [(0u32, 0.0f32); STACK];
-                let mut size = 0;
-                let blas = bvh.nodes[instance.blas_root as usize];
+            counter.depth(top);
+            continue;
+        }
+        for k in 0..node.count {
+            let instance_index = node.left_or_first + k;
+            let instance: &BvhInstance = &bvh.instances[instance_index as usize];
+            counter.instance();
+            let o = transform(&instance.world_to_object, origin, 1.0);
+            let d = transform(&instance.world_to_object, direction, 0.0);
+            let inv = safe_direction(d).map(|c| 1.0 / c);
+            let sh = shear(safe_direction(d));
+            let mut stack = [0u32; STACK];
+            stack[0] = instance.blas_root;
+            let mut size = 1;
+            counter.depth(top + size);
+            while size > 0 {
+                size -= 1;
+                let n = nodes[stack[size] as usize];
                 counter.visit();
-                let mut inner = (slab(blas.lo, blas.hi, o, inv, hit.t) >= 0.0).then_some(blas);
-                while let Some(n) = inner {
-                    if n.count == 0 {
-                        inner = descend(
-                            bvh,
-                            n.left_or_first,
-                            o,
-                            inv,
-                            hit.t,
-                            &mut stack,
-                            &mut size,
-                            counter,
-                        );
-                        counter.depth(top + size);
-                        if inner.is_some() {
-                            continue;
-                        }
-                    } else {
-                        for j in 0..n.count {
-                            let index = n.left_or_first + j;
-                            let tri = &bvh.triangles[index as usize];
-                            counter.triangle();
-                            let r = triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
-                            if r[0] > 0.0 {
-                                let normal = cross(sub(tri.v1, tri.v0), sub(tri.v2, tri.v0));
-                                hit = Hit {
-                                    t: r[0],
-                                    triangle: index,
-                                    u: r[1],
-                                    v: r[2],
-                                    front: dot(normal, d) < 0.0,
-                                    instance: instance_index,
-                                };
-                                if any_hit {
-                                    return hit;
-                                }
-                            }
+                if slab(n.lo, n.hi, o, inv, hit.t) < 0.0 {
+                    continue;
+                }
+                if n.count == 0 {
+                    counter.children();
+                    let (l, r) = (
+                        nodes[n.left_or_first as usize],
+                        nodes[n.left_or_first as usize + 1],
+                    );
+                    let tl = slab(l.lo, l.hi, o, inv, hit.t);
+                    let tr = slab(r.lo, r.hi, o, inv, hit.t);
+                    let (order, count) = push_order(n.left_or_first, tl, tr);
+                    for &child in order.iter().take(count) {
+                        if size < STACK {
+                            stack[size] = child;
+                            size += 1;
                         }
                     }
-                    inner = pop(bvh, &stack, &mut size, hit.t, counter);
+                    counter.depth(top + size);
+                    continue;
+                }
+                for j in 0..n.count {
+                    let index = n.left_or_first + j;
+                    let tri = &bvh.triangles[index as usize];
+                    counter.triangle();
+                    let r = triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
+                    if r[0] > 0.0 {
+                        let normal = cross(sub(tri.v1, tri.v0), sub(tri.v2, tri.v0));
+                        hit = Hit {
+                            t: r[0],
+                            triangle: index,
+                            u: r[1],
+                            v: r[2],
+                            front: dot(normal, d) < 0.0,
+                            instance: instance_index,
+                        };
+                        if any_hit {
+                            return hit;
+                        }
+                    }
                 }
             }
         }
-        next = pop(bvh, &top_stack, &mut top, hit.t, counter);
     }
     hit
 }
@@ -483,9 +439,9 @@ mod tests {
     #[test]
     fn counts_on_one_triangle_are_the_hand_derived_ones() {
         let bvh = SceneBvh::build(&triangle_scene(&[3.0]));
-        // Top-level leaf (visit, 32 B; a root is never pushed, so the stack
-        // stays empty), its instance (64 B), bottom-level leaf (visit, 32 B),
-        // one triangle test (48 B).
+        // Top-level leaf (visit, 32 B; popped, so the stack is empty), its
+        // instance (64 B), bottom-level leaf (one entry: visit, 32 B), one
+        // triangle test (48 B).
         let (hit, c) = trace_counted(&bvh, [0.0; 3], [1.0, 0.0, 0.0], 100.0, false);
         assert!((hit.t - 3.0).abs() < 1e-6, "{hit:?}");
         let want = RayCounts {
@@ -493,7 +449,7 @@ mod tests {
             interior: 0,
             instances: 1,
             triangle_tests: 1,
-            max_stack: 0,
+            max_stack: 1,
         };
         assert_eq!(c, want);
         assert_eq!(c.bytes(), 32 + 64 + 32 + 48);
@@ -502,6 +458,7 @@ mod tests {
         assert_eq!(miss.triangle, NO_HIT);
         let want = RayCounts {
             node_visits: 1,
+            max_stack: 1,
             ..RayCounts::default()
         };
         assert_eq!((c, c.bytes()), (want, 32));
@@ -516,7 +473,7 @@ mod tests {
         assert_eq!(bvh.instances[root.left_or_first as usize].source, 0);
         // The leaf (visit), the near instance (its bottom-level leaf: visit;
         // triangle hit at t = 3), the far instance (its leaf: visit, culled
-        // by t = 3). Nothing pushed.
+        // by t = 3). One stack entry at a time.
         let (hit, c) = trace_counted(&bvh, [0.0; 3], [1.0, 0.0, 0.0], 100.0, false);
         assert!((hit.t - 3.0).abs() < 1e-6, "{hit:?}");
         let want = RayCounts {
@@ -524,7 +481,7 @@ mod tests {
             interior: 0,
             instances: 2,
             triangle_tests: 1,
-            max_stack: 0,
+            max_stack: 1,
         };
         assert_eq!(c, want);
         assert_eq!(c.bytes(), 3 * 32 + 2 * 64 + 48);
@@ -546,7 +503,7 @@ mod tests {
                 let plain = trace(&bvh, o, d, 50.0, any);
                 let (counted, c) = trace_counted(&bvh, o, d, 50.0, any);
                 assert_eq!(plain, counted);
-                assert!(c.node_visits >= 1);
+                assert!(c.node_visits >= 1 && c.max_stack >= 1);
             }
         }
     }

@@ -54,9 +54,9 @@ struct BvhParams {
 
 const BVH_NO_HIT: u32 = 0xffffffffu;
 const BVH_STACK: u32 = 64u;
-// 1: bvh_trace keeps entry distances on its stacks; 0: the previous
-// traversal (bvh_trace_retest), for the benchmark's before/after.
-override BVH_TRAVERSAL: u32 = 1u;
+// 1: entry distances on the stacks (bvh_trace_entry: the same hits),
+// for the benchmark; 0, the default, measured faster on lavapipe.
+override BVH_TRAVERSAL: u32 = 0u;
 
 struct Hit {
     t: f32,
@@ -178,8 +178,87 @@ fn bvh_transform(m: array<vec4f, 3>, p: vec3f, w: f32) -> vec3f {
 
 // Closest hit along origin + t * direction for 0 < t < t_max (direction
 // need not be unit length; t is in its units). With `any_hit`, returns the
-// first hit found instead (for shadow rays).
-//
+// first hit found instead (for shadow rays). Pushes both children (far
+// first) and slab-tests every popped node again.
+fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
+    if BVH_TRAVERSAL != 0u {
+        return bvh_trace_entry(origin, direction, t_max_in, any_hit);
+    }
+    var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    if bvh_params.instance_count == 0u {
+        return hit;
+    }
+    let world_inv = 1.0 / bvh_safe_direction(direction);
+    var top_stack: array<u32, BVH_STACK>;
+    var top = 0u;
+    top_stack[0] = bvh_params.tlas_root;
+    top = 1u;
+    while top > 0u {
+        top = top - 1u;
+        let node = bvh_nodes[top_stack[top]];
+        if bvh_slab(node.lo, node.hi, origin, world_inv, hit.t) < 0.0 {
+            continue;
+        }
+        if node.count == 0u {
+            // Nearer child on top of the stack.
+            let left = bvh_nodes[node.left_or_first];
+            let right = bvh_nodes[node.left_or_first + 1u];
+            let tl = bvh_slab(left.lo, left.hi, origin, world_inv, hit.t);
+            let tr = bvh_slab(right.lo, right.hi, origin, world_inv, hit.t);
+            let order = bvh_push_order(node.left_or_first, tl, tr);
+            for (var s = 0u; s < order.z && top < BVH_STACK; s = s + 1u) {
+                top_stack[top] = order[s];
+                top = top + 1u;
+            }
+            continue;
+        }
+        for (var k = 0u; k < node.count; k = k + 1u) {
+            let instance_index = node.left_or_first + k;
+            let instance = bvh_instances[instance_index];
+            let o = bvh_transform(instance.world_to_object, origin, 1.0);
+            let d = bvh_transform(instance.world_to_object, direction, 0.0);
+            let inv = 1.0 / bvh_safe_direction(d);
+            let sh = bvh_shear(bvh_safe_direction(d));
+            var stack: array<u32, BVH_STACK>;
+            var size = 1u;
+            stack[0] = instance.blas_root;
+            while size > 0u {
+                size = size - 1u;
+                let n = bvh_nodes[stack[size]];
+                if bvh_slab(n.lo, n.hi, o, inv, hit.t) < 0.0 {
+                    continue;
+                }
+                if n.count == 0u {
+                    let left = bvh_nodes[n.left_or_first];
+                    let right = bvh_nodes[n.left_or_first + 1u];
+                    let tl = bvh_slab(left.lo, left.hi, o, inv, hit.t);
+                    let tr = bvh_slab(right.lo, right.hi, o, inv, hit.t);
+                    let order = bvh_push_order(n.left_or_first, tl, tr);
+                    for (var s = 0u; s < order.z && size < BVH_STACK; s = s + 1u) {
+                        stack[size] = order[s];
+                        size = size + 1u;
+                    }
+                    continue;
+                }
+                for (var j = 0u; j < n.count; j = j + 1u) {
+                    let index = n.left_or_first + j;
+                    let tri = bvh_triangles[index];
+                    let r = bvh_triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
+                    if r.x > 0.0 {
+                        let normal = cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
+                        hit = Hit(r.x, index, r.y, r.z, dot(normal, d) < 0.0, instance_index);
+                        if any_hit {
+                            return hit;
+                        }
+                    }
+                }
+            }
+        }
+    }
+    return hit;
+}
+
+// BVH_TRAVERSAL = 1: the same walk with entry distances on the stacks.
 // At an interior node both children are slab-tested; the walk goes on into
 // the nearer (the left one on a tie) and pushes the farther with its entry
 // distance. A popped node is skipped when that distance exceeds the hit
@@ -187,10 +266,10 @@ fn bvh_transform(m: array<vec4f, 3>, p: vec3f, w: f32) -> vec3f {
 // again (its entry stayed below its exit), so both visit the same nodes in
 // the same order and return the same hit: this one loads and tests each
 // child once. Stack entries: (node, entry distance bits).
-fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
-    if BVH_TRAVERSAL == 0u {
-        return bvh_trace_retest(origin, direction, t_max_in, any_hit);
-    }
+// It loads and tests fewer nodes but measured slower on lavapipe (0.67x
+// the trace on cornell, 0.82-0.88x on the maze: its stacks of vec2u cost
+// more than the tests saved), so it is not the default.
+fn bvh_trace_entry(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
     var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     if bvh_params.instance_count == 0u {
         return hit;
@@ -301,83 +380,6 @@ fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> H
                 node = bvh_nodes[top_stack[top].x];
                 live = true;
                 break;
-            }
-        }
-    }
-    return hit;
-}
-
-// The previous traversal (BVH_TRAVERSAL = 0), kept for the benchmark: it
-// pushes both children and slab-tests every popped node again.
-fn bvh_trace_retest(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
-    var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
-    if bvh_params.instance_count == 0u {
-        return hit;
-    }
-    let world_inv = 1.0 / bvh_safe_direction(direction);
-    var top_stack: array<u32, BVH_STACK>;
-    var top = 0u;
-    top_stack[0] = bvh_params.tlas_root;
-    top = 1u;
-    while top > 0u {
-        top = top - 1u;
-        let node = bvh_nodes[top_stack[top]];
-        if bvh_slab(node.lo, node.hi, origin, world_inv, hit.t) < 0.0 {
-            continue;
-        }
-        if node.count == 0u {
-            // Nearer child on top of the stack.
-            let left = bvh_nodes[node.left_or_first];
-            let right = bvh_nodes[node.left_or_first + 1u];
-            let tl = bvh_slab(left.lo, left.hi, origin, world_inv, hit.t);
-            let tr = bvh_slab(right.lo, right.hi, origin, world_inv, hit.t);
-            let order = bvh_push_order(node.left_or_first, tl, tr);
-            for (var s = 0u; s < order.z && top < BVH_STACK; s = s + 1u) {
-                top_stack[top] = order[s];
-                top = top + 1u;
-            }
-            continue;
-        }
-        for (var k = 0u; k < node.count; k = k + 1u) {
-            let instance_index = node.left_or_first + k;
-            let instance = bvh_instances[instance_index];
-            let o = bvh_transform(instance.world_to_object, origin, 1.0);
-            let d = bvh_transform(instance.world_to_object, direction, 0.0);
-            let inv = 1.0 / bvh_safe_direction(d);
-            let sh = bvh_shear(bvh_safe_direction(d));
-            var stack: array<u32, BVH_STACK>;
-            var size = 1u;
-            stack[0] = instance.blas_root;
-            while size > 0u {
-                size = size - 1u;
-                let n = bvh_nodes[stack[size]];
-                if bvh_slab(n.lo, n.hi, o, inv, hit.t) < 0.0 {
-                    continue;
-                }
-                if n.count == 0u {
-                    let left = bvh_nodes[n.left_or_first];
-                    let right = bvh_nodes[n.left_or_first + 1u];
-                    let tl = bvh_slab(left.lo, left.hi, o, inv, hit.t);
-                    let tr = bvh_slab(right.lo, right.hi, o, inv, hit.t);
-                    let order = bvh_push_order(n.left_or_first, tl, tr);
-                    for (var s = 0u; s < order.z && size < BVH_STACK; s = s + 1u) {
-                        stack[size] = order[s];
-                        size = size + 1u;
-                    }
-                    continue;
-                }
-                for (var j = 0u; j < n.count; j = j + 1u) {
-                    let index = n.left_or_first + j;
-                    let tri = bvh_triangles[index];
-                    let r = bvh_triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
-                    if r.x > 0.0 {
-                        let normal = cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
-                        hit = Hit(r.x, index, r.y, r.z, dot(normal, d) < 0.0, instance_index);
-                        if any_hit {
-                            return hit;
-                        }
-                    }
-                }
             }
         }
     }

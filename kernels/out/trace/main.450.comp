@@ -137,10 +137,10 @@ const uint LIGHT_SUN = 0u;
 const uint LIGHT_POINT = 1u;
 const uint LIGHT_SPOT = 2u;
 const float SUN_DISTANCE = 1e30;
-const uint BVH_TRAVERSAL = 1u;
+const uint BVH_TRAVERSAL = 0u;
 const uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 const uint WORKGROUP_SIZE = 64u;
-const uint COHERENT_RAYS = 1u;
+const uint COHERENT_RAYS = 0u;
 
 layout(std140, binding = 0) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
 
@@ -634,17 +634,21 @@ vec3 bvh_transform(vec4 m[3], vec3 p_1, float w_7) {
     return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
 }
 
-Hit bvh_trace_retest(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
+Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
     Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
-    uint top_stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uvec2 top_stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
     uint top = 0u;
-    uint s = 0u;
+    BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool live = false;
     bool local_16 = false;
+    uvec2 far = uvec2(0u);
     uint k = 0u;
-    uint stack[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uvec2 stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
     uint size = 0u;
-    uint s_1 = 0u;
+    BvhNode n_2 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool inside = false;
     bool local_17 = false;
+    uvec2 far_1 = uvec2(0u);
     uint j = 0u;
     hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
@@ -655,376 +659,170 @@ Hit bvh_trace_retest(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit
     vec3 _e17 = bvh_safe_direction(direction);
     vec3 world_inv = (vec3(1.0) / _e17);
     uint _e27 = _group_0_binding_7_cs.tlas_root;
-    top_stack[0] = _e27;
-    top = 1u;
+    BvhNode _e29 = _group_0_binding_8_cs[_e27];
+    node = _e29;
+    vec3 _e32 = node.lo;
+    vec3 _e34 = node.hi;
+    float _e36 = hit.t;
+    float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
+    live = (_e37 >= 0.0);
     while(true) {
-        uint _e29 = top;
-        if ((_e29 > 0u)) {
+        bool _e41 = live;
+        if (_e41) {
         } else {
             break;
         }
         {
-            uint _e32 = top;
-            top = (_e32 - 1u);
-            uint _e36 = top;
-            uint _e38 = top_stack[_e36];
-            BvhNode node_1 = _group_0_binding_8_cs[_e38];
-            float _e44 = hit.t;
-            float _e45 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv, _e44);
-            if ((_e45 < 0.0)) {
-                continue;
-            }
-            if ((node_1.count == 0u)) {
-                BvhNode left_1 = _group_0_binding_8_cs[node_1.left_or_first];
-                BvhNode right = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
-                float _e64 = hit.t;
-                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
-                float _e69 = hit.t;
-                float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
-                uvec3 _e72 = bvh_push_order(node_1.left_or_first, _e65, _e70);
-                s = 0u;
-                bool loop_init = true;
-                while(true) {
-                    if (!loop_init) {
-                        uint _e92 = s;
-                        s = (_e92 + 1u);
-                    }
-                    loop_init = false;
-                    uint _e75 = s;
-                    if ((_e75 < _e72.z)) {
-                        uint _e80 = top;
-                        local_16 = (_e80 < BVH_STACK);
-                    } else {
-                        local_16 = false;
-                    }
-                    bool _e84 = local_16;
-                    if (_e84) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e85 = top;
-                        uint _e87 = s;
-                        top_stack[_e85] = _e72[_e87];
-                        uint _e89 = top;
-                        top = (_e89 + 1u);
-                    }
-                }
-                continue;
-            }
-            k = 0u;
-            bool loop_init_1 = true;
-            while(true) {
-                if (!loop_init_1) {
-                    uint _e228 = k;
-                    k = (_e228 + 1u);
-                }
-                loop_init_1 = false;
-                uint _e97 = k;
-                if ((_e97 < node_1.count)) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e101 = k;
-                    uint instance_index = (node_1.left_or_first + _e101);
-                    BvhInstance instance = _group_0_binding_10_cs[instance_index];
-                    vec3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
-                    vec3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
-                    vec3 _e112 = bvh_safe_direction(_e111);
-                    vec3 inv = (vec3(1.0) / _e112);
-                    vec3 _e116 = bvh_safe_direction(_e111);
-                    Shear _e117 = bvh_shear(_e116);
-                    stack = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-                    size = 1u;
-                    stack[0] = instance.blas_root;
-                    while(true) {
-                        uint _e124 = size;
-                        if ((_e124 > 0u)) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e127 = size;
-                            size = (_e127 - 1u);
-                            uint _e131 = size;
-                            uint _e133 = stack[_e131];
-                            BvhNode n_10 = _group_0_binding_8_cs[_e133];
-                            float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_10.lo, n_10.hi, _e108, inv, _e139);
-                            if ((_e140 < 0.0)) {
-                                continue;
-                            }
-                            if ((n_10.count == 0u)) {
-                                BvhNode left_2 = _group_0_binding_8_cs[n_10.left_or_first];
-                                BvhNode right_1 = _group_0_binding_8_cs[(n_10.left_or_first + 1u)];
-                                float _e159 = hit.t;
-                                float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
-                                float _e164 = hit.t;
-                                float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                uvec3 _e167 = bvh_push_order(n_10.left_or_first, _e160, _e165);
-                                s_1 = 0u;
-                                bool loop_init_2 = true;
-                                while(true) {
-                                    if (!loop_init_2) {
-                                        uint _e187 = s_1;
-                                        s_1 = (_e187 + 1u);
-                                    }
-                                    loop_init_2 = false;
-                                    uint _e170 = s_1;
-                                    if ((_e170 < _e167.z)) {
-                                        uint _e175 = size;
-                                        local_17 = (_e175 < BVH_STACK);
-                                    } else {
-                                        local_17 = false;
-                                    }
-                                    bool _e179 = local_17;
-                                    if (_e179) {
-                                    } else {
-                                        break;
-                                    }
-                                    {
-                                        uint _e180 = size;
-                                        uint _e182 = s_1;
-                                        stack[_e180] = _e167[_e182];
-                                        uint _e184 = size;
-                                        size = (_e184 + 1u);
-                                    }
-                                }
-                                continue;
-                            }
-                            j = 0u;
-                            bool loop_init_3 = true;
-                            while(true) {
-                                if (!loop_init_3) {
-                                    uint _e225 = j;
-                                    j = (_e225 + 1u);
-                                }
-                                loop_init_3 = false;
-                                uint _e192 = j;
-                                if ((_e192 < n_10.count)) {
-                                } else {
-                                    break;
-                                }
-                                {
-                                    uint _e196 = j;
-                                    uint index_1 = (n_10.left_or_first + _e196);
-                                    BvhTriangle tri = _group_0_binding_9_cs[index_1];
-                                    float _e205 = hit.t;
-                                    vec4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
-                                    if ((_e206.x > 0.0)) {
-                                        vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
-                                        hit = Hit(_e206.x, index_1, _e206.y, _e206.z, (dot(normal, _e111) < 0.0), instance_index);
-                                        if (any_hit) {
-                                            Hit _e224 = hit;
-                                            return _e224;
-                                        }
-                                    }
-                                }
-                            }
-                        }
-                    }
-                }
-            }
-        }
-    }
-    Hit _e231 = hit;
-    return _e231;
-}
-
-Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1) {
-    Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
-    uvec2 top_stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-    uint top_1 = 0u;
-    BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
-    bool live = false;
-    bool local_18 = false;
-    uvec2 far = uvec2(0u);
-    uint k_1 = 0u;
-    uvec2 stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-    uint size_1 = 0u;
-    BvhNode n_2 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
-    bool inside = false;
-    bool local_19 = false;
-    uvec2 far_1 = uvec2(0u);
-    uint j_1 = 0u;
-    if (false) {
-        Hit _e8 = bvh_trace_retest(origin_4, direction_1, t_max_in_1, any_hit_1);
-        return _e8;
-    }
-    hit_1 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
-    uint _e18 = _group_0_binding_7_cs.instance_count;
-    if ((_e18 == 0u)) {
-        Hit _e21 = hit_1;
-        return _e21;
-    }
-    vec3 _e22 = bvh_safe_direction(direction_1);
-    vec3 world_inv_1 = (vec3(1.0) / _e22);
-    uint _e32 = _group_0_binding_7_cs.tlas_root;
-    BvhNode _e34 = _group_0_binding_8_cs[_e32];
-    node = _e34;
-    vec3 _e37 = node.lo;
-    vec3 _e39 = node.hi;
-    float _e41 = hit_1.t;
-    float _e42 = bvh_slab(_e37, _e39, origin_4, world_inv_1, _e41);
-    live = (_e42 >= 0.0);
-    while(true) {
-        bool _e46 = live;
-        if (_e46) {
-        } else {
-            break;
-        }
-        {
-            uint _e48 = node.count;
-            if ((_e48 == 0u)) {
+            uint _e43 = node.count;
+            if ((_e43 == 0u)) {
                 uint first = node.left_or_first;
-                BvhNode left_3 = _group_0_binding_8_cs[first];
-                BvhNode right_2 = _group_0_binding_8_cs[(first + 1u)];
-                float _e64 = hit_1.t;
-                float _e65 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e64);
-                float _e69 = hit_1.t;
-                float _e70 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e69);
-                if ((_e65 >= 0.0)) {
-                    local_18 = (_e70 >= 0.0);
+                BvhNode left_1 = _group_0_binding_8_cs[first];
+                BvhNode right = _group_0_binding_8_cs[(first + 1u)];
+                float _e59 = hit.t;
+                float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
+                float _e64 = hit.t;
+                float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
+                if ((_e60 >= 0.0)) {
+                    local_16 = (_e65 >= 0.0);
                 } else {
-                    local_18 = false;
+                    local_16 = false;
                 }
-                bool _e78 = local_18;
-                if (_e78) {
-                    far = uvec2((first + 1u), floatBitsToUint(_e70));
-                    node = left_3;
-                    if ((_e65 > _e70)) {
-                        far = uvec2(first, floatBitsToUint(_e65));
-                        node = right_2;
+                bool _e73 = local_16;
+                if (_e73) {
+                    far = uvec2((first + 1u), floatBitsToUint(_e65));
+                    node = left_1;
+                    if ((_e60 > _e65)) {
+                        far = uvec2(first, floatBitsToUint(_e60));
+                        node = right;
                     }
-                    uint _e87 = top_1;
-                    if ((_e87 < BVH_STACK)) {
-                        uint _e90 = top_1;
-                        uvec2 _e92 = far;
-                        top_stack_1[_e90] = _e92;
-                        uint _e93 = top_1;
-                        top_1 = (_e93 + 1u);
+                    uint _e82 = top;
+                    if ((_e82 < BVH_STACK)) {
+                        uint _e85 = top;
+                        uvec2 _e87 = far;
+                        top_stack[_e85] = _e87;
+                        uint _e88 = top;
+                        top = (_e88 + 1u);
                     }
+                    continue;
+                }
+                if ((_e60 >= 0.0)) {
+                    node = left_1;
                     continue;
                 }
                 if ((_e65 >= 0.0)) {
-                    node = left_3;
-                    continue;
-                }
-                if ((_e70 >= 0.0)) {
-                    node = right_2;
+                    node = right;
                     continue;
                 }
             } else {
-                k_1 = 0u;
-                bool loop_init_4 = true;
+                k = 0u;
+                bool loop_init = true;
                 while(true) {
-                    if (!loop_init_4) {
-                        uint _e261 = k_1;
-                        k_1 = (_e261 + 1u);
+                    if (!loop_init) {
+                        uint _e256 = k;
+                        k = (_e256 + 1u);
                     }
-                    loop_init_4 = false;
-                    uint _e102 = k_1;
-                    uint _e104 = node.count;
-                    if ((_e102 < _e104)) {
+                    loop_init = false;
+                    uint _e97 = k;
+                    uint _e99 = node.count;
+                    if ((_e97 < _e99)) {
                     } else {
                         break;
                     }
                     {
-                        uint _e107 = node.left_or_first;
-                        uint _e108 = k_1;
-                        uint instance_index_1 = (_e107 + _e108);
-                        BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
-                        vec3 _e115 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
-                        vec3 _e118 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                        vec3 _e119 = bvh_safe_direction(_e118);
-                        vec3 inv_1 = (vec3(1.0) / _e119);
-                        vec3 _e123 = bvh_safe_direction(_e118);
-                        Shear _e124 = bvh_shear(_e123);
-                        stack_1 = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-                        size_1 = 0u;
-                        BvhNode _e132 = _group_0_binding_8_cs[instance_1.blas_root];
-                        n_2 = _e132;
-                        vec3 _e135 = n_2.lo;
-                        vec3 _e137 = n_2.hi;
-                        float _e139 = hit_1.t;
-                        float _e140 = bvh_slab(_e135, _e137, _e115, inv_1, _e139);
-                        inside = (_e140 >= 0.0);
+                        uint _e102 = node.left_or_first;
+                        uint _e103 = k;
+                        uint instance_index = (_e102 + _e103);
+                        BvhInstance instance = _group_0_binding_10_cs[instance_index];
+                        vec3 _e110 = bvh_transform(instance.world_to_object, origin_3, 1.0);
+                        vec3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
+                        vec3 _e114 = bvh_safe_direction(_e113);
+                        vec3 inv = (vec3(1.0) / _e114);
+                        vec3 _e118 = bvh_safe_direction(_e113);
+                        Shear _e119 = bvh_shear(_e118);
+                        stack = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+                        size = 0u;
+                        BvhNode _e127 = _group_0_binding_8_cs[instance.blas_root];
+                        n_2 = _e127;
+                        vec3 _e130 = n_2.lo;
+                        vec3 _e132 = n_2.hi;
+                        float _e134 = hit.t;
+                        float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
+                        inside = (_e135 >= 0.0);
                         while(true) {
-                            bool _e144 = inside;
-                            if (_e144) {
+                            bool _e139 = inside;
+                            if (_e139) {
                             } else {
                                 break;
                             }
                             {
-                                uint _e146 = n_2.count;
-                                if ((_e146 == 0u)) {
+                                uint _e141 = n_2.count;
+                                if ((_e141 == 0u)) {
                                     uint first_1 = n_2.left_or_first;
-                                    BvhNode left_4 = _group_0_binding_8_cs[first_1];
-                                    BvhNode right_3 = _group_0_binding_8_cs[(first_1 + 1u)];
-                                    float _e162 = hit_1.t;
-                                    float _e163 = bvh_slab(left_4.lo, left_4.hi, _e115, inv_1, _e162);
-                                    float _e167 = hit_1.t;
-                                    float _e168 = bvh_slab(right_3.lo, right_3.hi, _e115, inv_1, _e167);
-                                    if ((_e163 >= 0.0)) {
-                                        local_19 = (_e168 >= 0.0);
+                                    BvhNode left_2 = _group_0_binding_8_cs[first_1];
+                                    BvhNode right_1 = _group_0_binding_8_cs[(first_1 + 1u)];
+                                    float _e157 = hit.t;
+                                    float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
+                                    float _e162 = hit.t;
+                                    float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
+                                    if ((_e158 >= 0.0)) {
+                                        local_17 = (_e163 >= 0.0);
                                     } else {
-                                        local_19 = false;
+                                        local_17 = false;
                                     }
-                                    bool _e176 = local_19;
-                                    if (_e176) {
-                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e168));
-                                        n_2 = left_4;
-                                        if ((_e163 > _e168)) {
-                                            far_1 = uvec2(first_1, floatBitsToUint(_e163));
-                                            n_2 = right_3;
+                                    bool _e171 = local_17;
+                                    if (_e171) {
+                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e163));
+                                        n_2 = left_2;
+                                        if ((_e158 > _e163)) {
+                                            far_1 = uvec2(first_1, floatBitsToUint(_e158));
+                                            n_2 = right_1;
                                         }
-                                        uint _e185 = size_1;
-                                        if ((_e185 < BVH_STACK)) {
-                                            uint _e188 = size_1;
-                                            uvec2 _e190 = far_1;
-                                            stack_1[_e188] = _e190;
-                                            uint _e191 = size_1;
-                                            size_1 = (_e191 + 1u);
+                                        uint _e180 = size;
+                                        if ((_e180 < BVH_STACK)) {
+                                            uint _e183 = size;
+                                            uvec2 _e185 = far_1;
+                                            stack[_e183] = _e185;
+                                            uint _e186 = size;
+                                            size = (_e186 + 1u);
                                         }
+                                        continue;
+                                    }
+                                    if ((_e158 >= 0.0)) {
+                                        n_2 = left_2;
                                         continue;
                                     }
                                     if ((_e163 >= 0.0)) {
-                                        n_2 = left_4;
-                                        continue;
-                                    }
-                                    if ((_e168 >= 0.0)) {
-                                        n_2 = right_3;
+                                        n_2 = right_1;
                                         continue;
                                     }
                                 } else {
-                                    j_1 = 0u;
-                                    bool loop_init_5 = true;
+                                    j = 0u;
+                                    bool loop_init_1 = true;
                                     while(true) {
-                                        if (!loop_init_5) {
-                                            uint _e235 = j_1;
-                                            j_1 = (_e235 + 1u);
+                                        if (!loop_init_1) {
+                                            uint _e230 = j;
+                                            j = (_e230 + 1u);
                                         }
-                                        loop_init_5 = false;
-                                        uint _e200 = j_1;
-                                        uint _e202 = n_2.count;
-                                        if ((_e200 < _e202)) {
+                                        loop_init_1 = false;
+                                        uint _e195 = j;
+                                        uint _e197 = n_2.count;
+                                        if ((_e195 < _e197)) {
                                         } else {
                                             break;
                                         }
                                         {
-                                            uint _e205 = n_2.left_or_first;
-                                            uint _e206 = j_1;
-                                            uint index_2 = (_e205 + _e206);
-                                            BvhTriangle tri_1 = _group_0_binding_9_cs[index_2];
-                                            float _e215 = hit_1.t;
-                                            vec4 _e216 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e115, _e124, _e215);
-                                            if ((_e216.x > 0.0)) {
-                                                vec3 normal_1 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-                                                hit_1 = Hit(_e216.x, index_2, _e216.y, _e216.z, (dot(normal_1, _e118) < 0.0), instance_index_1);
-                                                if (any_hit_1) {
-                                                    Hit _e234 = hit_1;
-                                                    return _e234;
+                                            uint _e200 = n_2.left_or_first;
+                                            uint _e201 = j;
+                                            uint index_1 = (_e200 + _e201);
+                                            BvhTriangle tri = _group_0_binding_9_cs[index_1];
+                                            float _e210 = hit.t;
+                                            vec4 _e211 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e110, _e119, _e210);
+                                            if ((_e211.x > 0.0)) {
+                                                vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
+                                                hit = Hit(_e211.x, index_1, _e211.y, _e211.z, (dot(normal, _e113) < 0.0), instance_index);
+                                                if (any_hit) {
+                                                    Hit _e229 = hit;
+                                                    return _e229;
                                                 }
                                             }
                                         }
@@ -1032,22 +830,22 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                                 }
                                 inside = false;
                                 while(true) {
-                                    uint _e239 = size_1;
-                                    if ((_e239 > 0u)) {
+                                    uint _e234 = size;
+                                    if ((_e234 > 0u)) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e242 = size_1;
-                                        size_1 = (_e242 - 1u);
-                                        uint _e245 = size_1;
-                                        uint _e248 = stack_1[_e245].y;
-                                        float _e251 = hit_1.t;
-                                        if ((uintBitsToFloat(_e248) <= _e251)) {
-                                            uint _e254 = size_1;
-                                            uint _e257 = stack_1[_e254].x;
-                                            BvhNode _e259 = _group_0_binding_8_cs[_e257];
-                                            n_2 = _e259;
+                                        uint _e237 = size;
+                                        size = (_e237 - 1u);
+                                        uint _e240 = size;
+                                        uint _e243 = stack[_e240].y;
+                                        float _e246 = hit.t;
+                                        if ((uintBitsToFloat(_e243) <= _e246)) {
+                                            uint _e249 = size;
+                                            uint _e252 = stack[_e249].x;
+                                            BvhNode _e254 = _group_0_binding_8_cs[_e252];
+                                            n_2 = _e254;
                                             inside = true;
                                             break;
                                         }
@@ -1060,22 +858,22 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             }
             live = false;
             while(true) {
-                uint _e265 = top_1;
-                if ((_e265 > 0u)) {
+                uint _e260 = top;
+                if ((_e260 > 0u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e268 = top_1;
-                    top_1 = (_e268 - 1u);
-                    uint _e271 = top_1;
-                    uint _e274 = top_stack_1[_e271].y;
-                    float _e277 = hit_1.t;
-                    if ((uintBitsToFloat(_e274) <= _e277)) {
-                        uint _e280 = top_1;
-                        uint _e283 = top_stack_1[_e280].x;
-                        BvhNode _e285 = _group_0_binding_8_cs[_e283];
-                        node = _e285;
+                    uint _e263 = top;
+                    top = (_e263 - 1u);
+                    uint _e266 = top;
+                    uint _e269 = top_stack[_e266].y;
+                    float _e272 = hit.t;
+                    if ((uintBitsToFloat(_e269) <= _e272)) {
+                        uint _e275 = top;
+                        uint _e278 = top_stack[_e275].x;
+                        BvhNode _e280 = _group_0_binding_8_cs[_e278];
+                        node = _e280;
                         live = true;
                         break;
                     }
@@ -1083,8 +881,210 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             }
         }
     }
-    Hit _e287 = hit_1;
-    return _e287;
+    Hit _e282 = hit;
+    return _e282;
+}
+
+Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1) {
+    Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint top_1 = 0u;
+    uint s = 0u;
+    bool local_18 = false;
+    uint k_1 = 0u;
+    uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_1 = 0u;
+    uint s_1 = 0u;
+    bool local_19 = false;
+    uint j_1 = 0u;
+    if (false) {
+        Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_1);
+        return _e8;
+    }
+    hit_1 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    uint _e18 = _group_0_binding_7_cs.instance_count;
+    if ((_e18 == 0u)) {
+        Hit _e21 = hit_1;
+        return _e21;
+    }
+    vec3 _e22 = bvh_safe_direction(direction_1);
+    vec3 world_inv_1 = (vec3(1.0) / _e22);
+    uint _e32 = _group_0_binding_7_cs.tlas_root;
+    top_stack_1[0] = _e32;
+    top_1 = 1u;
+    while(true) {
+        uint _e34 = top_1;
+        if ((_e34 > 0u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e37 = top_1;
+            top_1 = (_e37 - 1u);
+            uint _e41 = top_1;
+            uint _e43 = top_stack_1[_e41];
+            BvhNode node_1 = _group_0_binding_8_cs[_e43];
+            float _e49 = hit_1.t;
+            float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e49);
+            if ((_e50 < 0.0)) {
+                continue;
+            }
+            if ((node_1.count == 0u)) {
+                BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
+                BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
+                float _e69 = hit_1.t;
+                float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e69);
+                float _e74 = hit_1.t;
+                float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e74);
+                uvec3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
+                s = 0u;
+                bool loop_init_2 = true;
+                while(true) {
+                    if (!loop_init_2) {
+                        uint _e97 = s;
+                        s = (_e97 + 1u);
+                    }
+                    loop_init_2 = false;
+                    uint _e80 = s;
+                    if ((_e80 < _e77.z)) {
+                        uint _e85 = top_1;
+                        local_18 = (_e85 < BVH_STACK);
+                    } else {
+                        local_18 = false;
+                    }
+                    bool _e89 = local_18;
+                    if (_e89) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e90 = top_1;
+                        uint _e92 = s;
+                        top_stack_1[_e90] = _e77[_e92];
+                        uint _e94 = top_1;
+                        top_1 = (_e94 + 1u);
+                    }
+                }
+                continue;
+            }
+            k_1 = 0u;
+            bool loop_init_3 = true;
+            while(true) {
+                if (!loop_init_3) {
+                    uint _e233 = k_1;
+                    k_1 = (_e233 + 1u);
+                }
+                loop_init_3 = false;
+                uint _e102 = k_1;
+                if ((_e102 < node_1.count)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e106 = k_1;
+                    uint instance_index_1 = (node_1.left_or_first + _e106);
+                    BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
+                    vec3 _e113 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
+                    vec3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                    vec3 _e117 = bvh_safe_direction(_e116);
+                    vec3 inv_1 = (vec3(1.0) / _e117);
+                    vec3 _e121 = bvh_safe_direction(_e116);
+                    Shear _e122 = bvh_shear(_e121);
+                    stack_1 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_1 = 1u;
+                    stack_1[0] = instance_1.blas_root;
+                    while(true) {
+                        uint _e129 = size_1;
+                        if ((_e129 > 0u)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e132 = size_1;
+                            size_1 = (_e132 - 1u);
+                            uint _e136 = size_1;
+                            uint _e138 = stack_1[_e136];
+                            BvhNode n_10 = _group_0_binding_8_cs[_e138];
+                            float _e144 = hit_1.t;
+                            float _e145 = bvh_slab(n_10.lo, n_10.hi, _e113, inv_1, _e144);
+                            if ((_e145 < 0.0)) {
+                                continue;
+                            }
+                            if ((n_10.count == 0u)) {
+                                BvhNode left_4 = _group_0_binding_8_cs[n_10.left_or_first];
+                                BvhNode right_3 = _group_0_binding_8_cs[(n_10.left_or_first + 1u)];
+                                float _e164 = hit_1.t;
+                                float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
+                                float _e169 = hit_1.t;
+                                float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
+                                uvec3 _e172 = bvh_push_order(n_10.left_or_first, _e165, _e170);
+                                s_1 = 0u;
+                                bool loop_init_4 = true;
+                                while(true) {
+                                    if (!loop_init_4) {
+                                        uint _e192 = s_1;
+                                        s_1 = (_e192 + 1u);
+                                    }
+                                    loop_init_4 = false;
+                                    uint _e175 = s_1;
+                                    if ((_e175 < _e172.z)) {
+                                        uint _e180 = size_1;
+                                        local_19 = (_e180 < BVH_STACK);
+                                    } else {
+                                        local_19 = false;
+                                    }
+                                    bool _e184 = local_19;
+                                    if (_e184) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e185 = size_1;
+                                        uint _e187 = s_1;
+                                        stack_1[_e185] = _e172[_e187];
+                                        uint _e189 = size_1;
+                                        size_1 = (_e189 + 1u);
+                                    }
+                                }
+                                continue;
+                            }
+                            j_1 = 0u;
+                            bool loop_init_5 = true;
+                            while(true) {
+                                if (!loop_init_5) {
+                                    uint _e230 = j_1;
+                                    j_1 = (_e230 + 1u);
+                                }
+                                loop_init_5 = false;
+                                uint _e197 = j_1;
+                                if ((_e197 < n_10.count)) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e201 = j_1;
+                                    uint index_2 = (n_10.left_or_first + _e201);
+                                    BvhTriangle tri_1 = _group_0_binding_9_cs[index_2];
+                                    float _e210 = hit_1.t;
+                                    vec4 _e211 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e113, _e122, _e210);
+                                    if ((_e211.x > 0.0)) {
+                                        vec3 normal_1 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+                                        hit_1 = Hit(_e211.x, index_2, _e211.y, _e211.z, (dot(normal_1, _e116) < 0.0), instance_index_1);
+                                        if (any_hit_1) {
+                                            Hit _e229 = hit_1;
+                                            return _e229;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e236 = hit_1;
+    return _e236;
 }
 
 vec3 bvh_hit_normal(Hit hit_2) {
@@ -1700,7 +1700,7 @@ void main() {
     uint _e12 = volume_probe_count();
     probe = (thread / rays);
     ray = (thread % rays);
-    if (true) {
+    if (false) {
         probe = (thread % _e12);
         ray = (thread / _e12);
     }

@@ -15,7 +15,7 @@ use ddgi::reference::trace as twin;
 use ddgi::scene::builtin::{self, DYNAMIC_DARK};
 use ddgi::scene::{Light, Scene};
 use ddgi::shade::ShadeBuffers;
-use ddgi::volume::{ProbeGrid, VolumeSettings};
+use ddgi::volume::{ProbeGrid, TraceOptions, VolumeSettings};
 
 cases! {
     dynamic_moving_instance: volume("ProbeVolume::update") => |backend| moving_instance(backend);
@@ -40,9 +40,13 @@ fn dynamic_volume<B: Backend>(
 ) -> Result<(Scene, ProbeVolume<B>), String> {
     let (scene, _) = scene.validate().map_err(|e| e.to_string())?;
     let grid = ProbeGrid::cell_centres([0.0; 3], [0.556, 0.5488, 0.5592], [4, 4, 4]);
+    // Every trace candidate on: the first update traces the flat BVH, the
+    // first set_instances switches to two levels (moving_instance checks
+    // the rays after it against the twin's two-level trace).
     let settings = VolumeSettings {
         rays_per_probe: rays,
         hysteresis,
+        trace: TraceOptions::ALL,
         ..Default::default()
     };
     let volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())?;

@@ -215,17 +215,17 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 emitters,
                 ..Default::default()
             };
-            // The lit box in F32 also runs the kernel before the trace
-            // speed-ups (probe-major threads, re-tested pops, every corner
-            // probe read): the same rays, so the same twin.
+            // The lit box in F32 also runs every candidate speed-up on
+            // (coherent thread order, entry-distance traversal) and the
+            // kernel before them: the same rays, so the same twin.
             let options = if lit && encoding == Encoding::F32 && emitters == EmitterMode::Sampled {
-                vec![TraceOptions::default(), TraceOptions::PREVIOUS]
+                vec![TraceOptions::default(), TraceOptions::ALL, TraceOptions::PREVIOUS]
             } else {
                 vec![TraceOptions::default()]
             };
             for option in options {
-            let previous = option == TraceOptions::PREVIOUS;
-            if previous {
+            let other = option != TraceOptions::default();
+            if other {
                 gpu.recompile(&option.overrides())?;
             }
             let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(11, 0));
@@ -279,7 +279,11 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 let label = format!(
                     "{name} ({encoding:?}, emitters {}{}{})",
                     emitters.name(),
-                    if previous { ", previous kernel" } else { "" },
+                    match option {
+                        TraceOptions::ALL => ", every candidate on",
+                        TraceOptions::PREVIOUS => ", previous kernel",
+                        _ => "",
+                    },
                     [
                         ", first update",
                         ", bounce",
@@ -294,7 +298,7 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 ddgi::reference::blend::blend_irradiance(&blended, &expected, &[], &mut irradiance);
                 ddgi::reference::blend::blend_distance(&blended, &expected, &[], &mut distance);
             }
-            if previous {
+            if other {
                 gpu.recompile(&[])?;
             }
             }

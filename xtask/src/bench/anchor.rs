@@ -26,10 +26,11 @@ pub struct AnchorRow {
     pub scene: String,
     pub rays: usize,
     pub threads: usize,
-    /// On the coherent ray order; None when Embree could not be loaded.
+    /// On the probe-major ray order (today's); None when Embree could not
+    /// be loaded.
     pub embree_rays_per_second: Option<f64>,
-    pub embree_probe_major_rays_per_second: Option<f64>,
-    /// Today's kernel on the coherent order.
+    pub embree_coherent_rays_per_second: Option<f64>,
+    /// Today's kernel (probe-major rays).
     pub closest_hit_rays_per_second: Option<f64>,
     /// Every variant of VARIANTS.
     pub closest_hit_variants: Vec<(String, Option<f64>)>,
@@ -41,6 +42,9 @@ pub struct AnchorRow {
 }
 
 type Ray = ([f32; 3], [f32; 3]);
+
+/// Median rays/s per variant, and today's hit t per ray.
+type ClosestHits = (Vec<Option<f64>>, Vec<Option<f32>>);
 
 /// The closest-hit test kernel over one ray list, ready to time.
 struct ClosestHit<B: Backend> {
@@ -141,22 +145,24 @@ impl<B: Backend> ClosestHit<B> {
 
 /// The closest-hit kernel's variants: (name, coherent ray order, entry
 /// distances, flat BVH). The first is the previous kernel on probe-major
-/// rays, the last today's default.
+/// rays, which is also today's default (no candidate paid for traversal).
 const VARIANTS: [(&str, bool, bool, bool); 5] = [
-    ("previous", false, false, false),
+    ("previous = today", false, false, false),
     ("coherent rays", true, false, false),
     ("entry distances", false, true, false),
     ("flat BVH", false, false, true),
-    ("today (all)", true, true, true),
+    ("all on", true, true, true),
 ];
+/// The variant today's kernel runs, and its ray order's Embree column.
+const TODAY: usize = 0;
 
 /// Median rays/s of each variant, timed interleaved (one run of each a
-/// round, the order reversed every other round), and the last variant's hits.
+/// round, the order reversed every other round), and today's hits.
 fn closest_hits<B: Backend>(
     backend: &B,
     bvhs: [&SceneBvh; 2],
     orders: [&[Ray]; 2],
-) -> anyhow::Result<(Vec<Option<f64>>, Vec<Option<f32>>)> {
+) -> anyhow::Result<ClosestHits> {
     let kernels = VARIANTS
         .iter()
         .map(|&(_, coherent, entry, flat)| {
@@ -188,7 +194,8 @@ fn closest_hits<B: Backend>(
         .into_iter()
         .map(|t| spread(t).map(|s| rays / s.median))
         .collect();
-    let hits = kernels.last().map_or(Ok(Vec::new()), |k| k.hits(backend))?;
+    kernels[TODAY].time(backend)?;
+    let hits = kernels[TODAY].hits(backend)?;
     Ok((rates, hits))
 }
 
@@ -260,7 +267,7 @@ pub fn run(
         let mut anchor = None;
         if have_embree {
             match embree(w, &probe_major, threads)
-                .and_then(|(rate, _)| Ok((rate, embree(w, &ray_major, threads)?)))
+                .and_then(|pm| Ok((pm, embree(w, &ray_major, threads)?.0)))
             {
                 Ok(e) => anchor = Some(e),
                 Err(e) => {
@@ -281,11 +288,11 @@ pub fn run(
                 (vec![None; VARIANTS.len()], Vec::new())
             }
         };
-        // The last variant traced the coherent order: compare ray by ray.
+        // Today's variant traced the probe-major order: compare ray by ray.
         let agree = anchor
             .as_ref()
             .filter(|_| !gpu_t.is_empty())
-            .map(|(_, (_, hits))| {
+            .map(|((_, hits), _)| {
                 hits.iter()
                     .zip(&gpu_t)
                     .filter(|(e, g)| match (**e, **g) {
@@ -296,7 +303,7 @@ pub fn run(
                     .count() as f64
                     / probe_major.len() as f64
             });
-        let embree_rates = anchor.as_ref().map(|(r, (c, _))| [*r, *c]);
+        let embree_rates = anchor.as_ref().map(|((r, _), c)| [*r, *c]);
         let [trace_previous, trace] = trace_rays_per_second(&w.name);
         let mrays = |x: Option<f64>| x.map_or("-".into(), |r| format!("{:.3}", r / 1e6));
         // Against Embree on the probe-major (0) or coherent (1) order.
@@ -332,16 +339,16 @@ pub fn run(
             mrays(trace_previous),
             pct(trace_previous, 0),
             mrays(trace),
-            pct(trace, 1),
+            pct(trace, 0),
             agree.map_or("-".into(), |a| format!("{a:.4}")),
         );
         rows.push(AnchorRow {
             scene: w.name.clone(),
             rays: probe_major.len(),
             threads,
-            embree_rays_per_second: embree_rates.map(|e| e[1]),
-            embree_probe_major_rays_per_second: embree_rates.map(|e| e[0]),
-            closest_hit_rays_per_second: rates[VARIANTS.len() - 1],
+            embree_rays_per_second: embree_rates.map(|e| e[0]),
+            embree_coherent_rays_per_second: embree_rates.map(|e| e[1]),
+            closest_hit_rays_per_second: rates[TODAY],
             closest_hit_variants: VARIANTS
                 .iter()
                 .zip(&rates)
@@ -363,9 +370,15 @@ pub fn run(
         }
     };
     println!(
-        "  targets (today's kernel, coherent rays): closest-hit >= 25% of Embree: {}; trace kernel >= 15%: {}",
-        met(&|r| Some(r.closest_hit_rays_per_second? / r.embree_rays_per_second?), 0.25),
-        met(&|r| Some(r.trace_rays_per_second? / r.embree_rays_per_second?), 0.15),
+        "  targets (today's kernel): closest-hit >= 25% of Embree: {}; trace kernel >= 15%: {}",
+        met(
+            &|r| Some(r.closest_hit_rays_per_second? / r.embree_rays_per_second?),
+            0.25
+        ),
+        met(
+            &|r| Some(r.trace_rays_per_second? / r.embree_rays_per_second?),
+            0.15
+        ),
     );
     Ok(rows)
 }

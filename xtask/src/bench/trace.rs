@@ -60,15 +60,22 @@ fn bench<B: Backend>(
 }
 
 pub fn run() -> anyhow::Result<()> {
+    // DDGI_BENCH_PROBES=n: n^3 probes instead of 8^3 (a loaded machine
+    // gets more rounds in the same time; ratios, not rays/s, carry over).
+    let n: u32 = std::env::var("DDGI_BENCH_PROBES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .filter(|n| (2..=64).contains(n))
+        .unwrap_or(8);
     let mut workloads = vec![
-        Workload::new("cornell", builtin::cornell(), 8, 256)?,
-        Workload::new("maze 1e4", builtin::maze(10_000), 8, 256)?,
-        Workload::new("maze 1e5", builtin::maze(100_000), 8, 256)?,
+        Workload::new("cornell", builtin::cornell(), n, 256)?,
+        Workload::new("maze 1e4", builtin::maze(10_000), n, 256)?,
+        Workload::new("maze 1e5", builtin::maze(100_000), n, 256)?,
     ];
     // DDGI_BENCH_QUICK=1 leaves out the million-triangle maze (minutes on
     // lavapipe); the model's checked ratios need only the first three.
     if std::env::var_os("DDGI_BENCH_QUICK").is_none_or(|v| v != "1") {
-        workloads.push(Workload::new("maze 1e6", builtin::maze(1_000_000), 8, 256)?);
+        workloads.push(Workload::new("maze 1e6", builtin::maze(1_000_000), n, 256)?);
     } else {
         println!("DDGI_BENCH_QUICK=1: maze 1e6 left out");
     }
@@ -111,7 +118,7 @@ pub fn run() -> anyhow::Result<()> {
         // The twin, single-threaded, on every ray of 8 probes spread
         // through the grid (first update: no bounce term, as timed above
         // after the first).
-        let bvh = SceneBvh::build_flat(&w.scene);
+        let bvh = SceneBvh::build(&w.scene);
         let shade = ShadeBuffers::from_scene(&w.scene, w.settings.emitters);
         let params = VolumeParams::new(&w.grid, &w.settings, &ray_rotation(1, 0));
         let maps = Maps {
@@ -174,23 +181,24 @@ pub fn run() -> anyhow::Result<()> {
             Vec::new()
         }
     };
+    // The trace kernel's rays/s on ash, previous and today's, from the
+    // interleaved variants (today's from the table above past 10^5).
     let trace_pair = |scene: &str| {
-        let previous = variant_rows
-            .iter()
-            .find(|r| r.scene == scene && r.variant == "previous")
-            .zip(workloads.iter().find(|w| w.name == scene))
-            .map(|(r, w)| f64::from(w.rays()) / (r.trace_ms / 1e3));
-        [previous, ash_trace(scene)]
+        let rate = |variant: &str| {
+            variant_rows
+                .iter()
+                .find(|r| r.scene == scene && r.variant == variant)
+                .zip(workloads.iter().find(|w| w.name == scene))
+                .map(|(r, w)| f64::from(w.rays()) / (r.trace_ms / 1e3))
+        };
+        [
+            rate("previous"),
+            rate("today (default)").or(ash_trace(scene)),
+        ]
     };
     let counters: Vec<model::Counters> = workloads
         .iter()
-        .map(|w| {
-            model::count(
-                &w.name,
-                &SceneBvh::build_flat(&w.scene),
-                &model::probe_rays(w),
-            )
-        })
+        .map(|w| model::count(&w.name, &SceneBvh::build(&w.scene), &model::probe_rays(w)))
         .collect();
     let anchor = super::anchor::run(&workloads, &trace_pair)?;
     let closest = |scene: &str| {

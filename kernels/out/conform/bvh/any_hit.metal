@@ -61,11 +61,11 @@ struct Shear {
     char _pad3[4];
     metal::float3 s;
 };
-struct type_11 {
-    uint inner[64];
+struct type_12 {
+    metal::uint2 inner[64];
 };
 struct type_13 {
-    metal::uint2 inner[64];
+    uint inner[64];
 };
 struct Ray {
     metal::float4 origin;
@@ -75,7 +75,7 @@ typedef Ray type_14[1];
 typedef metal::uint4 type_16[1];
 constant uint BVH_NO_HIT = 4294967295u;
 constant uint BVH_STACK = 64u;
-constant uint BVH_TRAVERSAL = 1u;
+constant uint BVH_TRAVERSAL = 0u;
 constant uint WORKGROUP_SIZE = 64u;
 
 metal::float3 bvh_safe_direction(
@@ -285,7 +285,7 @@ metal::float3 bvh_transform(
     return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
 }
 
-Hit bvh_trace_retest(
+Hit bvh_trace_entry(
     metal::float3 origin_2,
     metal::float3 direction,
     float t_max_in,
@@ -297,15 +297,19 @@ Hit bvh_trace_retest(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit hit = {};
-    type_11 top_stack = {};
+    type_12 top_stack = {};
     uint top = 0u;
-    uint s = {};
+    BvhNode node = {};
+    bool live = {};
     bool local_11 = {};
+    metal::uint2 far = {};
     uint k = {};
-    type_11 stack = {};
+    type_12 stack = {};
     uint size = {};
-    uint s_1 = {};
+    BvhNode n = {};
+    bool inside = {};
     bool local_12 = {};
+    metal::uint2 far_1 = {};
     uint j = {};
     hit = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
@@ -316,187 +320,210 @@ Hit bvh_trace_retest(
     metal::float3 _e17 = bvh_safe_direction(direction);
     metal::float3 world_inv = metal::float3(1.0) / _e17;
     uint _e27 = bvh_params.tlas_root;
-    top_stack.inner[0] = _e27;
-    top = 1u;
+    BvhNode _e29 = bvh_nodes[metal::min(unsigned(_e27), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    node = _e29;
+    metal::float3 _e32 = node.lo;
+    metal::float3 _e34 = node.hi;
+    float _e36 = hit.t;
+    float _e37 = bvh_slab(_e32, _e34, origin_2, world_inv, _e36);
+    live = _e37 >= 0.0;
     uint2 loop_bound = uint2(4294967295u);
     while(true) {
         if (metal::all(loop_bound == uint2(0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        uint _e29 = top;
-        if (_e29 > 0u) {
+        bool _e41 = live;
+        if (_e41) {
         } else {
             break;
         }
         {
-            uint _e32 = top;
-            top = _e32 - 1u;
-            uint _e36 = top;
-            uint _e38 = top_stack.inner[metal::min(unsigned(_e36), 63u)];
-            BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
-            float _e44 = hit.t;
-            float _e45 = bvh_slab(node_1.lo, node_1.hi, origin_2, world_inv, _e44);
-            if (_e45 < 0.0) {
-                continue;
-            }
-            if (node_1.count == 0u) {
-                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            uint _e43 = node.count;
+            if (_e43 == 0u) {
+                uint first = node.left_or_first;
+                BvhNode left_1 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e59 = hit.t;
+                float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e59);
                 float _e64 = hit.t;
-                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e64);
-                float _e69 = hit.t;
-                float _e70 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e69);
-                metal::uint3 _e72 = bvh_push_order(node_1.left_or_first, _e65, _e70);
-                s = 0u;
+                float _e65 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e64);
+                if (_e60 >= 0.0) {
+                    local_11 = _e65 >= 0.0;
+                } else {
+                    local_11 = false;
+                }
+                bool _e73 = local_11;
+                if (_e73) {
+                    far = metal::uint2(first + 1u, as_type<uint>(_e65));
+                    node = left_1;
+                    if (_e60 > _e65) {
+                        far = metal::uint2(first, as_type<uint>(_e60));
+                        node = right;
+                    }
+                    uint _e82 = top;
+                    if (_e82 < BVH_STACK) {
+                        uint _e85 = top;
+                        metal::uint2 _e87 = far;
+                        top_stack.inner[metal::min(unsigned(_e85), 63u)] = _e87;
+                        uint _e88 = top;
+                        top = _e88 + 1u;
+                    }
+                    continue;
+                }
+                if (_e60 >= 0.0) {
+                    node = left_1;
+                    continue;
+                }
+                if (_e65 >= 0.0) {
+                    node = right;
+                    continue;
+                }
+            } else {
+                k = 0u;
                 uint2 loop_bound_1 = uint2(4294967295u);
                 bool loop_init = true;
                 while(true) {
                     if (metal::all(loop_bound_1 == uint2(0u))) { break; }
                     loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                     if (!loop_init) {
-                        uint _e92 = s;
-                        s = _e92 + 1u;
+                        uint _e256 = k;
+                        k = _e256 + 1u;
                     }
                     loop_init = false;
-                    uint _e75 = s;
-                    if (_e75 < _e72.z) {
-                        uint _e80 = top;
-                        local_11 = _e80 < BVH_STACK;
-                    } else {
-                        local_11 = false;
-                    }
-                    bool _e84 = local_11;
-                    if (_e84) {
+                    uint _e97 = k;
+                    uint _e99 = node.count;
+                    if (_e97 < _e99) {
                     } else {
                         break;
                     }
                     {
-                        uint _e85 = top;
-                        uint _e87 = s;
-                        top_stack.inner[metal::min(unsigned(_e85), 63u)] = _e72[metal::min(unsigned(_e87), 2u)];
-                        uint _e89 = top;
-                        top = _e89 + 1u;
-                    }
-                }
-                continue;
-            }
-            k = 0u;
-            uint2 loop_bound_2 = uint2(4294967295u);
-            bool loop_init_1 = true;
-            while(true) {
-                if (metal::all(loop_bound_2 == uint2(0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_1) {
-                    uint _e228 = k;
-                    k = _e228 + 1u;
-                }
-                loop_init_1 = false;
-                uint _e97 = k;
-                if (_e97 < node_1.count) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e101 = k;
-                    uint instance_index = node_1.left_or_first + _e101;
-                    BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_2, 1.0);
-                    metal::float3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
-                    metal::float3 _e112 = bvh_safe_direction(_e111);
-                    metal::float3 inv = metal::float3(1.0) / _e112;
-                    metal::float3 _e116 = bvh_safe_direction(_e111);
-                    Shear _e117 = bvh_shear(_e116);
-                    stack = type_11 {};
-                    size = 1u;
-                    stack.inner[0] = instance.blas_root;
-                    uint2 loop_bound_3 = uint2(4294967295u);
-                    while(true) {
-                        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
-                        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-                        uint _e124 = size;
-                        if (_e124 > 0u) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e127 = size;
-                            size = _e127 - 1u;
-                            uint _e131 = size;
-                            uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
-                            BvhNode n_1 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                            float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_1.lo, n_1.hi, _e108, inv, _e139);
-                            if (_e140 < 0.0) {
-                                continue;
+                        uint _e102 = node.left_or_first;
+                        uint _e103 = k;
+                        uint instance_index = _e102 + _e103;
+                        BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                        metal::float3 _e110 = bvh_transform(instance.world_to_object, origin_2, 1.0);
+                        metal::float3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
+                        metal::float3 _e114 = bvh_safe_direction(_e113);
+                        metal::float3 inv = metal::float3(1.0) / _e114;
+                        metal::float3 _e118 = bvh_safe_direction(_e113);
+                        Shear _e119 = bvh_shear(_e118);
+                        stack = type_12 {};
+                        size = 0u;
+                        BvhNode _e127 = bvh_nodes[metal::min(unsigned(instance.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        n = _e127;
+                        metal::float3 _e130 = n.lo;
+                        metal::float3 _e132 = n.hi;
+                        float _e134 = hit.t;
+                        float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
+                        inside = _e135 >= 0.0;
+                        uint2 loop_bound_2 = uint2(4294967295u);
+                        while(true) {
+                            if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+                            loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+                            bool _e139 = inside;
+                            if (_e139) {
+                            } else {
+                                break;
                             }
-                            if (n_1.count == 0u) {
-                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                float _e159 = hit.t;
-                                float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
-                                float _e164 = hit.t;
-                                float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                metal::uint3 _e167 = bvh_push_order(n_1.left_or_first, _e160, _e165);
-                                s_1 = 0u;
-                                uint2 loop_bound_4 = uint2(4294967295u);
-                                bool loop_init_2 = true;
-                                while(true) {
-                                    if (metal::all(loop_bound_4 == uint2(0u))) { break; }
-                                    loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-                                    if (!loop_init_2) {
-                                        uint _e187 = s_1;
-                                        s_1 = _e187 + 1u;
-                                    }
-                                    loop_init_2 = false;
-                                    uint _e170 = s_1;
-                                    if (_e170 < _e167.z) {
-                                        uint _e175 = size;
-                                        local_12 = _e175 < BVH_STACK;
+                            {
+                                uint _e141 = n.count;
+                                if (_e141 == 0u) {
+                                    uint first_1 = n.left_or_first;
+                                    BvhNode left_2 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_1 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e157 = hit.t;
+                                    float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
+                                    float _e162 = hit.t;
+                                    float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
+                                    if (_e158 >= 0.0) {
+                                        local_12 = _e163 >= 0.0;
                                     } else {
                                         local_12 = false;
                                     }
-                                    bool _e179 = local_12;
-                                    if (_e179) {
+                                    bool _e171 = local_12;
+                                    if (_e171) {
+                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e163));
+                                        n = left_2;
+                                        if (_e158 > _e163) {
+                                            far_1 = metal::uint2(first_1, as_type<uint>(_e158));
+                                            n = right_1;
+                                        }
+                                        uint _e180 = size;
+                                        if (_e180 < BVH_STACK) {
+                                            uint _e183 = size;
+                                            metal::uint2 _e185 = far_1;
+                                            stack.inner[metal::min(unsigned(_e183), 63u)] = _e185;
+                                            uint _e186 = size;
+                                            size = _e186 + 1u;
+                                        }
+                                        continue;
+                                    }
+                                    if (_e158 >= 0.0) {
+                                        n = left_2;
+                                        continue;
+                                    }
+                                    if (_e163 >= 0.0) {
+                                        n = right_1;
+                                        continue;
+                                    }
+                                } else {
+                                    j = 0u;
+                                    uint2 loop_bound_3 = uint2(4294967295u);
+                                    bool loop_init_1 = true;
+                                    while(true) {
+                                        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                                        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                                        if (!loop_init_1) {
+                                            uint _e230 = j;
+                                            j = _e230 + 1u;
+                                        }
+                                        loop_init_1 = false;
+                                        uint _e195 = j;
+                                        uint _e197 = n.count;
+                                        if (_e195 < _e197) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e200 = n.left_or_first;
+                                            uint _e201 = j;
+                                            uint index = _e200 + _e201;
+                                            BvhTriangle tri = bvh_triangles[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                            float _e210 = hit.t;
+                                            metal::float4 _e211 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e110, _e119, _e210);
+                                            if (_e211.x > 0.0) {
+                                                metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
+                                                hit = Hit {_e211.x, index, _e211.y, _e211.z, metal::dot(normal, _e113) < 0.0, {}, instance_index};
+                                                if (any_hit_1) {
+                                                    Hit _e229 = hit;
+                                                    return _e229;
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                                inside = false;
+                                uint2 loop_bound_4 = uint2(4294967295u);
+                                while(true) {
+                                    if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                                    loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                                    uint _e234 = size;
+                                    if (_e234 > 0u) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e180 = size;
-                                        uint _e182 = s_1;
-                                        stack.inner[metal::min(unsigned(_e180), 63u)] = _e167[metal::min(unsigned(_e182), 2u)];
-                                        uint _e184 = size;
-                                        size = _e184 + 1u;
-                                    }
-                                }
-                                continue;
-                            }
-                            j = 0u;
-                            uint2 loop_bound_5 = uint2(4294967295u);
-                            bool loop_init_3 = true;
-                            while(true) {
-                                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
-                                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
-                                if (!loop_init_3) {
-                                    uint _e225 = j;
-                                    j = _e225 + 1u;
-                                }
-                                loop_init_3 = false;
-                                uint _e192 = j;
-                                if (_e192 < n_1.count) {
-                                } else {
-                                    break;
-                                }
-                                {
-                                    uint _e196 = j;
-                                    uint index = n_1.left_or_first + _e196;
-                                    BvhTriangle tri = bvh_triangles[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 48) / 48)];
-                                    float _e205 = hit.t;
-                                    metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
-                                    if (_e206.x > 0.0) {
-                                        metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
-                                        hit = Hit {_e206.x, index, _e206.y, _e206.z, metal::dot(normal, _e111) < 0.0, {}, instance_index};
-                                        if (any_hit_1) {
-                                            Hit _e224 = hit;
-                                            return _e224;
+                                        uint _e237 = size;
+                                        size = _e237 - 1u;
+                                        uint _e240 = size;
+                                        uint _e243 = stack.inner[metal::min(unsigned(_e240), 63u)].y;
+                                        float _e246 = hit.t;
+                                        if (as_type<float>(_e243) <= _e246) {
+                                            uint _e249 = size;
+                                            uint _e252 = stack.inner[metal::min(unsigned(_e249), 63u)].x;
+                                            BvhNode _e254 = bvh_nodes[metal::min(unsigned(_e252), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                            n = _e254;
+                                            inside = true;
+                                            break;
                                         }
                                     }
                                 }
@@ -505,10 +532,36 @@ Hit bvh_trace_retest(
                     }
                 }
             }
+            live = false;
+            uint2 loop_bound_5 = uint2(4294967295u);
+            while(true) {
+                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+                uint _e260 = top;
+                if (_e260 > 0u) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e263 = top;
+                    top = _e263 - 1u;
+                    uint _e266 = top;
+                    uint _e269 = top_stack.inner[metal::min(unsigned(_e266), 63u)].y;
+                    float _e272 = hit.t;
+                    if (as_type<float>(_e269) <= _e272) {
+                        uint _e275 = top;
+                        uint _e278 = top_stack.inner[metal::min(unsigned(_e275), 63u)].x;
+                        BvhNode _e280 = bvh_nodes[metal::min(unsigned(_e278), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        node = _e280;
+                        live = true;
+                        break;
+                    }
+                }
+            }
         }
     }
-    Hit _e231 = hit;
-    return _e231;
+    Hit _e282 = hit;
+    return _e282;
 }
 
 Hit bvh_trace(
@@ -525,20 +578,16 @@ Hit bvh_trace(
     Hit hit_1 = {};
     type_13 top_stack_1 = {};
     uint top_1 = 0u;
-    BvhNode node = {};
-    bool live = {};
+    uint s = {};
     bool local_13 = {};
-    metal::uint2 far = {};
     uint k_1 = {};
     type_13 stack_1 = {};
     uint size_1 = {};
-    BvhNode n = {};
-    bool inside = {};
+    uint s_1 = {};
     bool local_14 = {};
-    metal::uint2 far_1 = {};
     uint j_1 = {};
     if (false) {
-        Hit _e8 = bvh_trace_retest(origin_3, direction_1, t_max_in_1, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        Hit _e8 = bvh_trace_entry(origin_3, direction_1, t_max_in_1, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
         return _e8;
     }
     hit_1 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
@@ -550,210 +599,187 @@ Hit bvh_trace(
     metal::float3 _e22 = bvh_safe_direction(direction_1);
     metal::float3 world_inv_1 = metal::float3(1.0) / _e22;
     uint _e32 = bvh_params.tlas_root;
-    BvhNode _e34 = bvh_nodes[metal::min(unsigned(_e32), (_buffer_sizes.size1 - 0 - 32) / 32)];
-    node = _e34;
-    metal::float3 _e37 = node.lo;
-    metal::float3 _e39 = node.hi;
-    float _e41 = hit_1.t;
-    float _e42 = bvh_slab(_e37, _e39, origin_3, world_inv_1, _e41);
-    live = _e42 >= 0.0;
+    top_stack_1.inner[0] = _e32;
+    top_1 = 1u;
     uint2 loop_bound_6 = uint2(4294967295u);
     while(true) {
         if (metal::all(loop_bound_6 == uint2(0u))) { break; }
         loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
-        bool _e46 = live;
-        if (_e46) {
+        uint _e34 = top_1;
+        if (_e34 > 0u) {
         } else {
             break;
         }
         {
-            uint _e48 = node.count;
-            if (_e48 == 0u) {
-                uint first = node.left_or_first;
-                BvhNode left_3 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right_2 = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                float _e64 = hit_1.t;
-                float _e65 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e64);
+            uint _e37 = top_1;
+            top_1 = _e37 - 1u;
+            uint _e41 = top_1;
+            uint _e43 = top_stack_1.inner[metal::min(unsigned(_e41), 63u)];
+            BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e43), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            float _e49 = hit_1.t;
+            float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv_1, _e49);
+            if (_e50 < 0.0) {
+                continue;
+            }
+            if (node_1.count == 0u) {
+                BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 float _e69 = hit_1.t;
-                float _e70 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e69);
-                if (_e65 >= 0.0) {
-                    local_13 = _e70 >= 0.0;
-                } else {
-                    local_13 = false;
-                }
-                bool _e78 = local_13;
-                if (_e78) {
-                    far = metal::uint2(first + 1u, as_type<uint>(_e70));
-                    node = left_3;
-                    if (_e65 > _e70) {
-                        far = metal::uint2(first, as_type<uint>(_e65));
-                        node = right_2;
-                    }
-                    uint _e87 = top_1;
-                    if (_e87 < BVH_STACK) {
-                        uint _e90 = top_1;
-                        metal::uint2 _e92 = far;
-                        top_stack_1.inner[metal::min(unsigned(_e90), 63u)] = _e92;
-                        uint _e93 = top_1;
-                        top_1 = _e93 + 1u;
-                    }
-                    continue;
-                }
-                if (_e65 >= 0.0) {
-                    node = left_3;
-                    continue;
-                }
-                if (_e70 >= 0.0) {
-                    node = right_2;
-                    continue;
-                }
-            } else {
-                k_1 = 0u;
+                float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e69);
+                float _e74 = hit_1.t;
+                float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e74);
+                metal::uint3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
+                s = 0u;
                 uint2 loop_bound_7 = uint2(4294967295u);
-                bool loop_init_4 = true;
+                bool loop_init_2 = true;
                 while(true) {
                     if (metal::all(loop_bound_7 == uint2(0u))) { break; }
                     loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-                    if (!loop_init_4) {
-                        uint _e261 = k_1;
-                        k_1 = _e261 + 1u;
+                    if (!loop_init_2) {
+                        uint _e97 = s;
+                        s = _e97 + 1u;
                     }
-                    loop_init_4 = false;
-                    uint _e102 = k_1;
-                    uint _e104 = node.count;
-                    if (_e102 < _e104) {
+                    loop_init_2 = false;
+                    uint _e80 = s;
+                    if (_e80 < _e77.z) {
+                        uint _e85 = top_1;
+                        local_13 = _e85 < BVH_STACK;
+                    } else {
+                        local_13 = false;
+                    }
+                    bool _e89 = local_13;
+                    if (_e89) {
                     } else {
                         break;
                     }
                     {
-                        uint _e107 = node.left_or_first;
-                        uint _e108 = k_1;
-                        uint instance_index_1 = _e107 + _e108;
-                        BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                        metal::float3 _e115 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
-                        metal::float3 _e118 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                        metal::float3 _e119 = bvh_safe_direction(_e118);
-                        metal::float3 inv_1 = metal::float3(1.0) / _e119;
-                        metal::float3 _e123 = bvh_safe_direction(_e118);
-                        Shear _e124 = bvh_shear(_e123);
-                        stack_1 = type_13 {};
-                        size_1 = 0u;
-                        BvhNode _e132 = bvh_nodes[metal::min(unsigned(instance_1.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                        n = _e132;
-                        metal::float3 _e135 = n.lo;
-                        metal::float3 _e137 = n.hi;
-                        float _e139 = hit_1.t;
-                        float _e140 = bvh_slab(_e135, _e137, _e115, inv_1, _e139);
-                        inside = _e140 >= 0.0;
-                        uint2 loop_bound_8 = uint2(4294967295u);
-                        while(true) {
-                            if (metal::all(loop_bound_8 == uint2(0u))) { break; }
-                            loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-                            bool _e144 = inside;
-                            if (_e144) {
-                            } else {
-                                break;
+                        uint _e90 = top_1;
+                        uint _e92 = s;
+                        top_stack_1.inner[metal::min(unsigned(_e90), 63u)] = _e77[metal::min(unsigned(_e92), 2u)];
+                        uint _e94 = top_1;
+                        top_1 = _e94 + 1u;
+                    }
+                }
+                continue;
+            }
+            k_1 = 0u;
+            uint2 loop_bound_8 = uint2(4294967295u);
+            bool loop_init_3 = true;
+            while(true) {
+                if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+                if (!loop_init_3) {
+                    uint _e233 = k_1;
+                    k_1 = _e233 + 1u;
+                }
+                loop_init_3 = false;
+                uint _e102 = k_1;
+                if (_e102 < node_1.count) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e106 = k_1;
+                    uint instance_index_1 = node_1.left_or_first + _e106;
+                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    metal::float3 _e113 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
+                    metal::float3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                    metal::float3 _e117 = bvh_safe_direction(_e116);
+                    metal::float3 inv_1 = metal::float3(1.0) / _e117;
+                    metal::float3 _e121 = bvh_safe_direction(_e116);
+                    Shear _e122 = bvh_shear(_e121);
+                    stack_1 = type_13 {};
+                    size_1 = 1u;
+                    stack_1.inner[0] = instance_1.blas_root;
+                    uint2 loop_bound_9 = uint2(4294967295u);
+                    while(true) {
+                        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+                        uint _e129 = size_1;
+                        if (_e129 > 0u) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e132 = size_1;
+                            size_1 = _e132 - 1u;
+                            uint _e136 = size_1;
+                            uint _e138 = stack_1.inner[metal::min(unsigned(_e136), 63u)];
+                            BvhNode n_1 = bvh_nodes[metal::min(unsigned(_e138), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e144 = hit_1.t;
+                            float _e145 = bvh_slab(n_1.lo, n_1.hi, _e113, inv_1, _e144);
+                            if (_e145 < 0.0) {
+                                continue;
                             }
-                            {
-                                uint _e146 = n.count;
-                                if (_e146 == 0u) {
-                                    uint first_1 = n.left_or_first;
-                                    BvhNode left_4 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    BvhNode right_3 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e162 = hit_1.t;
-                                    float _e163 = bvh_slab(left_4.lo, left_4.hi, _e115, inv_1, _e162);
-                                    float _e167 = hit_1.t;
-                                    float _e168 = bvh_slab(right_3.lo, right_3.hi, _e115, inv_1, _e167);
-                                    if (_e163 >= 0.0) {
-                                        local_14 = _e168 >= 0.0;
-                                    } else {
-                                        local_14 = false;
-                                    }
-                                    bool _e176 = local_14;
-                                    if (_e176) {
-                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e168));
-                                        n = left_4;
-                                        if (_e163 > _e168) {
-                                            far_1 = metal::uint2(first_1, as_type<uint>(_e163));
-                                            n = right_3;
-                                        }
-                                        uint _e185 = size_1;
-                                        if (_e185 < BVH_STACK) {
-                                            uint _e188 = size_1;
-                                            metal::uint2 _e190 = far_1;
-                                            stack_1.inner[metal::min(unsigned(_e188), 63u)] = _e190;
-                                            uint _e191 = size_1;
-                                            size_1 = _e191 + 1u;
-                                        }
-                                        continue;
-                                    }
-                                    if (_e163 >= 0.0) {
-                                        n = left_4;
-                                        continue;
-                                    }
-                                    if (_e168 >= 0.0) {
-                                        n = right_3;
-                                        continue;
-                                    }
-                                } else {
-                                    j_1 = 0u;
-                                    uint2 loop_bound_9 = uint2(4294967295u);
-                                    bool loop_init_5 = true;
-                                    while(true) {
-                                        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
-                                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
-                                        if (!loop_init_5) {
-                                            uint _e235 = j_1;
-                                            j_1 = _e235 + 1u;
-                                        }
-                                        loop_init_5 = false;
-                                        uint _e200 = j_1;
-                                        uint _e202 = n.count;
-                                        if (_e200 < _e202) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e205 = n.left_or_first;
-                                            uint _e206 = j_1;
-                                            uint index_1 = _e205 + _e206;
-                                            BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
-                                            float _e215 = hit_1.t;
-                                            metal::float4 _e216 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e115, _e124, _e215);
-                                            if (_e216.x > 0.0) {
-                                                metal::float3 normal_1 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-                                                hit_1 = Hit {_e216.x, index_1, _e216.y, _e216.z, metal::dot(normal_1, _e118) < 0.0, {}, instance_index_1};
-                                                if (any_hit_2) {
-                                                    Hit _e234 = hit_1;
-                                                    return _e234;
-                                                }
-                                            }
-                                        }
-                                    }
-                                }
-                                inside = false;
+                            if (n_1.count == 0u) {
+                                BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                float _e164 = hit_1.t;
+                                float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
+                                float _e169 = hit_1.t;
+                                float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
+                                metal::uint3 _e172 = bvh_push_order(n_1.left_or_first, _e165, _e170);
+                                s_1 = 0u;
                                 uint2 loop_bound_10 = uint2(4294967295u);
+                                bool loop_init_4 = true;
                                 while(true) {
                                     if (metal::all(loop_bound_10 == uint2(0u))) { break; }
                                     loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-                                    uint _e239 = size_1;
-                                    if (_e239 > 0u) {
+                                    if (!loop_init_4) {
+                                        uint _e192 = s_1;
+                                        s_1 = _e192 + 1u;
+                                    }
+                                    loop_init_4 = false;
+                                    uint _e175 = s_1;
+                                    if (_e175 < _e172.z) {
+                                        uint _e180 = size_1;
+                                        local_14 = _e180 < BVH_STACK;
+                                    } else {
+                                        local_14 = false;
+                                    }
+                                    bool _e184 = local_14;
+                                    if (_e184) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e242 = size_1;
-                                        size_1 = _e242 - 1u;
-                                        uint _e245 = size_1;
-                                        uint _e248 = stack_1.inner[metal::min(unsigned(_e245), 63u)].y;
-                                        float _e251 = hit_1.t;
-                                        if (as_type<float>(_e248) <= _e251) {
-                                            uint _e254 = size_1;
-                                            uint _e257 = stack_1.inner[metal::min(unsigned(_e254), 63u)].x;
-                                            BvhNode _e259 = bvh_nodes[metal::min(unsigned(_e257), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                            n = _e259;
-                                            inside = true;
-                                            break;
+                                        uint _e185 = size_1;
+                                        uint _e187 = s_1;
+                                        stack_1.inner[metal::min(unsigned(_e185), 63u)] = _e172[metal::min(unsigned(_e187), 2u)];
+                                        uint _e189 = size_1;
+                                        size_1 = _e189 + 1u;
+                                    }
+                                }
+                                continue;
+                            }
+                            j_1 = 0u;
+                            uint2 loop_bound_11 = uint2(4294967295u);
+                            bool loop_init_5 = true;
+                            while(true) {
+                                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+                                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+                                if (!loop_init_5) {
+                                    uint _e230 = j_1;
+                                    j_1 = _e230 + 1u;
+                                }
+                                loop_init_5 = false;
+                                uint _e197 = j_1;
+                                if (_e197 < n_1.count) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e201 = j_1;
+                                    uint index_1 = n_1.left_or_first + _e201;
+                                    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                    float _e210 = hit_1.t;
+                                    metal::float4 _e211 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e113, _e122, _e210);
+                                    if (_e211.x > 0.0) {
+                                        metal::float3 normal_1 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+                                        hit_1 = Hit {_e211.x, index_1, _e211.y, _e211.z, metal::dot(normal_1, _e116) < 0.0, {}, instance_index_1};
+                                        if (any_hit_2) {
+                                            Hit _e229 = hit_1;
+                                            return _e229;
                                         }
                                     }
                                 }
@@ -762,36 +788,10 @@ Hit bvh_trace(
                     }
                 }
             }
-            live = false;
-            uint2 loop_bound_11 = uint2(4294967295u);
-            while(true) {
-                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
-                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-                uint _e265 = top_1;
-                if (_e265 > 0u) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e268 = top_1;
-                    top_1 = _e268 - 1u;
-                    uint _e271 = top_1;
-                    uint _e274 = top_stack_1.inner[metal::min(unsigned(_e271), 63u)].y;
-                    float _e277 = hit_1.t;
-                    if (as_type<float>(_e274) <= _e277) {
-                        uint _e280 = top_1;
-                        uint _e283 = top_stack_1.inner[metal::min(unsigned(_e280), 63u)].x;
-                        BvhNode _e285 = bvh_nodes[metal::min(unsigned(_e283), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                        node = _e285;
-                        live = true;
-                        break;
-                    }
-                }
-            }
         }
     }
-    Hit _e287 = hit_1;
-    return _e287;
+    Hit _e236 = hit_1;
+    return _e236;
 }
 
 void write_hit(

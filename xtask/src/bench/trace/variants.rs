@@ -1,4 +1,4 @@
-//! Each speed-up of the trace kernel alone against the kernel before it
+//! Each candidate speed-up of the trace kernel alone against the kernel before it
 //! (`TraceOptions::PREVIOUS`), and all together, on one backend: one volume
 //! per variant over the same scene, their updates interleaved (one sample
 //! per variant a round, the order reversed every other round), so a change
@@ -12,10 +12,11 @@ use ddgi::probe_volume::ProbeVolume;
 use ddgi::volume::TraceOptions;
 use serde::Serialize;
 
-const ROUNDS: usize = 5;
+const ROUNDS: usize = 9;
 
-/// The variants: the previous kernel, each change alone, all of them.
-pub fn variants() -> [(&'static str, TraceOptions); 6] {
+/// The variants: the previous kernel, each change alone, all of them,
+/// and the default.
+pub fn variants() -> [(&'static str, TraceOptions); 7] {
     let p = TraceOptions::PREVIOUS;
     [
         ("previous", p),
@@ -47,7 +48,8 @@ pub fn variants() -> [(&'static str, TraceOptions); 6] {
                 ..p
             },
         ),
-        ("today (all)", TraceOptions::default()),
+        ("all on", TraceOptions::ALL),
+        ("today (default)", TraceOptions::default()),
     ]
 }
 
