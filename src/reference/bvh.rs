@@ -9,6 +9,9 @@
 use super::math::{cross, dot, sub, V3};
 use crate::bvh::{BvhInstance, SceneBvh};
 
+#[cfg(test)]
+mod entry;
+
 pub const NO_HIT: u32 = u32::MAX;
 const STACK: usize = 64;
 

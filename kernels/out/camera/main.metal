@@ -66,7 +66,10 @@ struct Shear {
     char _pad3[4];
     metal::float3 s;
 };
-struct type_11 {
+struct type_12 {
+    metal::uint2 inner[64];
+};
+struct type_13 {
     uint inner[64];
 };
 struct VolumeParams {
@@ -102,8 +105,8 @@ struct VolumeParams {
     metal::packed_int3 scroll_delta;
     uint frame;
 };
-typedef uint type_15[1];
-typedef metal::float4 type_16[1];
+typedef uint type_16[1];
+typedef metal::float4 type_17[1];
 struct ShadeMaterial {
     metal::packed_float3 albedo;
     uint pad0_;
@@ -142,9 +145,9 @@ struct ShadeParams {
     uint pad0_;
     uint pad1_;
 };
-typedef ShadeMaterial type_17[1];
-typedef ShadeLight type_18[1];
-typedef ShadeEmitter type_19[1];
+typedef ShadeMaterial type_18[1];
+typedef ShadeLight type_19[1];
+typedef ShadeEmitter type_20[1];
 struct Camera {
     metal::packed_float3 origin;
     uint width;
@@ -184,6 +187,8 @@ constant uint MODE_PROBES = 2u;
 constant uint PIXEL_WORDS = 5u;
 constant uint PROBE_SPHERE = 4294967294u;
 constant uint CAMERA_EMITTER_STRATA = 6u;
+constant uint BVH_TRAVERSAL = 0u;
+constant uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 constant uint WORKGROUP_SIZE = 64u;
 
 metal::float3 bvh_safe_direction(
@@ -203,9 +208,9 @@ float bvh_slab(
     metal::float3 t0_ = (lo - origin_1) * inv_dir;
     metal::float3 t1_ = (hi - origin_1) * inv_dir;
     metal::float3 near = metal::min(t0_, t1_);
-    metal::float3 far = metal::max(t0_, t1_);
+    metal::float3 far_2 = metal::max(t0_, t1_);
     float enter = metal::max(metal::max(near.x, near.y), metal::max(near.z, 0.0));
-    float exit = metal::min(metal::min(far.x, far.y), metal::min(far.z, t_max));
+    float exit = metal::min(metal::min(far_2.x, far_2.y), metal::min(far_2.z, t_max));
     return (enter <= exit) ? enter : -1.0;
 }
 
@@ -393,7 +398,7 @@ metal::float3 bvh_transform(
     return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
 }
 
-Hit bvh_trace(
+Hit bvh_trace_entry(
     metal::float3 origin_3,
     metal::float3 direction,
     float t_max_in,
@@ -405,15 +410,19 @@ Hit bvh_trace(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit hit = {};
-    type_11 top_stack = {};
+    type_12 top_stack = {};
     uint top = 0u;
-    uint s = {};
+    BvhNode node = {};
+    bool live = {};
     bool local_13 = {};
+    metal::uint2 far = {};
     uint k = {};
-    type_11 stack = {};
+    type_12 stack = {};
     uint size = {};
-    uint s_1 = {};
+    BvhNode n = {};
+    bool inside = {};
     bool local_14 = {};
+    metal::uint2 far_1 = {};
     uint j = {};
     hit = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
@@ -424,187 +433,466 @@ Hit bvh_trace(
     metal::float3 _e17 = bvh_safe_direction(direction);
     metal::float3 world_inv = metal::float3(1.0) / _e17;
     uint _e27 = bvh_params.tlas_root;
-    top_stack.inner[0] = _e27;
-    top = 1u;
+    BvhNode _e29 = bvh_nodes[metal::min(unsigned(_e27), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    node = _e29;
+    metal::float3 _e32 = node.lo;
+    metal::float3 _e34 = node.hi;
+    float _e36 = hit.t;
+    float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
+    live = _e37 >= 0.0;
     uint2 loop_bound = uint2(4294967295u);
     while(true) {
         if (metal::all(loop_bound == uint2(0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
-        uint _e29 = top;
-        if (_e29 > 0u) {
+        bool _e41 = live;
+        if (_e41) {
         } else {
             break;
         }
         {
-            uint _e32 = top;
-            top = _e32 - 1u;
-            uint _e36 = top;
-            uint _e38 = top_stack.inner[metal::min(unsigned(_e36), 63u)];
-            BvhNode node = bvh_nodes[metal::min(unsigned(_e38), (_buffer_sizes.size1 - 0 - 32) / 32)];
-            float _e44 = hit.t;
-            float _e45 = bvh_slab(node.lo, node.hi, origin_3, world_inv, _e44);
-            if (_e45 < 0.0) {
-                continue;
-            }
-            if (node.count == 0u) {
-                BvhNode left_1 = bvh_nodes[metal::min(unsigned(node.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right = bvh_nodes[metal::min(unsigned(node.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            uint _e43 = node.count;
+            if (_e43 == 0u) {
+                uint first = node.left_or_first;
+                BvhNode left_1 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e59 = hit.t;
+                float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
                 float _e64 = hit.t;
-                float _e65 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e64);
-                float _e69 = hit.t;
-                float _e70 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e69);
-                metal::uint3 _e72 = bvh_push_order(node.left_or_first, _e65, _e70);
-                s = 0u;
+                float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
+                if (_e60 >= 0.0) {
+                    local_13 = _e65 >= 0.0;
+                } else {
+                    local_13 = false;
+                }
+                bool _e73 = local_13;
+                if (_e73) {
+                    far = metal::uint2(first + 1u, as_type<uint>(_e65));
+                    node = left_1;
+                    if (_e60 > _e65) {
+                        far = metal::uint2(first, as_type<uint>(_e60));
+                        node = right;
+                    }
+                    uint _e82 = top;
+                    if (_e82 < BVH_STACK) {
+                        uint _e85 = top;
+                        metal::uint2 _e87 = far;
+                        top_stack.inner[metal::min(unsigned(_e85), 63u)] = _e87;
+                        uint _e88 = top;
+                        top = _e88 + 1u;
+                    }
+                    continue;
+                }
+                if (_e60 >= 0.0) {
+                    node = left_1;
+                    continue;
+                }
+                if (_e65 >= 0.0) {
+                    node = right;
+                    continue;
+                }
+            } else {
+                k = 0u;
                 uint2 loop_bound_1 = uint2(4294967295u);
                 bool loop_init = true;
                 while(true) {
                     if (metal::all(loop_bound_1 == uint2(0u))) { break; }
                     loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
                     if (!loop_init) {
-                        uint _e92 = s;
-                        s = _e92 + 1u;
+                        uint _e256 = k;
+                        k = _e256 + 1u;
                     }
                     loop_init = false;
-                    uint _e75 = s;
-                    if (_e75 < _e72.z) {
-                        uint _e80 = top;
-                        local_13 = _e80 < BVH_STACK;
-                    } else {
-                        local_13 = false;
-                    }
-                    bool _e84 = local_13;
-                    if (_e84) {
+                    uint _e97 = k;
+                    uint _e99 = node.count;
+                    if (_e97 < _e99) {
                     } else {
                         break;
                     }
                     {
-                        uint _e85 = top;
-                        uint _e87 = s;
-                        top_stack.inner[metal::min(unsigned(_e85), 63u)] = _e72[metal::min(unsigned(_e87), 2u)];
-                        uint _e89 = top;
-                        top = _e89 + 1u;
-                    }
-                }
-                continue;
-            }
-            k = 0u;
-            uint2 loop_bound_2 = uint2(4294967295u);
-            bool loop_init_1 = true;
-            while(true) {
-                if (metal::all(loop_bound_2 == uint2(0u))) { break; }
-                loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                if (!loop_init_1) {
-                    uint _e228 = k;
-                    k = _e228 + 1u;
-                }
-                loop_init_1 = false;
-                uint _e97 = k;
-                if (_e97 < node.count) {
-                } else {
-                    break;
-                }
-                {
-                    uint _e101 = k;
-                    uint instance_index = node.left_or_first + _e101;
-                    BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e108 = bvh_transform(instance.world_to_object, origin_3, 1.0);
-                    metal::float3 _e111 = bvh_transform(instance.world_to_object, direction, 0.0);
-                    metal::float3 _e112 = bvh_safe_direction(_e111);
-                    metal::float3 inv = metal::float3(1.0) / _e112;
-                    metal::float3 _e116 = bvh_safe_direction(_e111);
-                    Shear _e117 = bvh_shear(_e116);
-                    stack = type_11 {};
-                    size = 1u;
-                    stack.inner[0] = instance.blas_root;
-                    uint2 loop_bound_3 = uint2(4294967295u);
-                    while(true) {
-                        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
-                        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-                        uint _e124 = size;
-                        if (_e124 > 0u) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e127 = size;
-                            size = _e127 - 1u;
-                            uint _e131 = size;
-                            uint _e133 = stack.inner[metal::min(unsigned(_e131), 63u)];
-                            BvhNode n_5 = bvh_nodes[metal::min(unsigned(_e133), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                            float _e139 = hit.t;
-                            float _e140 = bvh_slab(n_5.lo, n_5.hi, _e108, inv, _e139);
-                            if (_e140 < 0.0) {
-                                continue;
+                        uint _e102 = node.left_or_first;
+                        uint _e103 = k;
+                        uint instance_index = _e102 + _e103;
+                        BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                        metal::float3 _e110 = bvh_transform(instance.world_to_object, origin_3, 1.0);
+                        metal::float3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
+                        metal::float3 _e114 = bvh_safe_direction(_e113);
+                        metal::float3 inv = metal::float3(1.0) / _e114;
+                        metal::float3 _e118 = bvh_safe_direction(_e113);
+                        Shear _e119 = bvh_shear(_e118);
+                        stack = type_12 {};
+                        size = 0u;
+                        BvhNode _e127 = bvh_nodes[metal::min(unsigned(instance.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        n = _e127;
+                        metal::float3 _e130 = n.lo;
+                        metal::float3 _e132 = n.hi;
+                        float _e134 = hit.t;
+                        float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
+                        inside = _e135 >= 0.0;
+                        uint2 loop_bound_2 = uint2(4294967295u);
+                        while(true) {
+                            if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+                            loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+                            bool _e139 = inside;
+                            if (_e139) {
+                            } else {
+                                break;
                             }
-                            if (n_5.count == 0u) {
-                                BvhNode left_2 = bvh_nodes[metal::min(unsigned(n_5.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_1 = bvh_nodes[metal::min(unsigned(n_5.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                float _e159 = hit.t;
-                                float _e160 = bvh_slab(left_2.lo, left_2.hi, _e108, inv, _e159);
-                                float _e164 = hit.t;
-                                float _e165 = bvh_slab(right_1.lo, right_1.hi, _e108, inv, _e164);
-                                metal::uint3 _e167 = bvh_push_order(n_5.left_or_first, _e160, _e165);
-                                s_1 = 0u;
-                                uint2 loop_bound_4 = uint2(4294967295u);
-                                bool loop_init_2 = true;
-                                while(true) {
-                                    if (metal::all(loop_bound_4 == uint2(0u))) { break; }
-                                    loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-                                    if (!loop_init_2) {
-                                        uint _e187 = s_1;
-                                        s_1 = _e187 + 1u;
-                                    }
-                                    loop_init_2 = false;
-                                    uint _e170 = s_1;
-                                    if (_e170 < _e167.z) {
-                                        uint _e175 = size;
-                                        local_14 = _e175 < BVH_STACK;
+                            {
+                                uint _e141 = n.count;
+                                if (_e141 == 0u) {
+                                    uint first_1 = n.left_or_first;
+                                    BvhNode left_2 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_1 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e157 = hit.t;
+                                    float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
+                                    float _e162 = hit.t;
+                                    float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
+                                    if (_e158 >= 0.0) {
+                                        local_14 = _e163 >= 0.0;
                                     } else {
                                         local_14 = false;
                                     }
-                                    bool _e179 = local_14;
-                                    if (_e179) {
+                                    bool _e171 = local_14;
+                                    if (_e171) {
+                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e163));
+                                        n = left_2;
+                                        if (_e158 > _e163) {
+                                            far_1 = metal::uint2(first_1, as_type<uint>(_e158));
+                                            n = right_1;
+                                        }
+                                        uint _e180 = size;
+                                        if (_e180 < BVH_STACK) {
+                                            uint _e183 = size;
+                                            metal::uint2 _e185 = far_1;
+                                            stack.inner[metal::min(unsigned(_e183), 63u)] = _e185;
+                                            uint _e186 = size;
+                                            size = _e186 + 1u;
+                                        }
+                                        continue;
+                                    }
+                                    if (_e158 >= 0.0) {
+                                        n = left_2;
+                                        continue;
+                                    }
+                                    if (_e163 >= 0.0) {
+                                        n = right_1;
+                                        continue;
+                                    }
+                                } else {
+                                    j = 0u;
+                                    uint2 loop_bound_3 = uint2(4294967295u);
+                                    bool loop_init_1 = true;
+                                    while(true) {
+                                        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                                        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                                        if (!loop_init_1) {
+                                            uint _e230 = j;
+                                            j = _e230 + 1u;
+                                        }
+                                        loop_init_1 = false;
+                                        uint _e195 = j;
+                                        uint _e197 = n.count;
+                                        if (_e195 < _e197) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e200 = n.left_or_first;
+                                            uint _e201 = j;
+                                            uint index_1 = _e200 + _e201;
+                                            BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                            float _e210 = hit.t;
+                                            metal::float4 _e211 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e110, _e119, _e210);
+                                            if (_e211.x > 0.0) {
+                                                metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
+                                                hit = Hit {_e211.x, index_1, _e211.y, _e211.z, metal::dot(normal, _e113) < 0.0, {}, instance_index};
+                                                if (any_hit) {
+                                                    Hit _e229 = hit;
+                                                    return _e229;
+                                                }
+                                            }
+                                        }
+                                    }
+                                }
+                                inside = false;
+                                uint2 loop_bound_4 = uint2(4294967295u);
+                                while(true) {
+                                    if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                                    loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                                    uint _e234 = size;
+                                    if (_e234 > 0u) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e180 = size;
-                                        uint _e182 = s_1;
-                                        stack.inner[metal::min(unsigned(_e180), 63u)] = _e167[metal::min(unsigned(_e182), 2u)];
-                                        uint _e184 = size;
-                                        size = _e184 + 1u;
+                                        uint _e237 = size;
+                                        size = _e237 - 1u;
+                                        uint _e240 = size;
+                                        uint _e243 = stack.inner[metal::min(unsigned(_e240), 63u)].y;
+                                        float _e246 = hit.t;
+                                        if (as_type<float>(_e243) <= _e246) {
+                                            uint _e249 = size;
+                                            uint _e252 = stack.inner[metal::min(unsigned(_e249), 63u)].x;
+                                            BvhNode _e254 = bvh_nodes[metal::min(unsigned(_e252), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                            n = _e254;
+                                            inside = true;
+                                            break;
+                                        }
+                                    }
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+            live = false;
+            uint2 loop_bound_5 = uint2(4294967295u);
+            while(true) {
+                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+                uint _e260 = top;
+                if (_e260 > 0u) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e263 = top;
+                    top = _e263 - 1u;
+                    uint _e266 = top;
+                    uint _e269 = top_stack.inner[metal::min(unsigned(_e266), 63u)].y;
+                    float _e272 = hit.t;
+                    if (as_type<float>(_e269) <= _e272) {
+                        uint _e275 = top;
+                        uint _e278 = top_stack.inner[metal::min(unsigned(_e275), 63u)].x;
+                        BvhNode _e280 = bvh_nodes[metal::min(unsigned(_e278), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        node = _e280;
+                        live = true;
+                        break;
+                    }
+                }
+            }
+        }
+    }
+    Hit _e282 = hit;
+    return _e282;
+}
+
+Hit bvh_trace(
+    metal::float3 origin_4,
+    metal::float3 direction_1,
+    float t_max_in_1,
+    bool any_hit_1,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    Hit hit_1 = {};
+    type_13 top_stack_1 = {};
+    uint top_1 = 0u;
+    uint s = {};
+    bool local_15 = {};
+    uint k_1 = {};
+    type_13 stack_1 = {};
+    uint size_1 = {};
+    uint s_1 = {};
+    bool local_16 = {};
+    uint j_1 = {};
+    if (false) {
+        Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_1, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        return _e8;
+    }
+    hit_1 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    uint _e18 = bvh_params.instance_count;
+    if (_e18 == 0u) {
+        Hit _e21 = hit_1;
+        return _e21;
+    }
+    metal::float3 _e22 = bvh_safe_direction(direction_1);
+    metal::float3 world_inv_1 = metal::float3(1.0) / _e22;
+    uint _e32 = bvh_params.tlas_root;
+    top_stack_1.inner[0] = _e32;
+    top_1 = 1u;
+    uint2 loop_bound_6 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        uint _e34 = top_1;
+        if (_e34 > 0u) {
+        } else {
+            break;
+        }
+        {
+            uint _e37 = top_1;
+            top_1 = _e37 - 1u;
+            uint _e41 = top_1;
+            uint _e43 = top_stack_1.inner[metal::min(unsigned(_e41), 63u)];
+            BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e43), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            float _e49 = hit_1.t;
+            float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e49);
+            if (_e50 < 0.0) {
+                continue;
+            }
+            if (node_1.count == 0u) {
+                BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e69 = hit_1.t;
+                float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e69);
+                float _e74 = hit_1.t;
+                float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e74);
+                metal::uint3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
+                s = 0u;
+                uint2 loop_bound_7 = uint2(4294967295u);
+                bool loop_init_2 = true;
+                while(true) {
+                    if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+                    loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+                    if (!loop_init_2) {
+                        uint _e97 = s;
+                        s = _e97 + 1u;
+                    }
+                    loop_init_2 = false;
+                    uint _e80 = s;
+                    if (_e80 < _e77.z) {
+                        uint _e85 = top_1;
+                        local_15 = _e85 < BVH_STACK;
+                    } else {
+                        local_15 = false;
+                    }
+                    bool _e89 = local_15;
+                    if (_e89) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e90 = top_1;
+                        uint _e92 = s;
+                        top_stack_1.inner[metal::min(unsigned(_e90), 63u)] = _e77[metal::min(unsigned(_e92), 2u)];
+                        uint _e94 = top_1;
+                        top_1 = _e94 + 1u;
+                    }
+                }
+                continue;
+            }
+            k_1 = 0u;
+            uint2 loop_bound_8 = uint2(4294967295u);
+            bool loop_init_3 = true;
+            while(true) {
+                if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+                if (!loop_init_3) {
+                    uint _e233 = k_1;
+                    k_1 = _e233 + 1u;
+                }
+                loop_init_3 = false;
+                uint _e102 = k_1;
+                if (_e102 < node_1.count) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e106 = k_1;
+                    uint instance_index_1 = node_1.left_or_first + _e106;
+                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    metal::float3 _e113 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
+                    metal::float3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                    metal::float3 _e117 = bvh_safe_direction(_e116);
+                    metal::float3 inv_1 = metal::float3(1.0) / _e117;
+                    metal::float3 _e121 = bvh_safe_direction(_e116);
+                    Shear _e122 = bvh_shear(_e121);
+                    stack_1 = type_13 {};
+                    size_1 = 1u;
+                    stack_1.inner[0] = instance_1.blas_root;
+                    uint2 loop_bound_9 = uint2(4294967295u);
+                    while(true) {
+                        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+                        uint _e129 = size_1;
+                        if (_e129 > 0u) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e132 = size_1;
+                            size_1 = _e132 - 1u;
+                            uint _e136 = size_1;
+                            uint _e138 = stack_1.inner[metal::min(unsigned(_e136), 63u)];
+                            BvhNode n_6 = bvh_nodes[metal::min(unsigned(_e138), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e144 = hit_1.t;
+                            float _e145 = bvh_slab(n_6.lo, n_6.hi, _e113, inv_1, _e144);
+                            if (_e145 < 0.0) {
+                                continue;
+                            }
+                            if (n_6.count == 0u) {
+                                BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_6.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_6.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                float _e164 = hit_1.t;
+                                float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
+                                float _e169 = hit_1.t;
+                                float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
+                                metal::uint3 _e172 = bvh_push_order(n_6.left_or_first, _e165, _e170);
+                                s_1 = 0u;
+                                uint2 loop_bound_10 = uint2(4294967295u);
+                                bool loop_init_4 = true;
+                                while(true) {
+                                    if (metal::all(loop_bound_10 == uint2(0u))) { break; }
+                                    loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+                                    if (!loop_init_4) {
+                                        uint _e192 = s_1;
+                                        s_1 = _e192 + 1u;
+                                    }
+                                    loop_init_4 = false;
+                                    uint _e175 = s_1;
+                                    if (_e175 < _e172.z) {
+                                        uint _e180 = size_1;
+                                        local_16 = _e180 < BVH_STACK;
+                                    } else {
+                                        local_16 = false;
+                                    }
+                                    bool _e184 = local_16;
+                                    if (_e184) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e185 = size_1;
+                                        uint _e187 = s_1;
+                                        stack_1.inner[metal::min(unsigned(_e185), 63u)] = _e172[metal::min(unsigned(_e187), 2u)];
+                                        uint _e189 = size_1;
+                                        size_1 = _e189 + 1u;
                                     }
                                 }
                                 continue;
                             }
-                            j = 0u;
-                            uint2 loop_bound_5 = uint2(4294967295u);
-                            bool loop_init_3 = true;
+                            j_1 = 0u;
+                            uint2 loop_bound_11 = uint2(4294967295u);
+                            bool loop_init_5 = true;
                             while(true) {
-                                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
-                                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
-                                if (!loop_init_3) {
-                                    uint _e225 = j;
-                                    j = _e225 + 1u;
+                                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+                                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+                                if (!loop_init_5) {
+                                    uint _e230 = j_1;
+                                    j_1 = _e230 + 1u;
                                 }
-                                loop_init_3 = false;
-                                uint _e192 = j;
-                                if (_e192 < n_5.count) {
+                                loop_init_5 = false;
+                                uint _e197 = j_1;
+                                if (_e197 < n_6.count) {
                                 } else {
                                     break;
                                 }
                                 {
-                                    uint _e196 = j;
-                                    uint index_1 = n_5.left_or_first + _e196;
-                                    BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
-                                    float _e205 = hit.t;
-                                    metal::float4 _e206 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e108, _e117, _e205);
-                                    if (_e206.x > 0.0) {
-                                        metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
-                                        hit = Hit {_e206.x, index_1, _e206.y, _e206.z, metal::dot(normal, _e111) < 0.0, {}, instance_index};
-                                        if (any_hit) {
-                                            Hit _e224 = hit;
-                                            return _e224;
+                                    uint _e201 = j_1;
+                                    uint index_2 = n_6.left_or_first + _e201;
+                                    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(index_2), (_buffer_sizes.size2 - 0 - 48) / 48)];
+                                    float _e210 = hit_1.t;
+                                    metal::float4 _e211 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e113, _e122, _e210);
+                                    if (_e211.x > 0.0) {
+                                        metal::float3 normal_1 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+                                        hit_1 = Hit {_e211.x, index_2, _e211.y, _e211.z, metal::dot(normal_1, _e116) < 0.0, {}, instance_index_1};
+                                        if (any_hit_1) {
+                                            Hit _e229 = hit_1;
+                                            return _e229;
                                         }
                                     }
                                 }
@@ -615,20 +903,20 @@ Hit bvh_trace(
             }
         }
     }
-    Hit _e231 = hit;
-    return _e231;
+    Hit _e236 = hit_1;
+    return _e236;
 }
 
 metal::float3 bvh_hit_normal(
-    Hit hit_1,
+    Hit hit_2,
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_1.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
-    type_3 m_1 = bvh_instances[metal::min(unsigned(hit_1.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_6 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-    metal::float3 world = metal::float3(((m_1.inner[0].x * n_6.x) + (m_1.inner[1].x * n_6.y)) + (m_1.inner[2].x * n_6.z), ((m_1.inner[0].y * n_6.x) + (m_1.inner[1].y * n_6.y)) + (m_1.inner[2].y * n_6.z), ((m_1.inner[0].z * n_6.x) + (m_1.inner[1].z * n_6.y)) + (m_1.inner[2].z * n_6.z));
+    BvhTriangle tri_2 = bvh_triangles[metal::min(unsigned(hit_2.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
+    type_3 m_1 = bvh_instances[metal::min(unsigned(hit_2.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
+    metal::float3 n_7 = metal::cross(tri_2.v1_ - tri_2.v0_, tri_2.v2_ - tri_2.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_7.x) + (m_1.inner[1].x * n_7.y)) + (m_1.inner[2].x * n_7.z), ((m_1.inner[0].y * n_7.x) + (m_1.inner[1].y * n_7.y)) + (m_1.inner[2].y * n_7.z), ((m_1.inner[0].z * n_7.x) + (m_1.inner[1].z * n_7.y)) + (m_1.inner[2].z * n_7.z));
     return metal::normalize(world);
 }
 
@@ -641,23 +929,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
-    bool local_15 = {};
-    bool local_16 = {};
+    bool local_17 = {};
+    bool local_18 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_15 = _e6;
+        local_17 = _e6;
     } else {
-        local_15 = false;
+        local_17 = false;
     }
-    bool _e8 = local_15;
+    bool _e8 = local_17;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_16 = _e12;
+        local_18 = _e12;
     } else {
-        local_16 = false;
+        local_18 = false;
     }
-    bool _e14 = local_16;
+    bool _e14 = local_18;
     return _e14;
 }
 
@@ -684,11 +972,11 @@ metal::float2 oct_sign_not_zero(
 }
 
 metal::float2 oct_encode(
-    metal::float3 direction_1
+    metal::float3 direction_2
 ) {
     metal::float3 d_2 = {};
     float l1_ = {};
-    metal::float3 _e1 = f32_flush_subnormal3_(direction_1);
+    metal::float3 _e1 = f32_flush_subnormal3_(direction_2);
     d_2 = _e1;
     metal::float3 _e3 = d_2;
     bool _e4 = f32_all_finite3_(_e3);
@@ -886,7 +1174,7 @@ uint distance_words(
 
 bool ddgi_probe_active(
     uint probe_5,
-    device type_16 const& probe_data,
+    device type_17 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     float _e4 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size7 - 0 - 16) / 16)].w;
@@ -896,7 +1184,7 @@ bool ddgi_probe_active(
 metal::float3 ddgi_probe_position(
     uint probe_6,
     constant VolumeParams& volume,
-    device type_16 const& probe_data,
+    device type_17 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 _e1 = volume_probe_position(probe_6, volume);
@@ -908,34 +1196,34 @@ metal::float3 read_irradiance_texel(
     uint probe_7,
     metal::uint2 t_1,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
+    device type_16 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_7 = metal::uint3(0u);
-    uint k_1 = 0u;
+    uint k_2 = 0u;
     uint _e4 = volume.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = volume.irradiance_res;
     uint _e9 = atlas_texel(probe_7, _e8, t_1, volume);
     uint base = _e9 * _e5;
-    uint2 loop_bound_6 = uint2(4294967295u);
-    bool loop_init_4 = true;
+    uint2 loop_bound_12 = uint2(4294967295u);
+    bool loop_init_6 = true;
     while(true) {
-        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
-        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
-        if (!loop_init_4) {
-            uint _e25 = k_1;
-            k_1 = _e25 + 1u;
+        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
+        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
+        if (!loop_init_6) {
+            uint _e25 = k_2;
+            k_2 = _e25 + 1u;
         }
-        loop_init_4 = false;
-        uint _e16 = k_1;
+        loop_init_6 = false;
+        uint _e16 = k_2;
         if (_e16 < _e5) {
         } else {
             break;
         }
         {
-            uint _e18 = k_1;
-            uint _e21 = k_1;
+            uint _e18 = k_2;
+            uint _e21 = k_2;
             uint _e24 = irradiance_atlas[metal::min(unsigned(base + _e21), (_buffer_sizes.size5 - 0 - 4) / 4)];
             w_7[metal::min(unsigned(_e18), 2u)] = _e24;
         }
@@ -950,7 +1238,7 @@ metal::float2 read_distance_texel(
     uint probe_8,
     metal::uint2 t_2,
     constant VolumeParams& volume,
-    device type_15 const& distance_atlas,
+    device type_16 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_encoding;
@@ -983,7 +1271,7 @@ metal::float3 bilinear_irradiance(
     uint probe_9,
     metal::float3 d_4,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
+    device type_16 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.irradiance_res;
@@ -1001,7 +1289,7 @@ metal::float2 bilinear_distance(
     uint probe_10,
     metal::float3 d_5,
     constant VolumeParams& volume,
-    device type_15 const& distance_atlas,
+    device type_16 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_res;
@@ -1017,7 +1305,7 @@ metal::float2 bilinear_distance(
 
 metal::float3 ddgi_biased_position(
     metal::float3 p_2,
-    metal::float3 n,
+    metal::float3 n_1,
     metal::float3 v_3,
     constant VolumeParams& volume
 ) {
@@ -1026,11 +1314,11 @@ metal::float3 ddgi_biased_position(
         metal::float3 s_4 = volume.spacing;
         float min_spacing = metal::min(s_4.x, metal::min(s_4.y, s_4.z));
         float _e25 = volume.self_shadow_bias;
-        return p_2 + (((0.2 * n) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
+        return p_2 + (((0.2 * n_1) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
     float _e31 = volume.normal_bias;
     float _e36 = volume.view_bias;
-    return (p_2 + (n * _e31)) + (v_3 * _e36);
+    return (p_2 + (n_1 * _e31)) + (v_3 * _e36);
 }
 
 metal::uint3 naga_f2u32(metal::float3 value) {
@@ -1039,12 +1327,12 @@ metal::uint3 naga_f2u32(metal::float3 value) {
 
 metal::float3 ddgi_irradiance(
     metal::float3 p_3,
-    metal::float3 n_1,
+    metal::float3 n_2,
     metal::float3 v_4,
     constant VolumeParams& volume,
-    device type_15 const& irradiance_atlas,
-    device type_15 const& distance_atlas,
-    device type_16 const& probe_data,
+    device type_16 const& irradiance_atlas,
+    device type_16 const& distance_atlas,
+    device type_17 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
@@ -1052,10 +1340,11 @@ metal::float3 ddgi_irradiance(
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
     float trilinear = {};
+    bool local_19 = {};
     float weight = {};
-    bool local_17 = {};
+    bool local_20 = {};
     metal::float3 encoded = {};
-    metal::float3 _e3 = ddgi_biased_position(p_3, n_1, v_4, volume);
+    metal::float3 _e3 = ddgi_biased_position(p_3, n_2, v_4, volume);
     metal::uint3 _e6 = volume.counts;
     metal::float3 last = static_cast<metal::float3>(metal::max(as_type<metal::int3>(as_type<metal::uint3>(static_cast<metal::int3>(_e6)) - as_type<metal::uint3>(metal::int3(2))), metal::int3(0)));
     metal::float3 _e17 = volume.origin;
@@ -1063,16 +1352,16 @@ metal::float3 ddgi_irradiance(
     metal::float3 grid = (_e3 - _e17) / _e21;
     metal::float3 base_2 = metal::clamp(metal::floor(grid), metal::float3(0.0), last);
     metal::float3 alpha = metal::clamp(grid - base_2, metal::float3(0.0), metal::float3(1.0));
-    uint2 loop_bound_7 = uint2(4294967295u);
-    bool loop_init_5 = true;
+    uint2 loop_bound_13 = uint2(4294967295u);
+    bool loop_init_7 = true;
     while(true) {
-        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
-        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-        if (!loop_init_5) {
-            uint _e162 = corner;
-            corner = _e162 + 1u;
+        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
+        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        if (!loop_init_7) {
+            uint _e173 = corner;
+            corner = _e173 + 1u;
         }
-        loop_init_5 = false;
+        loop_init_7 = false;
         uint _e43 = corner;
         if (_e43 < 8u) {
         } else {
@@ -1084,8 +1373,8 @@ metal::float3 ddgi_irradiance(
             uint _e54 = corner;
             metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
             metal::uint3 _e62 = volume.counts;
-            metal::uint3 index_2 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
-            uint _e67 = volume_probe_slot(index_2, volume);
+            metal::uint3 index_3 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e67 = volume_probe_slot(index_3, volume);
             metal::float3 _e68 = ddgi_probe_position(_e67, volume, probe_data, _buffer_sizes);
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
             trilinear = (tri3_.x * tri3_.y) * tri3_.z;
@@ -1093,70 +1382,80 @@ metal::float3 ddgi_irradiance(
             if (!(_e82)) {
                 trilinear = 0.0;
             }
-            metal::float3 _e85 = bilinear_irradiance(_e67, n_1, volume, irradiance_atlas, _buffer_sizes);
-            metal::float3 _e86 = plain_sum;
-            float _e87 = trilinear;
-            plain_sum = _e86 + (_e85 * _e87);
+            float _e85 = trilinear;
+            if (_e85 == 0.0) {
+                local_19 = true;
+            } else {
+                local_19 = false;
+            }
+            bool _e95 = local_19;
+            if (_e95) {
+                continue;
+            }
+            metal::float3 _e96 = bilinear_irradiance(_e67, n_2, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e97 = plain_sum;
+            float _e98 = trilinear;
+            plain_sum = _e97 + (_e96 * _e98);
             metal::float3 to_probe = _e68 - p_3;
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
             if (to_probe_len > 0.0) {
-                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_1) + 1.0) * 0.5;
+                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_2) + 1.0) * 0.5;
                 weight = (wrap * wrap) + 0.2;
             }
             metal::float3 from_probe = _e3 - _e68;
             float r = metal::length(from_probe);
             if (r > 0.0) {
-                uint _e114 = volume.visibility;
-                local_17 = _e114 != 0u;
+                uint _e125 = volume.visibility;
+                local_20 = _e125 != 0u;
             } else {
-                local_17 = false;
+                local_20 = false;
             }
-            bool _e118 = local_17;
-            if (_e118) {
-                metal::float2 _e121 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
-                float mean = _e121.x;
+            bool _e129 = local_20;
+            if (_e129) {
+                metal::float2 _e132 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
+                float mean = _e132.x;
                 if (r > mean) {
-                    float variance = metal::abs(_e121.y - (mean * mean));
+                    float variance = metal::abs(_e132.y - (mean * mean));
                     float excess = r - mean;
                     float chebyshev = variance / metal::max(variance + (excess * excess), 0.000000000000000000000000000001);
-                    float _e134 = weight;
-                    weight = _e134 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
+                    float _e145 = weight;
+                    weight = _e145 * metal::max((chebyshev * chebyshev) * chebyshev, 0.05);
                 }
             }
-            float _e140 = weight;
-            if (_e140 < 0.2) {
-                float _e143 = weight;
-                float _e144 = weight;
-                float _e146 = weight;
-                weight = ((_e143 * _e144) * _e146) * 25.0;
+            float _e151 = weight;
+            if (_e151 < 0.2) {
+                float _e154 = weight;
+                float _e155 = weight;
+                float _e157 = weight;
+                weight = ((_e154 * _e155) * _e157) * 25.0;
             }
-            float _e150 = weight;
-            float _e153 = trilinear;
-            weight = metal::max(_e150, 0.000001) * _e153;
-            metal::float3 _e155 = sum;
-            float _e156 = weight;
-            sum = _e155 + (_e85 * _e156);
-            float _e159 = weight_sum;
-            float _e160 = weight;
-            weight_sum = _e159 + _e160;
+            float _e161 = weight;
+            float _e164 = trilinear;
+            weight = metal::max(_e161, 0.000001) * _e164;
+            metal::float3 _e166 = sum;
+            float _e167 = weight;
+            sum = _e166 + (_e96 * _e167);
+            float _e170 = weight_sum;
+            float _e171 = weight;
+            weight_sum = _e170 + _e171;
         }
     }
-    metal::float3 _e165 = plain_sum;
-    encoded = _e165;
-    float _e167 = weight_sum;
-    if (_e167 > 0.00000000000000000001) {
-        metal::float3 _e170 = sum;
-        float _e171 = weight_sum;
-        encoded = _e170 / metal::float3(_e171);
+    metal::float3 _e176 = plain_sum;
+    encoded = _e176;
+    float _e178 = weight_sum;
+    if (_e178 > 0.00000000000000000001) {
+        metal::float3 _e181 = sum;
+        float _e182 = weight_sum;
+        encoded = _e181 / metal::float3(_e182);
     }
-    metal::float3 _e174 = encoded;
-    float _e180 = volume.gamma;
-    return metal::pow(metal::max(_e174, metal::float3(0.0)), metal::float3(_e180));
+    metal::float3 _e185 = encoded;
+    float _e191 = volume.gamma;
+    return metal::pow(metal::max(_e185, metal::float3(0.0)), metal::float3(_e191));
 }
 
 metal::float3 sky_radiance(
-    metal::float3 direction_2,
+    metal::float3 direction_3,
     constant ShadeParams& shade_params
 ) {
     uint _e3 = shade_params.sky_gradient;
@@ -1164,7 +1463,7 @@ metal::float3 sky_radiance(
         metal::float3 _e8 = shade_params.sky_zenith;
         return _e8;
     }
-    float t_4 = metal::clamp(direction_2.y, 0.0, 1.0);
+    float t_4 = metal::clamp(direction_3.y, 0.0, 1.0);
     metal::float3 _e15 = shade_params.sky_horizon;
     metal::float3 _e18 = shade_params.sky_zenith;
     metal::float3 _e21 = shade_params.sky_horizon;
@@ -1173,11 +1472,11 @@ metal::float3 sky_radiance(
 
 metal::float3 offset_ray_origin(
     metal::float3 p_4,
-    metal::float3 n_2
+    metal::float3 n_3
 ) {
     metal::float3 a_2 = metal::abs(p_4);
     float scale_1 = metal::max(metal::max(a_2.x, a_2.y), metal::max(a_2.z, 0.03125));
-    return p_4 + (n_2 * (scale_1 * 0.000015258789));
+    return p_4 + (n_3 * (scale_1 * 0.000015258789));
 }
 
 float range_window(
@@ -1203,32 +1502,32 @@ float spot_cone(
 
 metal::float3 direct_irradiance(
     metal::float3 p_5,
-    metal::float3 n_3,
+    metal::float3 n_4,
     constant BvhParams& bvh_params,
     device type_4 const& bvh_nodes,
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
-    device type_18 const& shade_lights,
+    device type_19 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i = 0u;
-    bool local_18 = {};
-    bool local_19 = {};
+    bool local_21 = {};
+    bool local_22 = {};
     float cone = {};
-    bool local_20 = {};
-    metal::float3 _e2 = offset_ray_origin(p_5, n_3);
-    uint2 loop_bound_8 = uint2(4294967295u);
-    bool loop_init_6 = true;
+    bool local_23 = {};
+    metal::float3 _e2 = offset_ray_origin(p_5, n_4);
+    uint2 loop_bound_14 = uint2(4294967295u);
+    bool loop_init_8 = true;
     while(true) {
-        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
-        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-        if (!loop_init_6) {
+        if (metal::all(loop_bound_14 == uint2(0u))) { break; }
+        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+        if (!loop_init_8) {
             uint _e91 = i;
             i = _e91 + 1u;
         }
-        loop_init_6 = false;
+        loop_init_8 = false;
         uint _e8 = i;
         uint _e11 = shade_params.light_count;
         if (_e8 < _e11) {
@@ -1240,14 +1539,14 @@ metal::float3 direct_irradiance(
             ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size9 - 0 - 64) / 64)];
             if (light.kind == LIGHT_SUN) {
                 metal::float3 l = -(light.vector);
-                float cos_n = metal::dot(n_3, l);
+                float cos_n = metal::dot(n_4, l);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_18 = _e29.triangle == BVH_NO_HIT;
+                    local_21 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_18 = false;
+                    local_21 = false;
                 }
-                bool _e34 = local_18;
+                bool _e34 = local_21;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -1258,16 +1557,16 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_1 = metal::sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_19 = distance_1 >= light.range;
+                local_22 = distance_1 >= light.range;
             } else {
-                local_19 = true;
+                local_22 = true;
             }
-            bool _e51 = local_19;
+            bool _e51 = local_22;
             if (_e51) {
                 continue;
             }
             metal::float3 l_1 = to_light / metal::float3(distance_1);
-            float cos_n_1 = metal::dot(n_3, l_1);
+            float cos_n_1 = metal::dot(n_4, l_1);
             if (cos_n_1 <= 0.0) {
                 continue;
             }
@@ -1279,11 +1578,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_20 = _e75.triangle == BVH_NO_HIT;
+                local_23 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_20 = false;
+                local_23 = false;
             }
-            bool _e80 = local_20;
+            bool _e80 = local_23;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;
@@ -1317,17 +1616,17 @@ float next_uniform(
 uint pick_emitter(
     float u,
     constant ShadeParams& shade_params,
-    device type_19 const& shade_emitters,
+    device type_20 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint lo_1 = 0u;
     uint hi_1 = {};
     uint _e5 = shade_params.emitter_count;
     hi_1 = _e5 - 1u;
-    uint2 loop_bound_9 = uint2(4294967295u);
+    uint2 loop_bound_15 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
-        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+        if (metal::all(loop_bound_15 == uint2(0u))) { break; }
+        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
         uint _e9 = lo_1;
         uint _e10 = hi_1;
         if (_e9 < _e10) {
@@ -1352,7 +1651,7 @@ uint pick_emitter(
 
 metal::float3 sampled_emitters(
     metal::float3 p_6,
-    metal::float3 n_4,
+    metal::float3 n_5,
     uint seed,
     uint strata,
     constant BvhParams& bvh_params,
@@ -1360,48 +1659,48 @@ metal::float3 sampled_emitters(
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
     constant ShadeParams& shade_params,
-    device type_19 const& shade_emitters,
+    device type_20 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_21 = {};
-    bool local_22 = {};
+    bool local_24 = {};
+    bool local_25 = {};
     uint state_1 = {};
     metal::float3 total_1 = metal::float3(0.0);
     uint s_2 = 0u;
     float low = {};
-    bool local_23 = {};
-    bool local_24 = {};
+    bool local_26 = {};
+    bool local_27 = {};
     uint _e6 = shade_params.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = shade_params.emitter_count;
-        local_21 = _e14 == 0u;
+        local_24 = _e14 == 0u;
     } else {
-        local_21 = true;
+        local_24 = true;
     }
-    bool _e18 = local_21;
+    bool _e18 = local_24;
     if (!(_e18)) {
-        local_22 = strata == 0u;
+        local_25 = strata == 0u;
     } else {
-        local_22 = true;
+        local_25 = true;
     }
-    bool _e25 = local_22;
+    bool _e25 = local_25;
     if (_e25) {
         return metal::float3(0.0);
     }
-    metal::float3 _e28 = offset_ray_origin(p_6, n_4);
+    metal::float3 _e28 = offset_ray_origin(p_6, n_5);
     uint samples = strata * strata;
     float cell = 1.0 / static_cast<float>(strata);
     state_1 = seed;
-    uint2 loop_bound_10 = uint2(4294967295u);
-    bool loop_init_7 = true;
+    uint2 loop_bound_16 = uint2(4294967295u);
+    bool loop_init_9 = true;
     while(true) {
-        if (metal::all(loop_bound_10 == uint2(0u))) { break; }
-        loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-        if (!loop_init_7) {
+        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
+        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        if (!loop_init_9) {
             uint _e131 = s_2;
             s_2 = _e131 + 1u;
         }
-        loop_init_7 = false;
+        loop_init_9 = false;
         uint _e39 = s_2;
         if (_e39 < samples) {
         } else {
@@ -1429,19 +1728,19 @@ metal::float3 sampled_emitters(
             metal::float3 to_light_1 = q_1 - _e28;
             float distance2_1 = metal::dot(to_light_1, to_light_1);
             float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
-            float cos_n_2 = metal::dot(n_4, to_light_1);
+            float cos_n_2 = metal::dot(n_5, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_23 = cos_area <= 0.0;
+                local_26 = cos_area <= 0.0;
             } else {
-                local_23 = true;
+                local_26 = true;
             }
-            bool _e108 = local_23;
+            bool _e108 = local_26;
             if (!(_e108)) {
-                local_24 = cos_n_2 <= 0.0;
+                local_27 = cos_n_2 <= 0.0;
             } else {
-                local_24 = true;
+                local_27 = true;
             }
-            bool _e115 = local_24;
+            bool _e115 = local_27;
             if (_e115) {
                 continue;
             }
@@ -1458,12 +1757,12 @@ metal::float3 sampled_emitters(
 }
 
 float sphere_hit(
-    metal::float3 origin_4,
+    metal::float3 origin_5,
     metal::float3 d_6,
     metal::float3 centre,
     float radius
 ) {
-    metal::float3 oc = origin_4 - centre;
+    metal::float3 oc = origin_5 - centre;
     float b_1 = metal::dot(oc, d_6);
     metal::float3 h_1 = oc - (b_1 * d_6);
     float disc = (radius * radius) - metal::dot(h_1, h_1);
@@ -1496,14 +1795,14 @@ struct main_Input {
 , device type_5 const& bvh_triangles [[buffer(4)]]
 , device type_6 const& bvh_instances [[buffer(5)]]
 , constant VolumeParams& volume [[buffer(9)]]
-, device type_15 const& irradiance_atlas [[buffer(10)]]
-, device type_15 const& distance_atlas [[buffer(11)]]
-, device type_16 const& probe_data [[buffer(12)]]
-, device type_17 const& shade_materials [[buffer(6)]]
-, device type_18 const& shade_lights [[buffer(7)]]
+, device type_16 const& irradiance_atlas [[buffer(10)]]
+, device type_16 const& distance_atlas [[buffer(11)]]
+, device type_17 const& probe_data [[buffer(12)]]
+, device type_18 const& shade_materials [[buffer(6)]]
+, device type_19 const& shade_lights [[buffer(7)]]
 , constant ShadeParams& shade_params [[buffer(8)]]
-, device type_19 const& shade_emitters [[buffer(13)]]
-, device type_15& pixels_out [[buffer(0)]]
+, device type_20 const& shade_emitters [[buffer(13)]]
+, device type_16& pixels_out [[buffer(0)]]
 , constant Camera& camera [[buffer(1)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(14)]]
 ) {
@@ -1595,16 +1894,16 @@ struct main_Input {
     float _e164 = camera.probe_radius;
     if (_e164 > 0.0) {
         nearest = (_e106.triangle != BVH_NO_HIT) ? _e106.t : 1000000000000000000000000000000.0;
-        uint2 loop_bound_11 = uint2(4294967295u);
-        bool loop_init_8 = true;
+        uint2 loop_bound_17 = uint2(4294967295u);
+        bool loop_init_10 = true;
         while(true) {
-            if (metal::all(loop_bound_11 == uint2(0u))) { break; }
-            loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-            if (!loop_init_8) {
+            if (metal::all(loop_bound_17 == uint2(0u))) { break; }
+            loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
+            if (!loop_init_10) {
                 uint _e215 = probe;
                 probe = _e215 + 1u;
             }
-            loop_init_8 = false;
+            loop_init_10 = false;
             uint _e176 = probe;
             uint _e177 = volume_probe_count(volume);
             if (_e176 < _e177) {
@@ -1632,9 +1931,9 @@ struct main_Input {
                 if (_e196) {
                     nearest = _e188;
                     metal::float3 _e197 = origin;
-                    metal::float3 n_7 = metal::normalize((_e197 + (d_7 * _e188)) - _e183);
+                    metal::float3 n_8 = metal::normalize((_e197 + (d_7 * _e188)) - _e183);
                     uint _e202 = probe;
-                    metal::float3 _e203 = bilinear_irradiance(_e202, n_7, volume, irradiance_atlas, _buffer_sizes);
+                    metal::float3 _e203 = bilinear_irradiance(_e202, n_8, volume, irradiance_atlas, _buffer_sizes);
                     float _e209 = volume.gamma;
                     metal::float3 e_2 = metal::pow(metal::max(_e203, metal::float3(0.0)), metal::float3(_e209));
                     radiance = e_2 * 0.31830987;

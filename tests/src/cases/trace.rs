@@ -11,7 +11,7 @@ use ddgi::reference::trace as twin;
 use ddgi::scene::{builtin, Light, Scene};
 use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::volume::{
-    distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
+    distance_words, ray_rotation, ray_stride, ProbeGrid, TraceOptions, VolumeParams, VolumeSettings,
 };
 
 cases! {
@@ -215,6 +215,19 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 emitters,
                 ..Default::default()
             };
+            // The lit box in F32 also runs every candidate speed-up on
+            // (coherent thread order, entry-distance traversal) and the
+            // kernel before them: the same rays, so the same twin.
+            let options = if lit && encoding == Encoding::F32 && emitters == EmitterMode::Sampled {
+                vec![TraceOptions::default(), TraceOptions::ALL, TraceOptions::PREVIOUS]
+            } else {
+                vec![TraceOptions::default()]
+            };
+            for option in options {
+            let other = option != TraceOptions::default();
+            if other {
+                gpu.recompile(&option.overrides())?;
+            }
             let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(11, 0));
             let (mut irradiance, mut distance) = empty_maps(&params);
             // Then, on the lit box, a second update whose bounce term reads
@@ -264,8 +277,13 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 )?;
                 let expected = twin::ray_buffer(&rays, encoding);
                 let label = format!(
-                    "{name} ({encoding:?}, emitters {}{})",
+                    "{name} ({encoding:?}, emitters {}{}{})",
                     emitters.name(),
+                    match option {
+                        TraceOptions::ALL => ", every candidate on",
+                        TraceOptions::PREVIOUS => ", previous kernel",
+                        _ => "",
+                    },
                     [
                         ", first update",
                         ", bounce",
@@ -279,6 +297,10 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 blended.first_update = 1;
                 ddgi::reference::blend::blend_irradiance(&blended, &expected, &[], &mut irradiance);
                 ddgi::reference::blend::blend_distance(&blended, &expected, &[], &mut distance);
+            }
+            if other {
+                gpu.recompile(&[])?;
+            }
             }
         }
     }

@@ -9,6 +9,7 @@
 //! between scenes, is printed beside lavapipe's measured ratio.
 
 pub(super) mod model;
+mod variants;
 
 use super::trace_workload::Workload;
 use anyhow::Context as _;
@@ -59,20 +60,36 @@ fn bench<B: Backend>(
 }
 
 pub fn run() -> anyhow::Result<()> {
+    // DDGI_BENCH_PROBES=n: n^3 probes instead of 8^3 (a loaded machine
+    // gets more rounds in the same time; ratios, not rays/s, carry over).
+    let n: u32 = std::env::var("DDGI_BENCH_PROBES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .filter(|n| (2..=64).contains(n))
+        .unwrap_or(8);
     let mut workloads = vec![
-        Workload::new("cornell", builtin::cornell(), 8, 256)?,
-        Workload::new("maze 1e4", builtin::maze(10_000), 8, 256)?,
-        Workload::new("maze 1e5", builtin::maze(100_000), 8, 256)?,
+        Workload::new("cornell", builtin::cornell(), n, 256)?,
+        Workload::new("maze 1e4", builtin::maze(10_000), n, 256)?,
+        Workload::new("maze 1e5", builtin::maze(100_000), n, 256)?,
     ];
     // DDGI_BENCH_QUICK=1 leaves out the million-triangle maze (minutes on
     // lavapipe); the model's checked ratios need only the first three.
     if std::env::var_os("DDGI_BENCH_QUICK").is_none_or(|v| v != "1") {
-        workloads.push(Workload::new("maze 1e6", builtin::maze(1_000_000), 8, 256)?);
+        workloads.push(Workload::new("maze 1e6", builtin::maze(1_000_000), n, 256)?);
     } else {
         println!("DDGI_BENCH_QUICK=1: maze 1e6 left out");
     }
     let mut rows = Vec::new();
+    // DDGI_BENCH_BACKENDS=a,b times only those backends' rows (the
+    // variants and the anchor run on ash regardless).
+    let only = std::env::var("DDGI_BENCH_BACKENDS").ok();
     for target in Target::ALL {
+        if only
+            .as_deref()
+            .is_some_and(|list| !list.split(',').any(|n| n == target.name()))
+        {
+            continue;
+        }
         let info = match target.probe() {
             Ok(info) => info,
             Err(e) => {
@@ -151,11 +168,39 @@ pub fn run() -> anyhow::Result<()> {
             .find(|r| r.scene == scene && r.backend == Target::AshVulkanSpirv.name())
             .and_then(|r| r.rays_per_second)
     };
+    // Each change alone against the previous kernel, up to 10^5 triangles
+    // (the million-triangle maze takes minutes per variant on lavapipe).
+    let small: Vec<&Workload> = workloads
+        .iter()
+        .filter(|w| w.scene.triangle_count() <= 200_000)
+        .collect();
+    let variant_rows = match Target::AshVulkanSpirv.open_for_timing() {
+        Ok(backend) => variants::run(&backend, &small)?,
+        Err(e) => {
+            println!("variants skipped: {e}");
+            Vec::new()
+        }
+    };
+    // The trace kernel's rays/s on ash, previous and today's, from the
+    // interleaved variants (today's from the table above past 10^5).
+    let trace_pair = |scene: &str| {
+        let rate = |variant: &str| {
+            variant_rows
+                .iter()
+                .find(|r| r.scene == scene && r.variant == variant)
+                .zip(workloads.iter().find(|w| w.name == scene))
+                .map(|(r, w)| f64::from(w.rays()) / (r.trace_ms / 1e3))
+        };
+        [
+            rate("previous"),
+            rate("today (default)").or(ash_trace(scene)),
+        ]
+    };
     let counters: Vec<model::Counters> = workloads
         .iter()
         .map(|w| model::count(&w.name, &SceneBvh::build(&w.scene), &model::probe_rays(w)))
         .collect();
-    let anchor = super::anchor::run(&workloads, &ash_trace)?;
+    let anchor = super::anchor::run(&workloads, &trace_pair)?;
     let closest = |scene: &str| {
         anchor
             .iter()
@@ -170,6 +215,7 @@ pub fn run() -> anyhow::Result<()> {
         "trace": rows,
         "embree_anchor": anchor,
         "counters": counters,
+        "variants": variant_rows,
         "model": models,
     });
     std::fs::write(&path, serde_json::to_string_pretty(&json)?)
