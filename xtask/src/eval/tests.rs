@@ -33,6 +33,16 @@ fn every_count_and_number_is_bounded_and_the_refusal_names_it() {
             "--gamma \"-1\": must be a finite number > 0".into(),
         ),
         (
+            "--truth-error",
+            "1.5",
+            "--truth-error \"1.5\": must be a number in [0, 1]".into(),
+        ),
+        (
+            "--truth-error",
+            "NaN",
+            "--truth-error \"NaN\": must be a number in [0, 1]".into(),
+        ),
+        (
             "--emitters",
             "both",
             "--emitters \"both\": must be one of sampled, seen-by-rays".into(),
@@ -125,11 +135,13 @@ fn the_bounds_themselves_are_accepted() {
         "-1e6,0,1e6",
         "--paths",
         "1048576",
+        "--truth-error",
+        "0",
     ])
     .unwrap();
     assert_eq!((o.updates, o.rays, o.cascades), (1, 33, 8));
     assert_eq!(o.probes, [1, 128, 1]);
-    assert_eq!(o.paths, 1 << 20);
+    assert_eq!((o.paths, o.truth_error), (1 << 20, 0.0));
 }
 
 #[test]
@@ -140,6 +152,7 @@ fn the_defaults_are_the_ones_before_clap() {
     assert_eq!(o.backend, Target::WgpuVulkanWgsl);
     assert_eq!((o.emitters, o.frames), (EmitterMode::Sampled, 32));
     assert_eq!(o.paths, TruthSettings::default().paths);
+    assert_eq!(o.truth_error, 0.01);
     assert!(o.sky.is_none() && o.scroll_to.is_none());
     assert!(!(o.truth || o.relocate || o.classify));
     // A value that starts with a hyphen is the flag's, to be refused by its rule.
