@@ -217,6 +217,19 @@ impl TruthNoise {
     }
 }
 
+/// How the truth pictures are traced: batches of the setup's paths per
+/// pixel, refined to TRUTH_RELATIVE_ERROR.
+fn truth_settings(setup: &Setup) -> TruthSettings {
+    TruthSettings {
+        paths: setup.truth_paths,
+        refine: Some(Refine {
+            relative_error: TRUTH_RELATIVE_ERROR,
+            max_batches: TRUTH_MAX_BATCHES,
+        }),
+        ..Default::default()
+    }
+}
+
 /// The ground truth, pixel by pixel: emission + albedo / pi x the path
 /// traced irradiance at the visible point (the sky where nothing is hit),
 /// each pixel refined until it is converged (`TRUTH_RELATIVE_ERROR`).
@@ -242,14 +255,7 @@ fn truth_picture(setup: &Setup) -> (Picture, TruthNoise) {
             owners.push((i, hit.triangle));
         }
     }
-    let settings = TruthSettings {
-        paths: setup.truth_paths,
-        refine: Some(Refine {
-            relative_error: TRUTH_RELATIVE_ERROR,
-            max_batches: TRUTH_MAX_BATCHES,
-        }),
-        ..Default::default()
-    };
+    let settings = truth_settings(setup);
     let estimates = tracer.irradiance_at(&visible, &settings);
     let mut traced = Vec::with_capacity(estimates.len());
     for ((i, triangle), e) in owners.iter().zip(&estimates) {
@@ -463,14 +469,7 @@ mod tests {
                     visible.push((p, rbvh::hit_normal(tracer.bvh(), &hit)));
                 }
             }
-            let settings = TruthSettings {
-                paths: setup.truth_paths,
-                refine: Some(Refine {
-                    relative_error: TRUTH_RELATIVE_ERROR,
-                    max_batches: TRUTH_MAX_BATCHES,
-                }),
-                ..Default::default()
-            };
+            let settings = truth_settings(&setup);
             let start = Instant::now();
             let estimates = tracer.irradiance_at(&visible, &settings);
             let seconds = start.elapsed().as_secs_f64();

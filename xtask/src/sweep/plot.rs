@@ -29,6 +29,17 @@ pub(super) const COLOURS: [RGBColor; 3] = [
     RGBColor(40, 150, 70),
 ];
 
+/// The rows' scenes in first-seen order (a scene's colour is its index).
+pub(super) fn scenes(rows: &[Row]) -> Vec<&str> {
+    let mut out: Vec<&str> = Vec::new();
+    for r in rows {
+        if !out.contains(&r.scene.as_str()) {
+            out.push(&r.scene);
+        }
+    }
+    out
+}
+
 fn draw<DB: DrawingBackend>(
     root: DrawingArea<DB, plotters::coord::Shift>,
     rows: &[Row],
@@ -60,13 +71,7 @@ where
         .y_desc("relative RMSE vs path-traced truth")
         .draw()
         .map_err(e)?;
-    let mut scenes: Vec<&str> = Vec::new();
-    for r in rows {
-        if !scenes.contains(&r.scene.as_str()) {
-            scenes.push(&r.scene);
-        }
-    }
-    for (i, scene) in scenes.iter().enumerate() {
+    for (i, scene) in scenes(rows).iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
         let mine: Vec<(f64, f64, bool)> = rows
             .iter()

@@ -5,7 +5,7 @@
 //! should stay well below. The rows are the base and the configurations
 //! that change only rays or only the spacing from it.
 
-use super::plot::{register_font, COLOURS};
+use super::plot::{register_font, scenes, COLOURS};
 use super::rows::Row;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
@@ -42,16 +42,6 @@ pub fn study_points(rows: &[Row], scene: &str, rays_axis: bool) -> Vec<(f64, f64
     points
 }
 
-fn scenes(rows: &[Row]) -> Vec<&str> {
-    let mut out: Vec<&str> = Vec::new();
-    for r in rows {
-        if !out.contains(&r.scene.as_str()) {
-            out.push(&r.scene);
-        }
-    }
-    out
-}
-
 fn panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, plotters::coord::Shift>,
     rows: &[Row],
@@ -61,11 +51,12 @@ where
     DB::ErrorType: 'static,
 {
     let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("{err}");
-    let all: Vec<_> = scenes(rows)
+    let scenes = scenes(rows);
+    let all: Vec<_> = scenes
         .iter()
         .flat_map(|s| study_points(rows, s, rays_axis))
         .collect();
-    let flat: Vec<(usize, f64)> = scenes(rows)
+    let flat: Vec<(usize, f64)> = scenes
         .iter()
         .enumerate()
         .filter_map(|(i, s)| {
@@ -104,7 +95,7 @@ where
         .y_desc("bias: relative RMSE of the mean over frames")
         .draw()
         .map_err(e)?;
-    for (i, scene) in scenes(rows).iter().enumerate() {
+    for (i, scene) in scenes.iter().enumerate() {
         let colour = COLOURS[i % COLOURS.len()];
         let points = study_points(rows, scene, rays_axis);
         draw_scene(&mut chart, &points, colour, scene).map_err(e)?;
