@@ -64,6 +64,14 @@ fn browser_trial(case: &'static Case) -> Result<(), Failed> {
         .map_err(Failed::from)
 }
 
+/// The live page (`cargo xtask demo` writes it) in check mode: it must
+/// converge in the browser as on the recording backend, to the same picture.
+fn live_page_trial() -> Result<(), Failed> {
+    let check = webgpu::live::check::cornell().map_err(Failed::from)?;
+    eprintln!("{} live page: {}", webgpu::ROW, check.summary());
+    check.verdict().map_err(Failed::from)
+}
+
 /// The browser row: a trial per case where Chromium and the harness are
 /// here; skipped with the reason where not, unless required (CI).
 fn browser_trials(trials: &mut Vec<Trial>) {
@@ -81,6 +89,10 @@ fn browser_trials(trials: &mut Vec<Trial>) {
                 let name = format!("[{row}/chromium] {}", case.name);
                 trials.push(Trial::test(name, move || browser_trial(case)));
             }
+            trials.push(Trial::test(
+                format!("[{row}/chromium] live_page"),
+                live_page_trial,
+            ));
         }
         Err(e) if webgpu::required() => {
             eprintln!(
@@ -96,6 +108,8 @@ fn browser_trials(trials: &mut Vec<Trial>) {
                 let name = format!("[{row}/missing] {}", case.name);
                 trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
             }
+            let name = format!("[{row}/missing] live_page");
+            trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
         }
     }
 }

@@ -1,9 +1,13 @@
 // node run.mjs --root REPO --bundle DIR --out DIR --chromium PATH [--timeout S] [--case NAME]
+// node run.mjs --site DIR --page PATH --out DIR --chromium PATH [--timeout S]
+//              [--screenshot FILE --after S]
 //
-// Serves the harness, kernels/out/ and the bundle from 127.0.0.1 (WebGPU
-// needs a secure context; localhost is one), opens the harness in headless
-// Chromium and writes what the page posts under --out. Exits 0 once the
-// page says it is done; case failures are for Rust to judge.
+// Serves the harness, kernels/out/ and the bundle (or, with --site, one
+// folder: the live page) from 127.0.0.1 (WebGPU needs a secure context;
+// localhost is one), opens the page in headless Chromium and writes what
+// it posts under --out. Exits 0 once the page says it is done; what it
+// posted is for Rust to judge. With --screenshot, it waits --after
+// seconds instead, saves the page as a PNG and exits 0.
 
 import { createServer } from 'node:http';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -13,26 +17,28 @@ import { chromium } from 'playwright-core';
 const args = Object.fromEntries(
   process.argv.slice(2).reduce((pairs, a, i, all) => (a.startsWith('--') ? [...pairs, [a.slice(2), all[i + 1]]] : pairs), []),
 );
-for (const need of ['root', 'bundle', 'out', 'chromium']) {
+for (const need of args.site ? ['page', 'out', 'chromium'] : ['root', 'bundle', 'out', 'chromium']) {
   if (!args[need]) {
     console.error(`run.mjs: --${need} is required`);
     process.exit(2);
   }
 }
 const here = resolve(import.meta.dirname);
-const roots = {
-  '/kernels/': resolve(args.root, 'kernels/out'),
-  '/bundle/': resolve(args.bundle),
-  '/': here,
-};
+const roots = args.site
+  ? { '/': resolve(args.site) }
+  : {
+    '/kernels/': resolve(args.root, 'kernels/out'),
+    '/bundle/': resolve(args.bundle),
+    '/': here,
+  };
 const out = resolve(args.out);
 mkdirSync(out, { recursive: true });
-const TYPES = { '.js': 'text/javascript', '.html': 'text/html', '.json': 'application/json', '.wgsl': 'text/plain' };
+const TYPES = { '.js': 'text/javascript', '.html': 'text/html', '.json': 'application/json', '.wgsl': 'text/plain', '.png': 'image/png' };
 
 let finished;
 const done = new Promise((r) => { finished = r; });
 
-// Only files under the three roots, and only their plain names: the page
+// Only files under the roots, and only their plain names: the page
 // is ours, but a path is still checked before it is opened.
 function fileFor(url) {
   const path = decodeURIComponent(new URL(url, 'http://x').pathname);
@@ -82,6 +88,8 @@ const browser = await chromium.launch({
     '--disable-background-networking',
     '--disable-component-update',
     '--disable-sync',
+    // Timestamps at full resolution (Chromium rounds them to 100 us otherwise).
+    '--enable-webgpu-developer-features',
   ],
 });
 const timeout = Number(args.timeout ?? 600) * 1000;
@@ -91,7 +99,13 @@ try {
   page.on('console', (m) => console.log(`[page] ${m.text()}`));
   page.on('pageerror', (e) => console.log(`[page error] ${e.message}`));
   const query = args.case ? `?case=${encodeURIComponent(args.case)}` : '';
-  await page.goto(`http://127.0.0.1:${port}/index.html${query}`);
+  await page.goto(`http://127.0.0.1:${port}/${args.page ?? 'index.html'}${query}`);
+  if (args.screenshot) {
+    await page.setViewportSize({ width: 1100, height: 900 });
+    await new Promise((r) => setTimeout(r, Number(args.after ?? 30) * 1000));
+    await page.screenshot({ path: resolve(args.screenshot), fullPage: true });
+    finished({ ok: true });
+  }
   const timer = new Promise((r) => setTimeout(() => r({ ok: false, error: `timed out after ${timeout / 1000} s` }), timeout));
   const verdict = await Promise.race([done, timer]);
   writeFileSync(join(out, 'browser.json'), JSON.stringify({ version: browser.version(), ...verdict }));

@@ -2,7 +2,7 @@
 //! lists them, `cargo xtask <command> --help` their flags and defaults.
 //!
 //! One folder per command (bench/, conform/, demo/, eval/, fuzz/, scene/,
-//! sweep/ for `bench sweep`, test/, translate/); util.rs holds what several
+//! serve/, sweep/ for `bench sweep`, test/, translate/); util.rs holds what several
 //! share, measure.rs the timing harness of bench/ and sweep/, args.rs the
 //! bounded readers every flag's value goes through.
 //!
@@ -20,6 +20,7 @@ mod eval;
 mod fuzz;
 mod measure;
 mod scene;
+mod serve;
 mod sweep;
 mod test;
 mod translate;
@@ -64,6 +65,8 @@ enum Command {
     Demo,
     /// A built-in scene's or a glTF file's contents; or the scene as JSON
     Scene(scene::SceneArgs),
+    /// Serve the demo's folder on 127.0.0.1 for the live WebGPU page (target/ddgi/demo/live/)
+    Serve(serve::ServeArgs),
 }
 
 fn main() -> ExitCode {
@@ -101,6 +104,7 @@ fn main() -> ExitCode {
         }),
         Command::Demo => demo::run(),
         Command::Scene(a) => scene::run(a),
+        Command::Serve(a) => serve::run(a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

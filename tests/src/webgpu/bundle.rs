@@ -62,6 +62,8 @@ pub struct KernelOp {
     pub constants: Vec<(String, f64)>,
     /// (binding, "uniform" | "read" | "read_write"), group 0.
     pub bindings: Vec<(u32, String)>,
+    /// As naga reflected it with the constants applied.
+    pub workgroup: [u32; 3],
 }
 
 /// Consecutive identical dispatches are one `PassOp` with `repeat`.
@@ -160,6 +162,7 @@ pub(crate) fn kernel_op(kernel: &CompiledKernel, blobs: &mut Blobs) -> KernelOp 
             .iter()
             .map(|b| (b.binding, binding_kind(b.kind).to_string()))
             .collect(),
+        workgroup: kernel.workgroup_size,
     }
 }
 

@@ -5,6 +5,7 @@
 //! tolerances and expected failures are the ones every other row has.
 
 pub mod bundle;
+pub mod live;
 pub mod replay;
 
 use crate::cases::{Case, CaseReport};

@@ -4,10 +4,12 @@
 //! visibility), DDGI, and the path-traced ground truth; next to them a
 //! probe visualisation, difference images against the truth, and an
 //! index.html with the timings and errors; then the moving `dynamic`
-//! scene (dynamic.rs). Output: target/ddgi/demo/.
+//! scene (dynamic.rs), and the live WebGPU page (live.rs). Output:
+//! target/ddgi/demo/.
 
 mod dynamic;
 mod images;
+mod live;
 mod report;
 
 use crate::util::spread;
@@ -427,8 +429,9 @@ pub fn run() -> anyhow::Result<()> {
     );
     reports.push(dynamic.report);
     bar.finish_with_message("done");
+    let live = live::write(&out, PANEL_WIDTH)?;
     let seconds = started.elapsed().as_secs_f64();
-    write_index(&out.join("index.html"), &info, &reports, seconds)?;
+    write_index(&out.join("index.html"), &info, &reports, &live, seconds)?;
     for r in &reports {
         for s in &r.shots {
             let error = s.relative_rmse.map_or(String::new(), |e| {

@@ -32,6 +32,7 @@ pub fn write_index(
     path: &Path,
     info: &BackendInfo,
     scenes: &[SceneReport],
+    live: &super::live::LivePage,
     seconds: f64,
 ) -> anyhow::Result<()> {
     let mut h = String::new();
@@ -92,6 +93,28 @@ pub fn write_index(
                 shot.file, shot.caption
             );
         }
+    }
+    w(
+        &mut h,
+        "<h2>live</h2>\n<p><a href=\"live/\">live/</a>: the Cornell box converging in your browser's \
+         WebGPU, with an orbit camera and controls (run <code>cargo xtask serve</code> and open \
+         http://127.0.0.1:8000/live/).</p>\n"
+            .into(),
+    );
+    match (&live.screenshot, &live.note) {
+        (Some(file), _) => {
+            let _ = writeln!(
+                h,
+                "<figure><img src=\"{file}\"><figcaption>The live page in headless Chromium \
+                 (SwiftShader) after {} s.</figcaption></figure>",
+                super::live::SCREENSHOT_AFTER_S
+            );
+        }
+        (None, Some(note)) => {
+            let escaped = note.replace('&', "&amp;").replace('<', "&lt;");
+            let _ = writeln!(h, "<p>{escaped}</p>");
+        }
+        (None, None) => {}
     }
     std::fs::write(path, h).map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
 }
