@@ -40,7 +40,12 @@ pub struct LiveSetup {
     pub probe_radius: f32,
     /// Updates the check mode runs before its picture.
     pub check_updates: u32,
+    /// Points (position, normal, view direction) the bench mode gathers at;
+    /// none: no gather is recorded.
+    pub gather: Vec<Point>,
 }
+
+pub type Point = ([f32; 3], [f32; 3], [f32; 3]);
 
 /// A look-at camera, as the page's orbit control holds it.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
@@ -100,6 +105,7 @@ pub fn cornell(width: u32, rays: u32, check_updates: u32) -> Result<LiveSetup, S
         },
         probe_radius: 0.12 * spacing,
         check_updates,
+        gather: Vec::new(),
     })
 }
 
@@ -157,6 +163,14 @@ pub struct CheckRun {
     pub image: u32,
 }
 
+/// The gather of [`LiveSetup::gather`]: its uploads (made again before
+/// each run: the kernel adds to its output) and its dispatch.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct GatherLayout {
+    pub writes: Vec<(u32, u32)>,
+    pub passes: Vec<PassOp>,
+}
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct LiveManifest {
     pub recorded_on: String,
@@ -172,6 +186,7 @@ pub struct LiveManifest {
     pub irradiance: u32,
     pub camera: CameraLayout,
     pub check: CheckRun,
+    pub gather: Option<GatherLayout>,
 }
 
 pub struct LivePack {
@@ -308,6 +323,28 @@ pub fn record<B: Backend>(backend: &B, setup: &LiveSetup) -> Result<LivePack, St
     let (uniform, out) = (find(true)?, find(false)?);
     let image = last_read(&camera_ops)?;
     let camera_blob = written(&camera_ops, uniform).ok_or("the camera uniform was not written")?;
+    let gather_ops = if setup.gather.is_empty() {
+        Vec::new()
+    } else {
+        volume
+            .gather(&recorder, &setup.gather)
+            .map_err(|err| e("the live gather", err))?;
+        recorder.take_case("gather", &[]).ops
+    };
+    let gather = (!gather_ops.is_empty())
+        .then(|| -> Result<GatherLayout, String> {
+            Ok(GatherLayout {
+                writes: gather_ops
+                    .iter()
+                    .filter_map(|op| match op {
+                        Op::Write { buffer, blob } => Some((*buffer, *blob)),
+                        _ => None,
+                    })
+                    .collect(),
+                passes: only_run(&gather_ops, "the gather")?,
+            })
+        })
+        .transpose()?;
 
     let mut blobs = recorder.into_blobs();
     let mut check_atlases = Vec::new();
@@ -343,6 +380,7 @@ pub fn record<B: Backend>(backend: &B, setup: &LiveSetup) -> Result<LivePack, St
     setup_all.extend(
         camera_ops
             .iter()
+            .chain(&gather_ops)
             .filter(|op| matches!(op, Op::Buffer { .. } | Op::Kernel { .. }))
             .cloned(),
     );
@@ -384,6 +422,7 @@ pub fn record<B: Backend>(backend: &B, setup: &LiveSetup) -> Result<LivePack, St
                 atlases: check_atlases,
                 image,
             },
+            gather,
         },
         bin: bytes,
     })
@@ -494,4 +533,50 @@ pub fn screenshot(
     )?;
     let _ = std::fs::remove_dir_all(&out);
     Ok(())
+}
+
+/// What the bench mode timed: per sample, the nanoseconds of each of the
+/// update's dispatches (named by kernel stem, in order) and of the gather's.
+#[derive(Debug, Deserialize)]
+pub struct PageTimes {
+    pub update: Vec<String>,
+    pub gather: Vec<String>,
+    pub update_ns: Vec<Vec<f64>>,
+    pub gather_ns: Vec<Vec<f64>>,
+    #[serde(skip)]
+    pub browser: String,
+    #[serde(skip)]
+    pub adapter: String,
+}
+
+/// Records `setup` (with gather points), writes its page under
+/// `site`/live and times `samples` updates and gathers there after
+/// `warm_up` untimed ones.
+pub fn bench(
+    site: &Path,
+    setup: &LiveSetup,
+    samples: usize,
+    warm_up: usize,
+) -> Result<PageTimes, String> {
+    let tools = super::find_tools()?;
+    write_page(&site.join("live"), setup)?;
+    let results = site.join("results");
+    let page = format!("live/index.html?bench={samples}&warmup={warm_up}");
+    open_page(site, &page, &results, &tools, &[])?;
+    let read = |name: &str| std::fs::read(results.join(name)).map_err(|e| format!("{name}: {e}"));
+    let mut times: PageTimes =
+        serde_json::from_slice(&read("bench.json")?).map_err(|e| format!("bench.json: {e}"))?;
+    let browser: serde_json::Value =
+        serde_json::from_slice(&read("browser.json")?).map_err(|e| format!("browser.json: {e}"))?;
+    let adapter: serde_json::Value =
+        serde_json::from_slice(&read("bench.json")?).map_err(|e| format!("bench.json: {e}"))?;
+    times.browser = format!("Chromium {}", browser["version"].as_str().unwrap_or("?"));
+    let a = &adapter["adapter"];
+    times.adapter = [&a["description"], &a["device"], &a["vendor"]]
+        .into_iter()
+        .filter_map(|v| v.as_str())
+        .find(|s| !s.is_empty())
+        .unwrap_or("unnamed adapter")
+        .to_string();
+    Ok(times)
 }

@@ -5,12 +5,17 @@
 //
 // ?check runs the recorded settings for the recorded number of updates
 // and posts each irradiance atlas and the picture, for Rust to judge
-// against the recording (tests/src/webgpu/live/check.rs).
+// against the recording (tests/src/webgpu/live/check.rs). ?bench=N&warmup=W
+// times each dispatch of N updates and N gathers after W untimed ones with
+// timestamp queries and posts them (`cargo xtask bench`'s browser column).
 
 import { BUFFER_USAGE, adapterAndLimits, bindGroup, createKernel, readBack } from './replay.js';
 
 const $ = (id) => document.getElementById(id);
-const checkMode = new URLSearchParams(location.search).has('check');
+const query = new URLSearchParams(location.search);
+const checkMode = query.has('check');
+const benchMode = query.has('bench');
+const posting = checkMode || benchMode;
 const post = (name, body) => fetch(`/result/${name}`, { method: 'POST', body });
 // As backend::groups_2d: a dispatch wider than one axis allows wraps.
 const MAX_GROUPS_PER_AXIS = 65535;
@@ -33,7 +38,8 @@ async function loadPack() {
 
 // Every buffer, upload and kernel of the recording, once.
 async function build(gpu, pack) {
-  const device = await gpu.adapter.requestDevice({ requiredLimits: gpu.requiredLimits });
+  const requiredFeatures = gpu.adapter.features.has('timestamp-query') ? ['timestamp-query'] : [];
+  const device = await gpu.adapter.requestDevice({ requiredLimits: gpu.requiredLimits, requiredFeatures });
   const buffers = [], kernels = [], notes = new Set();
   device.pushErrorScope('validation');
   for (const op of pack.manifest.setup) {
@@ -45,7 +51,7 @@ async function build(gpu, pack) {
         device.queue.writeBuffer(buffers[op.buffer], 0, pack.blob(op.blob));
         break;
       case 'kernel':
-        kernels[op.id] = await createKernel(device, op.kernel, pack.blob, notes, 'kernels/');
+        kernels[op.id] = { ...(await createKernel(device, op.kernel, pack.blob, notes, 'kernels/')), name: op.kernel.name };
         break;
       default:
         throw new Error(`unexpected setup op ${op.op}`);
@@ -65,16 +71,24 @@ class Volume {
     this.previous = null;
   }
 
-  dispatch(passes) {
+  // One compute pass; with a `timer`, one per dispatch, each with its two
+  // timestamps, resolved into the timer's buffer.
+  dispatch(passes, timer = null) {
     const encoder = this.device.createCommandEncoder();
-    const pass = encoder.beginComputePass();
-    for (const p of passes) {
+    let pass = null;
+    passes.forEach((p, i) => {
+      if (timer || !pass) {
+        pass?.end();
+        const timestampWrites = timer && { querySet: timer.set, beginningOfPassWriteIndex: 2 * i, endOfPassWriteIndex: 2 * i + 1 };
+        pass = encoder.beginComputePass(timer ? { timestampWrites } : {});
+      }
       const kernel = this.kernels[p.kernel];
       pass.setPipeline(kernel.pipeline);
       pass.setBindGroup(0, bindGroup(this.device, kernel, p.bindings, this.buffers));
       for (let r = 0; r < p.repeat; r++) pass.dispatchWorkgroups(...p.groups);
-    }
-    pass.end();
+    });
+    pass?.end();
+    if (timer) encoder.resolveQuerySet(timer.set, 0, 2 * passes.length, timer.resolved, 0);
     this.device.queue.submit([encoder.finish()]);
   }
 
@@ -95,12 +109,19 @@ class Volume {
     return bytes;
   }
 
-  update() {
+  update(timer = null) {
     this.device.queue.writeBuffer(this.buffers[this.m.params.buffer], 0, this.paramsFor(this.updates));
     const threads = this.m.params.probe_count * this.rays;
     const trace = groups2d(Math.ceil(threads / this.m.trace_workgroup));
-    this.dispatch(this.m.update.map((p, i) => (i === 0 ? { ...p, groups: trace } : p)));
+    this.dispatch(this.m.update.map((p, i) => (i === 0 ? { ...p, groups: trace } : p)), timer);
     this.updates += 1;
+  }
+
+  // The recorded gather over its recorded points, its output reset first.
+  gather(timer = null) {
+    const g = this.m.gather;
+    for (const [buffer, blob] of g.writes) this.device.queue.writeBuffer(this.buffers[buffer], 0, this.pack.blob(blob));
+    this.dispatch(g.passes, timer);
   }
 
   async atlas() {
@@ -187,6 +208,42 @@ async function check(volume, about) {
   await post('image.bin', out);
   const median = times.sort((a, b) => a - b)[times.length >> 1];
   await post('live.json', JSON.stringify({ adapter: about, ms_per_update: median, notes: [...volume.notes] }));
+}
+
+// Timestamps for up to `passes` dispatches.
+function timer(device, passes) {
+  const size = 16 * passes;
+  return {
+    set: device.createQuerySet({ type: 'timestamp', count: 2 * passes }),
+    resolved: device.createBuffer({ size, usage: GPUBufferUsage.QUERY_RESOLVE | GPUBufferUsage.COPY_SRC }),
+  };
+}
+
+// Nanoseconds of each of the last timed run's `count` dispatches.
+async function elapsed(device, t, count) {
+  const ticks = new BigInt64Array((await readBack(device, t.resolved)).buffer);
+  return Array.from({ length: count }, (_, i) => Number(ticks[2 * i + 1] - ticks[2 * i]));
+}
+
+// Bench mode: the update's and the gather's dispatches, each timed.
+async function bench(volume, about) {
+  if (!volume.device.features.has('timestamp-query')) throw new Error('the adapter grants no timestamp-query');
+  if (!volume.m.gather) throw new Error('the pack recorded no gather');
+  const samples = Number(query.get('bench')), warmUp = Number(query.get('warmup') ?? 3);
+  const name = (p) => volume.kernels[p.kernel].name;
+  const t = timer(volume.device, Math.max(volume.m.update.length, volume.m.gather.passes.length));
+  const result = { adapter: about, update: volume.m.update.map(name), gather: volume.m.gather.passes.map(name), update_ns: [], gather_ns: [] };
+  for (let i = 0; i < warmUp + samples; i++) {
+    volume.update(t);
+    const ns = await elapsed(volume.device, t, volume.m.update.length);
+    if (i >= warmUp) result.update_ns.push(ns);
+  }
+  for (let i = 0; i < warmUp + samples; i++) {
+    volume.gather(t);
+    const ns = await elapsed(volume.device, t, volume.m.gather.passes.length);
+    if (i >= warmUp) result.gather_ns.push(ns);
+  }
+  await post('bench.json', JSON.stringify(result));
 }
 
 function controls(volume, orbit, canvas, state) {
@@ -291,7 +348,7 @@ function fallback(reason) {
 async function main() {
   if (!navigator.gpu) {
     fallback('This browser has no WebGPU (navigator.gpu is missing).');
-    if (checkMode) throw new Error('no navigator.gpu');
+    if (posting) throw new Error('no navigator.gpu');
     return;
   }
   const pack = await loadPack();
@@ -300,15 +357,16 @@ async function main() {
   const volume = new Volume(await build(gpu, pack), pack);
   volume.device.lost.then((l) => fallback(`The WebGPU device was lost: ${l.message}`));
   if (checkMode) return check(volume, gpu.about);
+  if (benchMode) return bench(volume, gpu.about);
   $('live').hidden = false;
   const name = gpu.about.description || gpu.about.device || gpu.about.vendor || 'WebGPU';
   return live(volume, name);
 }
 
 main().then(
-  () => checkMode && post('done.json', JSON.stringify({ ok: true })),
+  () => posting && post('done.json', JSON.stringify({ ok: true })),
   (e) => {
-    if (checkMode) return post('done.json', JSON.stringify({ ok: false, error: String(e.stack ?? e) }));
+    if (posting) return post('done.json', JSON.stringify({ ok: false, error: String(e.stack ?? e) }));
     fallback(`WebGPU could not run the volume: ${e.message ?? e}`);
   },
 );

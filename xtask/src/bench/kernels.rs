@@ -12,8 +12,10 @@
 //! linear fit and its R^2) and against triangles, and every kernel from
 //! `spirv-opt -O`, interleaved with the plain kernels on the same backend
 //! and checked bit-identical. Writes bench.json (with each adapter's name
-//! and driver) to DIR, by default target/ddgi. A benchmark: the targets
-//! are reported, never asserted.
+//! and driver) to DIR, by default target/ddgi. Where Chromium is installed,
+//! a browser column (browser.rs): the same workload through WebGPU, timed
+//! by its timestamp queries. A benchmark: the targets are reported, never
+//! asserted.
 
 use crate::measure::{samples, Measure, Order, Ratio, Samples, Workload, WARM_UP};
 use crate::util::{spread, Spread};
@@ -158,6 +160,8 @@ struct Report {
     host: Vec<HostRow>,
     spirv_opt: Vec<OptRow>,
     scaling: super::scaling::Scaling,
+    /// The same workload in headless Chromium's WebGPU.
+    browser: super::browser::BrowserReport,
 }
 
 fn median_of(s: &Samples, k: usize) -> Option<f64> {
@@ -220,6 +224,10 @@ pub fn run(out_dir: PathBuf, order: Order) -> anyhow::Result<()> {
         }
     }
     print_table(&results, &adapters);
+    let wgsl: [Option<f64>; 5] = std::array::from_fn(|k| {
+        samples_of(&results, Target::WgpuVulkanWgsl).and_then(|s| median_of(s, k))
+    });
+    let browser = super::browser::report(super::browser::run(&workload, samples), &KERNELS, &wgsl);
     let host: Vec<HostRow> = results
         .iter()
         .map(|(t, s)| HostRow {
@@ -293,6 +301,7 @@ pub fn run(out_dir: PathBuf, order: Order) -> anyhow::Result<()> {
         host,
         spirv_opt: spirv_opt_rows,
         scaling,
+        browser,
     };
     std::fs::create_dir_all(&out_dir).with_context(|| format!("creating {}", out_dir.display()))?;
     let path = out_dir.join("bench.json");

@@ -4,6 +4,7 @@
 //! unoptimised). A benchmark reports; it never asserts.
 
 mod anchor;
+mod browser;
 mod embree;
 mod kernels;
 mod probes;

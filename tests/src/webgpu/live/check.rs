@@ -23,7 +23,7 @@ pub const MOVED: f64 = 4.0;
 /// bits (fma contraction, pow and exp lowering); fed back over the updates
 /// this stays near f32's epsilon (1.2e-7), far below the noise of one
 /// update (about 1e-2), which is what a wrong kernel would show.
-/// Measured: 1.4e-7 (Chromium 156, SwiftShader) and an identical picture.
+/// Measured: 1.4e-7 (Chromium 148, SwiftShader) and an identical picture.
 pub const ATLAS_TOLERANCE: f64 = 1e-5;
 
 /// Of the picture's 8-bit channels, the share that may differ by more than
