@@ -163,9 +163,11 @@ impl LiveCheck {
     /// as the recording within the tolerances above.
     pub fn verdict(&self) -> Result<(), String> {
         let mut failures = Vec::new();
+        // False for NaN: a missing value fails.
+        let within = |x: f64, most: f64| x <= most;
         let last = |v: &[f64]| v.last().copied().unwrap_or(f64::NAN);
         let change = last(&self.browser_change);
-        if !(change <= CONVERGED_CHANGE) {
+        if !within(change, CONVERGED_CHANGE) {
             failures.push(format!(
                 "not converged: the last update changed the atlas by {:.3}% (at most {:.1}%)",
                 100.0 * change,
@@ -173,7 +175,7 @@ impl LiveCheck {
             ));
         }
         let first = self.browser_change.first().copied().unwrap_or(0.0);
-        if !(first >= MOVED * change) {
+        if !within(MOVED * change, first) {
             failures.push(format!(
                 "the atlas did not settle: it changed by {:.3}% at the second update and {:.3}% at the last",
                 100.0 * first,
@@ -181,13 +183,13 @@ impl LiveCheck {
             ));
         }
         let difference = last(&self.atlas_difference);
-        if !(difference <= ATLAS_TOLERANCE) {
+        if !within(difference, ATLAS_TOLERANCE) {
             failures.push(format!(
                 "the final atlas differs from the recording's by {difference:.2e} (at most {ATLAS_TOLERANCE:.0e})"
             ));
         }
         let share = self.over_one_level as f64 / self.channels.max(1) as f64;
-        if !(share <= IMAGE_OVER_ONE_LEVEL) {
+        if !within(share, IMAGE_OVER_ONE_LEVEL) {
             failures.push(format!(
                 "{} of {} channels differ from the recording's picture by more than one level (at most {:.1}%)",
                 self.over_one_level,
