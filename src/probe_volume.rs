@@ -16,10 +16,12 @@ mod dynamic;
 mod gather;
 mod render;
 mod validate;
+mod variability;
 pub use dynamic::ProbeCensus;
 pub(crate) use gather::{gather_buffers, read_gathered};
 pub use render::Image;
 use validate::validate;
+pub use variability::ProbeVariability;
 
 /// Largest tile interior: blend's workgroup arrays hold 16 x 16 texels.
 pub const MAX_RES: u32 = 14;
@@ -241,6 +243,9 @@ pub struct ProbeVolume<B: Backend> {
     /// Per probe a vec4: relocation offset (xyz) and state (w, 0 active);
     /// zeros until relocation and classification write them.
     probes: B::Buffer,
+    /// Per probe a vec4: its fresh irradiance's running statistics
+    /// (blend.wgsl binding 19; [`ProbeVolume::variability`]).
+    variability: B::Buffer,
     scene: SceneBuffers<B>,
     /// The scene as last set, and its BVH (the top level is rebuilt when
     /// instances move).
@@ -290,6 +295,7 @@ impl<B: Backend> ProbeVolume<B> {
         let irradiance = storage("irradiance atlas", irradiance_bytes)?;
         let distance = storage("distance atlas", distance_bytes)?;
         let probe_data = storage("probe data", 16 * probes)?;
+        let variability = storage("probe variability", 16 * probes)?;
         let bvh = if settings.trace.flatten_static {
             SceneBvh::build_flat(scene)
         } else {
@@ -389,6 +395,7 @@ impl<B: Backend> ProbeVolume<B> {
             irradiance,
             distance,
             probes: probe_data,
+            variability,
             scene: scene_buffers,
             model: scene.clone(),
             bvh,
@@ -468,6 +475,7 @@ impl<B: Backend> ProbeVolume<B> {
             (15, &self.irradiance),
             (16, &self.distance),
             (17, &self.probes),
+            (19, &self.variability),
         ];
         let trace_groups = threads.div_ceil(self.trace.compiled.workgroup_size[0]);
         let probe_groups = groups_2d(params.probe_count());

@@ -152,13 +152,60 @@ pub fn fresh_texel(
     ))
 }
 
+/// Rec. 709 luminance weights (blend.wgsl LUMINANCE).
+const LUMINANCE: V3 = [0.2126, 0.7152, 0.0722];
+
+/// blend.wgsl's `update_variability`: the probe's fresh mean luminance over
+/// `luminance` (texels in row order; None where no ray reached one) folded
+/// into its statistics (mean, variance, coefficient of variation, updates).
+pub fn update_variability(
+    params: &VolumeParams,
+    stats: [f32; 4],
+    luminance: &[Option<f32>],
+    restart: bool,
+) -> [f32; 4] {
+    let (mut sum, mut count) = (0.0f32, 0u32);
+    for l in luminance.iter().flatten() {
+        sum += l;
+        count += 1;
+    }
+    let mut s = if restart { [0.0; 4] } else { stats };
+    if count == 0 {
+        return s;
+    }
+    let x = sum / count as f32;
+    if s[3] == 0.0 {
+        s = [x, 0.0, 0.0, 1.0];
+    } else {
+        let alpha = 1.0 - params.hysteresis;
+        let d = x - s[0];
+        let mean = s[0] + alpha * d;
+        let mean = if mean < 7.888_609e-31 { 0.0 } else { mean };
+        s = [
+            mean,
+            params.hysteresis * (s[1] + alpha * d * d),
+            0.0,
+            s[3] + 1.0,
+        ];
+    }
+    s[2] = if s[0] > 1e-30 {
+        s[1].sqrt() / s[0]
+    } else {
+        0.0
+    };
+    s
+}
+
 /// Blend the irradiance atlas (in place) from the ray buffer.
 /// `probes`: each probe's offset and state (empty: all active).
+/// `variability`: each probe's statistics (blend.wgsl, binding 19), updated
+/// in place; empty: not tracked.
 pub fn blend_irradiance(
     params: &VolumeParams,
     rays: &[u32],
     probes: &[[f32; 4]],
     atlas: &mut [u32],
+    variability: &mut [[f32; 4]],
 ) {
     let res = params.irradiance_res;
     let encoding = params.irradiance_encoding();
@@ -170,10 +217,16 @@ pub fn blend_irradiance(
         let restart = restarts(params, probes, probe);
         let tile = res + 2;
         let mut values = vec![[0.0f32; 3]; (tile * tile) as usize];
+        let mut luminance = Vec::with_capacity((res * res) as usize);
         for y in 1..=res {
             for x in 1..=res {
                 let direction = octahedral::texel_direction([x - 1, y - 1], res);
                 let acc = gather(params, rays, probe, direction, true);
+                luminance.push((acc[3] > 0.0).then(|| {
+                    (0..3)
+                        .map(|c| PI * acc[c] / acc[3] * LUMINANCE[c])
+                        .sum::<f32>()
+                }));
                 let index = params.atlas_texel(probe, res, [x, y]) as usize * words;
                 let previous = encoding.decode(&atlas[index..index + words]);
                 let mut value = previous;
@@ -197,6 +250,9 @@ pub fn blend_irradiance(
                 }
                 values[(y * tile + x) as usize] = value;
             }
+        }
+        if let Some(stats) = variability.get_mut(probe as usize) {
+            *stats = update_variability(params, *stats, &luminance, restart);
         }
         for y in 0..tile {
             for x in 0..tile {
@@ -312,13 +368,13 @@ mod tests {
         let (mut params, lit) = one_probe(2.0);
         let (_, dark) = one_probe(0.0);
         let mut atlas = vec![0u32; 8 * 8 * 3];
-        blend_irradiance(&params, &lit, &[], &mut atlas);
+        blend_irradiance(&params, &lit, &[], &mut atlas, &mut []);
         let settled = f32::from_bits(atlas[3 * 9]);
         params.first_update = 0;
         let mut off = atlas.clone();
         for _ in 0..10_000 {
-            blend_irradiance(&params, &lit, &[], &mut atlas);
-            blend_irradiance(&params, &dark, &[], &mut off);
+            blend_irradiance(&params, &lit, &[], &mut atlas, &mut []);
+            blend_irradiance(&params, &dark, &[], &mut off, &mut []);
         }
         let target = (PI * 2.0f32).powf(0.2);
         for w in atlas.chunks(3) {

@@ -64,6 +64,7 @@ const float PI = 3.1415927;
 const uint MAX_THREADS = 256u;
 const float PROBE_INACTIVE = 1.0;
 const float PROBE_REACTIVATED = 2.0;
+const vec3 LUMINANCE = vec3(0.2126, 0.7152, 0.0722);
 const uint TILE = 8u;
 const bool CACHE_RAYS = true;
 

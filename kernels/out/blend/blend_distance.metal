@@ -75,6 +75,7 @@ constant float PI = 3.1415927;
 constant uint MAX_THREADS = 256u;
 constant float PROBE_INACTIVE = 1.0;
 constant float PROBE_REACTIVATED = 2.0;
+constant metal::float3 LUMINANCE = metal::float3(0.2126, 0.7152, 0.0722);
 constant uint TILE = 8u;
 constant bool CACHE_RAYS = true;
 

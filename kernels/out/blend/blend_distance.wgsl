@@ -462,6 +462,12 @@ const MAX_THREADS: u32 = 256u;
 @group(0) @binding(16) var<storage, read_write> distance_atlas: array<u32>;
 // Per probe: relocation offset (xyz) and state (w), as in lib/irradiance.wgsl.
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
+// Per probe, the running statistics of the mean luminance of its fresh
+// irradiance (this update's rays alone), weighted by the hysteresis as the
+// maps are: x mean, y variance, z their coefficient of variation, w updates
+// since the probe started over. What adaptive ray budgets read; the
+// sampling function never does. Written by blend_irradiance only.
+@group(0) @binding(19) var<storage, read_write> probe_variability: array<vec4f>;
 
 // The probe states that sleeping and waking test for: w of a probe's data
 // (binding 17). Host side and twin: src/volume.rs. PROBE_ACTIVE (0.0) is
@@ -601,6 +607,49 @@ fn gather_rays(probe: u32, t: TileThread, irradiance: bool) -> vec4f {
     return acc;
 }
 
+// Rec. 709 luminance weights.
+const LUMINANCE: vec3f = vec3f(0.2126, 0.7152, 0.0722);
+
+// One thread folds the probe's fresh mean luminance x into its statistics:
+// an exponentially weighted mean and variance (West 1979: no cancellation
+// of two large moments), restarting with the probe's maps. The texels are
+// summed in row order, as the twin sums them.
+fn update_variability(probe: u32, res: u32, restart: bool) {
+    var sum = 0.0;
+    var count = 0u;
+    for (var y = 1u; y <= res; y = y + 1u) {
+        for (var x = 1u; x <= res; x = x + 1u) {
+            let l = tile_values[y * TILE + x].w;
+            if l >= 0.0 {
+                sum = sum + l;
+                count = count + 1u;
+            }
+        }
+    }
+    var s = probe_variability[probe];
+    if restart {
+        s = vec4f(0.0);
+    }
+    if count == 0u {
+        probe_variability[probe] = s;
+        return;
+    }
+    let x = sum / f32(count);
+    if s.w == 0.0 {
+        s = vec4f(x, 0.0, 0.0, 1.0);
+    } else {
+        let alpha = 1.0 - volume.hysteresis;
+        let d = x - s.x;
+        // As the maps: below 2^-100 the mean is 0. A device that flushes
+        // subnormal results (SwiftShader) would otherwise stall it at
+        // FLT_MIN / alpha, where alpha * d rounds to 0.
+        let mean = s.x + alpha * d;
+        s = vec4f(select(mean, 0.0, mean < 7.888609e-31), volume.hysteresis * (s.y + alpha * d * d), 0.0, s.w + 1.0);
+    }
+    s.z = select(0.0, sqrt(s.y) / s.x, s.x > 1e-30);
+    probe_variability[probe] = s;
+}
+
 @compute @workgroup_size(TILE, TILE)
 fn blend_irradiance(
     @builtin(workgroup_id) group: vec3u,
@@ -649,9 +698,17 @@ fn blend_irradiance(
         } else if restart {
             value = vec3f(0.0);
         }
-        tile_values[lin] = vec4f(value, 0.0);
+        // w: the fresh luminance, -1 where no ray reached the texel.
+        var luminance = -1.0;
+        if acc.w > 0.0 {
+            luminance = dot(PI * acc.xyz / acc.w, LUMINANCE);
+        }
+        tile_values[lin] = vec4f(value, luminance);
     }
     workgroupBarrier();
+    if lin == 0u {
+        update_variability(probe, res, restart);
+    }
     let source = border_source(local.xy, res);
     let out = encode_words(encoding, tile_values[source.y * TILE + source.x].xyz);
     for (var k = 0u; k < words; k = k + 1u) {

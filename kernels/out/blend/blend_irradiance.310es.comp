@@ -64,6 +64,7 @@ const float PI = 3.1415927;
 const uint MAX_THREADS = 256u;
 const float PROBE_INACTIVE = 1.0;
 const float PROBE_REACTIVATED = 2.0;
+const vec3 LUMINANCE = vec3(0.2126, 0.7152, 0.0722);
 const uint TILE = 8u;
 const bool CACHE_RAYS = true;
 
@@ -75,6 +76,8 @@ layout(std430, binding = 1) buffer type_10_block_2Compute { uint _group_0_bindin
 
 layout(std430, binding = 2) readonly buffer type_12_block_3Compute { vec4 _group_0_binding_17_cs[]; };
 
+layout(std430, binding = 3) buffer type_12_block_4Compute { vec4 _group_0_binding_19_cs[]; };
+
 shared vec4 cached_direction[256];
 
 shared vec4 cached_radiance[256];
@@ -85,12 +88,12 @@ shared vec4 tile_values[256];
 vec2 sfib_cos_sin_turns(uint turns) {
     uint quadrant = (turns >> 22u);
     float f = (float((turns & 4194303u)) * 2.3841858e-7);
-    float x_4 = ((f - 0.5) * SFIB_HALF_PI);
-    float x2_ = (x_4 * x_4);
-    float s_1 = (x_4 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
+    float x_5 = ((f - 0.5) * SFIB_HALF_PI);
+    float x2_ = (x_5 * x_5);
+    float s_2 = (x_5 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
     float c_5 = (1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (2.4801588e-5 + (x2_ * -2.755732e-7))))))))));
-    float cos_a = ((c_5 - s_1) * SFIB_SQRT_HALF);
-    float sin_a = ((s_1 + c_5) * SFIB_SQRT_HALF);
+    float cos_a = ((c_5 - s_2) * SFIB_SQRT_HALF);
+    float sin_a = ((s_2 + c_5) * SFIB_SQRT_HALF);
     switch(quadrant) {
         case 0u: {
             return vec2(cos_a, sin_a);
@@ -218,8 +221,8 @@ vec3 decode_f32_(uvec3 w) {
 
 uvec2 encode_f16_(vec3 c_1) {
     uvec3 _e1 = encode_f32_(c_1);
-    vec3 s_2 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
-    return uvec2(packHalf2x16(s_2.xy), packHalf2x16(vec2(s_2.z, 0.0)));
+    vec3 s_3 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
+    return uvec2(packHalf2x16(s_3.xy), packHalf2x16(vec2(s_3.z, 0.0)));
 }
 
 vec3 decode_f16_(uvec2 w_1) {
@@ -699,7 +702,7 @@ vec4 gather_rays(uint probe_7, TileThread t_2, bool irradiance_1) {
             memoryBarrierShared();
             barrier();
             uint _e52 = start;
-            uint count = min(64u, (rays - _e52));
+            uint count_1 = min(64u, (rays - _e52));
             k_4 = 0u;
             bool loop_init_3 = true;
             while(true) {
@@ -709,7 +712,7 @@ vec4 gather_rays(uint probe_7, TileThread t_2, bool irradiance_1) {
                 }
                 loop_init_3 = false;
                 uint _e57 = k_4;
-                if ((_e57 < count)) {
+                if ((_e57 < count_1)) {
                     local_20 = interior_1;
                 } else {
                     local_20 = false;
@@ -737,6 +740,90 @@ vec4 gather_rays(uint probe_7, TileThread t_2, bool irradiance_1) {
     return _e79;
 }
 
+void update_variability(uint probe_8, uint res_2, bool restart_1) {
+    float sum = 0.0;
+    uint count = 0u;
+    uint y = 1u;
+    uint x_4 = 0u;
+    vec4 s_1 = vec4(0.0);
+    bool loop_init_4 = true;
+    while(true) {
+        if (!loop_init_4) {
+            uint _e34 = y;
+            y = (_e34 + 1u);
+        }
+        loop_init_4 = false;
+        uint _e9 = y;
+        if ((_e9 <= res_2)) {
+        } else {
+            break;
+        }
+        {
+            x_4 = 1u;
+            bool loop_init_5 = true;
+            while(true) {
+                if (!loop_init_5) {
+                    uint _e31 = x_4;
+                    x_4 = (_e31 + 1u);
+                }
+                loop_init_5 = false;
+                uint _e13 = x_4;
+                if ((_e13 <= res_2)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e16 = y;
+                    uint _e19 = x_4;
+                    float l_1 = tile_values[((_e16 * TILE) + _e19)].w;
+                    if ((l_1 >= 0.0)) {
+                        float _e26 = sum;
+                        sum = (_e26 + l_1);
+                        uint _e28 = count;
+                        count = (_e28 + 1u);
+                    }
+                }
+            }
+        }
+    }
+    vec4 _e39 = _group_0_binding_19_cs[probe_8];
+    s_1 = _e39;
+    if (restart_1) {
+        s_1 = vec4(0.0);
+    }
+    uint _e43 = count;
+    if ((_e43 == 0u)) {
+        vec4 _e48 = s_1;
+        _group_0_binding_19_cs[probe_8] = _e48;
+        return;
+    }
+    float _e49 = sum;
+    uint _e50 = count;
+    float x_6 = (_e49 / float(_e50));
+    float _e54 = s_1.w;
+    if ((_e54 == 0.0)) {
+        s_1 = vec4(x_6, 0.0, 0.0, 1.0);
+    } else {
+        float _e63 = _group_0_binding_14_cs.hysteresis;
+        float alpha = (1.0 - _e63);
+        float _e67 = s_1.x;
+        float d_2 = (x_6 - _e67);
+        float _e70 = s_1.x;
+        float mean = (_e70 + (alpha * d_2));
+        float _e79 = _group_0_binding_14_cs.hysteresis;
+        float _e81 = s_1.y;
+        float _e87 = s_1.w;
+        s_1 = vec4(((mean < 7.888609e-31) ? 0.0 : mean), (_e79 * (_e81 + ((alpha * d_2) * d_2))), 0.0, (_e87 + 1.0));
+    }
+    float _e94 = s_1.y;
+    float _e97 = s_1.x;
+    float _e100 = s_1.x;
+    s_1.z = ((_e100 > 1e-30) ? (sqrt(_e94) / _e97) : 0.0);
+    vec4 _e107 = s_1;
+    _group_0_binding_19_cs[probe_8] = _e107;
+    return;
+}
+
 void main() {
     uvec3 group = gl_WorkGroupID;
     uvec3 groups = gl_NumWorkGroups;
@@ -744,30 +831,31 @@ void main() {
     uvec3 old = uvec3(0u);
     uint k = 0u;
     vec3 value = vec3(0.0);
+    float luminance = -1.0;
     uint k_1 = 0u;
-    uint probe_8 = (group.x + (group.y * groups.x));
-    bool _e8 = probe_skipped(probe_8);
+    uint probe_9 = (group.x + (group.y * groups.x));
+    bool _e8 = probe_skipped(probe_9);
     if (_e8) {
         return;
     }
-    bool _e9 = probe_restarts(probe_8);
+    bool _e9 = probe_restarts(probe_9);
     TileThread _e10 = tile_thread(local);
-    uint res_2 = _e10.res;
+    uint res_3 = _e10.res;
     uint lin_1 = _e10.lin;
     bool interior_2 = _e10.interior;
-    vec4 _e15 = gather_rays(probe_8, _e10, true);
+    vec4 _e15 = gather_rays(probe_9, _e10, true);
     uint encoding_4 = _group_0_binding_14_cs.irradiance_encoding;
     uint _e19 = encoding_words(encoding_4);
-    uint _e21 = atlas_texel(probe_8, res_2, local.xy);
+    uint _e21 = atlas_texel(probe_9, res_3, local.xy);
     uint index = (_e21 * _e19);
     if (interior_2) {
-        bool loop_init_4 = true;
+        bool loop_init_6 = true;
         while(true) {
-            if (!loop_init_4) {
+            if (!loop_init_6) {
                 uint _e37 = k;
                 k = (_e37 + 1u);
             }
-            loop_init_4 = false;
+            loop_init_6 = false;
             uint _e28 = k;
             if ((_e28 < _e19)) {
             } else {
@@ -799,30 +887,37 @@ void main() {
                 value = vec3(0.0);
             }
         }
-        vec3 _e105 = value;
-        tile_values[lin_1] = vec4(_e105, 0.0);
+        if ((_e15.w > 0.0)) {
+            luminance = dot(((PI * _e15.xyz) / vec3(_e15.w)), LUMINANCE);
+        }
+        vec3 _e118 = value;
+        float _e119 = luminance;
+        tile_values[lin_1] = vec4(_e118, _e119);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e109 = border_source(local.xy, res_2);
-    vec4 _e117 = tile_values[((_e109.y * TILE) + _e109.x)];
-    uvec3 _e119 = encode_words(encoding_4, _e117.xyz);
-    bool loop_init_5 = true;
+    if ((lin_1 == 0u)) {
+        update_variability(probe_9, res_3, _e9);
+    }
+    uvec2 _e124 = border_source(local.xy, res_3);
+    vec4 _e132 = tile_values[((_e124.y * TILE) + _e124.x)];
+    uvec3 _e134 = encode_words(encoding_4, _e132.xyz);
+    bool loop_init_7 = true;
     while(true) {
-        if (!loop_init_5) {
-            uint _e130 = k_1;
-            k_1 = (_e130 + 1u);
+        if (!loop_init_7) {
+            uint _e145 = k_1;
+            k_1 = (_e145 + 1u);
         }
-        loop_init_5 = false;
-        uint _e122 = k_1;
-        if ((_e122 < _e19)) {
+        loop_init_7 = false;
+        uint _e137 = k_1;
+        if ((_e137 < _e19)) {
         } else {
             break;
         }
         {
-            uint _e125 = k_1;
-            uint _e128 = k_1;
-            _group_0_binding_15_cs[(index + _e125)] = _e119[_e128];
+            uint _e140 = k_1;
+            uint _e143 = k_1;
+            _group_0_binding_15_cs[(index + _e140)] = _e134[_e143];
         }
     }
     return;

@@ -8,6 +8,7 @@ struct _mslBufferSizes {
     uint size1;
     uint size2;
     uint size3;
+    uint size4;
 };
 
 struct VolumeParams {
@@ -75,6 +76,7 @@ constant float PI = 3.1415927;
 constant uint MAX_THREADS = 256u;
 constant float PROBE_INACTIVE = 1.0;
 constant float PROBE_REACTIVATED = 2.0;
+constant metal::float3 LUMINANCE = metal::float3(0.2126, 0.7152, 0.0722);
 constant uint TILE = 8u;
 constant bool CACHE_RAYS = true;
 
@@ -83,12 +85,12 @@ metal::float2 sfib_cos_sin_turns(
 ) {
     uint quadrant = turns >> 22u;
     float f = static_cast<float>(turns & 4194303u) * 0.00000023841858;
-    float x_4 = (f - 0.5) * SFIB_HALF_PI;
-    float x2_ = x_4 * x_4;
-    float s_1 = x_4 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
+    float x_5 = (f - 0.5) * SFIB_HALF_PI;
+    float x2_ = x_5 * x_5;
+    float s_2 = x_5 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
     float c_5 = 1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (0.000024801588 + (x2_ * -0.0000002755732)))))))));
-    float cos_a = (c_5 - s_1) * SFIB_SQRT_HALF;
-    float sin_a = (s_1 + c_5) * SFIB_SQRT_HALF;
+    float cos_a = (c_5 - s_2) * SFIB_SQRT_HALF;
+    float sin_a = (s_2 + c_5) * SFIB_SQRT_HALF;
     switch(quadrant) {
         case 0u: {
             return metal::float2(cos_a, sin_a);
@@ -246,8 +248,8 @@ metal::uint2 encode_f16_(
     metal::float3 c_1
 ) {
     metal::uint3 _e1 = encode_f32_(c_1);
-    metal::float3 s_2 = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
-    return metal::uint2(as_type<uint>(half2(s_2.xy)), as_type<uint>(half2(metal::float2(s_2.z, 0.0))));
+    metal::float3 s_3 = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
+    return metal::uint2(as_type<uint>(half2(s_3.xy)), as_type<uint>(half2(metal::float2(s_3.z, 0.0))));
 }
 
 metal::float3 decode_f16_(
@@ -839,7 +841,7 @@ metal::float4 gather_rays(
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
             uint _e52 = start;
-            uint count = metal::min(64u, rays - _e52);
+            uint count_1 = metal::min(64u, rays - _e52);
             k_4 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -852,7 +854,7 @@ metal::float4 gather_rays(
                 }
                 loop_init_3 = false;
                 uint _e57 = k_4;
-                if (_e57 < count) {
+                if (_e57 < count_1) {
                     local_20 = interior_1;
                 } else {
                     local_20 = false;
@@ -879,6 +881,104 @@ metal::float4 gather_rays(
     return _e79;
 }
 
+void update_variability(
+    uint probe_8,
+    uint res_2,
+    bool restart_1,
+    constant VolumeParams& volume,
+    device type_12& probe_variability,
+    threadgroup type_13& tile_values,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    float sum = 0.0;
+    uint count = 0u;
+    uint y = 1u;
+    uint x_4 = {};
+    metal::float4 s_1 = {};
+    uint2 loop_bound_4 = uint2(4294967295u);
+    bool loop_init_4 = true;
+    while(true) {
+        if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+        loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+        if (!loop_init_4) {
+            uint _e34 = y;
+            y = _e34 + 1u;
+        }
+        loop_init_4 = false;
+        uint _e9 = y;
+        if (_e9 <= res_2) {
+        } else {
+            break;
+        }
+        {
+            x_4 = 1u;
+            uint2 loop_bound_5 = uint2(4294967295u);
+            bool loop_init_5 = true;
+            while(true) {
+                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+                if (!loop_init_5) {
+                    uint _e31 = x_4;
+                    x_4 = _e31 + 1u;
+                }
+                loop_init_5 = false;
+                uint _e13 = x_4;
+                if (_e13 <= res_2) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e16 = y;
+                    uint _e19 = x_4;
+                    float l_1 = tile_values.inner[metal::min(unsigned((_e16 * TILE) + _e19), 255u)].w;
+                    if (l_1 >= 0.0) {
+                        float _e26 = sum;
+                        sum = _e26 + l_1;
+                        uint _e28 = count;
+                        count = _e28 + 1u;
+                    }
+                }
+            }
+        }
+    }
+    metal::float4 _e39 = probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)];
+    s_1 = _e39;
+    if (restart_1) {
+        s_1 = metal::float4(0.0);
+    }
+    uint _e43 = count;
+    if (_e43 == 0u) {
+        metal::float4 _e48 = s_1;
+        probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e48;
+        return;
+    }
+    float _e49 = sum;
+    uint _e50 = count;
+    float x_6 = _e49 / static_cast<float>(_e50);
+    float _e54 = s_1.w;
+    if (_e54 == 0.0) {
+        s_1 = metal::float4(x_6, 0.0, 0.0, 1.0);
+    } else {
+        float _e63 = volume.hysteresis;
+        float alpha = 1.0 - _e63;
+        float _e67 = s_1.x;
+        float d_2 = x_6 - _e67;
+        float _e70 = s_1.x;
+        float mean = _e70 + (alpha * d_2);
+        float _e79 = volume.hysteresis;
+        float _e81 = s_1.y;
+        float _e87 = s_1.w;
+        s_1 = metal::float4((mean < 0.0000000000000000000000000000007888609) ? 0.0 : mean, _e79 * (_e81 + ((alpha * d_2) * d_2)), 0.0, _e87 + 1.0);
+    }
+    float _e94 = s_1.y;
+    float _e97 = s_1.x;
+    float _e100 = s_1.x;
+    s_1.z = (_e100 > 0.000000000000000000000000000001) ? (metal::sqrt(_e94) / _e97) : 0.0;
+    metal::float4 _e107 = s_1;
+    probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e107;
+    return;
+}
+
 struct blend_irradianceInput {
 };
 [[max_total_threads_per_threadgroup(64)]] kernel void blend_irradiance(
@@ -889,41 +989,43 @@ struct blend_irradianceInput {
 , device type_10 const& ray_data_ [[buffer(0)]]
 , device type_10& irradiance_atlas [[buffer(2)]]
 , device type_12 const& probe_data [[buffer(3)]]
+, device type_12& probe_variability [[buffer(4)]]
 , threadgroup type_13& cached_direction
 , threadgroup type_13& cached_radiance
 , threadgroup type_13& tile_values
-, constant _mslBufferSizes& _buffer_sizes [[buffer(4)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(5)]]
 ) {
     metal::uint3 old = metal::uint3(0u);
     uint k = 0u;
     metal::float3 value = {};
+    float luminance = -1.0;
     uint k_1 = 0u;
-    uint probe_8 = group.x + (group.y * groups.x);
-    bool _e8 = probe_skipped(probe_8, volume, probe_data, _buffer_sizes);
+    uint probe_9 = group.x + (group.y * groups.x);
+    bool _e8 = probe_skipped(probe_9, volume, probe_data, _buffer_sizes);
     if (_e8) {
         return;
     }
-    bool _e9 = probe_restarts(probe_8, volume, probe_data, _buffer_sizes);
+    bool _e9 = probe_restarts(probe_9, volume, probe_data, _buffer_sizes);
     TileThread _e10 = tile_thread(local);
-    uint res_2 = _e10.res;
+    uint res_3 = _e10.res;
     uint lin_1 = _e10.lin;
     bool interior_2 = _e10.interior;
-    metal::float4 _e15 = gather_rays(probe_8, _e10, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    metal::float4 _e15 = gather_rays(probe_9, _e10, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
     uint encoding_4 = volume.irradiance_encoding;
     uint _e19 = encoding_words(encoding_4);
-    uint _e21 = atlas_texel(probe_8, res_2, local.xy, volume);
+    uint _e21 = atlas_texel(probe_9, res_3, local.xy, volume);
     uint index = _e21 * _e19;
     if (interior_2) {
-        uint2 loop_bound_4 = uint2(4294967295u);
-        bool loop_init_4 = true;
+        uint2 loop_bound_6 = uint2(4294967295u);
+        bool loop_init_6 = true;
         while(true) {
-            if (metal::all(loop_bound_4 == uint2(0u))) { break; }
-            loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-            if (!loop_init_4) {
+            if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+            loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+            if (!loop_init_6) {
                 uint _e37 = k;
                 k = _e37 + 1u;
             }
-            loop_init_4 = false;
+            loop_init_6 = false;
             uint _e28 = k;
             if (_e28 < _e19) {
             } else {
@@ -955,32 +1057,39 @@ struct blend_irradianceInput {
                 value = metal::float3(0.0);
             }
         }
-        metal::float3 _e105 = value;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e105, 0.0);
+        if (_e15.w > 0.0) {
+            luminance = metal::dot((PI * _e15.xyz) / metal::float3(_e15.w), LUMINANCE);
+        }
+        metal::float3 _e118 = value;
+        float _e119 = luminance;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e118, _e119);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    metal::uint2 _e109 = border_source(local.xy, res_2);
-    metal::float4 _e117 = tile_values.inner[metal::min(unsigned((_e109.y * TILE) + _e109.x), 255u)];
-    metal::uint3 _e119 = encode_words(encoding_4, _e117.xyz);
-    uint2 loop_bound_5 = uint2(4294967295u);
-    bool loop_init_5 = true;
+    if (lin_1 == 0u) {
+        update_variability(probe_9, res_3, _e9, volume, probe_variability, tile_values, _buffer_sizes);
+    }
+    metal::uint2 _e124 = border_source(local.xy, res_3);
+    metal::float4 _e132 = tile_values.inner[metal::min(unsigned((_e124.y * TILE) + _e124.x), 255u)];
+    metal::uint3 _e134 = encode_words(encoding_4, _e132.xyz);
+    uint2 loop_bound_7 = uint2(4294967295u);
+    bool loop_init_7 = true;
     while(true) {
-        if (metal::all(loop_bound_5 == uint2(0u))) { break; }
-        loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
-        if (!loop_init_5) {
-            uint _e130 = k_1;
-            k_1 = _e130 + 1u;
+        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+        if (!loop_init_7) {
+            uint _e145 = k_1;
+            k_1 = _e145 + 1u;
         }
-        loop_init_5 = false;
-        uint _e122 = k_1;
-        if (_e122 < _e19) {
+        loop_init_7 = false;
+        uint _e137 = k_1;
+        if (_e137 < _e19) {
         } else {
             break;
         }
         {
-            uint _e125 = k_1;
-            uint _e128 = k_1;
-            irradiance_atlas[metal::min(unsigned(index + _e125), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e119[metal::min(unsigned(_e128), 2u)];
+            uint _e140 = k_1;
+            uint _e143 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e140), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e134[metal::min(unsigned(_e143), 2u)];
         }
     }
     return;

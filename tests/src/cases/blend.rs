@@ -148,6 +148,7 @@ fn io(
     probes: &[[f32; 4]],
     irradiance: &[u32],
     distance: &[u32],
+    variability: &[[f32; 4]],
 ) -> Vec<(u32, Io)> {
     vec![
         (1, Io::Input(BufferKind::Storage, u32_bytes(rays))),
@@ -160,6 +161,77 @@ fn io(
         (
             17,
             Io::Input(BufferKind::Storage, bytemuck::cast_slice(probes).to_vec()),
+        ),
+        (19, Io::InOut(bytemuck::cast_slice(variability).to_vec())),
+    ]
+}
+
+fn stats(words: &[u32]) -> Vec<[f32; 4]> {
+    bytemuck::pod_collect_to_vec(&u32_bytes(words))
+}
+
+/// f32's relative step at 64 ULP: the fresh luminance of a probe may differ
+/// by this much between the GPU and the twin (map_tolerance's reasons).
+const FRESH_RELATIVE: f32 = 64.0 * f32::EPSILON / 2.0;
+
+/// blend_irradiance's probe statistics against the twin's. The mean is a
+/// weighted mean of fresh luminances x, each off by at most d = FRESH_RELATIVE
+/// x: 64 ULP. The variance sums weights (total <= 1) times (x - mean)^2,
+/// whose error is at most 2 |x - mean| 2 d peak <= 4 d peak^2. The
+/// coefficient of variation sqrt(v) / m inherits dv / (2 sqrt(v) m) plus
+/// cv dm / m, per probe; the check takes the largest. Update counts are
+/// whole numbers: exact.
+fn variability_checks(label: &str, got: &[[f32; 4]], want: &[[f32; 4]]) -> Vec<Check> {
+    let column = |v: &[[f32; 4]], k: usize| v.iter().map(|s| s[k]).collect::<Vec<f32>>();
+    let peak = want.iter().map(|s| s[0]).fold(0.0f32, f32::max);
+    let d = FRESH_RELATIVE;
+    let variance_abs = 4.0 * d * peak * peak;
+    let cv_abs = want
+        .iter()
+        .filter(|s| s[1] > 0.0 && s[0] > 0.0)
+        .map(|s| variance_abs / (2.0 * s[1].sqrt() * s[0]) + s[2] * 2.0 * d)
+        .fold(0.0f32, f32::max);
+    let probe = |i: usize| format!("probe {i}");
+    vec![
+        compare_f32(
+            &format!("{label}: variability mean"),
+            &column(got, 0),
+            &column(want, 0),
+            Tolerance {
+                ulp: 64,
+                abs: peak * 9.536_743e-7,
+                reason: "a weighted mean of fresh luminances, each within 64 ULP",
+            },
+            probe,
+        ),
+        compare_f32(
+            &format!("{label}: variability variance"),
+            &column(got, 1),
+            &column(want, 1),
+            Tolerance {
+                ulp: 64,
+                abs: variance_abs,
+                reason: "(x - mean)^2 terms: 4 x 64 ULP x peak^2",
+            },
+            probe,
+        ),
+        compare_f32(
+            &format!("{label}: variability coefficient"),
+            &column(got, 2),
+            &column(want, 2),
+            Tolerance {
+                ulp: 64,
+                abs: cv_abs,
+                reason: "sqrt(v) / m from the two bounds above, worst probe",
+            },
+            probe,
+        ),
+        compare_f32(
+            &format!("{label}: variability updates"),
+            &column(got, 3),
+            &column(want, 3),
+            Tolerance::EXACT,
+            probe,
         ),
     ]
 }
@@ -220,6 +292,7 @@ pub(crate) fn blend<B: Backend>(
             ("CACHE_RAYS", f64::from(u8::from(cache))),
         ])?;
         let (mut irradiance, mut distance) = empty_maps(&params);
+        let mut variability = vec![[0.0f32; 4]; params.probe_count() as usize];
         // A first update (hysteresis 0), then one that blends with it,
         // then one over probes in every state.
         for step in ["first update", "with hysteresis", "probe states"] {
@@ -232,14 +305,14 @@ pub(crate) fn blend<B: Backend>(
             };
             let rays = rays(&params, &mut rng, bright);
             let out = gpu.run_groups(
-                &io(&params, &rays, &probes, &irradiance, &distance),
+                &io(&params, &rays, &probes, &irradiance, &distance, &variability),
                 groups_2d(params.probe_count()),
                 1,
             )?;
             if distance_map {
                 twin::blend_distance(&params, &rays, &probes, &mut distance);
             } else {
-                twin::blend_irradiance(&params, &rays, &probes, &mut irradiance);
+                twin::blend_irradiance(&params, &rays, &probes, &mut irradiance, &mut variability);
             }
             let label = format!("{encoding:?} map, {ray_encoding:?} rays, cache {cache}, {step}");
             let (got, want) = if distance_map {
@@ -278,6 +351,9 @@ pub(crate) fn blend<B: Backend>(
                 distance = out[1].clone();
             } else {
                 irradiance = out[0].clone();
+                let got = stats(&out[2]);
+                checks.extend(variability_checks(&label, &got, &variability));
+                variability = got;
             }
         }
     }
@@ -334,16 +410,26 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
                 &[[0.0; 4]],
                 &irradiance,
                 &distance,
+                &[[0.0; 4]],
             ),
             [1, 1, 1],
             1,
         )?;
         params.first_update = 0;
         let out = gpu.run_groups(
-            &io(&params, &constant(after), &[[0.0; 4]], &first[0], &first[1]),
+            &io(
+                &params,
+                &constant(after),
+                &[[0.0; 4]],
+                &first[0],
+                &first[1],
+                &stats(&first[2]),
+            ),
             [1, 1, 1],
             updates,
         )?;
+        let first_stats = stats(&first[2]);
+        let got_stats = stats(&out[2]);
         let got = decode_irradiance(&params, &out[0]);
         if after > 0.0 {
             // A uniform radiance L gives pi L in every texel, stored as
@@ -358,12 +444,36 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
             checks.push(compare_f32(label, &got, &want, tolerance, |i| {
                 format!("texel word {i}")
             }));
+            // The same fresh luminance every update: the running mean stays
+            // on it bit for bit and the variance at exactly 0 (a difference
+            // of raw moments would not), one count per update.
+            let want_stats = [
+                first_stats[0][0],
+                0.0,
+                0.0,
+                (updates + 1) as f32,
+            ];
+            checks.push(compare_f32(
+                &format!("{label}: variability of a constant input"),
+                &got_stats[0],
+                &want_stats,
+                Tolerance::EXACT,
+                |i| ["mean", "variance", "coefficient", "updates"][i].to_string(),
+            ));
         } else {
             // The decay itself, step for step with the twin.
             let mut want_words = first[0].clone();
+            let mut want_stats = first_stats.clone();
             for _ in 0..updates {
-                twin::blend_irradiance(&params, &constant(after), &[], &mut want_words);
+                twin::blend_irradiance(
+                    &params,
+                    &constant(after),
+                    &[],
+                    &mut want_words,
+                    &mut want_stats,
+                );
             }
+            checks.extend(variability_checks(label, &got_stats, &want_stats));
             let want = decode_irradiance(&params, &want_words);
             checks.push(compare_f32(label, &got, &want, map_tolerance(start), |i| {
                 format!("texel word {i}")

@@ -61,7 +61,7 @@ pub(crate) fn camera<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Str
         };
         let rays = ddgi::reference::trace::trace_all(&bvh, &shade, &maps);
         let words = ddgi::reference::trace::ray_buffer(&rays, params.ray_encoding());
-        ddgi::reference::blend::blend_irradiance(&params, &words, &[], &mut irradiance);
+        ddgi::reference::blend::blend_irradiance(&params, &words, &[], &mut irradiance, &mut []);
         ddgi::reference::blend::blend_distance(&params, &words, &[], &mut distance);
     }
     params.first_update = 0;

@@ -13,6 +13,7 @@ cases! {
     physics_sky_only: volume("ProbeVolume::update") => |backend| sky_only(backend);
     physics_furnace: volume("ProbeVolume::update") => |backend| furnace(backend);
     physics_closed_box: volume("ProbeVolume::update") => |backend| closed_box(backend);
+    physics_variability: volume("ProbeVolume::variability") => |backend| variability(backend);
 }
 
 /// Every decoded texel of every probe in `probes` (None: all), as irradiance.
@@ -211,3 +212,118 @@ pub(crate) fn closed_box<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32
     }
     Ok((checks, bits))
 }
+
+/// Mean coefficient of variation over the probes that have one, after
+/// `updates` updates, and the statistics' words.
+fn mean_variability<B: Backend>(
+    backend: &B,
+    scene: &Scene,
+    grid: ProbeGrid,
+    settings: VolumeSettings,
+    updates: usize,
+) -> Result<(f32, Vec<u32>, u32), String> {
+    let (scene, _) = scene.clone().validate().map_err(|e| e.to_string())?;
+    let mut volume =
+        ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())?;
+    for _ in 0..updates {
+        volume.update(backend).map_err(|e| e.to_string())?;
+    }
+    let stats = volume.variability(backend).map_err(|e| e.to_string())?;
+    let tracked: Vec<f32> = stats
+        .iter()
+        .filter(|s| s.updates > 0)
+        .map(|s| s.coefficient_of_variation)
+        .collect();
+    let fewest = stats.iter().map(|s| s.updates).min().unwrap_or(0);
+    let words = stats
+        .iter()
+        .flat_map(|s| [s.mean, s.variance, s.coefficient_of_variation].map(f32::to_bits))
+        .collect();
+    Ok((
+        tracked.iter().sum::<f32>() / tracked.len().max(1) as f32,
+        words,
+        fewest,
+    ))
+}
+
+/// Probe variability (blend.wgsl `update_variability`) against what the
+/// estimates must do. Under a uniform sky every update's estimate is
+/// exactly pi L, so the coefficient of variation is 0 but for rounding. In
+/// the Cornell box it is mostly the noise of one update's estimate, which
+/// more rays must lower. Not by the 2x of 1 / sqrt(4) for independent rays:
+/// the 32 fixed rays repeat every update, the rotated spherical-Fibonacci
+/// set is not independent, and the bounces still rising are a trend, not
+/// noise. Measured on lavapipe: 0.0725 at 64 rays, 0.0546 at 256 (x1.33).
+pub(crate) fn variability<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
+    let sky_grid = ProbeGrid {
+        origin: [-1.0; 3],
+        spacing: [1.0; 3],
+        counts: [3, 2, 2],
+    };
+    let sky = VolumeSettings {
+        rays_per_probe: 96,
+        ..Default::default()
+    };
+    let (sky_cv, mut words, sky_updates) =
+        mean_variability(backend, &builtin::sky_only(), sky_grid, sky, 8)?;
+    let (cornell, _) = builtin::cornell().validate().map_err(|e| e.to_string())?;
+    let (lo, hi) = cornell.bounds().ok_or("the Cornell box has no geometry")?;
+    let grid = ProbeGrid::cell_centres(lo, hi, [3, 3, 3]);
+    let mut cv = Vec::new();
+    for rays in [64, 256] {
+        let settings = VolumeSettings {
+            rays_per_probe: rays,
+            hysteresis: 0.9,
+            ..Default::default()
+        };
+        let (mean, w, _) = mean_variability(backend, &cornell, grid, settings, VARIABILITY_UPDATES)?;
+        cv.push(mean);
+        words.extend(w);
+    }
+    let ratio = cv[0] / cv[1];
+    let checks = vec![
+        compare_f32(
+            "sky only: coefficient of variation",
+            &[sky_cv],
+            &[0.0],
+            Tolerance {
+                ulp: 0,
+                abs: 1e-5,
+                reason: "every estimate is pi L exactly but for pow's rounding (1e-5, as sky_only)",
+            },
+            |_| "mean over probes".into(),
+        ),
+        compare_f32(
+            "sky only: updates counted",
+            &[sky_updates as f32],
+            &[8.0],
+            Tolerance::EXACT,
+            |_| "fewest over probes".into(),
+        ),
+    ];
+    let mut checks = checks;
+    let mut falls = Check::new(
+        "cornell: variability falls with 4x the rays",
+        Tolerance {
+            ulp: 0,
+            abs: 0.0,
+            reason: "64 rays over 256 rays must be at least 1.15 (measured 1.33)",
+        },
+        1,
+    );
+    // NaN (no probe tracked) fails too.
+    if ratio.is_nan() || ratio < MIN_VARIABILITY_RATIO {
+        falls.fail(format!(
+            "64 rays {:.4}, 256 rays {:.4}: x{ratio:.3}, below x{MIN_VARIABILITY_RATIO}",
+            cv[0], cv[1]
+        ));
+    }
+    checks.push(falls);
+    Ok((checks, words))
+}
+
+/// Enough updates at hysteresis 0.9 (a memory of ~10) that the first
+/// bounces' rise has left the variance.
+const VARIABILITY_UPDATES: usize = 48;
+/// Below the measured 1.33 by more than the spread between backends.
+const MIN_VARIABILITY_RATIO: f32 = 1.15;

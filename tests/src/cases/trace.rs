@@ -295,7 +295,7 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 ));
                 let mut blended = params;
                 blended.first_update = 1;
-                ddgi::reference::blend::blend_irradiance(&blended, &expected, &[], &mut irradiance);
+                ddgi::reference::blend::blend_irradiance(&blended, &expected, &[], &mut irradiance, &mut []);
                 ddgi::reference::blend::blend_distance(&blended, &expected, &[], &mut distance);
             }
             if other {
