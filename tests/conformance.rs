@@ -65,11 +65,19 @@ fn browser_trial(case: &'static Case) -> Result<(), Failed> {
 }
 
 /// The live page (`cargo xtask demo` writes it) in check mode: it must
-/// converge in the browser as on the recording backend, to the same picture.
+/// converge in the browser as on the recording backend, to the same
+/// picture; without WebGPU it must say so and show the static pictures.
 fn live_page_trial() -> Result<(), Failed> {
-    let check = webgpu::live::check::cornell().map_err(Failed::from)?;
+    let (check, fallback) = webgpu::live::check::cornell().map_err(Failed::from)?;
     eprintln!("{} live page: {}", webgpu::ROW, check.summary());
-    check.verdict().map_err(Failed::from)
+    eprintln!(
+        "{} live page without WebGPU: {:?}, showing {:?}",
+        webgpu::ROW,
+        fallback.reason,
+        fallback.images
+    );
+    check.verdict().map_err(Failed::from)?;
+    fallback.verdict().map_err(Failed::from)
 }
 
 /// The browser row: a trial per case where Chromium and the harness are

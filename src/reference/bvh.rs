@@ -7,7 +7,7 @@
 //! [`NoCount`], which the compiler removes.
 
 use super::math::{cross, dot, sub, V3};
-use crate::bvh::{BvhInstance, SceneBvh};
+use crate::bvh::{BvhInstance, BvhNode, SceneBvh};
 
 #[cfg(test)]
 mod entry;
@@ -311,30 +311,62 @@ pub fn trace_with<C: Counter>(
                     counter.depth(top + size);
                     continue;
                 }
-                for j in 0..n.count {
-                    let index = n.left_or_first + j;
-                    let tri = &bvh.triangles[index as usize];
-                    counter.triangle();
-                    let r = triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
-                    if r[0] > 0.0 {
-                        let normal = cross(sub(tri.v1, tri.v0), sub(tri.v2, tri.v0));
-                        hit = Hit {
-                            t: r[0],
-                            triangle: index,
-                            u: r[1],
-                            v: r[2],
-                            front: dot(normal, d) < 0.0,
-                            instance: instance_index,
-                        };
-                        if any_hit {
-                            return hit;
-                        }
-                    }
+                let ray = LeafRay {
+                    o,
+                    d,
+                    sh,
+                    instance: instance_index,
+                };
+                if leaf_triangles(bvh, &n, &ray, &mut hit, any_hit, counter) {
+                    return hit;
                 }
             }
         }
     }
     hit
+}
+
+/// A ray in one instance's object space, as its bottom-level leaves test it.
+pub(super) struct LeafRay {
+    pub o: V3,
+    pub d: V3,
+    pub sh: Shear,
+    pub instance: u32,
+}
+
+/// Tests a bottom-level leaf's triangles in order, keeping the nearest hit
+/// in `hit`; true when `any_hit` found one and the traversal may stop.
+/// Both traversals (this one and entry.rs) and trace.wgsl's leaf loop test
+/// triangles in this order.
+pub(super) fn leaf_triangles<C: Counter>(
+    bvh: &SceneBvh,
+    leaf: &BvhNode,
+    ray: &LeafRay,
+    hit: &mut Hit,
+    any_hit: bool,
+    counter: &mut C,
+) -> bool {
+    for j in 0..leaf.count {
+        let index = leaf.left_or_first + j;
+        let tri = &bvh.triangles[index as usize];
+        counter.triangle();
+        let r = triangle(tri.v0, tri.v1, tri.v2, ray.o, ray.sh, hit.t);
+        if r[0] > 0.0 {
+            let normal = cross(sub(tri.v1, tri.v0), sub(tri.v2, tri.v0));
+            *hit = Hit {
+                t: r[0],
+                triangle: index,
+                u: r[1],
+                v: r[2],
+                front: dot(normal, ray.d) < 0.0,
+                instance: ray.instance,
+            };
+            if any_hit {
+                return true;
+            }
+        }
+    }
+    false
 }
 
 /// World-space unit geometric normal of a hit's triangle.

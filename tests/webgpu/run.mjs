@@ -1,13 +1,14 @@
 // node run.mjs --root REPO --bundle DIR --out DIR --chromium PATH [--timeout S] [--case NAME]
 // node run.mjs --site DIR --page PATH --out DIR --chromium PATH [--timeout S]
-//              [--screenshot FILE --after S]
+//              [--screenshot FILE --after S] [--no-webgpu]
 //
 // Serves the harness, kernels/out/ and the bundle (or, with --site, one
 // folder: the live page) from 127.0.0.1 (WebGPU needs a secure context;
 // localhost is one), opens the page in headless Chromium and writes what
 // it posts under --out. Exits 0 once the page says it is done; what it
 // posted is for Rust to judge. With --screenshot, it waits --after
-// seconds instead, saves the page as a PNG and exits 0.
+// seconds instead, saves the page as a PNG and exits 0. --no-webgpu
+// starts Chromium without WebGPU (for the page's fallback).
 
 import { createServer } from 'node:http';
 import { mkdirSync, readFileSync, writeFileSync } from 'node:fs';
@@ -82,7 +83,7 @@ const browser = await chromium.launch({
   headless: true,
   args: [
     '--no-sandbox',
-    '--enable-unsafe-webgpu',
+    ...('no-webgpu' in args ? ['--disable-webgpu'] : ['--enable-unsafe-webgpu']),
     '--disable-quic',
     '--no-first-run',
     '--disable-background-networking',

@@ -4,8 +4,10 @@
 //! in the same order as `trace`, so returns the same hit; and the flat
 //! BVH's test against two levels.
 
-use super::super::math::{cross, dot, sub, V3};
-use super::{safe_direction, shear, slab, transform, triangle, Hit, NO_HIT, STACK};
+use super::super::math::V3;
+use super::{
+    leaf_triangles, safe_direction, shear, slab, transform, Hit, LeafRay, NoCount, NO_HIT, STACK,
+};
 use crate::bvh::{BvhInstance, BvhNode, SceneBvh};
 
 /// Stack entry: a node and the entry distance its slab test gave.
@@ -113,24 +115,14 @@ pub fn trace_entry(bvh: &SceneBvh, origin: V3, direction: V3, t_max: f32, any_hi
                             continue;
                         }
                     } else {
-                        for j in 0..n.count {
-                            let index = n.left_or_first + j;
-                            let tri = &bvh.triangles[index as usize];
-                            let r = triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
-                            if r[0] > 0.0 {
-                                let normal = cross(sub(tri.v1, tri.v0), sub(tri.v2, tri.v0));
-                                hit = Hit {
-                                    t: r[0],
-                                    triangle: index,
-                                    u: r[1],
-                                    v: r[2],
-                                    front: dot(normal, d) < 0.0,
-                                    instance: instance_index,
-                                };
-                                if any_hit {
-                                    return hit;
-                                }
-                            }
+                        let ray = LeafRay {
+                            o,
+                            d,
+                            sh,
+                            instance: instance_index,
+                        };
+                        if leaf_triangles(bvh, &n, &ray, &mut hit, any_hit, &mut NoCount) {
+                            return hit;
                         }
                     }
                     inner = pop(bvh, &stack, &mut size, hit.t);

@@ -337,17 +337,23 @@ async function live(volume, adapterName) {
   }
 }
 
+// The reason and the demo's static pictures; in check mode also posted,
+// for the suite to see what a browser without WebGPU is shown.
 function fallback(reason) {
   $('reason').textContent = reason;
   // Loaded only now: a page with WebGPU never asks for them.
-  for (const img of document.querySelectorAll('#fallback img')) img.src = img.dataset.src;
+  const images = [...document.querySelectorAll('#fallback img')];
+  for (const img of images) img.src = img.dataset.src;
   $('fallback').hidden = false;
   $('live').hidden = true;
+  if (!posting) return Promise.resolve();
+  const shown = { reason, images: images.map((img) => img.dataset.src), visible: $('fallback').checkVisibility() };
+  return post('fallback.json', JSON.stringify(shown));
 }
 
 async function main() {
   if (!navigator.gpu) {
-    fallback('This browser has no WebGPU (navigator.gpu is missing).');
+    await fallback('This browser has no WebGPU (navigator.gpu is missing).');
     if (posting) throw new Error('no navigator.gpu');
     return;
   }
@@ -365,8 +371,8 @@ async function main() {
 
 main().then(
   () => posting && post('done.json', JSON.stringify({ ok: true })),
-  (e) => {
-    if (posting) return post('done.json', JSON.stringify({ ok: false, error: String(e.stack ?? e) }));
-    fallback(`WebGPU could not run the volume: ${e.message ?? e}`);
+  async (e) => {
+    if ($('fallback').hidden) await fallback(`WebGPU could not run the volume: ${e.message ?? e}`);
+    if (posting) await post('done.json', JSON.stringify({ ok: false, error: String(e.stack ?? e) }));
   },
 );

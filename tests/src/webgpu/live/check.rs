@@ -34,12 +34,74 @@ pub const IMAGE_OVER_ONE_LEVEL: f64 = 0.005;
 /// The check the suite runs: the Cornell page at 128 x 96 pixels and 256
 /// rays, 24 updates (2.4 time constants at hysteresis 0.9), under
 /// target/ddgi/webgpu/live/.
-pub fn cornell() -> Result<LiveCheck, String> {
+/// Then the same page in a Chromium without WebGPU ([`fallback`]).
+pub fn cornell() -> Result<(LiveCheck, Fallback), String> {
     let tools = crate::webgpu::find_tools()?;
     let site = crate::webgpu::output_dir().join("live");
     let setup = super::cornell(128, 256, 24)?;
     let pack = super::write_page(&site.join("live"), &setup)?;
-    run(&site, "live/index.html", &pack, &tools)
+    let check = run(&site, "live/index.html", &pack, &tools)?;
+    Ok((check, fallback(&site, "live/index.html", &tools)?))
+}
+
+/// What the page showed a browser without WebGPU.
+#[derive(Debug, Deserialize)]
+pub struct Fallback {
+    pub reason: String,
+    pub images: Vec<String>,
+    pub visible: bool,
+}
+
+/// The demo's pictures the fallback must show (index.html).
+const FALLBACK_IMAGES: [&str; 3] = [
+    "../cornell-ddgi.png",
+    "../cornell-probes.png",
+    "../cornell-truth.png",
+];
+
+/// The page's check mode in a Chromium started without WebGPU
+/// (`--disable-webgpu`): what it showed instead.
+pub fn fallback(site: &Path, page: &str, tools: &Tools) -> Result<Fallback, String> {
+    let results = site.join("results-no-webgpu");
+    // Without WebGPU the check itself fails, so run.mjs exits 1: expected.
+    let ran = super::open_page(
+        site,
+        &format!("{page}?check"),
+        &results,
+        tools,
+        &["--no-webgpu"],
+    );
+    let bytes = std::fs::read(results.join("fallback.json")).map_err(|e| {
+        format!("without WebGPU the page posted no fallback ({e}); the run: {ran:?}")
+    })?;
+    serde_json::from_slice(&bytes).map_err(|e| format!("fallback.json: {e}"))
+}
+
+impl Fallback {
+    /// Shown, with a reason that names WebGPU, and the demo's pictures.
+    pub fn verdict(&self) -> Result<(), String> {
+        let mut failures = Vec::new();
+        if !self.visible {
+            failures.push("the fallback is not visible".to_string());
+        }
+        if !self.reason.contains("WebGPU") {
+            failures.push(format!(
+                "its reason does not name WebGPU: {:?}",
+                self.reason
+            ));
+        }
+        if self.images != FALLBACK_IMAGES {
+            failures.push(format!(
+                "it shows {:?}, not the demo's pictures",
+                self.images
+            ));
+        }
+        if failures.is_empty() {
+            Ok(())
+        } else {
+            Err(failures.join("; "))
+        }
+    }
 }
 
 #[derive(Debug, Deserialize)]
