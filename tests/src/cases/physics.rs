@@ -55,15 +55,18 @@ fn converge<B: Backend>(
     Ok((*volume.params(), maps.irradiance))
 }
 
+/// sky_only's probes (and physics_variability's under the sky).
+const SKY_GRID: ProbeGrid = ProbeGrid {
+    origin: [-1.0; 3],
+    spacing: [1.0; 3],
+    counts: [3, 2, 2],
+};
+
 /// sky_only, one update: E = pi L in every texel (analytic). The ratio of
 /// the two ray sums is exactly 1; pow to 1/5 and back costs a few ULP,
 /// amplified 5x by the exponent: 1e-5 relative is the bound.
 pub(crate) fn sky_only<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
-    let grid = ProbeGrid {
-        origin: [-1.0; 3],
-        spacing: [1.0; 3],
-        counts: [3, 2, 2],
-    };
+    let grid = SKY_GRID;
     let settings = VolumeSettings {
         rays_per_probe: 96,
         ..Default::default()
@@ -255,17 +258,12 @@ fn mean_variability<B: Backend>(
 /// set is not independent, and the bounces still rising are a trend, not
 /// noise. Measured on lavapipe: 0.0725 at 64 rays, 0.0546 at 256 (x1.33).
 pub(crate) fn variability<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
-    let sky_grid = ProbeGrid {
-        origin: [-1.0; 3],
-        spacing: [1.0; 3],
-        counts: [3, 2, 2],
-    };
     let sky = VolumeSettings {
         rays_per_probe: 96,
         ..Default::default()
     };
     let (sky_cv, mut words, sky_updates) =
-        mean_variability(backend, &builtin::sky_only(), sky_grid, sky, 8)?;
+        mean_variability(backend, &builtin::sky_only(), SKY_GRID, sky, 8)?;
     let (cornell, _) = builtin::cornell().validate().map_err(|e| e.to_string())?;
     let (lo, hi) = cornell.bounds().ok_or("the Cornell box has no geometry")?;
     let grid = ProbeGrid::cell_centres(lo, hi, [3, 3, 3]);

@@ -77,6 +77,20 @@ impl View {
     }
 }
 
+/// The demo's view of the Cornell box (its pictures and the live page),
+/// `width` pixels wide, 4:3.
+pub fn cornell_view(width: u32) -> View {
+    View {
+        eye: [0.278, 0.273, -0.8],
+        target: [0.278, 0.273, 0.28],
+        up: [0.0, 1.0, 0.0],
+        fov_degrees: 40.0,
+        width,
+        height: width * 3 / 4,
+        exposure: 1.5,
+    }
+}
+
 /// The demo's Cornell box (xtask demo: 6^3 probes, hysteresis 0.9, its
 /// camera), `width` pixels wide, at `rays` per probe.
 pub fn cornell(width: u32, rays: u32, check_updates: u32) -> Result<LiveSetup, String> {
@@ -94,15 +108,7 @@ pub fn cornell(width: u32, rays: u32, check_updates: u32) -> Result<LiveSetup, S
             visibility: true,
             ..Default::default()
         },
-        view: View {
-            eye: [0.278, 0.273, -0.8],
-            target: [0.278, 0.273, 0.28],
-            up: [0.0, 1.0, 0.0],
-            fov_degrees: 40.0,
-            width,
-            height: width * 3 / 4,
-            exposure: 1.5,
-        },
+        view: cornell_view(width),
         probe_radius: 0.12 * spacing,
         check_updates,
         gather: Vec::new(),

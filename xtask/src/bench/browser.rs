@@ -8,7 +8,7 @@
 
 use crate::measure::{Workload, WARM_UP};
 use crate::util::{spread, Spread};
-use ddgi_conformance::webgpu::live::{self, LiveSetup, View};
+use ddgi_conformance::webgpu::live::{self, LiveSetup};
 use serde::Serialize;
 
 /// As the Rust backends' `Samples::device`: ms per sample of trace, the two
@@ -43,15 +43,7 @@ pub fn run(workload: &Workload, samples: usize) -> Result<BrowserSamples, String
         grid: workload.grid,
         settings: workload.settings,
         // The pack always records a picture; the bench never draws it.
-        view: View {
-            eye: [0.278, 0.273, -0.8],
-            target: [0.278, 0.273, 0.28],
-            up: [0.0, 1.0, 0.0],
-            fov_degrees: 40.0,
-            width: 16,
-            height: 12,
-            exposure: 1.0,
-        },
+        view: live::cornell_view(16),
         probe_radius: 0.0,
         check_updates: 1,
         gather: workload.points.clone(),

@@ -51,13 +51,15 @@ struct Setup {
 
 fn setups(width: u32) -> anyhow::Result<Vec<Setup>> {
     let valid = |s: Scene| s.validate().map(|(s, _)| s).map_err(anyhow::Error::from);
+    // The live page's view too (live.rs).
+    let view = ddgi_conformance::webgpu::live::cornell_view(width);
     let cornell = CameraParams::look_at(
-        [0.278, 0.273, -0.8],
-        [0.278, 0.273, 0.28],
-        [0.0, 1.0, 0.0],
-        40.0,
-        width,
-        width * 3 / 4,
+        view.eye,
+        view.target,
+        view.up,
+        view.fov_degrees,
+        view.width,
+        view.height,
     )
     .context("cornell camera")?;
     // From above, with the roof cut away at y = 2.9: both rooms at once.
@@ -77,7 +79,7 @@ fn setups(width: u32) -> anyhow::Result<Vec<Setup>> {
             scene: valid(builtin::cornell())?,
             probes: [6, 6, 6],
             camera: CameraParams {
-                exposure: 1.5,
+                exposure: view.exposure,
                 ..cornell
             },
             truth_paths: 64,

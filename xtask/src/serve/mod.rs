@@ -71,10 +71,15 @@ fn content_type(file: &Path) -> &'static str {
 }
 
 fn answer(stream: TcpStream, dir: &Path) -> anyhow::Result<()> {
-    let mut reader = BufReader::new(stream.try_clone()?);
+    let mut reader = BufReader::new(stream.try_clone()?).take(16 * 1024);
     let mut line = String::new();
-    // A request line longer than this is not one of the page's.
-    reader.by_ref().take(8192).read_line(&mut line)?;
+    reader.read_line(&mut line)?;
+    // The headers are read and dropped (up to the bound above): a socket
+    // closed with a request still unread may reset the browser's side.
+    let mut header = String::new();
+    while reader.read_line(&mut header)? > 2 {
+        header.clear();
+    }
     let mut parts = line.split_whitespace();
     let (method, path) = (parts.next().unwrap_or(""), parts.next().unwrap_or(""));
     let mut stream = stream;
