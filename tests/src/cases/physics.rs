@@ -253,10 +253,11 @@ fn mean_variability<B: Backend>(
 /// estimates must do. Under a uniform sky every update's estimate is
 /// exactly pi L, so the coefficient of variation is 0 but for rounding. In
 /// the Cornell box it is mostly the noise of one update's estimate, which
-/// more rays must lower. Not by the 2x of 1 / sqrt(4) for independent rays:
-/// the 32 fixed rays repeat every update, the rotated spherical-Fibonacci
-/// set is not independent, and the bounces still rising are a trend, not
-/// noise. Measured on lavapipe: 0.0725 at 64 rays, 0.0546 at 256 (x1.33).
+/// more rays must lower. Not exactly by the 2x of 1 / sqrt(4) for
+/// independent rays: the 8 fixed rays repeat every update, the rotated
+/// spherical-Fibonacci set is not independent, and the bounces still rising
+/// are a trend, not noise. Measured on every Rust row: 0.0750 at 32 rays,
+/// 0.0402 at 128 (x1.86).
 pub(crate) fn variability<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let sky = VolumeSettings {
         rays_per_probe: 96,
@@ -268,10 +269,11 @@ pub(crate) fn variability<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u3
     let (lo, hi) = cornell.bounds().ok_or("the Cornell box has no geometry")?;
     let grid = ProbeGrid::cell_centres(lo, hi, [3, 3, 3]);
     let mut cv = Vec::new();
-    for rays in [64, 256] {
+    for rays in [32, 128] {
         let settings = VolumeSettings {
             rays_per_probe: rays,
-            hysteresis: 0.9,
+            fixed_rays: 8,
+            hysteresis: 0.8,
             ..Default::default()
         };
         let (mean, w, _) = mean_variability(backend, &cornell, grid, settings, VARIABILITY_UPDATES)?;
@@ -305,14 +307,14 @@ pub(crate) fn variability<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u3
         Tolerance {
             ulp: 0,
             abs: 0.0,
-            reason: "64 rays over 256 rays must be at least 1.15 (measured 1.33)",
+            reason: "32 rays over 128 rays must be at least 1.5 (measured 1.86)",
         },
         1,
     );
     // NaN (no probe tracked) fails too.
     if ratio.is_nan() || ratio < MIN_VARIABILITY_RATIO {
         falls.fail(format!(
-            "64 rays {:.4}, 256 rays {:.4}: x{ratio:.3}, below x{MIN_VARIABILITY_RATIO}",
+            "32 rays {:.4}, 128 rays {:.4}: x{ratio:.3}, below x{MIN_VARIABILITY_RATIO}",
             cv[0], cv[1]
         ));
     }
@@ -320,8 +322,9 @@ pub(crate) fn variability<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u3
     Ok((checks, words))
 }
 
-/// Enough updates at hysteresis 0.9 (a memory of ~10) that the first
+/// Enough updates at hysteresis 0.8 (a memory of ~5) that the first
 /// bounces' rise has left the variance.
-const VARIABILITY_UPDATES: usize = 48;
-/// Below the measured 1.33 by more than the spread between backends.
-const MIN_VARIABILITY_RATIO: f32 = 1.15;
+const VARIABILITY_UPDATES: usize = 32;
+/// Below the measured 1.86 by more than the spread between backends
+/// (none among the Rust rows) and the 27 probes' own sampling spread.
+const MIN_VARIABILITY_RATIO: f32 = 1.5;
