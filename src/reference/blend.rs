@@ -165,7 +165,8 @@ pub fn update_variability(
     restart: bool,
 ) -> [f32; 4] {
     let (mut sum, mut count) = (0.0f32, 0u32);
-    for l in luminance.iter().flatten() {
+    // As the kernel's marker test (l >= 0): NaN and negatives count as no ray.
+    for l in luminance.iter().flatten().filter(|l| **l >= 0.0) {
         sum += l;
         count += 1;
     }
