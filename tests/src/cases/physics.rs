@@ -38,6 +38,23 @@ fn texels(params: &VolumeParams, atlas: &[u32], probes: Option<&[u32]>) -> Vec<f
     out
 }
 
+/// A volume over `scene` after `updates` updates.
+fn updated<B: Backend>(
+    backend: &B,
+    scene: &Scene,
+    grid: ProbeGrid,
+    settings: VolumeSettings,
+    updates: usize,
+) -> Result<ProbeVolume<B>, String> {
+    let (scene, _) = scene.clone().validate().map_err(|e| e.to_string())?;
+    let mut volume =
+        ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())?;
+    for _ in 0..updates {
+        volume.update(backend).map_err(|e| e.to_string())?;
+    }
+    Ok(volume)
+}
+
 fn converge<B: Backend>(
     backend: &B,
     scene: &Scene,
@@ -45,12 +62,7 @@ fn converge<B: Backend>(
     settings: VolumeSettings,
     updates: usize,
 ) -> Result<(VolumeParams, Vec<u32>), String> {
-    let (scene, _) = scene.clone().validate().map_err(|e| e.to_string())?;
-    let mut volume =
-        ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())?;
-    for _ in 0..updates {
-        volume.update(backend).map_err(|e| e.to_string())?;
-    }
+    let volume = updated(backend, scene, grid, settings, updates)?;
     let maps = volume.read_maps(backend).map_err(|e| e.to_string())?;
     Ok((*volume.params(), maps.irradiance))
 }
@@ -225,12 +237,7 @@ fn mean_variability<B: Backend>(
     settings: VolumeSettings,
     updates: usize,
 ) -> Result<(f32, Vec<u32>, u32), String> {
-    let (scene, _) = scene.clone().validate().map_err(|e| e.to_string())?;
-    let mut volume =
-        ProbeVolume::new(backend, &scene, grid, settings).map_err(|e| e.to_string())?;
-    for _ in 0..updates {
-        volume.update(backend).map_err(|e| e.to_string())?;
-    }
+    let volume = updated(backend, scene, grid, settings, updates)?;
     let stats = volume.variability(backend).map_err(|e| e.to_string())?;
     let tracked: Vec<f32> = stats
         .iter()
