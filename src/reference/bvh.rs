@@ -25,6 +25,20 @@ pub struct Hit {
     pub instance: u32,
 }
 
+impl Hit {
+    /// No hit yet, looking up to `t_max`.
+    pub fn miss(t_max: f32) -> Self {
+        Self {
+            t: t_max,
+            triangle: NO_HIT,
+            u: 0.0,
+            v: 0.0,
+            front: false,
+            instance: NO_HIT,
+        }
+    }
+}
+
 fn safe_direction(d: V3) -> V3 {
     d.map(|c| {
         if c.abs() < 1e-30 {
@@ -232,14 +246,7 @@ pub fn trace_with<C: Counter>(
     any_hit: bool,
     counter: &mut C,
 ) -> Hit {
-    let mut hit = Hit {
-        t: t_max,
-        triangle: NO_HIT,
-        u: 0.0,
-        v: 0.0,
-        front: false,
-        instance: NO_HIT,
-    };
+    let mut hit = Hit::miss(t_max);
     if bvh.params.instance_count == 0 {
         return hit;
     }

@@ -362,8 +362,44 @@ vec3 bvh_transform(vec4 m[3], vec3 p_1, float w) {
     return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
 }
 
-Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit) {
+Hit bvh_leaf_triangles(BvhNode leaf, vec3 o, vec3 d_2, Shear sh_1, uint instance_index, Hit hit_in, bool any_hit) {
     Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uint j = 0u;
+    hit = hit_in;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e43 = j;
+            j = (_e43 + 1u);
+        }
+        loop_init = false;
+        uint _e10 = j;
+        if ((_e10 < leaf.count)) {
+        } else {
+            break;
+        }
+        {
+            uint _e14 = j;
+            uint index_1 = (leaf.left_or_first + _e14);
+            BvhTriangle tri = _group_0_binding_9_cs[index_1];
+            float _e23 = hit.t;
+            vec4 _e24 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, o, sh_1, _e23);
+            if ((_e24.x > 0.0)) {
+                vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
+                hit = Hit(_e24.x, index_1, _e24.y, _e24.z, (dot(normal, d_2) < 0.0), instance_index);
+                if (any_hit) {
+                    Hit _e42 = hit;
+                    return _e42;
+                }
+            }
+        }
+    }
+    Hit _e46 = hit;
+    return _e46;
+}
+
+Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_1) {
+    Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uvec2 top_stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
     uint top = 0u;
     BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
@@ -377,11 +413,11 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
     bool inside = false;
     bool local_14 = false;
     uvec2 far_1 = uvec2(0u);
-    uint j = 0u;
-    hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    bool local_15 = false;
+    hit_1 = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
-        Hit _e16 = hit;
+        Hit _e16 = hit_1;
         return _e16;
     }
     vec3 _e17 = bvh_safe_direction(direction);
@@ -391,7 +427,7 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
     node = _e29;
     vec3 _e32 = node.lo;
     vec3 _e34 = node.hi;
-    float _e36 = hit.t;
+    float _e36 = hit_1.t;
     float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
     live = (_e37 >= 0.0);
     while(true) {
@@ -406,9 +442,9 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
                 uint first = node.left_or_first;
                 BvhNode left_1 = _group_0_binding_8_cs[first];
                 BvhNode right = _group_0_binding_8_cs[(first + 1u)];
-                float _e59 = hit.t;
+                float _e59 = hit_1.t;
                 float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
-                float _e64 = hit.t;
+                float _e64 = hit_1.t;
                 float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
                 if ((_e60 >= 0.0)) {
                     local_13 = (_e65 >= 0.0);
@@ -443,13 +479,13 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
                 }
             } else {
                 k = 0u;
-                bool loop_init = true;
+                bool loop_init_1 = true;
                 while(true) {
-                    if (!loop_init) {
-                        uint _e256 = k;
-                        k = (_e256 + 1u);
+                    if (!loop_init_1) {
+                        uint _e228 = k;
+                        k = (_e228 + 1u);
                     }
-                    loop_init = false;
+                    loop_init_1 = false;
                     uint _e97 = k;
                     uint _e99 = node.count;
                     if ((_e97 < _e99)) {
@@ -459,8 +495,8 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
                     {
                         uint _e102 = node.left_or_first;
                         uint _e103 = k;
-                        uint instance_index = (_e102 + _e103);
-                        BvhInstance instance = _group_0_binding_10_cs[instance_index];
+                        uint instance_index_1 = (_e102 + _e103);
+                        BvhInstance instance = _group_0_binding_10_cs[instance_index_1];
                         vec3 _e110 = bvh_transform(instance.world_to_object, origin_3, 1.0);
                         vec3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
                         vec3 _e114 = bvh_safe_direction(_e113);
@@ -473,7 +509,7 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
                         n = _e127;
                         vec3 _e130 = n.lo;
                         vec3 _e132 = n.hi;
-                        float _e134 = hit.t;
+                        float _e134 = hit_1.t;
                         float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
                         inside = (_e135 >= 0.0);
                         while(true) {
@@ -488,9 +524,9 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
                                     uint first_1 = n.left_or_first;
                                     BvhNode left_2 = _group_0_binding_8_cs[first_1];
                                     BvhNode right_1 = _group_0_binding_8_cs[(first_1 + 1u)];
-                                    float _e157 = hit.t;
+                                    float _e157 = hit_1.t;
                                     float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
-                                    float _e162 = hit.t;
+                                    float _e162 = hit_1.t;
                                     float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
                                     if ((_e158 >= 0.0)) {
                                         local_14 = (_e163 >= 0.0);
@@ -524,56 +560,40 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
                                         continue;
                                     }
                                 } else {
-                                    j = 0u;
-                                    bool loop_init_1 = true;
-                                    while(true) {
-                                        if (!loop_init_1) {
-                                            uint _e230 = j;
-                                            j = (_e230 + 1u);
-                                        }
-                                        loop_init_1 = false;
-                                        uint _e195 = j;
-                                        uint _e197 = n.count;
-                                        if ((_e195 < _e197)) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e200 = n.left_or_first;
-                                            uint _e201 = j;
-                                            uint index_1 = (_e200 + _e201);
-                                            BvhTriangle tri = _group_0_binding_9_cs[index_1];
-                                            float _e210 = hit.t;
-                                            vec4 _e211 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e110, _e119, _e210);
-                                            if ((_e211.x > 0.0)) {
-                                                vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
-                                                hit = Hit(_e211.x, index_1, _e211.y, _e211.z, (dot(normal, _e113) < 0.0), instance_index);
-                                                if (any_hit) {
-                                                    Hit _e229 = hit;
-                                                    return _e229;
-                                                }
-                                            }
-                                        }
+                                    BvhNode _e193 = n;
+                                    Hit _e194 = hit_1;
+                                    Hit _e195 = bvh_leaf_triangles(_e193, _e110, _e113, _e119, instance_index_1, _e194, any_hit_1);
+                                    hit_1 = _e195;
+                                    if (any_hit_1) {
+                                        uint _e199 = hit_1.triangle;
+                                        local_15 = (_e199 != BVH_NO_HIT);
+                                    } else {
+                                        local_15 = false;
+                                    }
+                                    bool _e203 = local_15;
+                                    if (_e203) {
+                                        Hit _e204 = hit_1;
+                                        return _e204;
                                     }
                                 }
                                 inside = false;
                                 while(true) {
-                                    uint _e234 = size;
-                                    if ((_e234 > 0u)) {
+                                    uint _e206 = size;
+                                    if ((_e206 > 0u)) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e237 = size;
-                                        size = (_e237 - 1u);
-                                        uint _e240 = size;
-                                        uint _e243 = stack[_e240].y;
-                                        float _e246 = hit.t;
-                                        if ((uintBitsToFloat(_e243) <= _e246)) {
-                                            uint _e249 = size;
-                                            uint _e252 = stack[_e249].x;
-                                            BvhNode _e254 = _group_0_binding_8_cs[_e252];
-                                            n = _e254;
+                                        uint _e209 = size;
+                                        size = (_e209 - 1u);
+                                        uint _e212 = size;
+                                        uint _e215 = stack[_e212].y;
+                                        float _e218 = hit_1.t;
+                                        if ((uintBitsToFloat(_e215) <= _e218)) {
+                                            uint _e221 = size;
+                                            uint _e224 = stack[_e221].x;
+                                            BvhNode _e226 = _group_0_binding_8_cs[_e224];
+                                            n = _e226;
                                             inside = true;
                                             break;
                                         }
@@ -586,22 +606,22 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
             }
             live = false;
             while(true) {
-                uint _e260 = top;
-                if ((_e260 > 0u)) {
+                uint _e232 = top;
+                if ((_e232 > 0u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e263 = top;
-                    top = (_e263 - 1u);
-                    uint _e266 = top;
-                    uint _e269 = top_stack[_e266].y;
-                    float _e272 = hit.t;
-                    if ((uintBitsToFloat(_e269) <= _e272)) {
-                        uint _e275 = top;
-                        uint _e278 = top_stack[_e275].x;
-                        BvhNode _e280 = _group_0_binding_8_cs[_e278];
-                        node = _e280;
+                    uint _e235 = top;
+                    top = (_e235 - 1u);
+                    uint _e238 = top;
+                    uint _e241 = top_stack[_e238].y;
+                    float _e244 = hit_1.t;
+                    if ((uintBitsToFloat(_e241) <= _e244)) {
+                        uint _e247 = top;
+                        uint _e250 = top_stack[_e247].x;
+                        BvhNode _e252 = _group_0_binding_8_cs[_e250];
+                        node = _e252;
                         live = true;
                         break;
                     }
@@ -609,30 +629,30 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit)
             }
         }
     }
-    Hit _e282 = hit;
-    return _e282;
+    Hit _e254 = hit_1;
+    return _e254;
 }
 
-Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1) {
-    Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2) {
+    Hit hit_2 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_1 = 0u;
     uint s = 0u;
-    bool local_15 = false;
+    bool local_16 = false;
     uint k_1 = 0u;
     uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size_1 = 0u;
     uint s_1 = 0u;
-    bool local_16 = false;
-    uint j_1 = 0u;
+    bool local_17 = false;
+    bool local_18 = false;
     if (false) {
-        Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_1);
+        Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_2);
         return _e8;
     }
-    hit_1 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    hit_2 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e18 = _group_0_binding_7_cs.instance_count;
     if ((_e18 == 0u)) {
-        Hit _e21 = hit_1;
+        Hit _e21 = hit_2;
         return _e21;
     }
     vec3 _e22 = bvh_safe_direction(direction_1);
@@ -652,7 +672,7 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             uint _e41 = top_1;
             uint _e43 = top_stack_1[_e41];
             BvhNode node_1 = _group_0_binding_8_cs[_e43];
-            float _e49 = hit_1.t;
+            float _e49 = hit_2.t;
             float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e49);
             if ((_e50 < 0.0)) {
                 continue;
@@ -660,9 +680,9 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             if ((node_1.count == 0u)) {
                 BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
                 BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
-                float _e69 = hit_1.t;
+                float _e69 = hit_2.t;
                 float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e69);
-                float _e74 = hit_1.t;
+                float _e74 = hit_2.t;
                 float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e74);
                 uvec3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
                 s = 0u;
@@ -676,11 +696,11 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                     uint _e80 = s;
                     if ((_e80 < _e77.z)) {
                         uint _e85 = top_1;
-                        local_15 = (_e85 < BVH_STACK);
+                        local_16 = (_e85 < BVH_STACK);
                     } else {
-                        local_15 = false;
+                        local_16 = false;
                     }
-                    bool _e89 = local_15;
+                    bool _e89 = local_16;
                     if (_e89) {
                     } else {
                         break;
@@ -699,8 +719,8 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e233 = k_1;
-                    k_1 = (_e233 + 1u);
+                    uint _e206 = k_1;
+                    k_1 = (_e206 + 1u);
                 }
                 loop_init_3 = false;
                 uint _e102 = k_1;
@@ -710,8 +730,8 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                 }
                 {
                     uint _e106 = k_1;
-                    uint instance_index_1 = (node_1.left_or_first + _e106);
-                    BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
+                    uint instance_index_2 = (node_1.left_or_first + _e106);
+                    BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_2];
                     vec3 _e113 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
                     vec3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
                     vec3 _e117 = bvh_safe_direction(_e116);
@@ -733,7 +753,7 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                             uint _e136 = size_1;
                             uint _e138 = stack_1[_e136];
                             BvhNode n_6 = _group_0_binding_8_cs[_e138];
-                            float _e144 = hit_1.t;
+                            float _e144 = hit_2.t;
                             float _e145 = bvh_slab(n_6.lo, n_6.hi, _e113, inv_1, _e144);
                             if ((_e145 < 0.0)) {
                                 continue;
@@ -741,9 +761,9 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                             if ((n_6.count == 0u)) {
                                 BvhNode left_4 = _group_0_binding_8_cs[n_6.left_or_first];
                                 BvhNode right_3 = _group_0_binding_8_cs[(n_6.left_or_first + 1u)];
-                                float _e164 = hit_1.t;
+                                float _e164 = hit_2.t;
                                 float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
-                                float _e169 = hit_1.t;
+                                float _e169 = hit_2.t;
                                 float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
                                 uvec3 _e172 = bvh_push_order(n_6.left_or_first, _e165, _e170);
                                 s_1 = 0u;
@@ -757,11 +777,11 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                                     uint _e175 = s_1;
                                     if ((_e175 < _e172.z)) {
                                         uint _e180 = size_1;
-                                        local_16 = (_e180 < BVH_STACK);
+                                        local_17 = (_e180 < BVH_STACK);
                                     } else {
-                                        local_16 = false;
+                                        local_17 = false;
                                     }
-                                    bool _e184 = local_16;
+                                    bool _e184 = local_17;
                                     if (_e184) {
                                     } else {
                                         break;
@@ -776,34 +796,19 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                                 }
                                 continue;
                             }
-                            j_1 = 0u;
-                            bool loop_init_5 = true;
-                            while(true) {
-                                if (!loop_init_5) {
-                                    uint _e230 = j_1;
-                                    j_1 = (_e230 + 1u);
-                                }
-                                loop_init_5 = false;
-                                uint _e197 = j_1;
-                                if ((_e197 < n_6.count)) {
-                                } else {
-                                    break;
-                                }
-                                {
-                                    uint _e201 = j_1;
-                                    uint index_2 = (n_6.left_or_first + _e201);
-                                    BvhTriangle tri_1 = _group_0_binding_9_cs[index_2];
-                                    float _e210 = hit_1.t;
-                                    vec4 _e211 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e113, _e122, _e210);
-                                    if ((_e211.x > 0.0)) {
-                                        vec3 normal_1 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-                                        hit_1 = Hit(_e211.x, index_2, _e211.y, _e211.z, (dot(normal_1, _e116) < 0.0), instance_index_1);
-                                        if (any_hit_1) {
-                                            Hit _e229 = hit_1;
-                                            return _e229;
-                                        }
-                                    }
-                                }
+                            Hit _e195 = hit_2;
+                            Hit _e196 = bvh_leaf_triangles(n_6, _e113, _e116, _e122, instance_index_2, _e195, any_hit_2);
+                            hit_2 = _e196;
+                            if (any_hit_2) {
+                                uint _e200 = hit_2.triangle;
+                                local_18 = (_e200 != BVH_NO_HIT);
+                            } else {
+                                local_18 = false;
+                            }
+                            bool _e204 = local_18;
+                            if (_e204) {
+                                Hit _e205 = hit_2;
+                                return _e205;
                             }
                         }
                     }
@@ -811,14 +816,14 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             }
         }
     }
-    Hit _e236 = hit_1;
-    return _e236;
+    Hit _e209 = hit_2;
+    return _e209;
 }
 
-vec3 bvh_hit_normal(Hit hit_2) {
-    BvhTriangle tri_2 = _group_0_binding_9_cs[hit_2.triangle];
-    vec4 m_1[3] = _group_0_binding_10_cs[hit_2.instance].world_to_object;
-    vec3 n_7 = cross((tri_2.v1_ - tri_2.v0_), (tri_2.v2_ - tri_2.v0_));
+vec3 bvh_hit_normal(Hit hit_3) {
+    BvhTriangle tri_1 = _group_0_binding_9_cs[hit_3.triangle];
+    vec4 m_1[3] = _group_0_binding_10_cs[hit_3.instance].world_to_object;
+    vec3 n_7 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
     vec3 world = vec3((((m_1[0].x * n_7.x) + (m_1[1].x * n_7.y)) + (m_1[2].x * n_7.z)), (((m_1[0].y * n_7.x) + (m_1[1].y * n_7.y)) + (m_1[2].y * n_7.z)), (((m_1[0].z * n_7.x) + (m_1[1].z * n_7.y)) + (m_1[2].z * n_7.z)));
     return normalize(world);
 }
@@ -828,23 +833,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_17 = false;
-    bool local_18 = false;
+    bool local_19 = false;
+    bool local_20 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_17 = _e6;
+        local_19 = _e6;
     } else {
-        local_17 = false;
+        local_19 = false;
     }
-    bool _e8 = local_17;
+    bool _e8 = local_19;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_18 = _e12;
+        local_20 = _e12;
     } else {
-        local_18 = false;
+        local_20 = false;
     }
-    bool _e14 = local_18;
+    bool _e14 = local_20;
     return _e14;
 }
 
@@ -865,18 +870,18 @@ vec2 oct_sign_not_zero(vec2 v_2) {
 }
 
 vec2 oct_encode(vec3 direction_2) {
-    vec3 d_2 = vec3(0.0);
+    vec3 d_3 = vec3(0.0);
     float l1_ = 0.0;
     vec3 _e1 = f32_flush_subnormal3_(direction_2);
-    d_2 = _e1;
-    vec3 _e3 = d_2;
+    d_3 = _e1;
+    vec3 _e3 = d_3;
     bool _e4 = f32_all_finite3_(_e3);
     if (!(_e4)) {
         return vec2(0.0);
     }
-    float _e9 = d_2.x;
-    float _e12 = d_2.y;
-    float _e16 = d_2.z;
+    float _e9 = d_3.x;
+    float _e12 = d_3.y;
+    float _e16 = d_3.z;
     l1_ = ((abs(_e9) + abs(_e12)) + abs(_e16));
     float _e20 = l1_;
     if ((_e20 == 0.0)) {
@@ -885,17 +890,17 @@ vec2 oct_encode(vec3 direction_2) {
     float _e25 = l1_;
     bool _e26 = f32_is_finite(_e25);
     if (!(_e26)) {
-        vec3 _e28 = d_2;
-        d_2 = (_e28 * 5.421011e-20);
-        float _e32 = d_2.x;
-        float _e35 = d_2.y;
-        float _e39 = d_2.z;
+        vec3 _e28 = d_3;
+        d_3 = (_e28 * 5.421011e-20);
+        float _e32 = d_3.x;
+        float _e35 = d_3.y;
+        float _e39 = d_3.z;
         l1_ = ((abs(_e32) + abs(_e35)) + abs(_e39));
     }
-    vec3 _e42 = d_2;
+    vec3 _e42 = d_3;
     float _e44 = l1_;
     vec2 p_7 = (_e42.xy / vec2(_e44));
-    float _e48 = d_2.z;
+    float _e48 = d_3.z;
     if ((_e48 < 0.0)) {
         vec2 _e56 = oct_sign_not_zero(p_7);
         return ((vec2(1.0) - abs(p_7.yx)) * _e56);
@@ -1037,13 +1042,13 @@ vec3 read_irradiance_texel(uint probe_7, uvec2 t_1) {
     uint _e8 = _group_0_binding_14_cs.irradiance_res;
     uint _e9 = atlas_texel(probe_7, _e8, t_1);
     uint base = (_e9 * _e5);
-    bool loop_init_6 = true;
+    bool loop_init_5 = true;
     while(true) {
-        if (!loop_init_6) {
+        if (!loop_init_5) {
             uint _e25 = k_2;
             k_2 = (_e25 + 1u);
         }
-        loop_init_6 = false;
+        loop_init_5 = false;
         uint _e16 = k_2;
         if ((_e16 < _e5)) {
         } else {
@@ -1077,14 +1082,14 @@ vec2 read_distance_texel(uint probe_8, uvec2 t_2) {
     return unpackHalf2x16(_e26);
 }
 
-vec2 tile_position(vec3 d_3, uint res_1) {
-    vec2 _e2 = oct_encode(d_3);
+vec2 tile_position(vec3 d_4, uint res_1) {
+    vec2 _e2 = oct_encode(d_4);
     return (clamp((((_e2 * 0.5) + vec2(0.5)) * float(res_1)), vec2(0.0), vec2(float(res_1))) + vec2(0.5));
 }
 
-vec3 bilinear_irradiance(uint probe_9, vec3 d_4) {
+vec3 bilinear_irradiance(uint probe_9, vec3 d_5) {
     uint _e4 = _group_0_binding_14_cs.irradiance_res;
-    vec2 _e5 = tile_position(d_4, _e4);
+    vec2 _e5 = tile_position(d_5, _e4);
     uvec2 i_1 = uvec2(floor(_e5));
     vec2 f = (_e5 - floor(_e5));
     vec3 _e10 = read_irradiance_texel(probe_9, i_1);
@@ -1094,9 +1099,9 @@ vec3 bilinear_irradiance(uint probe_9, vec3 d_4) {
     return mix(mix(_e10, _e15, f.x), mix(_e20, _e25, f.x), f.y);
 }
 
-vec2 bilinear_distance(uint probe_10, vec3 d_5) {
+vec2 bilinear_distance(uint probe_10, vec3 d_6) {
     uint _e4 = _group_0_binding_14_cs.distance_res;
-    vec2 _e5 = tile_position(d_5, _e4);
+    vec2 _e5 = tile_position(d_6, _e4);
     uvec2 i_2 = uvec2(floor(_e5));
     vec2 f_1 = (_e5 - floor(_e5));
     vec2 _e10 = read_distance_texel(probe_10, i_2);
@@ -1125,9 +1130,9 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
     float trilinear = 0.0;
-    bool local_19 = false;
+    bool local_21 = false;
     float weight = 0.0;
-    bool local_20 = false;
+    bool local_22 = false;
     vec3 encoded = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_3, n_2, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
@@ -1137,13 +1142,13 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
     vec3 grid = ((_e3 - _e17) / _e21);
     vec3 base_2 = clamp(floor(grid), vec3(0.0), last);
     vec3 alpha = clamp((grid - base_2), vec3(0.0), vec3(1.0));
-    bool loop_init_7 = true;
+    bool loop_init_6 = true;
     while(true) {
-        if (!loop_init_7) {
+        if (!loop_init_6) {
             uint _e173 = corner;
             corner = (_e173 + 1u);
         }
-        loop_init_7 = false;
+        loop_init_6 = false;
         uint _e43 = corner;
         if ((_e43 < 8u)) {
         } else {
@@ -1155,8 +1160,8 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
             uint _e54 = corner;
             uvec3 offset = uvec3((_e46 & 1u), ((_e49 >> 1u) & 1u), (_e54 >> 2u));
             uvec3 _e62 = _group_0_binding_14_cs.counts;
-            uvec3 index_3 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
-            uint _e67 = volume_probe_slot(index_3);
+            uvec3 index_2 = min((uvec3(base_2) + offset), (_e62 - uvec3(1u)));
+            uint _e67 = volume_probe_slot(index_2);
             vec3 _e68 = ddgi_probe_position(_e67);
             vec3 tri3_ = mix((vec3(1.0) - alpha), alpha, equal(offset, uvec3(1u)));
             trilinear = ((tri3_.x * tri3_.y) * tri3_.z);
@@ -1166,11 +1171,11 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
             }
             float _e85 = trilinear;
             if ((_e85 == 0.0)) {
-                local_19 = true;
+                local_21 = true;
             } else {
-                local_19 = false;
+                local_21 = false;
             }
-            bool _e95 = local_19;
+            bool _e95 = local_21;
             if (_e95) {
                 continue;
             }
@@ -1189,11 +1194,11 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
             float r = length(from_probe);
             if ((r > 0.0)) {
                 uint _e125 = _group_0_binding_14_cs.visibility;
-                local_20 = (_e125 != 0u);
+                local_22 = (_e125 != 0u);
             } else {
-                local_20 = false;
+                local_22 = false;
             }
-            bool _e129 = local_20;
+            bool _e129 = local_22;
             if (_e129) {
                 vec2 _e132 = bilinear_distance(_e67, (from_probe / vec3(r)));
                 float mean = _e132.x;
@@ -1272,18 +1277,18 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
 vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
     vec3 total = vec3(0.0);
     uint i = 0u;
-    bool local_21 = false;
-    bool local_22 = false;
-    float cone = 0.0;
     bool local_23 = false;
+    bool local_24 = false;
+    float cone = 0.0;
+    bool local_25 = false;
     vec3 _e2 = offset_ray_origin(p_5, n_4);
-    bool loop_init_8 = true;
+    bool loop_init_7 = true;
     while(true) {
-        if (!loop_init_8) {
+        if (!loop_init_7) {
             uint _e91 = i;
             i = (_e91 + 1u);
         }
-        loop_init_8 = false;
+        loop_init_7 = false;
         uint _e8 = i;
         uint _e11 = _group_0_binding_13_cs.light_count;
         if ((_e8 < _e11)) {
@@ -1298,11 +1303,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
                 float cos_n = dot(n_4, l);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
-                    local_21 = (_e29.triangle == BVH_NO_HIT);
+                    local_23 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_21 = false;
+                    local_23 = false;
                 }
-                bool _e34 = local_21;
+                bool _e34 = local_23;
                 if (_e34) {
                     vec3 _e35 = total;
                     total = (_e35 + (light.power * cos_n));
@@ -1313,11 +1318,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
             float distance2_ = dot(to_light, to_light);
             float distance_1 = sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_22 = (distance_1 >= light.range);
+                local_24 = (distance_1 >= light.range);
             } else {
-                local_22 = true;
+                local_24 = true;
             }
-            bool _e51 = local_22;
+            bool _e51 = local_24;
             if (_e51) {
                 continue;
             }
@@ -1334,11 +1339,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_23 = (_e75.triangle == BVH_NO_HIT);
+                local_25 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_23 = false;
+                local_25 = false;
             }
-            bool _e80 = local_23;
+            bool _e80 = local_25;
             if (_e80) {
                 vec3 _e81 = total;
                 float _e83 = cone;
@@ -1394,28 +1399,28 @@ uint pick_emitter(float u) {
 }
 
 vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
-    bool local_24 = false;
-    bool local_25 = false;
+    bool local_26 = false;
+    bool local_27 = false;
     uint state_1 = 0u;
     vec3 total_1 = vec3(0.0);
     uint s_2 = 0u;
     float low = 0.0;
-    bool local_26 = false;
-    bool local_27 = false;
+    bool local_28 = false;
+    bool local_29 = false;
     uint _e6 = _group_0_binding_13_cs.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = _group_0_binding_13_cs.emitter_count;
-        local_24 = (_e14 == 0u);
+        local_26 = (_e14 == 0u);
     } else {
-        local_24 = true;
+        local_26 = true;
     }
-    bool _e18 = local_24;
+    bool _e18 = local_26;
     if (!(_e18)) {
-        local_25 = (strata == 0u);
+        local_27 = (strata == 0u);
     } else {
-        local_25 = true;
+        local_27 = true;
     }
-    bool _e25 = local_25;
+    bool _e25 = local_27;
     if (_e25) {
         return vec3(0.0);
     }
@@ -1423,13 +1428,13 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
     uint samples = (strata * strata);
     float cell = (1.0 / float(strata));
     state_1 = seed;
-    bool loop_init_9 = true;
+    bool loop_init_8 = true;
     while(true) {
-        if (!loop_init_9) {
+        if (!loop_init_8) {
             uint _e131 = s_2;
             s_2 = (_e131 + 1u);
         }
-        loop_init_9 = false;
+        loop_init_8 = false;
         uint _e39 = s_2;
         if ((_e39 < samples)) {
         } else {
@@ -1459,17 +1464,17 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
             float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
             float cos_n_2 = dot(n_5, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_26 = (cos_area <= 0.0);
+                local_28 = (cos_area <= 0.0);
             } else {
-                local_26 = true;
+                local_28 = true;
             }
-            bool _e108 = local_26;
+            bool _e108 = local_28;
             if (!(_e108)) {
-                local_27 = (cos_n_2 <= 0.0);
+                local_29 = (cos_n_2 <= 0.0);
             } else {
-                local_27 = true;
+                local_29 = true;
             }
-            bool _e115 = local_27;
+            bool _e115 = local_29;
             if (_e115) {
                 continue;
             }
@@ -1485,10 +1490,10 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
     return (_e134 * (1.0 / float(samples)));
 }
 
-float sphere_hit(vec3 origin_5, vec3 d_6, vec3 centre, float radius) {
+float sphere_hit(vec3 origin_5, vec3 d_7, vec3 centre, float radius) {
     vec3 oc = (origin_5 - centre);
-    float b_1 = dot(oc, d_6);
-    vec3 h_1 = (oc - (b_1 * d_6));
+    float b_1 = dot(oc, d_7);
+    vec3 h_1 = (oc - (b_1 * d_7));
     float disc = ((radius * radius) - dot(h_1, h_1));
     if ((disc < 0.0)) {
         return -1.0;
@@ -1541,7 +1546,7 @@ void main() {
     vec3 _e61 = _group_0_binding_2_cs.forward;
     vec3 _e64 = _group_0_binding_2_cs.right;
     vec3 _e69 = _group_0_binding_2_cs.up;
-    vec3 d_7 = normalize(((_e61 + (u_1 * _e64)) + (v_5 * _e69)));
+    vec3 d_8 = normalize(((_e61 + (u_1 * _e64)) + (v_5 * _e69)));
     vec3 _e75 = _group_0_binding_2_cs.origin;
     origin = _e75;
     vec3 _e79 = _group_0_binding_2_cs.clip_normal;
@@ -1549,7 +1554,7 @@ void main() {
     float _e84 = _group_0_binding_2_cs.clip_offset;
     float above = (dot(_e79, _e80) - _e84);
     vec3 _e88 = _group_0_binding_2_cs.clip_normal;
-    float toward = dot(_e88, d_7);
+    float toward = dot(_e88, d_8);
     if ((above > 0.0)) {
         local_1 = (toward < 0.0);
     } else {
@@ -1558,18 +1563,18 @@ void main() {
     bool _e97 = local_1;
     if (_e97) {
         vec3 _e98 = origin;
-        origin = (_e98 + (d_7 * (above / -(toward))));
+        origin = (_e98 + (d_8 * (above / -(toward))));
     }
     vec3 _e103 = origin;
-    Hit _e106 = bvh_trace(_e103, d_7, 1e30, false);
+    Hit _e106 = bvh_trace(_e103, d_8, 1e30, false);
     id = _e106.triangle;
     if ((_e106.triangle == BVH_NO_HIT)) {
-        vec3 _e115 = sky_radiance(d_7);
+        vec3 _e115 = sky_radiance(d_8);
         radiance = _e115;
     } else {
         if (_e106.front) {
             vec3 _e117 = origin;
-            vec3 p_8 = (_e117 + (d_7 * _e106.t));
+            vec3 p_8 = (_e117 + (d_8 * _e106.t));
             vec3 _e121 = bvh_hit_normal(_e106);
             uint _e127 = _group_0_binding_9_cs[_e106.triangle].material;
             ShadeMaterial m_2 = _group_0_binding_11_cs[_e127];
@@ -1586,7 +1591,7 @@ void main() {
                 uint _e148 = _group_0_binding_2_cs.mode;
                 if ((_e148 == MODE_PROBES)) {
                     vec3 _e151 = e;
-                    vec3 _e153 = ddgi_irradiance(p_8, _e121, -(d_7));
+                    vec3 _e153 = ddgi_irradiance(p_8, _e121, -(d_8));
                     e = (_e151 + _e153);
                 }
             }
@@ -1597,13 +1602,13 @@ void main() {
     float _e164 = _group_0_binding_2_cs.probe_radius;
     if ((_e164 > 0.0)) {
         nearest = ((_e106.triangle != BVH_NO_HIT) ? _e106.t : 1e30);
-        bool loop_init_10 = true;
+        bool loop_init_9 = true;
         while(true) {
-            if (!loop_init_10) {
+            if (!loop_init_9) {
                 uint _e215 = probe;
                 probe = (_e215 + 1u);
             }
-            loop_init_10 = false;
+            loop_init_9 = false;
             uint _e176 = probe;
             uint _e177 = volume_probe_count();
             if ((_e176 < _e177)) {
@@ -1620,7 +1625,7 @@ void main() {
                 vec3 _e183 = ddgi_probe_position(_e182);
                 vec3 _e184 = origin;
                 float _e187 = _group_0_binding_2_cs.probe_radius;
-                float _e188 = sphere_hit(_e184, d_7, _e183, _e187);
+                float _e188 = sphere_hit(_e184, d_8, _e183, _e187);
                 if ((_e188 > 0.0)) {
                     float _e193 = nearest;
                     local_2 = (_e188 < _e193);
@@ -1631,7 +1636,7 @@ void main() {
                 if (_e196) {
                     nearest = _e188;
                     vec3 _e197 = origin;
-                    vec3 n_8 = normalize(((_e197 + (d_7 * _e188)) - _e183));
+                    vec3 n_8 = normalize(((_e197 + (d_8 * _e188)) - _e183));
                     uint _e202 = probe;
                     vec3 _e203 = bilinear_irradiance(_e202, n_8);
                     float _e209 = _group_0_binding_14_cs.gamma;

@@ -730,18 +730,67 @@ metal::float3 bvh_transform(
     return metal::float3(metal::dot(m.inner[0], h), metal::dot(m.inner[1], h), metal::dot(m.inner[2], h));
 }
 
+Hit bvh_leaf_triangles(
+    BvhNode leaf,
+    metal::float3 o,
+    metal::float3 d_2,
+    Shear sh_1,
+    uint instance_index,
+    Hit hit_in,
+    bool any_hit,
+    device type_12 const& bvh_triangles,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    Hit hit = {};
+    uint j = 0u;
+    hit = hit_in;
+    uint2 loop_bound = uint2(4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (metal::all(loop_bound == uint2(0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            uint _e43 = j;
+            j = _e43 + 1u;
+        }
+        loop_init = false;
+        uint _e10 = j;
+        if (_e10 < leaf.count) {
+        } else {
+            break;
+        }
+        {
+            uint _e14 = j;
+            uint index_1 = leaf.left_or_first + _e14;
+            BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
+            float _e23 = hit.t;
+            metal::float4 _e24 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, o, sh_1, _e23);
+            if (_e24.x > 0.0) {
+                metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
+                hit = Hit {_e24.x, index_1, _e24.y, _e24.z, metal::dot(normal, d_2) < 0.0, {}, instance_index};
+                if (any_hit) {
+                    Hit _e42 = hit;
+                    return _e42;
+                }
+            }
+        }
+    }
+    Hit _e46 = hit;
+    return _e46;
+}
+
 Hit bvh_trace_entry(
     metal::float3 origin_3,
     metal::float3 direction,
     float t_max_in,
-    bool any_hit,
+    bool any_hit_1,
     constant BvhParams& bvh_params,
     device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    Hit hit = {};
+    Hit hit_1 = {};
     type_14 top_stack = {};
     uint top = 0u;
     BvhNode node = {};
@@ -755,11 +804,11 @@ Hit bvh_trace_entry(
     bool inside = {};
     bool local_17 = {};
     metal::uint2 far_1 = {};
-    uint j = {};
-    hit = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    bool local_18 = {};
+    hit_1 = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
     if (_e13 == 0u) {
-        Hit _e16 = hit;
+        Hit _e16 = hit_1;
         return _e16;
     }
     metal::float3 _e17 = bvh_safe_direction(direction);
@@ -769,13 +818,13 @@ Hit bvh_trace_entry(
     node = _e29;
     metal::float3 _e32 = node.lo;
     metal::float3 _e34 = node.hi;
-    float _e36 = hit.t;
+    float _e36 = hit_1.t;
     float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
     live = _e37 >= 0.0;
-    uint2 loop_bound = uint2(4294967295u);
+    uint2 loop_bound_1 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound == uint2(0u))) { break; }
-        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         bool _e41 = live;
         if (_e41) {
         } else {
@@ -787,9 +836,9 @@ Hit bvh_trace_entry(
                 uint first = node.left_or_first;
                 BvhNode left_1 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 BvhNode right = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                float _e59 = hit.t;
+                float _e59 = hit_1.t;
                 float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
-                float _e64 = hit.t;
+                float _e64 = hit_1.t;
                 float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
                 if (_e60 >= 0.0) {
                     local_16 = _e65 >= 0.0;
@@ -824,16 +873,16 @@ Hit bvh_trace_entry(
                 }
             } else {
                 k = 0u;
-                uint2 loop_bound_1 = uint2(4294967295u);
-                bool loop_init = true;
+                uint2 loop_bound_2 = uint2(4294967295u);
+                bool loop_init_1 = true;
                 while(true) {
-                    if (metal::all(loop_bound_1 == uint2(0u))) { break; }
-                    loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-                    if (!loop_init) {
-                        uint _e256 = k;
-                        k = _e256 + 1u;
+                    if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+                    loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+                    if (!loop_init_1) {
+                        uint _e228 = k;
+                        k = _e228 + 1u;
                     }
-                    loop_init = false;
+                    loop_init_1 = false;
                     uint _e97 = k;
                     uint _e99 = node.count;
                     if (_e97 < _e99) {
@@ -843,8 +892,8 @@ Hit bvh_trace_entry(
                     {
                         uint _e102 = node.left_or_first;
                         uint _e103 = k;
-                        uint instance_index = _e102 + _e103;
-                        BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                        uint instance_index_1 = _e102 + _e103;
+                        BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
                         metal::float3 _e110 = bvh_transform(instance.world_to_object, origin_3, 1.0);
                         metal::float3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
                         metal::float3 _e114 = bvh_safe_direction(_e113);
@@ -857,13 +906,13 @@ Hit bvh_trace_entry(
                         n_2 = _e127;
                         metal::float3 _e130 = n_2.lo;
                         metal::float3 _e132 = n_2.hi;
-                        float _e134 = hit.t;
+                        float _e134 = hit_1.t;
                         float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
                         inside = _e135 >= 0.0;
-                        uint2 loop_bound_2 = uint2(4294967295u);
+                        uint2 loop_bound_3 = uint2(4294967295u);
                         while(true) {
-                            if (metal::all(loop_bound_2 == uint2(0u))) { break; }
-                            loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+                            if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                            loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                             bool _e139 = inside;
                             if (_e139) {
                             } else {
@@ -875,9 +924,9 @@ Hit bvh_trace_entry(
                                     uint first_1 = n_2.left_or_first;
                                     BvhNode left_2 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                     BvhNode right_1 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e157 = hit.t;
+                                    float _e157 = hit_1.t;
                                     float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
-                                    float _e162 = hit.t;
+                                    float _e162 = hit_1.t;
                                     float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
                                     if (_e158 >= 0.0) {
                                         local_17 = _e163 >= 0.0;
@@ -911,39 +960,20 @@ Hit bvh_trace_entry(
                                         continue;
                                     }
                                 } else {
-                                    j = 0u;
-                                    uint2 loop_bound_3 = uint2(4294967295u);
-                                    bool loop_init_1 = true;
-                                    while(true) {
-                                        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
-                                        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-                                        if (!loop_init_1) {
-                                            uint _e230 = j;
-                                            j = _e230 + 1u;
-                                        }
-                                        loop_init_1 = false;
-                                        uint _e195 = j;
-                                        uint _e197 = n_2.count;
-                                        if (_e195 < _e197) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e200 = n_2.left_or_first;
-                                            uint _e201 = j;
-                                            uint index_1 = _e200 + _e201;
-                                            BvhTriangle tri = bvh_triangles[metal::min(unsigned(index_1), (_buffer_sizes.size2 - 0 - 48) / 48)];
-                                            float _e210 = hit.t;
-                                            metal::float4 _e211 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e110, _e119, _e210);
-                                            if (_e211.x > 0.0) {
-                                                metal::float3 normal = metal::cross(tri.v1_ - tri.v0_, tri.v2_ - tri.v0_);
-                                                hit = Hit {_e211.x, index_1, _e211.y, _e211.z, metal::dot(normal, _e113) < 0.0, {}, instance_index};
-                                                if (any_hit) {
-                                                    Hit _e229 = hit;
-                                                    return _e229;
-                                                }
-                                            }
-                                        }
+                                    BvhNode _e193 = n_2;
+                                    Hit _e194 = hit_1;
+                                    Hit _e195 = bvh_leaf_triangles(_e193, _e110, _e113, _e119, instance_index_1, _e194, any_hit_1, bvh_triangles, _buffer_sizes);
+                                    hit_1 = _e195;
+                                    if (any_hit_1) {
+                                        uint _e199 = hit_1.triangle;
+                                        local_18 = _e199 != BVH_NO_HIT;
+                                    } else {
+                                        local_18 = false;
+                                    }
+                                    bool _e203 = local_18;
+                                    if (_e203) {
+                                        Hit _e204 = hit_1;
+                                        return _e204;
                                     }
                                 }
                                 inside = false;
@@ -951,22 +981,22 @@ Hit bvh_trace_entry(
                                 while(true) {
                                     if (metal::all(loop_bound_4 == uint2(0u))) { break; }
                                     loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-                                    uint _e234 = size;
-                                    if (_e234 > 0u) {
+                                    uint _e206 = size;
+                                    if (_e206 > 0u) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e237 = size;
-                                        size = _e237 - 1u;
-                                        uint _e240 = size;
-                                        uint _e243 = stack.inner[metal::min(unsigned(_e240), 63u)].y;
-                                        float _e246 = hit.t;
-                                        if (as_type<float>(_e243) <= _e246) {
-                                            uint _e249 = size;
-                                            uint _e252 = stack.inner[metal::min(unsigned(_e249), 63u)].x;
-                                            BvhNode _e254 = bvh_nodes[metal::min(unsigned(_e252), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                            n_2 = _e254;
+                                        uint _e209 = size;
+                                        size = _e209 - 1u;
+                                        uint _e212 = size;
+                                        uint _e215 = stack.inner[metal::min(unsigned(_e212), 63u)].y;
+                                        float _e218 = hit_1.t;
+                                        if (as_type<float>(_e215) <= _e218) {
+                                            uint _e221 = size;
+                                            uint _e224 = stack.inner[metal::min(unsigned(_e221), 63u)].x;
+                                            BvhNode _e226 = bvh_nodes[metal::min(unsigned(_e224), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                            n_2 = _e226;
                                             inside = true;
                                             break;
                                         }
@@ -982,22 +1012,22 @@ Hit bvh_trace_entry(
             while(true) {
                 if (metal::all(loop_bound_5 == uint2(0u))) { break; }
                 loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
-                uint _e260 = top;
-                if (_e260 > 0u) {
+                uint _e232 = top;
+                if (_e232 > 0u) {
                 } else {
                     break;
                 }
                 {
-                    uint _e263 = top;
-                    top = _e263 - 1u;
-                    uint _e266 = top;
-                    uint _e269 = top_stack.inner[metal::min(unsigned(_e266), 63u)].y;
-                    float _e272 = hit.t;
-                    if (as_type<float>(_e269) <= _e272) {
-                        uint _e275 = top;
-                        uint _e278 = top_stack.inner[metal::min(unsigned(_e275), 63u)].x;
-                        BvhNode _e280 = bvh_nodes[metal::min(unsigned(_e278), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                        node = _e280;
+                    uint _e235 = top;
+                    top = _e235 - 1u;
+                    uint _e238 = top;
+                    uint _e241 = top_stack.inner[metal::min(unsigned(_e238), 63u)].y;
+                    float _e244 = hit_1.t;
+                    if (as_type<float>(_e241) <= _e244) {
+                        uint _e247 = top;
+                        uint _e250 = top_stack.inner[metal::min(unsigned(_e247), 63u)].x;
+                        BvhNode _e252 = bvh_nodes[metal::min(unsigned(_e250), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        node = _e252;
                         live = true;
                         break;
                     }
@@ -1005,40 +1035,40 @@ Hit bvh_trace_entry(
             }
         }
     }
-    Hit _e282 = hit;
-    return _e282;
+    Hit _e254 = hit_1;
+    return _e254;
 }
 
 Hit bvh_trace(
     metal::float3 origin_4,
     metal::float3 direction_1,
     float t_max_in_1,
-    bool any_hit_1,
+    bool any_hit_2,
     constant BvhParams& bvh_params,
     device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    Hit hit_1 = {};
+    Hit hit_2 = {};
     type_15 top_stack_1 = {};
     uint top_1 = 0u;
     uint s = {};
-    bool local_18 = {};
+    bool local_19 = {};
     uint k_1 = {};
     type_15 stack_1 = {};
     uint size_1 = {};
     uint s_1 = {};
-    bool local_19 = {};
-    uint j_1 = {};
+    bool local_20 = {};
+    bool local_21 = {};
     if (false) {
-        Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_1, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
         return _e8;
     }
-    hit_1 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    hit_2 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e18 = bvh_params.instance_count;
     if (_e18 == 0u) {
-        Hit _e21 = hit_1;
+        Hit _e21 = hit_2;
         return _e21;
     }
     metal::float3 _e22 = bvh_safe_direction(direction_1);
@@ -1061,7 +1091,7 @@ Hit bvh_trace(
             uint _e41 = top_1;
             uint _e43 = top_stack_1.inner[metal::min(unsigned(_e41), 63u)];
             BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e43), (_buffer_sizes.size1 - 0 - 32) / 32)];
-            float _e49 = hit_1.t;
+            float _e49 = hit_2.t;
             float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e49);
             if (_e50 < 0.0) {
                 continue;
@@ -1069,9 +1099,9 @@ Hit bvh_trace(
             if (node_1.count == 0u) {
                 BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                float _e69 = hit_1.t;
+                float _e69 = hit_2.t;
                 float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e69);
-                float _e74 = hit_1.t;
+                float _e74 = hit_2.t;
                 float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e74);
                 metal::uint3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
                 s = 0u;
@@ -1088,11 +1118,11 @@ Hit bvh_trace(
                     uint _e80 = s;
                     if (_e80 < _e77.z) {
                         uint _e85 = top_1;
-                        local_18 = _e85 < BVH_STACK;
+                        local_19 = _e85 < BVH_STACK;
                     } else {
-                        local_18 = false;
+                        local_19 = false;
                     }
-                    bool _e89 = local_18;
+                    bool _e89 = local_19;
                     if (_e89) {
                     } else {
                         break;
@@ -1114,8 +1144,8 @@ Hit bvh_trace(
                 if (metal::all(loop_bound_8 == uint2(0u))) { break; }
                 loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e233 = k_1;
-                    k_1 = _e233 + 1u;
+                    uint _e206 = k_1;
+                    k_1 = _e206 + 1u;
                 }
                 loop_init_3 = false;
                 uint _e102 = k_1;
@@ -1125,8 +1155,8 @@ Hit bvh_trace(
                 }
                 {
                     uint _e106 = k_1;
-                    uint instance_index_1 = node_1.left_or_first + _e106;
-                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    uint instance_index_2 = node_1.left_or_first + _e106;
+                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
                     metal::float3 _e113 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
                     metal::float3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
                     metal::float3 _e117 = bvh_safe_direction(_e116);
@@ -1151,7 +1181,7 @@ Hit bvh_trace(
                             uint _e136 = size_1;
                             uint _e138 = stack_1.inner[metal::min(unsigned(_e136), 63u)];
                             BvhNode n_10 = bvh_nodes[metal::min(unsigned(_e138), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                            float _e144 = hit_1.t;
+                            float _e144 = hit_2.t;
                             float _e145 = bvh_slab(n_10.lo, n_10.hi, _e113, inv_1, _e144);
                             if (_e145 < 0.0) {
                                 continue;
@@ -1159,9 +1189,9 @@ Hit bvh_trace(
                             if (n_10.count == 0u) {
                                 BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_10.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                 BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_10.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                float _e164 = hit_1.t;
+                                float _e164 = hit_2.t;
                                 float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
-                                float _e169 = hit_1.t;
+                                float _e169 = hit_2.t;
                                 float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
                                 metal::uint3 _e172 = bvh_push_order(n_10.left_or_first, _e165, _e170);
                                 s_1 = 0u;
@@ -1178,11 +1208,11 @@ Hit bvh_trace(
                                     uint _e175 = s_1;
                                     if (_e175 < _e172.z) {
                                         uint _e180 = size_1;
-                                        local_19 = _e180 < BVH_STACK;
+                                        local_20 = _e180 < BVH_STACK;
                                     } else {
-                                        local_19 = false;
+                                        local_20 = false;
                                     }
-                                    bool _e184 = local_19;
+                                    bool _e184 = local_20;
                                     if (_e184) {
                                     } else {
                                         break;
@@ -1197,37 +1227,19 @@ Hit bvh_trace(
                                 }
                                 continue;
                             }
-                            j_1 = 0u;
-                            uint2 loop_bound_11 = uint2(4294967295u);
-                            bool loop_init_5 = true;
-                            while(true) {
-                                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
-                                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-                                if (!loop_init_5) {
-                                    uint _e230 = j_1;
-                                    j_1 = _e230 + 1u;
-                                }
-                                loop_init_5 = false;
-                                uint _e197 = j_1;
-                                if (_e197 < n_10.count) {
-                                } else {
-                                    break;
-                                }
-                                {
-                                    uint _e201 = j_1;
-                                    uint index_2 = n_10.left_or_first + _e201;
-                                    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(index_2), (_buffer_sizes.size2 - 0 - 48) / 48)];
-                                    float _e210 = hit_1.t;
-                                    metal::float4 _e211 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e113, _e122, _e210);
-                                    if (_e211.x > 0.0) {
-                                        metal::float3 normal_1 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-                                        hit_1 = Hit {_e211.x, index_2, _e211.y, _e211.z, metal::dot(normal_1, _e116) < 0.0, {}, instance_index_1};
-                                        if (any_hit_1) {
-                                            Hit _e229 = hit_1;
-                                            return _e229;
-                                        }
-                                    }
-                                }
+                            Hit _e195 = hit_2;
+                            Hit _e196 = bvh_leaf_triangles(n_10, _e113, _e116, _e122, instance_index_2, _e195, any_hit_2, bvh_triangles, _buffer_sizes);
+                            hit_2 = _e196;
+                            if (any_hit_2) {
+                                uint _e200 = hit_2.triangle;
+                                local_21 = _e200 != BVH_NO_HIT;
+                            } else {
+                                local_21 = false;
+                            }
+                            bool _e204 = local_21;
+                            if (_e204) {
+                                Hit _e205 = hit_2;
+                                return _e205;
                             }
                         }
                     }
@@ -1235,19 +1247,19 @@ Hit bvh_trace(
             }
         }
     }
-    Hit _e236 = hit_1;
-    return _e236;
+    Hit _e209 = hit_2;
+    return _e209;
 }
 
 metal::float3 bvh_hit_normal(
-    Hit hit_2,
+    Hit hit_3,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    BvhTriangle tri_2 = bvh_triangles[metal::min(unsigned(hit_2.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
-    type_10 m_1 = bvh_instances[metal::min(unsigned(hit_2.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_11 = metal::cross(tri_2.v1_ - tri_2.v0_, tri_2.v2_ - tri_2.v0_);
+    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_3.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
+    type_10 m_1 = bvh_instances[metal::min(unsigned(hit_3.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
+    metal::float3 n_11 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
     metal::float3 world = metal::float3(((m_1.inner[0].x * n_11.x) + (m_1.inner[1].x * n_11.y)) + (m_1.inner[2].x * n_11.z), ((m_1.inner[0].y * n_11.x) + (m_1.inner[1].y * n_11.y)) + (m_1.inner[2].y * n_11.z), ((m_1.inner[0].z * n_11.x) + (m_1.inner[1].z * n_11.y)) + (m_1.inner[2].z * n_11.z));
     return metal::normalize(world);
 }
@@ -1261,18 +1273,18 @@ metal::float2 oct_sign_not_zero(
 metal::float2 oct_encode(
     metal::float3 direction_2
 ) {
-    metal::float3 d_2 = {};
+    metal::float3 d_3 = {};
     float l1_ = {};
     metal::float3 _e1 = f32_flush_subnormal3_(direction_2);
-    d_2 = _e1;
-    metal::float3 _e3 = d_2;
+    d_3 = _e1;
+    metal::float3 _e3 = d_3;
     bool _e4 = f32_all_finite3_(_e3);
     if (!(_e4)) {
         return metal::float2(0.0);
     }
-    float _e9 = d_2.x;
-    float _e12 = d_2.y;
-    float _e16 = d_2.z;
+    float _e9 = d_3.x;
+    float _e12 = d_3.y;
+    float _e16 = d_3.z;
     l1_ = (metal::abs(_e9) + metal::abs(_e12)) + metal::abs(_e16);
     float _e20 = l1_;
     if (_e20 == 0.0) {
@@ -1281,17 +1293,17 @@ metal::float2 oct_encode(
     float _e25 = l1_;
     bool _e26 = f32_is_finite(_e25);
     if (!(_e26)) {
-        metal::float3 _e28 = d_2;
-        d_2 = _e28 * 0.00000000000000000005421011;
-        float _e32 = d_2.x;
-        float _e35 = d_2.y;
-        float _e39 = d_2.z;
+        metal::float3 _e28 = d_3;
+        d_3 = _e28 * 0.00000000000000000005421011;
+        float _e32 = d_3.x;
+        float _e35 = d_3.y;
+        float _e39 = d_3.z;
         l1_ = (metal::abs(_e32) + metal::abs(_e35)) + metal::abs(_e39);
     }
-    metal::float3 _e42 = d_2;
+    metal::float3 _e42 = d_3;
     float _e44 = l1_;
     metal::float2 p_9 = _e42.xy / metal::float2(_e44);
-    float _e48 = d_2.z;
+    float _e48 = d_3.z;
     if (_e48 < 0.0) {
         metal::float2 _e56 = oct_sign_not_zero(p_9);
         return (metal::float2(1.0) - metal::abs(p_9.yx)) * _e56;
@@ -1366,8 +1378,8 @@ bool volume_probe_restarted(
     metal::int3 l = static_cast<metal::int3>(_e1);
     metal::uint3 _e5 = volume.counts;
     metal::int3 c_10 = static_cast<metal::int3>(_e5);
-    metal::int3 d_6 = volume.scroll_delta;
-    metal::bool3 entered = ((d_6 > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_10) - as_type<metal::uint3>(d_6)))) | ((d_6 < metal::int3(0)) & (l < naga_neg(d_6)));
+    metal::int3 d_7 = volume.scroll_delta;
+    metal::bool3 entered = ((d_7 > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_10) - as_type<metal::uint3>(d_7)))) | ((d_7 < metal::int3(0)) & (l < naga_neg(d_7)));
     return metal::any(entered);
 }
 
@@ -1427,16 +1439,16 @@ metal::float3 read_irradiance_texel(
     uint _e8 = volume.irradiance_res;
     uint _e9 = atlas_texel(probe_8, _e8, t_1, volume);
     uint base = _e9 * _e5;
-    uint2 loop_bound_12 = uint2(4294967295u);
-    bool loop_init_6 = true;
+    uint2 loop_bound_11 = uint2(4294967295u);
+    bool loop_init_5 = true;
     while(true) {
-        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
-        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
-        if (!loop_init_6) {
+        if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+        loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+        if (!loop_init_5) {
             uint _e25 = k_2;
             k_2 = _e25 + 1u;
         }
-        loop_init_6 = false;
+        loop_init_5 = false;
         uint _e16 = k_2;
         if (_e16 < _e5) {
         } else {
@@ -1477,10 +1489,10 @@ metal::float2 read_distance_texel(
 }
 
 metal::float2 tile_position(
-    metal::float3 d_3,
+    metal::float3 d_4,
     uint res_1
 ) {
-    metal::float2 _e2 = oct_encode(d_3);
+    metal::float2 _e2 = oct_encode(d_4);
     return metal::clamp(((_e2 * 0.5) + metal::float2(0.5)) * static_cast<float>(res_1), metal::float2(0.0), metal::float2(static_cast<float>(res_1))) + metal::float2(0.5);
 }
 
@@ -1490,13 +1502,13 @@ metal::uint2 naga_f2u32(metal::float2 value) {
 
 metal::float3 bilinear_irradiance(
     uint probe_10,
-    metal::float3 d_4,
+    metal::float3 d_5,
     constant VolumeParams& volume,
     device type_17 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.irradiance_res;
-    metal::float2 _e5 = tile_position(d_4, _e4);
+    metal::float2 _e5 = tile_position(d_5, _e4);
     metal::uint2 i_3 = naga_f2u32(metal::floor(_e5));
     metal::float2 f_1 = _e5 - metal::floor(_e5);
     metal::float3 _e10 = read_irradiance_texel(probe_10, i_3, volume, irradiance_atlas, _buffer_sizes);
@@ -1508,13 +1520,13 @@ metal::float3 bilinear_irradiance(
 
 metal::float2 bilinear_distance(
     uint probe_11,
-    metal::float3 d_5,
+    metal::float3 d_6,
     constant VolumeParams& volume,
     device type_17 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_res;
-    metal::float2 _e5 = tile_position(d_5, _e4);
+    metal::float2 _e5 = tile_position(d_6, _e4);
     metal::uint2 i_4 = naga_f2u32(metal::floor(_e5));
     metal::float2 f_2 = _e5 - metal::floor(_e5);
     metal::float2 _e10 = read_distance_texel(probe_11, i_4, volume, distance_atlas, _buffer_sizes);
@@ -1561,9 +1573,9 @@ metal::float3 ddgi_irradiance(
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
     float trilinear = {};
-    bool local_20 = {};
+    bool local_22 = {};
     float weight = {};
-    bool local_21 = {};
+    bool local_23 = {};
     metal::float3 encoded_1 = {};
     metal::float3 _e3 = ddgi_biased_position(p_3, n_4, v_4, volume);
     metal::uint3 _e6 = volume.counts;
@@ -1573,16 +1585,16 @@ metal::float3 ddgi_irradiance(
     metal::float3 grid = (_e3 - _e17) / _e21;
     metal::float3 base_2 = metal::clamp(metal::floor(grid), metal::float3(0.0), last);
     metal::float3 alpha = metal::clamp(grid - base_2, metal::float3(0.0), metal::float3(1.0));
-    uint2 loop_bound_13 = uint2(4294967295u);
-    bool loop_init_7 = true;
+    uint2 loop_bound_12 = uint2(4294967295u);
+    bool loop_init_6 = true;
     while(true) {
-        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
-        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
-        if (!loop_init_7) {
+        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
+        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
+        if (!loop_init_6) {
             uint _e173 = corner;
             corner = _e173 + 1u;
         }
-        loop_init_7 = false;
+        loop_init_6 = false;
         uint _e43 = corner;
         if (_e43 < 8u) {
         } else {
@@ -1594,8 +1606,8 @@ metal::float3 ddgi_irradiance(
             uint _e54 = corner;
             metal::uint3 offset = metal::uint3(_e46 & 1u, (_e49 >> 1u) & 1u, _e54 >> 2u);
             metal::uint3 _e62 = volume.counts;
-            metal::uint3 index_3 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
-            uint _e67 = volume_probe_slot(index_3, volume);
+            metal::uint3 index_2 = metal::min(naga_f2u32(base_2) + offset, _e62 - metal::uint3(1u));
+            uint _e67 = volume_probe_slot(index_2, volume);
             metal::float3 _e68 = ddgi_probe_position(_e67, volume, probe_data, _buffer_sizes);
             metal::float3 tri3_ = metal::select(metal::float3(1.0) - alpha, alpha, offset == metal::uint3(1u));
             trilinear = (tri3_.x * tri3_.y) * tri3_.z;
@@ -1605,11 +1617,11 @@ metal::float3 ddgi_irradiance(
             }
             float _e85 = trilinear;
             if (_e85 == 0.0) {
-                local_20 = true;
+                local_22 = true;
             } else {
-                local_20 = false;
+                local_22 = false;
             }
-            bool _e95 = local_20;
+            bool _e95 = local_22;
             if (_e95) {
                 continue;
             }
@@ -1628,11 +1640,11 @@ metal::float3 ddgi_irradiance(
             float r = metal::length(from_probe);
             if (r > 0.0) {
                 uint _e125 = volume.visibility;
-                local_21 = _e125 != 0u;
+                local_23 = _e125 != 0u;
             } else {
-                local_21 = false;
+                local_23 = false;
             }
-            bool _e129 = local_21;
+            bool _e129 = local_23;
             if (_e129) {
                 metal::float2 _e132 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
                 float mean = _e132.x;
@@ -1734,21 +1746,21 @@ metal::float3 direct_irradiance(
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i_2 = 0u;
-    bool local_22 = {};
-    bool local_23 = {};
-    float cone = {};
     bool local_24 = {};
+    bool local_25 = {};
+    float cone = {};
+    bool local_26 = {};
     metal::float3 _e2 = offset_ray_origin(p_5, n_6);
-    uint2 loop_bound_14 = uint2(4294967295u);
-    bool loop_init_8 = true;
+    uint2 loop_bound_13 = uint2(4294967295u);
+    bool loop_init_7 = true;
     while(true) {
-        if (metal::all(loop_bound_14 == uint2(0u))) { break; }
-        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
-        if (!loop_init_8) {
+        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
+        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        if (!loop_init_7) {
             uint _e91 = i_2;
             i_2 = _e91 + 1u;
         }
-        loop_init_8 = false;
+        loop_init_7 = false;
         uint _e8 = i_2;
         uint _e11 = shade_params.light_count;
         if (_e8 < _e11) {
@@ -1763,11 +1775,11 @@ metal::float3 direct_irradiance(
                 float cos_n = metal::dot(n_6, l_1);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l_1, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_22 = _e29.triangle == BVH_NO_HIT;
+                    local_24 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_22 = false;
+                    local_24 = false;
                 }
-                bool _e34 = local_22;
+                bool _e34 = local_24;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -1778,11 +1790,11 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_2 = metal::sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_23 = distance_2 >= light.range;
+                local_25 = distance_2 >= light.range;
             } else {
-                local_23 = true;
+                local_25 = true;
             }
-            bool _e51 = local_23;
+            bool _e51 = local_25;
             if (_e51) {
                 continue;
             }
@@ -1799,11 +1811,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_24 = _e75.triangle == BVH_NO_HIT;
+                local_26 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_24 = false;
+                local_26 = false;
             }
-            bool _e80 = local_24;
+            bool _e80 = local_26;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;
@@ -1844,10 +1856,10 @@ uint pick_emitter(
     uint hi_1 = {};
     uint _e5 = shade_params.emitter_count;
     hi_1 = _e5 - 1u;
-    uint2 loop_bound_15 = uint2(4294967295u);
+    uint2 loop_bound_14 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_15 == uint2(0u))) { break; }
-        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
+        if (metal::all(loop_bound_14 == uint2(0u))) { break; }
+        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
         uint _e9 = lo_1;
         uint _e10 = hi_1;
         if (_e9 < _e10) {
@@ -1883,28 +1895,28 @@ metal::float3 sampled_emitters(
     device type_21 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_25 = {};
-    bool local_26 = {};
+    bool local_27 = {};
+    bool local_28 = {};
     uint state_1 = {};
     metal::float3 total_1 = metal::float3(0.0);
     uint s_2 = 0u;
     float low = {};
-    bool local_27 = {};
-    bool local_28 = {};
+    bool local_29 = {};
+    bool local_30 = {};
     uint _e6 = shade_params.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = shade_params.emitter_count;
-        local_25 = _e14 == 0u;
+        local_27 = _e14 == 0u;
     } else {
-        local_25 = true;
+        local_27 = true;
     }
-    bool _e18 = local_25;
+    bool _e18 = local_27;
     if (!(_e18)) {
-        local_26 = strata == 0u;
+        local_28 = strata == 0u;
     } else {
-        local_26 = true;
+        local_28 = true;
     }
-    bool _e25 = local_26;
+    bool _e25 = local_28;
     if (_e25) {
         return metal::float3(0.0);
     }
@@ -1912,16 +1924,16 @@ metal::float3 sampled_emitters(
     uint samples = strata * strata;
     float cell = 1.0 / static_cast<float>(strata);
     state_1 = seed;
-    uint2 loop_bound_16 = uint2(4294967295u);
-    bool loop_init_9 = true;
+    uint2 loop_bound_15 = uint2(4294967295u);
+    bool loop_init_8 = true;
     while(true) {
-        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
-        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
-        if (!loop_init_9) {
+        if (metal::all(loop_bound_15 == uint2(0u))) { break; }
+        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
+        if (!loop_init_8) {
             uint _e131 = s_2;
             s_2 = _e131 + 1u;
         }
-        loop_init_9 = false;
+        loop_init_8 = false;
         uint _e39 = s_2;
         if (_e39 < samples) {
         } else {
@@ -1951,17 +1963,17 @@ metal::float3 sampled_emitters(
             float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
             float cos_n_2 = metal::dot(n_7, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_27 = cos_area <= 0.0;
+                local_29 = cos_area <= 0.0;
             } else {
-                local_27 = true;
+                local_29 = true;
             }
-            bool _e108 = local_27;
+            bool _e108 = local_29;
             if (!(_e108)) {
-                local_28 = cos_n_2 <= 0.0;
+                local_30 = cos_n_2 <= 0.0;
             } else {
-                local_28 = true;
+                local_30 = true;
             }
-            bool _e115 = local_28;
+            bool _e115 = local_30;
             if (_e115) {
                 continue;
             }
@@ -2065,12 +2077,12 @@ struct main_Input {
     }
     uint _e23 = probe;
     uint _e25 = ray;
-    uint index_4 = (_e23 * rays) + _e25;
+    uint index_3 = (_e23 * rays) + _e25;
     uint _e29 = volume.ray_encoding;
     uint _e30 = encoding_words(_e29);
     uint stride = _e30 + 1u;
     if (!((thread_ >= (_e12 * rays)))) {
-        local = ((index_4 + 1u) * stride) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
+        local = ((index_3 + 1u) * stride) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
     } else {
         local = true;
     }
@@ -2128,7 +2140,7 @@ struct main_Input {
             metal::float3 p_10 = _e104 + (_e78 * _e84.t);
             uint _e110 = volume.frame;
             uint _e111 = pcg_hash(_e110);
-            uint _e113 = pcg_hash(index_4 ^ _e111);
+            uint _e113 = pcg_hash(index_3 ^ _e111);
             uint _e118 = bvh_triangles[metal::min(unsigned(_e84.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
             metal::float3 _e119 = bvh_hit_normal(_e84, bvh_triangles, bvh_instances, _buffer_sizes);
             metal::float3 _e121 = shade_hit(_e118, p_10, _e119, -(_e78), _e113, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, shade_emitters, _buffer_sizes);
@@ -2139,17 +2151,17 @@ struct main_Input {
     uint _e125 = volume.ray_encoding;
     metal::float3 _e126 = radiance;
     metal::uint3 _e127 = encode_words(_e125, _e126);
-    uint base_3 = index_4 * stride;
-    uint2 loop_bound_17 = uint2(4294967295u);
-    bool loop_init_10 = true;
+    uint base_3 = index_3 * stride;
+    uint2 loop_bound_16 = uint2(4294967295u);
+    bool loop_init_9 = true;
     while(true) {
-        if (metal::all(loop_bound_17 == uint2(0u))) { break; }
-        loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
-        if (!loop_init_10) {
+        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
+        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        if (!loop_init_9) {
             uint _e141 = w;
             w = _e141 + 1u;
         }
-        loop_init_10 = false;
+        loop_init_9 = false;
         uint _e131 = w;
         if ((_e131 + 1u) < stride) {
         } else {

@@ -66,14 +66,7 @@ fn pop(bvh: &SceneBvh, stack: &[Entry; STACK], size: &mut usize, t: f32) -> Opti
 /// would decide (its entry stayed below its exit).
 #[inline]
 pub fn trace_entry(bvh: &SceneBvh, origin: V3, direction: V3, t_max: f32, any_hit: bool) -> Hit {
-    let mut hit = Hit {
-        t: t_max,
-        triangle: NO_HIT,
-        u: 0.0,
-        v: 0.0,
-        front: false,
-        instance: NO_HIT,
-    };
+    let mut hit = Hit::miss(t_max);
     if bvh.params.instance_count == 0 {
         return hit;
     }

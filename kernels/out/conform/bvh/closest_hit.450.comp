@@ -241,8 +241,44 @@ vec3 bvh_transform(vec4 m[3], vec3 p_1, float w) {
     return vec3(dot(m[0], h), dot(m[1], h), dot(m[2], h));
 }
 
-Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit) {
+Hit bvh_leaf_triangles(BvhNode leaf, vec3 o, vec3 d_2, Shear sh_1, uint instance_index, Hit hit_in, bool any_hit) {
     Hit hit = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uint j = 0u;
+    hit = hit_in;
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e43 = j;
+            j = (_e43 + 1u);
+        }
+        loop_init = false;
+        uint _e10 = j;
+        if ((_e10 < leaf.count)) {
+        } else {
+            break;
+        }
+        {
+            uint _e14 = j;
+            uint index = (leaf.left_or_first + _e14);
+            BvhTriangle tri = _group_0_binding_9_cs[index];
+            float _e23 = hit.t;
+            vec4 _e24 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, o, sh_1, _e23);
+            if ((_e24.x > 0.0)) {
+                vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
+                hit = Hit(_e24.x, index, _e24.y, _e24.z, (dot(normal, d_2) < 0.0), instance_index);
+                if (any_hit) {
+                    Hit _e42 = hit;
+                    return _e42;
+                }
+            }
+        }
+    }
+    Hit _e46 = hit;
+    return _e46;
+}
+
+Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_1) {
+    Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uvec2 top_stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
     uint top = 0u;
     BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
@@ -256,11 +292,11 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
     bool inside = false;
     bool local_12 = false;
     uvec2 far_1 = uvec2(0u);
-    uint j = 0u;
-    hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    bool local_13 = false;
+    hit_1 = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
-        Hit _e16 = hit;
+        Hit _e16 = hit_1;
         return _e16;
     }
     vec3 _e17 = bvh_safe_direction(direction);
@@ -270,7 +306,7 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
     node = _e29;
     vec3 _e32 = node.lo;
     vec3 _e34 = node.hi;
-    float _e36 = hit.t;
+    float _e36 = hit_1.t;
     float _e37 = bvh_slab(_e32, _e34, origin_2, world_inv, _e36);
     live = (_e37 >= 0.0);
     while(true) {
@@ -285,9 +321,9 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
                 uint first = node.left_or_first;
                 BvhNode left_1 = _group_0_binding_8_cs[first];
                 BvhNode right = _group_0_binding_8_cs[(first + 1u)];
-                float _e59 = hit.t;
+                float _e59 = hit_1.t;
                 float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e59);
-                float _e64 = hit.t;
+                float _e64 = hit_1.t;
                 float _e65 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e64);
                 if ((_e60 >= 0.0)) {
                     local_11 = (_e65 >= 0.0);
@@ -322,13 +358,13 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
                 }
             } else {
                 k = 0u;
-                bool loop_init = true;
+                bool loop_init_1 = true;
                 while(true) {
-                    if (!loop_init) {
-                        uint _e256 = k;
-                        k = (_e256 + 1u);
+                    if (!loop_init_1) {
+                        uint _e228 = k;
+                        k = (_e228 + 1u);
                     }
-                    loop_init = false;
+                    loop_init_1 = false;
                     uint _e97 = k;
                     uint _e99 = node.count;
                     if ((_e97 < _e99)) {
@@ -338,8 +374,8 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
                     {
                         uint _e102 = node.left_or_first;
                         uint _e103 = k;
-                        uint instance_index = (_e102 + _e103);
-                        BvhInstance instance = _group_0_binding_10_cs[instance_index];
+                        uint instance_index_1 = (_e102 + _e103);
+                        BvhInstance instance = _group_0_binding_10_cs[instance_index_1];
                         vec3 _e110 = bvh_transform(instance.world_to_object, origin_2, 1.0);
                         vec3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
                         vec3 _e114 = bvh_safe_direction(_e113);
@@ -352,7 +388,7 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
                         n = _e127;
                         vec3 _e130 = n.lo;
                         vec3 _e132 = n.hi;
-                        float _e134 = hit.t;
+                        float _e134 = hit_1.t;
                         float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
                         inside = (_e135 >= 0.0);
                         while(true) {
@@ -367,9 +403,9 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
                                     uint first_1 = n.left_or_first;
                                     BvhNode left_2 = _group_0_binding_8_cs[first_1];
                                     BvhNode right_1 = _group_0_binding_8_cs[(first_1 + 1u)];
-                                    float _e157 = hit.t;
+                                    float _e157 = hit_1.t;
                                     float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
-                                    float _e162 = hit.t;
+                                    float _e162 = hit_1.t;
                                     float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
                                     if ((_e158 >= 0.0)) {
                                         local_12 = (_e163 >= 0.0);
@@ -403,56 +439,40 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
                                         continue;
                                     }
                                 } else {
-                                    j = 0u;
-                                    bool loop_init_1 = true;
-                                    while(true) {
-                                        if (!loop_init_1) {
-                                            uint _e230 = j;
-                                            j = (_e230 + 1u);
-                                        }
-                                        loop_init_1 = false;
-                                        uint _e195 = j;
-                                        uint _e197 = n.count;
-                                        if ((_e195 < _e197)) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e200 = n.left_or_first;
-                                            uint _e201 = j;
-                                            uint index = (_e200 + _e201);
-                                            BvhTriangle tri = _group_0_binding_9_cs[index];
-                                            float _e210 = hit.t;
-                                            vec4 _e211 = bvh_triangle(tri.v0_, tri.v1_, tri.v2_, _e110, _e119, _e210);
-                                            if ((_e211.x > 0.0)) {
-                                                vec3 normal = cross((tri.v1_ - tri.v0_), (tri.v2_ - tri.v0_));
-                                                hit = Hit(_e211.x, index, _e211.y, _e211.z, (dot(normal, _e113) < 0.0), instance_index);
-                                                if (any_hit) {
-                                                    Hit _e229 = hit;
-                                                    return _e229;
-                                                }
-                                            }
-                                        }
+                                    BvhNode _e193 = n;
+                                    Hit _e194 = hit_1;
+                                    Hit _e195 = bvh_leaf_triangles(_e193, _e110, _e113, _e119, instance_index_1, _e194, any_hit_1);
+                                    hit_1 = _e195;
+                                    if (any_hit_1) {
+                                        uint _e199 = hit_1.triangle;
+                                        local_13 = (_e199 != BVH_NO_HIT);
+                                    } else {
+                                        local_13 = false;
+                                    }
+                                    bool _e203 = local_13;
+                                    if (_e203) {
+                                        Hit _e204 = hit_1;
+                                        return _e204;
                                     }
                                 }
                                 inside = false;
                                 while(true) {
-                                    uint _e234 = size;
-                                    if ((_e234 > 0u)) {
+                                    uint _e206 = size;
+                                    if ((_e206 > 0u)) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e237 = size;
-                                        size = (_e237 - 1u);
-                                        uint _e240 = size;
-                                        uint _e243 = stack[_e240].y;
-                                        float _e246 = hit.t;
-                                        if ((uintBitsToFloat(_e243) <= _e246)) {
-                                            uint _e249 = size;
-                                            uint _e252 = stack[_e249].x;
-                                            BvhNode _e254 = _group_0_binding_8_cs[_e252];
-                                            n = _e254;
+                                        uint _e209 = size;
+                                        size = (_e209 - 1u);
+                                        uint _e212 = size;
+                                        uint _e215 = stack[_e212].y;
+                                        float _e218 = hit_1.t;
+                                        if ((uintBitsToFloat(_e215) <= _e218)) {
+                                            uint _e221 = size;
+                                            uint _e224 = stack[_e221].x;
+                                            BvhNode _e226 = _group_0_binding_8_cs[_e224];
+                                            n = _e226;
                                             inside = true;
                                             break;
                                         }
@@ -465,22 +485,22 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
             }
             live = false;
             while(true) {
-                uint _e260 = top;
-                if ((_e260 > 0u)) {
+                uint _e232 = top;
+                if ((_e232 > 0u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e263 = top;
-                    top = (_e263 - 1u);
-                    uint _e266 = top;
-                    uint _e269 = top_stack[_e266].y;
-                    float _e272 = hit.t;
-                    if ((uintBitsToFloat(_e269) <= _e272)) {
-                        uint _e275 = top;
-                        uint _e278 = top_stack[_e275].x;
-                        BvhNode _e280 = _group_0_binding_8_cs[_e278];
-                        node = _e280;
+                    uint _e235 = top;
+                    top = (_e235 - 1u);
+                    uint _e238 = top;
+                    uint _e241 = top_stack[_e238].y;
+                    float _e244 = hit_1.t;
+                    if ((uintBitsToFloat(_e241) <= _e244)) {
+                        uint _e247 = top;
+                        uint _e250 = top_stack[_e247].x;
+                        BvhNode _e252 = _group_0_binding_8_cs[_e250];
+                        node = _e252;
                         live = true;
                         break;
                     }
@@ -488,30 +508,30 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit)
             }
         }
     }
-    Hit _e282 = hit;
-    return _e282;
+    Hit _e254 = hit_1;
+    return _e254;
 }
 
-Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1) {
-    Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_2) {
+    Hit hit_2 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_1 = 0u;
     uint s = 0u;
-    bool local_13 = false;
+    bool local_14 = false;
     uint k_1 = 0u;
     uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size_1 = 0u;
     uint s_1 = 0u;
-    bool local_14 = false;
-    uint j_1 = 0u;
+    bool local_15 = false;
+    bool local_16 = false;
     if (false) {
-        Hit _e8 = bvh_trace_entry(origin_3, direction_1, t_max_in_1, any_hit_1);
+        Hit _e8 = bvh_trace_entry(origin_3, direction_1, t_max_in_1, any_hit_2);
         return _e8;
     }
-    hit_1 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    hit_2 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e18 = _group_0_binding_7_cs.instance_count;
     if ((_e18 == 0u)) {
-        Hit _e21 = hit_1;
+        Hit _e21 = hit_2;
         return _e21;
     }
     vec3 _e22 = bvh_safe_direction(direction_1);
@@ -531,7 +551,7 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             uint _e41 = top_1;
             uint _e43 = top_stack_1[_e41];
             BvhNode node_1 = _group_0_binding_8_cs[_e43];
-            float _e49 = hit_1.t;
+            float _e49 = hit_2.t;
             float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv_1, _e49);
             if ((_e50 < 0.0)) {
                 continue;
@@ -539,9 +559,9 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             if ((node_1.count == 0u)) {
                 BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
                 BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
-                float _e69 = hit_1.t;
+                float _e69 = hit_2.t;
                 float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e69);
-                float _e74 = hit_1.t;
+                float _e74 = hit_2.t;
                 float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e74);
                 uvec3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
                 s = 0u;
@@ -555,11 +575,11 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                     uint _e80 = s;
                     if ((_e80 < _e77.z)) {
                         uint _e85 = top_1;
-                        local_13 = (_e85 < BVH_STACK);
+                        local_14 = (_e85 < BVH_STACK);
                     } else {
-                        local_13 = false;
+                        local_14 = false;
                     }
-                    bool _e89 = local_13;
+                    bool _e89 = local_14;
                     if (_e89) {
                     } else {
                         break;
@@ -578,8 +598,8 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e233 = k_1;
-                    k_1 = (_e233 + 1u);
+                    uint _e206 = k_1;
+                    k_1 = (_e206 + 1u);
                 }
                 loop_init_3 = false;
                 uint _e102 = k_1;
@@ -589,8 +609,8 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                 }
                 {
                     uint _e106 = k_1;
-                    uint instance_index_1 = (node_1.left_or_first + _e106);
-                    BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
+                    uint instance_index_2 = (node_1.left_or_first + _e106);
+                    BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_2];
                     vec3 _e113 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
                     vec3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
                     vec3 _e117 = bvh_safe_direction(_e116);
@@ -612,7 +632,7 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                             uint _e136 = size_1;
                             uint _e138 = stack_1[_e136];
                             BvhNode n_1 = _group_0_binding_8_cs[_e138];
-                            float _e144 = hit_1.t;
+                            float _e144 = hit_2.t;
                             float _e145 = bvh_slab(n_1.lo, n_1.hi, _e113, inv_1, _e144);
                             if ((_e145 < 0.0)) {
                                 continue;
@@ -620,9 +640,9 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                             if ((n_1.count == 0u)) {
                                 BvhNode left_4 = _group_0_binding_8_cs[n_1.left_or_first];
                                 BvhNode right_3 = _group_0_binding_8_cs[(n_1.left_or_first + 1u)];
-                                float _e164 = hit_1.t;
+                                float _e164 = hit_2.t;
                                 float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
-                                float _e169 = hit_1.t;
+                                float _e169 = hit_2.t;
                                 float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
                                 uvec3 _e172 = bvh_push_order(n_1.left_or_first, _e165, _e170);
                                 s_1 = 0u;
@@ -636,11 +656,11 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                                     uint _e175 = s_1;
                                     if ((_e175 < _e172.z)) {
                                         uint _e180 = size_1;
-                                        local_14 = (_e180 < BVH_STACK);
+                                        local_15 = (_e180 < BVH_STACK);
                                     } else {
-                                        local_14 = false;
+                                        local_15 = false;
                                     }
-                                    bool _e184 = local_14;
+                                    bool _e184 = local_15;
                                     if (_e184) {
                                     } else {
                                         break;
@@ -655,34 +675,19 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
                                 }
                                 continue;
                             }
-                            j_1 = 0u;
-                            bool loop_init_5 = true;
-                            while(true) {
-                                if (!loop_init_5) {
-                                    uint _e230 = j_1;
-                                    j_1 = (_e230 + 1u);
-                                }
-                                loop_init_5 = false;
-                                uint _e197 = j_1;
-                                if ((_e197 < n_1.count)) {
-                                } else {
-                                    break;
-                                }
-                                {
-                                    uint _e201 = j_1;
-                                    uint index_1 = (n_1.left_or_first + _e201);
-                                    BvhTriangle tri_1 = _group_0_binding_9_cs[index_1];
-                                    float _e210 = hit_1.t;
-                                    vec4 _e211 = bvh_triangle(tri_1.v0_, tri_1.v1_, tri_1.v2_, _e113, _e122, _e210);
-                                    if ((_e211.x > 0.0)) {
-                                        vec3 normal_1 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-                                        hit_1 = Hit(_e211.x, index_1, _e211.y, _e211.z, (dot(normal_1, _e116) < 0.0), instance_index_1);
-                                        if (any_hit_1) {
-                                            Hit _e229 = hit_1;
-                                            return _e229;
-                                        }
-                                    }
-                                }
+                            Hit _e195 = hit_2;
+                            Hit _e196 = bvh_leaf_triangles(n_1, _e113, _e116, _e122, instance_index_2, _e195, any_hit_2);
+                            hit_2 = _e196;
+                            if (any_hit_2) {
+                                uint _e200 = hit_2.triangle;
+                                local_16 = (_e200 != BVH_NO_HIT);
+                            } else {
+                                local_16 = false;
+                            }
+                            bool _e204 = local_16;
+                            if (_e204) {
+                                Hit _e205 = hit_2;
+                                return _e205;
                             }
                         }
                     }
@@ -690,12 +695,12 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_1)
             }
         }
     }
-    Hit _e236 = hit_1;
-    return _e236;
+    Hit _e209 = hit_2;
+    return _e209;
 }
 
-void write_hit(uint i, Ray ray, bool any_hit_2) {
-    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_2);
+void write_hit(uint i, Ray ray, bool any_hit_3) {
+    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_3);
     _group_0_binding_1_cs[(2u * i)] = uvec4(floatBitsToUint(_e9.t), floatBitsToUint(_e9.u), floatBitsToUint(_e9.v), (_e9.front ? 1u : 0u));
     _group_0_binding_1_cs[((2u * i) + 1u)] = uvec4(_e9.triangle, _e9.instance, 0u, 0u);
     return;

@@ -172,6 +172,27 @@ fn bvh_transform(m: array<vec4f, 3>, p: vec3f, w: f32) -> vec3f {
     return vec3f(dot(m[0], h), dot(m[1], h), dot(m[2], h));
 }
 
+// A bottom-level leaf's triangles in order (both walks, and the twin's
+// leaf_triangles): the nearest hit below hit.t, or with `any_hit` the first.
+// Any-hit walks return as soon as a hit exists, so one that enters a leaf
+// has none yet and stops when the result has a triangle.
+fn bvh_leaf_triangles(leaf: BvhNode, o: vec3f, d: vec3f, sh: Shear, instance_index: u32, hit_in: Hit, any_hit: bool) -> Hit {
+    var hit = hit_in;
+    for (var j = 0u; j < leaf.count; j = j + 1u) {
+        let index = leaf.left_or_first + j;
+        let tri = bvh_triangles[index];
+        let r = bvh_triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
+        if r.x > 0.0 {
+            let normal = cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
+            hit = Hit(r.x, index, r.y, r.z, dot(normal, d) < 0.0, instance_index);
+            if any_hit {
+                return hit;
+            }
+        }
+    }
+    return hit;
+}
+
 // Closest hit along origin + t * direction for 0 < t < t_max (direction
 // need not be unit length; t is in its units). With `any_hit`, returns the
 // first hit found instead (for shadow rays). Pushes both children (far
@@ -236,17 +257,9 @@ fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> H
                     }
                     continue;
                 }
-                for (var j = 0u; j < n.count; j = j + 1u) {
-                    let index = n.left_or_first + j;
-                    let tri = bvh_triangles[index];
-                    let r = bvh_triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
-                    if r.x > 0.0 {
-                        let normal = cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
-                        hit = Hit(r.x, index, r.y, r.z, dot(normal, d) < 0.0, instance_index);
-                        if any_hit {
-                            return hit;
-                        }
-                    }
+                hit = bvh_leaf_triangles(n, o, d, sh, instance_index, hit, any_hit);
+                if any_hit && hit.triangle != BVH_NO_HIT {
+                    return hit;
                 }
             }
         }
@@ -344,17 +357,9 @@ fn bvh_trace_entry(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool
                             continue;
                         }
                     } else {
-                        for (var j = 0u; j < n.count; j = j + 1u) {
-                            let index = n.left_or_first + j;
-                            let tri = bvh_triangles[index];
-                            let r = bvh_triangle(tri.v0, tri.v1, tri.v2, o, sh, hit.t);
-                            if r.x > 0.0 {
-                                let normal = cross(tri.v1 - tri.v0, tri.v2 - tri.v0);
-                                hit = Hit(r.x, index, r.y, r.z, dot(normal, d) < 0.0, instance_index);
-                                if any_hit {
-                                    return hit;
-                                }
-                            }
+                        hit = bvh_leaf_triangles(n, o, d, sh, instance_index, hit, any_hit);
+                        if any_hit && hit.triangle != BVH_NO_HIT {
+                            return hit;
                         }
                     }
                     inside = false;
