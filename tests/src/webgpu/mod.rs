@@ -155,12 +155,23 @@ pub struct BrowserCase {
 }
 
 #[derive(Debug, Deserialize)]
-struct Adapter {
+pub(crate) struct Adapter {
     vendor: String,
     architecture: String,
     device: String,
     description: String,
     user_agent: String,
+}
+
+impl Adapter {
+    /// The first of its description, device and vendor that is not empty.
+    pub(crate) fn name(&self) -> String {
+        [&self.description, &self.device, &self.vendor]
+            .into_iter()
+            .find(|s| !s.is_empty())
+            .cloned()
+            .unwrap_or_else(|| "unnamed adapter".into())
+    }
 }
 
 /// One browser run over a bundle.
@@ -251,11 +262,7 @@ fn load_results(bundle: Bundle, results: &Path, seconds: f64) -> Result<BrowserR
         }
         cases.insert(c.name.clone(), case);
     }
-    let device = [&adapter.description, &adapter.device, &adapter.vendor]
-        .into_iter()
-        .find(|s| !s.is_empty())
-        .cloned()
-        .unwrap_or_else(|| "unnamed adapter".into());
+    let device = adapter.name();
     let info = BackendInfo {
         backend: ROW.to_string(),
         device: format!("{device} ({}, {})", adapter.vendor, adapter.architecture),

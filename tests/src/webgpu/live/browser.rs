@@ -4,7 +4,7 @@
 //! column. The check mode's judging is check.rs.
 
 use super::{write_page, LiveSetup};
-use crate::webgpu::{harness_dir, Tools, ROW};
+use crate::webgpu::{harness_dir, Adapter, Tools, ROW};
 use serde::Deserialize;
 use std::io::{BufRead, BufReader};
 use std::path::Path;
@@ -79,6 +79,8 @@ pub struct PageTimes {
     pub gather: Vec<String>,
     pub update_ns: Vec<Vec<f64>>,
     pub gather_ns: Vec<Vec<f64>>,
+    #[serde(rename = "adapter")]
+    posted_adapter: Adapter,
     #[serde(skip)]
     pub browser: String,
     #[serde(skip)]
@@ -104,15 +106,7 @@ pub fn bench(
         serde_json::from_slice(&read("bench.json")?).map_err(|e| format!("bench.json: {e}"))?;
     let browser: serde_json::Value =
         serde_json::from_slice(&read("browser.json")?).map_err(|e| format!("browser.json: {e}"))?;
-    let adapter: serde_json::Value =
-        serde_json::from_slice(&read("bench.json")?).map_err(|e| format!("bench.json: {e}"))?;
     times.browser = format!("Chromium {}", browser["version"].as_str().unwrap_or("?"));
-    let a = &adapter["adapter"];
-    times.adapter = [&a["description"], &a["device"], &a["vendor"]]
-        .into_iter()
-        .filter_map(|v| v.as_str())
-        .find(|s| !s.is_empty())
-        .unwrap_or("unnamed adapter")
-        .to_string();
+    times.adapter = times.posted_adapter.name();
     Ok(times)
 }
