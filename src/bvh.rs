@@ -69,9 +69,11 @@ impl Aabb {
         self.hi = [0, 1, 2].map(|k| self.hi[k].max(p[k]));
     }
 
+    /// Componentwise, so that an empty `other` leaves `self` as it is
+    /// (growing by its corners would make the box infinite).
     pub fn union(&mut self, other: &Aabb) {
-        self.grow(other.lo);
-        self.grow(other.hi);
+        self.lo = [0, 1, 2].map(|k| self.lo[k].min(other.lo[k]));
+        self.hi = [0, 1, 2].map(|k| self.hi[k].max(other.hi[k]));
     }
 
     fn centre(&self, axis: usize) -> f32 {
@@ -437,4 +439,55 @@ fn world_bounds(b: &Aabb, m: &Affine) -> Aabb {
         out.grow(crate::scene::transform_point(m, p));
     }
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn union_with_an_empty_box_changes_nothing() {
+        let mut b = Aabb {
+            lo: [0.0, 1.0, 2.0],
+            hi: [1.0, 2.0, 3.0],
+        };
+        let before = b;
+        b.union(&Aabb::EMPTY);
+        assert_eq!(b, before);
+        let mut e = Aabb::EMPTY;
+        e.union(&before);
+        assert_eq!(e, before);
+    }
+
+    /// The Cornell room's five walls: ten flat boxes whose centres leave
+    /// most of the 16 bins empty. SAH must still split them (a wall's flat
+    /// box costs far less than the room's), down to leaves of at most 4;
+    /// before empty bins were skipped it kept one leaf of all ten.
+    #[test]
+    fn sah_splits_across_empty_bins() {
+        let scene = crate::scene::builtin::cornell();
+        let room = &scene.meshes[0];
+        let boxes: Vec<Aabb> = room
+            .triangles
+            .iter()
+            .map(|t| {
+                let mut b = Aabb::EMPTY;
+                t.iter().for_each(|&i| b.grow(room.positions[i as usize]));
+                b
+            })
+            .collect();
+        assert_eq!(boxes.len(), 10);
+        let (nodes, order) = build(&boxes, 4);
+        let leaves: Vec<u32> = nodes
+            .iter()
+            .filter(|n| n.count > 0)
+            .map(|n| n.count)
+            .collect();
+        assert!(leaves.len() >= 3, "{nodes:?}");
+        assert!(leaves.iter().all(|&c| c <= 4), "{leaves:?}");
+        assert_eq!(leaves.iter().sum::<u32>(), 10);
+        let mut sorted = order.clone();
+        sorted.sort_unstable();
+        assert_eq!(sorted, (0..10).collect::<Vec<u32>>());
+    }
 }

@@ -506,24 +506,29 @@ mod tests {
     #[test]
     fn counts_on_two_triangles_cull_the_far_one_after_the_hit() {
         let bvh = SceneBvh::build(&triangle_scene(&[3.0, 6.0]));
-        // SAH keeps two instances in one top-level leaf, near one first.
+        // SAH splits the two instances into two top-level leaves (two
+        // flat boxes cost less than one box around both), near one first.
         let root = bvh.nodes[bvh.params.tlas_root as usize];
-        assert_eq!(root.count, 2);
-        assert_eq!(bvh.instances[root.left_or_first as usize].source, 0);
-        // The leaf (visit), the near instance (its bottom-level leaf: visit;
-        // triangle hit at t = 3), the far instance (its leaf: visit, culled
-        // by t = 3). One stack entry at a time.
+        assert_eq!(root.count, 0);
+        let near = bvh.nodes[root.left_or_first as usize];
+        assert_eq!((near.count, near.lo[0]), (1, 3.0));
+        assert_eq!(bvh.instances[near.left_or_first as usize].source, 0);
+        // The root (visit; both children loaded and slab-tested, the far
+        // one pushed first, so two entries), the near leaf (visit), its
+        // instance and bottom-level leaf (visit; triangle hit at t = 3,
+        // with the far leaf still on the stack: two entries), the far leaf
+        // (visit, culled by t = 3).
         let (hit, c) = trace_counted(&bvh, [0.0; 3], [1.0, 0.0, 0.0], 100.0, false);
         assert!((hit.t - 3.0).abs() < 1e-6, "{hit:?}");
         let want = RayCounts {
-            node_visits: 3,
-            interior: 0,
-            instances: 2,
+            node_visits: 4,
+            interior: 1,
+            instances: 1,
             triangle_tests: 1,
-            max_stack: 1,
+            max_stack: 2,
         };
         assert_eq!(c, want);
-        assert_eq!(c.bytes(), 3 * 32 + 2 * 64 + 48);
+        assert_eq!(c.bytes(), (4 + 2) * 32 + 64 + 48);
     }
 
     #[test]
