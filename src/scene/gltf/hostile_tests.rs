@@ -184,9 +184,15 @@ fn no_escape_route_reads_a_buffer_planted_above_the_scene() {
     ];
     for (uri, rule) in routes {
         let message = refused_with(f.load(&external(uri, 56, ""), &default), rule, uri);
-        // The planted file's vertex (1234.5) and size (56) never show.
-        assert!(!message.contains("1234"), "{uri}: {message}");
-        assert!(!message.contains("56"), "{uri}: {message}");
+        // The planted file's vertex (1234.5) and size (56) never show. The
+        // folder's name (it holds the process id, which may hold either
+        // number) is taken out first.
+        let root = f.root.display().to_string();
+        let shown = message
+            .replace(&root, "<root>")
+            .replace(&root[1..], "<root>");
+        assert!(!shown.contains("1234"), "{uri}: {message}");
+        assert!(!shown.contains("56"), "{uri}: {message}");
     }
     // Through an image too: a refused texture is an error, not a warning.
     for (uri, rule) in [

@@ -153,8 +153,10 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
         let mut errors: Vec<f64> = estimates.iter().map(relative_error).collect();
         errors.sort_by(f64::total_cmp);
         let over = errors.iter().filter(|e| **e > 0.01).count();
+        let paths: u64 = estimates.iter().map(|e| u64::from(e.paths)).sum();
         eprintln!(
-            "{name}: {seconds:.2} s, median {:.2}%, worst {:.2}%, {over} of {} over 1%",
+            "{name}: {seconds:.2} s, {:.0} paths a point, median {:.2}%, worst {:.2}%, {over} of {} over 1%",
+            paths as f64 / estimates.len() as f64,
             100.0 * errors[errors.len() / 2],
             100.0 * errors[errors.len() - 1],
             errors.len()

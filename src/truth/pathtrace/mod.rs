@@ -141,7 +141,11 @@ impl<'a> PathTracer<'a> {
     pub fn new(scene: &'a Scene) -> Self {
         Self {
             scene,
-            bvh: SceneBvh::build(scene),
+            // One level: the truth's scene does not move, and a flat BVH
+            // transforms no rays into instances (Cornell box, per ray: 9.9
+            // node visits, 7.2 triangle tests; two levels: 10.3, 7.7 and 4
+            // instance transforms).
+            bvh: SceneBvh::build_flat(scene),
             emitters: Emitters::from_scene(scene),
         }
     }

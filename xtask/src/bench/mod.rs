@@ -47,6 +47,8 @@ enum BenchCommand {
 /// handed as it is to the release build.
 pub fn run(args: BenchArgs, raw: &[String]) -> anyhow::Result<()> {
     if cfg!(debug_assertions) {
+        // The drivers first: without them every GPU row would be skipped.
+        crate::test::ensure_packages()?;
         let cargo = std::env::var("CARGO").unwrap_or_else(|_| "cargo".into());
         let status = std::process::Command::new(cargo)
             .args(["run", "--release", "--quiet", "-p", "xtask", "--", "bench"])
