@@ -11,17 +11,64 @@ use ddgi_conformance::targets::SAME_SPIRV;
 use ddgi_conformance::webgpu::{self, BrowserRun};
 use ddgi_conformance::{cases, Case, CaseReport, ExpectedFailure, Target};
 use libtest_mimic::{Arguments, Failed, Trial};
-use std::sync::OnceLock;
+use std::collections::HashMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// A trial that, with `DDGI_TRIAL_SECONDS` set, prints its wall time to
+/// stderr when it ends: what to read when the suite's time must shrink.
+fn timed(name: String, run: impl FnOnce() -> Result<(), Failed> + Send + 'static) -> Trial {
+    if std::env::var_os("DDGI_TRIAL_SECONDS").is_none() {
+        return Trial::test(name, run);
+    }
+    let label = name.clone();
+    Trial::test(name, move || {
+        let start = std::time::Instant::now();
+        let outcome = run();
+        eprintln!(
+            "trial seconds {:8.2} {label}",
+            start.elapsed().as_secs_f64()
+        );
+        outcome
+    })
+}
 
 fn run_case(target: Target, case: &'static Case) -> Result<CaseReport, Failed> {
     let backend = target.open().map_err(|e| Failed::from(e.to_string()))?;
     case.run(&backend).map_err(Failed::from)
 }
 
+type Kept = Arc<OnceLock<Result<CaseReport, String>>>;
+
+/// The reports of the backends a bit-identity trial compares, kept from
+/// their own trials, so that the comparison runs no case a second time
+/// (two whole rows of the suite). Whichever trial asks first runs the
+/// case; one asking meanwhile waits for it. The comparison drops them.
+static KEPT: OnceLock<Mutex<HashMap<(&'static str, &'static str), Kept>>> = OnceLock::new();
+
+fn kept_slots() -> std::sync::MutexGuard<'static, HashMap<(&'static str, &'static str), Kept>> {
+    let map = KEPT.get_or_init(Default::default);
+    map.lock().unwrap_or_else(|poisoned| poisoned.into_inner())
+}
+
+/// `run_case`, kept for a bit-identity trial where `target` has one.
+fn case_report(target: Target, case: &'static Case) -> Result<CaseReport, Failed> {
+    if !SAME_SPIRV.iter().any(|(a, b)| *a == target || *b == target) {
+        return run_case(target, case);
+    }
+    let slot = kept_slots()
+        .entry((target.name(), case.name))
+        .or_default()
+        .clone();
+    let report = slot.get_or_init(|| {
+        run_case(target, case).map_err(|e| e.message().unwrap_or_default().to_string())
+    });
+    report.clone().map_err(Failed::from)
+}
+
 /// A case's trial: a failure its declared expectations explain passes, and
 /// a pass where one applies fails loudly (the declaration is stale).
 fn trial(target: Target, device: &str, case: &'static Case) -> Result<(), Failed> {
-    let outcome = run_case(target, case).and_then(|report| verdict(&report));
+    let outcome = case_report(target, case).and_then(|report| verdict(&report));
     let outcome = outcome.map_err(|e| e.message().unwrap_or_default().to_string());
     ExpectedFailure::judge(case, target.name(), device, outcome)
         .map(|_| ())
@@ -82,10 +129,23 @@ fn live_page_trial() -> Result<(), Failed> {
 
 /// The browser row: a trial per case where Chromium and the harness are
 /// here; skipped with the reason where not, unless required (CI).
-fn browser_trials(trials: &mut Vec<Trial>) {
+/// The browser row's trials: `early` starts the one browser run (and the
+/// live page's own browser) while the other test threads take the Rust
+/// rows; `late`, each case judged from that run, waits for nothing by then.
+fn browser_trials(early: &mut Vec<Trial>, trials: &mut Vec<Trial>) {
     let row = webgpu::ROW;
     match webgpu::find_tools() {
         Ok(_) => {
+            early.push(timed(format!("[{row}/chromium] bundle replayed"), || {
+                browser()
+                    .as_ref()
+                    .map(|_| ())
+                    .map_err(|e| Failed::from(e.as_str()))
+            }));
+            early.push(timed(
+                format!("[{row}/chromium] live_page"),
+                live_page_trial,
+            ));
             for case in cases::all() {
                 for x in case
                     .expected_failures
@@ -95,12 +155,8 @@ fn browser_trials(trials: &mut Vec<Trial>) {
                     eprintln!("expected failure: [{row}] {}: {}", case.name, x.reason);
                 }
                 let name = format!("[{row}/chromium] {}", case.name);
-                trials.push(Trial::test(name, move || browser_trial(case)));
+                trials.push(timed(name, move || browser_trial(case)));
             }
-            trials.push(Trial::test(
-                format!("[{row}/chromium] live_page"),
-                live_page_trial,
-            ));
         }
         Err(e) if webgpu::required() => {
             eprintln!(
@@ -108,22 +164,26 @@ fn browser_trials(trials: &mut Vec<Trial>) {
                 webgpu::REQUIRED_ENV
             );
             let name = format!("[{row}] browser present");
-            trials.push(Trial::test(name, move || Err(e.clone().into())));
+            trials.push(timed(name, move || Err(e.clone().into())));
         }
         Err(e) => {
             eprintln!("skipped: every {row} test: {e}");
             for case in cases::all() {
                 let name = format!("[{row}/missing] {}", case.name);
-                trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
+                trials.push(timed(name, || Ok(())).with_ignored_flag(true));
             }
             let name = format!("[{row}/missing] live_page");
-            trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
+            trials.push(timed(name, || Ok(())).with_ignored_flag(true));
         }
     }
 }
 
 fn same_bits(a: Target, b: Target, case: &'static Case) -> Result<(), Failed> {
-    let (ra, rb) = (run_case(a, case)?, run_case(b, case)?);
+    let (ra, rb) = (case_report(a, case), case_report(b, case));
+    for t in [a, b] {
+        kept_slots().remove(&(t.name(), case.name));
+    }
+    let (ra, rb) = (ra?, rb?);
     if ra.output_bits.is_empty() {
         return Err("no output".into());
     }
@@ -172,14 +232,14 @@ fn main() {
                         }
                     }
                     let driver = driver.clone();
-                    trials.push(Trial::test(name, move || trial(target, &driver, case)));
+                    trials.push(timed(name, move || trial(target, &driver, case)));
                 }
                 let name = format!("[{}/{device}] determinism", target.name());
-                trials.push(Trial::test(name, move || {
+                trials.push(timed(name, move || {
                     ddgi_conformance::determinism::check(target).map_err(Failed::from)
                 }));
                 let name = format!("[{}/{device}] timestamps", target.name());
-                trials.push(Trial::test(name, move || {
+                trials.push(timed(name, move || {
                     let backend = target.open().map_err(|e| e.to_string())?;
                     let outcome = ddgi_conformance::timing::check_timestamps(&backend);
                     outcome.map(|_| ()).map_err(Failed::from)
@@ -189,7 +249,7 @@ fn main() {
                 let message = format!("required backend {} is missing: {e}", target.name());
                 eprintln!("error: {message}");
                 let name = format!("[{}] backend present", target.name());
-                trials.push(Trial::test(name, move || Err(message.clone().into())));
+                trials.push(timed(name, move || Err(message.clone().into())));
             }
             Err(e) => {
                 eprintln!("skipped: every {} test: {e}", target.name());
@@ -199,17 +259,19 @@ fn main() {
                     .chain(["determinism"]);
                 for case in names {
                     let name = format!("[{}/missing] {case}", target.name());
-                    trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
+                    trials.push(timed(name, || Ok(())).with_ignored_flag(true));
                 }
             }
         }
     }
-    browser_trials(&mut trials);
+    let mut early = Vec::new();
+    browser_trials(&mut early, &mut trials);
+    trials.splice(0..0, early);
     for (a, b) in SAME_SPIRV {
         if present.contains(&a) && present.contains(&b) {
             for case in cases::all() {
                 let name = format!("[{} == {}] {} bit-identical", a.name(), b.name(), case.name);
-                trials.push(Trial::test(name, move || same_bits(a, b, case)));
+                trials.push(timed(name, move || same_bits(a, b, case)));
             }
         }
     }

@@ -19,8 +19,26 @@
 //!
 //! Surfaces reflect on both sides (the normal is turned toward the arriving
 //! path); they emit only from their front. Rays are traced with the f32 BVH
-//! of [`crate::bvh`] through [`crate::reference::bvh::trace`], which its own tests
-//! check against brute force.
+//! of [`crate::bvh`] (one flat level) through [`crate::reference::bvh::trace`],
+//! which its own tests check against brute force.
+//!
+//! Tried and dropped (the Cornell eval points, 4096 paths; each measured as
+//! the spread of the mean over 16 to 24 seeds, or as the paths refinement
+//! needs): the hardest point (a block's face beside the floor, 3.6%) gets
+//! 60% of its variance from 1% of its paths, and 40% of its paths score 0.
+//! Its variance is the first bounce's shadow ray, jointly with where the
+//! first direction lands (penumbrae seen from below), which no marginal
+//! trick reached:
+//! - the second vertex's pairs stratified too (padded: each its own
+//!   permutation of the jittered grid), in 8 replicas for an honest error:
+//!   3.4-3.9% against 3.5%;
+//! - the first direction guided by a 16 x 16 density learned from a pilot
+//!   batch (a fifth uniform): mean (se / 1%)^2 over 64 points 1.44 against
+//!   1.42;
+//! - 4 shadow rays at the first bounce: 21% fewer paths needed for 24%
+//!   more time per path;
+//! - refinement in top-ups of a quarter batch instead of whole batches: 3%
+//!   fewer paths (8784 a point against 9024 at 1%).
 
 use crate::bvh::SceneBvh;
 use crate::math::V3;

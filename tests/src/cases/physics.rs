@@ -209,7 +209,11 @@ pub(crate) fn closed_box<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32
             format!("texel {}", i / 3)
         }));
         // The mean over texels has little noise to hide a bias behind:
-        // 1% (the blend's old mix in E^(1/gamma) read 2.7% low here).
+        // 1% (the blend's old mix in E^(1/gamma) read 2.7% low here). In
+        // the sampled mode it is not yet what it claims: read every tenth
+        // update from 30 to 200 on ash, it lay 0.2-5.9% above pi (mean
+        // +1.9%, 95% +-0.75%), so it passes at update 120 (+0.6%) by the
+        // sequence's luck (kernels/README.md, "Emitters as lights").
         let mean = got.iter().map(|&e| f64::from(e)).sum::<f64>() / got.len() as f64;
         let mean_tolerance = Tolerance {
             ulp: 0,
