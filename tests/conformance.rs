@@ -129,23 +129,10 @@ fn live_page_trial() -> Result<(), Failed> {
 
 /// The browser row: a trial per case where Chromium and the harness are
 /// here; skipped with the reason where not, unless required (CI).
-/// The browser row's trials: `early` starts the one browser run (and the
-/// live page's own browser) while the other test threads take the Rust
-/// rows; `late`, each case judged from that run, waits for nothing by then.
-fn browser_trials(early: &mut Vec<Trial>, trials: &mut Vec<Trial>) {
+fn browser_trials(trials: &mut Vec<Trial>) {
     let row = webgpu::ROW;
     match webgpu::find_tools() {
         Ok(_) => {
-            early.push(timed(format!("[{row}/chromium] bundle replayed"), || {
-                browser()
-                    .as_ref()
-                    .map(|_| ())
-                    .map_err(|e| Failed::from(e.as_str()))
-            }));
-            early.push(timed(
-                format!("[{row}/chromium] live_page"),
-                live_page_trial,
-            ));
             for case in cases::all() {
                 for x in case
                     .expected_failures
@@ -157,6 +144,10 @@ fn browser_trials(early: &mut Vec<Trial>, trials: &mut Vec<Trial>) {
                 let name = format!("[{row}/chromium] {}", case.name);
                 trials.push(timed(name, move || browser_trial(case)));
             }
+            trials.push(timed(
+                format!("[{row}/chromium] live_page"),
+                live_page_trial,
+            ));
         }
         Err(e) if webgpu::required() => {
             eprintln!(
@@ -264,9 +255,7 @@ fn main() {
             }
         }
     }
-    let mut early = Vec::new();
-    browser_trials(&mut early, &mut trials);
-    trials.splice(0..0, early);
+    browser_trials(&mut trials);
     for (a, b) in SAME_SPIRV {
         if present.contains(&a) && present.contains(&b) {
             for case in cases::all() {
