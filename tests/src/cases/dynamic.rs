@@ -116,12 +116,13 @@ pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Ve
     Ok((checks, got))
 }
 
-/// Lit for `lit` updates at `hysteresis`, then the light off (and the
-/// volume restarted, if `restart`): the number of updates (at most
+/// Lit for `lit_updates` updates at `hysteresis`, then the light off (and
+/// the volume restarted, if `restart`): the number of updates (at most
 /// `limit`) until every sampled point reads below 1% of its lit irradiance.
 pub fn updates_to_dark<B: Backend>(
     backend: &B,
-    (hysteresis, lit): (f32, usize),
+    hysteresis: f32,
+    lit_updates: usize,
     limit: usize,
     restart: bool,
 ) -> Result<(usize, Vec<u32>), String> {
@@ -131,7 +132,7 @@ pub fn updates_to_dark<B: Backend>(
         .into_iter()
         .map(|(p, n)| (p, n, n))
         .collect();
-    for _ in 0..lit {
+    for _ in 0..lit_updates {
         volume.update(backend).map_err(e)?;
     }
     let lit = volume.gather(backend, &points).map_err(e)?;
@@ -158,15 +159,11 @@ pub fn updates_to_dark<B: Backend>(
 pub(crate) fn light_off<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     // Lit to convergence (40 updates at h = 0.5), so that the count is the
     // decay's, from the lit state LIGHT_OFF_UPDATES was measured from.
-    let (n, mut bits) = updates_to_dark(
-        backend,
-        (LIGHT_OFF_HYSTERESIS, 40),
-        4 * LIGHT_OFF_UPDATES,
-        false,
-    )?;
+    let (n, mut bits) =
+        updates_to_dark(backend, LIGHT_OFF_HYSTERESIS, 40, 4 * LIGHT_OFF_UPDATES, false)?;
     // With a restart the box is black at once: no light is left to bounce.
     // Any lit state shows it, so 4 lit updates do.
-    let (restarted, more) = updates_to_dark(backend, (0.97, 4), 4, true)?;
+    let (restarted, more) = updates_to_dark(backend, 0.97, 4, 4, true)?;
     bits.extend(more);
     let at_once = rule(
         &format!("after restart(), below 1% in 1 update at h = 0.97 (took {restarted})"),
