@@ -69,6 +69,13 @@ impl Aabb {
         self.hi = [0, 1, 2].map(|k| self.hi[k].max(p[k]));
     }
 
+    /// The smallest box around `points` (EMPTY for none).
+    pub fn around(points: &[[f32; 3]]) -> Aabb {
+        let mut b = Aabb::EMPTY;
+        points.iter().for_each(|p| b.grow(*p));
+        b
+    }
+
     /// Componentwise, so that an empty `other` leaves `self` as it is
     /// (growing by its corners would make the box infinite).
     pub fn union(&mut self, other: &Aabb) {
@@ -275,14 +282,7 @@ impl SceneBvh {
                 .iter()
                 .map(|t| t.map(|i| mesh.positions.get(i as usize).copied().unwrap_or_default()))
                 .collect();
-            let boxes: Vec<Aabb> = corners
-                .iter()
-                .map(|c| {
-                    let mut b = Aabb::EMPTY;
-                    c.iter().for_each(|p| b.grow(*p));
-                    b
-                })
-                .collect();
+            let boxes: Vec<Aabb> = corners.iter().map(|c| Aabb::around(c)).collect();
             let (mut blas, order) = build(&boxes, 4);
             let node_base = nodes.len() as u32;
             let triangle_base = triangles.len() as u32;
@@ -470,11 +470,7 @@ mod tests {
         let boxes: Vec<Aabb> = room
             .triangles
             .iter()
-            .map(|t| {
-                let mut b = Aabb::EMPTY;
-                t.iter().for_each(|&i| b.grow(room.positions[i as usize]));
-                b
-            })
+            .map(|t| Aabb::around(&t.map(|i| room.positions[i as usize])))
             .collect();
         assert_eq!(boxes.len(), 10);
         let (nodes, order) = build(&boxes, 4);

@@ -161,10 +161,10 @@ fn browser_trials(trials: &mut Vec<Trial>) {
             eprintln!("skipped: every {row} test: {e}");
             for case in cases::all() {
                 let name = format!("[{row}/missing] {}", case.name);
-                trials.push(timed(name, || Ok(())).with_ignored_flag(true));
+                trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
             }
             let name = format!("[{row}/missing] live_page");
-            trials.push(timed(name, || Ok(())).with_ignored_flag(true));
+            trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
         }
     }
 }
@@ -250,7 +250,7 @@ fn main() {
                     .chain(["determinism"]);
                 for case in names {
                     let name = format!("[{}/missing] {case}", target.name());
-                    trials.push(timed(name, || Ok(())).with_ignored_flag(true));
+                    trials.push(Trial::test(name, || Ok(())).with_ignored_flag(true));
                 }
             }
         }
