@@ -122,7 +122,10 @@ pub struct VolumeSettings {
     /// at most one cell, past which it reads another cell's probes.
     pub bias: Bias,
     /// Relative perceptual change above which hysteresis halves. >= 0 (not
-    /// NaN); +inf turns the halving off.
+    /// NaN); +inf turns the halving off. The halving weighs a texel's large
+    /// deviations more, so it reads right-skewed noise (rare bright hits)
+    /// high, ~1% (kernels/README.md): +inf for an unbiased mean where
+    /// nothing changes.
     pub adaptive_threshold: f32,
     /// Seeds the per-update ray rotation.
     pub seed: u64,

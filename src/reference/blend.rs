@@ -421,4 +421,82 @@ mod tests {
             }
         }
     }
+    /// The interior texels' mean over updates 50.. of one probe whose rays
+    /// each read 10.5 with probability 1/20 and 0.5 otherwise (mean 1,
+    /// skewed right like a rare bright hit), less the true pi, relative,
+    /// with its 95% interval from the means of 20 batches of updates (a
+    /// batch spans ~1000 updates; at h 0.8 updates 50 apart are
+    /// independent). 256 rays at gamma 1 give each texel ~23% noise.
+    fn bias_on_skewed_noise(adaptive_threshold: f32) -> (f64, f64) {
+        use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};
+        let grid = ProbeGrid {
+            origin: [0.0; 3],
+            spacing: [1.0; 3],
+            counts: [1, 1, 1],
+        };
+        let settings = VolumeSettings {
+            rays_per_probe: 256,
+            hysteresis: 0.8,
+            gamma: 1.0,
+            adaptive_threshold,
+            ..Default::default()
+        };
+        let mut state = 12345u64;
+        let mut bright = || {
+            state = state
+                .wrapping_mul(6_364_136_223_846_793_005)
+                .wrapping_add(1_442_695_040_888_963_407);
+            (state >> 40).is_multiple_of(20)
+        };
+        let mut atlas = vec![0u32; 8 * 8 * 3];
+        let mut means = Vec::new();
+        for update in 0..20_050 {
+            let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(7, update));
+            params.first_update = u32::from(update == 0);
+            let rays: Vec<u32> = (0..settings.rays_per_probe)
+                .flat_map(|_| {
+                    let v = if bright() { 10.5f32 } else { 0.5 };
+                    [v.to_bits(), v.to_bits(), v.to_bits(), 1.0f32.to_bits()]
+                })
+                .collect();
+            blend_irradiance(&params, &rays, &[], &mut atlas, &mut []);
+            if update >= 50 {
+                let interior = (1..7).flat_map(|y| (1..7).map(move |x| 3 * (y * 8 + x)));
+                let sum: f64 = interior.map(|i| f64::from(f32::from_bits(atlas[i]))).sum();
+                means.push(sum / 36.0 / std::f64::consts::PI - 1.0);
+            }
+        }
+        let batches: Vec<f64> = means
+            .chunks(means.len() / 20)
+            .map(|c| c.iter().sum::<f64>() / c.len() as f64)
+            .collect();
+        let n = batches.len() as f64;
+        let mean = batches.iter().sum::<f64>() / n;
+        let var = batches.iter().map(|b| (b - mean).powi(2)).sum::<f64>() / (n - 1.0);
+        // t(0.975, 19 degrees of freedom) = 2.09.
+        (mean, 2.09 * (var / n).sqrt())
+    }
+
+    #[test]
+    fn the_blend_is_unbiased_on_skewed_noise_but_its_adaptive_step_reads_high() {
+        // Without the step the map is a fixed linear filter of the fresh
+        // values: unbiased (measured -0.0001 +- 0.0016).
+        let (off, interval) = bias_on_skewed_noise(f32::INFINITY);
+        eprintln!("step off: {off:+.4} +- {interval:.4}");
+        assert!(
+            off.abs() <= interval,
+            "step off: {off:+.4} +- {interval:.4}"
+        );
+        // Declared, not silenced: the step halves h where the fresh value
+        // left the map by 25%, so it weighs the noise's large deviations
+        // more, and a right-skewed noise's are upward (measured +0.0101 +-
+        // 0.0016; kernels/README.md, "The adaptive step reads skewed noise
+        // high"). Should a new rule remove this, update that section.
+        let (on, interval) = bias_on_skewed_noise(0.25);
+        eprintln!("step on: {on:+.4} +- {interval:.4}");
+        assert!(
+            on > 3.0 * interval && on < 0.03,
+            "step on: {on:+.4} +- {interval:.4}"
+        );
+    }
 }

@@ -176,7 +176,7 @@ pub(crate) fn closed_box<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32
         // where cos cos / d^2 peaks: 4x the rays and a longer mean (h 0.8)
         // keep most texels within ~15%. Each update adds a bounce, so what
         // is left to converge falls by h + (1 - h) rho = 0.9 per update:
-        // 1e-5 after 120.
+        // 0.2% after 60, 1e-5 after 120.
         let settings = VolumeSettings {
             rays_per_probe: if sampled { 512 } else { 128 },
             hysteresis: if sampled { 0.8 } else { 0.5 },
@@ -185,10 +185,32 @@ pub(crate) fn closed_box<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32
             // and probes; kernels/README.md): gamma 1 to test the rest.
             gamma: if sampled { 1.0 } else { 5.0 },
             emitters: mode,
+            // The adaptive step judges each texel's change at gamma 1
+            // against a 25% threshold, which this noise crosses, and so
+            // reads it high (+2.9% over updates 30-400 on ash; kernels/
+            // README.md, "The adaptive step reads skewed noise high"):
+            // off, to test the estimator.
+            adaptive_threshold: if sampled { f32::INFINITY } else { 0.25 },
             ..Default::default()
         };
-        let updates = if sampled { 120 } else { 40 };
-        let (params, atlas) = converge(backend, &scene, grid, settings, updates)?;
+        // Sampled: the mean over texels averaged over updates 61-151, past
+        // convergence. One shadow ray per probe-ray hit has no finite
+        // variance here (cos cos / d^2 grows as 1 / d^2 where walls meet),
+        // so a single update's mean swings by several % (+2.7% at update
+        // 80, -1.9% at 120).
+        let (updates, window) = if sampled { (151, 91) } else { (40, 1) };
+        let averaged_from = updates - window + 1;
+        let mut volume = updated(backend, &scene, grid, settings, averaged_from - 1)?;
+        let mut means = Vec::new();
+        let mut maps = None;
+        for _ in averaged_from..=updates {
+            volume.update(backend).map_err(|e| e.to_string())?;
+            let read = volume.read_maps(backend).map_err(|e| e.to_string())?;
+            let got = texels(volume.params(), &read.irradiance, None);
+            means.push(got.iter().map(|&e| f64::from(e)).sum::<f64>() / got.len() as f64);
+            maps = Some(read.irradiance);
+        }
+        let (params, atlas) = (*volume.params(), maps.unwrap_or_default());
         let got = texels(&params, &atlas, None);
         let label = format!(
             "emitters {}: every texel -> pi Le / (1 - rho){}",
@@ -208,17 +230,23 @@ pub(crate) fn closed_box<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32
         checks.push(compare_f32(&label, &got, &vec![expected; got.len()], tolerance, |i| {
             format!("texel {}", i / 3)
         }));
-        // The mean over texels has little noise to hide a bias behind:
-        // 1% (the blend's old mix in E^(1/gamma) read 2.7% low here). In
-        // the sampled mode it is not yet what it claims: read every tenth
-        // update from 30 to 200 on ash, it lay 0.2-5.9% above pi (mean
-        // +1.9%, 95% +-0.75%), so it passes at update 120 (+0.6%) by the
-        // sequence's luck (kernels/README.md, "Emitters as lights").
-        let mean = got.iter().map(|&e| f64::from(e)).sum::<f64>() / got.len() as f64;
+        // Seen by rays, the mean over texels has little noise to hide a
+        // bias behind: 1% (the blend's old mix in E^(1/gamma) read 2.7%
+        // low here). Sampled, over 91 updates: in a run of 1800 updates on
+        // ash (long-run mean -0.06%), the 19 windows of 91 read -1.4% to
+        // +3.5%, most of them low (the noise's tail is long and upward);
+        // 4% bounds them and still fails on a lost or doubled bounce
+        // (50%, 100%).
+        let mean = means.iter().sum::<f64>() / means.len() as f64;
+        let (share, reason) = if sampled {
+            (0.04, "the mean over texels and 91 updates: unbiased to 4% (windows of 91 read -1.4% to +3.5%)")
+        } else {
+            (0.01, "the mean over texels: unbiased to 1%")
+        };
         let mean_tolerance = Tolerance {
             ulp: 0,
-            abs: expected * 0.01,
-            reason: "the mean over texels: unbiased to 1%",
+            abs: expected * share,
+            reason,
         };
         checks.push(compare_f32(
             &format!("{label}, mean over texels"),
