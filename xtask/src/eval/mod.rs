@@ -1,7 +1,7 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
 //! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
-//! [--frames N] [--spacing s] [--gamma g] [--truth [--paths N] [--truth-error r]] [--relocate]
+//! [--frames N] [--spacing s] [--gamma g] [--adaptive-threshold t|off] [--truth [--paths N] [--truth-error r]] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
@@ -129,6 +129,9 @@ pub struct EvalArgs {
     /// Hysteresis of the blend, in [0, 0.9999]
     #[arg(long, value_name = "h", default_value = "0.85", allow_hyphen_values = true, value_parser = hysteresis)]
     hysteresis: f32,
+    /// Relative perceptual change above which the blend halves hysteresis (finite, >= 0), or off: the step reads right-skewed noise high (kernels/README.md)
+    #[arg(long, value_name = "t|off", default_value = "0.25", allow_hyphen_values = true, value_parser = adaptive_threshold)]
+    adaptive_threshold: f32,
     /// The maps' encoding exponent: irradiance is stored, and interpolated, as E^(1/gamma) (finite, > 0)
     #[arg(long, value_name = "g", default_value_t = VolumeSettings::default().gamma, allow_hyphen_values = true, value_parser = gamma)]
     gamma: f32,
@@ -188,6 +191,12 @@ fn emitter_mode(v: &str) -> Result<EmitterMode, String> {
         let names: Vec<_> = EmitterMode::ALL.iter().map(|m| m.name()).collect();
         format!("--emitters {v:?}: must be one of {}", names.join(", "))
     })
+}
+fn adaptive_threshold(v: &str) -> Result<f32, String> {
+    if v == "off" {
+        return Ok(f32::INFINITY);
+    }
+    args::number("--adaptive-threshold", v, NON_NEGATIVE).map_err(|e| format!("{e}, or off"))
 }
 fn gamma(v: &str) -> Result<f32, String> {
     args::number("--gamma", v, POSITIVE)
@@ -380,6 +389,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         classification: o.classify,
         emitters: o.emitters,
         gamma: o.gamma,
+        adaptive_threshold: o.adaptive_threshold,
         ..Default::default()
     };
     // Air points face nothing nearer than half a cell: see free_points.

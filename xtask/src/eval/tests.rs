@@ -33,6 +33,16 @@ fn every_count_and_number_is_bounded_and_the_refusal_names_it() {
             "--gamma \"-1\": must be a finite number > 0".into(),
         ),
         (
+            "--adaptive-threshold",
+            "inf",
+            "--adaptive-threshold \"inf\": must be a finite number >= 0, or off".into(),
+        ),
+        (
+            "--adaptive-threshold",
+            "-0.1",
+            "--adaptive-threshold \"-0.1\": must be a finite number >= 0, or off".into(),
+        ),
+        (
             "--truth-error",
             "1.5",
             "--truth-error \"1.5\": must be a number in [0, 1]".into(),
@@ -183,4 +193,16 @@ fn a_leak_ratio_that_is_not_a_number_is_an_error() {
         e,
         "leak ratio needs points in both rooms (closed / lit: 1 / 0 points)"
     );
+}
+
+#[test]
+fn the_adaptive_step_turns_off_by_name() {
+    let base = ["--scene", "cornell", "--points", "surface:8"];
+    let default = parse(&base).expect("defaults");
+    assert_eq!(
+        default.adaptive_threshold,
+        VolumeSettings::default().adaptive_threshold
+    );
+    let off = parse(&[&base[..], &["--adaptive-threshold", "off"]].concat()).expect("off");
+    assert_eq!(off.adaptive_threshold, f32::INFINITY);
 }
