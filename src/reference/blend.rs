@@ -334,23 +334,25 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], probes: &[[f32; 4]], 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};
+
+    /// One probe at the origin.
+    const ONE_PROBE: ProbeGrid = ProbeGrid {
+        origin: [0.0; 3],
+        spacing: [1.0; 3],
+        counts: [1, 1, 1],
+    };
 
     fn dot(a: V3, b: V3) -> f32 {
         a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
     }
 
     fn one_probe(value: f32) -> (VolumeParams, Vec<u32>) {
-        use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};
-        let grid = ProbeGrid {
-            origin: [0.0; 3],
-            spacing: [1.0; 3],
-            counts: [1, 1, 1],
-        };
         let settings = VolumeSettings {
             rays_per_probe: 64,
             ..Default::default()
         };
-        let params = VolumeParams::new(&grid, &settings, &ray_rotation(5, 0));
+        let params = VolumeParams::new(&ONE_PROBE, &settings, &ray_rotation(5, 0));
         let rays = (0..64)
             .flat_map(|_| {
                 [
@@ -428,12 +430,6 @@ mod tests {
     /// batch spans ~1000 updates; at h 0.8 updates 50 apart are
     /// independent). 256 rays at gamma 1 give each texel ~23% noise.
     fn bias_on_skewed_noise(adaptive_threshold: f32) -> (f64, f64) {
-        use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};
-        let grid = ProbeGrid {
-            origin: [0.0; 3],
-            spacing: [1.0; 3],
-            counts: [1, 1, 1],
-        };
         let settings = VolumeSettings {
             rays_per_probe: 256,
             hysteresis: 0.8,
@@ -451,7 +447,7 @@ mod tests {
         let mut atlas = vec![0u32; 8 * 8 * 3];
         let mut means = Vec::new();
         for update in 0..20_050 {
-            let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(7, update));
+            let mut params = VolumeParams::new(&ONE_PROBE, &settings, &ray_rotation(7, update));
             params.first_update = u32::from(update == 0);
             let rays: Vec<u32> = (0..settings.rays_per_probe)
                 .flat_map(|_| {
