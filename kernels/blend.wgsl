@@ -30,6 +30,7 @@ const MAX_THREADS: u32 = 256u;
 @group(0) @binding(19) var<storage, read_write> probe_variability: array<vec4f>;
 
 // #include "lib/probe_state.wgsl"
+// #include "lib/ray_span.wgsl"
 
 var<workgroup> cached_direction: array<vec4f, MAX_THREADS>;
 var<workgroup> cached_radiance: array<vec4f, MAX_THREADS>;
@@ -40,19 +41,19 @@ struct CachedRay {
     radiance: vec4f,
 }
 
-// Ray `ray` of `probe`: direction and distance, and the radiance with
-// w = 1 when the ray may be used (finite values only).
-fn load_ray(probe: u32, ray: u32) -> CachedRay {
+// Ray `ray` of the probe whose rays are `span`: direction and distance,
+// and the radiance with w = 1 when the ray may be used (finite values only).
+fn load_ray(span: vec2u, ray: u32) -> CachedRay {
     let encoding = volume.ray_encoding;
     let stride = encoding_words(encoding) + 1u;
-    let base = (probe * volume.rays_per_probe + ray) * stride;
+    let base = ray_slot_word(span.x + ray, stride);
     var w = vec3u(0u);
     for (var k = 0u; k + 1u < stride; k = k + 1u) {
         w[k] = ray_data[base + k];
     }
     let radiance = decode_words(encoding, w);
     let distance = bitcast<f32>(ray_data[base + stride - 1u]);
-    let direction = probe_ray_direction(ray, volume.rays_per_probe, volume.fixed_rays, volume.rotation);
+    let direction = probe_ray_direction(ray, span.y, volume.fixed_rays, volume.rotation);
     let valid = f32_all_finite3(radiance) && f32_is_finite(distance);
     return CachedRay(vec4f(direction, distance), vec4f(radiance, select(0.0, 1.0, valid)));
 }
@@ -104,13 +105,14 @@ fn probe_skipped(probe: u32) -> bool {
     return probe >= volume_probe_count() || probe_data[probe].w == PROBE_INACTIVE;
 }
 
-fn hysteresis_for(change: f32, restart: bool) -> f32 {
+fn hysteresis_for(change: f32, restart: bool, rays: u32) -> f32 {
     if restart {
         return 0.0;
     }
     // Adaptive: a large change (a light switched) converges in a few
     // updates instead of ~1 / (1 - h).
-    return select(volume.hysteresis, 0.5 * volume.hysteresis, change > volume.adaptive_threshold);
+    let h = select(volume.hysteresis, 0.5 * volume.hysteresis, change > volume.adaptive_threshold);
+    return hysteresis_for_rays(h, rays);
 }
 
 // One thread's texel of the tile: interior texels (1..res) own an
@@ -131,22 +133,22 @@ fn tile_thread(local: vec3u) -> TileThread {
 
 // Accumulate every ray of `probe` into this thread's texel direction:
 // (sum of weighted values, weight sum). Called in uniform control flow.
-fn gather_rays(probe: u32, t: TileThread, irradiance: bool) -> vec4f {
+fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
     let lin = t.lin;
     let threads = TILE * TILE;
     let direction = t.direction;
     let interior = t.interior;
     var acc = vec4f(0.0);
-    let rays = volume.rays_per_probe;
+    let rays = span.y;
     if !CACHE_RAYS {
         for (var k = 0u; k < rays && interior; k = k + 1u) {
-            acc = accumulate(acc, direction, load_ray(probe, k), irradiance);
+            acc = accumulate(acc, direction, load_ray(span, k), irradiance);
         }
         return acc;
     }
     for (var start = 0u; start < rays; start = start + threads) {
         if start + lin < rays {
-            let r = load_ray(probe, start + lin);
+            let r = load_ray(span, start + lin);
             cached_direction[lin] = r.direction;
             cached_radiance[lin] = r.radiance;
         }
@@ -167,7 +169,7 @@ const LUMINANCE: vec3f = vec3f(0.2126, 0.7152, 0.0722);
 // an exponentially weighted mean and variance (West 1979: no cancellation
 // of two large moments), restarting with the probe's maps. The texels are
 // summed in row order, as the twin sums them.
-fn update_variability(probe: u32, res: u32, restart: bool) {
+fn update_variability(probe: u32, res: u32, restart: bool, rays: u32) {
     var sum = 0.0;
     var count = 0u;
     for (var y = 1u; y <= res; y = y + 1u) {
@@ -191,13 +193,14 @@ fn update_variability(probe: u32, res: u32, restart: bool) {
     if s.w == 0.0 {
         s = vec4f(x, 0.0, 0.0, 1.0);
     } else {
-        let alpha = 1.0 - volume.hysteresis;
+        let h = hysteresis_for_rays(volume.hysteresis, rays);
+        let alpha = 1.0 - h;
         let d = x - s.x;
         // As the maps: below 2^-100 the mean is 0. A device that flushes
         // subnormal results (SwiftShader) would otherwise stall it at
         // FLT_MIN / alpha, where alpha * d rounds to 0.
         let mean = s.x + alpha * d;
-        s = vec4f(select(mean, 0.0, mean < 7.888609e-31), volume.hysteresis * (s.y + alpha * d * d), 0.0, s.w + 1.0);
+        s = vec4f(select(mean, 0.0, mean < 7.888609e-31), h * (s.y + alpha * d * d), 0.0, s.w + 1.0);
     }
     s.z = select(0.0, sqrt(s.y) / s.x, s.x > 1e-30);
     probe_variability[probe] = s;
@@ -215,11 +218,12 @@ fn blend_irradiance(
         return;
     }
     let restart = probe_restarts(probe);
+    let span = probe_ray_span(probe);
     let thread = tile_thread(local);
     let res = thread.res;
     let lin = thread.lin;
     let interior = thread.interior;
-    let acc = gather_rays(probe, thread, true);
+    let acc = gather_rays(span, thread, true);
     let encoding = volume.irradiance_encoding;
     let words = encoding_words(encoding);
     let index = atlas_texel(probe, res, local.xy) * words;
@@ -237,7 +241,7 @@ fn blend_irradiance(
             // the stored encoding E^(1/gamma).
             let fresh = pow(fresh_linear, vec3f(1.0 / volume.gamma));
             let change = max(abs(fresh - previous).x, max(abs(fresh - previous).y, abs(fresh - previous).z));
-            let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart);
+            let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart, span.y);
             // The mix itself is linear: a running mean of E^(1/gamma),
             // raised back to gamma, reads low by about (gamma - 1) / 2
             // times the update's relative variance (Jensen's inequality),
@@ -260,7 +264,7 @@ fn blend_irradiance(
     }
     workgroupBarrier();
     if lin == 0u {
-        update_variability(probe, res, restart);
+        update_variability(probe, res, restart, span.y);
     }
     let source = border_source(local.xy, res);
     let out = encode_words(encoding, tile_values[source.y * TILE + source.x].xyz);
@@ -282,11 +286,12 @@ fn blend_distance(
         return;
     }
     let restart = probe_restarts(probe);
+    let span = probe_ray_span(probe);
     let thread = tile_thread(local);
     let res = thread.res;
     let lin = thread.lin;
     let interior = thread.interior;
-    let acc = gather_rays(probe, thread, false);
+    let acc = gather_rays(span, thread, false);
     let words = distance_words(volume.distance_encoding);
     let index = atlas_texel(probe, res, local.xy) * words;
     if interior {
@@ -298,7 +303,7 @@ fn blend_distance(
         }
         var value = previous;
         if acc.w > 0.0 {
-            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0, restart));
+            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0, restart, span.y));
         } else if restart {
             value = vec2f(volume.distance_clamp, volume.distance_clamp * volume.distance_clamp);
         }

@@ -15,6 +15,7 @@ override WORKGROUP_SIZE: u32 = 64u;
 
 const PROBE_ACTIVE: f32 = 0.0;
 // #include "lib/probe_state.wgsl"
+// #include "lib/ray_span.wgsl"
 
 // What a probe's fixed rays saw.
 struct FixedRays {
@@ -30,12 +31,12 @@ struct FixedRays {
 }
 
 fn fixed_rays_of(probe: u32) -> FixedRays {
-    let rays = volume.rays_per_probe;
-    let count = min(volume.fixed_rays, rays);
+    let span = probe_ray_span(probe);
+    let count = min(volume.fixed_rays, span.y);
     let stride = encoding_words(volume.ray_encoding) + 1u;
     var out = FixedRays(count, 0u, vec4f(0.0, 0.0, 0.0, 1e30), vec4f(0.0, 0.0, 0.0, 1e30), false);
     for (var ray = 0u; ray < count; ray = ray + 1u) {
-        let stored = bitcast<f32>(ray_data[((probe * rays + ray) + 1u) * stride - 1u]);
+        let stored = bitcast<f32>(ray_data[ray_slot_word(span.x + ray, stride) + stride - 1u]);
         let direction = sfib_direction(ray, count);
         // Backfaces store -backface_scale * t (trace.wgsl).
         let back = stored < 0.0;

@@ -10,6 +10,10 @@
 // the ray buffer stays probe-major (blend and probes.wgsl read a probe's
 // rays contiguously) and a ray's seed is its probe-major index, so both
 // orders write the same words.
+//
+// Under an adaptive budget (lib/ray_span.wgsl) thread t traces slot t of
+// the compacted buffer: the probe whose span holds t, found by bisection,
+// so a dispatch of the budget's threads is all the trace costs.
 // Twin: src/reference/trace.rs. Conformance: tests/src/cases/trace.rs.
 // #include "lib/sfib.wgsl"
 // #include "lib/encode.wgsl"
@@ -22,22 +26,50 @@ override COHERENT_RAYS: u32 = 0u;
 // signed distance as f32 bits.
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 
+// #include "lib/ray_span.wgsl"
+
+// The probe whose span holds slot `slot` (spans are in probe order).
+fn probe_of_slot(slot: u32, probes: u32) -> u32 {
+    var lo = 0u;
+    var hi = probes - 1u;
+    while lo < hi {
+        let mid = (lo + hi + 1u) / 2u;
+        if ray_data[2u * mid] <= slot {
+            lo = mid;
+        } else {
+            hi = mid - 1u;
+        }
+    }
+    return lo;
+}
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) groups: vec3u) {
     // Large volumes dispatch a 2-D grid (at most 65535 groups per axis).
     let thread = gid.x + gid.y * groups.x * WORKGROUP_SIZE;
-    let rays = volume.rays_per_probe;
+    var rays = volume.rays_per_probe;
     let probes = volume_probe_count();
     var probe = thread / rays;
     var ray = thread % rays;
-    if COHERENT_RAYS != 0u {
+    var total = probes * rays;
+    if volume.ray_budget != 0u {
+        total = ray_data[2u * probes];
+        if thread >= total {
+            return;
+        }
+        probe = probe_of_slot(thread, probes);
+        let span = probe_ray_span(probe);
+        ray = thread - span.x;
+        rays = span.y;
+    } else if COHERENT_RAYS != 0u {
         probe = thread % probes;
         ray = thread / probes;
     }
     // The ray's slot in the probe-major buffer (and its seed).
-    let index = probe * rays + ray;
+    let index = probe_ray_span(probe).x + ray;
     let stride = encoding_words(volume.ray_encoding) + 1u;
-    if thread >= probes * rays || (index + 1u) * stride > arrayLength(&ray_data) {
+    let base = ray_slot_word(index, stride);
+    if thread >= total || ray >= rays || base + stride > arrayLength(&ray_data) {
         return;
     }
     // Inactive probes trace only the fixed rays, which classification reads
@@ -66,7 +98,6 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
         distance = hit.t;
     }
     let words = encode_words(volume.ray_encoding, radiance);
-    let base = index * stride;
     for (var w = 0u; w + 1u < stride; w = w + 1u) {
         ray_data[base + w] = words[w];
     }

@@ -129,8 +129,12 @@ macro_rules! kernel_table {
 
 kernel_table! {
     root "../kernels/"; dir "";
-    lib [float, octahedral, sfib, encode, bvh, shade, volume => "src/volume.rs", probe_state => "src/volume.rs", irradiance];
+    lib [
+        float, octahedral, sfib, encode, bvh, shade, volume => "src/volume.rs",
+        probe_state => "src/volume.rs", irradiance, ray_span => "src/reference/budget.rs",
+    ];
     kernels [
+        budget [allocate_rays],
         trace [main],
         blend [blend_irradiance, blend_distance],
         gather [main],

@@ -8,10 +8,9 @@ use crate::kernels;
 use crate::scene::{Scene, SceneError, MAX_COORDINATE};
 use crate::shade::ShadeBuffers;
 use crate::toolchain::{compile, CompiledKernel, KernelError};
-use crate::volume::{
-    distance_words, ray_rotation, ray_stride, ProbeGrid, VolumeParams, VolumeSettings,
-};
+use crate::volume::{distance_words, ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
 
+mod budget;
 mod dynamic;
 mod gather;
 mod render;
@@ -122,6 +121,8 @@ pub struct MapWords {
 /// Timings of one update, in device nanoseconds where the backend has them.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct UpdateTimings {
+    /// The adaptive budget's allocation (zero under a fixed budget).
+    pub budget_ns: Option<f64>,
     pub trace_ns: Option<f64>,
     /// Relocation and classification together (zero when both are off).
     pub probes_ns: Option<f64>,
@@ -132,7 +133,13 @@ pub struct UpdateTimings {
 impl UpdateTimings {
     /// The whole update's device time, when every pass has one.
     pub fn total_ns(&self) -> Option<f64> {
-        Some(self.trace_ns? + self.probes_ns? + self.blend_irradiance_ns? + self.blend_distance_ns?)
+        Some(
+            self.budget_ns?
+                + self.trace_ns?
+                + self.probes_ns?
+                + self.blend_irradiance_ns?
+                + self.blend_distance_ns?,
+        )
     }
 }
 
@@ -231,6 +238,8 @@ pub struct ProbeVolume<B: Backend> {
     trace: Kernel<B>,
     blend_irradiance: Kernel<B>,
     blend_distance: Kernel<B>,
+    /// Adaptive ray budgets only (kernels/budget.wgsl).
+    allocate: Option<Kernel<B>>,
     relocate: Option<Kernel<B>>,
     classify: Option<Kernel<B>>,
     gather: Kernel<B>,
@@ -246,6 +255,9 @@ pub struct ProbeVolume<B: Backend> {
     /// Per probe a vec4: its fresh irradiance's running statistics
     /// (blend.wgsl binding 19; [`ProbeVolume::variability`]).
     variability: B::Buffer,
+    /// Per probe the caller's f32 factor in the ray budget (1 until
+    /// [`ProbeVolume::set_importance`]; binding 20).
+    importance: B::Buffer,
     scene: SceneBuffers<B>,
     /// The scene as last set, and its BVH (the top level is rebuilt when
     /// instances move).
@@ -280,10 +292,7 @@ impl<B: Backend> ProbeVolume<B> {
         validate(&grid, &settings)?;
         let params = VolumeParams::new(&grid, &settings, &ray_rotation(settings.seed, 0));
         let probes = u64::from(grid.probe_count());
-        let ray_bytes = 4
-            * probes
-            * u64::from(settings.rays_per_probe)
-            * ray_stride(settings.ray_encoding) as u64;
+        let ray_bytes = 4 * budget::ray_buffer_words(&grid, &settings);
         let (iw, ih) = params.atlas_size(settings.irradiance_res);
         let (dw, dh) = params.atlas_size(settings.distance_res);
         let irradiance_bytes =
@@ -296,6 +305,12 @@ impl<B: Backend> ProbeVolume<B> {
         let distance = storage("distance atlas", distance_bytes)?;
         let probe_data = storage("probe data", 16 * probes)?;
         let variability = storage("probe variability", 16 * probes)?;
+        let importance = upload(
+            backend,
+            "probe importance",
+            bytemuck::cast_slice(&vec![1.0f32; probes as usize]),
+            BufferKind::Storage,
+        )?;
         let bvh = if settings.trace.flatten_static {
             SceneBvh::build_flat(scene)
         } else {
@@ -381,6 +396,10 @@ impl<B: Backend> ProbeVolume<B> {
                 &tile(settings.distance_res),
                 prepare,
             )?,
+            allocate: optional(
+                settings.ray_budget.is_some(),
+                kernels::budget::allocate_rays,
+            )?,
             relocate: optional(settings.relocation, kernels::probes::relocate)?,
             classify: optional(settings.classification, kernels::probes::classify)?,
             gather: Kernel::new(backend, kernels::gather::main, &[], prepare)?,
@@ -396,6 +415,7 @@ impl<B: Backend> ProbeVolume<B> {
             distance,
             probes: probe_data,
             variability,
+            importance,
             scene: scene_buffers,
             model: scene.clone(),
             bvh,
@@ -460,7 +480,7 @@ impl<B: Backend> ProbeVolume<B> {
         params.bounce = u32::from(!fresh);
         params.frame = self.updates as u32;
         backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&params))?;
-        let threads = params.probe_count() * params.rays_per_probe;
+        let threads = budget::trace_threads(&params);
         let mut trace_bindings = self.scene_bindings();
         trace_bindings.extend([
             (1, &self.rays),
@@ -479,11 +499,13 @@ impl<B: Backend> ProbeVolume<B> {
         ];
         let trace_groups = threads.div_ceil(self.trace.compiled.workgroup_size[0]);
         let probe_groups = groups_2d(params.probe_count());
-        let mut passes = vec![Pass {
+        let mut passes: Vec<Pass<'_, B>> = self.allocate_pass().into_iter().collect();
+        let budget_passes = passes.len();
+        passes.push(Pass {
             kernel: &self.trace.pipeline,
             bindings: trace_bindings,
             workgroups: groups_2d(trace_groups),
-        }];
+        });
         for kernel in [&self.relocate, &self.classify].into_iter().flatten() {
             let groups = params
                 .probe_count()
@@ -494,7 +516,7 @@ impl<B: Backend> ProbeVolume<B> {
                 workgroups: groups_2d(groups),
             });
         }
-        let probe_passes = passes.len() - 1;
+        let probe_passes = passes.len() - 1 - budget_passes;
         passes.extend([
             Pass {
                 kernel: &self.blend_irradiance.pipeline,
@@ -514,9 +536,11 @@ impl<B: Backend> ProbeVolume<B> {
         self.pending_scroll = [0; 3];
         self.restart = false;
         self.updates += 1;
-        let time = |i: usize| times.get(i).copied().flatten();
+        let time = |i: usize| times.get(i + budget_passes).copied().flatten();
         let probes_ns = (1..=probe_passes).try_fold(0.0, |sum, i| Some(sum + time(i)?));
         Ok(UpdateTimings {
+            budget_ns: (0..budget_passes)
+                .try_fold(0.0, |sum, i| Some(sum + times.get(i).copied().flatten()?)),
             trace_ns: time(0),
             probes_ns,
             blend_irradiance_ns: time(probe_passes + 1),

@@ -160,6 +160,31 @@ pub struct VolumeSettings {
     /// the smallest spacing: relocation moves a probe at most that far per
     /// axis, so a larger distance is never reached.
     pub min_frontface_distance: Option<f32>,
+    /// Adaptive ray budgets (kernels/budget.wgsl); None: every probe
+    /// traces `rays_per_probe` rays every update.
+    pub ray_budget: Option<RayBudget>,
+}
+
+/// Each update spends `total` rays over the probes, `rays_per_probe` at
+/// most each: every probe its fixed rays, awake ones `min_rotated_rays`
+/// more, and the rest by weight, importance x (variability + age_priority
+/// / (1 + updates since the probe started over)). A probe with n rays
+/// blends with hysteresis h^(n / rays_per_probe), so it keeps the noise of
+/// the full count and moves less per update (kernels/README.md,
+/// "Adaptive ray budgets").
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RayBudget {
+    /// Rays per update: at least every probe's floor (probes x (fixed_rays
+    /// + min_rotated_rays), capped at rays_per_probe each), at most probes
+    /// x rays_per_probe.
+    pub total: u32,
+    /// At least 1: an awake probe's rotated rays are what average it over
+    /// the sphere.
+    pub min_rotated_rays: u32,
+    /// Finite and >= 0: the weight of a probe that just started over,
+    /// fading as 1 / (1 + age); beside it the variability (the
+    /// coefficient of variation of the probe's mean luminance) weighs 1.
+    pub age_priority: f32,
 }
 
 /// The trace kernel's candidate speed-ups, each selectable so `bench trace`
@@ -251,11 +276,12 @@ impl Default for VolumeSettings {
             emitters: EmitterMode::Sampled,
             backface_threshold: 0.25,
             min_frontface_distance: None,
+            ray_budget: None,
         }
     }
 }
 
-/// 208 bytes, as `VolumeParams` in lib/volume.wgsl (a uniform).
+/// 224 bytes, as `VolumeParams` in lib/volume.wgsl (a uniform).
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq, Pod, Zeroable)]
 pub struct VolumeParams {
@@ -296,6 +322,12 @@ pub struct VolumeParams {
     pub scroll_delta: [i32; 3],
     /// The update's index (mod 2^32): seeds the per-ray random streams.
     pub frame: u32,
+    /// Rays per update under an adaptive budget; 0: fixed, rays_per_probe each.
+    pub ray_budget: u32,
+    pub min_rotated_rays: u32,
+    pub age_priority: f32,
+    /// Pads the struct to a multiple of 16 bytes.
+    pub reserved: u32,
 }
 
 impl VolumeParams {
@@ -338,6 +370,10 @@ impl VolumeParams {
                 .unwrap_or(0.2 * grid.spacing.iter().fold(f32::INFINITY, |a, b| a.min(*b))),
             scroll_delta: [0; 3],
             frame: 0,
+            ray_budget: s.ray_budget.map_or(0, |b| b.total),
+            min_rotated_rays: s.ray_budget.map_or(0, |b| b.min_rotated_rays),
+            age_priority: s.ray_budget.map_or(0.0, |b| b.age_priority),
+            reserved: 0,
         }
     }
 
@@ -516,7 +552,7 @@ mod tests {
 
     #[test]
     fn params_match_the_wgsl_layout() {
-        assert_eq!(std::mem::size_of::<VolumeParams>(), 208);
+        assert_eq!(std::mem::size_of::<VolumeParams>(), 224);
     }
 
     #[test]

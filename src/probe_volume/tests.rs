@@ -473,3 +473,42 @@ fn resolutions_below_three_are_refused() {
     };
     assert!(validate(&grid([2; 3]), &three).is_ok());
 }
+
+#[test]
+fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
+    use crate::volume::RayBudget;
+    // 8 probes x 64 rays, 32 fixed: floors of 32 + 8 = 40 each.
+    let with = |total: u32, min_rotated_rays: u32, age_priority: f32| VolumeSettings {
+        rays_per_probe: 64,
+        ray_budget: Some(RayBudget {
+            total,
+            min_rotated_rays,
+            age_priority,
+        }),
+        ..Default::default()
+    };
+    let g = grid([2; 3]);
+    assert_eq!(bound_refused(g, with(8 * 40, 8, 0.5)), None);
+    assert_eq!(bound_refused(g, with(8 * 64, 8, 0.5)), None);
+    assert_eq!(
+        bound_refused(g, with(8 * 40 - 1, 8, 0.5)),
+        Some(("ray budget", ">=", 320.0))
+    );
+    assert_eq!(
+        bound_refused(g, with(8 * 64 + 1, 8, 0.5)),
+        Some(("ray budget", "<=", 512.0))
+    );
+    // A floor past the full rays is the full rays.
+    assert_eq!(bound_refused(g, with(8 * 64, 40, 0.5)), None);
+    for (s, what) in [
+        (with(400, 0, 0.5), "ray budget min rotated rays"),
+        (with(400, 8, f32::NAN), "ray budget age priority"),
+        (with(400, 8, -1.0), "ray budget age priority"),
+        (with(400, 8, f32::INFINITY), "ray budget age priority"),
+    ] {
+        match validate(&g, &s) {
+            Err(VolumeError::Setting { what: got, .. }) => assert_eq!(got, what),
+            other => panic!("{what}: {other:?}"),
+        }
+    }
+}

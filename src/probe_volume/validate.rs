@@ -82,7 +82,61 @@ pub(super) fn validate(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), Volum
             return Err(VolumeError::Setting { what, value, rule });
         }
     }
-    bounds(grid, s)
+    bounds(grid, s)?;
+    budget_bounds(grid, s)
+}
+
+/// An adaptive budget's own rules, and its total against the grid.
+fn budget_bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
+    let Some(budget) = s.ray_budget else {
+        return Ok(());
+    };
+    if budget.min_rotated_rays == 0 {
+        return Err(VolumeError::Setting {
+            what: "ray budget min rotated rays",
+            value: 0.0,
+            rule: "must be at least 1: an awake probe's rotated rays average it over the sphere",
+        });
+    }
+    if !(budget.age_priority.is_finite() && budget.age_priority >= 0.0) {
+        return Err(VolumeError::Setting {
+            what: "ray budget age priority",
+            value: budget.age_priority,
+            rule: "must be finite and >= 0",
+        });
+    }
+    let probes = u64::from(grid.probe_count());
+    let full = u64::from(s.rays_per_probe);
+    let floor = probes * (u64::from(s.fixed_rays) + u64::from(budget.min_rotated_rays)).min(full);
+    let total = u64::from(budget.total);
+    let (ok, relation, bound, limit, why) = if total < floor {
+        (
+            false,
+            ">=",
+            "probes x min(fixed + min rotated rays, rays per probe)",
+            floor,
+            "every awake probe traces its floor",
+        )
+    } else {
+        (
+            total <= probes * full,
+            "<=",
+            "probes x rays per probe",
+            probes * full,
+            "no probe traces more than rays per probe",
+        )
+    };
+    if !ok {
+        return Err(VolumeError::SettingBound {
+            what: "ray budget",
+            value: total as f32,
+            relation,
+            bound,
+            limit: limit as f32,
+            why,
+        });
+    }
+    Ok(())
 }
 
 /// Each setting on its own: (name, value, accepted, rule).

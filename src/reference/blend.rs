@@ -1,6 +1,7 @@
 //! Twin of kernels/blend.wgsl: the same per-texel sums in the same ray
 //! order, the same hysteresis and border copies.
 
+use super::budget::{hysteresis_for_rays, probe_ray_span, ray_slot_word};
 use super::math::{mix, V3};
 use super::{octahedral, sfib};
 use crate::encoding::Encoding;
@@ -9,19 +10,15 @@ use crate::volume::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use num_traits::Float;
 use std::f32::consts::PI;
 
-/// Ray `ray` of `probe`: direction, signed distance, radiance, usable.
-fn ray(params: &VolumeParams, rays: &[u32], probe: u32, ray: u32) -> (V3, f32, V3, bool) {
+/// Ray `ray` of the probe whose rays are `span`: direction, signed
+/// distance, radiance, usable.
+fn ray(params: &VolumeParams, rays: &[u32], span: [u32; 2], ray: u32) -> (V3, f32, V3, bool) {
     let encoding = params.ray_encoding();
     let stride = encoding.words() + 1;
-    let base = (probe * params.rays_per_probe + ray) as usize * stride;
+    let base = ray_slot_word(params, span[0] + ray, stride);
     let radiance = encoding.decode(&rays[base..base + stride - 1]);
     let distance = f32::from_bits(rays[base + stride - 1]);
-    let direction = sfib::probe_ray_direction(
-        ray,
-        params.rays_per_probe,
-        params.fixed_rays,
-        &params.rotation(),
-    );
+    let direction = sfib::probe_ray_direction(ray, span[1], params.fixed_rays, &params.rotation());
     let valid = radiance.iter().all(|c| c.is_finite()) && distance.is_finite();
     (direction, distance, radiance, valid)
 }
@@ -61,13 +58,13 @@ fn skipped(probes: &[[f32; 4]], probe: u32) -> bool {
         .is_some_and(|d| d[3] == PROBE_INACTIVE)
 }
 
-fn hysteresis_for(params: &VolumeParams, change: f32, restart: bool) -> f32 {
+fn hysteresis_for(params: &VolumeParams, change: f32, restart: bool, rays: u32) -> f32 {
     if restart {
         0.0
     } else if change > params.adaptive_threshold {
-        0.5 * params.hysteresis
+        hysteresis_for_rays(params, 0.5 * params.hysteresis, rays)
     } else {
-        params.hysteresis
+        hysteresis_for_rays(params, params.hysteresis, rays)
     }
 }
 
@@ -92,8 +89,9 @@ fn gather_in<F: Float>(
 ) -> [F; 4] {
     let k = |x: f32| F::from(x).unwrap_or_else(F::nan);
     let mut acc = [F::zero(); 4];
-    for i in 0..params.rays_per_probe {
-        let (omega, distance, radiance, valid) = ray(params, rays, probe, i);
+    let span = probe_ray_span(params, rays, probe);
+    for i in 0..span[1] {
+        let (omega, distance, radiance, valid) = ray(params, rays, span, i);
         let cosine = (k(direction[0]) * k(omega[0])
             + k(direction[1]) * k(omega[1])
             + k(direction[2]) * k(omega[2]))
@@ -157,12 +155,14 @@ const LUMINANCE: V3 = [0.2126, 0.7152, 0.0722];
 
 /// blend.wgsl's `update_variability`: the probe's fresh mean luminance over
 /// `luminance` (texels in row order; None where no ray reached one) folded
-/// into its statistics (mean, variance, coefficient of variation, updates).
+/// into its statistics (mean, variance, coefficient of variation, updates),
+/// at the hysteresis of a probe with `rays` rays.
 pub fn update_variability(
     params: &VolumeParams,
     stats: [f32; 4],
     luminance: &[Option<f32>],
     restart: bool,
+    rays: u32,
 ) -> [f32; 4] {
     let (mut sum, mut count) = (0.0f32, 0u32);
     // As the kernel's marker test (l >= 0): NaN and negatives count as no ray.
@@ -178,16 +178,12 @@ pub fn update_variability(
     if s[3] == 0.0 {
         s = [x, 0.0, 0.0, 1.0];
     } else {
-        let alpha = 1.0 - params.hysteresis;
+        let h = hysteresis_for_rays(params, params.hysteresis, rays);
+        let alpha = 1.0 - h;
         let d = x - s[0];
         let mean = s[0] + alpha * d;
         let mean = if mean < 7.888_609e-31 { 0.0 } else { mean };
-        s = [
-            mean,
-            params.hysteresis * (s[1] + alpha * d * d),
-            0.0,
-            s[3] + 1.0,
-        ];
+        s = [mean, h * (s[1] + alpha * d * d), 0.0, s[3] + 1.0];
     }
     s[2] = if s[0] > 1e-30 {
         s[1].sqrt() / s[0]
@@ -216,6 +212,7 @@ pub fn blend_irradiance(
             continue;
         }
         let restart = restarts(params, probes, probe);
+        let count = probe_ray_span(params, rays, probe)[1];
         let tile = res + 2;
         let mut values = vec![[0.0f32; 3]; (tile * tile) as usize];
         let mut luminance = Vec::with_capacity((res * res) as usize);
@@ -238,7 +235,7 @@ pub fn blend_irradiance(
                         .map(|c| (fresh[c] - previous[c]).abs())
                         .fold(0.0, f32::max);
                     let peak = previous[0].max(previous[1].max(previous[2])).max(1e-4);
-                    let h = hysteresis_for(params, change / peak, restart);
+                    let h = hysteresis_for(params, change / peak, restart, count);
                     // Linear mix (blend.wgsl says why).
                     value = std::array::from_fn(|c| {
                         let previous_linear = previous[c].max(0.0).powf(params.gamma);
@@ -253,7 +250,7 @@ pub fn blend_irradiance(
             }
         }
         if let Some(stats) = variability.get_mut(probe as usize) {
-            *stats = update_variability(params, *stats, &luminance, restart);
+            *stats = update_variability(params, *stats, &luminance, restart, count);
         }
         for y in 0..tile {
             for x in 0..tile {
@@ -290,6 +287,7 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], probes: &[[f32; 4]], 
             continue;
         }
         let restart = restarts(params, probes, probe);
+        let count = probe_ray_span(params, rays, probe)[1];
         let tile = res + 2;
         let mut values = vec![[0.0f32; 2]; (tile * tile) as usize];
         for y in 1..=res {
@@ -300,7 +298,7 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], probes: &[[f32; 4]], 
                 let previous = read(atlas, index);
                 let mut value = previous;
                 if acc[3] > 0.0 {
-                    let h = hysteresis_for(params, 0.0, restart);
+                    let h = hysteresis_for(params, 0.0, restart, count);
                     value = [
                         mix(acc[0] / acc[3], previous[0], h),
                         mix(acc[1] / acc[3], previous[1], h),

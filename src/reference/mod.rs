@@ -4,6 +4,7 @@
 //! vector algebra they share.
 
 pub mod blend;
+pub mod budget;
 pub mod bvh;
 pub mod camera;
 pub mod encode;

@@ -16,9 +16,9 @@ pub struct FixedRays {
 }
 
 pub fn fixed_rays_of(params: &VolumeParams, rays: &[u32], probe: u32) -> FixedRays {
-    let n = params.rays_per_probe;
-    let count = params.fixed_rays.min(n);
-    let stride = ray_stride(params.ray_encoding()) as u32;
+    let span = super::budget::probe_ray_span(params, rays, probe);
+    let count = params.fixed_rays.min(span[1]);
+    let stride = ray_stride(params.ray_encoding());
     let mut out = FixedRays {
         count,
         backfaces: 0,
@@ -27,8 +27,8 @@ pub fn fixed_rays_of(params: &VolumeParams, rays: &[u32], probe: u32) -> FixedRa
         surface_nearby: false,
     };
     for ray in 0..count {
-        let index = ((probe * n + ray) + 1) * stride - 1;
-        let stored = f32::from_bits(rays.get(index as usize).copied().unwrap_or(0));
+        let index = super::budget::ray_slot_word(params, span[0] + ray, stride) + stride - 1;
+        let stored = f32::from_bits(rays.get(index).copied().unwrap_or(0));
         let direction = sfib::direction(ray, count);
         let mut t = stored;
         if stored < 0.0 {

@@ -33,6 +33,7 @@ pub fn ray_traced(maps: &Maps, probe: u32, ray: u32) -> bool {
     ray < maps.params.fixed_rays || maps.probe_active(probe) || maps.params.probe_restarted(probe)
 }
 
+/// Ray `ray` of `probe` under a fixed budget (rays_per_probe each).
 pub fn trace_ray(
     bvh: &SceneBvh,
     shade: &ShadeBuffers,
@@ -40,11 +41,23 @@ pub fn trace_ray(
     probe: u32,
     ray: u32,
 ) -> TracedRay {
+    let rays = maps.params.rays_per_probe;
+    trace_slot(bvh, shade, maps, [probe * rays, rays], probe, ray)
+}
+
+/// Ray `ray` of `probe`, whose rays are `span` (first slot, count).
+pub fn trace_slot(
+    bvh: &SceneBvh,
+    shade: &ShadeBuffers,
+    maps: &Maps,
+    span: [u32; 2],
+    probe: u32,
+    ray: u32,
+) -> TracedRay {
     let params = maps.params;
     let origin = probe_origin(maps, probe);
     let rotation = params.rotation();
-    let direction =
-        sfib::probe_ray_direction(ray, params.rays_per_probe, params.fixed_rays, &rotation);
+    let direction = sfib::probe_ray_direction(ray, span[1], params.fixed_rays, &rotation);
     let hit = bvh::trace(bvh, origin, direction, params.max_distance, false);
     let mut out = TracedRay {
         radiance: [0.0; 3],
@@ -63,8 +76,8 @@ pub fn trace_ray(
             let n = bvh::hit_normal(bvh, &hit);
             let material = bvh.triangles[hit.triangle as usize].material;
             let v = direction.map(|c| -c);
-            let thread = probe * params.rays_per_probe + ray;
-            let seed = shade::pcg_hash(thread ^ shade::pcg_hash(params.frame));
+            let slot = span[0] + ray;
+            let seed = shade::pcg_hash(slot ^ shade::pcg_hash(params.frame));
             out.radiance = shade::shade_hit(bvh, shade, maps, material, p, n, v, seed);
             out.distance = hit.t;
         }
@@ -72,11 +85,25 @@ pub fn trace_ray(
     out
 }
 
-/// Every ray of every probe, in the kernel's order (probe-major).
+/// Every ray of every probe, in the kernel's order (probe-major), under a
+/// fixed budget.
 pub fn trace_all(bvh: &SceneBvh, shade: &ShadeBuffers, maps: &Maps) -> Vec<TracedRay> {
-    let rays = maps.params.rays_per_probe;
-    (0..maps.params.probe_count() * rays)
-        .map(|i| trace_ray(bvh, shade, maps, i / rays, i % rays))
+    trace_spans(bvh, shade, maps, &[])
+}
+
+/// Every ray slot in order: under an adaptive budget the probes' spans come
+/// from `header` (budget.rs `allocate_rays`), else it is unread.
+pub fn trace_spans(
+    bvh: &SceneBvh,
+    shade: &ShadeBuffers,
+    maps: &Maps,
+    header: &[u32],
+) -> Vec<TracedRay> {
+    (0..maps.params.probe_count())
+        .flat_map(|probe| {
+            let span = super::budget::probe_ray_span(maps.params, header, probe);
+            (0..span[1]).map(move |ray| trace_slot(bvh, shade, maps, span, probe, ray))
+        })
         .collect()
 }
 

@@ -37,6 +37,10 @@ struct VolumeParams {
     float min_frontface_distance;
     ivec3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 struct CachedRay {
     vec4 direction;
@@ -302,62 +306,99 @@ uint distance_words(uint encoding_2) {
     return ((encoding_2 == ENCODING_F32_) ? 2u : 1u);
 }
 
-CachedRay load_ray(uint probe_4, uint ray) {
+uint ray_header_words() {
+    uint _e2 = volume_probe_count();
+    uint _e8 = _group_0_binding_14_cs.ray_budget;
+    return ((_e8 != 0u) ? (2u * (_e2 + 1u)) : 0u);
+}
+
+uvec2 probe_ray_span(uint probe_4) {
+    uint _e3 = _group_0_binding_14_cs.ray_budget;
+    if ((_e3 == 0u)) {
+        uint _e8 = _group_0_binding_14_cs.rays_per_probe;
+        uint _e12 = _group_0_binding_14_cs.rays_per_probe;
+        return uvec2((probe_4 * _e8), _e12);
+    }
+    uint _e18 = _group_0_binding_1_cs[(2u * probe_4)];
+    uint _e25 = _group_0_binding_1_cs[((2u * probe_4) + 1u)];
+    return uvec2(_e18, _e25);
+}
+
+uint ray_slot_word(uint slot, uint stride) {
+    uint _e2 = ray_header_words();
+    return (_e2 + (slot * stride));
+}
+
+float hysteresis_for_rays(float h, uint count) {
+    bool local_4 = false;
+    uint _e4 = _group_0_binding_14_cs.rays_per_probe;
+    if (!((count >= _e4))) {
+        local_4 = (h <= 0.0);
+    } else {
+        local_4 = true;
+    }
+    bool _e12 = local_4;
+    if (_e12) {
+        return h;
+    }
+    uint _e18 = _group_0_binding_14_cs.rays_per_probe;
+    return exp2(((log2(h) * float(count)) / float(_e18)));
+}
+
+CachedRay load_ray(uvec2 span, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k = 0u;
-    bool local_4 = false;
+    bool local_5 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
-    uint stride = (_e5 + 1u);
-    uint _e10 = _group_0_binding_14_cs.rays_per_probe;
-    uint base = (((probe_4 * _e10) + ray) * stride);
+    uint stride_1 = (_e5 + 1u);
+    uint _e10 = ray_slot_word((span.x + ray), stride_1);
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e30 = k;
-            k = (_e30 + 1u);
+            uint _e27 = k;
+            k = (_e27 + 1u);
         }
         loop_init = false;
-        uint _e19 = k;
-        if (((_e19 + 1u) < stride)) {
+        uint _e16 = k;
+        if (((_e16 + 1u) < stride_1)) {
         } else {
             break;
         }
         {
+            uint _e20 = k;
             uint _e23 = k;
-            uint _e26 = k;
-            uint _e29 = _group_0_binding_1_cs[(base + _e26)];
-            w_6[_e23] = _e29;
+            uint _e26 = _group_0_binding_1_cs[(_e10 + _e23)];
+            w_6[_e20] = _e26;
         }
     }
-    uvec3 _e33 = w_6;
-    vec3 _e34 = decode_words(encoding_3, _e33);
-    uint _e40 = _group_0_binding_1_cs[((base + stride) - 1u)];
-    float distance_ = uintBitsToFloat(_e40);
-    uint _e44 = _group_0_binding_14_cs.rays_per_probe;
-    uint _e47 = _group_0_binding_14_cs.fixed_rays;
-    mat3x3 _e50 = _group_0_binding_14_cs.rotation;
-    vec3 _e51 = probe_ray_direction(ray, _e44, _e47, _e50);
-    bool _e52 = f32_all_finite3_(_e34);
-    if (_e52) {
-        bool _e55 = f32_is_finite(distance_);
-        local_4 = _e55;
+    uvec3 _e30 = w_6;
+    vec3 _e31 = decode_words(encoding_3, _e30);
+    uint _e37 = _group_0_binding_1_cs[((_e10 + stride_1) - 1u)];
+    float distance_ = uintBitsToFloat(_e37);
+    uint _e42 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e45 = _group_0_binding_14_cs.rotation;
+    vec3 _e46 = probe_ray_direction(ray, span.y, _e42, _e45);
+    bool _e47 = f32_all_finite3_(_e31);
+    if (_e47) {
+        bool _e50 = f32_is_finite(distance_);
+        local_5 = _e50;
     } else {
-        local_4 = false;
+        local_5 = false;
     }
-    bool valid = local_4;
-    return CachedRay(vec4(_e51, distance_), vec4(_e34, (valid ? 1.0 : 0.0)));
+    bool valid = local_5;
+    return CachedRay(vec4(_e46, distance_), vec4(_e31, (valid ? 1.0 : 0.0)));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_5 = false;
+    bool local_6 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_5 = (cosine == 0.0);
+        local_6 = (cosine == 0.0);
     } else {
-        local_5 = true;
+        local_6 = true;
     }
-    bool _e19 = local_5;
+    bool _e19 = local_6;
     if (_e19) {
         return acc;
     }
@@ -376,49 +417,49 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
-    bool local_6 = false;
     bool local_7 = false;
     bool local_8 = false;
     bool local_9 = false;
     bool local_10 = false;
+    bool local_11 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_6 = (t_1.x == last);
+        local_7 = (t_1.x == last);
     } else {
-        local_6 = true;
+        local_7 = true;
     }
-    bool _e14 = local_6;
+    bool _e14 = local_7;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_8 = (t_1.y == last);
+            local_9 = (t_1.y == last);
         } else {
-            local_8 = true;
+            local_9 = true;
         }
-        bool _e26 = local_8;
-        local_7 = _e26;
+        bool _e26 = local_9;
+        local_8 = _e26;
     } else {
-        local_7 = false;
+        local_8 = false;
     }
-    bool _e28 = local_7;
+    bool _e28 = local_8;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_9 = (t_1.y == last);
+        local_10 = (t_1.y == last);
     } else {
-        local_9 = true;
+        local_10 = true;
     }
-    bool _e49 = local_9;
+    bool _e49 = local_10;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_10 = (t_1.x == last);
+            local_11 = (t_1.x == last);
         } else {
-            local_10 = true;
+            local_11 = true;
         }
-        bool _e67 = local_10;
+        bool _e67 = local_11;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -428,176 +469,178 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
-    bool local_11 = false;
     bool local_12 = false;
+    bool local_13 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_11 = _e9;
-    } else {
-        local_11 = true;
-    }
-    bool _e11 = local_11;
-    if (!(_e11)) {
-        float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_12 = (_e18 == PROBE_REACTIVATED);
+        local_12 = _e9;
     } else {
         local_12 = true;
     }
-    bool _e22 = local_12;
+    bool _e11 = local_12;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_13 = (_e18 == PROBE_REACTIVATED);
+    } else {
+        local_13 = true;
+    }
+    bool _e22 = local_13;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_13 = false;
+    bool local_14 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_13 = (_e9 == PROBE_INACTIVE);
+        local_14 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_13 = true;
+        local_14 = true;
     }
-    bool _e13 = local_13;
+    bool _e13 = local_14;
     return _e13;
 }
 
-float hysteresis_for(float change, bool restart) {
+float hysteresis_for(float change, bool restart, uint rays) {
     if (restart) {
         return 0.0;
     }
-    float _e5 = _group_0_binding_14_cs.hysteresis;
-    float _e8 = _group_0_binding_14_cs.hysteresis;
-    float _e13 = _group_0_binding_14_cs.adaptive_threshold;
-    return ((change > _e13) ? (0.5 * _e8) : _e5);
+    float _e6 = _group_0_binding_14_cs.hysteresis;
+    float _e9 = _group_0_binding_14_cs.hysteresis;
+    float _e14 = _group_0_binding_14_cs.adaptive_threshold;
+    float h_1 = ((change > _e14) ? (0.5 * _e9) : _e6);
+    float _e17 = hysteresis_for_rays(h_1, rays);
+    return _e17;
 }
 
-TileThread tile_thread(uvec3 local_14) {
-    bool local_15 = false;
+TileThread tile_thread(uvec3 local_15) {
     bool local_16 = false;
     bool local_17 = false;
-    if ((local_14.x >= 1u)) {
-        local_15 = (local_14.x <= 6u);
-    } else {
-        local_15 = false;
-    }
-    bool _e13 = local_15;
-    if (_e13) {
-        local_16 = (local_14.y >= 1u);
+    bool local_18 = false;
+    if ((local_15.x >= 1u)) {
+        local_16 = (local_15.x <= 6u);
     } else {
         local_16 = false;
     }
-    bool _e20 = local_16;
-    if (_e20) {
-        local_17 = (local_14.y <= 6u);
+    bool _e13 = local_16;
+    if (_e13) {
+        local_17 = (local_15.y >= 1u);
     } else {
         local_17 = false;
     }
-    bool interior = local_17;
-    uvec2 texel_2 = (min(max(local_14.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool _e20 = local_17;
+    if (_e20) {
+        local_18 = (local_15.y <= 6u);
+    } else {
+        local_18 = false;
+    }
+    bool interior = local_18;
+    uvec2 texel_2 = (min(max(local_15.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_14.y * TILE) + local_14.x), interior, _e41);
+    return TileThread(6u, ((local_15.y * TILE) + local_15.x), interior, _e41);
 }
 
-vec4 gather_rays(uint probe_7, TileThread t_2, bool irradiance_1) {
+vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_1 = 0u;
-    bool local_18 = false;
+    bool local_19 = false;
     uint start = 0u;
     uint k_2 = 0u;
-    bool local_19 = false;
+    bool local_20 = false;
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
-    uint rays = _group_0_binding_14_cs.rays_per_probe;
+    uint rays_1 = span_1.y;
     if (false) {
         bool loop_init_1 = true;
         while(true) {
             if (!loop_init_1) {
-                uint _e32 = k_1;
-                k_1 = (_e32 + 1u);
+                uint _e30 = k_1;
+                k_1 = (_e30 + 1u);
             }
             loop_init_1 = false;
-            uint _e22 = k_1;
-            if ((_e22 < rays)) {
-                local_18 = interior_1;
+            uint _e20 = k_1;
+            if ((_e20 < rays_1)) {
+                local_19 = interior_1;
             } else {
-                local_18 = false;
+                local_19 = false;
             }
-            bool _e27 = local_18;
-            if (_e27) {
+            bool _e25 = local_19;
+            if (_e25) {
             } else {
                 break;
             }
             {
-                vec4 _e28 = acc_1;
-                uint _e29 = k_1;
-                CachedRay _e30 = load_ray(probe_7, _e29);
-                vec4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1);
-                acc_1 = _e31;
+                vec4 _e26 = acc_1;
+                uint _e27 = k_1;
+                CachedRay _e28 = load_ray(span_1, _e27);
+                vec4 _e29 = accumulate(_e26, direction_1, _e28, irradiance_1);
+                acc_1 = _e29;
             }
         }
-        vec4 _e35 = acc_1;
-        return _e35;
+        vec4 _e33 = acc_1;
+        return _e33;
     }
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e77 = start;
-            start = (_e77 + 64u);
+            uint _e75 = start;
+            start = (_e75 + 64u);
         }
         loop_init_2 = false;
-        uint _e38 = start;
-        if ((_e38 < rays)) {
+        uint _e36 = start;
+        if ((_e36 < rays_1)) {
         } else {
             break;
         }
         {
-            uint _e40 = start;
-            if (((_e40 + lin) < rays)) {
-                uint _e43 = start;
-                CachedRay _e45 = load_ray(probe_7, (_e43 + lin));
-                cached_direction[lin] = _e45.direction;
-                cached_radiance[lin] = _e45.radiance;
+            uint _e38 = start;
+            if (((_e38 + lin) < rays_1)) {
+                uint _e41 = start;
+                CachedRay _e43 = load_ray(span_1, (_e41 + lin));
+                cached_direction[lin] = _e43.direction;
+                cached_radiance[lin] = _e43.radiance;
             }
             memoryBarrierShared();
             barrier();
-            uint _e52 = start;
-            uint count = min(64u, (rays - _e52));
+            uint _e50 = start;
+            uint count_1 = min(64u, (rays_1 - _e50));
             k_2 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e74 = k_2;
-                    k_2 = (_e74 + 1u);
+                    uint _e72 = k_2;
+                    k_2 = (_e72 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e57 = k_2;
-                if ((_e57 < count)) {
-                    local_19 = interior_1;
+                uint _e55 = k_2;
+                if ((_e55 < count_1)) {
+                    local_20 = interior_1;
                 } else {
-                    local_19 = false;
+                    local_20 = false;
                 }
-                bool _e62 = local_19;
-                if (_e62) {
+                bool _e60 = local_20;
+                if (_e60) {
                 } else {
                     break;
                 }
                 {
-                    vec4 _e63 = acc_1;
-                    uint _e65 = k_2;
-                    vec4 _e67 = cached_direction[_e65];
-                    uint _e69 = k_2;
-                    vec4 _e71 = cached_radiance[_e69];
-                    vec4 _e73 = accumulate(_e63, direction_1, CachedRay(_e67, _e71), irradiance_1);
-                    acc_1 = _e73;
+                    vec4 _e61 = acc_1;
+                    uint _e63 = k_2;
+                    vec4 _e65 = cached_direction[_e63];
+                    uint _e67 = k_2;
+                    vec4 _e69 = cached_radiance[_e67];
+                    vec4 _e71 = accumulate(_e61, direction_1, CachedRay(_e65, _e69), irradiance_1);
+                    acc_1 = _e71;
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e79 = acc_1;
-    return _e79;
+    vec4 _e77 = acc_1;
+    return _e77;
 }
 
 void main() {
@@ -606,53 +649,54 @@ void main() {
     uvec3 local = gl_LocalInvocationID;
     vec2 previous = vec2(0.0);
     vec2 value = vec2(0.0);
-    uint probe_8 = (group.x + (group.y * groups.x));
-    bool _e8 = probe_skipped(probe_8);
+    uint probe_7 = (group.x + (group.y * groups.x));
+    bool _e8 = probe_skipped(probe_7);
     if (_e8) {
         return;
     }
-    bool _e9 = probe_restarts(probe_8);
-    TileThread _e10 = tile_thread(local);
-    uint res_2 = _e10.res;
-    uint lin_1 = _e10.lin;
-    bool interior_2 = _e10.interior;
-    vec4 _e15 = gather_rays(probe_8, _e10, false);
-    uint _e18 = _group_0_binding_14_cs.distance_encoding;
-    uint _e19 = distance_words(_e18);
-    uint _e21 = atlas_texel(probe_8, res_2, local.xy);
-    uint index = (_e21 * _e19);
+    bool _e9 = probe_restarts(probe_7);
+    uvec2 _e10 = probe_ray_span(probe_7);
+    TileThread _e11 = tile_thread(local);
+    uint res_2 = _e11.res;
+    uint lin_1 = _e11.lin;
+    bool interior_2 = _e11.interior;
+    vec4 _e16 = gather_rays(_e10, _e11, false);
+    uint _e19 = _group_0_binding_14_cs.distance_encoding;
+    uint _e20 = distance_words(_e19);
+    uint _e22 = atlas_texel(probe_7, res_2, local.xy);
+    uint index = (_e22 * _e20);
     if (interior_2) {
-        if ((_e19 == 2u)) {
-            uint _e30 = _group_0_binding_16_cs[index];
-            uint _e36 = _group_0_binding_16_cs[(index + 1u)];
-            previous = vec2(uintBitsToFloat(_e30), uintBitsToFloat(_e36));
+        if ((_e20 == 2u)) {
+            uint _e31 = _group_0_binding_16_cs[index];
+            uint _e37 = _group_0_binding_16_cs[(index + 1u)];
+            previous = vec2(uintBitsToFloat(_e31), uintBitsToFloat(_e37));
         } else {
-            uint _e41 = _group_0_binding_16_cs[index];
-            previous = unpackHalf2x16(_e41);
+            uint _e42 = _group_0_binding_16_cs[index];
+            previous = unpackHalf2x16(_e42);
         }
-        vec2 _e43 = previous;
-        value = _e43;
-        if ((_e15.w > 0.0)) {
-            vec2 _e52 = previous;
-            float _e54 = hysteresis_for(0.0, _e9);
-            value = mix((_e15.xy / vec2(_e15.w)), _e52, _e54);
+        vec2 _e44 = previous;
+        value = _e44;
+        if ((_e16.w > 0.0)) {
+            vec2 _e53 = previous;
+            float _e56 = hysteresis_for(0.0, _e9, _e10.y);
+            value = mix((_e16.xy / vec2(_e16.w)), _e53, _e56);
         } else {
             if (_e9) {
-                float _e58 = _group_0_binding_14_cs.distance_clamp;
-                float _e61 = _group_0_binding_14_cs.distance_clamp;
-                float _e64 = _group_0_binding_14_cs.distance_clamp;
-                value = vec2(_e58, (_e61 * _e64));
+                float _e60 = _group_0_binding_14_cs.distance_clamp;
+                float _e63 = _group_0_binding_14_cs.distance_clamp;
+                float _e66 = _group_0_binding_14_cs.distance_clamp;
+                value = vec2(_e60, (_e63 * _e66));
             }
         }
-        vec2 _e69 = value;
-        tile_values[lin_1] = vec4(_e69, 0.0, 0.0);
+        vec2 _e71 = value;
+        tile_values[lin_1] = vec4(_e71, 0.0, 0.0);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e74 = border_source(local.xy, res_2);
-    vec4 _e82 = tile_values[((_e74.y * TILE) + _e74.x)];
-    vec2 value_1 = _e82.xy;
-    if ((_e19 == 2u)) {
+    uvec2 _e76 = border_source(local.xy, res_2);
+    vec4 _e84 = tile_values[((_e76.y * TILE) + _e76.x)];
+    vec2 value_1 = _e84.xy;
+    if ((_e20 == 2u)) {
         _group_0_binding_16_cs[index] = floatBitsToUint(value_1.x);
         _group_0_binding_16_cs[(index + 1u)] = floatBitsToUint(value_1.y);
         return;

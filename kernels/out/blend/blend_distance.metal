@@ -42,6 +42,10 @@ struct VolumeParams {
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 typedef uint type_9[1];
 typedef metal::float4 type_11[1];
@@ -372,8 +376,62 @@ uint distance_words(
     return (encoding_2 == ENCODING_F32_) ? 2u : 1u;
 }
 
-CachedRay load_ray(
+uint ray_header_words(
+    constant VolumeParams& volume
+) {
+    uint _e2 = volume_probe_count(volume);
+    uint _e8 = volume.ray_budget;
+    return (_e8 != 0u) ? (2u * (_e2 + 1u)) : 0u;
+}
+
+metal::uint2 probe_ray_span(
     uint probe_4,
+    constant VolumeParams& volume,
+    device type_9 const& ray_data_,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e3 = volume.ray_budget;
+    if (_e3 == 0u) {
+        uint _e8 = volume.rays_per_probe;
+        uint _e12 = volume.rays_per_probe;
+        return metal::uint2(probe_4 * _e8, _e12);
+    }
+    uint _e18 = ray_data_[metal::min(unsigned(2u * probe_4), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    uint _e25 = ray_data_[metal::min(unsigned((2u * probe_4) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    return metal::uint2(_e18, _e25);
+}
+
+uint ray_slot_word(
+    uint slot,
+    uint stride,
+    constant VolumeParams& volume
+) {
+    uint _e2 = ray_header_words(volume);
+    return _e2 + (slot * stride);
+}
+
+float hysteresis_for_rays(
+    float h,
+    uint count,
+    constant VolumeParams& volume
+) {
+    bool local_4 = {};
+    uint _e4 = volume.rays_per_probe;
+    if (!((count >= _e4))) {
+        local_4 = h <= 0.0;
+    } else {
+        local_4 = true;
+    }
+    bool _e12 = local_4;
+    if (_e12) {
+        return h;
+    }
+    uint _e18 = volume.rays_per_probe;
+    return metal::exp2((metal::log2(h) * static_cast<float>(count)) / static_cast<float>(_e18));
+}
+
+CachedRay load_ray(
+    metal::uint2 span,
     uint ray,
     constant VolumeParams& volume,
     device type_9 const& ray_data_,
@@ -381,51 +439,49 @@ CachedRay load_ray(
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k = 0u;
-    bool local_4 = {};
+    bool local_5 = {};
     uint encoding_3 = volume.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
-    uint stride = _e5 + 1u;
-    uint _e10 = volume.rays_per_probe;
-    uint base = ((probe_4 * _e10) + ray) * stride;
+    uint stride_1 = _e5 + 1u;
+    uint _e10 = ray_slot_word(span.x + ray, stride_1, volume);
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
     while(true) {
         if (metal::all(loop_bound == uint2(0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e30 = k;
-            k = _e30 + 1u;
+            uint _e27 = k;
+            k = _e27 + 1u;
         }
         loop_init = false;
-        uint _e19 = k;
-        if ((_e19 + 1u) < stride) {
+        uint _e16 = k;
+        if ((_e16 + 1u) < stride_1) {
         } else {
             break;
         }
         {
+            uint _e20 = k;
             uint _e23 = k;
-            uint _e26 = k;
-            uint _e29 = ray_data_[metal::min(unsigned(base + _e26), (_buffer_sizes.size1 - 0 - 4) / 4)];
-            w_6[metal::min(unsigned(_e23), 2u)] = _e29;
+            uint _e26 = ray_data_[metal::min(unsigned(_e10 + _e23), (_buffer_sizes.size1 - 0 - 4) / 4)];
+            w_6[metal::min(unsigned(_e20), 2u)] = _e26;
         }
     }
-    metal::uint3 _e33 = w_6;
-    metal::float3 _e34 = decode_words(encoding_3, _e33);
-    uint _e40 = ray_data_[metal::min(unsigned((base + stride) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
-    float distance = as_type<float>(_e40);
-    uint _e44 = volume.rays_per_probe;
-    uint _e47 = volume.fixed_rays;
-    metal::float3x3 _e50 = volume.rotation;
-    metal::float3 _e51 = probe_ray_direction(ray, _e44, _e47, _e50);
-    bool _e52 = f32_all_finite3_(_e34);
-    if (_e52) {
-        bool _e55 = f32_is_finite(distance);
-        local_4 = _e55;
+    metal::uint3 _e30 = w_6;
+    metal::float3 _e31 = decode_words(encoding_3, _e30);
+    uint _e37 = ray_data_[metal::min(unsigned((_e10 + stride_1) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    float distance = as_type<float>(_e37);
+    uint _e42 = volume.fixed_rays;
+    metal::float3x3 _e45 = volume.rotation;
+    metal::float3 _e46 = probe_ray_direction(ray, span.y, _e42, _e45);
+    bool _e47 = f32_all_finite3_(_e31);
+    if (_e47) {
+        bool _e50 = f32_is_finite(distance);
+        local_5 = _e50;
     } else {
-        local_4 = false;
+        local_5 = false;
     }
-    bool valid = local_4;
-    return CachedRay {metal::float4(_e51, distance), metal::float4(_e34, valid ? 1.0 : 0.0)};
+    bool valid = local_5;
+    return CachedRay {metal::float4(_e46, distance), metal::float4(_e31, valid ? 1.0 : 0.0)};
 }
 
 metal::float4 accumulate(
@@ -435,14 +491,14 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_5 = {};
+    bool local_6 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_5 = cosine == 0.0;
+        local_6 = cosine == 0.0;
     } else {
-        local_5 = true;
+        local_6 = true;
     }
-    bool _e19 = local_5;
+    bool _e19 = local_6;
     if (_e19) {
         return acc;
     }
@@ -464,49 +520,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
-    bool local_6 = {};
     bool local_7 = {};
     bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
+    bool local_11 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_6 = t_1.x == last;
+        local_7 = t_1.x == last;
     } else {
-        local_6 = true;
+        local_7 = true;
     }
-    bool _e14 = local_6;
+    bool _e14 = local_7;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_8 = t_1.y == last;
+            local_9 = t_1.y == last;
         } else {
-            local_8 = true;
+            local_9 = true;
         }
-        bool _e26 = local_8;
-        local_7 = _e26;
+        bool _e26 = local_9;
+        local_8 = _e26;
     } else {
-        local_7 = false;
+        local_8 = false;
     }
-    bool _e28 = local_7;
+    bool _e28 = local_8;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_9 = t_1.y == last;
+        local_10 = t_1.y == last;
     } else {
-        local_9 = true;
+        local_10 = true;
     }
-    bool _e49 = local_9;
+    bool _e49 = local_10;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_10 = t_1.x == last;
+            local_11 = t_1.x == last;
         } else {
-            local_10 = true;
+            local_11 = true;
         }
-        bool _e67 = local_10;
+        bool _e67 = local_11;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -521,23 +577,23 @@ bool probe_restarts(
     device type_11 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_11 = {};
     bool local_12 = {};
+    bool local_13 = {};
     uint _e3 = volume.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5, volume);
-        local_11 = _e9;
-    } else {
-        local_11 = true;
-    }
-    bool _e11 = local_11;
-    if (!(_e11)) {
-        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_12 = _e18 == PROBE_REACTIVATED;
+        local_12 = _e9;
     } else {
         local_12 = true;
     }
-    bool _e22 = local_12;
+    bool _e11 = local_12;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_13 = _e18 == PROBE_REACTIVATED;
+    } else {
+        local_13 = true;
+    }
+    bool _e22 = local_13;
     return _e22;
 }
 
@@ -547,63 +603,66 @@ bool probe_skipped(
     device type_11 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_13 = {};
+    bool local_14 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((probe_6 >= _e1))) {
         float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_13 = _e9 == PROBE_INACTIVE;
+        local_14 = _e9 == PROBE_INACTIVE;
     } else {
-        local_13 = true;
+        local_14 = true;
     }
-    bool _e13 = local_13;
+    bool _e13 = local_14;
     return _e13;
 }
 
 float hysteresis_for(
     float change,
     bool restart,
+    uint rays,
     constant VolumeParams& volume
 ) {
     if (restart) {
         return 0.0;
     }
-    float _e5 = volume.hysteresis;
-    float _e8 = volume.hysteresis;
-    float _e13 = volume.adaptive_threshold;
-    return (change > _e13) ? (0.5 * _e8) : _e5;
+    float _e6 = volume.hysteresis;
+    float _e9 = volume.hysteresis;
+    float _e14 = volume.adaptive_threshold;
+    float h_1 = (change > _e14) ? (0.5 * _e9) : _e6;
+    float _e17 = hysteresis_for_rays(h_1, rays, volume);
+    return _e17;
 }
 
 TileThread tile_thread(
-    metal::uint3 local_14
+    metal::uint3 local_15
 ) {
-    bool local_15 = {};
     bool local_16 = {};
     bool local_17 = {};
-    if (local_14.x >= 1u) {
-        local_15 = local_14.x <= 6u;
-    } else {
-        local_15 = false;
-    }
-    bool _e13 = local_15;
-    if (_e13) {
-        local_16 = local_14.y >= 1u;
+    bool local_18 = {};
+    if (local_15.x >= 1u) {
+        local_16 = local_15.x <= 6u;
     } else {
         local_16 = false;
     }
-    bool _e20 = local_16;
-    if (_e20) {
-        local_17 = local_14.y <= 6u;
+    bool _e13 = local_16;
+    if (_e13) {
+        local_17 = local_15.y >= 1u;
     } else {
         local_17 = false;
     }
-    bool interior = local_17;
-    metal::uint2 texel_2 = metal::min(metal::max(local_14.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool _e20 = local_17;
+    if (_e20) {
+        local_18 = local_15.y <= 6u;
+    } else {
+        local_18 = false;
+    }
+    bool interior = local_18;
+    metal::uint2 texel_2 = metal::min(metal::max(local_15.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_14.y * TILE) + local_14.x, interior, {}, _e41};
+    return TileThread {6u, (local_15.y * TILE) + local_15.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
-    uint probe_7,
+    metal::uint2 span_1,
     TileThread t_2,
     bool irradiance_1,
     constant VolumeParams& volume,
@@ -614,14 +673,14 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_1 = 0u;
-    bool local_18 = {};
+    bool local_19 = {};
     uint start = 0u;
     uint k_2 = {};
-    bool local_19 = {};
+    bool local_20 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
-    uint rays = volume.rays_per_probe;
+    uint rays_1 = span_1.y;
     if (false) {
         uint2 loop_bound_1 = uint2(4294967295u);
         bool loop_init_1 = true;
@@ -629,31 +688,31 @@ metal::float4 gather_rays(
             if (metal::all(loop_bound_1 == uint2(0u))) { break; }
             loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
             if (!loop_init_1) {
-                uint _e32 = k_1;
-                k_1 = _e32 + 1u;
+                uint _e30 = k_1;
+                k_1 = _e30 + 1u;
             }
             loop_init_1 = false;
-            uint _e22 = k_1;
-            if (_e22 < rays) {
-                local_18 = interior_1;
+            uint _e20 = k_1;
+            if (_e20 < rays_1) {
+                local_19 = interior_1;
             } else {
-                local_18 = false;
+                local_19 = false;
             }
-            bool _e27 = local_18;
-            if (_e27) {
+            bool _e25 = local_19;
+            if (_e25) {
             } else {
                 break;
             }
             {
-                metal::float4 _e28 = acc_1;
-                uint _e29 = k_1;
-                CachedRay _e30 = load_ray(probe_7, _e29, volume, ray_data_, _buffer_sizes);
-                metal::float4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1, volume);
-                acc_1 = _e31;
+                metal::float4 _e26 = acc_1;
+                uint _e27 = k_1;
+                CachedRay _e28 = load_ray(span_1, _e27, volume, ray_data_, _buffer_sizes);
+                metal::float4 _e29 = accumulate(_e26, direction_1, _e28, irradiance_1, volume);
+                acc_1 = _e29;
             }
         }
-        metal::float4 _e35 = acc_1;
-        return _e35;
+        metal::float4 _e33 = acc_1;
+        return _e33;
     }
     uint2 loop_bound_2 = uint2(4294967295u);
     bool loop_init_2 = true;
@@ -661,26 +720,26 @@ metal::float4 gather_rays(
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e77 = start;
-            start = _e77 + 64u;
+            uint _e75 = start;
+            start = _e75 + 64u;
         }
         loop_init_2 = false;
-        uint _e38 = start;
-        if (_e38 < rays) {
+        uint _e36 = start;
+        if (_e36 < rays_1) {
         } else {
             break;
         }
         {
-            uint _e40 = start;
-            if ((_e40 + lin) < rays) {
-                uint _e43 = start;
-                CachedRay _e45 = load_ray(probe_7, _e43 + lin, volume, ray_data_, _buffer_sizes);
-                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e45.direction;
-                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e45.radiance;
+            uint _e38 = start;
+            if ((_e38 + lin) < rays_1) {
+                uint _e41 = start;
+                CachedRay _e43 = load_ray(span_1, _e41 + lin, volume, ray_data_, _buffer_sizes);
+                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e43.direction;
+                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e43.radiance;
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-            uint _e52 = start;
-            uint count = metal::min(64u, rays - _e52);
+            uint _e50 = start;
+            uint count_1 = metal::min(64u, rays_1 - _e50);
             k_2 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -688,36 +747,36 @@ metal::float4 gather_rays(
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e74 = k_2;
-                    k_2 = _e74 + 1u;
+                    uint _e72 = k_2;
+                    k_2 = _e72 + 1u;
                 }
                 loop_init_3 = false;
-                uint _e57 = k_2;
-                if (_e57 < count) {
-                    local_19 = interior_1;
+                uint _e55 = k_2;
+                if (_e55 < count_1) {
+                    local_20 = interior_1;
                 } else {
-                    local_19 = false;
+                    local_20 = false;
                 }
-                bool _e62 = local_19;
-                if (_e62) {
+                bool _e60 = local_20;
+                if (_e60) {
                 } else {
                     break;
                 }
                 {
-                    metal::float4 _e63 = acc_1;
-                    uint _e65 = k_2;
-                    metal::float4 _e67 = cached_direction.inner[metal::min(unsigned(_e65), 255u)];
-                    uint _e69 = k_2;
-                    metal::float4 _e71 = cached_radiance.inner[metal::min(unsigned(_e69), 255u)];
-                    metal::float4 _e73 = accumulate(_e63, direction_1, CachedRay {_e67, _e71}, irradiance_1, volume);
-                    acc_1 = _e73;
+                    metal::float4 _e61 = acc_1;
+                    uint _e63 = k_2;
+                    metal::float4 _e65 = cached_direction.inner[metal::min(unsigned(_e63), 255u)];
+                    uint _e67 = k_2;
+                    metal::float4 _e69 = cached_radiance.inner[metal::min(unsigned(_e67), 255u)];
+                    metal::float4 _e71 = accumulate(_e61, direction_1, CachedRay {_e65, _e69}, irradiance_1, volume);
+                    acc_1 = _e71;
                 }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    metal::float4 _e79 = acc_1;
-    return _e79;
+    metal::float4 _e77 = acc_1;
+    return _e77;
 }
 
 struct blend_distanceInput {
@@ -737,52 +796,53 @@ struct blend_distanceInput {
 ) {
     metal::float2 previous = metal::float2(0.0);
     metal::float2 value = {};
-    uint probe_8 = group.x + (group.y * groups.x);
-    bool _e8 = probe_skipped(probe_8, volume, probe_data, _buffer_sizes);
+    uint probe_7 = group.x + (group.y * groups.x);
+    bool _e8 = probe_skipped(probe_7, volume, probe_data, _buffer_sizes);
     if (_e8) {
         return;
     }
-    bool _e9 = probe_restarts(probe_8, volume, probe_data, _buffer_sizes);
-    TileThread _e10 = tile_thread(local);
-    uint res_2 = _e10.res;
-    uint lin_1 = _e10.lin;
-    bool interior_2 = _e10.interior;
-    metal::float4 _e15 = gather_rays(probe_8, _e10, false, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
-    uint _e18 = volume.distance_encoding;
-    uint _e19 = distance_words(_e18);
-    uint _e21 = atlas_texel(probe_8, res_2, local.xy, volume);
-    uint index = _e21 * _e19;
+    bool _e9 = probe_restarts(probe_7, volume, probe_data, _buffer_sizes);
+    metal::uint2 _e10 = probe_ray_span(probe_7, volume, ray_data_, _buffer_sizes);
+    TileThread _e11 = tile_thread(local);
+    uint res_2 = _e11.res;
+    uint lin_1 = _e11.lin;
+    bool interior_2 = _e11.interior;
+    metal::float4 _e16 = gather_rays(_e10, _e11, false, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    uint _e19 = volume.distance_encoding;
+    uint _e20 = distance_words(_e19);
+    uint _e22 = atlas_texel(probe_7, res_2, local.xy, volume);
+    uint index = _e22 * _e20;
     if (interior_2) {
-        if (_e19 == 2u) {
-            uint _e30 = distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)];
-            uint _e36 = distance_atlas[metal::min(unsigned(index + 1u), (_buffer_sizes.size2 - 0 - 4) / 4)];
-            previous = metal::float2(as_type<float>(_e30), as_type<float>(_e36));
+        if (_e20 == 2u) {
+            uint _e31 = distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)];
+            uint _e37 = distance_atlas[metal::min(unsigned(index + 1u), (_buffer_sizes.size2 - 0 - 4) / 4)];
+            previous = metal::float2(as_type<float>(_e31), as_type<float>(_e37));
         } else {
-            uint _e41 = distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)];
-            previous = float2(as_type<half2>(_e41));
+            uint _e42 = distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)];
+            previous = float2(as_type<half2>(_e42));
         }
-        metal::float2 _e43 = previous;
-        value = _e43;
-        if (_e15.w > 0.0) {
-            metal::float2 _e52 = previous;
-            float _e54 = hysteresis_for(0.0, _e9, volume);
-            value = metal::mix(_e15.xy / metal::float2(_e15.w), _e52, _e54);
+        metal::float2 _e44 = previous;
+        value = _e44;
+        if (_e16.w > 0.0) {
+            metal::float2 _e53 = previous;
+            float _e56 = hysteresis_for(0.0, _e9, _e10.y, volume);
+            value = metal::mix(_e16.xy / metal::float2(_e16.w), _e53, _e56);
         } else {
             if (_e9) {
-                float _e58 = volume.distance_clamp;
-                float _e61 = volume.distance_clamp;
-                float _e64 = volume.distance_clamp;
-                value = metal::float2(_e58, _e61 * _e64);
+                float _e60 = volume.distance_clamp;
+                float _e63 = volume.distance_clamp;
+                float _e66 = volume.distance_clamp;
+                value = metal::float2(_e60, _e63 * _e66);
             }
         }
-        metal::float2 _e69 = value;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e69, 0.0, 0.0);
+        metal::float2 _e71 = value;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e71, 0.0, 0.0);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    metal::uint2 _e74 = border_source(local.xy, res_2);
-    metal::float4 _e82 = tile_values.inner[metal::min(unsigned((_e74.y * TILE) + _e74.x), 255u)];
-    metal::float2 value_1 = _e82.xy;
-    if (_e19 == 2u) {
+    metal::uint2 _e76 = border_source(local.xy, res_2);
+    metal::float4 _e84 = tile_values.inner[metal::min(unsigned((_e76.y * TILE) + _e76.x), 255u)];
+    metal::float2 value_1 = _e84.xy;
+    if (_e20 == 2u) {
         distance_atlas[metal::min(unsigned(index), (_buffer_sizes.size2 - 0 - 4) / 4)] = as_type<uint>(value_1.x);
         distance_atlas[metal::min(unsigned(index + 1u), (_buffer_sizes.size2 - 0 - 4) / 4)] = as_type<uint>(value_1.y);
         return;

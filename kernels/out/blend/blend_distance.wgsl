@@ -392,6 +392,13 @@ struct VolumeParams {
     scroll_delta: vec3i,
     // The update's index (mod 2^32): seeds the per-ray random streams.
     frame: u32,
+    // Adaptive ray budgets (budget.wgsl, lib/ray_span.wgsl): rays per
+    // update, 0 for a fixed rays_per_probe each; an awake probe's floor of
+    // rotated rays; the weight of a probe that just started over.
+    ray_budget: u32,
+    min_rotated_rays: u32,
+    age_priority: f32,
+    reserved: u32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;
@@ -477,6 +484,45 @@ const MAX_THREADS: u32 = 256u;
 const PROBE_INACTIVE: f32 = 1.0;
 const PROBE_REACTIVATED: f32 = 2.0;
 // #include "lib/probe_state.wgsl"
+// Where each probe's rays lie in the ray buffer. Under a fixed budget probe
+// p owns rays_per_probe slots from p * rays_per_probe. Under an adaptive
+// budget (volume.ray_budget != 0) the buffer opens with a header that
+// budget.wgsl's allocate_rays writes: (first slot, ray count) per probe,
+// then (total, 0); the rays follow it, compacted in probe order, so rays
+// never allocated are neither dispatched nor stored. The header lives in
+// the ray buffer because trace already binds as many storage buffers as
+// WebGPU allows (10). The kernel that includes this declares ray_data.
+// Twin: src/reference/budget.rs.
+
+fn ray_header_words() -> u32 {
+    return select(0u, 2u * (volume_probe_count() + 1u), volume.ray_budget != 0u);
+}
+
+// (first slot, count) of `probe`'s rays.
+fn probe_ray_span(probe: u32) -> vec2u {
+    if volume.ray_budget == 0u {
+        return vec2u(probe * volume.rays_per_probe, volume.rays_per_probe);
+    }
+    return vec2u(ray_data[2u * probe], ray_data[2u * probe + 1u]);
+}
+
+// The first word of ray slot `slot`, slots of `stride` words.
+fn ray_slot_word(slot: u32, stride: u32) -> u32 {
+    return ray_header_words() + slot * stride;
+}
+
+// A probe with `count` of the full rays_per_probe rays blends with
+// hysteresis h^(count / rays_per_probe): as if its rays were the full
+// count's updates spread over rays_per_probe / count updates, so every
+// probe keeps the same noise and a probe with fewer rays moves less per
+// update (kernels/README.md, "Adaptive ray budgets").
+fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
+    if count >= volume.rays_per_probe || h <= 0.0 {
+        return h;
+    }
+    return exp2(log2(h) * f32(count) / f32(volume.rays_per_probe));
+}
+// #include "lib/ray_span.wgsl"
 
 var<workgroup> cached_direction: array<vec4f, MAX_THREADS>;
 var<workgroup> cached_radiance: array<vec4f, MAX_THREADS>;
@@ -487,19 +533,19 @@ struct CachedRay {
     radiance: vec4f,
 }
 
-// Ray `ray` of `probe`: direction and distance, and the radiance with
-// w = 1 when the ray may be used (finite values only).
-fn load_ray(probe: u32, ray: u32) -> CachedRay {
+// Ray `ray` of the probe whose rays are `span`: direction and distance,
+// and the radiance with w = 1 when the ray may be used (finite values only).
+fn load_ray(span: vec2u, ray: u32) -> CachedRay {
     let encoding = volume.ray_encoding;
     let stride = encoding_words(encoding) + 1u;
-    let base = (probe * volume.rays_per_probe + ray) * stride;
+    let base = ray_slot_word(span.x + ray, stride);
     var w = vec3u(0u);
     for (var k = 0u; k + 1u < stride; k = k + 1u) {
         w[k] = ray_data[base + k];
     }
     let radiance = decode_words(encoding, w);
     let distance = bitcast<f32>(ray_data[base + stride - 1u]);
-    let direction = probe_ray_direction(ray, volume.rays_per_probe, volume.fixed_rays, volume.rotation);
+    let direction = probe_ray_direction(ray, span.y, volume.fixed_rays, volume.rotation);
     let valid = f32_all_finite3(radiance) && f32_is_finite(distance);
     return CachedRay(vec4f(direction, distance), vec4f(radiance, select(0.0, 1.0, valid)));
 }
@@ -551,13 +597,14 @@ fn probe_skipped(probe: u32) -> bool {
     return probe >= volume_probe_count() || probe_data[probe].w == PROBE_INACTIVE;
 }
 
-fn hysteresis_for(change: f32, restart: bool) -> f32 {
+fn hysteresis_for(change: f32, restart: bool, rays: u32) -> f32 {
     if restart {
         return 0.0;
     }
     // Adaptive: a large change (a light switched) converges in a few
     // updates instead of ~1 / (1 - h).
-    return select(volume.hysteresis, 0.5 * volume.hysteresis, change > volume.adaptive_threshold);
+    let h = select(volume.hysteresis, 0.5 * volume.hysteresis, change > volume.adaptive_threshold);
+    return hysteresis_for_rays(h, rays);
 }
 
 // One thread's texel of the tile: interior texels (1..res) own an
@@ -578,22 +625,22 @@ fn tile_thread(local: vec3u) -> TileThread {
 
 // Accumulate every ray of `probe` into this thread's texel direction:
 // (sum of weighted values, weight sum). Called in uniform control flow.
-fn gather_rays(probe: u32, t: TileThread, irradiance: bool) -> vec4f {
+fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
     let lin = t.lin;
     let threads = TILE * TILE;
     let direction = t.direction;
     let interior = t.interior;
     var acc = vec4f(0.0);
-    let rays = volume.rays_per_probe;
+    let rays = span.y;
     if !CACHE_RAYS {
         for (var k = 0u; k < rays && interior; k = k + 1u) {
-            acc = accumulate(acc, direction, load_ray(probe, k), irradiance);
+            acc = accumulate(acc, direction, load_ray(span, k), irradiance);
         }
         return acc;
     }
     for (var start = 0u; start < rays; start = start + threads) {
         if start + lin < rays {
-            let r = load_ray(probe, start + lin);
+            let r = load_ray(span, start + lin);
             cached_direction[lin] = r.direction;
             cached_radiance[lin] = r.radiance;
         }
@@ -614,7 +661,7 @@ const LUMINANCE: vec3f = vec3f(0.2126, 0.7152, 0.0722);
 // an exponentially weighted mean and variance (West 1979: no cancellation
 // of two large moments), restarting with the probe's maps. The texels are
 // summed in row order, as the twin sums them.
-fn update_variability(probe: u32, res: u32, restart: bool) {
+fn update_variability(probe: u32, res: u32, restart: bool, rays: u32) {
     var sum = 0.0;
     var count = 0u;
     for (var y = 1u; y <= res; y = y + 1u) {
@@ -638,13 +685,14 @@ fn update_variability(probe: u32, res: u32, restart: bool) {
     if s.w == 0.0 {
         s = vec4f(x, 0.0, 0.0, 1.0);
     } else {
-        let alpha = 1.0 - volume.hysteresis;
+        let h = hysteresis_for_rays(volume.hysteresis, rays);
+        let alpha = 1.0 - h;
         let d = x - s.x;
         // As the maps: below 2^-100 the mean is 0. A device that flushes
         // subnormal results (SwiftShader) would otherwise stall it at
         // FLT_MIN / alpha, where alpha * d rounds to 0.
         let mean = s.x + alpha * d;
-        s = vec4f(select(mean, 0.0, mean < 7.888609e-31), volume.hysteresis * (s.y + alpha * d * d), 0.0, s.w + 1.0);
+        s = vec4f(select(mean, 0.0, mean < 7.888609e-31), h * (s.y + alpha * d * d), 0.0, s.w + 1.0);
     }
     s.z = select(0.0, sqrt(s.y) / s.x, s.x > 1e-30);
     probe_variability[probe] = s;
@@ -662,11 +710,12 @@ fn blend_irradiance(
         return;
     }
     let restart = probe_restarts(probe);
+    let span = probe_ray_span(probe);
     let thread = tile_thread(local);
     let res = thread.res;
     let lin = thread.lin;
     let interior = thread.interior;
-    let acc = gather_rays(probe, thread, true);
+    let acc = gather_rays(span, thread, true);
     let encoding = volume.irradiance_encoding;
     let words = encoding_words(encoding);
     let index = atlas_texel(probe, res, local.xy) * words;
@@ -684,7 +733,7 @@ fn blend_irradiance(
             // the stored encoding E^(1/gamma).
             let fresh = pow(fresh_linear, vec3f(1.0 / volume.gamma));
             let change = max(abs(fresh - previous).x, max(abs(fresh - previous).y, abs(fresh - previous).z));
-            let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart);
+            let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart, span.y);
             // The mix itself is linear: a running mean of E^(1/gamma),
             // raised back to gamma, reads low by about (gamma - 1) / 2
             // times the update's relative variance (Jensen's inequality),
@@ -707,7 +756,7 @@ fn blend_irradiance(
     }
     workgroupBarrier();
     if lin == 0u {
-        update_variability(probe, res, restart);
+        update_variability(probe, res, restart, span.y);
     }
     let source = border_source(local.xy, res);
     let out = encode_words(encoding, tile_values[source.y * TILE + source.x].xyz);
@@ -729,11 +778,12 @@ fn blend_distance(
         return;
     }
     let restart = probe_restarts(probe);
+    let span = probe_ray_span(probe);
     let thread = tile_thread(local);
     let res = thread.res;
     let lin = thread.lin;
     let interior = thread.interior;
-    let acc = gather_rays(probe, thread, false);
+    let acc = gather_rays(span, thread, false);
     let words = distance_words(volume.distance_encoding);
     let index = atlas_texel(probe, res, local.xy) * words;
     if interior {
@@ -745,7 +795,7 @@ fn blend_distance(
         }
         var value = previous;
         if acc.w > 0.0 {
-            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0, restart));
+            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0, restart, span.y));
         } else if restart {
             value = vec2f(volume.distance_clamp, volume.distance_clamp * volume.distance_clamp);
         }

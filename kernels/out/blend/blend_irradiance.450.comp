@@ -35,6 +35,10 @@ struct VolumeParams {
     float min_frontface_distance;
     ivec3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 struct CachedRay {
     vec4 direction;
@@ -440,62 +444,99 @@ uint atlas_texel(uint probe_3, uint res, uvec2 t) {
     return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
 }
 
-CachedRay load_ray(uint probe_4, uint ray) {
+uint ray_header_words() {
+    uint _e2 = volume_probe_count();
+    uint _e8 = _group_0_binding_14_cs.ray_budget;
+    return ((_e8 != 0u) ? (2u * (_e2 + 1u)) : 0u);
+}
+
+uvec2 probe_ray_span(uint probe_4) {
+    uint _e3 = _group_0_binding_14_cs.ray_budget;
+    if ((_e3 == 0u)) {
+        uint _e8 = _group_0_binding_14_cs.rays_per_probe;
+        uint _e12 = _group_0_binding_14_cs.rays_per_probe;
+        return uvec2((probe_4 * _e8), _e12);
+    }
+    uint _e18 = _group_0_binding_1_cs[(2u * probe_4)];
+    uint _e25 = _group_0_binding_1_cs[((2u * probe_4) + 1u)];
+    return uvec2(_e18, _e25);
+}
+
+uint ray_slot_word(uint slot, uint stride) {
+    uint _e2 = ray_header_words();
+    return (_e2 + (slot * stride));
+}
+
+float hysteresis_for_rays(float h, uint count) {
+    bool local_5 = false;
+    uint _e4 = _group_0_binding_14_cs.rays_per_probe;
+    if (!((count >= _e4))) {
+        local_5 = (h <= 0.0);
+    } else {
+        local_5 = true;
+    }
+    bool _e12 = local_5;
+    if (_e12) {
+        return h;
+    }
+    uint _e18 = _group_0_binding_14_cs.rays_per_probe;
+    return exp2(((log2(h) * float(count)) / float(_e18)));
+}
+
+CachedRay load_ray(uvec2 span, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k_2 = 0u;
-    bool local_5 = false;
+    bool local_6 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
-    uint stride = (_e5 + 1u);
-    uint _e10 = _group_0_binding_14_cs.rays_per_probe;
-    uint base = (((probe_4 * _e10) + ray) * stride);
+    uint stride_1 = (_e5 + 1u);
+    uint _e10 = ray_slot_word((span.x + ray), stride_1);
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e30 = k_2;
-            k_2 = (_e30 + 1u);
+            uint _e27 = k_2;
+            k_2 = (_e27 + 1u);
         }
         loop_init = false;
-        uint _e19 = k_2;
-        if (((_e19 + 1u) < stride)) {
+        uint _e16 = k_2;
+        if (((_e16 + 1u) < stride_1)) {
         } else {
             break;
         }
         {
+            uint _e20 = k_2;
             uint _e23 = k_2;
-            uint _e26 = k_2;
-            uint _e29 = _group_0_binding_1_cs[(base + _e26)];
-            w_6[_e23] = _e29;
+            uint _e26 = _group_0_binding_1_cs[(_e10 + _e23)];
+            w_6[_e20] = _e26;
         }
     }
-    uvec3 _e33 = w_6;
-    vec3 _e34 = decode_words(encoding_3, _e33);
-    uint _e40 = _group_0_binding_1_cs[((base + stride) - 1u)];
-    float distance_ = uintBitsToFloat(_e40);
-    uint _e44 = _group_0_binding_14_cs.rays_per_probe;
-    uint _e47 = _group_0_binding_14_cs.fixed_rays;
-    mat3x3 _e50 = _group_0_binding_14_cs.rotation;
-    vec3 _e51 = probe_ray_direction(ray, _e44, _e47, _e50);
-    bool _e52 = f32_all_finite3_(_e34);
-    if (_e52) {
-        bool _e55 = f32_is_finite(distance_);
-        local_5 = _e55;
+    uvec3 _e30 = w_6;
+    vec3 _e31 = decode_words(encoding_3, _e30);
+    uint _e37 = _group_0_binding_1_cs[((_e10 + stride_1) - 1u)];
+    float distance_ = uintBitsToFloat(_e37);
+    uint _e42 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e45 = _group_0_binding_14_cs.rotation;
+    vec3 _e46 = probe_ray_direction(ray, span.y, _e42, _e45);
+    bool _e47 = f32_all_finite3_(_e31);
+    if (_e47) {
+        bool _e50 = f32_is_finite(distance_);
+        local_6 = _e50;
     } else {
-        local_5 = false;
+        local_6 = false;
     }
-    bool valid = local_5;
-    return CachedRay(vec4(_e51, distance_), vec4(_e34, (valid ? 1.0 : 0.0)));
+    bool valid = local_6;
+    return CachedRay(vec4(_e46, distance_), vec4(_e31, (valid ? 1.0 : 0.0)));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_6 = false;
+    bool local_7 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_6 = (cosine == 0.0);
+        local_7 = (cosine == 0.0);
     } else {
-        local_6 = true;
+        local_7 = true;
     }
-    bool _e19 = local_6;
+    bool _e19 = local_7;
     if (_e19) {
         return acc;
     }
@@ -514,49 +555,49 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
-    bool local_7 = false;
     bool local_8 = false;
     bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
+    bool local_12 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_7 = (t_1.x == last);
+        local_8 = (t_1.x == last);
     } else {
-        local_7 = true;
+        local_8 = true;
     }
-    bool _e14 = local_7;
+    bool _e14 = local_8;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_9 = (t_1.y == last);
+            local_10 = (t_1.y == last);
         } else {
-            local_9 = true;
+            local_10 = true;
         }
-        bool _e26 = local_9;
-        local_8 = _e26;
+        bool _e26 = local_10;
+        local_9 = _e26;
     } else {
-        local_8 = false;
+        local_9 = false;
     }
-    bool _e28 = local_8;
+    bool _e28 = local_9;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_10 = (t_1.y == last);
+        local_11 = (t_1.y == last);
     } else {
-        local_10 = true;
+        local_11 = true;
     }
-    bool _e49 = local_10;
+    bool _e49 = local_11;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_11 = (t_1.x == last);
+            local_12 = (t_1.x == last);
         } else {
-            local_11 = true;
+            local_12 = true;
         }
-        bool _e67 = local_11;
+        bool _e67 = local_12;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -566,193 +607,195 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
-    bool local_12 = false;
     bool local_13 = false;
+    bool local_14 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_12 = _e9;
-    } else {
-        local_12 = true;
-    }
-    bool _e11 = local_12;
-    if (!(_e11)) {
-        float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_13 = (_e18 == PROBE_REACTIVATED);
+        local_13 = _e9;
     } else {
         local_13 = true;
     }
-    bool _e22 = local_13;
+    bool _e11 = local_13;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_14 = (_e18 == PROBE_REACTIVATED);
+    } else {
+        local_14 = true;
+    }
+    bool _e22 = local_14;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_14 = false;
+    bool local_15 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_14 = (_e9 == PROBE_INACTIVE);
+        local_15 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_14 = true;
+        local_15 = true;
     }
-    bool _e13 = local_14;
+    bool _e13 = local_15;
     return _e13;
 }
 
-float hysteresis_for(float change, bool restart) {
+float hysteresis_for(float change, bool restart, uint rays) {
     if (restart) {
         return 0.0;
     }
-    float _e5 = _group_0_binding_14_cs.hysteresis;
-    float _e8 = _group_0_binding_14_cs.hysteresis;
-    float _e13 = _group_0_binding_14_cs.adaptive_threshold;
-    return ((change > _e13) ? (0.5 * _e8) : _e5);
+    float _e6 = _group_0_binding_14_cs.hysteresis;
+    float _e9 = _group_0_binding_14_cs.hysteresis;
+    float _e14 = _group_0_binding_14_cs.adaptive_threshold;
+    float h_1 = ((change > _e14) ? (0.5 * _e9) : _e6);
+    float _e17 = hysteresis_for_rays(h_1, rays);
+    return _e17;
 }
 
-TileThread tile_thread(uvec3 local_15) {
-    bool local_16 = false;
+TileThread tile_thread(uvec3 local_16) {
     bool local_17 = false;
     bool local_18 = false;
-    if ((local_15.x >= 1u)) {
-        local_16 = (local_15.x <= 6u);
-    } else {
-        local_16 = false;
-    }
-    bool _e13 = local_16;
-    if (_e13) {
-        local_17 = (local_15.y >= 1u);
+    bool local_19 = false;
+    if ((local_16.x >= 1u)) {
+        local_17 = (local_16.x <= 6u);
     } else {
         local_17 = false;
     }
-    bool _e20 = local_17;
-    if (_e20) {
-        local_18 = (local_15.y <= 6u);
+    bool _e13 = local_17;
+    if (_e13) {
+        local_18 = (local_16.y >= 1u);
     } else {
         local_18 = false;
     }
-    bool interior = local_18;
-    uvec2 texel_2 = (min(max(local_15.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool _e20 = local_18;
+    if (_e20) {
+        local_19 = (local_16.y <= 6u);
+    } else {
+        local_19 = false;
+    }
+    bool interior = local_19;
+    uvec2 texel_2 = (min(max(local_16.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_15.y * TILE) + local_15.x), interior, _e41);
+    return TileThread(6u, ((local_16.y * TILE) + local_16.x), interior, _e41);
 }
 
-vec4 gather_rays(uint probe_7, TileThread t_2, bool irradiance_1) {
+vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_19 = false;
+    bool local_20 = false;
     uint start = 0u;
     uint k_4 = 0u;
-    bool local_20 = false;
+    bool local_21 = false;
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
-    uint rays = _group_0_binding_14_cs.rays_per_probe;
+    uint rays_2 = span_1.y;
     if (false) {
         bool loop_init_1 = true;
         while(true) {
             if (!loop_init_1) {
-                uint _e32 = k_3;
-                k_3 = (_e32 + 1u);
+                uint _e30 = k_3;
+                k_3 = (_e30 + 1u);
             }
             loop_init_1 = false;
-            uint _e22 = k_3;
-            if ((_e22 < rays)) {
-                local_19 = interior_1;
+            uint _e20 = k_3;
+            if ((_e20 < rays_2)) {
+                local_20 = interior_1;
             } else {
-                local_19 = false;
+                local_20 = false;
             }
-            bool _e27 = local_19;
-            if (_e27) {
+            bool _e25 = local_20;
+            if (_e25) {
             } else {
                 break;
             }
             {
-                vec4 _e28 = acc_1;
-                uint _e29 = k_3;
-                CachedRay _e30 = load_ray(probe_7, _e29);
-                vec4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1);
-                acc_1 = _e31;
+                vec4 _e26 = acc_1;
+                uint _e27 = k_3;
+                CachedRay _e28 = load_ray(span_1, _e27);
+                vec4 _e29 = accumulate(_e26, direction_1, _e28, irradiance_1);
+                acc_1 = _e29;
             }
         }
-        vec4 _e35 = acc_1;
-        return _e35;
+        vec4 _e33 = acc_1;
+        return _e33;
     }
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e77 = start;
-            start = (_e77 + 64u);
+            uint _e75 = start;
+            start = (_e75 + 64u);
         }
         loop_init_2 = false;
-        uint _e38 = start;
-        if ((_e38 < rays)) {
+        uint _e36 = start;
+        if ((_e36 < rays_2)) {
         } else {
             break;
         }
         {
-            uint _e40 = start;
-            if (((_e40 + lin) < rays)) {
-                uint _e43 = start;
-                CachedRay _e45 = load_ray(probe_7, (_e43 + lin));
-                cached_direction[lin] = _e45.direction;
-                cached_radiance[lin] = _e45.radiance;
+            uint _e38 = start;
+            if (((_e38 + lin) < rays_2)) {
+                uint _e41 = start;
+                CachedRay _e43 = load_ray(span_1, (_e41 + lin));
+                cached_direction[lin] = _e43.direction;
+                cached_radiance[lin] = _e43.radiance;
             }
             memoryBarrierShared();
             barrier();
-            uint _e52 = start;
-            uint count_1 = min(64u, (rays - _e52));
+            uint _e50 = start;
+            uint count_2 = min(64u, (rays_2 - _e50));
             k_4 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e74 = k_4;
-                    k_4 = (_e74 + 1u);
+                    uint _e72 = k_4;
+                    k_4 = (_e72 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e57 = k_4;
-                if ((_e57 < count_1)) {
-                    local_20 = interior_1;
+                uint _e55 = k_4;
+                if ((_e55 < count_2)) {
+                    local_21 = interior_1;
                 } else {
-                    local_20 = false;
+                    local_21 = false;
                 }
-                bool _e62 = local_20;
-                if (_e62) {
+                bool _e60 = local_21;
+                if (_e60) {
                 } else {
                     break;
                 }
                 {
-                    vec4 _e63 = acc_1;
-                    uint _e65 = k_4;
-                    vec4 _e67 = cached_direction[_e65];
-                    uint _e69 = k_4;
-                    vec4 _e71 = cached_radiance[_e69];
-                    vec4 _e73 = accumulate(_e63, direction_1, CachedRay(_e67, _e71), irradiance_1);
-                    acc_1 = _e73;
+                    vec4 _e61 = acc_1;
+                    uint _e63 = k_4;
+                    vec4 _e65 = cached_direction[_e63];
+                    uint _e67 = k_4;
+                    vec4 _e69 = cached_radiance[_e67];
+                    vec4 _e71 = accumulate(_e61, direction_1, CachedRay(_e65, _e69), irradiance_1);
+                    acc_1 = _e71;
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e79 = acc_1;
-    return _e79;
+    vec4 _e77 = acc_1;
+    return _e77;
 }
 
-void update_variability(uint probe_8, uint res_2, bool restart_1) {
+void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_1) {
     float sum = 0.0;
-    uint count = 0u;
+    uint count_1 = 0u;
     uint y = 1u;
     uint x_4 = 0u;
     vec4 s_1 = vec4(0.0);
     bool loop_init_4 = true;
     while(true) {
         if (!loop_init_4) {
-            uint _e34 = y;
-            y = (_e34 + 1u);
+            uint _e35 = y;
+            y = (_e35 + 1u);
         }
         loop_init_4 = false;
-        uint _e9 = y;
-        if ((_e9 <= res_2)) {
+        uint _e10 = y;
+        if ((_e10 <= res_2)) {
         } else {
             break;
         }
@@ -761,64 +804,64 @@ void update_variability(uint probe_8, uint res_2, bool restart_1) {
             bool loop_init_5 = true;
             while(true) {
                 if (!loop_init_5) {
-                    uint _e31 = x_4;
-                    x_4 = (_e31 + 1u);
+                    uint _e32 = x_4;
+                    x_4 = (_e32 + 1u);
                 }
                 loop_init_5 = false;
-                uint _e13 = x_4;
-                if ((_e13 <= res_2)) {
+                uint _e14 = x_4;
+                if ((_e14 <= res_2)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e16 = y;
-                    uint _e19 = x_4;
-                    float l_1 = tile_values[((_e16 * TILE) + _e19)].w;
+                    uint _e17 = y;
+                    uint _e20 = x_4;
+                    float l_1 = tile_values[((_e17 * TILE) + _e20)].w;
                     if ((l_1 >= 0.0)) {
-                        float _e26 = sum;
-                        sum = (_e26 + l_1);
-                        uint _e28 = count;
-                        count = (_e28 + 1u);
+                        float _e27 = sum;
+                        sum = (_e27 + l_1);
+                        uint _e29 = count_1;
+                        count_1 = (_e29 + 1u);
                     }
                 }
             }
         }
     }
-    vec4 _e39 = _group_0_binding_19_cs[probe_8];
-    s_1 = _e39;
+    vec4 _e40 = _group_0_binding_19_cs[probe_7];
+    s_1 = _e40;
     if (restart_1) {
         s_1 = vec4(0.0);
     }
-    uint _e43 = count;
-    if ((_e43 == 0u)) {
-        vec4 _e48 = s_1;
-        _group_0_binding_19_cs[probe_8] = _e48;
+    uint _e44 = count_1;
+    if ((_e44 == 0u)) {
+        vec4 _e49 = s_1;
+        _group_0_binding_19_cs[probe_7] = _e49;
         return;
     }
-    float _e49 = sum;
-    uint _e50 = count;
-    float x_6 = (_e49 / float(_e50));
-    float _e54 = s_1.w;
-    if ((_e54 == 0.0)) {
+    float _e50 = sum;
+    uint _e51 = count_1;
+    float x_6 = (_e50 / float(_e51));
+    float _e55 = s_1.w;
+    if ((_e55 == 0.0)) {
         s_1 = vec4(x_6, 0.0, 0.0, 1.0);
     } else {
-        float _e63 = _group_0_binding_14_cs.hysteresis;
-        float alpha = (1.0 - _e63);
-        float _e67 = s_1.x;
-        float d_2 = (x_6 - _e67);
-        float _e70 = s_1.x;
-        float mean = (_e70 + (alpha * d_2));
-        float _e79 = _group_0_binding_14_cs.hysteresis;
-        float _e81 = s_1.y;
-        float _e87 = s_1.w;
-        s_1 = vec4(((mean < 7.888609e-31) ? 0.0 : mean), (_e79 * (_e81 + ((alpha * d_2) * d_2))), 0.0, (_e87 + 1.0));
+        float _e64 = _group_0_binding_14_cs.hysteresis;
+        float _e65 = hysteresis_for_rays(_e64, rays_1);
+        float alpha = (1.0 - _e65);
+        float _e69 = s_1.x;
+        float d_2 = (x_6 - _e69);
+        float _e72 = s_1.x;
+        float mean = (_e72 + (alpha * d_2));
+        float _e80 = s_1.y;
+        float _e86 = s_1.w;
+        s_1 = vec4(((mean < 7.888609e-31) ? 0.0 : mean), (_e65 * (_e80 + ((alpha * d_2) * d_2))), 0.0, (_e86 + 1.0));
     }
-    float _e94 = s_1.y;
-    float _e97 = s_1.x;
-    float _e100 = s_1.x;
-    s_1.z = ((_e100 > 1e-30) ? (sqrt(_e94) / _e97) : 0.0);
-    vec4 _e107 = s_1;
-    _group_0_binding_19_cs[probe_8] = _e107;
+    float _e93 = s_1.y;
+    float _e96 = s_1.x;
+    float _e99 = s_1.x;
+    s_1.z = ((_e99 > 1e-30) ? (sqrt(_e93) / _e96) : 0.0);
+    vec4 _e106 = s_1;
+    _group_0_binding_19_cs[probe_7] = _e106;
     return;
 }
 
@@ -831,91 +874,92 @@ void main() {
     vec3 value = vec3(0.0);
     float luminance = -1.0;
     uint k_1 = 0u;
-    uint probe_9 = (group.x + (group.y * groups.x));
-    bool _e8 = probe_skipped(probe_9);
+    uint probe_8 = (group.x + (group.y * groups.x));
+    bool _e8 = probe_skipped(probe_8);
     if (_e8) {
         return;
     }
-    bool _e9 = probe_restarts(probe_9);
-    TileThread _e10 = tile_thread(local);
-    uint res_3 = _e10.res;
-    uint lin_1 = _e10.lin;
-    bool interior_2 = _e10.interior;
-    vec4 _e15 = gather_rays(probe_9, _e10, true);
+    bool _e9 = probe_restarts(probe_8);
+    uvec2 _e10 = probe_ray_span(probe_8);
+    TileThread _e11 = tile_thread(local);
+    uint res_3 = _e11.res;
+    uint lin_1 = _e11.lin;
+    bool interior_2 = _e11.interior;
+    vec4 _e16 = gather_rays(_e10, _e11, true);
     uint encoding_4 = _group_0_binding_14_cs.irradiance_encoding;
-    uint _e19 = encoding_words(encoding_4);
-    uint _e21 = atlas_texel(probe_9, res_3, local.xy);
-    uint index = (_e21 * _e19);
+    uint _e20 = encoding_words(encoding_4);
+    uint _e22 = atlas_texel(probe_8, res_3, local.xy);
+    uint index = (_e22 * _e20);
     if (interior_2) {
         bool loop_init_6 = true;
         while(true) {
             if (!loop_init_6) {
-                uint _e37 = k;
-                k = (_e37 + 1u);
+                uint _e38 = k;
+                k = (_e38 + 1u);
             }
             loop_init_6 = false;
-            uint _e28 = k;
-            if ((_e28 < _e19)) {
+            uint _e29 = k;
+            if ((_e29 < _e20)) {
             } else {
                 break;
             }
             {
-                uint _e30 = k;
-                uint _e33 = k;
-                uint _e36 = _group_0_binding_15_cs[(index + _e33)];
-                old[_e30] = _e36;
+                uint _e31 = k;
+                uint _e34 = k;
+                uint _e37 = _group_0_binding_15_cs[(index + _e34)];
+                old[_e31] = _e37;
             }
         }
-        uvec3 _e40 = old;
-        vec3 _e41 = decode_words(encoding_4, _e40);
-        value = _e41;
-        if ((_e15.w > 0.0)) {
-            vec3 fresh_linear = ((PI * _e15.xyz) / vec3(_e15.w));
-            float _e54 = _group_0_binding_14_cs.gamma;
-            vec3 fresh = pow(fresh_linear, vec3((1.0 / _e54)));
-            float change_1 = max(abs((fresh - _e41)).x, max(abs((fresh - _e41)).y, abs((fresh - _e41)).z));
-            float _e78 = hysteresis_for((change_1 / max(max(_e41.x, max(_e41.y, _e41.z)), 0.0001)), _e9);
-            float _e84 = _group_0_binding_14_cs.gamma;
-            vec3 previous_linear = pow(max(_e41, vec3(0.0)), vec3(_e84));
-            vec3 mixed = mix(fresh_linear, previous_linear, _e78);
-            float _e96 = _group_0_binding_14_cs.gamma;
-            value = pow(mix(mixed, vec3(0.0), lessThan(mixed, vec3(7.888609e-31))), vec3((1.0 / _e96)));
+        uvec3 _e41 = old;
+        vec3 _e42 = decode_words(encoding_4, _e41);
+        value = _e42;
+        if ((_e16.w > 0.0)) {
+            vec3 fresh_linear = ((PI * _e16.xyz) / vec3(_e16.w));
+            float _e55 = _group_0_binding_14_cs.gamma;
+            vec3 fresh = pow(fresh_linear, vec3((1.0 / _e55)));
+            float change_1 = max(abs((fresh - _e42)).x, max(abs((fresh - _e42)).y, abs((fresh - _e42)).z));
+            float _e80 = hysteresis_for((change_1 / max(max(_e42.x, max(_e42.y, _e42.z)), 0.0001)), _e9, _e10.y);
+            float _e86 = _group_0_binding_14_cs.gamma;
+            vec3 previous_linear = pow(max(_e42, vec3(0.0)), vec3(_e86));
+            vec3 mixed = mix(fresh_linear, previous_linear, _e80);
+            float _e98 = _group_0_binding_14_cs.gamma;
+            value = pow(mix(mixed, vec3(0.0), lessThan(mixed, vec3(7.888609e-31))), vec3((1.0 / _e98)));
         } else {
             if (_e9) {
                 value = vec3(0.0);
             }
         }
-        if ((_e15.w > 0.0)) {
-            luminance = dot(((PI * _e15.xyz) / vec3(_e15.w)), LUMINANCE);
+        if ((_e16.w > 0.0)) {
+            luminance = dot(((PI * _e16.xyz) / vec3(_e16.w)), LUMINANCE);
         }
-        vec3 _e118 = value;
-        float _e119 = luminance;
-        tile_values[lin_1] = vec4(_e118, _e119);
+        vec3 _e120 = value;
+        float _e121 = luminance;
+        tile_values[lin_1] = vec4(_e120, _e121);
     }
     memoryBarrierShared();
     barrier();
     if ((lin_1 == 0u)) {
-        update_variability(probe_9, res_3, _e9);
+        update_variability(probe_8, res_3, _e9, _e10.y);
     }
-    uvec2 _e124 = border_source(local.xy, res_3);
-    vec4 _e132 = tile_values[((_e124.y * TILE) + _e124.x)];
-    uvec3 _e134 = encode_words(encoding_4, _e132.xyz);
+    uvec2 _e127 = border_source(local.xy, res_3);
+    vec4 _e135 = tile_values[((_e127.y * TILE) + _e127.x)];
+    uvec3 _e137 = encode_words(encoding_4, _e135.xyz);
     bool loop_init_7 = true;
     while(true) {
         if (!loop_init_7) {
-            uint _e145 = k_1;
-            k_1 = (_e145 + 1u);
+            uint _e148 = k_1;
+            k_1 = (_e148 + 1u);
         }
         loop_init_7 = false;
-        uint _e137 = k_1;
-        if ((_e137 < _e19)) {
+        uint _e140 = k_1;
+        if ((_e140 < _e20)) {
         } else {
             break;
         }
         {
-            uint _e140 = k_1;
             uint _e143 = k_1;
-            _group_0_binding_15_cs[(index + _e140)] = _e134[_e143];
+            uint _e146 = k_1;
+            _group_0_binding_15_cs[(index + _e143)] = _e137[_e146];
         }
     }
     return;

@@ -43,6 +43,10 @@ struct VolumeParams {
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 typedef uint type_10[1];
 typedef metal::float4 type_12[1];
@@ -533,8 +537,62 @@ uint atlas_texel(
     return ((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x;
 }
 
-CachedRay load_ray(
+uint ray_header_words(
+    constant VolumeParams& volume
+) {
+    uint _e2 = volume_probe_count(volume);
+    uint _e8 = volume.ray_budget;
+    return (_e8 != 0u) ? (2u * (_e2 + 1u)) : 0u;
+}
+
+metal::uint2 probe_ray_span(
     uint probe_4,
+    constant VolumeParams& volume,
+    device type_10 const& ray_data_,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e3 = volume.ray_budget;
+    if (_e3 == 0u) {
+        uint _e8 = volume.rays_per_probe;
+        uint _e12 = volume.rays_per_probe;
+        return metal::uint2(probe_4 * _e8, _e12);
+    }
+    uint _e18 = ray_data_[metal::min(unsigned(2u * probe_4), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    uint _e25 = ray_data_[metal::min(unsigned((2u * probe_4) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    return metal::uint2(_e18, _e25);
+}
+
+uint ray_slot_word(
+    uint slot,
+    uint stride,
+    constant VolumeParams& volume
+) {
+    uint _e2 = ray_header_words(volume);
+    return _e2 + (slot * stride);
+}
+
+float hysteresis_for_rays(
+    float h,
+    uint count,
+    constant VolumeParams& volume
+) {
+    bool local_5 = {};
+    uint _e4 = volume.rays_per_probe;
+    if (!((count >= _e4))) {
+        local_5 = h <= 0.0;
+    } else {
+        local_5 = true;
+    }
+    bool _e12 = local_5;
+    if (_e12) {
+        return h;
+    }
+    uint _e18 = volume.rays_per_probe;
+    return metal::exp2((metal::log2(h) * static_cast<float>(count)) / static_cast<float>(_e18));
+}
+
+CachedRay load_ray(
+    metal::uint2 span,
     uint ray,
     constant VolumeParams& volume,
     device type_10 const& ray_data_,
@@ -542,51 +600,49 @@ CachedRay load_ray(
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k_2 = 0u;
-    bool local_5 = {};
+    bool local_6 = {};
     uint encoding_3 = volume.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
-    uint stride = _e5 + 1u;
-    uint _e10 = volume.rays_per_probe;
-    uint base = ((probe_4 * _e10) + ray) * stride;
+    uint stride_1 = _e5 + 1u;
+    uint _e10 = ray_slot_word(span.x + ray, stride_1, volume);
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
     while(true) {
         if (metal::all(loop_bound == uint2(0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e30 = k_2;
-            k_2 = _e30 + 1u;
+            uint _e27 = k_2;
+            k_2 = _e27 + 1u;
         }
         loop_init = false;
-        uint _e19 = k_2;
-        if ((_e19 + 1u) < stride) {
+        uint _e16 = k_2;
+        if ((_e16 + 1u) < stride_1) {
         } else {
             break;
         }
         {
+            uint _e20 = k_2;
             uint _e23 = k_2;
-            uint _e26 = k_2;
-            uint _e29 = ray_data_[metal::min(unsigned(base + _e26), (_buffer_sizes.size1 - 0 - 4) / 4)];
-            w_6[metal::min(unsigned(_e23), 2u)] = _e29;
+            uint _e26 = ray_data_[metal::min(unsigned(_e10 + _e23), (_buffer_sizes.size1 - 0 - 4) / 4)];
+            w_6[metal::min(unsigned(_e20), 2u)] = _e26;
         }
     }
-    metal::uint3 _e33 = w_6;
-    metal::float3 _e34 = decode_words(encoding_3, _e33);
-    uint _e40 = ray_data_[metal::min(unsigned((base + stride) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
-    float distance = as_type<float>(_e40);
-    uint _e44 = volume.rays_per_probe;
-    uint _e47 = volume.fixed_rays;
-    metal::float3x3 _e50 = volume.rotation;
-    metal::float3 _e51 = probe_ray_direction(ray, _e44, _e47, _e50);
-    bool _e52 = f32_all_finite3_(_e34);
-    if (_e52) {
-        bool _e55 = f32_is_finite(distance);
-        local_5 = _e55;
+    metal::uint3 _e30 = w_6;
+    metal::float3 _e31 = decode_words(encoding_3, _e30);
+    uint _e37 = ray_data_[metal::min(unsigned((_e10 + stride_1) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    float distance = as_type<float>(_e37);
+    uint _e42 = volume.fixed_rays;
+    metal::float3x3 _e45 = volume.rotation;
+    metal::float3 _e46 = probe_ray_direction(ray, span.y, _e42, _e45);
+    bool _e47 = f32_all_finite3_(_e31);
+    if (_e47) {
+        bool _e50 = f32_is_finite(distance);
+        local_6 = _e50;
     } else {
-        local_5 = false;
+        local_6 = false;
     }
-    bool valid = local_5;
-    return CachedRay {metal::float4(_e51, distance), metal::float4(_e34, valid ? 1.0 : 0.0)};
+    bool valid = local_6;
+    return CachedRay {metal::float4(_e46, distance), metal::float4(_e31, valid ? 1.0 : 0.0)};
 }
 
 metal::float4 accumulate(
@@ -596,14 +652,14 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_6 = {};
+    bool local_7 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_6 = cosine == 0.0;
+        local_7 = cosine == 0.0;
     } else {
-        local_6 = true;
+        local_7 = true;
     }
-    bool _e19 = local_6;
+    bool _e19 = local_7;
     if (_e19) {
         return acc;
     }
@@ -625,49 +681,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
-    bool local_7 = {};
     bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
+    bool local_12 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_7 = t_1.x == last;
+        local_8 = t_1.x == last;
     } else {
-        local_7 = true;
+        local_8 = true;
     }
-    bool _e14 = local_7;
+    bool _e14 = local_8;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_9 = t_1.y == last;
+            local_10 = t_1.y == last;
         } else {
-            local_9 = true;
+            local_10 = true;
         }
-        bool _e26 = local_9;
-        local_8 = _e26;
+        bool _e26 = local_10;
+        local_9 = _e26;
     } else {
-        local_8 = false;
+        local_9 = false;
     }
-    bool _e28 = local_8;
+    bool _e28 = local_9;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_10 = t_1.y == last;
+        local_11 = t_1.y == last;
     } else {
-        local_10 = true;
+        local_11 = true;
     }
-    bool _e49 = local_10;
+    bool _e49 = local_11;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_11 = t_1.x == last;
+            local_12 = t_1.x == last;
         } else {
-            local_11 = true;
+            local_12 = true;
         }
-        bool _e67 = local_11;
+        bool _e67 = local_12;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -682,23 +738,23 @@ bool probe_restarts(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_12 = {};
     bool local_13 = {};
+    bool local_14 = {};
     uint _e3 = volume.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5, volume);
-        local_12 = _e9;
-    } else {
-        local_12 = true;
-    }
-    bool _e11 = local_12;
-    if (!(_e11)) {
-        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_13 = _e18 == PROBE_REACTIVATED;
+        local_13 = _e9;
     } else {
         local_13 = true;
     }
-    bool _e22 = local_13;
+    bool _e11 = local_13;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_14 = _e18 == PROBE_REACTIVATED;
+    } else {
+        local_14 = true;
+    }
+    bool _e22 = local_14;
     return _e22;
 }
 
@@ -708,63 +764,66 @@ bool probe_skipped(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_14 = {};
+    bool local_15 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((probe_6 >= _e1))) {
         float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_14 = _e9 == PROBE_INACTIVE;
+        local_15 = _e9 == PROBE_INACTIVE;
     } else {
-        local_14 = true;
+        local_15 = true;
     }
-    bool _e13 = local_14;
+    bool _e13 = local_15;
     return _e13;
 }
 
 float hysteresis_for(
     float change,
     bool restart,
+    uint rays,
     constant VolumeParams& volume
 ) {
     if (restart) {
         return 0.0;
     }
-    float _e5 = volume.hysteresis;
-    float _e8 = volume.hysteresis;
-    float _e13 = volume.adaptive_threshold;
-    return (change > _e13) ? (0.5 * _e8) : _e5;
+    float _e6 = volume.hysteresis;
+    float _e9 = volume.hysteresis;
+    float _e14 = volume.adaptive_threshold;
+    float h_1 = (change > _e14) ? (0.5 * _e9) : _e6;
+    float _e17 = hysteresis_for_rays(h_1, rays, volume);
+    return _e17;
 }
 
 TileThread tile_thread(
-    metal::uint3 local_15
+    metal::uint3 local_16
 ) {
-    bool local_16 = {};
     bool local_17 = {};
     bool local_18 = {};
-    if (local_15.x >= 1u) {
-        local_16 = local_15.x <= 6u;
-    } else {
-        local_16 = false;
-    }
-    bool _e13 = local_16;
-    if (_e13) {
-        local_17 = local_15.y >= 1u;
+    bool local_19 = {};
+    if (local_16.x >= 1u) {
+        local_17 = local_16.x <= 6u;
     } else {
         local_17 = false;
     }
-    bool _e20 = local_17;
-    if (_e20) {
-        local_18 = local_15.y <= 6u;
+    bool _e13 = local_17;
+    if (_e13) {
+        local_18 = local_16.y >= 1u;
     } else {
         local_18 = false;
     }
-    bool interior = local_18;
-    metal::uint2 texel_2 = metal::min(metal::max(local_15.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool _e20 = local_18;
+    if (_e20) {
+        local_19 = local_16.y <= 6u;
+    } else {
+        local_19 = false;
+    }
+    bool interior = local_19;
+    metal::uint2 texel_2 = metal::min(metal::max(local_16.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_15.y * TILE) + local_15.x, interior, {}, _e41};
+    return TileThread {6u, (local_16.y * TILE) + local_16.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
-    uint probe_7,
+    metal::uint2 span_1,
     TileThread t_2,
     bool irradiance_1,
     constant VolumeParams& volume,
@@ -775,14 +834,14 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_3 = 0u;
-    bool local_19 = {};
+    bool local_20 = {};
     uint start = 0u;
     uint k_4 = {};
-    bool local_20 = {};
+    bool local_21 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
-    uint rays = volume.rays_per_probe;
+    uint rays_2 = span_1.y;
     if (false) {
         uint2 loop_bound_1 = uint2(4294967295u);
         bool loop_init_1 = true;
@@ -790,31 +849,31 @@ metal::float4 gather_rays(
             if (metal::all(loop_bound_1 == uint2(0u))) { break; }
             loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
             if (!loop_init_1) {
-                uint _e32 = k_3;
-                k_3 = _e32 + 1u;
+                uint _e30 = k_3;
+                k_3 = _e30 + 1u;
             }
             loop_init_1 = false;
-            uint _e22 = k_3;
-            if (_e22 < rays) {
-                local_19 = interior_1;
+            uint _e20 = k_3;
+            if (_e20 < rays_2) {
+                local_20 = interior_1;
             } else {
-                local_19 = false;
+                local_20 = false;
             }
-            bool _e27 = local_19;
-            if (_e27) {
+            bool _e25 = local_20;
+            if (_e25) {
             } else {
                 break;
             }
             {
-                metal::float4 _e28 = acc_1;
-                uint _e29 = k_3;
-                CachedRay _e30 = load_ray(probe_7, _e29, volume, ray_data_, _buffer_sizes);
-                metal::float4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1, volume);
-                acc_1 = _e31;
+                metal::float4 _e26 = acc_1;
+                uint _e27 = k_3;
+                CachedRay _e28 = load_ray(span_1, _e27, volume, ray_data_, _buffer_sizes);
+                metal::float4 _e29 = accumulate(_e26, direction_1, _e28, irradiance_1, volume);
+                acc_1 = _e29;
             }
         }
-        metal::float4 _e35 = acc_1;
-        return _e35;
+        metal::float4 _e33 = acc_1;
+        return _e33;
     }
     uint2 loop_bound_2 = uint2(4294967295u);
     bool loop_init_2 = true;
@@ -822,26 +881,26 @@ metal::float4 gather_rays(
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e77 = start;
-            start = _e77 + 64u;
+            uint _e75 = start;
+            start = _e75 + 64u;
         }
         loop_init_2 = false;
-        uint _e38 = start;
-        if (_e38 < rays) {
+        uint _e36 = start;
+        if (_e36 < rays_2) {
         } else {
             break;
         }
         {
-            uint _e40 = start;
-            if ((_e40 + lin) < rays) {
-                uint _e43 = start;
-                CachedRay _e45 = load_ray(probe_7, _e43 + lin, volume, ray_data_, _buffer_sizes);
-                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e45.direction;
-                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e45.radiance;
+            uint _e38 = start;
+            if ((_e38 + lin) < rays_2) {
+                uint _e41 = start;
+                CachedRay _e43 = load_ray(span_1, _e41 + lin, volume, ray_data_, _buffer_sizes);
+                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e43.direction;
+                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e43.radiance;
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-            uint _e52 = start;
-            uint count_1 = metal::min(64u, rays - _e52);
+            uint _e50 = start;
+            uint count_2 = metal::min(64u, rays_2 - _e50);
             k_4 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -849,49 +908,50 @@ metal::float4 gather_rays(
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e74 = k_4;
-                    k_4 = _e74 + 1u;
+                    uint _e72 = k_4;
+                    k_4 = _e72 + 1u;
                 }
                 loop_init_3 = false;
-                uint _e57 = k_4;
-                if (_e57 < count_1) {
-                    local_20 = interior_1;
+                uint _e55 = k_4;
+                if (_e55 < count_2) {
+                    local_21 = interior_1;
                 } else {
-                    local_20 = false;
+                    local_21 = false;
                 }
-                bool _e62 = local_20;
-                if (_e62) {
+                bool _e60 = local_21;
+                if (_e60) {
                 } else {
                     break;
                 }
                 {
-                    metal::float4 _e63 = acc_1;
-                    uint _e65 = k_4;
-                    metal::float4 _e67 = cached_direction.inner[metal::min(unsigned(_e65), 255u)];
-                    uint _e69 = k_4;
-                    metal::float4 _e71 = cached_radiance.inner[metal::min(unsigned(_e69), 255u)];
-                    metal::float4 _e73 = accumulate(_e63, direction_1, CachedRay {_e67, _e71}, irradiance_1, volume);
-                    acc_1 = _e73;
+                    metal::float4 _e61 = acc_1;
+                    uint _e63 = k_4;
+                    metal::float4 _e65 = cached_direction.inner[metal::min(unsigned(_e63), 255u)];
+                    uint _e67 = k_4;
+                    metal::float4 _e69 = cached_radiance.inner[metal::min(unsigned(_e67), 255u)];
+                    metal::float4 _e71 = accumulate(_e61, direction_1, CachedRay {_e65, _e69}, irradiance_1, volume);
+                    acc_1 = _e71;
                 }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    metal::float4 _e79 = acc_1;
-    return _e79;
+    metal::float4 _e77 = acc_1;
+    return _e77;
 }
 
 void update_variability(
-    uint probe_8,
+    uint probe_7,
     uint res_2,
     bool restart_1,
+    uint rays_1,
     constant VolumeParams& volume,
     device type_12& probe_variability,
     threadgroup type_13& tile_values,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     float sum = 0.0;
-    uint count = 0u;
+    uint count_1 = 0u;
     uint y = 1u;
     uint x_4 = {};
     metal::float4 s_1 = {};
@@ -901,12 +961,12 @@ void update_variability(
         if (metal::all(loop_bound_4 == uint2(0u))) { break; }
         loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
         if (!loop_init_4) {
-            uint _e34 = y;
-            y = _e34 + 1u;
+            uint _e35 = y;
+            y = _e35 + 1u;
         }
         loop_init_4 = false;
-        uint _e9 = y;
-        if (_e9 <= res_2) {
+        uint _e10 = y;
+        if (_e10 <= res_2) {
         } else {
             break;
         }
@@ -918,64 +978,64 @@ void update_variability(
                 if (metal::all(loop_bound_5 == uint2(0u))) { break; }
                 loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
                 if (!loop_init_5) {
-                    uint _e31 = x_4;
-                    x_4 = _e31 + 1u;
+                    uint _e32 = x_4;
+                    x_4 = _e32 + 1u;
                 }
                 loop_init_5 = false;
-                uint _e13 = x_4;
-                if (_e13 <= res_2) {
+                uint _e14 = x_4;
+                if (_e14 <= res_2) {
                 } else {
                     break;
                 }
                 {
-                    uint _e16 = y;
-                    uint _e19 = x_4;
-                    float l_1 = tile_values.inner[metal::min(unsigned((_e16 * TILE) + _e19), 255u)].w;
+                    uint _e17 = y;
+                    uint _e20 = x_4;
+                    float l_1 = tile_values.inner[metal::min(unsigned((_e17 * TILE) + _e20), 255u)].w;
                     if (l_1 >= 0.0) {
-                        float _e26 = sum;
-                        sum = _e26 + l_1;
-                        uint _e28 = count;
-                        count = _e28 + 1u;
+                        float _e27 = sum;
+                        sum = _e27 + l_1;
+                        uint _e29 = count_1;
+                        count_1 = _e29 + 1u;
                     }
                 }
             }
         }
     }
-    metal::float4 _e39 = probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)];
-    s_1 = _e39;
+    metal::float4 _e40 = probe_variability[metal::min(unsigned(probe_7), (_buffer_sizes.size4 - 0 - 16) / 16)];
+    s_1 = _e40;
     if (restart_1) {
         s_1 = metal::float4(0.0);
     }
-    uint _e43 = count;
-    if (_e43 == 0u) {
-        metal::float4 _e48 = s_1;
-        probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e48;
+    uint _e44 = count_1;
+    if (_e44 == 0u) {
+        metal::float4 _e49 = s_1;
+        probe_variability[metal::min(unsigned(probe_7), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e49;
         return;
     }
-    float _e49 = sum;
-    uint _e50 = count;
-    float x_6 = _e49 / static_cast<float>(_e50);
-    float _e54 = s_1.w;
-    if (_e54 == 0.0) {
+    float _e50 = sum;
+    uint _e51 = count_1;
+    float x_6 = _e50 / static_cast<float>(_e51);
+    float _e55 = s_1.w;
+    if (_e55 == 0.0) {
         s_1 = metal::float4(x_6, 0.0, 0.0, 1.0);
     } else {
-        float _e63 = volume.hysteresis;
-        float alpha = 1.0 - _e63;
-        float _e67 = s_1.x;
-        float d_2 = x_6 - _e67;
-        float _e70 = s_1.x;
-        float mean = _e70 + (alpha * d_2);
-        float _e79 = volume.hysteresis;
-        float _e81 = s_1.y;
-        float _e87 = s_1.w;
-        s_1 = metal::float4((mean < 0.0000000000000000000000000000007888609) ? 0.0 : mean, _e79 * (_e81 + ((alpha * d_2) * d_2)), 0.0, _e87 + 1.0);
+        float _e64 = volume.hysteresis;
+        float _e65 = hysteresis_for_rays(_e64, rays_1, volume);
+        float alpha = 1.0 - _e65;
+        float _e69 = s_1.x;
+        float d_2 = x_6 - _e69;
+        float _e72 = s_1.x;
+        float mean = _e72 + (alpha * d_2);
+        float _e80 = s_1.y;
+        float _e86 = s_1.w;
+        s_1 = metal::float4((mean < 0.0000000000000000000000000000007888609) ? 0.0 : mean, _e65 * (_e80 + ((alpha * d_2) * d_2)), 0.0, _e86 + 1.0);
     }
-    float _e94 = s_1.y;
-    float _e97 = s_1.x;
-    float _e100 = s_1.x;
-    s_1.z = (_e100 > 0.000000000000000000000000000001) ? (metal::sqrt(_e94) / _e97) : 0.0;
-    metal::float4 _e107 = s_1;
-    probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e107;
+    float _e93 = s_1.y;
+    float _e96 = s_1.x;
+    float _e99 = s_1.x;
+    s_1.z = (_e99 > 0.000000000000000000000000000001) ? (metal::sqrt(_e93) / _e96) : 0.0;
+    metal::float4 _e106 = s_1;
+    probe_variability[metal::min(unsigned(probe_7), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e106;
     return;
 }
 
@@ -1000,21 +1060,22 @@ struct blend_irradianceInput {
     metal::float3 value = {};
     float luminance = -1.0;
     uint k_1 = 0u;
-    uint probe_9 = group.x + (group.y * groups.x);
-    bool _e8 = probe_skipped(probe_9, volume, probe_data, _buffer_sizes);
+    uint probe_8 = group.x + (group.y * groups.x);
+    bool _e8 = probe_skipped(probe_8, volume, probe_data, _buffer_sizes);
     if (_e8) {
         return;
     }
-    bool _e9 = probe_restarts(probe_9, volume, probe_data, _buffer_sizes);
-    TileThread _e10 = tile_thread(local);
-    uint res_3 = _e10.res;
-    uint lin_1 = _e10.lin;
-    bool interior_2 = _e10.interior;
-    metal::float4 _e15 = gather_rays(probe_9, _e10, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    bool _e9 = probe_restarts(probe_8, volume, probe_data, _buffer_sizes);
+    metal::uint2 _e10 = probe_ray_span(probe_8, volume, ray_data_, _buffer_sizes);
+    TileThread _e11 = tile_thread(local);
+    uint res_3 = _e11.res;
+    uint lin_1 = _e11.lin;
+    bool interior_2 = _e11.interior;
+    metal::float4 _e16 = gather_rays(_e10, _e11, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
     uint encoding_4 = volume.irradiance_encoding;
-    uint _e19 = encoding_words(encoding_4);
-    uint _e21 = atlas_texel(probe_9, res_3, local.xy, volume);
-    uint index = _e21 * _e19;
+    uint _e20 = encoding_words(encoding_4);
+    uint _e22 = atlas_texel(probe_8, res_3, local.xy, volume);
+    uint index = _e22 * _e20;
     if (interior_2) {
         uint2 loop_bound_6 = uint2(4294967295u);
         bool loop_init_6 = true;
@@ -1022,74 +1083,74 @@ struct blend_irradianceInput {
             if (metal::all(loop_bound_6 == uint2(0u))) { break; }
             loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
             if (!loop_init_6) {
-                uint _e37 = k;
-                k = _e37 + 1u;
+                uint _e38 = k;
+                k = _e38 + 1u;
             }
             loop_init_6 = false;
-            uint _e28 = k;
-            if (_e28 < _e19) {
+            uint _e29 = k;
+            if (_e29 < _e20) {
             } else {
                 break;
             }
             {
-                uint _e30 = k;
-                uint _e33 = k;
-                uint _e36 = irradiance_atlas[metal::min(unsigned(index + _e33), (_buffer_sizes.size2 - 0 - 4) / 4)];
-                old[metal::min(unsigned(_e30), 2u)] = _e36;
+                uint _e31 = k;
+                uint _e34 = k;
+                uint _e37 = irradiance_atlas[metal::min(unsigned(index + _e34), (_buffer_sizes.size2 - 0 - 4) / 4)];
+                old[metal::min(unsigned(_e31), 2u)] = _e37;
             }
         }
-        metal::uint3 _e40 = old;
-        metal::float3 _e41 = decode_words(encoding_4, _e40);
-        value = _e41;
-        if (_e15.w > 0.0) {
-            metal::float3 fresh_linear = (PI * _e15.xyz) / metal::float3(_e15.w);
-            float _e54 = volume.gamma;
-            metal::float3 fresh = metal::pow(fresh_linear, metal::float3(1.0 / _e54));
-            float change_1 = metal::max(metal::abs(fresh - _e41).x, metal::max(metal::abs(fresh - _e41).y, metal::abs(fresh - _e41).z));
-            float _e78 = hysteresis_for(change_1 / metal::max(metal::max(_e41.x, metal::max(_e41.y, _e41.z)), 0.0001), _e9, volume);
-            float _e84 = volume.gamma;
-            metal::float3 previous_linear = metal::pow(metal::max(_e41, metal::float3(0.0)), metal::float3(_e84));
-            metal::float3 mixed = metal::mix(fresh_linear, previous_linear, _e78);
-            float _e96 = volume.gamma;
-            value = metal::pow(metal::select(mixed, metal::float3(0.0), mixed < metal::float3(0.0000000000000000000000000000007888609)), metal::float3(1.0 / _e96));
+        metal::uint3 _e41 = old;
+        metal::float3 _e42 = decode_words(encoding_4, _e41);
+        value = _e42;
+        if (_e16.w > 0.0) {
+            metal::float3 fresh_linear = (PI * _e16.xyz) / metal::float3(_e16.w);
+            float _e55 = volume.gamma;
+            metal::float3 fresh = metal::pow(fresh_linear, metal::float3(1.0 / _e55));
+            float change_1 = metal::max(metal::abs(fresh - _e42).x, metal::max(metal::abs(fresh - _e42).y, metal::abs(fresh - _e42).z));
+            float _e80 = hysteresis_for(change_1 / metal::max(metal::max(_e42.x, metal::max(_e42.y, _e42.z)), 0.0001), _e9, _e10.y, volume);
+            float _e86 = volume.gamma;
+            metal::float3 previous_linear = metal::pow(metal::max(_e42, metal::float3(0.0)), metal::float3(_e86));
+            metal::float3 mixed = metal::mix(fresh_linear, previous_linear, _e80);
+            float _e98 = volume.gamma;
+            value = metal::pow(metal::select(mixed, metal::float3(0.0), mixed < metal::float3(0.0000000000000000000000000000007888609)), metal::float3(1.0 / _e98));
         } else {
             if (_e9) {
                 value = metal::float3(0.0);
             }
         }
-        if (_e15.w > 0.0) {
-            luminance = metal::dot((PI * _e15.xyz) / metal::float3(_e15.w), LUMINANCE);
+        if (_e16.w > 0.0) {
+            luminance = metal::dot((PI * _e16.xyz) / metal::float3(_e16.w), LUMINANCE);
         }
-        metal::float3 _e118 = value;
-        float _e119 = luminance;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e118, _e119);
+        metal::float3 _e120 = value;
+        float _e121 = luminance;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e120, _e121);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
     if (lin_1 == 0u) {
-        update_variability(probe_9, res_3, _e9, volume, probe_variability, tile_values, _buffer_sizes);
+        update_variability(probe_8, res_3, _e9, _e10.y, volume, probe_variability, tile_values, _buffer_sizes);
     }
-    metal::uint2 _e124 = border_source(local.xy, res_3);
-    metal::float4 _e132 = tile_values.inner[metal::min(unsigned((_e124.y * TILE) + _e124.x), 255u)];
-    metal::uint3 _e134 = encode_words(encoding_4, _e132.xyz);
+    metal::uint2 _e127 = border_source(local.xy, res_3);
+    metal::float4 _e135 = tile_values.inner[metal::min(unsigned((_e127.y * TILE) + _e127.x), 255u)];
+    metal::uint3 _e137 = encode_words(encoding_4, _e135.xyz);
     uint2 loop_bound_7 = uint2(4294967295u);
     bool loop_init_7 = true;
     while(true) {
         if (metal::all(loop_bound_7 == uint2(0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         if (!loop_init_7) {
-            uint _e145 = k_1;
-            k_1 = _e145 + 1u;
+            uint _e148 = k_1;
+            k_1 = _e148 + 1u;
         }
         loop_init_7 = false;
-        uint _e137 = k_1;
-        if (_e137 < _e19) {
+        uint _e140 = k_1;
+        if (_e140 < _e20) {
         } else {
             break;
         }
         {
-            uint _e140 = k_1;
             uint _e143 = k_1;
-            irradiance_atlas[metal::min(unsigned(index + _e140), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e134[metal::min(unsigned(_e143), 2u)];
+            uint _e146 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e143), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e137[metal::min(unsigned(_e146), 2u)];
         }
     }
     return;

@@ -78,6 +78,10 @@ struct VolumeParams {
     float min_frontface_distance;
     ivec3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 struct ShadeMaterial {
     vec3 albedo;

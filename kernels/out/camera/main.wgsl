@@ -740,6 +740,13 @@ struct VolumeParams {
     scroll_delta: vec3i,
     // The update's index (mod 2^32): seeds the per-ray random streams.
     frame: u32,
+    // Adaptive ray budgets (budget.wgsl, lib/ray_span.wgsl): rays per
+    // update, 0 for a fixed rays_per_probe each; an awake probe's floor of
+    // rotated rays; the weight of a probe that just started over.
+    ray_budget: u32,
+    min_rotated_rays: u32,
+    age_priority: f32,
+    reserved: u32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;

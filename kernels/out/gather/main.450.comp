@@ -35,6 +35,10 @@ struct VolumeParams {
     float min_frontface_distance;
     ivec3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 const uint F32_SIGN = 2147483648u;
 const uint F32_EXPONENT = 2139095040u;

@@ -44,6 +44,10 @@ struct VolumeParams {
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 typedef uint type_9[1];
 typedef metal::float4 type_11[1];

@@ -41,9 +41,13 @@ struct VolumeParams {
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
-typedef uint type_8[1];
-typedef metal::float4 type_10[1];
+typedef uint type_9[1];
+typedef metal::float4 type_11[1];
 struct FixedRays {
     uint count;
     uint backfaces;
@@ -182,10 +186,44 @@ bool volume_probe_restarted(
     return metal::any(entered);
 }
 
-FixedRays fixed_rays_of(
+uint ray_header_words(
+    constant VolumeParams& volume
+) {
+    uint _e2 = volume_probe_count(volume);
+    uint _e8 = volume.ray_budget;
+    return (_e8 != 0u) ? (2u * (_e2 + 1u)) : 0u;
+}
+
+metal::uint2 probe_ray_span(
     uint probe_3,
     constant VolumeParams& volume,
-    device type_8 const& ray_data_,
+    device type_9 const& ray_data_,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e3 = volume.ray_budget;
+    if (_e3 == 0u) {
+        uint _e8 = volume.rays_per_probe;
+        uint _e12 = volume.rays_per_probe;
+        return metal::uint2(probe_3 * _e8, _e12);
+    }
+    uint _e18 = ray_data_[metal::min(unsigned(2u * probe_3), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    uint _e25 = ray_data_[metal::min(unsigned((2u * probe_3) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
+    return metal::uint2(_e18, _e25);
+}
+
+uint ray_slot_word(
+    uint slot,
+    uint stride,
+    constant VolumeParams& volume
+) {
+    uint _e2 = ray_header_words(volume);
+    return _e2 + (slot * stride);
+}
+
+FixedRays fixed_rays_of(
+    uint probe_4,
+    constant VolumeParams& volume,
+    device type_9 const& ray_data_,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     FixedRays out = {};
@@ -193,12 +231,12 @@ FixedRays fixed_rays_of(
     float t = {};
     bool local_3 = {};
     bool local_4 = {};
-    uint rays = volume.rays_per_probe;
-    uint _e6 = volume.fixed_rays;
-    uint count = metal::min(_e6, rays);
-    uint _e10 = volume.ray_encoding;
-    uint _e11 = encoding_words(_e10);
-    uint stride = _e11 + 1u;
+    metal::uint2 _e1 = probe_ray_span(probe_4, volume, ray_data_, _buffer_sizes);
+    uint _e4 = volume.fixed_rays;
+    uint count = metal::min(_e4, _e1.y);
+    uint _e9 = volume.ray_encoding;
+    uint _e10 = encoding_words(_e9);
+    uint stride_1 = _e10 + 1u;
     out = FixedRays {count, 0u, {}, metal::float4(0.0, 0.0, 0.0, 1000000000000000000000000000000.0), metal::float4(0.0, 0.0, 0.0, 1000000000000000000000000000000.0), false};
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
@@ -206,67 +244,68 @@ FixedRays fixed_rays_of(
         if (metal::all(loop_bound == uint2(0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e103 = ray;
-            ray = _e103 + 1u;
+            uint _e101 = ray;
+            ray = _e101 + 1u;
         }
         loop_init = false;
-        uint _e30 = ray;
-        if (_e30 < count) {
+        uint _e29 = ray;
+        if (_e29 < count) {
         } else {
             break;
         }
         {
-            uint _e34 = ray;
-            uint _e42 = ray_data_[metal::min(unsigned(((((probe_3 * rays) + _e34) + 1u) * stride) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
-            float stored = as_type<float>(_e42);
-            uint _e44 = ray;
-            metal::float3 _e45 = sfib_direction(_e44, count);
+            uint _e33 = ray;
+            uint _e35 = ray_slot_word(_e1.x + _e33, stride_1, volume);
+            uint _e40 = ray_data_[metal::min(unsigned((_e35 + stride_1) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
+            float stored = as_type<float>(_e40);
+            uint _e42 = ray;
+            metal::float3 _e43 = sfib_direction(_e42, count);
             bool back = stored < 0.0;
             t = stored;
             if (back) {
-                float _e52 = volume.backface_scale;
-                t = -(stored) / _e52;
-                uint _e56 = out.backfaces;
-                out.backfaces = _e56 + 1u;
-                float _e59 = t;
-                float _e62 = out.nearest_back.w;
-                if (_e59 < _e62) {
-                    float _e65 = t;
-                    out.nearest_back = metal::float4(_e45, _e65);
+                float _e50 = volume.backface_scale;
+                t = -(stored) / _e50;
+                uint _e54 = out.backfaces;
+                out.backfaces = _e54 + 1u;
+                float _e57 = t;
+                float _e60 = out.nearest_back.w;
+                if (_e57 < _e60) {
+                    float _e63 = t;
+                    out.nearest_back = metal::float4(_e43, _e63);
                 }
             } else {
-                float _e67 = t;
-                float _e70 = volume.max_distance;
-                if (_e67 < _e70) {
-                    float _e74 = t;
-                    float _e77 = out.nearest_front.w;
-                    local_3 = _e74 < _e77;
+                float _e65 = t;
+                float _e68 = volume.max_distance;
+                if (_e65 < _e68) {
+                    float _e72 = t;
+                    float _e75 = out.nearest_front.w;
+                    local_3 = _e72 < _e75;
                 } else {
                     local_3 = false;
                 }
-                bool _e80 = local_3;
-                if (_e80) {
-                    float _e82 = t;
-                    out.nearest_front = metal::float4(_e45, _e82);
+                bool _e78 = local_3;
+                if (_e78) {
+                    float _e80 = t;
+                    out.nearest_front = metal::float4(_e43, _e80);
                 }
             }
-            float _e84 = t;
-            float _e87 = volume.max_distance;
-            if (_e84 < _e87) {
-                float _e91 = t;
-                metal::float3 _e96 = volume.spacing;
-                local_4 = metal::all(metal::abs(_e45 * _e91) <= _e96);
+            float _e82 = t;
+            float _e85 = volume.max_distance;
+            if (_e82 < _e85) {
+                float _e89 = t;
+                metal::float3 _e94 = volume.spacing;
+                local_4 = metal::all(metal::abs(_e43 * _e89) <= _e94);
             } else {
                 local_4 = false;
             }
-            bool _e100 = local_4;
-            if (_e100) {
+            bool _e98 = local_4;
+            if (_e98) {
                 out.surface_nearby = true;
             }
         }
     }
-    FixedRays _e106 = out;
-    return _e106;
+    FixedRays _e104 = out;
+    return _e104;
 }
 
 bool inside_geometry(
@@ -290,8 +329,8 @@ struct classifyInput {
   metal::uint3 gid [[thread_position_in_grid]]
 , metal::uint3 groups [[threadgroups_per_grid]]
 , constant VolumeParams& volume [[buffer(1)]]
-, device type_8 const& ray_data_ [[buffer(0)]]
-, device type_10& probe_data [[buffer(2)]]
+, device type_9 const& ray_data_ [[buffer(0)]]
+, device type_11& probe_data [[buffer(2)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(3)]]
 ) {
     bool local = {};

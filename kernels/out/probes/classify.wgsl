@@ -338,6 +338,13 @@ struct VolumeParams {
     scroll_delta: vec3i,
     // The update's index (mod 2^32): seeds the per-ray random streams.
     frame: u32,
+    // Adaptive ray budgets (budget.wgsl, lib/ray_span.wgsl): rays per
+    // update, 0 for a fixed rays_per_probe each; an awake probe's floor of
+    // rotated rays; the weight of a probe that just started over.
+    ray_budget: u32,
+    min_rotated_rays: u32,
+    age_priority: f32,
+    reserved: u32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;
@@ -410,6 +417,45 @@ const PROBE_ACTIVE: f32 = 0.0;
 const PROBE_INACTIVE: f32 = 1.0;
 const PROBE_REACTIVATED: f32 = 2.0;
 // #include "lib/probe_state.wgsl"
+// Where each probe's rays lie in the ray buffer. Under a fixed budget probe
+// p owns rays_per_probe slots from p * rays_per_probe. Under an adaptive
+// budget (volume.ray_budget != 0) the buffer opens with a header that
+// budget.wgsl's allocate_rays writes: (first slot, ray count) per probe,
+// then (total, 0); the rays follow it, compacted in probe order, so rays
+// never allocated are neither dispatched nor stored. The header lives in
+// the ray buffer because trace already binds as many storage buffers as
+// WebGPU allows (10). The kernel that includes this declares ray_data.
+// Twin: src/reference/budget.rs.
+
+fn ray_header_words() -> u32 {
+    return select(0u, 2u * (volume_probe_count() + 1u), volume.ray_budget != 0u);
+}
+
+// (first slot, count) of `probe`'s rays.
+fn probe_ray_span(probe: u32) -> vec2u {
+    if volume.ray_budget == 0u {
+        return vec2u(probe * volume.rays_per_probe, volume.rays_per_probe);
+    }
+    return vec2u(ray_data[2u * probe], ray_data[2u * probe + 1u]);
+}
+
+// The first word of ray slot `slot`, slots of `stride` words.
+fn ray_slot_word(slot: u32, stride: u32) -> u32 {
+    return ray_header_words() + slot * stride;
+}
+
+// A probe with `count` of the full rays_per_probe rays blends with
+// hysteresis h^(count / rays_per_probe): as if its rays were the full
+// count's updates spread over rays_per_probe / count updates, so every
+// probe keeps the same noise and a probe with fewer rays moves less per
+// update (kernels/README.md, "Adaptive ray budgets").
+fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
+    if count >= volume.rays_per_probe || h <= 0.0 {
+        return h;
+    }
+    return exp2(log2(h) * f32(count) / f32(volume.rays_per_probe));
+}
+// #include "lib/ray_span.wgsl"
 
 // What a probe's fixed rays saw.
 struct FixedRays {
@@ -425,12 +471,12 @@ struct FixedRays {
 }
 
 fn fixed_rays_of(probe: u32) -> FixedRays {
-    let rays = volume.rays_per_probe;
-    let count = min(volume.fixed_rays, rays);
+    let span = probe_ray_span(probe);
+    let count = min(volume.fixed_rays, span.y);
     let stride = encoding_words(volume.ray_encoding) + 1u;
     var out = FixedRays(count, 0u, vec4f(0.0, 0.0, 0.0, 1e30), vec4f(0.0, 0.0, 0.0, 1e30), false);
     for (var ray = 0u; ray < count; ray = ray + 1u) {
-        let stored = bitcast<f32>(ray_data[((probe * rays + ray) + 1u) * stride - 1u]);
+        let stored = bitcast<f32>(ray_data[ray_slot_word(span.x + ray, stride) + stride - 1u]);
         let direction = sfib_direction(ray, count);
         // Backfaces store -backface_scale * t (trace.wgsl).
         let back = stored < 0.0;

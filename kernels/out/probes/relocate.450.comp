@@ -35,6 +35,10 @@ struct VolumeParams {
     float min_frontface_distance;
     ivec3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 struct FixedRays {
     uint count;
@@ -63,9 +67,9 @@ const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 0) readonly buffer type_8_block_1Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 0) readonly buffer type_9_block_1Compute { uint _group_0_binding_1_cs[]; };
 
-layout(std430, binding = 1) buffer type_10_block_2Compute { vec4 _group_0_binding_17_cs[]; };
+layout(std430, binding = 1) buffer type_11_block_2Compute { vec4 _group_0_binding_17_cs[]; };
 
 
 vec2 sfib_cos_sin_turns(uint turns) {
@@ -145,83 +149,107 @@ bool volume_probe_restarted(uint probe_2) {
     return any(entered);
 }
 
-FixedRays fixed_rays_of(uint probe_3) {
+uint ray_header_words() {
+    uint _e2 = volume_probe_count();
+    uint _e8 = _group_0_binding_14_cs.ray_budget;
+    return ((_e8 != 0u) ? (2u * (_e2 + 1u)) : 0u);
+}
+
+uvec2 probe_ray_span(uint probe_3) {
+    uint _e3 = _group_0_binding_14_cs.ray_budget;
+    if ((_e3 == 0u)) {
+        uint _e8 = _group_0_binding_14_cs.rays_per_probe;
+        uint _e12 = _group_0_binding_14_cs.rays_per_probe;
+        return uvec2((probe_3 * _e8), _e12);
+    }
+    uint _e18 = _group_0_binding_1_cs[(2u * probe_3)];
+    uint _e25 = _group_0_binding_1_cs[((2u * probe_3) + 1u)];
+    return uvec2(_e18, _e25);
+}
+
+uint ray_slot_word(uint slot, uint stride) {
+    uint _e2 = ray_header_words();
+    return (_e2 + (slot * stride));
+}
+
+FixedRays fixed_rays_of(uint probe_4) {
     FixedRays out_ = FixedRays(0u, 0u, vec4(0.0), vec4(0.0), false);
     uint ray = 0u;
     float t = 0.0;
     bool local_1 = false;
     bool local_2 = false;
-    uint rays = _group_0_binding_14_cs.rays_per_probe;
-    uint _e6 = _group_0_binding_14_cs.fixed_rays;
-    uint count = min(_e6, rays);
-    uint _e10 = _group_0_binding_14_cs.ray_encoding;
-    uint _e11 = encoding_words(_e10);
-    uint stride = (_e11 + 1u);
+    uvec2 _e1 = probe_ray_span(probe_4);
+    uint _e4 = _group_0_binding_14_cs.fixed_rays;
+    uint count = min(_e4, _e1.y);
+    uint _e9 = _group_0_binding_14_cs.ray_encoding;
+    uint _e10 = encoding_words(_e9);
+    uint stride_1 = (_e10 + 1u);
     out_ = FixedRays(count, 0u, vec4(0.0, 0.0, 0.0, 1e30), vec4(0.0, 0.0, 0.0, 1e30), false);
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e103 = ray;
-            ray = (_e103 + 1u);
+            uint _e101 = ray;
+            ray = (_e101 + 1u);
         }
         loop_init = false;
-        uint _e30 = ray;
-        if ((_e30 < count)) {
+        uint _e29 = ray;
+        if ((_e29 < count)) {
         } else {
             break;
         }
         {
-            uint _e34 = ray;
-            uint _e42 = _group_0_binding_1_cs[(((((probe_3 * rays) + _e34) + 1u) * stride) - 1u)];
-            float stored = uintBitsToFloat(_e42);
-            uint _e44 = ray;
-            vec3 _e45 = sfib_direction(_e44, count);
+            uint _e33 = ray;
+            uint _e35 = ray_slot_word((_e1.x + _e33), stride_1);
+            uint _e40 = _group_0_binding_1_cs[((_e35 + stride_1) - 1u)];
+            float stored = uintBitsToFloat(_e40);
+            uint _e42 = ray;
+            vec3 _e43 = sfib_direction(_e42, count);
             bool back = (stored < 0.0);
             t = stored;
             if (back) {
-                float _e52 = _group_0_binding_14_cs.backface_scale;
-                t = (-(stored) / _e52);
-                uint _e56 = out_.backfaces;
-                out_.backfaces = (_e56 + 1u);
-                float _e59 = t;
-                float _e62 = out_.nearest_back.w;
-                if ((_e59 < _e62)) {
-                    float _e65 = t;
-                    out_.nearest_back = vec4(_e45, _e65);
+                float _e50 = _group_0_binding_14_cs.backface_scale;
+                t = (-(stored) / _e50);
+                uint _e54 = out_.backfaces;
+                out_.backfaces = (_e54 + 1u);
+                float _e57 = t;
+                float _e60 = out_.nearest_back.w;
+                if ((_e57 < _e60)) {
+                    float _e63 = t;
+                    out_.nearest_back = vec4(_e43, _e63);
                 }
             } else {
-                float _e67 = t;
-                float _e70 = _group_0_binding_14_cs.max_distance;
-                if ((_e67 < _e70)) {
-                    float _e74 = t;
-                    float _e77 = out_.nearest_front.w;
-                    local_1 = (_e74 < _e77);
+                float _e65 = t;
+                float _e68 = _group_0_binding_14_cs.max_distance;
+                if ((_e65 < _e68)) {
+                    float _e72 = t;
+                    float _e75 = out_.nearest_front.w;
+                    local_1 = (_e72 < _e75);
                 } else {
                     local_1 = false;
                 }
-                bool _e80 = local_1;
-                if (_e80) {
-                    float _e82 = t;
-                    out_.nearest_front = vec4(_e45, _e82);
+                bool _e78 = local_1;
+                if (_e78) {
+                    float _e80 = t;
+                    out_.nearest_front = vec4(_e43, _e80);
                 }
             }
-            float _e84 = t;
-            float _e87 = _group_0_binding_14_cs.max_distance;
-            if ((_e84 < _e87)) {
-                float _e91 = t;
-                vec3 _e96 = _group_0_binding_14_cs.spacing;
-                local_2 = all(lessThanEqual(abs((_e45 * _e91)), _e96));
+            float _e82 = t;
+            float _e85 = _group_0_binding_14_cs.max_distance;
+            if ((_e82 < _e85)) {
+                float _e89 = t;
+                vec3 _e94 = _group_0_binding_14_cs.spacing;
+                local_2 = all(lessThanEqual(abs((_e43 * _e89)), _e94));
             } else {
                 local_2 = false;
             }
-            bool _e100 = local_2;
-            if (_e100) {
+            bool _e98 = local_2;
+            if (_e98) {
                 out_.surface_nearby = true;
             }
         }
     }
-    FixedRays _e106 = out_;
-    return _e106;
+    FixedRays _e104 = out_;
+    return _e104;
 }
 
 bool inside_geometry(FixedRays seen) {

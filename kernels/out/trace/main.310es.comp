@@ -78,6 +78,10 @@ struct VolumeParams {
     float min_frontface_distance;
     ivec3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 struct ShadeMaterial {
     vec3 albedo;
@@ -220,23 +224,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_3 = false;
     bool local_4 = false;
+    bool local_5 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_3 = _e6;
-    } else {
-        local_3 = false;
-    }
-    bool _e8 = local_3;
-    if (_e8) {
-        bool _e12 = f32_is_finite(v.z);
-        local_4 = _e12;
+        local_4 = _e6;
     } else {
         local_4 = false;
     }
-    bool _e14 = local_4;
+    bool _e8 = local_4;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_5 = _e12;
+    } else {
+        local_5 = false;
+    }
+    bool _e14 = local_5;
     return _e14;
 }
 
@@ -351,14 +355,14 @@ vec3 decode_r11g11b10f(uint w_4) {
 }
 
 uint rgb9e5_channel_bits(float x_4) {
-    bool local_5 = false;
+    bool local_6 = false;
     uint _e1 = f32_sanitized_bits(x_4);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_5 = ((_e1 >> 23u) == 0u);
+        local_6 = ((_e1 >> 23u) == 0u);
     } else {
-        local_5 = true;
+        local_6 = true;
     }
-    bool _e14 = local_5;
+    bool _e14 = local_6;
     if (_e14) {
         return 0u;
     }
@@ -478,16 +482,16 @@ float bvh_slab(vec3 lo, vec3 hi, vec3 origin_1, vec3 inv_dir, float t_max) {
 
 Shear bvh_shear(vec3 d_1) {
     uint kz = 2u;
-    bool local_6 = false;
+    bool local_7 = false;
     uint kx = 0u;
     uint ky = 0u;
     vec3 a = abs(d_1);
     if ((a.x > a.y)) {
-        local_6 = (a.x > a.z);
+        local_7 = (a.x > a.z);
     } else {
-        local_6 = false;
+        local_7 = false;
     }
-    bool _e13 = local_6;
+    bool _e13 = local_7;
     if (_e13) {
         kz = 0u;
     } else {
@@ -518,20 +522,20 @@ Shear bvh_shear(vec3 d_1) {
 }
 
 float bvh_edge(vec2 p, vec2 q) {
-    bool local_7 = false;
     bool local_8 = false;
+    bool local_9 = false;
     if (!((p.x < q.x))) {
         if ((p.x == q.x)) {
-            local_8 = (p.y < q.y);
+            local_9 = (p.y < q.y);
         } else {
-            local_8 = false;
+            local_9 = false;
         }
-        bool _e17 = local_8;
-        local_7 = _e17;
+        bool _e17 = local_9;
+        local_8 = _e17;
     } else {
-        local_7 = true;
+        local_8 = true;
     }
-    bool _e19 = local_7;
+    bool _e19 = local_8;
     if (_e19) {
         return ((p.x * q.y) - (p.y * q.x));
     }
@@ -539,12 +543,12 @@ float bvh_edge(vec2 p, vec2 q) {
 }
 
 vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t_max_1) {
-    bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
     bool local_12 = false;
     bool local_13 = false;
     bool local_14 = false;
+    bool local_15 = false;
     vec3 a_1 = (v0_ - origin_2);
     vec3 b = (v1_ - origin_2);
     vec3 c_6 = (v2_ - origin_2);
@@ -556,35 +560,35 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t
     float _e62 = bvh_edge(b2_, a2_);
     vec4 miss = vec4(-1.0, 0.0, 0.0, 0.0);
     if (!((_e60 < 0.0))) {
-        local_9 = (_e61 < 0.0);
-    } else {
-        local_9 = true;
-    }
-    bool _e76 = local_9;
-    if (!(_e76)) {
-        local_10 = (_e62 < 0.0);
+        local_10 = (_e61 < 0.0);
     } else {
         local_10 = true;
     }
-    bool _e83 = local_10;
+    bool _e76 = local_10;
+    if (!(_e76)) {
+        local_11 = (_e62 < 0.0);
+    } else {
+        local_11 = true;
+    }
+    bool _e83 = local_11;
     if (_e83) {
         if (!((_e60 > 0.0))) {
-            local_12 = (_e61 > 0.0);
-        } else {
-            local_12 = true;
-        }
-        bool _e94 = local_12;
-        if (!(_e94)) {
-            local_13 = (_e62 > 0.0);
+            local_13 = (_e61 > 0.0);
         } else {
             local_13 = true;
         }
-        bool _e101 = local_13;
-        local_11 = _e101;
+        bool _e94 = local_13;
+        if (!(_e94)) {
+            local_14 = (_e62 > 0.0);
+        } else {
+            local_14 = true;
+        }
+        bool _e101 = local_14;
+        local_12 = _e101;
     } else {
-        local_11 = false;
+        local_12 = false;
     }
-    bool _e103 = local_11;
+    bool _e103 = local_12;
     if (_e103) {
         return miss;
     }
@@ -595,11 +599,11 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t
     float t_scaled = (((_e60 * (sh.s.z * a_1[sh.kz])) + (_e61 * (sh.s.z * b[sh.kz]))) + (_e62 * (sh.s.z * c_6[sh.kz])));
     float t_3 = (t_scaled / det);
     if ((t_3 > 0.0)) {
-        local_14 = (t_3 < t_max_1);
+        local_15 = (t_3 < t_max_1);
     } else {
-        local_14 = false;
+        local_15 = false;
     }
-    bool _e135 = local_14;
+    bool _e135 = local_15;
     if (!(_e135)) {
         return miss;
     }
@@ -607,15 +611,15 @@ vec4 bvh_triangle(vec3 v0_, vec3 v1_, vec3 v2_, vec3 origin_2, Shear sh, float t
 }
 
 uvec3 bvh_push_order(uint left, float t_left, float t_right) {
-    bool local_15 = false;
+    bool local_16 = false;
     bool hit_left = (t_left >= 0.0);
     bool hit_right = (t_right >= 0.0);
     if (hit_left) {
-        local_15 = hit_right;
+        local_16 = hit_right;
     } else {
-        local_15 = false;
+        local_16 = false;
     }
-    bool _e10 = local_15;
+    bool _e10 = local_16;
     if (_e10) {
         if ((t_left <= t_right)) {
             return uvec3((left + 1u), left, 2u);
@@ -678,16 +682,16 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
     uint top = 0u;
     BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool live = false;
-    bool local_16 = false;
+    bool local_17 = false;
     uvec2 far = uvec2(0u);
     uint k = 0u;
     uvec2 stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
     uint size = 0u;
     BvhNode n_2 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool inside = false;
-    bool local_17 = false;
-    uvec2 far_1 = uvec2(0u);
     bool local_18 = false;
+    uvec2 far_1 = uvec2(0u);
+    bool local_19 = false;
     hit_1 = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
@@ -721,11 +725,11 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                 float _e64 = hit_1.t;
                 float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
                 if ((_e60 >= 0.0)) {
-                    local_16 = (_e65 >= 0.0);
+                    local_17 = (_e65 >= 0.0);
                 } else {
-                    local_16 = false;
+                    local_17 = false;
                 }
-                bool _e73 = local_16;
+                bool _e73 = local_17;
                 if (_e73) {
                     far = uvec2((first + 1u), floatBitsToUint(_e65));
                     node = left_1;
@@ -803,11 +807,11 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                                     float _e162 = hit_1.t;
                                     float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
                                     if ((_e158 >= 0.0)) {
-                                        local_17 = (_e163 >= 0.0);
+                                        local_18 = (_e163 >= 0.0);
                                     } else {
-                                        local_17 = false;
+                                        local_18 = false;
                                     }
-                                    bool _e171 = local_17;
+                                    bool _e171 = local_18;
                                     if (_e171) {
                                         far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e163));
                                         n_2 = left_2;
@@ -840,11 +844,11 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                                     hit_1 = _e195;
                                     if (any_hit_1) {
                                         uint _e199 = hit_1.triangle;
-                                        local_18 = (_e199 != BVH_NO_HIT);
+                                        local_19 = (_e199 != BVH_NO_HIT);
                                     } else {
-                                        local_18 = false;
+                                        local_19 = false;
                                     }
-                                    bool _e203 = local_18;
+                                    bool _e203 = local_19;
                                     if (_e203) {
                                         Hit _e204 = hit_1;
                                         return _e204;
@@ -912,13 +916,13 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2)
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_1 = 0u;
     uint s = 0u;
-    bool local_19 = false;
+    bool local_20 = false;
     uint k_1 = 0u;
     uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size_1 = 0u;
     uint s_1 = 0u;
-    bool local_20 = false;
     bool local_21 = false;
+    bool local_22 = false;
     if (false) {
         Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_2);
         return _e8;
@@ -970,11 +974,11 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2)
                     uint _e80 = s;
                     if ((_e80 < _e77.z)) {
                         uint _e85 = top_1;
-                        local_19 = (_e85 < BVH_STACK);
+                        local_20 = (_e85 < BVH_STACK);
                     } else {
-                        local_19 = false;
+                        local_20 = false;
                     }
-                    bool _e89 = local_19;
+                    bool _e89 = local_20;
                     if (_e89) {
                     } else {
                         break;
@@ -1051,11 +1055,11 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2)
                                     uint _e175 = s_1;
                                     if ((_e175 < _e172.z)) {
                                         uint _e180 = size_1;
-                                        local_20 = (_e180 < BVH_STACK);
+                                        local_21 = (_e180 < BVH_STACK);
                                     } else {
-                                        local_20 = false;
+                                        local_21 = false;
                                     }
-                                    bool _e184 = local_20;
+                                    bool _e184 = local_21;
                                     if (_e184) {
                                     } else {
                                         break;
@@ -1075,11 +1079,11 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2)
                             hit_2 = _e196;
                             if (any_hit_2) {
                                 uint _e200 = hit_2.triangle;
-                                local_21 = (_e200 != BVH_NO_HIT);
+                                local_22 = (_e200 != BVH_NO_HIT);
                             } else {
-                                local_21 = false;
+                                local_22 = false;
                             }
-                            bool _e204 = local_21;
+                            bool _e204 = local_22;
                             if (_e204) {
                                 Hit _e205 = hit_2;
                                 return _e205;
@@ -1310,9 +1314,9 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_4, vec3 v_4) {
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
     float trilinear = 0.0;
-    bool local_22 = false;
-    float weight = 0.0;
     bool local_23 = false;
+    float weight = 0.0;
+    bool local_24 = false;
     vec3 encoded_1 = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_3, n_4, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
@@ -1351,11 +1355,11 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_4, vec3 v_4) {
             }
             float _e85 = trilinear;
             if ((_e85 == 0.0)) {
-                local_22 = true;
+                local_23 = true;
             } else {
-                local_22 = false;
+                local_23 = false;
             }
-            bool _e95 = local_22;
+            bool _e95 = local_23;
             if (_e95) {
                 continue;
             }
@@ -1374,11 +1378,11 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_4, vec3 v_4) {
             float r = length(from_probe);
             if ((r > 0.0)) {
                 uint _e125 = _group_0_binding_14_cs.visibility;
-                local_23 = (_e125 != 0u);
+                local_24 = (_e125 != 0u);
             } else {
-                local_23 = false;
+                local_24 = false;
             }
-            bool _e129 = local_23;
+            bool _e129 = local_24;
             if (_e129) {
                 vec2 _e132 = bilinear_distance(_e67, (from_probe / vec3(r)));
                 float mean = _e132.x;
@@ -1455,12 +1459,12 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
 }
 
 vec3 direct_irradiance(vec3 p_5, vec3 n_6) {
-    vec3 total = vec3(0.0);
+    vec3 total_1 = vec3(0.0);
     uint i_2 = 0u;
-    bool local_24 = false;
     bool local_25 = false;
-    float cone = 0.0;
     bool local_26 = false;
+    float cone = 0.0;
+    bool local_27 = false;
     vec3 _e2 = offset_ray_origin(p_5, n_6);
     bool loop_init_7 = true;
     while(true) {
@@ -1483,14 +1487,14 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_6) {
                 float cos_n = dot(n_6, l_1);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l_1, SUN_DISTANCE, true);
-                    local_24 = (_e29.triangle == BVH_NO_HIT);
+                    local_25 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_24 = false;
+                    local_25 = false;
                 }
-                bool _e34 = local_24;
+                bool _e34 = local_25;
                 if (_e34) {
-                    vec3 _e35 = total;
-                    total = (_e35 + (light.power * cos_n));
+                    vec3 _e35 = total_1;
+                    total_1 = (_e35 + (light.power * cos_n));
                 }
                 continue;
             }
@@ -1498,11 +1502,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_6) {
             float distance2_ = dot(to_light, to_light);
             float distance_2 = sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_25 = (distance_2 >= light.range);
+                local_26 = (distance_2 >= light.range);
             } else {
-                local_25 = true;
+                local_26 = true;
             }
-            bool _e51 = local_25;
+            bool _e51 = local_26;
             if (_e51) {
                 continue;
             }
@@ -1519,20 +1523,20 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_6) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_26 = (_e75.triangle == BVH_NO_HIT);
+                local_27 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_26 = false;
+                local_27 = false;
             }
-            bool _e80 = local_26;
+            bool _e80 = local_27;
             if (_e80) {
-                vec3 _e81 = total;
+                vec3 _e81 = total_1;
                 float _e83 = cone;
                 float _e86 = range_window(distance_2, light.range);
-                total = (_e81 + (light.power * (((cos_n_1 * _e83) * _e86) / distance2_)));
+                total_1 = (_e81 + (light.power * (((cos_n_1 * _e83) * _e86) / distance2_)));
             }
         }
     }
-    vec3 _e94 = total;
+    vec3 _e94 = total_1;
     return _e94;
 }
 
@@ -1579,28 +1583,28 @@ uint pick_emitter(float u) {
 }
 
 vec3 sampled_emitters(vec3 p_6, vec3 n_7, uint seed, uint strata) {
-    bool local_27 = false;
     bool local_28 = false;
+    bool local_29 = false;
     uint state_1 = 0u;
-    vec3 total_1 = vec3(0.0);
+    vec3 total_2 = vec3(0.0);
     uint s_2 = 0u;
     float low = 0.0;
-    bool local_29 = false;
     bool local_30 = false;
+    bool local_31 = false;
     uint _e6 = _group_0_binding_13_cs.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = _group_0_binding_13_cs.emitter_count;
-        local_27 = (_e14 == 0u);
-    } else {
-        local_27 = true;
-    }
-    bool _e18 = local_27;
-    if (!(_e18)) {
-        local_28 = (strata == 0u);
+        local_28 = (_e14 == 0u);
     } else {
         local_28 = true;
     }
-    bool _e25 = local_28;
+    bool _e18 = local_28;
+    if (!(_e18)) {
+        local_29 = (strata == 0u);
+    } else {
+        local_29 = true;
+    }
+    bool _e25 = local_29;
     if (_e25) {
         return vec3(0.0);
     }
@@ -1644,29 +1648,29 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_7, uint seed, uint strata) {
             float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
             float cos_n_2 = dot(n_7, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_29 = (cos_area <= 0.0);
-            } else {
-                local_29 = true;
-            }
-            bool _e108 = local_29;
-            if (!(_e108)) {
-                local_30 = (cos_n_2 <= 0.0);
+                local_30 = (cos_area <= 0.0);
             } else {
                 local_30 = true;
             }
-            bool _e115 = local_30;
+            bool _e108 = local_30;
+            if (!(_e108)) {
+                local_31 = (cos_n_2 <= 0.0);
+            } else {
+                local_31 = true;
+            }
+            bool _e115 = local_31;
             if (_e115) {
                 continue;
             }
             Hit _e118 = bvh_trace(_e28, to_light_1, 0.9999, true);
             if ((_e118.triangle == BVH_NO_HIT)) {
                 float g = ((cos_n_2 / distance2_1) * (cos_area / distance2_1));
-                vec3 _e125 = total_1;
-                total_1 = (_e125 + (e_1.radiance * (g / e_1.probability)));
+                vec3 _e125 = total_2;
+                total_2 = (_e125 + (e_1.radiance * (g / e_1.probability)));
             }
         }
     }
-    vec3 _e134 = total_1;
+    vec3 _e134 = total_2;
     return (_e134 * (1.0 / float(samples)));
 }
 
@@ -1690,124 +1694,209 @@ vec3 shade_hit(uint material, vec3 p_8, vec3 n_9, vec3 v_6, uint seed_1) {
     return (emission + ((m_2.albedo * 0.31830987) * irradiance));
 }
 
+uint ray_header_words() {
+    uint _e2 = volume_probe_count();
+    uint _e8 = _group_0_binding_14_cs.ray_budget;
+    return ((_e8 != 0u) ? (2u * (_e2 + 1u)) : 0u);
+}
+
+uvec2 probe_ray_span(uint probe_12) {
+    uint _e3 = _group_0_binding_14_cs.ray_budget;
+    if ((_e3 == 0u)) {
+        uint _e8 = _group_0_binding_14_cs.rays_per_probe;
+        uint _e12 = _group_0_binding_14_cs.rays_per_probe;
+        return uvec2((probe_12 * _e8), _e12);
+    }
+    uint _e18 = _group_0_binding_1_cs[(2u * probe_12)];
+    uint _e25 = _group_0_binding_1_cs[((2u * probe_12) + 1u)];
+    return uvec2(_e18, _e25);
+}
+
+uint ray_slot_word(uint slot, uint stride) {
+    uint _e2 = ray_header_words();
+    return (_e2 + (slot * stride));
+}
+
+uint probe_of_slot(uint slot_1, uint probes) {
+    uint lo_2 = 0u;
+    uint hi_2 = 0u;
+    hi_2 = (probes - 1u);
+    while(true) {
+        uint _e7 = lo_2;
+        uint _e8 = hi_2;
+        if ((_e7 < _e8)) {
+        } else {
+            break;
+        }
+        {
+            uint _e10 = lo_2;
+            uint _e11 = hi_2;
+            uint mid_1 = (((_e10 + _e11) + 1u) / 2u);
+            uint _e21 = _group_0_binding_1_cs[(2u * mid_1)];
+            if ((_e21 <= slot_1)) {
+                lo_2 = mid_1;
+            } else {
+                hi_2 = (mid_1 - 1u);
+            }
+        }
+    }
+    uint _e25 = lo_2;
+    return _e25;
+}
+
 void main() {
     uvec3 gid = gl_GlobalInvocationID;
     uvec3 groups = gl_NumWorkGroups;
+    uint rays = 0u;
     uint probe = 0u;
     uint ray = 0u;
+    uint total = 0u;
     bool local = false;
     bool local_1 = false;
     bool local_2 = false;
+    bool local_3 = false;
     vec3 origin = vec3(0.0);
     vec3 radiance = vec3(0.0);
     float distance_ = 0.0;
     uint w = 0u;
     uint thread = (gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE));
-    uint rays = _group_0_binding_14_cs.rays_per_probe;
-    uint _e12 = volume_probe_count();
-    probe = (thread / rays);
-    ray = (thread % rays);
-    if (false) {
-        probe = (thread % _e12);
-        ray = (thread / _e12);
+    uint _e11 = _group_0_binding_14_cs.rays_per_probe;
+    rays = _e11;
+    uint _e13 = volume_probe_count();
+    uint _e14 = rays;
+    probe = (thread / _e14);
+    uint _e17 = rays;
+    ray = (thread % _e17);
+    uint _e20 = rays;
+    total = (_e13 * _e20);
+    uint _e25 = _group_0_binding_14_cs.ray_budget;
+    if ((_e25 != 0u)) {
+        uint _e32 = _group_0_binding_1_cs[(2u * _e13)];
+        total = _e32;
+        uint _e33 = total;
+        if ((thread >= _e33)) {
+            return;
+        }
+        uint _e35 = probe_of_slot(thread, _e13);
+        probe = _e35;
+        uint _e36 = probe;
+        uvec2 _e37 = probe_ray_span(_e36);
+        ray = (thread - _e37.x);
+        rays = _e37.y;
+    } else {
+        if (false) {
+            probe = (thread % _e13);
+            ray = (thread / _e13);
+        }
     }
-    uint _e23 = probe;
-    uint _e25 = ray;
-    uint index_3 = ((_e23 * rays) + _e25);
-    uint _e29 = _group_0_binding_14_cs.ray_encoding;
-    uint _e30 = encoding_words(_e29);
-    uint stride = (_e30 + 1u);
-    if (!((thread >= (_e12 * rays)))) {
-        local = (((index_3 + 1u) * stride) > uint(_group_0_binding_1_cs.length()));
+    uint _e47 = probe;
+    uvec2 _e48 = probe_ray_span(_e47);
+    uint _e50 = ray;
+    uint index_3 = (_e48.x + _e50);
+    uint _e54 = _group_0_binding_14_cs.ray_encoding;
+    uint _e55 = encoding_words(_e54);
+    uint stride_1 = (_e55 + 1u);
+    uint _e58 = ray_slot_word(index_3, stride_1);
+    uint _e59 = total;
+    if (!((thread >= _e59))) {
+        uint _e64 = ray;
+        uint _e65 = rays;
+        local = (_e64 >= _e65);
     } else {
         local = true;
     }
-    bool _e45 = local;
-    if (_e45) {
+    bool _e68 = local;
+    if (!(_e68)) {
+        local_1 = ((_e58 + stride_1) > uint(_group_0_binding_1_cs.length()));
+    } else {
+        local_1 = true;
+    }
+    bool _e77 = local_1;
+    if (_e77) {
         return;
     }
-    uint _e46 = probe;
-    bool _e47 = volume_probe_restarted(_e46);
-    if (!(_e47)) {
-        uint _e51 = probe;
-        bool _e52 = ddgi_probe_active(_e51);
-        local_1 = !(_e52);
-    } else {
-        local_1 = false;
-    }
-    bool _e55 = local_1;
-    if (_e55) {
-        uint _e58 = ray;
-        uint _e61 = _group_0_binding_14_cs.fixed_rays;
-        local_2 = (_e58 >= _e61);
+    uint _e78 = probe;
+    bool _e79 = volume_probe_restarted(_e78);
+    if (!(_e79)) {
+        uint _e83 = probe;
+        bool _e84 = ddgi_probe_active(_e83);
+        local_2 = !(_e84);
     } else {
         local_2 = false;
     }
-    bool _e64 = local_2;
-    if (_e64) {
+    bool _e87 = local_2;
+    if (_e87) {
+        uint _e90 = ray;
+        uint _e93 = _group_0_binding_14_cs.fixed_rays;
+        local_3 = (_e90 >= _e93);
+    } else {
+        local_3 = false;
+    }
+    bool _e96 = local_3;
+    if (_e96) {
         return;
     }
-    uint _e65 = probe;
-    vec3 _e66 = volume_probe_position(_e65);
-    origin = _e66;
-    if (!(_e47)) {
-        uint _e69 = probe;
-        vec3 _e70 = ddgi_probe_position(_e69);
-        origin = _e70;
+    uint _e97 = probe;
+    vec3 _e98 = volume_probe_position(_e97);
+    origin = _e98;
+    if (!(_e79)) {
+        uint _e101 = probe;
+        vec3 _e102 = ddgi_probe_position(_e101);
+        origin = _e102;
     }
-    uint _e71 = ray;
-    uint _e74 = _group_0_binding_14_cs.fixed_rays;
-    mat3x3 _e77 = _group_0_binding_14_cs.rotation;
-    vec3 _e78 = probe_ray_direction(_e71, rays, _e74, _e77);
-    vec3 _e79 = origin;
-    float _e82 = _group_0_binding_14_cs.max_distance;
-    Hit _e84 = bvh_trace(_e79, _e78, _e82, false);
-    float _e90 = _group_0_binding_14_cs.max_distance;
-    distance_ = _e90;
-    if ((_e84.triangle == BVH_NO_HIT)) {
-        vec3 _e95 = sky_radiance(_e78);
-        radiance = _e95;
+    uint _e103 = ray;
+    uint _e104 = rays;
+    uint _e107 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e110 = _group_0_binding_14_cs.rotation;
+    vec3 _e111 = probe_ray_direction(_e103, _e104, _e107, _e110);
+    vec3 _e112 = origin;
+    float _e115 = _group_0_binding_14_cs.max_distance;
+    Hit _e117 = bvh_trace(_e112, _e111, _e115, false);
+    float _e123 = _group_0_binding_14_cs.max_distance;
+    distance_ = _e123;
+    if ((_e117.triangle == BVH_NO_HIT)) {
+        vec3 _e128 = sky_radiance(_e111);
+        radiance = _e128;
     } else {
-        if (!(_e84.front)) {
-            float _e100 = _group_0_binding_14_cs.backface_scale;
-            distance_ = (-(_e100) * _e84.t);
+        if (!(_e117.front)) {
+            float _e133 = _group_0_binding_14_cs.backface_scale;
+            distance_ = (-(_e133) * _e117.t);
         } else {
-            vec3 _e104 = origin;
-            vec3 p_10 = (_e104 + (_e78 * _e84.t));
-            uint _e110 = _group_0_binding_14_cs.frame;
-            uint _e111 = pcg_hash(_e110);
-            uint _e113 = pcg_hash((index_3 ^ _e111));
-            uint _e118 = _group_0_binding_9_cs[_e84.triangle].material;
-            vec3 _e119 = bvh_hit_normal(_e84);
-            vec3 _e121 = shade_hit(_e118, p_10, _e119, -(_e78), _e113);
-            radiance = _e121;
-            distance_ = _e84.t;
+            vec3 _e137 = origin;
+            vec3 p_10 = (_e137 + (_e111 * _e117.t));
+            uint _e143 = _group_0_binding_14_cs.frame;
+            uint _e144 = pcg_hash(_e143);
+            uint _e146 = pcg_hash((index_3 ^ _e144));
+            uint _e151 = _group_0_binding_9_cs[_e117.triangle].material;
+            vec3 _e152 = bvh_hit_normal(_e117);
+            vec3 _e154 = shade_hit(_e151, p_10, _e152, -(_e111), _e146);
+            radiance = _e154;
+            distance_ = _e117.t;
         }
     }
-    uint _e125 = _group_0_binding_14_cs.ray_encoding;
-    vec3 _e126 = radiance;
-    uvec3 _e127 = encode_words(_e125, _e126);
-    uint base_3 = (index_3 * stride);
+    uint _e158 = _group_0_binding_14_cs.ray_encoding;
+    vec3 _e159 = radiance;
+    uvec3 _e160 = encode_words(_e158, _e159);
     bool loop_init_9 = true;
     while(true) {
         if (!loop_init_9) {
-            uint _e141 = w;
-            w = (_e141 + 1u);
+            uint _e173 = w;
+            w = (_e173 + 1u);
         }
         loop_init_9 = false;
-        uint _e131 = w;
-        if (((_e131 + 1u) < stride)) {
+        uint _e163 = w;
+        if (((_e163 + 1u) < stride_1)) {
         } else {
             break;
         }
         {
-            uint _e136 = w;
-            uint _e139 = w;
-            _group_0_binding_1_cs[(base_3 + _e136)] = _e127[_e139];
+            uint _e168 = w;
+            uint _e171 = w;
+            _group_0_binding_1_cs[(_e58 + _e168)] = _e160[_e171];
         }
     }
-    float _e149 = distance_;
-    _group_0_binding_1_cs[((base_3 + stride) - 1u)] = floatBitsToUint(_e149);
+    float _e181 = distance_;
+    _group_0_binding_1_cs[((_e58 + stride_1) - 1u)] = floatBitsToUint(_e181);
     return;
 }
 

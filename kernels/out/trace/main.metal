@@ -104,6 +104,10 @@ struct VolumeParams {
     float min_frontface_distance;
     metal::packed_int3 scroll_delta;
     uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
 };
 typedef uint type_17[1];
 typedef metal::float4 type_18[1];
@@ -238,23 +242,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
-    bool local_3 = {};
     bool local_4 = {};
+    bool local_5 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_3 = _e6;
-    } else {
-        local_3 = false;
-    }
-    bool _e8 = local_3;
-    if (_e8) {
-        bool _e12 = f32_is_finite(v.z);
-        local_4 = _e12;
+        local_4 = _e6;
     } else {
         local_4 = false;
     }
-    bool _e14 = local_4;
+    bool _e8 = local_4;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_5 = _e12;
+    } else {
+        local_5 = false;
+    }
+    bool _e14 = local_5;
     return _e14;
 }
 
@@ -398,14 +402,14 @@ metal::float3 decode_r11g11b10f(
 uint rgb9e5_channel_bits(
     float x_4
 ) {
-    bool local_5 = {};
+    bool local_6 = {};
     uint _e1 = f32_sanitized_bits(x_4);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_5 = (_e1 >> 23u) == 0u;
+        local_6 = (_e1 >> 23u) == 0u;
     } else {
-        local_5 = true;
+        local_6 = true;
     }
-    bool _e14 = local_5;
+    bool _e14 = local_6;
     if (_e14) {
         return 0u;
     }
@@ -554,16 +558,16 @@ Shear bvh_shear(
     metal::float3 d_1
 ) {
     uint kz = 2u;
-    bool local_6 = {};
+    bool local_7 = {};
     uint kx = {};
     uint ky = {};
     metal::float3 a = metal::abs(d_1);
     if (a.x > a.y) {
-        local_6 = a.x > a.z;
+        local_7 = a.x > a.z;
     } else {
-        local_6 = false;
+        local_7 = false;
     }
-    bool _e13 = local_6;
+    bool _e13 = local_7;
     if (_e13) {
         kz = 0u;
     } else {
@@ -597,20 +601,20 @@ float bvh_edge(
     metal::float2 p,
     metal::float2 q
 ) {
-    bool local_7 = {};
     bool local_8 = {};
+    bool local_9 = {};
     if (!((p.x < q.x))) {
         if (p.x == q.x) {
-            local_8 = p.y < q.y;
+            local_9 = p.y < q.y;
         } else {
-            local_8 = false;
+            local_9 = false;
         }
-        bool _e17 = local_8;
-        local_7 = _e17;
+        bool _e17 = local_9;
+        local_8 = _e17;
     } else {
-        local_7 = true;
+        local_8 = true;
     }
-    bool _e19 = local_7;
+    bool _e19 = local_8;
     if (_e19) {
         return (p.x * q.y) - (p.y * q.x);
     }
@@ -625,12 +629,12 @@ metal::float4 bvh_triangle(
     Shear sh,
     float t_max_1
 ) {
-    bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
     bool local_12 = {};
     bool local_13 = {};
     bool local_14 = {};
+    bool local_15 = {};
     metal::float3 a_1 = v0_ - origin_2;
     metal::float3 b = v1_ - origin_2;
     metal::float3 c_6 = v2_ - origin_2;
@@ -642,35 +646,35 @@ metal::float4 bvh_triangle(
     float _e62 = bvh_edge(b2_, a2_);
     metal::float4 miss = metal::float4(-1.0, 0.0, 0.0, 0.0);
     if (!((_e60 < 0.0))) {
-        local_9 = _e61 < 0.0;
-    } else {
-        local_9 = true;
-    }
-    bool _e76 = local_9;
-    if (!(_e76)) {
-        local_10 = _e62 < 0.0;
+        local_10 = _e61 < 0.0;
     } else {
         local_10 = true;
     }
-    bool _e83 = local_10;
+    bool _e76 = local_10;
+    if (!(_e76)) {
+        local_11 = _e62 < 0.0;
+    } else {
+        local_11 = true;
+    }
+    bool _e83 = local_11;
     if (_e83) {
         if (!((_e60 > 0.0))) {
-            local_12 = _e61 > 0.0;
-        } else {
-            local_12 = true;
-        }
-        bool _e94 = local_12;
-        if (!(_e94)) {
-            local_13 = _e62 > 0.0;
+            local_13 = _e61 > 0.0;
         } else {
             local_13 = true;
         }
-        bool _e101 = local_13;
-        local_11 = _e101;
+        bool _e94 = local_13;
+        if (!(_e94)) {
+            local_14 = _e62 > 0.0;
+        } else {
+            local_14 = true;
+        }
+        bool _e101 = local_14;
+        local_12 = _e101;
     } else {
-        local_11 = false;
+        local_12 = false;
     }
-    bool _e103 = local_11;
+    bool _e103 = local_12;
     if (_e103) {
         return miss;
     }
@@ -681,11 +685,11 @@ metal::float4 bvh_triangle(
     float t_scaled = ((_e60 * (sh.s.z * a_1[metal::min(unsigned(sh.kz), 2u)])) + (_e61 * (sh.s.z * b[metal::min(unsigned(sh.kz), 2u)]))) + (_e62 * (sh.s.z * c_6[metal::min(unsigned(sh.kz), 2u)]));
     float t_3 = t_scaled / det;
     if (t_3 > 0.0) {
-        local_14 = t_3 < t_max_1;
+        local_15 = t_3 < t_max_1;
     } else {
-        local_14 = false;
+        local_15 = false;
     }
-    bool _e135 = local_14;
+    bool _e135 = local_15;
     if (!(_e135)) {
         return miss;
     }
@@ -697,15 +701,15 @@ metal::uint3 bvh_push_order(
     float t_left,
     float t_right
 ) {
-    bool local_15 = {};
+    bool local_16 = {};
     bool hit_left = t_left >= 0.0;
     bool hit_right = t_right >= 0.0;
     if (hit_left) {
-        local_15 = hit_right;
+        local_16 = hit_right;
     } else {
-        local_15 = false;
+        local_16 = false;
     }
-    bool _e10 = local_15;
+    bool _e10 = local_16;
     if (_e10) {
         if (t_left <= t_right) {
             return metal::uint3(left + 1u, left, 2u);
@@ -795,16 +799,16 @@ Hit bvh_trace_entry(
     uint top = 0u;
     BvhNode node = {};
     bool live = {};
-    bool local_16 = {};
+    bool local_17 = {};
     metal::uint2 far = {};
     uint k = {};
     type_14 stack = {};
     uint size = {};
     BvhNode n_2 = {};
     bool inside = {};
-    bool local_17 = {};
-    metal::uint2 far_1 = {};
     bool local_18 = {};
+    metal::uint2 far_1 = {};
+    bool local_19 = {};
     hit_1 = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
     if (_e13 == 0u) {
@@ -841,11 +845,11 @@ Hit bvh_trace_entry(
                 float _e64 = hit_1.t;
                 float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
                 if (_e60 >= 0.0) {
-                    local_16 = _e65 >= 0.0;
+                    local_17 = _e65 >= 0.0;
                 } else {
-                    local_16 = false;
+                    local_17 = false;
                 }
-                bool _e73 = local_16;
+                bool _e73 = local_17;
                 if (_e73) {
                     far = metal::uint2(first + 1u, as_type<uint>(_e65));
                     node = left_1;
@@ -929,11 +933,11 @@ Hit bvh_trace_entry(
                                     float _e162 = hit_1.t;
                                     float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
                                     if (_e158 >= 0.0) {
-                                        local_17 = _e163 >= 0.0;
+                                        local_18 = _e163 >= 0.0;
                                     } else {
-                                        local_17 = false;
+                                        local_18 = false;
                                     }
-                                    bool _e171 = local_17;
+                                    bool _e171 = local_18;
                                     if (_e171) {
                                         far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e163));
                                         n_2 = left_2;
@@ -966,11 +970,11 @@ Hit bvh_trace_entry(
                                     hit_1 = _e195;
                                     if (any_hit_1) {
                                         uint _e199 = hit_1.triangle;
-                                        local_18 = _e199 != BVH_NO_HIT;
+                                        local_19 = _e199 != BVH_NO_HIT;
                                     } else {
-                                        local_18 = false;
+                                        local_19 = false;
                                     }
-                                    bool _e203 = local_18;
+                                    bool _e203 = local_19;
                                     if (_e203) {
                                         Hit _e204 = hit_1;
                                         return _e204;
@@ -1054,13 +1058,13 @@ Hit bvh_trace(
     type_15 top_stack_1 = {};
     uint top_1 = 0u;
     uint s = {};
-    bool local_19 = {};
+    bool local_20 = {};
     uint k_1 = {};
     type_15 stack_1 = {};
     uint size_1 = {};
     uint s_1 = {};
-    bool local_20 = {};
     bool local_21 = {};
+    bool local_22 = {};
     if (false) {
         Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
         return _e8;
@@ -1118,11 +1122,11 @@ Hit bvh_trace(
                     uint _e80 = s;
                     if (_e80 < _e77.z) {
                         uint _e85 = top_1;
-                        local_19 = _e85 < BVH_STACK;
+                        local_20 = _e85 < BVH_STACK;
                     } else {
-                        local_19 = false;
+                        local_20 = false;
                     }
-                    bool _e89 = local_19;
+                    bool _e89 = local_20;
                     if (_e89) {
                     } else {
                         break;
@@ -1208,11 +1212,11 @@ Hit bvh_trace(
                                     uint _e175 = s_1;
                                     if (_e175 < _e172.z) {
                                         uint _e180 = size_1;
-                                        local_20 = _e180 < BVH_STACK;
+                                        local_21 = _e180 < BVH_STACK;
                                     } else {
-                                        local_20 = false;
+                                        local_21 = false;
                                     }
-                                    bool _e184 = local_20;
+                                    bool _e184 = local_21;
                                     if (_e184) {
                                     } else {
                                         break;
@@ -1232,11 +1236,11 @@ Hit bvh_trace(
                             hit_2 = _e196;
                             if (any_hit_2) {
                                 uint _e200 = hit_2.triangle;
-                                local_21 = _e200 != BVH_NO_HIT;
+                                local_22 = _e200 != BVH_NO_HIT;
                             } else {
-                                local_21 = false;
+                                local_22 = false;
                             }
-                            bool _e204 = local_21;
+                            bool _e204 = local_22;
                             if (_e204) {
                                 Hit _e205 = hit_2;
                                 return _e205;
@@ -1573,9 +1577,9 @@ metal::float3 ddgi_irradiance(
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
     float trilinear = {};
-    bool local_22 = {};
-    float weight = {};
     bool local_23 = {};
+    float weight = {};
+    bool local_24 = {};
     metal::float3 encoded_1 = {};
     metal::float3 _e3 = ddgi_biased_position(p_3, n_4, v_4, volume);
     metal::uint3 _e6 = volume.counts;
@@ -1617,11 +1621,11 @@ metal::float3 ddgi_irradiance(
             }
             float _e85 = trilinear;
             if (_e85 == 0.0) {
-                local_22 = true;
+                local_23 = true;
             } else {
-                local_22 = false;
+                local_23 = false;
             }
-            bool _e95 = local_22;
+            bool _e95 = local_23;
             if (_e95) {
                 continue;
             }
@@ -1640,11 +1644,11 @@ metal::float3 ddgi_irradiance(
             float r = metal::length(from_probe);
             if (r > 0.0) {
                 uint _e125 = volume.visibility;
-                local_23 = _e125 != 0u;
+                local_24 = _e125 != 0u;
             } else {
-                local_23 = false;
+                local_24 = false;
             }
-            bool _e129 = local_23;
+            bool _e129 = local_24;
             if (_e129) {
                 metal::float2 _e132 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
                 float mean = _e132.x;
@@ -1744,12 +1748,12 @@ metal::float3 direct_irradiance(
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    metal::float3 total = metal::float3(0.0);
+    metal::float3 total_1 = metal::float3(0.0);
     uint i_2 = 0u;
-    bool local_24 = {};
     bool local_25 = {};
-    float cone = {};
     bool local_26 = {};
+    float cone = {};
+    bool local_27 = {};
     metal::float3 _e2 = offset_ray_origin(p_5, n_6);
     uint2 loop_bound_13 = uint2(4294967295u);
     bool loop_init_7 = true;
@@ -1775,14 +1779,14 @@ metal::float3 direct_irradiance(
                 float cos_n = metal::dot(n_6, l_1);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l_1, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_24 = _e29.triangle == BVH_NO_HIT;
+                    local_25 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_24 = false;
+                    local_25 = false;
                 }
-                bool _e34 = local_24;
+                bool _e34 = local_25;
                 if (_e34) {
-                    metal::float3 _e35 = total;
-                    total = _e35 + (light.power * cos_n);
+                    metal::float3 _e35 = total_1;
+                    total_1 = _e35 + (light.power * cos_n);
                 }
                 continue;
             }
@@ -1790,11 +1794,11 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_2 = metal::sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_25 = distance_2 >= light.range;
+                local_26 = distance_2 >= light.range;
             } else {
-                local_25 = true;
+                local_26 = true;
             }
-            bool _e51 = local_25;
+            bool _e51 = local_26;
             if (_e51) {
                 continue;
             }
@@ -1811,20 +1815,20 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_26 = _e75.triangle == BVH_NO_HIT;
+                local_27 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_26 = false;
+                local_27 = false;
             }
-            bool _e80 = local_26;
+            bool _e80 = local_27;
             if (_e80) {
-                metal::float3 _e81 = total;
+                metal::float3 _e81 = total_1;
                 float _e83 = cone;
                 float _e86 = range_window(distance_2, light.range);
-                total = _e81 + (light.power * (((cos_n_1 * _e83) * _e86) / distance2_));
+                total_1 = _e81 + (light.power * (((cos_n_1 * _e83) * _e86) / distance2_));
             }
         }
     }
-    metal::float3 _e94 = total;
+    metal::float3 _e94 = total_1;
     return _e94;
 }
 
@@ -1895,28 +1899,28 @@ metal::float3 sampled_emitters(
     device type_21 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_27 = {};
     bool local_28 = {};
+    bool local_29 = {};
     uint state_1 = {};
-    metal::float3 total_1 = metal::float3(0.0);
+    metal::float3 total_2 = metal::float3(0.0);
     uint s_2 = 0u;
     float low = {};
-    bool local_29 = {};
     bool local_30 = {};
+    bool local_31 = {};
     uint _e6 = shade_params.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = shade_params.emitter_count;
-        local_27 = _e14 == 0u;
-    } else {
-        local_27 = true;
-    }
-    bool _e18 = local_27;
-    if (!(_e18)) {
-        local_28 = strata == 0u;
+        local_28 = _e14 == 0u;
     } else {
         local_28 = true;
     }
-    bool _e25 = local_28;
+    bool _e18 = local_28;
+    if (!(_e18)) {
+        local_29 = strata == 0u;
+    } else {
+        local_29 = true;
+    }
+    bool _e25 = local_29;
     if (_e25) {
         return metal::float3(0.0);
     }
@@ -1963,29 +1967,29 @@ metal::float3 sampled_emitters(
             float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
             float cos_n_2 = metal::dot(n_7, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_29 = cos_area <= 0.0;
-            } else {
-                local_29 = true;
-            }
-            bool _e108 = local_29;
-            if (!(_e108)) {
-                local_30 = cos_n_2 <= 0.0;
+                local_30 = cos_area <= 0.0;
             } else {
                 local_30 = true;
             }
-            bool _e115 = local_30;
+            bool _e108 = local_30;
+            if (!(_e108)) {
+                local_31 = cos_n_2 <= 0.0;
+            } else {
+                local_31 = true;
+            }
+            bool _e115 = local_31;
             if (_e115) {
                 continue;
             }
             Hit _e118 = bvh_trace(_e28, to_light_1, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
             if (_e118.triangle == BVH_NO_HIT) {
                 float g = (cos_n_2 / distance2_1) * (cos_area / distance2_1);
-                metal::float3 _e125 = total_1;
-                total_1 = _e125 + (e_1.radiance * (g / e_1.probability));
+                metal::float3 _e125 = total_2;
+                total_2 = _e125 + (e_1.radiance * (g / e_1.probability));
             }
         }
     }
-    metal::float3 _e134 = total_1;
+    metal::float3 _e134 = total_2;
     return _e134 * (1.0 / static_cast<float>(samples));
 }
 
@@ -2037,6 +2041,75 @@ metal::float3 shade_hit(
     return emission + ((m_2.albedo * 0.31830987) * irradiance);
 }
 
+uint ray_header_words(
+    constant VolumeParams& volume
+) {
+    uint _e2 = volume_probe_count(volume);
+    uint _e8 = volume.ray_budget;
+    return (_e8 != 0u) ? (2u * (_e2 + 1u)) : 0u;
+}
+
+metal::uint2 probe_ray_span(
+    uint probe_12,
+    constant VolumeParams& volume,
+    device type_17 const& ray_data_,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint _e3 = volume.ray_budget;
+    if (_e3 == 0u) {
+        uint _e8 = volume.rays_per_probe;
+        uint _e12 = volume.rays_per_probe;
+        return metal::uint2(probe_12 * _e8, _e12);
+    }
+    uint _e18 = ray_data_[metal::min(unsigned(2u * probe_12), (_buffer_sizes.size12 - 0 - 4) / 4)];
+    uint _e25 = ray_data_[metal::min(unsigned((2u * probe_12) + 1u), (_buffer_sizes.size12 - 0 - 4) / 4)];
+    return metal::uint2(_e18, _e25);
+}
+
+uint ray_slot_word(
+    uint slot,
+    uint stride,
+    constant VolumeParams& volume
+) {
+    uint _e2 = ray_header_words(volume);
+    return _e2 + (slot * stride);
+}
+
+uint probe_of_slot(
+    uint slot_1,
+    uint probes,
+    device type_17 const& ray_data_,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint lo_2 = 0u;
+    uint hi_2 = {};
+    hi_2 = probes - 1u;
+    uint2 loop_bound_16 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
+        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        uint _e7 = lo_2;
+        uint _e8 = hi_2;
+        if (_e7 < _e8) {
+        } else {
+            break;
+        }
+        {
+            uint _e10 = lo_2;
+            uint _e11 = hi_2;
+            uint mid_1 = naga_div((_e10 + _e11) + 1u, 2u);
+            uint _e21 = ray_data_[metal::min(unsigned(2u * mid_1), (_buffer_sizes.size12 - 0 - 4) / 4)];
+            if (_e21 <= slot_1) {
+                lo_2 = mid_1;
+            } else {
+                hi_2 = mid_1 - 1u;
+            }
+        }
+    }
+    uint _e25 = lo_2;
+    return _e25;
+}
+
 struct main_Input {
 };
 [[max_total_threads_per_threadgroup(64)]] kernel void main_(
@@ -2057,123 +2130,158 @@ struct main_Input {
 , device type_17& ray_data_ [[buffer(0)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(13)]]
 ) {
+    uint rays = {};
     uint probe = {};
     uint ray = {};
+    uint total = {};
     bool local = {};
     bool local_1 = {};
     bool local_2 = {};
+    bool local_3 = {};
     metal::float3 origin = {};
     metal::float3 radiance = metal::float3(0.0);
     float distance = {};
     uint w = 0u;
     uint thread_ = gid.x + ((gid.y * groups.x) * WORKGROUP_SIZE);
-    uint rays = volume.rays_per_probe;
-    uint _e12 = volume_probe_count(volume);
-    probe = naga_div(thread_, rays);
-    ray = naga_mod(thread_, rays);
-    if (false) {
-        probe = naga_mod(thread_, _e12);
-        ray = naga_div(thread_, _e12);
+    uint _e11 = volume.rays_per_probe;
+    rays = _e11;
+    uint _e13 = volume_probe_count(volume);
+    uint _e14 = rays;
+    probe = naga_div(thread_, _e14);
+    uint _e17 = rays;
+    ray = naga_mod(thread_, _e17);
+    uint _e20 = rays;
+    total = _e13 * _e20;
+    uint _e25 = volume.ray_budget;
+    if (_e25 != 0u) {
+        uint _e32 = ray_data_[metal::min(unsigned(2u * _e13), (_buffer_sizes.size12 - 0 - 4) / 4)];
+        total = _e32;
+        uint _e33 = total;
+        if (thread_ >= _e33) {
+            return;
+        }
+        uint _e35 = probe_of_slot(thread_, _e13, ray_data_, _buffer_sizes);
+        probe = _e35;
+        uint _e36 = probe;
+        metal::uint2 _e37 = probe_ray_span(_e36, volume, ray_data_, _buffer_sizes);
+        ray = thread_ - _e37.x;
+        rays = _e37.y;
+    } else {
+        if (false) {
+            probe = naga_mod(thread_, _e13);
+            ray = naga_div(thread_, _e13);
+        }
     }
-    uint _e23 = probe;
-    uint _e25 = ray;
-    uint index_3 = (_e23 * rays) + _e25;
-    uint _e29 = volume.ray_encoding;
-    uint _e30 = encoding_words(_e29);
-    uint stride = _e30 + 1u;
-    if (!((thread_ >= (_e12 * rays)))) {
-        local = ((index_3 + 1u) * stride) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
+    uint _e47 = probe;
+    metal::uint2 _e48 = probe_ray_span(_e47, volume, ray_data_, _buffer_sizes);
+    uint _e50 = ray;
+    uint index_3 = _e48.x + _e50;
+    uint _e54 = volume.ray_encoding;
+    uint _e55 = encoding_words(_e54);
+    uint stride_1 = _e55 + 1u;
+    uint _e58 = ray_slot_word(index_3, stride_1, volume);
+    uint _e59 = total;
+    if (!((thread_ >= _e59))) {
+        uint _e64 = ray;
+        uint _e65 = rays;
+        local = _e64 >= _e65;
     } else {
         local = true;
     }
-    bool _e45 = local;
-    if (_e45) {
+    bool _e68 = local;
+    if (!(_e68)) {
+        local_1 = (_e58 + stride_1) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
+    } else {
+        local_1 = true;
+    }
+    bool _e77 = local_1;
+    if (_e77) {
         return;
     }
-    uint _e46 = probe;
-    bool _e47 = volume_probe_restarted(_e46, volume);
-    if (!(_e47)) {
-        uint _e51 = probe;
-        bool _e52 = ddgi_probe_active(_e51, probe_data, _buffer_sizes);
-        local_1 = !(_e52);
-    } else {
-        local_1 = false;
-    }
-    bool _e55 = local_1;
-    if (_e55) {
-        uint _e58 = ray;
-        uint _e61 = volume.fixed_rays;
-        local_2 = _e58 >= _e61;
+    uint _e78 = probe;
+    bool _e79 = volume_probe_restarted(_e78, volume);
+    if (!(_e79)) {
+        uint _e83 = probe;
+        bool _e84 = ddgi_probe_active(_e83, probe_data, _buffer_sizes);
+        local_2 = !(_e84);
     } else {
         local_2 = false;
     }
-    bool _e64 = local_2;
-    if (_e64) {
+    bool _e87 = local_2;
+    if (_e87) {
+        uint _e90 = ray;
+        uint _e93 = volume.fixed_rays;
+        local_3 = _e90 >= _e93;
+    } else {
+        local_3 = false;
+    }
+    bool _e96 = local_3;
+    if (_e96) {
         return;
     }
-    uint _e65 = probe;
-    metal::float3 _e66 = volume_probe_position(_e65, volume);
-    origin = _e66;
-    if (!(_e47)) {
-        uint _e69 = probe;
-        metal::float3 _e70 = ddgi_probe_position(_e69, volume, probe_data, _buffer_sizes);
-        origin = _e70;
+    uint _e97 = probe;
+    metal::float3 _e98 = volume_probe_position(_e97, volume);
+    origin = _e98;
+    if (!(_e79)) {
+        uint _e101 = probe;
+        metal::float3 _e102 = ddgi_probe_position(_e101, volume, probe_data, _buffer_sizes);
+        origin = _e102;
     }
-    uint _e71 = ray;
-    uint _e74 = volume.fixed_rays;
-    metal::float3x3 _e77 = volume.rotation;
-    metal::float3 _e78 = probe_ray_direction(_e71, rays, _e74, _e77);
-    metal::float3 _e79 = origin;
-    float _e82 = volume.max_distance;
-    Hit _e84 = bvh_trace(_e79, _e78, _e82, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-    float _e90 = volume.max_distance;
-    distance = _e90;
-    if (_e84.triangle == BVH_NO_HIT) {
-        metal::float3 _e95 = sky_radiance(_e78, shade_params);
-        radiance = _e95;
+    uint _e103 = ray;
+    uint _e104 = rays;
+    uint _e107 = volume.fixed_rays;
+    metal::float3x3 _e110 = volume.rotation;
+    metal::float3 _e111 = probe_ray_direction(_e103, _e104, _e107, _e110);
+    metal::float3 _e112 = origin;
+    float _e115 = volume.max_distance;
+    Hit _e117 = bvh_trace(_e112, _e111, _e115, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    float _e123 = volume.max_distance;
+    distance = _e123;
+    if (_e117.triangle == BVH_NO_HIT) {
+        metal::float3 _e128 = sky_radiance(_e111, shade_params);
+        radiance = _e128;
     } else {
-        if (!(_e84.front)) {
-            float _e100 = volume.backface_scale;
-            distance = -(_e100) * _e84.t;
+        if (!(_e117.front)) {
+            float _e133 = volume.backface_scale;
+            distance = -(_e133) * _e117.t;
         } else {
-            metal::float3 _e104 = origin;
-            metal::float3 p_10 = _e104 + (_e78 * _e84.t);
-            uint _e110 = volume.frame;
-            uint _e111 = pcg_hash(_e110);
-            uint _e113 = pcg_hash(index_3 ^ _e111);
-            uint _e118 = bvh_triangles[metal::min(unsigned(_e84.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
-            metal::float3 _e119 = bvh_hit_normal(_e84, bvh_triangles, bvh_instances, _buffer_sizes);
-            metal::float3 _e121 = shade_hit(_e118, p_10, _e119, -(_e78), _e113, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, shade_emitters, _buffer_sizes);
-            radiance = _e121;
-            distance = _e84.t;
+            metal::float3 _e137 = origin;
+            metal::float3 p_10 = _e137 + (_e111 * _e117.t);
+            uint _e143 = volume.frame;
+            uint _e144 = pcg_hash(_e143);
+            uint _e146 = pcg_hash(index_3 ^ _e144);
+            uint _e151 = bvh_triangles[metal::min(unsigned(_e117.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
+            metal::float3 _e152 = bvh_hit_normal(_e117, bvh_triangles, bvh_instances, _buffer_sizes);
+            metal::float3 _e154 = shade_hit(_e151, p_10, _e152, -(_e111), _e146, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, shade_emitters, _buffer_sizes);
+            radiance = _e154;
+            distance = _e117.t;
         }
     }
-    uint _e125 = volume.ray_encoding;
-    metal::float3 _e126 = radiance;
-    metal::uint3 _e127 = encode_words(_e125, _e126);
-    uint base_3 = index_3 * stride;
-    uint2 loop_bound_16 = uint2(4294967295u);
+    uint _e158 = volume.ray_encoding;
+    metal::float3 _e159 = radiance;
+    metal::uint3 _e160 = encode_words(_e158, _e159);
+    uint2 loop_bound_17 = uint2(4294967295u);
     bool loop_init_9 = true;
     while(true) {
-        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
-        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        if (metal::all(loop_bound_17 == uint2(0u))) { break; }
+        loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
         if (!loop_init_9) {
-            uint _e141 = w;
-            w = _e141 + 1u;
+            uint _e173 = w;
+            w = _e173 + 1u;
         }
         loop_init_9 = false;
-        uint _e131 = w;
-        if ((_e131 + 1u) < stride) {
+        uint _e163 = w;
+        if ((_e163 + 1u) < stride_1) {
         } else {
             break;
         }
         {
-            uint _e136 = w;
-            uint _e139 = w;
-            ray_data_[metal::min(unsigned(base_3 + _e136), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e127[metal::min(unsigned(_e139), 2u)];
+            uint _e168 = w;
+            uint _e171 = w;
+            ray_data_[metal::min(unsigned(_e58 + _e168), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e160[metal::min(unsigned(_e171), 2u)];
         }
     }
-    float _e149 = distance;
-    ray_data_[metal::min(unsigned((base_3 + stride) - 1u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e149);
+    float _e181 = distance;
+    ray_data_[metal::min(unsigned((_e58 + stride_1) - 1u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e181);
     return;
 }

@@ -10,6 +10,10 @@
 // the ray buffer stays probe-major (blend and probes.wgsl read a probe's
 // rays contiguously) and a ray's seed is its probe-major index, so both
 // orders write the same words.
+//
+// Under an adaptive budget (lib/ray_span.wgsl) thread t traces slot t of
+// the compacted buffer: the probe whose span holds t, found by bisection,
+// so a dispatch of the budget's threads is all the trace costs.
 // Twin: src/reference/trace.rs. Conformance: tests/src/cases/trace.rs.
 // Spherical Fibonacci ray directions. Twin: src/reference/sfib.rs.
 //
@@ -801,6 +805,13 @@ struct VolumeParams {
     scroll_delta: vec3i,
     // The update's index (mod 2^32): seeds the per-ray random streams.
     frame: u32,
+    // Adaptive ray budgets (budget.wgsl, lib/ray_span.wgsl): rays per
+    // update, 0 for a fixed rays_per_probe each; an awake probe's floor of
+    // rotated rays; the weight of a probe that just started over.
+    ray_budget: u32,
+    min_rotated_rays: u32,
+    age_priority: f32,
+    reserved: u32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;
@@ -1290,22 +1301,88 @@ override COHERENT_RAYS: u32 = 0u;
 // signed distance as f32 bits.
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 
+// Where each probe's rays lie in the ray buffer. Under a fixed budget probe
+// p owns rays_per_probe slots from p * rays_per_probe. Under an adaptive
+// budget (volume.ray_budget != 0) the buffer opens with a header that
+// budget.wgsl's allocate_rays writes: (first slot, ray count) per probe,
+// then (total, 0); the rays follow it, compacted in probe order, so rays
+// never allocated are neither dispatched nor stored. The header lives in
+// the ray buffer because trace already binds as many storage buffers as
+// WebGPU allows (10). The kernel that includes this declares ray_data.
+// Twin: src/reference/budget.rs.
+
+fn ray_header_words() -> u32 {
+    return select(0u, 2u * (volume_probe_count() + 1u), volume.ray_budget != 0u);
+}
+
+// (first slot, count) of `probe`'s rays.
+fn probe_ray_span(probe: u32) -> vec2u {
+    if volume.ray_budget == 0u {
+        return vec2u(probe * volume.rays_per_probe, volume.rays_per_probe);
+    }
+    return vec2u(ray_data[2u * probe], ray_data[2u * probe + 1u]);
+}
+
+// The first word of ray slot `slot`, slots of `stride` words.
+fn ray_slot_word(slot: u32, stride: u32) -> u32 {
+    return ray_header_words() + slot * stride;
+}
+
+// A probe with `count` of the full rays_per_probe rays blends with
+// hysteresis h^(count / rays_per_probe): as if its rays were the full
+// count's updates spread over rays_per_probe / count updates, so every
+// probe keeps the same noise and a probe with fewer rays moves less per
+// update (kernels/README.md, "Adaptive ray budgets").
+fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
+    if count >= volume.rays_per_probe || h <= 0.0 {
+        return h;
+    }
+    return exp2(log2(h) * f32(count) / f32(volume.rays_per_probe));
+}
+// #include "lib/ray_span.wgsl"
+
+// The probe whose span holds slot `slot` (spans are in probe order).
+fn probe_of_slot(slot: u32, probes: u32) -> u32 {
+    var lo = 0u;
+    var hi = probes - 1u;
+    while lo < hi {
+        let mid = (lo + hi + 1u) / 2u;
+        if ray_data[2u * mid] <= slot {
+            lo = mid;
+        } else {
+            hi = mid - 1u;
+        }
+    }
+    return lo;
+}
+
 @compute @workgroup_size(WORKGROUP_SIZE)
 fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) groups: vec3u) {
     // Large volumes dispatch a 2-D grid (at most 65535 groups per axis).
     let thread = gid.x + gid.y * groups.x * WORKGROUP_SIZE;
-    let rays = volume.rays_per_probe;
+    var rays = volume.rays_per_probe;
     let probes = volume_probe_count();
     var probe = thread / rays;
     var ray = thread % rays;
-    if COHERENT_RAYS != 0u {
+    var total = probes * rays;
+    if volume.ray_budget != 0u {
+        total = ray_data[2u * probes];
+        if thread >= total {
+            return;
+        }
+        probe = probe_of_slot(thread, probes);
+        let span = probe_ray_span(probe);
+        ray = thread - span.x;
+        rays = span.y;
+    } else if COHERENT_RAYS != 0u {
         probe = thread % probes;
         ray = thread / probes;
     }
     // The ray's slot in the probe-major buffer (and its seed).
-    let index = probe * rays + ray;
+    let index = probe_ray_span(probe).x + ray;
     let stride = encoding_words(volume.ray_encoding) + 1u;
-    if thread >= probes * rays || (index + 1u) * stride > arrayLength(&ray_data) {
+    let base = ray_slot_word(index, stride);
+    if thread >= total || ray >= rays || base + stride > arrayLength(&ray_data) {
         return;
     }
     // Inactive probes trace only the fixed rays, which classification reads
@@ -1334,7 +1411,6 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
         distance = hit.t;
     }
     let words = encode_words(volume.ray_encoding, radiance);
-    let base = index * stride;
     for (var w = 0u; w + 1u < stride; w = w + 1u) {
         ray_data[base + w] = words[w];
     }

@@ -6,6 +6,7 @@ use super::{as_f32, u32_bytes, Gpu, Io, Lcg};
 use crate::compare::{check_finite, code_step, compare_f32, Check, Tolerance};
 use ddgi::backend::{groups_2d, Backend, BufferKind};
 use ddgi::reference::blend as twin;
+use ddgi::reference::budget as budget_twin;
 use ddgi::encoding::Encoding;
 use ddgi::volume::{PROBE_INACTIVE, PROBE_REACTIVATED};
 use ddgi::volume::{ray_rotation, ProbeGrid, VolumeParams, VolumeSettings};
@@ -97,9 +98,31 @@ fn params(encoding: Encoding, distance_encoding: Encoding, ray_encoding: Encodin
 /// Rays with radiance over a wide range, backfaces (negative distance),
 /// distances past the maximum, NaN and Inf radiance and distances.
 fn rays(params: &VolumeParams, rng: &mut Lcg, bright: f32) -> Vec<u32> {
+    ray_slots(params, rng, bright, params.probe_count() * params.rays_per_probe)
+}
+
+/// The ray buffer under an adaptive budget: the twin's allocation for
+/// these statistics and importances, then as many rays.
+fn budgeted_rays(
+    params: &VolumeParams,
+    rng: &mut Lcg,
+    bright: f32,
+    probes: &[[f32; 4]],
+    variability: &[[f32; 4]],
+) -> Vec<u32> {
+    let importance: Vec<f32> = (0..params.probe_count())
+        .map(|_| 1.0 + rng.next_signed())
+        .collect();
+    let mut buffer = budget_twin::allocate_rays(params, probes, variability, &importance);
+    let total = buffer[buffer.len() - 2];
+    buffer.extend(ray_slots(params, rng, bright, total));
+    buffer
+}
+
+fn ray_slots(params: &VolumeParams, rng: &mut Lcg, bright: f32, slots: u32) -> Vec<u32> {
     let encoding = params.ray_encoding();
     let mut out = Vec::new();
-    for i in 0..params.probe_count() * params.rays_per_probe {
+    for i in 0..slots {
         let mut radiance = [0, 1, 2].map(|_| bright * rng.next_signed().abs());
         let mut distance = 8.0 * rng.next_signed();
         match i % 97 {
@@ -294,16 +317,27 @@ pub(crate) fn blend<B: Backend>(
         let (mut irradiance, mut distance) = empty_maps(&params);
         let mut variability = vec![[0.0f32; 4]; params.probe_count() as usize];
         // A first update (hysteresis 0), then one that blends with it,
-        // then one over probes in every state.
-        for step in ["first update", "with hysteresis", "probe states"] {
+        // then one over probes in every state, then those states under an
+        // adaptive budget: uneven ray counts (restarted probes get all 200,
+        // inactive ones their 32 fixed rays), each blended at
+        // h^(count / 200).
+        let steps = ["first update", "with hysteresis", "probe states", "ray budget"];
+        for step in steps {
             let first = step == "first update";
             params.first_update = u32::from(first);
-            let probes = if step == "probe states" {
+            let probes = if step == "probe states" || step == "ray budget" {
                 probe_states(&mut params)
             } else {
                 vec![[0.0; 4]; params.probe_count() as usize]
             };
-            let rays = rays(&params, &mut rng, bright);
+            let rays = if step == "ray budget" {
+                params.ray_budget = 90 * params.probe_count();
+                params.min_rotated_rays = 8;
+                params.age_priority = 1.0;
+                budgeted_rays(&params, &mut rng, bright, &probes, &variability)
+            } else {
+                rays(&params, &mut rng, bright)
+            };
             let out = gpu.run_groups(
                 &io(&params, &rays, &probes, &irradiance, &distance, &variability),
                 groups_2d(params.probe_count()),

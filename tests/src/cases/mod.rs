@@ -190,7 +190,7 @@ macro_rules! files {
 
 files![
     octahedral, sfib, encode, bvh, trace, blend, gather, camera, physics, probes, dynamic,
-    cascades,
+    cascades, budget,
 ];
 
 impl Case {

@@ -17,7 +17,7 @@ cases! {
 }
 
 /// Every decoded texel of every probe in `probes` (None: all), as irradiance.
-fn texels(params: &VolumeParams, atlas: &[u32], probes: Option<&[u32]>) -> Vec<f32> {
+pub(crate) fn texels(params: &VolumeParams, atlas: &[u32], probes: Option<&[u32]>) -> Vec<f32> {
     let encoding = params.irradiance_encoding();
     let words = encoding.words();
     let res = params.irradiance_res;
@@ -39,7 +39,7 @@ fn texels(params: &VolumeParams, atlas: &[u32], probes: Option<&[u32]>) -> Vec<f
 }
 
 /// A volume over `scene` after `updates` updates.
-fn updated<B: Backend>(
+pub(crate) fn updated<B: Backend>(
     backend: &B,
     scene: &Scene,
     grid: ProbeGrid,
@@ -68,7 +68,7 @@ fn converge<B: Backend>(
 }
 
 /// sky_only's probes (and physics_variability's under the sky).
-const SKY_GRID: ProbeGrid = ProbeGrid {
+pub(crate) const SKY_GRID: ProbeGrid = ProbeGrid {
     origin: [-1.0; 3],
     spacing: [1.0; 3],
     counts: [3, 2, 2],
@@ -103,16 +103,18 @@ pub(crate) fn sky_only<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>)
     ))
 }
 
+/// The slab spans y in [-0.1, 0.1]; probes at y = -0.6 and 0.6, outside it.
+pub(crate) const FURNACE_GRID: ProbeGrid = ProbeGrid {
+    origin: [-1.5, -0.6, -1.5],
+    spacing: [1.5, 1.2, 1.5],
+    counts: [3, 2, 3],
+};
+
 /// furnace: a convex albedo-1 slab under a uniform sky of 1. With every
 /// bounce, every direction at every unoccluded probe sees radiance 1, so
 /// E = pi; our convention loses no energy. 1% after convergence.
 pub(crate) fn furnace<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
-    // The slab spans y in [-0.1, 0.1]; probes at y = -0.6 and 0.6, outside it.
-    let grid = ProbeGrid {
-        origin: [-1.5, -0.6, -1.5],
-        spacing: [1.5, 1.2, 1.5],
-        counts: [3, 2, 3],
-    };
+    let grid = FURNACE_GRID;
     let settings = VolumeSettings {
         rays_per_probe: 128,
         hysteresis: 0.7,

@@ -1,8 +1,8 @@
 //! Conformance of kernels/trace.wgsl against src/reference/trace.rs: whole
 //! probe grids traced on built-in scenes, at three scales.
 
-use super::{Gpu, Io};
-use crate::compare::{code_step, compare_f32, Check, Tolerance};
+use super::{u32_bytes, Gpu, Io};
+use crate::compare::{code_step, compare_f32, compare_words, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::bvh::SceneBvh;
 use ddgi::encoding::Encoding;
@@ -179,6 +179,19 @@ fn probe_states(params: &mut VolumeParams) -> Vec<[f32; 4]> {
     super::probes::probe_data(params, &mut super::Lcg::new(31))
 }
 
+/// An adaptive budget of 60 of the 128 rays per probe over these probe
+/// states, with statistics that spread the counts (the twin's allocation:
+/// budget.rs checks the kernel's).
+fn budget_header(params: &mut VolumeParams, probes: &[[f32; 4]]) -> Vec<u32> {
+    params.ray_budget = 60 * params.probe_count();
+    params.min_rotated_rays = 8;
+    params.age_priority = 0.5;
+    let variability: Vec<[f32; 4]> = (0..params.probe_count())
+        .map(|p| [1.0, 0.1, 0.05 * (p % 9) as f32, (p % 4) as f32])
+        .collect();
+    ddgi::reference::budget::allocate_rays(params, probes, &variability, &[])
+}
+
 /// Zeroed maps of the right size for `params`.
 pub(crate) fn empty_maps(params: &VolumeParams) -> (Vec<u32>, Vec<u32>) {
     let (iw, ih) = params.atlas_size(params.irradiance_res);
@@ -231,9 +244,10 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
             let mut params = VolumeParams::new(&grid, &settings, &ray_rotation(11, 0));
             let (mut irradiance, mut distance) = empty_maps(&params);
             // Then, on the lit box, a second update whose bounce term reads
-            // the maps the twin blended from the first, and a third over
-            // relocated, inactive and wrapped probes.
-            for step in 0..3 {
+            // the maps the twin blended from the first, a third over
+            // relocated, inactive and wrapped probes, and a fourth over
+            // those under an adaptive budget (uneven spans, compacted).
+            for step in 0..4 {
                 // Steps past the first run on the lit box in F32 only.
                 let first = step == 0;
                 if !(first || (lit && encoding == Encoding::F32)) {
@@ -246,8 +260,13 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                 params.first_update = u32::from(first);
                 // Each update draws its own emitter samples.
                 params.frame = 5 * step as u32;
-                let probes = if step == 2 {
+                let probes = if step >= 2 {
                     probe_states(&mut params)
+                } else {
+                    Vec::new()
+                };
+                let header = if step == 3 {
+                    budget_header(&mut params, &probes)
                 } else {
                     Vec::new()
                 };
@@ -257,9 +276,11 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                     distance: &distance,
                     probes: &probes,
                 };
-                let mut rays = twin::trace_all(&bvh, &shade, &maps);
+                let mut rays = twin::trace_spans(&bvh, &shade, &maps, &header);
                 let per_probe = params.rays_per_probe as usize;
-                for (i, ray) in rays.iter_mut().enumerate() {
+                // Under a budget every slot is traced (sleeping probes'
+                // spans hold only their fixed rays).
+                for (i, ray) in rays.iter_mut().enumerate().filter(|_| header.is_empty()) {
                     // Rays the kernel skips keep the output buffer's zeros.
                     if !twin::ray_traced(&maps, (i / per_probe) as u32, (i % per_probe) as u32) {
                         *ray = twin::TracedRay {
@@ -271,10 +292,24 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                     }
                 }
                 let stride = ray_stride(encoding);
-                let out = gpu.run(
-                    &io(&bvh, &shade, &maps, rays.len() * stride),
-                    rays.len() as u32,
-                )?;
+                let mut bindings = io(&bvh, &shade, &maps, rays.len() * stride);
+                if !header.is_empty() {
+                    let mut buffer = header.clone();
+                    buffer.resize(header.len() + rays.len() * stride, 0);
+                    bindings[0] = (1, Io::InOut(u32_bytes(&buffer)));
+                }
+                let out = gpu.run(&bindings, rays.len() as u32)?;
+                let got = &out[0][header.len()..];
+                if !header.is_empty() {
+                    checks.push(compare_words(
+                        &format!("{name}: the budget's header, read only"),
+                        &out[0][..header.len()],
+                        &header,
+                        0,
+                        Tolerance::EXACT,
+                        |i| format!("word {i}"),
+                    ));
+                }
                 let expected = twin::ray_buffer(&rays, encoding);
                 let label = format!(
                     "{name} ({encoding:?}, emitters {}{}{})",
@@ -287,12 +322,16 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                     [
                         ", first update",
                         ", bounce",
-                        ", relocated/inactive/wrapped probes"
+                        ", relocated/inactive/wrapped probes",
+                        ", those under an adaptive budget",
                     ][step]
                 );
                 checks.extend(compare_rays(
-                    &label, &out[0], &expected, &rays, encoding, scale,
+                    &label, got, &expected, &rays, encoding, scale,
                 ));
+                if step == 3 {
+                    continue;
+                }
                 let mut blended = params;
                 blended.first_update = 1;
                 ddgi::reference::blend::blend_irradiance(&blended, &expected, &[], &mut irradiance, &mut []);

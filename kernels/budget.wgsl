@@ -1,0 +1,162 @@
+// Adaptive ray budgets: how many rays each probe traces this update, out
+// of a total the caller sets (volume.ray_budget), and where they lie in
+// the ray buffer (the header of lib/ray_span.wgsl). One workgroup does it
+// all, before trace: each probe's floor (its fixed rays, plus
+// min_rotated_rays when awake), then the rest of the budget in proportion
+// to a weight, importance * (variability + age_priority / (1 + age)),
+// water-filled under each probe's full rays_per_probe; an exclusive scan
+// of the counts gives each probe's first slot.
+// Twin: src/reference/budget.rs. Conformance: tests/src/cases/budget.rs.
+// #include "lib/float.wgsl"
+// #include "lib/encode.wgsl"
+// #include "lib/volume.wgsl"
+
+const BUDGET_THREADS: u32 = 256u;
+// See the twin (SHARE_SCALE, CAP_ROUNDS).
+const SHARE_SCALE: f32 = 0.99999905;
+const CAP_ROUNDS: u32 = 4u;
+
+@group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
+@group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
+@group(0) @binding(19) var<storage, read> probe_variability: array<vec4f>;
+// The caller's factor per probe (1 by default; view distance, frustum).
+@group(0) @binding(20) var<storage, read> probe_importance: array<f32>;
+
+// #include "lib/probe_state.wgsl"
+
+var<workgroup> lane_rays: array<u32, BUDGET_THREADS>;
+var<workgroup> lane_weights: array<f32, BUDGET_THREADS>;
+
+struct ProbeNeed {
+    floor: u32,
+    weight: f32,
+}
+
+// Finite and positive, else 0.
+fn usable(x: f32) -> f32 {
+    return select(0.0, x, f32_is_finite(x) && x > 0.0);
+}
+
+fn probe_need(probe: u32) -> ProbeNeed {
+    let full = volume.rays_per_probe;
+    let fixed = min(volume.fixed_rays, full);
+    if volume_probe_restarted(probe) {
+        // A probe that wrapped in a scroll starts over: a full estimate.
+        return ProbeNeed(full, 0.0);
+    }
+    if probe_data[probe].w == PROBE_INACTIVE {
+        // Sleeping probes trace only the fixed rays that may wake them.
+        return ProbeNeed(fixed, 0.0);
+    }
+    let stats = probe_variability[probe];
+    let age = max(stats.w, 0.0);
+    let weight = usable(probe_importance[probe]) * (usable(stats.z) + volume.age_priority / (1.0 + age));
+    return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
+}
+
+// Rounded down, at most 2^24.
+fn probe_share(need: ProbeNeed, extra: u32, weights: f32) -> u32 {
+    if !(weights > 0.0) || need.weight == 0.0 {
+        return 0u;
+    }
+    let share = floor(f32(extra) * (need.weight / weights) * SHARE_SCALE);
+    return u32(min(share, 16777216.0));
+}
+
+fn probe_capped(need: ProbeNeed, extra: u32, weights: f32) -> bool {
+    return need.weight > 0.0 && probe_share(need, extra, weights) >= volume.rays_per_probe - need.floor;
+}
+
+struct Sums {
+    rays: u32,
+    weight: f32,
+}
+
+// The workgroup's sums of each lane's (rays, weight), in the twin's order:
+// lanes halve until lane 0 holds them. Called in uniform control flow.
+fn workgroup_sums(lane: u32, rays: u32, weight: f32) -> Sums {
+    lane_rays[lane] = rays;
+    lane_weights[lane] = weight;
+    workgroupBarrier();
+    for (var stride = BUDGET_THREADS / 2u; stride > 0u; stride = stride / 2u) {
+        if lane < stride {
+            lane_rays[lane] = lane_rays[lane] + lane_rays[lane + stride];
+            lane_weights[lane] = lane_weights[lane] + lane_weights[lane + stride];
+        }
+        workgroupBarrier();
+    }
+    let sums = Sums(lane_rays[0], lane_weights[0]);
+    workgroupBarrier();
+    return sums;
+}
+
+@compute @workgroup_size(BUDGET_THREADS)
+fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
+    let probes = volume_probe_count();
+    if 2u * probes + 2u > arrayLength(&ray_data) || probes > arrayLength(&probe_data)
+        || probes > arrayLength(&probe_variability) || probes > arrayLength(&probe_importance) {
+        return;
+    }
+    var floors = 0u;
+    var weights = 0.0;
+    for (var p = lane; p < probes; p = p + BUDGET_THREADS) {
+        let need = probe_need(p);
+        floors = floors + need.floor;
+        weights = weights + need.weight;
+    }
+    let totals = workgroup_sums(lane, floors, weights);
+    let floor_total = totals.rays;
+    let spare = select(0u, volume.ray_budget - floor_total, volume.ray_budget > floor_total);
+    var extra = spare;
+    var weight_total = totals.weight;
+    for (var round = 0u; round < CAP_ROUNDS; round = round + 1u) {
+        var capped_rays = 0u;
+        var open_weights = 0.0;
+        for (var p = lane; p < probes; p = p + BUDGET_THREADS) {
+            let need = probe_need(p);
+            if probe_capped(need, extra, weight_total) {
+                capped_rays = capped_rays + volume.rays_per_probe - need.floor;
+            } else {
+                open_weights = open_weights + need.weight;
+            }
+        }
+        let sums = workgroup_sums(lane, capped_rays, open_weights);
+        extra = select(0u, spare - sums.rays, spare > sums.rays);
+        weight_total = sums.weight;
+    }
+    // Counts in chunks of one probe per lane, each chunk scanned in place
+    // (Hillis-Steele), offset by the chunks before it.
+    var base = 0u;
+    for (var start = 0u; start < probes; start = start + BUDGET_THREADS) {
+        let p = start + lane;
+        var count = 0u;
+        if p < probes {
+            let need = probe_need(p);
+            count = need.floor + probe_share(need, extra, weight_total);
+            if probe_capped(need, extra, weight_total) {
+                count = volume.rays_per_probe;
+            }
+        }
+        lane_rays[lane] = count;
+        workgroupBarrier();
+        for (var offset = 1u; offset < BUDGET_THREADS; offset = offset * 2u) {
+            var add = 0u;
+            if lane >= offset {
+                add = lane_rays[lane - offset];
+            }
+            workgroupBarrier();
+            lane_rays[lane] = lane_rays[lane] + add;
+            workgroupBarrier();
+        }
+        if p < probes {
+            ray_data[2u * p] = base + lane_rays[lane] - count;
+            ray_data[2u * p + 1u] = count;
+        }
+        base = base + lane_rays[BUDGET_THREADS - 1u];
+        workgroupBarrier();
+    }
+    if lane == 0u {
+        ray_data[2u * probes] = base;
+        ray_data[2u * probes + 1u] = 0u;
+    }
+}

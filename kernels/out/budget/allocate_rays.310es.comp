@@ -1,0 +1,705 @@
+#version 310 es
+
+precision highp float;
+precision highp int;
+
+layout(local_size_x = 256, local_size_y = 1, local_size_z = 1) in;
+
+struct VolumeParams {
+    mat3x3 rotation;
+    vec3 origin;
+    uint rays_per_probe;
+    vec3 spacing;
+    uint fixed_rays;
+    uvec3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+    float distance_clamp;
+    uint visibility;
+    float cascade_band;
+    float backface_threshold;
+    uvec3 scroll;
+    float min_frontface_distance;
+    ivec3 scroll_delta;
+    uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
+};
+struct ProbeNeed {
+    uint floor_;
+    float weight;
+};
+struct Sums {
+    uint rays;
+    float weight;
+};
+const uint F32_SIGN = 2147483648u;
+const uint F32_EXPONENT = 2139095040u;
+const uint F32_MAX_BITS = 2139095039u;
+const float F16_MAX = 65504.0;
+const uint RGB9E5_MAX_BITS = 1199538176u;
+const uint ENCODING_F32_ = 0u;
+const uint ENCODING_F16_ = 1u;
+const uint ENCODING_R11G11B10F = 2u;
+const uint ENCODING_RGB9E5_ = 3u;
+const float PI = 3.1415927;
+const uint BUDGET_THREADS = 256u;
+const float SHARE_SCALE = 0.99999905;
+const uint CAP_ROUNDS = 4u;
+const float PROBE_INACTIVE = 1.0;
+const float PROBE_REACTIVATED = 2.0;
+
+layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
+
+layout(std430, binding = 0) buffer type_10_block_1Compute { uint _group_0_binding_1_cs[]; };
+
+layout(std430, binding = 1) readonly buffer type_12_block_2Compute { vec4 _group_0_binding_17_cs[]; };
+
+layout(std430, binding = 2) readonly buffer type_12_block_3Compute { vec4 _group_0_binding_19_cs[]; };
+
+layout(std430, binding = 3) readonly buffer type_13_block_4Compute { float _group_0_binding_20_cs[]; };
+
+shared uint lane_rays[256];
+
+shared float lane_weights[256];
+
+
+bool f32_is_finite(float x) {
+    return ((floatBitsToUint(x) & F32_EXPONENT) != F32_EXPONENT);
+}
+
+bool f32_all_finite3_(vec3 v) {
+    bool local_3 = false;
+    bool local_4 = false;
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_3 = _e6;
+    } else {
+        local_3 = false;
+    }
+    bool _e8 = local_3;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_4 = _e12;
+    } else {
+        local_4 = false;
+    }
+    bool _e14 = local_4;
+    return _e14;
+}
+
+float f32_flush_subnormal(float x_1) {
+    uint bits_1 = floatBitsToUint(x_1);
+    return (((bits_1 & F32_EXPONENT) == 0u) ? uintBitsToFloat((bits_1 & F32_SIGN)) : x_1);
+}
+
+vec3 f32_flush_subnormal3_(vec3 v_1) {
+    float _e2 = f32_flush_subnormal(v_1.x);
+    float _e4 = f32_flush_subnormal(v_1.y);
+    float _e6 = f32_flush_subnormal(v_1.z);
+    return vec3(_e2, _e4, _e6);
+}
+
+uint f32_sanitized_bits(float x_2) {
+    uint bits_2 = floatBitsToUint(x_2);
+    uint magnitude = (bits_2 & 2147483647u);
+    if ((magnitude > F32_EXPONENT)) {
+        return 0u;
+    }
+    if ((magnitude == F32_EXPONENT)) {
+        return ((bits_2 & F32_SIGN) | F32_MAX_BITS);
+    }
+    if ((magnitude < 8388608u)) {
+        return (bits_2 & F32_SIGN);
+    }
+    return bits_2;
+}
+
+uvec3 encode_f32_(vec3 c) {
+    uint _e2 = f32_sanitized_bits(c.x);
+    uint _e4 = f32_sanitized_bits(c.y);
+    uint _e6 = f32_sanitized_bits(c.z);
+    return uvec3(_e2, _e4, _e6);
+}
+
+vec3 decode_f32_(uvec3 w) {
+    return uintBitsToFloat(w);
+}
+
+uvec2 encode_f16_(vec3 c_1) {
+    uvec3 _e1 = encode_f32_(c_1);
+    vec3 s = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
+    return uvec2(packHalf2x16(s.xy), packHalf2x16(vec2(s.z, 0.0)));
+}
+
+vec3 decode_f16_(uvec2 w_1) {
+    return vec3(unpackHalf2x16(w_1.x), unpackHalf2x16(w_1.y).x);
+}
+
+uint shift_round_even(uint full, uint shift) {
+    if ((shift == 0u)) {
+        return full;
+    }
+    if ((shift > 24u)) {
+        return 0u;
+    }
+    uint half_ = (1u << (shift - 1u));
+    return ((((full + half_) - 1u) + ((full >> shift) & 1u)) >> shift);
+}
+
+uint ufloat_from_f32_(float x_3, uint mantissa_bits) {
+    uint encoded = 0u;
+    uint max_finite = ((30u << mantissa_bits) | ((1u << mantissa_bits) - 1u));
+    uint _e9 = f32_sanitized_bits(x_3);
+    if (((_e9 & F32_SIGN) != 0u)) {
+        return 0u;
+    }
+    uint exponent = (_e9 >> 23u);
+    if ((exponent == 0u)) {
+        return 0u;
+    }
+    uint mantissa = (_e9 & 8388607u);
+    if ((exponent >= 113u)) {
+        uint rebiased = (((exponent - 112u) << 23u) | mantissa);
+        uint shift_1 = (23u - mantissa_bits);
+        uint half_1 = (1u << (shift_1 - 1u));
+        encoded = ((((rebiased + half_1) - 1u) + ((rebiased >> shift_1) & 1u)) >> shift_1);
+    } else {
+        uint _e49 = shift_round_even((mantissa | 8388608u), ((136u - mantissa_bits) - exponent));
+        encoded = _e49;
+    }
+    uint _e50 = encoded;
+    return min(_e50, max_finite);
+}
+
+float ufloat_to_f32_(uint w_2, uint mantissa_bits_1) {
+    uint exponent_1 = (w_2 >> mantissa_bits_1);
+    uint mantissa_1 = (w_2 & ((1u << mantissa_bits_1) - 1u));
+    if ((exponent_1 == 0u)) {
+        return (float(mantissa_1) * uintBitsToFloat(((113u - mantissa_bits_1) << 23u)));
+    }
+    if ((exponent_1 == 31u)) {
+        return uintBitsToFloat((1191182336u | (((1u << mantissa_bits_1) - 1u) << (23u - mantissa_bits_1))));
+    }
+    return uintBitsToFloat((((exponent_1 + 112u) << 23u) | (mantissa_1 << (23u - mantissa_bits_1))));
+}
+
+uint encode_r11g11b10f(vec3 c_2) {
+    uint _e3 = ufloat_from_f32_(c_2.x, 6u);
+    uint _e6 = ufloat_from_f32_(c_2.y, 6u);
+    uint _e12 = ufloat_from_f32_(c_2.z, 5u);
+    return ((_e3 | (_e6 << 11u)) | (_e12 << 22u));
+}
+
+vec3 decode_r11g11b10f(uint w_3) {
+    float _e4 = ufloat_to_f32_((w_3 & 2047u), 6u);
+    float _e10 = ufloat_to_f32_(((w_3 >> 11u) & 2047u), 6u);
+    float _e14 = ufloat_to_f32_((w_3 >> 22u), 5u);
+    return vec3(_e4, _e10, _e14);
+}
+
+uint rgb9e5_channel_bits(float x_4) {
+    bool local_5 = false;
+    uint _e1 = f32_sanitized_bits(x_4);
+    if (!(((_e1 & F32_SIGN) != 0u))) {
+        local_5 = ((_e1 >> 23u) == 0u);
+    } else {
+        local_5 = true;
+    }
+    bool _e14 = local_5;
+    if (_e14) {
+        return 0u;
+    }
+    return min(_e1, RGB9E5_MAX_BITS);
+}
+
+uint rgb9e5_mantissa(uint bits, uint shared_exponent) {
+    if ((bits == 0u)) {
+        return 0u;
+    }
+    uint shift_2 = ((126u + shared_exponent) - (bits >> 23u));
+    if ((shift_2 > 24u)) {
+        return 0u;
+    }
+    return ((((bits & 8388607u) | 8388608u) + (1u << (shift_2 - 1u))) >> shift_2);
+}
+
+uint encode_rgb9e5_(vec3 c_3) {
+    int shared_exponent_1 = 0;
+    uint _e2 = rgb9e5_channel_bits(c_3.x);
+    uint _e4 = rgb9e5_channel_bits(c_3.y);
+    uint _e6 = rgb9e5_channel_bits(c_3.z);
+    uint largest = max(_e2, max(_e4, _e6));
+    if ((largest == 0u)) {
+        return 0u;
+    }
+    shared_exponent_1 = (max((int((largest >> 23u)) - 127), -16) + 16);
+    int _e22 = shared_exponent_1;
+    uint _e24 = rgb9e5_mantissa(largest, uint(_e22));
+    if ((_e24 == 512u)) {
+        int _e27 = shared_exponent_1;
+        shared_exponent_1 = (_e27 + 1);
+    }
+    int _e30 = shared_exponent_1;
+    uint e = uint(_e30);
+    uint _e32 = rgb9e5_mantissa(_e2, e);
+    uint _e33 = rgb9e5_mantissa(_e4, e);
+    uint _e37 = rgb9e5_mantissa(_e6, e);
+    return (((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u));
+}
+
+vec3 decode_rgb9e5_(uint w_4) {
+    float scale = uintBitsToFloat((((w_4 >> 27u) + 103u) << 23u));
+    return (vec3(float((w_4 & 511u)), float(((w_4 >> 9u) & 511u)), float(((w_4 >> 18u) & 511u))) * scale);
+}
+
+uint encoding_words(uint encoding) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+uvec3 encode_words(uint encoding_1, vec3 c_4) {
+    switch(encoding_1) {
+        case 0u: {
+            uvec3 _e2 = encode_f32_(c_4);
+            return _e2;
+        }
+        case 1u: {
+            uvec2 _e3 = encode_f16_(c_4);
+            return uvec3(_e3, 0u);
+        }
+        case 2u: {
+            uint _e6 = encode_r11g11b10f(c_4);
+            return uvec3(_e6, 0u, 0u);
+        }
+        default: {
+            uint _e10 = encode_rgb9e5_(c_4);
+            return uvec3(_e10, 0u, 0u);
+        }
+    }
+}
+
+vec3 decode_words(uint encoding_2, uvec3 w_5) {
+    switch(encoding_2) {
+        case 0u: {
+            vec3 _e2 = decode_f32_(w_5);
+            return _e2;
+        }
+        case 1u: {
+            vec3 _e4 = decode_f16_(w_5.xy);
+            return _e4;
+        }
+        case 2u: {
+            vec3 _e6 = decode_r11g11b10f(w_5.x);
+            return _e6;
+        }
+        default: {
+            vec3 _e8 = decode_rgb9e5_(w_5.x);
+            return _e8;
+        }
+    }
+}
+
+uint volume_probe_count() {
+    uint _e3 = _group_0_binding_14_cs.counts.x;
+    uint _e7 = _group_0_binding_14_cs.counts.y;
+    uint _e12 = _group_0_binding_14_cs.counts.z;
+    return ((_e3 * _e7) * _e12);
+}
+
+uvec3 volume_probe_index3_(uint probe) {
+    uvec3 c_5 = _group_0_binding_14_cs.counts;
+    return uvec3((probe % c_5.x), ((probe / c_5.x) % c_5.y), (probe / (c_5.x * c_5.y)));
+}
+
+uvec3 volume_probe_logical(uint probe_1) {
+    uvec3 c_6 = _group_0_binding_14_cs.counts;
+    uvec3 _e4 = volume_probe_index3_(probe_1);
+    uvec3 _e8 = _group_0_binding_14_cs.scroll;
+    return (((_e4 + c_6) - _e8) % c_6);
+}
+
+uint volume_probe_slot(uvec3 index) {
+    uvec3 c_7 = _group_0_binding_14_cs.counts;
+    uvec3 _e6 = _group_0_binding_14_cs.scroll;
+    uvec3 s_1 = ((index + _e6) % c_7);
+    return (s_1.x + (c_7.x * (s_1.y + (c_7.y * s_1.z))));
+}
+
+vec3 volume_probe_position(uint probe_2) {
+    vec3 _e3 = _group_0_binding_14_cs.origin;
+    vec3 _e6 = _group_0_binding_14_cs.spacing;
+    uvec3 _e7 = volume_probe_logical(probe_2);
+    return (_e3 + (_e6 * vec3(_e7)));
+}
+
+bool volume_probe_restarted(uint probe_3) {
+    uvec3 _e1 = volume_probe_logical(probe_3);
+    ivec3 l = ivec3(_e1);
+    uvec3 _e5 = _group_0_binding_14_cs.counts;
+    ivec3 c_8 = ivec3(_e5);
+    ivec3 d = _group_0_binding_14_cs.scroll_delta;
+    bvec3 entered = bvec3(bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_8 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_8 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_8 - d)).z).x || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).x, bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_8 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_8 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_8 - d)).z).y || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).y, bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_8 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_8 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_8 - d)).z).z || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).z);
+    return any(entered);
+}
+
+uint atlas_texel(uint probe_4, uint res, uvec2 t) {
+    uint tile = (res + 2u);
+    uvec3 _e5 = volume_probe_index3_(probe_4);
+    uint _e10 = _group_0_binding_14_cs.counts.x;
+    uint column = (_e5.x + (_e10 * _e5.z));
+    uint _e17 = _group_0_binding_14_cs.counts.x;
+    uint _e22 = _group_0_binding_14_cs.counts.z;
+    uint width = ((tile * _e17) * _e22);
+    return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
+}
+
+uint distance_words(uint encoding_3) {
+    return ((encoding_3 == ENCODING_F32_) ? 2u : 1u);
+}
+
+float usable(float x_5) {
+    bool local_6 = false;
+    bool _e1 = f32_is_finite(x_5);
+    if (_e1) {
+        local_6 = (x_5 > 0.0);
+    } else {
+        local_6 = false;
+    }
+    bool _e7 = local_6;
+    return (_e7 ? x_5 : 0.0);
+}
+
+ProbeNeed probe_need(uint probe_5) {
+    uint full_1 = _group_0_binding_14_cs.rays_per_probe;
+    uint _e6 = _group_0_binding_14_cs.fixed_rays;
+    uint fixed_ = min(_e6, full_1);
+    bool _e8 = volume_probe_restarted(probe_5);
+    if (_e8) {
+        return ProbeNeed(full_1, 0.0);
+    }
+    float _e14 = _group_0_binding_17_cs[probe_5].w;
+    if ((_e14 == PROBE_INACTIVE)) {
+        return ProbeNeed(fixed_, 0.0);
+    }
+    vec4 stats = _group_0_binding_19_cs[probe_5];
+    float age = max(stats.w, 0.0);
+    float _e27 = _group_0_binding_20_cs[probe_5];
+    float _e28 = usable(_e27);
+    float _e30 = usable(stats.z);
+    float _e33 = _group_0_binding_14_cs.age_priority;
+    float weight_1 = (_e28 * (_e30 + (_e33 / (1.0 + age))));
+    uint _e41 = _group_0_binding_14_cs.min_rotated_rays;
+    float _e44 = usable(weight_1);
+    return ProbeNeed(min((fixed_ + _e41), full_1), _e44);
+}
+
+uint probe_share(ProbeNeed need, uint extra_1, float weights_1) {
+    bool local_7 = false;
+    if (!(!((weights_1 > 0.0)))) {
+        local_7 = (need.weight == 0.0);
+    } else {
+        local_7 = true;
+    }
+    bool _e13 = local_7;
+    if (_e13) {
+        return 0u;
+    }
+    float share = floor(((float(extra_1) * (need.weight / weights_1)) * SHARE_SCALE));
+    return uint(min(share, 16777216.0));
+}
+
+bool probe_capped(ProbeNeed need_1, uint extra_2, float weights_2) {
+    bool local_8 = false;
+    if ((need_1.weight > 0.0)) {
+        uint _e8 = probe_share(need_1, extra_2, weights_2);
+        uint _e11 = _group_0_binding_14_cs.rays_per_probe;
+        local_8 = (_e8 >= (_e11 - need_1.floor_));
+    } else {
+        local_8 = false;
+    }
+    bool _e16 = local_8;
+    return _e16;
+}
+
+Sums workgroup_sums(uint lane_1, uint rays, float weight) {
+    uint stride = 128u;
+    lane_rays[lane_1] = rays;
+    lane_weights[lane_1] = weight;
+    memoryBarrierShared();
+    barrier();
+    bool loop_init = true;
+    while(true) {
+        if (!loop_init) {
+            uint _e36 = stride;
+            stride = (_e36 / 2u);
+        }
+        loop_init = false;
+        uint _e9 = stride;
+        if ((_e9 > 0u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e12 = stride;
+            if ((lane_1 < _e12)) {
+                uint _e18 = lane_rays[lane_1];
+                uint _e20 = stride;
+                uint _e23 = lane_rays[(lane_1 + _e20)];
+                lane_rays[lane_1] = (_e18 + _e23);
+                float _e29 = lane_weights[lane_1];
+                uint _e31 = stride;
+                float _e34 = lane_weights[(lane_1 + _e31)];
+                lane_weights[lane_1] = (_e29 + _e34);
+            }
+            memoryBarrierShared();
+            barrier();
+        }
+    }
+    uint _e41 = lane_rays[0];
+    float _e44 = lane_weights[0];
+    Sums sums = Sums(_e41, _e44);
+    memoryBarrierShared();
+    barrier();
+    return sums;
+}
+
+void main() {
+    uint lane = gl_LocalInvocationIndex;
+    bool local = false;
+    bool local_1 = false;
+    bool local_2 = false;
+    uint floors = 0u;
+    float weights = 0.0;
+    uint p = 0u;
+    uint extra = 0u;
+    float weight_total = 0.0;
+    uint round_ = 0u;
+    uint capped_rays = 0u;
+    float open_weights = 0.0;
+    uint p_1 = 0u;
+    uint base = 0u;
+    uint start = 0u;
+    uint count = 0u;
+    uint offset = 0u;
+    uint add = 0u;
+    uint _e1 = volume_probe_count();
+    if (!((((2u * _e1) + 2u) > uint(_group_0_binding_1_cs.length())))) {
+        local = (_e1 > uint(_group_0_binding_17_cs.length()));
+    } else {
+        local = true;
+    }
+    bool _e16 = local;
+    if (!(_e16)) {
+        local_1 = (_e1 > uint(_group_0_binding_19_cs.length()));
+    } else {
+        local_1 = true;
+    }
+    bool _e24 = local_1;
+    if (!(_e24)) {
+        local_2 = (_e1 > uint(_group_0_binding_20_cs.length()));
+    } else {
+        local_2 = true;
+    }
+    bool _e32 = local_2;
+    if (_e32) {
+        return;
+    }
+    p = lane;
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e48 = p;
+            p = (_e48 + BUDGET_THREADS);
+        }
+        loop_init_1 = false;
+        uint _e38 = p;
+        if ((_e38 < _e1)) {
+        } else {
+            break;
+        }
+        {
+            uint _e40 = p;
+            ProbeNeed _e41 = probe_need(_e40);
+            uint _e42 = floors;
+            floors = (_e42 + _e41.floor_);
+            float _e45 = weights;
+            weights = (_e45 + _e41.weight);
+        }
+    }
+    uint _e51 = floors;
+    float _e52 = weights;
+    Sums _e53 = workgroup_sums(lane, _e51, _e52);
+    uint floor_total = _e53.rays;
+    uint _e58 = _group_0_binding_14_cs.ray_budget;
+    uint _e62 = _group_0_binding_14_cs.ray_budget;
+    uint spare = ((_e62 > floor_total) ? (_e58 - floor_total) : 0u);
+    extra = spare;
+    weight_total = _e53.weight;
+    bool loop_init_2 = true;
+    while(true) {
+        if (!loop_init_2) {
+            uint _e108 = round_;
+            round_ = (_e108 + 1u);
+        }
+        loop_init_2 = false;
+        uint _e70 = round_;
+        if ((_e70 < CAP_ROUNDS)) {
+        } else {
+            break;
+        }
+        {
+            capped_rays = 0u;
+            open_weights = 0.0;
+            p_1 = lane;
+            bool loop_init_3 = true;
+            while(true) {
+                if (!loop_init_3) {
+                    uint _e95 = p_1;
+                    p_1 = (_e95 + BUDGET_THREADS);
+                }
+                loop_init_3 = false;
+                uint _e78 = p_1;
+                if ((_e78 < _e1)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e80 = p_1;
+                    ProbeNeed _e81 = probe_need(_e80);
+                    uint _e82 = extra;
+                    float _e83 = weight_total;
+                    bool _e84 = probe_capped(_e81, _e82, _e83);
+                    if (_e84) {
+                        uint _e85 = capped_rays;
+                        uint _e88 = _group_0_binding_14_cs.rays_per_probe;
+                        capped_rays = ((_e85 + _e88) - _e81.floor_);
+                    } else {
+                        float _e92 = open_weights;
+                        open_weights = (_e92 + _e81.weight);
+                    }
+                }
+            }
+            uint _e98 = capped_rays;
+            float _e99 = open_weights;
+            Sums _e100 = workgroup_sums(lane, _e98, _e99);
+            extra = ((spare > _e100.rays) ? (spare - _e100.rays) : 0u);
+            weight_total = _e100.weight;
+        }
+    }
+    bool loop_init_4 = true;
+    while(true) {
+        if (!loop_init_4) {
+            uint _e185 = start;
+            start = (_e185 + BUDGET_THREADS);
+        }
+        loop_init_4 = false;
+        uint _e115 = start;
+        if ((_e115 < _e1)) {
+        } else {
+            break;
+        }
+        {
+            uint _e117 = start;
+            uint p_2 = (_e117 + lane);
+            count = 0u;
+            if ((p_2 < _e1)) {
+                ProbeNeed _e122 = probe_need(p_2);
+                uint _e124 = extra;
+                float _e125 = weight_total;
+                uint _e126 = probe_share(_e122, _e124, _e125);
+                count = (_e122.floor_ + _e126);
+                uint _e128 = extra;
+                float _e129 = weight_total;
+                bool _e130 = probe_capped(_e122, _e128, _e129);
+                if (_e130) {
+                    uint _e133 = _group_0_binding_14_cs.rays_per_probe;
+                    count = _e133;
+                }
+            }
+            uint _e136 = count;
+            lane_rays[lane] = _e136;
+            memoryBarrierShared();
+            barrier();
+            offset = 1u;
+            bool loop_init_5 = true;
+            while(true) {
+                if (!loop_init_5) {
+                    uint _e158 = offset;
+                    offset = (_e158 * 2u);
+                }
+                loop_init_5 = false;
+                uint _e139 = offset;
+                if ((_e139 < BUDGET_THREADS)) {
+                } else {
+                    break;
+                }
+                {
+                    add = 0u;
+                    uint _e144 = offset;
+                    if ((lane >= _e144)) {
+                        uint _e147 = offset;
+                        uint _e150 = lane_rays[(lane - _e147)];
+                        add = _e150;
+                    }
+                    memoryBarrierShared();
+                    barrier();
+                    uint _e155 = lane_rays[lane];
+                    uint _e156 = add;
+                    lane_rays[lane] = (_e155 + _e156);
+                    memoryBarrierShared();
+                    barrier();
+                }
+            }
+            if ((p_2 < _e1)) {
+                uint _e166 = base;
+                uint _e169 = lane_rays[lane];
+                uint _e171 = count;
+                _group_0_binding_1_cs[(2u * p_2)] = ((_e166 + _e169) - _e171);
+                uint _e179 = count;
+                _group_0_binding_1_cs[((2u * p_2) + 1u)] = _e179;
+            }
+            uint _e180 = base;
+            uint _e183 = lane_rays[255];
+            base = (_e180 + _e183);
+            memoryBarrierShared();
+            barrier();
+        }
+    }
+    if ((lane == 0u)) {
+        uint _e194 = base;
+        _group_0_binding_1_cs[(2u * _e1)] = _e194;
+        _group_0_binding_1_cs[((2u * _e1) + 1u)] = 0u;
+        return;
+    } else {
+        return;
+    }
+}
+

@@ -1,0 +1,842 @@
+// language: metal2.1
+#include <metal_stdlib>
+#include <simd/simd.h>
+
+using metal::uint;
+
+struct _mslBufferSizes {
+    uint size1;
+    uint size2;
+    uint size3;
+    uint size4;
+};
+
+struct VolumeParams {
+    metal::float3x3 rotation;
+    metal::packed_float3 origin;
+    uint rays_per_probe;
+    metal::packed_float3 spacing;
+    uint fixed_rays;
+    metal::packed_uint3 counts;
+    float max_distance;
+    uint irradiance_res;
+    uint distance_res;
+    uint irradiance_encoding;
+    uint distance_encoding;
+    float hysteresis;
+    float gamma;
+    float distance_exponent;
+    float backface_scale;
+    uint bias_mode;
+    float self_shadow_bias;
+    float normal_bias;
+    float view_bias;
+    uint first_update;
+    float adaptive_threshold;
+    uint bounce;
+    uint ray_encoding;
+    float distance_clamp;
+    uint visibility;
+    float cascade_band;
+    float backface_threshold;
+    metal::packed_uint3 scroll;
+    float min_frontface_distance;
+    metal::packed_int3 scroll_delta;
+    uint frame;
+    uint ray_budget;
+    uint min_rotated_rays;
+    float age_priority;
+    uint reserved;
+};
+typedef uint type_10[1];
+typedef metal::float4 type_12[1];
+typedef float type_13[1];
+struct type_14 {
+    uint inner[256];
+};
+struct type_15 {
+    float inner[256];
+};
+struct ProbeNeed {
+    uint floor;
+    float weight;
+};
+struct Sums {
+    uint rays;
+    float weight;
+};
+constant uint F32_SIGN = 2147483648u;
+constant uint F32_EXPONENT = 2139095040u;
+constant uint F32_MAX_BITS = 2139095039u;
+constant float F16_MAX = 65504.0;
+constant uint RGB9E5_MAX_BITS = 1199538176u;
+constant uint ENCODING_F32_ = 0u;
+constant uint ENCODING_F16_ = 1u;
+constant uint ENCODING_R11G11B10F = 2u;
+constant uint ENCODING_RGB9E5_ = 3u;
+constant float PI = 3.1415927;
+constant uint BUDGET_THREADS = 256u;
+constant float SHARE_SCALE = 0.99999905;
+constant uint CAP_ROUNDS = 4u;
+constant float PROBE_INACTIVE = 1.0;
+constant float PROBE_REACTIVATED = 2.0;
+
+bool f32_is_finite(
+    float x
+) {
+    return (as_type<uint>(x) & F32_EXPONENT) != F32_EXPONENT;
+}
+
+bool f32_all_finite3_(
+    metal::float3 v
+) {
+    bool local_3 = {};
+    bool local_4 = {};
+    bool _e2 = f32_is_finite(v.x);
+    if (_e2) {
+        bool _e6 = f32_is_finite(v.y);
+        local_3 = _e6;
+    } else {
+        local_3 = false;
+    }
+    bool _e8 = local_3;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_4 = _e12;
+    } else {
+        local_4 = false;
+    }
+    bool _e14 = local_4;
+    return _e14;
+}
+
+float f32_flush_subnormal(
+    float x_1
+) {
+    uint bits_1 = as_type<uint>(x_1);
+    return ((bits_1 & F32_EXPONENT) == 0u) ? as_type<float>(bits_1 & F32_SIGN) : x_1;
+}
+
+metal::float3 f32_flush_subnormal3_(
+    metal::float3 v_1
+) {
+    float _e2 = f32_flush_subnormal(v_1.x);
+    float _e4 = f32_flush_subnormal(v_1.y);
+    float _e6 = f32_flush_subnormal(v_1.z);
+    return metal::float3(_e2, _e4, _e6);
+}
+
+uint f32_sanitized_bits(
+    float x_2
+) {
+    uint bits_2 = as_type<uint>(x_2);
+    uint magnitude = bits_2 & 2147483647u;
+    if (magnitude > F32_EXPONENT) {
+        return 0u;
+    }
+    if (magnitude == F32_EXPONENT) {
+        return (bits_2 & F32_SIGN) | F32_MAX_BITS;
+    }
+    if (magnitude < 8388608u) {
+        return bits_2 & F32_SIGN;
+    }
+    return bits_2;
+}
+
+metal::uint3 encode_f32_(
+    metal::float3 c
+) {
+    uint _e2 = f32_sanitized_bits(c.x);
+    uint _e4 = f32_sanitized_bits(c.y);
+    uint _e6 = f32_sanitized_bits(c.z);
+    return metal::uint3(_e2, _e4, _e6);
+}
+
+metal::float3 decode_f32_(
+    metal::uint3 w
+) {
+    return as_type<metal::float3>(w);
+}
+
+metal::uint2 encode_f16_(
+    metal::float3 c_1
+) {
+    metal::uint3 _e1 = encode_f32_(c_1);
+    metal::float3 s = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
+    return metal::uint2(as_type<uint>(half2(s.xy)), as_type<uint>(half2(metal::float2(s.z, 0.0))));
+}
+
+metal::float3 decode_f16_(
+    metal::uint2 w_1
+) {
+    return metal::float3(float2(as_type<half2>(w_1.x)), float2(as_type<half2>(w_1.y)).x);
+}
+
+uint shift_round_even(
+    uint full,
+    uint shift
+) {
+    if (shift == 0u) {
+        return full;
+    }
+    if (shift > 24u) {
+        return 0u;
+    }
+    uint half_ = 1u << (shift - 1u);
+    return (((full + half_) - 1u) + ((full >> shift) & 1u)) >> shift;
+}
+
+uint ufloat_from_f32_(
+    float x_3,
+    uint mantissa_bits
+) {
+    uint encoded = {};
+    uint max_finite = (30u << mantissa_bits) | ((1u << mantissa_bits) - 1u);
+    uint _e9 = f32_sanitized_bits(x_3);
+    if ((_e9 & F32_SIGN) != 0u) {
+        return 0u;
+    }
+    uint exponent = _e9 >> 23u;
+    if (exponent == 0u) {
+        return 0u;
+    }
+    uint mantissa = _e9 & 8388607u;
+    if (exponent >= 113u) {
+        uint rebiased = ((exponent - 112u) << 23u) | mantissa;
+        uint shift_1 = 23u - mantissa_bits;
+        uint half_1 = 1u << (shift_1 - 1u);
+        encoded = (((rebiased + half_1) - 1u) + ((rebiased >> shift_1) & 1u)) >> shift_1;
+    } else {
+        uint _e49 = shift_round_even(mantissa | 8388608u, (136u - mantissa_bits) - exponent);
+        encoded = _e49;
+    }
+    uint _e50 = encoded;
+    return metal::min(_e50, max_finite);
+}
+
+float ufloat_to_f32_(
+    uint w_2,
+    uint mantissa_bits_1
+) {
+    uint exponent_1 = w_2 >> mantissa_bits_1;
+    uint mantissa_1 = w_2 & ((1u << mantissa_bits_1) - 1u);
+    if (exponent_1 == 0u) {
+        return static_cast<float>(mantissa_1) * as_type<float>((113u - mantissa_bits_1) << 23u);
+    }
+    if (exponent_1 == 31u) {
+        return as_type<float>(1191182336u | (((1u << mantissa_bits_1) - 1u) << (23u - mantissa_bits_1)));
+    }
+    return as_type<float>(((exponent_1 + 112u) << 23u) | (mantissa_1 << (23u - mantissa_bits_1)));
+}
+
+uint encode_r11g11b10f(
+    metal::float3 c_2
+) {
+    uint _e3 = ufloat_from_f32_(c_2.x, 6u);
+    uint _e6 = ufloat_from_f32_(c_2.y, 6u);
+    uint _e12 = ufloat_from_f32_(c_2.z, 5u);
+    return (_e3 | (_e6 << 11u)) | (_e12 << 22u);
+}
+
+metal::float3 decode_r11g11b10f(
+    uint w_3
+) {
+    float _e4 = ufloat_to_f32_(w_3 & 2047u, 6u);
+    float _e10 = ufloat_to_f32_((w_3 >> 11u) & 2047u, 6u);
+    float _e14 = ufloat_to_f32_(w_3 >> 22u, 5u);
+    return metal::float3(_e4, _e10, _e14);
+}
+
+uint rgb9e5_channel_bits(
+    float x_4
+) {
+    bool local_5 = {};
+    uint _e1 = f32_sanitized_bits(x_4);
+    if (!(((_e1 & F32_SIGN) != 0u))) {
+        local_5 = (_e1 >> 23u) == 0u;
+    } else {
+        local_5 = true;
+    }
+    bool _e14 = local_5;
+    if (_e14) {
+        return 0u;
+    }
+    return metal::min(_e1, RGB9E5_MAX_BITS);
+}
+
+uint rgb9e5_mantissa(
+    uint bits,
+    uint shared_exponent
+) {
+    if (bits == 0u) {
+        return 0u;
+    }
+    uint shift_2 = (126u + shared_exponent) - (bits >> 23u);
+    if (shift_2 > 24u) {
+        return 0u;
+    }
+    return (((bits & 8388607u) | 8388608u) + (1u << (shift_2 - 1u))) >> shift_2;
+}
+
+uint encode_rgb9e5_(
+    metal::float3 c_3
+) {
+    int shared_exponent_1 = {};
+    uint _e2 = rgb9e5_channel_bits(c_3.x);
+    uint _e4 = rgb9e5_channel_bits(c_3.y);
+    uint _e6 = rgb9e5_channel_bits(c_3.z);
+    uint largest = metal::max(_e2, metal::max(_e4, _e6));
+    if (largest == 0u) {
+        return 0u;
+    }
+    shared_exponent_1 = as_type<int>(as_type<uint>(metal::max(as_type<int>(as_type<uint>(static_cast<int>(largest >> 23u)) - as_type<uint>(127)), -16)) + as_type<uint>(16));
+    int _e22 = shared_exponent_1;
+    uint _e24 = rgb9e5_mantissa(largest, static_cast<uint>(_e22));
+    if (_e24 == 512u) {
+        int _e27 = shared_exponent_1;
+        shared_exponent_1 = as_type<int>(as_type<uint>(_e27) + as_type<uint>(1));
+    }
+    int _e30 = shared_exponent_1;
+    uint e = static_cast<uint>(_e30);
+    uint _e32 = rgb9e5_mantissa(_e2, e);
+    uint _e33 = rgb9e5_mantissa(_e4, e);
+    uint _e37 = rgb9e5_mantissa(_e6, e);
+    return ((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u);
+}
+
+metal::float3 decode_rgb9e5_(
+    uint w_4
+) {
+    float scale = as_type<float>(((w_4 >> 27u) + 103u) << 23u);
+    return metal::float3(static_cast<float>(w_4 & 511u), static_cast<float>((w_4 >> 9u) & 511u), static_cast<float>((w_4 >> 18u) & 511u)) * scale;
+}
+
+uint encoding_words(
+    uint encoding
+) {
+    switch(encoding) {
+        case 0u: {
+            return 3u;
+        }
+        case 1u: {
+            return 2u;
+        }
+        default: {
+            return 1u;
+        }
+    }
+}
+
+metal::uint3 encode_words(
+    uint encoding_1,
+    metal::float3 c_4
+) {
+    switch(encoding_1) {
+        case 0u: {
+            metal::uint3 _e2 = encode_f32_(c_4);
+            return _e2;
+        }
+        case 1u: {
+            metal::uint2 _e3 = encode_f16_(c_4);
+            return metal::uint3(_e3, 0u);
+        }
+        case 2u: {
+            uint _e6 = encode_r11g11b10f(c_4);
+            return metal::uint3(_e6, 0u, 0u);
+        }
+        default: {
+            uint _e10 = encode_rgb9e5_(c_4);
+            return metal::uint3(_e10, 0u, 0u);
+        }
+    }
+}
+
+metal::float3 decode_words(
+    uint encoding_2,
+    metal::uint3 w_5
+) {
+    switch(encoding_2) {
+        case 0u: {
+            metal::float3 _e2 = decode_f32_(w_5);
+            return _e2;
+        }
+        case 1u: {
+            metal::float3 _e4 = decode_f16_(w_5.xy);
+            return _e4;
+        }
+        case 2u: {
+            metal::float3 _e6 = decode_r11g11b10f(w_5.x);
+            return _e6;
+        }
+        default: {
+            metal::float3 _e8 = decode_rgb9e5_(w_5.x);
+            return _e8;
+        }
+    }
+}
+
+uint volume_probe_count(
+    constant VolumeParams& volume
+) {
+    uint _e3 = volume.counts[0];
+    uint _e7 = volume.counts[1];
+    uint _e12 = volume.counts[2];
+    return (_e3 * _e7) * _e12;
+}
+
+uint naga_mod(uint lhs, uint rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+uint naga_div(uint lhs, uint rhs) {
+    return lhs / metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_index3_(
+    uint probe,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_5 = volume.counts;
+    return metal::uint3(naga_mod(probe, c_5.x), naga_mod(naga_div(probe, c_5.x), c_5.y), naga_div(probe, c_5.x * c_5.y));
+}
+
+metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
+    return lhs % metal::select(rhs, 1u, rhs == 0u);
+}
+
+metal::uint3 volume_probe_logical(
+    uint probe_1,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_6 = volume.counts;
+    metal::uint3 _e4 = volume_probe_index3_(probe_1, volume);
+    metal::uint3 _e8 = volume.scroll;
+    return naga_mod((_e4 + c_6) - _e8, c_6);
+}
+
+uint volume_probe_slot(
+    metal::uint3 index,
+    constant VolumeParams& volume
+) {
+    metal::uint3 c_7 = volume.counts;
+    metal::uint3 _e6 = volume.scroll;
+    metal::uint3 s_1 = naga_mod(index + _e6, c_7);
+    return s_1.x + (c_7.x * (s_1.y + (c_7.y * s_1.z)));
+}
+
+metal::float3 volume_probe_position(
+    uint probe_2,
+    constant VolumeParams& volume
+) {
+    metal::float3 _e3 = volume.origin;
+    metal::float3 _e6 = volume.spacing;
+    metal::uint3 _e7 = volume_probe_logical(probe_2, volume);
+    return _e3 + (_e6 * static_cast<metal::float3>(_e7));
+}
+
+metal::int3 naga_neg(metal::int3 val) {
+    return as_type<metal::int3>(-as_type<metal::uint3>(val));
+}
+
+bool volume_probe_restarted(
+    uint probe_3,
+    constant VolumeParams& volume
+) {
+    metal::uint3 _e1 = volume_probe_logical(probe_3, volume);
+    metal::int3 l = static_cast<metal::int3>(_e1);
+    metal::uint3 _e5 = volume.counts;
+    metal::int3 c_8 = static_cast<metal::int3>(_e5);
+    metal::int3 d = volume.scroll_delta;
+    metal::bool3 entered = ((d > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_8) - as_type<metal::uint3>(d)))) | ((d < metal::int3(0)) & (l < naga_neg(d)));
+    return metal::any(entered);
+}
+
+uint atlas_texel(
+    uint probe_4,
+    uint res,
+    metal::uint2 t,
+    constant VolumeParams& volume
+) {
+    uint tile = res + 2u;
+    metal::uint3 _e5 = volume_probe_index3_(probe_4, volume);
+    uint _e10 = volume.counts[0];
+    uint column = _e5.x + (_e10 * _e5.z);
+    uint _e17 = volume.counts[0];
+    uint _e22 = volume.counts[2];
+    uint width = (tile * _e17) * _e22;
+    return ((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x;
+}
+
+uint distance_words(
+    uint encoding_3
+) {
+    return (encoding_3 == ENCODING_F32_) ? 2u : 1u;
+}
+
+float usable(
+    float x_5
+) {
+    bool local_6 = {};
+    bool _e1 = f32_is_finite(x_5);
+    if (_e1) {
+        local_6 = x_5 > 0.0;
+    } else {
+        local_6 = false;
+    }
+    bool _e7 = local_6;
+    return _e7 ? x_5 : 0.0;
+}
+
+ProbeNeed probe_need(
+    uint probe_5,
+    constant VolumeParams& volume,
+    device type_12 const& probe_data,
+    device type_12 const& probe_variability,
+    device type_13 const& probe_importance,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint full_1 = volume.rays_per_probe;
+    uint _e6 = volume.fixed_rays;
+    uint fixed = metal::min(_e6, full_1);
+    bool _e8 = volume_probe_restarted(probe_5, volume);
+    if (_e8) {
+        return ProbeNeed {full_1, 0.0};
+    }
+    float _e14 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size2 - 0 - 16) / 16)].w;
+    if (_e14 == PROBE_INACTIVE) {
+        return ProbeNeed {fixed, 0.0};
+    }
+    metal::float4 stats = probe_variability[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)];
+    float age = metal::max(stats.w, 0.0);
+    float _e27 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
+    float _e28 = usable(_e27);
+    float _e30 = usable(stats.z);
+    float _e33 = volume.age_priority;
+    float weight_1 = _e28 * (_e30 + (_e33 / (1.0 + age)));
+    uint _e41 = volume.min_rotated_rays;
+    float _e44 = usable(weight_1);
+    return ProbeNeed {metal::min(fixed + _e41, full_1), _e44};
+}
+
+uint naga_f2u32(float value) {
+    return static_cast<uint>(metal::clamp(value, 0.0, 4294967000.0));
+}
+
+uint probe_share(
+    ProbeNeed need,
+    uint extra_1,
+    float weights_1
+) {
+    bool local_7 = {};
+    if (!(!((weights_1 > 0.0)))) {
+        local_7 = need.weight == 0.0;
+    } else {
+        local_7 = true;
+    }
+    bool _e13 = local_7;
+    if (_e13) {
+        return 0u;
+    }
+    float share = metal::floor((static_cast<float>(extra_1) * (need.weight / weights_1)) * SHARE_SCALE);
+    return naga_f2u32(metal::min(share, 16777216.0));
+}
+
+bool probe_capped(
+    ProbeNeed need_1,
+    uint extra_2,
+    float weights_2,
+    constant VolumeParams& volume
+) {
+    bool local_8 = {};
+    if (need_1.weight > 0.0) {
+        uint _e8 = probe_share(need_1, extra_2, weights_2);
+        uint _e11 = volume.rays_per_probe;
+        local_8 = _e8 >= (_e11 - need_1.floor);
+    } else {
+        local_8 = false;
+    }
+    bool _e16 = local_8;
+    return _e16;
+}
+
+Sums workgroup_sums(
+    uint lane_1,
+    uint rays,
+    float weight,
+    threadgroup type_14& lane_rays,
+    threadgroup type_15& lane_weights
+) {
+    uint stride = 128u;
+    lane_rays.inner[metal::min(unsigned(lane_1), 255u)] = rays;
+    lane_weights.inner[metal::min(unsigned(lane_1), 255u)] = weight;
+    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+    uint2 loop_bound = uint2(4294967295u);
+    bool loop_init = true;
+    while(true) {
+        if (metal::all(loop_bound == uint2(0u))) { break; }
+        loop_bound -= uint2(loop_bound.y == 0u, 1u);
+        if (!loop_init) {
+            uint _e36 = stride;
+            stride = naga_div(_e36, 2u);
+        }
+        loop_init = false;
+        uint _e9 = stride;
+        if (_e9 > 0u) {
+        } else {
+            break;
+        }
+        {
+            uint _e12 = stride;
+            if (lane_1 < _e12) {
+                uint _e18 = lane_rays.inner[metal::min(unsigned(lane_1), 255u)];
+                uint _e20 = stride;
+                uint _e23 = lane_rays.inner[metal::min(unsigned(lane_1 + _e20), 255u)];
+                lane_rays.inner[metal::min(unsigned(lane_1), 255u)] = _e18 + _e23;
+                float _e29 = lane_weights.inner[metal::min(unsigned(lane_1), 255u)];
+                uint _e31 = stride;
+                float _e34 = lane_weights.inner[metal::min(unsigned(lane_1 + _e31), 255u)];
+                lane_weights.inner[metal::min(unsigned(lane_1), 255u)] = _e29 + _e34;
+            }
+            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+        }
+    }
+    uint _e41 = lane_rays.inner[0];
+    float _e44 = lane_weights.inner[0];
+    Sums sums = Sums {_e41, _e44};
+    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+    return sums;
+}
+
+struct allocate_raysInput {
+};
+[[max_total_threads_per_threadgroup(256)]] kernel void allocate_rays(
+  uint lane [[thread_index_in_threadgroup]]
+, constant VolumeParams& volume [[buffer(1)]]
+, device type_10& ray_data_ [[buffer(0)]]
+, device type_12 const& probe_data [[buffer(2)]]
+, device type_12 const& probe_variability [[buffer(3)]]
+, device type_13 const& probe_importance [[buffer(4)]]
+, threadgroup type_14& lane_rays
+, threadgroup type_15& lane_weights
+, constant _mslBufferSizes& _buffer_sizes [[buffer(5)]]
+) {
+    bool local = {};
+    bool local_1 = {};
+    bool local_2 = {};
+    uint floors = 0u;
+    float weights = 0.0;
+    uint p = {};
+    uint extra = {};
+    float weight_total = {};
+    uint round = 0u;
+    uint capped_rays = {};
+    float open_weights = {};
+    uint p_1 = {};
+    uint base = 0u;
+    uint start = 0u;
+    uint count = {};
+    uint offset = {};
+    uint add = {};
+    uint _e1 = volume_probe_count(volume);
+    if (!((((2u * _e1) + 2u) > (1 + (_buffer_sizes.size1 - 0 - 4) / 4)))) {
+        local = _e1 > (1 + (_buffer_sizes.size2 - 0 - 16) / 16);
+    } else {
+        local = true;
+    }
+    bool _e16 = local;
+    if (!(_e16)) {
+        local_1 = _e1 > (1 + (_buffer_sizes.size3 - 0 - 16) / 16);
+    } else {
+        local_1 = true;
+    }
+    bool _e24 = local_1;
+    if (!(_e24)) {
+        local_2 = _e1 > (1 + (_buffer_sizes.size4 - 0 - 4) / 4);
+    } else {
+        local_2 = true;
+    }
+    bool _e32 = local_2;
+    if (_e32) {
+        return;
+    }
+    p = lane;
+    uint2 loop_bound_1 = uint2(4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            uint _e48 = p;
+            p = _e48 + BUDGET_THREADS;
+        }
+        loop_init_1 = false;
+        uint _e38 = p;
+        if (_e38 < _e1) {
+        } else {
+            break;
+        }
+        {
+            uint _e40 = p;
+            ProbeNeed _e41 = probe_need(_e40, volume, probe_data, probe_variability, probe_importance, _buffer_sizes);
+            uint _e42 = floors;
+            floors = _e42 + _e41.floor;
+            float _e45 = weights;
+            weights = _e45 + _e41.weight;
+        }
+    }
+    uint _e51 = floors;
+    float _e52 = weights;
+    Sums _e53 = workgroup_sums(lane, _e51, _e52, lane_rays, lane_weights);
+    uint floor_total = _e53.rays;
+    uint _e58 = volume.ray_budget;
+    uint _e62 = volume.ray_budget;
+    uint spare = (_e62 > floor_total) ? (_e58 - floor_total) : 0u;
+    extra = spare;
+    weight_total = _e53.weight;
+    uint2 loop_bound_2 = uint2(4294967295u);
+    bool loop_init_2 = true;
+    while(true) {
+        if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
+            uint _e108 = round;
+            round = _e108 + 1u;
+        }
+        loop_init_2 = false;
+        uint _e70 = round;
+        if (_e70 < CAP_ROUNDS) {
+        } else {
+            break;
+        }
+        {
+            capped_rays = 0u;
+            open_weights = 0.0;
+            p_1 = lane;
+            uint2 loop_bound_3 = uint2(4294967295u);
+            bool loop_init_3 = true;
+            while(true) {
+                if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                if (!loop_init_3) {
+                    uint _e95 = p_1;
+                    p_1 = _e95 + BUDGET_THREADS;
+                }
+                loop_init_3 = false;
+                uint _e78 = p_1;
+                if (_e78 < _e1) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e80 = p_1;
+                    ProbeNeed _e81 = probe_need(_e80, volume, probe_data, probe_variability, probe_importance, _buffer_sizes);
+                    uint _e82 = extra;
+                    float _e83 = weight_total;
+                    bool _e84 = probe_capped(_e81, _e82, _e83, volume);
+                    if (_e84) {
+                        uint _e85 = capped_rays;
+                        uint _e88 = volume.rays_per_probe;
+                        capped_rays = (_e85 + _e88) - _e81.floor;
+                    } else {
+                        float _e92 = open_weights;
+                        open_weights = _e92 + _e81.weight;
+                    }
+                }
+            }
+            uint _e98 = capped_rays;
+            float _e99 = open_weights;
+            Sums _e100 = workgroup_sums(lane, _e98, _e99, lane_rays, lane_weights);
+            extra = (spare > _e100.rays) ? (spare - _e100.rays) : 0u;
+            weight_total = _e100.weight;
+        }
+    }
+    uint2 loop_bound_4 = uint2(4294967295u);
+    bool loop_init_4 = true;
+    while(true) {
+        if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+        loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+        if (!loop_init_4) {
+            uint _e185 = start;
+            start = _e185 + BUDGET_THREADS;
+        }
+        loop_init_4 = false;
+        uint _e115 = start;
+        if (_e115 < _e1) {
+        } else {
+            break;
+        }
+        {
+            uint _e117 = start;
+            uint p_2 = _e117 + lane;
+            count = 0u;
+            if (p_2 < _e1) {
+                ProbeNeed _e122 = probe_need(p_2, volume, probe_data, probe_variability, probe_importance, _buffer_sizes);
+                uint _e124 = extra;
+                float _e125 = weight_total;
+                uint _e126 = probe_share(_e122, _e124, _e125);
+                count = _e122.floor + _e126;
+                uint _e128 = extra;
+                float _e129 = weight_total;
+                bool _e130 = probe_capped(_e122, _e128, _e129, volume);
+                if (_e130) {
+                    uint _e133 = volume.rays_per_probe;
+                    count = _e133;
+                }
+            }
+            uint _e136 = count;
+            lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e136;
+            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+            offset = 1u;
+            uint2 loop_bound_5 = uint2(4294967295u);
+            bool loop_init_5 = true;
+            while(true) {
+                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+                if (!loop_init_5) {
+                    uint _e158 = offset;
+                    offset = _e158 * 2u;
+                }
+                loop_init_5 = false;
+                uint _e139 = offset;
+                if (_e139 < BUDGET_THREADS) {
+                } else {
+                    break;
+                }
+                {
+                    add = 0u;
+                    uint _e144 = offset;
+                    if (lane >= _e144) {
+                        uint _e147 = offset;
+                        uint _e150 = lane_rays.inner[metal::min(unsigned(lane - _e147), 255u)];
+                        add = _e150;
+                    }
+                    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+                    uint _e155 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
+                    uint _e156 = add;
+                    lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e155 + _e156;
+                    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+                }
+            }
+            if (p_2 < _e1) {
+                uint _e166 = base;
+                uint _e169 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
+                uint _e171 = count;
+                ray_data_[metal::min(unsigned(2u * p_2), (_buffer_sizes.size1 - 0 - 4) / 4)] = (_e166 + _e169) - _e171;
+                uint _e179 = count;
+                ray_data_[metal::min(unsigned((2u * p_2) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e179;
+            }
+            uint _e180 = base;
+            uint _e183 = lane_rays.inner[255];
+            base = _e180 + _e183;
+            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+        }
+    }
+    if (lane == 0u) {
+        uint _e194 = base;
+        ray_data_[metal::min(unsigned(2u * _e1), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e194;
+        ray_data_[metal::min(unsigned((2u * _e1) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = 0u;
+        return;
+    } else {
+        return;
+    }
+}

@@ -1,0 +1,401 @@
+//! Twin of kernels/budget.wgsl (`allocate_rays`) and kernels/lib/ray_span.wgsl:
+//! each probe's share of an adaptive ray budget, and where its rays lie.
+
+use crate::volume::{VolumeParams, PROBE_INACTIVE};
+
+/// The allocation workgroup's threads (budget.wgsl BUDGET_THREADS): the
+/// sums below reduce in its order.
+pub const BUDGET_THREADS: usize = 256;
+
+/// Shares are scaled by 1 - 2^-20 before rounding down: f32 division and
+/// product err by a few ULP (< 2^-21 relative), so no share rounds above
+/// its exact value and the counts never sum past the budget.
+const SHARE_SCALE: f32 = 1.0 - 9.536_743e-7;
+
+/// Words before the first ray slot: the header under an adaptive budget.
+pub fn ray_header_words(params: &VolumeParams) -> usize {
+    if params.ray_budget == 0 {
+        0
+    } else {
+        2 * (params.probe_count() as usize + 1)
+    }
+}
+
+/// (first slot, count) of `probe`'s rays; `rays` is the whole ray buffer.
+pub fn probe_ray_span(params: &VolumeParams, rays: &[u32], probe: u32) -> [u32; 2] {
+    if params.ray_budget == 0 {
+        return [probe * params.rays_per_probe, params.rays_per_probe];
+    }
+    let at = |i: usize| rays.get(i).copied().unwrap_or(0);
+    [at(2 * probe as usize), at(2 * probe as usize + 1)]
+}
+
+/// The first word of ray slot `slot`.
+pub fn ray_slot_word(params: &VolumeParams, slot: u32, stride: usize) -> usize {
+    ray_header_words(params) + slot as usize * stride
+}
+
+/// As ray_span.wgsl: h^(count / rays_per_probe).
+pub fn hysteresis_for_rays(params: &VolumeParams, h: f32, count: u32) -> f32 {
+    if count >= params.rays_per_probe || h <= 0.0 {
+        return h;
+    }
+    (h.log2() * count as f32 / params.rays_per_probe as f32).exp2()
+}
+
+/// What one probe asks of the budget: rays it always traces, and its weight
+/// in the rest.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ProbeNeed {
+    pub floor: u32,
+    pub weight: f32,
+}
+
+/// As `probe_need` in budget.wgsl. `state`: the probe's data w;
+/// `stats`: its variability (mean, variance, coefficient, age);
+/// `importance`: the caller's factor.
+pub fn probe_need(
+    params: &VolumeParams,
+    probe: u32,
+    state: f32,
+    stats: [f32; 4],
+    importance: f32,
+) -> ProbeNeed {
+    let full = params.rays_per_probe;
+    let fixed = params.fixed_rays.min(full);
+    if params.probe_restarted(probe) {
+        // A probe that wrapped in a scroll starts over: a full estimate.
+        return ProbeNeed {
+            floor: full,
+            weight: 0.0,
+        };
+    }
+    if state == PROBE_INACTIVE {
+        // Sleeping probes trace only the fixed rays that may wake them.
+        return ProbeNeed {
+            floor: fixed,
+            weight: 0.0,
+        };
+    }
+    let usable = |x: f32| if x.is_finite() && x > 0.0 { x } else { 0.0 };
+    let age = stats[3].max(0.0);
+    let weight = usable(importance) * (usable(stats[2]) + params.age_priority / (1.0 + age));
+    ProbeNeed {
+        floor: (fixed + params.min_rotated_rays).min(full),
+        weight: usable(weight),
+    }
+}
+
+/// `values` summed as the kernel does: each thread strides over the probes,
+/// then a tree halves the threads' sums.
+fn workgroup_sum(values: impl Iterator<Item = f32>) -> f32 {
+    let mut lanes = [0.0f32; BUDGET_THREADS];
+    for (i, v) in values.enumerate() {
+        lanes[i % BUDGET_THREADS] += v;
+    }
+    let mut stride = BUDGET_THREADS / 2;
+    while stride > 0 {
+        for lane in 0..stride {
+            lanes[lane] += lanes[lane + stride];
+        }
+        stride /= 2;
+    }
+    lanes[0]
+}
+
+/// Rounds of capping: a probe whose share would pass its full rays is held
+/// there, and what it leaves goes to the others (water-filling). Each round
+/// can only cap more probes (the rest's share per weight only grows), and
+/// four settle every case the tests and benchmarks meet; any left over are
+/// capped at the end, so the counts never pass the budget either way.
+pub const CAP_ROUNDS: usize = 4;
+
+/// The header `allocate_rays` writes: (first slot, count) per probe, then
+/// (total, 0). Each probe gets its floor plus a share of what the floors
+/// leave of the budget, in proportion to its weight, capped at the full
+/// rays. `probes`, `variability`, `importance`: the kernel's bindings 17,
+/// 19 and 20 (empty: all active, no statistics, importance 1).
+pub fn allocate_rays(
+    params: &VolumeParams,
+    probes: &[[f32; 4]],
+    variability: &[[f32; 4]],
+    importance: &[f32],
+) -> Vec<u32> {
+    let count = params.probe_count();
+    let needs: Vec<ProbeNeed> = (0..count as usize)
+        .map(|p| {
+            probe_need(
+                params,
+                p as u32,
+                probes.get(p).map_or(0.0, |d| d[3]),
+                variability.get(p).copied().unwrap_or([0.0; 4]),
+                importance.get(p).copied().unwrap_or(1.0),
+            )
+        })
+        .collect();
+    let floors: u32 = needs.iter().map(|n| n.floor).sum();
+    let spare = params.ray_budget.saturating_sub(floors);
+    let (mut extra, mut weights) = (spare, workgroup_sum(needs.iter().map(|n| n.weight)));
+    for _ in 0..CAP_ROUNDS {
+        let capped = |n: &ProbeNeed| is_capped(params, n, extra, weights);
+        let capped_rays: u32 = needs
+            .iter()
+            .filter(|n| capped(n))
+            .map(|n| params.rays_per_probe - n.floor)
+            .sum();
+        weights = workgroup_sum(needs.iter().map(|n| if capped(n) { 0.0 } else { n.weight }));
+        extra = spare.saturating_sub(capped_rays);
+    }
+    let mut header = Vec::with_capacity(2 * needs.len() + 2);
+    let mut total = 0u32;
+    for need in &needs {
+        let rays = if is_capped(params, need, extra, weights) {
+            params.rays_per_probe
+        } else {
+            need.floor + share(need, extra, weights)
+        };
+        header.extend([total, rays]);
+        total += rays;
+    }
+    header.extend([total, 0]);
+    header
+}
+
+/// As `probe_share` in budget.wgsl: rounded down, at most 2^24.
+fn share(need: &ProbeNeed, extra: u32, weights: f32) -> u32 {
+    if !(weights > 0.0) || need.weight == 0.0 {
+        return 0;
+    }
+    let share = (extra as f32 * (need.weight / weights) * SHARE_SCALE).floor();
+    share.min(16_777_216.0) as u32
+}
+
+fn is_capped(params: &VolumeParams, need: &ProbeNeed, extra: u32, weights: f32) -> bool {
+    need.weight > 0.0 && share(need, extra, weights) >= params.rays_per_probe - need.floor
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};
+
+    fn params(budget: u32) -> VolumeParams {
+        let grid = ProbeGrid {
+            origin: [0.0; 3],
+            spacing: [1.0; 3],
+            counts: [4, 3, 2],
+        };
+        let settings = VolumeSettings {
+            rays_per_probe: 128,
+            fixed_rays: 16,
+            ..Default::default()
+        };
+        let mut p = VolumeParams::new(&grid, &settings, &ray_rotation(1, 0));
+        p.ray_budget = budget;
+        p.min_rotated_rays = 8;
+        p.age_priority = 0.5;
+        p
+    }
+
+    #[test]
+    fn counts_respect_floors_caps_and_the_budget() {
+        let p = params(1500);
+        let probes: Vec<[f32; 4]> = (0..24)
+            .map(|i| [0.0, 0.0, 0.0, if i % 5 == 0 { PROBE_INACTIVE } else { 0.0 }])
+            .collect();
+        // One probe far noisier than the rest: it hits the cap.
+        let variability: Vec<[f32; 4]> = (0..24)
+            .map(|i| [1.0, 0.0, if i == 7 { 50.0 } else { 0.05 }, 30.0])
+            .collect();
+        let header = allocate_rays(&p, &probes, &variability, &[]);
+        let total = header[48];
+        assert!(total <= 1500, "{total}");
+        let mut next = 0;
+        for probe in 0..24 {
+            let [first, rays] = [header[2 * probe], header[2 * probe + 1]];
+            assert_eq!(first, next, "spans are contiguous in probe order");
+            next += rays;
+            if probe % 5 == 0 {
+                assert_eq!(rays, 16, "inactive: fixed rays only");
+            } else {
+                assert!((24..=128).contains(&rays), "probe {probe}: {rays}");
+            }
+        }
+        assert_eq!(next, total);
+        assert_eq!(header[15], 128, "the noisiest probe is capped");
+        // The others split what the floors and the capped probe leave
+        // equally (equal weights), each within a ray of rounding down.
+        let floors = 5 * 16 + 19 * 24;
+        let left = f64::from(1500 - floors - (128 - 24));
+        let others: Vec<usize> = (0..24).filter(|&i| i % 5 != 0 && i != 7).collect();
+        let exact = left / others.len() as f64;
+        for &probe in &others {
+            let extra = f64::from(header[2 * probe + 1] - 24);
+            assert!(
+                extra <= exact && extra > exact - 1.0,
+                "probe {probe}: {extra} vs {exact}"
+            );
+        }
+    }
+
+    #[test]
+    fn equal_needs_share_equally_and_weights_order_the_rest() {
+        let p = params(24 * 60);
+        let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &[]);
+        let counts: Vec<u32> = header.chunks(2).take(24).map(|c| c[1]).collect();
+        assert!(counts.iter().all(|&c| c == counts[0]), "{counts:?}");
+        assert!((59..=60).contains(&counts[0]), "{counts:?}");
+        // Importance 3 on one probe: three times the extra rays of the others.
+        let mut importance = vec![1.0; 24];
+        importance[3] = 3.0;
+        let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &importance);
+        let (loud, quiet) = (header[7] - 24, header[9] - 24);
+        assert!(loud.abs_diff(3 * quiet) <= 3, "{loud} vs 3 x {quiet}");
+    }
+
+    #[test]
+    fn young_probes_and_scrolled_in_probes_come_first() {
+        let mut p = params(24 * 40);
+        let mut variability = [[1.0, 0.0, 0.0, 50.0]; 24];
+        variability[2][3] = 1.0;
+        let header = allocate_rays(&p, &[], &variability, &[]);
+        assert!(header[5] > 2 * header[7], "{} vs {}", header[5], header[7]);
+        // A scroll by one cell along x: the last column wrapped and starts over.
+        p.scroll = [1, 0, 0];
+        p.scroll_delta = [1, 0, 0];
+        let header = allocate_rays(&p, &[], &variability, &[]);
+        for probe in 0..24u32 {
+            if p.probe_restarted(probe) {
+                assert_eq!(header[2 * probe as usize + 1], 128);
+            }
+        }
+    }
+
+    #[test]
+    fn hostile_statistics_and_importance_weigh_nothing() {
+        let p = params(24 * 40);
+        let mut variability = [[1.0, 0.0, 0.2, 5.0]; 24];
+        variability[0][2] = f32::NAN;
+        variability[1][2] = f32::INFINITY;
+        variability[2][2] = -3.0;
+        let mut importance = vec![1.0; 24];
+        importance[4] = f32::NAN;
+        importance[5] = -1.0;
+        importance[6] = f32::INFINITY;
+        let header = allocate_rays(&p, &[], &variability, &importance);
+        assert!(header[48] <= 24 * 40);
+        for probe in [4usize, 5, 6] {
+            assert_eq!(header[2 * probe + 1], 24, "probe {probe}: the floor");
+        }
+        // NaN or negative variability: the age term alone.
+        assert!(header[1] < header[2 * 10 + 1], "{header:?}");
+    }
+
+    #[test]
+    fn fewer_rays_move_a_probe_as_the_full_count_would_over_more_updates() {
+        let p = params(1000);
+        let h = 0.9f32;
+        assert_eq!(hysteresis_for_rays(&p, h, 128), h);
+        let quarter = hysteresis_for_rays(&p, h, 32);
+        assert!(
+            (quarter.powi(4) - h).abs() < 4.0 * f32::EPSILON,
+            "{quarter}"
+        );
+        assert_eq!(hysteresis_for_rays(&p, 0.0, 32), 0.0);
+    }
+
+    /// Two probes, 128 and 32 of 128 rays, fed the same noisy radiance
+    /// (0.5 + uniform[0, 1) per ray). The rule h^(n / N) gives both the
+    /// same noise, since an update's variance grows as N / n and its weight
+    /// 1 - h^(n / N) falls as about n / N: (1 - h)/(1 + h) / N against
+    /// (1 - h^(1/4))/(1 + h^(1/4)) / (N / 4), 1.001 apart at h 0.9. A plain
+    /// h for both would read 4x. Over 3000 updates (the slow probe's
+    /// correlation time is ~38 updates) the sample variances' ratio is good
+    /// to ~15%: [0.7, 1.4]. And a noise-free step from 1 to 2 takes 4x the
+    /// updates to close to 1/e on the probe with a quarter of the rays.
+    #[test]
+    fn fewer_rays_keep_the_noise_and_move_slower() {
+        use crate::reference::blend::blend_irradiance;
+        let grid = ProbeGrid {
+            origin: [0.0; 3],
+            spacing: [1.0; 3],
+            counts: [2, 1, 1],
+        };
+        let settings = VolumeSettings {
+            rays_per_probe: 128,
+            fixed_rays: 0,
+            hysteresis: 0.9,
+            gamma: 1.0,
+            adaptive_threshold: f32::INFINITY,
+            ..Default::default()
+        };
+        let header = [0u32, 128, 128, 32, 160, 0];
+        let mut state = 0x1234_5678u32;
+        let mut uniform = move || {
+            state = state.wrapping_mul(1_664_525).wrapping_add(1_013_904_223);
+            (state >> 8) as f32 / 16_777_216.0
+        };
+        let run = |updates: u32, radiance: &mut dyn FnMut(u32) -> f32| -> Vec<[f64; 2]> {
+            let mut atlas = vec![0u32; 16 * 8 * 3];
+            let mut means = Vec::new();
+            for update in 0..updates {
+                let mut params =
+                    VolumeParams::new(&grid, &settings, &ray_rotation(3, u64::from(update)));
+                params.ray_budget = 160;
+                params.first_update = u32::from(update == 0);
+                let mut rays = header.to_vec();
+                for _ in 0..160 {
+                    let l = radiance(update);
+                    rays.extend([l.to_bits(), l.to_bits(), l.to_bits(), 1.0f32.to_bits()]);
+                }
+                blend_irradiance(&params, &rays, &[], &mut atlas, &mut []);
+                let probe_mean = |probe: u32| {
+                    let mut sum = 0.0f64;
+                    for y in 1..=6 {
+                        for x in 1..=6 {
+                            let i = params.atlas_texel(probe, 6, [x, y]) as usize * 3;
+                            sum += f64::from(f32::from_bits(atlas[i]));
+                        }
+                    }
+                    sum / 36.0
+                };
+                means.push([probe_mean(0), probe_mean(1)]);
+            }
+            means
+        };
+        let series = run(3200, &mut |_| 0.5 + uniform());
+        let variance = |k: usize| {
+            let tail = &series[200..];
+            let mean = tail.iter().map(|m| m[k]).sum::<f64>() / tail.len() as f64;
+            let var = tail.iter().map(|m| (m[k] - mean).powi(2)).sum::<f64>() / tail.len() as f64;
+            (mean, var)
+        };
+        let ((mean_full, var_full), (mean_few, var_few)) = (variance(0), variance(1));
+        let expected = std::f64::consts::PI;
+        for mean in [mean_full, mean_few] {
+            assert!((mean / expected - 1.0).abs() < 0.01, "mean {mean} vs pi");
+        }
+        let ratio = var_few / var_full;
+        println!("variance 32 / 128 rays: {ratio:.3}; means {mean_full:.4} {mean_few:.4}");
+        assert!(
+            (0.7..=1.4).contains(&ratio),
+            "variance ratio {ratio}: {var_few} / {var_full}"
+        );
+        // The step: 1 for 5 updates (the first restarts), then 2.
+        let step = run(80, &mut |update| if update < 5 { 1.0 } else { 2.0 });
+        let closed = |k: usize| {
+            let target = 2.0 * std::f64::consts::PI;
+            let gap0 = std::f64::consts::PI;
+            step[5..]
+                .iter()
+                .position(|m| target - m[k] <= gap0 / std::f64::consts::E)
+                .map(|i| i + 1)
+        };
+        let (fast, slow) = (closed(0).unwrap(), closed(1).unwrap());
+        println!("1/e after {fast} updates at 128 rays, {slow} at 32");
+        assert!(
+            (3.5..=4.5).contains(&(slow as f64 / fast as f64)),
+            "{slow} vs {fast} updates"
+        );
+    }
+}

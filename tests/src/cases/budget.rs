@@ -1,0 +1,296 @@
+//! kernels/budget.wgsl (`allocate_rays`) against its twin
+//! (src/reference/budget.rs), then adaptive budgets end to end: a volume
+//! that spends a budget traces and blends only the rays it allocated, and
+//! still converges to the analytic truth (sky, furnace).
+
+use super::physics::{texels, FURNACE_GRID, SKY_GRID};
+use super::{Gpu, Io, Lcg};
+use crate::compare::{compare_f32, rule, Check, Tolerance};
+use ddgi::backend::{Backend, BufferKind};
+use ddgi::probe_volume::ProbeVolume;
+use ddgi::reference::budget as twin;
+use ddgi::scene::builtin;
+use ddgi::volume::{
+    ray_rotation, ProbeGrid, RayBudget, VolumeParams, VolumeSettings, PROBE_INACTIVE,
+};
+use std::f32::consts::PI;
+
+cases! {
+    budget_allocate_rays: kernel(ddgi::kernels::budget::allocate_rays) => |gpu| allocate(gpu);
+    budget_sky_only: volume("ProbeVolume::update") => |backend| sky(backend);
+    budget_furnace: volume("ProbeVolume::update") => |backend| furnace(backend);
+}
+
+const RAYS: u32 = 96;
+const FIXED: u32 = 16;
+
+fn params(counts: [u32; 3], budget: u32) -> VolumeParams {
+    let grid = ProbeGrid {
+        origin: [0.0; 3],
+        spacing: [1.0; 3],
+        counts,
+    };
+    let settings = VolumeSettings {
+        rays_per_probe: RAYS,
+        fixed_rays: FIXED,
+        ray_budget: Some(RayBudget {
+            total: budget,
+            min_rotated_rays: 8,
+            age_priority: 0.5,
+        }),
+        ..Default::default()
+    };
+    VolumeParams::new(&grid, &settings, &ray_rotation(9, 0))
+}
+
+/// Statistics as the blend leaves them, with hostile entries: NaN, Inf and
+/// negative coefficients, a huge one (the cap), fresh and old probes.
+fn inputs(params: &VolumeParams, rng: &mut Lcg) -> (Vec<[f32; 4]>, Vec<[f32; 4]>, Vec<f32>) {
+    let n = params.probe_count() as usize;
+    let probes = (0..n)
+        .map(|p| [0.0, 0.0, 0.0, if p % 7 == 3 { PROBE_INACTIVE } else { 0.0 }])
+        .collect();
+    let variability = (0..n)
+        .map(|p| {
+            let cv = match p % 53 {
+                0 => f32::NAN,
+                1 => f32::INFINITY,
+                2 => -1.0,
+                3 => 1e6,
+                _ => 0.3 * (rng.next_signed() + 1.0),
+            };
+            [1.0, 0.1, cv, (p % 40) as f32]
+        })
+        .collect();
+    let importance = (0..n)
+        .map(|p| match p % 61 {
+            0 => f32::NAN,
+            1 => -2.0,
+            _ => 1.0 + rng.next_signed(),
+        })
+        .collect();
+    (probes, variability, importance)
+}
+
+/// The GPU's header against the twin's, and against its own rules. The
+/// twin divides in f32 correctly rounded, the GPU within 2.5 ULP, so a
+/// share that lands within a few ULP of a whole ray may round down one
+/// lower or higher: counts agree within 1. Offsets are exact scans of the
+/// GPU's own counts.
+fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
+    let mut rng = Lcg::new(71);
+    let mut checks = Vec::new();
+    // Fewer probes than threads; several chunks of the scan (700 probes);
+    // a scroll (the wrapped column starts over at full rays); a budget
+    // below the floors (the floors win); one above all the rays (all capped).
+    let runs: [(&str, [u32; 3], u32, bool); 5] = [
+        ("24 probes", [4, 3, 2], 24 * 40, false),
+        ("700 probes", [10, 7, 10], 700 * 50, false),
+        ("700 probes scrolled", [10, 7, 10], 700 * 50, true),
+        ("budget below the floors", [4, 3, 2], 100, false),
+        ("budget above every ray", [4, 3, 2], 24 * RAYS, false),
+    ];
+    for (label, counts, budget, scrolled) in runs {
+        let mut params = params(counts, budget);
+        if scrolled {
+            params.scroll = [1, 0, 0];
+            params.scroll_delta = [1, 0, 0];
+        }
+        let (probes, variability, importance) = inputs(&params, &mut rng);
+        let n = params.probe_count() as usize;
+        let io = vec![
+            (1, Io::InOut(vec![0u8; 4 * (2 * n + 2)])),
+            (
+                14,
+                Io::Input(BufferKind::Uniform, bytemuck::bytes_of(&params).to_vec()),
+            ),
+            (
+                17,
+                Io::Input(BufferKind::Storage, bytemuck::cast_slice(&probes).to_vec()),
+            ),
+            (
+                19,
+                Io::Input(BufferKind::Storage, bytemuck::cast_slice(&variability).to_vec()),
+            ),
+            (20, Io::Input(BufferKind::Storage, bytemuck::cast_slice(&importance).to_vec())),
+        ];
+        let got = gpu.run_groups(&io, [1, 1, 1], 1)?.remove(0);
+        let want = twin::allocate_rays(&params, &probes, &variability, &importance);
+        checks.push(rule(
+            &format!("{label}: counts within 1 of the twin"),
+            "f32 division (2.5 ULP on the GPU) may tip a share across a whole ray",
+            n,
+            (0..n).filter_map(|p| {
+                let (g, w) = (got[2 * p + 1], want[2 * p + 1]);
+                (g.abs_diff(w) > 1).then(|| format!("probe {p}: {g} rays, twin {w}"))
+            }),
+        ));
+        checks.push(header_rules(label, &params, &probes, &got));
+    }
+    Ok(checks)
+}
+
+/// Spans contiguous from 0 in probe order, the total their sum, each count
+/// between the probe's floor and the full rays, and (when the floors fit)
+/// the total within the budget.
+fn header_rules(label: &str, params: &VolumeParams, probes: &[[f32; 4]], header: &[u32]) -> Check {
+    let n = params.probe_count() as usize;
+    let mut failures = Vec::new();
+    let mut next = 0u32;
+    let mut floors = 0u32;
+    for p in 0..n {
+        let (first, count) = (header[2 * p], header[2 * p + 1]);
+        let floor = if params.probe_restarted(p as u32) {
+            RAYS
+        } else if probes[p][3] == PROBE_INACTIVE {
+            FIXED
+        } else {
+            FIXED + params.min_rotated_rays
+        };
+        floors += floor;
+        if first != next {
+            failures.push(format!("probe {p}: first slot {first}, expected {next}"));
+        }
+        if !(floor..=RAYS).contains(&count) {
+            failures.push(format!("probe {p}: {count} rays, outside {floor}..={RAYS}"));
+        }
+        next = next.wrapping_add(count);
+    }
+    if header[2 * n] != next {
+        failures.push(format!("total {}, counts sum to {next}", header[2 * n]));
+    }
+    if floors <= params.ray_budget && next > params.ray_budget {
+        failures.push(format!("{next} rays spent of a budget of {}", params.ray_budget));
+    }
+    rule(
+        &format!("{label}: spans, floors and the budget"),
+        "integer bookkeeping",
+        n,
+        failures,
+    )
+}
+
+/// A volume under half the full rays, with importances from 0.2 to 2.2 so
+/// that the probes' counts differ, after `updates` updates; and the checks
+/// on what it spent.
+fn budgeted<B: Backend>(
+    backend: &B,
+    scene: &ddgi::scene::Scene,
+    grid: ProbeGrid,
+    settings: VolumeSettings,
+    updates: usize,
+) -> Result<(ProbeVolume<B>, Vec<Check>), String> {
+    let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+    let (scene, _) = scene.clone().validate().map_err(|e| e.to_string())?;
+    let probes = grid.probe_count();
+    let budget = probes * settings.rays_per_probe / 2;
+    let settings = VolumeSettings {
+        ray_budget: Some(RayBudget {
+            total: budget,
+            min_rotated_rays: 8,
+            age_priority: 0.5,
+        }),
+        ..settings
+    };
+    let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(e)?;
+    let importance: Vec<f32> = (0..probes).map(|p| 0.2 + (p % 11) as f32 * 0.2).collect();
+    // Refused, and nothing written: a short list, a NaN, a negative.
+    let mut hostile = vec![importance[..importance.len() - 1].to_vec()];
+    for bad in [f32::NAN, -1.0] {
+        let mut list = importance.clone();
+        list[1] = bad;
+        hostile.push(list);
+    }
+    let accepted: Vec<String> = hostile
+        .iter()
+        .filter(|list| volume.set_importance(backend, list).is_ok())
+        .map(|list| format!("accepted {} values", list.len()))
+        .collect();
+    let refusals = rule(
+        "set_importance refuses a wrong length, NaN and negatives",
+        "input rules",
+        hostile.len(),
+        accepted,
+    );
+    volume.set_importance(backend, &importance).map_err(e)?;
+    for _ in 0..updates {
+        volume.update(backend).map_err(e)?;
+    }
+    let counts = volume.ray_counts(backend).map_err(e)?;
+    let spent: u32 = counts.iter().sum();
+    let floor = settings.fixed_rays + 8;
+    let full = settings.rays_per_probe;
+    let mut failures = Vec::new();
+    if spent > budget {
+        failures.push(format!("{spent} rays spent of {budget}"));
+    }
+    if spent + probes < budget {
+        failures.push(format!("{spent} rays spent: more than a ray per probe of {budget} unspent"));
+    }
+    let (least, most) = (counts.iter().min(), counts.iter().max());
+    if least == most {
+        failures.push(format!("every probe traced {least:?} rays: importance moved none"));
+    }
+    failures.extend(counts.iter().enumerate().filter_map(|(p, &c)| {
+        (!(floor..=full).contains(&c)).then(|| format!("probe {p}: {c} rays outside {floor}..={full}"))
+    }));
+    let check = rule(
+        "rays spent: within the budget, all of it but rounding, uneven by importance",
+        "integer bookkeeping",
+        counts.len(),
+        failures,
+    );
+    Ok((volume, vec![refusals, check]))
+}
+
+/// physics_sky_only under a budget: one update (hysteresis 0) reads
+/// exactly pi L in every texel whatever a probe's count, to the 1e-5 that
+/// pow to 1/5 and back allows.
+fn sky<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
+    let settings = VolumeSettings {
+        rays_per_probe: 96,
+        ..Default::default()
+    };
+    let (volume, mut checks) = budgeted(backend, &builtin::sky_only(), SKY_GRID, settings, 1)?;
+    let maps = volume.read_maps(backend).map_err(|e| e.to_string())?;
+    let got = texels(volume.params(), &maps.irradiance, None);
+    checks.push(compare_f32(
+        "every texel = pi L under a budget",
+        &got,
+        &vec![PI; got.len()],
+        Tolerance {
+            ulp: 0,
+            abs: PI * 1e-5,
+            reason: "analytic pi L, to 1e-5 relative",
+        },
+        |i| format!("texel {}", i / 3),
+    ));
+    Ok((checks, maps.irradiance))
+}
+
+/// physics_furnace under a budget: every texel still converges to pi
+/// (1%). A probe with n of the 128 rays blends at 0.7^(n / 128), so it
+/// needs up to 128 / n times the updates: 90 instead of 30 for the probes
+/// at the floor, 40 of 128.
+fn furnace<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
+    let settings = VolumeSettings {
+        rays_per_probe: 128,
+        hysteresis: 0.7,
+        ..Default::default()
+    };
+    let (volume, mut checks) = budgeted(backend, &builtin::furnace(), FURNACE_GRID, settings, 90)?;
+    let maps = volume.read_maps(backend).map_err(|e| e.to_string())?;
+    let got = texels(volume.params(), &maps.irradiance, None);
+    checks.push(compare_f32(
+        "every texel -> pi under a budget",
+        &got,
+        &vec![PI; got.len()],
+        Tolerance {
+            ulp: 0,
+            abs: PI * 0.01,
+            reason: "analytic pi with all bounces, 1%",
+        },
+        |i| format!("texel {}", i / 3),
+    ));
+    Ok((checks, maps.irradiance))
+}
