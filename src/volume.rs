@@ -174,9 +174,9 @@ pub struct VolumeSettings {
 /// "Adaptive ray budgets").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RayBudget {
-    /// Rays per update: at least every probe's floor (probes x (fixed_rays
-    /// + min_rotated_rays), capped at rays_per_probe each), at most probes
-    /// x rays_per_probe.
+    /// Rays per update: at least every probe's floor, probes times
+    /// min(fixed_rays + min_rotated_rays, rays_per_probe), and at most
+    /// probes times rays_per_probe.
     pub total: u32,
     /// At least 1: an awake probe's rotated rays are what average it over
     /// the sphere.

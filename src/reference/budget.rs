@@ -163,7 +163,8 @@ pub fn allocate_rays(
 
 /// As `probe_share` in budget.wgsl: rounded down, at most 2^24.
 fn share(need: &ProbeNeed, extra: u32, weights: f32) -> u32 {
-    if !(weights > 0.0) || need.weight == 0.0 {
+    // NaN weights compare false: no share.
+    if weights.is_nan() || weights <= 0.0 || need.weight == 0.0 {
         return 0;
     }
     let share = (extra as f32 * (need.weight / weights) * SHARE_SCALE).floor();

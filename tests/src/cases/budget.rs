@@ -120,10 +120,9 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
             &format!("{label}: counts within 1 of the twin"),
             "f32 division (2.5 ULP on the GPU) may tip a share across a whole ray",
             n,
-            (0..n).filter_map(|p| {
-                let (g, w) = (got[2 * p + 1], want[2 * p + 1]);
-                (g.abs_diff(w) > 1).then(|| format!("probe {p}: {g} rays, twin {w}"))
-            }),
+            (0..n)
+                .filter(|&p| got[2 * p + 1].abs_diff(want[2 * p + 1]) > 1)
+                .map(|p| format!("probe {p}: {} rays, twin {}", got[2 * p + 1], want[2 * p + 1])),
         ));
         checks.push(header_rules(label, &params, &probes, &got));
     }
@@ -231,9 +230,13 @@ fn budgeted<B: Backend>(
     if least == most {
         failures.push(format!("every probe traced {least:?} rays: importance moved none"));
     }
-    failures.extend(counts.iter().enumerate().filter_map(|(p, &c)| {
-        (!(floor..=full).contains(&c)).then(|| format!("probe {p}: {c} rays outside {floor}..={full}"))
-    }));
+    failures.extend(
+        counts
+            .iter()
+            .enumerate()
+            .filter(|&(_, c)| !(floor..=full).contains(c))
+            .map(|(p, c)| format!("probe {p}: {c} rays outside {floor}..={full}")),
+    );
     let check = rule(
         "rays spent: within the budget, all of it but rounding, uneven by importance",
         "integer bookkeeping",
@@ -241,6 +244,28 @@ fn budgeted<B: Backend>(
         failures,
     );
     Ok((volume, vec![refusals, check]))
+}
+
+/// A budgeted volume's every texel against pi, after `updates` updates.
+fn every_texel_pi<B: Backend>(
+    backend: &B,
+    scene: &ddgi::scene::Scene,
+    grid: ProbeGrid,
+    settings: VolumeSettings,
+    updates: usize,
+    tolerance: Tolerance,
+) -> Result<(Vec<Check>, Vec<u32>), String> {
+    let (volume, mut checks) = budgeted(backend, scene, grid, settings, updates)?;
+    let maps = volume.read_maps(backend).map_err(|e| e.to_string())?;
+    let got = texels(volume.params(), &maps.irradiance, None);
+    checks.push(compare_f32(
+        "every texel -> pi under a budget",
+        &got,
+        &vec![PI; got.len()],
+        tolerance,
+        |i| format!("texel {}", i / 3),
+    ));
+    Ok((checks, maps.irradiance))
 }
 
 /// physics_sky_only under a budget: one update (hysteresis 0) reads
@@ -251,21 +276,12 @@ fn sky<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
         rays_per_probe: 96,
         ..Default::default()
     };
-    let (volume, mut checks) = budgeted(backend, &builtin::sky_only(), SKY_GRID, settings, 1)?;
-    let maps = volume.read_maps(backend).map_err(|e| e.to_string())?;
-    let got = texels(volume.params(), &maps.irradiance, None);
-    checks.push(compare_f32(
-        "every texel = pi L under a budget",
-        &got,
-        &vec![PI; got.len()],
-        Tolerance {
-            ulp: 0,
-            abs: PI * 1e-5,
-            reason: "analytic pi L, to 1e-5 relative",
-        },
-        |i| format!("texel {}", i / 3),
-    ));
-    Ok((checks, maps.irradiance))
+    let tolerance = Tolerance {
+        ulp: 0,
+        abs: PI * 1e-5,
+        reason: "analytic pi L, to 1e-5 relative",
+    };
+    every_texel_pi(backend, &builtin::sky_only(), SKY_GRID, settings, 1, tolerance)
 }
 
 /// physics_furnace under a budget: every texel still converges to pi
@@ -278,19 +294,10 @@ fn furnace<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
         hysteresis: 0.7,
         ..Default::default()
     };
-    let (volume, mut checks) = budgeted(backend, &builtin::furnace(), FURNACE_GRID, settings, 90)?;
-    let maps = volume.read_maps(backend).map_err(|e| e.to_string())?;
-    let got = texels(volume.params(), &maps.irradiance, None);
-    checks.push(compare_f32(
-        "every texel -> pi under a budget",
-        &got,
-        &vec![PI; got.len()],
-        Tolerance {
-            ulp: 0,
-            abs: PI * 0.01,
-            reason: "analytic pi with all bounces, 1%",
-        },
-        |i| format!("texel {}", i / 3),
-    ));
-    Ok((checks, maps.irradiance))
+    let tolerance = Tolerance {
+        ulp: 0,
+        abs: PI * 0.01,
+        reason: "analytic pi with all bounces, 1%",
+    };
+    every_texel_pi(backend, &builtin::furnace(), FURNACE_GRID, settings, 90, tolerance)
 }
