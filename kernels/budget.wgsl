@@ -5,7 +5,10 @@
 // min_rotated_rays when awake), then the rest of the budget in proportion
 // to a weight, importance * (variability + age_priority / (1 + age)),
 // water-filled under each probe's full rays_per_probe; an exclusive scan
-// of the counts gives each probe's first slot.
+// of the counts gives each probe's first slot. A probe that wrapped in a
+// scroll, or that an event touched (the host's flags), weighs as age 0
+// with no variability: its statistics belong to what it was. The counts
+// never pass the budget (the host keeps every floor within it).
 // Twin: src/reference/budget.rs. Conformance: tests/src/cases/budget.rs.
 // #include "lib/float.wgsl"
 // #include "lib/encode.wgsl"
@@ -18,9 +21,13 @@ const CAP_ROUNDS: u32 = 4u;
 
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
-@group(0) @binding(19) var<storage, read> probe_variability: array<vec4f>;
+// Read; where an event touched a probe, its age (w) is set to 0 at the
+// end, so that the blend starts its statistics over.
+@group(0) @binding(19) var<storage, read_write> probe_variability: array<vec4f>;
 // The caller's factor per probe (1 by default; view distance, frustum).
 @group(0) @binding(20) var<storage, read> probe_importance: array<f32>;
+// 1 where an event touched the probe since the last update; cleared here.
+@group(0) @binding(21) var<storage, read_write> probe_events: array<u32>;
 
 // #include "lib/probe_state.wgsl"
 
@@ -40,15 +47,16 @@ fn usable(x: f32) -> f32 {
 fn probe_need(probe: u32) -> ProbeNeed {
     let full = volume.rays_per_probe;
     let fixed = min(volume.fixed_rays, full);
-    if volume_probe_restarted(probe) {
-        // A probe that wrapped in a scroll starts over: a full estimate.
-        return ProbeNeed(full, 0.0);
-    }
-    if probe_data[probe].w == PROBE_INACTIVE {
+    // A wrapped probe is traced as awake whatever its old state.
+    let young = volume_probe_restarted(probe) || probe_events[probe] != 0u;
+    if !young && probe_data[probe].w == PROBE_INACTIVE {
         // Sleeping probes trace only the fixed rays that may wake them.
         return ProbeNeed(fixed, 0.0);
     }
-    let stats = probe_variability[probe];
+    var stats = probe_variability[probe];
+    if young {
+        stats = vec4f(0.0);
+    }
     let age = max(stats.w, 0.0);
     let weight = usable(probe_importance[probe]) * (usable(stats.z) + volume.age_priority / (1.0 + age));
     return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
@@ -94,7 +102,8 @@ fn workgroup_sums(lane: u32, rays: u32, weight: f32) -> Sums {
 fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
     let probes = volume_probe_count();
     if 2u * probes + 2u > arrayLength(&ray_data) || probes > arrayLength(&probe_data)
-        || probes > arrayLength(&probe_variability) || probes > arrayLength(&probe_importance) {
+        || probes > arrayLength(&probe_variability) || probes > arrayLength(&probe_importance)
+        || probes > arrayLength(&probe_events) {
         return;
     }
     var floors = 0u;
@@ -158,5 +167,13 @@ fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
     if lane == 0u {
         ray_data[2u * probes] = base;
         ray_data[2u * probes + 1u] = 0u;
+    }
+    // Every read of the events and statistics is done: consume the events.
+    workgroupBarrier();
+    for (var p = lane; p < probes; p = p + BUDGET_THREADS) {
+        if probe_events[p] != 0u {
+            probe_variability[p].w = 0.0;
+            probe_events[p] = 0u;
+        }
     }
 }

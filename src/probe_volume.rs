@@ -239,7 +239,7 @@ pub struct ProbeVolume<B: Backend> {
     blend_irradiance: Kernel<B>,
     blend_distance: Kernel<B>,
     /// Adaptive ray budgets only (kernels/budget.wgsl).
-    allocate: Option<Kernel<B>>,
+    budget: Option<budget::BudgetState<B>>,
     relocate: Option<Kernel<B>>,
     classify: Option<Kernel<B>>,
     gather: Kernel<B>,
@@ -255,9 +255,6 @@ pub struct ProbeVolume<B: Backend> {
     /// Per probe a vec4: its fresh irradiance's running statistics
     /// (blend.wgsl binding 19; [`ProbeVolume::variability`]).
     variability: B::Buffer,
-    /// Per probe the caller's f32 factor in the ray budget (1 until
-    /// [`ProbeVolume::set_importance`]; binding 20).
-    importance: B::Buffer,
     scene: SceneBuffers<B>,
     /// The scene as last set, and its BVH (the top level is rebuilt when
     /// instances move).
@@ -305,12 +302,6 @@ impl<B: Backend> ProbeVolume<B> {
         let distance = storage("distance atlas", distance_bytes)?;
         let probe_data = storage("probe data", 16 * probes)?;
         let variability = storage("probe variability", 16 * probes)?;
-        let importance = upload(
-            backend,
-            "probe importance",
-            bytemuck::cast_slice(&vec![1.0f32; probes as usize]),
-            BufferKind::Storage,
-        )?;
         let bvh = if settings.trace.flatten_static {
             SceneBvh::build_flat(scene)
         } else {
@@ -396,10 +387,10 @@ impl<B: Backend> ProbeVolume<B> {
                 &tile(settings.distance_res),
                 prepare,
             )?,
-            allocate: optional(
-                settings.ray_budget.is_some(),
-                kernels::budget::allocate_rays,
-            )?,
+            budget: settings
+                .ray_budget
+                .map(|b| budget::BudgetState::new(backend, b, grid.probe_count(), prepare))
+                .transpose()?,
             relocate: optional(settings.relocation, kernels::probes::relocate)?,
             classify: optional(settings.classification, kernels::probes::classify)?,
             gather: Kernel::new(backend, kernels::gather::main, &[], prepare)?,
@@ -415,7 +406,6 @@ impl<B: Backend> ProbeVolume<B> {
             distance,
             probes: probe_data,
             variability,
-            importance,
             scene: scene_buffers,
             model: scene.clone(),
             bvh,
@@ -480,6 +470,9 @@ impl<B: Backend> ProbeVolume<B> {
         params.bounce = u32::from(!fresh);
         params.frame = self.updates as u32;
         backend.write_buffer(&self.params_buffer, bytemuck::bytes_of(&params))?;
+        if let Some(budget) = &mut self.budget {
+            budget.upload_events(backend)?;
+        }
         let threads = budget::trace_threads(&params);
         let mut trace_bindings = self.scene_bindings();
         trace_bindings.extend([

@@ -185,6 +185,12 @@ pub struct RayBudget {
     /// fading as 1 / (1 + age); beside it the variability (the
     /// coefficient of variation of the probe's mean luminance) weighs 1.
     pub age_priority: f32,
+    /// Finite and >= 0, metres: a moved instance (where it was and where
+    /// it is), a changed light (a point or spot light's place; a sun
+    /// reaches all) or a changed material (the instances that carry it)
+    /// touches the probes this close, and they weigh as new at the next
+    /// update (`ProbeVolume::touch_probes_near`).
+    pub event_reach: f32,
 }
 
 /// The trace kernel's candidate speed-ups, each selectable so `bench trace`

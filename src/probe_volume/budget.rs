@@ -1,10 +1,67 @@
 //! Adaptive ray budgets on the host: the ray buffer's size, the allocation
-//! pass (kernels/budget.wgsl) and what a caller reads or sets.
+//! pass (kernels/budget.wgsl), the caller's importance, and the events
+//! that raise the probes near a change.
 
-use super::{ProbeVolume, VolumeError};
-use crate::backend::{Backend, Pass};
+use super::{upload, Kernel, PrepareKernel, ProbeVolume, VolumeError};
+use crate::backend::{Backend, BufferKind, Pass};
+use crate::kernels;
 use crate::reference::budget::ray_header_words;
-use crate::volume::{ray_stride, ProbeGrid, VolumeParams, VolumeSettings};
+use crate::scene::{transform_point, Instance, Light, Material, Scene};
+
+/// What the scene setters change, as it was.
+pub(super) struct SceneParts {
+    pub instances: Vec<Instance>,
+    pub lights: Vec<Light>,
+    pub materials: Vec<Material>,
+}
+
+impl SceneParts {
+    pub(super) fn of(scene: &Scene) -> Self {
+        Self {
+            instances: scene.instances.clone(),
+            lights: scene.lights.clone(),
+            materials: scene.materials.clone(),
+        }
+    }
+}
+use crate::volume::{ray_stride, ProbeGrid, RayBudget, VolumeParams, VolumeSettings};
+
+/// World bounds of one instance's triangles whose material `keep` accepts;
+/// None when there are none.
+fn instance_bounds(
+    scene: &Scene,
+    instance: &Instance,
+    keep: impl Fn(u32) -> bool,
+) -> Option<([f32; 3], [f32; 3])> {
+    let mesh = scene.meshes.get(instance.mesh as usize)?;
+    let mut bounds: Option<([f32; 3], [f32; 3])> = None;
+    for (t, material) in mesh.triangles.iter().zip(&mesh.materials) {
+        if !keep(*material) {
+            continue;
+        }
+        for &v in t {
+            let Some(p) = mesh.positions.get(v as usize) else {
+                continue;
+            };
+            let w = transform_point(&instance.transform, *p);
+            let (lo, hi) = bounds.get_or_insert((w, w));
+            for k in 0..3 {
+                lo[k] = lo[k].min(w[k]);
+                hi[k] = hi[k].max(w[k]);
+            }
+        }
+    }
+    bounds
+}
+
+/// Where a light's change is felt first: a point or spot light's place
+/// (as a point box); a sun reaches every probe.
+fn light_box(light: &Light) -> ([f32; 3], [f32; 3]) {
+    match *light {
+        Light::Sun { .. } => ([f32::NEG_INFINITY; 3], [f32::INFINITY; 3]),
+        Light::Point { position, .. } | Light::Spot { position, .. } => (position, position),
+    }
+}
 
 /// The ray buffer's words: every probe's full rays, or under a budget the
 /// header and the budget's slots.
@@ -17,8 +74,8 @@ pub(super) fn ray_buffer_words(grid: &ProbeGrid, s: &VolumeSettings) -> u64 {
     }
 }
 
-/// Threads the trace dispatches: one per ray slot (validate keeps the
-/// budget at most probes x rays per probe).
+/// Threads the trace dispatches: one per ray slot. The allocation never
+/// passes the budget (validate keeps every floor within it).
 pub(super) fn trace_threads(params: &VolumeParams) -> u32 {
     if params.ray_budget == 0 {
         params.probe_count() * params.rays_per_probe
@@ -27,26 +84,83 @@ pub(super) fn trace_threads(params: &VolumeParams) -> u32 {
     }
 }
 
+/// What a volume with a budget adds: the kernel and its two inputs.
+pub(super) struct BudgetState<B: Backend> {
+    settings: RayBudget,
+    allocate: Kernel<B>,
+    /// Per probe the caller's f32 factor (1 until set; binding 20).
+    importance: B::Buffer,
+    /// Per probe 1 where an event touched it since the last update
+    /// (binding 21; the allocation clears it).
+    events: B::Buffer,
+    /// The host's flags not yet uploaded; None when there are none.
+    pending: Option<Vec<u32>>,
+}
+
+impl<B: Backend> BudgetState<B> {
+    pub(super) fn new(
+        backend: &B,
+        settings: RayBudget,
+        probes: u32,
+        prepare: &PrepareKernel,
+    ) -> Result<Self, VolumeError> {
+        let n = probes as usize;
+        Ok(Self {
+            settings,
+            allocate: Kernel::new(backend, kernels::budget::allocate_rays, &[], prepare)?,
+            importance: upload(
+                backend,
+                "probe importance",
+                bytemuck::cast_slice(&vec![1.0f32; n]),
+                BufferKind::Storage,
+            )?,
+            events: upload(
+                backend,
+                "probe events",
+                bytemuck::cast_slice(&vec![0u32; n]),
+                BufferKind::Storage,
+            )?,
+            pending: None,
+        })
+    }
+
+    /// Before an update: the events since the last one.
+    pub(super) fn upload_events(&mut self, backend: &B) -> Result<(), VolumeError> {
+        if let Some(flags) = self.pending.take() {
+            backend.write_buffer(&self.events, bytemuck::cast_slice(&flags))?;
+        }
+        Ok(())
+    }
+}
+
 impl<B: Backend> ProbeVolume<B> {
     /// The allocation pass, first in an update under a budget.
     pub(super) fn allocate_pass(&self) -> Option<Pass<'_, B>> {
-        let kernel = self.allocate.as_ref()?;
+        let budget = self.budget.as_ref()?;
         Some(Pass {
-            kernel: &kernel.pipeline,
+            kernel: &budget.allocate.pipeline,
             bindings: vec![
                 (1, &self.rays),
                 (14, &self.params_buffer),
                 (17, &self.probes),
                 (19, &self.variability),
-                (20, &self.importance),
+                (20, &budget.importance),
+                (21, &budget.events),
             ],
             workgroups: [1, 1, 1],
         })
     }
 
+    fn budget_state(&mut self, what: &'static str) -> Result<&mut BudgetState<B>, VolumeError> {
+        self.budget.as_mut().ok_or(VolumeError::Setting {
+            what,
+            value: 0.0,
+            rule: "needs a volume with a ray budget (VolumeSettings::ray_budget)",
+        })
+    }
+
     /// Each probe's factor in the ray budget from the next update on (view
     /// distance, frustum): finite and >= 0, one per probe in probe order.
-    /// Without a budget it is stored and unread.
     pub fn set_importance(&mut self, backend: &B, importance: &[f32]) -> Result<(), VolumeError> {
         let probes = self.grid.probe_count() as usize;
         if importance.len() != probes {
@@ -66,8 +180,71 @@ impl<B: Backend> ProbeVolume<B> {
                 rule: "each must be finite and >= 0",
             });
         }
-        backend.write_buffer(&self.importance, bytemuck::cast_slice(importance))?;
+        let budget = self.budget_state("probe importance")?;
+        backend.write_buffer(&budget.importance, bytemuck::cast_slice(importance))?;
         Ok(())
+    }
+
+    /// Mark the probes within the budget's `event_reach` of the box
+    /// `lo..=hi` (world space): at the next update they start their
+    /// statistics over and weigh as just woken. The scene setters call it
+    /// for what they change; a caller may for its own events (a door).
+    /// Without a budget it does nothing. Returns how many it marked.
+    pub fn touch_probes_near(&mut self, lo: [f32; 3], hi: [f32; 3]) -> usize {
+        let grid = self.grid;
+        let probes = grid.probe_count();
+        let params = self.params;
+        let Some(budget) = self.budget.as_mut() else {
+            return 0;
+        };
+        let reach = budget.settings.event_reach;
+        let flags = budget
+            .pending
+            .get_or_insert_with(|| vec![0; probes as usize]);
+        let mut marked = 0;
+        for probe in 0..probes {
+            let p = params.probe_grid_position(probe);
+            // Distance from the probe's grid place to the box, squared.
+            let d2: f32 = (0..3)
+                .map(|k| (lo[k] - p[k]).max(p[k] - hi[k]).max(0.0).powi(2))
+                .sum();
+            if d2 <= reach * reach {
+                flags[probe as usize] = 1;
+                marked += 1;
+            }
+        }
+        marked
+    }
+
+    /// Events from the scene setters: every instance that moved (where it
+    /// was and where it is), every light that changed (old and new), and
+    /// the instances that carry a changed material. `old`: the model's
+    /// instances, lights and materials before the change (meshes never
+    /// change).
+    pub(super) fn touch_changes(&mut self, old: &SceneParts) {
+        if self.budget.is_none() {
+            return;
+        }
+        let scene = &self.model;
+        let mut boxes = Vec::new();
+        for (was, is) in old.instances.iter().zip(&scene.instances) {
+            if was != is {
+                boxes.extend(instance_bounds(scene, was, |_| true));
+                boxes.extend(instance_bounds(scene, is, |_| true));
+            }
+        }
+        for (was, is) in old.lights.iter().zip(&scene.lights) {
+            if was != is {
+                boxes.extend([light_box(was), light_box(is)]);
+            }
+        }
+        let changed = |m: u32| old.materials.get(m as usize) != scene.materials.get(m as usize);
+        for instance in &scene.instances {
+            boxes.extend(instance_bounds(scene, instance, changed));
+        }
+        for (lo, hi) in boxes {
+            self.touch_probes_near(lo, hi);
+        }
     }
 
     /// The rays each probe traced in the last update, in probe order:

@@ -484,6 +484,7 @@ fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
             total,
             min_rotated_rays,
             age_priority,
+            event_reach: 0.5,
         }),
         ..Default::default()
     };
@@ -505,6 +506,16 @@ fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
         (with(400, 8, f32::NAN), "ray budget age priority"),
         (with(400, 8, -1.0), "ray budget age priority"),
         (with(400, 8, f32::INFINITY), "ray budget age priority"),
+        (
+            VolumeSettings {
+                ray_budget: with(400, 8, 0.5).ray_budget.map(|b| RayBudget {
+                    event_reach: f32::NAN,
+                    ..b
+                }),
+                ..with(400, 8, 0.5)
+            },
+            "ray budget event reach",
+        ),
     ] {
         match validate(&g, &s) {
             Err(VolumeError::Setting { what: got, .. }) => assert_eq!(got, what),

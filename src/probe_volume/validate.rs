@@ -98,12 +98,17 @@ fn budget_bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError
             rule: "must be at least 1: an awake probe's rotated rays average it over the sphere",
         });
     }
-    if !(budget.age_priority.is_finite() && budget.age_priority >= 0.0) {
-        return Err(VolumeError::Setting {
-            what: "ray budget age priority",
-            value: budget.age_priority,
-            rule: "must be finite and >= 0",
-        });
+    for (what, value) in [
+        ("ray budget age priority", budget.age_priority),
+        ("ray budget event reach", budget.event_reach),
+    ] {
+        if !(value.is_finite() && value >= 0.0) {
+            return Err(VolumeError::Setting {
+                what,
+                value,
+                rule: "must be finite and >= 0",
+            });
+        }
     }
     let probes = u64::from(grid.probe_count());
     let full = u64::from(s.rays_per_probe);

@@ -53,24 +53,22 @@ pub struct ProbeNeed {
 
 /// As `probe_need` in budget.wgsl. `state`: the probe's data w;
 /// `stats`: its variability (mean, variance, coefficient, age);
-/// `importance`: the caller's factor.
+/// `importance`: the caller's factor; `touched`: an event's flag.
 pub fn probe_need(
     params: &VolumeParams,
     probe: u32,
     state: f32,
     stats: [f32; 4],
     importance: f32,
+    touched: bool,
 ) -> ProbeNeed {
     let full = params.rays_per_probe;
     let fixed = params.fixed_rays.min(full);
-    if params.probe_restarted(probe) {
-        // A probe that wrapped in a scroll starts over: a full estimate.
-        return ProbeNeed {
-            floor: full,
-            weight: 0.0,
-        };
-    }
-    if state == PROBE_INACTIVE {
+    // A wrapped probe is traced as awake whatever its old state; it and a
+    // touched one weigh as new (their statistics belong to what they were).
+    let young = params.probe_restarted(probe) || touched;
+    let stats = if young { [0.0; 4] } else { stats };
+    if !young && state == PROBE_INACTIVE {
         // Sleeping probes trace only the fixed rays that may wake them.
         return ProbeNeed {
             floor: fixed,
@@ -113,13 +111,15 @@ pub const CAP_ROUNDS: usize = 4;
 /// The header `allocate_rays` writes: (first slot, count) per probe, then
 /// (total, 0). Each probe gets its floor plus a share of what the floors
 /// leave of the budget, in proportion to its weight, capped at the full
-/// rays. `probes`, `variability`, `importance`: the kernel's bindings 17,
-/// 19 and 20 (empty: all active, no statistics, importance 1).
+/// rays. `probes`, `variability`, `importance`, `events`: the kernel's
+/// bindings 17, 19, 20 and 21 (empty: all active, no statistics,
+/// importance 1, no events). [`consume_events`] is the kernel's last step.
 pub fn allocate_rays(
     params: &VolumeParams,
     probes: &[[f32; 4]],
     variability: &[[f32; 4]],
     importance: &[f32],
+    events: &[u32],
 ) -> Vec<u32> {
     let count = params.probe_count();
     let needs: Vec<ProbeNeed> = (0..count as usize)
@@ -130,6 +130,7 @@ pub fn allocate_rays(
                 probes.get(p).map_or(0.0, |d| d[3]),
                 variability.get(p).copied().unwrap_or([0.0; 4]),
                 importance.get(p).copied().unwrap_or(1.0),
+                events.get(p).is_some_and(|&e| e != 0),
             )
         })
         .collect();
@@ -159,6 +160,17 @@ pub fn allocate_rays(
     }
     header.extend([total, 0]);
     header
+}
+
+/// allocate_rays' last step: a touched probe's age goes to 0 (the blend
+/// then starts its statistics over) and its flag is cleared.
+pub fn consume_events(variability: &mut [[f32; 4]], events: &mut [u32]) {
+    for (stats, event) in variability.iter_mut().zip(events) {
+        if *event != 0 {
+            stats[3] = 0.0;
+            *event = 0;
+        }
+    }
 }
 
 /// As `probe_share` in budget.wgsl: rounded down, at most 2^24.
@@ -208,7 +220,7 @@ mod tests {
         let variability: Vec<[f32; 4]> = (0..24)
             .map(|i| [1.0, 0.0, if i == 7 { 50.0 } else { 0.05 }, 30.0])
             .collect();
-        let header = allocate_rays(&p, &probes, &variability, &[]);
+        let header = allocate_rays(&p, &probes, &variability, &[], &[]);
         let total = header[48];
         assert!(total <= 1500, "{total}");
         let mut next = 0;
@@ -242,14 +254,14 @@ mod tests {
     #[test]
     fn equal_needs_share_equally_and_weights_order_the_rest() {
         let p = params(24 * 60);
-        let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &[]);
+        let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &[], &[]);
         let counts: Vec<u32> = header.chunks(2).take(24).map(|c| c[1]).collect();
         assert!(counts.iter().all(|&c| c == counts[0]), "{counts:?}");
         assert!((59..=60).contains(&counts[0]), "{counts:?}");
         // Importance 3 on one probe: three times the extra rays of the others.
         let mut importance = vec![1.0; 24];
         importance[3] = 3.0;
-        let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &importance);
+        let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &importance, &[]);
         let (loud, quiet) = (header[7] - 24, header[9] - 24);
         assert!(loud.abs_diff(3 * quiet) <= 3, "{loud} vs 3 x {quiet}");
     }
@@ -259,17 +271,32 @@ mod tests {
         let mut p = params(24 * 40);
         let mut variability = [[1.0, 0.0, 0.0, 50.0]; 24];
         variability[2][3] = 1.0;
-        let header = allocate_rays(&p, &[], &variability, &[]);
+        let header = allocate_rays(&p, &[], &variability, &[], &[]);
         assert!(header[5] > 2 * header[7], "{} vs {}", header[5], header[7]);
-        // A scroll by one cell along x: the last column wrapped and starts over.
+        // A scroll by one cell along x: the last column wrapped and weighs
+        // as new, as does a probe an event touched.
         p.scroll = [1, 0, 0];
         p.scroll_delta = [1, 0, 0];
-        let header = allocate_rays(&p, &[], &variability, &[]);
-        for probe in 0..24u32 {
-            if p.probe_restarted(probe) {
-                assert_eq!(header[2 * probe as usize + 1], 128);
-            }
+        let mut events = vec![0u32; 24];
+        events[5] = 1;
+        let header = allocate_rays(&p, &[], &variability, &[], &events);
+        // Probe 6 (slot x 2, logical x 1) neither wrapped nor was touched.
+        let old = header[2 * 6 + 1];
+        assert!(!p.probe_restarted(5) && !p.probe_restarted(6));
+        assert!(
+            header[2 * 5 + 1] > 2 * old,
+            "touched {} vs {old}",
+            header[2 * 5 + 1]
+        );
+        for probe in (0..24u32).filter(|&q| p.probe_restarted(q)) {
+            assert!(
+                header[2 * probe as usize + 1] > 2 * old,
+                "wrapped probe {probe}"
+            );
         }
+        let mut stats = variability.to_vec();
+        consume_events(&mut stats, &mut events);
+        assert_eq!((stats[5][3], stats[6][3], events[5]), (0.0, 50.0, 0));
     }
 
     #[test]
@@ -283,7 +310,7 @@ mod tests {
         importance[4] = f32::NAN;
         importance[5] = -1.0;
         importance[6] = f32::INFINITY;
-        let header = allocate_rays(&p, &[], &variability, &importance);
+        let header = allocate_rays(&p, &[], &variability, &importance, &[]);
         assert!(header[48] <= 24 * 40);
         for probe in [4usize, 5, 6] {
             assert_eq!(header[2 * probe + 1], 24, "probe {probe}: the floor");

@@ -281,10 +281,11 @@ mod tests {
     fn every_kernel_compiles_and_reflects() {
         for id in kernels::ALL {
             let k = compile(*id, &[]).unwrap_or_else(|e| panic!("{e}"));
-            let expected = if id.file == "blend.wgsl" {
-                [8, 8, 1]
-            } else {
-                [64, 1, 1]
+            // blend: a tile per workgroup; budget: one workgroup in all.
+            let expected = match id.file {
+                "blend.wgsl" => [8, 8, 1],
+                "budget.wgsl" => [256, 1, 1],
+                _ => [64, 1, 1],
             };
             assert_eq!(k.workgroup_size, expected, "{id}");
             assert!(!k.bindings.is_empty(), "{id}");

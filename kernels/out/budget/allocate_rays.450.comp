@@ -70,9 +70,11 @@ layout(std430, binding = 0) buffer type_10_block_1Compute { uint _group_0_bindin
 
 layout(std430, binding = 1) readonly buffer type_12_block_2Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 2) readonly buffer type_12_block_3Compute { vec4 _group_0_binding_19_cs[]; };
+layout(std430, binding = 2) buffer type_12_block_3Compute { vec4 _group_0_binding_19_cs[]; };
 
 layout(std430, binding = 3) readonly buffer type_13_block_4Compute { float _group_0_binding_20_cs[]; };
+
+layout(std430, binding = 4) buffer type_10_block_5Compute { uint _group_0_binding_21_cs[]; };
 
 shared uint lane_rays[256];
 
@@ -84,23 +86,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_3 = false;
     bool local_4 = false;
+    bool local_5 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_3 = _e6;
-    } else {
-        local_3 = false;
-    }
-    bool _e8 = local_3;
-    if (_e8) {
-        bool _e12 = f32_is_finite(v.z);
-        local_4 = _e12;
+        local_4 = _e6;
     } else {
         local_4 = false;
     }
-    bool _e14 = local_4;
+    bool _e8 = local_4;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_5 = _e12;
+    } else {
+        local_5 = false;
+    }
+    bool _e14 = local_5;
     return _e14;
 }
 
@@ -215,14 +217,14 @@ vec3 decode_r11g11b10f(uint w_3) {
 }
 
 uint rgb9e5_channel_bits(float x_4) {
-    bool local_5 = false;
+    bool local_6 = false;
     uint _e1 = f32_sanitized_bits(x_4);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_5 = ((_e1 >> 23u) == 0u);
+        local_6 = ((_e1 >> 23u) == 0u);
     } else {
-        local_5 = true;
+        local_6 = true;
     }
-    bool _e14 = local_5;
+    bool _e14 = local_6;
     if (_e14) {
         return 0u;
     }
@@ -384,49 +386,68 @@ uint distance_words(uint encoding_3) {
 }
 
 float usable(float x_5) {
-    bool local_6 = false;
+    bool local_7 = false;
     bool _e1 = f32_is_finite(x_5);
     if (_e1) {
-        local_6 = (x_5 > 0.0);
+        local_7 = (x_5 > 0.0);
     } else {
-        local_6 = false;
+        local_7 = false;
     }
-    bool _e7 = local_6;
+    bool _e7 = local_7;
     return (_e7 ? x_5 : 0.0);
 }
 
 ProbeNeed probe_need(uint probe_5) {
+    bool local_8 = false;
+    bool local_9 = false;
+    vec4 stats = vec4(0.0);
     uint full_1 = _group_0_binding_14_cs.rays_per_probe;
     uint _e6 = _group_0_binding_14_cs.fixed_rays;
     uint fixed_ = min(_e6, full_1);
     bool _e8 = volume_probe_restarted(probe_5);
-    if (_e8) {
-        return ProbeNeed(full_1, 0.0);
+    if (!(_e8)) {
+        uint _e14 = _group_0_binding_21_cs[probe_5];
+        local_8 = (_e14 != 0u);
+    } else {
+        local_8 = true;
     }
-    float _e14 = _group_0_binding_17_cs[probe_5].w;
-    if ((_e14 == PROBE_INACTIVE)) {
+    bool young = local_8;
+    if (!(young)) {
+        float _e25 = _group_0_binding_17_cs[probe_5].w;
+        local_9 = (_e25 == PROBE_INACTIVE);
+    } else {
+        local_9 = false;
+    }
+    bool _e29 = local_9;
+    if (_e29) {
         return ProbeNeed(fixed_, 0.0);
     }
-    vec4 stats = _group_0_binding_19_cs[probe_5];
-    float age = max(stats.w, 0.0);
-    float _e27 = _group_0_binding_20_cs[probe_5];
-    float _e28 = usable(_e27);
-    float _e30 = usable(stats.z);
-    float _e33 = _group_0_binding_14_cs.age_priority;
-    float weight_1 = (_e28 * (_e30 + (_e33 / (1.0 + age))));
-    uint _e41 = _group_0_binding_14_cs.min_rotated_rays;
-    float _e44 = usable(weight_1);
-    return ProbeNeed(min((fixed_ + _e41), full_1), _e44);
+    vec4 _e34 = _group_0_binding_19_cs[probe_5];
+    stats = _e34;
+    if (young) {
+        stats = vec4(0.0);
+    }
+    float _e39 = stats.w;
+    float age = max(_e39, 0.0);
+    float _e44 = _group_0_binding_20_cs[probe_5];
+    float _e45 = usable(_e44);
+    float _e47 = stats.z;
+    float _e48 = usable(_e47);
+    float _e51 = _group_0_binding_14_cs.age_priority;
+    float weight_1 = (_e45 * (_e48 + (_e51 / (1.0 + age))));
+    uint _e59 = _group_0_binding_14_cs.min_rotated_rays;
+    float _e62 = usable(weight_1);
+    return ProbeNeed(min((fixed_ + _e59), full_1), _e62);
 }
 
 uint probe_share(ProbeNeed need, uint extra_1, float weights_1) {
-    bool local_7 = false;
+    bool local_10 = false;
     if (!(!((weights_1 > 0.0)))) {
-        local_7 = (need.weight == 0.0);
+        local_10 = (need.weight == 0.0);
     } else {
-        local_7 = true;
+        local_10 = true;
     }
-    bool _e13 = local_7;
+    bool _e13 = local_10;
     if (_e13) {
         return 0u;
     }
@@ -435,15 +456,15 @@ uint probe_share(ProbeNeed need, uint extra_1, float weights_1) {
 }
 
 bool probe_capped(ProbeNeed need_1, uint extra_2, float weights_2) {
-    bool local_8 = false;
+    bool local_11 = false;
     if ((need_1.weight > 0.0)) {
         uint _e8 = probe_share(need_1, extra_2, weights_2);
         uint _e11 = _group_0_binding_14_cs.rays_per_probe;
-        local_8 = (_e8 >= (_e11 - need_1.floor_));
+        local_11 = (_e8 >= (_e11 - need_1.floor_));
     } else {
-        local_8 = false;
+        local_11 = false;
     }
-    bool _e16 = local_8;
+    bool _e16 = local_11;
     return _e16;
 }
 
@@ -494,6 +515,7 @@ void main() {
     bool local = false;
     bool local_1 = false;
     bool local_2 = false;
+    bool local_3 = false;
     uint floors = 0u;
     float weights = 0.0;
     uint p = 0u;
@@ -508,6 +530,7 @@ void main() {
     uint count = 0u;
     uint offset = 0u;
     uint add = 0u;
+    uint p_2 = 0u;
     uint _e1 = volume_probe_count();
     if (!((((2u * _e1) + 2u) > uint(_group_0_binding_1_cs.length())))) {
         local = (_e1 > uint(_group_0_binding_17_cs.length()));
@@ -527,49 +550,55 @@ void main() {
         local_2 = true;
     }
     bool _e32 = local_2;
-    if (_e32) {
+    if (!(_e32)) {
+        local_3 = (_e1 > uint(_group_0_binding_21_cs.length()));
+    } else {
+        local_3 = true;
+    }
+    bool _e40 = local_3;
+    if (_e40) {
         return;
     }
     p = lane;
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            uint _e48 = p;
-            p = (_e48 + BUDGET_THREADS);
+            uint _e56 = p;
+            p = (_e56 + BUDGET_THREADS);
         }
         loop_init_1 = false;
-        uint _e38 = p;
-        if ((_e38 < _e1)) {
+        uint _e46 = p;
+        if ((_e46 < _e1)) {
         } else {
             break;
         }
         {
-            uint _e40 = p;
-            ProbeNeed _e41 = probe_need(_e40);
-            uint _e42 = floors;
-            floors = (_e42 + _e41.floor_);
-            float _e45 = weights;
-            weights = (_e45 + _e41.weight);
+            uint _e48 = p;
+            ProbeNeed _e49 = probe_need(_e48);
+            uint _e50 = floors;
+            floors = (_e50 + _e49.floor_);
+            float _e53 = weights;
+            weights = (_e53 + _e49.weight);
         }
     }
-    uint _e51 = floors;
-    float _e52 = weights;
-    Sums _e53 = workgroup_sums(lane, _e51, _e52);
-    uint floor_total = _e53.rays;
-    uint _e58 = _group_0_binding_14_cs.ray_budget;
-    uint _e62 = _group_0_binding_14_cs.ray_budget;
-    uint spare = ((_e62 > floor_total) ? (_e58 - floor_total) : 0u);
+    uint _e59 = floors;
+    float _e60 = weights;
+    Sums _e61 = workgroup_sums(lane, _e59, _e60);
+    uint floor_total = _e61.rays;
+    uint _e66 = _group_0_binding_14_cs.ray_budget;
+    uint _e70 = _group_0_binding_14_cs.ray_budget;
+    uint spare = ((_e70 > floor_total) ? (_e66 - floor_total) : 0u);
     extra = spare;
-    weight_total = _e53.weight;
+    weight_total = _e61.weight;
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e108 = round_;
-            round_ = (_e108 + 1u);
+            uint _e116 = round_;
+            round_ = (_e116 + 1u);
         }
         loop_init_2 = false;
-        uint _e70 = round_;
-        if ((_e70 < CAP_ROUNDS)) {
+        uint _e78 = round_;
+        if ((_e78 < CAP_ROUNDS)) {
         } else {
             break;
         }
@@ -580,124 +609,148 @@ void main() {
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e95 = p_1;
-                    p_1 = (_e95 + BUDGET_THREADS);
+                    uint _e103 = p_1;
+                    p_1 = (_e103 + BUDGET_THREADS);
                 }
                 loop_init_3 = false;
-                uint _e78 = p_1;
-                if ((_e78 < _e1)) {
+                uint _e86 = p_1;
+                if ((_e86 < _e1)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e80 = p_1;
-                    ProbeNeed _e81 = probe_need(_e80);
-                    uint _e82 = extra;
-                    float _e83 = weight_total;
-                    bool _e84 = probe_capped(_e81, _e82, _e83);
-                    if (_e84) {
-                        uint _e85 = capped_rays;
-                        uint _e88 = _group_0_binding_14_cs.rays_per_probe;
-                        capped_rays = ((_e85 + _e88) - _e81.floor_);
+                    uint _e88 = p_1;
+                    ProbeNeed _e89 = probe_need(_e88);
+                    uint _e90 = extra;
+                    float _e91 = weight_total;
+                    bool _e92 = probe_capped(_e89, _e90, _e91);
+                    if (_e92) {
+                        uint _e93 = capped_rays;
+                        uint _e96 = _group_0_binding_14_cs.rays_per_probe;
+                        capped_rays = ((_e93 + _e96) - _e89.floor_);
                     } else {
-                        float _e92 = open_weights;
-                        open_weights = (_e92 + _e81.weight);
+                        float _e100 = open_weights;
+                        open_weights = (_e100 + _e89.weight);
                     }
                 }
             }
-            uint _e98 = capped_rays;
-            float _e99 = open_weights;
-            Sums _e100 = workgroup_sums(lane, _e98, _e99);
-            extra = ((spare > _e100.rays) ? (spare - _e100.rays) : 0u);
-            weight_total = _e100.weight;
+            uint _e106 = capped_rays;
+            float _e107 = open_weights;
+            Sums _e108 = workgroup_sums(lane, _e106, _e107);
+            extra = ((spare > _e108.rays) ? (spare - _e108.rays) : 0u);
+            weight_total = _e108.weight;
         }
     }
     bool loop_init_4 = true;
     while(true) {
         if (!loop_init_4) {
-            uint _e185 = start;
-            start = (_e185 + BUDGET_THREADS);
+            uint _e193 = start;
+            start = (_e193 + BUDGET_THREADS);
         }
         loop_init_4 = false;
-        uint _e115 = start;
-        if ((_e115 < _e1)) {
+        uint _e123 = start;
+        if ((_e123 < _e1)) {
         } else {
             break;
         }
         {
-            uint _e117 = start;
-            uint p_2 = (_e117 + lane);
+            uint _e125 = start;
+            uint p_3 = (_e125 + lane);
             count = 0u;
-            if ((p_2 < _e1)) {
-                ProbeNeed _e122 = probe_need(p_2);
-                uint _e124 = extra;
-                float _e125 = weight_total;
-                uint _e126 = probe_share(_e122, _e124, _e125);
-                count = (_e122.floor_ + _e126);
-                uint _e128 = extra;
-                float _e129 = weight_total;
-                bool _e130 = probe_capped(_e122, _e128, _e129);
-                if (_e130) {
-                    uint _e133 = _group_0_binding_14_cs.rays_per_probe;
-                    count = _e133;
+            if ((p_3 < _e1)) {
+                ProbeNeed _e130 = probe_need(p_3);
+                uint _e132 = extra;
+                float _e133 = weight_total;
+                uint _e134 = probe_share(_e130, _e132, _e133);
+                count = (_e130.floor_ + _e134);
+                uint _e136 = extra;
+                float _e137 = weight_total;
+                bool _e138 = probe_capped(_e130, _e136, _e137);
+                if (_e138) {
+                    uint _e141 = _group_0_binding_14_cs.rays_per_probe;
+                    count = _e141;
                 }
             }
-            uint _e136 = count;
-            lane_rays[lane] = _e136;
+            uint _e144 = count;
+            lane_rays[lane] = _e144;
             memoryBarrierShared();
             barrier();
             offset = 1u;
             bool loop_init_5 = true;
             while(true) {
                 if (!loop_init_5) {
-                    uint _e158 = offset;
-                    offset = (_e158 * 2u);
+                    uint _e166 = offset;
+                    offset = (_e166 * 2u);
                 }
                 loop_init_5 = false;
-                uint _e139 = offset;
-                if ((_e139 < BUDGET_THREADS)) {
+                uint _e147 = offset;
+                if ((_e147 < BUDGET_THREADS)) {
                 } else {
                     break;
                 }
                 {
                     add = 0u;
-                    uint _e144 = offset;
-                    if ((lane >= _e144)) {
-                        uint _e147 = offset;
-                        uint _e150 = lane_rays[(lane - _e147)];
-                        add = _e150;
+                    uint _e152 = offset;
+                    if ((lane >= _e152)) {
+                        uint _e155 = offset;
+                        uint _e158 = lane_rays[(lane - _e155)];
+                        add = _e158;
                     }
                     memoryBarrierShared();
                     barrier();
-                    uint _e155 = lane_rays[lane];
-                    uint _e156 = add;
-                    lane_rays[lane] = (_e155 + _e156);
+                    uint _e163 = lane_rays[lane];
+                    uint _e164 = add;
+                    lane_rays[lane] = (_e163 + _e164);
                     memoryBarrierShared();
                     barrier();
                 }
             }
-            if ((p_2 < _e1)) {
-                uint _e166 = base;
-                uint _e169 = lane_rays[lane];
-                uint _e171 = count;
-                _group_0_binding_1_cs[(2u * p_2)] = ((_e166 + _e169) - _e171);
+            if ((p_3 < _e1)) {
+                uint _e174 = base;
+                uint _e177 = lane_rays[lane];
                 uint _e179 = count;
-                _group_0_binding_1_cs[((2u * p_2) + 1u)] = _e179;
+                _group_0_binding_1_cs[(2u * p_3)] = ((_e174 + _e177) - _e179);
+                uint _e187 = count;
+                _group_0_binding_1_cs[((2u * p_3) + 1u)] = _e187;
             }
-            uint _e180 = base;
-            uint _e183 = lane_rays[255];
-            base = (_e180 + _e183);
+            uint _e188 = base;
+            uint _e191 = lane_rays[255];
+            base = (_e188 + _e191);
             memoryBarrierShared();
             barrier();
         }
     }
     if ((lane == 0u)) {
-        uint _e194 = base;
-        _group_0_binding_1_cs[(2u * _e1)] = _e194;
+        uint _e202 = base;
+        _group_0_binding_1_cs[(2u * _e1)] = _e202;
         _group_0_binding_1_cs[((2u * _e1) + 1u)] = 0u;
-        return;
-    } else {
-        return;
     }
+    memoryBarrierShared();
+    barrier();
+    p_2 = lane;
+    bool loop_init_6 = true;
+    while(true) {
+        if (!loop_init_6) {
+            uint _e228 = p_2;
+            p_2 = (_e228 + BUDGET_THREADS);
+        }
+        loop_init_6 = false;
+        uint _e211 = p_2;
+        if ((_e211 < _e1)) {
+        } else {
+            break;
+        }
+        {
+            uint _e214 = p_2;
+            uint _e216 = _group_0_binding_21_cs[_e214];
+            if ((_e216 != 0u)) {
+                uint _e220 = p_2;
+                _group_0_binding_19_cs[_e220].w = 0.0;
+                uint _e225 = p_2;
+                _group_0_binding_21_cs[_e225] = 0u;
+            }
+        }
+    }
+    return;
 }
 

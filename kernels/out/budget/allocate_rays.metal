@@ -9,6 +9,7 @@ struct _mslBufferSizes {
     uint size2;
     uint size3;
     uint size4;
+    uint size5;
 };
 
 struct VolumeParams {
@@ -90,23 +91,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
-    bool local_3 = {};
     bool local_4 = {};
+    bool local_5 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_3 = _e6;
-    } else {
-        local_3 = false;
-    }
-    bool _e8 = local_3;
-    if (_e8) {
-        bool _e12 = f32_is_finite(v.z);
-        local_4 = _e12;
+        local_4 = _e6;
     } else {
         local_4 = false;
     }
-    bool _e14 = local_4;
+    bool _e8 = local_4;
+    if (_e8) {
+        bool _e12 = f32_is_finite(v.z);
+        local_5 = _e12;
+    } else {
+        local_5 = false;
+    }
+    bool _e14 = local_5;
     return _e14;
 }
 
@@ -250,14 +251,14 @@ metal::float3 decode_r11g11b10f(
 uint rgb9e5_channel_bits(
     float x_4
 ) {
-    bool local_5 = {};
+    bool local_6 = {};
     uint _e1 = f32_sanitized_bits(x_4);
     if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_5 = (_e1 >> 23u) == 0u;
+        local_6 = (_e1 >> 23u) == 0u;
     } else {
-        local_5 = true;
+        local_6 = true;
     }
-    bool _e14 = local_5;
+    bool _e14 = local_6;
     if (_e14) {
         return 0u;
     }
@@ -476,14 +477,14 @@ uint distance_words(
 float usable(
     float x_5
 ) {
-    bool local_6 = {};
+    bool local_7 = {};
     bool _e1 = f32_is_finite(x_5);
     if (_e1) {
-        local_6 = x_5 > 0.0;
+        local_7 = x_5 > 0.0;
     } else {
-        local_6 = false;
+        local_7 = false;
     }
-    bool _e7 = local_6;
+    bool _e7 = local_7;
     return _e7 ? x_5 : 0.0;
 }
 
@@ -493,29 +494,49 @@ ProbeNeed probe_need(
     device type_12 const& probe_data,
     device type_12 const& probe_variability,
     device type_13 const& probe_importance,
+    device type_10 const& probe_events,
     constant _mslBufferSizes& _buffer_sizes
 ) {
+    bool local_8 = {};
+    bool local_9 = {};
+    metal::float4 stats = {};
     uint full_1 = volume.rays_per_probe;
     uint _e6 = volume.fixed_rays;
     uint fixed = metal::min(_e6, full_1);
     bool _e8 = volume_probe_restarted(probe_5, volume);
-    if (_e8) {
-        return ProbeNeed {full_1, 0.0};
+    if (!(_e8)) {
+        uint _e14 = probe_events[metal::min(unsigned(probe_5), (_buffer_sizes.size5 - 0 - 4) / 4)];
+        local_8 = _e14 != 0u;
+    } else {
+        local_8 = true;
     }
-    float _e14 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size2 - 0 - 16) / 16)].w;
-    if (_e14 == PROBE_INACTIVE) {
+    bool young = local_8;
+    if (!(young)) {
+        float _e25 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size2 - 0 - 16) / 16)].w;
+        local_9 = _e25 == PROBE_INACTIVE;
+    } else {
+        local_9 = false;
+    }
+    bool _e29 = local_9;
+    if (_e29) {
         return ProbeNeed {fixed, 0.0};
     }
-    metal::float4 stats = probe_variability[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)];
-    float age = metal::max(stats.w, 0.0);
-    float _e27 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
-    float _e28 = usable(_e27);
-    float _e30 = usable(stats.z);
-    float _e33 = volume.age_priority;
-    float weight_1 = _e28 * (_e30 + (_e33 / (1.0 + age)));
-    uint _e41 = volume.min_rotated_rays;
-    float _e44 = usable(weight_1);
-    return ProbeNeed {metal::min(fixed + _e41, full_1), _e44};
+    metal::float4 _e34 = probe_variability[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)];
+    stats = _e34;
+    if (young) {
+        stats = metal::float4(0.0);
+    }
+    float _e39 = stats.w;
+    float age = metal::max(_e39, 0.0);
+    float _e44 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
+    float _e45 = usable(_e44);
+    float _e47 = stats.z;
+    float _e48 = usable(_e47);
+    float _e51 = volume.age_priority;
+    float weight_1 = _e45 * (_e48 + (_e51 / (1.0 + age)));
+    uint _e59 = volume.min_rotated_rays;
+    float _e62 = usable(weight_1);
+    return ProbeNeed {metal::min(fixed + _e59, full_1), _e62};
 }
 
 uint naga_f2u32(float value) {
@@ -527,13 +548,13 @@ uint probe_share(
     uint extra_1,
     float weights_1
 ) {
-    bool local_7 = {};
+    bool local_10 = {};
     if (!(!((weights_1 > 0.0)))) {
-        local_7 = need.weight == 0.0;
+        local_10 = need.weight == 0.0;
     } else {
-        local_7 = true;
+        local_10 = true;
     }
-    bool _e13 = local_7;
+    bool _e13 = local_10;
     if (_e13) {
         return 0u;
     }
@@ -547,15 +568,15 @@ bool probe_capped(
     float weights_2,
     constant VolumeParams& volume
 ) {
-    bool local_8 = {};
+    bool local_11 = {};
     if (need_1.weight > 0.0) {
         uint _e8 = probe_share(need_1, extra_2, weights_2);
         uint _e11 = volume.rays_per_probe;
-        local_8 = _e8 >= (_e11 - need_1.floor);
+        local_11 = _e8 >= (_e11 - need_1.floor);
     } else {
-        local_8 = false;
+        local_11 = false;
     }
-    bool _e16 = local_8;
+    bool _e16 = local_11;
     return _e16;
 }
 
@@ -614,15 +635,17 @@ struct allocate_raysInput {
 , constant VolumeParams& volume [[buffer(1)]]
 , device type_10& ray_data_ [[buffer(0)]]
 , device type_12 const& probe_data [[buffer(2)]]
-, device type_12 const& probe_variability [[buffer(3)]]
+, device type_12& probe_variability [[buffer(3)]]
 , device type_13 const& probe_importance [[buffer(4)]]
+, device type_10& probe_events [[buffer(5)]]
 , threadgroup type_14& lane_rays
 , threadgroup type_15& lane_weights
-, constant _mslBufferSizes& _buffer_sizes [[buffer(5)]]
+, constant _mslBufferSizes& _buffer_sizes [[buffer(6)]]
 ) {
     bool local = {};
     bool local_1 = {};
     bool local_2 = {};
+    bool local_3 = {};
     uint floors = 0u;
     float weights = 0.0;
     uint p = {};
@@ -637,6 +660,7 @@ struct allocate_raysInput {
     uint count = {};
     uint offset = {};
     uint add = {};
+    uint p_2 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((((2u * _e1) + 2u) > (1 + (_buffer_sizes.size1 - 0 - 4) / 4)))) {
         local = _e1 > (1 + (_buffer_sizes.size2 - 0 - 16) / 16);
@@ -656,7 +680,13 @@ struct allocate_raysInput {
         local_2 = true;
     }
     bool _e32 = local_2;
-    if (_e32) {
+    if (!(_e32)) {
+        local_3 = _e1 > (1 + (_buffer_sizes.size5 - 0 - 4) / 4);
+    } else {
+        local_3 = true;
+    }
+    bool _e40 = local_3;
+    if (_e40) {
         return;
     }
     p = lane;
@@ -666,45 +696,45 @@ struct allocate_raysInput {
         if (metal::all(loop_bound_1 == uint2(0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            uint _e48 = p;
-            p = _e48 + BUDGET_THREADS;
+            uint _e56 = p;
+            p = _e56 + BUDGET_THREADS;
         }
         loop_init_1 = false;
-        uint _e38 = p;
-        if (_e38 < _e1) {
+        uint _e46 = p;
+        if (_e46 < _e1) {
         } else {
             break;
         }
         {
-            uint _e40 = p;
-            ProbeNeed _e41 = probe_need(_e40, volume, probe_data, probe_variability, probe_importance, _buffer_sizes);
-            uint _e42 = floors;
-            floors = _e42 + _e41.floor;
-            float _e45 = weights;
-            weights = _e45 + _e41.weight;
+            uint _e48 = p;
+            ProbeNeed _e49 = probe_need(_e48, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
+            uint _e50 = floors;
+            floors = _e50 + _e49.floor;
+            float _e53 = weights;
+            weights = _e53 + _e49.weight;
         }
     }
-    uint _e51 = floors;
-    float _e52 = weights;
-    Sums _e53 = workgroup_sums(lane, _e51, _e52, lane_rays, lane_weights);
-    uint floor_total = _e53.rays;
-    uint _e58 = volume.ray_budget;
-    uint _e62 = volume.ray_budget;
-    uint spare = (_e62 > floor_total) ? (_e58 - floor_total) : 0u;
+    uint _e59 = floors;
+    float _e60 = weights;
+    Sums _e61 = workgroup_sums(lane, _e59, _e60, lane_rays, lane_weights);
+    uint floor_total = _e61.rays;
+    uint _e66 = volume.ray_budget;
+    uint _e70 = volume.ray_budget;
+    uint spare = (_e70 > floor_total) ? (_e66 - floor_total) : 0u;
     extra = spare;
-    weight_total = _e53.weight;
+    weight_total = _e61.weight;
     uint2 loop_bound_2 = uint2(4294967295u);
     bool loop_init_2 = true;
     while(true) {
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e108 = round;
-            round = _e108 + 1u;
+            uint _e116 = round;
+            round = _e116 + 1u;
         }
         loop_init_2 = false;
-        uint _e70 = round;
-        if (_e70 < CAP_ROUNDS) {
+        uint _e78 = round;
+        if (_e78 < CAP_ROUNDS) {
         } else {
             break;
         }
@@ -718,36 +748,36 @@ struct allocate_raysInput {
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e95 = p_1;
-                    p_1 = _e95 + BUDGET_THREADS;
+                    uint _e103 = p_1;
+                    p_1 = _e103 + BUDGET_THREADS;
                 }
                 loop_init_3 = false;
-                uint _e78 = p_1;
-                if (_e78 < _e1) {
+                uint _e86 = p_1;
+                if (_e86 < _e1) {
                 } else {
                     break;
                 }
                 {
-                    uint _e80 = p_1;
-                    ProbeNeed _e81 = probe_need(_e80, volume, probe_data, probe_variability, probe_importance, _buffer_sizes);
-                    uint _e82 = extra;
-                    float _e83 = weight_total;
-                    bool _e84 = probe_capped(_e81, _e82, _e83, volume);
-                    if (_e84) {
-                        uint _e85 = capped_rays;
-                        uint _e88 = volume.rays_per_probe;
-                        capped_rays = (_e85 + _e88) - _e81.floor;
+                    uint _e88 = p_1;
+                    ProbeNeed _e89 = probe_need(_e88, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
+                    uint _e90 = extra;
+                    float _e91 = weight_total;
+                    bool _e92 = probe_capped(_e89, _e90, _e91, volume);
+                    if (_e92) {
+                        uint _e93 = capped_rays;
+                        uint _e96 = volume.rays_per_probe;
+                        capped_rays = (_e93 + _e96) - _e89.floor;
                     } else {
-                        float _e92 = open_weights;
-                        open_weights = _e92 + _e81.weight;
+                        float _e100 = open_weights;
+                        open_weights = _e100 + _e89.weight;
                     }
                 }
             }
-            uint _e98 = capped_rays;
-            float _e99 = open_weights;
-            Sums _e100 = workgroup_sums(lane, _e98, _e99, lane_rays, lane_weights);
-            extra = (spare > _e100.rays) ? (spare - _e100.rays) : 0u;
-            weight_total = _e100.weight;
+            uint _e106 = capped_rays;
+            float _e107 = open_weights;
+            Sums _e108 = workgroup_sums(lane, _e106, _e107, lane_rays, lane_weights);
+            extra = (spare > _e108.rays) ? (spare - _e108.rays) : 0u;
+            weight_total = _e108.weight;
         }
     }
     uint2 loop_bound_4 = uint2(4294967295u);
@@ -756,35 +786,35 @@ struct allocate_raysInput {
         if (metal::all(loop_bound_4 == uint2(0u))) { break; }
         loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
         if (!loop_init_4) {
-            uint _e185 = start;
-            start = _e185 + BUDGET_THREADS;
+            uint _e193 = start;
+            start = _e193 + BUDGET_THREADS;
         }
         loop_init_4 = false;
-        uint _e115 = start;
-        if (_e115 < _e1) {
+        uint _e123 = start;
+        if (_e123 < _e1) {
         } else {
             break;
         }
         {
-            uint _e117 = start;
-            uint p_2 = _e117 + lane;
+            uint _e125 = start;
+            uint p_3 = _e125 + lane;
             count = 0u;
-            if (p_2 < _e1) {
-                ProbeNeed _e122 = probe_need(p_2, volume, probe_data, probe_variability, probe_importance, _buffer_sizes);
-                uint _e124 = extra;
-                float _e125 = weight_total;
-                uint _e126 = probe_share(_e122, _e124, _e125);
-                count = _e122.floor + _e126;
-                uint _e128 = extra;
-                float _e129 = weight_total;
-                bool _e130 = probe_capped(_e122, _e128, _e129, volume);
-                if (_e130) {
-                    uint _e133 = volume.rays_per_probe;
-                    count = _e133;
+            if (p_3 < _e1) {
+                ProbeNeed _e130 = probe_need(p_3, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
+                uint _e132 = extra;
+                float _e133 = weight_total;
+                uint _e134 = probe_share(_e130, _e132, _e133);
+                count = _e130.floor + _e134;
+                uint _e136 = extra;
+                float _e137 = weight_total;
+                bool _e138 = probe_capped(_e130, _e136, _e137, volume);
+                if (_e138) {
+                    uint _e141 = volume.rays_per_probe;
+                    count = _e141;
                 }
             }
-            uint _e136 = count;
-            lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e136;
+            uint _e144 = count;
+            lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e144;
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
             offset = 1u;
             uint2 loop_bound_5 = uint2(4294967295u);
@@ -793,50 +823,76 @@ struct allocate_raysInput {
                 if (metal::all(loop_bound_5 == uint2(0u))) { break; }
                 loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
                 if (!loop_init_5) {
-                    uint _e158 = offset;
-                    offset = _e158 * 2u;
+                    uint _e166 = offset;
+                    offset = _e166 * 2u;
                 }
                 loop_init_5 = false;
-                uint _e139 = offset;
-                if (_e139 < BUDGET_THREADS) {
+                uint _e147 = offset;
+                if (_e147 < BUDGET_THREADS) {
                 } else {
                     break;
                 }
                 {
                     add = 0u;
-                    uint _e144 = offset;
-                    if (lane >= _e144) {
-                        uint _e147 = offset;
-                        uint _e150 = lane_rays.inner[metal::min(unsigned(lane - _e147), 255u)];
-                        add = _e150;
+                    uint _e152 = offset;
+                    if (lane >= _e152) {
+                        uint _e155 = offset;
+                        uint _e158 = lane_rays.inner[metal::min(unsigned(lane - _e155), 255u)];
+                        add = _e158;
                     }
                     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-                    uint _e155 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
-                    uint _e156 = add;
-                    lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e155 + _e156;
+                    uint _e163 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
+                    uint _e164 = add;
+                    lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e163 + _e164;
                     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
                 }
             }
-            if (p_2 < _e1) {
-                uint _e166 = base;
-                uint _e169 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
-                uint _e171 = count;
-                ray_data_[metal::min(unsigned(2u * p_2), (_buffer_sizes.size1 - 0 - 4) / 4)] = (_e166 + _e169) - _e171;
+            if (p_3 < _e1) {
+                uint _e174 = base;
+                uint _e177 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
                 uint _e179 = count;
-                ray_data_[metal::min(unsigned((2u * p_2) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e179;
+                ray_data_[metal::min(unsigned(2u * p_3), (_buffer_sizes.size1 - 0 - 4) / 4)] = (_e174 + _e177) - _e179;
+                uint _e187 = count;
+                ray_data_[metal::min(unsigned((2u * p_3) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e187;
             }
-            uint _e180 = base;
-            uint _e183 = lane_rays.inner[255];
-            base = _e180 + _e183;
+            uint _e188 = base;
+            uint _e191 = lane_rays.inner[255];
+            base = _e188 + _e191;
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
     if (lane == 0u) {
-        uint _e194 = base;
-        ray_data_[metal::min(unsigned(2u * _e1), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e194;
+        uint _e202 = base;
+        ray_data_[metal::min(unsigned(2u * _e1), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e202;
         ray_data_[metal::min(unsigned((2u * _e1) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = 0u;
-        return;
-    } else {
-        return;
     }
+    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+    p_2 = lane;
+    uint2 loop_bound_6 = uint2(4294967295u);
+    bool loop_init_6 = true;
+    while(true) {
+        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        if (!loop_init_6) {
+            uint _e228 = p_2;
+            p_2 = _e228 + BUDGET_THREADS;
+        }
+        loop_init_6 = false;
+        uint _e211 = p_2;
+        if (_e211 < _e1) {
+        } else {
+            break;
+        }
+        {
+            uint _e214 = p_2;
+            uint _e216 = probe_events[metal::min(unsigned(_e214), (_buffer_sizes.size5 - 0 - 4) / 4)];
+            if (_e216 != 0u) {
+                uint _e220 = p_2;
+                probe_variability[metal::min(unsigned(_e220), (_buffer_sizes.size3 - 0 - 16) / 16)].w = 0.0;
+                uint _e225 = p_2;
+                probe_events[metal::min(unsigned(_e225), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
+            }
+        }
+    }
+    return;
 }

@@ -113,7 +113,7 @@ fn budgeted_rays(
     let importance: Vec<f32> = (0..params.probe_count())
         .map(|_| 1.0 + rng.next_signed())
         .collect();
-    let mut buffer = budget_twin::allocate_rays(params, probes, variability, &importance);
+    let mut buffer = budget_twin::allocate_rays(params, probes, variability, &importance, &[]);
     let total = buffer[buffer.len() - 2];
     buffer.extend(ray_slots(params, rng, bright, total));
     buffer

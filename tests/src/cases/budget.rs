@@ -4,8 +4,8 @@
 //! still converges to the analytic truth (sky, furnace).
 
 use super::physics::{texels, FURNACE_GRID, SKY_GRID};
-use super::{Gpu, Io, Lcg};
-use crate::compare::{compare_f32, rule, Check, Tolerance};
+use super::{u32_bytes, Gpu, Io, Lcg};
+use crate::compare::{compare_f32, compare_words, rule, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::budget as twin;
@@ -19,6 +19,7 @@ cases! {
     budget_allocate_rays: kernel(ddgi::kernels::budget::allocate_rays) => |gpu| allocate(gpu);
     budget_sky_only: volume("ProbeVolume::update") => |backend| sky(backend);
     budget_furnace: volume("ProbeVolume::update") => |backend| furnace(backend);
+    budget_events: volume("ProbeVolume::set_instances + update") => |backend| events(backend);
 }
 
 const RAYS: u32 = 96;
@@ -37,6 +38,7 @@ fn params(counts: [u32; 3], budget: u32) -> VolumeParams {
             total: budget,
             min_rotated_rays: 8,
             age_priority: 0.5,
+            event_reach: 0.1,
         }),
         ..Default::default()
     };
@@ -81,8 +83,10 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     let mut rng = Lcg::new(71);
     let mut checks = Vec::new();
     // Fewer probes than threads; several chunks of the scan (700 probes);
-    // a scroll (the wrapped column starts over at full rays); a budget
-    // below the floors (the floors win); one above all the rays (all capped).
+    // a scroll (the wrapped column weighs as new); a budget below the
+    // floors (the floors win); one above all the rays (all capped). Every
+    // run has events on every 9th probe, which weigh as new too and are
+    // consumed (age 0, flag cleared).
     let runs: [(&str, [u32; 3], u32, bool); 5] = [
         ("24 probes", [4, 3, 2], 24 * 40, false),
         ("700 probes", [10, 7, 10], 700 * 50, false),
@@ -98,6 +102,7 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
         }
         let (probes, variability, importance) = inputs(&params, &mut rng);
         let n = params.probe_count() as usize;
+        let events: Vec<u32> = (0..n).map(|p| u32::from(p % 9 == 4)).collect();
         let io = vec![
             (1, Io::InOut(vec![0u8; 4 * (2 * n + 2)])),
             (
@@ -108,14 +113,35 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
                 17,
                 Io::Input(BufferKind::Storage, bytemuck::cast_slice(&probes).to_vec()),
             ),
+            (19, Io::InOut(bytemuck::cast_slice(&variability).to_vec())),
             (
-                19,
-                Io::Input(BufferKind::Storage, bytemuck::cast_slice(&variability).to_vec()),
+                20,
+                Io::Input(BufferKind::Storage, bytemuck::cast_slice(&importance).to_vec()),
             ),
-            (20, Io::Input(BufferKind::Storage, bytemuck::cast_slice(&importance).to_vec())),
+            (21, Io::InOut(u32_bytes(&events))),
         ];
-        let got = gpu.run_groups(&io, [1, 1, 1], 1)?.remove(0);
-        let want = twin::allocate_rays(&params, &probes, &variability, &importance);
+        let out = gpu.run_groups(&io, [1, 1, 1], 1)?;
+        let got = &out[0];
+        let want = twin::allocate_rays(&params, &probes, &variability, &importance, &events);
+        let (mut stats, mut flags) = (variability.clone(), events.clone());
+        twin::consume_events(&mut stats, &mut flags);
+        let stats: Vec<u32> = stats.iter().flatten().map(|v| v.to_bits()).collect();
+        checks.push(compare_words(
+            &format!("{label}: statistics after the events"),
+            &out[1],
+            &stats,
+            0,
+            Tolerance::EXACT,
+            |i| format!("probe {} component {}", i / 4, i % 4),
+        ));
+        checks.push(compare_words(
+            &format!("{label}: events consumed"),
+            &out[2],
+            &flags,
+            0,
+            Tolerance::EXACT,
+            |i| format!("probe {i}"),
+        ));
         checks.push(rule(
             &format!("{label}: counts within 1 of the twin"),
             "f32 division (2.5 ULP on the GPU) may tip a share across a whole ray",
@@ -124,7 +150,7 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
                 .filter(|&p| got[2 * p + 1].abs_diff(want[2 * p + 1]) > 1)
                 .map(|p| format!("probe {p}: {} rays, twin {}", got[2 * p + 1], want[2 * p + 1])),
         ));
-        checks.push(header_rules(label, &params, &probes, &got));
+        checks.push(header_rules(label, &params, &probes, got));
     }
     Ok(checks)
 }
@@ -139,9 +165,8 @@ fn header_rules(label: &str, params: &VolumeParams, probes: &[[f32; 4]], header:
     let mut floors = 0u32;
     for p in 0..n {
         let (first, count) = (header[2 * p], header[2 * p + 1]);
-        let floor = if params.probe_restarted(p as u32) {
-            RAYS
-        } else if probes[p][3] == PROBE_INACTIVE {
+        let awake = params.probe_restarted(p as u32) || p % 9 == 4;
+        let floor = if !awake && probes[p][3] == PROBE_INACTIVE {
             FIXED
         } else {
             FIXED + params.min_rotated_rays
@@ -188,6 +213,7 @@ fn budgeted<B: Backend>(
             total: budget,
             min_rotated_rays: 8,
             age_priority: 0.5,
+            event_reach: 0.1,
         }),
         ..settings
     };
@@ -300,4 +326,66 @@ fn furnace<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
         reason: "analytic pi with all bounces, 1%",
     };
     every_texel_pi(backend, &builtin::furnace(), FURNACE_GRID, settings, 90, tolerance)
+}
+
+/// The dynamic box: 20 updates under a budget, then the cube moves (frame
+/// 30 of builtin::dynamic_frame). The probes within 0.1 m of where it was
+/// or is are touched: at the next update their statistics start over (1
+/// update, against 21 for the rest) and they take more rays than the
+/// untouched ones on average, within the same budget.
+fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
+    let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
+    let (scene, _) = builtin::dynamic().validate().map_err(|e| e.to_string())?;
+    let grid = ProbeGrid::cell_centres([0.0; 3], [0.556, 0.5488, 0.5592], [4, 4, 4]);
+    let budget = 64 * 48;
+    let settings = VolumeSettings {
+        rays_per_probe: 64,
+        hysteresis: 0.8,
+        ray_budget: Some(RayBudget {
+            total: budget,
+            min_rotated_rays: 8,
+            age_priority: 0.5,
+            event_reach: 0.1,
+        }),
+        ..Default::default()
+    };
+    let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(e)?;
+    for _ in 0..20 {
+        volume.update(backend).map_err(e)?;
+    }
+    let (instances, _) = builtin::dynamic_frame(&scene, 30);
+    volume.set_instances(backend, &instances).map_err(e)?;
+    volume.update(backend).map_err(e)?;
+    let ages: Vec<u32> = volume.variability(backend).map_err(e)?.iter().map(|v| v.updates).collect();
+    let counts = volume.ray_counts(backend).map_err(e)?;
+    // Touched: started over (1; 0 for a probe inside the cube, which no
+    // front face reaches). The rest have blended all 21 updates.
+    let touched: Vec<usize> = (0..ages.len()).filter(|&p| ages[p] <= 1).collect();
+    let untouched: Vec<usize> = (0..ages.len()).filter(|&p| ages[p] == 21).collect();
+    let mean = |set: &[usize]| set.iter().map(|&p| f64::from(counts[p])).sum::<f64>() / set.len().max(1) as f64;
+    let mut failures = Vec::new();
+    if touched.is_empty() || untouched.is_empty() || touched.len() + untouched.len() != ages.len() {
+        failures.push(format!(
+            "{} touched (age <= 1), {} untouched (age 21) of {}: the move must touch some, not all",
+            touched.len(),
+            untouched.len(),
+            ages.len()
+        ));
+    }
+    let (near, far) = (mean(&touched), mean(&untouched));
+    if near <= far {
+        failures.push(format!("touched probes took {near:.1} rays on average, the rest {far:.1}"));
+    }
+    let spent: u32 = counts.iter().sum();
+    if spent > budget {
+        failures.push(format!("{spent} rays spent of {budget}"));
+    }
+    let check = rule(
+        "a moved instance: the probes near it start over and take more rays",
+        "event bookkeeping",
+        ages.len(),
+        failures,
+    );
+    let maps = volume.read_maps(backend).map_err(e)?;
+    Ok((vec![check], maps.irradiance))
 }

@@ -1,13 +1,19 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
 //! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
-//! [--frames N] [--spacing s] [--gamma g] [--adaptive-threshold t|off] [--truth [--paths N] [--truth-error r]] [--relocate]
+//! [--frames N] [--spacing s] [--gamma g] [--adaptive-threshold t|off] [--ray-budget R] [--truth [--paths N] [--truth-error r]] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
 //!
 //! `--relocate` / `--classify` turn on probe relocation / classification;
-//! stderr then reports the active fraction and the trace's device time.
+//! stderr then reports the active fraction. stderr always reports the
+//! trace's mean device time over the `--frames` updates (with the budget's
+//! allocation, when there is one). `--ray-budget R` spends R rays per
+//! probe on average, at most `--rays` each, by an adaptive budget
+//! (`ddgi::volume::RayBudget`: 8 rotated rays at least, age priority
+//! EVAL_AGE_PRIORITY); `--ray-budget` equal to `--rays` traces the same
+//! rays as none, compacted (inactive probes take no thread).
 //! `--cascades N` converges N nested cascades (the coarsest spans the
 //! scene like the single volume would, each finer one halves the spacing)
 //! centred on the scene, or on `--scroll-to`'s point; `--scroll-to` on a
@@ -68,7 +74,7 @@ use ddgi::reference::shade::{direct_irradiance, pcg_hash, sampled_emitters};
 use ddgi::scene::Scene;
 use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::truth::pathtrace::{PathTracer, Refine, TruthSettings};
-use ddgi::volume::{ProbeGrid, VolumeSettings, MAX_HYSTERESIS};
+use ddgi::volume::{ProbeGrid, RayBudget, VolumeSettings, MAX_HYSTERESIS};
 use ddgi_targets::Target;
 use points::Point;
 use serde_json::{json, Value};
@@ -87,6 +93,10 @@ const SHARE: Real = Real {
 pub const MAX_PROBES_PER_AXIS: u64 = 128;
 /// Each cascade halves the spacing: 8 is 1/128 of the coarsest.
 pub const MAX_CASCADES: u64 = 8;
+
+/// `--ray-budget`'s floor of rotated rays and age priority.
+pub const EVAL_MIN_ROTATED_RAYS: u32 = 8;
+pub const EVAL_AGE_PRIORITY: f32 = 0.5;
 
 const HYSTERESIS: Real = Real {
     ok: |h| (0.0..=MAX_HYSTERESIS).contains(&h),
@@ -132,6 +142,9 @@ pub struct EvalArgs {
     /// Relative perceptual change above which the blend halves hysteresis (finite, >= 0), or off: the step reads right-skewed noise high (kernels/README.md)
     #[arg(long, value_name = "t|off", default_value = "0.25", allow_hyphen_values = true, value_parser = adaptive_threshold)]
     adaptive_threshold: f32,
+    /// Mean rays per probe under an adaptive budget (fixed + 8 ..= --rays); none: --rays each
+    #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = ray_budget)]
+    ray_budget: Option<u32>,
     /// The maps' encoding exponent: irradiance is stored, and interpolated, as E^(1/gamma) (finite, > 0)
     #[arg(long, value_name = "g", default_value_t = VolumeSettings::default().gamma, allow_hyphen_values = true, value_parser = gamma)]
     gamma: f32,
@@ -186,6 +199,9 @@ fn rays(v: &str) -> Result<u32, String> {
     args::count("--rays", v, fixed + 1, u64::from(MAX_RAYS))
         .map_err(|e| format!("{e} (the first {fixed} rays are fixed: one more must turn)"))
 }
+fn ray_budget(v: &str) -> Result<u32, String> {
+    args::count("--ray-budget", v, 1, u64::from(MAX_RAYS))
+}
 fn emitter_mode(v: &str) -> Result<EmitterMode, String> {
     EmitterMode::from_name(v).ok_or_else(|| {
         let names: Vec<_> = EmitterMode::ALL.iter().map(|m| m.name()).collect();
@@ -221,6 +237,14 @@ fn cascades(v: &str) -> Result<usize, String> {
 }
 fn scroll_to(v: &str) -> Result<[f32; 3], String> {
     args::numbers3("--scroll-to", v, FINITE)
+}
+
+/// Device time (ns) and rays over the gathered updates; a time is None
+/// when the backend had none for some update.
+struct Traced {
+    trace: Option<f64>,
+    budget: Option<f64>,
+    rays: f64,
 }
 
 /// One evaluation's inputs: a volume (or cascades) to converge and the
@@ -344,10 +368,22 @@ impl Eval<'_> {
             }
             None => None,
         };
+        let mut traced = Traced {
+            trace: Some(0.0),
+            budget: Some(0.0),
+            rays: 0.0,
+        };
         for update in 0..total {
             last = volume.update(backend)?;
             if update >= first_frame {
                 frames.push(volume.gather(backend, self.points)?);
+                traced.trace = traced.trace.zip(last.trace_ns).map(|(a, b)| a + b);
+                traced.budget = traced.budget.zip(last.budget_ns).map(|(a, b)| a + b);
+                traced.rays += volume
+                    .ray_counts(backend)?
+                    .iter()
+                    .map(|&r| f64::from(r))
+                    .sum::<f64>();
             }
         }
         if let Some(cells) = scrolled {
@@ -368,6 +404,16 @@ impl Eval<'_> {
         }
         if let Some(ns) = last.trace_ns {
             eprintln!("last update: trace {:.3} ms on the device", ns * 1e-6);
+        }
+        if let (Some(trace), Some(budget)) = (traced.trace, traced.budget) {
+            let n = f64::from(self.frames);
+            eprintln!(
+                "trace over the last {} updates: {:.3} ms each on the device (allocation {:.3} ms), {:.0} rays each",
+                self.frames,
+                trace / n * 1e-6,
+                budget / n * 1e-6,
+                traced.rays / n
+            );
         }
         Ok(frames)
     }
@@ -390,6 +436,11 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         emitters: o.emitters,
         gamma: o.gamma,
         adaptive_threshold: o.adaptive_threshold,
+        ray_budget: o
+            .ray_budget
+            .map(|mean| budget_of(mean, o.rays, grid.probe_count()))
+            .transpose()
+            .map_err(|e| anyhow::anyhow!(e))?,
         ..Default::default()
     };
     // Air points face nothing nearer than half a cell: see free_points.
@@ -502,6 +553,27 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         .collect();
     println!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())
+}
+
+/// `--ray-budget mean`: `mean` rays per probe in all, refused (with the
+/// rule) below the floor or above `--rays`.
+fn budget_of(mean: u32, rays: u32, probes: u32) -> Result<RayBudget, String> {
+    let floor = (fixed_rays() as u32 + EVAL_MIN_ROTATED_RAYS).min(rays);
+    if !(floor..=rays).contains(&mean) {
+        return Err(format!(
+            "--ray-budget {mean}: must be from the floor {floor} (fixed + {EVAL_MIN_ROTATED_RAYS} rotated rays) to --rays {rays}"
+        ));
+    }
+    let total = u64::from(mean) * u64::from(probes);
+    Ok(RayBudget {
+        total: u32::try_from(total).map_err(|_| {
+            format!("--ray-budget {mean}: {total} rays per update past u32 for {probes} probes")
+        })?,
+        min_rotated_rays: EVAL_MIN_ROTATED_RAYS,
+        age_priority: EVAL_AGE_PRIORITY,
+        // eval's scenes do not change while it runs.
+        event_reach: 0.0,
+    })
 }
 
 /// two_rooms' leak ratio (closed over lit room) and the points in each;

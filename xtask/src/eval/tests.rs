@@ -206,3 +206,33 @@ fn the_adaptive_step_turns_off_by_name() {
     let off = parse(&[&base[..], &["--adaptive-threshold", "off"]].concat()).expect("off");
     assert_eq!(off.adaptive_threshold, f32::INFINITY);
 }
+
+#[test]
+fn a_ray_budget_is_a_mean_between_the_floor_and_the_rays() {
+    let b = budget_of(64, 128, 216).unwrap();
+    assert_eq!(
+        (b.total, b.min_rotated_rays, b.age_priority),
+        (64 * 216, EVAL_MIN_ROTATED_RAYS, EVAL_AGE_PRIORITY)
+    );
+    assert!(budget_of(40, 128, 216).is_ok());
+    assert_eq!(
+        budget_of(39, 128, 216).unwrap_err(),
+        "--ray-budget 39: must be from the floor 40 (fixed + 8 rotated rays) to --rays 128"
+    );
+    assert!(budget_of(129, 128, 216).is_err());
+    assert!(budget_of(128, 128, 1 << 30)
+        .unwrap_err()
+        .contains("past u32"));
+    let o = parse(&[
+        "--scene",
+        "cornell",
+        "--points",
+        "surface:8",
+        "--ray-budget",
+        "64",
+    ])
+    .unwrap();
+    assert_eq!(o.ray_budget, Some(64));
+    let e = refused(&["--ray-budget", "-3"]);
+    assert!(e.starts_with("--ray-budget \"-3\""), "{e}");
+}
