@@ -4,8 +4,10 @@
 // all, before trace: each probe's floor (its fixed rays, plus
 // min_rotated_rays when awake), then the rest of the budget in proportion
 // to a weight, importance * (variability + age_priority / (1 + age)),
-// water-filled under each probe's full rays_per_probe; an exclusive scan
-// of the counts gives each probe's first slot. A probe that wrapped in a
+// water-filled under each probe's full rays_per_probe: share
+// min(floor(lambda * weight), cap), lambda the largest f32 whose shares
+// fit, found by bisecting its bits; an exclusive scan of the counts gives
+// each probe's first slot. A probe that wrapped in a
 // scroll, or that an event touched (the host's flags), weighs as age 0
 // with no variability: its statistics belong to what it was. The counts
 // never pass the budget (the host keeps every floor within it).
@@ -15,9 +17,8 @@
 // #include "lib/volume.wgsl"
 
 const BUDGET_THREADS: u32 = 256u;
-// See the twin (SHARE_SCALE, CAP_ROUNDS).
-const SHARE_SCALE: f32 = 0.99999905;
-const CAP_ROUNDS: u32 = 4u;
+// See the twin (LAMBDA_STEPS).
+const LAMBDA_STEPS: u32 = 31u;
 
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
@@ -32,7 +33,6 @@ const CAP_ROUNDS: u32 = 4u;
 // #include "lib/probe_state.wgsl"
 
 var<workgroup> lane_rays: array<u32, BUDGET_THREADS>;
-var<workgroup> lane_weights: array<f32, BUDGET_THREADS>;
 
 struct ProbeNeed {
     floor: u32,
@@ -62,40 +62,30 @@ fn probe_need(probe: u32) -> ProbeNeed {
     return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
 }
 
-// Rounded down, at most 2^24.
-fn probe_share(need: ProbeNeed, extra: u32, weights: f32) -> u32 {
-    if !(weights > 0.0) || need.weight == 0.0 {
+// lambda * weight rounded down, at most the probe's full rays less its
+// floor: only a product and a floor, so every device rounds it alike.
+fn probe_share(need: ProbeNeed, lambda: f32) -> u32 {
+    if need.weight == 0.0 {
         return 0u;
     }
-    let share = floor(f32(extra) * (need.weight / weights) * SHARE_SCALE);
-    return u32(min(share, 16777216.0));
+    let cap = f32(volume.rays_per_probe - need.floor);
+    return u32(min(floor(lambda * need.weight), cap));
 }
 
-fn probe_capped(need: ProbeNeed, extra: u32, weights: f32) -> bool {
-    return need.weight > 0.0 && probe_share(need, extra, weights) >= volume.rays_per_probe - need.floor;
-}
-
-struct Sums {
-    rays: u32,
-    weight: f32,
-}
-
-// The workgroup's sums of each lane's (rays, weight), in the twin's order:
-// lanes halve until lane 0 holds them. Called in uniform control flow.
-fn workgroup_sums(lane: u32, rays: u32, weight: f32) -> Sums {
+// The workgroup's sum of each lane's `rays`: lanes halve until lane 0
+// holds it. Called in uniform control flow.
+fn workgroup_sum(lane: u32, rays: u32) -> u32 {
     lane_rays[lane] = rays;
-    lane_weights[lane] = weight;
     workgroupBarrier();
     for (var stride = BUDGET_THREADS / 2u; stride > 0u; stride = stride / 2u) {
         if lane < stride {
             lane_rays[lane] = lane_rays[lane] + lane_rays[lane + stride];
-            lane_weights[lane] = lane_weights[lane] + lane_weights[lane + stride];
         }
         workgroupBarrier();
     }
-    let sums = Sums(lane_rays[0], lane_weights[0]);
+    let sum = lane_rays[0];
     workgroupBarrier();
-    return sums;
+    return sum;
 }
 
 @compute @workgroup_size(BUDGET_THREADS)
@@ -107,32 +97,27 @@ fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
         return;
     }
     var floors = 0u;
-    var weights = 0.0;
     for (var p = lane; p < probes; p = p + BUDGET_THREADS) {
-        let need = probe_need(p);
-        floors = floors + need.floor;
-        weights = weights + need.weight;
+        floors = floors + probe_need(p).floor;
     }
-    let totals = workgroup_sums(lane, floors, weights);
-    let floor_total = totals.rays;
+    let floor_total = workgroup_sum(lane, floors);
     let spare = select(0u, volume.ray_budget - floor_total, volume.ray_budget > floor_total);
-    var extra = spare;
-    var weight_total = totals.weight;
-    for (var round = 0u; round < CAP_ROUNDS; round = round + 1u) {
-        var capped_rays = 0u;
-        var open_weights = 0.0;
+    // lambda's bits: 0 up to +inf's.
+    var lo = 0u;
+    var hi = 0x7f800000u;
+    for (var step = 0u; step < LAMBDA_STEPS; step = step + 1u) {
+        let mid = lo + (hi - lo) / 2u;
+        var spent = 0u;
         for (var p = lane; p < probes; p = p + BUDGET_THREADS) {
-            let need = probe_need(p);
-            if probe_capped(need, extra, weight_total) {
-                capped_rays = capped_rays + volume.rays_per_probe - need.floor;
-            } else {
-                open_weights = open_weights + need.weight;
-            }
+            spent = spent + probe_share(probe_need(p), bitcast<f32>(mid));
         }
-        let sums = workgroup_sums(lane, capped_rays, open_weights);
-        extra = select(0u, spare - sums.rays, spare > sums.rays);
-        weight_total = sums.weight;
+        if workgroup_sum(lane, spent) <= spare {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
     }
+    let lambda = bitcast<f32>(lo);
     // Counts in chunks of one probe per lane, each chunk scanned in place
     // (Hillis-Steele), offset by the chunks before it.
     var base = 0u;
@@ -141,10 +126,7 @@ fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
         var count = 0u;
         if p < probes {
             let need = probe_need(p);
-            count = need.floor + probe_share(need, extra, weight_total);
-            if probe_capped(need, extra, weight_total) {
-                count = volume.rays_per_probe;
-            }
+            count = need.floor + probe_share(need, lambda);
         }
         lane_rays[lane] = count;
         workgroupBarrier();

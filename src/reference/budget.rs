@@ -7,10 +7,9 @@ use crate::volume::{VolumeParams, PROBE_INACTIVE};
 /// sums below reduce in its order.
 pub const BUDGET_THREADS: usize = 256;
 
-/// Shares are scaled by 1 - 2^-20 before rounding down: f32 division and
-/// product err by a few ULP (< 2^-21 relative), so no share rounds above
-/// its exact value and the counts never sum past the budget.
-const SHARE_SCALE: f32 = 1.0 - 9.536_743e-7;
+/// Steps of the search for the rays per unit weight, one bit of its f32
+/// each (positive floats order as their bits): 31 find the largest.
+pub const LAMBDA_STEPS: u32 = 31;
 
 /// Words before the first ray slot: the header under an adaptive budget.
 pub fn ray_header_words(params: &VolumeParams) -> usize {
@@ -84,34 +83,12 @@ pub fn probe_need(
     }
 }
 
-/// `values` summed as the kernel does: each thread strides over the probes,
-/// then a tree halves the threads' sums.
-fn workgroup_sum(values: impl Iterator<Item = f32>) -> f32 {
-    let mut lanes = [0.0f32; BUDGET_THREADS];
-    for (i, v) in values.enumerate() {
-        lanes[i % BUDGET_THREADS] += v;
-    }
-    let mut stride = BUDGET_THREADS / 2;
-    while stride > 0 {
-        for lane in 0..stride {
-            lanes[lane] += lanes[lane + stride];
-        }
-        stride /= 2;
-    }
-    lanes[0]
-}
-
-/// Rounds of capping: a probe whose share would pass its full rays is held
-/// there, and what it leaves goes to the others (water-filling). Each round
-/// can only cap more probes (the rest's share per weight only grows), and
-/// four settle every case the tests and benchmarks meet; any left over are
-/// capped at the end, so the counts never pass the budget either way.
-pub const CAP_ROUNDS: usize = 4;
-
 /// The header `allocate_rays` writes: (first slot, count) per probe, then
-/// (total, 0). Each probe gets its floor plus a share of what the floors
-/// leave of the budget, in proportion to its weight, capped at the full
-/// rays. `probes`, `variability`, `importance`, `events`: the kernel's
+/// (total, 0). Each probe gets its floor plus min(floor(lambda x weight),
+/// its full rays less its floor), with lambda the largest f32 whose shares
+/// fit in what the floors leave of the budget: water-filling, found by
+/// bisecting lambda's bits. Only products, floors and integer sums: the
+/// kernel computes the same counts from the same weights. `probes`, `variability`, `importance`, `events`: the kernel's
 /// bindings 17, 19, 20 and 21 (empty: all active, no statistics,
 /// importance 1, no events). [`consume_events`] is the kernel's last step.
 pub fn allocate_rays(
@@ -136,25 +113,21 @@ pub fn allocate_rays(
         .collect();
     let floors: u32 = needs.iter().map(|n| n.floor).sum();
     let spare = params.ray_budget.saturating_sub(floors);
-    let (mut extra, mut weights) = (spare, workgroup_sum(needs.iter().map(|n| n.weight)));
-    for _ in 0..CAP_ROUNDS {
-        let capped = |n: &ProbeNeed| is_capped(params, n, extra, weights);
-        let capped_rays: u32 = needs
-            .iter()
-            .filter(|n| capped(n))
-            .map(|n| params.rays_per_probe - n.floor)
-            .sum();
-        weights = workgroup_sum(needs.iter().map(|n| if capped(n) { 0.0 } else { n.weight }));
-        extra = spare.saturating_sub(capped_rays);
+    let spent = |lambda: f32| -> u32 { needs.iter().map(|n| share(params, n, lambda)).sum() };
+    let (mut lo, mut hi) = (0u32, f32::INFINITY.to_bits());
+    for _ in 0..LAMBDA_STEPS {
+        let mid = lo + (hi - lo) / 2;
+        if spent(f32::from_bits(mid)) <= spare {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
     }
+    let lambda = f32::from_bits(lo);
     let mut header = Vec::with_capacity(2 * needs.len() + 2);
     let mut total = 0u32;
     for need in &needs {
-        let rays = if is_capped(params, need, extra, weights) {
-            params.rays_per_probe
-        } else {
-            need.floor + share(need, extra, weights)
-        };
+        let rays = need.floor + share(params, need, lambda);
         header.extend([total, rays]);
         total += rays;
     }
@@ -173,18 +146,14 @@ pub fn consume_events(variability: &mut [[f32; 4]], events: &mut [u32]) {
     }
 }
 
-/// As `probe_share` in budget.wgsl: rounded down, at most 2^24.
-fn share(need: &ProbeNeed, extra: u32, weights: f32) -> u32 {
-    // NaN weights compare false: no share.
-    if weights.is_nan() || weights <= 0.0 || need.weight == 0.0 {
+/// As `probe_share` in budget.wgsl: lambda x weight rounded down, at most
+/// the probe's full rays less its floor.
+fn share(params: &VolumeParams, need: &ProbeNeed, lambda: f32) -> u32 {
+    if need.weight == 0.0 {
         return 0;
     }
-    let share = (extra as f32 * (need.weight / weights) * SHARE_SCALE).floor();
-    share.min(16_777_216.0) as u32
-}
-
-fn is_capped(params: &VolumeParams, need: &ProbeNeed, extra: u32, weights: f32) -> bool {
-    need.weight > 0.0 && share(need, extra, weights) >= params.rays_per_probe - need.floor
+    let cap = (params.rays_per_probe - need.floor) as f32;
+    (lambda * need.weight).floor().min(cap) as u32
 }
 
 #[cfg(test)]
@@ -249,6 +218,25 @@ mod tests {
                 "probe {probe}: {extra} vs {exact}"
             );
         }
+    }
+
+    /// Weights 1e-4 to 1 (dark old probes beside varying ones) and a budget
+    /// of every probe's full rays: water-filling gives all of them the full
+    /// count (proportional shares capped in rounds left 8% unspent on
+    /// two_rooms), and at half the budget the light ones keep their floor
+    /// plus a little while the heavy ones fill up.
+    #[test]
+    fn heavy_tailed_weights_still_spend_the_whole_budget() {
+        let variability: Vec<[f32; 4]> = (0..24)
+            .map(|i| [1.0, 0.0, 10f32.powi(-(i % 5)), 1e6])
+            .collect();
+        let header = allocate_rays(&params(24 * 128), &[], &variability, &[], &[]);
+        assert_eq!(header[48], 24 * 128, "{header:?}");
+        let header = allocate_rays(&params(24 * 64), &[], &variability, &[], &[]);
+        let total = header[48];
+        assert!(total <= 24 * 64 && total + 24 >= 24 * 64, "{total}");
+        assert_eq!(header[1], 128, "weight 1: full");
+        assert!(header[2 * 4 + 1] < 30, "weight 1e-4: {}", header[2 * 4 + 1]);
     }
 
     #[test]

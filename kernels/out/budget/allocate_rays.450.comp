@@ -44,10 +44,6 @@ struct ProbeNeed {
     uint floor_;
     float weight;
 };
-struct Sums {
-    uint rays;
-    float weight;
-};
 const uint F32_SIGN = 2147483648u;
 const uint F32_EXPONENT = 2139095040u;
 const uint F32_MAX_BITS = 2139095039u;
@@ -59,8 +55,7 @@ const uint ENCODING_R11G11B10F = 2u;
 const uint ENCODING_RGB9E5_ = 3u;
 const float PI = 3.1415927;
 const uint BUDGET_THREADS = 256u;
-const float SHARE_SCALE = 0.99999905;
-const uint CAP_ROUNDS = 4u;
+const uint LAMBDA_STEPS = 31u;
 const float PROBE_INACTIVE = 1.0;
 const float PROBE_REACTIVATED = 2.0;
 
@@ -77,8 +72,6 @@ layout(std430, binding = 3) readonly buffer type_13_block_4Compute { float _grou
 layout(std430, binding = 4) buffer type_10_block_5Compute { uint _group_0_binding_21_cs[]; };
 
 shared uint lane_rays[256];
-
-shared float lane_weights[256];
 
 
 bool f32_is_finite(float x) {
@@ -434,80 +427,54 @@ ProbeNeed probe_need(uint probe_5) {
     float _e47 = stats.z;
     float _e48 = usable(_e47);
     float _e51 = _group_0_binding_14_cs.age_priority;
-    float weight_1 = (_e45 * (_e48 + (_e51 / (1.0 + age))));
+    float weight = (_e45 * (_e48 + (_e51 / (1.0 + age))));
     uint _e59 = _group_0_binding_14_cs.min_rotated_rays;
-    float _e62 = usable(weight_1);
+    float _e62 = usable(weight);
     return ProbeNeed(min((fixed_ + _e59), full_1), _e62);
 }
 
-uint probe_share(ProbeNeed need, uint extra_1, float weights_1) {
-    bool local_10 = false;
-    if (!(!((weights_1 > 0.0)))) {
-        local_10 = (need.weight == 0.0);
-    } else {
-        local_10 = true;
-    }
-    bool _e13 = local_10;
-    if (_e13) {
+uint probe_share(ProbeNeed need, float lambda) {
+    if ((need.weight == 0.0)) {
         return 0u;
     }
-    float share = floor(((float(extra_1) * (need.weight / weights_1)) * SHARE_SCALE));
-    return uint(min(share, 16777216.0));
+    uint _e8 = _group_0_binding_14_cs.rays_per_probe;
+    float cap = float((_e8 - need.floor_));
+    return uint(min(floor((lambda * need.weight)), cap));
 }
 
-bool probe_capped(ProbeNeed need_1, uint extra_2, float weights_2) {
-    bool local_11 = false;
-    if ((need_1.weight > 0.0)) {
-        uint _e8 = probe_share(need_1, extra_2, weights_2);
-        uint _e11 = _group_0_binding_14_cs.rays_per_probe;
-        local_11 = (_e8 >= (_e11 - need_1.floor_));
-    } else {
-        local_11 = false;
-    }
-    bool _e16 = local_11;
-    return _e16;
-}
-
-Sums workgroup_sums(uint lane_1, uint rays, float weight) {
+uint workgroup_sum(uint lane_1, uint rays) {
     uint stride = 128u;
     lane_rays[lane_1] = rays;
-    lane_weights[lane_1] = weight;
     memoryBarrierShared();
     barrier();
     bool loop_init = true;
     while(true) {
         if (!loop_init) {
-            uint _e36 = stride;
-            stride = (_e36 / 2u);
+            uint _e22 = stride;
+            stride = (_e22 / 2u);
         }
         loop_init = false;
-        uint _e9 = stride;
-        if ((_e9 > 0u)) {
+        uint _e6 = stride;
+        if ((_e6 > 0u)) {
         } else {
             break;
         }
         {
-            uint _e12 = stride;
-            if ((lane_1 < _e12)) {
-                uint _e18 = lane_rays[lane_1];
-                uint _e20 = stride;
-                uint _e23 = lane_rays[(lane_1 + _e20)];
-                lane_rays[lane_1] = (_e18 + _e23);
-                float _e29 = lane_weights[lane_1];
-                uint _e31 = stride;
-                float _e34 = lane_weights[(lane_1 + _e31)];
-                lane_weights[lane_1] = (_e29 + _e34);
+            uint _e9 = stride;
+            if ((lane_1 < _e9)) {
+                uint _e15 = lane_rays[lane_1];
+                uint _e17 = stride;
+                uint _e20 = lane_rays[(lane_1 + _e17)];
+                lane_rays[lane_1] = (_e15 + _e20);
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    uint _e41 = lane_rays[0];
-    float _e44 = lane_weights[0];
-    Sums sums = Sums(_e41, _e44);
+    uint sum = lane_rays[0];
     memoryBarrierShared();
     barrier();
-    return sums;
+    return sum;
 }
 
 void main() {
@@ -517,13 +484,11 @@ void main() {
     bool local_2 = false;
     bool local_3 = false;
     uint floors = 0u;
-    float weights = 0.0;
     uint p = 0u;
-    uint extra = 0u;
-    float weight_total = 0.0;
-    uint round_ = 0u;
-    uint capped_rays = 0u;
-    float open_weights = 0.0;
+    uint lo = 0u;
+    uint hi = 2139095040u;
+    uint step_ = 0u;
+    uint spent = 0u;
     uint p_1 = 0u;
     uint base = 0u;
     uint start = 0u;
@@ -563,166 +528,150 @@ void main() {
     bool loop_init_1 = true;
     while(true) {
         if (!loop_init_1) {
-            uint _e56 = p;
-            p = (_e56 + BUDGET_THREADS);
+            uint _e51 = p;
+            p = (_e51 + BUDGET_THREADS);
         }
         loop_init_1 = false;
-        uint _e46 = p;
-        if ((_e46 < _e1)) {
+        uint _e44 = p;
+        if ((_e44 < _e1)) {
         } else {
             break;
         }
         {
-            uint _e48 = p;
-            ProbeNeed _e49 = probe_need(_e48);
-            uint _e50 = floors;
-            floors = (_e50 + _e49.floor_);
-            float _e53 = weights;
-            weights = (_e53 + _e49.weight);
+            uint _e46 = floors;
+            uint _e47 = p;
+            ProbeNeed _e48 = probe_need(_e47);
+            floors = (_e46 + _e48.floor_);
         }
     }
-    uint _e59 = floors;
-    float _e60 = weights;
-    Sums _e61 = workgroup_sums(lane, _e59, _e60);
-    uint floor_total = _e61.rays;
-    uint _e66 = _group_0_binding_14_cs.ray_budget;
-    uint _e70 = _group_0_binding_14_cs.ray_budget;
-    uint spare = ((_e70 > floor_total) ? (_e66 - floor_total) : 0u);
-    extra = spare;
-    weight_total = _e61.weight;
+    uint _e54 = floors;
+    uint _e55 = workgroup_sum(lane, _e54);
+    uint _e59 = _group_0_binding_14_cs.ray_budget;
+    uint _e63 = _group_0_binding_14_cs.ray_budget;
+    uint spare = ((_e63 > _e55) ? (_e59 - _e55) : 0u);
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e116 = round_;
-            round_ = (_e116 + 1u);
+            uint _e99 = step_;
+            step_ = (_e99 + 1u);
         }
         loop_init_2 = false;
-        uint _e78 = round_;
-        if ((_e78 < CAP_ROUNDS)) {
+        uint _e72 = step_;
+        if ((_e72 < LAMBDA_STEPS)) {
         } else {
             break;
         }
         {
-            capped_rays = 0u;
-            open_weights = 0.0;
+            uint _e75 = lo;
+            uint _e76 = hi;
+            uint _e77 = lo;
+            uint mid = (_e75 + ((_e76 - _e77) / 2u));
+            spent = 0u;
             p_1 = lane;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e103 = p_1;
-                    p_1 = (_e103 + BUDGET_THREADS);
+                    uint _e93 = p_1;
+                    p_1 = (_e93 + BUDGET_THREADS);
                 }
                 loop_init_3 = false;
-                uint _e86 = p_1;
-                if ((_e86 < _e1)) {
+                uint _e85 = p_1;
+                if ((_e85 < _e1)) {
                 } else {
                     break;
                 }
                 {
+                    uint _e87 = spent;
                     uint _e88 = p_1;
                     ProbeNeed _e89 = probe_need(_e88);
-                    uint _e90 = extra;
-                    float _e91 = weight_total;
-                    bool _e92 = probe_capped(_e89, _e90, _e91);
-                    if (_e92) {
-                        uint _e93 = capped_rays;
-                        uint _e96 = _group_0_binding_14_cs.rays_per_probe;
-                        capped_rays = ((_e93 + _e96) - _e89.floor_);
-                    } else {
-                        float _e100 = open_weights;
-                        open_weights = (_e100 + _e89.weight);
-                    }
+                    uint _e91 = probe_share(_e89, uintBitsToFloat(mid));
+                    spent = (_e87 + _e91);
                 }
             }
-            uint _e106 = capped_rays;
-            float _e107 = open_weights;
-            Sums _e108 = workgroup_sums(lane, _e106, _e107);
-            extra = ((spare > _e108.rays) ? (spare - _e108.rays) : 0u);
-            weight_total = _e108.weight;
+            uint _e96 = spent;
+            uint _e97 = workgroup_sum(lane, _e96);
+            if ((_e97 <= spare)) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
         }
     }
+    uint _e102 = lo;
+    float lambda_1 = uintBitsToFloat(_e102);
     bool loop_init_4 = true;
     while(true) {
         if (!loop_init_4) {
-            uint _e193 = start;
-            start = (_e193 + BUDGET_THREADS);
+            uint _e170 = start;
+            start = (_e170 + BUDGET_THREADS);
         }
         loop_init_4 = false;
-        uint _e123 = start;
-        if ((_e123 < _e1)) {
+        uint _e108 = start;
+        if ((_e108 < _e1)) {
         } else {
             break;
         }
         {
-            uint _e125 = start;
-            uint p_3 = (_e125 + lane);
+            uint _e110 = start;
+            uint p_3 = (_e110 + lane);
             count = 0u;
             if ((p_3 < _e1)) {
-                ProbeNeed _e130 = probe_need(p_3);
-                uint _e132 = extra;
-                float _e133 = weight_total;
-                uint _e134 = probe_share(_e130, _e132, _e133);
-                count = (_e130.floor_ + _e134);
-                uint _e136 = extra;
-                float _e137 = weight_total;
-                bool _e138 = probe_capped(_e130, _e136, _e137);
-                if (_e138) {
-                    uint _e141 = _group_0_binding_14_cs.rays_per_probe;
-                    count = _e141;
-                }
+                ProbeNeed _e115 = probe_need(p_3);
+                uint _e117 = probe_share(_e115, lambda_1);
+                count = (_e115.floor_ + _e117);
             }
-            uint _e144 = count;
-            lane_rays[lane] = _e144;
+            uint _e121 = count;
+            lane_rays[lane] = _e121;
             memoryBarrierShared();
             barrier();
             offset = 1u;
             bool loop_init_5 = true;
             while(true) {
                 if (!loop_init_5) {
-                    uint _e166 = offset;
-                    offset = (_e166 * 2u);
+                    uint _e143 = offset;
+                    offset = (_e143 * 2u);
                 }
                 loop_init_5 = false;
-                uint _e147 = offset;
-                if ((_e147 < BUDGET_THREADS)) {
+                uint _e124 = offset;
+                if ((_e124 < BUDGET_THREADS)) {
                 } else {
                     break;
                 }
                 {
                     add = 0u;
-                    uint _e152 = offset;
-                    if ((lane >= _e152)) {
-                        uint _e155 = offset;
-                        uint _e158 = lane_rays[(lane - _e155)];
-                        add = _e158;
+                    uint _e129 = offset;
+                    if ((lane >= _e129)) {
+                        uint _e132 = offset;
+                        uint _e135 = lane_rays[(lane - _e132)];
+                        add = _e135;
                     }
                     memoryBarrierShared();
                     barrier();
-                    uint _e163 = lane_rays[lane];
-                    uint _e164 = add;
-                    lane_rays[lane] = (_e163 + _e164);
+                    uint _e140 = lane_rays[lane];
+                    uint _e141 = add;
+                    lane_rays[lane] = (_e140 + _e141);
                     memoryBarrierShared();
                     barrier();
                 }
             }
             if ((p_3 < _e1)) {
-                uint _e174 = base;
-                uint _e177 = lane_rays[lane];
-                uint _e179 = count;
-                _group_0_binding_1_cs[(2u * p_3)] = ((_e174 + _e177) - _e179);
-                uint _e187 = count;
-                _group_0_binding_1_cs[((2u * p_3) + 1u)] = _e187;
+                uint _e151 = base;
+                uint _e154 = lane_rays[lane];
+                uint _e156 = count;
+                _group_0_binding_1_cs[(2u * p_3)] = ((_e151 + _e154) - _e156);
+                uint _e164 = count;
+                _group_0_binding_1_cs[((2u * p_3) + 1u)] = _e164;
             }
-            uint _e188 = base;
-            uint _e191 = lane_rays[255];
-            base = (_e188 + _e191);
+            uint _e165 = base;
+            uint _e168 = lane_rays[255];
+            base = (_e165 + _e168);
             memoryBarrierShared();
             barrier();
         }
     }
     if ((lane == 0u)) {
-        uint _e202 = base;
-        _group_0_binding_1_cs[(2u * _e1)] = _e202;
+        uint _e179 = base;
+        _group_0_binding_1_cs[(2u * _e1)] = _e179;
         _group_0_binding_1_cs[((2u * _e1) + 1u)] = 0u;
     }
     memoryBarrierShared();
@@ -731,23 +680,23 @@ void main() {
     bool loop_init_6 = true;
     while(true) {
         if (!loop_init_6) {
-            uint _e228 = p_2;
-            p_2 = (_e228 + BUDGET_THREADS);
+            uint _e205 = p_2;
+            p_2 = (_e205 + BUDGET_THREADS);
         }
         loop_init_6 = false;
-        uint _e211 = p_2;
-        if ((_e211 < _e1)) {
+        uint _e188 = p_2;
+        if ((_e188 < _e1)) {
         } else {
             break;
         }
         {
-            uint _e214 = p_2;
-            uint _e216 = _group_0_binding_21_cs[_e214];
-            if ((_e216 != 0u)) {
-                uint _e220 = p_2;
-                _group_0_binding_19_cs[_e220].w = 0.0;
-                uint _e225 = p_2;
-                _group_0_binding_21_cs[_e225] = 0u;
+            uint _e191 = p_2;
+            uint _e193 = _group_0_binding_21_cs[_e191];
+            if ((_e193 != 0u)) {
+                uint _e197 = p_2;
+                _group_0_binding_19_cs[_e197].w = 0.0;
+                uint _e202 = p_2;
+                _group_0_binding_21_cs[_e202] = 0u;
             }
         }
     }

@@ -55,15 +55,8 @@ typedef float type_13[1];
 struct type_14 {
     uint inner[256];
 };
-struct type_15 {
-    float inner[256];
-};
 struct ProbeNeed {
     uint floor;
-    float weight;
-};
-struct Sums {
-    uint rays;
     float weight;
 };
 constant uint F32_SIGN = 2147483648u;
@@ -77,8 +70,7 @@ constant uint ENCODING_R11G11B10F = 2u;
 constant uint ENCODING_RGB9E5_ = 3u;
 constant float PI = 3.1415927;
 constant uint BUDGET_THREADS = 256u;
-constant float SHARE_SCALE = 0.99999905;
-constant uint CAP_ROUNDS = 4u;
+constant uint LAMBDA_STEPS = 31u;
 constant float PROBE_INACTIVE = 1.0;
 constant float PROBE_REACTIVATED = 2.0;
 
@@ -533,9 +525,9 @@ ProbeNeed probe_need(
     float _e47 = stats.z;
     float _e48 = usable(_e47);
     float _e51 = volume.age_priority;
-    float weight_1 = _e45 * (_e48 + (_e51 / (1.0 + age)));
+    float weight = _e45 * (_e48 + (_e51 / (1.0 + age)));
     uint _e59 = volume.min_rotated_rays;
-    float _e62 = usable(weight_1);
+    float _e62 = usable(weight);
     return ProbeNeed {metal::min(fixed + _e59, full_1), _e62};
 }
 
@@ -545,51 +537,24 @@ uint naga_f2u32(float value) {
 
 uint probe_share(
     ProbeNeed need,
-    uint extra_1,
-    float weights_1
-) {
-    bool local_10 = {};
-    if (!(!((weights_1 > 0.0)))) {
-        local_10 = need.weight == 0.0;
-    } else {
-        local_10 = true;
-    }
-    bool _e13 = local_10;
-    if (_e13) {
-        return 0u;
-    }
-    float share = metal::floor((static_cast<float>(extra_1) * (need.weight / weights_1)) * SHARE_SCALE);
-    return naga_f2u32(metal::min(share, 16777216.0));
-}
-
-bool probe_capped(
-    ProbeNeed need_1,
-    uint extra_2,
-    float weights_2,
+    float lambda,
     constant VolumeParams& volume
 ) {
-    bool local_11 = {};
-    if (need_1.weight > 0.0) {
-        uint _e8 = probe_share(need_1, extra_2, weights_2);
-        uint _e11 = volume.rays_per_probe;
-        local_11 = _e8 >= (_e11 - need_1.floor);
-    } else {
-        local_11 = false;
+    if (need.weight == 0.0) {
+        return 0u;
     }
-    bool _e16 = local_11;
-    return _e16;
+    uint _e8 = volume.rays_per_probe;
+    float cap = static_cast<float>(_e8 - need.floor);
+    return naga_f2u32(metal::min(metal::floor(lambda * need.weight), cap));
 }
 
-Sums workgroup_sums(
+uint workgroup_sum(
     uint lane_1,
     uint rays,
-    float weight,
-    threadgroup type_14& lane_rays,
-    threadgroup type_15& lane_weights
+    threadgroup type_14& lane_rays
 ) {
     uint stride = 128u;
     lane_rays.inner[metal::min(unsigned(lane_1), 255u)] = rays;
-    lane_weights.inner[metal::min(unsigned(lane_1), 255u)] = weight;
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
     uint2 loop_bound = uint2(4294967295u);
     bool loop_init = true;
@@ -597,35 +562,29 @@ Sums workgroup_sums(
         if (metal::all(loop_bound == uint2(0u))) { break; }
         loop_bound -= uint2(loop_bound.y == 0u, 1u);
         if (!loop_init) {
-            uint _e36 = stride;
-            stride = naga_div(_e36, 2u);
+            uint _e22 = stride;
+            stride = naga_div(_e22, 2u);
         }
         loop_init = false;
-        uint _e9 = stride;
-        if (_e9 > 0u) {
+        uint _e6 = stride;
+        if (_e6 > 0u) {
         } else {
             break;
         }
         {
-            uint _e12 = stride;
-            if (lane_1 < _e12) {
-                uint _e18 = lane_rays.inner[metal::min(unsigned(lane_1), 255u)];
-                uint _e20 = stride;
-                uint _e23 = lane_rays.inner[metal::min(unsigned(lane_1 + _e20), 255u)];
-                lane_rays.inner[metal::min(unsigned(lane_1), 255u)] = _e18 + _e23;
-                float _e29 = lane_weights.inner[metal::min(unsigned(lane_1), 255u)];
-                uint _e31 = stride;
-                float _e34 = lane_weights.inner[metal::min(unsigned(lane_1 + _e31), 255u)];
-                lane_weights.inner[metal::min(unsigned(lane_1), 255u)] = _e29 + _e34;
+            uint _e9 = stride;
+            if (lane_1 < _e9) {
+                uint _e15 = lane_rays.inner[metal::min(unsigned(lane_1), 255u)];
+                uint _e17 = stride;
+                uint _e20 = lane_rays.inner[metal::min(unsigned(lane_1 + _e17), 255u)];
+                lane_rays.inner[metal::min(unsigned(lane_1), 255u)] = _e15 + _e20;
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    uint _e41 = lane_rays.inner[0];
-    float _e44 = lane_weights.inner[0];
-    Sums sums = Sums {_e41, _e44};
+    uint sum = lane_rays.inner[0];
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-    return sums;
+    return sum;
 }
 
 struct allocate_raysInput {
@@ -639,7 +598,6 @@ struct allocate_raysInput {
 , device type_13 const& probe_importance [[buffer(4)]]
 , device type_10& probe_events [[buffer(5)]]
 , threadgroup type_14& lane_rays
-, threadgroup type_15& lane_weights
 , constant _mslBufferSizes& _buffer_sizes [[buffer(6)]]
 ) {
     bool local = {};
@@ -647,13 +605,11 @@ struct allocate_raysInput {
     bool local_2 = {};
     bool local_3 = {};
     uint floors = 0u;
-    float weights = 0.0;
     uint p = {};
-    uint extra = {};
-    float weight_total = {};
-    uint round = 0u;
-    uint capped_rays = {};
-    float open_weights = {};
+    uint lo = 0u;
+    uint hi = 2139095040u;
+    uint step = 0u;
+    uint spent = {};
     uint p_1 = {};
     uint base = 0u;
     uint start = 0u;
@@ -696,51 +652,48 @@ struct allocate_raysInput {
         if (metal::all(loop_bound_1 == uint2(0u))) { break; }
         loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
         if (!loop_init_1) {
-            uint _e56 = p;
-            p = _e56 + BUDGET_THREADS;
+            uint _e51 = p;
+            p = _e51 + BUDGET_THREADS;
         }
         loop_init_1 = false;
-        uint _e46 = p;
-        if (_e46 < _e1) {
+        uint _e44 = p;
+        if (_e44 < _e1) {
         } else {
             break;
         }
         {
-            uint _e48 = p;
-            ProbeNeed _e49 = probe_need(_e48, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
-            uint _e50 = floors;
-            floors = _e50 + _e49.floor;
-            float _e53 = weights;
-            weights = _e53 + _e49.weight;
+            uint _e46 = floors;
+            uint _e47 = p;
+            ProbeNeed _e48 = probe_need(_e47, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
+            floors = _e46 + _e48.floor;
         }
     }
-    uint _e59 = floors;
-    float _e60 = weights;
-    Sums _e61 = workgroup_sums(lane, _e59, _e60, lane_rays, lane_weights);
-    uint floor_total = _e61.rays;
-    uint _e66 = volume.ray_budget;
-    uint _e70 = volume.ray_budget;
-    uint spare = (_e70 > floor_total) ? (_e66 - floor_total) : 0u;
-    extra = spare;
-    weight_total = _e61.weight;
+    uint _e54 = floors;
+    uint _e55 = workgroup_sum(lane, _e54, lane_rays);
+    uint _e59 = volume.ray_budget;
+    uint _e63 = volume.ray_budget;
+    uint spare = (_e63 > _e55) ? (_e59 - _e55) : 0u;
     uint2 loop_bound_2 = uint2(4294967295u);
     bool loop_init_2 = true;
     while(true) {
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e116 = round;
-            round = _e116 + 1u;
+            uint _e99 = step;
+            step = _e99 + 1u;
         }
         loop_init_2 = false;
-        uint _e78 = round;
-        if (_e78 < CAP_ROUNDS) {
+        uint _e72 = step;
+        if (_e72 < LAMBDA_STEPS) {
         } else {
             break;
         }
         {
-            capped_rays = 0u;
-            open_weights = 0.0;
+            uint _e75 = lo;
+            uint _e76 = hi;
+            uint _e77 = lo;
+            uint mid = _e75 + naga_div(_e76 - _e77, 2u);
+            spent = 0u;
             p_1 = lane;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -748,73 +701,60 @@ struct allocate_raysInput {
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e103 = p_1;
-                    p_1 = _e103 + BUDGET_THREADS;
+                    uint _e93 = p_1;
+                    p_1 = _e93 + BUDGET_THREADS;
                 }
                 loop_init_3 = false;
-                uint _e86 = p_1;
-                if (_e86 < _e1) {
+                uint _e85 = p_1;
+                if (_e85 < _e1) {
                 } else {
                     break;
                 }
                 {
+                    uint _e87 = spent;
                     uint _e88 = p_1;
                     ProbeNeed _e89 = probe_need(_e88, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
-                    uint _e90 = extra;
-                    float _e91 = weight_total;
-                    bool _e92 = probe_capped(_e89, _e90, _e91, volume);
-                    if (_e92) {
-                        uint _e93 = capped_rays;
-                        uint _e96 = volume.rays_per_probe;
-                        capped_rays = (_e93 + _e96) - _e89.floor;
-                    } else {
-                        float _e100 = open_weights;
-                        open_weights = _e100 + _e89.weight;
-                    }
+                    uint _e91 = probe_share(_e89, as_type<float>(mid), volume);
+                    spent = _e87 + _e91;
                 }
             }
-            uint _e106 = capped_rays;
-            float _e107 = open_weights;
-            Sums _e108 = workgroup_sums(lane, _e106, _e107, lane_rays, lane_weights);
-            extra = (spare > _e108.rays) ? (spare - _e108.rays) : 0u;
-            weight_total = _e108.weight;
+            uint _e96 = spent;
+            uint _e97 = workgroup_sum(lane, _e96, lane_rays);
+            if (_e97 <= spare) {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
         }
     }
+    uint _e102 = lo;
+    float lambda_1 = as_type<float>(_e102);
     uint2 loop_bound_4 = uint2(4294967295u);
     bool loop_init_4 = true;
     while(true) {
         if (metal::all(loop_bound_4 == uint2(0u))) { break; }
         loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
         if (!loop_init_4) {
-            uint _e193 = start;
-            start = _e193 + BUDGET_THREADS;
+            uint _e170 = start;
+            start = _e170 + BUDGET_THREADS;
         }
         loop_init_4 = false;
-        uint _e123 = start;
-        if (_e123 < _e1) {
+        uint _e108 = start;
+        if (_e108 < _e1) {
         } else {
             break;
         }
         {
-            uint _e125 = start;
-            uint p_3 = _e125 + lane;
+            uint _e110 = start;
+            uint p_3 = _e110 + lane;
             count = 0u;
             if (p_3 < _e1) {
-                ProbeNeed _e130 = probe_need(p_3, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
-                uint _e132 = extra;
-                float _e133 = weight_total;
-                uint _e134 = probe_share(_e130, _e132, _e133);
-                count = _e130.floor + _e134;
-                uint _e136 = extra;
-                float _e137 = weight_total;
-                bool _e138 = probe_capped(_e130, _e136, _e137, volume);
-                if (_e138) {
-                    uint _e141 = volume.rays_per_probe;
-                    count = _e141;
-                }
+                ProbeNeed _e115 = probe_need(p_3, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
+                uint _e117 = probe_share(_e115, lambda_1, volume);
+                count = _e115.floor + _e117;
             }
-            uint _e144 = count;
-            lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e144;
+            uint _e121 = count;
+            lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e121;
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
             offset = 1u;
             uint2 loop_bound_5 = uint2(4294967295u);
@@ -823,47 +763,47 @@ struct allocate_raysInput {
                 if (metal::all(loop_bound_5 == uint2(0u))) { break; }
                 loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
                 if (!loop_init_5) {
-                    uint _e166 = offset;
-                    offset = _e166 * 2u;
+                    uint _e143 = offset;
+                    offset = _e143 * 2u;
                 }
                 loop_init_5 = false;
-                uint _e147 = offset;
-                if (_e147 < BUDGET_THREADS) {
+                uint _e124 = offset;
+                if (_e124 < BUDGET_THREADS) {
                 } else {
                     break;
                 }
                 {
                     add = 0u;
-                    uint _e152 = offset;
-                    if (lane >= _e152) {
-                        uint _e155 = offset;
-                        uint _e158 = lane_rays.inner[metal::min(unsigned(lane - _e155), 255u)];
-                        add = _e158;
+                    uint _e129 = offset;
+                    if (lane >= _e129) {
+                        uint _e132 = offset;
+                        uint _e135 = lane_rays.inner[metal::min(unsigned(lane - _e132), 255u)];
+                        add = _e135;
                     }
                     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-                    uint _e163 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
-                    uint _e164 = add;
-                    lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e163 + _e164;
+                    uint _e140 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
+                    uint _e141 = add;
+                    lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e140 + _e141;
                     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
                 }
             }
             if (p_3 < _e1) {
-                uint _e174 = base;
-                uint _e177 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
-                uint _e179 = count;
-                ray_data_[metal::min(unsigned(2u * p_3), (_buffer_sizes.size1 - 0 - 4) / 4)] = (_e174 + _e177) - _e179;
-                uint _e187 = count;
-                ray_data_[metal::min(unsigned((2u * p_3) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e187;
+                uint _e151 = base;
+                uint _e154 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
+                uint _e156 = count;
+                ray_data_[metal::min(unsigned(2u * p_3), (_buffer_sizes.size1 - 0 - 4) / 4)] = (_e151 + _e154) - _e156;
+                uint _e164 = count;
+                ray_data_[metal::min(unsigned((2u * p_3) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e164;
             }
-            uint _e188 = base;
-            uint _e191 = lane_rays.inner[255];
-            base = _e188 + _e191;
+            uint _e165 = base;
+            uint _e168 = lane_rays.inner[255];
+            base = _e165 + _e168;
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
     if (lane == 0u) {
-        uint _e202 = base;
-        ray_data_[metal::min(unsigned(2u * _e1), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e202;
+        uint _e179 = base;
+        ray_data_[metal::min(unsigned(2u * _e1), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e179;
         ray_data_[metal::min(unsigned((2u * _e1) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = 0u;
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
@@ -874,23 +814,23 @@ struct allocate_raysInput {
         if (metal::all(loop_bound_6 == uint2(0u))) { break; }
         loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
         if (!loop_init_6) {
-            uint _e228 = p_2;
-            p_2 = _e228 + BUDGET_THREADS;
+            uint _e205 = p_2;
+            p_2 = _e205 + BUDGET_THREADS;
         }
         loop_init_6 = false;
-        uint _e211 = p_2;
-        if (_e211 < _e1) {
+        uint _e188 = p_2;
+        if (_e188 < _e1) {
         } else {
             break;
         }
         {
-            uint _e214 = p_2;
-            uint _e216 = probe_events[metal::min(unsigned(_e214), (_buffer_sizes.size5 - 0 - 4) / 4)];
-            if (_e216 != 0u) {
-                uint _e220 = p_2;
-                probe_variability[metal::min(unsigned(_e220), (_buffer_sizes.size3 - 0 - 16) / 16)].w = 0.0;
-                uint _e225 = p_2;
-                probe_events[metal::min(unsigned(_e225), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
+            uint _e191 = p_2;
+            uint _e193 = probe_events[metal::min(unsigned(_e191), (_buffer_sizes.size5 - 0 - 4) / 4)];
+            if (_e193 != 0u) {
+                uint _e197 = p_2;
+                probe_variability[metal::min(unsigned(_e197), (_buffer_sizes.size3 - 0 - 16) / 16)].w = 0.0;
+                uint _e202 = p_2;
+                probe_events[metal::min(unsigned(_e202), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
             }
         }
     }

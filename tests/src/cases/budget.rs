@@ -75,10 +75,10 @@ fn inputs(params: &VolumeParams, rng: &mut Lcg) -> (Vec<[f32; 4]>, Vec<[f32; 4]>
 }
 
 /// The GPU's header against the twin's, and against its own rules. The
-/// twin divides in f32 correctly rounded, the GPU within 2.5 ULP, so a
-/// share that lands within a few ULP of a whole ray may round down one
-/// lower or higher: counts agree within 1. Offsets are exact scans of the
-/// GPU's own counts.
+/// shares are products and floors (exact on both sides), but the weights
+/// divide (age_priority / (1 + age): 2.5 ULP on the GPU), so a share that
+/// lies on a step may land a ray lower or higher: counts agree within 1.
+/// Offsets are exact scans of the GPU's own counts.
 fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     let mut rng = Lcg::new(71);
     let mut checks = Vec::new();
@@ -144,7 +144,7 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
         ));
         checks.push(rule(
             &format!("{label}: counts within 1 of the twin"),
-            "f32 division (2.5 ULP on the GPU) may tip a share across a whole ray",
+            "the weights' f32 division (2.5 ULP on the GPU) may tip a share across a step",
             n,
             (0..n)
                 .filter(|&p| got[2 * p + 1].abs_diff(want[2 * p + 1]) > 1)
