@@ -1,6 +1,7 @@
 //! `cargo xtask bench sweep [--quick] [--scene S] [--time-on all|none|B,..]`: speed
 //! against error. On cornell, two_rooms and a small maze it varies rays per
-//! probe, probe spacing, encodings, hysteresis and visibility one at a time
+//! probe, probe spacing, encodings, hysteresis, visibility and adaptive ray
+//! budgets (half and a third of the base's rays) one at a time
 //! from a base setting, converges each volume, and measures against the
 //! path-traced ground truth: relative RMSE (with its 95% interval), its
 //! split over 32 more frames into bias (the mean's error) and noise, the
@@ -40,7 +41,7 @@ use ddgi::metrics::{
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
 use ddgi::shade::EmitterMode;
-use ddgi::volume::VolumeSettings;
+use ddgi::volume::{RayBudget, VolumeSettings};
 use ddgi_targets::Target;
 use std::time::Instant;
 
@@ -53,6 +54,34 @@ struct Config {
     label: String,
     spacing: f32,
     settings: VolumeSettings,
+    /// An adaptive ray budget of this many rays per probe on average (of
+    /// settings.rays_per_probe at most); None: fixed.
+    budget_mean: Option<u32>,
+}
+
+impl Config {
+    /// The settings on `grid`: a budget's total is its mean times the probes.
+    fn settings_on(&self, grid: &ddgi::volume::ProbeGrid) -> VolumeSettings {
+        VolumeSettings {
+            ray_budget: self.budget_mean.map(|mean| RayBudget {
+                total: mean * grid.probe_count(),
+                min_rotated_rays: crate::eval::EVAL_MIN_ROTATED_RAYS,
+                age_priority: crate::eval::EVAL_AGE_PRIORITY,
+                event_reach: 0.0,
+            }),
+            ..self.settings
+        }
+    }
+
+    /// The hysteresis an average probe blends with: h^(mean / N) under a
+    /// budget (kernels/README.md, "Adaptive ray budgets").
+    fn effective_hysteresis(&self) -> f32 {
+        let h = self.settings.hysteresis;
+        match self.budget_mean {
+            Some(mean) => h.powf(mean as f32 / self.settings.rays_per_probe as f32),
+            None => h,
+        }
+    }
 }
 
 fn base_settings() -> VolumeSettings {
@@ -70,6 +99,7 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
         label,
         spacing,
         settings,
+        budget_mean: None,
     };
     let mut out = vec![with("base".into(), base)];
     let rays: &[u32] = if quick {
@@ -99,6 +129,15 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
             label: format!("spacing {s} m"),
             spacing: s,
             settings: base,
+            budget_mean: None,
+        });
+    }
+    // Adaptive budgets under the base's 128: half and a third of its rays.
+    for mean in [64, 43] {
+        out.push(Config {
+            label: format!("ray budget {mean} of {}", base.rays_per_probe),
+            budget_mean: Some(mean),
+            ..with(String::new(), base)
         });
     }
     if !quick {
@@ -190,9 +229,9 @@ impl Converge<'_> {
     fn run<B: Backend>(self, backend: &B) -> anyhow::Result<Converged> {
         let (case, config) = (self.case, self.config);
         let grid = case.grid(config.spacing);
-        let mut volume = ProbeVolume::new(backend, &case.scene, grid, config.settings)?;
+        let mut volume = ProbeVolume::new(backend, &case.scene, grid, config.settings_on(&grid))?;
         let at: Vec<_> = case.points.iter().map(|&(p, n)| (p, n, n)).collect();
-        let updates = updates_for(config.settings.hysteresis);
+        let updates = updates_for(config.effective_hysteresis());
         let mut curve = Vec::new();
         let mut irradiance = Vec::new();
         let length = if self.curve {
@@ -324,7 +363,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 let samples = Measure {
                     scene: &case.scene,
                     grid: case.grid(config.spacing),
-                    settings: config.settings,
+                    settings: config.settings_on(&case.grid(config.spacing)),
                     points: &[],
                     samples: SAMPLES,
                     prepare: &|_| Ok(()),
@@ -346,13 +385,13 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 .iter()
                 .map(|f| crate::eval::shaded(f, case.direct(mode)))
                 .collect();
-            let split = bias_and_noise(&frames, &case.truth, config.settings.hysteresis);
+            let split = bias_and_noise(&frames, &case.truth, config.effective_hysteresis());
             let row = Row {
                 scene: case.name.into(),
                 config: config.label.clone(),
                 probes: grid.probe_count(),
-                rays_per_probe: config.settings.rays_per_probe,
-                updates: updates_for(config.settings.hysteresis),
+                rays_per_probe: config.budget_mean.unwrap_or(config.settings.rays_per_probe),
+                updates: updates_for(config.effective_hysteresis()),
                 relative_rmse: Some(relative_rmse(&shaded, &case.truth).into()),
                 relative_rmse_indirect: Some(
                     relative_rmse(&done.irradiance, &case.truth_indirect(mode)).into(),
