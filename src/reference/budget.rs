@@ -63,11 +63,14 @@ pub fn probe_need(
 ) -> ProbeNeed {
     let full = params.rays_per_probe;
     let fixed = params.fixed_rays.min(full);
-    // A wrapped probe is traced as awake whatever its old state; it and a
-    // touched one weigh as new (their statistics belong to what they were).
-    let young = params.probe_restarted(probe) || touched;
+    // A wrapped probe is traced as awake whatever its old state; an event
+    // does not wake a sleeping probe (trace would skip its rotated rays).
+    // Wrapped and touched probes weigh as new: their statistics belong to
+    // what they were.
+    let restarted = params.probe_restarted(probe);
+    let young = restarted || touched;
     let stats = if young { [0.0; 4] } else { stats };
-    if !young && state == PROBE_INACTIVE {
+    if !restarted && state == PROBE_INACTIVE {
         // Sleeping probes trace only the fixed rays that may wake them.
         return ProbeNeed {
             floor: fixed,
@@ -267,7 +270,17 @@ mod tests {
         p.scroll_delta = [1, 0, 0];
         let mut events = vec![0u32; 24];
         events[5] = 1;
-        let header = allocate_rays(&p, &[], &variability, &[], &events);
+        // An event does not wake a sleeping probe (9: not wrapped).
+        events[9] = 1;
+        let mut probes = vec![[0.0f32; 4]; 24];
+        probes[9][3] = PROBE_INACTIVE;
+        let header = allocate_rays(&p, &probes, &variability, &[], &events);
+        assert!(!p.probe_restarted(9));
+        assert_eq!(
+            header[2 * 9 + 1],
+            16,
+            "a touched sleeping probe: its fixed rays"
+        );
         // Probe 6 (slot x 2, logical x 1) neither wrapped nor was touched.
         let old = header[2 * 6 + 1];
         assert!(!p.probe_restarted(5) && !p.probe_restarted(6));

@@ -401,22 +401,22 @@ ProbeNeed probe_need(uint probe_5) {
     uint fixed_ = min(_e6, full_1);
     bool _e8 = volume_probe_restarted(probe_5);
     if (!(_e8)) {
-        uint _e14 = _group_0_binding_21_cs[probe_5];
-        local_8 = (_e14 != 0u);
+        float _e15 = _group_0_binding_17_cs[probe_5].w;
+        local_8 = (_e15 == PROBE_INACTIVE);
     } else {
-        local_8 = true;
+        local_8 = false;
     }
-    bool young = local_8;
-    if (!(young)) {
-        float _e25 = _group_0_binding_17_cs[probe_5].w;
-        local_9 = (_e25 == PROBE_INACTIVE);
-    } else {
-        local_9 = false;
-    }
-    bool _e29 = local_9;
-    if (_e29) {
+    bool _e19 = local_8;
+    if (_e19) {
         return ProbeNeed(fixed_, 0.0);
     }
+    if (!(_e8)) {
+        uint _e27 = _group_0_binding_21_cs[probe_5];
+        local_9 = (_e27 != 0u);
+    } else {
+        local_9 = true;
+    }
+    bool young = local_9;
     vec4 _e34 = _group_0_binding_19_cs[probe_5];
     stats = _e34;
     if (young) {

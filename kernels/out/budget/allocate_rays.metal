@@ -497,22 +497,22 @@ ProbeNeed probe_need(
     uint fixed = metal::min(_e6, full_1);
     bool _e8 = volume_probe_restarted(probe_5, volume);
     if (!(_e8)) {
-        uint _e14 = probe_events[metal::min(unsigned(probe_5), (_buffer_sizes.size5 - 0 - 4) / 4)];
-        local_8 = _e14 != 0u;
+        float _e15 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size2 - 0 - 16) / 16)].w;
+        local_8 = _e15 == PROBE_INACTIVE;
     } else {
-        local_8 = true;
+        local_8 = false;
     }
-    bool young = local_8;
-    if (!(young)) {
-        float _e25 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size2 - 0 - 16) / 16)].w;
-        local_9 = _e25 == PROBE_INACTIVE;
-    } else {
-        local_9 = false;
-    }
-    bool _e29 = local_9;
-    if (_e29) {
+    bool _e19 = local_8;
+    if (_e19) {
         return ProbeNeed {fixed, 0.0};
     }
+    if (!(_e8)) {
+        uint _e27 = probe_events[metal::min(unsigned(probe_5), (_buffer_sizes.size5 - 0 - 4) / 4)];
+        local_9 = _e27 != 0u;
+    } else {
+        local_9 = true;
+    }
+    bool young = local_9;
     metal::float4 _e34 = probe_variability[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)];
     stats = _e34;
     if (young) {

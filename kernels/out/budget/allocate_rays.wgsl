@@ -397,12 +397,14 @@ fn usable(x: f32) -> f32 {
 fn probe_need(probe: u32) -> ProbeNeed {
     let full = volume.rays_per_probe;
     let fixed = min(volume.fixed_rays, full);
-    // A wrapped probe is traced as awake whatever its old state.
-    let young = volume_probe_restarted(probe) || probe_events[probe] != 0u;
-    if !young && probe_data[probe].w == PROBE_INACTIVE {
+    // A wrapped probe is traced as awake whatever its old state; an event
+    // does not wake a sleeping probe (trace would skip its rotated rays).
+    let restarted = volume_probe_restarted(probe);
+    if !restarted && probe_data[probe].w == PROBE_INACTIVE {
         // Sleeping probes trace only the fixed rays that may wake them.
         return ProbeNeed(fixed, 0.0);
     }
+    let young = restarted || probe_events[probe] != 0u;
     var stats = probe_variability[probe];
     if young {
         stats = vec4f(0.0);

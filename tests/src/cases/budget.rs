@@ -165,8 +165,7 @@ fn header_rules(label: &str, params: &VolumeParams, probes: &[[f32; 4]], header:
     let mut floors = 0u32;
     for p in 0..n {
         let (first, count) = (header[2 * p], header[2 * p + 1]);
-        let awake = params.probe_restarted(p as u32) || p % 9 == 4;
-        let floor = if !awake && probes[p][3] == PROBE_INACTIVE {
+        let floor = if !params.probe_restarted(p as u32) && probes[p][3] == PROBE_INACTIVE {
             FIXED
         } else {
             FIXED + params.min_rotated_rays
