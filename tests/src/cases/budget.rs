@@ -22,6 +22,17 @@ cases! {
     budget_events: volume("ProbeVolume::set_instances + update") => |backend| events(backend);
 }
 
+/// Every budget here: 8 rotated rays at least, age priority 0.5, events
+/// reach 0.1 m.
+fn ray_budget(total: u32) -> RayBudget {
+    RayBudget {
+        total,
+        min_rotated_rays: 8,
+        age_priority: 0.5,
+        event_reach: 0.1,
+    }
+}
+
 const RAYS: u32 = 96;
 const FIXED: u32 = 16;
 
@@ -34,12 +45,7 @@ fn params(counts: [u32; 3], budget: u32) -> VolumeParams {
     let settings = VolumeSettings {
         rays_per_probe: RAYS,
         fixed_rays: FIXED,
-        ray_budget: Some(RayBudget {
-            total: budget,
-            min_rotated_rays: 8,
-            age_priority: 0.5,
-            event_reach: 0.1,
-        }),
+        ray_budget: Some(ray_budget(budget)),
         ..Default::default()
     };
     VolumeParams::new(&grid, &settings, &ray_rotation(9, 0))
@@ -208,12 +214,7 @@ fn budgeted<B: Backend>(
     let probes = grid.probe_count();
     let budget = probes * settings.rays_per_probe / 2;
     let settings = VolumeSettings {
-        ray_budget: Some(RayBudget {
-            total: budget,
-            min_rotated_rays: 8,
-            age_priority: 0.5,
-            event_reach: 0.1,
-        }),
+        ray_budget: Some(ray_budget(budget)),
         ..settings
     };
     let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(e)?;
@@ -340,12 +341,7 @@ fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let settings = VolumeSettings {
         rays_per_probe: 64,
         hysteresis: 0.8,
-        ray_budget: Some(RayBudget {
-            total: budget,
-            min_rotated_rays: 8,
-            age_priority: 0.5,
-            event_reach: 0.1,
-        }),
+        ray_budget: Some(ray_budget(budget)),
         ..Default::default()
     };
     let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(e)?;
