@@ -328,11 +328,14 @@ fn furnace<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     every_texel_pi(backend, &builtin::furnace(), FURNACE_GRID, settings, 90, tolerance)
 }
 
-/// The dynamic box: 20 updates under a budget, then the cube moves (frame
-/// 30 of builtin::dynamic_frame). The probes within 0.1 m of where it was
-/// or is are touched: at the next update their statistics start over (1
-/// update, against 21 for the rest) and they take more rays than the
-/// untouched ones on average, within the same budget.
+/// The dynamic box: 20 updates under a budget, then an event, then one
+/// update. The probes within 0.1 m of what changed are touched: their
+/// statistics start over (1 update, or 0 for a probe the moved cube now
+/// encloses, against 21 for the rest) and they take
+/// more rays than the untouched ones on average, within the same budget.
+/// Two events: the cube moves (frame 30 of builtin::dynamic_frame: where
+/// it was and where it is), and the ceiling lamp's material goes dark
+/// (frame 70: only the top layer of probes lies within 0.1 m of it).
 fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
     let (scene, _) = builtin::dynamic().validate().map_err(|e| e.to_string())?;
@@ -344,43 +347,66 @@ fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
         ray_budget: Some(ray_budget(budget)),
         ..Default::default()
     };
-    let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(e)?;
-    for _ in 0..20 {
+    let (moved, _) = builtin::dynamic_frame(&scene, 30);
+    let (_, dark) = builtin::dynamic_frame(&scene, 70);
+    let mut checks = Vec::new();
+    let mut bits = Vec::new();
+    for lamp in [false, true] {
+        let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(e)?;
+        for _ in 0..20 {
+            volume.update(backend).map_err(e)?;
+        }
+        // Probes no front face reaches (inside a block) never count an
+        // update: they say nothing here.
+        let before = volume.variability(backend).map_err(e)?;
+        let seen: Vec<usize> = (0..before.len()).filter(|&p| before[p].updates == 20).collect();
+        if lamp {
+            volume.set_materials(backend, &dark).map_err(e)?;
+        } else {
+            volume.set_instances(backend, &moved).map_err(e)?;
+        }
         volume.update(backend).map_err(e)?;
-    }
-    let (instances, _) = builtin::dynamic_frame(&scene, 30);
-    volume.set_instances(backend, &instances).map_err(e)?;
-    volume.update(backend).map_err(e)?;
-    let ages: Vec<u32> = volume.variability(backend).map_err(e)?.iter().map(|v| v.updates).collect();
-    let counts = volume.ray_counts(backend).map_err(e)?;
-    // Touched: started over (1; 0 for a probe inside the cube, which no
-    // front face reaches). The rest have blended all 21 updates.
-    let touched: Vec<usize> = (0..ages.len()).filter(|&p| ages[p] <= 1).collect();
-    let untouched: Vec<usize> = (0..ages.len()).filter(|&p| ages[p] == 21).collect();
-    let mean = |set: &[usize]| set.iter().map(|&p| f64::from(counts[p])).sum::<f64>() / set.len().max(1) as f64;
-    let mut failures = Vec::new();
-    if touched.is_empty() || untouched.is_empty() || touched.len() + untouched.len() != ages.len() {
-        failures.push(format!(
-            "{} touched (age <= 1), {} untouched (age 21) of {}: the move must touch some, not all",
-            touched.len(),
-            untouched.len(),
-            ages.len()
+        let ages: Vec<u32> = volume.variability(backend).map_err(e)?.iter().map(|v| v.updates).collect();
+        let counts = volume.ray_counts(backend).map_err(e)?;
+        let touched: Vec<usize> = seen.iter().copied().filter(|&p| ages[p] <= 1).collect();
+        let untouched: Vec<usize> = seen.iter().copied().filter(|&p| ages[p] == 21).collect();
+        let mean = |set: &[usize]| {
+            set.iter().map(|&p| f64::from(counts[p])).sum::<f64>() / set.len().max(1) as f64
+        };
+        let mut failures = Vec::new();
+        if touched.is_empty() || untouched.is_empty() || touched.len() + untouched.len() != seen.len() {
+            failures.push(format!(
+                "{} touched (age <= 1), {} untouched (age 21) of {} seen: the event must touch some, not all",
+                touched.len(),
+                untouched.len(),
+                seen.len()
+            ));
+        }
+        // Probe p's grid layer is (p / 4) % 4; the top one is 3.
+        if lamp {
+            failures.extend(
+                touched
+                    .iter()
+                    .filter(|&&p| (p / 4) % 4 != 3)
+                    .map(|p| format!("probe {p} touched, below the top layer")),
+            );
+        }
+        let (near, far) = (mean(&touched), mean(&untouched));
+        if near <= far {
+            failures.push(format!("touched probes took {near:.1} rays on average, the rest {far:.1}"));
+        }
+        let spent: u32 = counts.iter().sum();
+        if spent > budget {
+            failures.push(format!("{spent} rays spent of {budget}"));
+        }
+        let what = if lamp { "the lamp switched off" } else { "a moved instance" };
+        checks.push(rule(
+            &format!("{what}: the probes near it start over and take more rays"),
+            "event bookkeeping",
+            ages.len(),
+            failures,
         ));
+        bits.extend(volume.read_maps(backend).map_err(e)?.irradiance);
     }
-    let (near, far) = (mean(&touched), mean(&untouched));
-    if near <= far {
-        failures.push(format!("touched probes took {near:.1} rays on average, the rest {far:.1}"));
-    }
-    let spent: u32 = counts.iter().sum();
-    if spent > budget {
-        failures.push(format!("{spent} rays spent of {budget}"));
-    }
-    let check = rule(
-        "a moved instance: the probes near it start over and take more rays",
-        "event bookkeeping",
-        ages.len(),
-        failures,
-    );
-    let maps = volume.read_maps(backend).map_err(e)?;
-    Ok((vec![check], maps.irradiance))
+    Ok((checks, bits))
 }
