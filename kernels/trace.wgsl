@@ -52,6 +52,7 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
     var probe = thread / rays;
     var ray = thread % rays;
     var total = probes * rays;
+    var first = 0u;
     if volume.ray_budget != 0u {
         total = ray_data[2u * probes];
         if thread >= total {
@@ -59,14 +60,18 @@ fn main(@builtin(global_invocation_id) gid: vec3u, @builtin(num_workgroups) grou
         }
         probe = probe_of_slot(thread, probes);
         let span = probe_ray_span(probe);
-        ray = thread - span.x;
+        first = span.x;
+        ray = thread - first;
         rays = span.y;
-    } else if COHERENT_RAYS != 0u {
-        probe = thread % probes;
-        ray = thread / probes;
+    } else {
+        if COHERENT_RAYS != 0u {
+            probe = thread % probes;
+            ray = thread / probes;
+        }
+        first = probe * rays;
     }
     // The ray's slot in the probe-major buffer (and its seed).
-    let index = probe_ray_span(probe).x + ray;
+    let index = first + ray;
     let stride = encoding_words(volume.ray_encoding) + 1u;
     let base = ray_slot_word(index, stride);
     if thread >= total || ray >= rays || base + stride > arrayLength(&ray_data) {

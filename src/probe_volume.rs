@@ -266,7 +266,7 @@ impl<B: Backend> ProbeVolume<B> {
         validate(&grid, &settings)?;
         let params = VolumeParams::new(&grid, &settings, &ray_rotation(settings.seed, 0));
         let probes = u64::from(grid.probe_count());
-        let ray_bytes = 4 * budget::ray_buffer_words(&grid, &settings);
+        let ray_bytes = 4 * budget::ray_buffer_words(&params);
         let (iw, ih) = params.atlas_size(settings.irradiance_res);
         let (dw, dh) = params.atlas_size(settings.distance_res);
         let irradiance_bytes =

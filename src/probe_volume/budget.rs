@@ -6,7 +6,8 @@ use super::{upload, Kernel, PrepareKernel, ProbeVolume, VolumeError};
 use crate::backend::{Backend, BufferKind, Pass};
 use crate::kernels;
 use crate::reference::budget::ray_header_words;
-use crate::scene::{transform_point, Instance, Light, Material, Scene};
+use crate::scene::{Instance, Light, Material, Scene};
+use crate::volume::{ray_stride, RayBudget, VolumeParams};
 
 /// What the scene setters change, as it was.
 pub(super) struct SceneParts {
@@ -16,42 +17,13 @@ pub(super) struct SceneParts {
 }
 
 impl SceneParts {
-    pub(super) fn of(scene: &Scene) -> Self {
+    fn of(scene: &Scene) -> Self {
         Self {
             instances: scene.instances.clone(),
             lights: scene.lights.clone(),
             materials: scene.materials.clone(),
         }
     }
-}
-use crate::volume::{ray_stride, ProbeGrid, RayBudget, VolumeParams, VolumeSettings};
-
-/// World bounds of one instance's triangles whose material `keep` accepts;
-/// None when there are none.
-fn instance_bounds(
-    scene: &Scene,
-    instance: &Instance,
-    keep: impl Fn(u32) -> bool,
-) -> Option<([f32; 3], [f32; 3])> {
-    let mesh = scene.meshes.get(instance.mesh as usize)?;
-    let mut bounds: Option<([f32; 3], [f32; 3])> = None;
-    for (t, material) in mesh.triangles.iter().zip(&mesh.materials) {
-        if !keep(*material) {
-            continue;
-        }
-        for &v in t {
-            let Some(p) = mesh.positions.get(v as usize) else {
-                continue;
-            };
-            let w = transform_point(&instance.transform, *p);
-            let (lo, hi) = bounds.get_or_insert((w, w));
-            for k in 0..3 {
-                lo[k] = lo[k].min(w[k]);
-                hi[k] = hi[k].max(w[k]);
-            }
-        }
-    }
-    bounds
 }
 
 /// Where a light's change is felt first: a point or spot light's place
@@ -63,15 +35,11 @@ fn light_box(light: &Light) -> ([f32; 3], [f32; 3]) {
     }
 }
 
-/// The ray buffer's words: every probe's full rays, or under a budget the
-/// header and the budget's slots.
-pub(super) fn ray_buffer_words(grid: &ProbeGrid, s: &VolumeSettings) -> u64 {
-    let stride = ray_stride(s.ray_encoding) as u64;
-    let probes = u64::from(grid.probe_count());
-    match s.ray_budget {
-        None => probes * u64::from(s.rays_per_probe) * stride,
-        Some(b) => 2 * (probes + 1) + u64::from(b.total) * stride,
-    }
+/// The ray buffer's words: the header (under a budget) and one slot per
+/// thread the trace dispatches.
+pub(super) fn ray_buffer_words(params: &VolumeParams) -> u64 {
+    let stride = ray_stride(params.ray_encoding()) as u64;
+    ray_header_words(params) as u64 + u64::from(trace_threads(params)) * stride
 }
 
 /// Threads the trace dispatches: one per ray slot. The allocation never
@@ -216,21 +184,27 @@ impl<B: Backend> ProbeVolume<B> {
         marked
     }
 
+    /// What a scene setter is about to change, kept for `touch_changes`;
+    /// None without a budget (nothing reads it).
+    pub(super) fn scene_before_change(&self) -> Option<SceneParts> {
+        self.budget.as_ref().map(|_| SceneParts::of(&self.model))
+    }
+
     /// Events from the scene setters: every instance that moved (where it
     /// was and where it is), every light that changed (old and new), and
     /// the instances that carry a changed material. `old`: the model's
     /// instances, lights and materials before the change (meshes never
-    /// change).
-    pub(super) fn touch_changes(&mut self, old: &SceneParts) {
-        if self.budget.is_none() {
+    /// change); None: no budget, nothing to mark.
+    pub(super) fn touch_changes(&mut self, old: Option<SceneParts>) {
+        let Some(old) = old else {
             return;
-        }
+        };
         let scene = &self.model;
         let mut boxes = Vec::new();
         for (was, is) in old.instances.iter().zip(&scene.instances) {
             if was != is {
-                boxes.extend(instance_bounds(scene, was, |_| true));
-                boxes.extend(instance_bounds(scene, is, |_| true));
+                boxes.extend(scene.instance_bounds(was, |_| true));
+                boxes.extend(scene.instance_bounds(is, |_| true));
             }
         }
         for (was, is) in old.lights.iter().zip(&scene.lights) {
@@ -238,9 +212,12 @@ impl<B: Backend> ProbeVolume<B> {
                 boxes.extend([light_box(was), light_box(is)]);
             }
         }
-        let changed = |m: u32| old.materials.get(m as usize) != scene.materials.get(m as usize);
-        for instance in &scene.instances {
-            boxes.extend(instance_bounds(scene, instance, changed));
+        // Only a changed material is worth a pass over every triangle.
+        if old.materials != scene.materials {
+            let changed = |m: u32| old.materials.get(m as usize) != scene.materials.get(m as usize);
+            for instance in &scene.instances {
+                boxes.extend(scene.instance_bounds(instance, changed));
+            }
         }
         for (lo, hi) in boxes {
             self.touch_probes_near(lo, hi);

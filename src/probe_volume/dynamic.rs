@@ -63,9 +63,9 @@ impl<B: Backend> ProbeVolume<B> {
     ) -> Result<(), VolumeError> {
         same_count("instances", self.model.instances.len(), instances.len())?;
         validate_instances(instances, &self.model.meshes)?;
-        let old = super::budget::SceneParts::of(&self.model);
+        let old = self.scene_before_change();
         self.model.instances = instances.to_vec();
-        self.touch_changes(&old);
+        self.touch_changes(old);
         if self.bvh.is_flat() {
             // Instances move: from now on two levels, so that a move
             // rebuilds only the top level. New buffers: the sizes differ.
@@ -100,9 +100,9 @@ impl<B: Backend> ProbeVolume<B> {
     pub fn set_lights(&mut self, backend: &B, lights: &[Light]) -> Result<(), VolumeError> {
         same_count("lights", self.model.lights.len(), lights.len())?;
         validate_lights(lights)?;
-        let old = super::budget::SceneParts::of(&self.model);
+        let old = self.scene_before_change();
         self.model.lights = lights.to_vec();
-        self.touch_changes(&old);
+        self.touch_changes(old);
         self.upload_shading(backend)
     }
 
@@ -114,9 +114,9 @@ impl<B: Backend> ProbeVolume<B> {
     ) -> Result<(), VolumeError> {
         same_count("materials", self.model.materials.len(), materials.len())?;
         validate_materials(materials)?;
-        let old = super::budget::SceneParts::of(&self.model);
+        let old = self.scene_before_change();
         self.model.materials = materials.to_vec();
-        self.touch_changes(&old);
+        self.touch_changes(old);
         self.upload_shading(backend)
     }
 

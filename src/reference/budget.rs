@@ -3,10 +3,6 @@
 
 use crate::volume::{VolumeParams, PROBE_INACTIVE};
 
-/// The allocation workgroup's threads (budget.wgsl BUDGET_THREADS): the
-/// sums below reduce in its order.
-pub const BUDGET_THREADS: usize = 256;
-
 /// Steps of the search for the rays per unit weight, one bit of its f32
 /// each (positive floats order as their bits): 31 find the largest.
 pub const LAMBDA_STEPS: u32 = 31;
@@ -91,9 +87,10 @@ pub fn probe_need(
 /// its full rays less its floor), with lambda the largest f32 whose shares
 /// fit in what the floors leave of the budget: water-filling, found by
 /// bisecting lambda's bits. Only products, floors and integer sums: the
-/// kernel computes the same counts from the same weights. `probes`, `variability`, `importance`, `events`: the kernel's
-/// bindings 17, 19, 20 and 21 (empty: all active, no statistics,
-/// importance 1, no events). [`consume_events`] is the kernel's last step.
+/// kernel computes the same counts from the same weights. `probes`,
+/// `variability`, `importance`, `events`: the kernel's bindings 17, 19, 20
+/// and 21 (empty: all active, no statistics, importance 1, no events).
+/// [`consume_events`] is the kernel's last step.
 pub fn allocate_rays(
     params: &VolumeParams,
     probes: &[[f32; 4]],

@@ -198,27 +198,45 @@ impl Scene {
 
     /// World-space bounds of all instanced geometry; None without geometry.
     pub fn bounds(&self) -> Option<([f32; 3], [f32; 3])> {
-        let mut lo = [f32::INFINITY; 3];
-        let mut hi = [f32::NEG_INFINITY; 3];
-        let mut any = false;
-        for instance in &self.instances {
-            let Some(mesh) = self.meshes.get(instance.mesh as usize) else {
+        self.instances
+            .iter()
+            .filter_map(|i| self.instance_bounds(i, |_| true))
+            .reduce(|(lo, hi), (l, h)| {
+                (
+                    std::array::from_fn(|k| lo[k].min(l[k])),
+                    std::array::from_fn(|k| hi[k].max(h[k])),
+                )
+            })
+    }
+
+    /// World-space bounds of one instance's triangles whose material
+    /// `keep` accepts (a triangle without one passes u32::MAX); None when
+    /// there are none. Indices out of range are skipped, as validation
+    /// would refuse them.
+    pub fn instance_bounds(
+        &self,
+        instance: &Instance,
+        keep: impl Fn(u32) -> bool,
+    ) -> Option<([f32; 3], [f32; 3])> {
+        let mesh = self.meshes.get(instance.mesh as usize)?;
+        let mut bounds: Option<([f32; 3], [f32; 3])> = None;
+        for (i, t) in mesh.triangles.iter().enumerate() {
+            if !keep(mesh.materials.get(i).copied().unwrap_or(u32::MAX)) {
                 continue;
-            };
-            for t in &mesh.triangles {
-                for &v in t {
-                    let Some(p) = mesh.positions.get(v as usize) else {
-                        continue;
-                    };
-                    let w = transform_point(&instance.transform, *p);
-                    for k in 0..3 {
-                        lo[k] = lo[k].min(w[k]);
-                        hi[k] = hi[k].max(w[k]);
-                    }
-                    any = true;
+            }
+            for &v in t {
+                let Some(p) = mesh.positions.get(v as usize) else {
+                    continue;
+                };
+                let w = transform_point(&instance.transform, *p);
+                // From +-inf, as min and max pass over a NaN coordinate.
+                let (lo, hi) = bounds.get_or_insert(([f32::INFINITY; 3], [f32::NEG_INFINITY; 3]));
+                for k in 0..3 {
+                    lo[k] = lo[k].min(w[k]);
+                    hi[k] = hi[k].max(w[k]);
                 }
             }
         }
-        any.then_some((lo, hi))
+        bounds
     }
 }

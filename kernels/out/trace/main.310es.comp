@@ -717,9 +717,9 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
         {
             uint _e43 = node.count;
             if ((_e43 == 0u)) {
-                uint first = node.left_or_first;
-                BvhNode left_1 = _group_0_binding_8_cs[first];
-                BvhNode right = _group_0_binding_8_cs[(first + 1u)];
+                uint first_1 = node.left_or_first;
+                BvhNode left_1 = _group_0_binding_8_cs[first_1];
+                BvhNode right = _group_0_binding_8_cs[(first_1 + 1u)];
                 float _e59 = hit_1.t;
                 float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
                 float _e64 = hit_1.t;
@@ -731,10 +731,10 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                 }
                 bool _e73 = local_17;
                 if (_e73) {
-                    far = uvec2((first + 1u), floatBitsToUint(_e65));
+                    far = uvec2((first_1 + 1u), floatBitsToUint(_e65));
                     node = left_1;
                     if ((_e60 > _e65)) {
-                        far = uvec2(first, floatBitsToUint(_e60));
+                        far = uvec2(first_1, floatBitsToUint(_e60));
                         node = right;
                     }
                     uint _e82 = top;
@@ -799,9 +799,9 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                             {
                                 uint _e141 = n_2.count;
                                 if ((_e141 == 0u)) {
-                                    uint first_1 = n_2.left_or_first;
-                                    BvhNode left_2 = _group_0_binding_8_cs[first_1];
-                                    BvhNode right_1 = _group_0_binding_8_cs[(first_1 + 1u)];
+                                    uint first_2 = n_2.left_or_first;
+                                    BvhNode left_2 = _group_0_binding_8_cs[first_2];
+                                    BvhNode right_1 = _group_0_binding_8_cs[(first_2 + 1u)];
                                     float _e157 = hit_1.t;
                                     float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
                                     float _e162 = hit_1.t;
@@ -813,10 +813,10 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                                     }
                                     bool _e171 = local_18;
                                     if (_e171) {
-                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e163));
+                                        far_1 = uvec2((first_2 + 1u), floatBitsToUint(_e163));
                                         n_2 = left_2;
                                         if ((_e158 > _e163)) {
-                                            far_1 = uvec2(first_1, floatBitsToUint(_e158));
+                                            far_1 = uvec2(first_2, floatBitsToUint(_e158));
                                             n_2 = right_1;
                                         }
                                         uint _e180 = size;
@@ -1751,6 +1751,7 @@ void main() {
     uint probe = 0u;
     uint ray = 0u;
     uint total = 0u;
+    uint first = 0u;
     bool local = false;
     bool local_1 = false;
     bool local_2 = false;
@@ -1769,134 +1770,138 @@ void main() {
     ray = (thread % _e17);
     uint _e20 = rays;
     total = (_e13 * _e20);
-    uint _e25 = _group_0_binding_14_cs.ray_budget;
-    if ((_e25 != 0u)) {
-        uint _e32 = _group_0_binding_1_cs[(2u * _e13)];
-        total = _e32;
-        uint _e33 = total;
-        if ((thread >= _e33)) {
+    uint _e27 = _group_0_binding_14_cs.ray_budget;
+    if ((_e27 != 0u)) {
+        uint _e34 = _group_0_binding_1_cs[(2u * _e13)];
+        total = _e34;
+        uint _e35 = total;
+        if ((thread >= _e35)) {
             return;
         }
-        uint _e35 = probe_of_slot(thread, _e13);
-        probe = _e35;
-        uint _e36 = probe;
-        uvec2 _e37 = probe_ray_span(_e36);
-        ray = (thread - _e37.x);
-        rays = _e37.y;
+        uint _e37 = probe_of_slot(thread, _e13);
+        probe = _e37;
+        uint _e38 = probe;
+        uvec2 _e39 = probe_ray_span(_e38);
+        first = _e39.x;
+        uint _e41 = first;
+        ray = (thread - _e41);
+        rays = _e39.y;
     } else {
         if (false) {
             probe = (thread % _e13);
             ray = (thread / _e13);
         }
+        uint _e50 = probe;
+        uint _e51 = rays;
+        first = (_e50 * _e51);
     }
-    uint _e47 = probe;
-    uvec2 _e48 = probe_ray_span(_e47);
-    uint _e50 = ray;
-    uint index_3 = (_e48.x + _e50);
-    uint _e54 = _group_0_binding_14_cs.ray_encoding;
-    uint _e55 = encoding_words(_e54);
-    uint stride_1 = (_e55 + 1u);
-    uint _e58 = ray_slot_word(index_3, stride_1);
-    uint _e59 = total;
-    if (!((thread >= _e59))) {
-        uint _e64 = ray;
-        uint _e65 = rays;
-        local = (_e64 >= _e65);
+    uint _e53 = first;
+    uint _e54 = ray;
+    uint index_3 = (_e53 + _e54);
+    uint _e58 = _group_0_binding_14_cs.ray_encoding;
+    uint _e59 = encoding_words(_e58);
+    uint stride_1 = (_e59 + 1u);
+    uint _e62 = ray_slot_word(index_3, stride_1);
+    uint _e63 = total;
+    if (!((thread >= _e63))) {
+        uint _e68 = ray;
+        uint _e69 = rays;
+        local = (_e68 >= _e69);
     } else {
         local = true;
     }
-    bool _e68 = local;
-    if (!(_e68)) {
-        local_1 = ((_e58 + stride_1) > uint(_group_0_binding_1_cs.length()));
+    bool _e72 = local;
+    if (!(_e72)) {
+        local_1 = ((_e62 + stride_1) > uint(_group_0_binding_1_cs.length()));
     } else {
         local_1 = true;
     }
-    bool _e77 = local_1;
-    if (_e77) {
+    bool _e81 = local_1;
+    if (_e81) {
         return;
     }
-    uint _e78 = probe;
-    bool _e79 = volume_probe_restarted(_e78);
-    if (!(_e79)) {
-        uint _e83 = probe;
-        bool _e84 = ddgi_probe_active(_e83);
-        local_2 = !(_e84);
+    uint _e82 = probe;
+    bool _e83 = volume_probe_restarted(_e82);
+    if (!(_e83)) {
+        uint _e87 = probe;
+        bool _e88 = ddgi_probe_active(_e87);
+        local_2 = !(_e88);
     } else {
         local_2 = false;
     }
-    bool _e87 = local_2;
-    if (_e87) {
-        uint _e90 = ray;
-        uint _e93 = _group_0_binding_14_cs.fixed_rays;
-        local_3 = (_e90 >= _e93);
+    bool _e91 = local_2;
+    if (_e91) {
+        uint _e94 = ray;
+        uint _e97 = _group_0_binding_14_cs.fixed_rays;
+        local_3 = (_e94 >= _e97);
     } else {
         local_3 = false;
     }
-    bool _e96 = local_3;
-    if (_e96) {
+    bool _e100 = local_3;
+    if (_e100) {
         return;
     }
-    uint _e97 = probe;
-    vec3 _e98 = volume_probe_position(_e97);
-    origin = _e98;
-    if (!(_e79)) {
-        uint _e101 = probe;
-        vec3 _e102 = ddgi_probe_position(_e101);
-        origin = _e102;
+    uint _e101 = probe;
+    vec3 _e102 = volume_probe_position(_e101);
+    origin = _e102;
+    if (!(_e83)) {
+        uint _e105 = probe;
+        vec3 _e106 = ddgi_probe_position(_e105);
+        origin = _e106;
     }
-    uint _e103 = ray;
-    uint _e104 = rays;
-    uint _e107 = _group_0_binding_14_cs.fixed_rays;
-    mat3x3 _e110 = _group_0_binding_14_cs.rotation;
-    vec3 _e111 = probe_ray_direction(_e103, _e104, _e107, _e110);
-    vec3 _e112 = origin;
-    float _e115 = _group_0_binding_14_cs.max_distance;
-    Hit _e117 = bvh_trace(_e112, _e111, _e115, false);
-    float _e123 = _group_0_binding_14_cs.max_distance;
-    distance_ = _e123;
-    if ((_e117.triangle == BVH_NO_HIT)) {
-        vec3 _e128 = sky_radiance(_e111);
-        radiance = _e128;
+    uint _e107 = ray;
+    uint _e108 = rays;
+    uint _e111 = _group_0_binding_14_cs.fixed_rays;
+    mat3x3 _e114 = _group_0_binding_14_cs.rotation;
+    vec3 _e115 = probe_ray_direction(_e107, _e108, _e111, _e114);
+    vec3 _e116 = origin;
+    float _e119 = _group_0_binding_14_cs.max_distance;
+    Hit _e121 = bvh_trace(_e116, _e115, _e119, false);
+    float _e127 = _group_0_binding_14_cs.max_distance;
+    distance_ = _e127;
+    if ((_e121.triangle == BVH_NO_HIT)) {
+        vec3 _e132 = sky_radiance(_e115);
+        radiance = _e132;
     } else {
-        if (!(_e117.front)) {
-            float _e133 = _group_0_binding_14_cs.backface_scale;
-            distance_ = (-(_e133) * _e117.t);
+        if (!(_e121.front)) {
+            float _e137 = _group_0_binding_14_cs.backface_scale;
+            distance_ = (-(_e137) * _e121.t);
         } else {
-            vec3 _e137 = origin;
-            vec3 p_10 = (_e137 + (_e111 * _e117.t));
-            uint _e143 = _group_0_binding_14_cs.frame;
-            uint _e144 = pcg_hash(_e143);
-            uint _e146 = pcg_hash((index_3 ^ _e144));
-            uint _e151 = _group_0_binding_9_cs[_e117.triangle].material;
-            vec3 _e152 = bvh_hit_normal(_e117);
-            vec3 _e154 = shade_hit(_e151, p_10, _e152, -(_e111), _e146);
-            radiance = _e154;
-            distance_ = _e117.t;
+            vec3 _e141 = origin;
+            vec3 p_10 = (_e141 + (_e115 * _e121.t));
+            uint _e147 = _group_0_binding_14_cs.frame;
+            uint _e148 = pcg_hash(_e147);
+            uint _e150 = pcg_hash((index_3 ^ _e148));
+            uint _e155 = _group_0_binding_9_cs[_e121.triangle].material;
+            vec3 _e156 = bvh_hit_normal(_e121);
+            vec3 _e158 = shade_hit(_e155, p_10, _e156, -(_e115), _e150);
+            radiance = _e158;
+            distance_ = _e121.t;
         }
     }
-    uint _e158 = _group_0_binding_14_cs.ray_encoding;
-    vec3 _e159 = radiance;
-    uvec3 _e160 = encode_words(_e158, _e159);
+    uint _e162 = _group_0_binding_14_cs.ray_encoding;
+    vec3 _e163 = radiance;
+    uvec3 _e164 = encode_words(_e162, _e163);
     bool loop_init_9 = true;
     while(true) {
         if (!loop_init_9) {
-            uint _e173 = w;
-            w = (_e173 + 1u);
+            uint _e177 = w;
+            w = (_e177 + 1u);
         }
         loop_init_9 = false;
-        uint _e163 = w;
-        if (((_e163 + 1u) < stride_1)) {
+        uint _e167 = w;
+        if (((_e167 + 1u) < stride_1)) {
         } else {
             break;
         }
         {
-            uint _e168 = w;
-            uint _e171 = w;
-            _group_0_binding_1_cs[(_e58 + _e168)] = _e160[_e171];
+            uint _e172 = w;
+            uint _e175 = w;
+            _group_0_binding_1_cs[(_e62 + _e172)] = _e164[_e175];
         }
     }
-    float _e181 = distance_;
-    _group_0_binding_1_cs[((_e58 + stride_1) - 1u)] = floatBitsToUint(_e181);
+    float _e185 = distance_;
+    _group_0_binding_1_cs[((_e62 + stride_1) - 1u)] = floatBitsToUint(_e185);
     return;
 }
 

@@ -837,9 +837,9 @@ Hit bvh_trace_entry(
         {
             uint _e43 = node.count;
             if (_e43 == 0u) {
-                uint first = node.left_or_first;
-                BvhNode left_1 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                uint first_1 = node.left_or_first;
+                BvhNode left_1 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 float _e59 = hit_1.t;
                 float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
                 float _e64 = hit_1.t;
@@ -851,10 +851,10 @@ Hit bvh_trace_entry(
                 }
                 bool _e73 = local_17;
                 if (_e73) {
-                    far = metal::uint2(first + 1u, as_type<uint>(_e65));
+                    far = metal::uint2(first_1 + 1u, as_type<uint>(_e65));
                     node = left_1;
                     if (_e60 > _e65) {
-                        far = metal::uint2(first, as_type<uint>(_e60));
+                        far = metal::uint2(first_1, as_type<uint>(_e60));
                         node = right;
                     }
                     uint _e82 = top;
@@ -925,9 +925,9 @@ Hit bvh_trace_entry(
                             {
                                 uint _e141 = n_2.count;
                                 if (_e141 == 0u) {
-                                    uint first_1 = n_2.left_or_first;
-                                    BvhNode left_2 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    BvhNode right_1 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    uint first_2 = n_2.left_or_first;
+                                    BvhNode left_2 = bvh_nodes[metal::min(unsigned(first_2), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_1 = bvh_nodes[metal::min(unsigned(first_2 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                                     float _e157 = hit_1.t;
                                     float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
                                     float _e162 = hit_1.t;
@@ -939,10 +939,10 @@ Hit bvh_trace_entry(
                                     }
                                     bool _e171 = local_18;
                                     if (_e171) {
-                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e163));
+                                        far_1 = metal::uint2(first_2 + 1u, as_type<uint>(_e163));
                                         n_2 = left_2;
                                         if (_e158 > _e163) {
-                                            far_1 = metal::uint2(first_1, as_type<uint>(_e158));
+                                            far_1 = metal::uint2(first_2, as_type<uint>(_e158));
                                             n_2 = right_1;
                                         }
                                         uint _e180 = size;
@@ -2134,6 +2134,7 @@ struct main_Input {
     uint probe = {};
     uint ray = {};
     uint total = {};
+    uint first = 0u;
     bool local = {};
     bool local_1 = {};
     bool local_2 = {};
@@ -2152,136 +2153,140 @@ struct main_Input {
     ray = naga_mod(thread_, _e17);
     uint _e20 = rays;
     total = _e13 * _e20;
-    uint _e25 = volume.ray_budget;
-    if (_e25 != 0u) {
-        uint _e32 = ray_data_[metal::min(unsigned(2u * _e13), (_buffer_sizes.size12 - 0 - 4) / 4)];
-        total = _e32;
-        uint _e33 = total;
-        if (thread_ >= _e33) {
+    uint _e27 = volume.ray_budget;
+    if (_e27 != 0u) {
+        uint _e34 = ray_data_[metal::min(unsigned(2u * _e13), (_buffer_sizes.size12 - 0 - 4) / 4)];
+        total = _e34;
+        uint _e35 = total;
+        if (thread_ >= _e35) {
             return;
         }
-        uint _e35 = probe_of_slot(thread_, _e13, ray_data_, _buffer_sizes);
-        probe = _e35;
-        uint _e36 = probe;
-        metal::uint2 _e37 = probe_ray_span(_e36, volume, ray_data_, _buffer_sizes);
-        ray = thread_ - _e37.x;
-        rays = _e37.y;
+        uint _e37 = probe_of_slot(thread_, _e13, ray_data_, _buffer_sizes);
+        probe = _e37;
+        uint _e38 = probe;
+        metal::uint2 _e39 = probe_ray_span(_e38, volume, ray_data_, _buffer_sizes);
+        first = _e39.x;
+        uint _e41 = first;
+        ray = thread_ - _e41;
+        rays = _e39.y;
     } else {
         if (false) {
             probe = naga_mod(thread_, _e13);
             ray = naga_div(thread_, _e13);
         }
+        uint _e50 = probe;
+        uint _e51 = rays;
+        first = _e50 * _e51;
     }
-    uint _e47 = probe;
-    metal::uint2 _e48 = probe_ray_span(_e47, volume, ray_data_, _buffer_sizes);
-    uint _e50 = ray;
-    uint index_3 = _e48.x + _e50;
-    uint _e54 = volume.ray_encoding;
-    uint _e55 = encoding_words(_e54);
-    uint stride_1 = _e55 + 1u;
-    uint _e58 = ray_slot_word(index_3, stride_1, volume);
-    uint _e59 = total;
-    if (!((thread_ >= _e59))) {
-        uint _e64 = ray;
-        uint _e65 = rays;
-        local = _e64 >= _e65;
+    uint _e53 = first;
+    uint _e54 = ray;
+    uint index_3 = _e53 + _e54;
+    uint _e58 = volume.ray_encoding;
+    uint _e59 = encoding_words(_e58);
+    uint stride_1 = _e59 + 1u;
+    uint _e62 = ray_slot_word(index_3, stride_1, volume);
+    uint _e63 = total;
+    if (!((thread_ >= _e63))) {
+        uint _e68 = ray;
+        uint _e69 = rays;
+        local = _e68 >= _e69;
     } else {
         local = true;
     }
-    bool _e68 = local;
-    if (!(_e68)) {
-        local_1 = (_e58 + stride_1) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
+    bool _e72 = local;
+    if (!(_e72)) {
+        local_1 = (_e62 + stride_1) > (1 + (_buffer_sizes.size12 - 0 - 4) / 4);
     } else {
         local_1 = true;
     }
-    bool _e77 = local_1;
-    if (_e77) {
+    bool _e81 = local_1;
+    if (_e81) {
         return;
     }
-    uint _e78 = probe;
-    bool _e79 = volume_probe_restarted(_e78, volume);
-    if (!(_e79)) {
-        uint _e83 = probe;
-        bool _e84 = ddgi_probe_active(_e83, probe_data, _buffer_sizes);
-        local_2 = !(_e84);
+    uint _e82 = probe;
+    bool _e83 = volume_probe_restarted(_e82, volume);
+    if (!(_e83)) {
+        uint _e87 = probe;
+        bool _e88 = ddgi_probe_active(_e87, probe_data, _buffer_sizes);
+        local_2 = !(_e88);
     } else {
         local_2 = false;
     }
-    bool _e87 = local_2;
-    if (_e87) {
-        uint _e90 = ray;
-        uint _e93 = volume.fixed_rays;
-        local_3 = _e90 >= _e93;
+    bool _e91 = local_2;
+    if (_e91) {
+        uint _e94 = ray;
+        uint _e97 = volume.fixed_rays;
+        local_3 = _e94 >= _e97;
     } else {
         local_3 = false;
     }
-    bool _e96 = local_3;
-    if (_e96) {
+    bool _e100 = local_3;
+    if (_e100) {
         return;
     }
-    uint _e97 = probe;
-    metal::float3 _e98 = volume_probe_position(_e97, volume);
-    origin = _e98;
-    if (!(_e79)) {
-        uint _e101 = probe;
-        metal::float3 _e102 = ddgi_probe_position(_e101, volume, probe_data, _buffer_sizes);
-        origin = _e102;
+    uint _e101 = probe;
+    metal::float3 _e102 = volume_probe_position(_e101, volume);
+    origin = _e102;
+    if (!(_e83)) {
+        uint _e105 = probe;
+        metal::float3 _e106 = ddgi_probe_position(_e105, volume, probe_data, _buffer_sizes);
+        origin = _e106;
     }
-    uint _e103 = ray;
-    uint _e104 = rays;
-    uint _e107 = volume.fixed_rays;
-    metal::float3x3 _e110 = volume.rotation;
-    metal::float3 _e111 = probe_ray_direction(_e103, _e104, _e107, _e110);
-    metal::float3 _e112 = origin;
-    float _e115 = volume.max_distance;
-    Hit _e117 = bvh_trace(_e112, _e111, _e115, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-    float _e123 = volume.max_distance;
-    distance = _e123;
-    if (_e117.triangle == BVH_NO_HIT) {
-        metal::float3 _e128 = sky_radiance(_e111, shade_params);
-        radiance = _e128;
+    uint _e107 = ray;
+    uint _e108 = rays;
+    uint _e111 = volume.fixed_rays;
+    metal::float3x3 _e114 = volume.rotation;
+    metal::float3 _e115 = probe_ray_direction(_e107, _e108, _e111, _e114);
+    metal::float3 _e116 = origin;
+    float _e119 = volume.max_distance;
+    Hit _e121 = bvh_trace(_e116, _e115, _e119, false, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    float _e127 = volume.max_distance;
+    distance = _e127;
+    if (_e121.triangle == BVH_NO_HIT) {
+        metal::float3 _e132 = sky_radiance(_e115, shade_params);
+        radiance = _e132;
     } else {
-        if (!(_e117.front)) {
-            float _e133 = volume.backface_scale;
-            distance = -(_e133) * _e117.t;
+        if (!(_e121.front)) {
+            float _e137 = volume.backface_scale;
+            distance = -(_e137) * _e121.t;
         } else {
-            metal::float3 _e137 = origin;
-            metal::float3 p_10 = _e137 + (_e111 * _e117.t);
-            uint _e143 = volume.frame;
-            uint _e144 = pcg_hash(_e143);
-            uint _e146 = pcg_hash(index_3 ^ _e144);
-            uint _e151 = bvh_triangles[metal::min(unsigned(_e117.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
-            metal::float3 _e152 = bvh_hit_normal(_e117, bvh_triangles, bvh_instances, _buffer_sizes);
-            metal::float3 _e154 = shade_hit(_e151, p_10, _e152, -(_e111), _e146, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, shade_emitters, _buffer_sizes);
-            radiance = _e154;
-            distance = _e117.t;
+            metal::float3 _e141 = origin;
+            metal::float3 p_10 = _e141 + (_e115 * _e121.t);
+            uint _e147 = volume.frame;
+            uint _e148 = pcg_hash(_e147);
+            uint _e150 = pcg_hash(index_3 ^ _e148);
+            uint _e155 = bvh_triangles[metal::min(unsigned(_e121.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)].material;
+            metal::float3 _e156 = bvh_hit_normal(_e121, bvh_triangles, bvh_instances, _buffer_sizes);
+            metal::float3 _e158 = shade_hit(_e155, p_10, _e156, -(_e115), _e150, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, volume, irradiance_atlas, distance_atlas, probe_data, shade_materials, shade_lights, shade_params, shade_emitters, _buffer_sizes);
+            radiance = _e158;
+            distance = _e121.t;
         }
     }
-    uint _e158 = volume.ray_encoding;
-    metal::float3 _e159 = radiance;
-    metal::uint3 _e160 = encode_words(_e158, _e159);
+    uint _e162 = volume.ray_encoding;
+    metal::float3 _e163 = radiance;
+    metal::uint3 _e164 = encode_words(_e162, _e163);
     uint2 loop_bound_17 = uint2(4294967295u);
     bool loop_init_9 = true;
     while(true) {
         if (metal::all(loop_bound_17 == uint2(0u))) { break; }
         loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
         if (!loop_init_9) {
-            uint _e173 = w;
-            w = _e173 + 1u;
+            uint _e177 = w;
+            w = _e177 + 1u;
         }
         loop_init_9 = false;
-        uint _e163 = w;
-        if ((_e163 + 1u) < stride_1) {
+        uint _e167 = w;
+        if ((_e167 + 1u) < stride_1) {
         } else {
             break;
         }
         {
-            uint _e168 = w;
-            uint _e171 = w;
-            ray_data_[metal::min(unsigned(_e58 + _e168), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e160[metal::min(unsigned(_e171), 2u)];
+            uint _e172 = w;
+            uint _e175 = w;
+            ray_data_[metal::min(unsigned(_e62 + _e172), (_buffer_sizes.size12 - 0 - 4) / 4)] = _e164[metal::min(unsigned(_e175), 2u)];
         }
     }
-    float _e181 = distance;
-    ray_data_[metal::min(unsigned((_e58 + stride_1) - 1u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e181);
+    float _e185 = distance;
+    ray_data_[metal::min(unsigned((_e62 + stride_1) - 1u), (_buffer_sizes.size12 - 0 - 4) / 4)] = as_type<uint>(_e185);
     return;
 }

@@ -3,7 +3,7 @@
 //! that spends a budget traces and blends only the rays it allocated, and
 //! still converges to the analytic truth (sky, furnace).
 
-use super::physics::{texels, FURNACE_GRID, SKY_GRID};
+use super::physics::{texels, updated, FURNACE_GRID, SKY_GRID};
 use super::{u32_bytes, Gpu, Io, Lcg};
 use crate::compare::{compare_f32, compare_words, rule, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
@@ -210,14 +210,13 @@ fn budgeted<B: Backend>(
     updates: usize,
 ) -> Result<(ProbeVolume<B>, Vec<Check>), String> {
     let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
-    let (scene, _) = scene.clone().validate().map_err(|e| e.to_string())?;
     let probes = grid.probe_count();
     let budget = probes * settings.rays_per_probe / 2;
     let settings = VolumeSettings {
         ray_budget: Some(ray_budget(budget)),
         ..settings
     };
-    let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(e)?;
+    let mut volume = updated(backend, scene, grid, settings, 0)?;
     let importance: Vec<f32> = (0..probes).map(|p| 0.2 + (p % 11) as f32 * 0.2).collect();
     // Refused, and nothing written: a short list, a NaN, a negative.
     let mut hostile = vec![importance[..importance.len() - 1].to_vec()];
@@ -352,10 +351,7 @@ fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let mut checks = Vec::new();
     let mut bits = Vec::new();
     for lamp in [false, true] {
-        let mut volume = ProbeVolume::new(backend, &scene, grid, settings).map_err(e)?;
-        for _ in 0..20 {
-            volume.update(backend).map_err(e)?;
-        }
+        let mut volume = updated(backend, &scene, grid, settings, 20)?;
         // Probes no front face reaches (inside a block) never count an
         // update: they say nothing here.
         let before = volume.variability(backend).map_err(e)?;

@@ -556,8 +556,8 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
 }
 
 /// `--ray-budget mean`: `mean` rays per probe in all, refused (with the
-/// rule) below the floor or above `--rays`.
-fn budget_of(mean: u32, rays: u32, probes: u32) -> Result<RayBudget, String> {
+/// rule) below the floor or above `--rays` (the sweep's budgets too).
+pub fn budget_of(mean: u32, rays: u32, probes: u32) -> Result<RayBudget, String> {
     let floor = (fixed_rays() as u32 + EVAL_MIN_ROTATED_RAYS).min(rays);
     if !(floor..=rays).contains(&mean) {
         return Err(format!(

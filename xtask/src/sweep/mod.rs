@@ -41,7 +41,7 @@ use ddgi::metrics::{
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
 use ddgi::shade::EmitterMode;
-use ddgi::volume::{RayBudget, VolumeSettings};
+use ddgi::volume::VolumeSettings;
 use ddgi_targets::Target;
 use std::time::Instant;
 
@@ -60,17 +60,19 @@ struct Config {
 }
 
 impl Config {
-    /// The settings on `grid`: a budget's total is its mean times the probes.
-    fn settings_on(&self, grid: &ddgi::volume::ProbeGrid) -> VolumeSettings {
-        VolumeSettings {
-            ray_budget: self.budget_mean.map(|mean| RayBudget {
-                total: mean * grid.probe_count(),
-                min_rotated_rays: crate::eval::EVAL_MIN_ROTATED_RAYS,
-                age_priority: crate::eval::EVAL_AGE_PRIORITY,
-                event_reach: 0.0,
-            }),
+    /// The settings on `grid`: a budget as eval's `--ray-budget` makes it.
+    fn settings_on(&self, grid: &ddgi::volume::ProbeGrid) -> anyhow::Result<VolumeSettings> {
+        let budget = self
+            .budget_mean
+            .map(|mean| {
+                crate::eval::budget_of(mean, self.settings.rays_per_probe, grid.probe_count())
+            })
+            .transpose()
+            .map_err(|e| anyhow::anyhow!("{}: {e}", self.label))?;
+        Ok(VolumeSettings {
+            ray_budget: budget,
             ..self.settings
-        }
+        })
     }
 
     /// The hysteresis an average probe blends with: h^(mean / N) under a
@@ -229,7 +231,7 @@ impl Converge<'_> {
     fn run<B: Backend>(self, backend: &B) -> anyhow::Result<Converged> {
         let (case, config) = (self.case, self.config);
         let grid = case.grid(config.spacing);
-        let mut volume = ProbeVolume::new(backend, &case.scene, grid, config.settings_on(&grid))?;
+        let mut volume = ProbeVolume::new(backend, &case.scene, grid, config.settings_on(&grid)?)?;
         let at: Vec<_> = case.points.iter().map(|&(p, n)| (p, n, n)).collect();
         let updates = updates_for(config.effective_hysteresis());
         let mut curve = Vec::new();
@@ -363,7 +365,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 let samples = Measure {
                     scene: &case.scene,
                     grid: case.grid(config.spacing),
-                    settings: config.settings_on(&case.grid(config.spacing)),
+                    settings: config.settings_on(&case.grid(config.spacing))?,
                     points: &[],
                     samples: SAMPLES,
                     prepare: &|_| Ok(()),
