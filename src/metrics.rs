@@ -203,7 +203,19 @@ pub fn free_points_in(
 /// value subtracts that, and the interval is D - sum s^2 +- 1.96 sd(D) with
 /// var(D) ~ sum (4 (E - T')^2 s^2 + 2 s^4), clamped at 0.
 pub fn relative_rmse(estimates: &[[f32; 3]], truth: &[Estimate]) -> Interval {
-    let (mut d, mut noise, mut var_d, mut energy) = (0.0f64, 0.0, 0.0, 0.0);
+    let energy = truth
+        .iter()
+        .flat_map(|t| t.mean)
+        .map(|m| m * m)
+        .sum::<f64>();
+    rmse_relative_to(estimates, truth, energy)
+}
+
+/// [`relative_rmse`] on a given scale: `energy` stands for the truth's sum
+/// of squares, so the frames of a changing scene (a dark one, whose truth
+/// is 0, included) read on one scale. NaN when `energy` is not positive.
+pub fn rmse_relative_to(estimates: &[[f32; 3]], truth: &[Estimate], energy: f64) -> Interval {
+    let (mut d, mut noise, mut var_d) = (0.0f64, 0.0, 0.0);
     for (e, t) in estimates.iter().zip(truth) {
         for ((&e, &mean), &se) in e.iter().zip(&t.mean).zip(&t.std_error) {
             let diff = f64::from(e) - mean;
@@ -211,10 +223,9 @@ pub fn relative_rmse(estimates: &[[f32; 3]], truth: &[Estimate]) -> Interval {
             d += diff * diff;
             noise += s2;
             var_d += 4.0 * diff * diff * s2 + 2.0 * s2 * s2;
-            energy += mean * mean;
         }
     }
-    if energy <= 0.0 {
+    if energy.is_nan() || energy <= 0.0 {
         return Interval {
             value: f64::NAN,
             lo: f64::NAN,

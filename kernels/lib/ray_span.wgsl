@@ -25,14 +25,32 @@ fn ray_slot_word(slot: u32, stride: u32) -> u32 {
     return ray_header_words() + slot * stride;
 }
 
-// A probe with `count` of the full rays_per_probe rays blends with
-// hysteresis h^(count / rays_per_probe): as if its rays were the full
-// count's updates spread over rays_per_probe / count updates, so every
-// probe keeps the same noise and a probe with fewer rays moves less per
-// update (kernels/README.md, "Adaptive ray budgets").
+// The rays a probe gets on average under an adaptive budget: the budget
+// over the probes, at most rays_per_probe (a budget past every ray leaves
+// each probe its full count). The integer division goes first, so a budget
+// that divides evenly reads exactly on every device.
+fn mean_budget_rays() -> f32 {
+    let probes = max(volume_probe_count(), 1u);
+    let whole = volume.ray_budget / probes;
+    if whole >= volume.rays_per_probe {
+        return f32(volume.rays_per_probe);
+    }
+    return f32(whole) + f32(volume.ray_budget % probes) / f32(probes);
+}
+
+// Under an adaptive budget a probe with `count` rays blends with hysteresis
+// h^(count / mean), mean the budget's rays per probe: as if a probe at the
+// mean spread its rays over more or fewer updates, so every probe keeps the
+// noise of a fixed budget of the mean at h, a probe with fewer rays moves
+// less per update and one with more moves more (kernels/README.md,
+// "Adaptive ray budgets"). A fixed budget blends at h.
 fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
-    if count >= volume.rays_per_probe || h <= 0.0 {
+    if volume.ray_budget == 0u || h <= 0.0 {
         return h;
     }
-    return exp2(log2(h) * f32(count) / f32(volume.rays_per_probe));
+    let mean = mean_budget_rays();
+    if f32(count) == mean {
+        return h;
+    }
+    return exp2(log2(h) * f32(count) / mean);
 }

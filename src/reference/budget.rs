@@ -30,12 +30,26 @@ pub fn ray_slot_word(params: &VolumeParams, slot: u32, stride: usize) -> usize {
     ray_header_words(params) + slot as usize * stride
 }
 
-/// As ray_span.wgsl: h^(count / rays_per_probe).
+/// As ray_span.wgsl: the budget's rays per probe, at most rays_per_probe.
+pub fn mean_budget_rays(params: &VolumeParams) -> f32 {
+    let probes = params.probe_count().max(1);
+    let whole = params.ray_budget / probes;
+    if whole >= params.rays_per_probe {
+        return params.rays_per_probe as f32;
+    }
+    whole as f32 + (params.ray_budget % probes) as f32 / probes as f32
+}
+
+/// As ray_span.wgsl: h^(count / mean) under a budget, h under none.
 pub fn hysteresis_for_rays(params: &VolumeParams, h: f32, count: u32) -> f32 {
-    if count >= params.rays_per_probe || h <= 0.0 {
+    if params.ray_budget == 0 || h <= 0.0 {
         return h;
     }
-    (h.log2() * count as f32 / params.rays_per_probe as f32).exp2()
+    let mean = mean_budget_rays(params);
+    if count as f32 == mean {
+        return h;
+    }
+    (h.log2() * count as f32 / mean).exp2()
 }
 
 /// What one probe asks of the budget: rays it always traces, and its weight
@@ -318,24 +332,33 @@ mod tests {
     }
 
     #[test]
-    fn fewer_rays_move_a_probe_as_the_full_count_would_over_more_updates() {
-        let p = params(1000);
+    fn a_probe_moves_as_the_budgets_mean_would_over_more_or_fewer_updates() {
         let h = 0.9f32;
-        assert_eq!(hysteresis_for_rays(&p, h, 128), h);
-        let quarter = hysteresis_for_rays(&p, h, 32);
-        assert!(
-            (quarter.powi(4) - h).abs() < 4.0 * f32::EPSILON,
-            "{quarter}"
-        );
+        // 24 probes, 64 rays each on average: 64 blends at h, 32 as two
+        // of its updates make one, 128 as one update makes two.
+        let p = params(24 * 64);
+        assert_eq!(mean_budget_rays(&p), 64.0);
+        assert_eq!(hysteresis_for_rays(&p, h, 64), h);
+        let half = hysteresis_for_rays(&p, h, 32);
+        assert!((half * half - h).abs() < 4.0 * f32::EPSILON, "{half}");
+        let double = hysteresis_for_rays(&p, h, 128);
+        assert!((double - h * h).abs() < 4.0 * f32::EPSILON, "{double}");
         assert_eq!(hysteresis_for_rays(&p, 0.0, 32), 0.0);
+        // A budget past every probe's rays: the full count blends at h.
+        let rich = params(24 * 1000);
+        assert_eq!(mean_budget_rays(&rich), 128.0);
+        assert_eq!(hysteresis_for_rays(&rich, h, 128), h);
+        // An uneven mean (1000 / 24 = 41.67) and a fixed budget.
+        assert!((mean_budget_rays(&params(1000)) - 1000.0 / 24.0).abs() < 1e-5);
+        assert_eq!(hysteresis_for_rays(&params(0), h, 7), h);
     }
 
-    /// Two probes, 128 and 32 of 128 rays, fed the same noisy radiance
-    /// (0.5 + uniform[0, 1) per ray). The rule h^(n / N) gives both the
-    /// same noise, since an update's variance grows as N / n and its weight
-    /// 1 - h^(n / N) falls as about n / N: (1 - h)/(1 + h) / N against
-    /// (1 - h^(1/4))/(1 + h^(1/4)) / (N / 4), 1.001 apart at h 0.9. A plain
-    /// h for both would read 4x. Over 3000 updates (the slow probe's
+    /// Two probes, 128 and 32 of 128 rays (a budget of 160: 80 on
+    /// average), fed the same noisy radiance (0.5 + uniform[0, 1) per ray).
+    /// The rule h^(n / mean) gives both the same noise, since an update's
+    /// variance grows as 1 / n and its weight 1 - h^(n / mean) as about n:
+    /// (1 - h^1.6)/(1 + h^1.6) / 128 against (1 - h^0.4)/(1 + h^0.4) / 32,
+    /// 1.002 apart at h 0.9. A plain h for both would read 4x. Over 3000 updates (the slow probe's
     /// correlation time is ~38 updates) the sample variances' ratio is good
     /// to ~15%: [0.7, 1.4]. And a noise-free step from 1 to 2 takes 4x the
     /// updates to close to 1/e on the probe with a quarter of the rays.

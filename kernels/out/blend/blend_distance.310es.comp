@@ -329,20 +329,37 @@ uint ray_slot_word(uint slot, uint stride) {
     return (_e2 + (slot * stride));
 }
 
+float mean_budget_rays() {
+    uint _e0 = volume_probe_count();
+    uint probes = max(_e0, 1u);
+    uint _e5 = _group_0_binding_14_cs.ray_budget;
+    uint whole = (_e5 / probes);
+    uint _e9 = _group_0_binding_14_cs.rays_per_probe;
+    if ((whole >= _e9)) {
+        uint _e13 = _group_0_binding_14_cs.rays_per_probe;
+        return float(_e13);
+    }
+    uint _e18 = _group_0_binding_14_cs.ray_budget;
+    return (float(whole) + (float((_e18 % probes)) / float(probes)));
+}
+
 float hysteresis_for_rays(float h, uint count) {
     bool local_4 = false;
-    uint _e4 = _group_0_binding_14_cs.rays_per_probe;
-    if (!((count >= _e4))) {
+    uint _e4 = _group_0_binding_14_cs.ray_budget;
+    if (!((_e4 == 0u))) {
         local_4 = (h <= 0.0);
     } else {
         local_4 = true;
     }
-    bool _e12 = local_4;
-    if (_e12) {
+    bool _e13 = local_4;
+    if (_e13) {
         return h;
     }
-    uint _e18 = _group_0_binding_14_cs.rays_per_probe;
-    return exp2(((log2(h) * float(count)) / float(_e18)));
+    float _e14 = mean_budget_rays();
+    if ((float(count) == _e14)) {
+        return h;
+    }
+    return exp2(((log2(h) * float(count)) / _e14));
 }
 
 CachedRay load_ray(uvec2 span, uint ray) {

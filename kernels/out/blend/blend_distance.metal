@@ -410,24 +410,43 @@ uint ray_slot_word(
     return _e2 + (slot * stride);
 }
 
+float mean_budget_rays(
+    constant VolumeParams& volume
+) {
+    uint _e0 = volume_probe_count(volume);
+    uint probes = metal::max(_e0, 1u);
+    uint _e5 = volume.ray_budget;
+    uint whole = naga_div(_e5, probes);
+    uint _e9 = volume.rays_per_probe;
+    if (whole >= _e9) {
+        uint _e13 = volume.rays_per_probe;
+        return static_cast<float>(_e13);
+    }
+    uint _e18 = volume.ray_budget;
+    return static_cast<float>(whole) + (static_cast<float>(naga_mod(_e18, probes)) / static_cast<float>(probes));
+}
+
 float hysteresis_for_rays(
     float h,
     uint count,
     constant VolumeParams& volume
 ) {
     bool local_4 = {};
-    uint _e4 = volume.rays_per_probe;
-    if (!((count >= _e4))) {
+    uint _e4 = volume.ray_budget;
+    if (!((_e4 == 0u))) {
         local_4 = h <= 0.0;
     } else {
         local_4 = true;
     }
-    bool _e12 = local_4;
-    if (_e12) {
+    bool _e13 = local_4;
+    if (_e13) {
         return h;
     }
-    uint _e18 = volume.rays_per_probe;
-    return metal::exp2((metal::log2(h) * static_cast<float>(count)) / static_cast<float>(_e18));
+    float _e14 = mean_budget_rays(volume);
+    if (static_cast<float>(count) == _e14) {
+        return h;
+    }
+    return metal::exp2((metal::log2(h) * static_cast<float>(count)) / _e14);
 }
 
 CachedRay load_ray(

@@ -61,6 +61,7 @@
 //! irradiance, a leak ratio, an RMSE) fails the run rather than print NaN.
 
 use crate::args::{self, Real, FINITE, NON_NEGATIVE, POSITIVE};
+mod dynamic;
 mod points;
 
 use crate::scene::Resolved;
@@ -163,6 +164,9 @@ pub struct EvalArgs {
     /// How emitters light the scene: sampled (shadow rays; E_direct adds their direct light) or seen-by-rays (the probes hold it)
     #[arg(long, value_name = "MODE", default_value = "sampled", value_parser = emitter_mode)]
     emitters: EmitterMode,
+    /// Play the built-in dynamic scene: --updates frames of warm-up, then --frames frames each against its own truth (with --ray-budget R: the budget and a fixed R, same mean cost)
+    #[arg(long)]
+    dynamic: bool,
     /// Turn on probe relocation
     #[arg(long)]
     relocate: bool,
@@ -446,6 +450,9 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
     // Air points face nothing nearer than half a cell: see free_points.
     let clearance = 0.5 * grid.spacing.iter().copied().fold(f32::MAX, f32::min);
     let (list, points) = points::points(&o.points, &resolved, (lo, hi), clearance)?;
+    if o.dynamic {
+        return run_dynamic(&o, scene, grid, settings, points);
+    }
     let job = Eval {
         scene,
         grid,
@@ -472,16 +479,8 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         eprintln!("leak ratio (closed / lit room, {closed} / {lit} points): {ratio:.5}");
     }
     let truth = o.truth.then(|| {
-        let settings = TruthSettings {
-            paths: o.paths,
-            refine: (o.truth_error > 0.0).then_some(Refine {
-                relative_error: f64::from(o.truth_error),
-                max_batches: TRUTH_MAX_BATCHES,
-            }),
-            ..Default::default()
-        };
         let at: Vec<_> = points.iter().map(|(p, n, _)| (*p, *n)).collect();
-        PathTracer::new(scene).irradiance_at(&at, &settings)
+        PathTracer::new(scene).irradiance_at(&at, &truth_settings(&o))
     });
     if let Some(truth) = &truth {
         if let Some(i) = truth
@@ -551,6 +550,59 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
             item
         })
         .collect();
+    println!("{}", serde_json::to_string_pretty(&out)?);
+    Ok(())
+}
+
+/// The truth's paths per point, refined to `--truth-error` when not 0.
+fn truth_settings(o: &EvalArgs) -> TruthSettings {
+    TruthSettings {
+        paths: o.paths,
+        refine: (o.truth_error > 0.0).then_some(Refine {
+            relative_error: f64::from(o.truth_error),
+            max_batches: TRUTH_MAX_BATCHES,
+        }),
+        ..Default::default()
+    }
+}
+
+/// `--dynamic` (eval/dynamic.rs): only on the built-in `dynamic` scene,
+/// whose frames builtin::dynamic_frame describes; the budget's events
+/// reach one cell (the grid's widest spacing).
+fn run_dynamic(
+    o: &EvalArgs,
+    scene: &Scene,
+    grid: ProbeGrid,
+    mut settings: VolumeSettings,
+    points: Vec<Point>,
+) -> anyhow::Result<()> {
+    if o.scene != "dynamic" {
+        return Err(anyhow::anyhow!(
+            "--dynamic plays the built-in scene `dynamic` only, not {:?}",
+            o.scene
+        ));
+    }
+    if let Some(budget) = settings.ray_budget.as_mut() {
+        budget.event_reach = grid.spacing.iter().copied().fold(0.0, f32::max);
+    }
+    let points = dynamic::static_points(scene, points);
+    if points.is_empty() {
+        return Err(anyhow::anyhow!(
+            "--dynamic: every point lies on the moving cube"
+        ));
+    }
+    let job = dynamic::Dynamic {
+        scene,
+        grid,
+        settings,
+        fixed_rays: o.ray_budget,
+        points: &points,
+        warmup: u64::from(o.updates),
+        measured: u64::from(o.frames),
+        truth: truth_settings(o),
+        emitters: o.emitters,
+    };
+    let out = job.run(&o.backend.open()?)?;
     println!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())
 }
