@@ -169,9 +169,10 @@ pub struct VolumeSettings {
 /// most each: every probe its fixed rays, awake ones `min_rotated_rays`
 /// more, and the rest by weight, importance x (variability + age_priority
 /// / (1 + updates since the probe started over)). A probe with n rays
-/// blends with hysteresis h^(n / rays_per_probe), so it keeps the noise of
-/// the full count and moves less per update (kernels/README.md,
-/// "Adaptive ray budgets").
+/// blends with hysteresis h^(n / mean), mean the budget's rays per probe,
+/// so it keeps the noise of a fixed budget of the mean and moves less per
+/// update with fewer rays, more with more (kernels/README.md, "Adaptive
+/// ray budgets").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RayBudget {
     /// Rays per update: at least every probe's floor, probes times
@@ -186,11 +187,17 @@ pub struct RayBudget {
     /// coefficient of variation of the probe's mean luminance) weighs 1.
     pub age_priority: f32,
     /// Finite and >= 0, metres: a moved instance (where it was and where
-    /// it is), a changed light (a point or spot light's place; a sun
-    /// reaches all) or a changed material (the instances that carry it)
-    /// touches the probes this close, and they weigh as new at the next
-    /// update (`ProbeVolume::touch_probes_near`).
+    /// it is) or a changed material that emits nothing (the instances that
+    /// carry it) touches the probes this close, and they weigh as new at
+    /// the next update (`ProbeVolume::touch_probes_near`).
     pub event_reach: f32,
+    /// At least 0 metres, infinity allowed: how far a light's change is felt. A
+    /// point or spot light that changed (its old and new place) and an
+    /// emissive material that changed (the instances that carry it) touch
+    /// the probes this close; a sun touches all. A light switching relights
+    /// everything it reaches, not only what is near it, so infinity (every
+    /// probe) is the safe value for a light without a range.
+    pub light_reach: f32,
 }
 
 /// The trace kernel's candidate speed-ups, each selectable so `bench trace`

@@ -159,13 +159,19 @@ impl<B: Backend> ProbeVolume<B> {
     /// for what they change; a caller may for its own events (a door).
     /// Without a budget it does nothing. Returns how many it marked.
     pub fn touch_probes_near(&mut self, lo: [f32; 3], hi: [f32; 3]) -> usize {
-        let grid = self.grid;
-        let probes = grid.probe_count();
+        match &self.budget {
+            Some(budget) => self.touch_within(lo, hi, budget.settings.event_reach),
+            None => 0,
+        }
+    }
+
+    /// Mark the probes within `reach` (infinity: all) of `lo..=hi`.
+    fn touch_within(&mut self, lo: [f32; 3], hi: [f32; 3], reach: f32) -> usize {
+        let probes = self.grid.probe_count();
         let params = self.params;
         let Some(budget) = self.budget.as_mut() else {
             return 0;
         };
-        let reach = budget.settings.event_reach;
         let flags = budget
             .pending
             .get_or_insert_with(|| vec![0; probes as usize]);
@@ -176,7 +182,7 @@ impl<B: Backend> ProbeVolume<B> {
             let d2: f32 = (0..3)
                 .map(|k| (lo[k] - p[k]).max(p[k] - hi[k]).max(0.0).powi(2))
                 .sum();
-            if d2 <= reach * reach {
+            if d2 <= reach * reach || reach == f32::INFINITY {
                 flags[probe as usize] = 1;
                 marked += 1;
             }
@@ -191,36 +197,50 @@ impl<B: Backend> ProbeVolume<B> {
     }
 
     /// Events from the scene setters: every instance that moved (where it
-    /// was and where it is), every light that changed (old and new), and
-    /// the instances that carry a changed material. `old`: the model's
+    /// was and where it is) and the instances that carry a changed
+    /// material that emits nothing, within `event_reach`; every light that
+    /// changed (old and new) and the instances that carry a changed
+    /// emissive material, within `light_reach`. `old`: the model's
     /// instances, lights and materials before the change (meshes never
     /// change); None: no budget, nothing to mark.
     pub(super) fn touch_changes(&mut self, old: Option<SceneParts>) {
         let Some(old) = old else {
             return;
         };
+        let Some(budget) = &self.budget else {
+            return;
+        };
+        let (near, far) = (budget.settings.event_reach, budget.settings.light_reach);
         let scene = &self.model;
         let mut boxes = Vec::new();
         for (was, is) in old.instances.iter().zip(&scene.instances) {
             if was != is {
-                boxes.extend(scene.instance_bounds(was, |_| true));
-                boxes.extend(scene.instance_bounds(is, |_| true));
+                boxes.extend(scene.instance_bounds(was, |_| true).map(|b| (b, near)));
+                boxes.extend(scene.instance_bounds(is, |_| true).map(|b| (b, near)));
             }
         }
         for (was, is) in old.lights.iter().zip(&scene.lights) {
             if was != is {
-                boxes.extend([light_box(was), light_box(is)]);
+                boxes.extend([(light_box(was), far), (light_box(is), far)]);
             }
         }
         // Only a changed material is worth a pass over every triangle.
         if old.materials != scene.materials {
-            let changed = |m: u32| old.materials.get(m as usize) != scene.materials.get(m as usize);
+            let (before, after) = (&old.materials, &scene.materials);
+            let changed = |m: u32, lit: bool| {
+                let (a, b) = (before.get(m as usize), after.get(m as usize));
+                let emits = |x: Option<&Material>| x.is_some_and(|x| x.emission != [0.0; 3]);
+                a != b && (emits(a) || emits(b)) == lit
+            };
             for instance in &scene.instances {
-                boxes.extend(scene.instance_bounds(instance, changed));
+                for (lit, reach) in [(false, near), (true, far)] {
+                    let b = scene.instance_bounds(instance, |m| changed(m, lit));
+                    boxes.extend(b.map(|b| (b, reach)));
+                }
             }
         }
-        for (lo, hi) in boxes {
-            self.touch_probes_near(lo, hi);
+        for ((lo, hi), reach) in boxes {
+            self.touch_within(lo, hi, reach);
         }
     }
 

@@ -485,6 +485,7 @@ fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
             min_rotated_rays,
             age_priority,
             event_reach: 0.5,
+            light_reach: f32::INFINITY,
         }),
         ..Default::default()
     };
@@ -515,6 +516,16 @@ fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
                 ..with(400, 8, 0.5)
             },
             "ray budget event reach",
+        ),
+        (
+            VolumeSettings {
+                ray_budget: with(400, 8, 0.5).ray_budget.map(|b| RayBudget {
+                    light_reach: -1.0,
+                    ..b
+                }),
+                ..with(400, 8, 0.5)
+            },
+            "ray budget light reach",
         ),
     ] {
         match validate(&g, &s) {

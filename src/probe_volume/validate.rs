@@ -98,6 +98,13 @@ fn budget_bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError
             rule: "must be at least 1: an awake probe's rotated rays average it over the sphere",
         });
     }
+    if budget.light_reach.is_nan() || budget.light_reach < 0.0 {
+        return Err(VolumeError::Setting {
+            what: "ray budget light reach",
+            value: budget.light_reach,
+            rule: "must be >= 0 (infinity: every probe)",
+        });
+    }
     for (what, value) in [
         ("ray budget age priority", budget.age_priority),
         ("ray budget event reach", budget.event_reach),

@@ -23,13 +23,14 @@ cases! {
 }
 
 /// Every budget here: 8 rotated rays at least, age priority 0.5, events
-/// reach 0.1 m.
+/// and lights reach 0.1 m.
 fn ray_budget(total: u32) -> RayBudget {
     RayBudget {
         total,
         min_rotated_rays: 8,
         age_priority: 0.5,
         event_reach: 0.1,
+        light_reach: 0.1,
     }
 }
 

@@ -623,8 +623,9 @@ pub fn budget_of(mean: u32, rays: u32, probes: u32) -> Result<RayBudget, String>
         })?,
         min_rotated_rays: EVAL_MIN_ROTATED_RAYS,
         age_priority: EVAL_AGE_PRIORITY,
-        // eval's scenes do not change while it runs.
+        // eval's scenes do not change while it runs (but --dynamic's).
         event_reach: 0.0,
+        light_reach: f32::INFINITY,
     })
 }
 
