@@ -1,7 +1,7 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
 //! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
-//! [--frames N] [--spacing s] [--gamma g] [--adaptive-threshold t|off] [--ray-budget R] [--truth [--paths N] [--truth-error r]] [--relocate]
+//! [--frames N] [--spacing s] [--gamma g] [--adaptive-threshold t|off] [--ray-budget R] [--truth [--paths N] [--truth-error r]] [--dynamic] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
@@ -14,6 +14,8 @@
 //! (`ddgi::volume::RayBudget`: 8 rotated rays at least, age priority
 //! EVAL_AGE_PRIORITY); `--ray-budget` equal to `--rays` traces the same
 //! rays as none, compacted (inactive probes take no thread).
+//! `--dynamic` plays the built-in `dynamic` scene frame by frame against a
+//! truth of each frame (eval/dynamic.rs; it always path-traces).
 //! `--cascades N` converges N nested cascades (the coarsest spans the
 //! scene like the single volume would, each finer one halves the spacing)
 //! centred on the scene, or on `--scroll-to`'s point; `--scroll-to` on a

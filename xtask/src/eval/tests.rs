@@ -1,4 +1,4 @@
-//! eval's flag parsing and its leak-ratio refusals.
+//! eval's flag parsing, its leak-ratio refusals and `--dynamic`'s.
 
 use super::*;
 
@@ -235,4 +235,22 @@ fn a_ray_budget_is_a_mean_between_the_floor_and_the_rays() {
     assert_eq!(o.ray_budget, Some(64));
     let e = refused(&["--ray-budget", "-3"]);
     assert!(e.starts_with("--ray-budget \"-3\""), "{e}");
+}
+
+#[test]
+fn dynamic_plays_only_the_dynamic_scene_and_keeps_its_points_off_the_cube() {
+    let o = parse(&["--scene", "cornell", "--points", "surface:8", "--dynamic"]).unwrap();
+    let e = run(o).unwrap_err().to_string();
+    assert!(
+        e.contains("--dynamic plays the built-in scene `dynamic` only"),
+        "{e}"
+    );
+    let scene = ddgi::scene::builtin::dynamic();
+    // The cube's centre at frame 0 is (0.1, 0.3, 0.12), 6 cm each way.
+    let on_cube = ([0.1, 0.36, 0.12], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+    let on_floor = ([0.3, 0.0, 0.3], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
+    assert_eq!(
+        dynamic::static_points(&scene, vec![on_cube, on_floor]),
+        vec![on_floor]
+    );
 }
