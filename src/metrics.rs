@@ -442,16 +442,16 @@ mod tests {
         // of a lit frame of 1: 0.05, where relative_rmse has no scale.
         let dark: Vec<_> = (0..10).map(|_| estimate(0.0, 0.0)).collect();
         let lit_energy = 10.0 * 3.0;
-        let r = rmse_relative_to(&vec![[0.05; 3]; 10], &dark, lit_energy);
+        let r = rmse_relative_to(&[[0.05; 3]; 10], &dark, lit_energy);
         assert!((r.value - 0.05).abs() < 1e-6, "{r:?}");
-        assert!(relative_rmse(&vec![[0.05; 3]; 10], &dark).value.is_nan());
-        assert!(rmse_relative_to(&vec![[0.05; 3]; 10], &dark, 0.0)
+        assert!(relative_rmse(&[[0.05; 3]; 10], &dark).value.is_nan());
+        assert!(rmse_relative_to(&[[0.05; 3]; 10], &dark, 0.0)
             .value
             .is_nan());
         // On the truth's own scale it is relative_rmse.
         let lit: Vec<_> = (0..10).map(|_| estimate(1.0, 0.0)).collect();
-        let own = rmse_relative_to(&vec![[1.1; 3]; 10], &lit, lit_energy);
-        assert_eq!(own, relative_rmse(&vec![[1.1; 3]; 10], &lit));
+        let own = rmse_relative_to(&[[1.1; 3]; 10], &lit, lit_energy);
+        assert_eq!(own, relative_rmse(&[[1.1; 3]; 10], &lit));
     }
 
     #[test]
