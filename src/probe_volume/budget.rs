@@ -26,13 +26,59 @@ impl SceneParts {
     }
 }
 
-/// Where a light's change is felt first: a point or spot light's place
-/// (as a point box); a sun reaches every probe.
-fn light_box(light: &Light) -> ([f32; 3], [f32; 3]) {
+/// A world-space box, (lo, hi).
+type Aabb = ([f32; 3], [f32; 3]);
+
+/// Where a light's change is felt, with `far` (light_reach): around a
+/// point or spot light's place, no further than its range (its direct
+/// light stops there); a sun reaches every probe.
+fn light_box(light: &Light, far: f32) -> (Aabb, f32) {
     match *light {
-        Light::Sun { .. } => ([f32::NEG_INFINITY; 3], [f32::INFINITY; 3]),
-        Light::Point { position, .. } | Light::Spot { position, .. } => (position, position),
+        Light::Sun { .. } => (([f32::NEG_INFINITY; 3], [f32::INFINITY; 3]), far),
+        Light::Point {
+            position, range, ..
+        }
+        | Light::Spot {
+            position, range, ..
+        } => ((position, position), far.min(range)),
     }
+}
+
+/// What changed from `old` to `scene`, as boxes with the reach of each:
+/// every instance that moved (where it was and where it is) and the
+/// instances that carry a changed material that emits nothing at `near`
+/// (event_reach); every light that changed (old and new; a point or spot
+/// light no further than its range) and the instances that carry a
+/// changed emissive material at `far` (light_reach).
+fn event_boxes(old: &SceneParts, scene: &Scene, (near, far): (f32, f32)) -> Vec<(Aabb, f32)> {
+    let mut boxes = Vec::new();
+    for (was, is) in old.instances.iter().zip(&scene.instances) {
+        if was != is {
+            boxes.extend(scene.instance_bounds(was, |_| true).map(|b| (b, near)));
+            boxes.extend(scene.instance_bounds(is, |_| true).map(|b| (b, near)));
+        }
+    }
+    for (was, is) in old.lights.iter().zip(&scene.lights) {
+        if was != is {
+            boxes.extend([light_box(was, far), light_box(is, far)]);
+        }
+    }
+    // Only a changed material is worth a pass over every triangle.
+    if old.materials != scene.materials {
+        let (before, after) = (&old.materials, &scene.materials);
+        let changed = |m: u32, lit: bool| {
+            let (a, b) = (before.get(m as usize), after.get(m as usize));
+            let emits = |x: Option<&Material>| x.is_some_and(|x| x.emission != [0.0; 3]);
+            a != b && (emits(a) || emits(b)) == lit
+        };
+        for instance in &scene.instances {
+            for (lit, reach) in [(false, near), (true, far)] {
+                let b = scene.instance_bounds(instance, |m| changed(m, lit));
+                boxes.extend(b.map(|b| (b, reach)));
+            }
+        }
+    }
+    boxes
 }
 
 /// The ray buffer's words: the header (under a budget) and one slot per
@@ -196,11 +242,7 @@ impl<B: Backend> ProbeVolume<B> {
         self.budget.as_ref().map(|_| SceneParts::of(&self.model))
     }
 
-    /// Events from the scene setters: every instance that moved (where it
-    /// was and where it is) and the instances that carry a changed
-    /// material that emits nothing, within `event_reach`; every light that
-    /// changed (old and new) and the instances that carry a changed
-    /// emissive material, within `light_reach`. `old`: the model's
+    /// Events from the scene setters (`event_boxes`). `old`: the model's
     /// instances, lights and materials before the change (meshes never
     /// change); None: no budget, nothing to mark.
     pub(super) fn touch_changes(&mut self, old: Option<SceneParts>) {
@@ -210,35 +252,8 @@ impl<B: Backend> ProbeVolume<B> {
         let Some(budget) = &self.budget else {
             return;
         };
-        let (near, far) = (budget.settings.event_reach, budget.settings.light_reach);
-        let scene = &self.model;
-        let mut boxes = Vec::new();
-        for (was, is) in old.instances.iter().zip(&scene.instances) {
-            if was != is {
-                boxes.extend(scene.instance_bounds(was, |_| true).map(|b| (b, near)));
-                boxes.extend(scene.instance_bounds(is, |_| true).map(|b| (b, near)));
-            }
-        }
-        for (was, is) in old.lights.iter().zip(&scene.lights) {
-            if was != is {
-                boxes.extend([(light_box(was), far), (light_box(is), far)]);
-            }
-        }
-        // Only a changed material is worth a pass over every triangle.
-        if old.materials != scene.materials {
-            let (before, after) = (&old.materials, &scene.materials);
-            let changed = |m: u32, lit: bool| {
-                let (a, b) = (before.get(m as usize), after.get(m as usize));
-                let emits = |x: Option<&Material>| x.is_some_and(|x| x.emission != [0.0; 3]);
-                a != b && (emits(a) || emits(b)) == lit
-            };
-            for instance in &scene.instances {
-                for (lit, reach) in [(false, near), (true, far)] {
-                    let b = scene.instance_bounds(instance, |m| changed(m, lit));
-                    boxes.extend(b.map(|b| (b, reach)));
-                }
-            }
-        }
+        let reach = (budget.settings.event_reach, budget.settings.light_reach);
+        let boxes = event_boxes(&old, &self.model, reach);
         for ((lo, hi), reach) in boxes {
             self.touch_within(lo, hi, reach);
         }
@@ -256,5 +271,56 @@ impl<B: Backend> ProbeVolume<B> {
         let header: Vec<u32> =
             bytemuck::pod_collect_to_vec(&bytes[..4 * ray_header_words(&self.params)]);
         Ok(header.chunks_exact(2).take(probes).map(|c| c[1]).collect())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::builtin;
+
+    /// The moving world's events: the cube's move reaches `near`, the lamp
+    /// going dark and a point light reach `far`, a wall's new albedo `near`.
+    #[test]
+    fn instances_and_albedos_reach_near_lights_and_emitters_far() {
+        let scene = builtin::dynamic();
+        let old = SceneParts::of(&scene);
+        let reach = (0.1, f32::INFINITY);
+        let mut now = scene.clone();
+        now.instances = builtin::dynamic_frame(&scene, 30).0;
+        let moved = event_boxes(&old, &now, reach);
+        assert_eq!(moved.len(), 2, "where the cube was and where it is");
+        assert!(moved.iter().all(|&(_, r)| r == 0.1));
+        let mut now = scene.clone();
+        now.materials = builtin::dynamic_frame(&scene, 70).1;
+        let dark = event_boxes(&old, &now, reach);
+        assert_eq!(dark.len(), 1, "the lamp's quad: {dark:?}");
+        assert_eq!(dark[0].1, f32::INFINITY);
+        assert!(dark[0].0 .0[1] > 0.5, "the lamp hangs under the ceiling");
+        let mut now = scene.clone();
+        now.materials[1] = Material::diffuse([0.5; 3]);
+        let albedo = event_boxes(&old, &now, reach);
+        assert!(!albedo.is_empty() && albedo.iter().all(|&(_, r)| r == 0.1));
+        let mut now = scene.clone();
+        now.lights.push(Light::Point {
+            position: [0.2; 3],
+            intensity: [1.0; 3],
+            range: 2.0,
+        });
+        // A light added is not a change of an old one (zip): none.
+        assert!(event_boxes(&old, &now, reach).is_empty());
+        let with_light = SceneParts::of(&now);
+        let mut moved_light = now.clone();
+        moved_light.lights[0] = Light::Point {
+            position: [0.3; 3],
+            intensity: [1.0; 3],
+            range: 2.0,
+        };
+        // Its light stops at its range: no further.
+        let light = event_boxes(&with_light, &moved_light, reach);
+        assert_eq!(
+            light,
+            vec![(([0.2; 3], [0.2; 3]), 2.0), (([0.3; 3], [0.3; 3]), 2.0)]
+        );
     }
 }
