@@ -1,7 +1,7 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
 //! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
-//! [--frames N] [--spacing s] [--gamma g] [--adaptive-threshold t|off] [--ray-budget R] [--truth [--paths N] [--truth-error r]] [--dynamic] [--relocate]
+//! [--frames N] [--spacing s] [--gamma g] [--distance-exponent p] [--adaptive-threshold t|off] [--ray-budget R] [--truth [--paths N] [--truth-error r]] [--dynamic] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
@@ -151,6 +151,9 @@ pub struct EvalArgs {
     /// The maps' encoding exponent: irradiance is stored, and interpolated, as E^(1/gamma) (finite, > 0)
     #[arg(long, value_name = "g", default_value_t = VolumeSettings::default().gamma, allow_hyphen_values = true, value_parser = gamma)]
     gamma: f32,
+    /// The distance maps' cosine power: how sharply a texel weighs the rays near its direction (finite, > 0)
+    #[arg(long, value_name = "p", default_value_t = VolumeSettings::default().distance_exponent, allow_hyphen_values = true, value_parser = distance_exponent)]
+    distance_exponent: f32,
     /// A uniform sky radiance, each >= 0 [default: black for files, a built-in scene's own]
     #[arg(long, value_name = "r,g,b", allow_hyphen_values = true, value_parser = sky)]
     sky: Option<[f32; 3]>,
@@ -222,6 +225,9 @@ fn adaptive_threshold(v: &str) -> Result<f32, String> {
 }
 fn gamma(v: &str) -> Result<f32, String> {
     args::number("--gamma", v, POSITIVE)
+}
+fn distance_exponent(v: &str) -> Result<f32, String> {
+    args::number("--distance-exponent", v, POSITIVE)
 }
 fn spacing(v: &str) -> Result<f32, String> {
     args::number("--spacing", v, POSITIVE)
@@ -441,6 +447,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         classification: o.classify,
         emitters: o.emitters,
         gamma: o.gamma,
+        distance_exponent: o.distance_exponent,
         adaptive_threshold: o.adaptive_threshold,
         ray_budget: o
             .ray_budget

@@ -28,6 +28,11 @@ fn every_count_and_number_is_bounded_and_the_refusal_names_it() {
             "--spacing \"0\": must be a finite number > 0".into(),
         ),
         (
+            "--distance-exponent",
+            "0",
+            "--distance-exponent \"0\": must be a finite number > 0".into(),
+        ),
+        (
             "--gamma",
             "-1",
             "--gamma \"-1\": must be a finite number > 0".into(),
