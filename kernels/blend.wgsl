@@ -141,7 +141,11 @@ fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
     var acc = vec4f(0.0);
     let rays = span.y;
     if !CACHE_RAYS {
-        for (var k = 0u; k < rays && interior; k = k + 1u) {
+        // Only the rotated rays blend: the fixed ones repeat every update,
+        // and blended they would add the same quadrature error each time, a
+        // bias of about fixed / rays that no number of updates removes
+        // (kernels/README.md, "The fixed rays biased the maps").
+        for (var k = volume.fixed_rays; k < rays && interior; k = k + 1u) {
             acc = accumulate(acc, direction, load_ray(span, k), irradiance);
         }
         return acc;
@@ -155,7 +159,9 @@ fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
         workgroupBarrier();
         let count = min(threads, rays - start);
         for (var k = 0u; k < count && interior; k = k + 1u) {
-            acc = accumulate(acc, direction, CachedRay(cached_direction[k], cached_radiance[k]), irradiance);
+            if start + k >= volume.fixed_rays { // the rotated rays only, as above
+                acc = accumulate(acc, direction, CachedRay(cached_direction[k], cached_radiance[k]), irradiance);
+            }
         }
         workgroupBarrier();
     }

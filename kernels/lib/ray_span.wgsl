@@ -38,19 +38,22 @@ fn mean_budget_rays() -> f32 {
     return f32(whole) + f32(volume.ray_budget % probes) / f32(probes);
 }
 
-// Under an adaptive budget a probe with `count` rays blends with hysteresis
-// h^(count / mean), mean the budget's rays per probe: as if a probe at the
-// mean spread its rays over more or fewer updates, so every probe keeps the
-// noise of a fixed budget of the mean at h, a probe with fewer rays moves
-// less per update and one with more moves more (kernels/README.md,
-// "Adaptive ray budgets"). A fixed budget blends at h.
+// Under an adaptive budget a probe with `count` rays blends its count -
+// fixed rotated ones with hysteresis h^((count - fixed) / (mean - fixed)),
+// mean the budget's rays per probe: as if a probe at the mean spread its
+// rays over more or fewer updates, so every probe keeps the noise of a
+// fixed budget of the mean at h, a probe with fewer rays moves less per
+// update and one with more moves more (kernels/README.md, "Adaptive ray
+// budgets"). A fixed budget blends at h.
 fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
-    if volume.ray_budget == 0u || h <= 0.0 {
+    let fixed = f32(volume.fixed_rays);
+    let mean = mean_budget_rays() - fixed;
+    if volume.ray_budget == 0u || h <= 0.0 || mean <= 0.0 {
         return h;
     }
-    let mean = mean_budget_rays();
-    if f32(count) == mean {
+    let blended = max(f32(count) - fixed, 0.0);
+    if blended == mean {
         return h;
     }
-    return exp2(log2(h) * f32(count) / mean);
+    return exp2(log2(h) * blended / mean);
 }

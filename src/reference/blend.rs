@@ -90,7 +90,8 @@ fn gather_in<F: Float>(
     let k = |x: f32| F::from(x).unwrap_or_else(F::nan);
     let mut acc = [F::zero(); 4];
     let span = probe_ray_span(params, rays, probe);
-    for i in 0..span[1] {
+    // As blend.wgsl: the rotated rays only (the fixed ones repeat).
+    for i in params.fixed_rays.min(span[1])..span[1] {
         let (omega, distance, radiance, valid) = ray(params, rays, span, i);
         let cosine = (k(direction[0]) * k(omega[0])
             + k(direction[1]) * k(omega[1])

@@ -40,16 +40,19 @@ pub fn mean_budget_rays(params: &VolumeParams) -> f32 {
     whole as f32 + (params.ray_budget % probes) as f32 / probes as f32
 }
 
-/// As ray_span.wgsl: h^(count / mean) under a budget, h under none.
+/// As ray_span.wgsl: h^((count - fixed) / (mean - fixed)) under a budget
+/// (the rotated rays are the ones blended), h under none.
 pub fn hysteresis_for_rays(params: &VolumeParams, h: f32, count: u32) -> f32 {
-    if params.ray_budget == 0 || h <= 0.0 {
+    let fixed = params.fixed_rays as f32;
+    let mean = mean_budget_rays(params) - fixed;
+    if params.ray_budget == 0 || h <= 0.0 || mean <= 0.0 {
         return h;
     }
-    let mean = mean_budget_rays(params);
-    if count as f32 == mean {
+    let blended = (count as f32 - fixed).max(0.0);
+    if blended == mean {
         return h;
     }
-    (h.log2() * count as f32 / mean).exp2()
+    (h.log2() * blended / mean).exp2()
 }
 
 /// What one probe asks of the budget: rays it always traces, and its weight
@@ -334,15 +337,17 @@ mod tests {
     #[test]
     fn a_probe_moves_as_the_budgets_mean_would_over_more_or_fewer_updates() {
         let h = 0.9f32;
-        // 24 probes, 64 rays each on average: 64 blends at h, 32 as two
-        // of its updates make one, 128 as one update makes two.
+        // 24 probes, 64 rays each on average, 16 fixed (48 blended): 64
+        // blends at h, 40 (24 blended) as two of its updates make one, 112
+        // (96 blended) as one update makes two; the fixed rays alone hold.
         let p = params(24 * 64);
         assert_eq!(mean_budget_rays(&p), 64.0);
         assert_eq!(hysteresis_for_rays(&p, h, 64), h);
-        let half = hysteresis_for_rays(&p, h, 32);
+        let half = hysteresis_for_rays(&p, h, 40);
         assert!((half * half - h).abs() < 4.0 * f32::EPSILON, "{half}");
-        let double = hysteresis_for_rays(&p, h, 128);
+        let double = hysteresis_for_rays(&p, h, 112);
         assert!((double - h * h).abs() < 4.0 * f32::EPSILON, "{double}");
+        assert_eq!(hysteresis_for_rays(&p, h, 16), 1.0);
         assert_eq!(hysteresis_for_rays(&p, 0.0, 32), 0.0);
         // A budget past every probe's rays: the full count blends at h.
         let rich = params(24 * 1000);

@@ -343,27 +343,38 @@ float mean_budget_rays() {
 
 float hysteresis_for_rays(float h, uint count) {
     bool local_4 = false;
-    uint _e4 = _group_0_binding_14_cs.ray_budget;
-    if (!((_e4 == 0u))) {
+    bool local_5 = false;
+    uint _e4 = _group_0_binding_14_cs.fixed_rays;
+    float fixed_1 = float(_e4);
+    float _e6 = mean_budget_rays();
+    float mean = (_e6 - fixed_1);
+    uint _e10 = _group_0_binding_14_cs.ray_budget;
+    if (!((_e10 == 0u))) {
         local_4 = (h <= 0.0);
     } else {
         local_4 = true;
     }
-    bool _e13 = local_4;
-    if (_e13) {
+    bool _e19 = local_4;
+    if (!(_e19)) {
+        local_5 = (mean <= 0.0);
+    } else {
+        local_5 = true;
+    }
+    bool _e26 = local_5;
+    if (_e26) {
         return h;
     }
-    float _e14 = mean_budget_rays();
-    if ((float(count) == _e14)) {
+    float blended = max((float(count) - fixed_1), 0.0);
+    if ((blended == mean)) {
         return h;
     }
-    return exp2(((log2(h) * float(count)) / _e14));
+    return exp2(((log2(h) * blended) / mean));
 }
 
 CachedRay load_ray(uvec2 span, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k = 0u;
-    bool local_5 = false;
+    bool local_6 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = (_e5 + 1u);
@@ -397,23 +408,23 @@ CachedRay load_ray(uvec2 span, uint ray) {
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance_);
-        local_5 = _e50;
+        local_6 = _e50;
     } else {
-        local_5 = false;
+        local_6 = false;
     }
-    bool valid = local_5;
+    bool valid = local_6;
     return CachedRay(vec4(_e46, distance_), vec4(_e31, (valid ? 1.0 : 0.0)));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_6 = false;
+    bool local_7 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_6 = (cosine == 0.0);
+        local_7 = (cosine == 0.0);
     } else {
-        local_6 = true;
+        local_7 = true;
     }
-    bool _e19 = local_6;
+    bool _e19 = local_7;
     if (_e19) {
         return acc;
     }
@@ -432,49 +443,49 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
-    bool local_7 = false;
     bool local_8 = false;
     bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
+    bool local_12 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_7 = (t_1.x == last);
+        local_8 = (t_1.x == last);
     } else {
-        local_7 = true;
+        local_8 = true;
     }
-    bool _e14 = local_7;
+    bool _e14 = local_8;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_9 = (t_1.y == last);
+            local_10 = (t_1.y == last);
         } else {
-            local_9 = true;
+            local_10 = true;
         }
-        bool _e26 = local_9;
-        local_8 = _e26;
+        bool _e26 = local_10;
+        local_9 = _e26;
     } else {
-        local_8 = false;
+        local_9 = false;
     }
-    bool _e28 = local_8;
+    bool _e28 = local_9;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_10 = (t_1.y == last);
+        local_11 = (t_1.y == last);
     } else {
-        local_10 = true;
+        local_11 = true;
     }
-    bool _e49 = local_10;
+    bool _e49 = local_11;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_11 = (t_1.x == last);
+            local_12 = (t_1.x == last);
         } else {
-            local_11 = true;
+            local_12 = true;
         }
-        bool _e67 = local_11;
+        bool _e67 = local_12;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -484,36 +495,36 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
-    bool local_12 = false;
     bool local_13 = false;
+    bool local_14 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_12 = _e9;
-    } else {
-        local_12 = true;
-    }
-    bool _e11 = local_12;
-    if (!(_e11)) {
-        float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_13 = (_e18 == PROBE_REACTIVATED);
+        local_13 = _e9;
     } else {
         local_13 = true;
     }
-    bool _e22 = local_13;
+    bool _e11 = local_13;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_14 = (_e18 == PROBE_REACTIVATED);
+    } else {
+        local_14 = true;
+    }
+    bool _e22 = local_14;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_14 = false;
+    bool local_15 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_14 = (_e9 == PROBE_INACTIVE);
+        local_15 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_14 = true;
+        local_15 = true;
     }
-    bool _e13 = local_14;
+    bool _e13 = local_15;
     return _e13;
 }
 
@@ -529,133 +540,140 @@ float hysteresis_for(float change, bool restart, uint rays) {
     return _e17;
 }
 
-TileThread tile_thread(uvec3 local_15) {
-    bool local_16 = false;
+TileThread tile_thread(uvec3 local_16) {
     bool local_17 = false;
     bool local_18 = false;
-    if ((local_15.x >= 1u)) {
-        local_16 = (local_15.x <= 6u);
-    } else {
-        local_16 = false;
-    }
-    bool _e13 = local_16;
-    if (_e13) {
-        local_17 = (local_15.y >= 1u);
+    bool local_19 = false;
+    if ((local_16.x >= 1u)) {
+        local_17 = (local_16.x <= 6u);
     } else {
         local_17 = false;
     }
-    bool _e20 = local_17;
-    if (_e20) {
-        local_18 = (local_15.y <= 6u);
+    bool _e13 = local_17;
+    if (_e13) {
+        local_18 = (local_16.y >= 1u);
     } else {
         local_18 = false;
     }
-    bool interior = local_18;
-    uvec2 texel_2 = (min(max(local_15.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool _e20 = local_18;
+    if (_e20) {
+        local_19 = (local_16.y <= 6u);
+    } else {
+        local_19 = false;
+    }
+    bool interior = local_19;
+    uvec2 texel_2 = (min(max(local_16.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_15.y * TILE) + local_15.x), interior, _e41);
+    return TileThread(6u, ((local_16.y * TILE) + local_16.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_1 = 0u;
-    bool local_19 = false;
+    bool local_20 = false;
     uint start = 0u;
     uint k_2 = 0u;
-    bool local_20 = false;
+    bool local_21 = false;
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
     uint rays_1 = span_1.y;
     if (false) {
+        uint _e20 = _group_0_binding_14_cs.fixed_rays;
+        k_1 = _e20;
         bool loop_init_1 = true;
         while(true) {
             if (!loop_init_1) {
-                uint _e30 = k_1;
-                k_1 = (_e30 + 1u);
+                uint _e32 = k_1;
+                k_1 = (_e32 + 1u);
             }
             loop_init_1 = false;
-            uint _e20 = k_1;
-            if ((_e20 < rays_1)) {
-                local_19 = interior_1;
+            uint _e22 = k_1;
+            if ((_e22 < rays_1)) {
+                local_20 = interior_1;
             } else {
-                local_19 = false;
+                local_20 = false;
             }
-            bool _e25 = local_19;
-            if (_e25) {
+            bool _e27 = local_20;
+            if (_e27) {
             } else {
                 break;
             }
             {
-                vec4 _e26 = acc_1;
-                uint _e27 = k_1;
-                CachedRay _e28 = load_ray(span_1, _e27);
-                vec4 _e29 = accumulate(_e26, direction_1, _e28, irradiance_1);
-                acc_1 = _e29;
+                vec4 _e28 = acc_1;
+                uint _e29 = k_1;
+                CachedRay _e30 = load_ray(span_1, _e29);
+                vec4 _e31 = accumulate(_e28, direction_1, _e30, irradiance_1);
+                acc_1 = _e31;
             }
         }
-        vec4 _e33 = acc_1;
-        return _e33;
+        vec4 _e35 = acc_1;
+        return _e35;
     }
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e75 = start;
-            start = (_e75 + 64u);
+            uint _e84 = start;
+            start = (_e84 + 64u);
         }
         loop_init_2 = false;
-        uint _e36 = start;
-        if ((_e36 < rays_1)) {
+        uint _e38 = start;
+        if ((_e38 < rays_1)) {
         } else {
             break;
         }
         {
-            uint _e38 = start;
-            if (((_e38 + lin) < rays_1)) {
-                uint _e41 = start;
-                CachedRay _e43 = load_ray(span_1, (_e41 + lin));
-                cached_direction[lin] = _e43.direction;
-                cached_radiance[lin] = _e43.radiance;
+            uint _e40 = start;
+            if (((_e40 + lin) < rays_1)) {
+                uint _e43 = start;
+                CachedRay _e45 = load_ray(span_1, (_e43 + lin));
+                cached_direction[lin] = _e45.direction;
+                cached_radiance[lin] = _e45.radiance;
             }
             memoryBarrierShared();
             barrier();
-            uint _e50 = start;
-            uint count_1 = min(64u, (rays_1 - _e50));
+            uint _e52 = start;
+            uint count_1 = min(64u, (rays_1 - _e52));
             k_2 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e72 = k_2;
-                    k_2 = (_e72 + 1u);
+                    uint _e81 = k_2;
+                    k_2 = (_e81 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e55 = k_2;
-                if ((_e55 < count_1)) {
-                    local_20 = interior_1;
+                uint _e57 = k_2;
+                if ((_e57 < count_1)) {
+                    local_21 = interior_1;
                 } else {
-                    local_20 = false;
+                    local_21 = false;
                 }
-                bool _e60 = local_20;
-                if (_e60) {
+                bool _e62 = local_21;
+                if (_e62) {
                 } else {
                     break;
                 }
                 {
-                    vec4 _e61 = acc_1;
-                    uint _e63 = k_2;
-                    vec4 _e65 = cached_direction[_e63];
-                    uint _e67 = k_2;
-                    vec4 _e69 = cached_radiance[_e67];
-                    vec4 _e71 = accumulate(_e61, direction_1, CachedRay(_e65, _e69), irradiance_1);
-                    acc_1 = _e71;
+                    uint _e63 = start;
+                    uint _e64 = k_2;
+                    uint _e68 = _group_0_binding_14_cs.fixed_rays;
+                    if (((_e63 + _e64) >= _e68)) {
+                        vec4 _e70 = acc_1;
+                        uint _e72 = k_2;
+                        vec4 _e74 = cached_direction[_e72];
+                        uint _e76 = k_2;
+                        vec4 _e78 = cached_radiance[_e76];
+                        vec4 _e80 = accumulate(_e70, direction_1, CachedRay(_e74, _e78), irradiance_1);
+                        acc_1 = _e80;
+                    }
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e77 = acc_1;
-    return _e77;
+    vec4 _e86 = acc_1;
+    return _e86;
 }
 
 void main() {

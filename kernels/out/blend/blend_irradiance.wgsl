@@ -524,21 +524,24 @@ fn mean_budget_rays() -> f32 {
     return f32(whole) + f32(volume.ray_budget % probes) / f32(probes);
 }
 
-// Under an adaptive budget a probe with `count` rays blends with hysteresis
-// h^(count / mean), mean the budget's rays per probe: as if a probe at the
-// mean spread its rays over more or fewer updates, so every probe keeps the
-// noise of a fixed budget of the mean at h, a probe with fewer rays moves
-// less per update and one with more moves more (kernels/README.md,
-// "Adaptive ray budgets"). A fixed budget blends at h.
+// Under an adaptive budget a probe with `count` rays blends its count -
+// fixed rotated ones with hysteresis h^((count - fixed) / (mean - fixed)),
+// mean the budget's rays per probe: as if a probe at the mean spread its
+// rays over more or fewer updates, so every probe keeps the noise of a
+// fixed budget of the mean at h, a probe with fewer rays moves less per
+// update and one with more moves more (kernels/README.md, "Adaptive ray
+// budgets"). A fixed budget blends at h.
 fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
-    if volume.ray_budget == 0u || h <= 0.0 {
+    let fixed = f32(volume.fixed_rays);
+    let mean = mean_budget_rays() - fixed;
+    if volume.ray_budget == 0u || h <= 0.0 || mean <= 0.0 {
         return h;
     }
-    let mean = mean_budget_rays();
-    if f32(count) == mean {
+    let blended = max(f32(count) - fixed, 0.0);
+    if blended == mean {
         return h;
     }
-    return exp2(log2(h) * f32(count) / mean);
+    return exp2(log2(h) * blended / mean);
 }
 // #include "lib/ray_span.wgsl"
 
@@ -651,7 +654,11 @@ fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
     var acc = vec4f(0.0);
     let rays = span.y;
     if !CACHE_RAYS {
-        for (var k = 0u; k < rays && interior; k = k + 1u) {
+        // Only the rotated rays blend: the fixed ones repeat every update,
+        // and blended they would add the same quadrature error each time, a
+        // bias of about fixed / rays that no number of updates removes
+        // (kernels/README.md, "The fixed rays biased the maps").
+        for (var k = volume.fixed_rays; k < rays && interior; k = k + 1u) {
             acc = accumulate(acc, direction, load_ray(span, k), irradiance);
         }
         return acc;
@@ -665,7 +672,9 @@ fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
         workgroupBarrier();
         let count = min(threads, rays - start);
         for (var k = 0u; k < count && interior; k = k + 1u) {
-            acc = accumulate(acc, direction, CachedRay(cached_direction[k], cached_radiance[k]), irradiance);
+            if start + k >= volume.fixed_rays { // the rotated rays only, as above
+                acc = accumulate(acc, direction, CachedRay(cached_direction[k], cached_radiance[k]), irradiance);
+            }
         }
         workgroupBarrier();
     }
