@@ -365,6 +365,73 @@ mod tests {
         (params, rays)
     }
 
+    /// A sun-like cap of radiance (1 where a direction's z > 0.8, 0
+    /// elsewhere) blended over 2000 rotated updates: the mean of each
+    /// interior texel reads the cap's irradiance at its direction,
+    /// integrated here over 2^18 spherical-Fibonacci directions, to 3% of
+    /// the peak (measured: 0.0058 of 1.066). The fixed rays point the same
+    /// way every update, so blended (as they were) their quadrature error
+    /// stays in the mean whatever the updates: 0.062, and this fails.
+    #[test]
+    fn a_bright_cap_averages_to_its_irradiance_with_the_fixed_rays_left_out() {
+        let settings = VolumeSettings {
+            rays_per_probe: 64,
+            fixed_rays: 32,
+            hysteresis: 0.9,
+            gamma: 1.0,
+            adaptive_threshold: f32::INFINITY,
+            ..Default::default()
+        };
+        let cap = |d: V3| if d[2] > 0.8 { 1.0f32 } else { 0.0 };
+        let res = settings.irradiance_res;
+        let (w, h) = VolumeParams::new(&ONE_PROBE, &settings, &ray_rotation(9, 0)).atlas_size(res);
+        let mut atlas = vec![0u32; (w * h * 3) as usize];
+        let texels: Vec<[u32; 2]> = (1..=res)
+            .flat_map(|y| (1..=res).map(move |x| [x, y]))
+            .collect();
+        let mut sums = vec![0.0f64; texels.len()];
+        let (first, updates) = (200u64, 2000u64);
+        for update in 0..updates {
+            let mut params = VolumeParams::new(&ONE_PROBE, &settings, &ray_rotation(9, update));
+            params.first_update = u32::from(update == 0);
+            let rays: Vec<u32> = (0..64)
+                .flat_map(|i| {
+                    let d = sfib::probe_ray_direction(i, 64, 32, &params.rotation());
+                    let l = cap(d).to_bits();
+                    [l, l, l, 1.0f32.to_bits()]
+                })
+                .collect();
+            blend_irradiance(&params, &rays, &[], &mut atlas, &mut []);
+            if update >= first {
+                for (sum, &t) in sums.iter_mut().zip(&texels) {
+                    let i = params.atlas_texel(0, res, t) as usize * 3;
+                    *sum += f64::from(f32::from_bits(atlas[i]));
+                }
+            }
+        }
+        let m = 1u32 << 18;
+        let dirs: Vec<V3> = (0..m).map(|i| sfib::direction(i, m)).collect();
+        let (mut worst, mut peak) = (0.0f64, 0.0f64);
+        for (sum, &t) in sums.iter().zip(&texels) {
+            let d = octahedral::texel_direction([t[0] - 1, t[1] - 1], res);
+            let exact: f64 = dirs
+                .iter()
+                .map(|&o| f64::from(cap(o)) * f64::from(dot(d, o).max(0.0)))
+                .sum::<f64>()
+                * 4.0
+                * std::f64::consts::PI
+                / f64::from(m);
+            let mean = sum / (updates - first) as f64;
+            worst = worst.max((mean - exact).abs());
+            peak = peak.max(exact);
+        }
+        println!("worst texel error {worst:.4} of a peak irradiance {peak:.4}");
+        assert!(
+            worst < 0.03 * peak,
+            "worst texel error {worst} against a peak of {peak}"
+        );
+    }
+
     #[test]
     fn ten_thousand_updates_neither_drift_nor_stall_in_denormals() {
         let (mut params, lit) = one_probe(2.0);
