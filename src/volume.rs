@@ -83,10 +83,10 @@ pub struct VolumeSettings {
     /// 1..=MAX_RAYS (probe_volume), and more than `fixed_rays`.
     pub rays_per_probe: u32,
     /// The first rays of each probe: an unrotated set that relocation and
-    /// classification read. Fewer than `rays_per_probe`: the fixed rays
-    /// see the same directions every update (they are blended too), so
-    /// with no rotated ray the probes never average over the sphere. At
-    /// least 1 with relocation or classification.
+    /// classification read. They see the same directions every update, so
+    /// they never blend (their quadrature error would stay in the maps, a
+    /// bias of about fixed / rays_per_probe); fewer than `rays_per_probe`,
+    /// so that some rays do. At least 1 with relocation or classification.
     pub fixed_rays: u32,
     /// How far probe rays trace (misses report this distance); None:
     /// unbounded (1e30 m), so every probe that can see the sky does.
@@ -169,10 +169,11 @@ pub struct VolumeSettings {
 /// most each: every probe its fixed rays, awake ones `min_rotated_rays`
 /// more, and the rest by weight, importance x (variability + age_priority
 /// / (1 + updates since the probe started over)). A probe with n rays
-/// blends with hysteresis h^(n / mean), mean the budget's rays per probe,
-/// so it keeps the noise of a fixed budget of the mean and moves less per
-/// update with fewer rays, more with more (kernels/README.md, "Adaptive
-/// ray budgets").
+/// blends its n - fixed rotated ones (the fixed rays never blend) with
+/// hysteresis h^((n - fixed) / (mean - fixed)), mean the budget's rays per
+/// probe, so it keeps the noise of a fixed budget of the mean and moves
+/// less per update with fewer rays, more with more (kernels/README.md,
+/// "Adaptive ray budgets").
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RayBudget {
     /// Rays per update: at least every probe's floor, probes times

@@ -319,8 +319,8 @@ pub(crate) fn blend<B: Backend>(
         // A first update (hysteresis 0), then one that blends with it,
         // then one over probes in every state, then those states under an
         // adaptive budget: uneven ray counts (restarted probes get all 200,
-        // inactive ones their 32 fixed rays), each blended at
-        // h^(count / 200).
+        // inactive ones their 32 fixed rays), each blending its rotated
+        // rays at h^((count - fixed) / (mean - fixed)).
         let steps = ["first update", "with hysteresis", "probe states", "ray budget"];
         for step in steps {
             let first = step == "first update";
