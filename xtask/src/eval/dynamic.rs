@@ -69,11 +69,7 @@ fn play<B: Backend>(
 ) -> anyhow::Result<(Vec<Vec<[f32; 3]>>, Traced)> {
     let mut volume = ProbeVolume::new(backend, scene, grid, settings)?;
     let mut frames = Vec::new();
-    let mut traced = Traced {
-        trace: Some(0.0),
-        budget: Some(0.0),
-        rays: 0.0,
-    };
+    let mut traced = Traced::new();
     for frame in 0..warmup + measured {
         let (instances, materials) = builtin::dynamic_frame(scene, frame);
         volume.set_instances(backend, &instances)?;
@@ -86,13 +82,7 @@ fn play<B: Backend>(
         let t = volume.update(backend)?;
         if frame >= warmup {
             frames.push(volume.gather(backend, points)?);
-            traced.trace = traced.trace.zip(t.trace_ns).map(|(a, b)| a + b);
-            traced.budget = traced.budget.zip(t.budget_ns).map(|(a, b)| a + b);
-            traced.rays += volume
-                .ray_counts(backend)?
-                .iter()
-                .map(|&r| f64::from(r))
-                .sum::<f64>();
+            traced.add(&t, &volume, backend)?;
         }
     }
     Ok((frames, traced))

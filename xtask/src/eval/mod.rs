@@ -72,7 +72,7 @@ use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::cascades::{CascadeSettings, Cascades};
 use ddgi::metrics::{bias_and_noise, leak_ratio, relative_rmse};
-use ddgi::probe_volume::{ProbeVolume, MAX_RAYS};
+use ddgi::probe_volume::{ProbeVolume, UpdateTimings, MAX_RAYS};
 use ddgi::reference::shade::{direct_irradiance, pcg_hash, sampled_emitters};
 use ddgi::scene::Scene;
 use ddgi::shade::{EmitterMode, ShadeBuffers};
@@ -259,6 +259,30 @@ struct Traced {
     rays: f64,
 }
 
+impl Traced {
+    fn new() -> Self {
+        Self {
+            trace: Some(0.0),
+            budget: Some(0.0),
+            rays: 0.0,
+        }
+    }
+
+    /// One more update: its device times and the rays `volume` traced.
+    fn add<B: Backend>(
+        &mut self,
+        t: &UpdateTimings,
+        volume: &ProbeVolume<B>,
+        backend: &B,
+    ) -> anyhow::Result<()> {
+        self.trace = self.trace.zip(t.trace_ns).map(|(a, b)| a + b);
+        self.budget = self.budget.zip(t.budget_ns).map(|(a, b)| a + b);
+        let rays = volume.ray_counts(backend)?;
+        self.rays += rays.iter().map(|&r| f64::from(r)).sum::<f64>();
+        Ok(())
+    }
+}
+
 /// One evaluation's inputs: a volume (or cascades) to converge and the
 /// points to gather at.
 struct Eval<'a> {
@@ -380,22 +404,12 @@ impl Eval<'_> {
             }
             None => None,
         };
-        let mut traced = Traced {
-            trace: Some(0.0),
-            budget: Some(0.0),
-            rays: 0.0,
-        };
+        let mut traced = Traced::new();
         for update in 0..total {
             last = volume.update(backend)?;
             if update >= first_frame {
                 frames.push(volume.gather(backend, self.points)?);
-                traced.trace = traced.trace.zip(last.trace_ns).map(|(a, b)| a + b);
-                traced.budget = traced.budget.zip(last.budget_ns).map(|(a, b)| a + b);
-                traced.rays += volume
-                    .ray_counts(backend)?
-                    .iter()
-                    .map(|&r| f64::from(r))
-                    .sum::<f64>();
+                traced.add(&last, &volume, backend)?;
             }
         }
         if let Some(cells) = scrolled {
