@@ -192,13 +192,13 @@ pub struct RayBudget {
     /// carry it) touches the probes this close, and they weigh as new at
     /// the next update (`ProbeVolume::touch_probes_near`).
     pub event_reach: f32,
-    /// At least 0 metres, infinity allowed: how far a light's change is felt. A
-    /// point or spot light that changed (its old and new place, no further
-    /// than its range) and an emissive material that changed (the
+    /// At least 0 metres, infinity allowed: how far a light's change is
+    /// felt. A point or spot light that changed (its old and new place, no
+    /// further than its range) and an emissive material that changed (the
     /// instances that carry it) touch the probes this close; a sun touches
-    /// all. A light switching relights
-    /// everything it reaches, not only what is near it, so infinity (every
-    /// probe) is the safe value for a light without a range.
+    /// all. A light switching relights everything it reaches, not only
+    /// what is near it, so infinity (every probe) is the safe value for a
+    /// light without a range.
     pub light_reach: f32,
 }
 

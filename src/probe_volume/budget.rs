@@ -26,13 +26,13 @@ impl SceneParts {
     }
 }
 
-/// A world-space box, (lo, hi).
-type Aabb = ([f32; 3], [f32; 3]);
+/// A world-space box, (lo, hi), as Scene::instance_bounds gives it.
+type Bounds = ([f32; 3], [f32; 3]);
 
 /// Where a light's change is felt, with `far` (light_reach): around a
 /// point or spot light's place, no further than its range (its direct
 /// light stops there); a sun reaches every probe.
-fn light_box(light: &Light, far: f32) -> (Aabb, f32) {
+fn light_box(light: &Light, far: f32) -> (Bounds, f32) {
     match *light {
         Light::Sun { .. } => (([f32::NEG_INFINITY; 3], [f32::INFINITY; 3]), far),
         Light::Point {
@@ -50,7 +50,7 @@ fn light_box(light: &Light, far: f32) -> (Aabb, f32) {
 /// (event_reach); every light that changed (old and new; a point or spot
 /// light no further than its range) and the instances that carry a
 /// changed emissive material at `far` (light_reach).
-fn event_boxes(old: &SceneParts, scene: &Scene, (near, far): (f32, f32)) -> Vec<(Aabb, f32)> {
+fn event_boxes(old: &SceneParts, scene: &Scene, (near, far): (f32, f32)) -> Vec<(Bounds, f32)> {
     let mut boxes = Vec::new();
     for (was, is) in old.instances.iter().zip(&scene.instances) {
         if was != is {

@@ -580,9 +580,9 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
     uint rays_1 = span_1.y;
+    uint rotated = _group_0_binding_14_cs.fixed_rays;
     if (false) {
-        uint _e20 = _group_0_binding_14_cs.fixed_rays;
-        k_1 = _e20;
+        k_1 = rotated;
         bool loop_init_1 = true;
         while(true) {
             if (!loop_init_1) {
@@ -612,70 +612,66 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
         vec4 _e35 = acc_1;
         return _e35;
     }
+    start = rotated;
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e84 = start;
-            start = (_e84 + 64u);
+            uint _e76 = start;
+            start = (_e76 + 64u);
         }
         loop_init_2 = false;
-        uint _e38 = start;
-        if ((_e38 < rays_1)) {
+        uint _e37 = start;
+        if ((_e37 < rays_1)) {
         } else {
             break;
         }
         {
-            uint _e40 = start;
-            if (((_e40 + lin) < rays_1)) {
-                uint _e43 = start;
-                CachedRay _e45 = load_ray(span_1, (_e43 + lin));
-                cached_direction[lin] = _e45.direction;
-                cached_radiance[lin] = _e45.radiance;
+            uint _e39 = start;
+            if (((_e39 + lin) < rays_1)) {
+                uint _e42 = start;
+                CachedRay _e44 = load_ray(span_1, (_e42 + lin));
+                cached_direction[lin] = _e44.direction;
+                cached_radiance[lin] = _e44.radiance;
             }
             memoryBarrierShared();
             barrier();
-            uint _e52 = start;
-            uint count_1 = min(64u, (rays_1 - _e52));
+            uint _e51 = start;
+            uint count_1 = min(64u, (rays_1 - _e51));
             k_2 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e81 = k_2;
-                    k_2 = (_e81 + 1u);
+                    uint _e73 = k_2;
+                    k_2 = (_e73 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e57 = k_2;
-                if ((_e57 < count_1)) {
+                uint _e56 = k_2;
+                if ((_e56 < count_1)) {
                     local_21 = interior_1;
                 } else {
                     local_21 = false;
                 }
-                bool _e62 = local_21;
-                if (_e62) {
+                bool _e61 = local_21;
+                if (_e61) {
                 } else {
                     break;
                 }
                 {
-                    uint _e63 = start;
+                    vec4 _e62 = acc_1;
                     uint _e64 = k_2;
-                    uint _e68 = _group_0_binding_14_cs.fixed_rays;
-                    if (((_e63 + _e64) >= _e68)) {
-                        vec4 _e70 = acc_1;
-                        uint _e72 = k_2;
-                        vec4 _e74 = cached_direction[_e72];
-                        uint _e76 = k_2;
-                        vec4 _e78 = cached_radiance[_e76];
-                        vec4 _e80 = accumulate(_e70, direction_1, CachedRay(_e74, _e78), irradiance_1);
-                        acc_1 = _e80;
-                    }
+                    vec4 _e66 = cached_direction[_e64];
+                    uint _e68 = k_2;
+                    vec4 _e70 = cached_radiance[_e68];
+                    vec4 _e72 = accumulate(_e62, direction_1, CachedRay(_e66, _e70), irradiance_1);
+                    acc_1 = _e72;
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e86 = acc_1;
-    return _e86;
+    vec4 _e78 = acc_1;
+    return _e78;
 }
 
 void main() {

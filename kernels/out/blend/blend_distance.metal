@@ -704,16 +704,16 @@ metal::float4 gather_rays(
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_1 = {};
     bool local_20 = {};
-    uint start = 0u;
+    uint start = {};
     uint k_2 = {};
     bool local_21 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
     uint rays_1 = span_1.y;
+    uint rotated = volume.fixed_rays;
     if (false) {
-        uint _e20 = volume.fixed_rays;
-        k_1 = _e20;
+        k_1 = rotated;
         uint2 loop_bound_1 = uint2(4294967295u);
         bool loop_init_1 = true;
         while(true) {
@@ -746,32 +746,33 @@ metal::float4 gather_rays(
         metal::float4 _e35 = acc_1;
         return _e35;
     }
+    start = rotated;
     uint2 loop_bound_2 = uint2(4294967295u);
     bool loop_init_2 = true;
     while(true) {
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e84 = start;
-            start = _e84 + 64u;
+            uint _e76 = start;
+            start = _e76 + 64u;
         }
         loop_init_2 = false;
-        uint _e38 = start;
-        if (_e38 < rays_1) {
+        uint _e37 = start;
+        if (_e37 < rays_1) {
         } else {
             break;
         }
         {
-            uint _e40 = start;
-            if ((_e40 + lin) < rays_1) {
-                uint _e43 = start;
-                CachedRay _e45 = load_ray(span_1, _e43 + lin, volume, ray_data_, _buffer_sizes);
-                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e45.direction;
-                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e45.radiance;
+            uint _e39 = start;
+            if ((_e39 + lin) < rays_1) {
+                uint _e42 = start;
+                CachedRay _e44 = load_ray(span_1, _e42 + lin, volume, ray_data_, _buffer_sizes);
+                cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e44.direction;
+                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e44.radiance;
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-            uint _e52 = start;
-            uint count_1 = metal::min(64u, rays_1 - _e52);
+            uint _e51 = start;
+            uint count_1 = metal::min(64u, rays_1 - _e51);
             k_2 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -779,41 +780,36 @@ metal::float4 gather_rays(
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e81 = k_2;
-                    k_2 = _e81 + 1u;
+                    uint _e73 = k_2;
+                    k_2 = _e73 + 1u;
                 }
                 loop_init_3 = false;
-                uint _e57 = k_2;
-                if (_e57 < count_1) {
+                uint _e56 = k_2;
+                if (_e56 < count_1) {
                     local_21 = interior_1;
                 } else {
                     local_21 = false;
                 }
-                bool _e62 = local_21;
-                if (_e62) {
+                bool _e61 = local_21;
+                if (_e61) {
                 } else {
                     break;
                 }
                 {
-                    uint _e63 = start;
+                    metal::float4 _e62 = acc_1;
                     uint _e64 = k_2;
-                    uint _e68 = volume.fixed_rays;
-                    if ((_e63 + _e64) >= _e68) {
-                        metal::float4 _e70 = acc_1;
-                        uint _e72 = k_2;
-                        metal::float4 _e74 = cached_direction.inner[metal::min(unsigned(_e72), 255u)];
-                        uint _e76 = k_2;
-                        metal::float4 _e78 = cached_radiance.inner[metal::min(unsigned(_e76), 255u)];
-                        metal::float4 _e80 = accumulate(_e70, direction_1, CachedRay {_e74, _e78}, irradiance_1, volume);
-                        acc_1 = _e80;
-                    }
+                    metal::float4 _e66 = cached_direction.inner[metal::min(unsigned(_e64), 255u)];
+                    uint _e68 = k_2;
+                    metal::float4 _e70 = cached_radiance.inner[metal::min(unsigned(_e68), 255u)];
+                    metal::float4 _e72 = accumulate(_e62, direction_1, CachedRay {_e66, _e70}, irradiance_1, volume);
+                    acc_1 = _e72;
                 }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    metal::float4 _e86 = acc_1;
-    return _e86;
+    metal::float4 _e78 = acc_1;
+    return _e78;
 }
 
 struct blend_distanceInput {

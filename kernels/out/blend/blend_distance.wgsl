@@ -653,17 +653,18 @@ fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
     let interior = t.interior;
     var acc = vec4f(0.0);
     let rays = span.y;
+    // Only the rotated rays blend: the fixed ones repeat every update, and
+    // blended they would add the same quadrature error each time, a bias of
+    // about fixed / rays that no number of updates removes (kernels/
+    // README.md, "The fixed rays biased the maps").
+    let rotated = volume.fixed_rays;
     if !CACHE_RAYS {
-        // Only the rotated rays blend: the fixed ones repeat every update,
-        // and blended they would add the same quadrature error each time, a
-        // bias of about fixed / rays that no number of updates removes
-        // (kernels/README.md, "The fixed rays biased the maps").
-        for (var k = volume.fixed_rays; k < rays && interior; k = k + 1u) {
+        for (var k = rotated; k < rays && interior; k = k + 1u) {
             acc = accumulate(acc, direction, load_ray(span, k), irradiance);
         }
         return acc;
     }
-    for (var start = 0u; start < rays; start = start + threads) {
+    for (var start = rotated; start < rays; start = start + threads) {
         if start + lin < rays {
             let r = load_ray(span, start + lin);
             cached_direction[lin] = r.direction;
@@ -672,9 +673,7 @@ fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
         workgroupBarrier();
         let count = min(threads, rays - start);
         for (var k = 0u; k < count && interior; k = k + 1u) {
-            if start + k >= volume.fixed_rays { // the rotated rays only, as above
-                acc = accumulate(acc, direction, CachedRay(cached_direction[k], cached_radiance[k]), irradiance);
-            }
+            acc = accumulate(acc, direction, CachedRay(cached_direction[k], cached_radiance[k]), irradiance);
         }
         workgroupBarrier();
     }

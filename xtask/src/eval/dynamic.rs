@@ -136,21 +136,21 @@ impl Dynamic<'_> {
             / frames.len() as f64;
         let span = (self.warmup, self.measured);
         let mut runs = Vec::new();
-        let mut configs = vec![(self.settings, self.settings.ray_budget.is_some())];
+        let mut configs = vec![self.settings];
         if let Some(rays) = self.fixed_rays {
-            let fixed = VolumeSettings {
+            configs.push(VolumeSettings {
                 rays_per_probe: rays,
                 ray_budget: None,
                 ..self.settings
-            };
-            configs.push((fixed, false));
+            });
         }
-        for (settings, budget) in configs {
-            let name = if budget {
-                let mean = settings.ray_budget.map_or(0, |b| b.total) / self.grid.probe_count();
-                format!("budget {mean} of {}", settings.rays_per_probe)
-            } else {
-                format!("fixed {}", settings.rays_per_probe)
+        for settings in configs {
+            let name = match settings.ray_budget {
+                Some(b) => {
+                    let mean = b.total / self.grid.probe_count();
+                    format!("budget {mean} of {}", settings.rays_per_probe)
+                }
+                None => format!("fixed {}", settings.rays_per_probe),
             };
             let (gathered, traced) =
                 play(backend, self.scene, self.grid, settings, self.points, span)?;

@@ -74,16 +74,6 @@ impl Config {
             ..self.settings
         })
     }
-
-    /// The hysteresis an average probe blends with: h^(mean / N) under a
-    /// budget (kernels/README.md, "Adaptive ray budgets").
-    fn effective_hysteresis(&self) -> f32 {
-        let h = self.settings.hysteresis;
-        match self.budget_mean {
-            Some(mean) => h.powf(mean as f32 / self.settings.rays_per_probe as f32),
-            None => h,
-        }
-    }
 }
 
 fn base_settings() -> VolumeSettings {
@@ -233,7 +223,7 @@ impl Converge<'_> {
         let grid = case.grid(config.spacing);
         let mut volume = ProbeVolume::new(backend, &case.scene, grid, config.settings_on(&grid)?)?;
         let at: Vec<_> = case.points.iter().map(|&(p, n)| (p, n, n)).collect();
-        let updates = updates_for(config.effective_hysteresis());
+        let updates = updates_for(config.settings.hysteresis);
         let mut curve = Vec::new();
         let mut irradiance = Vec::new();
         let length = if self.curve {
@@ -387,13 +377,13 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 .iter()
                 .map(|f| crate::eval::shaded(f, case.direct(mode)))
                 .collect();
-            let split = bias_and_noise(&frames, &case.truth, config.effective_hysteresis());
+            let split = bias_and_noise(&frames, &case.truth, config.settings.hysteresis);
             let row = Row {
                 scene: case.name.into(),
                 config: config.label.clone(),
                 probes: grid.probe_count(),
                 rays_per_probe: config.budget_mean.unwrap_or(config.settings.rays_per_probe),
-                updates: updates_for(config.effective_hysteresis()),
+                updates: updates_for(config.settings.hysteresis),
                 relative_rmse: Some(relative_rmse(&shaded, &case.truth).into()),
                 relative_rmse_indirect: Some(
                     relative_rmse(&done.irradiance, &case.truth_indirect(mode)).into(),
