@@ -38,7 +38,8 @@
 //! points.json is a list of {"p": [x, y, z], "n": [x, y, z]}, or
 //! `surface:N` (N points uniform by area on the scene's surfaces) or
 //! `air:N` (N points in the air inside the bounds); the output is
-//! the same list with "E": [r, g, b] added: the direct irradiance
+//! the same list with "E": [r, g, b] added (and "E_mean", its mean over
+//! the `--frames` updates): the direct irradiance
 //! ("E_direct", shadow rays on the CPU, as a renderer adds it: the
 //! punctual lights and, with `--emitters sampled`, the default, the
 //! emissive triangles) plus the probes' (the gather kernel: sky, every
@@ -72,12 +73,12 @@ use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::cascades::{CascadeSettings, Cascades};
 use ddgi::metrics::{bias_and_noise, leak_ratio, relative_rmse};
-use ddgi::probe_volume::{ProbeVolume, UpdateTimings, MAX_RAYS};
+use ddgi::probe_volume::{ProbeVolume, UpdateTimings, MAX_RAYS, MAX_RES, MIN_RES};
 use ddgi::reference::shade::{direct_irradiance, pcg_hash, sampled_emitters};
 use ddgi::scene::Scene;
 use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::truth::pathtrace::{PathTracer, Refine, TruthSettings};
-use ddgi::volume::{ProbeGrid, RayBudget, VolumeSettings, MAX_HYSTERESIS};
+use ddgi::volume::{Bias, ProbeGrid, RayBudget, VolumeSettings, MAX_HYSTERESIS};
 use ddgi_targets::Target;
 use points::Point;
 use serde_json::{json, Value};
@@ -154,6 +155,12 @@ pub struct EvalArgs {
     /// The distance maps' cosine power: how sharply a texel weighs the rays near its direction (finite, > 0)
     #[arg(long, value_name = "p", default_value_t = VolumeSettings::default().distance_exponent, allow_hyphen_values = true, value_parser = distance_exponent)]
     distance_exponent: f32,
+    /// Interior texels per side of each irradiance map (MIN_RES..=MAX_RES of ddgi::probe_volume)
+    #[arg(long, value_name = "N", default_value_t = VolumeSettings::default().irradiance_res, allow_hyphen_values = true, value_parser = irradiance_res)]
+    irradiance_res: u32,
+    /// The self-shadow bias's k: the sample point moves (0.2 n + 0.8 v) 0.75 k x the smallest spacing off the surface (in [0, 4/3])
+    #[arg(long, value_name = "k", allow_hyphen_values = true, value_parser = bias_k)]
+    bias_k: Option<f32>,
     /// A uniform sky radiance, each >= 0 [default: black for files, a built-in scene's own]
     #[arg(long, value_name = "r,g,b", allow_hyphen_values = true, value_parser = sky)]
     sky: Option<[f32; 3]>,
@@ -223,6 +230,21 @@ fn adaptive_threshold(v: &str) -> Result<f32, String> {
     }
     args::number("--adaptive-threshold", v, NON_NEGATIVE).map_err(|e| format!("{e}, or off"))
 }
+fn irradiance_res(v: &str) -> Result<u32, String> {
+    args::count(
+        "--irradiance-res",
+        v,
+        u64::from(MIN_RES),
+        u64::from(MAX_RES),
+    )
+}
+fn bias_k(v: &str) -> Result<f32, String> {
+    args::number("--bias-k", v, BIAS_K)
+}
+const BIAS_K: Real = Real {
+    ok: |k| (0.0..=4.0 / 3.0).contains(&k),
+    rule: "a number in [0, 4/3]",
+};
 fn gamma(v: &str) -> Result<f32, String> {
     args::number("--gamma", v, POSITIVE)
 }
@@ -463,6 +485,10 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         gamma: o.gamma,
         distance_exponent: o.distance_exponent,
         adaptive_threshold: o.adaptive_threshold,
+        irradiance_res: o.irradiance_res,
+        bias: o
+            .bias_k
+            .map_or(VolumeSettings::default().bias, |k| Bias::SelfShadow { k }),
         ray_budget: o
             .ray_budget
             .map(|mean| budget_of(mean, o.rays, grid.probe_count()))
@@ -548,12 +574,14 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
             split.noise
         );
     }
+    let means = frame_means(&shaded_frames);
     let out: Vec<Value> = list
         .into_iter()
         .zip(irradiance)
         .enumerate()
         .map(|(i, (mut item, e))| {
             item["E"] = json!(e);
+            item["E_mean"] = json!(means[i]);
             item["E_direct"] = json!(direct[i]);
             if let Some(t) = truth.as_ref().map(|t| t[i]) {
                 item["truth"] =
@@ -575,6 +603,20 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         .collect();
     println!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())
+}
+
+/// Each point's irradiance averaged over the frames: with the truth, its
+/// error is the point's bias.
+fn frame_means(frames: &[Vec<[f32; 3]>]) -> Vec<[f32; 3]> {
+    let count = frames.len().max(1) as f64;
+    let points = frames.first().map_or(0, Vec::len);
+    (0..points)
+        .map(|i| {
+            std::array::from_fn(|c| {
+                (frames.iter().map(|f| f64::from(f[i][c])).sum::<f64>() / count) as f32
+            })
+        })
+        .collect()
 }
 
 /// The truth's paths per point, refined to `--truth-error` when not 0.

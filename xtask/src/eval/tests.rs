@@ -111,6 +111,18 @@ fn every_count_and_number_is_bounded_and_the_refusal_names_it() {
             "inf,0,0",
             "--sky \"inf,0,0\": must be three comma-separated values, each a finite number >= 0".into(),
         ),
+        ("--irradiance-res", "2", whole("--irradiance-res", "2", "3..=14")),
+        ("--irradiance-res", "15", whole("--irradiance-res", "15", "3..=14")),
+        (
+            "--bias-k",
+            "1.5",
+            "--bias-k \"1.5\": must be a number in [0, 4/3]".into(),
+        ),
+        (
+            "--bias-k",
+            "NaN",
+            "--bias-k \"NaN\": must be a number in [0, 4/3]".into(),
+        ),
         (
             "--scroll-to",
             "0,NaN,0",
@@ -152,8 +164,13 @@ fn the_bounds_themselves_are_accepted() {
         "1048576",
         "--truth-error",
         "0",
+        "--irradiance-res",
+        "14",
+        "--bias-k",
+        "0",
     ])
     .unwrap();
+    assert_eq!((o.irradiance_res, o.bias_k), (14, Some(0.0)));
     assert_eq!((o.updates, o.rays, o.cascades), (1, 33, 8));
     assert_eq!(o.probes, [1, 128, 1]);
     assert_eq!((o.paths, o.truth_error), (1 << 20, 0.0));
@@ -170,6 +187,8 @@ fn the_defaults_are_the_ones_before_clap() {
     assert_eq!(o.truth_error, 0.01);
     assert!(o.sky.is_none() && o.scroll_to.is_none());
     assert!(!(o.truth || o.relocate || o.classify));
+    assert_eq!(o.irradiance_res, VolumeSettings::default().irradiance_res);
+    assert!(o.bias_k.is_none());
     // A value that starts with a hyphen is the flag's, to be refused by its rule.
     let e = refused(&["--sky", "-1,0,0"]);
     assert!(e.starts_with("--sky \"-1,0,0\": must be three"), "{e}");
