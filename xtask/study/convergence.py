@@ -5,6 +5,7 @@ cells, `eval --spacing`) and rays per probe, on cornell, two_rooms and the
 maze, with both emitter modes on cornell (the others have no emitters).
 
     python3 xtask/study/convergence.py [--quick] [--scene S ...]
+        [--spacings a,b,c] [-- EVAL_FLAGS ...]
 
 Runs the release xtask binary (builds it first) and writes
 target/ddgi/convergence.{json,md}. A measurement, not a test: nothing here
@@ -39,12 +40,12 @@ SPACINGS = {
 }
 
 
-def run_eval(scene, spacing, rays, mode, points, updates, frames):
+def run_eval(scene, spacing, rays, mode, points, updates, frames, extra):
     args = [
         str(XTASK), "eval", "--scene", scene, "--points", points, "--truth",
         "--spacing", str(spacing), "--rays", str(rays),
         "--emitters", mode, "--updates", str(updates), "--frames", str(frames),
-    ]
+    ] + extra
     started = time.time()
     out = subprocess.run(args, capture_output=True, text=True, check=True)
     err = out.stderr
@@ -54,7 +55,7 @@ def run_eval(scene, spacing, rays, mode, points, updates, frames):
     probes = re.search(r"probes \[(\d+), (\d+), (\d+)\]", err).groups()
     return {
         "scene": scene, "spacing": spacing, "probes": "x".join(probes),
-        "rays": rays, "emitters": mode,
+        "rays": rays, "emitters": mode, "flags": " ".join(extra),
         "rmse": float(rmse.group(1)),
         "bias": float(bias.group(1)), "bias_lo": float(bias.group(2)),
         "bias_hi": float(bias.group(3)), "noise": float(bias.group(4)),
@@ -70,6 +71,8 @@ def main():
     ap.add_argument("--modes", default="sampled,seen-by-rays")
     ap.add_argument("--rays", help="rays per probe at the middle spacing, comma-separated")
     ap.add_argument("--out", default="convergence", help="file stem under target/ddgi")
+    ap.add_argument("--spacings", help="cube-cell spacings in metres, comma-separated (one scene)")
+    ap.add_argument("eval_flags", nargs="*", help="after --: passed to every eval run (--relocate, --bias-k k, --backend B, ...)")
     o = ap.parse_args()
     subprocess.run(["cargo", "build", "--release", "-q", "-p", "xtask"], cwd=ROOT, check=True)
     scenes = o.scene or ["cornell", "two_rooms", "maze"]
@@ -81,21 +84,24 @@ def main():
         # Without emissive surfaces the two modes trace the same rays.
         modes = o.modes.split(",") if scene == "cornell" else ["sampled"]
         for mode in modes:
-            spacings = SPACINGS[scene][:2] if o.quick else SPACINGS[scene]
-            middle = SPACINGS[scene][1]
+            all_spacings = SPACINGS[scene]
+            if o.spacings:
+                all_spacings = [float(x) for x in o.spacings.split(",")]
+            spacings = all_spacings[:2] if o.quick else all_spacings
+            middle = all_spacings[len(all_spacings) // 2]
             runs = [(s, 128) for s in spacings] + [(middle, r) for r in rays if r != 128]
             for s, r in runs:
-                row = run_eval(scene, s, r, mode, "surface:64", 32, 32)
+                row = run_eval(scene, s, r, mode, "surface:64", 32, 32, o.eval_flags)
                 print(json.dumps(row), flush=True)
                 rows.append(row)
     out = ROOT / "target" / "ddgi"
     out.mkdir(parents=True, exist_ok=True)
     (out / f"{o.out}.json").write_text(json.dumps(rows, indent=1))
-    md = ["| scene | emitters | spacing m | probes | rays | bias (95%) | noise | RMSE | trace ms |",
-          "|---|---|---|---|---|---|---|---|---|"]
+    md = ["| scene | emitters | flags | spacing m | probes | rays | bias (95%) | noise | RMSE | trace ms |",
+          "|---|---|---|---|---|---|---|---|---|---|"]
     for r in rows:
         md.append(
-            f"| {r['scene']} | {r['emitters']} | {r['spacing']} | {r['probes']} | {r['rays']} | "
+            f"| {r['scene']} | {r['emitters']} | {r['flags'] or '-'} | {r['spacing']} | {r['probes']} | {r['rays']} | "
             f"{r['bias']:.4f} ({r['bias_lo']:.4f}..{r['bias_hi']:.4f}) | {r['noise']:.4f} | "
             f"{r['rmse']:.4f} | {r['trace_ms'] if r['trace_ms'] is not None else '-'} |")
     (out / f"{o.out}.md").write_text("\n".join(md) + "\n")

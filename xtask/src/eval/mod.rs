@@ -1,7 +1,8 @@
 //! `cargo xtask eval --scene <builtin | file.gltf> --points points.json
 //! [--updates N] [--backend B] [--probes nx,ny,nz] [--rays R]
 //! [--hysteresis h] [--sky r,g,b] [--emitters sampled|seen-by-rays]
-//! [--frames N] [--spacing s] [--gamma g] [--distance-exponent p] [--adaptive-threshold t|off] [--ray-budget R] [--truth [--paths N] [--truth-error r]] [--dynamic] [--relocate]
+//! [--frames N] [--spacing s] [--gamma g] [--distance-exponent p]
+//! [--irradiance-res N] [--bias-k k] [--adaptive-threshold t|off] [--ray-budget R] [--truth [--paths N] [--truth-error r]] [--dynamic] [--relocate]
 //! [--classify] [--cascades N] [--scroll-to x,y,z]`: converge a volume
 //! over the scene and print, as JSON, the irradiance (W/m^2, pi convention)
 //! at each point.
