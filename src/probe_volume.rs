@@ -72,6 +72,9 @@ pub enum VolumeError {
         value: f32,
         rule: &'static str,
     },
+    /// A call that only a volume with a ray budget can take.
+    #[error("{what}: needs a volume with a ray budget (VolumeSettings::ray_budget)")]
+    NoBudget { what: &'static str },
     /// A setting whose bound comes from the grid or from another setting.
     #[error("{what} = {value}: must be {relation} {bound} = {limit} ({why})")]
     SettingBound {

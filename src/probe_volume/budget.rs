@@ -166,17 +166,14 @@ impl<B: Backend> ProbeVolume<B> {
     }
 
     fn budget_state(&mut self, what: &'static str) -> Result<&mut BudgetState<B>, VolumeError> {
-        self.budget.as_mut().ok_or(VolumeError::Setting {
-            what,
-            value: 0.0,
-            rule: "needs a volume with a ray budget (VolumeSettings::ray_budget)",
-        })
+        self.budget.as_mut().ok_or(VolumeError::NoBudget { what })
     }
 
     /// Each probe's factor in the ray budget from the next update on (view
     /// distance, frustum): finite and >= 0, one per probe in probe order.
     pub fn set_importance(&mut self, backend: &B, importance: &[f32]) -> Result<(), VolumeError> {
         let probes = self.grid.probe_count() as usize;
+        self.budget_state("probe importance")?;
         if importance.len() != probes {
             return Err(VolumeError::SceneShape {
                 what: "probe importance",

@@ -7,7 +7,7 @@ use super::physics::{texels, updated, FURNACE_GRID, SKY_GRID};
 use super::{u32_bytes, Gpu, Io, Lcg};
 use crate::compare::{compare_f32, compare_words, rule, Check, Tolerance};
 use ddgi::backend::{Backend, BufferKind};
-use ddgi::probe_volume::ProbeVolume;
+use ddgi::probe_volume::{ProbeVolume, VolumeError};
 use ddgi::reference::budget as twin;
 use ddgi::scene::builtin;
 use ddgi::volume::{
@@ -231,11 +231,23 @@ fn budgeted<B: Backend>(
         .filter(|list| volume.set_importance(backend, list).is_ok())
         .map(|list| format!("accepted {} values", list.len()))
         .collect();
+    // Without a budget there is nothing to weigh: refused by name.
+    let plain = VolumeSettings {
+        ray_budget: None,
+        ..settings
+    };
+    let mut plain = updated(backend, scene, grid, plain, 0)?;
+    let unbudgeted = match plain.set_importance(backend, &importance) {
+        Err(VolumeError::NoBudget {
+            what: "probe importance",
+        }) => None,
+        other => Some(format!("without a budget: {other:?}")),
+    };
     let refusals = rule(
-        "set_importance refuses a wrong length, NaN and negatives",
+        "set_importance refuses a wrong length, NaN, negatives and a volume without a budget",
         "input rules",
-        hostile.len(),
-        accepted,
+        hostile.len() + 1,
+        accepted.into_iter().chain(unbudgeted),
     );
     volume.set_importance(backend, &importance).map_err(e)?;
     for _ in 0..updates {
