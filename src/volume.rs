@@ -119,7 +119,11 @@ pub struct VolumeSettings {
     pub backface_scale: f32,
     /// Self-shadow k in [0, 4/3]; normal and view biases finite, >= 0 and
     /// together at most the smallest spacing: either way the point moves
-    /// at most one cell, past which it reads another cell's probes.
+    /// at most one cell, past which it reads another cell's probes. The
+    /// point then reads the irradiance that far off the surface: where it
+    /// rises into the room, surfaces (and the bounces from them) read high
+    /// (kernels/README.md, "The second bias": k 0.1 against 0.3 took
+    /// two_rooms' bias from 0.018 to 0.007).
     pub bias: Bias,
     /// Relative perceptual change above which hysteresis halves. >= 0 (not
     /// NaN); +inf turns the halving off. The halving weighs a texel's large
