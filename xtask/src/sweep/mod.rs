@@ -1,6 +1,6 @@
 //! `cargo xtask bench sweep [--quick] [--scene S] [--time-on all|none|B,..]`: speed
 //! against error. On cornell, two_rooms and a small maze it varies rays per
-//! probe, probe spacing, encodings, hysteresis, visibility and adaptive ray
+//! probe, probe spacing, the self-shadow k, encodings, hysteresis, visibility and adaptive ray
 //! budgets (half and a third of the base's rays) one at a time
 //! from a base setting, converges each volume, and measures against the
 //! path-traced ground truth: relative RMSE (with its 95% interval), its
@@ -41,7 +41,7 @@ use ddgi::metrics::{
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
 use ddgi::shade::EmitterMode;
-use ddgi::volume::VolumeSettings;
+use ddgi::volume::{Bias, VolumeSettings};
 use ddgi_targets::Target;
 use std::time::Instant;
 
@@ -124,6 +124,16 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
             budget_mean: None,
         });
     }
+    // The self-shadow offset reads the irradiance 0.75 k x spacing off the
+    // surface: a smaller k trades that bias for self-shadowing
+    // (kernels/README.md, "The second bias").
+    out.push(with(
+        "self-shadow k 0.1".into(),
+        VolumeSettings {
+            bias: Bias::SelfShadow { k: 0.1 },
+            ..base
+        },
+    ));
     // Adaptive budgets under the base's 128: half and a third of its rays.
     for mean in [64, 43] {
         out.push(Config {
