@@ -36,7 +36,8 @@
 //! `--frames` updates after `--updates` (each gathered; "E" is the last):
 //! bias, the relative RMSE of their mean, and noise, their spread.
 //!
-//! points.json is a list of {"p": [x, y, z], "n": [x, y, z]}, or
+//! points.json is a list of {"p": [x, y, z], "n": [x, y, z]} (and
+//! optionally "v": [x, y, z], toward the viewer), or
 //! `surface:N` (N points uniform by area on the scene's surfaces) or
 //! `air:N` (N points in the air inside the bounds); the output is
 //! the same list with "E": [r, g, b] added (and "E_mean", its mean over
@@ -45,8 +46,9 @@
 //! punctual lights and, with `--emitters sampled`, the default, the
 //! emissive triangles) plus the probes' (the gather kernel: sky, every
 //! bounce, and emitters when seen by rays).
-//! The viewer is taken along the
-//! normal (v = n). By default the volume's cells span the scene bounds
+//! Without "v" the viewer is taken along the
+//! normal (v = n); v moves the point off the surface with the self-shadow
+//! bias. By default the volume's cells span the scene bounds
 //! (probes at cell centres; `--spacing s` makes them cubes of side s, at
 //! least 2 and at most 128 per axis), surface points that face out of the
 //! bounds are left out unless no other is found, the sky is black for files and the built-in

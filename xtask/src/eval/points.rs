@@ -95,17 +95,29 @@ fn point(item: &Value) -> anyhow::Result<Point> {
         ));
     }
     let n = vector(item, "n").ok_or_else(|| anyhow::Error::msg(three("n")))?;
-    // In f64: finite f32 components can neither overflow nor underflow there.
-    let length = n.iter().map(|&c| f64::from(c).powi(2)).sum::<f64>().sqrt();
-    if length == 0.0 {
-        return Err(anyhow::anyhow!("\"n\" must have a non-zero length"));
-    }
-    let n = n.map(|c| (f64::from(c) / length) as f32);
-    Ok((p, n, n))
+    let n = unit(n).ok_or_else(|| anyhow::anyhow!("\"n\" must have a non-zero length"))?;
+    // The view direction (toward the viewer) moves the point off the
+    // surface with the self-shadow bias; without one, eval looks along n.
+    let v = match item.get("v") {
+        None => n,
+        Some(_) => {
+            let v = vector(item, "v").ok_or_else(|| anyhow::Error::msg(three("v")))?;
+            unit(v).ok_or_else(|| anyhow::anyhow!("\"v\" must have a non-zero length"))?
+        }
+    };
+    Ok((p, n, v))
+}
+
+/// `v` scaled to length 1, in f64 (finite f32 components can neither
+/// overflow nor underflow there); None at length 0.
+fn unit(v: [f32; 3]) -> Option<[f32; 3]> {
+    let length = v.iter().map(|&c| f64::from(c).powi(2)).sum::<f64>().sqrt();
+    (length > 0.0).then(|| v.map(|c| (f64::from(c) / length) as f32))
 }
 
 /// A points file: a non-empty JSON list of at most MAX_POINTS items, each
-/// an object with "p" and "n" (other keys are kept in the output).
+/// an object with "p" and "n", and "v" (toward the viewer) if the view is
+/// not along n (other keys are kept in the output).
 pub fn read(path: &str) -> anyhow::Result<(Vec<Value>, Vec<Point>)> {
     let meta = std::fs::metadata(path).map_err(|e| anyhow::anyhow!("{path}: {e}"))?;
     // A device or a pipe could block or never end.
@@ -169,6 +181,29 @@ mod tests {
             (n[0] - std::f32::consts::FRAC_1_SQRT_2).abs() < 1e-6,
             "{n:?}"
         );
+    }
+
+    #[test]
+    fn a_view_direction_is_optional_normalised_and_checked() {
+        let (_, points) = parse(
+            "p.json",
+            r#"[{"p": [0, 0, 0], "n": [0, 2, 0], "v": [3, 0, 4]}, {"p": [0, 0, 0], "n": [0, 2, 0]}]"#,
+        )
+        .unwrap();
+        assert_eq!(points[0].2, [0.6, 0.0, 0.8]);
+        assert_eq!(points[1].2, [0.0, 1.0, 0.0], "no v: along the normal");
+        let with_v = |v: &str| format!(r#"[{{"p": [0, 0, 0], "n": [0, 1, 0], "v": {v}}}]"#);
+        assert_eq!(
+            refused(&with_v("[0, 0, 0]")),
+            "p.json: point 0: \"v\" must have a non-zero length"
+        );
+        for v in ["[1, 2]", "null", "[0, 1e39, 0]"] {
+            assert_eq!(
+                refused(&with_v(v)),
+                "p.json: point 0: \"v\" must be exactly three finite numbers",
+                "{v}"
+            );
+        }
     }
 
     #[test]
