@@ -103,6 +103,7 @@ pub(crate) fn moving_instance<B: Backend>(backend: &B) -> Result<(Vec<Check>, Ve
         &rays,
         Encoding::F32,
         0.5,
+        params.bounce != 0,
     );
     let unmoved = twin::ray_buffer(&trace(&scene), Encoding::F32);
     let changed = want.iter().zip(&unmoved).filter(|(a, b)| a != b).count();

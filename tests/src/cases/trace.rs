@@ -31,6 +31,19 @@ fn radiance_tolerance(brightest: f32) -> Tolerance {
     }
 }
 
+/// A ray whose hit reads the probes (the bounce term) carries the sampling
+/// function's error, bounded by the gather case's 256 ULP (~30 roundings,
+/// then x^5 multiplies relative error by 5), under albedo / pi. Since the
+/// self-shadow k fell from 0.3 to 0.1, GL and Dawn read up to 152 ULP on
+/// 4 of lit Cornell's 10362 rays (all were within 32 at 0.3).
+fn bounce_radiance_tolerance(brightest: f32) -> Tolerance {
+    Tolerance {
+        ulp: 256,
+        reason: "the bounce term is the sampling function's (gather: ~30 roundings, x5 by the power); absolute floor 2^-20 of the peak",
+        ..radiance_tolerance(brightest)
+    }
+}
+
 /// The hit distance is the BVH's t (see cases/bvh.rs), times 0.2 for backfaces.
 fn distance_tolerance(scale: f32) -> Tolerance {
     Tolerance {
@@ -327,7 +340,13 @@ pub(crate) fn probe_rays<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>,
                     ][step]
                 );
                 checks.extend(compare_rays(
-                    &label, got, &expected, &rays, encoding, scale,
+                    &label,
+                    got,
+                    &expected,
+                    &rays,
+                    encoding,
+                    scale,
+                    params.bounce != 0,
                 ));
                 if step == 3 {
                     continue;
@@ -353,6 +372,7 @@ pub(crate) fn compare_rays(
     rays: &[twin::TracedRay],
     encoding: Encoding,
     scale: f32,
+    bounce: bool,
 ) -> Vec<Check> {
     let stride = ray_stride(encoding);
     let decode = |words: &[u32], i: usize| {
@@ -376,7 +396,12 @@ pub(crate) fn compare_rays(
         got_d.push(gd);
         want_d.push(wd);
     }
-    let radiance = code_step(encoding, brightest, radiance_tolerance(brightest));
+    let shading = if bounce {
+        bounce_radiance_tolerance(brightest)
+    } else {
+        radiance_tolerance(brightest)
+    };
+    let radiance = code_step(encoding, brightest, shading);
     let label = |i: usize| format!("ray {}", i / 3);
     let mut checks = vec![
         compare_f32(
