@@ -122,9 +122,9 @@ pub struct VolumeSettings {
     /// at most one cell, past which it reads another cell's probes. The
     /// point then reads the irradiance that far off the surface: where it
     /// rises into the room, surfaces (and the bounces from them) read high.
-    /// Default k 0.1: against 0.3 it took two_rooms' bias from 0.018 to
-    /// 0.007, with no leak, and read lower at grazing views too
-    /// (kernels/README.md, "The second bias").
+    /// k 0.1 took two_rooms' bias from 0.018 to 0.007, but reads worse
+    /// than 0.3 at the finest spacings of the Cornell box and the maze, so
+    /// the default stays 0.3 (kernels/README.md, "The second bias").
     pub bias: Bias,
     /// Relative perceptual change above which hysteresis halves. >= 0 (not
     /// NaN); +inf turns the halving off. The halving weighs a texel's large
@@ -285,7 +285,7 @@ impl Default for VolumeSettings {
             gamma: 5.0,
             distance_exponent: 50.0,
             backface_scale: 0.2,
-            bias: Bias::SelfShadow { k: 0.1 },
+            bias: Bias::SelfShadow { k: 0.3 },
             adaptive_threshold: 0.25,
             seed: 0xdd91,
             cache_rays: true,

@@ -33,9 +33,9 @@ fn radiance_tolerance(brightest: f32) -> Tolerance {
 
 /// A ray whose hit reads the probes (the bounce term) carries the sampling
 /// function's error, bounded by the gather case's 256 ULP (~30 roundings,
-/// then x^5 multiplies relative error by 5), under albedo / pi. Since the
-/// self-shadow k fell from 0.3 to 0.1, GL and Dawn read up to 152 ULP on
-/// 4 of lit Cornell's 10362 rays (all were within 32 at 0.3).
+/// then x^5 multiplies relative error by 5), under albedo / pi. At the
+/// self-shadow k 0.1, GL and Dawn read up to 152 ULP on 4 of lit
+/// Cornell's 10362 rays (within 32 at the default 0.3, by margin).
 fn bounce_radiance_tolerance(brightest: f32) -> Tolerance {
     Tolerance {
         ulp: 256,

@@ -125,12 +125,12 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
         });
     }
     // The self-shadow offset reads the irradiance 0.75 k x spacing off the
-    // surface: the default's k 0.1 against the 0.3 it replaced
+    // surface: a smaller k trades that bias against the fine spacings'
     // (kernels/README.md, "The second bias").
     out.push(with(
-        "self-shadow k 0.3".into(),
+        "self-shadow k 0.1".into(),
         VolumeSettings {
-            bias: Bias::SelfShadow { k: 0.3 },
+            bias: Bias::SelfShadow { k: 0.1 },
             ..base
         },
     ));
