@@ -125,8 +125,8 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
         });
     }
     // The self-shadow offset reads the irradiance 0.75 k x spacing off the
-    // surface: a smaller k trades that bias against the fine spacings'
-    // (kernels/README.md, "The second bias").
+    // surface: a smaller k lowers that bias at coarse spacings and reads
+    // worse at the finest (kernels/README.md, "The second bias").
     out.push(with(
         "self-shadow k 0.1".into(),
         VolumeSettings {
