@@ -294,6 +294,18 @@ pub struct BiasNoise {
     pub noise: f64,
 }
 
+/// Each point's irradiance averaged over the frames (`frames[frame][point]`),
+/// in f64: against the truth, its error is the point's bias.
+pub fn frame_means(frames: &[Vec<[f32; 3]>]) -> Vec<[f64; 3]> {
+    let count = frames.len().max(1) as f64;
+    let points = frames.first().map_or(0, Vec::len);
+    (0..points)
+        .map(|i| {
+            std::array::from_fn(|c| frames.iter().map(|f| f64::from(f[i][c])).sum::<f64>() / count)
+        })
+        .collect()
+}
+
 /// Bias and noise over `frames[frame][point]` against `truth`. Blending
 /// makes frames an exponential moving average of independent updates with
 /// coefficient `hysteresis`, so they are correlated: the mean's own noise
@@ -305,14 +317,15 @@ pub fn bias_and_noise(frames: &[Vec<[f32; 3]>], truth: &[Estimate], hysteresis: 
     let h = f64::from(hysteresis).clamp(0.0, 0.9999);
     let correlation = (1.0 + h) / (1.0 - h);
     let (mut spread, mut energy) = (0.0, 0.0);
+    let all_means = frame_means(frames);
     let mut means = Vec::with_capacity(truth.len());
     let mut widened = Vec::with_capacity(truth.len());
     for (point, t) in truth.iter().enumerate() {
-        let mut mean = [0.0f64; 3];
+        // No frames: every mean reads 0, as the sums over none did.
+        let mean = all_means.get(point).copied().unwrap_or([0.0; 3]);
         let mut var = [0.0f64; 3];
         for c in 0..3 {
             let values = frames.iter().map(|f| f64::from(f[point][c]));
-            mean[c] = values.clone().sum::<f64>() / count;
             var[c] = values.map(|v| (v - mean[c]) * (v - mean[c])).sum::<f64>() / count;
             spread += var[c];
             energy += t.mean[c] * t.mean[c];

@@ -22,6 +22,7 @@ pub(crate) use gather::{gather_buffers, read_gathered};
 pub use render::Image;
 pub use timings::UpdateTimings;
 use validate::validate;
+pub use validate::MAX_SELF_SHADOW_K;
 pub use variability::ProbeVariability;
 
 /// Largest tile interior: blend's workgroup arrays hold 16 x 16 texels.

@@ -173,7 +173,7 @@ impl<B: Backend> ProbeVolume<B> {
     /// distance, frustum): finite and >= 0, one per probe in probe order.
     pub fn set_importance(&mut self, backend: &B, importance: &[f32]) -> Result<(), VolumeError> {
         let probes = self.grid.probe_count() as usize;
-        self.budget_state("probe importance")?;
+        let budget = self.budget_state("probe importance")?;
         if importance.len() != probes {
             return Err(VolumeError::SceneShape {
                 what: "probe importance",
@@ -191,7 +191,6 @@ impl<B: Backend> ProbeVolume<B> {
                 rule: "each must be finite and >= 0",
             });
         }
-        let budget = self.budget_state("probe importance")?;
         backend.write_buffer(&budget.importance, bytemuck::cast_slice(importance))?;
         Ok(())
     }

@@ -247,7 +247,7 @@ const RELOCATION_REACH: f32 = 0.45;
 
 /// The self-shadow bias moves a point by at most 0.75 k x the smallest
 /// spacing: 4/3 is one cell.
-const MAX_SELF_SHADOW_K: f32 = 4.0 / 3.0;
+pub const MAX_SELF_SHADOW_K: f32 = 4.0 / 3.0;
 
 /// Settings bounded by the grid or by another setting.
 fn bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {

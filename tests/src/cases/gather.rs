@@ -19,9 +19,11 @@ cases! {
 /// (bilinear taps, wrap, Chebyshev's ratio and cube, the crush, two 8-term
 /// sums, a division), some fused on the GPU, and the power 5 multiplies
 /// relative error by 5: 256 ULP, or 2^-20 of the largest result.
+pub(crate) const SAMPLING_ULP: u32 = 256;
+
 fn tolerance(peak: f32) -> Tolerance {
     Tolerance {
-        ulp: 256,
+        ulp: SAMPLING_ULP,
         abs: peak * 9.536_743e-7,
         reason: "~30 roundings, then x^5 multiplies relative error by 5",
     }

@@ -38,7 +38,7 @@ fn radiance_tolerance(brightest: f32) -> Tolerance {
 /// Cornell's 10362 rays (within 32 at the default 0.3, by margin).
 fn bounce_radiance_tolerance(brightest: f32) -> Tolerance {
     Tolerance {
-        ulp: 256,
+        ulp: super::gather::SAMPLING_ULP,
         reason: "the bounce term is the sampling function's (gather: ~30 roundings, x5 by the power); absolute floor 2^-20 of the peak",
         ..radiance_tolerance(brightest)
     }

@@ -75,8 +75,10 @@ use clap::Args;
 use ddgi::backend::Backend;
 use ddgi::bvh::SceneBvh;
 use ddgi::cascades::{CascadeSettings, Cascades};
-use ddgi::metrics::{bias_and_noise, leak_ratio, relative_rmse};
-use ddgi::probe_volume::{ProbeVolume, UpdateTimings, MAX_RAYS, MAX_RES, MIN_RES};
+use ddgi::metrics::{bias_and_noise, frame_means, leak_ratio, relative_rmse};
+use ddgi::probe_volume::{
+    ProbeVolume, UpdateTimings, MAX_RAYS, MAX_RES, MAX_SELF_SHADOW_K, MIN_RES,
+};
 use ddgi::reference::shade::{direct_irradiance, pcg_hash, sampled_emitters};
 use ddgi::scene::Scene;
 use ddgi::shade::{EmitterMode, ShadeBuffers};
@@ -245,7 +247,7 @@ fn bias_k(v: &str) -> Result<f32, String> {
     args::number("--bias-k", v, BIAS_K)
 }
 const BIAS_K: Real = Real {
-    ok: |k| (0.0..=4.0 / 3.0).contains(&k),
+    ok: |k| (0.0..=MAX_SELF_SHADOW_K).contains(&k),
     rule: "a number in [0, 4/3]",
 };
 fn gamma(v: &str) -> Result<f32, String> {
@@ -584,7 +586,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         .enumerate()
         .map(|(i, (mut item, e))| {
             item["E"] = json!(e);
-            item["E_mean"] = json!(means[i]);
+            item["E_mean"] = json!(means[i].map(|m| m as f32));
             item["E_direct"] = json!(direct[i]);
             if let Some(t) = truth.as_ref().map(|t| t[i]) {
                 item["truth"] =
@@ -606,20 +608,6 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         .collect();
     println!("{}", serde_json::to_string_pretty(&out)?);
     Ok(())
-}
-
-/// Each point's irradiance averaged over the frames: with the truth, its
-/// error is the point's bias.
-fn frame_means(frames: &[Vec<[f32; 3]>]) -> Vec<[f32; 3]> {
-    let count = frames.len().max(1) as f64;
-    let points = frames.first().map_or(0, Vec::len);
-    (0..points)
-        .map(|i| {
-            std::array::from_fn(|c| {
-                (frames.iter().map(|f| f64::from(f[i][c])).sum::<f64>() / count) as f32
-            })
-        })
-        .collect()
 }
 
 /// The truth's paths per point, refined to `--truth-error` when not 0.
