@@ -412,14 +412,34 @@ impl<'a> PathTracer<'a> {
         settings: &TruthSettings,
         stream: u64,
     ) -> Estimate {
+        match settings.refine {
+            Some(refine) => {
+                self.irradiance_until(p, n, settings, stream, refine.max_batches, |e| {
+                    refine.met_by(e)
+                })
+            }
+            None => self.irradiance(p, n, settings, stream),
+        }
+    }
+
+    /// Irradiance at `p` in batches of `settings.paths` (streams as
+    /// `refined_irradiance`), until `met` holds or `max_batches` are in:
+    /// for a caller whose target is not a share of the mean (the demo's
+    /// display levels).
+    pub fn irradiance_until(
+        &self,
+        p: V3,
+        n: V3,
+        settings: &TruthSettings,
+        stream: u64,
+        max_batches: u32,
+        met: impl Fn(&Estimate) -> bool,
+    ) -> Estimate {
         let first = self.irradiance(p, n, settings, stream);
-        let Some(refine) = settings.refine else {
-            return first;
-        };
         let (mut sum, mut variance) = (first.mean, first.std_error.map(|s| s * s));
         let mut estimate = first;
-        for batch in 1..refine.max_batches.max(1) {
-            if refine.met_by(&estimate) {
+        for batch in 1..max_batches.max(1) {
+            if met(&estimate) {
                 break;
             }
             let more = self.irradiance(p, n, settings, stream + (u64::from(batch) << 32));
@@ -438,7 +458,6 @@ impl<'a> PathTracer<'a> {
         estimate
     }
 
-    /// Irradiance at every (position, normal), in parallel over points.
     pub fn irradiance_at(&self, points: &[(V3, V3)], settings: &TruthSettings) -> Vec<Estimate> {
         points
             .par_iter()

@@ -22,7 +22,7 @@ use ddgi::probe_volume::ProbeVolume;
 use ddgi::reference::bvh::{self as rbvh, NO_HIT};
 use ddgi::reference::camera::{primary_ray, tone_curve, tone_map};
 use ddgi::scene::{builtin, Scene};
-use ddgi::truth::pathtrace::{Estimate, PathTracer, Refine, TruthSettings};
+use ddgi::truth::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use ddgi_targets::Target;
 use images::{difference, side_by_side, write_png, Picture};
@@ -43,7 +43,7 @@ struct Setup {
     scene: Scene,
     probes: [u32; 3],
     camera: CameraParams,
-    /// Truth paths per pixel in each batch (TRUTH_MAX_BATCHES at most).
+    /// Truth paths per pixel in each batch (TRUTH_MAX_PATHS at most in all).
     truth_paths: u32,
     /// two_rooms: the x that splits the lit room (x < split) from the closed one.
     split_x: Option<f32>,
@@ -170,18 +170,30 @@ fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> anyhow::Re
     })
 }
 
-/// The truth's pixels are refined until their standard error is at most
-/// this share of their irradiance: through x / (1 + x) and the sRGB curve
-/// that is at most 0.44 x 255 x 1.5% = 1.7 of 256 display levels, and far
-/// less in most of the picture (`TruthNoise` measures it), where noise of
-/// one level is not visible.
-const TRUTH_RELATIVE_ERROR: f64 = 0.015;
-/// A pixel that has not met it after this many batches stops anyway.
-const TRUTH_MAX_BATCHES: u32 = 4;
+/// The truth's pixels are refined until their noise (one standard error
+/// through the tone curve) is at most this many display levels of 255:
+/// below the 8-bit step itself, so no noise shows. A target share of the
+/// irradiance would spend most paths where the picture is dark and a
+/// level is a large share.
+const TRUTH_LEVELS: f64 = 1.0;
+/// A pixel that has not met it after this many paths stops anyway.
+const TRUTH_MAX_PATHS: u32 = 4096;
+
+/// A pixel's noise in display levels: the largest channel's step when its
+/// radiance `l` rises by one standard error of the irradiance times the
+/// surface's `reflect` (albedo / pi).
+fn noise_levels(exposure: f32, l: V3, reflect: V3, e: &Estimate) -> f64 {
+    (0..3)
+        .map(|c| {
+            let sigma = reflect[c] * e.std_error[c] as f32;
+            let up = tone_curve(l[c] + sigma, exposure);
+            f64::from(255.0 * (up - tone_curve(l[c], exposure)))
+        })
+        .fold(0.0, f64::max)
+}
 
 /// How converged a truth picture is: its paths per pixel and its noise in
-/// display levels (one pixel's standard error through the tone curve, in
-/// 1/255ths), over the pixels where a surface was path traced.
+/// display levels, over the pixels where a surface was path traced.
 #[derive(Clone, Copy, Debug)]
 pub struct TruthNoise {
     pub mean_paths: f64,
@@ -191,19 +203,10 @@ pub struct TruthNoise {
 }
 
 impl TruthNoise {
-    fn measure(pixels: &[(f32, V3, V3, &Estimate)]) -> Self {
-        // (exposure, radiance, albedo / pi, estimate) per traced pixel.
+    fn measure(exposure: f32, pixels: &[TruthPixel]) -> Self {
         let mut levels: Vec<f64> = pixels
             .iter()
-            .map(|(exposure, l, reflect, e)| {
-                (0..3)
-                    .map(|c| {
-                        let sigma = reflect[c] * e.std_error[c] as f32;
-                        let up = tone_curve(l[c] + sigma, *exposure);
-                        f64::from(255.0 * (up - tone_curve(l[c], *exposure)))
-                    })
-                    .fold(0.0, f64::max)
-            })
+            .map(|p| noise_levels(exposure, p.radiance(), p.reflect, &p.estimate))
             .collect();
         levels.sort_by(f64::total_cmp);
         let at = |q: f64| {
@@ -213,30 +216,68 @@ impl TruthNoise {
         };
         let n = pixels.len().max(1) as f64;
         Self {
-            mean_paths: pixels.iter().map(|p| f64::from(p.3.paths)).sum::<f64>() / n,
-            max_paths: pixels.iter().map(|p| p.3.paths).max().unwrap_or(0),
+            mean_paths: pixels
+                .iter()
+                .map(|p| f64::from(p.estimate.paths))
+                .sum::<f64>()
+                / n,
+            max_paths: pixels.iter().map(|p| p.estimate.paths).max().unwrap_or(0),
             levels_median: at(0.5).unwrap_or(0.0),
             levels_p99: at(0.99).unwrap_or(0.0),
         }
     }
 }
 
-/// How the truth pictures are traced: batches of the setup's paths per
-/// pixel, refined to TRUTH_RELATIVE_ERROR.
-fn truth_settings(setup: &Setup) -> TruthSettings {
-    TruthSettings {
-        paths: setup.truth_paths,
-        refine: Some(Refine {
-            relative_error: TRUTH_RELATIVE_ERROR,
-            max_batches: TRUTH_MAX_BATCHES,
-        }),
-        ..Default::default()
+/// One path-traced pixel: what its surface emits and reflects, and the
+/// irradiance there.
+struct TruthPixel {
+    emission: V3,
+    reflect: V3,
+    estimate: Estimate,
+}
+
+impl TruthPixel {
+    fn radiance(&self) -> V3 {
+        std::array::from_fn(|c| self.emission[c] + self.reflect[c] * self.estimate.mean[c] as f32)
     }
+}
+
+/// The truth at each visible (point, normal, triangle), each refined in
+/// batches of the setup's paths until its pixel's noise is at most
+/// TRUTH_LEVELS (point i takes the streams `irradiance_at` gives it).
+fn truth_pixels(setup: &Setup, tracer: &PathTracer, visible: &[(V3, V3, u32)]) -> Vec<TruthPixel> {
+    use rayon::prelude::*;
+    let settings = TruthSettings {
+        paths: setup.truth_paths,
+        ..Default::default()
+    };
+    let exposure = setup.camera.exposure;
+    visible
+        .par_iter()
+        .enumerate()
+        .map(|(i, &(p, n, triangle))| {
+            let m =
+                &setup.scene.materials[tracer.bvh().triangles[triangle as usize].material as usize];
+            let reflect = m.albedo.map(|a| a / std::f32::consts::PI);
+            let pixel = |estimate| TruthPixel {
+                emission: m.emission,
+                reflect,
+                estimate,
+            };
+            let met = |e: &Estimate| {
+                let l = pixel(*e).radiance();
+                noise_levels(exposure, l, reflect, e) <= TRUTH_LEVELS
+            };
+            let batches = TRUTH_MAX_PATHS / setup.truth_paths;
+            let estimate = tracer.irradiance_until(p, n, &settings, i as u64, batches, met);
+            pixel(estimate)
+        })
+        .collect()
 }
 
 /// The ground truth, pixel by pixel: emission + albedo / pi x the path
 /// traced irradiance at the visible point (the sky where nothing is hit),
-/// each pixel refined until it is converged (`TRUTH_RELATIVE_ERROR`).
+/// each pixel refined until its noise is below a display level.
 fn truth_picture(setup: &Setup) -> (Picture, TruthNoise) {
     let cam = &setup.camera;
     let tracer = PathTracer::new(&setup.scene);
@@ -255,20 +296,15 @@ fn truth_picture(setup: &Setup) -> (Picture, TruthNoise) {
         } else if hit.front {
             let p = std::array::from_fn(|k| origin[k] + d[k] * hit.t);
             hit_x[i] = p[0];
-            visible.push((p, rbvh::hit_normal(bvh, &hit)));
-            owners.push((i, hit.triangle));
+            visible.push((p, rbvh::hit_normal(bvh, &hit), hit.triangle));
+            owners.push(i);
         }
     }
-    let settings = truth_settings(setup);
-    let estimates = tracer.irradiance_at(&visible, &settings);
-    let mut traced = Vec::with_capacity(estimates.len());
-    for ((i, triangle), e) in owners.iter().zip(&estimates) {
-        let m = &setup.scene.materials[bvh.triangles[*triangle as usize].material as usize];
-        let reflect = m.albedo.map(|a| a / std::f32::consts::PI);
-        radiance[*i] = std::array::from_fn(|c| m.emission[c] + reflect[c] * e.mean[c] as f32);
-        traced.push((cam.exposure, radiance[*i], reflect, e));
+    let traced = truth_pixels(setup, &tracer, &visible);
+    for (i, pixel) in owners.iter().zip(&traced) {
+        radiance[*i] = pixel.radiance();
     }
-    let noise = TruthNoise::measure(&traced);
+    let noise = TruthNoise::measure(cam.exposure, &traced);
     let rgba8 = radiance
         .iter()
         .map(|l| tone_map(*l, cam.exposure))
@@ -457,8 +493,9 @@ mod tests {
     use super::*;
 
     /// What a converged truth picture costs: every 61st traced pixel of
-    /// each setup refined as the demo does, its paths and time per pixel
-    /// (a report to run by hand with `--ignored --nocapture`, not a check).
+    /// each setup refined as the demo does, its paths, noise and time per
+    /// pixel (a report to run by hand with `--ignored --nocapture`, not a
+    /// check).
     #[test]
     #[ignore]
     fn report_truth_cost_per_pixel() {
@@ -471,25 +508,25 @@ mod tests {
                 let hit = rbvh::trace(tracer.bvh(), origin, d, 1e30, false);
                 if hit.triangle != NO_HIT && hit.front {
                     let p = std::array::from_fn(|k| origin[k] + d[k] * hit.t);
-                    visible.push((p, rbvh::hit_normal(tracer.bvh(), &hit)));
+                    visible.push((p, rbvh::hit_normal(tracer.bvh(), &hit), hit.triangle));
                 }
             }
-            let settings = truth_settings(&setup);
             let start = Instant::now();
-            let estimates = tracer.irradiance_at(&visible, &settings);
+            let pixels = truth_pixels(&setup, &tracer, &visible);
             let seconds = start.elapsed().as_secs_f64();
-            let paths: Vec<u32> = estimates.iter().map(|e| e.paths).collect();
-            let capped = estimates
-                .iter()
-                .filter(|e| !settings.refine.unwrap().met_by(e))
-                .count();
+            let noise = TruthNoise::measure(cam.exposure, &pixels);
+            let cap = TRUTH_MAX_PATHS / setup.truth_paths * setup.truth_paths;
+            let capped = pixels.iter().filter(|p| p.estimate.paths == cap).count();
             eprintln!(
-                "{}: {} pixels sampled of {}, {:.0} paths per pixel on average (max {}), {capped} capped, {:.2} ms per pixel: {:.0} s for the picture",
+                "{}: {} pixels sampled of {}, {:.0} paths per pixel on average (max {}), {capped} at the cap, \
+                 noise {:.2} levels median, {:.2} p99; {:.2} ms per pixel: {:.0} s for the picture",
                 setup.name,
                 visible.len(),
                 cam.pixel_count(),
-                paths.iter().map(|&p| f64::from(p)).sum::<f64>() / paths.len() as f64,
-                paths.iter().max().unwrap(),
+                noise.mean_paths,
+                noise.max_paths,
+                noise.levels_median,
+                noise.levels_p99,
                 1e3 * seconds / visible.len() as f64,
                 seconds * 61.0
             );
