@@ -122,6 +122,8 @@ fn the_reported_error_matches_the_spread_over_seeds() {
 /// Time and worst error of three truths on the eval points: the one
 /// before next-event estimation (what the issue timed), today's fixed
 /// 4096 paths, and refined to 1% (a report to run by hand, as above).
+/// Three rounds, the order reversed every other one, so that a drift in
+/// the machine's speed reads on all three alike; each time is the fastest.
 #[test]
 #[ignore]
 fn report_refined_against_the_truth_without_emitter_sampling() {
@@ -138,18 +140,29 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
     let refined = TruthSettings {
         refine: Some(Refine {
             relative_error: 0.01,
-            max_batches: 32,
+            max_batches: 16,
         }),
         ..Default::default()
     };
-    for (name, settings) in [
+    let truths = [
         ("old", old),
         ("fixed", TruthSettings::default()),
         ("refined", refined),
-    ] {
-        let start = std::time::Instant::now();
-        let estimates = tracer.irradiance_at(&points, &settings);
-        let seconds = start.elapsed().as_secs_f64();
+    ];
+    let mut fastest = [f64::INFINITY; 3];
+    let mut results = vec![Vec::new(); 3];
+    for round in 0..3 {
+        let mut order = [0, 1, 2];
+        if round % 2 == 1 {
+            order.reverse();
+        }
+        for i in order {
+            let start = std::time::Instant::now();
+            results[i] = tracer.irradiance_at(&points, &truths[i].1);
+            fastest[i] = fastest[i].min(start.elapsed().as_secs_f64());
+        }
+    }
+    for (((name, _), estimates), seconds) in truths.iter().zip(&results).zip(fastest) {
         let mut errors: Vec<f64> = estimates.iter().map(relative_error).collect();
         errors.sort_by(f64::total_cmp);
         let over = errors.iter().filter(|e| **e > 0.01).count();
