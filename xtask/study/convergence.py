@@ -5,7 +5,7 @@ cells, `eval --spacing`) and rays per probe, on cornell, two_rooms and the
 maze, with both emitter modes on cornell (the others have no emitters).
 
     python3 xtask/study/convergence.py [--quick] [--scene S ...]
-        [--spacings a,b,c] [-- EVAL_FLAGS ...]
+        [--spacings a,b,c] [--updates N] [-- EVAL_FLAGS ...]
 
 Runs the release xtask binary (builds it first) and writes
 target/ddgi/convergence.{json,md}. A measurement, not a test: nothing here
@@ -71,6 +71,7 @@ def main():
     ap.add_argument("--modes", default="sampled,seen-by-rays")
     ap.add_argument("--rays", help="rays per probe at the middle spacing, comma-separated")
     ap.add_argument("--out", default="convergence", help="file stem under target/ddgi")
+    ap.add_argument("--updates", type=int, default=96, help="updates before the frames (hysteresis lag must settle first)")
     ap.add_argument("--spacings", help="cube-cell spacings in metres, comma-separated (one scene)")
     ap.add_argument("eval_flags", nargs="*", help="after --: passed to every eval run (--relocate, --bias-k k, --backend B, ...)")
     o = ap.parse_args()
@@ -91,7 +92,7 @@ def main():
             middle = all_spacings[len(all_spacings) // 2]
             runs = [(s, 128) for s in spacings] + [(middle, r) for r in rays if r != 128]
             for s, r in runs:
-                row = run_eval(scene, s, r, mode, "surface:64", 32, 32, o.eval_flags)
+                row = run_eval(scene, s, r, mode, "surface:64", o.updates, 32, o.eval_flags)
                 print(json.dumps(row), flush=True)
                 rows.append(row)
     out = ROOT / "target" / "ddgi"
