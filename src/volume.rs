@@ -87,6 +87,8 @@ pub struct VolumeSettings {
     /// they never blend (their quadrature error would stay in the maps, a
     /// bias of about fixed / rays_per_probe); fewer than `rays_per_probe`,
     /// so that some rays do. At least 1 with relocation or classification.
+    /// Without either nothing reads them, so none is traced: every ray
+    /// rotates and blends (`traced_fixed_rays`), as in RTXGI.
     pub fixed_rays: u32,
     /// How far probe rays trace (misses report this distance); None:
     /// unbounded (1e30 m), so every probe that can see the sky does.
@@ -269,6 +271,19 @@ impl Default for TraceOptions {
     }
 }
 
+impl VolumeSettings {
+    /// The fixed rays each probe traces: `fixed_rays` where relocation or
+    /// classification reads them, else 0 (a fixed ray nothing reads would
+    /// only take a rotated ray's place in the blend).
+    pub fn traced_fixed_rays(&self) -> u32 {
+        if self.relocation || self.classification {
+            self.fixed_rays
+        } else {
+            0
+        }
+    }
+}
+
 impl Default for VolumeSettings {
     fn default() -> Self {
         Self {
@@ -361,7 +376,7 @@ impl VolumeParams {
             origin: grid.origin,
             rays_per_probe: s.rays_per_probe,
             spacing: grid.spacing,
-            fixed_rays: s.fixed_rays,
+            fixed_rays: s.traced_fixed_rays(),
             counts: grid.counts,
             max_distance: s.max_distance.unwrap_or(1e30),
             irradiance_res: s.irradiance_res,

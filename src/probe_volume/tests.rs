@@ -215,7 +215,12 @@ fn bound_refused(grid: ProbeGrid, s: VolumeSettings) -> Option<(&'static str, &'
 
 #[test]
 fn every_ray_fixed_is_refused_one_rotated_ray_is_not() {
-    let ok = VolumeSettings::default();
+    // Fixed rays are traced only where classification (or relocation)
+    // reads them.
+    let ok = VolumeSettings {
+        classification: true,
+        ..Default::default()
+    };
     for (rays, fixed) in [(32, 32), (16, 32), (1, 1)] {
         let s = VolumeSettings {
             rays_per_probe: rays,
@@ -241,13 +246,38 @@ fn every_ray_fixed_is_refused_one_rotated_ray_is_not() {
             .starts_with("fixed rays = 32: must be < rays per probe = 32 (with no rotated ray"),
         "{e}"
     );
-    for (rays, fixed) in [(33, 32), (1, 0)] {
-        let s = VolumeSettings {
-            rays_per_probe: rays,
-            fixed_rays: fixed,
-            ..ok
+    let s = VolumeSettings {
+        rays_per_probe: 33,
+        ..ok
+    };
+    assert_eq!(bound_refused(grid([2; 3]), s), None);
+    // Without a reader none is traced: 16 rays under the default 32 fixed,
+    // or 1 ray and none fixed, all rotate, and the params say so.
+    let one = VolumeSettings {
+        rays_per_probe: 1,
+        fixed_rays: 0,
+        ..Default::default()
+    };
+    assert_eq!(bound_refused(grid([2; 3]), one), None);
+    let unread = VolumeSettings {
+        rays_per_probe: 16,
+        ..Default::default()
+    };
+    assert_eq!(bound_refused(grid([2; 3]), unread), None);
+    assert_eq!(unread.traced_fixed_rays(), 0);
+    let params = crate::volume::VolumeParams::new(
+        &grid([2; 3]),
+        &unread,
+        &crate::volume::ray_rotation(0, 0),
+    );
+    assert_eq!(params.fixed_rays, 0);
+    for (relocation, classification) in [(true, false), (false, true)] {
+        let read = VolumeSettings {
+            relocation,
+            classification,
+            ..unread
         };
-        assert_eq!(bound_refused(grid([2; 3]), s), None);
+        assert_eq!(read.traced_fixed_rays(), 32);
     }
 }
 
@@ -477,9 +507,11 @@ fn resolutions_below_three_are_refused() {
 #[test]
 fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
     use crate::volume::RayBudget;
-    // 8 probes x 64 rays, 32 fixed: floors of 32 + 8 = 40 each.
+    // 8 probes x 64 rays, 32 fixed (classification reads them): floors of
+    // 32 + 8 = 40 each.
     let with = |total: u32, min_rotated_rays: u32, age_priority: f32| VolumeSettings {
         rays_per_probe: 64,
+        classification: true,
         ray_budget: Some(RayBudget {
             total,
             min_rotated_rays,

@@ -119,7 +119,8 @@ fn budget_bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError
     }
     let probes = u64::from(grid.probe_count());
     let full = u64::from(s.rays_per_probe);
-    let floor = probes * (u64::from(s.fixed_rays) + u64::from(budget.min_rotated_rays)).min(full);
+    let floor =
+        probes * (u64::from(s.traced_fixed_rays()) + u64::from(budget.min_rotated_rays)).min(full);
     let total = u64::from(budget.total);
     let (ok, relation, bound, limit, why) = if total < floor {
         (
@@ -270,9 +271,9 @@ fn bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError> {
         &'static str,
     ); 6] = [
         (
-            s.fixed_rays < s.rays_per_probe,
+            s.traced_fixed_rays() < s.rays_per_probe,
             "fixed rays",
-            s.fixed_rays as f32,
+            s.traced_fixed_rays() as f32,
             "<",
             "rays per probe",
             s.rays_per_probe as f32,

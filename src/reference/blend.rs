@@ -374,9 +374,11 @@ mod tests {
     /// stays in the mean whatever the updates: 0.062, and this fails.
     #[test]
     fn a_bright_cap_averages_to_its_irradiance_with_the_fixed_rays_left_out() {
+        // Relocation reads (so traces) the fixed rays.
         let settings = VolumeSettings {
             rays_per_probe: 64,
             fixed_rays: 32,
+            relocation: true,
             hysteresis: 0.9,
             gamma: 1.0,
             adaptive_threshold: f32::INFINITY,

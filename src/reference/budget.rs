@@ -184,9 +184,11 @@ mod tests {
             spacing: [1.0; 3],
             counts: [4, 3, 2],
         };
+        // Classification reads (so traces) the fixed rays.
         let settings = VolumeSettings {
             rays_per_probe: 128,
             fixed_rays: 16,
+            classification: true,
             ..Default::default()
         };
         let mut p = VolumeParams::new(&grid, &settings, &ray_rotation(1, 0));

@@ -43,9 +43,12 @@ fn params(counts: [u32; 3], budget: u32) -> VolumeParams {
         spacing: [1.0; 3],
         counts,
     };
+    // Classification reads the fixed rays, so they are traced (and its
+    // sleeping probes, below, trace only them).
     let settings = VolumeSettings {
         rays_per_probe: RAYS,
         fixed_rays: FIXED,
+        classification: true,
         ray_budget: Some(ray_budget(budget)),
         ..Default::default()
     };
@@ -255,7 +258,7 @@ fn budgeted<B: Backend>(
     }
     let counts = volume.ray_counts(backend).map_err(e)?;
     let spent: u32 = counts.iter().sum();
-    let floor = settings.fixed_rays + 8;
+    let floor = settings.traced_fixed_rays() + 8;
     let full = settings.rays_per_probe;
     let mut failures = Vec::new();
     if spent > budget {

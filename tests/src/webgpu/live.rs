@@ -244,7 +244,7 @@ fn params_layout(base: &VolumeParams, settings: &VolumeSettings, buffer: u32) ->
         frame: offset_of!(VolumeParams, frame),
         probe_count: base.probe_count(),
         max_rays: settings.rays_per_probe,
-        fixed_rays: settings.fixed_rays,
+        fixed_rays: settings.traced_fixed_rays(),
         hysteresis_default: settings.hysteresis,
     }
 }

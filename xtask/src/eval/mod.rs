@@ -481,7 +481,7 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         None => ProbeGrid::cell_centres(lo, hi, o.probes),
     };
     eprintln!("probes {:?}, spacing {:?} m", grid.counts, grid.spacing);
-    let settings = VolumeSettings {
+    let mut settings = VolumeSettings {
         rays_per_probe: o.rays,
         hysteresis: o.hysteresis,
         relocation: o.relocate,
@@ -494,13 +494,13 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         bias: o
             .bias_k
             .map_or(VolumeSettings::default().bias, |k| Bias::SelfShadow { k }),
-        ray_budget: o
-            .ray_budget
-            .map(|mean| budget_of(mean, o.rays, grid.probe_count()))
-            .transpose()
-            .map_err(|e| anyhow::anyhow!(e))?,
         ..Default::default()
     };
+    settings.ray_budget = o
+        .ray_budget
+        .map(|mean| budget_of(mean, &settings, grid.probe_count()))
+        .transpose()
+        .map_err(|e| anyhow::anyhow!(e))?;
     // Air points face nothing nearer than half a cell: see free_points.
     let clearance = 0.5 * grid.spacing.iter().copied().fold(f32::MAX, f32::min);
     let (list, points) = points::points(&o.points, &resolved, (lo, hi), clearance)?;
@@ -663,13 +663,16 @@ fn run_dynamic(
     Ok(())
 }
 
-/// `--ray-budget mean`: `mean` rays per probe in all, refused (with the
+/// `--ray-budget mean`: `mean` rays per probe in all for a volume of
+/// `settings` (its rays, and the fixed rays it traces), refused (with the
 /// rule) below the floor or above `--rays` (the sweep's budgets too).
-pub fn budget_of(mean: u32, rays: u32, probes: u32) -> Result<RayBudget, String> {
-    let floor = (fixed_rays() as u32 + EVAL_MIN_ROTATED_RAYS).min(rays);
+pub fn budget_of(mean: u32, settings: &VolumeSettings, probes: u32) -> Result<RayBudget, String> {
+    let rays = settings.rays_per_probe;
+    let fixed = settings.traced_fixed_rays();
+    let floor = (fixed + EVAL_MIN_ROTATED_RAYS).min(rays);
     if !(floor..=rays).contains(&mean) {
         return Err(format!(
-            "--ray-budget {mean}: must be from the floor {floor} (fixed + {EVAL_MIN_ROTATED_RAYS} rotated rays) to --rays {rays}"
+            "--ray-budget {mean}: must be from the floor {floor} ({fixed} fixed + {EVAL_MIN_ROTATED_RAYS} rotated rays) to --rays {rays}"
         ));
     }
     let total = u64::from(mean) * u64::from(probes);

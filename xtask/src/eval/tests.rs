@@ -233,18 +233,32 @@ fn the_adaptive_step_turns_off_by_name() {
 
 #[test]
 fn a_ray_budget_is_a_mean_between_the_floor_and_the_rays() {
-    let b = budget_of(64, 128, 216).unwrap();
+    let plain = VolumeSettings {
+        rays_per_probe: 128,
+        ..Default::default()
+    };
+    let b = budget_of(64, &plain, 216).unwrap();
     assert_eq!(
         (b.total, b.min_rotated_rays, b.age_priority),
         (64 * 216, EVAL_MIN_ROTATED_RAYS, EVAL_AGE_PRIORITY)
     );
-    assert!(budget_of(40, 128, 216).is_ok());
+    // Without relocation or classification no fixed ray is traced.
+    assert!(budget_of(8, &plain, 216).is_ok());
     assert_eq!(
-        budget_of(39, 128, 216).unwrap_err(),
-        "--ray-budget 39: must be from the floor 40 (fixed + 8 rotated rays) to --rays 128"
+        budget_of(7, &plain, 216).unwrap_err(),
+        "--ray-budget 7: must be from the floor 8 (0 fixed + 8 rotated rays) to --rays 128"
     );
-    assert!(budget_of(129, 128, 216).is_err());
-    assert!(budget_of(128, 128, 1 << 30)
+    let relocated = VolumeSettings {
+        relocation: true,
+        ..plain
+    };
+    assert!(budget_of(40, &relocated, 216).is_ok());
+    assert_eq!(
+        budget_of(39, &relocated, 216).unwrap_err(),
+        "--ray-budget 39: must be from the floor 40 (32 fixed + 8 rotated rays) to --rays 128"
+    );
+    assert!(budget_of(129, &plain, 216).is_err());
+    assert!(budget_of(128, &plain, 1 << 30)
         .unwrap_err()
         .contains("past u32"));
     let o = parse(&[

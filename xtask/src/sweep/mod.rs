@@ -64,9 +64,7 @@ impl Config {
     fn settings_on(&self, grid: &ddgi::volume::ProbeGrid) -> anyhow::Result<VolumeSettings> {
         let budget = self
             .budget_mean
-            .map(|mean| {
-                crate::eval::budget_of(mean, self.settings.rays_per_probe, grid.probe_count())
-            })
+            .map(|mean| crate::eval::budget_of(mean, &self.settings, grid.probe_count()))
             .transpose()
             .map_err(|e| anyhow::anyhow!("{}: {e}", self.label))?;
         Ok(VolumeSettings {
