@@ -97,19 +97,13 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
     } else {
         &[32, 64, 256, 512, 1024]
     };
+    // Without relocation or classification the base traces no fixed ray
+    // (volume.rs, traced_fixed_rays): every row's rays all rotate.
     for &r in rays {
-        // A volume needs a rotated ray (volume.rs, fixed_rays): at or below
-        // the base's fixed rays, a quarter of the rays are fixed instead.
-        let (label, fixed_rays) = if r > base.fixed_rays {
-            (format!("rays {r}"), base.fixed_rays)
-        } else {
-            (format!("rays {r} ({} fixed)", r / 4), r / 4)
-        };
         out.push(with(
-            label,
+            format!("rays {r}"),
             VolumeSettings {
                 rays_per_probe: r,
-                fixed_rays,
                 ..base
             },
         ));
@@ -468,7 +462,7 @@ mod tests {
     fn every_sweep_point_keeps_a_rotated_ray() {
         for c in [true, false].into_iter().flat_map(|q| configs([1.0; 3], q)) {
             let s = c.settings;
-            assert!(s.fixed_rays < s.rays_per_probe, "{}", c.label);
+            assert!(s.traced_fixed_rays() < s.rays_per_probe, "{}", c.label);
         }
     }
 }

@@ -205,7 +205,7 @@ mod tests {
             row("rays 512", 216, 512, Some(0.03)),
             row("base", 216, 128, Some(0.04)),
             row("spacing 0.05 m", 1728, 128, Some(0.02)),
-            row("rays 32 (8 fixed)", 216, 32, Some(0.05)),
+            row("rays 32", 216, 32, Some(0.05)),
             row("spacing 0.14 m", 64, 128, Some(0.06)),
             row("classic probes (no visibility)", 216, 128, Some(0.1)),
             row("flat ambient (best constant), emitters sampled", 0, 0, None),
