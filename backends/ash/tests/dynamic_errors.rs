@@ -10,7 +10,7 @@ use ddgi_ash::{AshBackend, AshOptions};
 fn bad_scene_changes_and_scroll_targets_are_refused() {
     let backend = AshBackend::new(&AshOptions::default()).expect("lavapipe");
     let (scene, _) = builtin::dynamic().validate().unwrap();
-    // 32 rays, 16 of them fixed: a volume needs rotated rays.
+    // 32 rays (16 fixed, traced only with relocation or classification).
     let settings = VolumeSettings {
         rays_per_probe: 32,
         fixed_rays: 16,

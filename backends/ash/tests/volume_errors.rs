@@ -122,7 +122,7 @@ fn bad_volumes_are_refused_with_the_offending_value() {
 fn gather_refuses_a_zero_normal() {
     let backend = AshBackend::new(&AshOptions::default()).expect("lavapipe");
     let (scene, _) = builtin::cornell().validate().unwrap();
-    // 32 rays, 16 of them fixed: a volume needs rotated rays.
+    // 32 rays (16 fixed, traced only with relocation or classification).
     let settings = VolumeSettings {
         rays_per_probe: 32,
         fixed_rays: 16,

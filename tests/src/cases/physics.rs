@@ -295,10 +295,11 @@ fn mean_variability<B: Backend>(
 /// exactly pi L, so the coefficient of variation is 0 but for rounding. In
 /// the Cornell box it is mostly the noise of one update's estimate, which
 /// more rays must lower. Not exactly by the 2x of 1 / sqrt(4) for
-/// independent rays: the 8 fixed rays repeat every update, the rotated
-/// spherical-Fibonacci set is not independent, and the bounces still rising
-/// are a trend, not noise. Measured on every Rust row: 0.0750 at 32 rays,
-/// 0.0402 at 128 (x1.86).
+/// independent rays: the rotated spherical-Fibonacci set is not
+/// independent, and the bounces still rising are a trend, not noise.
+/// Measured on every Rust row while 8 of the rays were fixed (now traced
+/// only for relocation or classification): 0.0750 at 32 rays, 0.0402 at
+/// 128 (x1.86).
 pub(crate) fn variability<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let sky = VolumeSettings {
         rays_per_probe: 96,
