@@ -175,7 +175,8 @@ pub struct VolumeSettings {
 /// Each update spends `total` rays over the probes, `rays_per_probe` at
 /// most each: every probe its fixed rays, awake ones `min_rotated_rays`
 /// more, and the rest by weight, importance x (variability + age_priority
-/// / (1 + updates since the probe started over)). A probe with n rays
+/// / (1 + updates since the probe started over)), the variability counted
+/// once those updates reach the blend's window 1 / (1 - h). A probe with n rays
 /// blends its n - fixed rotated ones (the fixed rays never blend) with
 /// hysteresis h^((n - fixed) / (mean - fixed)), mean the budget's rays per
 /// probe, so it keeps the noise of a fixed budget of the mean and moves

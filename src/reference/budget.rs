@@ -92,7 +92,10 @@ pub fn probe_need(
     }
     let usable = |x: f32| if x.is_finite() && x > 0.0 { x } else { 0.0 };
     let age = stats[3].max(0.0);
-    let weight = usable(importance) * (usable(stats[2]) + params.age_priority / (1.0 + age));
+    // As budget.wgsl: a variability only once the blend's window has passed.
+    let settled = age * (1.0 - params.hysteresis) >= 1.0;
+    let variability = if settled { usable(stats[2]) } else { 0.0 };
+    let weight = usable(importance) * (variability + params.age_priority / (1.0 + age));
     ProbeNeed {
         floor: (fixed + params.min_rotated_rays).min(full),
         weight: usable(weight),
@@ -204,9 +207,10 @@ mod tests {
         let probes: Vec<[f32; 4]> = (0..24)
             .map(|i| [0.0, 0.0, 0.0, if i % 5 == 0 { PROBE_INACTIVE } else { 0.0 }])
             .collect();
-        // One probe far noisier than the rest: it hits the cap.
+        // One probe far noisier than the rest: it hits the cap. (Ages past
+        // the blend's window, so the variability counts.)
         let variability: Vec<[f32; 4]> = (0..24)
-            .map(|i| [1.0, 0.0, if i == 7 { 50.0 } else { 0.05 }, 30.0])
+            .map(|i| [1.0, 0.0, if i == 7 { 50.0 } else { 0.05 }, 100.0])
             .collect();
         let header = allocate_rays(&p, &probes, &variability, &[], &[]);
         let total = header[48];
@@ -273,6 +277,32 @@ mod tests {
         assert!(loud.abs_diff(3 * quiet) <= 3, "{loud} vs 3 x {quiet}");
     }
 
+    /// A variability counts once the statistics span the blend's window,
+    /// 1 / (1 - h) updates (33 at the default h 0.97): before that it is
+    /// the trend of a change, which every probe an event touched shares.
+    #[test]
+    fn variability_counts_only_past_the_blends_window() {
+        let p = params(24 * 60);
+        let window = 1.0 / (1.0 - p.hysteresis);
+        let uneven = |age: f32| -> Vec<u32> {
+            let variability: Vec<[f32; 4]> = (0..24)
+                .map(|i| [1.0, 0.0, if i % 2 == 0 { 0.5 } else { 0.01 }, age])
+                .collect();
+            let header = allocate_rays(&p, &[], &variability, &[], &[]);
+            header.chunks(2).take(24).map(|c| c[1]).collect()
+        };
+        let young = uneven((window - 1.0).floor());
+        assert!(
+            young.iter().all(|&c| c == young[0]),
+            "even within the window: {young:?}"
+        );
+        let settled = uneven(window.ceil());
+        assert!(
+            settled[0] > 2 * settled[1],
+            "past it the variable probe leads: {settled:?}"
+        );
+    }
+
     #[test]
     fn young_probes_and_scrolled_in_probes_come_first() {
         let mut p = params(24 * 40);
@@ -319,7 +349,7 @@ mod tests {
     #[test]
     fn hostile_statistics_and_importance_weigh_nothing() {
         let p = params(24 * 40);
-        let mut variability = [[1.0, 0.0, 0.2, 5.0]; 24];
+        let mut variability = [[1.0, 0.0, 0.2, 100.0]; 24];
         variability[0][2] = f32::NAN;
         variability[1][2] = f32::INFINITY;
         variability[2][2] = -3.0;

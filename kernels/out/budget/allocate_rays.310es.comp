@@ -424,15 +424,18 @@ ProbeNeed probe_need(uint probe_5) {
     }
     float _e39 = stats.w;
     float age = max(_e39, 0.0);
-    float _e44 = _group_0_binding_20_cs[probe_5];
-    float _e45 = usable(_e44);
-    float _e47 = stats.z;
-    float _e48 = usable(_e47);
-    float _e51 = _group_0_binding_14_cs.age_priority;
-    float weight = (_e45 * (_e48 + (_e51 / (1.0 + age))));
-    uint _e59 = _group_0_binding_14_cs.min_rotated_rays;
-    float _e62 = usable(weight);
-    return ProbeNeed(min((fixed_ + _e59), full_1), _e62);
+    float _e44 = _group_0_binding_14_cs.hysteresis;
+    bool settled = ((age * (1.0 - _e44)) >= 1.0);
+    float _e51 = stats.z;
+    float _e52 = usable(_e51);
+    float variability = (settled ? _e52 : 0.0);
+    float _e57 = _group_0_binding_20_cs[probe_5];
+    float _e58 = usable(_e57);
+    float _e61 = _group_0_binding_14_cs.age_priority;
+    float weight = (_e58 * (variability + (_e61 / (1.0 + age))));
+    uint _e69 = _group_0_binding_14_cs.min_rotated_rays;
+    float _e72 = usable(weight);
+    return ProbeNeed(min((fixed_ + _e69), full_1), _e72);
 }
 
 uint probe_share(ProbeNeed need, float lambda) {

@@ -520,15 +520,18 @@ ProbeNeed probe_need(
     }
     float _e39 = stats.w;
     float age = metal::max(_e39, 0.0);
-    float _e44 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
-    float _e45 = usable(_e44);
-    float _e47 = stats.z;
-    float _e48 = usable(_e47);
-    float _e51 = volume.age_priority;
-    float weight = _e45 * (_e48 + (_e51 / (1.0 + age)));
-    uint _e59 = volume.min_rotated_rays;
-    float _e62 = usable(weight);
-    return ProbeNeed {metal::min(fixed + _e59, full_1), _e62};
+    float _e44 = volume.hysteresis;
+    bool settled = (age * (1.0 - _e44)) >= 1.0;
+    float _e51 = stats.z;
+    float _e52 = usable(_e51);
+    float variability = settled ? _e52 : 0.0;
+    float _e57 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
+    float _e58 = usable(_e57);
+    float _e61 = volume.age_priority;
+    float weight = _e58 * (variability + (_e61 / (1.0 + age)));
+    uint _e69 = volume.min_rotated_rays;
+    float _e72 = usable(weight);
+    return ProbeNeed {metal::min(fixed + _e69, full_1), _e72};
 }
 
 uint naga_f2u32(float value) {

@@ -3,7 +3,8 @@
 // the ray buffer (the header of lib/ray_span.wgsl). One workgroup does it
 // all, before trace: each probe's floor (its fixed rays, plus
 // min_rotated_rays when awake), then the rest of the budget in proportion
-// to a weight, importance * (variability + age_priority / (1 + age)),
+// to a weight, importance * (variability + age_priority / (1 + age)), the
+// variability counted only once age passes the blend's 1 / (1 - h),
 // water-filled under each probe's full rays_per_probe: share
 // min(floor(lambda * weight), cap), lambda the largest f32 whose shares
 // fit, found by bisecting its bits; an exclusive scan of the counts gives
@@ -410,7 +411,12 @@ fn probe_need(probe: u32) -> ProbeNeed {
         stats = vec4f(0.0);
     }
     let age = max(stats.w, 0.0);
-    let weight = usable(probe_importance[probe]) * (usable(stats.z) + volume.age_priority / (1.0 + age));
+    // Statistics younger than the blend's window (1 / (1 - h) updates)
+    // measure a trend, not a variability: probes an event touched together
+    // share evenly until it has passed.
+    let settled = age * (1.0 - volume.hysteresis) >= 1.0;
+    let variability = select(0.0, usable(stats.z), settled);
+    let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + age));
     return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
 }
 
