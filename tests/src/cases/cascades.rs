@@ -63,6 +63,16 @@ fn converged<B: Backend>(
     origin: [f32; 3],
     seed: u64,
 ) -> Result<ProbeVolume<B>, String> {
+    converged_for(backend, scene, origin, seed, UPDATES)
+}
+
+fn converged_for<B: Backend>(
+    backend: &B,
+    scene: &Scene,
+    origin: [f32; 3],
+    seed: u64,
+    updates: usize,
+) -> Result<ProbeVolume<B>, String> {
     let grid = ProbeGrid {
         origin,
         spacing: [0.1; 3],
@@ -75,7 +85,7 @@ fn converged<B: Backend>(
         ..Default::default()
     };
     let mut v = ProbeVolume::new(backend, scene, grid, settings).map_err(err)?;
-    for _ in 0..UPDATES {
+    for _ in 0..updates {
         v.update(backend).map_err(err)?;
     }
     Ok(v)
@@ -93,8 +103,11 @@ pub(crate) fn scroll<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), 
     for _ in 0..UPDATES {
         scrolled.update(backend).map_err(err)?;
     }
-    let fresh = converged(backend, &scene, [0.2, 0.1, 0.1], 1)?;
-    let other_seed = converged(backend, &scene, [0.2, 0.1, 0.1], 2)?;
+    // As many updates as the scrolled volume had in all: at 30 a volume is
+    // still a few % short of its steady state (each update adds a
+    // bounce), a lag two fresh volumes share and the scrolled one has not.
+    let fresh = converged_for(backend, &scene, [0.2, 0.1, 0.1], 1, 2 * UPDATES)?;
+    let other_seed = converged_for(backend, &scene, [0.2, 0.1, 0.1], 2, 2 * UPDATES)?;
     let points = air_points([0.2, 0.1, 0.1], [0.5, 0.4, 0.4], 5);
     let gather = |v: &ProbeVolume<B>| v.gather(backend, &points).map_err(err);
     let (s, f, o) = (gather(&scrolled)?, gather(&fresh)?, gather(&other_seed)?);
