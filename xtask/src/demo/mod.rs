@@ -178,6 +178,10 @@ fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> anyhow::Re
 const TRUTH_LEVELS: f64 = 1.0;
 /// A pixel that has not met it after this many paths stops anyway.
 const TRUTH_MAX_PATHS: u32 = 4096;
+/// Nor may one stop before this many: a first batch whose paths all
+/// missed the light reads 0 with no error and would stop as a black
+/// speck (two_rooms' indirectly lit room showed them at 32 paths).
+const TRUTH_MIN_PATHS: u32 = 512;
 
 /// A pixel's noise in display levels: the largest channel's step when its
 /// radiance `l` rises by one standard error of the irradiance times the
@@ -244,7 +248,8 @@ impl TruthPixel {
 
 /// The truth at each visible (point, normal, triangle), each refined in
 /// batches of the setup's paths until its pixel's noise is at most
-/// TRUTH_LEVELS (point i takes the streams `irradiance_at` gives it).
+/// TRUTH_LEVELS, between TRUTH_MIN_PATHS and TRUTH_MAX_PATHS (point i
+/// takes the streams `irradiance_at` gives it).
 fn truth_pixels(setup: &Setup, tracer: &PathTracer, visible: &[(V3, V3, u32)]) -> Vec<TruthPixel> {
     use rayon::prelude::*;
     let settings = TruthSettings {
@@ -266,7 +271,7 @@ fn truth_pixels(setup: &Setup, tracer: &PathTracer, visible: &[(V3, V3, u32)]) -
             };
             let met = |e: &Estimate| {
                 let l = pixel(*e).radiance();
-                noise_levels(exposure, l, reflect, e) <= TRUTH_LEVELS
+                e.paths >= TRUTH_MIN_PATHS && noise_levels(exposure, l, reflect, e) <= TRUTH_LEVELS
             };
             let batches = TRUTH_MAX_PATHS / setup.truth_paths;
             let estimate = tracer.irradiance_until(p, n, &settings, i as u64, batches, met);
