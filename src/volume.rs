@@ -173,7 +173,8 @@ pub struct VolumeSettings {
 }
 
 /// Each update spends `total` rays over the probes, `rays_per_probe` at
-/// most each: every probe its fixed rays, awake ones `min_rotated_rays`
+/// most each: every probe its fixed rays (the traced ones,
+/// `VolumeSettings::traced_fixed_rays`), awake ones `min_rotated_rays`
 /// more, and the rest by weight, importance x (variability + age_priority
 /// / (1 + updates since the probe started over)), the variability counted
 /// once those updates reach the blend's window 1 / (1 - h). A probe with n rays
@@ -185,7 +186,7 @@ pub struct VolumeSettings {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RayBudget {
     /// Rays per update: at least every probe's floor, probes times
-    /// min(fixed_rays + min_rotated_rays, rays_per_probe), and at most
+    /// min(traced fixed rays + min_rotated_rays, rays_per_probe), and at most
     /// probes times rays_per_probe.
     pub total: u32,
     /// At least 1: an awake probe's rotated rays are what average it over

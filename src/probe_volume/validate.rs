@@ -126,7 +126,7 @@ fn budget_bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError
         (
             false,
             ">=",
-            "probes x min(fixed + min rotated rays, rays per probe)",
+            "probes x min(traced fixed + min rotated rays, rays per probe)",
             floor,
             "every awake probe traces its floor",
         )

@@ -112,8 +112,10 @@ const HYSTERESIS: Real = Real {
     rule: "a number in [0, 0.9999] (ddgi::volume::MAX_HYSTERESIS)",
 };
 
-/// The first rays of every probe are fixed (not rotated): eval keeps the
-/// default count, and `--rays` must leave one more to turn.
+/// The first rays of every probe are fixed (not rotated) where relocation
+/// or classification reads them: eval keeps the default count, and
+/// `--rays` leaves one more to turn whether or not `--relocate` or
+/// `--classify` is given.
 fn fixed_rays() -> u64 {
     u64::from(VolumeSettings::default().fixed_rays)
 }
