@@ -458,6 +458,7 @@ impl<'a> PathTracer<'a> {
         estimate
     }
 
+    /// Irradiance at every (position, normal), in parallel over points.
     pub fn irradiance_at(&self, points: &[(V3, V3)], settings: &TruthSettings) -> Vec<Estimate> {
         points
             .par_iter()

@@ -62,15 +62,6 @@ fn converged<B: Backend>(
     scene: &Scene,
     origin: [f32; 3],
     seed: u64,
-) -> Result<ProbeVolume<B>, String> {
-    converged_for(backend, scene, origin, seed, UPDATES)
-}
-
-fn converged_for<B: Backend>(
-    backend: &B,
-    scene: &Scene,
-    origin: [f32; 3],
-    seed: u64,
     updates: usize,
 ) -> Result<ProbeVolume<B>, String> {
     let grid = ProbeGrid {
@@ -97,7 +88,7 @@ fn converged_for<B: Backend>(
 /// (their difference is the Monte Carlo noise): at most 1.5x that, + 1%.
 pub(crate) fn scroll<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let scene = cornell()?;
-    let mut scrolled = converged(backend, &scene, [0.1; 3], 1)?;
+    let mut scrolled = converged(backend, &scene, [0.1; 3], 1, UPDATES)?;
     let c = scrolled.grid().origin.map(|o| o + 0.15);
     let moved = scrolled.scroll_to([c[0] + 0.1, c[1], c[2]]).map_err(err)?;
     for _ in 0..UPDATES {
@@ -106,8 +97,8 @@ pub(crate) fn scroll<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), 
     // As many updates as the scrolled volume had in all: at 30 a volume is
     // still a few % short of its steady state (each update adds a
     // bounce), a lag two fresh volumes share and the scrolled one has not.
-    let fresh = converged_for(backend, &scene, [0.2, 0.1, 0.1], 1, 2 * UPDATES)?;
-    let other_seed = converged_for(backend, &scene, [0.2, 0.1, 0.1], 2, 2 * UPDATES)?;
+    let fresh = converged(backend, &scene, [0.2, 0.1, 0.1], 1, 2 * UPDATES)?;
+    let other_seed = converged(backend, &scene, [0.2, 0.1, 0.1], 2, 2 * UPDATES)?;
     let points = air_points([0.2, 0.1, 0.1], [0.5, 0.4, 0.4], 5);
     let gather = |v: &ProbeVolume<B>| v.gather(backend, &points).map_err(err);
     let (s, f, o) = (gather(&scrolled)?, gather(&fresh)?, gather(&other_seed)?);

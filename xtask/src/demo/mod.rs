@@ -178,6 +178,11 @@ fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> anyhow::Re
 const TRUTH_LEVELS: f64 = 1.0;
 /// A pixel that has not met it after this many paths stops anyway.
 const TRUTH_MAX_PATHS: u32 = 4096;
+
+/// Batches of `setup.truth_paths` that fit in TRUTH_MAX_PATHS.
+fn truth_batches(setup: &Setup) -> u32 {
+    TRUTH_MAX_PATHS / setup.truth_paths
+}
 /// Nor may one stop before this many: a first batch whose paths all
 /// missed the light reads 0 with no error and would stop as a black
 /// speck (two_rooms' indirectly lit room showed them at 32 paths).
@@ -257,6 +262,7 @@ fn truth_pixels(setup: &Setup, tracer: &PathTracer, visible: &[(V3, V3, u32)]) -
         ..Default::default()
     };
     let exposure = setup.camera.exposure;
+    let batches = truth_batches(setup);
     visible
         .par_iter()
         .enumerate()
@@ -273,7 +279,6 @@ fn truth_pixels(setup: &Setup, tracer: &PathTracer, visible: &[(V3, V3, u32)]) -
                 let l = pixel(*e).radiance();
                 e.paths >= TRUTH_MIN_PATHS && noise_levels(exposure, l, reflect, e) <= TRUTH_LEVELS
             };
-            let batches = TRUTH_MAX_PATHS / setup.truth_paths;
             let estimate = tracer.irradiance_until(p, n, &settings, i as u64, batches, met);
             pixel(estimate)
         })
@@ -520,7 +525,7 @@ mod tests {
             let pixels = truth_pixels(&setup, &tracer, &visible);
             let seconds = start.elapsed().as_secs_f64();
             let noise = TruthNoise::measure(cam.exposure, &pixels);
-            let cap = TRUTH_MAX_PATHS / setup.truth_paths * setup.truth_paths;
+            let cap = truth_batches(&setup) * setup.truth_paths;
             let capped = pixels.iter().filter(|p| p.estimate.paths == cap).count();
             eprintln!(
                 "{}: {} pixels sampled of {}, {:.0} paths per pixel on average (max {}), {capped} at the cap, \
