@@ -119,11 +119,12 @@ fn the_reported_error_matches_the_spread_over_seeds() {
     }
 }
 
-/// Time and worst error of three truths on the eval points: the one
-/// before next-event estimation (what the issue timed), today's fixed
-/// 4096 paths, and refined to 1% (a report to run by hand, as above).
-/// Three rounds, the order reversed every other one, so that a drift in
-/// the machine's speed reads on all three alike; each time is the fastest.
+/// Time and worst error of the truths on the eval points: the one before
+/// next-event estimation (what the issue timed, through the kernels' twin
+/// traversal), the same through obvhs, today's fixed 4096 paths through
+/// each, and refined to 1% (a report to run by hand, as above). Three
+/// rounds, the order reversed every other one, so that a drift in the
+/// machine's speed reads on all alike; each time is the fastest.
 #[test]
 #[ignore]
 fn report_refined_against_the_truth_without_emitter_sampling() {
@@ -133,6 +134,7 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
         .unwrap_or(64);
     let (scene, points) = cornell_points(points);
     let tracer = PathTracer::new(&scene);
+    let twin = PathTracer::with_twin_traversal(&scene);
     let old = TruthSettings {
         emitter_sampling: false,
         ..Default::default()
@@ -144,25 +146,30 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
         }),
         ..Default::default()
     };
+    // The first is the truth the issue timed: no emitter sampling, rays
+    // through the kernels' twin traversal.
     let truths = [
-        ("old", old),
-        ("fixed", TruthSettings::default()),
-        ("refined", refined),
+        ("old, twin traversal", &twin, old),
+        ("old", &tracer, old),
+        ("fixed, twin traversal", &twin, TruthSettings::default()),
+        ("fixed", &tracer, TruthSettings::default()),
+        ("refined", &tracer, refined),
     ];
-    let mut fastest = [f64::INFINITY; 3];
-    let mut results = vec![Vec::new(); 3];
+    let mut fastest = [f64::INFINITY; 5];
+    let mut results = vec![Vec::new(); 5];
     for round in 0..3 {
-        let mut order = [0, 1, 2];
+        let mut order = [0, 1, 2, 3, 4];
         if round % 2 == 1 {
             order.reverse();
         }
         for i in order {
+            let (_, tracer, settings) = &truths[i];
             let start = std::time::Instant::now();
-            results[i] = tracer.irradiance_at(&points, &truths[i].1);
+            results[i] = tracer.irradiance_at(&points, settings);
             fastest[i] = fastest[i].min(start.elapsed().as_secs_f64());
         }
     }
-    for (((name, _), estimates), seconds) in truths.iter().zip(&results).zip(fastest) {
+    for (((name, _, _), estimates), seconds) in truths.iter().zip(&results).zip(fastest) {
         let mut errors: Vec<f64> = estimates.iter().map(relative_error).collect();
         errors.sort_by(f64::total_cmp);
         let over = errors.iter().filter(|e| **e > 0.01).count();

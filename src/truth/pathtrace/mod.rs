@@ -18,9 +18,10 @@
 //!   the point's index, so results are bit-identical for any thread count.
 //!
 //! Surfaces reflect on both sides (the normal is turned toward the arriving
-//! path); they emit only from their front. Rays are traced with the f32 BVH
-//! of [`crate::bvh`] (one flat level) through [`crate::reference::bvh::trace`],
-//! which its own tests check against brute force.
+//! path); they emit only from their front. Rays are traced through obvhs's
+//! compressed 8-wide BVH over the flat scene (`rays.rs`, checked against
+//! brute force), not the kernels' BVH: independent of what it measures,
+//! and a path costs 2.1-2.4x less than through the kernels' twin traversal.
 //!
 //! Tried and dropped (the Cornell eval points, 4096 paths; each measured as
 //! the spread of the mean over 16 to 24 seeds, or as the paths refinement
@@ -47,9 +48,11 @@ use crate::reference::shade::{offset_ray_origin, spot_cone};
 use crate::scene::emitters::Emitters;
 use crate::scene::{Light, Scene};
 use rayon::prelude::*;
+use rays::{SurfaceHit, TruthRays};
 use sampling::{cosine_direction, Rng, Strata, StratifiedMean};
 use std::f64::consts::PI;
 
+mod rays;
 mod sampling;
 
 /// How much work the ground truth does per point.
@@ -121,6 +124,9 @@ pub struct PathTracer<'a> {
     scene: &'a Scene,
     bvh: SceneBvh,
     emitters: Emitters,
+    /// None: trace through the kernels' twin traversal (the truth before
+    /// obvhs, kept to time against).
+    rays: Option<TruthRays>,
 }
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -157,14 +163,27 @@ fn range_window(distance: f64, range: f64) -> f64 {
 impl<'a> PathTracer<'a> {
     /// `scene` should be validated ([`Scene::validate`]).
     pub fn new(scene: &'a Scene) -> Self {
+        let bvh = SceneBvh::build_flat(scene);
+        let rays = TruthRays::new(&bvh);
         Self {
             scene,
             // One level: the truth's scene does not move, and a flat BVH
             // transforms no rays into instances (Cornell box, per ray: 9.9
             // node visits, 7.2 triangle tests; two levels: 10.3, 7.7 and 4
             // instance transforms).
-            bvh: SceneBvh::build_flat(scene),
+            bvh,
             emitters: Emitters::from_scene(scene),
+            rays: Some(rays),
+        }
+    }
+
+    /// The truth as it was before obvhs: rays through the kernels' twin
+    /// traversal, to time the two against each other.
+    #[cfg(test)]
+    fn with_twin_traversal(scene: &'a Scene) -> Self {
+        Self {
+            rays: None,
+            ..Self::new(scene)
         }
     }
 
@@ -175,7 +194,23 @@ impl<'a> PathTracer<'a> {
     }
 
     fn occluded(&self, origin: V3, direction: V3, t_max: f32) -> bool {
-        rbvh::trace(&self.bvh, origin, direction, t_max, true).triangle != NO_HIT
+        match &self.rays {
+            Some(rays) => rays.occluded(origin, direction, t_max),
+            None => rbvh::trace(&self.bvh, origin, direction, t_max, true).triangle != NO_HIT,
+        }
+    }
+
+    fn closest(&self, origin: V3, direction: V3) -> Option<SurfaceHit> {
+        if let Some(rays) = &self.rays {
+            return rays.closest(origin, direction, 1e30);
+        }
+        let hit = rbvh::trace(&self.bvh, origin, direction, 1e30, false);
+        (hit.triangle != NO_HIT).then(|| SurfaceHit {
+            t: hit.t,
+            triangle: hit.triangle,
+            normal: rbvh::hit_normal(&self.bvh, &hit),
+            front: hit.front,
+        })
     }
 
     /// Irradiance from the punctual lights at `p` on unit normal `n`;
@@ -322,17 +357,16 @@ impl<'a> PathTracer<'a> {
         }
         for bounce in 0..settings.max_bounces {
             let d = cosine_direction(n, if bounce == 0 { first } else { rng.pair() });
-            let hit = rbvh::trace(&self.bvh, origin, to32(d), 1e30, false);
-            if hit.triangle == NO_HIT {
+            let Some(hit) = self.closest(origin, to32(d)) else {
                 let sky = to64(self.scene.sky.radiance(to32(d)));
                 for c in 0..3 {
                     radiance[c] += throughput[c] * sky[c];
                 }
                 break;
-            }
+            };
             let triangle = &self.bvh.triangles[hit.triangle as usize];
             let material = &self.scene.materials[triangle.material as usize];
-            let front_normal = to64(rbvh::hit_normal(&self.bvh, &hit));
+            let front_normal = to64(hit.normal);
             if hit.front {
                 let w = if sampled {
                     let cos_light = -dot(front_normal, d);
