@@ -177,7 +177,7 @@ fn converge<B: Backend>(backend: &B, s: &Setup, bar: &ProgressBar) -> anyhow::Re
 /// level is a large share.
 const TRUTH_LEVELS: f64 = 1.0;
 /// A pixel that has not met it after this many paths stops anyway.
-const TRUTH_MAX_PATHS: u32 = 4096;
+const TRUTH_MAX_PATHS: u32 = 16384;
 
 /// Batches of `setup.truth_paths` that fit in TRUTH_MAX_PATHS.
 fn truth_batches(setup: &Setup) -> u32 {
