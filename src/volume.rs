@@ -176,8 +176,9 @@ pub struct VolumeSettings {
 /// most each: every probe its fixed rays (the traced ones,
 /// `VolumeSettings::traced_fixed_rays`), awake ones `min_rotated_rays`
 /// more, and the rest by weight, importance x (variability + age_priority
-/// / (1 + updates since the probe started over)), the variability counted
-/// once those updates reach the blend's window 1 / (1 - h). A probe with n rays
+/// / (1 + a (1 - h))), a the updates since the probe started over, so the
+/// age term fades over the blend's window 1 / (1 - h), and the variability
+/// counted once a reaches three windows. A probe with n rays
 /// blends its n - fixed rotated ones (the fixed rays never blend) with
 /// hysteresis h^((n - fixed) / (mean - fixed)), mean the budget's rays per
 /// probe, so it keeps the noise of a fixed budget of the mean and moves
@@ -193,7 +194,7 @@ pub struct RayBudget {
     /// the sphere.
     pub min_rotated_rays: u32,
     /// Finite and >= 0: the weight of a probe that just started over,
-    /// fading as 1 / (1 + age); beside it the variability (the
+    /// fading as 1 / (1 + age (1 - h)); beside it the variability (the
     /// coefficient of variation of the probe's mean luminance) weighs 1.
     pub age_priority: f32,
     /// Finite and >= 0, metres: a moved instance (where it was and where

@@ -7,6 +7,14 @@ use crate::volume::{VolumeParams, PROBE_INACTIVE};
 /// each (positive floats order as their bits): 31 find the largest.
 pub const LAMBDA_STEPS: u32 = 31;
 
+/// A probe's variability weighs in its share only once its statistics span
+/// this many of the blend's windows (1 / (1 - h) updates each). Younger,
+/// they hold the trend of a change every touched probe shares, and an
+/// uneven share of a shared change costs lag (Jensen; kernels/README.md,
+/// "Adaptive ray budgets"): at one window the budget's relit frames in the
+/// moving world read 12% above the fixed count's.
+pub const SETTLED_WINDOWS: f32 = 3.0;
+
 /// Words before the first ray slot: the header under an adaptive budget.
 pub fn ray_header_words(params: &VolumeParams) -> usize {
     if params.ray_budget == 0 {
@@ -92,10 +100,12 @@ pub fn probe_need(
     }
     let usable = |x: f32| if x.is_finite() && x > 0.0 { x } else { 0.0 };
     let age = stats[3].max(0.0);
-    // As budget.wgsl: a variability only once the blend's window has passed.
-    let settled = age * (1.0 - params.hysteresis) >= 1.0;
+    // As budget.wgsl: a variability only once SETTLED_WINDOWS of the
+    // blend's window have passed.
+    let settled = age * (1.0 - params.hysteresis) >= SETTLED_WINDOWS;
     let variability = if settled { usable(stats[2]) } else { 0.0 };
-    let weight = usable(importance) * (variability + params.age_priority / (1.0 + age));
+    let weight = usable(importance)
+        * (variability + params.age_priority / (1.0 + age * (1.0 - params.hysteresis)));
     ProbeNeed {
         floor: (fixed + params.min_rotated_rays).min(full),
         weight: usable(weight),
@@ -210,7 +220,7 @@ mod tests {
         // One probe far noisier than the rest: it hits the cap. (Ages past
         // the blend's window, so the variability counts.)
         let variability: Vec<[f32; 4]> = (0..24)
-            .map(|i| [1.0, 0.0, if i == 7 { 50.0 } else { 0.05 }, 100.0])
+            .map(|i| [1.0, 0.0, if i == 7 { 50.0 } else { 0.05 }, 1000.0])
             .collect();
         let header = allocate_rays(&p, &probes, &variability, &[], &[]);
         let total = header[48];
@@ -277,13 +287,14 @@ mod tests {
         assert!(loud.abs_diff(3 * quiet) <= 3, "{loud} vs 3 x {quiet}");
     }
 
-    /// A variability counts once the statistics span the blend's window,
-    /// 1 / (1 - h) updates (33 at the default h 0.97): before that it is
-    /// the trend of a change, which every probe an event touched shares.
+    /// A variability counts once the statistics span SETTLED_WINDOWS of the
+    /// blend's window, 1 / (1 - h) updates (100 at the default h 0.97):
+    /// before that it is the trend of a change, which every probe an event
+    /// touched shares.
     #[test]
     fn variability_counts_only_past_the_blends_window() {
         let p = params(24 * 60);
-        let window = 1.0 / (1.0 - p.hysteresis);
+        let window = SETTLED_WINDOWS / (1.0 - p.hysteresis);
         let uneven = |age: f32| -> Vec<u32> {
             let variability: Vec<[f32; 4]> = (0..24)
                 .map(|i| [1.0, 0.0, if i % 2 == 0 { 0.5 } else { 0.01 }, age])
@@ -303,10 +314,36 @@ mod tests {
         );
     }
 
+    /// The age term fades over the blend's windows, not over updates: a
+    /// probe one window past an event weighs half a just-touched one (the
+    /// per-update 1 / (1 + age) gave 1 / 34 at h 0.97), so a moving
+    /// object's probes, touched every update, do not starve a volume that
+    /// a light's event relit as a whole (kernels/README.md).
+    #[test]
+    fn the_age_term_fades_over_the_blends_window() {
+        let p = params(24 * 100);
+        let window = (1.0 / (1.0 - p.hysteresis)).round();
+        let variability: Vec<[f32; 4]> = (0..24)
+            .map(|i| [1.0, 0.0, 0.0, if i % 2 == 0 { 0.0 } else { window }])
+            .collect();
+        let header = allocate_rays(&p, &[], &variability, &[], &[]);
+        let floor = p.fixed_rays + p.min_rotated_rays;
+        let extra = |probe: usize| f64::from(header[2 * probe + 1] - floor);
+        let expected = 1.0 + f64::from(window * (1.0 - p.hysteresis));
+        let ratio = extra(0) / extra(1);
+        assert!(
+            (ratio - expected).abs() < 0.05 * expected,
+            "young {} vs old {}: ratio {ratio}, expected {expected}",
+            extra(0),
+            extra(1)
+        );
+    }
+
     #[test]
     fn young_probes_and_scrolled_in_probes_come_first() {
         let mut p = params(24 * 40);
-        let mut variability = [[1.0, 0.0, 0.0, 50.0]; 24];
+        // Old: 500 updates, 15 of the blend's windows at the default h 0.97.
+        let mut variability = [[1.0, 0.0, 0.0, 500.0]; 24];
         variability[2][3] = 1.0;
         let header = allocate_rays(&p, &[], &variability, &[], &[]);
         assert!(header[5] > 2 * header[7], "{} vs {}", header[5], header[7]);
@@ -343,13 +380,13 @@ mod tests {
         }
         let mut stats = variability.to_vec();
         consume_events(&mut stats, &mut events);
-        assert_eq!((stats[5][3], stats[6][3], events[5]), (0.0, 50.0, 0));
+        assert_eq!((stats[5][3], stats[6][3], events[5]), (0.0, 500.0, 0));
     }
 
     #[test]
     fn hostile_statistics_and_importance_weigh_nothing() {
         let p = params(24 * 40);
-        let mut variability = [[1.0, 0.0, 0.2, 100.0]; 24];
+        let mut variability = [[1.0, 0.0, 0.2, 1000.0]; 24];
         variability[0][2] = f32::NAN;
         variability[1][2] = f32::INFINITY;
         variability[2][2] = -3.0;

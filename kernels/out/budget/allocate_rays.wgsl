@@ -3,8 +3,9 @@
 // the ray buffer (the header of lib/ray_span.wgsl). One workgroup does it
 // all, before trace: each probe's floor (its fixed rays, plus
 // min_rotated_rays when awake), then the rest of the budget in proportion
-// to a weight, importance * (variability + age_priority / (1 + age)), the
-// variability counted only once age passes the blend's 1 / (1 - h),
+// to a weight, importance * (variability + age_priority / (1 + age (1 - h))),
+// age in updates so the age term fades over the blend's window 1 / (1 - h),
+// the variability counted only once age passes SETTLED_WINDOWS windows,
 // water-filled under each probe's full rays_per_probe: share
 // min(floor(lambda * weight), cap), lambda the largest f32 whose shares
 // fit, found by bisecting its bits; an exclusive scan of the counts gives
@@ -363,6 +364,8 @@ fn distance_words(encoding: u32) -> u32 {
 const BUDGET_THREADS: u32 = 256u;
 // See the twin (LAMBDA_STEPS).
 const LAMBDA_STEPS: u32 = 31u;
+// See the twin (SETTLED_WINDOWS).
+const SETTLED_WINDOWS: f32 = 3.0;
 
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
@@ -411,12 +414,12 @@ fn probe_need(probe: u32) -> ProbeNeed {
         stats = vec4f(0.0);
     }
     let age = max(stats.w, 0.0);
-    // Statistics younger than the blend's window (1 / (1 - h) updates)
-    // measure a trend, not a variability: probes an event touched together
-    // share evenly until it has passed.
-    let settled = age * (1.0 - volume.hysteresis) >= 1.0;
+    // Statistics younger than SETTLED_WINDOWS of the blend's window
+    // (1 / (1 - h) updates) measure a trend, not a variability: probes an
+    // event touched together share evenly until it has passed.
+    let settled = age * (1.0 - volume.hysteresis) >= SETTLED_WINDOWS;
     let variability = select(0.0, usable(stats.z), settled);
-    let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + age));
+    let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + age * (1.0 - volume.hysteresis)));
     return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
 }
 
