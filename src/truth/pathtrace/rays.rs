@@ -179,6 +179,7 @@ impl TruthRays {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::reference::bvh::NO_HIT;
     use crate::scene::builtin;
 
     /// Brute force over every triangle, with the same triangle test.
@@ -199,7 +200,7 @@ mod tests {
     }
 
     #[test]
-    fn hits_match_brute_force_on_the_builtin_scenes() {
+    fn hits_match_brute_force_and_the_watertight_test_on_the_builtin_scenes() {
         let mut state = 0x1234_5678_u64;
         let mut next = move || {
             state = state
@@ -215,6 +216,7 @@ mod tests {
             let bvh = SceneBvh::build_flat(&scene);
             let rays = TruthRays::new(&bvh);
             let (lo, hi) = scene.bounds().unwrap();
+            let extent = lo.iter().chain(&hi).fold(0.0f32, |m, c| m.max(c.abs()));
             let mut hits = 0;
             for _ in 0..4000 {
                 let origin: V3 = std::array::from_fn(|k| lo[k] + (hi[k] - lo[k]) * next());
@@ -246,6 +248,19 @@ mod tests {
                 );
                 assert_eq!(rays.occluded(origin, d, t_max), expected.is_some());
                 hits += usize::from(expected.is_some());
+                // The kernels' watertight test finds the same surface, at
+                // the same distance to f32 rounding: both lose a few ULP of
+                // the scene's coordinates to the ray's translation, so the
+                // bound is relative to t plus a few ULP of the extent.
+                let twin = crate::reference::bvh::trace(&bvh, origin, d, t_max, false);
+                match expected {
+                    Some((t, _)) => {
+                        assert_ne!(twin.triangle, NO_HIT, "ray {origin:?} {d:?}");
+                        let bound = 1e-4 * t + 8.0 * f32::EPSILON * extent;
+                        assert!((twin.t - t).abs() <= bound, "{} vs {t}", twin.t);
+                    }
+                    None => assert_eq!(twin.triangle, NO_HIT, "ray {origin:?} {d:?}"),
+                }
             }
             assert!(hits > 1000, "{hits} hits: the rays should mostly hit");
         }
