@@ -9,6 +9,9 @@
 //! visibility) and flat ambient (the best constant irradiance, an optimistic
 //! stand-in for any flat term). Device time per update comes from GPU
 //! timestamps on every backend named by --time-on (default all present).
+//! The rays axis (the base, 32 rays, the budgets) is also timed
+//! interleaved on the error backend, trace and whole update, each with its
+//! speed-up over the base and that ratio's spread (`interleaved.rs`).
 //!
 //! Writes target/ddgi/sweep.json, sweep.md (a table), sweep.png and
 //! sweep.svg (time against error, Pareto front per scene),
@@ -20,6 +23,7 @@
 
 mod args;
 mod case;
+mod interleaved;
 mod plot;
 mod report;
 mod rows;
@@ -293,6 +297,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
     let mut rows = Vec::new();
     let mut convergence = Vec::new();
     let mut truth_leak = None;
+    let mut rays_axis = Vec::new();
     for case in &cases {
         if let Some((closed, lit)) = &case.rooms {
             let pick = |idx: &[usize]| idx.iter().map(|&i| case.truth[i]).collect::<Vec<_>>();
@@ -334,7 +339,23 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 pareto: false,
             });
         }
-        for config in configs(case.spacings, o.quick) {
+        let all_configs = configs(case.spacings, o.quick);
+        if timing.contains(&error_backend) {
+            let axis: Vec<&Config> = all_configs
+                .iter()
+                .filter(|c| interleaved::on_rays_axis(&c.label))
+                .collect();
+            let grid = case.grid(axis[0].spacing);
+            let backend = error_backend.open_for_timing()?;
+            rays_axis.extend(interleaved::time(
+                &backend,
+                case.name,
+                &case.scene,
+                grid,
+                &axis,
+            )?);
+        }
+        for config in all_configs {
             let started = Instant::now();
             let is_base = config.label == "base";
             let done = Converge {
@@ -422,6 +443,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
         truth_leak_ratio: truth_leak,
         convergence,
         rows,
+        rays_axis,
     };
     let json = serde_json::to_string_pretty(&report)?;
     std::fs::write(dir.join("sweep.json"), json)
@@ -447,6 +469,10 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
             r.relative_rmse.map_or(f64::NAN, |e| e.value)
         );
     }
+    print!(
+        "{}",
+        interleaved::markdown(&report.error_backend, &report.rays_axis)
+    );
     println!(
         "wrote {}/sweep.{{json,md,png,svg}} and sweep-study.{{png,svg}}",
         dir.display()
@@ -457,6 +483,32 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_rays_axis_starts_at_the_base_and_holds_every_budget() {
+        for quick in [true, false] {
+            let all = configs([1.0; 3], quick);
+            let axis: Vec<&str> = all
+                .iter()
+                .filter(|c| interleaved::on_rays_axis(&c.label))
+                .map(|c| c.label.as_str())
+                .collect();
+            assert_eq!(axis[0], "base", "the ratios are to the first");
+            let budgets = all.iter().filter(|c| c.budget_mean.is_some()).count();
+            assert_eq!(
+                axis.iter().filter(|l| l.starts_with("ray budget")).count(),
+                budgets
+            );
+            assert!(
+                axis.contains(&"rays 32") && !axis.contains(&"rays 512"),
+                "{axis:?}"
+            );
+            assert!(axis.iter().all(|l| {
+                let c = all.iter().find(|c| c.label == *l).expect("a config");
+                c.spacing == all[0].spacing
+            }));
+        }
+    }
 
     #[test]
     fn every_sweep_point_keeps_a_rotated_ray() {

@@ -63,6 +63,8 @@ pub struct Report {
     pub truth_leak_ratio: Option<Ci>,
     pub convergence: Vec<(String, Option<usize>)>,
     pub rows: Vec<Row>,
+    /// The rays axis timed interleaved on the error backend (`interleaved.rs`).
+    pub rays_axis: Vec<super::interleaved::RaysTiming>,
 }
 
 /// Mark the rows of each scene that no other row of it beats on both
