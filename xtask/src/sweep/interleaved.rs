@@ -7,6 +7,9 @@
 //! moved the same point up to 30% between runs. The trace pass is timed
 //! apart from the whole update: a budget spends fewer rays in the trace,
 //! while the blends' per-texel work and the allocation do not shrink.
+//! The volumes are fresh (two warm-up updates), so every probe has the
+//! same age and a budget's shares are even: this times its cost per ray,
+//! not the uneven shares of a converged volume.
 
 use super::Config;
 use crate::measure::{sample, Order, Ratio};
