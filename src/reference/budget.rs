@@ -102,10 +102,11 @@ pub fn probe_need(
     let age = stats[3].max(0.0);
     // As budget.wgsl: a variability only once SETTLED_WINDOWS of the
     // blend's window have passed.
-    let settled = age * (1.0 - params.hysteresis) >= SETTLED_WINDOWS;
+    // The age in blend windows: the age term fades over them too.
+    let windows = age * (1.0 - params.hysteresis);
+    let settled = windows >= SETTLED_WINDOWS;
     let variability = if settled { usable(stats[2]) } else { 0.0 };
-    let weight = usable(importance)
-        * (variability + params.age_priority / (1.0 + age * (1.0 - params.hysteresis)));
+    let weight = usable(importance) * (variability + params.age_priority / (1.0 + windows));
     ProbeNeed {
         floor: (fixed + params.min_rotated_rays).min(full),
         weight: usable(weight),

@@ -426,18 +426,18 @@ ProbeNeed probe_need(uint probe_5) {
     float _e39 = stats.w;
     float age = max(_e39, 0.0);
     float _e44 = _group_0_binding_14_cs.hysteresis;
-    bool settled = ((age * (1.0 - _e44)) >= SETTLED_WINDOWS);
+    float windows = (age * (1.0 - _e44));
+    bool settled = (windows >= SETTLED_WINDOWS);
     float _e51 = stats.z;
     float _e52 = usable(_e51);
     float variability = (settled ? _e52 : 0.0);
     float _e57 = _group_0_binding_20_cs[probe_5];
     float _e58 = usable(_e57);
     float _e61 = _group_0_binding_14_cs.age_priority;
-    float _e64 = _group_0_binding_14_cs.hysteresis;
-    float weight = (_e58 * (variability + (_e61 / (1.0 + (age * (1.0 - _e64))))));
-    uint _e75 = _group_0_binding_14_cs.min_rotated_rays;
-    float _e78 = usable(weight);
-    return ProbeNeed(min((fixed_ + _e75), full_1), _e78);
+    float weight = (_e58 * (variability + (_e61 / (1.0 + windows))));
+    uint _e69 = _group_0_binding_14_cs.min_rotated_rays;
+    float _e72 = usable(weight);
+    return ProbeNeed(min((fixed_ + _e69), full_1), _e72);
 }
 
 uint probe_share(ProbeNeed need, float lambda) {

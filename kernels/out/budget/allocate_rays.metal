@@ -522,18 +522,18 @@ ProbeNeed probe_need(
     float _e39 = stats.w;
     float age = metal::max(_e39, 0.0);
     float _e44 = volume.hysteresis;
-    bool settled = (age * (1.0 - _e44)) >= SETTLED_WINDOWS;
+    float windows = age * (1.0 - _e44);
+    bool settled = windows >= SETTLED_WINDOWS;
     float _e51 = stats.z;
     float _e52 = usable(_e51);
     float variability = settled ? _e52 : 0.0;
     float _e57 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
     float _e58 = usable(_e57);
     float _e61 = volume.age_priority;
-    float _e64 = volume.hysteresis;
-    float weight = _e58 * (variability + (_e61 / (1.0 + (age * (1.0 - _e64)))));
-    uint _e75 = volume.min_rotated_rays;
-    float _e78 = usable(weight);
-    return ProbeNeed {metal::min(fixed + _e75, full_1), _e78};
+    float weight = _e58 * (variability + (_e61 / (1.0 + windows)));
+    uint _e69 = volume.min_rotated_rays;
+    float _e72 = usable(weight);
+    return ProbeNeed {metal::min(fixed + _e69, full_1), _e72};
 }
 
 uint naga_f2u32(float value) {

@@ -417,9 +417,11 @@ fn probe_need(probe: u32) -> ProbeNeed {
     // Statistics younger than SETTLED_WINDOWS of the blend's window
     // (1 / (1 - h) updates) measure a trend, not a variability: probes an
     // event touched together share evenly until it has passed.
-    let settled = age * (1.0 - volume.hysteresis) >= SETTLED_WINDOWS;
+    // The age in blend windows: the age term fades over them too.
+    let windows = age * (1.0 - volume.hysteresis);
+    let settled = windows >= SETTLED_WINDOWS;
     let variability = select(0.0, usable(stats.z), settled);
-    let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + age * (1.0 - volume.hysteresis)));
+    let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + windows));
     return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
 }
 

@@ -16,6 +16,7 @@
 use crate::bvh::SceneBvh;
 use crate::math::V3;
 use crate::reference::math::{cross, dot, sub};
+use crate::reference::octahedral::normalize;
 use glam::Vec3A;
 use obvhs::cwbvh::CwBvh;
 use obvhs::ray::{Ray, RayHit};
@@ -88,14 +89,10 @@ fn vec3a(v: V3) -> Vec3A {
 
 /// A ray for obvhs. Its slab test picks each axis's near plane by
 /// `direction < 0` but inverts -0 to -1 / EPSILON, so a -0 component
-/// missed every box (a sun straight above a floor, negated): + 0 makes it +0.
+/// missed every box (a sun direction with a zero x, negated): + 0 makes it
+/// +0.
 fn obvhs_ray(origin: V3, direction: V3, t_max: f32) -> Ray {
     Ray::new(vec3a(origin), vec3a(direction.map(|c| c + 0.0)), 0.0, t_max)
-}
-
-fn normalized(v: V3) -> V3 {
-    let len = dot(v, v).sqrt();
-    v.map(|c| c / len)
 }
 
 impl TruthRays {
@@ -113,7 +110,7 @@ impl TruthRays {
         let normals = bvh
             .triangles
             .iter()
-            .map(|t| normalized(cross(sub(t.v1, t.v0), sub(t.v2, t.v0))))
+            .map(|t| normalize(cross(sub(t.v1, t.v0), sub(t.v2, t.v0))))
             .collect();
         if triangles.is_empty() {
             return Self {
@@ -224,7 +221,7 @@ mod tests {
                 if dot(d, d) < 1e-4 {
                     continue;
                 }
-                let mut d = normalized(d);
+                let mut d = normalize(d);
                 if next() < 0.25 {
                     // Axis-aligned or diagonal in a plane, zeros of either sign.
                     let keep = (next() * 6.0) as usize;
@@ -236,7 +233,7 @@ mod tests {
                             zero
                         }
                     });
-                    d = normalized(d);
+                    d = normalize(d);
                 }
                 let t_max = if next() < 0.3 { 0.5 } else { 1e30 };
                 let expected = brute(&bvh, origin, d, t_max);
