@@ -15,6 +15,14 @@ pub const LAMBDA_STEPS: u32 = 31;
 /// moving world read 12% above the fixed count's.
 pub const SETTLED_WINDOWS: f32 = 3.0;
 
+/// Shares grow in steps of this many rays, so that where floors and full
+/// counts are multiples of it (the defaults: 8 or 40 of 128) every span
+/// starts on a multiple of it and a SIMD group of that width traces one
+/// probe: at spans of 43 of 128 rays, most of lavapipe's 8-lane groups
+/// straddled two probes, and a ray cost 15% more than at 40 or 48
+/// (kernels/README.md, "Adaptive ray budgets").
+pub const RAY_GRANULE: u32 = 8;
+
 /// Words before the first ray slot: the header under an adaptive budget.
 pub fn ray_header_words(params: &VolumeParams) -> usize {
     if params.ray_budget == 0 {
@@ -114,10 +122,13 @@ pub fn probe_need(
 }
 
 /// The header `allocate_rays` writes: (first slot, count) per probe, then
-/// (total, 0). Each probe gets its floor plus min(floor(lambda x weight),
-/// its full rays less its floor), with lambda the largest f32 whose shares
-/// fit in what the floors leave of the budget: water-filling, found by
-/// bisecting lambda's bits. Only products, floors and integer sums: the
+/// (total, 0). Each probe gets its floor plus min(RAY_GRANULE x
+/// floor(lambda x weight), its full rays less its floor), with lambda the
+/// largest f32 whose shares fit in what the floors leave of the budget:
+/// water-filling, found by bisecting lambda's bits. What lambda leaves
+/// (equal weights step all at once) goes as the step the next f32 would
+/// add, to probes in probe order while the steps up to each one's fit.
+/// Only products, floors and integer sums: the
 /// kernel computes the same counts from the same weights. `probes`,
 /// `variability`, `importance`, `events`: the kernel's bindings 17, 19, 20
 /// and 21 (empty: all active, no statistics, importance 1, no events).
@@ -145,20 +156,25 @@ pub fn allocate_rays(
     let floors: u32 = needs.iter().map(|n| n.floor).sum();
     let spare = params.ray_budget.saturating_sub(floors);
     let spent = |lambda: f32| -> u32 { needs.iter().map(|n| share(params, n, lambda)).sum() };
-    let (mut lo, mut hi) = (0u32, f32::INFINITY.to_bits());
+    let (mut lo, mut hi, mut spent_lo) = (0u32, f32::INFINITY.to_bits(), 0u32);
     for _ in 0..LAMBDA_STEPS {
         let mid = lo + (hi - lo) / 2;
-        if spent(f32::from_bits(mid)) <= spare {
-            lo = mid;
+        let sum = spent(f32::from_bits(mid));
+        if sum <= spare {
+            (lo, spent_lo) = (mid, sum);
         } else {
             hi = mid;
         }
     }
-    let lambda = f32::from_bits(lo);
+    let left = spare - spent_lo.min(spare);
+    let (lo, hi) = (f32::from_bits(lo), f32::from_bits(hi));
     let mut header = Vec::with_capacity(2 * needs.len() + 2);
-    let mut total = 0u32;
+    let (mut total, mut steps) = (0u32, 0u32);
     for need in &needs {
-        let rays = need.floor + share(params, need, lambda);
+        let low = share(params, need, lo);
+        let step = share(params, need, hi) - low;
+        steps += step;
+        let rays = need.floor + low + if steps <= left { step } else { 0 };
         header.extend([total, rays]);
         total += rays;
     }
@@ -177,14 +193,17 @@ pub fn consume_events(variability: &mut [[f32; 4]], events: &mut [u32]) {
     }
 }
 
-/// As `probe_share` in budget.wgsl: lambda x weight rounded down, at most
-/// the probe's full rays less its floor.
+/// As `probe_share` in budget.wgsl: lambda x weight granules rounded down,
+/// at most the probe's full rays less its floor.
 fn share(params: &VolumeParams, need: &ProbeNeed, lambda: f32) -> u32 {
     if need.weight == 0.0 {
         return 0;
     }
-    let cap = (params.rays_per_probe - need.floor) as f32;
-    (lambda * need.weight).floor().min(cap) as u32
+    let cap = params.rays_per_probe - need.floor;
+    let granules = (lambda * need.weight)
+        .floor()
+        .min((cap / RAY_GRANULE + 1) as f32);
+    (RAY_GRANULE * granules as u32).min(cap)
 }
 
 #[cfg(test)]
@@ -240,18 +259,22 @@ mod tests {
         assert_eq!(next, total);
         assert_eq!(header[15], 128, "the noisiest probe is capped");
         // The others split what the floors and the capped probe leave
-        // equally (equal weights), each within a ray of rounding down.
+        // equally (equal weights), in whole granules, each within one of
+        // the exact share, and spend all of it but less than a granule.
         let floors = 5 * 16 + 19 * 24;
-        let left = f64::from(1500 - floors - (128 - 24));
+        let left = 1500 - floors - (128 - 24);
         let others: Vec<usize> = (0..24).filter(|&i| i % 5 != 0 && i != 7).collect();
-        let exact = left / others.len() as f64;
+        let exact = f64::from(left) / others.len() as f64;
+        let mut spent = 0;
         for &probe in &others {
-            let extra = f64::from(header[2 * probe + 1] - 24);
+            let extra = header[2 * probe + 1] - 24;
+            spent += extra;
             assert!(
-                extra <= exact && extra > exact - 1.0,
+                extra % RAY_GRANULE == 0 && (f64::from(extra) - exact).abs() < f64::from(RAY_GRANULE),
                 "probe {probe}: {extra} vs {exact}"
             );
         }
+        assert!(spent <= left && spent + RAY_GRANULE > left, "{spent} of {left}");
     }
 
     /// Weights 1e-4 to 1 (dark old probes beside varying ones) and a budget
@@ -278,14 +301,20 @@ mod tests {
         let p = params(24 * 60);
         let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &[], &[]);
         let counts: Vec<u32> = header.chunks(2).take(24).map(|c| c[1]).collect();
-        assert!(counts.iter().all(|&c| c == counts[0]), "{counts:?}");
-        assert!((59..=60).contains(&counts[0]), "{counts:?}");
+        // 36 spare a probe: 32 each, then the next granule to the first
+        // twelve (4 x 24 / 8), so the spans still start on granules.
+        let expected: Vec<u32> = (0..24).map(|p| if p < 12 { 64 } else { 56 }).collect();
+        assert_eq!(counts, expected);
+        assert!(header.chunks(2).take(24).all(|c| c[0] % RAY_GRANULE == 0));
         // Importance 3 on one probe: three times the extra rays of the others.
         let mut importance = vec![1.0; 24];
         importance[3] = 3.0;
         let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &importance, &[]);
         let (loud, quiet) = (header[7] - 24, header[9] - 24);
-        assert!(loud.abs_diff(3 * quiet) <= 3, "{loud} vs 3 x {quiet}");
+        assert!(
+            loud.abs_diff(3 * quiet) <= 3 * RAY_GRANULE,
+            "{loud} vs 3 x {quiet}"
+        );
     }
 
     /// A variability counts once the statistics span SETTLED_WINDOWS of the
@@ -305,8 +334,8 @@ mod tests {
         };
         let young = uneven((window - 1.0).floor());
         assert!(
-            young.iter().all(|&c| c == young[0]),
-            "even within the window: {young:?}"
+            young.iter().all(|&c| c.abs_diff(young[0]) <= RAY_GRANULE),
+            "even within the window (a granule apart at most): {young:?}"
         );
         let settled = uneven(window.ceil());
         assert!(
@@ -331,12 +360,12 @@ mod tests {
         let floor = p.fixed_rays + p.min_rotated_rays;
         let extra = |probe: usize| f64::from(header[2 * probe + 1] - floor);
         let expected = 1.0 + f64::from(window * (1.0 - p.hysteresis));
-        let ratio = extra(0) / extra(1);
+        // Each count is within a granule of its exact share.
+        let g = f64::from(RAY_GRANULE);
+        let (young, old) = (extra(0), extra(1));
         assert!(
-            (ratio - expected).abs() < 0.05 * expected,
-            "young {} vs old {}: ratio {ratio}, expected {expected}",
-            extra(0),
-            extra(1)
+            ((young - g) / (old + g)..=(young + g) / (old - g)).contains(&expected),
+            "young {young} vs old {old}: expected a ratio of {expected}"
         );
     }
 

@@ -57,6 +57,7 @@ const float PI = 3.1415927;
 const uint BUDGET_THREADS = 256u;
 const uint LAMBDA_STEPS = 31u;
 const float SETTLED_WINDOWS = 3.0;
+const uint RAY_GRANULE = 8u;
 const float PROBE_INACTIVE = 1.0;
 const float PROBE_REACTIVATED = 2.0;
 
@@ -443,8 +444,9 @@ uint probe_share(ProbeNeed need, float lambda) {
         return 0u;
     }
     uint _e8 = _group_0_binding_14_cs.rays_per_probe;
-    float cap = float((_e8 - need.floor_));
-    return uint(min(floor((lambda * need.weight)), cap));
+    uint cap = (_e8 - need.floor_);
+    float granules = min(floor((lambda * need.weight)), float(((cap / RAY_GRANULE) + 1u)));
+    return min((RAY_GRANULE * uint(granules)), cap);
 }
 
 uint workgroup_sum(uint lane_1, uint rays) {
@@ -482,6 +484,49 @@ uint workgroup_sum(uint lane_1, uint rays) {
     return sum;
 }
 
+uvec2 workgroup_scan(uint lane_2, uint value) {
+    uint offset = 1u;
+    uint add = 0u;
+    lane_rays[lane_2] = value;
+    memoryBarrierShared();
+    barrier();
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e25 = offset;
+            offset = (_e25 * 2u);
+        }
+        loop_init_1 = false;
+        uint _e6 = offset;
+        if ((_e6 < BUDGET_THREADS)) {
+        } else {
+            break;
+        }
+        {
+            add = 0u;
+            uint _e11 = offset;
+            if ((lane_2 >= _e11)) {
+                uint _e14 = offset;
+                uint _e17 = lane_rays[(lane_2 - _e14)];
+                add = _e17;
+            }
+            memoryBarrierShared();
+            barrier();
+            uint _e22 = lane_rays[lane_2];
+            uint _e23 = add;
+            lane_rays[lane_2] = (_e22 + _e23);
+            memoryBarrierShared();
+            barrier();
+        }
+    }
+    uint _e30 = lane_rays[lane_2];
+    uint _e33 = lane_rays[255];
+    uvec2 scan = uvec2(_e30, _e33);
+    memoryBarrierShared();
+    barrier();
+    return scan;
+}
+
 void main() {
     uint lane = gl_LocalInvocationIndex;
     bool local = false;
@@ -492,14 +537,15 @@ void main() {
     uint p = 0u;
     uint lo = 0u;
     uint hi = 2139095040u;
+    uint spent_lo = 0u;
     uint step_ = 0u;
     uint spent = 0u;
     uint p_1 = 0u;
     uint base = 0u;
+    uint steps_before = 0u;
     uint start = 0u;
     uint count = 0u;
-    uint offset = 0u;
-    uint add = 0u;
+    uint step_1 = 0u;
     uint p_2 = 0u;
     uint _e1 = volume_probe_count();
     if (!((((2u * _e1) + 2u) > uint(_group_0_binding_1_cs.length())))) {
@@ -530,13 +576,13 @@ void main() {
         return;
     }
     p = lane;
-    bool loop_init_1 = true;
+    bool loop_init_2 = true;
     while(true) {
-        if (!loop_init_1) {
+        if (!loop_init_2) {
             uint _e51 = p;
             p = (_e51 + BUDGET_THREADS);
         }
-        loop_init_1 = false;
+        loop_init_2 = false;
         uint _e44 = p;
         if ((_e44 < _e1)) {
         } else {
@@ -554,129 +600,109 @@ void main() {
     uint _e59 = _group_0_binding_14_cs.ray_budget;
     uint _e63 = _group_0_binding_14_cs.ray_budget;
     uint spare = ((_e63 > _e55) ? (_e59 - _e55) : 0u);
-    bool loop_init_2 = true;
+    bool loop_init_3 = true;
     while(true) {
-        if (!loop_init_2) {
-            uint _e99 = step_;
-            step_ = (_e99 + 1u);
+        if (!loop_init_3) {
+            uint _e101 = step_;
+            step_ = (_e101 + 1u);
         }
-        loop_init_2 = false;
-        uint _e72 = step_;
-        if ((_e72 < LAMBDA_STEPS)) {
+        loop_init_3 = false;
+        uint _e74 = step_;
+        if ((_e74 < LAMBDA_STEPS)) {
         } else {
             break;
         }
         {
-            uint _e75 = lo;
-            uint _e76 = hi;
             uint _e77 = lo;
-            uint mid = (_e75 + ((_e76 - _e77) / 2u));
+            uint _e78 = hi;
+            uint _e79 = lo;
+            uint mid = (_e77 + ((_e78 - _e79) / 2u));
             spent = 0u;
             p_1 = lane;
-            bool loop_init_3 = true;
+            bool loop_init_4 = true;
             while(true) {
-                if (!loop_init_3) {
-                    uint _e93 = p_1;
-                    p_1 = (_e93 + BUDGET_THREADS);
+                if (!loop_init_4) {
+                    uint _e95 = p_1;
+                    p_1 = (_e95 + BUDGET_THREADS);
                 }
-                loop_init_3 = false;
-                uint _e85 = p_1;
-                if ((_e85 < _e1)) {
+                loop_init_4 = false;
+                uint _e87 = p_1;
+                if ((_e87 < _e1)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e87 = spent;
-                    uint _e88 = p_1;
-                    ProbeNeed _e89 = probe_need(_e88);
-                    uint _e91 = probe_share(_e89, uintBitsToFloat(mid));
-                    spent = (_e87 + _e91);
+                    uint _e89 = spent;
+                    uint _e90 = p_1;
+                    ProbeNeed _e91 = probe_need(_e90);
+                    uint _e93 = probe_share(_e91, uintBitsToFloat(mid));
+                    spent = (_e89 + _e93);
                 }
             }
-            uint _e96 = spent;
-            uint _e97 = workgroup_sum(lane, _e96);
-            if ((_e97 <= spare)) {
+            uint _e98 = spent;
+            uint _e99 = workgroup_sum(lane, _e98);
+            if ((_e99 <= spare)) {
                 lo = mid;
+                spent_lo = _e99;
             } else {
                 hi = mid;
             }
         }
     }
-    uint _e102 = lo;
-    float lambda_1 = uintBitsToFloat(_e102);
-    bool loop_init_4 = true;
+    uint _e104 = spent_lo;
+    uint left = (spare - min(_e104, spare));
+    bool loop_init_5 = true;
     while(true) {
-        if (!loop_init_4) {
-            uint _e170 = start;
-            start = (_e170 + BUDGET_THREADS);
+        if (!loop_init_5) {
+            uint _e166 = start;
+            start = (_e166 + BUDGET_THREADS);
         }
-        loop_init_4 = false;
-        uint _e108 = start;
-        if ((_e108 < _e1)) {
+        loop_init_5 = false;
+        uint _e113 = start;
+        if ((_e113 < _e1)) {
         } else {
             break;
         }
         {
-            uint _e110 = start;
-            uint p_3 = (_e110 + lane);
+            uint _e115 = start;
+            uint p_3 = (_e115 + lane);
             count = 0u;
+            step_1 = 0u;
             if ((p_3 < _e1)) {
-                ProbeNeed _e115 = probe_need(p_3);
-                uint _e117 = probe_share(_e115, lambda_1);
-                count = (_e115.floor_ + _e117);
+                ProbeNeed _e122 = probe_need(p_3);
+                uint _e123 = lo;
+                uint _e125 = probe_share(_e122, uintBitsToFloat(_e123));
+                count = (_e122.floor_ + _e125);
+                uint _e128 = hi;
+                uint _e130 = probe_share(_e122, uintBitsToFloat(_e128));
+                step_1 = (_e130 - _e125);
             }
-            uint _e121 = count;
-            lane_rays[lane] = _e121;
-            memoryBarrierShared();
-            barrier();
-            offset = 1u;
-            bool loop_init_5 = true;
-            while(true) {
-                if (!loop_init_5) {
-                    uint _e143 = offset;
-                    offset = (_e143 * 2u);
-                }
-                loop_init_5 = false;
-                uint _e124 = offset;
-                if ((_e124 < BUDGET_THREADS)) {
-                } else {
-                    break;
-                }
-                {
-                    add = 0u;
-                    uint _e129 = offset;
-                    if ((lane >= _e129)) {
-                        uint _e132 = offset;
-                        uint _e135 = lane_rays[(lane - _e132)];
-                        add = _e135;
-                    }
-                    memoryBarrierShared();
-                    barrier();
-                    uint _e140 = lane_rays[lane];
-                    uint _e141 = add;
-                    lane_rays[lane] = (_e140 + _e141);
-                    memoryBarrierShared();
-                    barrier();
-                }
+            uint _e132 = step_1;
+            uvec2 _e133 = workgroup_scan(lane, _e132);
+            uint _e134 = steps_before;
+            if (((_e134 + _e133.x) <= left)) {
+                uint _e138 = count;
+                uint _e139 = step_1;
+                count = (_e138 + _e139);
             }
+            uint _e141 = steps_before;
+            steps_before = (_e141 + _e133.y);
+            uint _e144 = count;
+            uvec2 _e145 = workgroup_scan(lane, _e144);
             if ((p_3 < _e1)) {
                 uint _e151 = base;
-                uint _e154 = lane_rays[lane];
-                uint _e156 = count;
-                _group_0_binding_1_cs[(2u * p_3)] = ((_e151 + _e154) - _e156);
-                uint _e164 = count;
-                _group_0_binding_1_cs[((2u * p_3) + 1u)] = _e164;
+                uint _e154 = count;
+                _group_0_binding_1_cs[(2u * p_3)] = ((_e151 + _e145.x) - _e154);
+                uint _e162 = count;
+                _group_0_binding_1_cs[((2u * p_3) + 1u)] = _e162;
             }
-            uint _e165 = base;
-            uint _e168 = lane_rays[255];
-            base = (_e165 + _e168);
-            memoryBarrierShared();
-            barrier();
+            uint _e163 = base;
+            base = (_e163 + _e145.y);
         }
     }
     if ((lane == 0u)) {
-        uint _e179 = base;
-        _group_0_binding_1_cs[(2u * _e1)] = _e179;
+        uint _e175 = base;
+        _group_0_binding_1_cs[(2u * _e1)] = _e175;
         _group_0_binding_1_cs[((2u * _e1) + 1u)] = 0u;
     }
     memoryBarrierShared();
@@ -685,23 +711,23 @@ void main() {
     bool loop_init_6 = true;
     while(true) {
         if (!loop_init_6) {
-            uint _e205 = p_2;
-            p_2 = (_e205 + BUDGET_THREADS);
+            uint _e201 = p_2;
+            p_2 = (_e201 + BUDGET_THREADS);
         }
         loop_init_6 = false;
-        uint _e188 = p_2;
-        if ((_e188 < _e1)) {
+        uint _e184 = p_2;
+        if ((_e184 < _e1)) {
         } else {
             break;
         }
         {
-            uint _e191 = p_2;
-            uint _e193 = _group_0_binding_21_cs[_e191];
-            if ((_e193 != 0u)) {
-                uint _e197 = p_2;
-                _group_0_binding_19_cs[_e197].w = 0.0;
-                uint _e202 = p_2;
-                _group_0_binding_21_cs[_e202] = 0u;
+            uint _e187 = p_2;
+            uint _e189 = _group_0_binding_21_cs[_e187];
+            if ((_e189 != 0u)) {
+                uint _e193 = p_2;
+                _group_0_binding_19_cs[_e193].w = 0.0;
+                uint _e198 = p_2;
+                _group_0_binding_21_cs[_e198] = 0u;
             }
         }
     }

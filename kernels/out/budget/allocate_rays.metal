@@ -72,6 +72,7 @@ constant float PI = 3.1415927;
 constant uint BUDGET_THREADS = 256u;
 constant uint LAMBDA_STEPS = 31u;
 constant float SETTLED_WINDOWS = 3.0;
+constant uint RAY_GRANULE = 8u;
 constant float PROBE_INACTIVE = 1.0;
 constant float PROBE_REACTIVATED = 2.0;
 
@@ -549,8 +550,9 @@ uint probe_share(
         return 0u;
     }
     uint _e8 = volume.rays_per_probe;
-    float cap = static_cast<float>(_e8 - need.floor);
-    return naga_f2u32(metal::min(metal::floor(lambda * need.weight), cap));
+    uint cap = _e8 - need.floor;
+    float granules = metal::min(metal::floor(lambda * need.weight), static_cast<float>(naga_div(cap, RAY_GRANULE) + 1u));
+    return metal::min(RAY_GRANULE * naga_f2u32(granules), cap);
 }
 
 uint workgroup_sum(
@@ -592,6 +594,52 @@ uint workgroup_sum(
     return sum;
 }
 
+metal::uint2 workgroup_scan(
+    uint lane_2,
+    uint value,
+    threadgroup type_14& lane_rays
+) {
+    uint offset = 1u;
+    uint add = {};
+    lane_rays.inner[metal::min(unsigned(lane_2), 255u)] = value;
+    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+    uint2 loop_bound_1 = uint2(4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            uint _e25 = offset;
+            offset = _e25 * 2u;
+        }
+        loop_init_1 = false;
+        uint _e6 = offset;
+        if (_e6 < BUDGET_THREADS) {
+        } else {
+            break;
+        }
+        {
+            add = 0u;
+            uint _e11 = offset;
+            if (lane_2 >= _e11) {
+                uint _e14 = offset;
+                uint _e17 = lane_rays.inner[metal::min(unsigned(lane_2 - _e14), 255u)];
+                add = _e17;
+            }
+            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+            uint _e22 = lane_rays.inner[metal::min(unsigned(lane_2), 255u)];
+            uint _e23 = add;
+            lane_rays.inner[metal::min(unsigned(lane_2), 255u)] = _e22 + _e23;
+            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+        }
+    }
+    uint _e30 = lane_rays.inner[metal::min(unsigned(lane_2), 255u)];
+    uint _e33 = lane_rays.inner[255];
+    metal::uint2 scan = metal::uint2(_e30, _e33);
+    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+    return scan;
+}
+
 struct allocate_raysInput {
 };
 [[max_total_threads_per_threadgroup(256)]] kernel void allocate_rays(
@@ -613,14 +661,15 @@ struct allocate_raysInput {
     uint p = {};
     uint lo = 0u;
     uint hi = 2139095040u;
+    uint spent_lo = 0u;
     uint step = 0u;
     uint spent = {};
     uint p_1 = {};
     uint base = 0u;
+    uint steps_before = 0u;
     uint start = 0u;
     uint count = {};
-    uint offset = {};
-    uint add = {};
+    uint step_1 = {};
     uint p_2 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((((2u * _e1) + 2u) > (1 + (_buffer_sizes.size1 - 0 - 4) / 4)))) {
@@ -651,16 +700,16 @@ struct allocate_raysInput {
         return;
     }
     p = lane;
-    uint2 loop_bound_1 = uint2(4294967295u);
-    bool loop_init_1 = true;
+    uint2 loop_bound_2 = uint2(4294967295u);
+    bool loop_init_2 = true;
     while(true) {
-        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
-        if (!loop_init_1) {
+        if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
+        if (!loop_init_2) {
             uint _e51 = p;
             p = _e51 + BUDGET_THREADS;
         }
-        loop_init_1 = false;
+        loop_init_2 = false;
         uint _e44 = p;
         if (_e44 < _e1) {
         } else {
@@ -678,137 +727,118 @@ struct allocate_raysInput {
     uint _e59 = volume.ray_budget;
     uint _e63 = volume.ray_budget;
     uint spare = (_e63 > _e55) ? (_e59 - _e55) : 0u;
-    uint2 loop_bound_2 = uint2(4294967295u);
-    bool loop_init_2 = true;
+    uint2 loop_bound_3 = uint2(4294967295u);
+    bool loop_init_3 = true;
     while(true) {
-        if (metal::all(loop_bound_2 == uint2(0u))) { break; }
-        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-        if (!loop_init_2) {
-            uint _e99 = step;
-            step = _e99 + 1u;
+        if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+        loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+        if (!loop_init_3) {
+            uint _e101 = step;
+            step = _e101 + 1u;
         }
-        loop_init_2 = false;
-        uint _e72 = step;
-        if (_e72 < LAMBDA_STEPS) {
+        loop_init_3 = false;
+        uint _e74 = step;
+        if (_e74 < LAMBDA_STEPS) {
         } else {
             break;
         }
         {
-            uint _e75 = lo;
-            uint _e76 = hi;
             uint _e77 = lo;
-            uint mid = _e75 + naga_div(_e76 - _e77, 2u);
+            uint _e78 = hi;
+            uint _e79 = lo;
+            uint mid = _e77 + naga_div(_e78 - _e79, 2u);
             spent = 0u;
             p_1 = lane;
-            uint2 loop_bound_3 = uint2(4294967295u);
-            bool loop_init_3 = true;
+            uint2 loop_bound_4 = uint2(4294967295u);
+            bool loop_init_4 = true;
             while(true) {
-                if (metal::all(loop_bound_3 == uint2(0u))) { break; }
-                loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-                if (!loop_init_3) {
-                    uint _e93 = p_1;
-                    p_1 = _e93 + BUDGET_THREADS;
+                if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                if (!loop_init_4) {
+                    uint _e95 = p_1;
+                    p_1 = _e95 + BUDGET_THREADS;
                 }
-                loop_init_3 = false;
-                uint _e85 = p_1;
-                if (_e85 < _e1) {
+                loop_init_4 = false;
+                uint _e87 = p_1;
+                if (_e87 < _e1) {
                 } else {
                     break;
                 }
                 {
-                    uint _e87 = spent;
-                    uint _e88 = p_1;
-                    ProbeNeed _e89 = probe_need(_e88, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
-                    uint _e91 = probe_share(_e89, as_type<float>(mid), volume);
-                    spent = _e87 + _e91;
+                    uint _e89 = spent;
+                    uint _e90 = p_1;
+                    ProbeNeed _e91 = probe_need(_e90, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
+                    uint _e93 = probe_share(_e91, as_type<float>(mid), volume);
+                    spent = _e89 + _e93;
                 }
             }
-            uint _e96 = spent;
-            uint _e97 = workgroup_sum(lane, _e96, lane_rays);
-            if (_e97 <= spare) {
+            uint _e98 = spent;
+            uint _e99 = workgroup_sum(lane, _e98, lane_rays);
+            if (_e99 <= spare) {
                 lo = mid;
+                spent_lo = _e99;
             } else {
                 hi = mid;
             }
         }
     }
-    uint _e102 = lo;
-    float lambda_1 = as_type<float>(_e102);
-    uint2 loop_bound_4 = uint2(4294967295u);
-    bool loop_init_4 = true;
+    uint _e104 = spent_lo;
+    uint left = spare - metal::min(_e104, spare);
+    uint2 loop_bound_5 = uint2(4294967295u);
+    bool loop_init_5 = true;
     while(true) {
-        if (metal::all(loop_bound_4 == uint2(0u))) { break; }
-        loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-        if (!loop_init_4) {
-            uint _e170 = start;
-            start = _e170 + BUDGET_THREADS;
+        if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+        loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+        if (!loop_init_5) {
+            uint _e166 = start;
+            start = _e166 + BUDGET_THREADS;
         }
-        loop_init_4 = false;
-        uint _e108 = start;
-        if (_e108 < _e1) {
+        loop_init_5 = false;
+        uint _e113 = start;
+        if (_e113 < _e1) {
         } else {
             break;
         }
         {
-            uint _e110 = start;
-            uint p_3 = _e110 + lane;
+            uint _e115 = start;
+            uint p_3 = _e115 + lane;
             count = 0u;
+            step_1 = 0u;
             if (p_3 < _e1) {
-                ProbeNeed _e115 = probe_need(p_3, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
-                uint _e117 = probe_share(_e115, lambda_1, volume);
-                count = _e115.floor + _e117;
+                ProbeNeed _e122 = probe_need(p_3, volume, probe_data, probe_variability, probe_importance, probe_events, _buffer_sizes);
+                uint _e123 = lo;
+                uint _e125 = probe_share(_e122, as_type<float>(_e123), volume);
+                count = _e122.floor + _e125;
+                uint _e128 = hi;
+                uint _e130 = probe_share(_e122, as_type<float>(_e128), volume);
+                step_1 = _e130 - _e125;
             }
-            uint _e121 = count;
-            lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e121;
-            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-            offset = 1u;
-            uint2 loop_bound_5 = uint2(4294967295u);
-            bool loop_init_5 = true;
-            while(true) {
-                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
-                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
-                if (!loop_init_5) {
-                    uint _e143 = offset;
-                    offset = _e143 * 2u;
-                }
-                loop_init_5 = false;
-                uint _e124 = offset;
-                if (_e124 < BUDGET_THREADS) {
-                } else {
-                    break;
-                }
-                {
-                    add = 0u;
-                    uint _e129 = offset;
-                    if (lane >= _e129) {
-                        uint _e132 = offset;
-                        uint _e135 = lane_rays.inner[metal::min(unsigned(lane - _e132), 255u)];
-                        add = _e135;
-                    }
-                    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-                    uint _e140 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
-                    uint _e141 = add;
-                    lane_rays.inner[metal::min(unsigned(lane), 255u)] = _e140 + _e141;
-                    metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
-                }
+            uint _e132 = step_1;
+            metal::uint2 _e133 = workgroup_scan(lane, _e132, lane_rays);
+            uint _e134 = steps_before;
+            if ((_e134 + _e133.x) <= left) {
+                uint _e138 = count;
+                uint _e139 = step_1;
+                count = _e138 + _e139;
             }
+            uint _e141 = steps_before;
+            steps_before = _e141 + _e133.y;
+            uint _e144 = count;
+            metal::uint2 _e145 = workgroup_scan(lane, _e144, lane_rays);
             if (p_3 < _e1) {
                 uint _e151 = base;
-                uint _e154 = lane_rays.inner[metal::min(unsigned(lane), 255u)];
-                uint _e156 = count;
-                ray_data_[metal::min(unsigned(2u * p_3), (_buffer_sizes.size1 - 0 - 4) / 4)] = (_e151 + _e154) - _e156;
-                uint _e164 = count;
-                ray_data_[metal::min(unsigned((2u * p_3) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e164;
+                uint _e154 = count;
+                ray_data_[metal::min(unsigned(2u * p_3), (_buffer_sizes.size1 - 0 - 4) / 4)] = (_e151 + _e145.x) - _e154;
+                uint _e162 = count;
+                ray_data_[metal::min(unsigned((2u * p_3) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e162;
             }
-            uint _e165 = base;
-            uint _e168 = lane_rays.inner[255];
-            base = _e165 + _e168;
-            metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
+            uint _e163 = base;
+            base = _e163 + _e145.y;
         }
     }
     if (lane == 0u) {
-        uint _e179 = base;
-        ray_data_[metal::min(unsigned(2u * _e1), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e179;
+        uint _e175 = base;
+        ray_data_[metal::min(unsigned(2u * _e1), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e175;
         ray_data_[metal::min(unsigned((2u * _e1) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = 0u;
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
@@ -819,23 +849,23 @@ struct allocate_raysInput {
         if (metal::all(loop_bound_6 == uint2(0u))) { break; }
         loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
         if (!loop_init_6) {
-            uint _e205 = p_2;
-            p_2 = _e205 + BUDGET_THREADS;
+            uint _e201 = p_2;
+            p_2 = _e201 + BUDGET_THREADS;
         }
         loop_init_6 = false;
-        uint _e188 = p_2;
-        if (_e188 < _e1) {
+        uint _e184 = p_2;
+        if (_e184 < _e1) {
         } else {
             break;
         }
         {
-            uint _e191 = p_2;
-            uint _e193 = probe_events[metal::min(unsigned(_e191), (_buffer_sizes.size5 - 0 - 4) / 4)];
-            if (_e193 != 0u) {
-                uint _e197 = p_2;
-                probe_variability[metal::min(unsigned(_e197), (_buffer_sizes.size3 - 0 - 16) / 16)].w = 0.0;
-                uint _e202 = p_2;
-                probe_events[metal::min(unsigned(_e202), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
+            uint _e187 = p_2;
+            uint _e189 = probe_events[metal::min(unsigned(_e187), (_buffer_sizes.size5 - 0 - 4) / 4)];
+            if (_e189 != 0u) {
+                uint _e193 = p_2;
+                probe_variability[metal::min(unsigned(_e193), (_buffer_sizes.size3 - 0 - 16) / 16)].w = 0.0;
+                uint _e198 = p_2;
+                probe_events[metal::min(unsigned(_e198), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
             }
         }
     }

@@ -6,10 +6,13 @@
 // to a weight, importance * (variability + age_priority / (1 + age (1 - h))),
 // age in updates so the age term fades over the blend's window 1 / (1 - h),
 // the variability counted only once age passes SETTLED_WINDOWS windows,
-// water-filled under each probe's full rays_per_probe: share
-// min(floor(lambda * weight), cap), lambda the largest f32 whose shares
-// fit, found by bisecting its bits; an exclusive scan of the counts gives
-// each probe's first slot. A probe that wrapped in a
+// water-filled under each probe's full rays_per_probe in granules of
+// RAY_GRANULE rays: share min(RAY_GRANULE * floor(lambda * weight), cap),
+// lambda the largest f32 whose shares fit, found by bisecting its bits;
+// what that leaves (ties: equal weights all step at once) goes as one more
+// step to the probes that would take one at the next lambda, in probe
+// order, while it lasts; an exclusive scan of the counts gives each
+// probe's first slot. A probe that wrapped in a
 // scroll, or that an event touched (the host's flags), weighs as age 0
 // with no variability: its statistics belong to what it was. The counts
 // never pass the budget (the host keeps every floor within it).
@@ -366,6 +369,8 @@ const BUDGET_THREADS: u32 = 256u;
 const LAMBDA_STEPS: u32 = 31u;
 // See the twin (SETTLED_WINDOWS).
 const SETTLED_WINDOWS: f32 = 3.0;
+// See the twin (RAY_GRANULE).
+const RAY_GRANULE: u32 = 8u;
 
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
@@ -425,14 +430,16 @@ fn probe_need(probe: u32) -> ProbeNeed {
     return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
 }
 
-// lambda * weight rounded down, at most the probe's full rays less its
-// floor: only a product and a floor, so every device rounds it alike.
+// lambda * weight granules rounded down, at most the probe's full rays
+// less its floor: only a product and a floor, so every device rounds it
+// alike.
 fn probe_share(need: ProbeNeed, lambda: f32) -> u32 {
     if need.weight == 0.0 {
         return 0u;
     }
-    let cap = f32(volume.rays_per_probe - need.floor);
-    return u32(min(floor(lambda * need.weight), cap));
+    let cap = volume.rays_per_probe - need.floor;
+    let granules = min(floor(lambda * need.weight), f32(cap / RAY_GRANULE + 1u));
+    return min(RAY_GRANULE * u32(granules), cap);
 }
 
 // The workgroup's sum of each lane's `rays`: lanes halve until lane 0
@@ -451,6 +458,25 @@ fn workgroup_sum(lane: u32, rays: u32) -> u32 {
     return sum;
 }
 
+// Each lane's inclusive prefix of `value` over the lanes (Hillis-Steele)
+// in x, the workgroup's total in y. Called in uniform control flow.
+fn workgroup_scan(lane: u32, value: u32) -> vec2u {
+    lane_rays[lane] = value;
+    workgroupBarrier();
+    for (var offset = 1u; offset < BUDGET_THREADS; offset = offset * 2u) {
+        var add = 0u;
+        if lane >= offset {
+            add = lane_rays[lane - offset];
+        }
+        workgroupBarrier();
+        lane_rays[lane] = lane_rays[lane] + add;
+        workgroupBarrier();
+    }
+    let scan = vec2u(lane_rays[lane], lane_rays[BUDGET_THREADS - 1u]);
+    workgroupBarrier();
+    return scan;
+}
+
 @compute @workgroup_size(BUDGET_THREADS)
 fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
     let probes = volume_probe_count();
@@ -465,49 +491,52 @@ fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
     }
     let floor_total = workgroup_sum(lane, floors);
     let spare = select(0u, volume.ray_budget - floor_total, volume.ray_budget > floor_total);
-    // lambda's bits: 0 up to +inf's.
+    // lambda's bits: 0 up to +inf's; what lo's shares spend.
     var lo = 0u;
     var hi = 0x7f800000u;
+    var spent_lo = 0u;
     for (var step = 0u; step < LAMBDA_STEPS; step = step + 1u) {
         let mid = lo + (hi - lo) / 2u;
         var spent = 0u;
         for (var p = lane; p < probes; p = p + BUDGET_THREADS) {
             spent = spent + probe_share(probe_need(p), bitcast<f32>(mid));
         }
-        if workgroup_sum(lane, spent) <= spare {
+        let sum = workgroup_sum(lane, spent);
+        if sum <= spare {
             lo = mid;
+            spent_lo = sum;
         } else {
             hi = mid;
         }
     }
-    let lambda = bitcast<f32>(lo);
-    // Counts in chunks of one probe per lane, each chunk scanned in place
-    // (Hillis-Steele), offset by the chunks before it.
+    let left = spare - min(spent_lo, spare);
+    // Counts in chunks of one probe per lane, each chunk scanned in place,
+    // offset by the chunks before it: first the steps the next lambda
+    // would add (a probe takes its step while the steps up to its own fit
+    // in what is left), then the counts.
     var base = 0u;
+    var steps_before = 0u;
     for (var start = 0u; start < probes; start = start + BUDGET_THREADS) {
         let p = start + lane;
         var count = 0u;
+        var step = 0u;
         if p < probes {
             let need = probe_need(p);
-            count = need.floor + probe_share(need, lambda);
+            let share = probe_share(need, bitcast<f32>(lo));
+            count = need.floor + share;
+            step = probe_share(need, bitcast<f32>(hi)) - share;
         }
-        lane_rays[lane] = count;
-        workgroupBarrier();
-        for (var offset = 1u; offset < BUDGET_THREADS; offset = offset * 2u) {
-            var add = 0u;
-            if lane >= offset {
-                add = lane_rays[lane - offset];
-            }
-            workgroupBarrier();
-            lane_rays[lane] = lane_rays[lane] + add;
-            workgroupBarrier();
+        let steps = workgroup_scan(lane, step);
+        if steps_before + steps.x <= left {
+            count = count + step;
         }
+        steps_before = steps_before + steps.y;
+        let counts = workgroup_scan(lane, count);
         if p < probes {
-            ray_data[2u * p] = base + lane_rays[lane] - count;
+            ray_data[2u * p] = base + counts.x - count;
             ray_data[2u * p + 1u] = count;
         }
-        base = base + lane_rays[BUDGET_THREADS - 1u];
-        workgroupBarrier();
+        base = base + counts.y;
     }
     if lane == 0u {
         ray_data[2u * probes] = base;

@@ -87,8 +87,10 @@ fn inputs(params: &VolumeParams, rng: &mut Lcg) -> (Vec<[f32; 4]>, Vec<[f32; 4]>
 /// The GPU's header against the twin's, and against its own rules. The
 /// shares are products and floors (exact on both sides), but the weights
 /// divide (age_priority / (1 + age): 2.5 ULP on the GPU), so a share that
-/// lies on a step may land a ray lower or higher: counts agree within 1.
-/// Offsets are exact scans of the GPU's own counts.
+/// lies on a step may land a granule (twin::RAY_GRANULE rays) lower or
+/// higher, and the leftover steps then pass to the next probe in order:
+/// counts agree within a granule. Offsets are exact scans of the GPU's own
+/// counts.
 fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     let mut rng = Lcg::new(71);
     let mut checks = Vec::new();
@@ -153,11 +155,11 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
             |i| format!("probe {i}"),
         ));
         checks.push(rule(
-            &format!("{label}: counts within 1 of the twin"),
+            &format!("{label}: counts within a granule of the twin"),
             "the weights' f32 division (2.5 ULP on the GPU) may tip a share across a step",
             n,
             (0..n)
-                .filter(|&p| got[2 * p + 1].abs_diff(want[2 * p + 1]) > 1)
+                .filter(|&p| got[2 * p + 1].abs_diff(want[2 * p + 1]) > twin::RAY_GRANULE)
                 .map(|p| format!("probe {p}: {} rays, twin {}", got[2 * p + 1], want[2 * p + 1])),
         ));
         checks.push(header_rules(label, &params, &probes, got));
