@@ -24,9 +24,11 @@ const MAX_THREADS: u32 = 256u;
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
 // Per probe, the running statistics of the mean luminance of its fresh
 // irradiance (this update's rays alone), weighted by the hysteresis as the
-// maps are: x mean, y variance, z their coefficient of variation, w updates
-// since the probe started over. What adaptive ray budgets read; the
-// sampling function never does. Written by blend_irradiance only.
+// maps are: x mean, y variance, w updates since they started over; z the
+// updates since the irradiance started over (a restart, or a switched
+// light's event), which its warm-up reads. What adaptive ray budgets
+// read; the sampling function never does. Written by blend_irradiance
+// (and the allocation's events) only.
 @group(0) @binding(19) var<storage, read_write> probe_variability: array<vec4f>;
 
 // #include "lib/probe_state.wgsl"
@@ -115,6 +117,22 @@ fn hysteresis_for(change: f32, restart: bool, rays: u32) -> f32 {
     return hysteresis_for_rays(h, rays);
 }
 
+// Under a budget the irradiance warms up: at most k / (k + n / m), k the
+// updates since it started over (binding 19's z: 0 after a restart or a
+// switched light's event) and n / m its rays over the mean, so that until the
+// hysteresis takes over a map is the mean of the updates since, each by
+// its rays, not an old light fading at h per update (kernels/README.md,
+// "Adaptive ray budgets"). Distances do not change with a light.
+fn warm_up(h: f32, updates: f32, rays: u32) -> f32 {
+    if volume.ray_budget == 0u {
+        return h;
+    }
+    if updates <= 0.0 {
+        return 0.0;
+    }
+    return min(h, updates / (updates + rays_over_mean(rays)));
+}
+
 // One thread's texel of the tile: interior texels (1..res) own an
 // octahedral direction; border texels only copy at the end.
 struct TileThread {
@@ -172,7 +190,8 @@ const LUMINANCE: vec3f = vec3f(0.2126, 0.7152, 0.0722);
 
 // One thread folds the probe's fresh mean luminance x into its statistics:
 // an exponentially weighted mean and variance (West 1979: no cancellation
-// of two large moments), restarting with the probe's maps. The texels are
+// of two large moments), restarting with the probe's maps (or where the
+// allocation set w to 0), and counts the update in z. The texels are
 // summed in row order, as the twin sums them.
 fn update_variability(probe: u32, res: u32, restart: bool, rays: u32) {
     var sum = 0.0;
@@ -195,8 +214,9 @@ fn update_variability(probe: u32, res: u32, restart: bool, rays: u32) {
         return;
     }
     let x = sum / f32(count);
+    let warm = s.z + 1.0;
     if s.w == 0.0 {
-        s = vec4f(x, 0.0, 0.0, 1.0);
+        s = vec4f(x, 0.0, warm, 1.0);
     } else {
         let h = hysteresis_for_rays(volume.hysteresis, rays);
         let alpha = 1.0 - h;
@@ -205,9 +225,8 @@ fn update_variability(probe: u32, res: u32, restart: bool, rays: u32) {
         // subnormal results (SwiftShader) would otherwise stall it at
         // FLT_MIN / alpha, where alpha * d rounds to 0.
         let mean = s.x + alpha * d;
-        s = vec4f(select(mean, 0.0, mean < 7.888609e-31), h * (s.y + alpha * d * d), 0.0, s.w + 1.0);
+        s = vec4f(select(mean, 0.0, mean < 7.888609e-31), h * (s.y + alpha * d * d), warm, s.w + 1.0);
     }
-    s.z = select(0.0, sqrt(s.y) / s.x, s.x > 1e-30);
     probe_variability[probe] = s;
 }
 
@@ -224,6 +243,8 @@ fn blend_irradiance(
     }
     let restart = probe_restarts(probe);
     let span = probe_ray_span(probe);
+    // Read before lane 0 folds this update in (after the barrier below).
+    let warm = probe_variability[probe].z;
     let thread = tile_thread(local);
     let res = thread.res;
     let lin = thread.lin;
@@ -246,7 +267,7 @@ fn blend_irradiance(
             // the stored encoding E^(1/gamma).
             let fresh = pow(fresh_linear, vec3f(1.0 / volume.gamma));
             let change = max(abs(fresh - previous).x, max(abs(fresh - previous).y, abs(fresh - previous).z));
-            let h = hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart, span.y);
+            let h = warm_up(hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart, span.y), warm, span.y);
             // The mix itself is linear: a running mean of E^(1/gamma),
             // raised back to gamma, reads low by about (gamma - 1) / 2
             // times the update's relative variance (Jensen's inequality),

@@ -208,7 +208,10 @@ pub struct RayBudget {
     /// instances that carry it) touch the probes this close; a sun touches
     /// all. A light switching relights everything it reaches, not only
     /// what is near it, so infinity (every probe) is the safe value for a
-    /// light without a range.
+    /// light without a range. A switch (on, off, more than 2x, a colour
+    /// swap) also restarts those probes' statistics, and their irradiance
+    /// warms up as the mean of the updates since instead of lagging the
+    /// old light (kernels/README.md, "Adaptive ray budgets").
     pub light_reach: f32,
 }
 

@@ -29,6 +29,29 @@ impl SceneParts {
 /// A world-space box, (lo, hi), as Scene::instance_bounds gives it.
 type Bounds = ([f32; 3], [f32; 3]);
 
+/// An event's flag bits (binding 21). Any bit weighs the probe as new at
+/// the next update. A change of what light there is.
+pub const EVENT_CHANGED: u32 = 1;
+/// A light switched (on, off, or to another power or colour): the
+/// allocation also sets the probe's statistics' age to 0, and under a
+/// budget the irradiance then warms up as the mean of the updates since
+/// (blend.wgsl, `warm_up`) instead of lagging its old light.
+pub const EVENT_SWITCHED: u32 = 2;
+
+/// Whether power `a` became `b` by a switch rather than a drift: some
+/// channel moved by more than half the larger of the two (on, off, a
+/// colour swap, more than 2x), not a flicker within it.
+fn switched(a: [f32; 3], b: [f32; 3]) -> bool {
+    (0..3).any(|c| (a[c] - b[c]).abs() > 0.5 * a[c].max(b[c]))
+}
+
+fn light_power(light: &Light) -> [f32; 3] {
+    match *light {
+        Light::Sun { irradiance, .. } => irradiance,
+        Light::Point { intensity, .. } | Light::Spot { intensity, .. } => intensity,
+    }
+}
+
 /// Where a light's change is felt, with `far` (light_reach): around a
 /// point or spot light's place, no further than its range (its direct
 /// light stops there); a sun reaches every probe.
@@ -44,37 +67,60 @@ fn light_box(light: &Light, far: f32) -> (Bounds, f32) {
     }
 }
 
+/// A box where something changed, how far it reaches, its flag bits.
+type Event = (Bounds, f32, u32);
+
 /// What changed from `old` to `scene`, as boxes with the reach of each:
 /// every instance that moved (where it was and where it is) and the
 /// instances that carry a changed material that emits nothing at `near`
 /// (event_reach); every light that changed (old and new; a point or spot
 /// light no further than its range) and the instances that carry a
-/// changed emissive material at `far` (light_reach).
-fn event_boxes(old: &SceneParts, scene: &Scene, (near, far): (f32, f32)) -> Vec<(Bounds, f32)> {
+/// changed emissive material at `far` (light_reach). A light or emission
+/// that switched (`switched`) also flags EVENT_SWITCHED.
+fn event_boxes(old: &SceneParts, scene: &Scene, (near, far): (f32, f32)) -> Vec<Event> {
     let mut boxes = Vec::new();
     for (was, is) in old.instances.iter().zip(&scene.instances) {
         if was != is {
-            boxes.extend(scene.instance_bounds(was, |_| true).map(|b| (b, near)));
-            boxes.extend(scene.instance_bounds(is, |_| true).map(|b| (b, near)));
+            for b in [was, is].map(|i| scene.instance_bounds(i, |_| true)) {
+                boxes.extend(b.map(|b| (b, near, EVENT_CHANGED)));
+            }
         }
     }
     for (was, is) in old.lights.iter().zip(&scene.lights) {
         if was != is {
-            boxes.extend([light_box(was, far), light_box(is, far)]);
+            let flags = if switched(light_power(was), light_power(is)) {
+                EVENT_CHANGED | EVENT_SWITCHED
+            } else {
+                EVENT_CHANGED
+            };
+            for (b, reach) in [light_box(was, far), light_box(is, far)] {
+                boxes.push((b, reach, flags));
+            }
         }
     }
     // Only a changed material is worth a pass over every triangle.
     if old.materials != scene.materials {
         let (before, after) = (&old.materials, &scene.materials);
-        let changed = |m: u32, lit: bool| {
+        let emission = |x: Option<&Material>| x.map_or([0.0; 3], |x| x.emission);
+        // 0: emits nothing either side; 1: emits, 2: emits and switched.
+        let kind = |m: u32| {
             let (a, b) = (before.get(m as usize), after.get(m as usize));
-            let emits = |x: Option<&Material>| x.is_some_and(|x| x.emission != [0.0; 3]);
-            a != b && (emits(a) || emits(b)) == lit
+            let (ea, eb) = (emission(a), emission(b));
+            match (a == b, ea == [0.0; 3] && eb == [0.0; 3]) {
+                (true, _) => None,
+                (false, true) => Some(0),
+                (false, false) => Some(1 + u32::from(switched(ea, eb))),
+            }
         };
+        let kinds = [
+            (0, near, EVENT_CHANGED),
+            (1, far, EVENT_CHANGED),
+            (2, far, EVENT_CHANGED | EVENT_SWITCHED),
+        ];
         for instance in &scene.instances {
-            for (lit, reach) in [(false, near), (true, far)] {
-                let b = scene.instance_bounds(instance, |m| changed(m, lit));
-                boxes.extend(b.map(|b| (b, reach)));
+            for (k, reach, flags) in kinds {
+                let b = scene.instance_bounds(instance, |m| kind(m) == Some(k));
+                boxes.extend(b.map(|b| (b, reach, flags)));
             }
         }
     }
@@ -196,25 +242,26 @@ impl<B: Backend> ProbeVolume<B> {
     }
 
     /// Mark the probes within the budget's `event_reach` of the box
-    /// `lo..=hi` (world space): at the next update they start their
-    /// statistics over and weigh as just woken. The scene setters call it
+    /// `lo..=hi` (world space): at the next update they weigh as just
+    /// woken (their statistics carry on). The scene setters call it
     /// for what they change; a caller may for its own events (a door).
     /// Without a budget it does nothing. Returns how many it marked.
     pub fn touch_probes_near(&mut self, lo: [f32; 3], hi: [f32; 3]) -> usize {
         match &self.budget {
-            Some(budget) => self.touch_within(lo, hi, budget.settings.event_reach),
+            Some(budget) => self.touch_within(lo, hi, budget.settings.event_reach, EVENT_CHANGED),
             None => 0,
         }
     }
 
-    /// Mark the probes within `reach` (infinity: all) of `lo..=hi`.
-    fn touch_within(&mut self, lo: [f32; 3], hi: [f32; 3], reach: f32) -> usize {
+    /// Mark the probes within `reach` (infinity: all) of `lo..=hi` with
+    /// the event bits `flags`.
+    fn touch_within(&mut self, lo: [f32; 3], hi: [f32; 3], reach: f32, flags: u32) -> usize {
         let probes = self.grid.probe_count();
         let params = self.params;
         let Some(budget) = self.budget.as_mut() else {
             return 0;
         };
-        let flags = budget
+        let pending = budget
             .pending
             .get_or_insert_with(|| vec![0; probes as usize]);
         let mut marked = 0;
@@ -225,7 +272,7 @@ impl<B: Backend> ProbeVolume<B> {
                 .map(|k| (lo[k] - p[k]).max(p[k] - hi[k]).max(0.0).powi(2))
                 .sum();
             if d2 <= reach * reach || reach == f32::INFINITY {
-                flags[probe as usize] = 1;
+                pending[probe as usize] |= flags;
                 marked += 1;
             }
         }
@@ -250,8 +297,8 @@ impl<B: Backend> ProbeVolume<B> {
         };
         let reach = (budget.settings.event_reach, budget.settings.light_reach);
         let boxes = event_boxes(&old, &self.model, reach);
-        for ((lo, hi), reach) in boxes {
-            self.touch_within(lo, hi, reach);
+        for ((lo, hi), reach, flags) in boxes {
+            self.touch_within(lo, hi, reach, flags);
         }
     }
 
@@ -286,17 +333,33 @@ mod tests {
         now.instances = builtin::dynamic_frame(&scene, 30).0;
         let moved = event_boxes(&old, &now, reach);
         assert_eq!(moved.len(), 2, "where the cube was and where it is");
-        assert!(moved.iter().all(|&(_, r)| r == 0.1));
+        assert!(moved
+            .iter()
+            .all(|&(_, r, f)| r == 0.1 && f == EVENT_CHANGED));
         let mut now = scene.clone();
         now.materials = builtin::dynamic_frame(&scene, 70).1;
         let dark = event_boxes(&old, &now, reach);
         assert_eq!(dark.len(), 1, "the lamp's quad: {dark:?}");
         assert_eq!(dark[0].1, f32::INFINITY);
+        assert_eq!(dark[0].2, EVENT_CHANGED | EVENT_SWITCHED, "it switched off");
         assert!(dark[0].0 .0[1] > 0.5, "the lamp hangs under the ceiling");
         let mut now = scene.clone();
         now.materials[1] = Material::diffuse([0.5; 3]);
         let albedo = event_boxes(&old, &now, reach);
-        assert!(!albedo.is_empty() && albedo.iter().all(|&(_, r)| r == 0.1));
+        assert!(
+            !albedo.is_empty()
+                && albedo
+                    .iter()
+                    .all(|&(_, r, f)| r == 0.1 && f == EVENT_CHANGED)
+        );
+        // The lamp at 1.5x and at 2.5x its power: a drift, then a switch.
+        for (scale, flags) in [(1.5, EVENT_CHANGED), (2.5, EVENT_CHANGED | EVENT_SWITCHED)] {
+            let mut now = scene.clone();
+            now.materials[3].emission = scene.materials[3].emission.map(|e| e * scale);
+            let lamp = event_boxes(&old, &now, reach);
+            assert_eq!(lamp.len(), 1, "{lamp:?}");
+            assert_eq!((lamp[0].1, lamp[0].2), (f32::INFINITY, flags), "x {scale}");
+        }
         let mut now = scene.clone();
         now.lights.push(Light::Point {
             position: [0.2; 3],
@@ -312,11 +375,25 @@ mod tests {
             intensity: [1.0; 3],
             range: 2.0,
         };
-        // Its light stops at its range: no further.
+        // Its light stops at its range: no further. Moved, not switched.
         let light = event_boxes(&with_light, &moved_light, reach);
         assert_eq!(
             light,
-            vec![(([0.2; 3], [0.2; 3]), 2.0), (([0.3; 3], [0.3; 3]), 2.0)]
+            vec![
+                (([0.2; 3], [0.2; 3]), 2.0, EVENT_CHANGED),
+                (([0.3; 3], [0.3; 3]), 2.0, EVENT_CHANGED)
+            ]
         );
+        // Switched off where it stands.
+        let mut off = now.clone();
+        off.lights[0] = Light::Point {
+            position: [0.2; 3],
+            intensity: [0.0; 3],
+            range: 2.0,
+        };
+        let switched_off = event_boxes(&with_light, &off, reach);
+        assert!(switched_off
+            .iter()
+            .all(|e| e.2 == EVENT_CHANGED | EVENT_SWITCHED));
     }
 }

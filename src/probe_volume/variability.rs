@@ -12,11 +12,16 @@ pub struct ProbeVariability {
     /// Mean luminance (W/m^2, Rec. 709 weights) of the fresh irradiance.
     pub mean: f32,
     pub variance: f32,
-    /// sqrt(variance) / mean; 0 for a dark probe.
+    /// sqrt(variance) / mean; 0 for a dark probe (what the allocation
+    /// weighs, computed the same way).
     pub coefficient_of_variation: f32,
-    /// Updates folded in since the probe (re)started; 0: none yet (an
-    /// inactive probe, or one no ray has reached).
+    /// Updates folded in since the statistics (re)started: with the probe,
+    /// or at an event near it; 0: none yet (an inactive probe, or one no
+    /// ray has reached).
     pub updates: u32,
+    /// Updates since the probe's irradiance (re)started: with the probe,
+    /// or at a switched light's event; under a budget its warm-up reads it.
+    pub irradiance_updates: u32,
 }
 
 impl<B: Backend> ProbeVolume<B> {
@@ -29,8 +34,13 @@ impl<B: Backend> ProbeVolume<B> {
             .map(|v| ProbeVariability {
                 mean: v[0],
                 variance: v[1],
-                coefficient_of_variation: v[2],
+                coefficient_of_variation: if v[0] > 1e-30 {
+                    v[1].sqrt() / v[0]
+                } else {
+                    0.0
+                },
                 updates: v[3] as u32,
+                irradiance_updates: v[2] as u32,
             })
             .collect())
     }

@@ -1,7 +1,7 @@
 //! Twin of kernels/blend.wgsl: the same per-texel sums in the same ray
 //! order, the same hysteresis and border copies.
 
-use super::budget::{hysteresis_for_rays, probe_ray_span, ray_slot_word};
+use super::budget::{hysteresis_for_rays, probe_ray_span, ray_slot_word, rays_over_mean};
 use super::math::{mix, V3};
 use super::{octahedral, sfib};
 use crate::encoding::Encoding;
@@ -156,8 +156,9 @@ const LUMINANCE: V3 = [0.2126, 0.7152, 0.0722];
 
 /// blend.wgsl's `update_variability`: the probe's fresh mean luminance over
 /// `luminance` (texels in row order; None where no ray reached one) folded
-/// into its statistics (mean, variance, coefficient of variation, updates),
-/// at the hysteresis of a probe with `rays` rays.
+/// into its statistics (mean, variance, the irradiance's updates since it
+/// started over, the statistics' updates), at the hysteresis of a probe
+/// with `rays` rays.
 pub fn update_variability(
     params: &VolumeParams,
     stats: [f32; 4],
@@ -176,28 +177,37 @@ pub fn update_variability(
         return s;
     }
     let x = sum / count as f32;
+    let warm = s[2] + 1.0;
     if s[3] == 0.0 {
-        s = [x, 0.0, 0.0, 1.0];
+        s = [x, 0.0, warm, 1.0];
     } else {
         let h = hysteresis_for_rays(params, params.hysteresis, rays);
         let alpha = 1.0 - h;
         let d = x - s[0];
         let mean = s[0] + alpha * d;
         let mean = if mean < 7.888_609e-31 { 0.0 } else { mean };
-        s = [mean, h * (s[1] + alpha * d * d), 0.0, s[3] + 1.0];
+        s = [mean, h * (s[1] + alpha * d * d), warm, s[3] + 1.0];
     }
-    s[2] = if s[0] > 1e-30 {
-        s[1].sqrt() / s[0]
-    } else {
-        0.0
-    };
     s
+}
+
+/// As `warm_up` in blend.wgsl: under a budget at most k / (k + n / m), k
+/// the irradiance's updates since it started over (the statistics' z).
+fn warm_up(params: &VolumeParams, h: f32, updates: f32, rays: u32) -> f32 {
+    if params.ray_budget == 0 {
+        h
+    } else if updates <= 0.0 {
+        0.0
+    } else {
+        h.min(updates / (updates + rays_over_mean(params, rays)))
+    }
 }
 
 /// Blend the irradiance atlas (in place) from the ray buffer.
 /// `probes`: each probe's offset and state (empty: all active).
 /// `variability`: each probe's statistics (blend.wgsl, binding 19), updated
-/// in place; empty: not tracked.
+/// in place; empty: not tracked (and under a budget no warm-up, which
+/// reads them).
 pub fn blend_irradiance(
     params: &VolumeParams,
     rays: &[u32],
@@ -214,6 +224,10 @@ pub fn blend_irradiance(
         }
         let restart = restarts(params, probes, probe);
         let count = probe_ray_span(params, rays, probe)[1];
+        // Untracked (empty): no warm-up, the hysteresis rule alone.
+        let warm = variability
+            .get(probe as usize)
+            .map_or(f32::INFINITY, |s| s[2]);
         let tile = res + 2;
         let mut values = vec![[0.0f32; 3]; (tile * tile) as usize];
         let mut luminance = Vec::with_capacity((res * res) as usize);
@@ -237,6 +251,7 @@ pub fn blend_irradiance(
                         .fold(0.0, f32::max);
                     let peak = previous[0].max(previous[1].max(previous[2])).max(1e-4);
                     let h = hysteresis_for(params, change / peak, restart, count);
+                    let h = warm_up(params, h, warm, count);
                     // Linear mix (blend.wgsl says why).
                     value = std::array::from_fn(|c| {
                         let previous_linear = previous[c].max(0.0).powf(params.gamma);

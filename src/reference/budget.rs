@@ -56,6 +56,17 @@ pub fn mean_budget_rays(params: &VolumeParams) -> f32 {
     whole as f32 + (params.ray_budget % probes) as f32 / probes as f32
 }
 
+/// As ray_span.wgsl: a probe's rotated rays over the budget's mean of
+/// them (1 without a budget or a mean).
+pub fn rays_over_mean(params: &VolumeParams, count: u32) -> f32 {
+    let fixed = params.fixed_rays as f32;
+    let mean = mean_budget_rays(params) - fixed;
+    if params.ray_budget == 0 || mean <= 0.0 {
+        return 1.0;
+    }
+    (count as f32 - fixed).max(0.0) / mean
+}
+
 /// As ray_span.wgsl: h^((count - fixed) / (mean - fixed)) under a budget
 /// (the rotated rays are the ones blended), h under none.
 pub fn hysteresis_for_rays(params: &VolumeParams, h: f32, count: u32) -> f32 {
@@ -80,7 +91,7 @@ pub struct ProbeNeed {
 }
 
 /// As `probe_need` in budget.wgsl. `state`: the probe's data w;
-/// `stats`: its variability (mean, variance, coefficient, age);
+/// `stats`: its variability (mean, variance, irradiance updates, age);
 /// `importance`: the caller's factor; `touched`: an event's flag.
 pub fn probe_need(
     params: &VolumeParams,
@@ -113,7 +124,13 @@ pub fn probe_need(
     // The age in blend windows: the age term fades over them too.
     let windows = age * (1.0 - params.hysteresis);
     let settled = windows >= SETTLED_WINDOWS;
-    let variability = if settled { usable(stats[2]) } else { 0.0 };
+    // The coefficient of variation, as ProbeVariability's.
+    let cv = if stats[0] > 1e-30 {
+        stats[1].sqrt() / stats[0]
+    } else {
+        0.0
+    };
+    let variability = if settled { usable(cv) } else { 0.0 };
     let weight = usable(importance) * (variability + params.age_priority / (1.0 + windows));
     ProbeNeed {
         floor: (fixed + params.min_rotated_rays).min(full),
@@ -182,14 +199,21 @@ pub fn allocate_rays(
     header
 }
 
-/// allocate_rays' last step: a touched probe's age goes to 0 (the blend
-/// then starts its statistics over) and its flag is cleared.
+/// The event bit of a switched light (the host's EVENT_SWITCHED).
+pub const EVENT_SWITCHED: u32 = 2;
+
+/// allocate_rays' last step: a touched probe's statistics' age goes to 0
+/// (the blend then starts them over), a switched light's probe's
+/// irradiance updates too (it then warms up), and every flag is cleared.
 pub fn consume_events(variability: &mut [[f32; 4]], events: &mut [u32]) {
     for (stats, event) in variability.iter_mut().zip(events) {
         if *event != 0 {
             stats[3] = 0.0;
-            *event = 0;
         }
+        if *event & EVENT_SWITCHED != 0 {
+            stats[2] = 0.0;
+        }
+        *event = 0;
     }
 }
 
@@ -210,6 +234,12 @@ fn share(params: &VolumeParams, need: &ProbeNeed, lambda: f32) -> u32 {
 mod tests {
     use super::*;
     use crate::volume::{ray_rotation, ProbeGrid, VolumeSettings};
+
+    /// Statistics of a coefficient of variation `cv` (mean 1) over `age`
+    /// updates.
+    fn stats(cv: f32, age: f32) -> [f32; 4] {
+        [1.0, cv * cv, 0.0, age]
+    }
 
     fn params(budget: u32) -> VolumeParams {
         let grid = ProbeGrid {
@@ -240,7 +270,7 @@ mod tests {
         // One probe far noisier than the rest: it hits the cap. (Ages past
         // the blend's window, so the variability counts.)
         let variability: Vec<[f32; 4]> = (0..24)
-            .map(|i| [1.0, 0.0, if i == 7 { 50.0 } else { 0.05 }, 1000.0])
+            .map(|i| stats(if i == 7 { 50.0 } else { 0.05 }, 1000.0))
             .collect();
         let header = allocate_rays(&p, &probes, &variability, &[], &[]);
         let total = header[48];
@@ -270,11 +300,15 @@ mod tests {
             let extra = header[2 * probe + 1] - 24;
             spent += extra;
             assert!(
-                extra % RAY_GRANULE == 0 && (f64::from(extra) - exact).abs() < f64::from(RAY_GRANULE),
+                extra % RAY_GRANULE == 0
+                    && (f64::from(extra) - exact).abs() < f64::from(RAY_GRANULE),
                 "probe {probe}: {extra} vs {exact}"
             );
         }
-        assert!(spent <= left && spent + RAY_GRANULE > left, "{spent} of {left}");
+        assert!(
+            spent <= left && spent + RAY_GRANULE > left,
+            "{spent} of {left}"
+        );
     }
 
     /// Weights 1e-4 to 1 (dark old probes beside varying ones) and a budget
@@ -284,9 +318,8 @@ mod tests {
     /// plus a little while the heavy ones fill up.
     #[test]
     fn heavy_tailed_weights_still_spend_the_whole_budget() {
-        let variability: Vec<[f32; 4]> = (0..24)
-            .map(|i| [1.0, 0.0, 10f32.powi(-(i % 5)), 1e6])
-            .collect();
+        let variability: Vec<[f32; 4]> =
+            (0..24).map(|i| stats(10f32.powi(-(i % 5)), 1e6)).collect();
         let header = allocate_rays(&params(24 * 128), &[], &variability, &[], &[]);
         assert_eq!(header[48], 24 * 128, "{header:?}");
         let header = allocate_rays(&params(24 * 64), &[], &variability, &[], &[]);
@@ -299,7 +332,7 @@ mod tests {
     #[test]
     fn equal_needs_share_equally_and_weights_order_the_rest() {
         let p = params(24 * 60);
-        let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &[], &[]);
+        let header = allocate_rays(&p, &[], &[stats(0.1, 10.0); 24], &[], &[]);
         let counts: Vec<u32> = header.chunks(2).take(24).map(|c| c[1]).collect();
         // 36 spare a probe: 32 each, then the next granule to the first
         // twelve (4 x 24 / 8), so the spans still start on granules.
@@ -309,7 +342,7 @@ mod tests {
         // Importance 3 on one probe: three times the extra rays of the others.
         let mut importance = vec![1.0; 24];
         importance[3] = 3.0;
-        let header = allocate_rays(&p, &[], &[[1.0, 0.0, 0.1, 10.0]; 24], &importance, &[]);
+        let header = allocate_rays(&p, &[], &[stats(0.1, 10.0); 24], &importance, &[]);
         let (loud, quiet) = (header[7] - 24, header[9] - 24);
         assert!(
             loud.abs_diff(3 * quiet) <= 3 * RAY_GRANULE,
@@ -327,7 +360,7 @@ mod tests {
         let window = SETTLED_WINDOWS / (1.0 - p.hysteresis);
         let uneven = |age: f32| -> Vec<u32> {
             let variability: Vec<[f32; 4]> = (0..24)
-                .map(|i| [1.0, 0.0, if i % 2 == 0 { 0.5 } else { 0.01 }, age])
+                .map(|i| stats(if i % 2 == 0 { 0.5 } else { 0.01 }, age))
                 .collect();
             let header = allocate_rays(&p, &[], &variability, &[], &[]);
             header.chunks(2).take(24).map(|c| c[1]).collect()
@@ -354,7 +387,7 @@ mod tests {
         let p = params(24 * 100);
         let window = (1.0 / (1.0 - p.hysteresis)).round();
         let variability: Vec<[f32; 4]> = (0..24)
-            .map(|i| [1.0, 0.0, 0.0, if i % 2 == 0 { 0.0 } else { window }])
+            .map(|i| stats(0.0, if i % 2 == 0 { 0.0 } else { window }))
             .collect();
         let header = allocate_rays(&p, &[], &variability, &[], &[]);
         let floor = p.fixed_rays + p.min_rotated_rays;
@@ -373,7 +406,7 @@ mod tests {
     fn young_probes_and_scrolled_in_probes_come_first() {
         let mut p = params(24 * 40);
         // Old: 500 updates, 15 of the blend's windows at the default h 0.97.
-        let mut variability = [[1.0, 0.0, 0.0, 500.0]; 24];
+        let mut variability = [stats(0.0, 500.0); 24];
         variability[2][3] = 1.0;
         let header = allocate_rays(&p, &[], &variability, &[], &[]);
         assert!(header[5] > 2 * header[7], "{} vs {}", header[5], header[7]);
@@ -408,18 +441,29 @@ mod tests {
                 "wrapped probe {probe}"
             );
         }
+        // Any event restarts the statistics (w); a switched light also the
+        // irradiance's updates (z), a plain change (9) not.
+        events[5] = 1 | EVENT_SWITCHED;
         let mut stats = variability.to_vec();
+        stats[5][2] = 40.0;
+        stats[9][2] = 40.0;
         consume_events(&mut stats, &mut events);
         assert_eq!((stats[5][3], stats[6][3], events[5]), (0.0, 500.0, 0));
+        assert_eq!(
+            (stats[5][2], stats[9][2], stats[9][3], events[9]),
+            (0.0, 40.0, 0.0, 0)
+        );
     }
 
     #[test]
     fn hostile_statistics_and_importance_weigh_nothing() {
         let p = params(24 * 40);
-        let mut variability = [[1.0, 0.0, 0.2, 1000.0]; 24];
-        variability[0][2] = f32::NAN;
-        variability[1][2] = f32::INFINITY;
-        variability[2][2] = -3.0;
+        let mut variability = [stats(0.2, 1000.0); 24];
+        // NaN, infinite and negative variances; a NaN mean.
+        variability[0][1] = f32::NAN;
+        variability[1][1] = f32::INFINITY;
+        variability[2][1] = -3.0;
+        variability[3][0] = f32::NAN;
         let mut importance = vec![1.0; 24];
         importance[4] = f32::NAN;
         importance[5] = -1.0;
@@ -429,8 +473,13 @@ mod tests {
         for probe in [4usize, 5, 6] {
             assert_eq!(header[2 * probe + 1], 24, "probe {probe}: the floor");
         }
-        // NaN or negative variability: the age term alone.
-        assert!(header[1] < header[2 * 10 + 1], "{header:?}");
+        // Hostile statistics: the age term alone.
+        for probe in 0..4 {
+            assert!(
+                header[2 * probe + 1] < header[2 * 10 + 1],
+                "{probe}: {header:?}"
+            );
+        }
     }
 
     #[test]
@@ -550,5 +599,76 @@ mod tests {
             (3.5..=4.5).contains(&(slow as f64 / fast as f64)),
             "{slow} vs {fast} updates"
         );
+    }
+
+    /// A switched light's event sets a probe's irradiance updates to 0
+    /// (consume_events), and its irradiance warms up from there: after
+    /// update j it is the mean of the j + 1 updates since, while j / (j +
+    /// 1) < h, then the hysteresis takes over. Its twin, touched by a plain
+    /// change (its statistics restart, its irradiance does not), still
+    /// reads mostly its old light. 64 rays each (the mean: n / m = 1), gamma 1,
+    /// no adaptive step, every ray the same radiance: exact means.
+    #[test]
+    fn a_switched_light_warms_the_irradiance_up_from_its_event() {
+        use crate::reference::blend::blend_irradiance;
+        let grid = ProbeGrid {
+            origin: [0.0; 3],
+            spacing: [1.0; 3],
+            counts: [2, 1, 1],
+        };
+        let settings = VolumeSettings {
+            rays_per_probe: 64,
+            fixed_rays: 0,
+            hysteresis: 0.9,
+            gamma: 1.0,
+            adaptive_threshold: f32::INFINITY,
+            ..Default::default()
+        };
+        let mut atlas = vec![0u32; 16 * 8 * 3];
+        let mut stats = vec![[0.0f32; 4]; 2];
+        let mut texel = |update: u32, l: f32, stats: &mut Vec<[f32; 4]>| -> [f32; 2] {
+            let mut params =
+                VolumeParams::new(&grid, &settings, &ray_rotation(3, u64::from(update)));
+            params.ray_budget = 128;
+            params.first_update = u32::from(update == 0);
+            let mut rays = vec![0u32, 64, 64, 64, 128, 0];
+            for _ in 0..128 {
+                rays.extend([l.to_bits(), l.to_bits(), l.to_bits(), 1.0f32.to_bits()]);
+            }
+            blend_irradiance(&params, &rays, &[], &mut atlas, stats);
+            let read = |probe: u32| {
+                let i = params.atlas_texel(probe, 6, [3, 3]) as usize * 3;
+                f32::from_bits(atlas[i]) / std::f32::consts::PI
+            };
+            [read(0), read(1)]
+        };
+        for update in 0..200 {
+            texel(update, 1.0, &mut stats);
+        }
+        let mut events = vec![EVENT_SWITCHED, 1];
+        consume_events(&mut stats, &mut events);
+        // Both restart their statistics; only the switch its irradiance.
+        assert_eq!((stats[0][2], stats[1][2]), (0.0, 200.0));
+        assert_eq!((stats[0][3], stats[1][3]), (0.0, 0.0));
+        // Then 2, 4, 2, 4, ...: the mean since reads 2, 3, 2.67, 3, ...
+        let (mut sum, mut held) = (0.0f64, false);
+        for j in 0..40u32 {
+            let l = if j % 2 == 0 { 2.0 } else { 4.0 };
+            sum += f64::from(l);
+            let [warm, old] = texel(200 + j, l, &mut stats);
+            let since = sum / f64::from(j + 1);
+            if f64::from(j) / f64::from(j + 1) < 0.9 {
+                assert!(
+                    (f64::from(warm) / since - 1.0).abs() < 1e-5,
+                    "update {j} after: {warm} against the mean since, {since}"
+                );
+            } else {
+                held = true;
+            }
+            if j == 4 {
+                assert!(old < 2.2, "the kept probe still lags: {old}");
+            }
+        }
+        assert!(held, "the hysteresis takes over once j / (j + 1) >= h");
     }
 }

@@ -481,40 +481,59 @@ float mean_budget_rays() {
     return (float(whole) + (float((_e18 % probes)) / float(probes)));
 }
 
-float hysteresis_for_rays(float h, uint count) {
+float rays_over_mean(uint count) {
     bool local_5 = false;
-    bool local_6 = false;
-    uint _e4 = _group_0_binding_14_cs.fixed_rays;
-    float fixed_1 = float(_e4);
-    float _e6 = mean_budget_rays();
-    float mean = (_e6 - fixed_1);
-    uint _e10 = _group_0_binding_14_cs.ray_budget;
-    if (!((_e10 == 0u))) {
-        local_5 = (h <= 0.0);
+    uint _e3 = _group_0_binding_14_cs.fixed_rays;
+    float fixed_1 = float(_e3);
+    float _e5 = mean_budget_rays();
+    float mean = (_e5 - fixed_1);
+    uint _e9 = _group_0_binding_14_cs.ray_budget;
+    if (!((_e9 == 0u))) {
+        local_5 = (mean <= 0.0);
     } else {
         local_5 = true;
     }
-    bool _e19 = local_5;
-    if (!(_e19)) {
-        local_6 = (mean <= 0.0);
+    bool _e18 = local_5;
+    if (_e18) {
+        return 1.0;
+    }
+    return (max((float(count) - fixed_1), 0.0) / mean);
+}
+
+float hysteresis_for_rays(float h, uint count_1) {
+    bool local_6 = false;
+    bool local_7 = false;
+    uint _e4 = _group_0_binding_14_cs.fixed_rays;
+    float fixed_2 = float(_e4);
+    float _e6 = mean_budget_rays();
+    float mean_1 = (_e6 - fixed_2);
+    uint _e10 = _group_0_binding_14_cs.ray_budget;
+    if (!((_e10 == 0u))) {
+        local_6 = (h <= 0.0);
     } else {
         local_6 = true;
     }
-    bool _e26 = local_6;
+    bool _e19 = local_6;
+    if (!(_e19)) {
+        local_7 = (mean_1 <= 0.0);
+    } else {
+        local_7 = true;
+    }
+    bool _e26 = local_7;
     if (_e26) {
         return h;
     }
-    float blended = max((float(count) - fixed_1), 0.0);
-    if ((blended == mean)) {
+    float blended = max((float(count_1) - fixed_2), 0.0);
+    if ((blended == mean_1)) {
         return h;
     }
-    return exp2(((log2(h) * blended) / mean));
+    return exp2(((log2(h) * blended) / mean_1));
 }
 
 CachedRay load_ray(uvec2 span, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k_2 = 0u;
-    bool local_7 = false;
+    bool local_8 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = (_e5 + 1u);
@@ -548,23 +567,23 @@ CachedRay load_ray(uvec2 span, uint ray) {
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance_);
-        local_7 = _e50;
+        local_8 = _e50;
     } else {
-        local_7 = false;
+        local_8 = false;
     }
-    bool valid = local_7;
+    bool valid = local_8;
     return CachedRay(vec4(_e46, distance_), vec4(_e31, (valid ? 1.0 : 0.0)));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_8 = false;
+    bool local_9 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_8 = (cosine == 0.0);
+        local_9 = (cosine == 0.0);
     } else {
-        local_8 = true;
+        local_9 = true;
     }
-    bool _e19 = local_8;
+    bool _e19 = local_9;
     if (_e19) {
         return acc;
     }
@@ -583,49 +602,49 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
-    bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
     bool local_12 = false;
     bool local_13 = false;
+    bool local_14 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_9 = (t_1.x == last);
+        local_10 = (t_1.x == last);
     } else {
-        local_9 = true;
+        local_10 = true;
     }
-    bool _e14 = local_9;
+    bool _e14 = local_10;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_11 = (t_1.y == last);
+            local_12 = (t_1.y == last);
         } else {
-            local_11 = true;
+            local_12 = true;
         }
-        bool _e26 = local_11;
-        local_10 = _e26;
+        bool _e26 = local_12;
+        local_11 = _e26;
     } else {
-        local_10 = false;
+        local_11 = false;
     }
-    bool _e28 = local_10;
+    bool _e28 = local_11;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_12 = (t_1.y == last);
+        local_13 = (t_1.y == last);
     } else {
-        local_12 = true;
+        local_13 = true;
     }
-    bool _e49 = local_12;
+    bool _e49 = local_13;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_13 = (t_1.x == last);
+            local_14 = (t_1.x == last);
         } else {
-            local_13 = true;
+            local_14 = true;
         }
-        bool _e67 = local_13;
+        bool _e67 = local_14;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -635,36 +654,36 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
-    bool local_14 = false;
     bool local_15 = false;
+    bool local_16 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_14 = _e9;
-    } else {
-        local_14 = true;
-    }
-    bool _e11 = local_14;
-    if (!(_e11)) {
-        float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_15 = (_e18 == PROBE_REACTIVATED);
+        local_15 = _e9;
     } else {
         local_15 = true;
     }
-    bool _e22 = local_15;
+    bool _e11 = local_15;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_16 = (_e18 == PROBE_REACTIVATED);
+    } else {
+        local_16 = true;
+    }
+    bool _e22 = local_16;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_16 = false;
+    bool local_17 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_16 = (_e9 == PROBE_INACTIVE);
+        local_17 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_16 = true;
+        local_17 = true;
     }
-    bool _e13 = local_16;
+    bool _e13 = local_17;
     return _e13;
 }
 
@@ -675,49 +694,61 @@ float hysteresis_for(float change, bool restart, uint rays) {
     float _e6 = _group_0_binding_14_cs.hysteresis;
     float _e9 = _group_0_binding_14_cs.hysteresis;
     float _e14 = _group_0_binding_14_cs.adaptive_threshold;
-    float h_1 = ((change > _e14) ? (0.5 * _e9) : _e6);
-    float _e17 = hysteresis_for_rays(h_1, rays);
+    float h_2 = ((change > _e14) ? (0.5 * _e9) : _e6);
+    float _e17 = hysteresis_for_rays(h_2, rays);
     return _e17;
 }
 
-TileThread tile_thread(uvec3 local_17) {
-    bool local_18 = false;
+float warm_up(float h_1, float updates, uint rays_1) {
+    uint _e5 = _group_0_binding_14_cs.ray_budget;
+    if ((_e5 == 0u)) {
+        return h_1;
+    }
+    if ((updates <= 0.0)) {
+        return 0.0;
+    }
+    float _e11 = rays_over_mean(rays_1);
+    return min(h_1, (updates / (updates + _e11)));
+}
+
+TileThread tile_thread(uvec3 local_18) {
     bool local_19 = false;
     bool local_20 = false;
-    if ((local_17.x >= 1u)) {
-        local_18 = (local_17.x <= 6u);
-    } else {
-        local_18 = false;
-    }
-    bool _e13 = local_18;
-    if (_e13) {
-        local_19 = (local_17.y >= 1u);
+    bool local_21 = false;
+    if ((local_18.x >= 1u)) {
+        local_19 = (local_18.x <= 6u);
     } else {
         local_19 = false;
     }
-    bool _e20 = local_19;
-    if (_e20) {
-        local_20 = (local_17.y <= 6u);
+    bool _e13 = local_19;
+    if (_e13) {
+        local_20 = (local_18.y >= 1u);
     } else {
         local_20 = false;
     }
-    bool interior = local_20;
-    uvec2 texel_2 = (min(max(local_17.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool _e20 = local_20;
+    if (_e20) {
+        local_21 = (local_18.y <= 6u);
+    } else {
+        local_21 = false;
+    }
+    bool interior = local_21;
+    uvec2 texel_2 = (min(max(local_18.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_17.y * TILE) + local_17.x), interior, _e41);
+    return TileThread(6u, ((local_18.y * TILE) + local_18.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_21 = false;
+    bool local_22 = false;
     uint start = 0u;
     uint k_4 = 0u;
-    bool local_22 = false;
+    bool local_23 = false;
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
-    uint rays_2 = span_1.y;
+    uint rays_3 = span_1.y;
     uint rotated = _group_0_binding_14_cs.fixed_rays;
     if (false) {
         k_3 = rotated;
@@ -729,12 +760,12 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             }
             loop_init_1 = false;
             uint _e22 = k_3;
-            if ((_e22 < rays_2)) {
-                local_21 = interior_1;
+            if ((_e22 < rays_3)) {
+                local_22 = interior_1;
             } else {
-                local_21 = false;
+                local_22 = false;
             }
-            bool _e27 = local_21;
+            bool _e27 = local_22;
             if (_e27) {
             } else {
                 break;
@@ -759,13 +790,13 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
         }
         loop_init_2 = false;
         uint _e37 = start;
-        if ((_e37 < rays_2)) {
+        if ((_e37 < rays_3)) {
         } else {
             break;
         }
         {
             uint _e39 = start;
-            if (((_e39 + lin) < rays_2)) {
+            if (((_e39 + lin) < rays_3)) {
                 uint _e42 = start;
                 CachedRay _e44 = load_ray(span_1, (_e42 + lin));
                 cached_direction[lin] = _e44.direction;
@@ -774,7 +805,7 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             memoryBarrierShared();
             barrier();
             uint _e51 = start;
-            uint count_2 = min(64u, (rays_2 - _e51));
+            uint count_3 = min(64u, (rays_3 - _e51));
             k_4 = 0u;
             bool loop_init_3 = true;
             while(true) {
@@ -784,12 +815,12 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 }
                 loop_init_3 = false;
                 uint _e56 = k_4;
-                if ((_e56 < count_2)) {
-                    local_22 = interior_1;
+                if ((_e56 < count_3)) {
+                    local_23 = interior_1;
                 } else {
-                    local_22 = false;
+                    local_23 = false;
                 }
-                bool _e61 = local_22;
+                bool _e61 = local_23;
                 if (_e61) {
                 } else {
                     break;
@@ -812,9 +843,9 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     return _e78;
 }
 
-void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_1) {
+void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_2) {
     float sum = 0.0;
-    uint count_1 = 0u;
+    uint count_2 = 0u;
     uint y = 1u;
     uint x_4 = 0u;
     vec4 s_1 = vec4(0.0);
@@ -851,8 +882,8 @@ void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_1) {
                     if ((l_1 >= 0.0)) {
                         float _e27 = sum;
                         sum = (_e27 + l_1);
-                        uint _e29 = count_1;
-                        count_1 = (_e29 + 1u);
+                        uint _e29 = count_2;
+                        count_2 = (_e29 + 1u);
                     }
                 }
             }
@@ -863,36 +894,34 @@ void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_1) {
     if (restart_1) {
         s_1 = vec4(0.0);
     }
-    uint _e44 = count_1;
+    uint _e44 = count_2;
     if ((_e44 == 0u)) {
         vec4 _e49 = s_1;
         _group_0_binding_19_cs[probe_7] = _e49;
         return;
     }
     float _e50 = sum;
-    uint _e51 = count_1;
+    uint _e51 = count_2;
     float x_6 = (_e50 / float(_e51));
-    float _e55 = s_1.w;
-    if ((_e55 == 0.0)) {
-        s_1 = vec4(x_6, 0.0, 0.0, 1.0);
+    float _e55 = s_1.z;
+    float warm = (_e55 + 1.0);
+    float _e59 = s_1.w;
+    if ((_e59 == 0.0)) {
+        s_1 = vec4(x_6, 0.0, warm, 1.0);
     } else {
-        float _e64 = _group_0_binding_14_cs.hysteresis;
-        float _e65 = hysteresis_for_rays(_e64, rays_1);
-        float alpha = (1.0 - _e65);
-        float _e69 = s_1.x;
-        float d_2 = (x_6 - _e69);
+        float _e67 = _group_0_binding_14_cs.hysteresis;
+        float _e68 = hysteresis_for_rays(_e67, rays_2);
+        float alpha = (1.0 - _e68);
         float _e72 = s_1.x;
-        float mean_1 = (_e72 + (alpha * d_2));
-        float _e80 = s_1.y;
-        float _e86 = s_1.w;
-        s_1 = vec4(((mean_1 < 7.888609e-31) ? 0.0 : mean_1), (_e65 * (_e80 + ((alpha * d_2) * d_2))), 0.0, (_e86 + 1.0));
+        float d_2 = (x_6 - _e72);
+        float _e75 = s_1.x;
+        float mean_2 = (_e75 + (alpha * d_2));
+        float _e83 = s_1.y;
+        float _e89 = s_1.w;
+        s_1 = vec4(((mean_2 < 7.888609e-31) ? 0.0 : mean_2), (_e68 * (_e83 + ((alpha * d_2) * d_2))), warm, (_e89 + 1.0));
     }
-    float _e93 = s_1.y;
-    float _e96 = s_1.x;
-    float _e99 = s_1.x;
-    s_1.z = ((_e99 > 1e-30) ? (sqrt(_e93) / _e96) : 0.0);
-    vec4 _e106 = s_1;
-    _group_0_binding_19_cs[probe_7] = _e106;
+    vec4 _e95 = s_1;
+    _group_0_binding_19_cs[probe_7] = _e95;
     return;
 }
 
@@ -912,85 +941,87 @@ void main() {
     }
     bool _e9 = probe_restarts(probe_8);
     uvec2 _e10 = probe_ray_span(probe_8);
-    TileThread _e11 = tile_thread(local);
-    uint res_3 = _e11.res;
-    uint lin_1 = _e11.lin;
-    bool interior_2 = _e11.interior;
-    vec4 _e16 = gather_rays(_e10, _e11, true);
+    float warm_1 = _group_0_binding_19_cs[probe_8].z;
+    TileThread _e15 = tile_thread(local);
+    uint res_3 = _e15.res;
+    uint lin_1 = _e15.lin;
+    bool interior_2 = _e15.interior;
+    vec4 _e20 = gather_rays(_e10, _e15, true);
     uint encoding_4 = _group_0_binding_14_cs.irradiance_encoding;
-    uint _e20 = encoding_words(encoding_4);
-    uint _e22 = atlas_texel(probe_8, res_3, local.xy);
-    uint index = (_e22 * _e20);
+    uint _e24 = encoding_words(encoding_4);
+    uint _e26 = atlas_texel(probe_8, res_3, local.xy);
+    uint index = (_e26 * _e24);
     if (interior_2) {
         bool loop_init_6 = true;
         while(true) {
             if (!loop_init_6) {
-                uint _e38 = k;
-                k = (_e38 + 1u);
+                uint _e42 = k;
+                k = (_e42 + 1u);
             }
             loop_init_6 = false;
-            uint _e29 = k;
-            if ((_e29 < _e20)) {
+            uint _e33 = k;
+            if ((_e33 < _e24)) {
             } else {
                 break;
             }
             {
-                uint _e31 = k;
-                uint _e34 = k;
-                uint _e37 = _group_0_binding_15_cs[(index + _e34)];
-                old[_e31] = _e37;
+                uint _e35 = k;
+                uint _e38 = k;
+                uint _e41 = _group_0_binding_15_cs[(index + _e38)];
+                old[_e35] = _e41;
             }
         }
-        uvec3 _e41 = old;
-        vec3 _e42 = decode_words(encoding_4, _e41);
-        value = _e42;
-        if ((_e16.w > 0.0)) {
-            vec3 fresh_linear = ((PI * _e16.xyz) / vec3(_e16.w));
-            float _e55 = _group_0_binding_14_cs.gamma;
-            vec3 fresh = pow(fresh_linear, vec3((1.0 / _e55)));
-            float change_1 = max(abs((fresh - _e42)).x, max(abs((fresh - _e42)).y, abs((fresh - _e42)).z));
-            float _e80 = hysteresis_for((change_1 / max(max(_e42.x, max(_e42.y, _e42.z)), 0.0001)), _e9, _e10.y);
-            float _e86 = _group_0_binding_14_cs.gamma;
-            vec3 previous_linear = pow(max(_e42, vec3(0.0)), vec3(_e86));
-            vec3 mixed = mix(fresh_linear, previous_linear, _e80);
-            float _e98 = _group_0_binding_14_cs.gamma;
-            value = pow(mix(mixed, vec3(0.0), lessThan(mixed, vec3(7.888609e-31))), vec3((1.0 / _e98)));
+        uvec3 _e45 = old;
+        vec3 _e46 = decode_words(encoding_4, _e45);
+        value = _e46;
+        if ((_e20.w > 0.0)) {
+            vec3 fresh_linear = ((PI * _e20.xyz) / vec3(_e20.w));
+            float _e59 = _group_0_binding_14_cs.gamma;
+            vec3 fresh = pow(fresh_linear, vec3((1.0 / _e59)));
+            float change_1 = max(abs((fresh - _e46)).x, max(abs((fresh - _e46)).y, abs((fresh - _e46)).z));
+            float _e84 = hysteresis_for((change_1 / max(max(_e46.x, max(_e46.y, _e46.z)), 0.0001)), _e9, _e10.y);
+            float _e86 = warm_up(_e84, warm_1, _e10.y);
+            float _e92 = _group_0_binding_14_cs.gamma;
+            vec3 previous_linear = pow(max(_e46, vec3(0.0)), vec3(_e92));
+            vec3 mixed = mix(fresh_linear, previous_linear, _e86);
+            float _e104 = _group_0_binding_14_cs.gamma;
+            value = pow(mix(mixed, vec3(0.0), lessThan(mixed, vec3(7.888609e-31))), vec3((1.0 / _e104)));
         } else {
             if (_e9) {
                 value = vec3(0.0);
             }
         }
-        if ((_e16.w > 0.0)) {
-            luminance = dot(((PI * _e16.xyz) / vec3(_e16.w)), LUMINANCE);
+        if ((_e20.w > 0.0)) {
+            luminance = dot(((PI * _e20.xyz) / vec3(_e20.w)), LUMINANCE);
         }
-        vec3 _e120 = value;
-        float _e121 = luminance;
-        tile_values[lin_1] = vec4(_e120, _e121);
+        vec3 _e126 = value;
+        float _e127 = luminance;
+        tile_values[lin_1] = vec4(_e126, _e127);
     }
     memoryBarrierShared();
     barrier();
     if ((lin_1 == 0u)) {
         update_variability(probe_8, res_3, _e9, _e10.y);
     }
-    uvec2 _e127 = border_source(local.xy, res_3);
-    vec4 _e135 = tile_values[((_e127.y * TILE) + _e127.x)];
-    uvec3 _e137 = encode_words(encoding_4, _e135.xyz);
+    uvec2 _e133 = border_source(local.xy, res_3);
+    vec4 _e141 = tile_values[((_e133.y * TILE) + _e133.x)];
+    uvec3 _e143 = encode_words(encoding_4, _e141.xyz);
     bool loop_init_7 = true;
     while(true) {
         if (!loop_init_7) {
-            uint _e148 = k_1;
-            k_1 = (_e148 + 1u);
+            uint _e154 = k_1;
+            k_1 = (_e154 + 1u);
         }
         loop_init_7 = false;
-        uint _e140 = k_1;
-        if ((_e140 < _e20)) {
+        uint _e146 = k_1;
+        if ((_e146 < _e24)) {
         } else {
             break;
         }
         {
-            uint _e143 = k_1;
-            uint _e146 = k_1;
-            _group_0_binding_15_cs[(index + _e143)] = _e137[_e146];
+            uint _e149 = k_1;
+            uint _e152 = k_1;
+            _group_0_binding_15_cs[(index + _e149)] = _e143[_e152];
         }
     }
     return;

@@ -587,38 +587,60 @@ float mean_budget_rays(
     return static_cast<float>(whole) + (static_cast<float>(naga_mod(_e18, probes)) / static_cast<float>(probes));
 }
 
-float hysteresis_for_rays(
-    float h,
+float rays_over_mean(
     uint count,
     constant VolumeParams& volume
 ) {
     bool local_5 = {};
-    bool local_6 = {};
-    uint _e4 = volume.fixed_rays;
-    float fixed_1 = static_cast<float>(_e4);
-    float _e6 = mean_budget_rays(volume);
-    float mean = _e6 - fixed_1;
-    uint _e10 = volume.ray_budget;
-    if (!((_e10 == 0u))) {
-        local_5 = h <= 0.0;
+    uint _e3 = volume.fixed_rays;
+    float fixed_1 = static_cast<float>(_e3);
+    float _e5 = mean_budget_rays(volume);
+    float mean = _e5 - fixed_1;
+    uint _e9 = volume.ray_budget;
+    if (!((_e9 == 0u))) {
+        local_5 = mean <= 0.0;
     } else {
         local_5 = true;
     }
-    bool _e19 = local_5;
-    if (!(_e19)) {
-        local_6 = mean <= 0.0;
+    bool _e18 = local_5;
+    if (_e18) {
+        return 1.0;
+    }
+    return metal::max(static_cast<float>(count) - fixed_1, 0.0) / mean;
+}
+
+float hysteresis_for_rays(
+    float h,
+    uint count_1,
+    constant VolumeParams& volume
+) {
+    bool local_6 = {};
+    bool local_7 = {};
+    uint _e4 = volume.fixed_rays;
+    float fixed_2 = static_cast<float>(_e4);
+    float _e6 = mean_budget_rays(volume);
+    float mean_1 = _e6 - fixed_2;
+    uint _e10 = volume.ray_budget;
+    if (!((_e10 == 0u))) {
+        local_6 = h <= 0.0;
     } else {
         local_6 = true;
     }
-    bool _e26 = local_6;
+    bool _e19 = local_6;
+    if (!(_e19)) {
+        local_7 = mean_1 <= 0.0;
+    } else {
+        local_7 = true;
+    }
+    bool _e26 = local_7;
     if (_e26) {
         return h;
     }
-    float blended = metal::max(static_cast<float>(count) - fixed_1, 0.0);
-    if (blended == mean) {
+    float blended = metal::max(static_cast<float>(count_1) - fixed_2, 0.0);
+    if (blended == mean_1) {
         return h;
     }
-    return metal::exp2((metal::log2(h) * blended) / mean);
+    return metal::exp2((metal::log2(h) * blended) / mean_1);
 }
 
 CachedRay load_ray(
@@ -630,7 +652,7 @@ CachedRay load_ray(
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k_2 = 0u;
-    bool local_7 = {};
+    bool local_8 = {};
     uint encoding_3 = volume.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = _e5 + 1u;
@@ -667,11 +689,11 @@ CachedRay load_ray(
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance);
-        local_7 = _e50;
+        local_8 = _e50;
     } else {
-        local_7 = false;
+        local_8 = false;
     }
-    bool valid = local_7;
+    bool valid = local_8;
     return CachedRay {metal::float4(_e46, distance), metal::float4(_e31, valid ? 1.0 : 0.0)};
 }
 
@@ -682,14 +704,14 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_8 = {};
+    bool local_9 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_8 = cosine == 0.0;
+        local_9 = cosine == 0.0;
     } else {
-        local_8 = true;
+        local_9 = true;
     }
-    bool _e19 = local_8;
+    bool _e19 = local_9;
     if (_e19) {
         return acc;
     }
@@ -711,49 +733,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
-    bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
     bool local_12 = {};
     bool local_13 = {};
+    bool local_14 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_9 = t_1.x == last;
+        local_10 = t_1.x == last;
     } else {
-        local_9 = true;
+        local_10 = true;
     }
-    bool _e14 = local_9;
+    bool _e14 = local_10;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_11 = t_1.y == last;
+            local_12 = t_1.y == last;
         } else {
-            local_11 = true;
+            local_12 = true;
         }
-        bool _e26 = local_11;
-        local_10 = _e26;
+        bool _e26 = local_12;
+        local_11 = _e26;
     } else {
-        local_10 = false;
+        local_11 = false;
     }
-    bool _e28 = local_10;
+    bool _e28 = local_11;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_12 = t_1.y == last;
+        local_13 = t_1.y == last;
     } else {
-        local_12 = true;
+        local_13 = true;
     }
-    bool _e49 = local_12;
+    bool _e49 = local_13;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_13 = t_1.x == last;
+            local_14 = t_1.x == last;
         } else {
-            local_13 = true;
+            local_14 = true;
         }
-        bool _e67 = local_13;
+        bool _e67 = local_14;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -768,23 +790,23 @@ bool probe_restarts(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_14 = {};
     bool local_15 = {};
+    bool local_16 = {};
     uint _e3 = volume.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5, volume);
-        local_14 = _e9;
-    } else {
-        local_14 = true;
-    }
-    bool _e11 = local_14;
-    if (!(_e11)) {
-        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_15 = _e18 == PROBE_REACTIVATED;
+        local_15 = _e9;
     } else {
         local_15 = true;
     }
-    bool _e22 = local_15;
+    bool _e11 = local_15;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_16 = _e18 == PROBE_REACTIVATED;
+    } else {
+        local_16 = true;
+    }
+    bool _e22 = local_16;
     return _e22;
 }
 
@@ -794,15 +816,15 @@ bool probe_skipped(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_16 = {};
+    bool local_17 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((probe_6 >= _e1))) {
         float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_16 = _e9 == PROBE_INACTIVE;
+        local_17 = _e9 == PROBE_INACTIVE;
     } else {
-        local_16 = true;
+        local_17 = true;
     }
-    bool _e13 = local_16;
+    bool _e13 = local_17;
     return _e13;
 }
 
@@ -818,38 +840,55 @@ float hysteresis_for(
     float _e6 = volume.hysteresis;
     float _e9 = volume.hysteresis;
     float _e14 = volume.adaptive_threshold;
-    float h_1 = (change > _e14) ? (0.5 * _e9) : _e6;
-    float _e17 = hysteresis_for_rays(h_1, rays, volume);
+    float h_2 = (change > _e14) ? (0.5 * _e9) : _e6;
+    float _e17 = hysteresis_for_rays(h_2, rays, volume);
     return _e17;
 }
 
-TileThread tile_thread(
-    metal::uint3 local_17
+float warm_up(
+    float h_1,
+    float updates,
+    uint rays_1,
+    constant VolumeParams& volume
 ) {
-    bool local_18 = {};
+    uint _e5 = volume.ray_budget;
+    if (_e5 == 0u) {
+        return h_1;
+    }
+    if (updates <= 0.0) {
+        return 0.0;
+    }
+    float _e11 = rays_over_mean(rays_1, volume);
+    return metal::min(h_1, updates / (updates + _e11));
+}
+
+TileThread tile_thread(
+    metal::uint3 local_18
+) {
     bool local_19 = {};
     bool local_20 = {};
-    if (local_17.x >= 1u) {
-        local_18 = local_17.x <= 6u;
-    } else {
-        local_18 = false;
-    }
-    bool _e13 = local_18;
-    if (_e13) {
-        local_19 = local_17.y >= 1u;
+    bool local_21 = {};
+    if (local_18.x >= 1u) {
+        local_19 = local_18.x <= 6u;
     } else {
         local_19 = false;
     }
-    bool _e20 = local_19;
-    if (_e20) {
-        local_20 = local_17.y <= 6u;
+    bool _e13 = local_19;
+    if (_e13) {
+        local_20 = local_18.y >= 1u;
     } else {
         local_20 = false;
     }
-    bool interior = local_20;
-    metal::uint2 texel_2 = metal::min(metal::max(local_17.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool _e20 = local_20;
+    if (_e20) {
+        local_21 = local_18.y <= 6u;
+    } else {
+        local_21 = false;
+    }
+    bool interior = local_21;
+    metal::uint2 texel_2 = metal::min(metal::max(local_18.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_17.y * TILE) + local_17.x, interior, {}, _e41};
+    return TileThread {6u, (local_18.y * TILE) + local_18.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
@@ -864,14 +903,14 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_3 = {};
-    bool local_21 = {};
+    bool local_22 = {};
     uint start = {};
     uint k_4 = {};
-    bool local_22 = {};
+    bool local_23 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
-    uint rays_2 = span_1.y;
+    uint rays_3 = span_1.y;
     uint rotated = volume.fixed_rays;
     if (false) {
         k_3 = rotated;
@@ -886,12 +925,12 @@ metal::float4 gather_rays(
             }
             loop_init_1 = false;
             uint _e22 = k_3;
-            if (_e22 < rays_2) {
-                local_21 = interior_1;
+            if (_e22 < rays_3) {
+                local_22 = interior_1;
             } else {
-                local_21 = false;
+                local_22 = false;
             }
-            bool _e27 = local_21;
+            bool _e27 = local_22;
             if (_e27) {
             } else {
                 break;
@@ -919,13 +958,13 @@ metal::float4 gather_rays(
         }
         loop_init_2 = false;
         uint _e37 = start;
-        if (_e37 < rays_2) {
+        if (_e37 < rays_3) {
         } else {
             break;
         }
         {
             uint _e39 = start;
-            if ((_e39 + lin) < rays_2) {
+            if ((_e39 + lin) < rays_3) {
                 uint _e42 = start;
                 CachedRay _e44 = load_ray(span_1, _e42 + lin, volume, ray_data_, _buffer_sizes);
                 cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e44.direction;
@@ -933,7 +972,7 @@ metal::float4 gather_rays(
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
             uint _e51 = start;
-            uint count_2 = metal::min(64u, rays_2 - _e51);
+            uint count_3 = metal::min(64u, rays_3 - _e51);
             k_4 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -946,12 +985,12 @@ metal::float4 gather_rays(
                 }
                 loop_init_3 = false;
                 uint _e56 = k_4;
-                if (_e56 < count_2) {
-                    local_22 = interior_1;
+                if (_e56 < count_3) {
+                    local_23 = interior_1;
                 } else {
-                    local_22 = false;
+                    local_23 = false;
                 }
-                bool _e61 = local_22;
+                bool _e61 = local_23;
                 if (_e61) {
                 } else {
                     break;
@@ -977,14 +1016,14 @@ void update_variability(
     uint probe_7,
     uint res_2,
     bool restart_1,
-    uint rays_1,
+    uint rays_2,
     constant VolumeParams& volume,
     device type_12& probe_variability,
     threadgroup type_13& tile_values,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     float sum = 0.0;
-    uint count_1 = 0u;
+    uint count_2 = 0u;
     uint y = 1u;
     uint x_4 = {};
     metal::float4 s_1 = {};
@@ -1027,8 +1066,8 @@ void update_variability(
                     if (l_1 >= 0.0) {
                         float _e27 = sum;
                         sum = _e27 + l_1;
-                        uint _e29 = count_1;
-                        count_1 = _e29 + 1u;
+                        uint _e29 = count_2;
+                        count_2 = _e29 + 1u;
                     }
                 }
             }
@@ -1039,36 +1078,34 @@ void update_variability(
     if (restart_1) {
         s_1 = metal::float4(0.0);
     }
-    uint _e44 = count_1;
+    uint _e44 = count_2;
     if (_e44 == 0u) {
         metal::float4 _e49 = s_1;
         probe_variability[metal::min(unsigned(probe_7), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e49;
         return;
     }
     float _e50 = sum;
-    uint _e51 = count_1;
+    uint _e51 = count_2;
     float x_6 = _e50 / static_cast<float>(_e51);
-    float _e55 = s_1.w;
-    if (_e55 == 0.0) {
-        s_1 = metal::float4(x_6, 0.0, 0.0, 1.0);
+    float _e55 = s_1.z;
+    float warm = _e55 + 1.0;
+    float _e59 = s_1.w;
+    if (_e59 == 0.0) {
+        s_1 = metal::float4(x_6, 0.0, warm, 1.0);
     } else {
-        float _e64 = volume.hysteresis;
-        float _e65 = hysteresis_for_rays(_e64, rays_1, volume);
-        float alpha = 1.0 - _e65;
-        float _e69 = s_1.x;
-        float d_2 = x_6 - _e69;
+        float _e67 = volume.hysteresis;
+        float _e68 = hysteresis_for_rays(_e67, rays_2, volume);
+        float alpha = 1.0 - _e68;
         float _e72 = s_1.x;
-        float mean_1 = _e72 + (alpha * d_2);
-        float _e80 = s_1.y;
-        float _e86 = s_1.w;
-        s_1 = metal::float4((mean_1 < 0.0000000000000000000000000000007888609) ? 0.0 : mean_1, _e65 * (_e80 + ((alpha * d_2) * d_2)), 0.0, _e86 + 1.0);
+        float d_2 = x_6 - _e72;
+        float _e75 = s_1.x;
+        float mean_2 = _e75 + (alpha * d_2);
+        float _e83 = s_1.y;
+        float _e89 = s_1.w;
+        s_1 = metal::float4((mean_2 < 0.0000000000000000000000000000007888609) ? 0.0 : mean_2, _e68 * (_e83 + ((alpha * d_2) * d_2)), warm, _e89 + 1.0);
     }
-    float _e93 = s_1.y;
-    float _e96 = s_1.x;
-    float _e99 = s_1.x;
-    s_1.z = (_e99 > 0.000000000000000000000000000001) ? (metal::sqrt(_e93) / _e96) : 0.0;
-    metal::float4 _e106 = s_1;
-    probe_variability[metal::min(unsigned(probe_7), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e106;
+    metal::float4 _e95 = s_1;
+    probe_variability[metal::min(unsigned(probe_7), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e95;
     return;
 }
 
@@ -1100,15 +1137,16 @@ struct blend_irradianceInput {
     }
     bool _e9 = probe_restarts(probe_8, volume, probe_data, _buffer_sizes);
     metal::uint2 _e10 = probe_ray_span(probe_8, volume, ray_data_, _buffer_sizes);
-    TileThread _e11 = tile_thread(local);
-    uint res_3 = _e11.res;
-    uint lin_1 = _e11.lin;
-    bool interior_2 = _e11.interior;
-    metal::float4 _e16 = gather_rays(_e10, _e11, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    float warm_1 = probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)].z;
+    TileThread _e15 = tile_thread(local);
+    uint res_3 = _e15.res;
+    uint lin_1 = _e15.lin;
+    bool interior_2 = _e15.interior;
+    metal::float4 _e20 = gather_rays(_e10, _e15, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
     uint encoding_4 = volume.irradiance_encoding;
-    uint _e20 = encoding_words(encoding_4);
-    uint _e22 = atlas_texel(probe_8, res_3, local.xy, volume);
-    uint index = _e22 * _e20;
+    uint _e24 = encoding_words(encoding_4);
+    uint _e26 = atlas_texel(probe_8, res_3, local.xy, volume);
+    uint index = _e26 * _e24;
     if (interior_2) {
         uint2 loop_bound_6 = uint2(4294967295u);
         bool loop_init_6 = true;
@@ -1116,74 +1154,75 @@ struct blend_irradianceInput {
             if (metal::all(loop_bound_6 == uint2(0u))) { break; }
             loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
             if (!loop_init_6) {
-                uint _e38 = k;
-                k = _e38 + 1u;
+                uint _e42 = k;
+                k = _e42 + 1u;
             }
             loop_init_6 = false;
-            uint _e29 = k;
-            if (_e29 < _e20) {
+            uint _e33 = k;
+            if (_e33 < _e24) {
             } else {
                 break;
             }
             {
-                uint _e31 = k;
-                uint _e34 = k;
-                uint _e37 = irradiance_atlas[metal::min(unsigned(index + _e34), (_buffer_sizes.size2 - 0 - 4) / 4)];
-                old[metal::min(unsigned(_e31), 2u)] = _e37;
+                uint _e35 = k;
+                uint _e38 = k;
+                uint _e41 = irradiance_atlas[metal::min(unsigned(index + _e38), (_buffer_sizes.size2 - 0 - 4) / 4)];
+                old[metal::min(unsigned(_e35), 2u)] = _e41;
             }
         }
-        metal::uint3 _e41 = old;
-        metal::float3 _e42 = decode_words(encoding_4, _e41);
-        value = _e42;
-        if (_e16.w > 0.0) {
-            metal::float3 fresh_linear = (PI * _e16.xyz) / metal::float3(_e16.w);
-            float _e55 = volume.gamma;
-            metal::float3 fresh = metal::pow(fresh_linear, metal::float3(1.0 / _e55));
-            float change_1 = metal::max(metal::abs(fresh - _e42).x, metal::max(metal::abs(fresh - _e42).y, metal::abs(fresh - _e42).z));
-            float _e80 = hysteresis_for(change_1 / metal::max(metal::max(_e42.x, metal::max(_e42.y, _e42.z)), 0.0001), _e9, _e10.y, volume);
-            float _e86 = volume.gamma;
-            metal::float3 previous_linear = metal::pow(metal::max(_e42, metal::float3(0.0)), metal::float3(_e86));
-            metal::float3 mixed = metal::mix(fresh_linear, previous_linear, _e80);
-            float _e98 = volume.gamma;
-            value = metal::pow(metal::select(mixed, metal::float3(0.0), mixed < metal::float3(0.0000000000000000000000000000007888609)), metal::float3(1.0 / _e98));
+        metal::uint3 _e45 = old;
+        metal::float3 _e46 = decode_words(encoding_4, _e45);
+        value = _e46;
+        if (_e20.w > 0.0) {
+            metal::float3 fresh_linear = (PI * _e20.xyz) / metal::float3(_e20.w);
+            float _e59 = volume.gamma;
+            metal::float3 fresh = metal::pow(fresh_linear, metal::float3(1.0 / _e59));
+            float change_1 = metal::max(metal::abs(fresh - _e46).x, metal::max(metal::abs(fresh - _e46).y, metal::abs(fresh - _e46).z));
+            float _e84 = hysteresis_for(change_1 / metal::max(metal::max(_e46.x, metal::max(_e46.y, _e46.z)), 0.0001), _e9, _e10.y, volume);
+            float _e86 = warm_up(_e84, warm_1, _e10.y, volume);
+            float _e92 = volume.gamma;
+            metal::float3 previous_linear = metal::pow(metal::max(_e46, metal::float3(0.0)), metal::float3(_e92));
+            metal::float3 mixed = metal::mix(fresh_linear, previous_linear, _e86);
+            float _e104 = volume.gamma;
+            value = metal::pow(metal::select(mixed, metal::float3(0.0), mixed < metal::float3(0.0000000000000000000000000000007888609)), metal::float3(1.0 / _e104));
         } else {
             if (_e9) {
                 value = metal::float3(0.0);
             }
         }
-        if (_e16.w > 0.0) {
-            luminance = metal::dot((PI * _e16.xyz) / metal::float3(_e16.w), LUMINANCE);
+        if (_e20.w > 0.0) {
+            luminance = metal::dot((PI * _e20.xyz) / metal::float3(_e20.w), LUMINANCE);
         }
-        metal::float3 _e120 = value;
-        float _e121 = luminance;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e120, _e121);
+        metal::float3 _e126 = value;
+        float _e127 = luminance;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e126, _e127);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
     if (lin_1 == 0u) {
         update_variability(probe_8, res_3, _e9, _e10.y, volume, probe_variability, tile_values, _buffer_sizes);
     }
-    metal::uint2 _e127 = border_source(local.xy, res_3);
-    metal::float4 _e135 = tile_values.inner[metal::min(unsigned((_e127.y * TILE) + _e127.x), 255u)];
-    metal::uint3 _e137 = encode_words(encoding_4, _e135.xyz);
+    metal::uint2 _e133 = border_source(local.xy, res_3);
+    metal::float4 _e141 = tile_values.inner[metal::min(unsigned((_e133.y * TILE) + _e133.x), 255u)];
+    metal::uint3 _e143 = encode_words(encoding_4, _e141.xyz);
     uint2 loop_bound_7 = uint2(4294967295u);
     bool loop_init_7 = true;
     while(true) {
         if (metal::all(loop_bound_7 == uint2(0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         if (!loop_init_7) {
-            uint _e148 = k_1;
-            k_1 = _e148 + 1u;
+            uint _e154 = k_1;
+            k_1 = _e154 + 1u;
         }
         loop_init_7 = false;
-        uint _e140 = k_1;
-        if (_e140 < _e20) {
+        uint _e146 = k_1;
+        if (_e146 < _e24) {
         } else {
             break;
         }
         {
-            uint _e143 = k_1;
-            uint _e146 = k_1;
-            irradiance_atlas[metal::min(unsigned(index + _e143), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e137[metal::min(unsigned(_e146), 2u)];
+            uint _e149 = k_1;
+            uint _e152 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e149), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e143[metal::min(unsigned(_e152), 2u)];
         }
     }
     return;

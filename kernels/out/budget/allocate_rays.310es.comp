@@ -60,6 +60,7 @@ const uint BUDGET_THREADS = 256u;
 const uint LAMBDA_STEPS = 31u;
 const float SETTLED_WINDOWS = 3.0;
 const uint RAY_GRANULE = 8u;
+const uint EVENT_SWITCHED = 2u;
 const float PROBE_INACTIVE = 1.0;
 const float PROBE_REACTIVATED = 2.0;
 
@@ -429,16 +430,19 @@ ProbeNeed probe_need(uint probe_5) {
     float _e44 = _group_0_binding_14_cs.hysteresis;
     float windows = (age * (1.0 - _e44));
     bool settled = (windows >= SETTLED_WINDOWS);
-    float _e51 = stats.z;
-    float _e52 = usable(_e51);
-    float variability = (settled ? _e52 : 0.0);
-    float _e57 = _group_0_binding_20_cs[probe_5];
-    float _e58 = usable(_e57);
-    float _e61 = _group_0_binding_14_cs.age_priority;
-    float weight = (_e58 * (variability + (_e61 / (1.0 + windows))));
-    uint _e69 = _group_0_binding_14_cs.min_rotated_rays;
-    float _e72 = usable(weight);
-    return ProbeNeed(min((fixed_ + _e69), full_1), _e72);
+    float _e51 = stats.y;
+    float _e54 = stats.x;
+    float _e57 = stats.x;
+    float cv = ((_e57 > 1e-30) ? (sqrt(_e51) / _e54) : 0.0);
+    float _e62 = usable(cv);
+    float variability = (settled ? _e62 : 0.0);
+    float _e67 = _group_0_binding_20_cs[probe_5];
+    float _e68 = usable(_e67);
+    float _e71 = _group_0_binding_14_cs.age_priority;
+    float weight = (_e68 * (variability + (_e71 / (1.0 + windows))));
+    uint _e79 = _group_0_binding_14_cs.min_rotated_rays;
+    float _e82 = usable(weight);
+    return ProbeNeed(min((fixed_ + _e79), full_1), _e82);
 }
 
 uint probe_share(ProbeNeed need, float lambda) {
@@ -713,8 +717,8 @@ void main() {
     bool loop_init_6 = true;
     while(true) {
         if (!loop_init_6) {
-            uint _e201 = p_2;
-            p_2 = (_e201 + BUDGET_THREADS);
+            uint _e214 = p_2;
+            p_2 = (_e214 + BUDGET_THREADS);
         }
         loop_init_6 = false;
         uint _e184 = p_2;
@@ -728,9 +732,15 @@ void main() {
             if ((_e189 != 0u)) {
                 uint _e193 = p_2;
                 _group_0_binding_19_cs[_e193].w = 0.0;
-                uint _e198 = p_2;
-                _group_0_binding_21_cs[_e198] = 0u;
             }
+            uint _e198 = p_2;
+            uint _e200 = _group_0_binding_21_cs[_e198];
+            if (((_e200 & EVENT_SWITCHED) != 0u)) {
+                uint _e206 = p_2;
+                _group_0_binding_19_cs[_e206].z = 0.0;
+            }
+            uint _e211 = p_2;
+            _group_0_binding_21_cs[_e211] = 0u;
         }
     }
     return;

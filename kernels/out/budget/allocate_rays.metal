@@ -73,6 +73,7 @@ constant uint BUDGET_THREADS = 256u;
 constant uint LAMBDA_STEPS = 31u;
 constant float SETTLED_WINDOWS = 3.0;
 constant uint RAY_GRANULE = 8u;
+constant uint EVENT_SWITCHED = 2u;
 constant float PROBE_INACTIVE = 1.0;
 constant float PROBE_REACTIVATED = 2.0;
 
@@ -525,16 +526,19 @@ ProbeNeed probe_need(
     float _e44 = volume.hysteresis;
     float windows = age * (1.0 - _e44);
     bool settled = windows >= SETTLED_WINDOWS;
-    float _e51 = stats.z;
-    float _e52 = usable(_e51);
-    float variability = settled ? _e52 : 0.0;
-    float _e57 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
-    float _e58 = usable(_e57);
-    float _e61 = volume.age_priority;
-    float weight = _e58 * (variability + (_e61 / (1.0 + windows)));
-    uint _e69 = volume.min_rotated_rays;
-    float _e72 = usable(weight);
-    return ProbeNeed {metal::min(fixed + _e69, full_1), _e72};
+    float _e51 = stats.y;
+    float _e54 = stats.x;
+    float _e57 = stats.x;
+    float cv = (_e57 > 0.000000000000000000000000000001) ? (metal::sqrt(_e51) / _e54) : 0.0;
+    float _e62 = usable(cv);
+    float variability = settled ? _e62 : 0.0;
+    float _e67 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
+    float _e68 = usable(_e67);
+    float _e71 = volume.age_priority;
+    float weight = _e68 * (variability + (_e71 / (1.0 + windows)));
+    uint _e79 = volume.min_rotated_rays;
+    float _e82 = usable(weight);
+    return ProbeNeed {metal::min(fixed + _e79, full_1), _e82};
 }
 
 uint naga_f2u32(float value) {
@@ -849,8 +853,8 @@ struct allocate_raysInput {
         if (metal::all(loop_bound_6 == uint2(0u))) { break; }
         loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
         if (!loop_init_6) {
-            uint _e201 = p_2;
-            p_2 = _e201 + BUDGET_THREADS;
+            uint _e214 = p_2;
+            p_2 = _e214 + BUDGET_THREADS;
         }
         loop_init_6 = false;
         uint _e184 = p_2;
@@ -864,9 +868,15 @@ struct allocate_raysInput {
             if (_e189 != 0u) {
                 uint _e193 = p_2;
                 probe_variability[metal::min(unsigned(_e193), (_buffer_sizes.size3 - 0 - 16) / 16)].w = 0.0;
-                uint _e198 = p_2;
-                probe_events[metal::min(unsigned(_e198), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
             }
+            uint _e198 = p_2;
+            uint _e200 = probe_events[metal::min(unsigned(_e198), (_buffer_sizes.size5 - 0 - 4) / 4)];
+            if ((_e200 & EVENT_SWITCHED) != 0u) {
+                uint _e206 = p_2;
+                probe_variability[metal::min(unsigned(_e206), (_buffer_sizes.size3 - 0 - 16) / 16)].z = 0.0;
+            }
+            uint _e211 = p_2;
+            probe_events[metal::min(unsigned(_e211), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
         }
     }
     return;

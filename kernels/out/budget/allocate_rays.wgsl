@@ -12,9 +12,9 @@
 // what that leaves (ties: equal weights all step at once) goes as one more
 // step to the probes that would take one at the next lambda, in probe
 // order, while it lasts; an exclusive scan of the counts gives each
-// probe's first slot. A probe that wrapped in a
-// scroll, or that an event touched (the host's flags), weighs as age 0
-// with no variability: its statistics belong to what it was. The counts
+// probe's first slot. A probe that wrapped in a scroll, or that an event
+// touched (the host's flags), weighs as age 0 with no variability this
+// update, and its statistics start over. The counts
 // never pass the budget (the host keeps every floor within it).
 // Twin: src/reference/budget.rs. Conformance: tests/src/cases/budget.rs.
 // Float sanitation done on the bit pattern, never with float compares: WGSL
@@ -371,11 +371,15 @@ const LAMBDA_STEPS: u32 = 31u;
 const SETTLED_WINDOWS: f32 = 3.0;
 // See the twin (RAY_GRANULE).
 const RAY_GRANULE: u32 = 8u;
+// The host's event bit for a switched light (EVENT_SWITCHED in
+// src/probe_volume/budget.rs); any bit weighs the probe as new.
+const EVENT_SWITCHED: u32 = 2u;
 
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
 // Read; where an event touched a probe, its age (w) is set to 0 at the
-// end, so that the blend starts its statistics over.
+// end, so that the blend starts its statistics over, and where a switched
+// light's did, its irradiance's updates (z) too, so that it warms up.
 @group(0) @binding(19) var<storage, read_write> probe_variability: array<vec4f>;
 // The caller's factor per probe (1 by default; view distance, frustum).
 @group(0) @binding(20) var<storage, read> probe_importance: array<f32>;
@@ -425,7 +429,9 @@ fn probe_need(probe: u32) -> ProbeNeed {
     // The age in blend windows: the age term fades over them too.
     let windows = age * (1.0 - volume.hysteresis);
     let settled = windows >= SETTLED_WINDOWS;
-    let variability = select(0.0, usable(stats.z), settled);
+    // The coefficient of variation, as ProbeVariability's.
+    let cv = select(0.0, sqrt(stats.y) / stats.x, stats.x > 1e-30);
+    let variability = select(0.0, usable(cv), settled);
     let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + windows));
     return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
 }
@@ -543,11 +549,17 @@ fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
         ray_data[2u * probes + 1u] = 0u;
     }
     // Every read of the events and statistics is done: consume the events.
+    // Any event sets the statistics' age (w) to 0, so the blend starts them
+    // over; a switched light (bit 2) also sets the irradiance's updates (z)
+    // to 0, so it warms up from there.
     workgroupBarrier();
     for (var p = lane; p < probes; p = p + BUDGET_THREADS) {
         if probe_events[p] != 0u {
             probe_variability[p].w = 0.0;
-            probe_events[p] = 0u;
         }
+        if (probe_events[p] & EVENT_SWITCHED) != 0u {
+            probe_variability[p].z = 0.0;
+        }
+        probe_events[p] = 0u;
     }
 }

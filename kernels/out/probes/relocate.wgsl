@@ -457,6 +457,17 @@ fn mean_budget_rays() -> f32 {
     return f32(whole) + f32(volume.ray_budget % probes) / f32(probes);
 }
 
+// A probe's rotated rays over the budget's mean of them: the updates'
+// worth its `count` rays carry (1 without a budget or a mean).
+fn rays_over_mean(count: u32) -> f32 {
+    let fixed = f32(volume.fixed_rays);
+    let mean = mean_budget_rays() - fixed;
+    if volume.ray_budget == 0u || mean <= 0.0 {
+        return 1.0;
+    }
+    return max(f32(count) - fixed, 0.0) / mean;
+}
+
 // Under an adaptive budget a probe with `count` rays blends its count -
 // fixed rotated ones with hysteresis h^((count - fixed) / (mean - fixed)),
 // mean the budget's rays per probe: as if a probe at the mean spread its

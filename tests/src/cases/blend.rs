@@ -200,20 +200,14 @@ const FRESH_RELATIVE: f32 = 64.0 * f32::EPSILON / 2.0;
 /// blend_irradiance's probe statistics against the twin's. The mean is a
 /// weighted mean of fresh luminances x, each off by at most d = FRESH_RELATIVE
 /// x: 64 ULP. The variance sums weights (total <= 1) times (x - mean)^2,
-/// whose error is at most 2 |x - mean| 2 d peak <= 4 d peak^2. The
-/// coefficient of variation sqrt(v) / m inherits dv / (2 sqrt(v) m) plus
-/// cv dm / m, per probe; the check takes the largest. Update counts are
-/// whole numbers: exact.
+/// whose error is at most 2 |x - mean| 2 d peak <= 4 d peak^2. The two
+/// update counts (the irradiance's since it started over, the
+/// statistics') are whole numbers: exact.
 fn variability_checks(label: &str, got: &[[f32; 4]], want: &[[f32; 4]]) -> Vec<Check> {
     let column = |v: &[[f32; 4]], k: usize| v.iter().map(|s| s[k]).collect::<Vec<f32>>();
     let peak = want.iter().map(|s| s[0]).fold(0.0f32, f32::max);
     let d = FRESH_RELATIVE;
     let variance_abs = 4.0 * d * peak * peak;
-    let cv_abs = want
-        .iter()
-        .filter(|s| s[1] > 0.0 && s[0] > 0.0)
-        .map(|s| variance_abs / (2.0 * s[1].sqrt() * s[0]) + s[2] * 2.0 * d)
-        .fold(0.0f32, f32::max);
     let probe = |i: usize| format!("probe {i}");
     vec![
         compare_f32(
@@ -239,14 +233,10 @@ fn variability_checks(label: &str, got: &[[f32; 4]], want: &[[f32; 4]]) -> Vec<C
             probe,
         ),
         compare_f32(
-            &format!("{label}: variability coefficient"),
+            &format!("{label}: irradiance updates"),
             &column(got, 2),
             &column(want, 2),
-            Tolerance {
-                ulp: 64,
-                abs: cv_abs,
-                reason: "sqrt(v) / m from the two bounds above, worst probe",
-            },
+            Tolerance::EXACT,
             probe,
         ),
         compare_f32(
@@ -484,7 +474,7 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
             let want_stats = [
                 first_stats[0][0],
                 0.0,
-                0.0,
+                (updates + 1) as f32,
                 (updates + 1) as f32,
             ];
             checks.push(compare_f32(
@@ -492,7 +482,7 @@ fn long_hysteresis<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, Strin
                 &got_stats[0],
                 &want_stats,
                 Tolerance::EXACT,
-                |i| ["mean", "variance", "coefficient", "updates"][i].to_string(),
+                |i| ["mean", "variance", "irradiance updates", "updates"][i].to_string(),
             ));
         } else {
             // The decay itself, step for step with the twin.

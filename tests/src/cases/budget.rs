@@ -55,8 +55,10 @@ fn params(counts: [u32; 3], budget: u32) -> VolumeParams {
     VolumeParams::new(&grid, &settings, &ray_rotation(9, 0))
 }
 
-/// Statistics as the blend leaves them, with hostile entries: NaN, Inf and
-/// negative coefficients, a huge one (the cap), fresh and old probes.
+/// Statistics as the blend leaves them (mean, variance, irradiance
+/// updates, age), with hostile entries: NaN, Inf and negative variances, a
+/// huge one (the cap), a NaN mean; ages from fresh to past the three
+/// windows (100 updates at h 0.97) after which the variability counts.
 fn inputs(params: &VolumeParams, rng: &mut Lcg) -> (Vec<[f32; 4]>, Vec<[f32; 4]>, Vec<f32>) {
     let n = params.probe_count() as usize;
     let probes = (0..n)
@@ -64,14 +66,15 @@ fn inputs(params: &VolumeParams, rng: &mut Lcg) -> (Vec<[f32; 4]>, Vec<[f32; 4]>
         .collect();
     let variability = (0..n)
         .map(|p| {
-            let cv = match p % 53 {
+            let variance = match p % 53 {
                 0 => f32::NAN,
                 1 => f32::INFINITY,
                 2 => -1.0,
-                3 => 1e6,
-                _ => 0.3 * (rng.next_signed() + 1.0),
+                3 => 1e12,
+                _ => (0.3 * (rng.next_signed() + 1.0)).powi(2),
             };
-            [1.0, 0.1, cv, (p % 40) as f32]
+            let mean = if p % 59 == 5 { f32::NAN } else { 1.0 };
+            [mean, variance, (p % 13) as f32, (p % 40) as f32 * 5.0]
         })
         .collect();
     let importance = (0..n)
@@ -114,7 +117,14 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
         }
         let (probes, variability, importance) = inputs(&params, &mut rng);
         let n = params.probe_count() as usize;
-        let events: Vec<u32> = (0..n).map(|p| u32::from(p % 9 == 4)).collect();
+        // A change (1) and a switched light (3) on every 9th probe.
+        let events: Vec<u32> = (0..n)
+            .map(|p| match p % 9 {
+                4 => 1,
+                7 => 3,
+                _ => 0,
+            })
+            .collect();
         let io = vec![
             (1, Io::InOut(vec![0u8; 4 * (2 * n + 2)])),
             (
@@ -346,13 +356,15 @@ fn furnace<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
 }
 
 /// The dynamic box: 20 updates under a budget, then an event, then one
-/// update. The probes within 0.1 m of what changed are touched: their
-/// statistics start over (1 update, or 0 for a probe the moved cube now
-/// encloses, against 21 for the rest) and they take
-/// more rays than the untouched ones on average, within the same budget.
-/// Two events: the cube moves (frame 30 of builtin::dynamic_frame: where
-/// it was and where it is), and the ceiling lamp's material goes dark
-/// (frame 70: only the top layer of probes lies within 0.1 m of it).
+/// update. The probes within 0.1 m of what changed are touched (by the
+/// host's rule, recomputed here from the scene): their statistics start
+/// over (1 update, or 0 for one no front face reaches, against 21 for the
+/// rest) and they take more rays than the untouched ones on average,
+/// within the same budget. Two events: the cube moves (frame 30 of
+/// builtin::dynamic_frame: where it was and where it is), which leaves the
+/// irradiance's updates as they were (20 or 21); and the ceiling lamp's
+/// material goes dark (frame 70: a switch; only the top layer of probes
+/// lies within 0.1 m of it), which restarts them too (1 or 0).
 fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     let e = |e: ddgi::probe_volume::VolumeError| e.to_string();
     let (scene, _) = builtin::dynamic().validate().map_err(|e| e.to_string())?;
@@ -366,6 +378,32 @@ fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
     };
     let (moved, _) = builtin::dynamic_frame(&scene, 30);
     let (_, dark) = builtin::dynamic_frame(&scene, 70);
+    let params = VolumeParams::new(&grid, &settings, &ray_rotation(1, 0));
+    let reach = ray_budget(0).event_reach;
+    // The probes within `reach` of any of `boxes`.
+    let near_boxes = |boxes: &[([f32; 3], [f32; 3])]| -> Vec<bool> {
+        (0..grid.probe_count())
+            .map(|p| {
+                let q = params.probe_grid_position(p);
+                boxes.iter().any(|(lo, hi)| {
+                    let d2: f32 = (0..3)
+                        .map(|k| (lo[k] - q[k]).max(q[k] - hi[k]).max(0.0).powi(2))
+                        .sum();
+                    d2 <= reach * reach
+                })
+            })
+            .collect()
+    };
+    let cube = scene.instances.len() - 1;
+    let cube_boxes: Vec<_> = [&scene.instances[cube], &moved[cube]]
+        .iter()
+        .filter_map(|i| scene.instance_bounds(i, |_| true))
+        .collect();
+    let lamp_boxes: Vec<_> = scene
+        .instances
+        .iter()
+        .filter_map(|i| scene.instance_bounds(i, |m| m == 3))
+        .collect();
     let mut checks = Vec::new();
     let mut bits = Vec::new();
     for lamp in [false, true] {
@@ -380,22 +418,35 @@ fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
             volume.set_instances(backend, &moved).map_err(e)?;
         }
         volume.update(backend).map_err(e)?;
-        let ages: Vec<u32> = volume.variability(backend).map_err(e)?.iter().map(|v| v.updates).collect();
+        let after = volume.variability(backend).map_err(e)?;
+        let ages: Vec<u32> = after.iter().map(|v| v.updates).collect();
+        let warm: Vec<u32> = after.iter().map(|v| v.irradiance_updates).collect();
         let counts = volume.ray_counts(backend).map_err(e)?;
-        let touched: Vec<usize> = seen.iter().copied().filter(|&p| ages[p] <= 1).collect();
-        let untouched: Vec<usize> = seen.iter().copied().filter(|&p| ages[p] == 21).collect();
+        let near = near_boxes(if lamp { &lamp_boxes } else { &cube_boxes });
+        let touched: Vec<usize> = seen.iter().copied().filter(|&p| near[p]).collect();
+        let untouched: Vec<usize> = seen.iter().copied().filter(|&p| !near[p]).collect();
         let mean = |set: &[usize]| {
             set.iter().map(|&p| f64::from(counts[p])).sum::<f64>() / set.len().max(1) as f64
         };
         let mut failures = Vec::new();
-        if touched.is_empty() || untouched.is_empty() || touched.len() + untouched.len() != seen.len() {
+        if touched.is_empty() || untouched.is_empty() {
             failures.push(format!(
-                "{} touched (age <= 1), {} untouched (age 21) of {} seen: the event must touch some, not all",
+                "{} touched, {} untouched of {} seen: the event must touch some, not all",
                 touched.len(),
                 untouched.len(),
                 seen.len()
             ));
         }
+        let restarted = |p: usize| ages[p] <= 1 && (warm[p] <= 1) == lamp;
+        failures.extend(touched.iter().filter(|&&p| !restarted(p)).map(|&p| {
+            format!("touched probe {p}: age {}, irradiance updates {}", ages[p], warm[p])
+        }));
+        failures.extend(
+            untouched
+                .iter()
+                .filter(|&&p| ages[p] != 21 || warm[p] != 21)
+                .map(|&p| format!("untouched probe {p}: age {}, irradiance updates {}, not 21", ages[p], warm[p])),
+        );
         // Probe p's grid layer is (p / 4) % 4; the top one is 3.
         if lamp {
             failures.extend(
@@ -413,9 +464,13 @@ fn events<B: Backend>(backend: &B) -> Result<(Vec<Check>, Vec<u32>), String> {
         if spent > budget {
             failures.push(format!("{spent} rays spent of {budget}"));
         }
-        let what = if lamp { "the lamp switched off" } else { "a moved instance" };
+        let what = if lamp {
+            "the lamp switched off: the probes near it start over, their irradiance too"
+        } else {
+            "a moved instance: the probes near it start their statistics over"
+        };
         checks.push(rule(
-            &format!("{what}: the probes near it start over and take more rays"),
+            &format!("{what} and take more rays"),
             "event bookkeeping",
             ages.len(),
             failures,

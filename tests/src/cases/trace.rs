@@ -200,7 +200,7 @@ fn budget_header(params: &mut VolumeParams, probes: &[[f32; 4]]) -> Vec<u32> {
     params.min_rotated_rays = 8;
     params.age_priority = 0.5;
     let variability: Vec<[f32; 4]> = (0..params.probe_count())
-        .map(|p| [1.0, 0.1, 0.05 * (p % 9) as f32, (p % 4) as f32])
+        .map(|p| [1.0, 0.1, 0.0, (p % 4) as f32])
         .collect();
     ddgi::reference::budget::allocate_rays(params, probes, &variability, &[], &[])
 }

@@ -130,8 +130,9 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
             ..base
         },
     ));
-    // Adaptive budgets under the base's 128: half and a third of its rays.
-    for mean in [64, 43] {
+    // Adaptive budgets under the base's 128: a half, a third and a quarter
+    // of its rays (the quarter beside the fixed 32 at the same mean cost).
+    for mean in [64, 43, 32] {
         out.push(Config {
             label: format!("ray budget {mean} of {}", base.rays_per_probe),
             budget_mean: Some(mean),
