@@ -300,7 +300,7 @@ mod tests {
             let extra = header[2 * probe + 1] - 24;
             spent += extra;
             assert!(
-                extra % RAY_GRANULE == 0
+                extra.is_multiple_of(RAY_GRANULE)
                     && (f64::from(extra) - exact).abs() < f64::from(RAY_GRANULE),
                 "probe {probe}: {extra} vs {exact}"
             );
@@ -603,11 +603,12 @@ mod tests {
 
     /// A switched light's event sets a probe's irradiance updates to 0
     /// (consume_events), and its irradiance warms up from there: after
-    /// update j it is the mean of the j + 1 updates since, while j / (j +
-    /// 1) < h, then the hysteresis takes over. Its twin, touched by a plain
-    /// change (its statistics restart, its irradiance does not), still
-    /// reads mostly its old light. 64 rays each (the mean: n / m = 1), gamma 1,
-    /// no adaptive step, every ray the same radiance: exact means.
+    /// update j it is the mean of the j + 1 updates since, while
+    /// j / (j + 1) < h, then the hysteresis takes over. Its twin, touched
+    /// by a plain change (its statistics restart, its irradiance does
+    /// not), still reads mostly its old light. 64 rays each (the mean:
+    /// n / m = 1), gamma 1, no adaptive step, every ray the same radiance:
+    /// exact means.
     #[test]
     fn a_switched_light_warms_the_irradiance_up_from_its_event() {
         use crate::reference::blend::blend_irradiance;
