@@ -209,9 +209,9 @@ pub struct RayBudget {
     /// all. A light switching relights everything it reaches, not only
     /// what is near it, so infinity (every probe) is the safe value for a
     /// light without a range. A switch (on, off, more than 2x, a colour
-    /// swap) also restarts those probes' statistics, and their irradiance
-    /// warms up as the mean of the updates since instead of lagging the
-    /// old light (kernels/README.md, "Adaptive ray budgets").
+    /// swap) also restarts those probes' irradiance, which then warms up
+    /// as the mean of the updates since instead of lagging the old light
+    /// (kernels/README.md, "Adaptive ray budgets").
     pub light_reach: f32,
 }
 

@@ -30,13 +30,15 @@ impl SceneParts {
 type Bounds = ([f32; 3], [f32; 3]);
 
 /// An event's flag bits (binding 21). Any bit weighs the probe as new at
-/// the next update. A change of what light there is.
+/// the next update and starts its statistics over: something near it
+/// changed.
 pub const EVENT_CHANGED: u32 = 1;
 /// A light switched (on, off, or to another power or colour): the
-/// allocation also sets the probe's statistics' age to 0, and under a
-/// budget the irradiance then warms up as the mean of the updates since
-/// (blend.wgsl, `warm_up`) instead of lagging its old light.
-pub const EVENT_SWITCHED: u32 = 2;
+/// allocation also sets the probe's irradiance updates (binding 19's z)
+/// to 0, so under a budget its irradiance warms up as the mean of the
+/// updates since (blend.wgsl, `warm_up`) instead of lagging the old light.
+/// The kernel's value, as its twin holds it.
+pub use crate::reference::budget::EVENT_SWITCHED;
 
 /// Whether power `a` became `b` by a switch rather than a drift: some
 /// channel moved by more than half the larger of the two (on, off, a
@@ -242,8 +244,8 @@ impl<B: Backend> ProbeVolume<B> {
     }
 
     /// Mark the probes within the budget's `event_reach` of the box
-    /// `lo..=hi` (world space): at the next update they weigh as just
-    /// woken (their statistics carry on). The scene setters call it
+    /// `lo..=hi` (world space): at the next update they start their
+    /// statistics over and weigh as just woken. The scene setters call it
     /// for what they change; a caller may for its own events (a door).
     /// Without a budget it does nothing. Returns how many it marked.
     pub fn touch_probes_near(&mut self, lo: [f32; 3], hi: [f32; 3]) -> usize {

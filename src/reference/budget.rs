@@ -199,7 +199,8 @@ pub fn allocate_rays(
     header
 }
 
-/// The event bit of a switched light (the host's EVENT_SWITCHED).
+/// As budget.wgsl: the event bit of a switched light (the host sets it,
+/// src/probe_volume/budget.rs).
 pub const EVENT_SWITCHED: u32 = 2;
 
 /// allocate_rays' last step: a touched probe's statistics' age goes to 0
@@ -506,6 +507,25 @@ mod tests {
         assert_eq!(hysteresis_for_rays(&params(0), h, 7), h);
     }
 
+    /// Two probes side by side with `rays` each at most, all rotated, for
+    /// the blend: h 0.9, gamma 1 (a linear mean), no adaptive step.
+    fn two_probes(rays: u32) -> (ProbeGrid, VolumeSettings) {
+        let grid = ProbeGrid {
+            origin: [0.0; 3],
+            spacing: [1.0; 3],
+            counts: [2, 1, 1],
+        };
+        let settings = VolumeSettings {
+            rays_per_probe: rays,
+            fixed_rays: 0,
+            hysteresis: 0.9,
+            gamma: 1.0,
+            adaptive_threshold: f32::INFINITY,
+            ..Default::default()
+        };
+        (grid, settings)
+    }
+
     /// Two probes, 128 and 32 of 128 rays (a budget of 160: 80 on
     /// average), fed the same noisy radiance (0.5 + uniform[0, 1) per ray).
     /// The rule h^(n / mean) gives both the same noise, since an update's
@@ -518,19 +538,7 @@ mod tests {
     #[test]
     fn fewer_rays_keep_the_noise_and_move_slower() {
         use crate::reference::blend::blend_irradiance;
-        let grid = ProbeGrid {
-            origin: [0.0; 3],
-            spacing: [1.0; 3],
-            counts: [2, 1, 1],
-        };
-        let settings = VolumeSettings {
-            rays_per_probe: 128,
-            fixed_rays: 0,
-            hysteresis: 0.9,
-            gamma: 1.0,
-            adaptive_threshold: f32::INFINITY,
-            ..Default::default()
-        };
+        let (grid, settings) = two_probes(128);
         let header = [0u32, 128, 128, 32, 160, 0];
         let mut state = 0x1234_5678u32;
         let mut uniform = move || {
@@ -612,19 +620,7 @@ mod tests {
     #[test]
     fn a_switched_light_warms_the_irradiance_up_from_its_event() {
         use crate::reference::blend::blend_irradiance;
-        let grid = ProbeGrid {
-            origin: [0.0; 3],
-            spacing: [1.0; 3],
-            counts: [2, 1, 1],
-        };
-        let settings = VolumeSettings {
-            rays_per_probe: 64,
-            fixed_rays: 0,
-            hysteresis: 0.9,
-            gamma: 1.0,
-            adaptive_threshold: f32::INFINITY,
-            ..Default::default()
-        };
+        let (grid, settings) = two_probes(64);
         let mut atlas = vec![0u32; 16 * 8 * 3];
         let mut stats = vec![[0.0f32; 4]; 2];
         let mut texel = |update: u32, l: f32, stats: &mut Vec<[f32; 4]>| -> [f32; 2] {
