@@ -348,23 +348,38 @@ pub fn bias_and_noise(frames: &[Vec<[f32; 3]>], truth: &[Estimate], hysteresis: 
     }
 }
 
+/// Below this share of the brightest point's mean a point is dark: its
+/// relative spread measures float noise, not flicker. two_rooms' closed
+/// room reads 1e-19 to 1e-15 W/m^2 (its truth is 0), where a budget of 32
+/// rays read a flicker of 1.08 against 0.11 for the fixed 32, all of it
+/// from such points' CV of 3 to 4.7.
+pub const FLICKER_DARK: f64 = 1e-6;
+
 /// Temporal coefficient of variation: for each point the standard
 /// deviation over updates of its channel-mean irradiance divided by its
-/// mean, averaged over points. `series[update][point]`.
+/// mean, averaged over the points that are not dark (a mean at most
+/// FLICKER_DARK of the brightest one's). `series[update][point]`.
 pub fn flicker(series: &[Vec<[f32; 3]>]) -> f64 {
     let Some(first) = series.first() else {
         return 0.0;
     };
     let frames = series.len() as f64;
+    let point_values = |point: usize| -> Vec<f64> {
+        series
+            .iter()
+            .map(|frame| frame[point].iter().map(|&c| f64::from(c)).sum::<f64>() / 3.0)
+            .collect()
+    };
+    let mean_of = |values: &[f64]| values.iter().sum::<f64>() / frames;
+    let brightest = (0..first.len())
+        .map(|p| mean_of(&point_values(p)))
+        .fold(0.0, f64::max);
     let mut total = 0.0;
     let mut counted = 0usize;
     for point in 0..first.len() {
-        let values: Vec<f64> = series
-            .iter()
-            .map(|frame| frame[point].iter().map(|&c| f64::from(c)).sum::<f64>() / 3.0)
-            .collect();
-        let mean = values.iter().sum::<f64>() / frames;
-        if mean <= 0.0 {
+        let values = point_values(point);
+        let mean = mean_of(&values);
+        if mean <= FLICKER_DARK * brightest {
             continue;
         }
         let var = values.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / frames;
@@ -477,6 +492,32 @@ mod tests {
         assert_eq!(flicker(&steady), 0.0);
         let blinking: Vec<_> = (0..10).map(|i| vec![[1.0 + (i % 2) as f32; 3]]).collect();
         assert!((flicker(&blinking) - 1.0 / 3.0).abs() < 1e-6);
+        // A dark point (1e-16, swinging by 4x its mean) beside it is float
+        // noise: it counts for nothing. A dim one (1e-3) still counts.
+        let dark: Vec<_> = (0..10)
+            .map(|i| {
+                let spike = if i % 5 == 0 { 5e-16 } else { 0.0 };
+                vec![[1.0 + (i % 2) as f32; 3], [spike; 3]]
+            })
+            .collect();
+        assert!(
+            (flicker(&dark) - 1.0 / 3.0).abs() < 1e-6,
+            "{}",
+            flicker(&dark)
+        );
+        let dim: Vec<_> = (0..10)
+            .map(|i| {
+                vec![
+                    [1.0 + (i % 2) as f32; 3],
+                    [1e-3 * (1.0 + (i % 2) as f32); 3],
+                ]
+            })
+            .collect();
+        assert!(
+            (flicker(&dim) - 1.0 / 3.0).abs() < 1e-6,
+            "{}",
+            flicker(&dim)
+        );
         let ramp = [0.5, 0.8, 0.9, 0.96, 1.01, 0.99];
         assert_eq!(updates_to_converge(&ramp, 1.0, 0.05), Some(4));
         assert_eq!(updates_to_converge(&[0.5, 0.6], 1.0, 0.05), None);
