@@ -364,21 +364,21 @@ pub fn flicker(series: &[Vec<[f32; 3]>]) -> f64 {
         return 0.0;
     };
     let frames = series.len() as f64;
-    let point_values = |point: usize| -> Vec<f64> {
-        series
-            .iter()
-            .map(|frame| frame[point].iter().map(|&c| f64::from(c)).sum::<f64>() / 3.0)
-            .collect()
-    };
-    let mean_of = |values: &[f64]| values.iter().sum::<f64>() / frames;
-    let brightest = (0..first.len())
-        .map(|p| mean_of(&point_values(p)))
-        .fold(0.0, f64::max);
+    // Each point's channel-mean values over the updates, and their mean.
+    let points: Vec<(Vec<f64>, f64)> = (0..first.len())
+        .map(|point| {
+            let values: Vec<f64> = series
+                .iter()
+                .map(|frame| frame[point].iter().map(|&c| f64::from(c)).sum::<f64>() / 3.0)
+                .collect();
+            let mean = values.iter().sum::<f64>() / frames;
+            (values, mean)
+        })
+        .collect();
+    let brightest = points.iter().map(|p| p.1).fold(0.0, f64::max);
     let mut total = 0.0;
     let mut counted = 0usize;
-    for point in 0..first.len() {
-        let values = point_values(point);
-        let mean = mean_of(&values);
+    for &(ref values, mean) in &points {
         if mean <= FLICKER_DARK * brightest {
             continue;
         }

@@ -4,6 +4,7 @@
 
 use super::{ProbeVolume, VolumeError};
 use crate::backend::Backend;
+use crate::reference::budget::coefficient_of_variation;
 
 /// One probe's statistics over its updates since it last started over,
 /// each update weighted by the volume's hysteresis as the maps are.
@@ -34,11 +35,7 @@ impl<B: Backend> ProbeVolume<B> {
             .map(|v| ProbeVariability {
                 mean: v[0],
                 variance: v[1],
-                coefficient_of_variation: if v[0] > 1e-30 {
-                    v[1].sqrt() / v[0]
-                } else {
-                    0.0
-                },
+                coefficient_of_variation: coefficient_of_variation(v[0], v[1]),
                 updates: v[3] as u32,
                 irradiance_updates: v[2] as u32,
             })

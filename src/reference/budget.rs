@@ -59,27 +59,41 @@ pub fn mean_budget_rays(params: &VolumeParams) -> f32 {
 /// As ray_span.wgsl: a probe's rotated rays over the budget's mean of
 /// them (1 without a budget or a mean).
 pub fn rays_over_mean(params: &VolumeParams, count: u32) -> f32 {
-    let fixed = params.fixed_rays as f32;
-    let mean = mean_budget_rays(params) - fixed;
+    let (rotated, mean) = rotated_rays_and_mean(params, count);
     if params.ray_budget == 0 || mean <= 0.0 {
         return 1.0;
     }
-    (count as f32 - fixed).max(0.0) / mean
+    rotated / mean
+}
+
+/// As ray_span.wgsl: a probe's rotated rays (its `count` less the fixed
+/// ones, at least 0) and the budget's mean of them.
+fn rotated_rays_and_mean(params: &VolumeParams, count: u32) -> (f32, f32) {
+    let fixed = params.fixed_rays as f32;
+    (
+        (count as f32 - fixed).max(0.0),
+        mean_budget_rays(params) - fixed,
+    )
 }
 
 /// As ray_span.wgsl: h^((count - fixed) / (mean - fixed)) under a budget
 /// (the rotated rays are the ones blended), h under none.
 pub fn hysteresis_for_rays(params: &VolumeParams, h: f32, count: u32) -> f32 {
-    let fixed = params.fixed_rays as f32;
-    let mean = mean_budget_rays(params) - fixed;
-    if params.ray_budget == 0 || h <= 0.0 || mean <= 0.0 {
+    let (rotated, mean) = rotated_rays_and_mean(params, count);
+    if params.ray_budget == 0 || h <= 0.0 || mean <= 0.0 || rotated == mean {
         return h;
     }
-    let blended = (count as f32 - fixed).max(0.0);
-    if blended == mean {
-        return h;
+    (h.log2() * rotated / mean).exp2()
+}
+
+/// As budget.wgsl's `probe_need`: sqrt(variance) / mean, 0 for a dark
+/// probe (ProbeVariability reports the same).
+pub fn coefficient_of_variation(mean: f32, variance: f32) -> f32 {
+    if mean > 1e-30 {
+        variance.sqrt() / mean
+    } else {
+        0.0
     }
-    (h.log2() * blended / mean).exp2()
 }
 
 /// What one probe asks of the budget: rays it always traces, and its weight
@@ -124,12 +138,7 @@ pub fn probe_need(
     // The age in blend windows: the age term fades over them too.
     let windows = age * (1.0 - params.hysteresis);
     let settled = windows >= SETTLED_WINDOWS;
-    // The coefficient of variation, as ProbeVariability's.
-    let cv = if stats[0] > 1e-30 {
-        stats[1].sqrt() / stats[0]
-    } else {
-        0.0
-    };
+    let cv = coefficient_of_variation(stats[0], stats[1]);
     let variability = if settled { usable(cv) } else { 0.0 };
     let weight = usable(importance) * (variability + params.age_priority / (1.0 + windows));
     ProbeNeed {

@@ -341,40 +341,47 @@ float mean_budget_rays() {
     return (float(whole) + (float((_e18 % probes)) / float(probes)));
 }
 
-float hysteresis_for_rays(float h, uint count) {
+vec2 rotated_rays_and_mean(uint count) {
+    uint _e3 = _group_0_binding_14_cs.fixed_rays;
+    float fixed_1 = float(_e3);
+    float _e9 = mean_budget_rays();
+    return vec2(max((float(count) - fixed_1), 0.0), (_e9 - fixed_1));
+}
+
+float hysteresis_for_rays(float h, uint count_1) {
     bool local_4 = false;
     bool local_5 = false;
-    uint _e4 = _group_0_binding_14_cs.fixed_rays;
-    float fixed_1 = float(_e4);
-    float _e6 = mean_budget_rays();
-    float mean = (_e6 - fixed_1);
-    uint _e10 = _group_0_binding_14_cs.ray_budget;
-    if (!((_e10 == 0u))) {
+    bool local_6 = false;
+    vec2 _e2 = rotated_rays_and_mean(count_1);
+    uint _e5 = _group_0_binding_14_cs.ray_budget;
+    if (!((_e5 == 0u))) {
         local_4 = (h <= 0.0);
     } else {
         local_4 = true;
     }
-    bool _e19 = local_4;
-    if (!(_e19)) {
-        local_5 = (mean <= 0.0);
+    bool _e14 = local_4;
+    if (!(_e14)) {
+        local_5 = (_e2.y <= 0.0);
     } else {
         local_5 = true;
     }
-    bool _e26 = local_5;
-    if (_e26) {
+    bool _e22 = local_5;
+    if (!(_e22)) {
+        local_6 = (_e2.x == _e2.y);
+    } else {
+        local_6 = true;
+    }
+    bool _e30 = local_6;
+    if (_e30) {
         return h;
     }
-    float blended = max((float(count) - fixed_1), 0.0);
-    if ((blended == mean)) {
-        return h;
-    }
-    return exp2(((log2(h) * blended) / mean));
+    return exp2(((log2(h) * _e2.x) / _e2.y));
 }
 
 CachedRay load_ray(uvec2 span, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k = 0u;
-    bool local_6 = false;
+    bool local_7 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = (_e5 + 1u);
@@ -408,23 +415,23 @@ CachedRay load_ray(uvec2 span, uint ray) {
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance_);
-        local_6 = _e50;
+        local_7 = _e50;
     } else {
-        local_6 = false;
+        local_7 = false;
     }
-    bool valid = local_6;
+    bool valid = local_7;
     return CachedRay(vec4(_e46, distance_), vec4(_e31, (valid ? 1.0 : 0.0)));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_7 = false;
+    bool local_8 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_7 = (cosine == 0.0);
+        local_8 = (cosine == 0.0);
     } else {
-        local_7 = true;
+        local_8 = true;
     }
-    bool _e19 = local_7;
+    bool _e19 = local_8;
     if (_e19) {
         return acc;
     }
@@ -443,49 +450,49 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
-    bool local_8 = false;
     bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
     bool local_12 = false;
+    bool local_13 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_8 = (t_1.x == last);
+        local_9 = (t_1.x == last);
     } else {
-        local_8 = true;
+        local_9 = true;
     }
-    bool _e14 = local_8;
+    bool _e14 = local_9;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_10 = (t_1.y == last);
+            local_11 = (t_1.y == last);
         } else {
-            local_10 = true;
+            local_11 = true;
         }
-        bool _e26 = local_10;
-        local_9 = _e26;
+        bool _e26 = local_11;
+        local_10 = _e26;
     } else {
-        local_9 = false;
+        local_10 = false;
     }
-    bool _e28 = local_9;
+    bool _e28 = local_10;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_11 = (t_1.y == last);
+        local_12 = (t_1.y == last);
     } else {
-        local_11 = true;
+        local_12 = true;
     }
-    bool _e49 = local_11;
+    bool _e49 = local_12;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_12 = (t_1.x == last);
+            local_13 = (t_1.x == last);
         } else {
-            local_12 = true;
+            local_13 = true;
         }
-        bool _e67 = local_12;
+        bool _e67 = local_13;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -495,36 +502,36 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
-    bool local_13 = false;
     bool local_14 = false;
+    bool local_15 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_13 = _e9;
-    } else {
-        local_13 = true;
-    }
-    bool _e11 = local_13;
-    if (!(_e11)) {
-        float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_14 = (_e18 == PROBE_REACTIVATED);
+        local_14 = _e9;
     } else {
         local_14 = true;
     }
-    bool _e22 = local_14;
+    bool _e11 = local_14;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_15 = (_e18 == PROBE_REACTIVATED);
+    } else {
+        local_15 = true;
+    }
+    bool _e22 = local_15;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_15 = false;
+    bool local_16 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_15 = (_e9 == PROBE_INACTIVE);
+        local_16 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_15 = true;
+        local_16 = true;
     }
-    bool _e13 = local_15;
+    bool _e13 = local_16;
     return _e13;
 }
 
@@ -540,40 +547,40 @@ float hysteresis_for(float change, bool restart, uint rays) {
     return _e17;
 }
 
-TileThread tile_thread(uvec3 local_16) {
-    bool local_17 = false;
+TileThread tile_thread(uvec3 local_17) {
     bool local_18 = false;
     bool local_19 = false;
-    if ((local_16.x >= 1u)) {
-        local_17 = (local_16.x <= 6u);
-    } else {
-        local_17 = false;
-    }
-    bool _e13 = local_17;
-    if (_e13) {
-        local_18 = (local_16.y >= 1u);
+    bool local_20 = false;
+    if ((local_17.x >= 1u)) {
+        local_18 = (local_17.x <= 6u);
     } else {
         local_18 = false;
     }
-    bool _e20 = local_18;
-    if (_e20) {
-        local_19 = (local_16.y <= 6u);
+    bool _e13 = local_18;
+    if (_e13) {
+        local_19 = (local_17.y >= 1u);
     } else {
         local_19 = false;
     }
-    bool interior = local_19;
-    uvec2 texel_2 = (min(max(local_16.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool _e20 = local_19;
+    if (_e20) {
+        local_20 = (local_17.y <= 6u);
+    } else {
+        local_20 = false;
+    }
+    bool interior = local_20;
+    uvec2 texel_2 = (min(max(local_17.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_16.y * TILE) + local_16.x), interior, _e41);
+    return TileThread(6u, ((local_17.y * TILE) + local_17.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_1 = 0u;
-    bool local_20 = false;
+    bool local_21 = false;
     uint start = 0u;
     uint k_2 = 0u;
-    bool local_21 = false;
+    bool local_22 = false;
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -590,11 +597,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_1;
             if ((_e22 < rays_1)) {
-                local_20 = interior_1;
+                local_21 = interior_1;
             } else {
-                local_20 = false;
+                local_21 = false;
             }
-            bool _e27 = local_20;
+            bool _e27 = local_21;
             if (_e27) {
             } else {
                 break;
@@ -634,7 +641,7 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             memoryBarrierShared();
             barrier();
             uint _e51 = start;
-            uint count_1 = min(64u, (rays_1 - _e51));
+            uint count_2 = min(64u, (rays_1 - _e51));
             k_2 = 0u;
             bool loop_init_3 = true;
             while(true) {
@@ -644,12 +651,12 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 }
                 loop_init_3 = false;
                 uint _e56 = k_2;
-                if ((_e56 < count_1)) {
-                    local_21 = interior_1;
+                if ((_e56 < count_2)) {
+                    local_22 = interior_1;
                 } else {
-                    local_21 = false;
+                    local_22 = false;
                 }
-                bool _e61 = local_21;
+                bool _e61 = local_22;
                 if (_e61) {
                 } else {
                     break;

@@ -426,38 +426,48 @@ float mean_budget_rays(
     return static_cast<float>(whole) + (static_cast<float>(naga_mod(_e18, probes)) / static_cast<float>(probes));
 }
 
+metal::float2 rotated_rays_and_mean(
+    uint count,
+    constant VolumeParams& volume
+) {
+    uint _e3 = volume.fixed_rays;
+    float fixed_1 = static_cast<float>(_e3);
+    float _e9 = mean_budget_rays(volume);
+    return metal::float2(metal::max(static_cast<float>(count) - fixed_1, 0.0), _e9 - fixed_1);
+}
+
 float hysteresis_for_rays(
     float h,
-    uint count,
+    uint count_1,
     constant VolumeParams& volume
 ) {
     bool local_4 = {};
     bool local_5 = {};
-    uint _e4 = volume.fixed_rays;
-    float fixed_1 = static_cast<float>(_e4);
-    float _e6 = mean_budget_rays(volume);
-    float mean = _e6 - fixed_1;
-    uint _e10 = volume.ray_budget;
-    if (!((_e10 == 0u))) {
+    bool local_6 = {};
+    metal::float2 _e2 = rotated_rays_and_mean(count_1, volume);
+    uint _e5 = volume.ray_budget;
+    if (!((_e5 == 0u))) {
         local_4 = h <= 0.0;
     } else {
         local_4 = true;
     }
-    bool _e19 = local_4;
-    if (!(_e19)) {
-        local_5 = mean <= 0.0;
+    bool _e14 = local_4;
+    if (!(_e14)) {
+        local_5 = _e2.y <= 0.0;
     } else {
         local_5 = true;
     }
-    bool _e26 = local_5;
-    if (_e26) {
+    bool _e22 = local_5;
+    if (!(_e22)) {
+        local_6 = _e2.x == _e2.y;
+    } else {
+        local_6 = true;
+    }
+    bool _e30 = local_6;
+    if (_e30) {
         return h;
     }
-    float blended = metal::max(static_cast<float>(count) - fixed_1, 0.0);
-    if (blended == mean) {
-        return h;
-    }
-    return metal::exp2((metal::log2(h) * blended) / mean);
+    return metal::exp2((metal::log2(h) * _e2.x) / _e2.y);
 }
 
 CachedRay load_ray(
@@ -469,7 +479,7 @@ CachedRay load_ray(
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k = 0u;
-    bool local_6 = {};
+    bool local_7 = {};
     uint encoding_3 = volume.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = _e5 + 1u;
@@ -506,11 +516,11 @@ CachedRay load_ray(
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance);
-        local_6 = _e50;
+        local_7 = _e50;
     } else {
-        local_6 = false;
+        local_7 = false;
     }
-    bool valid = local_6;
+    bool valid = local_7;
     return CachedRay {metal::float4(_e46, distance), metal::float4(_e31, valid ? 1.0 : 0.0)};
 }
 
@@ -521,14 +531,14 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_7 = {};
+    bool local_8 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_7 = cosine == 0.0;
+        local_8 = cosine == 0.0;
     } else {
-        local_7 = true;
+        local_8 = true;
     }
-    bool _e19 = local_7;
+    bool _e19 = local_8;
     if (_e19) {
         return acc;
     }
@@ -550,49 +560,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
-    bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
     bool local_12 = {};
+    bool local_13 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_8 = t_1.x == last;
+        local_9 = t_1.x == last;
     } else {
-        local_8 = true;
+        local_9 = true;
     }
-    bool _e14 = local_8;
+    bool _e14 = local_9;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_10 = t_1.y == last;
+            local_11 = t_1.y == last;
         } else {
-            local_10 = true;
+            local_11 = true;
         }
-        bool _e26 = local_10;
-        local_9 = _e26;
+        bool _e26 = local_11;
+        local_10 = _e26;
     } else {
-        local_9 = false;
+        local_10 = false;
     }
-    bool _e28 = local_9;
+    bool _e28 = local_10;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_11 = t_1.y == last;
+        local_12 = t_1.y == last;
     } else {
-        local_11 = true;
+        local_12 = true;
     }
-    bool _e49 = local_11;
+    bool _e49 = local_12;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_12 = t_1.x == last;
+            local_13 = t_1.x == last;
         } else {
-            local_12 = true;
+            local_13 = true;
         }
-        bool _e67 = local_12;
+        bool _e67 = local_13;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -607,23 +617,23 @@ bool probe_restarts(
     device type_11 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_13 = {};
     bool local_14 = {};
+    bool local_15 = {};
     uint _e3 = volume.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5, volume);
-        local_13 = _e9;
-    } else {
-        local_13 = true;
-    }
-    bool _e11 = local_13;
-    if (!(_e11)) {
-        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_14 = _e18 == PROBE_REACTIVATED;
+        local_14 = _e9;
     } else {
         local_14 = true;
     }
-    bool _e22 = local_14;
+    bool _e11 = local_14;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_15 = _e18 == PROBE_REACTIVATED;
+    } else {
+        local_15 = true;
+    }
+    bool _e22 = local_15;
     return _e22;
 }
 
@@ -633,15 +643,15 @@ bool probe_skipped(
     device type_11 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_15 = {};
+    bool local_16 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((probe_6 >= _e1))) {
         float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_15 = _e9 == PROBE_INACTIVE;
+        local_16 = _e9 == PROBE_INACTIVE;
     } else {
-        local_15 = true;
+        local_16 = true;
     }
-    bool _e13 = local_15;
+    bool _e13 = local_16;
     return _e13;
 }
 
@@ -663,32 +673,32 @@ float hysteresis_for(
 }
 
 TileThread tile_thread(
-    metal::uint3 local_16
+    metal::uint3 local_17
 ) {
-    bool local_17 = {};
     bool local_18 = {};
     bool local_19 = {};
-    if (local_16.x >= 1u) {
-        local_17 = local_16.x <= 6u;
-    } else {
-        local_17 = false;
-    }
-    bool _e13 = local_17;
-    if (_e13) {
-        local_18 = local_16.y >= 1u;
+    bool local_20 = {};
+    if (local_17.x >= 1u) {
+        local_18 = local_17.x <= 6u;
     } else {
         local_18 = false;
     }
-    bool _e20 = local_18;
-    if (_e20) {
-        local_19 = local_16.y <= 6u;
+    bool _e13 = local_18;
+    if (_e13) {
+        local_19 = local_17.y >= 1u;
     } else {
         local_19 = false;
     }
-    bool interior = local_19;
-    metal::uint2 texel_2 = metal::min(metal::max(local_16.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool _e20 = local_19;
+    if (_e20) {
+        local_20 = local_17.y <= 6u;
+    } else {
+        local_20 = false;
+    }
+    bool interior = local_20;
+    metal::uint2 texel_2 = metal::min(metal::max(local_17.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_16.y * TILE) + local_16.x, interior, {}, _e41};
+    return TileThread {6u, (local_17.y * TILE) + local_17.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
@@ -703,10 +713,10 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_1 = {};
-    bool local_20 = {};
+    bool local_21 = {};
     uint start = {};
     uint k_2 = {};
-    bool local_21 = {};
+    bool local_22 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -726,11 +736,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_1;
             if (_e22 < rays_1) {
-                local_20 = interior_1;
+                local_21 = interior_1;
             } else {
-                local_20 = false;
+                local_21 = false;
             }
-            bool _e27 = local_20;
+            bool _e27 = local_21;
             if (_e27) {
             } else {
                 break;
@@ -772,7 +782,7 @@ metal::float4 gather_rays(
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
             uint _e51 = start;
-            uint count_1 = metal::min(64u, rays_1 - _e51);
+            uint count_2 = metal::min(64u, rays_1 - _e51);
             k_2 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -785,12 +795,12 @@ metal::float4 gather_rays(
                 }
                 loop_init_3 = false;
                 uint _e56 = k_2;
-                if (_e56 < count_1) {
-                    local_21 = interior_1;
+                if (_e56 < count_2) {
+                    local_22 = interior_1;
                 } else {
-                    local_21 = false;
+                    local_22 = false;
                 }
-                bool _e61 = local_21;
+                bool _e61 = local_22;
                 if (_e61) {
                 } else {
                     break;

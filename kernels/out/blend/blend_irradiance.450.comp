@@ -481,59 +481,63 @@ float mean_budget_rays() {
     return (float(whole) + (float((_e18 % probes)) / float(probes)));
 }
 
-float rays_over_mean(uint count) {
-    bool local_5 = false;
+vec2 rotated_rays_and_mean(uint count) {
     uint _e3 = _group_0_binding_14_cs.fixed_rays;
     float fixed_1 = float(_e3);
-    float _e5 = mean_budget_rays();
-    float mean = (_e5 - fixed_1);
-    uint _e9 = _group_0_binding_14_cs.ray_budget;
-    if (!((_e9 == 0u))) {
-        local_5 = (mean <= 0.0);
+    float _e9 = mean_budget_rays();
+    return vec2(max((float(count) - fixed_1), 0.0), (_e9 - fixed_1));
+}
+
+float rays_over_mean(uint count_1) {
+    bool local_5 = false;
+    vec2 _e1 = rotated_rays_and_mean(count_1);
+    uint _e4 = _group_0_binding_14_cs.ray_budget;
+    if (!((_e4 == 0u))) {
+        local_5 = (_e1.y <= 0.0);
     } else {
         local_5 = true;
     }
-    bool _e18 = local_5;
-    if (_e18) {
+    bool _e14 = local_5;
+    if (_e14) {
         return 1.0;
     }
-    return (max((float(count) - fixed_1), 0.0) / mean);
+    return (_e1.x / _e1.y);
 }
 
-float hysteresis_for_rays(float h, uint count_1) {
+float hysteresis_for_rays(float h, uint count_2) {
     bool local_6 = false;
     bool local_7 = false;
-    uint _e4 = _group_0_binding_14_cs.fixed_rays;
-    float fixed_2 = float(_e4);
-    float _e6 = mean_budget_rays();
-    float mean_1 = (_e6 - fixed_2);
-    uint _e10 = _group_0_binding_14_cs.ray_budget;
-    if (!((_e10 == 0u))) {
+    bool local_8 = false;
+    vec2 _e2 = rotated_rays_and_mean(count_2);
+    uint _e5 = _group_0_binding_14_cs.ray_budget;
+    if (!((_e5 == 0u))) {
         local_6 = (h <= 0.0);
     } else {
         local_6 = true;
     }
-    bool _e19 = local_6;
-    if (!(_e19)) {
-        local_7 = (mean_1 <= 0.0);
+    bool _e14 = local_6;
+    if (!(_e14)) {
+        local_7 = (_e2.y <= 0.0);
     } else {
         local_7 = true;
     }
-    bool _e26 = local_7;
-    if (_e26) {
+    bool _e22 = local_7;
+    if (!(_e22)) {
+        local_8 = (_e2.x == _e2.y);
+    } else {
+        local_8 = true;
+    }
+    bool _e30 = local_8;
+    if (_e30) {
         return h;
     }
-    float blended = max((float(count_1) - fixed_2), 0.0);
-    if ((blended == mean_1)) {
-        return h;
-    }
-    return exp2(((log2(h) * blended) / mean_1));
+    return exp2(((log2(h) * _e2.x) / _e2.y));
 }
 
 CachedRay load_ray(uvec2 span, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k_2 = 0u;
-    bool local_8 = false;
+    bool local_9 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = (_e5 + 1u);
@@ -567,23 +571,23 @@ CachedRay load_ray(uvec2 span, uint ray) {
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance_);
-        local_8 = _e50;
+        local_9 = _e50;
     } else {
-        local_8 = false;
+        local_9 = false;
     }
-    bool valid = local_8;
+    bool valid = local_9;
     return CachedRay(vec4(_e46, distance_), vec4(_e31, (valid ? 1.0 : 0.0)));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_9 = false;
+    bool local_10 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_9 = (cosine == 0.0);
+        local_10 = (cosine == 0.0);
     } else {
-        local_9 = true;
+        local_10 = true;
     }
-    bool _e19 = local_9;
+    bool _e19 = local_10;
     if (_e19) {
         return acc;
     }
@@ -602,49 +606,49 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
-    bool local_10 = false;
     bool local_11 = false;
     bool local_12 = false;
     bool local_13 = false;
     bool local_14 = false;
+    bool local_15 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_10 = (t_1.x == last);
+        local_11 = (t_1.x == last);
     } else {
-        local_10 = true;
+        local_11 = true;
     }
-    bool _e14 = local_10;
+    bool _e14 = local_11;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_12 = (t_1.y == last);
+            local_13 = (t_1.y == last);
         } else {
-            local_12 = true;
+            local_13 = true;
         }
-        bool _e26 = local_12;
-        local_11 = _e26;
+        bool _e26 = local_13;
+        local_12 = _e26;
     } else {
-        local_11 = false;
+        local_12 = false;
     }
-    bool _e28 = local_11;
+    bool _e28 = local_12;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_13 = (t_1.y == last);
+        local_14 = (t_1.y == last);
     } else {
-        local_13 = true;
+        local_14 = true;
     }
-    bool _e49 = local_13;
+    bool _e49 = local_14;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_14 = (t_1.x == last);
+            local_15 = (t_1.x == last);
         } else {
-            local_14 = true;
+            local_15 = true;
         }
-        bool _e67 = local_14;
+        bool _e67 = local_15;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -654,36 +658,36 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
-    bool local_15 = false;
     bool local_16 = false;
+    bool local_17 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_15 = _e9;
-    } else {
-        local_15 = true;
-    }
-    bool _e11 = local_15;
-    if (!(_e11)) {
-        float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_16 = (_e18 == PROBE_REACTIVATED);
+        local_16 = _e9;
     } else {
         local_16 = true;
     }
-    bool _e22 = local_16;
+    bool _e11 = local_16;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_17 = (_e18 == PROBE_REACTIVATED);
+    } else {
+        local_17 = true;
+    }
+    bool _e22 = local_17;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_17 = false;
+    bool local_18 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_17 = (_e9 == PROBE_INACTIVE);
+        local_18 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_17 = true;
+        local_18 = true;
     }
-    bool _e13 = local_17;
+    bool _e13 = local_18;
     return _e13;
 }
 
@@ -711,40 +715,40 @@ float warm_up(float h_1, float updates, uint rays_1) {
     return min(h_1, (updates / (updates + _e11)));
 }
 
-TileThread tile_thread(uvec3 local_18) {
-    bool local_19 = false;
+TileThread tile_thread(uvec3 local_19) {
     bool local_20 = false;
     bool local_21 = false;
-    if ((local_18.x >= 1u)) {
-        local_19 = (local_18.x <= 6u);
-    } else {
-        local_19 = false;
-    }
-    bool _e13 = local_19;
-    if (_e13) {
-        local_20 = (local_18.y >= 1u);
+    bool local_22 = false;
+    if ((local_19.x >= 1u)) {
+        local_20 = (local_19.x <= 6u);
     } else {
         local_20 = false;
     }
-    bool _e20 = local_20;
-    if (_e20) {
-        local_21 = (local_18.y <= 6u);
+    bool _e13 = local_20;
+    if (_e13) {
+        local_21 = (local_19.y >= 1u);
     } else {
         local_21 = false;
     }
-    bool interior = local_21;
-    uvec2 texel_2 = (min(max(local_18.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool _e20 = local_21;
+    if (_e20) {
+        local_22 = (local_19.y <= 6u);
+    } else {
+        local_22 = false;
+    }
+    bool interior = local_22;
+    uvec2 texel_2 = (min(max(local_19.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_18.y * TILE) + local_18.x), interior, _e41);
+    return TileThread(6u, ((local_19.y * TILE) + local_19.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_22 = false;
+    bool local_23 = false;
     uint start = 0u;
     uint k_4 = 0u;
-    bool local_23 = false;
+    bool local_24 = false;
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -761,11 +765,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_3;
             if ((_e22 < rays_3)) {
-                local_22 = interior_1;
+                local_23 = interior_1;
             } else {
-                local_22 = false;
+                local_23 = false;
             }
-            bool _e27 = local_22;
+            bool _e27 = local_23;
             if (_e27) {
             } else {
                 break;
@@ -805,7 +809,7 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             memoryBarrierShared();
             barrier();
             uint _e51 = start;
-            uint count_3 = min(64u, (rays_3 - _e51));
+            uint count_4 = min(64u, (rays_3 - _e51));
             k_4 = 0u;
             bool loop_init_3 = true;
             while(true) {
@@ -815,12 +819,12 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 }
                 loop_init_3 = false;
                 uint _e56 = k_4;
-                if ((_e56 < count_3)) {
-                    local_23 = interior_1;
+                if ((_e56 < count_4)) {
+                    local_24 = interior_1;
                 } else {
-                    local_23 = false;
+                    local_24 = false;
                 }
-                bool _e61 = local_23;
+                bool _e61 = local_24;
                 if (_e61) {
                 } else {
                     break;
@@ -845,7 +849,7 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
 
 void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_2) {
     float sum = 0.0;
-    uint count_2 = 0u;
+    uint count_3 = 0u;
     uint y = 1u;
     uint x_4 = 0u;
     vec4 s_1 = vec4(0.0);
@@ -882,8 +886,8 @@ void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_2) {
                     if ((l_1 >= 0.0)) {
                         float _e27 = sum;
                         sum = (_e27 + l_1);
-                        uint _e29 = count_2;
-                        count_2 = (_e29 + 1u);
+                        uint _e29 = count_3;
+                        count_3 = (_e29 + 1u);
                     }
                 }
             }
@@ -894,14 +898,14 @@ void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_2) {
     if (restart_1) {
         s_1 = vec4(0.0);
     }
-    uint _e44 = count_2;
+    uint _e44 = count_3;
     if ((_e44 == 0u)) {
         vec4 _e49 = s_1;
         _group_0_binding_19_cs[probe_7] = _e49;
         return;
     }
     float _e50 = sum;
-    uint _e51 = count_2;
+    uint _e51 = count_3;
     float x_6 = (_e50 / float(_e51));
     float _e55 = s_1.z;
     float warm = (_e55 + 1.0);
@@ -915,10 +919,10 @@ void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_2) {
         float _e72 = s_1.x;
         float d_2 = (x_6 - _e72);
         float _e75 = s_1.x;
-        float mean_2 = (_e75 + (alpha * d_2));
+        float mean = (_e75 + (alpha * d_2));
         float _e83 = s_1.y;
         float _e89 = s_1.w;
-        s_1 = vec4(((mean_2 < 7.888609e-31) ? 0.0 : mean_2), (_e68 * (_e83 + ((alpha * d_2) * d_2))), warm, (_e89 + 1.0));
+        s_1 = vec4(((mean < 7.888609e-31) ? 0.0 : mean), (_e68 * (_e83 + ((alpha * d_2) * d_2))), warm, (_e89 + 1.0));
     }
     vec4 _e95 = s_1;
     _group_0_binding_19_cs[probe_7] = _e95;

@@ -587,60 +587,67 @@ float mean_budget_rays(
     return static_cast<float>(whole) + (static_cast<float>(naga_mod(_e18, probes)) / static_cast<float>(probes));
 }
 
-float rays_over_mean(
+metal::float2 rotated_rays_and_mean(
     uint count,
     constant VolumeParams& volume
 ) {
-    bool local_5 = {};
     uint _e3 = volume.fixed_rays;
     float fixed_1 = static_cast<float>(_e3);
-    float _e5 = mean_budget_rays(volume);
-    float mean = _e5 - fixed_1;
-    uint _e9 = volume.ray_budget;
-    if (!((_e9 == 0u))) {
-        local_5 = mean <= 0.0;
+    float _e9 = mean_budget_rays(volume);
+    return metal::float2(metal::max(static_cast<float>(count) - fixed_1, 0.0), _e9 - fixed_1);
+}
+
+float rays_over_mean(
+    uint count_1,
+    constant VolumeParams& volume
+) {
+    bool local_5 = {};
+    metal::float2 _e1 = rotated_rays_and_mean(count_1, volume);
+    uint _e4 = volume.ray_budget;
+    if (!((_e4 == 0u))) {
+        local_5 = _e1.y <= 0.0;
     } else {
         local_5 = true;
     }
-    bool _e18 = local_5;
-    if (_e18) {
+    bool _e14 = local_5;
+    if (_e14) {
         return 1.0;
     }
-    return metal::max(static_cast<float>(count) - fixed_1, 0.0) / mean;
+    return _e1.x / _e1.y;
 }
 
 float hysteresis_for_rays(
     float h,
-    uint count_1,
+    uint count_2,
     constant VolumeParams& volume
 ) {
     bool local_6 = {};
     bool local_7 = {};
-    uint _e4 = volume.fixed_rays;
-    float fixed_2 = static_cast<float>(_e4);
-    float _e6 = mean_budget_rays(volume);
-    float mean_1 = _e6 - fixed_2;
-    uint _e10 = volume.ray_budget;
-    if (!((_e10 == 0u))) {
+    bool local_8 = {};
+    metal::float2 _e2 = rotated_rays_and_mean(count_2, volume);
+    uint _e5 = volume.ray_budget;
+    if (!((_e5 == 0u))) {
         local_6 = h <= 0.0;
     } else {
         local_6 = true;
     }
-    bool _e19 = local_6;
-    if (!(_e19)) {
-        local_7 = mean_1 <= 0.0;
+    bool _e14 = local_6;
+    if (!(_e14)) {
+        local_7 = _e2.y <= 0.0;
     } else {
         local_7 = true;
     }
-    bool _e26 = local_7;
-    if (_e26) {
+    bool _e22 = local_7;
+    if (!(_e22)) {
+        local_8 = _e2.x == _e2.y;
+    } else {
+        local_8 = true;
+    }
+    bool _e30 = local_8;
+    if (_e30) {
         return h;
     }
-    float blended = metal::max(static_cast<float>(count_1) - fixed_2, 0.0);
-    if (blended == mean_1) {
-        return h;
-    }
-    return metal::exp2((metal::log2(h) * blended) / mean_1);
+    return metal::exp2((metal::log2(h) * _e2.x) / _e2.y);
 }
 
 CachedRay load_ray(
@@ -652,7 +659,7 @@ CachedRay load_ray(
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k_2 = 0u;
-    bool local_8 = {};
+    bool local_9 = {};
     uint encoding_3 = volume.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = _e5 + 1u;
@@ -689,11 +696,11 @@ CachedRay load_ray(
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance);
-        local_8 = _e50;
+        local_9 = _e50;
     } else {
-        local_8 = false;
+        local_9 = false;
     }
-    bool valid = local_8;
+    bool valid = local_9;
     return CachedRay {metal::float4(_e46, distance), metal::float4(_e31, valid ? 1.0 : 0.0)};
 }
 
@@ -704,14 +711,14 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_9 = {};
+    bool local_10 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
     if (!((r.radiance.w == 0.0))) {
-        local_9 = cosine == 0.0;
+        local_10 = cosine == 0.0;
     } else {
-        local_9 = true;
+        local_10 = true;
     }
-    bool _e19 = local_9;
+    bool _e19 = local_10;
     if (_e19) {
         return acc;
     }
@@ -733,49 +740,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
-    bool local_10 = {};
     bool local_11 = {};
     bool local_12 = {};
     bool local_13 = {};
     bool local_14 = {};
+    bool local_15 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_10 = t_1.x == last;
+        local_11 = t_1.x == last;
     } else {
-        local_10 = true;
+        local_11 = true;
     }
-    bool _e14 = local_10;
+    bool _e14 = local_11;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_12 = t_1.y == last;
+            local_13 = t_1.y == last;
         } else {
-            local_12 = true;
+            local_13 = true;
         }
-        bool _e26 = local_12;
-        local_11 = _e26;
+        bool _e26 = local_13;
+        local_12 = _e26;
     } else {
-        local_11 = false;
+        local_12 = false;
     }
-    bool _e28 = local_11;
+    bool _e28 = local_12;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_13 = t_1.y == last;
+        local_14 = t_1.y == last;
     } else {
-        local_13 = true;
+        local_14 = true;
     }
-    bool _e49 = local_13;
+    bool _e49 = local_14;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_14 = t_1.x == last;
+            local_15 = t_1.x == last;
         } else {
-            local_14 = true;
+            local_15 = true;
         }
-        bool _e67 = local_14;
+        bool _e67 = local_15;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -790,23 +797,23 @@ bool probe_restarts(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_15 = {};
     bool local_16 = {};
+    bool local_17 = {};
     uint _e3 = volume.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5, volume);
-        local_15 = _e9;
-    } else {
-        local_15 = true;
-    }
-    bool _e11 = local_15;
-    if (!(_e11)) {
-        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_16 = _e18 == PROBE_REACTIVATED;
+        local_16 = _e9;
     } else {
         local_16 = true;
     }
-    bool _e22 = local_16;
+    bool _e11 = local_16;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_17 = _e18 == PROBE_REACTIVATED;
+    } else {
+        local_17 = true;
+    }
+    bool _e22 = local_17;
     return _e22;
 }
 
@@ -816,15 +823,15 @@ bool probe_skipped(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_17 = {};
+    bool local_18 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((probe_6 >= _e1))) {
         float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_17 = _e9 == PROBE_INACTIVE;
+        local_18 = _e9 == PROBE_INACTIVE;
     } else {
-        local_17 = true;
+        local_18 = true;
     }
-    bool _e13 = local_17;
+    bool _e13 = local_18;
     return _e13;
 }
 
@@ -863,32 +870,32 @@ float warm_up(
 }
 
 TileThread tile_thread(
-    metal::uint3 local_18
+    metal::uint3 local_19
 ) {
-    bool local_19 = {};
     bool local_20 = {};
     bool local_21 = {};
-    if (local_18.x >= 1u) {
-        local_19 = local_18.x <= 6u;
-    } else {
-        local_19 = false;
-    }
-    bool _e13 = local_19;
-    if (_e13) {
-        local_20 = local_18.y >= 1u;
+    bool local_22 = {};
+    if (local_19.x >= 1u) {
+        local_20 = local_19.x <= 6u;
     } else {
         local_20 = false;
     }
-    bool _e20 = local_20;
-    if (_e20) {
-        local_21 = local_18.y <= 6u;
+    bool _e13 = local_20;
+    if (_e13) {
+        local_21 = local_19.y >= 1u;
     } else {
         local_21 = false;
     }
-    bool interior = local_21;
-    metal::uint2 texel_2 = metal::min(metal::max(local_18.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool _e20 = local_21;
+    if (_e20) {
+        local_22 = local_19.y <= 6u;
+    } else {
+        local_22 = false;
+    }
+    bool interior = local_22;
+    metal::uint2 texel_2 = metal::min(metal::max(local_19.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_18.y * TILE) + local_18.x, interior, {}, _e41};
+    return TileThread {6u, (local_19.y * TILE) + local_19.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
@@ -903,10 +910,10 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_3 = {};
-    bool local_22 = {};
+    bool local_23 = {};
     uint start = {};
     uint k_4 = {};
-    bool local_23 = {};
+    bool local_24 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -926,11 +933,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_3;
             if (_e22 < rays_3) {
-                local_22 = interior_1;
+                local_23 = interior_1;
             } else {
-                local_22 = false;
+                local_23 = false;
             }
-            bool _e27 = local_22;
+            bool _e27 = local_23;
             if (_e27) {
             } else {
                 break;
@@ -972,7 +979,7 @@ metal::float4 gather_rays(
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
             uint _e51 = start;
-            uint count_3 = metal::min(64u, rays_3 - _e51);
+            uint count_4 = metal::min(64u, rays_3 - _e51);
             k_4 = 0u;
             uint2 loop_bound_3 = uint2(4294967295u);
             bool loop_init_3 = true;
@@ -985,12 +992,12 @@ metal::float4 gather_rays(
                 }
                 loop_init_3 = false;
                 uint _e56 = k_4;
-                if (_e56 < count_3) {
-                    local_23 = interior_1;
+                if (_e56 < count_4) {
+                    local_24 = interior_1;
                 } else {
-                    local_23 = false;
+                    local_24 = false;
                 }
-                bool _e61 = local_23;
+                bool _e61 = local_24;
                 if (_e61) {
                 } else {
                     break;
@@ -1023,7 +1030,7 @@ void update_variability(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     float sum = 0.0;
-    uint count_2 = 0u;
+    uint count_3 = 0u;
     uint y = 1u;
     uint x_4 = {};
     metal::float4 s_1 = {};
@@ -1066,8 +1073,8 @@ void update_variability(
                     if (l_1 >= 0.0) {
                         float _e27 = sum;
                         sum = _e27 + l_1;
-                        uint _e29 = count_2;
-                        count_2 = _e29 + 1u;
+                        uint _e29 = count_3;
+                        count_3 = _e29 + 1u;
                     }
                 }
             }
@@ -1078,14 +1085,14 @@ void update_variability(
     if (restart_1) {
         s_1 = metal::float4(0.0);
     }
-    uint _e44 = count_2;
+    uint _e44 = count_3;
     if (_e44 == 0u) {
         metal::float4 _e49 = s_1;
         probe_variability[metal::min(unsigned(probe_7), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e49;
         return;
     }
     float _e50 = sum;
-    uint _e51 = count_2;
+    uint _e51 = count_3;
     float x_6 = _e50 / static_cast<float>(_e51);
     float _e55 = s_1.z;
     float warm = _e55 + 1.0;
@@ -1099,10 +1106,10 @@ void update_variability(
         float _e72 = s_1.x;
         float d_2 = x_6 - _e72;
         float _e75 = s_1.x;
-        float mean_2 = _e75 + (alpha * d_2);
+        float mean = _e75 + (alpha * d_2);
         float _e83 = s_1.y;
         float _e89 = s_1.w;
-        s_1 = metal::float4((mean_2 < 0.0000000000000000000000000000007888609) ? 0.0 : mean_2, _e68 * (_e83 + ((alpha * d_2) * d_2)), warm, _e89 + 1.0);
+        s_1 = metal::float4((mean < 0.0000000000000000000000000000007888609) ? 0.0 : mean, _e68 * (_e83 + ((alpha * d_2) * d_2)), warm, _e89 + 1.0);
     }
     metal::float4 _e95 = s_1;
     probe_variability[metal::min(unsigned(probe_7), (_buffer_sizes.size4 - 0 - 16) / 16)] = _e95;

@@ -526,15 +526,21 @@ fn mean_budget_rays() -> f32 {
     return f32(whole) + f32(volume.ray_budget % probes) / f32(probes);
 }
 
-// A probe's rotated rays over the budget's mean of them: the updates'
-// worth its `count` rays carry (1 without a budget or a mean).
-fn rays_over_mean(count: u32) -> f32 {
+// A probe's rotated rays (its `count` less the fixed ones, at least 0) and
+// the budget's mean of them, as (n, m): only the rotated rays blend.
+fn rotated_rays_and_mean(count: u32) -> vec2f {
     let fixed = f32(volume.fixed_rays);
-    let mean = mean_budget_rays() - fixed;
-    if volume.ray_budget == 0u || mean <= 0.0 {
+    return vec2f(max(f32(count) - fixed, 0.0), mean_budget_rays() - fixed);
+}
+
+// n / m: the updates' worth a probe's `count` rays carry (1 without a
+// budget or a mean).
+fn rays_over_mean(count: u32) -> f32 {
+    let rays = rotated_rays_and_mean(count);
+    if volume.ray_budget == 0u || rays.y <= 0.0 {
         return 1.0;
     }
-    return max(f32(count) - fixed, 0.0) / mean;
+    return rays.x / rays.y;
 }
 
 // Under an adaptive budget a probe with `count` rays blends its count -
@@ -545,16 +551,11 @@ fn rays_over_mean(count: u32) -> f32 {
 // update and one with more moves more (kernels/README.md, "Adaptive ray
 // budgets"). A fixed budget blends at h.
 fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
-    let fixed = f32(volume.fixed_rays);
-    let mean = mean_budget_rays() - fixed;
-    if volume.ray_budget == 0u || h <= 0.0 || mean <= 0.0 {
+    let rays = rotated_rays_and_mean(count);
+    if volume.ray_budget == 0u || h <= 0.0 || rays.y <= 0.0 || rays.x == rays.y {
         return h;
     }
-    let blended = max(f32(count) - fixed, 0.0);
-    if blended == mean {
-        return h;
-    }
-    return exp2(log2(h) * blended / mean);
+    return exp2(log2(h) * rays.x / rays.y);
 }
 // #include "lib/ray_span.wgsl"
 

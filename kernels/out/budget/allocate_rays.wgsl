@@ -429,7 +429,7 @@ fn probe_need(probe: u32) -> ProbeNeed {
     // The age in blend windows: the age term fades over them too.
     let windows = age * (1.0 - volume.hysteresis);
     let settled = windows >= SETTLED_WINDOWS;
-    // The coefficient of variation, as ProbeVariability's.
+    // The coefficient of variation (the twin's coefficient_of_variation).
     let cv = select(0.0, sqrt(stats.y) / stats.x, stats.x > 1e-30);
     let variability = select(0.0, usable(cv), settled);
     let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + windows));
