@@ -241,6 +241,32 @@ pub fn rmse_relative_to(estimates: &[[f32; 3]], truth: &[Estimate], energy: f64)
     }
 }
 
+/// The mean of `a[i] - b[i]` over paired runs (the same frame played with
+/// several seeds, say) with its 95% interval by Student's t on n - 1
+/// degrees of freedom; None for fewer than two pairs. Pairing cancels what
+/// both share (the same truth, the same scene), so it sees the runs' own
+/// noise, which a single run's interval does not.
+pub fn paired_difference(a: &[f64], b: &[f64]) -> Option<Interval> {
+    // t at 0.975 for 1..=15 degrees of freedom; past them 1.96 is within 8%.
+    const T975: [f64; 15] = [
+        12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+        2.145, 2.131,
+    ];
+    let n = a.len().min(b.len());
+    if n < 2 {
+        return None;
+    }
+    let d: Vec<f64> = a.iter().zip(b).map(|(x, y)| x - y).collect();
+    let mean = d.iter().sum::<f64>() / n as f64;
+    let var = d.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / (n - 1) as f64;
+    let half = T975.get(n - 2).copied().unwrap_or(Z95) * (var / n as f64).sqrt();
+    Some(Interval {
+        value: mean,
+        lo: mean - half,
+        hi: mean + half,
+    })
+}
+
 /// Mean irradiance of a point set, averaged over the three channels.
 fn mean_irradiance(values: &[[f64; 3]]) -> f64 {
     let n = values.len().max(1) as f64;
@@ -417,6 +443,24 @@ mod tests {
             direct: [0.0; 3],
             paths: 0,
         }
+    }
+
+    #[test]
+    fn a_paired_difference_takes_students_t_on_the_pairs() {
+        // Differences 1, 2, 3, 4: mean 2.5, sd sqrt(5/3), t(3) 3.182.
+        let d = paired_difference(&[1.0, 2.0, 3.0, 4.0], &[0.0; 4]).unwrap();
+        let half = 3.182 * (5.0f64 / 3.0 / 4.0).sqrt();
+        assert!((d.value - 2.5).abs() < 1e-12, "{d:?}");
+        assert!((d.lo - (2.5 - half)).abs() < 1e-9 && (d.hi - (2.5 + half)).abs() < 1e-9);
+        // What both share cancels: a constant offset has no spread.
+        let d = paired_difference(&[5.0, 7.0, 6.0], &[4.0, 6.0, 5.0]).unwrap();
+        assert!((d.value - 1.0).abs() < 1e-12 && (d.hi - d.lo).abs() < 1e-12);
+        assert!(paired_difference(&[1.0], &[0.0]).is_none());
+        // Past the table, the normal's 1.96.
+        let a: Vec<f64> = (0..40).map(|i| f64::from(i % 2)).collect();
+        let d = paired_difference(&a, &[0.0; 40]).unwrap();
+        let half = 1.96 * (0.25 * 40.0 / 39.0 / 40.0f64).sqrt();
+        assert!((d.hi - d.value - half).abs() < 1e-9, "{d:?}");
     }
 
     #[test]

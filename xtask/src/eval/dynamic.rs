@@ -5,7 +5,10 @@
 //! the next `--frames` are gathered. With `--ray-budget R` two runs share
 //! the truth: the adaptive budget (R rays per probe on average, at most
 //! `--rays`, events reaching one cell) and a fixed R rays per probe, the
-//! same mean cost; without it, one run of `--rays` each.
+//! same mean cost; without it, one run of `--rays` each. With `--seeds N`
+//! each run is played N times, the rays' rotations seeded apart: a frame's
+//! error is their mean, and the budget against the fixed count is judged
+//! by the paired difference over seeds, which holds the runs' own noise.
 //!
 //! A frame's error is the RMSE of the shaded irradiance (probes plus the
 //! frame's direct light) over the points, relative to the truth's RMS over
@@ -16,7 +19,7 @@
 
 use super::{direct_at, shaded, Point, Traced};
 use ddgi::backend::Backend;
-use ddgi::metrics::{rmse_relative_to, Interval};
+use ddgi::metrics::{paired_difference, rmse_relative_to, Interval};
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::builtin::{self, DYNAMIC_DARK, DYNAMIC_PERIOD};
 use ddgi::scene::Scene;
@@ -25,10 +28,9 @@ use ddgi::truth::pathtrace::{Estimate, PathTracer, TruthSettings};
 use ddgi::volume::{ProbeGrid, VolumeSettings};
 use serde_json::{json, Value};
 
-/// One run's frames: the probes' irradiance at each point, and the trace.
+/// One run's name and trace over every seed.
 struct Run {
     name: String,
-    frames: Vec<Vec<[f32; 3]>>,
     traced: Traced,
 }
 
@@ -57,37 +59,6 @@ pub fn static_points(scene: &Scene, points: Vec<Point>) -> Vec<Point> {
     points.into_iter().filter(|(p, _, _)| !on_cube(p)).collect()
 }
 
-/// Play `settings` over the frames `0..warmup + measured` on `backend`,
-/// gathering the last `measured`.
-fn play<B: Backend>(
-    backend: &B,
-    scene: &Scene,
-    grid: ProbeGrid,
-    settings: VolumeSettings,
-    points: &[Point],
-    (warmup, measured): (u64, u64),
-) -> anyhow::Result<(Vec<Vec<[f32; 3]>>, Traced)> {
-    let mut volume = ProbeVolume::new(backend, scene, grid, settings)?;
-    let mut frames = Vec::new();
-    let mut traced = Traced::new();
-    for frame in 0..warmup + measured {
-        let (instances, materials) = builtin::dynamic_frame(scene, frame);
-        volume.set_instances(backend, &instances)?;
-        if materials != volume.scene().materials {
-            volume.set_materials(backend, &materials)?;
-        }
-        if frame % DYNAMIC_PERIOD == DYNAMIC_DARK.start {
-            volume.restart();
-        }
-        let t = volume.update(backend)?;
-        if frame >= warmup {
-            frames.push(volume.gather(backend, points)?);
-            traced.add(&t, &volume, backend)?;
-        }
-    }
-    Ok((frames, traced))
-}
-
 /// What `eval --dynamic` needs beyond a backend.
 pub struct Dynamic<'a> {
     pub scene: &'a Scene,
@@ -100,9 +71,44 @@ pub struct Dynamic<'a> {
     pub measured: u64,
     pub truth: TruthSettings,
     pub emitters: EmitterMode,
+    /// Plays of each run, seeded `settings.seed`, `+ 1`, ...
+    pub seeds: u32,
 }
 
 impl Dynamic<'_> {
+    /// Play `settings` over the frames `0..warmup + measured` on `backend`,
+    /// gathering the last `measured`: each one's error by `measure` (its
+    /// index among them, the probes' irradiance at each point), its trace
+    /// into `traced`. Only the errors are kept, so more seeds cost no memory
+    /// but theirs.
+    fn play<B: Backend>(
+        &self,
+        backend: &B,
+        settings: VolumeSettings,
+        measure: &dyn Fn(usize, &[[f32; 3]]) -> Interval,
+        traced: &mut Traced,
+    ) -> anyhow::Result<Vec<Interval>> {
+        let mut volume = ProbeVolume::new(backend, self.scene, self.grid, settings)?;
+        let mut errors = Vec::new();
+        for frame in 0..self.warmup + self.measured {
+            let (instances, materials) = builtin::dynamic_frame(self.scene, frame);
+            volume.set_instances(backend, &instances)?;
+            if materials != volume.scene().materials {
+                volume.set_materials(backend, &materials)?;
+            }
+            if frame % DYNAMIC_PERIOD == DYNAMIC_DARK.start {
+                volume.restart();
+            }
+            let t = volume.update(backend)?;
+            if frame >= self.warmup {
+                let gathered = volume.gather(backend, self.points)?;
+                errors.push(measure(errors.len(), &gathered));
+                traced.add(&t, &volume, backend)?;
+            }
+        }
+        Ok(errors)
+    }
+
     /// Run, print the summary to stderr, return the per-frame JSON.
     pub fn run<B: Backend>(self, backend: &B) -> anyhow::Result<Value> {
         let frames: Vec<u64> = (self.warmup..self.warmup + self.measured).collect();
@@ -134,8 +140,12 @@ impl Dynamic<'_> {
             .map(|m| m * m)
             .sum::<f64>()
             / frames.len() as f64;
-        let span = (self.warmup, self.measured);
+        let measure = |i: usize, probes: &[[f32; 3]]| {
+            rmse_relative_to(&shaded(probes, &direct[i]), &truth[i], energy)
+        };
         let mut runs = Vec::new();
+        // errors[run][seed][frame]
+        let mut errors: Vec<Vec<Vec<Interval>>> = Vec::new();
         let mut configs = vec![self.settings];
         if let Some(rays) = self.fixed_rays {
             configs.push(VolumeSettings {
@@ -152,53 +162,119 @@ impl Dynamic<'_> {
                 }
                 None => format!("fixed {}", settings.rays_per_probe),
             };
-            let (gathered, traced) =
-                play(backend, self.scene, self.grid, settings, self.points, span)?;
-            runs.push(Run {
-                name,
-                frames: gathered,
-                traced,
-            });
+            let mut traced = Traced::new();
+            let mut seeds = Vec::new();
+            for k in 0..self.seeds {
+                let seeded = VolumeSettings {
+                    seed: settings.seed.wrapping_add(u64::from(k)),
+                    ..settings
+                };
+                let run = self.play(backend, seeded, &measure, &mut traced)?;
+                seeds.push(run);
+            }
+            runs.push(Run { name, traced });
+            errors.push(seeds);
         }
-        let errors: Vec<Vec<Interval>> = runs
-            .iter()
-            .map(|run| {
-                run.frames
-                    .iter()
-                    .zip(&truth)
-                    .zip(&direct)
-                    .map(|((probes, t), d)| rmse_relative_to(&shaded(probes, d), t, energy))
-                    .collect()
-            })
-            .collect();
-        report(&runs, &errors, self.measured);
-        Ok(per_frame_json(&frames, &truth, &runs, &errors))
+        // Each frame's verdict, once, for the summary and the JSON.
+        let comparisons: Vec<Comparison> = match errors.as_slice() {
+            [a, b] => (0..frames.len()).map(|i| compare(a, b, i)).collect(),
+            _ => Vec::new(),
+        };
+        report(&runs, &errors, &comparisons, &frames);
+        Ok(per_frame_json(
+            &frames,
+            &truth,
+            &runs,
+            &errors,
+            &comparisons,
+        ))
     }
 }
 
-/// Each run's mean, lit-frame and worst error, trace time and rays, and
-/// how the first run's frames compare with the second's.
-fn report(runs: &[Run], errors: &[Vec<Interval>], measured: u64) {
-    let n = measured as f64;
+/// Frame `i` of one run: its seeds' errors and truth intervals, averaged.
+fn mean_over_seeds(seeds: &[Vec<Interval>], i: usize) -> Interval {
+    let n = seeds.len().max(1) as f64;
+    let mean = |f: fn(&Interval) -> f64| seeds.iter().map(|s| f(&s[i])).sum::<f64>() / n;
+    Interval {
+        value: mean(|x| x.value),
+        lo: mean(|x| x.lo),
+        hi: mean(|x| x.hi),
+    }
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(super) enum Verdict {
+    Worse,
+    Better,
+    Even,
+}
+
+/// A frame's verdict, with the paired difference it rests on (None over one
+/// seed).
+type Comparison = (Verdict, Option<Interval>);
+
+/// How frame `i` of the first run compares with the second's. Over one
+/// seed, by the truth's intervals (worse: outside both); over several, by
+/// the 95% interval of the paired difference over seeds, with the
+/// difference itself.
+pub(super) fn compare(a: &[Vec<Interval>], b: &[Vec<Interval>], i: usize) -> Comparison {
+    let values = |run: &[Vec<Interval>]| run.iter().map(|s| s[i].value).collect::<Vec<_>>();
+    let (above, below, difference) = match paired_difference(&values(a), &values(b)) {
+        Some(d) => (d.lo > 0.0, d.hi < 0.0, Some(d)),
+        None => (a[0][i].lo > b[0][i].hi, a[0][i].hi < b[0][i].lo, None),
+    };
+    let verdict = match (above, below) {
+        (true, _) => Verdict::Worse,
+        (_, true) => Verdict::Better,
+        _ => Verdict::Even,
+    };
+    (verdict, difference)
+}
+
+/// Each run's mean and worst error per frame (over its seeds), trace time
+/// and rays, and how the first run's frames compare with the second's.
+fn report(runs: &[Run], errors: &[Vec<Vec<Interval>>], comparisons: &[Comparison], frames: &[u64]) {
+    let n = frames.len() as f64;
+    let seeds = errors.first().map_or(1, Vec::len);
+    let updates = n * seeds as f64;
     for (run, e) in runs.iter().zip(errors) {
-        let mean = e.iter().map(|i| i.value).sum::<f64>() / n;
-        let worst = e.iter().map(|i| i.value).fold(0.0, f64::max);
-        let ms = |ns: Option<f64>| ns.map_or("-".into(), |v| format!("{:.3}", v / n * 1e-6));
+        let per_frame: Vec<f64> = (0..frames.len())
+            .map(|i| mean_over_seeds(e, i).value)
+            .collect();
+        let mean = per_frame.iter().sum::<f64>() / n;
+        let worst = per_frame.iter().copied().fold(0.0, f64::max);
+        let ms = |ns: Option<f64>| ns.map_or("-".into(), |v| format!("{:.3}", v / updates * 1e-6));
         eprintln!(
-            "{}: error per frame mean {mean:.4}, worst {worst:.4}; trace {} ms per update (allocation {} ms), {:.0} rays",
+            "{}: error per frame mean {mean:.4}, worst {worst:.4} ({seeds} seeds); trace {} ms per update (allocation {} ms), {:.0} rays",
             run.name,
             ms(run.traced.trace),
             ms(run.traced.budget),
-            run.traced.rays / n
+            run.traced.rays / updates
         );
     }
     if let [a, b] = errors {
-        let lower = a.iter().zip(b).filter(|(x, y)| x.value <= y.value).count();
-        let worse = a.iter().zip(b).filter(|(x, y)| x.lo > y.hi).count();
-        let better = a.iter().zip(b).filter(|(x, y)| x.hi < y.lo).count();
+        let lower = (0..frames.len())
+            .filter(|&i| mean_over_seeds(a, i).value <= mean_over_seeds(b, i).value)
+            .count();
+        let count = |v: Verdict| comparisons.iter().filter(|c| c.0 == v).count();
+        let worse: Vec<u64> = frames
+            .iter()
+            .zip(comparisons)
+            .filter(|(_, c)| c.0 == Verdict::Worse)
+            .map(|(f, _)| *f)
+            .collect();
+        let rule = if seeds > 1 {
+            format!("by the paired difference over {seeds} seeds (95%)")
+        } else {
+            "outside both 95% intervals".into()
+        };
         eprintln!(
-            "{} against {}: lower in {lower} of {measured} frames; outside both 95% intervals, worse in {worse}, better in {better}",
-            runs[0].name, runs[1].name
+            "{} against {}: lower in {lower} of {} frames; {rule}, worse in {} {worse:?}, better in {}",
+            runs[0].name,
+            runs[1].name,
+            frames.len(),
+            count(Verdict::Worse),
+            count(Verdict::Better)
         );
     }
 }
@@ -207,7 +283,8 @@ fn per_frame_json(
     frames: &[u64],
     truth: &[Vec<Estimate>],
     runs: &[Run],
-    errors: &[Vec<Interval>],
+    errors: &[Vec<Vec<Interval>>],
+    comparisons: &[Comparison],
 ) -> Value {
     let items: Vec<Value> = frames
         .iter()
@@ -215,11 +292,19 @@ fn per_frame_json(
         .map(|(i, &frame)| {
             let mut methods = serde_json::Map::new();
             for (run, e) in runs.iter().zip(errors) {
+                let m = mean_over_seeds(e, i);
+                let seeds: Vec<f64> = e.iter().map(|s| s[i].value).collect();
                 methods.insert(
                     run.name.clone(),
-                    json!({ "error": e[i].value, "lo": e[i].lo, "hi": e[i].hi }),
+                    json!({ "error": m.value, "lo": m.lo, "hi": m.hi, "seeds": seeds }),
                 );
             }
+            let comparison = comparisons.get(i).map_or(Value::Null, |(verdict, d)| {
+                json!({
+                    "verdict": format!("{verdict:?}").to_lowercase(),
+                    "difference": d.map(|d| json!({ "value": d.value, "lo": d.lo, "hi": d.hi })),
+                })
+            });
             let mean = truth[i]
                 .iter()
                 .map(|t| t.mean.iter().sum::<f64>() / 3.0)
@@ -230,6 +315,7 @@ fn per_frame_json(
                 "light": !DYNAMIC_DARK.contains(&(frame % DYNAMIC_PERIOD)),
                 "truth_mean": mean,
                 "methods": methods,
+                "comparison": comparison,
             })
         })
         .collect();

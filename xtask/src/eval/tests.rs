@@ -1,6 +1,8 @@
-//! eval's flag parsing, its leak-ratio refusals and `--dynamic`'s.
+//! eval's flag parsing, its leak-ratio refusals and `--dynamic`'s, and a tiny
+//! moving world played on lavapipe over one seed and two.
 
 use super::*;
+use ddgi_targets::Target;
 
 fn parse(args: &[&str]) -> Result<EvalArgs, String> {
     crate::args::parse_flags("eval", args)
@@ -69,17 +71,17 @@ fn every_count_and_number_is_bounded_and_the_refusal_names_it() {
             "2147483648",
             whole("--cascades", "2147483648", "1..=8"),
         ),
+        ("--rays", "0", whole("--rays", "0", "1..=65536")),
         (
-            "--rays",
-            "32",
-            whole("--rays", "32", "33..=65536")
-                + " (the first 32 rays are fixed: one more must turn)",
+            "--seed",
+            "18446744073709551616",
+            whole("--seed", "18446744073709551616", "0..=18446744073709551615"),
         ),
+        ("--seed", "-1", whole("--seed", "-1", "0..=18446744073709551615")),
         (
             "--rays",
             "4294967296",
-            whole("--rays", "4294967296", "33..=65536")
-                + " (the first 32 rays are fixed: one more must turn)",
+            whole("--rays", "4294967296", "1..=65536"),
         ),
         (
             "--probes",
@@ -168,8 +170,11 @@ fn the_bounds_themselves_are_accepted() {
         "14",
         "--bias-k",
         "0",
+        "--seed",
+        "18446744073709551615",
     ])
     .unwrap();
+    assert_eq!(o.seed, u64::MAX);
     assert_eq!((o.irradiance_res, o.bias_k), (14, Some(0.0)));
     assert_eq!((o.updates, o.rays, o.cascades), (1, 33, 8));
     assert_eq!(o.probes, [1, 128, 1]);
@@ -189,9 +194,40 @@ fn the_defaults_are_the_ones_before_clap() {
     assert!(!(o.truth || o.relocate || o.classify));
     assert_eq!(o.irradiance_res, VolumeSettings::default().irradiance_res);
     assert!(o.bias_k.is_none());
+    assert_eq!(o.seed, VolumeSettings::default().seed);
     // A value that starts with a hyphen is the flag's, to be refused by its rule.
     let e = refused(&["--sky", "-1,0,0"]);
     assert!(e.starts_with("--sky \"-1,0,0\": must be three"), "{e}");
+}
+
+#[test]
+fn the_budget_is_judged_over_seeds_by_the_paired_difference() {
+    use ddgi::metrics::Interval;
+    use dynamic::{compare, Verdict};
+    let at = |value: f64, half: f64| Interval {
+        value,
+        lo: value - half,
+        hi: value + half,
+    };
+    // One seed: the truth's intervals, worse only outside both.
+    let a = vec![vec![at(0.12, 0.01), at(0.105, 0.01)]];
+    let b = vec![vec![at(0.10, 0.005), at(0.10, 0.005)]];
+    assert_eq!(compare(&a, &b, 0), (Verdict::Worse, None));
+    assert_eq!(compare(&a, &b, 1).0, Verdict::Even);
+    // Four seeds, frame 0: higher in every seed, by 0.02 +- 0.002, worse;
+    // frame 1: higher in one seed only, and by its noise, even.
+    let seeds = |d0: [f64; 4], d1: [f64; 4]| -> Vec<Vec<Interval>> {
+        (0..4)
+            .map(|k| vec![at(0.1 + d0[k], 0.001), at(0.1 + d1[k], 0.001)])
+            .collect()
+    };
+    let a = seeds([0.022, 0.018, 0.020, 0.021], [0.03, -0.01, -0.005, -0.01]);
+    let b = seeds([0.0; 4], [0.0; 4]);
+    let (verdict, d) = compare(&a, &b, 0);
+    assert_eq!(verdict, Verdict::Worse);
+    assert!((d.unwrap().value - 0.02025).abs() < 1e-12);
+    assert_eq!(compare(&a, &b, 1).0, Verdict::Even);
+    assert_eq!(compare(&b, &a, 0).0, Verdict::Better);
 }
 
 fn at(x: f32) -> Point {
@@ -283,6 +319,25 @@ fn dynamic_plays_only_the_dynamic_scene_and_keeps_its_points_off_the_cube() {
         e.contains("--dynamic plays the built-in scene `dynamic` only"),
         "{e}"
     );
+    let e = refused(&["--seeds", "2"]);
+    assert!(e.contains("--dynamic"), "{e}");
+    let dynamic = |seeds: &str| {
+        parse(&[
+            "--scene",
+            "dynamic",
+            "--points",
+            "surface:8",
+            "--dynamic",
+            "--seeds",
+            seeds,
+        ])
+    };
+    assert_eq!(dynamic("16").unwrap().seeds, 16);
+    let e = dynamic("17").unwrap_err();
+    assert!(
+        e.contains("--seeds \"17\": must be a whole number in 1..=16"),
+        "{e}"
+    );
     let scene = ddgi::scene::builtin::dynamic();
     // The cube's centre at frame 0 is (0.1, 0.3, 0.12), 6 cm each way.
     let on_cube = ([0.1, 0.36, 0.12], [0.0, 1.0, 0.0], [0.0, 1.0, 0.0]);
@@ -291,4 +346,79 @@ fn dynamic_plays_only_the_dynamic_scene_and_keeps_its_points_off_the_cube() {
         dynamic::static_points(&scene, vec![on_cube, on_floor]),
         vec![on_floor]
     );
+}
+
+/// The moving world end to end on lavapipe (ash), kept tiny: 2^3 probes,
+/// 4 points, 2 warm-up and 6 measured frames, a 256-path truth.
+#[test]
+fn dynamic_seeds_replay_the_first_seed_and_judge_by_their_differences() {
+    let scene = ddgi::scene::builtin::dynamic();
+    let (lo, hi) = scene.bounds().unwrap();
+    let grid = ProbeGrid::cell_centres(lo, hi, [2, 2, 2]);
+    let mut settings = VolumeSettings {
+        rays_per_probe: 64,
+        ..Default::default()
+    };
+    let mut budget = budget_of(32, &settings, grid.probe_count()).unwrap();
+    budget.event_reach = grid.spacing.iter().copied().fold(0.0, f32::max);
+    settings.ray_budget = Some(budget);
+    let up = [0.0, 1.0, 0.0];
+    let down = [0.0, -1.0, 0.0];
+    let points: Vec<Point> = vec![
+        ([0.3, 0.0, 0.3], up, up),
+        ([0.45, 0.0, 0.1], up, up),
+        ([0.2, hi[1], 0.3], down, down),
+        ([0.3, 0.25, lo[2]], [0.0, 0.0, 1.0], [0.0, 0.0, 1.0]),
+    ];
+    let backend = Target::AshVulkanSpirv
+        .open()
+        .expect("lavapipe (ash) is required");
+    let play = |seeds: u32| {
+        dynamic::Dynamic {
+            scene: &scene,
+            grid,
+            settings,
+            fixed_rays: Some(32),
+            points: &points,
+            warmup: 2,
+            measured: 6,
+            truth: TruthSettings {
+                paths: 256,
+                ..Default::default()
+            },
+            emitters: EmitterMode::Sampled,
+            seeds,
+        }
+        .run(&backend)
+        .unwrap()
+    };
+    let (one, two) = (play(1), play(2));
+    let frames = |v: &Value| v.as_array().unwrap().clone();
+    assert_eq!((frames(&one).len(), frames(&two).len()), (6, 6));
+    let mut seeds_differ = false;
+    for (a, b) in frames(&one).iter().zip(&frames(&two)) {
+        for method in ["budget 32 of 64", "fixed 32"] {
+            let seeds = b["methods"][method]["seeds"].as_array().unwrap();
+            let values: Vec<f64> = seeds.iter().map(|s| s.as_f64().unwrap()).collect();
+            assert_eq!(values.len(), 2, "{method}");
+            // The first seed is the default one, played the same way again.
+            assert_eq!(a["methods"][method]["error"].as_f64(), Some(values[0]));
+            let mean = b["methods"][method]["error"].as_f64().unwrap();
+            assert!((mean - (values[0] + values[1]) / 2.0).abs() < 1e-12);
+            seeds_differ |= values[0] != values[1];
+        }
+        // One seed: no difference, the truth's intervals decide.
+        assert!(a["comparison"]["difference"].is_null());
+        let d = &b["comparison"]["difference"];
+        let (lo, hi) = (d["lo"].as_f64().unwrap(), d["hi"].as_f64().unwrap());
+        let want = if lo > 0.0 {
+            "worse"
+        } else if hi < 0.0 {
+            "better"
+        } else {
+            "even"
+        };
+        assert_eq!(b["comparison"]["verdict"], want);
+    }
+    assert!(seeds_differ, "a second seed must rotate the rays otherwise");
 }

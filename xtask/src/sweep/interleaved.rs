@@ -34,12 +34,19 @@ pub struct RaysTiming {
     pub update_ms: Option<f64>,
     pub trace_speedup: Option<Ratio>,
     pub update_speedup: Option<Ratio>,
+    /// The update's speed-up over the axis's fixed count below the base
+    /// (`FIXED`: its time / this point's, per round), what the budgets'
+    /// front must beat (`dominance.rs`).
+    pub update_speedup_over_fixed: Option<Ratio>,
 }
+
+/// The fixed count below the base on the rays axis.
+pub const FIXED: &str = "rays 32";
 
 /// Whether `label` is a point of the rays axis that is timed against the
 /// base (512 rays a probe is left out: seconds per update on the maze).
 pub fn on_rays_axis(label: &str) -> bool {
-    label == "base" || label == "rays 32" || label.starts_with("ray budget")
+    label == "base" || label == FIXED || label.starts_with("ray budget")
 }
 
 /// Time `configs` (the base first) on `grid`, interleaved.
@@ -76,21 +83,24 @@ pub fn time<B: Backend>(
             .collect()
     };
     let median = |v: &Option<Vec<f64>>| v.clone().and_then(spread).map(|s| s.median);
+    let fixed = configs.iter().position(|c| c.label == FIXED);
     let mut out = Vec::new();
     for (i, c) in configs.iter().enumerate() {
         let (trace, update) = (series(i, 0), series(i, 1));
-        let speedup = |part: usize, own: &Option<Vec<f64>>| {
-            series(0, part)
+        // This point's speed-up over point `to` in `part` (0 trace, 1 update).
+        let over = |to: usize, part: usize, own: &Option<Vec<f64>>| {
+            series(to, part)
                 .zip(own.as_ref())
-                .and_then(|(base, own)| Ratio::paired(&base, own))
+                .and_then(|(them, own)| Ratio::paired(&them, own))
         };
         out.push(RaysTiming {
             scene: scene_name.into(),
             config: c.label.clone(),
             trace_ms: median(&trace),
             update_ms: median(&update),
-            trace_speedup: speedup(0, &trace),
-            update_speedup: speedup(1, &update),
+            trace_speedup: over(0, 0, &trace),
+            update_speedup: over(0, 1, &update),
+            update_speedup_over_fixed: fixed.and_then(|f| over(f, 1, &update)),
         });
     }
     Ok(out)

@@ -11,7 +11,9 @@
 //! timestamps on every backend named by --time-on (default all present).
 //! The rays axis (the base, 32 rays, the budgets) is also timed
 //! interleaved on the error backend, trace and whole update, each with its
-//! speed-up over the base and that ratio's spread (`interleaved.rs`).
+//! speed-up over the base and that ratio's spread (`interleaved.rs`), and
+//! each budget is set against each fixed point of that axis: dominated or
+//! not, by that timing and a frame's expected error (`dominance.rs`).
 //!
 //! Writes target/ddgi/sweep.json, sweep.md (a table), sweep.png and
 //! sweep.svg (time against error, Pareto front per scene),
@@ -23,6 +25,7 @@
 
 mod args;
 mod case;
+mod dominance;
 mod interleaved;
 mod plot;
 mod report;
@@ -438,6 +441,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
     mark_pareto(&mut rows);
     let dir = crate::util::root().join("target/ddgi");
     std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    let dominance = dominance::pairs(&rows, &rays_axis);
     let report = Report {
         error_backend: error_backend.name().into(),
         truth_paths: paths,
@@ -445,6 +449,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
         convergence,
         rows,
         rays_axis,
+        dominance,
     };
     let json = serde_json::to_string_pretty(&report)?;
     std::fs::write(dir.join("sweep.json"), json)
@@ -474,6 +479,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
         "{}",
         interleaved::markdown(&report.error_backend, &report.rays_axis)
     );
+    print!("{}", dominance::markdown(&report.dominance));
     println!(
         "wrote {}/sweep.{{json,md,png,svg}} and sweep-study.{{png,svg}}",
         dir.display()

@@ -96,5 +96,6 @@ pub fn markdown(report: &Report) -> String {
         s += "\n";
     }
     s += &super::interleaved::markdown(&report.error_backend, &report.rays_axis);
+    s += &super::dominance::markdown(&report.dominance);
     s
 }

@@ -5,7 +5,7 @@ use ddgi::metrics::Interval;
 use serde::Serialize;
 
 /// A metric with its 95% interval, as written to sweep.json.
-#[derive(Serialize, Clone, Copy)]
+#[derive(Serialize, Clone, Copy, Debug)]
 pub struct Ci {
     pub value: f64,
     pub lo: f64,
@@ -65,6 +65,29 @@ pub struct Report {
     pub rows: Vec<Row>,
     /// The rays axis timed interleaved on the error backend (`interleaved.rs`).
     pub rays_axis: Vec<super::interleaved::RaysTiming>,
+    /// Each budget against each fixed point of the rays axis (`dominance.rs`).
+    pub dominance: Vec<super::dominance::Pair>,
+}
+
+/// A row of scene "s" with nothing measured, for tests to fill in.
+#[cfg(test)]
+pub fn test_row(config: &str) -> Row {
+    Row {
+        scene: "s".into(),
+        config: config.into(),
+        probes: 216,
+        rays_per_probe: 128,
+        updates: 1,
+        relative_rmse: None,
+        relative_rmse_indirect: None,
+        leak_ratio: None,
+        bias: None,
+        noise: None,
+        flicker: None,
+        device_ms: None,
+        timings: Vec::new(),
+        pareto: false,
+    }
 }
 
 /// Mark the rows of each scene that no other row of it beats on both

@@ -174,28 +174,18 @@ pub fn plot(rows: &[Row], png: &Path, svg: &Path) -> anyhow::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sweep::rows::Ci;
+    use crate::sweep::rows::{test_row, Ci};
 
     fn row(config: &str, probes: u32, rays: u32, bias: Option<f64>) -> Row {
         Row {
-            scene: "s".into(),
-            config: config.into(),
             probes,
             rays_per_probe: rays,
-            updates: 1,
-            relative_rmse: None,
-            relative_rmse_indirect: None,
-            leak_ratio: None,
             bias: bias.map(|value| Ci {
                 value,
                 lo: value - 0.01,
                 hi: value + 0.01,
             }),
-            noise: None,
-            flicker: None,
-            device_ms: None,
-            timings: Vec::new(),
-            pareto: false,
+            ..test_row(config)
         }
     }
 
