@@ -72,9 +72,13 @@ fn report_cornell_eval_points() {
 fn cornell_eval_points_converge_at_the_default_paths() {
     let (scene, points) = cornell_points(10);
     let estimates = PathTracer::new(&scene).irradiance_at(&points, &TruthSettings::default());
-    // Today (se/mean, worst channel, %): 0.54 0.47 0.75 0.90 0.49 1.99
-    // 1.05 3.69 0.53 0.53.
-    let bounds = [1.0, 1.0, 1.0, 1.0, 1.0, 2.2, 1.2, 4.0, 1.0, 1.0];
+    // Today (se/mean, worst channel, %): 0.53 0.51 0.81 0.90 0.50 1.97
+    // 0.95 4.43 0.55 0.60. Point 7's reported error is itself noisy: over
+    // 24 seeds it averages 3.6% (in blue), and this seed reads 4.43%
+    // (3.69% before the later bounces' directions changed to rejection
+    // sampling, which draws other random numbers: the mean over seeds
+    // stayed within 4%).
+    let bounds = [1.0, 1.0, 1.0, 1.0, 1.0, 2.2, 1.2, 4.8, 1.0, 1.0];
     for (i, (e, bound)) in estimates.iter().zip(bounds).enumerate() {
         let rel = 100.0 * relative_error(e);
         assert!(
@@ -120,11 +124,12 @@ fn the_reported_error_matches_the_spread_over_seeds() {
 }
 
 /// Time and worst error of the truths on the eval points: the one before
-/// next-event estimation (what the issue timed, through the kernels' twin
-/// traversal), the same through obvhs, today's fixed 4096 paths through
-/// each, and refined to 1% (a report to run by hand, as above). Three
-/// rounds, the order reversed every other one, so that a drift in the
-/// machine's speed reads on all alike; each time is the fastest.
+/// next-event estimation as issue 16 timed it (`PathTracer::as_filed`),
+/// the same through today's rays and directions, today's fixed 4096
+/// paths, and refined to 1% from a first batch of 4096 and of 1024 paths
+/// (a report to run by hand, as above). Five rounds, the order reversed
+/// every other one, so that a drift in the machine's speed reads on all
+/// alike; each time is the fastest.
 #[test]
 #[ignore]
 fn report_refined_against_the_truth_without_emitter_sampling() {
@@ -134,30 +139,36 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
         .unwrap_or(64);
     let (scene, points) = cornell_points(points);
     let tracer = PathTracer::new(&scene);
-    let twin = PathTracer::with_twin_traversal(&scene);
+    let as_filed = PathTracer::as_filed(&scene);
     let old = TruthSettings {
         emitter_sampling: false,
         ..Default::default()
     };
-    let refined = TruthSettings {
+    let refined = |pilot: u32| TruthSettings {
+        paths: pilot,
         refine: Some(Refine {
             relative_error: 0.01,
-            max_batches: 16,
+            max_paths: 32 * 4096,
         }),
         ..Default::default()
     };
     // The first is the truth the issue timed: no emitter sampling, rays
-    // through the kernels' twin traversal.
+    // through the kernels' two-level BVH and twin traversal, and the polar
+    // direction map at every bounce.
     let truths = [
-        ("old, twin traversal", &twin, old),
+        ("old, as filed", &as_filed, old),
         ("old", &tracer, old),
-        ("fixed, twin traversal", &twin, TruthSettings::default()),
         ("fixed", &tracer, TruthSettings::default()),
-        ("refined", &tracer, refined),
+        ("refined, first batch 4096", &tracer, refined(4096)),
+        (
+            "refined, first batch 1024 (eval's default)",
+            &tracer,
+            refined(1024),
+        ),
     ];
     let mut fastest = [f64::INFINITY; 5];
     let mut results = vec![Vec::new(); 5];
-    for round in 0..3 {
+    for round in 0..5 {
         let mut order = [0, 1, 2, 3, 4];
         if round % 2 == 1 {
             order.reverse();
@@ -175,7 +186,7 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
         let over = errors.iter().filter(|e| **e > 0.01).count();
         let paths: u64 = estimates.iter().map(|e| u64::from(e.paths)).sum();
         eprintln!(
-            "{name}: {seconds:.2} s, {:.0} paths a point, median {:.2}%, worst {:.2}%, {over} of {} over 1%",
+            "{name}: {seconds:.3} s, {:.0} paths a point, median {:.2}%, worst {:.2}%, {over} of {} over 1%",
             paths as f64 / estimates.len() as f64,
             100.0 * errors[errors.len() / 2],
             100.0 * errors[errors.len() - 1],
@@ -184,33 +195,37 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
     }
 }
 
-/// Refining adds whole batches only where the target is not met: a point
-/// that meets it at once is the unrefined estimate, bit for bit; the
-/// hardest eval point (3.7% at 4096 paths) reaches 1% with more batches,
-/// and its spread over seeds stays within the error it reports.
+/// Refining adds paths only where the target is not met: a point that
+/// meets it at once is the unrefined estimate, bit for bit; the hardest
+/// eval point (3.7% at 4096 paths) reaches 1% from a first batch of 1024
+/// in batches of whole multiples of 256, and its mean stays within the
+/// joint error of the unrefined one.
 #[test]
 fn refining_adds_batches_until_the_error_meets_the_target() {
     let (scene, points) = cornell_points(10);
     let tracer = PathTracer::new(&scene);
     let refine = Refine {
         relative_error: 0.01,
-        max_batches: 32,
+        max_paths: 32 * 4096,
     };
-    let refined = TruthSettings {
+    let refined = |paths| TruthSettings {
+        paths,
         refine: Some(refine),
         ..Default::default()
     };
     let (p, n) = points[0];
     let once = tracer.irradiance(p, n, &TruthSettings::default(), 0);
     assert!(refine.met_by(&once), "point 0 meets 1% at 4096 paths");
-    assert_eq!(tracer.refined_irradiance(p, n, &refined, 0), once);
+    assert_eq!(tracer.refined_irradiance(p, n, &refined(4096), 0), once);
     let (p, n) = points[7];
     let once = tracer.irradiance(p, n, &TruthSettings::default(), 7);
     assert!(!refine.met_by(&once), "point 7 misses 1% at 4096 paths");
-    let more = tracer.refined_irradiance(p, n, &refined, 7);
+    let more = tracer.refined_irradiance(p, n, &refined(1024), 7);
     assert!(refine.met_by(&more), "refined: {more:?}");
     assert!(
-        more.paths > 4096 && more.paths.is_multiple_of(4096),
+        more.paths > 4096
+            && more.paths < refine.max_paths
+            && (more.paths - 1024).is_multiple_of(256),
         "{} paths",
         more.paths
     );
@@ -220,6 +235,62 @@ fn refining_adds_batches_until_the_error_meets_the_target() {
         assert!(
             gap <= 4.0 * joint,
             "channel {c}: {gap:.3e} apart, joint se {joint:.3e}"
+        );
+    }
+}
+
+/// Stopping on an estimated error from a small first batch keeps the
+/// error honest: at the hardest eval point, refined to 1% from 1024 paths
+/// over 16 seeds, the means spread no more than the error each run
+/// reports (within the noise of 16 runs), and their mean sits within
+/// three of its own standard errors of a 16-fold longer fixed run.
+#[test]
+fn refined_errors_match_the_spread_over_seeds() {
+    let (scene, points) = cornell_points(10);
+    let tracer = PathTracer::new(&scene);
+    let (p, n) = points[7];
+    let seeds = 16;
+    let runs: Vec<Estimate> = (0..seeds)
+        .map(|seed| {
+            let settings = TruthSettings {
+                paths: 1024,
+                seed,
+                refine: Some(Refine {
+                    relative_error: 0.01,
+                    max_paths: 32 * 4096,
+                }),
+                ..Default::default()
+            };
+            tracer.refined_irradiance(p, n, &settings, 7)
+        })
+        .collect();
+    let long = tracer.irradiance(
+        p,
+        n,
+        &TruthSettings {
+            paths: 1 << 20,
+            seed: 99,
+            ..Default::default()
+        },
+        7,
+    );
+    for c in 0..3 {
+        let mean = runs.iter().map(|e| e.mean[c]).sum::<f64>() / seeds as f64;
+        let spread = (runs.iter().map(|e| (e.mean[c] - mean).powi(2)).sum::<f64>()
+            / (seeds - 1) as f64)
+            .sqrt();
+        let reported = runs.iter().map(|e| e.std_error[c]).sum::<f64>() / seeds as f64;
+        eprintln!("channel {c}: spread {spread:.3e}, reported {reported:.3e}");
+        assert!(
+            spread <= 1.5 * reported,
+            "channel {c}: the means spread {spread:.3e}, the runs report {reported:.3e}"
+        );
+        let gap = (mean - long.mean[c]).abs();
+        let joint = ((spread / (seeds as f64).sqrt()).powi(2) + long.std_error[c].powi(2)).sqrt();
+        assert!(
+            gap <= 3.0 * joint,
+            "channel {c}: mean of the refined runs {mean:.5e}, long run {:.5e}, joint se {joint:.3e}",
+            long.mean[c]
         );
     }
 }

@@ -49,7 +49,9 @@ use crate::scene::emitters::Emitters;
 use crate::scene::{Light, Scene};
 use rayon::prelude::*;
 use rays::{SurfaceHit, TruthRays};
-use sampling::{cosine_direction, Rng, Strata, StratifiedMean};
+use sampling::{
+    cosine_direction, cosine_direction_from, polar_cosine_direction, Rng, Strata, StratifiedMean,
+};
 use std::f64::consts::PI;
 
 mod rays;
@@ -73,17 +75,19 @@ pub struct TruthSettings {
     pub refine: Option<Refine>,
 }
 
-/// Batches of paths added to a point until its standard error is at most
-/// `relative_error` of its mean in every channel, or it has taken
-/// `max_batches` batches in all (the first one included). Each batch is a
-/// whole stratified set of `paths` with its own random stream, so batches
-/// are independent: the mean is theirs, the error sqrt(sum se^2) / batches.
-/// Stopping on the estimated error biases the mean by far less than the
-/// error itself when a batch holds thousands of paths.
+/// Paths added to a point until its standard error is at most
+/// `relative_error` of its mean in every channel, or it has `max_paths`.
+/// The first batch is `TruthSettings::paths` (a pilot); each later one is
+/// sized from the error so far to reach the target with a tenth to
+/// spare. Every batch is a whole stratified set with its own random
+/// stream, so batches are independent: the mean is theirs weighted by
+/// paths, the error sqrt(sum n_b^2 se_b^2) / sum n_b. Stopping on the
+/// estimated error biases the mean by far less than the error itself when
+/// the pilot holds a thousand paths or more.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Refine {
     pub relative_error: f64,
-    pub max_batches: u32,
+    pub max_paths: u32,
 }
 
 impl Refine {
@@ -91,6 +95,30 @@ impl Refine {
     /// (a dark point) meets it too.
     pub fn met_by(&self, e: &Estimate) -> bool {
         (0..3).all(|c| e.std_error[c] <= self.relative_error * e.mean[c].abs())
+    }
+
+    /// Paths to add to `e` so that its error meets the target, if the
+    /// error falls as 1 / sqrt(paths): its worst channel's (se / target)^2
+    /// times the paths so far, less those, a tenth more, in multiples of
+    /// 256 (so each batch's grid has at least 16 rows), within `max_paths`.
+    /// A channel with error but no mean asks for as many again.
+    fn paths_to_add(&self, e: &Estimate) -> u32 {
+        let ratio = (0..3)
+            .map(|c| {
+                let want = self.relative_error * e.mean[c].abs();
+                if e.std_error[c] <= want {
+                    1.0
+                } else if want > 0.0 {
+                    (e.std_error[c] / want).powi(2)
+                } else {
+                    2.0
+                }
+            })
+            .fold(1.0, f64::max);
+        let have = f64::from(e.paths);
+        let more = (have * (ratio - 1.0) * 1.1).clamp(256.0, have.max(256.0));
+        let more = (more / 256.0).ceil() as u32 * 256;
+        more.min(self.max_paths.saturating_sub(e.paths))
     }
 }
 
@@ -119,6 +147,24 @@ pub struct Estimate {
     pub paths: u32,
 }
 
+impl Estimate {
+    /// The estimate of this batch and an independent one of the same
+    /// point together: means weighted by paths, errors in quadrature.
+    fn combined_with(&self, other: &Estimate) -> Estimate {
+        let (a, b) = (f64::from(self.paths), f64::from(other.paths));
+        let total = a + b;
+        Estimate {
+            mean: std::array::from_fn(|c| (a * self.mean[c] + b * other.mean[c]) / total),
+            std_error: std::array::from_fn(|c| {
+                (a * a * self.std_error[c].powi(2) + b * b * other.std_error[c].powi(2)).sqrt()
+                    / total
+            }),
+            direct: self.direct,
+            paths: self.paths + other.paths,
+        }
+    }
+}
+
 /// A scene ready for path tracing.
 pub struct PathTracer<'a> {
     scene: &'a Scene,
@@ -127,6 +173,9 @@ pub struct PathTracer<'a> {
     /// None: trace through the kernels' twin traversal (the truth before
     /// obvhs, kept to time against).
     rays: Option<TruthRays>,
+    /// The truth as issue 16 timed it: two-level twin traversal and the
+    /// polar direction map at every bounce (`as_filed`).
+    as_filed: bool,
 }
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -174,15 +223,20 @@ impl<'a> PathTracer<'a> {
             bvh,
             emitters: Emitters::from_scene(scene),
             rays: Some(rays),
+            as_filed: false,
         }
     }
 
-    /// The truth as it was before obvhs: rays through the kernels' twin
-    /// traversal, to time the two against each other.
+    /// The truth's rays and directions as they were when issue 16 was
+    /// filed, to time today's against: the kernels' two-level BVH through
+    /// its twin traversal, and `polar_cosine_direction` at every bounce.
+    /// With `emitter_sampling` off it is that truth.
     #[cfg(test)]
-    fn with_twin_traversal(scene: &'a Scene) -> Self {
+    fn as_filed(scene: &'a Scene) -> Self {
         Self {
+            bvh: SceneBvh::build(scene),
             rays: None,
+            as_filed: true,
             ..Self::new(scene)
         }
     }
@@ -308,23 +362,28 @@ impl<'a> PathTracer<'a> {
         let (light, u0) = self.emitters.pick_reused(u[0]);
         let y = light.point(u0, u[1]);
         let to_light: [f64; 3] = std::array::from_fn(|k| y[k] - f64::from(x[k]));
-        let d2 = dot(to_light, to_light);
-        let d = d2.sqrt();
-        if d.is_nan() || d <= 0.0 {
-            return [0.0; 3];
-        }
-        let l = to_light.map(|c| c / d);
-        let (cos, cos_light) = (dot(n, l), -dot(light.normal, l));
-        if cos <= 0.0 || cos_light <= 0.0 {
+        // Both cosines' signs before the square root and the division (a
+        // third of this function's time): a sample behind either surface,
+        // or a NaN one, costs no more.
+        let (facing, facing_light) = (dot(n, to_light), -dot(light.normal, to_light));
+        if !(facing > 0.0 && facing_light > 0.0) {
             return [0.0; 3];
         }
         let shadow: V3 = std::array::from_fn(|k| (y[k] - f64::from(origin[k])) as f32);
         if self.occluded(origin, shadow, 1.0 - 1e-4) {
             return [0.0; 3];
         }
-        let p_light = self.emitters.solid_angle_pdf(light.radiance, d, cos_light);
-        let w = power_heuristic(p_light, cos / PI);
-        to64(light.radiance).map(|l| l * cos / (PI * p_light) * w)
+        let d2 = dot(to_light, to_light);
+        let inv_d = 1.0 / d2.sqrt();
+        let (cos, cos_light) = (facing * inv_d, facing_light * inv_d);
+        let p_light = self
+            .emitters
+            .solid_angle_pdf(light.radiance, d2.sqrt(), cos_light);
+        let p_bsdf = cos / PI;
+        // L cos / (pi p_light) x p_light^2 / (p_light^2 + p_bsdf^2): the
+        // power heuristic's weight folded in, one division.
+        let scale = p_bsdf * p_light / (p_light * p_light + p_bsdf * p_bsdf);
+        to64(light.radiance).map(|l| l * scale)
     }
 
     /// The MIS weight of a path that hit an emitter's front at distance
@@ -356,7 +415,13 @@ impl<'a> PathTracer<'a> {
             (0..3).for_each(|c| radiance[c] += e[c]);
         }
         for bounce in 0..settings.max_bounces {
-            let d = cosine_direction(n, if bounce == 0 { first } else { rng.pair() });
+            let d = if self.as_filed {
+                polar_cosine_direction(n, if bounce == 0 { first } else { rng.pair() })
+            } else if bounce == 0 {
+                cosine_direction(n, first)
+            } else {
+                cosine_direction_from(n, rng)
+            };
             let Some(hit) = self.closest(origin, to32(d)) else {
                 let sky = to64(self.scene.sky.radiance(to32(d)));
                 for c in 0..3 {
@@ -367,7 +432,10 @@ impl<'a> PathTracer<'a> {
             let triangle = &self.bvh.triangles[hit.triangle as usize];
             let material = &self.scene.materials[triangle.material as usize];
             let front_normal = to64(hit.normal);
-            if hit.front {
+            // The MIS weight only where there is light to weigh: most hits
+            // emit nothing, and its divisions were a fifth of a path's
+            // shading.
+            if hit.front && material.emission != [0.0; 3] {
                 let w = if sampled {
                     let cos_light = -dot(front_normal, d);
                     self.hit_weight(material.emission, f64::from(hit.t), dot(n, d), cos_light)
@@ -436,9 +504,9 @@ impl<'a> PathTracer<'a> {
         }
     }
 
-    /// Irradiance at `p`, refined in batches as `settings.refine` asks.
-    /// Batch b takes stream `stream + b * 2^32`, so no two points' batches
-    /// share a stream while there are fewer than 2^32 points.
+    /// Irradiance at `p`, refined as `settings.refine` asks. Batch b takes
+    /// stream `stream + b * 2^32`, so no two points' batches share a
+    /// stream while there are fewer than 2^32 points.
     pub fn refined_irradiance(
         &self,
         p: V3,
@@ -446,14 +514,27 @@ impl<'a> PathTracer<'a> {
         settings: &TruthSettings,
         stream: u64,
     ) -> Estimate {
-        match settings.refine {
-            Some(refine) => {
-                self.irradiance_until(p, n, settings, stream, refine.max_batches, |e| {
-                    refine.met_by(e)
-                })
+        let mut estimate = self.irradiance(p, n, settings, stream);
+        let Some(refine) = settings.refine else {
+            return estimate;
+        };
+        for batch in 1u64.. {
+            let more = if refine.met_by(&estimate) {
+                0
+            } else {
+                refine.paths_to_add(&estimate)
+            };
+            if more == 0 {
+                break;
             }
-            None => self.irradiance(p, n, settings, stream),
+            let top_up = TruthSettings {
+                paths: more,
+                ..*settings
+            };
+            let added = self.irradiance(p, n, &top_up, stream + (batch << 32));
+            estimate = estimate.combined_with(&added);
         }
+        estimate
     }
 
     /// Irradiance at `p` in batches of `settings.paths` (streams as
@@ -469,25 +550,13 @@ impl<'a> PathTracer<'a> {
         max_batches: u32,
         met: impl Fn(&Estimate) -> bool,
     ) -> Estimate {
-        let first = self.irradiance(p, n, settings, stream);
-        let (mut sum, mut variance) = (first.mean, first.std_error.map(|s| s * s));
-        let mut estimate = first;
+        let mut estimate = self.irradiance(p, n, settings, stream);
         for batch in 1..max_batches.max(1) {
             if met(&estimate) {
                 break;
             }
             let more = self.irradiance(p, n, settings, stream + (u64::from(batch) << 32));
-            let count = f64::from(batch + 1);
-            for c in 0..3 {
-                sum[c] += more.mean[c];
-                variance[c] += more.std_error[c] * more.std_error[c];
-            }
-            estimate = Estimate {
-                mean: sum.map(|s| s / count),
-                std_error: variance.map(|v| v.sqrt() / count),
-                paths: first.paths * (batch + 1),
-                ..first
-            };
+            estimate = estimate.combined_with(&more);
         }
         estimate
     }

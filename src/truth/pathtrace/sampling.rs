@@ -33,8 +33,7 @@ impl Rng {
 /// A direction about unit `n` with density cos(theta) / pi for `u`
 /// uniform in [0, 1)^2: Shirley and Chiu's concentric map to the disk
 /// (it keeps a grid cell compact, so stratifying `u` stratifies the
-/// hemisphere), lifted to the hemisphere, on an orthonormal basis with no
-/// singularity (Duff et al. 2017).
+/// hemisphere), lifted to the hemisphere.
 pub(super) fn cosine_direction(n: [f64; 3], u: [f64; 2]) -> [f64; 3] {
     let (a, b) = (2.0 * u[0] - 1.0, 2.0 * u[1] - 1.0);
     let (x, y) = if a == 0.0 && b == 0.0 {
@@ -46,6 +45,34 @@ pub(super) fn cosine_direction(n: [f64; 3], u: [f64; 2]) -> [f64; 3] {
         let phi = PI / 2.0 - PI / 4.0 * (a / b);
         (b * phi.cos(), b * phi.sin())
     };
+    lift_to_hemisphere(n, x, y)
+}
+
+/// A direction with the same density from `rng`, for the bounces that
+/// are not stratified: a point uniform in the disk by rejection from the
+/// square (4 / pi pairs on average), which needs no trigonometry
+/// (`cosine_direction`'s sine and cosine were a tenth of a path's time).
+pub(super) fn cosine_direction_from(n: [f64; 3], rng: &mut Rng) -> [f64; 3] {
+    loop {
+        let (x, y) = (2.0 * rng.next_f64() - 1.0, 2.0 * rng.next_f64() - 1.0);
+        if x * x + y * y < 1.0 {
+            return lift_to_hemisphere(n, x, y);
+        }
+    }
+}
+
+/// The same density by the polar map (r = sqrt(u0), phi = 2 pi u1), with
+/// its sine and cosine at every bounce: the truth's sampler when issue 16
+/// was filed, kept only to time that truth as it was.
+pub(super) fn polar_cosine_direction(n: [f64; 3], u: [f64; 2]) -> [f64; 3] {
+    let (r, phi) = (u[0].sqrt(), 2.0 * PI * u[1]);
+    lift_to_hemisphere(n, r * phi.cos(), r * phi.sin())
+}
+
+/// (x, y) in the unit disk lifted to the hemisphere about unit `n`
+/// (Malley's method), on an orthonormal basis with no singularity (Duff
+/// et al. 2017).
+fn lift_to_hemisphere(n: [f64; 3], x: f64, y: f64) -> [f64; 3] {
     let z = (1.0 - x * x - y * y).max(0.0).sqrt();
     let sign = 1.0f64.copysign(n[2]);
     let a = -1.0 / (sign + n[2]);

@@ -6,7 +6,6 @@ use crate::args::{self, Real, FINITE, NON_NEGATIVE, POSITIVE};
 use clap::Args;
 use ddgi::probe_volume::{MAX_RAYS, MAX_RES, MAX_SELF_SHADOW_K, MIN_RES};
 use ddgi::shade::EmitterMode;
-use ddgi::truth::pathtrace::TruthSettings;
 use ddgi::volume::{VolumeSettings, MAX_HYSTERESIS};
 use ddgi_targets::Target;
 
@@ -14,8 +13,13 @@ use ddgi_targets::Target;
 pub const MAX_UPDATES: u64 = 10_000;
 /// Truth paths per point (the CPU path tracer's cost is points x paths).
 pub const MAX_PATHS: u64 = 1 << 20;
-/// Batches of --paths a refined truth point takes at most (its cost cap).
-pub const TRUTH_MAX_BATCHES: u32 = 16;
+/// Paths a refined truth point takes at most (its cost cap): the Cornell
+/// box's hardest eval point needs some 85 000 for 1%.
+pub const TRUTH_MAX_PATHS: u32 = 1 << 17;
+/// A refined truth point's first batch, from which the next are sized:
+/// small enough that an easy point stops early, large enough that its
+/// error estimate is sound (`Refine`).
+pub const TRUTH_FIRST_PATHS: u32 = 1024;
 const SHARE: Real = Real {
     ok: |x| (0.0..=1.0).contains(&x),
     rule: "a number in [0, 1]",
@@ -88,10 +92,10 @@ pub struct EvalArgs {
     /// Also path-trace each point on the CPU, add "truth" and report the error
     #[arg(long)]
     pub(super) truth: bool,
-    /// Truth paths per point (1..=1048576), in each batch when refined
-    #[arg(long, value_name = "N", default_value_t = TruthSettings::default().paths, allow_hyphen_values = true, value_parser = paths)]
-    pub(super) paths: u32,
-    /// Refine each truth point, in batches of --paths (TRUTH_MAX_BATCHES at most), until its standard error is at most r of its mean; 0: exactly --paths (in [0, 1])
+    /// Truth paths per point (1..=1048576), the first batch when refined [default: 4096; refined: 1024]
+    #[arg(long, value_name = "N", allow_hyphen_values = true, value_parser = paths)]
+    pub(super) paths: Option<u32>,
+    /// Refine each truth point, in batches sized from its error so far (131072 paths at most), until its standard error is at most r of its mean; 0: exactly --paths (in [0, 1])
     #[arg(long, value_name = "r", default_value = "0.01", allow_hyphen_values = true, value_parser = truth_error)]
     pub(super) truth_error: f32,
     /// How emitters light the scene: sampled (shadow rays; E_direct adds their direct light) or seen-by-rays (the probes hold it)

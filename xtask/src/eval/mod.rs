@@ -28,9 +28,10 @@
 //! room over points in the lit one).
 //!
 //! `--truth` also path-traces each point on the CPU (src/truth/
-//! pathtrace/, N paths, default 4096, in more batches of N where the
-//! standard error is still above `--truth-error r` of the mean, default
-//! 1%, up to TRUTH_MAX_BATCHES) and adds "truth": {"E", "se", "direct",
+//! pathtrace/: a first batch of N paths, default 1024, then batches sized
+//! from the error so far while the standard error is still above
+//! `--truth-error r` of the mean, default 1%, up to TRUTH_MAX_PATHS; with
+//! r 0, exactly N, default 4096) and adds "truth": {"E", "se", "direct",
 //! "paths"} (the mean, its standard error, the punctual lights' exact
 //! part of the mean, the paths traced) and "rel_diff" ((E - truth) / truth per
 //! channel, null where the truth is 0); the relative RMSE over all points,
@@ -85,7 +86,10 @@ use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::truth::pathtrace::{PathTracer, Refine, TruthSettings};
 use ddgi::volume::{Bias, ProbeGrid, RayBudget, VolumeSettings};
 pub use flags::EvalArgs;
-use flags::{EVAL_AGE_PRIORITY, EVAL_MIN_ROTATED_RAYS, MAX_PROBES_PER_AXIS, TRUTH_MAX_BATCHES};
+use flags::{
+    EVAL_AGE_PRIORITY, EVAL_MIN_ROTATED_RAYS, MAX_PROBES_PER_AXIS, TRUTH_FIRST_PATHS,
+    TRUTH_MAX_PATHS,
+};
 use points::Point;
 use serde_json::{json, Value};
 
@@ -424,12 +428,17 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
 
 /// The truth's paths per point, refined to `--truth-error` when not 0.
 fn truth_settings(o: &EvalArgs) -> TruthSettings {
+    let refine = (o.truth_error > 0.0).then_some(Refine {
+        relative_error: f64::from(o.truth_error),
+        max_paths: TRUTH_MAX_PATHS,
+    });
+    let paths = match refine {
+        Some(_) => o.paths.unwrap_or(TRUTH_FIRST_PATHS),
+        None => o.paths.unwrap_or(TruthSettings::default().paths),
+    };
     TruthSettings {
-        paths: o.paths,
-        refine: (o.truth_error > 0.0).then_some(Refine {
-            relative_error: f64::from(o.truth_error),
-            max_batches: TRUTH_MAX_BATCHES,
-        }),
+        paths,
+        refine,
         ..Default::default()
     }
 }

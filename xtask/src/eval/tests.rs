@@ -178,7 +178,31 @@ fn the_bounds_themselves_are_accepted() {
     assert_eq!((o.irradiance_res, o.bias_k), (14, Some(0.0)));
     assert_eq!((o.updates, o.rays, o.cascades), (1, 33, 8));
     assert_eq!(o.probes, [1, 128, 1]);
-    assert_eq!((o.paths, o.truth_error), (1 << 20, 0.0));
+    assert_eq!((o.paths, o.truth_error), (Some(1 << 20), 0.0));
+}
+
+/// The truth refines from a small first batch by default; with
+/// `--truth-error 0` it is exactly --paths, 4096 unless given.
+#[test]
+fn the_truth_refines_from_1024_paths_or_takes_exactly_paths() {
+    let base = ["--scene", "cornell", "--points", "surface:8"];
+    let settings = |extra: &[&str]| {
+        let args: Vec<&str> = base.iter().chain(extra).copied().collect();
+        truth_settings(&parse(&args).unwrap())
+    };
+    let refined = settings(&[]);
+    assert_eq!(refined.paths, TRUTH_FIRST_PATHS);
+    assert_eq!(
+        refined.refine,
+        Some(Refine {
+            relative_error: f64::from(0.01f32),
+            max_paths: TRUTH_MAX_PATHS
+        })
+    );
+    assert_eq!(settings(&["--paths", "2048"]).paths, 2048);
+    let exact = settings(&["--truth-error", "0"]);
+    assert_eq!((exact.paths, exact.refine), (4096, None));
+    assert_eq!(settings(&["--truth-error", "0", "--paths", "77"]).paths, 77);
 }
 
 #[test]
@@ -188,7 +212,7 @@ fn the_defaults_are_the_ones_before_clap() {
     assert_eq!((o.probes, o.hysteresis), ([6, 6, 6], 0.85));
     assert_eq!(o.backend, Target::WgpuVulkanWgsl);
     assert_eq!((o.emitters, o.frames), (EmitterMode::Sampled, 32));
-    assert_eq!(o.paths, TruthSettings::default().paths);
+    assert_eq!(o.paths, None);
     assert_eq!(o.truth_error, 0.01);
     assert!(o.sky.is_none() && o.scroll_to.is_none());
     assert!(!(o.truth || o.relocate || o.classify));
