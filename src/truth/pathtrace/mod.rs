@@ -13,6 +13,10 @@
 //!   and its first emitter sample from cell i of a jittered grid of N
 //!   cells (`sampling.rs`), and the standard error is by collapsed
 //!   strata, which credits the grid without understating the error.
+//!   Later bounces take their directions by rejection from the square,
+//!   with no trigonometry.
+//! - Refinement ([`Refine`]): a first batch, then batches sized from the
+//!   error so far until it meets a target share of the mean.
 //! - f64 accumulation, a standard error per point and channel, and rayon
 //!   over points. Each point's random stream depends only on the seed and
 //!   the point's index, so results are bit-identical for any thread count.
@@ -39,7 +43,19 @@
 //! - 4 shadow rays at the first bounce: 21% fewer paths needed for 24%
 //!   more time per path;
 //! - refinement in top-ups of a quarter batch instead of whole batches: 3%
-//!   fewer paths (8784 a point against 9024 at 1%).
+//!   fewer paths (8784 a point against 9024 at 1%); batches sized from
+//!   the error so far replaced both (below).
+//! - sized batches with no limit on their growth: from a first batch of
+//!   1024 the noisy early errors asked for 2.3x what a point needed
+//!   (33 024 paths for one that needs 14 573), so each batch now at most
+//!   doubles the paths so far.
+//!
+//! What paid (same report, one run each, 2026-12-25): the MIS weight on
+//! non-emitting hits skipped, and the shadow ray's cosines tested before
+//! its square root and division, cut a path's time 15% (fixed 4096 paths
+//! 0.137 s to 0.116 s); a first batch of 1024 and sized batches cut the
+//! paths a point needs at 1% from 8768 to 7540 with the cap raised from
+//! 65 536 to 131 072 (the hardest point needs some 85 000).
 
 use crate::bvh::SceneBvh;
 use crate::math::V3;
