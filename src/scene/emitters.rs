@@ -25,13 +25,18 @@ pub struct Emitters {
     pub triangles: Vec<EmissiveTriangle>,
     /// cdf[i]: the summed weight of triangles 0..=i.
     cdf: Vec<f64>,
+    /// 1 / triangle i's own weight, and 1 / the total: the path tracer
+    /// picks an emitter at every vertex, and these divisions were a tenth
+    /// of its shading time.
+    inverse_weight: Vec<f64>,
+    inverse_total: f64,
 }
 
 /// What a triangle is picked by: its power per unit area, pi L, with L
 /// the mean over channels. Any positive weight keeps the estimate
 /// unbiased; power keeps the variance low.
 pub fn weight(radiance: [f32; 3]) -> f64 {
-    std::f64::consts::PI * radiance.iter().map(|&c| f64::from(c)).sum::<f64>() / 3.0
+    radiance.iter().map(|&c| f64::from(c)).sum::<f64>() * (std::f64::consts::PI / 3.0)
 }
 
 pub(crate) fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
@@ -80,6 +85,7 @@ impl Emitters {
                 let area = 0.5 * length;
                 total += weight(radiance) * area;
                 out.cdf.push(total);
+                out.inverse_weight.push(1.0 / (weight(radiance) * area));
                 out.triangles.push(EmissiveTriangle {
                     corners,
                     normal: c.map(|v| v / length),
@@ -87,6 +93,9 @@ impl Emitters {
                     radiance,
                 });
             }
+        }
+        if total > 0.0 {
+            out.inverse_total = 1.0 / total;
         }
         out
     }
@@ -118,7 +127,7 @@ impl Emitters {
             .partition_point(|&c| c <= target)
             .min(self.triangles.len() - 1);
         let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
-        let rescaled = (target - lo) / (self.cdf[i] - lo);
+        let rescaled = (target - lo) * self.inverse_weight[i];
         (
             &self.triangles[i],
             rescaled.clamp(0.0, 1.0 - f64::EPSILON / 2.0),
@@ -134,7 +143,7 @@ impl Emitters {
         if cos_light <= 0.0 || self.total() <= 0.0 {
             return 0.0;
         }
-        weight(radiance) * distance * distance / (self.total() * cos_light)
+        weight(radiance) * distance * distance * self.inverse_total / cos_light
     }
 }
 

@@ -124,10 +124,10 @@ fn the_reported_error_matches_the_spread_over_seeds() {
 }
 
 /// Time and worst error of the truths on the eval points: the one before
-/// next-event estimation as issue 16 timed it (`PathTracer::as_filed`),
-/// the same through today's rays and directions, today's fixed 4096
-/// paths, and refined to 1% from a first batch of 4096 and of 1024 paths
-/// (a report to run by hand, as above). Five rounds, the order reversed
+/// next-event estimation (through today's rays; kernels/README.md times
+/// it as it was, built from its own commit), today's fixed 4096 paths,
+/// and refined to 1% from a first batch of 4096 and of 1024 paths (a
+/// report to run by hand, as above). Five rounds, the order reversed
 /// every other one, so that a drift in the machine's speed reads on all
 /// alike; each time is the fastest.
 #[test]
@@ -139,7 +139,6 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
         .unwrap_or(64);
     let (scene, points) = cornell_points(points);
     let tracer = PathTracer::new(&scene);
-    let as_filed = PathTracer::as_filed(&scene);
     let old = TruthSettings {
         emitter_sampling: false,
         ..Default::default()
@@ -152,35 +151,27 @@ fn report_refined_against_the_truth_without_emitter_sampling() {
         }),
         ..Default::default()
     };
-    // The first is the truth the issue timed: no emitter sampling, rays
-    // through the kernels' two-level BVH and twin traversal, and the polar
-    // direction map at every bounce.
     let truths = [
-        ("old, as filed", &as_filed, old),
-        ("old", &tracer, old),
-        ("fixed", &tracer, TruthSettings::default()),
-        ("refined, first batch 4096", &tracer, refined(4096)),
-        (
-            "refined, first batch 1024 (eval's default)",
-            &tracer,
-            refined(1024),
-        ),
+        ("old (no emitter sampling)", old),
+        ("fixed", TruthSettings::default()),
+        ("refined, first batch 4096", refined(4096)),
+        ("refined, first batch 1024 (eval's default)", refined(1024)),
     ];
-    let mut fastest = [f64::INFINITY; 5];
-    let mut results = vec![Vec::new(); 5];
+    let mut fastest = [f64::INFINITY; 4];
+    let mut results = vec![Vec::new(); 4];
     for round in 0..5 {
-        let mut order = [0, 1, 2, 3, 4];
+        let mut order = [0, 1, 2, 3];
         if round % 2 == 1 {
             order.reverse();
         }
         for i in order {
-            let (_, tracer, settings) = &truths[i];
+            let settings = &truths[i].1;
             let start = std::time::Instant::now();
             results[i] = tracer.irradiance_at(&points, settings);
             fastest[i] = fastest[i].min(start.elapsed().as_secs_f64());
         }
     }
-    for (((name, _, _), estimates), seconds) in truths.iter().zip(&results).zip(fastest) {
+    for (((name, _), estimates), seconds) in truths.iter().zip(&results).zip(fastest) {
         let mut errors: Vec<f64> = estimates.iter().map(relative_error).collect();
         errors.sort_by(f64::total_cmp);
         let over = errors.iter().filter(|e| **e > 0.01).count();

@@ -59,15 +59,12 @@
 
 use crate::bvh::SceneBvh;
 use crate::math::V3;
-use crate::reference::bvh::{self as rbvh, NO_HIT};
 use crate::reference::shade::{offset_ray_origin, spot_cone};
 use crate::scene::emitters::Emitters;
 use crate::scene::{Light, Scene};
 use rayon::prelude::*;
 use rays::{SurfaceHit, TruthRays};
-use sampling::{
-    cosine_direction, cosine_direction_from, polar_cosine_direction, Rng, Strata, StratifiedMean,
-};
+use sampling::{cosine_direction, cosine_direction_from, Rng, Strata, StratifiedMean};
 use std::f64::consts::PI;
 
 mod rays;
@@ -186,12 +183,7 @@ pub struct PathTracer<'a> {
     scene: &'a Scene,
     bvh: SceneBvh,
     emitters: Emitters,
-    /// None: trace through the kernels' twin traversal (the truth before
-    /// obvhs, kept to time against).
-    rays: Option<TruthRays>,
-    /// The truth as issue 16 timed it: two-level twin traversal and the
-    /// polar direction map at every bounce (`as_filed`).
-    as_filed: bool,
+    rays: TruthRays,
 }
 
 fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
@@ -238,22 +230,7 @@ impl<'a> PathTracer<'a> {
             // instance transforms).
             bvh,
             emitters: Emitters::from_scene(scene),
-            rays: Some(rays),
-            as_filed: false,
-        }
-    }
-
-    /// The truth's rays and directions as they were when issue 16 was
-    /// filed, to time today's against: the kernels' two-level BVH through
-    /// its twin traversal, and `polar_cosine_direction` at every bounce.
-    /// With `emitter_sampling` off it is that truth.
-    #[cfg(test)]
-    fn as_filed(scene: &'a Scene) -> Self {
-        Self {
-            bvh: SceneBvh::build(scene),
-            rays: None,
-            as_filed: true,
-            ..Self::new(scene)
+            rays,
         }
     }
 
@@ -264,23 +241,11 @@ impl<'a> PathTracer<'a> {
     }
 
     fn occluded(&self, origin: V3, direction: V3, t_max: f32) -> bool {
-        match &self.rays {
-            Some(rays) => rays.occluded(origin, direction, t_max),
-            None => rbvh::trace(&self.bvh, origin, direction, t_max, true).triangle != NO_HIT,
-        }
+        self.rays.occluded(origin, direction, t_max)
     }
 
     fn closest(&self, origin: V3, direction: V3) -> Option<SurfaceHit> {
-        if let Some(rays) = &self.rays {
-            return rays.closest(origin, direction, 1e30);
-        }
-        let hit = rbvh::trace(&self.bvh, origin, direction, 1e30, false);
-        (hit.triangle != NO_HIT).then(|| SurfaceHit {
-            t: hit.t,
-            triangle: hit.triangle,
-            normal: rbvh::hit_normal(&self.bvh, &hit),
-            front: hit.front,
-        })
+        self.rays.closest(origin, direction, 1e30)
     }
 
     /// Irradiance from the punctual lights at `p` on unit normal `n`;
@@ -431,9 +396,7 @@ impl<'a> PathTracer<'a> {
             (0..3).for_each(|c| radiance[c] += e[c]);
         }
         for bounce in 0..settings.max_bounces {
-            let d = if self.as_filed {
-                polar_cosine_direction(n, if bounce == 0 { first } else { rng.pair() })
-            } else if bounce == 0 {
+            let d = if bounce == 0 {
                 cosine_direction(n, first)
             } else {
                 cosine_direction_from(n, rng)

@@ -61,14 +61,6 @@ pub(super) fn cosine_direction_from(n: [f64; 3], rng: &mut Rng) -> [f64; 3] {
     }
 }
 
-/// The same density by the polar map (r = sqrt(u0), phi = 2 pi u1), with
-/// its sine and cosine at every bounce: the truth's sampler when issue 16
-/// was filed, kept only to time that truth as it was.
-pub(super) fn polar_cosine_direction(n: [f64; 3], u: [f64; 2]) -> [f64; 3] {
-    let (r, phi) = (u[0].sqrt(), 2.0 * PI * u[1]);
-    lift_to_hemisphere(n, r * phi.cos(), r * phi.sin())
-}
-
 /// (x, y) in the unit disk lifted to the hemisphere about unit `n`
 /// (Malley's method), on an orthonormal basis with no singularity (Duff
 /// et al. 2017).
