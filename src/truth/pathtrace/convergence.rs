@@ -89,6 +89,17 @@ fn cornell_eval_points_converge_at_the_default_paths() {
     }
 }
 
+/// Channel `c` over runs with different seeds: the mean of their means,
+/// the means' spread (sample standard deviation) and the mean of the
+/// errors the runs report.
+fn over_seeds(runs: &[Estimate], c: usize) -> (f64, f64, f64) {
+    let k = runs.len() as f64;
+    let mean = runs.iter().map(|e| e.mean[c]).sum::<f64>() / k;
+    let spread = (runs.iter().map(|e| (e.mean[c] - mean).powi(2)).sum::<f64>() / (k - 1.0)).sqrt();
+    let reported = runs.iter().map(|e| e.std_error[c]).sum::<f64>() / k;
+    (mean, spread, reported)
+}
+
 /// The collapsed-strata error is honest: over independent seeds the means
 /// spread no more than the error each run reports (within the noise of 24
 /// runs), at the ceiling point and at the hardest point.
@@ -109,11 +120,7 @@ fn the_reported_error_matches_the_spread_over_seeds() {
             })
             .collect();
         for c in 0..3 {
-            let mean = runs.iter().map(|e| e.mean[c]).sum::<f64>() / seeds as f64;
-            let spread = (runs.iter().map(|e| (e.mean[c] - mean).powi(2)).sum::<f64>()
-                / (seeds - 1) as f64)
-                .sqrt();
-            let reported = runs.iter().map(|e| e.std_error[c]).sum::<f64>() / seeds as f64;
+            let (_, spread, reported) = over_seeds(&runs, c);
             eprintln!("point {i} channel {c}: spread {spread:.3e}, reported {reported:.3e}");
             assert!(
                 spread <= 1.5 * reported,
@@ -266,11 +273,7 @@ fn refined_errors_match_the_spread_over_seeds() {
         7,
     );
     for c in 0..3 {
-        let mean = runs.iter().map(|e| e.mean[c]).sum::<f64>() / seeds as f64;
-        let spread = (runs.iter().map(|e| (e.mean[c] - mean).powi(2)).sum::<f64>()
-            / (seeds - 1) as f64)
-            .sqrt();
-        let reported = runs.iter().map(|e| e.std_error[c]).sum::<f64>() / seeds as f64;
+        let (mean, spread, reported) = over_seeds(&runs, c);
         eprintln!("channel {c}: spread {spread:.3e}, reported {reported:.3e}");
         assert!(
             spread <= 1.5 * reported,

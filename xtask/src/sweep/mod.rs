@@ -327,20 +327,12 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 .map(|d| std::array::from_fn(|c| d[c] + flat[c] as f32))
                 .collect();
             rows.push(Row {
-                scene: case.name.into(),
-                config: format!("flat ambient (best constant), emitters {}", mode.name()),
-                probes: 0,
-                rays_per_probe: 0,
-                updates: 0,
                 relative_rmse: Some(relative_rmse(&flat_values, &case.truth).into()),
-                relative_rmse_indirect: None,
                 leak_ratio: leak(&flat_values),
-                bias: None,
-                noise: None,
-                flicker: None,
-                device_ms: None,
-                timings: Vec::new(),
-                pareto: false,
+                ..Row::unmeasured(
+                    case.name,
+                    format!("flat ambient (best constant), emitters {}", mode.name()),
+                )
             });
         }
         let all_configs = configs(case.spacings, o.quick);

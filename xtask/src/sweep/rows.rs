@@ -69,24 +69,36 @@ pub struct Report {
     pub dominance: Vec<super::dominance::Pair>,
 }
 
+impl Row {
+    /// A row with nothing measured yet, for the caller to fill in.
+    pub fn unmeasured(scene: &str, config: String) -> Row {
+        Row {
+            scene: scene.into(),
+            config,
+            probes: 0,
+            rays_per_probe: 0,
+            updates: 0,
+            relative_rmse: None,
+            relative_rmse_indirect: None,
+            leak_ratio: None,
+            bias: None,
+            noise: None,
+            flicker: None,
+            device_ms: None,
+            timings: Vec::new(),
+            pareto: false,
+        }
+    }
+}
+
 /// A row of scene "s" with nothing measured, for tests to fill in.
 #[cfg(test)]
 pub fn test_row(config: &str) -> Row {
     Row {
-        scene: "s".into(),
-        config: config.into(),
         probes: 216,
         rays_per_probe: 128,
         updates: 1,
-        relative_rmse: None,
-        relative_rmse_indirect: None,
-        leak_ratio: None,
-        bias: None,
-        noise: None,
-        flicker: None,
-        device_ms: None,
-        timings: Vec::new(),
-        pareto: false,
+        ..Row::unmeasured("s", config.into())
     }
 }
 
