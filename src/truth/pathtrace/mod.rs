@@ -83,8 +83,8 @@ pub struct TruthSettings {
     /// MIS; off: emitters count only when a path hits them (the truth
     /// before next-event estimation, kept to measure what it gains).
     pub emitter_sampling: bool,
-    /// Adaptive: more batches of `paths` where the error is still high.
-    /// None: exactly `paths` per point.
+    /// Adaptive: a first batch of `paths`, then more, sized from the
+    /// error, where it is still high. None: exactly `paths` per point.
     pub refine: Option<Refine>,
 }
 
@@ -107,32 +107,40 @@ impl Refine {
     /// Whether `e` meets the target: a channel with no light and no error
     /// (a dark point) meets it too.
     pub fn met_by(&self, e: &Estimate) -> bool {
-        (0..3).all(|c| e.std_error[c] <= self.relative_error * e.mean[c].abs())
+        self.error_ratio(e) <= 1.0
     }
 
-    /// Paths to add to `e` so that its error meets the target, if the
-    /// error falls as 1 / sqrt(paths): its worst channel's (se / target)^2
-    /// times the paths so far, less those, a tenth more, in multiples of
-    /// 256 (so each batch's grid has at least 16 rows), within `max_paths`.
-    /// A channel with error but no mean asks for as many again.
-    fn paths_to_add(&self, e: &Estimate) -> u32 {
-        let ratio = (0..3)
+    /// The worst channel's standard error over its target: at most 1
+    /// meets it. A channel with error but no mean reads sqrt(2), which
+    /// asks for as many paths again.
+    pub fn error_ratio(&self, e: &Estimate) -> f64 {
+        (0..3)
             .map(|c| {
                 let want = self.relative_error * e.mean[c].abs();
-                if e.std_error[c] <= want {
-                    1.0
+                let se = e.std_error[c];
+                if se == 0.0 {
+                    0.0
                 } else if want > 0.0 {
-                    (e.std_error[c] / want).powi(2)
+                    se / want
                 } else {
-                    2.0
+                    std::f64::consts::SQRT_2
                 }
             })
-            .fold(1.0, f64::max);
-        let have = f64::from(e.paths);
-        let more = (have * (ratio - 1.0) * 1.1).clamp(256.0, have.max(256.0));
-        let more = (more / 256.0).ceil() as u32 * 256;
-        more.min(self.max_paths.saturating_sub(e.paths))
+            .fold(0.0, f64::max)
     }
+}
+
+/// Paths to add to an estimate of `have` paths whose error is `ratio`
+/// times its target (above 1), if the error falls as 1 / sqrt(paths):
+/// (ratio^2 - 1) x `have`, a tenth more, at least 256 and at most as many
+/// again (an early error is itself noisy: unbounded, it asked for 2.3x
+/// what the Cornell eval points needed), in multiples of 256 (each
+/// batch's grid has at least 16 rows), within `max_paths` in all.
+fn paths_to_add(have: u32, ratio: f64, max_paths: u32) -> u32 {
+    let have_f = f64::from(have);
+    let more = (have_f * (ratio * ratio - 1.0) * 1.1).clamp(256.0, have_f.max(256.0));
+    let more = (more / 256.0).ceil() as u32 * 256;
+    more.min(max_paths.saturating_sub(have))
 }
 
 impl Default for TruthSettings {
@@ -483,9 +491,7 @@ impl<'a> PathTracer<'a> {
         }
     }
 
-    /// Irradiance at `p`, refined as `settings.refine` asks. Batch b takes
-    /// stream `stream + b * 2^32`, so no two points' batches share a
-    /// stream while there are fewer than 2^32 points.
+    /// Irradiance at `p`, refined as `settings.refine` asks.
     pub fn refined_irradiance(
         &self,
         p: V3,
@@ -493,16 +499,37 @@ impl<'a> PathTracer<'a> {
         settings: &TruthSettings,
         stream: u64,
     ) -> Estimate {
+        match settings.refine {
+            Some(refine) => self.irradiance_until(p, n, settings, stream, refine.max_paths, |e| {
+                refine.error_ratio(e)
+            }),
+            None => self.irradiance(p, n, settings, stream),
+        }
+    }
+
+    /// Irradiance at `p`: a first batch of `settings.paths`, then batches
+    /// sized by `paths_to_add` while `error_ratio` (the estimate's error
+    /// over its target, for any target: a share of the mean, the demo's
+    /// display levels) is above 1, until `max_paths` are in. Batch b takes
+    /// stream `stream + b * 2^32`, so no two points' batches share a
+    /// stream while there are fewer than 2^32 points.
+    pub fn irradiance_until(
+        &self,
+        p: V3,
+        n: V3,
+        settings: &TruthSettings,
+        stream: u64,
+        max_paths: u32,
+        error_ratio: impl Fn(&Estimate) -> f64,
+    ) -> Estimate {
         let mut estimate = self.irradiance(p, n, settings, stream);
-        let Some(refine) = settings.refine else {
-            return estimate;
-        };
         for batch in 1u64.. {
-            let more = if refine.met_by(&estimate) {
-                0
-            } else {
-                refine.paths_to_add(&estimate)
-            };
+            let ratio = error_ratio(&estimate);
+            // Met, or NaN: no count of paths mends that.
+            if ratio <= 1.0 || ratio.is_nan() {
+                break;
+            }
+            let more = paths_to_add(estimate.paths, ratio, max_paths);
             if more == 0 {
                 break;
             }
@@ -512,30 +539,6 @@ impl<'a> PathTracer<'a> {
             };
             let added = self.irradiance(p, n, &top_up, stream + (batch << 32));
             estimate = estimate.combined_with(&added);
-        }
-        estimate
-    }
-
-    /// Irradiance at `p` in batches of `settings.paths` (streams as
-    /// `refined_irradiance`), until `met` holds or `max_batches` are in:
-    /// for a caller whose target is not a share of the mean (the demo's
-    /// display levels).
-    pub fn irradiance_until(
-        &self,
-        p: V3,
-        n: V3,
-        settings: &TruthSettings,
-        stream: u64,
-        max_batches: u32,
-        met: impl Fn(&Estimate) -> bool,
-    ) -> Estimate {
-        let mut estimate = self.irradiance(p, n, settings, stream);
-        for batch in 1..max_batches.max(1) {
-            if met(&estimate) {
-                break;
-            }
-            let more = self.irradiance(p, n, settings, stream + (u64::from(batch) << 32));
-            estimate = estimate.combined_with(&more);
         }
         estimate
     }

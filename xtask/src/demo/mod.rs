@@ -43,8 +43,6 @@ struct Setup {
     scene: Scene,
     probes: [u32; 3],
     camera: CameraParams,
-    /// Truth paths per pixel in each batch (TRUTH_MAX_PATHS at most in all).
-    truth_paths: u32,
     /// two_rooms: the x that splits the lit room (x < split) from the closed one.
     split_x: Option<f32>,
 }
@@ -82,7 +80,6 @@ fn setups(width: u32) -> anyhow::Result<Vec<Setup>> {
                 exposure: view.exposure,
                 ..cornell
             },
-            truth_paths: 64,
             split_x: None,
         },
         Setup {
@@ -95,7 +92,6 @@ fn setups(width: u32) -> anyhow::Result<Vec<Setup>> {
                 exposure: 3.0,
                 ..rooms
             },
-            truth_paths: 32,
             split_x: Some(0.0),
         },
     ])
@@ -179,14 +175,11 @@ const TRUTH_LEVELS: f64 = 1.0;
 /// A pixel that has not met it after this many paths stops anyway.
 const TRUTH_MAX_PATHS: u32 = 16384;
 
-/// Batches of `setup.truth_paths` that fit in TRUTH_MAX_PATHS.
-fn truth_batches(setup: &Setup) -> u32 {
-    TRUTH_MAX_PATHS / setup.truth_paths
-}
-/// Nor may one stop before this many: a first batch whose paths all
-/// missed the light reads 0 with no error and would stop as a black
-/// speck (two_rooms' indirectly lit room showed them at 32 paths).
-const TRUTH_MIN_PATHS: u32 = 512;
+/// Each pixel's first batch, from which the next are sized, and so the
+/// fewest paths a pixel takes: a first batch whose paths all missed the
+/// light reads 0 with no error and would stop as a black speck (two_rooms'
+/// indirectly lit room showed them at 32 paths).
+const TRUTH_FIRST_PATHS: u32 = 512;
 
 /// A pixel's noise in display levels: the largest channel's step when its
 /// radiance `l` rises by one standard error of the irradiance times the
@@ -251,18 +244,17 @@ impl TruthPixel {
     }
 }
 
-/// The truth at each visible (point, normal, triangle), each refined in
-/// batches of the setup's paths until its pixel's noise is at most
-/// TRUTH_LEVELS, between TRUTH_MIN_PATHS and TRUTH_MAX_PATHS (point i
-/// takes the streams `irradiance_at` gives it).
+/// The truth at each visible (point, normal, triangle), each refined from
+/// TRUTH_FIRST_PATHS in batches sized from its noise until its pixel's
+/// noise is at most TRUTH_LEVELS, or it has TRUTH_MAX_PATHS (point i takes
+/// the streams `irradiance_at` gives it).
 fn truth_pixels(setup: &Setup, tracer: &PathTracer, visible: &[(V3, V3, u32)]) -> Vec<TruthPixel> {
     use rayon::prelude::*;
     let settings = TruthSettings {
-        paths: setup.truth_paths,
+        paths: TRUTH_FIRST_PATHS,
         ..Default::default()
     };
     let exposure = setup.camera.exposure;
-    let batches = truth_batches(setup);
     visible
         .par_iter()
         .enumerate()
@@ -275,11 +267,12 @@ fn truth_pixels(setup: &Setup, tracer: &PathTracer, visible: &[(V3, V3, u32)]) -
                 reflect,
                 estimate,
             };
-            let met = |e: &Estimate| {
-                let l = pixel(*e).radiance();
-                e.paths >= TRUTH_MIN_PATHS && noise_levels(exposure, l, reflect, e) <= TRUTH_LEVELS
+            // The noise in levels is near linear in the standard error.
+            let error_ratio = |e: &Estimate| {
+                noise_levels(exposure, pixel(*e).radiance(), reflect, e) / TRUTH_LEVELS
             };
-            let estimate = tracer.irradiance_until(p, n, &settings, i as u64, batches, met);
+            let estimate =
+                tracer.irradiance_until(p, n, &settings, i as u64, TRUTH_MAX_PATHS, error_ratio);
             pixel(estimate)
         })
         .collect()
@@ -525,8 +518,10 @@ mod tests {
             let pixels = truth_pixels(&setup, &tracer, &visible);
             let seconds = start.elapsed().as_secs_f64();
             let noise = TruthNoise::measure(cam.exposure, &pixels);
-            let cap = truth_batches(&setup) * setup.truth_paths;
-            let capped = pixels.iter().filter(|p| p.estimate.paths == cap).count();
+            let capped = pixels
+                .iter()
+                .filter(|p| p.estimate.paths == TRUTH_MAX_PATHS)
+                .count();
             eprintln!(
                 "{}: {} pixels sampled of {}, {:.0} paths per pixel on average (max {}), {capped} at the cap, \
                  noise {:.2} levels median, {:.2} p99; {:.2} ms per pixel: {:.0} s for the picture",
