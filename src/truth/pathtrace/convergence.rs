@@ -227,6 +227,13 @@ fn refining_adds_batches_until_the_error_meets_the_target() {
         "{} paths",
         more.paths
     );
+    // Any error ratio: one that is never met stops at the cap, each
+    // batch at most doubling the paths (1024, 2048, then the 952 left);
+    // a NaN one (no count of paths mends it) after the first batch.
+    let capped = tracer.irradiance_until(p, n, &refined(1024), 7, 3000, |_| 10.0);
+    assert_eq!(capped.paths, 3000);
+    let nan = tracer.irradiance_until(p, n, &refined(1024), 7, 3000, |_| f64::NAN);
+    assert_eq!(nan.paths, 1024);
     for c in 0..3 {
         let gap = (more.mean[c] - once.mean[c]).abs();
         let joint = (more.std_error[c].powi(2) + once.std_error[c].powi(2)).sqrt();
