@@ -245,53 +245,53 @@ fn refining_adds_batches_until_the_error_meets_the_target() {
 }
 
 /// Stopping on an estimated error from a small first batch keeps the
-/// error honest: at the hardest eval point, refined to 1% from 1024 paths
-/// over 16 seeds, the means spread no more than the error each run
-/// reports (within the noise of 16 runs), and their mean sits within
-/// three of its own standard errors of a 16-fold longer fixed run.
+/// error honest: at the ceiling point (which stops after a few thousand
+/// paths) and at the hardest one, refined to 1% from 1024 paths over 16
+/// seeds, the means spread no more than the error each run reports
+/// (within the noise of 16 runs), and their mean sits within three of
+/// its own standard errors of one run of 2^20 paths.
 #[test]
 fn refined_errors_match_the_spread_over_seeds() {
     let (scene, points) = cornell_points(10);
     let tracer = PathTracer::new(&scene);
-    let (p, n) = points[7];
     let seeds = 16;
-    let runs: Vec<Estimate> = (0..seeds)
-        .map(|seed| {
-            let settings = TruthSettings {
-                paths: 1024,
-                seed,
-                refine: Some(Refine {
-                    relative_error: 0.01,
-                    max_paths: 32 * 4096,
-                }),
-                ..Default::default()
-            };
-            tracer.refined_irradiance(p, n, &settings, 7)
-        })
-        .collect();
-    let long = tracer.irradiance(
-        p,
-        n,
-        &TruthSettings {
+    for i in [3, 7] {
+        let (p, n) = points[i];
+        let runs: Vec<Estimate> = (0..seeds)
+            .map(|seed| {
+                let settings = TruthSettings {
+                    paths: 1024,
+                    seed,
+                    refine: Some(Refine {
+                        relative_error: 0.01,
+                        max_paths: 32 * 4096,
+                    }),
+                    ..Default::default()
+                };
+                tracer.refined_irradiance(p, n, &settings, i as u64)
+            })
+            .collect();
+        let long = TruthSettings {
             paths: 1 << 20,
             seed: 99,
             ..Default::default()
-        },
-        7,
-    );
-    for c in 0..3 {
-        let (mean, spread, reported) = over_seeds(&runs, c);
-        eprintln!("channel {c}: spread {spread:.3e}, reported {reported:.3e}");
-        assert!(
-            spread <= 1.5 * reported,
-            "channel {c}: the means spread {spread:.3e}, the runs report {reported:.3e}"
-        );
-        let gap = (mean - long.mean[c]).abs();
-        let joint = ((spread / (seeds as f64).sqrt()).powi(2) + long.std_error[c].powi(2)).sqrt();
-        assert!(
-            gap <= 3.0 * joint,
-            "channel {c}: mean of the refined runs {mean:.5e}, long run {:.5e}, joint se {joint:.3e}",
-            long.mean[c]
-        );
+        };
+        let long = tracer.irradiance(p, n, &long, i as u64);
+        for c in 0..3 {
+            let (mean, spread, reported) = over_seeds(&runs, c);
+            eprintln!("point {i} channel {c}: spread {spread:.3e}, reported {reported:.3e}");
+            assert!(
+                spread <= 1.5 * reported,
+                "point {i} channel {c}: the means spread {spread:.3e}, the runs report {reported:.3e}"
+            );
+            let gap = (mean - long.mean[c]).abs();
+            let joint =
+                ((spread / (seeds as f64).sqrt()).powi(2) + long.std_error[c].powi(2)).sqrt();
+            assert!(
+                gap <= 3.0 * joint,
+                "point {i} channel {c}: mean of the refined runs {mean:.5e}, long run {:.5e}, joint se {joint:.3e}",
+                long.mean[c]
+            );
+        }
     }
 }
