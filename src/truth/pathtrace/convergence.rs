@@ -89,15 +89,38 @@ fn cornell_eval_points_converge_at_the_default_paths() {
     }
 }
 
-/// Channel `c` over runs with different seeds: the mean of their means,
-/// the means' spread (sample standard deviation) and the mean of the
-/// errors the runs report.
-fn over_seeds(runs: &[Estimate], c: usize) -> (f64, f64, f64) {
+/// `settings` at (p, n) played with seeds 0..seeds, each refined as it
+/// asks, on stream `stream`.
+fn seeded_runs(
+    tracer: &PathTracer,
+    (p, n): (V3, V3),
+    stream: u64,
+    seeds: u64,
+    settings: TruthSettings,
+) -> Vec<Estimate> {
+    (0..seeds)
+        .map(|seed| tracer.refined_irradiance(p, n, &TruthSettings { seed, ..settings }, stream))
+        .collect()
+}
+
+/// Per channel, over runs with different seeds: the mean of their means
+/// and the means' spread (sample standard deviation), after checking that
+/// the spread is no more than 1.5x the mean of the errors the runs report
+/// (within the noise of a few dozen runs).
+fn honest_over_seeds(runs: &[Estimate], point: usize) -> [(f64, f64); 3] {
     let k = runs.len() as f64;
-    let mean = runs.iter().map(|e| e.mean[c]).sum::<f64>() / k;
-    let spread = (runs.iter().map(|e| (e.mean[c] - mean).powi(2)).sum::<f64>() / (k - 1.0)).sqrt();
-    let reported = runs.iter().map(|e| e.std_error[c]).sum::<f64>() / k;
-    (mean, spread, reported)
+    std::array::from_fn(|c| {
+        let mean = runs.iter().map(|e| e.mean[c]).sum::<f64>() / k;
+        let spread =
+            (runs.iter().map(|e| (e.mean[c] - mean).powi(2)).sum::<f64>() / (k - 1.0)).sqrt();
+        let reported = runs.iter().map(|e| e.std_error[c]).sum::<f64>() / k;
+        eprintln!("point {point} channel {c}: spread {spread:.3e}, reported {reported:.3e}");
+        assert!(
+            spread <= 1.5 * reported,
+            "point {point} channel {c}: the means spread {spread:.3e}, the runs report {reported:.3e}"
+        );
+        (mean, spread)
+    })
 }
 
 /// The collapsed-strata error is honest: over independent seeds the means
@@ -107,26 +130,9 @@ fn over_seeds(runs: &[Estimate], c: usize) -> (f64, f64, f64) {
 fn the_reported_error_matches_the_spread_over_seeds() {
     let (scene, points) = cornell_points(10);
     let tracer = PathTracer::new(&scene);
-    let seeds = 24;
     for i in [3, 7] {
-        let (p, n) = points[i];
-        let runs: Vec<Estimate> = (0..seeds)
-            .map(|seed| {
-                let settings = TruthSettings {
-                    seed,
-                    ..Default::default()
-                };
-                tracer.irradiance(p, n, &settings, i as u64)
-            })
-            .collect();
-        for c in 0..3 {
-            let (_, spread, reported) = over_seeds(&runs, c);
-            eprintln!("point {i} channel {c}: spread {spread:.3e}, reported {reported:.3e}");
-            assert!(
-                spread <= 1.5 * reported,
-                "point {i} channel {c}: the means spread {spread:.3e}, the runs report {reported:.3e}"
-            );
-        }
+        let runs = seeded_runs(&tracer, points[i], i as u64, 24, TruthSettings::default());
+        honest_over_seeds(&runs, i);
     }
 }
 
@@ -255,35 +261,24 @@ fn refined_errors_match_the_spread_over_seeds() {
     let (scene, points) = cornell_points(10);
     let tracer = PathTracer::new(&scene);
     let seeds = 16;
+    let refined = TruthSettings {
+        paths: 1024,
+        refine: Some(Refine {
+            relative_error: 0.01,
+            max_paths: 32 * 4096,
+        }),
+        ..Default::default()
+    };
     for i in [3, 7] {
-        let (p, n) = points[i];
-        let runs: Vec<Estimate> = (0..seeds)
-            .map(|seed| {
-                let settings = TruthSettings {
-                    paths: 1024,
-                    seed,
-                    refine: Some(Refine {
-                        relative_error: 0.01,
-                        max_paths: 32 * 4096,
-                    }),
-                    ..Default::default()
-                };
-                tracer.refined_irradiance(p, n, &settings, i as u64)
-            })
-            .collect();
+        let runs = seeded_runs(&tracer, points[i], i as u64, seeds, refined);
         let long = TruthSettings {
             paths: 1 << 20,
             seed: 99,
             ..Default::default()
         };
+        let (p, n) = points[i];
         let long = tracer.irradiance(p, n, &long, i as u64);
-        for c in 0..3 {
-            let (mean, spread, reported) = over_seeds(&runs, c);
-            eprintln!("point {i} channel {c}: spread {spread:.3e}, reported {reported:.3e}");
-            assert!(
-                spread <= 1.5 * reported,
-                "point {i} channel {c}: the means spread {spread:.3e}, the runs report {reported:.3e}"
-            );
+        for (c, (mean, spread)) in honest_over_seeds(&runs, i).into_iter().enumerate() {
             let gap = (mean - long.mean[c]).abs();
             let joint =
                 ((spread / (seeds as f64).sqrt()).powi(2) + long.std_error[c].powi(2)).sqrt();

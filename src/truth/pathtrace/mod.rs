@@ -362,12 +362,10 @@ impl<'a> PathTracer<'a> {
         if self.occluded(origin, shadow, 1.0 - 1e-4) {
             return [0.0; 3];
         }
-        let d2 = dot(to_light, to_light);
-        let inv_d = 1.0 / d2.sqrt();
+        let d = dot(to_light, to_light).sqrt();
+        let inv_d = 1.0 / d;
         let (cos, cos_light) = (facing * inv_d, facing_light * inv_d);
-        let p_light = self
-            .emitters
-            .solid_angle_pdf(light.radiance, d2.sqrt(), cos_light);
+        let p_light = self.emitters.solid_angle_pdf(light.radiance, d, cos_light);
         let p_bsdf = cos / PI;
         // L cos / (pi p_light) x p_light^2 / (p_light^2 + p_bsdf^2): the
         // power heuristic's weight folded in, one division.
