@@ -112,9 +112,19 @@ impl Emitters {
     /// The triangle for `u` in [0, 1), picked with probability
     /// proportional to its power.
     pub fn pick(&self, u: f64) -> &EmissiveTriangle {
-        let target = u * self.total();
-        let i = self.cdf.partition_point(|&c| c <= target);
+        let i = self.entry_at(u * self.total());
         &self.triangles[i.min(self.triangles.len() - 1)]
+    }
+
+    /// How many CDF entries are at most `target`: a binary search, or for
+    /// a few emitters a count with no branch to mispredict (a lamp's two
+    /// triangles: a random coin flip for the search's one branch).
+    fn entry_at(&self, target: f64) -> usize {
+        if self.cdf.len() <= 16 {
+            self.cdf.iter().map(|&c| usize::from(c <= target)).sum()
+        } else {
+            self.cdf.partition_point(|&c| c <= target)
+        }
     }
 
     /// [`Self::pick`], and `u` rescaled to [0, 1) within the picked
@@ -122,10 +132,7 @@ impl Emitters {
     /// pick, so one stratified number picks and places the sample.
     pub fn pick_reused(&self, u: f64) -> (&EmissiveTriangle, f64) {
         let target = u * self.total();
-        let i = self
-            .cdf
-            .partition_point(|&c| c <= target)
-            .min(self.triangles.len() - 1);
+        let i = self.entry_at(target).min(self.triangles.len() - 1);
         let lo = if i == 0 { 0.0 } else { self.cdf[i - 1] };
         let rescaled = (target - lo) * self.inverse_weight[i];
         (

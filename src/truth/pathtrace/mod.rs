@@ -23,9 +23,11 @@
 //!
 //! Surfaces reflect on both sides (the normal is turned toward the arriving
 //! path); they emit only from their front. Rays are traced through obvhs's
-//! compressed 8-wide BVH over the flat scene (`rays.rs`, checked against
-//! brute force), not the kernels' BVH: independent of what it measures,
-//! and a path costs 2.1-2.4x less than through the kernels' twin traversal.
+//! compressed 8-wide BVH over the flat scene, or in a scene of at most 64
+//! triangles against every triangle, 8 at a time (`rays.rs`, `packed.rs`,
+//! both checked against brute force); not the kernels' BVH: independent
+//! of what it measures, and a path costs 2.1-2.4x less than through the
+//! kernels' twin traversal (the tree; packed, a further 0.68x).
 //!
 //! Tried and dropped (the Cornell eval points, 4096 paths; each measured as
 //! the spread of the mean over 16 to 24 seeds, or as the paths refinement
@@ -55,7 +57,13 @@
 //! its square root and division, cut a path's time 15% (fixed 4096 paths
 //! 0.137 s to 0.116 s); a first batch of 1024 and sized batches cut the
 //! paths a point needs at 1% from 8768 to 7540 with the cap raised from
-//! 65 536 to 131 072 (the hardest point needs some 85 000).
+//! 65 536 to 131 072 (the hardest point needs some 85 000). Then (one
+//! report, 3 alternating runs): packed triangles in the Cornell box
+//! instead of the tree, 0.89x; the first direction's sine and cosine by
+//! a short series instead of libm, and the emitter picked by a count
+//! instead of a binary search, 0.95x more; the packet's nearest lane
+//! found by halving in registers, 0.8x more (refined to 1%: 0.171 s to
+//! 0.117 s in all).
 
 use crate::bvh::SceneBvh;
 use crate::math::V3;
@@ -67,6 +75,7 @@ use rays::{SurfaceHit, TruthRays};
 use sampling::{cosine_direction, cosine_direction_from, Rng, Strata, StratifiedMean};
 use std::f64::consts::PI;
 
+mod packed;
 mod rays;
 mod sampling;
 

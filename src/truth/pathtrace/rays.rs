@@ -1,7 +1,9 @@
 //! The ground truth's ray queries: obvhs's compressed 8-wide BVH (CWBVH,
 //! Ylitie et al. 2017) over the flat scene's world-space triangles, walked
 //! by its CPU traversal (4 child boxes tested at a time), with a
-//! precomputed Moller-Trumbore triangle test at the leaves.
+//! precomputed Moller-Trumbore triangle test at the leaves; or, in a scene
+//! of at most 64 triangles, no tree: every triangle, 8 at a time
+//! (`packed.rs`, 0.68x the truth's time on the Cornell box).
 //!
 //! Not the kernels' BVH: the truth only needs correct hits, fast, and a
 //! different tree and traversal keep it independent of the code it
@@ -13,6 +15,7 @@
 //! presets and leaf sizes (1 to 8 triangles) read the same within this
 //! machine's noise; so did starting Russian roulette at bounce 0 to 2.
 
+use super::packed::{Packed, PACKED_MAX_TRIANGLES};
 use crate::bvh::SceneBvh;
 use crate::math::V3;
 use crate::reference::math::{cross, dot, sub};
@@ -76,9 +79,19 @@ impl Leaf {
     }
 }
 
+/// How the truth finds hits: a tree, or in a small scene every triangle.
+enum Structure {
+    Empty,
+    /// Leaves in the tree's primitive order: one indirection less per test.
+    Tree {
+        tree: CwBvh,
+        leaves: Vec<Leaf>,
+    },
+    Packed(Packed),
+}
+
 pub(super) struct TruthRays {
-    tree: Option<CwBvh>,
-    leaves: Vec<Leaf>,
+    structure: Structure,
     /// Unit geometric normals, by `SceneBvh` triangle index.
     normals: Vec<V3>,
 }
@@ -97,7 +110,29 @@ fn obvhs_ray(origin: V3, direction: V3, t_max: f32) -> Ray {
 
 impl TruthRays {
     /// `bvh` must be flat: one instance, the identity (`SceneBvh::build_flat`).
+    /// Scenes of at most `PACKED_MAX_TRIANGLES` are packed, larger ones
+    /// get a tree.
     pub(super) fn new(bvh: &SceneBvh) -> Self {
+        Self::with_tree(bvh, bvh.triangles.len() > PACKED_MAX_TRIANGLES)
+    }
+
+    pub(super) fn with_tree(bvh: &SceneBvh, tree: bool) -> Self {
+        let normals = bvh
+            .triangles
+            .iter()
+            .map(|t| normalize(cross(sub(t.v1, t.v0), sub(t.v2, t.v0))))
+            .collect();
+        let structure = if bvh.triangles.is_empty() {
+            Structure::Empty
+        } else if tree {
+            Self::tree(bvh)
+        } else {
+            Structure::Packed(Packed::new(bvh))
+        };
+        Self { structure, normals }
+    }
+
+    fn tree(bvh: &SceneBvh) -> Structure {
         let triangles: Vec<obvhs::triangle::Triangle> = bvh
             .triangles
             .iter()
@@ -107,24 +142,11 @@ impl TruthRays {
                 v2: vec3a(t.v2),
             })
             .collect();
-        let normals = bvh
-            .triangles
-            .iter()
-            .map(|t| normalize(cross(sub(t.v1, t.v0), sub(t.v2, t.v0))))
-            .collect();
-        if triangles.is_empty() {
-            return Self {
-                tree: None,
-                leaves: Vec::new(),
-                normals,
-            };
-        }
         let tree = obvhs::cwbvh::builder::build_cwbvh_from_tris(
             &triangles,
             obvhs::BvhBuildParams::medium_build(),
             &mut std::time::Duration::default(),
         );
-        // Leaves in the tree's primitive order: one indirection less per test.
         let leaves = tree
             .primitive_indices
             .iter()
@@ -133,28 +155,29 @@ impl TruthRays {
                 Leaf::new([t.v0, t.v1, t.v2], i)
             })
             .collect();
-        Self {
-            tree: Some(tree),
-            leaves,
-            normals,
-        }
+        Structure::Tree { tree, leaves }
     }
 
     /// The nearest hit with 0 < t < t_max.
     pub(super) fn closest(&self, origin: V3, direction: V3, t_max: f32) -> Option<SurfaceHit> {
-        let tree = self.tree.as_ref()?;
-        let ray = obvhs_ray(origin, direction, t_max);
-        let mut hit = RayHit::none();
-        let found = tree.ray_traverse(ray, &mut hit, |ray, i| {
-            self.leaves[i].intersect(ray.origin, ray.direction, ray.tmax)
-        });
-        if !found {
-            return None;
-        }
-        let triangle = self.leaves[hit.primitive_id as usize].index;
+        let (t, triangle) = match &self.structure {
+            Structure::Empty => return None,
+            Structure::Packed(packed) => packed.closest(origin, direction, t_max)?,
+            Structure::Tree { tree, leaves } => {
+                let ray = obvhs_ray(origin, direction, t_max);
+                let mut hit = RayHit::none();
+                let found = tree.ray_traverse(ray, &mut hit, |ray, i| {
+                    leaves[i].intersect(ray.origin, ray.direction, ray.tmax)
+                });
+                if !found {
+                    return None;
+                }
+                (hit.t, leaves[hit.primitive_id as usize].index)
+            }
+        };
         let normal = self.normals[triangle as usize];
         Some(SurfaceHit {
-            t: hit.t,
+            t,
             triangle,
             normal,
             front: dot(normal, direction) < 0.0,
@@ -163,13 +186,16 @@ impl TruthRays {
 
     /// Whether anything lies on the ray with 0 < t < t_max.
     pub(super) fn occluded(&self, origin: V3, direction: V3, t_max: f32) -> bool {
-        let Some(tree) = self.tree.as_ref() else {
-            return false;
-        };
-        let ray = obvhs_ray(origin, direction, t_max);
-        !tree.ray_traverse_miss(ray, |ray, i| {
-            self.leaves[i].intersect(ray.origin, ray.direction, ray.tmax)
-        })
+        match &self.structure {
+            Structure::Empty => false,
+            Structure::Packed(packed) => packed.occluded(origin, direction, t_max),
+            Structure::Tree { tree, leaves } => {
+                let ray = obvhs_ray(origin, direction, t_max);
+                !tree.ray_traverse_miss(ray, |ray, i| {
+                    leaves[i].intersect(ray.origin, ray.direction, ray.tmax)
+                })
+            }
+        }
     }
 }
 
@@ -196,8 +222,40 @@ mod tests {
         best
     }
 
+    /// The tree, the packed triangles and, where the CPU has AVX2, the
+    /// packed test compiled without it, whatever the scene's size.
+    fn every_structure(bvh: &SceneBvh) -> Vec<(&'static str, TruthRays)> {
+        let packed = TruthRays::with_tree(bvh, false);
+        let mut all = vec![("tree", TruthRays::with_tree(bvh, true))];
+        if let Structure::Packed(p) = &packed.structure {
+            if p.uses_avx2() {
+                all.push((
+                    "packed, portable",
+                    TruthRays {
+                        structure: Structure::Packed(Packed::new(bvh).portable()),
+                        normals: packed.normals.clone(),
+                    },
+                ));
+            }
+        }
+        all.push(("packed", packed));
+        all
+    }
+
+    /// Scenes up to 64 triangles are packed, larger ones get a tree.
     #[test]
-    fn hits_match_brute_force_and_the_watertight_test_on_the_builtin_scenes() {
+    fn small_scenes_are_packed_and_large_ones_get_a_tree() {
+        let packed = |scene: &crate::scene::Scene| {
+            let rays = TruthRays::new(&SceneBvh::build_flat(scene));
+            matches!(rays.structure, Structure::Packed(_))
+        };
+        assert!(packed(&builtin::cornell()));
+        assert!(packed(&builtin::two_rooms(0.2)));
+        assert!(!packed(&builtin::maze(10_000)));
+    }
+
+    #[test]
+    fn every_structure_hits_what_brute_force_and_the_watertight_test_hit() {
         let mut state = 0x1234_5678_u64;
         let mut next = move || {
             state = state
@@ -211,7 +269,7 @@ mod tests {
             builtin::maze(10_000),
         ] {
             let bvh = SceneBvh::build_flat(&scene);
-            let rays = TruthRays::new(&bvh);
+            let structures = every_structure(&bvh);
             let (lo, hi) = scene.bounds().unwrap();
             let extent = lo.iter().chain(&hi).fold(0.0f32, |m, c| m.max(c.abs()));
             let mut hits = 0;
@@ -235,20 +293,62 @@ mod tests {
                     });
                     d = normalize(d);
                 }
+                let mut origin = origin;
+                let in_plane = next() < 0.1;
+                if in_plane {
+                    // On a vertex's plane, moving in it: a packet's box
+                    // face seen edge-on.
+                    let t = &bvh.triangles
+                        [(next() * bvh.triangles.len() as f32) as usize % bvh.triangles.len()];
+                    let k = (next() * 3.0) as usize % 3;
+                    origin[k] = t.v1[k];
+                    d[k] = 0.0;
+                    if dot(d, d) < 1e-4 {
+                        continue;
+                    }
+                    d = normalize(d);
+                }
                 let t_max = if next() < 0.3 { 0.5 } else { 1e30 };
                 let expected = brute(&bvh, origin, d, t_max);
-                let got = rays.closest(origin, d, t_max);
-                assert_eq!(
-                    got.map(|h| (h.t, h.triangle)),
-                    expected,
-                    "ray {origin:?} {d:?}"
-                );
-                assert_eq!(rays.occluded(origin, d, t_max), expected.is_some());
+                for (name, rays) in &structures {
+                    // The tree's slab test can lose a hit for a ray that
+                    // moves within a box's face (a quantised plane through
+                    // its origin): the truth's rays leave offset origins in
+                    // random directions, so none does in any measurable
+                    // share. The packed boxes are padded against it.
+                    if in_plane && *name == "tree" {
+                        continue;
+                    }
+                    // The nearest distance, bit for bit; where triangles
+                    // tie at it (an edge or vertex they share), any of them.
+                    let got = rays.closest(origin, d, t_max);
+                    assert_eq!(
+                        got.map(|h| h.t),
+                        expected.map(|e| e.0),
+                        "{name}: ray {origin:?} {d:?}"
+                    );
+                    if let Some(hit) = got {
+                        let t = &bvh.triangles[hit.triangle as usize];
+                        let leaf = Leaf::new([t.v0, t.v1, t.v2], hit.triangle);
+                        let again = leaf.intersect(vec3a(origin), vec3a(d), t_max);
+                        assert_eq!(again, hit.t, "{name}: triangle {}", hit.triangle);
+                    }
+                    assert_eq!(
+                        rays.occluded(origin, d, t_max),
+                        expected.is_some(),
+                        "{name}"
+                    );
+                }
                 hits += usize::from(expected.is_some());
                 // The kernels' watertight test finds the same surface, at
                 // the same distance to f32 rounding: both lose a few ULP of
                 // the scene's coordinates to the ray's translation, so the
-                // bound is relative to t plus a few ULP of the extent.
+                // bound is relative to t plus a few ULP of the extent. Not
+                // for rays in a vertex's plane: there an edge seen edge-on
+                // is a hit to one test and a miss to the other.
+                if in_plane {
+                    continue;
+                }
                 let twin = crate::reference::bvh::trace(&bvh, origin, d, t_max, false);
                 match expected {
                     Some((t, _)) => {

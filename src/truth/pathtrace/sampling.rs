@@ -39,13 +39,33 @@ pub(super) fn cosine_direction(n: [f64; 3], u: [f64; 2]) -> [f64; 3] {
     let (x, y) = if a == 0.0 && b == 0.0 {
         (0.0, 0.0)
     } else if a.abs() > b.abs() {
-        let phi = PI / 4.0 * (b / a);
-        (a * phi.cos(), a * phi.sin())
+        let (sin, cos) = sin_cos_quarter(PI / 4.0 * (b / a));
+        (a * cos, a * sin)
     } else {
-        let phi = PI / 2.0 - PI / 4.0 * (a / b);
-        (b * phi.cos(), b * phi.sin())
+        // phi = pi/2 - x: cos phi = sin x, sin phi = cos x.
+        let (sin, cos) = sin_cos_quarter(PI / 4.0 * (a / b));
+        (b * sin, b * cos)
     };
     lift_to_hemisphere(n, x, y)
+}
+
+/// sin x and cos x for |x| <= pi/4, by their Taylor series to x^15 and
+/// x^16 in Horner form: the first terms left out are below 5e-17 there,
+/// so this is f64's precision without libm's range reduction (libm's
+/// sincos was 5% of the truth's time).
+fn sin_cos_quarter(x: f64) -> (f64, f64) {
+    let x2 = x * x;
+    // sin x = x (1 - x^2 / (2 3) (1 - x^2 / (4 5) (...))), innermost first.
+    let mut sin = 1.0;
+    for k in (1..=7u32).rev() {
+        sin = 1.0 - x2 * (1.0 / f64::from(2 * k * (2 * k + 1))) * sin;
+    }
+    // cos x = 1 - x^2 / (1 2) (1 - x^2 / (3 4) (...)).
+    let mut cos = 1.0;
+    for k in (1..=8u32).rev() {
+        cos = 1.0 - x2 * (1.0 / f64::from((2 * k - 1) * 2 * k)) * cos;
+    }
+    (x * sin, cos)
 }
 
 /// A direction with the same density from `rng`, for the bounces that
@@ -177,6 +197,21 @@ mod tests {
                 seen[cell as usize] = true;
             }
             assert!(seen.iter().all(|s| *s));
+        }
+    }
+
+    #[test]
+    fn the_quarter_turn_sine_and_cosine_match_libm() {
+        // Within 2 ulp of libm over |x| <= pi/4 (each Horner step rounds
+        // once, on terms that shrink fast).
+        for i in 0..=10_000 {
+            let x = (f64::from(i) / 5000.0 - 1.0) * PI / 4.0;
+            let (sin, cos) = sin_cos_quarter(x);
+            assert!(
+                (sin - x.sin()).abs() <= 2.0 * f64::EPSILON * x.sin().abs(),
+                "sin {x}"
+            );
+            assert!((cos - x.cos()).abs() <= 2.0 * f64::EPSILON, "cos {x}");
         }
     }
 
