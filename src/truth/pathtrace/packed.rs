@@ -1,7 +1,7 @@
 //! The truth's rays in a small scene: every triangle tested, 8 at a time,
 //! with no tree. Below a few dozen triangles a tree's node tests cost more
-//! than the triangle tests they skip. Random rays inside each scene (2
-//! cores, AVX2, before the halving minimum below): the Cornell box's 32
+//! than the triangle tests they skip. Random rays inside each scene (one
+//! core, AVX2, before the halving minimum below): the Cornell box's 32
 //! triangles read 1.4x the closest-hit rays/s of obvhs's CWBVH, two_rooms'
 //! 56 1.1x, a small maze's 108 0.6x; so `TruthRays` packs scenes of at
 //! most [`PACKED_MAX_TRIANGLES`]. On the Cornell eval points the truth

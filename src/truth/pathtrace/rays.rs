@@ -296,8 +296,8 @@ mod tests {
                 let mut origin = origin;
                 let in_plane = next() < 0.1;
                 if in_plane {
-                    // On a vertex's plane, moving in it: a packet's box
-                    // face seen edge-on.
+                    // On a vertex's plane, moving in it: triangles seen
+                    // edge-on, and box faces the ray runs along.
                     let t = &bvh.triangles
                         [(next() * bvh.triangles.len() as f32) as usize % bvh.triangles.len()];
                     let k = (next() * 3.0) as usize % 3;
@@ -315,7 +315,7 @@ mod tests {
                     // moves within a box's face (a quantised plane through
                     // its origin): the truth's rays leave offset origins in
                     // random directions, so none does in any measurable
-                    // share. The packed boxes are padded against it.
+                    // share. The packed test has no boxes to lose it.
                     if in_plane && *name == "tree" {
                         continue;
                     }
