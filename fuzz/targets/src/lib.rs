@@ -137,6 +137,7 @@ fn fuzz_options() -> gltf::ImportOptions {
             indices: 1 << 16,
             triangles: 1 << 16,
             image_pixels: 1 << 16,
+            instanced_triangles: 1 << 17,
         },
     }
 }

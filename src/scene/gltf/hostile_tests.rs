@@ -551,3 +551,69 @@ fn images_without_a_source_are_warnings_not_panics() {
         );
     }
 }
+
+/// 2000 nodes placing one mesh of 87 381 triangles: a 1.5 MB file whose
+/// scene, flattened to world space (the truth's BVH, the surface points'
+/// sampler), would hold 175 million triangles. Refused at the
+/// instanced-triangle budget, fast; the same file under a budget just big
+/// enough imports every node.
+#[test]
+fn many_nodes_cannot_multiply_one_mesh_past_the_budget() {
+    let indices: Vec<u32> = (0..1 << 18).map(|i| [0, 1, 2, 2, 1, 3][i % 6]).collect();
+    let mut bytes: Vec<u8> = [
+        0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0,
+    ]
+    .iter()
+    .flat_map(|f| f.to_le_bytes())
+    .collect();
+    bytes.extend(indices.iter().flat_map(|i| i.to_le_bytes()));
+    let nodes = (0..2000)
+        .map(|i| format!(r#"{{"mesh": 0, "translation": [{i}, 0, 0]}}"#))
+        .collect::<Vec<_>>()
+        .join(",");
+    let roots = (0..2000)
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(",");
+    let json = format!(
+        r#"{{"asset": {{"version": "2.0"}},
+        "buffers": [{{"byteLength": {len}, "uri": "data:application/octet-stream;base64,{b64}"}}],
+        "bufferViews": [{{"buffer": 0, "byteLength": 48}},
+            {{"buffer": 0, "byteOffset": 48, "byteLength": {ilen}}}],
+        "accessors": [{{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                "min": [0, 0, 0], "max": [1, 1, 0]}},
+            {{"bufferView": 1, "componentType": 5125, "count": {count}, "type": "SCALAR"}}],
+        "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0}}, "indices": 1}}]}}],
+        "nodes": [{nodes}], "scenes": [{{"nodes": [{roots}]}}]}}"#,
+        len = bytes.len(),
+        b64 = base64(&bytes),
+        ilen = 4 * indices.len(),
+        count = indices.len(),
+    );
+    let triangles = (indices.len() / 3) as u64;
+    let json = std::sync::Arc::new(json);
+    let file = json.clone();
+    let result = within("2000 nodes", move || from_slice(file.as_bytes(), None));
+    let limit = ImportBudget::default().instanced_triangles;
+    match result {
+        Err(GltfError::Budget {
+            budget: BudgetKind::InstancedTriangles,
+            needed,
+            limit: l,
+        }) => {
+            assert_eq!(l, limit);
+            // Refused at the first node past the limit.
+            assert!(needed > limit && needed <= limit + triangles, "{needed}");
+        }
+        other => panic!("{other:?}"),
+    }
+    let enough = ImportOptions {
+        budget: ImportBudget {
+            instanced_triangles: 2000 * triangles,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let ok = from_slice_with(json.as_bytes(), None, &enough).unwrap();
+    assert_eq!(ok.scene.instances.len(), 2000);
+}

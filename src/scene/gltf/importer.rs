@@ -403,7 +403,7 @@ impl Importer<'_> {
             let world = parent * super::spec::local_matrix(&node);
             if let Some(mesh) = node.mesh() {
                 if let Some(mesh) = self.mesh(&mesh)? {
-                    self.instance(&node, mesh, &world);
+                    self.instance(&node, mesh, &world)?;
                 }
             }
             if let Some(light) = node.light() {
@@ -415,7 +415,12 @@ impl Importer<'_> {
         Ok(())
     }
 
-    pub(super) fn instance(&mut self, node: &gltf::Node, mesh: u32, world: &Mat4) {
+    pub(super) fn instance(
+        &mut self,
+        node: &gltf::Node,
+        mesh: u32,
+        world: &Mat4,
+    ) -> Result<(), GltfError> {
         let det = Mat3::from_mat4(*world).as_dmat3().determinant();
         // Zero scale hides a node: nothing to hit, and validation would
         // reject the transform. Non-finite ones are left to validation.
@@ -424,11 +429,16 @@ impl Importer<'_> {
             self.warnings.push(format!(
                 "{node}: singular transform (zero scale?); its mesh is skipped"
             ));
-            return;
+            return Ok(());
         }
+        let triangles = self.scene.meshes[mesh as usize].triangles.len();
+        self.resources
+            .spent
+            .charge(BudgetKind::InstancedTriangles, triangles as u64)?;
         let c = world.to_cols_array_2d();
         let transform: Affine = std::array::from_fn(|r| [c[0][r], c[1][r], c[2][r], c[3][r]]);
         self.scene.instances.push(Instance { mesh, transform });
+        Ok(())
     }
 }
 

@@ -32,6 +32,12 @@ pub struct ImportBudget {
     pub triangles: u64,
     /// Texels of the images decoded (each image source once).
     pub image_pixels: u64,
+    /// Triangles summed over every node that places a mesh: what a scene
+    /// flattened to world space holds (the ground truth's BVH, the
+    /// surface points' sampler). A mesh is decoded once however many
+    /// nodes place it, so without this a small file placing one large
+    /// mesh on many nodes asked for gigabytes.
+    pub instanced_triangles: u64,
 }
 
 impl Default for ImportBudget {
@@ -44,6 +50,7 @@ impl Default for ImportBudget {
             indices: 48 << 20,
             triangles: 16 << 20,
             image_pixels: 64 << 20,
+            instanced_triangles: 16 << 20,
         }
     }
 }
@@ -66,6 +73,7 @@ pub enum BudgetKind {
     Indices,
     Triangles,
     ImagePixels,
+    InstancedTriangles,
 }
 
 impl fmt::Display for BudgetKind {
@@ -76,6 +84,7 @@ impl fmt::Display for BudgetKind {
             BudgetKind::Indices => "indices",
             BudgetKind::Triangles => "triangles",
             BudgetKind::ImagePixels => "image_pixels",
+            BudgetKind::InstancedTriangles => "instanced_triangles",
         })
     }
 }
@@ -247,14 +256,14 @@ fn read_prefix(file: std::fs::File, n: u64, expected: u64) -> std::io::Result<Ve
 #[derive(Debug)]
 pub(super) struct Spent {
     budget: ImportBudget,
-    spent: [u64; 5],
+    spent: [u64; 6],
 }
 
 impl Spent {
     pub(super) fn new(budget: ImportBudget) -> Self {
         Self {
             budget,
-            spent: [0; 5],
+            spent: [0; 6],
         }
     }
 
@@ -266,6 +275,7 @@ impl Spent {
             BudgetKind::Indices => (2, b.indices),
             BudgetKind::Triangles => (3, b.triangles),
             BudgetKind::ImagePixels => (4, b.image_pixels),
+            BudgetKind::InstancedTriangles => (5, b.instanced_triangles),
         }
     }
 
