@@ -138,6 +138,7 @@ fn fuzz_options() -> gltf::ImportOptions {
             triangles: 1 << 16,
             image_pixels: 1 << 16,
             instanced_triangles: 1 << 17,
+            lights: 8,
         },
     }
 }

@@ -617,3 +617,47 @@ fn many_nodes_cannot_multiply_one_mesh_past_the_budget() {
     let ok = from_slice_with(json.as_bytes(), None, &enough).unwrap();
     assert_eq!(ok.scene.instances.len(), 2000);
 }
+
+/// 300 nodes each placing a point light, under the default budget of 256
+/// (each light is a shadow ray at every hit of every update): refused at
+/// the 257th; under a budget of 300 all import.
+#[test]
+fn lights_have_a_budget() {
+    let nodes = (0..300)
+        .map(|i| format!(r#"{{"extensions": {{"KHR_lights_punctual": {{"light": 0}}}}, "translation": [{i}, 1, 0]}}"#))
+        .collect::<Vec<_>>()
+        .join(",");
+    let roots = (1..=300)
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(",");
+    let json = super::tests::document(
+        &[0, 1, 2],
+        3,
+        &format!(
+            r#""extensionsUsed": ["KHR_lights_punctual"],
+            "extensions": {{"KHR_lights_punctual": {{"lights": [{{"type": "point", "intensity": 1}}]}}}},
+            "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0}}, "indices": 1}}]}}],
+            "nodes": [{{"mesh": 0}}, {nodes}], "scenes": [{{"nodes": [0, {roots}]}}]"#
+        ),
+    );
+    let limit = ImportBudget::default().lights;
+    assert_eq!(limit, 256);
+    match from_slice(json.as_bytes(), None) {
+        Err(GltfError::Budget {
+            budget: BudgetKind::Lights,
+            needed,
+            limit: l,
+        }) => assert_eq!((needed, l), (limit + 1, limit)),
+        other => panic!("{other:?}"),
+    }
+    let enough = ImportOptions {
+        budget: ImportBudget {
+            lights: 300,
+            ..Default::default()
+        },
+        ..Default::default()
+    };
+    let ok = from_slice_with(json.as_bytes(), None, &enough).unwrap();
+    assert_eq!(ok.scene.lights.len(), 300);
+}

@@ -407,6 +407,7 @@ impl Importer<'_> {
                 }
             }
             if let Some(light) = node.light() {
+                self.resources.spent.charge(BudgetKind::Lights, 1)?;
                 self.scene.lights.push(convert_light(&light, &world));
             }
             let children: Vec<_> = node.children().collect();

@@ -38,6 +38,11 @@ pub struct ImportBudget {
     /// nodes place it, so without this a small file placing one large
     /// mesh on many nodes asked for gigabytes.
     pub instanced_triangles: u64,
+    /// Punctual lights placed by nodes. Each costs a shadow ray at every
+    /// probe ray's hit in every update (and at every path vertex of the
+    /// truth), so a file of a few megabytes naming 100 000 lights made an
+    /// update take minutes.
+    pub lights: u64,
 }
 
 impl Default for ImportBudget {
@@ -51,6 +56,7 @@ impl Default for ImportBudget {
             triangles: 16 << 20,
             image_pixels: 64 << 20,
             instanced_triangles: 16 << 20,
+            lights: 256,
         }
     }
 }
@@ -74,6 +80,7 @@ pub enum BudgetKind {
     Triangles,
     ImagePixels,
     InstancedTriangles,
+    Lights,
 }
 
 impl fmt::Display for BudgetKind {
@@ -85,6 +92,7 @@ impl fmt::Display for BudgetKind {
             BudgetKind::Triangles => "triangles",
             BudgetKind::ImagePixels => "image_pixels",
             BudgetKind::InstancedTriangles => "instanced_triangles",
+            BudgetKind::Lights => "lights",
         })
     }
 }
@@ -256,14 +264,14 @@ fn read_prefix(file: std::fs::File, n: u64, expected: u64) -> std::io::Result<Ve
 #[derive(Debug)]
 pub(super) struct Spent {
     budget: ImportBudget,
-    spent: [u64; 6],
+    spent: [u64; 7],
 }
 
 impl Spent {
     pub(super) fn new(budget: ImportBudget) -> Self {
         Self {
             budget,
-            spent: [0; 6],
+            spent: [0; 7],
         }
     }
 
@@ -276,6 +284,7 @@ impl Spent {
             BudgetKind::Triangles => (3, b.triangles),
             BudgetKind::ImagePixels => (4, b.image_pixels),
             BudgetKind::InstancedTriangles => (5, b.instanced_triangles),
+            BudgetKind::Lights => (6, b.lights),
         }
     }
 
