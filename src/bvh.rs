@@ -371,6 +371,21 @@ impl SceneBvh {
         bvh
     }
 
+    /// Whether flattening `scene` keeps its size: its instances place at
+    /// most twice the triangles its meshes hold (or 65 536 in all). A
+    /// scene that places one mesh many times stays in two levels, which
+    /// hold each mesh once.
+    pub fn flattening_fits(scene: &Scene) -> bool {
+        let held: usize = scene.meshes.iter().map(|m| m.triangles.len()).sum();
+        let placed: usize = scene
+            .instances
+            .iter()
+            .filter_map(|i| scene.meshes.get(i.mesh as usize))
+            .map(|m| m.triangles.len())
+            .sum();
+        placed <= (2 * held).max(1 << 16)
+    }
+
     /// Whether this is [`SceneBvh::build_flat`]'s one-level BVH.
     pub fn is_flat(&self) -> bool {
         self.flat

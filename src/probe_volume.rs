@@ -283,7 +283,7 @@ impl<B: Backend> ProbeVolume<B> {
         let distance = storage("distance atlas", distance_bytes)?;
         let probe_data = storage("probe data", 16 * probes)?;
         let variability = storage("probe variability", 16 * probes)?;
-        let bvh = if settings.trace.flatten_static {
+        let bvh = if settings.trace.flatten_static && SceneBvh::flattening_fits(scene) {
             SceneBvh::build_flat(scene)
         } else {
             SceneBvh::build(scene)

@@ -217,9 +217,9 @@ pub struct RayBudget {
 
 /// The trace kernel's candidate speed-ups, each selectable so `bench trace`
 /// can time it alone against the kernel before it (`PREVIOUS`) in one run.
-/// The default holds what paid on lavapipe: only `skip_zero_weights`
-/// (kernels/README.md, "Trace order", has the numbers). None changes a
-/// result beyond the rounding `flatten_static` states.
+/// The default holds what paid on lavapipe: `skip_zero_weights` and
+/// `flatten_static` (kernels/README.md, "Trace order", has the numbers).
+/// None changes a result beyond the rounding `flatten_static` states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TraceOptions {
     /// Ray i of neighbouring probes on neighbouring threads (trace.wgsl
@@ -235,7 +235,9 @@ pub struct TraceOptions {
     /// bottom level (`SceneBvh::build_flat`) until an instance moves;
     /// off: two levels from the start. Hits agree up to the rounding of
     /// the instance transform (none for identity transforms), and the
-    /// triangle found at a shared edge may be the other one.
+    /// triangle found at a shared edge may be the other one. A scene whose
+    /// instances place a mesh many times stays in two levels
+    /// (`SceneBvh::flattening_fits`).
     pub flatten_static: bool,
 }
 
@@ -272,6 +274,7 @@ impl Default for TraceOptions {
     fn default() -> Self {
         Self {
             skip_zero_weights: true,
+            flatten_static: true,
             ..Self::PREVIOUS
         }
     }

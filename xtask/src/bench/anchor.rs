@@ -145,16 +145,16 @@ impl<B: Backend> ClosestHit<B> {
 
 /// The closest-hit kernel's variants: (name, coherent ray order, entry
 /// distances, flat BVH). The first is the previous kernel on probe-major
-/// rays, which is also today's default (no candidate paid for traversal).
+/// rays; today's default adds the flat BVH (`TraceOptions::default`).
 const VARIANTS: [(&str, bool, bool, bool); 5] = [
-    ("previous = today", false, false, false),
+    ("previous", false, false, false),
     ("coherent rays", true, false, false),
     ("entry distances", false, true, false),
-    ("flat BVH", false, false, true),
+    ("flat BVH = today", false, false, true),
     ("all on", true, true, true),
 ];
 /// The variant today's kernel runs, and its ray order's Embree column.
-const TODAY: usize = 0;
+const TODAY: usize = 3;
 
 /// Median rays/s of each variant, timed interleaved (one run of each a
 /// round, the order reversed every other round), and today's hits.
