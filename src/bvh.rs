@@ -460,6 +460,34 @@ fn world_bounds(b: &Aabb, m: &Affine) -> Aabb {
 mod tests {
     use super::*;
 
+    /// Scenes whose instances place each mesh about once flatten; one
+    /// that places a 12-triangle mesh 6000 times (72 000 triangles from
+    /// 12) does not: `ProbeVolume::new` then builds two levels.
+    #[test]
+    fn flattening_fits_only_where_it_keeps_the_size() {
+        use crate::scene::builtin;
+        assert!(SceneBvh::flattening_fits(&builtin::cornell()));
+        assert!(SceneBvh::flattening_fits(&builtin::maze(10_000)));
+        let mut scene = builtin::furnace();
+        let instance = scene.instances[0];
+        scene.instances = (0..6000)
+            .map(|i| {
+                let mut placed = instance;
+                placed.transform[0][3] += i as f32;
+                placed
+            })
+            .collect();
+        let placed: usize = scene
+            .instances
+            .iter()
+            .map(|i| scene.meshes[i.mesh as usize].triangles.len())
+            .sum();
+        assert!(placed > 1 << 16, "{placed}");
+        assert!(!SceneBvh::flattening_fits(&scene));
+        scene.instances.truncate(100);
+        assert!(SceneBvh::flattening_fits(&scene), "within 65 536 in all");
+    }
+
     #[test]
     fn union_with_an_empty_box_changes_nothing() {
         let mut b = Aabb {
