@@ -342,11 +342,11 @@ fn files_are_read_only_up_to_their_declared_length() {
     ));
 }
 
-/// 1000 primitives on one 1 MiB index accessor: 87 million triangles
-/// from a 1.4 MB file, refused at the triangle budget, after the accessor
-/// was decoded once.
-#[test]
-fn shared_accessors_cannot_multiply_work() {
+/// One quad's 4 vertices and a 1 MiB index accessor of 2^18 indices
+/// (87 381 triangles), used by `primitives` primitives of one mesh placed
+/// by `nodes` root nodes a metre apart: a 1.4-1.5 MB file that asks for
+/// 87 381 x primitives x nodes triangles.
+fn one_large_index_accessor(primitives: usize, nodes: usize) -> String {
     let indices: Vec<u32> = (0..1 << 18).map(|i| [0, 1, 2, 2, 1, 3][i % 6]).collect();
     let mut bytes: Vec<u8> = [
         0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0,
@@ -356,8 +356,16 @@ fn shared_accessors_cannot_multiply_work() {
     .collect();
     bytes.extend(indices.iter().flat_map(|i| i.to_le_bytes()));
     let primitive = r#"{"attributes": {"POSITION": 0}, "indices": 1}"#;
-    let primitives = vec![primitive; 1000].join(",");
-    let json = format!(
+    let primitives = vec![primitive; primitives].join(",");
+    let node_list = (0..nodes)
+        .map(|i| format!(r#"{{"mesh": 0, "translation": [{i}, 0, 0]}}"#))
+        .collect::<Vec<_>>()
+        .join(",");
+    let roots = (0..nodes)
+        .map(|i| i.to_string())
+        .collect::<Vec<_>>()
+        .join(",");
+    format!(
         r#"{{"asset": {{"version": "2.0"}},
         "buffers": [{{"byteLength": {len}, "uri": "data:application/octet-stream;base64,{b64}"}}],
         "bufferViews": [{{"buffer": 0, "byteLength": 48}},
@@ -366,12 +374,20 @@ fn shared_accessors_cannot_multiply_work() {
                 "min": [0, 0, 0], "max": [1, 1, 0]}},
             {{"bufferView": 1, "componentType": 5125, "count": {count}, "type": "SCALAR"}}],
         "meshes": [{{"primitives": [{primitives}]}}],
-        "nodes": [{{"mesh": 0}}], "scenes": [{{"nodes": [0]}}]}}"#,
+        "nodes": [{node_list}], "scenes": [{{"nodes": [{roots}]}}]}}"#,
         len = bytes.len(),
         b64 = base64(&bytes),
         ilen = 4 * indices.len(),
         count = indices.len(),
-    );
+    )
+}
+
+/// 1000 primitives on one 1 MiB index accessor: 87 million triangles
+/// from a 1.4 MB file, refused at the triangle budget, after the accessor
+/// was decoded once.
+#[test]
+fn shared_accessors_cannot_multiply_work() {
+    let json = one_large_index_accessor(1000, 1);
     let result = within("1000 primitives", move || from_slice(json.as_bytes(), None));
     let limit = ImportBudget::default().triangles;
     assert!(
@@ -559,38 +575,8 @@ fn images_without_a_source_are_warnings_not_panics() {
 /// enough imports every node.
 #[test]
 fn many_nodes_cannot_multiply_one_mesh_past_the_budget() {
-    let indices: Vec<u32> = (0..1 << 18).map(|i| [0, 1, 2, 2, 1, 3][i % 6]).collect();
-    let mut bytes: Vec<u8> = [
-        0.0f32, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 1.0, 1.0, 0.0,
-    ]
-    .iter()
-    .flat_map(|f| f.to_le_bytes())
-    .collect();
-    bytes.extend(indices.iter().flat_map(|i| i.to_le_bytes()));
-    let nodes = (0..2000)
-        .map(|i| format!(r#"{{"mesh": 0, "translation": [{i}, 0, 0]}}"#))
-        .collect::<Vec<_>>()
-        .join(",");
-    let roots = (0..2000)
-        .map(|i| i.to_string())
-        .collect::<Vec<_>>()
-        .join(",");
-    let json = format!(
-        r#"{{"asset": {{"version": "2.0"}},
-        "buffers": [{{"byteLength": {len}, "uri": "data:application/octet-stream;base64,{b64}"}}],
-        "bufferViews": [{{"buffer": 0, "byteLength": 48}},
-            {{"buffer": 0, "byteOffset": 48, "byteLength": {ilen}}}],
-        "accessors": [{{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
-                "min": [0, 0, 0], "max": [1, 1, 0]}},
-            {{"bufferView": 1, "componentType": 5125, "count": {count}, "type": "SCALAR"}}],
-        "meshes": [{{"primitives": [{{"attributes": {{"POSITION": 0}}, "indices": 1}}]}}],
-        "nodes": [{nodes}], "scenes": [{{"nodes": [{roots}]}}]}}"#,
-        len = bytes.len(),
-        b64 = base64(&bytes),
-        ilen = 4 * indices.len(),
-        count = indices.len(),
-    );
-    let triangles = (indices.len() / 3) as u64;
+    let json = one_large_index_accessor(1, 2000);
+    let triangles = (1u64 << 18) / 3;
     let json = std::sync::Arc::new(json);
     let file = json.clone();
     let result = within("2000 nodes", move || from_slice(file.as_bytes(), None));
