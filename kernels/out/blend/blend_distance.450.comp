@@ -420,19 +420,13 @@ CachedRay load_ray(uvec2 span, uint ray) {
         local_7 = false;
     }
     bool valid = local_7;
-    return CachedRay(vec4(_e46, distance_), vec4(_e31, (valid ? 1.0 : 0.0)));
+    vec3 kept = (valid ? _e46 : vec3(0.0));
+    return CachedRay(vec4(kept, distance_), vec4(_e31, 1.0));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_8 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
-    if (!((r.radiance.w == 0.0))) {
-        local_8 = (cosine == 0.0);
-    } else {
-        local_8 = true;
-    }
-    bool _e19 = local_8;
-    if (_e19) {
+    if ((cosine == 0.0)) {
         return acc;
     }
     if (irradiance) {
@@ -441,58 +435,58 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
         }
         return acc;
     }
-    float _e31 = _group_0_binding_14_cs.distance_exponent;
-    float w_7 = pow(cosine, _e31);
-    float _e38 = _group_0_binding_14_cs.distance_clamp;
-    float t_3 = min(abs(r.direction.w), _e38);
+    float _e22 = _group_0_binding_14_cs.distance_exponent;
+    float w_7 = pow(cosine, _e22);
+    float _e29 = _group_0_binding_14_cs.distance_clamp;
+    float t_3 = min(abs(r.direction.w), _e29);
     return (acc + vec4((w_7 * t_3), ((w_7 * t_3) * t_3), 0.0, w_7));
 }
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
+    bool local_8 = false;
     bool local_9 = false;
     bool local_10 = false;
     bool local_11 = false;
     bool local_12 = false;
-    bool local_13 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_9 = (t_1.x == last);
+        local_8 = (t_1.x == last);
     } else {
-        local_9 = true;
+        local_8 = true;
     }
-    bool _e14 = local_9;
+    bool _e14 = local_8;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_11 = (t_1.y == last);
+            local_10 = (t_1.y == last);
         } else {
-            local_11 = true;
+            local_10 = true;
         }
-        bool _e26 = local_11;
-        local_10 = _e26;
+        bool _e26 = local_10;
+        local_9 = _e26;
     } else {
-        local_10 = false;
+        local_9 = false;
     }
-    bool _e28 = local_10;
+    bool _e28 = local_9;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_12 = (t_1.y == last);
+        local_11 = (t_1.y == last);
     } else {
-        local_12 = true;
+        local_11 = true;
     }
-    bool _e49 = local_12;
+    bool _e49 = local_11;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_13 = (t_1.x == last);
+            local_12 = (t_1.x == last);
         } else {
-            local_13 = true;
+            local_12 = true;
         }
-        bool _e67 = local_13;
+        bool _e67 = local_12;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -502,36 +496,36 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
+    bool local_13 = false;
     bool local_14 = false;
-    bool local_15 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_14 = _e9;
+        local_13 = _e9;
+    } else {
+        local_13 = true;
+    }
+    bool _e11 = local_13;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_14 = (_e18 == PROBE_REACTIVATED);
     } else {
         local_14 = true;
     }
-    bool _e11 = local_14;
-    if (!(_e11)) {
-        float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_15 = (_e18 == PROBE_REACTIVATED);
-    } else {
-        local_15 = true;
-    }
-    bool _e22 = local_15;
+    bool _e22 = local_14;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_16 = false;
+    bool local_15 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_16 = (_e9 == PROBE_INACTIVE);
+        local_15 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_16 = true;
+        local_15 = true;
     }
-    bool _e13 = local_16;
+    bool _e13 = local_15;
     return _e13;
 }
 
@@ -547,40 +541,41 @@ float hysteresis_for(float change, bool restart, uint rays) {
     return _e17;
 }
 
-TileThread tile_thread(uvec3 local_17) {
+TileThread tile_thread(uvec3 local_16) {
+    bool local_17 = false;
     bool local_18 = false;
     bool local_19 = false;
-    bool local_20 = false;
-    if ((local_17.x >= 1u)) {
-        local_18 = (local_17.x <= 6u);
+    if ((local_16.x >= 1u)) {
+        local_17 = (local_16.x <= 6u);
+    } else {
+        local_17 = false;
+    }
+    bool _e13 = local_17;
+    if (_e13) {
+        local_18 = (local_16.y >= 1u);
     } else {
         local_18 = false;
     }
-    bool _e13 = local_18;
-    if (_e13) {
-        local_19 = (local_17.y >= 1u);
+    bool _e20 = local_18;
+    if (_e20) {
+        local_19 = (local_16.y <= 6u);
     } else {
         local_19 = false;
     }
-    bool _e20 = local_19;
-    if (_e20) {
-        local_20 = (local_17.y <= 6u);
-    } else {
-        local_20 = false;
-    }
-    bool interior = local_20;
-    uvec2 texel_2 = (min(max(local_17.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool interior = local_19;
+    uvec2 texel_2 = (min(max(local_16.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_17.y * TILE) + local_17.x), interior, _e41);
+    return TileThread(6u, ((local_16.y * TILE) + local_16.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_1 = 0u;
-    bool local_21 = false;
+    bool local_20 = false;
     uint start = 0u;
     uint k_2 = 0u;
-    bool local_22 = false;
+    bool local_21 = false;
+    CachedRay r_1 = CachedRay(vec4(0.0), vec4(0.0));
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -597,11 +592,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_1;
             if ((_e22 < rays_1)) {
-                local_21 = interior_1;
+                local_20 = interior_1;
             } else {
-                local_21 = false;
+                local_20 = false;
             }
-            bool _e27 = local_21;
+            bool _e27 = local_20;
             if (_e27) {
             } else {
                 break;
@@ -621,8 +616,8 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e76 = start;
-            start = (_e76 + 64u);
+            uint _e81 = start;
+            start = (_e81 + 64u);
         }
         loop_init_2 = false;
         uint _e37 = start;
@@ -636,7 +631,9 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 uint _e42 = start;
                 CachedRay _e44 = load_ray(span_1, (_e42 + lin));
                 cached_direction[lin] = _e44.direction;
-                cached_radiance[lin] = _e44.radiance;
+                if (irradiance_1) {
+                    cached_radiance[lin] = _e44.radiance;
+                }
             }
             memoryBarrierShared();
             barrier();
@@ -646,37 +643,42 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e73 = k_2;
-                    k_2 = (_e73 + 1u);
+                    uint _e78 = k_2;
+                    k_2 = (_e78 + 1u);
                 }
                 loop_init_3 = false;
                 uint _e56 = k_2;
                 if ((_e56 < count_2)) {
-                    local_22 = interior_1;
+                    local_21 = interior_1;
                 } else {
-                    local_22 = false;
+                    local_21 = false;
                 }
-                bool _e61 = local_22;
+                bool _e61 = local_21;
                 if (_e61) {
                 } else {
                     break;
                 }
                 {
-                    vec4 _e62 = acc_1;
-                    uint _e64 = k_2;
-                    vec4 _e66 = cached_direction[_e64];
-                    uint _e68 = k_2;
-                    vec4 _e70 = cached_radiance[_e68];
-                    vec4 _e72 = accumulate(_e62, direction_1, CachedRay(_e66, _e70), irradiance_1);
-                    acc_1 = _e72;
+                    uint _e63 = k_2;
+                    vec4 _e65 = cached_direction[_e63];
+                    r_1 = CachedRay(_e65, vec4(0.0));
+                    if (irradiance_1) {
+                        uint _e72 = k_2;
+                        vec4 _e74 = cached_radiance[_e72];
+                        r_1.radiance = _e74;
+                    }
+                    vec4 _e75 = acc_1;
+                    CachedRay _e76 = r_1;
+                    vec4 _e77 = accumulate(_e75, direction_1, _e76, irradiance_1);
+                    acc_1 = _e77;
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e78 = acc_1;
-    return _e78;
+    vec4 _e83 = acc_1;
+    return _e83;
 }
 
 void main() {

@@ -521,7 +521,8 @@ CachedRay load_ray(
         local_7 = false;
     }
     bool valid = local_7;
-    return CachedRay {metal::float4(_e46, distance), metal::float4(_e31, valid ? 1.0 : 0.0)};
+    metal::float3 kept = valid ? _e46 : metal::float3(0.0);
+    return CachedRay {metal::float4(kept, distance), metal::float4(_e31, 1.0)};
 }
 
 metal::float4 accumulate(
@@ -531,15 +532,8 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_8 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
-    if (!((r.radiance.w == 0.0))) {
-        local_8 = cosine == 0.0;
-    } else {
-        local_8 = true;
-    }
-    bool _e19 = local_8;
-    if (_e19) {
+    if (cosine == 0.0) {
         return acc;
     }
     if (irradiance) {
@@ -548,10 +542,10 @@ metal::float4 accumulate(
         }
         return acc;
     }
-    float _e31 = volume.distance_exponent;
-    float w_7 = metal::pow(cosine, _e31);
-    float _e38 = volume.distance_clamp;
-    float t_3 = metal::min(metal::abs(r.direction.w), _e38);
+    float _e22 = volume.distance_exponent;
+    float w_7 = metal::pow(cosine, _e22);
+    float _e29 = volume.distance_clamp;
+    float t_3 = metal::min(metal::abs(r.direction.w), _e29);
     return acc + metal::float4(w_7 * t_3, (w_7 * t_3) * t_3, 0.0, w_7);
 }
 
@@ -560,49 +554,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
+    bool local_8 = {};
     bool local_9 = {};
     bool local_10 = {};
     bool local_11 = {};
     bool local_12 = {};
-    bool local_13 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_9 = t_1.x == last;
+        local_8 = t_1.x == last;
     } else {
-        local_9 = true;
+        local_8 = true;
     }
-    bool _e14 = local_9;
+    bool _e14 = local_8;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_11 = t_1.y == last;
+            local_10 = t_1.y == last;
         } else {
-            local_11 = true;
+            local_10 = true;
         }
-        bool _e26 = local_11;
-        local_10 = _e26;
+        bool _e26 = local_10;
+        local_9 = _e26;
     } else {
-        local_10 = false;
+        local_9 = false;
     }
-    bool _e28 = local_10;
+    bool _e28 = local_9;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_12 = t_1.y == last;
+        local_11 = t_1.y == last;
     } else {
-        local_12 = true;
+        local_11 = true;
     }
-    bool _e49 = local_12;
+    bool _e49 = local_11;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_13 = t_1.x == last;
+            local_12 = t_1.x == last;
         } else {
-            local_13 = true;
+            local_12 = true;
         }
-        bool _e67 = local_13;
+        bool _e67 = local_12;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -617,23 +611,23 @@ bool probe_restarts(
     device type_11 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
+    bool local_13 = {};
     bool local_14 = {};
-    bool local_15 = {};
     uint _e3 = volume.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5, volume);
-        local_14 = _e9;
+        local_13 = _e9;
+    } else {
+        local_13 = true;
+    }
+    bool _e11 = local_13;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_14 = _e18 == PROBE_REACTIVATED;
     } else {
         local_14 = true;
     }
-    bool _e11 = local_14;
-    if (!(_e11)) {
-        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_15 = _e18 == PROBE_REACTIVATED;
-    } else {
-        local_15 = true;
-    }
-    bool _e22 = local_15;
+    bool _e22 = local_14;
     return _e22;
 }
 
@@ -643,15 +637,15 @@ bool probe_skipped(
     device type_11 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_16 = {};
+    bool local_15 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((probe_6 >= _e1))) {
         float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_16 = _e9 == PROBE_INACTIVE;
+        local_15 = _e9 == PROBE_INACTIVE;
     } else {
-        local_16 = true;
+        local_15 = true;
     }
-    bool _e13 = local_16;
+    bool _e13 = local_15;
     return _e13;
 }
 
@@ -673,32 +667,32 @@ float hysteresis_for(
 }
 
 TileThread tile_thread(
-    metal::uint3 local_17
+    metal::uint3 local_16
 ) {
+    bool local_17 = {};
     bool local_18 = {};
     bool local_19 = {};
-    bool local_20 = {};
-    if (local_17.x >= 1u) {
-        local_18 = local_17.x <= 6u;
+    if (local_16.x >= 1u) {
+        local_17 = local_16.x <= 6u;
+    } else {
+        local_17 = false;
+    }
+    bool _e13 = local_17;
+    if (_e13) {
+        local_18 = local_16.y >= 1u;
     } else {
         local_18 = false;
     }
-    bool _e13 = local_18;
-    if (_e13) {
-        local_19 = local_17.y >= 1u;
+    bool _e20 = local_18;
+    if (_e20) {
+        local_19 = local_16.y <= 6u;
     } else {
         local_19 = false;
     }
-    bool _e20 = local_19;
-    if (_e20) {
-        local_20 = local_17.y <= 6u;
-    } else {
-        local_20 = false;
-    }
-    bool interior = local_20;
-    metal::uint2 texel_2 = metal::min(metal::max(local_17.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool interior = local_19;
+    metal::uint2 texel_2 = metal::min(metal::max(local_16.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_17.y * TILE) + local_17.x, interior, {}, _e41};
+    return TileThread {6u, (local_16.y * TILE) + local_16.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
@@ -713,10 +707,11 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_1 = {};
-    bool local_21 = {};
+    bool local_20 = {};
     uint start = {};
     uint k_2 = {};
-    bool local_22 = {};
+    bool local_21 = {};
+    CachedRay r_1 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -736,11 +731,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_1;
             if (_e22 < rays_1) {
-                local_21 = interior_1;
+                local_20 = interior_1;
             } else {
-                local_21 = false;
+                local_20 = false;
             }
-            bool _e27 = local_21;
+            bool _e27 = local_20;
             if (_e27) {
             } else {
                 break;
@@ -763,8 +758,8 @@ metal::float4 gather_rays(
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e76 = start;
-            start = _e76 + 64u;
+            uint _e81 = start;
+            start = _e81 + 64u;
         }
         loop_init_2 = false;
         uint _e37 = start;
@@ -778,7 +773,9 @@ metal::float4 gather_rays(
                 uint _e42 = start;
                 CachedRay _e44 = load_ray(span_1, _e42 + lin, volume, ray_data_, _buffer_sizes);
                 cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e44.direction;
-                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e44.radiance;
+                if (irradiance_1) {
+                    cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e44.radiance;
+                }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
             uint _e51 = start;
@@ -790,36 +787,41 @@ metal::float4 gather_rays(
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e73 = k_2;
-                    k_2 = _e73 + 1u;
+                    uint _e78 = k_2;
+                    k_2 = _e78 + 1u;
                 }
                 loop_init_3 = false;
                 uint _e56 = k_2;
                 if (_e56 < count_2) {
-                    local_22 = interior_1;
+                    local_21 = interior_1;
                 } else {
-                    local_22 = false;
+                    local_21 = false;
                 }
-                bool _e61 = local_22;
+                bool _e61 = local_21;
                 if (_e61) {
                 } else {
                     break;
                 }
                 {
-                    metal::float4 _e62 = acc_1;
-                    uint _e64 = k_2;
-                    metal::float4 _e66 = cached_direction.inner[metal::min(unsigned(_e64), 255u)];
-                    uint _e68 = k_2;
-                    metal::float4 _e70 = cached_radiance.inner[metal::min(unsigned(_e68), 255u)];
-                    metal::float4 _e72 = accumulate(_e62, direction_1, CachedRay {_e66, _e70}, irradiance_1, volume);
-                    acc_1 = _e72;
+                    uint _e63 = k_2;
+                    metal::float4 _e65 = cached_direction.inner[metal::min(unsigned(_e63), 255u)];
+                    r_1 = CachedRay {_e65, metal::float4(0.0)};
+                    if (irradiance_1) {
+                        uint _e72 = k_2;
+                        metal::float4 _e74 = cached_radiance.inner[metal::min(unsigned(_e72), 255u)];
+                        r_1.radiance = _e74;
+                    }
+                    metal::float4 _e75 = acc_1;
+                    CachedRay _e76 = r_1;
+                    metal::float4 _e77 = accumulate(_e75, direction_1, _e76, irradiance_1, volume);
+                    acc_1 = _e77;
                 }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    metal::float4 _e78 = acc_1;
-    return _e78;
+    metal::float4 _e83 = acc_1;
+    return _e83;
 }
 
 struct blend_distanceInput {

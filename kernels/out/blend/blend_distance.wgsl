@@ -569,7 +569,8 @@ struct CachedRay {
 }
 
 // Ray `ray` of the probe whose rays are `span`: direction and distance,
-// and the radiance with w = 1 when the ray may be used (finite values only).
+// and the radiance; a ray that may not be used (a non-finite value) has a
+// zero direction.
 fn load_ray(span: vec2u, ray: u32) -> CachedRay {
     let encoding = volume.ray_encoding;
     let stride = encoding_words(encoding) + 1u;
@@ -582,12 +583,19 @@ fn load_ray(span: vec2u, ray: u32) -> CachedRay {
     let distance = bitcast<f32>(ray_data[base + stride - 1u]);
     let direction = probe_ray_direction(ray, span.y, volume.fixed_rays, volume.rotation);
     let valid = f32_all_finite3(radiance) && f32_is_finite(distance);
-    return CachedRay(vec4f(direction, distance), vec4f(radiance, select(0.0, 1.0, valid)));
+    // A ray that may not be used gets no direction: every texel then reads
+    // its cosine as 0 and skips it, so the distance blend reads only the
+    // cached direction, not the radiance too. On lavapipe a workgroup load
+    // inside a loop is a loop over the lanes; half the loads took the
+    // distance pass from 14.7-19.7 ms to 10.2-11.6 ms (64 probes x 256
+    // rays, ash, 2 alternating runs).
+    let kept = select(vec3f(0.0), direction, valid);
+    return CachedRay(vec4f(kept, distance), vec4f(radiance, 1.0));
 }
 
 fn accumulate(acc: vec4f, direction: vec3f, r: CachedRay, irradiance: bool) -> vec4f {
     let cosine = max(dot(direction, r.direction.xyz), 0.0);
-    if r.radiance.w == 0.0 || cosine == 0.0 {
+    if cosine == 0.0 {
         return acc;
     }
     if irradiance {
@@ -698,12 +706,18 @@ fn gather_rays(span: vec2u, t: TileThread, irradiance: bool) -> vec4f {
         if start + lin < rays {
             let r = load_ray(span, start + lin);
             cached_direction[lin] = r.direction;
-            cached_radiance[lin] = r.radiance;
+            if irradiance {
+                cached_radiance[lin] = r.radiance;
+            }
         }
         workgroupBarrier();
         let count = min(threads, rays - start);
         for (var k = 0u; k < count && interior; k = k + 1u) {
-            acc = accumulate(acc, direction, CachedRay(cached_direction[k], cached_radiance[k]), irradiance);
+            var r = CachedRay(cached_direction[k], vec4f(0.0));
+            if irradiance {
+                r.radiance = cached_radiance[k];
+            }
+            acc = accumulate(acc, direction, r, irradiance);
         }
         workgroupBarrier();
     }

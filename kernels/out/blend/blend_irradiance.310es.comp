@@ -578,19 +578,13 @@ CachedRay load_ray(uvec2 span, uint ray) {
         local_9 = false;
     }
     bool valid = local_9;
-    return CachedRay(vec4(_e46, distance_), vec4(_e31, (valid ? 1.0 : 0.0)));
+    vec3 kept = (valid ? _e46 : vec3(0.0));
+    return CachedRay(vec4(kept, distance_), vec4(_e31, 1.0));
 }
 
 vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
-    bool local_10 = false;
     float cosine = max(dot(direction, r.direction.xyz), 0.0);
-    if (!((r.radiance.w == 0.0))) {
-        local_10 = (cosine == 0.0);
-    } else {
-        local_10 = true;
-    }
-    bool _e19 = local_10;
-    if (_e19) {
+    if ((cosine == 0.0)) {
         return acc;
     }
     if (irradiance) {
@@ -599,58 +593,58 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
         }
         return acc;
     }
-    float _e31 = _group_0_binding_14_cs.distance_exponent;
-    float w_7 = pow(cosine, _e31);
-    float _e38 = _group_0_binding_14_cs.distance_clamp;
-    float t_3 = min(abs(r.direction.w), _e38);
+    float _e22 = _group_0_binding_14_cs.distance_exponent;
+    float w_7 = pow(cosine, _e22);
+    float _e29 = _group_0_binding_14_cs.distance_clamp;
+    float t_3 = min(abs(r.direction.w), _e29);
     return (acc + vec4((w_7 * t_3), ((w_7 * t_3) * t_3), 0.0, w_7));
 }
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
+    bool local_10 = false;
     bool local_11 = false;
     bool local_12 = false;
     bool local_13 = false;
     bool local_14 = false;
-    bool local_15 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_11 = (t_1.x == last);
+        local_10 = (t_1.x == last);
     } else {
-        local_11 = true;
+        local_10 = true;
     }
-    bool _e14 = local_11;
+    bool _e14 = local_10;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_13 = (t_1.y == last);
+            local_12 = (t_1.y == last);
         } else {
-            local_13 = true;
+            local_12 = true;
         }
-        bool _e26 = local_13;
-        local_12 = _e26;
+        bool _e26 = local_12;
+        local_11 = _e26;
     } else {
-        local_12 = false;
+        local_11 = false;
     }
-    bool _e28 = local_12;
+    bool _e28 = local_11;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_14 = (t_1.y == last);
+        local_13 = (t_1.y == last);
     } else {
-        local_14 = true;
+        local_13 = true;
     }
-    bool _e49 = local_14;
+    bool _e49 = local_13;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_15 = (t_1.x == last);
+            local_14 = (t_1.x == last);
         } else {
-            local_15 = true;
+            local_14 = true;
         }
-        bool _e67 = local_15;
+        bool _e67 = local_14;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -660,36 +654,36 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
+    bool local_15 = false;
     bool local_16 = false;
-    bool local_17 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_16 = _e9;
+        local_15 = _e9;
+    } else {
+        local_15 = true;
+    }
+    bool _e11 = local_15;
+    if (!(_e11)) {
+        float _e18 = _group_0_binding_17_cs[probe_5].w;
+        local_16 = (_e18 == PROBE_REACTIVATED);
     } else {
         local_16 = true;
     }
-    bool _e11 = local_16;
-    if (!(_e11)) {
-        float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_17 = (_e18 == PROBE_REACTIVATED);
-    } else {
-        local_17 = true;
-    }
-    bool _e22 = local_17;
+    bool _e22 = local_16;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_18 = false;
+    bool local_17 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_18 = (_e9 == PROBE_INACTIVE);
+        local_17 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_18 = true;
+        local_17 = true;
     }
-    bool _e13 = local_18;
+    bool _e13 = local_17;
     return _e13;
 }
 
@@ -717,40 +711,41 @@ float warm_up(float h_1, float updates, uint rays_1) {
     return min(h_1, (updates / (updates + _e11)));
 }
 
-TileThread tile_thread(uvec3 local_19) {
+TileThread tile_thread(uvec3 local_18) {
+    bool local_19 = false;
     bool local_20 = false;
     bool local_21 = false;
-    bool local_22 = false;
-    if ((local_19.x >= 1u)) {
-        local_20 = (local_19.x <= 6u);
+    if ((local_18.x >= 1u)) {
+        local_19 = (local_18.x <= 6u);
+    } else {
+        local_19 = false;
+    }
+    bool _e13 = local_19;
+    if (_e13) {
+        local_20 = (local_18.y >= 1u);
     } else {
         local_20 = false;
     }
-    bool _e13 = local_20;
-    if (_e13) {
-        local_21 = (local_19.y >= 1u);
+    bool _e20 = local_20;
+    if (_e20) {
+        local_21 = (local_18.y <= 6u);
     } else {
         local_21 = false;
     }
-    bool _e20 = local_21;
-    if (_e20) {
-        local_22 = (local_19.y <= 6u);
-    } else {
-        local_22 = false;
-    }
-    bool interior = local_22;
-    uvec2 texel_2 = (min(max(local_19.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool interior = local_21;
+    uvec2 texel_2 = (min(max(local_18.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_19.y * TILE) + local_19.x), interior, _e41);
+    return TileThread(6u, ((local_18.y * TILE) + local_18.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_23 = false;
+    bool local_22 = false;
     uint start = 0u;
     uint k_4 = 0u;
-    bool local_24 = false;
+    bool local_23 = false;
+    CachedRay r_1 = CachedRay(vec4(0.0), vec4(0.0));
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -767,11 +762,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_3;
             if ((_e22 < rays_3)) {
-                local_23 = interior_1;
+                local_22 = interior_1;
             } else {
-                local_23 = false;
+                local_22 = false;
             }
-            bool _e27 = local_23;
+            bool _e27 = local_22;
             if (_e27) {
             } else {
                 break;
@@ -791,8 +786,8 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     bool loop_init_2 = true;
     while(true) {
         if (!loop_init_2) {
-            uint _e76 = start;
-            start = (_e76 + 64u);
+            uint _e81 = start;
+            start = (_e81 + 64u);
         }
         loop_init_2 = false;
         uint _e37 = start;
@@ -806,7 +801,9 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 uint _e42 = start;
                 CachedRay _e44 = load_ray(span_1, (_e42 + lin));
                 cached_direction[lin] = _e44.direction;
-                cached_radiance[lin] = _e44.radiance;
+                if (irradiance_1) {
+                    cached_radiance[lin] = _e44.radiance;
+                }
             }
             memoryBarrierShared();
             barrier();
@@ -816,37 +813,42 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e73 = k_4;
-                    k_4 = (_e73 + 1u);
+                    uint _e78 = k_4;
+                    k_4 = (_e78 + 1u);
                 }
                 loop_init_3 = false;
                 uint _e56 = k_4;
                 if ((_e56 < count_4)) {
-                    local_24 = interior_1;
+                    local_23 = interior_1;
                 } else {
-                    local_24 = false;
+                    local_23 = false;
                 }
-                bool _e61 = local_24;
+                bool _e61 = local_23;
                 if (_e61) {
                 } else {
                     break;
                 }
                 {
-                    vec4 _e62 = acc_1;
-                    uint _e64 = k_4;
-                    vec4 _e66 = cached_direction[_e64];
-                    uint _e68 = k_4;
-                    vec4 _e70 = cached_radiance[_e68];
-                    vec4 _e72 = accumulate(_e62, direction_1, CachedRay(_e66, _e70), irradiance_1);
-                    acc_1 = _e72;
+                    uint _e63 = k_4;
+                    vec4 _e65 = cached_direction[_e63];
+                    r_1 = CachedRay(_e65, vec4(0.0));
+                    if (irradiance_1) {
+                        uint _e72 = k_4;
+                        vec4 _e74 = cached_radiance[_e72];
+                        r_1.radiance = _e74;
+                    }
+                    vec4 _e75 = acc_1;
+                    CachedRay _e76 = r_1;
+                    vec4 _e77 = accumulate(_e75, direction_1, _e76, irradiance_1);
+                    acc_1 = _e77;
                 }
             }
             memoryBarrierShared();
             barrier();
         }
     }
-    vec4 _e78 = acc_1;
-    return _e78;
+    vec4 _e83 = acc_1;
+    return _e83;
 }
 
 void update_variability(uint probe_7, uint res_2, bool restart_1, uint rays_2) {

@@ -701,7 +701,8 @@ CachedRay load_ray(
         local_9 = false;
     }
     bool valid = local_9;
-    return CachedRay {metal::float4(_e46, distance), metal::float4(_e31, valid ? 1.0 : 0.0)};
+    metal::float3 kept = valid ? _e46 : metal::float3(0.0);
+    return CachedRay {metal::float4(kept, distance), metal::float4(_e31, 1.0)};
 }
 
 metal::float4 accumulate(
@@ -711,15 +712,8 @@ metal::float4 accumulate(
     bool irradiance,
     constant VolumeParams& volume
 ) {
-    bool local_10 = {};
     float cosine = metal::max(metal::dot(direction, r.direction.xyz), 0.0);
-    if (!((r.radiance.w == 0.0))) {
-        local_10 = cosine == 0.0;
-    } else {
-        local_10 = true;
-    }
-    bool _e19 = local_10;
-    if (_e19) {
+    if (cosine == 0.0) {
         return acc;
     }
     if (irradiance) {
@@ -728,10 +722,10 @@ metal::float4 accumulate(
         }
         return acc;
     }
-    float _e31 = volume.distance_exponent;
-    float w_7 = metal::pow(cosine, _e31);
-    float _e38 = volume.distance_clamp;
-    float t_3 = metal::min(metal::abs(r.direction.w), _e38);
+    float _e22 = volume.distance_exponent;
+    float w_7 = metal::pow(cosine, _e22);
+    float _e29 = volume.distance_clamp;
+    float t_3 = metal::min(metal::abs(r.direction.w), _e29);
     return acc + metal::float4(w_7 * t_3, (w_7 * t_3) * t_3, 0.0, w_7);
 }
 
@@ -740,49 +734,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
+    bool local_10 = {};
     bool local_11 = {};
     bool local_12 = {};
     bool local_13 = {};
     bool local_14 = {};
-    bool local_15 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_11 = t_1.x == last;
+        local_10 = t_1.x == last;
     } else {
-        local_11 = true;
+        local_10 = true;
     }
-    bool _e14 = local_11;
+    bool _e14 = local_10;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_13 = t_1.y == last;
+            local_12 = t_1.y == last;
         } else {
-            local_13 = true;
+            local_12 = true;
         }
-        bool _e26 = local_13;
-        local_12 = _e26;
+        bool _e26 = local_12;
+        local_11 = _e26;
     } else {
-        local_12 = false;
+        local_11 = false;
     }
-    bool _e28 = local_12;
+    bool _e28 = local_11;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_14 = t_1.y == last;
+        local_13 = t_1.y == last;
     } else {
-        local_14 = true;
+        local_13 = true;
     }
-    bool _e49 = local_14;
+    bool _e49 = local_13;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_15 = t_1.x == last;
+            local_14 = t_1.x == last;
         } else {
-            local_15 = true;
+            local_14 = true;
         }
-        bool _e67 = local_15;
+        bool _e67 = local_14;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -797,23 +791,23 @@ bool probe_restarts(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
+    bool local_15 = {};
     bool local_16 = {};
-    bool local_17 = {};
     uint _e3 = volume.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5, volume);
-        local_16 = _e9;
+        local_15 = _e9;
+    } else {
+        local_15 = true;
+    }
+    bool _e11 = local_15;
+    if (!(_e11)) {
+        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
+        local_16 = _e18 == PROBE_REACTIVATED;
     } else {
         local_16 = true;
     }
-    bool _e11 = local_16;
-    if (!(_e11)) {
-        float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_17 = _e18 == PROBE_REACTIVATED;
-    } else {
-        local_17 = true;
-    }
-    bool _e22 = local_17;
+    bool _e22 = local_16;
     return _e22;
 }
 
@@ -823,15 +817,15 @@ bool probe_skipped(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_18 = {};
+    bool local_17 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((probe_6 >= _e1))) {
         float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_18 = _e9 == PROBE_INACTIVE;
+        local_17 = _e9 == PROBE_INACTIVE;
     } else {
-        local_18 = true;
+        local_17 = true;
     }
-    bool _e13 = local_18;
+    bool _e13 = local_17;
     return _e13;
 }
 
@@ -870,32 +864,32 @@ float warm_up(
 }
 
 TileThread tile_thread(
-    metal::uint3 local_19
+    metal::uint3 local_18
 ) {
+    bool local_19 = {};
     bool local_20 = {};
     bool local_21 = {};
-    bool local_22 = {};
-    if (local_19.x >= 1u) {
-        local_20 = local_19.x <= 6u;
+    if (local_18.x >= 1u) {
+        local_19 = local_18.x <= 6u;
+    } else {
+        local_19 = false;
+    }
+    bool _e13 = local_19;
+    if (_e13) {
+        local_20 = local_18.y >= 1u;
     } else {
         local_20 = false;
     }
-    bool _e13 = local_20;
-    if (_e13) {
-        local_21 = local_19.y >= 1u;
+    bool _e20 = local_20;
+    if (_e20) {
+        local_21 = local_18.y <= 6u;
     } else {
         local_21 = false;
     }
-    bool _e20 = local_21;
-    if (_e20) {
-        local_22 = local_19.y <= 6u;
-    } else {
-        local_22 = false;
-    }
-    bool interior = local_22;
-    metal::uint2 texel_2 = metal::min(metal::max(local_19.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool interior = local_21;
+    metal::uint2 texel_2 = metal::min(metal::max(local_18.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_19.y * TILE) + local_19.x, interior, {}, _e41};
+    return TileThread {6u, (local_18.y * TILE) + local_18.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
@@ -910,10 +904,11 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_3 = {};
-    bool local_23 = {};
+    bool local_22 = {};
     uint start = {};
     uint k_4 = {};
-    bool local_24 = {};
+    bool local_23 = {};
+    CachedRay r_1 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
     bool interior_1 = t_2.interior;
@@ -933,11 +928,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_3;
             if (_e22 < rays_3) {
-                local_23 = interior_1;
+                local_22 = interior_1;
             } else {
-                local_23 = false;
+                local_22 = false;
             }
-            bool _e27 = local_23;
+            bool _e27 = local_22;
             if (_e27) {
             } else {
                 break;
@@ -960,8 +955,8 @@ metal::float4 gather_rays(
         if (metal::all(loop_bound_2 == uint2(0u))) { break; }
         loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         if (!loop_init_2) {
-            uint _e76 = start;
-            start = _e76 + 64u;
+            uint _e81 = start;
+            start = _e81 + 64u;
         }
         loop_init_2 = false;
         uint _e37 = start;
@@ -975,7 +970,9 @@ metal::float4 gather_rays(
                 uint _e42 = start;
                 CachedRay _e44 = load_ray(span_1, _e42 + lin, volume, ray_data_, _buffer_sizes);
                 cached_direction.inner[metal::min(unsigned(lin), 255u)] = _e44.direction;
-                cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e44.radiance;
+                if (irradiance_1) {
+                    cached_radiance.inner[metal::min(unsigned(lin), 255u)] = _e44.radiance;
+                }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
             uint _e51 = start;
@@ -987,36 +984,41 @@ metal::float4 gather_rays(
                 if (metal::all(loop_bound_3 == uint2(0u))) { break; }
                 loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e73 = k_4;
-                    k_4 = _e73 + 1u;
+                    uint _e78 = k_4;
+                    k_4 = _e78 + 1u;
                 }
                 loop_init_3 = false;
                 uint _e56 = k_4;
                 if (_e56 < count_4) {
-                    local_24 = interior_1;
+                    local_23 = interior_1;
                 } else {
-                    local_24 = false;
+                    local_23 = false;
                 }
-                bool _e61 = local_24;
+                bool _e61 = local_23;
                 if (_e61) {
                 } else {
                     break;
                 }
                 {
-                    metal::float4 _e62 = acc_1;
-                    uint _e64 = k_4;
-                    metal::float4 _e66 = cached_direction.inner[metal::min(unsigned(_e64), 255u)];
-                    uint _e68 = k_4;
-                    metal::float4 _e70 = cached_radiance.inner[metal::min(unsigned(_e68), 255u)];
-                    metal::float4 _e72 = accumulate(_e62, direction_1, CachedRay {_e66, _e70}, irradiance_1, volume);
-                    acc_1 = _e72;
+                    uint _e63 = k_4;
+                    metal::float4 _e65 = cached_direction.inner[metal::min(unsigned(_e63), 255u)];
+                    r_1 = CachedRay {_e65, metal::float4(0.0)};
+                    if (irradiance_1) {
+                        uint _e72 = k_4;
+                        metal::float4 _e74 = cached_radiance.inner[metal::min(unsigned(_e72), 255u)];
+                        r_1.radiance = _e74;
+                    }
+                    metal::float4 _e75 = acc_1;
+                    CachedRay _e76 = r_1;
+                    metal::float4 _e77 = accumulate(_e75, direction_1, _e76, irradiance_1, volume);
+                    acc_1 = _e77;
                 }
             }
             metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
         }
     }
-    metal::float4 _e78 = acc_1;
-    return _e78;
+    metal::float4 _e83 = acc_1;
+    return _e83;
 }
 
 void update_variability(
