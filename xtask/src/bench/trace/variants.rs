@@ -107,7 +107,11 @@ pub fn run<B: Backend>(backend: &B, workloads: &[&Workload]) -> anyhow::Result<V
             volumes.push(ProbeVolume::new(backend, &w.scene, w.grid, settings)?);
         }
         let today = variants().len() - 1;
-        let no_bounce = variants().len() + 1;
+        let no_bounce = variants().len()
+            + SHADING
+                .iter()
+                .position(|(_, leaves)| *leaves == Leaves::BounceLookup)
+                .unwrap_or(SHADING.len());
         eprintln!("  {}: {} volumes built", w.name, volumes.len());
         // Two warm-ups: the first update has no bounce term, the rest do.
         for v in &mut volumes {
