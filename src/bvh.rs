@@ -2,7 +2,10 @@
 //! so the node layout and build order are ours and the CPU twin can walk the
 //! exact GPU layout), flattened into the storage buffers that
 //! kernels/lib/bvh.wgsl reads. Two levels: a bottom level per mesh, built
-//! once, and a top level over instances, rebuilt when instances move.
+//! once, and a top level over instances, rebuilt when instances move. A
+//! static scene's volume starts from one level instead (`build_flat`:
+//! every instance's triangles in world space under one identity instance),
+//! where flattening keeps the scene's size (`flattening_fits`).
 
 use crate::scene::{Affine, Instance, Scene};
 use bytemuck::{Pod, Zeroable};
