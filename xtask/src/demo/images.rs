@@ -16,6 +16,11 @@ pub struct Picture {
     /// World x of each pixel's visible point (NaN where none); only the
     /// CPU-traced truth fills it, and the others share its rays.
     pub hit_x: Vec<f32>,
+    /// Whether each pixel shows an emitter's front; only the truth fills
+    /// it. Every picture shows the same emission there, and a lamp's few
+    /// pixels, tens of times brighter than the walls, would otherwise hold
+    /// most of the error's denominator.
+    pub emits: Vec<bool>,
 }
 
 impl Picture {
@@ -27,15 +32,20 @@ impl Picture {
             ids: image.hdr.iter().map(|p| p[3].to_bits()).collect(),
             rgba8: image.rgba8.clone(),
             hit_x: Vec::new(),
+            emits: Vec::new(),
         }
     }
 
     /// sqrt(sum |L - T|^2 / sum |T|^2) over the pixels where both show the
-    /// same surface (edge ties and probe spheres left out).
+    /// same surface (edge ties and probe spheres left out) and it does not
+    /// emit.
     pub fn relative_rmse(&self, truth: &Picture) -> f64 {
         let (mut num, mut den) = (0.0f64, 0.0f64);
         for i in 0..self.radiance.len().min(truth.radiance.len()) {
-            if self.ids[i] != truth.ids[i] || self.ids[i] == PROBE_SPHERE {
+            if self.ids[i] != truth.ids[i]
+                || self.ids[i] == PROBE_SPHERE
+                || truth.emits.get(i) == Some(&true)
+            {
                 continue;
             }
             for c in 0..3 {
@@ -48,6 +58,20 @@ impl Picture {
             }
         }
         (num / den.max(f64::MIN_POSITIVE)).sqrt()
+    }
+
+    /// The share of the pixels where `truth` shows a surface that show the
+    /// same triangle here: near 1 (edges differ) when both number the
+    /// triangles alike, as the errors above need.
+    pub fn same_surfaces(&self, truth: &Picture) -> f64 {
+        let shown = truth.ids.iter().filter(|&&id| id != u32::MAX).count();
+        let same = self
+            .ids
+            .iter()
+            .zip(&truth.ids)
+            .filter(|(a, b)| a == b && **b != u32::MAX)
+            .count();
+        same as f64 / shown.max(1) as f64
     }
 
     /// Mean radiance of the pixels showing x > split over those showing
@@ -98,6 +122,7 @@ pub fn difference(picture: &Picture, truth: &Picture) -> Picture {
         ids: picture.ids.clone(),
         rgba8,
         hit_x: Vec::new(),
+        emits: Vec::new(),
     }
 }
 
@@ -122,6 +147,7 @@ pub fn side_by_side(pictures: &[&Picture]) -> Picture {
         ids: Vec::new(),
         rgba8,
         hit_x: Vec::new(),
+        emits: Vec::new(),
     }
 }
 
@@ -132,4 +158,37 @@ pub fn write_png(path: &Path, picture: &Picture) -> anyhow::Result<()> {
     image
         .save(path)
         .map_err(|e| anyhow::anyhow!("{}: {e}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn picture(radiance: &[f32], ids: &[u32]) -> Picture {
+        Picture {
+            width: radiance.len() as u32,
+            height: 1,
+            radiance: radiance.iter().map(|&l| [l; 3]).collect(),
+            ids: ids.to_vec(),
+            rgba8: Vec::new(),
+            hit_x: Vec::new(),
+            emits: Vec::new(),
+        }
+    }
+
+    /// A lamp pixel 50x the wall's, shown alike by both, would swamp the
+    /// denominator: left out, the wall's 10% error reads 10%; a pixel on
+    /// another triangle is left out too.
+    #[test]
+    fn the_error_leaves_out_emitters_and_other_surfaces() {
+        let mut truth = picture(&[50.0, 1.0, 1.0], &[0, 1, 2]);
+        let shot = picture(&[50.0, 1.1, 9.0], &[0, 1, 3]);
+        let with_lamp = shot.relative_rmse(&truth);
+        assert!((with_lamp - 0.1 / (2500.0f64 + 1.0).sqrt()).abs() < 1e-6);
+        truth.emits = vec![true, false, false];
+        assert!((shot.relative_rmse(&truth) - 0.1).abs() < 1e-6);
+        assert!((shot.same_surfaces(&truth) - 2.0 / 3.0).abs() < 1e-12);
+        let sky = picture(&[0.0, 1.0, 1.0], &[u32::MAX, 1, 2]);
+        assert!((picture(&[0.0, 1.0, 1.0], &[7, 1, 2]).same_surfaces(&sky) - 1.0).abs() < 1e-12);
+    }
 }

@@ -288,6 +288,7 @@ fn truth_picture(setup: &Setup) -> (Picture, TruthNoise) {
     let mut radiance = vec![[0.0f32; 3]; cam.pixel_count()];
     let mut ids = vec![NO_HIT; cam.pixel_count()];
     let mut hit_x = vec![f32::NAN; cam.pixel_count()];
+    let mut emits = vec![false; cam.pixel_count()];
     let mut visible = Vec::new();
     let mut owners = Vec::new();
     for (i, out) in radiance.iter_mut().enumerate() {
@@ -299,6 +300,8 @@ fn truth_picture(setup: &Setup) -> (Picture, TruthNoise) {
         } else if hit.front {
             let p = std::array::from_fn(|k| origin[k] + d[k] * hit.t);
             hit_x[i] = p[0];
+            let material = bvh.triangles[hit.triangle as usize].material;
+            emits[i] = setup.scene.materials[material as usize].emission != [0.0; 3];
             visible.push((p, rbvh::hit_normal(bvh, &hit), hit.triangle));
             owners.push(i);
         }
@@ -319,6 +322,7 @@ fn truth_picture(setup: &Setup) -> (Picture, TruthNoise) {
         ids,
         rgba8,
         hit_x,
+        emits,
     };
     (picture, noise)
 }
@@ -384,6 +388,23 @@ pub fn run() -> anyhow::Result<()> {
                 .find(|(k, _)| *k == key)
                 .map(|(_, p)| p)
                 .context("missing picture")?;
+            // The camera numbers triangles by the volume's BVH, the truth
+            // by its own flat one: the same numbering for a static scene
+            // whose volume starts flat. Where they differ, "the same
+            // surface" is chance, and so are the errors.
+            let same = picture.same_surfaces(&truth);
+            anyhow::ensure!(
+                same > 0.9,
+                "{} {key}: only {:.0}% of the pixels show the truth's triangle ids; \
+                 the camera's and the truth's BVHs number triangles differently",
+                setup.name,
+                100.0 * same
+            );
+            println!(
+                "{} {key}: {:.1}% of the truth's surface pixels show the same triangle",
+                setup.name,
+                100.0 * same
+            );
             let error = picture.relative_rmse(&truth);
             save(
                 format!("{}-{key}.png", setup.name),

@@ -7,7 +7,8 @@ use std::path::Path;
 pub struct Shot {
     pub file: String,
     pub caption: String,
-    /// Against the path-traced truth, over the pixels both show alike.
+    /// Against the path-traced truth, over the pixels that show the same
+    /// surface as the truth's and do not emit.
     pub relative_rmse: Option<f64>,
     /// two_rooms: closed-room over lit-room mean radiance.
     pub leak_ratio: Option<f64>,
@@ -56,7 +57,8 @@ pub fn write_index(
         &mut h,
         format!(
             "<p>Backend {} on {} ({}). Whole demo: {seconds:.0} s. Errors are relative RMSE of pixel \
-             radiance against the path-traced truth (which has noise of its own).</p>\n",
+             radiance against the path-traced truth (which has noise of its own), over the \
+             pixels that show the same surface as the truth's and do not emit.</p>\n",
             info.backend, info.device, info.driver
         ),
     );
