@@ -20,7 +20,7 @@
 //! and adds, so both read the same bits.
 
 use crate::bvh::SceneBvh;
-use crate::math::V3;
+use crate::math::{cross, dot, sub, V3};
 
 /// The most triangles a scene may have for the truth to test them all.
 pub(super) const PACKED_MAX_TRIANGLES: usize = 64;
@@ -41,10 +41,6 @@ struct Packet {
 pub(super) struct Packed {
     packets: Vec<Packet>,
     avx2: bool,
-}
-
-fn sub(a: V3, b: V3) -> V3 {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 
 impl Packed {
@@ -142,7 +138,8 @@ impl Packed {
 
 impl Packet {
     /// Each lane's t with 0 < t < t_max, or infinity: `Leaf::intersect`,
-    /// operation for operation (glam's dot is (x + y) + z).
+    /// operation for operation (glam's dot is (x + y) + z, as
+    /// `crate::math::dot`).
     #[inline(always)]
     fn distances(&self, o: V3, d: V3, t_max: f32) -> [f32; LANES] {
         let mut ts = [0.0; LANES];
@@ -188,20 +185,6 @@ fn nearest(ts: [f32; LANES]) -> f32 {
         width /= 2;
     }
     m[0]
-}
-
-#[inline(always)]
-fn dot(a: V3, b: V3) -> f32 {
-    (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]
-}
-
-#[inline(always)]
-fn cross(a: V3, b: V3) -> V3 {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
 }
 
 fn avx2_detected() -> bool {
