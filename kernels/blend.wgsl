@@ -120,8 +120,15 @@ fn hysteresis_for(change: f32, restart: bool, rays: u32) -> f32 {
         return 0.0;
     }
     // Adaptive: a large change (a light switched) converges in a few
-    // updates instead of ~1 / (1 - h).
-    let h = select(volume.hysteresis, 0.5 * volume.hysteresis, change > volume.adaptive_threshold);
+    // updates instead of ~1 / (1 - h). Under a budget a probe with n
+    // rotated rays below the mean m is sqrt(m / n) noisier, so its change
+    // must pass the threshold times that (change^2 n > t^2 m: products
+    // only) for noise to step it no more often than at the mean.
+    let t = volume.adaptive_threshold;
+    let r = rotated_rays_and_mean(rays);
+    let fewer = volume.ray_budget != 0u && r.x < r.y;
+    let stepped = change > t && (!fewer || change * change * r.x > t * t * r.y);
+    let h = select(volume.hysteresis, 0.5 * volume.hysteresis, stepped);
     return hysteresis_for_rays(h, rays);
 }
 

@@ -6,13 +6,15 @@
 // to a weight, importance * (variability + age_priority / (1 + age (1 - h))),
 // age in updates so the age term fades over the blend's window 1 / (1 - h),
 // the variability counted only once age passes SETTLED_WINDOWS windows,
+// and 0 for a probe at rest (untouched for rest_after_windows windows),
 // water-filled under each probe's full rays_per_probe in granules of
 // RAY_GRANULE rays: share min(RAY_GRANULE * floor(lambda * weight), cap),
 // lambda the largest f32 whose shares fit, found by bisecting its bits;
 // what that leaves (ties: equal weights all step at once) goes as one more
 // step to the probes that would take one at the next lambda, in probe
 // order, while it lasts; an exclusive scan of the counts gives each
-// probe's first slot. A probe that wrapped in a scroll, or that an event
+// probe's first slot, and the trace's grid for that many rays goes to
+// binding 22 for an indirect dispatch. A probe that wrapped in a scroll, or that an event
 // touched (the host's flags), weighs as age 0 with no variability this
 // update, and its statistics start over. The counts
 // never pass the budget (the host keeps every floor within it).
@@ -31,6 +33,10 @@ const RAY_GRANULE: u32 = 8u;
 // The host's event bit for a switched light (EVENT_SWITCHED in
 // src/probe_volume/budget.rs); any bit weighs the probe as new.
 const EVENT_SWITCHED: u32 = 2u;
+// The trace's threads per workgroup (its WORKGROUP_SIZE; the host passes it).
+override TRACE_WORKGROUP_SIZE: u32 = 64u;
+// As the host's groups_2d (src/backend.rs).
+const MAX_GROUPS_PER_AXIS: u32 = 65535u;
 
 @group(0) @binding(1) var<storage, read_write> ray_data: array<u32>;
 @group(0) @binding(17) var<storage, read> probe_data: array<vec4f>;
@@ -42,6 +48,9 @@ const EVENT_SWITCHED: u32 = 2u;
 @group(0) @binding(20) var<storage, read> probe_importance: array<f32>;
 // 1 where an event touched the probe since the last update; cleared here.
 @group(0) @binding(21) var<storage, read_write> probe_events: array<u32>;
+// The trace's workgroups for the rays allocated (x, y, z), read by its
+// indirect dispatch: slots never allocated cost no thread.
+@group(0) @binding(22) var<storage, read_write> trace_dispatch: array<u32>;
 
 // #include "lib/probe_state.wgsl"
 
@@ -82,8 +91,11 @@ fn probe_need(probe: u32) -> ProbeNeed {
     // The coefficient of variation (the twin's coefficient_of_variation).
     let cv = select(0.0, sqrt(stats.y) / stats.x, stats.x > 1e-30);
     let variability = select(0.0, usable(cv), settled);
+    // A probe untouched for rest_after_windows traces only its floor: in a
+    // still scene the blend's rule keeps its noise with fewer rays.
+    let at_rest = !young && windows >= volume.rest_after_windows;
     let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + windows));
-    return ProbeNeed(min(fixed + volume.min_rotated_rays, full), usable(weight));
+    return ProbeNeed(min(fixed + volume.min_rotated_rays, full), select(usable(weight), 0.0, at_rest));
 }
 
 // lambda * weight granules rounded down, at most the probe's full rays
@@ -197,6 +209,18 @@ fn allocate_rays(@builtin(local_invocation_index) lane: u32) {
     if lane == 0u {
         ray_data[2u * probes] = base;
         ray_data[2u * probes + 1u] = 0u;
+        let w = max(TRACE_WORKGROUP_SIZE, 1u);
+        let groups = max(base / w + select(0u, 1u, base % w != 0u), 1u);
+        var grid = vec3u(groups, 1u, 1u);
+        if groups > MAX_GROUPS_PER_AXIS {
+            let rows = groups / MAX_GROUPS_PER_AXIS + select(0u, 1u, groups % MAX_GROUPS_PER_AXIS != 0u);
+            grid = vec3u(MAX_GROUPS_PER_AXIS, rows, 1u);
+        }
+        if arrayLength(&trace_dispatch) >= 3u {
+            trace_dispatch[0] = grid.x;
+            trace_dispatch[1] = grid.y;
+            trace_dispatch[2] = grid.z;
+        }
     }
     // Every read of the events and statistics is done: consume the events.
     // Any event sets the statistics' age (w) to 0, so the blend starts them

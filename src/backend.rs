@@ -56,7 +56,12 @@ pub enum BackendError {
 pub struct Pass<'a, B: Backend + ?Sized> {
     pub kernel: &'a B::Kernel,
     pub bindings: Vec<(u32, &'a B::Buffer)>,
+    /// The grid, or with `indirect` the most its words may ask for.
     pub workgroups: [u32; 3],
+    /// Some: the grid is this storage buffer's first three u32 words, as an
+    /// earlier pass of the same run left them (an indirect dispatch). It
+    /// must not be bound to this pass.
+    pub indirect: Option<&'a B::Buffer>,
 }
 
 pub trait Backend {

@@ -345,17 +345,19 @@ impl<B: Backend> ProbeVolume<B> {
             on.then(|| Kernel::new(backend, id, &[], prepare))
                 .transpose()
         };
+        let trace = Kernel::new(
+            backend,
+            kernels::trace::main,
+            &settings.trace.overrides(),
+            prepare,
+        )?;
+        let trace_workgroup = trace.compiled.workgroup_size[0];
         Ok(Self {
             grid,
             settings,
             params,
             updates: 0,
-            trace: Kernel::new(
-                backend,
-                kernels::trace::main,
-                &settings.trace.overrides(),
-                prepare,
-            )?,
+            trace,
             blend_irradiance: Kernel::new(
                 backend,
                 kernels::blend::blend_irradiance,
@@ -370,7 +372,15 @@ impl<B: Backend> ProbeVolume<B> {
             )?,
             budget: settings
                 .ray_budget
-                .map(|b| budget::BudgetState::new(backend, b, grid.probe_count(), prepare))
+                .map(|b| {
+                    budget::BudgetState::new(
+                        backend,
+                        b,
+                        grid.probe_count(),
+                        trace_workgroup,
+                        prepare,
+                    )
+                })
                 .transpose()?,
             relocate: optional(settings.relocation, kernels::probes::relocate)?,
             classify: optional(settings.classification, kernels::probes::classify)?,
@@ -475,10 +485,13 @@ impl<B: Backend> ProbeVolume<B> {
         let probe_groups = groups_2d(params.probe_count());
         let mut passes: Vec<Pass<'_, B>> = self.allocate_pass().into_iter().collect();
         let budget_passes = passes.len();
+        // Under a budget the allocation writes the trace's group counts
+        // for the rays it allocated: slots never allocated cost no thread.
         passes.push(Pass {
             kernel: &self.trace.pipeline,
             bindings: trace_bindings,
             workgroups: groups_2d(trace_groups),
+            indirect: self.budget.as_ref().map(|b| &b.trace_dispatch),
         });
         for kernel in [&self.relocate, &self.classify].into_iter().flatten() {
             let groups = params
@@ -488,6 +501,7 @@ impl<B: Backend> ProbeVolume<B> {
                 kernel: &kernel.pipeline,
                 bindings: blend_bindings.clone(),
                 workgroups: groups_2d(groups),
+                indirect: None,
             });
         }
         let probe_passes = passes.len() - 1 - budget_passes;
@@ -496,11 +510,13 @@ impl<B: Backend> ProbeVolume<B> {
                 kernel: &self.blend_irradiance.pipeline,
                 bindings: blend_bindings.clone(),
                 workgroups: probe_groups,
+                indirect: None,
             },
             Pass {
                 kernel: &self.blend_distance.pipeline,
                 bindings: blend_bindings,
                 workgroups: probe_groups,
+                indirect: None,
             },
         ]);
         let times = backend.run(&passes)?;
@@ -573,6 +589,7 @@ impl<B: Backend> ProbeVolume<B> {
                 (17, &self.probes),
             ],
             workgroups: groups_2d(groups),
+            indirect: None,
         }
     }
 

@@ -213,6 +213,15 @@ pub struct RayBudget {
     /// as the mean of the updates since instead of lagging the old light
     /// (kernels/README.md, "Adaptive ray budgets").
     pub light_reach: f32,
+    /// At least 0 blend windows (1 / (1 - h) updates each), infinity
+    /// allowed: a probe that no event, scroll or wake-up has touched for
+    /// this long is at rest and traces only its floor, the rest of the
+    /// budget staying untraced. Under the blend's rule it keeps the
+    /// budget's noise with a longer memory: in a static scene nothing is
+    /// lost, but a change no event reports (a bounce still building up
+    /// from a dark start) reaches it slowly. Infinity: never at rest, the
+    /// whole budget spent every update (kernels/README.md, "Probes at rest").
+    pub rest_after_windows: f32,
 }
 
 /// The trace kernel's candidate speed-ups, each selectable so `bench trace`
@@ -370,8 +379,10 @@ pub struct VolumeParams {
     pub ray_budget: u32,
     pub min_rotated_rays: u32,
     pub age_priority: f32,
-    /// Pads the struct to a multiple of 16 bytes.
-    pub reserved: u32,
+    /// Blend windows after which an untouched probe rests on its floor
+    /// (`RayBudget::rest_after_windows`), f32::MAX for never: the kernels
+    /// may assume no Inf.
+    pub rest_after_windows: f32,
 }
 
 impl VolumeParams {
@@ -417,7 +428,9 @@ impl VolumeParams {
             ray_budget: s.ray_budget.map_or(0, |b| b.total),
             min_rotated_rays: s.ray_budget.map_or(0, |b| b.min_rotated_rays),
             age_priority: s.ray_budget.map_or(0.0, |b| b.age_priority),
-            reserved: 0,
+            rest_after_windows: s
+                .ray_budget
+                .map_or(f32::MAX, |b| b.rest_after_windows.min(f32::MAX)),
         }
     }
 

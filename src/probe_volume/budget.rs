@@ -136,8 +136,9 @@ pub(super) fn ray_buffer_words(params: &VolumeParams) -> u64 {
     ray_header_words(params) as u64 + u64::from(trace_threads(params)) * stride
 }
 
-/// Threads the trace dispatches: one per ray slot. The allocation never
-/// passes the budget (validate keeps every floor within it).
+/// Ray slots, one per thread the trace may dispatch: under a budget the
+/// most it allocates (validate keeps every floor within it); the trace
+/// then runs the allocation's own count, indirectly.
 pub(super) fn trace_threads(params: &VolumeParams) -> u32 {
     if params.ray_budget == 0 {
         params.probe_count() * params.rays_per_probe
@@ -157,6 +158,9 @@ pub(super) struct BudgetState<B: Backend> {
     events: B::Buffer,
     /// The host's flags not yet uploaded; None when there are none.
     pending: Option<Vec<u32>>,
+    /// The trace's group counts (x, y, z, and a spare word), which the
+    /// allocation writes (binding 22) and the trace dispatches indirectly.
+    pub(super) trace_dispatch: B::Buffer,
 }
 
 impl<B: Backend> BudgetState<B> {
@@ -164,12 +168,24 @@ impl<B: Backend> BudgetState<B> {
         backend: &B,
         settings: RayBudget,
         probes: u32,
+        trace_workgroup: u32,
         prepare: &PrepareKernel,
     ) -> Result<Self, VolumeError> {
         let n = probes as usize;
         Ok(Self {
             settings,
-            allocate: Kernel::new(backend, kernels::budget::allocate_rays, &[], prepare)?,
+            allocate: Kernel::new(
+                backend,
+                kernels::budget::allocate_rays,
+                &[("TRACE_WORKGROUP_SIZE", f64::from(trace_workgroup))],
+                prepare,
+            )?,
+            trace_dispatch: upload(
+                backend,
+                "trace dispatch",
+                bytemuck::cast_slice(&[0u32; 4]),
+                BufferKind::Storage,
+            )?,
             importance: upload(
                 backend,
                 "probe importance",
@@ -208,8 +224,10 @@ impl<B: Backend> ProbeVolume<B> {
                 (19, &self.variability),
                 (20, &budget.importance),
                 (21, &budget.events),
+                (22, &budget.trace_dispatch),
             ],
             workgroups: [1, 1, 1],
+            indirect: None,
         })
     }
 

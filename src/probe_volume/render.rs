@@ -62,6 +62,7 @@ impl<B: Backend> ProbeVolume<B> {
             kernel: &kernel.pipeline,
             bindings,
             workgroups: groups_2d(groups),
+            indirect: None,
         };
         let device_ns = backend.run(&[pass])?.first().copied().flatten();
         let words: Vec<u32> = bytemuck::pod_collect_to_vec(&backend.read_buffer(&out)?);

@@ -518,6 +518,7 @@ fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
             age_priority,
             event_reach: 0.5,
             light_reach: f32::INFINITY,
+            rest_after_windows: f32::INFINITY,
         }),
         ..Default::default()
     };
@@ -558,6 +559,16 @@ fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
                 ..with(400, 8, 0.5)
             },
             "ray budget light reach",
+        ),
+        (
+            VolumeSettings {
+                ray_budget: with(400, 8, 0.5).ray_budget.map(|b| RayBudget {
+                    rest_after_windows: f32::NAN,
+                    ..b
+                }),
+                ..with(400, 8, 0.5)
+            },
+            "ray budget rest after windows",
         ),
     ] {
         match validate(&g, &s) {

@@ -98,6 +98,13 @@ fn budget_bounds(grid: &ProbeGrid, s: &VolumeSettings) -> Result<(), VolumeError
             rule: "must be at least 1: an awake probe's rotated rays average it over the sphere",
         });
     }
+    if budget.rest_after_windows.is_nan() || budget.rest_after_windows < 0.0 {
+        return Err(VolumeError::Setting {
+            what: "ray budget rest after windows",
+            value: budget.rest_after_windows,
+            rule: "must be >= 0 (infinity: never at rest)",
+        });
+    }
     if budget.light_reach.is_nan() || budget.light_reach < 0.0 {
         return Err(VolumeError::Setting {
             what: "ray budget light reach",

@@ -1,7 +1,9 @@
 //! Twin of kernels/blend.wgsl: the same per-texel sums in the same ray
 //! order, the same hysteresis and border copies.
 
-use super::budget::{hysteresis_for_rays, probe_ray_span, ray_slot_word, rays_over_mean};
+use super::budget::{
+    hysteresis_for_rays, probe_ray_span, ray_slot_word, rays_over_mean, rotated_rays_and_mean,
+};
 use super::math::{mix, V3};
 use super::{octahedral, sfib};
 use crate::encoding::Encoding;
@@ -58,10 +60,15 @@ fn skipped(probes: &[[f32; 4]], probe: u32) -> bool {
         .is_some_and(|d| d[3] == PROBE_INACTIVE)
 }
 
+/// As blend.wgsl: under a budget a probe with fewer rotated rays n than
+/// the mean m steps only past the threshold times sqrt(m / n).
 fn hysteresis_for(params: &VolumeParams, change: f32, restart: bool, rays: u32) -> f32 {
+    let t = params.adaptive_threshold;
+    let (n, m) = rotated_rays_and_mean(params, rays);
+    let fewer = params.ray_budget != 0 && n < m;
     if restart {
         0.0
-    } else if change > params.adaptive_threshold {
+    } else if change > t && (!fewer || change * change * n > t * t * m) {
         hysteresis_for_rays(params, 0.5 * params.hysteresis, rays)
     } else {
         hysteresis_for_rays(params, params.hysteresis, rays)

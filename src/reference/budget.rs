@@ -68,7 +68,7 @@ pub fn rays_over_mean(params: &VolumeParams, count: u32) -> f32 {
 
 /// As ray_span.wgsl: a probe's rotated rays (its `count` less the fixed
 /// ones, at least 0) and the budget's mean of them.
-fn rotated_rays_and_mean(params: &VolumeParams, count: u32) -> (f32, f32) {
+pub fn rotated_rays_and_mean(params: &VolumeParams, count: u32) -> (f32, f32) {
     let fixed = params.fixed_rays as f32;
     (
         (count as f32 - fixed).max(0.0),
@@ -140,10 +140,12 @@ pub fn probe_need(
     let settled = windows >= SETTLED_WINDOWS;
     let cv = coefficient_of_variation(stats[0], stats[1]);
     let variability = if settled { usable(cv) } else { 0.0 };
+    // At rest (untouched for rest_after_windows): only the floor.
+    let at_rest = !young && windows >= params.rest_after_windows;
     let weight = usable(importance) * (variability + params.age_priority / (1.0 + windows));
     ProbeNeed {
         floor: (fixed + params.min_rotated_rays).min(full),
-        weight: usable(weight),
+        weight: if at_rest { 0.0 } else { usable(weight) },
     }
 }
 
@@ -211,6 +213,12 @@ pub fn allocate_rays(
 /// As budget.wgsl: the event bit of a switched light (the host sets it,
 /// src/probe_volume/budget.rs).
 pub const EVENT_SWITCHED: u32 = 2;
+
+/// As `allocate_rays`' binding 22: the trace's grid for the `total` rays
+/// it allocated in workgroups of `workgroup` threads (the host's groups_2d).
+pub fn trace_dispatch(total: u32, workgroup: u32) -> [u32; 3] {
+    crate::backend::groups_2d(total.div_ceil(workgroup.max(1)))
+}
 
 /// allocate_rays' last step: a touched probe's statistics' age goes to 0
 /// (the blend then starts them over), a switched light's probe's
@@ -410,6 +418,49 @@ mod tests {
             ((young - g) / (old + g)..=(young + g) / (old - g)).contains(&expected),
             "young {young} vs old {old}: expected a ratio of {expected}"
         );
+    }
+
+    /// A probe untouched for rest_after_windows traces its floor, and the
+    /// budget it leaves stays untraced; an event or a scroll wakes it.
+    #[test]
+    fn probes_at_rest_trace_their_floor_until_an_event() {
+        let mut p = params(24 * 64);
+        p.rest_after_windows = 4.0;
+        let window = 1.0 / (1.0 - p.hysteresis);
+        let floor = p.fixed_rays + p.min_rotated_rays;
+        // Half the probes one update short of rest, half just at it.
+        let variability: Vec<[f32; 4]> = (0..24)
+            .map(|i| stats(0.1, 4.0 * window - if i % 2 == 0 { 1.0 } else { 0.0 }))
+            .collect();
+        let counts = |p: &VolumeParams, events: &[u32]| -> Vec<u32> {
+            let header = allocate_rays(p, &[], &variability, &[], events);
+            header.chunks(2).take(24).map(|c| c[1]).collect()
+        };
+        let split = counts(&p, &[]);
+        for (probe, &rays) in split.iter().enumerate() {
+            if probe % 2 == 1 {
+                assert_eq!(rays, floor, "probe {probe} at rest");
+            } else {
+                assert!(rays > 2 * floor, "probe {probe} awake: {rays}");
+            }
+        }
+        // Every probe at rest: the floors alone, the rest of the budget
+        // left untraced.
+        p.rest_after_windows = 0.5;
+        let header = allocate_rays(&p, &[], &variability, &[], &[]);
+        assert_eq!(header[48], 24 * floor);
+        // An event wakes probe 3 (and only it): it takes the budget's
+        // spare, up to its full rays.
+        let mut events = vec![0u32; 24];
+        events[3] = 1;
+        let woken = counts(&p, &events);
+        assert_eq!(woken[3], p.rays_per_probe);
+        assert!(woken.iter().enumerate().all(|(i, &c)| i == 3 || c == floor));
+        // Never at rest (f32::MAX, what infinity becomes): the whole
+        // budget is spent.
+        p.rest_after_windows = f32::MAX;
+        let header = allocate_rays(&p, &[], &variability, &[], &[]);
+        assert!(24 * 64 - header[48] < RAY_GRANULE, "{}", header[48]);
     }
 
     #[test]

@@ -22,6 +22,7 @@ pub fn check_timestamps<B: Backend>(backend: &B) -> Result<String, String> {
         kernel: &kernel,
         bindings: vec![(0, &input), (1, &output)],
         workgroups: groups_1d(threads, &compiled),
+        indirect: None,
     };
     let times = backend.run(&[pass(), pass(), pass()]).map_err(e)?;
     if times.len() != 3 {

@@ -3,7 +3,7 @@
 // judges nothing: Rust replays each case against these reads and compares
 // them with the CPU twin by the same code as every other row.
 
-import { BUFFER_USAGE, adapterAndLimits, bindGroup, createKernel, readBack } from './replay.js';
+import { BUFFER_USAGE, adapterAndLimits, bindGroup, createKernel, dispatch, readBack } from './replay.js';
 
 const post = (name, body) => fetch(`/result/${name}`, { method: 'POST', body });
 const log = (line) => console.log(line);
@@ -79,7 +79,7 @@ async function runCase(gpu, c, blob) {
               const kernel = kernels[p.kernel];
               pass.setPipeline(kernel.pipeline);
               pass.setBindGroup(0, bindGroup(device, kernel, p.bindings, buffers));
-              for (let r = 0; r < p.repeat; r++) pass.dispatchWorkgroups(...p.groups);
+              for (let r = 0; r < p.repeat; r++) dispatch(pass, p, buffers);
             }
             pass.end();
             device.queue.submit([encoder.finish()]);

@@ -2,10 +2,17 @@
 // the adapter at its limits, kernels built from the recorded ops, bind
 // groups and read-back. Plain ES module; the live page gets a copy.
 
+// Storage buffers may also hold an indirect dispatch's grid (PassOp.indirect).
 export const BUFFER_USAGE = {
-  storage: GPUBufferUsage.STORAGE | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC,
+  storage: GPUBufferUsage.STORAGE | GPUBufferUsage.INDIRECT | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC,
   uniform: GPUBufferUsage.UNIFORM | GPUBufferUsage.COPY_DST | GPUBufferUsage.COPY_SRC,
 };
+// One recorded dispatch: its grid, or an earlier pass's words (indirect).
+export function dispatch(pass, p, buffers) {
+  if (p.indirect != null) pass.dispatchWorkgroupsIndirect(buffers[p.indirect], 0);
+  else pass.dispatchWorkgroups(...p.groups);
+}
+
 const BINDING_TYPE = { uniform: 'uniform', read: 'read-only-storage', read_write: 'storage' };
 
 export async function adapterAndLimits() {

@@ -128,6 +128,7 @@ fn run(lent: ExistingDevice) -> Result<(), Box<dyn std::error::Error>> {
             (17, probes),
         ],
         workgroups: groups_1d(points.len() as u32, &compiled),
+        indirect: None,
     }])?;
     let mine: Vec<f32> = bytemuck::pod_collect_to_vec(&backend.read_buffer(&output)?);
     let at: Vec<_> = points.iter().map(|&(p, n)| (p, n, n)).collect();

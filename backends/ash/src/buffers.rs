@@ -22,7 +22,8 @@ impl AshBackend {
         let (limit, usage) = match kind {
             BufferKind::Storage => (
                 limits.max_storage_buffer_range,
-                vk::BufferUsageFlags::STORAGE_BUFFER,
+                // A storage buffer may hold an indirect dispatch's grid.
+                vk::BufferUsageFlags::STORAGE_BUFFER | vk::BufferUsageFlags::INDIRECT_BUFFER,
             ),
             BufferKind::Uniform => (
                 limits.max_uniform_buffer_range,

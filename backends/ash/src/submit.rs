@@ -180,8 +180,15 @@ impl AshBackend {
                         );
                         bound = Some((pass.kernel.pipeline, *set));
                     }
-                    let [x, y, z] = pass.workgroups;
-                    device.cmd_dispatch(cmd, x, y, z);
+                    match pass.indirect {
+                        // The barrier after every pass (ALL_COMMANDS, memory
+                        // reads) covers the indirect read of the words.
+                        Some(args) => device.cmd_dispatch_indirect(cmd, args.buffer, 0),
+                        None => {
+                            let [x, y, z] = pass.workgroups;
+                            device.cmd_dispatch(cmd, x, y, z);
+                        }
+                    }
                     if let Some(q) = queries {
                         device.cmd_write_timestamp(
                             cmd,

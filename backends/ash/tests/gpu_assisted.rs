@@ -107,6 +107,7 @@ fn an_out_of_bounds_write_is_caught_where_the_layer_checks_bounds() {
         kernel: &k,
         bindings: vec![(0, buffer)],
         workgroups: [1, 1, 1],
+        indirect: None,
     };
     backend.run(&[pass(&fits)]).expect("in bounds is clean");
     let words = backend.read_buffer(&fits).unwrap();

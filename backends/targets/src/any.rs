@@ -49,10 +49,15 @@ fn unwrap_passes<'a, B: Backend>(
                         .ok_or_else(|| mixed("a buffer"))
                 })
                 .collect::<Result<_, _>>()?;
+            let indirect = pass
+                .indirect
+                .map(|b| buffer(b).ok_or_else(|| mixed("a buffer")))
+                .transpose()?;
             Ok(Pass {
                 kernel: kernel(pass.kernel).ok_or_else(|| mixed("a kernel"))?,
                 bindings,
                 workgroups: pass.workgroups,
+                indirect,
             })
         })
         .collect()

@@ -21,7 +21,8 @@ impl WgpuBackend {
         let usage = wgpu::BufferUsages::COPY_DST
             | wgpu::BufferUsages::COPY_SRC
             | match kind {
-                BufferKind::Storage => wgpu::BufferUsages::STORAGE,
+                // A storage buffer may hold an indirect dispatch's grid.
+                BufferKind::Storage => wgpu::BufferUsages::STORAGE | wgpu::BufferUsages::INDIRECT,
                 BufferKind::Uniform => wgpu::BufferUsages::UNIFORM,
             };
         let buffer = self

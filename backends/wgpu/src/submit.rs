@@ -80,8 +80,7 @@ impl WgpuBackend {
                             });
                         compute.set_pipeline(&pass.kernel.pipeline);
                         compute.set_bind_group(0, group, &[]);
-                        let [x, y, z] = pass.workgroups;
-                        compute.dispatch_workgroups(x, y, z);
+                        dispatch(&mut compute, pass);
                     }
                 }
                 // Untimed: one compute pass (wgpu still orders the dispatches),
@@ -97,8 +96,7 @@ impl WgpuBackend {
                             compute.set_bind_group(0, group, &[]);
                             bound = Some(key);
                         }
-                        let [x, y, z] = pass.workgroups;
-                        compute.dispatch_workgroups(x, y, z);
+                        dispatch(&mut compute, pass);
                     }
                 }
             }
@@ -114,5 +112,16 @@ impl WgpuBackend {
             return Ok(vec![None; passes.len()]);
         };
         self.read_timestamps(&resolve, resolve_size)
+    }
+}
+
+/// A pass's dispatch: its grid, or an earlier pass's words (indirect).
+fn dispatch(compute: &mut wgpu::ComputePass<'_>, pass: &Pass<'_, WgpuBackend>) {
+    match pass.indirect {
+        Some(args) => compute.dispatch_workgroups_indirect(&args.buffer, 0),
+        None => {
+            let [x, y, z] = pass.workgroups;
+            compute.dispatch_workgroups(x, y, z);
+        }
     }
 }

@@ -74,6 +74,7 @@ impl Backend for Losing {
                 kernel: p.kernel,
                 bindings: p.bindings.clone(),
                 workgroups: p.workgroups,
+                indirect: p.indirect,
             })
             .collect();
         if self.arm.get() != Arm::DuringRun {

@@ -36,6 +36,7 @@ fn binding_a_uniform_buffer_as_storage_is_a_validation_error() {
         kernel: &kernel,
         bindings: vec![(0, &input), (1, &output)],
         workgroups: groups_1d(4, &compiled),
+        indirect: None,
     };
     let err = backend.run(&[pass]).expect_err("wrong buffer usage");
     assert!(matches!(err, BackendError::Validation(_)), "{err}");
@@ -44,6 +45,7 @@ fn binding_a_uniform_buffer_as_storage_is_a_validation_error() {
         kernel: &kernel,
         bindings: vec![(0, &output), (1, &output)],
         workgroups: [0, 1, 1],
+        indirect: None,
     };
     let again = backend.run(&[pass]);
     assert!(
@@ -67,6 +69,7 @@ fn a_run_longer_than_a_query_set_goes_untimed_instead_of_failing() {
             kernel: &kernel,
             bindings: vec![(0, &a), (1, &b)],
             workgroups: [0, 1, 1],
+            indirect: None,
         })
         .collect();
     let times = backend

@@ -40,7 +40,7 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
 struct CachedRay {
     vec4 direction;
@@ -532,51 +532,74 @@ bool probe_skipped(uint probe_6) {
 }
 
 float hysteresis_for(float change, bool restart, uint rays) {
+    bool local_16 = false;
+    bool local_17 = false;
+    bool local_18 = false;
     if (restart) {
         return 0.0;
     }
-    float _e6 = _group_0_binding_14_cs.hysteresis;
-    float _e9 = _group_0_binding_14_cs.hysteresis;
-    float _e14 = _group_0_binding_14_cs.adaptive_threshold;
-    float h_1 = ((change > _e14) ? (0.5 * _e9) : _e6);
-    float _e17 = hysteresis_for_rays(h_1, rays);
-    return _e17;
-}
-
-TileThread tile_thread(uvec3 local_16) {
-    bool local_17 = false;
-    bool local_18 = false;
-    bool local_19 = false;
-    if ((local_16.x >= 1u)) {
-        local_17 = (local_16.x <= 6u);
+    float t_4 = _group_0_binding_14_cs.adaptive_threshold;
+    vec2 _e7 = rotated_rays_and_mean(rays);
+    uint _e10 = _group_0_binding_14_cs.ray_budget;
+    if ((_e10 != 0u)) {
+        local_16 = (_e7.x < _e7.y);
+    } else {
+        local_16 = false;
+    }
+    bool fewer = local_16;
+    if ((change > t_4)) {
+        if (!(!(fewer))) {
+            local_18 = (((change * change) * _e7.x) > ((t_4 * t_4) * _e7.y));
+        } else {
+            local_18 = true;
+        }
+        bool _e35 = local_18;
+        local_17 = _e35;
     } else {
         local_17 = false;
     }
-    bool _e13 = local_17;
+    bool stepped = local_17;
+    float _e40 = _group_0_binding_14_cs.hysteresis;
+    float _e43 = _group_0_binding_14_cs.hysteresis;
+    float h_1 = (stepped ? (0.5 * _e43) : _e40);
+    float _e47 = hysteresis_for_rays(h_1, rays);
+    return _e47;
+}
+
+TileThread tile_thread(uvec3 local_19) {
+    bool local_20 = false;
+    bool local_21 = false;
+    bool local_22 = false;
+    if ((local_19.x >= 1u)) {
+        local_20 = (local_19.x <= 6u);
+    } else {
+        local_20 = false;
+    }
+    bool _e13 = local_20;
     if (_e13) {
-        local_18 = (local_16.y >= 1u);
+        local_21 = (local_19.y >= 1u);
     } else {
-        local_18 = false;
+        local_21 = false;
     }
-    bool _e20 = local_18;
+    bool _e20 = local_21;
     if (_e20) {
-        local_19 = (local_16.y <= 6u);
+        local_22 = (local_19.y <= 6u);
     } else {
-        local_19 = false;
+        local_22 = false;
     }
-    bool interior = local_19;
-    uvec2 texel_2 = (min(max(local_16.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool interior = local_22;
+    uvec2 texel_2 = (min(max(local_19.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_16.y * TILE) + local_16.x), interior, _e41);
+    return TileThread(6u, ((local_19.y * TILE) + local_19.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_1 = 0u;
-    bool local_20 = false;
+    bool local_23 = false;
     uint start = 0u;
     uint k_2 = 0u;
-    bool local_21 = false;
+    bool local_24 = false;
     CachedRay r_1 = CachedRay(vec4(0.0), vec4(0.0));
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
@@ -594,11 +617,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_1;
             if ((_e22 < rays_1)) {
-                local_20 = interior_1;
+                local_23 = interior_1;
             } else {
-                local_20 = false;
+                local_23 = false;
             }
-            bool _e27 = local_20;
+            bool _e27 = local_23;
             if (_e27) {
             } else {
                 break;
@@ -651,11 +674,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 loop_init_3 = false;
                 uint _e56 = k_2;
                 if ((_e56 < count_2)) {
-                    local_21 = interior_1;
+                    local_24 = interior_1;
                 } else {
-                    local_21 = false;
+                    local_24 = false;
                 }
-                bool _e61 = local_21;
+                bool _e61 = local_24;
                 if (_e61) {
                 } else {
                     break;

@@ -45,7 +45,7 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
 typedef uint type_9[1];
 typedef metal::float4 type_11[1];
@@ -655,44 +655,67 @@ float hysteresis_for(
     uint rays,
     constant VolumeParams& volume
 ) {
+    bool local_16 = {};
+    bool local_17 = {};
+    bool local_18 = {};
     if (restart) {
         return 0.0;
     }
-    float _e6 = volume.hysteresis;
-    float _e9 = volume.hysteresis;
-    float _e14 = volume.adaptive_threshold;
-    float h_1 = (change > _e14) ? (0.5 * _e9) : _e6;
-    float _e17 = hysteresis_for_rays(h_1, rays, volume);
-    return _e17;
-}
-
-TileThread tile_thread(
-    metal::uint3 local_16
-) {
-    bool local_17 = {};
-    bool local_18 = {};
-    bool local_19 = {};
-    if (local_16.x >= 1u) {
-        local_17 = local_16.x <= 6u;
+    float t_4 = volume.adaptive_threshold;
+    metal::float2 _e7 = rotated_rays_and_mean(rays, volume);
+    uint _e10 = volume.ray_budget;
+    if (_e10 != 0u) {
+        local_16 = _e7.x < _e7.y;
+    } else {
+        local_16 = false;
+    }
+    bool fewer = local_16;
+    if (change > t_4) {
+        if (!(!(fewer))) {
+            local_18 = ((change * change) * _e7.x) > ((t_4 * t_4) * _e7.y);
+        } else {
+            local_18 = true;
+        }
+        bool _e35 = local_18;
+        local_17 = _e35;
     } else {
         local_17 = false;
     }
-    bool _e13 = local_17;
+    bool stepped = local_17;
+    float _e40 = volume.hysteresis;
+    float _e43 = volume.hysteresis;
+    float h_1 = stepped ? (0.5 * _e43) : _e40;
+    float _e47 = hysteresis_for_rays(h_1, rays, volume);
+    return _e47;
+}
+
+TileThread tile_thread(
+    metal::uint3 local_19
+) {
+    bool local_20 = {};
+    bool local_21 = {};
+    bool local_22 = {};
+    if (local_19.x >= 1u) {
+        local_20 = local_19.x <= 6u;
+    } else {
+        local_20 = false;
+    }
+    bool _e13 = local_20;
     if (_e13) {
-        local_18 = local_16.y >= 1u;
+        local_21 = local_19.y >= 1u;
     } else {
-        local_18 = false;
+        local_21 = false;
     }
-    bool _e20 = local_18;
+    bool _e20 = local_21;
     if (_e20) {
-        local_19 = local_16.y <= 6u;
+        local_22 = local_19.y <= 6u;
     } else {
-        local_19 = false;
+        local_22 = false;
     }
-    bool interior = local_19;
-    metal::uint2 texel_2 = metal::min(metal::max(local_16.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool interior = local_22;
+    metal::uint2 texel_2 = metal::min(metal::max(local_19.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_16.y * TILE) + local_16.x, interior, {}, _e41};
+    return TileThread {6u, (local_19.y * TILE) + local_19.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
@@ -707,10 +730,10 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_1 = {};
-    bool local_20 = {};
+    bool local_23 = {};
     uint start = {};
     uint k_2 = {};
-    bool local_21 = {};
+    bool local_24 = {};
     CachedRay r_1 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
@@ -731,11 +754,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_1;
             if (_e22 < rays_1) {
-                local_20 = interior_1;
+                local_23 = interior_1;
             } else {
-                local_20 = false;
+                local_23 = false;
             }
-            bool _e27 = local_20;
+            bool _e27 = local_23;
             if (_e27) {
             } else {
                 break;
@@ -793,11 +816,11 @@ metal::float4 gather_rays(
                 loop_init_3 = false;
                 uint _e56 = k_2;
                 if (_e56 < count_2) {
-                    local_21 = interior_1;
+                    local_24 = interior_1;
                 } else {
-                    local_21 = false;
+                    local_24 = false;
                 }
-                bool _e61 = local_21;
+                bool _e61 = local_24;
                 if (_e61) {
                 } else {
                     break;

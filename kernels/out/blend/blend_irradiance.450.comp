@@ -38,7 +38,7 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
 struct CachedRay {
     vec4 direction;
@@ -686,15 +686,38 @@ bool probe_skipped(uint probe_6) {
 }
 
 float hysteresis_for(float change, bool restart, uint rays) {
+    bool local_18 = false;
+    bool local_19 = false;
+    bool local_20 = false;
     if (restart) {
         return 0.0;
     }
-    float _e6 = _group_0_binding_14_cs.hysteresis;
-    float _e9 = _group_0_binding_14_cs.hysteresis;
-    float _e14 = _group_0_binding_14_cs.adaptive_threshold;
-    float h_2 = ((change > _e14) ? (0.5 * _e9) : _e6);
-    float _e17 = hysteresis_for_rays(h_2, rays);
-    return _e17;
+    float t_4 = _group_0_binding_14_cs.adaptive_threshold;
+    vec2 _e7 = rotated_rays_and_mean(rays);
+    uint _e10 = _group_0_binding_14_cs.ray_budget;
+    if ((_e10 != 0u)) {
+        local_18 = (_e7.x < _e7.y);
+    } else {
+        local_18 = false;
+    }
+    bool fewer = local_18;
+    if ((change > t_4)) {
+        if (!(!(fewer))) {
+            local_20 = (((change * change) * _e7.x) > ((t_4 * t_4) * _e7.y));
+        } else {
+            local_20 = true;
+        }
+        bool _e35 = local_20;
+        local_19 = _e35;
+    } else {
+        local_19 = false;
+    }
+    bool stepped = local_19;
+    float _e40 = _group_0_binding_14_cs.hysteresis;
+    float _e43 = _group_0_binding_14_cs.hysteresis;
+    float h_2 = (stepped ? (0.5 * _e43) : _e40);
+    float _e47 = hysteresis_for_rays(h_2, rays);
+    return _e47;
 }
 
 float warm_up(float h_1, float updates, uint rays_1) {
@@ -709,40 +732,40 @@ float warm_up(float h_1, float updates, uint rays_1) {
     return min(h_1, (updates / (updates + _e11)));
 }
 
-TileThread tile_thread(uvec3 local_18) {
-    bool local_19 = false;
-    bool local_20 = false;
-    bool local_21 = false;
-    if ((local_18.x >= 1u)) {
-        local_19 = (local_18.x <= 6u);
+TileThread tile_thread(uvec3 local_21) {
+    bool local_22 = false;
+    bool local_23 = false;
+    bool local_24 = false;
+    if ((local_21.x >= 1u)) {
+        local_22 = (local_21.x <= 6u);
     } else {
-        local_19 = false;
+        local_22 = false;
     }
-    bool _e13 = local_19;
+    bool _e13 = local_22;
     if (_e13) {
-        local_20 = (local_18.y >= 1u);
+        local_23 = (local_21.y >= 1u);
     } else {
-        local_20 = false;
+        local_23 = false;
     }
-    bool _e20 = local_20;
+    bool _e20 = local_23;
     if (_e20) {
-        local_21 = (local_18.y <= 6u);
+        local_24 = (local_21.y <= 6u);
     } else {
-        local_21 = false;
+        local_24 = false;
     }
-    bool interior = local_21;
-    uvec2 texel_2 = (min(max(local_18.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool interior = local_24;
+    uvec2 texel_2 = (min(max(local_21.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_18.y * TILE) + local_18.x), interior, _e41);
+    return TileThread(6u, ((local_21.y * TILE) + local_21.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_22 = false;
+    bool local_25 = false;
     uint start = 0u;
     uint k_4 = 0u;
-    bool local_23 = false;
+    bool local_26 = false;
     CachedRay r_1 = CachedRay(vec4(0.0), vec4(0.0));
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
@@ -760,11 +783,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_3;
             if ((_e22 < rays_3)) {
-                local_22 = interior_1;
+                local_25 = interior_1;
             } else {
-                local_22 = false;
+                local_25 = false;
             }
-            bool _e27 = local_22;
+            bool _e27 = local_25;
             if (_e27) {
             } else {
                 break;
@@ -817,11 +840,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 loop_init_3 = false;
                 uint _e56 = k_4;
                 if ((_e56 < count_4)) {
-                    local_23 = interior_1;
+                    local_26 = interior_1;
                 } else {
-                    local_23 = false;
+                    local_26 = false;
                 }
-                bool _e61 = local_23;
+                bool _e61 = local_26;
                 if (_e61) {
                 } else {
                     break;

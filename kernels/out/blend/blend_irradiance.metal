@@ -46,7 +46,7 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
 typedef uint type_10[1];
 typedef metal::float4 type_12[1];
@@ -835,15 +835,38 @@ float hysteresis_for(
     uint rays,
     constant VolumeParams& volume
 ) {
+    bool local_18 = {};
+    bool local_19 = {};
+    bool local_20 = {};
     if (restart) {
         return 0.0;
     }
-    float _e6 = volume.hysteresis;
-    float _e9 = volume.hysteresis;
-    float _e14 = volume.adaptive_threshold;
-    float h_2 = (change > _e14) ? (0.5 * _e9) : _e6;
-    float _e17 = hysteresis_for_rays(h_2, rays, volume);
-    return _e17;
+    float t_4 = volume.adaptive_threshold;
+    metal::float2 _e7 = rotated_rays_and_mean(rays, volume);
+    uint _e10 = volume.ray_budget;
+    if (_e10 != 0u) {
+        local_18 = _e7.x < _e7.y;
+    } else {
+        local_18 = false;
+    }
+    bool fewer = local_18;
+    if (change > t_4) {
+        if (!(!(fewer))) {
+            local_20 = ((change * change) * _e7.x) > ((t_4 * t_4) * _e7.y);
+        } else {
+            local_20 = true;
+        }
+        bool _e35 = local_20;
+        local_19 = _e35;
+    } else {
+        local_19 = false;
+    }
+    bool stepped = local_19;
+    float _e40 = volume.hysteresis;
+    float _e43 = volume.hysteresis;
+    float h_2 = stepped ? (0.5 * _e43) : _e40;
+    float _e47 = hysteresis_for_rays(h_2, rays, volume);
+    return _e47;
 }
 
 float warm_up(
@@ -864,32 +887,32 @@ float warm_up(
 }
 
 TileThread tile_thread(
-    metal::uint3 local_18
+    metal::uint3 local_21
 ) {
-    bool local_19 = {};
-    bool local_20 = {};
-    bool local_21 = {};
-    if (local_18.x >= 1u) {
-        local_19 = local_18.x <= 6u;
+    bool local_22 = {};
+    bool local_23 = {};
+    bool local_24 = {};
+    if (local_21.x >= 1u) {
+        local_22 = local_21.x <= 6u;
     } else {
-        local_19 = false;
+        local_22 = false;
     }
-    bool _e13 = local_19;
+    bool _e13 = local_22;
     if (_e13) {
-        local_20 = local_18.y >= 1u;
+        local_23 = local_21.y >= 1u;
     } else {
-        local_20 = false;
+        local_23 = false;
     }
-    bool _e20 = local_20;
+    bool _e20 = local_23;
     if (_e20) {
-        local_21 = local_18.y <= 6u;
+        local_24 = local_21.y <= 6u;
     } else {
-        local_21 = false;
+        local_24 = false;
     }
-    bool interior = local_21;
-    metal::uint2 texel_2 = metal::min(metal::max(local_18.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool interior = local_24;
+    metal::uint2 texel_2 = metal::min(metal::max(local_21.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_18.y * TILE) + local_18.x, interior, {}, _e41};
+    return TileThread {6u, (local_21.y * TILE) + local_21.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
@@ -904,10 +927,10 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_3 = {};
-    bool local_22 = {};
+    bool local_25 = {};
     uint start = {};
     uint k_4 = {};
-    bool local_23 = {};
+    bool local_26 = {};
     CachedRay r_1 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
@@ -928,11 +951,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_3;
             if (_e22 < rays_3) {
-                local_22 = interior_1;
+                local_25 = interior_1;
             } else {
-                local_22 = false;
+                local_25 = false;
             }
-            bool _e27 = local_22;
+            bool _e27 = local_25;
             if (_e27) {
             } else {
                 break;
@@ -990,11 +1013,11 @@ metal::float4 gather_rays(
                 loop_init_3 = false;
                 uint _e56 = k_4;
                 if (_e56 < count_4) {
-                    local_23 = interior_1;
+                    local_26 = interior_1;
                 } else {
-                    local_23 = false;
+                    local_26 = false;
                 }
-                bool _e61 = local_23;
+                bool _e61 = local_26;
                 if (_e61) {
                 } else {
                     break;

@@ -394,11 +394,13 @@ struct VolumeParams {
     frame: u32,
     // Adaptive ray budgets (budget.wgsl, lib/ray_span.wgsl): rays per
     // update, 0 for a fixed rays_per_probe each; an awake probe's floor of
-    // rotated rays; the weight of a probe that just started over.
+    // rotated rays; the weight of a probe that just started over; the blend
+    // windows after which an untouched probe rests on its floor (f32 max:
+    // never).
     ray_budget: u32,
     min_rotated_rays: u32,
     age_priority: f32,
-    reserved: u32,
+    rest_after_windows: f32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;
@@ -645,8 +647,15 @@ fn hysteresis_for(change: f32, restart: bool, rays: u32) -> f32 {
         return 0.0;
     }
     // Adaptive: a large change (a light switched) converges in a few
-    // updates instead of ~1 / (1 - h).
-    let h = select(volume.hysteresis, 0.5 * volume.hysteresis, change > volume.adaptive_threshold);
+    // updates instead of ~1 / (1 - h). Under a budget a probe with n
+    // rotated rays below the mean m is sqrt(m / n) noisier, so its change
+    // must pass the threshold times that (change^2 n > t^2 m: products
+    // only) for noise to step it no more often than at the mean.
+    let t = volume.adaptive_threshold;
+    let r = rotated_rays_and_mean(rays);
+    let fewer = volume.ray_budget != 0u && r.x < r.y;
+    let stepped = change > t && (!fewer || change * change * r.x > t * t * r.y);
+    let h = select(volume.hysteresis, 0.5 * volume.hysteresis, stepped);
     return hysteresis_for_rays(h, rays);
 }
 

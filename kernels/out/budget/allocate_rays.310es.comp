@@ -40,7 +40,7 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
 struct ProbeNeed {
     uint floor_;
@@ -61,268 +61,30 @@ const uint LAMBDA_STEPS = 31u;
 const float SETTLED_WINDOWS = 3.0;
 const uint RAY_GRANULE = 8u;
 const uint EVENT_SWITCHED = 2u;
+const uint MAX_GROUPS_PER_AXIS = 65535u;
 const float PROBE_INACTIVE = 1.0;
 const float PROBE_REACTIVATED = 2.0;
+const uint TRACE_WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 0) uniform VolumeParams_block_0Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 0) buffer type_10_block_1Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 0) buffer type_8_block_1Compute { uint _group_0_binding_1_cs[]; };
 
-layout(std430, binding = 1) readonly buffer type_12_block_2Compute { vec4 _group_0_binding_17_cs[]; };
+layout(std430, binding = 1) readonly buffer type_10_block_2Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 2) buffer type_12_block_3Compute { vec4 _group_0_binding_19_cs[]; };
+layout(std430, binding = 2) buffer type_10_block_3Compute { vec4 _group_0_binding_19_cs[]; };
 
-layout(std430, binding = 3) readonly buffer type_13_block_4Compute { float _group_0_binding_20_cs[]; };
+layout(std430, binding = 3) readonly buffer type_11_block_4Compute { float _group_0_binding_20_cs[]; };
 
-layout(std430, binding = 4) buffer type_10_block_5Compute { uint _group_0_binding_21_cs[]; };
+layout(std430, binding = 4) buffer type_8_block_5Compute { uint _group_0_binding_21_cs[]; };
+
+layout(std430, binding = 5) buffer type_8_block_6Compute { uint _group_0_binding_22_cs[]; };
 
 shared uint lane_rays[256];
 
 
 bool f32_is_finite(float x) {
     return ((floatBitsToUint(x) & F32_EXPONENT) != F32_EXPONENT);
-}
-
-bool f32_all_finite3_(vec3 v) {
-    bool local_4 = false;
-    bool local_5 = false;
-    bool _e2 = f32_is_finite(v.x);
-    if (_e2) {
-        bool _e6 = f32_is_finite(v.y);
-        local_4 = _e6;
-    } else {
-        local_4 = false;
-    }
-    bool _e8 = local_4;
-    if (_e8) {
-        bool _e12 = f32_is_finite(v.z);
-        local_5 = _e12;
-    } else {
-        local_5 = false;
-    }
-    bool _e14 = local_5;
-    return _e14;
-}
-
-float f32_flush_subnormal(float x_1) {
-    uint bits_1 = floatBitsToUint(x_1);
-    return (((bits_1 & F32_EXPONENT) == 0u) ? uintBitsToFloat((bits_1 & F32_SIGN)) : x_1);
-}
-
-vec3 f32_flush_subnormal3_(vec3 v_1) {
-    float _e2 = f32_flush_subnormal(v_1.x);
-    float _e4 = f32_flush_subnormal(v_1.y);
-    float _e6 = f32_flush_subnormal(v_1.z);
-    return vec3(_e2, _e4, _e6);
-}
-
-uint f32_sanitized_bits(float x_2) {
-    uint bits_2 = floatBitsToUint(x_2);
-    uint magnitude = (bits_2 & 2147483647u);
-    if ((magnitude > F32_EXPONENT)) {
-        return 0u;
-    }
-    if ((magnitude == F32_EXPONENT)) {
-        return ((bits_2 & F32_SIGN) | F32_MAX_BITS);
-    }
-    if ((magnitude < 8388608u)) {
-        return (bits_2 & F32_SIGN);
-    }
-    return bits_2;
-}
-
-uvec3 encode_f32_(vec3 c) {
-    uint _e2 = f32_sanitized_bits(c.x);
-    uint _e4 = f32_sanitized_bits(c.y);
-    uint _e6 = f32_sanitized_bits(c.z);
-    return uvec3(_e2, _e4, _e6);
-}
-
-vec3 decode_f32_(uvec3 w) {
-    return uintBitsToFloat(w);
-}
-
-uvec2 encode_f16_(vec3 c_1) {
-    uvec3 _e1 = encode_f32_(c_1);
-    vec3 s = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
-    return uvec2(packHalf2x16(s.xy), packHalf2x16(vec2(s.z, 0.0)));
-}
-
-vec3 decode_f16_(uvec2 w_1) {
-    return vec3(unpackHalf2x16(w_1.x), unpackHalf2x16(w_1.y).x);
-}
-
-uint shift_round_even(uint full, uint shift) {
-    if ((shift == 0u)) {
-        return full;
-    }
-    if ((shift > 24u)) {
-        return 0u;
-    }
-    uint half_ = (1u << (shift - 1u));
-    return ((((full + half_) - 1u) + ((full >> shift) & 1u)) >> shift);
-}
-
-uint ufloat_from_f32_(float x_3, uint mantissa_bits) {
-    uint encoded = 0u;
-    uint max_finite = ((30u << mantissa_bits) | ((1u << mantissa_bits) - 1u));
-    uint _e9 = f32_sanitized_bits(x_3);
-    if (((_e9 & F32_SIGN) != 0u)) {
-        return 0u;
-    }
-    uint exponent = (_e9 >> 23u);
-    if ((exponent == 0u)) {
-        return 0u;
-    }
-    uint mantissa = (_e9 & 8388607u);
-    if ((exponent >= 113u)) {
-        uint rebiased = (((exponent - 112u) << 23u) | mantissa);
-        uint shift_1 = (23u - mantissa_bits);
-        uint half_1 = (1u << (shift_1 - 1u));
-        encoded = ((((rebiased + half_1) - 1u) + ((rebiased >> shift_1) & 1u)) >> shift_1);
-    } else {
-        uint _e49 = shift_round_even((mantissa | 8388608u), ((136u - mantissa_bits) - exponent));
-        encoded = _e49;
-    }
-    uint _e50 = encoded;
-    return min(_e50, max_finite);
-}
-
-float ufloat_to_f32_(uint w_2, uint mantissa_bits_1) {
-    uint exponent_1 = (w_2 >> mantissa_bits_1);
-    uint mantissa_1 = (w_2 & ((1u << mantissa_bits_1) - 1u));
-    if ((exponent_1 == 0u)) {
-        return (float(mantissa_1) * uintBitsToFloat(((113u - mantissa_bits_1) << 23u)));
-    }
-    if ((exponent_1 == 31u)) {
-        return uintBitsToFloat((1191182336u | (((1u << mantissa_bits_1) - 1u) << (23u - mantissa_bits_1))));
-    }
-    return uintBitsToFloat((((exponent_1 + 112u) << 23u) | (mantissa_1 << (23u - mantissa_bits_1))));
-}
-
-uint encode_r11g11b10f(vec3 c_2) {
-    uint _e3 = ufloat_from_f32_(c_2.x, 6u);
-    uint _e6 = ufloat_from_f32_(c_2.y, 6u);
-    uint _e12 = ufloat_from_f32_(c_2.z, 5u);
-    return ((_e3 | (_e6 << 11u)) | (_e12 << 22u));
-}
-
-vec3 decode_r11g11b10f(uint w_3) {
-    float _e4 = ufloat_to_f32_((w_3 & 2047u), 6u);
-    float _e10 = ufloat_to_f32_(((w_3 >> 11u) & 2047u), 6u);
-    float _e14 = ufloat_to_f32_((w_3 >> 22u), 5u);
-    return vec3(_e4, _e10, _e14);
-}
-
-uint rgb9e5_channel_bits(float x_4) {
-    bool local_6 = false;
-    uint _e1 = f32_sanitized_bits(x_4);
-    if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_6 = ((_e1 >> 23u) == 0u);
-    } else {
-        local_6 = true;
-    }
-    bool _e14 = local_6;
-    if (_e14) {
-        return 0u;
-    }
-    return min(_e1, RGB9E5_MAX_BITS);
-}
-
-uint rgb9e5_mantissa(uint bits, uint shared_exponent) {
-    if ((bits == 0u)) {
-        return 0u;
-    }
-    uint shift_2 = ((126u + shared_exponent) - (bits >> 23u));
-    if ((shift_2 > 24u)) {
-        return 0u;
-    }
-    return ((((bits & 8388607u) | 8388608u) + (1u << (shift_2 - 1u))) >> shift_2);
-}
-
-uint encode_rgb9e5_(vec3 c_3) {
-    int shared_exponent_1 = 0;
-    uint _e2 = rgb9e5_channel_bits(c_3.x);
-    uint _e4 = rgb9e5_channel_bits(c_3.y);
-    uint _e6 = rgb9e5_channel_bits(c_3.z);
-    uint largest = max(_e2, max(_e4, _e6));
-    if ((largest == 0u)) {
-        return 0u;
-    }
-    shared_exponent_1 = (max((int((largest >> 23u)) - 127), -16) + 16);
-    int _e22 = shared_exponent_1;
-    uint _e24 = rgb9e5_mantissa(largest, uint(_e22));
-    if ((_e24 == 512u)) {
-        int _e27 = shared_exponent_1;
-        shared_exponent_1 = (_e27 + 1);
-    }
-    int _e30 = shared_exponent_1;
-    uint e = uint(_e30);
-    uint _e32 = rgb9e5_mantissa(_e2, e);
-    uint _e33 = rgb9e5_mantissa(_e4, e);
-    uint _e37 = rgb9e5_mantissa(_e6, e);
-    return (((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u));
-}
-
-vec3 decode_rgb9e5_(uint w_4) {
-    float scale = uintBitsToFloat((((w_4 >> 27u) + 103u) << 23u));
-    return (vec3(float((w_4 & 511u)), float(((w_4 >> 9u) & 511u)), float(((w_4 >> 18u) & 511u))) * scale);
-}
-
-uint encoding_words(uint encoding) {
-    switch(encoding) {
-        case 0u: {
-            return 3u;
-        }
-        case 1u: {
-            return 2u;
-        }
-        default: {
-            return 1u;
-        }
-    }
-}
-
-uvec3 encode_words(uint encoding_1, vec3 c_4) {
-    switch(encoding_1) {
-        case 0u: {
-            uvec3 _e2 = encode_f32_(c_4);
-            return _e2;
-        }
-        case 1u: {
-            uvec2 _e3 = encode_f16_(c_4);
-            return uvec3(_e3, 0u);
-        }
-        case 2u: {
-            uint _e6 = encode_r11g11b10f(c_4);
-            return uvec3(_e6, 0u, 0u);
-        }
-        default: {
-            uint _e10 = encode_rgb9e5_(c_4);
-            return uvec3(_e10, 0u, 0u);
-        }
-    }
-}
-
-vec3 decode_words(uint encoding_2, uvec3 w_5) {
-    switch(encoding_2) {
-        case 0u: {
-            vec3 _e2 = decode_f32_(w_5);
-            return _e2;
-        }
-        case 1u: {
-            vec3 _e4 = decode_f16_(w_5.xy);
-            return _e4;
-        }
-        case 2u: {
-            vec3 _e6 = decode_r11g11b10f(w_5.x);
-            return _e6;
-        }
-        default: {
-            vec3 _e8 = decode_rgb9e5_(w_5.x);
-            return _e8;
-        }
-    }
 }
 
 uint volume_probe_count() {
@@ -333,94 +95,66 @@ uint volume_probe_count() {
 }
 
 uvec3 volume_probe_index3_(uint probe) {
-    uvec3 c_5 = _group_0_binding_14_cs.counts;
-    return uvec3((probe % c_5.x), ((probe / c_5.x) % c_5.y), (probe / (c_5.x * c_5.y)));
+    uvec3 c = _group_0_binding_14_cs.counts;
+    return uvec3((probe % c.x), ((probe / c.x) % c.y), (probe / (c.x * c.y)));
 }
 
 uvec3 volume_probe_logical(uint probe_1) {
-    uvec3 c_6 = _group_0_binding_14_cs.counts;
+    uvec3 c_1 = _group_0_binding_14_cs.counts;
     uvec3 _e4 = volume_probe_index3_(probe_1);
     uvec3 _e8 = _group_0_binding_14_cs.scroll;
-    return (((_e4 + c_6) - _e8) % c_6);
+    return (((_e4 + c_1) - _e8) % c_1);
 }
 
-uint volume_probe_slot(uvec3 index) {
-    uvec3 c_7 = _group_0_binding_14_cs.counts;
-    uvec3 _e6 = _group_0_binding_14_cs.scroll;
-    uvec3 s_1 = ((index + _e6) % c_7);
-    return (s_1.x + (c_7.x * (s_1.y + (c_7.y * s_1.z))));
-}
-
-vec3 volume_probe_position(uint probe_2) {
-    vec3 _e3 = _group_0_binding_14_cs.origin;
-    vec3 _e6 = _group_0_binding_14_cs.spacing;
-    uvec3 _e7 = volume_probe_logical(probe_2);
-    return (_e3 + (_e6 * vec3(_e7)));
-}
-
-bool volume_probe_restarted(uint probe_3) {
-    uvec3 _e1 = volume_probe_logical(probe_3);
+bool volume_probe_restarted(uint probe_2) {
+    uvec3 _e1 = volume_probe_logical(probe_2);
     ivec3 l = ivec3(_e1);
     uvec3 _e5 = _group_0_binding_14_cs.counts;
-    ivec3 c_8 = ivec3(_e5);
+    ivec3 c_2 = ivec3(_e5);
     ivec3 d = _group_0_binding_14_cs.scroll_delta;
-    bvec3 entered = bvec3(bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_8 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_8 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_8 - d)).z).x || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).x, bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_8 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_8 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_8 - d)).z).y || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).y, bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_8 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_8 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_8 - d)).z).z || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).z);
+    bvec3 entered = bvec3(bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_2 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_2 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_2 - d)).z).x || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).x, bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_2 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_2 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_2 - d)).z).y || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).y, bvec3(greaterThan(d, ivec3(0)).x && greaterThanEqual(l, (c_2 - d)).x, greaterThan(d, ivec3(0)).y && greaterThanEqual(l, (c_2 - d)).y, greaterThan(d, ivec3(0)).z && greaterThanEqual(l, (c_2 - d)).z).z || bvec3(lessThan(d, ivec3(0)).x && lessThan(l, -(d)).x, lessThan(d, ivec3(0)).y && lessThan(l, -(d)).y, lessThan(d, ivec3(0)).z && lessThan(l, -(d)).z).z);
     return any(entered);
 }
 
-uint atlas_texel(uint probe_4, uint res, uvec2 t) {
-    uint tile = (res + 2u);
-    uvec3 _e5 = volume_probe_index3_(probe_4);
-    uint _e10 = _group_0_binding_14_cs.counts.x;
-    uint column = (_e5.x + (_e10 * _e5.z));
-    uint _e17 = _group_0_binding_14_cs.counts.x;
-    uint _e22 = _group_0_binding_14_cs.counts.z;
-    uint width = ((tile * _e17) * _e22);
-    return (((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x);
-}
-
-uint distance_words(uint encoding_3) {
-    return ((encoding_3 == ENCODING_F32_) ? 2u : 1u);
-}
-
-float usable(float x_5) {
-    bool local_7 = false;
-    bool _e1 = f32_is_finite(x_5);
+float usable(float x_1) {
+    bool local_4 = false;
+    bool _e1 = f32_is_finite(x_1);
     if (_e1) {
-        local_7 = (x_5 > 0.0);
+        local_4 = (x_1 > 0.0);
     } else {
-        local_7 = false;
+        local_4 = false;
     }
-    bool _e7 = local_7;
-    return (_e7 ? x_5 : 0.0);
+    bool _e7 = local_4;
+    return (_e7 ? x_1 : 0.0);
 }
 
-ProbeNeed probe_need(uint probe_5) {
-    bool local_8 = false;
-    bool local_9 = false;
+ProbeNeed probe_need(uint probe_3) {
+    bool local_5 = false;
+    bool local_6 = false;
     vec4 stats = vec4(0.0);
-    uint full_1 = _group_0_binding_14_cs.rays_per_probe;
+    bool local_7 = false;
+    uint full = _group_0_binding_14_cs.rays_per_probe;
     uint _e6 = _group_0_binding_14_cs.fixed_rays;
-    uint fixed_ = min(_e6, full_1);
-    bool _e8 = volume_probe_restarted(probe_5);
+    uint fixed_ = min(_e6, full);
+    bool _e8 = volume_probe_restarted(probe_3);
     if (!(_e8)) {
-        float _e15 = _group_0_binding_17_cs[probe_5].w;
-        local_8 = (_e15 == PROBE_INACTIVE);
+        float _e15 = _group_0_binding_17_cs[probe_3].w;
+        local_5 = (_e15 == PROBE_INACTIVE);
     } else {
-        local_8 = false;
+        local_5 = false;
     }
-    bool _e19 = local_8;
+    bool _e19 = local_5;
     if (_e19) {
         return ProbeNeed(fixed_, 0.0);
     }
     if (!(_e8)) {
-        uint _e27 = _group_0_binding_21_cs[probe_5];
-        local_9 = (_e27 != 0u);
+        uint _e27 = _group_0_binding_21_cs[probe_3];
+        local_6 = (_e27 != 0u);
     } else {
-        local_9 = true;
+        local_6 = true;
     }
-    bool young = local_9;
-    vec4 _e34 = _group_0_binding_19_cs[probe_5];
+    bool young = local_6;
+    vec4 _e34 = _group_0_binding_19_cs[probe_3];
     stats = _e34;
     if (young) {
         stats = vec4(0.0);
@@ -436,13 +170,20 @@ ProbeNeed probe_need(uint probe_5) {
     float cv = ((_e57 > 1e-30) ? (sqrt(_e51) / _e54) : 0.0);
     float _e62 = usable(cv);
     float variability = (settled ? _e62 : 0.0);
-    float _e67 = _group_0_binding_20_cs[probe_5];
-    float _e68 = usable(_e67);
-    float _e71 = _group_0_binding_14_cs.age_priority;
-    float weight = (_e68 * (variability + (_e71 / (1.0 + windows))));
-    uint _e79 = _group_0_binding_14_cs.min_rotated_rays;
-    float _e82 = usable(weight);
-    return ProbeNeed(min((fixed_ + _e79), full_1), _e82);
+    if (!(young)) {
+        float _e70 = _group_0_binding_14_cs.rest_after_windows;
+        local_7 = (windows >= _e70);
+    } else {
+        local_7 = false;
+    }
+    bool at_rest = local_7;
+    float _e76 = _group_0_binding_20_cs[probe_3];
+    float _e77 = usable(_e76);
+    float _e80 = _group_0_binding_14_cs.age_priority;
+    float weight = (_e77 * (variability + (_e80 / (1.0 + windows))));
+    uint _e88 = _group_0_binding_14_cs.min_rotated_rays;
+    float _e91 = usable(weight);
+    return ProbeNeed(min((fixed_ + _e88), full), (at_rest ? 0.0 : _e91));
 }
 
 uint probe_share(ProbeNeed need, float lambda) {
@@ -552,6 +293,7 @@ void main() {
     uint start = 0u;
     uint count = 0u;
     uint step_1 = 0u;
+    uvec3 grid = uvec3(0u);
     uint p_2 = 0u;
     uint _e1 = volume_probe_count();
     if (!((((2u * _e1) + 2u) > uint(_group_0_binding_1_cs.length())))) {
@@ -710,6 +452,22 @@ void main() {
         uint _e175 = base;
         _group_0_binding_1_cs[(2u * _e1)] = _e175;
         _group_0_binding_1_cs[((2u * _e1) + 1u)] = 0u;
+        uint _e187 = base;
+        uint _e191 = base;
+        uint groups = max(((_e187 / 64u) + (((_e191 % 64u) != 0u) ? 1u : 0u)), 1u);
+        grid = uvec3(groups, 1u, 1u);
+        if ((groups > MAX_GROUPS_PER_AXIS)) {
+            uint rows = ((groups / MAX_GROUPS_PER_AXIS) + (((groups % MAX_GROUPS_PER_AXIS) != 0u) ? 1u : 0u));
+            grid = uvec3(MAX_GROUPS_PER_AXIS, rows, 1u);
+        }
+        if ((uint(_group_0_binding_22_cs.length()) >= 3u)) {
+            uint _e225 = grid.x;
+            _group_0_binding_22_cs[0] = _e225;
+            uint _e229 = grid.y;
+            _group_0_binding_22_cs[1] = _e229;
+            uint _e233 = grid.z;
+            _group_0_binding_22_cs[2] = _e233;
+        }
     }
     memoryBarrierShared();
     barrier();
@@ -717,30 +475,30 @@ void main() {
     bool loop_init_6 = true;
     while(true) {
         if (!loop_init_6) {
-            uint _e214 = p_2;
-            p_2 = (_e214 + BUDGET_THREADS);
+            uint _e265 = p_2;
+            p_2 = (_e265 + BUDGET_THREADS);
         }
         loop_init_6 = false;
-        uint _e184 = p_2;
-        if ((_e184 < _e1)) {
+        uint _e235 = p_2;
+        if ((_e235 < _e1)) {
         } else {
             break;
         }
         {
-            uint _e187 = p_2;
-            uint _e189 = _group_0_binding_21_cs[_e187];
-            if ((_e189 != 0u)) {
-                uint _e193 = p_2;
-                _group_0_binding_19_cs[_e193].w = 0.0;
+            uint _e238 = p_2;
+            uint _e240 = _group_0_binding_21_cs[_e238];
+            if ((_e240 != 0u)) {
+                uint _e244 = p_2;
+                _group_0_binding_19_cs[_e244].w = 0.0;
             }
-            uint _e198 = p_2;
-            uint _e200 = _group_0_binding_21_cs[_e198];
-            if (((_e200 & EVENT_SWITCHED) != 0u)) {
-                uint _e206 = p_2;
-                _group_0_binding_19_cs[_e206].z = 0.0;
+            uint _e249 = p_2;
+            uint _e251 = _group_0_binding_21_cs[_e249];
+            if (((_e251 & EVENT_SWITCHED) != 0u)) {
+                uint _e257 = p_2;
+                _group_0_binding_19_cs[_e257].z = 0.0;
             }
-            uint _e211 = p_2;
-            _group_0_binding_21_cs[_e211] = 0u;
+            uint _e262 = p_2;
+            _group_0_binding_21_cs[_e262] = 0u;
         }
     }
     return;

@@ -10,6 +10,7 @@ struct _mslBufferSizes {
     uint size3;
     uint size4;
     uint size5;
+    uint size6;
 };
 
 struct VolumeParams {
@@ -47,12 +48,12 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
-typedef uint type_10[1];
-typedef metal::float4 type_12[1];
-typedef float type_13[1];
-struct type_14 {
+typedef uint type_8[1];
+typedef metal::float4 type_10[1];
+typedef float type_11[1];
+struct type_12 {
     uint inner[256];
 };
 struct ProbeNeed {
@@ -74,301 +75,15 @@ constant uint LAMBDA_STEPS = 31u;
 constant float SETTLED_WINDOWS = 3.0;
 constant uint RAY_GRANULE = 8u;
 constant uint EVENT_SWITCHED = 2u;
+constant uint MAX_GROUPS_PER_AXIS = 65535u;
 constant float PROBE_INACTIVE = 1.0;
 constant float PROBE_REACTIVATED = 2.0;
+constant uint TRACE_WORKGROUP_SIZE = 64u;
 
 bool f32_is_finite(
     float x
 ) {
     return (as_type<uint>(x) & F32_EXPONENT) != F32_EXPONENT;
-}
-
-bool f32_all_finite3_(
-    metal::float3 v
-) {
-    bool local_4 = {};
-    bool local_5 = {};
-    bool _e2 = f32_is_finite(v.x);
-    if (_e2) {
-        bool _e6 = f32_is_finite(v.y);
-        local_4 = _e6;
-    } else {
-        local_4 = false;
-    }
-    bool _e8 = local_4;
-    if (_e8) {
-        bool _e12 = f32_is_finite(v.z);
-        local_5 = _e12;
-    } else {
-        local_5 = false;
-    }
-    bool _e14 = local_5;
-    return _e14;
-}
-
-float f32_flush_subnormal(
-    float x_1
-) {
-    uint bits_1 = as_type<uint>(x_1);
-    return ((bits_1 & F32_EXPONENT) == 0u) ? as_type<float>(bits_1 & F32_SIGN) : x_1;
-}
-
-metal::float3 f32_flush_subnormal3_(
-    metal::float3 v_1
-) {
-    float _e2 = f32_flush_subnormal(v_1.x);
-    float _e4 = f32_flush_subnormal(v_1.y);
-    float _e6 = f32_flush_subnormal(v_1.z);
-    return metal::float3(_e2, _e4, _e6);
-}
-
-uint f32_sanitized_bits(
-    float x_2
-) {
-    uint bits_2 = as_type<uint>(x_2);
-    uint magnitude = bits_2 & 2147483647u;
-    if (magnitude > F32_EXPONENT) {
-        return 0u;
-    }
-    if (magnitude == F32_EXPONENT) {
-        return (bits_2 & F32_SIGN) | F32_MAX_BITS;
-    }
-    if (magnitude < 8388608u) {
-        return bits_2 & F32_SIGN;
-    }
-    return bits_2;
-}
-
-metal::uint3 encode_f32_(
-    metal::float3 c
-) {
-    uint _e2 = f32_sanitized_bits(c.x);
-    uint _e4 = f32_sanitized_bits(c.y);
-    uint _e6 = f32_sanitized_bits(c.z);
-    return metal::uint3(_e2, _e4, _e6);
-}
-
-metal::float3 decode_f32_(
-    metal::uint3 w
-) {
-    return as_type<metal::float3>(w);
-}
-
-metal::uint2 encode_f16_(
-    metal::float3 c_1
-) {
-    metal::uint3 _e1 = encode_f32_(c_1);
-    metal::float3 s = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
-    return metal::uint2(as_type<uint>(half2(s.xy)), as_type<uint>(half2(metal::float2(s.z, 0.0))));
-}
-
-metal::float3 decode_f16_(
-    metal::uint2 w_1
-) {
-    return metal::float3(float2(as_type<half2>(w_1.x)), float2(as_type<half2>(w_1.y)).x);
-}
-
-uint shift_round_even(
-    uint full,
-    uint shift
-) {
-    if (shift == 0u) {
-        return full;
-    }
-    if (shift > 24u) {
-        return 0u;
-    }
-    uint half_ = 1u << (shift - 1u);
-    return (((full + half_) - 1u) + ((full >> shift) & 1u)) >> shift;
-}
-
-uint ufloat_from_f32_(
-    float x_3,
-    uint mantissa_bits
-) {
-    uint encoded = {};
-    uint max_finite = (30u << mantissa_bits) | ((1u << mantissa_bits) - 1u);
-    uint _e9 = f32_sanitized_bits(x_3);
-    if ((_e9 & F32_SIGN) != 0u) {
-        return 0u;
-    }
-    uint exponent = _e9 >> 23u;
-    if (exponent == 0u) {
-        return 0u;
-    }
-    uint mantissa = _e9 & 8388607u;
-    if (exponent >= 113u) {
-        uint rebiased = ((exponent - 112u) << 23u) | mantissa;
-        uint shift_1 = 23u - mantissa_bits;
-        uint half_1 = 1u << (shift_1 - 1u);
-        encoded = (((rebiased + half_1) - 1u) + ((rebiased >> shift_1) & 1u)) >> shift_1;
-    } else {
-        uint _e49 = shift_round_even(mantissa | 8388608u, (136u - mantissa_bits) - exponent);
-        encoded = _e49;
-    }
-    uint _e50 = encoded;
-    return metal::min(_e50, max_finite);
-}
-
-float ufloat_to_f32_(
-    uint w_2,
-    uint mantissa_bits_1
-) {
-    uint exponent_1 = w_2 >> mantissa_bits_1;
-    uint mantissa_1 = w_2 & ((1u << mantissa_bits_1) - 1u);
-    if (exponent_1 == 0u) {
-        return static_cast<float>(mantissa_1) * as_type<float>((113u - mantissa_bits_1) << 23u);
-    }
-    if (exponent_1 == 31u) {
-        return as_type<float>(1191182336u | (((1u << mantissa_bits_1) - 1u) << (23u - mantissa_bits_1)));
-    }
-    return as_type<float>(((exponent_1 + 112u) << 23u) | (mantissa_1 << (23u - mantissa_bits_1)));
-}
-
-uint encode_r11g11b10f(
-    metal::float3 c_2
-) {
-    uint _e3 = ufloat_from_f32_(c_2.x, 6u);
-    uint _e6 = ufloat_from_f32_(c_2.y, 6u);
-    uint _e12 = ufloat_from_f32_(c_2.z, 5u);
-    return (_e3 | (_e6 << 11u)) | (_e12 << 22u);
-}
-
-metal::float3 decode_r11g11b10f(
-    uint w_3
-) {
-    float _e4 = ufloat_to_f32_(w_3 & 2047u, 6u);
-    float _e10 = ufloat_to_f32_((w_3 >> 11u) & 2047u, 6u);
-    float _e14 = ufloat_to_f32_(w_3 >> 22u, 5u);
-    return metal::float3(_e4, _e10, _e14);
-}
-
-uint rgb9e5_channel_bits(
-    float x_4
-) {
-    bool local_6 = {};
-    uint _e1 = f32_sanitized_bits(x_4);
-    if (!(((_e1 & F32_SIGN) != 0u))) {
-        local_6 = (_e1 >> 23u) == 0u;
-    } else {
-        local_6 = true;
-    }
-    bool _e14 = local_6;
-    if (_e14) {
-        return 0u;
-    }
-    return metal::min(_e1, RGB9E5_MAX_BITS);
-}
-
-uint rgb9e5_mantissa(
-    uint bits,
-    uint shared_exponent
-) {
-    if (bits == 0u) {
-        return 0u;
-    }
-    uint shift_2 = (126u + shared_exponent) - (bits >> 23u);
-    if (shift_2 > 24u) {
-        return 0u;
-    }
-    return (((bits & 8388607u) | 8388608u) + (1u << (shift_2 - 1u))) >> shift_2;
-}
-
-uint encode_rgb9e5_(
-    metal::float3 c_3
-) {
-    int shared_exponent_1 = {};
-    uint _e2 = rgb9e5_channel_bits(c_3.x);
-    uint _e4 = rgb9e5_channel_bits(c_3.y);
-    uint _e6 = rgb9e5_channel_bits(c_3.z);
-    uint largest = metal::max(_e2, metal::max(_e4, _e6));
-    if (largest == 0u) {
-        return 0u;
-    }
-    shared_exponent_1 = as_type<int>(as_type<uint>(metal::max(as_type<int>(as_type<uint>(static_cast<int>(largest >> 23u)) - as_type<uint>(127)), -16)) + as_type<uint>(16));
-    int _e22 = shared_exponent_1;
-    uint _e24 = rgb9e5_mantissa(largest, static_cast<uint>(_e22));
-    if (_e24 == 512u) {
-        int _e27 = shared_exponent_1;
-        shared_exponent_1 = as_type<int>(as_type<uint>(_e27) + as_type<uint>(1));
-    }
-    int _e30 = shared_exponent_1;
-    uint e = static_cast<uint>(_e30);
-    uint _e32 = rgb9e5_mantissa(_e2, e);
-    uint _e33 = rgb9e5_mantissa(_e4, e);
-    uint _e37 = rgb9e5_mantissa(_e6, e);
-    return ((_e32 | (_e33 << 9u)) | (_e37 << 18u)) | (e << 27u);
-}
-
-metal::float3 decode_rgb9e5_(
-    uint w_4
-) {
-    float scale = as_type<float>(((w_4 >> 27u) + 103u) << 23u);
-    return metal::float3(static_cast<float>(w_4 & 511u), static_cast<float>((w_4 >> 9u) & 511u), static_cast<float>((w_4 >> 18u) & 511u)) * scale;
-}
-
-uint encoding_words(
-    uint encoding
-) {
-    switch(encoding) {
-        case 0u: {
-            return 3u;
-        }
-        case 1u: {
-            return 2u;
-        }
-        default: {
-            return 1u;
-        }
-    }
-}
-
-metal::uint3 encode_words(
-    uint encoding_1,
-    metal::float3 c_4
-) {
-    switch(encoding_1) {
-        case 0u: {
-            metal::uint3 _e2 = encode_f32_(c_4);
-            return _e2;
-        }
-        case 1u: {
-            metal::uint2 _e3 = encode_f16_(c_4);
-            return metal::uint3(_e3, 0u);
-        }
-        case 2u: {
-            uint _e6 = encode_r11g11b10f(c_4);
-            return metal::uint3(_e6, 0u, 0u);
-        }
-        default: {
-            uint _e10 = encode_rgb9e5_(c_4);
-            return metal::uint3(_e10, 0u, 0u);
-        }
-    }
-}
-
-metal::float3 decode_words(
-    uint encoding_2,
-    metal::uint3 w_5
-) {
-    switch(encoding_2) {
-        case 0u: {
-            metal::float3 _e2 = decode_f32_(w_5);
-            return _e2;
-        }
-        case 1u: {
-            metal::float3 _e4 = decode_f16_(w_5.xy);
-            return _e4;
-        }
-        case 2u: {
-            metal::float3 _e6 = decode_r11g11b10f(w_5.x);
-            return _e6;
-        }
-        default: {
-            metal::float3 _e8 = decode_rgb9e5_(w_5.x);
-            return _e8;
-        }
-    }
 }
 
 uint volume_probe_count(
@@ -392,8 +107,8 @@ metal::uint3 volume_probe_index3_(
     uint probe,
     constant VolumeParams& volume
 ) {
-    metal::uint3 c_5 = volume.counts;
-    return metal::uint3(naga_mod(probe, c_5.x), naga_mod(naga_div(probe, c_5.x), c_5.y), naga_div(probe, c_5.x * c_5.y));
+    metal::uint3 c = volume.counts;
+    return metal::uint3(naga_mod(probe, c.x), naga_mod(naga_div(probe, c.x), c.y), naga_div(probe, c.x * c.y));
 }
 
 metal::uint3 naga_mod(metal::uint3 lhs, metal::uint3 rhs) {
@@ -404,30 +119,10 @@ metal::uint3 volume_probe_logical(
     uint probe_1,
     constant VolumeParams& volume
 ) {
-    metal::uint3 c_6 = volume.counts;
+    metal::uint3 c_1 = volume.counts;
     metal::uint3 _e4 = volume_probe_index3_(probe_1, volume);
     metal::uint3 _e8 = volume.scroll;
-    return naga_mod((_e4 + c_6) - _e8, c_6);
-}
-
-uint volume_probe_slot(
-    metal::uint3 index,
-    constant VolumeParams& volume
-) {
-    metal::uint3 c_7 = volume.counts;
-    metal::uint3 _e6 = volume.scroll;
-    metal::uint3 s_1 = naga_mod(index + _e6, c_7);
-    return s_1.x + (c_7.x * (s_1.y + (c_7.y * s_1.z)));
-}
-
-metal::float3 volume_probe_position(
-    uint probe_2,
-    constant VolumeParams& volume
-) {
-    metal::float3 _e3 = volume.origin;
-    metal::float3 _e6 = volume.spacing;
-    metal::uint3 _e7 = volume_probe_logical(probe_2, volume);
-    return _e3 + (_e6 * static_cast<metal::float3>(_e7));
+    return naga_mod((_e4 + c_1) - _e8, c_1);
 }
 
 metal::int3 naga_neg(metal::int3 val) {
@@ -435,88 +130,67 @@ metal::int3 naga_neg(metal::int3 val) {
 }
 
 bool volume_probe_restarted(
-    uint probe_3,
+    uint probe_2,
     constant VolumeParams& volume
 ) {
-    metal::uint3 _e1 = volume_probe_logical(probe_3, volume);
+    metal::uint3 _e1 = volume_probe_logical(probe_2, volume);
     metal::int3 l = static_cast<metal::int3>(_e1);
     metal::uint3 _e5 = volume.counts;
-    metal::int3 c_8 = static_cast<metal::int3>(_e5);
+    metal::int3 c_2 = static_cast<metal::int3>(_e5);
     metal::int3 d = volume.scroll_delta;
-    metal::bool3 entered = ((d > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_8) - as_type<metal::uint3>(d)))) | ((d < metal::int3(0)) & (l < naga_neg(d)));
+    metal::bool3 entered = ((d > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_2) - as_type<metal::uint3>(d)))) | ((d < metal::int3(0)) & (l < naga_neg(d)));
     return metal::any(entered);
 }
 
-uint atlas_texel(
-    uint probe_4,
-    uint res,
-    metal::uint2 t,
-    constant VolumeParams& volume
-) {
-    uint tile = res + 2u;
-    metal::uint3 _e5 = volume_probe_index3_(probe_4, volume);
-    uint _e10 = volume.counts[0];
-    uint column = _e5.x + (_e10 * _e5.z);
-    uint _e17 = volume.counts[0];
-    uint _e22 = volume.counts[2];
-    uint width = (tile * _e17) * _e22;
-    return ((((_e5.y * tile) + t.y) * width) + (column * tile)) + t.x;
-}
-
-uint distance_words(
-    uint encoding_3
-) {
-    return (encoding_3 == ENCODING_F32_) ? 2u : 1u;
-}
-
 float usable(
-    float x_5
+    float x_1
 ) {
-    bool local_7 = {};
-    bool _e1 = f32_is_finite(x_5);
+    bool local_4 = {};
+    bool _e1 = f32_is_finite(x_1);
     if (_e1) {
-        local_7 = x_5 > 0.0;
+        local_4 = x_1 > 0.0;
     } else {
-        local_7 = false;
+        local_4 = false;
     }
-    bool _e7 = local_7;
-    return _e7 ? x_5 : 0.0;
+    bool _e7 = local_4;
+    return _e7 ? x_1 : 0.0;
 }
 
 ProbeNeed probe_need(
-    uint probe_5,
+    uint probe_3,
     constant VolumeParams& volume,
-    device type_12 const& probe_data,
-    device type_12 const& probe_variability,
-    device type_13 const& probe_importance,
-    device type_10 const& probe_events,
+    device type_10 const& probe_data,
+    device type_10 const& probe_variability,
+    device type_11 const& probe_importance,
+    device type_8 const& probe_events,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_8 = {};
-    bool local_9 = {};
+    bool local_5 = {};
+    bool local_6 = {};
     metal::float4 stats = {};
-    uint full_1 = volume.rays_per_probe;
+    bool local_7 = {};
+    uint full = volume.rays_per_probe;
     uint _e6 = volume.fixed_rays;
-    uint fixed = metal::min(_e6, full_1);
-    bool _e8 = volume_probe_restarted(probe_5, volume);
+    uint fixed = metal::min(_e6, full);
+    bool _e8 = volume_probe_restarted(probe_3, volume);
     if (!(_e8)) {
-        float _e15 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size2 - 0 - 16) / 16)].w;
-        local_8 = _e15 == PROBE_INACTIVE;
+        float _e15 = probe_data[metal::min(unsigned(probe_3), (_buffer_sizes.size2 - 0 - 16) / 16)].w;
+        local_5 = _e15 == PROBE_INACTIVE;
     } else {
-        local_8 = false;
+        local_5 = false;
     }
-    bool _e19 = local_8;
+    bool _e19 = local_5;
     if (_e19) {
         return ProbeNeed {fixed, 0.0};
     }
     if (!(_e8)) {
-        uint _e27 = probe_events[metal::min(unsigned(probe_5), (_buffer_sizes.size5 - 0 - 4) / 4)];
-        local_9 = _e27 != 0u;
+        uint _e27 = probe_events[metal::min(unsigned(probe_3), (_buffer_sizes.size5 - 0 - 4) / 4)];
+        local_6 = _e27 != 0u;
     } else {
-        local_9 = true;
+        local_6 = true;
     }
-    bool young = local_9;
-    metal::float4 _e34 = probe_variability[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)];
+    bool young = local_6;
+    metal::float4 _e34 = probe_variability[metal::min(unsigned(probe_3), (_buffer_sizes.size3 - 0 - 16) / 16)];
     stats = _e34;
     if (young) {
         stats = metal::float4(0.0);
@@ -532,13 +206,20 @@ ProbeNeed probe_need(
     float cv = (_e57 > 0.000000000000000000000000000001) ? (metal::sqrt(_e51) / _e54) : 0.0;
     float _e62 = usable(cv);
     float variability = settled ? _e62 : 0.0;
-    float _e67 = probe_importance[metal::min(unsigned(probe_5), (_buffer_sizes.size4 - 0 - 4) / 4)];
-    float _e68 = usable(_e67);
-    float _e71 = volume.age_priority;
-    float weight = _e68 * (variability + (_e71 / (1.0 + windows)));
-    uint _e79 = volume.min_rotated_rays;
-    float _e82 = usable(weight);
-    return ProbeNeed {metal::min(fixed + _e79, full_1), _e82};
+    if (!(young)) {
+        float _e70 = volume.rest_after_windows;
+        local_7 = windows >= _e70;
+    } else {
+        local_7 = false;
+    }
+    bool at_rest = local_7;
+    float _e76 = probe_importance[metal::min(unsigned(probe_3), (_buffer_sizes.size4 - 0 - 4) / 4)];
+    float _e77 = usable(_e76);
+    float _e80 = volume.age_priority;
+    float weight = _e77 * (variability + (_e80 / (1.0 + windows)));
+    uint _e88 = volume.min_rotated_rays;
+    float _e91 = usable(weight);
+    return ProbeNeed {metal::min(fixed + _e88, full), at_rest ? 0.0 : _e91};
 }
 
 uint naga_f2u32(float value) {
@@ -562,7 +243,7 @@ uint probe_share(
 uint workgroup_sum(
     uint lane_1,
     uint rays,
-    threadgroup type_14& lane_rays
+    threadgroup type_12& lane_rays
 ) {
     uint stride = 128u;
     lane_rays.inner[metal::min(unsigned(lane_1), 255u)] = rays;
@@ -601,7 +282,7 @@ uint workgroup_sum(
 metal::uint2 workgroup_scan(
     uint lane_2,
     uint value,
-    threadgroup type_14& lane_rays
+    threadgroup type_12& lane_rays
 ) {
     uint offset = 1u;
     uint add = {};
@@ -649,13 +330,14 @@ struct allocate_raysInput {
 [[max_total_threads_per_threadgroup(256)]] kernel void allocate_rays(
   uint lane [[thread_index_in_threadgroup]]
 , constant VolumeParams& volume [[buffer(1)]]
-, device type_10& ray_data_ [[buffer(0)]]
-, device type_12 const& probe_data [[buffer(2)]]
-, device type_12& probe_variability [[buffer(3)]]
-, device type_13 const& probe_importance [[buffer(4)]]
-, device type_10& probe_events [[buffer(5)]]
-, threadgroup type_14& lane_rays
-, constant _mslBufferSizes& _buffer_sizes [[buffer(6)]]
+, device type_8& ray_data_ [[buffer(0)]]
+, device type_10 const& probe_data [[buffer(2)]]
+, device type_10& probe_variability [[buffer(3)]]
+, device type_11 const& probe_importance [[buffer(4)]]
+, device type_8& probe_events [[buffer(5)]]
+, device type_8& trace_dispatch [[buffer(6)]]
+, threadgroup type_12& lane_rays
+, constant _mslBufferSizes& _buffer_sizes [[buffer(7)]]
 ) {
     bool local = {};
     bool local_1 = {};
@@ -674,6 +356,7 @@ struct allocate_raysInput {
     uint start = 0u;
     uint count = {};
     uint step_1 = {};
+    metal::uint3 grid = {};
     uint p_2 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((((2u * _e1) + 2u) > (1 + (_buffer_sizes.size1 - 0 - 4) / 4)))) {
@@ -844,6 +527,22 @@ struct allocate_raysInput {
         uint _e175 = base;
         ray_data_[metal::min(unsigned(2u * _e1), (_buffer_sizes.size1 - 0 - 4) / 4)] = _e175;
         ray_data_[metal::min(unsigned((2u * _e1) + 1u), (_buffer_sizes.size1 - 0 - 4) / 4)] = 0u;
+        uint _e187 = base;
+        uint _e191 = base;
+        uint groups = metal::max(naga_div(_e187, 64u) + ((naga_mod(_e191, 64u) != 0u) ? 1u : 0u), 1u);
+        grid = metal::uint3(groups, 1u, 1u);
+        if (groups > MAX_GROUPS_PER_AXIS) {
+            uint rows = naga_div(groups, MAX_GROUPS_PER_AXIS) + ((naga_mod(groups, MAX_GROUPS_PER_AXIS) != 0u) ? 1u : 0u);
+            grid = metal::uint3(MAX_GROUPS_PER_AXIS, rows, 1u);
+        }
+        if ((1 + (_buffer_sizes.size6 - 0 - 4) / 4) >= 3u) {
+            uint _e225 = grid.x;
+            trace_dispatch[metal::min(unsigned(0), (_buffer_sizes.size6 - 0 - 4) / 4)] = _e225;
+            uint _e229 = grid.y;
+            trace_dispatch[metal::min(unsigned(1), (_buffer_sizes.size6 - 0 - 4) / 4)] = _e229;
+            uint _e233 = grid.z;
+            trace_dispatch[metal::min(unsigned(2), (_buffer_sizes.size6 - 0 - 4) / 4)] = _e233;
+        }
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
     p_2 = lane;
@@ -853,30 +552,30 @@ struct allocate_raysInput {
         if (metal::all(loop_bound_6 == uint2(0u))) { break; }
         loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
         if (!loop_init_6) {
-            uint _e214 = p_2;
-            p_2 = _e214 + BUDGET_THREADS;
+            uint _e265 = p_2;
+            p_2 = _e265 + BUDGET_THREADS;
         }
         loop_init_6 = false;
-        uint _e184 = p_2;
-        if (_e184 < _e1) {
+        uint _e235 = p_2;
+        if (_e235 < _e1) {
         } else {
             break;
         }
         {
-            uint _e187 = p_2;
-            uint _e189 = probe_events[metal::min(unsigned(_e187), (_buffer_sizes.size5 - 0 - 4) / 4)];
-            if (_e189 != 0u) {
-                uint _e193 = p_2;
-                probe_variability[metal::min(unsigned(_e193), (_buffer_sizes.size3 - 0 - 16) / 16)].w = 0.0;
+            uint _e238 = p_2;
+            uint _e240 = probe_events[metal::min(unsigned(_e238), (_buffer_sizes.size5 - 0 - 4) / 4)];
+            if (_e240 != 0u) {
+                uint _e244 = p_2;
+                probe_variability[metal::min(unsigned(_e244), (_buffer_sizes.size3 - 0 - 16) / 16)].w = 0.0;
             }
-            uint _e198 = p_2;
-            uint _e200 = probe_events[metal::min(unsigned(_e198), (_buffer_sizes.size5 - 0 - 4) / 4)];
-            if ((_e200 & EVENT_SWITCHED) != 0u) {
-                uint _e206 = p_2;
-                probe_variability[metal::min(unsigned(_e206), (_buffer_sizes.size3 - 0 - 16) / 16)].z = 0.0;
+            uint _e249 = p_2;
+            uint _e251 = probe_events[metal::min(unsigned(_e249), (_buffer_sizes.size5 - 0 - 4) / 4)];
+            if ((_e251 & EVENT_SWITCHED) != 0u) {
+                uint _e257 = p_2;
+                probe_variability[metal::min(unsigned(_e257), (_buffer_sizes.size3 - 0 - 16) / 16)].z = 0.0;
             }
-            uint _e211 = p_2;
-            probe_events[metal::min(unsigned(_e211), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
+            uint _e262 = p_2;
+            probe_events[metal::min(unsigned(_e262), (_buffer_sizes.size5 - 0 - 4) / 4)] = 0u;
         }
     }
     return;

@@ -79,7 +79,7 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
 struct ShadeMaterial {
     vec3 albedo;

@@ -47,7 +47,7 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
 typedef uint type_9[1];
 typedef metal::float4 type_11[1];

@@ -340,11 +340,13 @@ struct VolumeParams {
     frame: u32,
     // Adaptive ray budgets (budget.wgsl, lib/ray_span.wgsl): rays per
     // update, 0 for a fixed rays_per_probe each; an awake probe's floor of
-    // rotated rays; the weight of a probe that just started over.
+    // rotated rays; the weight of a probe that just started over; the blend
+    // windows after which an untouched probe rests on its floor (f32 max:
+    // never).
     ray_budget: u32,
     min_rotated_rays: u32,
     age_priority: f32,
-    reserved: u32,
+    rest_after_windows: f32,
 }
 
 @group(0) @binding(14) var<uniform> volume: VolumeParams;

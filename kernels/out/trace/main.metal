@@ -107,7 +107,7 @@ struct VolumeParams {
     uint ray_budget;
     uint min_rotated_rays;
     float age_priority;
-    uint reserved;
+    float rest_after_windows;
 };
 typedef uint type_17[1];
 typedef metal::float4 type_18[1];

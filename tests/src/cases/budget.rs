@@ -31,6 +31,7 @@ fn ray_budget(total: u32) -> RayBudget {
         age_priority: 0.5,
         event_reach: 0.1,
         light_reach: 0.1,
+        rest_after_windows: f32::INFINITY,
     }
 }
 
@@ -102,15 +103,22 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
     // floors (the floors win); one above all the rays (all capped). Every
     // run has events on every 9th probe, which weigh as new too and are
     // consumed (age 0, flag cleared).
-    let runs: [(&str, [u32; 3], u32, bool); 5] = [
-        ("24 probes", [4, 3, 2], 24 * 40, false),
-        ("700 probes", [10, 7, 10], 700 * 50, false),
-        ("700 probes scrolled", [10, 7, 10], 700 * 50, true),
-        ("budget below the floors", [4, 3, 2], 100, false),
-        ("budget above every ray", [4, 3, 2], 24 * RAYS, false),
+    // The last run puts the probes past 3 windows (the older half) at
+    // rest: they take their floors and leave the budget unspent.
+    let never = f32::MAX;
+    let runs: [(&str, [u32; 3], u32, bool, f32); 6] = [
+        ("24 probes", [4, 3, 2], 24 * 40, false, never),
+        ("700 probes", [10, 7, 10], 700 * 50, false, never),
+        // Nearly every ray: past 65535 of them, so a grid of one-thread
+        // groups goes 2-D.
+        ("700 probes scrolled", [10, 7, 10], 700 * 95, true, never),
+        ("budget below the floors", [4, 3, 2], 100, false, never),
+        ("budget above every ray", [4, 3, 2], 24 * RAYS, false, never),
+        ("700 probes, the older at rest", [10, 7, 10], 700 * 50, true, 3.0),
     ];
-    for (label, counts, budget, scrolled) in runs {
+    for (label, counts, budget, scrolled, rest_after_windows) in runs {
         let mut params = params(counts, budget);
+        params.rest_after_windows = rest_after_windows;
         if scrolled {
             params.scroll = [1, 0, 0];
             params.scroll_delta = [1, 0, 0];
@@ -141,10 +149,23 @@ fn allocate<B: Backend>(gpu: &mut Gpu<'_, B>) -> Result<Vec<Check>, String> {
                 Io::Input(BufferKind::Storage, bytemuck::cast_slice(&importance).to_vec()),
             ),
             (21, Io::InOut(u32_bytes(&events))),
+            (22, Io::InOut(vec![0u8; 16])),
         ];
+        // The 700-probe runs compile the trace's workgroup as 1 thread: a
+        // group a ray, so the scrolled run's grid goes 2-D.
+        let workgroup = if n > 65 { 1 } else { 64 };
+        gpu.recompile(&[("TRACE_WORKGROUP_SIZE", f64::from(workgroup))])?;
         let out = gpu.run_groups(&io, [1, 1, 1], 1)?;
         let got = &out[0];
         let want = twin::allocate_rays(&params, &probes, &variability, &importance, &events);
+        checks.push(compare_words(
+            &format!("{label}: the trace's grid for the rays allocated"),
+            &out[3][..3],
+            &twin::trace_dispatch(got[2 * n], workgroup),
+            0,
+            Tolerance::EXACT,
+            |i| format!("word {i}"),
+        ));
         let (mut stats, mut flags) = (variability.clone(), events.clone());
         twin::consume_events(&mut stats, &mut flags);
         let stats: Vec<u32> = stats.iter().flatten().map(|v| v.to_bits()).collect();

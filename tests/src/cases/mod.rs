@@ -328,6 +328,7 @@ impl<'b, B: Backend> Gpu<'b, B> {
                 kernel: &self.kernel,
                 bindings: buffers.iter().map(|(b, buf)| (*b, buf)).collect(),
                 workgroups: groups,
+                indirect: None,
             })
             .collect();
         self.backend.run(&passes).map_err(e)?;

@@ -72,6 +72,10 @@ pub struct PassOp {
     pub kernel: u32,
     pub bindings: Vec<(u32, u32)>,
     pub groups: [u32; 3],
+    /// The buffer whose first three words are the grid (an indirect
+    /// dispatch); `groups` is then the most they may ask for.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub indirect: Option<u32>,
     pub repeat: u32,
 }
 
@@ -168,18 +172,24 @@ pub(crate) fn kernel_op(kernel: &CompiledKernel, blobs: &mut Blobs) -> KernelOp 
 
 /// Dispatches of one run, identical neighbours merged.
 pub(crate) fn pass_ops(
-    passes: impl Iterator<Item = (u32, Vec<(u32, u32)>, [u32; 3])>,
+    passes: impl Iterator<Item = (u32, Vec<(u32, u32)>, [u32; 3], Option<u32>)>,
 ) -> Vec<PassOp> {
     let mut out: Vec<PassOp> = Vec::new();
-    for (kernel, bindings, groups) in passes {
+    for (kernel, bindings, groups, indirect) in passes {
         match out.last_mut() {
-            Some(p) if p.kernel == kernel && p.bindings == bindings && p.groups == groups => {
+            Some(p)
+                if p.kernel == kernel
+                    && p.bindings == bindings
+                    && p.groups == groups
+                    && p.indirect == indirect =>
+            {
                 p.repeat += 1
             }
             _ => out.push(PassOp {
                 kernel,
                 bindings,
                 groups,
+                indirect,
                 repeat: 1,
             }),
         }
@@ -343,12 +353,18 @@ impl<B: Backend> Backend for Recorder<'_, B> {
                 kernel: &p.kernel.1,
                 bindings: p.bindings.iter().map(|(b, buf)| (*b, &buf.1)).collect(),
                 workgroups: p.workgroups,
+                indirect: p.indirect.map(|buf| &buf.1),
             })
             .collect();
         let times = self.inner.run(&inner)?;
         let ops = pass_ops(passes.iter().map(|p| {
             let bindings = p.bindings.iter().map(|(b, buf)| (*b, buf.0)).collect();
-            (p.kernel.0, bindings, p.workgroups)
+            (
+                p.kernel.0,
+                bindings,
+                p.workgroups,
+                p.indirect.map(|buf| buf.0),
+            )
         }));
         push_op(
             &mut self.log.borrow_mut().ops,

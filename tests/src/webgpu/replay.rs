@@ -187,7 +187,7 @@ impl Backend for Replay<'_> {
         let (index, op) = self.expect(&call)?;
         let now = pass_ops(passes.iter().map(|p| {
             let bindings = p.bindings.iter().map(|(b, buf)| (*b, **buf)).collect();
-            (*p.kernel, bindings, p.workgroups)
+            (*p.kernel, bindings, p.workgroups, p.indirect.copied())
         }));
         match op {
             Op::Run {

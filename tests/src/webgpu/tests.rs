@@ -77,14 +77,17 @@ fn a_browser_error_fails_the_case_at_its_op() {
 fn identical_dispatches_and_runs_merge_and_blobs_are_kept_once() {
     let passes = pass_ops(
         [
-            (1, vec![(0, 2)], [4, 1, 1]),
-            (1, vec![(0, 2)], [4, 1, 1]),
-            (3, vec![], [1, 1, 1]),
+            (1, vec![(0, 2)], [4, 1, 1], None),
+            (1, vec![(0, 2)], [4, 1, 1], None),
+            (3, vec![], [1, 1, 1], None),
+            // An indirect dispatch is not its direct twin.
+            (3, vec![], [1, 1, 1], Some(2)),
         ]
         .into_iter(),
     );
-    assert_eq!(passes.len(), 2);
+    assert_eq!(passes.len(), 3);
     assert_eq!(passes[0].repeat, 2);
+    assert_eq!(passes[2].indirect, Some(2));
     let mut ops = Vec::new();
     for _ in 0..3 {
         push_op(

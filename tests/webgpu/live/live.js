@@ -9,7 +9,7 @@
 // times each dispatch of N updates and N gathers after W untimed ones with
 // timestamp queries and posts them (`cargo xtask bench`'s browser column).
 
-import { BUFFER_USAGE, adapterAndLimits, bindGroup, createKernel, readBack } from './replay.js';
+import { BUFFER_USAGE, adapterAndLimits, bindGroup, createKernel, dispatch, readBack } from './replay.js';
 
 const $ = (id) => document.getElementById(id);
 const query = new URLSearchParams(location.search);
@@ -85,7 +85,7 @@ class Volume {
       const kernel = this.kernels[p.kernel];
       pass.setPipeline(kernel.pipeline);
       pass.setBindGroup(0, bindGroup(this.device, kernel, p.bindings, this.buffers));
-      for (let r = 0; r < p.repeat; r++) pass.dispatchWorkgroups(...p.groups);
+      for (let r = 0; r < p.repeat; r++) dispatch(pass, p, this.buffers);
     });
     pass?.end();
     if (timer) encoder.resolveQuerySet(timer.set, 0, 2 * passes.length, timer.resolved, 0);

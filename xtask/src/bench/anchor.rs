@@ -120,6 +120,7 @@ impl<B: Backend> ClosestHit<B> {
                 (10, &b[5]),
             ],
             workgroups: self.groups,
+            indirect: None,
         };
         Ok(backend
             .run(&[pass])?

@@ -74,6 +74,9 @@ pub struct EvalArgs {
     /// Mean rays per probe under an adaptive budget (fixed + 8 ..= --rays); none: --rays each
     #[arg(long, value_name = "R", allow_hyphen_values = true, value_parser = ray_budget)]
     pub(super) ray_budget: Option<u32>,
+    /// Under --ray-budget: blend windows (1 / (1 - h) updates) after which a probe no event touched rests on its floor (finite, >= 0), or never
+    #[arg(long, value_name = "w|never", default_value = "never", allow_hyphen_values = true, value_parser = rest_after)]
+    pub(super) rest_after: f32,
     /// The maps' encoding exponent: irradiance is stored, and interpolated, as E^(1/gamma) (finite, > 0)
     #[arg(long, value_name = "g", default_value_t = VolumeSettings::default().gamma, allow_hyphen_values = true, value_parser = gamma)]
     pub(super) gamma: f32,
@@ -155,6 +158,12 @@ fn seeds(v: &str) -> Result<u32, String> {
 }
 fn ray_budget(v: &str) -> Result<u32, String> {
     args::count("--ray-budget", v, 1, u64::from(MAX_RAYS))
+}
+fn rest_after(v: &str) -> Result<f32, String> {
+    if v == "never" {
+        return Ok(f32::INFINITY);
+    }
+    args::number("--rest-after", v, NON_NEGATIVE).map_err(|e| format!("{e}, or never"))
 }
 fn emitter_mode(v: &str) -> Result<EmitterMode, String> {
     EmitterMode::from_name(v).ok_or_else(|| {

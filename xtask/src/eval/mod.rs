@@ -316,7 +316,11 @@ pub fn run(o: EvalArgs) -> anyhow::Result<()> {
         .ray_budget
         .map(|mean| budget_of(mean, &settings, grid.probe_count()))
         .transpose()
-        .map_err(|e| anyhow::anyhow!(e))?;
+        .map_err(|e| anyhow::anyhow!(e))?
+        .map(|b| RayBudget {
+            rest_after_windows: o.rest_after,
+            ..b
+        });
     // Air points face nothing nearer than half a cell: see free_points.
     let clearance = 0.5 * grid.spacing.iter().copied().fold(f32::MAX, f32::min);
     let (list, points) = points::points(&o.points, &resolved, (lo, hi), clearance)?;
@@ -507,6 +511,7 @@ pub fn budget_of(mean: u32, settings: &VolumeSettings, probes: u32) -> Result<Ra
         // eval's scenes do not change while it runs (but --dynamic's).
         event_reach: 0.0,
         light_reach: f32::INFINITY,
+        rest_after_windows: f32::INFINITY,
     })
 }
 
