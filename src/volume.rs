@@ -183,7 +183,8 @@ pub struct VolumeSettings {
 /// hysteresis h^((n - fixed) / (mean - fixed)), mean the budget's rays per
 /// probe, so it keeps the noise of a fixed budget of the mean and moves
 /// less per update with fewer rays, more with more (kernels/README.md,
-/// "Adaptive ray budgets").
+/// "Adaptive ray budgets"). A probe untouched for `rest_after_windows`
+/// rests on its floor, and the trace runs only the rays allocated.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RayBudget {
     /// Rays per update: at least every probe's floor, probes times

@@ -2,7 +2,8 @@
 //! order, the same hysteresis and border copies.
 
 use super::budget::{
-    hysteresis_for_rays, probe_ray_span, ray_slot_word, rays_over_mean, rotated_rays_and_mean,
+    hysteresis_for_rays, probe_ray_span, ray_slot_word, rays_over_mean, resting,
+    rotated_rays_and_mean,
 };
 use super::math::{mix, V3};
 use super::{octahedral, sfib};
@@ -61,14 +62,21 @@ fn skipped(probes: &[[f32; 4]], probe: u32) -> bool {
 }
 
 /// As blend.wgsl: under a budget a probe with fewer rotated rays n than
-/// the mean m steps only past the threshold times sqrt(m / n).
-fn hysteresis_for(params: &VolumeParams, change: f32, restart: bool, rays: u32) -> f32 {
+/// the mean m steps only past the threshold times sqrt(m / n), and one at
+/// rest never.
+fn hysteresis_for(
+    params: &VolumeParams,
+    change: f32,
+    restart: bool,
+    rays: u32,
+    resting: bool,
+) -> f32 {
     let t = params.adaptive_threshold;
     let (n, m) = rotated_rays_and_mean(params, rays);
     let fewer = params.ray_budget != 0 && n < m;
     if restart {
         0.0
-    } else if change > t && (!fewer || change * change * n > t * t * m) {
+    } else if !resting && change > t && (!fewer || change * change * n > t * t * m) {
         hysteresis_for_rays(params, 0.5 * params.hysteresis, rays)
     } else {
         hysteresis_for_rays(params, params.hysteresis, rays)
@@ -235,6 +243,9 @@ pub fn blend_irradiance(
         let warm = variability
             .get(probe as usize)
             .map_or(f32::INFINITY, |s| s[2]);
+        let at_rest = variability
+            .get(probe as usize)
+            .is_some_and(|s| resting(params, s[3]));
         let tile = res + 2;
         let mut values = vec![[0.0f32; 3]; (tile * tile) as usize];
         let mut luminance = Vec::with_capacity((res * res) as usize);
@@ -257,7 +268,7 @@ pub fn blend_irradiance(
                         .map(|c| (fresh[c] - previous[c]).abs())
                         .fold(0.0, f32::max);
                     let peak = previous[0].max(previous[1].max(previous[2])).max(1e-4);
-                    let h = hysteresis_for(params, change / peak, restart, count);
+                    let h = hysteresis_for(params, change / peak, restart, count, at_rest);
                     let h = warm_up(params, h, warm, count);
                     // Linear mix (blend.wgsl says why).
                     value = std::array::from_fn(|c| {
@@ -321,7 +332,7 @@ pub fn blend_distance(params: &VolumeParams, rays: &[u32], probes: &[[f32; 4]], 
                 let previous = read(atlas, index);
                 let mut value = previous;
                 if acc[3] > 0.0 {
-                    let h = hysteresis_for(params, 0.0, restart, count);
+                    let h = hysteresis_for(params, 0.0, restart, count, false);
                     value = [
                         mix(acc[0] / acc[3], previous[0], h),
                         mix(acc[1] / acc[3], previous[1], h),

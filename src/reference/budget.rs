@@ -141,7 +141,7 @@ pub fn probe_need(
     let cv = coefficient_of_variation(stats[0], stats[1]);
     let variability = if settled { usable(cv) } else { 0.0 };
     // At rest (untouched for rest_after_windows): only the floor.
-    let at_rest = !young && windows >= params.rest_after_windows;
+    let at_rest = !young && resting(params, age);
     let weight = usable(importance) * (variability + params.age_priority / (1.0 + windows));
     ProbeNeed {
         floor: (fixed + params.min_rotated_rays).min(full),
@@ -208,6 +208,14 @@ pub fn allocate_rays(
     }
     header.extend([total, 0]);
     header
+}
+
+/// As ray_span.wgsl's probe_at_rest: whether an untouched probe whose
+/// statistics are `age` updates old rests on its floor.
+pub fn resting(params: &VolumeParams, age: f32) -> bool {
+    params.ray_budget != 0
+        && age > 0.0
+        && age * (1.0 - params.hysteresis) >= params.rest_after_windows
 }
 
 /// As budget.wgsl: the event bit of a switched light (the host sets it,

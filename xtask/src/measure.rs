@@ -87,6 +87,9 @@ pub struct Measure<'a> {
     /// Gather these too; none: no gather.
     pub points: &'a [([f32; 3], [f32; 3], [f32; 3])],
     pub samples: usize,
+    /// Untimed updates first (WARM_UP at least): a budget's probes at
+    /// rest only after their windows.
+    pub warm_up: usize,
     pub prepare: &'a PrepareKernel,
 }
 
@@ -99,6 +102,7 @@ impl<'a> Measure<'a> {
             settings: w.settings,
             points: &w.points,
             samples,
+            warm_up: WARM_UP,
             prepare: &|_| Ok(()),
         }
     }
@@ -130,7 +134,8 @@ impl Measure<'_> {
                 ProbeVolume::new_with(backend, self.scene, self.grid, self.settings, prepare)?;
             state.push((backend, volume, Samples::default()));
         }
-        sample(&mut state, WARM_UP + self.samples, order, |i, s| {
+        let warm_up = self.warm_up.max(WARM_UP);
+        sample(&mut state, warm_up + self.samples, order, |i, s| {
             let (backend, volume, out) = s;
             let start = Instant::now();
             let t = volume.update(*backend)?;
@@ -139,7 +144,7 @@ impl Measure<'_> {
                 let maps = volume.read_maps(*backend)?;
                 out.fingerprint = [maps.irradiance, maps.distance].concat();
             }
-            if i < WARM_UP {
+            if i < warm_up {
                 return Ok(());
             }
             out.wall_ms.push(wall);

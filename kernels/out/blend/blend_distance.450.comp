@@ -529,75 +529,82 @@ bool probe_skipped(uint probe_6) {
     return _e13;
 }
 
-float hysteresis_for(float change, bool restart, uint rays) {
+float hysteresis_for(float change, bool restart, uint rays, bool resting) {
     bool local_16 = false;
     bool local_17 = false;
     bool local_18 = false;
+    bool local_19 = false;
     if (restart) {
         return 0.0;
     }
     float t_4 = _group_0_binding_14_cs.adaptive_threshold;
-    vec2 _e7 = rotated_rays_and_mean(rays);
-    uint _e10 = _group_0_binding_14_cs.ray_budget;
-    if ((_e10 != 0u)) {
-        local_16 = (_e7.x < _e7.y);
+    vec2 _e8 = rotated_rays_and_mean(rays);
+    uint _e11 = _group_0_binding_14_cs.ray_budget;
+    if ((_e11 != 0u)) {
+        local_16 = (_e8.x < _e8.y);
     } else {
         local_16 = false;
     }
     bool fewer = local_16;
-    if ((change > t_4)) {
-        if (!(!(fewer))) {
-            local_18 = (((change * change) * _e7.x) > ((t_4 * t_4) * _e7.y));
-        } else {
-            local_18 = true;
-        }
-        bool _e35 = local_18;
-        local_17 = _e35;
+    if (!(resting)) {
+        local_17 = (change > t_4);
     } else {
         local_17 = false;
     }
-    bool stepped = local_17;
-    float _e40 = _group_0_binding_14_cs.hysteresis;
-    float _e43 = _group_0_binding_14_cs.hysteresis;
-    float h_1 = (stepped ? (0.5 * _e43) : _e40);
-    float _e47 = hysteresis_for_rays(h_1, rays);
-    return _e47;
+    bool _e26 = local_17;
+    if (_e26) {
+        if (!(!(fewer))) {
+            local_19 = (((change * change) * _e8.x) > ((t_4 * t_4) * _e8.y));
+        } else {
+            local_19 = true;
+        }
+        bool _e41 = local_19;
+        local_18 = _e41;
+    } else {
+        local_18 = false;
+    }
+    bool stepped = local_18;
+    float _e46 = _group_0_binding_14_cs.hysteresis;
+    float _e49 = _group_0_binding_14_cs.hysteresis;
+    float h_1 = (stepped ? (0.5 * _e49) : _e46);
+    float _e53 = hysteresis_for_rays(h_1, rays);
+    return _e53;
 }
 
-TileThread tile_thread(uvec3 local_19) {
-    bool local_20 = false;
+TileThread tile_thread(uvec3 local_20) {
     bool local_21 = false;
     bool local_22 = false;
-    if ((local_19.x >= 1u)) {
-        local_20 = (local_19.x <= 6u);
-    } else {
-        local_20 = false;
-    }
-    bool _e13 = local_20;
-    if (_e13) {
-        local_21 = (local_19.y >= 1u);
+    bool local_23 = false;
+    if ((local_20.x >= 1u)) {
+        local_21 = (local_20.x <= 6u);
     } else {
         local_21 = false;
     }
-    bool _e20 = local_21;
-    if (_e20) {
-        local_22 = (local_19.y <= 6u);
+    bool _e13 = local_21;
+    if (_e13) {
+        local_22 = (local_20.y >= 1u);
     } else {
         local_22 = false;
     }
-    bool interior = local_22;
-    uvec2 texel_2 = (min(max(local_19.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool _e20 = local_22;
+    if (_e20) {
+        local_23 = (local_20.y <= 6u);
+    } else {
+        local_23 = false;
+    }
+    bool interior = local_23;
+    uvec2 texel_2 = (min(max(local_20.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_19.y * TILE) + local_19.x), interior, _e41);
+    return TileThread(6u, ((local_20.y * TILE) + local_20.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_1 = 0u;
-    bool local_23 = false;
+    bool local_24 = false;
     uint start = 0u;
     uint k_2 = 0u;
-    bool local_24 = false;
+    bool local_25 = false;
     CachedRay r_1 = CachedRay(vec4(0.0), vec4(0.0));
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
@@ -615,11 +622,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_1;
             if ((_e22 < rays_1)) {
-                local_23 = interior_1;
+                local_24 = interior_1;
             } else {
-                local_23 = false;
+                local_24 = false;
             }
-            bool _e27 = local_23;
+            bool _e27 = local_24;
             if (_e27) {
             } else {
                 break;
@@ -672,11 +679,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 loop_init_3 = false;
                 uint _e56 = k_2;
                 if ((_e56 < count_2)) {
-                    local_24 = interior_1;
+                    local_25 = interior_1;
                 } else {
-                    local_24 = false;
+                    local_25 = false;
                 }
-                bool _e61 = local_24;
+                bool _e61 = local_25;
                 if (_e61) {
                 } else {
                     break;
@@ -739,24 +746,24 @@ void main() {
         value = _e44;
         if ((_e16.w > 0.0)) {
             vec2 _e53 = previous;
-            float _e56 = hysteresis_for(0.0, _e9, _e10.y);
-            value = mix((_e16.xy / vec2(_e16.w)), _e53, _e56);
+            float _e57 = hysteresis_for(0.0, _e9, _e10.y, false);
+            value = mix((_e16.xy / vec2(_e16.w)), _e53, _e57);
         } else {
             if (_e9) {
-                float _e60 = _group_0_binding_14_cs.distance_clamp;
-                float _e63 = _group_0_binding_14_cs.distance_clamp;
-                float _e66 = _group_0_binding_14_cs.distance_clamp;
-                value = vec2(_e60, (_e63 * _e66));
+                float _e61 = _group_0_binding_14_cs.distance_clamp;
+                float _e64 = _group_0_binding_14_cs.distance_clamp;
+                float _e67 = _group_0_binding_14_cs.distance_clamp;
+                value = vec2(_e61, (_e64 * _e67));
             }
         }
-        vec2 _e71 = value;
-        tile_values[lin_1] = vec4(_e71, 0.0, 0.0);
+        vec2 _e72 = value;
+        tile_values[lin_1] = vec4(_e72, 0.0, 0.0);
     }
     memoryBarrierShared();
     barrier();
-    uvec2 _e76 = border_source(local.xy, res_2);
-    vec4 _e84 = tile_values[((_e76.y * TILE) + _e76.x)];
-    vec2 value_1 = _e84.xy;
+    uvec2 _e77 = border_source(local.xy, res_2);
+    vec4 _e85 = tile_values[((_e77.y * TILE) + _e77.x)];
+    vec2 value_1 = _e85.xy;
     if ((_e20 == 2u)) {
         _group_0_binding_16_cs[index] = floatBitsToUint(value_1.x);
         _group_0_binding_16_cs[(index + 1u)] = floatBitsToUint(value_1.y);

@@ -559,6 +559,13 @@ fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
     }
     return exp2(log2(h) * rays.x / rays.y);
 }
+
+// Under a budget, whether a probe whose statistics are `age` updates old
+// rests (budget.wgsl's probe_need, for a probe no event touched this
+// update: an event has set its age to 0 by the time the blend reads it).
+fn probe_at_rest(age: f32) -> bool {
+    return volume.ray_budget != 0u && age > 0.0 && age * (1.0 - volume.hysteresis) >= volume.rest_after_windows;
+}
 // #include "lib/ray_span.wgsl"
 
 var<workgroup> cached_direction: array<vec4f, MAX_THREADS>;
@@ -642,7 +649,7 @@ fn probe_skipped(probe: u32) -> bool {
     return probe >= volume_probe_count() || probe_data[probe].w == PROBE_INACTIVE;
 }
 
-fn hysteresis_for(change: f32, restart: bool, rays: u32) -> f32 {
+fn hysteresis_for(change: f32, restart: bool, rays: u32, resting: bool) -> f32 {
     if restart {
         return 0.0;
     }
@@ -650,11 +657,13 @@ fn hysteresis_for(change: f32, restart: bool, rays: u32) -> f32 {
     // updates instead of ~1 / (1 - h). Under a budget a probe with n
     // rotated rays below the mean m is sqrt(m / n) noisier, so its change
     // must pass the threshold times that (change^2 n > t^2 m: products
-    // only) for noise to step it no more often than at the mean.
+    // only) for noise to step it no more often than at the mean. A probe
+    // at rest never steps: no event touched it, and its floor's noise
+    // (heavy-tailed at 8 rays) would trip even that threshold.
     let t = volume.adaptive_threshold;
     let r = rotated_rays_and_mean(rays);
     let fewer = volume.ray_budget != 0u && r.x < r.y;
-    let stepped = change > t && (!fewer || change * change * r.x > t * t * r.y);
+    let stepped = !resting && change > t && (!fewer || change * change * r.x > t * t * r.y);
     let h = select(volume.hysteresis, 0.5 * volume.hysteresis, stepped);
     return hysteresis_for_rays(h, rays);
 }
@@ -793,6 +802,7 @@ fn blend_irradiance(
     let span = probe_ray_span(probe);
     // Read before lane 0 folds this update in (after the barrier below).
     let warm = probe_variability[probe].z;
+    let resting = probe_at_rest(probe_variability[probe].w);
     let thread = tile_thread(local);
     let res = thread.res;
     let lin = thread.lin;
@@ -815,7 +825,7 @@ fn blend_irradiance(
             // the stored encoding E^(1/gamma).
             let fresh = pow(fresh_linear, vec3f(1.0 / volume.gamma));
             let change = max(abs(fresh - previous).x, max(abs(fresh - previous).y, abs(fresh - previous).z));
-            let h = warm_up(hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart, span.y), warm, span.y);
+            let h = warm_up(hysteresis_for(change / max(max(previous.x, max(previous.y, previous.z)), 1e-4), restart, span.y, resting), warm, span.y);
             // The mix itself is linear: a running mean of E^(1/gamma),
             // raised back to gamma, reads low by about (gamma - 1) / 2
             // times the update's relative variance (Jensen's inequality),
@@ -877,7 +887,7 @@ fn blend_distance(
         }
         var value = previous;
         if acc.w > 0.0 {
-            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0, restart, span.y));
+            value = mix(acc.xy / acc.w, previous, hysteresis_for(0.0, restart, span.y, false));
         } else if restart {
             value = vec2f(volume.distance_clamp, volume.distance_clamp * volume.distance_clamp);
         }

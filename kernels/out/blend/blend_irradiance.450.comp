@@ -534,10 +534,31 @@ float hysteresis_for_rays(float h, uint count_2) {
     return exp2(((log2(h) * _e2.x) / _e2.y));
 }
 
+bool probe_at_rest(float age) {
+    bool local_9 = false;
+    bool local_10 = false;
+    uint _e3 = _group_0_binding_14_cs.ray_budget;
+    if ((_e3 != 0u)) {
+        local_9 = (age > 0.0);
+    } else {
+        local_9 = false;
+    }
+    bool _e11 = local_9;
+    if (_e11) {
+        float _e16 = _group_0_binding_14_cs.hysteresis;
+        float _e22 = _group_0_binding_14_cs.rest_after_windows;
+        local_10 = ((age * (1.0 - _e16)) >= _e22);
+    } else {
+        local_10 = false;
+    }
+    bool _e25 = local_10;
+    return _e25;
+}
+
 CachedRay load_ray(uvec2 span, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k_2 = 0u;
-    bool local_9 = false;
+    bool local_11 = false;
     uint encoding_3 = _group_0_binding_14_cs.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = (_e5 + 1u);
@@ -571,11 +592,11 @@ CachedRay load_ray(uvec2 span, uint ray) {
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance_);
-        local_9 = _e50;
+        local_11 = _e50;
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool valid = local_9;
+    bool valid = local_11;
     vec3 kept = (valid ? _e46 : vec3(0.0));
     return CachedRay(vec4(kept, distance_), vec4(_e31, 1.0));
 }
@@ -600,49 +621,49 @@ vec4 accumulate(vec4 acc, vec3 direction, CachedRay r, bool irradiance) {
 
 uvec2 border_source(uvec2 t_1, uint res_1) {
     uvec2 s = uvec2(0u);
-    bool local_10 = false;
-    bool local_11 = false;
     bool local_12 = false;
     bool local_13 = false;
     bool local_14 = false;
+    bool local_15 = false;
+    bool local_16 = false;
     uint last = (res_1 + 1u);
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_10 = (t_1.x == last);
+        local_12 = (t_1.x == last);
     } else {
-        local_10 = true;
+        local_12 = true;
     }
-    bool _e14 = local_10;
+    bool _e14 = local_12;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_12 = (t_1.y == last);
+            local_14 = (t_1.y == last);
         } else {
-            local_12 = true;
+            local_14 = true;
         }
-        bool _e26 = local_12;
-        local_11 = _e26;
+        bool _e26 = local_14;
+        local_13 = _e26;
     } else {
-        local_11 = false;
+        local_13 = false;
     }
-    bool _e28 = local_11;
+    bool _e28 = local_13;
     if (_e28) {
         return uvec2(((t_1.x == 0u) ? res_1 : 1u), ((t_1.y == 0u) ? res_1 : 1u));
     }
     if (!((t_1.y == 0u))) {
-        local_13 = (t_1.y == last);
+        local_15 = (t_1.y == last);
     } else {
-        local_13 = true;
+        local_15 = true;
     }
-    bool _e49 = local_13;
+    bool _e49 = local_15;
     if (_e49) {
         s = uvec2((last - t_1.x), ((t_1.y == 0u) ? 1u : res_1));
     } else {
         if (!((t_1.x == 0u))) {
-            local_14 = (t_1.x == last);
+            local_16 = (t_1.x == last);
         } else {
-            local_14 = true;
+            local_16 = true;
         }
-        bool _e67 = local_14;
+        bool _e67 = local_16;
         if (_e67) {
             s = uvec2(((t_1.x == 0u) ? 1u : res_1), (last - t_1.y));
         }
@@ -652,72 +673,79 @@ uvec2 border_source(uvec2 t_1, uint res_1) {
 }
 
 bool probe_restarts(uint probe_5) {
-    bool local_15 = false;
-    bool local_16 = false;
+    bool local_17 = false;
+    bool local_18 = false;
     uint _e3 = _group_0_binding_14_cs.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5);
-        local_15 = _e9;
+        local_17 = _e9;
     } else {
-        local_15 = true;
+        local_17 = true;
     }
-    bool _e11 = local_15;
+    bool _e11 = local_17;
     if (!(_e11)) {
         float _e18 = _group_0_binding_17_cs[probe_5].w;
-        local_16 = (_e18 == PROBE_REACTIVATED);
+        local_18 = (_e18 == PROBE_REACTIVATED);
     } else {
-        local_16 = true;
+        local_18 = true;
     }
-    bool _e22 = local_16;
+    bool _e22 = local_18;
     return _e22;
 }
 
 bool probe_skipped(uint probe_6) {
-    bool local_17 = false;
+    bool local_19 = false;
     uint _e1 = volume_probe_count();
     if (!((probe_6 >= _e1))) {
         float _e9 = _group_0_binding_17_cs[probe_6].w;
-        local_17 = (_e9 == PROBE_INACTIVE);
+        local_19 = (_e9 == PROBE_INACTIVE);
     } else {
-        local_17 = true;
+        local_19 = true;
     }
-    bool _e13 = local_17;
+    bool _e13 = local_19;
     return _e13;
 }
 
-float hysteresis_for(float change, bool restart, uint rays) {
-    bool local_18 = false;
-    bool local_19 = false;
+float hysteresis_for(float change, bool restart, uint rays, bool resting) {
     bool local_20 = false;
+    bool local_21 = false;
+    bool local_22 = false;
+    bool local_23 = false;
     if (restart) {
         return 0.0;
     }
     float t_4 = _group_0_binding_14_cs.adaptive_threshold;
-    vec2 _e7 = rotated_rays_and_mean(rays);
-    uint _e10 = _group_0_binding_14_cs.ray_budget;
-    if ((_e10 != 0u)) {
-        local_18 = (_e7.x < _e7.y);
+    vec2 _e8 = rotated_rays_and_mean(rays);
+    uint _e11 = _group_0_binding_14_cs.ray_budget;
+    if ((_e11 != 0u)) {
+        local_20 = (_e8.x < _e8.y);
     } else {
-        local_18 = false;
+        local_20 = false;
     }
-    bool fewer = local_18;
-    if ((change > t_4)) {
+    bool fewer = local_20;
+    if (!(resting)) {
+        local_21 = (change > t_4);
+    } else {
+        local_21 = false;
+    }
+    bool _e26 = local_21;
+    if (_e26) {
         if (!(!(fewer))) {
-            local_20 = (((change * change) * _e7.x) > ((t_4 * t_4) * _e7.y));
+            local_23 = (((change * change) * _e8.x) > ((t_4 * t_4) * _e8.y));
         } else {
-            local_20 = true;
+            local_23 = true;
         }
-        bool _e35 = local_20;
-        local_19 = _e35;
+        bool _e41 = local_23;
+        local_22 = _e41;
     } else {
-        local_19 = false;
+        local_22 = false;
     }
-    bool stepped = local_19;
-    float _e40 = _group_0_binding_14_cs.hysteresis;
-    float _e43 = _group_0_binding_14_cs.hysteresis;
-    float h_2 = (stepped ? (0.5 * _e43) : _e40);
-    float _e47 = hysteresis_for_rays(h_2, rays);
-    return _e47;
+    bool stepped = local_22;
+    float _e46 = _group_0_binding_14_cs.hysteresis;
+    float _e49 = _group_0_binding_14_cs.hysteresis;
+    float h_2 = (stepped ? (0.5 * _e49) : _e46);
+    float _e53 = hysteresis_for_rays(h_2, rays);
+    return _e53;
 }
 
 float warm_up(float h_1, float updates, uint rays_1) {
@@ -732,40 +760,40 @@ float warm_up(float h_1, float updates, uint rays_1) {
     return min(h_1, (updates / (updates + _e11)));
 }
 
-TileThread tile_thread(uvec3 local_21) {
-    bool local_22 = false;
-    bool local_23 = false;
-    bool local_24 = false;
-    if ((local_21.x >= 1u)) {
-        local_22 = (local_21.x <= 6u);
+TileThread tile_thread(uvec3 local_24) {
+    bool local_25 = false;
+    bool local_26 = false;
+    bool local_27 = false;
+    if ((local_24.x >= 1u)) {
+        local_25 = (local_24.x <= 6u);
     } else {
-        local_22 = false;
+        local_25 = false;
     }
-    bool _e13 = local_22;
+    bool _e13 = local_25;
     if (_e13) {
-        local_23 = (local_21.y >= 1u);
+        local_26 = (local_24.y >= 1u);
     } else {
-        local_23 = false;
+        local_26 = false;
     }
-    bool _e20 = local_23;
+    bool _e20 = local_26;
     if (_e20) {
-        local_24 = (local_21.y <= 6u);
+        local_27 = (local_24.y <= 6u);
     } else {
-        local_24 = false;
+        local_27 = false;
     }
-    bool interior = local_24;
-    uvec2 texel_2 = (min(max(local_21.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
+    bool interior = local_27;
+    uvec2 texel_2 = (min(max(local_24.xy, uvec2(1u)), uvec2(6u)) - uvec2(1u));
     vec3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread(6u, ((local_21.y * TILE) + local_21.x), interior, _e41);
+    return TileThread(6u, ((local_24.y * TILE) + local_24.x), interior, _e41);
 }
 
 vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
     vec4 acc_1 = vec4(0.0);
     uint k_3 = 0u;
-    bool local_25 = false;
+    bool local_28 = false;
     uint start = 0u;
     uint k_4 = 0u;
-    bool local_26 = false;
+    bool local_29 = false;
     CachedRay r_1 = CachedRay(vec4(0.0), vec4(0.0));
     uint lin = t_2.lin;
     vec3 direction_1 = t_2.direction;
@@ -783,11 +811,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
             loop_init_1 = false;
             uint _e22 = k_3;
             if ((_e22 < rays_3)) {
-                local_25 = interior_1;
+                local_28 = interior_1;
             } else {
-                local_25 = false;
+                local_28 = false;
             }
-            bool _e27 = local_25;
+            bool _e27 = local_28;
             if (_e27) {
             } else {
                 break;
@@ -840,11 +868,11 @@ vec4 gather_rays(uvec2 span_1, TileThread t_2, bool irradiance_1) {
                 loop_init_3 = false;
                 uint _e56 = k_4;
                 if ((_e56 < count_4)) {
-                    local_26 = interior_1;
+                    local_29 = interior_1;
                 } else {
-                    local_26 = false;
+                    local_29 = false;
                 }
-                bool _e61 = local_26;
+                bool _e61 = local_29;
                 if (_e61) {
                 } else {
                     break;
@@ -971,86 +999,88 @@ void main() {
     bool _e9 = probe_restarts(probe_8);
     uvec2 _e10 = probe_ray_span(probe_8);
     float warm_1 = _group_0_binding_19_cs[probe_8].z;
-    TileThread _e15 = tile_thread(local);
-    uint res_3 = _e15.res;
-    uint lin_1 = _e15.lin;
-    bool interior_2 = _e15.interior;
-    vec4 _e20 = gather_rays(_e10, _e15, true);
+    float _e18 = _group_0_binding_19_cs[probe_8].w;
+    bool _e19 = probe_at_rest(_e18);
+    TileThread _e20 = tile_thread(local);
+    uint res_3 = _e20.res;
+    uint lin_1 = _e20.lin;
+    bool interior_2 = _e20.interior;
+    vec4 _e25 = gather_rays(_e10, _e20, true);
     uint encoding_4 = _group_0_binding_14_cs.irradiance_encoding;
-    uint _e24 = encoding_words(encoding_4);
-    uint _e26 = atlas_texel(probe_8, res_3, local.xy);
-    uint index = (_e26 * _e24);
+    uint _e29 = encoding_words(encoding_4);
+    uint _e31 = atlas_texel(probe_8, res_3, local.xy);
+    uint index = (_e31 * _e29);
     if (interior_2) {
         bool loop_init_6 = true;
         while(true) {
             if (!loop_init_6) {
-                uint _e42 = k;
-                k = (_e42 + 1u);
+                uint _e47 = k;
+                k = (_e47 + 1u);
             }
             loop_init_6 = false;
-            uint _e33 = k;
-            if ((_e33 < _e24)) {
+            uint _e38 = k;
+            if ((_e38 < _e29)) {
             } else {
                 break;
             }
             {
-                uint _e35 = k;
-                uint _e38 = k;
-                uint _e41 = _group_0_binding_15_cs[(index + _e38)];
-                old[_e35] = _e41;
+                uint _e40 = k;
+                uint _e43 = k;
+                uint _e46 = _group_0_binding_15_cs[(index + _e43)];
+                old[_e40] = _e46;
             }
         }
-        uvec3 _e45 = old;
-        vec3 _e46 = decode_words(encoding_4, _e45);
-        value = _e46;
-        if ((_e20.w > 0.0)) {
-            vec3 fresh_linear = ((PI * _e20.xyz) / vec3(_e20.w));
-            float _e59 = _group_0_binding_14_cs.gamma;
-            vec3 fresh = pow(fresh_linear, vec3((1.0 / _e59)));
-            float change_1 = max(abs((fresh - _e46)).x, max(abs((fresh - _e46)).y, abs((fresh - _e46)).z));
-            float _e84 = hysteresis_for((change_1 / max(max(_e46.x, max(_e46.y, _e46.z)), 0.0001)), _e9, _e10.y);
-            float _e86 = warm_up(_e84, warm_1, _e10.y);
-            float _e92 = _group_0_binding_14_cs.gamma;
-            vec3 previous_linear = pow(max(_e46, vec3(0.0)), vec3(_e92));
-            vec3 mixed = mix(fresh_linear, previous_linear, _e86);
-            float _e104 = _group_0_binding_14_cs.gamma;
-            value = pow(mix(mixed, vec3(0.0), lessThan(mixed, vec3(7.888609e-31))), vec3((1.0 / _e104)));
+        uvec3 _e50 = old;
+        vec3 _e51 = decode_words(encoding_4, _e50);
+        value = _e51;
+        if ((_e25.w > 0.0)) {
+            vec3 fresh_linear = ((PI * _e25.xyz) / vec3(_e25.w));
+            float _e64 = _group_0_binding_14_cs.gamma;
+            vec3 fresh = pow(fresh_linear, vec3((1.0 / _e64)));
+            float change_1 = max(abs((fresh - _e51)).x, max(abs((fresh - _e51)).y, abs((fresh - _e51)).z));
+            float _e89 = hysteresis_for((change_1 / max(max(_e51.x, max(_e51.y, _e51.z)), 0.0001)), _e9, _e10.y, _e19);
+            float _e91 = warm_up(_e89, warm_1, _e10.y);
+            float _e97 = _group_0_binding_14_cs.gamma;
+            vec3 previous_linear = pow(max(_e51, vec3(0.0)), vec3(_e97));
+            vec3 mixed = mix(fresh_linear, previous_linear, _e91);
+            float _e109 = _group_0_binding_14_cs.gamma;
+            value = pow(mix(mixed, vec3(0.0), lessThan(mixed, vec3(7.888609e-31))), vec3((1.0 / _e109)));
         } else {
             if (_e9) {
                 value = vec3(0.0);
             }
         }
-        if ((_e20.w > 0.0)) {
-            luminance = dot(((PI * _e20.xyz) / vec3(_e20.w)), LUMINANCE);
+        if ((_e25.w > 0.0)) {
+            luminance = dot(((PI * _e25.xyz) / vec3(_e25.w)), LUMINANCE);
         }
-        vec3 _e126 = value;
-        float _e127 = luminance;
-        tile_values[lin_1] = vec4(_e126, _e127);
+        vec3 _e131 = value;
+        float _e132 = luminance;
+        tile_values[lin_1] = vec4(_e131, _e132);
     }
     memoryBarrierShared();
     barrier();
     if ((lin_1 == 0u)) {
         update_variability(probe_8, res_3, _e9, _e10.y);
     }
-    uvec2 _e133 = border_source(local.xy, res_3);
-    vec4 _e141 = tile_values[((_e133.y * TILE) + _e133.x)];
-    uvec3 _e143 = encode_words(encoding_4, _e141.xyz);
+    uvec2 _e138 = border_source(local.xy, res_3);
+    vec4 _e146 = tile_values[((_e138.y * TILE) + _e138.x)];
+    uvec3 _e148 = encode_words(encoding_4, _e146.xyz);
     bool loop_init_7 = true;
     while(true) {
         if (!loop_init_7) {
-            uint _e154 = k_1;
-            k_1 = (_e154 + 1u);
+            uint _e159 = k_1;
+            k_1 = (_e159 + 1u);
         }
         loop_init_7 = false;
-        uint _e146 = k_1;
-        if ((_e146 < _e24)) {
+        uint _e151 = k_1;
+        if ((_e151 < _e29)) {
         } else {
             break;
         }
         {
-            uint _e149 = k_1;
-            uint _e152 = k_1;
-            _group_0_binding_15_cs[(index + _e149)] = _e143[_e152];
+            uint _e154 = k_1;
+            uint _e157 = k_1;
+            _group_0_binding_15_cs[(index + _e154)] = _e148[_e157];
         }
     }
     return;

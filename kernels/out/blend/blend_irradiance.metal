@@ -650,6 +650,30 @@ float hysteresis_for_rays(
     return metal::exp2((metal::log2(h) * _e2.x) / _e2.y);
 }
 
+bool probe_at_rest(
+    float age,
+    constant VolumeParams& volume
+) {
+    bool local_9 = {};
+    bool local_10 = {};
+    uint _e3 = volume.ray_budget;
+    if (_e3 != 0u) {
+        local_9 = age > 0.0;
+    } else {
+        local_9 = false;
+    }
+    bool _e11 = local_9;
+    if (_e11) {
+        float _e16 = volume.hysteresis;
+        float _e22 = volume.rest_after_windows;
+        local_10 = (age * (1.0 - _e16)) >= _e22;
+    } else {
+        local_10 = false;
+    }
+    bool _e25 = local_10;
+    return _e25;
+}
+
 CachedRay load_ray(
     metal::uint2 span,
     uint ray,
@@ -659,7 +683,7 @@ CachedRay load_ray(
 ) {
     metal::uint3 w_6 = metal::uint3(0u);
     uint k_2 = 0u;
-    bool local_9 = {};
+    bool local_11 = {};
     uint encoding_3 = volume.ray_encoding;
     uint _e5 = encoding_words(encoding_3);
     uint stride_1 = _e5 + 1u;
@@ -696,11 +720,11 @@ CachedRay load_ray(
     bool _e47 = f32_all_finite3_(_e31);
     if (_e47) {
         bool _e50 = f32_is_finite(distance);
-        local_9 = _e50;
+        local_11 = _e50;
     } else {
-        local_9 = false;
+        local_11 = false;
     }
-    bool valid = local_9;
+    bool valid = local_11;
     metal::float3 kept = valid ? _e46 : metal::float3(0.0);
     return CachedRay {metal::float4(kept, distance), metal::float4(_e31, 1.0)};
 }
@@ -734,49 +758,49 @@ metal::uint2 border_source(
     uint res_1
 ) {
     metal::uint2 s = {};
-    bool local_10 = {};
-    bool local_11 = {};
     bool local_12 = {};
     bool local_13 = {};
     bool local_14 = {};
+    bool local_15 = {};
+    bool local_16 = {};
     uint last = res_1 + 1u;
     s = t_1;
     if (!((t_1.x == 0u))) {
-        local_10 = t_1.x == last;
+        local_12 = t_1.x == last;
     } else {
-        local_10 = true;
+        local_12 = true;
     }
-    bool _e14 = local_10;
+    bool _e14 = local_12;
     if (_e14) {
         if (!((t_1.y == 0u))) {
-            local_12 = t_1.y == last;
+            local_14 = t_1.y == last;
         } else {
-            local_12 = true;
+            local_14 = true;
         }
-        bool _e26 = local_12;
-        local_11 = _e26;
+        bool _e26 = local_14;
+        local_13 = _e26;
     } else {
-        local_11 = false;
+        local_13 = false;
     }
-    bool _e28 = local_11;
+    bool _e28 = local_13;
     if (_e28) {
         return metal::uint2((t_1.x == 0u) ? res_1 : 1u, (t_1.y == 0u) ? res_1 : 1u);
     }
     if (!((t_1.y == 0u))) {
-        local_13 = t_1.y == last;
+        local_15 = t_1.y == last;
     } else {
-        local_13 = true;
+        local_15 = true;
     }
-    bool _e49 = local_13;
+    bool _e49 = local_15;
     if (_e49) {
         s = metal::uint2(last - t_1.x, (t_1.y == 0u) ? 1u : res_1);
     } else {
         if (!((t_1.x == 0u))) {
-            local_14 = t_1.x == last;
+            local_16 = t_1.x == last;
         } else {
-            local_14 = true;
+            local_16 = true;
         }
-        bool _e67 = local_14;
+        bool _e67 = local_16;
         if (_e67) {
             s = metal::uint2((t_1.x == 0u) ? 1u : res_1, last - t_1.y);
         }
@@ -791,23 +815,23 @@ bool probe_restarts(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_15 = {};
-    bool local_16 = {};
+    bool local_17 = {};
+    bool local_18 = {};
     uint _e3 = volume.first_update;
     if (!((_e3 != 0u))) {
         bool _e9 = volume_probe_restarted(probe_5, volume);
-        local_15 = _e9;
+        local_17 = _e9;
     } else {
-        local_15 = true;
+        local_17 = true;
     }
-    bool _e11 = local_15;
+    bool _e11 = local_17;
     if (!(_e11)) {
         float _e18 = probe_data[metal::min(unsigned(probe_5), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_16 = _e18 == PROBE_REACTIVATED;
+        local_18 = _e18 == PROBE_REACTIVATED;
     } else {
-        local_16 = true;
+        local_18 = true;
     }
-    bool _e22 = local_16;
+    bool _e22 = local_18;
     return _e22;
 }
 
@@ -817,15 +841,15 @@ bool probe_skipped(
     device type_12 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_17 = {};
+    bool local_19 = {};
     uint _e1 = volume_probe_count(volume);
     if (!((probe_6 >= _e1))) {
         float _e9 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size3 - 0 - 16) / 16)].w;
-        local_17 = _e9 == PROBE_INACTIVE;
+        local_19 = _e9 == PROBE_INACTIVE;
     } else {
-        local_17 = true;
+        local_19 = true;
     }
-    bool _e13 = local_17;
+    bool _e13 = local_19;
     return _e13;
 }
 
@@ -833,40 +857,48 @@ float hysteresis_for(
     float change,
     bool restart,
     uint rays,
+    bool resting,
     constant VolumeParams& volume
 ) {
-    bool local_18 = {};
-    bool local_19 = {};
     bool local_20 = {};
+    bool local_21 = {};
+    bool local_22 = {};
+    bool local_23 = {};
     if (restart) {
         return 0.0;
     }
     float t_4 = volume.adaptive_threshold;
-    metal::float2 _e7 = rotated_rays_and_mean(rays, volume);
-    uint _e10 = volume.ray_budget;
-    if (_e10 != 0u) {
-        local_18 = _e7.x < _e7.y;
+    metal::float2 _e8 = rotated_rays_and_mean(rays, volume);
+    uint _e11 = volume.ray_budget;
+    if (_e11 != 0u) {
+        local_20 = _e8.x < _e8.y;
     } else {
-        local_18 = false;
+        local_20 = false;
     }
-    bool fewer = local_18;
-    if (change > t_4) {
+    bool fewer = local_20;
+    if (!(resting)) {
+        local_21 = change > t_4;
+    } else {
+        local_21 = false;
+    }
+    bool _e26 = local_21;
+    if (_e26) {
         if (!(!(fewer))) {
-            local_20 = ((change * change) * _e7.x) > ((t_4 * t_4) * _e7.y);
+            local_23 = ((change * change) * _e8.x) > ((t_4 * t_4) * _e8.y);
         } else {
-            local_20 = true;
+            local_23 = true;
         }
-        bool _e35 = local_20;
-        local_19 = _e35;
+        bool _e41 = local_23;
+        local_22 = _e41;
     } else {
-        local_19 = false;
+        local_22 = false;
     }
-    bool stepped = local_19;
-    float _e40 = volume.hysteresis;
-    float _e43 = volume.hysteresis;
-    float h_2 = stepped ? (0.5 * _e43) : _e40;
-    float _e47 = hysteresis_for_rays(h_2, rays, volume);
-    return _e47;
+    bool stepped = local_22;
+    float _e46 = volume.hysteresis;
+    float _e49 = volume.hysteresis;
+    float h_2 = stepped ? (0.5 * _e49) : _e46;
+    float _e53 = hysteresis_for_rays(h_2, rays, volume);
+    return _e53;
 }
 
 float warm_up(
@@ -887,32 +919,32 @@ float warm_up(
 }
 
 TileThread tile_thread(
-    metal::uint3 local_21
+    metal::uint3 local_24
 ) {
-    bool local_22 = {};
-    bool local_23 = {};
-    bool local_24 = {};
-    if (local_21.x >= 1u) {
-        local_22 = local_21.x <= 6u;
+    bool local_25 = {};
+    bool local_26 = {};
+    bool local_27 = {};
+    if (local_24.x >= 1u) {
+        local_25 = local_24.x <= 6u;
     } else {
-        local_22 = false;
+        local_25 = false;
     }
-    bool _e13 = local_22;
+    bool _e13 = local_25;
     if (_e13) {
-        local_23 = local_21.y >= 1u;
+        local_26 = local_24.y >= 1u;
     } else {
-        local_23 = false;
+        local_26 = false;
     }
-    bool _e20 = local_23;
+    bool _e20 = local_26;
     if (_e20) {
-        local_24 = local_21.y <= 6u;
+        local_27 = local_24.y <= 6u;
     } else {
-        local_24 = false;
+        local_27 = false;
     }
-    bool interior = local_24;
-    metal::uint2 texel_2 = metal::min(metal::max(local_21.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
+    bool interior = local_27;
+    metal::uint2 texel_2 = metal::min(metal::max(local_24.xy, metal::uint2(1u)), metal::uint2(6u)) - metal::uint2(1u);
     metal::float3 _e41 = oct_texel_direction(texel_2, 6u);
-    return TileThread {6u, (local_21.y * TILE) + local_21.x, interior, {}, _e41};
+    return TileThread {6u, (local_24.y * TILE) + local_24.x, interior, {}, _e41};
 }
 
 metal::float4 gather_rays(
@@ -927,10 +959,10 @@ metal::float4 gather_rays(
 ) {
     metal::float4 acc_1 = metal::float4(0.0);
     uint k_3 = {};
-    bool local_25 = {};
+    bool local_28 = {};
     uint start = {};
     uint k_4 = {};
-    bool local_26 = {};
+    bool local_29 = {};
     CachedRay r_1 = {};
     uint lin = t_2.lin;
     metal::float3 direction_1 = t_2.direction;
@@ -951,11 +983,11 @@ metal::float4 gather_rays(
             loop_init_1 = false;
             uint _e22 = k_3;
             if (_e22 < rays_3) {
-                local_25 = interior_1;
+                local_28 = interior_1;
             } else {
-                local_25 = false;
+                local_28 = false;
             }
-            bool _e27 = local_25;
+            bool _e27 = local_28;
             if (_e27) {
             } else {
                 break;
@@ -1013,11 +1045,11 @@ metal::float4 gather_rays(
                 loop_init_3 = false;
                 uint _e56 = k_4;
                 if (_e56 < count_4) {
-                    local_26 = interior_1;
+                    local_29 = interior_1;
                 } else {
-                    local_26 = false;
+                    local_29 = false;
                 }
-                bool _e61 = local_26;
+                bool _e61 = local_29;
                 if (_e61) {
                 } else {
                     break;
@@ -1170,15 +1202,17 @@ struct blend_irradianceInput {
     bool _e9 = probe_restarts(probe_8, volume, probe_data, _buffer_sizes);
     metal::uint2 _e10 = probe_ray_span(probe_8, volume, ray_data_, _buffer_sizes);
     float warm_1 = probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)].z;
-    TileThread _e15 = tile_thread(local);
-    uint res_3 = _e15.res;
-    uint lin_1 = _e15.lin;
-    bool interior_2 = _e15.interior;
-    metal::float4 _e20 = gather_rays(_e10, _e15, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
+    float _e18 = probe_variability[metal::min(unsigned(probe_8), (_buffer_sizes.size4 - 0 - 16) / 16)].w;
+    bool _e19 = probe_at_rest(_e18, volume);
+    TileThread _e20 = tile_thread(local);
+    uint res_3 = _e20.res;
+    uint lin_1 = _e20.lin;
+    bool interior_2 = _e20.interior;
+    metal::float4 _e25 = gather_rays(_e10, _e20, true, volume, ray_data_, cached_direction, cached_radiance, _buffer_sizes);
     uint encoding_4 = volume.irradiance_encoding;
-    uint _e24 = encoding_words(encoding_4);
-    uint _e26 = atlas_texel(probe_8, res_3, local.xy, volume);
-    uint index = _e26 * _e24;
+    uint _e29 = encoding_words(encoding_4);
+    uint _e31 = atlas_texel(probe_8, res_3, local.xy, volume);
+    uint index = _e31 * _e29;
     if (interior_2) {
         uint2 loop_bound_6 = uint2(4294967295u);
         bool loop_init_6 = true;
@@ -1186,75 +1220,75 @@ struct blend_irradianceInput {
             if (metal::all(loop_bound_6 == uint2(0u))) { break; }
             loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
             if (!loop_init_6) {
-                uint _e42 = k;
-                k = _e42 + 1u;
+                uint _e47 = k;
+                k = _e47 + 1u;
             }
             loop_init_6 = false;
-            uint _e33 = k;
-            if (_e33 < _e24) {
+            uint _e38 = k;
+            if (_e38 < _e29) {
             } else {
                 break;
             }
             {
-                uint _e35 = k;
-                uint _e38 = k;
-                uint _e41 = irradiance_atlas[metal::min(unsigned(index + _e38), (_buffer_sizes.size2 - 0 - 4) / 4)];
-                old[metal::min(unsigned(_e35), 2u)] = _e41;
+                uint _e40 = k;
+                uint _e43 = k;
+                uint _e46 = irradiance_atlas[metal::min(unsigned(index + _e43), (_buffer_sizes.size2 - 0 - 4) / 4)];
+                old[metal::min(unsigned(_e40), 2u)] = _e46;
             }
         }
-        metal::uint3 _e45 = old;
-        metal::float3 _e46 = decode_words(encoding_4, _e45);
-        value = _e46;
-        if (_e20.w > 0.0) {
-            metal::float3 fresh_linear = (PI * _e20.xyz) / metal::float3(_e20.w);
-            float _e59 = volume.gamma;
-            metal::float3 fresh = metal::pow(fresh_linear, metal::float3(1.0 / _e59));
-            float change_1 = metal::max(metal::abs(fresh - _e46).x, metal::max(metal::abs(fresh - _e46).y, metal::abs(fresh - _e46).z));
-            float _e84 = hysteresis_for(change_1 / metal::max(metal::max(_e46.x, metal::max(_e46.y, _e46.z)), 0.0001), _e9, _e10.y, volume);
-            float _e86 = warm_up(_e84, warm_1, _e10.y, volume);
-            float _e92 = volume.gamma;
-            metal::float3 previous_linear = metal::pow(metal::max(_e46, metal::float3(0.0)), metal::float3(_e92));
-            metal::float3 mixed = metal::mix(fresh_linear, previous_linear, _e86);
-            float _e104 = volume.gamma;
-            value = metal::pow(metal::select(mixed, metal::float3(0.0), mixed < metal::float3(0.0000000000000000000000000000007888609)), metal::float3(1.0 / _e104));
+        metal::uint3 _e50 = old;
+        metal::float3 _e51 = decode_words(encoding_4, _e50);
+        value = _e51;
+        if (_e25.w > 0.0) {
+            metal::float3 fresh_linear = (PI * _e25.xyz) / metal::float3(_e25.w);
+            float _e64 = volume.gamma;
+            metal::float3 fresh = metal::pow(fresh_linear, metal::float3(1.0 / _e64));
+            float change_1 = metal::max(metal::abs(fresh - _e51).x, metal::max(metal::abs(fresh - _e51).y, metal::abs(fresh - _e51).z));
+            float _e89 = hysteresis_for(change_1 / metal::max(metal::max(_e51.x, metal::max(_e51.y, _e51.z)), 0.0001), _e9, _e10.y, _e19, volume);
+            float _e91 = warm_up(_e89, warm_1, _e10.y, volume);
+            float _e97 = volume.gamma;
+            metal::float3 previous_linear = metal::pow(metal::max(_e51, metal::float3(0.0)), metal::float3(_e97));
+            metal::float3 mixed = metal::mix(fresh_linear, previous_linear, _e91);
+            float _e109 = volume.gamma;
+            value = metal::pow(metal::select(mixed, metal::float3(0.0), mixed < metal::float3(0.0000000000000000000000000000007888609)), metal::float3(1.0 / _e109));
         } else {
             if (_e9) {
                 value = metal::float3(0.0);
             }
         }
-        if (_e20.w > 0.0) {
-            luminance = metal::dot((PI * _e20.xyz) / metal::float3(_e20.w), LUMINANCE);
+        if (_e25.w > 0.0) {
+            luminance = metal::dot((PI * _e25.xyz) / metal::float3(_e25.w), LUMINANCE);
         }
-        metal::float3 _e126 = value;
-        float _e127 = luminance;
-        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e126, _e127);
+        metal::float3 _e131 = value;
+        float _e132 = luminance;
+        tile_values.inner[metal::min(unsigned(lin_1), 255u)] = metal::float4(_e131, _e132);
     }
     metal::threadgroup_barrier(metal::mem_flags::mem_threadgroup);
     if (lin_1 == 0u) {
         update_variability(probe_8, res_3, _e9, _e10.y, volume, probe_variability, tile_values, _buffer_sizes);
     }
-    metal::uint2 _e133 = border_source(local.xy, res_3);
-    metal::float4 _e141 = tile_values.inner[metal::min(unsigned((_e133.y * TILE) + _e133.x), 255u)];
-    metal::uint3 _e143 = encode_words(encoding_4, _e141.xyz);
+    metal::uint2 _e138 = border_source(local.xy, res_3);
+    metal::float4 _e146 = tile_values.inner[metal::min(unsigned((_e138.y * TILE) + _e138.x), 255u)];
+    metal::uint3 _e148 = encode_words(encoding_4, _e146.xyz);
     uint2 loop_bound_7 = uint2(4294967295u);
     bool loop_init_7 = true;
     while(true) {
         if (metal::all(loop_bound_7 == uint2(0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         if (!loop_init_7) {
-            uint _e154 = k_1;
-            k_1 = _e154 + 1u;
+            uint _e159 = k_1;
+            k_1 = _e159 + 1u;
         }
         loop_init_7 = false;
-        uint _e146 = k_1;
-        if (_e146 < _e24) {
+        uint _e151 = k_1;
+        if (_e151 < _e29) {
         } else {
             break;
         }
         {
-            uint _e149 = k_1;
-            uint _e152 = k_1;
-            irradiance_atlas[metal::min(unsigned(index + _e149), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e143[metal::min(unsigned(_e152), 2u)];
+            uint _e154 = k_1;
+            uint _e157 = k_1;
+            irradiance_atlas[metal::min(unsigned(index + _e154), (_buffer_sizes.size2 - 0 - 4) / 4)] = _e148[metal::min(unsigned(_e157), 2u)];
         }
     }
     return;

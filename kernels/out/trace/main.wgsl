@@ -1374,6 +1374,13 @@ fn hysteresis_for_rays(h: f32, count: u32) -> f32 {
     }
     return exp2(log2(h) * rays.x / rays.y);
 }
+
+// Under a budget, whether a probe whose statistics are `age` updates old
+// rests (budget.wgsl's probe_need, for a probe no event touched this
+// update: an event has set its age to 0 by the time the blend reads it).
+fn probe_at_rest(age: f32) -> bool {
+    return volume.ray_budget != 0u && age > 0.0 && age * (1.0 - volume.hysteresis) >= volume.rest_after_windows;
+}
 // #include "lib/ray_span.wgsl"
 
 // The probe whose span holds slot `slot` (spans are in probe order).

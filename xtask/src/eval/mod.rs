@@ -85,9 +85,9 @@ use ddgi::scene::Scene;
 use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::truth::pathtrace::{PathTracer, Refine, TruthSettings};
 use ddgi::volume::{Bias, ProbeGrid, RayBudget, VolumeSettings};
-pub use flags::EvalArgs;
+pub use flags::{EvalArgs, EVAL_MIN_ROTATED_RAYS};
 use flags::{
-    EVAL_AGE_PRIORITY, EVAL_MIN_ROTATED_RAYS, MAX_PROBES_PER_AXIS, TRUTH_FIRST_PATHS,
+    EVAL_AGE_PRIORITY, MAX_PROBES_PER_AXIS, TRUTH_FIRST_PATHS,
     TRUTH_MAX_PATHS,
 };
 use points::Point;

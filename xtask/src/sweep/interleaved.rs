@@ -9,7 +9,8 @@
 //! while the blends' per-texel work and the allocation do not shrink.
 //! The volumes are fresh (two warm-up updates), so every probe has the
 //! same age and a budget's shares are even: this times its cost per ray,
-//! not the uneven shares of a converged volume.
+//! not the uneven shares of a converged volume. A budget whose probes rest
+//! is first run until they all do (its steady cost in a still scene).
 
 use super::Config;
 use crate::measure::{sample, Order, Ratio};
@@ -59,12 +60,11 @@ pub fn time<B: Backend>(
 ) -> anyhow::Result<Vec<RaysTiming>> {
     let mut volumes = Vec::new();
     for c in configs {
-        volumes.push(ProbeVolume::new(
-            backend,
-            scene,
-            grid,
-            c.settings_on(&grid)?,
-        )?);
+        let mut volume = ProbeVolume::new(backend, scene, grid, c.settings_on(&grid)?)?;
+        for _ in 0..c.updates_to_rest() {
+            volume.update(backend)?;
+        }
+        volumes.push(volume);
     }
     let taken = sample(
         &mut volumes,

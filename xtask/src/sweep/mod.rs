@@ -48,7 +48,7 @@ use ddgi::metrics::{
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::{builtin, Scene};
 use ddgi::shade::EmitterMode;
-use ddgi::volume::{Bias, VolumeSettings};
+use ddgi::volume::{Bias, RayBudget, VolumeSettings};
 use ddgi_targets::Target;
 use std::time::Instant;
 
@@ -64,6 +64,9 @@ struct Config {
     /// An adaptive ray budget of this many rays per probe on average (of
     /// settings.rays_per_probe at most); None: fixed.
     budget_mean: Option<u32>,
+    /// The budget's probes rest on their floor after this many blend
+    /// windows untouched (`RayBudget::rest_after_windows`); infinity: never.
+    rest_after_windows: f32,
 }
 
 impl Config {
@@ -73,11 +76,46 @@ impl Config {
             .budget_mean
             .map(|mean| crate::eval::budget_of(mean, &self.settings, grid.probe_count()))
             .transpose()
-            .map_err(|e| anyhow::anyhow!("{}: {e}", self.label))?;
+            .map_err(|e| anyhow::anyhow!("{}: {e}", self.label))?
+            .map(|b| RayBudget {
+                rest_after_windows: self.rest_after_windows,
+                ..b
+            });
         Ok(VolumeSettings {
             ray_budget: budget,
             ..self.settings
         })
+    }
+
+    /// Whether this point's probes come to rest (a budget that rests).
+    fn rests(&self) -> bool {
+        self.budget_mean.is_some() && self.rest_after_windows.is_finite()
+    }
+
+    /// Updates until every probe is at rest: its windows, and one more.
+    fn updates_to_rest(&self) -> u32 {
+        if !self.rests() {
+            return 0;
+        }
+        let window = 1.0 / (1.0 - f64::from(self.settings.hysteresis));
+        (f64::from(self.rest_after_windows) * window).ceil() as u32 + 1
+    }
+
+    /// Updates to converge: from dark at the base's hysteresis, or for a
+    /// budget that rests, to rest and then again at the hysteresis its
+    /// probes blend with at rest, h^(floor / mean) (the blend's rule over
+    /// rotated rays), since at rest they remember longer.
+    fn converge_updates(&self) -> u32 {
+        let h = self.settings.hysteresis;
+        match self.budget_mean {
+            Some(mean) if self.rests() => {
+                let fixed = self.settings.traced_fixed_rays();
+                let floor = crate::eval::EVAL_MIN_ROTATED_RAYS as f32;
+                let resting = h.powf(floor / mean.saturating_sub(fixed).max(1) as f32);
+                self.updates_to_rest() + updates_for(resting)
+            }
+            _ => updates_for(h),
+        }
     }
 }
 
@@ -97,6 +135,7 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
         spacing,
         settings,
         budget_mean: None,
+        rest_after_windows: f32::INFINITY,
     };
     let mut out = vec![with("base".into(), base)];
     let rays: &[u32] = if quick {
@@ -121,6 +160,7 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
             spacing: s,
             settings: base,
             budget_mean: None,
+            rest_after_windows: f32::INFINITY,
         });
     }
     // The self-shadow offset reads the irradiance 0.75 k x spacing off the
@@ -139,6 +179,20 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
         out.push(Config {
             label: format!("ray budget {mean} of {}", base.rays_per_probe),
             budget_mean: Some(mean),
+            ..with(String::new(), base)
+        });
+    }
+    // Budgets whose probes rest on their 8-ray floor once no event has
+    // touched them for REST_WINDOWS windows: the fixed 32's and the
+    // base's noise at the floor's cost, in a scene that stays still.
+    for mean in [32, base.rays_per_probe] {
+        out.push(Config {
+            label: format!(
+                "ray budget {mean} of {}, at rest after {REST_WINDOWS} windows",
+                base.rays_per_probe
+            ),
+            budget_mean: Some(mean),
+            rest_after_windows: REST_WINDOWS,
             ..with(String::new(), base)
         });
     }
@@ -185,6 +239,11 @@ fn configs(spacings: [f32; 3], quick: bool) -> Vec<Config> {
     ));
     out
 }
+
+/// The sweep's budgets that rest do so after this many blend windows (54
+/// updates at the base's h 0.85): past the bounces' build-up from dark
+/// (cornell and the maze within 5% after 26-33 updates, two_rooms 55).
+const REST_WINDOWS: f32 = 8.0;
 
 /// Updates to converge from a dark volume: 0.1% of the start left at
 /// hysteresis h, within 48..200. Each update also adds a bounce, so closed
@@ -233,7 +292,7 @@ impl Converge<'_> {
         let grid = case.grid(config.spacing);
         let mut volume = ProbeVolume::new(backend, &case.scene, grid, config.settings_on(&grid)?)?;
         let at: Vec<_> = case.points.iter().map(|&(p, n)| (p, n, n)).collect();
-        let updates = updates_for(config.settings.hysteresis);
+        let updates = config.converge_updates();
         let mut curve = Vec::new();
         let mut irradiance = Vec::new();
         let length = if self.curve {
@@ -377,6 +436,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                     settings: config.settings_on(&case.grid(config.spacing))?,
                     points: &[],
                     samples: SAMPLES,
+                    warm_up: config.updates_to_rest() as usize,
                     prepare: &|_| Ok(()),
                 }
                 .time_on(*target)?;
@@ -402,7 +462,7 @@ pub fn run(o: SweepArgs) -> anyhow::Result<()> {
                 config: config.label.clone(),
                 probes: grid.probe_count(),
                 rays_per_probe: config.budget_mean.unwrap_or(config.settings.rays_per_probe),
-                updates: updates_for(config.settings.hysteresis),
+                updates: config.converge_updates(),
                 relative_rmse: Some(relative_rmse(&shaded, &case.truth).into()),
                 relative_rmse_indirect: Some(
                     relative_rmse(&done.irradiance, &case.truth_indirect(mode)).into(),
