@@ -535,39 +535,35 @@ fn ray_budgets_outside_the_floors_and_the_full_rays_are_refused() {
     );
     // A floor past the full rays is the full rays.
     assert_eq!(bound_refused(g, with(8 * 64, 40, 0.5)), None);
+    // A valid budget with one field changed.
+    let edited = |change: fn(RayBudget) -> RayBudget| VolumeSettings {
+        ray_budget: with(400, 8, 0.5).ray_budget.map(change),
+        ..with(400, 8, 0.5)
+    };
     for (s, what) in [
         (with(400, 0, 0.5), "ray budget min rotated rays"),
         (with(400, 8, f32::NAN), "ray budget age priority"),
         (with(400, 8, -1.0), "ray budget age priority"),
         (with(400, 8, f32::INFINITY), "ray budget age priority"),
         (
-            VolumeSettings {
-                ray_budget: with(400, 8, 0.5).ray_budget.map(|b| RayBudget {
-                    event_reach: f32::NAN,
-                    ..b
-                }),
-                ..with(400, 8, 0.5)
-            },
+            edited(|b| RayBudget {
+                event_reach: f32::NAN,
+                ..b
+            }),
             "ray budget event reach",
         ),
         (
-            VolumeSettings {
-                ray_budget: with(400, 8, 0.5).ray_budget.map(|b| RayBudget {
-                    light_reach: -1.0,
-                    ..b
-                }),
-                ..with(400, 8, 0.5)
-            },
+            edited(|b| RayBudget {
+                light_reach: -1.0,
+                ..b
+            }),
             "ray budget light reach",
         ),
         (
-            VolumeSettings {
-                ray_budget: with(400, 8, 0.5).ray_budget.map(|b| RayBudget {
-                    rest_after_windows: f32::NAN,
-                    ..b
-                }),
-                ..with(400, 8, 0.5)
-            },
+            edited(|b| RayBudget {
+                rest_after_windows: f32::NAN,
+                ..b
+            }),
             "ray budget rest after windows",
         ),
     ] {

@@ -596,4 +596,45 @@ mod tests {
             "step on: {on:+.4} +- {interval:.4}"
         );
     }
+
+    /// Under a budget (mean 32 rays) the adaptive step needs a change past
+    /// the threshold times sqrt(m / n) when a probe has fewer rays n, and a
+    /// probe at rest (2 windows at h 0.8: 10 updates untouched) never takes
+    /// it (kernels/README.md, "The adaptive step at few rays").
+    #[test]
+    fn few_rays_step_later_and_a_probe_at_rest_never_steps() {
+        let settings = VolumeSettings {
+            rays_per_probe: 128,
+            hysteresis: 0.8,
+            ray_budget: Some(crate::volume::RayBudget {
+                total: 32,
+                min_rotated_rays: 8,
+                age_priority: 0.5,
+                event_reach: 0.0,
+                light_reach: 0.0,
+                rest_after_windows: 2.0,
+            }),
+            ..Default::default()
+        };
+        let p = VolumeParams::new(&ONE_PROBE, &settings, &ray_rotation(1, 0));
+        let plain = |n| hysteresis_for_rays(&p, 0.8, n);
+        let stepped = |n| hysteresis_for_rays(&p, 0.4, n);
+        // 0.3 passes 0.25 at the mean, not 0.25 x sqrt(32 / 8) = 0.5 at 8.
+        assert_eq!(hysteresis_for(&p, 0.3, false, 32, false), stepped(32));
+        assert_eq!(hysteresis_for(&p, 0.3, false, 8, false), plain(8));
+        assert_eq!(hysteresis_for(&p, 0.6, false, 8, false), stepped(8));
+        // At rest: never, however large the change.
+        assert_eq!(hysteresis_for(&p, 100.0, false, 8, true), plain(8));
+        // 11 updates are 2.2 windows, 9 are 1.8 (10 would sit on the f32 edge).
+        assert!(resting(&p, 11.0) && !resting(&p, 9.0) && !resting(&p, 0.0));
+        let fixed = VolumeParams::new(
+            &ONE_PROBE,
+            &VolumeSettings {
+                ray_budget: None,
+                ..settings
+            },
+            &ray_rotation(1, 0),
+        );
+        assert!(!resting(&fixed, 1e6), "no budget, no rest");
+    }
 }

@@ -310,20 +310,25 @@ pub(crate) fn blend<B: Backend>(
         // then one over probes in every state, then those states under an
         // adaptive budget: uneven ray counts (restarted probes get all 200,
         // inactive ones their 32 fixed rays), each blending its rotated
-        // rays at h^((count - fixed) / (mean - fixed)).
-        let steps = ["first update", "with hysteresis", "probe states", "ray budget"];
+        // rays at h^((count - fixed) / (mean - fixed)), and again with the
+        // untouched probes at rest.
+        // Last, the untouched probes at rest: their floors, never a step.
+        let steps = ["first update", "with hysteresis", "probe states", "ray budget", "at rest"];
         for step in steps {
             let first = step == "first update";
             params.first_update = u32::from(first);
-            let probes = if step == "probe states" || step == "ray budget" {
+            let budgeted = step == "ray budget" || step == "at rest";
+            let probes = if step == "probe states" || budgeted {
                 probe_states(&mut params)
             } else {
                 vec![[0.0; 4]; params.probe_count() as usize]
             };
-            let rays = if step == "ray budget" {
+            let rays = if budgeted {
                 params.ray_budget = 90 * params.probe_count();
                 params.min_rotated_rays = 8;
                 params.age_priority = 1.0;
+                // Statistics a few updates old: past 0.01 windows.
+                params.rest_after_windows = if step == "at rest" { 0.01 } else { f32::MAX };
                 budgeted_rays(&params, &mut rng, bright, &probes, &variability)
             } else {
                 rays(&params, &mut rng, bright)

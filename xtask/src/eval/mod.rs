@@ -86,10 +86,7 @@ use ddgi::shade::{EmitterMode, ShadeBuffers};
 use ddgi::truth::pathtrace::{PathTracer, Refine, TruthSettings};
 use ddgi::volume::{Bias, ProbeGrid, RayBudget, VolumeSettings};
 pub use flags::{EvalArgs, EVAL_MIN_ROTATED_RAYS};
-use flags::{
-    EVAL_AGE_PRIORITY, MAX_PROBES_PER_AXIS, TRUTH_FIRST_PATHS,
-    TRUTH_MAX_PATHS,
-};
+use flags::{EVAL_AGE_PRIORITY, MAX_PROBES_PER_AXIS, TRUTH_FIRST_PATHS, TRUTH_MAX_PATHS};
 use points::Point;
 use serde_json::{json, Value};
 
