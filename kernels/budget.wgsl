@@ -53,6 +53,7 @@ const MAX_GROUPS_PER_AXIS: u32 = 65535u;
 @group(0) @binding(22) var<storage, read_write> trace_dispatch: array<u32>;
 
 // #include "lib/probe_state.wgsl"
+// #include "lib/ray_span.wgsl"
 
 var<workgroup> lane_rays: array<u32, BUDGET_THREADS>;
 
@@ -93,7 +94,7 @@ fn probe_need(probe: u32) -> ProbeNeed {
     let variability = select(0.0, usable(cv), settled);
     // A probe untouched for rest_after_windows traces only its floor: in a
     // still scene the blend's rule keeps its noise with fewer rays.
-    let at_rest = !young && windows >= volume.rest_after_windows;
+    let at_rest = !young && probe_at_rest(age);
     let weight = usable(probe_importance[probe]) * (variability + volume.age_priority / (1.0 + windows));
     return ProbeNeed(min(fixed + volume.min_rotated_rays, full), select(usable(weight), 0.0, at_rest));
 }

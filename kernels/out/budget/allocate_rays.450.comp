@@ -114,53 +114,74 @@ bool volume_probe_restarted(uint probe_2) {
     return any(entered);
 }
 
-float usable(float x_1) {
+bool probe_at_rest(float age) {
     bool local_4 = false;
-    bool _e1 = f32_is_finite(x_1);
-    if (_e1) {
-        local_4 = (x_1 > 0.0);
+    bool local_5 = false;
+    uint _e3 = _group_0_binding_14_cs.ray_budget;
+    if ((_e3 != 0u)) {
+        local_4 = (age > 0.0);
     } else {
         local_4 = false;
     }
-    bool _e7 = local_4;
+    bool _e11 = local_4;
+    if (_e11) {
+        float _e16 = _group_0_binding_14_cs.hysteresis;
+        float _e22 = _group_0_binding_14_cs.rest_after_windows;
+        local_5 = ((age * (1.0 - _e16)) >= _e22);
+    } else {
+        local_5 = false;
+    }
+    bool _e25 = local_5;
+    return _e25;
+}
+
+float usable(float x_1) {
+    bool local_6 = false;
+    bool _e1 = f32_is_finite(x_1);
+    if (_e1) {
+        local_6 = (x_1 > 0.0);
+    } else {
+        local_6 = false;
+    }
+    bool _e7 = local_6;
     return (_e7 ? x_1 : 0.0);
 }
 
 ProbeNeed probe_need(uint probe_3) {
-    bool local_5 = false;
-    bool local_6 = false;
-    vec4 stats = vec4(0.0);
     bool local_7 = false;
+    bool local_8 = false;
+    vec4 stats = vec4(0.0);
+    bool local_9 = false;
     uint full = _group_0_binding_14_cs.rays_per_probe;
     uint _e6 = _group_0_binding_14_cs.fixed_rays;
     uint fixed_ = min(_e6, full);
     bool _e8 = volume_probe_restarted(probe_3);
     if (!(_e8)) {
         float _e15 = _group_0_binding_17_cs[probe_3].w;
-        local_5 = (_e15 == PROBE_INACTIVE);
+        local_7 = (_e15 == PROBE_INACTIVE);
     } else {
-        local_5 = false;
+        local_7 = false;
     }
-    bool _e19 = local_5;
+    bool _e19 = local_7;
     if (_e19) {
         return ProbeNeed(fixed_, 0.0);
     }
     if (!(_e8)) {
         uint _e27 = _group_0_binding_21_cs[probe_3];
-        local_6 = (_e27 != 0u);
+        local_8 = (_e27 != 0u);
     } else {
-        local_6 = true;
+        local_8 = true;
     }
-    bool young = local_6;
+    bool young = local_8;
     vec4 _e34 = _group_0_binding_19_cs[probe_3];
     stats = _e34;
     if (young) {
         stats = vec4(0.0);
     }
     float _e39 = stats.w;
-    float age = max(_e39, 0.0);
+    float age_1 = max(_e39, 0.0);
     float _e44 = _group_0_binding_14_cs.hysteresis;
-    float windows = (age * (1.0 - _e44));
+    float windows = (age_1 * (1.0 - _e44));
     bool settled = (windows >= SETTLED_WINDOWS);
     float _e51 = stats.y;
     float _e54 = stats.x;
@@ -169,19 +190,19 @@ ProbeNeed probe_need(uint probe_3) {
     float _e62 = usable(cv);
     float variability = (settled ? _e62 : 0.0);
     if (!(young)) {
-        float _e70 = _group_0_binding_14_cs.rest_after_windows;
-        local_7 = (windows >= _e70);
+        bool _e68 = probe_at_rest(age_1);
+        local_9 = _e68;
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool at_rest = local_7;
-    float _e76 = _group_0_binding_20_cs[probe_3];
-    float _e77 = usable(_e76);
-    float _e80 = _group_0_binding_14_cs.age_priority;
-    float weight = (_e77 * (variability + (_e80 / (1.0 + windows))));
-    uint _e88 = _group_0_binding_14_cs.min_rotated_rays;
-    float _e91 = usable(weight);
-    return ProbeNeed(min((fixed_ + _e88), full), (at_rest ? 0.0 : _e91));
+    bool at_rest = local_9;
+    float _e73 = _group_0_binding_20_cs[probe_3];
+    float _e74 = usable(_e73);
+    float _e77 = _group_0_binding_14_cs.age_priority;
+    float weight = (_e74 * (variability + (_e77 / (1.0 + windows))));
+    uint _e85 = _group_0_binding_14_cs.min_rotated_rays;
+    float _e88 = usable(weight);
+    return ProbeNeed(min((fixed_ + _e85), full), (at_rest ? 0.0 : _e88));
 }
 
 uint probe_share(ProbeNeed need, float lambda) {

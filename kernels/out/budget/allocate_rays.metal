@@ -142,17 +142,41 @@ bool volume_probe_restarted(
     return metal::any(entered);
 }
 
-float usable(
-    float x_1
+bool probe_at_rest(
+    float age,
+    constant VolumeParams& volume
 ) {
     bool local_4 = {};
-    bool _e1 = f32_is_finite(x_1);
-    if (_e1) {
-        local_4 = x_1 > 0.0;
+    bool local_5 = {};
+    uint _e3 = volume.ray_budget;
+    if (_e3 != 0u) {
+        local_4 = age > 0.0;
     } else {
         local_4 = false;
     }
-    bool _e7 = local_4;
+    bool _e11 = local_4;
+    if (_e11) {
+        float _e16 = volume.hysteresis;
+        float _e22 = volume.rest_after_windows;
+        local_5 = (age * (1.0 - _e16)) >= _e22;
+    } else {
+        local_5 = false;
+    }
+    bool _e25 = local_5;
+    return _e25;
+}
+
+float usable(
+    float x_1
+) {
+    bool local_6 = {};
+    bool _e1 = f32_is_finite(x_1);
+    if (_e1) {
+        local_6 = x_1 > 0.0;
+    } else {
+        local_6 = false;
+    }
+    bool _e7 = local_6;
     return _e7 ? x_1 : 0.0;
 }
 
@@ -165,40 +189,40 @@ ProbeNeed probe_need(
     device type_8 const& probe_events,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_5 = {};
-    bool local_6 = {};
-    metal::float4 stats = {};
     bool local_7 = {};
+    bool local_8 = {};
+    metal::float4 stats = {};
+    bool local_9 = {};
     uint full = volume.rays_per_probe;
     uint _e6 = volume.fixed_rays;
     uint fixed = metal::min(_e6, full);
     bool _e8 = volume_probe_restarted(probe_3, volume);
     if (!(_e8)) {
         float _e15 = probe_data[metal::min(unsigned(probe_3), (_buffer_sizes.size2 - 0 - 16) / 16)].w;
-        local_5 = _e15 == PROBE_INACTIVE;
+        local_7 = _e15 == PROBE_INACTIVE;
     } else {
-        local_5 = false;
+        local_7 = false;
     }
-    bool _e19 = local_5;
+    bool _e19 = local_7;
     if (_e19) {
         return ProbeNeed {fixed, 0.0};
     }
     if (!(_e8)) {
         uint _e27 = probe_events[metal::min(unsigned(probe_3), (_buffer_sizes.size5 - 0 - 4) / 4)];
-        local_6 = _e27 != 0u;
+        local_8 = _e27 != 0u;
     } else {
-        local_6 = true;
+        local_8 = true;
     }
-    bool young = local_6;
+    bool young = local_8;
     metal::float4 _e34 = probe_variability[metal::min(unsigned(probe_3), (_buffer_sizes.size3 - 0 - 16) / 16)];
     stats = _e34;
     if (young) {
         stats = metal::float4(0.0);
     }
     float _e39 = stats.w;
-    float age = metal::max(_e39, 0.0);
+    float age_1 = metal::max(_e39, 0.0);
     float _e44 = volume.hysteresis;
-    float windows = age * (1.0 - _e44);
+    float windows = age_1 * (1.0 - _e44);
     bool settled = windows >= SETTLED_WINDOWS;
     float _e51 = stats.y;
     float _e54 = stats.x;
@@ -207,19 +231,19 @@ ProbeNeed probe_need(
     float _e62 = usable(cv);
     float variability = settled ? _e62 : 0.0;
     if (!(young)) {
-        float _e70 = volume.rest_after_windows;
-        local_7 = windows >= _e70;
+        bool _e68 = probe_at_rest(age_1, volume);
+        local_9 = _e68;
     } else {
-        local_7 = false;
+        local_9 = false;
     }
-    bool at_rest = local_7;
-    float _e76 = probe_importance[metal::min(unsigned(probe_3), (_buffer_sizes.size4 - 0 - 4) / 4)];
-    float _e77 = usable(_e76);
-    float _e80 = volume.age_priority;
-    float weight = _e77 * (variability + (_e80 / (1.0 + windows)));
-    uint _e88 = volume.min_rotated_rays;
-    float _e91 = usable(weight);
-    return ProbeNeed {metal::min(fixed + _e88, full), at_rest ? 0.0 : _e91};
+    bool at_rest = local_9;
+    float _e73 = probe_importance[metal::min(unsigned(probe_3), (_buffer_sizes.size4 - 0 - 4) / 4)];
+    float _e74 = usable(_e73);
+    float _e77 = volume.age_priority;
+    float weight = _e74 * (variability + (_e77 / (1.0 + windows)));
+    uint _e85 = volume.min_rotated_rays;
+    float _e88 = usable(weight);
+    return ProbeNeed {metal::min(fixed + _e85, full), at_rest ? 0.0 : _e88};
 }
 
 uint naga_f2u32(float value) {
