@@ -398,21 +398,22 @@ mod tests {
         (params, rays)
     }
 
-    /// A sun-like cap of radiance (1 where a direction's z > 0.8, 0
-    /// elsewhere) blended over 2000 rotated updates: the mean of each
-    /// interior texel reads the cap's irradiance at its direction,
-    /// integrated here over 2^18 spherical-Fibonacci directions, to 3% of
-    /// the peak (measured: 0.0058 of 1.066). The fixed rays point the same
-    /// way every update, so blended (as they were) their quadrature error
-    /// stays in the mean whatever the updates: 0.062, and this fails.
-    #[test]
-    fn a_bright_cap_averages_to_its_irradiance_with_the_fixed_rays_left_out() {
+    /// The worst interior texel's error, over the peak, of the mean map of
+    /// `updates` rotated updates (the first 10% left out) of one probe
+    /// with `rotated` rotated rays (and the 32 fixed ones relocation
+    /// traces, when `fixed`) under a sun-like cap of radiance (1 where a
+    /// direction's z > 0.8, 0 elsewhere), against the cap's irradiance at
+    /// each texel's direction, integrated over 2^18 spherical-Fibonacci
+    /// directions.
+    fn cap_error(rotated: u32, fixed: bool, hysteresis: f32, updates: u64) -> (f64, f64) {
+        let fixed_rays = if fixed { 32 } else { 0 };
+        let count = rotated + fixed_rays;
         // Relocation reads (so traces) the fixed rays.
         let settings = VolumeSettings {
-            rays_per_probe: 64,
+            rays_per_probe: count,
             fixed_rays: 32,
-            relocation: true,
-            hysteresis: 0.9,
+            relocation: fixed,
+            hysteresis,
             gamma: 1.0,
             adaptive_threshold: f32::INFINITY,
             ..Default::default()
@@ -425,13 +426,14 @@ mod tests {
             .flat_map(|y| (1..=res).map(move |x| [x, y]))
             .collect();
         let mut sums = vec![0.0f64; texels.len()];
-        let (first, updates) = (200u64, 2000u64);
+        let first = updates / 10;
         for update in 0..updates {
             let mut params = VolumeParams::new(&ONE_PROBE, &settings, &ray_rotation(9, update));
             params.first_update = u32::from(update == 0);
-            let rays: Vec<u32> = (0..64)
+            let rays: Vec<u32> = (0..count)
                 .flat_map(|i| {
-                    let d = sfib::probe_ray_direction(i, 64, 32, &params.rotation());
+                    let d =
+                        sfib::probe_ray_direction(i, count, params.fixed_rays, &params.rotation());
                     let l = cap(d).to_bits();
                     [l, l, l, 1.0f32.to_bits()]
                 })
@@ -461,6 +463,33 @@ mod tests {
             peak = peak.max(exact);
         }
         println!("worst texel error {worst:.4} of a peak irradiance {peak:.4}");
+        (worst, peak)
+    }
+
+    /// 32 rotated rays over 2000 updates read the cap to 3% of the peak
+    /// (measured: 0.0058 of 1.066). The fixed rays point the same way every
+    /// update, so blended (as they were) their quadrature error stays in
+    /// the mean whatever the updates: 0.062, and this fails.
+    #[test]
+    fn a_bright_cap_averages_to_its_irradiance_with_the_fixed_rays_left_out() {
+        let (worst, peak) = cap_error(32, true, 0.9, 2000);
+        assert!(
+            worst < 0.03 * peak,
+            "worst texel error {worst} against a peak of {peak}"
+        );
+    }
+
+    /// 4 rotated rays an update, as few as a probe at rest traces: a
+    /// texel's hemisphere holds about 2, and the cap (10% of the sphere)
+    /// meets one ray in about 2.5 updates. Each update's ratio pi sum(cos
+    /// L) / sum(cos) could be biased at so few rays (one grazing ray that
+    /// meets the cap weighs as much as two that miss it), but under the
+    /// rotations the mean still reads the cap within 3% of its peak
+    /// (measured: 0.0138 of 1.066; weighing each texel's update by its
+    /// sum(cos) over the mean's read 0.0132, so the blend keeps its rule).
+    #[test]
+    fn four_rays_an_update_average_to_the_caps_irradiance() {
+        let (worst, peak) = cap_error(4, false, 0.99, 20000);
         assert!(
             worst < 0.03 * peak,
             "worst texel error {worst} against a peak of {peak}"
