@@ -398,8 +398,8 @@ mod tests {
         (params, rays)
     }
 
-    /// The worst interior texel's error, over the peak, of the mean map of
-    /// `updates` rotated updates (the first 10% left out) of one probe
+    /// The worst interior texel's error, and the peak irradiance, of the
+    /// mean map of `updates` rotated updates (the first 10% left out) of one probe
     /// with `rotated` rotated rays (and the 32 fixed ones relocation
     /// traces, when `fixed`) under a sun-like cap of radiance (1 where a
     /// direction's z > 0.8, 0 elsewhere), against the cap's irradiance at
@@ -479,8 +479,8 @@ mod tests {
         );
     }
 
-    /// 4 rotated rays an update, as few as a probe at rest traces: a
-    /// texel's hemisphere holds about 2, and the cap (10% of the sphere)
+    /// 4 rotated rays an update, half the floor of 8 that eval's resting
+    /// probes trace: a texel's hemisphere holds about 2, and the cap (10% of the sphere)
     /// meets one ray in about 2.5 updates. Each update's ratio pi sum(cos
     /// L) / sum(cos) could be biased at so few rays (one grazing ray that
     /// meets the cap weighs as much as two that miss it), but under the
