@@ -399,18 +399,14 @@ mod tests {
     }
 
     /// The worst interior texel's error, and the peak irradiance, of the
-    /// mean map of `updates` rotated updates (the first 10% left out) of one probe
-    /// with `rotated` rotated rays (and the 32 fixed ones relocation
-    /// traces, when `fixed`) under a sun-like cap of radiance (1 where a
-    /// direction's z > 0.8, 0 elsewhere), against the cap's irradiance at
-    /// each texel's direction, integrated over 2^18 spherical-Fibonacci
-    /// directions.
+    /// mean map of `updates` rotated updates (the first 10% left out) of
+    /// one probe with `rotated` rotated rays (and the 32 fixed ones
+    /// relocation traces, when `fixed`) under a sun-like cap of radiance
+    /// (1 where a direction's z > 0.8, 0 elsewhere), against the cap's
+    /// irradiance at each texel's direction, integrated over 2^18
+    /// spherical-Fibonacci directions.
     fn cap_error(rotated: u32, fixed: bool, hysteresis: f32, updates: u64) -> (f64, f64) {
-        let fixed_rays = if fixed { 32 } else { 0 };
-        let count = rotated + fixed_rays;
-        // Relocation reads (so traces) the fixed rays.
-        let settings = VolumeSettings {
-            rays_per_probe: count,
+        let mut settings = VolumeSettings {
             fixed_rays: 32,
             relocation: fixed,
             hysteresis,
@@ -418,6 +414,9 @@ mod tests {
             adaptive_threshold: f32::INFINITY,
             ..Default::default()
         };
+        // Relocation reads (so traces) the fixed rays.
+        let count = rotated + settings.traced_fixed_rays();
+        settings.rays_per_probe = count;
         let cap = |d: V3| if d[2] > 0.8 { 1.0f32 } else { 0.0 };
         let res = settings.irradiance_res;
         let (w, h) = VolumeParams::new(&ONE_PROBE, &settings, &ray_rotation(9, 0)).atlas_size(res);
@@ -480,8 +479,8 @@ mod tests {
     }
 
     /// 4 rotated rays an update, half the floor of 8 that eval's resting
-    /// probes trace: a texel's hemisphere holds about 2, and the cap (10% of the sphere)
-    /// meets one ray in about 2.5 updates. Each update's ratio pi sum(cos
+    /// probes trace: a texel's hemisphere holds about 2, and the cap (10%
+    /// of the sphere) meets one ray in about 2.5 updates. Each update's ratio pi sum(cos
     /// L) / sum(cos) could be biased at so few rays (one grazing ray that
     /// meets the cap weighs as much as two that miss it), but under the
     /// rotations the mean still reads the cap within 3% of its peak

@@ -310,9 +310,8 @@ pub(crate) fn blend<B: Backend>(
         // then one over probes in every state, then those states under an
         // adaptive budget: uneven ray counts (restarted probes get all 200,
         // inactive ones their 32 fixed rays), each blending its rotated
-        // rays at h^((count - fixed) / (mean - fixed)), and again with the
-        // untouched probes at rest.
-        // Last, the untouched probes at rest: their floors, never a step.
+        // rays at h^((count - fixed) / (mean - fixed)); last, the same with
+        // the untouched probes at rest (their floors, never a step).
         let steps = ["first update", "with hysteresis", "probe states", "ray budget", "at rest"];
         for step in steps {
             let first = step == "first update";
