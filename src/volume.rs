@@ -227,8 +227,9 @@ pub struct RayBudget {
 
 /// The trace kernel's candidate speed-ups, each selectable so `bench trace`
 /// can time it alone against the kernel before it (`PREVIOUS`) in one run.
-/// The default holds what paid on lavapipe: `skip_zero_weights` and
-/// `flatten_static` (kernels/README.md, "Trace order", has the numbers).
+/// The default holds what paid on lavapipe: `skip_zero_weights`,
+/// `flatten_static` and `gathered_leaves` (kernels/README.md, "Trace
+/// order", has the numbers).
 /// None changes a result beyond the rounding `flatten_static` states.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct TraceOptions {
@@ -238,6 +239,11 @@ pub struct TraceOptions {
     /// Entry distances on the traversal stacks, each child slab-tested
     /// once (bvh.wgsl BVH_TRAVERSAL); off: every popped node tested again.
     pub entry_distances: bool,
+    /// Interior nodes walked in an inner loop until a leaf is met, then
+    /// its triangles tested (bvh.wgsl BVH_TRAVERSAL = 2): the same nodes
+    /// in the same order, so the same hits; off: one node a pass. Entry
+    /// distances, when also on, take its place (one walk at a time).
+    pub gathered_leaves: bool,
     /// The bounce lookup skips probes of zero trilinear weight
     /// (irradiance.wgsl DDGI_SKIP_ZERO_WEIGHT); off: reads all 8.
     pub skip_zero_weights: bool,
@@ -256,6 +262,7 @@ impl TraceOptions {
     pub const PREVIOUS: TraceOptions = TraceOptions {
         coherent_rays: false,
         entry_distances: false,
+        gathered_leaves: false,
         skip_zero_weights: false,
         flatten_static: false,
     };
@@ -264,16 +271,29 @@ impl TraceOptions {
     pub const ALL: TraceOptions = TraceOptions {
         coherent_rays: true,
         entry_distances: true,
+        gathered_leaves: true,
         skip_zero_weights: true,
         flatten_static: true,
     };
+
+    /// bvh.wgsl's BVH_TRAVERSAL: 1 entry distances, 2 gathered leaves, 0
+    /// the walk before either.
+    fn bvh_traversal(&self) -> f64 {
+        if self.entry_distances {
+            1.0
+        } else if self.gathered_leaves {
+            2.0
+        } else {
+            0.0
+        }
+    }
 
     /// The pipeline overrides of the trace kernel.
     pub fn overrides(&self) -> [(&'static str, f64); 3] {
         let on = |b: bool| f64::from(u8::from(b));
         [
             ("COHERENT_RAYS", on(self.coherent_rays)),
-            ("BVH_TRAVERSAL", on(self.entry_distances)),
+            ("BVH_TRAVERSAL", self.bvh_traversal()),
             ("DDGI_SKIP_ZERO_WEIGHT", on(self.skip_zero_weights)),
         ]
     }
@@ -285,6 +305,7 @@ impl Default for TraceOptions {
         Self {
             skip_zero_weights: true,
             flatten_static: true,
+            gathered_leaves: true,
             ..Self::PREVIOUS
         }
     }

@@ -48,9 +48,11 @@ struct BvhParams {
 
 const BVH_NO_HIT: u32 = 0xffffffffu;
 const BVH_STACK: u32 = 64u;
-// 1: entry distances on the stacks (bvh_trace_entry: the same hits),
-// for the benchmark; 0, the default, measured faster on lavapipe.
-override BVH_TRAVERSAL: u32 = 0u;
+// The walk, each visiting the same nodes in the same order (so the same
+// hits): 2, the default, bvh_trace_leaves (measured fastest on lavapipe);
+// 1 entry distances on the stacks (bvh_trace_entry) and 0 one node a pass,
+// for the benchmark.
+override BVH_TRAVERSAL: u32 = 2u;
 
 struct Hit {
     t: f32,
@@ -193,11 +195,15 @@ fn bvh_leaf_triangles(leaf: BvhNode, o: vec3f, d: vec3f, sh: Shear, instance_ind
 
 // Closest hit along origin + t * direction for 0 < t < t_max (direction
 // need not be unit length; t is in its units). With `any_hit`, returns the
-// first hit found instead (for shadow rays). Pushes both children (far
-// first) and slab-tests every popped node again.
+// first hit found instead (for shadow rays). BVH_TRAVERSAL picks the walk;
+// walk 0, below, pops one node a pass, pushes both children (far first)
+// and slab-tests every popped node again.
 fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
-    if BVH_TRAVERSAL != 0u {
+    if BVH_TRAVERSAL == 1u {
         return bvh_trace_entry(origin, direction, t_max_in, any_hit);
+    }
+    if BVH_TRAVERSAL == 2u {
+        return bvh_trace_leaves(origin, direction, t_max_in, any_hit);
     }
     var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     if bvh_params.instance_count == 0u {
@@ -258,6 +264,95 @@ fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> H
                 hit = bvh_leaf_triangles(n, o, d, sh, instance_index, hit, any_hit);
                 if any_hit && hit.triangle != BVH_NO_HIT {
                     return hit;
+                }
+            }
+        }
+    }
+    return hit;
+}
+
+// BVH_TRAVERSAL = 2: bvh_trace's walk, node for node, with the leaves
+// gathered: an inner loop pops interior nodes until this lane pops a leaf
+// its ray meets, and only then are triangles tested. Under lavapipe's
+// masked SIMD an iteration pays for both an interior node's and a leaf's
+// code whenever any lane needs either; here the lanes meet at the leaf
+// test (Aila and Laine's while-while order).
+fn bvh_trace_leaves(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> Hit {
+    var hit = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    if bvh_params.instance_count == 0u {
+        return hit;
+    }
+    let world_inv = 1.0 / bvh_safe_direction(direction);
+    var top_stack: array<u32, BVH_STACK>;
+    var top = 0u;
+    top_stack[0] = bvh_params.tlas_root;
+    top = 1u;
+    while top > 0u {
+        var instances: BvhNode;
+        var found_instances = false;
+        while top > 0u {
+            top = top - 1u;
+            let node = bvh_nodes[top_stack[top]];
+            if bvh_slab(node.lo, node.hi, origin, world_inv, hit.t) < 0.0 {
+                continue;
+            }
+            if node.count != 0u {
+                instances = node;
+                found_instances = true;
+                break;
+            }
+            let left = bvh_nodes[node.left_or_first];
+            let right = bvh_nodes[node.left_or_first + 1u];
+            let tl = bvh_slab(left.lo, left.hi, origin, world_inv, hit.t);
+            let tr = bvh_slab(right.lo, right.hi, origin, world_inv, hit.t);
+            let order = bvh_push_order(node.left_or_first, tl, tr);
+            for (var s = 0u; s < order.z && top < BVH_STACK; s = s + 1u) {
+                top_stack[top] = order[s];
+                top = top + 1u;
+            }
+        }
+        if !found_instances {
+            continue;
+        }
+        for (var k = 0u; k < instances.count; k = k + 1u) {
+            let instance_index = instances.left_or_first + k;
+            let instance = bvh_instances[instance_index];
+            let o = bvh_transform(instance.world_to_object, origin, 1.0);
+            let d = bvh_transform(instance.world_to_object, direction, 0.0);
+            let inv = 1.0 / bvh_safe_direction(d);
+            let sh = bvh_shear(bvh_safe_direction(d));
+            var stack: array<u32, BVH_STACK>;
+            var size = 1u;
+            stack[0] = instance.blas_root;
+            while size > 0u {
+                var leaf: BvhNode;
+                var found_leaf = false;
+                while size > 0u {
+                    size = size - 1u;
+                    let n = bvh_nodes[stack[size]];
+                    if bvh_slab(n.lo, n.hi, o, inv, hit.t) < 0.0 {
+                        continue;
+                    }
+                    if n.count != 0u {
+                        leaf = n;
+                        found_leaf = true;
+                        break;
+                    }
+                    let left = bvh_nodes[n.left_or_first];
+                    let right = bvh_nodes[n.left_or_first + 1u];
+                    let tl = bvh_slab(left.lo, left.hi, o, inv, hit.t);
+                    let tr = bvh_slab(right.lo, right.hi, o, inv, hit.t);
+                    let order = bvh_push_order(n.left_or_first, tl, tr);
+                    for (var s = 0u; s < order.z && size < BVH_STACK; s = s + 1u) {
+                        stack[size] = order[s];
+                        size = size + 1u;
+                    }
+                }
+                if found_leaf {
+                    hit = bvh_leaf_triangles(leaf, o, d, sh, instance_index, hit, any_hit);
+                    if any_hit && hit.triangle != BVH_NO_HIT {
+                        return hit;
+                    }
                 }
             }
         }

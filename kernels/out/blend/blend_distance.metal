@@ -470,6 +470,18 @@ float hysteresis_for_rays(
     return metal::exp2((metal::log2(h) * _e2.x) / _e2.y);
 }
 
+metal::float3x3 update_rotation(
+    constant VolumeParams& volume,
+    device type_9 const& ray_data_,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint c_4 = ((1 + (_buffer_sizes.size1 - 0 - 4) / 4) == 0u) ? 1u : 0u;
+    metal::float3 _e10 = volume.rotation[metal::min(unsigned(c_4), 2u)];
+    metal::float3 _e16 = volume.rotation[metal::min(unsigned(c_4 + 1u), 2u)];
+    metal::float3 _e22 = volume.rotation[metal::min(unsigned(c_4 + 2u), 2u)];
+    return metal::float3x3(_e10, _e16, _e22);
+}
+
 CachedRay load_ray(
     metal::uint2 span,
     uint ray,
@@ -511,17 +523,17 @@ CachedRay load_ray(
     uint _e37 = ray_data_[metal::min(unsigned((_e10 + stride_1) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
     float distance = as_type<float>(_e37);
     uint _e42 = volume.fixed_rays;
-    metal::float3x3 _e45 = volume.rotation;
-    metal::float3 _e46 = probe_ray_direction(ray, span.y, _e42, _e45);
-    bool _e47 = f32_all_finite3_(_e31);
-    if (_e47) {
-        bool _e50 = f32_is_finite(distance);
-        local_7 = _e50;
+    metal::float3x3 _e43 = update_rotation(volume, ray_data_, _buffer_sizes);
+    metal::float3 _e44 = probe_ray_direction(ray, span.y, _e42, _e43);
+    bool _e45 = f32_all_finite3_(_e31);
+    if (_e45) {
+        bool _e48 = f32_is_finite(distance);
+        local_7 = _e48;
     } else {
         local_7 = false;
     }
     bool valid = local_7;
-    metal::float3 kept = valid ? _e46 : metal::float3(0.0);
+    metal::float3 kept = valid ? _e44 : metal::float3(0.0);
     return CachedRay {metal::float4(kept, distance), metal::float4(_e31, 1.0)};
 }
 

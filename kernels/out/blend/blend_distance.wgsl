@@ -577,6 +577,17 @@ struct CachedRay {
     radiance: vec4f,
 }
 
+// This update's rotation of the rays, read at an index only known when the
+// kernel runs. lavapipe (Mesa 22.3) compiles a variant of a kernel for each
+// value of a uniform it judges worth inlining as a constant, and read at
+// constant offsets the rotation, new every update, was one: both blends
+// were compiled again every update (LLVM; about 1.3 MB an update, held until the
+// device went; kernels/README.md). The index is 0 whenever rays are bound.
+fn update_rotation() -> mat3x3f {
+    let c = select(0u, 1u, arrayLength(&ray_data) == 0u);
+    return mat3x3f(volume.rotation[c], volume.rotation[c + 1u], volume.rotation[c + 2u]);
+}
+
 // Ray `ray` of the probe whose rays are `span`: direction and distance,
 // and the radiance; a ray that may not be used (a non-finite value) has a
 // zero direction.
@@ -590,7 +601,7 @@ fn load_ray(span: vec2u, ray: u32) -> CachedRay {
     }
     let radiance = decode_words(encoding, w);
     let distance = bitcast<f32>(ray_data[base + stride - 1u]);
-    let direction = probe_ray_direction(ray, span.y, volume.fixed_rays, volume.rotation);
+    let direction = probe_ray_direction(ray, span.y, volume.fixed_rays, update_rotation());
     let valid = f32_all_finite3(radiance) && f32_is_finite(distance);
     // A ray that may not be used gets no direction: every texel then reads
     // its cosine as 0 and skips it, so the distance blend reads only the

@@ -557,6 +557,14 @@ bool probe_at_rest(float age) {
     return _e25;
 }
 
+mat3x3 update_rotation() {
+    uint c_9 = ((uint(_group_0_binding_1_cs.length()) == 0u) ? 1u : 0u);
+    vec3 _e10 = _group_0_binding_14_cs.rotation[c_9];
+    vec3 _e16 = _group_0_binding_14_cs.rotation[(c_9 + 1u)];
+    vec3 _e22 = _group_0_binding_14_cs.rotation[(c_9 + 2u)];
+    return mat3x3(_e10, _e16, _e22);
+}
+
 CachedRay load_ray(uvec2 span, uint ray) {
     uvec3 w_6 = uvec3(0u);
     uint k_2 = 0u;
@@ -589,17 +597,17 @@ CachedRay load_ray(uvec2 span, uint ray) {
     uint _e37 = _group_0_binding_1_cs[((_e10 + stride_1) - 1u)];
     float distance_ = uintBitsToFloat(_e37);
     uint _e42 = _group_0_binding_14_cs.fixed_rays;
-    mat3x3 _e45 = _group_0_binding_14_cs.rotation;
-    vec3 _e46 = probe_ray_direction(ray, span.y, _e42, _e45);
-    bool _e47 = f32_all_finite3_(_e31);
-    if (_e47) {
-        bool _e50 = f32_is_finite(distance_);
-        local_11 = _e50;
+    mat3x3 _e43 = update_rotation();
+    vec3 _e44 = probe_ray_direction(ray, span.y, _e42, _e43);
+    bool _e45 = f32_all_finite3_(_e31);
+    if (_e45) {
+        bool _e48 = f32_is_finite(distance_);
+        local_11 = _e48;
     } else {
         local_11 = false;
     }
     bool valid = local_11;
-    vec3 kept = (valid ? _e46 : vec3(0.0));
+    vec3 kept = (valid ? _e44 : vec3(0.0));
     return CachedRay(vec4(kept, distance_), vec4(_e31, 1.0));
 }
 

@@ -674,6 +674,18 @@ bool probe_at_rest(
     return _e25;
 }
 
+metal::float3x3 update_rotation(
+    constant VolumeParams& volume,
+    device type_10 const& ray_data_,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint c_9 = ((1 + (_buffer_sizes.size1 - 0 - 4) / 4) == 0u) ? 1u : 0u;
+    metal::float3 _e10 = volume.rotation[metal::min(unsigned(c_9), 2u)];
+    metal::float3 _e16 = volume.rotation[metal::min(unsigned(c_9 + 1u), 2u)];
+    metal::float3 _e22 = volume.rotation[metal::min(unsigned(c_9 + 2u), 2u)];
+    return metal::float3x3(_e10, _e16, _e22);
+}
+
 CachedRay load_ray(
     metal::uint2 span,
     uint ray,
@@ -715,17 +727,17 @@ CachedRay load_ray(
     uint _e37 = ray_data_[metal::min(unsigned((_e10 + stride_1) - 1u), (_buffer_sizes.size1 - 0 - 4) / 4)];
     float distance = as_type<float>(_e37);
     uint _e42 = volume.fixed_rays;
-    metal::float3x3 _e45 = volume.rotation;
-    metal::float3 _e46 = probe_ray_direction(ray, span.y, _e42, _e45);
-    bool _e47 = f32_all_finite3_(_e31);
-    if (_e47) {
-        bool _e50 = f32_is_finite(distance);
-        local_11 = _e50;
+    metal::float3x3 _e43 = update_rotation(volume, ray_data_, _buffer_sizes);
+    metal::float3 _e44 = probe_ray_direction(ray, span.y, _e42, _e43);
+    bool _e45 = f32_all_finite3_(_e31);
+    if (_e45) {
+        bool _e48 = f32_is_finite(distance);
+        local_11 = _e48;
     } else {
         local_11 = false;
     }
     bool valid = local_11;
-    metal::float3 kept = valid ? _e46 : metal::float3(0.0);
+    metal::float3 kept = valid ? _e44 : metal::float3(0.0);
     return CachedRay {metal::float4(kept, distance), metal::float4(_e31, 1.0)};
 }
 

@@ -160,7 +160,7 @@ const uint MODE_PROBES = 2u;
 const uint PIXEL_WORDS = 5u;
 const uint PROBE_SPHERE = 4294967294u;
 const uint CAMERA_EMITTER_STRATA = 6u;
-const uint BVH_TRAVERSAL = 0u;
+const uint BVH_TRAVERSAL = 2u;
 const uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 const uint WORKGROUP_SIZE = 64u;
 
@@ -639,182 +639,218 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
     return _e254;
 }
 
-Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2) {
+Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2) {
     Hit hit_2 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_1 = 0u;
+    BvhNode instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool found_instances = false;
     uint s = 0u;
     bool local_16 = false;
     uint k_1 = 0u;
     uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size_1 = 0u;
+    BvhNode leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool found_leaf = false;
     uint s_1 = 0u;
     bool local_17 = false;
     bool local_18 = false;
-    if (false) {
-        Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_2);
-        return _e8;
-    }
     hit_2 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
-    uint _e18 = _group_0_binding_7_cs.instance_count;
-    if ((_e18 == 0u)) {
-        Hit _e21 = hit_2;
-        return _e21;
+    uint _e13 = _group_0_binding_7_cs.instance_count;
+    if ((_e13 == 0u)) {
+        Hit _e16 = hit_2;
+        return _e16;
     }
-    vec3 _e22 = bvh_safe_direction(direction_1);
-    vec3 world_inv_1 = (vec3(1.0) / _e22);
-    uint _e32 = _group_0_binding_7_cs.tlas_root;
-    top_stack_1[0] = _e32;
+    vec3 _e17 = bvh_safe_direction(direction_1);
+    vec3 world_inv_1 = (vec3(1.0) / _e17);
+    uint _e27 = _group_0_binding_7_cs.tlas_root;
+    top_stack_1[0] = _e27;
     top_1 = 1u;
     while(true) {
-        uint _e34 = top_1;
-        if ((_e34 > 0u)) {
+        uint _e29 = top_1;
+        if ((_e29 > 0u)) {
         } else {
             break;
         }
         {
-            uint _e37 = top_1;
-            top_1 = (_e37 - 1u);
-            uint _e41 = top_1;
-            uint _e43 = top_stack_1[_e41];
-            BvhNode node_1 = _group_0_binding_8_cs[_e43];
-            float _e49 = hit_2.t;
-            float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e49);
-            if ((_e50 < 0.0)) {
-                continue;
-            }
-            if ((node_1.count == 0u)) {
-                BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
-                BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
-                float _e69 = hit_2.t;
-                float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e69);
-                float _e74 = hit_2.t;
-                float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e74);
-                uvec3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
-                s = 0u;
-                bool loop_init_2 = true;
-                while(true) {
-                    if (!loop_init_2) {
-                        uint _e97 = s;
-                        s = (_e97 + 1u);
+            instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+            found_instances = false;
+            while(true) {
+                uint _e36 = top_1;
+                if ((_e36 > 0u)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e39 = top_1;
+                    top_1 = (_e39 - 1u);
+                    uint _e43 = top_1;
+                    uint _e45 = top_stack_1[_e43];
+                    BvhNode node_1 = _group_0_binding_8_cs[_e45];
+                    float _e51 = hit_2.t;
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e51);
+                    if ((_e52 < 0.0)) {
+                        continue;
                     }
-                    loop_init_2 = false;
-                    uint _e80 = s;
-                    if ((_e80 < _e77.z)) {
-                        uint _e85 = top_1;
-                        local_16 = (_e85 < BVH_STACK);
-                    } else {
-                        local_16 = false;
-                    }
-                    bool _e89 = local_16;
-                    if (_e89) {
-                    } else {
+                    if ((node_1.count != 0u)) {
+                        instances = node_1;
+                        found_instances = true;
                         break;
                     }
-                    {
-                        uint _e90 = top_1;
-                        uint _e92 = s;
-                        top_stack_1[_e90] = _e77[_e92];
-                        uint _e94 = top_1;
-                        top_1 = (_e94 + 1u);
+                    BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
+                    BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
+                    float _e72 = hit_2.t;
+                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e72);
+                    float _e77 = hit_2.t;
+                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e77);
+                    uvec3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
+                    s = 0u;
+                    bool loop_init_2 = true;
+                    while(true) {
+                        if (!loop_init_2) {
+                            uint _e100 = s;
+                            s = (_e100 + 1u);
+                        }
+                        loop_init_2 = false;
+                        uint _e83 = s;
+                        if ((_e83 < _e80.z)) {
+                            uint _e88 = top_1;
+                            local_16 = (_e88 < BVH_STACK);
+                        } else {
+                            local_16 = false;
+                        }
+                        bool _e92 = local_16;
+                        if (_e92) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e93 = top_1;
+                            uint _e95 = s;
+                            top_stack_1[_e93] = _e80[_e95];
+                            uint _e97 = top_1;
+                            top_1 = (_e97 + 1u);
+                        }
                     }
                 }
+            }
+            bool _e103 = found_instances;
+            if (!(_e103)) {
                 continue;
             }
             k_1 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e206 = k_1;
-                    k_1 = (_e206 + 1u);
+                    uint _e223 = k_1;
+                    k_1 = (_e223 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e102 = k_1;
-                if ((_e102 < node_1.count)) {
+                uint _e107 = k_1;
+                uint _e109 = instances.count;
+                if ((_e107 < _e109)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e106 = k_1;
-                    uint instance_index_2 = (node_1.left_or_first + _e106);
+                    uint _e112 = instances.left_or_first;
+                    uint _e113 = k_1;
+                    uint instance_index_2 = (_e112 + _e113);
                     BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_2];
-                    vec3 _e113 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
-                    vec3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    vec3 _e117 = bvh_safe_direction(_e116);
-                    vec3 inv_1 = (vec3(1.0) / _e117);
-                    vec3 _e121 = bvh_safe_direction(_e116);
-                    Shear _e122 = bvh_shear(_e121);
+                    vec3 _e120 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
+                    vec3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                    vec3 _e124 = bvh_safe_direction(_e123);
+                    vec3 inv_1 = (vec3(1.0) / _e124);
+                    vec3 _e128 = bvh_safe_direction(_e123);
+                    Shear _e129 = bvh_shear(_e128);
                     stack_1 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
                     size_1 = 1u;
                     stack_1[0] = instance_1.blas_root;
                     while(true) {
-                        uint _e129 = size_1;
-                        if ((_e129 > 0u)) {
+                        uint _e136 = size_1;
+                        if ((_e136 > 0u)) {
                         } else {
                             break;
                         }
                         {
-                            uint _e132 = size_1;
-                            size_1 = (_e132 - 1u);
-                            uint _e136 = size_1;
-                            uint _e138 = stack_1[_e136];
-                            BvhNode n_6 = _group_0_binding_8_cs[_e138];
-                            float _e144 = hit_2.t;
-                            float _e145 = bvh_slab(n_6.lo, n_6.hi, _e113, inv_1, _e144);
-                            if ((_e145 < 0.0)) {
-                                continue;
-                            }
-                            if ((n_6.count == 0u)) {
-                                BvhNode left_4 = _group_0_binding_8_cs[n_6.left_or_first];
-                                BvhNode right_3 = _group_0_binding_8_cs[(n_6.left_or_first + 1u)];
-                                float _e164 = hit_2.t;
-                                float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
-                                float _e169 = hit_2.t;
-                                float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
-                                uvec3 _e172 = bvh_push_order(n_6.left_or_first, _e165, _e170);
-                                s_1 = 0u;
-                                bool loop_init_4 = true;
-                                while(true) {
-                                    if (!loop_init_4) {
-                                        uint _e192 = s_1;
-                                        s_1 = (_e192 + 1u);
+                            leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+                            found_leaf = false;
+                            while(true) {
+                                uint _e143 = size_1;
+                                if ((_e143 > 0u)) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e146 = size_1;
+                                    size_1 = (_e146 - 1u);
+                                    uint _e150 = size_1;
+                                    uint _e152 = stack_1[_e150];
+                                    BvhNode n_6 = _group_0_binding_8_cs[_e152];
+                                    float _e158 = hit_2.t;
+                                    float _e159 = bvh_slab(n_6.lo, n_6.hi, _e120, inv_1, _e158);
+                                    if ((_e159 < 0.0)) {
+                                        continue;
                                     }
-                                    loop_init_4 = false;
-                                    uint _e175 = s_1;
-                                    if ((_e175 < _e172.z)) {
-                                        uint _e180 = size_1;
-                                        local_17 = (_e180 < BVH_STACK);
-                                    } else {
-                                        local_17 = false;
-                                    }
-                                    bool _e184 = local_17;
-                                    if (_e184) {
-                                    } else {
+                                    if ((n_6.count != 0u)) {
+                                        leaf_1 = n_6;
+                                        found_leaf = true;
                                         break;
                                     }
-                                    {
-                                        uint _e185 = size_1;
-                                        uint _e187 = s_1;
-                                        stack_1[_e185] = _e172[_e187];
-                                        uint _e189 = size_1;
-                                        size_1 = (_e189 + 1u);
+                                    BvhNode left_4 = _group_0_binding_8_cs[n_6.left_or_first];
+                                    BvhNode right_3 = _group_0_binding_8_cs[(n_6.left_or_first + 1u)];
+                                    float _e179 = hit_2.t;
+                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
+                                    float _e184 = hit_2.t;
+                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
+                                    uvec3 _e187 = bvh_push_order(n_6.left_or_first, _e180, _e185);
+                                    s_1 = 0u;
+                                    bool loop_init_4 = true;
+                                    while(true) {
+                                        if (!loop_init_4) {
+                                            uint _e207 = s_1;
+                                            s_1 = (_e207 + 1u);
+                                        }
+                                        loop_init_4 = false;
+                                        uint _e190 = s_1;
+                                        if ((_e190 < _e187.z)) {
+                                            uint _e195 = size_1;
+                                            local_17 = (_e195 < BVH_STACK);
+                                        } else {
+                                            local_17 = false;
+                                        }
+                                        bool _e199 = local_17;
+                                        if (_e199) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e200 = size_1;
+                                            uint _e202 = s_1;
+                                            stack_1[_e200] = _e187[_e202];
+                                            uint _e204 = size_1;
+                                            size_1 = (_e204 + 1u);
+                                        }
                                     }
                                 }
-                                continue;
                             }
-                            Hit _e195 = hit_2;
-                            Hit _e196 = bvh_leaf_triangles(n_6, _e113, _e116, _e122, instance_index_2, _e195, any_hit_2);
-                            hit_2 = _e196;
-                            if (any_hit_2) {
-                                uint _e200 = hit_2.triangle;
-                                local_18 = (_e200 != BVH_NO_HIT);
-                            } else {
-                                local_18 = false;
-                            }
-                            bool _e204 = local_18;
-                            if (_e204) {
-                                Hit _e205 = hit_2;
-                                return _e205;
+                            bool _e210 = found_leaf;
+                            if (_e210) {
+                                BvhNode _e211 = leaf_1;
+                                Hit _e212 = hit_2;
+                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_2);
+                                hit_2 = _e213;
+                                if (any_hit_2) {
+                                    uint _e217 = hit_2.triangle;
+                                    local_18 = (_e217 != BVH_NO_HIT);
+                                } else {
+                                    local_18 = false;
+                                }
+                                bool _e221 = local_18;
+                                if (_e221) {
+                                    Hit _e222 = hit_2;
+                                    return _e222;
+                                }
                             }
                         }
                     }
@@ -822,15 +858,206 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2)
             }
         }
     }
-    Hit _e209 = hit_2;
-    return _e209;
+    Hit _e226 = hit_2;
+    return _e226;
 }
 
-vec3 bvh_hit_normal(Hit hit_3) {
-    BvhTriangle tri_1 = _group_0_binding_9_cs[hit_3.triangle];
-    vec4 m_1[3] = _group_0_binding_10_cs[hit_3.instance].world_to_object;
-    vec3 n_7 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-    vec3 world = vec3((((m_1[0].x * n_7.x) + (m_1[1].x * n_7.y)) + (m_1[2].x * n_7.z)), (((m_1[0].y * n_7.x) + (m_1[1].y * n_7.y)) + (m_1[2].y * n_7.z)), (((m_1[0].z * n_7.x) + (m_1[1].z * n_7.y)) + (m_1[2].z * n_7.z)));
+Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3) {
+    Hit hit_3 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uint top_stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint top_2 = 0u;
+    uint s_2 = 0u;
+    bool local_19 = false;
+    uint k_2 = 0u;
+    uint stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_2 = 0u;
+    uint s_3 = 0u;
+    bool local_20 = false;
+    bool local_21 = false;
+    if (false) {
+        Hit _e8 = bvh_trace_entry(origin_5, direction_2, t_max_in_2, any_hit_3);
+        return _e8;
+    }
+    if (true) {
+        Hit _e13 = bvh_trace_leaves(origin_5, direction_2, t_max_in_2, any_hit_3);
+        return _e13;
+    }
+    hit_3 = Hit(t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    uint _e23 = _group_0_binding_7_cs.instance_count;
+    if ((_e23 == 0u)) {
+        Hit _e26 = hit_3;
+        return _e26;
+    }
+    vec3 _e27 = bvh_safe_direction(direction_2);
+    vec3 world_inv_2 = (vec3(1.0) / _e27);
+    uint _e37 = _group_0_binding_7_cs.tlas_root;
+    top_stack_2[0] = _e37;
+    top_2 = 1u;
+    while(true) {
+        uint _e39 = top_2;
+        if ((_e39 > 0u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e42 = top_2;
+            top_2 = (_e42 - 1u);
+            uint _e46 = top_2;
+            uint _e48 = top_stack_2[_e46];
+            BvhNode node_2 = _group_0_binding_8_cs[_e48];
+            float _e54 = hit_3.t;
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e54);
+            if ((_e55 < 0.0)) {
+                continue;
+            }
+            if ((node_2.count == 0u)) {
+                BvhNode left_5 = _group_0_binding_8_cs[node_2.left_or_first];
+                BvhNode right_4 = _group_0_binding_8_cs[(node_2.left_or_first + 1u)];
+                float _e74 = hit_3.t;
+                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_5, world_inv_2, _e74);
+                float _e79 = hit_3.t;
+                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_5, world_inv_2, _e79);
+                uvec3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
+                s_2 = 0u;
+                bool loop_init_5 = true;
+                while(true) {
+                    if (!loop_init_5) {
+                        uint _e102 = s_2;
+                        s_2 = (_e102 + 1u);
+                    }
+                    loop_init_5 = false;
+                    uint _e85 = s_2;
+                    if ((_e85 < _e82.z)) {
+                        uint _e90 = top_2;
+                        local_19 = (_e90 < BVH_STACK);
+                    } else {
+                        local_19 = false;
+                    }
+                    bool _e94 = local_19;
+                    if (_e94) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e95 = top_2;
+                        uint _e97 = s_2;
+                        top_stack_2[_e95] = _e82[_e97];
+                        uint _e99 = top_2;
+                        top_2 = (_e99 + 1u);
+                    }
+                }
+                continue;
+            }
+            k_2 = 0u;
+            bool loop_init_6 = true;
+            while(true) {
+                if (!loop_init_6) {
+                    uint _e211 = k_2;
+                    k_2 = (_e211 + 1u);
+                }
+                loop_init_6 = false;
+                uint _e107 = k_2;
+                if ((_e107 < node_2.count)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e111 = k_2;
+                    uint instance_index_3 = (node_2.left_or_first + _e111);
+                    BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_3];
+                    vec3 _e118 = bvh_transform(instance_2.world_to_object, origin_5, 1.0);
+                    vec3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
+                    vec3 _e122 = bvh_safe_direction(_e121);
+                    vec3 inv_2 = (vec3(1.0) / _e122);
+                    vec3 _e126 = bvh_safe_direction(_e121);
+                    Shear _e127 = bvh_shear(_e126);
+                    stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_2 = 1u;
+                    stack_2[0] = instance_2.blas_root;
+                    while(true) {
+                        uint _e134 = size_2;
+                        if ((_e134 > 0u)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e137 = size_2;
+                            size_2 = (_e137 - 1u);
+                            uint _e141 = size_2;
+                            uint _e143 = stack_2[_e141];
+                            BvhNode n_7 = _group_0_binding_8_cs[_e143];
+                            float _e149 = hit_3.t;
+                            float _e150 = bvh_slab(n_7.lo, n_7.hi, _e118, inv_2, _e149);
+                            if ((_e150 < 0.0)) {
+                                continue;
+                            }
+                            if ((n_7.count == 0u)) {
+                                BvhNode left_6 = _group_0_binding_8_cs[n_7.left_or_first];
+                                BvhNode right_5 = _group_0_binding_8_cs[(n_7.left_or_first + 1u)];
+                                float _e169 = hit_3.t;
+                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
+                                float _e174 = hit_3.t;
+                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
+                                uvec3 _e177 = bvh_push_order(n_7.left_or_first, _e170, _e175);
+                                s_3 = 0u;
+                                bool loop_init_7 = true;
+                                while(true) {
+                                    if (!loop_init_7) {
+                                        uint _e197 = s_3;
+                                        s_3 = (_e197 + 1u);
+                                    }
+                                    loop_init_7 = false;
+                                    uint _e180 = s_3;
+                                    if ((_e180 < _e177.z)) {
+                                        uint _e185 = size_2;
+                                        local_20 = (_e185 < BVH_STACK);
+                                    } else {
+                                        local_20 = false;
+                                    }
+                                    bool _e189 = local_20;
+                                    if (_e189) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e190 = size_2;
+                                        uint _e192 = s_3;
+                                        stack_2[_e190] = _e177[_e192];
+                                        uint _e194 = size_2;
+                                        size_2 = (_e194 + 1u);
+                                    }
+                                }
+                                continue;
+                            }
+                            Hit _e200 = hit_3;
+                            Hit _e201 = bvh_leaf_triangles(n_7, _e118, _e121, _e127, instance_index_3, _e200, any_hit_3);
+                            hit_3 = _e201;
+                            if (any_hit_3) {
+                                uint _e205 = hit_3.triangle;
+                                local_21 = (_e205 != BVH_NO_HIT);
+                            } else {
+                                local_21 = false;
+                            }
+                            bool _e209 = local_21;
+                            if (_e209) {
+                                Hit _e210 = hit_3;
+                                return _e210;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e214 = hit_3;
+    return _e214;
+}
+
+vec3 bvh_hit_normal(Hit hit_4) {
+    BvhTriangle tri_1 = _group_0_binding_9_cs[hit_4.triangle];
+    vec4 m_1[3] = _group_0_binding_10_cs[hit_4.instance].world_to_object;
+    vec3 n_8 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+    vec3 world = vec3((((m_1[0].x * n_8.x) + (m_1[1].x * n_8.y)) + (m_1[2].x * n_8.z)), (((m_1[0].y * n_8.x) + (m_1[1].y * n_8.y)) + (m_1[2].y * n_8.z)), (((m_1[0].z * n_8.x) + (m_1[1].z * n_8.y)) + (m_1[2].z * n_8.z)));
     return normalize(world);
 }
 
@@ -839,23 +1066,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_19 = false;
-    bool local_20 = false;
+    bool local_22 = false;
+    bool local_23 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_19 = _e6;
+        local_22 = _e6;
     } else {
-        local_19 = false;
+        local_22 = false;
     }
-    bool _e8 = local_19;
+    bool _e8 = local_22;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_20 = _e12;
+        local_23 = _e12;
     } else {
-        local_20 = false;
+        local_23 = false;
     }
-    bool _e14 = local_20;
+    bool _e14 = local_23;
     return _e14;
 }
 
@@ -875,10 +1102,10 @@ vec2 oct_sign_not_zero(vec2 v_2) {
     return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_2, vec2(0.0)));
 }
 
-vec2 oct_encode(vec3 direction_2) {
+vec2 oct_encode(vec3 direction_3) {
     vec3 d_3 = vec3(0.0);
     float l1_ = 0.0;
-    vec3 _e1 = f32_flush_subnormal3_(direction_2);
+    vec3 _e1 = f32_flush_subnormal3_(direction_3);
     d_3 = _e1;
     vec3 _e3 = d_3;
     bool _e4 = f32_all_finite3_(_e3);
@@ -1003,8 +1230,8 @@ uvec3 volume_probe_logical(uint probe_2) {
 uint volume_probe_slot(uvec3 index) {
     uvec3 c_3 = _group_0_binding_14_cs.counts;
     uvec3 _e6 = _group_0_binding_14_cs.scroll;
-    uvec3 s_3 = ((index + _e6) % c_3);
-    return (s_3.x + (c_3.x * (s_3.y + (c_3.y * s_3.z))));
+    uvec3 s_5 = ((index + _e6) % c_3);
+    return (s_5.x + (c_3.x * (s_5.y + (c_3.y * s_5.z))));
 }
 
 vec3 volume_probe_position(uint probe_3) {
@@ -1042,27 +1269,27 @@ vec3 ddgi_probe_position(uint probe_6) {
 
 vec3 read_irradiance_texel(uint probe_7, uvec2 t_1) {
     uvec3 w_7 = uvec3(0u);
-    uint k_2 = 0u;
+    uint k_3 = 0u;
     uint _e4 = _group_0_binding_14_cs.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = _group_0_binding_14_cs.irradiance_res;
     uint _e9 = atlas_texel(probe_7, _e8, t_1);
     uint base = (_e9 * _e5);
-    bool loop_init_5 = true;
+    bool loop_init_8 = true;
     while(true) {
-        if (!loop_init_5) {
-            uint _e25 = k_2;
-            k_2 = (_e25 + 1u);
+        if (!loop_init_8) {
+            uint _e25 = k_3;
+            k_3 = (_e25 + 1u);
         }
-        loop_init_5 = false;
-        uint _e16 = k_2;
+        loop_init_8 = false;
+        uint _e16 = k_3;
         if ((_e16 < _e5)) {
         } else {
             break;
         }
         {
-            uint _e18 = k_2;
-            uint _e21 = k_2;
+            uint _e18 = k_3;
+            uint _e21 = k_3;
             uint _e24 = _group_0_binding_15_cs[(base + _e21)];
             w_7[_e18] = _e24;
         }
@@ -1120,8 +1347,8 @@ vec2 bilinear_distance(uint probe_10, vec3 d_6) {
 vec3 ddgi_biased_position(vec3 p_2, vec3 n_1, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
-        vec3 s_4 = _group_0_binding_14_cs.spacing;
-        float min_spacing = min(s_4.x, min(s_4.y, s_4.z));
+        vec3 s_6 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_6.x, min(s_6.y, s_6.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
         return (p_2 + (((0.2 * n_1) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
@@ -1136,9 +1363,9 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
     float trilinear = 0.0;
-    bool local_21 = false;
+    bool local_24 = false;
     float weight = 0.0;
-    bool local_22 = false;
+    bool local_25 = false;
     vec3 encoded = vec3(0.0);
     vec3 _e3 = ddgi_biased_position(p_3, n_2, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
@@ -1148,13 +1375,13 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
     vec3 grid = ((_e3 - _e17) / _e21);
     vec3 base_2 = clamp(floor(grid), vec3(0.0), last);
     vec3 alpha = clamp((grid - base_2), vec3(0.0), vec3(1.0));
-    bool loop_init_6 = true;
+    bool loop_init_9 = true;
     while(true) {
-        if (!loop_init_6) {
+        if (!loop_init_9) {
             uint _e173 = corner;
             corner = (_e173 + 1u);
         }
-        loop_init_6 = false;
+        loop_init_9 = false;
         uint _e43 = corner;
         if ((_e43 < 8u)) {
         } else {
@@ -1177,11 +1404,11 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
             }
             float _e85 = trilinear;
             if ((_e85 == 0.0)) {
-                local_21 = true;
+                local_24 = true;
             } else {
-                local_21 = false;
+                local_24 = false;
             }
-            bool _e95 = local_21;
+            bool _e95 = local_24;
             if (_e95) {
                 continue;
             }
@@ -1200,11 +1427,11 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
             float r = length(from_probe);
             if ((r > 0.0)) {
                 uint _e125 = _group_0_binding_14_cs.visibility;
-                local_22 = (_e125 != 0u);
+                local_25 = (_e125 != 0u);
             } else {
-                local_22 = false;
+                local_25 = false;
             }
-            bool _e129 = local_22;
+            bool _e129 = local_25;
             if (_e129) {
                 vec2 _e132 = bilinear_distance(_e67, (from_probe / vec3(r)));
                 float mean = _e132.x;
@@ -1247,13 +1474,13 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
     return pow(max(_e185, vec3(0.0)), vec3(_e191));
 }
 
-vec3 sky_radiance(vec3 direction_3) {
+vec3 sky_radiance(vec3 direction_4) {
     uint _e3 = _group_0_binding_13_cs.sky_gradient;
     if ((_e3 == 0u)) {
         vec3 _e8 = _group_0_binding_13_cs.sky_zenith;
         return _e8;
     }
-    float t_4 = clamp(direction_3.y, 0.0, 1.0);
+    float t_4 = clamp(direction_4.y, 0.0, 1.0);
     vec3 _e15 = _group_0_binding_13_cs.sky_horizon;
     vec3 _e18 = _group_0_binding_13_cs.sky_zenith;
     vec3 _e21 = _group_0_binding_13_cs.sky_horizon;
@@ -1283,18 +1510,18 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
 vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
     vec3 total = vec3(0.0);
     uint i = 0u;
-    bool local_23 = false;
-    bool local_24 = false;
+    bool local_26 = false;
+    bool local_27 = false;
     float cone = 0.0;
-    bool local_25 = false;
+    bool local_28 = false;
     vec3 _e2 = offset_ray_origin(p_5, n_4);
-    bool loop_init_7 = true;
+    bool loop_init_10 = true;
     while(true) {
-        if (!loop_init_7) {
+        if (!loop_init_10) {
             uint _e91 = i;
             i = (_e91 + 1u);
         }
-        loop_init_7 = false;
+        loop_init_10 = false;
         uint _e8 = i;
         uint _e11 = _group_0_binding_13_cs.light_count;
         if ((_e8 < _e11)) {
@@ -1309,11 +1536,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
                 float cos_n = dot(n_4, l);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
-                    local_23 = (_e29.triangle == BVH_NO_HIT);
+                    local_26 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_23 = false;
+                    local_26 = false;
                 }
-                bool _e34 = local_23;
+                bool _e34 = local_26;
                 if (_e34) {
                     vec3 _e35 = total;
                     total = (_e35 + (light.power * cos_n));
@@ -1324,11 +1551,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
             float distance2_ = dot(to_light, to_light);
             float distance_1 = sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_24 = (distance_1 >= light.range);
+                local_27 = (distance_1 >= light.range);
             } else {
-                local_24 = true;
+                local_27 = true;
             }
-            bool _e51 = local_24;
+            bool _e51 = local_27;
             if (_e51) {
                 continue;
             }
@@ -1345,11 +1572,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_25 = (_e75.triangle == BVH_NO_HIT);
+                local_28 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_25 = false;
+                local_28 = false;
             }
-            bool _e80 = local_25;
+            bool _e80 = local_28;
             if (_e80) {
                 vec3 _e81 = total;
                 float _e83 = cone;
@@ -1405,28 +1632,28 @@ uint pick_emitter(float u) {
 }
 
 vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
-    bool local_26 = false;
-    bool local_27 = false;
+    bool local_29 = false;
+    bool local_30 = false;
     uint state_1 = 0u;
     vec3 total_1 = vec3(0.0);
-    uint s_2 = 0u;
+    uint s_4 = 0u;
     float low = 0.0;
-    bool local_28 = false;
-    bool local_29 = false;
+    bool local_31 = false;
+    bool local_32 = false;
     uint _e6 = _group_0_binding_13_cs.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = _group_0_binding_13_cs.emitter_count;
-        local_26 = (_e14 == 0u);
+        local_29 = (_e14 == 0u);
     } else {
-        local_26 = true;
+        local_29 = true;
     }
-    bool _e18 = local_26;
+    bool _e18 = local_29;
     if (!(_e18)) {
-        local_27 = (strata == 0u);
+        local_30 = (strata == 0u);
     } else {
-        local_27 = true;
+        local_30 = true;
     }
-    bool _e25 = local_27;
+    bool _e25 = local_30;
     if (_e25) {
         return vec3(0.0);
     }
@@ -1434,23 +1661,23 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
     uint samples = (strata * strata);
     float cell = (1.0 / float(strata));
     state_1 = seed;
-    bool loop_init_8 = true;
+    bool loop_init_11 = true;
     while(true) {
-        if (!loop_init_8) {
-            uint _e131 = s_2;
-            s_2 = (_e131 + 1u);
+        if (!loop_init_11) {
+            uint _e131 = s_4;
+            s_4 = (_e131 + 1u);
         }
-        loop_init_8 = false;
-        uint _e39 = s_2;
+        loop_init_11 = false;
+        uint _e39 = s_4;
         if ((_e39 < samples)) {
         } else {
             break;
         }
         {
-            uint _e41 = s_2;
+            uint _e41 = s_4;
             float _e44 = next_uniform(state_1);
             float a_3 = ((float((_e41 % strata)) + _e44) * cell);
-            uint _e47 = s_2;
+            uint _e47 = s_4;
             float _e50 = next_uniform(state_1);
             float u2_ = ((float((_e47 / strata)) + _e50) * cell);
             uint _e53 = pick_emitter(a_3);
@@ -1470,17 +1697,17 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
             float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
             float cos_n_2 = dot(n_5, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_28 = (cos_area <= 0.0);
+                local_31 = (cos_area <= 0.0);
             } else {
-                local_28 = true;
+                local_31 = true;
             }
-            bool _e108 = local_28;
+            bool _e108 = local_31;
             if (!(_e108)) {
-                local_29 = (cos_n_2 <= 0.0);
+                local_32 = (cos_n_2 <= 0.0);
             } else {
-                local_29 = true;
+                local_32 = true;
             }
-            bool _e115 = local_29;
+            bool _e115 = local_32;
             if (_e115) {
                 continue;
             }
@@ -1496,8 +1723,8 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
     return (_e134 * (1.0 / float(samples)));
 }
 
-float sphere_hit(vec3 origin_5, vec3 d_7, vec3 centre, float radius) {
-    vec3 oc = (origin_5 - centre);
+float sphere_hit(vec3 origin_6, vec3 d_7, vec3 centre, float radius) {
+    vec3 oc = (origin_6 - centre);
     float b_1 = dot(oc, d_7);
     vec3 h_1 = (oc - (b_1 * d_7));
     float disc = ((radius * radius) - dot(h_1, h_1));
@@ -1608,13 +1835,13 @@ void main() {
     float _e164 = _group_0_binding_2_cs.probe_radius;
     if ((_e164 > 0.0)) {
         nearest = ((_e106.triangle != BVH_NO_HIT) ? _e106.t : 1e30);
-        bool loop_init_9 = true;
+        bool loop_init_12 = true;
         while(true) {
-            if (!loop_init_9) {
+            if (!loop_init_12) {
                 uint _e215 = probe;
                 probe = (_e215 + 1u);
             }
-            loop_init_9 = false;
+            loop_init_12 = false;
             uint _e176 = probe;
             uint _e177 = volume_probe_count();
             if ((_e176 < _e177)) {
@@ -1642,9 +1869,9 @@ void main() {
                 if (_e196) {
                     nearest = _e188;
                     vec3 _e197 = origin;
-                    vec3 n_8 = normalize(((_e197 + (d_8 * _e188)) - _e183));
+                    vec3 n_9 = normalize(((_e197 + (d_8 * _e188)) - _e183));
                     uint _e202 = probe;
-                    vec3 _e203 = bilinear_irradiance(_e202, n_8);
+                    vec3 _e203 = bilinear_irradiance(_e202, n_9);
                     float _e209 = _group_0_binding_14_cs.gamma;
                     vec3 e_2 = pow(max(_e203, vec3(0.0)), vec3(_e209));
                     radiance = (e_2 * 0.31830987);

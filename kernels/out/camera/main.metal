@@ -191,7 +191,7 @@ constant uint MODE_PROBES = 2u;
 constant uint PIXEL_WORDS = 5u;
 constant uint PROBE_SPHERE = 4294967294u;
 constant uint CAMERA_EMITTER_STRATA = 6u;
-constant uint BVH_TRAVERSAL = 0u;
+constant uint BVH_TRAVERSAL = 2u;
 constant uint DDGI_SKIP_ZERO_WEIGHT = 1u;
 constant uint WORKGROUP_SIZE = 64u;
 
@@ -711,7 +711,7 @@ Hit bvh_trace_entry(
     return _e254;
 }
 
-Hit bvh_trace(
+Hit bvh_trace_leaves(
     metal::float3 origin_4,
     metal::float3 direction_1,
     float t_max_in_1,
@@ -725,193 +725,235 @@ Hit bvh_trace(
     Hit hit_2 = {};
     type_13 top_stack_1 = {};
     uint top_1 = 0u;
+    BvhNode instances = {};
+    bool found_instances = {};
     uint s = {};
     bool local_16 = {};
     uint k_1 = {};
     type_13 stack_1 = {};
     uint size_1 = {};
+    BvhNode leaf_1 = {};
+    bool found_leaf = {};
     uint s_1 = {};
     bool local_17 = {};
     bool local_18 = {};
-    if (false) {
-        Hit _e8 = bvh_trace_entry(origin_4, direction_1, t_max_in_1, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-        return _e8;
-    }
     hit_2 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
-    uint _e18 = bvh_params.instance_count;
-    if (_e18 == 0u) {
-        Hit _e21 = hit_2;
-        return _e21;
+    uint _e13 = bvh_params.instance_count;
+    if (_e13 == 0u) {
+        Hit _e16 = hit_2;
+        return _e16;
     }
-    metal::float3 _e22 = bvh_safe_direction(direction_1);
-    metal::float3 world_inv_1 = metal::float3(1.0) / _e22;
-    uint _e32 = bvh_params.tlas_root;
-    top_stack_1.inner[0] = _e32;
+    metal::float3 _e17 = bvh_safe_direction(direction_1);
+    metal::float3 world_inv_1 = metal::float3(1.0) / _e17;
+    uint _e27 = bvh_params.tlas_root;
+    top_stack_1.inner[0] = _e27;
     top_1 = 1u;
     uint2 loop_bound_6 = uint2(4294967295u);
     while(true) {
         if (metal::all(loop_bound_6 == uint2(0u))) { break; }
         loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
-        uint _e34 = top_1;
-        if (_e34 > 0u) {
+        uint _e29 = top_1;
+        if (_e29 > 0u) {
         } else {
             break;
         }
         {
-            uint _e37 = top_1;
-            top_1 = _e37 - 1u;
-            uint _e41 = top_1;
-            uint _e43 = top_stack_1.inner[metal::min(unsigned(_e41), 63u)];
-            BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e43), (_buffer_sizes.size1 - 0 - 32) / 32)];
-            float _e49 = hit_2.t;
-            float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e49);
-            if (_e50 < 0.0) {
-                continue;
-            }
-            if (node_1.count == 0u) {
-                BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                float _e69 = hit_2.t;
-                float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e69);
-                float _e74 = hit_2.t;
-                float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e74);
-                metal::uint3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
-                s = 0u;
-                uint2 loop_bound_7 = uint2(4294967295u);
-                bool loop_init_2 = true;
-                while(true) {
-                    if (metal::all(loop_bound_7 == uint2(0u))) { break; }
-                    loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-                    if (!loop_init_2) {
-                        uint _e97 = s;
-                        s = _e97 + 1u;
-                    }
-                    loop_init_2 = false;
-                    uint _e80 = s;
-                    if (_e80 < _e77.z) {
-                        uint _e85 = top_1;
-                        local_16 = _e85 < BVH_STACK;
-                    } else {
-                        local_16 = false;
-                    }
-                    bool _e89 = local_16;
-                    if (_e89) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e90 = top_1;
-                        uint _e92 = s;
-                        top_stack_1.inner[metal::min(unsigned(_e90), 63u)] = _e77[metal::min(unsigned(_e92), 2u)];
-                        uint _e94 = top_1;
-                        top_1 = _e94 + 1u;
-                    }
-                }
-                continue;
-            }
-            k_1 = 0u;
-            uint2 loop_bound_8 = uint2(4294967295u);
-            bool loop_init_3 = true;
+            instances = BvhNode {};
+            found_instances = false;
+            uint2 loop_bound_7 = uint2(4294967295u);
             while(true) {
-                if (metal::all(loop_bound_8 == uint2(0u))) { break; }
-                loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-                if (!loop_init_3) {
-                    uint _e206 = k_1;
-                    k_1 = _e206 + 1u;
-                }
-                loop_init_3 = false;
-                uint _e102 = k_1;
-                if (_e102 < node_1.count) {
+                if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+                loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+                uint _e36 = top_1;
+                if (_e36 > 0u) {
                 } else {
                     break;
                 }
                 {
-                    uint _e106 = k_1;
-                    uint instance_index_2 = node_1.left_or_first + _e106;
-                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e113 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
-                    metal::float3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    metal::float3 _e117 = bvh_safe_direction(_e116);
-                    metal::float3 inv_1 = metal::float3(1.0) / _e117;
-                    metal::float3 _e121 = bvh_safe_direction(_e116);
-                    Shear _e122 = bvh_shear(_e121);
-                    stack_1 = type_13 {};
-                    size_1 = 1u;
-                    stack_1.inner[0] = instance_1.blas_root;
-                    uint2 loop_bound_9 = uint2(4294967295u);
+                    uint _e39 = top_1;
+                    top_1 = _e39 - 1u;
+                    uint _e43 = top_1;
+                    uint _e45 = top_stack_1.inner[metal::min(unsigned(_e43), 63u)];
+                    BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e45), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                    float _e51 = hit_2.t;
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e51);
+                    if (_e52 < 0.0) {
+                        continue;
+                    }
+                    if (node_1.count != 0u) {
+                        instances = node_1;
+                        found_instances = true;
+                        break;
+                    }
+                    BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                    BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                    float _e72 = hit_2.t;
+                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e72);
+                    float _e77 = hit_2.t;
+                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e77);
+                    metal::uint3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
+                    s = 0u;
+                    uint2 loop_bound_8 = uint2(4294967295u);
+                    bool loop_init_2 = true;
                     while(true) {
-                        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
-                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
-                        uint _e129 = size_1;
-                        if (_e129 > 0u) {
+                        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+                        if (!loop_init_2) {
+                            uint _e100 = s;
+                            s = _e100 + 1u;
+                        }
+                        loop_init_2 = false;
+                        uint _e83 = s;
+                        if (_e83 < _e80.z) {
+                            uint _e88 = top_1;
+                            local_16 = _e88 < BVH_STACK;
+                        } else {
+                            local_16 = false;
+                        }
+                        bool _e92 = local_16;
+                        if (_e92) {
                         } else {
                             break;
                         }
                         {
-                            uint _e132 = size_1;
-                            size_1 = _e132 - 1u;
-                            uint _e136 = size_1;
-                            uint _e138 = stack_1.inner[metal::min(unsigned(_e136), 63u)];
-                            BvhNode n_6 = bvh_nodes[metal::min(unsigned(_e138), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                            float _e144 = hit_2.t;
-                            float _e145 = bvh_slab(n_6.lo, n_6.hi, _e113, inv_1, _e144);
-                            if (_e145 < 0.0) {
-                                continue;
-                            }
-                            if (n_6.count == 0u) {
-                                BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_6.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_6.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                float _e164 = hit_2.t;
-                                float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
-                                float _e169 = hit_2.t;
-                                float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
-                                metal::uint3 _e172 = bvh_push_order(n_6.left_or_first, _e165, _e170);
-                                s_1 = 0u;
-                                uint2 loop_bound_10 = uint2(4294967295u);
-                                bool loop_init_4 = true;
-                                while(true) {
-                                    if (metal::all(loop_bound_10 == uint2(0u))) { break; }
-                                    loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-                                    if (!loop_init_4) {
-                                        uint _e192 = s_1;
-                                        s_1 = _e192 + 1u;
+                            uint _e93 = top_1;
+                            uint _e95 = s;
+                            top_stack_1.inner[metal::min(unsigned(_e93), 63u)] = _e80[metal::min(unsigned(_e95), 2u)];
+                            uint _e97 = top_1;
+                            top_1 = _e97 + 1u;
+                        }
+                    }
+                }
+            }
+            bool _e103 = found_instances;
+            if (!(_e103)) {
+                continue;
+            }
+            k_1 = 0u;
+            uint2 loop_bound_9 = uint2(4294967295u);
+            bool loop_init_3 = true;
+            while(true) {
+                if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+                loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+                if (!loop_init_3) {
+                    uint _e223 = k_1;
+                    k_1 = _e223 + 1u;
+                }
+                loop_init_3 = false;
+                uint _e107 = k_1;
+                uint _e109 = instances.count;
+                if (_e107 < _e109) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e112 = instances.left_or_first;
+                    uint _e113 = k_1;
+                    uint instance_index_2 = _e112 + _e113;
+                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    metal::float3 _e120 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
+                    metal::float3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                    metal::float3 _e124 = bvh_safe_direction(_e123);
+                    metal::float3 inv_1 = metal::float3(1.0) / _e124;
+                    metal::float3 _e128 = bvh_safe_direction(_e123);
+                    Shear _e129 = bvh_shear(_e128);
+                    stack_1 = type_13 {};
+                    size_1 = 1u;
+                    stack_1.inner[0] = instance_1.blas_root;
+                    uint2 loop_bound_10 = uint2(4294967295u);
+                    while(true) {
+                        if (metal::all(loop_bound_10 == uint2(0u))) { break; }
+                        loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+                        uint _e136 = size_1;
+                        if (_e136 > 0u) {
+                        } else {
+                            break;
+                        }
+                        {
+                            leaf_1 = BvhNode {};
+                            found_leaf = false;
+                            uint2 loop_bound_11 = uint2(4294967295u);
+                            while(true) {
+                                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+                                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+                                uint _e143 = size_1;
+                                if (_e143 > 0u) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e146 = size_1;
+                                    size_1 = _e146 - 1u;
+                                    uint _e150 = size_1;
+                                    uint _e152 = stack_1.inner[metal::min(unsigned(_e150), 63u)];
+                                    BvhNode n_6 = bvh_nodes[metal::min(unsigned(_e152), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e158 = hit_2.t;
+                                    float _e159 = bvh_slab(n_6.lo, n_6.hi, _e120, inv_1, _e158);
+                                    if (_e159 < 0.0) {
+                                        continue;
                                     }
-                                    loop_init_4 = false;
-                                    uint _e175 = s_1;
-                                    if (_e175 < _e172.z) {
-                                        uint _e180 = size_1;
-                                        local_17 = _e180 < BVH_STACK;
-                                    } else {
-                                        local_17 = false;
-                                    }
-                                    bool _e184 = local_17;
-                                    if (_e184) {
-                                    } else {
+                                    if (n_6.count != 0u) {
+                                        leaf_1 = n_6;
+                                        found_leaf = true;
                                         break;
                                     }
-                                    {
-                                        uint _e185 = size_1;
-                                        uint _e187 = s_1;
-                                        stack_1.inner[metal::min(unsigned(_e185), 63u)] = _e172[metal::min(unsigned(_e187), 2u)];
-                                        uint _e189 = size_1;
-                                        size_1 = _e189 + 1u;
+                                    BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_6.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_6.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e179 = hit_2.t;
+                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
+                                    float _e184 = hit_2.t;
+                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
+                                    metal::uint3 _e187 = bvh_push_order(n_6.left_or_first, _e180, _e185);
+                                    s_1 = 0u;
+                                    uint2 loop_bound_12 = uint2(4294967295u);
+                                    bool loop_init_4 = true;
+                                    while(true) {
+                                        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
+                                        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
+                                        if (!loop_init_4) {
+                                            uint _e207 = s_1;
+                                            s_1 = _e207 + 1u;
+                                        }
+                                        loop_init_4 = false;
+                                        uint _e190 = s_1;
+                                        if (_e190 < _e187.z) {
+                                            uint _e195 = size_1;
+                                            local_17 = _e195 < BVH_STACK;
+                                        } else {
+                                            local_17 = false;
+                                        }
+                                        bool _e199 = local_17;
+                                        if (_e199) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e200 = size_1;
+                                            uint _e202 = s_1;
+                                            stack_1.inner[metal::min(unsigned(_e200), 63u)] = _e187[metal::min(unsigned(_e202), 2u)];
+                                            uint _e204 = size_1;
+                                            size_1 = _e204 + 1u;
+                                        }
                                     }
                                 }
-                                continue;
                             }
-                            Hit _e195 = hit_2;
-                            Hit _e196 = bvh_leaf_triangles(n_6, _e113, _e116, _e122, instance_index_2, _e195, any_hit_2, bvh_triangles, _buffer_sizes);
-                            hit_2 = _e196;
-                            if (any_hit_2) {
-                                uint _e200 = hit_2.triangle;
-                                local_18 = _e200 != BVH_NO_HIT;
-                            } else {
-                                local_18 = false;
-                            }
-                            bool _e204 = local_18;
-                            if (_e204) {
-                                Hit _e205 = hit_2;
-                                return _e205;
+                            bool _e210 = found_leaf;
+                            if (_e210) {
+                                BvhNode _e211 = leaf_1;
+                                Hit _e212 = hit_2;
+                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_2, bvh_triangles, _buffer_sizes);
+                                hit_2 = _e213;
+                                if (any_hit_2) {
+                                    uint _e217 = hit_2.triangle;
+                                    local_18 = _e217 != BVH_NO_HIT;
+                                } else {
+                                    local_18 = false;
+                                }
+                                bool _e221 = local_18;
+                                if (_e221) {
+                                    Hit _e222 = hit_2;
+                                    return _e222;
+                                }
                             }
                         }
                     }
@@ -919,20 +961,236 @@ Hit bvh_trace(
             }
         }
     }
-    Hit _e209 = hit_2;
-    return _e209;
+    Hit _e226 = hit_2;
+    return _e226;
 }
 
-metal::float3 bvh_hit_normal(
-    Hit hit_3,
+Hit bvh_trace(
+    metal::float3 origin_5,
+    metal::float3 direction_2,
+    float t_max_in_2,
+    bool any_hit_3,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_3.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
-    type_3 m_1 = bvh_instances[metal::min(unsigned(hit_3.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_7 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-    metal::float3 world = metal::float3(((m_1.inner[0].x * n_7.x) + (m_1.inner[1].x * n_7.y)) + (m_1.inner[2].x * n_7.z), ((m_1.inner[0].y * n_7.x) + (m_1.inner[1].y * n_7.y)) + (m_1.inner[2].y * n_7.z), ((m_1.inner[0].z * n_7.x) + (m_1.inner[1].z * n_7.y)) + (m_1.inner[2].z * n_7.z));
+    Hit hit_3 = {};
+    type_13 top_stack_2 = {};
+    uint top_2 = 0u;
+    uint s_2 = {};
+    bool local_19 = {};
+    uint k_2 = {};
+    type_13 stack_2 = {};
+    uint size_2 = {};
+    uint s_3 = {};
+    bool local_20 = {};
+    bool local_21 = {};
+    if (false) {
+        Hit _e8 = bvh_trace_entry(origin_5, direction_2, t_max_in_2, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        return _e8;
+    }
+    if (true) {
+        Hit _e13 = bvh_trace_leaves(origin_5, direction_2, t_max_in_2, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        return _e13;
+    }
+    hit_3 = Hit {t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    uint _e23 = bvh_params.instance_count;
+    if (_e23 == 0u) {
+        Hit _e26 = hit_3;
+        return _e26;
+    }
+    metal::float3 _e27 = bvh_safe_direction(direction_2);
+    metal::float3 world_inv_2 = metal::float3(1.0) / _e27;
+    uint _e37 = bvh_params.tlas_root;
+    top_stack_2.inner[0] = _e37;
+    top_2 = 1u;
+    uint2 loop_bound_13 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
+        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        uint _e39 = top_2;
+        if (_e39 > 0u) {
+        } else {
+            break;
+        }
+        {
+            uint _e42 = top_2;
+            top_2 = _e42 - 1u;
+            uint _e46 = top_2;
+            uint _e48 = top_stack_2.inner[metal::min(unsigned(_e46), 63u)];
+            BvhNode node_2 = bvh_nodes[metal::min(unsigned(_e48), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            float _e54 = hit_3.t;
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e54);
+            if (_e55 < 0.0) {
+                continue;
+            }
+            if (node_2.count == 0u) {
+                BvhNode left_5 = bvh_nodes[metal::min(unsigned(node_2.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_4 = bvh_nodes[metal::min(unsigned(node_2.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e74 = hit_3.t;
+                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_5, world_inv_2, _e74);
+                float _e79 = hit_3.t;
+                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_5, world_inv_2, _e79);
+                metal::uint3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
+                s_2 = 0u;
+                uint2 loop_bound_14 = uint2(4294967295u);
+                bool loop_init_5 = true;
+                while(true) {
+                    if (metal::all(loop_bound_14 == uint2(0u))) { break; }
+                    loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+                    if (!loop_init_5) {
+                        uint _e102 = s_2;
+                        s_2 = _e102 + 1u;
+                    }
+                    loop_init_5 = false;
+                    uint _e85 = s_2;
+                    if (_e85 < _e82.z) {
+                        uint _e90 = top_2;
+                        local_19 = _e90 < BVH_STACK;
+                    } else {
+                        local_19 = false;
+                    }
+                    bool _e94 = local_19;
+                    if (_e94) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e95 = top_2;
+                        uint _e97 = s_2;
+                        top_stack_2.inner[metal::min(unsigned(_e95), 63u)] = _e82[metal::min(unsigned(_e97), 2u)];
+                        uint _e99 = top_2;
+                        top_2 = _e99 + 1u;
+                    }
+                }
+                continue;
+            }
+            k_2 = 0u;
+            uint2 loop_bound_15 = uint2(4294967295u);
+            bool loop_init_6 = true;
+            while(true) {
+                if (metal::all(loop_bound_15 == uint2(0u))) { break; }
+                loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
+                if (!loop_init_6) {
+                    uint _e211 = k_2;
+                    k_2 = _e211 + 1u;
+                }
+                loop_init_6 = false;
+                uint _e107 = k_2;
+                if (_e107 < node_2.count) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e111 = k_2;
+                    uint instance_index_3 = node_2.left_or_first + _e111;
+                    BvhInstance instance_2 = bvh_instances[metal::min(unsigned(instance_index_3), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    metal::float3 _e118 = bvh_transform(instance_2.world_to_object, origin_5, 1.0);
+                    metal::float3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
+                    metal::float3 _e122 = bvh_safe_direction(_e121);
+                    metal::float3 inv_2 = metal::float3(1.0) / _e122;
+                    metal::float3 _e126 = bvh_safe_direction(_e121);
+                    Shear _e127 = bvh_shear(_e126);
+                    stack_2 = type_13 {};
+                    size_2 = 1u;
+                    stack_2.inner[0] = instance_2.blas_root;
+                    uint2 loop_bound_16 = uint2(4294967295u);
+                    while(true) {
+                        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
+                        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+                        uint _e134 = size_2;
+                        if (_e134 > 0u) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e137 = size_2;
+                            size_2 = _e137 - 1u;
+                            uint _e141 = size_2;
+                            uint _e143 = stack_2.inner[metal::min(unsigned(_e141), 63u)];
+                            BvhNode n_7 = bvh_nodes[metal::min(unsigned(_e143), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e149 = hit_3.t;
+                            float _e150 = bvh_slab(n_7.lo, n_7.hi, _e118, inv_2, _e149);
+                            if (_e150 < 0.0) {
+                                continue;
+                            }
+                            if (n_7.count == 0u) {
+                                BvhNode left_6 = bvh_nodes[metal::min(unsigned(n_7.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_5 = bvh_nodes[metal::min(unsigned(n_7.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                float _e169 = hit_3.t;
+                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
+                                float _e174 = hit_3.t;
+                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
+                                metal::uint3 _e177 = bvh_push_order(n_7.left_or_first, _e170, _e175);
+                                s_3 = 0u;
+                                uint2 loop_bound_17 = uint2(4294967295u);
+                                bool loop_init_7 = true;
+                                while(true) {
+                                    if (metal::all(loop_bound_17 == uint2(0u))) { break; }
+                                    loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
+                                    if (!loop_init_7) {
+                                        uint _e197 = s_3;
+                                        s_3 = _e197 + 1u;
+                                    }
+                                    loop_init_7 = false;
+                                    uint _e180 = s_3;
+                                    if (_e180 < _e177.z) {
+                                        uint _e185 = size_2;
+                                        local_20 = _e185 < BVH_STACK;
+                                    } else {
+                                        local_20 = false;
+                                    }
+                                    bool _e189 = local_20;
+                                    if (_e189) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e190 = size_2;
+                                        uint _e192 = s_3;
+                                        stack_2.inner[metal::min(unsigned(_e190), 63u)] = _e177[metal::min(unsigned(_e192), 2u)];
+                                        uint _e194 = size_2;
+                                        size_2 = _e194 + 1u;
+                                    }
+                                }
+                                continue;
+                            }
+                            Hit _e200 = hit_3;
+                            Hit _e201 = bvh_leaf_triangles(n_7, _e118, _e121, _e127, instance_index_3, _e200, any_hit_3, bvh_triangles, _buffer_sizes);
+                            hit_3 = _e201;
+                            if (any_hit_3) {
+                                uint _e205 = hit_3.triangle;
+                                local_21 = _e205 != BVH_NO_HIT;
+                            } else {
+                                local_21 = false;
+                            }
+                            bool _e209 = local_21;
+                            if (_e209) {
+                                Hit _e210 = hit_3;
+                                return _e210;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e214 = hit_3;
+    return _e214;
+}
+
+metal::float3 bvh_hit_normal(
+    Hit hit_4,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_4.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
+    type_3 m_1 = bvh_instances[metal::min(unsigned(hit_4.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
+    metal::float3 n_8 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_8.x) + (m_1.inner[1].x * n_8.y)) + (m_1.inner[2].x * n_8.z), ((m_1.inner[0].y * n_8.x) + (m_1.inner[1].y * n_8.y)) + (m_1.inner[2].y * n_8.z), ((m_1.inner[0].z * n_8.x) + (m_1.inner[1].z * n_8.y)) + (m_1.inner[2].z * n_8.z));
     return metal::normalize(world);
 }
 
@@ -945,23 +1203,23 @@ bool f32_is_finite(
 bool f32_all_finite3_(
     metal::float3 v
 ) {
-    bool local_19 = {};
-    bool local_20 = {};
+    bool local_22 = {};
+    bool local_23 = {};
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_19 = _e6;
+        local_22 = _e6;
     } else {
-        local_19 = false;
+        local_22 = false;
     }
-    bool _e8 = local_19;
+    bool _e8 = local_22;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_20 = _e12;
+        local_23 = _e12;
     } else {
-        local_20 = false;
+        local_23 = false;
     }
-    bool _e14 = local_20;
+    bool _e14 = local_23;
     return _e14;
 }
 
@@ -988,11 +1246,11 @@ metal::float2 oct_sign_not_zero(
 }
 
 metal::float2 oct_encode(
-    metal::float3 direction_2
+    metal::float3 direction_3
 ) {
     metal::float3 d_3 = {};
     float l1_ = {};
-    metal::float3 _e1 = f32_flush_subnormal3_(direction_2);
+    metal::float3 _e1 = f32_flush_subnormal3_(direction_3);
     d_3 = _e1;
     metal::float3 _e3 = d_3;
     bool _e4 = f32_all_finite3_(_e3);
@@ -1152,8 +1410,8 @@ uint volume_probe_slot(
 ) {
     metal::uint3 c_3 = volume.counts;
     metal::uint3 _e6 = volume.scroll;
-    metal::uint3 s_3 = naga_mod(index + _e6, c_3);
-    return s_3.x + (c_3.x * (s_3.y + (c_3.y * s_3.z)));
+    metal::uint3 s_5 = naga_mod(index + _e6, c_3);
+    return s_5.x + (c_3.x * (s_5.y + (c_3.y * s_5.z)));
 }
 
 metal::float3 volume_probe_position(
@@ -1216,30 +1474,30 @@ metal::float3 read_irradiance_texel(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_7 = metal::uint3(0u);
-    uint k_2 = 0u;
+    uint k_3 = 0u;
     uint _e4 = volume.irradiance_encoding;
     uint _e5 = encoding_words(_e4);
     uint _e8 = volume.irradiance_res;
     uint _e9 = atlas_texel(probe_7, _e8, t_1, volume);
     uint base = _e9 * _e5;
-    uint2 loop_bound_11 = uint2(4294967295u);
-    bool loop_init_5 = true;
+    uint2 loop_bound_18 = uint2(4294967295u);
+    bool loop_init_8 = true;
     while(true) {
-        if (metal::all(loop_bound_11 == uint2(0u))) { break; }
-        loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-        if (!loop_init_5) {
-            uint _e25 = k_2;
-            k_2 = _e25 + 1u;
+        if (metal::all(loop_bound_18 == uint2(0u))) { break; }
+        loop_bound_18 -= uint2(loop_bound_18.y == 0u, 1u);
+        if (!loop_init_8) {
+            uint _e25 = k_3;
+            k_3 = _e25 + 1u;
         }
-        loop_init_5 = false;
-        uint _e16 = k_2;
+        loop_init_8 = false;
+        uint _e16 = k_3;
         if (_e16 < _e5) {
         } else {
             break;
         }
         {
-            uint _e18 = k_2;
-            uint _e21 = k_2;
+            uint _e18 = k_3;
+            uint _e21 = k_3;
             uint _e24 = irradiance_atlas[metal::min(unsigned(base + _e21), (_buffer_sizes.size5 - 0 - 4) / 4)];
             w_7[metal::min(unsigned(_e18), 2u)] = _e24;
         }
@@ -1327,8 +1585,8 @@ metal::float3 ddgi_biased_position(
 ) {
     uint _e5 = volume.bias_mode;
     if (_e5 == 0u) {
-        metal::float3 s_4 = volume.spacing;
-        float min_spacing = metal::min(s_4.x, metal::min(s_4.y, s_4.z));
+        metal::float3 s_6 = volume.spacing;
+        float min_spacing = metal::min(s_6.x, metal::min(s_6.y, s_6.z));
         float _e25 = volume.self_shadow_bias;
         return p_2 + (((0.2 * n_1) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
@@ -1356,9 +1614,9 @@ metal::float3 ddgi_irradiance(
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
     float trilinear = {};
-    bool local_21 = {};
+    bool local_24 = {};
     float weight = {};
-    bool local_22 = {};
+    bool local_25 = {};
     metal::float3 encoded = {};
     metal::float3 _e3 = ddgi_biased_position(p_3, n_2, v_4, volume);
     metal::uint3 _e6 = volume.counts;
@@ -1368,16 +1626,16 @@ metal::float3 ddgi_irradiance(
     metal::float3 grid = (_e3 - _e17) / _e21;
     metal::float3 base_2 = metal::clamp(metal::floor(grid), metal::float3(0.0), last);
     metal::float3 alpha = metal::clamp(grid - base_2, metal::float3(0.0), metal::float3(1.0));
-    uint2 loop_bound_12 = uint2(4294967295u);
-    bool loop_init_6 = true;
+    uint2 loop_bound_19 = uint2(4294967295u);
+    bool loop_init_9 = true;
     while(true) {
-        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
-        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
-        if (!loop_init_6) {
+        if (metal::all(loop_bound_19 == uint2(0u))) { break; }
+        loop_bound_19 -= uint2(loop_bound_19.y == 0u, 1u);
+        if (!loop_init_9) {
             uint _e173 = corner;
             corner = _e173 + 1u;
         }
-        loop_init_6 = false;
+        loop_init_9 = false;
         uint _e43 = corner;
         if (_e43 < 8u) {
         } else {
@@ -1400,11 +1658,11 @@ metal::float3 ddgi_irradiance(
             }
             float _e85 = trilinear;
             if (_e85 == 0.0) {
-                local_21 = true;
+                local_24 = true;
             } else {
-                local_21 = false;
+                local_24 = false;
             }
-            bool _e95 = local_21;
+            bool _e95 = local_24;
             if (_e95) {
                 continue;
             }
@@ -1423,11 +1681,11 @@ metal::float3 ddgi_irradiance(
             float r = metal::length(from_probe);
             if (r > 0.0) {
                 uint _e125 = volume.visibility;
-                local_22 = _e125 != 0u;
+                local_25 = _e125 != 0u;
             } else {
-                local_22 = false;
+                local_25 = false;
             }
-            bool _e129 = local_22;
+            bool _e129 = local_25;
             if (_e129) {
                 metal::float2 _e132 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
                 float mean = _e132.x;
@@ -1471,7 +1729,7 @@ metal::float3 ddgi_irradiance(
 }
 
 metal::float3 sky_radiance(
-    metal::float3 direction_3,
+    metal::float3 direction_4,
     constant ShadeParams& shade_params
 ) {
     uint _e3 = shade_params.sky_gradient;
@@ -1479,7 +1737,7 @@ metal::float3 sky_radiance(
         metal::float3 _e8 = shade_params.sky_zenith;
         return _e8;
     }
-    float t_4 = metal::clamp(direction_3.y, 0.0, 1.0);
+    float t_4 = metal::clamp(direction_4.y, 0.0, 1.0);
     metal::float3 _e15 = shade_params.sky_horizon;
     metal::float3 _e18 = shade_params.sky_zenith;
     metal::float3 _e21 = shade_params.sky_horizon;
@@ -1529,21 +1787,21 @@ metal::float3 direct_irradiance(
 ) {
     metal::float3 total = metal::float3(0.0);
     uint i = 0u;
-    bool local_23 = {};
-    bool local_24 = {};
+    bool local_26 = {};
+    bool local_27 = {};
     float cone = {};
-    bool local_25 = {};
+    bool local_28 = {};
     metal::float3 _e2 = offset_ray_origin(p_5, n_4);
-    uint2 loop_bound_13 = uint2(4294967295u);
-    bool loop_init_7 = true;
+    uint2 loop_bound_20 = uint2(4294967295u);
+    bool loop_init_10 = true;
     while(true) {
-        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
-        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
-        if (!loop_init_7) {
+        if (metal::all(loop_bound_20 == uint2(0u))) { break; }
+        loop_bound_20 -= uint2(loop_bound_20.y == 0u, 1u);
+        if (!loop_init_10) {
             uint _e91 = i;
             i = _e91 + 1u;
         }
-        loop_init_7 = false;
+        loop_init_10 = false;
         uint _e8 = i;
         uint _e11 = shade_params.light_count;
         if (_e8 < _e11) {
@@ -1558,11 +1816,11 @@ metal::float3 direct_irradiance(
                 float cos_n = metal::dot(n_4, l);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_23 = _e29.triangle == BVH_NO_HIT;
+                    local_26 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_23 = false;
+                    local_26 = false;
                 }
-                bool _e34 = local_23;
+                bool _e34 = local_26;
                 if (_e34) {
                     metal::float3 _e35 = total;
                     total = _e35 + (light.power * cos_n);
@@ -1573,11 +1831,11 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_1 = metal::sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_24 = distance_1 >= light.range;
+                local_27 = distance_1 >= light.range;
             } else {
-                local_24 = true;
+                local_27 = true;
             }
-            bool _e51 = local_24;
+            bool _e51 = local_27;
             if (_e51) {
                 continue;
             }
@@ -1594,11 +1852,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_25 = _e75.triangle == BVH_NO_HIT;
+                local_28 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_25 = false;
+                local_28 = false;
             }
-            bool _e80 = local_25;
+            bool _e80 = local_28;
             if (_e80) {
                 metal::float3 _e81 = total;
                 float _e83 = cone;
@@ -1639,10 +1897,10 @@ uint pick_emitter(
     uint hi_1 = {};
     uint _e5 = shade_params.emitter_count;
     hi_1 = _e5 - 1u;
-    uint2 loop_bound_14 = uint2(4294967295u);
+    uint2 loop_bound_21 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_14 == uint2(0u))) { break; }
-        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+        if (metal::all(loop_bound_21 == uint2(0u))) { break; }
+        loop_bound_21 -= uint2(loop_bound_21.y == 0u, 1u);
         uint _e9 = lo_1;
         uint _e10 = hi_1;
         if (_e9 < _e10) {
@@ -1678,28 +1936,28 @@ metal::float3 sampled_emitters(
     device type_20 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_26 = {};
-    bool local_27 = {};
+    bool local_29 = {};
+    bool local_30 = {};
     uint state_1 = {};
     metal::float3 total_1 = metal::float3(0.0);
-    uint s_2 = 0u;
+    uint s_4 = 0u;
     float low = {};
-    bool local_28 = {};
-    bool local_29 = {};
+    bool local_31 = {};
+    bool local_32 = {};
     uint _e6 = shade_params.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = shade_params.emitter_count;
-        local_26 = _e14 == 0u;
+        local_29 = _e14 == 0u;
     } else {
-        local_26 = true;
+        local_29 = true;
     }
-    bool _e18 = local_26;
+    bool _e18 = local_29;
     if (!(_e18)) {
-        local_27 = strata == 0u;
+        local_30 = strata == 0u;
     } else {
-        local_27 = true;
+        local_30 = true;
     }
-    bool _e25 = local_27;
+    bool _e25 = local_30;
     if (_e25) {
         return metal::float3(0.0);
     }
@@ -1707,26 +1965,26 @@ metal::float3 sampled_emitters(
     uint samples = strata * strata;
     float cell = 1.0 / static_cast<float>(strata);
     state_1 = seed;
-    uint2 loop_bound_15 = uint2(4294967295u);
-    bool loop_init_8 = true;
+    uint2 loop_bound_22 = uint2(4294967295u);
+    bool loop_init_11 = true;
     while(true) {
-        if (metal::all(loop_bound_15 == uint2(0u))) { break; }
-        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
-        if (!loop_init_8) {
-            uint _e131 = s_2;
-            s_2 = _e131 + 1u;
+        if (metal::all(loop_bound_22 == uint2(0u))) { break; }
+        loop_bound_22 -= uint2(loop_bound_22.y == 0u, 1u);
+        if (!loop_init_11) {
+            uint _e131 = s_4;
+            s_4 = _e131 + 1u;
         }
-        loop_init_8 = false;
-        uint _e39 = s_2;
+        loop_init_11 = false;
+        uint _e39 = s_4;
         if (_e39 < samples) {
         } else {
             break;
         }
         {
-            uint _e41 = s_2;
+            uint _e41 = s_4;
             float _e44 = next_uniform(state_1);
             float a_3 = (static_cast<float>(naga_mod(_e41, strata)) + _e44) * cell;
-            uint _e47 = s_2;
+            uint _e47 = s_4;
             float _e50 = next_uniform(state_1);
             float u2_ = (static_cast<float>(naga_div(_e47, strata)) + _e50) * cell;
             uint _e53 = pick_emitter(a_3, shade_params, shade_emitters, _buffer_sizes);
@@ -1746,17 +2004,17 @@ metal::float3 sampled_emitters(
             float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
             float cos_n_2 = metal::dot(n_5, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_28 = cos_area <= 0.0;
+                local_31 = cos_area <= 0.0;
             } else {
-                local_28 = true;
+                local_31 = true;
             }
-            bool _e108 = local_28;
+            bool _e108 = local_31;
             if (!(_e108)) {
-                local_29 = cos_n_2 <= 0.0;
+                local_32 = cos_n_2 <= 0.0;
             } else {
-                local_29 = true;
+                local_32 = true;
             }
-            bool _e115 = local_29;
+            bool _e115 = local_32;
             if (_e115) {
                 continue;
             }
@@ -1773,12 +2031,12 @@ metal::float3 sampled_emitters(
 }
 
 float sphere_hit(
-    metal::float3 origin_5,
+    metal::float3 origin_6,
     metal::float3 d_7,
     metal::float3 centre,
     float radius
 ) {
-    metal::float3 oc = origin_5 - centre;
+    metal::float3 oc = origin_6 - centre;
     float b_1 = metal::dot(oc, d_7);
     metal::float3 h_1 = oc - (b_1 * d_7);
     float disc = (radius * radius) - metal::dot(h_1, h_1);
@@ -1910,16 +2168,16 @@ struct main_Input {
     float _e164 = camera.probe_radius;
     if (_e164 > 0.0) {
         nearest = (_e106.triangle != BVH_NO_HIT) ? _e106.t : 1000000000000000000000000000000.0;
-        uint2 loop_bound_16 = uint2(4294967295u);
-        bool loop_init_9 = true;
+        uint2 loop_bound_23 = uint2(4294967295u);
+        bool loop_init_12 = true;
         while(true) {
-            if (metal::all(loop_bound_16 == uint2(0u))) { break; }
-            loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
-            if (!loop_init_9) {
+            if (metal::all(loop_bound_23 == uint2(0u))) { break; }
+            loop_bound_23 -= uint2(loop_bound_23.y == 0u, 1u);
+            if (!loop_init_12) {
                 uint _e215 = probe;
                 probe = _e215 + 1u;
             }
-            loop_init_9 = false;
+            loop_init_12 = false;
             uint _e176 = probe;
             uint _e177 = volume_probe_count(volume);
             if (_e176 < _e177) {
@@ -1947,9 +2205,9 @@ struct main_Input {
                 if (_e196) {
                     nearest = _e188;
                     metal::float3 _e197 = origin;
-                    metal::float3 n_8 = metal::normalize((_e197 + (d_8 * _e188)) - _e183);
+                    metal::float3 n_9 = metal::normalize((_e197 + (d_8 * _e188)) - _e183);
                     uint _e202 = probe;
-                    metal::float3 _e203 = bilinear_irradiance(_e202, n_8, volume, irradiance_atlas, _buffer_sizes);
+                    metal::float3 _e203 = bilinear_irradiance(_e202, n_9, volume, irradiance_atlas, _buffer_sizes);
                     float _e209 = volume.gamma;
                     metal::float3 e_2 = metal::pow(metal::max(_e203, metal::float3(0.0)), metal::float3(_e209));
                     radiance = e_2 * 0.31830987;

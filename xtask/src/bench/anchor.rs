@@ -55,15 +55,10 @@ struct ClosestHit<B: Backend> {
 }
 
 impl<B: Backend> ClosestHit<B> {
-    fn new(
-        backend: &B,
-        bvh: &SceneBvh,
-        rays: &[Ray],
-        entry_distances: bool,
-    ) -> anyhow::Result<Self> {
+    fn new(backend: &B, bvh: &SceneBvh, rays: &[Ray], traversal: u32) -> anyhow::Result<Self> {
         let compiled = ddgi::compile(
             ddgi_conformance::kernels::bvh::closest_hit,
-            &[("BVH_TRAVERSAL", f64::from(u8::from(entry_distances)))],
+            &[("BVH_TRAVERSAL", f64::from(traversal))],
         )?;
         let kernel = backend.create_kernel(&compiled)?;
         let mut words: Vec<f32> = Vec::with_capacity(8 * rays.len());
@@ -144,18 +139,20 @@ impl<B: Backend> ClosestHit<B> {
     }
 }
 
-/// The closest-hit kernel's variants: (name, coherent ray order, entry
-/// distances, flat BVH). The first is the previous kernel on probe-major
-/// rays; today's default adds the flat BVH (`TraceOptions::default`).
-const VARIANTS: [(&str, bool, bool, bool); 5] = [
-    ("previous", false, false, false),
-    ("coherent rays", true, false, false),
-    ("entry distances", false, true, false),
-    ("flat BVH = today", false, false, true),
-    ("all on", true, true, true),
+/// The closest-hit kernel's variants: (name, coherent ray order,
+/// bvh.wgsl's BVH_TRAVERSAL, flat BVH). The first is the previous kernel
+/// on probe-major rays; today's default adds the flat BVH and the gathered
+/// leaves (`TraceOptions::default`).
+const VARIANTS: [(&str, bool, u32, bool); 6] = [
+    ("previous", false, 0, false),
+    ("coherent rays", true, 0, false),
+    ("entry distances", false, 1, false),
+    ("flat BVH", false, 0, true),
+    ("gathered = today", false, 2, true),
+    ("all on", true, 1, true),
 ];
 /// The variant today's kernel runs, and its ray order's Embree column.
-const TODAY: usize = 3;
+const TODAY: usize = 4;
 
 /// Median rays/s of each variant, timed interleaved (one run of each a
 /// round, the order reversed every other round), and today's hits.

@@ -169,8 +169,13 @@ impl Dynamic<'_> {
                     seed: settings.seed.wrapping_add(u64::from(k)),
                     ..settings
                 };
+                let started = std::time::Instant::now();
                 let run = self.play(backend, seeded, &measure, &mut traced)?;
                 seeds.push(run);
+                if self.seeds > 1 {
+                    let s = started.elapsed().as_secs_f64();
+                    eprintln!("{name}, seed {} of {}: {s:.1} s", k + 1, self.seeds);
+                }
             }
             runs.push(Run { name, traced });
             errors.push(seeds);

@@ -52,7 +52,7 @@ struct Ray {
 };
 const uint BVH_NO_HIT = 4294967295u;
 const uint BVH_STACK = 64u;
-const uint BVH_TRAVERSAL = 0u;
+const uint BVH_TRAVERSAL = 2u;
 const uint WORKGROUP_SIZE = 64u;
 
 layout(std140, binding = 0) uniform BvhParams_block_0Compute { BvhParams _group_0_binding_7_cs; };
@@ -514,182 +514,218 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_
     return _e254;
 }
 
-Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_2) {
+Hit bvh_trace_leaves(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_2) {
     Hit hit_2 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_1 = 0u;
+    BvhNode instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool found_instances = false;
     uint s = 0u;
     bool local_14 = false;
     uint k_1 = 0u;
     uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size_1 = 0u;
+    BvhNode leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    bool found_leaf = false;
     uint s_1 = 0u;
     bool local_15 = false;
     bool local_16 = false;
-    if (false) {
-        Hit _e8 = bvh_trace_entry(origin_3, direction_1, t_max_in_1, any_hit_2);
-        return _e8;
-    }
     hit_2 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
-    uint _e18 = _group_0_binding_7_cs.instance_count;
-    if ((_e18 == 0u)) {
-        Hit _e21 = hit_2;
-        return _e21;
+    uint _e13 = _group_0_binding_7_cs.instance_count;
+    if ((_e13 == 0u)) {
+        Hit _e16 = hit_2;
+        return _e16;
     }
-    vec3 _e22 = bvh_safe_direction(direction_1);
-    vec3 world_inv_1 = (vec3(1.0) / _e22);
-    uint _e32 = _group_0_binding_7_cs.tlas_root;
-    top_stack_1[0] = _e32;
+    vec3 _e17 = bvh_safe_direction(direction_1);
+    vec3 world_inv_1 = (vec3(1.0) / _e17);
+    uint _e27 = _group_0_binding_7_cs.tlas_root;
+    top_stack_1[0] = _e27;
     top_1 = 1u;
     while(true) {
-        uint _e34 = top_1;
-        if ((_e34 > 0u)) {
+        uint _e29 = top_1;
+        if ((_e29 > 0u)) {
         } else {
             break;
         }
         {
-            uint _e37 = top_1;
-            top_1 = (_e37 - 1u);
-            uint _e41 = top_1;
-            uint _e43 = top_stack_1[_e41];
-            BvhNode node_1 = _group_0_binding_8_cs[_e43];
-            float _e49 = hit_2.t;
-            float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv_1, _e49);
-            if ((_e50 < 0.0)) {
-                continue;
-            }
-            if ((node_1.count == 0u)) {
-                BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
-                BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
-                float _e69 = hit_2.t;
-                float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e69);
-                float _e74 = hit_2.t;
-                float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e74);
-                uvec3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
-                s = 0u;
-                bool loop_init_2 = true;
-                while(true) {
-                    if (!loop_init_2) {
-                        uint _e97 = s;
-                        s = (_e97 + 1u);
+            instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+            found_instances = false;
+            while(true) {
+                uint _e36 = top_1;
+                if ((_e36 > 0u)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e39 = top_1;
+                    top_1 = (_e39 - 1u);
+                    uint _e43 = top_1;
+                    uint _e45 = top_stack_1[_e43];
+                    BvhNode node_1 = _group_0_binding_8_cs[_e45];
+                    float _e51 = hit_2.t;
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv_1, _e51);
+                    if ((_e52 < 0.0)) {
+                        continue;
                     }
-                    loop_init_2 = false;
-                    uint _e80 = s;
-                    if ((_e80 < _e77.z)) {
-                        uint _e85 = top_1;
-                        local_14 = (_e85 < BVH_STACK);
-                    } else {
-                        local_14 = false;
-                    }
-                    bool _e89 = local_14;
-                    if (_e89) {
-                    } else {
+                    if ((node_1.count != 0u)) {
+                        instances = node_1;
+                        found_instances = true;
                         break;
                     }
-                    {
-                        uint _e90 = top_1;
-                        uint _e92 = s;
-                        top_stack_1[_e90] = _e77[_e92];
-                        uint _e94 = top_1;
-                        top_1 = (_e94 + 1u);
+                    BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
+                    BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
+                    float _e72 = hit_2.t;
+                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e72);
+                    float _e77 = hit_2.t;
+                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e77);
+                    uvec3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
+                    s = 0u;
+                    bool loop_init_2 = true;
+                    while(true) {
+                        if (!loop_init_2) {
+                            uint _e100 = s;
+                            s = (_e100 + 1u);
+                        }
+                        loop_init_2 = false;
+                        uint _e83 = s;
+                        if ((_e83 < _e80.z)) {
+                            uint _e88 = top_1;
+                            local_14 = (_e88 < BVH_STACK);
+                        } else {
+                            local_14 = false;
+                        }
+                        bool _e92 = local_14;
+                        if (_e92) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e93 = top_1;
+                            uint _e95 = s;
+                            top_stack_1[_e93] = _e80[_e95];
+                            uint _e97 = top_1;
+                            top_1 = (_e97 + 1u);
+                        }
                     }
                 }
+            }
+            bool _e103 = found_instances;
+            if (!(_e103)) {
                 continue;
             }
             k_1 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e206 = k_1;
-                    k_1 = (_e206 + 1u);
+                    uint _e223 = k_1;
+                    k_1 = (_e223 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e102 = k_1;
-                if ((_e102 < node_1.count)) {
+                uint _e107 = k_1;
+                uint _e109 = instances.count;
+                if ((_e107 < _e109)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e106 = k_1;
-                    uint instance_index_2 = (node_1.left_or_first + _e106);
+                    uint _e112 = instances.left_or_first;
+                    uint _e113 = k_1;
+                    uint instance_index_2 = (_e112 + _e113);
                     BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_2];
-                    vec3 _e113 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
-                    vec3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    vec3 _e117 = bvh_safe_direction(_e116);
-                    vec3 inv_1 = (vec3(1.0) / _e117);
-                    vec3 _e121 = bvh_safe_direction(_e116);
-                    Shear _e122 = bvh_shear(_e121);
+                    vec3 _e120 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
+                    vec3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                    vec3 _e124 = bvh_safe_direction(_e123);
+                    vec3 inv_1 = (vec3(1.0) / _e124);
+                    vec3 _e128 = bvh_safe_direction(_e123);
+                    Shear _e129 = bvh_shear(_e128);
                     stack_1 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
                     size_1 = 1u;
                     stack_1[0] = instance_1.blas_root;
                     while(true) {
-                        uint _e129 = size_1;
-                        if ((_e129 > 0u)) {
+                        uint _e136 = size_1;
+                        if ((_e136 > 0u)) {
                         } else {
                             break;
                         }
                         {
-                            uint _e132 = size_1;
-                            size_1 = (_e132 - 1u);
-                            uint _e136 = size_1;
-                            uint _e138 = stack_1[_e136];
-                            BvhNode n_1 = _group_0_binding_8_cs[_e138];
-                            float _e144 = hit_2.t;
-                            float _e145 = bvh_slab(n_1.lo, n_1.hi, _e113, inv_1, _e144);
-                            if ((_e145 < 0.0)) {
-                                continue;
-                            }
-                            if ((n_1.count == 0u)) {
-                                BvhNode left_4 = _group_0_binding_8_cs[n_1.left_or_first];
-                                BvhNode right_3 = _group_0_binding_8_cs[(n_1.left_or_first + 1u)];
-                                float _e164 = hit_2.t;
-                                float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
-                                float _e169 = hit_2.t;
-                                float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
-                                uvec3 _e172 = bvh_push_order(n_1.left_or_first, _e165, _e170);
-                                s_1 = 0u;
-                                bool loop_init_4 = true;
-                                while(true) {
-                                    if (!loop_init_4) {
-                                        uint _e192 = s_1;
-                                        s_1 = (_e192 + 1u);
+                            leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+                            found_leaf = false;
+                            while(true) {
+                                uint _e143 = size_1;
+                                if ((_e143 > 0u)) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e146 = size_1;
+                                    size_1 = (_e146 - 1u);
+                                    uint _e150 = size_1;
+                                    uint _e152 = stack_1[_e150];
+                                    BvhNode n_1 = _group_0_binding_8_cs[_e152];
+                                    float _e158 = hit_2.t;
+                                    float _e159 = bvh_slab(n_1.lo, n_1.hi, _e120, inv_1, _e158);
+                                    if ((_e159 < 0.0)) {
+                                        continue;
                                     }
-                                    loop_init_4 = false;
-                                    uint _e175 = s_1;
-                                    if ((_e175 < _e172.z)) {
-                                        uint _e180 = size_1;
-                                        local_15 = (_e180 < BVH_STACK);
-                                    } else {
-                                        local_15 = false;
-                                    }
-                                    bool _e184 = local_15;
-                                    if (_e184) {
-                                    } else {
+                                    if ((n_1.count != 0u)) {
+                                        leaf_1 = n_1;
+                                        found_leaf = true;
                                         break;
                                     }
-                                    {
-                                        uint _e185 = size_1;
-                                        uint _e187 = s_1;
-                                        stack_1[_e185] = _e172[_e187];
-                                        uint _e189 = size_1;
-                                        size_1 = (_e189 + 1u);
+                                    BvhNode left_4 = _group_0_binding_8_cs[n_1.left_or_first];
+                                    BvhNode right_3 = _group_0_binding_8_cs[(n_1.left_or_first + 1u)];
+                                    float _e179 = hit_2.t;
+                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
+                                    float _e184 = hit_2.t;
+                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
+                                    uvec3 _e187 = bvh_push_order(n_1.left_or_first, _e180, _e185);
+                                    s_1 = 0u;
+                                    bool loop_init_4 = true;
+                                    while(true) {
+                                        if (!loop_init_4) {
+                                            uint _e207 = s_1;
+                                            s_1 = (_e207 + 1u);
+                                        }
+                                        loop_init_4 = false;
+                                        uint _e190 = s_1;
+                                        if ((_e190 < _e187.z)) {
+                                            uint _e195 = size_1;
+                                            local_15 = (_e195 < BVH_STACK);
+                                        } else {
+                                            local_15 = false;
+                                        }
+                                        bool _e199 = local_15;
+                                        if (_e199) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e200 = size_1;
+                                            uint _e202 = s_1;
+                                            stack_1[_e200] = _e187[_e202];
+                                            uint _e204 = size_1;
+                                            size_1 = (_e204 + 1u);
+                                        }
                                     }
                                 }
-                                continue;
                             }
-                            Hit _e195 = hit_2;
-                            Hit _e196 = bvh_leaf_triangles(n_1, _e113, _e116, _e122, instance_index_2, _e195, any_hit_2);
-                            hit_2 = _e196;
-                            if (any_hit_2) {
-                                uint _e200 = hit_2.triangle;
-                                local_16 = (_e200 != BVH_NO_HIT);
-                            } else {
-                                local_16 = false;
-                            }
-                            bool _e204 = local_16;
-                            if (_e204) {
-                                Hit _e205 = hit_2;
-                                return _e205;
+                            bool _e210 = found_leaf;
+                            if (_e210) {
+                                BvhNode _e211 = leaf_1;
+                                Hit _e212 = hit_2;
+                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_2);
+                                hit_2 = _e213;
+                                if (any_hit_2) {
+                                    uint _e217 = hit_2.triangle;
+                                    local_16 = (_e217 != BVH_NO_HIT);
+                                } else {
+                                    local_16 = false;
+                                }
+                                bool _e221 = local_16;
+                                if (_e221) {
+                                    Hit _e222 = hit_2;
+                                    return _e222;
+                                }
                             }
                         }
                     }
@@ -697,12 +733,203 @@ Hit bvh_trace(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_2)
             }
         }
     }
-    Hit _e209 = hit_2;
-    return _e209;
+    Hit _e226 = hit_2;
+    return _e226;
 }
 
-void write_hit(uint i, Ray ray, bool any_hit_3) {
-    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_3);
+Hit bvh_trace(vec3 origin_4, vec3 direction_2, float t_max_in_2, bool any_hit_3) {
+    Hit hit_3 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
+    uint top_stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint top_2 = 0u;
+    uint s_2 = 0u;
+    bool local_17 = false;
+    uint k_2 = 0u;
+    uint stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_2 = 0u;
+    uint s_3 = 0u;
+    bool local_18 = false;
+    bool local_19 = false;
+    if (false) {
+        Hit _e8 = bvh_trace_entry(origin_4, direction_2, t_max_in_2, any_hit_3);
+        return _e8;
+    }
+    if (true) {
+        Hit _e13 = bvh_trace_leaves(origin_4, direction_2, t_max_in_2, any_hit_3);
+        return _e13;
+    }
+    hit_3 = Hit(t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
+    uint _e23 = _group_0_binding_7_cs.instance_count;
+    if ((_e23 == 0u)) {
+        Hit _e26 = hit_3;
+        return _e26;
+    }
+    vec3 _e27 = bvh_safe_direction(direction_2);
+    vec3 world_inv_2 = (vec3(1.0) / _e27);
+    uint _e37 = _group_0_binding_7_cs.tlas_root;
+    top_stack_2[0] = _e37;
+    top_2 = 1u;
+    while(true) {
+        uint _e39 = top_2;
+        if ((_e39 > 0u)) {
+        } else {
+            break;
+        }
+        {
+            uint _e42 = top_2;
+            top_2 = (_e42 - 1u);
+            uint _e46 = top_2;
+            uint _e48 = top_stack_2[_e46];
+            BvhNode node_2 = _group_0_binding_8_cs[_e48];
+            float _e54 = hit_3.t;
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_4, world_inv_2, _e54);
+            if ((_e55 < 0.0)) {
+                continue;
+            }
+            if ((node_2.count == 0u)) {
+                BvhNode left_5 = _group_0_binding_8_cs[node_2.left_or_first];
+                BvhNode right_4 = _group_0_binding_8_cs[(node_2.left_or_first + 1u)];
+                float _e74 = hit_3.t;
+                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_4, world_inv_2, _e74);
+                float _e79 = hit_3.t;
+                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_4, world_inv_2, _e79);
+                uvec3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
+                s_2 = 0u;
+                bool loop_init_5 = true;
+                while(true) {
+                    if (!loop_init_5) {
+                        uint _e102 = s_2;
+                        s_2 = (_e102 + 1u);
+                    }
+                    loop_init_5 = false;
+                    uint _e85 = s_2;
+                    if ((_e85 < _e82.z)) {
+                        uint _e90 = top_2;
+                        local_17 = (_e90 < BVH_STACK);
+                    } else {
+                        local_17 = false;
+                    }
+                    bool _e94 = local_17;
+                    if (_e94) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e95 = top_2;
+                        uint _e97 = s_2;
+                        top_stack_2[_e95] = _e82[_e97];
+                        uint _e99 = top_2;
+                        top_2 = (_e99 + 1u);
+                    }
+                }
+                continue;
+            }
+            k_2 = 0u;
+            bool loop_init_6 = true;
+            while(true) {
+                if (!loop_init_6) {
+                    uint _e211 = k_2;
+                    k_2 = (_e211 + 1u);
+                }
+                loop_init_6 = false;
+                uint _e107 = k_2;
+                if ((_e107 < node_2.count)) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e111 = k_2;
+                    uint instance_index_3 = (node_2.left_or_first + _e111);
+                    BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_3];
+                    vec3 _e118 = bvh_transform(instance_2.world_to_object, origin_4, 1.0);
+                    vec3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
+                    vec3 _e122 = bvh_safe_direction(_e121);
+                    vec3 inv_2 = (vec3(1.0) / _e122);
+                    vec3 _e126 = bvh_safe_direction(_e121);
+                    Shear _e127 = bvh_shear(_e126);
+                    stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_2 = 1u;
+                    stack_2[0] = instance_2.blas_root;
+                    while(true) {
+                        uint _e134 = size_2;
+                        if ((_e134 > 0u)) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e137 = size_2;
+                            size_2 = (_e137 - 1u);
+                            uint _e141 = size_2;
+                            uint _e143 = stack_2[_e141];
+                            BvhNode n_2 = _group_0_binding_8_cs[_e143];
+                            float _e149 = hit_3.t;
+                            float _e150 = bvh_slab(n_2.lo, n_2.hi, _e118, inv_2, _e149);
+                            if ((_e150 < 0.0)) {
+                                continue;
+                            }
+                            if ((n_2.count == 0u)) {
+                                BvhNode left_6 = _group_0_binding_8_cs[n_2.left_or_first];
+                                BvhNode right_5 = _group_0_binding_8_cs[(n_2.left_or_first + 1u)];
+                                float _e169 = hit_3.t;
+                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
+                                float _e174 = hit_3.t;
+                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
+                                uvec3 _e177 = bvh_push_order(n_2.left_or_first, _e170, _e175);
+                                s_3 = 0u;
+                                bool loop_init_7 = true;
+                                while(true) {
+                                    if (!loop_init_7) {
+                                        uint _e197 = s_3;
+                                        s_3 = (_e197 + 1u);
+                                    }
+                                    loop_init_7 = false;
+                                    uint _e180 = s_3;
+                                    if ((_e180 < _e177.z)) {
+                                        uint _e185 = size_2;
+                                        local_18 = (_e185 < BVH_STACK);
+                                    } else {
+                                        local_18 = false;
+                                    }
+                                    bool _e189 = local_18;
+                                    if (_e189) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e190 = size_2;
+                                        uint _e192 = s_3;
+                                        stack_2[_e190] = _e177[_e192];
+                                        uint _e194 = size_2;
+                                        size_2 = (_e194 + 1u);
+                                    }
+                                }
+                                continue;
+                            }
+                            Hit _e200 = hit_3;
+                            Hit _e201 = bvh_leaf_triangles(n_2, _e118, _e121, _e127, instance_index_3, _e200, any_hit_3);
+                            hit_3 = _e201;
+                            if (any_hit_3) {
+                                uint _e205 = hit_3.triangle;
+                                local_19 = (_e205 != BVH_NO_HIT);
+                            } else {
+                                local_19 = false;
+                            }
+                            bool _e209 = local_19;
+                            if (_e209) {
+                                Hit _e210 = hit_3;
+                                return _e210;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e214 = hit_3;
+    return _e214;
+}
+
+void write_hit(uint i, Ray ray, bool any_hit_4) {
+    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_4);
     _group_0_binding_1_cs[(2u * i)] = uvec4(floatBitsToUint(_e9.t), floatBitsToUint(_e9.u), floatBitsToUint(_e9.v), (_e9.front ? 1u : 0u));
     _group_0_binding_1_cs[((2u * i) + 1u)] = uvec4(_e9.triangle, _e9.instance, 0u, 0u);
     return;

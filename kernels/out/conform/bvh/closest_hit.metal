@@ -75,7 +75,7 @@ typedef Ray type_14[1];
 typedef metal::uint4 type_16[1];
 constant uint BVH_NO_HIT = 4294967295u;
 constant uint BVH_STACK = 64u;
-constant uint BVH_TRAVERSAL = 0u;
+constant uint BVH_TRAVERSAL = 2u;
 constant uint WORKGROUP_SIZE = 64u;
 
 metal::float3 bvh_safe_direction(
@@ -594,7 +594,7 @@ Hit bvh_trace_entry(
     return _e254;
 }
 
-Hit bvh_trace(
+Hit bvh_trace_leaves(
     metal::float3 origin_3,
     metal::float3 direction_1,
     float t_max_in_1,
@@ -608,193 +608,235 @@ Hit bvh_trace(
     Hit hit_2 = {};
     type_13 top_stack_1 = {};
     uint top_1 = 0u;
+    BvhNode instances = {};
+    bool found_instances = {};
     uint s = {};
     bool local_14 = {};
     uint k_1 = {};
     type_13 stack_1 = {};
     uint size_1 = {};
+    BvhNode leaf_1 = {};
+    bool found_leaf = {};
     uint s_1 = {};
     bool local_15 = {};
     bool local_16 = {};
-    if (false) {
-        Hit _e8 = bvh_trace_entry(origin_3, direction_1, t_max_in_1, any_hit_2, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-        return _e8;
-    }
     hit_2 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
-    uint _e18 = bvh_params.instance_count;
-    if (_e18 == 0u) {
-        Hit _e21 = hit_2;
-        return _e21;
+    uint _e13 = bvh_params.instance_count;
+    if (_e13 == 0u) {
+        Hit _e16 = hit_2;
+        return _e16;
     }
-    metal::float3 _e22 = bvh_safe_direction(direction_1);
-    metal::float3 world_inv_1 = metal::float3(1.0) / _e22;
-    uint _e32 = bvh_params.tlas_root;
-    top_stack_1.inner[0] = _e32;
+    metal::float3 _e17 = bvh_safe_direction(direction_1);
+    metal::float3 world_inv_1 = metal::float3(1.0) / _e17;
+    uint _e27 = bvh_params.tlas_root;
+    top_stack_1.inner[0] = _e27;
     top_1 = 1u;
     uint2 loop_bound_6 = uint2(4294967295u);
     while(true) {
         if (metal::all(loop_bound_6 == uint2(0u))) { break; }
         loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
-        uint _e34 = top_1;
-        if (_e34 > 0u) {
+        uint _e29 = top_1;
+        if (_e29 > 0u) {
         } else {
             break;
         }
         {
-            uint _e37 = top_1;
-            top_1 = _e37 - 1u;
-            uint _e41 = top_1;
-            uint _e43 = top_stack_1.inner[metal::min(unsigned(_e41), 63u)];
-            BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e43), (_buffer_sizes.size1 - 0 - 32) / 32)];
-            float _e49 = hit_2.t;
-            float _e50 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv_1, _e49);
-            if (_e50 < 0.0) {
-                continue;
-            }
-            if (node_1.count == 0u) {
-                BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                float _e69 = hit_2.t;
-                float _e70 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e69);
-                float _e74 = hit_2.t;
-                float _e75 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e74);
-                metal::uint3 _e77 = bvh_push_order(node_1.left_or_first, _e70, _e75);
-                s = 0u;
-                uint2 loop_bound_7 = uint2(4294967295u);
-                bool loop_init_2 = true;
-                while(true) {
-                    if (metal::all(loop_bound_7 == uint2(0u))) { break; }
-                    loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-                    if (!loop_init_2) {
-                        uint _e97 = s;
-                        s = _e97 + 1u;
-                    }
-                    loop_init_2 = false;
-                    uint _e80 = s;
-                    if (_e80 < _e77.z) {
-                        uint _e85 = top_1;
-                        local_14 = _e85 < BVH_STACK;
-                    } else {
-                        local_14 = false;
-                    }
-                    bool _e89 = local_14;
-                    if (_e89) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e90 = top_1;
-                        uint _e92 = s;
-                        top_stack_1.inner[metal::min(unsigned(_e90), 63u)] = _e77[metal::min(unsigned(_e92), 2u)];
-                        uint _e94 = top_1;
-                        top_1 = _e94 + 1u;
-                    }
-                }
-                continue;
-            }
-            k_1 = 0u;
-            uint2 loop_bound_8 = uint2(4294967295u);
-            bool loop_init_3 = true;
+            instances = BvhNode {};
+            found_instances = false;
+            uint2 loop_bound_7 = uint2(4294967295u);
             while(true) {
-                if (metal::all(loop_bound_8 == uint2(0u))) { break; }
-                loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-                if (!loop_init_3) {
-                    uint _e206 = k_1;
-                    k_1 = _e206 + 1u;
-                }
-                loop_init_3 = false;
-                uint _e102 = k_1;
-                if (_e102 < node_1.count) {
+                if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+                loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+                uint _e36 = top_1;
+                if (_e36 > 0u) {
                 } else {
                     break;
                 }
                 {
-                    uint _e106 = k_1;
-                    uint instance_index_2 = node_1.left_or_first + _e106;
-                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e113 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
-                    metal::float3 _e116 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    metal::float3 _e117 = bvh_safe_direction(_e116);
-                    metal::float3 inv_1 = metal::float3(1.0) / _e117;
-                    metal::float3 _e121 = bvh_safe_direction(_e116);
-                    Shear _e122 = bvh_shear(_e121);
-                    stack_1 = type_13 {};
-                    size_1 = 1u;
-                    stack_1.inner[0] = instance_1.blas_root;
-                    uint2 loop_bound_9 = uint2(4294967295u);
+                    uint _e39 = top_1;
+                    top_1 = _e39 - 1u;
+                    uint _e43 = top_1;
+                    uint _e45 = top_stack_1.inner[metal::min(unsigned(_e43), 63u)];
+                    BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e45), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                    float _e51 = hit_2.t;
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv_1, _e51);
+                    if (_e52 < 0.0) {
+                        continue;
+                    }
+                    if (node_1.count != 0u) {
+                        instances = node_1;
+                        found_instances = true;
+                        break;
+                    }
+                    BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                    BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                    float _e72 = hit_2.t;
+                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e72);
+                    float _e77 = hit_2.t;
+                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e77);
+                    metal::uint3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
+                    s = 0u;
+                    uint2 loop_bound_8 = uint2(4294967295u);
+                    bool loop_init_2 = true;
                     while(true) {
-                        if (metal::all(loop_bound_9 == uint2(0u))) { break; }
-                        loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
-                        uint _e129 = size_1;
-                        if (_e129 > 0u) {
+                        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
+                        if (!loop_init_2) {
+                            uint _e100 = s;
+                            s = _e100 + 1u;
+                        }
+                        loop_init_2 = false;
+                        uint _e83 = s;
+                        if (_e83 < _e80.z) {
+                            uint _e88 = top_1;
+                            local_14 = _e88 < BVH_STACK;
+                        } else {
+                            local_14 = false;
+                        }
+                        bool _e92 = local_14;
+                        if (_e92) {
                         } else {
                             break;
                         }
                         {
-                            uint _e132 = size_1;
-                            size_1 = _e132 - 1u;
-                            uint _e136 = size_1;
-                            uint _e138 = stack_1.inner[metal::min(unsigned(_e136), 63u)];
-                            BvhNode n_1 = bvh_nodes[metal::min(unsigned(_e138), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                            float _e144 = hit_2.t;
-                            float _e145 = bvh_slab(n_1.lo, n_1.hi, _e113, inv_1, _e144);
-                            if (_e145 < 0.0) {
-                                continue;
-                            }
-                            if (n_1.count == 0u) {
-                                BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                float _e164 = hit_2.t;
-                                float _e165 = bvh_slab(left_4.lo, left_4.hi, _e113, inv_1, _e164);
-                                float _e169 = hit_2.t;
-                                float _e170 = bvh_slab(right_3.lo, right_3.hi, _e113, inv_1, _e169);
-                                metal::uint3 _e172 = bvh_push_order(n_1.left_or_first, _e165, _e170);
-                                s_1 = 0u;
-                                uint2 loop_bound_10 = uint2(4294967295u);
-                                bool loop_init_4 = true;
-                                while(true) {
-                                    if (metal::all(loop_bound_10 == uint2(0u))) { break; }
-                                    loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-                                    if (!loop_init_4) {
-                                        uint _e192 = s_1;
-                                        s_1 = _e192 + 1u;
+                            uint _e93 = top_1;
+                            uint _e95 = s;
+                            top_stack_1.inner[metal::min(unsigned(_e93), 63u)] = _e80[metal::min(unsigned(_e95), 2u)];
+                            uint _e97 = top_1;
+                            top_1 = _e97 + 1u;
+                        }
+                    }
+                }
+            }
+            bool _e103 = found_instances;
+            if (!(_e103)) {
+                continue;
+            }
+            k_1 = 0u;
+            uint2 loop_bound_9 = uint2(4294967295u);
+            bool loop_init_3 = true;
+            while(true) {
+                if (metal::all(loop_bound_9 == uint2(0u))) { break; }
+                loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
+                if (!loop_init_3) {
+                    uint _e223 = k_1;
+                    k_1 = _e223 + 1u;
+                }
+                loop_init_3 = false;
+                uint _e107 = k_1;
+                uint _e109 = instances.count;
+                if (_e107 < _e109) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e112 = instances.left_or_first;
+                    uint _e113 = k_1;
+                    uint instance_index_2 = _e112 + _e113;
+                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    metal::float3 _e120 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
+                    metal::float3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
+                    metal::float3 _e124 = bvh_safe_direction(_e123);
+                    metal::float3 inv_1 = metal::float3(1.0) / _e124;
+                    metal::float3 _e128 = bvh_safe_direction(_e123);
+                    Shear _e129 = bvh_shear(_e128);
+                    stack_1 = type_13 {};
+                    size_1 = 1u;
+                    stack_1.inner[0] = instance_1.blas_root;
+                    uint2 loop_bound_10 = uint2(4294967295u);
+                    while(true) {
+                        if (metal::all(loop_bound_10 == uint2(0u))) { break; }
+                        loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
+                        uint _e136 = size_1;
+                        if (_e136 > 0u) {
+                        } else {
+                            break;
+                        }
+                        {
+                            leaf_1 = BvhNode {};
+                            found_leaf = false;
+                            uint2 loop_bound_11 = uint2(4294967295u);
+                            while(true) {
+                                if (metal::all(loop_bound_11 == uint2(0u))) { break; }
+                                loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
+                                uint _e143 = size_1;
+                                if (_e143 > 0u) {
+                                } else {
+                                    break;
+                                }
+                                {
+                                    uint _e146 = size_1;
+                                    size_1 = _e146 - 1u;
+                                    uint _e150 = size_1;
+                                    uint _e152 = stack_1.inner[metal::min(unsigned(_e150), 63u)];
+                                    BvhNode n_1 = bvh_nodes[metal::min(unsigned(_e152), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e158 = hit_2.t;
+                                    float _e159 = bvh_slab(n_1.lo, n_1.hi, _e120, inv_1, _e158);
+                                    if (_e159 < 0.0) {
+                                        continue;
                                     }
-                                    loop_init_4 = false;
-                                    uint _e175 = s_1;
-                                    if (_e175 < _e172.z) {
-                                        uint _e180 = size_1;
-                                        local_15 = _e180 < BVH_STACK;
-                                    } else {
-                                        local_15 = false;
-                                    }
-                                    bool _e184 = local_15;
-                                    if (_e184) {
-                                    } else {
+                                    if (n_1.count != 0u) {
+                                        leaf_1 = n_1;
+                                        found_leaf = true;
                                         break;
                                     }
-                                    {
-                                        uint _e185 = size_1;
-                                        uint _e187 = s_1;
-                                        stack_1.inner[metal::min(unsigned(_e185), 63u)] = _e172[metal::min(unsigned(_e187), 2u)];
-                                        uint _e189 = size_1;
-                                        size_1 = _e189 + 1u;
+                                    BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e179 = hit_2.t;
+                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
+                                    float _e184 = hit_2.t;
+                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
+                                    metal::uint3 _e187 = bvh_push_order(n_1.left_or_first, _e180, _e185);
+                                    s_1 = 0u;
+                                    uint2 loop_bound_12 = uint2(4294967295u);
+                                    bool loop_init_4 = true;
+                                    while(true) {
+                                        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
+                                        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
+                                        if (!loop_init_4) {
+                                            uint _e207 = s_1;
+                                            s_1 = _e207 + 1u;
+                                        }
+                                        loop_init_4 = false;
+                                        uint _e190 = s_1;
+                                        if (_e190 < _e187.z) {
+                                            uint _e195 = size_1;
+                                            local_15 = _e195 < BVH_STACK;
+                                        } else {
+                                            local_15 = false;
+                                        }
+                                        bool _e199 = local_15;
+                                        if (_e199) {
+                                        } else {
+                                            break;
+                                        }
+                                        {
+                                            uint _e200 = size_1;
+                                            uint _e202 = s_1;
+                                            stack_1.inner[metal::min(unsigned(_e200), 63u)] = _e187[metal::min(unsigned(_e202), 2u)];
+                                            uint _e204 = size_1;
+                                            size_1 = _e204 + 1u;
+                                        }
                                     }
                                 }
-                                continue;
                             }
-                            Hit _e195 = hit_2;
-                            Hit _e196 = bvh_leaf_triangles(n_1, _e113, _e116, _e122, instance_index_2, _e195, any_hit_2, bvh_triangles, _buffer_sizes);
-                            hit_2 = _e196;
-                            if (any_hit_2) {
-                                uint _e200 = hit_2.triangle;
-                                local_16 = _e200 != BVH_NO_HIT;
-                            } else {
-                                local_16 = false;
-                            }
-                            bool _e204 = local_16;
-                            if (_e204) {
-                                Hit _e205 = hit_2;
-                                return _e205;
+                            bool _e210 = found_leaf;
+                            if (_e210) {
+                                BvhNode _e211 = leaf_1;
+                                Hit _e212 = hit_2;
+                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_2, bvh_triangles, _buffer_sizes);
+                                hit_2 = _e213;
+                                if (any_hit_2) {
+                                    uint _e217 = hit_2.triangle;
+                                    local_16 = _e217 != BVH_NO_HIT;
+                                } else {
+                                    local_16 = false;
+                                }
+                                bool _e221 = local_16;
+                                if (_e221) {
+                                    Hit _e222 = hit_2;
+                                    return _e222;
+                                }
                             }
                         }
                     }
@@ -802,14 +844,230 @@ Hit bvh_trace(
             }
         }
     }
-    Hit _e209 = hit_2;
-    return _e209;
+    Hit _e226 = hit_2;
+    return _e226;
+}
+
+Hit bvh_trace(
+    metal::float3 origin_4,
+    metal::float3 direction_2,
+    float t_max_in_2,
+    bool any_hit_3,
+    constant BvhParams& bvh_params,
+    device type_4 const& bvh_nodes,
+    device type_5 const& bvh_triangles,
+    device type_6 const& bvh_instances,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    Hit hit_3 = {};
+    type_13 top_stack_2 = {};
+    uint top_2 = 0u;
+    uint s_2 = {};
+    bool local_17 = {};
+    uint k_2 = {};
+    type_13 stack_2 = {};
+    uint size_2 = {};
+    uint s_3 = {};
+    bool local_18 = {};
+    bool local_19 = {};
+    if (false) {
+        Hit _e8 = bvh_trace_entry(origin_4, direction_2, t_max_in_2, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        return _e8;
+    }
+    if (true) {
+        Hit _e13 = bvh_trace_leaves(origin_4, direction_2, t_max_in_2, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        return _e13;
+    }
+    hit_3 = Hit {t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
+    uint _e23 = bvh_params.instance_count;
+    if (_e23 == 0u) {
+        Hit _e26 = hit_3;
+        return _e26;
+    }
+    metal::float3 _e27 = bvh_safe_direction(direction_2);
+    metal::float3 world_inv_2 = metal::float3(1.0) / _e27;
+    uint _e37 = bvh_params.tlas_root;
+    top_stack_2.inner[0] = _e37;
+    top_2 = 1u;
+    uint2 loop_bound_13 = uint2(4294967295u);
+    while(true) {
+        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
+        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        uint _e39 = top_2;
+        if (_e39 > 0u) {
+        } else {
+            break;
+        }
+        {
+            uint _e42 = top_2;
+            top_2 = _e42 - 1u;
+            uint _e46 = top_2;
+            uint _e48 = top_stack_2.inner[metal::min(unsigned(_e46), 63u)];
+            BvhNode node_2 = bvh_nodes[metal::min(unsigned(_e48), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            float _e54 = hit_3.t;
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_4, world_inv_2, _e54);
+            if (_e55 < 0.0) {
+                continue;
+            }
+            if (node_2.count == 0u) {
+                BvhNode left_5 = bvh_nodes[metal::min(unsigned(node_2.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_4 = bvh_nodes[metal::min(unsigned(node_2.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                float _e74 = hit_3.t;
+                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_4, world_inv_2, _e74);
+                float _e79 = hit_3.t;
+                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_4, world_inv_2, _e79);
+                metal::uint3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
+                s_2 = 0u;
+                uint2 loop_bound_14 = uint2(4294967295u);
+                bool loop_init_5 = true;
+                while(true) {
+                    if (metal::all(loop_bound_14 == uint2(0u))) { break; }
+                    loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+                    if (!loop_init_5) {
+                        uint _e102 = s_2;
+                        s_2 = _e102 + 1u;
+                    }
+                    loop_init_5 = false;
+                    uint _e85 = s_2;
+                    if (_e85 < _e82.z) {
+                        uint _e90 = top_2;
+                        local_17 = _e90 < BVH_STACK;
+                    } else {
+                        local_17 = false;
+                    }
+                    bool _e94 = local_17;
+                    if (_e94) {
+                    } else {
+                        break;
+                    }
+                    {
+                        uint _e95 = top_2;
+                        uint _e97 = s_2;
+                        top_stack_2.inner[metal::min(unsigned(_e95), 63u)] = _e82[metal::min(unsigned(_e97), 2u)];
+                        uint _e99 = top_2;
+                        top_2 = _e99 + 1u;
+                    }
+                }
+                continue;
+            }
+            k_2 = 0u;
+            uint2 loop_bound_15 = uint2(4294967295u);
+            bool loop_init_6 = true;
+            while(true) {
+                if (metal::all(loop_bound_15 == uint2(0u))) { break; }
+                loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
+                if (!loop_init_6) {
+                    uint _e211 = k_2;
+                    k_2 = _e211 + 1u;
+                }
+                loop_init_6 = false;
+                uint _e107 = k_2;
+                if (_e107 < node_2.count) {
+                } else {
+                    break;
+                }
+                {
+                    uint _e111 = k_2;
+                    uint instance_index_3 = node_2.left_or_first + _e111;
+                    BvhInstance instance_2 = bvh_instances[metal::min(unsigned(instance_index_3), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    metal::float3 _e118 = bvh_transform(instance_2.world_to_object, origin_4, 1.0);
+                    metal::float3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
+                    metal::float3 _e122 = bvh_safe_direction(_e121);
+                    metal::float3 inv_2 = metal::float3(1.0) / _e122;
+                    metal::float3 _e126 = bvh_safe_direction(_e121);
+                    Shear _e127 = bvh_shear(_e126);
+                    stack_2 = type_13 {};
+                    size_2 = 1u;
+                    stack_2.inner[0] = instance_2.blas_root;
+                    uint2 loop_bound_16 = uint2(4294967295u);
+                    while(true) {
+                        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
+                        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+                        uint _e134 = size_2;
+                        if (_e134 > 0u) {
+                        } else {
+                            break;
+                        }
+                        {
+                            uint _e137 = size_2;
+                            size_2 = _e137 - 1u;
+                            uint _e141 = size_2;
+                            uint _e143 = stack_2.inner[metal::min(unsigned(_e141), 63u)];
+                            BvhNode n_2 = bvh_nodes[metal::min(unsigned(_e143), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e149 = hit_3.t;
+                            float _e150 = bvh_slab(n_2.lo, n_2.hi, _e118, inv_2, _e149);
+                            if (_e150 < 0.0) {
+                                continue;
+                            }
+                            if (n_2.count == 0u) {
+                                BvhNode left_6 = bvh_nodes[metal::min(unsigned(n_2.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                BvhNode right_5 = bvh_nodes[metal::min(unsigned(n_2.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                float _e169 = hit_3.t;
+                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
+                                float _e174 = hit_3.t;
+                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
+                                metal::uint3 _e177 = bvh_push_order(n_2.left_or_first, _e170, _e175);
+                                s_3 = 0u;
+                                uint2 loop_bound_17 = uint2(4294967295u);
+                                bool loop_init_7 = true;
+                                while(true) {
+                                    if (metal::all(loop_bound_17 == uint2(0u))) { break; }
+                                    loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
+                                    if (!loop_init_7) {
+                                        uint _e197 = s_3;
+                                        s_3 = _e197 + 1u;
+                                    }
+                                    loop_init_7 = false;
+                                    uint _e180 = s_3;
+                                    if (_e180 < _e177.z) {
+                                        uint _e185 = size_2;
+                                        local_18 = _e185 < BVH_STACK;
+                                    } else {
+                                        local_18 = false;
+                                    }
+                                    bool _e189 = local_18;
+                                    if (_e189) {
+                                    } else {
+                                        break;
+                                    }
+                                    {
+                                        uint _e190 = size_2;
+                                        uint _e192 = s_3;
+                                        stack_2.inner[metal::min(unsigned(_e190), 63u)] = _e177[metal::min(unsigned(_e192), 2u)];
+                                        uint _e194 = size_2;
+                                        size_2 = _e194 + 1u;
+                                    }
+                                }
+                                continue;
+                            }
+                            Hit _e200 = hit_3;
+                            Hit _e201 = bvh_leaf_triangles(n_2, _e118, _e121, _e127, instance_index_3, _e200, any_hit_3, bvh_triangles, _buffer_sizes);
+                            hit_3 = _e201;
+                            if (any_hit_3) {
+                                uint _e205 = hit_3.triangle;
+                                local_19 = _e205 != BVH_NO_HIT;
+                            } else {
+                                local_19 = false;
+                            }
+                            bool _e209 = local_19;
+                            if (_e209) {
+                                Hit _e210 = hit_3;
+                                return _e210;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+    Hit _e214 = hit_3;
+    return _e214;
 }
 
 void write_hit(
     uint i,
     Ray ray,
-    bool any_hit_3,
+    bool any_hit_4,
     constant BvhParams& bvh_params,
     device type_4 const& bvh_nodes,
     device type_5 const& bvh_triangles,
@@ -817,7 +1075,7 @@ void write_hit(
     device type_16& hits,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+    Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_4, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
     hits[metal::min(unsigned(2u * i), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::uint4(as_type<uint>(_e9.t), as_type<uint>(_e9.u), as_type<uint>(_e9.v), _e9.front ? 1u : 0u);
     hits[metal::min(unsigned((2u * i) + 1u), (_buffer_sizes.size5 - 0 - 16) / 16)] = metal::uint4(_e9.triangle, _e9.instance, 0u, 0u);
     return;

@@ -24,7 +24,7 @@ const ROUNDS: usize = 9;
 
 /// The variants: the previous kernel, each change alone, all of them,
 /// and the default.
-pub fn variants() -> [(&'static str, TraceOptions); 7] {
+pub fn variants() -> [(&'static str, TraceOptions); 8] {
     let p = TraceOptions::PREVIOUS;
     [
         ("previous", p),
@@ -39,6 +39,13 @@ pub fn variants() -> [(&'static str, TraceOptions); 7] {
             "entry distances",
             TraceOptions {
                 entry_distances: true,
+                ..p
+            },
+        ),
+        (
+            "gathered leaves",
+            TraceOptions {
+                gathered_leaves: true,
                 ..p
             },
         ),
