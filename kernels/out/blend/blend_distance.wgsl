@@ -581,8 +581,9 @@ struct CachedRay {
 // kernel runs. lavapipe (Mesa 22.3) compiles a variant of a kernel for each
 // value of a uniform it judges worth inlining as a constant, and read at
 // constant offsets the rotation, new every update, was one: both blends
-// were compiled again every update (LLVM; about 1.3 MB an update, held until the
-// device went; kernels/README.md). The index is 0 whenever rays are bound.
+// were compiled again every update (LLVM; about 1.3 MB an update, held
+// until the device went; kernels/README.md). The index is 0 whenever rays
+// are bound.
 fn update_rotation() -> mat3x3f {
     let c = select(0u, 1u, arrayLength(&ray_data) == 0u);
     return mat3x3f(volume.rotation[c], volume.rotation[c + 1u], volume.rotation[c + 2u]);

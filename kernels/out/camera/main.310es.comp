@@ -46,6 +46,12 @@ struct Shear {
     uint kz;
     vec3 s;
 };
+struct InstanceRay {
+    vec3 o;
+    vec3 d;
+    vec3 inv;
+    Shear sh;
+};
 struct VolumeParams {
     mat3x3 rotation;
     vec3 origin;
@@ -174,21 +180,21 @@ layout(std430, binding = 3) readonly buffer type_6_block_3Compute { BvhInstance 
 
 layout(std140, binding = 3) uniform VolumeParams_block_4Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 6) readonly buffer type_16_block_5Compute { uint _group_0_binding_15_cs[]; };
+layout(std430, binding = 6) readonly buffer type_18_block_5Compute { uint _group_0_binding_15_cs[]; };
 
-layout(std430, binding = 7) readonly buffer type_16_block_6Compute { uint _group_0_binding_16_cs[]; };
+layout(std430, binding = 7) readonly buffer type_18_block_6Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 8) readonly buffer type_17_block_7Compute { vec4 _group_0_binding_17_cs[]; };
+layout(std430, binding = 8) readonly buffer type_19_block_7Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 4) readonly buffer type_18_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+layout(std430, binding = 4) readonly buffer type_20_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
 
-layout(std430, binding = 5) readonly buffer type_19_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
+layout(std430, binding = 5) readonly buffer type_21_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
 
 layout(std140, binding = 2) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
 
-layout(std430, binding = 9) readonly buffer type_20_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
+layout(std430, binding = 9) readonly buffer type_22_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
 
-layout(std430, binding = 0) buffer type_16_block_12Compute { uint _group_0_binding_0_cs[]; };
+layout(std430, binding = 0) buffer type_18_block_12Compute { uint _group_0_binding_0_cs[]; };
 
 layout(std140, binding = 0) uniform Camera_block_13Compute { Camera _group_0_binding_2_cs; };
 
@@ -404,29 +410,76 @@ Hit bvh_leaf_triangles(BvhNode leaf, vec3 o, vec3 d_2, Shear sh_1, uint instance
     return _e46;
 }
 
-Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_1) {
+InstanceRay bvh_instance_ray(BvhInstance instance, vec3 origin_3, vec3 direction) {
+    vec3 _e5 = bvh_transform(instance.world_to_object, origin_3, 1.0);
+    vec3 _e8 = bvh_transform(instance.world_to_object, direction, 0.0);
+    vec3 _e9 = bvh_safe_direction(_e8);
+    vec3 _e13 = bvh_safe_direction(_e8);
+    Shear _e14 = bvh_shear(_e13);
+    return InstanceRay(_e5, _e8, (vec3(1.0) / _e9), _e14);
+}
+
+void bvh_push_children(BvhNode n, vec3 o_1, vec3 inv, float t_max_2, inout uint stack[64], inout uint size) {
+    uint s = 0u;
+    bool local_13 = false;
+    BvhNode left_1 = _group_0_binding_8_cs[n.left_or_first];
+    BvhNode right = _group_0_binding_8_cs[(n.left_or_first + 1u)];
+    float _e18 = bvh_slab(left_1.lo, left_1.hi, o_1, inv, t_max_2);
+    float _e21 = bvh_slab(right.lo, right.hi, o_1, inv, t_max_2);
+    uvec3 _e23 = bvh_push_order(n.left_or_first, _e18, _e21);
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e43 = s;
+            s = (_e43 + 1u);
+        }
+        loop_init_1 = false;
+        uint _e26 = s;
+        if ((_e26 < _e23.z)) {
+            uint _e31 = size;
+            local_13 = (_e31 < BVH_STACK);
+        } else {
+            local_13 = false;
+        }
+        bool _e35 = local_13;
+        if (_e35) {
+        } else {
+            break;
+        }
+        {
+            uint _e36 = size;
+            uint _e38 = s;
+            stack[_e36] = _e23[_e38];
+            uint _e40 = size;
+            size = (_e40 + 1u);
+        }
+    }
+    return;
+}
+
+Hit bvh_trace_entry(vec3 origin_4, vec3 direction_1, float t_max_in, bool any_hit_1) {
     Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uvec2 top_stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
     uint top = 0u;
     BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool live = false;
-    bool local_13 = false;
+    bool local_14 = false;
     uvec2 far = uvec2(0u);
     uint k = 0u;
-    uvec2 stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-    uint size = 0u;
-    BvhNode n = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    uvec2 stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+    uint size_1 = 0u;
+    BvhNode n_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool inside = false;
-    bool local_14 = false;
-    uvec2 far_1 = uvec2(0u);
     bool local_15 = false;
+    uvec2 far_1 = uvec2(0u);
+    bool local_16 = false;
     hit_1 = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
         Hit _e16 = hit_1;
         return _e16;
     }
-    vec3 _e17 = bvh_safe_direction(direction);
+    vec3 _e17 = bvh_safe_direction(direction_1);
     vec3 world_inv = (vec3(1.0) / _e17);
     uint _e27 = _group_0_binding_7_cs.tlas_root;
     BvhNode _e29 = _group_0_binding_8_cs[_e27];
@@ -434,7 +487,7 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
     vec3 _e32 = node.lo;
     vec3 _e34 = node.hi;
     float _e36 = hit_1.t;
-    float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
+    float _e37 = bvh_slab(_e32, _e34, origin_4, world_inv, _e36);
     live = (_e37 >= 0.0);
     while(true) {
         bool _e41 = live;
@@ -446,24 +499,24 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
             uint _e43 = node.count;
             if ((_e43 == 0u)) {
                 uint first = node.left_or_first;
-                BvhNode left_1 = _group_0_binding_8_cs[first];
-                BvhNode right = _group_0_binding_8_cs[(first + 1u)];
+                BvhNode left_2 = _group_0_binding_8_cs[first];
+                BvhNode right_1 = _group_0_binding_8_cs[(first + 1u)];
                 float _e59 = hit_1.t;
-                float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
+                float _e60 = bvh_slab(left_2.lo, left_2.hi, origin_4, world_inv, _e59);
                 float _e64 = hit_1.t;
-                float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
+                float _e65 = bvh_slab(right_1.lo, right_1.hi, origin_4, world_inv, _e64);
                 if ((_e60 >= 0.0)) {
-                    local_13 = (_e65 >= 0.0);
+                    local_14 = (_e65 >= 0.0);
                 } else {
-                    local_13 = false;
+                    local_14 = false;
                 }
-                bool _e73 = local_13;
+                bool _e73 = local_14;
                 if (_e73) {
                     far = uvec2((first + 1u), floatBitsToUint(_e65));
-                    node = left_1;
+                    node = left_2;
                     if ((_e60 > _e65)) {
                         far = uvec2(first, floatBitsToUint(_e60));
-                        node = right;
+                        node = right_1;
                     }
                     uint _e82 = top;
                     if ((_e82 < BVH_STACK)) {
@@ -476,22 +529,22 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                     continue;
                 }
                 if ((_e60 >= 0.0)) {
-                    node = left_1;
+                    node = left_2;
                     continue;
                 }
                 if ((_e65 >= 0.0)) {
-                    node = right;
+                    node = right_1;
                     continue;
                 }
             } else {
                 k = 0u;
-                bool loop_init_1 = true;
+                bool loop_init_2 = true;
                 while(true) {
-                    if (!loop_init_1) {
-                        uint _e228 = k;
-                        k = (_e228 + 1u);
+                    if (!loop_init_2) {
+                        uint _e221 = k;
+                        k = (_e221 + 1u);
                     }
-                    loop_init_1 = false;
+                    loop_init_2 = false;
                     uint _e97 = k;
                     uint _e99 = node.count;
                     if ((_e97 < _e99)) {
@@ -502,104 +555,103 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                         uint _e102 = node.left_or_first;
                         uint _e103 = k;
                         uint instance_index_1 = (_e102 + _e103);
-                        BvhInstance instance = _group_0_binding_10_cs[instance_index_1];
-                        vec3 _e110 = bvh_transform(instance.world_to_object, origin_3, 1.0);
-                        vec3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
-                        vec3 _e114 = bvh_safe_direction(_e113);
-                        vec3 inv = (vec3(1.0) / _e114);
-                        vec3 _e118 = bvh_safe_direction(_e113);
-                        Shear _e119 = bvh_shear(_e118);
-                        stack = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-                        size = 0u;
-                        BvhNode _e127 = _group_0_binding_8_cs[instance.blas_root];
-                        n = _e127;
-                        vec3 _e130 = n.lo;
-                        vec3 _e132 = n.hi;
-                        float _e134 = hit_1.t;
-                        float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
-                        inside = (_e135 >= 0.0);
+                        BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
+                        InstanceRay _e108 = bvh_instance_ray(instance_1, origin_4, direction_1);
+                        vec3 o_2 = _e108.o;
+                        vec3 d_8 = _e108.d;
+                        vec3 inv_1 = _e108.inv;
+                        Shear sh_2 = _e108.sh;
+                        stack_1 = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+                        size_1 = 0u;
+                        BvhNode _e120 = _group_0_binding_8_cs[instance_1.blas_root];
+                        n_1 = _e120;
+                        vec3 _e123 = n_1.lo;
+                        vec3 _e125 = n_1.hi;
+                        float _e127 = hit_1.t;
+                        float _e128 = bvh_slab(_e123, _e125, o_2, inv_1, _e127);
+                        inside = (_e128 >= 0.0);
                         while(true) {
-                            bool _e139 = inside;
-                            if (_e139) {
+                            bool _e132 = inside;
+                            if (_e132) {
                             } else {
                                 break;
                             }
                             {
-                                uint _e141 = n.count;
-                                if ((_e141 == 0u)) {
-                                    uint first_1 = n.left_or_first;
-                                    BvhNode left_2 = _group_0_binding_8_cs[first_1];
-                                    BvhNode right_1 = _group_0_binding_8_cs[(first_1 + 1u)];
-                                    float _e157 = hit_1.t;
-                                    float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
-                                    float _e162 = hit_1.t;
-                                    float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
-                                    if ((_e158 >= 0.0)) {
-                                        local_14 = (_e163 >= 0.0);
-                                    } else {
-                                        local_14 = false;
-                                    }
-                                    bool _e171 = local_14;
-                                    if (_e171) {
-                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e163));
-                                        n = left_2;
-                                        if ((_e158 > _e163)) {
-                                            far_1 = uvec2(first_1, floatBitsToUint(_e158));
-                                            n = right_1;
-                                        }
-                                        uint _e180 = size;
-                                        if ((_e180 < BVH_STACK)) {
-                                            uint _e183 = size;
-                                            uvec2 _e185 = far_1;
-                                            stack[_e183] = _e185;
-                                            uint _e186 = size;
-                                            size = (_e186 + 1u);
-                                        }
-                                        continue;
-                                    }
-                                    if ((_e158 >= 0.0)) {
-                                        n = left_2;
-                                        continue;
-                                    }
-                                    if ((_e163 >= 0.0)) {
-                                        n = right_1;
-                                        continue;
-                                    }
-                                } else {
-                                    BvhNode _e193 = n;
-                                    Hit _e194 = hit_1;
-                                    Hit _e195 = bvh_leaf_triangles(_e193, _e110, _e113, _e119, instance_index_1, _e194, any_hit_1);
-                                    hit_1 = _e195;
-                                    if (any_hit_1) {
-                                        uint _e199 = hit_1.triangle;
-                                        local_15 = (_e199 != BVH_NO_HIT);
+                                uint _e134 = n_1.count;
+                                if ((_e134 == 0u)) {
+                                    uint first_1 = n_1.left_or_first;
+                                    BvhNode left_3 = _group_0_binding_8_cs[first_1];
+                                    BvhNode right_2 = _group_0_binding_8_cs[(first_1 + 1u)];
+                                    float _e150 = hit_1.t;
+                                    float _e151 = bvh_slab(left_3.lo, left_3.hi, o_2, inv_1, _e150);
+                                    float _e155 = hit_1.t;
+                                    float _e156 = bvh_slab(right_2.lo, right_2.hi, o_2, inv_1, _e155);
+                                    if ((_e151 >= 0.0)) {
+                                        local_15 = (_e156 >= 0.0);
                                     } else {
                                         local_15 = false;
                                     }
-                                    bool _e203 = local_15;
-                                    if (_e203) {
-                                        Hit _e204 = hit_1;
-                                        return _e204;
+                                    bool _e164 = local_15;
+                                    if (_e164) {
+                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e156));
+                                        n_1 = left_3;
+                                        if ((_e151 > _e156)) {
+                                            far_1 = uvec2(first_1, floatBitsToUint(_e151));
+                                            n_1 = right_2;
+                                        }
+                                        uint _e173 = size_1;
+                                        if ((_e173 < BVH_STACK)) {
+                                            uint _e176 = size_1;
+                                            uvec2 _e178 = far_1;
+                                            stack_1[_e176] = _e178;
+                                            uint _e179 = size_1;
+                                            size_1 = (_e179 + 1u);
+                                        }
+                                        continue;
+                                    }
+                                    if ((_e151 >= 0.0)) {
+                                        n_1 = left_3;
+                                        continue;
+                                    }
+                                    if ((_e156 >= 0.0)) {
+                                        n_1 = right_2;
+                                        continue;
+                                    }
+                                } else {
+                                    BvhNode _e186 = n_1;
+                                    Hit _e187 = hit_1;
+                                    Hit _e188 = bvh_leaf_triangles(_e186, o_2, d_8, sh_2, instance_index_1, _e187, any_hit_1);
+                                    hit_1 = _e188;
+                                    if (any_hit_1) {
+                                        uint _e192 = hit_1.triangle;
+                                        local_16 = (_e192 != BVH_NO_HIT);
+                                    } else {
+                                        local_16 = false;
+                                    }
+                                    bool _e196 = local_16;
+                                    if (_e196) {
+                                        Hit _e197 = hit_1;
+                                        return _e197;
                                     }
                                 }
                                 inside = false;
                                 while(true) {
-                                    uint _e206 = size;
-                                    if ((_e206 > 0u)) {
+                                    uint _e199 = size_1;
+                                    if ((_e199 > 0u)) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e209 = size;
-                                        size = (_e209 - 1u);
-                                        uint _e212 = size;
-                                        uint _e215 = stack[_e212].y;
-                                        float _e218 = hit_1.t;
-                                        if ((uintBitsToFloat(_e215) <= _e218)) {
-                                            uint _e221 = size;
-                                            uint _e224 = stack[_e221].x;
-                                            BvhNode _e226 = _group_0_binding_8_cs[_e224];
-                                            n = _e226;
+                                        uint _e202 = size_1;
+                                        size_1 = (_e202 - 1u);
+                                        uint _e205 = size_1;
+                                        uint _e208 = stack_1[_e205].y;
+                                        float _e211 = hit_1.t;
+                                        if ((uintBitsToFloat(_e208) <= _e211)) {
+                                            uint _e214 = size_1;
+                                            uint _e217 = stack_1[_e214].x;
+                                            BvhNode _e219 = _group_0_binding_8_cs[_e217];
+                                            n_1 = _e219;
                                             inside = true;
                                             break;
                                         }
@@ -612,22 +664,22 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
             }
             live = false;
             while(true) {
-                uint _e232 = top;
-                if ((_e232 > 0u)) {
+                uint _e225 = top;
+                if ((_e225 > 0u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e235 = top;
-                    top = (_e235 - 1u);
-                    uint _e238 = top;
-                    uint _e241 = top_stack[_e238].y;
-                    float _e244 = hit_1.t;
-                    if ((uintBitsToFloat(_e241) <= _e244)) {
-                        uint _e247 = top;
-                        uint _e250 = top_stack[_e247].x;
-                        BvhNode _e252 = _group_0_binding_8_cs[_e250];
-                        node = _e252;
+                    uint _e228 = top;
+                    top = (_e228 - 1u);
+                    uint _e231 = top;
+                    uint _e234 = top_stack[_e231].y;
+                    float _e237 = hit_1.t;
+                    if ((uintBitsToFloat(_e234) <= _e237)) {
+                        uint _e240 = top;
+                        uint _e243 = top_stack[_e240].x;
+                        BvhNode _e245 = _group_0_binding_8_cs[_e243];
+                        node = _e245;
                         live = true;
                         break;
                     }
@@ -635,33 +687,29 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
             }
         }
     }
-    Hit _e254 = hit_1;
-    return _e254;
+    Hit _e247 = hit_1;
+    return _e247;
 }
 
-Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2) {
+Hit bvh_trace_leaves(vec3 origin_5, vec3 direction_2, float t_max_in_1, bool any_hit_2) {
     Hit hit_2 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_1 = 0u;
     BvhNode instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool found_instances = false;
-    uint s = 0u;
-    bool local_16 = false;
     uint k_1 = 0u;
-    uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-    uint size_1 = 0u;
+    uint stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_2 = 0u;
     BvhNode leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool found_leaf = false;
-    uint s_1 = 0u;
     bool local_17 = false;
-    bool local_18 = false;
     hit_2 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
         Hit _e16 = hit_2;
         return _e16;
     }
-    vec3 _e17 = bvh_safe_direction(direction_1);
+    vec3 _e17 = bvh_safe_direction(direction_2);
     vec3 world_inv_1 = (vec3(1.0) / _e17);
     uint _e27 = _group_0_binding_7_cs.tlas_root;
     top_stack_1[0] = _e27;
@@ -688,7 +736,7 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any
                     uint _e45 = top_stack_1[_e43];
                     BvhNode node_1 = _group_0_binding_8_cs[_e45];
                     float _e51 = hit_2.t;
-                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e51);
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_5, world_inv_1, _e51);
                     if ((_e52 < 0.0)) {
                         continue;
                     }
@@ -697,78 +745,40 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any
                         found_instances = true;
                         break;
                     }
-                    BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
-                    BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
-                    float _e72 = hit_2.t;
-                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e72);
-                    float _e77 = hit_2.t;
-                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e77);
-                    uvec3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
-                    s = 0u;
-                    bool loop_init_2 = true;
-                    while(true) {
-                        if (!loop_init_2) {
-                            uint _e100 = s;
-                            s = (_e100 + 1u);
-                        }
-                        loop_init_2 = false;
-                        uint _e83 = s;
-                        if ((_e83 < _e80.z)) {
-                            uint _e88 = top_1;
-                            local_16 = (_e88 < BVH_STACK);
-                        } else {
-                            local_16 = false;
-                        }
-                        bool _e92 = local_16;
-                        if (_e92) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e93 = top_1;
-                            uint _e95 = s;
-                            top_stack_1[_e93] = _e80[_e95];
-                            uint _e97 = top_1;
-                            top_1 = (_e97 + 1u);
-                        }
-                    }
+                    float _e60 = hit_2.t;
+                    bvh_push_children(node_1, origin_5, world_inv_1, _e60, top_stack_1, top_1);
                 }
             }
-            bool _e103 = found_instances;
-            if (!(_e103)) {
+            bool _e61 = found_instances;
+            if (!(_e61)) {
                 continue;
             }
             k_1 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e223 = k_1;
-                    k_1 = (_e223 + 1u);
+                    uint _e135 = k_1;
+                    k_1 = (_e135 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e107 = k_1;
-                uint _e109 = instances.count;
-                if ((_e107 < _e109)) {
+                uint _e65 = k_1;
+                uint _e67 = instances.count;
+                if ((_e65 < _e67)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e112 = instances.left_or_first;
-                    uint _e113 = k_1;
-                    uint instance_index_2 = (_e112 + _e113);
-                    BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_2];
-                    vec3 _e120 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
-                    vec3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    vec3 _e124 = bvh_safe_direction(_e123);
-                    vec3 inv_1 = (vec3(1.0) / _e124);
-                    vec3 _e128 = bvh_safe_direction(_e123);
-                    Shear _e129 = bvh_shear(_e128);
-                    stack_1 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-                    size_1 = 1u;
-                    stack_1[0] = instance_1.blas_root;
+                    uint _e70 = instances.left_or_first;
+                    uint _e71 = k_1;
+                    uint instance_index_2 = (_e70 + _e71);
+                    BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_2];
+                    InstanceRay _e76 = bvh_instance_ray(instance_2, origin_5, direction_2);
+                    stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_2 = 1u;
+                    stack_2[0] = instance_2.blas_root;
                     while(true) {
-                        uint _e136 = size_1;
-                        if ((_e136 > 0u)) {
+                        uint _e83 = size_2;
+                        if ((_e83 > 0u)) {
                         } else {
                             break;
                         }
@@ -776,80 +786,47 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any
                             leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
                             found_leaf = false;
                             while(true) {
-                                uint _e143 = size_1;
-                                if ((_e143 > 0u)) {
+                                uint _e90 = size_2;
+                                if ((_e90 > 0u)) {
                                 } else {
                                     break;
                                 }
                                 {
-                                    uint _e146 = size_1;
-                                    size_1 = (_e146 - 1u);
-                                    uint _e150 = size_1;
-                                    uint _e152 = stack_1[_e150];
-                                    BvhNode n_6 = _group_0_binding_8_cs[_e152];
-                                    float _e158 = hit_2.t;
-                                    float _e159 = bvh_slab(n_6.lo, n_6.hi, _e120, inv_1, _e158);
-                                    if ((_e159 < 0.0)) {
+                                    uint _e93 = size_2;
+                                    size_2 = (_e93 - 1u);
+                                    uint _e97 = size_2;
+                                    uint _e99 = stack_2[_e97];
+                                    BvhNode n_7 = _group_0_binding_8_cs[_e99];
+                                    float _e107 = hit_2.t;
+                                    float _e108 = bvh_slab(n_7.lo, n_7.hi, _e76.o, _e76.inv, _e107);
+                                    if ((_e108 < 0.0)) {
                                         continue;
                                     }
-                                    if ((n_6.count != 0u)) {
-                                        leaf_1 = n_6;
+                                    if ((n_7.count != 0u)) {
+                                        leaf_1 = n_7;
                                         found_leaf = true;
                                         break;
                                     }
-                                    BvhNode left_4 = _group_0_binding_8_cs[n_6.left_or_first];
-                                    BvhNode right_3 = _group_0_binding_8_cs[(n_6.left_or_first + 1u)];
-                                    float _e179 = hit_2.t;
-                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
-                                    float _e184 = hit_2.t;
-                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
-                                    uvec3 _e187 = bvh_push_order(n_6.left_or_first, _e180, _e185);
-                                    s_1 = 0u;
-                                    bool loop_init_4 = true;
-                                    while(true) {
-                                        if (!loop_init_4) {
-                                            uint _e207 = s_1;
-                                            s_1 = (_e207 + 1u);
-                                        }
-                                        loop_init_4 = false;
-                                        uint _e190 = s_1;
-                                        if ((_e190 < _e187.z)) {
-                                            uint _e195 = size_1;
-                                            local_17 = (_e195 < BVH_STACK);
-                                        } else {
-                                            local_17 = false;
-                                        }
-                                        bool _e199 = local_17;
-                                        if (_e199) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e200 = size_1;
-                                            uint _e202 = s_1;
-                                            stack_1[_e200] = _e187[_e202];
-                                            uint _e204 = size_1;
-                                            size_1 = (_e204 + 1u);
-                                        }
-                                    }
+                                    float _e118 = hit_2.t;
+                                    bvh_push_children(n_7, _e76.o, _e76.inv, _e118, stack_2, size_2);
                                 }
                             }
-                            bool _e210 = found_leaf;
-                            if (_e210) {
-                                BvhNode _e211 = leaf_1;
-                                Hit _e212 = hit_2;
-                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_2);
-                                hit_2 = _e213;
+                            bool _e119 = found_leaf;
+                            if (_e119) {
+                                BvhNode _e120 = leaf_1;
+                                Hit _e124 = hit_2;
+                                Hit _e125 = bvh_leaf_triangles(_e120, _e76.o, _e76.d, _e76.sh, instance_index_2, _e124, any_hit_2);
+                                hit_2 = _e125;
                                 if (any_hit_2) {
-                                    uint _e217 = hit_2.triangle;
-                                    local_18 = (_e217 != BVH_NO_HIT);
+                                    uint _e129 = hit_2.triangle;
+                                    local_17 = (_e129 != BVH_NO_HIT);
                                 } else {
-                                    local_18 = false;
+                                    local_17 = false;
                                 }
-                                bool _e221 = local_18;
-                                if (_e221) {
-                                    Hit _e222 = hit_2;
-                                    return _e222;
+                                bool _e133 = local_17;
+                                if (_e133) {
+                                    Hit _e134 = hit_2;
+                                    return _e134;
                                 }
                             }
                         }
@@ -858,28 +835,24 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any
             }
         }
     }
-    Hit _e226 = hit_2;
-    return _e226;
+    Hit _e138 = hit_2;
+    return _e138;
 }
 
-Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3) {
+Hit bvh_trace(vec3 origin_6, vec3 direction_3, float t_max_in_2, bool any_hit_3) {
     Hit hit_3 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_2 = 0u;
-    uint s_2 = 0u;
-    bool local_19 = false;
     uint k_2 = 0u;
-    uint stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-    uint size_2 = 0u;
-    uint s_3 = 0u;
-    bool local_20 = false;
-    bool local_21 = false;
+    uint stack_3[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_3 = 0u;
+    bool local_18 = false;
     if (false) {
-        Hit _e8 = bvh_trace_entry(origin_5, direction_2, t_max_in_2, any_hit_3);
+        Hit _e8 = bvh_trace_entry(origin_6, direction_3, t_max_in_2, any_hit_3);
         return _e8;
     }
     if (true) {
-        Hit _e13 = bvh_trace_leaves(origin_5, direction_2, t_max_in_2, any_hit_3);
+        Hit _e13 = bvh_trace_leaves(origin_6, direction_3, t_max_in_2, any_hit_3);
         return _e13;
     }
     hit_3 = Hit(t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
@@ -888,7 +861,7 @@ Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3)
         Hit _e26 = hit_3;
         return _e26;
     }
-    vec3 _e27 = bvh_safe_direction(direction_2);
+    vec3 _e27 = bvh_safe_direction(direction_3);
     vec3 world_inv_2 = (vec3(1.0) / _e27);
     uint _e37 = _group_0_binding_7_cs.tlas_root;
     top_stack_2[0] = _e37;
@@ -906,142 +879,71 @@ Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3)
             uint _e48 = top_stack_2[_e46];
             BvhNode node_2 = _group_0_binding_8_cs[_e48];
             float _e54 = hit_3.t;
-            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e54);
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_6, world_inv_2, _e54);
             if ((_e55 < 0.0)) {
                 continue;
             }
             if ((node_2.count == 0u)) {
-                BvhNode left_5 = _group_0_binding_8_cs[node_2.left_or_first];
-                BvhNode right_4 = _group_0_binding_8_cs[(node_2.left_or_first + 1u)];
-                float _e74 = hit_3.t;
-                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_5, world_inv_2, _e74);
-                float _e79 = hit_3.t;
-                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_5, world_inv_2, _e79);
-                uvec3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
-                s_2 = 0u;
-                bool loop_init_5 = true;
-                while(true) {
-                    if (!loop_init_5) {
-                        uint _e102 = s_2;
-                        s_2 = (_e102 + 1u);
-                    }
-                    loop_init_5 = false;
-                    uint _e85 = s_2;
-                    if ((_e85 < _e82.z)) {
-                        uint _e90 = top_2;
-                        local_19 = (_e90 < BVH_STACK);
-                    } else {
-                        local_19 = false;
-                    }
-                    bool _e94 = local_19;
-                    if (_e94) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e95 = top_2;
-                        uint _e97 = s_2;
-                        top_stack_2[_e95] = _e82[_e97];
-                        uint _e99 = top_2;
-                        top_2 = (_e99 + 1u);
-                    }
-                }
+                float _e62 = hit_3.t;
+                bvh_push_children(node_2, origin_6, world_inv_2, _e62, top_stack_2, top_2);
                 continue;
             }
             k_2 = 0u;
-            bool loop_init_6 = true;
+            bool loop_init_4 = true;
             while(true) {
-                if (!loop_init_6) {
-                    uint _e211 = k_2;
-                    k_2 = (_e211 + 1u);
+                if (!loop_init_4) {
+                    uint _e123 = k_2;
+                    k_2 = (_e123 + 1u);
                 }
-                loop_init_6 = false;
-                uint _e107 = k_2;
-                if ((_e107 < node_2.count)) {
+                loop_init_4 = false;
+                uint _e65 = k_2;
+                if ((_e65 < node_2.count)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e111 = k_2;
-                    uint instance_index_3 = (node_2.left_or_first + _e111);
-                    BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_3];
-                    vec3 _e118 = bvh_transform(instance_2.world_to_object, origin_5, 1.0);
-                    vec3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
-                    vec3 _e122 = bvh_safe_direction(_e121);
-                    vec3 inv_2 = (vec3(1.0) / _e122);
-                    vec3 _e126 = bvh_safe_direction(_e121);
-                    Shear _e127 = bvh_shear(_e126);
-                    stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-                    size_2 = 1u;
-                    stack_2[0] = instance_2.blas_root;
+                    uint _e69 = k_2;
+                    uint instance_index_3 = (node_2.left_or_first + _e69);
+                    BvhInstance instance_3 = _group_0_binding_10_cs[instance_index_3];
+                    InstanceRay _e74 = bvh_instance_ray(instance_3, origin_6, direction_3);
+                    stack_3 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_3 = 1u;
+                    stack_3[0] = instance_3.blas_root;
                     while(true) {
-                        uint _e134 = size_2;
-                        if ((_e134 > 0u)) {
+                        uint _e81 = size_3;
+                        if ((_e81 > 0u)) {
                         } else {
                             break;
                         }
                         {
-                            uint _e137 = size_2;
-                            size_2 = (_e137 - 1u);
-                            uint _e141 = size_2;
-                            uint _e143 = stack_2[_e141];
-                            BvhNode n_7 = _group_0_binding_8_cs[_e143];
-                            float _e149 = hit_3.t;
-                            float _e150 = bvh_slab(n_7.lo, n_7.hi, _e118, inv_2, _e149);
-                            if ((_e150 < 0.0)) {
+                            uint _e84 = size_3;
+                            size_3 = (_e84 - 1u);
+                            uint _e88 = size_3;
+                            uint _e90 = stack_3[_e88];
+                            BvhNode n_8 = _group_0_binding_8_cs[_e90];
+                            float _e98 = hit_3.t;
+                            float _e99 = bvh_slab(n_8.lo, n_8.hi, _e74.o, _e74.inv, _e98);
+                            if ((_e99 < 0.0)) {
                                 continue;
                             }
-                            if ((n_7.count == 0u)) {
-                                BvhNode left_6 = _group_0_binding_8_cs[n_7.left_or_first];
-                                BvhNode right_5 = _group_0_binding_8_cs[(n_7.left_or_first + 1u)];
-                                float _e169 = hit_3.t;
-                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
-                                float _e174 = hit_3.t;
-                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
-                                uvec3 _e177 = bvh_push_order(n_7.left_or_first, _e170, _e175);
-                                s_3 = 0u;
-                                bool loop_init_7 = true;
-                                while(true) {
-                                    if (!loop_init_7) {
-                                        uint _e197 = s_3;
-                                        s_3 = (_e197 + 1u);
-                                    }
-                                    loop_init_7 = false;
-                                    uint _e180 = s_3;
-                                    if ((_e180 < _e177.z)) {
-                                        uint _e185 = size_2;
-                                        local_20 = (_e185 < BVH_STACK);
-                                    } else {
-                                        local_20 = false;
-                                    }
-                                    bool _e189 = local_20;
-                                    if (_e189) {
-                                    } else {
-                                        break;
-                                    }
-                                    {
-                                        uint _e190 = size_2;
-                                        uint _e192 = s_3;
-                                        stack_2[_e190] = _e177[_e192];
-                                        uint _e194 = size_2;
-                                        size_2 = (_e194 + 1u);
-                                    }
-                                }
+                            if ((n_8.count == 0u)) {
+                                float _e108 = hit_3.t;
+                                bvh_push_children(n_8, _e74.o, _e74.inv, _e108, stack_3, size_3);
                                 continue;
                             }
-                            Hit _e200 = hit_3;
-                            Hit _e201 = bvh_leaf_triangles(n_7, _e118, _e121, _e127, instance_index_3, _e200, any_hit_3);
-                            hit_3 = _e201;
+                            Hit _e112 = hit_3;
+                            Hit _e113 = bvh_leaf_triangles(n_8, _e74.o, _e74.d, _e74.sh, instance_index_3, _e112, any_hit_3);
+                            hit_3 = _e113;
                             if (any_hit_3) {
-                                uint _e205 = hit_3.triangle;
-                                local_21 = (_e205 != BVH_NO_HIT);
+                                uint _e117 = hit_3.triangle;
+                                local_18 = (_e117 != BVH_NO_HIT);
                             } else {
-                                local_21 = false;
+                                local_18 = false;
                             }
-                            bool _e209 = local_21;
-                            if (_e209) {
-                                Hit _e210 = hit_3;
-                                return _e210;
+                            bool _e121 = local_18;
+                            if (_e121) {
+                                Hit _e122 = hit_3;
+                                return _e122;
                             }
                         }
                     }
@@ -1049,15 +951,15 @@ Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3)
             }
         }
     }
-    Hit _e214 = hit_3;
-    return _e214;
+    Hit _e126 = hit_3;
+    return _e126;
 }
 
 vec3 bvh_hit_normal(Hit hit_4) {
     BvhTriangle tri_1 = _group_0_binding_9_cs[hit_4.triangle];
     vec4 m_1[3] = _group_0_binding_10_cs[hit_4.instance].world_to_object;
-    vec3 n_8 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-    vec3 world = vec3((((m_1[0].x * n_8.x) + (m_1[1].x * n_8.y)) + (m_1[2].x * n_8.z)), (((m_1[0].y * n_8.x) + (m_1[1].y * n_8.y)) + (m_1[2].y * n_8.z)), (((m_1[0].z * n_8.x) + (m_1[1].z * n_8.y)) + (m_1[2].z * n_8.z)));
+    vec3 n_9 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+    vec3 world = vec3((((m_1[0].x * n_9.x) + (m_1[1].x * n_9.y)) + (m_1[2].x * n_9.z)), (((m_1[0].y * n_9.x) + (m_1[1].y * n_9.y)) + (m_1[2].y * n_9.z)), (((m_1[0].z * n_9.x) + (m_1[1].z * n_9.y)) + (m_1[2].z * n_9.z)));
     return normalize(world);
 }
 
@@ -1066,23 +968,23 @@ bool f32_is_finite(float x) {
 }
 
 bool f32_all_finite3_(vec3 v) {
-    bool local_22 = false;
-    bool local_23 = false;
+    bool local_19 = false;
+    bool local_20 = false;
     bool _e2 = f32_is_finite(v.x);
     if (_e2) {
         bool _e6 = f32_is_finite(v.y);
-        local_22 = _e6;
+        local_19 = _e6;
     } else {
-        local_22 = false;
+        local_19 = false;
     }
-    bool _e8 = local_22;
+    bool _e8 = local_19;
     if (_e8) {
         bool _e12 = f32_is_finite(v.z);
-        local_23 = _e12;
+        local_20 = _e12;
     } else {
-        local_23 = false;
+        local_20 = false;
     }
-    bool _e14 = local_23;
+    bool _e14 = local_20;
     return _e14;
 }
 
@@ -1102,10 +1004,10 @@ vec2 oct_sign_not_zero(vec2 v_2) {
     return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_2, vec2(0.0)));
 }
 
-vec2 oct_encode(vec3 direction_3) {
+vec2 oct_encode(vec3 direction_4) {
     vec3 d_3 = vec3(0.0);
     float l1_ = 0.0;
-    vec3 _e1 = f32_flush_subnormal3_(direction_3);
+    vec3 _e1 = f32_flush_subnormal3_(direction_4);
     d_3 = _e1;
     vec3 _e3 = d_3;
     bool _e4 = f32_all_finite3_(_e3);
@@ -1230,8 +1132,8 @@ uvec3 volume_probe_logical(uint probe_2) {
 uint volume_probe_slot(uvec3 index) {
     uvec3 c_3 = _group_0_binding_14_cs.counts;
     uvec3 _e6 = _group_0_binding_14_cs.scroll;
-    uvec3 s_5 = ((index + _e6) % c_3);
-    return (s_5.x + (c_3.x * (s_5.y + (c_3.y * s_5.z))));
+    uvec3 s_2 = ((index + _e6) % c_3);
+    return (s_2.x + (c_3.x * (s_2.y + (c_3.y * s_2.z))));
 }
 
 vec3 volume_probe_position(uint probe_3) {
@@ -1275,13 +1177,13 @@ vec3 read_irradiance_texel(uint probe_7, uvec2 t_1) {
     uint _e8 = _group_0_binding_14_cs.irradiance_res;
     uint _e9 = atlas_texel(probe_7, _e8, t_1);
     uint base = (_e9 * _e5);
-    bool loop_init_8 = true;
+    bool loop_init_5 = true;
     while(true) {
-        if (!loop_init_8) {
+        if (!loop_init_5) {
             uint _e25 = k_3;
             k_3 = (_e25 + 1u);
         }
-        loop_init_8 = false;
+        loop_init_5 = false;
         uint _e16 = k_3;
         if ((_e16 < _e5)) {
         } else {
@@ -1344,30 +1246,30 @@ vec2 bilinear_distance(uint probe_10, vec3 d_6) {
     return mix(mix(_e10, _e15, f_1.x), mix(_e20, _e25, f_1.x), f_1.y);
 }
 
-vec3 ddgi_biased_position(vec3 p_2, vec3 n_1, vec3 v_3) {
+vec3 ddgi_biased_position(vec3 p_2, vec3 n_2, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
-        vec3 s_6 = _group_0_binding_14_cs.spacing;
-        float min_spacing = min(s_6.x, min(s_6.y, s_6.z));
+        vec3 s_3 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_3.x, min(s_3.y, s_3.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
-        return (p_2 + (((0.2 * n_1) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
+        return (p_2 + (((0.2 * n_2) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
     float _e31 = _group_0_binding_14_cs.normal_bias;
     float _e36 = _group_0_binding_14_cs.view_bias;
-    return ((p_2 + (n_1 * _e31)) + (v_3 * _e36));
+    return ((p_2 + (n_2 * _e31)) + (v_3 * _e36));
 }
 
-vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
+vec3 ddgi_irradiance(vec3 p_3, vec3 n_3, vec3 v_4) {
     vec3 sum = vec3(0.0);
     float weight_sum = 0.0;
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
     float trilinear = 0.0;
-    bool local_24 = false;
+    bool local_21 = false;
     float weight = 0.0;
-    bool local_25 = false;
+    bool local_22 = false;
     vec3 encoded = vec3(0.0);
-    vec3 _e3 = ddgi_biased_position(p_3, n_2, v_4);
+    vec3 _e3 = ddgi_biased_position(p_3, n_3, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
     vec3 last = vec3(max((ivec3(_e6) - ivec3(2)), ivec3(0)));
     vec3 _e17 = _group_0_binding_14_cs.origin;
@@ -1375,13 +1277,13 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
     vec3 grid = ((_e3 - _e17) / _e21);
     vec3 base_2 = clamp(floor(grid), vec3(0.0), last);
     vec3 alpha = clamp((grid - base_2), vec3(0.0), vec3(1.0));
-    bool loop_init_9 = true;
+    bool loop_init_6 = true;
     while(true) {
-        if (!loop_init_9) {
+        if (!loop_init_6) {
             uint _e173 = corner;
             corner = (_e173 + 1u);
         }
-        loop_init_9 = false;
+        loop_init_6 = false;
         uint _e43 = corner;
         if ((_e43 < 8u)) {
         } else {
@@ -1404,15 +1306,15 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
             }
             float _e85 = trilinear;
             if ((_e85 == 0.0)) {
-                local_24 = true;
+                local_21 = true;
             } else {
-                local_24 = false;
+                local_21 = false;
             }
-            bool _e95 = local_24;
+            bool _e95 = local_21;
             if (_e95) {
                 continue;
             }
-            vec3 _e96 = bilinear_irradiance(_e67, n_2);
+            vec3 _e96 = bilinear_irradiance(_e67, n_3);
             vec3 _e97 = plain_sum;
             float _e98 = trilinear;
             plain_sum = (_e97 + (_e96 * _e98));
@@ -1420,18 +1322,18 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
             float to_probe_len = length(to_probe);
             weight = 1.0;
             if ((to_probe_len > 0.0)) {
-                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_2) + 1.0) * 0.5);
+                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_3) + 1.0) * 0.5);
                 weight = ((wrap * wrap) + 0.2);
             }
             vec3 from_probe = (_e3 - _e68);
             float r = length(from_probe);
             if ((r > 0.0)) {
                 uint _e125 = _group_0_binding_14_cs.visibility;
-                local_25 = (_e125 != 0u);
+                local_22 = (_e125 != 0u);
             } else {
-                local_25 = false;
+                local_22 = false;
             }
-            bool _e129 = local_25;
+            bool _e129 = local_22;
             if (_e129) {
                 vec2 _e132 = bilinear_distance(_e67, (from_probe / vec3(r)));
                 float mean = _e132.x;
@@ -1474,23 +1376,23 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_2, vec3 v_4) {
     return pow(max(_e185, vec3(0.0)), vec3(_e191));
 }
 
-vec3 sky_radiance(vec3 direction_4) {
+vec3 sky_radiance(vec3 direction_5) {
     uint _e3 = _group_0_binding_13_cs.sky_gradient;
     if ((_e3 == 0u)) {
         vec3 _e8 = _group_0_binding_13_cs.sky_zenith;
         return _e8;
     }
-    float t_4 = clamp(direction_4.y, 0.0, 1.0);
+    float t_4 = clamp(direction_5.y, 0.0, 1.0);
     vec3 _e15 = _group_0_binding_13_cs.sky_horizon;
     vec3 _e18 = _group_0_binding_13_cs.sky_zenith;
     vec3 _e21 = _group_0_binding_13_cs.sky_horizon;
     return (_e15 + ((_e18 - _e21) * t_4));
 }
 
-vec3 offset_ray_origin(vec3 p_4, vec3 n_3) {
+vec3 offset_ray_origin(vec3 p_4, vec3 n_4) {
     vec3 a_2 = abs(p_4);
     float scale_1 = max(max(a_2.x, a_2.y), max(a_2.z, 0.03125));
-    return (p_4 + (n_3 * (scale_1 * 1.5258789e-5)));
+    return (p_4 + (n_4 * (scale_1 * 1.5258789e-5)));
 }
 
 float range_window(float distance_, float range) {
@@ -1507,21 +1409,21 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
     return ((t_5 * t_5) * (3.0 - (2.0 * t_5)));
 }
 
-vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
+vec3 direct_irradiance(vec3 p_5, vec3 n_5) {
     vec3 total = vec3(0.0);
     uint i = 0u;
-    bool local_26 = false;
-    bool local_27 = false;
+    bool local_23 = false;
+    bool local_24 = false;
     float cone = 0.0;
-    bool local_28 = false;
-    vec3 _e2 = offset_ray_origin(p_5, n_4);
-    bool loop_init_10 = true;
+    bool local_25 = false;
+    vec3 _e2 = offset_ray_origin(p_5, n_5);
+    bool loop_init_7 = true;
     while(true) {
-        if (!loop_init_10) {
+        if (!loop_init_7) {
             uint _e91 = i;
             i = (_e91 + 1u);
         }
-        loop_init_10 = false;
+        loop_init_7 = false;
         uint _e8 = i;
         uint _e11 = _group_0_binding_13_cs.light_count;
         if ((_e8 < _e11)) {
@@ -1533,14 +1435,14 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
             ShadeLight light = _group_0_binding_12_cs[_e14];
             if ((light.kind == LIGHT_SUN)) {
                 vec3 l = -(light.vector);
-                float cos_n = dot(n_4, l);
+                float cos_n = dot(n_5, l);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l, SUN_DISTANCE, true);
-                    local_26 = (_e29.triangle == BVH_NO_HIT);
+                    local_23 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_26 = false;
+                    local_23 = false;
                 }
-                bool _e34 = local_26;
+                bool _e34 = local_23;
                 if (_e34) {
                     vec3 _e35 = total;
                     total = (_e35 + (light.power * cos_n));
@@ -1551,16 +1453,16 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
             float distance2_ = dot(to_light, to_light);
             float distance_1 = sqrt(distance2_);
             if (!((distance_1 == 0.0))) {
-                local_27 = (distance_1 >= light.range);
+                local_24 = (distance_1 >= light.range);
             } else {
-                local_27 = true;
+                local_24 = true;
             }
-            bool _e51 = local_27;
+            bool _e51 = local_24;
             if (_e51) {
                 continue;
             }
             vec3 l_1 = (to_light / vec3(distance_1));
-            float cos_n_1 = dot(n_4, l_1);
+            float cos_n_1 = dot(n_5, l_1);
             if ((cos_n_1 <= 0.0)) {
                 continue;
             }
@@ -1572,11 +1474,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_4) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_28 = (_e75.triangle == BVH_NO_HIT);
+                local_25 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_28 = false;
+                local_25 = false;
             }
-            bool _e80 = local_28;
+            bool _e80 = local_25;
             if (_e80) {
                 vec3 _e81 = total;
                 float _e83 = cone;
@@ -1631,53 +1533,53 @@ uint pick_emitter(float u) {
     return _e24;
 }
 
-vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
-    bool local_29 = false;
-    bool local_30 = false;
+vec3 sampled_emitters(vec3 p_6, vec3 n_6, uint seed, uint strata) {
+    bool local_26 = false;
+    bool local_27 = false;
     uint state_1 = 0u;
     vec3 total_1 = vec3(0.0);
-    uint s_4 = 0u;
+    uint s_1 = 0u;
     float low = 0.0;
-    bool local_31 = false;
-    bool local_32 = false;
+    bool local_28 = false;
+    bool local_29 = false;
     uint _e6 = _group_0_binding_13_cs.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = _group_0_binding_13_cs.emitter_count;
-        local_29 = (_e14 == 0u);
+        local_26 = (_e14 == 0u);
     } else {
-        local_29 = true;
+        local_26 = true;
     }
-    bool _e18 = local_29;
+    bool _e18 = local_26;
     if (!(_e18)) {
-        local_30 = (strata == 0u);
+        local_27 = (strata == 0u);
     } else {
-        local_30 = true;
+        local_27 = true;
     }
-    bool _e25 = local_30;
+    bool _e25 = local_27;
     if (_e25) {
         return vec3(0.0);
     }
-    vec3 _e28 = offset_ray_origin(p_6, n_5);
+    vec3 _e28 = offset_ray_origin(p_6, n_6);
     uint samples = (strata * strata);
     float cell = (1.0 / float(strata));
     state_1 = seed;
-    bool loop_init_11 = true;
+    bool loop_init_8 = true;
     while(true) {
-        if (!loop_init_11) {
-            uint _e131 = s_4;
-            s_4 = (_e131 + 1u);
+        if (!loop_init_8) {
+            uint _e131 = s_1;
+            s_1 = (_e131 + 1u);
         }
-        loop_init_11 = false;
-        uint _e39 = s_4;
+        loop_init_8 = false;
+        uint _e39 = s_1;
         if ((_e39 < samples)) {
         } else {
             break;
         }
         {
-            uint _e41 = s_4;
+            uint _e41 = s_1;
             float _e44 = next_uniform(state_1);
             float a_3 = ((float((_e41 % strata)) + _e44) * cell);
-            uint _e47 = s_4;
+            uint _e47 = s_1;
             float _e50 = next_uniform(state_1);
             float u2_ = ((float((_e47 / strata)) + _e50) * cell);
             uint _e53 = pick_emitter(a_3);
@@ -1695,19 +1597,19 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
             vec3 to_light_1 = (q_1 - _e28);
             float distance2_1 = dot(to_light_1, to_light_1);
             float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
-            float cos_n_2 = dot(n_5, to_light_1);
+            float cos_n_2 = dot(n_6, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_31 = (cos_area <= 0.0);
+                local_28 = (cos_area <= 0.0);
             } else {
-                local_31 = true;
+                local_28 = true;
             }
-            bool _e108 = local_31;
+            bool _e108 = local_28;
             if (!(_e108)) {
-                local_32 = (cos_n_2 <= 0.0);
+                local_29 = (cos_n_2 <= 0.0);
             } else {
-                local_32 = true;
+                local_29 = true;
             }
-            bool _e115 = local_32;
+            bool _e115 = local_29;
             if (_e115) {
                 continue;
             }
@@ -1723,8 +1625,8 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_5, uint seed, uint strata) {
     return (_e134 * (1.0 / float(samples)));
 }
 
-float sphere_hit(vec3 origin_6, vec3 d_7, vec3 centre, float radius) {
-    vec3 oc = (origin_6 - centre);
+float sphere_hit(vec3 origin_7, vec3 d_7, vec3 centre, float radius) {
+    vec3 oc = (origin_7 - centre);
     float b_1 = dot(oc, d_7);
     vec3 h_1 = (oc - (b_1 * d_7));
     float disc = ((radius * radius) - dot(h_1, h_1));
@@ -1779,7 +1681,7 @@ void main() {
     vec3 _e61 = _group_0_binding_2_cs.forward;
     vec3 _e64 = _group_0_binding_2_cs.right;
     vec3 _e69 = _group_0_binding_2_cs.up;
-    vec3 d_8 = normalize(((_e61 + (u_1 * _e64)) + (v_5 * _e69)));
+    vec3 d_9 = normalize(((_e61 + (u_1 * _e64)) + (v_5 * _e69)));
     vec3 _e75 = _group_0_binding_2_cs.origin;
     origin = _e75;
     vec3 _e79 = _group_0_binding_2_cs.clip_normal;
@@ -1787,7 +1689,7 @@ void main() {
     float _e84 = _group_0_binding_2_cs.clip_offset;
     float above = (dot(_e79, _e80) - _e84);
     vec3 _e88 = _group_0_binding_2_cs.clip_normal;
-    float toward = dot(_e88, d_8);
+    float toward = dot(_e88, d_9);
     if ((above > 0.0)) {
         local_1 = (toward < 0.0);
     } else {
@@ -1796,18 +1698,18 @@ void main() {
     bool _e97 = local_1;
     if (_e97) {
         vec3 _e98 = origin;
-        origin = (_e98 + (d_8 * (above / -(toward))));
+        origin = (_e98 + (d_9 * (above / -(toward))));
     }
     vec3 _e103 = origin;
-    Hit _e106 = bvh_trace(_e103, d_8, 1e30, false);
+    Hit _e106 = bvh_trace(_e103, d_9, 1e30, false);
     id = _e106.triangle;
     if ((_e106.triangle == BVH_NO_HIT)) {
-        vec3 _e115 = sky_radiance(d_8);
+        vec3 _e115 = sky_radiance(d_9);
         radiance = _e115;
     } else {
         if (_e106.front) {
             vec3 _e117 = origin;
-            vec3 p_8 = (_e117 + (d_8 * _e106.t));
+            vec3 p_8 = (_e117 + (d_9 * _e106.t));
             vec3 _e121 = bvh_hit_normal(_e106);
             uint _e127 = _group_0_binding_9_cs[_e106.triangle].material;
             ShadeMaterial m_2 = _group_0_binding_11_cs[_e127];
@@ -1824,7 +1726,7 @@ void main() {
                 uint _e148 = _group_0_binding_2_cs.mode;
                 if ((_e148 == MODE_PROBES)) {
                     vec3 _e151 = e;
-                    vec3 _e153 = ddgi_irradiance(p_8, _e121, -(d_8));
+                    vec3 _e153 = ddgi_irradiance(p_8, _e121, -(d_9));
                     e = (_e151 + _e153);
                 }
             }
@@ -1835,13 +1737,13 @@ void main() {
     float _e164 = _group_0_binding_2_cs.probe_radius;
     if ((_e164 > 0.0)) {
         nearest = ((_e106.triangle != BVH_NO_HIT) ? _e106.t : 1e30);
-        bool loop_init_12 = true;
+        bool loop_init_9 = true;
         while(true) {
-            if (!loop_init_12) {
+            if (!loop_init_9) {
                 uint _e215 = probe;
                 probe = (_e215 + 1u);
             }
-            loop_init_12 = false;
+            loop_init_9 = false;
             uint _e176 = probe;
             uint _e177 = volume_probe_count();
             if ((_e176 < _e177)) {
@@ -1858,7 +1760,7 @@ void main() {
                 vec3 _e183 = ddgi_probe_position(_e182);
                 vec3 _e184 = origin;
                 float _e187 = _group_0_binding_2_cs.probe_radius;
-                float _e188 = sphere_hit(_e184, d_8, _e183, _e187);
+                float _e188 = sphere_hit(_e184, d_9, _e183, _e187);
                 if ((_e188 > 0.0)) {
                     float _e193 = nearest;
                     local_2 = (_e188 < _e193);
@@ -1869,9 +1771,9 @@ void main() {
                 if (_e196) {
                     nearest = _e188;
                     vec3 _e197 = origin;
-                    vec3 n_9 = normalize(((_e197 + (d_8 * _e188)) - _e183));
+                    vec3 n_10 = normalize(((_e197 + (d_9 * _e188)) - _e183));
                     uint _e202 = probe;
-                    vec3 _e203 = bilinear_irradiance(_e202, n_9);
+                    vec3 _e203 = bilinear_irradiance(_e202, n_10);
                     float _e209 = _group_0_binding_14_cs.gamma;
                     vec3 e_2 = pow(max(_e203, vec3(0.0)), vec3(_e209));
                     radiance = (e_2 * 0.31830987);

@@ -44,6 +44,12 @@ struct Shear {
     uint kz;
     vec3 s;
 };
+struct InstanceRay {
+    vec3 o;
+    vec3 d;
+    vec3 inv;
+    Shear sh;
+};
 struct VolumeParams {
     mat3x3 rotation;
     vec3 origin;
@@ -156,21 +162,21 @@ layout(std430, binding = 3) readonly buffer type_13_block_3Compute { BvhInstance
 
 layout(std140, binding = 2) uniform VolumeParams_block_4Compute { VolumeParams _group_0_binding_14_cs; };
 
-layout(std430, binding = 6) readonly buffer type_17_block_5Compute { uint _group_0_binding_15_cs[]; };
+layout(std430, binding = 6) readonly buffer type_19_block_5Compute { uint _group_0_binding_15_cs[]; };
 
-layout(std430, binding = 7) readonly buffer type_17_block_6Compute { uint _group_0_binding_16_cs[]; };
+layout(std430, binding = 7) readonly buffer type_19_block_6Compute { uint _group_0_binding_16_cs[]; };
 
-layout(std430, binding = 8) readonly buffer type_18_block_7Compute { vec4 _group_0_binding_17_cs[]; };
+layout(std430, binding = 8) readonly buffer type_20_block_7Compute { vec4 _group_0_binding_17_cs[]; };
 
-layout(std430, binding = 4) readonly buffer type_19_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
+layout(std430, binding = 4) readonly buffer type_21_block_8Compute { ShadeMaterial _group_0_binding_11_cs[]; };
 
-layout(std430, binding = 5) readonly buffer type_20_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
+layout(std430, binding = 5) readonly buffer type_22_block_9Compute { ShadeLight _group_0_binding_12_cs[]; };
 
 layout(std140, binding = 1) uniform ShadeParams_block_10Compute { ShadeParams _group_0_binding_13_cs; };
 
-layout(std430, binding = 9) readonly buffer type_21_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
+layout(std430, binding = 9) readonly buffer type_23_block_11Compute { ShadeEmitter _group_0_binding_18_cs[]; };
 
-layout(std430, binding = 0) buffer type_17_block_12Compute { uint _group_0_binding_1_cs[]; };
+layout(std430, binding = 0) buffer type_19_block_12Compute { uint _group_0_binding_1_cs[]; };
 
 
 vec2 sfib_cos_sin_turns(uint turns) {
@@ -178,10 +184,10 @@ vec2 sfib_cos_sin_turns(uint turns) {
     float f = (float((turns & 4194303u)) * 2.3841858e-7);
     float x_6 = ((f - 0.5) * SFIB_HALF_PI);
     float x2_ = (x_6 * x_6);
-    float s_5 = (x_6 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
+    float s_2 = (x_6 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 2.7557319e-6)))))))));
     float c_5 = (1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (2.4801588e-5 + (x2_ * -2.755732e-7))))))))));
-    float cos_a = ((c_5 - s_5) * SFIB_SQRT_HALF);
-    float sin_a = ((s_5 + c_5) * SFIB_SQRT_HALF);
+    float cos_a = ((c_5 - s_2) * SFIB_SQRT_HALF);
+    float sin_a = ((s_2 + c_5) * SFIB_SQRT_HALF);
     switch(quadrant) {
         case 0u: {
             return vec2(cos_a, sin_a);
@@ -282,8 +288,8 @@ vec3 decode_f32_(uvec3 w_1) {
 
 uvec2 encode_f16_(vec3 c_1) {
     uvec3 _e1 = encode_f32_(c_1);
-    vec3 s_6 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
-    return uvec2(packHalf2x16(s_6.xy), packHalf2x16(vec2(s_6.z, 0.0)));
+    vec3 s_3 = clamp(uintBitsToFloat(_e1), vec3(-65504.0), vec3(65504.0));
+    return uvec2(packHalf2x16(s_3.xy), packHalf2x16(vec2(s_3.z, 0.0)));
 }
 
 vec3 decode_f16_(uvec2 w_2) {
@@ -674,29 +680,76 @@ Hit bvh_leaf_triangles(BvhNode leaf, vec3 o, vec3 d_2, Shear sh_1, uint instance
     return _e46;
 }
 
-Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_1) {
+InstanceRay bvh_instance_ray(BvhInstance instance, vec3 origin_3, vec3 direction) {
+    vec3 _e5 = bvh_transform(instance.world_to_object, origin_3, 1.0);
+    vec3 _e8 = bvh_transform(instance.world_to_object, direction, 0.0);
+    vec3 _e9 = bvh_safe_direction(_e8);
+    vec3 _e13 = bvh_safe_direction(_e8);
+    Shear _e14 = bvh_shear(_e13);
+    return InstanceRay(_e5, _e8, (vec3(1.0) / _e9), _e14);
+}
+
+void bvh_push_children(BvhNode n_2, vec3 o_1, vec3 inv, float t_max_2, inout uint stack[64], inout uint size) {
+    uint s = 0u;
+    bool local_17 = false;
+    BvhNode left_1 = _group_0_binding_8_cs[n_2.left_or_first];
+    BvhNode right = _group_0_binding_8_cs[(n_2.left_or_first + 1u)];
+    float _e18 = bvh_slab(left_1.lo, left_1.hi, o_1, inv, t_max_2);
+    float _e21 = bvh_slab(right.lo, right.hi, o_1, inv, t_max_2);
+    uvec3 _e23 = bvh_push_order(n_2.left_or_first, _e18, _e21);
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e43 = s;
+            s = (_e43 + 1u);
+        }
+        loop_init_1 = false;
+        uint _e26 = s;
+        if ((_e26 < _e23.z)) {
+            uint _e31 = size;
+            local_17 = (_e31 < BVH_STACK);
+        } else {
+            local_17 = false;
+        }
+        bool _e35 = local_17;
+        if (_e35) {
+        } else {
+            break;
+        }
+        {
+            uint _e36 = size;
+            uint _e38 = s;
+            stack[_e36] = _e23[_e38];
+            uint _e40 = size;
+            size = (_e40 + 1u);
+        }
+    }
+    return;
+}
+
+Hit bvh_trace_entry(vec3 origin_4, vec3 direction_1, float t_max_in, bool any_hit_1) {
     Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uvec2 top_stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
     uint top = 0u;
     BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool live = false;
-    bool local_17 = false;
+    bool local_18 = false;
     uvec2 far = uvec2(0u);
     uint k = 0u;
-    uvec2 stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-    uint size = 0u;
-    BvhNode n_2 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    uvec2 stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+    uint size_1 = 0u;
+    BvhNode n_3 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool inside = false;
-    bool local_18 = false;
-    uvec2 far_1 = uvec2(0u);
     bool local_19 = false;
+    uvec2 far_1 = uvec2(0u);
+    bool local_20 = false;
     hit_1 = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
         Hit _e16 = hit_1;
         return _e16;
     }
-    vec3 _e17 = bvh_safe_direction(direction);
+    vec3 _e17 = bvh_safe_direction(direction_1);
     vec3 world_inv = (vec3(1.0) / _e17);
     uint _e27 = _group_0_binding_7_cs.tlas_root;
     BvhNode _e29 = _group_0_binding_8_cs[_e27];
@@ -704,7 +757,7 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
     vec3 _e32 = node.lo;
     vec3 _e34 = node.hi;
     float _e36 = hit_1.t;
-    float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
+    float _e37 = bvh_slab(_e32, _e34, origin_4, world_inv, _e36);
     live = (_e37 >= 0.0);
     while(true) {
         bool _e41 = live;
@@ -716,24 +769,24 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
             uint _e43 = node.count;
             if ((_e43 == 0u)) {
                 uint first_1 = node.left_or_first;
-                BvhNode left_1 = _group_0_binding_8_cs[first_1];
-                BvhNode right = _group_0_binding_8_cs[(first_1 + 1u)];
+                BvhNode left_2 = _group_0_binding_8_cs[first_1];
+                BvhNode right_1 = _group_0_binding_8_cs[(first_1 + 1u)];
                 float _e59 = hit_1.t;
-                float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
+                float _e60 = bvh_slab(left_2.lo, left_2.hi, origin_4, world_inv, _e59);
                 float _e64 = hit_1.t;
-                float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
+                float _e65 = bvh_slab(right_1.lo, right_1.hi, origin_4, world_inv, _e64);
                 if ((_e60 >= 0.0)) {
-                    local_17 = (_e65 >= 0.0);
+                    local_18 = (_e65 >= 0.0);
                 } else {
-                    local_17 = false;
+                    local_18 = false;
                 }
-                bool _e73 = local_17;
+                bool _e73 = local_18;
                 if (_e73) {
                     far = uvec2((first_1 + 1u), floatBitsToUint(_e65));
-                    node = left_1;
+                    node = left_2;
                     if ((_e60 > _e65)) {
                         far = uvec2(first_1, floatBitsToUint(_e60));
-                        node = right;
+                        node = right_1;
                     }
                     uint _e82 = top;
                     if ((_e82 < BVH_STACK)) {
@@ -746,22 +799,22 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                     continue;
                 }
                 if ((_e60 >= 0.0)) {
-                    node = left_1;
+                    node = left_2;
                     continue;
                 }
                 if ((_e65 >= 0.0)) {
-                    node = right;
+                    node = right_1;
                     continue;
                 }
             } else {
                 k = 0u;
-                bool loop_init_1 = true;
+                bool loop_init_2 = true;
                 while(true) {
-                    if (!loop_init_1) {
-                        uint _e228 = k;
-                        k = (_e228 + 1u);
+                    if (!loop_init_2) {
+                        uint _e221 = k;
+                        k = (_e221 + 1u);
                     }
-                    loop_init_1 = false;
+                    loop_init_2 = false;
                     uint _e97 = k;
                     uint _e99 = node.count;
                     if ((_e97 < _e99)) {
@@ -772,104 +825,103 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
                         uint _e102 = node.left_or_first;
                         uint _e103 = k;
                         uint instance_index_1 = (_e102 + _e103);
-                        BvhInstance instance = _group_0_binding_10_cs[instance_index_1];
-                        vec3 _e110 = bvh_transform(instance.world_to_object, origin_3, 1.0);
-                        vec3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
-                        vec3 _e114 = bvh_safe_direction(_e113);
-                        vec3 inv = (vec3(1.0) / _e114);
-                        vec3 _e118 = bvh_safe_direction(_e113);
-                        Shear _e119 = bvh_shear(_e118);
-                        stack = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-                        size = 0u;
-                        BvhNode _e127 = _group_0_binding_8_cs[instance.blas_root];
-                        n_2 = _e127;
-                        vec3 _e130 = n_2.lo;
-                        vec3 _e132 = n_2.hi;
-                        float _e134 = hit_1.t;
-                        float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
-                        inside = (_e135 >= 0.0);
+                        BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
+                        InstanceRay _e108 = bvh_instance_ray(instance_1, origin_4, direction_1);
+                        vec3 o_2 = _e108.o;
+                        vec3 d_7 = _e108.d;
+                        vec3 inv_1 = _e108.inv;
+                        Shear sh_2 = _e108.sh;
+                        stack_1 = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+                        size_1 = 0u;
+                        BvhNode _e120 = _group_0_binding_8_cs[instance_1.blas_root];
+                        n_3 = _e120;
+                        vec3 _e123 = n_3.lo;
+                        vec3 _e125 = n_3.hi;
+                        float _e127 = hit_1.t;
+                        float _e128 = bvh_slab(_e123, _e125, o_2, inv_1, _e127);
+                        inside = (_e128 >= 0.0);
                         while(true) {
-                            bool _e139 = inside;
-                            if (_e139) {
+                            bool _e132 = inside;
+                            if (_e132) {
                             } else {
                                 break;
                             }
                             {
-                                uint _e141 = n_2.count;
-                                if ((_e141 == 0u)) {
-                                    uint first_2 = n_2.left_or_first;
-                                    BvhNode left_2 = _group_0_binding_8_cs[first_2];
-                                    BvhNode right_1 = _group_0_binding_8_cs[(first_2 + 1u)];
-                                    float _e157 = hit_1.t;
-                                    float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
-                                    float _e162 = hit_1.t;
-                                    float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
-                                    if ((_e158 >= 0.0)) {
-                                        local_18 = (_e163 >= 0.0);
-                                    } else {
-                                        local_18 = false;
-                                    }
-                                    bool _e171 = local_18;
-                                    if (_e171) {
-                                        far_1 = uvec2((first_2 + 1u), floatBitsToUint(_e163));
-                                        n_2 = left_2;
-                                        if ((_e158 > _e163)) {
-                                            far_1 = uvec2(first_2, floatBitsToUint(_e158));
-                                            n_2 = right_1;
-                                        }
-                                        uint _e180 = size;
-                                        if ((_e180 < BVH_STACK)) {
-                                            uint _e183 = size;
-                                            uvec2 _e185 = far_1;
-                                            stack[_e183] = _e185;
-                                            uint _e186 = size;
-                                            size = (_e186 + 1u);
-                                        }
-                                        continue;
-                                    }
-                                    if ((_e158 >= 0.0)) {
-                                        n_2 = left_2;
-                                        continue;
-                                    }
-                                    if ((_e163 >= 0.0)) {
-                                        n_2 = right_1;
-                                        continue;
-                                    }
-                                } else {
-                                    BvhNode _e193 = n_2;
-                                    Hit _e194 = hit_1;
-                                    Hit _e195 = bvh_leaf_triangles(_e193, _e110, _e113, _e119, instance_index_1, _e194, any_hit_1);
-                                    hit_1 = _e195;
-                                    if (any_hit_1) {
-                                        uint _e199 = hit_1.triangle;
-                                        local_19 = (_e199 != BVH_NO_HIT);
+                                uint _e134 = n_3.count;
+                                if ((_e134 == 0u)) {
+                                    uint first_2 = n_3.left_or_first;
+                                    BvhNode left_3 = _group_0_binding_8_cs[first_2];
+                                    BvhNode right_2 = _group_0_binding_8_cs[(first_2 + 1u)];
+                                    float _e150 = hit_1.t;
+                                    float _e151 = bvh_slab(left_3.lo, left_3.hi, o_2, inv_1, _e150);
+                                    float _e155 = hit_1.t;
+                                    float _e156 = bvh_slab(right_2.lo, right_2.hi, o_2, inv_1, _e155);
+                                    if ((_e151 >= 0.0)) {
+                                        local_19 = (_e156 >= 0.0);
                                     } else {
                                         local_19 = false;
                                     }
-                                    bool _e203 = local_19;
-                                    if (_e203) {
-                                        Hit _e204 = hit_1;
-                                        return _e204;
+                                    bool _e164 = local_19;
+                                    if (_e164) {
+                                        far_1 = uvec2((first_2 + 1u), floatBitsToUint(_e156));
+                                        n_3 = left_3;
+                                        if ((_e151 > _e156)) {
+                                            far_1 = uvec2(first_2, floatBitsToUint(_e151));
+                                            n_3 = right_2;
+                                        }
+                                        uint _e173 = size_1;
+                                        if ((_e173 < BVH_STACK)) {
+                                            uint _e176 = size_1;
+                                            uvec2 _e178 = far_1;
+                                            stack_1[_e176] = _e178;
+                                            uint _e179 = size_1;
+                                            size_1 = (_e179 + 1u);
+                                        }
+                                        continue;
+                                    }
+                                    if ((_e151 >= 0.0)) {
+                                        n_3 = left_3;
+                                        continue;
+                                    }
+                                    if ((_e156 >= 0.0)) {
+                                        n_3 = right_2;
+                                        continue;
+                                    }
+                                } else {
+                                    BvhNode _e186 = n_3;
+                                    Hit _e187 = hit_1;
+                                    Hit _e188 = bvh_leaf_triangles(_e186, o_2, d_7, sh_2, instance_index_1, _e187, any_hit_1);
+                                    hit_1 = _e188;
+                                    if (any_hit_1) {
+                                        uint _e192 = hit_1.triangle;
+                                        local_20 = (_e192 != BVH_NO_HIT);
+                                    } else {
+                                        local_20 = false;
+                                    }
+                                    bool _e196 = local_20;
+                                    if (_e196) {
+                                        Hit _e197 = hit_1;
+                                        return _e197;
                                     }
                                 }
                                 inside = false;
                                 while(true) {
-                                    uint _e206 = size;
-                                    if ((_e206 > 0u)) {
+                                    uint _e199 = size_1;
+                                    if ((_e199 > 0u)) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e209 = size;
-                                        size = (_e209 - 1u);
-                                        uint _e212 = size;
-                                        uint _e215 = stack[_e212].y;
-                                        float _e218 = hit_1.t;
-                                        if ((uintBitsToFloat(_e215) <= _e218)) {
-                                            uint _e221 = size;
-                                            uint _e224 = stack[_e221].x;
-                                            BvhNode _e226 = _group_0_binding_8_cs[_e224];
-                                            n_2 = _e226;
+                                        uint _e202 = size_1;
+                                        size_1 = (_e202 - 1u);
+                                        uint _e205 = size_1;
+                                        uint _e208 = stack_1[_e205].y;
+                                        float _e211 = hit_1.t;
+                                        if ((uintBitsToFloat(_e208) <= _e211)) {
+                                            uint _e214 = size_1;
+                                            uint _e217 = stack_1[_e214].x;
+                                            BvhNode _e219 = _group_0_binding_8_cs[_e217];
+                                            n_3 = _e219;
                                             inside = true;
                                             break;
                                         }
@@ -882,22 +934,22 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
             }
             live = false;
             while(true) {
-                uint _e232 = top;
-                if ((_e232 > 0u)) {
+                uint _e225 = top;
+                if ((_e225 > 0u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e235 = top;
-                    top = (_e235 - 1u);
-                    uint _e238 = top;
-                    uint _e241 = top_stack[_e238].y;
-                    float _e244 = hit_1.t;
-                    if ((uintBitsToFloat(_e241) <= _e244)) {
-                        uint _e247 = top;
-                        uint _e250 = top_stack[_e247].x;
-                        BvhNode _e252 = _group_0_binding_8_cs[_e250];
-                        node = _e252;
+                    uint _e228 = top;
+                    top = (_e228 - 1u);
+                    uint _e231 = top;
+                    uint _e234 = top_stack[_e231].y;
+                    float _e237 = hit_1.t;
+                    if ((uintBitsToFloat(_e234) <= _e237)) {
+                        uint _e240 = top;
+                        uint _e243 = top_stack[_e240].x;
+                        BvhNode _e245 = _group_0_binding_8_cs[_e243];
+                        node = _e245;
                         live = true;
                         break;
                     }
@@ -905,33 +957,29 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction, float t_max_in, bool any_hit_
             }
         }
     }
-    Hit _e254 = hit_1;
-    return _e254;
+    Hit _e247 = hit_1;
+    return _e247;
 }
 
-Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any_hit_2) {
+Hit bvh_trace_leaves(vec3 origin_5, vec3 direction_2, float t_max_in_1, bool any_hit_2) {
     Hit hit_2 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_1 = 0u;
     BvhNode instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool found_instances = false;
-    uint s = 0u;
-    bool local_20 = false;
     uint k_1 = 0u;
-    uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-    uint size_1 = 0u;
+    uint stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_2 = 0u;
     BvhNode leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool found_leaf = false;
-    uint s_1 = 0u;
     bool local_21 = false;
-    bool local_22 = false;
     hit_2 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
         Hit _e16 = hit_2;
         return _e16;
     }
-    vec3 _e17 = bvh_safe_direction(direction_1);
+    vec3 _e17 = bvh_safe_direction(direction_2);
     vec3 world_inv_1 = (vec3(1.0) / _e17);
     uint _e27 = _group_0_binding_7_cs.tlas_root;
     top_stack_1[0] = _e27;
@@ -958,7 +1006,7 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any
                     uint _e45 = top_stack_1[_e43];
                     BvhNode node_1 = _group_0_binding_8_cs[_e45];
                     float _e51 = hit_2.t;
-                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e51);
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_5, world_inv_1, _e51);
                     if ((_e52 < 0.0)) {
                         continue;
                     }
@@ -967,78 +1015,40 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any
                         found_instances = true;
                         break;
                     }
-                    BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
-                    BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
-                    float _e72 = hit_2.t;
-                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e72);
-                    float _e77 = hit_2.t;
-                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e77);
-                    uvec3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
-                    s = 0u;
-                    bool loop_init_2 = true;
-                    while(true) {
-                        if (!loop_init_2) {
-                            uint _e100 = s;
-                            s = (_e100 + 1u);
-                        }
-                        loop_init_2 = false;
-                        uint _e83 = s;
-                        if ((_e83 < _e80.z)) {
-                            uint _e88 = top_1;
-                            local_20 = (_e88 < BVH_STACK);
-                        } else {
-                            local_20 = false;
-                        }
-                        bool _e92 = local_20;
-                        if (_e92) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e93 = top_1;
-                            uint _e95 = s;
-                            top_stack_1[_e93] = _e80[_e95];
-                            uint _e97 = top_1;
-                            top_1 = (_e97 + 1u);
-                        }
-                    }
+                    float _e60 = hit_2.t;
+                    bvh_push_children(node_1, origin_5, world_inv_1, _e60, top_stack_1, top_1);
                 }
             }
-            bool _e103 = found_instances;
-            if (!(_e103)) {
+            bool _e61 = found_instances;
+            if (!(_e61)) {
                 continue;
             }
             k_1 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e223 = k_1;
-                    k_1 = (_e223 + 1u);
+                    uint _e135 = k_1;
+                    k_1 = (_e135 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e107 = k_1;
-                uint _e109 = instances.count;
-                if ((_e107 < _e109)) {
+                uint _e65 = k_1;
+                uint _e67 = instances.count;
+                if ((_e65 < _e67)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e112 = instances.left_or_first;
-                    uint _e113 = k_1;
-                    uint instance_index_2 = (_e112 + _e113);
-                    BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_2];
-                    vec3 _e120 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
-                    vec3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    vec3 _e124 = bvh_safe_direction(_e123);
-                    vec3 inv_1 = (vec3(1.0) / _e124);
-                    vec3 _e128 = bvh_safe_direction(_e123);
-                    Shear _e129 = bvh_shear(_e128);
-                    stack_1 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-                    size_1 = 1u;
-                    stack_1[0] = instance_1.blas_root;
+                    uint _e70 = instances.left_or_first;
+                    uint _e71 = k_1;
+                    uint instance_index_2 = (_e70 + _e71);
+                    BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_2];
+                    InstanceRay _e76 = bvh_instance_ray(instance_2, origin_5, direction_2);
+                    stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_2 = 1u;
+                    stack_2[0] = instance_2.blas_root;
                     while(true) {
-                        uint _e136 = size_1;
-                        if ((_e136 > 0u)) {
+                        uint _e83 = size_2;
+                        if ((_e83 > 0u)) {
                         } else {
                             break;
                         }
@@ -1046,80 +1056,47 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any
                             leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
                             found_leaf = false;
                             while(true) {
-                                uint _e143 = size_1;
-                                if ((_e143 > 0u)) {
+                                uint _e90 = size_2;
+                                if ((_e90 > 0u)) {
                                 } else {
                                     break;
                                 }
                                 {
-                                    uint _e146 = size_1;
-                                    size_1 = (_e146 - 1u);
-                                    uint _e150 = size_1;
-                                    uint _e152 = stack_1[_e150];
-                                    BvhNode n_10 = _group_0_binding_8_cs[_e152];
-                                    float _e158 = hit_2.t;
-                                    float _e159 = bvh_slab(n_10.lo, n_10.hi, _e120, inv_1, _e158);
-                                    if ((_e159 < 0.0)) {
+                                    uint _e93 = size_2;
+                                    size_2 = (_e93 - 1u);
+                                    uint _e97 = size_2;
+                                    uint _e99 = stack_2[_e97];
+                                    BvhNode n_11 = _group_0_binding_8_cs[_e99];
+                                    float _e107 = hit_2.t;
+                                    float _e108 = bvh_slab(n_11.lo, n_11.hi, _e76.o, _e76.inv, _e107);
+                                    if ((_e108 < 0.0)) {
                                         continue;
                                     }
-                                    if ((n_10.count != 0u)) {
-                                        leaf_1 = n_10;
+                                    if ((n_11.count != 0u)) {
+                                        leaf_1 = n_11;
                                         found_leaf = true;
                                         break;
                                     }
-                                    BvhNode left_4 = _group_0_binding_8_cs[n_10.left_or_first];
-                                    BvhNode right_3 = _group_0_binding_8_cs[(n_10.left_or_first + 1u)];
-                                    float _e179 = hit_2.t;
-                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
-                                    float _e184 = hit_2.t;
-                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
-                                    uvec3 _e187 = bvh_push_order(n_10.left_or_first, _e180, _e185);
-                                    s_1 = 0u;
-                                    bool loop_init_4 = true;
-                                    while(true) {
-                                        if (!loop_init_4) {
-                                            uint _e207 = s_1;
-                                            s_1 = (_e207 + 1u);
-                                        }
-                                        loop_init_4 = false;
-                                        uint _e190 = s_1;
-                                        if ((_e190 < _e187.z)) {
-                                            uint _e195 = size_1;
-                                            local_21 = (_e195 < BVH_STACK);
-                                        } else {
-                                            local_21 = false;
-                                        }
-                                        bool _e199 = local_21;
-                                        if (_e199) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e200 = size_1;
-                                            uint _e202 = s_1;
-                                            stack_1[_e200] = _e187[_e202];
-                                            uint _e204 = size_1;
-                                            size_1 = (_e204 + 1u);
-                                        }
-                                    }
+                                    float _e118 = hit_2.t;
+                                    bvh_push_children(n_11, _e76.o, _e76.inv, _e118, stack_2, size_2);
                                 }
                             }
-                            bool _e210 = found_leaf;
-                            if (_e210) {
-                                BvhNode _e211 = leaf_1;
-                                Hit _e212 = hit_2;
-                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_2);
-                                hit_2 = _e213;
+                            bool _e119 = found_leaf;
+                            if (_e119) {
+                                BvhNode _e120 = leaf_1;
+                                Hit _e124 = hit_2;
+                                Hit _e125 = bvh_leaf_triangles(_e120, _e76.o, _e76.d, _e76.sh, instance_index_2, _e124, any_hit_2);
+                                hit_2 = _e125;
                                 if (any_hit_2) {
-                                    uint _e217 = hit_2.triangle;
-                                    local_22 = (_e217 != BVH_NO_HIT);
+                                    uint _e129 = hit_2.triangle;
+                                    local_21 = (_e129 != BVH_NO_HIT);
                                 } else {
-                                    local_22 = false;
+                                    local_21 = false;
                                 }
-                                bool _e221 = local_22;
-                                if (_e221) {
-                                    Hit _e222 = hit_2;
-                                    return _e222;
+                                bool _e133 = local_21;
+                                if (_e133) {
+                                    Hit _e134 = hit_2;
+                                    return _e134;
                                 }
                             }
                         }
@@ -1128,28 +1105,24 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_1, float t_max_in_1, bool any
             }
         }
     }
-    Hit _e226 = hit_2;
-    return _e226;
+    Hit _e138 = hit_2;
+    return _e138;
 }
 
-Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3) {
+Hit bvh_trace(vec3 origin_6, vec3 direction_3, float t_max_in_2, bool any_hit_3) {
     Hit hit_3 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_2 = 0u;
-    uint s_2 = 0u;
-    bool local_23 = false;
     uint k_2 = 0u;
-    uint stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-    uint size_2 = 0u;
-    uint s_3 = 0u;
-    bool local_24 = false;
-    bool local_25 = false;
+    uint stack_3[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_3 = 0u;
+    bool local_22 = false;
     if (false) {
-        Hit _e8 = bvh_trace_entry(origin_5, direction_2, t_max_in_2, any_hit_3);
+        Hit _e8 = bvh_trace_entry(origin_6, direction_3, t_max_in_2, any_hit_3);
         return _e8;
     }
     if (true) {
-        Hit _e13 = bvh_trace_leaves(origin_5, direction_2, t_max_in_2, any_hit_3);
+        Hit _e13 = bvh_trace_leaves(origin_6, direction_3, t_max_in_2, any_hit_3);
         return _e13;
     }
     hit_3 = Hit(t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
@@ -1158,7 +1131,7 @@ Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3)
         Hit _e26 = hit_3;
         return _e26;
     }
-    vec3 _e27 = bvh_safe_direction(direction_2);
+    vec3 _e27 = bvh_safe_direction(direction_3);
     vec3 world_inv_2 = (vec3(1.0) / _e27);
     uint _e37 = _group_0_binding_7_cs.tlas_root;
     top_stack_2[0] = _e37;
@@ -1176,142 +1149,71 @@ Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3)
             uint _e48 = top_stack_2[_e46];
             BvhNode node_2 = _group_0_binding_8_cs[_e48];
             float _e54 = hit_3.t;
-            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e54);
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_6, world_inv_2, _e54);
             if ((_e55 < 0.0)) {
                 continue;
             }
             if ((node_2.count == 0u)) {
-                BvhNode left_5 = _group_0_binding_8_cs[node_2.left_or_first];
-                BvhNode right_4 = _group_0_binding_8_cs[(node_2.left_or_first + 1u)];
-                float _e74 = hit_3.t;
-                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_5, world_inv_2, _e74);
-                float _e79 = hit_3.t;
-                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_5, world_inv_2, _e79);
-                uvec3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
-                s_2 = 0u;
-                bool loop_init_5 = true;
-                while(true) {
-                    if (!loop_init_5) {
-                        uint _e102 = s_2;
-                        s_2 = (_e102 + 1u);
-                    }
-                    loop_init_5 = false;
-                    uint _e85 = s_2;
-                    if ((_e85 < _e82.z)) {
-                        uint _e90 = top_2;
-                        local_23 = (_e90 < BVH_STACK);
-                    } else {
-                        local_23 = false;
-                    }
-                    bool _e94 = local_23;
-                    if (_e94) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e95 = top_2;
-                        uint _e97 = s_2;
-                        top_stack_2[_e95] = _e82[_e97];
-                        uint _e99 = top_2;
-                        top_2 = (_e99 + 1u);
-                    }
-                }
+                float _e62 = hit_3.t;
+                bvh_push_children(node_2, origin_6, world_inv_2, _e62, top_stack_2, top_2);
                 continue;
             }
             k_2 = 0u;
-            bool loop_init_6 = true;
+            bool loop_init_4 = true;
             while(true) {
-                if (!loop_init_6) {
-                    uint _e211 = k_2;
-                    k_2 = (_e211 + 1u);
+                if (!loop_init_4) {
+                    uint _e123 = k_2;
+                    k_2 = (_e123 + 1u);
                 }
-                loop_init_6 = false;
-                uint _e107 = k_2;
-                if ((_e107 < node_2.count)) {
+                loop_init_4 = false;
+                uint _e65 = k_2;
+                if ((_e65 < node_2.count)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e111 = k_2;
-                    uint instance_index_3 = (node_2.left_or_first + _e111);
-                    BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_3];
-                    vec3 _e118 = bvh_transform(instance_2.world_to_object, origin_5, 1.0);
-                    vec3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
-                    vec3 _e122 = bvh_safe_direction(_e121);
-                    vec3 inv_2 = (vec3(1.0) / _e122);
-                    vec3 _e126 = bvh_safe_direction(_e121);
-                    Shear _e127 = bvh_shear(_e126);
-                    stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-                    size_2 = 1u;
-                    stack_2[0] = instance_2.blas_root;
+                    uint _e69 = k_2;
+                    uint instance_index_3 = (node_2.left_or_first + _e69);
+                    BvhInstance instance_3 = _group_0_binding_10_cs[instance_index_3];
+                    InstanceRay _e74 = bvh_instance_ray(instance_3, origin_6, direction_3);
+                    stack_3 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_3 = 1u;
+                    stack_3[0] = instance_3.blas_root;
                     while(true) {
-                        uint _e134 = size_2;
-                        if ((_e134 > 0u)) {
+                        uint _e81 = size_3;
+                        if ((_e81 > 0u)) {
                         } else {
                             break;
                         }
                         {
-                            uint _e137 = size_2;
-                            size_2 = (_e137 - 1u);
-                            uint _e141 = size_2;
-                            uint _e143 = stack_2[_e141];
-                            BvhNode n_11 = _group_0_binding_8_cs[_e143];
-                            float _e149 = hit_3.t;
-                            float _e150 = bvh_slab(n_11.lo, n_11.hi, _e118, inv_2, _e149);
-                            if ((_e150 < 0.0)) {
+                            uint _e84 = size_3;
+                            size_3 = (_e84 - 1u);
+                            uint _e88 = size_3;
+                            uint _e90 = stack_3[_e88];
+                            BvhNode n_12 = _group_0_binding_8_cs[_e90];
+                            float _e98 = hit_3.t;
+                            float _e99 = bvh_slab(n_12.lo, n_12.hi, _e74.o, _e74.inv, _e98);
+                            if ((_e99 < 0.0)) {
                                 continue;
                             }
-                            if ((n_11.count == 0u)) {
-                                BvhNode left_6 = _group_0_binding_8_cs[n_11.left_or_first];
-                                BvhNode right_5 = _group_0_binding_8_cs[(n_11.left_or_first + 1u)];
-                                float _e169 = hit_3.t;
-                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
-                                float _e174 = hit_3.t;
-                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
-                                uvec3 _e177 = bvh_push_order(n_11.left_or_first, _e170, _e175);
-                                s_3 = 0u;
-                                bool loop_init_7 = true;
-                                while(true) {
-                                    if (!loop_init_7) {
-                                        uint _e197 = s_3;
-                                        s_3 = (_e197 + 1u);
-                                    }
-                                    loop_init_7 = false;
-                                    uint _e180 = s_3;
-                                    if ((_e180 < _e177.z)) {
-                                        uint _e185 = size_2;
-                                        local_24 = (_e185 < BVH_STACK);
-                                    } else {
-                                        local_24 = false;
-                                    }
-                                    bool _e189 = local_24;
-                                    if (_e189) {
-                                    } else {
-                                        break;
-                                    }
-                                    {
-                                        uint _e190 = size_2;
-                                        uint _e192 = s_3;
-                                        stack_2[_e190] = _e177[_e192];
-                                        uint _e194 = size_2;
-                                        size_2 = (_e194 + 1u);
-                                    }
-                                }
+                            if ((n_12.count == 0u)) {
+                                float _e108 = hit_3.t;
+                                bvh_push_children(n_12, _e74.o, _e74.inv, _e108, stack_3, size_3);
                                 continue;
                             }
-                            Hit _e200 = hit_3;
-                            Hit _e201 = bvh_leaf_triangles(n_11, _e118, _e121, _e127, instance_index_3, _e200, any_hit_3);
-                            hit_3 = _e201;
+                            Hit _e112 = hit_3;
+                            Hit _e113 = bvh_leaf_triangles(n_12, _e74.o, _e74.d, _e74.sh, instance_index_3, _e112, any_hit_3);
+                            hit_3 = _e113;
                             if (any_hit_3) {
-                                uint _e205 = hit_3.triangle;
-                                local_25 = (_e205 != BVH_NO_HIT);
+                                uint _e117 = hit_3.triangle;
+                                local_22 = (_e117 != BVH_NO_HIT);
                             } else {
-                                local_25 = false;
+                                local_22 = false;
                             }
-                            bool _e209 = local_25;
-                            if (_e209) {
-                                Hit _e210 = hit_3;
-                                return _e210;
+                            bool _e121 = local_22;
+                            if (_e121) {
+                                Hit _e122 = hit_3;
+                                return _e122;
                             }
                         }
                     }
@@ -1319,15 +1221,15 @@ Hit bvh_trace(vec3 origin_5, vec3 direction_2, float t_max_in_2, bool any_hit_3)
             }
         }
     }
-    Hit _e214 = hit_3;
-    return _e214;
+    Hit _e126 = hit_3;
+    return _e126;
 }
 
 vec3 bvh_hit_normal(Hit hit_4) {
     BvhTriangle tri_1 = _group_0_binding_9_cs[hit_4.triangle];
     vec4 m_1[3] = _group_0_binding_10_cs[hit_4.instance].world_to_object;
-    vec3 n_12 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
-    vec3 world = vec3((((m_1[0].x * n_12.x) + (m_1[1].x * n_12.y)) + (m_1[2].x * n_12.z)), (((m_1[0].y * n_12.x) + (m_1[1].y * n_12.y)) + (m_1[2].y * n_12.z)), (((m_1[0].z * n_12.x) + (m_1[1].z * n_12.y)) + (m_1[2].z * n_12.z)));
+    vec3 n_13 = cross((tri_1.v1_ - tri_1.v0_), (tri_1.v2_ - tri_1.v0_));
+    vec3 world = vec3((((m_1[0].x * n_13.x) + (m_1[1].x * n_13.y)) + (m_1[2].x * n_13.z)), (((m_1[0].y * n_13.x) + (m_1[1].y * n_13.y)) + (m_1[2].y * n_13.z)), (((m_1[0].z * n_13.x) + (m_1[1].z * n_13.y)) + (m_1[2].z * n_13.z)));
     return normalize(world);
 }
 
@@ -1335,10 +1237,10 @@ vec2 oct_sign_not_zero(vec2 v_2) {
     return mix(vec2(-1.0), vec2(1.0), greaterThanEqual(v_2, vec2(0.0)));
 }
 
-vec2 oct_encode(vec3 direction_3) {
+vec2 oct_encode(vec3 direction_4) {
     vec3 d_3 = vec3(0.0);
     float l1_ = 0.0;
-    vec3 _e1 = f32_flush_subnormal3_(direction_3);
+    vec3 _e1 = f32_flush_subnormal3_(direction_4);
     d_3 = _e1;
     vec3 _e3 = d_3;
     bool _e4 = f32_all_finite3_(_e3);
@@ -1396,8 +1298,8 @@ uvec3 volume_probe_logical(uint probe_2) {
 uint volume_probe_slot(uvec3 index) {
     uvec3 c_9 = _group_0_binding_14_cs.counts;
     uvec3 _e6 = _group_0_binding_14_cs.scroll;
-    uvec3 s_7 = ((index + _e6) % c_9);
-    return (s_7.x + (c_9.x * (s_7.y + (c_9.y * s_7.z))));
+    uvec3 s_4 = ((index + _e6) % c_9);
+    return (s_4.x + (c_9.x * (s_4.y + (c_9.y * s_4.z))));
 }
 
 vec3 volume_probe_position(uint probe_3) {
@@ -1412,8 +1314,8 @@ bool volume_probe_restarted(uint probe_4) {
     ivec3 l = ivec3(_e1);
     uvec3 _e5 = _group_0_binding_14_cs.counts;
     ivec3 c_10 = ivec3(_e5);
-    ivec3 d_7 = _group_0_binding_14_cs.scroll_delta;
-    bvec3 entered = bvec3(bvec3(greaterThan(d_7, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_7)).x, greaterThan(d_7, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_7)).y, greaterThan(d_7, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_7)).z).x || bvec3(lessThan(d_7, ivec3(0)).x && lessThan(l, -(d_7)).x, lessThan(d_7, ivec3(0)).y && lessThan(l, -(d_7)).y, lessThan(d_7, ivec3(0)).z && lessThan(l, -(d_7)).z).x, bvec3(greaterThan(d_7, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_7)).x, greaterThan(d_7, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_7)).y, greaterThan(d_7, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_7)).z).y || bvec3(lessThan(d_7, ivec3(0)).x && lessThan(l, -(d_7)).x, lessThan(d_7, ivec3(0)).y && lessThan(l, -(d_7)).y, lessThan(d_7, ivec3(0)).z && lessThan(l, -(d_7)).z).y, bvec3(greaterThan(d_7, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_7)).x, greaterThan(d_7, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_7)).y, greaterThan(d_7, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_7)).z).z || bvec3(lessThan(d_7, ivec3(0)).x && lessThan(l, -(d_7)).x, lessThan(d_7, ivec3(0)).y && lessThan(l, -(d_7)).y, lessThan(d_7, ivec3(0)).z && lessThan(l, -(d_7)).z).z);
+    ivec3 d_8 = _group_0_binding_14_cs.scroll_delta;
+    bvec3 entered = bvec3(bvec3(greaterThan(d_8, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_8)).x, greaterThan(d_8, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_8)).y, greaterThan(d_8, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_8)).z).x || bvec3(lessThan(d_8, ivec3(0)).x && lessThan(l, -(d_8)).x, lessThan(d_8, ivec3(0)).y && lessThan(l, -(d_8)).y, lessThan(d_8, ivec3(0)).z && lessThan(l, -(d_8)).z).x, bvec3(greaterThan(d_8, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_8)).x, greaterThan(d_8, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_8)).y, greaterThan(d_8, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_8)).z).y || bvec3(lessThan(d_8, ivec3(0)).x && lessThan(l, -(d_8)).x, lessThan(d_8, ivec3(0)).y && lessThan(l, -(d_8)).y, lessThan(d_8, ivec3(0)).z && lessThan(l, -(d_8)).z).y, bvec3(greaterThan(d_8, ivec3(0)).x && greaterThanEqual(l, (c_10 - d_8)).x, greaterThan(d_8, ivec3(0)).y && greaterThanEqual(l, (c_10 - d_8)).y, greaterThan(d_8, ivec3(0)).z && greaterThanEqual(l, (c_10 - d_8)).z).z || bvec3(lessThan(d_8, ivec3(0)).x && lessThan(l, -(d_8)).x, lessThan(d_8, ivec3(0)).y && lessThan(l, -(d_8)).y, lessThan(d_8, ivec3(0)).z && lessThan(l, -(d_8)).z).z);
     return any(entered);
 }
 
@@ -1451,13 +1353,13 @@ vec3 read_irradiance_texel(uint probe_8, uvec2 t_1) {
     uint _e8 = _group_0_binding_14_cs.irradiance_res;
     uint _e9 = atlas_texel(probe_8, _e8, t_1);
     uint base = (_e9 * _e5);
-    bool loop_init_8 = true;
+    bool loop_init_5 = true;
     while(true) {
-        if (!loop_init_8) {
+        if (!loop_init_5) {
             uint _e25 = k_3;
             k_3 = (_e25 + 1u);
         }
-        loop_init_8 = false;
+        loop_init_5 = false;
         uint _e16 = k_3;
         if ((_e16 < _e5)) {
         } else {
@@ -1520,30 +1422,30 @@ vec2 bilinear_distance(uint probe_11, vec3 d_6) {
     return mix(mix(_e10, _e15, f_2.x), mix(_e20, _e25, f_2.x), f_2.y);
 }
 
-vec3 ddgi_biased_position(vec3 p_2, vec3 n_3, vec3 v_3) {
+vec3 ddgi_biased_position(vec3 p_2, vec3 n_4, vec3 v_3) {
     uint _e5 = _group_0_binding_14_cs.bias_mode;
     if ((_e5 == 0u)) {
-        vec3 s_8 = _group_0_binding_14_cs.spacing;
-        float min_spacing = min(s_8.x, min(s_8.y, s_8.z));
+        vec3 s_5 = _group_0_binding_14_cs.spacing;
+        float min_spacing = min(s_5.x, min(s_5.y, s_5.z));
         float _e25 = _group_0_binding_14_cs.self_shadow_bias;
-        return (p_2 + (((0.2 * n_3) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
+        return (p_2 + (((0.2 * n_4) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25)));
     }
     float _e31 = _group_0_binding_14_cs.normal_bias;
     float _e36 = _group_0_binding_14_cs.view_bias;
-    return ((p_2 + (n_3 * _e31)) + (v_3 * _e36));
+    return ((p_2 + (n_4 * _e31)) + (v_3 * _e36));
 }
 
-vec3 ddgi_irradiance(vec3 p_3, vec3 n_4, vec3 v_4) {
+vec3 ddgi_irradiance(vec3 p_3, vec3 n_5, vec3 v_4) {
     vec3 sum = vec3(0.0);
     float weight_sum = 0.0;
     vec3 plain_sum = vec3(0.0);
     uint corner = 0u;
     float trilinear = 0.0;
-    bool local_26 = false;
+    bool local_23 = false;
     float weight = 0.0;
-    bool local_27 = false;
+    bool local_24 = false;
     vec3 encoded_1 = vec3(0.0);
-    vec3 _e3 = ddgi_biased_position(p_3, n_4, v_4);
+    vec3 _e3 = ddgi_biased_position(p_3, n_5, v_4);
     uvec3 _e6 = _group_0_binding_14_cs.counts;
     vec3 last = vec3(max((ivec3(_e6) - ivec3(2)), ivec3(0)));
     vec3 _e17 = _group_0_binding_14_cs.origin;
@@ -1551,13 +1453,13 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_4, vec3 v_4) {
     vec3 grid = ((_e3 - _e17) / _e21);
     vec3 base_2 = clamp(floor(grid), vec3(0.0), last);
     vec3 alpha = clamp((grid - base_2), vec3(0.0), vec3(1.0));
-    bool loop_init_9 = true;
+    bool loop_init_6 = true;
     while(true) {
-        if (!loop_init_9) {
+        if (!loop_init_6) {
             uint _e173 = corner;
             corner = (_e173 + 1u);
         }
-        loop_init_9 = false;
+        loop_init_6 = false;
         uint _e43 = corner;
         if ((_e43 < 8u)) {
         } else {
@@ -1580,15 +1482,15 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_4, vec3 v_4) {
             }
             float _e85 = trilinear;
             if ((_e85 == 0.0)) {
-                local_26 = true;
+                local_23 = true;
             } else {
-                local_26 = false;
+                local_23 = false;
             }
-            bool _e95 = local_26;
+            bool _e95 = local_23;
             if (_e95) {
                 continue;
             }
-            vec3 _e96 = bilinear_irradiance(_e67, n_4);
+            vec3 _e96 = bilinear_irradiance(_e67, n_5);
             vec3 _e97 = plain_sum;
             float _e98 = trilinear;
             plain_sum = (_e97 + (_e96 * _e98));
@@ -1596,18 +1498,18 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_4, vec3 v_4) {
             float to_probe_len = length(to_probe);
             weight = 1.0;
             if ((to_probe_len > 0.0)) {
-                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_4) + 1.0) * 0.5);
+                float wrap = ((dot((to_probe / vec3(to_probe_len)), n_5) + 1.0) * 0.5);
                 weight = ((wrap * wrap) + 0.2);
             }
             vec3 from_probe = (_e3 - _e68);
             float r = length(from_probe);
             if ((r > 0.0)) {
                 uint _e125 = _group_0_binding_14_cs.visibility;
-                local_27 = (_e125 != 0u);
+                local_24 = (_e125 != 0u);
             } else {
-                local_27 = false;
+                local_24 = false;
             }
-            bool _e129 = local_27;
+            bool _e129 = local_24;
             if (_e129) {
                 vec2 _e132 = bilinear_distance(_e67, (from_probe / vec3(r)));
                 float mean = _e132.x;
@@ -1650,23 +1552,23 @@ vec3 ddgi_irradiance(vec3 p_3, vec3 n_4, vec3 v_4) {
     return pow(max(_e185, vec3(0.0)), vec3(_e191));
 }
 
-vec3 sky_radiance(vec3 direction_4) {
+vec3 sky_radiance(vec3 direction_5) {
     uint _e3 = _group_0_binding_13_cs.sky_gradient;
     if ((_e3 == 0u)) {
         vec3 _e8 = _group_0_binding_13_cs.sky_zenith;
         return _e8;
     }
-    float t_4 = clamp(direction_4.y, 0.0, 1.0);
+    float t_4 = clamp(direction_5.y, 0.0, 1.0);
     vec3 _e15 = _group_0_binding_13_cs.sky_horizon;
     vec3 _e18 = _group_0_binding_13_cs.sky_zenith;
     vec3 _e21 = _group_0_binding_13_cs.sky_horizon;
     return (_e15 + ((_e18 - _e21) * t_4));
 }
 
-vec3 offset_ray_origin(vec3 p_4, vec3 n_5) {
+vec3 offset_ray_origin(vec3 p_4, vec3 n_6) {
     vec3 a_2 = abs(p_4);
     float scale_1 = max(max(a_2.x, a_2.y), max(a_2.z, 0.03125));
-    return (p_4 + (n_5 * (scale_1 * 1.5258789e-5)));
+    return (p_4 + (n_6 * (scale_1 * 1.5258789e-5)));
 }
 
 float range_window(float distance_1, float range) {
@@ -1683,21 +1585,21 @@ float spot_cone(float cos_angle, float cos_outer, float cos_inner) {
     return ((t_5 * t_5) * (3.0 - (2.0 * t_5)));
 }
 
-vec3 direct_irradiance(vec3 p_5, vec3 n_6) {
+vec3 direct_irradiance(vec3 p_5, vec3 n_7) {
     vec3 total_1 = vec3(0.0);
     uint i_2 = 0u;
-    bool local_28 = false;
-    bool local_29 = false;
+    bool local_25 = false;
+    bool local_26 = false;
     float cone = 0.0;
-    bool local_30 = false;
-    vec3 _e2 = offset_ray_origin(p_5, n_6);
-    bool loop_init_10 = true;
+    bool local_27 = false;
+    vec3 _e2 = offset_ray_origin(p_5, n_7);
+    bool loop_init_7 = true;
     while(true) {
-        if (!loop_init_10) {
+        if (!loop_init_7) {
             uint _e91 = i_2;
             i_2 = (_e91 + 1u);
         }
-        loop_init_10 = false;
+        loop_init_7 = false;
         uint _e8 = i_2;
         uint _e11 = _group_0_binding_13_cs.light_count;
         if ((_e8 < _e11)) {
@@ -1709,14 +1611,14 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_6) {
             ShadeLight light = _group_0_binding_12_cs[_e14];
             if ((light.kind == LIGHT_SUN)) {
                 vec3 l_1 = -(light.vector);
-                float cos_n = dot(n_6, l_1);
+                float cos_n = dot(n_7, l_1);
                 if ((cos_n > 0.0)) {
                     Hit _e29 = bvh_trace(_e2, l_1, SUN_DISTANCE, true);
-                    local_28 = (_e29.triangle == BVH_NO_HIT);
+                    local_25 = (_e29.triangle == BVH_NO_HIT);
                 } else {
-                    local_28 = false;
+                    local_25 = false;
                 }
-                bool _e34 = local_28;
+                bool _e34 = local_25;
                 if (_e34) {
                     vec3 _e35 = total_1;
                     total_1 = (_e35 + (light.power * cos_n));
@@ -1727,16 +1629,16 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_6) {
             float distance2_ = dot(to_light, to_light);
             float distance_2 = sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_29 = (distance_2 >= light.range);
+                local_26 = (distance_2 >= light.range);
             } else {
-                local_29 = true;
+                local_26 = true;
             }
-            bool _e51 = local_29;
+            bool _e51 = local_26;
             if (_e51) {
                 continue;
             }
             vec3 l_2 = (to_light / vec3(distance_2));
-            float cos_n_1 = dot(n_6, l_2);
+            float cos_n_1 = dot(n_7, l_2);
             if ((cos_n_1 <= 0.0)) {
                 continue;
             }
@@ -1748,11 +1650,11 @@ vec3 direct_irradiance(vec3 p_5, vec3 n_6) {
             float _e68 = cone;
             if ((_e68 > 0.0)) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true);
-                local_30 = (_e75.triangle == BVH_NO_HIT);
+                local_27 = (_e75.triangle == BVH_NO_HIT);
             } else {
-                local_30 = false;
+                local_27 = false;
             }
-            bool _e80 = local_30;
+            bool _e80 = local_27;
             if (_e80) {
                 vec3 _e81 = total_1;
                 float _e83 = cone;
@@ -1807,53 +1709,53 @@ uint pick_emitter(float u) {
     return _e24;
 }
 
-vec3 sampled_emitters(vec3 p_6, vec3 n_7, uint seed, uint strata) {
-    bool local_31 = false;
-    bool local_32 = false;
+vec3 sampled_emitters(vec3 p_6, vec3 n_8, uint seed, uint strata) {
+    bool local_28 = false;
+    bool local_29 = false;
     uint state_1 = 0u;
     vec3 total_2 = vec3(0.0);
-    uint s_4 = 0u;
+    uint s_1 = 0u;
     float low = 0.0;
-    bool local_33 = false;
-    bool local_34 = false;
+    bool local_30 = false;
+    bool local_31 = false;
     uint _e6 = _group_0_binding_13_cs.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = _group_0_binding_13_cs.emitter_count;
-        local_31 = (_e14 == 0u);
+        local_28 = (_e14 == 0u);
     } else {
-        local_31 = true;
+        local_28 = true;
     }
-    bool _e18 = local_31;
+    bool _e18 = local_28;
     if (!(_e18)) {
-        local_32 = (strata == 0u);
+        local_29 = (strata == 0u);
     } else {
-        local_32 = true;
+        local_29 = true;
     }
-    bool _e25 = local_32;
+    bool _e25 = local_29;
     if (_e25) {
         return vec3(0.0);
     }
-    vec3 _e28 = offset_ray_origin(p_6, n_7);
+    vec3 _e28 = offset_ray_origin(p_6, n_8);
     uint samples = (strata * strata);
     float cell = (1.0 / float(strata));
     state_1 = seed;
-    bool loop_init_11 = true;
+    bool loop_init_8 = true;
     while(true) {
-        if (!loop_init_11) {
-            uint _e131 = s_4;
-            s_4 = (_e131 + 1u);
+        if (!loop_init_8) {
+            uint _e131 = s_1;
+            s_1 = (_e131 + 1u);
         }
-        loop_init_11 = false;
-        uint _e39 = s_4;
+        loop_init_8 = false;
+        uint _e39 = s_1;
         if ((_e39 < samples)) {
         } else {
             break;
         }
         {
-            uint _e41 = s_4;
+            uint _e41 = s_1;
             float _e44 = next_uniform(state_1);
             float a_3 = ((float((_e41 % strata)) + _e44) * cell);
-            uint _e47 = s_4;
+            uint _e47 = s_1;
             float _e50 = next_uniform(state_1);
             float u2_ = ((float((_e47 / strata)) + _e50) * cell);
             uint _e53 = pick_emitter(a_3);
@@ -1871,19 +1773,19 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_7, uint seed, uint strata) {
             vec3 to_light_1 = (q_1 - _e28);
             float distance2_1 = dot(to_light_1, to_light_1);
             float cos_area = (-(dot(to_light_1, cross(e_1.edge1_, e_1.edge2_))) * 0.5);
-            float cos_n_2 = dot(n_7, to_light_1);
+            float cos_n_2 = dot(n_8, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_33 = (cos_area <= 0.0);
+                local_30 = (cos_area <= 0.0);
             } else {
-                local_33 = true;
+                local_30 = true;
             }
-            bool _e108 = local_33;
+            bool _e108 = local_30;
             if (!(_e108)) {
-                local_34 = (cos_n_2 <= 0.0);
+                local_31 = (cos_n_2 <= 0.0);
             } else {
-                local_34 = true;
+                local_31 = true;
             }
-            bool _e115 = local_34;
+            bool _e115 = local_31;
             if (_e115) {
                 continue;
             }
@@ -1899,20 +1801,20 @@ vec3 sampled_emitters(vec3 p_6, vec3 n_7, uint seed, uint strata) {
     return (_e134 * (1.0 / float(samples)));
 }
 
-vec3 previous_irradiance(vec3 p_7, vec3 n_8, vec3 v_5) {
+vec3 previous_irradiance(vec3 p_7, vec3 n_9, vec3 v_5) {
     uint _e5 = _group_0_binding_14_cs.bounce;
     if ((_e5 == 0u)) {
         return vec3(0.0);
     }
-    vec3 _e10 = ddgi_irradiance(p_7, n_8, v_5);
+    vec3 _e10 = ddgi_irradiance(p_7, n_9, v_5);
     return _e10;
 }
 
-vec3 shade_hit(uint material, vec3 p_8, vec3 n_9, vec3 v_6, uint seed_1) {
+vec3 shade_hit(uint material, vec3 p_8, vec3 n_10, vec3 v_6, uint seed_1) {
     ShadeMaterial m_2 = _group_0_binding_11_cs[material];
-    vec3 _e8 = direct_irradiance(p_8, n_9);
-    vec3 _e10 = sampled_emitters(p_8, n_9, seed_1, 1u);
-    vec3 _e12 = previous_irradiance(p_8, n_9, v_6);
+    vec3 _e8 = direct_irradiance(p_8, n_10);
+    vec3 _e10 = sampled_emitters(p_8, n_10, seed_1, 1u);
+    vec3 _e12 = previous_irradiance(p_8, n_10, v_6);
     vec3 irradiance = ((_e8 + _e10) + _e12);
     uint _e19 = _group_0_binding_13_cs.emitters_sampled;
     vec3 emission = ((_e19 != 0u) ? vec3(0.0) : m_2.emission);
@@ -2107,13 +2009,13 @@ void main() {
     uint _e162 = _group_0_binding_14_cs.ray_encoding;
     vec3 _e163 = radiance;
     uvec3 _e164 = encode_words(_e162, _e163);
-    bool loop_init_12 = true;
+    bool loop_init_9 = true;
     while(true) {
-        if (!loop_init_12) {
+        if (!loop_init_9) {
             uint _e177 = w;
             w = (_e177 + 1u);
         }
-        loop_init_12 = false;
+        loop_init_9 = false;
         uint _e167 = w;
         if (((_e167 + 1u) < stride_1)) {
         } else {

@@ -66,11 +66,17 @@ struct Shear {
     char _pad3[4];
     metal::float3 s;
 };
-struct type_14 {
-    metal::uint2 inner[64];
+struct InstanceRay {
+    metal::float3 o;
+    metal::float3 d;
+    metal::float3 inv;
+    Shear sh;
 };
-struct type_15 {
+struct type_14 {
     uint inner[64];
+};
+struct type_17 {
+    metal::uint2 inner[64];
 };
 struct VolumeParams {
     metal::float3x3 rotation;
@@ -109,8 +115,8 @@ struct VolumeParams {
     float age_priority;
     float rest_after_windows;
 };
-typedef uint type_17[1];
-typedef metal::float4 type_18[1];
+typedef uint type_19[1];
+typedef metal::float4 type_20[1];
 struct ShadeMaterial {
     metal::packed_float3 albedo;
     uint pad0_;
@@ -149,9 +155,9 @@ struct ShadeParams {
     uint pad0_;
     uint pad1_;
 };
-typedef ShadeMaterial type_19[1];
-typedef ShadeLight type_20[1];
-typedef ShadeEmitter type_21[1];
+typedef ShadeMaterial type_21[1];
+typedef ShadeLight type_22[1];
+typedef ShadeEmitter type_23[1];
 constant uint SFIB_GOLDEN_Q32_ = 2654435769u;
 constant float SFIB_HALF_PI = 1.5707964;
 constant float SFIB_SQRT_HALF = 0.70710677;
@@ -186,10 +192,10 @@ metal::float2 sfib_cos_sin_turns(
     float f = static_cast<float>(turns & 4194303u) * 0.00000023841858;
     float x_6 = (f - 0.5) * SFIB_HALF_PI;
     float x2_ = x_6 * x_6;
-    float s_5 = x_6 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
+    float s_2 = x_6 * (1.0 + (x2_ * (-0.16666667 + (x2_ * (0.008333334 + (x2_ * (-0.0001984127 + (x2_ * 0.0000027557319))))))));
     float c_5 = 1.0 + (x2_ * (-0.5 + (x2_ * (0.041666668 + (x2_ * (-0.0013888889 + (x2_ * (0.000024801588 + (x2_ * -0.0000002755732)))))))));
-    float cos_a = (c_5 - s_5) * SFIB_SQRT_HALF;
-    float sin_a = (s_5 + c_5) * SFIB_SQRT_HALF;
+    float cos_a = (c_5 - s_2) * SFIB_SQRT_HALF;
+    float sin_a = (s_2 + c_5) * SFIB_SQRT_HALF;
     switch(quadrant) {
         case 0u: {
             return metal::float2(cos_a, sin_a);
@@ -314,8 +320,8 @@ metal::uint2 encode_f16_(
     metal::float3 c_1
 ) {
     metal::uint3 _e1 = encode_f32_(c_1);
-    metal::float3 s_6 = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
-    return metal::uint2(as_type<uint>(half2(s_6.xy)), as_type<uint>(half2(metal::float2(s_6.z, 0.0))));
+    metal::float3 s_3 = metal::clamp(as_type<metal::float3>(_e1), metal::float3(-65504.0), metal::float3(65504.0));
+    return metal::uint2(as_type<uint>(half2(s_3.xy)), as_type<uint>(half2(metal::float2(s_3.z, 0.0))));
 }
 
 metal::float3 decode_f16_(
@@ -783,9 +789,72 @@ Hit bvh_leaf_triangles(
     return _e46;
 }
 
-Hit bvh_trace_entry(
+InstanceRay bvh_instance_ray(
+    BvhInstance instance,
     metal::float3 origin_3,
-    metal::float3 direction,
+    metal::float3 direction
+) {
+    metal::float3 _e5 = bvh_transform(instance.world_to_object, origin_3, 1.0);
+    metal::float3 _e8 = bvh_transform(instance.world_to_object, direction, 0.0);
+    metal::float3 _e9 = bvh_safe_direction(_e8);
+    metal::float3 _e13 = bvh_safe_direction(_e8);
+    Shear _e14 = bvh_shear(_e13);
+    return InstanceRay {_e5, _e8, metal::float3(1.0) / _e9, _e14};
+}
+
+void bvh_push_children(
+    BvhNode n_2,
+    metal::float3 o_1,
+    metal::float3 inv,
+    float t_max_2,
+    thread type_14& stack,
+    thread uint& size,
+    device type_11 const& bvh_nodes,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint s = 0u;
+    bool local_17 = {};
+    BvhNode left_1 = bvh_nodes[metal::min(unsigned(n_2.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    BvhNode right = bvh_nodes[metal::min(unsigned(n_2.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    float _e18 = bvh_slab(left_1.lo, left_1.hi, o_1, inv, t_max_2);
+    float _e21 = bvh_slab(right.lo, right.hi, o_1, inv, t_max_2);
+    metal::uint3 _e23 = bvh_push_order(n_2.left_or_first, _e18, _e21);
+    uint2 loop_bound_1 = uint2(4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            uint _e43 = s;
+            s = _e43 + 1u;
+        }
+        loop_init_1 = false;
+        uint _e26 = s;
+        if (_e26 < _e23.z) {
+            uint _e31 = size;
+            local_17 = _e31 < BVH_STACK;
+        } else {
+            local_17 = false;
+        }
+        bool _e35 = local_17;
+        if (_e35) {
+        } else {
+            break;
+        }
+        {
+            uint _e36 = size;
+            uint _e38 = s;
+            stack.inner[metal::min(unsigned(_e36), 63u)] = _e23[metal::min(unsigned(_e38), 2u)];
+            uint _e40 = size;
+            size = _e40 + 1u;
+        }
+    }
+    return;
+}
+
+Hit bvh_trace_entry(
+    metal::float3 origin_4,
+    metal::float3 direction_1,
     float t_max_in,
     bool any_hit_1,
     constant BvhParams& bvh_params,
@@ -795,27 +864,27 @@ Hit bvh_trace_entry(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit hit_1 = {};
-    type_14 top_stack = {};
+    type_17 top_stack = {};
     uint top = 0u;
     BvhNode node = {};
     bool live = {};
-    bool local_17 = {};
+    bool local_18 = {};
     metal::uint2 far = {};
     uint k = {};
-    type_14 stack = {};
-    uint size = {};
-    BvhNode n_2 = {};
+    type_17 stack_1 = {};
+    uint size_1 = {};
+    BvhNode n_3 = {};
     bool inside = {};
-    bool local_18 = {};
-    metal::uint2 far_1 = {};
     bool local_19 = {};
+    metal::uint2 far_1 = {};
+    bool local_20 = {};
     hit_1 = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
     if (_e13 == 0u) {
         Hit _e16 = hit_1;
         return _e16;
     }
-    metal::float3 _e17 = bvh_safe_direction(direction);
+    metal::float3 _e17 = bvh_safe_direction(direction_1);
     metal::float3 world_inv = metal::float3(1.0) / _e17;
     uint _e27 = bvh_params.tlas_root;
     BvhNode _e29 = bvh_nodes[metal::min(unsigned(_e27), (_buffer_sizes.size1 - 0 - 32) / 32)];
@@ -823,12 +892,12 @@ Hit bvh_trace_entry(
     metal::float3 _e32 = node.lo;
     metal::float3 _e34 = node.hi;
     float _e36 = hit_1.t;
-    float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
+    float _e37 = bvh_slab(_e32, _e34, origin_4, world_inv, _e36);
     live = _e37 >= 0.0;
-    uint2 loop_bound_1 = uint2(4294967295u);
+    uint2 loop_bound_2 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         bool _e41 = live;
         if (_e41) {
         } else {
@@ -838,24 +907,24 @@ Hit bvh_trace_entry(
             uint _e43 = node.count;
             if (_e43 == 0u) {
                 uint first_1 = node.left_or_first;
-                BvhNode left_1 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode left_2 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_1 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 float _e59 = hit_1.t;
-                float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_3, world_inv, _e59);
+                float _e60 = bvh_slab(left_2.lo, left_2.hi, origin_4, world_inv, _e59);
                 float _e64 = hit_1.t;
-                float _e65 = bvh_slab(right.lo, right.hi, origin_3, world_inv, _e64);
+                float _e65 = bvh_slab(right_1.lo, right_1.hi, origin_4, world_inv, _e64);
                 if (_e60 >= 0.0) {
-                    local_17 = _e65 >= 0.0;
+                    local_18 = _e65 >= 0.0;
                 } else {
-                    local_17 = false;
+                    local_18 = false;
                 }
-                bool _e73 = local_17;
+                bool _e73 = local_18;
                 if (_e73) {
                     far = metal::uint2(first_1 + 1u, as_type<uint>(_e65));
-                    node = left_1;
+                    node = left_2;
                     if (_e60 > _e65) {
                         far = metal::uint2(first_1, as_type<uint>(_e60));
-                        node = right;
+                        node = right_1;
                     }
                     uint _e82 = top;
                     if (_e82 < BVH_STACK) {
@@ -868,25 +937,25 @@ Hit bvh_trace_entry(
                     continue;
                 }
                 if (_e60 >= 0.0) {
-                    node = left_1;
+                    node = left_2;
                     continue;
                 }
                 if (_e65 >= 0.0) {
-                    node = right;
+                    node = right_1;
                     continue;
                 }
             } else {
                 k = 0u;
-                uint2 loop_bound_2 = uint2(4294967295u);
-                bool loop_init_1 = true;
+                uint2 loop_bound_3 = uint2(4294967295u);
+                bool loop_init_2 = true;
                 while(true) {
-                    if (metal::all(loop_bound_2 == uint2(0u))) { break; }
-                    loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                    if (!loop_init_1) {
-                        uint _e228 = k;
-                        k = _e228 + 1u;
+                    if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                    loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                    if (!loop_init_2) {
+                        uint _e221 = k;
+                        k = _e221 + 1u;
                     }
-                    loop_init_1 = false;
+                    loop_init_2 = false;
                     uint _e97 = k;
                     uint _e99 = node.count;
                     if (_e97 < _e99) {
@@ -897,110 +966,109 @@ Hit bvh_trace_entry(
                         uint _e102 = node.left_or_first;
                         uint _e103 = k;
                         uint instance_index_1 = _e102 + _e103;
-                        BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                        metal::float3 _e110 = bvh_transform(instance.world_to_object, origin_3, 1.0);
-                        metal::float3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
-                        metal::float3 _e114 = bvh_safe_direction(_e113);
-                        metal::float3 inv = metal::float3(1.0) / _e114;
-                        metal::float3 _e118 = bvh_safe_direction(_e113);
-                        Shear _e119 = bvh_shear(_e118);
-                        stack = type_14 {};
-                        size = 0u;
-                        BvhNode _e127 = bvh_nodes[metal::min(unsigned(instance.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                        n_2 = _e127;
-                        metal::float3 _e130 = n_2.lo;
-                        metal::float3 _e132 = n_2.hi;
-                        float _e134 = hit_1.t;
-                        float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
-                        inside = _e135 >= 0.0;
-                        uint2 loop_bound_3 = uint2(4294967295u);
+                        BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                        InstanceRay _e108 = bvh_instance_ray(instance_1, origin_4, direction_1);
+                        metal::float3 o_2 = _e108.o;
+                        metal::float3 d_7 = _e108.d;
+                        metal::float3 inv_1 = _e108.inv;
+                        Shear sh_2 = _e108.sh;
+                        stack_1 = type_17 {};
+                        size_1 = 0u;
+                        BvhNode _e120 = bvh_nodes[metal::min(unsigned(instance_1.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        n_3 = _e120;
+                        metal::float3 _e123 = n_3.lo;
+                        metal::float3 _e125 = n_3.hi;
+                        float _e127 = hit_1.t;
+                        float _e128 = bvh_slab(_e123, _e125, o_2, inv_1, _e127);
+                        inside = _e128 >= 0.0;
+                        uint2 loop_bound_4 = uint2(4294967295u);
                         while(true) {
-                            if (metal::all(loop_bound_3 == uint2(0u))) { break; }
-                            loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-                            bool _e139 = inside;
-                            if (_e139) {
+                            if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                            loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                            bool _e132 = inside;
+                            if (_e132) {
                             } else {
                                 break;
                             }
                             {
-                                uint _e141 = n_2.count;
-                                if (_e141 == 0u) {
-                                    uint first_2 = n_2.left_or_first;
-                                    BvhNode left_2 = bvh_nodes[metal::min(unsigned(first_2), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    BvhNode right_1 = bvh_nodes[metal::min(unsigned(first_2 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e157 = hit_1.t;
-                                    float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
-                                    float _e162 = hit_1.t;
-                                    float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
-                                    if (_e158 >= 0.0) {
-                                        local_18 = _e163 >= 0.0;
-                                    } else {
-                                        local_18 = false;
-                                    }
-                                    bool _e171 = local_18;
-                                    if (_e171) {
-                                        far_1 = metal::uint2(first_2 + 1u, as_type<uint>(_e163));
-                                        n_2 = left_2;
-                                        if (_e158 > _e163) {
-                                            far_1 = metal::uint2(first_2, as_type<uint>(_e158));
-                                            n_2 = right_1;
-                                        }
-                                        uint _e180 = size;
-                                        if (_e180 < BVH_STACK) {
-                                            uint _e183 = size;
-                                            metal::uint2 _e185 = far_1;
-                                            stack.inner[metal::min(unsigned(_e183), 63u)] = _e185;
-                                            uint _e186 = size;
-                                            size = _e186 + 1u;
-                                        }
-                                        continue;
-                                    }
-                                    if (_e158 >= 0.0) {
-                                        n_2 = left_2;
-                                        continue;
-                                    }
-                                    if (_e163 >= 0.0) {
-                                        n_2 = right_1;
-                                        continue;
-                                    }
-                                } else {
-                                    BvhNode _e193 = n_2;
-                                    Hit _e194 = hit_1;
-                                    Hit _e195 = bvh_leaf_triangles(_e193, _e110, _e113, _e119, instance_index_1, _e194, any_hit_1, bvh_triangles, _buffer_sizes);
-                                    hit_1 = _e195;
-                                    if (any_hit_1) {
-                                        uint _e199 = hit_1.triangle;
-                                        local_19 = _e199 != BVH_NO_HIT;
+                                uint _e134 = n_3.count;
+                                if (_e134 == 0u) {
+                                    uint first_2 = n_3.left_or_first;
+                                    BvhNode left_3 = bvh_nodes[metal::min(unsigned(first_2), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_2 = bvh_nodes[metal::min(unsigned(first_2 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e150 = hit_1.t;
+                                    float _e151 = bvh_slab(left_3.lo, left_3.hi, o_2, inv_1, _e150);
+                                    float _e155 = hit_1.t;
+                                    float _e156 = bvh_slab(right_2.lo, right_2.hi, o_2, inv_1, _e155);
+                                    if (_e151 >= 0.0) {
+                                        local_19 = _e156 >= 0.0;
                                     } else {
                                         local_19 = false;
                                     }
-                                    bool _e203 = local_19;
-                                    if (_e203) {
-                                        Hit _e204 = hit_1;
-                                        return _e204;
+                                    bool _e164 = local_19;
+                                    if (_e164) {
+                                        far_1 = metal::uint2(first_2 + 1u, as_type<uint>(_e156));
+                                        n_3 = left_3;
+                                        if (_e151 > _e156) {
+                                            far_1 = metal::uint2(first_2, as_type<uint>(_e151));
+                                            n_3 = right_2;
+                                        }
+                                        uint _e173 = size_1;
+                                        if (_e173 < BVH_STACK) {
+                                            uint _e176 = size_1;
+                                            metal::uint2 _e178 = far_1;
+                                            stack_1.inner[metal::min(unsigned(_e176), 63u)] = _e178;
+                                            uint _e179 = size_1;
+                                            size_1 = _e179 + 1u;
+                                        }
+                                        continue;
+                                    }
+                                    if (_e151 >= 0.0) {
+                                        n_3 = left_3;
+                                        continue;
+                                    }
+                                    if (_e156 >= 0.0) {
+                                        n_3 = right_2;
+                                        continue;
+                                    }
+                                } else {
+                                    BvhNode _e186 = n_3;
+                                    Hit _e187 = hit_1;
+                                    Hit _e188 = bvh_leaf_triangles(_e186, o_2, d_7, sh_2, instance_index_1, _e187, any_hit_1, bvh_triangles, _buffer_sizes);
+                                    hit_1 = _e188;
+                                    if (any_hit_1) {
+                                        uint _e192 = hit_1.triangle;
+                                        local_20 = _e192 != BVH_NO_HIT;
+                                    } else {
+                                        local_20 = false;
+                                    }
+                                    bool _e196 = local_20;
+                                    if (_e196) {
+                                        Hit _e197 = hit_1;
+                                        return _e197;
                                     }
                                 }
                                 inside = false;
-                                uint2 loop_bound_4 = uint2(4294967295u);
+                                uint2 loop_bound_5 = uint2(4294967295u);
                                 while(true) {
-                                    if (metal::all(loop_bound_4 == uint2(0u))) { break; }
-                                    loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-                                    uint _e206 = size;
-                                    if (_e206 > 0u) {
+                                    if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+                                    loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+                                    uint _e199 = size_1;
+                                    if (_e199 > 0u) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e209 = size;
-                                        size = _e209 - 1u;
-                                        uint _e212 = size;
-                                        uint _e215 = stack.inner[metal::min(unsigned(_e212), 63u)].y;
-                                        float _e218 = hit_1.t;
-                                        if (as_type<float>(_e215) <= _e218) {
-                                            uint _e221 = size;
-                                            uint _e224 = stack.inner[metal::min(unsigned(_e221), 63u)].x;
-                                            BvhNode _e226 = bvh_nodes[metal::min(unsigned(_e224), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                            n_2 = _e226;
+                                        uint _e202 = size_1;
+                                        size_1 = _e202 - 1u;
+                                        uint _e205 = size_1;
+                                        uint _e208 = stack_1.inner[metal::min(unsigned(_e205), 63u)].y;
+                                        float _e211 = hit_1.t;
+                                        if (as_type<float>(_e208) <= _e211) {
+                                            uint _e214 = size_1;
+                                            uint _e217 = stack_1.inner[metal::min(unsigned(_e214), 63u)].x;
+                                            BvhNode _e219 = bvh_nodes[metal::min(unsigned(_e217), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                            n_3 = _e219;
                                             inside = true;
                                             break;
                                         }
@@ -1012,26 +1080,26 @@ Hit bvh_trace_entry(
                 }
             }
             live = false;
-            uint2 loop_bound_5 = uint2(4294967295u);
+            uint2 loop_bound_6 = uint2(4294967295u);
             while(true) {
-                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
-                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
-                uint _e232 = top;
-                if (_e232 > 0u) {
+                if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+                loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+                uint _e225 = top;
+                if (_e225 > 0u) {
                 } else {
                     break;
                 }
                 {
-                    uint _e235 = top;
-                    top = _e235 - 1u;
-                    uint _e238 = top;
-                    uint _e241 = top_stack.inner[metal::min(unsigned(_e238), 63u)].y;
-                    float _e244 = hit_1.t;
-                    if (as_type<float>(_e241) <= _e244) {
-                        uint _e247 = top;
-                        uint _e250 = top_stack.inner[metal::min(unsigned(_e247), 63u)].x;
-                        BvhNode _e252 = bvh_nodes[metal::min(unsigned(_e250), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                        node = _e252;
+                    uint _e228 = top;
+                    top = _e228 - 1u;
+                    uint _e231 = top;
+                    uint _e234 = top_stack.inner[metal::min(unsigned(_e231), 63u)].y;
+                    float _e237 = hit_1.t;
+                    if (as_type<float>(_e234) <= _e237) {
+                        uint _e240 = top;
+                        uint _e243 = top_stack.inner[metal::min(unsigned(_e240), 63u)].x;
+                        BvhNode _e245 = bvh_nodes[metal::min(unsigned(_e243), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        node = _e245;
                         live = true;
                         break;
                     }
@@ -1039,13 +1107,13 @@ Hit bvh_trace_entry(
             }
         }
     }
-    Hit _e254 = hit_1;
-    return _e254;
+    Hit _e247 = hit_1;
+    return _e247;
 }
 
 Hit bvh_trace_leaves(
-    metal::float3 origin_4,
-    metal::float3 direction_1,
+    metal::float3 origin_5,
+    metal::float3 direction_2,
     float t_max_in_1,
     bool any_hit_2,
     constant BvhParams& bvh_params,
@@ -1055,35 +1123,31 @@ Hit bvh_trace_leaves(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit hit_2 = {};
-    type_15 top_stack_1 = {};
+    type_14 top_stack_1 = {};
     uint top_1 = 0u;
     BvhNode instances = {};
     bool found_instances = {};
-    uint s = {};
-    bool local_20 = {};
     uint k_1 = {};
-    type_15 stack_1 = {};
-    uint size_1 = {};
+    type_14 stack_2 = {};
+    uint size_2 = {};
     BvhNode leaf_1 = {};
     bool found_leaf = {};
-    uint s_1 = {};
     bool local_21 = {};
-    bool local_22 = {};
     hit_2 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
     if (_e13 == 0u) {
         Hit _e16 = hit_2;
         return _e16;
     }
-    metal::float3 _e17 = bvh_safe_direction(direction_1);
+    metal::float3 _e17 = bvh_safe_direction(direction_2);
     metal::float3 world_inv_1 = metal::float3(1.0) / _e17;
     uint _e27 = bvh_params.tlas_root;
     top_stack_1.inner[0] = _e27;
     top_1 = 1u;
-    uint2 loop_bound_6 = uint2(4294967295u);
+    uint2 loop_bound_7 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
-        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         uint _e29 = top_1;
         if (_e29 > 0u) {
         } else {
@@ -1092,10 +1156,10 @@ Hit bvh_trace_leaves(
         {
             instances = BvhNode {};
             found_instances = false;
-            uint2 loop_bound_7 = uint2(4294967295u);
+            uint2 loop_bound_8 = uint2(4294967295u);
             while(true) {
-                if (metal::all(loop_bound_7 == uint2(0u))) { break; }
-                loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+                if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
                 uint _e36 = top_1;
                 if (_e36 > 0u) {
                 } else {
@@ -1108,7 +1172,7 @@ Hit bvh_trace_leaves(
                     uint _e45 = top_stack_1.inner[metal::min(unsigned(_e43), 63u)];
                     BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e45), (_buffer_sizes.size1 - 0 - 32) / 32)];
                     float _e51 = hit_2.t;
-                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e51);
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_5, world_inv_1, _e51);
                     if (_e52 < 0.0) {
                         continue;
                     }
@@ -1117,48 +1181,12 @@ Hit bvh_trace_leaves(
                         found_instances = true;
                         break;
                     }
-                    BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                    BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                    float _e72 = hit_2.t;
-                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_4, world_inv_1, _e72);
-                    float _e77 = hit_2.t;
-                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_4, world_inv_1, _e77);
-                    metal::uint3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
-                    s = 0u;
-                    uint2 loop_bound_8 = uint2(4294967295u);
-                    bool loop_init_2 = true;
-                    while(true) {
-                        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
-                        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-                        if (!loop_init_2) {
-                            uint _e100 = s;
-                            s = _e100 + 1u;
-                        }
-                        loop_init_2 = false;
-                        uint _e83 = s;
-                        if (_e83 < _e80.z) {
-                            uint _e88 = top_1;
-                            local_20 = _e88 < BVH_STACK;
-                        } else {
-                            local_20 = false;
-                        }
-                        bool _e92 = local_20;
-                        if (_e92) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e93 = top_1;
-                            uint _e95 = s;
-                            top_stack_1.inner[metal::min(unsigned(_e93), 63u)] = _e80[metal::min(unsigned(_e95), 2u)];
-                            uint _e97 = top_1;
-                            top_1 = _e97 + 1u;
-                        }
-                    }
+                    float _e60 = hit_2.t;
+                    bvh_push_children(node_1, origin_5, world_inv_1, _e60, top_stack_1, top_1, bvh_nodes, _buffer_sizes);
                 }
             }
-            bool _e103 = found_instances;
-            if (!(_e103)) {
+            bool _e61 = found_instances;
+            if (!(_e61)) {
                 continue;
             }
             k_1 = 0u;
@@ -1168,36 +1196,31 @@ Hit bvh_trace_leaves(
                 if (metal::all(loop_bound_9 == uint2(0u))) { break; }
                 loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e223 = k_1;
-                    k_1 = _e223 + 1u;
+                    uint _e135 = k_1;
+                    k_1 = _e135 + 1u;
                 }
                 loop_init_3 = false;
-                uint _e107 = k_1;
-                uint _e109 = instances.count;
-                if (_e107 < _e109) {
+                uint _e65 = k_1;
+                uint _e67 = instances.count;
+                if (_e65 < _e67) {
                 } else {
                     break;
                 }
                 {
-                    uint _e112 = instances.left_or_first;
-                    uint _e113 = k_1;
-                    uint instance_index_2 = _e112 + _e113;
-                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e120 = bvh_transform(instance_1.world_to_object, origin_4, 1.0);
-                    metal::float3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    metal::float3 _e124 = bvh_safe_direction(_e123);
-                    metal::float3 inv_1 = metal::float3(1.0) / _e124;
-                    metal::float3 _e128 = bvh_safe_direction(_e123);
-                    Shear _e129 = bvh_shear(_e128);
-                    stack_1 = type_15 {};
-                    size_1 = 1u;
-                    stack_1.inner[0] = instance_1.blas_root;
+                    uint _e70 = instances.left_or_first;
+                    uint _e71 = k_1;
+                    uint instance_index_2 = _e70 + _e71;
+                    BvhInstance instance_2 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    InstanceRay _e76 = bvh_instance_ray(instance_2, origin_5, direction_2);
+                    stack_2 = type_14 {};
+                    size_2 = 1u;
+                    stack_2.inner[0] = instance_2.blas_root;
                     uint2 loop_bound_10 = uint2(4294967295u);
                     while(true) {
                         if (metal::all(loop_bound_10 == uint2(0u))) { break; }
                         loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-                        uint _e136 = size_1;
-                        if (_e136 > 0u) {
+                        uint _e83 = size_2;
+                        if (_e83 > 0u) {
                         } else {
                             break;
                         }
@@ -1208,83 +1231,47 @@ Hit bvh_trace_leaves(
                             while(true) {
                                 if (metal::all(loop_bound_11 == uint2(0u))) { break; }
                                 loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-                                uint _e143 = size_1;
-                                if (_e143 > 0u) {
+                                uint _e90 = size_2;
+                                if (_e90 > 0u) {
                                 } else {
                                     break;
                                 }
                                 {
-                                    uint _e146 = size_1;
-                                    size_1 = _e146 - 1u;
-                                    uint _e150 = size_1;
-                                    uint _e152 = stack_1.inner[metal::min(unsigned(_e150), 63u)];
-                                    BvhNode n_10 = bvh_nodes[metal::min(unsigned(_e152), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e158 = hit_2.t;
-                                    float _e159 = bvh_slab(n_10.lo, n_10.hi, _e120, inv_1, _e158);
-                                    if (_e159 < 0.0) {
+                                    uint _e93 = size_2;
+                                    size_2 = _e93 - 1u;
+                                    uint _e97 = size_2;
+                                    uint _e99 = stack_2.inner[metal::min(unsigned(_e97), 63u)];
+                                    BvhNode n_11 = bvh_nodes[metal::min(unsigned(_e99), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e107 = hit_2.t;
+                                    float _e108 = bvh_slab(n_11.lo, n_11.hi, _e76.o, _e76.inv, _e107);
+                                    if (_e108 < 0.0) {
                                         continue;
                                     }
-                                    if (n_10.count != 0u) {
-                                        leaf_1 = n_10;
+                                    if (n_11.count != 0u) {
+                                        leaf_1 = n_11;
                                         found_leaf = true;
                                         break;
                                     }
-                                    BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_10.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_10.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e179 = hit_2.t;
-                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
-                                    float _e184 = hit_2.t;
-                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
-                                    metal::uint3 _e187 = bvh_push_order(n_10.left_or_first, _e180, _e185);
-                                    s_1 = 0u;
-                                    uint2 loop_bound_12 = uint2(4294967295u);
-                                    bool loop_init_4 = true;
-                                    while(true) {
-                                        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
-                                        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
-                                        if (!loop_init_4) {
-                                            uint _e207 = s_1;
-                                            s_1 = _e207 + 1u;
-                                        }
-                                        loop_init_4 = false;
-                                        uint _e190 = s_1;
-                                        if (_e190 < _e187.z) {
-                                            uint _e195 = size_1;
-                                            local_21 = _e195 < BVH_STACK;
-                                        } else {
-                                            local_21 = false;
-                                        }
-                                        bool _e199 = local_21;
-                                        if (_e199) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e200 = size_1;
-                                            uint _e202 = s_1;
-                                            stack_1.inner[metal::min(unsigned(_e200), 63u)] = _e187[metal::min(unsigned(_e202), 2u)];
-                                            uint _e204 = size_1;
-                                            size_1 = _e204 + 1u;
-                                        }
-                                    }
+                                    float _e118 = hit_2.t;
+                                    bvh_push_children(n_11, _e76.o, _e76.inv, _e118, stack_2, size_2, bvh_nodes, _buffer_sizes);
                                 }
                             }
-                            bool _e210 = found_leaf;
-                            if (_e210) {
-                                BvhNode _e211 = leaf_1;
-                                Hit _e212 = hit_2;
-                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_2, bvh_triangles, _buffer_sizes);
-                                hit_2 = _e213;
+                            bool _e119 = found_leaf;
+                            if (_e119) {
+                                BvhNode _e120 = leaf_1;
+                                Hit _e124 = hit_2;
+                                Hit _e125 = bvh_leaf_triangles(_e120, _e76.o, _e76.d, _e76.sh, instance_index_2, _e124, any_hit_2, bvh_triangles, _buffer_sizes);
+                                hit_2 = _e125;
                                 if (any_hit_2) {
-                                    uint _e217 = hit_2.triangle;
-                                    local_22 = _e217 != BVH_NO_HIT;
+                                    uint _e129 = hit_2.triangle;
+                                    local_21 = _e129 != BVH_NO_HIT;
                                 } else {
-                                    local_22 = false;
+                                    local_21 = false;
                                 }
-                                bool _e221 = local_22;
-                                if (_e221) {
-                                    Hit _e222 = hit_2;
-                                    return _e222;
+                                bool _e133 = local_21;
+                                if (_e133) {
+                                    Hit _e134 = hit_2;
+                                    return _e134;
                                 }
                             }
                         }
@@ -1293,13 +1280,13 @@ Hit bvh_trace_leaves(
             }
         }
     }
-    Hit _e226 = hit_2;
-    return _e226;
+    Hit _e138 = hit_2;
+    return _e138;
 }
 
 Hit bvh_trace(
-    metal::float3 origin_5,
-    metal::float3 direction_2,
+    metal::float3 origin_6,
+    metal::float3 direction_3,
     float t_max_in_2,
     bool any_hit_3,
     constant BvhParams& bvh_params,
@@ -1309,22 +1296,18 @@ Hit bvh_trace(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit hit_3 = {};
-    type_15 top_stack_2 = {};
+    type_14 top_stack_2 = {};
     uint top_2 = 0u;
-    uint s_2 = {};
-    bool local_23 = {};
     uint k_2 = {};
-    type_15 stack_2 = {};
-    uint size_2 = {};
-    uint s_3 = {};
-    bool local_24 = {};
-    bool local_25 = {};
+    type_14 stack_3 = {};
+    uint size_3 = {};
+    bool local_22 = {};
     if (false) {
-        Hit _e8 = bvh_trace_entry(origin_5, direction_2, t_max_in_2, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        Hit _e8 = bvh_trace_entry(origin_6, direction_3, t_max_in_2, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
         return _e8;
     }
     if (true) {
-        Hit _e13 = bvh_trace_leaves(origin_5, direction_2, t_max_in_2, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        Hit _e13 = bvh_trace_leaves(origin_6, direction_3, t_max_in_2, any_hit_3, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
         return _e13;
     }
     hit_3 = Hit {t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
@@ -1333,15 +1316,15 @@ Hit bvh_trace(
         Hit _e26 = hit_3;
         return _e26;
     }
-    metal::float3 _e27 = bvh_safe_direction(direction_2);
+    metal::float3 _e27 = bvh_safe_direction(direction_3);
     metal::float3 world_inv_2 = metal::float3(1.0) / _e27;
     uint _e37 = bvh_params.tlas_root;
     top_stack_2.inner[0] = _e37;
     top_2 = 1u;
-    uint2 loop_bound_13 = uint2(4294967295u);
+    uint2 loop_bound_12 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
-        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
+        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
         uint _e39 = top_2;
         if (_e39 > 0u) {
         } else {
@@ -1354,154 +1337,77 @@ Hit bvh_trace(
             uint _e48 = top_stack_2.inner[metal::min(unsigned(_e46), 63u)];
             BvhNode node_2 = bvh_nodes[metal::min(unsigned(_e48), (_buffer_sizes.size1 - 0 - 32) / 32)];
             float _e54 = hit_3.t;
-            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e54);
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_6, world_inv_2, _e54);
             if (_e55 < 0.0) {
                 continue;
             }
             if (node_2.count == 0u) {
-                BvhNode left_5 = bvh_nodes[metal::min(unsigned(node_2.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right_4 = bvh_nodes[metal::min(unsigned(node_2.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                float _e74 = hit_3.t;
-                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_5, world_inv_2, _e74);
-                float _e79 = hit_3.t;
-                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_5, world_inv_2, _e79);
-                metal::uint3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
-                s_2 = 0u;
-                uint2 loop_bound_14 = uint2(4294967295u);
-                bool loop_init_5 = true;
-                while(true) {
-                    if (metal::all(loop_bound_14 == uint2(0u))) { break; }
-                    loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
-                    if (!loop_init_5) {
-                        uint _e102 = s_2;
-                        s_2 = _e102 + 1u;
-                    }
-                    loop_init_5 = false;
-                    uint _e85 = s_2;
-                    if (_e85 < _e82.z) {
-                        uint _e90 = top_2;
-                        local_23 = _e90 < BVH_STACK;
-                    } else {
-                        local_23 = false;
-                    }
-                    bool _e94 = local_23;
-                    if (_e94) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e95 = top_2;
-                        uint _e97 = s_2;
-                        top_stack_2.inner[metal::min(unsigned(_e95), 63u)] = _e82[metal::min(unsigned(_e97), 2u)];
-                        uint _e99 = top_2;
-                        top_2 = _e99 + 1u;
-                    }
-                }
+                float _e62 = hit_3.t;
+                bvh_push_children(node_2, origin_6, world_inv_2, _e62, top_stack_2, top_2, bvh_nodes, _buffer_sizes);
                 continue;
             }
             k_2 = 0u;
-            uint2 loop_bound_15 = uint2(4294967295u);
-            bool loop_init_6 = true;
+            uint2 loop_bound_13 = uint2(4294967295u);
+            bool loop_init_4 = true;
             while(true) {
-                if (metal::all(loop_bound_15 == uint2(0u))) { break; }
-                loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
-                if (!loop_init_6) {
-                    uint _e211 = k_2;
-                    k_2 = _e211 + 1u;
+                if (metal::all(loop_bound_13 == uint2(0u))) { break; }
+                loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+                if (!loop_init_4) {
+                    uint _e123 = k_2;
+                    k_2 = _e123 + 1u;
                 }
-                loop_init_6 = false;
-                uint _e107 = k_2;
-                if (_e107 < node_2.count) {
+                loop_init_4 = false;
+                uint _e65 = k_2;
+                if (_e65 < node_2.count) {
                 } else {
                     break;
                 }
                 {
-                    uint _e111 = k_2;
-                    uint instance_index_3 = node_2.left_or_first + _e111;
-                    BvhInstance instance_2 = bvh_instances[metal::min(unsigned(instance_index_3), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e118 = bvh_transform(instance_2.world_to_object, origin_5, 1.0);
-                    metal::float3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
-                    metal::float3 _e122 = bvh_safe_direction(_e121);
-                    metal::float3 inv_2 = metal::float3(1.0) / _e122;
-                    metal::float3 _e126 = bvh_safe_direction(_e121);
-                    Shear _e127 = bvh_shear(_e126);
-                    stack_2 = type_15 {};
-                    size_2 = 1u;
-                    stack_2.inner[0] = instance_2.blas_root;
-                    uint2 loop_bound_16 = uint2(4294967295u);
+                    uint _e69 = k_2;
+                    uint instance_index_3 = node_2.left_or_first + _e69;
+                    BvhInstance instance_3 = bvh_instances[metal::min(unsigned(instance_index_3), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    InstanceRay _e74 = bvh_instance_ray(instance_3, origin_6, direction_3);
+                    stack_3 = type_14 {};
+                    size_3 = 1u;
+                    stack_3.inner[0] = instance_3.blas_root;
+                    uint2 loop_bound_14 = uint2(4294967295u);
                     while(true) {
-                        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
-                        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
-                        uint _e134 = size_2;
-                        if (_e134 > 0u) {
+                        if (metal::all(loop_bound_14 == uint2(0u))) { break; }
+                        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+                        uint _e81 = size_3;
+                        if (_e81 > 0u) {
                         } else {
                             break;
                         }
                         {
-                            uint _e137 = size_2;
-                            size_2 = _e137 - 1u;
-                            uint _e141 = size_2;
-                            uint _e143 = stack_2.inner[metal::min(unsigned(_e141), 63u)];
-                            BvhNode n_11 = bvh_nodes[metal::min(unsigned(_e143), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                            float _e149 = hit_3.t;
-                            float _e150 = bvh_slab(n_11.lo, n_11.hi, _e118, inv_2, _e149);
-                            if (_e150 < 0.0) {
+                            uint _e84 = size_3;
+                            size_3 = _e84 - 1u;
+                            uint _e88 = size_3;
+                            uint _e90 = stack_3.inner[metal::min(unsigned(_e88), 63u)];
+                            BvhNode n_12 = bvh_nodes[metal::min(unsigned(_e90), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e98 = hit_3.t;
+                            float _e99 = bvh_slab(n_12.lo, n_12.hi, _e74.o, _e74.inv, _e98);
+                            if (_e99 < 0.0) {
                                 continue;
                             }
-                            if (n_11.count == 0u) {
-                                BvhNode left_6 = bvh_nodes[metal::min(unsigned(n_11.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_5 = bvh_nodes[metal::min(unsigned(n_11.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                float _e169 = hit_3.t;
-                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
-                                float _e174 = hit_3.t;
-                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
-                                metal::uint3 _e177 = bvh_push_order(n_11.left_or_first, _e170, _e175);
-                                s_3 = 0u;
-                                uint2 loop_bound_17 = uint2(4294967295u);
-                                bool loop_init_7 = true;
-                                while(true) {
-                                    if (metal::all(loop_bound_17 == uint2(0u))) { break; }
-                                    loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
-                                    if (!loop_init_7) {
-                                        uint _e197 = s_3;
-                                        s_3 = _e197 + 1u;
-                                    }
-                                    loop_init_7 = false;
-                                    uint _e180 = s_3;
-                                    if (_e180 < _e177.z) {
-                                        uint _e185 = size_2;
-                                        local_24 = _e185 < BVH_STACK;
-                                    } else {
-                                        local_24 = false;
-                                    }
-                                    bool _e189 = local_24;
-                                    if (_e189) {
-                                    } else {
-                                        break;
-                                    }
-                                    {
-                                        uint _e190 = size_2;
-                                        uint _e192 = s_3;
-                                        stack_2.inner[metal::min(unsigned(_e190), 63u)] = _e177[metal::min(unsigned(_e192), 2u)];
-                                        uint _e194 = size_2;
-                                        size_2 = _e194 + 1u;
-                                    }
-                                }
+                            if (n_12.count == 0u) {
+                                float _e108 = hit_3.t;
+                                bvh_push_children(n_12, _e74.o, _e74.inv, _e108, stack_3, size_3, bvh_nodes, _buffer_sizes);
                                 continue;
                             }
-                            Hit _e200 = hit_3;
-                            Hit _e201 = bvh_leaf_triangles(n_11, _e118, _e121, _e127, instance_index_3, _e200, any_hit_3, bvh_triangles, _buffer_sizes);
-                            hit_3 = _e201;
+                            Hit _e112 = hit_3;
+                            Hit _e113 = bvh_leaf_triangles(n_12, _e74.o, _e74.d, _e74.sh, instance_index_3, _e112, any_hit_3, bvh_triangles, _buffer_sizes);
+                            hit_3 = _e113;
                             if (any_hit_3) {
-                                uint _e205 = hit_3.triangle;
-                                local_25 = _e205 != BVH_NO_HIT;
+                                uint _e117 = hit_3.triangle;
+                                local_22 = _e117 != BVH_NO_HIT;
                             } else {
-                                local_25 = false;
+                                local_22 = false;
                             }
-                            bool _e209 = local_25;
-                            if (_e209) {
-                                Hit _e210 = hit_3;
-                                return _e210;
+                            bool _e121 = local_22;
+                            if (_e121) {
+                                Hit _e122 = hit_3;
+                                return _e122;
                             }
                         }
                     }
@@ -1509,8 +1415,8 @@ Hit bvh_trace(
             }
         }
     }
-    Hit _e214 = hit_3;
-    return _e214;
+    Hit _e126 = hit_3;
+    return _e126;
 }
 
 metal::float3 bvh_hit_normal(
@@ -1521,8 +1427,8 @@ metal::float3 bvh_hit_normal(
 ) {
     BvhTriangle tri_1 = bvh_triangles[metal::min(unsigned(hit_4.triangle), (_buffer_sizes.size2 - 0 - 48) / 48)];
     type_10 m_1 = bvh_instances[metal::min(unsigned(hit_4.instance), (_buffer_sizes.size3 - 0 - 64) / 64)].world_to_object;
-    metal::float3 n_12 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
-    metal::float3 world = metal::float3(((m_1.inner[0].x * n_12.x) + (m_1.inner[1].x * n_12.y)) + (m_1.inner[2].x * n_12.z), ((m_1.inner[0].y * n_12.x) + (m_1.inner[1].y * n_12.y)) + (m_1.inner[2].y * n_12.z), ((m_1.inner[0].z * n_12.x) + (m_1.inner[1].z * n_12.y)) + (m_1.inner[2].z * n_12.z));
+    metal::float3 n_13 = metal::cross(tri_1.v1_ - tri_1.v0_, tri_1.v2_ - tri_1.v0_);
+    metal::float3 world = metal::float3(((m_1.inner[0].x * n_13.x) + (m_1.inner[1].x * n_13.y)) + (m_1.inner[2].x * n_13.z), ((m_1.inner[0].y * n_13.x) + (m_1.inner[1].y * n_13.y)) + (m_1.inner[2].y * n_13.z), ((m_1.inner[0].z * n_13.x) + (m_1.inner[1].z * n_13.y)) + (m_1.inner[2].z * n_13.z));
     return metal::normalize(world);
 }
 
@@ -1533,11 +1439,11 @@ metal::float2 oct_sign_not_zero(
 }
 
 metal::float2 oct_encode(
-    metal::float3 direction_3
+    metal::float3 direction_4
 ) {
     metal::float3 d_3 = {};
     float l1_ = {};
-    metal::float3 _e1 = f32_flush_subnormal3_(direction_3);
+    metal::float3 _e1 = f32_flush_subnormal3_(direction_4);
     d_3 = _e1;
     metal::float3 _e3 = d_3;
     bool _e4 = f32_all_finite3_(_e3);
@@ -1614,8 +1520,8 @@ uint volume_probe_slot(
 ) {
     metal::uint3 c_9 = volume.counts;
     metal::uint3 _e6 = volume.scroll;
-    metal::uint3 s_7 = naga_mod(index + _e6, c_9);
-    return s_7.x + (c_9.x * (s_7.y + (c_9.y * s_7.z)));
+    metal::uint3 s_4 = naga_mod(index + _e6, c_9);
+    return s_4.x + (c_9.x * (s_4.y + (c_9.y * s_4.z)));
 }
 
 metal::float3 volume_probe_position(
@@ -1640,8 +1546,8 @@ bool volume_probe_restarted(
     metal::int3 l = static_cast<metal::int3>(_e1);
     metal::uint3 _e5 = volume.counts;
     metal::int3 c_10 = static_cast<metal::int3>(_e5);
-    metal::int3 d_7 = volume.scroll_delta;
-    metal::bool3 entered = ((d_7 > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_10) - as_type<metal::uint3>(d_7)))) | ((d_7 < metal::int3(0)) & (l < naga_neg(d_7)));
+    metal::int3 d_8 = volume.scroll_delta;
+    metal::bool3 entered = ((d_8 > metal::int3(0)) & (l >= as_type<metal::int3>(as_type<metal::uint3>(c_10) - as_type<metal::uint3>(d_8)))) | ((d_8 < metal::int3(0)) & (l < naga_neg(d_8)));
     return metal::any(entered);
 }
 
@@ -1669,7 +1575,7 @@ uint distance_words(
 
 bool ddgi_probe_active(
     uint probe_6,
-    device type_18 const& probe_data,
+    device type_20 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     float _e4 = probe_data[metal::min(unsigned(probe_6), (_buffer_sizes.size7 - 0 - 16) / 16)].w;
@@ -1679,7 +1585,7 @@ bool ddgi_probe_active(
 metal::float3 ddgi_probe_position(
     uint probe_7,
     constant VolumeParams& volume,
-    device type_18 const& probe_data,
+    device type_20 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 _e1 = volume_probe_position(probe_7, volume);
@@ -1691,7 +1597,7 @@ metal::float3 read_irradiance_texel(
     uint probe_8,
     metal::uint2 t_1,
     constant VolumeParams& volume,
-    device type_17 const& irradiance_atlas,
+    device type_19 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::uint3 w_8 = metal::uint3(0u);
@@ -1701,16 +1607,16 @@ metal::float3 read_irradiance_texel(
     uint _e8 = volume.irradiance_res;
     uint _e9 = atlas_texel(probe_8, _e8, t_1, volume);
     uint base = _e9 * _e5;
-    uint2 loop_bound_18 = uint2(4294967295u);
-    bool loop_init_8 = true;
+    uint2 loop_bound_15 = uint2(4294967295u);
+    bool loop_init_5 = true;
     while(true) {
-        if (metal::all(loop_bound_18 == uint2(0u))) { break; }
-        loop_bound_18 -= uint2(loop_bound_18.y == 0u, 1u);
-        if (!loop_init_8) {
+        if (metal::all(loop_bound_15 == uint2(0u))) { break; }
+        loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
+        if (!loop_init_5) {
             uint _e25 = k_3;
             k_3 = _e25 + 1u;
         }
-        loop_init_8 = false;
+        loop_init_5 = false;
         uint _e16 = k_3;
         if (_e16 < _e5) {
         } else {
@@ -1733,7 +1639,7 @@ metal::float2 read_distance_texel(
     uint probe_9,
     metal::uint2 t_2,
     constant VolumeParams& volume,
-    device type_17 const& distance_atlas,
+    device type_19 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_encoding;
@@ -1766,7 +1672,7 @@ metal::float3 bilinear_irradiance(
     uint probe_10,
     metal::float3 d_5,
     constant VolumeParams& volume,
-    device type_17 const& irradiance_atlas,
+    device type_19 const& irradiance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.irradiance_res;
@@ -1784,7 +1690,7 @@ metal::float2 bilinear_distance(
     uint probe_11,
     metal::float3 d_6,
     constant VolumeParams& volume,
-    device type_17 const& distance_atlas,
+    device type_19 const& distance_atlas,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e4 = volume.distance_res;
@@ -1800,20 +1706,20 @@ metal::float2 bilinear_distance(
 
 metal::float3 ddgi_biased_position(
     metal::float3 p_2,
-    metal::float3 n_3,
+    metal::float3 n_4,
     metal::float3 v_3,
     constant VolumeParams& volume
 ) {
     uint _e5 = volume.bias_mode;
     if (_e5 == 0u) {
-        metal::float3 s_8 = volume.spacing;
-        float min_spacing = metal::min(s_8.x, metal::min(s_8.y, s_8.z));
+        metal::float3 s_5 = volume.spacing;
+        float min_spacing = metal::min(s_5.x, metal::min(s_5.y, s_5.z));
         float _e25 = volume.self_shadow_bias;
-        return p_2 + (((0.2 * n_3) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
+        return p_2 + (((0.2 * n_4) + (0.8 * v_3)) * ((0.75 * min_spacing) * _e25));
     }
     float _e31 = volume.normal_bias;
     float _e36 = volume.view_bias;
-    return (p_2 + (n_3 * _e31)) + (v_3 * _e36);
+    return (p_2 + (n_4 * _e31)) + (v_3 * _e36);
 }
 
 metal::uint3 naga_f2u32(metal::float3 value) {
@@ -1822,12 +1728,12 @@ metal::uint3 naga_f2u32(metal::float3 value) {
 
 metal::float3 ddgi_irradiance(
     metal::float3 p_3,
-    metal::float3 n_4,
+    metal::float3 n_5,
     metal::float3 v_4,
     constant VolumeParams& volume,
-    device type_17 const& irradiance_atlas,
-    device type_17 const& distance_atlas,
-    device type_18 const& probe_data,
+    device type_19 const& irradiance_atlas,
+    device type_19 const& distance_atlas,
+    device type_20 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 sum = metal::float3(0.0);
@@ -1835,11 +1741,11 @@ metal::float3 ddgi_irradiance(
     metal::float3 plain_sum = metal::float3(0.0);
     uint corner = 0u;
     float trilinear = {};
-    bool local_26 = {};
+    bool local_23 = {};
     float weight = {};
-    bool local_27 = {};
+    bool local_24 = {};
     metal::float3 encoded_1 = {};
-    metal::float3 _e3 = ddgi_biased_position(p_3, n_4, v_4, volume);
+    metal::float3 _e3 = ddgi_biased_position(p_3, n_5, v_4, volume);
     metal::uint3 _e6 = volume.counts;
     metal::float3 last = static_cast<metal::float3>(metal::max(as_type<metal::int3>(as_type<metal::uint3>(static_cast<metal::int3>(_e6)) - as_type<metal::uint3>(metal::int3(2))), metal::int3(0)));
     metal::float3 _e17 = volume.origin;
@@ -1847,16 +1753,16 @@ metal::float3 ddgi_irradiance(
     metal::float3 grid = (_e3 - _e17) / _e21;
     metal::float3 base_2 = metal::clamp(metal::floor(grid), metal::float3(0.0), last);
     metal::float3 alpha = metal::clamp(grid - base_2, metal::float3(0.0), metal::float3(1.0));
-    uint2 loop_bound_19 = uint2(4294967295u);
-    bool loop_init_9 = true;
+    uint2 loop_bound_16 = uint2(4294967295u);
+    bool loop_init_6 = true;
     while(true) {
-        if (metal::all(loop_bound_19 == uint2(0u))) { break; }
-        loop_bound_19 -= uint2(loop_bound_19.y == 0u, 1u);
-        if (!loop_init_9) {
+        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
+        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
+        if (!loop_init_6) {
             uint _e173 = corner;
             corner = _e173 + 1u;
         }
-        loop_init_9 = false;
+        loop_init_6 = false;
         uint _e43 = corner;
         if (_e43 < 8u) {
         } else {
@@ -1879,15 +1785,15 @@ metal::float3 ddgi_irradiance(
             }
             float _e85 = trilinear;
             if (_e85 == 0.0) {
-                local_26 = true;
+                local_23 = true;
             } else {
-                local_26 = false;
+                local_23 = false;
             }
-            bool _e95 = local_26;
+            bool _e95 = local_23;
             if (_e95) {
                 continue;
             }
-            metal::float3 _e96 = bilinear_irradiance(_e67, n_4, volume, irradiance_atlas, _buffer_sizes);
+            metal::float3 _e96 = bilinear_irradiance(_e67, n_5, volume, irradiance_atlas, _buffer_sizes);
             metal::float3 _e97 = plain_sum;
             float _e98 = trilinear;
             plain_sum = _e97 + (_e96 * _e98);
@@ -1895,18 +1801,18 @@ metal::float3 ddgi_irradiance(
             float to_probe_len = metal::length(to_probe);
             weight = 1.0;
             if (to_probe_len > 0.0) {
-                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_4) + 1.0) * 0.5;
+                float wrap = (metal::dot(to_probe / metal::float3(to_probe_len), n_5) + 1.0) * 0.5;
                 weight = (wrap * wrap) + 0.2;
             }
             metal::float3 from_probe = _e3 - _e68;
             float r = metal::length(from_probe);
             if (r > 0.0) {
                 uint _e125 = volume.visibility;
-                local_27 = _e125 != 0u;
+                local_24 = _e125 != 0u;
             } else {
-                local_27 = false;
+                local_24 = false;
             }
-            bool _e129 = local_27;
+            bool _e129 = local_24;
             if (_e129) {
                 metal::float2 _e132 = bilinear_distance(_e67, from_probe / metal::float3(r), volume, distance_atlas, _buffer_sizes);
                 float mean = _e132.x;
@@ -1950,7 +1856,7 @@ metal::float3 ddgi_irradiance(
 }
 
 metal::float3 sky_radiance(
-    metal::float3 direction_4,
+    metal::float3 direction_5,
     constant ShadeParams& shade_params
 ) {
     uint _e3 = shade_params.sky_gradient;
@@ -1958,7 +1864,7 @@ metal::float3 sky_radiance(
         metal::float3 _e8 = shade_params.sky_zenith;
         return _e8;
     }
-    float t_4 = metal::clamp(direction_4.y, 0.0, 1.0);
+    float t_4 = metal::clamp(direction_5.y, 0.0, 1.0);
     metal::float3 _e15 = shade_params.sky_horizon;
     metal::float3 _e18 = shade_params.sky_zenith;
     metal::float3 _e21 = shade_params.sky_horizon;
@@ -1967,11 +1873,11 @@ metal::float3 sky_radiance(
 
 metal::float3 offset_ray_origin(
     metal::float3 p_4,
-    metal::float3 n_5
+    metal::float3 n_6
 ) {
     metal::float3 a_2 = metal::abs(p_4);
     float scale_1 = metal::max(metal::max(a_2.x, a_2.y), metal::max(a_2.z, 0.03125));
-    return p_4 + (n_5 * (scale_1 * 0.000015258789));
+    return p_4 + (n_6 * (scale_1 * 0.000015258789));
 }
 
 float range_window(
@@ -1997,32 +1903,32 @@ float spot_cone(
 
 metal::float3 direct_irradiance(
     metal::float3 p_5,
-    metal::float3 n_6,
+    metal::float3 n_7,
     constant BvhParams& bvh_params,
     device type_11 const& bvh_nodes,
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
-    device type_20 const& shade_lights,
+    device type_22 const& shade_lights,
     constant ShadeParams& shade_params,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     metal::float3 total_1 = metal::float3(0.0);
     uint i_2 = 0u;
-    bool local_28 = {};
-    bool local_29 = {};
+    bool local_25 = {};
+    bool local_26 = {};
     float cone = {};
-    bool local_30 = {};
-    metal::float3 _e2 = offset_ray_origin(p_5, n_6);
-    uint2 loop_bound_20 = uint2(4294967295u);
-    bool loop_init_10 = true;
+    bool local_27 = {};
+    metal::float3 _e2 = offset_ray_origin(p_5, n_7);
+    uint2 loop_bound_17 = uint2(4294967295u);
+    bool loop_init_7 = true;
     while(true) {
-        if (metal::all(loop_bound_20 == uint2(0u))) { break; }
-        loop_bound_20 -= uint2(loop_bound_20.y == 0u, 1u);
-        if (!loop_init_10) {
+        if (metal::all(loop_bound_17 == uint2(0u))) { break; }
+        loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
+        if (!loop_init_7) {
             uint _e91 = i_2;
             i_2 = _e91 + 1u;
         }
-        loop_init_10 = false;
+        loop_init_7 = false;
         uint _e8 = i_2;
         uint _e11 = shade_params.light_count;
         if (_e8 < _e11) {
@@ -2034,14 +1940,14 @@ metal::float3 direct_irradiance(
             ShadeLight light = shade_lights[metal::min(unsigned(_e14), (_buffer_sizes.size9 - 0 - 64) / 64)];
             if (light.kind == LIGHT_SUN) {
                 metal::float3 l_1 = -(light.vector);
-                float cos_n = metal::dot(n_6, l_1);
+                float cos_n = metal::dot(n_7, l_1);
                 if (cos_n > 0.0) {
                     Hit _e29 = bvh_trace(_e2, l_1, SUN_DISTANCE, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                    local_28 = _e29.triangle == BVH_NO_HIT;
+                    local_25 = _e29.triangle == BVH_NO_HIT;
                 } else {
-                    local_28 = false;
+                    local_25 = false;
                 }
-                bool _e34 = local_28;
+                bool _e34 = local_25;
                 if (_e34) {
                     metal::float3 _e35 = total_1;
                     total_1 = _e35 + (light.power * cos_n);
@@ -2052,16 +1958,16 @@ metal::float3 direct_irradiance(
             float distance2_ = metal::dot(to_light, to_light);
             float distance_2 = metal::sqrt(distance2_);
             if (!((distance_2 == 0.0))) {
-                local_29 = distance_2 >= light.range;
+                local_26 = distance_2 >= light.range;
             } else {
-                local_29 = true;
+                local_26 = true;
             }
-            bool _e51 = local_29;
+            bool _e51 = local_26;
             if (_e51) {
                 continue;
             }
             metal::float3 l_2 = to_light / metal::float3(distance_2);
-            float cos_n_1 = metal::dot(n_6, l_2);
+            float cos_n_1 = metal::dot(n_7, l_2);
             if (cos_n_1 <= 0.0) {
                 continue;
             }
@@ -2073,11 +1979,11 @@ metal::float3 direct_irradiance(
             float _e68 = cone;
             if (_e68 > 0.0) {
                 Hit _e75 = bvh_trace(_e2, to_light, 0.9999, true, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
-                local_30 = _e75.triangle == BVH_NO_HIT;
+                local_27 = _e75.triangle == BVH_NO_HIT;
             } else {
-                local_30 = false;
+                local_27 = false;
             }
-            bool _e80 = local_30;
+            bool _e80 = local_27;
             if (_e80) {
                 metal::float3 _e81 = total_1;
                 float _e83 = cone;
@@ -2111,17 +2017,17 @@ float next_uniform(
 uint pick_emitter(
     float u,
     constant ShadeParams& shade_params,
-    device type_21 const& shade_emitters,
+    device type_23 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint lo_1 = 0u;
     uint hi_1 = {};
     uint _e5 = shade_params.emitter_count;
     hi_1 = _e5 - 1u;
-    uint2 loop_bound_21 = uint2(4294967295u);
+    uint2 loop_bound_18 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_21 == uint2(0u))) { break; }
-        loop_bound_21 -= uint2(loop_bound_21.y == 0u, 1u);
+        if (metal::all(loop_bound_18 == uint2(0u))) { break; }
+        loop_bound_18 -= uint2(loop_bound_18.y == 0u, 1u);
         uint _e9 = lo_1;
         uint _e10 = hi_1;
         if (_e9 < _e10) {
@@ -2146,7 +2052,7 @@ uint pick_emitter(
 
 metal::float3 sampled_emitters(
     metal::float3 p_6,
-    metal::float3 n_7,
+    metal::float3 n_8,
     uint seed,
     uint strata,
     constant BvhParams& bvh_params,
@@ -2154,58 +2060,58 @@ metal::float3 sampled_emitters(
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant ShadeParams& shade_params,
-    device type_21 const& shade_emitters,
+    device type_23 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
-    bool local_31 = {};
-    bool local_32 = {};
+    bool local_28 = {};
+    bool local_29 = {};
     uint state_1 = {};
     metal::float3 total_2 = metal::float3(0.0);
-    uint s_4 = 0u;
+    uint s_1 = 0u;
     float low = {};
-    bool local_33 = {};
-    bool local_34 = {};
+    bool local_30 = {};
+    bool local_31 = {};
     uint _e6 = shade_params.emitters_sampled;
     if (!((_e6 == 0u))) {
         uint _e14 = shade_params.emitter_count;
-        local_31 = _e14 == 0u;
+        local_28 = _e14 == 0u;
     } else {
-        local_31 = true;
+        local_28 = true;
     }
-    bool _e18 = local_31;
+    bool _e18 = local_28;
     if (!(_e18)) {
-        local_32 = strata == 0u;
+        local_29 = strata == 0u;
     } else {
-        local_32 = true;
+        local_29 = true;
     }
-    bool _e25 = local_32;
+    bool _e25 = local_29;
     if (_e25) {
         return metal::float3(0.0);
     }
-    metal::float3 _e28 = offset_ray_origin(p_6, n_7);
+    metal::float3 _e28 = offset_ray_origin(p_6, n_8);
     uint samples = strata * strata;
     float cell = 1.0 / static_cast<float>(strata);
     state_1 = seed;
-    uint2 loop_bound_22 = uint2(4294967295u);
-    bool loop_init_11 = true;
+    uint2 loop_bound_19 = uint2(4294967295u);
+    bool loop_init_8 = true;
     while(true) {
-        if (metal::all(loop_bound_22 == uint2(0u))) { break; }
-        loop_bound_22 -= uint2(loop_bound_22.y == 0u, 1u);
-        if (!loop_init_11) {
-            uint _e131 = s_4;
-            s_4 = _e131 + 1u;
+        if (metal::all(loop_bound_19 == uint2(0u))) { break; }
+        loop_bound_19 -= uint2(loop_bound_19.y == 0u, 1u);
+        if (!loop_init_8) {
+            uint _e131 = s_1;
+            s_1 = _e131 + 1u;
         }
-        loop_init_11 = false;
-        uint _e39 = s_4;
+        loop_init_8 = false;
+        uint _e39 = s_1;
         if (_e39 < samples) {
         } else {
             break;
         }
         {
-            uint _e41 = s_4;
+            uint _e41 = s_1;
             float _e44 = next_uniform(state_1);
             float a_3 = (static_cast<float>(naga_mod(_e41, strata)) + _e44) * cell;
-            uint _e47 = s_4;
+            uint _e47 = s_1;
             float _e50 = next_uniform(state_1);
             float u2_ = (static_cast<float>(naga_div(_e47, strata)) + _e50) * cell;
             uint _e53 = pick_emitter(a_3, shade_params, shade_emitters, _buffer_sizes);
@@ -2223,19 +2129,19 @@ metal::float3 sampled_emitters(
             metal::float3 to_light_1 = q_1 - _e28;
             float distance2_1 = metal::dot(to_light_1, to_light_1);
             float cos_area = -(metal::dot(to_light_1, metal::cross(e_1.edge1_, e_1.edge2_))) * 0.5;
-            float cos_n_2 = metal::dot(n_7, to_light_1);
+            float cos_n_2 = metal::dot(n_8, to_light_1);
             if (!((distance2_1 == 0.0))) {
-                local_33 = cos_area <= 0.0;
+                local_30 = cos_area <= 0.0;
             } else {
-                local_33 = true;
+                local_30 = true;
             }
-            bool _e108 = local_33;
+            bool _e108 = local_30;
             if (!(_e108)) {
-                local_34 = cos_n_2 <= 0.0;
+                local_31 = cos_n_2 <= 0.0;
             } else {
-                local_34 = true;
+                local_31 = true;
             }
-            bool _e115 = local_34;
+            bool _e115 = local_31;
             if (_e115) {
                 continue;
             }
@@ -2253,26 +2159,26 @@ metal::float3 sampled_emitters(
 
 metal::float3 previous_irradiance(
     metal::float3 p_7,
-    metal::float3 n_8,
+    metal::float3 n_9,
     metal::float3 v_5,
     constant VolumeParams& volume,
-    device type_17 const& irradiance_atlas,
-    device type_17 const& distance_atlas,
-    device type_18 const& probe_data,
+    device type_19 const& irradiance_atlas,
+    device type_19 const& distance_atlas,
+    device type_20 const& probe_data,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e5 = volume.bounce;
     if (_e5 == 0u) {
         return metal::float3(0.0);
     }
-    metal::float3 _e10 = ddgi_irradiance(p_7, n_8, v_5, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+    metal::float3 _e10 = ddgi_irradiance(p_7, n_9, v_5, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
     return _e10;
 }
 
 metal::float3 shade_hit(
     uint material,
     metal::float3 p_8,
-    metal::float3 n_9,
+    metal::float3 n_10,
     metal::float3 v_6,
     uint seed_1,
     constant BvhParams& bvh_params,
@@ -2280,19 +2186,19 @@ metal::float3 shade_hit(
     device type_12 const& bvh_triangles,
     device type_13 const& bvh_instances,
     constant VolumeParams& volume,
-    device type_17 const& irradiance_atlas,
-    device type_17 const& distance_atlas,
-    device type_18 const& probe_data,
-    device type_19 const& shade_materials,
-    device type_20 const& shade_lights,
+    device type_19 const& irradiance_atlas,
+    device type_19 const& distance_atlas,
+    device type_20 const& probe_data,
+    device type_21 const& shade_materials,
+    device type_22 const& shade_lights,
     constant ShadeParams& shade_params,
-    device type_21 const& shade_emitters,
+    device type_23 const& shade_emitters,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     ShadeMaterial m_2 = shade_materials[metal::min(unsigned(material), (_buffer_sizes.size8 - 0 - 32) / 32)];
-    metal::float3 _e8 = direct_irradiance(p_8, n_9, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
-    metal::float3 _e10 = sampled_emitters(p_8, n_9, seed_1, 1u, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_params, shade_emitters, _buffer_sizes);
-    metal::float3 _e12 = previous_irradiance(p_8, n_9, v_6, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
+    metal::float3 _e8 = direct_irradiance(p_8, n_10, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_lights, shade_params, _buffer_sizes);
+    metal::float3 _e10 = sampled_emitters(p_8, n_10, seed_1, 1u, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, shade_params, shade_emitters, _buffer_sizes);
+    metal::float3 _e12 = previous_irradiance(p_8, n_10, v_6, volume, irradiance_atlas, distance_atlas, probe_data, _buffer_sizes);
     metal::float3 irradiance = (_e8 + _e10) + _e12;
     uint _e19 = shade_params.emitters_sampled;
     metal::float3 emission = (_e19 != 0u) ? metal::float3(0.0) : m_2.emission;
@@ -2310,7 +2216,7 @@ uint ray_header_words(
 metal::uint2 probe_ray_span(
     uint probe_12,
     constant VolumeParams& volume,
-    device type_17 const& ray_data_,
+    device type_19 const& ray_data_,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint _e3 = volume.ray_budget;
@@ -2336,16 +2242,16 @@ uint ray_slot_word(
 uint probe_of_slot(
     uint slot_1,
     uint probes,
-    device type_17 const& ray_data_,
+    device type_19 const& ray_data_,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     uint lo_2 = 0u;
     uint hi_2 = {};
     hi_2 = probes - 1u;
-    uint2 loop_bound_23 = uint2(4294967295u);
+    uint2 loop_bound_20 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_23 == uint2(0u))) { break; }
-        loop_bound_23 -= uint2(loop_bound_23.y == 0u, 1u);
+        if (metal::all(loop_bound_20 == uint2(0u))) { break; }
+        loop_bound_20 -= uint2(loop_bound_20.y == 0u, 1u);
         uint _e7 = lo_2;
         uint _e8 = hi_2;
         if (_e7 < _e8) {
@@ -2378,14 +2284,14 @@ struct main_Input {
 , device type_12 const& bvh_triangles [[buffer(3)]]
 , device type_13 const& bvh_instances [[buffer(4)]]
 , constant VolumeParams& volume [[buffer(8)]]
-, device type_17 const& irradiance_atlas [[buffer(9)]]
-, device type_17 const& distance_atlas [[buffer(10)]]
-, device type_18 const& probe_data [[buffer(11)]]
-, device type_19 const& shade_materials [[buffer(5)]]
-, device type_20 const& shade_lights [[buffer(6)]]
+, device type_19 const& irradiance_atlas [[buffer(9)]]
+, device type_19 const& distance_atlas [[buffer(10)]]
+, device type_20 const& probe_data [[buffer(11)]]
+, device type_21 const& shade_materials [[buffer(5)]]
+, device type_22 const& shade_lights [[buffer(6)]]
 , constant ShadeParams& shade_params [[buffer(7)]]
-, device type_21 const& shade_emitters [[buffer(12)]]
-, device type_17& ray_data_ [[buffer(0)]]
+, device type_23 const& shade_emitters [[buffer(12)]]
+, device type_19& ray_data_ [[buffer(0)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(13)]]
 ) {
     uint rays = {};
@@ -2523,16 +2429,16 @@ struct main_Input {
     uint _e162 = volume.ray_encoding;
     metal::float3 _e163 = radiance;
     metal::uint3 _e164 = encode_words(_e162, _e163);
-    uint2 loop_bound_24 = uint2(4294967295u);
-    bool loop_init_12 = true;
+    uint2 loop_bound_21 = uint2(4294967295u);
+    bool loop_init_9 = true;
     while(true) {
-        if (metal::all(loop_bound_24 == uint2(0u))) { break; }
-        loop_bound_24 -= uint2(loop_bound_24.y == 0u, 1u);
-        if (!loop_init_12) {
+        if (metal::all(loop_bound_21 == uint2(0u))) { break; }
+        loop_bound_21 -= uint2(loop_bound_21.y == 0u, 1u);
+        if (!loop_init_9) {
             uint _e177 = w;
             w = _e177 + 1u;
         }
-        loop_init_12 = false;
+        loop_init_9 = false;
         uint _e167 = w;
         if ((_e167 + 1u) < stride_1) {
         } else {

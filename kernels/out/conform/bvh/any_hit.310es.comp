@@ -46,6 +46,12 @@ struct Shear {
     uint kz;
     vec3 s;
 };
+struct InstanceRay {
+    vec3 o;
+    vec3 d;
+    vec3 inv;
+    Shear sh;
+};
 struct Ray {
     vec4 origin;
     vec4 direction;
@@ -63,9 +69,9 @@ layout(std430, binding = 3) readonly buffer type_5_block_2Compute { BvhTriangle 
 
 layout(std430, binding = 4) readonly buffer type_6_block_3Compute { BvhInstance _group_0_binding_10_cs[]; };
 
-layout(std430, binding = 0) readonly buffer type_14_block_4Compute { Ray _group_0_binding_0_cs[]; };
+layout(std430, binding = 0) readonly buffer type_16_block_4Compute { Ray _group_0_binding_0_cs[]; };
 
-layout(std430, binding = 1) buffer type_16_block_5Compute { uvec4 _group_0_binding_1_cs[]; };
+layout(std430, binding = 1) buffer type_18_block_5Compute { uvec4 _group_0_binding_1_cs[]; };
 
 
 vec3 bvh_safe_direction(vec3 d) {
@@ -279,29 +285,76 @@ Hit bvh_leaf_triangles(BvhNode leaf, vec3 o, vec3 d_2, Shear sh_1, uint instance
     return _e46;
 }
 
-Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_2) {
+InstanceRay bvh_instance_ray(BvhInstance instance, vec3 origin_2, vec3 direction) {
+    vec3 _e5 = bvh_transform(instance.world_to_object, origin_2, 1.0);
+    vec3 _e8 = bvh_transform(instance.world_to_object, direction, 0.0);
+    vec3 _e9 = bvh_safe_direction(_e8);
+    vec3 _e13 = bvh_safe_direction(_e8);
+    Shear _e14 = bvh_shear(_e13);
+    return InstanceRay(_e5, _e8, (vec3(1.0) / _e9), _e14);
+}
+
+void bvh_push_children(BvhNode n, vec3 o_1, vec3 inv, float t_max_2, inout uint stack[64], inout uint size) {
+    uint s = 0u;
+    bool local_11 = false;
+    BvhNode left_1 = _group_0_binding_8_cs[n.left_or_first];
+    BvhNode right = _group_0_binding_8_cs[(n.left_or_first + 1u)];
+    float _e18 = bvh_slab(left_1.lo, left_1.hi, o_1, inv, t_max_2);
+    float _e21 = bvh_slab(right.lo, right.hi, o_1, inv, t_max_2);
+    uvec3 _e23 = bvh_push_order(n.left_or_first, _e18, _e21);
+    bool loop_init_1 = true;
+    while(true) {
+        if (!loop_init_1) {
+            uint _e43 = s;
+            s = (_e43 + 1u);
+        }
+        loop_init_1 = false;
+        uint _e26 = s;
+        if ((_e26 < _e23.z)) {
+            uint _e31 = size;
+            local_11 = (_e31 < BVH_STACK);
+        } else {
+            local_11 = false;
+        }
+        bool _e35 = local_11;
+        if (_e35) {
+        } else {
+            break;
+        }
+        {
+            uint _e36 = size;
+            uint _e38 = s;
+            stack[_e36] = _e23[_e38];
+            uint _e40 = size;
+            size = (_e40 + 1u);
+        }
+    }
+    return;
+}
+
+Hit bvh_trace_entry(vec3 origin_3, vec3 direction_1, float t_max_in, bool any_hit_2) {
     Hit hit_1 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uvec2 top_stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
     uint top = 0u;
     BvhNode node = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool live = false;
-    bool local_11 = false;
+    bool local_12 = false;
     uvec2 far = uvec2(0u);
     uint k = 0u;
-    uvec2 stack[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-    uint size = 0u;
-    BvhNode n = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
+    uvec2 stack_1[64] = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+    uint size_1 = 0u;
+    BvhNode n_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool inside = false;
-    bool local_12 = false;
-    uvec2 far_1 = uvec2(0u);
     bool local_13 = false;
+    uvec2 far_1 = uvec2(0u);
+    bool local_14 = false;
     hit_1 = Hit(t_max_in, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
         Hit _e16 = hit_1;
         return _e16;
     }
-    vec3 _e17 = bvh_safe_direction(direction);
+    vec3 _e17 = bvh_safe_direction(direction_1);
     vec3 world_inv = (vec3(1.0) / _e17);
     uint _e27 = _group_0_binding_7_cs.tlas_root;
     BvhNode _e29 = _group_0_binding_8_cs[_e27];
@@ -309,7 +362,7 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_
     vec3 _e32 = node.lo;
     vec3 _e34 = node.hi;
     float _e36 = hit_1.t;
-    float _e37 = bvh_slab(_e32, _e34, origin_2, world_inv, _e36);
+    float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
     live = (_e37 >= 0.0);
     while(true) {
         bool _e41 = live;
@@ -321,24 +374,24 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_
             uint _e43 = node.count;
             if ((_e43 == 0u)) {
                 uint first = node.left_or_first;
-                BvhNode left_1 = _group_0_binding_8_cs[first];
-                BvhNode right = _group_0_binding_8_cs[(first + 1u)];
+                BvhNode left_2 = _group_0_binding_8_cs[first];
+                BvhNode right_1 = _group_0_binding_8_cs[(first + 1u)];
                 float _e59 = hit_1.t;
-                float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e59);
+                float _e60 = bvh_slab(left_2.lo, left_2.hi, origin_3, world_inv, _e59);
                 float _e64 = hit_1.t;
-                float _e65 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e64);
+                float _e65 = bvh_slab(right_1.lo, right_1.hi, origin_3, world_inv, _e64);
                 if ((_e60 >= 0.0)) {
-                    local_11 = (_e65 >= 0.0);
+                    local_12 = (_e65 >= 0.0);
                 } else {
-                    local_11 = false;
+                    local_12 = false;
                 }
-                bool _e73 = local_11;
+                bool _e73 = local_12;
                 if (_e73) {
                     far = uvec2((first + 1u), floatBitsToUint(_e65));
-                    node = left_1;
+                    node = left_2;
                     if ((_e60 > _e65)) {
                         far = uvec2(first, floatBitsToUint(_e60));
-                        node = right;
+                        node = right_1;
                     }
                     uint _e82 = top;
                     if ((_e82 < BVH_STACK)) {
@@ -351,22 +404,22 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_
                     continue;
                 }
                 if ((_e60 >= 0.0)) {
-                    node = left_1;
+                    node = left_2;
                     continue;
                 }
                 if ((_e65 >= 0.0)) {
-                    node = right;
+                    node = right_1;
                     continue;
                 }
             } else {
                 k = 0u;
-                bool loop_init_1 = true;
+                bool loop_init_2 = true;
                 while(true) {
-                    if (!loop_init_1) {
-                        uint _e228 = k;
-                        k = (_e228 + 1u);
+                    if (!loop_init_2) {
+                        uint _e221 = k;
+                        k = (_e221 + 1u);
                     }
-                    loop_init_1 = false;
+                    loop_init_2 = false;
                     uint _e97 = k;
                     uint _e99 = node.count;
                     if ((_e97 < _e99)) {
@@ -377,104 +430,103 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_
                         uint _e102 = node.left_or_first;
                         uint _e103 = k;
                         uint instance_index_1 = (_e102 + _e103);
-                        BvhInstance instance = _group_0_binding_10_cs[instance_index_1];
-                        vec3 _e110 = bvh_transform(instance.world_to_object, origin_2, 1.0);
-                        vec3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
-                        vec3 _e114 = bvh_safe_direction(_e113);
-                        vec3 inv = (vec3(1.0) / _e114);
-                        vec3 _e118 = bvh_safe_direction(_e113);
-                        Shear _e119 = bvh_shear(_e118);
-                        stack = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
-                        size = 0u;
-                        BvhNode _e127 = _group_0_binding_8_cs[instance.blas_root];
-                        n = _e127;
-                        vec3 _e130 = n.lo;
-                        vec3 _e132 = n.hi;
-                        float _e134 = hit_1.t;
-                        float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
-                        inside = (_e135 >= 0.0);
+                        BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_1];
+                        InstanceRay _e108 = bvh_instance_ray(instance_1, origin_3, direction_1);
+                        vec3 o_2 = _e108.o;
+                        vec3 d_3 = _e108.d;
+                        vec3 inv_1 = _e108.inv;
+                        Shear sh_2 = _e108.sh;
+                        stack_1 = uvec2[64](uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u), uvec2(0u));
+                        size_1 = 0u;
+                        BvhNode _e120 = _group_0_binding_8_cs[instance_1.blas_root];
+                        n_1 = _e120;
+                        vec3 _e123 = n_1.lo;
+                        vec3 _e125 = n_1.hi;
+                        float _e127 = hit_1.t;
+                        float _e128 = bvh_slab(_e123, _e125, o_2, inv_1, _e127);
+                        inside = (_e128 >= 0.0);
                         while(true) {
-                            bool _e139 = inside;
-                            if (_e139) {
+                            bool _e132 = inside;
+                            if (_e132) {
                             } else {
                                 break;
                             }
                             {
-                                uint _e141 = n.count;
-                                if ((_e141 == 0u)) {
-                                    uint first_1 = n.left_or_first;
-                                    BvhNode left_2 = _group_0_binding_8_cs[first_1];
-                                    BvhNode right_1 = _group_0_binding_8_cs[(first_1 + 1u)];
-                                    float _e157 = hit_1.t;
-                                    float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
-                                    float _e162 = hit_1.t;
-                                    float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
-                                    if ((_e158 >= 0.0)) {
-                                        local_12 = (_e163 >= 0.0);
-                                    } else {
-                                        local_12 = false;
-                                    }
-                                    bool _e171 = local_12;
-                                    if (_e171) {
-                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e163));
-                                        n = left_2;
-                                        if ((_e158 > _e163)) {
-                                            far_1 = uvec2(first_1, floatBitsToUint(_e158));
-                                            n = right_1;
-                                        }
-                                        uint _e180 = size;
-                                        if ((_e180 < BVH_STACK)) {
-                                            uint _e183 = size;
-                                            uvec2 _e185 = far_1;
-                                            stack[_e183] = _e185;
-                                            uint _e186 = size;
-                                            size = (_e186 + 1u);
-                                        }
-                                        continue;
-                                    }
-                                    if ((_e158 >= 0.0)) {
-                                        n = left_2;
-                                        continue;
-                                    }
-                                    if ((_e163 >= 0.0)) {
-                                        n = right_1;
-                                        continue;
-                                    }
-                                } else {
-                                    BvhNode _e193 = n;
-                                    Hit _e194 = hit_1;
-                                    Hit _e195 = bvh_leaf_triangles(_e193, _e110, _e113, _e119, instance_index_1, _e194, any_hit_2);
-                                    hit_1 = _e195;
-                                    if (any_hit_2) {
-                                        uint _e199 = hit_1.triangle;
-                                        local_13 = (_e199 != BVH_NO_HIT);
+                                uint _e134 = n_1.count;
+                                if ((_e134 == 0u)) {
+                                    uint first_1 = n_1.left_or_first;
+                                    BvhNode left_3 = _group_0_binding_8_cs[first_1];
+                                    BvhNode right_2 = _group_0_binding_8_cs[(first_1 + 1u)];
+                                    float _e150 = hit_1.t;
+                                    float _e151 = bvh_slab(left_3.lo, left_3.hi, o_2, inv_1, _e150);
+                                    float _e155 = hit_1.t;
+                                    float _e156 = bvh_slab(right_2.lo, right_2.hi, o_2, inv_1, _e155);
+                                    if ((_e151 >= 0.0)) {
+                                        local_13 = (_e156 >= 0.0);
                                     } else {
                                         local_13 = false;
                                     }
-                                    bool _e203 = local_13;
-                                    if (_e203) {
-                                        Hit _e204 = hit_1;
-                                        return _e204;
+                                    bool _e164 = local_13;
+                                    if (_e164) {
+                                        far_1 = uvec2((first_1 + 1u), floatBitsToUint(_e156));
+                                        n_1 = left_3;
+                                        if ((_e151 > _e156)) {
+                                            far_1 = uvec2(first_1, floatBitsToUint(_e151));
+                                            n_1 = right_2;
+                                        }
+                                        uint _e173 = size_1;
+                                        if ((_e173 < BVH_STACK)) {
+                                            uint _e176 = size_1;
+                                            uvec2 _e178 = far_1;
+                                            stack_1[_e176] = _e178;
+                                            uint _e179 = size_1;
+                                            size_1 = (_e179 + 1u);
+                                        }
+                                        continue;
+                                    }
+                                    if ((_e151 >= 0.0)) {
+                                        n_1 = left_3;
+                                        continue;
+                                    }
+                                    if ((_e156 >= 0.0)) {
+                                        n_1 = right_2;
+                                        continue;
+                                    }
+                                } else {
+                                    BvhNode _e186 = n_1;
+                                    Hit _e187 = hit_1;
+                                    Hit _e188 = bvh_leaf_triangles(_e186, o_2, d_3, sh_2, instance_index_1, _e187, any_hit_2);
+                                    hit_1 = _e188;
+                                    if (any_hit_2) {
+                                        uint _e192 = hit_1.triangle;
+                                        local_14 = (_e192 != BVH_NO_HIT);
+                                    } else {
+                                        local_14 = false;
+                                    }
+                                    bool _e196 = local_14;
+                                    if (_e196) {
+                                        Hit _e197 = hit_1;
+                                        return _e197;
                                     }
                                 }
                                 inside = false;
                                 while(true) {
-                                    uint _e206 = size;
-                                    if ((_e206 > 0u)) {
+                                    uint _e199 = size_1;
+                                    if ((_e199 > 0u)) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e209 = size;
-                                        size = (_e209 - 1u);
-                                        uint _e212 = size;
-                                        uint _e215 = stack[_e212].y;
-                                        float _e218 = hit_1.t;
-                                        if ((uintBitsToFloat(_e215) <= _e218)) {
-                                            uint _e221 = size;
-                                            uint _e224 = stack[_e221].x;
-                                            BvhNode _e226 = _group_0_binding_8_cs[_e224];
-                                            n = _e226;
+                                        uint _e202 = size_1;
+                                        size_1 = (_e202 - 1u);
+                                        uint _e205 = size_1;
+                                        uint _e208 = stack_1[_e205].y;
+                                        float _e211 = hit_1.t;
+                                        if ((uintBitsToFloat(_e208) <= _e211)) {
+                                            uint _e214 = size_1;
+                                            uint _e217 = stack_1[_e214].x;
+                                            BvhNode _e219 = _group_0_binding_8_cs[_e217];
+                                            n_1 = _e219;
                                             inside = true;
                                             break;
                                         }
@@ -487,22 +539,22 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_
             }
             live = false;
             while(true) {
-                uint _e232 = top;
-                if ((_e232 > 0u)) {
+                uint _e225 = top;
+                if ((_e225 > 0u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e235 = top;
-                    top = (_e235 - 1u);
-                    uint _e238 = top;
-                    uint _e241 = top_stack[_e238].y;
-                    float _e244 = hit_1.t;
-                    if ((uintBitsToFloat(_e241) <= _e244)) {
-                        uint _e247 = top;
-                        uint _e250 = top_stack[_e247].x;
-                        BvhNode _e252 = _group_0_binding_8_cs[_e250];
-                        node = _e252;
+                    uint _e228 = top;
+                    top = (_e228 - 1u);
+                    uint _e231 = top;
+                    uint _e234 = top_stack[_e231].y;
+                    float _e237 = hit_1.t;
+                    if ((uintBitsToFloat(_e234) <= _e237)) {
+                        uint _e240 = top;
+                        uint _e243 = top_stack[_e240].x;
+                        BvhNode _e245 = _group_0_binding_8_cs[_e243];
+                        node = _e245;
                         live = true;
                         break;
                     }
@@ -510,33 +562,29 @@ Hit bvh_trace_entry(vec3 origin_2, vec3 direction, float t_max_in, bool any_hit_
             }
         }
     }
-    Hit _e254 = hit_1;
-    return _e254;
+    Hit _e247 = hit_1;
+    return _e247;
 }
 
-Hit bvh_trace_leaves(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any_hit_3) {
+Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_2, float t_max_in_1, bool any_hit_3) {
     Hit hit_2 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_1 = 0u;
     BvhNode instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool found_instances = false;
-    uint s = 0u;
-    bool local_14 = false;
     uint k_1 = 0u;
-    uint stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-    uint size_1 = 0u;
+    uint stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_2 = 0u;
     BvhNode leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool found_leaf = false;
-    uint s_1 = 0u;
     bool local_15 = false;
-    bool local_16 = false;
     hit_2 = Hit(t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
     uint _e13 = _group_0_binding_7_cs.instance_count;
     if ((_e13 == 0u)) {
         Hit _e16 = hit_2;
         return _e16;
     }
-    vec3 _e17 = bvh_safe_direction(direction_1);
+    vec3 _e17 = bvh_safe_direction(direction_2);
     vec3 world_inv_1 = (vec3(1.0) / _e17);
     uint _e27 = _group_0_binding_7_cs.tlas_root;
     top_stack_1[0] = _e27;
@@ -563,7 +611,7 @@ Hit bvh_trace_leaves(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any
                     uint _e45 = top_stack_1[_e43];
                     BvhNode node_1 = _group_0_binding_8_cs[_e45];
                     float _e51 = hit_2.t;
-                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv_1, _e51);
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e51);
                     if ((_e52 < 0.0)) {
                         continue;
                     }
@@ -572,78 +620,40 @@ Hit bvh_trace_leaves(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any
                         found_instances = true;
                         break;
                     }
-                    BvhNode left_3 = _group_0_binding_8_cs[node_1.left_or_first];
-                    BvhNode right_2 = _group_0_binding_8_cs[(node_1.left_or_first + 1u)];
-                    float _e72 = hit_2.t;
-                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e72);
-                    float _e77 = hit_2.t;
-                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e77);
-                    uvec3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
-                    s = 0u;
-                    bool loop_init_2 = true;
-                    while(true) {
-                        if (!loop_init_2) {
-                            uint _e100 = s;
-                            s = (_e100 + 1u);
-                        }
-                        loop_init_2 = false;
-                        uint _e83 = s;
-                        if ((_e83 < _e80.z)) {
-                            uint _e88 = top_1;
-                            local_14 = (_e88 < BVH_STACK);
-                        } else {
-                            local_14 = false;
-                        }
-                        bool _e92 = local_14;
-                        if (_e92) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e93 = top_1;
-                            uint _e95 = s;
-                            top_stack_1[_e93] = _e80[_e95];
-                            uint _e97 = top_1;
-                            top_1 = (_e97 + 1u);
-                        }
-                    }
+                    float _e60 = hit_2.t;
+                    bvh_push_children(node_1, origin_4, world_inv_1, _e60, top_stack_1, top_1);
                 }
             }
-            bool _e103 = found_instances;
-            if (!(_e103)) {
+            bool _e61 = found_instances;
+            if (!(_e61)) {
                 continue;
             }
             k_1 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e223 = k_1;
-                    k_1 = (_e223 + 1u);
+                    uint _e135 = k_1;
+                    k_1 = (_e135 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e107 = k_1;
-                uint _e109 = instances.count;
-                if ((_e107 < _e109)) {
+                uint _e65 = k_1;
+                uint _e67 = instances.count;
+                if ((_e65 < _e67)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e112 = instances.left_or_first;
-                    uint _e113 = k_1;
-                    uint instance_index_2 = (_e112 + _e113);
-                    BvhInstance instance_1 = _group_0_binding_10_cs[instance_index_2];
-                    vec3 _e120 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
-                    vec3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    vec3 _e124 = bvh_safe_direction(_e123);
-                    vec3 inv_1 = (vec3(1.0) / _e124);
-                    vec3 _e128 = bvh_safe_direction(_e123);
-                    Shear _e129 = bvh_shear(_e128);
-                    stack_1 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-                    size_1 = 1u;
-                    stack_1[0] = instance_1.blas_root;
+                    uint _e70 = instances.left_or_first;
+                    uint _e71 = k_1;
+                    uint instance_index_2 = (_e70 + _e71);
+                    BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_2];
+                    InstanceRay _e76 = bvh_instance_ray(instance_2, origin_4, direction_2);
+                    stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_2 = 1u;
+                    stack_2[0] = instance_2.blas_root;
                     while(true) {
-                        uint _e136 = size_1;
-                        if ((_e136 > 0u)) {
+                        uint _e83 = size_2;
+                        if ((_e83 > 0u)) {
                         } else {
                             break;
                         }
@@ -651,80 +661,47 @@ Hit bvh_trace_leaves(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any
                             leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
                             found_leaf = false;
                             while(true) {
-                                uint _e143 = size_1;
-                                if ((_e143 > 0u)) {
+                                uint _e90 = size_2;
+                                if ((_e90 > 0u)) {
                                 } else {
                                     break;
                                 }
                                 {
-                                    uint _e146 = size_1;
-                                    size_1 = (_e146 - 1u);
-                                    uint _e150 = size_1;
-                                    uint _e152 = stack_1[_e150];
-                                    BvhNode n_1 = _group_0_binding_8_cs[_e152];
-                                    float _e158 = hit_2.t;
-                                    float _e159 = bvh_slab(n_1.lo, n_1.hi, _e120, inv_1, _e158);
-                                    if ((_e159 < 0.0)) {
+                                    uint _e93 = size_2;
+                                    size_2 = (_e93 - 1u);
+                                    uint _e97 = size_2;
+                                    uint _e99 = stack_2[_e97];
+                                    BvhNode n_2 = _group_0_binding_8_cs[_e99];
+                                    float _e107 = hit_2.t;
+                                    float _e108 = bvh_slab(n_2.lo, n_2.hi, _e76.o, _e76.inv, _e107);
+                                    if ((_e108 < 0.0)) {
                                         continue;
                                     }
-                                    if ((n_1.count != 0u)) {
-                                        leaf_1 = n_1;
+                                    if ((n_2.count != 0u)) {
+                                        leaf_1 = n_2;
                                         found_leaf = true;
                                         break;
                                     }
-                                    BvhNode left_4 = _group_0_binding_8_cs[n_1.left_or_first];
-                                    BvhNode right_3 = _group_0_binding_8_cs[(n_1.left_or_first + 1u)];
-                                    float _e179 = hit_2.t;
-                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
-                                    float _e184 = hit_2.t;
-                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
-                                    uvec3 _e187 = bvh_push_order(n_1.left_or_first, _e180, _e185);
-                                    s_1 = 0u;
-                                    bool loop_init_4 = true;
-                                    while(true) {
-                                        if (!loop_init_4) {
-                                            uint _e207 = s_1;
-                                            s_1 = (_e207 + 1u);
-                                        }
-                                        loop_init_4 = false;
-                                        uint _e190 = s_1;
-                                        if ((_e190 < _e187.z)) {
-                                            uint _e195 = size_1;
-                                            local_15 = (_e195 < BVH_STACK);
-                                        } else {
-                                            local_15 = false;
-                                        }
-                                        bool _e199 = local_15;
-                                        if (_e199) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e200 = size_1;
-                                            uint _e202 = s_1;
-                                            stack_1[_e200] = _e187[_e202];
-                                            uint _e204 = size_1;
-                                            size_1 = (_e204 + 1u);
-                                        }
-                                    }
+                                    float _e118 = hit_2.t;
+                                    bvh_push_children(n_2, _e76.o, _e76.inv, _e118, stack_2, size_2);
                                 }
                             }
-                            bool _e210 = found_leaf;
-                            if (_e210) {
-                                BvhNode _e211 = leaf_1;
-                                Hit _e212 = hit_2;
-                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_3);
-                                hit_2 = _e213;
+                            bool _e119 = found_leaf;
+                            if (_e119) {
+                                BvhNode _e120 = leaf_1;
+                                Hit _e124 = hit_2;
+                                Hit _e125 = bvh_leaf_triangles(_e120, _e76.o, _e76.d, _e76.sh, instance_index_2, _e124, any_hit_3);
+                                hit_2 = _e125;
                                 if (any_hit_3) {
-                                    uint _e217 = hit_2.triangle;
-                                    local_16 = (_e217 != BVH_NO_HIT);
+                                    uint _e129 = hit_2.triangle;
+                                    local_15 = (_e129 != BVH_NO_HIT);
                                 } else {
-                                    local_16 = false;
+                                    local_15 = false;
                                 }
-                                bool _e221 = local_16;
-                                if (_e221) {
-                                    Hit _e222 = hit_2;
-                                    return _e222;
+                                bool _e133 = local_15;
+                                if (_e133) {
+                                    Hit _e134 = hit_2;
+                                    return _e134;
                                 }
                             }
                         }
@@ -733,28 +710,24 @@ Hit bvh_trace_leaves(vec3 origin_3, vec3 direction_1, float t_max_in_1, bool any
             }
         }
     }
-    Hit _e226 = hit_2;
-    return _e226;
+    Hit _e138 = hit_2;
+    return _e138;
 }
 
-Hit bvh_trace(vec3 origin_4, vec3 direction_2, float t_max_in_2, bool any_hit_4) {
+Hit bvh_trace(vec3 origin_5, vec3 direction_3, float t_max_in_2, bool any_hit_4) {
     Hit hit_3 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint top_2 = 0u;
-    uint s_2 = 0u;
-    bool local_17 = false;
     uint k_2 = 0u;
-    uint stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-    uint size_2 = 0u;
-    uint s_3 = 0u;
-    bool local_18 = false;
-    bool local_19 = false;
+    uint stack_3[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+    uint size_3 = 0u;
+    bool local_16 = false;
     if (false) {
-        Hit _e8 = bvh_trace_entry(origin_4, direction_2, t_max_in_2, any_hit_4);
+        Hit _e8 = bvh_trace_entry(origin_5, direction_3, t_max_in_2, any_hit_4);
         return _e8;
     }
     if (true) {
-        Hit _e13 = bvh_trace_leaves(origin_4, direction_2, t_max_in_2, any_hit_4);
+        Hit _e13 = bvh_trace_leaves(origin_5, direction_3, t_max_in_2, any_hit_4);
         return _e13;
     }
     hit_3 = Hit(t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, BVH_NO_HIT);
@@ -763,7 +736,7 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_2, float t_max_in_2, bool any_hit_4)
         Hit _e26 = hit_3;
         return _e26;
     }
-    vec3 _e27 = bvh_safe_direction(direction_2);
+    vec3 _e27 = bvh_safe_direction(direction_3);
     vec3 world_inv_2 = (vec3(1.0) / _e27);
     uint _e37 = _group_0_binding_7_cs.tlas_root;
     top_stack_2[0] = _e37;
@@ -781,142 +754,71 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_2, float t_max_in_2, bool any_hit_4)
             uint _e48 = top_stack_2[_e46];
             BvhNode node_2 = _group_0_binding_8_cs[_e48];
             float _e54 = hit_3.t;
-            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_4, world_inv_2, _e54);
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e54);
             if ((_e55 < 0.0)) {
                 continue;
             }
             if ((node_2.count == 0u)) {
-                BvhNode left_5 = _group_0_binding_8_cs[node_2.left_or_first];
-                BvhNode right_4 = _group_0_binding_8_cs[(node_2.left_or_first + 1u)];
-                float _e74 = hit_3.t;
-                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_4, world_inv_2, _e74);
-                float _e79 = hit_3.t;
-                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_4, world_inv_2, _e79);
-                uvec3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
-                s_2 = 0u;
-                bool loop_init_5 = true;
-                while(true) {
-                    if (!loop_init_5) {
-                        uint _e102 = s_2;
-                        s_2 = (_e102 + 1u);
-                    }
-                    loop_init_5 = false;
-                    uint _e85 = s_2;
-                    if ((_e85 < _e82.z)) {
-                        uint _e90 = top_2;
-                        local_17 = (_e90 < BVH_STACK);
-                    } else {
-                        local_17 = false;
-                    }
-                    bool _e94 = local_17;
-                    if (_e94) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e95 = top_2;
-                        uint _e97 = s_2;
-                        top_stack_2[_e95] = _e82[_e97];
-                        uint _e99 = top_2;
-                        top_2 = (_e99 + 1u);
-                    }
-                }
+                float _e62 = hit_3.t;
+                bvh_push_children(node_2, origin_5, world_inv_2, _e62, top_stack_2, top_2);
                 continue;
             }
             k_2 = 0u;
-            bool loop_init_6 = true;
+            bool loop_init_4 = true;
             while(true) {
-                if (!loop_init_6) {
-                    uint _e211 = k_2;
-                    k_2 = (_e211 + 1u);
+                if (!loop_init_4) {
+                    uint _e123 = k_2;
+                    k_2 = (_e123 + 1u);
                 }
-                loop_init_6 = false;
-                uint _e107 = k_2;
-                if ((_e107 < node_2.count)) {
+                loop_init_4 = false;
+                uint _e65 = k_2;
+                if ((_e65 < node_2.count)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e111 = k_2;
-                    uint instance_index_3 = (node_2.left_or_first + _e111);
-                    BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_3];
-                    vec3 _e118 = bvh_transform(instance_2.world_to_object, origin_4, 1.0);
-                    vec3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
-                    vec3 _e122 = bvh_safe_direction(_e121);
-                    vec3 inv_2 = (vec3(1.0) / _e122);
-                    vec3 _e126 = bvh_safe_direction(_e121);
-                    Shear _e127 = bvh_shear(_e126);
-                    stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-                    size_2 = 1u;
-                    stack_2[0] = instance_2.blas_root;
+                    uint _e69 = k_2;
+                    uint instance_index_3 = (node_2.left_or_first + _e69);
+                    BvhInstance instance_3 = _group_0_binding_10_cs[instance_index_3];
+                    InstanceRay _e74 = bvh_instance_ray(instance_3, origin_5, direction_3);
+                    stack_3 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
+                    size_3 = 1u;
+                    stack_3[0] = instance_3.blas_root;
                     while(true) {
-                        uint _e134 = size_2;
-                        if ((_e134 > 0u)) {
+                        uint _e81 = size_3;
+                        if ((_e81 > 0u)) {
                         } else {
                             break;
                         }
                         {
-                            uint _e137 = size_2;
-                            size_2 = (_e137 - 1u);
-                            uint _e141 = size_2;
-                            uint _e143 = stack_2[_e141];
-                            BvhNode n_2 = _group_0_binding_8_cs[_e143];
-                            float _e149 = hit_3.t;
-                            float _e150 = bvh_slab(n_2.lo, n_2.hi, _e118, inv_2, _e149);
-                            if ((_e150 < 0.0)) {
+                            uint _e84 = size_3;
+                            size_3 = (_e84 - 1u);
+                            uint _e88 = size_3;
+                            uint _e90 = stack_3[_e88];
+                            BvhNode n_3 = _group_0_binding_8_cs[_e90];
+                            float _e98 = hit_3.t;
+                            float _e99 = bvh_slab(n_3.lo, n_3.hi, _e74.o, _e74.inv, _e98);
+                            if ((_e99 < 0.0)) {
                                 continue;
                             }
-                            if ((n_2.count == 0u)) {
-                                BvhNode left_6 = _group_0_binding_8_cs[n_2.left_or_first];
-                                BvhNode right_5 = _group_0_binding_8_cs[(n_2.left_or_first + 1u)];
-                                float _e169 = hit_3.t;
-                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
-                                float _e174 = hit_3.t;
-                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
-                                uvec3 _e177 = bvh_push_order(n_2.left_or_first, _e170, _e175);
-                                s_3 = 0u;
-                                bool loop_init_7 = true;
-                                while(true) {
-                                    if (!loop_init_7) {
-                                        uint _e197 = s_3;
-                                        s_3 = (_e197 + 1u);
-                                    }
-                                    loop_init_7 = false;
-                                    uint _e180 = s_3;
-                                    if ((_e180 < _e177.z)) {
-                                        uint _e185 = size_2;
-                                        local_18 = (_e185 < BVH_STACK);
-                                    } else {
-                                        local_18 = false;
-                                    }
-                                    bool _e189 = local_18;
-                                    if (_e189) {
-                                    } else {
-                                        break;
-                                    }
-                                    {
-                                        uint _e190 = size_2;
-                                        uint _e192 = s_3;
-                                        stack_2[_e190] = _e177[_e192];
-                                        uint _e194 = size_2;
-                                        size_2 = (_e194 + 1u);
-                                    }
-                                }
+                            if ((n_3.count == 0u)) {
+                                float _e108 = hit_3.t;
+                                bvh_push_children(n_3, _e74.o, _e74.inv, _e108, stack_3, size_3);
                                 continue;
                             }
-                            Hit _e200 = hit_3;
-                            Hit _e201 = bvh_leaf_triangles(n_2, _e118, _e121, _e127, instance_index_3, _e200, any_hit_4);
-                            hit_3 = _e201;
+                            Hit _e112 = hit_3;
+                            Hit _e113 = bvh_leaf_triangles(n_3, _e74.o, _e74.d, _e74.sh, instance_index_3, _e112, any_hit_4);
+                            hit_3 = _e113;
                             if (any_hit_4) {
-                                uint _e205 = hit_3.triangle;
-                                local_19 = (_e205 != BVH_NO_HIT);
+                                uint _e117 = hit_3.triangle;
+                                local_16 = (_e117 != BVH_NO_HIT);
                             } else {
-                                local_19 = false;
+                                local_16 = false;
                             }
-                            bool _e209 = local_19;
-                            if (_e209) {
-                                Hit _e210 = hit_3;
-                                return _e210;
+                            bool _e121 = local_16;
+                            if (_e121) {
+                                Hit _e122 = hit_3;
+                                return _e122;
                             }
                         }
                     }
@@ -924,8 +826,8 @@ Hit bvh_trace(vec3 origin_4, vec3 direction_2, float t_max_in_2, bool any_hit_4)
             }
         }
     }
-    Hit _e214 = hit_3;
-    return _e214;
+    Hit _e126 = hit_3;
+    return _e126;
 }
 
 void write_hit(uint i, Ray ray, bool any_hit_5) {

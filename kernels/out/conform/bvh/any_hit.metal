@@ -61,18 +61,24 @@ struct Shear {
     char _pad3[4];
     metal::float3 s;
 };
-struct type_12 {
-    metal::uint2 inner[64];
+struct InstanceRay {
+    metal::float3 o;
+    metal::float3 d;
+    metal::float3 inv;
+    Shear sh;
 };
-struct type_13 {
+struct type_11 {
     uint inner[64];
+};
+struct type_15 {
+    metal::uint2 inner[64];
 };
 struct Ray {
     metal::float4 origin;
     metal::float4 direction;
 };
-typedef Ray type_14[1];
-typedef metal::uint4 type_16[1];
+typedef Ray type_16[1];
+typedef metal::uint4 type_18[1];
 constant uint BVH_NO_HIT = 4294967295u;
 constant uint BVH_STACK = 64u;
 constant uint BVH_TRAVERSAL = 2u;
@@ -334,9 +340,72 @@ Hit bvh_leaf_triangles(
     return _e46;
 }
 
-Hit bvh_trace_entry(
+InstanceRay bvh_instance_ray(
+    BvhInstance instance,
     metal::float3 origin_2,
-    metal::float3 direction,
+    metal::float3 direction
+) {
+    metal::float3 _e5 = bvh_transform(instance.world_to_object, origin_2, 1.0);
+    metal::float3 _e8 = bvh_transform(instance.world_to_object, direction, 0.0);
+    metal::float3 _e9 = bvh_safe_direction(_e8);
+    metal::float3 _e13 = bvh_safe_direction(_e8);
+    Shear _e14 = bvh_shear(_e13);
+    return InstanceRay {_e5, _e8, metal::float3(1.0) / _e9, _e14};
+}
+
+void bvh_push_children(
+    BvhNode n,
+    metal::float3 o_1,
+    metal::float3 inv,
+    float t_max_2,
+    thread type_11& stack,
+    thread uint& size,
+    device type_4 const& bvh_nodes,
+    constant _mslBufferSizes& _buffer_sizes
+) {
+    uint s = 0u;
+    bool local_11 = {};
+    BvhNode left_1 = bvh_nodes[metal::min(unsigned(n.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    BvhNode right = bvh_nodes[metal::min(unsigned(n.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+    float _e18 = bvh_slab(left_1.lo, left_1.hi, o_1, inv, t_max_2);
+    float _e21 = bvh_slab(right.lo, right.hi, o_1, inv, t_max_2);
+    metal::uint3 _e23 = bvh_push_order(n.left_or_first, _e18, _e21);
+    uint2 loop_bound_1 = uint2(4294967295u);
+    bool loop_init_1 = true;
+    while(true) {
+        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
+        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (!loop_init_1) {
+            uint _e43 = s;
+            s = _e43 + 1u;
+        }
+        loop_init_1 = false;
+        uint _e26 = s;
+        if (_e26 < _e23.z) {
+            uint _e31 = size;
+            local_11 = _e31 < BVH_STACK;
+        } else {
+            local_11 = false;
+        }
+        bool _e35 = local_11;
+        if (_e35) {
+        } else {
+            break;
+        }
+        {
+            uint _e36 = size;
+            uint _e38 = s;
+            stack.inner[metal::min(unsigned(_e36), 63u)] = _e23[metal::min(unsigned(_e38), 2u)];
+            uint _e40 = size;
+            size = _e40 + 1u;
+        }
+    }
+    return;
+}
+
+Hit bvh_trace_entry(
+    metal::float3 origin_3,
+    metal::float3 direction_1,
     float t_max_in,
     bool any_hit_2,
     constant BvhParams& bvh_params,
@@ -346,27 +415,27 @@ Hit bvh_trace_entry(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit hit_1 = {};
-    type_12 top_stack = {};
+    type_15 top_stack = {};
     uint top = 0u;
     BvhNode node = {};
     bool live = {};
-    bool local_11 = {};
+    bool local_12 = {};
     metal::uint2 far = {};
     uint k = {};
-    type_12 stack = {};
-    uint size = {};
-    BvhNode n = {};
+    type_15 stack_1 = {};
+    uint size_1 = {};
+    BvhNode n_1 = {};
     bool inside = {};
-    bool local_12 = {};
-    metal::uint2 far_1 = {};
     bool local_13 = {};
+    metal::uint2 far_1 = {};
+    bool local_14 = {};
     hit_1 = Hit {t_max_in, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
     if (_e13 == 0u) {
         Hit _e16 = hit_1;
         return _e16;
     }
-    metal::float3 _e17 = bvh_safe_direction(direction);
+    metal::float3 _e17 = bvh_safe_direction(direction_1);
     metal::float3 world_inv = metal::float3(1.0) / _e17;
     uint _e27 = bvh_params.tlas_root;
     BvhNode _e29 = bvh_nodes[metal::min(unsigned(_e27), (_buffer_sizes.size1 - 0 - 32) / 32)];
@@ -374,12 +443,12 @@ Hit bvh_trace_entry(
     metal::float3 _e32 = node.lo;
     metal::float3 _e34 = node.hi;
     float _e36 = hit_1.t;
-    float _e37 = bvh_slab(_e32, _e34, origin_2, world_inv, _e36);
+    float _e37 = bvh_slab(_e32, _e34, origin_3, world_inv, _e36);
     live = _e37 >= 0.0;
-    uint2 loop_bound_1 = uint2(4294967295u);
+    uint2 loop_bound_2 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_1 == uint2(0u))) { break; }
-        loop_bound_1 -= uint2(loop_bound_1.y == 0u, 1u);
+        if (metal::all(loop_bound_2 == uint2(0u))) { break; }
+        loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
         bool _e41 = live;
         if (_e41) {
         } else {
@@ -389,24 +458,24 @@ Hit bvh_trace_entry(
             uint _e43 = node.count;
             if (_e43 == 0u) {
                 uint first = node.left_or_first;
-                BvhNode left_1 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode left_2 = bvh_nodes[metal::min(unsigned(first), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                BvhNode right_1 = bvh_nodes[metal::min(unsigned(first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
                 float _e59 = hit_1.t;
-                float _e60 = bvh_slab(left_1.lo, left_1.hi, origin_2, world_inv, _e59);
+                float _e60 = bvh_slab(left_2.lo, left_2.hi, origin_3, world_inv, _e59);
                 float _e64 = hit_1.t;
-                float _e65 = bvh_slab(right.lo, right.hi, origin_2, world_inv, _e64);
+                float _e65 = bvh_slab(right_1.lo, right_1.hi, origin_3, world_inv, _e64);
                 if (_e60 >= 0.0) {
-                    local_11 = _e65 >= 0.0;
+                    local_12 = _e65 >= 0.0;
                 } else {
-                    local_11 = false;
+                    local_12 = false;
                 }
-                bool _e73 = local_11;
+                bool _e73 = local_12;
                 if (_e73) {
                     far = metal::uint2(first + 1u, as_type<uint>(_e65));
-                    node = left_1;
+                    node = left_2;
                     if (_e60 > _e65) {
                         far = metal::uint2(first, as_type<uint>(_e60));
-                        node = right;
+                        node = right_1;
                     }
                     uint _e82 = top;
                     if (_e82 < BVH_STACK) {
@@ -419,25 +488,25 @@ Hit bvh_trace_entry(
                     continue;
                 }
                 if (_e60 >= 0.0) {
-                    node = left_1;
+                    node = left_2;
                     continue;
                 }
                 if (_e65 >= 0.0) {
-                    node = right;
+                    node = right_1;
                     continue;
                 }
             } else {
                 k = 0u;
-                uint2 loop_bound_2 = uint2(4294967295u);
-                bool loop_init_1 = true;
+                uint2 loop_bound_3 = uint2(4294967295u);
+                bool loop_init_2 = true;
                 while(true) {
-                    if (metal::all(loop_bound_2 == uint2(0u))) { break; }
-                    loop_bound_2 -= uint2(loop_bound_2.y == 0u, 1u);
-                    if (!loop_init_1) {
-                        uint _e228 = k;
-                        k = _e228 + 1u;
+                    if (metal::all(loop_bound_3 == uint2(0u))) { break; }
+                    loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
+                    if (!loop_init_2) {
+                        uint _e221 = k;
+                        k = _e221 + 1u;
                     }
-                    loop_init_1 = false;
+                    loop_init_2 = false;
                     uint _e97 = k;
                     uint _e99 = node.count;
                     if (_e97 < _e99) {
@@ -448,110 +517,109 @@ Hit bvh_trace_entry(
                         uint _e102 = node.left_or_first;
                         uint _e103 = k;
                         uint instance_index_1 = _e102 + _e103;
-                        BvhInstance instance = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                        metal::float3 _e110 = bvh_transform(instance.world_to_object, origin_2, 1.0);
-                        metal::float3 _e113 = bvh_transform(instance.world_to_object, direction, 0.0);
-                        metal::float3 _e114 = bvh_safe_direction(_e113);
-                        metal::float3 inv = metal::float3(1.0) / _e114;
-                        metal::float3 _e118 = bvh_safe_direction(_e113);
-                        Shear _e119 = bvh_shear(_e118);
-                        stack = type_12 {};
-                        size = 0u;
-                        BvhNode _e127 = bvh_nodes[metal::min(unsigned(instance.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                        n = _e127;
-                        metal::float3 _e130 = n.lo;
-                        metal::float3 _e132 = n.hi;
-                        float _e134 = hit_1.t;
-                        float _e135 = bvh_slab(_e130, _e132, _e110, inv, _e134);
-                        inside = _e135 >= 0.0;
-                        uint2 loop_bound_3 = uint2(4294967295u);
+                        BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_1), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                        InstanceRay _e108 = bvh_instance_ray(instance_1, origin_3, direction_1);
+                        metal::float3 o_2 = _e108.o;
+                        metal::float3 d_3 = _e108.d;
+                        metal::float3 inv_1 = _e108.inv;
+                        Shear sh_2 = _e108.sh;
+                        stack_1 = type_15 {};
+                        size_1 = 0u;
+                        BvhNode _e120 = bvh_nodes[metal::min(unsigned(instance_1.blas_root), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        n_1 = _e120;
+                        metal::float3 _e123 = n_1.lo;
+                        metal::float3 _e125 = n_1.hi;
+                        float _e127 = hit_1.t;
+                        float _e128 = bvh_slab(_e123, _e125, o_2, inv_1, _e127);
+                        inside = _e128 >= 0.0;
+                        uint2 loop_bound_4 = uint2(4294967295u);
                         while(true) {
-                            if (metal::all(loop_bound_3 == uint2(0u))) { break; }
-                            loop_bound_3 -= uint2(loop_bound_3.y == 0u, 1u);
-                            bool _e139 = inside;
-                            if (_e139) {
+                            if (metal::all(loop_bound_4 == uint2(0u))) { break; }
+                            loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
+                            bool _e132 = inside;
+                            if (_e132) {
                             } else {
                                 break;
                             }
                             {
-                                uint _e141 = n.count;
-                                if (_e141 == 0u) {
-                                    uint first_1 = n.left_or_first;
-                                    BvhNode left_2 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    BvhNode right_1 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e157 = hit_1.t;
-                                    float _e158 = bvh_slab(left_2.lo, left_2.hi, _e110, inv, _e157);
-                                    float _e162 = hit_1.t;
-                                    float _e163 = bvh_slab(right_1.lo, right_1.hi, _e110, inv, _e162);
-                                    if (_e158 >= 0.0) {
-                                        local_12 = _e163 >= 0.0;
-                                    } else {
-                                        local_12 = false;
-                                    }
-                                    bool _e171 = local_12;
-                                    if (_e171) {
-                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e163));
-                                        n = left_2;
-                                        if (_e158 > _e163) {
-                                            far_1 = metal::uint2(first_1, as_type<uint>(_e158));
-                                            n = right_1;
-                                        }
-                                        uint _e180 = size;
-                                        if (_e180 < BVH_STACK) {
-                                            uint _e183 = size;
-                                            metal::uint2 _e185 = far_1;
-                                            stack.inner[metal::min(unsigned(_e183), 63u)] = _e185;
-                                            uint _e186 = size;
-                                            size = _e186 + 1u;
-                                        }
-                                        continue;
-                                    }
-                                    if (_e158 >= 0.0) {
-                                        n = left_2;
-                                        continue;
-                                    }
-                                    if (_e163 >= 0.0) {
-                                        n = right_1;
-                                        continue;
-                                    }
-                                } else {
-                                    BvhNode _e193 = n;
-                                    Hit _e194 = hit_1;
-                                    Hit _e195 = bvh_leaf_triangles(_e193, _e110, _e113, _e119, instance_index_1, _e194, any_hit_2, bvh_triangles, _buffer_sizes);
-                                    hit_1 = _e195;
-                                    if (any_hit_2) {
-                                        uint _e199 = hit_1.triangle;
-                                        local_13 = _e199 != BVH_NO_HIT;
+                                uint _e134 = n_1.count;
+                                if (_e134 == 0u) {
+                                    uint first_1 = n_1.left_or_first;
+                                    BvhNode left_3 = bvh_nodes[metal::min(unsigned(first_1), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    BvhNode right_2 = bvh_nodes[metal::min(unsigned(first_1 + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e150 = hit_1.t;
+                                    float _e151 = bvh_slab(left_3.lo, left_3.hi, o_2, inv_1, _e150);
+                                    float _e155 = hit_1.t;
+                                    float _e156 = bvh_slab(right_2.lo, right_2.hi, o_2, inv_1, _e155);
+                                    if (_e151 >= 0.0) {
+                                        local_13 = _e156 >= 0.0;
                                     } else {
                                         local_13 = false;
                                     }
-                                    bool _e203 = local_13;
-                                    if (_e203) {
-                                        Hit _e204 = hit_1;
-                                        return _e204;
+                                    bool _e164 = local_13;
+                                    if (_e164) {
+                                        far_1 = metal::uint2(first_1 + 1u, as_type<uint>(_e156));
+                                        n_1 = left_3;
+                                        if (_e151 > _e156) {
+                                            far_1 = metal::uint2(first_1, as_type<uint>(_e151));
+                                            n_1 = right_2;
+                                        }
+                                        uint _e173 = size_1;
+                                        if (_e173 < BVH_STACK) {
+                                            uint _e176 = size_1;
+                                            metal::uint2 _e178 = far_1;
+                                            stack_1.inner[metal::min(unsigned(_e176), 63u)] = _e178;
+                                            uint _e179 = size_1;
+                                            size_1 = _e179 + 1u;
+                                        }
+                                        continue;
+                                    }
+                                    if (_e151 >= 0.0) {
+                                        n_1 = left_3;
+                                        continue;
+                                    }
+                                    if (_e156 >= 0.0) {
+                                        n_1 = right_2;
+                                        continue;
+                                    }
+                                } else {
+                                    BvhNode _e186 = n_1;
+                                    Hit _e187 = hit_1;
+                                    Hit _e188 = bvh_leaf_triangles(_e186, o_2, d_3, sh_2, instance_index_1, _e187, any_hit_2, bvh_triangles, _buffer_sizes);
+                                    hit_1 = _e188;
+                                    if (any_hit_2) {
+                                        uint _e192 = hit_1.triangle;
+                                        local_14 = _e192 != BVH_NO_HIT;
+                                    } else {
+                                        local_14 = false;
+                                    }
+                                    bool _e196 = local_14;
+                                    if (_e196) {
+                                        Hit _e197 = hit_1;
+                                        return _e197;
                                     }
                                 }
                                 inside = false;
-                                uint2 loop_bound_4 = uint2(4294967295u);
+                                uint2 loop_bound_5 = uint2(4294967295u);
                                 while(true) {
-                                    if (metal::all(loop_bound_4 == uint2(0u))) { break; }
-                                    loop_bound_4 -= uint2(loop_bound_4.y == 0u, 1u);
-                                    uint _e206 = size;
-                                    if (_e206 > 0u) {
+                                    if (metal::all(loop_bound_5 == uint2(0u))) { break; }
+                                    loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
+                                    uint _e199 = size_1;
+                                    if (_e199 > 0u) {
                                     } else {
                                         break;
                                     }
                                     {
-                                        uint _e209 = size;
-                                        size = _e209 - 1u;
-                                        uint _e212 = size;
-                                        uint _e215 = stack.inner[metal::min(unsigned(_e212), 63u)].y;
-                                        float _e218 = hit_1.t;
-                                        if (as_type<float>(_e215) <= _e218) {
-                                            uint _e221 = size;
-                                            uint _e224 = stack.inner[metal::min(unsigned(_e221), 63u)].x;
-                                            BvhNode _e226 = bvh_nodes[metal::min(unsigned(_e224), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                            n = _e226;
+                                        uint _e202 = size_1;
+                                        size_1 = _e202 - 1u;
+                                        uint _e205 = size_1;
+                                        uint _e208 = stack_1.inner[metal::min(unsigned(_e205), 63u)].y;
+                                        float _e211 = hit_1.t;
+                                        if (as_type<float>(_e208) <= _e211) {
+                                            uint _e214 = size_1;
+                                            uint _e217 = stack_1.inner[metal::min(unsigned(_e214), 63u)].x;
+                                            BvhNode _e219 = bvh_nodes[metal::min(unsigned(_e217), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                            n_1 = _e219;
                                             inside = true;
                                             break;
                                         }
@@ -563,26 +631,26 @@ Hit bvh_trace_entry(
                 }
             }
             live = false;
-            uint2 loop_bound_5 = uint2(4294967295u);
+            uint2 loop_bound_6 = uint2(4294967295u);
             while(true) {
-                if (metal::all(loop_bound_5 == uint2(0u))) { break; }
-                loop_bound_5 -= uint2(loop_bound_5.y == 0u, 1u);
-                uint _e232 = top;
-                if (_e232 > 0u) {
+                if (metal::all(loop_bound_6 == uint2(0u))) { break; }
+                loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+                uint _e225 = top;
+                if (_e225 > 0u) {
                 } else {
                     break;
                 }
                 {
-                    uint _e235 = top;
-                    top = _e235 - 1u;
-                    uint _e238 = top;
-                    uint _e241 = top_stack.inner[metal::min(unsigned(_e238), 63u)].y;
-                    float _e244 = hit_1.t;
-                    if (as_type<float>(_e241) <= _e244) {
-                        uint _e247 = top;
-                        uint _e250 = top_stack.inner[metal::min(unsigned(_e247), 63u)].x;
-                        BvhNode _e252 = bvh_nodes[metal::min(unsigned(_e250), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                        node = _e252;
+                    uint _e228 = top;
+                    top = _e228 - 1u;
+                    uint _e231 = top;
+                    uint _e234 = top_stack.inner[metal::min(unsigned(_e231), 63u)].y;
+                    float _e237 = hit_1.t;
+                    if (as_type<float>(_e234) <= _e237) {
+                        uint _e240 = top;
+                        uint _e243 = top_stack.inner[metal::min(unsigned(_e240), 63u)].x;
+                        BvhNode _e245 = bvh_nodes[metal::min(unsigned(_e243), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                        node = _e245;
                         live = true;
                         break;
                     }
@@ -590,13 +658,13 @@ Hit bvh_trace_entry(
             }
         }
     }
-    Hit _e254 = hit_1;
-    return _e254;
+    Hit _e247 = hit_1;
+    return _e247;
 }
 
 Hit bvh_trace_leaves(
-    metal::float3 origin_3,
-    metal::float3 direction_1,
+    metal::float3 origin_4,
+    metal::float3 direction_2,
     float t_max_in_1,
     bool any_hit_3,
     constant BvhParams& bvh_params,
@@ -606,35 +674,31 @@ Hit bvh_trace_leaves(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit hit_2 = {};
-    type_13 top_stack_1 = {};
+    type_11 top_stack_1 = {};
     uint top_1 = 0u;
     BvhNode instances = {};
     bool found_instances = {};
-    uint s = {};
-    bool local_14 = {};
     uint k_1 = {};
-    type_13 stack_1 = {};
-    uint size_1 = {};
+    type_11 stack_2 = {};
+    uint size_2 = {};
     BvhNode leaf_1 = {};
     bool found_leaf = {};
-    uint s_1 = {};
     bool local_15 = {};
-    bool local_16 = {};
     hit_2 = Hit {t_max_in_1, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
     uint _e13 = bvh_params.instance_count;
     if (_e13 == 0u) {
         Hit _e16 = hit_2;
         return _e16;
     }
-    metal::float3 _e17 = bvh_safe_direction(direction_1);
+    metal::float3 _e17 = bvh_safe_direction(direction_2);
     metal::float3 world_inv_1 = metal::float3(1.0) / _e17;
     uint _e27 = bvh_params.tlas_root;
     top_stack_1.inner[0] = _e27;
     top_1 = 1u;
-    uint2 loop_bound_6 = uint2(4294967295u);
+    uint2 loop_bound_7 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_6 == uint2(0u))) { break; }
-        loop_bound_6 -= uint2(loop_bound_6.y == 0u, 1u);
+        if (metal::all(loop_bound_7 == uint2(0u))) { break; }
+        loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
         uint _e29 = top_1;
         if (_e29 > 0u) {
         } else {
@@ -643,10 +707,10 @@ Hit bvh_trace_leaves(
         {
             instances = BvhNode {};
             found_instances = false;
-            uint2 loop_bound_7 = uint2(4294967295u);
+            uint2 loop_bound_8 = uint2(4294967295u);
             while(true) {
-                if (metal::all(loop_bound_7 == uint2(0u))) { break; }
-                loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
+                if (metal::all(loop_bound_8 == uint2(0u))) { break; }
+                loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
                 uint _e36 = top_1;
                 if (_e36 > 0u) {
                 } else {
@@ -659,7 +723,7 @@ Hit bvh_trace_leaves(
                     uint _e45 = top_stack_1.inner[metal::min(unsigned(_e43), 63u)];
                     BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e45), (_buffer_sizes.size1 - 0 - 32) / 32)];
                     float _e51 = hit_2.t;
-                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_3, world_inv_1, _e51);
+                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e51);
                     if (_e52 < 0.0) {
                         continue;
                     }
@@ -668,48 +732,12 @@ Hit bvh_trace_leaves(
                         found_instances = true;
                         break;
                     }
-                    BvhNode left_3 = bvh_nodes[metal::min(unsigned(node_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                    BvhNode right_2 = bvh_nodes[metal::min(unsigned(node_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                    float _e72 = hit_2.t;
-                    float _e73 = bvh_slab(left_3.lo, left_3.hi, origin_3, world_inv_1, _e72);
-                    float _e77 = hit_2.t;
-                    float _e78 = bvh_slab(right_2.lo, right_2.hi, origin_3, world_inv_1, _e77);
-                    metal::uint3 _e80 = bvh_push_order(node_1.left_or_first, _e73, _e78);
-                    s = 0u;
-                    uint2 loop_bound_8 = uint2(4294967295u);
-                    bool loop_init_2 = true;
-                    while(true) {
-                        if (metal::all(loop_bound_8 == uint2(0u))) { break; }
-                        loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-                        if (!loop_init_2) {
-                            uint _e100 = s;
-                            s = _e100 + 1u;
-                        }
-                        loop_init_2 = false;
-                        uint _e83 = s;
-                        if (_e83 < _e80.z) {
-                            uint _e88 = top_1;
-                            local_14 = _e88 < BVH_STACK;
-                        } else {
-                            local_14 = false;
-                        }
-                        bool _e92 = local_14;
-                        if (_e92) {
-                        } else {
-                            break;
-                        }
-                        {
-                            uint _e93 = top_1;
-                            uint _e95 = s;
-                            top_stack_1.inner[metal::min(unsigned(_e93), 63u)] = _e80[metal::min(unsigned(_e95), 2u)];
-                            uint _e97 = top_1;
-                            top_1 = _e97 + 1u;
-                        }
-                    }
+                    float _e60 = hit_2.t;
+                    bvh_push_children(node_1, origin_4, world_inv_1, _e60, top_stack_1, top_1, bvh_nodes, _buffer_sizes);
                 }
             }
-            bool _e103 = found_instances;
-            if (!(_e103)) {
+            bool _e61 = found_instances;
+            if (!(_e61)) {
                 continue;
             }
             k_1 = 0u;
@@ -719,36 +747,31 @@ Hit bvh_trace_leaves(
                 if (metal::all(loop_bound_9 == uint2(0u))) { break; }
                 loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e223 = k_1;
-                    k_1 = _e223 + 1u;
+                    uint _e135 = k_1;
+                    k_1 = _e135 + 1u;
                 }
                 loop_init_3 = false;
-                uint _e107 = k_1;
-                uint _e109 = instances.count;
-                if (_e107 < _e109) {
+                uint _e65 = k_1;
+                uint _e67 = instances.count;
+                if (_e65 < _e67) {
                 } else {
                     break;
                 }
                 {
-                    uint _e112 = instances.left_or_first;
-                    uint _e113 = k_1;
-                    uint instance_index_2 = _e112 + _e113;
-                    BvhInstance instance_1 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e120 = bvh_transform(instance_1.world_to_object, origin_3, 1.0);
-                    metal::float3 _e123 = bvh_transform(instance_1.world_to_object, direction_1, 0.0);
-                    metal::float3 _e124 = bvh_safe_direction(_e123);
-                    metal::float3 inv_1 = metal::float3(1.0) / _e124;
-                    metal::float3 _e128 = bvh_safe_direction(_e123);
-                    Shear _e129 = bvh_shear(_e128);
-                    stack_1 = type_13 {};
-                    size_1 = 1u;
-                    stack_1.inner[0] = instance_1.blas_root;
+                    uint _e70 = instances.left_or_first;
+                    uint _e71 = k_1;
+                    uint instance_index_2 = _e70 + _e71;
+                    BvhInstance instance_2 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    InstanceRay _e76 = bvh_instance_ray(instance_2, origin_4, direction_2);
+                    stack_2 = type_11 {};
+                    size_2 = 1u;
+                    stack_2.inner[0] = instance_2.blas_root;
                     uint2 loop_bound_10 = uint2(4294967295u);
                     while(true) {
                         if (metal::all(loop_bound_10 == uint2(0u))) { break; }
                         loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-                        uint _e136 = size_1;
-                        if (_e136 > 0u) {
+                        uint _e83 = size_2;
+                        if (_e83 > 0u) {
                         } else {
                             break;
                         }
@@ -759,83 +782,47 @@ Hit bvh_trace_leaves(
                             while(true) {
                                 if (metal::all(loop_bound_11 == uint2(0u))) { break; }
                                 loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-                                uint _e143 = size_1;
-                                if (_e143 > 0u) {
+                                uint _e90 = size_2;
+                                if (_e90 > 0u) {
                                 } else {
                                     break;
                                 }
                                 {
-                                    uint _e146 = size_1;
-                                    size_1 = _e146 - 1u;
-                                    uint _e150 = size_1;
-                                    uint _e152 = stack_1.inner[metal::min(unsigned(_e150), 63u)];
-                                    BvhNode n_1 = bvh_nodes[metal::min(unsigned(_e152), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e158 = hit_2.t;
-                                    float _e159 = bvh_slab(n_1.lo, n_1.hi, _e120, inv_1, _e158);
-                                    if (_e159 < 0.0) {
+                                    uint _e93 = size_2;
+                                    size_2 = _e93 - 1u;
+                                    uint _e97 = size_2;
+                                    uint _e99 = stack_2.inner[metal::min(unsigned(_e97), 63u)];
+                                    BvhNode n_2 = bvh_nodes[metal::min(unsigned(_e99), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e107 = hit_2.t;
+                                    float _e108 = bvh_slab(n_2.lo, n_2.hi, _e76.o, _e76.inv, _e107);
+                                    if (_e108 < 0.0) {
                                         continue;
                                     }
-                                    if (n_1.count != 0u) {
-                                        leaf_1 = n_1;
+                                    if (n_2.count != 0u) {
+                                        leaf_1 = n_2;
                                         found_leaf = true;
                                         break;
                                     }
-                                    BvhNode left_4 = bvh_nodes[metal::min(unsigned(n_1.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    BvhNode right_3 = bvh_nodes[metal::min(unsigned(n_1.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e179 = hit_2.t;
-                                    float _e180 = bvh_slab(left_4.lo, left_4.hi, _e120, inv_1, _e179);
-                                    float _e184 = hit_2.t;
-                                    float _e185 = bvh_slab(right_3.lo, right_3.hi, _e120, inv_1, _e184);
-                                    metal::uint3 _e187 = bvh_push_order(n_1.left_or_first, _e180, _e185);
-                                    s_1 = 0u;
-                                    uint2 loop_bound_12 = uint2(4294967295u);
-                                    bool loop_init_4 = true;
-                                    while(true) {
-                                        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
-                                        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
-                                        if (!loop_init_4) {
-                                            uint _e207 = s_1;
-                                            s_1 = _e207 + 1u;
-                                        }
-                                        loop_init_4 = false;
-                                        uint _e190 = s_1;
-                                        if (_e190 < _e187.z) {
-                                            uint _e195 = size_1;
-                                            local_15 = _e195 < BVH_STACK;
-                                        } else {
-                                            local_15 = false;
-                                        }
-                                        bool _e199 = local_15;
-                                        if (_e199) {
-                                        } else {
-                                            break;
-                                        }
-                                        {
-                                            uint _e200 = size_1;
-                                            uint _e202 = s_1;
-                                            stack_1.inner[metal::min(unsigned(_e200), 63u)] = _e187[metal::min(unsigned(_e202), 2u)];
-                                            uint _e204 = size_1;
-                                            size_1 = _e204 + 1u;
-                                        }
-                                    }
+                                    float _e118 = hit_2.t;
+                                    bvh_push_children(n_2, _e76.o, _e76.inv, _e118, stack_2, size_2, bvh_nodes, _buffer_sizes);
                                 }
                             }
-                            bool _e210 = found_leaf;
-                            if (_e210) {
-                                BvhNode _e211 = leaf_1;
-                                Hit _e212 = hit_2;
-                                Hit _e213 = bvh_leaf_triangles(_e211, _e120, _e123, _e129, instance_index_2, _e212, any_hit_3, bvh_triangles, _buffer_sizes);
-                                hit_2 = _e213;
+                            bool _e119 = found_leaf;
+                            if (_e119) {
+                                BvhNode _e120 = leaf_1;
+                                Hit _e124 = hit_2;
+                                Hit _e125 = bvh_leaf_triangles(_e120, _e76.o, _e76.d, _e76.sh, instance_index_2, _e124, any_hit_3, bvh_triangles, _buffer_sizes);
+                                hit_2 = _e125;
                                 if (any_hit_3) {
-                                    uint _e217 = hit_2.triangle;
-                                    local_16 = _e217 != BVH_NO_HIT;
+                                    uint _e129 = hit_2.triangle;
+                                    local_15 = _e129 != BVH_NO_HIT;
                                 } else {
-                                    local_16 = false;
+                                    local_15 = false;
                                 }
-                                bool _e221 = local_16;
-                                if (_e221) {
-                                    Hit _e222 = hit_2;
-                                    return _e222;
+                                bool _e133 = local_15;
+                                if (_e133) {
+                                    Hit _e134 = hit_2;
+                                    return _e134;
                                 }
                             }
                         }
@@ -844,13 +831,13 @@ Hit bvh_trace_leaves(
             }
         }
     }
-    Hit _e226 = hit_2;
-    return _e226;
+    Hit _e138 = hit_2;
+    return _e138;
 }
 
 Hit bvh_trace(
-    metal::float3 origin_4,
-    metal::float3 direction_2,
+    metal::float3 origin_5,
+    metal::float3 direction_3,
     float t_max_in_2,
     bool any_hit_4,
     constant BvhParams& bvh_params,
@@ -860,22 +847,18 @@ Hit bvh_trace(
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit hit_3 = {};
-    type_13 top_stack_2 = {};
+    type_11 top_stack_2 = {};
     uint top_2 = 0u;
-    uint s_2 = {};
-    bool local_17 = {};
     uint k_2 = {};
-    type_13 stack_2 = {};
-    uint size_2 = {};
-    uint s_3 = {};
-    bool local_18 = {};
-    bool local_19 = {};
+    type_11 stack_3 = {};
+    uint size_3 = {};
+    bool local_16 = {};
     if (false) {
-        Hit _e8 = bvh_trace_entry(origin_4, direction_2, t_max_in_2, any_hit_4, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        Hit _e8 = bvh_trace_entry(origin_5, direction_3, t_max_in_2, any_hit_4, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
         return _e8;
     }
     if (true) {
-        Hit _e13 = bvh_trace_leaves(origin_4, direction_2, t_max_in_2, any_hit_4, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
+        Hit _e13 = bvh_trace_leaves(origin_5, direction_3, t_max_in_2, any_hit_4, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
         return _e13;
     }
     hit_3 = Hit {t_max_in_2, BVH_NO_HIT, 0.0, 0.0, false, {}, BVH_NO_HIT};
@@ -884,15 +867,15 @@ Hit bvh_trace(
         Hit _e26 = hit_3;
         return _e26;
     }
-    metal::float3 _e27 = bvh_safe_direction(direction_2);
+    metal::float3 _e27 = bvh_safe_direction(direction_3);
     metal::float3 world_inv_2 = metal::float3(1.0) / _e27;
     uint _e37 = bvh_params.tlas_root;
     top_stack_2.inner[0] = _e37;
     top_2 = 1u;
-    uint2 loop_bound_13 = uint2(4294967295u);
+    uint2 loop_bound_12 = uint2(4294967295u);
     while(true) {
-        if (metal::all(loop_bound_13 == uint2(0u))) { break; }
-        loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+        if (metal::all(loop_bound_12 == uint2(0u))) { break; }
+        loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
         uint _e39 = top_2;
         if (_e39 > 0u) {
         } else {
@@ -905,154 +888,77 @@ Hit bvh_trace(
             uint _e48 = top_stack_2.inner[metal::min(unsigned(_e46), 63u)];
             BvhNode node_2 = bvh_nodes[metal::min(unsigned(_e48), (_buffer_sizes.size1 - 0 - 32) / 32)];
             float _e54 = hit_3.t;
-            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_4, world_inv_2, _e54);
+            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e54);
             if (_e55 < 0.0) {
                 continue;
             }
             if (node_2.count == 0u) {
-                BvhNode left_5 = bvh_nodes[metal::min(unsigned(node_2.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                BvhNode right_4 = bvh_nodes[metal::min(unsigned(node_2.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                float _e74 = hit_3.t;
-                float _e75 = bvh_slab(left_5.lo, left_5.hi, origin_4, world_inv_2, _e74);
-                float _e79 = hit_3.t;
-                float _e80 = bvh_slab(right_4.lo, right_4.hi, origin_4, world_inv_2, _e79);
-                metal::uint3 _e82 = bvh_push_order(node_2.left_or_first, _e75, _e80);
-                s_2 = 0u;
-                uint2 loop_bound_14 = uint2(4294967295u);
-                bool loop_init_5 = true;
-                while(true) {
-                    if (metal::all(loop_bound_14 == uint2(0u))) { break; }
-                    loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
-                    if (!loop_init_5) {
-                        uint _e102 = s_2;
-                        s_2 = _e102 + 1u;
-                    }
-                    loop_init_5 = false;
-                    uint _e85 = s_2;
-                    if (_e85 < _e82.z) {
-                        uint _e90 = top_2;
-                        local_17 = _e90 < BVH_STACK;
-                    } else {
-                        local_17 = false;
-                    }
-                    bool _e94 = local_17;
-                    if (_e94) {
-                    } else {
-                        break;
-                    }
-                    {
-                        uint _e95 = top_2;
-                        uint _e97 = s_2;
-                        top_stack_2.inner[metal::min(unsigned(_e95), 63u)] = _e82[metal::min(unsigned(_e97), 2u)];
-                        uint _e99 = top_2;
-                        top_2 = _e99 + 1u;
-                    }
-                }
+                float _e62 = hit_3.t;
+                bvh_push_children(node_2, origin_5, world_inv_2, _e62, top_stack_2, top_2, bvh_nodes, _buffer_sizes);
                 continue;
             }
             k_2 = 0u;
-            uint2 loop_bound_15 = uint2(4294967295u);
-            bool loop_init_6 = true;
+            uint2 loop_bound_13 = uint2(4294967295u);
+            bool loop_init_4 = true;
             while(true) {
-                if (metal::all(loop_bound_15 == uint2(0u))) { break; }
-                loop_bound_15 -= uint2(loop_bound_15.y == 0u, 1u);
-                if (!loop_init_6) {
-                    uint _e211 = k_2;
-                    k_2 = _e211 + 1u;
+                if (metal::all(loop_bound_13 == uint2(0u))) { break; }
+                loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
+                if (!loop_init_4) {
+                    uint _e123 = k_2;
+                    k_2 = _e123 + 1u;
                 }
-                loop_init_6 = false;
-                uint _e107 = k_2;
-                if (_e107 < node_2.count) {
+                loop_init_4 = false;
+                uint _e65 = k_2;
+                if (_e65 < node_2.count) {
                 } else {
                     break;
                 }
                 {
-                    uint _e111 = k_2;
-                    uint instance_index_3 = node_2.left_or_first + _e111;
-                    BvhInstance instance_2 = bvh_instances[metal::min(unsigned(instance_index_3), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    metal::float3 _e118 = bvh_transform(instance_2.world_to_object, origin_4, 1.0);
-                    metal::float3 _e121 = bvh_transform(instance_2.world_to_object, direction_2, 0.0);
-                    metal::float3 _e122 = bvh_safe_direction(_e121);
-                    metal::float3 inv_2 = metal::float3(1.0) / _e122;
-                    metal::float3 _e126 = bvh_safe_direction(_e121);
-                    Shear _e127 = bvh_shear(_e126);
-                    stack_2 = type_13 {};
-                    size_2 = 1u;
-                    stack_2.inner[0] = instance_2.blas_root;
-                    uint2 loop_bound_16 = uint2(4294967295u);
+                    uint _e69 = k_2;
+                    uint instance_index_3 = node_2.left_or_first + _e69;
+                    BvhInstance instance_3 = bvh_instances[metal::min(unsigned(instance_index_3), (_buffer_sizes.size3 - 0 - 64) / 64)];
+                    InstanceRay _e74 = bvh_instance_ray(instance_3, origin_5, direction_3);
+                    stack_3 = type_11 {};
+                    size_3 = 1u;
+                    stack_3.inner[0] = instance_3.blas_root;
+                    uint2 loop_bound_14 = uint2(4294967295u);
                     while(true) {
-                        if (metal::all(loop_bound_16 == uint2(0u))) { break; }
-                        loop_bound_16 -= uint2(loop_bound_16.y == 0u, 1u);
-                        uint _e134 = size_2;
-                        if (_e134 > 0u) {
+                        if (metal::all(loop_bound_14 == uint2(0u))) { break; }
+                        loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
+                        uint _e81 = size_3;
+                        if (_e81 > 0u) {
                         } else {
                             break;
                         }
                         {
-                            uint _e137 = size_2;
-                            size_2 = _e137 - 1u;
-                            uint _e141 = size_2;
-                            uint _e143 = stack_2.inner[metal::min(unsigned(_e141), 63u)];
-                            BvhNode n_2 = bvh_nodes[metal::min(unsigned(_e143), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                            float _e149 = hit_3.t;
-                            float _e150 = bvh_slab(n_2.lo, n_2.hi, _e118, inv_2, _e149);
-                            if (_e150 < 0.0) {
+                            uint _e84 = size_3;
+                            size_3 = _e84 - 1u;
+                            uint _e88 = size_3;
+                            uint _e90 = stack_3.inner[metal::min(unsigned(_e88), 63u)];
+                            BvhNode n_3 = bvh_nodes[metal::min(unsigned(_e90), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e98 = hit_3.t;
+                            float _e99 = bvh_slab(n_3.lo, n_3.hi, _e74.o, _e74.inv, _e98);
+                            if (_e99 < 0.0) {
                                 continue;
                             }
-                            if (n_2.count == 0u) {
-                                BvhNode left_6 = bvh_nodes[metal::min(unsigned(n_2.left_or_first), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                BvhNode right_5 = bvh_nodes[metal::min(unsigned(n_2.left_or_first + 1u), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                float _e169 = hit_3.t;
-                                float _e170 = bvh_slab(left_6.lo, left_6.hi, _e118, inv_2, _e169);
-                                float _e174 = hit_3.t;
-                                float _e175 = bvh_slab(right_5.lo, right_5.hi, _e118, inv_2, _e174);
-                                metal::uint3 _e177 = bvh_push_order(n_2.left_or_first, _e170, _e175);
-                                s_3 = 0u;
-                                uint2 loop_bound_17 = uint2(4294967295u);
-                                bool loop_init_7 = true;
-                                while(true) {
-                                    if (metal::all(loop_bound_17 == uint2(0u))) { break; }
-                                    loop_bound_17 -= uint2(loop_bound_17.y == 0u, 1u);
-                                    if (!loop_init_7) {
-                                        uint _e197 = s_3;
-                                        s_3 = _e197 + 1u;
-                                    }
-                                    loop_init_7 = false;
-                                    uint _e180 = s_3;
-                                    if (_e180 < _e177.z) {
-                                        uint _e185 = size_2;
-                                        local_18 = _e185 < BVH_STACK;
-                                    } else {
-                                        local_18 = false;
-                                    }
-                                    bool _e189 = local_18;
-                                    if (_e189) {
-                                    } else {
-                                        break;
-                                    }
-                                    {
-                                        uint _e190 = size_2;
-                                        uint _e192 = s_3;
-                                        stack_2.inner[metal::min(unsigned(_e190), 63u)] = _e177[metal::min(unsigned(_e192), 2u)];
-                                        uint _e194 = size_2;
-                                        size_2 = _e194 + 1u;
-                                    }
-                                }
+                            if (n_3.count == 0u) {
+                                float _e108 = hit_3.t;
+                                bvh_push_children(n_3, _e74.o, _e74.inv, _e108, stack_3, size_3, bvh_nodes, _buffer_sizes);
                                 continue;
                             }
-                            Hit _e200 = hit_3;
-                            Hit _e201 = bvh_leaf_triangles(n_2, _e118, _e121, _e127, instance_index_3, _e200, any_hit_4, bvh_triangles, _buffer_sizes);
-                            hit_3 = _e201;
+                            Hit _e112 = hit_3;
+                            Hit _e113 = bvh_leaf_triangles(n_3, _e74.o, _e74.d, _e74.sh, instance_index_3, _e112, any_hit_4, bvh_triangles, _buffer_sizes);
+                            hit_3 = _e113;
                             if (any_hit_4) {
-                                uint _e205 = hit_3.triangle;
-                                local_19 = _e205 != BVH_NO_HIT;
+                                uint _e117 = hit_3.triangle;
+                                local_16 = _e117 != BVH_NO_HIT;
                             } else {
-                                local_19 = false;
+                                local_16 = false;
                             }
-                            bool _e209 = local_19;
-                            if (_e209) {
-                                Hit _e210 = hit_3;
-                                return _e210;
+                            bool _e121 = local_16;
+                            if (_e121) {
+                                Hit _e122 = hit_3;
+                                return _e122;
                             }
                         }
                     }
@@ -1060,8 +966,8 @@ Hit bvh_trace(
             }
         }
     }
-    Hit _e214 = hit_3;
-    return _e214;
+    Hit _e126 = hit_3;
+    return _e126;
 }
 
 void write_hit(
@@ -1072,7 +978,7 @@ void write_hit(
     device type_4 const& bvh_nodes,
     device type_5 const& bvh_triangles,
     device type_6 const& bvh_instances,
-    device type_16& hits,
+    device type_18& hits,
     constant _mslBufferSizes& _buffer_sizes
 ) {
     Hit _e9 = bvh_trace(ray.origin.xyz, ray.direction.xyz, ray.origin.w, any_hit_5, bvh_params, bvh_nodes, bvh_triangles, bvh_instances, _buffer_sizes);
@@ -1089,8 +995,8 @@ struct any_hitInput {
 , device type_4 const& bvh_nodes [[buffer(3)]]
 , device type_5 const& bvh_triangles [[buffer(4)]]
 , device type_6 const& bvh_instances [[buffer(5)]]
-, device type_14 const& rays [[buffer(0)]]
-, device type_16& hits [[buffer(1)]]
+, device type_16 const& rays [[buffer(0)]]
+, device type_18& hits [[buffer(1)]]
 , constant _mslBufferSizes& _buffer_sizes [[buffer(6)]]
 ) {
     bool local = {};

@@ -195,6 +195,35 @@ fn bvh_leaf_triangles(leaf: BvhNode, o: vec3f, d: vec3f, sh: Shear, instance_ind
     return hit;
 }
 
+// A ray in an instance's object space, with its per-ray constants.
+struct InstanceRay {
+    o: vec3f,
+    d: vec3f,
+    inv: vec3f,
+    sh: Shear,
+}
+
+fn bvh_instance_ray(instance: BvhInstance, origin: vec3f, direction: vec3f) -> InstanceRay {
+    let o = bvh_transform(instance.world_to_object, origin, 1.0);
+    let d = bvh_transform(instance.world_to_object, direction, 0.0);
+    return InstanceRay(o, d, 1.0 / bvh_safe_direction(d), bvh_shear(bvh_safe_direction(d)));
+}
+
+// Interior node n's children that the ray (o, inv) meets below t_max onto
+// the stack, the nearer on top (walks 0 and 2).
+fn bvh_push_children(n: BvhNode, o: vec3f, inv: vec3f, t_max: f32,
+                     stack: ptr<function, array<u32, BVH_STACK>>, size: ptr<function, u32>) {
+    let left = bvh_nodes[n.left_or_first];
+    let right = bvh_nodes[n.left_or_first + 1u];
+    let tl = bvh_slab(left.lo, left.hi, o, inv, t_max);
+    let tr = bvh_slab(right.lo, right.hi, o, inv, t_max);
+    let order = bvh_push_order(n.left_or_first, tl, tr);
+    for (var s = 0u; s < order.z && *size < BVH_STACK; s = s + 1u) {
+        (*stack)[*size] = order[s];
+        *size = *size + 1u;
+    }
+}
+
 // Closest hit along origin + t * direction for 0 < t < t_max (direction
 // need not be unit length; t is in its units). With `any_hit`, returns the
 // first hit found instead (for shadow rays). BVH_TRAVERSAL picks the walk;
@@ -223,47 +252,27 @@ fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> H
             continue;
         }
         if node.count == 0u {
-            // Nearer child on top of the stack.
-            let left = bvh_nodes[node.left_or_first];
-            let right = bvh_nodes[node.left_or_first + 1u];
-            let tl = bvh_slab(left.lo, left.hi, origin, world_inv, hit.t);
-            let tr = bvh_slab(right.lo, right.hi, origin, world_inv, hit.t);
-            let order = bvh_push_order(node.left_or_first, tl, tr);
-            for (var s = 0u; s < order.z && top < BVH_STACK; s = s + 1u) {
-                top_stack[top] = order[s];
-                top = top + 1u;
-            }
+            bvh_push_children(node, origin, world_inv, hit.t, &top_stack, &top);
             continue;
         }
         for (var k = 0u; k < node.count; k = k + 1u) {
             let instance_index = node.left_or_first + k;
             let instance = bvh_instances[instance_index];
-            let o = bvh_transform(instance.world_to_object, origin, 1.0);
-            let d = bvh_transform(instance.world_to_object, direction, 0.0);
-            let inv = 1.0 / bvh_safe_direction(d);
-            let sh = bvh_shear(bvh_safe_direction(d));
+            let r = bvh_instance_ray(instance, origin, direction);
             var stack: array<u32, BVH_STACK>;
             var size = 1u;
             stack[0] = instance.blas_root;
             while size > 0u {
                 size = size - 1u;
                 let n = bvh_nodes[stack[size]];
-                if bvh_slab(n.lo, n.hi, o, inv, hit.t) < 0.0 {
+                if bvh_slab(n.lo, n.hi, r.o, r.inv, hit.t) < 0.0 {
                     continue;
                 }
                 if n.count == 0u {
-                    let left = bvh_nodes[n.left_or_first];
-                    let right = bvh_nodes[n.left_or_first + 1u];
-                    let tl = bvh_slab(left.lo, left.hi, o, inv, hit.t);
-                    let tr = bvh_slab(right.lo, right.hi, o, inv, hit.t);
-                    let order = bvh_push_order(n.left_or_first, tl, tr);
-                    for (var s = 0u; s < order.z && size < BVH_STACK; s = s + 1u) {
-                        stack[size] = order[s];
-                        size = size + 1u;
-                    }
+                    bvh_push_children(n, r.o, r.inv, hit.t, &stack, &size);
                     continue;
                 }
-                hit = bvh_leaf_triangles(n, o, d, sh, instance_index, hit, any_hit);
+                hit = bvh_leaf_triangles(n, r.o, r.d, r.sh, instance_index, hit, any_hit);
                 if any_hit && hit.triangle != BVH_NO_HIT {
                     return hit;
                 }
@@ -303,15 +312,7 @@ fn bvh_trace_leaves(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: boo
                 found_instances = true;
                 break;
             }
-            let left = bvh_nodes[node.left_or_first];
-            let right = bvh_nodes[node.left_or_first + 1u];
-            let tl = bvh_slab(left.lo, left.hi, origin, world_inv, hit.t);
-            let tr = bvh_slab(right.lo, right.hi, origin, world_inv, hit.t);
-            let order = bvh_push_order(node.left_or_first, tl, tr);
-            for (var s = 0u; s < order.z && top < BVH_STACK; s = s + 1u) {
-                top_stack[top] = order[s];
-                top = top + 1u;
-            }
+            bvh_push_children(node, origin, world_inv, hit.t, &top_stack, &top);
         }
         if !found_instances {
             continue;
@@ -319,10 +320,7 @@ fn bvh_trace_leaves(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: boo
         for (var k = 0u; k < instances.count; k = k + 1u) {
             let instance_index = instances.left_or_first + k;
             let instance = bvh_instances[instance_index];
-            let o = bvh_transform(instance.world_to_object, origin, 1.0);
-            let d = bvh_transform(instance.world_to_object, direction, 0.0);
-            let inv = 1.0 / bvh_safe_direction(d);
-            let sh = bvh_shear(bvh_safe_direction(d));
+            let r = bvh_instance_ray(instance, origin, direction);
             var stack: array<u32, BVH_STACK>;
             var size = 1u;
             stack[0] = instance.blas_root;
@@ -332,7 +330,7 @@ fn bvh_trace_leaves(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: boo
                 while size > 0u {
                     size = size - 1u;
                     let n = bvh_nodes[stack[size]];
-                    if bvh_slab(n.lo, n.hi, o, inv, hit.t) < 0.0 {
+                    if bvh_slab(n.lo, n.hi, r.o, r.inv, hit.t) < 0.0 {
                         continue;
                     }
                     if n.count != 0u {
@@ -340,18 +338,10 @@ fn bvh_trace_leaves(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: boo
                         found_leaf = true;
                         break;
                     }
-                    let left = bvh_nodes[n.left_or_first];
-                    let right = bvh_nodes[n.left_or_first + 1u];
-                    let tl = bvh_slab(left.lo, left.hi, o, inv, hit.t);
-                    let tr = bvh_slab(right.lo, right.hi, o, inv, hit.t);
-                    let order = bvh_push_order(n.left_or_first, tl, tr);
-                    for (var s = 0u; s < order.z && size < BVH_STACK; s = s + 1u) {
-                        stack[size] = order[s];
-                        size = size + 1u;
-                    }
+                    bvh_push_children(n, r.o, r.inv, hit.t, &stack, &size);
                 }
                 if found_leaf {
-                    hit = bvh_leaf_triangles(leaf, o, d, sh, instance_index, hit, any_hit);
+                    hit = bvh_leaf_triangles(leaf, r.o, r.d, r.sh, instance_index, hit, any_hit);
                     if any_hit && hit.triangle != BVH_NO_HIT {
                         return hit;
                     }
@@ -415,10 +405,11 @@ fn bvh_trace_entry(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool
             for (var k = 0u; k < node.count; k = k + 1u) {
                 let instance_index = node.left_or_first + k;
                 let instance = bvh_instances[instance_index];
-                let o = bvh_transform(instance.world_to_object, origin, 1.0);
-                let d = bvh_transform(instance.world_to_object, direction, 0.0);
-                let inv = 1.0 / bvh_safe_direction(d);
-                let sh = bvh_shear(bvh_safe_direction(d));
+                let r = bvh_instance_ray(instance, origin, direction);
+                let o = r.o;
+                let d = r.d;
+                let inv = r.inv;
+                let sh = r.sh;
                 var stack: array<vec2u, BVH_STACK>;
                 var size = 0u;
                 var n = bvh_nodes[instance.blas_root];

@@ -1,0 +1,72 @@
+//! lavapipe compiles a variant of a kernel for each value of a uniform it
+//! chooses to inline, and caches each on disk. A kernel that reads a value
+//! new every update (the rays' rotation) at constant offsets is compiled
+//! again every update: LLVM time and about 1.3 MB held per update
+//! (kernels/README.md, Traps). This counts the cache's entries on a cold
+//! cache of its own: the updates after the first few must add none. Alone
+//! in its file (its own process), since the cache directory is set for the
+//! whole process before the driver loads.
+
+use ddgi::probe_volume::ProbeVolume;
+use ddgi::scene::builtin;
+use ddgi::volume::{ProbeGrid, VolumeSettings};
+use ddgi_targets::Target;
+use std::path::Path;
+
+fn entries(dir: &Path) -> usize {
+    let Ok(read) = std::fs::read_dir(dir) else {
+        return 0;
+    };
+    read.flatten()
+        .map(|e| {
+            let path = e.path();
+            if path.is_dir() {
+                entries(&path)
+            } else {
+                1
+            }
+        })
+        .sum()
+}
+
+/// `updates` updates of a small lit Cornell volume on a device of its own,
+/// then the device goes (so the cache has written what it compiled).
+fn play(updates: u32) {
+    let backend = Target::AshVulkanSpirv
+        .open()
+        .expect("lavapipe (ash) is required");
+    let scene = builtin::cornell();
+    let (lo, hi) = scene.bounds().unwrap();
+    let settings = VolumeSettings {
+        rays_per_probe: 64,
+        ..Default::default()
+    };
+    let grid = ProbeGrid::cell_centres(lo, hi, [2, 2, 2]);
+    let mut volume = ProbeVolume::new(&backend, &scene, grid, settings).unwrap();
+    for _ in 0..updates {
+        volume.update(&backend).unwrap();
+    }
+}
+
+#[test]
+fn later_updates_compile_no_new_kernel_variants() {
+    let dir = std::env::temp_dir().join(format!("ddgi-shader-variants-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::env::set_var("MESA_SHADER_CACHE_DIR", &dir);
+    play(3);
+    let first = entries(&dir);
+    // The same first 3 updates (cached now), then 12 with new rotations.
+    play(15);
+    let after = entries(&dir);
+    let _ = std::fs::remove_dir_all(&dir);
+    assert!(
+        first > 0,
+        "Mesa wrote no shader cache to {dir:?} (MESA_SHADER_CACHE_DISABLE set?): nothing to count"
+    );
+    assert_eq!(
+        after,
+        first,
+        "12 more updates added {} shader cache entries: some kernel is compiled again per update",
+        after as i64 - first as i64
+    );
+}
