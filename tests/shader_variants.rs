@@ -9,7 +9,7 @@
 
 use ddgi::probe_volume::ProbeVolume;
 use ddgi::scene::builtin;
-use ddgi::volume::{ProbeGrid, VolumeSettings};
+use ddgi::volume::{ProbeGrid, RayBudget, VolumeSettings};
 use ddgi_targets::Target;
 use std::path::Path;
 
@@ -29,22 +29,39 @@ fn entries(dir: &Path) -> usize {
         .sum()
 }
 
-/// `updates` updates of a small lit Cornell volume on a device of its own,
-/// then the device goes (so the cache has written what it compiled).
+/// `updates` updates of two small lit Cornell volumes on a device of their
+/// own, one plain and one with every per-update kernel (an adaptive
+/// budget, relocation, classification), then the device goes (so the
+/// cache has written what it compiled).
 fn play(updates: u32) {
     let backend = Target::AshVulkanSpirv
         .open()
         .expect("lavapipe (ash) is required");
     let scene = builtin::cornell();
     let (lo, hi) = scene.bounds().unwrap();
-    let settings = VolumeSettings {
+    let grid = ProbeGrid::cell_centres(lo, hi, [2, 2, 2]);
+    let plain = VolumeSettings {
         rays_per_probe: 64,
         ..Default::default()
     };
-    let grid = ProbeGrid::cell_centres(lo, hi, [2, 2, 2]);
-    let mut volume = ProbeVolume::new(&backend, &scene, grid, settings).unwrap();
-    for _ in 0..updates {
-        volume.update(&backend).unwrap();
+    let every_kernel = VolumeSettings {
+        relocation: true,
+        classification: true,
+        ray_budget: Some(RayBudget {
+            total: 48 * grid.probe_count(),
+            min_rotated_rays: 8,
+            age_priority: 1.0,
+            event_reach: 0.0,
+            light_reach: f32::INFINITY,
+            rest_after_windows: f32::INFINITY,
+        }),
+        ..plain
+    };
+    for settings in [plain, every_kernel] {
+        let mut volume = ProbeVolume::new(&backend, &scene, grid, settings).unwrap();
+        for _ in 0..updates {
+            volume.update(&backend).unwrap();
+        }
     }
 }
 
