@@ -29,14 +29,14 @@ fn entries(dir: &Path) -> usize {
         .sum()
 }
 
-/// `updates` updates of two small lit Cornell volumes on a device of their
-/// own, one plain and one with every per-update kernel (an adaptive
+/// `updates` updates of two small lit Cornell volumes on a device of
+/// `target`'s own, one plain and one with every per-update kernel (an adaptive
 /// budget, relocation, classification), then the device goes (so the
 /// cache has written what it compiled).
-fn play(updates: u32) {
-    let backend = Target::AshVulkanSpirv
+fn play(target: Target, updates: u32) {
+    let backend = target
         .open()
-        .expect("lavapipe (ash) is required");
+        .unwrap_or_else(|e| panic!("lavapipe ({target}) is required: {e}"));
     let scene = builtin::cornell();
     let (lo, hi) = scene.bounds().unwrap();
     let grid = ProbeGrid::cell_centres(lo, hi, [2, 2, 2]);
@@ -70,10 +70,16 @@ fn later_updates_compile_no_new_kernel_variants() {
     let dir = std::env::temp_dir().join(format!("ddgi-shader-variants-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&dir);
     std::env::set_var("MESA_SHADER_CACHE_DIR", &dir);
-    play(3);
+    // Both Vulkan paths: ash on naga's SPIR-V, wgpu on its own.
+    let targets = [Target::AshVulkanSpirv, Target::WgpuVulkanWgsl];
+    for target in targets {
+        play(target, 3);
+    }
     let first = entries(&dir);
     // The same first 3 updates (cached now), then 12 with new rotations.
-    play(15);
+    for target in targets {
+        play(target, 15);
+    }
     let after = entries(&dir);
     let _ = std::fs::remove_dir_all(&dir);
     assert!(
