@@ -237,7 +237,8 @@ pub struct TraceOptions {
     /// COHERENT_RAYS); off: a probe's rays on neighbouring threads.
     pub coherent_rays: bool,
     /// Entry distances on the traversal stacks, each child slab-tested
-    /// once (bvh.wgsl BVH_TRAVERSAL); off: every popped node tested again.
+    /// once (bvh.wgsl BVH_TRAVERSAL = 1; over `gathered_leaves` when both
+    /// are on); off: every popped node tested again.
     pub entry_distances: bool,
     /// Interior nodes walked in an inner loop until a leaf is met, then
     /// its triangles tested (bvh.wgsl BVH_TRAVERSAL = 2): the same nodes

@@ -1124,7 +1124,7 @@ Hit bvh_trace_leaves(
 ) {
     Hit hit_2 = {};
     type_14 top_stack_1 = {};
-    uint top_1 = 0u;
+    uint top_1 = 1u;
     BvhNode instances = {};
     bool found_instances = {};
     uint k_1 = {};
@@ -1141,15 +1141,14 @@ Hit bvh_trace_leaves(
     }
     metal::float3 _e17 = bvh_safe_direction(direction_2);
     metal::float3 world_inv_1 = metal::float3(1.0) / _e17;
-    uint _e27 = bvh_params.tlas_root;
-    top_stack_1.inner[0] = _e27;
-    top_1 = 1u;
+    uint _e25 = bvh_params.tlas_root;
+    top_stack_1.inner[0] = _e25;
     uint2 loop_bound_7 = uint2(4294967295u);
     while(true) {
         if (metal::all(loop_bound_7 == uint2(0u))) { break; }
         loop_bound_7 -= uint2(loop_bound_7.y == 0u, 1u);
-        uint _e29 = top_1;
-        if (_e29 > 0u) {
+        uint _e28 = top_1;
+        if (_e28 > 0u) {
         } else {
             break;
         }
@@ -1160,20 +1159,20 @@ Hit bvh_trace_leaves(
             while(true) {
                 if (metal::all(loop_bound_8 == uint2(0u))) { break; }
                 loop_bound_8 -= uint2(loop_bound_8.y == 0u, 1u);
-                uint _e36 = top_1;
-                if (_e36 > 0u) {
+                uint _e35 = top_1;
+                if (_e35 > 0u) {
                 } else {
                     break;
                 }
                 {
-                    uint _e39 = top_1;
-                    top_1 = _e39 - 1u;
-                    uint _e43 = top_1;
-                    uint _e45 = top_stack_1.inner[metal::min(unsigned(_e43), 63u)];
-                    BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e45), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                    float _e51 = hit_2.t;
-                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_5, world_inv_1, _e51);
-                    if (_e52 < 0.0) {
+                    uint _e38 = top_1;
+                    top_1 = _e38 - 1u;
+                    uint _e42 = top_1;
+                    uint _e44 = top_stack_1.inner[metal::min(unsigned(_e42), 63u)];
+                    BvhNode node_1 = bvh_nodes[metal::min(unsigned(_e44), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                    float _e50 = hit_2.t;
+                    float _e51 = bvh_slab(node_1.lo, node_1.hi, origin_5, world_inv_1, _e50);
+                    if (_e51 < 0.0) {
                         continue;
                     }
                     if (node_1.count != 0u) {
@@ -1181,12 +1180,12 @@ Hit bvh_trace_leaves(
                         found_instances = true;
                         break;
                     }
-                    float _e60 = hit_2.t;
-                    bvh_push_children(node_1, origin_5, world_inv_1, _e60, top_stack_1, top_1, bvh_nodes, _buffer_sizes);
+                    float _e59 = hit_2.t;
+                    bvh_push_children(node_1, origin_5, world_inv_1, _e59, top_stack_1, top_1, bvh_nodes, _buffer_sizes);
                 }
             }
-            bool _e61 = found_instances;
-            if (!(_e61)) {
+            bool _e60 = found_instances;
+            if (!(_e60)) {
                 continue;
             }
             k_1 = 0u;
@@ -1196,22 +1195,22 @@ Hit bvh_trace_leaves(
                 if (metal::all(loop_bound_9 == uint2(0u))) { break; }
                 loop_bound_9 -= uint2(loop_bound_9.y == 0u, 1u);
                 if (!loop_init_3) {
-                    uint _e135 = k_1;
-                    k_1 = _e135 + 1u;
+                    uint _e134 = k_1;
+                    k_1 = _e134 + 1u;
                 }
                 loop_init_3 = false;
-                uint _e65 = k_1;
-                uint _e67 = instances.count;
-                if (_e65 < _e67) {
+                uint _e64 = k_1;
+                uint _e66 = instances.count;
+                if (_e64 < _e66) {
                 } else {
                     break;
                 }
                 {
-                    uint _e70 = instances.left_or_first;
-                    uint _e71 = k_1;
-                    uint instance_index_2 = _e70 + _e71;
+                    uint _e69 = instances.left_or_first;
+                    uint _e70 = k_1;
+                    uint instance_index_2 = _e69 + _e70;
                     BvhInstance instance_2 = bvh_instances[metal::min(unsigned(instance_index_2), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    InstanceRay _e76 = bvh_instance_ray(instance_2, origin_5, direction_2);
+                    InstanceRay _e75 = bvh_instance_ray(instance_2, origin_5, direction_2);
                     stack_2 = type_14 {};
                     size_2 = 1u;
                     stack_2.inner[0] = instance_2.blas_root;
@@ -1219,8 +1218,8 @@ Hit bvh_trace_leaves(
                     while(true) {
                         if (metal::all(loop_bound_10 == uint2(0u))) { break; }
                         loop_bound_10 -= uint2(loop_bound_10.y == 0u, 1u);
-                        uint _e83 = size_2;
-                        if (_e83 > 0u) {
+                        uint _e82 = size_2;
+                        if (_e82 > 0u) {
                         } else {
                             break;
                         }
@@ -1231,20 +1230,20 @@ Hit bvh_trace_leaves(
                             while(true) {
                                 if (metal::all(loop_bound_11 == uint2(0u))) { break; }
                                 loop_bound_11 -= uint2(loop_bound_11.y == 0u, 1u);
-                                uint _e90 = size_2;
-                                if (_e90 > 0u) {
+                                uint _e89 = size_2;
+                                if (_e89 > 0u) {
                                 } else {
                                     break;
                                 }
                                 {
-                                    uint _e93 = size_2;
-                                    size_2 = _e93 - 1u;
-                                    uint _e97 = size_2;
-                                    uint _e99 = stack_2.inner[metal::min(unsigned(_e97), 63u)];
-                                    BvhNode n_11 = bvh_nodes[metal::min(unsigned(_e99), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                                    float _e107 = hit_2.t;
-                                    float _e108 = bvh_slab(n_11.lo, n_11.hi, _e76.o, _e76.inv, _e107);
-                                    if (_e108 < 0.0) {
+                                    uint _e92 = size_2;
+                                    size_2 = _e92 - 1u;
+                                    uint _e96 = size_2;
+                                    uint _e98 = stack_2.inner[metal::min(unsigned(_e96), 63u)];
+                                    BvhNode n_11 = bvh_nodes[metal::min(unsigned(_e98), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                                    float _e106 = hit_2.t;
+                                    float _e107 = bvh_slab(n_11.lo, n_11.hi, _e75.o, _e75.inv, _e106);
+                                    if (_e107 < 0.0) {
                                         continue;
                                     }
                                     if (n_11.count != 0u) {
@@ -1252,26 +1251,26 @@ Hit bvh_trace_leaves(
                                         found_leaf = true;
                                         break;
                                     }
-                                    float _e118 = hit_2.t;
-                                    bvh_push_children(n_11, _e76.o, _e76.inv, _e118, stack_2, size_2, bvh_nodes, _buffer_sizes);
+                                    float _e117 = hit_2.t;
+                                    bvh_push_children(n_11, _e75.o, _e75.inv, _e117, stack_2, size_2, bvh_nodes, _buffer_sizes);
                                 }
                             }
-                            bool _e119 = found_leaf;
-                            if (_e119) {
-                                BvhNode _e120 = leaf_1;
-                                Hit _e124 = hit_2;
-                                Hit _e125 = bvh_leaf_triangles(_e120, _e76.o, _e76.d, _e76.sh, instance_index_2, _e124, any_hit_2, bvh_triangles, _buffer_sizes);
-                                hit_2 = _e125;
+                            bool _e118 = found_leaf;
+                            if (_e118) {
+                                BvhNode _e119 = leaf_1;
+                                Hit _e123 = hit_2;
+                                Hit _e124 = bvh_leaf_triangles(_e119, _e75.o, _e75.d, _e75.sh, instance_index_2, _e123, any_hit_2, bvh_triangles, _buffer_sizes);
+                                hit_2 = _e124;
                                 if (any_hit_2) {
-                                    uint _e129 = hit_2.triangle;
-                                    local_21 = _e129 != BVH_NO_HIT;
+                                    uint _e128 = hit_2.triangle;
+                                    local_21 = _e128 != BVH_NO_HIT;
                                 } else {
                                     local_21 = false;
                                 }
-                                bool _e133 = local_21;
-                                if (_e133) {
-                                    Hit _e134 = hit_2;
-                                    return _e134;
+                                bool _e132 = local_21;
+                                if (_e132) {
+                                    Hit _e133 = hit_2;
+                                    return _e133;
                                 }
                             }
                         }
@@ -1280,8 +1279,8 @@ Hit bvh_trace_leaves(
             }
         }
     }
-    Hit _e138 = hit_2;
-    return _e138;
+    Hit _e137 = hit_2;
+    return _e137;
 }
 
 Hit bvh_trace(
@@ -1297,7 +1296,7 @@ Hit bvh_trace(
 ) {
     Hit hit_3 = {};
     type_14 top_stack_2 = {};
-    uint top_2 = 0u;
+    uint top_2 = 1u;
     uint k_2 = {};
     type_14 stack_3 = {};
     uint size_3 = {};
@@ -1318,32 +1317,31 @@ Hit bvh_trace(
     }
     metal::float3 _e27 = bvh_safe_direction(direction_3);
     metal::float3 world_inv_2 = metal::float3(1.0) / _e27;
-    uint _e37 = bvh_params.tlas_root;
-    top_stack_2.inner[0] = _e37;
-    top_2 = 1u;
+    uint _e35 = bvh_params.tlas_root;
+    top_stack_2.inner[0] = _e35;
     uint2 loop_bound_12 = uint2(4294967295u);
     while(true) {
         if (metal::all(loop_bound_12 == uint2(0u))) { break; }
         loop_bound_12 -= uint2(loop_bound_12.y == 0u, 1u);
-        uint _e39 = top_2;
-        if (_e39 > 0u) {
+        uint _e38 = top_2;
+        if (_e38 > 0u) {
         } else {
             break;
         }
         {
-            uint _e42 = top_2;
-            top_2 = _e42 - 1u;
-            uint _e46 = top_2;
-            uint _e48 = top_stack_2.inner[metal::min(unsigned(_e46), 63u)];
-            BvhNode node_2 = bvh_nodes[metal::min(unsigned(_e48), (_buffer_sizes.size1 - 0 - 32) / 32)];
-            float _e54 = hit_3.t;
-            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_6, world_inv_2, _e54);
-            if (_e55 < 0.0) {
+            uint _e41 = top_2;
+            top_2 = _e41 - 1u;
+            uint _e45 = top_2;
+            uint _e47 = top_stack_2.inner[metal::min(unsigned(_e45), 63u)];
+            BvhNode node_2 = bvh_nodes[metal::min(unsigned(_e47), (_buffer_sizes.size1 - 0 - 32) / 32)];
+            float _e53 = hit_3.t;
+            float _e54 = bvh_slab(node_2.lo, node_2.hi, origin_6, world_inv_2, _e53);
+            if (_e54 < 0.0) {
                 continue;
             }
             if (node_2.count == 0u) {
-                float _e62 = hit_3.t;
-                bvh_push_children(node_2, origin_6, world_inv_2, _e62, top_stack_2, top_2, bvh_nodes, _buffer_sizes);
+                float _e61 = hit_3.t;
+                bvh_push_children(node_2, origin_6, world_inv_2, _e61, top_stack_2, top_2, bvh_nodes, _buffer_sizes);
                 continue;
             }
             k_2 = 0u;
@@ -1353,20 +1351,20 @@ Hit bvh_trace(
                 if (metal::all(loop_bound_13 == uint2(0u))) { break; }
                 loop_bound_13 -= uint2(loop_bound_13.y == 0u, 1u);
                 if (!loop_init_4) {
-                    uint _e123 = k_2;
-                    k_2 = _e123 + 1u;
+                    uint _e122 = k_2;
+                    k_2 = _e122 + 1u;
                 }
                 loop_init_4 = false;
-                uint _e65 = k_2;
-                if (_e65 < node_2.count) {
+                uint _e64 = k_2;
+                if (_e64 < node_2.count) {
                 } else {
                     break;
                 }
                 {
-                    uint _e69 = k_2;
-                    uint instance_index_3 = node_2.left_or_first + _e69;
+                    uint _e68 = k_2;
+                    uint instance_index_3 = node_2.left_or_first + _e68;
                     BvhInstance instance_3 = bvh_instances[metal::min(unsigned(instance_index_3), (_buffer_sizes.size3 - 0 - 64) / 64)];
-                    InstanceRay _e74 = bvh_instance_ray(instance_3, origin_6, direction_3);
+                    InstanceRay _e73 = bvh_instance_ray(instance_3, origin_6, direction_3);
                     stack_3 = type_14 {};
                     size_3 = 1u;
                     stack_3.inner[0] = instance_3.blas_root;
@@ -1374,40 +1372,40 @@ Hit bvh_trace(
                     while(true) {
                         if (metal::all(loop_bound_14 == uint2(0u))) { break; }
                         loop_bound_14 -= uint2(loop_bound_14.y == 0u, 1u);
-                        uint _e81 = size_3;
-                        if (_e81 > 0u) {
+                        uint _e80 = size_3;
+                        if (_e80 > 0u) {
                         } else {
                             break;
                         }
                         {
-                            uint _e84 = size_3;
-                            size_3 = _e84 - 1u;
-                            uint _e88 = size_3;
-                            uint _e90 = stack_3.inner[metal::min(unsigned(_e88), 63u)];
-                            BvhNode n_12 = bvh_nodes[metal::min(unsigned(_e90), (_buffer_sizes.size1 - 0 - 32) / 32)];
-                            float _e98 = hit_3.t;
-                            float _e99 = bvh_slab(n_12.lo, n_12.hi, _e74.o, _e74.inv, _e98);
-                            if (_e99 < 0.0) {
+                            uint _e83 = size_3;
+                            size_3 = _e83 - 1u;
+                            uint _e87 = size_3;
+                            uint _e89 = stack_3.inner[metal::min(unsigned(_e87), 63u)];
+                            BvhNode n_12 = bvh_nodes[metal::min(unsigned(_e89), (_buffer_sizes.size1 - 0 - 32) / 32)];
+                            float _e97 = hit_3.t;
+                            float _e98 = bvh_slab(n_12.lo, n_12.hi, _e73.o, _e73.inv, _e97);
+                            if (_e98 < 0.0) {
                                 continue;
                             }
                             if (n_12.count == 0u) {
-                                float _e108 = hit_3.t;
-                                bvh_push_children(n_12, _e74.o, _e74.inv, _e108, stack_3, size_3, bvh_nodes, _buffer_sizes);
+                                float _e107 = hit_3.t;
+                                bvh_push_children(n_12, _e73.o, _e73.inv, _e107, stack_3, size_3, bvh_nodes, _buffer_sizes);
                                 continue;
                             }
-                            Hit _e112 = hit_3;
-                            Hit _e113 = bvh_leaf_triangles(n_12, _e74.o, _e74.d, _e74.sh, instance_index_3, _e112, any_hit_3, bvh_triangles, _buffer_sizes);
-                            hit_3 = _e113;
+                            Hit _e111 = hit_3;
+                            Hit _e112 = bvh_leaf_triangles(n_12, _e73.o, _e73.d, _e73.sh, instance_index_3, _e111, any_hit_3, bvh_triangles, _buffer_sizes);
+                            hit_3 = _e112;
                             if (any_hit_3) {
-                                uint _e117 = hit_3.triangle;
-                                local_22 = _e117 != BVH_NO_HIT;
+                                uint _e116 = hit_3.triangle;
+                                local_22 = _e116 != BVH_NO_HIT;
                             } else {
                                 local_22 = false;
                             }
-                            bool _e121 = local_22;
-                            if (_e121) {
-                                Hit _e122 = hit_3;
-                                return _e122;
+                            bool _e120 = local_22;
+                            if (_e120) {
+                                Hit _e121 = hit_3;
+                                return _e121;
                             }
                         }
                     }
@@ -1415,8 +1413,8 @@ Hit bvh_trace(
             }
         }
     }
-    Hit _e126 = hit_3;
-    return _e126;
+    Hit _e125 = hit_3;
+    return _e125;
 }
 
 metal::float3 bvh_hit_normal(

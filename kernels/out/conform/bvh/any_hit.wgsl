@@ -242,9 +242,8 @@ fn bvh_trace(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: bool) -> H
     }
     let world_inv = 1.0 / bvh_safe_direction(direction);
     var top_stack: array<u32, BVH_STACK>;
-    var top = 0u;
     top_stack[0] = bvh_params.tlas_root;
-    top = 1u;
+    var top = 1u;
     while top > 0u {
         top = top - 1u;
         let node = bvh_nodes[top_stack[top]];
@@ -295,9 +294,8 @@ fn bvh_trace_leaves(origin: vec3f, direction: vec3f, t_max_in: f32, any_hit: boo
     }
     let world_inv = 1.0 / bvh_safe_direction(direction);
     var top_stack: array<u32, BVH_STACK>;
-    var top = 0u;
     top_stack[0] = bvh_params.tlas_root;
-    top = 1u;
+    var top = 1u;
     while top > 0u {
         var instances: BvhNode;
         var found_instances = false;

@@ -567,7 +567,7 @@ Hit bvh_trace_entry(vec3 origin_3, vec3 direction_1, float t_max_in, bool any_hi
 Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_2, float t_max_in_1, bool any_hit_2) {
     Hit hit_2 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_1[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-    uint top_1 = 0u;
+    uint top_1 = 1u;
     BvhNode instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
     bool found_instances = false;
     uint k_1 = 0u;
@@ -584,12 +584,11 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_2, float t_max_in_1, bool any
     }
     vec3 _e17 = bvh_safe_direction(direction_2);
     vec3 world_inv_1 = (vec3(1.0) / _e17);
-    uint _e27 = _group_0_binding_7_cs.tlas_root;
-    top_stack_1[0] = _e27;
-    top_1 = 1u;
+    uint _e25 = _group_0_binding_7_cs.tlas_root;
+    top_stack_1[0] = _e25;
     while(true) {
-        uint _e29 = top_1;
-        if ((_e29 > 0u)) {
+        uint _e28 = top_1;
+        if ((_e28 > 0u)) {
         } else {
             break;
         }
@@ -597,20 +596,20 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_2, float t_max_in_1, bool any
             instances = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
             found_instances = false;
             while(true) {
-                uint _e36 = top_1;
-                if ((_e36 > 0u)) {
+                uint _e35 = top_1;
+                if ((_e35 > 0u)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e39 = top_1;
-                    top_1 = (_e39 - 1u);
-                    uint _e43 = top_1;
-                    uint _e45 = top_stack_1[_e43];
-                    BvhNode node_1 = _group_0_binding_8_cs[_e45];
-                    float _e51 = hit_2.t;
-                    float _e52 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e51);
-                    if ((_e52 < 0.0)) {
+                    uint _e38 = top_1;
+                    top_1 = (_e38 - 1u);
+                    uint _e42 = top_1;
+                    uint _e44 = top_stack_1[_e42];
+                    BvhNode node_1 = _group_0_binding_8_cs[_e44];
+                    float _e50 = hit_2.t;
+                    float _e51 = bvh_slab(node_1.lo, node_1.hi, origin_4, world_inv_1, _e50);
+                    if ((_e51 < 0.0)) {
                         continue;
                     }
                     if ((node_1.count != 0u)) {
@@ -618,40 +617,40 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_2, float t_max_in_1, bool any
                         found_instances = true;
                         break;
                     }
-                    float _e60 = hit_2.t;
-                    bvh_push_children(node_1, origin_4, world_inv_1, _e60, top_stack_1, top_1);
+                    float _e59 = hit_2.t;
+                    bvh_push_children(node_1, origin_4, world_inv_1, _e59, top_stack_1, top_1);
                 }
             }
-            bool _e61 = found_instances;
-            if (!(_e61)) {
+            bool _e60 = found_instances;
+            if (!(_e60)) {
                 continue;
             }
             k_1 = 0u;
             bool loop_init_3 = true;
             while(true) {
                 if (!loop_init_3) {
-                    uint _e135 = k_1;
-                    k_1 = (_e135 + 1u);
+                    uint _e134 = k_1;
+                    k_1 = (_e134 + 1u);
                 }
                 loop_init_3 = false;
-                uint _e65 = k_1;
-                uint _e67 = instances.count;
-                if ((_e65 < _e67)) {
+                uint _e64 = k_1;
+                uint _e66 = instances.count;
+                if ((_e64 < _e66)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e70 = instances.left_or_first;
-                    uint _e71 = k_1;
-                    uint instance_index_2 = (_e70 + _e71);
+                    uint _e69 = instances.left_or_first;
+                    uint _e70 = k_1;
+                    uint instance_index_2 = (_e69 + _e70);
                     BvhInstance instance_2 = _group_0_binding_10_cs[instance_index_2];
-                    InstanceRay _e76 = bvh_instance_ray(instance_2, origin_4, direction_2);
+                    InstanceRay _e75 = bvh_instance_ray(instance_2, origin_4, direction_2);
                     stack_2 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
                     size_2 = 1u;
                     stack_2[0] = instance_2.blas_root;
                     while(true) {
-                        uint _e83 = size_2;
-                        if ((_e83 > 0u)) {
+                        uint _e82 = size_2;
+                        if ((_e82 > 0u)) {
                         } else {
                             break;
                         }
@@ -659,20 +658,20 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_2, float t_max_in_1, bool any
                             leaf_1 = BvhNode(vec3(0.0), 0u, vec3(0.0), 0u);
                             found_leaf = false;
                             while(true) {
-                                uint _e90 = size_2;
-                                if ((_e90 > 0u)) {
+                                uint _e89 = size_2;
+                                if ((_e89 > 0u)) {
                                 } else {
                                     break;
                                 }
                                 {
-                                    uint _e93 = size_2;
-                                    size_2 = (_e93 - 1u);
-                                    uint _e97 = size_2;
-                                    uint _e99 = stack_2[_e97];
-                                    BvhNode n_2 = _group_0_binding_8_cs[_e99];
-                                    float _e107 = hit_2.t;
-                                    float _e108 = bvh_slab(n_2.lo, n_2.hi, _e76.o, _e76.inv, _e107);
-                                    if ((_e108 < 0.0)) {
+                                    uint _e92 = size_2;
+                                    size_2 = (_e92 - 1u);
+                                    uint _e96 = size_2;
+                                    uint _e98 = stack_2[_e96];
+                                    BvhNode n_2 = _group_0_binding_8_cs[_e98];
+                                    float _e106 = hit_2.t;
+                                    float _e107 = bvh_slab(n_2.lo, n_2.hi, _e75.o, _e75.inv, _e106);
+                                    if ((_e107 < 0.0)) {
                                         continue;
                                     }
                                     if ((n_2.count != 0u)) {
@@ -680,26 +679,26 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_2, float t_max_in_1, bool any
                                         found_leaf = true;
                                         break;
                                     }
-                                    float _e118 = hit_2.t;
-                                    bvh_push_children(n_2, _e76.o, _e76.inv, _e118, stack_2, size_2);
+                                    float _e117 = hit_2.t;
+                                    bvh_push_children(n_2, _e75.o, _e75.inv, _e117, stack_2, size_2);
                                 }
                             }
-                            bool _e119 = found_leaf;
-                            if (_e119) {
-                                BvhNode _e120 = leaf_1;
-                                Hit _e124 = hit_2;
-                                Hit _e125 = bvh_leaf_triangles(_e120, _e76.o, _e76.d, _e76.sh, instance_index_2, _e124, any_hit_2);
-                                hit_2 = _e125;
+                            bool _e118 = found_leaf;
+                            if (_e118) {
+                                BvhNode _e119 = leaf_1;
+                                Hit _e123 = hit_2;
+                                Hit _e124 = bvh_leaf_triangles(_e119, _e75.o, _e75.d, _e75.sh, instance_index_2, _e123, any_hit_2);
+                                hit_2 = _e124;
                                 if (any_hit_2) {
-                                    uint _e129 = hit_2.triangle;
-                                    local_15 = (_e129 != BVH_NO_HIT);
+                                    uint _e128 = hit_2.triangle;
+                                    local_15 = (_e128 != BVH_NO_HIT);
                                 } else {
                                     local_15 = false;
                                 }
-                                bool _e133 = local_15;
-                                if (_e133) {
-                                    Hit _e134 = hit_2;
-                                    return _e134;
+                                bool _e132 = local_15;
+                                if (_e132) {
+                                    Hit _e133 = hit_2;
+                                    return _e133;
                                 }
                             }
                         }
@@ -708,14 +707,14 @@ Hit bvh_trace_leaves(vec3 origin_4, vec3 direction_2, float t_max_in_1, bool any
             }
         }
     }
-    Hit _e138 = hit_2;
-    return _e138;
+    Hit _e137 = hit_2;
+    return _e137;
 }
 
 Hit bvh_trace(vec3 origin_5, vec3 direction_3, float t_max_in_2, bool any_hit_3) {
     Hit hit_3 = Hit(0.0, 0u, 0.0, 0.0, false, 0u);
     uint top_stack_2[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
-    uint top_2 = 0u;
+    uint top_2 = 1u;
     uint k_2 = 0u;
     uint stack_3[64] = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
     uint size_3 = 0u;
@@ -736,87 +735,86 @@ Hit bvh_trace(vec3 origin_5, vec3 direction_3, float t_max_in_2, bool any_hit_3)
     }
     vec3 _e27 = bvh_safe_direction(direction_3);
     vec3 world_inv_2 = (vec3(1.0) / _e27);
-    uint _e37 = _group_0_binding_7_cs.tlas_root;
-    top_stack_2[0] = _e37;
-    top_2 = 1u;
+    uint _e35 = _group_0_binding_7_cs.tlas_root;
+    top_stack_2[0] = _e35;
     while(true) {
-        uint _e39 = top_2;
-        if ((_e39 > 0u)) {
+        uint _e38 = top_2;
+        if ((_e38 > 0u)) {
         } else {
             break;
         }
         {
-            uint _e42 = top_2;
-            top_2 = (_e42 - 1u);
-            uint _e46 = top_2;
-            uint _e48 = top_stack_2[_e46];
-            BvhNode node_2 = _group_0_binding_8_cs[_e48];
-            float _e54 = hit_3.t;
-            float _e55 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e54);
-            if ((_e55 < 0.0)) {
+            uint _e41 = top_2;
+            top_2 = (_e41 - 1u);
+            uint _e45 = top_2;
+            uint _e47 = top_stack_2[_e45];
+            BvhNode node_2 = _group_0_binding_8_cs[_e47];
+            float _e53 = hit_3.t;
+            float _e54 = bvh_slab(node_2.lo, node_2.hi, origin_5, world_inv_2, _e53);
+            if ((_e54 < 0.0)) {
                 continue;
             }
             if ((node_2.count == 0u)) {
-                float _e62 = hit_3.t;
-                bvh_push_children(node_2, origin_5, world_inv_2, _e62, top_stack_2, top_2);
+                float _e61 = hit_3.t;
+                bvh_push_children(node_2, origin_5, world_inv_2, _e61, top_stack_2, top_2);
                 continue;
             }
             k_2 = 0u;
             bool loop_init_4 = true;
             while(true) {
                 if (!loop_init_4) {
-                    uint _e123 = k_2;
-                    k_2 = (_e123 + 1u);
+                    uint _e122 = k_2;
+                    k_2 = (_e122 + 1u);
                 }
                 loop_init_4 = false;
-                uint _e65 = k_2;
-                if ((_e65 < node_2.count)) {
+                uint _e64 = k_2;
+                if ((_e64 < node_2.count)) {
                 } else {
                     break;
                 }
                 {
-                    uint _e69 = k_2;
-                    uint instance_index_3 = (node_2.left_or_first + _e69);
+                    uint _e68 = k_2;
+                    uint instance_index_3 = (node_2.left_or_first + _e68);
                     BvhInstance instance_3 = _group_0_binding_10_cs[instance_index_3];
-                    InstanceRay _e74 = bvh_instance_ray(instance_3, origin_5, direction_3);
+                    InstanceRay _e73 = bvh_instance_ray(instance_3, origin_5, direction_3);
                     stack_3 = uint[64](0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u, 0u);
                     size_3 = 1u;
                     stack_3[0] = instance_3.blas_root;
                     while(true) {
-                        uint _e81 = size_3;
-                        if ((_e81 > 0u)) {
+                        uint _e80 = size_3;
+                        if ((_e80 > 0u)) {
                         } else {
                             break;
                         }
                         {
-                            uint _e84 = size_3;
-                            size_3 = (_e84 - 1u);
-                            uint _e88 = size_3;
-                            uint _e90 = stack_3[_e88];
-                            BvhNode n_3 = _group_0_binding_8_cs[_e90];
-                            float _e98 = hit_3.t;
-                            float _e99 = bvh_slab(n_3.lo, n_3.hi, _e74.o, _e74.inv, _e98);
-                            if ((_e99 < 0.0)) {
+                            uint _e83 = size_3;
+                            size_3 = (_e83 - 1u);
+                            uint _e87 = size_3;
+                            uint _e89 = stack_3[_e87];
+                            BvhNode n_3 = _group_0_binding_8_cs[_e89];
+                            float _e97 = hit_3.t;
+                            float _e98 = bvh_slab(n_3.lo, n_3.hi, _e73.o, _e73.inv, _e97);
+                            if ((_e98 < 0.0)) {
                                 continue;
                             }
                             if ((n_3.count == 0u)) {
-                                float _e108 = hit_3.t;
-                                bvh_push_children(n_3, _e74.o, _e74.inv, _e108, stack_3, size_3);
+                                float _e107 = hit_3.t;
+                                bvh_push_children(n_3, _e73.o, _e73.inv, _e107, stack_3, size_3);
                                 continue;
                             }
-                            Hit _e112 = hit_3;
-                            Hit _e113 = bvh_leaf_triangles(n_3, _e74.o, _e74.d, _e74.sh, instance_index_3, _e112, any_hit_3);
-                            hit_3 = _e113;
+                            Hit _e111 = hit_3;
+                            Hit _e112 = bvh_leaf_triangles(n_3, _e73.o, _e73.d, _e73.sh, instance_index_3, _e111, any_hit_3);
+                            hit_3 = _e112;
                             if (any_hit_3) {
-                                uint _e117 = hit_3.triangle;
-                                local_16 = (_e117 != BVH_NO_HIT);
+                                uint _e116 = hit_3.triangle;
+                                local_16 = (_e116 != BVH_NO_HIT);
                             } else {
                                 local_16 = false;
                             }
-                            bool _e121 = local_16;
-                            if (_e121) {
-                                Hit _e122 = hit_3;
-                                return _e122;
+                            bool _e120 = local_16;
+                            if (_e120) {
+                                Hit _e121 = hit_3;
+                                return _e121;
                             }
                         }
                     }
@@ -824,8 +822,8 @@ Hit bvh_trace(vec3 origin_5, vec3 direction_3, float t_max_in_2, bool any_hit_3)
             }
         }
     }
-    Hit _e126 = hit_3;
-    return _e126;
+    Hit _e125 = hit_3;
+    return _e125;
 }
 
 void write_hit(uint i, Ray ray, bool any_hit_4) {
